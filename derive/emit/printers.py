@@ -11,6 +11,8 @@ from sympy.printing.precedence import PRECEDENCE
 class NumpyKernelPrinter(NumPyPrinter):
     """NumPy code with the ``np.`` alias, integer powers kept exact and floats round-trippable."""
 
+    ONE = "1"  # the numerator of a reciprocal
+
     def _module_format(self, fqn, register=True):
         name = super()._module_format(fqn, register)
         return "np." + name[len("numpy."):] if name.startswith("numpy.") else name
@@ -20,10 +22,11 @@ class NumpyKernelPrinter(NumPyPrinter):
         if exp == sp.Rational(1, 2):
             return f"np.sqrt({self._print(base)})"
         if exp == -sp.Rational(1, 2):
-            return f"1/np.sqrt({self._print(base)})"
+            return f"{self.ONE}/np.sqrt({self._print(base)})"
         if exp.is_Integer and exp < 0:
             # 1/x**2, 1/(x + y)**2, 1/(x + y): the denominator binds tighter than '/'.
-            return f"1/{self.parenthesize(base ** -exp, PRECEDENCE['Mul'], strict=False)}"
+            return (f"{self.ONE}/"
+                    f"{self.parenthesize(base ** -exp, PRECEDENCE['Mul'], strict=False)}")
         if exp.is_Integer:
             return f"{self.parenthesize(base, PRECEDENCE['Pow'], strict=False)}**{int(exp)}"
         return super()._print_Pow(expr, rational)
@@ -36,7 +39,15 @@ class NumpyKernelPrinter(NumPyPrinter):
 
 
 class MathKernelPrinter(NumpyKernelPrinter):
-    """Plain Python floats and the math module: the single-state fast path of kernels.py."""
+    """Plain Python floats and the math module: the single-state fast path of kernels.py.
+
+    Integers other than 0 are float literals (``2.0*x``, ``1.0/x``): the same value, and
+    CPython's arithmetic specialized for two floats runs (an int operand takes the generic
+    path, about 12 ns more an operation on 3.11). A 0 stays ``0``, the zero entry of
+    derive/emit/pybody.py.
+    """
+
+    ONE = "1.0"
 
     NAMES = {"np.arctan2": "math.atan2", "np.arcsin": "math.asin", "np.arccos": "math.acos",
              "np.arctan": "math.atan"}
@@ -54,8 +65,11 @@ class MathKernelPrinter(NumpyKernelPrinter):
         base, exp = expr.as_base_exp()
         if base.is_Symbol and exp in (2, -2):
             x = self._print(base)
-            return f"({x}*{x})" if exp > 0 else f"1/({x}*{x})"
+            return f"({x}*{x})" if exp > 0 else f"1.0/({x}*{x})"
         return super()._print_Pow(expr, rational)
+
+    def _print_Integer(self, expr):
+        return "0" if expr == 0 else repr(float(expr))
 
     def _print_sign(self, expr):
         return f"_sign({self._print(expr.args[0])})"

@@ -67,7 +67,8 @@ class _Body:
 
 
 NAME = re.compile(r"(?<![\w.])[A-Za-z_]\w*")
-ENTRY = re.compile(r"\b_[ab]\d+_\d+\b")
+#: An entry symbol _a{i}_{j}, _b{i}_{j} of a closed-form solve or one of its temporaries _s{i}.
+SOLVE_NAME = re.compile(r"\b(?:_[ab]\d+_\d+|_s\d+)\b")
 
 
 def python_body(kc, hoist: bool = False) -> dict:
@@ -116,30 +117,108 @@ def python_body(kc, hoist: bool = False) -> dict:
         else:  # pragma: no cover - kernels.py's OPS
             raise ValueError(op)
     res = b.values[kc.result]
-    out = {"lines": b.lines, "result": [c for row in res for c in row], "constants": []}
+    result = [c for row in res for c in row]
+    lines = _read(b.lines, result)
+    varying = _varying(kc, lines)
+    lines = [(n, _reassociated(c, varying) if n in varying else c) for n, c in lines]
+    out = {"lines": lines, "result": result, "constants": []}
     if hoist:
-        out["lines"], out["constants"] = _hoist(kc, b.lines)
+        out["lines"], out["constants"] = _hoist(kc, lines)
     return out
 
 
-def _hoist(kc, lines: list[tuple[str, str]]) -> tuple[list, list]:
-    """(lines that read the state, lines that read the parameters alone), each in order; the
-    state lines' own parameter-only parts (the leading factors of a product, the leading
-    terms of a sum, as Python groups them: (a*b)*x) become constants ``_k<i>`` too."""
+def _read(lines: list[tuple[str, str]], result: list[str]) -> list[tuple[str, str]]:
+    """The statements the result reads, directly or not (an LDL^T solve reads the lower
+    triangle of its matrix only: the upper one is not computed), in order."""
+    live = {n for code in result for n in NAME.findall(code)}
+    kept = []
+    for name, code in reversed(lines):
+        if name in live:
+            kept.append((name, code))
+            live |= set(NAME.findall(code))
+    return kept[::-1]
+
+
+def _varying(kc, lines: list[tuple[str, str]]) -> set[str]:
+    """The names of a body that read the state (every argument but ``p``), directly or not."""
     varying = {name for name, arg in zip(kc.argnames, kc.spec.args, strict=True)
                if arg.name != "p"}
     varying |= {n for names, arg in kc.unpack if arg != "_p" for n in names}
     bound = Counter(name for name, _ in lines)
     varying |= {n for n, k in bound.items() if k > 1}  # rebound (the solves' _det, _inv)
-    state, constants = [], []
-    folded: dict[str, str] = {}
     for name, code in lines:
         if name in varying or varying & set(NAME.findall(code)):
             varying.add(name)
+    return varying
+
+
+def _hoist(kc, lines: list[tuple[str, str]]) -> tuple[list, list]:
+    """(lines that read the state, lines that read the parameters alone), each in order; the
+    state lines' own parameter-only parts (the leading factors of a product, the leading
+    terms of a sum, as Python groups them: (a*b)*x; :func:`_gathered` put them there) become
+    constants ``_k<i>`` too."""
+    varying = _varying(kc, lines)
+    state, constants = [], []
+    folded: dict[str, str] = {}
+    for name, code in lines:
+        if name in varying:
             state.append((name, _fold(code, varying, folded, constants)))
         else:
             constants.append((name, code))
     return state, constants
+
+
+def _names(node: ast.AST) -> set[str]:
+    return {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
+
+
+def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
+    """``node`` with, in each product or sum of two or more parameter-only operands among
+    others, these first (x*a*b -> (a*b)*x, a + x - b -> (a - b) + x, -a + x - b ->
+    x - (a + b); reassociated, equal up to rounding), so that they are one constant."""
+    for field, value in ast.iter_fields(node):
+        if isinstance(value, ast.expr):
+            setattr(node, field, _gathered(value, varying))
+        elif isinstance(value, list):
+            setattr(node, field, [_gathered(v, varying) if isinstance(v, ast.expr) else v
+                                  for v in value])
+    if not (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mult | ast.Add | ast.Sub)):
+        return node
+    product = isinstance(node.op, ast.Mult)
+    ops = ast.Mult if product else (ast.Add, ast.Sub)
+    terms, head = [], node  # the left spine: ((t0 op1 t1) op2 t2) ...
+    while isinstance(head, ast.BinOp) and isinstance(head.op, ops):
+        terms.append((head.op, head.right))
+        head = head.left
+    terms.append((ast.Mult() if product else ast.Add(), head))
+    terms.reverse()
+    fixed = [t for t in terms if not _names(t[1]) & varying]
+    if len(fixed) < 2 or len(fixed) == len(terms) or terms[:len(fixed)] == fixed:
+        return node
+    rest = [t for t in terms if _names(t[1]) & varying]
+    flip = not product and isinstance(fixed[0][0], ast.Sub)  # -a ... - b -> ... - (a + b)
+    if flip:
+        fixed = [(ast.Sub() if isinstance(o, ast.Add) else ast.Add(), t) for o, t in fixed]
+    k = fixed[0][1]
+    for o, t in fixed[1:]:
+        k = ast.BinOp(k, o, t)
+    if not flip:
+        for o, t in rest:
+            k = ast.BinOp(k, o, t)
+        return k
+    o0, out = rest[0]
+    if isinstance(o0, ast.Sub):
+        out = ast.UnaryOp(ast.USub(), out)
+    for o, t in rest[1:]:
+        out = ast.BinOp(out, o, t)
+    return ast.BinOp(out, ast.Sub(), k)
+
+
+def _reassociated(code: str, varying: set[str]) -> str:
+    """``code`` through :func:`_gathered` (unchanged text where nothing moves)."""
+    before = ast.parse(code, mode="eval").body
+    after = _gathered(ast.parse(code, mode="eval").body, varying)
+    return code if ast.dump(after) == ast.dump(before) else ast.unparse(after)
 
 
 def _fold(code: str, varying: set[str], folded: dict[str, str],
@@ -178,15 +257,78 @@ def _adjugate(b: _Body, st: dict, out: str, A: list[list[str]], B: list[list[str
     operand = {f"_a{i}_{j}": A[i][j] for i in range(n) for j in range(n)}
     operand |= {f"_b{i}_{j}": B[i][j] for i in range(n) for j in range(cols)}
 
-    def sub(code: str) -> str:
-        return ENTRY.sub(lambda m: operand[m.group(0)], code)
+    def sub(code: str) -> str:  # the operands in, the zero entries' terms out
+        return _without_zeros(SOLVE_NAME.sub(lambda m: operand.get(m.group(0), m.group(0)),
+                                             code))
 
-    b.lines += [(name, sub(code)) for name, code in st["solve_temps"]]
-    b.lines += [("_det", sub(st["det"])), ("_inv", "1/_det")]
+    for name, code in st["solve_temps"]:
+        code = sub(code)
+        if code == ZERO or code.isidentifier():  # a temporary of zeros: its value read in
+            operand[name] = code
+        else:
+            b.lines.append((name, code))
+    b.lines += [("_det", sub(st["det"])), ("_inv", "1.0/_det")]
     rows = [[ZERO] * cols for _ in range(n)]
     for i, j, code in st["solve_entries"]:
         rows[i][j] = sub(code)
     b.matrix(out, rows)
+
+
+def _is_zero(node: ast.AST) -> bool:
+    return isinstance(node, ast.Constant) and node.value == 0
+
+
+def _drop_zeros(node: ast.AST) -> ast.AST:
+    """``node`` without the products by the literal 0 and the sums with it: 0*x -> 0,
+    x + 0 -> x, 0 - x -> -x, -0 -> 0, and the negations this leaves moved into the sums:
+    x*-(y) -> -(x*y), x + -(y) -> x - y (bottom up; each the same value in floating point)."""
+    for field, value in ast.iter_fields(node):
+        if isinstance(value, ast.expr):
+            setattr(node, field, _drop_zeros(value))
+        elif isinstance(value, list):
+            setattr(node, field, [_drop_zeros(v) if isinstance(v, ast.expr) else v
+                                  for v in value])
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub | ast.UAdd) \
+            and _is_zero(node.operand):
+        return node.operand
+    if _is_negated(node) and _is_negated(node.operand):
+        return node.operand.operand
+    if not isinstance(node, ast.BinOp):
+        return node
+    left, right = _is_zero(node.left), _is_zero(node.right)
+    if isinstance(node.op, ast.Mult) and (left or right):
+        return ast.Constant(0)
+    if isinstance(node.op, ast.Add | ast.Sub) and right:
+        return node.left
+    if isinstance(node.op, ast.Add) and left:
+        return node.right
+    if isinstance(node.op, ast.Sub) and left:
+        return _negated(node.right)
+    if isinstance(node.op, ast.Mult) and _is_negated(node.right):  # x*-(y) -> -(x*y)
+        return _negated(ast.BinOp(node.left, node.op, node.right.operand))
+    if isinstance(node.op, ast.Add | ast.Sub) and _is_negated(node.right):  # x + -y -> x - y
+        op = ast.Sub() if isinstance(node.op, ast.Add) else ast.Add()
+        return ast.BinOp(node.left, op, node.right.operand)
+    return node
+
+
+def _is_negated(node: ast.AST) -> bool:
+    return isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub)
+
+
+def _negated(node: ast.AST) -> ast.AST:
+    """-node, a double negation cancelled."""
+    return node.operand if _is_negated(node) else ast.UnaryOp(ast.USub(), node)
+
+
+def _without_zeros(code: str) -> str:
+    """``code`` (a closed-form solve's, the zero entries of its matrices substituted) without
+    its terms that are products by zero: an entry that is zero for every state costs
+    nothing. (0*x is 0 for a finite x; the C kernels, which multiply, give nan for an
+    infinite x where these give 0: both are past a failed solve.)"""
+    if not re.search(r"(?<![\w.])0(?![\w.])", code):
+        return code
+    return ast.unparse(_drop_zeros(ast.parse(code, mode="eval").body))
 
 
 def _ldlt(b: _Body, out: str, A: list[list[str]], B: list[list[str]]) -> list[list[str]]:
@@ -197,7 +339,7 @@ def _ldlt(b: _Body, out: str, A: list[list[str]], B: list[list[str]]) -> list[li
     inv = []
     for j in range(n):
         d = b.bind(f"_d{j}", _sum([(L[j][k], W[j][k]) for k in range(j)], A[j][j], "-"))
-        inv.append(b.bind(f"_id{j}", f"1/{d}"))
+        inv.append(b.bind(f"_id{j}", f"1.0/{d}"))
         for i in range(j + 1, n):
             W[i][j] = b.bind(f"_w{i}_{j}",
                              _sum([(L[i][k], W[j][k]) for k in range(j)], A[i][j], "-"))

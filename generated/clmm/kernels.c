@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a37be03ec0d72edd7dd067e20ed869ed1d9b7edfcb806abeca8e6171fd5abe10
-// content:  sha256:91d1b6a8c80acad9b0de5577783e22d5e67c127a0dde31f046677f66acb8f1d4
+// inputs:   sha256:2664a338c9a1f91b1ea3695898dc871d31e1c06a84687d18c4cc90ca796d75f1
+// content:  sha256:7c6ab7ccd709315641314dce7a7b992f273b8652b70f1179233871a0acd7ca24
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -129,7 +129,7 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (19) */
+    /* Intermediate terms (18) */
     const double _tmp0 = m0 + m1 + m2;
     const double _tmp1 = d0 - l;
     const double _tmp2 = phi + th1;
@@ -139,12 +139,11 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp6 = l1*m2;
     const double _tmp7 = _tmp6 + lc1*m1;
     const double _tmp8 = _tmp5 + _tmp7*nhgen_sin(_tmp2);
-    const double _tmp9 = -_tmp1*m0*nhgen_sin(phi) - _tmp8;
-    const double _tmp10 = -_tmp8;
-    const double _tmp11 = -_tmp5;
+    const double _tmp19 = _tmp1*m0;
+    const double _tmp9 = -_tmp19*nhgen_sin(phi) - _tmp8;
     const double _tmp12 = _tmp4*nhgen_cos(_tmp3);
     const double _tmp13 = _tmp12 + _tmp7*nhgen_cos(_tmp2);
-    const double _tmp14 = _tmp1*m0*nhgen_cos(phi) + _tmp13;
+    const double _tmp14 = _tmp13 + _tmp19*nhgen_cos(phi);
     const double _tmp15 = _tmp6*lc2*nhgen_cos(th2);
     const double _tmp16 = J2 + (lc2*lc2)*m2;
     const double _tmp17 = J1 + 2*_tmp15 + _tmp16 + (l1*l1)*m2 + (lc1*lc1)*m1;
@@ -153,28 +152,28 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     double _blk_out[25] = {0.0};
     _blk_out[0] = _tmp0;
     _blk_out[2] = _tmp9;
-    _blk_out[3] = _tmp10;
-    _blk_out[4] = _tmp11;
+    _blk_out[3] = -_tmp8;
+    _blk_out[4] = -_tmp5;
     _blk_out[6] = _tmp0;
     _blk_out[7] = _tmp14;
     _blk_out[8] = _tmp13;
     _blk_out[9] = _tmp12;
     _blk_out[10] = _tmp9;
     _blk_out[11] = _tmp14;
-    _blk_out[12] = J0 + _tmp17 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
+    _blk_out[12] = J0 + _tmp17 + m0*(d0*(d0 - 2*l) + (l*l));
     _blk_out[13] = _tmp17;
     _blk_out[14] = _tmp18;
-    _blk_out[15] = _tmp10;
+    _blk_out[15] = -_tmp8;
     _blk_out[16] = _tmp13;
     _blk_out[17] = _tmp17;
     _blk_out[18] = _tmp17;
     _blk_out[19] = _tmp18;
-    _blk_out[20] = _tmp11;
+    _blk_out[20] = -_tmp5;
     _blk_out[21] = _tmp12;
     _blk_out[22] = _tmp18;
     _blk_out[23] = _tmp18;
     _blk_out[24] = _tmp16;
-    /* Total ops: 57 */
+    /* Total ops: 55 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -255,7 +254,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 57,
+    2, {5, 5}, 25, 55,
 };
 
 const nhgen_kernel_meta *clmm_mass_matrix_meta(void)
@@ -283,7 +282,7 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (20) */
+    /* Intermediate terms (22) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = phi + th1;
     const double _tmp2 = _tmp1 + th2;
@@ -303,15 +302,17 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp16 = _tmp15*th2_dot;
     const double _tmp17 = _tmp10*nhgen_sin(_tmp1) + _tmp15;
     const double _tmp18 = _tmp9*lc2*nhgen_sin(th2);
-    const double _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot);
+    const double _tmp20 = _tmp5 + _tmp7;
+    const double _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot);
+    const double _tmp21 = _tmp12 + _tmp8;
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7;
-    _blk_out[1] = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8;
+    _blk_out[0] = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp20*_tmp6;
+    _blk_out[1] = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21;
     _blk_out[2] = _tmp19;
     _blk_out[3] = _tmp19;
-    _blk_out[4] = _tmp18*(_tmp12 + _tmp13 + _tmp8);
-    /* Total ops: 66 */
+    _blk_out[4] = _tmp18*(_tmp13 + _tmp21);
+    /* Total ops: 58 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -376,7 +377,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 66,
+    1, {5, 1}, 5, 58,
 };
 
 const nhgen_kernel_meta *clmm_bias_meta(void)
@@ -777,7 +778,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (25) */
+    /* Intermediate terms (26) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = (1.0/l);
     const double _tmp2 = th1 + th2;
@@ -786,9 +787,8 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp5 = l1*m2;
     const double _tmp6 = _tmp5 + lc1*m1;
     const double _tmp7 = _tmp6*nhgen_sin(th1);
-    const double _tmp8 = -_tmp1*_tmp4 - _tmp1*_tmp7;
-    const double _tmp9 = -_tmp4 - _tmp7;
-    const double _tmp10 = -_tmp4;
+    const double _tmp25 = _tmp4 + _tmp7;
+    const double _tmp8 = -_tmp1*_tmp25;
     const double _tmp11 = (1.0/(l*l));
     const double _tmp12 = (lc1*lc1)*m1;
     const double _tmp13 = (l1*l1)*m2;
@@ -798,30 +798,32 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp17 = _tmp3*nhgen_cos(_tmp2);
     const double _tmp18 = _tmp5*lc2*nhgen_cos(th2);
     const double _tmp19 = 2*_tmp18;
-    const double _tmp20 = J2 + _tmp14;
-    const double _tmp21 = J1 + _tmp12 + _tmp13 + _tmp20;
-    const double _tmp22 = _tmp1*_tmp21 + _tmp15 + _tmp16*_tmp18 + _tmp17;
-    const double _tmp23 = _tmp1*_tmp18 + _tmp1*_tmp20 + _tmp17;
-    const double _tmp24 = _tmp18 + _tmp20;
+    const double _tmp26 = J2 + _tmp14;
+    const double _tmp27 = J1 + _tmp12 + _tmp13;
+    const double _tmp21 = _tmp26 + _tmp27;
+    const double _tmp28 = _tmp15 + _tmp17;
+    const double _tmp22 = _tmp1*_tmp21 + _tmp16*_tmp18 + _tmp28;
+    const double _tmp29 = _tmp18 + _tmp26;
+    const double _tmp23 = _tmp1*_tmp29 + _tmp17;
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp0 + m0;
     _blk_out[1] = _tmp8;
-    _blk_out[2] = _tmp9;
-    _blk_out[3] = _tmp10;
+    _blk_out[2] = -_tmp25;
+    _blk_out[3] = -_tmp4;
     _blk_out[4] = _tmp8;
-    _blk_out[5] = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp0 + _tmp11*_tmp12 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp19 + _tmp11*(d0*d0)*m0 + _tmp15*_tmp16 + _tmp16*_tmp17;
+    _blk_out[5] = _tmp0 + _tmp11*(J0 + _tmp19 + _tmp26 + _tmp27 + (d0*d0)*m0) + _tmp16*_tmp28;
     _blk_out[6] = _tmp22;
     _blk_out[7] = _tmp23;
-    _blk_out[8] = _tmp9;
+    _blk_out[8] = -_tmp25;
     _blk_out[9] = _tmp22;
     _blk_out[10] = _tmp19 + _tmp21;
-    _blk_out[11] = _tmp24;
-    _blk_out[12] = _tmp10;
+    _blk_out[11] = _tmp29;
+    _blk_out[12] = -_tmp4;
     _blk_out[13] = _tmp23;
-    _blk_out[14] = _tmp24;
-    _blk_out[15] = _tmp20;
-    /* Total ops: 73 */
+    _blk_out[14] = _tmp29;
+    _blk_out[15] = _tmp26;
+    /* Total ops: 59 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -893,7 +895,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {4, 4}, 16, 73,
+    2, {4, 4}, 16, 59,
 };
 
 const nhgen_kernel_meta *clmm_reduced_mass_matrix_meta(void)
@@ -921,7 +923,7 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (29) */
+    /* Intermediate terms (32) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = th1 + th2;
     const double _tmp2 = nhgen_cos(_tmp1);
@@ -939,7 +941,7 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp14 = _tmp13 + _tmp4;
     const double _tmp15 = _tmp7*u2;
     const double _tmp16 = _tmp15*_tmp5;
-    const double _tmp17 = _tmp13*_tmp7 + _tmp7*d0*m0 + _tmp8 + m1 + m2;
+    const double _tmp17 = _tmp7*(_tmp13 + d0*m0) + _tmp8 + m1 + m2;
     const double _tmp18 = (u2*u2);
     const double _tmp19 = _tmp18*_tmp7;
     const double _tmp20 = nhgen_sin(_tmp1);
@@ -951,13 +953,16 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp26 = _tmp15*_tmp9;
     const double _tmp27 = _tmp12*nhgen_sin(th1) + _tmp20*_tmp3;
     const double _tmp28 = _tmp11*_tmp21*lc2;
+    const double _tmp29 = _tmp10 + _tmp16;
+    const double _tmp30 = _tmp0 + _tmp6;
+    const double _tmp31 = _tmp26 + _tmp30;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2;
-    _blk_out[1] = -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6;
-    _blk_out[2] = -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6;
+    _blk_out[0] = -_tmp14*_tmp29 - _tmp17*_tmp19 - _tmp30*_tmp4 - _tmp8*_tmp9*u2;
+    _blk_out[1] = _tmp17*_tmp7*u1*u2 - _tmp25*_tmp31 - _tmp27*_tmp29;
+    _blk_out[2] = -_tmp28*_tmp31 + _tmp7*(_tmp14*u1*u2 + _tmp18*_tmp27);
     _blk_out[3] = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2);
-    /* Total ops: 89 */
+    /* Total ops: 76 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1021,7 +1026,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {4, 1}, 4, 89,
+    1, {4, 1}, 4, 76,
 };
 
 const nhgen_kernel_meta *clmm_reduced_bias_meta(void)
@@ -1052,13 +1057,13 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (19) */
+    /* Intermediate terms (22) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = th1 + th2;
     const double _tmp2 = lc2*m2;
     const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
     const double _tmp4 = (lc2*lc2)*m2;
-    const double _tmp5 = J2 + _tmp4;
+    const double _tmp19 = J2 + _tmp4;
     const double _tmp6 = l1*m2;
     const double _tmp7 = _tmp6*lc2*nhgen_cos(th2);
     const double _tmp8 = _tmp6 + lc1*m1;
@@ -1067,15 +1072,18 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp11 = 2*_tmp7;
     const double _tmp12 = (lc1*lc1)*m1;
     const double _tmp13 = (l1*l1)*m2;
-    const double _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5;
+    const double _tmp20 = J1 + _tmp12 + _tmp13;
+    const double _tmp14 = _tmp19 + _tmp20;
     const double _tmp15 = _tmp2*nhgen_cos(_tmp1);
     const double _tmp16 = _tmp8*nhgen_cos(th1);
     const double _tmp17 = 2*_tmp10;
     const double _tmp18 = (1.0/(l*l));
+    const double _tmp21 = _tmp19 + _tmp7;
+    const double _tmp22 = _tmp15 + _tmp16;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = -_tmp10*_tmp9*u2 - _tmp3*th2_dot*u1 + (1.0/2.0)*_tmp5*(th2_dot*th2_dot) - _tmp9*th1_dot + (1.0/2.0)*(th1_dot*th1_dot)*(_tmp11 + _tmp14) + th1_dot*th2_dot*(_tmp5 + _tmp7) + th1_dot*u2*(_tmp10*_tmp14 + _tmp15 + _tmp16 + _tmp17*_tmp7) + th2_dot*u2*(_tmp10*_tmp5 + _tmp10*_tmp7 + _tmp15) + (1.0/2.0)*(u1*u1)*(_tmp0 + m0) + (1.0/2.0)*(u2*u2)*(J0*_tmp18 + J1*_tmp18 + J2*_tmp18 + _tmp0 + _tmp11*_tmp18 + _tmp12*_tmp18 + _tmp13*_tmp18 + _tmp15*_tmp17 + _tmp16*_tmp17 + _tmp18*_tmp4 + _tmp18*(d0*d0)*m0);
-    /* Total ops: 100 */
+    _blk_out[0] = th1_dot*(_tmp21*th2_dot - _tmp9 + (1.0/2.0)*th1_dot*(_tmp11 + _tmp14) + u2*(_tmp10*_tmp14 + _tmp17*_tmp7 + _tmp22)) + th2_dot*((1.0/2.0)*_tmp19*th2_dot - _tmp3*u1 + u2*(_tmp10*_tmp21 + _tmp15)) + (1.0/2.0)*(u1*u1)*(_tmp0 + m0) + u2*(-_tmp10*_tmp9 + (1.0/2.0)*u2*(_tmp0 + _tmp17*_tmp22 + _tmp18*(J0 + _tmp11 + _tmp19 + _tmp20 + (d0*d0)*m0)));
+    /* Total ops: 80 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1136,7 +1144,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 100,
+    0, {1, 1}, 1, 80,
 };
 
 const nhgen_kernel_meta *clmm_kinetic_energy_meta(void)
@@ -1168,7 +1176,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (49) */
+    /* Intermediate terms (50) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
@@ -1181,10 +1189,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp9 = l1*m2;
     const double _tmp10 = _tmp9 + lc1*m1;
     const double _tmp11 = _tmp10*nhgen_sin(th1);
-    const double _tmp12 = -_tmp11*_tmp2 - _tmp2*_tmp8;
-    const double _tmp13 = _tmp11 + _tmp8;
-    const double _tmp14 = -_tmp13;
-    const double _tmp15 = -_tmp8;
+    const double _tmp49 = _tmp11 + _tmp8;
+    const double _tmp12 = -_tmp2*_tmp49;
     const double _tmp16 = (1.0/(l*l));
     const double _tmp17 = (lc1*lc1)*m1;
     const double _tmp18 = (l1*l1)*m2;
@@ -1197,13 +1203,14 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp25 = _tmp9*lc2;
     const double _tmp26 = _tmp25*nhgen_cos(th2);
     const double _tmp27 = 2*_tmp26;
-    const double _tmp28 = J2 + _tmp19;
-    const double _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28;
+    const double _tmp50 = J2 + _tmp19;
+    const double _tmp51 = J1 + _tmp17 + _tmp18;
+    const double _tmp29 = _tmp50 + _tmp51;
     const double _tmp30 = _tmp2*_tmp26;
     const double _tmp31 = _tmp20 + _tmp23;
     const double _tmp32 = _tmp2*_tmp29 + 2*_tmp30 + _tmp31;
-    const double _tmp33 = _tmp2*_tmp28 + _tmp23 + _tmp30;
-    const double _tmp34 = _tmp26 + _tmp28;
+    const double _tmp33 = _tmp2*_tmp50 + _tmp23 + _tmp30;
+    const double _tmp34 = _tmp26 + _tmp50;
     const double _tmp35 = (th2_dot*th2_dot);
     const double _tmp36 = 2*th1_dot;
     const double _tmp37 = _tmp36*th2_dot;
@@ -1218,6 +1225,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp46 = _tmp2*_tmp45 + _tmp6;
     const double _tmp47 = _tmp46*_tmp7;
     const double _tmp48 = _tmp25*_tmp44;
+    const double _tmp52 = _tmp39 + _tmp40;
+    const double _tmp53 = _tmp35 + _tmp37 + _tmp38;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
@@ -1228,25 +1237,25 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp4 + m0;
     _blk_Mr[1] = _tmp12;
-    _blk_Mr[2] = _tmp14;
-    _blk_Mr[3] = _tmp15;
+    _blk_Mr[2] = -_tmp49;
+    _blk_Mr[3] = -_tmp8;
     _blk_Mr[4] = _tmp12;
-    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp27 + _tmp16*(d0*d0)*m0 + 2*_tmp21 + 2*_tmp24 + _tmp4;
+    _blk_Mr[5] = _tmp16*(J0 + _tmp27 + _tmp50 + _tmp51 + (d0*d0)*m0) + 2*_tmp21 + 2*_tmp24 + _tmp4;
     _blk_Mr[6] = _tmp32;
     _blk_Mr[7] = _tmp33;
-    _blk_Mr[8] = _tmp14;
+    _blk_Mr[8] = -_tmp49;
     _blk_Mr[9] = _tmp32;
     _blk_Mr[10] = _tmp27 + _tmp29;
     _blk_Mr[11] = _tmp34;
-    _blk_Mr[12] = _tmp15;
+    _blk_Mr[12] = -_tmp8;
     _blk_Mr[13] = _tmp33;
     _blk_Mr[14] = _tmp34;
-    _blk_Mr[15] = _tmp28;
+    _blk_Mr[15] = _tmp50;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43;
-    _blk_Vr[1] = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47;
-    _blk_Vr[2] = _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48;
-    _blk_Vr[3] = _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46);
+    _blk_Vr[0] = -_tmp23*_tmp53 - _tmp31*_tmp52 - _tmp41*_tmp43;
+    _blk_Vr[1] = _tmp2*_tmp41*u1*u2 - _tmp47*_tmp53 - _tmp49*_tmp52;
+    _blk_Vr[2] = _tmp2*(_tmp31*u1*u2 + _tmp42*_tmp49) - _tmp48*_tmp53;
+    _blk_Vr[3] = _tmp7*(_tmp22*_tmp3*u1 + _tmp43*_tmp46 + _tmp45*_tmp52);
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1325,7 +1334,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 149 */
+    /* Total ops: 123 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1398,7 +1407,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 149,
+    1, {9, 1}, 9, 123,
 };
 
 const nhgen_kernel_meta *clmm_forward_dynamics_meta(void)
@@ -1429,7 +1438,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (49) */
+    /* Intermediate terms (51) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = (1.0/l);
     const double _tmp2 = th1 + th2;
@@ -1439,10 +1448,8 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp6 = l1*m2;
     const double _tmp7 = _tmp6 + lc1*m1;
     const double _tmp8 = _tmp7*nhgen_sin(th1);
-    const double _tmp9 = -_tmp1*_tmp5 - _tmp1*_tmp8;
-    const double _tmp10 = _tmp5 + _tmp8;
-    const double _tmp11 = -_tmp10;
-    const double _tmp12 = -_tmp5;
+    const double _tmp49 = _tmp5 + _tmp8;
+    const double _tmp9 = -_tmp1*_tmp49;
     const double _tmp13 = (1.0/(l*l));
     const double _tmp14 = (lc1*lc1)*m1;
     const double _tmp15 = (l1*l1)*m2;
@@ -1456,13 +1463,14 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp23 = _tmp6*lc2;
     const double _tmp24 = _tmp23*nhgen_cos(th2);
     const double _tmp25 = 2*_tmp24;
-    const double _tmp26 = J2 + _tmp16;
-    const double _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26;
+    const double _tmp50 = J2 + _tmp16;
+    const double _tmp51 = J1 + _tmp14 + _tmp15;
+    const double _tmp27 = _tmp50 + _tmp51;
     const double _tmp28 = _tmp1*_tmp24;
     const double _tmp29 = _tmp17 + _tmp20;
     const double _tmp30 = _tmp1*_tmp27 + 2*_tmp28 + _tmp29;
-    const double _tmp31 = _tmp1*_tmp26 + _tmp20 + _tmp28;
-    const double _tmp32 = _tmp24 + _tmp26;
+    const double _tmp31 = _tmp1*_tmp50 + _tmp20 + _tmp28;
+    const double _tmp32 = _tmp24 + _tmp50;
     const double _tmp33 = (th2_dot*th2_dot);
     const double _tmp34 = 2*th1_dot;
     const double _tmp35 = _tmp34*th2_dot;
@@ -1479,28 +1487,31 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp46 = _tmp4*_tmp45;
     const double _tmp47 = 2*_tmp37*th2_dot;
     const double _tmp48 = _tmp23*_tmp42;
+    const double _tmp52 = _tmp33 + _tmp35;
+    const double _tmp53 = _tmp36 + _tmp38;
+    const double _tmp54 = _tmp47 + _tmp52;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp0 + m0;
     _blk_Mr[1] = _tmp9;
-    _blk_Mr[2] = _tmp11;
-    _blk_Mr[3] = _tmp12;
+    _blk_Mr[2] = -_tmp49;
+    _blk_Mr[3] = -_tmp5;
     _blk_Mr[4] = _tmp9;
-    _blk_Mr[5] = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp14 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp25 + _tmp13*(d0*d0)*m0 + 2*_tmp18 + _tmp22;
+    _blk_Mr[5] = _tmp0 + _tmp13*(J0 + _tmp25 + _tmp50 + _tmp51 + (d0*d0)*m0) + 2*_tmp18 + _tmp22;
     _blk_Mr[6] = _tmp30;
     _blk_Mr[7] = _tmp31;
-    _blk_Mr[8] = _tmp11;
+    _blk_Mr[8] = -_tmp49;
     _blk_Mr[9] = _tmp30;
     _blk_Mr[10] = _tmp25 + _tmp27;
     _blk_Mr[11] = _tmp32;
-    _blk_Mr[12] = _tmp12;
+    _blk_Mr[12] = -_tmp5;
     _blk_Mr[13] = _tmp31;
     _blk_Mr[14] = _tmp32;
-    _blk_Mr[15] = _tmp26;
+    _blk_Mr[15] = _tmp50;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41;
-    _blk_Vr[1] = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47;
-    _blk_Vr[2] = _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48;
+    _blk_Vr[0] = -_tmp20*_tmp52 - _tmp22*th2_dot*u2 - _tmp29*_tmp53 - _tmp39*_tmp41;
+    _blk_Vr[1] = _tmp1*_tmp39*u1*u2 - _tmp46*_tmp54 - _tmp49*_tmp53;
+    _blk_Vr[2] = _tmp1*(_tmp29*u1*u2 + _tmp40*_tmp49) - _tmp48*_tmp54;
     _blk_Vr[3] = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45);
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
@@ -1512,7 +1523,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 143 */
+    /* Total ops: 121 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1580,7 +1591,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 143,
+    1, {4, 1}, 4, 121,
 };
 
 const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
@@ -2207,7 +2218,7 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     const double l1 = _p[6 * _ld];
     const double l2 = _p[7 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (9) */
+    /* Intermediate terms (11) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
@@ -2217,6 +2228,8 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     const double _tmp6 = l2*nhgen_sin(_tmp5);
     const double _tmp7 = l1*nhgen_cos(_tmp3);
     const double _tmp8 = l2*nhgen_cos(_tmp5);
+    const double _tmp9 = _tmp4 + _tmp6;
+    const double _tmp10 = _tmp7 + _tmp8;
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp0;
@@ -2224,14 +2237,14 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     _blk_out[4] = _tmp1;
     _blk_out[5] = _tmp0;
     _blk_out[8] = _tmp0;
-    _blk_out[9] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6;
-    _blk_out[10] = -_tmp4 - _tmp6;
+    _blk_out[9] = -_tmp1 - _tmp2*_tmp9;
+    _blk_out[10] = -_tmp9;
     _blk_out[11] = -_tmp6;
     _blk_out[12] = _tmp1;
-    _blk_out[13] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8;
-    _blk_out[14] = _tmp7 + _tmp8;
+    _blk_out[13] = _tmp0 + _tmp10*_tmp2;
+    _blk_out[14] = _tmp10;
     _blk_out[15] = _tmp8;
-    /* Total ops: 27 */
+    /* Total ops: 23 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2307,7 +2320,7 @@ static const nhgen_arg_meta task_decoupling_args_[] = {
 
 static const nhgen_kernel_meta task_decoupling_meta_ = {
     "task_decoupling", "decoupling matrix Phi (task)", 3, task_decoupling_args_,
-    2, {4, 4}, 16, 27,
+    2, {4, 4}, 16, 23,
 };
 
 const nhgen_kernel_meta *clmm_task_decoupling_meta(void)
@@ -2346,14 +2359,14 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double _tmp11 = _tmp10*_tmp2 + _tmp5/(l*l) + (th1_dot*th1_dot);
     const double _tmp12 = _tmp11*l1;
     const double _tmp13 = _tmp9 + th2;
-    const double _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + (th2_dot*th2_dot));
+    const double _tmp14 = l2*(_tmp11 + th2_dot*(_tmp10 + 2*_tmp2 + th2_dot));
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = -_tmp7;
     _blk_out[1] = _tmp3*_tmp4 - _tmp8;
     _blk_out[2] = -_tmp12*nhgen_cos(_tmp9) - _tmp14*nhgen_cos(_tmp13) - _tmp7;
     _blk_out[3] = _tmp1*_tmp4*u1*u2 - _tmp12*nhgen_sin(_tmp9) - _tmp14*nhgen_sin(_tmp13) - _tmp8;
-    /* Total ops: 49 */
+    /* Total ops: 47 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2417,7 +2430,7 @@ static const nhgen_arg_meta task_drift_args_[] = {
 
 static const nhgen_kernel_meta task_drift_meta_ = {
     "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
-    1, {4, 1}, 4, 49,
+    1, {4, 1}, 4, 47,
 };
 
 const nhgen_kernel_meta *clmm_task_drift_meta(void)
@@ -2716,7 +2729,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (61) */
+    /* Intermediate terms (64) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
@@ -2736,11 +2749,13 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp16 = (1.0/(l*l));
     const double _tmp17 = 2*th1_dot;
     const double _tmp18 = _tmp17*_tmp9;
-    const double _tmp19 = _tmp11*_tmp16 + _tmp15 + _tmp18;
+    const double _tmp61 = _tmp15 + _tmp18;
+    const double _tmp19 = _tmp11*_tmp16 + _tmp61;
     const double _tmp20 = (th2_dot*th2_dot);
     const double _tmp21 = _tmp17*th2_dot;
     const double _tmp22 = 2*_tmp9*th2_dot;
-    const double _tmp23 = _tmp19 + _tmp20 + _tmp21 + _tmp22;
+    const double _tmp62 = _tmp20 + _tmp21 + _tmp22;
+    const double _tmp23 = _tmp19 + _tmp62;
     const double _tmp24 = m1 + m2;
     const double _tmp25 = th1 + th2;
     const double _tmp26 = nhgen_sin(_tmp25);
@@ -2749,10 +2764,8 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp29 = l1*m2;
     const double _tmp30 = _tmp29 + lc1*m1;
     const double _tmp31 = _tmp30*nhgen_sin(th1);
-    const double _tmp32 = -_tmp2*_tmp28 - _tmp2*_tmp31;
-    const double _tmp33 = _tmp28 + _tmp31;
-    const double _tmp34 = -_tmp33;
-    const double _tmp35 = -_tmp28;
+    const double _tmp63 = _tmp28 + _tmp31;
+    const double _tmp32 = -_tmp2*_tmp63;
     const double _tmp36 = (lc1*lc1)*m1;
     const double _tmp37 = (l1*l1)*m2;
     const double _tmp38 = (lc2*lc2)*m2;
@@ -2764,13 +2777,14 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp44 = _tmp29*lc2;
     const double _tmp45 = _tmp44*nhgen_cos(th2);
     const double _tmp46 = 2*_tmp45;
-    const double _tmp47 = J2 + _tmp38;
-    const double _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47;
+    const double _tmp64 = J2 + _tmp38;
+    const double _tmp65 = J1 + _tmp36 + _tmp37;
+    const double _tmp48 = _tmp64 + _tmp65;
     const double _tmp49 = _tmp2*_tmp45;
     const double _tmp50 = _tmp39 + _tmp42;
     const double _tmp51 = _tmp2*_tmp48 + 2*_tmp49 + _tmp50;
-    const double _tmp52 = _tmp2*_tmp47 + _tmp42 + _tmp49;
-    const double _tmp53 = _tmp45 + _tmp47;
+    const double _tmp52 = _tmp2*_tmp64 + _tmp42 + _tmp49;
+    const double _tmp53 = _tmp45 + _tmp64;
     const double _tmp54 = _tmp2*d0*m0 + _tmp24 + _tmp40 + _tmp43;
     const double _tmp55 = nhgen_sin(th2);
     const double _tmp56 = _tmp55*l1;
@@ -2778,6 +2792,8 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp58 = _tmp26 + _tmp57;
     const double _tmp59 = _tmp27*_tmp58;
     const double _tmp60 = _tmp44*_tmp55;
+    const double _tmp66 = _tmp4 + _tmp6;
+    const double _tmp67 = _tmp7 + _tmp8;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp0;
@@ -2785,12 +2801,12 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_Phi[4] = _tmp1;
     _blk_Phi[5] = _tmp0;
     _blk_Phi[8] = _tmp0;
-    _blk_Phi[9] = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6;
-    _blk_Phi[10] = -_tmp4 - _tmp6;
+    _blk_Phi[9] = -_tmp1 - _tmp2*_tmp66;
+    _blk_Phi[10] = -_tmp66;
     _blk_Phi[11] = -_tmp6;
     _blk_Phi[12] = _tmp1;
-    _blk_Phi[13] = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8;
-    _blk_Phi[14] = _tmp7 + _tmp8;
+    _blk_Phi[13] = _tmp0 + _tmp2*_tmp67;
+    _blk_Phi[14] = _tmp67;
     _blk_Phi[15] = _tmp8;
     double _blk_drift[4] = {0.0};
     _blk_drift[0] = -_tmp13;
@@ -2800,24 +2816,24 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp24 + m0;
     _blk_Mr[1] = _tmp32;
-    _blk_Mr[2] = _tmp34;
-    _blk_Mr[3] = _tmp35;
+    _blk_Mr[2] = -_tmp63;
+    _blk_Mr[3] = -_tmp28;
     _blk_Mr[4] = _tmp32;
-    _blk_Mr[5] = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp36 + _tmp16*_tmp37 + _tmp16*_tmp38 + _tmp16*_tmp46 + _tmp16*(d0*d0)*m0 + _tmp24 + 2*_tmp40 + 2*_tmp43;
+    _blk_Mr[5] = _tmp16*(J0 + _tmp46 + _tmp64 + _tmp65 + (d0*d0)*m0) + _tmp24 + 2*_tmp40 + 2*_tmp43;
     _blk_Mr[6] = _tmp51;
     _blk_Mr[7] = _tmp52;
-    _blk_Mr[8] = _tmp34;
+    _blk_Mr[8] = -_tmp63;
     _blk_Mr[9] = _tmp51;
     _blk_Mr[10] = _tmp46 + _tmp48;
     _blk_Mr[11] = _tmp53;
-    _blk_Mr[12] = _tmp35;
+    _blk_Mr[12] = -_tmp28;
     _blk_Mr[13] = _tmp52;
     _blk_Mr[14] = _tmp53;
-    _blk_Mr[15] = _tmp47;
+    _blk_Mr[15] = _tmp64;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42;
-    _blk_Vr[1] = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59;
-    _blk_Vr[2] = _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60;
+    _blk_Vr[0] = -_tmp12*_tmp54 - _tmp42*_tmp62 - _tmp50*_tmp61;
+    _blk_Vr[1] = _tmp2*_tmp54*u1*u2 - _tmp59*_tmp62 - _tmp61*_tmp63;
+    _blk_Vr[2] = _tmp2*(_tmp11*_tmp63 + _tmp50*u1*u2) - _tmp60*_tmp62;
     _blk_Vr[3] = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2);
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
@@ -2897,7 +2913,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 194 */
+    /* Total ops: 163 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2965,7 +2981,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 194,
+    1, {4, 1}, 4, 163,
 };
 
 const nhgen_kernel_meta *clmm_task_linearizing_torque_meta(void)

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a37be03ec0d72edd7dd067e20ed869ed1d9b7edfcb806abeca8e6171fd5abe10
+// inputs:   sha256:2664a338c9a1f91b1ea3695898dc871d31e1c06a84687d18c4cc90ca796d75f1
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a37be03ec0d72edd7dd067e20ed869ed1d9b7edfcb806abeca8e6171fd5abe10
-# content:  sha256:7d5c887af3c21ae255f8d3ea1c886cc85ef26bf9d308f72cbd6709948b2f0d54
+# inputs:   sha256:2664a338c9a1f91b1ea3695898dc871d31e1c06a84687d18c4cc90ca796d75f1
+# content:  sha256:799209e1244433b1b7116f951a534ef5f20a2560ed56fc78dd983d35140b99fa
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -14,6 +14,7 @@ The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 # ruff: noqa: E501, F841
 
 import math
+import struct
 
 import numpy as np
 
@@ -31,7 +32,9 @@ FAMILIES = {
 
 #: Bound once for the one-state path of every kernel below (a global name each instead of a
 #: module attribute and a keyword argument on every call: about 0.4 us a call).
-_asarray, _array, _float = np.asarray, np.array, float
+_asarray, _array, _float, _empty = np.asarray, np.array, float, np.empty
+#: What an argument is that the one-state path takes as it is (otherwise np.asarray(x, float)).
+_ndarray, _float64 = np.ndarray, np.dtype(float)
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -63,29 +66,29 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 57},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 66},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 55},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 58},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 4], "meaning": "input matrix E(q)", "ops": 3},
     "constraint_matrix": {"args": ["q", "p"], "shape": [1, 5], "meaning": "constraint matrix A(q)", "ops": 3},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [1], "meaning": "constraint residual A(q) q\u0027", "ops": 7},
     "null_space": {"args": ["q", "p"], "shape": [5, 4], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 4},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 73},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 89},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 100},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 149},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 143},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 59},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 76},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 80},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 123},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 121},
     "observables": {"args": ["q", "eta", "p"], "shape": [19], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "front_wheel_rate", "steering_angle", "front_wheel_x", "front_wheel_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "front_wheel": {"offset": 17, "shape": [2]}, "front_wheel_rate": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "steering_angle": {"offset": 16, "shape": []}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_radius": {"offset": 14, "shape": []}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 33},
     "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F] = R(\\phi)\\,[u_1, u_2]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 8},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 3},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 14},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 0},
     "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 35},
-    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 27},
-    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 49},
+    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 23},
+    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 47},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 3},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set", "ops": 1},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q", "ops": 1},
-    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 194},
+    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 163},
 }
 
 
@@ -97,16 +100,13 @@ def _mass_matrix_constants(_p):
     _tmp4 = lc2*m2
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
-    _k0 = -_tmp1 * m0
-    _k1 = _tmp1 * m0
-    _k2 = _tmp6 * lc2
+    _tmp19 = _tmp1*m0
+    _k0 = -_tmp19
+    _k1 = _tmp6 * lc2
     _tmp16 = J2 + (lc2*lc2)*m2
-    _k3 = l1 * l1 * m2
-    _k4 = lc1 * lc1 * m1
-    _k5 = d0 * d0 * m0
-    _k6 = 2 * d0 * l * m0
-    _k7 = l * l * m0
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
+    _k2 = J1 + _tmp16 + l1 * l1 * m2 + lc1 * lc1 * m1
+    _k3 = J0 + m0 * (d0 * (d0 - 2.0 * l) + l * l)
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -120,22 +120,24 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
     _tmp5 = _tmp4*math.sin(_tmp3)
     _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
     _tmp9 = _k0 * math.sin(phi) - _tmp8
-    _tmp10 = -_tmp8
-    _tmp11 = -_tmp5
     _tmp12 = _tmp4*math.cos(_tmp3)
     _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
-    _tmp14 = _k1 * math.cos(phi) + _tmp13
-    _tmp15 = _k2 * math.cos(th2)
-    _tmp17 = J1 + 2 * _tmp15 + _tmp16 + _k3 + _k4
+    _tmp14 = _tmp13 + _tmp19*math.cos(phi)
+    _tmp15 = _k1 * math.cos(th2)
+    _tmp17 = _k2 + 2.0 * _tmp15
     _tmp18 = _tmp15 + _tmp16
-    _out_2_2 = J0 + _tmp17 + _k5 - _k6 + _k7
-    return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_0_3 = -_tmp8
+    _out_0_4 = -_tmp5
+    _out_2_2 = _k3 + _tmp17
+    _out_3_0 = -_tmp8
+    _out_4_0 = -_tmp5
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
 
 
 def _mass_matrix_rows(_q, _p):
@@ -151,44 +153,56 @@ def _mass_matrix_rows(_q, _p):
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
     _tmp8 = _tmp5 + _tmp7*np.sin(_tmp2)
-    _tmp9 = -_tmp1*m0*np.sin(phi) - _tmp8
-    _tmp10 = -_tmp8
-    _tmp11 = -_tmp5
+    _tmp19 = _tmp1*m0
+    _tmp9 = -_tmp19*np.sin(phi) - _tmp8
     _tmp12 = _tmp4*np.cos(_tmp3)
     _tmp13 = _tmp12 + _tmp7*np.cos(_tmp2)
-    _tmp14 = _tmp1*m0*np.cos(phi) + _tmp13
+    _tmp14 = _tmp13 + _tmp19*np.cos(phi)
     _tmp15 = _tmp6*lc2*np.cos(th2)
     _tmp16 = J2 + lc2**2*m2
-    _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
+    _tmp17 = J1 + _tmp16 + l1 ** 2 * m2 + lc1 ** 2 * m1 + 2 * _tmp15
     _tmp18 = _tmp15 + _tmp16
-    _out_2_2 = J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
-    return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_0_3 = -_tmp8
+    _out_0_4 = -_tmp5
+    _out_2_2 = J0 + m0 * (d0 * (d0 - 2 * l) + l ** 2) + _tmp17
+    _out_3_0 = -_tmp8
+    _out_4_0 = -_tmp5
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_MASS_MATRIX_PACK = struct.Struct("25d").pack_into
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 5, 5). Operations after CSE: 57.
+    Returns shape (..., 5, 5). Operations after CSE: 55.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _MASS_MATRIX_CONSTANTS[0]
-            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 5))
-    return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+        _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 5))
+    _MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _bias_constants(_p):
@@ -220,9 +234,9 @@ def _bias_single(_q, _qd, _p):
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
     _tmp4 = _tmp3*math.cos(_tmp2)
-    _tmp5 = 2*phi_dot
+    _tmp5 = 2.0*phi_dot
     _tmp6 = _tmp4*th2_dot
-    _tmp7 = 2*th1_dot
+    _tmp7 = 2.0*th1_dot
     _tmp8 = (th1_dot*th1_dot)
     _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
     _tmp12 = _tmp5*th1_dot
@@ -231,10 +245,12 @@ def _bias_single(_q, _qd, _p):
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
     _tmp18 = _k0 * math.sin(th2)
-    _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp12 - _tmp11 * _tmp8 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp5 * _tmp6 - _tmp6 * _tmp7
-    _out_1_0 = -_tmp0 * _tmp15 - _tmp12 * _tmp17 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp5 - _tmp16 * _tmp7 - _tmp17 * _tmp8
-    _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
+    _tmp20 = _tmp5 + _tmp7
+    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
+    _tmp21 = _tmp12 + _tmp8
+    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp21 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp20 * _tmp6
+    _out_1_0 = -_tmp0 * _tmp15 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp20 - _tmp17 * _tmp21
+    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
 
@@ -262,44 +278,56 @@ def _bias_rows(_q, _qd, _p):
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*np.sin(_tmp1) + _tmp15
     _tmp18 = _tmp9*lc2*np.sin(th2)
-    _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7
-    _out_1_0 = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8
-    _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
+    _tmp20 = _tmp5 + _tmp7
+    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
+    _tmp21 = _tmp12 + _tmp8
+    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp20*_tmp6
+    _out_1_0 = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21
+    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_BIAS_PACK = struct.Struct("5d").pack_into
 
 
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 5). Operations after CSE: 66.
+    Returns shape (..., 5). Operations after CSE: 58.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _BIAS_CONSTANTS[0]
-            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+        _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5,))
+    _BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _input_matrix_constants(_p):
     """The terms of input_matrix that read the parameters alone."""
-    _out_3_2 = 1
-    _out_4_3 = 1
+    _out_3_2 = 1.0
+    _out_4_3 = 1.0
     return (_out_3_2, _out_4_3,)
 
 
@@ -331,30 +359,39 @@ def _input_matrix_rows(_q, _p):
     return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_INPUT_MATRIX_PACK = struct.Struct("20d").pack_into
+
+
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
     Returns shape (..., 5, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _INPUT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _input_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _INPUT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _input_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _INPUT_MATRIX_CONSTANTS[0]
-            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 4))
-    return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
+        _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 4))
+    _INPUT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_matrix_single(_q, _p):
@@ -375,22 +412,31 @@ def _constraint_matrix_rows(_q, _p):
     return [_out_0_0, _out_0_1, l, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_MATRIX_PACK = struct.Struct("5d").pack_into
+
+
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
     Returns shape (..., 1, 5). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
-        return _array(_res, _float).reshape((1, 5))
-    return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
+    _out = _empty((1, 5))
+    _CONSTRAINT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_residual_single(_q, _qd, _p):
@@ -411,31 +457,41 @@ def _constraint_residual_rows(_q, _qd, _p):
     return [_out_0_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_RESIDUAL_PACK = struct.Struct("1d").pack_into
+
+
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
     Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
-        return _array(_res, _float)
-    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
+    _out = _empty((1,))
+    _CONSTRAINT_RESIDUAL_PACK(_out, 0, *_res)
+    return _out
 
 
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
-    _out_2_1 = 1/l
-    _out_3_2 = 1
-    _out_4_3 = 1
+    _out_2_1 = 1.0/l
+    _out_3_2 = 1.0
+    _out_4_3 = 1.0
     return (_out_2_1, _out_3_2, _out_4_3,)
 
 
@@ -470,55 +526,63 @@ def _null_space_rows(_q, _p):
     return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, 0, _out_2_1, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_NULL_SPACE_PACK = struct.Struct("20d").pack_into
+
+
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_null_space_rows, (_q, _p,), (5, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _NULL_SPACE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _null_space_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _NULL_SPACE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _null_space_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _NULL_SPACE_CONSTANTS[0]
-            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 4))
-    return _batched(_null_space_rows, (_q, _p,), (5, 4))
+        _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 4))
+    _NULL_SPACE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
-    _tmp1 = 1/l
+    _tmp1 = 1.0/l
     _tmp3 = lc2*m2
     _tmp5 = l1*m2
     _tmp6 = _tmp5 + lc1*m1
     _k0 = -_tmp1
-    _tmp11 = 1/(l*l)
+    _tmp11 = 1.0/(l*l)
     _tmp12 = (lc1*lc1)*m1
     _tmp13 = (l1*l1)*m2
     _tmp14 = (lc2*lc2)*m2
-    _tmp16 = 2*_tmp1
+    _tmp16 = 2.0*_tmp1
     _k1 = _tmp5 * lc2
-    _tmp20 = J2 + _tmp14
-    _tmp21 = J1 + _tmp12 + _tmp13 + _tmp20
+    _tmp26 = J2 + _tmp14
+    _tmp27 = J1 + _tmp12 + _tmp13
+    _tmp21 = _tmp26 + _tmp27
     _k2 = _tmp1 * _tmp21
-    _k3 = _tmp1 * _tmp20
     _out_0_0 = _tmp0 + m0
-    _k4 = J0 * _tmp11 + J1 * _tmp11 + J2 * _tmp11 + _tmp0 + _tmp11 * _tmp12 + _tmp11 * _tmp13 + _tmp11 * _tmp14
-    _k5 = _tmp11 * (d0 * d0) * m0
-    return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5,)
+    _k3 = J0 + _tmp26 + _tmp27 + d0 * d0 * m0
+    return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp26, _tmp27, _tmp21, _k2, _out_0_0, _k3,)
 
 
 #: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -532,23 +596,27 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp20, _tmp21, _k2, _k3, _out_0_0, _k4, _k5, = _c[1]
+    _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp26, _tmp27, _tmp21, _k2, _out_0_0, _k3, = _c[1]
     _tmp2 = th1 + th2
     _tmp4 = _tmp3*math.sin(_tmp2)
     _tmp7 = _tmp6*math.sin(th1)
-    _tmp8 = _k0 * _tmp4 - _tmp1 * _tmp7
-    _tmp9 = -_tmp4 - _tmp7
-    _tmp10 = -_tmp4
+    _tmp25 = _tmp4 + _tmp7
+    _tmp8 = _k0 * _tmp25
     _tmp15 = _tmp6*math.cos(th1)
     _tmp17 = _tmp3*math.cos(_tmp2)
     _tmp18 = _k1 * math.cos(th2)
-    _tmp19 = 2*_tmp18
-    _tmp22 = _k2 + _tmp15 + _tmp16 * _tmp18 + _tmp17
-    _tmp23 = _tmp1 * _tmp18 + _k3 + _tmp17
-    _tmp24 = _tmp18 + _tmp20
-    _out_1_1 = _k4 + _tmp11 * _tmp19 + _k5 + _tmp15 * _tmp16 + _tmp16 * _tmp17
+    _tmp19 = 2.0*_tmp18
+    _tmp28 = _tmp15 + _tmp17
+    _tmp22 = _k2 + _tmp16 * _tmp18 + _tmp28
+    _tmp29 = _tmp18 + _tmp26
+    _tmp23 = _tmp1*_tmp29 + _tmp17
+    _out_0_2 = -_tmp25
+    _out_0_3 = -_tmp4
+    _out_1_1 = _tmp0 + _tmp11 * (_k3 + _tmp19) + _tmp16 * _tmp28
+    _out_2_0 = -_tmp25
     _out_2_2 = _tmp19 + _tmp21
-    return [_out_0_0, _tmp8, _tmp9, _tmp10, _tmp8, _out_1_1, _tmp22, _tmp23, _tmp9, _tmp22, _out_2_2, _tmp24, _tmp10, _tmp23, _tmp24, _tmp20]
+    _out_3_0 = -_tmp4
+    return [_out_0_0, _tmp8, _out_0_2, _out_0_3, _tmp8, _out_1_1, _tmp22, _tmp23, _out_2_0, _tmp22, _out_2_2, _tmp29, _out_3_0, _tmp23, _tmp29, _tmp26]
 
 
 def _reduced_mass_matrix_rows(_q, _p):
@@ -563,9 +631,8 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp5 = l1*m2
     _tmp6 = _tmp5 + lc1*m1
     _tmp7 = _tmp6*np.sin(th1)
-    _tmp8 = -_tmp1*_tmp4 - _tmp1*_tmp7
-    _tmp9 = -_tmp4 - _tmp7
-    _tmp10 = -_tmp4
+    _tmp25 = _tmp4 + _tmp7
+    _tmp8 = -_tmp1*_tmp25
     _tmp11 = 1/l**2
     _tmp12 = lc1**2*m1
     _tmp13 = l1**2*m2
@@ -575,52 +642,69 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp17 = _tmp3*np.cos(_tmp2)
     _tmp18 = _tmp5*lc2*np.cos(th2)
     _tmp19 = 2*_tmp18
-    _tmp20 = J2 + _tmp14
-    _tmp21 = J1 + _tmp12 + _tmp13 + _tmp20
-    _tmp22 = _tmp1*_tmp21 + _tmp15 + _tmp16*_tmp18 + _tmp17
-    _tmp23 = _tmp1*_tmp18 + _tmp1*_tmp20 + _tmp17
-    _tmp24 = _tmp18 + _tmp20
+    _tmp26 = J2 + _tmp14
+    _tmp27 = J1 + _tmp12 + _tmp13
+    _tmp21 = _tmp26 + _tmp27
+    _tmp28 = _tmp15 + _tmp17
+    _tmp22 = _tmp1*_tmp21 + _tmp16*_tmp18 + _tmp28
+    _tmp29 = _tmp18 + _tmp26
+    _tmp23 = _tmp1*_tmp29 + _tmp17
     _out_0_0 = _tmp0 + m0
-    _out_1_1 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp0 + _tmp11*_tmp12 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp19 + _tmp11*d0**2*m0 + _tmp15*_tmp16 + _tmp16*_tmp17
+    _out_0_2 = -_tmp25
+    _out_0_3 = -_tmp4
+    _out_1_1 = _tmp0 + _tmp11 * (J0 + _tmp26 + _tmp27 + d0 ** 2 * m0 + _tmp19) + _tmp16 * _tmp28
+    _out_2_0 = -_tmp25
     _out_2_2 = _tmp19 + _tmp21
-    return [_out_0_0, _tmp8, _tmp9, _tmp10, _tmp8, _out_1_1, _tmp22, _tmp23, _tmp9, _tmp22, _out_2_2, _tmp24, _tmp10, _tmp23, _tmp24, _tmp20]
+    _out_3_0 = -_tmp4
+    return [_out_0_0, _tmp8, _out_0_2, _out_0_3, _tmp8, _out_1_1, _tmp22, _tmp23, _out_2_0, _tmp22, _out_2_2, _tmp29, _out_3_0, _tmp23, _tmp29, _tmp26]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_MASS_MATRIX_PACK = struct.Struct("16d").pack_into
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 4, 4). Operations after CSE: 73.
+    Returns shape (..., 4, 4). Operations after CSE: 59.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
+        _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _REDUCED_MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp3 = lc2*m2
-    _tmp7 = 1/l
+    _tmp7 = 1.0/l
     _tmp11 = l1*m2
     _tmp12 = _tmp11 + lc1*m1
-    _k0 = _tmp7 * d0 * m0
-    return (_tmp3, _tmp7, _tmp11, _tmp12, _k0,)
+    _k0 = m1 + m2
+    _k1 = d0 * m0
+    _k2 = _tmp11 * lc2
+    return (_tmp3, _tmp7, _tmp11, _tmp12, _k0, _k1, _k2,)
 
 
 #: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -635,21 +719,21 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
-    _tmp3, _tmp7, _tmp11, _tmp12, _k0, = _c[1]
+    _tmp3, _tmp7, _tmp11, _tmp12, _k0, _k1, _k2, = _c[1]
     _tmp0 = (th2_dot*th2_dot)
     _tmp1 = th1 + th2
     _tmp2 = math.cos(_tmp1)
     _tmp4 = _tmp2*_tmp3
-    _tmp5 = 2*th1_dot
+    _tmp5 = 2.0*th1_dot
     _tmp6 = _tmp5*th2_dot
     _tmp8 = _tmp4*_tmp7
-    _tmp9 = 2*th2_dot
+    _tmp9 = 2.0*th2_dot
     _tmp10 = (th1_dot*th1_dot)
     _tmp13 = _tmp12*math.cos(th1)
     _tmp14 = _tmp13 + _tmp4
     _tmp15 = _tmp7*u2
     _tmp16 = _tmp15*_tmp5
-    _tmp17 = _tmp13 * _tmp7 + _k0 + _tmp8 + m1 + m2
+    _tmp17 = _k0 + _tmp7 * (_tmp13 + _k1) + _tmp8
     _tmp18 = (u2*u2)
     _tmp19 = _tmp18*_tmp7
     _tmp20 = math.sin(_tmp1)
@@ -660,10 +744,13 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp25 = _tmp24*_tmp3
     _tmp26 = _tmp15*_tmp9
     _tmp27 = _tmp12*math.sin(th1) + _tmp20*_tmp3
-    _tmp28 = _tmp11*_tmp21*lc2
-    _out_0_0 = -_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2
-    _out_1_0 = -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6
-    _out_2_0 = -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6
+    _tmp28 = _k2 * _tmp21
+    _tmp29 = _tmp10 + _tmp16
+    _tmp30 = _tmp0 + _tmp6
+    _tmp31 = _tmp26 + _tmp30
+    _out_0_0 = -_tmp14*_tmp29 - _tmp17*_tmp19 - _tmp30*_tmp4 - _tmp8*_tmp9*u2
+    _out_1_0 = _tmp17*_tmp7*u1*u2 - _tmp25*_tmp31 - _tmp27*_tmp29
+    _out_2_0 = -_tmp28*_tmp31 + _tmp7*(_tmp14*u1*u2 + _tmp18*_tmp27)
     _out_3_0 = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
@@ -690,7 +777,7 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp14 = _tmp13 + _tmp4
     _tmp15 = _tmp7*u2
     _tmp16 = _tmp15*_tmp5
-    _tmp17 = _tmp13*_tmp7 + _tmp7*d0*m0 + _tmp8 + m1 + m2
+    _tmp17 = m1 + m2 + _tmp7 * (_tmp13 + d0 * m0) + _tmp8
     _tmp18 = u2**2
     _tmp19 = _tmp18*_tmp7
     _tmp20 = np.sin(_tmp1)
@@ -701,39 +788,52 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp25 = _tmp24*_tmp3
     _tmp26 = _tmp15*_tmp9
     _tmp27 = _tmp12*np.sin(th1) + _tmp20*_tmp3
-    _tmp28 = _tmp11*_tmp21*lc2
-    _out_0_0 = -_tmp0*_tmp4 - _tmp10*_tmp14 - _tmp14*_tmp16 - _tmp17*_tmp19 - _tmp4*_tmp6 - _tmp8*_tmp9*u2
-    _out_1_0 = -_tmp0*_tmp25 - _tmp10*_tmp27 - _tmp16*_tmp27 + _tmp17*_tmp7*u1*u2 - _tmp25*_tmp26 - _tmp25*_tmp6
-    _out_2_0 = -_tmp0*_tmp28 + _tmp14*_tmp7*u1*u2 + _tmp18*_tmp27*_tmp7 - _tmp26*_tmp28 - _tmp28*_tmp6
+    _tmp28 = _tmp11 * lc2 * _tmp21
+    _tmp29 = _tmp10 + _tmp16
+    _tmp30 = _tmp0 + _tmp6
+    _tmp31 = _tmp26 + _tmp30
+    _out_0_0 = -_tmp14*_tmp29 - _tmp17*_tmp19 - _tmp30*_tmp4 - _tmp8*_tmp9*u2
+    _out_1_0 = _tmp17*_tmp7*u1*u2 - _tmp25*_tmp31 - _tmp27*_tmp29
+    _out_2_0 = -_tmp28*_tmp31 + _tmp7*(_tmp14*u1*u2 + _tmp18*_tmp27)
     _out_3_0 = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_BIAS_PACK = struct.Struct("4d").pack_into
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 4). Operations after CSE: 89.
+    Returns shape (..., 4). Operations after CSE: 76.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_BIAS_CONSTANTS[0]
-            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
+        _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _REDUCED_BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _kinetic_energy_constants(_p):
@@ -742,27 +842,23 @@ def _kinetic_energy_constants(_p):
     _tmp0 = m1 + m2
     _tmp2 = lc2*m2
     _tmp4 = (lc2*lc2)*m2
-    _tmp5 = J2 + _tmp4
+    _tmp19 = J2 + _tmp4
     _tmp6 = l1*m2
     _k0 = _tmp6 * lc2
     _tmp8 = _tmp6 + lc1*m1
-    _tmp10 = 1/l
+    _tmp10 = 1.0/l
     _tmp12 = (lc1*lc1)*m1
     _tmp13 = (l1*l1)*m2
-    _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5
-    _tmp17 = 2*_tmp10
-    _tmp18 = 1/(l*l)
-    _k1 = -_tmp10
-    _k2 = 1 / 2 * _tmp5
-    _k3 = _tmp10 * _tmp14
-    _k4 = _tmp10 * _tmp5
-    _k5 = _tmp0 + m0
-    _k6 = J0 * _tmp18 + J1 * _tmp18 + J2 * _tmp18 + _tmp0
-    _k7 = _tmp12 * _tmp18
-    _k8 = _tmp13 * _tmp18
-    _k9 = _tmp18 * _tmp4
-    _k10 = _tmp18 * (d0 * d0) * m0
-    return (_tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
+    _tmp20 = J1 + _tmp12 + _tmp13
+    _tmp14 = _tmp19 + _tmp20
+    _tmp17 = 2.0*_tmp10
+    _tmp18 = 1.0/(l*l)
+    _k1 = _tmp10 * _tmp14
+    _k2 = 1 / 2 * _tmp19
+    _k3 = 1 / 2 * (_tmp0 + m0)
+    _k4 = -_tmp10
+    _k5 = J0 + _tmp19 + _tmp20 + d0 * d0 * m0
+    return (_tmp0, _tmp2, _tmp4, _tmp19, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp20, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5,)
 
 
 #: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
@@ -777,15 +873,17 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
-    _tmp0, _tmp2, _tmp4, _tmp5, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, _k6, _k7, _k8, _k9, _k10, = _c[1]
+    _tmp0, _tmp2, _tmp4, _tmp19, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp20, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, = _c[1]
     _tmp1 = th1 + th2
     _tmp3 = _tmp2*math.sin(_tmp1)
     _tmp7 = _k0 * math.cos(th2)
     _tmp9 = u1*(_tmp3 + _tmp8*math.sin(th1))
-    _tmp11 = 2*_tmp7
+    _tmp11 = 2.0*_tmp7
     _tmp15 = _tmp2*math.cos(_tmp1)
     _tmp16 = _tmp8*math.cos(th1)
-    _out_0_0 = _k1 * _tmp9 * u2 - _tmp3 * th2_dot * u1 + _k2 * (th2_dot * th2_dot) - _tmp9 * th1_dot + 1 / 2 * (th1_dot * th1_dot) * (_tmp11 + _tmp14) + th1_dot * th2_dot * (_tmp5 + _tmp7) + th1_dot * u2 * (_k3 + _tmp15 + _tmp16 + _tmp17 * _tmp7) + th2_dot * u2 * (_k4 + _tmp10 * _tmp7 + _tmp15) + 1 / 2 * (u1 * u1) * _k5 + 1 / 2 * (u2 * u2) * (_k6 + _tmp11 * _tmp18 + _k7 + _k8 + _tmp15 * _tmp17 + _tmp16 * _tmp17 + _k9 + _k10)
+    _tmp21 = _tmp19 + _tmp7
+    _tmp22 = _tmp15 + _tmp16
+    _out_0_0 = th1_dot * (_tmp21 * th2_dot - _tmp9 + 1 / 2 * th1_dot * (_tmp11 + _tmp14) + u2 * (_k1 + _tmp17 * _tmp7 + _tmp22)) + th2_dot * (_k2 * th2_dot - _tmp3 * u1 + u2 * (_tmp10 * _tmp21 + _tmp15)) + _k3 * (u1 * u1) + u2 * (_k4 * _tmp9 + 1 / 2 * u2 * (_tmp0 + _tmp17 * _tmp22 + _tmp18 * (_k5 + _tmp11)))
     return [_out_0_0]
 
 
@@ -799,7 +897,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp2 = lc2*m2
     _tmp3 = _tmp2*np.sin(_tmp1)
     _tmp4 = lc2**2*m2
-    _tmp5 = J2 + _tmp4
+    _tmp19 = J2 + _tmp4
     _tmp6 = l1*m2
     _tmp7 = _tmp6*lc2*np.cos(th2)
     _tmp8 = _tmp6 + lc1*m1
@@ -808,65 +906,73 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp11 = 2*_tmp7
     _tmp12 = lc1**2*m1
     _tmp13 = l1**2*m2
-    _tmp14 = J1 + _tmp12 + _tmp13 + _tmp5
+    _tmp20 = J1 + _tmp12 + _tmp13
+    _tmp14 = _tmp19 + _tmp20
     _tmp15 = _tmp2*np.cos(_tmp1)
     _tmp16 = _tmp8*np.cos(th1)
     _tmp17 = 2*_tmp10
     _tmp18 = 1/l**2
-    _out_0_0 = -_tmp10*_tmp9*u2 - _tmp3*th2_dot*u1 + (1/2)*_tmp5*th2_dot**2 - _tmp9*th1_dot + (1/2)*th1_dot**2*(_tmp11 + _tmp14) + th1_dot*th2_dot*(_tmp5 + _tmp7) + th1_dot*u2*(_tmp10*_tmp14 + _tmp15 + _tmp16 + _tmp17*_tmp7) + th2_dot*u2*(_tmp10*_tmp5 + _tmp10*_tmp7 + _tmp15) + (1/2)*u1**2*(_tmp0 + m0) + (1/2)*u2**2*(J0*_tmp18 + J1*_tmp18 + J2*_tmp18 + _tmp0 + _tmp11*_tmp18 + _tmp12*_tmp18 + _tmp13*_tmp18 + _tmp15*_tmp17 + _tmp16*_tmp17 + _tmp18*_tmp4 + _tmp18*d0**2*m0)
+    _tmp21 = _tmp19 + _tmp7
+    _tmp22 = _tmp15 + _tmp16
+    _out_0_0 = th1_dot * (_tmp21 * th2_dot - _tmp9 + 1 / 2 * th1_dot * (_tmp11 + _tmp14) + u2 * (_tmp10 * _tmp14 + _tmp17 * _tmp7 + _tmp22)) + th2_dot * (1 / 2 * _tmp19 * th2_dot - _tmp3 * u1 + u2 * (_tmp10 * _tmp21 + _tmp15)) + 1 / 2 * (_tmp0 + m0) * u1 ** 2 + u2 * (-_tmp10 * _tmp9 + 1 / 2 * u2 * (_tmp0 + _tmp17 * _tmp22 + _tmp18 * (J0 + _tmp19 + _tmp20 + d0 ** 2 * m0 + _tmp11)))
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 100.
+    Returns shape (...). Operations after CSE: 80.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _KINETIC_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _KINETIC_ENERGY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _KINETIC_ENERGY_CONSTANTS[0]
-            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+        _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
-    _tmp2 = 1/l
+    _tmp2 = 1.0/l
     _tmp4 = m1 + m2
     _tmp7 = lc2*m2
     _tmp9 = l1*m2
     _tmp10 = _tmp9 + lc1*m1
-    _tmp16 = 1/(l*l)
+    _k0 = -_tmp2
+    _tmp16 = 1.0/(l*l)
     _tmp17 = (lc1*lc1)*m1
     _tmp18 = (l1*l1)*m2
     _tmp19 = (lc2*lc2)*m2
     _tmp25 = _tmp9*lc2
-    _tmp28 = J2 + _tmp19
-    _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28
-    _k0 = _tmp2 * _tmp29
-    _k1 = _tmp2 * _tmp28
-    _k2 = _tmp2 * d0 * m0
+    _tmp50 = J2 + _tmp19
+    _tmp51 = J1 + _tmp17 + _tmp18
+    _tmp29 = _tmp50 + _tmp51
+    _k1 = _tmp2 * _tmp29
+    _k2 = _tmp2 * _tmp50
+    _k3 = _tmp2 * d0 * m0 + _tmp4
     _Mr_0_0 = _tmp4 + m0
-    _k3 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp17 + _tmp16 * _tmp18 + _tmp16 * _tmp19
-    _k4 = _tmp16 * (d0 * d0) * m0
-    _id0 = 1/_Mr_0_0
-    return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0,)
+    _k4 = J0 + _tmp50 + _tmp51 + d0 * d0 * m0
+    _id0 = 1.0/_Mr_0_0
+    return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _k0, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp50, _tmp51, _tmp29, _k1, _k2, _k3, _Mr_0_0, _k4, _id0,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -881,7 +987,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp28, _tmp29, _k0, _k1, _k2, _Mr_0_0, _k3, _k4, _id0, = _c[1]
+    _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _k0, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp50, _tmp51, _tmp29, _k1, _k2, _k3, _Mr_0_0, _k4, _id0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp3 = _tmp2*u2
@@ -889,29 +995,27 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp6 = math.sin(_tmp5)
     _tmp8 = _tmp6*_tmp7
     _tmp11 = _tmp10*math.sin(th1)
-    _tmp12 = -_tmp11*_tmp2 - _tmp2*_tmp8
-    _tmp13 = _tmp11 + _tmp8
-    _tmp14 = -_tmp13
-    _tmp15 = -_tmp8
+    _tmp49 = _tmp11 + _tmp8
+    _tmp12 = _k0 * _tmp49
     _tmp20 = _tmp10*math.cos(th1)
     _tmp21 = _tmp2*_tmp20
     _tmp22 = math.cos(_tmp5)
     _tmp23 = _tmp22*_tmp7
     _tmp24 = _tmp2*_tmp23
     _tmp26 = _tmp25*math.cos(th2)
-    _tmp27 = 2*_tmp26
+    _tmp27 = 2.0*_tmp26
     _tmp30 = _tmp2*_tmp26
     _tmp31 = _tmp20 + _tmp23
-    _tmp32 = _k0 + 2 * _tmp30 + _tmp31
-    _tmp33 = _k1 + _tmp23 + _tmp30
-    _tmp34 = _tmp26 + _tmp28
+    _tmp32 = _k1 + 2.0 * _tmp30 + _tmp31
+    _tmp33 = _k2 + _tmp23 + _tmp30
+    _tmp34 = _tmp26 + _tmp50
     _tmp35 = (th2_dot*th2_dot)
-    _tmp36 = 2*th1_dot
+    _tmp36 = 2.0*th1_dot
     _tmp37 = _tmp36*th2_dot
-    _tmp38 = 2*_tmp3*th2_dot
+    _tmp38 = 2.0*_tmp3*th2_dot
     _tmp39 = (th1_dot*th1_dot)
     _tmp40 = _tmp3*_tmp36
-    _tmp41 = _k2 + _tmp21 + _tmp24 + _tmp4
+    _tmp41 = _k3 + _tmp21 + _tmp24
     _tmp42 = (u2*u2)
     _tmp43 = _tmp2*_tmp42
     _tmp44 = math.sin(th2)
@@ -919,33 +1023,37 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp46 = _tmp2*_tmp45 + _tmp6
     _tmp47 = _tmp46*_tmp7
     _tmp48 = _tmp25*_tmp44
+    _tmp52 = _tmp39 + _tmp40
+    _tmp53 = _tmp35 + _tmp37 + _tmp38
     _qdot_0_0 = _tmp0*u1 - _tmp1*u2
     _qdot_1_0 = _tmp0*u2 + _tmp1*u1
-    _Mr_1_1 = _k3 + _tmp16 * _tmp27 + _k4 + 2 * _tmp21 + 2 * _tmp24 + _tmp4
+    _Mr_1_1 = _tmp16 * (_k4 + _tmp27) + 2.0 * _tmp21 + 2.0 * _tmp24 + _tmp4
+    _Mr_2_0 = -_tmp49
     _Mr_2_2 = _tmp27 + _tmp29
-    _Vr_0_0 = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43
-    _Vr_1_0 = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47
-    _Vr_2_0 = _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48
-    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46)
+    _Mr_3_0 = -_tmp8
+    _Vr_0_0 = -_tmp23*_tmp53 - _tmp31*_tmp52 - _tmp41*_tmp43
+    _Vr_1_0 = _tmp2*_tmp41*u1*u2 - _tmp47*_tmp53 - _tmp49*_tmp52
+    _Vr_2_0 = _tmp2*(_tmp31*u1*u2 + _tmp42*_tmp49) - _tmp48*_tmp53
+    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp43*_tmp46 + _tmp45*_tmp52)
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
     _rhs_3_0 = _tau[3] - _Vr_3_0
     _l1_0 = _tmp12*_id0
-    _l2_0 = _tmp14*_id0
-    _l3_0 = _tmp15*_id0
+    _l2_0 = _Mr_2_0*_id0
+    _l3_0 = _Mr_3_0*_id0
     _d1 = _Mr_1_1 - _l1_0*_tmp12
-    _id1 = 1/_d1
+    _id1 = 1.0/_d1
     _w2_1 = _tmp32 - _l2_0*_tmp12
     _l2_1 = _w2_1*_id1
     _w3_1 = _tmp33 - _l3_0*_tmp12
     _l3_1 = _w3_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp14 - _l2_1*_w2_1
-    _id2 = 1/_d2
-    _w3_2 = _tmp34 - _l3_0*_tmp14 - _l3_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_Mr_2_0 - _l2_1*_w2_1
+    _id2 = 1.0/_d2
+    _w3_2 = _tmp34 - _l3_0*_Mr_2_0 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _d3 = _tmp28 - _l3_0*_tmp15 - _l3_1*_w3_1 - _l3_2*_w3_2
-    _id3 = 1/_d3
+    _d3 = _tmp50 - _l3_0*_Mr_3_0 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1.0/_d3
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
     _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
@@ -976,10 +1084,8 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp9 = l1*m2
     _tmp10 = _tmp9 + lc1*m1
     _tmp11 = _tmp10*np.sin(th1)
-    _tmp12 = -_tmp11*_tmp2 - _tmp2*_tmp8
-    _tmp13 = _tmp11 + _tmp8
-    _tmp14 = -_tmp13
-    _tmp15 = -_tmp8
+    _tmp49 = _tmp11 + _tmp8
+    _tmp12 = -_tmp2*_tmp49
     _tmp16 = 1/l**2
     _tmp17 = lc1**2*m1
     _tmp18 = l1**2*m2
@@ -992,20 +1098,21 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp25 = _tmp9*lc2
     _tmp26 = _tmp25*np.cos(th2)
     _tmp27 = 2*_tmp26
-    _tmp28 = J2 + _tmp19
-    _tmp29 = J1 + _tmp17 + _tmp18 + _tmp28
+    _tmp50 = J2 + _tmp19
+    _tmp51 = J1 + _tmp17 + _tmp18
+    _tmp29 = _tmp50 + _tmp51
     _tmp30 = _tmp2*_tmp26
     _tmp31 = _tmp20 + _tmp23
     _tmp32 = _tmp2*_tmp29 + 2*_tmp30 + _tmp31
-    _tmp33 = _tmp2*_tmp28 + _tmp23 + _tmp30
-    _tmp34 = _tmp26 + _tmp28
+    _tmp33 = _tmp2*_tmp50 + _tmp23 + _tmp30
+    _tmp34 = _tmp26 + _tmp50
     _tmp35 = th2_dot**2
     _tmp36 = 2*th1_dot
     _tmp37 = _tmp36*th2_dot
     _tmp38 = 2*_tmp3*th2_dot
     _tmp39 = th1_dot**2
     _tmp40 = _tmp3*_tmp36
-    _tmp41 = _tmp2*d0*m0 + _tmp21 + _tmp24 + _tmp4
+    _tmp41 = _tmp2 * d0 * m0 + _tmp4 + _tmp21 + _tmp24
     _tmp42 = u2**2
     _tmp43 = _tmp2*_tmp42
     _tmp44 = np.sin(th2)
@@ -1013,35 +1120,39 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp46 = _tmp2*_tmp45 + _tmp6
     _tmp47 = _tmp46*_tmp7
     _tmp48 = _tmp25*_tmp44
+    _tmp52 = _tmp39 + _tmp40
+    _tmp53 = _tmp35 + _tmp37 + _tmp38
     _qdot_0_0 = _tmp0*u1 - _tmp1*u2
     _qdot_1_0 = _tmp0*u2 + _tmp1*u1
     _Mr_0_0 = _tmp4 + m0
-    _Mr_1_1 = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp27 + _tmp16*d0**2*m0 + 2*_tmp21 + 2*_tmp24 + _tmp4
+    _Mr_1_1 = _tmp16 * (J0 + _tmp50 + _tmp51 + d0 ** 2 * m0 + _tmp27) + 2 * _tmp21 + 2 * _tmp24 + _tmp4
+    _Mr_2_0 = -_tmp49
     _Mr_2_2 = _tmp27 + _tmp29
-    _Vr_0_0 = -_tmp23*_tmp35 - _tmp23*_tmp37 - _tmp23*_tmp38 - _tmp31*_tmp39 - _tmp31*_tmp40 - _tmp41*_tmp43
-    _Vr_1_0 = -_tmp13*_tmp39 - _tmp13*_tmp40 + _tmp2*_tmp41*u1*u2 - _tmp35*_tmp47 - _tmp37*_tmp47 - _tmp38*_tmp47
-    _Vr_2_0 = _tmp13*_tmp2*_tmp42 + _tmp2*_tmp31*u1*u2 - _tmp35*_tmp48 - _tmp37*_tmp48 - _tmp38*_tmp48
-    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp39*_tmp45 + _tmp40*_tmp45 + _tmp43*_tmp46)
+    _Mr_3_0 = -_tmp8
+    _Vr_0_0 = -_tmp23*_tmp53 - _tmp31*_tmp52 - _tmp41*_tmp43
+    _Vr_1_0 = _tmp2*_tmp41*u1*u2 - _tmp47*_tmp53 - _tmp49*_tmp52
+    _Vr_2_0 = _tmp2*(_tmp31*u1*u2 + _tmp42*_tmp49) - _tmp48*_tmp53
+    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp43*_tmp46 + _tmp45*_tmp52)
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
     _rhs_3_0 = _tau[3] - _Vr_3_0
-    _id0 = 1/_Mr_0_0
+    _id0 = 1.0/_Mr_0_0
     _l1_0 = _tmp12*_id0
-    _l2_0 = _tmp14*_id0
-    _l3_0 = _tmp15*_id0
+    _l2_0 = _Mr_2_0*_id0
+    _l3_0 = _Mr_3_0*_id0
     _d1 = _Mr_1_1 - _l1_0*_tmp12
-    _id1 = 1/_d1
+    _id1 = 1.0/_d1
     _w2_1 = _tmp32 - _l2_0*_tmp12
     _l2_1 = _w2_1*_id1
     _w3_1 = _tmp33 - _l3_0*_tmp12
     _l3_1 = _w3_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp14 - _l2_1*_w2_1
-    _id2 = 1/_d2
-    _w3_2 = _tmp34 - _l3_0*_tmp14 - _l3_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_Mr_2_0 - _l2_1*_w2_1
+    _id2 = 1.0/_d2
+    _w3_2 = _tmp34 - _l3_0*_Mr_2_0 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _d3 = _tmp28 - _l3_0*_tmp15 - _l3_1*_w3_1 - _l3_2*_w3_2
-    _id3 = 1/_d3
+    _d3 = _tmp50 - _l3_0*_Mr_3_0 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1.0/_d3
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
     _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
@@ -1055,57 +1166,68 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     return [_qdot_0_0, _qdot_1_0, _tmp3, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_FORWARD_DYNAMICS_PACK = struct.Struct("9d").pack_into
+
+
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 9). Operations after CSE: 149.
+    Returns shape (..., 9). Operations after CSE: 123.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _tau = _asarray(tau, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _tau = tau
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_tau) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _tau.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _tau = _asarray(tau, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+            return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
+        _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((9,))
+    _FORWARD_DYNAMICS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
-    _tmp1 = 1/l
+    _tmp1 = 1.0/l
     _tmp4 = lc2*m2
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
     _k0 = -_tmp1
-    _tmp13 = 1/(l*l)
+    _tmp13 = 1.0/(l*l)
     _tmp14 = (lc1*lc1)*m1
     _tmp15 = (l1*l1)*m2
     _tmp16 = (lc2*lc2)*m2
     _tmp23 = _tmp6*lc2
-    _tmp26 = J2 + _tmp16
-    _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26
+    _tmp50 = J2 + _tmp16
+    _tmp51 = J1 + _tmp14 + _tmp15
+    _tmp27 = _tmp50 + _tmp51
     _k1 = _tmp1 * _tmp27
-    _k2 = _tmp1 * _tmp26
+    _k2 = _tmp1 * _tmp50
     _k3 = _tmp0 + _tmp1 * d0 * m0
     _Mr_0_0 = _tmp0 + m0
-    _k4 = J0 * _tmp13 + J1 * _tmp13 + J2 * _tmp13 + _tmp0 + _tmp13 * _tmp14 + _tmp13 * _tmp15 + _tmp13 * _tmp16
-    _k5 = _tmp13 * (d0 * d0) * m0
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5,)
+    _k4 = J0 + _tmp50 + _tmp51 + d0 * d0 * m0
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp50, _tmp51, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1120,30 +1242,28 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp26, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, = _c[1]
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp50, _tmp51, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, = _c[1]
     _tmp2 = th1 + th2
     _tmp3 = math.sin(_tmp2)
     _tmp5 = _tmp3*_tmp4
     _tmp8 = _tmp7*math.sin(th1)
-    _tmp9 = _k0 * _tmp5 - _tmp1 * _tmp8
-    _tmp10 = _tmp5 + _tmp8
-    _tmp11 = -_tmp10
-    _tmp12 = -_tmp5
+    _tmp49 = _tmp5 + _tmp8
+    _tmp9 = _k0 * _tmp49
     _tmp17 = _tmp7*math.cos(th1)
     _tmp18 = _tmp1*_tmp17
     _tmp19 = math.cos(_tmp2)
     _tmp20 = _tmp19*_tmp4
     _tmp21 = _tmp1*_tmp20
-    _tmp22 = 2*_tmp21
+    _tmp22 = 2.0*_tmp21
     _tmp24 = _tmp23*math.cos(th2)
-    _tmp25 = 2*_tmp24
+    _tmp25 = 2.0*_tmp24
     _tmp28 = _tmp1*_tmp24
     _tmp29 = _tmp17 + _tmp20
-    _tmp30 = _k1 + 2 * _tmp28 + _tmp29
+    _tmp30 = _k1 + 2.0 * _tmp28 + _tmp29
     _tmp31 = _k2 + _tmp20 + _tmp28
-    _tmp32 = _tmp24 + _tmp26
+    _tmp32 = _tmp24 + _tmp50
     _tmp33 = (th2_dot*th2_dot)
-    _tmp34 = 2*th1_dot
+    _tmp34 = 2.0*th1_dot
     _tmp35 = _tmp34*th2_dot
     _tmp36 = (th1_dot*th1_dot)
     _tmp37 = _tmp1*u2
@@ -1156,18 +1276,25 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp44 = _tmp1*_tmp43
     _tmp45 = _tmp3 + _tmp44
     _tmp46 = _tmp4*_tmp45
-    _tmp47 = 2*_tmp37*th2_dot
+    _tmp47 = 2.0*_tmp37*th2_dot
     _tmp48 = _tmp23*_tmp42
-    _Mr_1_1 = _k4 + _tmp13 * _tmp25 + _k5 + 2 * _tmp18 + _tmp22
+    _tmp52 = _tmp33 + _tmp35
+    _tmp53 = _tmp36 + _tmp38
+    _tmp54 = _tmp47 + _tmp52
+    _Mr_0_2 = -_tmp49
+    _Mr_0_3 = -_tmp5
+    _Mr_1_1 = _tmp0 + _tmp13 * (_k4 + _tmp25) + 2.0 * _tmp18 + _tmp22
+    _Mr_2_0 = -_tmp49
     _Mr_2_2 = _tmp25 + _tmp27
-    _Vr_0_0 = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41
-    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47
-    _Vr_2_0 = _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48
+    _Mr_3_0 = -_tmp5
+    _Vr_0_0 = -_tmp20*_tmp52 - _tmp22*th2_dot*u2 - _tmp29*_tmp53 - _tmp39*_tmp41
+    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp46*_tmp54 - _tmp49*_tmp53
+    _Vr_2_0 = _tmp1*(_tmp29*u1*u2 + _tmp40*_tmp49) - _tmp48*_tmp54
     _Vr_3_0 = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45)
-    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _tmp11*_u[2] + _tmp12*_u[3]
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _Mr_0_2*_u[2] + _Mr_0_3*_u[3]
     _Mu_1_0 = _tmp9*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
-    _Mu_2_0 = _tmp11*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
-    _Mu_3_0 = _tmp12*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp26*_u[3]
+    _Mu_2_0 = _Mr_2_0*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
+    _Mu_3_0 = _Mr_3_0*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp50*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1189,10 +1316,8 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
     _tmp8 = _tmp7*np.sin(th1)
-    _tmp9 = -_tmp1*_tmp5 - _tmp1*_tmp8
-    _tmp10 = _tmp5 + _tmp8
-    _tmp11 = -_tmp10
-    _tmp12 = -_tmp5
+    _tmp49 = _tmp5 + _tmp8
+    _tmp9 = -_tmp1*_tmp49
     _tmp13 = 1/l**2
     _tmp14 = lc1**2*m1
     _tmp15 = l1**2*m2
@@ -1206,13 +1331,14 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp23 = _tmp6*lc2
     _tmp24 = _tmp23*np.cos(th2)
     _tmp25 = 2*_tmp24
-    _tmp26 = J2 + _tmp16
-    _tmp27 = J1 + _tmp14 + _tmp15 + _tmp26
+    _tmp50 = J2 + _tmp16
+    _tmp51 = J1 + _tmp14 + _tmp15
+    _tmp27 = _tmp50 + _tmp51
     _tmp28 = _tmp1*_tmp24
     _tmp29 = _tmp17 + _tmp20
     _tmp30 = _tmp1*_tmp27 + 2*_tmp28 + _tmp29
-    _tmp31 = _tmp1*_tmp26 + _tmp20 + _tmp28
-    _tmp32 = _tmp24 + _tmp26
+    _tmp31 = _tmp1*_tmp50 + _tmp20 + _tmp28
+    _tmp32 = _tmp24 + _tmp50
     _tmp33 = th2_dot**2
     _tmp34 = 2*th1_dot
     _tmp35 = _tmp34*th2_dot
@@ -1229,17 +1355,24 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp46 = _tmp4*_tmp45
     _tmp47 = 2*_tmp37*th2_dot
     _tmp48 = _tmp23*_tmp42
+    _tmp52 = _tmp33 + _tmp35
+    _tmp53 = _tmp36 + _tmp38
+    _tmp54 = _tmp47 + _tmp52
     _Mr_0_0 = _tmp0 + m0
-    _Mr_1_1 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp0 + _tmp13*_tmp14 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp25 + _tmp13*d0**2*m0 + 2*_tmp18 + _tmp22
+    _Mr_0_2 = -_tmp49
+    _Mr_0_3 = -_tmp5
+    _Mr_1_1 = _tmp0 + _tmp13 * (J0 + _tmp50 + _tmp51 + d0 ** 2 * m0 + _tmp25) + 2 * _tmp18 + _tmp22
+    _Mr_2_0 = -_tmp49
     _Mr_2_2 = _tmp25 + _tmp27
-    _Vr_0_0 = -_tmp20*_tmp33 - _tmp20*_tmp35 - _tmp22*th2_dot*u2 - _tmp29*_tmp36 - _tmp29*_tmp38 - _tmp39*_tmp41
-    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp10*_tmp36 - _tmp10*_tmp38 - _tmp33*_tmp46 - _tmp35*_tmp46 - _tmp46*_tmp47
-    _Vr_2_0 = _tmp1*_tmp10*_tmp40 + _tmp1*_tmp29*u1*u2 - _tmp33*_tmp48 - _tmp35*_tmp48 - _tmp47*_tmp48
+    _Mr_3_0 = -_tmp5
+    _Vr_0_0 = -_tmp20*_tmp52 - _tmp22*th2_dot*u2 - _tmp29*_tmp53 - _tmp39*_tmp41
+    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp46*_tmp54 - _tmp49*_tmp53
+    _Vr_2_0 = _tmp1*(_tmp29*u1*u2 + _tmp40*_tmp49) - _tmp48*_tmp54
     _Vr_3_0 = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45)
-    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _tmp11*_u[2] + _tmp12*_u[3]
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _Mr_0_2*_u[2] + _Mr_0_3*_u[3]
     _Mu_1_0 = _tmp9*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
-    _Mu_2_0 = _tmp11*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
-    _Mu_3_0 = _tmp12*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp26*_u[3]
+    _Mu_2_0 = _Mr_2_0*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
+    _Mu_3_0 = _Mr_3_0*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp50*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1247,32 +1380,43 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
+
+
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 4). Operations after CSE: 143.
+    Returns shape (..., 4). Operations after CSE: 121.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _u = _asarray(u, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _u = u
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_u) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _u.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _u = _asarray(u, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+            return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
+        _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _observables_constants(_p):
@@ -1337,31 +1481,41 @@ def _observables_rows(_q, _eta, _p):
     return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp4, _tmp5, _out_10_0, _out_11_0, u1, _out_13_0, r, _out_15_0, _out_16_0, x_F, y_F]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_OBSERVABLES_PACK = struct.Struct("19d").pack_into
+
+
 def observables(q, eta, p):
     r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 19). Operations after CSE: 33.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_observables_rows, (_q, _eta, _p,), (19,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _OBSERVABLES_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (19,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _OBSERVABLES_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (19,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _OBSERVABLES_CONSTANTS[0]
-            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_observables_rows, (_q, _eta, _p,), (19,))
+        _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((19,))
+    _OBSERVABLES_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_output_single(_q, _eta, _p):
@@ -1386,23 +1540,33 @@ def _platform_output_rows(_q, _eta, _p):
     return [x_F, y_F, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_OUTPUT_PACK = struct.Struct("4d").pack_into
+
+
 def platform_output(q, eta, p):
     r"""Platform map $[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$: outputs and derivatives below r.
 
     Returns shape (..., 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return _array(_res, _float)
-    return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _platform_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    _out = _empty((4,))
+    _PLATFORM_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_decoupling_single(_q, _eta, _p):
@@ -1423,29 +1587,39 @@ def _platform_decoupling_rows(_q, _eta, _p):
     return [_tmp0, _out_0_1, _tmp1, _tmp0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_DECOUPLING_PACK = struct.Struct("4d").pack_into
+
+
 def platform_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (platform).
 
     Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+    _out = _empty((2, 2))
+    _PLATFORM_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_drift_constants(_p):
     """The terms of platform_drift that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
-    _tmp1 = 1/l
+    _tmp1 = 1.0/l
     return (_tmp1,)
 
 
@@ -1486,36 +1660,46 @@ def _platform_drift_rows(_q, _eta, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_DRIFT_PACK = struct.Struct("2d").pack_into
+
+
 def platform_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (platform).
 
     Returns shape (..., 2). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _PLATFORM_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _PLATFORM_DRIFT_CONSTANTS[0]
-            _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
+        _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _PLATFORM_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_det_decoupling_constants(_p):
     """The terms of platform_det_decoupling that read the parameters alone."""
-    _out_0_0 = 1
+    _out_0_0 = 1.0
     return (_out_0_0,)
 
 
@@ -1544,25 +1728,29 @@ def platform_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-            _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
+        _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _task_output_single(_q, _eta, _p):
@@ -1615,29 +1803,39 @@ def _task_output_rows(_q, _eta, _p):
     return [x_F, y_F, _out_2_0, _out_3_0, _out_4_0, _tmp9, _out_6_0, _out_7_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_OUTPUT_PACK = struct.Struct("8d").pack_into
+
+
 def task_output(q, eta, p):
     r"""Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
 
     Returns shape (..., 8). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
-        return _array(_res, _float)
-    return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
+    _out = _empty((8,))
+    _TASK_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_decoupling_constants(_p):
     """The terms of task_decoupling that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
-    _tmp2 = 1/l
+    _tmp2 = 1.0/l
     return (_tmp2,)
 
 
@@ -1661,13 +1859,14 @@ def _task_decoupling_single(_q, _eta, _p):
     _tmp6 = l2*math.sin(_tmp5)
     _tmp7 = l1*math.cos(_tmp3)
     _tmp8 = l2*math.cos(_tmp5)
+    _tmp9 = _tmp4 + _tmp6
+    _tmp10 = _tmp7 + _tmp8
     _out_0_1 = -_tmp1
-    _out_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
-    _out_2_2 = -_tmp4 - _tmp6
+    _out_2_1 = -_tmp1 - _tmp2*_tmp9
+    _out_2_2 = -_tmp9
     _out_2_3 = -_tmp6
-    _out_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
-    _out_3_2 = _tmp7 + _tmp8
-    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, _tmp0, _out_2_1, _out_2_2, _out_2_3, _tmp1, _out_3_1, _out_3_2, _tmp8]
+    _out_3_1 = _tmp0 + _tmp10*_tmp2
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, _tmp0, _out_2_1, _out_2_2, _out_2_3, _tmp1, _out_3_1, _tmp10, _tmp8]
 
 
 def _task_decoupling_rows(_q, _eta, _p):
@@ -1683,46 +1882,57 @@ def _task_decoupling_rows(_q, _eta, _p):
     _tmp6 = l2*np.sin(_tmp5)
     _tmp7 = l1*np.cos(_tmp3)
     _tmp8 = l2*np.cos(_tmp5)
+    _tmp9 = _tmp4 + _tmp6
+    _tmp10 = _tmp7 + _tmp8
     _out_0_1 = -_tmp1
-    _out_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
-    _out_2_2 = -_tmp4 - _tmp6
+    _out_2_1 = -_tmp1 - _tmp2*_tmp9
+    _out_2_2 = -_tmp9
     _out_2_3 = -_tmp6
-    _out_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
-    _out_3_2 = _tmp7 + _tmp8
-    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, _tmp0, _out_2_1, _out_2_2, _out_2_3, _tmp1, _out_3_1, _out_3_2, _tmp8]
+    _out_3_1 = _tmp0 + _tmp10*_tmp2
+    return [_tmp0, _out_0_1, 0, 0, _tmp1, _tmp0, 0, 0, _tmp0, _out_2_1, _out_2_2, _out_2_3, _tmp1, _out_3_1, _tmp10, _tmp8]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DECOUPLING_PACK = struct.Struct("16d").pack_into
 
 
 def task_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (task).
 
-    Returns shape (..., 4, 4). Operations after CSE: 27.
+    Returns shape (..., 4, 4). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_DECOUPLING_CONSTANTS[0]
-            _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
+        _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _TASK_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
-    _tmp1 = 1/l
+    _tmp1 = 1.0/l
     _k0 = l * l
     return (_tmp1, _k0,)
 
@@ -1749,11 +1959,11 @@ def _task_drift_single(_q, _eta, _p):
     _tmp7 = _tmp0*_tmp3 + _tmp4*_tmp6
     _tmp8 = _tmp0*_tmp6
     _tmp9 = phi + th1
-    _tmp10 = 2*th1_dot
+    _tmp10 = 2.0*th1_dot
     _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot * th1_dot
     _tmp12 = _tmp11*l1
     _tmp13 = _tmp9 + th2
-    _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + (th2_dot*th2_dot))
+    _tmp14 = l2*(_tmp11 + th2_dot*(_tmp10 + 2.0*_tmp2 + th2_dot))
     _out_0_0 = -_tmp7
     _out_1_0 = _tmp3*_tmp4 - _tmp8
     _out_2_0 = -_tmp12*math.cos(_tmp9) - _tmp14*math.cos(_tmp13) - _tmp7
@@ -1780,7 +1990,7 @@ def _task_drift_rows(_q, _eta, _p):
     _tmp11 = _tmp10*_tmp2 + _tmp5/l**2 + th1_dot**2
     _tmp12 = _tmp11*l1
     _tmp13 = _tmp9 + th2
-    _tmp14 = l2*(_tmp10*th2_dot + _tmp11 + 2*_tmp2*th2_dot + th2_dot**2)
+    _tmp14 = l2*(_tmp11 + th2_dot*(_tmp10 + 2*_tmp2 + th2_dot))
     _out_0_0 = -_tmp7
     _out_1_0 = _tmp3*_tmp4 - _tmp8
     _out_2_0 = -_tmp12*np.cos(_tmp9) - _tmp14*np.cos(_tmp13) - _tmp7
@@ -1788,31 +1998,41 @@ def _task_drift_rows(_q, _eta, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DRIFT_PACK = struct.Struct("4d").pack_into
+
+
 def task_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (task).
 
-    Returns shape (..., 4). Operations after CSE: 49.
+    Returns shape (..., 4). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_DRIFT_CONSTANTS[0]
-            _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
+        _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _TASK_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_det_decoupling_constants(_p):
@@ -1852,25 +2072,29 @@ def task_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
-            _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
+        _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _task_det_factors_single(_q, _eta, _p):
@@ -1889,23 +2113,33 @@ def _task_det_factors_rows(_q, _eta, _p):
     return [l1, l2, _out_2_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DET_FACTORS_PACK = struct.Struct("3d").pack_into
+
+
 def task_det_factors(q, eta, p):
     r"""Factors of det Phi (task), ordered as the manifest's singular_set.
 
     Returns shape (..., 3). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return _array(_res, _float)
-    return _batched(_task_det_factors_rows, (_q, _eta, _p,), (3,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_det_factors_rows, (_q, _eta, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+    _out = _empty((3,))
+    _TASK_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_det_factors_D_q_single(_q, _eta, _p):
@@ -1922,30 +2156,40 @@ def _task_det_factors_D_q_rows(_q, _eta, _p):
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_2_4]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DET_FACTORS_D_Q_PACK = struct.Struct("15d").pack_into
+
+
 def task_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (task) with respect to q.
 
     Returns shape (..., 3, 5). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
-        return _array(_res, _float).reshape((3, 5))
-    return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
+    _out = _empty((3, 5))
+    _TASK_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_linearizing_torque_constants(_p):
     """The terms of task_linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
-    _tmp2 = 1/l
-    _tmp16 = 1/(l*l)
+    _tmp2 = 1.0/l
+    _tmp16 = 1.0/(l*l)
     _tmp24 = m1 + m2
     _tmp27 = lc2*m2
     _tmp29 = l1*m2
@@ -1955,16 +2199,15 @@ def _task_linearizing_torque_constants(_p):
     _tmp37 = (l1*l1)*m2
     _tmp38 = (lc2*lc2)*m2
     _tmp44 = _tmp29*lc2
-    _tmp47 = J2 + _tmp38
-    _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47
+    _tmp64 = J2 + _tmp38
+    _tmp65 = J1 + _tmp36 + _tmp37
+    _tmp48 = _tmp64 + _tmp65
     _k1 = _tmp2 * _tmp48
-    _k2 = _tmp2 * _tmp47
+    _k2 = _tmp2 * _tmp64
     _k3 = _tmp2 * d0 * m0 + _tmp24
     _Mr_0_0 = _tmp24 + m0
-    _k4 = J0 * _tmp16 + J1 * _tmp16 + J2 * _tmp16 + _tmp16 * _tmp36 + _tmp16 * _tmp37 + _tmp16 * _tmp38
-    _k5 = _tmp16 * (d0 * d0) * m0
-    _s19 = 0*0
-    return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19,)
+    _k4 = J0 + _tmp64 + _tmp65 + d0 * d0 * m0
+    return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp64, _tmp65, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4,)
 
 
 #: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1979,7 +2222,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
-    _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp47, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, _k5, _s19, = _c[1]
+    _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp64, _tmp65, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp3 = phi + th1
@@ -1995,33 +2238,33 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10
     _tmp14 = _tmp1*_tmp12
     _tmp15 = (th1_dot*th1_dot)
-    _tmp17 = 2*th1_dot
+    _tmp17 = 2.0*th1_dot
     _tmp18 = _tmp17*_tmp9
-    _tmp19 = _tmp11*_tmp16 + _tmp15 + _tmp18
+    _tmp61 = _tmp15 + _tmp18
+    _tmp19 = _tmp11*_tmp16 + _tmp61
     _tmp20 = (th2_dot*th2_dot)
     _tmp21 = _tmp17*th2_dot
-    _tmp22 = 2*_tmp9*th2_dot
-    _tmp23 = _tmp19 + _tmp20 + _tmp21 + _tmp22
+    _tmp22 = 2.0*_tmp9*th2_dot
+    _tmp62 = _tmp20 + _tmp21 + _tmp22
+    _tmp23 = _tmp19 + _tmp62
     _tmp25 = th1 + th2
     _tmp26 = math.sin(_tmp25)
     _tmp28 = _tmp26*_tmp27
     _tmp31 = _tmp30*math.sin(th1)
-    _tmp32 = _k0 * _tmp28 - _tmp2 * _tmp31
-    _tmp33 = _tmp28 + _tmp31
-    _tmp34 = -_tmp33
-    _tmp35 = -_tmp28
+    _tmp63 = _tmp28 + _tmp31
+    _tmp32 = _k0 * _tmp63
     _tmp39 = _tmp30*math.cos(th1)
     _tmp40 = _tmp2*_tmp39
     _tmp41 = math.cos(_tmp25)
     _tmp42 = _tmp27*_tmp41
     _tmp43 = _tmp2*_tmp42
     _tmp45 = _tmp44*math.cos(th2)
-    _tmp46 = 2*_tmp45
+    _tmp46 = 2.0*_tmp45
     _tmp49 = _tmp2*_tmp45
     _tmp50 = _tmp39 + _tmp42
-    _tmp51 = _k1 + 2 * _tmp49 + _tmp50
+    _tmp51 = _k1 + 2.0 * _tmp49 + _tmp50
     _tmp52 = _k2 + _tmp42 + _tmp49
-    _tmp53 = _tmp45 + _tmp47
+    _tmp53 = _tmp45 + _tmp64
     _tmp54 = _k3 + _tmp40 + _tmp43
     _tmp55 = math.sin(th2)
     _tmp56 = _tmp55*l1
@@ -2029,63 +2272,57 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp58 = _tmp26 + _tmp57
     _tmp59 = _tmp27*_tmp58
     _tmp60 = _tmp44*_tmp55
+    _tmp66 = _tmp4 + _tmp6
+    _tmp67 = _tmp7 + _tmp8
     _Phi_0_1 = -_tmp1
-    _Phi_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
-    _Phi_2_2 = -_tmp4 - _tmp6
+    _Phi_2_1 = -_tmp1 - _tmp2*_tmp66
+    _Phi_2_2 = -_tmp66
     _Phi_2_3 = -_tmp6
-    _Phi_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
-    _Phi_3_2 = _tmp7 + _tmp8
+    _Phi_3_1 = _tmp0 + _tmp2*_tmp67
     _drift_0_0 = -_tmp13
     _drift_1_0 = _tmp0*_tmp10 - _tmp14
     _drift_2_0 = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
     _drift_3_0 = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
-    _Mr_1_1 = _k4 + _tmp16 * _tmp46 + _k5 + _tmp24 + 2 * _tmp40 + 2 * _tmp43
+    _Mr_0_2 = -_tmp63
+    _Mr_0_3 = -_tmp28
+    _Mr_1_1 = _tmp16 * (_k4 + _tmp46) + _tmp24 + 2.0 * _tmp40 + 2.0 * _tmp43
+    _Mr_2_0 = -_tmp63
     _Mr_2_2 = _tmp46 + _tmp48
-    _Vr_0_0 = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42
-    _Vr_1_0 = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59
-    _Vr_2_0 = _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60
+    _Mr_3_0 = -_tmp28
+    _Vr_0_0 = -_tmp12*_tmp54 - _tmp42*_tmp62 - _tmp50*_tmp61
+    _Vr_1_0 = _tmp2*_tmp54*u1*u2 - _tmp59*_tmp62 - _tmp61*_tmp63
+    _Vr_2_0 = _tmp2*(_tmp11*_tmp63 + _tmp50*u1*u2) - _tmp60*_tmp62
     _Vr_3_0 = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2)
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
     _s0 = _Phi_2_2*_tmp8
-    _s1 = 0*_Phi_2_3
-    _s2 = 0*_Phi_3_2
-    _s3 = _Phi_2_3*_Phi_3_2
-    _s4 = 0*_tmp8
-    _s5 = 0*_Phi_2_2
-    _s6 = _tmp0*_s0 - _tmp0*_s3 + _Phi_2_1*_s2 - _Phi_2_1*_s4 + _Phi_3_1*_s1 - _Phi_3_1*_s5
-    _s7 = _tmp1*_Phi_2_3*_Phi_3_2 - _tmp1*_s0 + 0*_tmp0*_tmp8 + 0*_Phi_2_2*_tmp1 - _tmp0*_s2 - _tmp1*_s1
+    _s3 = _Phi_2_3*_tmp67
+    _s6 = _tmp0 * _s0 - _tmp0 * _s3
+    _s7 = _tmp1 * _Phi_2_3 * _tmp67 - _tmp1 * _s0
     _s8 = _tmp1*_Phi_2_1
     _s9 = _tmp0*_tmp1
-    _s10 = _tmp0*_Phi_3_1
     _s11 = _tmp1*_Phi_3_1
     _s12 = _tmp0*_tmp0
-    _s13 = _Phi_2_1*_tmp1
-    _s14 = 0*_s10 - 0*_s13 - _Phi_2_3*_s11 + _Phi_2_3*_s9 - _tmp8*_s12 + _tmp8*_s8
-    _s15 = _tmp1*_Phi_2_2*_Phi_3_1 + _tmp0*_tmp0*_Phi_3_2 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_2*_s9 - _Phi_3_2*_s8
-    _s16 = 0*_Phi_3_1
-    _s17 = 0*_Phi_3_2
-    _s18 = 0*_tmp8
-    _s20 = 0*_Phi_2_2
-    _s21 = 0*_Phi_2_3
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp8 * _s12 + _tmp8 * _s8
+    _s15 = _tmp1 * _Phi_2_2 * _Phi_3_1 + _tmp0 * _tmp0 * _tmp67 - _Phi_2_2 * _s9 - _tmp67 * _s8
     _s22 = _tmp0*_tmp8
     _s23 = _Phi_0_1*_tmp1
     _s24 = _tmp0*_Phi_3_1
     _s25 = _tmp0*_tmp0
     _s26 = _Phi_0_1*_tmp0
     _s27 = _tmp0*_Phi_2_1
-    _det = _tmp0*_s6 + _Phi_0_1*_s7 + 0*_s14 + 0*_s15
-    _inv = 1/_det
-    _uu_0_0 = _inv*(_e_0_0*_s6 + _e_1_0*(_Phi_0_1*_Phi_2_3*_Phi_3_2 - _Phi_0_1*_s0 + 0*_Phi_2_1*_tmp8 + 0*_Phi_2_2*_Phi_3_1 - _Phi_2_1*_s17 - _Phi_2_3*_s16) + _e_2_0*(-_Phi_0_1*_s2 + _Phi_0_1*_s4 - 0*0*_Phi_3_1 + _tmp0*_s17 - _tmp0*_s18 + 0*_s16) + _e_3_0*(_Phi_0_1*0*_Phi_2_2 - _Phi_0_1*_s1 + 0*_tmp0*_Phi_2_3 + 0*0*_Phi_2_1 - _tmp0*_s20 - _Phi_2_1*_s19))
-    _uu_1_0 = _inv*(_e_0_0*_s7 + _e_1_0*(_tmp0*_s0 - _tmp0*_s3 + _tmp0*_s17 - _tmp0*_s18 - _tmp1*_s20 + _tmp1*_s21) + _e_2_0*(_tmp0*0*_Phi_3_2 - _tmp0*_s4 + 0*_tmp1*_tmp8 + 0*0*_tmp1 - _tmp1*_s17 - _tmp1*_s19) + _e_3_0*(_tmp0*_s1 - _tmp0*_s5 - 0*0*_tmp0 + _tmp1*_s20 - _tmp1*_s21 + _tmp0*_s19))
-    _uu_2_0 = _inv*(_e_0_0*_s14 + _e_1_0*(_tmp0*_Phi_2_3*_Phi_3_1 + _Phi_0_1*_tmp0*_tmp8 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_1*_s22 - _Phi_2_3*_s23) + _e_2_0*(-_Phi_0_1*_tmp1*_tmp8 + 0*_s11 - 0*_s9 + _tmp0*_s22 + 0*_s23 - 0*_s24) + _e_3_0*(_tmp0*0*_Phi_2_1 + _Phi_0_1*_tmp1*_Phi_2_3 + 0*_tmp0*_tmp0 - 0*_s8 - 0*_s26 - _Phi_2_3*_s25))
-    _uu_3_0 = _inv*(_e_0_0*_s15 + _e_1_0*(0*_s10 - 0*_s13 + _Phi_2_2*_s23 - _Phi_2_2*_s24 - _Phi_3_2*_s26 + _Phi_3_2*_s27) + _e_2_0*(_tmp0*0*_Phi_3_1 + _Phi_0_1*_tmp1*_Phi_3_2 + 0*_tmp0*_tmp1 - 0*_s11 - 0*_s23 - _Phi_3_2*_s25) + _e_3_0*(-_Phi_0_1*_tmp1*_Phi_2_2 - 0*_s12 + 0*_s8 + 0*_s26 - 0*_s27 + _Phi_2_2*_s25))
-    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _tmp34*_uu_2_0 + _tmp35*_uu_3_0
+    _det = _tmp0 * _s6 + _Phi_0_1 * _s7
+    _inv = 1.0/_det
+    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp67 - _Phi_0_1 * _s0))
+    _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp0 * _s0 - _tmp0 * _s3))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp8 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp8 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (-_Phi_0_1 * _tmp1 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
     _Mu_1_0 = _tmp32*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
-    _Mu_2_0 = _tmp34*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
-    _Mu_3_0 = _tmp35*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp47*_uu_3_0
+    _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
+    _Mu_3_0 = _Mr_3_0*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp64*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2117,11 +2354,13 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp16 = 1/l**2
     _tmp17 = 2*th1_dot
     _tmp18 = _tmp17*_tmp9
-    _tmp19 = _tmp11*_tmp16 + _tmp15 + _tmp18
+    _tmp61 = _tmp15 + _tmp18
+    _tmp19 = _tmp11*_tmp16 + _tmp61
     _tmp20 = th2_dot**2
     _tmp21 = _tmp17*th2_dot
     _tmp22 = 2*_tmp9*th2_dot
-    _tmp23 = _tmp19 + _tmp20 + _tmp21 + _tmp22
+    _tmp62 = _tmp20 + _tmp21 + _tmp22
+    _tmp23 = _tmp19 + _tmp62
     _tmp24 = m1 + m2
     _tmp25 = th1 + th2
     _tmp26 = np.sin(_tmp25)
@@ -2130,10 +2369,8 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp29 = l1*m2
     _tmp30 = _tmp29 + lc1*m1
     _tmp31 = _tmp30*np.sin(th1)
-    _tmp32 = -_tmp2*_tmp28 - _tmp2*_tmp31
-    _tmp33 = _tmp28 + _tmp31
-    _tmp34 = -_tmp33
-    _tmp35 = -_tmp28
+    _tmp63 = _tmp28 + _tmp31
+    _tmp32 = -_tmp2*_tmp63
     _tmp36 = lc1**2*m1
     _tmp37 = l1**2*m2
     _tmp38 = lc2**2*m2
@@ -2145,13 +2382,14 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp44 = _tmp29*lc2
     _tmp45 = _tmp44*np.cos(th2)
     _tmp46 = 2*_tmp45
-    _tmp47 = J2 + _tmp38
-    _tmp48 = J1 + _tmp36 + _tmp37 + _tmp47
+    _tmp64 = J2 + _tmp38
+    _tmp65 = J1 + _tmp36 + _tmp37
+    _tmp48 = _tmp64 + _tmp65
     _tmp49 = _tmp2*_tmp45
     _tmp50 = _tmp39 + _tmp42
     _tmp51 = _tmp2*_tmp48 + 2*_tmp49 + _tmp50
-    _tmp52 = _tmp2*_tmp47 + _tmp42 + _tmp49
-    _tmp53 = _tmp45 + _tmp47
+    _tmp52 = _tmp2*_tmp64 + _tmp42 + _tmp49
+    _tmp53 = _tmp45 + _tmp64
     _tmp54 = _tmp2*d0*m0 + _tmp24 + _tmp40 + _tmp43
     _tmp55 = np.sin(th2)
     _tmp56 = _tmp55*l1
@@ -2159,65 +2397,58 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp58 = _tmp26 + _tmp57
     _tmp59 = _tmp27*_tmp58
     _tmp60 = _tmp44*_tmp55
+    _tmp66 = _tmp4 + _tmp6
+    _tmp67 = _tmp7 + _tmp8
     _Phi_0_1 = -_tmp1
-    _Phi_2_1 = -_tmp1 - _tmp2*_tmp4 - _tmp2*_tmp6
-    _Phi_2_2 = -_tmp4 - _tmp6
+    _Phi_2_1 = -_tmp1 - _tmp2*_tmp66
+    _Phi_2_2 = -_tmp66
     _Phi_2_3 = -_tmp6
-    _Phi_3_1 = _tmp0 + _tmp2*_tmp7 + _tmp2*_tmp8
-    _Phi_3_2 = _tmp7 + _tmp8
+    _Phi_3_1 = _tmp0 + _tmp2*_tmp67
     _drift_0_0 = -_tmp13
     _drift_1_0 = _tmp0*_tmp10 - _tmp14
     _drift_2_0 = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
     _drift_3_0 = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
     _Mr_0_0 = _tmp24 + m0
-    _Mr_1_1 = J0*_tmp16 + J1*_tmp16 + J2*_tmp16 + _tmp16*_tmp36 + _tmp16*_tmp37 + _tmp16*_tmp38 + _tmp16*_tmp46 + _tmp16*d0**2*m0 + _tmp24 + 2*_tmp40 + 2*_tmp43
+    _Mr_0_2 = -_tmp63
+    _Mr_0_3 = -_tmp28
+    _Mr_1_1 = _tmp16 * (J0 + _tmp64 + _tmp65 + d0 ** 2 * m0 + _tmp46) + _tmp24 + 2 * _tmp40 + 2 * _tmp43
+    _Mr_2_0 = -_tmp63
     _Mr_2_2 = _tmp46 + _tmp48
-    _Vr_0_0 = -_tmp12*_tmp54 - _tmp15*_tmp50 - _tmp18*_tmp50 - _tmp20*_tmp42 - _tmp21*_tmp42 - _tmp22*_tmp42
-    _Vr_1_0 = -_tmp15*_tmp33 - _tmp18*_tmp33 + _tmp2*_tmp54*u1*u2 - _tmp20*_tmp59 - _tmp21*_tmp59 - _tmp22*_tmp59
-    _Vr_2_0 = _tmp11*_tmp2*_tmp33 + _tmp2*_tmp50*u1*u2 - _tmp20*_tmp60 - _tmp21*_tmp60 - _tmp22*_tmp60
+    _Mr_3_0 = -_tmp28
+    _Vr_0_0 = -_tmp12*_tmp54 - _tmp42*_tmp62 - _tmp50*_tmp61
+    _Vr_1_0 = _tmp2*_tmp54*u1*u2 - _tmp59*_tmp62 - _tmp61*_tmp63
+    _Vr_2_0 = _tmp2*(_tmp11*_tmp63 + _tmp50*u1*u2) - _tmp60*_tmp62
     _Vr_3_0 = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2)
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
     _s0 = _Phi_2_2*_tmp8
-    _s1 = 0*_Phi_2_3
-    _s2 = 0*_Phi_3_2
-    _s3 = _Phi_2_3*_Phi_3_2
-    _s4 = 0*_tmp8
-    _s5 = 0*_Phi_2_2
-    _s6 = _tmp0*_s0 - _tmp0*_s3 + _Phi_2_1*_s2 - _Phi_2_1*_s4 + _Phi_3_1*_s1 - _Phi_3_1*_s5
-    _s7 = _tmp1*_Phi_2_3*_Phi_3_2 - _tmp1*_s0 + 0*_tmp0*_tmp8 + 0*_Phi_2_2*_tmp1 - _tmp0*_s2 - _tmp1*_s1
+    _s3 = _Phi_2_3*_tmp67
+    _s6 = _tmp0 * _s0 - _tmp0 * _s3
+    _s7 = _tmp1 * _Phi_2_3 * _tmp67 - _tmp1 * _s0
     _s8 = _tmp1*_Phi_2_1
     _s9 = _tmp0*_tmp1
-    _s10 = _tmp0*_Phi_3_1
     _s11 = _tmp1*_Phi_3_1
     _s12 = _tmp0*_tmp0
-    _s13 = _Phi_2_1*_tmp1
-    _s14 = 0*_s10 - 0*_s13 - _Phi_2_3*_s11 + _Phi_2_3*_s9 - _tmp8*_s12 + _tmp8*_s8
-    _s15 = _tmp1*_Phi_2_2*_Phi_3_1 + _tmp0*_tmp0*_Phi_3_2 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_2*_s9 - _Phi_3_2*_s8
-    _s16 = 0*_Phi_3_1
-    _s17 = 0*_Phi_3_2
-    _s18 = 0*_tmp8
-    _s19 = 0*0
-    _s20 = 0*_Phi_2_2
-    _s21 = 0*_Phi_2_3
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp8 * _s12 + _tmp8 * _s8
+    _s15 = _tmp1 * _Phi_2_2 * _Phi_3_1 + _tmp0 * _tmp0 * _tmp67 - _Phi_2_2 * _s9 - _tmp67 * _s8
     _s22 = _tmp0*_tmp8
     _s23 = _Phi_0_1*_tmp1
     _s24 = _tmp0*_Phi_3_1
     _s25 = _tmp0*_tmp0
     _s26 = _Phi_0_1*_tmp0
     _s27 = _tmp0*_Phi_2_1
-    _det = _tmp0*_s6 + _Phi_0_1*_s7 + 0*_s14 + 0*_s15
-    _inv = 1/_det
-    _uu_0_0 = _inv*(_e_0_0*_s6 + _e_1_0*(_Phi_0_1*_Phi_2_3*_Phi_3_2 - _Phi_0_1*_s0 + 0*_Phi_2_1*_tmp8 + 0*_Phi_2_2*_Phi_3_1 - _Phi_2_1*_s17 - _Phi_2_3*_s16) + _e_2_0*(-_Phi_0_1*_s2 + _Phi_0_1*_s4 - 0*0*_Phi_3_1 + _tmp0*_s17 - _tmp0*_s18 + 0*_s16) + _e_3_0*(_Phi_0_1*0*_Phi_2_2 - _Phi_0_1*_s1 + 0*_tmp0*_Phi_2_3 + 0*0*_Phi_2_1 - _tmp0*_s20 - _Phi_2_1*_s19))
-    _uu_1_0 = _inv*(_e_0_0*_s7 + _e_1_0*(_tmp0*_s0 - _tmp0*_s3 + _tmp0*_s17 - _tmp0*_s18 - _tmp1*_s20 + _tmp1*_s21) + _e_2_0*(_tmp0*0*_Phi_3_2 - _tmp0*_s4 + 0*_tmp1*_tmp8 + 0*0*_tmp1 - _tmp1*_s17 - _tmp1*_s19) + _e_3_0*(_tmp0*_s1 - _tmp0*_s5 - 0*0*_tmp0 + _tmp1*_s20 - _tmp1*_s21 + _tmp0*_s19))
-    _uu_2_0 = _inv*(_e_0_0*_s14 + _e_1_0*(_tmp0*_Phi_2_3*_Phi_3_1 + _Phi_0_1*_tmp0*_tmp8 + 0*_Phi_2_1*_tmp1 - 0*_s10 - _Phi_2_1*_s22 - _Phi_2_3*_s23) + _e_2_0*(-_Phi_0_1*_tmp1*_tmp8 + 0*_s11 - 0*_s9 + _tmp0*_s22 + 0*_s23 - 0*_s24) + _e_3_0*(_tmp0*0*_Phi_2_1 + _Phi_0_1*_tmp1*_Phi_2_3 + 0*_tmp0*_tmp0 - 0*_s8 - 0*_s26 - _Phi_2_3*_s25))
-    _uu_3_0 = _inv*(_e_0_0*_s15 + _e_1_0*(0*_s10 - 0*_s13 + _Phi_2_2*_s23 - _Phi_2_2*_s24 - _Phi_3_2*_s26 + _Phi_3_2*_s27) + _e_2_0*(_tmp0*0*_Phi_3_1 + _Phi_0_1*_tmp1*_Phi_3_2 + 0*_tmp0*_tmp1 - 0*_s11 - 0*_s23 - _Phi_3_2*_s25) + _e_3_0*(-_Phi_0_1*_tmp1*_Phi_2_2 - 0*_s12 + 0*_s8 + 0*_s26 - 0*_s27 + _Phi_2_2*_s25))
-    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _tmp34*_uu_2_0 + _tmp35*_uu_3_0
+    _det = _tmp0 * _s6 + _Phi_0_1 * _s7
+    _inv = 1.0/_det
+    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp67 - _Phi_0_1 * _s0))
+    _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp0 * _s0 - _tmp0 * _s3))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp8 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp8 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (-_Phi_0_1 * _tmp1 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
     _Mu_1_0 = _tmp32*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
-    _Mu_2_0 = _tmp34*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
-    _Mu_3_0 = _tmp35*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp47*_uu_3_0
+    _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
+    _Mu_3_0 = _Mr_3_0*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp64*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2225,32 +2456,43 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
+
+
 def task_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
-    Returns shape (..., 4). Operations after CSE: 194.
+    Returns shape (..., 4). Operations after CSE: 163.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-            _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
+        _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _TASK_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _rk4_step(_x, _tau, _p, _h):

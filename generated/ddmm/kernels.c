@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:12e0156d8d7c453981098f54bed6c04838e6c1b02347229460f77f4602e33325
-// content:  sha256:d4004fd3b41a51e19abc6f3179659ccb76a5639afaabb64cd722a2102b2d980d
+// inputs:   sha256:5abdba1c5acd3efa5ec2857c1684a37a0441fa4db134080135b02fb7f96d6d18
+// content:  sha256:50e2252b6d907ef53dc576fa5cc1466b607caf36bb6a87ec7e46f5dc4949d23b
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -129,7 +129,7 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (19) */
+    /* Intermediate terms (18) */
     const double _tmp0 = m0 + m1 + m2;
     const double _tmp1 = d0 - l;
     const double _tmp2 = phi + th1;
@@ -139,12 +139,11 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp6 = l1*m2;
     const double _tmp7 = _tmp6 + lc1*m1;
     const double _tmp8 = _tmp5 + _tmp7*nhgen_sin(_tmp2);
-    const double _tmp9 = -_tmp1*m0*nhgen_sin(phi) - _tmp8;
-    const double _tmp10 = -_tmp8;
-    const double _tmp11 = -_tmp5;
+    const double _tmp19 = _tmp1*m0;
+    const double _tmp9 = -_tmp19*nhgen_sin(phi) - _tmp8;
     const double _tmp12 = _tmp4*nhgen_cos(_tmp3);
     const double _tmp13 = _tmp12 + _tmp7*nhgen_cos(_tmp2);
-    const double _tmp14 = _tmp1*m0*nhgen_cos(phi) + _tmp13;
+    const double _tmp14 = _tmp13 + _tmp19*nhgen_cos(phi);
     const double _tmp15 = _tmp6*lc2*nhgen_cos(th2);
     const double _tmp16 = J2 + (lc2*lc2)*m2;
     const double _tmp17 = J1 + 2*_tmp15 + _tmp16 + (l1*l1)*m2 + (lc1*lc1)*m1;
@@ -153,28 +152,28 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     double _blk_out[25] = {0.0};
     _blk_out[0] = _tmp0;
     _blk_out[2] = _tmp9;
-    _blk_out[3] = _tmp10;
-    _blk_out[4] = _tmp11;
+    _blk_out[3] = -_tmp8;
+    _blk_out[4] = -_tmp5;
     _blk_out[6] = _tmp0;
     _blk_out[7] = _tmp14;
     _blk_out[8] = _tmp13;
     _blk_out[9] = _tmp12;
     _blk_out[10] = _tmp9;
     _blk_out[11] = _tmp14;
-    _blk_out[12] = J0 + _tmp17 + (d0*d0)*m0 - 2*d0*l*m0 + (l*l)*m0;
+    _blk_out[12] = J0 + _tmp17 + m0*(d0*(d0 - 2*l) + (l*l));
     _blk_out[13] = _tmp17;
     _blk_out[14] = _tmp18;
-    _blk_out[15] = _tmp10;
+    _blk_out[15] = -_tmp8;
     _blk_out[16] = _tmp13;
     _blk_out[17] = _tmp17;
     _blk_out[18] = _tmp17;
     _blk_out[19] = _tmp18;
-    _blk_out[20] = _tmp11;
+    _blk_out[20] = -_tmp5;
     _blk_out[21] = _tmp12;
     _blk_out[22] = _tmp18;
     _blk_out[23] = _tmp18;
     _blk_out[24] = _tmp16;
-    /* Total ops: 57 */
+    /* Total ops: 55 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -255,7 +254,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 57,
+    2, {5, 5}, 25, 55,
 };
 
 const nhgen_kernel_meta *ddmm_mass_matrix_meta(void)
@@ -283,7 +282,7 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (20) */
+    /* Intermediate terms (22) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = phi + th1;
     const double _tmp2 = _tmp1 + th2;
@@ -303,15 +302,17 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp16 = _tmp15*th2_dot;
     const double _tmp17 = _tmp10*nhgen_sin(_tmp1) + _tmp15;
     const double _tmp18 = _tmp9*lc2*nhgen_sin(th2);
-    const double _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot);
+    const double _tmp20 = _tmp5 + _tmp7;
+    const double _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot);
+    const double _tmp21 = _tmp12 + _tmp8;
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7;
-    _blk_out[1] = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8;
+    _blk_out[0] = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp20*_tmp6;
+    _blk_out[1] = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21;
     _blk_out[2] = _tmp19;
     _blk_out[3] = _tmp19;
-    _blk_out[4] = _tmp18*(_tmp12 + _tmp13 + _tmp8);
-    /* Total ops: 66 */
+    _blk_out[4] = _tmp18*(_tmp13 + _tmp21);
+    /* Total ops: 58 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -376,7 +377,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 66,
+    1, {5, 1}, 5, 58,
 };
 
 const nhgen_kernel_meta *ddmm_bias_meta(void)
@@ -794,7 +795,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (43) */
+    /* Intermediate terms (47) */
     const double _tmp0 = l1*m2;
     const double _tmp1 = _tmp0 + lc1*m1;
     const double _tmp2 = _tmp1*nhgen_sin(th1);
@@ -811,16 +812,19 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp13 = (lc1*lc1)*m1;
     const double _tmp14 = (l1*l1)*m2;
     const double _tmp15 = (lc2*lc2)*m2;
-    const double _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*(d0*d0)*m0 + _tmp12*m1 + _tmp12*m2;
+    const double _tmp43 = J2 + _tmp15;
+    const double _tmp44 = J1 + _tmp13 + _tmp14;
+    const double _tmp16 = _tmp11*(J0 + _tmp43 + _tmp44 + (d0*d0)*m0) + _tmp12*(m1 + m2);
     const double _tmp17 = _tmp1*nhgen_cos(th1);
     const double _tmp18 = _tmp11*_tmp3;
     const double _tmp19 = 2*_tmp18*l;
     const double _tmp20 = _tmp8*nhgen_cos(_tmp7);
     const double _tmp21 = _tmp0*lc2*nhgen_cos(th2);
     const double _tmp22 = 2*_tmp21;
-    const double _tmp23 = _tmp17*_tmp19 + _tmp18*_tmp22 + _tmp19*_tmp20;
-    const double _tmp24 = _tmp23 + _tmp3*(_tmp16 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
-    const double _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
+    const double _tmp23 = _tmp18*_tmp22 + _tmp19*(_tmp17 + _tmp20);
+    const double _tmp45 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp24 = _tmp23 + _tmp3*(_tmp16 + _tmp45);
+    const double _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + _tmp45);
     const double _tmp26 = (1.0/2.0)*r;
     const double _tmp27 = _tmp2*_tmp26;
     const double _tmp28 = _tmp26*_tmp9;
@@ -828,35 +832,36 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp30 = _tmp29*l;
     const double _tmp31 = _tmp20*_tmp30;
     const double _tmp32 = _tmp28 + _tmp31;
-    const double _tmp33 = J2 + _tmp15;
-    const double _tmp34 = J1 + _tmp13 + _tmp14 + _tmp33;
-    const double _tmp35 = _tmp17*_tmp30 + _tmp22*_tmp29 + _tmp29*_tmp34;
+    const double _tmp34 = _tmp43 + _tmp44;
+    const double _tmp46 = _tmp22 + _tmp34;
+    const double _tmp35 = _tmp17*_tmp30 + _tmp29*_tmp46;
     const double _tmp36 = -_tmp27 - _tmp32 - _tmp35;
-    const double _tmp37 = _tmp21*_tmp29 + _tmp29*_tmp33;
+    const double _tmp47 = _tmp21 + _tmp43;
+    const double _tmp37 = _tmp29*_tmp47;
     const double _tmp38 = -_tmp32 - _tmp37;
     const double _tmp39 = -_tmp28 + _tmp31;
     const double _tmp40 = -_tmp27 + _tmp35 + _tmp39;
     const double _tmp41 = _tmp37 + _tmp39;
-    const double _tmp42 = _tmp21 + _tmp33;
+    const double _tmp48 = _tmp10 + _tmp6;
     /* Outputs */
     double _blk_out[16] = {0.0};
-    _blk_out[0] = _tmp10 + _tmp24 + _tmp6;
+    _blk_out[0] = _tmp24 + _tmp48;
     _blk_out[1] = _tmp25;
     _blk_out[2] = _tmp36;
     _blk_out[3] = _tmp38;
     _blk_out[4] = _tmp25;
-    _blk_out[5] = -_tmp10 + _tmp24 - _tmp6;
+    _blk_out[5] = _tmp24 - _tmp48;
     _blk_out[6] = _tmp40;
     _blk_out[7] = _tmp41;
     _blk_out[8] = _tmp36;
     _blk_out[9] = _tmp40;
-    _blk_out[10] = _tmp22 + _tmp34;
-    _blk_out[11] = _tmp42;
+    _blk_out[10] = _tmp46;
+    _blk_out[11] = _tmp47;
     _blk_out[12] = _tmp38;
     _blk_out[13] = _tmp41;
-    _blk_out[14] = _tmp42;
-    _blk_out[15] = _tmp33;
-    /* Total ops: 109 */
+    _blk_out[14] = _tmp47;
+    _blk_out[15] = _tmp43;
+    /* Total ops: 88 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -928,7 +933,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {4, 4}, 16, 109,
+    2, {4, 4}, 16, 88,
 };
 
 const nhgen_kernel_meta *ddmm_reduced_mass_matrix_meta(void)
@@ -958,7 +963,7 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (48) */
+    /* Intermediate terms (51) */
     const double _tmp0 = th1 + th2;
     const double _tmp1 = nhgen_cos(_tmp0);
     const double _tmp2 = nhgen_sin(_tmp0);
@@ -966,54 +971,57 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp4 = (1.0/b);
     const double _tmp5 = 2*_tmp4;
     const double _tmp6 = nhgen_sin(th2);
-    const double _tmp7 = _tmp6*l1;
-    const double _tmp8 = _tmp5*_tmp7;
+    const double _tmp48 = _tmp6*l1;
+    const double _tmp8 = _tmp48*_tmp5;
     const double _tmp9 = _tmp3*_tmp5 + _tmp8;
     const double _tmp10 = -_tmp1 + _tmp9;
-    const double _tmp11 = lc2*m2;
-    const double _tmp12 = _tmp10*_tmp11;
+    const double _tmp49 = lc2*m2;
+    const double _tmp50 = _tmp10*_tmp49;
     const double _tmp13 = th1_dot*th2_dot;
     const double _tmp14 = (th2_dot*th2_dot);
     const double _tmp15 = (1.0/2.0)*_tmp14;
-    const double _tmp16 = _tmp4*r;
-    const double _tmp17 = _tmp16*th2_dot;
+    const double _tmp51 = _tmp4*r;
+    const double _tmp17 = _tmp51*th2_dot;
     const double _tmp18 = _tmp17*theta_r_dot;
     const double _tmp19 = (r*r);
     const double _tmp20 = (1.0/(b*b));
     const double _tmp21 = l*m2;
     const double _tmp22 = l1*m2;
     const double _tmp23 = _tmp22 + lc1*m1;
-    const double _tmp24 = _tmp1*_tmp11 + _tmp23*nhgen_cos(th1);
+    const double _tmp24 = _tmp1*_tmp49 + _tmp23*nhgen_cos(th1);
     const double _tmp25 = _tmp21 + _tmp24 + d0*m0 + l*m1;
-    const double _tmp26 = _tmp20*_tmp25;
-    const double _tmp27 = _tmp19*_tmp26;
+    const double _tmp52 = _tmp20*_tmp25;
+    const double _tmp27 = _tmp19*_tmp52;
     const double _tmp28 = theta_l_dot*theta_r_dot;
     const double _tmp29 = (theta_r_dot*theta_r_dot);
     const double _tmp30 = _tmp19*_tmp29;
     const double _tmp31 = nhgen_sin(th1);
-    const double _tmp32 = -2*_tmp2*_tmp4*l*lc2*m2 - 2*_tmp23*_tmp31*_tmp4*l + _tmp24;
-    const double _tmp33 = -_tmp32;
+    const double _tmp53 = _tmp23*_tmp31;
+    const double _tmp54 = 2*_tmp49;
+    const double _tmp32 = _tmp24 - _tmp4*l*(_tmp2*_tmp54 + 2*_tmp53);
     const double _tmp34 = (th1_dot*th1_dot);
     const double _tmp35 = (1.0/2.0)*_tmp34;
-    const double _tmp36 = _tmp16*th1_dot;
+    const double _tmp36 = _tmp51*th1_dot;
     const double _tmp37 = _tmp36*theta_r_dot;
     const double _tmp38 = _tmp1 + _tmp9;
-    const double _tmp39 = _tmp11*_tmp38;
+    const double _tmp39 = _tmp38*_tmp49;
     const double _tmp40 = (theta_l_dot*theta_l_dot);
-    const double _tmp41 = _tmp23*_tmp31;
-    const double _tmp42 = _tmp2*_tmp21*_tmp5*lc2 + _tmp24 + _tmp41*_tmp5*l;
+    const double _tmp42 = _tmp24 + _tmp5*(_tmp2*_tmp21*lc2 + _tmp53*l);
     const double _tmp43 = _tmp22*_tmp6*lc2;
     const double _tmp44 = r*theta_r_dot;
     const double _tmp45 = 2*_tmp19*_tmp20*_tmp28;
     const double _tmp46 = _tmp8*th1_dot;
     const double _tmp47 = (1.0/2.0)*_tmp4;
+    const double _tmp55 = _tmp35 + _tmp37;
+    const double _tmp56 = _tmp13 + _tmp15 + _tmp18;
+    const double _tmp57 = r*theta_l_dot;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = r*(-_tmp10*_tmp11*_tmp17*theta_l_dot + _tmp12*_tmp13 + _tmp12*_tmp15 + _tmp12*_tmp18 - _tmp26*_tmp30 + _tmp27*_tmp28 + _tmp32*_tmp36*theta_l_dot + _tmp33*_tmp35 + _tmp33*_tmp37);
-    _blk_out[1] = r*(-_tmp13*_tmp39 - _tmp15*_tmp39 - _tmp18*_tmp39 + _tmp19*_tmp20*_tmp25*theta_l_dot*theta_r_dot - _tmp27*_tmp40 - _tmp35*_tmp42 - _tmp37*_tmp42 + _tmp38*_tmp4*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp42*r*th1_dot*theta_l_dot);
-    _blk_out[2] = -2*_tmp13*_tmp43 - _tmp14*_tmp43 + (1.0/2.0)*_tmp19*_tmp29*_tmp4*_tmp42 + (1.0/2.0)*_tmp19*_tmp33*_tmp4*_tmp40 + 2*_tmp4*_tmp6*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp43*_tmp44*_tmp5*th2_dot - _tmp45*l*(_tmp11*_tmp2 + _tmp41);
-    _blk_out[3] = _tmp11*(_tmp10*_tmp19*_tmp40*_tmp47 + _tmp30*_tmp38*_tmp47 + _tmp34*_tmp7 + _tmp44*_tmp46 - _tmp45*(_tmp3 + _tmp7) - _tmp46*r*theta_l_dot);
-    /* Total ops: 176 */
+    _blk_out[0] = r*(_tmp27*_tmp28 - _tmp30*_tmp52 - _tmp32*_tmp55 + _tmp50*_tmp56 + theta_l_dot*(-_tmp17*_tmp50 + _tmp32*_tmp36));
+    _blk_out[1] = r*(-_tmp27*_tmp40 - _tmp39*_tmp56 + _tmp42*(_tmp4*r*th1_dot*theta_l_dot - _tmp55) + theta_l_dot*(_tmp19*_tmp52*theta_r_dot + _tmp38*_tmp49*_tmp51*th2_dot));
+    _blk_out[2] = _tmp4*(_tmp19*((1.0/2.0)*_tmp29*_tmp42 - 1.0/2.0*_tmp32*_tmp40) + _tmp48*_tmp54*_tmp57*th2_dot) - _tmp43*(2*_tmp13 + _tmp14 + _tmp44*_tmp5*th2_dot) - _tmp45*l*(_tmp2*_tmp49 + _tmp53);
+    _blk_out[3] = _tmp49*(_tmp34*_tmp48 - _tmp45*(_tmp3 + _tmp48) + _tmp46*(_tmp44 - _tmp57) + _tmp47*(_tmp10*_tmp19*_tmp40 + _tmp30*_tmp38));
+    /* Total ops: 143 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1077,7 +1085,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {4, 1}, 4, 176,
+    1, {4, 1}, 4, 143,
 };
 
 const nhgen_kernel_meta *ddmm_reduced_bias_meta(void)
@@ -1110,17 +1118,19 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (35) */
+    /* Intermediate terms (40) */
     const double _tmp0 = (lc2*lc2)*m2;
-    const double _tmp1 = J2 + _tmp0;
+    const double _tmp35 = J2 + _tmp0;
     const double _tmp2 = l1*m2;
     const double _tmp3 = _tmp2*lc2*nhgen_cos(th2);
     const double _tmp4 = (lc1*lc1)*m1;
     const double _tmp5 = (l1*l1)*m2;
-    const double _tmp6 = J1 + _tmp1 + _tmp4 + _tmp5;
+    const double _tmp36 = J1 + _tmp4 + _tmp5;
+    const double _tmp6 = _tmp35 + _tmp36;
     const double _tmp7 = (1.0/b);
     const double _tmp8 = 2*_tmp7;
-    const double _tmp9 = _tmp1*_tmp8 + _tmp3*_tmp8;
+    const double _tmp37 = _tmp3 + _tmp35;
+    const double _tmp9 = _tmp37*_tmp8;
     const double _tmp10 = th1 + th2;
     const double _tmp11 = lc2*m2;
     const double _tmp12 = _tmp11*l*nhgen_cos(_tmp10);
@@ -1135,21 +1145,24 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp21 = _tmp20*nhgen_sin(th1);
     const double _tmp22 = _tmp20*l*nhgen_cos(th1);
     const double _tmp23 = 4*_tmp7;
-    const double _tmp24 = _tmp22*_tmp8 + _tmp23*_tmp3 + _tmp6*_tmp8;
+    const double _tmp24 = _tmp23*_tmp3 + _tmp8*(_tmp22 + _tmp6);
     const double _tmp25 = (r*r);
     const double _tmp26 = (1.0/(b*b));
     const double _tmp27 = 4*_tmp26;
     const double _tmp28 = _tmp27*(l*l);
     const double _tmp29 = 8*_tmp26;
-    const double _tmp30 = J0*_tmp27 + J1*_tmp27 + J2*_tmp27 + _tmp0*_tmp27 + _tmp12*_tmp29 + _tmp22*_tmp29 + _tmp27*_tmp4 + _tmp27*_tmp5 + _tmp27*(d0*d0)*m0 + _tmp28*m1 + _tmp28*m2 + _tmp29*_tmp3;
+    const double _tmp38 = m1 + m2;
+    const double _tmp30 = _tmp27*(J0 + _tmp35 + _tmp36 + (d0*d0)*m0) + _tmp28*_tmp38 + _tmp29*(_tmp12 + _tmp22 + _tmp3);
     const double _tmp31 = _tmp21*_tmp23;
     const double _tmp32 = _tmp14*_tmp23;
-    const double _tmp33 = _tmp30 + m0 + m1 + m2;
+    const double _tmp39 = _tmp38 + m0;
+    const double _tmp33 = _tmp30 + _tmp39;
     const double _tmp34 = (1.0/8.0)*_tmp25;
+    const double _tmp40 = _tmp31 + _tmp32;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/2.0)*_tmp1*(th2_dot*th2_dot) - _tmp17*th1_dot*(_tmp15 + _tmp21 + _tmp24) - _tmp17*th2_dot*(_tmp15 + _tmp9) + _tmp19*th1_dot*(_tmp18 - _tmp21 + _tmp24) + _tmp19*th2_dot*(_tmp18 + _tmp9) + (1.0/4.0)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + m0 + m1 + m2) + _tmp34*(theta_l_dot*theta_l_dot)*(_tmp31 + _tmp32 + _tmp33) + _tmp34*(theta_r_dot*theta_r_dot)*(-_tmp31 - _tmp32 + _tmp33) + (1.0/2.0)*(th1_dot*th1_dot)*(2*_tmp3 + _tmp6) + th1_dot*th2_dot*(_tmp1 + _tmp3);
-    /* Total ops: 134 */
+    _blk_out[0] = (1.0/4.0)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + _tmp39) + _tmp34*((theta_l_dot*theta_l_dot)*(_tmp33 + _tmp40) + (theta_r_dot*theta_r_dot)*(_tmp33 - _tmp40)) + th1_dot*(-_tmp17*(_tmp15 + _tmp21 + _tmp24) + _tmp19*(_tmp18 - _tmp21 + _tmp24) + _tmp37*th2_dot + (1.0/2.0)*th1_dot*(2*_tmp3 + _tmp6)) + th2_dot*(-_tmp17*(_tmp15 + _tmp9) + _tmp19*(_tmp18 + _tmp9) + (1.0/2.0)*_tmp35*th2_dot);
+    /* Total ops: 109 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1210,7 +1223,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 134,
+    0, {1, 1}, 1, 109,
 };
 
 const nhgen_kernel_meta *ddmm_kinetic_energy_meta(void)
@@ -1244,95 +1257,102 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (88) */
+    /* Intermediate terms (95) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp4*r;
-    const double _tmp6 = _tmp5*l;
+    const double _tmp88 = _tmp4*r;
+    const double _tmp6 = _tmp88*l;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = _tmp1*_tmp3;
     const double _tmp9 = _tmp0*_tmp6;
-    const double _tmp10 = _tmp5*theta_l_dot;
+    const double _tmp10 = _tmp88*theta_l_dot;
     const double _tmp11 = nhgen_sin(th1);
-    const double _tmp12 = l1*m2;
-    const double _tmp13 = _tmp12 + lc1*m1;
-    const double _tmp14 = _tmp11*_tmp13;
+    const double _tmp89 = l1*m2;
+    const double _tmp13 = _tmp89 + lc1*m1;
+    const double _tmp90 = _tmp11*_tmp13;
     const double _tmp15 = (r*r);
     const double _tmp16 = _tmp15*_tmp4;
-    const double _tmp17 = _tmp14*_tmp16;
+    const double _tmp17 = _tmp16*_tmp90;
     const double _tmp18 = th1 + th2;
     const double _tmp19 = nhgen_sin(_tmp18);
-    const double _tmp20 = lc2*m2;
-    const double _tmp21 = _tmp19*_tmp20;
+    const double _tmp91 = lc2*m2;
+    const double _tmp21 = _tmp19*_tmp91;
     const double _tmp22 = _tmp16*_tmp21;
     const double _tmp23 = (1.0/(b*b));
     const double _tmp24 = _tmp23*(l*l);
     const double _tmp25 = (lc1*lc1)*m1;
     const double _tmp26 = (l1*l1)*m2;
     const double _tmp27 = (lc2*lc2)*m2;
-    const double _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*(d0*d0)*m0 + _tmp24*m1 + _tmp24*m2;
+    const double _tmp92 = J2 + _tmp27;
+    const double _tmp93 = J1 + _tmp25 + _tmp26;
+    const double _tmp28 = _tmp23*(J0 + _tmp92 + _tmp93 + (d0*d0)*m0) + _tmp24*(m1 + m2);
     const double _tmp29 = _tmp13*nhgen_cos(th1);
-    const double _tmp30 = _tmp15*_tmp23;
-    const double _tmp31 = 2*_tmp30;
+    const double _tmp94 = _tmp15*_tmp23;
+    const double _tmp31 = 2*_tmp94;
     const double _tmp32 = _tmp31*l;
     const double _tmp33 = nhgen_cos(_tmp18);
     const double _tmp34 = l*m2;
     const double _tmp35 = _tmp34*lc2;
     const double _tmp36 = _tmp33*_tmp35;
-    const double _tmp37 = _tmp12*lc2;
+    const double _tmp37 = _tmp89*lc2;
     const double _tmp38 = _tmp37*nhgen_cos(th2);
     const double _tmp39 = 2*_tmp38;
-    const double _tmp40 = _tmp29*_tmp32 + _tmp30*_tmp39 + _tmp31*_tmp36;
-    const double _tmp41 = _tmp15*(_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp40;
-    const double _tmp42 = _tmp15*(-_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp40;
-    const double _tmp43 = _tmp1*_tmp14;
+    const double _tmp40 = _tmp29*_tmp32 + _tmp31*_tmp36 + _tmp39*_tmp94;
+    const double _tmp95 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp41 = _tmp15*(_tmp28 + _tmp95) + _tmp40;
+    const double _tmp42 = _tmp15*(-_tmp28 + _tmp95) - _tmp40;
+    const double _tmp43 = _tmp1*_tmp90;
     const double _tmp44 = _tmp1*_tmp21;
-    const double _tmp45 = _tmp36*_tmp5;
+    const double _tmp45 = _tmp36*_tmp88;
     const double _tmp46 = _tmp44 + _tmp45;
-    const double _tmp47 = J2 + _tmp27;
-    const double _tmp48 = J1 + _tmp25 + _tmp26 + _tmp47;
-    const double _tmp49 = _tmp29*_tmp6 + _tmp39*_tmp5 + _tmp48*_tmp5;
+    const double _tmp48 = _tmp92 + _tmp93;
+    const double _tmp96 = _tmp39 + _tmp48;
+    const double _tmp49 = _tmp29*_tmp6 + _tmp88*_tmp96;
     const double _tmp50 = -_tmp43 - _tmp46 - _tmp49;
-    const double _tmp51 = _tmp38*_tmp5 + _tmp47*_tmp5;
+    const double _tmp97 = _tmp38 + _tmp92;
+    const double _tmp51 = _tmp88*_tmp97;
     const double _tmp52 = -_tmp46 - _tmp51;
     const double _tmp53 = -_tmp44 + _tmp45;
     const double _tmp54 = -_tmp43 + _tmp49 + _tmp53;
     const double _tmp55 = _tmp51 + _tmp53;
-    const double _tmp56 = _tmp38 + _tmp47;
     const double _tmp57 = _tmp19*l;
     const double _tmp58 = 2*_tmp4;
     const double _tmp59 = nhgen_sin(th2);
     const double _tmp60 = _tmp59*l1;
-    const double _tmp61 = _tmp57*_tmp58 + _tmp58*_tmp60;
+    const double _tmp98 = _tmp57 + _tmp60;
+    const double _tmp61 = _tmp58*_tmp98;
     const double _tmp62 = -_tmp33 + _tmp61;
-    const double _tmp63 = _tmp20*_tmp62;
+    const double _tmp99 = _tmp62*_tmp91;
     const double _tmp64 = th1_dot*th2_dot;
     const double _tmp65 = (th2_dot*th2_dot);
     const double _tmp66 = (1.0/2.0)*_tmp65;
-    const double _tmp67 = _tmp5*theta_r_dot;
+    const double _tmp67 = _tmp88*theta_r_dot;
     const double _tmp68 = _tmp67*th2_dot;
-    const double _tmp69 = _tmp20*_tmp33 + _tmp29;
+    const double _tmp69 = _tmp29 + _tmp33*_tmp91;
     const double _tmp70 = _tmp34 + _tmp69 + d0*m0 + l*m1;
-    const double _tmp71 = _tmp30*_tmp70;
+    const double _tmp71 = _tmp70*_tmp94;
     const double _tmp72 = theta_l_dot*theta_r_dot;
     const double _tmp73 = (theta_r_dot*theta_r_dot);
-    const double _tmp74 = -2*_tmp11*_tmp13*_tmp4*l - 2*_tmp19*_tmp4*l*lc2*m2 + _tmp69;
-    const double _tmp75 = -_tmp74;
+    const double _tmp74 = -_tmp4*l*(2*_tmp19*_tmp91 + 2*_tmp90) + _tmp69;
     const double _tmp76 = (th1_dot*th1_dot);
     const double _tmp77 = (1.0/2.0)*_tmp76;
     const double _tmp78 = _tmp10*th1_dot;
     const double _tmp79 = _tmp67*th1_dot;
     const double _tmp80 = _tmp33 + _tmp61;
-    const double _tmp81 = _tmp20*_tmp80;
+    const double _tmp81 = _tmp80*_tmp91;
     const double _tmp82 = (theta_l_dot*theta_l_dot);
-    const double _tmp83 = _tmp14*_tmp58*l + _tmp19*_tmp35*_tmp58 + _tmp69;
+    const double _tmp83 = _tmp58*(_tmp19*_tmp35 + _tmp90*l) + _tmp69;
     const double _tmp84 = _tmp37*_tmp59;
     const double _tmp85 = 2*_tmp84;
     const double _tmp86 = 2*_tmp60;
     const double _tmp87 = (1.0/2.0)*_tmp16;
+    const double _tmp100 = _tmp17 + _tmp22;
+    const double _tmp101 = _tmp77 + _tmp79;
+    const double _tmp102 = _tmp64 + _tmp68;
+    const double _tmp103 = _tmp102 + _tmp66;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7);
@@ -1341,27 +1361,27 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[3] = th1_dot;
     _blk_qdot[4] = th2_dot;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp17 + _tmp22 + _tmp41;
+    _blk_Mr[0] = _tmp100 + _tmp41;
     _blk_Mr[1] = _tmp42;
     _blk_Mr[2] = _tmp50;
     _blk_Mr[3] = _tmp52;
     _blk_Mr[4] = _tmp42;
-    _blk_Mr[5] = -_tmp17 - _tmp22 + _tmp41;
+    _blk_Mr[5] = -_tmp100 + _tmp41;
     _blk_Mr[6] = _tmp54;
     _blk_Mr[7] = _tmp55;
     _blk_Mr[8] = _tmp50;
     _blk_Mr[9] = _tmp54;
-    _blk_Mr[10] = _tmp39 + _tmp48;
-    _blk_Mr[11] = _tmp56;
+    _blk_Mr[10] = _tmp96;
+    _blk_Mr[11] = _tmp97;
     _blk_Mr[12] = _tmp52;
     _blk_Mr[13] = _tmp55;
-    _blk_Mr[14] = _tmp56;
-    _blk_Mr[15] = _tmp47;
+    _blk_Mr[14] = _tmp97;
+    _blk_Mr[15] = _tmp92;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(-_tmp10*_tmp20*_tmp62*th2_dot + _tmp63*_tmp64 + _tmp63*_tmp66 + _tmp63*_tmp68 + _tmp71*_tmp72 - _tmp71*_tmp73 + _tmp74*_tmp78 + _tmp75*_tmp77 + _tmp75*_tmp79);
-    _blk_Vr[1] = r*(_tmp15*_tmp23*_tmp70*theta_l_dot*theta_r_dot + _tmp4*_tmp80*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp83*r*th1_dot*theta_l_dot - _tmp64*_tmp81 - _tmp66*_tmp81 - _tmp68*_tmp81 - _tmp71*_tmp82 - _tmp77*_tmp83 - _tmp79*_tmp83);
-    _blk_Vr[2] = (1.0/2.0)*_tmp15*_tmp4*_tmp73*_tmp83 + (1.0/2.0)*_tmp15*_tmp4*_tmp75*_tmp82 - _tmp32*_tmp72*(_tmp14 + _tmp21) + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp64*_tmp85 - _tmp65*_tmp84 - _tmp68*_tmp85;
-    _blk_Vr[3] = _tmp20*(-_tmp31*_tmp72*(_tmp57 + _tmp60) + _tmp60*_tmp76 + _tmp62*_tmp82*_tmp87 + _tmp73*_tmp80*_tmp87 - _tmp78*_tmp86 + _tmp79*_tmp86);
+    _blk_Vr[0] = r*(-_tmp10*_tmp99*th2_dot - _tmp101*_tmp74 + _tmp103*_tmp99 + _tmp71*(_tmp72 - _tmp73) + _tmp74*_tmp78);
+    _blk_Vr[1] = r*(-_tmp103*_tmp81 - _tmp71*_tmp82 + _tmp83*(-_tmp101 + _tmp4*r*th1_dot*theta_l_dot) + theta_l_dot*(_tmp70*_tmp94*theta_r_dot + _tmp80*_tmp88*_tmp91*th2_dot));
+    _blk_Vr[2] = -_tmp102*_tmp85 - _tmp32*_tmp72*(_tmp21 + _tmp90) + _tmp4*(_tmp15*((1.0/2.0)*_tmp73*_tmp83 - 1.0/2.0*_tmp74*_tmp82) + 2*_tmp59*_tmp89*lc2*r*th2_dot*theta_l_dot) - _tmp65*_tmp84;
+    _blk_Vr[3] = _tmp91*(-_tmp31*_tmp72*_tmp98 + _tmp60*_tmp76 + _tmp86*(-_tmp78 + _tmp79) + _tmp87*(_tmp62*_tmp82 + _tmp73*_tmp80));
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1440,7 +1460,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 277 */
+    /* Total ops: 225 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1513,7 +1533,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 277,
+    1, {9, 1}, 9, 225,
 };
 
 const nhgen_kernel_meta *ddmm_forward_dynamics_meta(void)
@@ -1546,112 +1566,119 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (82) */
+    /* Intermediate terms (89) */
     const double _tmp0 = nhgen_sin(th1);
-    const double _tmp1 = l1*m2;
-    const double _tmp2 = _tmp1 + lc1*m1;
-    const double _tmp3 = _tmp0*_tmp2;
+    const double _tmp82 = l1*m2;
+    const double _tmp2 = _tmp82 + lc1*m1;
+    const double _tmp83 = _tmp0*_tmp2;
     const double _tmp4 = (r*r);
     const double _tmp5 = (1.0/b);
     const double _tmp6 = _tmp4*_tmp5;
-    const double _tmp7 = _tmp3*_tmp6;
+    const double _tmp7 = _tmp6*_tmp83;
     const double _tmp8 = th1 + th2;
     const double _tmp9 = nhgen_sin(_tmp8);
-    const double _tmp10 = lc2*m2;
-    const double _tmp11 = _tmp10*_tmp9;
+    const double _tmp84 = lc2*m2;
+    const double _tmp11 = _tmp84*_tmp9;
     const double _tmp12 = _tmp11*_tmp6;
     const double _tmp13 = (1.0/(b*b));
     const double _tmp14 = _tmp13*(l*l);
     const double _tmp15 = (lc1*lc1)*m1;
     const double _tmp16 = (l1*l1)*m2;
     const double _tmp17 = (lc2*lc2)*m2;
-    const double _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*(d0*d0)*m0 + _tmp14*m1 + _tmp14*m2;
+    const double _tmp85 = J2 + _tmp17;
+    const double _tmp86 = J1 + _tmp15 + _tmp16;
+    const double _tmp18 = _tmp13*(J0 + _tmp85 + _tmp86 + (d0*d0)*m0) + _tmp14*(m1 + m2);
     const double _tmp19 = _tmp2*nhgen_cos(th1);
     const double _tmp20 = _tmp19*l;
-    const double _tmp21 = _tmp13*_tmp4;
-    const double _tmp22 = 2*_tmp21;
+    const double _tmp87 = _tmp13*_tmp4;
+    const double _tmp22 = 2*_tmp87;
     const double _tmp23 = nhgen_cos(_tmp8);
     const double _tmp24 = l*m2;
     const double _tmp25 = _tmp24*lc2;
     const double _tmp26 = _tmp23*_tmp25;
-    const double _tmp27 = _tmp1*lc2;
+    const double _tmp27 = _tmp82*lc2;
     const double _tmp28 = _tmp27*nhgen_cos(th2);
     const double _tmp29 = 2*_tmp28;
-    const double _tmp30 = _tmp20*_tmp22 + _tmp21*_tmp29 + _tmp22*_tmp26;
-    const double _tmp31 = _tmp30 + _tmp4*(_tmp18 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
-    const double _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2);
+    const double _tmp30 = _tmp22*(_tmp20 + _tmp26) + _tmp29*_tmp87;
+    const double _tmp88 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp31 = _tmp30 + _tmp4*(_tmp18 + _tmp88);
+    const double _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + _tmp88);
     const double _tmp33 = (1.0/2.0)*r;
-    const double _tmp34 = _tmp3*_tmp33;
+    const double _tmp34 = _tmp33*_tmp83;
     const double _tmp35 = _tmp11*_tmp33;
-    const double _tmp36 = _tmp5*r;
-    const double _tmp37 = _tmp26*_tmp36;
+    const double _tmp89 = _tmp5*r;
+    const double _tmp37 = _tmp26*_tmp89;
     const double _tmp38 = _tmp35 + _tmp37;
-    const double _tmp39 = J2 + _tmp17;
-    const double _tmp40 = J1 + _tmp15 + _tmp16 + _tmp39;
-    const double _tmp41 = _tmp20*_tmp36 + _tmp29*_tmp36 + _tmp36*_tmp40;
+    const double _tmp40 = _tmp85 + _tmp86;
+    const double _tmp90 = _tmp29 + _tmp40;
+    const double _tmp41 = _tmp89*(_tmp20 + _tmp90);
     const double _tmp42 = -_tmp34 - _tmp38 - _tmp41;
-    const double _tmp43 = _tmp28*_tmp36 + _tmp36*_tmp39;
+    const double _tmp91 = _tmp28 + _tmp85;
+    const double _tmp43 = _tmp89*_tmp91;
     const double _tmp44 = -_tmp38 - _tmp43;
     const double _tmp45 = -_tmp35 + _tmp37;
     const double _tmp46 = -_tmp34 + _tmp41 + _tmp45;
     const double _tmp47 = _tmp43 + _tmp45;
-    const double _tmp48 = _tmp28 + _tmp39;
     const double _tmp49 = _tmp9*l;
     const double _tmp50 = 2*_tmp5;
     const double _tmp51 = nhgen_sin(th2);
     const double _tmp52 = _tmp51*l1;
-    const double _tmp53 = _tmp49*_tmp50 + _tmp50*_tmp52;
+    const double _tmp92 = _tmp49 + _tmp52;
+    const double _tmp53 = _tmp50*_tmp92;
     const double _tmp54 = -_tmp23 + _tmp53;
-    const double _tmp55 = _tmp10*_tmp54;
+    const double _tmp93 = _tmp54*_tmp84;
     const double _tmp56 = th1_dot*th2_dot;
     const double _tmp57 = (th2_dot*th2_dot);
     const double _tmp58 = (1.0/2.0)*_tmp57;
-    const double _tmp59 = _tmp36*th2_dot;
+    const double _tmp59 = _tmp89*th2_dot;
     const double _tmp60 = _tmp59*theta_r_dot;
-    const double _tmp61 = _tmp10*_tmp23 + _tmp19;
+    const double _tmp61 = _tmp19 + _tmp23*_tmp84;
     const double _tmp62 = _tmp24 + _tmp61 + d0*m0 + l*m1;
-    const double _tmp63 = _tmp21*_tmp62;
+    const double _tmp63 = _tmp62*_tmp87;
     const double _tmp64 = theta_l_dot*theta_r_dot;
     const double _tmp65 = (theta_r_dot*theta_r_dot);
-    const double _tmp66 = -2*_tmp0*_tmp2*_tmp5*l - 2*_tmp5*_tmp9*l*lc2*m2 + _tmp61;
-    const double _tmp67 = -_tmp66;
+    const double _tmp66 = -_tmp5*l*(2*_tmp83 + 2*_tmp84*_tmp9) + _tmp61;
     const double _tmp68 = (th1_dot*th1_dot);
     const double _tmp69 = (1.0/2.0)*_tmp68;
-    const double _tmp70 = _tmp36*th1_dot;
+    const double _tmp70 = _tmp89*th1_dot;
     const double _tmp71 = _tmp70*theta_l_dot;
     const double _tmp72 = _tmp70*theta_r_dot;
     const double _tmp73 = _tmp23 + _tmp53;
-    const double _tmp74 = _tmp10*_tmp73;
+    const double _tmp74 = _tmp73*_tmp84;
     const double _tmp75 = (theta_l_dot*theta_l_dot);
-    const double _tmp76 = _tmp25*_tmp50*_tmp9 + _tmp3*_tmp50*l + _tmp61;
+    const double _tmp76 = _tmp50*(_tmp25*_tmp9 + _tmp83*l) + _tmp61;
     const double _tmp77 = _tmp27*_tmp51;
     const double _tmp78 = 2*_tmp77;
     const double _tmp79 = _tmp22*_tmp64;
     const double _tmp80 = 2*_tmp52;
     const double _tmp81 = (1.0/2.0)*_tmp6;
+    const double _tmp94 = _tmp12 + _tmp7;
+    const double _tmp95 = _tmp69 + _tmp72;
+    const double _tmp96 = _tmp56 + _tmp60;
+    const double _tmp97 = _tmp58 + _tmp96;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp12 + _tmp31 + _tmp7;
+    _blk_Mr[0] = _tmp31 + _tmp94;
     _blk_Mr[1] = _tmp32;
     _blk_Mr[2] = _tmp42;
     _blk_Mr[3] = _tmp44;
     _blk_Mr[4] = _tmp32;
-    _blk_Mr[5] = -_tmp12 + _tmp31 - _tmp7;
+    _blk_Mr[5] = _tmp31 - _tmp94;
     _blk_Mr[6] = _tmp46;
     _blk_Mr[7] = _tmp47;
     _blk_Mr[8] = _tmp42;
     _blk_Mr[9] = _tmp46;
-    _blk_Mr[10] = _tmp29 + _tmp40;
-    _blk_Mr[11] = _tmp48;
+    _blk_Mr[10] = _tmp90;
+    _blk_Mr[11] = _tmp91;
     _blk_Mr[12] = _tmp44;
     _blk_Mr[13] = _tmp47;
-    _blk_Mr[14] = _tmp48;
-    _blk_Mr[15] = _tmp39;
+    _blk_Mr[14] = _tmp91;
+    _blk_Mr[15] = _tmp85;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(-_tmp10*_tmp54*_tmp59*theta_l_dot + _tmp55*_tmp56 + _tmp55*_tmp58 + _tmp55*_tmp60 + _tmp63*_tmp64 - _tmp63*_tmp65 + _tmp66*_tmp71 + _tmp67*_tmp69 + _tmp67*_tmp72);
-    _blk_Vr[1] = r*(_tmp13*_tmp4*_tmp62*theta_l_dot*theta_r_dot + _tmp5*_tmp73*lc2*m2*r*th2_dot*theta_l_dot + _tmp5*_tmp76*r*th1_dot*theta_l_dot - _tmp56*_tmp74 - _tmp58*_tmp74 - _tmp60*_tmp74 - _tmp63*_tmp75 - _tmp69*_tmp76 - _tmp72*_tmp76);
-    _blk_Vr[2] = (1.0/2.0)*_tmp4*_tmp5*_tmp65*_tmp76 + (1.0/2.0)*_tmp4*_tmp5*_tmp67*_tmp75 + 2*_tmp5*_tmp51*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp56*_tmp78 - _tmp57*_tmp77 - _tmp60*_tmp78 - _tmp79*l*(_tmp11 + _tmp3);
-    _blk_Vr[3] = _tmp10*(_tmp52*_tmp68 + _tmp54*_tmp75*_tmp81 + _tmp65*_tmp73*_tmp81 - _tmp71*_tmp80 + _tmp72*_tmp80 - _tmp79*(_tmp49 + _tmp52));
+    _blk_Vr[0] = r*(-_tmp59*_tmp93*theta_l_dot + _tmp63*(_tmp64 - _tmp65) + _tmp66*_tmp71 - _tmp66*_tmp95 + _tmp93*_tmp97);
+    _blk_Vr[1] = r*(-_tmp63*_tmp75 - _tmp74*_tmp97 + _tmp76*(_tmp5*r*th1_dot*theta_l_dot - _tmp95) + theta_l_dot*(_tmp62*_tmp87*theta_r_dot + _tmp73*_tmp84*_tmp89*th2_dot));
+    _blk_Vr[2] = _tmp5*(_tmp4*((1.0/2.0)*_tmp65*_tmp76 - 1.0/2.0*_tmp66*_tmp75) + 2*_tmp51*_tmp82*lc2*r*th2_dot*theta_l_dot) - _tmp57*_tmp77 - _tmp78*_tmp96 - _tmp79*l*(_tmp11 + _tmp83);
+    _blk_Vr[3] = _tmp84*(_tmp52*_tmp68 - _tmp79*_tmp92 + _tmp80*(-_tmp71 + _tmp72) + _tmp81*(_tmp54*_tmp75 + _tmp65*_tmp73));
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
     _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
@@ -1662,7 +1689,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 257 */
+    /* Total ops: 203 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1730,7 +1757,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 257,
+    1, {4, 1}, 4, 203,
 };
 
 const nhgen_kernel_meta *ddmm_linearizing_torque_meta(void)
@@ -1896,19 +1923,20 @@ NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, con
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (5) */
+    /* Intermediate terms (6) */
     const double _tmp0 = r*nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*theta_l_dot + (1.0/2.0)*theta_r_dot;
     const double _tmp2 = theta_l_dot - theta_r_dot;
     const double _tmp3 = r*nhgen_sin(phi);
     const double _tmp4 = l/b;
+    const double _tmp5 = _tmp2*_tmp4;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = x_F;
     _blk_out[1] = y_F;
-    _blk_out[2] = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4;
-    _blk_out[3] = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3;
-    /* Total ops: 17 */
+    _blk_out[2] = _tmp0*_tmp1 + _tmp3*_tmp5;
+    _blk_out[3] = -_tmp0*_tmp5 + _tmp1*_tmp3;
+    /* Total ops: 16 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1972,7 +2000,7 @@ static const nhgen_arg_meta platform_output_args_[] = {
 
 static const nhgen_kernel_meta platform_output_meta_ = {
     "platform_output", "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", 3, platform_output_args_,
-    1, {4, 1}, 4, 17,
+    1, {4, 1}, 4, 16,
 };
 
 const nhgen_kernel_meta *ddmm_platform_output_meta(void)
@@ -2090,7 +2118,7 @@ NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, cons
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (8) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
@@ -2099,11 +2127,12 @@ NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, cons
     const double _tmp5 = (1.0/2.0)/b;
     const double _tmp6 = _tmp3*nhgen_cos(phi);
     const double _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/(b*b);
+    const double _tmp8 = _tmp2*_tmp5;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7;
-    _blk_out[1] = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7;
-    /* Total ops: 25 */
+    _blk_out[0] = _tmp4*_tmp8 + _tmp6*_tmp7;
+    _blk_out[1] = _tmp4*_tmp7 - _tmp6*_tmp8;
+    /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2165,7 +2194,7 @@ static const nhgen_arg_meta platform_drift_args_[] = {
 
 static const nhgen_kernel_meta platform_drift_meta_ = {
     "platform_drift", "drift of y^(r) = drift + Phi u (platform)", 3, platform_drift_args_,
-    1, {2, 1}, 2, 25,
+    1, {2, 1}, 2, 24,
 };
 
 const nhgen_kernel_meta *ddmm_platform_drift_meta(void)
@@ -2460,7 +2489,7 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (17) */
+    /* Intermediate terms (18) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
@@ -2472,11 +2501,12 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double _tmp8 = nhgen_sin(phi);
     const double _tmp9 = theta_l_dot - theta_r_dot;
     const double _tmp10 = (1.0/b);
-    const double _tmp11 = _tmp10*r;
-    const double _tmp12 = _tmp11*l;
-    const double _tmp13 = _tmp12*_tmp8*_tmp9 + _tmp6*_tmp7;
-    const double _tmp14 = -_tmp12*_tmp6*_tmp9 + _tmp7*_tmp8;
-    const double _tmp15 = -_tmp10*r*theta_l_dot + _tmp11*theta_r_dot + th1_dot;
+    const double _tmp17 = _tmp10*r;
+    const double _tmp12 = _tmp17*l;
+    const double _tmp18 = _tmp12*_tmp9;
+    const double _tmp13 = _tmp18*_tmp8 + _tmp6*_tmp7;
+    const double _tmp14 = -_tmp18*_tmp6 + _tmp7*_tmp8;
+    const double _tmp15 = -_tmp17*theta_l_dot + _tmp17*theta_r_dot + th1_dot;
     const double _tmp16 = _tmp15 + th2_dot;
     /* Outputs */
     double _blk_out[8] = {0.0};
@@ -2488,7 +2518,7 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     _blk_out[5] = _tmp14;
     _blk_out[6] = _tmp13 - _tmp15*_tmp4 - _tmp16*_tmp5;
     _blk_out[7] = _tmp1*_tmp15 + _tmp14 + _tmp16*_tmp3;
-    /* Total ops: 45 */
+    /* Total ops: 43 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2556,7 +2586,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 
 static const nhgen_kernel_meta task_output_meta_ = {
     "task_output", "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", 3, task_output_args_,
-    1, {8, 1}, 8, 45,
+    1, {8, 1}, 8, 43,
 };
 
 const nhgen_kernel_meta *ddmm_task_output_meta(void)
@@ -2579,7 +2609,7 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (19) */
+    /* Intermediate terms (21) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
@@ -2595,10 +2625,12 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     const double _tmp12 = l1*nhgen_sin(_tmp11);
     const double _tmp13 = _tmp11 + th2;
     const double _tmp14 = l2*nhgen_sin(_tmp13);
-    const double _tmp15 = _tmp12*_tmp4 + _tmp14*_tmp4;
+    const double _tmp19 = _tmp12 + _tmp14;
+    const double _tmp15 = _tmp19*_tmp4;
     const double _tmp16 = l1*nhgen_cos(_tmp11);
     const double _tmp17 = l2*nhgen_cos(_tmp13);
-    const double _tmp18 = _tmp16*_tmp4 + _tmp17*_tmp4;
+    const double _tmp20 = _tmp16 + _tmp17;
+    const double _tmp18 = _tmp20*_tmp4;
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp7;
@@ -2607,13 +2639,13 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     _blk_out[5] = _tmp10;
     _blk_out[8] = _tmp15 + _tmp7;
     _blk_out[9] = (1.0/2.0)*_tmp0*r - _tmp15 - _tmp6;
-    _blk_out[10] = -_tmp12 - _tmp14;
+    _blk_out[10] = -_tmp19;
     _blk_out[11] = -_tmp14;
     _blk_out[12] = -_tmp18 + (1.0/2.0)*_tmp3*r - _tmp9;
     _blk_out[13] = _tmp10 + _tmp18;
-    _blk_out[14] = _tmp16 + _tmp17;
+    _blk_out[14] = _tmp20;
     _blk_out[15] = _tmp17;
-    /* Total ops: 43 */
+    /* Total ops: 39 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2689,7 +2721,7 @@ static const nhgen_arg_meta task_decoupling_args_[] = {
 
 static const nhgen_kernel_meta task_decoupling_meta_ = {
     "task_decoupling", "decoupling matrix Phi (task)", 3, task_decoupling_args_,
-    2, {4, 4}, 16, 43,
+    2, {4, 4}, 16, 39,
 };
 
 const nhgen_kernel_meta *ddmm_task_decoupling_meta(void)
@@ -2715,7 +2747,7 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (19) */
+    /* Intermediate terms (24) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
@@ -2725,23 +2757,28 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double _tmp6 = (1.0/2.0)*_tmp4*_tmp5;
     const double _tmp7 = nhgen_cos(phi);
     const double _tmp8 = (1.0/(b*b));
-    const double _tmp9 = _tmp4*_tmp8;
-    const double _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6;
-    const double _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7;
+    const double _tmp19 = _tmp4*_tmp8;
+    const double _tmp20 = _tmp0 + _tmp1;
+    const double _tmp10 = _tmp19*l*(-_tmp20 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp21 = _tmp2*_tmp6;
+    const double _tmp11 = _tmp10*_tmp7 + _tmp21*_tmp3;
+    const double _tmp12 = _tmp10*_tmp3 - _tmp21*_tmp7;
     const double _tmp13 = phi + th1;
-    const double _tmp14 = 2*_tmp5*r*theta_r_dot;
-    const double _tmp15 = _tmp0*_tmp9 + _tmp1*_tmp9 + _tmp14*th1_dot - 2*_tmp4*_tmp8*theta_l_dot*theta_r_dot - 2*_tmp5*r*th1_dot*theta_l_dot + (th1_dot*th1_dot);
+    const double _tmp22 = 2*theta_r_dot;
+    const double _tmp23 = _tmp5*r;
+    const double _tmp14 = _tmp22*_tmp23;
+    const double _tmp24 = _tmp14 - 2*_tmp23*theta_l_dot;
+    const double _tmp15 = _tmp19*_tmp20 - _tmp19*_tmp22*theta_l_dot + th1_dot*(_tmp24 + th1_dot);
     const double _tmp16 = -_tmp15*l1;
     const double _tmp17 = _tmp13 + th2;
-    const double _tmp18 = l2*(-_tmp14*th2_dot - _tmp15 + 2*_tmp5*r*th2_dot*theta_l_dot - 2*th1_dot*th2_dot - (th2_dot*th2_dot));
+    const double _tmp18 = l2*(-_tmp15 + th2_dot*(-_tmp24 - 2*th1_dot - th2_dot));
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = _tmp11;
     _blk_out[1] = _tmp12;
     _blk_out[2] = _tmp11 + _tmp16*nhgen_cos(_tmp13) + _tmp18*nhgen_cos(_tmp17);
     _blk_out[3] = _tmp12 + _tmp16*nhgen_sin(_tmp13) + _tmp18*nhgen_sin(_tmp17);
-    /* Total ops: 75 */
+    /* Total ops: 61 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2805,7 +2842,7 @@ static const nhgen_arg_meta task_drift_args_[] = {
 
 static const nhgen_kernel_meta task_drift_meta_ = {
     "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
-    1, {4, 1}, 4, 75,
+    1, {4, 1}, 4, 61,
 };
 
 const nhgen_kernel_meta *ddmm_task_drift_meta(void)
@@ -3133,14 +3170,14 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (108) */
+    /* Intermediate terms (119) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp4*r;
-    const double _tmp6 = _tmp5*l;
+    const double _tmp108 = _tmp4*r;
+    const double _tmp6 = _tmp108*l;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = _tmp2 + _tmp7;
     const double _tmp9 = _tmp1*_tmp3;
@@ -3150,10 +3187,12 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp13 = l1*nhgen_sin(_tmp12);
     const double _tmp14 = _tmp12 + th2;
     const double _tmp15 = l2*nhgen_sin(_tmp14);
-    const double _tmp16 = _tmp13*_tmp5 + _tmp15*_tmp5;
+    const double _tmp109 = _tmp13 + _tmp15;
+    const double _tmp16 = _tmp108*_tmp109;
     const double _tmp17 = l1*nhgen_cos(_tmp12);
     const double _tmp18 = l2*nhgen_cos(_tmp14);
-    const double _tmp19 = _tmp17*_tmp5 + _tmp18*_tmp5;
+    const double _tmp110 = _tmp17 + _tmp18;
+    const double _tmp19 = _tmp108*_tmp110;
     const double _tmp20 = (theta_l_dot*theta_l_dot);
     const double _tmp21 = (theta_r_dot*theta_r_dot);
     const double _tmp22 = _tmp20 - _tmp21;
@@ -3161,87 +3200,96 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp24 = _tmp23*_tmp4;
     const double _tmp25 = (1.0/2.0)*_tmp24;
     const double _tmp26 = (1.0/(b*b));
-    const double _tmp27 = _tmp23*_tmp26;
-    const double _tmp28 = _tmp27*l;
+    const double _tmp111 = _tmp23*_tmp26;
+    const double _tmp28 = _tmp111*l;
     const double _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp30 = _tmp0*_tmp29 + _tmp22*_tmp25*_tmp3;
-    const double _tmp31 = -_tmp0*_tmp22*_tmp25 + _tmp29*_tmp3;
+    const double _tmp112 = _tmp22*_tmp25;
+    const double _tmp30 = _tmp0*_tmp29 + _tmp112*_tmp3;
+    const double _tmp31 = -_tmp0*_tmp112 + _tmp29*_tmp3;
     const double _tmp32 = (th1_dot*th1_dot);
-    const double _tmp33 = 2*theta_r_dot;
-    const double _tmp34 = _tmp33*_tmp5;
+    const double _tmp113 = 2*theta_r_dot;
+    const double _tmp34 = _tmp108*_tmp113;
     const double _tmp35 = _tmp34*th1_dot;
-    const double _tmp36 = _tmp20*_tmp27;
-    const double _tmp37 = _tmp21*_tmp27;
-    const double _tmp38 = -2*_tmp23*_tmp26*theta_l_dot*theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - 2*_tmp4*r*th1_dot*theta_l_dot;
-    const double _tmp39 = -_tmp38;
+    const double _tmp36 = _tmp111*_tmp20;
+    const double _tmp37 = _tmp111*_tmp21;
+    const double _tmp114 = 2*th1_dot;
+    const double _tmp115 = _tmp32 + _tmp35;
+    const double _tmp38 = _tmp115 + _tmp36 + _tmp37 - theta_l_dot*(_tmp108*_tmp114 + _tmp111*_tmp113);
     const double _tmp40 = (th2_dot*th2_dot);
-    const double _tmp41 = 2*th1_dot;
-    const double _tmp42 = _tmp41*th2_dot;
+    const double _tmp42 = _tmp114*th2_dot;
     const double _tmp43 = _tmp34*th2_dot;
-    const double _tmp44 = -_tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp40 - _tmp42 - _tmp43;
+    const double _tmp116 = _tmp40 + _tmp42 + _tmp43;
+    const double _tmp44 = -_tmp116 - _tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot;
     const double _tmp45 = nhgen_sin(th1);
-    const double _tmp46 = l1*m2;
-    const double _tmp47 = _tmp46 + lc1*m1;
-    const double _tmp48 = _tmp45*_tmp47;
-    const double _tmp49 = _tmp24*_tmp48;
+    const double _tmp117 = l1*m2;
+    const double _tmp47 = _tmp117 + lc1*m1;
+    const double _tmp118 = _tmp45*_tmp47;
+    const double _tmp49 = _tmp118*_tmp24;
     const double _tmp50 = th1 + th2;
     const double _tmp51 = nhgen_sin(_tmp50);
-    const double _tmp52 = lc2*m2;
-    const double _tmp53 = _tmp51*_tmp52;
+    const double _tmp119 = lc2*m2;
+    const double _tmp53 = _tmp119*_tmp51;
     const double _tmp54 = _tmp24*_tmp53;
     const double _tmp55 = _tmp26*(l*l);
     const double _tmp56 = (lc1*lc1)*m1;
     const double _tmp57 = (l1*l1)*m2;
     const double _tmp58 = (lc2*lc2)*m2;
-    const double _tmp59 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*_tmp58 + _tmp26*(d0*d0)*m0 + _tmp55*m1 + _tmp55*m2;
+    const double _tmp120 = J2 + _tmp58;
+    const double _tmp121 = J1 + _tmp56 + _tmp57;
+    const double _tmp59 = _tmp26*(J0 + _tmp120 + _tmp121 + (d0*d0)*m0) + _tmp55*(m1 + m2);
     const double _tmp60 = _tmp47*nhgen_cos(th1);
     const double _tmp61 = nhgen_cos(_tmp50);
     const double _tmp62 = l*m2;
     const double _tmp63 = _tmp62*lc2;
     const double _tmp64 = _tmp61*_tmp63;
-    const double _tmp65 = _tmp46*lc2;
+    const double _tmp65 = _tmp117*lc2;
     const double _tmp66 = _tmp65*nhgen_cos(th2);
     const double _tmp67 = 2*_tmp66;
-    const double _tmp68 = 2*_tmp27*_tmp64 + _tmp27*_tmp67 + 2*_tmp28*_tmp60;
-    const double _tmp69 = _tmp23*(_tmp59 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp68;
-    const double _tmp70 = _tmp23*(-_tmp59 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp68;
-    const double _tmp71 = _tmp1*_tmp48;
+    const double _tmp68 = _tmp111*(2*_tmp64 + _tmp67) + 2*_tmp28*_tmp60;
+    const double _tmp122 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp69 = _tmp23*(_tmp122 + _tmp59) + _tmp68;
+    const double _tmp70 = _tmp23*(_tmp122 - _tmp59) - _tmp68;
+    const double _tmp71 = _tmp1*_tmp118;
     const double _tmp72 = _tmp1*_tmp53;
-    const double _tmp73 = _tmp5*_tmp64;
+    const double _tmp73 = _tmp108*_tmp64;
     const double _tmp74 = _tmp72 + _tmp73;
-    const double _tmp75 = J2 + _tmp58;
-    const double _tmp76 = J1 + _tmp56 + _tmp57 + _tmp75;
-    const double _tmp77 = _tmp5*_tmp67 + _tmp5*_tmp76 + _tmp6*_tmp60;
+    const double _tmp76 = _tmp120 + _tmp121;
+    const double _tmp123 = _tmp67 + _tmp76;
+    const double _tmp77 = _tmp108*_tmp123 + _tmp6*_tmp60;
     const double _tmp78 = -_tmp71 - _tmp74 - _tmp77;
-    const double _tmp79 = _tmp5*_tmp66 + _tmp5*_tmp75;
+    const double _tmp124 = _tmp120 + _tmp66;
+    const double _tmp79 = _tmp108*_tmp124;
     const double _tmp80 = -_tmp74 - _tmp79;
     const double _tmp81 = -_tmp72 + _tmp73;
     const double _tmp82 = -_tmp71 + _tmp77 + _tmp81;
     const double _tmp83 = _tmp79 + _tmp81;
-    const double _tmp84 = _tmp66 + _tmp75;
     const double _tmp85 = _tmp51*l;
     const double _tmp86 = 2*_tmp4;
     const double _tmp87 = nhgen_sin(th2);
     const double _tmp88 = _tmp87*l1;
-    const double _tmp89 = _tmp85*_tmp86 + _tmp86*_tmp88;
+    const double _tmp125 = _tmp85 + _tmp88;
+    const double _tmp89 = _tmp125*_tmp86;
     const double _tmp90 = -_tmp61 + _tmp89;
-    const double _tmp91 = _tmp52*_tmp90;
+    const double _tmp126 = _tmp119*_tmp90;
     const double _tmp92 = th1_dot*th2_dot;
     const double _tmp93 = (1.0/2.0)*_tmp40;
-    const double _tmp94 = _tmp5*theta_l_dot;
-    const double _tmp95 = _tmp5*theta_r_dot;
+    const double _tmp94 = _tmp108*theta_l_dot;
+    const double _tmp95 = _tmp108*theta_r_dot;
     const double _tmp96 = _tmp95*th2_dot;
-    const double _tmp97 = _tmp52*_tmp61 + _tmp60;
+    const double _tmp97 = _tmp119*_tmp61 + _tmp60;
     const double _tmp98 = _tmp62 + _tmp97 + d0*m0 + l*m1;
-    const double _tmp99 = -2*_tmp4*_tmp45*_tmp47*l - 2*_tmp4*_tmp51*l*lc2*m2 + _tmp97;
-    const double _tmp100 = -_tmp99;
+    const double _tmp99 = -_tmp4*l*(2*_tmp118 + 2*_tmp119*_tmp51) + _tmp97;
     const double _tmp101 = (1.0/2.0)*_tmp32;
     const double _tmp102 = _tmp95*th1_dot;
     const double _tmp103 = _tmp61 + _tmp89;
-    const double _tmp104 = _tmp103*_tmp52;
-    const double _tmp105 = _tmp48*_tmp86*l + _tmp51*_tmp63*_tmp86 + _tmp97;
+    const double _tmp104 = _tmp103*_tmp119;
+    const double _tmp105 = _tmp86*(_tmp118*l + _tmp51*_tmp63) + _tmp97;
     const double _tmp106 = _tmp65*_tmp87;
-    const double _tmp107 = _tmp33*theta_l_dot;
+    const double _tmp107 = _tmp113*theta_l_dot;
+    const double _tmp127 = _tmp49 + _tmp54;
+    const double _tmp128 = _tmp101 + _tmp102;
+    const double _tmp129 = _tmp92 + _tmp93 + _tmp96;
+    const double _tmp130 = theta_l_dot*theta_r_dot;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp8;
@@ -3250,39 +3298,39 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_Phi[5] = _tmp11;
     _blk_Phi[8] = _tmp16 + _tmp8;
     _blk_Phi[9] = (1.0/2.0)*_tmp0*r - _tmp16 - _tmp7;
-    _blk_Phi[10] = -_tmp13 - _tmp15;
+    _blk_Phi[10] = -_tmp109;
     _blk_Phi[11] = -_tmp15;
     _blk_Phi[12] = -_tmp10 - _tmp19 + (1.0/2.0)*_tmp3*r;
     _blk_Phi[13] = _tmp11 + _tmp19;
-    _blk_Phi[14] = _tmp17 + _tmp18;
+    _blk_Phi[14] = _tmp110;
     _blk_Phi[15] = _tmp18;
     double _blk_drift[4] = {0.0};
     _blk_drift[0] = _tmp30;
     _blk_drift[1] = _tmp31;
-    _blk_drift[2] = _tmp17*_tmp39 + _tmp18*_tmp44 + _tmp30;
-    _blk_drift[3] = _tmp13*_tmp39 + _tmp15*_tmp44 + _tmp31;
+    _blk_drift[2] = -_tmp17*_tmp38 + _tmp18*_tmp44 + _tmp30;
+    _blk_drift[3] = -_tmp13*_tmp38 + _tmp15*_tmp44 + _tmp31;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp49 + _tmp54 + _tmp69;
+    _blk_Mr[0] = _tmp127 + _tmp69;
     _blk_Mr[1] = _tmp70;
     _blk_Mr[2] = _tmp78;
     _blk_Mr[3] = _tmp80;
     _blk_Mr[4] = _tmp70;
-    _blk_Mr[5] = -_tmp49 - _tmp54 + _tmp69;
+    _blk_Mr[5] = -_tmp127 + _tmp69;
     _blk_Mr[6] = _tmp82;
     _blk_Mr[7] = _tmp83;
     _blk_Mr[8] = _tmp78;
     _blk_Mr[9] = _tmp82;
-    _blk_Mr[10] = _tmp67 + _tmp76;
-    _blk_Mr[11] = _tmp84;
+    _blk_Mr[10] = _tmp123;
+    _blk_Mr[11] = _tmp124;
     _blk_Mr[12] = _tmp80;
     _blk_Mr[13] = _tmp83;
-    _blk_Mr[14] = _tmp84;
-    _blk_Mr[15] = _tmp75;
+    _blk_Mr[14] = _tmp124;
+    _blk_Mr[15] = _tmp120;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(_tmp100*_tmp101 + _tmp100*_tmp102 + _tmp27*_tmp98*theta_l_dot*theta_r_dot - _tmp37*_tmp98 - _tmp52*_tmp90*_tmp94*th2_dot + _tmp91*_tmp92 + _tmp91*_tmp93 + _tmp91*_tmp96 + _tmp94*_tmp99*th1_dot);
-    _blk_Vr[1] = r*(-_tmp101*_tmp105 - _tmp102*_tmp105 + _tmp103*_tmp4*lc2*m2*r*th2_dot*theta_l_dot - _tmp104*_tmp92 - _tmp104*_tmp93 - _tmp104*_tmp96 + _tmp105*_tmp4*r*th1_dot*theta_l_dot + _tmp23*_tmp26*_tmp98*theta_l_dot*theta_r_dot - _tmp36*_tmp98);
-    _blk_Vr[2] = (1.0/2.0)*_tmp100*_tmp20*_tmp23*_tmp4 + (1.0/2.0)*_tmp105*_tmp21*_tmp23*_tmp4 - _tmp106*_tmp40 - _tmp106*_tmp42 - _tmp106*_tmp43 - _tmp107*_tmp28*(_tmp48 + _tmp53) + 2*_tmp4*_tmp87*l1*lc2*m2*r*th2_dot*theta_l_dot;
-    _blk_Vr[3] = _tmp52*(_tmp103*_tmp21*_tmp25 - _tmp107*_tmp27*(_tmp85 + _tmp88) + _tmp20*_tmp25*_tmp90 + _tmp32*_tmp88 + _tmp35*_tmp88 - _tmp41*_tmp88*_tmp94);
+    _blk_Vr[0] = r*(_tmp126*_tmp129 - _tmp128*_tmp99 + _tmp94*(-_tmp126*th2_dot + _tmp99*th1_dot) + _tmp98*(_tmp111*_tmp130 - _tmp37));
+    _blk_Vr[1] = r*(_tmp103*_tmp108*_tmp119*th2_dot*theta_l_dot - _tmp104*_tmp129 + _tmp105*(-_tmp128 + _tmp4*r*th1_dot*theta_l_dot) + _tmp98*(_tmp111*_tmp130 - _tmp36));
+    _blk_Vr[2] = -_tmp106*_tmp116 - _tmp107*_tmp28*(_tmp118 + _tmp53) + _tmp4*(2*_tmp117*_tmp87*lc2*r*th2_dot*theta_l_dot + _tmp23*((1.0/2.0)*_tmp105*_tmp21 - 1.0/2.0*_tmp20*_tmp99));
+    _blk_Vr[3] = _tmp119*(-_tmp107*_tmp111*_tmp125 + _tmp25*(_tmp103*_tmp21 + _tmp20*_tmp90) + _tmp88*(-_tmp114*_tmp94 + _tmp115));
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3361,7 +3409,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 351 */
+    /* Total ops: 281 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3429,7 +3477,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 351,
+    1, {4, 1}, 4, 281,
 };
 
 const nhgen_kernel_meta *ddmm_task_linearizing_torque_meta(void)
@@ -3460,7 +3508,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (59) */
+    /* Intermediate terms (65) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
@@ -3476,10 +3524,12 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp12 = l1*nhgen_sin(_tmp11);
     const double _tmp13 = _tmp11 + th2;
     const double _tmp14 = l2*nhgen_sin(_tmp13);
-    const double _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5;
+    const double _tmp59 = _tmp12 + _tmp14;
+    const double _tmp15 = _tmp5*_tmp59;
     const double _tmp16 = l1*nhgen_cos(_tmp11);
     const double _tmp17 = l2*nhgen_cos(_tmp13);
-    const double _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5;
+    const double _tmp60 = _tmp16 + _tmp17;
+    const double _tmp18 = _tmp5*_tmp60;
     const double _tmp19 = _tmp10 + _tmp9;
     const double _tmp20 = l1*m2;
     const double _tmp21 = _tmp20 + lc1*m1;
@@ -3496,30 +3546,34 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp32 = (lc1*lc1)*m1;
     const double _tmp33 = (l1*l1)*m2;
     const double _tmp34 = (lc2*lc2)*m2;
-    const double _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*(d0*d0)*m0 + _tmp31*m1 + _tmp31*m2;
+    const double _tmp61 = J2 + _tmp34;
+    const double _tmp62 = J1 + _tmp32 + _tmp33;
+    const double _tmp35 = _tmp30*(J0 + _tmp61 + _tmp62 + (d0*d0)*m0) + _tmp31*(m1 + m2);
     const double _tmp36 = _tmp21*nhgen_cos(th1);
     const double _tmp37 = _tmp23*_tmp30;
     const double _tmp38 = 2*_tmp37*l;
     const double _tmp39 = _tmp27*nhgen_cos(_tmp26);
     const double _tmp40 = _tmp20*lc2*nhgen_cos(th2);
     const double _tmp41 = 2*_tmp40;
-    const double _tmp42 = _tmp36*_tmp38 + _tmp37*_tmp41 + _tmp38*_tmp39;
-    const double _tmp43 = _tmp23*(_tmp35 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp42;
-    const double _tmp44 = _tmp23*(-_tmp35 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp42;
+    const double _tmp42 = _tmp37*_tmp41 + _tmp38*(_tmp36 + _tmp39);
+    const double _tmp63 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp43 = _tmp23*(_tmp35 + _tmp63) + _tmp42;
+    const double _tmp44 = _tmp23*(-_tmp35 + _tmp63) - _tmp42;
     const double _tmp45 = _tmp1*_tmp22;
     const double _tmp46 = _tmp1*_tmp28;
     const double _tmp47 = _tmp39*_tmp6;
     const double _tmp48 = _tmp46 + _tmp47;
-    const double _tmp49 = J2 + _tmp34;
-    const double _tmp50 = J1 + _tmp32 + _tmp33 + _tmp49;
-    const double _tmp51 = _tmp36*_tmp6 + _tmp41*_tmp5 + _tmp5*_tmp50;
+    const double _tmp50 = _tmp61 + _tmp62;
+    const double _tmp64 = _tmp41 + _tmp50;
+    const double _tmp51 = _tmp36*_tmp6 + _tmp5*_tmp64;
     const double _tmp52 = -_tmp45 - _tmp48 - _tmp51;
-    const double _tmp53 = _tmp40*_tmp5 + _tmp49*_tmp5;
+    const double _tmp65 = _tmp40 + _tmp61;
+    const double _tmp53 = _tmp5*_tmp65;
     const double _tmp54 = -_tmp48 - _tmp53;
     const double _tmp55 = -_tmp46 + _tmp47;
     const double _tmp56 = -_tmp45 + _tmp51 + _tmp55;
     const double _tmp57 = _tmp53 + _tmp55;
-    const double _tmp58 = _tmp40 + _tmp49;
+    const double _tmp66 = _tmp25 + _tmp29;
     /* Outputs */
     double _blk_JT[16] = {0.0};
     _blk_JT[0] = _tmp8;
@@ -3530,27 +3584,27 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     _blk_JT[5] = _tmp19;
     _blk_JT[6] = (1.0/2.0)*_tmp0*r - _tmp15 - _tmp7;
     _blk_JT[7] = _tmp18 + _tmp19;
-    _blk_JT[10] = -_tmp12 - _tmp14;
-    _blk_JT[11] = _tmp16 + _tmp17;
+    _blk_JT[10] = -_tmp59;
+    _blk_JT[11] = _tmp60;
     _blk_JT[14] = -_tmp14;
     _blk_JT[15] = _tmp17;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp25 + _tmp29 + _tmp43;
+    _blk_Mr[0] = _tmp43 + _tmp66;
     _blk_Mr[1] = _tmp44;
     _blk_Mr[2] = _tmp52;
     _blk_Mr[3] = _tmp54;
     _blk_Mr[4] = _tmp44;
-    _blk_Mr[5] = -_tmp25 - _tmp29 + _tmp43;
+    _blk_Mr[5] = _tmp43 - _tmp66;
     _blk_Mr[6] = _tmp56;
     _blk_Mr[7] = _tmp57;
     _blk_Mr[8] = _tmp52;
     _blk_Mr[9] = _tmp56;
-    _blk_Mr[10] = _tmp41 + _tmp50;
-    _blk_Mr[11] = _tmp58;
+    _blk_Mr[10] = _tmp64;
+    _blk_Mr[11] = _tmp65;
     _blk_Mr[12] = _tmp54;
     _blk_Mr[13] = _tmp57;
-    _blk_Mr[14] = _tmp58;
-    _blk_Mr[15] = _tmp49;
+    _blk_Mr[14] = _tmp65;
+    _blk_Mr[15] = _tmp61;
     double _blk_Z[16];
     /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
@@ -3766,7 +3820,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0; (void)_b2_1; (void)_b2_2; (void)_b2_3;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3;
     }
-    /* Total ops: 149 */
+    /* Total ops: 124 */
     _out[0 * _ld] = _blk_Mbar[0];
     _out[1 * _ld] = _blk_Mbar[1];
     _out[2 * _ld] = _blk_Mbar[2];
@@ -3838,7 +3892,7 @@ static const nhgen_arg_meta task_operational_mass_args_[] = {
 
 static const nhgen_kernel_meta task_operational_mass_meta_ = {
     "task_operational_mass", "Mbar = J^-T M' J^-1 (task, eq. 24)", 2, task_operational_mass_args_,
-    2, {4, 4}, 16, 149,
+    2, {4, 4}, 16, 124,
 };
 
 const nhgen_kernel_meta *ddmm_task_operational_mass_meta(void)
@@ -3873,14 +3927,14 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (107) */
+    /* Intermediate terms (117) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp4*r;
-    const double _tmp6 = _tmp5*l;
+    const double _tmp107 = _tmp4*r;
+    const double _tmp6 = _tmp107*l;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = _tmp2 + _tmp7;
     const double _tmp9 = _tmp1*_tmp3;
@@ -3889,98 +3943,108 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp12 = l1*nhgen_sin(_tmp11);
     const double _tmp13 = _tmp11 + th2;
     const double _tmp14 = l2*nhgen_sin(_tmp13);
-    const double _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5;
+    const double _tmp108 = _tmp12 + _tmp14;
+    const double _tmp15 = _tmp107*_tmp108;
     const double _tmp16 = l1*nhgen_cos(_tmp11);
     const double _tmp17 = l2*nhgen_cos(_tmp13);
-    const double _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5;
+    const double _tmp109 = _tmp16 + _tmp17;
+    const double _tmp18 = _tmp107*_tmp109;
     const double _tmp19 = _tmp10 + _tmp9;
     const double _tmp20 = nhgen_sin(th1);
-    const double _tmp21 = l1*m2;
-    const double _tmp22 = _tmp21 + lc1*m1;
-    const double _tmp23 = _tmp20*_tmp22;
+    const double _tmp110 = l1*m2;
+    const double _tmp22 = _tmp110 + lc1*m1;
+    const double _tmp111 = _tmp20*_tmp22;
     const double _tmp24 = (r*r);
     const double _tmp25 = _tmp24*_tmp4;
-    const double _tmp26 = _tmp23*_tmp25;
+    const double _tmp26 = _tmp111*_tmp25;
     const double _tmp27 = th1 + th2;
     const double _tmp28 = nhgen_sin(_tmp27);
-    const double _tmp29 = lc2*m2;
-    const double _tmp30 = _tmp28*_tmp29;
+    const double _tmp112 = lc2*m2;
+    const double _tmp30 = _tmp112*_tmp28;
     const double _tmp31 = _tmp25*_tmp30;
     const double _tmp32 = (1.0/(b*b));
     const double _tmp33 = _tmp32*(l*l);
     const double _tmp34 = (lc1*lc1)*m1;
     const double _tmp35 = (l1*l1)*m2;
     const double _tmp36 = (lc2*lc2)*m2;
-    const double _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*(d0*d0)*m0 + _tmp33*m1 + _tmp33*m2;
+    const double _tmp113 = J2 + _tmp36;
+    const double _tmp114 = J1 + _tmp34 + _tmp35;
+    const double _tmp37 = _tmp32*(J0 + _tmp113 + _tmp114 + (d0*d0)*m0) + _tmp33*(m1 + m2);
     const double _tmp38 = _tmp22*nhgen_cos(th1);
-    const double _tmp39 = _tmp24*_tmp32;
-    const double _tmp40 = _tmp39*l;
+    const double _tmp115 = _tmp24*_tmp32;
+    const double _tmp40 = _tmp115*l;
     const double _tmp41 = nhgen_cos(_tmp27);
     const double _tmp42 = l*m2;
     const double _tmp43 = _tmp42*lc2;
     const double _tmp44 = _tmp41*_tmp43;
-    const double _tmp45 = _tmp21*lc2;
+    const double _tmp45 = _tmp110*lc2;
     const double _tmp46 = _tmp45*nhgen_cos(th2);
     const double _tmp47 = 2*_tmp46;
-    const double _tmp48 = 2*_tmp38*_tmp40 + 2*_tmp39*_tmp44 + _tmp39*_tmp47;
-    const double _tmp49 = _tmp24*(_tmp37 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) + _tmp48;
-    const double _tmp50 = _tmp24*(-_tmp37 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2) - _tmp48;
-    const double _tmp51 = _tmp1*_tmp23;
+    const double _tmp48 = _tmp115*(2*_tmp44 + _tmp47) + 2*_tmp38*_tmp40;
+    const double _tmp116 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp49 = _tmp24*(_tmp116 + _tmp37) + _tmp48;
+    const double _tmp50 = _tmp24*(_tmp116 - _tmp37) - _tmp48;
+    const double _tmp51 = _tmp1*_tmp111;
     const double _tmp52 = _tmp1*_tmp30;
-    const double _tmp53 = _tmp44*_tmp5;
+    const double _tmp53 = _tmp107*_tmp44;
     const double _tmp54 = _tmp52 + _tmp53;
-    const double _tmp55 = J2 + _tmp36;
-    const double _tmp56 = J1 + _tmp34 + _tmp35 + _tmp55;
-    const double _tmp57 = _tmp38*_tmp6 + _tmp47*_tmp5 + _tmp5*_tmp56;
+    const double _tmp56 = _tmp113 + _tmp114;
+    const double _tmp117 = _tmp47 + _tmp56;
+    const double _tmp57 = _tmp107*_tmp117 + _tmp38*_tmp6;
     const double _tmp58 = -_tmp51 - _tmp54 - _tmp57;
-    const double _tmp59 = _tmp46*_tmp5 + _tmp5*_tmp55;
+    const double _tmp118 = _tmp113 + _tmp46;
+    const double _tmp59 = _tmp107*_tmp118;
     const double _tmp60 = -_tmp54 - _tmp59;
     const double _tmp61 = -_tmp52 + _tmp53;
     const double _tmp62 = -_tmp51 + _tmp57 + _tmp61;
     const double _tmp63 = _tmp59 + _tmp61;
-    const double _tmp64 = _tmp46 + _tmp55;
     const double _tmp65 = th1_dot*th2_dot;
     const double _tmp66 = _tmp28*l;
     const double _tmp67 = 2*_tmp4;
     const double _tmp68 = nhgen_sin(th2);
     const double _tmp69 = _tmp68*l1;
-    const double _tmp70 = _tmp66*_tmp67 + _tmp67*_tmp69;
+    const double _tmp119 = _tmp66 + _tmp69;
+    const double _tmp70 = _tmp119*_tmp67;
     const double _tmp71 = -_tmp41 + _tmp70;
-    const double _tmp72 = _tmp29*_tmp71;
+    const double _tmp120 = _tmp112*_tmp71;
     const double _tmp73 = (th2_dot*th2_dot);
     const double _tmp74 = (1.0/2.0)*_tmp73;
-    const double _tmp75 = _tmp5*th2_dot;
-    const double _tmp76 = _tmp75*theta_r_dot;
-    const double _tmp77 = _tmp29*_tmp41 + _tmp38;
+    const double _tmp75 = _tmp107*th2_dot;
+    const double _tmp121 = _tmp75*theta_r_dot;
+    const double _tmp77 = _tmp112*_tmp41 + _tmp38;
     const double _tmp78 = _tmp42 + _tmp77 + d0*m0 + l*m1;
-    const double _tmp79 = theta_l_dot*theta_r_dot;
+    const double _tmp122 = theta_l_dot*theta_r_dot;
     const double _tmp80 = (theta_r_dot*theta_r_dot);
-    const double _tmp81 = _tmp39*_tmp80;
-    const double _tmp82 = -2*_tmp20*_tmp22*_tmp4*l - 2*_tmp28*_tmp4*l*lc2*m2 + _tmp77;
-    const double _tmp83 = -_tmp82;
+    const double _tmp81 = _tmp115*_tmp80;
+    const double _tmp82 = -_tmp4*l*(2*_tmp111 + 2*_tmp112*_tmp28) + _tmp77;
     const double _tmp84 = (th1_dot*th1_dot);
     const double _tmp85 = (1.0/2.0)*_tmp84;
-    const double _tmp86 = _tmp5*th1_dot;
+    const double _tmp86 = _tmp107*th1_dot;
     const double _tmp87 = _tmp86*theta_l_dot;
     const double _tmp88 = _tmp86*theta_r_dot;
     const double _tmp89 = _tmp41 + _tmp70;
-    const double _tmp90 = _tmp29*_tmp89;
+    const double _tmp90 = _tmp112*_tmp89;
     const double _tmp91 = (theta_l_dot*theta_l_dot);
-    const double _tmp92 = _tmp39*_tmp91;
-    const double _tmp93 = _tmp23*_tmp67*l + _tmp28*_tmp43*_tmp67 + _tmp77;
+    const double _tmp92 = _tmp115*_tmp91;
+    const double _tmp93 = _tmp67*(_tmp111*l + _tmp28*_tmp43) + _tmp77;
     const double _tmp94 = _tmp45*_tmp68;
     const double _tmp95 = 2*_tmp65;
-    const double _tmp96 = 2*_tmp75*theta_r_dot;
-    const double _tmp97 = 2*_tmp79;
+    const double _tmp96 = 2*_tmp121;
+    const double _tmp97 = 2*_tmp122;
     const double _tmp98 = 2*_tmp88;
     const double _tmp99 = (1.0/2.0)*_tmp25;
     const double _tmp100 = -_tmp80 + _tmp91;
     const double _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp102 = _tmp0*_tmp101 + _tmp100*_tmp3*_tmp99;
-    const double _tmp103 = -_tmp0*_tmp100*_tmp99 + _tmp101*_tmp3;
-    const double _tmp104 = -2*_tmp24*_tmp32*theta_l_dot*theta_r_dot - 2*_tmp4*r*th1_dot*theta_l_dot + _tmp81 + _tmp84 + _tmp92 + _tmp98;
-    const double _tmp105 = -_tmp104;
-    const double _tmp106 = -_tmp104 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp73 - _tmp95 - _tmp96;
+    const double _tmp123 = _tmp100*_tmp99;
+    const double _tmp102 = _tmp0*_tmp101 + _tmp123*_tmp3;
+    const double _tmp103 = -_tmp0*_tmp123 + _tmp101*_tmp3;
+    const double _tmp124 = _tmp84 + _tmp98;
+    const double _tmp104 = _tmp124 + _tmp81 + _tmp92 - theta_l_dot*(2*_tmp107*th1_dot + 2*_tmp115*theta_r_dot);
+    const double _tmp125 = _tmp73 + _tmp95 + _tmp96;
+    const double _tmp106 = -_tmp104 - _tmp125 + 2*_tmp4*r*th2_dot*theta_l_dot;
+    const double _tmp126 = _tmp26 + _tmp31;
+    const double _tmp127 = _tmp85 + _tmp88;
+    const double _tmp128 = _tmp121 + _tmp65 + _tmp74;
     /* Outputs */
     double _blk_JT[16] = {0.0};
     _blk_JT[0] = _tmp8;
@@ -3991,37 +4055,37 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_JT[5] = _tmp19;
     _blk_JT[6] = (1.0/2.0)*_tmp0*r - _tmp15 - _tmp7;
     _blk_JT[7] = _tmp18 + _tmp19;
-    _blk_JT[10] = -_tmp12 - _tmp14;
-    _blk_JT[11] = _tmp16 + _tmp17;
+    _blk_JT[10] = -_tmp108;
+    _blk_JT[11] = _tmp109;
     _blk_JT[14] = -_tmp14;
     _blk_JT[15] = _tmp17;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp26 + _tmp31 + _tmp49;
+    _blk_Mr[0] = _tmp126 + _tmp49;
     _blk_Mr[1] = _tmp50;
     _blk_Mr[2] = _tmp58;
     _blk_Mr[3] = _tmp60;
     _blk_Mr[4] = _tmp50;
-    _blk_Mr[5] = -_tmp26 - _tmp31 + _tmp49;
+    _blk_Mr[5] = -_tmp126 + _tmp49;
     _blk_Mr[6] = _tmp62;
     _blk_Mr[7] = _tmp63;
     _blk_Mr[8] = _tmp58;
     _blk_Mr[9] = _tmp62;
-    _blk_Mr[10] = _tmp47 + _tmp56;
-    _blk_Mr[11] = _tmp64;
+    _blk_Mr[10] = _tmp117;
+    _blk_Mr[11] = _tmp118;
     _blk_Mr[12] = _tmp60;
     _blk_Mr[13] = _tmp63;
-    _blk_Mr[14] = _tmp64;
-    _blk_Mr[15] = _tmp55;
+    _blk_Mr[14] = _tmp118;
+    _blk_Mr[15] = _tmp113;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(-_tmp29*_tmp71*_tmp75*theta_l_dot + _tmp39*_tmp78*_tmp79 + _tmp65*_tmp72 + _tmp72*_tmp74 + _tmp72*_tmp76 - _tmp78*_tmp81 + _tmp82*_tmp87 + _tmp83*_tmp85 + _tmp83*_tmp88);
-    _blk_Vr[1] = r*(_tmp24*_tmp32*_tmp78*theta_l_dot*theta_r_dot + _tmp4*_tmp89*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp93*r*th1_dot*theta_l_dot - _tmp65*_tmp90 - _tmp74*_tmp90 - _tmp76*_tmp90 - _tmp78*_tmp92 - _tmp85*_tmp93 - _tmp88*_tmp93);
-    _blk_Vr[2] = (1.0/2.0)*_tmp24*_tmp4*_tmp80*_tmp93 + (1.0/2.0)*_tmp24*_tmp4*_tmp83*_tmp91 + 2*_tmp4*_tmp68*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp40*_tmp97*(_tmp23 + _tmp30) - _tmp73*_tmp94 - _tmp94*_tmp95 - _tmp94*_tmp96;
-    _blk_Vr[3] = _tmp29*(-_tmp39*_tmp97*(_tmp66 + _tmp69) + _tmp69*_tmp84 - 2*_tmp69*_tmp87 + _tmp69*_tmp98 + _tmp71*_tmp91*_tmp99 + _tmp80*_tmp89*_tmp99);
+    _blk_Vr[0] = r*(_tmp120*_tmp128 - _tmp120*_tmp75*theta_l_dot - _tmp127*_tmp82 + _tmp78*(_tmp115*_tmp122 - _tmp81) + _tmp82*_tmp87);
+    _blk_Vr[1] = r*(_tmp107*_tmp112*_tmp89*th2_dot*theta_l_dot - _tmp128*_tmp90 + _tmp78*(_tmp115*_tmp122 - _tmp92) + _tmp93*(-_tmp127 + _tmp4*r*th1_dot*theta_l_dot));
+    _blk_Vr[2] = -_tmp125*_tmp94 + _tmp4*(2*_tmp110*_tmp68*lc2*r*th2_dot*theta_l_dot + _tmp24*((1.0/2.0)*_tmp80*_tmp93 - 1.0/2.0*_tmp82*_tmp91)) - _tmp40*_tmp97*(_tmp111 + _tmp30);
+    _blk_Vr[3] = _tmp112*(-_tmp115*_tmp119*_tmp97 + _tmp69*(_tmp124 - 2*_tmp87) + _tmp99*(_tmp71*_tmp91 + _tmp80*_tmp89));
     double _blk_Jdv[4] = {0.0};
     _blk_Jdv[0] = _tmp102;
     _blk_Jdv[1] = _tmp103;
-    _blk_Jdv[2] = _tmp102 + _tmp105*_tmp16 + _tmp106*_tmp17;
-    _blk_Jdv[3] = _tmp103 + _tmp105*_tmp12 + _tmp106*_tmp14;
+    _blk_Jdv[2] = _tmp102 - _tmp104*_tmp16 + _tmp106*_tmp17;
+    _blk_Jdv[3] = _tmp103 - _tmp104*_tmp12 + _tmp106*_tmp14;
     double _blk_Z[16];
     /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
@@ -4310,7 +4374,7 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_out[1] = _blk_a[1] - _blk_b[1];
     _blk_out[2] = _blk_a[2] - _blk_b[2];
     _blk_out[3] = _blk_a[3] - _blk_b[3];
-    /* Total ops: 349 */
+    /* Total ops: 281 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4374,7 +4438,7 @@ static const nhgen_arg_meta task_operational_bias_args_[] = {
 
 static const nhgen_kernel_meta task_operational_bias_meta_ = {
     "task_operational_bias", "Vbar = J^-T V' - Mbar J' eta (task, eq. 24)", 3, task_operational_bias_args_,
-    1, {4, 1}, 4, 349,
+    1, {4, 1}, 4, 281,
 };
 
 const nhgen_kernel_meta *ddmm_task_operational_bias_meta(void)

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:12e0156d8d7c453981098f54bed6c04838e6c1b02347229460f77f4602e33325
+// inputs:   sha256:5abdba1c5acd3efa5ec2857c1684a37a0441fa4db134080135b02fb7f96d6d18
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:12e0156d8d7c453981098f54bed6c04838e6c1b02347229460f77f4602e33325
-# content:  sha256:c9d82d7be409f66934e67ab59014292bbe11c899642c989826f8c3f56247df9e
+# inputs:   sha256:5abdba1c5acd3efa5ec2857c1684a37a0441fa4db134080135b02fb7f96d6d18
+# content:  sha256:7d5af97ffd693d0c28ccb2b511a0613328112f51714deaca173774dce7ff2a82
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -14,6 +14,7 @@ The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 # ruff: noqa: E501, F841
 
 import math
+import struct
 
 import numpy as np
 
@@ -31,7 +32,9 @@ FAMILIES = {
 
 #: Bound once for the one-state path of every kernel below (a global name each instead of a
 #: module attribute and a keyword argument on every call: about 0.4 us a call).
-_asarray, _array, _float = np.asarray, np.array, float
+_asarray, _array, _float, _empty = np.asarray, np.array, float, np.empty
+#: What an argument is that the one-state path takes as it is (otherwise np.asarray(x, float)).
+_ndarray, _float64 = np.ndarray, np.dtype(float)
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -63,33 +66,33 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 57},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 66},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 55},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 58},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 4], "meaning": "input matrix E(q)", "ops": 8},
     "constraint_matrix": {"args": ["q", "p"], "shape": [1, 5], "meaning": "constraint matrix A(q)", "ops": 3},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [1], "meaning": "constraint residual A(q) q\u0027", "ops": 7},
     "null_space": {"args": ["q", "p"], "shape": [5, 4], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 14},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 109},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 176},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 134},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 277},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 257},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 88},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 143},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 109},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 225},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 203},
     "observables": {"args": ["q", "eta", "p"], "shape": [20], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "wheel_left_x", "wheel_left_y", "wheel_right_x", "wheel_right_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "half_track": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_left": {"offset": 16, "shape": [2]}, "wheel_radius": {"offset": 14, "shape": []}, "wheel_right": {"offset": 18, "shape": [2]}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 44},
-    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 17},
+    "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 16},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 13},
-    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 25},
+    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 24},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 3},
     "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set", "ops": 0},
     "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (platform) with respect to q", "ops": 0},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 45},
-    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 43},
-    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 75},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 43},
+    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 39},
+    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 61},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 7},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set", "ops": 1},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [6, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q", "ops": 1},
-    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 351},
-    "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)", "ops": 149},
-    "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)", "ops": 349},
+    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 281},
+    "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)", "ops": 124},
+    "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)", "ops": 281},
 }
 
 
@@ -101,16 +104,13 @@ def _mass_matrix_constants(_p):
     _tmp4 = lc2*m2
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
-    _k0 = -_tmp1 * m0
-    _k1 = _tmp1 * m0
-    _k2 = _tmp6 * lc2
+    _tmp19 = _tmp1*m0
+    _k0 = -_tmp19
+    _k1 = _tmp6 * lc2
     _tmp16 = J2 + (lc2*lc2)*m2
-    _k3 = l1 * l1 * m2
-    _k4 = lc1 * lc1 * m1
-    _k5 = d0 * d0 * m0
-    _k6 = 2 * d0 * l * m0
-    _k7 = l * l * m0
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7,)
+    _k2 = J1 + _tmp16 + l1 * l1 * m2 + lc1 * lc1 * m1
+    _k3 = J0 + m0 * (d0 * (d0 - 2.0 * l) + l * l)
+    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -124,22 +124,24 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _k1, _k2, _tmp16, _k3, _k4, _k5, _k6, _k7, = _c[1]
+    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
     _tmp5 = _tmp4*math.sin(_tmp3)
     _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
     _tmp9 = _k0 * math.sin(phi) - _tmp8
-    _tmp10 = -_tmp8
-    _tmp11 = -_tmp5
     _tmp12 = _tmp4*math.cos(_tmp3)
     _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
-    _tmp14 = _k1 * math.cos(phi) + _tmp13
-    _tmp15 = _k2 * math.cos(th2)
-    _tmp17 = J1 + 2 * _tmp15 + _tmp16 + _k3 + _k4
+    _tmp14 = _tmp13 + _tmp19*math.cos(phi)
+    _tmp15 = _k1 * math.cos(th2)
+    _tmp17 = _k2 + 2.0 * _tmp15
     _tmp18 = _tmp15 + _tmp16
-    _out_2_2 = J0 + _tmp17 + _k5 - _k6 + _k7
-    return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_0_3 = -_tmp8
+    _out_0_4 = -_tmp5
+    _out_2_2 = _k3 + _tmp17
+    _out_3_0 = -_tmp8
+    _out_4_0 = -_tmp5
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
 
 
 def _mass_matrix_rows(_q, _p):
@@ -155,44 +157,56 @@ def _mass_matrix_rows(_q, _p):
     _tmp6 = l1*m2
     _tmp7 = _tmp6 + lc1*m1
     _tmp8 = _tmp5 + _tmp7*np.sin(_tmp2)
-    _tmp9 = -_tmp1*m0*np.sin(phi) - _tmp8
-    _tmp10 = -_tmp8
-    _tmp11 = -_tmp5
+    _tmp19 = _tmp1*m0
+    _tmp9 = -_tmp19*np.sin(phi) - _tmp8
     _tmp12 = _tmp4*np.cos(_tmp3)
     _tmp13 = _tmp12 + _tmp7*np.cos(_tmp2)
-    _tmp14 = _tmp1*m0*np.cos(phi) + _tmp13
+    _tmp14 = _tmp13 + _tmp19*np.cos(phi)
     _tmp15 = _tmp6*lc2*np.cos(th2)
     _tmp16 = J2 + lc2**2*m2
-    _tmp17 = J1 + 2*_tmp15 + _tmp16 + l1**2*m2 + lc1**2*m1
+    _tmp17 = J1 + _tmp16 + l1 ** 2 * m2 + lc1 ** 2 * m1 + 2 * _tmp15
     _tmp18 = _tmp15 + _tmp16
-    _out_2_2 = J0 + _tmp17 + d0**2*m0 - 2*d0*l*m0 + l**2*m0
-    return [_tmp0, 0, _tmp9, _tmp10, _tmp11, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _tmp10, _tmp13, _tmp17, _tmp17, _tmp18, _tmp11, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_0_3 = -_tmp8
+    _out_0_4 = -_tmp5
+    _out_2_2 = J0 + m0 * (d0 * (d0 - 2 * l) + l ** 2) + _tmp17
+    _out_3_0 = -_tmp8
+    _out_4_0 = -_tmp5
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_MASS_MATRIX_PACK = struct.Struct("25d").pack_into
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 5, 5). Operations after CSE: 57.
+    Returns shape (..., 5, 5). Operations after CSE: 55.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _MASS_MATRIX_CONSTANTS[0]
-            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 5))
-    return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+        _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 5))
+    _MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _bias_constants(_p):
@@ -224,9 +238,9 @@ def _bias_single(_q, _qd, _p):
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
     _tmp4 = _tmp3*math.cos(_tmp2)
-    _tmp5 = 2*phi_dot
+    _tmp5 = 2.0*phi_dot
     _tmp6 = _tmp4*th2_dot
-    _tmp7 = 2*th1_dot
+    _tmp7 = 2.0*th1_dot
     _tmp8 = (th1_dot*th1_dot)
     _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
     _tmp12 = _tmp5*th1_dot
@@ -235,10 +249,12 @@ def _bias_single(_q, _qd, _p):
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
     _tmp18 = _k0 * math.sin(th2)
-    _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp12 - _tmp11 * _tmp8 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp5 * _tmp6 - _tmp6 * _tmp7
-    _out_1_0 = -_tmp0 * _tmp15 - _tmp12 * _tmp17 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp5 - _tmp16 * _tmp7 - _tmp17 * _tmp8
-    _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
+    _tmp20 = _tmp5 + _tmp7
+    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
+    _tmp21 = _tmp12 + _tmp8
+    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp21 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp20 * _tmp6
+    _out_1_0 = -_tmp0 * _tmp15 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp20 - _tmp17 * _tmp21
+    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
 
@@ -266,48 +282,60 @@ def _bias_rows(_q, _qd, _p):
     _tmp16 = _tmp15*th2_dot
     _tmp17 = _tmp10*np.sin(_tmp1) + _tmp15
     _tmp18 = _tmp9*lc2*np.sin(th2)
-    _tmp19 = -_tmp18*th2_dot*(_tmp5 + _tmp7 + th2_dot)
-    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp12 - _tmp11*_tmp8 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp5*_tmp6 - _tmp6*_tmp7
-    _out_1_0 = -_tmp0*_tmp15 - _tmp12*_tmp17 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp5 - _tmp16*_tmp7 - _tmp17*_tmp8
-    _out_4_0 = _tmp18*(_tmp12 + _tmp13 + _tmp8)
+    _tmp20 = _tmp5 + _tmp7
+    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
+    _tmp21 = _tmp12 + _tmp8
+    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp20*_tmp6
+    _out_1_0 = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21
+    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_BIAS_PACK = struct.Struct("5d").pack_into
 
 
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 5). Operations after CSE: 66.
+    Returns shape (..., 5). Operations after CSE: 58.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _BIAS_CONSTANTS[0]
-            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+        _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5,))
+    _BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _input_matrix_constants(_p):
     """The terms of input_matrix that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
-    _tmp0 = 1/r
+    _tmp0 = 1.0/r
     _tmp3 = (1/2)*_tmp0*b
     _out_2_0 = -_tmp3
-    _out_3_2 = 1
-    _out_4_3 = 1
+    _out_3_2 = 1.0
+    _out_4_3 = 1.0
     return (_tmp0, _tmp3, _out_2_0, _out_3_2, _out_4_3,)
 
 
@@ -342,30 +370,39 @@ def _input_matrix_rows(_q, _p):
     return [_tmp1, _tmp1, 0, 0, _tmp2, _tmp2, 0, 0, _out_2_0, _tmp3, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_INPUT_MATRIX_PACK = struct.Struct("20d").pack_into
+
+
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
     Returns shape (..., 5, 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _INPUT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _input_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _INPUT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _input_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _INPUT_MATRIX_CONSTANTS[0]
-            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 4))
-    return _batched(_input_matrix_rows, (_q, _p,), (5, 4))
+        _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 4))
+    _INPUT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_matrix_single(_q, _p):
@@ -386,22 +423,31 @@ def _constraint_matrix_rows(_q, _p):
     return [_out_0_0, _out_0_1, l, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_MATRIX_PACK = struct.Struct("5d").pack_into
+
+
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
     Returns shape (..., 1, 5). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
-        return _array(_res, _float).reshape((1, 5))
-    return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_matrix_rows, (_q, _p,), (1, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _constraint_matrix_single(_q.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (1, 5))[0]
+    _out = _empty((1, 5))
+    _CONSTRAINT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_residual_single(_q, _qd, _p):
@@ -422,23 +468,33 @@ def _constraint_residual_rows(_q, _qd, _p):
     return [_out_0_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_RESIDUAL_PACK = struct.Struct("1d").pack_into
+
+
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
     Returns shape (..., 1). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
-        return _array(_res, _float)
-    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_residual_rows, (_q, _qd, _p,), (1,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (1,))[0]
+    _out = _empty((1,))
+    _CONSTRAINT_RESIDUAL_PACK(_out, 0, *_res)
+    return _out
 
 
 def _null_space_constants(_p):
@@ -448,8 +504,8 @@ def _null_space_constants(_p):
     _tmp4 = r/b
     _tmp5 = _tmp4*l
     _out_2_0 = -_tmp4
-    _out_3_2 = 1
-    _out_4_3 = 1
+    _out_3_2 = 1.0
+    _out_4_3 = 1.0
     return (_tmp1, _tmp4, _tmp5, _out_2_0, _out_3_2, _out_4_3,)
 
 
@@ -501,30 +557,39 @@ def _null_space_rows(_q, _p):
     return [_out_0_0, _out_0_1, 0, 0, _out_1_0, _out_1_1, 0, 0, _out_2_0, _tmp4, 0, 0, 0, 0, _out_3_2, 0, 0, 0, 0, _out_4_3]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_NULL_SPACE_PACK = struct.Struct("20d").pack_into
+
+
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 4). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_null_space_rows, (_q, _p,), (5, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _NULL_SPACE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _null_space_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _NULL_SPACE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _null_space_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _NULL_SPACE_CONSTANTS[0]
-            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 4))
-    return _batched(_null_space_rows, (_q, _p,), (5, 4))
+        _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 4))
+    _NULL_SPACE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_mass_matrix_constants(_p):
@@ -533,28 +598,28 @@ def _reduced_mass_matrix_constants(_p):
     _tmp0 = l1*m2
     _tmp1 = _tmp0 + lc1*m1
     _tmp3 = (r*r)
-    _tmp4 = 1/b
+    _tmp4 = 1.0/b
     _tmp5 = _tmp3*_tmp4
     _tmp8 = lc2*m2
-    _tmp11 = 1/(b*b)
+    _tmp11 = 1.0/(b*b)
     _tmp12 = _tmp11*(l*l)
     _tmp13 = (lc1*lc1)*m1
     _tmp14 = (l1*l1)*m2
     _tmp15 = (lc2*lc2)*m2
-    _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*(d0*d0)*m0 + _tmp12*m1 + _tmp12*m2
+    _tmp43 = J2 + _tmp15
+    _tmp44 = J1 + _tmp13 + _tmp14
+    _tmp16 = _tmp11*(J0 + _tmp43 + _tmp44 + (d0*d0)*m0) + _tmp12*(m1 + m2)
     _tmp18 = _tmp11*_tmp3
-    _tmp19 = 2*_tmp18*l
+    _tmp19 = 2.0*_tmp18*l
     _k0 = _tmp0 * lc2
-    _k1 = _tmp3 * (_tmp16 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _k2 = _tmp3 * (-_tmp16 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _tmp45 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k1 = _tmp3 * (_tmp16 + _tmp45)
+    _k2 = _tmp3 * (-_tmp16 + _tmp45)
     _tmp26 = (1/2)*r
     _tmp29 = _tmp4*r
     _tmp30 = _tmp29*l
-    _tmp33 = J2 + _tmp15
-    _tmp34 = J1 + _tmp13 + _tmp14 + _tmp33
-    _k3 = _tmp29 * _tmp34
-    _k4 = _tmp29 * _tmp33
-    return (_tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _k0, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34, _k3, _k4,)
+    _tmp34 = _tmp43 + _tmp44
+    return (_tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp43, _tmp44, _tmp16, _tmp18, _tmp19, _k0, _tmp45, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp34,)
 
 
 #: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -568,7 +633,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp16, _tmp18, _tmp19, _k0, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp33, _tmp34, _k3, _k4, = _c[1]
+    _tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp43, _tmp44, _tmp16, _tmp18, _tmp19, _k0, _tmp45, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp34, = _c[1]
     _tmp2 = _tmp1*math.sin(th1)
     _tmp6 = _tmp2*_tmp5
     _tmp7 = th1 + th2
@@ -577,26 +642,27 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp17 = _tmp1*math.cos(th1)
     _tmp20 = _tmp8*math.cos(_tmp7)
     _tmp21 = _k0 * math.cos(th2)
-    _tmp22 = 2*_tmp21
-    _tmp23 = _tmp17*_tmp19 + _tmp18*_tmp22 + _tmp19*_tmp20
+    _tmp22 = 2.0*_tmp21
+    _tmp23 = _tmp18*_tmp22 + _tmp19*(_tmp17 + _tmp20)
     _tmp24 = _tmp23 + _k1
     _tmp25 = -_tmp23 + _k2
     _tmp27 = _tmp2*_tmp26
     _tmp28 = _tmp26*_tmp9
     _tmp31 = _tmp20*_tmp30
     _tmp32 = _tmp28 + _tmp31
-    _tmp35 = _tmp17 * _tmp30 + _tmp22 * _tmp29 + _k3
+    _tmp46 = _tmp22 + _tmp34
+    _tmp35 = _tmp17*_tmp30 + _tmp29*_tmp46
     _tmp36 = -_tmp27 - _tmp32 - _tmp35
-    _tmp37 = _tmp21 * _tmp29 + _k4
+    _tmp47 = _tmp21 + _tmp43
+    _tmp37 = _tmp29*_tmp47
     _tmp38 = -_tmp32 - _tmp37
     _tmp39 = -_tmp28 + _tmp31
     _tmp40 = -_tmp27 + _tmp35 + _tmp39
     _tmp41 = _tmp37 + _tmp39
-    _tmp42 = _tmp21 + _tmp33
-    _out_0_0 = _tmp10 + _tmp24 + _tmp6
-    _out_1_1 = -_tmp10 + _tmp24 - _tmp6
-    _out_2_2 = _tmp22 + _tmp34
-    return [_out_0_0, _tmp25, _tmp36, _tmp38, _tmp25, _out_1_1, _tmp40, _tmp41, _tmp36, _tmp40, _out_2_2, _tmp42, _tmp38, _tmp41, _tmp42, _tmp33]
+    _tmp48 = _tmp10 + _tmp6
+    _out_0_0 = _tmp24 + _tmp48
+    _out_1_1 = _tmp24 - _tmp48
+    return [_out_0_0, _tmp25, _tmp36, _tmp38, _tmp25, _out_1_1, _tmp40, _tmp41, _tmp36, _tmp40, _tmp46, _tmp47, _tmp38, _tmp41, _tmp47, _tmp43]
 
 
 def _reduced_mass_matrix_rows(_q, _p):
@@ -619,16 +685,19 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp13 = lc1**2*m1
     _tmp14 = l1**2*m2
     _tmp15 = lc2**2*m2
-    _tmp16 = J0*_tmp11 + J1*_tmp11 + J2*_tmp11 + _tmp11*_tmp13 + _tmp11*_tmp14 + _tmp11*_tmp15 + _tmp11*d0**2*m0 + _tmp12*m1 + _tmp12*m2
+    _tmp43 = J2 + _tmp15
+    _tmp44 = J1 + _tmp13 + _tmp14
+    _tmp16 = _tmp11*(J0 + _tmp43 + _tmp44 + d0**2*m0) + _tmp12*(m1 + m2)
     _tmp17 = _tmp1*np.cos(th1)
     _tmp18 = _tmp11*_tmp3
     _tmp19 = 2*_tmp18*l
     _tmp20 = _tmp8*np.cos(_tmp7)
     _tmp21 = _tmp0*lc2*np.cos(th2)
     _tmp22 = 2*_tmp21
-    _tmp23 = _tmp17*_tmp19 + _tmp18*_tmp22 + _tmp19*_tmp20
-    _tmp24 = _tmp23 + _tmp3*(_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp23 = _tmp18*_tmp22 + _tmp19*(_tmp17 + _tmp20)
+    _tmp45 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp24 = _tmp23 + _tmp3*(_tmp16 + _tmp45)
+    _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + _tmp45)
     _tmp26 = (1/2)*r
     _tmp27 = _tmp2*_tmp26
     _tmp28 = _tmp26*_tmp9
@@ -636,69 +705,79 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp30 = _tmp29*l
     _tmp31 = _tmp20*_tmp30
     _tmp32 = _tmp28 + _tmp31
-    _tmp33 = J2 + _tmp15
-    _tmp34 = J1 + _tmp13 + _tmp14 + _tmp33
-    _tmp35 = _tmp17*_tmp30 + _tmp22*_tmp29 + _tmp29*_tmp34
+    _tmp34 = _tmp43 + _tmp44
+    _tmp46 = _tmp22 + _tmp34
+    _tmp35 = _tmp17*_tmp30 + _tmp29*_tmp46
     _tmp36 = -_tmp27 - _tmp32 - _tmp35
-    _tmp37 = _tmp21*_tmp29 + _tmp29*_tmp33
+    _tmp47 = _tmp21 + _tmp43
+    _tmp37 = _tmp29*_tmp47
     _tmp38 = -_tmp32 - _tmp37
     _tmp39 = -_tmp28 + _tmp31
     _tmp40 = -_tmp27 + _tmp35 + _tmp39
     _tmp41 = _tmp37 + _tmp39
-    _tmp42 = _tmp21 + _tmp33
-    _out_0_0 = _tmp10 + _tmp24 + _tmp6
-    _out_1_1 = -_tmp10 + _tmp24 - _tmp6
-    _out_2_2 = _tmp22 + _tmp34
-    return [_out_0_0, _tmp25, _tmp36, _tmp38, _tmp25, _out_1_1, _tmp40, _tmp41, _tmp36, _tmp40, _out_2_2, _tmp42, _tmp38, _tmp41, _tmp42, _tmp33]
+    _tmp48 = _tmp10 + _tmp6
+    _out_0_0 = _tmp24 + _tmp48
+    _out_1_1 = _tmp24 - _tmp48
+    return [_out_0_0, _tmp25, _tmp36, _tmp38, _tmp25, _out_1_1, _tmp40, _tmp41, _tmp36, _tmp40, _tmp46, _tmp47, _tmp38, _tmp41, _tmp47, _tmp43]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_MASS_MATRIX_PACK = struct.Struct("16d").pack_into
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 4, 4). Operations after CSE: 109.
+    Returns shape (..., 4, 4). Operations after CSE: 88.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (4, 4))
+        _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _REDUCED_MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _p
-    _tmp4 = 1/b
-    _tmp5 = 2*_tmp4
-    _tmp11 = lc2*m2
-    _tmp16 = _tmp4*r
+    _tmp4 = 1.0/b
+    _tmp5 = 2.0*_tmp4
+    _tmp49 = lc2*m2
+    _tmp51 = _tmp4*r
     _tmp19 = (r*r)
-    _tmp20 = 1/(b*b)
+    _tmp20 = 1.0/(b*b)
     _tmp21 = l*m2
     _tmp22 = l1*m2
     _tmp23 = _tmp22 + lc1*m1
-    _k0 = d0 * m0
-    _k1 = l * m1
-    _k2 = 2 * _tmp23
-    _k3 = 2 * _tmp19 * _tmp20
+    _k0 = _tmp21 + d0 * m0 + l * m1
+    _tmp54 = 2.0*_tmp49
+    _k1 = _tmp4 * l
+    _k2 = _tmp21 * lc2
+    _k3 = _tmp22 * lc2
+    _k4 = 2.0 * _tmp19 * _tmp20
     _tmp47 = (1/2)*_tmp4
-    _k4 = _tmp19 * _tmp20
-    _k5 = 1 / 2 * _tmp19
-    _k6 = 2 * _tmp4
-    return (_tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _k1, _k2, _k3, _tmp47, _k4, _k5, _k6,)
+    _k5 = _tmp4 * r
+    _k6 = _tmp49 * _tmp51
+    return (_tmp4, _tmp5, _tmp49, _tmp51, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _tmp54, _k1, _k2, _k3, _k4, _tmp47, _k5, _k6,)
 
 
 #: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -713,49 +792,51 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
-    _tmp4, _tmp5, _tmp11, _tmp16, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _k1, _k2, _k3, _tmp47, _k4, _k5, _k6, = _c[1]
+    _tmp4, _tmp5, _tmp49, _tmp51, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _tmp54, _k1, _k2, _k3, _k4, _tmp47, _k5, _k6, = _c[1]
     _tmp0 = th1 + th2
     _tmp1 = math.cos(_tmp0)
     _tmp2 = math.sin(_tmp0)
     _tmp3 = _tmp2*l
     _tmp6 = math.sin(th2)
-    _tmp7 = _tmp6*l1
-    _tmp8 = _tmp5*_tmp7
+    _tmp48 = _tmp6*l1
+    _tmp8 = _tmp48*_tmp5
     _tmp9 = _tmp3*_tmp5 + _tmp8
     _tmp10 = -_tmp1 + _tmp9
-    _tmp12 = _tmp10*_tmp11
+    _tmp50 = _tmp10*_tmp49
     _tmp13 = th1_dot*th2_dot
     _tmp14 = (th2_dot*th2_dot)
     _tmp15 = (1/2)*_tmp14
-    _tmp17 = _tmp16*th2_dot
+    _tmp17 = _tmp51*th2_dot
     _tmp18 = _tmp17*theta_r_dot
-    _tmp24 = _tmp1*_tmp11 + _tmp23*math.cos(th1)
-    _tmp25 = _tmp21 + _tmp24 + _k0 + _k1
-    _tmp26 = _tmp20*_tmp25
-    _tmp27 = _tmp19*_tmp26
+    _tmp24 = _tmp1*_tmp49 + _tmp23*math.cos(th1)
+    _tmp25 = _k0 + _tmp24
+    _tmp52 = _tmp20*_tmp25
+    _tmp27 = _tmp19*_tmp52
     _tmp28 = theta_l_dot*theta_r_dot
     _tmp29 = (theta_r_dot*theta_r_dot)
     _tmp30 = _tmp19*_tmp29
     _tmp31 = math.sin(th1)
-    _tmp32 = -2 * _tmp2 * _tmp4 * l * lc2 * m2 - _k2 * _tmp31 * _tmp4 * l + _tmp24
-    _tmp33 = -_tmp32
+    _tmp53 = _tmp23*_tmp31
+    _tmp32 = _tmp24 - _k1 * (_tmp2 * _tmp54 + 2.0 * _tmp53)
     _tmp34 = (th1_dot*th1_dot)
     _tmp35 = (1/2)*_tmp34
-    _tmp36 = _tmp16*th1_dot
+    _tmp36 = _tmp51*th1_dot
     _tmp37 = _tmp36*theta_r_dot
     _tmp38 = _tmp1 + _tmp9
-    _tmp39 = _tmp11*_tmp38
+    _tmp39 = _tmp38*_tmp49
     _tmp40 = (theta_l_dot*theta_l_dot)
-    _tmp41 = _tmp23*_tmp31
-    _tmp42 = _tmp2*_tmp21*_tmp5*lc2 + _tmp24 + _tmp41*_tmp5*l
-    _tmp43 = _tmp22*_tmp6*lc2
+    _tmp42 = _tmp24 + _tmp5 * (_k2 * _tmp2 + _tmp53 * l)
+    _tmp43 = _k3 * _tmp6
     _tmp44 = r*theta_r_dot
-    _tmp45 = _k3 * _tmp28
+    _tmp45 = _k4 * _tmp28
     _tmp46 = _tmp8*th1_dot
-    _out_0_0 = r*(-_tmp10*_tmp11*_tmp17*theta_l_dot + _tmp12*_tmp13 + _tmp12*_tmp15 + _tmp12*_tmp18 - _tmp26*_tmp30 + _tmp27*_tmp28 + _tmp32*_tmp36*theta_l_dot + _tmp33*_tmp35 + _tmp33*_tmp37)
-    _out_1_0 = r * (-_tmp13 * _tmp39 - _tmp15 * _tmp39 - _tmp18 * _tmp39 + _k4 * _tmp25 * theta_l_dot * theta_r_dot - _tmp27 * _tmp40 - _tmp35 * _tmp42 - _tmp37 * _tmp42 + _tmp38 * _tmp4 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp4 * _tmp42 * r * th1_dot * theta_l_dot)
-    _out_2_0 = -2 * _tmp13 * _tmp43 - _tmp14 * _tmp43 + _k5 * _tmp29 * _tmp4 * _tmp42 + _k5 * _tmp33 * _tmp4 * _tmp40 + _k6 * _tmp6 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp43 * _tmp44 * _tmp5 * th2_dot - _tmp45 * l * (_tmp11 * _tmp2 + _tmp41)
-    _out_3_0 = _tmp11*(_tmp10*_tmp19*_tmp40*_tmp47 + _tmp30*_tmp38*_tmp47 + _tmp34*_tmp7 + _tmp44*_tmp46 - _tmp45*(_tmp3 + _tmp7) - _tmp46*r*theta_l_dot)
+    _tmp55 = _tmp35 + _tmp37
+    _tmp56 = _tmp13 + _tmp15 + _tmp18
+    _tmp57 = r*theta_l_dot
+    _out_0_0 = r*(_tmp27*_tmp28 - _tmp30*_tmp52 - _tmp32*_tmp55 + _tmp50*_tmp56 + theta_l_dot*(-_tmp17*_tmp50 + _tmp32*_tmp36))
+    _out_1_0 = r * (-_tmp27 * _tmp40 - _tmp39 * _tmp56 + _tmp42 * (_k5 * th1_dot * theta_l_dot - _tmp55) + theta_l_dot * (_tmp19 * _tmp52 * theta_r_dot + _k6 * _tmp38 * th2_dot))
+    _out_2_0 = _tmp4*(_tmp19*((1/2)*_tmp29*_tmp42 - 1/2*_tmp32*_tmp40) + _tmp48*_tmp54*_tmp57*th2_dot) - _tmp43*(2.0*_tmp13 + _tmp14 + _tmp44*_tmp5*th2_dot) - _tmp45*l*(_tmp2*_tmp49 + _tmp53)
+    _out_3_0 = _tmp49*(_tmp34*_tmp48 - _tmp45*(_tmp3 + _tmp48) + _tmp46*(_tmp44 - _tmp57) + _tmp47*(_tmp10*_tmp19*_tmp40 + _tmp30*_tmp38))
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -771,116 +852,125 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp4 = 1/b
     _tmp5 = 2*_tmp4
     _tmp6 = np.sin(th2)
-    _tmp7 = _tmp6*l1
-    _tmp8 = _tmp5*_tmp7
+    _tmp48 = _tmp6*l1
+    _tmp8 = _tmp48*_tmp5
     _tmp9 = _tmp3*_tmp5 + _tmp8
     _tmp10 = -_tmp1 + _tmp9
-    _tmp11 = lc2*m2
-    _tmp12 = _tmp10*_tmp11
+    _tmp49 = lc2*m2
+    _tmp50 = _tmp10*_tmp49
     _tmp13 = th1_dot*th2_dot
     _tmp14 = th2_dot**2
     _tmp15 = (1/2)*_tmp14
-    _tmp16 = _tmp4*r
-    _tmp17 = _tmp16*th2_dot
+    _tmp51 = _tmp4*r
+    _tmp17 = _tmp51*th2_dot
     _tmp18 = _tmp17*theta_r_dot
     _tmp19 = r**2
     _tmp20 = 1/b**2
     _tmp21 = l*m2
     _tmp22 = l1*m2
     _tmp23 = _tmp22 + lc1*m1
-    _tmp24 = _tmp1*_tmp11 + _tmp23*np.cos(th1)
-    _tmp25 = _tmp21 + _tmp24 + d0*m0 + l*m1
-    _tmp26 = _tmp20*_tmp25
-    _tmp27 = _tmp19*_tmp26
+    _tmp24 = _tmp1*_tmp49 + _tmp23*np.cos(th1)
+    _tmp25 = _tmp21 + d0 * m0 + l * m1 + _tmp24
+    _tmp52 = _tmp20*_tmp25
+    _tmp27 = _tmp19*_tmp52
     _tmp28 = theta_l_dot*theta_r_dot
     _tmp29 = theta_r_dot**2
     _tmp30 = _tmp19*_tmp29
     _tmp31 = np.sin(th1)
-    _tmp32 = -2*_tmp2*_tmp4*l*lc2*m2 - 2*_tmp23*_tmp31*_tmp4*l + _tmp24
-    _tmp33 = -_tmp32
+    _tmp53 = _tmp23*_tmp31
+    _tmp54 = 2*_tmp49
+    _tmp32 = _tmp24 - _tmp4*l*(_tmp2*_tmp54 + 2*_tmp53)
     _tmp34 = th1_dot**2
     _tmp35 = (1/2)*_tmp34
-    _tmp36 = _tmp16*th1_dot
+    _tmp36 = _tmp51*th1_dot
     _tmp37 = _tmp36*theta_r_dot
     _tmp38 = _tmp1 + _tmp9
-    _tmp39 = _tmp11*_tmp38
+    _tmp39 = _tmp38*_tmp49
     _tmp40 = theta_l_dot**2
-    _tmp41 = _tmp23*_tmp31
-    _tmp42 = _tmp2*_tmp21*_tmp5*lc2 + _tmp24 + _tmp41*_tmp5*l
-    _tmp43 = _tmp22*_tmp6*lc2
+    _tmp42 = _tmp24 + _tmp5 * (_tmp21 * lc2 * _tmp2 + _tmp53 * l)
+    _tmp43 = _tmp22 * lc2 * _tmp6
     _tmp44 = r*theta_r_dot
     _tmp45 = 2*_tmp19*_tmp20*_tmp28
     _tmp46 = _tmp8*th1_dot
     _tmp47 = (1/2)*_tmp4
-    _out_0_0 = r*(-_tmp10*_tmp11*_tmp17*theta_l_dot + _tmp12*_tmp13 + _tmp12*_tmp15 + _tmp12*_tmp18 - _tmp26*_tmp30 + _tmp27*_tmp28 + _tmp32*_tmp36*theta_l_dot + _tmp33*_tmp35 + _tmp33*_tmp37)
-    _out_1_0 = r*(-_tmp13*_tmp39 - _tmp15*_tmp39 - _tmp18*_tmp39 + _tmp19*_tmp20*_tmp25*theta_l_dot*theta_r_dot - _tmp27*_tmp40 - _tmp35*_tmp42 - _tmp37*_tmp42 + _tmp38*_tmp4*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp42*r*th1_dot*theta_l_dot)
-    _out_2_0 = -2*_tmp13*_tmp43 - _tmp14*_tmp43 + (1/2)*_tmp19*_tmp29*_tmp4*_tmp42 + (1/2)*_tmp19*_tmp33*_tmp4*_tmp40 + 2*_tmp4*_tmp6*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp43*_tmp44*_tmp5*th2_dot - _tmp45*l*(_tmp11*_tmp2 + _tmp41)
-    _out_3_0 = _tmp11*(_tmp10*_tmp19*_tmp40*_tmp47 + _tmp30*_tmp38*_tmp47 + _tmp34*_tmp7 + _tmp44*_tmp46 - _tmp45*(_tmp3 + _tmp7) - _tmp46*r*theta_l_dot)
+    _tmp55 = _tmp35 + _tmp37
+    _tmp56 = _tmp13 + _tmp15 + _tmp18
+    _tmp57 = r*theta_l_dot
+    _out_0_0 = r*(_tmp27*_tmp28 - _tmp30*_tmp52 - _tmp32*_tmp55 + _tmp50*_tmp56 + theta_l_dot*(-_tmp17*_tmp50 + _tmp32*_tmp36))
+    _out_1_0 = r * (-_tmp27 * _tmp40 - _tmp39 * _tmp56 + _tmp42 * (_tmp4 * r * th1_dot * theta_l_dot - _tmp55) + theta_l_dot * (_tmp19 * _tmp52 * theta_r_dot + _tmp49 * _tmp51 * _tmp38 * th2_dot))
+    _out_2_0 = _tmp4*(_tmp19*((1/2)*_tmp29*_tmp42 - 1/2*_tmp32*_tmp40) + _tmp48*_tmp54*_tmp57*th2_dot) - _tmp43*(2*_tmp13 + _tmp14 + _tmp44*_tmp5*th2_dot) - _tmp45*l*(_tmp2*_tmp49 + _tmp53)
+    _out_3_0 = _tmp49*(_tmp34*_tmp48 - _tmp45*(_tmp3 + _tmp48) + _tmp46*(_tmp44 - _tmp57) + _tmp47*(_tmp10*_tmp19*_tmp40 + _tmp30*_tmp38))
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_BIAS_PACK = struct.Struct("4d").pack_into
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 4). Operations after CSE: 176.
+    Returns shape (..., 4). Operations after CSE: 143.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_BIAS_CONSTANTS[0]
-            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (4,))
+        _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _REDUCED_BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = (lc2*lc2)*m2
-    _tmp1 = J2 + _tmp0
+    _tmp35 = J2 + _tmp0
     _tmp2 = l1*m2
     _k0 = _tmp2 * lc2
     _tmp4 = (lc1*lc1)*m1
     _tmp5 = (l1*l1)*m2
-    _tmp6 = J1 + _tmp1 + _tmp4 + _tmp5
-    _tmp7 = 1/b
-    _tmp8 = 2*_tmp7
-    _k1 = _tmp1 * _tmp8
+    _tmp36 = J1 + _tmp4 + _tmp5
+    _tmp6 = _tmp35 + _tmp36
+    _tmp7 = 1.0/b
+    _tmp8 = 2.0*_tmp7
     _tmp11 = lc2*m2
-    _k2 = _tmp11 * l
+    _k1 = _tmp11 * l
     _tmp16 = (1/2)*r
     _tmp20 = _tmp2 + lc1*m1
-    _k3 = _tmp20 * l
-    _tmp23 = 4*_tmp7
-    _k4 = _tmp6 * _tmp8
+    _k2 = _tmp20 * l
+    _tmp23 = 4.0*_tmp7
     _tmp25 = (r*r)
-    _tmp26 = 1/(b*b)
-    _tmp27 = 4*_tmp26
+    _tmp26 = 1.0/(b*b)
+    _tmp27 = 4.0*_tmp26
     _tmp28 = _tmp27*(l*l)
-    _tmp29 = 8*_tmp26
-    _k5 = J0 * _tmp27 + J1 * _tmp27 + J2 * _tmp27 + _tmp0 * _tmp27
-    _k6 = _tmp27 * _tmp4
-    _k7 = _tmp27 * _tmp5
-    _k8 = _tmp27 * (d0 * d0) * m0
-    _k9 = _tmp28 * m1
-    _k10 = _tmp28 * m2
+    _tmp29 = 8.0*_tmp26
+    _tmp38 = m1 + m2
+    _k3 = _tmp27 * (J0 + _tmp35 + _tmp36 + d0 * d0 * m0) + _tmp28 * _tmp38
+    _tmp39 = _tmp38 + m0
     _tmp34 = (1/8)*_tmp25
-    _k11 = 1 / 2 * _tmp1
-    _k12 = 1 / 4 * _tmp25
-    return (_tmp0, _tmp1, _tmp2, _k0, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _k1, _tmp11, _k2, _tmp16, _tmp20, _k3, _tmp23, _k4, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k5, _k6, _k7, _k8, _k9, _k10, _tmp34, _k11, _k12,)
+    _k4 = 1 / 4 * _tmp25
+    _k5 = 1 / 2 * _tmp35
+    return (_tmp0, _tmp35, _tmp2, _k0, _tmp4, _tmp5, _tmp36, _tmp6, _tmp7, _tmp8, _tmp11, _k1, _tmp16, _tmp20, _k2, _tmp23, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp38, _k3, _tmp39, _tmp34, _k4, _k5,)
 
 
 #: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
@@ -895,11 +985,12 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _k0, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _k1, _tmp11, _k2, _tmp16, _tmp20, _k3, _tmp23, _k4, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _k5, _k6, _k7, _k8, _k9, _k10, _tmp34, _k11, _k12, = _c[1]
+    _tmp0, _tmp35, _tmp2, _k0, _tmp4, _tmp5, _tmp36, _tmp6, _tmp7, _tmp8, _tmp11, _k1, _tmp16, _tmp20, _k2, _tmp23, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp38, _k3, _tmp39, _tmp34, _k4, _k5, = _c[1]
     _tmp3 = _k0 * math.cos(th2)
-    _tmp9 = _k1 + _tmp3 * _tmp8
+    _tmp37 = _tmp3 + _tmp35
+    _tmp9 = _tmp37*_tmp8
     _tmp10 = th1 + th2
-    _tmp12 = _k2 * math.cos(_tmp10)
+    _tmp12 = _k1 * math.cos(_tmp10)
     _tmp13 = _tmp12*_tmp8
     _tmp14 = _tmp11*math.sin(_tmp10)
     _tmp15 = _tmp13 + _tmp14
@@ -907,13 +998,14 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp18 = _tmp13 - _tmp14
     _tmp19 = _tmp16*theta_r_dot
     _tmp21 = _tmp20*math.sin(th1)
-    _tmp22 = _k3 * math.cos(th1)
-    _tmp24 = _tmp22 * _tmp8 + _tmp23 * _tmp3 + _k4
-    _tmp30 = _k5 + _tmp12 * _tmp29 + _tmp22 * _tmp29 + _k6 + _k7 + _k8 + _k9 + _k10 + _tmp29 * _tmp3
+    _tmp22 = _k2 * math.cos(th1)
+    _tmp24 = _tmp23*_tmp3 + _tmp8*(_tmp22 + _tmp6)
+    _tmp30 = _k3 + _tmp29 * (_tmp12 + _tmp22 + _tmp3)
     _tmp31 = _tmp21*_tmp23
     _tmp32 = _tmp14*_tmp23
-    _tmp33 = _tmp30 + m0 + m1 + m2
-    _out_0_0 = _k11 * (th2_dot * th2_dot) - _tmp17 * th1_dot * (_tmp15 + _tmp21 + _tmp24) - _tmp17 * th2_dot * (_tmp15 + _tmp9) + _tmp19 * th1_dot * (_tmp18 - _tmp21 + _tmp24) + _tmp19 * th2_dot * (_tmp18 + _tmp9) + _k12 * theta_l_dot * theta_r_dot * (-_tmp30 + m0 + m1 + m2) + _tmp34 * (theta_l_dot * theta_l_dot) * (_tmp31 + _tmp32 + _tmp33) + _tmp34 * (theta_r_dot * theta_r_dot) * (-_tmp31 - _tmp32 + _tmp33) + 1 / 2 * (th1_dot * th1_dot) * (2 * _tmp3 + _tmp6) + th1_dot * th2_dot * (_tmp1 + _tmp3)
+    _tmp33 = _tmp30 + _tmp39
+    _tmp40 = _tmp31 + _tmp32
+    _out_0_0 = _k4 * theta_l_dot * theta_r_dot * (-_tmp30 + _tmp39) + _tmp34 * (theta_l_dot * theta_l_dot * (_tmp33 + _tmp40) + theta_r_dot * theta_r_dot * (_tmp33 - _tmp40)) + th1_dot * (-_tmp17 * (_tmp15 + _tmp21 + _tmp24) + _tmp19 * (_tmp18 - _tmp21 + _tmp24) + _tmp37 * th2_dot + 1 / 2 * th1_dot * (2.0 * _tmp3 + _tmp6)) + th2_dot * (-_tmp17 * (_tmp15 + _tmp9) + _tmp19 * (_tmp18 + _tmp9) + _k5 * th2_dot)
     return [_out_0_0]
 
 
@@ -923,15 +1015,17 @@ def _kinetic_energy_rows(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = lc2**2*m2
-    _tmp1 = J2 + _tmp0
+    _tmp35 = J2 + _tmp0
     _tmp2 = l1*m2
     _tmp3 = _tmp2*lc2*np.cos(th2)
     _tmp4 = lc1**2*m1
     _tmp5 = l1**2*m2
-    _tmp6 = J1 + _tmp1 + _tmp4 + _tmp5
+    _tmp36 = J1 + _tmp4 + _tmp5
+    _tmp6 = _tmp35 + _tmp36
     _tmp7 = 1/b
     _tmp8 = 2*_tmp7
-    _tmp9 = _tmp1*_tmp8 + _tmp3*_tmp8
+    _tmp37 = _tmp3 + _tmp35
+    _tmp9 = _tmp37*_tmp8
     _tmp10 = th1 + th2
     _tmp11 = lc2*m2
     _tmp12 = _tmp11*l*np.cos(_tmp10)
@@ -946,88 +1040,95 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp21 = _tmp20*np.sin(th1)
     _tmp22 = _tmp20*l*np.cos(th1)
     _tmp23 = 4*_tmp7
-    _tmp24 = _tmp22*_tmp8 + _tmp23*_tmp3 + _tmp6*_tmp8
+    _tmp24 = _tmp23*_tmp3 + _tmp8*(_tmp22 + _tmp6)
     _tmp25 = r**2
     _tmp26 = 1/b**2
     _tmp27 = 4*_tmp26
     _tmp28 = _tmp27*l**2
     _tmp29 = 8*_tmp26
-    _tmp30 = J0*_tmp27 + J1*_tmp27 + J2*_tmp27 + _tmp0*_tmp27 + _tmp12*_tmp29 + _tmp22*_tmp29 + _tmp27*_tmp4 + _tmp27*_tmp5 + _tmp27*d0**2*m0 + _tmp28*m1 + _tmp28*m2 + _tmp29*_tmp3
+    _tmp38 = m1 + m2
+    _tmp30 = _tmp27*(J0 + _tmp35 + _tmp36 + d0**2*m0) + _tmp28*_tmp38 + _tmp29*(_tmp12 + _tmp22 + _tmp3)
     _tmp31 = _tmp21*_tmp23
     _tmp32 = _tmp14*_tmp23
-    _tmp33 = _tmp30 + m0 + m1 + m2
+    _tmp39 = _tmp38 + m0
+    _tmp33 = _tmp30 + _tmp39
     _tmp34 = (1/8)*_tmp25
-    _out_0_0 = (1/2)*_tmp1*th2_dot**2 - _tmp17*th1_dot*(_tmp15 + _tmp21 + _tmp24) - _tmp17*th2_dot*(_tmp15 + _tmp9) + _tmp19*th1_dot*(_tmp18 - _tmp21 + _tmp24) + _tmp19*th2_dot*(_tmp18 + _tmp9) + (1/4)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + m0 + m1 + m2) + _tmp34*theta_l_dot**2*(_tmp31 + _tmp32 + _tmp33) + _tmp34*theta_r_dot**2*(-_tmp31 - _tmp32 + _tmp33) + (1/2)*th1_dot**2*(2*_tmp3 + _tmp6) + th1_dot*th2_dot*(_tmp1 + _tmp3)
+    _tmp40 = _tmp31 + _tmp32
+    _out_0_0 = (1/4)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + _tmp39) + _tmp34*(theta_l_dot**2*(_tmp33 + _tmp40) + theta_r_dot**2*(_tmp33 - _tmp40)) + th1_dot*(-_tmp17*(_tmp15 + _tmp21 + _tmp24) + _tmp19*(_tmp18 - _tmp21 + _tmp24) + _tmp37*th2_dot + (1/2)*th1_dot*(2*_tmp3 + _tmp6)) + th2_dot*(-_tmp17*(_tmp15 + _tmp9) + _tmp19*(_tmp18 + _tmp9) + (1/2)*_tmp35*th2_dot)
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 134.
+    Returns shape (...). Operations after CSE: 109.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _KINETIC_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _KINETIC_ENERGY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _KINETIC_ENERGY_CONSTANTS[0]
-            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+        _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp1 = (1/2)*r
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
-    _tmp12 = l1*m2
-    _tmp13 = _tmp12 + lc1*m1
+    _tmp4 = 1.0/b
+    _tmp88 = _tmp4*r
+    _tmp6 = _tmp88*l
+    _tmp89 = l1*m2
+    _tmp13 = _tmp89 + lc1*m1
     _tmp15 = (r*r)
     _tmp16 = _tmp15*_tmp4
-    _tmp20 = lc2*m2
-    _tmp23 = 1/(b*b)
+    _tmp91 = lc2*m2
+    _tmp23 = 1.0/(b*b)
     _tmp24 = _tmp23*(l*l)
     _tmp25 = (lc1*lc1)*m1
     _tmp26 = (l1*l1)*m2
     _tmp27 = (lc2*lc2)*m2
-    _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*(d0*d0)*m0 + _tmp24*m1 + _tmp24*m2
-    _tmp30 = _tmp15*_tmp23
-    _tmp31 = 2*_tmp30
+    _tmp92 = J2 + _tmp27
+    _tmp93 = J1 + _tmp25 + _tmp26
+    _tmp28 = _tmp23*(J0 + _tmp92 + _tmp93 + (d0*d0)*m0) + _tmp24*(m1 + m2)
+    _tmp94 = _tmp15*_tmp23
+    _tmp31 = 2.0*_tmp94
     _tmp32 = _tmp31*l
     _tmp34 = l*m2
     _tmp35 = _tmp34*lc2
-    _tmp37 = _tmp12*lc2
-    _k0 = _tmp15 * (_tmp28 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _k1 = _tmp15 * (-_tmp28 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _tmp47 = J2 + _tmp27
-    _tmp48 = J1 + _tmp25 + _tmp26 + _tmp47
-    _k2 = _tmp48 * _tmp5
-    _k3 = _tmp47 * _tmp5
-    _tmp58 = 2*_tmp4
-    _k4 = d0 * m0
-    _k5 = l * m1
+    _tmp37 = _tmp89*lc2
+    _tmp95 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k0 = _tmp15 * (_tmp28 + _tmp95)
+    _k1 = _tmp15 * (-_tmp28 + _tmp95)
+    _tmp48 = _tmp92 + _tmp93
+    _tmp58 = 2.0*_tmp4
+    _k2 = _tmp34 + d0 * m0 + l * m1
+    _k3 = -_tmp4 * l
+    _k4 = 2.0 * _tmp91
     _tmp87 = (1/2)*_tmp16
-    _k6 = _tmp4 * r
-    _k7 = _tmp15 * _tmp23
-    _k8 = 1 / 2 * _tmp15 * _tmp4
-    _k9 = 2 * _tmp4
-    _k10 = -_tmp31
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _k0, _k1, _tmp47, _tmp48, _k2, _k3, _tmp58, _k4, _k5, _tmp87, _k6, _k7, _k8, _k9, _k10,)
+    _k5 = _tmp4 * r
+    _k6 = _tmp88 * _tmp91
+    _k7 = 2.0 * _tmp89 * lc2 * r
+    _k8 = -_tmp31
+    return (_tmp1, _tmp4, _tmp88, _tmp6, _tmp89, _tmp13, _tmp15, _tmp16, _tmp91, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp92, _tmp93, _tmp28, _tmp94, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _tmp95, _k0, _k1, _tmp48, _tmp58, _k2, _k3, _k4, _tmp87, _k5, _k6, _k7, _k8,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1042,100 +1143,104 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp12, _tmp13, _tmp15, _tmp16, _tmp20, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _tmp30, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _k0, _k1, _tmp47, _tmp48, _k2, _k3, _tmp58, _k4, _k5, _tmp87, _k6, _k7, _k8, _k9, _k10, = _c[1]
+    _tmp1, _tmp4, _tmp88, _tmp6, _tmp89, _tmp13, _tmp15, _tmp16, _tmp91, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp92, _tmp93, _tmp28, _tmp94, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _tmp95, _k0, _k1, _tmp48, _tmp58, _k2, _k3, _k4, _tmp87, _k5, _k6, _k7, _k8, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = _tmp3*_tmp6
     _tmp8 = _tmp1*_tmp3
     _tmp9 = _tmp0*_tmp6
-    _tmp10 = _tmp5*theta_l_dot
+    _tmp10 = _tmp88*theta_l_dot
     _tmp11 = math.sin(th1)
-    _tmp14 = _tmp11*_tmp13
-    _tmp17 = _tmp14*_tmp16
+    _tmp90 = _tmp11*_tmp13
+    _tmp17 = _tmp16*_tmp90
     _tmp18 = th1 + th2
     _tmp19 = math.sin(_tmp18)
-    _tmp21 = _tmp19*_tmp20
+    _tmp21 = _tmp19*_tmp91
     _tmp22 = _tmp16*_tmp21
     _tmp29 = _tmp13*math.cos(th1)
     _tmp33 = math.cos(_tmp18)
     _tmp36 = _tmp33*_tmp35
     _tmp38 = _tmp37*math.cos(th2)
-    _tmp39 = 2*_tmp38
-    _tmp40 = _tmp29*_tmp32 + _tmp30*_tmp39 + _tmp31*_tmp36
+    _tmp39 = 2.0*_tmp38
+    _tmp40 = _tmp29*_tmp32 + _tmp31*_tmp36 + _tmp39*_tmp94
     _tmp41 = _k0 + _tmp40
     _tmp42 = _k1 - _tmp40
-    _tmp43 = _tmp1*_tmp14
+    _tmp43 = _tmp1*_tmp90
     _tmp44 = _tmp1*_tmp21
-    _tmp45 = _tmp36*_tmp5
+    _tmp45 = _tmp36*_tmp88
     _tmp46 = _tmp44 + _tmp45
-    _tmp49 = _tmp29 * _tmp6 + _tmp39 * _tmp5 + _k2
+    _tmp96 = _tmp39 + _tmp48
+    _tmp49 = _tmp29*_tmp6 + _tmp88*_tmp96
     _tmp50 = -_tmp43 - _tmp46 - _tmp49
-    _tmp51 = _tmp38 * _tmp5 + _k3
+    _tmp97 = _tmp38 + _tmp92
+    _tmp51 = _tmp88*_tmp97
     _tmp52 = -_tmp46 - _tmp51
     _tmp53 = -_tmp44 + _tmp45
     _tmp54 = -_tmp43 + _tmp49 + _tmp53
     _tmp55 = _tmp51 + _tmp53
-    _tmp56 = _tmp38 + _tmp47
     _tmp57 = _tmp19*l
     _tmp59 = math.sin(th2)
     _tmp60 = _tmp59*l1
-    _tmp61 = _tmp57*_tmp58 + _tmp58*_tmp60
+    _tmp98 = _tmp57 + _tmp60
+    _tmp61 = _tmp58*_tmp98
     _tmp62 = -_tmp33 + _tmp61
-    _tmp63 = _tmp20*_tmp62
+    _tmp99 = _tmp62*_tmp91
     _tmp64 = th1_dot*th2_dot
     _tmp65 = (th2_dot*th2_dot)
     _tmp66 = (1/2)*_tmp65
-    _tmp67 = _tmp5*theta_r_dot
+    _tmp67 = _tmp88*theta_r_dot
     _tmp68 = _tmp67*th2_dot
-    _tmp69 = _tmp20*_tmp33 + _tmp29
-    _tmp70 = _tmp34 + _tmp69 + _k4 + _k5
-    _tmp71 = _tmp30*_tmp70
+    _tmp69 = _tmp29 + _tmp33*_tmp91
+    _tmp70 = _k2 + _tmp69
+    _tmp71 = _tmp70*_tmp94
     _tmp72 = theta_l_dot*theta_r_dot
     _tmp73 = (theta_r_dot*theta_r_dot)
-    _tmp74 = -2*_tmp11*_tmp13*_tmp4*l - 2*_tmp19*_tmp4*l*lc2*m2 + _tmp69
-    _tmp75 = -_tmp74
+    _tmp74 = _k3 * (_k4 * _tmp19 + 2.0 * _tmp90) + _tmp69
     _tmp76 = (th1_dot*th1_dot)
     _tmp77 = (1/2)*_tmp76
     _tmp78 = _tmp10*th1_dot
     _tmp79 = _tmp67*th1_dot
     _tmp80 = _tmp33 + _tmp61
-    _tmp81 = _tmp20*_tmp80
+    _tmp81 = _tmp80*_tmp91
     _tmp82 = (theta_l_dot*theta_l_dot)
-    _tmp83 = _tmp14*_tmp58*l + _tmp19*_tmp35*_tmp58 + _tmp69
+    _tmp83 = _tmp58*(_tmp19*_tmp35 + _tmp90*l) + _tmp69
     _tmp84 = _tmp37*_tmp59
-    _tmp85 = 2*_tmp84
-    _tmp86 = 2*_tmp60
+    _tmp85 = 2.0*_tmp84
+    _tmp86 = 2.0*_tmp60
+    _tmp100 = _tmp17 + _tmp22
+    _tmp101 = _tmp77 + _tmp79
+    _tmp102 = _tmp64 + _tmp68
+    _tmp103 = _tmp102 + _tmp66
     _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
     _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot_2_0 = -_tmp10 + _k6 * theta_r_dot
-    _Mr_0_0 = _tmp17 + _tmp22 + _tmp41
-    _Mr_1_1 = -_tmp17 - _tmp22 + _tmp41
-    _Mr_2_2 = _tmp39 + _tmp48
-    _Vr_0_0 = r*(-_tmp10*_tmp20*_tmp62*th2_dot + _tmp63*_tmp64 + _tmp63*_tmp66 + _tmp63*_tmp68 + _tmp71*_tmp72 - _tmp71*_tmp73 + _tmp74*_tmp78 + _tmp75*_tmp77 + _tmp75*_tmp79)
-    _Vr_1_0 = r * (_k7 * _tmp70 * theta_l_dot * theta_r_dot + _tmp4 * _tmp80 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp4 * _tmp83 * r * th1_dot * theta_l_dot - _tmp64 * _tmp81 - _tmp66 * _tmp81 - _tmp68 * _tmp81 - _tmp71 * _tmp82 - _tmp77 * _tmp83 - _tmp79 * _tmp83)
-    _Vr_2_0 = _k8 * _tmp73 * _tmp83 + _k8 * _tmp75 * _tmp82 - _tmp32 * _tmp72 * (_tmp14 + _tmp21) + _k9 * _tmp59 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp64 * _tmp85 - _tmp65 * _tmp84 - _tmp68 * _tmp85
-    _Vr_3_0 = _tmp20 * (_k10 * _tmp72 * (_tmp57 + _tmp60) + _tmp60 * _tmp76 + _tmp62 * _tmp82 * _tmp87 + _tmp73 * _tmp80 * _tmp87 - _tmp78 * _tmp86 + _tmp79 * _tmp86)
+    _qdot_2_0 = -_tmp10 + _k5 * theta_r_dot
+    _Mr_0_0 = _tmp100 + _tmp41
+    _Mr_1_1 = -_tmp100 + _tmp41
+    _Vr_0_0 = r*(-_tmp10*_tmp99*th2_dot - _tmp101*_tmp74 + _tmp103*_tmp99 + _tmp71*(_tmp72 - _tmp73) + _tmp74*_tmp78)
+    _Vr_1_0 = r * (-_tmp103 * _tmp81 - _tmp71 * _tmp82 + _tmp83 * (-_tmp101 + _k5 * th1_dot * theta_l_dot) + theta_l_dot * (_tmp70 * _tmp94 * theta_r_dot + _k6 * _tmp80 * th2_dot))
+    _Vr_2_0 = -_tmp102 * _tmp85 - _tmp32 * _tmp72 * (_tmp21 + _tmp90) + _tmp4 * (_tmp15 * (1 / 2 * _tmp73 * _tmp83 - 1 / 2 * _tmp74 * _tmp82) + _k7 * _tmp59 * th2_dot * theta_l_dot) - _tmp65 * _tmp84
+    _Vr_3_0 = _tmp91 * (_k8 * _tmp72 * _tmp98 + _tmp60 * _tmp76 + _tmp86 * (-_tmp78 + _tmp79) + _tmp87 * (_tmp62 * _tmp82 + _tmp73 * _tmp80))
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
     _rhs_3_0 = _tau[3] - _Vr_3_0
-    _id0 = 1/_Mr_0_0
+    _id0 = 1.0/_Mr_0_0
     _l1_0 = _tmp42*_id0
     _l2_0 = _tmp50*_id0
     _l3_0 = _tmp52*_id0
     _d1 = _Mr_1_1 - _l1_0*_tmp42
-    _id1 = 1/_d1
+    _id1 = 1.0/_d1
     _w2_1 = _tmp54 - _l2_0*_tmp42
     _l2_1 = _w2_1*_id1
     _w3_1 = _tmp55 - _l3_0*_tmp42
     _l3_1 = _w3_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp50 - _l2_1*_w2_1
-    _id2 = 1/_d2
-    _w3_2 = _tmp56 - _l3_0*_tmp50 - _l3_1*_w2_1
+    _d2 = _tmp96 - _l2_0*_tmp50 - _l2_1*_w2_1
+    _id2 = 1.0/_d2
+    _w3_2 = _tmp97 - _l3_0*_tmp50 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _d3 = _tmp47 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
-    _id3 = 1/_d3
+    _d3 = _tmp92 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1.0/_d3
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
     _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
@@ -1159,119 +1264,125 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp2 = _tmp0*_tmp1
     _tmp3 = np.sin(phi)
     _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
+    _tmp88 = _tmp4*r
+    _tmp6 = _tmp88*l
     _tmp7 = _tmp3*_tmp6
     _tmp8 = _tmp1*_tmp3
     _tmp9 = _tmp0*_tmp6
-    _tmp10 = _tmp5*theta_l_dot
+    _tmp10 = _tmp88*theta_l_dot
     _tmp11 = np.sin(th1)
-    _tmp12 = l1*m2
-    _tmp13 = _tmp12 + lc1*m1
-    _tmp14 = _tmp11*_tmp13
+    _tmp89 = l1*m2
+    _tmp13 = _tmp89 + lc1*m1
+    _tmp90 = _tmp11*_tmp13
     _tmp15 = r**2
     _tmp16 = _tmp15*_tmp4
-    _tmp17 = _tmp14*_tmp16
+    _tmp17 = _tmp16*_tmp90
     _tmp18 = th1 + th2
     _tmp19 = np.sin(_tmp18)
-    _tmp20 = lc2*m2
-    _tmp21 = _tmp19*_tmp20
+    _tmp91 = lc2*m2
+    _tmp21 = _tmp19*_tmp91
     _tmp22 = _tmp16*_tmp21
     _tmp23 = 1/b**2
     _tmp24 = _tmp23*l**2
     _tmp25 = lc1**2*m1
     _tmp26 = l1**2*m2
     _tmp27 = lc2**2*m2
-    _tmp28 = J0*_tmp23 + J1*_tmp23 + J2*_tmp23 + _tmp23*_tmp25 + _tmp23*_tmp26 + _tmp23*_tmp27 + _tmp23*d0**2*m0 + _tmp24*m1 + _tmp24*m2
+    _tmp92 = J2 + _tmp27
+    _tmp93 = J1 + _tmp25 + _tmp26
+    _tmp28 = _tmp23*(J0 + _tmp92 + _tmp93 + d0**2*m0) + _tmp24*(m1 + m2)
     _tmp29 = _tmp13*np.cos(th1)
-    _tmp30 = _tmp15*_tmp23
-    _tmp31 = 2*_tmp30
+    _tmp94 = _tmp15*_tmp23
+    _tmp31 = 2*_tmp94
     _tmp32 = _tmp31*l
     _tmp33 = np.cos(_tmp18)
     _tmp34 = l*m2
     _tmp35 = _tmp34*lc2
     _tmp36 = _tmp33*_tmp35
-    _tmp37 = _tmp12*lc2
+    _tmp37 = _tmp89*lc2
     _tmp38 = _tmp37*np.cos(th2)
     _tmp39 = 2*_tmp38
-    _tmp40 = _tmp29*_tmp32 + _tmp30*_tmp39 + _tmp31*_tmp36
-    _tmp41 = _tmp15*(_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp40
-    _tmp42 = _tmp15*(-_tmp28 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp40
-    _tmp43 = _tmp1*_tmp14
+    _tmp40 = _tmp29*_tmp32 + _tmp31*_tmp36 + _tmp39*_tmp94
+    _tmp95 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp41 = _tmp15*(_tmp28 + _tmp95) + _tmp40
+    _tmp42 = _tmp15*(-_tmp28 + _tmp95) - _tmp40
+    _tmp43 = _tmp1*_tmp90
     _tmp44 = _tmp1*_tmp21
-    _tmp45 = _tmp36*_tmp5
+    _tmp45 = _tmp36*_tmp88
     _tmp46 = _tmp44 + _tmp45
-    _tmp47 = J2 + _tmp27
-    _tmp48 = J1 + _tmp25 + _tmp26 + _tmp47
-    _tmp49 = _tmp29*_tmp6 + _tmp39*_tmp5 + _tmp48*_tmp5
+    _tmp48 = _tmp92 + _tmp93
+    _tmp96 = _tmp39 + _tmp48
+    _tmp49 = _tmp29*_tmp6 + _tmp88*_tmp96
     _tmp50 = -_tmp43 - _tmp46 - _tmp49
-    _tmp51 = _tmp38*_tmp5 + _tmp47*_tmp5
+    _tmp97 = _tmp38 + _tmp92
+    _tmp51 = _tmp88*_tmp97
     _tmp52 = -_tmp46 - _tmp51
     _tmp53 = -_tmp44 + _tmp45
     _tmp54 = -_tmp43 + _tmp49 + _tmp53
     _tmp55 = _tmp51 + _tmp53
-    _tmp56 = _tmp38 + _tmp47
     _tmp57 = _tmp19*l
     _tmp58 = 2*_tmp4
     _tmp59 = np.sin(th2)
     _tmp60 = _tmp59*l1
-    _tmp61 = _tmp57*_tmp58 + _tmp58*_tmp60
+    _tmp98 = _tmp57 + _tmp60
+    _tmp61 = _tmp58*_tmp98
     _tmp62 = -_tmp33 + _tmp61
-    _tmp63 = _tmp20*_tmp62
+    _tmp99 = _tmp62*_tmp91
     _tmp64 = th1_dot*th2_dot
     _tmp65 = th2_dot**2
     _tmp66 = (1/2)*_tmp65
-    _tmp67 = _tmp5*theta_r_dot
+    _tmp67 = _tmp88*theta_r_dot
     _tmp68 = _tmp67*th2_dot
-    _tmp69 = _tmp20*_tmp33 + _tmp29
-    _tmp70 = _tmp34 + _tmp69 + d0*m0 + l*m1
-    _tmp71 = _tmp30*_tmp70
+    _tmp69 = _tmp29 + _tmp33*_tmp91
+    _tmp70 = _tmp34 + d0 * m0 + l * m1 + _tmp69
+    _tmp71 = _tmp70*_tmp94
     _tmp72 = theta_l_dot*theta_r_dot
     _tmp73 = theta_r_dot**2
-    _tmp74 = -2*_tmp11*_tmp13*_tmp4*l - 2*_tmp19*_tmp4*l*lc2*m2 + _tmp69
-    _tmp75 = -_tmp74
+    _tmp74 = -_tmp4 * l * (2 * _tmp91 * _tmp19 + 2 * _tmp90) + _tmp69
     _tmp76 = th1_dot**2
     _tmp77 = (1/2)*_tmp76
     _tmp78 = _tmp10*th1_dot
     _tmp79 = _tmp67*th1_dot
     _tmp80 = _tmp33 + _tmp61
-    _tmp81 = _tmp20*_tmp80
+    _tmp81 = _tmp80*_tmp91
     _tmp82 = theta_l_dot**2
-    _tmp83 = _tmp14*_tmp58*l + _tmp19*_tmp35*_tmp58 + _tmp69
+    _tmp83 = _tmp58*(_tmp19*_tmp35 + _tmp90*l) + _tmp69
     _tmp84 = _tmp37*_tmp59
     _tmp85 = 2*_tmp84
     _tmp86 = 2*_tmp60
     _tmp87 = (1/2)*_tmp16
+    _tmp100 = _tmp17 + _tmp22
+    _tmp101 = _tmp77 + _tmp79
+    _tmp102 = _tmp64 + _tmp68
+    _tmp103 = _tmp102 + _tmp66
     _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
     _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
     _qdot_2_0 = -_tmp10 + _tmp4*r*theta_r_dot
-    _Mr_0_0 = _tmp17 + _tmp22 + _tmp41
-    _Mr_1_1 = -_tmp17 - _tmp22 + _tmp41
-    _Mr_2_2 = _tmp39 + _tmp48
-    _Vr_0_0 = r*(-_tmp10*_tmp20*_tmp62*th2_dot + _tmp63*_tmp64 + _tmp63*_tmp66 + _tmp63*_tmp68 + _tmp71*_tmp72 - _tmp71*_tmp73 + _tmp74*_tmp78 + _tmp75*_tmp77 + _tmp75*_tmp79)
-    _Vr_1_0 = r*(_tmp15*_tmp23*_tmp70*theta_l_dot*theta_r_dot + _tmp4*_tmp80*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp83*r*th1_dot*theta_l_dot - _tmp64*_tmp81 - _tmp66*_tmp81 - _tmp68*_tmp81 - _tmp71*_tmp82 - _tmp77*_tmp83 - _tmp79*_tmp83)
-    _Vr_2_0 = (1/2)*_tmp15*_tmp4*_tmp73*_tmp83 + (1/2)*_tmp15*_tmp4*_tmp75*_tmp82 - _tmp32*_tmp72*(_tmp14 + _tmp21) + 2*_tmp4*_tmp59*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp64*_tmp85 - _tmp65*_tmp84 - _tmp68*_tmp85
-    _Vr_3_0 = _tmp20*(-_tmp31*_tmp72*(_tmp57 + _tmp60) + _tmp60*_tmp76 + _tmp62*_tmp82*_tmp87 + _tmp73*_tmp80*_tmp87 - _tmp78*_tmp86 + _tmp79*_tmp86)
+    _Mr_0_0 = _tmp100 + _tmp41
+    _Mr_1_1 = -_tmp100 + _tmp41
+    _Vr_0_0 = r*(-_tmp10*_tmp99*th2_dot - _tmp101*_tmp74 + _tmp103*_tmp99 + _tmp71*(_tmp72 - _tmp73) + _tmp74*_tmp78)
+    _Vr_1_0 = r * (-_tmp103 * _tmp81 - _tmp71 * _tmp82 + _tmp83 * (-_tmp101 + _tmp4 * r * th1_dot * theta_l_dot) + theta_l_dot * (_tmp70 * _tmp94 * theta_r_dot + _tmp88 * _tmp91 * _tmp80 * th2_dot))
+    _Vr_2_0 = -_tmp102 * _tmp85 - _tmp32 * _tmp72 * (_tmp21 + _tmp90) + _tmp4 * (_tmp15 * (1 / 2 * _tmp73 * _tmp83 - 1 / 2 * _tmp74 * _tmp82) + 2 * _tmp89 * lc2 * r * _tmp59 * th2_dot * theta_l_dot) - _tmp65 * _tmp84
+    _Vr_3_0 = _tmp91*(-_tmp31*_tmp72*_tmp98 + _tmp60*_tmp76 + _tmp86*(-_tmp78 + _tmp79) + _tmp87*(_tmp62*_tmp82 + _tmp73*_tmp80))
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
     _rhs_3_0 = _tau[3] - _Vr_3_0
-    _id0 = 1/_Mr_0_0
+    _id0 = 1.0/_Mr_0_0
     _l1_0 = _tmp42*_id0
     _l2_0 = _tmp50*_id0
     _l3_0 = _tmp52*_id0
     _d1 = _Mr_1_1 - _l1_0*_tmp42
-    _id1 = 1/_d1
+    _id1 = 1.0/_d1
     _w2_1 = _tmp54 - _l2_0*_tmp42
     _l2_1 = _w2_1*_id1
     _w3_1 = _tmp55 - _l3_0*_tmp42
     _l3_1 = _w3_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_tmp50 - _l2_1*_w2_1
-    _id2 = 1/_d2
-    _w3_2 = _tmp56 - _l3_0*_tmp50 - _l3_1*_w2_1
+    _d2 = _tmp96 - _l2_0*_tmp50 - _l2_1*_w2_1
+    _id2 = 1.0/_d2
+    _w3_2 = _tmp97 - _l3_0*_tmp50 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _d3 = _tmp47 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
-    _id3 = 1/_d3
+    _d3 = _tmp92 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1.0/_d3
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
     _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
@@ -1285,72 +1396,82 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     return [_qdot_0_0, _qdot_1_0, _qdot_2_0, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_FORWARD_DYNAMICS_PACK = struct.Struct("9d").pack_into
+
+
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 9). Operations after CSE: 277.
+    Returns shape (..., 9). Operations after CSE: 225.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _tau = _asarray(tau, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _tau = tau
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_tau) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _tau.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _tau = _asarray(tau, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+            return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (9,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (9,))
+        _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((9,))
+    _FORWARD_DYNAMICS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
-    _tmp1 = l1*m2
-    _tmp2 = _tmp1 + lc1*m1
+    _tmp82 = l1*m2
+    _tmp2 = _tmp82 + lc1*m1
     _tmp4 = (r*r)
-    _tmp5 = 1/b
+    _tmp5 = 1.0/b
     _tmp6 = _tmp4*_tmp5
-    _tmp10 = lc2*m2
-    _tmp13 = 1/(b*b)
+    _tmp84 = lc2*m2
+    _tmp13 = 1.0/(b*b)
     _tmp14 = _tmp13*(l*l)
     _tmp15 = (lc1*lc1)*m1
     _tmp16 = (l1*l1)*m2
     _tmp17 = (lc2*lc2)*m2
-    _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*(d0*d0)*m0 + _tmp14*m1 + _tmp14*m2
-    _tmp21 = _tmp13*_tmp4
-    _tmp22 = 2*_tmp21
+    _tmp85 = J2 + _tmp17
+    _tmp86 = J1 + _tmp15 + _tmp16
+    _tmp18 = _tmp13*(J0 + _tmp85 + _tmp86 + (d0*d0)*m0) + _tmp14*(m1 + m2)
+    _tmp87 = _tmp13*_tmp4
+    _tmp22 = 2.0*_tmp87
     _tmp24 = l*m2
     _tmp25 = _tmp24*lc2
-    _tmp27 = _tmp1*lc2
-    _k0 = _tmp4 * (_tmp18 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _k1 = _tmp4 * (-_tmp18 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
+    _tmp27 = _tmp82*lc2
+    _tmp88 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k0 = _tmp4 * (_tmp18 + _tmp88)
+    _k1 = _tmp4 * (-_tmp18 + _tmp88)
     _tmp33 = (1/2)*r
-    _tmp36 = _tmp5*r
-    _tmp39 = J2 + _tmp17
-    _tmp40 = J1 + _tmp15 + _tmp16 + _tmp39
-    _k2 = _tmp36 * _tmp40
-    _k3 = _tmp36 * _tmp39
-    _tmp50 = 2*_tmp5
-    _k4 = d0 * m0
-    _k5 = l * m1
-    _k6 = 2 * _tmp5
-    _k7 = _tmp25 * _tmp50
+    _tmp89 = _tmp5*r
+    _tmp40 = _tmp85 + _tmp86
+    _tmp50 = 2.0*_tmp5
+    _k2 = _tmp24 + d0 * m0 + l * m1
+    _k3 = -_tmp5 * l
+    _k4 = 2.0 * _tmp84
     _tmp81 = (1/2)*_tmp6
-    _k8 = -_tmp10
-    _k9 = _tmp13 * _tmp4
-    _k10 = 1 / 2 * _tmp4 * _tmp5
-    return (_tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _k0, _k1, _tmp33, _tmp36, _tmp39, _tmp40, _k2, _k3, _tmp50, _k4, _k5, _k6, _k7, _tmp81, _k8, _k9, _k10,)
+    _k5 = _tmp5 * r
+    _k6 = _tmp84 * _tmp89
+    _k7 = 2.0 * _tmp82 * lc2 * r
+    return (_tmp82, _tmp2, _tmp4, _tmp5, _tmp6, _tmp84, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp85, _tmp86, _tmp18, _tmp87, _tmp22, _tmp24, _tmp25, _tmp27, _tmp88, _k0, _k1, _tmp33, _tmp89, _tmp40, _tmp50, _k2, _k3, _k4, _tmp81, _k5, _k6, _k7,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1365,77 +1486,81 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp1, _tmp2, _tmp4, _tmp5, _tmp6, _tmp10, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp18, _tmp21, _tmp22, _tmp24, _tmp25, _tmp27, _k0, _k1, _tmp33, _tmp36, _tmp39, _tmp40, _k2, _k3, _tmp50, _k4, _k5, _k6, _k7, _tmp81, _k8, _k9, _k10, = _c[1]
+    _tmp82, _tmp2, _tmp4, _tmp5, _tmp6, _tmp84, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp85, _tmp86, _tmp18, _tmp87, _tmp22, _tmp24, _tmp25, _tmp27, _tmp88, _k0, _k1, _tmp33, _tmp89, _tmp40, _tmp50, _k2, _k3, _k4, _tmp81, _k5, _k6, _k7, = _c[1]
     _tmp0 = math.sin(th1)
-    _tmp3 = _tmp0*_tmp2
-    _tmp7 = _tmp3*_tmp6
+    _tmp83 = _tmp0*_tmp2
+    _tmp7 = _tmp6*_tmp83
     _tmp8 = th1 + th2
     _tmp9 = math.sin(_tmp8)
-    _tmp11 = _tmp10*_tmp9
+    _tmp11 = _tmp84*_tmp9
     _tmp12 = _tmp11*_tmp6
     _tmp19 = _tmp2*math.cos(th1)
     _tmp20 = _tmp19*l
     _tmp23 = math.cos(_tmp8)
     _tmp26 = _tmp23*_tmp25
     _tmp28 = _tmp27*math.cos(th2)
-    _tmp29 = 2*_tmp28
-    _tmp30 = _tmp20*_tmp22 + _tmp21*_tmp29 + _tmp22*_tmp26
+    _tmp29 = 2.0*_tmp28
+    _tmp30 = _tmp22*(_tmp20 + _tmp26) + _tmp29*_tmp87
     _tmp31 = _tmp30 + _k0
     _tmp32 = -_tmp30 + _k1
-    _tmp34 = _tmp3*_tmp33
+    _tmp34 = _tmp33*_tmp83
     _tmp35 = _tmp11*_tmp33
-    _tmp37 = _tmp26*_tmp36
+    _tmp37 = _tmp26*_tmp89
     _tmp38 = _tmp35 + _tmp37
-    _tmp41 = _tmp20 * _tmp36 + _tmp29 * _tmp36 + _k2
+    _tmp90 = _tmp29 + _tmp40
+    _tmp41 = _tmp89*(_tmp20 + _tmp90)
     _tmp42 = -_tmp34 - _tmp38 - _tmp41
-    _tmp43 = _tmp28 * _tmp36 + _k3
+    _tmp91 = _tmp28 + _tmp85
+    _tmp43 = _tmp89*_tmp91
     _tmp44 = -_tmp38 - _tmp43
     _tmp45 = -_tmp35 + _tmp37
     _tmp46 = -_tmp34 + _tmp41 + _tmp45
     _tmp47 = _tmp43 + _tmp45
-    _tmp48 = _tmp28 + _tmp39
     _tmp49 = _tmp9*l
     _tmp51 = math.sin(th2)
     _tmp52 = _tmp51*l1
-    _tmp53 = _tmp49*_tmp50 + _tmp50*_tmp52
+    _tmp92 = _tmp49 + _tmp52
+    _tmp53 = _tmp50*_tmp92
     _tmp54 = -_tmp23 + _tmp53
-    _tmp55 = _tmp10*_tmp54
+    _tmp93 = _tmp54*_tmp84
     _tmp56 = th1_dot*th2_dot
     _tmp57 = (th2_dot*th2_dot)
     _tmp58 = (1/2)*_tmp57
-    _tmp59 = _tmp36*th2_dot
+    _tmp59 = _tmp89*th2_dot
     _tmp60 = _tmp59*theta_r_dot
-    _tmp61 = _tmp10*_tmp23 + _tmp19
-    _tmp62 = _tmp24 + _tmp61 + _k4 + _k5
-    _tmp63 = _tmp21*_tmp62
+    _tmp61 = _tmp19 + _tmp23*_tmp84
+    _tmp62 = _k2 + _tmp61
+    _tmp63 = _tmp62*_tmp87
     _tmp64 = theta_l_dot*theta_r_dot
     _tmp65 = (theta_r_dot*theta_r_dot)
-    _tmp66 = -2 * _tmp0 * _tmp2 * _tmp5 * l - _k6 * _tmp9 * l * lc2 * m2 + _tmp61
-    _tmp67 = -_tmp66
+    _tmp66 = _k3 * (2.0 * _tmp83 + _k4 * _tmp9) + _tmp61
     _tmp68 = (th1_dot*th1_dot)
     _tmp69 = (1/2)*_tmp68
-    _tmp70 = _tmp36*th1_dot
+    _tmp70 = _tmp89*th1_dot
     _tmp71 = _tmp70*theta_l_dot
     _tmp72 = _tmp70*theta_r_dot
     _tmp73 = _tmp23 + _tmp53
-    _tmp74 = _tmp10*_tmp73
+    _tmp74 = _tmp73*_tmp84
     _tmp75 = (theta_l_dot*theta_l_dot)
-    _tmp76 = _k7 * _tmp9 + _tmp3 * _tmp50 * l + _tmp61
+    _tmp76 = _tmp50*(_tmp25*_tmp9 + _tmp83*l) + _tmp61
     _tmp77 = _tmp27*_tmp51
-    _tmp78 = 2*_tmp77
+    _tmp78 = 2.0*_tmp77
     _tmp79 = _tmp22*_tmp64
-    _tmp80 = 2*_tmp52
-    _Mr_0_0 = _tmp12 + _tmp31 + _tmp7
-    _Mr_1_1 = -_tmp12 + _tmp31 - _tmp7
-    _Mr_2_2 = _tmp29 + _tmp40
-    _Vr_0_0 = r * (_k8 * _tmp54 * _tmp59 * theta_l_dot + _tmp55 * _tmp56 + _tmp55 * _tmp58 + _tmp55 * _tmp60 + _tmp63 * _tmp64 - _tmp63 * _tmp65 + _tmp66 * _tmp71 + _tmp67 * _tmp69 + _tmp67 * _tmp72)
-    _Vr_1_0 = r * (_k9 * _tmp62 * theta_l_dot * theta_r_dot + _tmp5 * _tmp73 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp5 * _tmp76 * r * th1_dot * theta_l_dot - _tmp56 * _tmp74 - _tmp58 * _tmp74 - _tmp60 * _tmp74 - _tmp63 * _tmp75 - _tmp69 * _tmp76 - _tmp72 * _tmp76)
-    _Vr_2_0 = _k10 * _tmp65 * _tmp76 + _k10 * _tmp67 * _tmp75 + _k6 * _tmp51 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp56 * _tmp78 - _tmp57 * _tmp77 - _tmp60 * _tmp78 - _tmp79 * l * (_tmp11 + _tmp3)
-    _Vr_3_0 = _tmp10*(_tmp52*_tmp68 + _tmp54*_tmp75*_tmp81 + _tmp65*_tmp73*_tmp81 - _tmp71*_tmp80 + _tmp72*_tmp80 - _tmp79*(_tmp49 + _tmp52))
+    _tmp80 = 2.0*_tmp52
+    _tmp94 = _tmp12 + _tmp7
+    _tmp95 = _tmp69 + _tmp72
+    _tmp96 = _tmp56 + _tmp60
+    _tmp97 = _tmp58 + _tmp96
+    _Mr_0_0 = _tmp31 + _tmp94
+    _Mr_1_1 = _tmp31 - _tmp94
+    _Vr_0_0 = r*(-_tmp59*_tmp93*theta_l_dot + _tmp63*(_tmp64 - _tmp65) + _tmp66*_tmp71 - _tmp66*_tmp95 + _tmp93*_tmp97)
+    _Vr_1_0 = r * (-_tmp63 * _tmp75 - _tmp74 * _tmp97 + _tmp76 * (_k5 * th1_dot * theta_l_dot - _tmp95) + theta_l_dot * (_tmp62 * _tmp87 * theta_r_dot + _k6 * _tmp73 * th2_dot))
+    _Vr_2_0 = _tmp5 * (_tmp4 * (1 / 2 * _tmp65 * _tmp76 - 1 / 2 * _tmp66 * _tmp75) + _k7 * _tmp51 * th2_dot * theta_l_dot) - _tmp57 * _tmp77 - _tmp78 * _tmp96 - _tmp79 * l * (_tmp11 + _tmp83)
+    _Vr_3_0 = _tmp84*(_tmp52*_tmp68 - _tmp79*_tmp92 + _tmp80*(-_tmp71 + _tmp72) + _tmp81*(_tmp54*_tmp75 + _tmp65*_tmp73))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp32*_u[1] + _tmp42*_u[2] + _tmp44*_u[3]
     _Mu_1_0 = _tmp32*_u[0] + _Mr_1_1*_u[1] + _tmp46*_u[2] + _tmp47*_u[3]
-    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _Mr_2_2*_u[2] + _tmp48*_u[3]
-    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp48*_u[2] + _tmp39*_u[3]
+    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp90*_u[2] + _tmp91*_u[3]
+    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp91*_u[2] + _tmp85*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1449,98 +1574,104 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = np.sin(th1)
-    _tmp1 = l1*m2
-    _tmp2 = _tmp1 + lc1*m1
-    _tmp3 = _tmp0*_tmp2
+    _tmp82 = l1*m2
+    _tmp2 = _tmp82 + lc1*m1
+    _tmp83 = _tmp0*_tmp2
     _tmp4 = r**2
     _tmp5 = 1/b
     _tmp6 = _tmp4*_tmp5
-    _tmp7 = _tmp3*_tmp6
+    _tmp7 = _tmp6*_tmp83
     _tmp8 = th1 + th2
     _tmp9 = np.sin(_tmp8)
-    _tmp10 = lc2*m2
-    _tmp11 = _tmp10*_tmp9
+    _tmp84 = lc2*m2
+    _tmp11 = _tmp84*_tmp9
     _tmp12 = _tmp11*_tmp6
     _tmp13 = 1/b**2
     _tmp14 = _tmp13*l**2
     _tmp15 = lc1**2*m1
     _tmp16 = l1**2*m2
     _tmp17 = lc2**2*m2
-    _tmp18 = J0*_tmp13 + J1*_tmp13 + J2*_tmp13 + _tmp13*_tmp15 + _tmp13*_tmp16 + _tmp13*_tmp17 + _tmp13*d0**2*m0 + _tmp14*m1 + _tmp14*m2
+    _tmp85 = J2 + _tmp17
+    _tmp86 = J1 + _tmp15 + _tmp16
+    _tmp18 = _tmp13*(J0 + _tmp85 + _tmp86 + d0**2*m0) + _tmp14*(m1 + m2)
     _tmp19 = _tmp2*np.cos(th1)
     _tmp20 = _tmp19*l
-    _tmp21 = _tmp13*_tmp4
-    _tmp22 = 2*_tmp21
+    _tmp87 = _tmp13*_tmp4
+    _tmp22 = 2*_tmp87
     _tmp23 = np.cos(_tmp8)
     _tmp24 = l*m2
     _tmp25 = _tmp24*lc2
     _tmp26 = _tmp23*_tmp25
-    _tmp27 = _tmp1*lc2
+    _tmp27 = _tmp82*lc2
     _tmp28 = _tmp27*np.cos(th2)
     _tmp29 = 2*_tmp28
-    _tmp30 = _tmp20*_tmp22 + _tmp21*_tmp29 + _tmp22*_tmp26
-    _tmp31 = _tmp30 + _tmp4*(_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
-    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2)
+    _tmp30 = _tmp22*(_tmp20 + _tmp26) + _tmp29*_tmp87
+    _tmp88 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp31 = _tmp30 + _tmp4*(_tmp18 + _tmp88)
+    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + _tmp88)
     _tmp33 = (1/2)*r
-    _tmp34 = _tmp3*_tmp33
+    _tmp34 = _tmp33*_tmp83
     _tmp35 = _tmp11*_tmp33
-    _tmp36 = _tmp5*r
-    _tmp37 = _tmp26*_tmp36
+    _tmp89 = _tmp5*r
+    _tmp37 = _tmp26*_tmp89
     _tmp38 = _tmp35 + _tmp37
-    _tmp39 = J2 + _tmp17
-    _tmp40 = J1 + _tmp15 + _tmp16 + _tmp39
-    _tmp41 = _tmp20*_tmp36 + _tmp29*_tmp36 + _tmp36*_tmp40
+    _tmp40 = _tmp85 + _tmp86
+    _tmp90 = _tmp29 + _tmp40
+    _tmp41 = _tmp89*(_tmp20 + _tmp90)
     _tmp42 = -_tmp34 - _tmp38 - _tmp41
-    _tmp43 = _tmp28*_tmp36 + _tmp36*_tmp39
+    _tmp91 = _tmp28 + _tmp85
+    _tmp43 = _tmp89*_tmp91
     _tmp44 = -_tmp38 - _tmp43
     _tmp45 = -_tmp35 + _tmp37
     _tmp46 = -_tmp34 + _tmp41 + _tmp45
     _tmp47 = _tmp43 + _tmp45
-    _tmp48 = _tmp28 + _tmp39
     _tmp49 = _tmp9*l
     _tmp50 = 2*_tmp5
     _tmp51 = np.sin(th2)
     _tmp52 = _tmp51*l1
-    _tmp53 = _tmp49*_tmp50 + _tmp50*_tmp52
+    _tmp92 = _tmp49 + _tmp52
+    _tmp53 = _tmp50*_tmp92
     _tmp54 = -_tmp23 + _tmp53
-    _tmp55 = _tmp10*_tmp54
+    _tmp93 = _tmp54*_tmp84
     _tmp56 = th1_dot*th2_dot
     _tmp57 = th2_dot**2
     _tmp58 = (1/2)*_tmp57
-    _tmp59 = _tmp36*th2_dot
+    _tmp59 = _tmp89*th2_dot
     _tmp60 = _tmp59*theta_r_dot
-    _tmp61 = _tmp10*_tmp23 + _tmp19
-    _tmp62 = _tmp24 + _tmp61 + d0*m0 + l*m1
-    _tmp63 = _tmp21*_tmp62
+    _tmp61 = _tmp19 + _tmp23*_tmp84
+    _tmp62 = _tmp24 + d0 * m0 + l * m1 + _tmp61
+    _tmp63 = _tmp62*_tmp87
     _tmp64 = theta_l_dot*theta_r_dot
     _tmp65 = theta_r_dot**2
-    _tmp66 = -2*_tmp0*_tmp2*_tmp5*l - 2*_tmp5*_tmp9*l*lc2*m2 + _tmp61
-    _tmp67 = -_tmp66
+    _tmp66 = -_tmp5*l*(2*_tmp83 + 2*_tmp84*_tmp9) + _tmp61
     _tmp68 = th1_dot**2
     _tmp69 = (1/2)*_tmp68
-    _tmp70 = _tmp36*th1_dot
+    _tmp70 = _tmp89*th1_dot
     _tmp71 = _tmp70*theta_l_dot
     _tmp72 = _tmp70*theta_r_dot
     _tmp73 = _tmp23 + _tmp53
-    _tmp74 = _tmp10*_tmp73
+    _tmp74 = _tmp73*_tmp84
     _tmp75 = theta_l_dot**2
-    _tmp76 = _tmp25*_tmp50*_tmp9 + _tmp3*_tmp50*l + _tmp61
+    _tmp76 = _tmp50*(_tmp25*_tmp9 + _tmp83*l) + _tmp61
     _tmp77 = _tmp27*_tmp51
     _tmp78 = 2*_tmp77
     _tmp79 = _tmp22*_tmp64
     _tmp80 = 2*_tmp52
     _tmp81 = (1/2)*_tmp6
-    _Mr_0_0 = _tmp12 + _tmp31 + _tmp7
-    _Mr_1_1 = -_tmp12 + _tmp31 - _tmp7
-    _Mr_2_2 = _tmp29 + _tmp40
-    _Vr_0_0 = r*(-_tmp10*_tmp54*_tmp59*theta_l_dot + _tmp55*_tmp56 + _tmp55*_tmp58 + _tmp55*_tmp60 + _tmp63*_tmp64 - _tmp63*_tmp65 + _tmp66*_tmp71 + _tmp67*_tmp69 + _tmp67*_tmp72)
-    _Vr_1_0 = r*(_tmp13*_tmp4*_tmp62*theta_l_dot*theta_r_dot + _tmp5*_tmp73*lc2*m2*r*th2_dot*theta_l_dot + _tmp5*_tmp76*r*th1_dot*theta_l_dot - _tmp56*_tmp74 - _tmp58*_tmp74 - _tmp60*_tmp74 - _tmp63*_tmp75 - _tmp69*_tmp76 - _tmp72*_tmp76)
-    _Vr_2_0 = (1/2)*_tmp4*_tmp5*_tmp65*_tmp76 + (1/2)*_tmp4*_tmp5*_tmp67*_tmp75 + 2*_tmp5*_tmp51*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp56*_tmp78 - _tmp57*_tmp77 - _tmp60*_tmp78 - _tmp79*l*(_tmp11 + _tmp3)
-    _Vr_3_0 = _tmp10*(_tmp52*_tmp68 + _tmp54*_tmp75*_tmp81 + _tmp65*_tmp73*_tmp81 - _tmp71*_tmp80 + _tmp72*_tmp80 - _tmp79*(_tmp49 + _tmp52))
+    _tmp94 = _tmp12 + _tmp7
+    _tmp95 = _tmp69 + _tmp72
+    _tmp96 = _tmp56 + _tmp60
+    _tmp97 = _tmp58 + _tmp96
+    _Mr_0_0 = _tmp31 + _tmp94
+    _Mr_1_1 = _tmp31 - _tmp94
+    _Vr_0_0 = r*(-_tmp59*_tmp93*theta_l_dot + _tmp63*(_tmp64 - _tmp65) + _tmp66*_tmp71 - _tmp66*_tmp95 + _tmp93*_tmp97)
+    _Vr_1_0 = r * (-_tmp63 * _tmp75 - _tmp74 * _tmp97 + _tmp76 * (_tmp5 * r * th1_dot * theta_l_dot - _tmp95) + theta_l_dot * (_tmp62 * _tmp87 * theta_r_dot + _tmp84 * _tmp89 * _tmp73 * th2_dot))
+    _Vr_2_0 = _tmp5 * (_tmp4 * (1 / 2 * _tmp65 * _tmp76 - 1 / 2 * _tmp66 * _tmp75) + 2 * _tmp82 * lc2 * r * _tmp51 * th2_dot * theta_l_dot) - _tmp57 * _tmp77 - _tmp78 * _tmp96 - _tmp79 * l * (_tmp11 + _tmp83)
+    _Vr_3_0 = _tmp84*(_tmp52*_tmp68 - _tmp79*_tmp92 + _tmp80*(-_tmp71 + _tmp72) + _tmp81*(_tmp54*_tmp75 + _tmp65*_tmp73))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp32*_u[1] + _tmp42*_u[2] + _tmp44*_u[3]
     _Mu_1_0 = _tmp32*_u[0] + _Mr_1_1*_u[1] + _tmp46*_u[2] + _tmp47*_u[3]
-    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _Mr_2_2*_u[2] + _tmp48*_u[3]
-    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp48*_u[2] + _tmp39*_u[3]
+    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp90*_u[2] + _tmp91*_u[3]
+    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp91*_u[2] + _tmp85*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1548,32 +1679,43 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
+
+
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 4). Operations after CSE: 257.
+    Returns shape (..., 4). Operations after CSE: 203.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _u = _asarray(u, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _u = u
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_u) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _u.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _u = _asarray(u, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+            return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (4,))
+        _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _observables_constants(_p):
@@ -1659,31 +1801,41 @@ def _observables_rows(_q, _eta, _p):
     return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp8, _tmp9, _out_10_0, _out_11_0, _out_12_0, _out_13_0, r, _tmp11, _out_16_0, _out_17_0, _out_18_0, _out_19_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_OBSERVABLES_PACK = struct.Struct("20d").pack_into
+
+
 def observables(q, eta, p):
     r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 20). Operations after CSE: 44.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_observables_rows, (_q, _eta, _p,), (20,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _OBSERVABLES_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (20,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _OBSERVABLES_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (20,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _OBSERVABLES_CONSTANTS[0]
-            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_observables_rows, (_q, _eta, _p,), (20,))
+        _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((20,))
+    _OBSERVABLES_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_output_constants(_p):
@@ -1710,8 +1862,9 @@ def _platform_output_single(_q, _eta, _p):
     _tmp1 = (1/2)*theta_l_dot + (1/2)*theta_r_dot
     _tmp2 = theta_l_dot - theta_r_dot
     _tmp3 = r*math.sin(phi)
-    _out_2_0 = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4
-    _out_3_0 = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3
+    _tmp5 = _tmp2*_tmp4
+    _out_2_0 = _tmp0*_tmp1 + _tmp3*_tmp5
+    _out_3_0 = -_tmp0*_tmp5 + _tmp1*_tmp3
     return [x_F, y_F, _out_2_0, _out_3_0]
 
 
@@ -1725,36 +1878,47 @@ def _platform_output_rows(_q, _eta, _p):
     _tmp2 = theta_l_dot - theta_r_dot
     _tmp3 = r*np.sin(phi)
     _tmp4 = l/b
-    _out_2_0 = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4
-    _out_3_0 = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3
+    _tmp5 = _tmp2*_tmp4
+    _out_2_0 = _tmp0*_tmp1 + _tmp3*_tmp5
+    _out_3_0 = -_tmp0*_tmp5 + _tmp1*_tmp3
     return [x_F, y_F, _out_2_0, _out_3_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_OUTPUT_PACK = struct.Struct("4d").pack_into
 
 
 def platform_output(q, eta, p):
     r"""Platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r.
 
-    Returns shape (..., 4). Operations after CSE: 17.
+    Returns shape (..., 4). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _platform_output_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _platform_output_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _PLATFORM_OUTPUT_CONSTANTS[0]
-            _PLATFORM_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_platform_output_rows, (_q, _eta, _p,), (4,))
+        _PLATFORM_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _PLATFORM_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_decoupling_constants(_p):
@@ -1809,31 +1973,41 @@ def _platform_decoupling_rows(_q, _eta, _p):
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_DECOUPLING_PACK = struct.Struct("4d").pack_into
+
+
 def platform_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (platform).
 
     Returns shape (..., 2, 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _platform_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _PLATFORM_DECOUPLING_CONSTANTS[0]
-            _PLATFORM_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_platform_decoupling_rows, (_q, _eta, _p,), (2, 2))
+        _PLATFORM_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _PLATFORM_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_drift_constants(_p):
@@ -1863,9 +2037,10 @@ def _platform_drift_single(_q, _eta, _p):
     _tmp2 = _tmp0 - _tmp1
     _tmp4 = _tmp3*math.sin(phi)
     _tmp6 = _tmp3*math.cos(phi)
-    _tmp7 = l * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot) / _k0
-    _out_0_0 = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
-    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
+    _tmp7 = l * (-_tmp0 - _tmp1 + 2.0 * theta_l_dot * theta_r_dot) / _k0
+    _tmp8 = _tmp2*_tmp5
+    _out_0_0 = _tmp4*_tmp8 + _tmp6*_tmp7
+    _out_1_0 = _tmp4*_tmp7 - _tmp6*_tmp8
     return [_out_0_0, _out_1_0]
 
 
@@ -1882,36 +2057,47 @@ def _platform_drift_rows(_q, _eta, _p):
     _tmp5 = (1/2)/b
     _tmp6 = _tmp3*np.cos(phi)
     _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
-    _out_0_0 = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7
-    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7
+    _tmp8 = _tmp2*_tmp5
+    _out_0_0 = _tmp4*_tmp8 + _tmp6*_tmp7
+    _out_1_0 = _tmp4*_tmp7 - _tmp6*_tmp8
     return [_out_0_0, _out_1_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_DRIFT_PACK = struct.Struct("2d").pack_into
 
 
 def platform_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (platform).
 
-    Returns shape (..., 2). Operations after CSE: 25.
+    Returns shape (..., 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _PLATFORM_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _PLATFORM_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _platform_drift_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _PLATFORM_DRIFT_CONSTANTS[0]
-            _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_platform_drift_rows, (_q, _eta, _p,), (2,))
+        _PLATFORM_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _PLATFORM_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_det_decoupling_constants(_p):
@@ -1948,25 +2134,29 @@ def platform_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _platform_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
-            _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_platform_det_decoupling_rows, (_q, _eta, _p,), ())
+        _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _platform_det_factors_single(_q, _eta, _p):
@@ -1981,23 +2171,33 @@ def _platform_det_factors_rows(_q, _eta, _p):
     return [l, r, b]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_DET_FACTORS_PACK = struct.Struct("3d").pack_into
+
+
 def platform_det_factors(q, eta, p):
     r"""Factors of det Phi (platform), ordered as the manifest's singular_set.
 
     Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return _array(_res, _float)
-    return _batched(_platform_det_factors_rows, (_q, _eta, _p,), (3,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_det_factors_rows, (_q, _eta, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _platform_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+    _out = _empty((3,))
+    _PLATFORM_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _platform_det_factors_D_q_single(_q, _eta, _p):
@@ -2010,35 +2210,44 @@ def _platform_det_factors_D_q_rows(_q, _eta, _p):
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_PLATFORM_DET_FACTORS_D_Q_PACK = struct.Struct("15d").pack_into
+
+
 def platform_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (platform) with respect to q.
 
     Returns shape (..., 3, 5). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_platform_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
-        return _array(_res, _float).reshape((3, 5))
-    return _batched(_platform_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_platform_det_factors_D_q_rows, (_q, _eta, _p,), (3, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _platform_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_platform_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 5))[0]
+    _out = _empty((3, 5))
+    _PLATFORM_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_output_constants(_p):
     """The terms of task_output that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _tmp10 = 1/b
-    _tmp11 = _tmp10*r
-    _tmp12 = _tmp11*l
-    _k1 = -_tmp12
-    _k2 = -_tmp10 * r
-    return (_k0, _tmp10, _tmp11, _tmp12, _k1, _k2,)
+    _tmp10 = 1.0/b
+    _tmp17 = _tmp10*r
+    _tmp12 = _tmp17*l
+    _k1 = -_tmp17
+    return (_k0, _tmp10, _tmp17, _tmp12, _k1,)
 
 
 #: (p, _task_output_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2053,7 +2262,7 @@ def _task_output_single(_q, _eta, _p):
     _c = _TASK_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p), None)
-    _k0, _tmp10, _tmp11, _tmp12, _k1, _k2, = _c[1]
+    _k0, _tmp10, _tmp17, _tmp12, _k1, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
@@ -2064,9 +2273,10 @@ def _task_output_single(_q, _eta, _p):
     _tmp7 = _k0 * (theta_l_dot + theta_r_dot)
     _tmp8 = math.sin(phi)
     _tmp9 = theta_l_dot - theta_r_dot
-    _tmp13 = _tmp12*_tmp8*_tmp9 + _tmp6*_tmp7
-    _tmp14 = _k1 * _tmp6 * _tmp9 + _tmp7 * _tmp8
-    _tmp15 = _k2 * theta_l_dot + _tmp11 * theta_r_dot + th1_dot
+    _tmp18 = _tmp12*_tmp9
+    _tmp13 = _tmp18*_tmp8 + _tmp6*_tmp7
+    _tmp14 = -_tmp18*_tmp6 + _tmp7*_tmp8
+    _tmp15 = _k1 * theta_l_dot + _tmp17 * theta_r_dot + th1_dot
     _tmp16 = _tmp15 + th2_dot
     _out_2_0 = _tmp1 + _tmp3 + x_F
     _out_3_0 = _tmp4 + _tmp5 + y_F
@@ -2091,11 +2301,12 @@ def _task_output_rows(_q, _eta, _p):
     _tmp8 = np.sin(phi)
     _tmp9 = theta_l_dot - theta_r_dot
     _tmp10 = 1/b
-    _tmp11 = _tmp10*r
-    _tmp12 = _tmp11*l
-    _tmp13 = _tmp12*_tmp8*_tmp9 + _tmp6*_tmp7
-    _tmp14 = -_tmp12*_tmp6*_tmp9 + _tmp7*_tmp8
-    _tmp15 = -_tmp10*r*theta_l_dot + _tmp11*theta_r_dot + th1_dot
+    _tmp17 = _tmp10*r
+    _tmp12 = _tmp17*l
+    _tmp18 = _tmp12*_tmp9
+    _tmp13 = _tmp18*_tmp8 + _tmp6*_tmp7
+    _tmp14 = -_tmp18*_tmp6 + _tmp7*_tmp8
+    _tmp15 = -_tmp17*theta_l_dot + _tmp17*theta_r_dot + th1_dot
     _tmp16 = _tmp15 + th2_dot
     _out_2_0 = _tmp1 + _tmp3 + x_F
     _out_3_0 = _tmp4 + _tmp5 + y_F
@@ -2104,31 +2315,41 @@ def _task_output_rows(_q, _eta, _p):
     return [x_F, y_F, _out_2_0, _out_3_0, _tmp13, _tmp14, _out_6_0, _out_7_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_OUTPUT_PACK = struct.Struct("8d").pack_into
+
+
 def task_output(q, eta, p):
     r"""Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
 
-    Returns shape (..., 8). Operations after CSE: 45.
+    Returns shape (..., 8). Operations after CSE: 43.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_OUTPUT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_output_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_OUTPUT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_output_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (8,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_OUTPUT_CONSTANTS[0]
-            _TASK_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_task_output_rows, (_q, _eta, _p,), (8,))
+        _TASK_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((8,))
+    _TASK_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_decoupling_constants(_p):
@@ -2137,7 +2358,8 @@ def _task_decoupling_constants(_p):
     _tmp1 = (1/2)*r
     _tmp4 = r/b
     _tmp5 = _tmp4*l
-    return (_tmp1, _tmp4, _tmp5,)
+    _k0 = 1 / 2 * r
+    return (_tmp1, _tmp4, _tmp5, _k0,)
 
 
 #: (p, _task_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2151,7 +2373,7 @@ def _task_decoupling_single(_q, _eta, _p):
     _c = _TASK_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
-    _tmp1, _tmp4, _tmp5, = _c[1]
+    _tmp1, _tmp4, _tmp5, _k0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -2164,20 +2386,21 @@ def _task_decoupling_single(_q, _eta, _p):
     _tmp12 = l1*math.sin(_tmp11)
     _tmp13 = _tmp11 + th2
     _tmp14 = l2*math.sin(_tmp13)
-    _tmp15 = _tmp12*_tmp4 + _tmp14*_tmp4
+    _tmp19 = _tmp12 + _tmp14
+    _tmp15 = _tmp19*_tmp4
     _tmp16 = l1*math.cos(_tmp11)
     _tmp17 = l2*math.cos(_tmp13)
-    _tmp18 = _tmp16*_tmp4 + _tmp17*_tmp4
+    _tmp20 = _tmp16 + _tmp17
+    _tmp18 = _tmp20*_tmp4
     _out_0_1 = _tmp2 - _tmp6
     _out_1_0 = _tmp8 - _tmp9
     _out_2_0 = _tmp15 + _tmp7
-    _out_2_1 = (1/2)*_tmp0*r - _tmp15 - _tmp6
-    _out_2_2 = -_tmp12 - _tmp14
+    _out_2_1 = _k0 * _tmp0 - _tmp15 - _tmp6
+    _out_2_2 = -_tmp19
     _out_2_3 = -_tmp14
-    _out_3_0 = -_tmp18 + (1/2)*_tmp3*r - _tmp9
+    _out_3_0 = -_tmp18 + _k0 * _tmp3 - _tmp9
     _out_3_1 = _tmp10 + _tmp18
-    _out_3_2 = _tmp16 + _tmp17
-    return [_tmp7, _out_0_1, 0, 0, _out_1_0, _tmp10, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_3_0, _out_3_1, _out_3_2, _tmp17]
+    return [_tmp7, _out_0_1, 0, 0, _out_1_0, _tmp10, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_3_0, _out_3_1, _tmp20, _tmp17]
 
 
 def _task_decoupling_rows(_q, _eta, _p):
@@ -2199,61 +2422,72 @@ def _task_decoupling_rows(_q, _eta, _p):
     _tmp12 = l1*np.sin(_tmp11)
     _tmp13 = _tmp11 + th2
     _tmp14 = l2*np.sin(_tmp13)
-    _tmp15 = _tmp12*_tmp4 + _tmp14*_tmp4
+    _tmp19 = _tmp12 + _tmp14
+    _tmp15 = _tmp19*_tmp4
     _tmp16 = l1*np.cos(_tmp11)
     _tmp17 = l2*np.cos(_tmp13)
-    _tmp18 = _tmp16*_tmp4 + _tmp17*_tmp4
+    _tmp20 = _tmp16 + _tmp17
+    _tmp18 = _tmp20*_tmp4
     _out_0_1 = _tmp2 - _tmp6
     _out_1_0 = _tmp8 - _tmp9
     _out_2_0 = _tmp15 + _tmp7
-    _out_2_1 = (1/2)*_tmp0*r - _tmp15 - _tmp6
-    _out_2_2 = -_tmp12 - _tmp14
+    _out_2_1 = 1 / 2 * r * _tmp0 - _tmp15 - _tmp6
+    _out_2_2 = -_tmp19
     _out_2_3 = -_tmp14
-    _out_3_0 = -_tmp18 + (1/2)*_tmp3*r - _tmp9
+    _out_3_0 = -_tmp18 + 1 / 2 * r * _tmp3 - _tmp9
     _out_3_1 = _tmp10 + _tmp18
-    _out_3_2 = _tmp16 + _tmp17
-    return [_tmp7, _out_0_1, 0, 0, _out_1_0, _tmp10, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_3_0, _out_3_1, _out_3_2, _tmp17]
+    return [_tmp7, _out_0_1, 0, 0, _out_1_0, _tmp10, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_3_0, _out_3_1, _tmp20, _tmp17]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DECOUPLING_PACK = struct.Struct("16d").pack_into
 
 
 def task_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (task).
 
-    Returns shape (..., 4, 4). Operations after CSE: 43.
+    Returns shape (..., 4, 4). Operations after CSE: 39.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_DECOUPLING_CONSTANTS[0]
-            _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_task_decoupling_rows, (_q, _eta, _p,), (4, 4))
+        _TASK_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _TASK_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp4 = (r*r)
-    _tmp5 = 1/b
+    _tmp5 = 1.0/b
     _tmp6 = (1/2)*_tmp4*_tmp5
-    _tmp8 = 1/(b*b)
-    _tmp9 = _tmp4*_tmp8
-    _k0 = _tmp9 * l
-    _k1 = 2 * _tmp5 * r
-    _k2 = 2 * _tmp4 * _tmp8
-    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _k1, _k2,)
+    _tmp8 = 1.0/(b*b)
+    _tmp19 = _tmp4*_tmp8
+    _k0 = _tmp19 * l
+    _tmp23 = _tmp5*r
+    _k1 = 2.0 * _tmp23
+    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp19, _k0, _tmp23, _k1,)
 
 
 #: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2268,21 +2502,25 @@ def _task_drift_single(_q, _eta, _p):
     _c = _TASK_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
-    _tmp4, _tmp5, _tmp6, _tmp8, _tmp9, _k0, _k1, _k2, = _c[1]
+    _tmp4, _tmp5, _tmp6, _tmp8, _tmp19, _k0, _tmp23, _k1, = _c[1]
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
-    _tmp10 = _k0 * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot)
-    _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6
-    _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
+    _tmp20 = _tmp0 + _tmp1
+    _tmp10 = _k0 * (-_tmp20 + 2.0 * theta_l_dot * theta_r_dot)
+    _tmp21 = _tmp2*_tmp6
+    _tmp11 = _tmp10*_tmp7 + _tmp21*_tmp3
+    _tmp12 = _tmp10*_tmp3 - _tmp21*_tmp7
     _tmp13 = phi + th1
-    _tmp14 = _k1 * theta_r_dot
-    _tmp15 = _tmp0 * _tmp9 + _tmp1 * _tmp9 + _tmp14 * th1_dot - _k2 * theta_l_dot * theta_r_dot - _k1 * th1_dot * theta_l_dot + th1_dot * th1_dot
+    _tmp22 = 2.0*theta_r_dot
+    _tmp14 = _tmp22*_tmp23
+    _tmp24 = _tmp14 - _k1 * theta_l_dot
+    _tmp15 = _tmp19*_tmp20 - _tmp19*_tmp22*theta_l_dot + th1_dot*(_tmp24 + th1_dot)
     _tmp16 = -_tmp15*l1
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2 * (-_tmp14 * th2_dot - _tmp15 + _k1 * th2_dot * theta_l_dot - 2 * th1_dot * th2_dot - th2_dot * th2_dot)
+    _tmp18 = l2*(-_tmp15 + th2_dot*(-_tmp24 - 2.0*th1_dot - th2_dot))
     _out_2_0 = _tmp11 + _tmp16*math.cos(_tmp13) + _tmp18*math.cos(_tmp17)
     _out_3_0 = _tmp12 + _tmp16*math.sin(_tmp13) + _tmp18*math.sin(_tmp17)
     return [_tmp11, _tmp12, _out_2_0, _out_3_0]
@@ -2302,46 +2540,61 @@ def _task_drift_rows(_q, _eta, _p):
     _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp7 = np.cos(phi)
     _tmp8 = 1/b**2
-    _tmp9 = _tmp4*_tmp8
-    _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)
-    _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6
-    _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7
+    _tmp19 = _tmp4*_tmp8
+    _tmp20 = _tmp0 + _tmp1
+    _tmp10 = _tmp19*l*(-_tmp20 + 2*theta_l_dot*theta_r_dot)
+    _tmp21 = _tmp2*_tmp6
+    _tmp11 = _tmp10*_tmp7 + _tmp21*_tmp3
+    _tmp12 = _tmp10*_tmp3 - _tmp21*_tmp7
     _tmp13 = phi + th1
-    _tmp14 = 2*_tmp5*r*theta_r_dot
-    _tmp15 = _tmp0*_tmp9 + _tmp1*_tmp9 + _tmp14*th1_dot - 2*_tmp4*_tmp8*theta_l_dot*theta_r_dot - 2*_tmp5*r*th1_dot*theta_l_dot + th1_dot**2
+    _tmp22 = 2*theta_r_dot
+    _tmp23 = _tmp5*r
+    _tmp14 = _tmp22*_tmp23
+    _tmp24 = _tmp14 - 2*_tmp23*theta_l_dot
+    _tmp15 = _tmp19*_tmp20 - _tmp19*_tmp22*theta_l_dot + th1_dot*(_tmp24 + th1_dot)
     _tmp16 = -_tmp15*l1
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2*(-_tmp14*th2_dot - _tmp15 + 2*_tmp5*r*th2_dot*theta_l_dot - 2*th1_dot*th2_dot - th2_dot**2)
+    _tmp18 = l2*(-_tmp15 + th2_dot*(-_tmp24 - 2*th1_dot - th2_dot))
     _out_2_0 = _tmp11 + _tmp16*np.cos(_tmp13) + _tmp18*np.cos(_tmp17)
     _out_3_0 = _tmp12 + _tmp16*np.sin(_tmp13) + _tmp18*np.sin(_tmp17)
     return [_tmp11, _tmp12, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DRIFT_PACK = struct.Struct("4d").pack_into
+
+
 def task_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (task).
 
-    Returns shape (..., 4). Operations after CSE: 75.
+    Returns shape (..., 4). Operations after CSE: 61.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_drift_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_DRIFT_CONSTANTS[0]
-            _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_task_drift_rows, (_q, _eta, _p,), (4,))
+        _TASK_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _TASK_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_det_decoupling_constants(_p):
@@ -2381,25 +2634,29 @@ def task_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_DET_DECOUPLING_CONSTANTS[0]
-            _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_task_det_decoupling_rows, (_q, _eta, _p,), ())
+        _TASK_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _task_det_factors_single(_q, _eta, _p):
@@ -2418,23 +2675,33 @@ def _task_det_factors_rows(_q, _eta, _p):
     return [l, l1, l2, _out_3_0, r, b]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DET_FACTORS_PACK = struct.Struct("6d").pack_into
+
+
 def task_det_factors(q, eta, p):
     r"""Factors of det Phi (task), ordered as the manifest's singular_set.
 
     Returns shape (..., 6). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
-        return _array(_res, _float)
-    return _batched(_task_det_factors_rows, (_q, _eta, _p,), (6,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_det_factors_rows, (_q, _eta, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
+    _out = _empty((6,))
+    _TASK_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_det_factors_D_q_single(_q, _eta, _p):
@@ -2451,67 +2718,76 @@ def _task_det_factors_D_q_rows(_q, _eta, _p):
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _out_3_4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DET_FACTORS_D_Q_PACK = struct.Struct("30d").pack_into
+
+
 def task_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (task) with respect to q.
 
     Returns shape (..., 6, 5). Operations after CSE: 1.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6, 5))[0]
-        return _array(_res, _float).reshape((6, 5))
-    return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (6, 5))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_det_factors_D_q_rows, (_q, _eta, _p,), (6, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6, 5))[0]
+    _out = _empty((6, 5))
+    _TASK_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_linearizing_torque_constants(_p):
     """The terms of task_linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp1 = (1/2)*r
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
+    _tmp4 = 1.0/b
+    _tmp108 = _tmp4*r
+    _tmp6 = _tmp108*l
     _tmp23 = (r*r)
     _tmp24 = _tmp23*_tmp4
     _tmp25 = (1/2)*_tmp24
-    _tmp26 = 1/(b*b)
-    _tmp27 = _tmp23*_tmp26
-    _tmp28 = _tmp27*l
-    _k0 = -2 * _tmp23 * _tmp26
-    _k1 = 2 * _tmp4 * r
-    _tmp46 = l1*m2
-    _tmp47 = _tmp46 + lc1*m1
-    _tmp52 = lc2*m2
+    _tmp26 = 1.0/(b*b)
+    _tmp111 = _tmp23*_tmp26
+    _tmp28 = _tmp111*l
+    _k0 = 2.0 * _tmp4 * r
+    _tmp117 = l1*m2
+    _tmp47 = _tmp117 + lc1*m1
+    _tmp119 = lc2*m2
     _tmp55 = _tmp26*(l*l)
     _tmp56 = (lc1*lc1)*m1
     _tmp57 = (l1*l1)*m2
     _tmp58 = (lc2*lc2)*m2
-    _tmp59 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*_tmp58 + _tmp26*(d0*d0)*m0 + _tmp55*m1 + _tmp55*m2
+    _tmp120 = J2 + _tmp58
+    _tmp121 = J1 + _tmp56 + _tmp57
+    _tmp59 = _tmp26*(J0 + _tmp120 + _tmp121 + (d0*d0)*m0) + _tmp55*(m1 + m2)
     _tmp62 = l*m2
     _tmp63 = _tmp62*lc2
-    _tmp65 = _tmp46*lc2
-    _k2 = 2 * _tmp27
-    _k3 = 2 * _tmp28
-    _k4 = _tmp23 * (_tmp59 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _k5 = _tmp23 * (-_tmp59 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _tmp75 = J2 + _tmp58
-    _tmp76 = J1 + _tmp56 + _tmp57 + _tmp75
-    _k6 = _tmp5 * _tmp76
-    _k7 = _tmp5 * _tmp75
-    _tmp86 = 2*_tmp4
-    _k8 = d0 * m0
-    _k9 = l * m1
-    _k10 = -2 * _tmp4
-    _k11 = 2 * _tmp4
-    _k12 = _tmp23 * _tmp26
-    _s19 = 0*0
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _k0, _k1, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _k2, _k3, _k4, _k5, _tmp75, _tmp76, _k6, _k7, _tmp86, _k8, _k9, _k10, _k11, _k12, _s19,)
+    _tmp65 = _tmp117*lc2
+    _k1 = 2.0 * _tmp28
+    _tmp122 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k2 = _tmp23 * (_tmp122 + _tmp59)
+    _k3 = _tmp23 * (_tmp122 - _tmp59)
+    _tmp76 = _tmp120 + _tmp121
+    _tmp86 = 2.0*_tmp4
+    _k4 = _tmp62 + d0 * m0 + l * m1
+    _k5 = -_tmp4 * l
+    _k6 = 2.0 * _tmp119
+    _k7 = 1 / 2 * r
+    _k8 = _tmp108 * _tmp119
+    _k9 = _tmp4 * r
+    _k10 = 2.0 * _tmp117 * lc2 * r
+    return (_tmp1, _tmp4, _tmp108, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp111, _tmp28, _k0, _tmp117, _tmp47, _tmp119, _tmp55, _tmp56, _tmp57, _tmp58, _tmp120, _tmp121, _tmp59, _tmp62, _tmp63, _tmp65, _k1, _tmp122, _k2, _k3, _tmp76, _tmp86, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
 
 
 #: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2526,7 +2802,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp28, _k0, _k1, _tmp46, _tmp47, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp62, _tmp63, _tmp65, _k2, _k3, _k4, _k5, _tmp75, _tmp76, _k6, _k7, _tmp86, _k8, _k9, _k10, _k11, _k12, _s19, = _c[1]
+    _tmp1, _tmp4, _tmp108, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp111, _tmp28, _k0, _tmp117, _tmp47, _tmp119, _tmp55, _tmp56, _tmp57, _tmp58, _tmp120, _tmp121, _tmp59, _tmp62, _tmp63, _tmp65, _k1, _tmp122, _k2, _k3, _tmp76, _tmp86, _k4, _k5, _k6, _k7, _k8, _k9, _k10, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -2539,137 +2815,133 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp13 = l1*math.sin(_tmp12)
     _tmp14 = _tmp12 + th2
     _tmp15 = l2*math.sin(_tmp14)
-    _tmp16 = _tmp13*_tmp5 + _tmp15*_tmp5
+    _tmp109 = _tmp13 + _tmp15
+    _tmp16 = _tmp108*_tmp109
     _tmp17 = l1*math.cos(_tmp12)
     _tmp18 = l2*math.cos(_tmp14)
-    _tmp19 = _tmp17*_tmp5 + _tmp18*_tmp5
+    _tmp110 = _tmp17 + _tmp18
+    _tmp19 = _tmp108*_tmp110
     _tmp20 = (theta_l_dot*theta_l_dot)
     _tmp21 = (theta_r_dot*theta_r_dot)
     _tmp22 = _tmp20 - _tmp21
-    _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot)
-    _tmp30 = _tmp0*_tmp29 + _tmp22*_tmp25*_tmp3
-    _tmp31 = -_tmp0*_tmp22*_tmp25 + _tmp29*_tmp3
+    _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2.0*theta_l_dot*theta_r_dot)
+    _tmp112 = _tmp22*_tmp25
+    _tmp30 = _tmp0*_tmp29 + _tmp112*_tmp3
+    _tmp31 = -_tmp0*_tmp112 + _tmp29*_tmp3
     _tmp32 = (th1_dot*th1_dot)
-    _tmp33 = 2*theta_r_dot
-    _tmp34 = _tmp33*_tmp5
+    _tmp113 = 2.0*theta_r_dot
+    _tmp34 = _tmp108*_tmp113
     _tmp35 = _tmp34*th1_dot
-    _tmp36 = _tmp20*_tmp27
-    _tmp37 = _tmp21*_tmp27
-    _tmp38 = _k0 * theta_l_dot * theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - _k1 * th1_dot * theta_l_dot
-    _tmp39 = -_tmp38
+    _tmp36 = _tmp111*_tmp20
+    _tmp37 = _tmp111*_tmp21
+    _tmp114 = 2.0*th1_dot
+    _tmp115 = _tmp32 + _tmp35
+    _tmp38 = _tmp115 + _tmp36 + _tmp37 - theta_l_dot*(_tmp108*_tmp114 + _tmp111*_tmp113)
     _tmp40 = (th2_dot*th2_dot)
-    _tmp41 = 2*th1_dot
-    _tmp42 = _tmp41*th2_dot
+    _tmp42 = _tmp114*th2_dot
     _tmp43 = _tmp34*th2_dot
-    _tmp44 = -_tmp38 + _k1 * th2_dot * theta_l_dot - _tmp40 - _tmp42 - _tmp43
+    _tmp116 = _tmp40 + _tmp42 + _tmp43
+    _tmp44 = -_tmp116 - _tmp38 + _k0 * th2_dot * theta_l_dot
     _tmp45 = math.sin(th1)
-    _tmp48 = _tmp45*_tmp47
-    _tmp49 = _tmp24*_tmp48
+    _tmp118 = _tmp45*_tmp47
+    _tmp49 = _tmp118*_tmp24
     _tmp50 = th1 + th2
     _tmp51 = math.sin(_tmp50)
-    _tmp53 = _tmp51*_tmp52
+    _tmp53 = _tmp119*_tmp51
     _tmp54 = _tmp24*_tmp53
     _tmp60 = _tmp47*math.cos(th1)
     _tmp61 = math.cos(_tmp50)
     _tmp64 = _tmp61*_tmp63
     _tmp66 = _tmp65*math.cos(th2)
-    _tmp67 = 2*_tmp66
-    _tmp68 = _k2 * _tmp64 + _tmp27 * _tmp67 + _k3 * _tmp60
-    _tmp69 = _k4 + _tmp68
-    _tmp70 = _k5 - _tmp68
-    _tmp71 = _tmp1*_tmp48
+    _tmp67 = 2.0*_tmp66
+    _tmp68 = _tmp111 * (2.0 * _tmp64 + _tmp67) + _k1 * _tmp60
+    _tmp69 = _k2 + _tmp68
+    _tmp70 = _k3 - _tmp68
+    _tmp71 = _tmp1*_tmp118
     _tmp72 = _tmp1*_tmp53
-    _tmp73 = _tmp5*_tmp64
+    _tmp73 = _tmp108*_tmp64
     _tmp74 = _tmp72 + _tmp73
-    _tmp77 = _tmp5 * _tmp67 + _k6 + _tmp6 * _tmp60
+    _tmp123 = _tmp67 + _tmp76
+    _tmp77 = _tmp108*_tmp123 + _tmp6*_tmp60
     _tmp78 = -_tmp71 - _tmp74 - _tmp77
-    _tmp79 = _tmp5 * _tmp66 + _k7
+    _tmp124 = _tmp120 + _tmp66
+    _tmp79 = _tmp108*_tmp124
     _tmp80 = -_tmp74 - _tmp79
     _tmp81 = -_tmp72 + _tmp73
     _tmp82 = -_tmp71 + _tmp77 + _tmp81
     _tmp83 = _tmp79 + _tmp81
-    _tmp84 = _tmp66 + _tmp75
     _tmp85 = _tmp51*l
     _tmp87 = math.sin(th2)
     _tmp88 = _tmp87*l1
-    _tmp89 = _tmp85*_tmp86 + _tmp86*_tmp88
+    _tmp125 = _tmp85 + _tmp88
+    _tmp89 = _tmp125*_tmp86
     _tmp90 = -_tmp61 + _tmp89
-    _tmp91 = _tmp52*_tmp90
+    _tmp126 = _tmp119*_tmp90
     _tmp92 = th1_dot*th2_dot
     _tmp93 = (1/2)*_tmp40
-    _tmp94 = _tmp5*theta_l_dot
-    _tmp95 = _tmp5*theta_r_dot
+    _tmp94 = _tmp108*theta_l_dot
+    _tmp95 = _tmp108*theta_r_dot
     _tmp96 = _tmp95*th2_dot
-    _tmp97 = _tmp52*_tmp61 + _tmp60
-    _tmp98 = _tmp62 + _tmp97 + _k8 + _k9
-    _tmp99 = _k10 * _tmp45 * _tmp47 * l - _k11 * _tmp51 * l * lc2 * m2 + _tmp97
-    _tmp100 = -_tmp99
+    _tmp97 = _tmp119*_tmp61 + _tmp60
+    _tmp98 = _k4 + _tmp97
+    _tmp99 = _k5 * (2.0 * _tmp118 + _k6 * _tmp51) + _tmp97
     _tmp101 = (1/2)*_tmp32
     _tmp102 = _tmp95*th1_dot
     _tmp103 = _tmp61 + _tmp89
-    _tmp104 = _tmp103*_tmp52
-    _tmp105 = _tmp48*_tmp86*l + _tmp51*_tmp63*_tmp86 + _tmp97
+    _tmp104 = _tmp103*_tmp119
+    _tmp105 = _tmp86*(_tmp118*l + _tmp51*_tmp63) + _tmp97
     _tmp106 = _tmp65*_tmp87
-    _tmp107 = _tmp33*theta_l_dot
+    _tmp107 = _tmp113*theta_l_dot
+    _tmp127 = _tmp49 + _tmp54
+    _tmp128 = _tmp101 + _tmp102
+    _tmp129 = _tmp92 + _tmp93 + _tmp96
+    _tmp130 = theta_l_dot*theta_r_dot
     _Phi_0_1 = _tmp2 - _tmp7
     _Phi_1_0 = -_tmp10 + _tmp9
     _Phi_2_0 = _tmp16 + _tmp8
-    _Phi_2_1 = (1/2)*_tmp0*r - _tmp16 - _tmp7
-    _Phi_2_2 = -_tmp13 - _tmp15
+    _Phi_2_1 = _k7 * _tmp0 - _tmp16 - _tmp7
+    _Phi_2_2 = -_tmp109
     _Phi_2_3 = -_tmp15
-    _Phi_3_0 = -_tmp10 - _tmp19 + (1/2)*_tmp3*r
+    _Phi_3_0 = -_tmp10 - _tmp19 + _k7 * _tmp3
     _Phi_3_1 = _tmp11 + _tmp19
-    _Phi_3_2 = _tmp17 + _tmp18
-    _drift_2_0 = _tmp17*_tmp39 + _tmp18*_tmp44 + _tmp30
-    _drift_3_0 = _tmp13*_tmp39 + _tmp15*_tmp44 + _tmp31
-    _Mr_0_0 = _tmp49 + _tmp54 + _tmp69
-    _Mr_1_1 = -_tmp49 - _tmp54 + _tmp69
-    _Mr_2_2 = _tmp67 + _tmp76
-    _Vr_0_0 = r*(_tmp100*_tmp101 + _tmp100*_tmp102 + _tmp27*_tmp98*theta_l_dot*theta_r_dot - _tmp37*_tmp98 - _tmp52*_tmp90*_tmp94*th2_dot + _tmp91*_tmp92 + _tmp91*_tmp93 + _tmp91*_tmp96 + _tmp94*_tmp99*th1_dot)
-    _Vr_1_0 = r * (-_tmp101 * _tmp105 - _tmp102 * _tmp105 + _tmp103 * _tmp4 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp104 * _tmp92 - _tmp104 * _tmp93 - _tmp104 * _tmp96 + _tmp105 * _tmp4 * r * th1_dot * theta_l_dot + _k12 * _tmp98 * theta_l_dot * theta_r_dot - _tmp36 * _tmp98)
-    _Vr_2_0 = 1 / 2 * _tmp100 * _tmp20 * _tmp23 * _tmp4 + 1 / 2 * _tmp105 * _tmp21 * _tmp23 * _tmp4 - _tmp106 * _tmp40 - _tmp106 * _tmp42 - _tmp106 * _tmp43 - _tmp107 * _tmp28 * (_tmp48 + _tmp53) + _k11 * _tmp87 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot
-    _Vr_3_0 = _tmp52*(_tmp103*_tmp21*_tmp25 - _tmp107*_tmp27*(_tmp85 + _tmp88) + _tmp20*_tmp25*_tmp90 + _tmp32*_tmp88 + _tmp35*_tmp88 - _tmp41*_tmp88*_tmp94)
+    _drift_2_0 = -_tmp17*_tmp38 + _tmp18*_tmp44 + _tmp30
+    _drift_3_0 = -_tmp13*_tmp38 + _tmp15*_tmp44 + _tmp31
+    _Mr_0_0 = _tmp127 + _tmp69
+    _Mr_1_1 = -_tmp127 + _tmp69
+    _Vr_0_0 = r*(_tmp126*_tmp129 - _tmp128*_tmp99 + _tmp94*(-_tmp126*th2_dot + _tmp99*th1_dot) + _tmp98*(_tmp111*_tmp130 - _tmp37))
+    _Vr_1_0 = r * (_k8 * _tmp103 * th2_dot * theta_l_dot - _tmp104 * _tmp129 + _tmp105 * (-_tmp128 + _k9 * th1_dot * theta_l_dot) + _tmp98 * (_tmp111 * _tmp130 - _tmp36))
+    _Vr_2_0 = -_tmp106 * _tmp116 - _tmp107 * _tmp28 * (_tmp118 + _tmp53) + _tmp4 * (_k10 * _tmp87 * th2_dot * theta_l_dot + _tmp23 * (1 / 2 * _tmp105 * _tmp21 - 1 / 2 * _tmp20 * _tmp99))
+    _Vr_3_0 = _tmp119*(-_tmp107*_tmp111*_tmp125 + _tmp25*(_tmp103*_tmp21 + _tmp20*_tmp90) + _tmp88*(-_tmp114*_tmp94 + _tmp115))
     _e_0_0 = _v[0] - _tmp30
     _e_1_0 = _v[1] - _tmp31
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
     _s0 = _Phi_2_2*_tmp18
-    _s1 = 0*_Phi_2_3
-    _s2 = 0*_Phi_3_2
-    _s3 = _Phi_2_3*_Phi_3_2
-    _s4 = 0*_tmp18
-    _s5 = 0*_Phi_2_2
-    _s6 = _tmp11*_s0 - _tmp11*_s3 + _Phi_2_1*_s2 - _Phi_2_1*_s4 + _Phi_3_1*_s1 - _Phi_3_1*_s5
-    _s7 = _Phi_1_0*_Phi_2_3*_Phi_3_2 - _Phi_1_0*_s0 + 0*_Phi_2_0*_tmp18 + 0*_Phi_2_2*_Phi_3_0 - _Phi_2_0*_s2 - _Phi_3_0*_s1
+    _s3 = _Phi_2_3*_tmp110
+    _s6 = _tmp11 * _s0 - _tmp11 * _s3
+    _s7 = _Phi_1_0 * _Phi_2_3 * _tmp110 - _Phi_1_0 * _s0
     _s8 = _Phi_1_0*_Phi_2_1
     _s9 = _tmp11*_Phi_3_0
-    _s10 = _Phi_2_0*_Phi_3_1
     _s11 = _Phi_1_0*_Phi_3_1
     _s12 = _tmp11*_Phi_2_0
-    _s13 = _Phi_2_1*_Phi_3_0
-    _s14 = 0*_s10 - 0*_s13 - _Phi_2_3*_s11 + _Phi_2_3*_s9 - _tmp18*_s12 + _tmp18*_s8
-    _s15 = _Phi_1_0*_Phi_2_2*_Phi_3_1 + _tmp11*_Phi_2_0*_Phi_3_2 + 0*_Phi_2_1*_Phi_3_0 - 0*_s10 - _Phi_2_2*_s9 - _Phi_3_2*_s8
-    _s16 = 0*_Phi_3_1
-    _s17 = 0*_Phi_3_2
-    _s18 = 0*_tmp18
-    _s20 = 0*_Phi_2_2
-    _s21 = 0*_Phi_2_3
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp18 * _s12 + _tmp18 * _s8
+    _s15 = _Phi_1_0 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp110 - _Phi_2_2 * _s9 - _tmp110 * _s8
     _s22 = _tmp8*_tmp18
     _s23 = _Phi_0_1*_Phi_3_0
     _s24 = _tmp8*_Phi_3_1
     _s25 = _tmp8*_tmp11
     _s26 = _Phi_0_1*_Phi_2_0
     _s27 = _tmp8*_Phi_2_1
-    _det = _tmp8*_s6 + _Phi_0_1*_s7 + 0*_s14 + 0*_s15
-    _inv = 1/_det
-    _uu_0_0 = _inv*(_e_0_0*_s6 + _e_1_0*(_Phi_0_1*_Phi_2_3*_Phi_3_2 - _Phi_0_1*_s0 + 0*_Phi_2_1*_tmp18 + 0*_Phi_2_2*_Phi_3_1 - _Phi_2_1*_s17 - _Phi_2_3*_s16) + _e_2_0*(-_Phi_0_1*_s2 + _Phi_0_1*_s4 - 0*0*_Phi_3_1 + _tmp11*_s17 - _tmp11*_s18 + 0*_s16) + _e_3_0*(_Phi_0_1*0*_Phi_2_2 - _Phi_0_1*_s1 + 0*_tmp11*_Phi_2_3 + 0*0*_Phi_2_1 - _tmp11*_s20 - _Phi_2_1*_s19))
-    _uu_1_0 = _inv*(_e_0_0*_s7 + _e_1_0*(_tmp8*_s0 - _tmp8*_s3 + _Phi_2_0*_s17 - _Phi_2_0*_s18 - _Phi_3_0*_s20 + _Phi_3_0*_s21) + _e_2_0*(_tmp8*0*_Phi_3_2 - _tmp8*_s4 + 0*_Phi_1_0*_tmp18 + 0*0*_Phi_3_0 - _Phi_1_0*_s17 - _Phi_3_0*_s19) + _e_3_0*(_tmp8*_s1 - _tmp8*_s5 - 0*0*_Phi_2_0 + _Phi_1_0*_s20 - _Phi_1_0*_s21 + _Phi_2_0*_s19))
-    _uu_2_0 = _inv*(_e_0_0*_s14 + _e_1_0*(_tmp8*_Phi_2_3*_Phi_3_1 + _Phi_0_1*_Phi_2_0*_tmp18 + 0*_Phi_2_1*_Phi_3_0 - 0*_s10 - _Phi_2_1*_s22 - _Phi_2_3*_s23) + _e_2_0*(-_Phi_0_1*_Phi_1_0*_tmp18 + 0*_s11 - 0*_s9 + _tmp11*_s22 + 0*_s23 - 0*_s24) + _e_3_0*(_tmp8*0*_Phi_2_1 + _Phi_0_1*_Phi_1_0*_Phi_2_3 + 0*_tmp11*_Phi_2_0 - 0*_s8 - 0*_s26 - _Phi_2_3*_s25))
-    _uu_3_0 = _inv*(_e_0_0*_s15 + _e_1_0*(0*_s10 - 0*_s13 + _Phi_2_2*_s23 - _Phi_2_2*_s24 - _Phi_3_2*_s26 + _Phi_3_2*_s27) + _e_2_0*(_tmp8*0*_Phi_3_1 + _Phi_0_1*_Phi_1_0*_Phi_3_2 + 0*_tmp11*_Phi_3_0 - 0*_s11 - 0*_s23 - _Phi_3_2*_s25) + _e_3_0*(-_Phi_0_1*_Phi_1_0*_Phi_2_2 - 0*_s12 + 0*_s8 + 0*_s26 - 0*_s27 + _Phi_2_2*_s25))
+    _det = _tmp8 * _s6 + _Phi_0_1 * _s7
+    _inv = 1.0/_det
+    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp110 - _Phi_0_1 * _s0))
+    _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp8 * _s0 - _tmp8 * _s3))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _Phi_2_0 * _tmp18 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _Phi_1_0 * _tmp18 + _tmp11 * _s22) + _e_3_0 * (_Phi_0_1 * _Phi_1_0 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp110 * _s26 + _tmp110 * _s27) + _e_2_0 * (_Phi_0_1 * _Phi_1_0 * _tmp110 - _tmp110 * _s25) + _e_3_0 * (-_Phi_0_1 * _Phi_1_0 * _Phi_2_2 + _Phi_2_2 * _s25))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp70*_uu_1_0 + _tmp78*_uu_2_0 + _tmp80*_uu_3_0
     _Mu_1_0 = _tmp70*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp82*_uu_2_0 + _tmp83*_uu_3_0
-    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp84*_uu_3_0
-    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp84*_uu_2_0 + _tmp75*_uu_3_0
+    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp123*_uu_2_0 + _tmp124*_uu_3_0
+    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp124*_uu_2_0 + _tmp120*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2687,8 +2959,8 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp2 = _tmp0*_tmp1
     _tmp3 = np.sin(phi)
     _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
+    _tmp108 = _tmp4*r
+    _tmp6 = _tmp108*l
     _tmp7 = _tmp3*_tmp6
     _tmp8 = _tmp2 + _tmp7
     _tmp9 = _tmp1*_tmp3
@@ -2698,10 +2970,12 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp13 = l1*np.sin(_tmp12)
     _tmp14 = _tmp12 + th2
     _tmp15 = l2*np.sin(_tmp14)
-    _tmp16 = _tmp13*_tmp5 + _tmp15*_tmp5
+    _tmp109 = _tmp13 + _tmp15
+    _tmp16 = _tmp108*_tmp109
     _tmp17 = l1*np.cos(_tmp12)
     _tmp18 = l2*np.cos(_tmp14)
-    _tmp19 = _tmp17*_tmp5 + _tmp18*_tmp5
+    _tmp110 = _tmp17 + _tmp18
+    _tmp19 = _tmp108*_tmp110
     _tmp20 = theta_l_dot**2
     _tmp21 = theta_r_dot**2
     _tmp22 = _tmp20 - _tmp21
@@ -2709,147 +2983,142 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp24 = _tmp23*_tmp4
     _tmp25 = (1/2)*_tmp24
     _tmp26 = 1/b**2
-    _tmp27 = _tmp23*_tmp26
-    _tmp28 = _tmp27*l
+    _tmp111 = _tmp23*_tmp26
+    _tmp28 = _tmp111*l
     _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot)
-    _tmp30 = _tmp0*_tmp29 + _tmp22*_tmp25*_tmp3
-    _tmp31 = -_tmp0*_tmp22*_tmp25 + _tmp29*_tmp3
+    _tmp112 = _tmp22*_tmp25
+    _tmp30 = _tmp0*_tmp29 + _tmp112*_tmp3
+    _tmp31 = -_tmp0*_tmp112 + _tmp29*_tmp3
     _tmp32 = th1_dot**2
-    _tmp33 = 2*theta_r_dot
-    _tmp34 = _tmp33*_tmp5
+    _tmp113 = 2*theta_r_dot
+    _tmp34 = _tmp108*_tmp113
     _tmp35 = _tmp34*th1_dot
-    _tmp36 = _tmp20*_tmp27
-    _tmp37 = _tmp21*_tmp27
-    _tmp38 = -2*_tmp23*_tmp26*theta_l_dot*theta_r_dot + _tmp32 + _tmp35 + _tmp36 + _tmp37 - 2*_tmp4*r*th1_dot*theta_l_dot
-    _tmp39 = -_tmp38
+    _tmp36 = _tmp111*_tmp20
+    _tmp37 = _tmp111*_tmp21
+    _tmp114 = 2*th1_dot
+    _tmp115 = _tmp32 + _tmp35
+    _tmp38 = _tmp115 + _tmp36 + _tmp37 - theta_l_dot*(_tmp108*_tmp114 + _tmp111*_tmp113)
     _tmp40 = th2_dot**2
-    _tmp41 = 2*th1_dot
-    _tmp42 = _tmp41*th2_dot
+    _tmp42 = _tmp114*th2_dot
     _tmp43 = _tmp34*th2_dot
-    _tmp44 = -_tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp40 - _tmp42 - _tmp43
+    _tmp116 = _tmp40 + _tmp42 + _tmp43
+    _tmp44 = -_tmp116 - _tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot
     _tmp45 = np.sin(th1)
-    _tmp46 = l1*m2
-    _tmp47 = _tmp46 + lc1*m1
-    _tmp48 = _tmp45*_tmp47
-    _tmp49 = _tmp24*_tmp48
+    _tmp117 = l1*m2
+    _tmp47 = _tmp117 + lc1*m1
+    _tmp118 = _tmp45*_tmp47
+    _tmp49 = _tmp118*_tmp24
     _tmp50 = th1 + th2
     _tmp51 = np.sin(_tmp50)
-    _tmp52 = lc2*m2
-    _tmp53 = _tmp51*_tmp52
+    _tmp119 = lc2*m2
+    _tmp53 = _tmp119*_tmp51
     _tmp54 = _tmp24*_tmp53
     _tmp55 = _tmp26*l**2
     _tmp56 = lc1**2*m1
     _tmp57 = l1**2*m2
     _tmp58 = lc2**2*m2
-    _tmp59 = J0*_tmp26 + J1*_tmp26 + J2*_tmp26 + _tmp26*_tmp56 + _tmp26*_tmp57 + _tmp26*_tmp58 + _tmp26*d0**2*m0 + _tmp55*m1 + _tmp55*m2
+    _tmp120 = J2 + _tmp58
+    _tmp121 = J1 + _tmp56 + _tmp57
+    _tmp59 = _tmp26*(J0 + _tmp120 + _tmp121 + d0**2*m0) + _tmp55*(m1 + m2)
     _tmp60 = _tmp47*np.cos(th1)
     _tmp61 = np.cos(_tmp50)
     _tmp62 = l*m2
     _tmp63 = _tmp62*lc2
     _tmp64 = _tmp61*_tmp63
-    _tmp65 = _tmp46*lc2
+    _tmp65 = _tmp117*lc2
     _tmp66 = _tmp65*np.cos(th2)
     _tmp67 = 2*_tmp66
-    _tmp68 = 2*_tmp27*_tmp64 + _tmp27*_tmp67 + 2*_tmp28*_tmp60
-    _tmp69 = _tmp23*(_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp68
-    _tmp70 = _tmp23*(-_tmp59 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp68
-    _tmp71 = _tmp1*_tmp48
+    _tmp68 = _tmp111*(2*_tmp64 + _tmp67) + 2*_tmp28*_tmp60
+    _tmp122 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp69 = _tmp23*(_tmp122 + _tmp59) + _tmp68
+    _tmp70 = _tmp23*(_tmp122 - _tmp59) - _tmp68
+    _tmp71 = _tmp1*_tmp118
     _tmp72 = _tmp1*_tmp53
-    _tmp73 = _tmp5*_tmp64
+    _tmp73 = _tmp108*_tmp64
     _tmp74 = _tmp72 + _tmp73
-    _tmp75 = J2 + _tmp58
-    _tmp76 = J1 + _tmp56 + _tmp57 + _tmp75
-    _tmp77 = _tmp5*_tmp67 + _tmp5*_tmp76 + _tmp6*_tmp60
+    _tmp76 = _tmp120 + _tmp121
+    _tmp123 = _tmp67 + _tmp76
+    _tmp77 = _tmp108*_tmp123 + _tmp6*_tmp60
     _tmp78 = -_tmp71 - _tmp74 - _tmp77
-    _tmp79 = _tmp5*_tmp66 + _tmp5*_tmp75
+    _tmp124 = _tmp120 + _tmp66
+    _tmp79 = _tmp108*_tmp124
     _tmp80 = -_tmp74 - _tmp79
     _tmp81 = -_tmp72 + _tmp73
     _tmp82 = -_tmp71 + _tmp77 + _tmp81
     _tmp83 = _tmp79 + _tmp81
-    _tmp84 = _tmp66 + _tmp75
     _tmp85 = _tmp51*l
     _tmp86 = 2*_tmp4
     _tmp87 = np.sin(th2)
     _tmp88 = _tmp87*l1
-    _tmp89 = _tmp85*_tmp86 + _tmp86*_tmp88
+    _tmp125 = _tmp85 + _tmp88
+    _tmp89 = _tmp125*_tmp86
     _tmp90 = -_tmp61 + _tmp89
-    _tmp91 = _tmp52*_tmp90
+    _tmp126 = _tmp119*_tmp90
     _tmp92 = th1_dot*th2_dot
     _tmp93 = (1/2)*_tmp40
-    _tmp94 = _tmp5*theta_l_dot
-    _tmp95 = _tmp5*theta_r_dot
+    _tmp94 = _tmp108*theta_l_dot
+    _tmp95 = _tmp108*theta_r_dot
     _tmp96 = _tmp95*th2_dot
-    _tmp97 = _tmp52*_tmp61 + _tmp60
-    _tmp98 = _tmp62 + _tmp97 + d0*m0 + l*m1
-    _tmp99 = -2*_tmp4*_tmp45*_tmp47*l - 2*_tmp4*_tmp51*l*lc2*m2 + _tmp97
-    _tmp100 = -_tmp99
+    _tmp97 = _tmp119*_tmp61 + _tmp60
+    _tmp98 = _tmp62 + d0 * m0 + l * m1 + _tmp97
+    _tmp99 = -_tmp4*l*(2*_tmp118 + 2*_tmp119*_tmp51) + _tmp97
     _tmp101 = (1/2)*_tmp32
     _tmp102 = _tmp95*th1_dot
     _tmp103 = _tmp61 + _tmp89
-    _tmp104 = _tmp103*_tmp52
-    _tmp105 = _tmp48*_tmp86*l + _tmp51*_tmp63*_tmp86 + _tmp97
+    _tmp104 = _tmp103*_tmp119
+    _tmp105 = _tmp86*(_tmp118*l + _tmp51*_tmp63) + _tmp97
     _tmp106 = _tmp65*_tmp87
-    _tmp107 = _tmp33*theta_l_dot
+    _tmp107 = _tmp113*theta_l_dot
+    _tmp127 = _tmp49 + _tmp54
+    _tmp128 = _tmp101 + _tmp102
+    _tmp129 = _tmp92 + _tmp93 + _tmp96
+    _tmp130 = theta_l_dot*theta_r_dot
     _Phi_0_1 = _tmp2 - _tmp7
     _Phi_1_0 = -_tmp10 + _tmp9
     _Phi_2_0 = _tmp16 + _tmp8
-    _Phi_2_1 = (1/2)*_tmp0*r - _tmp16 - _tmp7
-    _Phi_2_2 = -_tmp13 - _tmp15
+    _Phi_2_1 = 1 / 2 * r * _tmp0 - _tmp16 - _tmp7
+    _Phi_2_2 = -_tmp109
     _Phi_2_3 = -_tmp15
-    _Phi_3_0 = -_tmp10 - _tmp19 + (1/2)*_tmp3*r
+    _Phi_3_0 = -_tmp10 - _tmp19 + 1 / 2 * r * _tmp3
     _Phi_3_1 = _tmp11 + _tmp19
-    _Phi_3_2 = _tmp17 + _tmp18
-    _drift_2_0 = _tmp17*_tmp39 + _tmp18*_tmp44 + _tmp30
-    _drift_3_0 = _tmp13*_tmp39 + _tmp15*_tmp44 + _tmp31
-    _Mr_0_0 = _tmp49 + _tmp54 + _tmp69
-    _Mr_1_1 = -_tmp49 - _tmp54 + _tmp69
-    _Mr_2_2 = _tmp67 + _tmp76
-    _Vr_0_0 = r*(_tmp100*_tmp101 + _tmp100*_tmp102 + _tmp27*_tmp98*theta_l_dot*theta_r_dot - _tmp37*_tmp98 - _tmp52*_tmp90*_tmp94*th2_dot + _tmp91*_tmp92 + _tmp91*_tmp93 + _tmp91*_tmp96 + _tmp94*_tmp99*th1_dot)
-    _Vr_1_0 = r*(-_tmp101*_tmp105 - _tmp102*_tmp105 + _tmp103*_tmp4*lc2*m2*r*th2_dot*theta_l_dot - _tmp104*_tmp92 - _tmp104*_tmp93 - _tmp104*_tmp96 + _tmp105*_tmp4*r*th1_dot*theta_l_dot + _tmp23*_tmp26*_tmp98*theta_l_dot*theta_r_dot - _tmp36*_tmp98)
-    _Vr_2_0 = (1/2)*_tmp100*_tmp20*_tmp23*_tmp4 + (1/2)*_tmp105*_tmp21*_tmp23*_tmp4 - _tmp106*_tmp40 - _tmp106*_tmp42 - _tmp106*_tmp43 - _tmp107*_tmp28*(_tmp48 + _tmp53) + 2*_tmp4*_tmp87*l1*lc2*m2*r*th2_dot*theta_l_dot
-    _Vr_3_0 = _tmp52*(_tmp103*_tmp21*_tmp25 - _tmp107*_tmp27*(_tmp85 + _tmp88) + _tmp20*_tmp25*_tmp90 + _tmp32*_tmp88 + _tmp35*_tmp88 - _tmp41*_tmp88*_tmp94)
+    _drift_2_0 = -_tmp17*_tmp38 + _tmp18*_tmp44 + _tmp30
+    _drift_3_0 = -_tmp13*_tmp38 + _tmp15*_tmp44 + _tmp31
+    _Mr_0_0 = _tmp127 + _tmp69
+    _Mr_1_1 = -_tmp127 + _tmp69
+    _Vr_0_0 = r*(_tmp126*_tmp129 - _tmp128*_tmp99 + _tmp94*(-_tmp126*th2_dot + _tmp99*th1_dot) + _tmp98*(_tmp111*_tmp130 - _tmp37))
+    _Vr_1_0 = r * (_tmp108 * _tmp119 * _tmp103 * th2_dot * theta_l_dot - _tmp104 * _tmp129 + _tmp105 * (-_tmp128 + _tmp4 * r * th1_dot * theta_l_dot) + _tmp98 * (_tmp111 * _tmp130 - _tmp36))
+    _Vr_2_0 = -_tmp106 * _tmp116 - _tmp107 * _tmp28 * (_tmp118 + _tmp53) + _tmp4 * (2 * _tmp117 * lc2 * r * _tmp87 * th2_dot * theta_l_dot + _tmp23 * (1 / 2 * _tmp105 * _tmp21 - 1 / 2 * _tmp20 * _tmp99))
+    _Vr_3_0 = _tmp119*(-_tmp107*_tmp111*_tmp125 + _tmp25*(_tmp103*_tmp21 + _tmp20*_tmp90) + _tmp88*(-_tmp114*_tmp94 + _tmp115))
     _e_0_0 = _v[0] - _tmp30
     _e_1_0 = _v[1] - _tmp31
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
     _s0 = _Phi_2_2*_tmp18
-    _s1 = 0*_Phi_2_3
-    _s2 = 0*_Phi_3_2
-    _s3 = _Phi_2_3*_Phi_3_2
-    _s4 = 0*_tmp18
-    _s5 = 0*_Phi_2_2
-    _s6 = _tmp11*_s0 - _tmp11*_s3 + _Phi_2_1*_s2 - _Phi_2_1*_s4 + _Phi_3_1*_s1 - _Phi_3_1*_s5
-    _s7 = _Phi_1_0*_Phi_2_3*_Phi_3_2 - _Phi_1_0*_s0 + 0*_Phi_2_0*_tmp18 + 0*_Phi_2_2*_Phi_3_0 - _Phi_2_0*_s2 - _Phi_3_0*_s1
+    _s3 = _Phi_2_3*_tmp110
+    _s6 = _tmp11 * _s0 - _tmp11 * _s3
+    _s7 = _Phi_1_0 * _Phi_2_3 * _tmp110 - _Phi_1_0 * _s0
     _s8 = _Phi_1_0*_Phi_2_1
     _s9 = _tmp11*_Phi_3_0
-    _s10 = _Phi_2_0*_Phi_3_1
     _s11 = _Phi_1_0*_Phi_3_1
     _s12 = _tmp11*_Phi_2_0
-    _s13 = _Phi_2_1*_Phi_3_0
-    _s14 = 0*_s10 - 0*_s13 - _Phi_2_3*_s11 + _Phi_2_3*_s9 - _tmp18*_s12 + _tmp18*_s8
-    _s15 = _Phi_1_0*_Phi_2_2*_Phi_3_1 + _tmp11*_Phi_2_0*_Phi_3_2 + 0*_Phi_2_1*_Phi_3_0 - 0*_s10 - _Phi_2_2*_s9 - _Phi_3_2*_s8
-    _s16 = 0*_Phi_3_1
-    _s17 = 0*_Phi_3_2
-    _s18 = 0*_tmp18
-    _s19 = 0*0
-    _s20 = 0*_Phi_2_2
-    _s21 = 0*_Phi_2_3
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp18 * _s12 + _tmp18 * _s8
+    _s15 = _Phi_1_0 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp110 - _Phi_2_2 * _s9 - _tmp110 * _s8
     _s22 = _tmp8*_tmp18
     _s23 = _Phi_0_1*_Phi_3_0
     _s24 = _tmp8*_Phi_3_1
     _s25 = _tmp8*_tmp11
     _s26 = _Phi_0_1*_Phi_2_0
     _s27 = _tmp8*_Phi_2_1
-    _det = _tmp8*_s6 + _Phi_0_1*_s7 + 0*_s14 + 0*_s15
-    _inv = 1/_det
-    _uu_0_0 = _inv*(_e_0_0*_s6 + _e_1_0*(_Phi_0_1*_Phi_2_3*_Phi_3_2 - _Phi_0_1*_s0 + 0*_Phi_2_1*_tmp18 + 0*_Phi_2_2*_Phi_3_1 - _Phi_2_1*_s17 - _Phi_2_3*_s16) + _e_2_0*(-_Phi_0_1*_s2 + _Phi_0_1*_s4 - 0*0*_Phi_3_1 + _tmp11*_s17 - _tmp11*_s18 + 0*_s16) + _e_3_0*(_Phi_0_1*0*_Phi_2_2 - _Phi_0_1*_s1 + 0*_tmp11*_Phi_2_3 + 0*0*_Phi_2_1 - _tmp11*_s20 - _Phi_2_1*_s19))
-    _uu_1_0 = _inv*(_e_0_0*_s7 + _e_1_0*(_tmp8*_s0 - _tmp8*_s3 + _Phi_2_0*_s17 - _Phi_2_0*_s18 - _Phi_3_0*_s20 + _Phi_3_0*_s21) + _e_2_0*(_tmp8*0*_Phi_3_2 - _tmp8*_s4 + 0*_Phi_1_0*_tmp18 + 0*0*_Phi_3_0 - _Phi_1_0*_s17 - _Phi_3_0*_s19) + _e_3_0*(_tmp8*_s1 - _tmp8*_s5 - 0*0*_Phi_2_0 + _Phi_1_0*_s20 - _Phi_1_0*_s21 + _Phi_2_0*_s19))
-    _uu_2_0 = _inv*(_e_0_0*_s14 + _e_1_0*(_tmp8*_Phi_2_3*_Phi_3_1 + _Phi_0_1*_Phi_2_0*_tmp18 + 0*_Phi_2_1*_Phi_3_0 - 0*_s10 - _Phi_2_1*_s22 - _Phi_2_3*_s23) + _e_2_0*(-_Phi_0_1*_Phi_1_0*_tmp18 + 0*_s11 - 0*_s9 + _tmp11*_s22 + 0*_s23 - 0*_s24) + _e_3_0*(_tmp8*0*_Phi_2_1 + _Phi_0_1*_Phi_1_0*_Phi_2_3 + 0*_tmp11*_Phi_2_0 - 0*_s8 - 0*_s26 - _Phi_2_3*_s25))
-    _uu_3_0 = _inv*(_e_0_0*_s15 + _e_1_0*(0*_s10 - 0*_s13 + _Phi_2_2*_s23 - _Phi_2_2*_s24 - _Phi_3_2*_s26 + _Phi_3_2*_s27) + _e_2_0*(_tmp8*0*_Phi_3_1 + _Phi_0_1*_Phi_1_0*_Phi_3_2 + 0*_tmp11*_Phi_3_0 - 0*_s11 - 0*_s23 - _Phi_3_2*_s25) + _e_3_0*(-_Phi_0_1*_Phi_1_0*_Phi_2_2 - 0*_s12 + 0*_s8 + 0*_s26 - 0*_s27 + _Phi_2_2*_s25))
+    _det = _tmp8 * _s6 + _Phi_0_1 * _s7
+    _inv = 1.0/_det
+    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp110 - _Phi_0_1 * _s0))
+    _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp8 * _s0 - _tmp8 * _s3))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _Phi_2_0 * _tmp18 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _Phi_1_0 * _tmp18 + _tmp11 * _s22) + _e_3_0 * (_Phi_0_1 * _Phi_1_0 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp110 * _s26 + _tmp110 * _s27) + _e_2_0 * (_Phi_0_1 * _Phi_1_0 * _tmp110 - _tmp110 * _s25) + _e_3_0 * (-_Phi_0_1 * _Phi_1_0 * _Phi_2_2 + _Phi_2_2 * _s25))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp70*_uu_1_0 + _tmp78*_uu_2_0 + _tmp80*_uu_3_0
     _Mu_1_0 = _tmp70*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp82*_uu_2_0 + _tmp83*_uu_3_0
-    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp84*_uu_3_0
-    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp84*_uu_2_0 + _tmp75*_uu_3_0
+    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp123*_uu_2_0 + _tmp124*_uu_3_0
+    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp124*_uu_2_0 + _tmp120*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2857,39 +3126,50 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
+
+
 def task_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
-    Returns shape (..., 4). Operations after CSE: 351.
+    Returns shape (..., 4). Operations after CSE: 281.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
-            _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_task_linearizing_torque_rows, (_q, _eta, _v, _p,), (4,))
+        _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _TASK_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_operational_mass_constants(_p):
     """The terms of task_operational_mass that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp1 = (1/2)*r
-    _tmp4 = 1/b
+    _tmp4 = 1.0/b
     _tmp5 = _tmp4*r
     _tmp6 = _tmp5*l
     _tmp20 = l1*m2
@@ -2897,22 +3177,23 @@ def _task_operational_mass_constants(_p):
     _tmp23 = (r*r)
     _tmp24 = _tmp23*_tmp4
     _tmp27 = lc2*m2
-    _tmp30 = 1/(b*b)
+    _tmp30 = 1.0/(b*b)
     _tmp31 = _tmp30*(l*l)
     _tmp32 = (lc1*lc1)*m1
     _tmp33 = (l1*l1)*m2
     _tmp34 = (lc2*lc2)*m2
-    _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*(d0*d0)*m0 + _tmp31*m1 + _tmp31*m2
+    _tmp61 = J2 + _tmp34
+    _tmp62 = J1 + _tmp32 + _tmp33
+    _tmp35 = _tmp30*(J0 + _tmp61 + _tmp62 + (d0*d0)*m0) + _tmp31*(m1 + m2)
     _tmp37 = _tmp23*_tmp30
-    _tmp38 = 2*_tmp37*l
+    _tmp38 = 2.0*_tmp37*l
     _k0 = _tmp20 * lc2
-    _k1 = _tmp23 * (_tmp35 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _k2 = _tmp23 * (-_tmp35 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _tmp49 = J2 + _tmp34
-    _tmp50 = J1 + _tmp32 + _tmp33 + _tmp49
-    _k3 = _tmp5 * _tmp50
-    _k4 = _tmp49 * _tmp5
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _k0, _k1, _k2, _tmp49, _tmp50, _k3, _k4,)
+    _tmp63 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k1 = _tmp23 * (_tmp35 + _tmp63)
+    _k2 = _tmp23 * (-_tmp35 + _tmp63)
+    _tmp50 = _tmp61 + _tmp62
+    _k3 = 1 / 2 * r
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp61, _tmp62, _tmp35, _tmp37, _tmp38, _k0, _tmp63, _k1, _k2, _tmp50, _k3,)
 
 
 #: (p, _task_operational_mass_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2926,7 +3207,7 @@ def _task_operational_mass_single(_q, _p):
     _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p), None)
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp35, _tmp37, _tmp38, _k0, _k1, _k2, _tmp49, _tmp50, _k3, _k4, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp61, _tmp62, _tmp35, _tmp37, _tmp38, _k0, _tmp63, _k1, _k2, _tmp50, _k3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -2938,10 +3219,12 @@ def _task_operational_mass_single(_q, _p):
     _tmp12 = l1*math.sin(_tmp11)
     _tmp13 = _tmp11 + th2
     _tmp14 = l2*math.sin(_tmp13)
-    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp59 = _tmp12 + _tmp14
+    _tmp15 = _tmp5*_tmp59
     _tmp16 = l1*math.cos(_tmp11)
     _tmp17 = l2*math.cos(_tmp13)
-    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp60 = _tmp16 + _tmp17
+    _tmp18 = _tmp5*_tmp60
     _tmp19 = _tmp10 + _tmp9
     _tmp22 = _tmp21*math.sin(th1)
     _tmp25 = _tmp22*_tmp24
@@ -2951,134 +3234,102 @@ def _task_operational_mass_single(_q, _p):
     _tmp36 = _tmp21*math.cos(th1)
     _tmp39 = _tmp27*math.cos(_tmp26)
     _tmp40 = _k0 * math.cos(th2)
-    _tmp41 = 2*_tmp40
-    _tmp42 = _tmp36*_tmp38 + _tmp37*_tmp41 + _tmp38*_tmp39
+    _tmp41 = 2.0*_tmp40
+    _tmp42 = _tmp37*_tmp41 + _tmp38*(_tmp36 + _tmp39)
     _tmp43 = _k1 + _tmp42
     _tmp44 = _k2 - _tmp42
     _tmp45 = _tmp1*_tmp22
     _tmp46 = _tmp1*_tmp28
     _tmp47 = _tmp39*_tmp6
     _tmp48 = _tmp46 + _tmp47
-    _tmp51 = _tmp36 * _tmp6 + _tmp41 * _tmp5 + _k3
+    _tmp64 = _tmp41 + _tmp50
+    _tmp51 = _tmp36*_tmp6 + _tmp5*_tmp64
     _tmp52 = -_tmp45 - _tmp48 - _tmp51
-    _tmp53 = _tmp40 * _tmp5 + _k4
+    _tmp65 = _tmp40 + _tmp61
+    _tmp53 = _tmp5*_tmp65
     _tmp54 = -_tmp48 - _tmp53
     _tmp55 = -_tmp46 + _tmp47
     _tmp56 = -_tmp45 + _tmp51 + _tmp55
     _tmp57 = _tmp53 + _tmp55
-    _tmp58 = _tmp40 + _tmp49
+    _tmp66 = _tmp25 + _tmp29
     _JT_0_1 = -_tmp10 + _tmp9
     _JT_0_2 = _tmp15 + _tmp8
-    _JT_0_3 = -_tmp10 - _tmp18 + (1/2)*_tmp3*r
+    _JT_0_3 = -_tmp10 - _tmp18 + _k3 * _tmp3
     _JT_1_0 = _tmp2 - _tmp7
-    _JT_1_2 = (1/2)*_tmp0*r - _tmp15 - _tmp7
+    _JT_1_2 = _k3 * _tmp0 - _tmp15 - _tmp7
     _JT_1_3 = _tmp18 + _tmp19
-    _JT_2_2 = -_tmp12 - _tmp14
-    _JT_2_3 = _tmp16 + _tmp17
+    _JT_2_2 = -_tmp59
     _JT_3_2 = -_tmp14
-    _Mr_0_0 = _tmp25 + _tmp29 + _tmp43
-    _Mr_1_1 = -_tmp25 - _tmp29 + _tmp43
-    _Mr_2_2 = _tmp41 + _tmp50
+    _Mr_0_0 = _tmp43 + _tmp66
+    _Mr_1_1 = _tmp43 - _tmp66
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp60
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp60*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp60 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
-    _s21 = _JT_0_2*_JT_1_3
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp60
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp44*_s18 + _tmp52*_s20 + _tmp54*_s23)
     _Z_0_1 = _inv*(_tmp44*_s6 + _Mr_1_1*_s18 + _tmp56*_s20 + _tmp57*_s23)
-    _Z_0_2 = _inv*(_tmp52*_s6 + _tmp56*_s18 + _Mr_2_2*_s20 + _tmp58*_s23)
-    _Z_0_3 = _inv*(_tmp54*_s6 + _tmp57*_s18 + _tmp58*_s20 + _tmp49*_s23)
+    _Z_0_2 = _inv*(_tmp52*_s6 + _tmp56*_s18 + _tmp64*_s20 + _tmp65*_s23)
+    _Z_0_3 = _inv*(_tmp54*_s6 + _tmp57*_s18 + _tmp65*_s20 + _tmp61*_s23)
     _Z_1_0 = _inv*(_Mr_0_0*_s7 + _tmp44*_s25 + _tmp52*_s26 + _tmp54*_s27)
     _Z_1_1 = _inv*(_tmp44*_s7 + _Mr_1_1*_s25 + _tmp56*_s26 + _tmp57*_s27)
-    _Z_1_2 = _inv*(_tmp52*_s7 + _tmp56*_s25 + _Mr_2_2*_s26 + _tmp58*_s27)
-    _Z_1_3 = _inv*(_tmp54*_s7 + _tmp57*_s25 + _tmp58*_s26 + _tmp49*_s27)
-    _Z_2_0 = _inv*(_Mr_0_0*_s14 + _tmp44*_s30 + _tmp52*_s32 + _tmp54*_s35)
-    _Z_2_1 = _inv*(_tmp44*_s14 + _Mr_1_1*_s30 + _tmp56*_s32 + _tmp57*_s35)
-    _Z_2_2 = _inv*(_tmp52*_s14 + _tmp56*_s30 + _Mr_2_2*_s32 + _tmp58*_s35)
-    _Z_2_3 = _inv*(_tmp54*_s14 + _tmp57*_s30 + _tmp58*_s32 + _tmp49*_s35)
-    _Z_3_0 = _inv*(_Mr_0_0*_s15 + _tmp44*_s37 + _tmp52*_s38 + _tmp54*_s39)
-    _Z_3_1 = _inv*(_tmp44*_s15 + _Mr_1_1*_s37 + _tmp56*_s38 + _tmp57*_s39)
-    _Z_3_2 = _inv*(_tmp52*_s15 + _tmp56*_s37 + _Mr_2_2*_s38 + _tmp58*_s39)
-    _Z_3_3 = _inv*(_tmp54*_s15 + _tmp57*_s37 + _tmp58*_s38 + _tmp49*_s39)
+    _Z_1_2 = _inv*(_tmp52*_s7 + _tmp56*_s25 + _tmp64*_s26 + _tmp65*_s27)
+    _Z_1_3 = _inv*(_tmp54*_s7 + _tmp57*_s25 + _tmp65*_s26 + _tmp61*_s27)
+    _Z_2_0 = _inv * (_tmp52 * _s32 + _tmp54 * _s35)
+    _Z_2_1 = _inv * (_tmp56 * _s32 + _tmp57 * _s35)
+    _Z_2_2 = _inv * (_tmp64 * _s32 + _tmp65 * _s35)
+    _Z_2_3 = _inv * (_tmp65 * _s32 + _tmp61 * _s35)
+    _Z_3_0 = _inv * (_tmp52 * _s38 + _tmp54 * _s39)
+    _Z_3_1 = _inv * (_tmp56 * _s38 + _tmp57 * _s39)
+    _Z_3_2 = _inv * (_tmp64 * _s38 + _tmp65 * _s39)
+    _Z_3_3 = _inv * (_tmp65 * _s38 + _tmp61 * _s39)
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp60
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp60*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp60 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
-    _s21 = _JT_0_2*_JT_1_3
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp60
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
     _Mbar_0_1 = _inv*(_Z_1_0*_s6 + _Z_1_1*_s18 + _Z_1_2*_s20 + _Z_1_3*_s23)
     _Mbar_0_2 = _inv*(_Z_2_0*_s6 + _Z_2_1*_s18 + _Z_2_2*_s20 + _Z_2_3*_s23)
@@ -3087,14 +3338,14 @@ def _task_operational_mass_single(_q, _p):
     _Mbar_1_1 = _inv*(_Z_1_0*_s7 + _Z_1_1*_s25 + _Z_1_2*_s26 + _Z_1_3*_s27)
     _Mbar_1_2 = _inv*(_Z_2_0*_s7 + _Z_2_1*_s25 + _Z_2_2*_s26 + _Z_2_3*_s27)
     _Mbar_1_3 = _inv*(_Z_3_0*_s7 + _Z_3_1*_s25 + _Z_3_2*_s26 + _Z_3_3*_s27)
-    _Mbar_2_0 = _inv*(_Z_0_0*_s14 + _Z_0_1*_s30 + _Z_0_2*_s32 + _Z_0_3*_s35)
-    _Mbar_2_1 = _inv*(_Z_1_0*_s14 + _Z_1_1*_s30 + _Z_1_2*_s32 + _Z_1_3*_s35)
-    _Mbar_2_2 = _inv*(_Z_2_0*_s14 + _Z_2_1*_s30 + _Z_2_2*_s32 + _Z_2_3*_s35)
-    _Mbar_2_3 = _inv*(_Z_3_0*_s14 + _Z_3_1*_s30 + _Z_3_2*_s32 + _Z_3_3*_s35)
-    _Mbar_3_0 = _inv*(_Z_0_0*_s15 + _Z_0_1*_s37 + _Z_0_2*_s38 + _Z_0_3*_s39)
-    _Mbar_3_1 = _inv*(_Z_1_0*_s15 + _Z_1_1*_s37 + _Z_1_2*_s38 + _Z_1_3*_s39)
-    _Mbar_3_2 = _inv*(_Z_2_0*_s15 + _Z_2_1*_s37 + _Z_2_2*_s38 + _Z_2_3*_s39)
-    _Mbar_3_3 = _inv*(_Z_3_0*_s15 + _Z_3_1*_s37 + _Z_3_2*_s38 + _Z_3_3*_s39)
+    _Mbar_2_0 = _inv * (_Z_0_2 * _s32 + _Z_0_3 * _s35)
+    _Mbar_2_1 = _inv * (_Z_1_2 * _s32 + _Z_1_3 * _s35)
+    _Mbar_2_2 = _inv * (_Z_2_2 * _s32 + _Z_2_3 * _s35)
+    _Mbar_2_3 = _inv * (_Z_3_2 * _s32 + _Z_3_3 * _s35)
+    _Mbar_3_0 = _inv * (_Z_0_2 * _s38 + _Z_0_3 * _s39)
+    _Mbar_3_1 = _inv * (_Z_1_2 * _s38 + _Z_1_3 * _s39)
+    _Mbar_3_2 = _inv * (_Z_2_2 * _s38 + _Z_2_3 * _s39)
+    _Mbar_3_3 = _inv * (_Z_3_2 * _s38 + _Z_3_3 * _s39)
     return [_Mbar_0_0, _Mbar_0_1, _Mbar_0_2, _Mbar_0_3, _Mbar_1_0, _Mbar_1_1, _Mbar_1_2, _Mbar_1_3, _Mbar_2_0, _Mbar_2_1, _Mbar_2_2, _Mbar_2_3, _Mbar_3_0, _Mbar_3_1, _Mbar_3_2, _Mbar_3_3]
 
 
@@ -3117,10 +3368,12 @@ def _task_operational_mass_rows(_q, _p):
     _tmp12 = l1*np.sin(_tmp11)
     _tmp13 = _tmp11 + th2
     _tmp14 = l2*np.sin(_tmp13)
-    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp59 = _tmp12 + _tmp14
+    _tmp15 = _tmp5*_tmp59
     _tmp16 = l1*np.cos(_tmp11)
     _tmp17 = l2*np.cos(_tmp13)
-    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp60 = _tmp16 + _tmp17
+    _tmp18 = _tmp5*_tmp60
     _tmp19 = _tmp10 + _tmp9
     _tmp20 = l1*m2
     _tmp21 = _tmp20 + lc1*m1
@@ -3137,142 +3390,112 @@ def _task_operational_mass_rows(_q, _p):
     _tmp32 = lc1**2*m1
     _tmp33 = l1**2*m2
     _tmp34 = lc2**2*m2
-    _tmp35 = J0*_tmp30 + J1*_tmp30 + J2*_tmp30 + _tmp30*_tmp32 + _tmp30*_tmp33 + _tmp30*_tmp34 + _tmp30*d0**2*m0 + _tmp31*m1 + _tmp31*m2
+    _tmp61 = J2 + _tmp34
+    _tmp62 = J1 + _tmp32 + _tmp33
+    _tmp35 = _tmp30*(J0 + _tmp61 + _tmp62 + d0**2*m0) + _tmp31*(m1 + m2)
     _tmp36 = _tmp21*np.cos(th1)
     _tmp37 = _tmp23*_tmp30
     _tmp38 = 2*_tmp37*l
     _tmp39 = _tmp27*np.cos(_tmp26)
     _tmp40 = _tmp20*lc2*np.cos(th2)
     _tmp41 = 2*_tmp40
-    _tmp42 = _tmp36*_tmp38 + _tmp37*_tmp41 + _tmp38*_tmp39
-    _tmp43 = _tmp23*(_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp42
-    _tmp44 = _tmp23*(-_tmp35 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp42
+    _tmp42 = _tmp37*_tmp41 + _tmp38*(_tmp36 + _tmp39)
+    _tmp63 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp43 = _tmp23*(_tmp35 + _tmp63) + _tmp42
+    _tmp44 = _tmp23*(-_tmp35 + _tmp63) - _tmp42
     _tmp45 = _tmp1*_tmp22
     _tmp46 = _tmp1*_tmp28
     _tmp47 = _tmp39*_tmp6
     _tmp48 = _tmp46 + _tmp47
-    _tmp49 = J2 + _tmp34
-    _tmp50 = J1 + _tmp32 + _tmp33 + _tmp49
-    _tmp51 = _tmp36*_tmp6 + _tmp41*_tmp5 + _tmp5*_tmp50
+    _tmp50 = _tmp61 + _tmp62
+    _tmp64 = _tmp41 + _tmp50
+    _tmp51 = _tmp36*_tmp6 + _tmp5*_tmp64
     _tmp52 = -_tmp45 - _tmp48 - _tmp51
-    _tmp53 = _tmp40*_tmp5 + _tmp49*_tmp5
+    _tmp65 = _tmp40 + _tmp61
+    _tmp53 = _tmp5*_tmp65
     _tmp54 = -_tmp48 - _tmp53
     _tmp55 = -_tmp46 + _tmp47
     _tmp56 = -_tmp45 + _tmp51 + _tmp55
     _tmp57 = _tmp53 + _tmp55
-    _tmp58 = _tmp40 + _tmp49
+    _tmp66 = _tmp25 + _tmp29
     _JT_0_1 = -_tmp10 + _tmp9
     _JT_0_2 = _tmp15 + _tmp8
-    _JT_0_3 = -_tmp10 - _tmp18 + (1/2)*_tmp3*r
+    _JT_0_3 = -_tmp10 - _tmp18 + 1 / 2 * r * _tmp3
     _JT_1_0 = _tmp2 - _tmp7
-    _JT_1_2 = (1/2)*_tmp0*r - _tmp15 - _tmp7
+    _JT_1_2 = 1 / 2 * r * _tmp0 - _tmp15 - _tmp7
     _JT_1_3 = _tmp18 + _tmp19
-    _JT_2_2 = -_tmp12 - _tmp14
-    _JT_2_3 = _tmp16 + _tmp17
+    _JT_2_2 = -_tmp59
     _JT_3_2 = -_tmp14
-    _Mr_0_0 = _tmp25 + _tmp29 + _tmp43
-    _Mr_1_1 = -_tmp25 - _tmp29 + _tmp43
-    _Mr_2_2 = _tmp41 + _tmp50
+    _Mr_0_0 = _tmp43 + _tmp66
+    _Mr_1_1 = _tmp43 - _tmp66
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp60
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp60*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp60 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
-    _s21 = _JT_0_2*_JT_1_3
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp60
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp44*_s18 + _tmp52*_s20 + _tmp54*_s23)
     _Z_0_1 = _inv*(_tmp44*_s6 + _Mr_1_1*_s18 + _tmp56*_s20 + _tmp57*_s23)
-    _Z_0_2 = _inv*(_tmp52*_s6 + _tmp56*_s18 + _Mr_2_2*_s20 + _tmp58*_s23)
-    _Z_0_3 = _inv*(_tmp54*_s6 + _tmp57*_s18 + _tmp58*_s20 + _tmp49*_s23)
+    _Z_0_2 = _inv*(_tmp52*_s6 + _tmp56*_s18 + _tmp64*_s20 + _tmp65*_s23)
+    _Z_0_3 = _inv*(_tmp54*_s6 + _tmp57*_s18 + _tmp65*_s20 + _tmp61*_s23)
     _Z_1_0 = _inv*(_Mr_0_0*_s7 + _tmp44*_s25 + _tmp52*_s26 + _tmp54*_s27)
     _Z_1_1 = _inv*(_tmp44*_s7 + _Mr_1_1*_s25 + _tmp56*_s26 + _tmp57*_s27)
-    _Z_1_2 = _inv*(_tmp52*_s7 + _tmp56*_s25 + _Mr_2_2*_s26 + _tmp58*_s27)
-    _Z_1_3 = _inv*(_tmp54*_s7 + _tmp57*_s25 + _tmp58*_s26 + _tmp49*_s27)
-    _Z_2_0 = _inv*(_Mr_0_0*_s14 + _tmp44*_s30 + _tmp52*_s32 + _tmp54*_s35)
-    _Z_2_1 = _inv*(_tmp44*_s14 + _Mr_1_1*_s30 + _tmp56*_s32 + _tmp57*_s35)
-    _Z_2_2 = _inv*(_tmp52*_s14 + _tmp56*_s30 + _Mr_2_2*_s32 + _tmp58*_s35)
-    _Z_2_3 = _inv*(_tmp54*_s14 + _tmp57*_s30 + _tmp58*_s32 + _tmp49*_s35)
-    _Z_3_0 = _inv*(_Mr_0_0*_s15 + _tmp44*_s37 + _tmp52*_s38 + _tmp54*_s39)
-    _Z_3_1 = _inv*(_tmp44*_s15 + _Mr_1_1*_s37 + _tmp56*_s38 + _tmp57*_s39)
-    _Z_3_2 = _inv*(_tmp52*_s15 + _tmp56*_s37 + _Mr_2_2*_s38 + _tmp58*_s39)
-    _Z_3_3 = _inv*(_tmp54*_s15 + _tmp57*_s37 + _tmp58*_s38 + _tmp49*_s39)
+    _Z_1_2 = _inv*(_tmp52*_s7 + _tmp56*_s25 + _tmp64*_s26 + _tmp65*_s27)
+    _Z_1_3 = _inv*(_tmp54*_s7 + _tmp57*_s25 + _tmp65*_s26 + _tmp61*_s27)
+    _Z_2_0 = _inv * (_tmp52 * _s32 + _tmp54 * _s35)
+    _Z_2_1 = _inv * (_tmp56 * _s32 + _tmp57 * _s35)
+    _Z_2_2 = _inv * (_tmp64 * _s32 + _tmp65 * _s35)
+    _Z_2_3 = _inv * (_tmp65 * _s32 + _tmp61 * _s35)
+    _Z_3_0 = _inv * (_tmp52 * _s38 + _tmp54 * _s39)
+    _Z_3_1 = _inv * (_tmp56 * _s38 + _tmp57 * _s39)
+    _Z_3_2 = _inv * (_tmp64 * _s38 + _tmp65 * _s39)
+    _Z_3_3 = _inv * (_tmp65 * _s38 + _tmp61 * _s39)
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp60
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp60*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp60 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
-    _s21 = _JT_0_2*_JT_1_3
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp60
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
     _Mbar_0_1 = _inv*(_Z_1_0*_s6 + _Z_1_1*_s18 + _Z_1_2*_s20 + _Z_1_3*_s23)
     _Mbar_0_2 = _inv*(_Z_2_0*_s6 + _Z_2_1*_s18 + _Z_2_2*_s20 + _Z_2_3*_s23)
@@ -3281,85 +3504,96 @@ def _task_operational_mass_rows(_q, _p):
     _Mbar_1_1 = _inv*(_Z_1_0*_s7 + _Z_1_1*_s25 + _Z_1_2*_s26 + _Z_1_3*_s27)
     _Mbar_1_2 = _inv*(_Z_2_0*_s7 + _Z_2_1*_s25 + _Z_2_2*_s26 + _Z_2_3*_s27)
     _Mbar_1_3 = _inv*(_Z_3_0*_s7 + _Z_3_1*_s25 + _Z_3_2*_s26 + _Z_3_3*_s27)
-    _Mbar_2_0 = _inv*(_Z_0_0*_s14 + _Z_0_1*_s30 + _Z_0_2*_s32 + _Z_0_3*_s35)
-    _Mbar_2_1 = _inv*(_Z_1_0*_s14 + _Z_1_1*_s30 + _Z_1_2*_s32 + _Z_1_3*_s35)
-    _Mbar_2_2 = _inv*(_Z_2_0*_s14 + _Z_2_1*_s30 + _Z_2_2*_s32 + _Z_2_3*_s35)
-    _Mbar_2_3 = _inv*(_Z_3_0*_s14 + _Z_3_1*_s30 + _Z_3_2*_s32 + _Z_3_3*_s35)
-    _Mbar_3_0 = _inv*(_Z_0_0*_s15 + _Z_0_1*_s37 + _Z_0_2*_s38 + _Z_0_3*_s39)
-    _Mbar_3_1 = _inv*(_Z_1_0*_s15 + _Z_1_1*_s37 + _Z_1_2*_s38 + _Z_1_3*_s39)
-    _Mbar_3_2 = _inv*(_Z_2_0*_s15 + _Z_2_1*_s37 + _Z_2_2*_s38 + _Z_2_3*_s39)
-    _Mbar_3_3 = _inv*(_Z_3_0*_s15 + _Z_3_1*_s37 + _Z_3_2*_s38 + _Z_3_3*_s39)
+    _Mbar_2_0 = _inv * (_Z_0_2 * _s32 + _Z_0_3 * _s35)
+    _Mbar_2_1 = _inv * (_Z_1_2 * _s32 + _Z_1_3 * _s35)
+    _Mbar_2_2 = _inv * (_Z_2_2 * _s32 + _Z_2_3 * _s35)
+    _Mbar_2_3 = _inv * (_Z_3_2 * _s32 + _Z_3_3 * _s35)
+    _Mbar_3_0 = _inv * (_Z_0_2 * _s38 + _Z_0_3 * _s39)
+    _Mbar_3_1 = _inv * (_Z_1_2 * _s38 + _Z_1_3 * _s39)
+    _Mbar_3_2 = _inv * (_Z_2_2 * _s38 + _Z_2_3 * _s39)
+    _Mbar_3_3 = _inv * (_Z_3_2 * _s38 + _Z_3_3 * _s39)
     return [_Mbar_0_0, _Mbar_0_1, _Mbar_0_2, _Mbar_0_3, _Mbar_1_0, _Mbar_1_1, _Mbar_1_2, _Mbar_1_3, _Mbar_2_0, _Mbar_2_1, _Mbar_2_2, _Mbar_2_3, _Mbar_3_0, _Mbar_3_1, _Mbar_3_2, _Mbar_3_3]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_OPERATIONAL_MASS_PACK = struct.Struct("16d").pack_into
 
 
 def task_operational_mass(q, p):
     r"""Mbar = J^-T M' J^-1 (task, eq. 24).
 
-    Returns shape (..., 4, 4). Operations after CSE: 149.
+    Returns shape (..., 4, 4). Operations after CSE: 124.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_operational_mass_rows, (_q, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_operational_mass_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_operational_mass_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_operational_mass_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
-            _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_task_operational_mass_rows, (_q, _p,), (4, 4))
+        _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _TASK_OPERATIONAL_MASS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _task_operational_bias_constants(_p):
     """The terms of task_operational_bias that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp1 = (1/2)*r
-    _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
-    _tmp21 = l1*m2
-    _tmp22 = _tmp21 + lc1*m1
+    _tmp4 = 1.0/b
+    _tmp107 = _tmp4*r
+    _tmp6 = _tmp107*l
+    _tmp110 = l1*m2
+    _tmp22 = _tmp110 + lc1*m1
     _tmp24 = (r*r)
     _tmp25 = _tmp24*_tmp4
-    _tmp29 = lc2*m2
-    _tmp32 = 1/(b*b)
+    _tmp112 = lc2*m2
+    _tmp32 = 1.0/(b*b)
     _tmp33 = _tmp32*(l*l)
     _tmp34 = (lc1*lc1)*m1
     _tmp35 = (l1*l1)*m2
     _tmp36 = (lc2*lc2)*m2
-    _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*(d0*d0)*m0 + _tmp33*m1 + _tmp33*m2
-    _tmp39 = _tmp24*_tmp32
-    _tmp40 = _tmp39*l
+    _tmp113 = J2 + _tmp36
+    _tmp114 = J1 + _tmp34 + _tmp35
+    _tmp37 = _tmp32*(J0 + _tmp113 + _tmp114 + (d0*d0)*m0) + _tmp33*(m1 + m2)
+    _tmp115 = _tmp24*_tmp32
+    _tmp40 = _tmp115*l
     _tmp42 = l*m2
     _tmp43 = _tmp42*lc2
-    _tmp45 = _tmp21*lc2
-    _k0 = 2 * _tmp39
-    _k1 = _tmp24 * (_tmp37 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _k2 = _tmp24 * (-_tmp37 + 1 / 4 * m0 + 1 / 4 * m1 + 1 / 4 * m2)
-    _tmp55 = J2 + _tmp36
-    _tmp56 = J1 + _tmp34 + _tmp35 + _tmp55
-    _k3 = _tmp5 * _tmp56
-    _k4 = _tmp5 * _tmp55
-    _tmp67 = 2*_tmp4
-    _k5 = d0 * m0
-    _k6 = l * m1
+    _tmp45 = _tmp110*lc2
+    _k0 = 2.0 * _tmp40
+    _tmp116 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k1 = _tmp24 * (_tmp116 + _tmp37)
+    _k2 = _tmp24 * (_tmp116 - _tmp37)
+    _tmp56 = _tmp113 + _tmp114
+    _tmp67 = 2.0*_tmp4
+    _k3 = _tmp42 + d0 * m0 + l * m1
+    _k4 = -_tmp4 * l
+    _k5 = 2.0 * _tmp112
     _tmp99 = (1/2)*_tmp25
-    _k7 = -2 * _tmp24 * _tmp32
-    _k8 = 2 * _tmp4 * r
-    _k9 = -_tmp29
-    _k10 = _tmp24 * _tmp32
-    _k11 = 1 / 2 * _tmp24 * _tmp4
-    _k12 = 2 * _tmp4
-    _k13 = -_tmp39
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _k1, _k2, _tmp55, _tmp56, _k3, _k4, _tmp67, _k5, _k6, _tmp99, _k7, _k8, _k9, _k10, _k11, _k12, _k13,)
+    _k6 = 2.0 * _tmp107
+    _k7 = 2.0 * _tmp115
+    _k8 = 2.0 * _tmp4 * r
+    _k9 = 1 / 2 * r
+    _k10 = _tmp107 * _tmp112
+    _k11 = _tmp4 * r
+    _k12 = 2.0 * _tmp110 * lc2 * r
+    _k13 = -_tmp115
+    return (_tmp1, _tmp4, _tmp107, _tmp6, _tmp110, _tmp22, _tmp24, _tmp25, _tmp112, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp113, _tmp114, _tmp37, _tmp115, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _tmp116, _k1, _k2, _tmp56, _tmp67, _k3, _k4, _k5, _tmp99, _k6, _k7, _k8, _k9, _k10, _k11, _k12, _k13,)
 
 
 #: (p, _task_operational_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3374,7 +3608,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p), None)
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp21, _tmp22, _tmp24, _tmp25, _tmp29, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp37, _tmp39, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _k1, _k2, _tmp55, _tmp56, _k3, _k4, _tmp67, _k5, _k6, _tmp99, _k7, _k8, _k9, _k10, _k11, _k12, _k13, = _c[1]
+    _tmp1, _tmp4, _tmp107, _tmp6, _tmp110, _tmp22, _tmp24, _tmp25, _tmp112, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp113, _tmp114, _tmp37, _tmp115, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _tmp116, _k1, _k2, _tmp56, _tmp67, _k3, _k4, _k5, _tmp99, _k6, _k7, _k8, _k9, _k10, _k11, _k12, _k13, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -3386,196 +3620,172 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp12 = l1*math.sin(_tmp11)
     _tmp13 = _tmp11 + th2
     _tmp14 = l2*math.sin(_tmp13)
-    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp108 = _tmp12 + _tmp14
+    _tmp15 = _tmp107*_tmp108
     _tmp16 = l1*math.cos(_tmp11)
     _tmp17 = l2*math.cos(_tmp13)
-    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp109 = _tmp16 + _tmp17
+    _tmp18 = _tmp107*_tmp109
     _tmp19 = _tmp10 + _tmp9
     _tmp20 = math.sin(th1)
-    _tmp23 = _tmp20*_tmp22
-    _tmp26 = _tmp23*_tmp25
+    _tmp111 = _tmp20*_tmp22
+    _tmp26 = _tmp111*_tmp25
     _tmp27 = th1 + th2
     _tmp28 = math.sin(_tmp27)
-    _tmp30 = _tmp28*_tmp29
+    _tmp30 = _tmp112*_tmp28
     _tmp31 = _tmp25*_tmp30
     _tmp38 = _tmp22*math.cos(th1)
     _tmp41 = math.cos(_tmp27)
     _tmp44 = _tmp41*_tmp43
     _tmp46 = _tmp45*math.cos(th2)
-    _tmp47 = 2*_tmp46
-    _tmp48 = 2 * _tmp38 * _tmp40 + _k0 * _tmp44 + _tmp39 * _tmp47
+    _tmp47 = 2.0*_tmp46
+    _tmp48 = _tmp115 * (2.0 * _tmp44 + _tmp47) + _k0 * _tmp38
     _tmp49 = _k1 + _tmp48
     _tmp50 = _k2 - _tmp48
-    _tmp51 = _tmp1*_tmp23
+    _tmp51 = _tmp1*_tmp111
     _tmp52 = _tmp1*_tmp30
-    _tmp53 = _tmp44*_tmp5
+    _tmp53 = _tmp107*_tmp44
     _tmp54 = _tmp52 + _tmp53
-    _tmp57 = _tmp38 * _tmp6 + _tmp47 * _tmp5 + _k3
+    _tmp117 = _tmp47 + _tmp56
+    _tmp57 = _tmp107*_tmp117 + _tmp38*_tmp6
     _tmp58 = -_tmp51 - _tmp54 - _tmp57
-    _tmp59 = _tmp46 * _tmp5 + _k4
+    _tmp118 = _tmp113 + _tmp46
+    _tmp59 = _tmp107*_tmp118
     _tmp60 = -_tmp54 - _tmp59
     _tmp61 = -_tmp52 + _tmp53
     _tmp62 = -_tmp51 + _tmp57 + _tmp61
     _tmp63 = _tmp59 + _tmp61
-    _tmp64 = _tmp46 + _tmp55
     _tmp65 = th1_dot*th2_dot
     _tmp66 = _tmp28*l
     _tmp68 = math.sin(th2)
     _tmp69 = _tmp68*l1
-    _tmp70 = _tmp66*_tmp67 + _tmp67*_tmp69
+    _tmp119 = _tmp66 + _tmp69
+    _tmp70 = _tmp119*_tmp67
     _tmp71 = -_tmp41 + _tmp70
-    _tmp72 = _tmp29*_tmp71
+    _tmp120 = _tmp112*_tmp71
     _tmp73 = (th2_dot*th2_dot)
     _tmp74 = (1/2)*_tmp73
-    _tmp75 = _tmp5*th2_dot
-    _tmp76 = _tmp75*theta_r_dot
-    _tmp77 = _tmp29*_tmp41 + _tmp38
-    _tmp78 = _tmp42 + _tmp77 + _k5 + _k6
-    _tmp79 = theta_l_dot*theta_r_dot
+    _tmp75 = _tmp107*th2_dot
+    _tmp121 = _tmp75*theta_r_dot
+    _tmp77 = _tmp112*_tmp41 + _tmp38
+    _tmp78 = _k3 + _tmp77
+    _tmp122 = theta_l_dot*theta_r_dot
     _tmp80 = (theta_r_dot*theta_r_dot)
-    _tmp81 = _tmp39*_tmp80
-    _tmp82 = -2*_tmp20*_tmp22*_tmp4*l - 2*_tmp28*_tmp4*l*lc2*m2 + _tmp77
-    _tmp83 = -_tmp82
+    _tmp81 = _tmp115*_tmp80
+    _tmp82 = _k4 * (2.0 * _tmp111 + _k5 * _tmp28) + _tmp77
     _tmp84 = (th1_dot*th1_dot)
     _tmp85 = (1/2)*_tmp84
-    _tmp86 = _tmp5*th1_dot
+    _tmp86 = _tmp107*th1_dot
     _tmp87 = _tmp86*theta_l_dot
     _tmp88 = _tmp86*theta_r_dot
     _tmp89 = _tmp41 + _tmp70
-    _tmp90 = _tmp29*_tmp89
+    _tmp90 = _tmp112*_tmp89
     _tmp91 = (theta_l_dot*theta_l_dot)
-    _tmp92 = _tmp39*_tmp91
-    _tmp93 = _tmp23*_tmp67*l + _tmp28*_tmp43*_tmp67 + _tmp77
+    _tmp92 = _tmp115*_tmp91
+    _tmp93 = _tmp67*(_tmp111*l + _tmp28*_tmp43) + _tmp77
     _tmp94 = _tmp45*_tmp68
-    _tmp95 = 2*_tmp65
-    _tmp96 = 2*_tmp75*theta_r_dot
-    _tmp97 = 2*_tmp79
-    _tmp98 = 2*_tmp88
+    _tmp95 = 2.0*_tmp65
+    _tmp96 = 2.0*_tmp121
+    _tmp97 = 2.0*_tmp122
+    _tmp98 = 2.0*_tmp88
     _tmp100 = -_tmp80 + _tmp91
-    _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot)
-    _tmp102 = _tmp0*_tmp101 + _tmp100*_tmp3*_tmp99
-    _tmp103 = -_tmp0*_tmp100*_tmp99 + _tmp101*_tmp3
-    _tmp104 = _k7 * theta_l_dot * theta_r_dot - _k8 * th1_dot * theta_l_dot + _tmp81 + _tmp84 + _tmp92 + _tmp98
-    _tmp105 = -_tmp104
-    _tmp106 = -_tmp104 + _k8 * th2_dot * theta_l_dot - _tmp73 - _tmp95 - _tmp96
+    _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2.0*theta_l_dot*theta_r_dot)
+    _tmp123 = _tmp100*_tmp99
+    _tmp102 = _tmp0*_tmp101 + _tmp123*_tmp3
+    _tmp103 = -_tmp0*_tmp123 + _tmp101*_tmp3
+    _tmp124 = _tmp84 + _tmp98
+    _tmp104 = _tmp124 + _tmp81 + _tmp92 - theta_l_dot * (_k6 * th1_dot + _k7 * theta_r_dot)
+    _tmp125 = _tmp73 + _tmp95 + _tmp96
+    _tmp106 = -_tmp104 - _tmp125 + _k8 * th2_dot * theta_l_dot
+    _tmp126 = _tmp26 + _tmp31
+    _tmp127 = _tmp85 + _tmp88
+    _tmp128 = _tmp121 + _tmp65 + _tmp74
     _JT_0_1 = -_tmp10 + _tmp9
     _JT_0_2 = _tmp15 + _tmp8
-    _JT_0_3 = -_tmp10 - _tmp18 + (1/2)*_tmp3*r
+    _JT_0_3 = -_tmp10 - _tmp18 + _k9 * _tmp3
     _JT_1_0 = _tmp2 - _tmp7
-    _JT_1_2 = (1/2)*_tmp0*r - _tmp15 - _tmp7
+    _JT_1_2 = _k9 * _tmp0 - _tmp15 - _tmp7
     _JT_1_3 = _tmp18 + _tmp19
-    _JT_2_2 = -_tmp12 - _tmp14
-    _JT_2_3 = _tmp16 + _tmp17
+    _JT_2_2 = -_tmp108
     _JT_3_2 = -_tmp14
-    _Mr_0_0 = _tmp26 + _tmp31 + _tmp49
-    _Mr_1_1 = -_tmp26 - _tmp31 + _tmp49
-    _Mr_2_2 = _tmp47 + _tmp56
-    _Vr_0_0 = r * (_k9 * _tmp71 * _tmp75 * theta_l_dot + _tmp39 * _tmp78 * _tmp79 + _tmp65 * _tmp72 + _tmp72 * _tmp74 + _tmp72 * _tmp76 - _tmp78 * _tmp81 + _tmp82 * _tmp87 + _tmp83 * _tmp85 + _tmp83 * _tmp88)
-    _Vr_1_0 = r * (_k10 * _tmp78 * theta_l_dot * theta_r_dot + _tmp4 * _tmp89 * lc2 * m2 * r * th2_dot * theta_l_dot + _tmp4 * _tmp93 * r * th1_dot * theta_l_dot - _tmp65 * _tmp90 - _tmp74 * _tmp90 - _tmp76 * _tmp90 - _tmp78 * _tmp92 - _tmp85 * _tmp93 - _tmp88 * _tmp93)
-    _Vr_2_0 = _k11 * _tmp80 * _tmp93 + _k11 * _tmp83 * _tmp91 + _k12 * _tmp68 * l1 * lc2 * m2 * r * th2_dot * theta_l_dot - _tmp40 * _tmp97 * (_tmp23 + _tmp30) - _tmp73 * _tmp94 - _tmp94 * _tmp95 - _tmp94 * _tmp96
-    _Vr_3_0 = _tmp29 * (_k13 * _tmp97 * (_tmp66 + _tmp69) + _tmp69 * _tmp84 - 2 * _tmp69 * _tmp87 + _tmp69 * _tmp98 + _tmp71 * _tmp91 * _tmp99 + _tmp80 * _tmp89 * _tmp99)
-    _Jdv_2_0 = _tmp102 + _tmp105*_tmp16 + _tmp106*_tmp17
-    _Jdv_3_0 = _tmp103 + _tmp105*_tmp12 + _tmp106*_tmp14
+    _Mr_0_0 = _tmp126 + _tmp49
+    _Mr_1_1 = -_tmp126 + _tmp49
+    _Vr_0_0 = r*(_tmp120*_tmp128 - _tmp120*_tmp75*theta_l_dot - _tmp127*_tmp82 + _tmp78*(_tmp115*_tmp122 - _tmp81) + _tmp82*_tmp87)
+    _Vr_1_0 = r * (_k10 * _tmp89 * th2_dot * theta_l_dot - _tmp128 * _tmp90 + _tmp78 * (_tmp115 * _tmp122 - _tmp92) + _tmp93 * (-_tmp127 + _k11 * th1_dot * theta_l_dot))
+    _Vr_2_0 = -_tmp125 * _tmp94 + _tmp4 * (_k12 * _tmp68 * th2_dot * theta_l_dot + _tmp24 * (1 / 2 * _tmp80 * _tmp93 - 1 / 2 * _tmp82 * _tmp91)) - _tmp40 * _tmp97 * (_tmp111 + _tmp30)
+    _Vr_3_0 = _tmp112 * (_k13 * _tmp119 * _tmp97 + _tmp69 * (_tmp124 - 2.0 * _tmp87) + _tmp99 * (_tmp71 * _tmp91 + _tmp80 * _tmp89))
+    _Jdv_2_0 = _tmp102 - _tmp104*_tmp16 + _tmp106*_tmp17
+    _Jdv_3_0 = _tmp103 - _tmp104*_tmp12 + _tmp106*_tmp14
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp109
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp109*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp109
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp50*_s18 + _tmp58*_s20 + _tmp60*_s23)
     _Z_0_1 = _inv*(_tmp50*_s6 + _Mr_1_1*_s18 + _tmp62*_s20 + _tmp63*_s23)
-    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _Mr_2_2*_s20 + _tmp64*_s23)
-    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp64*_s20 + _tmp55*_s23)
+    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _tmp117*_s20 + _tmp118*_s23)
+    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp118*_s20 + _tmp113*_s23)
     _Z_1_0 = _inv*(_Mr_0_0*_s7 + _tmp50*_s25 + _tmp58*_s26 + _tmp60*_s27)
     _Z_1_1 = _inv*(_tmp50*_s7 + _Mr_1_1*_s25 + _tmp62*_s26 + _tmp63*_s27)
-    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _Mr_2_2*_s26 + _tmp64*_s27)
-    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp64*_s26 + _tmp55*_s27)
-    _Z_2_0 = _inv*(_Mr_0_0*_s14 + _tmp50*_s30 + _tmp58*_s32 + _tmp60*_s35)
-    _Z_2_1 = _inv*(_tmp50*_s14 + _Mr_1_1*_s30 + _tmp62*_s32 + _tmp63*_s35)
-    _Z_2_2 = _inv*(_tmp58*_s14 + _tmp62*_s30 + _Mr_2_2*_s32 + _tmp64*_s35)
-    _Z_2_3 = _inv*(_tmp60*_s14 + _tmp63*_s30 + _tmp64*_s32 + _tmp55*_s35)
-    _Z_3_0 = _inv*(_Mr_0_0*_s15 + _tmp50*_s37 + _tmp58*_s38 + _tmp60*_s39)
-    _Z_3_1 = _inv*(_tmp50*_s15 + _Mr_1_1*_s37 + _tmp62*_s38 + _tmp63*_s39)
-    _Z_3_2 = _inv*(_tmp58*_s15 + _tmp62*_s37 + _Mr_2_2*_s38 + _tmp64*_s39)
-    _Z_3_3 = _inv*(_tmp60*_s15 + _tmp63*_s37 + _tmp64*_s38 + _tmp55*_s39)
+    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _tmp117*_s26 + _tmp118*_s27)
+    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp118*_s26 + _tmp113*_s27)
+    _Z_2_0 = _inv * (_tmp58 * _s32 + _tmp60 * _s35)
+    _Z_2_1 = _inv * (_tmp62 * _s32 + _tmp63 * _s35)
+    _Z_2_2 = _inv * (_tmp117 * _s32 + _tmp118 * _s35)
+    _Z_2_3 = _inv * (_tmp118 * _s32 + _tmp113 * _s35)
+    _Z_3_0 = _inv * (_tmp58 * _s38 + _tmp60 * _s39)
+    _Z_3_1 = _inv * (_tmp62 * _s38 + _tmp63 * _s39)
+    _Z_3_2 = _inv * (_tmp117 * _s38 + _tmp118 * _s39)
+    _Z_3_3 = _inv * (_tmp118 * _s38 + _tmp113 * _s39)
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp109
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp109*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp109
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
     _Mbar_0_1 = _inv*(_Z_1_0*_s6 + _Z_1_1*_s18 + _Z_1_2*_s20 + _Z_1_3*_s23)
     _Mbar_0_2 = _inv*(_Z_2_0*_s6 + _Z_2_1*_s18 + _Z_2_2*_s20 + _Z_2_3*_s23)
@@ -3584,48 +3794,34 @@ def _task_operational_bias_single(_q, _eta, _p):
     _Mbar_1_1 = _inv*(_Z_1_0*_s7 + _Z_1_1*_s25 + _Z_1_2*_s26 + _Z_1_3*_s27)
     _Mbar_1_2 = _inv*(_Z_2_0*_s7 + _Z_2_1*_s25 + _Z_2_2*_s26 + _Z_2_3*_s27)
     _Mbar_1_3 = _inv*(_Z_3_0*_s7 + _Z_3_1*_s25 + _Z_3_2*_s26 + _Z_3_3*_s27)
-    _Mbar_2_0 = _inv*(_Z_0_0*_s14 + _Z_0_1*_s30 + _Z_0_2*_s32 + _Z_0_3*_s35)
-    _Mbar_2_1 = _inv*(_Z_1_0*_s14 + _Z_1_1*_s30 + _Z_1_2*_s32 + _Z_1_3*_s35)
-    _Mbar_2_2 = _inv*(_Z_2_0*_s14 + _Z_2_1*_s30 + _Z_2_2*_s32 + _Z_2_3*_s35)
-    _Mbar_2_3 = _inv*(_Z_3_0*_s14 + _Z_3_1*_s30 + _Z_3_2*_s32 + _Z_3_3*_s35)
-    _Mbar_3_0 = _inv*(_Z_0_0*_s15 + _Z_0_1*_s37 + _Z_0_2*_s38 + _Z_0_3*_s39)
-    _Mbar_3_1 = _inv*(_Z_1_0*_s15 + _Z_1_1*_s37 + _Z_1_2*_s38 + _Z_1_3*_s39)
-    _Mbar_3_2 = _inv*(_Z_2_0*_s15 + _Z_2_1*_s37 + _Z_2_2*_s38 + _Z_2_3*_s39)
-    _Mbar_3_3 = _inv*(_Z_3_0*_s15 + _Z_3_1*_s37 + _Z_3_2*_s38 + _Z_3_3*_s39)
+    _Mbar_2_0 = _inv * (_Z_0_2 * _s32 + _Z_0_3 * _s35)
+    _Mbar_2_1 = _inv * (_Z_1_2 * _s32 + _Z_1_3 * _s35)
+    _Mbar_2_2 = _inv * (_Z_2_2 * _s32 + _Z_2_3 * _s35)
+    _Mbar_2_3 = _inv * (_Z_3_2 * _s32 + _Z_3_3 * _s35)
+    _Mbar_3_0 = _inv * (_Z_0_2 * _s38 + _Z_0_3 * _s39)
+    _Mbar_3_1 = _inv * (_Z_1_2 * _s38 + _Z_1_3 * _s39)
+    _Mbar_3_2 = _inv * (_Z_2_2 * _s38 + _Z_2_3 * _s39)
+    _Mbar_3_3 = _inv * (_Z_3_2 * _s38 + _Z_3_3 * _s39)
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp109
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp109*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _JT_0_2*_tmp17
-    _s19 = _JT_0_2*_JT_1_3
     _s20 = _JT_0_3*_JT_2_2
-    _s21 = _JT_0_2*_JT_2_3
+    _s21 = _JT_0_2*_tmp109
     _s22 = _tmp8*_tmp17
-    _s23 = _JT_0_1*0
-    _s24 = _tmp8*0
     _s25 = _tmp8*_tmp19
-    _s26 = _JT_0_1*0
-    _s27 = _tmp8*0
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
-    _a_0_0 = _inv*(_Vr_0_0*_s6 + _Vr_1_0*(_JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16) + _Vr_2_0*(-_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s18 + _JT_1_3*_s16) + _Vr_3_0*(_JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s20 - 0*_s19))
-    _a_1_0 = _inv*(_Vr_0_0*_s7 + _Vr_1_0*(_tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s18 - 0*_s20 + 0*_s21) + _Vr_2_0*(_tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s19) + _Vr_3_0*(_tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s20 - _JT_1_0*_s21 + 0*_s19))
-    _a_2_0 = _inv*(_Vr_0_0*_s14 + _Vr_1_0*(_tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s22 - _JT_2_3*_s23) + _Vr_2_0*(-_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s22 + _JT_1_3*_s23 - _JT_1_3*_s24) + _Vr_3_0*(_tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s26 - _JT_2_3*_s25))
-    _a_3_0 = _inv*(_Vr_0_0*_s15 + _Vr_1_0*(_JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s23 - _JT_2_2*_s24 - _JT_3_2*_s26 + _JT_3_2*_s27) + _Vr_2_0*(_tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s23 - _JT_3_2*_s25) + _Vr_3_0*(-_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s26 - _JT_1_2*_s27 + _JT_2_2*_s25))
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
+    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0) + _Vr_2_0 * (-_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s20))
+    _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s20 - _JT_1_0 * _s21))
+    _a_2_0 = _inv * (_Vr_2_0 * (-_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s22) + _Vr_3_0 * (_JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s25))
+    _a_3_0 = _inv * (_Vr_2_0 * (_JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s25))
     _b_0_0 = _Mbar_0_0*_tmp102 + _Mbar_0_1*_tmp103 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0
     _b_1_0 = _Mbar_1_0*_tmp102 + _Mbar_1_1*_tmp103 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0
     _b_2_0 = _Mbar_2_0*_tmp102 + _Mbar_2_1*_tmp103 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0
@@ -3647,8 +3843,8 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp2 = _tmp0*_tmp1
     _tmp3 = np.sin(phi)
     _tmp4 = 1/b
-    _tmp5 = _tmp4*r
-    _tmp6 = _tmp5*l
+    _tmp107 = _tmp4*r
+    _tmp6 = _tmp107*l
     _tmp7 = _tmp3*_tmp6
     _tmp8 = _tmp2 + _tmp7
     _tmp9 = _tmp1*_tmp3
@@ -3657,216 +3853,194 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp12 = l1*np.sin(_tmp11)
     _tmp13 = _tmp11 + th2
     _tmp14 = l2*np.sin(_tmp13)
-    _tmp15 = _tmp12*_tmp5 + _tmp14*_tmp5
+    _tmp108 = _tmp12 + _tmp14
+    _tmp15 = _tmp107*_tmp108
     _tmp16 = l1*np.cos(_tmp11)
     _tmp17 = l2*np.cos(_tmp13)
-    _tmp18 = _tmp16*_tmp5 + _tmp17*_tmp5
+    _tmp109 = _tmp16 + _tmp17
+    _tmp18 = _tmp107*_tmp109
     _tmp19 = _tmp10 + _tmp9
     _tmp20 = np.sin(th1)
-    _tmp21 = l1*m2
-    _tmp22 = _tmp21 + lc1*m1
-    _tmp23 = _tmp20*_tmp22
+    _tmp110 = l1*m2
+    _tmp22 = _tmp110 + lc1*m1
+    _tmp111 = _tmp20*_tmp22
     _tmp24 = r**2
     _tmp25 = _tmp24*_tmp4
-    _tmp26 = _tmp23*_tmp25
+    _tmp26 = _tmp111*_tmp25
     _tmp27 = th1 + th2
     _tmp28 = np.sin(_tmp27)
-    _tmp29 = lc2*m2
-    _tmp30 = _tmp28*_tmp29
+    _tmp112 = lc2*m2
+    _tmp30 = _tmp112*_tmp28
     _tmp31 = _tmp25*_tmp30
     _tmp32 = 1/b**2
     _tmp33 = _tmp32*l**2
     _tmp34 = lc1**2*m1
     _tmp35 = l1**2*m2
     _tmp36 = lc2**2*m2
-    _tmp37 = J0*_tmp32 + J1*_tmp32 + J2*_tmp32 + _tmp32*_tmp34 + _tmp32*_tmp35 + _tmp32*_tmp36 + _tmp32*d0**2*m0 + _tmp33*m1 + _tmp33*m2
+    _tmp113 = J2 + _tmp36
+    _tmp114 = J1 + _tmp34 + _tmp35
+    _tmp37 = _tmp32*(J0 + _tmp113 + _tmp114 + d0**2*m0) + _tmp33*(m1 + m2)
     _tmp38 = _tmp22*np.cos(th1)
-    _tmp39 = _tmp24*_tmp32
-    _tmp40 = _tmp39*l
+    _tmp115 = _tmp24*_tmp32
+    _tmp40 = _tmp115*l
     _tmp41 = np.cos(_tmp27)
     _tmp42 = l*m2
     _tmp43 = _tmp42*lc2
     _tmp44 = _tmp41*_tmp43
-    _tmp45 = _tmp21*lc2
+    _tmp45 = _tmp110*lc2
     _tmp46 = _tmp45*np.cos(th2)
     _tmp47 = 2*_tmp46
-    _tmp48 = 2*_tmp38*_tmp40 + 2*_tmp39*_tmp44 + _tmp39*_tmp47
-    _tmp49 = _tmp24*(_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) + _tmp48
-    _tmp50 = _tmp24*(-_tmp37 + (1/4)*m0 + (1/4)*m1 + (1/4)*m2) - _tmp48
-    _tmp51 = _tmp1*_tmp23
+    _tmp48 = _tmp115 * (2 * _tmp44 + _tmp47) + 2 * _tmp40 * _tmp38
+    _tmp116 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp49 = _tmp24*(_tmp116 + _tmp37) + _tmp48
+    _tmp50 = _tmp24*(_tmp116 - _tmp37) - _tmp48
+    _tmp51 = _tmp1*_tmp111
     _tmp52 = _tmp1*_tmp30
-    _tmp53 = _tmp44*_tmp5
+    _tmp53 = _tmp107*_tmp44
     _tmp54 = _tmp52 + _tmp53
-    _tmp55 = J2 + _tmp36
-    _tmp56 = J1 + _tmp34 + _tmp35 + _tmp55
-    _tmp57 = _tmp38*_tmp6 + _tmp47*_tmp5 + _tmp5*_tmp56
+    _tmp56 = _tmp113 + _tmp114
+    _tmp117 = _tmp47 + _tmp56
+    _tmp57 = _tmp107*_tmp117 + _tmp38*_tmp6
     _tmp58 = -_tmp51 - _tmp54 - _tmp57
-    _tmp59 = _tmp46*_tmp5 + _tmp5*_tmp55
+    _tmp118 = _tmp113 + _tmp46
+    _tmp59 = _tmp107*_tmp118
     _tmp60 = -_tmp54 - _tmp59
     _tmp61 = -_tmp52 + _tmp53
     _tmp62 = -_tmp51 + _tmp57 + _tmp61
     _tmp63 = _tmp59 + _tmp61
-    _tmp64 = _tmp46 + _tmp55
     _tmp65 = th1_dot*th2_dot
     _tmp66 = _tmp28*l
     _tmp67 = 2*_tmp4
     _tmp68 = np.sin(th2)
     _tmp69 = _tmp68*l1
-    _tmp70 = _tmp66*_tmp67 + _tmp67*_tmp69
+    _tmp119 = _tmp66 + _tmp69
+    _tmp70 = _tmp119*_tmp67
     _tmp71 = -_tmp41 + _tmp70
-    _tmp72 = _tmp29*_tmp71
+    _tmp120 = _tmp112*_tmp71
     _tmp73 = th2_dot**2
     _tmp74 = (1/2)*_tmp73
-    _tmp75 = _tmp5*th2_dot
-    _tmp76 = _tmp75*theta_r_dot
-    _tmp77 = _tmp29*_tmp41 + _tmp38
-    _tmp78 = _tmp42 + _tmp77 + d0*m0 + l*m1
-    _tmp79 = theta_l_dot*theta_r_dot
+    _tmp75 = _tmp107*th2_dot
+    _tmp121 = _tmp75*theta_r_dot
+    _tmp77 = _tmp112*_tmp41 + _tmp38
+    _tmp78 = _tmp42 + d0 * m0 + l * m1 + _tmp77
+    _tmp122 = theta_l_dot*theta_r_dot
     _tmp80 = theta_r_dot**2
-    _tmp81 = _tmp39*_tmp80
-    _tmp82 = -2*_tmp20*_tmp22*_tmp4*l - 2*_tmp28*_tmp4*l*lc2*m2 + _tmp77
-    _tmp83 = -_tmp82
+    _tmp81 = _tmp115*_tmp80
+    _tmp82 = -_tmp4*l*(2*_tmp111 + 2*_tmp112*_tmp28) + _tmp77
     _tmp84 = th1_dot**2
     _tmp85 = (1/2)*_tmp84
-    _tmp86 = _tmp5*th1_dot
+    _tmp86 = _tmp107*th1_dot
     _tmp87 = _tmp86*theta_l_dot
     _tmp88 = _tmp86*theta_r_dot
     _tmp89 = _tmp41 + _tmp70
-    _tmp90 = _tmp29*_tmp89
+    _tmp90 = _tmp112*_tmp89
     _tmp91 = theta_l_dot**2
-    _tmp92 = _tmp39*_tmp91
-    _tmp93 = _tmp23*_tmp67*l + _tmp28*_tmp43*_tmp67 + _tmp77
+    _tmp92 = _tmp115*_tmp91
+    _tmp93 = _tmp67*(_tmp111*l + _tmp28*_tmp43) + _tmp77
     _tmp94 = _tmp45*_tmp68
     _tmp95 = 2*_tmp65
-    _tmp96 = 2*_tmp75*theta_r_dot
-    _tmp97 = 2*_tmp79
+    _tmp96 = 2*_tmp121
+    _tmp97 = 2*_tmp122
     _tmp98 = 2*_tmp88
     _tmp99 = (1/2)*_tmp25
     _tmp100 = -_tmp80 + _tmp91
     _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot)
-    _tmp102 = _tmp0*_tmp101 + _tmp100*_tmp3*_tmp99
-    _tmp103 = -_tmp0*_tmp100*_tmp99 + _tmp101*_tmp3
-    _tmp104 = -2*_tmp24*_tmp32*theta_l_dot*theta_r_dot - 2*_tmp4*r*th1_dot*theta_l_dot + _tmp81 + _tmp84 + _tmp92 + _tmp98
-    _tmp105 = -_tmp104
-    _tmp106 = -_tmp104 + 2*_tmp4*r*th2_dot*theta_l_dot - _tmp73 - _tmp95 - _tmp96
+    _tmp123 = _tmp100*_tmp99
+    _tmp102 = _tmp0*_tmp101 + _tmp123*_tmp3
+    _tmp103 = -_tmp0*_tmp123 + _tmp101*_tmp3
+    _tmp124 = _tmp84 + _tmp98
+    _tmp104 = _tmp124 + _tmp81 + _tmp92 - theta_l_dot*(2*_tmp107*th1_dot + 2*_tmp115*theta_r_dot)
+    _tmp125 = _tmp73 + _tmp95 + _tmp96
+    _tmp106 = -_tmp104 - _tmp125 + 2*_tmp4*r*th2_dot*theta_l_dot
+    _tmp126 = _tmp26 + _tmp31
+    _tmp127 = _tmp85 + _tmp88
+    _tmp128 = _tmp121 + _tmp65 + _tmp74
     _JT_0_1 = -_tmp10 + _tmp9
     _JT_0_2 = _tmp15 + _tmp8
-    _JT_0_3 = -_tmp10 - _tmp18 + (1/2)*_tmp3*r
+    _JT_0_3 = -_tmp10 - _tmp18 + 1 / 2 * r * _tmp3
     _JT_1_0 = _tmp2 - _tmp7
-    _JT_1_2 = (1/2)*_tmp0*r - _tmp15 - _tmp7
+    _JT_1_2 = 1 / 2 * r * _tmp0 - _tmp15 - _tmp7
     _JT_1_3 = _tmp18 + _tmp19
-    _JT_2_2 = -_tmp12 - _tmp14
-    _JT_2_3 = _tmp16 + _tmp17
+    _JT_2_2 = -_tmp108
     _JT_3_2 = -_tmp14
-    _Mr_0_0 = _tmp26 + _tmp31 + _tmp49
-    _Mr_1_1 = -_tmp26 - _tmp31 + _tmp49
-    _Mr_2_2 = _tmp47 + _tmp56
-    _Vr_0_0 = r*(-_tmp29*_tmp71*_tmp75*theta_l_dot + _tmp39*_tmp78*_tmp79 + _tmp65*_tmp72 + _tmp72*_tmp74 + _tmp72*_tmp76 - _tmp78*_tmp81 + _tmp82*_tmp87 + _tmp83*_tmp85 + _tmp83*_tmp88)
-    _Vr_1_0 = r*(_tmp24*_tmp32*_tmp78*theta_l_dot*theta_r_dot + _tmp4*_tmp89*lc2*m2*r*th2_dot*theta_l_dot + _tmp4*_tmp93*r*th1_dot*theta_l_dot - _tmp65*_tmp90 - _tmp74*_tmp90 - _tmp76*_tmp90 - _tmp78*_tmp92 - _tmp85*_tmp93 - _tmp88*_tmp93)
-    _Vr_2_0 = (1/2)*_tmp24*_tmp4*_tmp80*_tmp93 + (1/2)*_tmp24*_tmp4*_tmp83*_tmp91 + 2*_tmp4*_tmp68*l1*lc2*m2*r*th2_dot*theta_l_dot - _tmp40*_tmp97*(_tmp23 + _tmp30) - _tmp73*_tmp94 - _tmp94*_tmp95 - _tmp94*_tmp96
-    _Vr_3_0 = _tmp29*(-_tmp39*_tmp97*(_tmp66 + _tmp69) + _tmp69*_tmp84 - 2*_tmp69*_tmp87 + _tmp69*_tmp98 + _tmp71*_tmp91*_tmp99 + _tmp80*_tmp89*_tmp99)
-    _Jdv_2_0 = _tmp102 + _tmp105*_tmp16 + _tmp106*_tmp17
-    _Jdv_3_0 = _tmp103 + _tmp105*_tmp12 + _tmp106*_tmp14
+    _Mr_0_0 = _tmp126 + _tmp49
+    _Mr_1_1 = -_tmp126 + _tmp49
+    _Vr_0_0 = r*(_tmp120*_tmp128 - _tmp120*_tmp75*theta_l_dot - _tmp127*_tmp82 + _tmp78*(_tmp115*_tmp122 - _tmp81) + _tmp82*_tmp87)
+    _Vr_1_0 = r*(_tmp107*_tmp112*_tmp89*th2_dot*theta_l_dot - _tmp128*_tmp90 + _tmp78*(_tmp115*_tmp122 - _tmp92) + _tmp93*(-_tmp127 + _tmp4*r*th1_dot*theta_l_dot))
+    _Vr_2_0 = -_tmp125 * _tmp94 + _tmp4 * (2 * _tmp110 * lc2 * r * _tmp68 * th2_dot * theta_l_dot + _tmp24 * (1 / 2 * _tmp80 * _tmp93 - 1 / 2 * _tmp82 * _tmp91)) - _tmp40 * _tmp97 * (_tmp111 + _tmp30)
+    _Vr_3_0 = _tmp112*(-_tmp115*_tmp119*_tmp97 + _tmp69*(_tmp124 - 2*_tmp87) + _tmp99*(_tmp71*_tmp91 + _tmp80*_tmp89))
+    _Jdv_2_0 = _tmp102 - _tmp104*_tmp16 + _tmp106*_tmp17
+    _Jdv_3_0 = _tmp103 - _tmp104*_tmp12 + _tmp106*_tmp14
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp109
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp109*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp109
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp50*_s18 + _tmp58*_s20 + _tmp60*_s23)
     _Z_0_1 = _inv*(_tmp50*_s6 + _Mr_1_1*_s18 + _tmp62*_s20 + _tmp63*_s23)
-    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _Mr_2_2*_s20 + _tmp64*_s23)
-    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp64*_s20 + _tmp55*_s23)
+    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _tmp117*_s20 + _tmp118*_s23)
+    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp118*_s20 + _tmp113*_s23)
     _Z_1_0 = _inv*(_Mr_0_0*_s7 + _tmp50*_s25 + _tmp58*_s26 + _tmp60*_s27)
     _Z_1_1 = _inv*(_tmp50*_s7 + _Mr_1_1*_s25 + _tmp62*_s26 + _tmp63*_s27)
-    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _Mr_2_2*_s26 + _tmp64*_s27)
-    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp64*_s26 + _tmp55*_s27)
-    _Z_2_0 = _inv*(_Mr_0_0*_s14 + _tmp50*_s30 + _tmp58*_s32 + _tmp60*_s35)
-    _Z_2_1 = _inv*(_tmp50*_s14 + _Mr_1_1*_s30 + _tmp62*_s32 + _tmp63*_s35)
-    _Z_2_2 = _inv*(_tmp58*_s14 + _tmp62*_s30 + _Mr_2_2*_s32 + _tmp64*_s35)
-    _Z_2_3 = _inv*(_tmp60*_s14 + _tmp63*_s30 + _tmp64*_s32 + _tmp55*_s35)
-    _Z_3_0 = _inv*(_Mr_0_0*_s15 + _tmp50*_s37 + _tmp58*_s38 + _tmp60*_s39)
-    _Z_3_1 = _inv*(_tmp50*_s15 + _Mr_1_1*_s37 + _tmp62*_s38 + _tmp63*_s39)
-    _Z_3_2 = _inv*(_tmp58*_s15 + _tmp62*_s37 + _Mr_2_2*_s38 + _tmp64*_s39)
-    _Z_3_3 = _inv*(_tmp60*_s15 + _tmp63*_s37 + _tmp64*_s38 + _tmp55*_s39)
+    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _tmp117*_s26 + _tmp118*_s27)
+    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp118*_s26 + _tmp113*_s27)
+    _Z_2_0 = _inv * (_tmp58 * _s32 + _tmp60 * _s35)
+    _Z_2_1 = _inv * (_tmp62 * _s32 + _tmp63 * _s35)
+    _Z_2_2 = _inv * (_tmp117 * _s32 + _tmp118 * _s35)
+    _Z_2_3 = _inv * (_tmp118 * _s32 + _tmp113 * _s35)
+    _Z_3_0 = _inv * (_tmp58 * _s38 + _tmp60 * _s39)
+    _Z_3_1 = _inv * (_tmp62 * _s38 + _tmp63 * _s39)
+    _Z_3_2 = _inv * (_tmp117 * _s38 + _tmp118 * _s39)
+    _Z_3_3 = _inv * (_tmp118 * _s38 + _tmp113 * _s39)
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp109
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp109*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16
+    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s19 + _JT_1_3*_s16
+    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s22 - 0*_s21
-    _s24 = _JT_0_2*_JT_2_3
-    _s25 = _tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s19 - 0*_s22 + 0*_s24
-    _s26 = _tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s21
-    _s27 = _tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s22 - _JT_1_0*_s24 + 0*_s21
+    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp109
+    _s25 = _tmp8 * _s0 - _tmp8 * _s3
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s29 = _JT_0_1*0
-    _s30 = _tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s28 - _JT_2_3*_s29
-    _s31 = _tmp8*0
-    _s32 = -_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s28 + _JT_1_3*_s29 - _JT_1_3*_s31
+    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s34 = _JT_0_1*0
-    _s35 = _tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s34 - _JT_2_3*_s33
-    _s36 = _tmp8*0
-    _s37 = _JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s29 - _JT_2_2*_s31 - _JT_3_2*_s34 + _JT_3_2*_s36
-    _s38 = _tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s29 - _JT_3_2*_s33
-    _s39 = -_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s34 - _JT_1_2*_s36 + _JT_2_2*_s33
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
+    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
+    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
     _Mbar_0_1 = _inv*(_Z_1_0*_s6 + _Z_1_1*_s18 + _Z_1_2*_s20 + _Z_1_3*_s23)
     _Mbar_0_2 = _inv*(_Z_2_0*_s6 + _Z_2_1*_s18 + _Z_2_2*_s20 + _Z_2_3*_s23)
@@ -3875,48 +4049,34 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _Mbar_1_1 = _inv*(_Z_1_0*_s7 + _Z_1_1*_s25 + _Z_1_2*_s26 + _Z_1_3*_s27)
     _Mbar_1_2 = _inv*(_Z_2_0*_s7 + _Z_2_1*_s25 + _Z_2_2*_s26 + _Z_2_3*_s27)
     _Mbar_1_3 = _inv*(_Z_3_0*_s7 + _Z_3_1*_s25 + _Z_3_2*_s26 + _Z_3_3*_s27)
-    _Mbar_2_0 = _inv*(_Z_0_0*_s14 + _Z_0_1*_s30 + _Z_0_2*_s32 + _Z_0_3*_s35)
-    _Mbar_2_1 = _inv*(_Z_1_0*_s14 + _Z_1_1*_s30 + _Z_1_2*_s32 + _Z_1_3*_s35)
-    _Mbar_2_2 = _inv*(_Z_2_0*_s14 + _Z_2_1*_s30 + _Z_2_2*_s32 + _Z_2_3*_s35)
-    _Mbar_2_3 = _inv*(_Z_3_0*_s14 + _Z_3_1*_s30 + _Z_3_2*_s32 + _Z_3_3*_s35)
-    _Mbar_3_0 = _inv*(_Z_0_0*_s15 + _Z_0_1*_s37 + _Z_0_2*_s38 + _Z_0_3*_s39)
-    _Mbar_3_1 = _inv*(_Z_1_0*_s15 + _Z_1_1*_s37 + _Z_1_2*_s38 + _Z_1_3*_s39)
-    _Mbar_3_2 = _inv*(_Z_2_0*_s15 + _Z_2_1*_s37 + _Z_2_2*_s38 + _Z_2_3*_s39)
-    _Mbar_3_3 = _inv*(_Z_3_0*_s15 + _Z_3_1*_s37 + _Z_3_2*_s38 + _Z_3_3*_s39)
+    _Mbar_2_0 = _inv * (_Z_0_2 * _s32 + _Z_0_3 * _s35)
+    _Mbar_2_1 = _inv * (_Z_1_2 * _s32 + _Z_1_3 * _s35)
+    _Mbar_2_2 = _inv * (_Z_2_2 * _s32 + _Z_2_3 * _s35)
+    _Mbar_2_3 = _inv * (_Z_3_2 * _s32 + _Z_3_3 * _s35)
+    _Mbar_3_0 = _inv * (_Z_0_2 * _s38 + _Z_0_3 * _s39)
+    _Mbar_3_1 = _inv * (_Z_1_2 * _s38 + _Z_1_3 * _s39)
+    _Mbar_3_2 = _inv * (_Z_2_2 * _s38 + _Z_2_3 * _s39)
+    _Mbar_3_3 = _inv * (_Z_3_2 * _s38 + _Z_3_3 * _s39)
     _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_JT_2_3
+    _s1 = _JT_1_2*_tmp109
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _JT_2_3*_JT_3_2
+    _s3 = _tmp109*_JT_3_2
     _s4 = _JT_1_2*_tmp17
     _s5 = _JT_1_3*_JT_2_2
-    _s6 = _tmp19*_s0 - _tmp19*_s3 + 0*_s2 - 0*_s4 + 0*_s1 - 0*_s5
-    _s7 = _JT_1_0*_JT_2_3*_JT_3_2 - _JT_1_0*_s0 + _JT_1_2*0*_tmp17 + _JT_1_3*_JT_2_2*0 - 0*_s2 - 0*_s1
-    _s8 = _JT_1_0*0
-    _s9 = _tmp19*0
-    _s10 = 0*0
-    _s11 = _JT_1_0*0
-    _s12 = _tmp19*0
-    _s13 = 0*0
-    _s14 = _JT_1_3*_s10 - _JT_1_3*_s13 - _JT_2_3*_s11 + _JT_2_3*_s9 - _tmp17*_s12 + _tmp17*_s8
-    _s15 = _JT_1_0*_JT_2_2*0 + _tmp19*0*_JT_3_2 + _JT_1_2*0*0 - _JT_1_2*_s10 - _JT_2_2*_s9 - _JT_3_2*_s8
-    _s16 = _JT_0_2*0
+    _s6 = _tmp19 * _s0 - _tmp19 * _s3
+    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _JT_0_2*_tmp17
-    _s19 = _JT_0_2*_JT_1_3
     _s20 = _JT_0_3*_JT_2_2
-    _s21 = _JT_0_2*_JT_2_3
+    _s21 = _JT_0_2*_tmp109
     _s22 = _tmp8*_tmp17
-    _s23 = _JT_0_1*0
-    _s24 = _tmp8*0
     _s25 = _tmp8*_tmp19
-    _s26 = _JT_0_1*0
-    _s27 = _tmp8*0
-    _det = _tmp8*_s6 + _JT_0_1*_s7 + _JT_0_2*_s14 + _JT_0_3*_s15
-    _inv = 1/_det
-    _a_0_0 = _inv*(_Vr_0_0*_s6 + _Vr_1_0*(_JT_0_1*_JT_2_3*_JT_3_2 - _JT_0_1*_s0 + _JT_0_2*0*_tmp17 + _JT_0_3*_JT_2_2*0 - 0*_s17 - _JT_2_3*_s16) + _Vr_2_0*(-_JT_0_1*_s2 + _JT_0_1*_s4 - _JT_0_3*_JT_1_2*0 + _tmp19*_s17 - _tmp19*_s18 + _JT_1_3*_s16) + _Vr_3_0*(_JT_0_1*_JT_1_3*_JT_2_2 - _JT_0_1*_s1 + _JT_0_2*_tmp19*_JT_2_3 + _JT_0_3*_JT_1_2*0 - _tmp19*_s20 - 0*_s19))
-    _a_1_0 = _inv*(_Vr_0_0*_s7 + _Vr_1_0*(_tmp8*_s0 - _tmp8*_s3 + 0*_s17 - 0*_s18 - 0*_s20 + 0*_s21) + _Vr_2_0*(_tmp8*_JT_1_3*_JT_3_2 - _tmp8*_s4 + _JT_0_2*_JT_1_0*_tmp17 + _JT_0_3*_JT_1_2*0 - _JT_1_0*_s17 - 0*_s19) + _Vr_3_0*(_tmp8*_s1 - _tmp8*_s5 - _JT_0_3*_JT_1_2*0 + _JT_1_0*_s20 - _JT_1_0*_s21 + 0*_s19))
-    _a_2_0 = _inv*(_Vr_0_0*_s14 + _Vr_1_0*(_tmp8*_JT_2_3*0 + _JT_0_1*0*_tmp17 + _JT_0_3*0*0 - _JT_0_3*_s10 - 0*_s22 - _JT_2_3*_s23) + _Vr_2_0*(-_JT_0_1*_JT_1_0*_tmp17 + _JT_0_3*_s11 - _JT_0_3*_s9 + _tmp19*_s22 + _JT_1_3*_s23 - _JT_1_3*_s24) + _Vr_3_0*(_tmp8*_JT_1_3*0 + _JT_0_1*_JT_1_0*_JT_2_3 + _JT_0_3*_tmp19*0 - _JT_0_3*_s8 - _JT_1_3*_s26 - _JT_2_3*_s25))
-    _a_3_0 = _inv*(_Vr_0_0*_s15 + _Vr_1_0*(_JT_0_2*_s10 - _JT_0_2*_s13 + _JT_2_2*_s23 - _JT_2_2*_s24 - _JT_3_2*_s26 + _JT_3_2*_s27) + _Vr_2_0*(_tmp8*_JT_1_2*0 + _JT_0_1*_JT_1_0*_JT_3_2 + _JT_0_2*_tmp19*0 - _JT_0_2*_s11 - _JT_1_2*_s23 - _JT_3_2*_s25) + _Vr_3_0*(-_JT_0_1*_JT_1_0*_JT_2_2 - _JT_0_2*_s12 + _JT_0_2*_s8 + _JT_1_2*_s26 - _JT_1_2*_s27 + _JT_2_2*_s25))
+    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _inv = 1.0/_det
+    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0) + _Vr_2_0 * (-_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s20))
+    _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s20 - _JT_1_0 * _s21))
+    _a_2_0 = _inv * (_Vr_2_0 * (-_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s22) + _Vr_3_0 * (_JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s25))
+    _a_3_0 = _inv * (_Vr_2_0 * (_JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s25))
     _b_0_0 = _Mbar_0_0*_tmp102 + _Mbar_0_1*_tmp103 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0
     _b_1_0 = _Mbar_1_0*_tmp102 + _Mbar_1_1*_tmp103 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0
     _b_2_0 = _Mbar_2_0*_tmp102 + _Mbar_2_1*_tmp103 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0
@@ -3928,31 +4088,41 @@ def _task_operational_bias_rows(_q, _eta, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_OPERATIONAL_BIAS_PACK = struct.Struct("4d").pack_into
+
+
 def task_operational_bias(q, eta, p):
     r"""Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
 
-    Returns shape (..., 4). Operations after CSE: 349.
+    Returns shape (..., 4). Operations after CSE: 281.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _task_operational_bias_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_task_operational_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
-            _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_task_operational_bias_rows, (_q, _eta, _p,), (4,))
+        _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _TASK_OPERATIONAL_BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _rk4_step(_x, _tau, _p, _h):

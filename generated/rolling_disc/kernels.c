@@ -2,8 +2,8 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e64b3a7cd24dcfc3b4fb5b5a729fea162d3329d5b585dae825ead659fd73d5cc
-// content:  sha256:046a8f9e297fb7e1ceeeebe08a5b97618e52f1077d95505287d52163cbecc24d
+// inputs:   sha256:1c2506ab42bef8ae97aebd06063b3c287773e8f602c53d6a1da06f8313205658
+// content:  sha256:74e8ebd3a47632c6d6ea986f423fcc823076c10a4037cb2d9875c17e4d3ffbcc
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *
  * Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -131,8 +131,8 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp8 = _tmp3*_tmp5;
     const double _tmp9 = -_tmp0*_tmp6;
     const double _tmp10 = (r*r);
-    const double _tmp11 = _tmp10*m;
-    const double _tmp12 = (1.0/2.0)*_tmp11;
+    const double _tmp14 = _tmp10*m;
+    const double _tmp12 = (1.0/2.0)*_tmp14;
     const double _tmp13 = _tmp1*_tmp12;
     /* Outputs */
     double _blk_out[25] = {0.0};
@@ -144,14 +144,14 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     _blk_out[8] = _tmp9;
     _blk_out[10] = _tmp4;
     _blk_out[11] = _tmp8;
-    _blk_out[12] = (7.0/8.0)*_tmp10*m - 5.0/8.0*_tmp11*nhgen_cos(2*theta);
+    _blk_out[12] = -5.0/8.0*_tmp14*nhgen_cos(2*theta) + (7.0/8.0)*_tmp14;
     _blk_out[14] = _tmp13;
     _blk_out[15] = _tmp7;
     _blk_out[16] = _tmp9;
-    _blk_out[18] = (5.0/4.0)*_tmp11;
+    _blk_out[18] = (5.0/4.0)*_tmp14;
     _blk_out[22] = _tmp13;
     _blk_out[24] = _tmp12;
-    /* Total ops: 27 */
+    /* Total ops: 26 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -232,7 +232,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 27,
+    2, {5, 5}, 25, 26,
 };
 
 const nhgen_kernel_meta *rolling_disc_mass_matrix_meta(void)
@@ -253,7 +253,7 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double phi_dot = _qd[4 * _ld];
     const double m = _p[0 * _ld];
     const double r = _p[1 * _ld];
-    /* Intermediate terms (13) */
+    /* Intermediate terms (14) */
     const double _tmp0 = (psi_dot*psi_dot);
     const double _tmp1 = nhgen_sin(psi);
     const double _tmp2 = nhgen_sin(theta);
@@ -267,14 +267,15 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp10 = _tmp6*phi_dot;
     const double _tmp11 = 5*psi_dot*nhgen_sin(2*theta);
     const double _tmp12 = m*(r*r);
+    const double _tmp13 = _tmp0 + _tmp4;
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot);
-    _blk_out[1] = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8);
+    _blk_out[0] = _tmp7*(-_tmp13*_tmp3 + 2*_tmp5*_tmp6*psi_dot*theta_dot);
+    _blk_out[1] = _tmp7*(2*_tmp1*_tmp9 + _tmp13*_tmp8);
     _blk_out[2] = (1.0/4.0)*_tmp12*theta_dot*(2*_tmp10 + _tmp11);
     _blk_out[3] = -1.0/8.0*_tmp12*psi_dot*(4*_tmp10 + _tmp11);
     _blk_out[4] = (1.0/2.0)*_tmp12*_tmp9;
-    /* Total ops: 47 */
+    /* Total ops: 44 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -339,7 +340,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 47,
+    1, {5, 1}, 5, 44,
 };
 
 const nhgen_kernel_meta *rolling_disc_bias_meta(void)
@@ -726,17 +727,17 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double r = _p[1 * _ld];
     /* Intermediate terms (4) */
     const double _tmp0 = (r*r);
-    const double _tmp1 = _tmp0*m;
-    const double _tmp2 = (3.0/2.0)*_tmp1;
+    const double _tmp4 = _tmp0*m;
+    const double _tmp2 = (3.0/2.0)*_tmp4;
     const double _tmp3 = _tmp2*nhgen_sin(theta);
     /* Outputs */
     double _blk_out[9] = {0.0};
-    _blk_out[0] = (7.0/8.0)*_tmp0*m - 5.0/8.0*_tmp1*nhgen_cos(2*theta);
+    _blk_out[0] = -5.0/8.0*_tmp4*nhgen_cos(2*theta) + (7.0/8.0)*_tmp4;
     _blk_out[2] = _tmp3;
-    _blk_out[4] = (5.0/4.0)*_tmp1;
+    _blk_out[4] = (5.0/4.0)*_tmp4;
     _blk_out[6] = _tmp3;
     _blk_out[8] = _tmp2;
-    /* Total ops: 17 */
+    /* Total ops: 16 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -801,7 +802,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {3, 3}, 9, 17,
+    2, {3, 3}, 9, 16,
 };
 
 const nhgen_kernel_meta *rolling_disc_reduced_mass_matrix_meta(void)
@@ -918,8 +919,8 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     /* Intermediate terms (0) */
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/16.0)*m*(r*r)*(12*(phi_dot*phi_dot) + 24*phi_dot*psi_dot*nhgen_sin(theta) - (psi_dot*psi_dot)*(5*nhgen_cos(2*theta) - 7) + 10*(theta_dot*theta_dot));
-    /* Total ops: 21 */
+    _blk_out[0] = (1.0/16.0)*m*(r*r)*(phi_dot*(12*phi_dot + 24*psi_dot*nhgen_sin(theta)) - (psi_dot*psi_dot)*(5*nhgen_cos(2*theta) - 7) + 10*(theta_dot*theta_dot));
+    /* Total ops: 20 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -980,7 +981,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 21,
+    0, {1, 1}, 1, 20,
 };
 
 const nhgen_kernel_meta *rolling_disc_kinetic_energy_meta(void)
@@ -1006,14 +1007,14 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp0 = phi_dot*r;
     const double _tmp1 = (r*r);
     const double _tmp2 = 2*theta;
-    const double _tmp3 = _tmp1*m;
+    const double _tmp11 = _tmp1*m;
     const double _tmp4 = nhgen_sin(theta);
-    const double _tmp5 = (3.0/2.0)*_tmp3;
+    const double _tmp5 = (3.0/2.0)*_tmp11;
     const double _tmp6 = _tmp4*_tmp5;
     const double _tmp7 = nhgen_cos(theta);
     const double _tmp8 = _tmp7*phi_dot;
     const double _tmp9 = 5*psi_dot*nhgen_sin(_tmp2);
-    const double _tmp10 = _tmp3*theta_dot;
+    const double _tmp10 = _tmp11*theta_dot;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = _tmp0*nhgen_cos(psi);
@@ -1022,14 +1023,14 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[3] = theta_dot;
     _blk_qdot[4] = phi_dot;
     double _blk_Mr[9] = {0.0};
-    _blk_Mr[0] = (7.0/8.0)*_tmp1*m - 5.0/8.0*_tmp3*nhgen_cos(_tmp2);
+    _blk_Mr[0] = -5.0/8.0*_tmp11*nhgen_cos(_tmp2) + (7.0/8.0)*_tmp11;
     _blk_Mr[2] = _tmp6;
-    _blk_Mr[4] = (5.0/4.0)*_tmp3;
+    _blk_Mr[4] = (5.0/4.0)*_tmp11;
     _blk_Mr[6] = _tmp6;
     _blk_Mr[8] = _tmp5;
     double _blk_Vr[3] = {0.0};
     _blk_Vr[0] = (1.0/4.0)*_tmp10*(2*_tmp8 + _tmp9);
-    _blk_Vr[1] = -1.0/8.0*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r;
+    _blk_Vr[1] = -1.0/8.0*_tmp11*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r;
     _blk_Vr[2] = (5.0/2.0)*_tmp10*_tmp7*psi_dot;
     double _blk_rhs[3];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
@@ -1072,7 +1073,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[5] = _blk_etad[0];
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
-    /* Total ops: 46 */
+    /* Total ops: 45 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1144,7 +1145,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]", 4, forward_dynamics_args_,
-    1, {8, 1}, 8, 46,
+    1, {8, 1}, 8, 45,
 };
 
 const nhgen_kernel_meta *rolling_disc_forward_dynamics_meta(void)
@@ -1168,24 +1169,24 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     /* Intermediate terms (10) */
     const double _tmp0 = (r*r);
     const double _tmp1 = 2*theta;
-    const double _tmp2 = _tmp0*m;
+    const double _tmp10 = _tmp0*m;
     const double _tmp3 = nhgen_sin(theta);
-    const double _tmp4 = (3.0/2.0)*_tmp2;
+    const double _tmp4 = (3.0/2.0)*_tmp10;
     const double _tmp5 = _tmp3*_tmp4;
     const double _tmp6 = nhgen_cos(theta);
     const double _tmp7 = _tmp6*phi_dot;
     const double _tmp8 = 5*psi_dot*nhgen_sin(_tmp1);
-    const double _tmp9 = _tmp2*theta_dot;
+    const double _tmp9 = _tmp10*theta_dot;
     /* Outputs */
     double _blk_Mr[9] = {0.0};
-    _blk_Mr[0] = (7.0/8.0)*_tmp0*m - 5.0/8.0*_tmp2*nhgen_cos(_tmp1);
+    _blk_Mr[0] = -5.0/8.0*_tmp10*nhgen_cos(_tmp1) + (7.0/8.0)*_tmp10;
     _blk_Mr[2] = _tmp5;
-    _blk_Mr[4] = (5.0/4.0)*_tmp2;
+    _blk_Mr[4] = (5.0/4.0)*_tmp10;
     _blk_Mr[6] = _tmp5;
     _blk_Mr[8] = _tmp4;
     double _blk_Vr[3] = {0.0};
     _blk_Vr[0] = (1.0/4.0)*_tmp9*(2*_tmp7 + _tmp8);
-    _blk_Vr[1] = -1.0/8.0*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r;
+    _blk_Vr[1] = -1.0/8.0*_tmp10*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r;
     _blk_Vr[2] = (5.0/2.0)*_tmp6*_tmp9*psi_dot;
     double _blk_Mu[3];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld];
@@ -1195,7 +1196,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
-    /* Total ops: 41 */
+    /* Total ops: 40 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1262,7 +1263,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' + G'", 4, linearizing_torque_args_,
-    1, {3, 1}, 3, 41,
+    1, {3, 1}, 3, 40,
 };
 
 const nhgen_kernel_meta *rolling_disc_linearizing_torque_meta(void)

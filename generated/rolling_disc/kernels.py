@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e64b3a7cd24dcfc3b4fb5b5a729fea162d3329d5b585dae825ead659fd73d5cc
-# content:  sha256:dc37f0684a18fad92db76f5e3db52342a67ab4c5b6304216e70b125119cfdb4f
+# inputs:   sha256:1c2506ab42bef8ae97aebd06063b3c287773e8f602c53d6a1da06f8313205658
+# content:  sha256:994b154177b190a8540e2576c3ae7d909ad8ae6ae2c0775b370d9fa8cc142860
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -14,6 +14,7 @@ The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 # ruff: noqa: E501, F841
 
 import math
+import struct
 
 import numpy as np
 
@@ -29,7 +30,9 @@ FAMILIES = {
 
 #: Bound once for the one-state path of every kernel below (a global name each instead of a
 #: module attribute and a keyword argument on every call: about 0.4 us a call).
-_asarray, _array, _float = np.asarray, np.array, float
+_asarray, _array, _float, _empty = np.asarray, np.array, float, np.empty
+#: What an argument is that the one-state path takes as it is (otherwise np.asarray(x, float)).
+_ndarray, _float64 = np.ndarray, np.dtype(float)
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -61,17 +64,17 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 27},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 47},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 26},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 44},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 3], "meaning": "input matrix E(q)", "ops": 0},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 5], "meaning": "constraint matrix A(q)", "ops": 4},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 10},
     "null_space": {"args": ["q", "p"], "shape": [5, 3], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 4},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [3, 3], "meaning": "reduced mass matrix S^T M S", "ops": 17},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [3, 3], "meaning": "reduced mass matrix S^T M S", "ops": 16},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 23},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 21},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [8], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 46},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [3], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 41},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 20},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [8], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 45},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [3], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 40},
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 4},
     "gravity": {"args": ["q", "p"], "shape": [5], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 5},
     "reduced_gravity": {"args": ["q", "p"], "shape": [3], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 5},
@@ -84,12 +87,12 @@ def _mass_matrix_constants(_p):
     m, r, _, = _p
     _tmp2 = m*r
     _tmp10 = (r*r)
-    _tmp11 = _tmp10*m
-    _tmp12 = (1/2)*_tmp11
-    _k0 = 7 / 8 * _tmp10 * m
-    _k1 = 5 / 8 * _tmp11
-    _out_3_3 = (5/4)*_tmp11
-    return (_tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3,)
+    _tmp14 = _tmp10*m
+    _tmp12 = (1/2)*_tmp14
+    _k0 = -5 / 8 * _tmp14
+    _k1 = 7 / 8 * _tmp14
+    _out_3_3 = (5/4)*_tmp14
+    return (_tmp2, _tmp10, _tmp14, _tmp12, _k0, _k1, _out_3_3,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -103,7 +106,7 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _tmp2, _tmp10, _tmp11, _tmp12, _k0, _k1, _out_3_3, = _c[1]
+    _tmp2, _tmp10, _tmp14, _tmp12, _k0, _k1, _out_3_3, = _c[1]
     _tmp0 = math.cos(psi)
     _tmp1 = math.sin(theta)
     _tmp3 = _tmp1*_tmp2
@@ -114,7 +117,7 @@ def _mass_matrix_single(_q, _p):
     _tmp8 = _tmp3*_tmp5
     _tmp9 = -_tmp0*_tmp6
     _tmp13 = _tmp1*_tmp12
-    _out_2_2 = _k0 - _k1 * math.cos(2 * theta)
+    _out_2_2 = _k0 * math.cos(2.0 * theta) + _k1
     return [m, 0, _tmp4, _tmp7, 0, 0, m, _tmp8, _tmp9, 0, _tmp4, _tmp8, _out_2_2, 0, _tmp13, _tmp7, _tmp9, 0, _out_3_3, 0, 0, 0, _tmp13, 0, _tmp12]
 
 
@@ -133,38 +136,47 @@ def _mass_matrix_rows(_q, _p):
     _tmp8 = _tmp3*_tmp5
     _tmp9 = -_tmp0*_tmp6
     _tmp10 = r**2
-    _tmp11 = _tmp10*m
-    _tmp12 = (1/2)*_tmp11
+    _tmp14 = _tmp10*m
+    _tmp12 = (1/2)*_tmp14
     _tmp13 = _tmp1*_tmp12
-    _out_2_2 = (7/8)*_tmp10*m - 5/8*_tmp11*np.cos(2*theta)
-    _out_3_3 = (5/4)*_tmp11
+    _out_2_2 = -5/8*_tmp14*np.cos(2*theta) + (7/8)*_tmp14
+    _out_3_3 = (5/4)*_tmp14
     return [m, 0, _tmp4, _tmp7, 0, 0, m, _tmp8, _tmp9, 0, _tmp4, _tmp8, _out_2_2, 0, _tmp13, _tmp7, _tmp9, 0, _out_3_3, 0, 0, 0, _tmp13, 0, _tmp12]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_MASS_MATRIX_PACK = struct.Struct("25d").pack_into
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 5, 5). Operations after CSE: 27.
+    Returns shape (..., 5, 5). Operations after CSE: 26.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (5, 5))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _MASS_MATRIX_CONSTANTS[0]
-            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 5))
-    return _batched(_mass_matrix_rows, (_q, _p,), (5, 5))
+        _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 5))
+    _MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _bias_constants(_p):
@@ -201,11 +213,12 @@ def _bias_single(_q, _qd, _p):
     _tmp8 = _tmp2*_tmp5
     _tmp9 = _tmp6*psi_dot*theta_dot
     _tmp10 = _tmp6*phi_dot
-    _tmp11 = 5*psi_dot*math.sin(2*theta)
-    _out_0_0 = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
-    _out_1_0 = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8)
-    _out_2_0 = _k0 * theta_dot * (2 * _tmp10 + _tmp11)
-    _out_3_0 = _k1 * psi_dot * (4 * _tmp10 + _tmp11)
+    _tmp11 = 5.0*psi_dot*math.sin(2.0*theta)
+    _tmp13 = _tmp0 + _tmp4
+    _out_0_0 = _tmp7*(-_tmp13*_tmp3 + 2.0*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_1_0 = _tmp7*(2.0*_tmp1*_tmp9 + _tmp13*_tmp8)
+    _out_2_0 = _k0 * theta_dot * (2.0 * _tmp10 + _tmp11)
+    _out_3_0 = _k1 * psi_dot * (4.0 * _tmp10 + _tmp11)
     _out_4_0 = _k2 * _tmp9
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
@@ -228,46 +241,57 @@ def _bias_rows(_q, _qd, _p):
     _tmp10 = _tmp6*phi_dot
     _tmp11 = 5*psi_dot*np.sin(2*theta)
     _tmp12 = m*r**2
-    _out_0_0 = _tmp7*(-_tmp0*_tmp3 - _tmp3*_tmp4 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
-    _out_1_0 = _tmp7*(_tmp0*_tmp8 + 2*_tmp1*_tmp9 + _tmp4*_tmp8)
+    _tmp13 = _tmp0 + _tmp4
+    _out_0_0 = _tmp7*(-_tmp13*_tmp3 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_1_0 = _tmp7*(2*_tmp1*_tmp9 + _tmp13*_tmp8)
     _out_2_0 = (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11)
     _out_3_0 = -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11)
     _out_4_0 = (1/2)*_tmp12*_tmp9
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_BIAS_PACK = struct.Struct("5d").pack_into
+
+
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 5). Operations after CSE: 47.
+    Returns shape (..., 5). Operations after CSE: 44.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (5,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _BIAS_CONSTANTS[0]
-            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_bias_rows, (_q, _qd, _p,), (5,))
+        _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5,))
+    _BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _input_matrix_constants(_p):
     """The terms of input_matrix that read the parameters alone."""
-    _out_2_0 = 1
-    _out_3_1 = 1
-    _out_4_2 = 1
+    _out_2_0 = 1.0
+    _out_3_1 = 1.0
+    _out_4_2 = 1.0
     return (_out_2_0, _out_3_1, _out_4_2,)
 
 
@@ -292,30 +316,39 @@ def _input_matrix_rows(_q, _p):
     return [0, 0, 0, 0, 0, 0, _out_2_0, 0, 0, 0, _out_3_1, 0, 0, 0, _out_4_2]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_INPUT_MATRIX_PACK = struct.Struct("15d").pack_into
+
+
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
     Returns shape (..., 5, 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_input_matrix_rows, (_q, _p,), (5, 3))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _INPUT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _input_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _INPUT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _input_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _INPUT_MATRIX_CONSTANTS[0]
-            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 3))
-    return _batched(_input_matrix_rows, (_q, _p,), (5, 3))
+        _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 3))
+    _INPUT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_matrix_constants(_p):
@@ -354,30 +387,39 @@ def _constraint_matrix_rows(_q, _p):
     return [_tmp0, _tmp1, 0, 0, _out_0_4, _out_1_0, _tmp0, 0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_MATRIX_PACK = struct.Struct("10d").pack_into
+
+
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 5). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_matrix_rows, (_q, _p,), (2, 5))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _constraint_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 5))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _constraint_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 5))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
-            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 5))
-    return _batched(_constraint_matrix_rows, (_q, _p,), (2, 5))
+        _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 5))
+    _CONSTRAINT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_residual_single(_q, _qd, _p):
@@ -404,31 +446,41 @@ def _constraint_residual_rows(_q, _qd, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_RESIDUAL_PACK = struct.Struct("2d").pack_into
+
+
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2). Operations after CSE: 10.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        return _array(_res, _float)
-    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+    _out = _empty((2,))
+    _CONSTRAINT_RESIDUAL_PACK(_out, 0, *_res)
+    return _out
 
 
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
     _, r, _, = _p
-    _out_2_0 = 1
-    _out_3_1 = 1
-    _out_4_2 = 1
+    _out_2_0 = 1.0
+    _out_3_1 = 1.0
+    _out_4_2 = 1.0
     return (_out_2_0, _out_3_1, _out_4_2,)
 
 
@@ -461,42 +513,51 @@ def _null_space_rows(_q, _p):
     return [0, 0, _out_0_2, 0, 0, _out_1_2, _out_2_0, 0, 0, 0, _out_3_1, 0, 0, 0, _out_4_2]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_NULL_SPACE_PACK = struct.Struct("15d").pack_into
+
+
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 5, 3). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_null_space_rows, (_q, _p,), (5, 3))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _NULL_SPACE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _null_space_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _NULL_SPACE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _null_space_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (5, 3))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _NULL_SPACE_CONSTANTS[0]
-            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 3))
-    return _batched(_null_space_rows, (_q, _p,), (5, 3))
+        _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 3))
+    _NULL_SPACE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m, r, _, = _p
     _tmp0 = (r*r)
-    _tmp1 = _tmp0*m
-    _tmp2 = (3/2)*_tmp1
-    _k0 = 7 / 8 * _tmp0 * m
-    _k1 = 5 / 8 * _tmp1
-    _out_1_1 = (5/4)*_tmp1
-    return (_tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1,)
+    _tmp4 = _tmp0*m
+    _tmp2 = (3/2)*_tmp4
+    _k0 = -5 / 8 * _tmp4
+    _k1 = 7 / 8 * _tmp4
+    _out_1_1 = (5/4)*_tmp4
+    return (_tmp0, _tmp4, _tmp2, _k0, _k1, _out_1_1,)
 
 
 #: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -510,9 +571,9 @@ def _reduced_mass_matrix_single(_q, _p):
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _k0, _k1, _out_1_1, = _c[1]
+    _tmp0, _tmp4, _tmp2, _k0, _k1, _out_1_1, = _c[1]
     _tmp3 = _tmp2*math.sin(theta)
-    _out_0_0 = _k0 - _k1 * math.cos(2 * theta)
+    _out_0_0 = _k0 * math.cos(2.0 * theta) + _k1
     return [_out_0_0, 0, _tmp3, 0, _out_1_1, 0, _tmp3, 0, _tmp2]
 
 
@@ -521,38 +582,47 @@ def _reduced_mass_matrix_rows(_q, _p):
     _, _, _, theta, _, = _q
     m, r, _, = _p
     _tmp0 = r**2
-    _tmp1 = _tmp0*m
-    _tmp2 = (3/2)*_tmp1
+    _tmp4 = _tmp0*m
+    _tmp2 = (3/2)*_tmp4
     _tmp3 = _tmp2*np.sin(theta)
-    _out_0_0 = (7/8)*_tmp0*m - 5/8*_tmp1*np.cos(2*theta)
-    _out_1_1 = (5/4)*_tmp1
+    _out_0_0 = -5/8*_tmp4*np.cos(2*theta) + (7/8)*_tmp4
+    _out_1_1 = (5/4)*_tmp4
     return [_out_0_0, 0, _tmp3, 0, _out_1_1, 0, _tmp3, 0, _tmp2]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_MASS_MATRIX_PACK = struct.Struct("9d").pack_into
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 3, 3). Operations after CSE: 17.
+    Returns shape (..., 3, 3). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_mass_matrix_rows, (_q, _p,), (3, 3))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (3, 3))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (3, 3))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((3, 3))
-    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (3, 3))
+        _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3, 3))
+    _REDUCED_MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_bias_constants(_p):
@@ -578,10 +648,10 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp3, _k0, = _c[1]
     _tmp0 = math.cos(theta)
     _tmp1 = _tmp0*phi_dot
-    _tmp2 = 5*psi_dot*math.sin(2*theta)
+    _tmp2 = 5.0*psi_dot*math.sin(2.0*theta)
     _tmp4 = _tmp3*theta_dot
-    _out_0_0 = (1/4)*_tmp4*(2*_tmp1 + _tmp2)
-    _out_1_0 = _k0 * psi_dot * (12 * _tmp1 + _tmp2)
+    _out_0_0 = (1/4)*_tmp4*(2.0*_tmp1 + _tmp2)
+    _out_1_0 = _k0 * psi_dot * (12.0 * _tmp1 + _tmp2)
     _out_2_0 = (5/2)*_tmp0*_tmp4*psi_dot
     return [_out_0_0, _out_1_0, _out_2_0]
 
@@ -602,31 +672,41 @@ def _reduced_bias_rows(_q, _eta, _p):
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_BIAS_PACK = struct.Struct("3d").pack_into
+
+
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
     Returns shape (..., 3). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_bias_rows, (_q, _eta, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_BIAS_CONSTANTS[0]
-            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (3,))
+        _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3,))
+    _REDUCED_BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _kinetic_energy_constants(_p):
@@ -649,7 +729,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _k0, = _c[1]
-    _out_0_0 = _k0 * (12 * (phi_dot * phi_dot) + 24 * phi_dot * psi_dot * math.sin(theta) - psi_dot * psi_dot * (5 * math.cos(2 * theta) - 7) + 10 * (theta_dot * theta_dot))
+    _out_0_0 = _k0 * (phi_dot * (12.0 * phi_dot + 24.0 * psi_dot * math.sin(theta)) - psi_dot * psi_dot * (5.0 * math.cos(2.0 * theta) - 7.0) + 10.0 * (theta_dot * theta_dot))
     return [_out_0_0]
 
 
@@ -658,50 +738,54 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
-    _out_0_0 = (1/16)*m*r**2*(12*phi_dot**2 + 24*phi_dot*psi_dot*np.sin(theta) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
+    _out_0_0 = (1/16)*m*r**2*(phi_dot*(12*phi_dot + 24*psi_dot*np.sin(theta)) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 21.
+    Returns shape (...). Operations after CSE: 20.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _KINETIC_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _KINETIC_ENERGY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _KINETIC_ENERGY_CONSTANTS[0]
-            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+        _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m, r, g, = _p
     _tmp1 = (r*r)
-    _tmp3 = _tmp1*m
-    _tmp5 = (3/2)*_tmp3
-    _k0 = 7 / 8 * _tmp1 * m
-    _k1 = 5 / 8 * _tmp3
-    _Mr_1_1 = (5/4)*_tmp3
-    _k2 = -1 / 8 * _tmp3
-    _s0 = _Mr_1_1*_tmp5 - 0*0
-    _k3 = -0 * _tmp5
-    return (_tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3,)
+    _tmp11 = _tmp1*m
+    _tmp5 = (3/2)*_tmp11
+    _k0 = -5 / 8 * _tmp11
+    _k1 = 7 / 8 * _tmp11
+    _Mr_1_1 = (5/4)*_tmp11
+    _k2 = -1 / 8 * _tmp11
+    _k3 = g * m * r
+    _s0 = _Mr_1_1 * _tmp5
+    return (_tmp1, _tmp11, _tmp5, _k0, _k1, _Mr_1_1, _k2, _k3, _s0,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -716,31 +800,30 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp1, _tmp3, _tmp5, _k0, _k1, _Mr_1_1, _k2, _s0, _k3, = _c[1]
+    _tmp1, _tmp11, _tmp5, _k0, _k1, _Mr_1_1, _k2, _k3, _s0, = _c[1]
     _tmp0 = phi_dot*r
-    _tmp2 = 2*theta
+    _tmp2 = 2.0*theta
     _tmp4 = math.sin(theta)
     _tmp6 = _tmp4*_tmp5
     _tmp7 = math.cos(theta)
     _tmp8 = _tmp7*phi_dot
-    _tmp9 = 5*psi_dot*math.sin(_tmp2)
-    _tmp10 = _tmp3*theta_dot
+    _tmp9 = 5.0*psi_dot*math.sin(_tmp2)
+    _tmp10 = _tmp11*theta_dot
     _qdot_0_0 = _tmp0*math.cos(psi)
     _qdot_1_0 = _tmp0*math.sin(psi)
-    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp2)
-    _Vr_0_0 = (1/4)*_tmp10*(2*_tmp8 + _tmp9)
-    _Vr_1_0 = _k2 * psi_dot * (12 * _tmp8 + _tmp9) - _tmp4 * g * m * r
+    _Mr_0_0 = _k0 * math.cos(_tmp2) + _k1
+    _Vr_0_0 = (1/4)*_tmp10*(2.0*_tmp8 + _tmp9)
+    _Vr_1_0 = _k2 * psi_dot * (12.0 * _tmp8 + _tmp9) - _k3 * _tmp4
     _Vr_2_0 = (5/2)*_tmp10*_tmp7*psi_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
-    _s1 = _k3 + 0 * _tmp6
-    _s2 = 0*0 - _Mr_1_1*_tmp6
-    _det = _Mr_0_0*_s0 + 0*_s1 + _tmp6*_s2
-    _inv = 1/_det
-    _etad_0_0 = _inv * (_rhs_0_0 * _s0 + _rhs_1_0 * (_k3 + _tmp6 * 0) + _rhs_2_0 * (0 * 0 - _tmp6 * _Mr_1_1))
-    _etad_1_0 = _inv*(_rhs_0_0*_s1 + _rhs_1_0*(_Mr_0_0*_tmp5 - _tmp6*_tmp6) + _rhs_2_0*(-_Mr_0_0*0 + _tmp6*0))
-    _etad_2_0 = _inv*(_rhs_0_0*_s2 + _rhs_1_0*(-_Mr_0_0*0 + 0*_tmp6) + _rhs_2_0*(_Mr_0_0*_Mr_1_1 - 0*0))
+    _s2 = -(_Mr_1_1 * _tmp6)
+    _det = _Mr_0_0 * _s0 + _tmp6 * _s2
+    _inv = 1.0/_det
+    _etad_0_0 = _inv * (_rhs_0_0 * _s0 - _rhs_2_0 * (_tmp6 * _Mr_1_1))
+    _etad_1_0 = _inv * (_rhs_1_0 * (_Mr_0_0 * _tmp5 - _tmp6 * _tmp6))
+    _etad_2_0 = _inv * (_rhs_0_0 * _s2 + _rhs_2_0 * (_Mr_0_0 * _Mr_1_1))
     return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _etad_1_0, _etad_2_0]
 
 
@@ -752,74 +835,85 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp0 = phi_dot*r
     _tmp1 = r**2
     _tmp2 = 2*theta
-    _tmp3 = _tmp1*m
+    _tmp11 = _tmp1*m
     _tmp4 = np.sin(theta)
-    _tmp5 = (3/2)*_tmp3
+    _tmp5 = (3/2)*_tmp11
     _tmp6 = _tmp4*_tmp5
     _tmp7 = np.cos(theta)
     _tmp8 = _tmp7*phi_dot
     _tmp9 = 5*psi_dot*np.sin(_tmp2)
-    _tmp10 = _tmp3*theta_dot
+    _tmp10 = _tmp11*theta_dot
     _qdot_0_0 = _tmp0*np.cos(psi)
     _qdot_1_0 = _tmp0*np.sin(psi)
-    _Mr_0_0 = (7/8)*_tmp1*m - 5/8*_tmp3*np.cos(_tmp2)
-    _Mr_1_1 = (5/4)*_tmp3
+    _Mr_0_0 = -5/8*_tmp11*np.cos(_tmp2) + (7/8)*_tmp11
+    _Mr_1_1 = (5/4)*_tmp11
     _Vr_0_0 = (1/4)*_tmp10*(2*_tmp8 + _tmp9)
-    _Vr_1_0 = -1/8*_tmp3*psi_dot*(12*_tmp8 + _tmp9) - _tmp4*g*m*r
+    _Vr_1_0 = -1 / 8 * _tmp11 * psi_dot * (12 * _tmp8 + _tmp9) - g * m * r * _tmp4
     _Vr_2_0 = (5/2)*_tmp10*_tmp7*psi_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
-    _s0 = _Mr_1_1*_tmp5 - 0*0
-    _s1 = -0*_tmp5 + 0*_tmp6
-    _s2 = 0*0 - _Mr_1_1*_tmp6
-    _det = _Mr_0_0*_s0 + 0*_s1 + _tmp6*_s2
-    _inv = 1/_det
-    _etad_0_0 = _inv*(_rhs_0_0*_s0 + _rhs_1_0*(-0*_tmp5 + _tmp6*0) + _rhs_2_0*(0*0 - _tmp6*_Mr_1_1))
-    _etad_1_0 = _inv*(_rhs_0_0*_s1 + _rhs_1_0*(_Mr_0_0*_tmp5 - _tmp6*_tmp6) + _rhs_2_0*(-_Mr_0_0*0 + _tmp6*0))
-    _etad_2_0 = _inv*(_rhs_0_0*_s2 + _rhs_1_0*(-_Mr_0_0*0 + 0*_tmp6) + _rhs_2_0*(_Mr_0_0*_Mr_1_1 - 0*0))
+    _s0 = _Mr_1_1 * _tmp5
+    _s2 = -(_Mr_1_1 * _tmp6)
+    _det = _Mr_0_0 * _s0 + _tmp6 * _s2
+    _inv = 1.0/_det
+    _etad_0_0 = _inv * (_rhs_0_0 * _s0 - _rhs_2_0 * (_tmp6 * _Mr_1_1))
+    _etad_1_0 = _inv * (_rhs_1_0 * (_Mr_0_0 * _tmp5 - _tmp6 * _tmp6))
+    _etad_2_0 = _inv * (_rhs_0_0 * _s2 + _rhs_2_0 * (_Mr_0_0 * _Mr_1_1))
     return [_qdot_0_0, _qdot_1_0, psi_dot, theta_dot, phi_dot, _etad_0_0, _etad_1_0, _etad_2_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_FORWARD_DYNAMICS_PACK = struct.Struct("8d").pack_into
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 8). Operations after CSE: 46.
+    Returns shape (..., 8). Operations after CSE: 45.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _tau = _asarray(tau, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _tau = tau
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_tau) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _tau.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _tau = _asarray(tau, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+            return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (8,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (8,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (8,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (8,))
+        _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((8,))
+    _FORWARD_DYNAMICS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m, r, g, = _p
     _tmp0 = (r*r)
-    _tmp2 = _tmp0*m
-    _tmp4 = (3/2)*_tmp2
-    _k0 = 7 / 8 * _tmp0 * m
-    _k1 = 5 / 8 * _tmp2
-    _Mr_1_1 = (5/4)*_tmp2
-    _k2 = -1 / 8 * _tmp2
-    return (_tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2,)
+    _tmp10 = _tmp0*m
+    _tmp4 = (3/2)*_tmp10
+    _k0 = -5 / 8 * _tmp10
+    _k1 = 7 / 8 * _tmp10
+    _Mr_1_1 = (5/4)*_tmp10
+    _k2 = -1 / 8 * _tmp10
+    _k3 = g * m * r
+    return (_tmp0, _tmp10, _tmp4, _k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -834,17 +928,17 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp0, _tmp2, _tmp4, _k0, _k1, _Mr_1_1, _k2, = _c[1]
-    _tmp1 = 2*theta
+    _tmp0, _tmp10, _tmp4, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
+    _tmp1 = 2.0*theta
     _tmp3 = math.sin(theta)
     _tmp5 = _tmp3*_tmp4
     _tmp6 = math.cos(theta)
     _tmp7 = _tmp6*phi_dot
-    _tmp8 = 5*psi_dot*math.sin(_tmp1)
-    _tmp9 = _tmp2*theta_dot
-    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp1)
-    _Vr_0_0 = (1/4)*_tmp9*(2*_tmp7 + _tmp8)
-    _Vr_1_0 = _k2 * psi_dot * (12 * _tmp7 + _tmp8) - _tmp3 * g * m * r
+    _tmp8 = 5.0*psi_dot*math.sin(_tmp1)
+    _tmp9 = _tmp10*theta_dot
+    _Mr_0_0 = _k0 * math.cos(_tmp1) + _k1
+    _Vr_0_0 = (1/4)*_tmp9*(2.0*_tmp7 + _tmp8)
+    _Vr_1_0 = _k2 * psi_dot * (12.0 * _tmp7 + _tmp8) - _k3 * _tmp3
     _Vr_2_0 = (5/2)*_tmp6*_tmp9*psi_dot
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp5*_u[2]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -862,18 +956,18 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     m, r, g, = _p
     _tmp0 = r**2
     _tmp1 = 2*theta
-    _tmp2 = _tmp0*m
+    _tmp10 = _tmp0*m
     _tmp3 = np.sin(theta)
-    _tmp4 = (3/2)*_tmp2
+    _tmp4 = (3/2)*_tmp10
     _tmp5 = _tmp3*_tmp4
     _tmp6 = np.cos(theta)
     _tmp7 = _tmp6*phi_dot
     _tmp8 = 5*psi_dot*np.sin(_tmp1)
-    _tmp9 = _tmp2*theta_dot
-    _Mr_0_0 = (7/8)*_tmp0*m - 5/8*_tmp2*np.cos(_tmp1)
-    _Mr_1_1 = (5/4)*_tmp2
+    _tmp9 = _tmp10*theta_dot
+    _Mr_0_0 = -5/8*_tmp10*np.cos(_tmp1) + (7/8)*_tmp10
+    _Mr_1_1 = (5/4)*_tmp10
     _Vr_0_0 = (1/4)*_tmp9*(2*_tmp7 + _tmp8)
-    _Vr_1_0 = -1/8*_tmp2*psi_dot*(12*_tmp7 + _tmp8) - _tmp3*g*m*r
+    _Vr_1_0 = -1 / 8 * _tmp10 * psi_dot * (12 * _tmp7 + _tmp8) - g * m * r * _tmp3
     _Vr_2_0 = (5/2)*_tmp6*_tmp9*psi_dot
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp5*_u[2]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -884,32 +978,43 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINEARIZING_TORQUE_PACK = struct.Struct("3d").pack_into
+
+
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' + G'.
 
-    Returns shape (..., 3). Operations after CSE: 41.
+    Returns shape (..., 3). Operations after CSE: 40.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _u = _asarray(u, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _u = u
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_u) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _u.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _u = _asarray(u, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+            return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (3,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (3,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (3,))
+        _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3,))
+    _LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _potential_energy_constants(_p):
@@ -949,24 +1054,27 @@ def potential_energy(q, p):
     Returns shape (...). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_potential_energy_rows, (_q, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _potential_energy_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _potential_energy_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
-            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_potential_energy_rows, (_q, _p,), ())
+        _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _gravity_constants(_p):
@@ -1000,30 +1108,39 @@ def _gravity_rows(_q, _p):
     return [0, 0, 0, _out_3_0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_GRAVITY_PACK = struct.Struct("5d").pack_into
+
+
 def gravity(q, p):
     r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 5). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_gravity_rows, (_q, _p,), (5,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _GRAVITY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _gravity_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _GRAVITY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _gravity_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (5,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _GRAVITY_CONSTANTS[0]
-            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_gravity_rows, (_q, _p,), (5,))
+        _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5,))
+    _GRAVITY_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_gravity_constants(_p):
@@ -1057,30 +1174,39 @@ def _reduced_gravity_rows(_q, _p):
     return [0, _out_1_0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_GRAVITY_PACK = struct.Struct("3d").pack_into
+
+
 def reduced_gravity(q, p):
     r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 3). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_gravity_rows, (_q, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_gravity_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (3,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_GRAVITY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_gravity_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (3,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
-            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_reduced_gravity_rows, (_q, _p,), (3,))
+        _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3,))
+    _REDUCED_GRAVITY_PACK(_out, 0, *_res)
+    return _out
 
 
 def _observables_single(_q, _eta, _p):
@@ -1103,23 +1229,33 @@ def _observables_rows(_q, _eta, _p):
     return [x_c, y_c, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_OBSERVABLES_PACK = struct.Struct("4d").pack_into
+
+
 def observables(q, eta, p):
     r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 4). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return _array(_res, _float)
-    return _batched(_observables_rows, (_q, _eta, _p,), (4,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_observables_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _observables_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    _out = _empty((4,))
+    _OBSERVABLES_PACK(_out, 0, *_res)
+    return _out
 
 
 def _rk4_step(_x, _tau, _p, _h):

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:42dbb3bf05ce7cda34a6703181922342657832acaa548e8ddf213d62e1e22d89
-# content:  sha256:8568b108cf97dcb2c2294bab0ef2c701d877410d04b14b58f4ad82e04d6899aa
+# inputs:   sha256:e85053eea9e856b5a5dd0849efc83fbda8d6709ad46784d91b1dbf10d67a588c
+# content:  sha256:009cb74c51e4971b806016014996bfd97f4b4a59f47ea09e9c9a578251d6eb81
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "334720162d1c1e9d5d6b4446d73e56982bbadd151e341f25510e1e9b5828c642"
+MANIFEST_SHA256 = "322a2ea9e404dfcdf4c9ce94024c80d4ebc7bcbf632f8501161e4cd07dc16bc8"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

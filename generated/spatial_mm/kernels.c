@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:42dbb3bf05ce7cda34a6703181922342657832acaa548e8ddf213d62e1e22d89
-// content:  sha256:6f41c1df0e11bab87f183660d6ce061dd2b3f921078ed3c02959df3d8c86709e
+// inputs:   sha256:e85053eea9e856b5a5dd0849efc83fbda8d6709ad46784d91b1dbf10d67a588c
+// content:  sha256:0bfc1f9d3ffb10cae8b24bd1e46f44673d68a83f2adde56f99b920ac98f69991
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *
  * Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -350,7 +350,7 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double I2_yz = _p[26 * _ld];
     const double lc2 = _p[28 * _ld];
     const double l = _p[29 * _ld];
-    /* Intermediate terms (52) */
+    /* Intermediate terms (58) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = nhgen_sin(_tmp0);
     const double _tmp2 = _tmp1*phi_dot;
@@ -385,7 +385,6 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp31 = _tmp9*phi_dot;
     const double _tmp32 = _tmp1*_tmp20;
     const double _tmp33 = I2_xy*_tmp10 - I2_yz*_tmp4;
-    const double _tmp34 = -_tmp33;
     const double _tmp35 = 2*th2;
     const double _tmp36 = _tmp35 + 2*th3;
     const double _tmp37 = 2*I2_xz*nhgen_cos(_tmp36);
@@ -394,24 +393,31 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp40 = _tmp16*_tmp39*_tmp4;
     const double _tmp41 = nhgen_sin(_tmp36);
     const double _tmp42 = -I2_xx + I2_zz + (lc2*lc2)*m2;
-    const double _tmp43 = th3_dot*(_tmp37 - _tmp40 - _tmp41*_tmp42);
-    const double _tmp44 = -_tmp37 + _tmp41*_tmp42;
+    const double _tmp52 = _tmp41*_tmp42;
+    const double _tmp43 = th3_dot*(_tmp37 - _tmp40 - _tmp52);
+    const double _tmp44 = -_tmp37 + _tmp52;
     const double _tmp45 = -2*I1_xz*nhgen_cos(_tmp35) + _tmp39*nhgen_sin(_tmp35 + th3) + _tmp44 + (-I1_xx + I1_zz + (l1*l1)*m2 + (lc1*lc1)*m1)*nhgen_sin(_tmp35);
     const double _tmp46 = -_tmp45*th2_dot;
-    const double _tmp47 = _tmp14*_tmp34 + _tmp15*_tmp34 + _tmp28*(-I1_xy*_tmp16 + I1_yz*_tmp24 - _tmp33) + _tmp43*phi_dot + _tmp43*th1_dot + _tmp46*phi_dot + _tmp46*th1_dot;
+    const double _tmp53 = _tmp14 + _tmp15;
+    const double _tmp54 = phi_dot + th1_dot;
+    const double _tmp47 = _tmp28*(-I1_xy*_tmp16 + I1_yz*_tmp24 - _tmp33) - _tmp33*_tmp53 + _tmp43*_tmp54 + _tmp46*_tmp54;
     const double _tmp48 = _tmp38*nhgen_sin(th3);
     const double _tmp49 = (1.0/2.0)*_tmp45;
     const double _tmp50 = _tmp40 + _tmp44;
     const double _tmp51 = (1.0/2.0)*_tmp50;
+    const double _tmp55 = _tmp26 + _tmp8;
+    const double _tmp56 = _tmp25 + _tmp7;
+    const double _tmp57 = _tmp23 + _tmp27 + _tmp28;
+    const double _tmp58 = _tmp27 + _tmp29;
     /* Outputs */
     double _blk_out[6] = {0.0};
-    _blk_out[0] = _tmp1*_tmp26 + _tmp1*_tmp8 - _tmp12*_tmp14 - _tmp12*_tmp15 + _tmp2*_tmp25 + _tmp2*_tmp7 - _tmp21*_tmp23 - _tmp21*_tmp27 - _tmp21*_tmp28 + _tmp29*(-_tmp12 - _tmp19*_tmp9 + l*m0*nhgen_cos(phi));
-    _blk_out[1] = -_tmp14*_tmp30 - _tmp15*_tmp30 - _tmp23*_tmp32 - _tmp25*_tmp31 - _tmp26*_tmp9 - _tmp27*_tmp32 - _tmp28*_tmp32 + _tmp29*(-_tmp1*_tmp19 - _tmp30 + l*m0*nhgen_sin(phi)) - _tmp31*_tmp7 - _tmp8*_tmp9;
+    _blk_out[0] = _tmp1*_tmp55 - _tmp12*_tmp53 + _tmp2*_tmp56 - _tmp21*_tmp57 + _tmp29*(-_tmp12 - _tmp19*_tmp9 + l*m0*nhgen_cos(phi));
+    _blk_out[1] = _tmp29*(-_tmp1*_tmp19 - _tmp30 + l*m0*nhgen_sin(phi)) - _tmp30*_tmp53 - _tmp31*_tmp56 - _tmp32*_tmp57 - _tmp55*_tmp9;
     _blk_out[2] = _tmp47;
     _blk_out[3] = _tmp47;
-    _blk_out[4] = -_tmp14*_tmp48 - _tmp15*_tmp48 + _tmp22*_tmp45 + _tmp27*_tmp49 + _tmp29*_tmp49;
-    _blk_out[5] = _tmp22*_tmp50 + _tmp27*_tmp51 + _tmp28*_tmp48 + _tmp29*_tmp51;
-    /* Total ops: 170 */
+    _blk_out[4] = _tmp22*_tmp45 - _tmp48*_tmp53 + _tmp49*_tmp58;
+    _blk_out[5] = _tmp22*_tmp50 + _tmp28*_tmp48 + _tmp51*_tmp58;
+    /* Total ops: 143 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -477,7 +483,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {6, 1}, 6, 170,
+    1, {6, 1}, 6, 143,
 };
 
 const nhgen_kernel_meta *spatial_mm_bias_meta(void)
@@ -930,7 +936,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (87) */
+    /* Intermediate terms (94) */
     const double _tmp0 = nhgen_sin(th1);
     const double _tmp1 = nhgen_cos(th2);
     const double _tmp2 = l1*m2;
@@ -959,17 +965,20 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp25 = (1.0/2.0)*_tmp24;
     const double _tmp26 = (lc2*lc2)*m2;
     const double _tmp27 = (1.0/2.0)*_tmp26;
-    const double _tmp28 = I0_zz*_tmp16 + It_zz*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp23 + _tmp16*_tmp25 + _tmp16*_tmp27 + _tmp21*m1 + _tmp21*m2 + _tmp21*mt;
+    const double _tmp87 = It_zz + _tmp17 + _tmp18 + _tmp19 + _tmp20 + _tmp23 + _tmp25 + _tmp27;
+    const double _tmp28 = _tmp16*(I0_zz + _tmp87) + _tmp21*(m1 + m2 + mt);
     const double _tmp29 = -I2_xx + I2_zz + _tmp26;
     const double _tmp30 = 2*th2;
     const double _tmp31 = _tmp30 + 2*th3;
     const double _tmp32 = nhgen_cos(_tmp31);
-    const double _tmp33 = (1.0/2.0)*_tmp29*_tmp32;
+    const double _tmp88 = (1.0/2.0)*_tmp32;
+    const double _tmp33 = _tmp29*_tmp88;
     const double _tmp34 = _tmp16*_tmp6;
     const double _tmp35 = _tmp22 + _tmp24;
     const double _tmp36 = -I1_xx + I1_zz + _tmp35;
     const double _tmp37 = nhgen_cos(_tmp30);
-    const double _tmp38 = (1.0/2.0)*_tmp36*_tmp37;
+    const double _tmp89 = (1.0/2.0)*_tmp37;
+    const double _tmp38 = _tmp36*_tmp89;
     const double _tmp39 = I1_xz*nhgen_sin(_tmp30);
     const double _tmp40 = I2_xz*nhgen_sin(_tmp31);
     const double _tmp41 = nhgen_cos(th1);
@@ -979,19 +988,23 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp45 = _tmp13*_tmp41;
     const double _tmp46 = _tmp2*lc2;
     const double _tmp47 = _tmp1*_tmp11*_tmp46;
-    const double _tmp48 = _tmp34*_tmp39 + _tmp34*_tmp40 + _tmp42*_tmp44 + _tmp43*_tmp47 + _tmp44*_tmp45;
-    const double _tmp49 = _tmp33*_tmp34 + _tmp34*_tmp38 + _tmp48 + _tmp6*(_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt);
-    const double _tmp50 = -_tmp29;
-    const double _tmp51 = -_tmp36;
-    const double _tmp52 = (1.0/2.0)*_tmp16*_tmp32*_tmp50*_tmp6 + (1.0/2.0)*_tmp16*_tmp37*_tmp51*_tmp6 - _tmp48 + _tmp6*(-_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt);
+    const double _tmp90 = _tmp39 + _tmp40;
+    const double _tmp91 = _tmp42 + _tmp45;
+    const double _tmp48 = _tmp34*_tmp90 + _tmp43*_tmp47 + _tmp44*_tmp91;
+    const double _tmp92 = _tmp33 + _tmp38;
+    const double _tmp93 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt;
+    const double _tmp49 = _tmp34*_tmp92 + _tmp48 + _tmp6*(_tmp28 + _tmp93);
+    const double _tmp94 = -_tmp29*_tmp88 - _tmp36*_tmp89;
+    const double _tmp52 = -_tmp48 + _tmp6*(_tmp16*_tmp94 - _tmp28 + _tmp93);
     const double _tmp53 = (1.0/2.0)*r;
     const double _tmp54 = _tmp5*_tmp53;
     const double _tmp55 = _tmp14*_tmp53;
-    const double _tmp56 = It_zz + _tmp17 + _tmp18 + _tmp19 + _tmp20 + _tmp23 + _tmp25 + _tmp27;
     const double _tmp57 = _tmp7*r;
     const double _tmp58 = _tmp57*l;
-    const double _tmp59 = _tmp39*_tmp57 + _tmp40*_tmp57 + _tmp42*_tmp58 + _tmp45*_tmp58 + 2*_tmp47*_tmp57 + _tmp56*_tmp57;
-    const double _tmp60 = (1.0/2.0)*_tmp32*_tmp50*_tmp7*r + (1.0/2.0)*_tmp37*_tmp51*_tmp7*r - _tmp54 - _tmp55 - _tmp59;
+    const double _tmp95 = _tmp87 + _tmp90;
+    const double _tmp59 = _tmp57*(2*_tmp47 + _tmp95) + _tmp58*_tmp91;
+    const double _tmp96 = _tmp54 + _tmp55;
+    const double _tmp60 = -_tmp59 + _tmp7*_tmp94*r - _tmp96;
     const double _tmp61 = _tmp41*_tmp53;
     const double _tmp62 = nhgen_sin(th2);
     const double _tmp63 = _tmp3*_tmp62;
@@ -1002,50 +1015,50 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp68 = I2_xy*_tmp65;
     const double _tmp69 = I2_yz*_tmp11;
     const double _tmp70 = _tmp0*_tmp58;
-    const double _tmp71 = _tmp57*_tmp68 + _tmp57*_tmp69 + _tmp66*_tmp70;
+    const double _tmp97 = _tmp68 + _tmp69;
+    const double _tmp71 = _tmp57*_tmp97 + _tmp66*_tmp70;
     const double _tmp72 = -_tmp67 + _tmp71;
     const double _tmp73 = I1_xy*_tmp62;
     const double _tmp74 = I1_yz*_tmp1;
-    const double _tmp75 = _tmp57*_tmp73 + _tmp57*_tmp74 + _tmp63*_tmp70;
+    const double _tmp98 = _tmp73 + _tmp74;
+    const double _tmp75 = _tmp57*_tmp98 + _tmp63*_tmp70;
     const double _tmp76 = -_tmp64 + _tmp72 + _tmp75;
-    const double _tmp77 = _tmp33*_tmp57 + _tmp38*_tmp57 - _tmp54 - _tmp55 + _tmp59;
+    const double _tmp77 = _tmp57*_tmp92 + _tmp59 - _tmp96;
     const double _tmp78 = _tmp67 + _tmp71;
     const double _tmp79 = -_tmp64 - _tmp75 - _tmp78;
-    const double _tmp80 = -_tmp78;
     const double _tmp81 = _tmp46*nhgen_cos(th3);
-    const double _tmp82 = _tmp68 + _tmp69;
-    const double _tmp83 = -_tmp73 - _tmp74 - _tmp82;
-    const double _tmp84 = -_tmp82;
+    const double _tmp83 = -_tmp97 - _tmp98;
     const double _tmp85 = I2_yy + _tmp26;
     const double _tmp86 = _tmp81 + _tmp85;
+    const double _tmp99 = _tmp15 + _tmp9;
     /* Outputs */
     double _blk_out[25] = {0.0};
-    _blk_out[0] = _tmp15 + _tmp49 + _tmp9;
+    _blk_out[0] = _tmp49 + _tmp99;
     _blk_out[1] = _tmp52;
     _blk_out[2] = _tmp60;
     _blk_out[3] = _tmp76;
     _blk_out[4] = _tmp72;
     _blk_out[5] = _tmp52;
-    _blk_out[6] = -_tmp15 + _tmp49 - _tmp9;
+    _blk_out[6] = _tmp49 - _tmp99;
     _blk_out[7] = _tmp77;
     _blk_out[8] = _tmp79;
-    _blk_out[9] = _tmp80;
+    _blk_out[9] = -_tmp78;
     _blk_out[10] = _tmp60;
     _blk_out[11] = _tmp77;
-    _blk_out[12] = _tmp33 + _tmp38 + _tmp39 + _tmp40 + _tmp46*nhgen_cos(_tmp30 + th3) + _tmp56 + _tmp81;
+    _blk_out[12] = _tmp46*nhgen_cos(_tmp30 + th3) + _tmp81 + _tmp92 + _tmp95;
     _blk_out[13] = _tmp83;
-    _blk_out[14] = _tmp84;
+    _blk_out[14] = -_tmp97;
     _blk_out[15] = _tmp76;
     _blk_out[16] = _tmp79;
     _blk_out[17] = _tmp83;
     _blk_out[18] = I1_yy + _tmp35 + 2*_tmp81 + _tmp85;
     _blk_out[19] = _tmp86;
     _blk_out[20] = _tmp72;
-    _blk_out[21] = _tmp80;
-    _blk_out[22] = _tmp84;
+    _blk_out[21] = -_tmp78;
+    _blk_out[22] = -_tmp97;
     _blk_out[23] = _tmp86;
     _blk_out[24] = _tmp85;
-    /* Total ops: 227 */
+    /* Total ops: 172 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1126,7 +1139,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {5, 5}, 25, 227,
+    2, {5, 5}, 25, 172,
 };
 
 const nhgen_kernel_meta *spatial_mm_reduced_mass_matrix_meta(void)
@@ -1167,7 +1180,7 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (135) */
+    /* Intermediate terms (140) */
     const double _tmp0 = nhgen_cos(th1);
     const double _tmp1 = th2 + th3;
     const double _tmp2 = nhgen_cos(_tmp1);
@@ -1183,7 +1196,8 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp12 = _tmp11*_tmp7;
     const double _tmp13 = _tmp10*_tmp12;
     const double _tmp14 = _tmp13*_tmp4;
-    const double _tmp15 = -I2_yz*_tmp6*_tmp8 + _tmp14 + _tmp8*_tmp9;
+    const double _tmp135 = -I2_yz*_tmp6 + _tmp9;
+    const double _tmp15 = _tmp135*_tmp8 + _tmp14;
     const double _tmp16 = _tmp15 - _tmp5;
     const double _tmp17 = th2_dot*th3_dot;
     const double _tmp18 = (th3_dot*th3_dot);
@@ -1196,11 +1210,10 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp25 = _tmp0*_tmp23;
     const double _tmp26 = _tmp25 + _tmp5;
     const double _tmp27 = -_tmp14 - _tmp24 + _tmp26;
-    const double _tmp28 = -_tmp27;
     const double _tmp29 = (th1_dot*th1_dot);
-    const double _tmp30 = (1.0/2.0)*_tmp29;
-    const double _tmp31 = _tmp7*r;
-    const double _tmp32 = _tmp31*th1_dot;
+    const double _tmp136 = (1.0/2.0)*_tmp29;
+    const double _tmp137 = _tmp7*r;
+    const double _tmp32 = _tmp137*th1_dot;
     const double _tmp33 = _tmp32*theta_l_dot;
     const double _tmp34 = (r*r);
     const double _tmp35 = (1.0/2.0)*_tmp34;
@@ -1228,8 +1241,8 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp57 = _tmp56 + 2*th3;
     const double _tmp58 = nhgen_sin(_tmp57);
     const double _tmp59 = -I2_xx + I2_zz + (lc2*lc2)*m2;
-    const double _tmp60 = _tmp58*_tmp59;
-    const double _tmp61 = _tmp60*_tmp7;
+    const double _tmp138 = _tmp58*_tmp59;
+    const double _tmp61 = _tmp138*_tmp7;
     const double _tmp62 = I2_xz*nhgen_cos(_tmp57);
     const double _tmp63 = 2*_tmp62;
     const double _tmp64 = _tmp63*_tmp7;
@@ -1241,14 +1254,16 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp70 = th1_dot*th3_dot;
     const double _tmp71 = nhgen_sin(th2);
     const double _tmp72 = I1_xy*_tmp20;
-    const double _tmp73 = -I1_yz*_tmp71*_tmp8 + _tmp72*_tmp8;
+    const double _tmp139 = I1_yz*_tmp71;
+    const double _tmp73 = _tmp8*(-_tmp139 + _tmp72);
     const double _tmp74 = (th2_dot*th2_dot);
     const double _tmp75 = (1.0/2.0)*_tmp74;
     const double _tmp76 = 4*_tmp7;
     const double _tmp77 = nhgen_sin(_tmp44);
     const double _tmp78 = _tmp12*_tmp3;
     const double _tmp79 = nhgen_sin(_tmp39);
-    const double _tmp80 = 2*_tmp61 - _tmp62*_tmp76 + _tmp77*_tmp78 + _tmp78*_tmp79;
+    const double _tmp140 = _tmp77 + _tmp79;
+    const double _tmp80 = _tmp140*_tmp78 + 2*_tmp61 - _tmp62*_tmp76;
     const double _tmp81 = -_tmp45 + _tmp80;
     const double _tmp82 = _tmp53*nhgen_sin(th3);
     const double _tmp83 = _tmp53*nhgen_sin(_tmp56 + th3);
@@ -1256,14 +1271,14 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp85 = _tmp8*_tmp82 + _tmp84;
     const double _tmp86 = _tmp40 + _tmp81 + _tmp85;
     const double _tmp87 = _tmp86*th3_dot;
-    const double _tmp88 = _tmp31*theta_l_dot;
+    const double _tmp88 = _tmp137*theta_l_dot;
     const double _tmp89 = (1.0/2.0)*_tmp88;
-    const double _tmp90 = _tmp31*theta_r_dot;
+    const double _tmp90 = _tmp137*theta_r_dot;
     const double _tmp91 = (1.0/2.0)*_tmp90;
     const double _tmp92 = nhgen_sin(_tmp56);
     const double _tmp93 = -I1_xx + I1_zz + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp94 = _tmp92*_tmp93;
-    const double _tmp95 = _tmp7*_tmp94;
+    const double _tmp142 = _tmp92*_tmp93;
+    const double _tmp95 = _tmp142*_tmp7;
     const double _tmp96 = _tmp22*_tmp71;
     const double _tmp97 = _tmp10*_tmp96;
     const double _tmp98 = I1_xz*nhgen_cos(_tmp56);
@@ -1274,7 +1289,8 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp103 = nhgen_sin(_tmp37);
     const double _tmp104 = _tmp12*_tmp22;
     const double _tmp105 = nhgen_sin(_tmp42);
-    const double _tmp106 = -_tmp103*_tmp104 + _tmp104*_tmp105 + _tmp76*_tmp83 - _tmp76*_tmp98 + 2*_tmp95;
+    const double _tmp143 = -_tmp103 + _tmp105;
+    const double _tmp106 = _tmp104*_tmp143 + _tmp76*(_tmp83 - _tmp98) + 2*_tmp95;
     const double _tmp107 = _tmp106 + _tmp41 - _tmp43 + _tmp81;
     const double _tmp108 = _tmp107*th2_dot;
     const double _tmp109 = -_tmp15 - _tmp5;
@@ -1282,35 +1298,37 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp111 = _tmp110 + _tmp14;
     const double _tmp112 = (theta_l_dot*theta_l_dot);
     const double _tmp113 = _tmp112*_tmp35;
-    const double _tmp114 = -_tmp58*_tmp59;
-    const double _tmp115 = _tmp114*_tmp7 + _tmp64 + _tmp66 - _tmp68;
+    const double _tmp115 = -_tmp138*_tmp7 + _tmp64 + _tmp66 - _tmp68;
     const double _tmp116 = -_tmp40 + _tmp80;
     const double _tmp117 = _tmp116 + _tmp45 + _tmp85;
     const double _tmp118 = _tmp117*th3_dot;
     const double _tmp119 = _tmp106 + _tmp116 - _tmp38 + _tmp46;
     const double _tmp120 = _tmp119*th2_dot;
-    const double _tmp121 = -I2_yz*_tmp6 + _tmp9;
-    const double _tmp122 = -_tmp121;
     const double _tmp123 = 2*_tmp17;
     const double _tmp124 = _tmp34*_tmp36*_tmp48;
     const double _tmp125 = 2*_tmp54;
-    const double _tmp126 = _tmp60 - _tmp63;
+    const double _tmp126 = _tmp138 - _tmp63;
     const double _tmp127 = _tmp126 + _tmp82 + _tmp83;
     const double _tmp128 = _tmp127*th3_dot;
-    const double _tmp129 = _tmp126 + 2*_tmp83 + _tmp94 - _tmp99;
+    const double _tmp129 = _tmp126 + _tmp142 + 2*_tmp83 - _tmp99;
     const double _tmp130 = _tmp129*th2_dot;
     const double _tmp131 = _tmp22*l;
     const double _tmp132 = _tmp3*l;
-    const double _tmp133 = _tmp132*_tmp77 + _tmp132*_tmp79;
+    const double _tmp133 = _tmp132*_tmp140;
     const double _tmp134 = (1.0/4.0)*_tmp34*_tmp7;
+    const double _tmp144 = _tmp17 + _tmp19;
+    const double _tmp145 = _tmp136 + _tmp50;
+    const double _tmp146 = _tmp89 - _tmp91;
+    const double _tmp149 = _tmp123 + _tmp18;
+    const double _tmp150 = _tmp88 - _tmp90;
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = r*(_tmp102*(-_tmp100 + _tmp101 + _tmp69 + _tmp84 + _tmp95 + _tmp97) - _tmp108*_tmp89 + _tmp108*_tmp91 + _tmp16*_tmp17 + _tmp16*_tmp19 + _tmp27*_tmp33 + _tmp28*_tmp30 + _tmp28*_tmp50 - _tmp47*_tmp52 + _tmp49 + _tmp70*(_tmp55 + _tmp69) + _tmp75*(_tmp16 + _tmp24 - _tmp25 + _tmp73) - _tmp87*_tmp89 + _tmp87*_tmp91);
-    _blk_out[1] = r*(_tmp102*(_tmp100 - _tmp101 + _tmp115 - _tmp7*_tmp92*_tmp93 - _tmp84 + _tmp97) + _tmp109*_tmp17 + _tmp109*_tmp19 - _tmp111*_tmp30 + _tmp111*_tmp33 - _tmp111*_tmp50 - _tmp113*_tmp47 + _tmp118*_tmp89 - _tmp118*_tmp91 + _tmp120*_tmp89 - _tmp120*_tmp91 + _tmp49 + _tmp70*(_tmp115 - _tmp55) + _tmp75*(-_tmp110 - _tmp15 - _tmp73));
-    _blk_out[2] = -_tmp10*_tmp11*_tmp124*(_tmp23 + _tmp4) - _tmp102*_tmp129 + _tmp111*_tmp52*_tmp7 + _tmp113*_tmp28*_tmp7 + _tmp122*_tmp123 + _tmp122*_tmp18 + _tmp128*_tmp88 - _tmp128*_tmp90 + _tmp130*_tmp88 - _tmp130*_tmp90 + _tmp70*(_tmp114 - _tmp125 + _tmp63) + _tmp74*(I1_yz*_tmp71 - _tmp121 - _tmp72);
-    _blk_out[3] = (1.0/4.0)*_tmp107*_tmp112*_tmp34*_tmp7 + (1.0/4.0)*_tmp119*_tmp34*_tmp51*_tmp7 - _tmp123*_tmp82 - _tmp124*(-_tmp103*_tmp131 + _tmp105*_tmp131 + _tmp129 + _tmp133) + (1.0/2.0)*_tmp129*_tmp29 - _tmp129*_tmp33 + _tmp129*_tmp7*r*th1_dot*theta_r_dot - _tmp18*_tmp82;
-    _blk_out[4] = _tmp112*_tmp134*_tmp86 + _tmp117*_tmp134*_tmp51 - _tmp124*(_tmp127 + _tmp133) - _tmp127*_tmp33 + _tmp127*_tmp50 + _tmp30*(_tmp125 + _tmp126) + _tmp74*_tmp82;
-    /* Total ops: 362 */
+    _blk_out[0] = r*(_tmp102*(-_tmp100 + _tmp101 + _tmp69 + _tmp84 + _tmp95 + _tmp97) - _tmp108*_tmp146 + _tmp144*_tmp16 - _tmp145*_tmp27 - _tmp146*_tmp87 + _tmp27*_tmp33 - _tmp47*_tmp52 + _tmp49 + _tmp70*(_tmp55 + _tmp69) + _tmp75*(_tmp16 + _tmp24 - _tmp25 + _tmp73));
+    _blk_out[1] = r*(_tmp102*(_tmp100 - _tmp101 + _tmp115 - _tmp142*_tmp7 - _tmp84 + _tmp97) + _tmp109*_tmp144 + _tmp111*(-_tmp145 + _tmp33) - _tmp113*_tmp47 + _tmp118*_tmp146 + _tmp120*_tmp146 + _tmp49 + _tmp70*(_tmp115 - _tmp55) + _tmp75*(-_tmp110 - _tmp15 - _tmp73));
+    _blk_out[2] = -_tmp10*_tmp11*_tmp124*(_tmp23 + _tmp4) - _tmp102*_tmp129 + _tmp128*_tmp150 + _tmp130*_tmp150 - _tmp135*_tmp149 + _tmp7*(_tmp111*_tmp52 - _tmp113*_tmp27) + _tmp70*(-_tmp125 - _tmp138 + _tmp63) + _tmp74*(-_tmp135 + _tmp139 - _tmp72);
+    _blk_out[3] = -_tmp124*(_tmp129 + _tmp131*_tmp143 + _tmp133) + _tmp129*(_tmp136 + _tmp137*th1_dot*theta_r_dot - _tmp33) - _tmp149*_tmp82 + _tmp34*_tmp7*((1.0/4.0)*_tmp107*_tmp112 + (1.0/4.0)*_tmp119*_tmp51);
+    _blk_out[4] = -_tmp124*(_tmp127 + _tmp133) + _tmp127*(-_tmp33 + _tmp50) + _tmp134*(_tmp112*_tmp86 + _tmp117*_tmp51) + _tmp136*(_tmp125 + _tmp126) + _tmp74*_tmp82;
+    /* Total ops: 316 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1375,7 +1393,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {5, 1}, 5, 362,
+    1, {5, 1}, 5, 316,
 };
 
 const nhgen_kernel_meta *spatial_mm_reduced_bias_meta(void)
@@ -1421,7 +1439,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (79) */
+    /* Intermediate terms (90) */
     const double _tmp0 = (lc2*lc2)*m2;
     const double _tmp1 = I2_yy + _tmp0;
     const double _tmp2 = l1*m2;
@@ -1432,14 +1450,14 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp7 = I2_xy*_tmp6;
     const double _tmp8 = nhgen_cos(_tmp5);
     const double _tmp9 = I2_yz*_tmp8;
-    const double _tmp10 = _tmp7 + _tmp9;
+    const double _tmp79 = _tmp7 + _tmp9;
     const double _tmp11 = nhgen_sin(th2);
     const double _tmp12 = I1_xy*_tmp11;
     const double _tmp13 = nhgen_cos(th2);
     const double _tmp14 = I1_yz*_tmp13;
     const double _tmp15 = (lc1*lc1)*m1;
     const double _tmp16 = (l1*l1)*m2;
-    const double _tmp17 = _tmp15 + _tmp16;
+    const double _tmp80 = _tmp15 + _tmp16;
     const double _tmp18 = nhgen_cos(th1);
     const double _tmp19 = lc2*m2;
     const double _tmp20 = _tmp19*_tmp6;
@@ -1447,7 +1465,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp22 = (1.0/b);
     const double _tmp23 = 2*_tmp22;
     const double _tmp24 = _tmp23*l*nhgen_sin(th1);
-    const double _tmp25 = _tmp20*_tmp24 + _tmp23*_tmp7 + _tmp23*_tmp9;
+    const double _tmp25 = _tmp20*_tmp24 + _tmp23*_tmp79;
     const double _tmp26 = _tmp21 + _tmp25;
     const double _tmp27 = (1.0/2.0)*r;
     const double _tmp28 = _tmp27*theta_r_dot;
@@ -1456,16 +1474,18 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp31 = _tmp2 + lc1*m1;
     const double _tmp32 = _tmp11*_tmp31;
     const double _tmp33 = _tmp18*_tmp32;
-    const double _tmp34 = _tmp12*_tmp23 + _tmp14*_tmp23 + _tmp24*_tmp32;
+    const double _tmp81 = _tmp12 + _tmp14;
+    const double _tmp34 = _tmp23*_tmp81 + _tmp24*_tmp32;
     const double _tmp35 = 2*th2;
     const double _tmp36 = _tmp35 + 2*th3;
-    const double _tmp37 = I2_zz + _tmp0;
-    const double _tmp38 = (-I2_xx + _tmp37)*nhgen_cos(_tmp36);
-    const double _tmp39 = I1_zz + _tmp17;
+    const double _tmp82 = I2_zz + _tmp0;
+    const double _tmp38 = (-I2_xx + _tmp82)*nhgen_cos(_tmp36);
+    const double _tmp39 = I1_zz + _tmp80;
     const double _tmp40 = (-I1_xx + _tmp39)*nhgen_cos(_tmp35);
     const double _tmp41 = I1_xz*nhgen_sin(_tmp35);
     const double _tmp42 = I2_xz*nhgen_sin(_tmp36);
-    const double _tmp43 = I1_xx + I2_xx + 2*It_zz + _tmp37 + _tmp39;
+    const double _tmp83 = I1_xx + I2_xx;
+    const double _tmp43 = 2*It_zz + _tmp39 + _tmp82 + _tmp83;
     const double _tmp44 = th1 + th2;
     const double _tmp45 = _tmp31*nhgen_sin(_tmp44);
     const double _tmp46 = th1 - th2;
@@ -1484,7 +1504,12 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp59 = _tmp23*_tmp58;
     const double _tmp60 = nhgen_cos(_tmp50);
     const double _tmp61 = _tmp3*nhgen_cos(_tmp35 + th3);
-    const double _tmp62 = _tmp23*_tmp38 + _tmp23*_tmp40 + _tmp23*_tmp43 + _tmp4*_tmp52 + _tmp41*_tmp52 + _tmp42*_tmp52 + _tmp52*_tmp61 + _tmp53*_tmp55 + _tmp55*_tmp56 + _tmp57*_tmp59 + _tmp59*_tmp60;
+    const double _tmp84 = _tmp53 + _tmp56;
+    const double _tmp85 = _tmp57 + _tmp60;
+    const double _tmp86 = _tmp38 + _tmp40;
+    const double _tmp87 = _tmp43 + _tmp86;
+    const double _tmp88 = _tmp4 + _tmp41 + _tmp42 + _tmp61;
+    const double _tmp62 = _tmp23*_tmp87 + _tmp52*_tmp88 + _tmp55*_tmp84 + _tmp59*_tmp85;
     const double _tmp63 = (1.0/4.0)*theta_l_dot;
     const double _tmp64 = r*th1_dot;
     const double _tmp65 = (r*r);
@@ -1494,17 +1519,21 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp69 = _tmp68*(l*l);
     const double _tmp70 = _tmp54*_tmp68;
     const double _tmp71 = _tmp58*_tmp68;
-    const double _tmp72 = I0_zz*_tmp68 + I1_xx*_tmp67 + I1_zz*_tmp67 + I2_xx*_tmp67 + I2_zz*_tmp67 + It_zz*_tmp68 + _tmp0*_tmp67 + _tmp15*_tmp67 + _tmp16*_tmp67 + _tmp38*_tmp67 + _tmp4*_tmp68 + _tmp40*_tmp67 + _tmp41*_tmp68 + _tmp42*_tmp68 + _tmp53*_tmp70 + _tmp56*_tmp70 + _tmp57*_tmp71 + _tmp60*_tmp71 + _tmp61*_tmp68 + _tmp69*m1 + _tmp69*m2 + _tmp69*mt;
+    const double _tmp89 = m1 + m2 + mt;
+    const double _tmp72 = _tmp67*(I1_zz + _tmp80 + _tmp82 + _tmp83 + _tmp86) + _tmp68*(I0_zz + It_zz + _tmp88) + _tmp69*_tmp89 + _tmp70*_tmp84 + _tmp71*_tmp85;
     const double _tmp73 = _tmp23*_tmp45;
     const double _tmp74 = _tmp23*_tmp47;
     const double _tmp75 = _tmp23*_tmp51;
     const double _tmp76 = _tmp23*_tmp49;
-    const double _tmp77 = _tmp72 + m0 + m1 + m2 + mt;
+    const double _tmp90 = _tmp89 + m0;
+    const double _tmp77 = _tmp72 + _tmp90;
     const double _tmp78 = (1.0/8.0)*_tmp65;
+    const double _tmp91 = _tmp45 + _tmp47 + _tmp49 - _tmp51;
+    const double _tmp92 = _tmp73 + _tmp74 - _tmp75 + _tmp76;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/2.0)*_tmp1*(th3_dot*th3_dot) - _tmp10*th1_dot*th3_dot - _tmp26*_tmp28*th3_dot - _tmp28*th2_dot*(_tmp26 + _tmp33 + _tmp34) + _tmp29*_tmp30*th3_dot + _tmp30*th2_dot*(_tmp29 - _tmp33 + _tmp34) - _tmp63*_tmp64*(_tmp45 + _tmp47 + _tmp49 - _tmp51 + _tmp62) - _tmp63*_tmp65*theta_r_dot*(_tmp72 - m0 - m1 - m2 - mt) + (1.0/4.0)*_tmp64*theta_r_dot*(-_tmp45 - _tmp47 - _tmp49 + _tmp51 + _tmp62) + _tmp78*(theta_l_dot*theta_l_dot)*(_tmp73 + _tmp74 - _tmp75 + _tmp76 + _tmp77) + _tmp78*(theta_r_dot*theta_r_dot)*(-_tmp73 - _tmp74 + _tmp75 - _tmp76 + _tmp77) + (1.0/4.0)*(th1_dot*th1_dot)*(4*_tmp13*_tmp3*_tmp8 + _tmp38 + _tmp40 + 2*_tmp41 + 2*_tmp42 + _tmp43) - th1_dot*th2_dot*(_tmp10 + _tmp12 + _tmp14) + (1.0/2.0)*(th2_dot*th2_dot)*(I1_yy + _tmp1 + _tmp17 + 2*_tmp4) + th2_dot*th3_dot*(_tmp1 + _tmp4);
-    /* Total ops: 270 */
+    _blk_out[0] = -_tmp63*_tmp64*(_tmp62 + _tmp91) + _tmp78*(theta_l_dot*theta_l_dot)*(_tmp77 + _tmp92) + (1.0/4.0)*(th1_dot*th1_dot)*(4*_tmp13*_tmp3*_tmp8 + 2*_tmp41 + 2*_tmp42 + _tmp87) + th2_dot*(-_tmp28*(_tmp26 + _tmp33 + _tmp34) + _tmp30*(_tmp29 - _tmp33 + _tmp34) - th1_dot*(_tmp79 + _tmp81) + (1.0/2.0)*th2_dot*(I1_yy + _tmp1 + 2*_tmp4 + _tmp80) + th3_dot*(_tmp1 + _tmp4)) + th3_dot*((1.0/2.0)*_tmp1*th3_dot - _tmp26*_tmp28 + _tmp29*_tmp30 - _tmp79*th1_dot) + theta_r_dot*(-_tmp63*_tmp65*(_tmp72 - _tmp90) + (1.0/4.0)*_tmp64*(_tmp62 - _tmp91) + _tmp78*theta_r_dot*(_tmp77 - _tmp92));
+    /* Total ops: 211 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1565,7 +1594,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 270,
+    0, {1, 1}, 1, 211,
 };
 
 const nhgen_kernel_meta *spatial_mm_kinetic_energy_meta(void)
@@ -1615,13 +1644,13 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double g = _p[32 * _ld];
     /* Intermediate terms (180) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = _tmp0*r;
-    const double _tmp2 = _tmp0*r*theta_r_dot - _tmp1*theta_l_dot;
+    const double _tmp128 = _tmp0*r;
+    const double _tmp2 = -_tmp128*theta_l_dot + _tmp128*theta_r_dot;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/2.0)*r;
     const double _tmp5 = _tmp3*_tmp4;
     const double _tmp6 = nhgen_cos(phi);
-    const double _tmp7 = _tmp1*l;
+    const double _tmp7 = _tmp128*l;
     const double _tmp8 = _tmp6*_tmp7;
     const double _tmp9 = _tmp5 - _tmp8;
     const double _tmp10 = _tmp5 + _tmp8;
@@ -1662,17 +1691,20 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp69 = (1.0/2.0)*_tmp68;
     const double _tmp70 = (lc2*lc2)*m2;
     const double _tmp71 = (1.0/2.0)*_tmp70;
-    const double _tmp72 = I0_zz*_tmp60 + It_zz*_tmp60 + _tmp60*_tmp61 + _tmp60*_tmp62 + _tmp60*_tmp63 + _tmp60*_tmp64 + _tmp60*_tmp67 + _tmp60*_tmp69 + _tmp60*_tmp71 + _tmp65*m1 + _tmp65*m2 + _tmp65*mt;
+    const double _tmp129 = It_zz + _tmp61 + _tmp62 + _tmp63 + _tmp64 + _tmp67 + _tmp69 + _tmp71;
+    const double _tmp72 = _tmp60*(I0_zz + _tmp129) + _tmp65*(m1 + m2 + mt);
     const double _tmp73 = -I2_xx + I2_zz + _tmp70;
     const double _tmp74 = 2*th2;
     const double _tmp75 = _tmp74 + 2*th3;
     const double _tmp76 = nhgen_cos(_tmp75);
-    const double _tmp77 = (1.0/2.0)*_tmp73*_tmp76;
+    const double _tmp130 = _tmp73*_tmp76;
+    const double _tmp77 = (1.0/2.0)*_tmp130;
     const double _tmp78 = _tmp51*_tmp60;
     const double _tmp79 = _tmp66 + _tmp68;
     const double _tmp80 = -I1_xx + I1_zz + _tmp79;
     const double _tmp81 = nhgen_cos(_tmp74);
-    const double _tmp82 = (1.0/2.0)*_tmp80*_tmp81;
+    const double _tmp131 = _tmp80*_tmp81;
+    const double _tmp82 = (1.0/2.0)*_tmp131;
     const double _tmp83 = I1_xz*nhgen_sin(_tmp74);
     const double _tmp84 = I2_xz*nhgen_sin(_tmp75);
     const double _tmp85 = _tmp16*_tmp49;
@@ -1681,16 +1713,19 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp88 = _tmp16*_tmp57;
     const double _tmp89 = _tmp47*lc2;
     const double _tmp90 = _tmp20*_tmp55*_tmp89;
-    const double _tmp91 = _tmp78*_tmp83 + _tmp78*_tmp84 + _tmp85*_tmp87 + _tmp86*_tmp90 + _tmp87*_tmp88;
-    const double _tmp92 = _tmp51*(_tmp72 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt) + _tmp77*_tmp78 + _tmp78*_tmp82 + _tmp91;
-    const double _tmp93 = -_tmp73;
-    const double _tmp94 = -_tmp80;
-    const double _tmp95 = (1.0/2.0)*_tmp51*_tmp60*_tmp76*_tmp93 + (1.0/2.0)*_tmp51*_tmp60*_tmp81*_tmp94 + _tmp51*(-_tmp72 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt) - _tmp91;
+    const double _tmp132 = _tmp83 + _tmp84;
+    const double _tmp133 = _tmp85 + _tmp88;
+    const double _tmp91 = _tmp132*_tmp78 + _tmp133*_tmp87 + _tmp86*_tmp90;
+    const double _tmp134 = _tmp77 + _tmp82;
+    const double _tmp135 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt;
+    const double _tmp92 = _tmp134*_tmp78 + _tmp51*(_tmp135 + _tmp72) + _tmp91;
+    const double _tmp136 = -1.0/2.0*_tmp73*_tmp76 - 1.0/2.0*_tmp80*_tmp81;
+    const double _tmp95 = _tmp51*(_tmp135 + _tmp136*_tmp60 - _tmp72) - _tmp91;
     const double _tmp96 = _tmp4*_tmp50;
     const double _tmp97 = _tmp4*_tmp58;
-    const double _tmp98 = It_zz + _tmp61 + _tmp62 + _tmp63 + _tmp64 + _tmp67 + _tmp69 + _tmp71;
-    const double _tmp99 = _tmp1*_tmp83 + _tmp1*_tmp84 + 2*_tmp1*_tmp90 + _tmp1*_tmp98 + _tmp7*_tmp85 + _tmp7*_tmp88;
-    const double _tmp100 = (1.0/2.0)*_tmp0*_tmp76*_tmp93*r + (1.0/2.0)*_tmp0*_tmp81*_tmp94*r - _tmp96 - _tmp97 - _tmp99;
+    const double _tmp137 = _tmp129 + _tmp132;
+    const double _tmp99 = _tmp128*(_tmp137 + 2*_tmp90) + _tmp133*_tmp7;
+    const double _tmp100 = _tmp0*_tmp136*r - _tmp96 - _tmp97 - _tmp99;
     const double _tmp101 = _tmp16*_tmp4;
     const double _tmp102 = _tmp18*_tmp48;
     const double _tmp103 = _tmp101*_tmp102;
@@ -1700,80 +1735,75 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp107 = I2_xy*_tmp104;
     const double _tmp108 = I2_yz*_tmp55;
     const double _tmp109 = _tmp17*_tmp7;
-    const double _tmp110 = _tmp1*_tmp107 + _tmp1*_tmp108 + _tmp105*_tmp109;
+    const double _tmp138 = _tmp107 + _tmp108;
+    const double _tmp110 = _tmp105*_tmp109 + _tmp128*_tmp138;
     const double _tmp111 = -_tmp106 + _tmp110;
     const double _tmp112 = I1_xy*_tmp18;
     const double _tmp113 = I1_yz*_tmp20;
-    const double _tmp114 = _tmp1*_tmp112 + _tmp1*_tmp113 + _tmp102*_tmp109;
+    const double _tmp139 = _tmp112 + _tmp113;
+    const double _tmp114 = _tmp102*_tmp109 + _tmp128*_tmp139;
     const double _tmp115 = -_tmp103 + _tmp111 + _tmp114;
     const double _tmp116 = _tmp0*_tmp4;
-    const double _tmp117 = _tmp116*_tmp73*_tmp76 + _tmp116*_tmp80*_tmp81 - _tmp96 - _tmp97 + _tmp99;
+    const double _tmp117 = _tmp116*(_tmp130 + _tmp131) - _tmp96 - _tmp97 + _tmp99;
     const double _tmp118 = _tmp106 + _tmp110;
     const double _tmp119 = -_tmp103 - _tmp114 - _tmp118;
-    const double _tmp120 = -_tmp118;
     const double _tmp121 = _tmp30*_tmp89;
-    const double _tmp122 = _tmp107 + _tmp108;
-    const double _tmp123 = -_tmp112 - _tmp113 - _tmp122;
-    const double _tmp124 = -_tmp122;
+    const double _tmp123 = -_tmp138 - _tmp139;
     const double _tmp125 = I2_yy + _tmp70;
     const double _tmp126 = _tmp121 + _tmp125;
-    const double _ne0 = _tmp2*(-_tmp10*theta_r_dot - _tmp9*theta_l_dot);
+    const double _tmp140 = _tmp10*theta_r_dot + _tmp9*theta_l_dot;
+    const double _ne0 = -_tmp140*_tmp2;
     const double _ne1 = _tmp15*_tmp2;
-    const double _ne2 = _tmp2;
     const double _ne3 = _ne0*_tmp6 + _ne1*_tmp3;
     const double _ne4 = -_ne0*_tmp3 + _ne1*_tmp6;
-    const double _ne5 = m0*((_ne2*_ne2)*l + _ne3);
+    const double _ne5 = m0*(_ne3 + (_tmp2*_tmp2)*l);
     const double _ne6 = _ne4*m0;
     const double _ne9 = -_ne6*l;
-    const double _ne10 = _ne2 + th1_dot;
+    const double _ne10 = _tmp2 + th1_dot;
     const double _tmp19 = _ne10*_tmp18;
     const double _tmp21 = _ne10*_tmp20;
     const double _ne11 = _ne3*_tmp16 + _ne4*_tmp17;
     const double _ne12 = -_ne3*_tmp17 + _ne4*_tmp16;
     const double _ne13 = _ne11*mt;
     const double _ne14 = _ne12*mt;
-    const double _ne16 = _tmp19;
-    const double _tmp25 = _ne16*lc1;
-    const double _tmp29 = _ne16*l1;
-    const double _ne17 = _tmp21;
-    const double _tmp23 = (_ne17*_ne17);
-    const double _tmp26 = I1_xy*_ne16 - I1_yy*th2_dot + I1_yz*_ne17;
-    const double _tmp27 = I1_xz*_ne16 - I1_yz*th2_dot + I1_zz*_ne17;
-    const double _tmp28 = I1_xx*_ne16 - I1_xy*th2_dot + I1_xz*_ne17;
-    const double _tmp32 = _ne16*_tmp30 + _ne17*_tmp31;
-    const double _tmp33 = -_ne16*_tmp31 + _ne17*_tmp30;
+    const double _tmp25 = _tmp19*lc1;
+    const double _tmp29 = _tmp19*l1;
+    const double _tmp23 = (_tmp21*_tmp21);
+    const double _tmp26 = I1_xy*_tmp19 - I1_yy*th2_dot + I1_yz*_tmp21;
+    const double _tmp27 = I1_xz*_tmp19 - I1_yz*th2_dot + I1_zz*_tmp21;
+    const double _tmp28 = I1_xx*_tmp19 - I1_xy*th2_dot + I1_xz*_tmp21;
+    const double _tmp32 = _tmp19*_tmp30 + _tmp21*_tmp31;
+    const double _tmp33 = -_tmp19*_tmp31 + _tmp21*_tmp30;
     const double _ne18 = _tmp21*th2_dot;
     const double _ne19 = -_tmp19*th2_dot;
     const double _ne20 = _ne11*_tmp20 + _tmp18*g;
-    const double _tmp22 = -_ne20;
     const double _ne21 = -_ne11*_tmp18 + _tmp20*g;
-    const double _ne22 = m1*(-_tmp22 - _tmp23*lc1 - _tmp24*lc1);
+    const double _tmp141 = _tmp23 + _tmp24;
+    const double _ne22 = m1*(_ne20 - _tmp141*lc1);
     const double _ne23 = m1*(_ne12 + _ne19*lc1 - _tmp25*th2_dot);
-    const double _ne24 = m1*(_ne17*_tmp25 + _ne21);
-    const double _ne25 = I1_xx*_ne18 + I1_xz*_ne19 - _ne17*_tmp26 - _tmp27*th2_dot;
-    const double _ne26 = I1_xy*_ne18 + I1_yz*_ne19 - _ne16*_tmp27 + _ne17*_tmp28 - _ne24*lc1;
-    const double _ne27 = I1_xz*_ne18 + I1_zz*_ne19 + _ne16*_tmp26 + _ne23*lc1 + _tmp28*th2_dot;
-    const double _ne28 = -_tmp22 - _tmp23*l1 - _tmp24*l1;
+    const double _ne24 = m1*(_ne21 + _tmp21*_tmp25);
+    const double _ne25 = I1_xx*_ne18 + I1_xz*_ne19 - _tmp21*_tmp26 - _tmp27*th2_dot;
+    const double _ne26 = I1_xy*_ne18 + I1_yz*_ne19 - _ne24*lc1 - _tmp19*_tmp27 + _tmp21*_tmp28;
+    const double _ne27 = I1_xz*_ne18 + I1_zz*_ne19 + _ne23*lc1 + _tmp19*_tmp26 + _tmp28*th2_dot;
+    const double _ne28 = _ne20 - _tmp141*l1;
     const double _ne29 = _ne12 + _ne19*l1 - _tmp29*th2_dot;
-    const double _ne30 = _ne17*_tmp29 + _ne21;
-    const double _ne31 = _tmp32;
-    const double _tmp34 = _ne31*lc2;
+    const double _ne30 = _ne21 + _tmp21*_tmp29;
+    const double _tmp34 = _tmp32*lc2;
     const double _ne32 = -th2_dot - th3_dot;
-    const double _ne33 = _tmp33;
-    const double _tmp35 = I2_xz*_ne31 + I2_yz*_ne32 + I2_zz*_ne33;
-    const double _tmp36 = I2_xy*_ne31 + I2_yy*_ne32 + I2_yz*_ne33;
-    const double _tmp37 = I2_xx*_ne31 + I2_xy*_ne32 + I2_xz*_ne33;
+    const double _tmp35 = I2_xz*_tmp32 + I2_yz*_ne32 + I2_zz*_tmp33;
+    const double _tmp36 = I2_xy*_tmp32 + I2_yy*_ne32 + I2_yz*_tmp33;
+    const double _tmp37 = I2_xx*_tmp32 + I2_xy*_ne32 + I2_xz*_tmp33;
     const double _ne34 = _ne18*_tmp30 + _ne19*_tmp31 + _tmp33*th3_dot;
     const double _ne35 = -_ne18*_tmp31 + _ne19*_tmp30 - _tmp32*th3_dot;
     const double _ne36 = _ne28*_tmp30 + _ne30*_tmp31;
     const double _ne37 = -_ne28*_tmp31 + _ne30*_tmp30;
-    const double _ne38 = m2*(-(_ne32*_ne32)*lc2 - (_ne33*_ne33)*lc2 + _ne36);
+    const double _ne38 = m2*(_ne36 - lc2*((_ne32*_ne32) + (_tmp33*_tmp33)));
     const double _ne39 = m2*(_ne29 + _ne32*_tmp34 + _ne35*lc2);
-    const double _ne40 = m2*(_ne33*_tmp34 + _ne37);
+    const double _ne40 = m2*(_ne37 + _tmp33*_tmp34);
     const double _tmp38 = _ne38*_tmp31 + _ne40*_tmp30;
-    const double _ne41 = I2_xx*_ne34 + I2_xz*_ne35 + _ne32*_tmp35 - _ne33*_tmp36;
-    const double _ne42 = I2_xy*_ne34 + I2_yz*_ne35 - _ne31*_tmp35 + _ne33*_tmp37 - _ne40*lc2;
-    const double _ne43 = I2_xz*_ne34 + I2_zz*_ne35 + _ne31*_tmp36 - _ne32*_tmp37 + _ne39*lc2;
+    const double _ne41 = I2_xx*_ne34 + I2_xz*_ne35 + _ne32*_tmp35 - _tmp33*_tmp36;
+    const double _ne42 = I2_xy*_ne34 + I2_yz*_ne35 - _ne40*lc2 - _tmp32*_tmp35 + _tmp33*_tmp37;
+    const double _ne43 = I2_xz*_ne34 + I2_zz*_ne35 - _ne32*_tmp37 + _ne39*lc2 + _tmp32*_tmp36;
     const double _ne44 = _ne22 + _ne38*_tmp30 - _ne40*_tmp31;
     const double _ne45 = _ne23 + _ne39;
     const double _ne46 = _ne24 + _tmp38;
@@ -1791,46 +1821,45 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp45 = _ne56*_tmp6 - _ne57*_tmp3;
     const double _tmp46 = _ne56*_tmp3 + _ne57*_tmp6;
     const double _ne61 = _ne55 + _ne9;
-    const double _tmp127 = _ne61*_tmp1;
-    const double _ne62 = _tmp45;
-    const double _ne63 = _tmp46;
+    const double _tmp127 = _ne61*_tmp128;
+    const double _tmp142 = _tmp53 + _tmp59;
     /* Outputs */
     double _blk_qdot[6] = {0.0};
     _blk_qdot[0] = _tmp15;
-    _blk_qdot[1] = _tmp10*theta_r_dot + _tmp9*theta_l_dot;
+    _blk_qdot[1] = _tmp140;
     _blk_qdot[2] = _tmp2;
     _blk_qdot[3] = th1_dot;
     _blk_qdot[4] = th2_dot;
     _blk_qdot[5] = th3_dot;
     double _blk_Mr[25] = {0.0};
-    _blk_Mr[0] = _tmp53 + _tmp59 + _tmp92;
+    _blk_Mr[0] = _tmp142 + _tmp92;
     _blk_Mr[1] = _tmp95;
     _blk_Mr[2] = _tmp100;
     _blk_Mr[3] = _tmp115;
     _blk_Mr[4] = _tmp111;
     _blk_Mr[5] = _tmp95;
-    _blk_Mr[6] = -_tmp53 - _tmp59 + _tmp92;
+    _blk_Mr[6] = -_tmp142 + _tmp92;
     _blk_Mr[7] = _tmp117;
     _blk_Mr[8] = _tmp119;
-    _blk_Mr[9] = _tmp120;
+    _blk_Mr[9] = -_tmp118;
     _blk_Mr[10] = _tmp100;
     _blk_Mr[11] = _tmp117;
-    _blk_Mr[12] = _tmp121 + _tmp77 + _tmp82 + _tmp83 + _tmp84 + _tmp89*nhgen_cos(_tmp74 + th3) + _tmp98;
+    _blk_Mr[12] = _tmp121 + _tmp134 + _tmp137 + _tmp89*nhgen_cos(_tmp74 + th3);
     _blk_Mr[13] = _tmp123;
-    _blk_Mr[14] = _tmp124;
+    _blk_Mr[14] = -_tmp138;
     _blk_Mr[15] = _tmp115;
     _blk_Mr[16] = _tmp119;
     _blk_Mr[17] = _tmp123;
     _blk_Mr[18] = I1_yy + 2*_tmp121 + _tmp125 + _tmp79;
     _blk_Mr[19] = _tmp126;
     _blk_Mr[20] = _tmp111;
-    _blk_Mr[21] = _tmp120;
-    _blk_Mr[22] = _tmp124;
+    _blk_Mr[21] = -_tmp118;
+    _blk_Mr[22] = -_tmp138;
     _blk_Mr[23] = _tmp126;
     _blk_Mr[24] = _tmp125;
     double _blk_Vr[5] = {0.0};
-    _blk_Vr[0] = _ne62*_tmp13 + _ne63*_tmp9 - _tmp127;
-    _blk_Vr[1] = _ne62*_tmp14 + _ne63*_tmp10 + _tmp127;
+    _blk_Vr[0] = -_tmp127 + _tmp13*_tmp45 + _tmp46*_tmp9;
+    _blk_Vr[1] = _tmp10*_tmp46 + _tmp127 + _tmp14*_tmp45;
     _blk_Vr[2] = _ne55;
     _blk_Vr[3] = -_ne48;
     _blk_Vr[4] = -_ne42;
@@ -1937,7 +1966,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[8] = _blk_etad[2];
     _blk_out[9] = _blk_etad[3];
     _blk_out[10] = _blk_etad[4];
-    /* Total ops: 496 */
+    /* Total ops: 432 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2012,7 +2041,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]", 4, forward_dynamics_args_,
-    1, {11, 1}, 11, 496,
+    1, {11, 1}, 11, 432,
 };
 
 const nhgen_kernel_meta *spatial_mm_forward_dynamics_meta(void)
@@ -2059,7 +2088,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
     const double g = _p[32 * _ld];
-    /* Intermediate terms (196) */
+    /* Intermediate terms (212) */
     const double _tmp0 = nhgen_sin(th1);
     const double _tmp1 = nhgen_cos(th2);
     const double _tmp2 = l1*m2;
@@ -2088,17 +2117,21 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp25 = (1.0/2.0)*_tmp24;
     const double _tmp26 = (lc2*lc2)*m2;
     const double _tmp27 = (1.0/2.0)*_tmp26;
-    const double _tmp28 = I0_zz*_tmp16 + It_zz*_tmp16 + _tmp16*_tmp17 + _tmp16*_tmp18 + _tmp16*_tmp19 + _tmp16*_tmp20 + _tmp16*_tmp23 + _tmp16*_tmp25 + _tmp16*_tmp27 + _tmp21*m1 + _tmp21*m2 + _tmp21*mt;
+    const double _tmp196 = m1 + m2 + mt;
+    const double _tmp197 = It_zz + _tmp17 + _tmp18 + _tmp19 + _tmp20 + _tmp23 + _tmp25 + _tmp27;
+    const double _tmp28 = _tmp16*(I0_zz + _tmp197) + _tmp196*_tmp21;
     const double _tmp29 = -I2_xx + I2_zz + _tmp26;
     const double _tmp30 = 2*th2;
     const double _tmp31 = _tmp30 + 2*th3;
     const double _tmp32 = nhgen_cos(_tmp31);
-    const double _tmp33 = (1.0/2.0)*_tmp29*_tmp32;
+    const double _tmp198 = (1.0/2.0)*_tmp32;
+    const double _tmp33 = _tmp198*_tmp29;
     const double _tmp34 = _tmp16*_tmp6;
     const double _tmp35 = _tmp22 + _tmp24;
     const double _tmp36 = -I1_xx + I1_zz + _tmp35;
     const double _tmp37 = nhgen_cos(_tmp30);
-    const double _tmp38 = (1.0/2.0)*_tmp36*_tmp37;
+    const double _tmp199 = (1.0/2.0)*_tmp37;
+    const double _tmp38 = _tmp199*_tmp36;
     const double _tmp39 = nhgen_sin(_tmp30);
     const double _tmp40 = I1_xz*_tmp39;
     const double _tmp41 = nhgen_sin(_tmp31);
@@ -2109,20 +2142,25 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp46 = _tmp34*_tmp45;
     const double _tmp47 = _tmp13*_tmp43;
     const double _tmp48 = _tmp2*lc2;
-    const double _tmp49 = 2*_tmp1*_tmp11*_tmp48;
-    const double _tmp50 = _tmp34*_tmp40 + _tmp34*_tmp42 + _tmp34*_tmp49 + _tmp44*_tmp46 + _tmp46*_tmp47;
-    const double _tmp51 = _tmp33*_tmp34 + _tmp34*_tmp38 + _tmp50 + _tmp6*(_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt);
-    const double _tmp52 = -_tmp29;
-    const double _tmp53 = -_tmp36;
-    const double _tmp54 = (1.0/2.0)*_tmp16*_tmp32*_tmp52*_tmp6 + (1.0/2.0)*_tmp16*_tmp37*_tmp53*_tmp6 - _tmp50 + _tmp6*(-_tmp28 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt);
+    const double _tmp200 = _tmp1*_tmp48;
+    const double _tmp49 = 2*_tmp11*_tmp200;
+    const double _tmp201 = _tmp44 + _tmp47;
+    const double _tmp202 = _tmp40 + _tmp42;
+    const double _tmp203 = _tmp202 + _tmp49;
+    const double _tmp50 = _tmp201*_tmp46 + _tmp203*_tmp34;
+    const double _tmp204 = _tmp33 + _tmp38;
+    const double _tmp205 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt;
+    const double _tmp51 = _tmp204*_tmp34 + _tmp50 + _tmp6*(_tmp205 + _tmp28);
+    const double _tmp206 = -_tmp198*_tmp29 - _tmp199*_tmp36;
+    const double _tmp54 = -_tmp50 + _tmp6*(_tmp16*_tmp206 + _tmp205 - _tmp28);
     const double _tmp55 = (1.0/2.0)*r;
     const double _tmp56 = _tmp5*_tmp55;
     const double _tmp57 = _tmp14*_tmp55;
-    const double _tmp58 = It_zz + _tmp17 + _tmp18 + _tmp19 + _tmp20 + _tmp23 + _tmp25 + _tmp27;
     const double _tmp59 = _tmp7*r;
     const double _tmp60 = _tmp59*l;
-    const double _tmp61 = _tmp40*_tmp59 + _tmp42*_tmp59 + _tmp44*_tmp60 + _tmp47*_tmp60 + _tmp49*_tmp59 + _tmp58*_tmp59;
-    const double _tmp62 = (1.0/2.0)*_tmp32*_tmp52*_tmp7*r + (1.0/2.0)*_tmp37*_tmp53*_tmp7*r - _tmp56 - _tmp57 - _tmp61;
+    const double _tmp61 = _tmp201*_tmp60 + _tmp59*(_tmp197 + _tmp203);
+    const double _tmp207 = _tmp56 + _tmp57;
+    const double _tmp62 = _tmp206*_tmp7*r - _tmp207 - _tmp61;
     const double _tmp63 = nhgen_sin(th2);
     const double _tmp64 = _tmp3*_tmp63;
     const double _tmp65 = _tmp43*_tmp55;
@@ -2133,37 +2171,35 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp70 = I2_xy*_tmp67;
     const double _tmp71 = I2_yz*_tmp11;
     const double _tmp72 = _tmp0*_tmp68;
-    const double _tmp73 = _tmp59*_tmp70 + _tmp59*_tmp71 + _tmp60*_tmp72;
+    const double _tmp208 = _tmp70 + _tmp71;
+    const double _tmp73 = _tmp208*_tmp59 + _tmp60*_tmp72;
     const double _tmp74 = -_tmp69 + _tmp73;
     const double _tmp75 = I1_xy*_tmp63;
     const double _tmp76 = I1_yz*_tmp1;
     const double _tmp77 = _tmp0*_tmp64;
-    const double _tmp78 = _tmp59*_tmp75 + _tmp59*_tmp76 + _tmp60*_tmp77;
+    const double _tmp209 = _tmp75 + _tmp76;
+    const double _tmp78 = _tmp209*_tmp59 + _tmp60*_tmp77;
     const double _tmp79 = -_tmp66 + _tmp74 + _tmp78;
-    const double _tmp80 = _tmp33*_tmp59 + _tmp38*_tmp59 - _tmp56 - _tmp57 + _tmp61;
+    const double _tmp80 = _tmp204*_tmp59 - _tmp207 + _tmp61;
     const double _tmp81 = _tmp69 + _tmp73;
     const double _tmp82 = -_tmp66 - _tmp78 - _tmp81;
-    const double _tmp83 = -_tmp81;
     const double _tmp84 = _tmp48*nhgen_cos(th3);
     const double _tmp85 = _tmp30 + th3;
-    const double _tmp86 = _tmp70 + _tmp71;
-    const double _tmp87 = -_tmp75 - _tmp76 - _tmp86;
-    const double _tmp88 = -_tmp86;
+    const double _tmp87 = -_tmp208 - _tmp209;
     const double _tmp89 = I2_yy + _tmp26;
     const double _tmp90 = _tmp84 + _tmp89;
     const double _tmp91 = 2*_tmp7;
     const double _tmp92 = I2_xy*_tmp11;
     const double _tmp93 = _tmp45*_tmp7;
     const double _tmp94 = _tmp14*_tmp93;
-    const double _tmp95 = -I2_yz*_tmp67*_tmp91 + _tmp91*_tmp92 + _tmp94;
+    const double _tmp210 = -I2_yz*_tmp67 + _tmp92;
+    const double _tmp95 = _tmp210*_tmp91 + _tmp94;
     const double _tmp96 = -_tmp47 + _tmp95;
     const double _tmp97 = th2_dot*th3_dot;
     const double _tmp98 = (th3_dot*th3_dot);
     const double _tmp99 = (1.0/2.0)*_tmp98;
     const double _tmp100 = _tmp5*_tmp93;
-    const double _tmp101 = _tmp44 + _tmp47;
-    const double _tmp102 = -_tmp100 + _tmp101 - _tmp94;
-    const double _tmp103 = -_tmp102;
+    const double _tmp102 = -_tmp100 + _tmp201 - _tmp94;
     const double _tmp104 = (1.0/2.0)*(th1_dot*th1_dot);
     const double _tmp105 = _tmp59*th1_dot;
     const double _tmp106 = _tmp105*theta_l_dot;
@@ -2177,13 +2213,13 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp114 = _tmp10 + th1;
     const double _tmp115 = _tmp12*nhgen_cos(_tmp114);
     const double _tmp116 = _tmp113 + _tmp115;
-    const double _tmp117 = _tmp34*(_tmp111 + _tmp116 + _tmp45*(m1 + m2 + mt));
+    const double _tmp117 = _tmp34*(_tmp111 + _tmp116 + _tmp196*_tmp45);
     const double _tmp118 = theta_l_dot*theta_r_dot;
     const double _tmp119 = (1.0/2.0)*_tmp117*_tmp118;
     const double _tmp120 = _tmp105*theta_r_dot;
     const double _tmp121 = (theta_r_dot*theta_r_dot);
     const double _tmp122 = (1.0/2.0)*_tmp121;
-    const double _tmp123 = _tmp1*_tmp48*_tmp67;
+    const double _tmp123 = _tmp200*_tmp67;
     const double _tmp124 = _tmp123*_tmp91;
     const double _tmp125 = _tmp29*_tmp41;
     const double _tmp126 = _tmp125*_tmp7;
@@ -2195,14 +2231,16 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp132 = _tmp126 - _tmp129 + _tmp131 + _tmp72;
     const double _tmp133 = th1_dot*th3_dot;
     const double _tmp134 = I1_xy*_tmp1;
-    const double _tmp135 = -I1_yz*_tmp63*_tmp91 + _tmp134*_tmp91;
+    const double _tmp211 = I1_yz*_tmp63;
+    const double _tmp135 = _tmp91*(_tmp134 - _tmp211);
     const double _tmp136 = (th2_dot*th2_dot);
     const double _tmp137 = (1.0/2.0)*_tmp136;
     const double _tmp138 = 4*_tmp7;
     const double _tmp139 = nhgen_sin(_tmp114);
     const double _tmp140 = _tmp12*_tmp93;
     const double _tmp141 = nhgen_sin(_tmp109);
-    const double _tmp142 = 2*_tmp126 - _tmp127*_tmp138 + _tmp139*_tmp140 + _tmp140*_tmp141;
+    const double _tmp212 = _tmp139 + _tmp141;
+    const double _tmp142 = 2*_tmp126 - _tmp127*_tmp138 + _tmp140*_tmp212;
     const double _tmp143 = -_tmp115 + _tmp142;
     const double _tmp144 = _tmp48*nhgen_sin(th3);
     const double _tmp145 = _tmp48*nhgen_sin(_tmp85);
@@ -2224,23 +2262,22 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp161 = nhgen_sin(_tmp107);
     const double _tmp162 = _tmp3*_tmp93;
     const double _tmp163 = nhgen_sin(_tmp112);
-    const double _tmp164 = _tmp138*_tmp145 - _tmp138*_tmp156 + 2*_tmp155 - _tmp161*_tmp162 + _tmp162*_tmp163;
+    const double _tmp214 = -_tmp161 + _tmp163;
+    const double _tmp164 = _tmp138*(_tmp145 - _tmp156) + 2*_tmp155 + _tmp162*_tmp214;
     const double _tmp165 = _tmp111 - _tmp113 + _tmp143 + _tmp164;
     const double _tmp166 = _tmp165*th2_dot;
     const double _tmp167 = -_tmp47 - _tmp95;
-    const double _tmp168 = _tmp100 + _tmp101;
+    const double _tmp168 = _tmp100 + _tmp201;
     const double _tmp169 = _tmp168 + _tmp94;
     const double _tmp170 = (theta_l_dot*theta_l_dot);
     const double _tmp171 = (1.0/2.0)*_tmp170;
-    const double _tmp172 = _tmp41*_tmp52;
+    const double _tmp172 = -_tmp29*_tmp41;
     const double _tmp173 = _tmp129 - _tmp131 + _tmp172*_tmp7 + _tmp72;
     const double _tmp174 = -_tmp110 + _tmp142;
     const double _tmp175 = _tmp115 + _tmp147 + _tmp174;
     const double _tmp176 = _tmp175*th3_dot;
     const double _tmp177 = -_tmp108 + _tmp116 + _tmp164 + _tmp174;
     const double _tmp178 = _tmp177*th2_dot;
-    const double _tmp179 = -I2_yz*_tmp67 + _tmp92;
-    const double _tmp180 = -_tmp179;
     const double _tmp181 = 2*_tmp97;
     const double _tmp182 = _tmp118*_tmp34;
     const double _tmp183 = 2*_tmp123;
@@ -2252,43 +2289,51 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp189 = _tmp13*g;
     const double _tmp190 = _tmp3*l;
     const double _tmp191 = _tmp12*l;
-    const double _tmp192 = _tmp139*_tmp191 + _tmp141*_tmp191;
+    const double _tmp192 = _tmp191*_tmp212;
     const double _tmp193 = (1.0/4.0)*_tmp8;
     const double _tmp194 = _tmp170*_tmp193;
     const double _tmp195 = _tmp121*_tmp193;
+    const double _tmp215 = _tmp15 + _tmp9;
+    const double _tmp216 = _tmp104 + _tmp120;
+    const double _tmp217 = _tmp97 + _tmp99;
+    const double _tmp218 = -_tmp151 + _tmp153;
+    const double _tmp219 = _tmp176 + _tmp178;
+    const double _tmp220 = -_tmp106 + _tmp216;
+    const double _tmp221 = _tmp186 + _tmp188;
+    const double _tmp222 = _tmp181 + _tmp98;
     /* Outputs */
     double _blk_Mr[25] = {0.0};
-    _blk_Mr[0] = _tmp15 + _tmp51 + _tmp9;
+    _blk_Mr[0] = _tmp215 + _tmp51;
     _blk_Mr[1] = _tmp54;
     _blk_Mr[2] = _tmp62;
     _blk_Mr[3] = _tmp79;
     _blk_Mr[4] = _tmp74;
     _blk_Mr[5] = _tmp54;
-    _blk_Mr[6] = -_tmp15 + _tmp51 - _tmp9;
+    _blk_Mr[6] = -_tmp215 + _tmp51;
     _blk_Mr[7] = _tmp80;
     _blk_Mr[8] = _tmp82;
-    _blk_Mr[9] = _tmp83;
+    _blk_Mr[9] = -_tmp81;
     _blk_Mr[10] = _tmp62;
     _blk_Mr[11] = _tmp80;
-    _blk_Mr[12] = _tmp33 + _tmp38 + _tmp40 + _tmp42 + _tmp48*nhgen_cos(_tmp85) + _tmp58 + _tmp84;
+    _blk_Mr[12] = _tmp197 + _tmp202 + _tmp204 + _tmp48*nhgen_cos(_tmp85) + _tmp84;
     _blk_Mr[13] = _tmp87;
-    _blk_Mr[14] = _tmp88;
+    _blk_Mr[14] = -_tmp208;
     _blk_Mr[15] = _tmp79;
     _blk_Mr[16] = _tmp82;
     _blk_Mr[17] = _tmp87;
     _blk_Mr[18] = I1_yy + _tmp35 + 2*_tmp84 + _tmp89;
     _blk_Mr[19] = _tmp90;
     _blk_Mr[20] = _tmp74;
-    _blk_Mr[21] = _tmp83;
-    _blk_Mr[22] = _tmp88;
+    _blk_Mr[21] = -_tmp81;
+    _blk_Mr[22] = -_tmp208;
     _blk_Mr[23] = _tmp90;
     _blk_Mr[24] = _tmp89;
     double _blk_Vr[5] = {0.0};
-    _blk_Vr[0] = r*(_tmp102*_tmp106 + _tmp103*_tmp104 + _tmp103*_tmp120 - _tmp117*_tmp122 + _tmp119 + _tmp133*(_tmp124 + _tmp132) + _tmp137*(_tmp100 + _tmp135 - _tmp44 + _tmp96) - _tmp149*_tmp151 + _tmp149*_tmp153 - _tmp151*_tmp166 + _tmp153*_tmp166 + _tmp160*(_tmp132 + _tmp146 + _tmp155 - _tmp158 + _tmp159 + _tmp77) + _tmp96*_tmp97 + _tmp96*_tmp99);
-    _blk_Vr[1] = r*(-_tmp104*_tmp169 + _tmp106*_tmp169 - _tmp117*_tmp171 + _tmp119 - _tmp120*_tmp169 + _tmp133*(-_tmp124 + _tmp173) + _tmp137*(-_tmp135 - _tmp168 - _tmp95) + _tmp151*_tmp176 + _tmp151*_tmp178 - _tmp153*_tmp176 - _tmp153*_tmp178 + _tmp160*(-_tmp146 + _tmp158 - _tmp159 + _tmp173 + _tmp39*_tmp53*_tmp7 + _tmp77) + _tmp167*_tmp97 + _tmp167*_tmp99);
-    _blk_Vr[2] = -_tmp0*_tmp182*_tmp45*(_tmp13 + _tmp4) + _tmp103*_tmp171*_tmp8 + _tmp122*_tmp169*_tmp8 + _tmp133*(_tmp128 + _tmp172 - _tmp183) + _tmp136*(I1_yz*_tmp63 - _tmp134 - _tmp179) + _tmp150*_tmp186 + _tmp150*_tmp188 - _tmp152*_tmp186 - _tmp152*_tmp188 - _tmp160*_tmp187 + _tmp180*_tmp181 + _tmp180*_tmp98;
-    _blk_Vr[3] = _tmp104*_tmp187 - _tmp106*_tmp187 + _tmp120*_tmp187 - _tmp144*_tmp181 - _tmp144*_tmp98 + _tmp165*_tmp194 + _tmp177*_tmp195 - _tmp182*(-_tmp161*_tmp190 + _tmp163*_tmp190 + _tmp187 + _tmp192) + _tmp189 + _tmp4*g;
-    _blk_Vr[4] = _tmp104*(_tmp183 + _tmp184) - _tmp106*_tmp185 + _tmp120*_tmp185 + _tmp136*_tmp144 + _tmp148*_tmp194 + _tmp175*_tmp195 - _tmp182*(_tmp185 + _tmp192) + _tmp189;
+    _blk_Vr[0] = r*(_tmp102*_tmp106 - _tmp102*_tmp216 - _tmp117*_tmp122 + _tmp119 + _tmp133*(_tmp124 + _tmp132) + _tmp137*(_tmp100 + _tmp135 - _tmp44 + _tmp96) + _tmp149*_tmp218 + _tmp160*(_tmp132 + _tmp146 + _tmp155 - _tmp158 + _tmp159 + _tmp77) + _tmp166*_tmp218 + _tmp217*_tmp96);
+    _blk_Vr[1] = r*(-_tmp117*_tmp171 + _tmp119 + _tmp133*(-_tmp124 + _tmp173) + _tmp137*(-_tmp135 - _tmp168 - _tmp95) + _tmp151*_tmp219 - _tmp153*_tmp219 + _tmp160*(-_tmp146 + _tmp158 - _tmp159 + _tmp173 - _tmp36*_tmp39*_tmp7 + _tmp77) + _tmp167*_tmp217 - _tmp169*_tmp220);
+    _blk_Vr[2] = -_tmp0*_tmp182*_tmp45*(_tmp13 + _tmp4) + _tmp133*(_tmp128 + _tmp172 - _tmp183) + _tmp136*(-_tmp134 - _tmp210 + _tmp211) + _tmp150*_tmp221 - _tmp152*_tmp221 - _tmp160*_tmp187 - _tmp210*_tmp222 + _tmp8*(-_tmp102*_tmp171 + _tmp122*_tmp169);
+    _blk_Vr[3] = -_tmp144*_tmp222 + _tmp165*_tmp194 + _tmp177*_tmp195 - _tmp182*(_tmp187 + _tmp190*_tmp214 + _tmp192) + _tmp187*_tmp220 + _tmp189 + _tmp4*g;
+    _blk_Vr[4] = _tmp104*(_tmp183 + _tmp184) + _tmp136*_tmp144 + _tmp148*_tmp194 + _tmp175*_tmp195 - _tmp182*(_tmp185 + _tmp192) + _tmp185*(-_tmp106 + _tmp120) + _tmp189;
     double _blk_Mu[5];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld] + _blk_Mr[4]*_u[4 * _ld];
     _blk_Mu[1] = _blk_Mr[5]*_u[0 * _ld] + _blk_Mr[6]*_u[1 * _ld] + _blk_Mr[7]*_u[2 * _ld] + _blk_Mr[8]*_u[3 * _ld] + _blk_Mr[9]*_u[4 * _ld];
@@ -2301,7 +2346,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
     _blk_out[4] = _blk_Mu[4] + _blk_Vr[4];
-    /* Total ops: 535 */
+    /* Total ops: 437 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2370,7 +2415,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' + G'", 4, linearizing_torque_args_,
-    1, {5, 1}, 5, 535,
+    1, {5, 1}, 5, 437,
 };
 
 const nhgen_kernel_meta *spatial_mm_linearizing_torque_meta(void)
@@ -2400,8 +2445,8 @@ NHGEN_INLINE void eval_potential_energy(const double *_q, const double *_p, doub
     /* Intermediate terms (0) */
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = g*lc2*m2*nhgen_sin(th2 + th3) + g*(l1*m2 + lc1*m1)*nhgen_sin(th2) + g*(h*m1 + h*m2 + h0*m0 + ht*mt);
-    /* Total ops: 21 */
+    _blk_out[0] = g*(h*(m1 + m2) + h0*m0 + ht*mt + lc2*m2*nhgen_sin(th2 + th3) + (l1*m2 + lc1*m1)*nhgen_sin(th2));
+    /* Total ops: 18 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -2458,7 +2503,7 @@ static const nhgen_arg_meta potential_energy_args_[] = {
 
 static const nhgen_kernel_meta potential_energy_meta_ = {
     "potential_energy", "potential energy U(q) = -sum m g . p", 2, potential_energy_args_,
-    0, {1, 1}, 1, 21,
+    0, {1, 1}, 1, 18,
 };
 
 const nhgen_kernel_meta *spatial_mm_potential_energy_meta(void)
@@ -2814,19 +2859,20 @@ NHGEN_INLINE void eval_platform_output(const double *_q, const double *_eta, con
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (5) */
+    /* Intermediate terms (6) */
     const double _tmp0 = r*nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*theta_l_dot + (1.0/2.0)*theta_r_dot;
     const double _tmp2 = theta_l_dot - theta_r_dot;
     const double _tmp3 = r*nhgen_sin(phi);
     const double _tmp4 = l/b;
+    const double _tmp5 = _tmp2*_tmp4;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = x_F;
     _blk_out[1] = y_F;
-    _blk_out[2] = _tmp0*_tmp1 + _tmp2*_tmp3*_tmp4;
-    _blk_out[3] = -_tmp0*_tmp2*_tmp4 + _tmp1*_tmp3;
-    /* Total ops: 17 */
+    _blk_out[2] = _tmp0*_tmp1 + _tmp3*_tmp5;
+    _blk_out[3] = -_tmp0*_tmp5 + _tmp1*_tmp3;
+    /* Total ops: 16 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2890,7 +2936,7 @@ static const nhgen_arg_meta platform_output_args_[] = {
 
 static const nhgen_kernel_meta platform_output_meta_ = {
     "platform_output", "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", 3, platform_output_args_,
-    1, {4, 1}, 4, 17,
+    1, {4, 1}, 4, 16,
 };
 
 const nhgen_kernel_meta *spatial_mm_platform_output_meta(void)
@@ -3008,7 +3054,7 @@ NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, cons
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (8) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
@@ -3017,11 +3063,12 @@ NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, cons
     const double _tmp5 = (1.0/2.0)/b;
     const double _tmp6 = _tmp3*nhgen_cos(phi);
     const double _tmp7 = l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/(b*b);
+    const double _tmp8 = _tmp2*_tmp5;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp2*_tmp4*_tmp5 + _tmp6*_tmp7;
-    _blk_out[1] = -_tmp2*_tmp5*_tmp6 + _tmp4*_tmp7;
-    /* Total ops: 25 */
+    _blk_out[0] = _tmp4*_tmp8 + _tmp6*_tmp7;
+    _blk_out[1] = _tmp4*_tmp7 - _tmp6*_tmp8;
+    /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3083,7 +3130,7 @@ static const nhgen_arg_meta platform_drift_args_[] = {
 
 static const nhgen_kernel_meta platform_drift_meta_ = {
     "platform_drift", "drift of y^(r) = drift + Phi u (platform)", 3, platform_drift_args_,
-    1, {2, 1}, 2, 25,
+    1, {2, 1}, 2, 24,
 };
 
 const nhgen_kernel_meta *spatial_mm_platform_drift_meta(void)
@@ -3384,7 +3431,7 @@ NHGEN_INLINE void eval_arm_output(const double *_q, const double *_eta, const do
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (25) */
+    /* Intermediate terms (26) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(th2);
     const double _tmp2 = th2 + th3;
@@ -3398,27 +3445,28 @@ NHGEN_INLINE void eval_arm_output(const double *_q, const double *_eta, const do
     const double _tmp10 = _tmp9*l;
     const double _tmp11 = _tmp9*theta_r_dot;
     const double _tmp12 = _tmp9*theta_l_dot;
-    const double _tmp13 = _tmp11 - _tmp12 + th1_dot;
-    const double _tmp14 = _tmp13 + th2_dot;
+    const double _tmp25 = _tmp11 - _tmp12 + th1_dot;
+    const double _tmp14 = _tmp25 + th2_dot;
     const double _tmp15 = _tmp0 + th2;
     const double _tmp16 = (1.0/2.0)*l1;
-    const double _tmp17 = _tmp13 - th2_dot;
+    const double _tmp17 = _tmp25 - th2_dot;
     const double _tmp18 = _tmp0 - th2;
     const double _tmp19 = th2_dot + th3_dot;
-    const double _tmp20 = _tmp13 + _tmp19;
+    const double _tmp20 = _tmp19 + _tmp25;
     const double _tmp21 = _tmp0 + _tmp2;
     const double _tmp22 = (1.0/2.0)*l2;
-    const double _tmp23 = -_tmp11 + _tmp12 + _tmp19 - th1_dot;
+    const double _tmp23 = _tmp19 - _tmp25;
     const double _tmp24 = _tmp18 - th3;
+    const double _tmp26 = _tmp10*_tmp8;
     /* Outputs */
     double _blk_out[6] = {0.0};
     _blk_out[0] = _tmp4*nhgen_cos(_tmp0) + x_F;
     _blk_out[1] = _tmp4*nhgen_sin(_tmp0) + y_F;
     _blk_out[2] = h + l1*nhgen_sin(th2) + l2*nhgen_sin(_tmp2);
-    _blk_out[3] = _tmp10*_tmp7*_tmp8 - _tmp14*_tmp16*nhgen_sin(_tmp15) - _tmp16*_tmp17*nhgen_sin(_tmp18) - _tmp20*_tmp22*nhgen_sin(_tmp21) + _tmp22*_tmp23*nhgen_sin(_tmp24) + _tmp5*_tmp6;
-    _blk_out[4] = -_tmp10*_tmp5*_tmp8 + _tmp14*_tmp16*nhgen_cos(_tmp15) + _tmp16*_tmp17*nhgen_cos(_tmp18) + _tmp20*_tmp22*nhgen_cos(_tmp21) - _tmp22*_tmp23*nhgen_cos(_tmp24) + _tmp6*_tmp7;
+    _blk_out[3] = -_tmp16*(_tmp14*nhgen_sin(_tmp15) + _tmp17*nhgen_sin(_tmp18)) + _tmp22*(-_tmp20*nhgen_sin(_tmp21) + _tmp23*nhgen_sin(_tmp24)) + _tmp26*_tmp7 + _tmp5*_tmp6;
+    _blk_out[4] = _tmp16*(_tmp14*nhgen_cos(_tmp15) + _tmp17*nhgen_cos(_tmp18)) + _tmp22*(_tmp20*nhgen_cos(_tmp21) - _tmp23*nhgen_cos(_tmp24)) - _tmp26*_tmp5 + _tmp6*_tmp7;
     _blk_out[5] = _tmp1*th2_dot + _tmp19*_tmp3;
-    /* Total ops: 87 */
+    /* Total ops: 80 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3484,7 +3532,7 @@ static const nhgen_arg_meta arm_output_args_[] = {
 
 static const nhgen_kernel_meta arm_output_meta_ = {
     "arm_output", "tip $E$ from the joint rates (the fixed-base arm Jacobian): outputs and derivatives below r", 3, arm_output_args_,
-    1, {6, 1}, 6, 87,
+    1, {6, 1}, 6, 80,
 };
 
 const nhgen_kernel_meta *spatial_mm_arm_output_meta(void)
@@ -3512,30 +3560,30 @@ NHGEN_INLINE void eval_arm_decoupling(const double *_q, const double *_eta, cons
     const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
     const double _tmp4 = th2 + th3;
     const double _tmp5 = _tmp0 + _tmp4;
-    const double _tmp6 = (1.0/2.0)*l2;
-    const double _tmp7 = _tmp6*nhgen_sin(_tmp5);
+    const double _tmp19 = (1.0/2.0)*l2;
+    const double _tmp7 = _tmp19*nhgen_sin(_tmp5);
     const double _tmp8 = _tmp0 - th2;
     const double _tmp9 = _tmp2*nhgen_sin(_tmp8);
     const double _tmp10 = _tmp8 - th3;
-    const double _tmp11 = _tmp6*nhgen_sin(_tmp10);
+    const double _tmp11 = _tmp19*nhgen_sin(_tmp10);
     const double _tmp12 = _tmp11 - _tmp7;
     const double _tmp13 = nhgen_cos(_tmp1);
     const double _tmp14 = nhgen_cos(_tmp5);
     const double _tmp15 = _tmp2*nhgen_cos(_tmp8);
-    const double _tmp16 = _tmp6*nhgen_cos(_tmp10);
-    const double _tmp17 = -1.0/2.0*_tmp14*l2 + _tmp16;
+    const double _tmp16 = _tmp19*nhgen_cos(_tmp10);
+    const double _tmp17 = -_tmp14*_tmp19 + _tmp16;
     const double _tmp18 = l2*nhgen_cos(_tmp4);
     /* Outputs */
     double _blk_out[9] = {0.0};
     _blk_out[0] = -_tmp11 - _tmp3 - _tmp7 - _tmp9;
     _blk_out[1] = _tmp12 - _tmp3 + _tmp9;
     _blk_out[2] = _tmp12;
-    _blk_out[3] = _tmp13*_tmp2 + _tmp14*_tmp6 + _tmp15 + _tmp16;
+    _blk_out[3] = _tmp13*_tmp2 + _tmp14*_tmp19 + _tmp15 + _tmp16;
     _blk_out[4] = (1.0/2.0)*_tmp13*l1 - _tmp15 - _tmp17;
     _blk_out[5] = -_tmp17;
     _blk_out[7] = _tmp18 + l1*nhgen_cos(th2);
     _blk_out[8] = _tmp18;
-    /* Total ops: 47 */
+    /* Total ops: 46 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3604,7 +3652,7 @@ static const nhgen_arg_meta arm_decoupling_args_[] = {
 
 static const nhgen_kernel_meta arm_decoupling_meta_ = {
     "arm_decoupling", "decoupling matrix Phi (arm)", 3, arm_decoupling_args_,
-    2, {3, 3}, 9, 47,
+    2, {3, 3}, 9, 46,
 };
 
 const nhgen_kernel_meta *spatial_mm_arm_decoupling_meta(void)
@@ -3632,7 +3680,7 @@ NHGEN_INLINE void eval_arm_drift(const double *_q, const double *_eta, const dou
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (38) */
+    /* Intermediate terms (41) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
@@ -3642,27 +3690,29 @@ NHGEN_INLINE void eval_arm_drift(const double *_q, const double *_eta, const dou
     const double _tmp6 = (1.0/2.0)*_tmp4*_tmp5;
     const double _tmp7 = nhgen_cos(phi);
     const double _tmp8 = (1.0/(b*b));
-    const double _tmp9 = _tmp4*_tmp8;
-    const double _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp38 = _tmp4*_tmp8;
+    const double _tmp39 = _tmp0 + _tmp1;
+    const double _tmp10 = _tmp38*l*(-_tmp39 + 2*theta_l_dot*theta_r_dot);
     const double _tmp11 = phi + th1;
     const double _tmp12 = _tmp11 + th2;
     const double _tmp13 = th1_dot*th2_dot;
-    const double _tmp14 = _tmp5*r;
-    const double _tmp15 = _tmp14*th2_dot;
+    const double _tmp40 = _tmp5*r;
+    const double _tmp15 = _tmp40*th2_dot;
     const double _tmp16 = _tmp15*theta_r_dot;
     const double _tmp17 = _tmp15*theta_l_dot;
     const double _tmp18 = (th2_dot*th2_dot);
-    const double _tmp19 = (1.0/2.0)*_tmp9;
-    const double _tmp20 = _tmp0*_tmp19 + _tmp1*_tmp19 + _tmp14*th1_dot*theta_r_dot + (1.0/2.0)*_tmp18 - _tmp4*_tmp8*theta_l_dot*theta_r_dot - _tmp5*r*th1_dot*theta_l_dot + (1.0/2.0)*(th1_dot*th1_dot);
-    const double _tmp21 = _tmp13 + _tmp16 - _tmp17 + _tmp20;
+    const double _tmp19 = (1.0/2.0)*_tmp38;
+    const double _tmp20 = (1.0/2.0)*_tmp18 + _tmp19*_tmp39 - _tmp38*theta_l_dot*theta_r_dot + th1_dot*(-_tmp40*theta_l_dot + _tmp40*theta_r_dot + (1.0/2.0)*th1_dot);
+    const double _tmp41 = _tmp13 + _tmp16 - _tmp17;
+    const double _tmp21 = _tmp20 + _tmp41;
     const double _tmp22 = -_tmp21*l1;
     const double _tmp23 = _tmp11 - th2;
-    const double _tmp24 = -_tmp13 - _tmp16 + _tmp17 + _tmp20;
+    const double _tmp24 = _tmp20 - _tmp41;
     const double _tmp25 = -_tmp24*l1;
     const double _tmp26 = th2 + th3;
     const double _tmp27 = _tmp11 + _tmp26;
     const double _tmp28 = th1_dot*th3_dot;
-    const double _tmp29 = _tmp14*th3_dot;
+    const double _tmp29 = _tmp40*th3_dot;
     const double _tmp30 = _tmp29*theta_r_dot;
     const double _tmp31 = _tmp29*theta_l_dot;
     const double _tmp32 = (th3_dot*th3_dot);
@@ -3671,12 +3721,13 @@ NHGEN_INLINE void eval_arm_drift(const double *_q, const double *_eta, const dou
     const double _tmp35 = l2*(-_tmp21 - _tmp28 - _tmp30 + _tmp31 - _tmp34);
     const double _tmp36 = _tmp23 - th3;
     const double _tmp37 = l2*(-_tmp24 + _tmp28 + _tmp30 - _tmp31 - _tmp34);
+    const double _tmp42 = _tmp2*_tmp6;
     /* Outputs */
     double _blk_out[3] = {0.0};
-    _blk_out[0] = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6 + _tmp22*nhgen_cos(_tmp12) + _tmp25*nhgen_cos(_tmp23) + _tmp35*nhgen_cos(_tmp27) + _tmp37*nhgen_cos(_tmp36);
-    _blk_out[1] = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7 + _tmp22*nhgen_sin(_tmp12) + _tmp25*nhgen_sin(_tmp23) + _tmp35*nhgen_sin(_tmp27) + _tmp37*nhgen_sin(_tmp36);
+    _blk_out[0] = _tmp10*_tmp7 + _tmp22*nhgen_cos(_tmp12) + _tmp25*nhgen_cos(_tmp23) + _tmp3*_tmp42 + _tmp35*nhgen_cos(_tmp27) + _tmp37*nhgen_cos(_tmp36);
+    _blk_out[1] = _tmp10*_tmp3 + _tmp22*nhgen_sin(_tmp12) + _tmp25*nhgen_sin(_tmp23) + _tmp35*nhgen_sin(_tmp27) + _tmp37*nhgen_sin(_tmp36) - _tmp42*_tmp7;
     _blk_out[2] = -_tmp18*l1*nhgen_sin(th2) - l2*(_tmp18 + _tmp32 + 2*_tmp33)*nhgen_sin(_tmp26);
-    /* Total ops: 121 */
+    /* Total ops: 112 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3739,7 +3790,7 @@ static const nhgen_arg_meta arm_drift_args_[] = {
 
 static const nhgen_kernel_meta arm_drift_meta_ = {
     "arm_drift", "drift of y^(r) = drift + Phi u (arm)", 3, arm_drift_args_,
-    1, {3, 1}, 3, 121,
+    1, {3, 1}, 3, 112,
 };
 
 const nhgen_kernel_meta *spatial_mm_arm_drift_meta(void)
@@ -4054,7 +4105,7 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (27) */
+    /* Intermediate terms (28) */
     const double _tmp0 = phi + th1;
     const double _tmp1 = l1*nhgen_cos(th2);
     const double _tmp2 = th2 + th3;
@@ -4066,21 +4117,22 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double _tmp8 = theta_l_dot - theta_r_dot;
     const double _tmp9 = r/b;
     const double _tmp10 = _tmp9*l;
-    const double _tmp11 = _tmp10*_tmp7*_tmp8 + _tmp5*_tmp6;
-    const double _tmp12 = -_tmp10*_tmp5*_tmp8 + _tmp6*_tmp7;
+    const double _tmp27 = _tmp10*_tmp8;
+    const double _tmp11 = _tmp27*_tmp7 + _tmp5*_tmp6;
+    const double _tmp12 = -_tmp27*_tmp5 + _tmp6*_tmp7;
     const double _tmp13 = _tmp9*theta_r_dot;
     const double _tmp14 = _tmp9*theta_l_dot;
-    const double _tmp15 = _tmp13 - _tmp14 + th1_dot;
-    const double _tmp16 = _tmp15 - th2_dot;
+    const double _tmp28 = _tmp13 - _tmp14 + th1_dot;
+    const double _tmp16 = _tmp28 - th2_dot;
     const double _tmp17 = _tmp0 - th2;
     const double _tmp18 = (1.0/2.0)*l1;
-    const double _tmp19 = _tmp15 + th2_dot;
+    const double _tmp19 = _tmp28 + th2_dot;
     const double _tmp20 = _tmp0 + th2;
     const double _tmp21 = th2_dot + th3_dot;
-    const double _tmp22 = -_tmp13 + _tmp14 + _tmp21 - th1_dot;
+    const double _tmp22 = _tmp21 - _tmp28;
     const double _tmp23 = _tmp17 - th3;
     const double _tmp24 = (1.0/2.0)*l2;
-    const double _tmp25 = _tmp15 + _tmp21;
+    const double _tmp25 = _tmp21 + _tmp28;
     const double _tmp26 = _tmp0 + _tmp2;
     /* Outputs */
     double _blk_out[10] = {0.0};
@@ -4091,10 +4143,10 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     _blk_out[4] = h + l1*nhgen_sin(th2) + l2*nhgen_sin(_tmp2);
     _blk_out[5] = _tmp11;
     _blk_out[6] = _tmp12;
-    _blk_out[7] = _tmp11 - _tmp16*_tmp18*nhgen_sin(_tmp17) - _tmp18*_tmp19*nhgen_sin(_tmp20) + _tmp22*_tmp24*nhgen_sin(_tmp23) - _tmp24*_tmp25*nhgen_sin(_tmp26);
-    _blk_out[8] = _tmp12 + _tmp16*_tmp18*nhgen_cos(_tmp17) + _tmp18*_tmp19*nhgen_cos(_tmp20) - _tmp22*_tmp24*nhgen_cos(_tmp23) + _tmp24*_tmp25*nhgen_cos(_tmp26);
+    _blk_out[7] = _tmp11 - _tmp18*(_tmp16*nhgen_sin(_tmp17) + _tmp19*nhgen_sin(_tmp20)) + _tmp24*(_tmp22*nhgen_sin(_tmp23) - _tmp25*nhgen_sin(_tmp26));
+    _blk_out[8] = _tmp12 + _tmp18*(_tmp16*nhgen_cos(_tmp17) + _tmp19*nhgen_cos(_tmp20)) + _tmp24*(-_tmp22*nhgen_cos(_tmp23) + _tmp25*nhgen_cos(_tmp26));
     _blk_out[9] = _tmp1*th2_dot + _tmp21*_tmp3;
-    /* Total ops: 87 */
+    /* Total ops: 80 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4164,7 +4216,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 
 static const nhgen_kernel_meta task_output_meta_ = {
     "task_output", "mount point $F$ and tip $E$, $x = [x_F, y_F, x_E, y_E, z_E]$: outputs and derivatives below r", 3, task_output_args_,
-    1, {10, 1}, 10, 87,
+    1, {10, 1}, 10, 80,
 };
 
 const nhgen_kernel_meta *spatial_mm_task_output_meta(void)
@@ -4213,22 +4265,22 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     const double _tmp21 = _tmp14*l2;
     const double _tmp22 = _tmp16 - th3;
     const double _tmp23 = nhgen_sin(_tmp22);
-    const double _tmp24 = _tmp13*_tmp15 + _tmp15*_tmp17 + _tmp20*_tmp21 + _tmp21*_tmp23;
+    const double _tmp24 = _tmp15*(_tmp13 + _tmp17) + _tmp21*(_tmp20 + _tmp23);
     const double _tmp25 = (1.0/2.0)*l1;
     const double _tmp26 = _tmp13*_tmp25;
-    const double _tmp27 = (1.0/2.0)*l2;
-    const double _tmp28 = _tmp20*_tmp27;
+    const double _tmp41 = (1.0/2.0)*l2;
+    const double _tmp28 = _tmp20*_tmp41;
     const double _tmp29 = _tmp17*_tmp25;
-    const double _tmp30 = _tmp23*_tmp27;
+    const double _tmp30 = _tmp23*_tmp41;
     const double _tmp31 = -_tmp28 + _tmp30;
     const double _tmp32 = nhgen_cos(_tmp12);
     const double _tmp33 = nhgen_cos(_tmp16);
     const double _tmp34 = nhgen_cos(_tmp19);
     const double _tmp35 = nhgen_cos(_tmp22);
-    const double _tmp36 = _tmp15*_tmp32 + _tmp15*_tmp33 + _tmp21*_tmp34 + _tmp21*_tmp35;
+    const double _tmp36 = _tmp15*(_tmp32 + _tmp33) + _tmp21*(_tmp34 + _tmp35);
     const double _tmp37 = _tmp25*_tmp33;
-    const double _tmp38 = _tmp27*_tmp35;
-    const double _tmp39 = -1.0/2.0*_tmp34*l2 + _tmp38;
+    const double _tmp38 = _tmp35*_tmp41;
+    const double _tmp39 = -_tmp34*_tmp41 + _tmp38;
     const double _tmp40 = l2*nhgen_cos(_tmp18);
     /* Outputs */
     double _blk_out[25] = {0.0};
@@ -4243,12 +4295,12 @@ NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, con
     _blk_out[14] = _tmp31;
     _blk_out[15] = (1.0/2.0)*_tmp3*r - _tmp36 - _tmp9;
     _blk_out[16] = _tmp10 + _tmp36;
-    _blk_out[17] = _tmp25*_tmp32 + _tmp27*_tmp34 + _tmp37 + _tmp38;
+    _blk_out[17] = _tmp25*_tmp32 + _tmp34*_tmp41 + _tmp37 + _tmp38;
     _blk_out[18] = (1.0/2.0)*_tmp32*l1 - _tmp37 - _tmp39;
     _blk_out[19] = -_tmp39;
     _blk_out[23] = _tmp40 + l1*nhgen_cos(th2);
     _blk_out[24] = _tmp40;
-    /* Total ops: 88 */
+    /* Total ops: 83 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4333,7 +4385,7 @@ static const nhgen_arg_meta task_decoupling_args_[] = {
 
 static const nhgen_kernel_meta task_decoupling_meta_ = {
     "task_decoupling", "decoupling matrix Phi (task)", 3, task_decoupling_args_,
-    2, {5, 5}, 25, 88,
+    2, {5, 5}, 25, 83,
 };
 
 const nhgen_kernel_meta *spatial_mm_task_decoupling_meta(void)
@@ -4361,7 +4413,7 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (40) */
+    /* Intermediate terms (43) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
@@ -4371,28 +4423,31 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double _tmp6 = (1.0/2.0)*_tmp4*_tmp5;
     const double _tmp7 = nhgen_cos(phi);
     const double _tmp8 = (1.0/(b*b));
-    const double _tmp9 = _tmp4*_tmp8;
-    const double _tmp10 = _tmp9*l*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp11 = _tmp10*_tmp7 + _tmp2*_tmp3*_tmp6;
-    const double _tmp12 = _tmp10*_tmp3 - _tmp2*_tmp6*_tmp7;
+    const double _tmp40 = _tmp4*_tmp8;
+    const double _tmp41 = _tmp0 + _tmp1;
+    const double _tmp10 = _tmp40*l*(-_tmp41 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp42 = _tmp2*_tmp6;
+    const double _tmp11 = _tmp10*_tmp7 + _tmp3*_tmp42;
+    const double _tmp12 = _tmp10*_tmp3 - _tmp42*_tmp7;
     const double _tmp13 = phi + th1;
     const double _tmp14 = _tmp13 - th2;
     const double _tmp15 = th1_dot*th2_dot;
-    const double _tmp16 = _tmp5*r;
-    const double _tmp17 = _tmp16*th2_dot;
+    const double _tmp43 = _tmp5*r;
+    const double _tmp17 = _tmp43*th2_dot;
     const double _tmp18 = _tmp17*theta_l_dot;
     const double _tmp19 = _tmp17*theta_r_dot;
     const double _tmp20 = (th2_dot*th2_dot);
-    const double _tmp21 = (1.0/2.0)*_tmp9;
-    const double _tmp22 = _tmp0*_tmp21 + _tmp1*_tmp21 + _tmp16*th1_dot*theta_r_dot + (1.0/2.0)*_tmp20 - _tmp4*_tmp8*theta_l_dot*theta_r_dot - _tmp5*r*th1_dot*theta_l_dot + (1.0/2.0)*(th1_dot*th1_dot);
-    const double _tmp23 = -_tmp15 + _tmp18 - _tmp19 + _tmp22;
+    const double _tmp21 = (1.0/2.0)*_tmp40;
+    const double _tmp22 = (1.0/2.0)*_tmp20 + _tmp21*_tmp41 - _tmp40*theta_l_dot*theta_r_dot + th1_dot*(-_tmp43*theta_l_dot + _tmp43*theta_r_dot + (1.0/2.0)*th1_dot);
+    const double _tmp44 = _tmp15 - _tmp18 + _tmp19;
+    const double _tmp23 = _tmp22 - _tmp44;
     const double _tmp24 = -_tmp23*l1;
     const double _tmp25 = _tmp13 + th2;
-    const double _tmp26 = _tmp15 - _tmp18 + _tmp19 + _tmp22;
+    const double _tmp26 = _tmp22 + _tmp44;
     const double _tmp27 = -_tmp26*l1;
     const double _tmp28 = _tmp14 - th3;
     const double _tmp29 = th1_dot*th3_dot;
-    const double _tmp30 = _tmp16*th3_dot;
+    const double _tmp30 = _tmp43*th3_dot;
     const double _tmp31 = _tmp30*theta_l_dot;
     const double _tmp32 = _tmp30*theta_r_dot;
     const double _tmp33 = (th3_dot*th3_dot);
@@ -4409,7 +4464,7 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     _blk_out[2] = _tmp11 + _tmp24*nhgen_cos(_tmp14) + _tmp27*nhgen_cos(_tmp25) + _tmp36*nhgen_cos(_tmp28) + _tmp39*nhgen_cos(_tmp38);
     _blk_out[3] = _tmp12 + _tmp24*nhgen_sin(_tmp14) + _tmp27*nhgen_sin(_tmp25) + _tmp36*nhgen_sin(_tmp28) + _tmp39*nhgen_sin(_tmp38);
     _blk_out[4] = -_tmp20*l1*nhgen_sin(th2) - l2*(_tmp20 + _tmp33 + 2*_tmp34)*nhgen_sin(_tmp37);
-    /* Total ops: 121 */
+    /* Total ops: 112 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4474,7 +4529,7 @@ static const nhgen_arg_meta task_drift_args_[] = {
 
 static const nhgen_kernel_meta task_drift_meta_ = {
     "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
-    1, {5, 1}, 5, 121,
+    1, {5, 1}, 5, 112,
 };
 
 const nhgen_kernel_meta *spatial_mm_task_drift_meta(void)
@@ -4836,14 +4891,14 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (248) */
+    /* Intermediate terms (264) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp4*r;
-    const double _tmp6 = _tmp5*l;
+    const double _tmp248 = _tmp4*r;
+    const double _tmp6 = _tmp248*l;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = _tmp2 + _tmp7;
     const double _tmp9 = _tmp1*_tmp3;
@@ -4864,22 +4919,22 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp24 = _tmp15*l2;
     const double _tmp25 = _tmp18 - th3;
     const double _tmp26 = nhgen_sin(_tmp25);
-    const double _tmp27 = _tmp14*_tmp16 + _tmp16*_tmp19 + _tmp23*_tmp24 + _tmp24*_tmp26;
+    const double _tmp27 = _tmp16*(_tmp14 + _tmp19) + _tmp24*(_tmp23 + _tmp26);
     const double _tmp28 = (1.0/2.0)*l1;
     const double _tmp29 = _tmp14*_tmp28;
-    const double _tmp30 = (1.0/2.0)*l2;
-    const double _tmp31 = _tmp23*_tmp30;
+    const double _tmp249 = (1.0/2.0)*l2;
+    const double _tmp31 = _tmp23*_tmp249;
     const double _tmp32 = _tmp19*_tmp28;
-    const double _tmp33 = _tmp26*_tmp30;
+    const double _tmp33 = _tmp249*_tmp26;
     const double _tmp34 = -_tmp31 + _tmp33;
     const double _tmp35 = nhgen_cos(_tmp13);
     const double _tmp36 = nhgen_cos(_tmp18);
     const double _tmp37 = nhgen_cos(_tmp22);
     const double _tmp38 = nhgen_cos(_tmp25);
-    const double _tmp39 = _tmp16*_tmp35 + _tmp16*_tmp36 + _tmp24*_tmp37 + _tmp24*_tmp38;
+    const double _tmp39 = _tmp16*(_tmp35 + _tmp36) + _tmp24*(_tmp37 + _tmp38);
     const double _tmp40 = _tmp28*_tmp36;
-    const double _tmp41 = _tmp30*_tmp38;
-    const double _tmp42 = -1.0/2.0*_tmp37*l2 + _tmp41;
+    const double _tmp41 = _tmp249*_tmp38;
+    const double _tmp42 = -_tmp249*_tmp37 + _tmp41;
     const double _tmp43 = nhgen_cos(th2);
     const double _tmp44 = _tmp43*l1;
     const double _tmp45 = nhgen_cos(_tmp20);
@@ -4891,39 +4946,44 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp51 = _tmp4*_tmp50;
     const double _tmp52 = (1.0/2.0)*_tmp51;
     const double _tmp53 = (1.0/(b*b));
-    const double _tmp54 = _tmp50*_tmp53;
-    const double _tmp55 = _tmp54*l;
+    const double _tmp250 = _tmp50*_tmp53;
+    const double _tmp55 = _tmp250*l;
     const double _tmp56 = _tmp55*(-_tmp47 - _tmp48 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp57 = _tmp0*_tmp56 + _tmp3*_tmp49*_tmp52;
-    const double _tmp58 = -_tmp0*_tmp49*_tmp52 + _tmp3*_tmp56;
+    const double _tmp251 = _tmp49*_tmp52;
+    const double _tmp57 = _tmp0*_tmp56 + _tmp251*_tmp3;
+    const double _tmp58 = -_tmp0*_tmp251 + _tmp3*_tmp56;
     const double _tmp59 = th1_dot*th2_dot;
-    const double _tmp60 = _tmp5*th2_dot;
+    const double _tmp60 = _tmp248*th2_dot;
     const double _tmp61 = _tmp60*theta_l_dot;
     const double _tmp62 = _tmp60*theta_r_dot;
     const double _tmp63 = (th1_dot*th1_dot);
-    const double _tmp64 = (1.0/2.0)*_tmp63;
+    const double _tmp252 = (1.0/2.0)*_tmp63;
     const double _tmp65 = (th2_dot*th2_dot);
     const double _tmp66 = (1.0/2.0)*_tmp65;
-    const double _tmp67 = (1.0/2.0)*_tmp54;
+    const double _tmp67 = (1.0/2.0)*_tmp250;
     const double _tmp68 = _tmp47*_tmp67;
     const double _tmp69 = _tmp48*_tmp67;
-    const double _tmp70 = _tmp5*th1_dot;
+    const double _tmp70 = _tmp248*th1_dot;
     const double _tmp71 = _tmp70*theta_r_dot;
-    const double _tmp72 = -_tmp4*r*th1_dot*theta_l_dot - _tmp50*_tmp53*theta_l_dot*theta_r_dot + _tmp64 + _tmp66 + _tmp68 + _tmp69 + _tmp71;
-    const double _tmp73 = -_tmp59 + _tmp61 - _tmp62 + _tmp72;
+    const double _tmp253 = _tmp248*th1_dot;
+    const double _tmp254 = _tmp252 + _tmp71;
+    const double _tmp72 = _tmp254 + _tmp66 + _tmp68 + _tmp69 - theta_l_dot*(_tmp250*theta_r_dot + _tmp253);
+    const double _tmp255 = _tmp59 - _tmp61 + _tmp62;
+    const double _tmp73 = -_tmp255 + _tmp72;
     const double _tmp74 = -_tmp73*l1;
-    const double _tmp75 = _tmp59 - _tmp61 + _tmp62 + _tmp72;
+    const double _tmp75 = _tmp255 + _tmp72;
     const double _tmp76 = -_tmp75*l1;
     const double _tmp77 = th1_dot*th3_dot;
-    const double _tmp78 = _tmp5*th3_dot;
+    const double _tmp78 = _tmp248*th3_dot;
     const double _tmp79 = _tmp78*theta_l_dot;
     const double _tmp80 = _tmp78*theta_r_dot;
     const double _tmp81 = (th3_dot*th3_dot);
     const double _tmp82 = (1.0/2.0)*_tmp81;
     const double _tmp83 = th2_dot*th3_dot;
-    const double _tmp84 = _tmp82 + _tmp83;
-    const double _tmp85 = l2*(-_tmp73 + _tmp77 - _tmp79 + _tmp80 - _tmp84);
-    const double _tmp86 = l2*(-_tmp75 - _tmp77 + _tmp79 - _tmp80 - _tmp84);
+    const double _tmp256 = _tmp82 + _tmp83;
+    const double _tmp257 = _tmp79 - _tmp80;
+    const double _tmp85 = l2*(-_tmp256 - _tmp257 - _tmp73 + _tmp77);
+    const double _tmp86 = l2*(-_tmp256 - _tmp75 - _tmp77 + _tmp79 - _tmp80);
     const double _tmp87 = nhgen_sin(th2);
     const double _tmp88 = nhgen_sin(_tmp20);
     const double _tmp89 = 2*_tmp83;
@@ -4948,16 +5008,20 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp108 = (1.0/2.0)*_tmp107;
     const double _tmp109 = (lc2*lc2)*m2;
     const double _tmp110 = (1.0/2.0)*_tmp109;
-    const double _tmp111 = I0_zz*_tmp53 + It_zz*_tmp53 + _tmp100*_tmp53 + _tmp101*_tmp53 + _tmp102*_tmp53 + _tmp103*_tmp53 + _tmp104*m1 + _tmp104*m2 + _tmp104*mt + _tmp106*_tmp53 + _tmp108*_tmp53 + _tmp110*_tmp53;
+    const double _tmp258 = m1 + m2 + mt;
+    const double _tmp259 = It_zz + _tmp100 + _tmp101 + _tmp102 + _tmp103 + _tmp106 + _tmp108 + _tmp110;
+    const double _tmp111 = _tmp104*_tmp258 + _tmp53*(I0_zz + _tmp259);
     const double _tmp112 = -I2_xx + I2_zz + _tmp109;
     const double _tmp113 = 2*th2;
     const double _tmp114 = _tmp113 + 2*th3;
     const double _tmp115 = nhgen_cos(_tmp114);
-    const double _tmp116 = (1.0/2.0)*_tmp112*_tmp115;
+    const double _tmp260 = _tmp112*_tmp115;
+    const double _tmp116 = (1.0/2.0)*_tmp260;
     const double _tmp117 = _tmp105 + _tmp107;
     const double _tmp118 = -I1_xx + I1_zz + _tmp117;
     const double _tmp119 = nhgen_cos(_tmp113);
-    const double _tmp120 = (1.0/2.0)*_tmp118*_tmp119;
+    const double _tmp261 = _tmp118*_tmp119;
+    const double _tmp120 = (1.0/2.0)*_tmp261;
     const double _tmp121 = nhgen_sin(_tmp113);
     const double _tmp122 = I1_xz*_tmp121;
     const double _tmp123 = nhgen_sin(_tmp114);
@@ -4965,19 +5029,23 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp125 = nhgen_cos(th1);
     const double _tmp126 = _tmp125*_tmp93;
     const double _tmp127 = 2*l;
-    const double _tmp128 = _tmp127*_tmp54;
+    const double _tmp128 = _tmp127*_tmp250;
     const double _tmp129 = _tmp125*_tmp97;
     const double _tmp130 = 2*_tmp44*_tmp97;
-    const double _tmp131 = _tmp122*_tmp54 + _tmp124*_tmp54 + _tmp126*_tmp128 + _tmp128*_tmp129 + _tmp130*_tmp54;
-    const double _tmp132 = _tmp116*_tmp54 + _tmp120*_tmp54 + _tmp131 + _tmp50*(_tmp111 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt);
-    const double _tmp133 = -_tmp112;
-    const double _tmp134 = -_tmp118;
-    const double _tmp135 = (1.0/2.0)*_tmp115*_tmp133*_tmp50*_tmp53 + (1.0/2.0)*_tmp119*_tmp134*_tmp50*_tmp53 - _tmp131 + _tmp50*(-_tmp111 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt);
+    const double _tmp262 = _tmp126 + _tmp129;
+    const double _tmp263 = _tmp122 + _tmp124;
+    const double _tmp264 = _tmp130 + _tmp263;
+    const double _tmp131 = _tmp128*_tmp262 + _tmp250*_tmp264;
+    const double _tmp265 = _tmp116 + _tmp120;
+    const double _tmp266 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt;
+    const double _tmp132 = _tmp131 + _tmp250*_tmp265 + _tmp50*(_tmp111 + _tmp266);
+    const double _tmp267 = -1.0/2.0*_tmp112*_tmp115 - 1.0/2.0*_tmp118*_tmp119;
+    const double _tmp135 = -_tmp131 + _tmp50*(-_tmp111 + _tmp266 + _tmp267*_tmp53);
     const double _tmp136 = _tmp1*_tmp94;
     const double _tmp137 = _tmp1*_tmp98;
-    const double _tmp138 = It_zz + _tmp100 + _tmp101 + _tmp102 + _tmp103 + _tmp106 + _tmp108 + _tmp110;
-    const double _tmp139 = _tmp122*_tmp5 + _tmp124*_tmp5 + _tmp126*_tmp6 + _tmp129*_tmp6 + _tmp130*_tmp5 + _tmp138*_tmp5;
-    const double _tmp140 = (1.0/2.0)*_tmp115*_tmp133*_tmp4*r + (1.0/2.0)*_tmp119*_tmp134*_tmp4*r - _tmp136 - _tmp137 - _tmp139;
+    const double _tmp139 = _tmp248*(_tmp259 + _tmp264) + _tmp262*_tmp6;
+    const double _tmp268 = _tmp136 + _tmp137;
+    const double _tmp140 = -_tmp139 + _tmp267*_tmp4*r - _tmp268;
     const double _tmp141 = _tmp87*_tmp92;
     const double _tmp142 = _tmp1*_tmp125;
     const double _tmp143 = _tmp141*_tmp142;
@@ -4986,35 +5054,33 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp146 = I2_xy*_tmp88;
     const double _tmp147 = I2_yz*_tmp45;
     const double _tmp148 = _tmp144*_tmp90;
-    const double _tmp149 = _tmp146*_tmp5 + _tmp147*_tmp5 + _tmp148*_tmp6;
+    const double _tmp269 = _tmp146 + _tmp147;
+    const double _tmp149 = _tmp148*_tmp6 + _tmp248*_tmp269;
     const double _tmp150 = -_tmp145 + _tmp149;
     const double _tmp151 = I1_xy*_tmp87;
     const double _tmp152 = I1_yz*_tmp43;
     const double _tmp153 = _tmp141*_tmp90;
-    const double _tmp154 = _tmp151*_tmp5 + _tmp152*_tmp5 + _tmp153*_tmp6;
+    const double _tmp270 = _tmp151 + _tmp152;
+    const double _tmp154 = _tmp153*_tmp6 + _tmp248*_tmp270;
     const double _tmp155 = -_tmp143 + _tmp150 + _tmp154;
-    const double _tmp156 = _tmp112*_tmp115*_tmp15 + _tmp118*_tmp119*_tmp15 - _tmp136 - _tmp137 + _tmp139;
+    const double _tmp156 = _tmp139 + _tmp15*(_tmp260 + _tmp261) - _tmp268;
     const double _tmp157 = _tmp145 + _tmp149;
     const double _tmp158 = -_tmp143 - _tmp154 - _tmp157;
-    const double _tmp159 = -_tmp157;
     const double _tmp160 = _tmp91*lc2;
     const double _tmp161 = _tmp160*nhgen_cos(th3);
     const double _tmp162 = _tmp113 + th3;
-    const double _tmp163 = _tmp146 + _tmp147;
-    const double _tmp164 = -_tmp151 - _tmp152 - _tmp163;
-    const double _tmp165 = -_tmp163;
+    const double _tmp164 = -_tmp269 - _tmp270;
     const double _tmp166 = I2_yy + _tmp109;
     const double _tmp167 = _tmp161 + _tmp166;
     const double _tmp168 = 2*_tmp4;
     const double _tmp169 = I2_xy*_tmp45;
     const double _tmp170 = _tmp127*_tmp4;
     const double _tmp171 = _tmp170*_tmp98;
-    const double _tmp172 = -I2_yz*_tmp168*_tmp88 + _tmp168*_tmp169 + _tmp171;
+    const double _tmp271 = -I2_yz*_tmp88 + _tmp169;
+    const double _tmp172 = _tmp168*_tmp271 + _tmp171;
     const double _tmp173 = -_tmp129 + _tmp172;
     const double _tmp174 = _tmp170*_tmp94;
-    const double _tmp175 = _tmp126 + _tmp129;
-    const double _tmp176 = -_tmp171 - _tmp174 + _tmp175;
-    const double _tmp177 = -_tmp176;
+    const double _tmp176 = -_tmp171 - _tmp174 + _tmp262;
     const double _tmp178 = _tmp70*theta_l_dot;
     const double _tmp179 = _tmp92*nhgen_cos(_tmp17);
     const double _tmp180 = _tmp20 - th1;
@@ -5023,7 +5089,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp183 = _tmp92*nhgen_cos(_tmp12);
     const double _tmp184 = _tmp96*nhgen_cos(_tmp21);
     const double _tmp185 = _tmp183 + _tmp184;
-    const double _tmp186 = _tmp127*(m1 + m2 + mt) + _tmp182 + _tmp185;
+    const double _tmp186 = _tmp127*_tmp258 + _tmp182 + _tmp185;
     const double _tmp187 = theta_l_dot*theta_r_dot;
     const double _tmp188 = _tmp186*_tmp187*_tmp67;
     const double _tmp189 = _tmp144*_tmp44;
@@ -5037,12 +5103,14 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp197 = _tmp144*_tmp196;
     const double _tmp198 = _tmp148 + _tmp192 - _tmp195 + _tmp197;
     const double _tmp199 = I1_xy*_tmp43;
-    const double _tmp200 = -I1_yz*_tmp168*_tmp87 + _tmp168*_tmp199;
+    const double _tmp272 = I1_yz*_tmp87;
+    const double _tmp200 = _tmp168*(_tmp199 - _tmp272);
     const double _tmp201 = 4*_tmp4;
     const double _tmp202 = nhgen_sin(_tmp21);
     const double _tmp203 = _tmp170*_tmp96;
     const double _tmp204 = nhgen_sin(_tmp180);
-    const double _tmp205 = 2*_tmp192 - _tmp193*_tmp201 + _tmp202*_tmp203 + _tmp203*_tmp204;
+    const double _tmp273 = _tmp202 + _tmp204;
+    const double _tmp205 = 2*_tmp192 - _tmp193*_tmp201 + _tmp203*_tmp273;
     const double _tmp206 = -_tmp184 + _tmp205;
     const double _tmp207 = _tmp160*nhgen_sin(th3);
     const double _tmp208 = _tmp160*nhgen_sin(_tmp162);
@@ -5061,30 +5129,33 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double _tmp221 = nhgen_sin(_tmp17);
     const double _tmp222 = _tmp170*_tmp92;
     const double _tmp223 = nhgen_sin(_tmp12);
-    const double _tmp224 = _tmp201*_tmp208 - _tmp201*_tmp217 + 2*_tmp216 - _tmp221*_tmp222 + _tmp222*_tmp223;
+    const double _tmp275 = -_tmp221 + _tmp223;
+    const double _tmp224 = _tmp201*(_tmp208 - _tmp217) + 2*_tmp216 + _tmp222*_tmp275;
     const double _tmp225 = _tmp182 - _tmp183 + _tmp206 + _tmp224;
     const double _tmp226 = _tmp225*th2_dot;
     const double _tmp227 = -_tmp129 - _tmp172;
-    const double _tmp228 = _tmp174 + _tmp175;
+    const double _tmp228 = _tmp174 + _tmp262;
     const double _tmp229 = _tmp171 + _tmp228;
-    const double _tmp230 = _tmp123*_tmp133;
+    const double _tmp230 = -_tmp112*_tmp123;
     const double _tmp231 = _tmp148 + _tmp195 - _tmp197 + _tmp230*_tmp4;
     const double _tmp232 = -_tmp181 + _tmp205;
     const double _tmp233 = _tmp184 + _tmp210 + _tmp232;
     const double _tmp234 = _tmp233*th3_dot;
     const double _tmp235 = -_tmp179 + _tmp185 + _tmp224 + _tmp232;
     const double _tmp236 = _tmp235*th2_dot;
-    const double _tmp237 = -I2_yz*_tmp88 + _tmp169;
-    const double _tmp238 = -_tmp237;
     const double _tmp239 = 2*_tmp189;
     const double _tmp240 = _tmp191 - _tmp194;
     const double _tmp241 = _tmp207 + _tmp208 + _tmp240;
     const double _tmp242 = 2*_tmp208 + _tmp215 - _tmp218 + _tmp240;
     const double _tmp243 = _tmp92*l;
     const double _tmp244 = _tmp96*l;
-    const double _tmp245 = _tmp202*_tmp244 + _tmp204*_tmp244;
-    const double _tmp246 = _tmp187*_tmp54;
+    const double _tmp245 = _tmp244*_tmp273;
+    const double _tmp246 = _tmp187*_tmp250;
     const double _tmp247 = (1.0/4.0)*_tmp51;
+    const double _tmp276 = _tmp81 + _tmp89;
+    const double _tmp277 = _tmp95 + _tmp99;
+    const double _tmp278 = -_tmp213 + _tmp214;
+    const double _tmp279 = _tmp234 + _tmp236;
     /* Outputs */
     double _blk_Phi[25] = {0.0};
     _blk_Phi[0] = _tmp8;
@@ -5098,7 +5169,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_Phi[14] = _tmp34;
     _blk_Phi[15] = -_tmp10 + (1.0/2.0)*_tmp3*r - _tmp39;
     _blk_Phi[16] = _tmp11 + _tmp39;
-    _blk_Phi[17] = _tmp28*_tmp35 + _tmp30*_tmp37 + _tmp40 + _tmp41;
+    _blk_Phi[17] = _tmp249*_tmp37 + _tmp28*_tmp35 + _tmp40 + _tmp41;
     _blk_Phi[18] = (1.0/2.0)*_tmp35*l1 - _tmp40 - _tmp42;
     _blk_Phi[19] = -_tmp42;
     _blk_Phi[23] = _tmp44 + _tmp46;
@@ -5108,39 +5179,39 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_drift[1] = _tmp58;
     _blk_drift[2] = _tmp35*_tmp76 + _tmp36*_tmp74 + _tmp37*_tmp86 + _tmp38*_tmp85 + _tmp57;
     _blk_drift[3] = _tmp14*_tmp76 + _tmp19*_tmp74 + _tmp23*_tmp86 + _tmp26*_tmp85 + _tmp58;
-    _blk_drift[4] = -_tmp65*_tmp87*l1 - _tmp88*l2*(_tmp65 + _tmp81 + _tmp89);
+    _blk_drift[4] = -_tmp65*_tmp87*l1 - _tmp88*l2*(_tmp276 + _tmp65);
     double _blk_Mr[25] = {0.0};
-    _blk_Mr[0] = _tmp132 + _tmp95 + _tmp99;
+    _blk_Mr[0] = _tmp132 + _tmp277;
     _blk_Mr[1] = _tmp135;
     _blk_Mr[2] = _tmp140;
     _blk_Mr[3] = _tmp155;
     _blk_Mr[4] = _tmp150;
     _blk_Mr[5] = _tmp135;
-    _blk_Mr[6] = _tmp132 - _tmp95 - _tmp99;
+    _blk_Mr[6] = _tmp132 - _tmp277;
     _blk_Mr[7] = _tmp156;
     _blk_Mr[8] = _tmp158;
-    _blk_Mr[9] = _tmp159;
+    _blk_Mr[9] = -_tmp157;
     _blk_Mr[10] = _tmp140;
     _blk_Mr[11] = _tmp156;
-    _blk_Mr[12] = _tmp116 + _tmp120 + _tmp122 + _tmp124 + _tmp138 + _tmp160*nhgen_cos(_tmp162) + _tmp161;
+    _blk_Mr[12] = _tmp160*nhgen_cos(_tmp162) + _tmp161 + _tmp259 + _tmp263 + _tmp265;
     _blk_Mr[13] = _tmp164;
-    _blk_Mr[14] = _tmp165;
+    _blk_Mr[14] = -_tmp269;
     _blk_Mr[15] = _tmp155;
     _blk_Mr[16] = _tmp158;
     _blk_Mr[17] = _tmp164;
     _blk_Mr[18] = I1_yy + _tmp117 + 2*_tmp161 + _tmp166;
     _blk_Mr[19] = _tmp167;
     _blk_Mr[20] = _tmp150;
-    _blk_Mr[21] = _tmp159;
-    _blk_Mr[22] = _tmp165;
+    _blk_Mr[21] = -_tmp157;
+    _blk_Mr[22] = -_tmp269;
     _blk_Mr[23] = _tmp167;
     _blk_Mr[24] = _tmp166;
     double _blk_Vr[5] = {0.0};
-    _blk_Vr[0] = r*(_tmp173*_tmp82 + _tmp173*_tmp83 + _tmp176*_tmp178 + _tmp177*_tmp64 + _tmp177*_tmp71 - _tmp186*_tmp69 + _tmp188 - _tmp212*_tmp213 + _tmp212*_tmp214 - _tmp213*_tmp226 + _tmp214*_tmp226 + _tmp59*(_tmp153 + _tmp198 + _tmp209 + _tmp216 - _tmp219 + _tmp220) + _tmp66*(-_tmp126 + _tmp173 + _tmp174 + _tmp200) + _tmp77*(_tmp190 + _tmp198));
-    _blk_Vr[1] = r*(_tmp178*_tmp229 - _tmp186*_tmp68 + _tmp188 + _tmp213*_tmp234 + _tmp213*_tmp236 - _tmp214*_tmp234 - _tmp214*_tmp236 + _tmp227*_tmp82 + _tmp227*_tmp83 - _tmp229*_tmp64 - _tmp229*_tmp71 + _tmp59*(_tmp121*_tmp134*_tmp4 + _tmp153 - _tmp209 + _tmp219 - _tmp220 + _tmp231) + _tmp66*(-_tmp172 - _tmp200 - _tmp228) + _tmp77*(-_tmp190 + _tmp231));
-    _blk_Vr[2] = _tmp177*_tmp47*_tmp52 - 2*_tmp187*_tmp55*_tmp90*(_tmp93 + _tmp97) + _tmp229*_tmp48*_tmp52 + _tmp238*_tmp81 + _tmp238*_tmp89 + _tmp241*_tmp79 - _tmp241*_tmp80 - _tmp242*_tmp59 + _tmp242*_tmp61 - _tmp242*_tmp62 + _tmp65*(I1_yz*_tmp87 - _tmp199 - _tmp237) + _tmp77*(_tmp194 + _tmp230 - _tmp239);
-    _blk_Vr[3] = -_tmp178*_tmp242 - _tmp207*_tmp81 - _tmp207*_tmp89 + (1.0/4.0)*_tmp225*_tmp4*_tmp47*_tmp50 + (1.0/4.0)*_tmp235*_tmp4*_tmp48*_tmp50 + _tmp242*_tmp4*r*th1_dot*theta_r_dot + (1.0/2.0)*_tmp242*_tmp63 - _tmp246*(-_tmp221*_tmp243 + _tmp223*_tmp243 + _tmp242 + _tmp245);
-    _blk_Vr[4] = -_tmp178*_tmp241 + _tmp207*_tmp65 + _tmp211*_tmp247*_tmp47 + _tmp233*_tmp247*_tmp48 + _tmp241*_tmp71 - _tmp246*(_tmp241 + _tmp245) + _tmp64*(_tmp239 + _tmp240);
+    _blk_Vr[0] = r*(_tmp173*_tmp256 + _tmp176*_tmp178 - _tmp176*_tmp254 - _tmp186*_tmp69 + _tmp188 + _tmp212*_tmp278 + _tmp226*_tmp278 + _tmp59*(_tmp153 + _tmp198 + _tmp209 + _tmp216 - _tmp219 + _tmp220) + _tmp66*(-_tmp126 + _tmp173 + _tmp174 + _tmp200) + _tmp77*(_tmp190 + _tmp198));
+    _blk_Vr[1] = r*(-_tmp186*_tmp68 + _tmp188 + _tmp213*_tmp279 - _tmp214*_tmp279 + _tmp227*_tmp256 + _tmp229*(_tmp178 - _tmp254) + _tmp59*(-_tmp118*_tmp121*_tmp4 + _tmp153 - _tmp209 + _tmp219 - _tmp220 + _tmp231) + _tmp66*(-_tmp172 - _tmp200 - _tmp228) + _tmp77*(-_tmp190 + _tmp231));
+    _blk_Vr[2] = -2*_tmp187*_tmp55*_tmp90*(_tmp93 + _tmp97) + _tmp241*_tmp257 - _tmp242*_tmp255 - _tmp271*_tmp276 + _tmp52*(-_tmp176*_tmp47 + _tmp229*_tmp48) + _tmp65*(-_tmp199 - _tmp271 + _tmp272) + _tmp77*(_tmp194 + _tmp230 - _tmp239);
+    _blk_Vr[3] = -_tmp207*_tmp276 + _tmp242*(-_tmp178 + _tmp252 + _tmp253*theta_r_dot) - _tmp246*(_tmp242 + _tmp243*_tmp275 + _tmp245) + _tmp4*_tmp50*((1.0/4.0)*_tmp225*_tmp47 + (1.0/4.0)*_tmp235*_tmp48);
+    _blk_Vr[4] = _tmp207*_tmp65 + _tmp241*(-_tmp178 + _tmp71) - _tmp246*(_tmp241 + _tmp245) + _tmp247*(_tmp211*_tmp47 + _tmp233*_tmp48) + _tmp252*(_tmp239 + _tmp240);
     double _blk_e[5];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -5481,7 +5552,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
     _blk_out[4] = _blk_Mu[4] + _blk_Vr[4];
-    /* Total ops: 696 */
+    /* Total ops: 579 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5550,7 +5621,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {5, 1}, 5, 696,
+    1, {5, 1}, 5, 579,
 };
 
 const nhgen_kernel_meta *spatial_mm_task_linearizing_torque_meta(void)
@@ -5593,7 +5664,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (125) */
+    /* Intermediate terms (131) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
@@ -5618,23 +5689,23 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp21 = _tmp14*l2;
     const double _tmp22 = _tmp16 - th3;
     const double _tmp23 = nhgen_sin(_tmp22);
-    const double _tmp24 = _tmp13*_tmp15 + _tmp15*_tmp17 + _tmp20*_tmp21 + _tmp21*_tmp23;
+    const double _tmp24 = _tmp15*(_tmp13 + _tmp17) + _tmp21*(_tmp20 + _tmp23);
     const double _tmp25 = nhgen_cos(_tmp12);
     const double _tmp26 = nhgen_cos(_tmp16);
     const double _tmp27 = nhgen_cos(_tmp19);
     const double _tmp28 = nhgen_cos(_tmp22);
-    const double _tmp29 = _tmp15*_tmp25 + _tmp15*_tmp26 + _tmp21*_tmp27 + _tmp21*_tmp28;
+    const double _tmp29 = _tmp15*(_tmp25 + _tmp26) + _tmp21*(_tmp27 + _tmp28);
     const double _tmp30 = _tmp10 + _tmp9;
     const double _tmp31 = (1.0/2.0)*l1;
     const double _tmp32 = _tmp13*_tmp31;
-    const double _tmp33 = (1.0/2.0)*l2;
-    const double _tmp34 = _tmp20*_tmp33;
+    const double _tmp125 = (1.0/2.0)*l2;
+    const double _tmp34 = _tmp125*_tmp20;
     const double _tmp35 = _tmp17*_tmp31;
-    const double _tmp36 = _tmp23*_tmp33;
+    const double _tmp36 = _tmp125*_tmp23;
     const double _tmp37 = _tmp26*_tmp31;
-    const double _tmp38 = _tmp28*_tmp33;
+    const double _tmp38 = _tmp125*_tmp28;
     const double _tmp39 = -_tmp34 + _tmp36;
-    const double _tmp40 = -1.0/2.0*_tmp27*l2 + _tmp38;
+    const double _tmp40 = -_tmp125*_tmp27 + _tmp38;
     const double _tmp41 = nhgen_cos(th2);
     const double _tmp42 = _tmp41*l1;
     const double _tmp43 = nhgen_cos(_tmp18);
@@ -5663,17 +5734,20 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp66 = (1.0/2.0)*_tmp65;
     const double _tmp67 = (lc2*lc2)*m2;
     const double _tmp68 = (1.0/2.0)*_tmp67;
-    const double _tmp69 = I0_zz*_tmp57 + It_zz*_tmp57 + _tmp57*_tmp58 + _tmp57*_tmp59 + _tmp57*_tmp60 + _tmp57*_tmp61 + _tmp57*_tmp64 + _tmp57*_tmp66 + _tmp57*_tmp68 + _tmp62*m1 + _tmp62*m2 + _tmp62*mt;
+    const double _tmp126 = It_zz + _tmp58 + _tmp59 + _tmp60 + _tmp61 + _tmp64 + _tmp66 + _tmp68;
+    const double _tmp69 = _tmp57*(I0_zz + _tmp126) + _tmp62*(m1 + m2 + mt);
     const double _tmp70 = -I2_xx + I2_zz + _tmp67;
     const double _tmp71 = 2*th2;
     const double _tmp72 = _tmp71 + 2*th3;
     const double _tmp73 = nhgen_cos(_tmp72);
-    const double _tmp74 = (1.0/2.0)*_tmp70*_tmp73;
+    const double _tmp127 = _tmp70*_tmp73;
+    const double _tmp74 = (1.0/2.0)*_tmp127;
     const double _tmp75 = _tmp50*_tmp57;
     const double _tmp76 = _tmp63 + _tmp65;
     const double _tmp77 = -I1_xx + I1_zz + _tmp76;
     const double _tmp78 = nhgen_cos(_tmp71);
-    const double _tmp79 = (1.0/2.0)*_tmp77*_tmp78;
+    const double _tmp128 = _tmp77*_tmp78;
+    const double _tmp79 = (1.0/2.0)*_tmp128;
     const double _tmp80 = I1_xz*nhgen_sin(_tmp71);
     const double _tmp81 = I2_xz*nhgen_sin(_tmp72);
     const double _tmp82 = nhgen_cos(th1);
@@ -5682,16 +5756,19 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp85 = _tmp84*l;
     const double _tmp86 = _tmp54*_tmp82;
     const double _tmp87 = _tmp42*_tmp54;
-    const double _tmp88 = _tmp75*_tmp80 + _tmp75*_tmp81 + _tmp83*_tmp85 + _tmp84*_tmp87 + _tmp85*_tmp86;
-    const double _tmp89 = _tmp50*(_tmp69 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt) + _tmp74*_tmp75 + _tmp75*_tmp79 + _tmp88;
-    const double _tmp90 = -_tmp70;
-    const double _tmp91 = -_tmp77;
-    const double _tmp92 = (1.0/2.0)*_tmp50*_tmp57*_tmp73*_tmp90 + (1.0/2.0)*_tmp50*_tmp57*_tmp78*_tmp91 + _tmp50*(-_tmp69 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt) - _tmp88;
+    const double _tmp129 = _tmp80 + _tmp81;
+    const double _tmp130 = _tmp83 + _tmp86;
+    const double _tmp88 = _tmp129*_tmp75 + _tmp130*_tmp85 + _tmp84*_tmp87;
+    const double _tmp131 = _tmp74 + _tmp79;
+    const double _tmp132 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt;
+    const double _tmp89 = _tmp131*_tmp75 + _tmp50*(_tmp132 + _tmp69) + _tmp88;
+    const double _tmp133 = -1.0/2.0*_tmp70*_tmp73 - 1.0/2.0*_tmp77*_tmp78;
+    const double _tmp92 = _tmp50*(_tmp132 + _tmp133*_tmp57 - _tmp69) - _tmp88;
     const double _tmp93 = _tmp1*_tmp49;
     const double _tmp94 = _tmp1*_tmp55;
-    const double _tmp95 = It_zz + _tmp58 + _tmp59 + _tmp60 + _tmp61 + _tmp64 + _tmp66 + _tmp68;
-    const double _tmp96 = _tmp5*_tmp80 + _tmp5*_tmp81 + 2*_tmp5*_tmp87 + _tmp5*_tmp95 + _tmp6*_tmp83 + _tmp6*_tmp86;
-    const double _tmp97 = (1.0/2.0)*_tmp4*_tmp73*_tmp90*r + (1.0/2.0)*_tmp4*_tmp78*_tmp91*r - _tmp93 - _tmp94 - _tmp96;
+    const double _tmp134 = _tmp126 + _tmp129;
+    const double _tmp96 = _tmp130*_tmp6 + _tmp5*(_tmp134 + 2*_tmp87);
+    const double _tmp97 = _tmp133*_tmp4*r - _tmp93 - _tmp94 - _tmp96;
     const double _tmp98 = _tmp1*_tmp82;
     const double _tmp99 = nhgen_sin(th2);
     const double _tmp100 = _tmp47*_tmp99;
@@ -5702,23 +5779,23 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp105 = I2_xy*_tmp102;
     const double _tmp106 = I2_yz*_tmp43;
     const double _tmp107 = _tmp45*_tmp6;
-    const double _tmp108 = _tmp103*_tmp107 + _tmp105*_tmp5 + _tmp106*_tmp5;
+    const double _tmp135 = _tmp105 + _tmp106;
+    const double _tmp108 = _tmp103*_tmp107 + _tmp135*_tmp5;
     const double _tmp109 = -_tmp104 + _tmp108;
     const double _tmp110 = I1_xy*_tmp99;
     const double _tmp111 = I1_yz*_tmp41;
-    const double _tmp112 = _tmp100*_tmp107 + _tmp110*_tmp5 + _tmp111*_tmp5;
+    const double _tmp136 = _tmp110 + _tmp111;
+    const double _tmp112 = _tmp100*_tmp107 + _tmp136*_tmp5;
     const double _tmp113 = -_tmp101 + _tmp109 + _tmp112;
-    const double _tmp114 = _tmp14*_tmp70*_tmp73 + _tmp14*_tmp77*_tmp78 - _tmp93 - _tmp94 + _tmp96;
+    const double _tmp114 = _tmp14*(_tmp127 + _tmp128) - _tmp93 - _tmp94 + _tmp96;
     const double _tmp115 = _tmp104 + _tmp108;
     const double _tmp116 = -_tmp101 - _tmp112 - _tmp115;
-    const double _tmp117 = -_tmp115;
     const double _tmp118 = _tmp46*lc2;
     const double _tmp119 = _tmp118*nhgen_cos(th3);
-    const double _tmp120 = _tmp105 + _tmp106;
-    const double _tmp121 = -_tmp110 - _tmp111 - _tmp120;
-    const double _tmp122 = -_tmp120;
+    const double _tmp121 = -_tmp135 - _tmp136;
     const double _tmp123 = I2_yy + _tmp67;
     const double _tmp124 = _tmp119 + _tmp123;
+    const double _tmp137 = _tmp52 + _tmp56;
     /* Outputs */
     double _blk_JT[25] = {0.0};
     _blk_JT[0] = _tmp8;
@@ -5730,7 +5807,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     _blk_JT[7] = (1.0/2.0)*_tmp0*r - _tmp24 - _tmp7;
     _blk_JT[8] = _tmp29 + _tmp30;
     _blk_JT[12] = -_tmp32 - _tmp34 - _tmp35 - _tmp36;
-    _blk_JT[13] = _tmp25*_tmp31 + _tmp27*_tmp33 + _tmp37 + _tmp38;
+    _blk_JT[13] = _tmp125*_tmp27 + _tmp25*_tmp31 + _tmp37 + _tmp38;
     _blk_JT[17] = -_tmp32 + _tmp35 + _tmp39;
     _blk_JT[18] = (1.0/2.0)*_tmp25*l1 - _tmp37 - _tmp40;
     _blk_JT[19] = _tmp42 + _tmp44;
@@ -5738,29 +5815,29 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     _blk_JT[23] = -_tmp40;
     _blk_JT[24] = _tmp44;
     double _blk_Mr[25] = {0.0};
-    _blk_Mr[0] = _tmp52 + _tmp56 + _tmp89;
+    _blk_Mr[0] = _tmp137 + _tmp89;
     _blk_Mr[1] = _tmp92;
     _blk_Mr[2] = _tmp97;
     _blk_Mr[3] = _tmp113;
     _blk_Mr[4] = _tmp109;
     _blk_Mr[5] = _tmp92;
-    _blk_Mr[6] = -_tmp52 - _tmp56 + _tmp89;
+    _blk_Mr[6] = -_tmp137 + _tmp89;
     _blk_Mr[7] = _tmp114;
     _blk_Mr[8] = _tmp116;
-    _blk_Mr[9] = _tmp117;
+    _blk_Mr[9] = -_tmp115;
     _blk_Mr[10] = _tmp97;
     _blk_Mr[11] = _tmp114;
-    _blk_Mr[12] = _tmp118*nhgen_cos(_tmp71 + th3) + _tmp119 + _tmp74 + _tmp79 + _tmp80 + _tmp81 + _tmp95;
+    _blk_Mr[12] = _tmp118*nhgen_cos(_tmp71 + th3) + _tmp119 + _tmp131 + _tmp134;
     _blk_Mr[13] = _tmp121;
-    _blk_Mr[14] = _tmp122;
+    _blk_Mr[14] = -_tmp135;
     _blk_Mr[15] = _tmp113;
     _blk_Mr[16] = _tmp116;
     _blk_Mr[17] = _tmp121;
     _blk_Mr[18] = I1_yy + 2*_tmp119 + _tmp123 + _tmp76;
     _blk_Mr[19] = _tmp124;
     _blk_Mr[20] = _tmp109;
-    _blk_Mr[21] = _tmp117;
-    _blk_Mr[22] = _tmp122;
+    _blk_Mr[21] = -_tmp115;
+    _blk_Mr[22] = -_tmp135;
     _blk_Mr[23] = _tmp124;
     _blk_Mr[24] = _tmp123;
     double _blk_Z[25];
@@ -6553,7 +6630,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_a3_4; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3; (void)_b3_4;
         (void)_a4_0; (void)_a4_1; (void)_a4_2; (void)_a4_3; (void)_a4_4; (void)_b4_0; (void)_b4_1; (void)_b4_2; (void)_b4_3; (void)_b4_4;
     }
-    /* Total ops: 309 */
+    /* Total ops: 251 */
     _out[0 * _ld] = _blk_Mbar[0];
     _out[1 * _ld] = _blk_Mbar[1];
     _out[2 * _ld] = _blk_Mbar[2];
@@ -6634,7 +6711,7 @@ static const nhgen_arg_meta task_operational_mass_args_[] = {
 
 static const nhgen_kernel_meta task_operational_mass_meta_ = {
     "task_operational_mass", "Mbar = J^-T M' J^-1 (task, eq. 24)", 2, task_operational_mass_args_,
-    2, {5, 5}, 25, 309,
+    2, {5, 5}, 25, 251,
 };
 
 const nhgen_kernel_meta *spatial_mm_task_operational_mass_meta(void)
@@ -6682,14 +6759,14 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double l = _p[29 * _ld];
     const double b = _p[30 * _ld];
     const double r = _p[31 * _ld];
-    /* Intermediate terms (247) */
+    /* Intermediate terms (262) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = (1.0/2.0)*r;
     const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp5 = _tmp4*r;
-    const double _tmp6 = _tmp5*l;
+    const double _tmp247 = _tmp4*r;
+    const double _tmp6 = _tmp247*l;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = _tmp2 + _tmp7;
     const double _tmp9 = _tmp1*_tmp3;
@@ -6709,23 +6786,23 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp23 = _tmp14*l2;
     const double _tmp24 = _tmp17 - th3;
     const double _tmp25 = nhgen_sin(_tmp24);
-    const double _tmp26 = _tmp13*_tmp15 + _tmp15*_tmp18 + _tmp22*_tmp23 + _tmp23*_tmp25;
+    const double _tmp26 = _tmp15*(_tmp13 + _tmp18) + _tmp23*(_tmp22 + _tmp25);
     const double _tmp27 = nhgen_cos(_tmp12);
     const double _tmp28 = nhgen_cos(_tmp17);
     const double _tmp29 = nhgen_cos(_tmp21);
     const double _tmp30 = nhgen_cos(_tmp24);
-    const double _tmp31 = _tmp15*_tmp27 + _tmp15*_tmp28 + _tmp23*_tmp29 + _tmp23*_tmp30;
+    const double _tmp31 = _tmp15*(_tmp27 + _tmp28) + _tmp23*(_tmp29 + _tmp30);
     const double _tmp32 = _tmp10 + _tmp9;
     const double _tmp33 = (1.0/2.0)*l1;
     const double _tmp34 = _tmp13*_tmp33;
-    const double _tmp35 = (1.0/2.0)*l2;
-    const double _tmp36 = _tmp22*_tmp35;
+    const double _tmp248 = (1.0/2.0)*l2;
+    const double _tmp36 = _tmp22*_tmp248;
     const double _tmp37 = _tmp18*_tmp33;
-    const double _tmp38 = _tmp25*_tmp35;
+    const double _tmp38 = _tmp248*_tmp25;
     const double _tmp39 = _tmp28*_tmp33;
-    const double _tmp40 = _tmp30*_tmp35;
+    const double _tmp40 = _tmp248*_tmp30;
     const double _tmp41 = -_tmp36 + _tmp38;
-    const double _tmp42 = -1.0/2.0*_tmp29*l2 + _tmp40;
+    const double _tmp42 = -_tmp248*_tmp29 + _tmp40;
     const double _tmp43 = nhgen_cos(th2);
     const double _tmp44 = _tmp43*l1;
     const double _tmp45 = nhgen_cos(_tmp19);
@@ -6754,17 +6831,21 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp68 = (1.0/2.0)*_tmp67;
     const double _tmp69 = (lc2*lc2)*m2;
     const double _tmp70 = (1.0/2.0)*_tmp69;
-    const double _tmp71 = I0_zz*_tmp59 + It_zz*_tmp59 + _tmp59*_tmp60 + _tmp59*_tmp61 + _tmp59*_tmp62 + _tmp59*_tmp63 + _tmp59*_tmp66 + _tmp59*_tmp68 + _tmp59*_tmp70 + _tmp64*m1 + _tmp64*m2 + _tmp64*mt;
+    const double _tmp249 = m1 + m2 + mt;
+    const double _tmp250 = It_zz + _tmp60 + _tmp61 + _tmp62 + _tmp63 + _tmp66 + _tmp68 + _tmp70;
+    const double _tmp71 = _tmp249*_tmp64 + _tmp59*(I0_zz + _tmp250);
     const double _tmp72 = -I2_xx + I2_zz + _tmp69;
     const double _tmp73 = 2*th2;
     const double _tmp74 = _tmp73 + 2*th3;
     const double _tmp75 = nhgen_cos(_tmp74);
-    const double _tmp76 = (1.0/2.0)*_tmp72*_tmp75;
-    const double _tmp77 = _tmp52*_tmp59;
+    const double _tmp251 = _tmp72*_tmp75;
+    const double _tmp76 = (1.0/2.0)*_tmp251;
+    const double _tmp252 = _tmp52*_tmp59;
     const double _tmp78 = _tmp65 + _tmp67;
     const double _tmp79 = -I1_xx + I1_zz + _tmp78;
     const double _tmp80 = nhgen_cos(_tmp73);
-    const double _tmp81 = (1.0/2.0)*_tmp79*_tmp80;
+    const double _tmp253 = _tmp79*_tmp80;
+    const double _tmp81 = (1.0/2.0)*_tmp253;
     const double _tmp82 = nhgen_sin(_tmp73);
     const double _tmp83 = I1_xz*_tmp82;
     const double _tmp84 = nhgen_sin(_tmp74);
@@ -6772,19 +6853,22 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp86 = nhgen_cos(th1);
     const double _tmp87 = _tmp50*_tmp86;
     const double _tmp88 = 2*l;
-    const double _tmp89 = _tmp77*_tmp88;
+    const double _tmp89 = _tmp252*_tmp88;
     const double _tmp90 = _tmp56*_tmp86;
     const double _tmp91 = 2*_tmp44*_tmp56;
-    const double _tmp92 = _tmp77*_tmp83 + _tmp77*_tmp85 + _tmp77*_tmp91 + _tmp87*_tmp89 + _tmp89*_tmp90;
-    const double _tmp93 = _tmp52*(_tmp71 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt) + _tmp76*_tmp77 + _tmp77*_tmp81 + _tmp92;
-    const double _tmp94 = -_tmp72;
-    const double _tmp95 = -_tmp79;
-    const double _tmp96 = (1.0/2.0)*_tmp52*_tmp59*_tmp75*_tmp94 + (1.0/2.0)*_tmp52*_tmp59*_tmp80*_tmp95 + _tmp52*(-_tmp71 + (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt) - _tmp92;
+    const double _tmp254 = _tmp87 + _tmp90;
+    const double _tmp255 = _tmp83 + _tmp85;
+    const double _tmp256 = _tmp255 + _tmp91;
+    const double _tmp92 = _tmp252*_tmp256 + _tmp254*_tmp89;
+    const double _tmp257 = _tmp76 + _tmp81;
+    const double _tmp258 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2 + (1.0/4.0)*mt;
+    const double _tmp93 = _tmp252*_tmp257 + _tmp52*(_tmp258 + _tmp71) + _tmp92;
+    const double _tmp259 = -1.0/2.0*_tmp72*_tmp75 - 1.0/2.0*_tmp79*_tmp80;
+    const double _tmp96 = _tmp52*(_tmp258 + _tmp259*_tmp59 - _tmp71) - _tmp92;
     const double _tmp97 = _tmp1*_tmp51;
     const double _tmp98 = _tmp1*_tmp57;
-    const double _tmp99 = It_zz + _tmp60 + _tmp61 + _tmp62 + _tmp63 + _tmp66 + _tmp68 + _tmp70;
-    const double _tmp100 = _tmp5*_tmp83 + _tmp5*_tmp85 + _tmp5*_tmp91 + _tmp5*_tmp99 + _tmp6*_tmp87 + _tmp6*_tmp90;
-    const double _tmp101 = -_tmp100 + (1.0/2.0)*_tmp4*_tmp75*_tmp94*r + (1.0/2.0)*_tmp4*_tmp80*_tmp95*r - _tmp97 - _tmp98;
+    const double _tmp100 = _tmp247*(_tmp250 + _tmp256) + _tmp254*_tmp6;
+    const double _tmp101 = -_tmp100 + _tmp259*_tmp4*r - _tmp97 - _tmp98;
     const double _tmp102 = nhgen_sin(th2);
     const double _tmp103 = _tmp102*_tmp49;
     const double _tmp104 = _tmp1*_tmp86;
@@ -6795,41 +6879,39 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp109 = I2_xy*_tmp106;
     const double _tmp110 = I2_yz*_tmp45;
     const double _tmp111 = _tmp107*_tmp47;
-    const double _tmp112 = _tmp109*_tmp5 + _tmp110*_tmp5 + _tmp111*_tmp6;
+    const double _tmp260 = _tmp109 + _tmp110;
+    const double _tmp112 = _tmp111*_tmp6 + _tmp247*_tmp260;
     const double _tmp113 = -_tmp108 + _tmp112;
     const double _tmp114 = I1_xy*_tmp102;
     const double _tmp115 = I1_yz*_tmp43;
     const double _tmp116 = _tmp103*_tmp47;
-    const double _tmp117 = _tmp114*_tmp5 + _tmp115*_tmp5 + _tmp116*_tmp6;
+    const double _tmp261 = _tmp114 + _tmp115;
+    const double _tmp117 = _tmp116*_tmp6 + _tmp247*_tmp261;
     const double _tmp118 = -_tmp105 + _tmp113 + _tmp117;
-    const double _tmp119 = _tmp100 + _tmp14*_tmp72*_tmp75 + _tmp14*_tmp79*_tmp80 - _tmp97 - _tmp98;
+    const double _tmp119 = _tmp100 + _tmp14*(_tmp251 + _tmp253) - _tmp97 - _tmp98;
     const double _tmp120 = _tmp108 + _tmp112;
     const double _tmp121 = -_tmp105 - _tmp117 - _tmp120;
-    const double _tmp122 = -_tmp120;
     const double _tmp123 = _tmp48*lc2;
     const double _tmp124 = _tmp123*nhgen_cos(th3);
     const double _tmp125 = _tmp73 + th3;
-    const double _tmp126 = _tmp109 + _tmp110;
-    const double _tmp127 = -_tmp114 - _tmp115 - _tmp126;
-    const double _tmp128 = -_tmp126;
+    const double _tmp127 = -_tmp260 - _tmp261;
     const double _tmp129 = I2_yy + _tmp69;
     const double _tmp130 = _tmp124 + _tmp129;
     const double _tmp131 = 2*_tmp4;
     const double _tmp132 = I2_xy*_tmp45;
     const double _tmp133 = _tmp4*_tmp88;
     const double _tmp134 = _tmp133*_tmp57;
-    const double _tmp135 = -I2_yz*_tmp106*_tmp131 + _tmp131*_tmp132 + _tmp134;
+    const double _tmp262 = -I2_yz*_tmp106 + _tmp132;
+    const double _tmp135 = _tmp131*_tmp262 + _tmp134;
     const double _tmp136 = _tmp135 - _tmp90;
     const double _tmp137 = th2_dot*th3_dot;
     const double _tmp138 = (th3_dot*th3_dot);
     const double _tmp139 = (1.0/2.0)*_tmp138;
     const double _tmp140 = _tmp133*_tmp51;
-    const double _tmp141 = _tmp87 + _tmp90;
-    const double _tmp142 = -_tmp134 - _tmp140 + _tmp141;
-    const double _tmp143 = -_tmp142;
+    const double _tmp142 = -_tmp134 - _tmp140 + _tmp254;
     const double _tmp144 = (th1_dot*th1_dot);
-    const double _tmp145 = (1.0/2.0)*_tmp144;
-    const double _tmp146 = _tmp5*th1_dot;
+    const double _tmp263 = (1.0/2.0)*_tmp144;
+    const double _tmp146 = _tmp247*th1_dot;
     const double _tmp147 = _tmp146*theta_l_dot;
     const double _tmp148 = _tmp49*nhgen_cos(_tmp16);
     const double _tmp149 = _tmp19 - th1;
@@ -6838,9 +6920,9 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp152 = _tmp49*nhgen_cos(_tmp11);
     const double _tmp153 = _tmp55*nhgen_cos(_tmp20);
     const double _tmp154 = _tmp152 + _tmp153;
-    const double _tmp155 = _tmp151 + _tmp154 + _tmp88*(m1 + m2 + mt);
+    const double _tmp155 = _tmp151 + _tmp154 + _tmp249*_tmp88;
     const double _tmp156 = theta_l_dot*theta_r_dot;
-    const double _tmp157 = (1.0/2.0)*_tmp77;
+    const double _tmp157 = (1.0/2.0)*_tmp252;
     const double _tmp158 = _tmp155*_tmp156*_tmp157;
     const double _tmp159 = _tmp146*theta_r_dot;
     const double _tmp160 = (theta_r_dot*theta_r_dot);
@@ -6857,14 +6939,16 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp171 = _tmp111 + _tmp165 - _tmp168 + _tmp170;
     const double _tmp172 = th1_dot*th3_dot;
     const double _tmp173 = I1_xy*_tmp43;
-    const double _tmp174 = -I1_yz*_tmp102*_tmp131 + _tmp131*_tmp173;
+    const double _tmp264 = I1_yz*_tmp102;
+    const double _tmp174 = _tmp131*(_tmp173 - _tmp264);
     const double _tmp175 = (th2_dot*th2_dot);
     const double _tmp176 = (1.0/2.0)*_tmp175;
     const double _tmp177 = 4*_tmp4;
     const double _tmp178 = nhgen_sin(_tmp20);
     const double _tmp179 = _tmp133*_tmp55;
     const double _tmp180 = nhgen_sin(_tmp149);
-    const double _tmp181 = 2*_tmp165 - _tmp166*_tmp177 + _tmp178*_tmp179 + _tmp179*_tmp180;
+    const double _tmp265 = _tmp178 + _tmp180;
+    const double _tmp181 = 2*_tmp165 - _tmp166*_tmp177 + _tmp179*_tmp265;
     const double _tmp182 = -_tmp153 + _tmp181;
     const double _tmp183 = _tmp123*nhgen_sin(th3);
     const double _tmp184 = _tmp123*nhgen_sin(_tmp125);
@@ -6884,52 +6968,60 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double _tmp198 = nhgen_sin(_tmp16);
     const double _tmp199 = _tmp133*_tmp49;
     const double _tmp200 = nhgen_sin(_tmp11);
-    const double _tmp201 = _tmp177*_tmp184 - _tmp177*_tmp193 + 2*_tmp192 - _tmp198*_tmp199 + _tmp199*_tmp200;
+    const double _tmp267 = -_tmp198 + _tmp200;
+    const double _tmp201 = _tmp177*(_tmp184 - _tmp193) + 2*_tmp192 + _tmp199*_tmp267;
     const double _tmp202 = _tmp151 - _tmp152 + _tmp182 + _tmp201;
     const double _tmp203 = _tmp202*th2_dot;
     const double _tmp204 = -_tmp135 - _tmp90;
-    const double _tmp205 = _tmp140 + _tmp141;
+    const double _tmp205 = _tmp140 + _tmp254;
     const double _tmp206 = _tmp134 + _tmp205;
     const double _tmp207 = (theta_l_dot*theta_l_dot);
     const double _tmp208 = _tmp157*_tmp207;
-    const double _tmp209 = _tmp84*_tmp94;
+    const double _tmp209 = -_tmp72*_tmp84;
     const double _tmp210 = _tmp111 + _tmp168 - _tmp170 + _tmp209*_tmp4;
     const double _tmp211 = -_tmp150 + _tmp181;
     const double _tmp212 = _tmp153 + _tmp186 + _tmp211;
     const double _tmp213 = _tmp212*th3_dot;
     const double _tmp214 = -_tmp148 + _tmp154 + _tmp201 + _tmp211;
     const double _tmp215 = _tmp214*th2_dot;
-    const double _tmp216 = -I2_yz*_tmp106 + _tmp132;
-    const double _tmp217 = -_tmp216;
     const double _tmp218 = 2*_tmp137;
-    const double _tmp219 = _tmp156*_tmp77;
+    const double _tmp219 = _tmp156*_tmp252;
     const double _tmp220 = 2*_tmp162;
     const double _tmp221 = _tmp164 - _tmp167;
     const double _tmp222 = _tmp183 + _tmp184 + _tmp221;
-    const double _tmp223 = _tmp5*th3_dot;
+    const double _tmp223 = _tmp247*th3_dot;
     const double _tmp224 = _tmp223*theta_l_dot;
     const double _tmp225 = _tmp223*theta_r_dot;
     const double _tmp226 = (1.0/2.0)*_tmp53;
     const double _tmp227 = 2*_tmp184 + _tmp191 - _tmp194 + _tmp221;
-    const double _tmp228 = _tmp5*th2_dot;
+    const double _tmp228 = _tmp247*th2_dot;
     const double _tmp229 = _tmp228*theta_l_dot;
     const double _tmp230 = _tmp228*theta_r_dot;
     const double _tmp231 = _tmp49*l;
     const double _tmp232 = _tmp55*l;
-    const double _tmp233 = _tmp178*_tmp232 + _tmp180*_tmp232;
+    const double _tmp233 = _tmp232*_tmp265;
     const double _tmp234 = (1.0/4.0)*_tmp53;
     const double _tmp235 = -_tmp160 + _tmp207;
-    const double _tmp236 = _tmp77*l*(-_tmp160 - _tmp207 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp237 = _tmp0*_tmp236 + _tmp226*_tmp235*_tmp3;
-    const double _tmp238 = -_tmp0*_tmp226*_tmp235 + _tmp236*_tmp3;
-    const double _tmp239 = _tmp145 + _tmp159 + _tmp161 + _tmp176 + _tmp208 - _tmp4*r*th1_dot*theta_l_dot - _tmp52*_tmp59*theta_l_dot*theta_r_dot;
-    const double _tmp240 = -_tmp197 + _tmp229 - _tmp230 + _tmp239;
+    const double _tmp236 = _tmp252*l*(-_tmp160 - _tmp207 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp268 = _tmp226*_tmp235;
+    const double _tmp237 = _tmp0*_tmp236 + _tmp268*_tmp3;
+    const double _tmp238 = -_tmp0*_tmp268 + _tmp236*_tmp3;
+    const double _tmp269 = _tmp247*th1_dot;
+    const double _tmp270 = _tmp159 + _tmp263;
+    const double _tmp239 = _tmp161 + _tmp176 + _tmp208 + _tmp270 - theta_l_dot*(_tmp252*theta_r_dot + _tmp269);
+    const double _tmp271 = _tmp197 - _tmp229 + _tmp230;
+    const double _tmp240 = _tmp239 - _tmp271;
     const double _tmp241 = -_tmp240*l1;
-    const double _tmp242 = _tmp197 - _tmp229 + _tmp230 + _tmp239;
+    const double _tmp242 = _tmp239 + _tmp271;
     const double _tmp243 = -_tmp242*l1;
-    const double _tmp244 = _tmp137 + _tmp139;
-    const double _tmp245 = l2*(_tmp172 - _tmp224 + _tmp225 - _tmp240 - _tmp244);
-    const double _tmp246 = l2*(-_tmp172 + _tmp224 - _tmp225 - _tmp242 - _tmp244);
+    const double _tmp272 = _tmp137 + _tmp139;
+    const double _tmp273 = _tmp224 - _tmp225;
+    const double _tmp245 = l2*(_tmp172 - _tmp240 - _tmp272 - _tmp273);
+    const double _tmp246 = l2*(-_tmp172 + _tmp224 - _tmp225 - _tmp242 - _tmp272);
+    const double _tmp274 = _tmp54 + _tmp58;
+    const double _tmp275 = -_tmp189 + _tmp190;
+    const double _tmp276 = _tmp213 + _tmp215;
+    const double _tmp278 = _tmp138 + _tmp218;
     /* Outputs */
     double _blk_JT[25] = {0.0};
     _blk_JT[0] = _tmp8;
@@ -6941,7 +7033,7 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_JT[7] = (1.0/2.0)*_tmp0*r - _tmp26 - _tmp7;
     _blk_JT[8] = _tmp31 + _tmp32;
     _blk_JT[12] = -_tmp34 - _tmp36 - _tmp37 - _tmp38;
-    _blk_JT[13] = _tmp27*_tmp33 + _tmp29*_tmp35 + _tmp39 + _tmp40;
+    _blk_JT[13] = _tmp248*_tmp29 + _tmp27*_tmp33 + _tmp39 + _tmp40;
     _blk_JT[17] = -_tmp34 + _tmp37 + _tmp41;
     _blk_JT[18] = (1.0/2.0)*_tmp27*l1 - _tmp39 - _tmp42;
     _blk_JT[19] = _tmp44 + _tmp46;
@@ -6949,43 +7041,43 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_JT[23] = -_tmp42;
     _blk_JT[24] = _tmp46;
     double _blk_Mr[25] = {0.0};
-    _blk_Mr[0] = _tmp54 + _tmp58 + _tmp93;
+    _blk_Mr[0] = _tmp274 + _tmp93;
     _blk_Mr[1] = _tmp96;
     _blk_Mr[2] = _tmp101;
     _blk_Mr[3] = _tmp118;
     _blk_Mr[4] = _tmp113;
     _blk_Mr[5] = _tmp96;
-    _blk_Mr[6] = -_tmp54 - _tmp58 + _tmp93;
+    _blk_Mr[6] = -_tmp274 + _tmp93;
     _blk_Mr[7] = _tmp119;
     _blk_Mr[8] = _tmp121;
-    _blk_Mr[9] = _tmp122;
+    _blk_Mr[9] = -_tmp120;
     _blk_Mr[10] = _tmp101;
     _blk_Mr[11] = _tmp119;
-    _blk_Mr[12] = _tmp123*nhgen_cos(_tmp125) + _tmp124 + _tmp76 + _tmp81 + _tmp83 + _tmp85 + _tmp99;
+    _blk_Mr[12] = _tmp123*nhgen_cos(_tmp125) + _tmp124 + _tmp250 + _tmp255 + _tmp257;
     _blk_Mr[13] = _tmp127;
-    _blk_Mr[14] = _tmp128;
+    _blk_Mr[14] = -_tmp260;
     _blk_Mr[15] = _tmp118;
     _blk_Mr[16] = _tmp121;
     _blk_Mr[17] = _tmp127;
     _blk_Mr[18] = I1_yy + 2*_tmp124 + _tmp129 + _tmp78;
     _blk_Mr[19] = _tmp130;
     _blk_Mr[20] = _tmp113;
-    _blk_Mr[21] = _tmp122;
-    _blk_Mr[22] = _tmp128;
+    _blk_Mr[21] = -_tmp120;
+    _blk_Mr[22] = -_tmp260;
     _blk_Mr[23] = _tmp130;
     _blk_Mr[24] = _tmp129;
     double _blk_Vr[5] = {0.0};
-    _blk_Vr[0] = r*(_tmp136*_tmp137 + _tmp136*_tmp139 + _tmp142*_tmp147 + _tmp143*_tmp145 + _tmp143*_tmp159 - _tmp155*_tmp161 + _tmp158 + _tmp172*(_tmp163 + _tmp171) + _tmp176*(_tmp136 + _tmp140 + _tmp174 - _tmp87) - _tmp188*_tmp189 + _tmp188*_tmp190 - _tmp189*_tmp203 + _tmp190*_tmp203 + _tmp197*(_tmp116 + _tmp171 + _tmp185 + _tmp192 - _tmp195 + _tmp196));
-    _blk_Vr[1] = r*(_tmp137*_tmp204 + _tmp139*_tmp204 - _tmp145*_tmp206 + _tmp147*_tmp206 - _tmp155*_tmp208 + _tmp158 - _tmp159*_tmp206 + _tmp172*(-_tmp163 + _tmp210) + _tmp176*(-_tmp135 - _tmp174 - _tmp205) + _tmp189*_tmp213 + _tmp189*_tmp215 - _tmp190*_tmp213 - _tmp190*_tmp215 + _tmp197*(_tmp116 - _tmp185 + _tmp195 - _tmp196 + _tmp210 + _tmp4*_tmp82*_tmp95));
-    _blk_Vr[2] = _tmp138*_tmp217 + _tmp143*_tmp207*_tmp226 + _tmp160*_tmp206*_tmp226 + _tmp172*(_tmp167 + _tmp209 - _tmp220) + _tmp175*(I1_yz*_tmp102 - _tmp173 - _tmp216) - _tmp197*_tmp227 + _tmp217*_tmp218 - _tmp219*_tmp47*_tmp88*(_tmp50 + _tmp56) + _tmp222*_tmp224 - _tmp222*_tmp225 + _tmp227*_tmp229 - _tmp227*_tmp230;
-    _blk_Vr[3] = -_tmp138*_tmp183 + (1.0/2.0)*_tmp144*_tmp227 - _tmp147*_tmp227 + (1.0/4.0)*_tmp160*_tmp214*_tmp4*_tmp52 - _tmp183*_tmp218 + (1.0/4.0)*_tmp202*_tmp207*_tmp4*_tmp52 - _tmp219*(-_tmp198*_tmp231 + _tmp200*_tmp231 + _tmp227 + _tmp233) + _tmp227*_tmp4*r*th1_dot*theta_r_dot;
-    _blk_Vr[4] = _tmp145*(_tmp220 + _tmp221) - _tmp147*_tmp222 + _tmp159*_tmp222 + _tmp160*_tmp212*_tmp234 + _tmp175*_tmp183 + _tmp187*_tmp207*_tmp234 - _tmp219*(_tmp222 + _tmp233);
+    _blk_Vr[0] = r*(_tmp136*_tmp272 + _tmp142*_tmp147 - _tmp142*_tmp270 - _tmp155*_tmp161 + _tmp158 + _tmp172*(_tmp163 + _tmp171) + _tmp176*(_tmp136 + _tmp140 + _tmp174 - _tmp87) + _tmp188*_tmp275 + _tmp197*(_tmp116 + _tmp171 + _tmp185 + _tmp192 - _tmp195 + _tmp196) + _tmp203*_tmp275);
+    _blk_Vr[1] = r*(-_tmp155*_tmp208 + _tmp158 + _tmp172*(-_tmp163 + _tmp210) + _tmp176*(-_tmp135 - _tmp174 - _tmp205) + _tmp189*_tmp276 - _tmp190*_tmp276 + _tmp197*(_tmp116 - _tmp185 + _tmp195 - _tmp196 + _tmp210 - _tmp4*_tmp79*_tmp82) + _tmp204*_tmp272 + _tmp206*(_tmp147 - _tmp270));
+    _blk_Vr[2] = _tmp172*(_tmp167 + _tmp209 - _tmp220) + _tmp175*(-_tmp173 - _tmp262 + _tmp264) - _tmp219*_tmp47*_tmp88*(_tmp50 + _tmp56) + _tmp222*_tmp273 + _tmp226*(-_tmp142*_tmp207 + _tmp160*_tmp206) - _tmp227*_tmp271 - _tmp262*_tmp278;
+    _blk_Vr[3] = -_tmp183*_tmp278 - _tmp219*(_tmp227 + _tmp231*_tmp267 + _tmp233) + _tmp227*(-_tmp147 + _tmp263 + _tmp269*theta_r_dot) + _tmp4*_tmp52*((1.0/4.0)*_tmp160*_tmp214 + (1.0/4.0)*_tmp202*_tmp207);
+    _blk_Vr[4] = _tmp175*_tmp183 - _tmp219*(_tmp222 + _tmp233) + _tmp222*(-_tmp147 + _tmp159) + _tmp234*(_tmp160*_tmp212 + _tmp187*_tmp207) + _tmp263*(_tmp220 + _tmp221);
     double _blk_Jdv[5] = {0.0};
     _blk_Jdv[0] = _tmp237;
     _blk_Jdv[1] = _tmp238;
     _blk_Jdv[2] = _tmp237 + _tmp241*_tmp28 + _tmp243*_tmp27 + _tmp245*_tmp30 + _tmp246*_tmp29;
     _blk_Jdv[3] = _tmp13*_tmp243 + _tmp18*_tmp241 + _tmp22*_tmp246 + _tmp238 + _tmp245*_tmp25;
-    _blk_Jdv[4] = -_tmp102*_tmp175*l1 - _tmp106*l2*(_tmp138 + _tmp175 + _tmp218);
+    _blk_Jdv[4] = -_tmp102*_tmp175*l1 - _tmp106*l2*(_tmp175 + _tmp278);
     double _blk_Z[25];
     /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
@@ -8110,7 +8202,7 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_out[2] = _blk_a[2] - _blk_b[2];
     _blk_out[3] = _blk_a[3] - _blk_b[3];
     _blk_out[4] = _blk_a[4] - _blk_b[4];
-    /* Total ops: 695 */
+    /* Total ops: 579 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -8175,7 +8267,7 @@ static const nhgen_arg_meta task_operational_bias_args_[] = {
 
 static const nhgen_kernel_meta task_operational_bias_meta_ = {
     "task_operational_bias", "Vbar = J^-T V' - Mbar J' eta (task, eq. 24)", 3, task_operational_bias_args_,
-    1, {5, 1}, 5, 695,
+    1, {5, 1}, 5, 579,
 };
 
 const nhgen_kernel_meta *spatial_mm_task_operational_bias_meta(void)

@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d4444b2539bdfb095d455ad031f1a00fe92445dd64e9a9e4a2340b2aeb9a470d
-// content:  sha256:7db0d89c99d8bfe1a05611fd4e61dfedfc1334b859043938a0d9ff1fee5a4637
+// inputs:   sha256:2dc797ea7234c4b8eaf663625baca8e70aefa06e1df033423b50eac1042259eb
+// content:  sha256:67d0c3c92e89a45c4bdf06c8aafb9c03661c0aa0b289e70795f263490ef0da16
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -124,14 +124,15 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (7) */
+    /* Intermediate terms (8) */
     const double _tmp0 = m0 + m1;
     const double _tmp1 = d0*m0;
     const double _tmp2 = -_tmp1*nhgen_sin(theta0);
     const double _tmp3 = d1 - e1;
-    const double _tmp4 = _tmp3*m1*nhgen_sin(theta1);
+    const double _tmp7 = _tmp3*m1;
+    const double _tmp4 = _tmp7*nhgen_sin(theta1);
     const double _tmp5 = _tmp1*nhgen_cos(theta0);
-    const double _tmp6 = -_tmp3*m1*nhgen_cos(theta1);
+    const double _tmp6 = -_tmp7*nhgen_cos(theta1);
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp0;
@@ -145,8 +146,8 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     _blk_out[10] = J0 + (d0*d0)*m0;
     _blk_out[12] = _tmp4;
     _blk_out[13] = _tmp6;
-    _blk_out[15] = J1 + (d1*d1)*m1 - 2*d1*e1*m1 + (e1*e1)*m1;
-    /* Total ops: 28 */
+    _blk_out[15] = J1 + m1*(d1*(d1 - 2*e1) + (e1*e1));
+    /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -218,7 +219,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {4, 4}, 16, 28,
+    2, {4, 4}, 16, 24,
 };
 
 const nhgen_kernel_meta *tractor_trailer_mass_matrix_meta(void)
@@ -782,13 +783,13 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     /* Intermediate terms (4) */
     const double _tmp0 = d0*m0;
     const double _tmp1 = (1.0/(d1*d1));
-    const double _tmp2 = J1*_tmp1 + _tmp1*(e1*e1)*m1 - m1;
+    const double _tmp2 = _tmp1*(J1 + (e1*e1)*m1) - m1;
     const double _tmp3 = v*w;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*(w*w) + (1.0/2.0)*_tmp2*_tmp3*nhgen_sin(2*theta0 - 2*theta1) + (1.0/4.0)*(v*v)*(-_tmp2*nhgen_cos(theta0 - theta1) + _tmp2*nhgen_cos(3*theta0 - 3*theta1))/d1;
+    _blk_out[0] = -_tmp0*(w*w) + _tmp2*((1.0/2.0)*_tmp3*nhgen_sin(2*theta0 - 2*theta1) + (1.0/4.0)*(v*v)*(-nhgen_cos(theta0 - theta1) + nhgen_cos(3*theta0 - 3*theta1))/d1);
     _blk_out[1] = _tmp0*_tmp3;
-    /* Total ops: 35 */
+    /* Total ops: 32 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -850,7 +851,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {2, 1}, 2, 35,
+    1, {2, 1}, 2, 32,
 };
 
 const nhgen_kernel_meta *tractor_trailer_reduced_bias_meta(void)
@@ -877,11 +878,11 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double e1 = _p[6 * _ld];
     /* Intermediate terms (2) */
     const double _tmp0 = (1.0/(d1*d1));
-    const double _tmp1 = J1*_tmp0 + _tmp0*(e1*e1)*m1;
+    const double _tmp1 = _tmp0*(J1 + (e1*e1)*m1);
     /* Outputs */
     double _blk_out[1] = {0.0};
     _blk_out[0] = (1.0/4.0)*(v*v)*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*nhgen_cos(2*theta0 - 2*theta1)) + (1.0/2.0)*(w*w)*(J0 + (d0*d0)*m0);
-    /* Total ops: 27 */
+    /* Total ops: 26 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -942,7 +943,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 27,
+    0, {1, 1}, 1, 26,
 };
 
 const nhgen_kernel_meta *tractor_trailer_kinetic_energy_meta(void)
@@ -967,7 +968,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (11) */
+    /* Intermediate terms (10) */
     const double _tmp0 = (1.0/d1);
     const double _tmp1 = theta0 - theta1;
     const double _tmp2 = (1.0/2.0)*m1;
@@ -975,8 +976,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp4 = J1*_tmp3;
     const double _tmp5 = _tmp3*(e1*e1);
     const double _tmp6 = 2*theta0 - 2*theta1;
-    const double _tmp7 = _tmp4 + _tmp5*m1 - m1;
-    const double _tmp8 = -_tmp7;
+    const double _tmp7 = _tmp4 + m1*(_tmp5 - 1);
     const double _tmp9 = d0*m0;
     const double _tmp10 = v*w;
     /* Outputs */
@@ -986,10 +986,10 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[2] = w;
     _blk_qdot[3] = _tmp0*v*nhgen_sin(_tmp1);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp2*_tmp5 + _tmp2 + (1.0/2.0)*_tmp4 + (1.0/2.0)*_tmp8*nhgen_cos(_tmp6) + m0;
+    _blk_Mr[0] = _tmp2*(_tmp5 + 1) + (1.0/2.0)*_tmp4 - 1.0/2.0*_tmp7*nhgen_cos(_tmp6) + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp0*(v*v)*(_tmp7*nhgen_cos(3*theta0 - 3*theta1) + _tmp8*nhgen_cos(_tmp1)) + (1.0/2.0)*_tmp10*_tmp7*nhgen_sin(_tmp6) - _tmp9*(w*w);
+    _blk_Vr[0] = (1.0/4.0)*_tmp0*(v*v)*(-_tmp7*nhgen_cos(_tmp1) + _tmp7*nhgen_cos(3*theta0 - 3*theta1)) + (1.0/2.0)*_tmp10*_tmp7*nhgen_sin(_tmp6) - _tmp9*(w*w);
     _blk_Vr[1] = _tmp10*_tmp9;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
@@ -1018,7 +1018,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 57 */
+    /* Total ops: 56 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1088,7 +1088,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 57,
+    1, {6, 1}, 6, 56,
 };
 
 const nhgen_kernel_meta *tractor_trailer_forward_dynamics_meta(void)
@@ -1113,22 +1113,21 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (9) */
+    /* Intermediate terms (8) */
     const double _tmp0 = (1.0/2.0)*m1;
     const double _tmp1 = (1.0/(d1*d1));
     const double _tmp2 = J1*_tmp1;
     const double _tmp3 = _tmp1*(e1*e1);
     const double _tmp4 = 2*theta0 - 2*theta1;
-    const double _tmp5 = _tmp2 + _tmp3*m1 - m1;
-    const double _tmp6 = -_tmp5;
+    const double _tmp5 = _tmp2 + m1*(_tmp3 - 1);
     const double _tmp7 = d0*m0;
     const double _tmp8 = v*w;
     /* Outputs */
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp0*_tmp3 + _tmp0 + (1.0/2.0)*_tmp2 + (1.0/2.0)*_tmp6*nhgen_cos(_tmp4) + m0;
+    _blk_Mr[0] = _tmp0*(_tmp3 + 1) + (1.0/2.0)*_tmp2 - 1.0/2.0*_tmp5*nhgen_cos(_tmp4) + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/2.0)*_tmp5*_tmp8*nhgen_sin(_tmp4) - _tmp7*(w*w) + (1.0/4.0)*(v*v)*(_tmp5*nhgen_cos(3*theta0 - 3*theta1) + _tmp6*nhgen_cos(theta0 - theta1))/d1;
+    _blk_Vr[0] = (1.0/2.0)*_tmp5*_tmp8*nhgen_sin(_tmp4) - _tmp7*(w*w) + (1.0/4.0)*(v*v)*(-_tmp5*nhgen_cos(theta0 - theta1) + _tmp5*nhgen_cos(3*theta0 - 3*theta1))/d1;
     _blk_Vr[1] = _tmp7*_tmp8;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
@@ -1136,7 +1135,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 49 */
+    /* Total ops: 48 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1202,7 +1201,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 49,
+    1, {2, 1}, 2, 48,
 };
 
 const nhgen_kernel_meta *tractor_trailer_linearizing_torque_meta(void)
@@ -1749,20 +1748,19 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
     const double L = _p[7 * _ld];
-    /* Intermediate terms (14) */
+    /* Intermediate terms (13) */
     const double _tmp0 = nhgen_cos(theta0);
     const double _tmp1 = nhgen_sin(theta0);
     const double _tmp2 = L*_tmp1;
     const double _tmp3 = L*_tmp0;
-    const double _tmp4 = v*w;
+    const double _tmp14 = v*w;
     const double _tmp5 = (w*w);
     const double _tmp6 = (1.0/2.0)*m1;
     const double _tmp7 = (1.0/(d1*d1));
     const double _tmp8 = J1*_tmp7;
     const double _tmp9 = _tmp7*(e1*e1);
     const double _tmp10 = 2*theta0 - 2*theta1;
-    const double _tmp11 = _tmp8 + _tmp9*m1 - m1;
-    const double _tmp12 = -_tmp11;
+    const double _tmp11 = _tmp8 + m1*(_tmp9 - 1);
     const double _tmp13 = d0*m0;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
@@ -1771,14 +1769,14 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     _blk_Phi[2] = _tmp1;
     _blk_Phi[3] = _tmp3;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = -_tmp1*_tmp4 - _tmp3*_tmp5;
-    _blk_drift[1] = _tmp0*v*w - _tmp2*_tmp5;
+    _blk_drift[0] = -_tmp1*_tmp14 - _tmp3*_tmp5;
+    _blk_drift[1] = _tmp0*_tmp14 - _tmp2*_tmp5;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = (1.0/2.0)*_tmp12*nhgen_cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1.0/2.0)*_tmp8 + m0;
+    _blk_Mr[0] = -1.0/2.0*_tmp11*nhgen_cos(_tmp10) + _tmp6*(_tmp9 + 1) + (1.0/2.0)*_tmp8 + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/2.0)*_tmp11*_tmp4*nhgen_sin(_tmp10) - _tmp13*_tmp5 + (1.0/4.0)*(v*v)*(_tmp11*nhgen_cos(3*theta0 - 3*theta1) + _tmp12*nhgen_cos(theta0 - theta1))/d1;
-    _blk_Vr[1] = _tmp13*_tmp4;
+    _blk_Vr[0] = (1.0/2.0)*_tmp11*_tmp14*nhgen_sin(_tmp10) - _tmp13*_tmp5 + (1.0/4.0)*(v*v)*(-_tmp11*nhgen_cos(theta0 - theta1) + _tmp11*nhgen_cos(3*theta0 - 3*theta1))/d1;
+    _blk_Vr[1] = _tmp13*_tmp14;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -1805,7 +1803,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 62 */
+    /* Total ops: 60 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1871,7 +1869,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 62,
+    1, {2, 1}, 2, 60,
 };
 
 const nhgen_kernel_meta *tractor_trailer_lookahead_linearizing_torque_meta(void)
@@ -2070,8 +2068,8 @@ NHGEN_INLINE void eval_headings_drift(const double *_q, const double *_eta, cons
     /* Intermediate terms (0) */
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = v*w*nhgen_cos(theta0 - theta1)/d1 - 1.0/2.0*(v*v)*nhgen_sin(2*theta0 - 2*theta1)/(d1*d1);
-    /* Total ops: 15 */
+    _blk_out[0] = v*(w*nhgen_cos(theta0 - theta1)/d1 - 1.0/2.0*v*nhgen_sin(2*theta0 - 2*theta1)/(d1*d1));
+    /* Total ops: 14 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2133,7 +2131,7 @@ static const nhgen_arg_meta headings_drift_args_[] = {
 
 static const nhgen_kernel_meta headings_drift_meta_ = {
     "headings_drift", "drift of y^(r) = drift + Phi u (headings)", 3, headings_drift_args_,
-    1, {2, 1}, 2, 15,
+    1, {2, 1}, 2, 14,
 };
 
 const nhgen_kernel_meta *tractor_trailer_headings_drift_meta(void)
@@ -2418,7 +2416,7 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (14) */
+    /* Intermediate terms (13) */
     const double _tmp0 = (1.0/d1);
     const double _tmp1 = theta0 - theta1;
     const double _tmp2 = nhgen_cos(_tmp1);
@@ -2430,8 +2428,7 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     const double _tmp8 = (1.0/2.0)*m1;
     const double _tmp9 = J1*_tmp4;
     const double _tmp10 = _tmp4*(e1*e1);
-    const double _tmp11 = _tmp10*m1 + _tmp9 - m1;
-    const double _tmp12 = -_tmp11;
+    const double _tmp11 = _tmp9 + m1*(_tmp10 - 1);
     const double _tmp13 = d0*m0;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
@@ -2440,10 +2437,10 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     double _blk_drift[2] = {0.0};
     _blk_drift[0] = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp10*_tmp8 + (1.0/2.0)*_tmp12*nhgen_cos(_tmp6) + _tmp8 + (1.0/2.0)*_tmp9 + m0;
+    _blk_Mr[0] = -1.0/2.0*_tmp11*nhgen_cos(_tmp6) + _tmp8*(_tmp10 + 1) + (1.0/2.0)*_tmp9 + m0;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp0*_tmp5*(_tmp11*nhgen_cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*(w*w);
+    _blk_Vr[0] = (1.0/4.0)*_tmp0*_tmp5*(-_tmp11*_tmp2 + _tmp11*nhgen_cos(3*theta0 - 3*theta1)) + _tmp11*_tmp3*_tmp7 - _tmp13*(w*w);
     _blk_Vr[1] = _tmp13*_tmp3;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
@@ -2471,7 +2468,7 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 57 */
+    /* Total ops: 56 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2537,7 +2534,7 @@ static const nhgen_arg_meta headings_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta headings_linearizing_torque_meta_ = {
     "headings_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings)", 4, headings_linearizing_torque_args_,
-    1, {2, 1}, 2, 57,
+    1, {2, 1}, 2, 56,
 };
 
 const nhgen_kernel_meta *tractor_trailer_headings_linearizing_torque_meta(void)

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d4444b2539bdfb095d455ad031f1a00fe92445dd64e9a9e4a2340b2aeb9a470d
+// inputs:   sha256:2dc797ea7234c4b8eaf663625baca8e70aefa06e1df033423b50eac1042259eb
 // content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

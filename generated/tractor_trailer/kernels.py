@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d4444b2539bdfb095d455ad031f1a00fe92445dd64e9a9e4a2340b2aeb9a470d
-# content:  sha256:9b4cb8682504d152903890d79d0f4aea5d29116a8daf1bea1ec0933dd5b435c5
+# inputs:   sha256:2dc797ea7234c4b8eaf663625baca8e70aefa06e1df033423b50eac1042259eb
+# content:  sha256:4676d94ab3b68d72b778f3ac713e9d43832a00d0221fcc7a47451e0aa1203de7
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -14,6 +14,7 @@ The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 # ruff: noqa: E501, F841
 
 import math
+import struct
 
 import numpy as np
 
@@ -31,7 +32,9 @@ FAMILIES = {
 
 #: Bound once for the one-state path of every kernel below (a global name each instead of a
 #: module attribute and a keyword argument on every call: about 0.4 us a call).
-_asarray, _array, _float = np.asarray, np.array, float
+_asarray, _array, _float, _empty = np.asarray, np.array, float, np.empty
+#: What an argument is that the one-state path takes as it is (otherwise np.asarray(x, float)).
+_ndarray, _float64 = np.ndarray, np.dtype(float)
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -63,31 +66,31 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 28},
+    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 24},
     "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 19},
     "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)", "ops": 2},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)", "ops": 7},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 12},
     "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 5},
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 24},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 35},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 27},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 57},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 49},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 32},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 26},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 56},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 48},
     "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point $L$ ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 12},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 5},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 13},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 0},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [1], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [1, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 62},
+    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 60},
     "headings_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "trailer and tractor headings: outputs and derivatives below r", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot"], "ops": 4},
     "headings_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (headings)", "ops": 3},
-    "headings_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (headings)", "ops": 15},
+    "headings_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (headings)", "ops": 14},
     "headings_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (headings)", "ops": 3},
     "headings_det_factors": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "factors of det Phi (headings), ordered as the manifest\u0027s singular_set", "ops": 2},
     "headings_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [2, 4], "meaning": "Jacobian of the det Phi factors (headings) with respect to q", "ops": 3},
-    "headings_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (headings)", "ops": 57},
+    "headings_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (headings)", "ops": 56},
 }
 
 
@@ -98,11 +101,11 @@ def _mass_matrix_constants(_p):
     _tmp1 = d0*m0
     _k0 = -_tmp1
     _tmp3 = d1 - e1
-    _k1 = _tmp3 * m1
-    _k2 = -_tmp3 * m1
+    _tmp7 = _tmp3*m1
+    _k1 = -_tmp7
     _out_2_2 = J0 + (d0*d0)*m0
-    _out_3_3 = J1 + (d1*d1)*m1 - 2*d1*e1*m1 + (e1*e1)*m1
-    return (_tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3,)
+    _out_3_3 = J1 + m1*(d1*(d1 - 2.0*e1) + (e1*e1))
+    return (_tmp0, _tmp1, _k0, _tmp3, _tmp7, _k1, _out_2_2, _out_3_3,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -116,11 +119,11 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _k0, _tmp3, _k1, _k2, _out_2_2, _out_3_3, = _c[1]
+    _tmp0, _tmp1, _k0, _tmp3, _tmp7, _k1, _out_2_2, _out_3_3, = _c[1]
     _tmp2 = _k0 * math.sin(theta0)
-    _tmp4 = _k1 * math.sin(theta1)
+    _tmp4 = _tmp7*math.sin(theta1)
     _tmp5 = _tmp1*math.cos(theta0)
-    _tmp6 = _k2 * math.cos(theta1)
+    _tmp6 = _k1 * math.cos(theta1)
     return [_tmp0, 0, _tmp2, _tmp4, 0, _tmp0, _tmp5, _tmp6, _tmp2, _tmp5, _out_2_2, 0, _tmp4, _tmp6, 0, _out_3_3]
 
 
@@ -132,38 +135,48 @@ def _mass_matrix_rows(_q, _p):
     _tmp1 = d0*m0
     _tmp2 = -_tmp1*np.sin(theta0)
     _tmp3 = d1 - e1
-    _tmp4 = _tmp3*m1*np.sin(theta1)
+    _tmp7 = _tmp3*m1
+    _tmp4 = _tmp7*np.sin(theta1)
     _tmp5 = _tmp1*np.cos(theta0)
-    _tmp6 = -_tmp3*m1*np.cos(theta1)
+    _tmp6 = -_tmp7*np.cos(theta1)
     _out_2_2 = J0 + d0**2*m0
-    _out_3_3 = J1 + d1**2*m1 - 2*d1*e1*m1 + e1**2*m1
+    _out_3_3 = J1 + m1*(d1*(d1 - 2*e1) + e1**2)
     return [_tmp0, 0, _tmp2, _tmp4, 0, _tmp0, _tmp5, _tmp6, _tmp2, _tmp5, _out_2_2, 0, _tmp4, _tmp6, 0, _out_3_3]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_MASS_MATRIX_PACK = struct.Struct("16d").pack_into
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 4, 4). Operations after CSE: 28.
+    Returns shape (..., 4, 4). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _MASS_MATRIX_CONSTANTS[0]
-            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
+        _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _bias_constants(_p):
@@ -171,7 +184,8 @@ def _bias_constants(_p):
     m0, _, d0, m1, _, d1, e1, _, = _p
     _k0 = d0 * m0
     _tmp2 = d1 - e1
-    return (_k0, _tmp2,)
+    _k1 = _tmp2 * m1
+    return (_k0, _tmp2, _k1,)
 
 
 #: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -186,11 +200,11 @@ def _bias_single(_q, _qd, _p):
     _c = _BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
-    _k0, _tmp2, = _c[1]
+    _k0, _tmp2, _k1, = _c[1]
     _tmp0 = _k0 * (theta0_dot * theta0_dot)
     _tmp1 = (theta1_dot*theta1_dot)
-    _out_0_0 = -_tmp0*math.cos(theta0) + _tmp1*_tmp2*m1*math.cos(theta1)
-    _out_1_0 = -_tmp0*math.sin(theta0) + _tmp1*_tmp2*m1*math.sin(theta1)
+    _out_0_0 = -_tmp0 * math.cos(theta0) + _k1 * _tmp1 * math.cos(theta1)
+    _out_1_0 = -_tmp0 * math.sin(theta0) + _k1 * _tmp1 * math.sin(theta1)
     return [_out_0_0, _out_1_0, 0, 0]
 
 
@@ -202,9 +216,13 @@ def _bias_rows(_q, _qd, _p):
     _tmp0 = d0*m0*theta0_dot**2
     _tmp1 = theta1_dot**2
     _tmp2 = d1 - e1
-    _out_0_0 = -_tmp0*np.cos(theta0) + _tmp1*_tmp2*m1*np.cos(theta1)
-    _out_1_0 = -_tmp0*np.sin(theta0) + _tmp1*_tmp2*m1*np.sin(theta1)
+    _out_0_0 = -_tmp0 * np.cos(theta0) + _tmp2 * m1 * _tmp1 * np.cos(theta1)
+    _out_1_0 = -_tmp0 * np.sin(theta0) + _tmp2 * m1 * _tmp1 * np.sin(theta1)
     return [_out_0_0, _out_1_0, 0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_BIAS_PACK = struct.Struct("4d").pack_into
 
 
 def bias(q, qd, p):
@@ -213,30 +231,36 @@ def bias(q, qd, p):
     Returns shape (..., 4). Operations after CSE: 19.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_bias_rows, (_q, _qd, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _BIAS_CONSTANTS[0]
-            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_bias_rows, (_q, _qd, _p,), (4,))
+        _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _input_matrix_constants(_p):
     """The terms of input_matrix that read the parameters alone."""
-    _out_2_1 = 1
+    _out_2_1 = 1.0
     return (_out_2_1,)
 
 
@@ -265,30 +289,39 @@ def _input_matrix_rows(_q, _p):
     return [_out_0_0, 0, _out_1_0, 0, 0, _out_2_1, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_INPUT_MATRIX_PACK = struct.Struct("8d").pack_into
+
+
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
     Returns shape (..., 4, 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _INPUT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _input_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _INPUT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _input_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _INPUT_MATRIX_CONSTANTS[0]
-            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 2))
-    return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
+        _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 2))
+    _INPUT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_matrix_constants(_p):
@@ -329,30 +362,39 @@ def _constraint_matrix_rows(_q, _p):
     return [_out_0_0, _out_0_1, 0, 0, _out_1_0, _out_1_1, 0, _out_1_3]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_MATRIX_PACK = struct.Struct("8d").pack_into
+
+
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 4). Operations after CSE: 7.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _constraint_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _constraint_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
-            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 4))
-    return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
+        _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 4))
+    _CONSTRAINT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_residual_constants(_p):
@@ -390,37 +432,47 @@ def _constraint_residual_rows(_q, _qd, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_RESIDUAL_PACK = struct.Struct("2d").pack_into
+
+
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
     Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-            _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+        _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _CONSTRAINT_RESIDUAL_PACK(_out, 0, *_res)
+    return _out
 
 
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
     _, _, _, _, _, d1, _, _, = _p
-    _out_2_1 = 1
+    _out_2_1 = 1.0
     return (_out_2_1,)
 
 
@@ -453,37 +505,46 @@ def _null_space_rows(_q, _p):
     return [_out_0_0, 0, _out_1_0, 0, 0, _out_2_1, _out_3_0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_NULL_SPACE_PACK = struct.Struct("8d").pack_into
+
+
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_null_space_rows, (_q, _p,), (4, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _NULL_SPACE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _null_space_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _NULL_SPACE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _null_space_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _NULL_SPACE_CONSTANTS[0]
-            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 2))
-    return _batched(_null_space_rows, (_q, _p,), (4, 2))
+        _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 2))
+    _NULL_SPACE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = (1/2)*m1
-    _tmp1 = 1/(d1*d1)
+    _tmp1 = 1.0/(d1*d1)
     _tmp2 = J1*_tmp1
     _tmp3 = _tmp1*(e1*e1)
     _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2 + m0
@@ -504,7 +565,7 @@ def _reduced_mass_matrix_single(_q, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
     _tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1, = _c[1]
-    _out_0_0 = _k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)
+    _out_0_0 = _k0 + _k1 * math.cos(2.0 * theta0 - 2.0 * theta1)
     return [_out_0_0, 0, 0, _out_1_1]
 
 
@@ -521,42 +582,49 @@ def _reduced_mass_matrix_rows(_q, _p):
     return [_out_0_0, 0, 0, _out_1_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_MASS_MATRIX_PACK = struct.Struct("4d").pack_into
+
+
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
     Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
+        _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _REDUCED_MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m0, _, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = d0*m0
-    _tmp1 = 1/(d1*d1)
-    _tmp2 = J1*_tmp1 + _tmp1*(e1*e1)*m1 - m1
+    _tmp1 = 1.0/(d1*d1)
+    _tmp2 = _tmp1*(J1 + (e1*e1)*m1) - m1
     _k0 = -_tmp0
-    _k1 = 1 / 2 * _tmp2
-    _k2 = -_tmp2
-    return (_tmp0, _tmp1, _tmp2, _k0, _k1, _k2,)
+    return (_tmp0, _tmp1, _tmp2, _k0,)
 
 
 #: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -571,9 +639,9 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _k0, _k1, _k2, = _c[1]
+    _tmp0, _tmp1, _tmp2, _k0, = _c[1]
     _tmp3 = v*w
-    _out_0_0 = _k0 * (w * w) + _k1 * _tmp3 * math.sin(2 * theta0 - 2 * theta1) + 1 / 4 * (v * v) * (_k2 * math.cos(theta0 - theta1) + _tmp2 * math.cos(3 * theta0 - 3 * theta1)) / d1
+    _out_0_0 = _k0 * (w * w) + _tmp2 * (1 / 2 * _tmp3 * math.sin(2.0 * theta0 - 2.0 * theta1) + 1 / 4 * (v * v) * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1)
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -585,48 +653,58 @@ def _reduced_bias_rows(_q, _eta, _p):
     m0, _, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = d0*m0
     _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1 + _tmp1*e1**2*m1 - m1
+    _tmp2 = _tmp1*(J1 + e1**2*m1) - m1
     _tmp3 = v*w
-    _out_0_0 = -_tmp0*w**2 + (1/2)*_tmp2*_tmp3*np.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-_tmp2*np.cos(theta0 - theta1) + _tmp2*np.cos(3*theta0 - 3*theta1))/d1
+    _out_0_0 = -_tmp0*w**2 + _tmp2*((1/2)*_tmp3*np.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1)
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_BIAS_PACK = struct.Struct("2d").pack_into
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 2). Operations after CSE: 35.
+    Returns shape (..., 2). Operations after CSE: 32.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_BIAS_CONSTANTS[0]
-            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
+        _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _REDUCED_BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = 1/(d1*d1)
-    _tmp1 = J1*_tmp0 + _tmp0*(e1*e1)*m1
-    _k0 = _tmp1 + 2 * m0 + m1
+    _tmp0 = 1.0/(d1*d1)
+    _tmp1 = _tmp0*(J1 + (e1*e1)*m1)
+    _k0 = _tmp1 + 2.0 * m0 + m1
     _k1 = -_tmp1 + m1
-    _k2 = J0 + d0 * d0 * m0
+    _k2 = 1 / 2 * (J0 + d0 * d0 * m0)
     return (_tmp0, _tmp1, _k0, _k1, _k2,)
 
 
@@ -643,7 +721,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _tmp0, _tmp1, _k0, _k1, _k2, = _c[1]
-    _out_0_0 = 1 / 4 * (v * v) * (_k0 + _k1 * math.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * (w * w) * _k2
+    _out_0_0 = 1 / 4 * (v * v) * (_k0 + _k1 * math.cos(2.0 * theta0 - 2.0 * theta1)) + _k2 * (w * w)
     return [_out_0_0]
 
 
@@ -653,54 +731,58 @@ def _kinetic_energy_rows(_q, _eta, _p):
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1**2
-    _tmp1 = J1*_tmp0 + _tmp0*e1**2*m1
-    _out_0_0 = (1/4)*v**2*(_tmp1 + 2*m0 + m1 + (-_tmp1 + m1)*np.cos(2*theta0 - 2*theta1)) + (1/2)*w**2*(J0 + d0**2*m0)
+    _tmp1 = _tmp0*(J1 + e1**2*m1)
+    _out_0_0 = 1 / 4 * v ** 2 * (_tmp1 + 2 * m0 + m1 + (-_tmp1 + m1) * np.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * (J0 + d0 ** 2 * m0) * w ** 2
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 27.
+    Returns shape (...). Operations after CSE: 26.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _KINETIC_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _KINETIC_ENERGY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _KINETIC_ENERGY_CONSTANTS[0]
-            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+        _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = 1/d1
+    _tmp0 = 1.0/d1
     _tmp2 = (1/2)*m1
-    _tmp3 = 1/(d1*d1)
+    _tmp3 = 1.0/(d1*d1)
     _tmp4 = J1*_tmp3
     _tmp5 = _tmp3*(e1*e1)
-    _tmp7 = _tmp4 + _tmp5*m1 - m1
-    _tmp8 = -_tmp7
+    _tmp7 = _tmp4 + m1*(_tmp5 - 1.0)
     _tmp9 = d0*m0
-    _k0 = _tmp2 * _tmp5 + _tmp2 + 1 / 2 * _tmp4
-    _k1 = 1 / 2 * _tmp8
+    _k0 = _tmp2 * (_tmp5 + 1.0) + 1 / 2 * _tmp4 + m0
+    _k1 = 1 / 2 * _tmp7
     _Mr_1_1 = J0 + (d0*d0)*m0
     _k2 = 1 / 4 * _tmp0
-    return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2,)
+    _k3 = -_tmp7
+    return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp9, _k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -715,22 +797,22 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp8, _tmp9, _k0, _k1, _Mr_1_1, _k2, = _c[1]
+    _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp9, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp1 = theta0 - theta1
-    _tmp6 = 2*theta0 - 2*theta1
+    _tmp6 = 2.0*theta0 - 2.0*theta1
     _tmp10 = v*w
     _qdot_0_0 = v*math.cos(theta0)
     _qdot_1_0 = v*math.sin(theta0)
     _qdot_3_0 = _tmp0*v*math.sin(_tmp1)
-    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + m0
-    _Vr_0_0 = _k2 * (v * v) * (_tmp7 * math.cos(3 * theta0 - 3 * theta1) + _tmp8 * math.cos(_tmp1)) + 1 / 2 * _tmp10 * _tmp7 * math.sin(_tmp6) - _tmp9 * (w * w)
+    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp6)
+    _Vr_0_0 = _k2 * (v * v) * (_k3 * math.cos(_tmp1) + _tmp7 * math.cos(3.0 * theta0 - 3.0 * theta1)) + _k1 * _tmp10 * math.sin(_tmp6) - _tmp9 * (w * w)
     _Vr_1_0 = _tmp10*_tmp9
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _det = _Mr_0_0*_Mr_1_1 - 0*0
-    _inv = 1/_det
-    _etad_0_0 = _inv*(-0*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
-    _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - 0*_rhs_0_0)
+    _det = _Mr_0_0 * _Mr_1_1
+    _inv = 1.0/_det
+    _etad_0_0 = _inv * (_Mr_1_1 * _rhs_0_0)
+    _etad_1_0 = _inv * (_Mr_0_0 * _rhs_1_0)
     return [_qdot_0_0, _qdot_1_0, w, _qdot_3_0, _etad_0_0, _etad_1_0]
 
 
@@ -746,69 +828,78 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp4 = J1*_tmp3
     _tmp5 = _tmp3*e1**2
     _tmp6 = 2*theta0 - 2*theta1
-    _tmp7 = _tmp4 + _tmp5*m1 - m1
-    _tmp8 = -_tmp7
+    _tmp7 = _tmp4 + m1*(_tmp5 - 1)
     _tmp9 = d0*m0
     _tmp10 = v*w
     _qdot_0_0 = v*np.cos(theta0)
     _qdot_1_0 = v*np.sin(theta0)
     _qdot_3_0 = _tmp0*v*np.sin(_tmp1)
-    _Mr_0_0 = _tmp2*_tmp5 + _tmp2 + (1/2)*_tmp4 + (1/2)*_tmp8*np.cos(_tmp6) + m0
+    _Mr_0_0 = _tmp2 * (_tmp5 + 1) + 1 / 2 * _tmp4 + m0 - 1 / 2 * _tmp7 * np.cos(_tmp6)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/4)*_tmp0*v**2*(_tmp7*np.cos(3*theta0 - 3*theta1) + _tmp8*np.cos(_tmp1)) + (1/2)*_tmp10*_tmp7*np.sin(_tmp6) - _tmp9*w**2
+    _Vr_0_0 = 1 / 4 * _tmp0 * v ** 2 * (-_tmp7 * np.cos(_tmp1) + _tmp7 * np.cos(3 * theta0 - 3 * theta1)) + 1 / 2 * _tmp7 * _tmp10 * np.sin(_tmp6) - _tmp9 * w ** 2
     _Vr_1_0 = _tmp10*_tmp9
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _det = _Mr_0_0*_Mr_1_1 - 0*0
-    _inv = 1/_det
-    _etad_0_0 = _inv*(-0*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
-    _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - 0*_rhs_0_0)
+    _det = _Mr_0_0 * _Mr_1_1
+    _inv = 1.0/_det
+    _etad_0_0 = _inv * (_Mr_1_1 * _rhs_0_0)
+    _etad_1_0 = _inv * (_Mr_0_0 * _rhs_1_0)
     return [_qdot_0_0, _qdot_1_0, w, _qdot_3_0, _etad_0_0, _etad_1_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_FORWARD_DYNAMICS_PACK = struct.Struct("6d").pack_into
 
 
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 6). Operations after CSE: 57.
+    Returns shape (..., 6). Operations after CSE: 56.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _tau = _asarray(tau, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _tau = tau
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_tau) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _tau.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _tau = _asarray(tau, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+            return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
+        _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6,))
+    _FORWARD_DYNAMICS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = (1/2)*m1
-    _tmp1 = 1/(d1*d1)
+    _tmp1 = 1.0/(d1*d1)
     _tmp2 = J1*_tmp1
     _tmp3 = _tmp1*(e1*e1)
-    _tmp5 = _tmp2 + _tmp3*m1 - m1
-    _tmp6 = -_tmp5
+    _tmp5 = _tmp2 + m1*(_tmp3 - 1.0)
     _tmp7 = d0*m0
-    _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2
-    _k1 = 1 / 2 * _tmp6
+    _k0 = _tmp0 * (_tmp3 + 1.0) + 1 / 2 * _tmp2 + m0
+    _k1 = 1 / 2 * _tmp5
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k2 = 1 / 2 * _tmp5
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
+    _k2 = -_tmp5
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -823,11 +914,11 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp6, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
-    _tmp4 = 2*theta0 - 2*theta1
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
+    _tmp4 = 2.0*theta0 - 2.0*theta1
     _tmp8 = v*w
-    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp4) + m0
-    _Vr_0_0 = _k2 * _tmp8 * math.sin(_tmp4) - _tmp7 * (w * w) + 1 / 4 * (v * v) * (_tmp5 * math.cos(3 * theta0 - 3 * theta1) + _tmp6 * math.cos(theta0 - theta1)) / d1
+    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp4)
+    _Vr_0_0 = _k1 * _tmp8 * math.sin(_tmp4) - _tmp7 * (w * w) + 1 / 4 * (v * v) * (_k2 * math.cos(theta0 - theta1) + _tmp5 * math.cos(3.0 * theta0 - 3.0 * theta1)) / d1
     _Vr_1_0 = _tmp7*_tmp8
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -846,13 +937,12 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp2 = J1*_tmp1
     _tmp3 = _tmp1*e1**2
     _tmp4 = 2*theta0 - 2*theta1
-    _tmp5 = _tmp2 + _tmp3*m1 - m1
-    _tmp6 = -_tmp5
+    _tmp5 = _tmp2 + m1*(_tmp3 - 1)
     _tmp7 = d0*m0
     _tmp8 = v*w
-    _Mr_0_0 = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + (1/2)*_tmp6*np.cos(_tmp4) + m0
+    _Mr_0_0 = _tmp0 * (_tmp3 + 1) + 1 / 2 * _tmp2 + m0 - 1 / 2 * _tmp5 * np.cos(_tmp4)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(_tmp5*np.cos(3*theta0 - 3*theta1) + _tmp6*np.cos(theta0 - theta1))/d1
+    _Vr_0_0 = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(-_tmp5*np.cos(theta0 - theta1) + _tmp5*np.cos(3*theta0 - 3*theta1))/d1
     _Vr_1_0 = _tmp7*_tmp8
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -861,32 +951,43 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 2). Operations after CSE: 49.
+    Returns shape (..., 2). Operations after CSE: 48.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _u = _asarray(u, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _u = u
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_u) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _u.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _u = _asarray(u, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+            return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
+        _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_output_single(_q, _eta, _p):
@@ -921,23 +1022,33 @@ def _lookahead_output_rows(_q, _eta, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_OUTPUT_PACK = struct.Struct("4d").pack_into
+
+
 def lookahead_output(q, eta, p):
     r"""Point $L$ ahead of the tractor axle: outputs and derivatives below r.
 
     Returns shape (..., 4). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return _array(_res, _float)
-    return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    _out = _empty((4,))
+    _LOOKAHEAD_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_decoupling_constants(_p):
@@ -977,31 +1088,41 @@ def _lookahead_decoupling_rows(_q, _eta, _p):
     return [_tmp0, _out_0_1, _tmp1, _out_1_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DECOUPLING_PACK = struct.Struct("4d").pack_into
+
+
 def lookahead_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (lookahead).
 
     Returns shape (..., 2, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-            _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
+        _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _LOOKAHEAD_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_drift_single(_q, _eta, _p):
@@ -1030,23 +1151,33 @@ def _lookahead_drift_rows(_q, _eta, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DRIFT_PACK = struct.Struct("2d").pack_into
+
+
 def lookahead_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (lookahead).
 
     Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return _array(_res, _float)
-    return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    _out = _empty((2,))
+    _LOOKAHEAD_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_det_decoupling_single(_q, _eta, _p):
@@ -1067,17 +1198,21 @@ def lookahead_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return _array(_res[0], _float)
-    return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    return _array(_res[0], _float)
 
 
 def _lookahead_det_factors_single(_q, _eta, _p):
@@ -1092,23 +1227,33 @@ def _lookahead_det_factors_rows(_q, _eta, _p):
     return [L]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DET_FACTORS_PACK = struct.Struct("1d").pack_into
+
+
 def lookahead_det_factors(q, eta, p):
     r"""Factors of det Phi (lookahead), ordered as the manifest's singular_set.
 
     Returns shape (..., 1). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1,))[0]
-        return _array(_res, _float)
-    return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (1,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (1,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1,))[0]
+    _out = _empty((1,))
+    _LOOKAHEAD_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_det_factors_D_q_single(_q, _eta, _p):
@@ -1121,41 +1266,50 @@ def _lookahead_det_factors_D_q_rows(_q, _eta, _p):
     return [0, 0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DET_FACTORS_D_Q_PACK = struct.Struct("4d").pack_into
+
+
 def lookahead_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (lookahead) with respect to q.
 
     Returns shape (..., 1, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1, 4))[0]
-        return _array(_res, _float).reshape((1, 4))
-    return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (1, 4))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (1, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (1, 4))[0]
+    _out = _empty((1, 4))
+    _LOOKAHEAD_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_linearizing_torque_constants(_p):
     """The terms of lookahead_linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, L, = _p
     _tmp6 = (1/2)*m1
-    _tmp7 = 1/(d1*d1)
+    _tmp7 = 1.0/(d1*d1)
     _tmp8 = J1*_tmp7
     _tmp9 = _tmp7*(e1*e1)
-    _tmp11 = _tmp8 + _tmp9*m1 - m1
-    _tmp12 = -_tmp11
+    _tmp11 = _tmp8 + m1*(_tmp9 - 1.0)
     _tmp13 = d0*m0
-    _k0 = 1 / 2 * _tmp12
-    _k1 = _tmp6 * _tmp9
-    _k2 = 1 / 2 * _tmp8
+    _k0 = _tmp6 * (_tmp9 + 1.0) + 1 / 2 * _tmp8 + m0
+    _k1 = -1 / 2 * _tmp11
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k3 = 1 / 2 * _tmp11
-    return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3,)
+    _k2 = 1 / 2 * _tmp11
+    _k3 = -_tmp11
+    return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp13, _k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1170,24 +1324,24 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
-    _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp12, _tmp13, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
+    _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp13, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
     _tmp2 = L*_tmp1
     _tmp3 = L*_tmp0
-    _tmp4 = v*w
+    _tmp14 = v*w
     _tmp5 = (w*w)
-    _tmp10 = 2*theta0 - 2*theta1
+    _tmp10 = 2.0*theta0 - 2.0*theta1
     _Phi_0_1 = -_tmp2
-    _drift_0_0 = -_tmp1*_tmp4 - _tmp3*_tmp5
-    _drift_1_0 = _tmp0*v*w - _tmp2*_tmp5
-    _Mr_0_0 = _k0 * math.cos(_tmp10) + _k1 + _tmp6 + _k2 + m0
-    _Vr_0_0 = _k3 * _tmp4 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * (v * v) * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * math.cos(theta0 - theta1)) / d1
-    _Vr_1_0 = _tmp13*_tmp4
+    _drift_0_0 = -_tmp1*_tmp14 - _tmp3*_tmp5
+    _drift_1_0 = _tmp0*_tmp14 - _tmp2*_tmp5
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp10)
+    _Vr_0_0 = _k2 * _tmp14 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * (v * v) * (_k3 * math.cos(theta0 - theta1) + _tmp11 * math.cos(3.0 * theta0 - 3.0 * theta1)) / d1
+    _Vr_1_0 = _tmp13*_tmp14
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _tmp0*_tmp3 - _Phi_0_1*_tmp1
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp3*_e_0_0)
     _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
@@ -1206,27 +1360,26 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp1 = np.sin(theta0)
     _tmp2 = L*_tmp1
     _tmp3 = L*_tmp0
-    _tmp4 = v*w
+    _tmp14 = v*w
     _tmp5 = w**2
     _tmp6 = (1/2)*m1
     _tmp7 = 1/d1**2
     _tmp8 = J1*_tmp7
     _tmp9 = _tmp7*e1**2
     _tmp10 = 2*theta0 - 2*theta1
-    _tmp11 = _tmp8 + _tmp9*m1 - m1
-    _tmp12 = -_tmp11
+    _tmp11 = _tmp8 + m1*(_tmp9 - 1)
     _tmp13 = d0*m0
     _Phi_0_1 = -_tmp2
-    _drift_0_0 = -_tmp1*_tmp4 - _tmp3*_tmp5
-    _drift_1_0 = _tmp0*v*w - _tmp2*_tmp5
-    _Mr_0_0 = (1/2)*_tmp12*np.cos(_tmp10) + _tmp6*_tmp9 + _tmp6 + (1/2)*_tmp8 + m0
+    _drift_0_0 = -_tmp1*_tmp14 - _tmp3*_tmp5
+    _drift_1_0 = _tmp0*_tmp14 - _tmp2*_tmp5
+    _Mr_0_0 = _tmp6 * (_tmp9 + 1) + 1 / 2 * _tmp8 + m0 + -1 / 2 * _tmp11 * np.cos(_tmp10)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/2)*_tmp11*_tmp4*np.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*np.cos(theta0 - theta1))/d1
-    _Vr_1_0 = _tmp13*_tmp4
+    _Vr_0_0 = (1/2)*_tmp11*_tmp14*np.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(-_tmp11*np.cos(theta0 - theta1) + _tmp11*np.cos(3*theta0 - 3*theta1))/d1
+    _Vr_1_0 = _tmp13*_tmp14
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _tmp0*_tmp3 - _Phi_0_1*_tmp1
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp3*_e_0_0)
     _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
@@ -1236,32 +1389,43 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def lookahead_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
-    Returns shape (..., 2). Operations after CSE: 62.
+    Returns shape (..., 2). Operations after CSE: 60.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-            _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+        _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LOOKAHEAD_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _headings_output_single(_q, _eta, _p):
@@ -1282,29 +1446,39 @@ def _headings_output_rows(_q, _eta, _p):
     return [theta1, theta0, _out_2_0, w]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_HEADINGS_OUTPUT_PACK = struct.Struct("4d").pack_into
+
+
 def headings_output(q, eta, p):
     r"""Trailer and tractor headings: outputs and derivatives below r.
 
     Returns shape (..., 4). Operations after CSE: 4.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _headings_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_headings_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        return _array(_res, _float)
-    return _batched(_headings_output_rows, (_q, _eta, _p,), (4,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_headings_output_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _headings_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_headings_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    _out = _empty((4,))
+    _HEADINGS_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _headings_decoupling_constants(_p):
     """The terms of headings_decoupling that read the parameters alone."""
     _, _, _, _, _, d1, _, _, = _p
-    _out_1_1 = 1
+    _out_1_1 = 1.0
     return (_out_1_1,)
 
 
@@ -1333,31 +1507,41 @@ def _headings_decoupling_rows(_q, _eta, _p):
     return [_out_0_0, 0, 0, _out_1_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_HEADINGS_DECOUPLING_PACK = struct.Struct("4d").pack_into
+
+
 def headings_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (headings).
 
     Returns shape (..., 2, 2). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_headings_decoupling_rows, (_q, _eta, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _HEADINGS_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_headings_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _HEADINGS_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _headings_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_headings_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _HEADINGS_DECOUPLING_CONSTANTS[0]
-            _HEADINGS_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_headings_decoupling_rows, (_q, _eta, _p,), (2, 2))
+        _HEADINGS_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _HEADINGS_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _headings_drift_constants(_p):
@@ -1380,7 +1564,7 @@ def _headings_drift_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p), None)
     _k0, = _c[1]
-    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * (v * v) * math.sin(2 * theta0 - 2 * theta1) / _k0
+    _out_0_0 = v * (w * math.cos(theta0 - theta1) / d1 - 1 / 2 * v * math.sin(2.0 * theta0 - 2.0 * theta1) / _k0)
     return [_out_0_0, 0]
 
 
@@ -1389,35 +1573,45 @@ def _headings_drift_rows(_q, _eta, _p):
     _, _, theta0, theta1, = _q
     v, w, = _eta
     _, _, _, _, _, d1, _, _, = _p
-    _out_0_0 = v*w*np.cos(theta0 - theta1)/d1 - 1/2*v**2*np.sin(2*theta0 - 2*theta1)/d1**2
+    _out_0_0 = v*(w*np.cos(theta0 - theta1)/d1 - 1/2*v*np.sin(2*theta0 - 2*theta1)/d1**2)
     return [_out_0_0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_HEADINGS_DRIFT_PACK = struct.Struct("2d").pack_into
 
 
 def headings_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (headings).
 
-    Returns shape (..., 2). Operations after CSE: 15.
+    Returns shape (..., 2). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_headings_drift_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _HEADINGS_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_headings_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _HEADINGS_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _headings_drift_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_headings_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _HEADINGS_DRIFT_CONSTANTS[0]
-            _HEADINGS_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_headings_drift_rows, (_q, _eta, _p,), (2,))
+        _HEADINGS_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _HEADINGS_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _headings_det_decoupling_single(_q, _eta, _p):
@@ -1442,17 +1636,21 @@ def headings_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _headings_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_headings_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return _array(_res[0], _float)
-    return _batched(_headings_det_decoupling_rows, (_q, _eta, _p,), ())
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_headings_det_decoupling_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _headings_det_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_headings_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    return _array(_res[0], _float)
 
 
 def _headings_det_factors_single(_q, _eta, _p):
@@ -1471,23 +1669,33 @@ def _headings_det_factors_rows(_q, _eta, _p):
     return [_out_0_0, d1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_HEADINGS_DET_FACTORS_PACK = struct.Struct("2d").pack_into
+
+
 def headings_det_factors(q, eta, p):
     r"""Factors of det Phi (headings), ordered as the manifest's singular_set.
 
     Returns shape (..., 2). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _headings_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_headings_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        return _array(_res, _float)
-    return _batched(_headings_det_factors_rows, (_q, _eta, _p,), (2,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_headings_det_factors_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _headings_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_headings_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    _out = _empty((2,))
+    _HEADINGS_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _headings_det_factors_D_q_single(_q, _eta, _p):
@@ -1506,43 +1714,52 @@ def _headings_det_factors_D_q_rows(_q, _eta, _p):
     return [0, 0, _tmp0, _out_0_3, 0, 0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_HEADINGS_DET_FACTORS_D_Q_PACK = struct.Struct("8d").pack_into
+
+
 def headings_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (headings) with respect to q.
 
     Returns shape (..., 2, 4). Operations after CSE: 3.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _headings_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_headings_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 4))[0]
-        return _array(_res, _float).reshape((2, 4))
-    return _batched(_headings_det_factors_D_q_rows, (_q, _eta, _p,), (2, 4))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_headings_det_factors_D_q_rows, (_q, _eta, _p,), (2, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _headings_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_headings_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 4))[0]
+    _out = _empty((2, 4))
+    _HEADINGS_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _headings_linearizing_torque_constants(_p):
     """The terms of headings_linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = 1/d1
-    _tmp4 = 1/(d1*d1)
+    _tmp0 = 1.0/d1
+    _tmp4 = 1.0/(d1*d1)
     _tmp8 = (1/2)*m1
     _tmp9 = J1*_tmp4
     _tmp10 = _tmp4*(e1*e1)
-    _tmp11 = _tmp10*m1 + _tmp9 - m1
-    _tmp12 = -_tmp11
+    _tmp11 = _tmp9 + m1*(_tmp10 - 1.0)
     _tmp13 = d0*m0
-    _Phi_1_1 = 1
-    _k0 = _tmp10 * _tmp8
-    _k1 = 1 / 2 * _tmp12
-    _k2 = 1 / 2 * _tmp9
+    _Phi_1_1 = 1.0
+    _k0 = _tmp8 * (_tmp10 + 1.0) + 1 / 2 * _tmp9 + m0
+    _k1 = -1 / 2 * _tmp11
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k3 = 1 / 4 * _tmp0
-    return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3,)
+    _k2 = 1 / 4 * _tmp0
+    _k3 = -_tmp11
+    return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _Phi_1_1, _k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _headings_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1557,24 +1774,24 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p), None)
-    _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
+    _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _Phi_1_1, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp2 = math.cos(_tmp1)
     _tmp3 = v*w
     _tmp5 = (v*v)
-    _tmp6 = 2*theta0 - 2*theta1
+    _tmp6 = 2.0*theta0 - 2.0*theta1
     _tmp7 = (1/2)*math.sin(_tmp6)
     _Phi_0_0 = _tmp0*math.sin(_tmp1)
     _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
-    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6) + _tmp8 + _k2 + m0
-    _Vr_0_0 = _k3 * _tmp5 * (_tmp11 * math.cos(3 * theta0 - 3 * theta1) + _tmp12 * _tmp2) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * (w * w)
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6)
+    _Vr_0_0 = _k2 * _tmp5 * (_k3 * _tmp2 + _tmp11 * math.cos(3.0 * theta0 - 3.0 * theta1)) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * (w * w)
     _Vr_1_0 = _tmp13*_tmp3
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_Phi_1_1 - 0*0
-    _inv = 1/_det
-    _uu_0_0 = _inv*(-0*_e_1_0 + _Phi_1_1*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - 0*_e_0_0)
+    _det = _Phi_0_0 * _Phi_1_1
+    _inv = 1.0/_det
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0)
+    _uu_1_0 = _inv * (_Phi_0_0 * _e_1_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
     _Mu_1_0 = _Mr_1_1*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -1598,22 +1815,21 @@ def _headings_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp8 = (1/2)*m1
     _tmp9 = J1*_tmp4
     _tmp10 = _tmp4*e1**2
-    _tmp11 = _tmp10*m1 + _tmp9 - m1
-    _tmp12 = -_tmp11
+    _tmp11 = _tmp9 + m1*(_tmp10 - 1)
     _tmp13 = d0*m0
     _Phi_0_0 = _tmp0*np.sin(_tmp1)
     _Phi_1_1 = 1
     _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
-    _Mr_0_0 = _tmp10*_tmp8 + (1/2)*_tmp12*np.cos(_tmp6) + _tmp8 + (1/2)*_tmp9 + m0
+    _Mr_0_0 = _tmp8 * (_tmp10 + 1) + 1 / 2 * _tmp9 + m0 + -1 / 2 * _tmp11 * np.cos(_tmp6)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/4)*_tmp0*_tmp5*(_tmp11*np.cos(3*theta0 - 3*theta1) + _tmp12*_tmp2) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2
+    _Vr_0_0 = (1/4)*_tmp0*_tmp5*(-_tmp11*_tmp2 + _tmp11*np.cos(3*theta0 - 3*theta1)) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2
     _Vr_1_0 = _tmp13*_tmp3
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_Phi_1_1 - 0*0
-    _inv = 1/_det
-    _uu_0_0 = _inv*(-0*_e_1_0 + _Phi_1_1*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - 0*_e_0_0)
+    _det = _Phi_0_0 * _Phi_1_1
+    _inv = 1.0/_det
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0)
+    _uu_1_0 = _inv * (_Phi_0_0 * _e_1_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
     _Mu_1_0 = _Mr_1_1*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -1621,32 +1837,43 @@ def _headings_linearizing_torque_rows(_q, _eta, _v, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_HEADINGS_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def headings_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings).
 
-    Returns shape (..., 2). Operations after CSE: 57.
+    Returns shape (..., 2). Operations after CSE: 56.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+            return _batched(_headings_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_headings_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _headings_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_headings_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
-            _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_headings_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+        _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _HEADINGS_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _rk4_step(_x, _tau, _p, _h):

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6d20706e43b430613312f56293bc8f1883861f34ca316326be23ff957f2ef8be
-# content:  sha256:9a35f7ae262bfe53f01268c0e4c9d5cd0ce28cc060d7e740b2e767036347ebfa
+# inputs:   sha256:28c007d147ae4caf9d128be7165a1de508e4c4c60377971b66fd5be2e2b40236
+# content:  sha256:e844643ad772d5e250b93365c62471227ef97c4d68ff8f3bd758f7266245a207
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "a8af52b3c3e67e93bb2b078e8817ff9c13951eb7a7c8a832db889a523e338025"
+MANIFEST_SHA256 = "ce1e42b2963e6c8ee7c406a51cee3c8d6ad2c326b8b8617ca4af3e8efcc49fba"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

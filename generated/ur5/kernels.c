@@ -2,8 +2,8 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6d20706e43b430613312f56293bc8f1883861f34ca316326be23ff957f2ef8be
-// content:  sha256:8612a984c0ce6fc6bd8dcfb267c20a49e252d79c463df4408f347bbfe3ea83a2
+// inputs:   sha256:28c007d147ae4caf9d128be7165a1de508e4c4c60377971b66fd5be2e2b40236
+// content:  sha256:48fff9bfd5c57f2c86dcc20274355fe149f5e71d2c69186eec2d2e291653dd80
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -121,7 +121,7 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double wrist_1 = _q[3 * _ld];
     const double wrist_2 = _q[4 * _ld];
     const double wrist_3 = _q[5 * _ld];
-    /* Intermediate terms (102) */
+    /* Intermediate terms (108) */
     const double _tmp0 = nhgen_cos(elbow);
     const double _tmp1 = (_tmp0*_tmp0);
     const double _tmp2 = nhgen_sin(wrist_1);
@@ -193,7 +193,7 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp68 = (83427634273.0/625000000000.0)*_tmp51;
     const double _tmp69 = _tmp5*_tmp68;
     const double _tmp70 = _tmp11*_tmp16;
-    const double _tmp71 = _tmp11 - _tmp70;
+    const double _tmp102 = _tmp11 - _tmp70;
     const double _tmp72 = _tmp25*_tmp26;
     const double _tmp73 = _tmp4*_tmp72;
     const double _tmp74 = (7764815301.0/4000000000000.0)*_tmp2;
@@ -207,15 +207,20 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp82 = _tmp50*_tmp78;
     const double _tmp83 = _tmp2*_tmp82;
     const double _tmp84 = _tmp17*_tmp77*_tmp9;
-    const double _tmp85 = -_tmp27*_tmp74 + _tmp27*_tmp83 - _tmp39*_tmp74 + _tmp39*_tmp83 + _tmp44*_tmp79 - _tmp44*_tmp84 + _tmp73*_tmp82 - 7764815301.0/4000000000000.0*_tmp73 - _tmp75*_tmp82 + (7764815301.0/4000000000000.0)*_tmp75 - _tmp76*_tmp79 + _tmp76*_tmp84 + _tmp79*_tmp80 + _tmp79*_tmp81 - _tmp80*_tmp84 - _tmp81*_tmp84;
+    const double _tmp103 = _tmp82 - 7764815301.0/4000000000000.0;
+    const double _tmp104 = -_tmp74 + _tmp83;
+    const double _tmp105 = _tmp44 + _tmp80 + _tmp81;
+    const double _tmp106 = _tmp105 - _tmp76;
+    const double _tmp85 = _tmp103*_tmp73 - _tmp103*_tmp75 + _tmp104*_tmp27 + _tmp104*_tmp39 + _tmp106*_tmp79 - _tmp106*_tmp84;
     const double _tmp86 = (61714095293.0/800000000000.0)*_tmp27 + (61714095293.0/800000000000.0)*_tmp39 + _tmp85;
     const double _tmp87 = (3267993671.0/8000000000.0)*_tmp25 + _tmp86;
     const double _tmp88 = (1182782365727.0/5000000000000.0)*_tmp2;
     const double _tmp89 = _tmp17*_tmp2;
     const double _tmp90 = (83427634273.0/5000000000000.0)*_tmp51;
-    const double _tmp91 = _tmp17*_tmp73 - _tmp17*_tmp75 + _tmp27*_tmp88 + _tmp27*_tmp89 + _tmp39*_tmp88 + _tmp39*_tmp89 + _tmp44*_tmp90 + (1182782365727.0/5000000000000.0)*_tmp73 - 1182782365727.0/5000000000000.0*_tmp75 - _tmp76*_tmp90 + _tmp80*_tmp90 + _tmp81*_tmp90;
-    const double _tmp92 = (85682365727.0/5000000000000.0)*_tmp77*(_tmp2*_tmp25*_tmp26 - _tmp44 - _tmp80 - _tmp81);
-    const double _tmp93 = _tmp17 + _tmp71;
+    const double _tmp107 = _tmp88 + _tmp89;
+    const double _tmp91 = _tmp106*_tmp90 + _tmp107*_tmp27 + _tmp107*_tmp39 + _tmp17*(_tmp73 - _tmp75) + (1182782365727.0/5000000000000.0)*_tmp73 - 1182782365727.0/5000000000000.0*_tmp75;
+    const double _tmp92 = (85682365727.0/5000000000000.0)*_tmp77*(-_tmp105 + _tmp2*_tmp25*_tmp26);
+    const double _tmp93 = _tmp102 + _tmp17;
     const double _tmp94 = _tmp3 + _tmp93;
     const double _tmp95 = _tmp94 - 1707005575809.0/2000000000000.0;
     const double _tmp96 = (60468099.0/8000000000.0)*_tmp29 + (60468099.0/8000000000.0)*_tmp31;
@@ -223,10 +228,11 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp98 = (5580849843.0/800000000000.0)*_tmp2 + _tmp93 - 1031403344919.0/4000000000000.0;
     const double _tmp99 = -_tmp96 - _tmp98;
     const double _tmp100 = (85682365727.0/5000000000000.0)*_tmp9;
-    const double _tmp101 = -_tmp98;
+    const double _tmp108 = _tmp24 - 753491575809.0/1000000000000.0;
+    const double _tmp109 = _tmp17 + _tmp3 + _tmp37 - _tmp8;
     /* Outputs */
     double _blk_out[36] = {0.0};
-    _blk_out[0] = (1087156307.0/800000000.0)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809.0/2000000000000.0*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809.0/1000000000000.0)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099.0/4000000000.0)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307.0/800000000.0*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843.0/200000000000.0*_tmp33*_tmp7 + (5580849843.0/400000000000.0)*_tmp33 + (5580849843.0/400000000000.0)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081.0/1000000000000.0)*_tmp38 - 753491575809.0/1000000000000.0*_tmp40 - _tmp42 - 5580849843.0/200000000000.0*_tmp43 - 60468099.0/4000000000.0*_tmp44*_tmp6 + (859244655081.0/2000000000000.0)*_tmp45 + (859244655081.0/2000000000000.0)*_tmp46 + _tmp47*_tmp63 - 859244655081.0/1000000000000.0*_tmp47 + _tmp48*_tmp63 - 859244655081.0/1000000000000.0*_tmp48 + _tmp49*_tmp63 - 859244655081.0/1000000000000.0*_tmp49 + (859244655081.0/4000000000000.0)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011.0/2000000000000.0)*_tmp7 + _tmp71 + 20623041469853.0/20000000000000.0;
+    _blk_out[0] = _tmp1*(_tmp109 - _tmp54*_tmp69 - 753491575809.0/2000000000000.0) + _tmp10*(-_tmp20 - _tmp22 - _tmp23 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62) + _tmp102 + _tmp108*_tmp40 - _tmp12 - _tmp13 - _tmp14 + _tmp16*(_tmp12 + _tmp13 + _tmp14 + _tmp41 + _tmp42) + _tmp18*(-_tmp108 + _tmp36 - _tmp55*_tmp68) + _tmp2*(_tmp27*_tmp44*_tmp68 + (60468099.0/4000000000.0)*_tmp28) - _tmp20 - _tmp22 - _tmp23 - 1087156307.0/800000000.0*_tmp28 - _tmp3 + (5580849843.0/400000000000.0)*_tmp33 + (5580849843.0/400000000000.0)*_tmp35 - _tmp36*(_tmp40 + _tmp45 + _tmp46) + (859244655081.0/1000000000000.0)*_tmp38 - _tmp42 - 5580849843.0/200000000000.0*_tmp43 - 60468099.0/4000000000.0*_tmp44*_tmp6 + (859244655081.0/2000000000000.0)*_tmp45 + (859244655081.0/2000000000000.0)*_tmp46 - 859244655081.0/1000000000000.0*_tmp47 - 859244655081.0/1000000000000.0*_tmp48 - 859244655081.0/1000000000000.0*_tmp49 + _tmp5*(_tmp17 + 859244655081.0/4000000000000.0) - _tmp52*(_tmp53 + _tmp54 + _tmp55) + _tmp53*(_tmp66 + _tmp67) + _tmp54*(_tmp65 + _tmp67) + _tmp55*(_tmp65 + _tmp66) + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp63*(_tmp47 + _tmp48 + _tmp49) + _tmp7*((1087156307.0/800000000.0)*_tmp0 + _tmp109 - _tmp30 - _tmp32 - 5580849843.0/200000000000.0*_tmp33 - _tmp53*_tmp69 + 2756547501011.0/2000000000000.0) + 20623041469853.0/20000000000000.0;
     _blk_out[1] = _tmp87;
     _blk_out[2] = _tmp86;
     _blk_out[3] = _tmp85;
@@ -241,13 +247,13 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     _blk_out[12] = _tmp86;
     _blk_out[13] = _tmp97;
     _blk_out[14] = -_tmp95;
-    _blk_out[15] = _tmp101;
+    _blk_out[15] = -_tmp98;
     _blk_out[16] = _tmp82;
     _blk_out[17] = _tmp100;
     _blk_out[18] = _tmp85;
     _blk_out[19] = _tmp99;
-    _blk_out[20] = _tmp101;
-    _blk_out[21] = -_tmp11 - _tmp17 + _tmp70 + 1031403344919.0/4000000000000.0;
+    _blk_out[20] = -_tmp98;
+    _blk_out[21] = -_tmp102 - _tmp17 + 1031403344919.0/4000000000000.0;
     _blk_out[22] = _tmp82;
     _blk_out[23] = _tmp100;
     _blk_out[24] = _tmp91;
@@ -260,7 +266,7 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     _blk_out[32] = _tmp100;
     _blk_out[33] = _tmp100;
     _blk_out[35] = 85682365727.0/5000000000000.0;
-    /* Total ops: 398 */
+    /* Total ops: 324 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -352,7 +358,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {6, 6}, 36, 398,
+    2, {6, 6}, 36, 324,
 };
 
 const nhgen_kernel_meta *ur5_mass_matrix_meta(void)
@@ -378,51 +384,56 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double wrist_1_dot = _qd[3 * _ld];
     const double wrist_2_dot = _qd[4 * _ld];
     const double wrist_3_dot = _qd[5 * _ld];
-    /* Intermediate terms (226) */
+    /* Intermediate terms (259) */
     const double _tmp0 = nhgen_sin(wrist_2);
     const double _tmp1 = nhgen_sin(elbow);
     const double _tmp2 = nhgen_cos(shoulder_lift);
     const double _tmp3 = nhgen_cos(wrist_1);
-    const double _tmp4 = _tmp2*_tmp3;
-    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp226 = _tmp2*_tmp3;
+    const double _tmp5 = _tmp1*_tmp226;
     const double _tmp6 = nhgen_sin(shoulder_lift);
     const double _tmp7 = nhgen_cos(elbow);
-    const double _tmp8 = _tmp3*_tmp7;
-    const double _tmp9 = _tmp6*_tmp8;
+    const double _tmp227 = _tmp3*_tmp7;
+    const double _tmp9 = _tmp227*_tmp6;
     const double _tmp10 = nhgen_sin(wrist_1);
     const double _tmp11 = _tmp2*_tmp7;
     const double _tmp12 = _tmp10*_tmp11;
     const double _tmp13 = nhgen_cos(wrist_3);
     const double _tmp14 = nhgen_sin(wrist_3);
-    const double _tmp15 = _tmp13*_tmp14;
+    const double _tmp228 = _tmp13*_tmp14;
     const double _tmp16 = (83427634273.0/5000000000000.0)*(wrist_2_dot*wrist_2_dot);
-    const double _tmp17 = _tmp15*_tmp16;
+    const double _tmp17 = _tmp16*_tmp228;
     const double _tmp18 = _tmp0*elbow_dot;
     const double _tmp19 = 1127365727*_tmp3;
-    const double _tmp20 = _tmp10*_tmp6*_tmp7;
-    const double _tmp21 = _tmp1*_tmp10;
-    const double _tmp22 = _tmp2*_tmp21;
+    const double _tmp229 = _tmp10*_tmp7;
+    const double _tmp20 = _tmp229*_tmp6;
+    const double _tmp230 = _tmp1*_tmp10;
+    const double _tmp22 = _tmp2*_tmp230;
     const double _tmp23 = _tmp1*_tmp6;
     const double _tmp24 = (_tmp13*_tmp13);
     const double _tmp25 = 83427634273*_tmp24;
     const double _tmp26 = _tmp25*_tmp3;
     const double _tmp27 = _tmp10*_tmp23;
     const double _tmp28 = nhgen_cos(wrist_2);
-    const double _tmp29 = _tmp15*_tmp28;
+    const double _tmp29 = _tmp228*_tmp28;
     const double _tmp30 = 83427634273*_tmp29;
-    const double _tmp31 = -_tmp11*_tmp26 + _tmp12*_tmp30 + _tmp20*_tmp25 + _tmp22*_tmp25 + _tmp23*_tmp26 - _tmp27*_tmp30 + _tmp30*_tmp5 + _tmp30*_tmp9;
+    const double _tmp231 = _tmp20 + _tmp22;
+    const double _tmp232 = _tmp11 - _tmp23;
+    const double _tmp234 = _tmp12 + _tmp5 + _tmp9;
+    const double _tmp235 = _tmp234 - _tmp27;
+    const double _tmp31 = _tmp231*_tmp25 - _tmp232*_tmp26 + _tmp235*_tmp30;
     const double _tmp32 = (1.0/2500000000000.0)*wrist_3_dot;
-    const double _tmp33 = _tmp32*(-_tmp11*_tmp19 + _tmp19*_tmp23 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31);
+    const double _tmp33 = _tmp32*(-_tmp19*_tmp232 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31);
     const double _tmp34 = _tmp0*_tmp33;
-    const double _tmp35 = 84555000000*_tmp28;
-    const double _tmp36 = 83427634273*_tmp15;
+    const double _tmp236 = 84555000000*_tmp28;
+    const double _tmp36 = 83427634273*_tmp228;
     const double _tmp37 = _tmp3*_tmp36;
     const double _tmp38 = _tmp23*_tmp37;
     const double _tmp39 = _tmp22*_tmp36;
     const double _tmp40 = _tmp20*_tmp36;
     const double _tmp41 = _tmp11*_tmp37;
-    const double _tmp42 = _tmp24*_tmp28;
-    const double _tmp43 = 83427634273*_tmp42;
+    const double _tmp237 = _tmp24*_tmp28;
+    const double _tmp43 = 83427634273*_tmp237;
     const double _tmp44 = _tmp27*_tmp43;
     const double _tmp45 = _tmp43*_tmp5;
     const double _tmp46 = _tmp43*_tmp9;
@@ -435,8 +446,9 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp53 = _tmp25*_tmp5;
     const double _tmp54 = (_tmp28*_tmp28);
     const double _tmp55 = 83427634273*_tmp54;
-    const double _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9;
-    const double _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9);
+    const double _tmp238 = -_tmp50 + _tmp51 + _tmp52 + _tmp53;
+    const double _tmp56 = _tmp235*_tmp55 - _tmp238*_tmp54;
+    const double _tmp57 = _tmp48*(549677365727*_tmp12 + _tmp238 - 549677365727*_tmp27 + 549677365727*_tmp5 + _tmp56 + 549677365727*_tmp9);
     const double _tmp58 = (1.0/10000000000000.0)*elbow_dot;
     const double _tmp59 = 38824076505*_tmp5;
     const double _tmp60 = 38824076505*_tmp9;
@@ -448,14 +460,17 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp66 = _tmp22*_tmp63;
     const double _tmp67 = _tmp20*_tmp63;
     const double _tmp68 = 333710537092*_tmp0;
-    const double _tmp69 = _tmp15*_tmp68;
+    const double _tmp69 = _tmp228*_tmp68;
     const double _tmp70 = _tmp27*_tmp69;
     const double _tmp71 = _tmp11*_tmp3;
-    const double _tmp72 = _tmp42*_tmp68;
+    const double _tmp72 = _tmp237*_tmp68;
     const double _tmp73 = _tmp71*_tmp72;
-    const double _tmp74 = -333710537092*_tmp0*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28 - 333710537092*_tmp0*_tmp1*_tmp13*_tmp14*_tmp2*_tmp3 - 333710537092*_tmp0*_tmp1*_tmp24*_tmp28*_tmp3*_tmp6 - 333710537092*_tmp0*_tmp10*_tmp13*_tmp14*_tmp2*_tmp7 - 333710537092*_tmp0*_tmp10*_tmp24*_tmp28*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp13*_tmp14*_tmp3*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp2*_tmp28*_tmp3*_tmp7 - 38824076505*_tmp1*_tmp10*_tmp6 + _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73;
-    const double _tmp75 = -_tmp74;
-    const double _tmp76 = _tmp75*wrist_1_dot;
+    const double _tmp239 = 333710537092*_tmp3;
+    const double _tmp240 = 333710537092*_tmp10;
+    const double _tmp241 = _tmp230*_tmp6;
+    const double _tmp242 = _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73;
+    const double _tmp74 = -_tmp0*(_tmp2*(_tmp1*(_tmp228*_tmp239 + _tmp237*_tmp240) + _tmp7*(_tmp228*_tmp240 + _tmp239*_tmp28)) + _tmp6*(333710537092*_tmp227*_tmp228 + _tmp237*(_tmp1*_tmp239 + 333710537092*_tmp229))) - 38824076505*_tmp241 + _tmp242;
+    const double _tmp76 = -_tmp74*wrist_1_dot;
     const double _tmp77 = (1.0/10000000000000.0)*shoulder_lift_dot;
     const double _tmp78 = (wrist_1_dot*wrist_1_dot);
     const double _tmp79 = 1542852382325*_tmp23;
@@ -473,72 +488,85 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp91 = _tmp28*_tmp86;
     const double _tmp92 = 2*_tmp87;
     const double _tmp93 = 2*_tmp89;
-    const double _tmp94 = _tmp1*_tmp7;
-    const double _tmp95 = _tmp15*_tmp85;
+    const double _tmp243 = _tmp1*_tmp7;
+    const double _tmp95 = _tmp228*_tmp85;
     const double _tmp96 = 2*_tmp95;
-    const double _tmp97 = _tmp15*_tmp86;
+    const double _tmp97 = _tmp228*_tmp86;
     const double _tmp98 = 2*_tmp97;
-    const double _tmp99 = _tmp2*_tmp6;
-    const double _tmp100 = _tmp15*_tmp84;
+    const double _tmp244 = _tmp2*_tmp6;
+    const double _tmp100 = _tmp228*_tmp84;
     const double _tmp101 = 2*_tmp100;
-    const double _tmp102 = _tmp10*_tmp3;
+    const double _tmp245 = _tmp10*_tmp3;
     const double _tmp103 = _tmp11*_tmp23;
     const double _tmp104 = 4*_tmp103;
-    const double _tmp105 = 2*_tmp42;
-    const double _tmp106 = 4*_tmp102;
-    const double _tmp107 = _tmp105*_tmp94;
-    const double _tmp108 = _tmp105*_tmp99;
-    const double _tmp109 = _tmp102*_tmp15;
+    const double _tmp105 = 2*_tmp237;
+    const double _tmp106 = 4*_tmp245;
+    const double _tmp107 = _tmp105*_tmp243;
+    const double _tmp108 = _tmp105*_tmp244;
+    const double _tmp109 = _tmp228*_tmp245;
     const double _tmp110 = _tmp85*_tmp88;
-    const double _tmp111 = 4*_tmp86;
-    const double _tmp112 = -4*_tmp1*_tmp10*_tmp24*_tmp28*_tmp3*_tmp7*_tmp85 - 2*_tmp1*_tmp10*_tmp28*_tmp3*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp13*_tmp14*_tmp7 - 4*_tmp1*_tmp2*_tmp24*_tmp28*_tmp6*_tmp7*_tmp86 - 2*_tmp1*_tmp2*_tmp28*_tmp6*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp13*_tmp14*_tmp3 - 4*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp84 - 2*_tmp10*_tmp2*_tmp28*_tmp3*_tmp6 + _tmp101*_tmp102 + _tmp101*_tmp99 + _tmp102*_tmp107 + _tmp102*_tmp108 + _tmp102*_tmp96 + _tmp103*_tmp105 + _tmp104*_tmp109 + _tmp104*_tmp91 + _tmp106*_tmp87*_tmp99 + _tmp106*_tmp89*_tmp94 + _tmp110*_tmp111 - 4*_tmp13*_tmp14*_tmp2*_tmp6*_tmp84*_tmp86 - _tmp13*_tmp14*_tmp2*_tmp6 - 2*_tmp24*_tmp28*_tmp84*_tmp85 - 2*_tmp24*_tmp28*_tmp84*_tmp86 - 2*_tmp24*_tmp28*_tmp85*_tmp86 - _tmp24*_tmp28 + _tmp24*_tmp91 - 4*_tmp28*_tmp84*_tmp85*_tmp86 - _tmp28*_tmp84 - _tmp28*_tmp85 - _tmp28*_tmp86 + _tmp28 + _tmp85*_tmp92 + _tmp86*_tmp92 + _tmp86*_tmp93 + _tmp88 + _tmp90 + _tmp94*_tmp96 + _tmp94*_tmp98 + _tmp98*_tmp99;
+    const double _tmp246 = 4*_tmp86;
+    const double _tmp247 = _tmp92 + _tmp93;
+    const double _tmp248 = _tmp107 + _tmp108;
+    const double _tmp249 = _tmp246*_tmp85 + 1;
+    const double _tmp250 = _tmp84*_tmp85;
+    const double _tmp251 = _tmp243*_tmp249 + _tmp244*(_tmp246*_tmp84 + 1) + _tmp245*(4*_tmp250 + 1);
+    const double _tmp252 = _tmp10*_tmp226*_tmp6;
+    const double _tmp253 = 2*_tmp85;
+    const double _tmp254 = 4*_tmp85;
+    const double _tmp255 = _tmp243*(_tmp244*_tmp246 + _tmp245*_tmp254) + _tmp253*_tmp86 + _tmp84*(4*_tmp252 + _tmp253 + 2*_tmp86);
+    const double _tmp256 = _tmp255 + 1;
+    const double _tmp112 = _tmp103*_tmp105 + _tmp104*(_tmp109 + _tmp91) + _tmp110*_tmp246 - _tmp228*_tmp251 + _tmp24*_tmp91 + _tmp243*(_tmp106*_tmp89 + _tmp96 + _tmp98) + _tmp244*(_tmp101 + _tmp106*_tmp87 + _tmp98) + _tmp245*(_tmp101 + _tmp248 + _tmp96) + _tmp247*_tmp86 + _tmp28*(-_tmp24*_tmp256 - _tmp243*(2*_tmp244 + 2*_tmp245) - _tmp249*_tmp84 - 2*_tmp252 - _tmp85 - _tmp86 + 1) + _tmp85*_tmp92 + _tmp88 + _tmp90;
     const double _tmp113 = (83427634273.0/2500000000000.0)*wrist_2_dot;
     const double _tmp114 = _tmp0*shoulder_pan_dot;
     const double _tmp115 = 2*_tmp91;
-    const double _tmp116 = _tmp15*_tmp54;
+    const double _tmp116 = _tmp228*_tmp54;
     const double _tmp117 = _tmp116*_tmp86;
-    const double _tmp118 = _tmp15*_tmp94;
-    const double _tmp119 = 2*_tmp102;
-    const double _tmp120 = _tmp15*_tmp99;
+    const double _tmp118 = _tmp228*_tmp243;
+    const double _tmp119 = 2*_tmp245;
+    const double _tmp120 = _tmp228*_tmp244;
     const double _tmp121 = 2*_tmp116;
-    const double _tmp122 = _tmp102*_tmp121;
+    const double _tmp122 = _tmp121*_tmp245;
     const double _tmp123 = 8*_tmp86;
-    const double _tmp124 = _tmp84*_tmp85;
-    const double _tmp125 = -4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp54*_tmp7*_tmp85 - 4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp7*_tmp85 - 8*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp54*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp85 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp86 - 4*_tmp1*_tmp28*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp28*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp54*_tmp6*_tmp84 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp6*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp85 - 4*_tmp10*_tmp28*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp28*_tmp3 + _tmp100*_tmp111*_tmp85 + _tmp100 + _tmp102*_tmp104*_tmp28 + _tmp102*_tmp105 + 8*_tmp102*_tmp110 + _tmp102*_tmp92 + _tmp102*_tmp93 + _tmp103*_tmp121 + 2*_tmp103*_tmp15 + _tmp107 + _tmp108 + _tmp115*_tmp94 + _tmp115*_tmp99 + _tmp116*_tmp84 + _tmp116*_tmp85 + 4*_tmp117*_tmp124 + _tmp117 + _tmp118*_tmp119 + _tmp119*_tmp120 + _tmp122*_tmp94 + _tmp122*_tmp99 + _tmp123*_tmp88*_tmp99 + _tmp123*_tmp90*_tmp94 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp54*_tmp85*_tmp86 - _tmp13*_tmp14*_tmp54 - 2*_tmp13*_tmp14*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp85*_tmp86 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp84 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp86 - 4*_tmp2*_tmp28*_tmp6*_tmp84*_tmp86 - _tmp2*_tmp28*_tmp6 + _tmp92*_tmp99 + _tmp93*_tmp94 + _tmp95 + _tmp97;
+    const double _tmp257 = _tmp84 + _tmp85;
+    const double _tmp258 = 4*_tmp84;
+    const double _tmp259 = _tmp115 + _tmp122;
+    const double _tmp260 = _tmp95 + _tmp97;
+    const double _tmp125 = _tmp100*(_tmp246*_tmp85 + 1) + _tmp103*(_tmp121 + 2*_tmp228) + _tmp116*_tmp257 + _tmp117*(4*_tmp250 + 1) + _tmp119*(_tmp118 + _tmp120) - _tmp228*(_tmp255 + _tmp256*_tmp54) + _tmp243*(_tmp123*_tmp90 + _tmp259 + _tmp93) + _tmp244*(_tmp123*_tmp88 + _tmp259 + _tmp92) + _tmp245*(_tmp105 + 8*_tmp110 + _tmp247) + _tmp248 + _tmp260 + _tmp28*(_tmp104*_tmp245 - _tmp24*(_tmp243*(_tmp246 + 8*_tmp252 + _tmp254) + _tmp244*(_tmp246 + _tmp258) + _tmp245*(_tmp254 + _tmp258)) - _tmp251);
     const double _tmp126 = shoulder_pan_dot*wrist_3_dot;
     const double _tmp127 = 139521246075*_tmp3;
     const double _tmp128 = 279042492150*_tmp3;
     const double _tmp129 = _tmp128*_tmp84;
     const double _tmp130 = 139521246075*_tmp10;
-    const double _tmp131 = _tmp84*_tmp99;
-    const double _tmp132 = _tmp85*_tmp94;
+    const double _tmp131 = _tmp244*_tmp84;
+    const double _tmp132 = _tmp243*_tmp85;
     const double _tmp133 = 279042492150*_tmp10;
-    const double _tmp134 = 151170247500*_tmp8;
+    const double _tmp134 = 151170247500*_tmp227;
     const double _tmp135 = _tmp1*_tmp85;
     const double _tmp136 = _tmp10*_tmp135;
     const double _tmp137 = _tmp12*_tmp6;
-    const double _tmp138 = _tmp23*_tmp4;
+    const double _tmp138 = _tmp226*_tmp23;
     const double _tmp139 = 333710537092*_tmp24;
-    const double _tmp140 = _tmp139*_tmp94;
-    const double _tmp141 = _tmp139*_tmp99;
-    const double _tmp142 = _tmp102*_tmp139;
+    const double _tmp140 = _tmp139*_tmp243;
+    const double _tmp141 = _tmp139*_tmp244;
+    const double _tmp142 = _tmp139*_tmp245;
     const double _tmp143 = 333710537092*_tmp54;
-    const double _tmp144 = 8592446550810*_tmp102;
+    const double _tmp144 = 8592446550810*_tmp245;
     const double _tmp145 = 8592446550810*_tmp86;
-    const double _tmp146 = _tmp102*_tmp124;
+    const double _tmp146 = _tmp245*_tmp250;
     const double _tmp147 = 17184893101620*_tmp86;
     const double _tmp148 = 667421074184*_tmp54;
     const double _tmp149 = _tmp131*_tmp148;
-    const double _tmp150 = _tmp102*_tmp148;
+    const double _tmp150 = _tmp148*_tmp245;
     const double _tmp151 = _tmp150*_tmp84;
-    const double _tmp152 = 667421074184*_tmp15;
+    const double _tmp152 = 667421074184*_tmp228;
     const double _tmp153 = _tmp132*_tmp148;
     const double _tmp154 = _tmp150*_tmp85;
     const double _tmp155 = _tmp148*_tmp86;
-    const double _tmp156 = _tmp155*_tmp94;
-    const double _tmp157 = _tmp155*_tmp99;
+    const double _tmp156 = _tmp155*_tmp243;
+    const double _tmp157 = _tmp155*_tmp244;
     const double _tmp158 = 667421074184*_tmp24;
-    const double _tmp159 = _tmp102*_tmp158;
+    const double _tmp159 = _tmp158*_tmp245;
     const double _tmp160 = _tmp158*_tmp86;
     const double _tmp161 = 1334842148368*_tmp24;
     const double _tmp162 = _tmp146*_tmp161;
@@ -549,42 +577,49 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp167 = 1334842148368*_tmp87;
     const double _tmp168 = _tmp166*_tmp86;
     const double _tmp169 = 2669684296736*_tmp87;
-    const double _tmp170 = _tmp102*_tmp103;
+    const double _tmp170 = _tmp103*_tmp245;
     const double _tmp171 = 1334842148368*_tmp109;
     const double _tmp172 = _tmp161*_tmp170;
-    const double _tmp173 = 2669684296736*_tmp102*_tmp118*_tmp89 + _tmp102*_tmp120*_tmp169 + _tmp102*_tmp143 - 4296223275405*_tmp102 + 2669684296736*_tmp103*_tmp15*_tmp91 - 1334842148368*_tmp103*_tmp29 - _tmp127 - _tmp131*_tmp147 + _tmp131*_tmp158 + _tmp131*_tmp168 - _tmp132*_tmp147 + _tmp132*_tmp158 + _tmp132*_tmp168 - _tmp140*_tmp54 - _tmp140 - _tmp141*_tmp54 - _tmp141 - _tmp142*_tmp54 - _tmp142 + _tmp143*_tmp94 + _tmp143*_tmp99 + _tmp144*_tmp84 + _tmp144*_tmp85 + _tmp145*_tmp94 + _tmp145*_tmp99 + _tmp146*_tmp166 - 17184893101620*_tmp146 + _tmp149*_tmp24 - _tmp149 + _tmp151*_tmp24 - _tmp151 - _tmp152*_tmp87 - _tmp152*_tmp89 - _tmp152*_tmp91 + _tmp153*_tmp24 - _tmp153 + _tmp154*_tmp24 - _tmp154 + _tmp156*_tmp24 - _tmp156 + _tmp157*_tmp24 - _tmp157 + _tmp159*_tmp84 + _tmp159*_tmp85 + _tmp160*_tmp94 + _tmp160*_tmp99 - _tmp162*_tmp54 - _tmp162 - _tmp164*_tmp54 - _tmp164 - _tmp165*_tmp54 - _tmp165 - _tmp166*_tmp170 + _tmp167*_tmp95 + _tmp167*_tmp97 - _tmp169*_tmp86*_tmp95 + 17184893101620*_tmp170 - _tmp171*_tmp28*_tmp94 - _tmp171*_tmp28*_tmp99 + _tmp172*_tmp54 + _tmp172 + 333710537092*_tmp29 + 1334842148368*_tmp89*_tmp97;
+    const double _tmp261 = _tmp166 - 17184893101620;
+    const double _tmp262 = -_tmp147 + _tmp158 + _tmp168;
+    const double _tmp263 = _tmp143 + _tmp145 + _tmp160 - _tmp171*_tmp28;
+    const double _tmp173 = _tmp103*(2669684296736*_tmp228*_tmp91 - 1334842148368*_tmp29) - _tmp127 + _tmp131*_tmp262 + _tmp132*_tmp262 - _tmp140 - _tmp141 - _tmp142 + _tmp144*_tmp257 + _tmp146*_tmp261 - _tmp149 - _tmp151 - _tmp152*(_tmp87 + _tmp89 + _tmp91) - _tmp153 - _tmp154 - _tmp156 - _tmp157 + _tmp159*_tmp257 - _tmp162 - _tmp164 - _tmp165 + _tmp167*_tmp260 - _tmp169*_tmp86*_tmp95 - _tmp170*_tmp261 + _tmp172 + _tmp24*(_tmp149 + _tmp151 + _tmp153 + _tmp154 + _tmp156 + _tmp157) + _tmp243*_tmp263 + _tmp244*_tmp263 + _tmp245*(2669684296736*_tmp118*_tmp89 + _tmp120*_tmp169 + _tmp143 - 4296223275405) + 333710537092*_tmp29 + _tmp54*(-_tmp140 - _tmp141 - _tmp142 - _tmp162 - _tmp164 - _tmp165 + _tmp172) + 1334842148368*_tmp89*_tmp97;
     const double _tmp174 = -_tmp134*_tmp85 + 151170247500*_tmp136 + 151170247500*_tmp137 + 151170247500*_tmp138 + _tmp173;
-    const double _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp84 + _tmp127*_tmp85 - _tmp129*_tmp85 - _tmp130*_tmp94 - _tmp130*_tmp99 + _tmp131*_tmp133 + 8592446550810*_tmp131 + _tmp132*_tmp133 + 8592446550810*_tmp132 + _tmp174 - 4296223275405*_tmp94 - 4296223275405*_tmp99;
+    const double _tmp264 = _tmp133 + 8592446550810;
+    const double _tmp265 = _tmp243 + _tmp244;
+    const double _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp257 - _tmp129*_tmp85 - _tmp130*_tmp265 + _tmp131*_tmp264 + _tmp132*_tmp264 + _tmp174 - 4296223275405*_tmp243 - 4296223275405*_tmp244;
     const double _tmp176 = shoulder_pan_dot*wrist_1_dot;
     const double _tmp177 = 13589453837500*_tmp1;
     const double _tmp178 = _tmp11*_tmp6;
     const double _tmp179 = 558084984300*_tmp3;
     const double _tmp180 = 558084984300*_tmp10;
-    const double _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94;
-    const double _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99;
-    const double _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99;
+    const double _tmp266 = _tmp180 - 15069831516180;
+    const double _tmp181 = _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp266 + _tmp132*_tmp266 - _tmp133*_tmp265 + _tmp179*(_tmp103 - _tmp250) + 7534915758090*_tmp243;
+    const double _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp244;
+    const double _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 302340495000*_tmp227*_tmp85 - 151170247500*_tmp230 - 27565475010110*_tmp244;
     const double _tmp184 = (shoulder_pan_dot*shoulder_pan_dot);
     const double _tmp185 = (1.0/20000000000000.0)*_tmp184;
-    const double _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8;
-    const double _tmp187 = -_tmp186;
-    const double _tmp188 = -1700*_tmp1*_tmp10 + 1569*_tmp3 + 1700*_tmp8;
-    const double _tmp189 = -_tmp188;
+    const double _tmp186 = _tmp1*(319751855 - 3556947*_tmp10) + 3556947*_tmp227;
+    const double _tmp188 = 1700*_tmp227 - 1700*_tmp230 + 1569*_tmp3;
     const double _tmp190 = elbow_dot*shoulder_lift_dot;
     const double _tmp191 = elbow_dot*wrist_1_dot;
-    const double _tmp192 = (3556947.0/400000000000.0)*_tmp189;
+    const double _tmp192 = -3556947.0/400000000000.0*_tmp188;
     const double _tmp193 = shoulder_lift_dot*wrist_1_dot;
-    const double _tmp194 = -633105000000*_tmp12 + _tmp20*_tmp30 + _tmp22*_tmp30 + 633105000000*_tmp27 - _tmp30*_tmp71 + _tmp30*_tmp83 - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9;
+    const double _tmp267 = _tmp231 + _tmp83;
+    const double _tmp194 = -633105000000*_tmp12 + 633105000000*_tmp27 + _tmp30*(_tmp267 - _tmp71) - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9;
     const double _tmp195 = _tmp48*shoulder_pan_dot;
     const double _tmp196 = 84555000000*_tmp3;
-    const double _tmp197 = _tmp11*_tmp196 - _tmp196*_tmp23 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31;
+    const double _tmp197 = _tmp196*_tmp232 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31;
     const double _tmp198 = (1.0/2500000000000.0)*_tmp126;
     const double _tmp199 = _tmp24 - 1;
     const double _tmp200 = -_tmp113*_tmp199;
     const double _tmp201 = _tmp54 - 1;
-    const double _tmp202 = _tmp15*wrist_3_dot;
+    const double _tmp202 = _tmp228*wrist_3_dot;
     const double _tmp203 = -83427634273.0/2500000000000.0*_tmp201*_tmp202;
     const double _tmp204 = _tmp200*_tmp62;
-    const double _tmp205 = _tmp0*_tmp197*_tmp198 + _tmp0*_tmp49*(_tmp25 - 84555000000) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*elbow_dot + _tmp203*shoulder_lift_dot + _tmp203*wrist_1_dot + _tmp204*shoulder_lift_dot + _tmp204*wrist_1_dot;
+    const double _tmp268 = shoulder_lift_dot + wrist_1_dot;
+    const double _tmp269 = _tmp268 + elbow_dot;
+    const double _tmp205 = _tmp0*(_tmp197*_tmp198 + _tmp49*(_tmp25 - 84555000000)) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*_tmp269 + _tmp204*_tmp268;
     const double _tmp206 = (5580849843.0/800000000000.0)*_tmp3;
     const double _tmp207 = (5580849843.0/400000000000.0)*_tmp3;
     const double _tmp208 = _tmp25 + 1127365727;
@@ -595,25 +630,29 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double _tmp213 = (83427634273.0/5000000000000.0)*_tmp81;
     const double _tmp214 = (83427634273.0/5000000000000.0)*_tmp211;
     const double _tmp215 = 1127365727*_tmp28;
-    const double _tmp216 = _tmp12*_tmp215 - _tmp215*_tmp27 + _tmp215*_tmp5 + _tmp215*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47;
+    const double _tmp270 = -_tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47;
+    const double _tmp216 = _tmp215*_tmp235 + _tmp270;
     const double _tmp217 = -1.0/2500000000000.0*_tmp194;
     const double _tmp218 = _tmp217*shoulder_pan_dot;
     const double _tmp219 = (83427634273.0/5000000000000.0)*_tmp184;
     const double _tmp220 = _tmp208*_tmp48;
     const double _tmp221 = _tmp0*_tmp220;
-    const double _tmp222 = _tmp15*_tmp201;
+    const double _tmp222 = _tmp201*_tmp228;
     const double _tmp223 = (83427634273.0/2500000000000.0)*_tmp222;
     const double _tmp224 = (83427634273.0/5000000000000.0)*_tmp222;
     const double _tmp225 = -1.0/2500000000000.0*_tmp197;
+    const double _tmp271 = _tmp191 + _tmp193;
+    const double _tmp272 = _tmp78 + _tmp82;
+    const double _tmp273 = _tmp190 + _tmp271;
     /* Outputs */
     double _blk_out[6] = {0.0};
-    _blk_out[0] = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273.0/2500000000000.0*_tmp125*_tmp126 + (1.0/10000000000000.0)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1.0/20000000000000.0)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1.0/20000000000000.0)*_tmp80*_tmp81 + (1.0/20000000000000.0)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79);
-    _blk_out[1] = -_tmp183*_tmp185 + (17.0/4000000000.0)*_tmp187*_tmp190 + (17.0/8000000000.0)*_tmp187*_tmp81 + (3556947.0/800000000000.0)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205;
-    _blk_out[2] = -_tmp182*_tmp185 + (17.0/8000000000.0)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78;
+    _blk_out[0] = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp234) - _tmp112*_tmp113*_tmp114 - 83427634273.0/2500000000000.0*_tmp125*_tmp126 + (1.0/10000000000000.0)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp268*_tmp34 + _tmp269*_tmp57 + _tmp49*(-_tmp234*_tmp236 + _tmp236*_tmp241 + _tmp270) + _tmp58*(_tmp182*shoulder_pan_dot + _tmp76 + _tmp80*shoulder_lift_dot) - 1.0/20000000000000.0*_tmp74*_tmp78 + _tmp77*(_tmp183*shoulder_pan_dot + _tmp76) + (1.0/20000000000000.0)*_tmp80*_tmp81 + (1.0/20000000000000.0)*_tmp82*(_tmp11*(_tmp64 + 1542852382325) + 8169984177500*_tmp2 + _tmp234*_tmp69 - _tmp242 + _tmp267*_tmp72 + 38824076505*_tmp27 - _tmp79);
+    _blk_out[1] = -_tmp183*_tmp185 - _tmp186*((17.0/4000000000.0)*_tmp190 + (17.0/8000000000.0)*_tmp81) - 3556947.0/800000000000.0*_tmp188*_tmp78 + _tmp192*_tmp271 + _tmp205;
+    _blk_out[2] = -_tmp182*_tmp185 + (17.0/8000000000.0)*_tmp186*_tmp82 + _tmp205 - _tmp206*_tmp78 - _tmp207*_tmp271;
     _blk_out[3] = -_tmp175*_tmp185 + (3556947.0/800000000000.0)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81;
-    _blk_out[4] = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot;
-    _blk_out[5] = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82;
-    /* Total ops: 1170 */
+    _blk_out[4] = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp198*_tmp216 + _tmp210*_tmp268 + _tmp211*_tmp213 + _tmp212*_tmp273 + _tmp214*_tmp272 + _tmp218*(elbow_dot + shoulder_lift_dot);
+    _blk_out[5] = _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*_tmp268 + _tmp223*_tmp273 + _tmp224*_tmp272 + _tmp225*(_tmp0*_tmp176 + _tmp114*shoulder_lift_dot + _tmp18*shoulder_pan_dot);
+    /* Total ops: 765 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -679,7 +718,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {6, 1}, 6, 1170,
+    1, {6, 1}, 6, 765,
 };
 
 const nhgen_kernel_meta *ur5_bias_meta(void)
@@ -933,7 +972,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double wrist_1 = _q[3 * _ld];
     const double wrist_2 = _q[4 * _ld];
     const double wrist_3 = _q[5 * _ld];
-    /* Intermediate terms (102) */
+    /* Intermediate terms (108) */
     const double _tmp0 = nhgen_cos(elbow);
     const double _tmp1 = (_tmp0*_tmp0);
     const double _tmp2 = nhgen_sin(wrist_1);
@@ -1005,7 +1044,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp68 = (83427634273.0/625000000000.0)*_tmp51;
     const double _tmp69 = _tmp5*_tmp68;
     const double _tmp70 = _tmp11*_tmp16;
-    const double _tmp71 = _tmp11 - _tmp70;
+    const double _tmp102 = _tmp11 - _tmp70;
     const double _tmp72 = _tmp25*_tmp26;
     const double _tmp73 = _tmp4*_tmp72;
     const double _tmp74 = (7764815301.0/4000000000000.0)*_tmp2;
@@ -1019,15 +1058,20 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp82 = _tmp50*_tmp78;
     const double _tmp83 = _tmp2*_tmp82;
     const double _tmp84 = _tmp17*_tmp77*_tmp9;
-    const double _tmp85 = -_tmp27*_tmp74 + _tmp27*_tmp83 - _tmp39*_tmp74 + _tmp39*_tmp83 + _tmp44*_tmp79 - _tmp44*_tmp84 + _tmp73*_tmp82 - 7764815301.0/4000000000000.0*_tmp73 - _tmp75*_tmp82 + (7764815301.0/4000000000000.0)*_tmp75 - _tmp76*_tmp79 + _tmp76*_tmp84 + _tmp79*_tmp80 + _tmp79*_tmp81 - _tmp80*_tmp84 - _tmp81*_tmp84;
+    const double _tmp103 = _tmp82 - 7764815301.0/4000000000000.0;
+    const double _tmp104 = -_tmp74 + _tmp83;
+    const double _tmp105 = _tmp44 + _tmp80 + _tmp81;
+    const double _tmp106 = _tmp105 - _tmp76;
+    const double _tmp85 = _tmp103*_tmp73 - _tmp103*_tmp75 + _tmp104*_tmp27 + _tmp104*_tmp39 + _tmp106*_tmp79 - _tmp106*_tmp84;
     const double _tmp86 = (61714095293.0/800000000000.0)*_tmp27 + (61714095293.0/800000000000.0)*_tmp39 + _tmp85;
     const double _tmp87 = (3267993671.0/8000000000.0)*_tmp25 + _tmp86;
     const double _tmp88 = (1182782365727.0/5000000000000.0)*_tmp2;
     const double _tmp89 = _tmp17*_tmp2;
     const double _tmp90 = (83427634273.0/5000000000000.0)*_tmp51;
-    const double _tmp91 = _tmp17*_tmp73 - _tmp17*_tmp75 + _tmp27*_tmp88 + _tmp27*_tmp89 + _tmp39*_tmp88 + _tmp39*_tmp89 + _tmp44*_tmp90 + (1182782365727.0/5000000000000.0)*_tmp73 - 1182782365727.0/5000000000000.0*_tmp75 - _tmp76*_tmp90 + _tmp80*_tmp90 + _tmp81*_tmp90;
-    const double _tmp92 = (85682365727.0/5000000000000.0)*_tmp77*(_tmp2*_tmp25*_tmp26 - _tmp44 - _tmp80 - _tmp81);
-    const double _tmp93 = _tmp17 + _tmp71;
+    const double _tmp107 = _tmp88 + _tmp89;
+    const double _tmp91 = _tmp106*_tmp90 + _tmp107*_tmp27 + _tmp107*_tmp39 + _tmp17*(_tmp73 - _tmp75) + (1182782365727.0/5000000000000.0)*_tmp73 - 1182782365727.0/5000000000000.0*_tmp75;
+    const double _tmp92 = (85682365727.0/5000000000000.0)*_tmp77*(-_tmp105 + _tmp2*_tmp25*_tmp26);
+    const double _tmp93 = _tmp102 + _tmp17;
     const double _tmp94 = _tmp3 + _tmp93;
     const double _tmp95 = _tmp94 - 1707005575809.0/2000000000000.0;
     const double _tmp96 = (60468099.0/8000000000.0)*_tmp29 + (60468099.0/8000000000.0)*_tmp31;
@@ -1035,10 +1079,11 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp98 = (5580849843.0/800000000000.0)*_tmp2 + _tmp93 - 1031403344919.0/4000000000000.0;
     const double _tmp99 = -_tmp96 - _tmp98;
     const double _tmp100 = (85682365727.0/5000000000000.0)*_tmp9;
-    const double _tmp101 = -_tmp98;
+    const double _tmp108 = _tmp24 - 753491575809.0/1000000000000.0;
+    const double _tmp109 = _tmp17 + _tmp3 + _tmp37 - _tmp8;
     /* Outputs */
     double _blk_out[36] = {0.0};
-    _blk_out[0] = (1087156307.0/800000000.0)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809.0/2000000000000.0*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809.0/1000000000000.0)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099.0/4000000000.0)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307.0/800000000.0*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843.0/200000000000.0*_tmp33*_tmp7 + (5580849843.0/400000000000.0)*_tmp33 + (5580849843.0/400000000000.0)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081.0/1000000000000.0)*_tmp38 - 753491575809.0/1000000000000.0*_tmp40 - _tmp42 - 5580849843.0/200000000000.0*_tmp43 - 60468099.0/4000000000.0*_tmp44*_tmp6 + (859244655081.0/2000000000000.0)*_tmp45 + (859244655081.0/2000000000000.0)*_tmp46 + _tmp47*_tmp63 - 859244655081.0/1000000000000.0*_tmp47 + _tmp48*_tmp63 - 859244655081.0/1000000000000.0*_tmp48 + _tmp49*_tmp63 - 859244655081.0/1000000000000.0*_tmp49 + (859244655081.0/4000000000000.0)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011.0/2000000000000.0)*_tmp7 + _tmp71 + 20623041469853.0/20000000000000.0;
+    _blk_out[0] = _tmp1*(_tmp109 - _tmp54*_tmp69 - 753491575809.0/2000000000000.0) + _tmp10*(-_tmp20 - _tmp22 - _tmp23 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62) + _tmp102 + _tmp108*_tmp40 - _tmp12 - _tmp13 - _tmp14 + _tmp16*(_tmp12 + _tmp13 + _tmp14 + _tmp41 + _tmp42) + _tmp18*(-_tmp108 + _tmp36 - _tmp55*_tmp68) + _tmp2*(_tmp27*_tmp44*_tmp68 + (60468099.0/4000000000.0)*_tmp28) - _tmp20 - _tmp22 - _tmp23 - 1087156307.0/800000000.0*_tmp28 - _tmp3 + (5580849843.0/400000000000.0)*_tmp33 + (5580849843.0/400000000000.0)*_tmp35 - _tmp36*(_tmp40 + _tmp45 + _tmp46) + (859244655081.0/1000000000000.0)*_tmp38 - _tmp42 - 5580849843.0/200000000000.0*_tmp43 - 60468099.0/4000000000.0*_tmp44*_tmp6 + (859244655081.0/2000000000000.0)*_tmp45 + (859244655081.0/2000000000000.0)*_tmp46 - 859244655081.0/1000000000000.0*_tmp47 - 859244655081.0/1000000000000.0*_tmp48 - 859244655081.0/1000000000000.0*_tmp49 + _tmp5*(_tmp17 + 859244655081.0/4000000000000.0) - _tmp52*(_tmp53 + _tmp54 + _tmp55) + _tmp53*(_tmp66 + _tmp67) + _tmp54*(_tmp65 + _tmp67) + _tmp55*(_tmp65 + _tmp66) + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp63*(_tmp47 + _tmp48 + _tmp49) + _tmp7*((1087156307.0/800000000.0)*_tmp0 + _tmp109 - _tmp30 - _tmp32 - 5580849843.0/200000000000.0*_tmp33 - _tmp53*_tmp69 + 2756547501011.0/2000000000000.0) + 20623041469853.0/20000000000000.0;
     _blk_out[1] = _tmp87;
     _blk_out[2] = _tmp86;
     _blk_out[3] = _tmp85;
@@ -1053,13 +1098,13 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     _blk_out[12] = _tmp86;
     _blk_out[13] = _tmp97;
     _blk_out[14] = -_tmp95;
-    _blk_out[15] = _tmp101;
+    _blk_out[15] = -_tmp98;
     _blk_out[16] = _tmp82;
     _blk_out[17] = _tmp100;
     _blk_out[18] = _tmp85;
     _blk_out[19] = _tmp99;
-    _blk_out[20] = _tmp101;
-    _blk_out[21] = -_tmp11 - _tmp17 + _tmp70 + 1031403344919.0/4000000000000.0;
+    _blk_out[20] = -_tmp98;
+    _blk_out[21] = -_tmp102 - _tmp17 + 1031403344919.0/4000000000000.0;
     _blk_out[22] = _tmp82;
     _blk_out[23] = _tmp100;
     _blk_out[24] = _tmp91;
@@ -1072,7 +1117,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     _blk_out[32] = _tmp100;
     _blk_out[33] = _tmp100;
     _blk_out[35] = 85682365727.0/5000000000000.0;
-    /* Total ops: 398 */
+    /* Total ops: 324 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1164,7 +1209,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {6, 6}, 36, 398,
+    2, {6, 6}, 36, 324,
 };
 
 const nhgen_kernel_meta *ur5_reduced_mass_matrix_meta(void)
@@ -1190,51 +1235,56 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double wrist_1_dot = _eta[3 * _ld];
     const double wrist_2_dot = _eta[4 * _ld];
     const double wrist_3_dot = _eta[5 * _ld];
-    /* Intermediate terms (226) */
+    /* Intermediate terms (259) */
     const double _tmp0 = nhgen_sin(wrist_2);
     const double _tmp1 = nhgen_sin(elbow);
     const double _tmp2 = nhgen_cos(shoulder_lift);
     const double _tmp3 = nhgen_cos(wrist_1);
-    const double _tmp4 = _tmp2*_tmp3;
-    const double _tmp5 = _tmp1*_tmp4;
+    const double _tmp226 = _tmp2*_tmp3;
+    const double _tmp5 = _tmp1*_tmp226;
     const double _tmp6 = nhgen_sin(shoulder_lift);
     const double _tmp7 = nhgen_cos(elbow);
-    const double _tmp8 = _tmp3*_tmp7;
-    const double _tmp9 = _tmp6*_tmp8;
+    const double _tmp227 = _tmp3*_tmp7;
+    const double _tmp9 = _tmp227*_tmp6;
     const double _tmp10 = nhgen_sin(wrist_1);
     const double _tmp11 = _tmp2*_tmp7;
     const double _tmp12 = _tmp10*_tmp11;
     const double _tmp13 = nhgen_cos(wrist_3);
     const double _tmp14 = nhgen_sin(wrist_3);
-    const double _tmp15 = _tmp13*_tmp14;
+    const double _tmp228 = _tmp13*_tmp14;
     const double _tmp16 = (83427634273.0/5000000000000.0)*(wrist_2_dot*wrist_2_dot);
-    const double _tmp17 = _tmp15*_tmp16;
+    const double _tmp17 = _tmp16*_tmp228;
     const double _tmp18 = _tmp0*elbow_dot;
     const double _tmp19 = 1127365727*_tmp3;
-    const double _tmp20 = _tmp10*_tmp6*_tmp7;
-    const double _tmp21 = _tmp1*_tmp10;
-    const double _tmp22 = _tmp2*_tmp21;
+    const double _tmp229 = _tmp10*_tmp7;
+    const double _tmp20 = _tmp229*_tmp6;
+    const double _tmp230 = _tmp1*_tmp10;
+    const double _tmp22 = _tmp2*_tmp230;
     const double _tmp23 = _tmp1*_tmp6;
     const double _tmp24 = (_tmp13*_tmp13);
     const double _tmp25 = 83427634273*_tmp24;
     const double _tmp26 = _tmp25*_tmp3;
     const double _tmp27 = _tmp10*_tmp23;
     const double _tmp28 = nhgen_cos(wrist_2);
-    const double _tmp29 = _tmp15*_tmp28;
+    const double _tmp29 = _tmp228*_tmp28;
     const double _tmp30 = 83427634273*_tmp29;
-    const double _tmp31 = -_tmp11*_tmp26 + _tmp12*_tmp30 + _tmp20*_tmp25 + _tmp22*_tmp25 + _tmp23*_tmp26 - _tmp27*_tmp30 + _tmp30*_tmp5 + _tmp30*_tmp9;
+    const double _tmp231 = _tmp20 + _tmp22;
+    const double _tmp232 = _tmp11 - _tmp23;
+    const double _tmp234 = _tmp12 + _tmp5 + _tmp9;
+    const double _tmp235 = _tmp234 - _tmp27;
+    const double _tmp31 = _tmp231*_tmp25 - _tmp232*_tmp26 + _tmp235*_tmp30;
     const double _tmp32 = (1.0/2500000000000.0)*wrist_3_dot;
-    const double _tmp33 = _tmp32*(-_tmp11*_tmp19 + _tmp19*_tmp23 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31);
+    const double _tmp33 = _tmp32*(-_tmp19*_tmp232 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31);
     const double _tmp34 = _tmp0*_tmp33;
-    const double _tmp35 = 84555000000*_tmp28;
-    const double _tmp36 = 83427634273*_tmp15;
+    const double _tmp236 = 84555000000*_tmp28;
+    const double _tmp36 = 83427634273*_tmp228;
     const double _tmp37 = _tmp3*_tmp36;
     const double _tmp38 = _tmp23*_tmp37;
     const double _tmp39 = _tmp22*_tmp36;
     const double _tmp40 = _tmp20*_tmp36;
     const double _tmp41 = _tmp11*_tmp37;
-    const double _tmp42 = _tmp24*_tmp28;
-    const double _tmp43 = 83427634273*_tmp42;
+    const double _tmp237 = _tmp24*_tmp28;
+    const double _tmp43 = 83427634273*_tmp237;
     const double _tmp44 = _tmp27*_tmp43;
     const double _tmp45 = _tmp43*_tmp5;
     const double _tmp46 = _tmp43*_tmp9;
@@ -1247,8 +1297,9 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp53 = _tmp25*_tmp5;
     const double _tmp54 = (_tmp28*_tmp28);
     const double _tmp55 = 83427634273*_tmp54;
-    const double _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9;
-    const double _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9);
+    const double _tmp238 = -_tmp50 + _tmp51 + _tmp52 + _tmp53;
+    const double _tmp56 = _tmp235*_tmp55 - _tmp238*_tmp54;
+    const double _tmp57 = _tmp48*(549677365727*_tmp12 + _tmp238 - 549677365727*_tmp27 + 549677365727*_tmp5 + _tmp56 + 549677365727*_tmp9);
     const double _tmp58 = (1.0/10000000000000.0)*elbow_dot;
     const double _tmp59 = 38824076505*_tmp5;
     const double _tmp60 = 38824076505*_tmp9;
@@ -1260,14 +1311,17 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp66 = _tmp22*_tmp63;
     const double _tmp67 = _tmp20*_tmp63;
     const double _tmp68 = 333710537092*_tmp0;
-    const double _tmp69 = _tmp15*_tmp68;
+    const double _tmp69 = _tmp228*_tmp68;
     const double _tmp70 = _tmp27*_tmp69;
     const double _tmp71 = _tmp11*_tmp3;
-    const double _tmp72 = _tmp42*_tmp68;
+    const double _tmp72 = _tmp237*_tmp68;
     const double _tmp73 = _tmp71*_tmp72;
-    const double _tmp74 = -333710537092*_tmp0*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28 - 333710537092*_tmp0*_tmp1*_tmp13*_tmp14*_tmp2*_tmp3 - 333710537092*_tmp0*_tmp1*_tmp24*_tmp28*_tmp3*_tmp6 - 333710537092*_tmp0*_tmp10*_tmp13*_tmp14*_tmp2*_tmp7 - 333710537092*_tmp0*_tmp10*_tmp24*_tmp28*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp13*_tmp14*_tmp3*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp2*_tmp28*_tmp3*_tmp7 - 38824076505*_tmp1*_tmp10*_tmp6 + _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73;
-    const double _tmp75 = -_tmp74;
-    const double _tmp76 = _tmp75*wrist_1_dot;
+    const double _tmp239 = 333710537092*_tmp3;
+    const double _tmp240 = 333710537092*_tmp10;
+    const double _tmp241 = _tmp230*_tmp6;
+    const double _tmp242 = _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73;
+    const double _tmp74 = -_tmp0*(_tmp2*(_tmp1*(_tmp228*_tmp239 + _tmp237*_tmp240) + _tmp7*(_tmp228*_tmp240 + _tmp239*_tmp28)) + _tmp6*(333710537092*_tmp227*_tmp228 + _tmp237*(_tmp1*_tmp239 + 333710537092*_tmp229))) - 38824076505*_tmp241 + _tmp242;
+    const double _tmp76 = -_tmp74*wrist_1_dot;
     const double _tmp77 = (1.0/10000000000000.0)*shoulder_lift_dot;
     const double _tmp78 = (wrist_1_dot*wrist_1_dot);
     const double _tmp79 = 1542852382325*_tmp23;
@@ -1285,72 +1339,85 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp91 = _tmp28*_tmp86;
     const double _tmp92 = 2*_tmp87;
     const double _tmp93 = 2*_tmp89;
-    const double _tmp94 = _tmp1*_tmp7;
-    const double _tmp95 = _tmp15*_tmp85;
+    const double _tmp243 = _tmp1*_tmp7;
+    const double _tmp95 = _tmp228*_tmp85;
     const double _tmp96 = 2*_tmp95;
-    const double _tmp97 = _tmp15*_tmp86;
+    const double _tmp97 = _tmp228*_tmp86;
     const double _tmp98 = 2*_tmp97;
-    const double _tmp99 = _tmp2*_tmp6;
-    const double _tmp100 = _tmp15*_tmp84;
+    const double _tmp244 = _tmp2*_tmp6;
+    const double _tmp100 = _tmp228*_tmp84;
     const double _tmp101 = 2*_tmp100;
-    const double _tmp102 = _tmp10*_tmp3;
+    const double _tmp245 = _tmp10*_tmp3;
     const double _tmp103 = _tmp11*_tmp23;
     const double _tmp104 = 4*_tmp103;
-    const double _tmp105 = 2*_tmp42;
-    const double _tmp106 = 4*_tmp102;
-    const double _tmp107 = _tmp105*_tmp94;
-    const double _tmp108 = _tmp105*_tmp99;
-    const double _tmp109 = _tmp102*_tmp15;
+    const double _tmp105 = 2*_tmp237;
+    const double _tmp106 = 4*_tmp245;
+    const double _tmp107 = _tmp105*_tmp243;
+    const double _tmp108 = _tmp105*_tmp244;
+    const double _tmp109 = _tmp228*_tmp245;
     const double _tmp110 = _tmp85*_tmp88;
-    const double _tmp111 = 4*_tmp86;
-    const double _tmp112 = -4*_tmp1*_tmp10*_tmp24*_tmp28*_tmp3*_tmp7*_tmp85 - 2*_tmp1*_tmp10*_tmp28*_tmp3*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp13*_tmp14*_tmp7 - 4*_tmp1*_tmp2*_tmp24*_tmp28*_tmp6*_tmp7*_tmp86 - 2*_tmp1*_tmp2*_tmp28*_tmp6*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp13*_tmp14*_tmp3 - 4*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp84 - 2*_tmp10*_tmp2*_tmp28*_tmp3*_tmp6 + _tmp101*_tmp102 + _tmp101*_tmp99 + _tmp102*_tmp107 + _tmp102*_tmp108 + _tmp102*_tmp96 + _tmp103*_tmp105 + _tmp104*_tmp109 + _tmp104*_tmp91 + _tmp106*_tmp87*_tmp99 + _tmp106*_tmp89*_tmp94 + _tmp110*_tmp111 - 4*_tmp13*_tmp14*_tmp2*_tmp6*_tmp84*_tmp86 - _tmp13*_tmp14*_tmp2*_tmp6 - 2*_tmp24*_tmp28*_tmp84*_tmp85 - 2*_tmp24*_tmp28*_tmp84*_tmp86 - 2*_tmp24*_tmp28*_tmp85*_tmp86 - _tmp24*_tmp28 + _tmp24*_tmp91 - 4*_tmp28*_tmp84*_tmp85*_tmp86 - _tmp28*_tmp84 - _tmp28*_tmp85 - _tmp28*_tmp86 + _tmp28 + _tmp85*_tmp92 + _tmp86*_tmp92 + _tmp86*_tmp93 + _tmp88 + _tmp90 + _tmp94*_tmp96 + _tmp94*_tmp98 + _tmp98*_tmp99;
+    const double _tmp246 = 4*_tmp86;
+    const double _tmp247 = _tmp92 + _tmp93;
+    const double _tmp248 = _tmp107 + _tmp108;
+    const double _tmp249 = _tmp246*_tmp85 + 1;
+    const double _tmp250 = _tmp84*_tmp85;
+    const double _tmp251 = _tmp243*_tmp249 + _tmp244*(_tmp246*_tmp84 + 1) + _tmp245*(4*_tmp250 + 1);
+    const double _tmp252 = _tmp10*_tmp226*_tmp6;
+    const double _tmp253 = 2*_tmp85;
+    const double _tmp254 = 4*_tmp85;
+    const double _tmp255 = _tmp243*(_tmp244*_tmp246 + _tmp245*_tmp254) + _tmp253*_tmp86 + _tmp84*(4*_tmp252 + _tmp253 + 2*_tmp86);
+    const double _tmp256 = _tmp255 + 1;
+    const double _tmp112 = _tmp103*_tmp105 + _tmp104*(_tmp109 + _tmp91) + _tmp110*_tmp246 - _tmp228*_tmp251 + _tmp24*_tmp91 + _tmp243*(_tmp106*_tmp89 + _tmp96 + _tmp98) + _tmp244*(_tmp101 + _tmp106*_tmp87 + _tmp98) + _tmp245*(_tmp101 + _tmp248 + _tmp96) + _tmp247*_tmp86 + _tmp28*(-_tmp24*_tmp256 - _tmp243*(2*_tmp244 + 2*_tmp245) - _tmp249*_tmp84 - 2*_tmp252 - _tmp85 - _tmp86 + 1) + _tmp85*_tmp92 + _tmp88 + _tmp90;
     const double _tmp113 = (83427634273.0/2500000000000.0)*wrist_2_dot;
     const double _tmp114 = _tmp0*shoulder_pan_dot;
     const double _tmp115 = 2*_tmp91;
-    const double _tmp116 = _tmp15*_tmp54;
+    const double _tmp116 = _tmp228*_tmp54;
     const double _tmp117 = _tmp116*_tmp86;
-    const double _tmp118 = _tmp15*_tmp94;
-    const double _tmp119 = 2*_tmp102;
-    const double _tmp120 = _tmp15*_tmp99;
+    const double _tmp118 = _tmp228*_tmp243;
+    const double _tmp119 = 2*_tmp245;
+    const double _tmp120 = _tmp228*_tmp244;
     const double _tmp121 = 2*_tmp116;
-    const double _tmp122 = _tmp102*_tmp121;
+    const double _tmp122 = _tmp121*_tmp245;
     const double _tmp123 = 8*_tmp86;
-    const double _tmp124 = _tmp84*_tmp85;
-    const double _tmp125 = -4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp54*_tmp7*_tmp85 - 4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp7*_tmp85 - 8*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp54*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp85 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp86 - 4*_tmp1*_tmp28*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp28*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp54*_tmp6*_tmp84 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp6*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp85 - 4*_tmp10*_tmp28*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp28*_tmp3 + _tmp100*_tmp111*_tmp85 + _tmp100 + _tmp102*_tmp104*_tmp28 + _tmp102*_tmp105 + 8*_tmp102*_tmp110 + _tmp102*_tmp92 + _tmp102*_tmp93 + _tmp103*_tmp121 + 2*_tmp103*_tmp15 + _tmp107 + _tmp108 + _tmp115*_tmp94 + _tmp115*_tmp99 + _tmp116*_tmp84 + _tmp116*_tmp85 + 4*_tmp117*_tmp124 + _tmp117 + _tmp118*_tmp119 + _tmp119*_tmp120 + _tmp122*_tmp94 + _tmp122*_tmp99 + _tmp123*_tmp88*_tmp99 + _tmp123*_tmp90*_tmp94 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp54*_tmp85*_tmp86 - _tmp13*_tmp14*_tmp54 - 2*_tmp13*_tmp14*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp85*_tmp86 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp84 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp86 - 4*_tmp2*_tmp28*_tmp6*_tmp84*_tmp86 - _tmp2*_tmp28*_tmp6 + _tmp92*_tmp99 + _tmp93*_tmp94 + _tmp95 + _tmp97;
+    const double _tmp257 = _tmp84 + _tmp85;
+    const double _tmp258 = 4*_tmp84;
+    const double _tmp259 = _tmp115 + _tmp122;
+    const double _tmp260 = _tmp95 + _tmp97;
+    const double _tmp125 = _tmp100*(_tmp246*_tmp85 + 1) + _tmp103*(_tmp121 + 2*_tmp228) + _tmp116*_tmp257 + _tmp117*(4*_tmp250 + 1) + _tmp119*(_tmp118 + _tmp120) - _tmp228*(_tmp255 + _tmp256*_tmp54) + _tmp243*(_tmp123*_tmp90 + _tmp259 + _tmp93) + _tmp244*(_tmp123*_tmp88 + _tmp259 + _tmp92) + _tmp245*(_tmp105 + 8*_tmp110 + _tmp247) + _tmp248 + _tmp260 + _tmp28*(_tmp104*_tmp245 - _tmp24*(_tmp243*(_tmp246 + 8*_tmp252 + _tmp254) + _tmp244*(_tmp246 + _tmp258) + _tmp245*(_tmp254 + _tmp258)) - _tmp251);
     const double _tmp126 = shoulder_pan_dot*wrist_3_dot;
     const double _tmp127 = 139521246075*_tmp3;
     const double _tmp128 = 279042492150*_tmp3;
     const double _tmp129 = _tmp128*_tmp84;
     const double _tmp130 = 139521246075*_tmp10;
-    const double _tmp131 = _tmp84*_tmp99;
-    const double _tmp132 = _tmp85*_tmp94;
+    const double _tmp131 = _tmp244*_tmp84;
+    const double _tmp132 = _tmp243*_tmp85;
     const double _tmp133 = 279042492150*_tmp10;
-    const double _tmp134 = 151170247500*_tmp8;
+    const double _tmp134 = 151170247500*_tmp227;
     const double _tmp135 = _tmp1*_tmp85;
     const double _tmp136 = _tmp10*_tmp135;
     const double _tmp137 = _tmp12*_tmp6;
-    const double _tmp138 = _tmp23*_tmp4;
+    const double _tmp138 = _tmp226*_tmp23;
     const double _tmp139 = 333710537092*_tmp24;
-    const double _tmp140 = _tmp139*_tmp94;
-    const double _tmp141 = _tmp139*_tmp99;
-    const double _tmp142 = _tmp102*_tmp139;
+    const double _tmp140 = _tmp139*_tmp243;
+    const double _tmp141 = _tmp139*_tmp244;
+    const double _tmp142 = _tmp139*_tmp245;
     const double _tmp143 = 333710537092*_tmp54;
-    const double _tmp144 = 8592446550810*_tmp102;
+    const double _tmp144 = 8592446550810*_tmp245;
     const double _tmp145 = 8592446550810*_tmp86;
-    const double _tmp146 = _tmp102*_tmp124;
+    const double _tmp146 = _tmp245*_tmp250;
     const double _tmp147 = 17184893101620*_tmp86;
     const double _tmp148 = 667421074184*_tmp54;
     const double _tmp149 = _tmp131*_tmp148;
-    const double _tmp150 = _tmp102*_tmp148;
+    const double _tmp150 = _tmp148*_tmp245;
     const double _tmp151 = _tmp150*_tmp84;
-    const double _tmp152 = 667421074184*_tmp15;
+    const double _tmp152 = 667421074184*_tmp228;
     const double _tmp153 = _tmp132*_tmp148;
     const double _tmp154 = _tmp150*_tmp85;
     const double _tmp155 = _tmp148*_tmp86;
-    const double _tmp156 = _tmp155*_tmp94;
-    const double _tmp157 = _tmp155*_tmp99;
+    const double _tmp156 = _tmp155*_tmp243;
+    const double _tmp157 = _tmp155*_tmp244;
     const double _tmp158 = 667421074184*_tmp24;
-    const double _tmp159 = _tmp102*_tmp158;
+    const double _tmp159 = _tmp158*_tmp245;
     const double _tmp160 = _tmp158*_tmp86;
     const double _tmp161 = 1334842148368*_tmp24;
     const double _tmp162 = _tmp146*_tmp161;
@@ -1361,42 +1428,49 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp167 = 1334842148368*_tmp87;
     const double _tmp168 = _tmp166*_tmp86;
     const double _tmp169 = 2669684296736*_tmp87;
-    const double _tmp170 = _tmp102*_tmp103;
+    const double _tmp170 = _tmp103*_tmp245;
     const double _tmp171 = 1334842148368*_tmp109;
     const double _tmp172 = _tmp161*_tmp170;
-    const double _tmp173 = 2669684296736*_tmp102*_tmp118*_tmp89 + _tmp102*_tmp120*_tmp169 + _tmp102*_tmp143 - 4296223275405*_tmp102 + 2669684296736*_tmp103*_tmp15*_tmp91 - 1334842148368*_tmp103*_tmp29 - _tmp127 - _tmp131*_tmp147 + _tmp131*_tmp158 + _tmp131*_tmp168 - _tmp132*_tmp147 + _tmp132*_tmp158 + _tmp132*_tmp168 - _tmp140*_tmp54 - _tmp140 - _tmp141*_tmp54 - _tmp141 - _tmp142*_tmp54 - _tmp142 + _tmp143*_tmp94 + _tmp143*_tmp99 + _tmp144*_tmp84 + _tmp144*_tmp85 + _tmp145*_tmp94 + _tmp145*_tmp99 + _tmp146*_tmp166 - 17184893101620*_tmp146 + _tmp149*_tmp24 - _tmp149 + _tmp151*_tmp24 - _tmp151 - _tmp152*_tmp87 - _tmp152*_tmp89 - _tmp152*_tmp91 + _tmp153*_tmp24 - _tmp153 + _tmp154*_tmp24 - _tmp154 + _tmp156*_tmp24 - _tmp156 + _tmp157*_tmp24 - _tmp157 + _tmp159*_tmp84 + _tmp159*_tmp85 + _tmp160*_tmp94 + _tmp160*_tmp99 - _tmp162*_tmp54 - _tmp162 - _tmp164*_tmp54 - _tmp164 - _tmp165*_tmp54 - _tmp165 - _tmp166*_tmp170 + _tmp167*_tmp95 + _tmp167*_tmp97 - _tmp169*_tmp86*_tmp95 + 17184893101620*_tmp170 - _tmp171*_tmp28*_tmp94 - _tmp171*_tmp28*_tmp99 + _tmp172*_tmp54 + _tmp172 + 333710537092*_tmp29 + 1334842148368*_tmp89*_tmp97;
+    const double _tmp261 = _tmp166 - 17184893101620;
+    const double _tmp262 = -_tmp147 + _tmp158 + _tmp168;
+    const double _tmp263 = _tmp143 + _tmp145 + _tmp160 - _tmp171*_tmp28;
+    const double _tmp173 = _tmp103*(2669684296736*_tmp228*_tmp91 - 1334842148368*_tmp29) - _tmp127 + _tmp131*_tmp262 + _tmp132*_tmp262 - _tmp140 - _tmp141 - _tmp142 + _tmp144*_tmp257 + _tmp146*_tmp261 - _tmp149 - _tmp151 - _tmp152*(_tmp87 + _tmp89 + _tmp91) - _tmp153 - _tmp154 - _tmp156 - _tmp157 + _tmp159*_tmp257 - _tmp162 - _tmp164 - _tmp165 + _tmp167*_tmp260 - _tmp169*_tmp86*_tmp95 - _tmp170*_tmp261 + _tmp172 + _tmp24*(_tmp149 + _tmp151 + _tmp153 + _tmp154 + _tmp156 + _tmp157) + _tmp243*_tmp263 + _tmp244*_tmp263 + _tmp245*(2669684296736*_tmp118*_tmp89 + _tmp120*_tmp169 + _tmp143 - 4296223275405) + 333710537092*_tmp29 + _tmp54*(-_tmp140 - _tmp141 - _tmp142 - _tmp162 - _tmp164 - _tmp165 + _tmp172) + 1334842148368*_tmp89*_tmp97;
     const double _tmp174 = -_tmp134*_tmp85 + 151170247500*_tmp136 + 151170247500*_tmp137 + 151170247500*_tmp138 + _tmp173;
-    const double _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp84 + _tmp127*_tmp85 - _tmp129*_tmp85 - _tmp130*_tmp94 - _tmp130*_tmp99 + _tmp131*_tmp133 + 8592446550810*_tmp131 + _tmp132*_tmp133 + 8592446550810*_tmp132 + _tmp174 - 4296223275405*_tmp94 - 4296223275405*_tmp99;
+    const double _tmp264 = _tmp133 + 8592446550810;
+    const double _tmp265 = _tmp243 + _tmp244;
+    const double _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp257 - _tmp129*_tmp85 - _tmp130*_tmp265 + _tmp131*_tmp264 + _tmp132*_tmp264 + _tmp174 - 4296223275405*_tmp243 - 4296223275405*_tmp244;
     const double _tmp176 = shoulder_pan_dot*wrist_1_dot;
     const double _tmp177 = 13589453837500*_tmp1;
     const double _tmp178 = _tmp11*_tmp6;
     const double _tmp179 = 558084984300*_tmp3;
     const double _tmp180 = 558084984300*_tmp10;
-    const double _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94;
-    const double _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99;
-    const double _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99;
+    const double _tmp266 = _tmp180 - 15069831516180;
+    const double _tmp181 = _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp266 + _tmp132*_tmp266 - _tmp133*_tmp265 + _tmp179*(_tmp103 - _tmp250) + 7534915758090*_tmp243;
+    const double _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp244;
+    const double _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 302340495000*_tmp227*_tmp85 - 151170247500*_tmp230 - 27565475010110*_tmp244;
     const double _tmp184 = (shoulder_pan_dot*shoulder_pan_dot);
     const double _tmp185 = (1.0/20000000000000.0)*_tmp184;
-    const double _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8;
-    const double _tmp187 = -_tmp186;
-    const double _tmp188 = -1700*_tmp1*_tmp10 + 1569*_tmp3 + 1700*_tmp8;
-    const double _tmp189 = -_tmp188;
+    const double _tmp186 = _tmp1*(319751855 - 3556947*_tmp10) + 3556947*_tmp227;
+    const double _tmp188 = 1700*_tmp227 - 1700*_tmp230 + 1569*_tmp3;
     const double _tmp190 = elbow_dot*shoulder_lift_dot;
     const double _tmp191 = elbow_dot*wrist_1_dot;
-    const double _tmp192 = (3556947.0/400000000000.0)*_tmp189;
+    const double _tmp192 = -3556947.0/400000000000.0*_tmp188;
     const double _tmp193 = shoulder_lift_dot*wrist_1_dot;
-    const double _tmp194 = -633105000000*_tmp12 + _tmp20*_tmp30 + _tmp22*_tmp30 + 633105000000*_tmp27 - _tmp30*_tmp71 + _tmp30*_tmp83 - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9;
+    const double _tmp267 = _tmp231 + _tmp83;
+    const double _tmp194 = -633105000000*_tmp12 + 633105000000*_tmp27 + _tmp30*(_tmp267 - _tmp71) - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9;
     const double _tmp195 = _tmp48*shoulder_pan_dot;
     const double _tmp196 = 84555000000*_tmp3;
-    const double _tmp197 = _tmp11*_tmp196 - _tmp196*_tmp23 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31;
+    const double _tmp197 = _tmp196*_tmp232 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31;
     const double _tmp198 = (1.0/2500000000000.0)*_tmp126;
     const double _tmp199 = _tmp24 - 1;
     const double _tmp200 = -_tmp113*_tmp199;
     const double _tmp201 = _tmp54 - 1;
-    const double _tmp202 = _tmp15*wrist_3_dot;
+    const double _tmp202 = _tmp228*wrist_3_dot;
     const double _tmp203 = -83427634273.0/2500000000000.0*_tmp201*_tmp202;
     const double _tmp204 = _tmp200*_tmp62;
-    const double _tmp205 = _tmp0*_tmp197*_tmp198 + _tmp0*_tmp49*(_tmp25 - 84555000000) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*elbow_dot + _tmp203*shoulder_lift_dot + _tmp203*wrist_1_dot + _tmp204*shoulder_lift_dot + _tmp204*wrist_1_dot;
+    const double _tmp268 = shoulder_lift_dot + wrist_1_dot;
+    const double _tmp269 = _tmp268 + elbow_dot;
+    const double _tmp205 = _tmp0*(_tmp197*_tmp198 + _tmp49*(_tmp25 - 84555000000)) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*_tmp269 + _tmp204*_tmp268;
     const double _tmp206 = (5580849843.0/800000000000.0)*_tmp3;
     const double _tmp207 = (5580849843.0/400000000000.0)*_tmp3;
     const double _tmp208 = _tmp25 + 1127365727;
@@ -1407,25 +1481,29 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp213 = (83427634273.0/5000000000000.0)*_tmp81;
     const double _tmp214 = (83427634273.0/5000000000000.0)*_tmp211;
     const double _tmp215 = 1127365727*_tmp28;
-    const double _tmp216 = _tmp12*_tmp215 - _tmp215*_tmp27 + _tmp215*_tmp5 + _tmp215*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47;
+    const double _tmp270 = -_tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47;
+    const double _tmp216 = _tmp215*_tmp235 + _tmp270;
     const double _tmp217 = -1.0/2500000000000.0*_tmp194;
     const double _tmp218 = _tmp217*shoulder_pan_dot;
     const double _tmp219 = (83427634273.0/5000000000000.0)*_tmp184;
     const double _tmp220 = _tmp208*_tmp48;
     const double _tmp221 = _tmp0*_tmp220;
-    const double _tmp222 = _tmp15*_tmp201;
+    const double _tmp222 = _tmp201*_tmp228;
     const double _tmp223 = (83427634273.0/2500000000000.0)*_tmp222;
     const double _tmp224 = (83427634273.0/5000000000000.0)*_tmp222;
     const double _tmp225 = -1.0/2500000000000.0*_tmp197;
+    const double _tmp271 = _tmp191 + _tmp193;
+    const double _tmp272 = _tmp78 + _tmp82;
+    const double _tmp273 = _tmp190 + _tmp271;
     /* Outputs */
     double _blk_out[6] = {0.0};
-    _blk_out[0] = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273.0/2500000000000.0*_tmp125*_tmp126 + (1.0/10000000000000.0)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1.0/20000000000000.0)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1.0/20000000000000.0)*_tmp80*_tmp81 + (1.0/20000000000000.0)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79);
-    _blk_out[1] = -_tmp183*_tmp185 + (17.0/4000000000.0)*_tmp187*_tmp190 + (17.0/8000000000.0)*_tmp187*_tmp81 + (3556947.0/800000000000.0)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205;
-    _blk_out[2] = -_tmp182*_tmp185 + (17.0/8000000000.0)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78;
+    _blk_out[0] = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp234) - _tmp112*_tmp113*_tmp114 - 83427634273.0/2500000000000.0*_tmp125*_tmp126 + (1.0/10000000000000.0)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp268*_tmp34 + _tmp269*_tmp57 + _tmp49*(-_tmp234*_tmp236 + _tmp236*_tmp241 + _tmp270) + _tmp58*(_tmp182*shoulder_pan_dot + _tmp76 + _tmp80*shoulder_lift_dot) - 1.0/20000000000000.0*_tmp74*_tmp78 + _tmp77*(_tmp183*shoulder_pan_dot + _tmp76) + (1.0/20000000000000.0)*_tmp80*_tmp81 + (1.0/20000000000000.0)*_tmp82*(_tmp11*(_tmp64 + 1542852382325) + 8169984177500*_tmp2 + _tmp234*_tmp69 - _tmp242 + _tmp267*_tmp72 + 38824076505*_tmp27 - _tmp79);
+    _blk_out[1] = -_tmp183*_tmp185 - _tmp186*((17.0/4000000000.0)*_tmp190 + (17.0/8000000000.0)*_tmp81) - 3556947.0/800000000000.0*_tmp188*_tmp78 + _tmp192*_tmp271 + _tmp205;
+    _blk_out[2] = -_tmp182*_tmp185 + (17.0/8000000000.0)*_tmp186*_tmp82 + _tmp205 - _tmp206*_tmp78 - _tmp207*_tmp271;
     _blk_out[3] = -_tmp175*_tmp185 + (3556947.0/800000000000.0)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81;
-    _blk_out[4] = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot;
-    _blk_out[5] = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82;
-    /* Total ops: 1170 */
+    _blk_out[4] = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp198*_tmp216 + _tmp210*_tmp268 + _tmp211*_tmp213 + _tmp212*_tmp273 + _tmp214*_tmp272 + _tmp218*(elbow_dot + shoulder_lift_dot);
+    _blk_out[5] = _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*_tmp268 + _tmp223*_tmp273 + _tmp224*_tmp272 + _tmp225*(_tmp0*_tmp176 + _tmp114*shoulder_lift_dot + _tmp18*shoulder_pan_dot);
+    /* Total ops: 765 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1491,7 +1569,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {6, 1}, 6, 1170,
+    1, {6, 1}, 6, 765,
 };
 
 const nhgen_kernel_meta *ur5_reduced_bias_meta(void)
@@ -1517,7 +1595,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double wrist_1_dot = _eta[3 * _ld];
     const double wrist_2_dot = _eta[4 * _ld];
     const double wrist_3_dot = _eta[5 * _ld];
-    /* Intermediate terms (100) */
+    /* Intermediate terms (109) */
     const double _tmp0 = nhgen_cos(wrist_2);
     const double _tmp1 = (85682365727.0/5000000000000.0)*wrist_3_dot;
     const double _tmp2 = _tmp0*_tmp1;
@@ -1534,10 +1612,12 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp13 = _tmp11*_tmp8;
     const double _tmp14 = nhgen_sin(wrist_1);
     const double _tmp15 = 139521246075*_tmp14;
-    const double _tmp16 = _tmp11 - _tmp13;
-    const double _tmp17 = _tmp12 + _tmp15 + _tmp16 - 5157016724595;
-    const double _tmp18 = (1.0/20000000000000.0)*elbow_dot;
-    const double _tmp19 = -166855268546*_tmp10*_tmp8 + 166855268546*_tmp10 + _tmp15 + 166855268546*_tmp8;
+    const double _tmp100 = _tmp11 - _tmp13;
+    const double _tmp101 = _tmp12 - 5157016724595;
+    const double _tmp17 = _tmp100 + _tmp101 + _tmp15;
+    const double _tmp102 = (1.0/20000000000000.0)*elbow_dot;
+    const double _tmp103 = 166855268546*_tmp8;
+    const double _tmp19 = _tmp10*(166855268546 - _tmp103) + _tmp103 + _tmp15;
     const double _tmp20 = _tmp19 - 8535027879045;
     const double _tmp21 = nhgen_cos(shoulder_lift);
     const double _tmp22 = nhgen_cos(wrist_1);
@@ -1551,7 +1631,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp30 = _tmp14*_tmp26;
     const double _tmp31 = _tmp21*_tmp30;
     const double _tmp32 = 151170247500*_tmp24 + 151170247500*_tmp30;
-    const double _tmp33 = (1.0/20000000000000.0)*shoulder_lift_dot;
+    const double _tmp104 = (1.0/20000000000000.0)*shoulder_lift_dot;
     const double _tmp34 = 1182782365727*_tmp27;
     const double _tmp35 = _tmp21*_tmp23;
     const double _tmp36 = _tmp14*_tmp35;
@@ -1568,7 +1648,11 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp47 = 333710537092*_tmp6;
     const double _tmp48 = _tmp27*_tmp47;
     const double _tmp49 = _tmp12*_tmp45;
-    const double _tmp50 = -_tmp24*_tmp44 + _tmp24*_tmp48 + _tmp25*_tmp46 - _tmp25*_tmp49 + _tmp29*_tmp46 - _tmp29*_tmp49 - _tmp30*_tmp44 + _tmp30*_tmp48 + _tmp31*_tmp46 - _tmp31*_tmp49 + _tmp36*_tmp47 - 38824076505*_tmp36 - _tmp38*_tmp47 + 38824076505*_tmp38 - _tmp41*_tmp46 + _tmp41*_tmp49;
+    const double _tmp105 = _tmp47 - 38824076505;
+    const double _tmp106 = -_tmp44 + _tmp48;
+    const double _tmp107 = _tmp25 + _tmp29 + _tmp31;
+    const double _tmp108 = _tmp107 - _tmp41;
+    const double _tmp50 = _tmp105*_tmp36 - _tmp105*_tmp38 + _tmp106*_tmp24 + _tmp106*_tmp30 + _tmp108*_tmp46 - _tmp108*_tmp49;
     const double _tmp51 = 1542852382325*_tmp28 + 1542852382325*_tmp35 + _tmp50;
     const double _tmp52 = (_tmp26*_tmp26);
     const double _tmp53 = 279042492150*_tmp14;
@@ -1618,10 +1702,13 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp97 = _tmp54*_tmp94;
     const double _tmp98 = 2669684296736*_tmp42;
     const double _tmp99 = _tmp54*_tmp98;
+    const double _tmp109 = _tmp9 + 1182782365727;
+    const double _tmp110 = _tmp2 + _tmp7;
+    const double _tmp111 = _tmp34 + _tmp39;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1.0/20000000000000.0*_tmp20*(elbow_dot*elbow_dot) + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1.0/20000000000000.0)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1.0/10000000000000.0)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1.0/20000000000000.0)*(shoulder_lift_dot*shoulder_lift_dot)*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1.0/40000000000000.0)*(shoulder_pan_dot*shoulder_pan_dot)*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1.0/5000000000000.0)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1.0/40000000000000.0)*(wrist_1_dot*wrist_1_dot)*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1.0/10000000000000.0)*(wrist_2_dot*wrist_2_dot)*(_tmp9 + 1182782365727) + (85682365727.0/10000000000000.0)*(wrist_3_dot*wrist_3_dot);
-    /* Total ops: 414 */
+    _blk_out[0] = (1.0/10000000000000.0)*_tmp109*(wrist_2_dot*wrist_2_dot) + elbow_dot*(-_tmp102*_tmp20 + _tmp110 + (1.0/10000000000000.0)*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30)) + shoulder_lift_dot*(_tmp104*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + _tmp110) + shoulder_pan_dot*(_tmp1*_tmp3*(-_tmp107 + _tmp14*_tmp23*_tmp27) + _tmp102*_tmp51 + _tmp104*(8169984177500*_tmp27 + _tmp51) + (1.0/20000000000000.0)*_tmp50*wrist_1_dot + (1.0/40000000000000.0)*shoulder_pan_dot*(_tmp10*(-_tmp64 - _tmp66 - _tmp67 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92) + _tmp100 - 302340495000*_tmp21*_tmp29 + _tmp24*(279042492150*_tmp26 + _tmp27*_tmp31*_tmp98 - 558084984300*_tmp61 - _tmp69) + _tmp30*(558084984300*_tmp62 - _tmp69) + 302340495000*_tmp35*_tmp40 + _tmp52*(_tmp12 + _tmp53 - _tmp56 - 558084984300*_tmp70 + _tmp72 - _tmp84*_tmp99 - 7534915758090) - _tmp53 + _tmp54*(_tmp12 + 4296223275405) + _tmp55*(_tmp12 + _tmp53 - _tmp56 + _tmp72 + _tmp85*_tmp94 + 27565475010110) - _tmp57 - _tmp58 - _tmp59 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - _tmp68*(_tmp22*_tmp98 + 558084984300) + 279042492150*_tmp70 + _tmp71*(_tmp60 - _tmp74 - _tmp77 - _tmp78) + 17184893101620*_tmp73 - 15069831516180*_tmp74 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 - 17184893101620*_tmp79 + _tmp8*(_tmp57 + _tmp58 + _tmp59 + _tmp75 + _tmp76) - 17184893101620*_tmp80 - 17184893101620*_tmp81 - _tmp82*(_tmp83 + _tmp84 + _tmp85) + _tmp83*_tmp97 + _tmp84*(_tmp95 + _tmp97) + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp93*(_tmp79 + _tmp80 + _tmp81) + _tmp96*(_tmp94 - _tmp99) + 20623041469853) + (1.0/5000000000000.0)*wrist_2_dot*(_tmp108*_tmp43 + _tmp109*_tmp36 - _tmp109*_tmp38 + _tmp111*_tmp24 + _tmp111*_tmp30)) + wrist_1_dot*(-_tmp102*_tmp17 + _tmp104*(-_tmp17 - _tmp32) + _tmp110 + (1.0/40000000000000.0)*wrist_1_dot*(-_tmp100 - _tmp101)) + (85682365727.0/10000000000000.0)*(wrist_3_dot*wrist_3_dot);
+    /* Total ops: 325 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1682,7 +1769,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 414,
+    0, {1, 1}, 1, 325,
 };
 
 const nhgen_kernel_meta *ur5_kinetic_energy_meta(void)
@@ -1708,7 +1795,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double wrist_2_dot = _eta[4 * _ld];
     const double wrist_3_dot = _eta[5 * _ld];
     const double g = _p[0 * _ld];
-    /* Intermediate terms (243) */
+    /* Intermediate terms (239) */
     const double _tmp0 = nhgen_cos(shoulder_lift);
     const double _tmp1 = _tmp0*shoulder_pan_dot;
     const double _tmp2 = nhgen_sin(shoulder_lift);
@@ -1784,7 +1871,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp108 = (83427634273.0/625000000000.0)*_tmp91;
     const double _tmp109 = _tmp108*_tmp50;
     const double _tmp110 = _tmp54*_tmp58;
-    const double _tmp111 = -_tmp110 + _tmp54;
+    const double _tmp141 = _tmp110 - _tmp54;
     const double _tmp112 = _tmp2*_tmp9;
     const double _tmp113 = _tmp112*_tmp18;
     const double _tmp114 = (7764815301.0/4000000000000.0)*_tmp17;
@@ -1797,15 +1884,20 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp121 = _tmp117*_tmp90;
     const double _tmp122 = _tmp121*_tmp17;
     const double _tmp123 = _tmp24*_tmp25*_tmp59;
-    const double _tmp124 = _tmp113*_tmp121 - 7764815301.0/4000000000000.0*_tmp113 - _tmp114*_tmp67 - _tmp114*_tmp79 - _tmp115*_tmp121 + (7764815301.0/4000000000000.0)*_tmp115 - _tmp116*_tmp118 + _tmp116*_tmp123 + _tmp118*_tmp119 + _tmp118*_tmp120 + _tmp118*_tmp84 - _tmp119*_tmp123 - _tmp120*_tmp123 + _tmp122*_tmp67 + _tmp122*_tmp79 - _tmp123*_tmp84;
+    const double _tmp142 = _tmp121 - 7764815301.0/4000000000000.0;
+    const double _tmp143 = _tmp67 + _tmp79;
+    const double _tmp144 = _tmp119 + _tmp120 + _tmp84;
+    const double _tmp145 = -_tmp116 + _tmp144;
+    const double _tmp124 = _tmp113*_tmp142 - _tmp114*_tmp143 - _tmp115*_tmp142 + _tmp118*_tmp145 + _tmp122*_tmp143 - _tmp123*_tmp145;
     const double _tmp125 = _tmp124 + (61714095293.0/800000000000.0)*_tmp67 + (61714095293.0/800000000000.0)*_tmp79;
     const double _tmp126 = _tmp125 + (3267993671.0/8000000000.0)*_tmp2;
     const double _tmp127 = (1182782365727.0/5000000000000.0)*_tmp17;
     const double _tmp128 = _tmp17*_tmp59;
     const double _tmp129 = (83427634273.0/5000000000000.0)*_tmp91;
-    const double _tmp130 = _tmp113*_tmp59 + (1182782365727.0/5000000000000.0)*_tmp113 - _tmp115*_tmp59 - 1182782365727.0/5000000000000.0*_tmp115 - _tmp116*_tmp129 + _tmp119*_tmp129 + _tmp120*_tmp129 + _tmp127*_tmp67 + _tmp127*_tmp79 + _tmp128*_tmp67 + _tmp128*_tmp79 + _tmp129*_tmp84;
-    const double _tmp131 = (85682365727.0/5000000000000.0)*_tmp25*(-_tmp119 - _tmp120 + _tmp17*_tmp2*_tmp9 - _tmp84);
-    const double _tmp132 = _tmp111 + _tmp59;
+    const double _tmp146 = _tmp59 + 1182782365727.0/5000000000000.0;
+    const double _tmp130 = _tmp113*_tmp146 - _tmp115*_tmp146 + _tmp127*_tmp143 + _tmp128*_tmp143 + _tmp129*_tmp145;
+    const double _tmp131 = (85682365727.0/5000000000000.0)*_tmp25*(-_tmp144 + _tmp17*_tmp2*_tmp9);
+    const double _tmp132 = -_tmp141 + _tmp59;
     const double _tmp133 = _tmp132 + _tmp49;
     const double _tmp134 = _tmp133 - 1707005575809.0/2000000000000.0;
     const double _tmp135 = (60468099.0/8000000000.0)*_tmp69 + (60468099.0/8000000000.0)*_tmp71;
@@ -1813,59 +1905,52 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp137 = _tmp132 + (5580849843.0/800000000000.0)*_tmp17 - 1031403344919.0/4000000000000.0;
     const double _tmp138 = -_tmp135 - _tmp137;
     const double _tmp139 = (85682365727.0/5000000000000.0)*_tmp24;
-    const double _tmp140 = -_tmp137;
     const double _ne1 = -2717.0/20000.0*(shoulder_pan_dot*shoulder_pan_dot);
-    const double _ne2 = -_tmp1;
-    const double _tmp5 = (_ne2*_ne2);
-    const double _ne3 = -_tmp3;
-    const double _tmp4 = (58751.0/25000.0)*_ne3;
-    const double _tmp6 = (21178327591.0/100000000000.0)*_ne3;
-    const double _tmp7 = (1197.0/10000.0)*_ne3 + (17.0/40.0)*shoulder_lift_dot;
-    const double _tmp10 = _ne2*_tmp8 - _ne3*_tmp9;
-    const double _tmp11 = _ne2*_tmp9 + _ne3*_tmp8;
+    const double _tmp5 = (_tmp1*_tmp1);
+    const double _tmp4 = -58751.0/25000.0*_tmp3;
+    const double _tmp6 = -21178327591.0/100000000000.0*_tmp3;
+    const double _tmp7 = -1197.0/10000.0*_tmp3 + (17.0/40.0)*shoulder_lift_dot;
+    const double _tmp10 = -_tmp1*_tmp8 + _tmp3*_tmp9;
+    const double _tmp11 = -_tmp1*_tmp9 - _tmp3*_tmp8;
     const double _ne4 = _tmp3*shoulder_lift_dot;
     const double _ne5 = -_tmp1*shoulder_lift_dot;
     const double _ne6 = -_tmp0*g;
     const double _ne7 = -_tmp2*g;
-    const double _ne8 = _ne2*_tmp4 + (8393.0/1000.0)*_ne6;
+    const double _ne8 = (8393.0/1000.0)*_ne6 - _tmp1*_tmp4;
     const double _ne9 = (8393.0/1000.0)*_ne1 - 58751.0/25000.0*_ne4 + _tmp4*shoulder_lift_dot;
     const double _ne10 = (8393.0/1000.0)*_ne7 - 58751.0/25000.0*_tmp5 - 58751.0/25000.0*(shoulder_lift_dot*shoulder_lift_dot);
     const double _ne11 = (22689067591.0/100000000000.0)*_ne4 - 7.0/25.0*_ne9 - _tmp6*shoulder_lift_dot;
-    const double _ne12 = _ne2*_tmp6 + (7.0/25.0)*_ne8;
+    const double _ne12 = (7.0/25.0)*_ne8 - _tmp1*_tmp6;
     const double _ne13 = (75537.0/5000000.0)*_ne5;
-    const double _ne14 = (17.0/40.0)*_ne2*_ne3 - 1197.0/10000.0*_ne2*shoulder_lift_dot + (1197.0/10000.0)*_ne5 + _ne6;
-    const double _ne15 = _ne1 + _ne3*_tmp7 - 17.0/40.0*_ne4 + (1197.0/10000.0)*_tmp5;
+    const double _ne14 = (1197.0/10000.0)*_ne5 + _ne6 - _tmp1*(-17.0/40.0*_tmp3 - 1197.0/10000.0*shoulder_lift_dot);
+    const double _ne15 = _ne1 - 17.0/40.0*_ne4 - _tmp3*_tmp7 + (1197.0/10000.0)*_tmp5;
     const double _ne16 = -1197.0/10000.0*_ne4 + _ne7 - 17.0/40.0*_tmp5 - _tmp7*shoulder_lift_dot;
-    const double _ne17 = _tmp10;
-    const double _tmp13 = (_ne17*_ne17);
+    const double _tmp13 = (_tmp10*_tmp10);
     const double _ne18 = elbow_dot + shoulder_lift_dot;
     const double _tmp14 = (_ne18*_ne18);
-    const double _ne19 = _tmp11;
-    const double _tmp12 = (91.0/160.0)*_ne19;
-    const double _tmp15 = (11337078389.0/250000000000.0)*_ne19;
-    const double _tmp16 = (1569.0/4000.0)*_ne19;
-    const double _tmp19 = -_ne17*_tmp17 - _ne19*_tmp18;
-    const double _tmp20 = _ne17*_tmp18 - _ne19*_tmp17;
+    const double _tmp12 = (91.0/160.0)*_tmp11;
+    const double _tmp15 = (11337078389.0/250000000000.0)*_tmp11;
+    const double _tmp16 = (1569.0/4000.0)*_tmp11;
+    const double _tmp19 = -_tmp10*_tmp17 - _tmp11*_tmp18;
+    const double _tmp20 = _tmp10*_tmp18 - _tmp11*_tmp17;
     const double _ne20 = _ne4*_tmp8 - _ne5*_tmp9 - _tmp11*elbow_dot;
     const double _ne21 = _ne4*_tmp9 + _ne5*_tmp8 + _tmp10*elbow_dot;
     const double _ne22 = _ne14*_tmp8 - _ne16*_tmp9;
     const double _ne23 = _ne14*_tmp9 + _ne16*_tmp8;
-    const double _ne24 = _ne17*_tmp12 + (91.0/40.0)*_ne22;
+    const double _ne24 = (91.0/40.0)*_ne22 + _tmp10*_tmp12;
     const double _ne25 = (91.0/40.0)*_ne15 + _ne18*_tmp12 - 91.0/160.0*_ne20;
     const double _ne26 = (91.0/40.0)*_ne23 - 91.0/160.0*_tmp13 - 91.0/160.0*_tmp14;
     const double _ne27 = -_ne18*_tmp15 + (12360828389.0/250000000000.0)*_ne20 - 1.0/4.0*_ne25;
-    const double _ne28 = _ne17*_tmp15 + (1.0/4.0)*_ne24;
+    const double _ne28 = (1.0/4.0)*_ne24 + _tmp10*_tmp15;
     const double _ne29 = (819.0/200000.0)*_ne21;
-    const double _ne30 = _ne17*_tmp16 + _ne22;
+    const double _ne30 = _ne22 + _tmp10*_tmp16;
     const double _ne31 = _ne15 + _ne18*_tmp16 - 1569.0/4000.0*_ne20;
     const double _ne32 = _ne23 - 1569.0/4000.0*_tmp13 - 1569.0/4000.0*_tmp14;
-    const double _ne33 = _tmp19;
     const double _ne34 = _ne18 + wrist_1_dot;
     const double _tmp23 = (93.0/1000.0)*_ne34;
-    const double _tmp26 = _ne33*_tmp24 + _ne34*_tmp25;
-    const double _tmp27 = -_ne33*_tmp25 + _ne34*_tmp24;
-    const double _ne35 = _tmp20;
-    const double _tmp21 = (108247244469.0/1000000000000.0)*_ne35;
+    const double _tmp26 = _ne34*_tmp25 + _tmp19*_tmp24;
+    const double _tmp27 = _ne34*_tmp24 - _tmp19*_tmp25;
+    const double _tmp21 = (108247244469.0/1000000000000.0)*_tmp20;
     const double _ne36 = -_ne20*_tmp17 - _ne21*_tmp18 - _tmp20*wrist_1_dot;
     const double _ne37 = _ne20*_tmp18 - _ne21*_tmp17 + _tmp19*wrist_1_dot;
     const double _tmp22 = (10971.0/50000.0)*_ne37;
@@ -1875,18 +1960,15 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne41 = (1219.0/1000.0)*_ne31;
     const double _ne42 = (1219.0/1000.0)*_ne39;
     const double _ne43 = _ne34*_tmp21 + (111172755531.0/1000000000000.0)*_ne36;
-    const double _ne44 = -_ne33*_tmp21;
-    const double _ne45 = _tmp22;
-    const double _ne46 = _ne33*_tmp23 - 93.0/1000.0*_ne37 + _ne38;
-    const double _ne47 = _ne31 - 93.0/1000.0*(_ne33*_ne33) - 93.0/1000.0*(_ne35*_ne35);
-    const double _ne48 = _ne35*_tmp23 + (93.0/1000.0)*_ne36 + _ne39;
-    const double _ne49 = _tmp26;
-    const double _ne50 = _tmp27;
-    const double _ne51 = _ne35 + wrist_2_dot;
+    const double _ne44 = -_tmp19*_tmp21;
+    const double _ne46 = -93.0/1000.0*_ne37 + _ne38 + _tmp19*_tmp23;
+    const double _ne47 = _ne31 - 93.0/1000.0*(_tmp19*_tmp19) - 93.0/1000.0*(_tmp20*_tmp20);
+    const double _ne48 = (93.0/1000.0)*_ne36 + _ne39 + _tmp20*_tmp23;
+    const double _ne51 = _tmp20 + wrist_2_dot;
     const double _tmp28 = (108247244469.0/1000000000000.0)*_ne51;
     const double _tmp29 = (1893.0/20000.0)*_ne51;
-    const double _tmp32 = _ne49*_tmp30 - _ne51*_tmp31;
-    const double _tmp33 = _ne49*_tmp31 + _ne51*_tmp30;
+    const double _tmp32 = -_ne51*_tmp31 + _tmp26*_tmp30;
+    const double _tmp33 = _ne51*_tmp30 + _tmp26*_tmp31;
     const double _ne52 = _ne36*_tmp24 + _tmp27*wrist_2_dot;
     const double _ne53 = -_ne36*_tmp25 - _tmp26*wrist_2_dot;
     const double _ne54 = _ne46*_tmp24 + _ne47*_tmp25;
@@ -1894,16 +1976,13 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne56 = (1219.0/1000.0)*_ne54;
     const double _ne57 = (1219.0/1000.0)*_ne55;
     const double _ne58 = (1219.0/1000.0)*_ne48;
-    const double _ne59 = _ne50*_tmp28 + (111172755531.0/1000000000000.0)*_ne52;
-    const double _ne60 = -_ne49*_tmp28 + (111172755531.0/1000000000000.0)*_ne53;
-    const double _ne61 = _tmp22;
-    const double _ne62 = _ne49*_tmp29 + (1893.0/20000.0)*_ne53 + _ne54;
-    const double _ne63 = _ne50*_tmp29 - 1893.0/20000.0*_ne52 + _ne55;
-    const double _ne64 = _ne48 - 1893.0/20000.0*(_ne49*_ne49) - 1893.0/20000.0*(_ne50*_ne50);
-    const double _ne65 = _tmp32;
-    const double _ne66 = _ne50 + wrist_3_dot;
-    const double _ne67 = _tmp33;
-    const double _tmp34 = (83427634273.0/5000000000000.0)*_ne67;
+    const double _ne59 = (111172755531.0/1000000000000.0)*_ne52 + _tmp27*_tmp28;
+    const double _ne60 = (111172755531.0/1000000000000.0)*_ne53 - _tmp26*_tmp28;
+    const double _ne62 = (1893.0/20000.0)*_ne53 + _ne54 + _tmp26*_tmp29;
+    const double _ne63 = -1893.0/20000.0*_ne52 + _ne55 + _tmp27*_tmp29;
+    const double _ne64 = _ne48 - 1893.0/20000.0*(_tmp26*_tmp26) - 1893.0/20000.0*(_tmp27*_tmp27);
+    const double _ne66 = _tmp27 + wrist_3_dot;
+    const double _tmp34 = (83427634273.0/5000000000000.0)*_tmp33;
     const double _ne68 = -_ne37*_tmp31 + _ne52*_tmp30 - _tmp33*wrist_3_dot;
     const double _ne69 = _ne37*_tmp30 + _ne52*_tmp31 + _tmp32*wrist_3_dot;
     const double _ne70 = _ne62*_tmp30 - _ne64*_tmp31;
@@ -1914,7 +1993,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne74 = (1879.0/10000.0)*_ne71;
     const double _tmp36 = _ne74*_tmp31;
     const double _ne75 = _ne66*_tmp34 + (85682365727.0/5000000000000.0)*_ne68;
-    const double _ne76 = (85682365727.0/5000000000000.0)*_ne53 - _ne65*_tmp34;
+    const double _ne76 = (85682365727.0/5000000000000.0)*_ne53 - _tmp32*_tmp34;
     const double _ne77 = (16911.0/500000.0)*_ne69;
     const double _ne78 = _ne56 + _tmp35 + _tmp36;
     const double _tmp37 = _ne78*_tmp24;
@@ -1923,13 +2002,13 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne80 = _ne58 - _ne72*_tmp31 + _ne74*_tmp30;
     const double _ne81 = _ne59 - 1893.0/20000.0*_ne73 + _ne75*_tmp30 + _ne77*_tmp31;
     const double _ne82 = _ne60 + _ne76 + (1893.0/20000.0)*_tmp35 + (1893.0/20000.0)*_tmp36;
-    const double _ne83 = _ne61 - _ne75*_tmp31 + _ne77*_tmp30;
+    const double _ne83 = -_ne75*_tmp31 + _ne77*_tmp30 + _tmp22;
     const double _ne84 = _ne40 + _tmp37 - _tmp38;
     const double _ne85 = _ne41 + _ne78*_tmp25 + _ne79*_tmp24;
     const double _ne86 = _ne42 + _ne80;
     const double _ne87 = _ne43 + (93.0/1000.0)*_ne80 + _ne81*_tmp24 - _ne82*_tmp25;
     const double _ne88 = _ne44 + _ne81*_tmp25 + _ne82*_tmp24;
-    const double _ne89 = _ne45 + _ne83 - 93.0/1000.0*_tmp37 + (93.0/1000.0)*_tmp38;
+    const double _ne89 = _ne83 + _tmp22 - 93.0/1000.0*_tmp37 + (93.0/1000.0)*_tmp38;
     const double _ne90 = _ne84*_tmp18 + _ne86*_tmp17;
     const double _ne91 = -_ne84*_tmp17 + _ne86*_tmp18;
     const double _ne92 = _ne87*_tmp18 + _ne89*_tmp17;
@@ -1952,6 +2031,10 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _ne107 = -_ne100*_tmp2 + _ne102*_tmp0;
     const double _ne108 = _ne103*_tmp0 + _ne105*_tmp2;
     const double _ne112 = -2717.0/20000.0*_ne107 - _ne108;
+    const double _tmp148 = _tmp94 + _tmp95;
+    const double _tmp149 = _tmp66 - 753491575809.0/1000000000000.0;
+    const double _tmp151 = -_tmp49 + _tmp52 - _tmp59 - _tmp77;
+    const double _tmp152 = _tmp70 + _tmp72 - 1087156307.0/800000000.0*_tmp8;
     /* Outputs */
     double _blk_qdot[6] = {0.0};
     _blk_qdot[0] = shoulder_pan_dot;
@@ -1961,14 +2044,14 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_qdot[4] = wrist_2_dot;
     _blk_qdot[5] = wrist_3_dot;
     double _blk_Mr[36] = {0.0};
-    _blk_Mr[0] = -60468099.0/4000000000.0*_tmp0*_tmp84 - _tmp100*_tmp53 - _tmp100 - _tmp101*_tmp53 - _tmp101 - _tmp102*_tmp53 - _tmp102 + _tmp103*_tmp87 + _tmp103*_tmp88 + _tmp103*_tmp89 + _tmp105*_tmp94 + _tmp105*_tmp95 + _tmp106*_tmp93 + _tmp106*_tmp95 + _tmp107*_tmp93 + _tmp107*_tmp94 + _tmp108*_tmp17*_tmp67*_tmp84 - _tmp108*_tmp60*_tmp95 - _tmp109*_tmp48*_tmp94 - _tmp109*_tmp51*_tmp93 + _tmp111 + (60468099.0/4000000000.0)*_tmp17*_tmp68 + _tmp48*_tmp49 - _tmp48*_tmp52 + _tmp48*_tmp59 + _tmp48*_tmp77 - 753491575809.0/2000000000000.0*_tmp48 + _tmp49*_tmp51 - _tmp49 + _tmp50*_tmp59 + (859244655081.0/4000000000000.0)*_tmp50 - _tmp51*_tmp52 + _tmp51*_tmp59 - _tmp51*_tmp70 - _tmp51*_tmp72 - 5580849843.0/200000000000.0*_tmp51*_tmp73 + _tmp51*_tmp77 + (1087156307.0/800000000.0)*_tmp51*_tmp8 + (2756547501011.0/2000000000000.0)*_tmp51 - _tmp53*_tmp62 - _tmp53*_tmp64 - _tmp53*_tmp65 + _tmp53*_tmp96 + _tmp53*_tmp97 + _tmp53*_tmp98 + _tmp55*_tmp58 - _tmp55 + _tmp56*_tmp58 - _tmp56 + _tmp57*_tmp58 - _tmp57 + _tmp58*_tmp81 + _tmp58*_tmp82 - _tmp60*_tmp66 + _tmp60*_tmp76 + (753491575809.0/1000000000000.0)*_tmp60 - _tmp62 - _tmp64 - _tmp65 + _tmp66*_tmp80 - 1087156307.0/800000000.0*_tmp68 + (5580849843.0/400000000000.0)*_tmp73 + (5580849843.0/400000000000.0)*_tmp75 - _tmp76*_tmp80 - _tmp76*_tmp85 - _tmp76*_tmp86 + (859244655081.0/1000000000000.0)*_tmp78 - 753491575809.0/1000000000000.0*_tmp80 - _tmp82 - 5580849843.0/200000000000.0*_tmp83 + (859244655081.0/2000000000000.0)*_tmp85 + (859244655081.0/2000000000000.0)*_tmp86 - 859244655081.0/1000000000000.0*_tmp87 - 859244655081.0/1000000000000.0*_tmp88 - 859244655081.0/1000000000000.0*_tmp89 - _tmp92*_tmp93 - _tmp92*_tmp94 - _tmp92*_tmp95 + _tmp96 + _tmp97 + _tmp98 + 20623041469853.0/20000000000000.0;
+    _blk_Mr[0] = -60468099.0/4000000000.0*_tmp0*_tmp84 - _tmp100 - _tmp101 - _tmp102 + _tmp103*(_tmp87 + _tmp88 + _tmp89) + _tmp105*_tmp148 + _tmp106*(_tmp93 + _tmp95) + _tmp107*(_tmp93 + _tmp94) - _tmp141 + _tmp149*_tmp80 + _tmp17*(_tmp108*_tmp67*_tmp84 + (60468099.0/4000000000.0)*_tmp68) + _tmp48*(-_tmp109*_tmp94 - _tmp151 - 753491575809.0/2000000000000.0) - _tmp49 + _tmp50*(_tmp59 + 859244655081.0/4000000000000.0) + _tmp51*(-_tmp109*_tmp93 - _tmp151 - _tmp152 - 5580849843.0/200000000000.0*_tmp73 + 2756547501011.0/2000000000000.0) + _tmp53*(-_tmp100 - _tmp101 - _tmp102 - _tmp62 - _tmp64 - _tmp65 + _tmp96 + _tmp97 + _tmp98) - _tmp55 - _tmp56 - _tmp57 + _tmp58*(_tmp55 + _tmp56 + _tmp57 + _tmp81 + _tmp82) + _tmp60*(-_tmp108*_tmp95 - _tmp149 + _tmp76) - _tmp62 - _tmp64 - _tmp65 - 1087156307.0/800000000.0*_tmp68 + (5580849843.0/400000000000.0)*_tmp73 + (5580849843.0/400000000000.0)*_tmp75 - _tmp76*(_tmp80 + _tmp85 + _tmp86) + (859244655081.0/1000000000000.0)*_tmp78 - _tmp82 - 5580849843.0/200000000000.0*_tmp83 + (859244655081.0/2000000000000.0)*_tmp85 + (859244655081.0/2000000000000.0)*_tmp86 - 859244655081.0/1000000000000.0*_tmp87 - 859244655081.0/1000000000000.0*_tmp88 - 859244655081.0/1000000000000.0*_tmp89 - _tmp92*(_tmp148 + _tmp93) + _tmp96 + _tmp97 + _tmp98 + 20623041469853.0/20000000000000.0;
     _blk_Mr[1] = _tmp126;
     _blk_Mr[2] = _tmp125;
     _blk_Mr[3] = _tmp124;
     _blk_Mr[4] = _tmp130;
     _blk_Mr[5] = _tmp131;
     _blk_Mr[6] = _tmp126;
-    _blk_Mr[7] = -_tmp133 - _tmp70 - _tmp72 + (1087156307.0/800000000.0)*_tmp8 + 5247259452629.0/2000000000000.0;
+    _blk_Mr[7] = -_tmp133 - _tmp152 + 5247259452629.0/2000000000000.0;
     _blk_Mr[8] = _tmp136;
     _blk_Mr[9] = _tmp138;
     _blk_Mr[10] = _tmp121;
@@ -1976,20 +2059,20 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_Mr[12] = _tmp125;
     _blk_Mr[13] = _tmp136;
     _blk_Mr[14] = -_tmp134;
-    _blk_Mr[15] = _tmp140;
+    _blk_Mr[15] = -_tmp137;
     _blk_Mr[16] = _tmp121;
     _blk_Mr[17] = _tmp139;
     _blk_Mr[18] = _tmp124;
     _blk_Mr[19] = _tmp138;
-    _blk_Mr[20] = _tmp140;
-    _blk_Mr[21] = _tmp110 - _tmp54 - _tmp59 + 1031403344919.0/4000000000000.0;
+    _blk_Mr[20] = -_tmp137;
+    _blk_Mr[21] = _tmp141 - _tmp59 + 1031403344919.0/4000000000000.0;
     _blk_Mr[22] = _tmp121;
     _blk_Mr[23] = _tmp139;
     _blk_Mr[24] = _tmp130;
     _blk_Mr[25] = _tmp121;
     _blk_Mr[26] = _tmp121;
     _blk_Mr[27] = _tmp121;
-    _blk_Mr[28] = _tmp59 + 1182782365727.0/5000000000000.0;
+    _blk_Mr[28] = _tmp146;
     _blk_Mr[30] = _tmp131;
     _blk_Mr[31] = _tmp139;
     _blk_Mr[32] = _tmp139;
@@ -2135,7 +2218,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[9] = _blk_etad[3];
     _blk_out[10] = _blk_etad[4];
     _blk_out[11] = _blk_etad[5];
-    /* Total ops: 842 */
+    /* Total ops: 759 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2211,7 +2294,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]", 4, forward_dynamics_args_,
-    1, {12, 1}, 12, 842,
+    1, {12, 1}, 12, 759,
 };
 
 const nhgen_kernel_meta *ur5_forward_dynamics_meta(void)
@@ -2237,7 +2320,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double wrist_2_dot = _eta[4 * _ld];
     const double wrist_3_dot = _eta[5 * _ld];
     const double g = _p[0 * _ld];
-    /* Intermediate terms (296) */
+    /* Intermediate terms (333) */
     const double _tmp0 = nhgen_cos(elbow);
     const double _tmp1 = (_tmp0*_tmp0);
     const double _tmp2 = nhgen_sin(wrist_1);
@@ -2272,7 +2355,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp31 = _tmp26*_tmp4;
     const double _tmp32 = (60468099.0/4000000000.0)*_tmp31;
     const double _tmp33 = _tmp0*_tmp31;
-    const double _tmp34 = _tmp25*_tmp6;
+    const double _tmp296 = _tmp25*_tmp6;
     const double _tmp35 = (5580849843.0/400000000000.0)*_tmp4;
     const double _tmp36 = (83427634273.0/2500000000000.0)*_tmp10;
     const double _tmp37 = _tmp36*_tmp5;
@@ -2281,19 +2364,19 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp40 = _tmp27*_tmp39;
     const double _tmp41 = (83427634273.0/1250000000000.0)*_tmp38;
     const double _tmp42 = _tmp10*_tmp41;
-    const double _tmp43 = _tmp1*_tmp34;
+    const double _tmp43 = _tmp1*_tmp296;
     const double _tmp44 = _tmp39*_tmp4;
     const double _tmp45 = _tmp29*_tmp31;
-    const double _tmp46 = _tmp2*_tmp4;
-    const double _tmp47 = _tmp34*_tmp46;
-    const double _tmp48 = _tmp43*_tmp46;
+    const double _tmp297 = _tmp2*_tmp4;
+    const double _tmp47 = _tmp296*_tmp297;
+    const double _tmp48 = _tmp297*_tmp43;
     const double _tmp49 = _tmp45*_tmp7;
     const double _tmp50 = _tmp40*_tmp5;
-    const double _tmp51 = _tmp0*_tmp26;
+    const double _tmp298 = _tmp0*_tmp26;
     const double _tmp52 = nhgen_sin(wrist_3);
-    const double _tmp53 = _tmp15*_tmp52;
-    const double _tmp54 = (83427634273.0/2500000000000.0)*_tmp53;
-    const double _tmp55 = _tmp34*_tmp9;
+    const double _tmp299 = _tmp15*_tmp52;
+    const double _tmp54 = (83427634273.0/2500000000000.0)*_tmp299;
+    const double _tmp55 = _tmp296*_tmp9;
     const double _tmp56 = _tmp19*_tmp40;
     const double _tmp57 = _tmp19*_tmp45;
     const double _tmp58 = _tmp19*_tmp47;
@@ -2302,39 +2385,44 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp61 = _tmp49*_tmp59;
     const double _tmp62 = _tmp50*_tmp59;
     const double _tmp63 = (83427634273.0/1250000000000.0)*_tmp10;
-    const double _tmp64 = _tmp34*_tmp53;
+    const double _tmp64 = _tmp296*_tmp299;
     const double _tmp65 = _tmp1*_tmp9;
     const double _tmp66 = (83427634273.0/1250000000000.0)*_tmp65;
-    const double _tmp67 = _tmp46*_tmp53;
-    const double _tmp68 = _tmp51*_tmp53;
+    const double _tmp67 = _tmp297*_tmp299;
+    const double _tmp68 = _tmp298*_tmp299;
     const double _tmp69 = _tmp7*_tmp9;
     const double _tmp70 = (83427634273.0/1250000000000.0)*_tmp69;
     const double _tmp71 = _tmp5*_tmp9;
     const double _tmp72 = (83427634273.0/1250000000000.0)*_tmp71;
-    const double _tmp73 = _tmp53*_tmp7;
+    const double _tmp73 = _tmp299*_tmp7;
     const double _tmp74 = _tmp65*_tmp73;
-    const double _tmp75 = _tmp5*_tmp53;
+    const double _tmp75 = _tmp299*_tmp5;
     const double _tmp76 = _tmp69*_tmp75;
     const double _tmp77 = _tmp2*_tmp27;
     const double _tmp78 = _tmp44*_tmp77;
     const double _tmp79 = _tmp11*_tmp16;
-    const double _tmp80 = _tmp11 - _tmp79;
-    const double _tmp81 = _tmp25*_tmp26;
+    const double _tmp300 = _tmp11 - _tmp79;
+    const double _tmp301 = _tmp25*_tmp26;
     const double _tmp82 = (7764815301.0/4000000000000.0)*_tmp4;
     const double _tmp83 = (7764815301.0/4000000000000.0)*_tmp2;
     const double _tmp84 = _tmp0*_tmp6;
-    const double _tmp85 = _tmp2*_tmp81;
+    const double _tmp85 = _tmp2*_tmp301;
     const double _tmp86 = nhgen_sin(wrist_2);
     const double _tmp87 = _tmp86*_tmp9;
     const double _tmp88 = (83427634273.0/5000000000000.0)*_tmp87;
     const double _tmp89 = _tmp27*_tmp4;
     const double _tmp90 = _tmp29*_tmp6;
-    const double _tmp91 = (83427634273.0/5000000000000.0)*_tmp53;
+    const double _tmp91 = (83427634273.0/5000000000000.0)*_tmp299;
     const double _tmp92 = _tmp86*_tmp91;
     const double _tmp93 = _tmp4*_tmp92;
     const double _tmp94 = _tmp2*_tmp39;
     const double _tmp95 = _tmp17*_tmp87;
-    const double _tmp96 = -_tmp27*_tmp83 - _tmp39*_tmp83 + _tmp44*_tmp88 - _tmp44*_tmp95 + _tmp77*_tmp92 - _tmp81*_tmp82 + _tmp81*_tmp93 + _tmp82*_tmp84 - _tmp84*_tmp93 - _tmp85*_tmp88 + _tmp85*_tmp95 + _tmp88*_tmp89 + _tmp88*_tmp90 - _tmp89*_tmp95 - _tmp90*_tmp95 + _tmp92*_tmp94;
+    const double _tmp302 = _tmp77 + _tmp94;
+    const double _tmp303 = _tmp27 + _tmp39;
+    const double _tmp304 = _tmp82 - _tmp93;
+    const double _tmp305 = _tmp44 + _tmp89 + _tmp90;
+    const double _tmp306 = _tmp305 - _tmp85;
+    const double _tmp96 = -_tmp301*_tmp304 + _tmp302*_tmp92 - _tmp303*_tmp83 + _tmp304*_tmp84 + _tmp306*_tmp88 - _tmp306*_tmp95;
     const double _tmp97 = (61714095293.0/800000000000.0)*_tmp27 + (61714095293.0/800000000000.0)*_tmp39 + _tmp96;
     const double _tmp98 = (3267993671.0/8000000000.0)*_tmp25 + _tmp97;
     const double _tmp99 = (1182782365727.0/5000000000000.0)*_tmp4;
@@ -2342,11 +2430,13 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp101 = _tmp17*_tmp4;
     const double _tmp102 = _tmp17*_tmp2;
     const double _tmp103 = _tmp9*_tmp91;
-    const double _tmp104 = _tmp100*_tmp27 + _tmp100*_tmp39 + _tmp101*_tmp81 - _tmp101*_tmp84 + _tmp102*_tmp27 + _tmp102*_tmp39 + _tmp103*_tmp44 - _tmp103*_tmp85 + _tmp103*_tmp89 + _tmp103*_tmp90 + _tmp81*_tmp99 - _tmp84*_tmp99;
-    const double _tmp105 = -_tmp2*_tmp25*_tmp26 + _tmp44 + _tmp89 + _tmp90;
+    const double _tmp307 = _tmp301 - _tmp84;
+    const double _tmp104 = _tmp100*_tmp303 + _tmp101*_tmp307 + _tmp102*_tmp303 + _tmp103*_tmp306 + _tmp307*_tmp99;
+    const double _tmp308 = _tmp2*_tmp301;
+    const double _tmp105 = _tmp305 - _tmp308;
     const double _tmp106 = -_tmp105*_tmp86;
     const double _tmp107 = (85682365727.0/5000000000000.0)*_tmp106;
-    const double _tmp108 = _tmp17 + _tmp80;
+    const double _tmp108 = _tmp17 + _tmp300;
     const double _tmp109 = _tmp108 + _tmp3;
     const double _tmp110 = _tmp109 - 1707005575809.0/2000000000000.0;
     const double _tmp111 = (60468099.0/8000000000.0)*_tmp29 + (60468099.0/8000000000.0)*_tmp31;
@@ -2354,7 +2444,6 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp113 = _tmp108 + (5580849843.0/800000000000.0)*_tmp2 - 1031403344919.0/4000000000000.0;
     const double _tmp114 = -_tmp111 - _tmp113;
     const double _tmp115 = (85682365727.0/5000000000000.0)*_tmp9;
-    const double _tmp116 = -_tmp113;
     const double _tmp117 = _tmp91*(wrist_2_dot*wrist_2_dot);
     const double _tmp118 = _tmp86*elbow_dot;
     const double _tmp119 = 1127365727*_tmp4;
@@ -2362,20 +2451,20 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp121 = 83427634273*_tmp16;
     const double _tmp122 = _tmp121*_tmp4;
     const double _tmp123 = _tmp121*_tmp2;
-    const double _tmp124 = 83427634273*_tmp53;
+    const double _tmp124 = 83427634273*_tmp299;
     const double _tmp125 = _tmp124*_tmp9;
-    const double _tmp126 = _tmp122*_tmp81 - _tmp122*_tmp84 + _tmp123*_tmp27 + _tmp123*_tmp39 + _tmp125*_tmp44 - _tmp125*_tmp85 + _tmp125*_tmp89 + _tmp125*_tmp90;
+    const double _tmp126 = _tmp122*_tmp307 + _tmp123*_tmp303 + _tmp125*_tmp306;
     const double _tmp127 = (1.0/2500000000000.0)*wrist_3_dot;
-    const double _tmp128 = _tmp127*(_tmp119*_tmp81 - _tmp119*_tmp84 + _tmp120*_tmp27 + _tmp120*_tmp39 + _tmp126);
+    const double _tmp128 = _tmp127*(_tmp119*_tmp307 + _tmp120*_tmp303 + _tmp126);
     const double _tmp129 = _tmp128*_tmp86;
     const double _tmp130 = 84555000000*_tmp9;
     const double _tmp131 = _tmp124*_tmp4;
-    const double _tmp132 = _tmp131*_tmp81;
+    const double _tmp132 = _tmp131*_tmp301;
     const double _tmp133 = _tmp124*_tmp77;
     const double _tmp134 = _tmp124*_tmp94;
     const double _tmp135 = _tmp131*_tmp84;
-    const double _tmp136 = _tmp16*_tmp9;
-    const double _tmp137 = 83427634273*_tmp136;
+    const double _tmp309 = _tmp16*_tmp9;
+    const double _tmp137 = 83427634273*_tmp309;
     const double _tmp138 = _tmp137*_tmp85;
     const double _tmp139 = _tmp137*_tmp89;
     const double _tmp140 = _tmp137*_tmp44;
@@ -2387,8 +2476,9 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp146 = _tmp121*_tmp44;
     const double _tmp147 = _tmp121*_tmp89;
     const double _tmp148 = 83427634273*_tmp10;
-    const double _tmp149 = _tmp10*_tmp144 - _tmp10*_tmp145 - _tmp10*_tmp146 - _tmp10*_tmp147 + _tmp148*_tmp44 - _tmp148*_tmp85 + _tmp148*_tmp89 + _tmp148*_tmp90;
-    const double _tmp150 = _tmp142*(-_tmp144 + _tmp145 + _tmp146 + _tmp147 + _tmp149 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90);
+    const double _tmp310 = -_tmp144 + _tmp145 + _tmp146 + _tmp147;
+    const double _tmp149 = -_tmp10*_tmp310 + _tmp148*_tmp306;
+    const double _tmp150 = _tmp142*(_tmp149 + _tmp310 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90);
     const double _tmp151 = (1.0/10000000000000.0)*elbow_dot;
     const double _tmp152 = 38824076505*_tmp89;
     const double _tmp153 = 38824076505*_tmp44;
@@ -2396,21 +2486,25 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp155 = 333710537092*_tmp9;
     const double _tmp156 = _tmp155*_tmp86;
     const double _tmp157 = _tmp156*_tmp4;
-    const double _tmp158 = _tmp157*_tmp81;
+    const double _tmp158 = _tmp157*_tmp301;
     const double _tmp159 = _tmp156*_tmp77;
     const double _tmp160 = _tmp156*_tmp94;
     const double _tmp161 = 333710537092*_tmp86;
-    const double _tmp162 = _tmp161*_tmp53;
+    const double _tmp162 = _tmp161*_tmp299;
     const double _tmp163 = _tmp162*_tmp85;
-    const double _tmp164 = _tmp136*_tmp161;
+    const double _tmp164 = _tmp161*_tmp309;
     const double _tmp165 = _tmp164*_tmp4;
     const double _tmp166 = _tmp165*_tmp84;
-    const double _tmp167 = -333710537092*_tmp0*_tmp15*_tmp2*_tmp52*_tmp6*_tmp86 - 333710537092*_tmp0*_tmp15*_tmp25*_tmp4*_tmp52*_tmp86 - 333710537092*_tmp0*_tmp16*_tmp2*_tmp25*_tmp86*_tmp9 - 333710537092*_tmp0*_tmp4*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp15*_tmp26*_tmp4*_tmp52*_tmp6*_tmp86 + _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 - 333710537092*_tmp16*_tmp2*_tmp26*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp16*_tmp25*_tmp26*_tmp4*_tmp86*_tmp9 + _tmp160 + _tmp163 + _tmp166 - 38824076505*_tmp2*_tmp25*_tmp26;
-    const double _tmp168 = -_tmp167;
-    const double _tmp169 = _tmp168*wrist_1_dot;
+    const double _tmp311 = 333710537092*_tmp6;
+    const double _tmp312 = _tmp311*_tmp4;
+    const double _tmp313 = _tmp2*_tmp311 + 333710537092*_tmp25*_tmp4;
+    const double _tmp314 = 333710537092*_tmp16;
+    const double _tmp315 = _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 + _tmp160 + _tmp163 + _tmp166;
+    const double _tmp167 = -38824076505*_tmp308 + _tmp315 - _tmp86*(_tmp0*(_tmp299*_tmp313 + _tmp9*(_tmp2*_tmp25*_tmp314 + _tmp312)) + _tmp26*(_tmp299*_tmp312 + _tmp309*_tmp313));
+    const double _tmp169 = -_tmp167*wrist_1_dot;
     const double _tmp170 = (1.0/10000000000000.0)*shoulder_lift_dot;
     const double _tmp171 = (wrist_1_dot*wrist_1_dot);
-    const double _tmp172 = 1542852382325*_tmp81;
+    const double _tmp172 = 1542852382325*_tmp301;
     const double _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172;
     const double _tmp174 = (elbow_dot*elbow_dot);
     const double _tmp175 = (shoulder_lift_dot*shoulder_lift_dot);
@@ -2420,26 +2514,43 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp179 = 2*_tmp69;
     const double _tmp180 = 2*_tmp73;
     const double _tmp181 = 2*_tmp75;
-    const double _tmp182 = _tmp1*_tmp53;
+    const double _tmp182 = _tmp1*_tmp299;
     const double _tmp183 = 2*_tmp182;
-    const double _tmp184 = 2*_tmp136;
+    const double _tmp184 = 2*_tmp309;
     const double _tmp185 = 4*_tmp78;
     const double _tmp186 = _tmp176*_tmp7;
-    const double _tmp187 = -4*_tmp0*_tmp15*_tmp26*_tmp5*_tmp52*_tmp7 - _tmp0*_tmp15*_tmp26*_tmp52 - 4*_tmp0*_tmp16*_tmp2*_tmp26*_tmp4*_tmp7*_tmp9 - 4*_tmp0*_tmp16*_tmp25*_tmp26*_tmp5*_tmp6*_tmp9 - 2*_tmp0*_tmp2*_tmp26*_tmp4*_tmp9 - 2*_tmp0*_tmp25*_tmp26*_tmp6*_tmp9 - 4*_tmp1*_tmp15*_tmp2*_tmp4*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp25*_tmp5*_tmp52*_tmp6 - 4*_tmp1*_tmp16*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 - 2*_tmp1*_tmp16*_tmp5*_tmp9 - 2*_tmp1*_tmp16*_tmp7*_tmp9 - 4*_tmp1*_tmp5*_tmp7*_tmp9 - _tmp1*_tmp9 - _tmp15*_tmp2*_tmp4*_tmp52 - _tmp15*_tmp25*_tmp52*_tmp6 - 2*_tmp16*_tmp5*_tmp7*_tmp9 + _tmp16*_tmp71 - _tmp16*_tmp9 + _tmp176 + _tmp177 + _tmp178*_tmp5 + _tmp178*_tmp7 + _tmp179*_tmp5 + _tmp180*_tmp46 + _tmp180*_tmp51 + _tmp181*_tmp34 + _tmp181*_tmp51 + _tmp183*_tmp34 + _tmp183*_tmp46 + _tmp184*_tmp40 + _tmp184*_tmp45 + _tmp184*_tmp47 + _tmp185*_tmp53 + 4*_tmp186*_tmp5 - 2*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 + 4*_tmp40*_tmp71 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 - _tmp5*_tmp9 - _tmp7*_tmp9 + _tmp9;
+    const double _tmp316 = _tmp297 + _tmp298;
+    const double _tmp317 = _tmp296 + _tmp298;
+    const double _tmp318 = _tmp40 + _tmp45;
+    const double _tmp319 = _tmp318 + _tmp47;
+    const double _tmp320 = _tmp178 + _tmp179;
+    const double _tmp321 = 4*_tmp5;
+    const double _tmp322 = _tmp321*_tmp7 + 1;
+    const double _tmp323 = 4*_tmp7;
+    const double _tmp324 = _tmp296*_tmp321 + _tmp297*_tmp323;
+    const double _tmp325 = _tmp1*_tmp324 + _tmp296 + _tmp297 + _tmp298*_tmp322;
+    const double _tmp326 = 2*_tmp297;
+    const double _tmp327 = 2*_tmp5;
+    const double _tmp328 = 4*_tmp297;
+    const double _tmp329 = _tmp1*(_tmp296*_tmp328 + _tmp327 + 2*_tmp7) + _tmp298*_tmp324 + _tmp327*_tmp7;
+    const double _tmp330 = _tmp329 + 1;
+    const double _tmp187 = _tmp176 + _tmp177 + _tmp178*_tmp7 + _tmp180*_tmp316 + _tmp181*_tmp317 + _tmp183*(_tmp296 + _tmp297) + _tmp184*_tmp319 + _tmp185*_tmp299 - _tmp299*_tmp325 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 + _tmp5*(4*_tmp186 + _tmp320) + _tmp71*(_tmp16 + 4*_tmp40) + _tmp9*(-_tmp1*_tmp322 - _tmp16*_tmp330 - _tmp296*_tmp326 - _tmp298*(2*_tmp296 + _tmp326) - _tmp5 - _tmp7 + 1);
     const double _tmp188 = (83427634273.0/2500000000000.0)*wrist_2_dot;
     const double _tmp189 = _tmp86*shoulder_pan_dot;
     const double _tmp190 = 2*_tmp71;
-    const double _tmp191 = _tmp10*_tmp53;
-    const double _tmp192 = 2*_tmp53;
+    const double _tmp191 = _tmp10*_tmp299;
+    const double _tmp192 = 2*_tmp299;
     const double _tmp193 = 2*_tmp191;
     const double _tmp194 = 8*_tmp5;
-    const double _tmp195 = -4*_tmp0*_tmp10*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp10*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 4*_tmp0*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 8*_tmp0*_tmp16*_tmp2*_tmp25*_tmp26*_tmp4*_tmp6*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp5*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp7*_tmp9 - 4*_tmp0*_tmp26*_tmp5*_tmp7*_tmp9 - _tmp0*_tmp26*_tmp9 - 4*_tmp1*_tmp10*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp10*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp10*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp16*_tmp2*_tmp4*_tmp9 - 4*_tmp1*_tmp16*_tmp25*_tmp6*_tmp9 + _tmp1*_tmp191 - 4*_tmp1*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp1*_tmp25*_tmp5*_tmp6*_tmp9 - 2*_tmp10*_tmp15*_tmp5*_tmp52*_tmp7 - _tmp10*_tmp15*_tmp52 - 2*_tmp15*_tmp5*_tmp52*_tmp7 - 4*_tmp16*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp16*_tmp25*_tmp5*_tmp6*_tmp9 + _tmp176*_tmp194*_tmp34 + _tmp177*_tmp194*_tmp51 + _tmp178*_tmp34 + _tmp178*_tmp46 + _tmp179*_tmp46 + _tmp179*_tmp51 + 4*_tmp18*_tmp75 + _tmp182 + _tmp184*_tmp34 + _tmp184*_tmp46 + _tmp184*_tmp51 + _tmp185*_tmp9 + 8*_tmp186*_tmp46 + _tmp190*_tmp34 + _tmp190*_tmp51 + 4*_tmp191*_tmp38 + _tmp191*_tmp5 + _tmp191*_tmp7 + _tmp192*_tmp40 + _tmp192*_tmp45 + _tmp193*_tmp40 + _tmp193*_tmp45 + _tmp193*_tmp47 - _tmp2*_tmp4*_tmp9 - _tmp25*_tmp6*_tmp9 + 2*_tmp46*_tmp64 + _tmp73 + _tmp75;
+    const double _tmp331 = _tmp1 + _tmp7;
+    const double _tmp332 = _tmp184 + _tmp190;
+    const double _tmp195 = _tmp182 + _tmp191*(_tmp331 + 4*_tmp38 + _tmp5) + _tmp192*_tmp318 + _tmp193*_tmp319 + _tmp296*(_tmp176*_tmp194 + _tmp178 + _tmp332) + _tmp297*(_tmp184 + 8*_tmp186 + _tmp320 + 2*_tmp64) + _tmp298*(_tmp177*_tmp194 + _tmp179 + _tmp332) - _tmp299*(_tmp10*_tmp330 + _tmp329) + _tmp73 + _tmp75*(4*_tmp18 + 1) + _tmp9*(-_tmp16*(_tmp1*(4*_tmp296 + _tmp328) + _tmp298*(8*_tmp296*_tmp297 + _tmp321 + _tmp323) + _tmp324) + _tmp185 - _tmp325);
     const double _tmp196 = shoulder_pan_dot*wrist_3_dot;
     const double _tmp197 = 139521246075*_tmp4;
     const double _tmp198 = 279042492150*_tmp4;
     const double _tmp199 = _tmp26*_tmp29;
-    const double _tmp200 = _tmp2*_tmp34;
-    const double _tmp201 = _tmp51*_tmp7;
+    const double _tmp200 = _tmp2*_tmp296;
+    const double _tmp201 = _tmp298*_tmp7;
     const double _tmp202 = _tmp2*_tmp43;
     const double _tmp203 = _tmp26*_tmp7;
     const double _tmp204 = _tmp203*_tmp29;
@@ -2450,27 +2561,26 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp209 = _tmp39*_tmp6;
     const double _tmp210 = _tmp2*_tmp209;
     const double _tmp211 = _tmp25*_tmp89;
-    const double _tmp212 = 333710537092*_tmp16;
-    const double _tmp213 = _tmp212*_tmp51;
-    const double _tmp214 = _tmp212*_tmp34;
-    const double _tmp215 = _tmp212*_tmp46;
+    const double _tmp213 = _tmp298*_tmp314;
+    const double _tmp214 = _tmp296*_tmp314;
+    const double _tmp215 = _tmp297*_tmp314;
     const double _tmp216 = 333710537092*_tmp10;
-    const double _tmp217 = 8592446550810*_tmp46;
+    const double _tmp217 = 8592446550810*_tmp297;
     const double _tmp218 = 8592446550810*_tmp5;
-    const double _tmp219 = _tmp18*_tmp46;
+    const double _tmp219 = _tmp18*_tmp297;
     const double _tmp220 = 17184893101620*_tmp5;
     const double _tmp221 = 667421074184*_tmp10;
     const double _tmp222 = _tmp221*_tmp43;
-    const double _tmp223 = _tmp221*_tmp46;
+    const double _tmp223 = _tmp221*_tmp297;
     const double _tmp224 = _tmp1*_tmp223;
-    const double _tmp225 = 667421074184*_tmp53;
+    const double _tmp225 = 667421074184*_tmp299;
     const double _tmp226 = _tmp201*_tmp221;
     const double _tmp227 = _tmp223*_tmp7;
     const double _tmp228 = _tmp221*_tmp5;
-    const double _tmp229 = _tmp228*_tmp51;
-    const double _tmp230 = _tmp228*_tmp34;
+    const double _tmp229 = _tmp228*_tmp298;
+    const double _tmp230 = _tmp228*_tmp296;
     const double _tmp231 = 667421074184*_tmp16;
-    const double _tmp232 = _tmp231*_tmp46;
+    const double _tmp232 = _tmp231*_tmp297;
     const double _tmp233 = _tmp231*_tmp5;
     const double _tmp234 = 1334842148368*_tmp16;
     const double _tmp235 = _tmp219*_tmp234;
@@ -2480,44 +2590,49 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp239 = 1334842148368*_tmp10;
     const double _tmp240 = 1334842148368*_tmp65;
     const double _tmp241 = _tmp239*_tmp5;
-    const double _tmp242 = _tmp40*_tmp53;
+    const double _tmp242 = _tmp299*_tmp40;
     const double _tmp243 = 1334842148368*_tmp9;
-    const double _tmp244 = _tmp45*_tmp53;
+    const double _tmp244 = _tmp299*_tmp45;
     const double _tmp245 = _tmp234*_tmp78;
-    const double _tmp246 = _tmp1*_tmp217 + _tmp1*_tmp232 - _tmp10*_tmp213 - _tmp10*_tmp214 - _tmp10*_tmp215 - _tmp10*_tmp235 - _tmp10*_tmp237 - _tmp10*_tmp238 + _tmp10*_tmp245 + _tmp155*_tmp53 + _tmp16*_tmp222 + _tmp16*_tmp224 + _tmp16*_tmp226 + _tmp16*_tmp227 + _tmp16*_tmp229 + _tmp16*_tmp230 - _tmp197 - _tmp201*_tmp220 + _tmp201*_tmp231 + _tmp201*_tmp241 - _tmp213 - _tmp214 - _tmp215 + _tmp216*_tmp34 + _tmp216*_tmp46 + _tmp216*_tmp51 + _tmp217*_tmp7 + _tmp218*_tmp34 + _tmp218*_tmp51 + _tmp219*_tmp239 - 17184893101620*_tmp219 - _tmp220*_tmp43 - _tmp222 - _tmp224 - _tmp225*_tmp65 - _tmp225*_tmp69 - _tmp225*_tmp71 - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp231*_tmp43 + _tmp232*_tmp7 + _tmp233*_tmp34 + _tmp233*_tmp51 - _tmp235 - _tmp237 - _tmp238 - _tmp239*_tmp78 + _tmp240*_tmp73 + _tmp240*_tmp75 + _tmp241*_tmp43 - _tmp242*_tmp243 + 2669684296736*_tmp242*_tmp71 - _tmp243*_tmp244 + 2669684296736*_tmp244*_tmp69 + _tmp245 + 2669684296736*_tmp46*_tmp64*_tmp65 - 4296223275405*_tmp46 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76 + 17184893101620*_tmp78;
+    const double _tmp333 = _tmp217 + _tmp232;
+    const double _tmp334 = _tmp239 - 17184893101620;
+    const double _tmp335 = -_tmp220 + _tmp231 + _tmp241;
+    const double _tmp246 = _tmp1*_tmp333 + _tmp10*(-_tmp213 - _tmp214 - _tmp215 - _tmp235 - _tmp237 - _tmp238 + _tmp245) + _tmp155*_tmp299 + _tmp16*(_tmp222 + _tmp224 + _tmp226 + _tmp227 + _tmp229 + _tmp230) - _tmp197 + _tmp201*_tmp335 - _tmp213 - _tmp214 - _tmp215 + _tmp216*(_tmp296 + _tmp316) + _tmp218*_tmp317 + _tmp219*_tmp334 - _tmp222 - _tmp224 - _tmp225*(_tmp65 + _tmp69 + _tmp71) - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp233*_tmp317 - _tmp235 - _tmp237 - _tmp238 + _tmp240*(_tmp73 + _tmp75) + _tmp242*(-_tmp243 + 2669684296736*_tmp71) + _tmp244*(-_tmp243 + 2669684296736*_tmp69) + _tmp245 + _tmp297*(2669684296736*_tmp64*_tmp65 - 4296223275405) + _tmp333*_tmp7 - _tmp334*_tmp78 + _tmp335*_tmp43 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76;
     const double _tmp247 = -_tmp207*_tmp7 + 151170247500*_tmp208 + 151170247500*_tmp210 + 151170247500*_tmp211 + _tmp246;
-    const double _tmp248 = _tmp1*_tmp197 - _tmp18*_tmp198 + _tmp197*_tmp7 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp34 + 8592446550810*_tmp43 - 4296223275405*_tmp51;
+    const double _tmp248 = -_tmp18*_tmp198 + _tmp197*_tmp331 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp296 - 4296223275405*_tmp298 + 8592446550810*_tmp43;
     const double _tmp249 = shoulder_pan_dot*wrist_1_dot;
     const double _tmp250 = 13589453837500*_tmp26;
-    const double _tmp251 = _tmp1*_tmp198 - 558084984300*_tmp18*_tmp4 + _tmp198*_tmp7 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 - 15069831516180*_tmp43 + 7534915758090*_tmp51;
-    const double _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp34;
-    const double _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34;
+    const double _tmp251 = -558084984300*_tmp18*_tmp4 + _tmp198*_tmp331 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 + 7534915758090*_tmp298 - 15069831516180*_tmp43;
+    const double _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp296;
+    const double _tmp336 = _tmp2*_tmp26;
+    const double _tmp253 = -27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp296 - 151170247500*_tmp336;
     const double _tmp254 = 319751855*_tmp26;
     const double _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90;
     const double _tmp256 = (1.0/200000000.0)*g;
     const double _tmp257 = (shoulder_pan_dot*shoulder_pan_dot);
     const double _tmp258 = (1.0/20000000000000.0)*_tmp257;
-    const double _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254;
-    const double _tmp260 = -_tmp259;
-    const double _tmp261 = -1700*_tmp2*_tmp26 + 1700*_tmp206 + 1569*_tmp4;
-    const double _tmp262 = -_tmp261;
+    const double _tmp259 = 3556947*_tmp206 + _tmp254 - 3556947*_tmp336;
+    const double _tmp261 = 1700*_tmp206 - 1700*_tmp336 + 1569*_tmp4;
     const double _tmp263 = elbow_dot*shoulder_lift_dot;
     const double _tmp264 = elbow_dot*wrist_1_dot;
-    const double _tmp265 = (3556947.0/400000000000.0)*_tmp262;
+    const double _tmp265 = -3556947.0/400000000000.0*_tmp261;
     const double _tmp266 = shoulder_lift_dot*wrist_1_dot;
-    const double _tmp267 = _tmp132*_tmp9 + _tmp133*_tmp9 + _tmp134*_tmp9 - _tmp135*_tmp9 + _tmp149 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90;
+    const double _tmp337 = _tmp132 + _tmp133 + _tmp134 - _tmp135;
+    const double _tmp267 = _tmp149 + _tmp337*_tmp9 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90;
     const double _tmp268 = _tmp142*shoulder_pan_dot;
     const double _tmp269 = 84555000000*_tmp2;
     const double _tmp270 = 84555000000*_tmp4;
-    const double _tmp271 = _tmp126 - _tmp269*_tmp27 - _tmp269*_tmp39 - _tmp270*_tmp81 + _tmp270*_tmp84;
+    const double _tmp271 = _tmp126 - _tmp269*_tmp303 - _tmp270*_tmp307;
     const double _tmp272 = (1.0/2500000000000.0)*_tmp196;
     const double _tmp273 = _tmp16 - 1;
     const double _tmp274 = -_tmp188*_tmp273;
     const double _tmp275 = _tmp10 - 1;
-    const double _tmp276 = _tmp53*wrist_3_dot;
+    const double _tmp276 = _tmp299*wrist_3_dot;
     const double _tmp277 = -83427634273.0/2500000000000.0*_tmp275*_tmp276;
     const double _tmp278 = _tmp274*_tmp87;
-    const double _tmp279 = _tmp117*_tmp9 + _tmp118*_tmp274*_tmp9 + _tmp143*_tmp86*(_tmp121 - 84555000000) + _tmp267*_tmp268 + _tmp271*_tmp272*_tmp86 + _tmp277*elbow_dot + _tmp277*shoulder_lift_dot + _tmp277*wrist_1_dot + _tmp278*shoulder_lift_dot + _tmp278*wrist_1_dot;
+    const double _tmp338 = shoulder_lift_dot + wrist_1_dot;
+    const double _tmp339 = _tmp338 + elbow_dot;
+    const double _tmp279 = _tmp267*_tmp268 + _tmp277*_tmp339 + _tmp278*_tmp338 + _tmp86*(_tmp143*(_tmp121 - 84555000000) + _tmp271*_tmp272) + _tmp9*(_tmp117 + _tmp118*_tmp274);
     const double _tmp280 = (5580849843.0/800000000000.0)*_tmp4;
     const double _tmp281 = _tmp121 + 1127365727;
     const double _tmp282 = _tmp127*_tmp281;
@@ -2525,7 +2640,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp284 = (83427634273.0/2500000000000.0)*_tmp273*_tmp87;
     const double _tmp285 = _tmp273*_tmp88;
     const double _tmp286 = 1127365727*_tmp9;
-    const double _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp44 - _tmp286*_tmp85 + _tmp286*_tmp89 + _tmp286*_tmp90;
+    const double _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp306;
     const double _tmp288 = -1.0/2500000000000.0*_tmp267;
     const double _tmp289 = _tmp288*shoulder_pan_dot;
     const double _tmp290 = (83427634273.0/5000000000000.0)*_tmp257;
@@ -2534,9 +2649,14 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp293 = _tmp275*_tmp54;
     const double _tmp294 = _tmp275*_tmp91;
     const double _tmp295 = -1.0/2500000000000.0*_tmp271;
+    const double _tmp340 = _tmp24 - 753491575809.0/1000000000000.0;
+    const double _tmp341 = _tmp17 + _tmp3 + _tmp37 - _tmp8;
+    const double _tmp342 = _tmp264 + _tmp266;
+    const double _tmp343 = _tmp263 + _tmp342;
+    const double _tmp344 = _tmp171 + _tmp174 + _tmp175;
     /* Outputs */
     double _blk_Mr[36] = {0.0};
-    _blk_Mr[0] = (1087156307.0/800000000.0)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809.0/2000000000000.0*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809.0/1000000000000.0)*_tmp18 + (60468099.0/4000000000.0)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307.0/800000000.0*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843.0/200000000000.0*_tmp33*_tmp7 + (5580849843.0/400000000000.0)*_tmp33 + _tmp34*_tmp35 - 83427634273.0/625000000000.0*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081.0/1000000000000.0)*_tmp38 - 5580849843.0/200000000000.0*_tmp4*_tmp43 - 753491575809.0/1000000000000.0*_tmp40 - _tmp42 - 60468099.0/4000000000.0*_tmp44*_tmp6 + (859244655081.0/2000000000000.0)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273.0/625000000000.0*_tmp46*_tmp74 + (859244655081.0/2000000000000.0)*_tmp47 + _tmp48*_tmp63 - 859244655081.0/1000000000000.0*_tmp48 + _tmp49*_tmp63 - 859244655081.0/1000000000000.0*_tmp49 + (859244655081.0/4000000000000.0)*_tmp5 + _tmp50*_tmp63 - 859244655081.0/1000000000000.0*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273.0/625000000000.0*_tmp51*_tmp76 + (83427634273.0/625000000000.0)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011.0/2000000000000.0)*_tmp7 + _tmp80 + 20623041469853.0/20000000000000.0;
+    _blk_Mr[0] = _tmp1*(_tmp341 - 753491575809.0/2000000000000.0) + _tmp10*(-_tmp20 - _tmp22 - _tmp23 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62) - _tmp12 - _tmp13 - _tmp14 + _tmp16*(_tmp12 + _tmp13 + _tmp14 + _tmp41 + _tmp42) - _tmp18*_tmp340 - _tmp20 - _tmp22 - _tmp23 + _tmp28*((60468099.0/4000000000.0)*_tmp2 - 1087156307.0/800000000.0) + _tmp296*(_tmp35 - 83427634273.0/625000000000.0*_tmp65*_tmp75) - 83427634273.0/625000000000.0*_tmp297*_tmp74 - 83427634273.0/625000000000.0*_tmp298*_tmp76 + (83427634273.0/625000000000.0)*_tmp299*_tmp78*_tmp9 - _tmp3 + _tmp300 + (5580849843.0/400000000000.0)*_tmp33 + _tmp340*_tmp40 + _tmp36*(_tmp18 - _tmp319) + (859244655081.0/1000000000000.0)*_tmp38 - 5580849843.0/200000000000.0*_tmp4*_tmp43 - _tmp42 - 60468099.0/4000000000.0*_tmp44*_tmp6 + (859244655081.0/2000000000000.0)*_tmp45 + (859244655081.0/2000000000000.0)*_tmp47 - 859244655081.0/1000000000000.0*_tmp48 - 859244655081.0/1000000000000.0*_tmp49 + _tmp5*(_tmp17 + 859244655081.0/4000000000000.0) - 859244655081.0/1000000000000.0*_tmp50 - _tmp54*(_tmp316*_tmp9 + _tmp55) + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp63*(_tmp48 + _tmp49 + _tmp50) + _tmp64*(_tmp66 + _tmp72) + _tmp67*(_tmp66 + _tmp70) + _tmp68*(_tmp70 + _tmp72) + _tmp7*((1087156307.0/800000000.0)*_tmp0 - _tmp30 - _tmp32 - 5580849843.0/200000000000.0*_tmp33 + _tmp341 + 2756547501011.0/2000000000000.0) + 20623041469853.0/20000000000000.0;
     _blk_Mr[1] = _tmp98;
     _blk_Mr[2] = _tmp97;
     _blk_Mr[3] = _tmp96;
@@ -2551,13 +2671,13 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_Mr[12] = _tmp97;
     _blk_Mr[13] = _tmp112;
     _blk_Mr[14] = -_tmp110;
-    _blk_Mr[15] = _tmp116;
+    _blk_Mr[15] = -_tmp113;
     _blk_Mr[16] = _tmp92;
     _blk_Mr[17] = _tmp115;
     _blk_Mr[18] = _tmp96;
     _blk_Mr[19] = _tmp114;
-    _blk_Mr[20] = _tmp116;
-    _blk_Mr[21] = -_tmp11 - _tmp17 + _tmp79 + 1031403344919.0/4000000000000.0;
+    _blk_Mr[20] = -_tmp113;
+    _blk_Mr[21] = -_tmp17 - _tmp300 + 1031403344919.0/4000000000000.0;
     _blk_Mr[22] = _tmp92;
     _blk_Mr[23] = _tmp115;
     _blk_Mr[24] = _tmp104;
@@ -2571,12 +2691,12 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_Mr[33] = _tmp115;
     _blk_Mr[35] = 85682365727.0/5000000000000.0;
     double _blk_Vr[6] = {0.0};
-    _blk_Vr[0] = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1.0/20000000000000.0)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1.0/20000000000000.0)*_tmp173*_tmp174 + (1.0/20000000000000.0)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273.0/2500000000000.0*_tmp195*_tmp196 + (1.0/10000000000000.0)*_tmp248*_tmp249;
-    _blk_Vr[1] = (3556947.0/800000000000.0)*_tmp171*_tmp262 + (17.0/8000000000.0)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17.0/4000000000.0)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279;
-    _blk_Vr[2] = -_tmp171*_tmp280 + (17.0/8000000000.0)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279;
+    _blk_Vr[0] = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*_tmp338 + _tmp143*(-_tmp130*_tmp305 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9 - _tmp337) + _tmp150*_tmp339 + _tmp151*(_tmp169 + _tmp173*shoulder_lift_dot + _tmp252*shoulder_pan_dot) - 1.0/20000000000000.0*_tmp167*_tmp171 + _tmp170*(_tmp169 + _tmp253*shoulder_pan_dot) + (1.0/20000000000000.0)*_tmp173*_tmp174 + (1.0/20000000000000.0)*_tmp175*(_tmp162*_tmp305 + _tmp164*_tmp302 + _tmp165*_tmp301 - _tmp172 - _tmp315 + 8169984177500*_tmp6 + _tmp84*(_tmp157 + 1542852382325) + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273.0/2500000000000.0*_tmp195*_tmp196 + (1.0/10000000000000.0)*_tmp248*_tmp249;
+    _blk_Vr[1] = -3556947.0/800000000000.0*_tmp171*_tmp261 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) - _tmp259*((17.0/8000000000.0)*_tmp174 + (17.0/4000000000.0)*_tmp263) + _tmp265*_tmp342 + _tmp279;
+    _blk_Vr[2] = -_tmp171*_tmp280 + (17.0/8000000000.0)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 + _tmp279 - _tmp342*_tmp35;
     _blk_Vr[3] = (3556947.0/200000000.0)*_tmp105*g + _tmp174*_tmp280 + (3556947.0/800000000000.0)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279;
-    _blk_Vr[4] = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot;
-    _blk_Vr[5] = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot;
+    _blk_Vr[4] = _tmp118*_tmp282 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp272*_tmp287 + _tmp283*_tmp338 + _tmp284*_tmp343 + _tmp285*_tmp344 + _tmp289*(elbow_dot + shoulder_lift_dot);
+    _blk_Vr[5] = _tmp117 - _tmp118*_tmp291 + _tmp195*_tmp290 - _tmp268*_tmp287 - _tmp292*_tmp338 + _tmp293*_tmp343 + _tmp294*_tmp344 + _tmp295*(_tmp118*shoulder_pan_dot + _tmp189*shoulder_lift_dot + _tmp249*_tmp86);
     double _blk_Mu[6];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld] + _blk_Mr[4]*_u[4 * _ld] + _blk_Mr[5]*_u[5 * _ld];
     _blk_Mu[1] = _blk_Mr[6]*_u[0 * _ld] + _blk_Mr[7]*_u[1 * _ld] + _blk_Mr[8]*_u[2 * _ld] + _blk_Mr[9]*_u[3 * _ld] + _blk_Mr[10]*_u[4 * _ld] + _blk_Mr[11]*_u[5 * _ld];
@@ -2591,7 +2711,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
     _blk_out[4] = _blk_Mu[4] + _blk_Vr[4];
     _blk_out[5] = _blk_Mu[5] + _blk_Vr[5];
-    /* Total ops: 1550 */
+    /* Total ops: 1066 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2661,7 +2781,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' + G'", 4, linearizing_torque_args_,
-    1, {6, 1}, 6, 1550,
+    1, {6, 1}, 6, 1066,
 };
 
 const nhgen_kernel_meta *ur5_linearizing_torque_meta(void)
@@ -2679,7 +2799,7 @@ NHGEN_INLINE void eval_potential_energy(const double *_q, const double *_p, doub
     const double elbow = _q[2 * _ld];
     const double wrist_1 = _q[3 * _ld];
     const double g = _p[0 * _ld];
-    /* Intermediate terms (8) */
+    /* Intermediate terms (9) */
     const double _tmp0 = nhgen_sin(shoulder_lift);
     const double _tmp1 = nhgen_cos(shoulder_lift);
     const double _tmp2 = nhgen_sin(elbow);
@@ -2688,10 +2808,11 @@ NHGEN_INLINE void eval_potential_energy(const double *_q, const double *_p, doub
     const double _tmp5 = _tmp0*_tmp4;
     const double _tmp6 = 177847350*nhgen_cos(wrist_1);
     const double _tmp7 = 177847350*nhgen_sin(wrist_1);
+    const double _tmp8 = _tmp7 - 15987592750;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/10000000000.0)*g*(_tmp0*_tmp2*_tmp6 - 44329225000*_tmp0 - _tmp1*_tmp4*_tmp6 + _tmp3*_tmp7 - 15987592750*_tmp3 + _tmp5*_tmp7 - 15987592750*_tmp5 + 15151591301);
-    /* Total ops: 28 */
+    _blk_out[0] = (1.0/10000000000.0)*g*(_tmp0*(_tmp2*_tmp6 - 44329225000) - _tmp1*_tmp4*_tmp6 + _tmp3*_tmp8 + _tmp5*_tmp8 + 15151591301);
+    /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -2748,7 +2869,7 @@ static const nhgen_arg_meta potential_energy_args_[] = {
 
 static const nhgen_kernel_meta potential_energy_meta_ = {
     "potential_energy", "potential energy U(q) = -sum m g . p", 2, potential_energy_args_,
-    0, {1, 1}, 1, 28,
+    0, {1, 1}, 1, 24,
 };
 
 const nhgen_kernel_meta *ur5_potential_energy_meta(void)

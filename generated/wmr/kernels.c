@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:ce91540bc79270e81d83167f569dc9d7cb7cede028dcb7be804643f35fb733a9
-// content:  sha256:a06d89de0a8731f39465f4be000c8591d7549759c5f727e875da4ae76ffdaa3c
+// inputs:   sha256:f590a1a0a48ae642db7c95cab67956022e3bf1b57eeeffd6ad4b3b960bbbb5ca
+// content:  sha256:03fc2fe8d8ad6fbb4b6732990018916d5bcdb12146443c732c4b9d06d8cbff24
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -127,14 +127,12 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (16) */
+    /* Intermediate terms (15) */
     const double _tmp0 = 2*m_w;
     const double _tmp1 = _tmp0 + m_c;
     const double _tmp2 = (1.0/2.0)*d*m_c*r/b;
     const double _tmp3 = _tmp2*nhgen_sin(phi);
-    const double _tmp4 = -_tmp3;
     const double _tmp5 = _tmp2*nhgen_cos(phi);
-    const double _tmp6 = -_tmp5;
     const double _tmp7 = (r*r);
     const double _tmp8 = (1.0/2.0)*_tmp7;
     const double _tmp9 = (1.0/(b*b));
@@ -142,25 +140,26 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp11 = (1.0/4.0)*_tmp7;
     const double _tmp12 = I_m*_tmp9;
     const double _tmp13 = _tmp9*(d*d)*m_c;
-    const double _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w;
-    const double _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13);
+    const double _tmp16 = _tmp10 + _tmp13;
+    const double _tmp14 = I_w + _tmp11*_tmp16 + _tmp8*(_tmp12 + m_w);
+    const double _tmp15 = -_tmp11*(_tmp0 + 2*_tmp12 + _tmp16);
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp1;
-    _blk_out[2] = _tmp4;
+    _blk_out[2] = -_tmp3;
     _blk_out[3] = _tmp3;
     _blk_out[5] = _tmp1;
     _blk_out[6] = _tmp5;
-    _blk_out[7] = _tmp6;
-    _blk_out[8] = _tmp4;
+    _blk_out[7] = -_tmp5;
+    _blk_out[8] = -_tmp3;
     _blk_out[9] = _tmp5;
     _blk_out[10] = _tmp14;
     _blk_out[11] = _tmp15;
     _blk_out[12] = _tmp3;
-    _blk_out[13] = _tmp6;
+    _blk_out[13] = -_tmp5;
     _blk_out[14] = _tmp15;
     _blk_out[15] = _tmp14;
-    /* Total ops: 36 */
+    /* Total ops: 35 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -232,7 +231,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {4, 4}, 16, 36,
+    2, {4, 4}, 16, 35,
 };
 
 const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
@@ -257,12 +256,12 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (1) */
-    const double _tmp0 = (1.0/4.0)*d*m_c*(r*r)*(-(theta_l_dot*theta_l_dot) + 2*theta_l_dot*theta_r_dot - (theta_r_dot*theta_r_dot))/(b*b);
+    const double _tmp0 = (1.0/4.0)*d*m_c*(r*r)*(theta_l_dot*(-theta_l_dot + 2*theta_r_dot) - (theta_r_dot*theta_r_dot))/(b*b);
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = _tmp0*nhgen_cos(phi);
     _blk_out[1] = _tmp0*nhgen_sin(phi);
-    /* Total ops: 17 */
+    /* Total ops: 16 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -326,7 +325,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {4, 1}, 4, 17,
+    1, {4, 1}, 4, 16,
 };
 
 const nhgen_kernel_meta *wmr_bias_meta(void)
@@ -538,8 +537,8 @@ NHGEN_INLINE void eval_constraint_residual(const double *_q, const double *_qd, 
     /* Outputs */
     double _blk_out[2] = {0.0};
     _blk_out[0] = -_tmp0*x0_dot + _tmp1*y0_dot;
-    _blk_out[1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot;
-    /* Total ops: 13 */
+    _blk_out[1] = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*(theta_l_dot + theta_r_dot);
+    /* Total ops: 12 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -601,7 +600,7 @@ static const nhgen_arg_meta constraint_residual_args_[] = {
 
 static const nhgen_kernel_meta constraint_residual_meta_ = {
     "constraint_residual", "constraint residual A(q) q'", 3, constraint_residual_args_,
-    1, {2, 1}, 2, 13,
+    1, {2, 1}, 2, 12,
 };
 
 const nhgen_kernel_meta *wmr_constraint_residual_meta(void)
@@ -728,15 +727,15 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp4 = I_c*_tmp3;
     const double _tmp5 = I_m*_tmp3;
     const double _tmp6 = _tmp3*(d*d);
-    const double _tmp7 = I_w + (1.0/2.0)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2;
-    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c);
+    const double _tmp7 = I_w + _tmp0*((1.0/2.0)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1);
+    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6));
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = _tmp7;
     _blk_out[1] = _tmp8;
     _blk_out[2] = _tmp8;
     _blk_out[3] = _tmp7;
-    /* Total ops: 25 */
+    /* Total ops: 24 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -796,7 +795,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {2, 2}, 4, 25,
+    2, {2, 2}, 4, 24,
 };
 
 const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
@@ -817,14 +816,15 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (2) */
+    /* Intermediate terms (3) */
     const double _tmp0 = theta_l_dot - theta_r_dot;
     const double _tmp1 = (1.0/4.0)*d*m_c*(r*r*r)/(b*b);
+    const double _tmp2 = _tmp0*_tmp1;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp1*theta_l_dot;
-    _blk_out[1] = _tmp0*_tmp1*theta_r_dot;
-    /* Total ops: 12 */
+    _blk_out[0] = -_tmp2*theta_l_dot;
+    _blk_out[1] = _tmp2*theta_r_dot;
+    /* Total ops: 11 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -886,7 +886,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {2, 1}, 2, 12,
+    1, {2, 1}, 2, 11,
 };
 
 const nhgen_kernel_meta *wmr_reduced_bias_meta(void)
@@ -918,11 +918,11 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp3 = 2*I_m*_tmp1;
     const double _tmp4 = _tmp1*(d*d);
     const double _tmp5 = _tmp0*m_c;
-    const double _tmp6 = (1.0/2.0)*I_w + (1.0/8.0)*_tmp0*_tmp2 + (1.0/8.0)*_tmp0*_tmp3 + (1.0/2.0)*_tmp0*m_w + (1.0/8.0)*_tmp4*_tmp5 + (1.0/8.0)*_tmp5;
+    const double _tmp6 = (1.0/2.0)*I_w + _tmp0*((1.0/8.0)*_tmp2 + (1.0/8.0)*_tmp3 + (1.0/2.0)*m_w) + _tmp5*((1.0/8.0)*_tmp4 + 1.0/8.0);
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/4.0)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*(theta_l_dot*theta_l_dot) + _tmp6*(theta_r_dot*theta_r_dot);
-    /* Total ops: 38 */
+    _blk_out[0] = (1.0/4.0)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 + m_c*(1 - _tmp4)) + _tmp6*((theta_l_dot*theta_l_dot) + (theta_r_dot*theta_r_dot));
+    /* Total ops: 35 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -983,7 +983,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 38,
+    0, {1, 1}, 1, 35,
 };
 
 const nhgen_kernel_meta *wmr_kinetic_energy_meta(void)
@@ -1011,7 +1011,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (14) */
+    /* Intermediate terms (16) */
     const double _tmp0 = (1.0/2.0)*r;
     const double _tmp1 = _tmp0*nhgen_cos(phi);
     const double _tmp2 = _tmp0*nhgen_sin(phi);
@@ -1022,14 +1022,16 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double _tmp7 = I_c*_tmp6;
     const double _tmp8 = I_m*_tmp6;
     const double _tmp9 = _tmp6*(d*d);
-    const double _tmp10 = I_w + (1.0/2.0)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5;
-    const double _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c);
+    const double _tmp10 = I_w + _tmp3*((1.0/2.0)*_tmp8 + m_w) + _tmp4*_tmp7 + _tmp5*(_tmp9 + 1);
+    const double _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 + m_c*(1 - _tmp9));
     const double _tmp12 = theta_l_dot - theta_r_dot;
     const double _tmp13 = (1.0/4.0)*_tmp6*d*m_c*(r*r*r);
+    const double _tmp14 = theta_l_dot + theta_r_dot;
+    const double _tmp15 = _tmp12*_tmp13;
     /* Outputs */
     double _blk_qdot[4] = {0.0};
-    _blk_qdot[0] = _tmp1*theta_l_dot + _tmp1*theta_r_dot;
-    _blk_qdot[1] = _tmp2*theta_l_dot + _tmp2*theta_r_dot;
+    _blk_qdot[0] = _tmp1*_tmp14;
+    _blk_qdot[1] = _tmp14*_tmp2;
     _blk_qdot[2] = theta_r_dot;
     _blk_qdot[3] = theta_l_dot;
     double _blk_Mr[4] = {0.0};
@@ -1038,8 +1040,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_Mr[2] = _tmp11;
     _blk_Mr[3] = _tmp10;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp12*_tmp13*theta_l_dot;
-    _blk_Vr[1] = _tmp12*_tmp13*theta_r_dot;
+    _blk_Vr[0] = -_tmp15*theta_l_dot;
+    _blk_Vr[1] = _tmp15*theta_r_dot;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1067,7 +1069,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 47 */
+    /* Total ops: 42 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1137,7 +1139,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 47,
+    1, {6, 1}, 6, 42,
 };
 
 const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
@@ -1162,7 +1164,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (11) */
+    /* Intermediate terms (12) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/4.0)*_tmp0;
     const double _tmp2 = _tmp1*m_c;
@@ -1170,10 +1172,11 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double _tmp4 = I_c*_tmp3;
     const double _tmp5 = I_m*_tmp3;
     const double _tmp6 = _tmp3*(d*d);
-    const double _tmp7 = I_w + (1.0/2.0)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2;
-    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c);
+    const double _tmp7 = I_w + _tmp0*((1.0/2.0)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1);
+    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6));
     const double _tmp9 = theta_l_dot - theta_r_dot;
     const double _tmp10 = (1.0/4.0)*_tmp3*d*m_c*(r*r*r);
+    const double _tmp11 = _tmp10*_tmp9;
     /* Outputs */
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp7;
@@ -1181,15 +1184,15 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_Mr[2] = _tmp8;
     _blk_Mr[3] = _tmp7;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp10*_tmp9*theta_l_dot;
-    _blk_Vr[1] = _tmp10*_tmp9*theta_r_dot;
+    _blk_Vr[0] = -_tmp11*theta_l_dot;
+    _blk_Vr[1] = _tmp11*theta_r_dot;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
     _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 36 */
+    /* Total ops: 34 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1255,7 +1258,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 36,
+    1, {2, 1}, 2, 34,
 };
 
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
@@ -1397,20 +1400,21 @@ NHGEN_INLINE void eval_state_from_pose(const double *_pose, const double *_p, do
     const double pose_yaw_rate = _pose[4 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (4) */
+    /* Intermediate terms (5) */
     const double _tmp0 = (1.0/r);
     const double _tmp1 = _tmp0*b;
     const double _tmp2 = _tmp1*pose_heading;
     const double _tmp3 = _tmp1*pose_yaw_rate;
+    const double _tmp4 = _tmp0*pose_speed;
     /* Outputs */
     double _blk_out[6] = {0.0};
     _blk_out[0] = pose_x;
     _blk_out[1] = pose_y;
     _blk_out[2] = _tmp2;
     _blk_out[3] = -_tmp2;
-    _blk_out[4] = _tmp0*pose_speed + _tmp3;
-    _blk_out[5] = _tmp0*pose_speed - _tmp3;
-    /* Total ops: 9 */
+    _blk_out[4] = _tmp3 + _tmp4;
+    _blk_out[5] = -_tmp3 + _tmp4;
+    /* Total ops: 8 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1472,7 +1476,7 @@ static const nhgen_arg_meta state_from_pose_args_[] = {
 
 static const nhgen_kernel_meta state_from_pose_meta_ = {
     "state_from_pose", "[q; eta] of a planar pose and speed", 2, state_from_pose_args_,
-    1, {6, 1}, 6, 9,
+    1, {6, 1}, 6, 8,
 };
 
 const nhgen_kernel_meta *wmr_state_from_pose_meta(void)
@@ -1580,7 +1584,7 @@ NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, co
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (8) */
+    /* Intermediate terms (9) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = nhgen_sin(phi);
@@ -1589,13 +1593,14 @@ NHGEN_INLINE void eval_lookahead_output(const double *_q, const double *_eta, co
     const double _tmp5 = _tmp4*(theta_l_dot + theta_r_dot);
     const double _tmp6 = theta_l_dot - theta_r_dot;
     const double _tmp7 = _tmp4/b;
+    const double _tmp8 = _tmp6*_tmp7;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = _tmp1 + x0;
     _blk_out[1] = _tmp3 + y0;
-    _blk_out[2] = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7;
-    _blk_out[3] = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5;
-    /* Total ops: 19 */
+    _blk_out[2] = _tmp0*_tmp5 + _tmp3*_tmp8;
+    _blk_out[3] = -_tmp1*_tmp8 + _tmp2*_tmp5;
+    /* Total ops: 18 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1659,7 +1664,7 @@ static const nhgen_arg_meta lookahead_output_args_[] = {
 
 static const nhgen_kernel_meta lookahead_output_meta_ = {
     "lookahead_output", "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", 3, lookahead_output_args_,
-    1, {4, 1}, 4, 19,
+    1, {4, 1}, 4, 18,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_output_meta(void)
@@ -1684,19 +1689,19 @@ NHGEN_INLINE void eval_lookahead_decoupling(const double *_q, const double *_eta
     /* Intermediate terms (8) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp8 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp1*_tmp8;
     const double _tmp4 = L/b;
     const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = _tmp0*_tmp2;
+    const double _tmp6 = _tmp0*_tmp8;
     const double _tmp7 = _tmp4*_tmp6;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = (1.0/2.0)*_tmp0*r - _tmp5;
+    _blk_out[0] = _tmp0*_tmp8 - _tmp5;
     _blk_out[1] = _tmp5 + _tmp6;
     _blk_out[2] = _tmp3 + _tmp7;
-    _blk_out[3] = (1.0/2.0)*_tmp1*r - _tmp7;
-    /* Total ops: 16 */
+    _blk_out[3] = _tmp1*_tmp8 - _tmp7;
+    /* Total ops: 14 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1760,7 +1765,7 @@ static const nhgen_arg_meta lookahead_decoupling_args_[] = {
 
 static const nhgen_kernel_meta lookahead_decoupling_meta_ = {
     "lookahead_decoupling", "decoupling matrix Phi (lookahead)", 3, lookahead_decoupling_args_,
-    2, {2, 2}, 4, 16,
+    2, {2, 2}, 4, 14,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_decoupling_meta(void)
@@ -1783,7 +1788,7 @@ NHGEN_INLINE void eval_lookahead_drift(const double *_q, const double *_eta, con
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (8) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
@@ -1792,11 +1797,12 @@ NHGEN_INLINE void eval_lookahead_drift(const double *_q, const double *_eta, con
     const double _tmp5 = _tmp4/b;
     const double _tmp6 = nhgen_cos(phi);
     const double _tmp7 = L*_tmp4*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/(b*b);
+    const double _tmp8 = _tmp2*_tmp5;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7;
-    _blk_out[1] = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7;
-    /* Total ops: 24 */
+    _blk_out[0] = _tmp3*_tmp8 + _tmp6*_tmp7;
+    _blk_out[1] = _tmp3*_tmp7 - _tmp6*_tmp8;
+    /* Total ops: 23 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1858,7 +1864,7 @@ static const nhgen_arg_meta lookahead_drift_args_[] = {
 
 static const nhgen_kernel_meta lookahead_drift_meta_ = {
     "lookahead_drift", "drift of y^(r) = drift + Phi u (lookahead)", 3, lookahead_drift_args_,
-    1, {2, 1}, 2, 24,
+    1, {2, 1}, 2, 23,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_drift_meta(void)
@@ -2151,15 +2157,15 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (25) */
+    /* Intermediate terms (27) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
-    const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = _tmp1*_tmp2;
+    const double _tmp25 = (1.0/2.0)*r;
+    const double _tmp3 = _tmp1*_tmp25;
     const double _tmp4 = (1.0/b);
     const double _tmp5 = L*_tmp4;
     const double _tmp6 = _tmp3*_tmp5;
-    const double _tmp7 = _tmp0*_tmp2;
+    const double _tmp7 = _tmp0*_tmp25;
     const double _tmp8 = _tmp5*_tmp7;
     const double _tmp9 = (theta_l_dot*theta_l_dot);
     const double _tmp10 = (theta_r_dot*theta_r_dot);
@@ -2173,27 +2179,29 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double _tmp18 = I_c*_tmp15;
     const double _tmp19 = I_m*_tmp15;
     const double _tmp20 = _tmp15*(d*d);
-    const double _tmp21 = I_w + (1.0/2.0)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17;
-    const double _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c);
+    const double _tmp21 = I_w + _tmp12*((1.0/2.0)*_tmp19 + m_w) + _tmp13*_tmp18 + _tmp17*(_tmp20 + 1);
+    const double _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 + m_c*(1 - _tmp20));
     const double _tmp23 = theta_l_dot - theta_r_dot;
     const double _tmp24 = (1.0/4.0)*_tmp15*d*m_c*(r*r*r);
+    const double _tmp26 = _tmp11*_tmp14;
+    const double _tmp27 = _tmp23*_tmp24;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = (1.0/2.0)*_tmp0*r - _tmp6;
+    _blk_Phi[0] = _tmp0*_tmp25 - _tmp6;
     _blk_Phi[1] = _tmp6 + _tmp7;
     _blk_Phi[2] = _tmp3 + _tmp8;
-    _blk_Phi[3] = (1.0/2.0)*_tmp1*r - _tmp8;
+    _blk_Phi[3] = _tmp1*_tmp25 - _tmp8;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14;
-    _blk_drift[1] = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16;
+    _blk_drift[0] = _tmp0*_tmp16 + _tmp1*_tmp26;
+    _blk_drift[1] = -_tmp0*_tmp26 + _tmp1*_tmp16;
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp21;
     _blk_Mr[1] = _tmp22;
     _blk_Mr[2] = _tmp22;
     _blk_Mr[3] = _tmp21;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp23*_tmp24*theta_l_dot;
-    _blk_Vr[1] = _tmp23*_tmp24*theta_r_dot;
+    _blk_Vr[0] = -_tmp27*theta_l_dot;
+    _blk_Vr[1] = _tmp27*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2220,7 +2228,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 72 */
+    /* Total ops: 67 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2286,7 +2294,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 72,
+    1, {2, 1}, 2, 67,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
@@ -2314,7 +2322,7 @@ NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (16) */
+    /* Intermediate terms (19) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
@@ -2322,8 +2330,9 @@ NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const
     const double _tmp4 = L*_tmp3;
     const double _tmp5 = x0 - xf;
     const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
-    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
+    const double _tmp16 = theta_l_dot + theta_r_dot;
+    const double _tmp7 = _tmp16*_tmp6;
+    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
     const double _tmp9 = theta_l_dot*y0;
     const double _tmp10 = theta_r_dot*yf;
     const double _tmp11 = (1.0/b);
@@ -2331,12 +2340,14 @@ NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const
     const double _tmp13 = theta_r_dot*xf;
     const double _tmp14 = theta_l_dot*xf;
     const double _tmp15 = _tmp6*_tmp8;
+    const double _tmp17 = theta_r_dot*y0;
+    const double _tmp18 = theta_l_dot*yf;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
     _blk_out[1] = _tmp7;
-    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0);
-    /* Total ops: 88 */
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + x0*(theta_l_dot - theta_r_dot)) + _tmp17 - _tmp18 + _tmp9) + _tmp3*(L*_tmp11*(_tmp17 + _tmp18) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0));
+    /* Total ops: 74 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2403,7 +2414,7 @@ static const nhgen_arg_meta circle_output_args_[] = {
 
 static const nhgen_kernel_meta circle_output_meta_ = {
     "circle_output", "distance to a circle and forward speed: outputs and derivatives below r", 4, circle_output_args_,
-    1, {3, 1}, 3, 88,
+    1, {3, 1}, 3, 74,
 };
 
 const nhgen_kernel_meta *wmr_circle_output_meta(void)
@@ -2430,26 +2441,26 @@ NHGEN_INLINE void eval_circle_decoupling(const double *_q, const double *_eta, c
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (13) */
-    const double _tmp0 = x0 - xf;
+    const double _tmp13 = x0 - xf;
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = 2*L;
-    const double _tmp3 = y0 - yf;
+    const double _tmp14 = y0 - yf;
     const double _tmp4 = nhgen_sin(phi);
     const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp2*(_tmp1*_tmp13 + _tmp14*_tmp4) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf));
     const double _tmp7 = L*_tmp6;
     const double _tmp8 = L/b;
-    const double _tmp9 = _tmp8*x0 - _tmp8*xf;
+    const double _tmp9 = _tmp13*_tmp8;
     const double _tmp10 = _tmp4*_tmp6;
-    const double _tmp11 = _tmp8*y0 - _tmp8*yf;
+    const double _tmp11 = _tmp14*_tmp8;
     const double _tmp12 = _tmp1*_tmp6;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7;
-    _blk_out[1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
+    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp13) + _tmp7;
+    _blk_out[1] = _tmp10*(_tmp14 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
     _blk_out[2] = _tmp5;
     _blk_out[3] = _tmp5;
-    /* Total ops: 54 */
+    /* Total ops: 47 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2517,7 +2528,7 @@ static const nhgen_arg_meta circle_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_decoupling_meta_ = {
     "circle_decoupling", "decoupling matrix Phi (circle)", 4, circle_decoupling_args_,
-    2, {2, 2}, 4, 54,
+    2, {2, 2}, 4, 47,
 };
 
 const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
@@ -2544,18 +2555,18 @@ NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (33) */
+    /* Intermediate terms (37) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = theta_l_dot + theta_r_dot;
+    const double _tmp33 = theta_l_dot + theta_r_dot;
     const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = L*_tmp1*_tmp2;
+    const double _tmp3 = L*_tmp2*_tmp33;
     const double _tmp4 = x0 - xf;
     const double _tmp5 = nhgen_cos(phi);
     const double _tmp6 = L*_tmp5;
     const double _tmp7 = y0 - yf;
     const double _tmp8 = nhgen_sin(phi);
     const double _tmp9 = L*_tmp8;
-    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
     const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
     const double _tmp13 = theta_l_dot*y0;
@@ -2563,25 +2574,29 @@ NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const 
     const double _tmp15 = L*_tmp0;
     const double _tmp16 = theta_r_dot*xf;
     const double _tmp17 = theta_l_dot*xf;
-    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp34 = theta_r_dot*y0;
+    const double _tmp35 = theta_l_dot*yf;
+    const double _tmp36 = theta_l_dot - theta_r_dot;
+    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35;
     const double _tmp19 = (1.0/sqrt(_tmp10));
     const double _tmp20 = _tmp2*_tmp5;
     const double _tmp21 = _tmp19*_tmp20;
-    const double _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0;
     const double _tmp23 = _tmp2*_tmp8;
     const double _tmp24 = _tmp19*_tmp23;
     const double _tmp25 = _tmp18*_tmp23;
     const double _tmp26 = _tmp20*_tmp22;
-    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24);
-    const double _tmp28 = _tmp1*_tmp19;
+    const double _tmp37 = _tmp25 + _tmp26 + _tmp3;
+    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24);
+    const double _tmp28 = _tmp19*_tmp33;
     const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
-    const double _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot;
+    const double _tmp30 = _tmp15*_tmp36;
     const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
-    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31);
+    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37);
     /* Outputs */
     double _blk_out[2] = {0.0};
     _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
-    /* Total ops: 132 */
+    /* Total ops: 107 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2647,7 +2662,7 @@ static const nhgen_arg_meta circle_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_drift_meta_ = {
     "circle_drift", "drift of y^(r) = drift + Phi u (circle)", 4, circle_drift_args_,
-    1, {2, 1}, 2, 132,
+    1, {2, 1}, 2, 107,
 };
 
 const nhgen_kernel_meta *wmr_circle_drift_meta(void)
@@ -2682,8 +2697,8 @@ NHGEN_INLINE void eval_circle_det_decoupling(const double *_q, const double *_et
     const double _tmp5 = L*_tmp0;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
-    /* Total ops: 45 */
+    _blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*(x0 - xf) + _tmp1*(-y0 + yf))/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + (xf*xf) + y0*(-_tmp3 + 2*_tmp5 + y0) + (yf*yf)));
+    /* Total ops: 39 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -2748,7 +2763,7 @@ static const nhgen_arg_meta circle_det_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_det_decoupling_meta_ = {
     "circle_det_decoupling", "det Phi (circle)", 4, circle_det_decoupling_args_,
-    0, {1, 1}, 1, 45,
+    0, {1, 1}, 1, 39,
 };
 
 const nhgen_kernel_meta *wmr_circle_det_decoupling_meta(void)
@@ -2785,10 +2800,10 @@ NHGEN_INLINE void eval_circle_det_factors(const double *_q, const double *_eta, 
     double _blk_out[5] = {0.0};
     _blk_out[0] = L;
     _blk_out[1] = r;
-    _blk_out[2] = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf;
+    _blk_out[2] = _tmp0*(x0 - xf) + _tmp1*(-y0 + yf);
     _blk_out[3] = b;
-    _blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    /* Total ops: 36 */
+    _blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + (xf*xf) + y0*(-_tmp3 + 2*_tmp5 + y0) + (yf*yf);
+    /* Total ops: 30 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2857,7 +2872,7 @@ static const nhgen_arg_meta circle_det_factors_args_[] = {
 
 static const nhgen_kernel_meta circle_det_factors_meta_ = {
     "circle_det_factors", "factors of det Phi (circle), ordered as the manifest's singular_set", 4, circle_det_factors_args_,
-    1, {5, 1}, 5, 36,
+    1, {5, 1}, 5, 30,
 };
 
 const nhgen_kernel_meta *wmr_circle_det_factors_meta(void)
@@ -2883,26 +2898,27 @@ NHGEN_INLINE void eval_circle_det_factors_D_q(const double *_q, const double *_e
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (8) */
+    /* Intermediate terms (9) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = (1.0/2.0)*r/b;
-    const double _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf);
+    const double _tmp3 = _tmp2*(_tmp0*(y0 - yf) + _tmp1*(x0 - xf));
     const double _tmp4 = 2*x0;
     const double _tmp5 = 2*L;
     const double _tmp6 = 2*yf;
-    const double _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0);
+    const double _tmp8 = _tmp4 - 2*xf;
+    const double _tmp7 = L*_tmp2*(-_tmp0*_tmp8 + _tmp1*(-_tmp6 + 2*y0));
     /* Outputs */
     double _blk_out[20] = {0.0};
     _blk_out[8] = _tmp0;
     _blk_out[9] = -_tmp1;
     _blk_out[10] = _tmp3;
     _blk_out[11] = -_tmp3;
-    _blk_out[16] = _tmp1*_tmp5 + _tmp4 - 2*xf;
+    _blk_out[16] = _tmp1*_tmp5 + _tmp8;
     _blk_out[17] = _tmp0*_tmp5 - _tmp6 + 2*y0;
     _blk_out[18] = _tmp7;
     _blk_out[19] = -_tmp7;
-    /* Total ops: 40 */
+    /* Total ops: 31 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2986,7 +3002,7 @@ static const nhgen_arg_meta circle_det_factors_D_q_args_[] = {
 
 static const nhgen_kernel_meta circle_det_factors_D_q_meta_ = {
     "circle_det_factors_D_q", "Jacobian of the det Phi factors (circle) with respect to q", 4, circle_det_factors_D_q_args_,
-    2, {5, 4}, 20, 40,
+    2, {5, 4}, 20, 31,
 };
 
 const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
@@ -3024,19 +3040,20 @@ NHGEN_INLINE void eval_circle_law(const double *_q, const double *_eta, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (64) */
+    /* Intermediate terms (68) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = y0 - yf;
-    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp64 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp64;
     const double _tmp4 = nhgen_cos(phi);
     const double _tmp5 = L*_tmp4;
-    const double _tmp6 = x0 - xf;
-    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp65 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp65;
     const double _tmp8 = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
     const double _tmp9 = (1.0/2.0)*r;
-    const double _tmp10 = _tmp9*(theta_l_dot + theta_r_dot);
-    const double _tmp11 = (L*L) + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp66 = theta_l_dot + theta_r_dot;
+    const double _tmp10 = _tmp66*_tmp9;
+    const double _tmp11 = (L*L) + 2*_tmp1*_tmp64 + 2*_tmp5*_tmp65 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp12 = (1.0/sqrt(_tmp11));
     const double _tmp13 = L*_tmp12;
     const double _tmp14 = theta_l_dot*y0;
@@ -3045,50 +3062,53 @@ NHGEN_INLINE void eval_circle_law(const double *_q, const double *_eta, const do
     const double _tmp17 = L*_tmp16;
     const double _tmp18 = theta_r_dot*xf;
     const double _tmp19 = theta_l_dot*xf;
-    const double _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp67 = theta_r_dot*y0;
+    const double _tmp68 = theta_l_dot*yf;
+    const double _tmp69 = theta_l_dot - theta_r_dot;
+    const double _tmp20 = _tmp14 - _tmp15 + _tmp17*(_tmp18 - _tmp19 + _tmp69*x0) + _tmp67 - _tmp68;
     const double _tmp21 = _tmp0*_tmp9;
     const double _tmp22 = _tmp12*_tmp21;
-    const double _tmp23 = L*_tmp16*theta_l_dot*yf + L*_tmp16*theta_r_dot*y0 - _tmp14*_tmp17 - _tmp15*_tmp17 - _tmp18 - _tmp19 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp23 = L*_tmp16*(_tmp67 + _tmp68) - _tmp17*(_tmp14 + _tmp15) - _tmp18 - _tmp19 + _tmp66*x0;
     const double _tmp24 = _tmp4*_tmp9;
     const double _tmp25 = _tmp12*_tmp24;
     const double _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25;
     const double _tmp27 = _tmp26*k1 + _tmp8*k2;
     const double _tmp28 = k3*(_tmp10 - y2d);
     const double _tmp29 = _tmp13*_tmp9;
-    const double _tmp30 = _tmp17*x0 - _tmp17*xf;
-    const double _tmp31 = _tmp17*y0 - _tmp17*yf;
-    const double _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp6) + _tmp29;
-    const double _tmp33 = _tmp22*(_tmp2 + _tmp30) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29;
-    const double _tmp34 = _tmp32*_tmp9 - _tmp33*_tmp9;
+    const double _tmp30 = _tmp17*_tmp65;
+    const double _tmp31 = _tmp17*_tmp64;
+    const double _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp65) + _tmp29;
+    const double _tmp33 = _tmp22*(_tmp30 + _tmp64) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29;
+    const double _tmp34 = _tmp9*(_tmp32 - _tmp33);
     const double _tmp35 = (1.0/_tmp34);
     const double _tmp36 = L*_tmp10;
     const double _tmp37 = (1.0/(_tmp11*sqrt(_tmp11)));
-    const double _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp38 = _tmp37*(_tmp1*_tmp65 - _tmp5*_tmp64);
     const double _tmp39 = _tmp20*_tmp21;
     const double _tmp40 = _tmp23*_tmp24;
-    const double _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp36*_tmp38 + _tmp38*_tmp39 + _tmp38*_tmp40);
+    const double _tmp70 = _tmp36 + _tmp39 + _tmp40;
+    const double _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp38*_tmp70);
     const double _tmp42 = _tmp10*_tmp12;
     const double _tmp43 = -_tmp37*_tmp7;
-    const double _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot;
+    const double _tmp44 = _tmp17*_tmp69;
     const double _tmp45 = -_tmp3*_tmp37;
-    const double _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp36*_tmp45 + _tmp39*_tmp45 + _tmp40*_tmp45) + _tmp24*(_tmp22*_tmp44 + _tmp36*_tmp43 + _tmp39*_tmp43 + _tmp4*_tmp42 + _tmp40*_tmp43);
+    const double _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp45*_tmp70) + _tmp24*(_tmp22*_tmp44 + _tmp4*_tmp42 + _tmp43*_tmp70);
     const double _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46));
     const double _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47);
     const double _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47);
     const double _tmp50 = (r*r);
     const double _tmp51 = (1.0/2.0)*_tmp50;
-    const double _tmp52 = -_tmp9;
-    const double _tmp53 = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf;
-    const double _tmp54 = theta_l_dot - theta_r_dot;
+    const double _tmp53 = _tmp0*_tmp65 - _tmp4*_tmp64;
     const double _tmp55 = (1.0/(b*b));
     const double _tmp56 = (1.0/4.0)*_tmp55*d*m_c*(r*r*r);
     const double _tmp57 = I_c*_tmp55;
     const double _tmp58 = I_m*_tmp55;
     const double _tmp59 = _tmp55*(d*d);
     const double _tmp60 = (1.0/4.0)*_tmp50;
-    const double _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c);
+    const double _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 + m_c*(1 - _tmp59));
     const double _tmp62 = _tmp60*m_c;
-    const double _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62;
+    const double _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp62*(_tmp59 + 1);
+    const double _tmp71 = _tmp56*_tmp69;
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp8;
@@ -3099,11 +3119,11 @@ NHGEN_INLINE void eval_circle_law(const double *_q, const double *_eta, const do
     _blk_out[5] = _tmp48;
     _blk_out[6] = _tmp49;
     _blk_out[7] = _tmp34;
-    _blk_out[8] = (1.0/2.0)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + sqrt((((_tmp32 + _tmp52)*(_tmp32 + _tmp52)) + ((_tmp33 + _tmp9)*(_tmp33 + _tmp9)))*(((_tmp32 + _tmp9)*(_tmp32 + _tmp9)) + ((_tmp33 + _tmp52)*(_tmp33 + _tmp52)))))/fabs(_tmp34);
-    _blk_out[9] = fabs(_tmp53)/sqrt((_tmp53*_tmp53) + ((_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)*(_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)));
-    _blk_out[10] = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot;
-    _blk_out[11] = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot;
-    /* Total ops: 272 */
+    _blk_out[8] = (1.0/2.0)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + sqrt((((_tmp32 - _tmp9)*(_tmp32 - _tmp9)) + ((_tmp33 + _tmp9)*(_tmp33 + _tmp9)))*(((_tmp32 + _tmp9)*(_tmp32 + _tmp9)) + ((_tmp33 - _tmp9)*(_tmp33 - _tmp9)))))/fabs(_tmp34);
+    _blk_out[9] = fabs(_tmp53)/sqrt((_tmp53*_tmp53) + ((_tmp0*_tmp64 + _tmp4*_tmp65)*(_tmp0*_tmp64 + _tmp4*_tmp65)));
+    _blk_out[10] = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp71*theta_l_dot;
+    _blk_out[11] = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp71*theta_r_dot;
+    /* Total ops: 231 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3183,7 +3203,7 @@ static const nhgen_arg_meta circle_law_args_[] = {
 
 static const nhgen_kernel_meta circle_law_meta_ = {
     "circle_law", "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, circle_law_args_,
-    1, {12, 1}, 12, 272,
+    1, {12, 1}, 12, 231,
 };
 
 const nhgen_kernel_meta *wmr_circle_law_meta(void)
@@ -3216,42 +3236,46 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (46) */
-    const double _tmp0 = x0 - xf;
+    /* Intermediate terms (50) */
+    const double _tmp46 = x0 - xf;
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = L*_tmp1;
-    const double _tmp3 = y0 - yf;
+    const double _tmp47 = y0 - yf;
     const double _tmp4 = nhgen_sin(phi);
     const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (L*L) + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp6 = (L*L) + 2*_tmp2*_tmp46 + 2*_tmp47*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp7 = (1.0/2.0)*r;
     const double _tmp8 = _tmp7/sqrt(_tmp6);
     const double _tmp9 = L*_tmp8;
     const double _tmp10 = (1.0/b);
     const double _tmp11 = L*_tmp10;
-    const double _tmp12 = _tmp11*x0 - _tmp11*xf;
+    const double _tmp12 = _tmp11*_tmp46;
     const double _tmp13 = _tmp4*_tmp8;
-    const double _tmp14 = _tmp11*y0 - _tmp11*yf;
+    const double _tmp14 = _tmp11*_tmp47;
     const double _tmp15 = _tmp1*_tmp8;
-    const double _tmp16 = theta_l_dot + theta_r_dot;
-    const double _tmp17 = L*_tmp16*_tmp7;
+    const double _tmp48 = theta_l_dot + theta_r_dot;
+    const double _tmp17 = L*_tmp48*_tmp7;
     const double _tmp18 = (1.0/(_tmp6*sqrt(_tmp6)));
-    const double _tmp19 = _tmp18*(_tmp0*_tmp5 - _tmp2*_tmp3);
+    const double _tmp19 = _tmp18*(-_tmp2*_tmp47 + _tmp46*_tmp5);
     const double _tmp20 = theta_l_dot*y0;
     const double _tmp21 = theta_r_dot*yf;
     const double _tmp22 = theta_r_dot*xf;
     const double _tmp23 = theta_l_dot*xf;
-    const double _tmp24 = _tmp11*_tmp22 - _tmp11*_tmp23 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp20 - _tmp21 - theta_l_dot*yf + theta_r_dot*y0;
-    const double _tmp25 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp20 - _tmp11*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp49 = theta_r_dot*y0;
+    const double _tmp50 = theta_l_dot*yf;
+    const double _tmp51 = theta_l_dot - theta_r_dot;
+    const double _tmp24 = _tmp11*(_tmp22 - _tmp23 + _tmp51*x0) + _tmp20 - _tmp21 + _tmp49 - _tmp50;
+    const double _tmp25 = L*_tmp10*(_tmp49 + _tmp50) - _tmp11*(_tmp20 + _tmp21) - _tmp22 - _tmp23 + _tmp48*x0;
     const double _tmp26 = _tmp4*_tmp7;
     const double _tmp27 = _tmp24*_tmp26;
     const double _tmp28 = _tmp1*_tmp7;
     const double _tmp29 = _tmp25*_tmp28;
-    const double _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp17*_tmp19 + _tmp19*_tmp27 + _tmp19*_tmp29);
-    const double _tmp31 = _tmp18*(-_tmp0 - _tmp2);
-    const double _tmp32 = _tmp11*theta_l_dot - _tmp11*theta_r_dot;
-    const double _tmp33 = _tmp18*(-_tmp3 - _tmp5);
-    const double _tmp34 = _tmp26*(_tmp13*_tmp16 - _tmp15*_tmp32 + _tmp17*_tmp33 + _tmp27*_tmp33 + _tmp29*_tmp33) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp16 + _tmp17*_tmp31 + _tmp27*_tmp31 + _tmp29*_tmp31);
+    const double _tmp52 = _tmp17 + _tmp27 + _tmp29;
+    const double _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp19*_tmp52);
+    const double _tmp31 = _tmp18*(-_tmp2 - _tmp46);
+    const double _tmp32 = _tmp11*_tmp51;
+    const double _tmp33 = _tmp18*(-_tmp47 - _tmp5);
+    const double _tmp34 = _tmp26*(_tmp13*_tmp48 - _tmp15*_tmp32 + _tmp33*_tmp52) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp48 + _tmp31*_tmp52);
     const double _tmp35 = (r*r);
     const double _tmp36 = (1.0/4.0)*_tmp35;
     const double _tmp37 = _tmp36*m_c;
@@ -3259,14 +3283,14 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     const double _tmp39 = I_c*_tmp38;
     const double _tmp40 = I_m*_tmp38;
     const double _tmp41 = _tmp38*(d*d);
-    const double _tmp42 = I_w + (1.0/2.0)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37;
-    const double _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c);
-    const double _tmp44 = theta_l_dot - theta_r_dot;
+    const double _tmp42 = I_w + _tmp35*((1.0/2.0)*_tmp40 + m_w) + _tmp36*_tmp39 + _tmp37*(_tmp41 + 1);
+    const double _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 + m_c*(1 - _tmp41));
     const double _tmp45 = (1.0/4.0)*_tmp38*d*m_c*(r*r*r);
+    const double _tmp53 = _tmp45*_tmp51;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9;
-    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
+    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp46) + _tmp9;
+    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp47) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
     _blk_Phi[2] = _tmp7;
     _blk_Phi[3] = _tmp7;
     double _blk_drift[2] = {0.0};
@@ -3277,8 +3301,8 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     _blk_Mr[2] = _tmp43;
     _blk_Mr[3] = _tmp42;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp44*_tmp45*theta_l_dot;
-    _blk_Vr[1] = _tmp44*_tmp45*theta_r_dot;
+    _blk_Vr[0] = -_tmp53*theta_l_dot;
+    _blk_Vr[1] = _tmp53*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3305,7 +3329,7 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 188 */
+    /* Total ops: 156 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3375,7 +3399,7 @@ static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
     "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
-    1, {2, 1}, 2, 188,
+    1, {2, 1}, 2, 156,
 };
 
 const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
@@ -3418,8 +3442,8 @@ NHGEN_INLINE void eval_line_output(const double *_q, const double *_eta, const d
     double _blk_out[3] = {0.0};
     _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
     _blk_out[1] = _tmp3*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8);
-    /* Total ops: 41 */
+    _blk_out[2] = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8));
+    /* Total ops: 38 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3486,7 +3510,7 @@ static const nhgen_arg_meta line_output_args_[] = {
 
 static const nhgen_kernel_meta line_output_meta_ = {
     "line_output", "distance to a straight line and forward speed: outputs and derivatives below r", 4, line_output_args_,
-    1, {3, 1}, 3, 41,
+    1, {3, 1}, 3, 38,
 };
 
 const nhgen_kernel_meta *wmr_line_output_meta(void)
@@ -3626,11 +3650,11 @@ NHGEN_INLINE void eval_line_drift(const double *_q, const double *_eta, const do
     const double _tmp5 = B*theta_l_dot;
     const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*nhgen_sin(phi) + (1.0/2.0)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*nhgen_cos(phi);
+    const double _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*nhgen_sin(phi) + (1.0/2.0)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*nhgen_cos(phi));
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1.0/2.0)*_tmp0*_tmp8*r*theta_r_dot;
-    /* Total ops: 41 */
+    _blk_out[0] = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
+    /* Total ops: 36 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3696,7 +3720,7 @@ static const nhgen_arg_meta line_drift_args_[] = {
 
 static const nhgen_kernel_meta line_drift_meta_ = {
     "line_drift", "drift of y^(r) = drift + Phi u (line)", 4, line_drift_args_,
-    1, {2, 1}, 2, 41,
+    1, {2, 1}, 2, 36,
 };
 
 const nhgen_kernel_meta *wmr_line_drift_meta(void)
@@ -4046,18 +4070,18 @@ NHGEN_INLINE void eval_line_law(const double *_q, const double *_eta, const doub
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
-    const double _tmp4 = (1.0/2.0)*r;
-    const double _tmp5 = _tmp4*(theta_l_dot + theta_r_dot);
+    const double _tmp47 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp47*(theta_l_dot + theta_r_dot);
     const double _tmp6 = A*theta_l_dot;
     const double _tmp7 = A*theta_r_dot;
     const double _tmp8 = B*theta_r_dot;
     const double _tmp9 = (1.0/b);
     const double _tmp10 = L*_tmp9;
     const double _tmp11 = B*theta_l_dot;
-    const double _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 + _tmp6 + _tmp7;
-    const double _tmp13 = _tmp0*_tmp4;
+    const double _tmp12 = _tmp10*(-_tmp11 + _tmp8) + _tmp6 + _tmp7;
+    const double _tmp13 = _tmp0*_tmp47;
     const double _tmp14 = _tmp1*_tmp13;
-    const double _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8;
+    const double _tmp15 = _tmp10*(_tmp6 - _tmp7) + _tmp11 + _tmp8;
     const double _tmp16 = _tmp13*_tmp2;
     const double _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16;
     const double _tmp18 = _tmp17*k1 + _tmp3*k2;
@@ -4065,19 +4089,18 @@ NHGEN_INLINE void eval_line_law(const double *_q, const double *_eta, const doub
     const double _tmp20 = A*_tmp10;
     const double _tmp21 = B*_tmp10;
     const double _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20);
-    const double _tmp23 = _tmp22*_tmp4;
+    const double _tmp23 = _tmp22*_tmp47;
     const double _tmp24 = _tmp14*(A + _tmp21);
     const double _tmp25 = -B + _tmp20;
-    const double _tmp26 = -_tmp16*_tmp25 + _tmp24;
-    const double _tmp27 = -_tmp23 + (1.0/2.0)*_tmp26*r;
+    const double _tmp48 = -_tmp16*_tmp25 + _tmp24;
+    const double _tmp27 = -_tmp23 + (1.0/2.0)*_tmp48*r;
     const double _tmp28 = (1.0/_tmp27);
-    const double _tmp29 = (1.0/2.0)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16;
-    const double _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1.0/2.0)*_tmp29*_tmp9*r*theta_l_dot);
+    const double _tmp29 = _tmp0*_tmp1*_tmp15*_tmp47 - _tmp12*_tmp16;
+    const double _tmp30 = _tmp47*(-_tmp18 + _tmp29*_tmp9*(-_tmp47*theta_r_dot + (1.0/2.0)*r*theta_l_dot));
     const double _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30);
-    const double _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30);
+    const double _tmp32 = _tmp28*(-_tmp19*_tmp48 - _tmp30);
     const double _tmp33 = (r*r);
     const double _tmp34 = (1.0/2.0)*_tmp33;
-    const double _tmp35 = -_tmp4;
     const double _tmp36 = A*_tmp2 - B*_tmp1;
     const double _tmp37 = theta_l_dot - theta_r_dot;
     const double _tmp38 = (1.0/(b*b));
@@ -4086,9 +4109,10 @@ NHGEN_INLINE void eval_line_law(const double *_q, const double *_eta, const doub
     const double _tmp41 = I_m*_tmp38;
     const double _tmp42 = _tmp38*(d*d);
     const double _tmp43 = (1.0/4.0)*_tmp33;
-    const double _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c);
+    const double _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42));
     const double _tmp45 = _tmp43*m_c;
-    const double _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45;
+    const double _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp45*(_tmp42 + 1);
+    const double _tmp49 = _tmp37*_tmp39;
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp3;
@@ -4099,11 +4123,11 @@ NHGEN_INLINE void eval_line_law(const double *_q, const double *_eta, const doub
     _blk_out[5] = _tmp31;
     _blk_out[6] = _tmp32;
     _blk_out[7] = _tmp27;
-    _blk_out[8] = (1.0/2.0)*((_tmp22*_tmp22) + (_tmp26*_tmp26) + _tmp34 + sqrt((((_tmp22 + _tmp35)*(_tmp22 + _tmp35)) + ((_tmp26 + _tmp4)*(_tmp26 + _tmp4)))*(((_tmp22 + _tmp4)*(_tmp22 + _tmp4)) + ((_tmp26 + _tmp35)*(_tmp26 + _tmp35)))))/fabs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24));
+    _blk_out[8] = (1.0/2.0)*((_tmp22*_tmp22) + _tmp34 + (_tmp48*_tmp48) + sqrt((((_tmp22 - _tmp47)*(_tmp22 - _tmp47)) + ((_tmp47 + _tmp48)*(_tmp47 + _tmp48)))*(((_tmp22 + _tmp47)*(_tmp22 + _tmp47)) + ((-_tmp47 + _tmp48)*(-_tmp47 + _tmp48)))))/fabs(_tmp23 - _tmp47*_tmp48);
     _blk_out[9] = fabs(_tmp36)/sqrt((_tmp36*_tmp36) + ((A*_tmp1 + B*_tmp2)*(A*_tmp1 + B*_tmp2)));
-    _blk_out[10] = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot;
-    _blk_out[11] = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot;
-    /* Total ops: 171 */
+    _blk_out[10] = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp49*theta_l_dot;
+    _blk_out[11] = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp49*theta_r_dot;
+    /* Total ops: 162 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4183,7 +4207,7 @@ static const nhgen_arg_meta line_law_args_[] = {
 
 static const nhgen_kernel_meta line_law_meta_ = {
     "line_law", "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, line_law_args_,
-    1, {12, 1}, 12, 171,
+    1, {12, 1}, 12, 162,
 };
 
 const nhgen_kernel_meta *wmr_line_law_meta(void)
@@ -4214,14 +4238,14 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (26) */
+    /* Intermediate terms (27) */
     const double _tmp0 = (1.0/b);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = B*_tmp1;
     const double _tmp3 = nhgen_cos(phi);
     const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp4*_tmp5;
+    const double _tmp26 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp26*_tmp4;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = A*_tmp1;
     const double _tmp9 = _tmp6*nhgen_sin(phi);
@@ -4229,7 +4253,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double _tmp11 = A*theta_r_dot;
     const double _tmp12 = B*theta_r_dot;
     const double _tmp13 = B*theta_l_dot;
-    const double _tmp14 = (1.0/2.0)*_tmp3*_tmp4*r*(_tmp1*_tmp10 - _tmp1*_tmp11 + _tmp12 + _tmp13) - _tmp9*(_tmp1*_tmp12 - _tmp1*_tmp13 + _tmp10 + _tmp11);
+    const double _tmp14 = _tmp26*_tmp3*_tmp4*(_tmp1*(_tmp10 - _tmp11) + _tmp12 + _tmp13) - _tmp9*(_tmp1*(_tmp12 - _tmp13) + _tmp10 + _tmp11);
     const double _tmp15 = (r*r);
     const double _tmp16 = (1.0/4.0)*_tmp15;
     const double _tmp17 = _tmp16*m_c;
@@ -4237,26 +4261,27 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double _tmp19 = I_c*_tmp18;
     const double _tmp20 = I_m*_tmp18;
     const double _tmp21 = _tmp18*(d*d);
-    const double _tmp22 = I_w + (1.0/2.0)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17;
-    const double _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c);
+    const double _tmp22 = I_w + _tmp15*((1.0/2.0)*_tmp20 + m_w) + _tmp16*_tmp19 + _tmp17*(_tmp21 + 1);
+    const double _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 + m_c*(1 - _tmp21));
     const double _tmp24 = theta_l_dot - theta_r_dot;
     const double _tmp25 = (1.0/4.0)*_tmp18*d*m_c*(r*r*r);
+    const double _tmp27 = _tmp24*_tmp25;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
     _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
-    _blk_Phi[2] = _tmp5;
-    _blk_Phi[3] = _tmp5;
+    _blk_Phi[2] = _tmp26;
+    _blk_Phi[3] = _tmp26;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = -_tmp0*_tmp14*_tmp5*theta_l_dot + (1.0/2.0)*_tmp0*_tmp14*r*theta_r_dot;
+    _blk_drift[0] = _tmp0*_tmp14*(-_tmp26*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp22;
     _blk_Mr[1] = _tmp23;
     _blk_Mr[2] = _tmp23;
     _blk_Mr[3] = _tmp22;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp24*_tmp25*theta_l_dot;
-    _blk_Vr[1] = _tmp24*_tmp25*theta_r_dot;
+    _blk_Vr[0] = -_tmp27*theta_l_dot;
+    _blk_Vr[1] = _tmp27*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -4283,7 +4308,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 90 */
+    /* Total ops: 83 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4353,7 +4378,7 @@ static const nhgen_arg_meta line_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
     "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
-    1, {2, 1}, 2, 90,
+    1, {2, 1}, 2, 83,
 };
 
 const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
@@ -4383,7 +4408,7 @@ NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_e
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (16) */
+    /* Intermediate terms (20) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = y0 - yf;
@@ -4391,8 +4416,9 @@ NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_e
     const double _tmp4 = L*_tmp3;
     const double _tmp5 = x0 - xf;
     const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp7 = _tmp6*(theta_l_dot + theta_r_dot);
-    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf)));
+    const double _tmp16 = theta_l_dot + theta_r_dot;
+    const double _tmp7 = _tmp16*_tmp6;
+    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
     const double _tmp9 = theta_l_dot*y0;
     const double _tmp10 = theta_r_dot*yf;
     const double _tmp11 = (1.0/b);
@@ -4400,12 +4426,15 @@ NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_e
     const double _tmp13 = theta_r_dot*xf;
     const double _tmp14 = theta_l_dot*xf;
     const double _tmp15 = _tmp6*_tmp8;
+    const double _tmp17 = theta_l_dot - theta_r_dot;
+    const double _tmp18 = theta_r_dot*y0;
+    const double _tmp19 = theta_l_dot*yf;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
-    _blk_out[1] = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1;
-    _blk_out[2] = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0);
-    /* Total ops: 95 */
+    _blk_out[1] = -_tmp17*_tmp6*a2*(1 - a1) + _tmp7*a1;
+    _blk_out[2] = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + _tmp17*x0) + _tmp18 - _tmp19 + _tmp9) + _tmp3*(L*_tmp11*(_tmp18 + _tmp19) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0));
+    /* Total ops: 80 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4472,7 +4501,7 @@ static const nhgen_arg_meta circle_modified_output_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_output_meta_ = {
     "circle_modified_output", "distance to a circle and modified speed: outputs and derivatives below r", 4, circle_modified_output_args_,
-    1, {3, 1}, 3, 95,
+    1, {3, 1}, 3, 80,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
@@ -4501,27 +4530,27 @@ NHGEN_INLINE void eval_circle_modified_decoupling(const double *_q, const double
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
     /* Intermediate terms (14) */
-    const double _tmp0 = x0 - xf;
+    const double _tmp14 = x0 - xf;
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = 2*L;
-    const double _tmp3 = y0 - yf;
+    const double _tmp15 = y0 - yf;
     const double _tmp4 = nhgen_sin(phi);
     const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf));
+    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp2*(_tmp1*_tmp14 + _tmp15*_tmp4) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf));
     const double _tmp7 = L*_tmp6;
     const double _tmp8 = L/b;
-    const double _tmp9 = _tmp8*x0 - _tmp8*xf;
+    const double _tmp9 = _tmp14*_tmp8;
     const double _tmp10 = _tmp4*_tmp6;
-    const double _tmp11 = _tmp8*y0 - _tmp8*yf;
+    const double _tmp11 = _tmp15*_tmp8;
     const double _tmp12 = _tmp1*_tmp6;
     const double _tmp13 = a1*a2;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7;
-    _blk_out[1] = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
+    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp14) + _tmp7;
+    _blk_out[1] = _tmp10*(_tmp15 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
     _blk_out[2] = _tmp5*(-_tmp13 + a1 + a2);
     _blk_out[3] = _tmp5*(_tmp13 + a1 - a2);
-    /* Total ops: 61 */
+    /* Total ops: 54 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4589,7 +4618,7 @@ static const nhgen_arg_meta circle_modified_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_decoupling_meta_ = {
     "circle_modified_decoupling", "decoupling matrix Phi (circle_modified)", 4, circle_modified_decoupling_args_,
-    2, {2, 2}, 4, 61,
+    2, {2, 2}, 4, 54,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_decoupling_meta(void)
@@ -4616,18 +4645,18 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (33) */
+    /* Intermediate terms (37) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = theta_l_dot + theta_r_dot;
+    const double _tmp33 = theta_l_dot + theta_r_dot;
     const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = L*_tmp1*_tmp2;
+    const double _tmp3 = L*_tmp2*_tmp33;
     const double _tmp4 = x0 - xf;
     const double _tmp5 = nhgen_cos(phi);
     const double _tmp6 = L*_tmp5;
     const double _tmp7 = y0 - yf;
     const double _tmp8 = nhgen_sin(phi);
     const double _tmp9 = L*_tmp8;
-    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
     const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
     const double _tmp13 = theta_l_dot*y0;
@@ -4635,25 +4664,29 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_et
     const double _tmp15 = L*_tmp0;
     const double _tmp16 = theta_r_dot*xf;
     const double _tmp17 = theta_l_dot*xf;
-    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp34 = theta_r_dot*y0;
+    const double _tmp35 = theta_l_dot*yf;
+    const double _tmp36 = theta_l_dot - theta_r_dot;
+    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35;
     const double _tmp19 = (1.0/sqrt(_tmp10));
     const double _tmp20 = _tmp2*_tmp5;
     const double _tmp21 = _tmp19*_tmp20;
-    const double _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0;
     const double _tmp23 = _tmp2*_tmp8;
     const double _tmp24 = _tmp19*_tmp23;
     const double _tmp25 = _tmp18*_tmp23;
     const double _tmp26 = _tmp20*_tmp22;
-    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24);
-    const double _tmp28 = _tmp1*_tmp19;
+    const double _tmp37 = _tmp25 + _tmp26 + _tmp3;
+    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24);
+    const double _tmp28 = _tmp19*_tmp33;
     const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
-    const double _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot;
+    const double _tmp30 = _tmp15*_tmp36;
     const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
-    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31);
+    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37);
     /* Outputs */
     double _blk_out[2] = {0.0};
     _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
-    /* Total ops: 132 */
+    /* Total ops: 107 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4719,7 +4752,7 @@ static const nhgen_arg_meta circle_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_drift_meta_ = {
     "circle_modified_drift", "drift of y^(r) = drift + Phi u (circle_modified)", 4, circle_modified_drift_args_,
-    1, {2, 1}, 2, 132,
+    1, {2, 1}, 2, 107,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
@@ -4766,8 +4799,8 @@ NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *_q, const do
     const double _tmp15 = _tmp12*y0;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/2.0)*(r*r)*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf)));
-    /* Total ops: 68 */
+    _blk_out[0] = (1.0/2.0)*(r*r)*(_tmp11 + _tmp13 - _tmp14 - _tmp15 - _tmp7 + _tmp8*(-x0 + xf) + _tmp9*(y0 - yf) + a1*(-_tmp11 - _tmp13 + _tmp14 + _tmp15 + _tmp7))/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp1*_tmp5 + x0*(-_tmp0 + 2*_tmp3 + x0) + (xf*xf) + y0*(-_tmp1 + 2*_tmp5 + y0) + (yf*yf)));
+    /* Total ops: 58 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -4832,7 +4865,7 @@ static const nhgen_arg_meta circle_modified_det_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_det_decoupling_meta_ = {
     "circle_modified_det_decoupling", "det Phi (circle_modified)", 4, circle_modified_det_decoupling_args_,
-    0, {1, 1}, 1, 68,
+    0, {1, 1}, 1, 58,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_det_decoupling_meta(void)
@@ -4881,10 +4914,10 @@ NHGEN_INLINE void eval_circle_modified_det_factors(const double *_q, const doubl
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = r;
-    _blk_out[1] = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8;
+    _blk_out[1] = -_tmp1 + _tmp10 - _tmp11 - _tmp12 + _tmp4*(-x0 + xf) + _tmp6*(y0 - yf) + _tmp8 + a1*(_tmp1 - _tmp10 + _tmp11 + _tmp12 - _tmp8);
     _blk_out[2] = b;
-    _blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + (x0*x0) + (xf*xf) + (y0*y0) + (yf*yf);
-    /* Total ops: 62 */
+    _blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp14*_tmp16 + x0*(-_tmp13 + 2*_tmp15 + x0) + (xf*xf) + y0*(-_tmp14 + 2*_tmp16 + y0) + (yf*yf);
+    /* Total ops: 52 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4952,7 +4985,7 @@ static const nhgen_arg_meta circle_modified_det_factors_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_det_factors_meta_ = {
     "circle_modified_det_factors", "factors of det Phi (circle_modified), ordered as the manifest's singular_set", 4, circle_modified_det_factors_args_,
-    1, {4, 1}, 4, 62,
+    1, {4, 1}, 4, 52,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void)
@@ -4980,33 +5013,36 @@ NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *_q, const d
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (15) */
+    /* Intermediate terms (18) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*a1;
     const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = a2*b;
-    const double _tmp5 = _tmp3*_tmp4;
+    const double _tmp15 = a2*b;
+    const double _tmp5 = _tmp15*_tmp3;
     const double _tmp6 = _tmp1*_tmp3;
-    const double _tmp7 = _tmp0*_tmp4;
+    const double _tmp7 = _tmp0*_tmp15;
     const double _tmp8 = _tmp7*a1;
     const double _tmp9 = (1.0/2.0)*r/b;
-    const double _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0);
+    const double _tmp16 = _tmp2 + _tmp5;
+    const double _tmp17 = _tmp6 + _tmp8;
+    const double _tmp10 = _tmp9*(_tmp15*_tmp3*yf - _tmp16*y0 - _tmp7*xf + a1*(L*(_tmp0*yf + _tmp3*xf) + _tmp15*(_tmp0*xf + _tmp3*y0) - _tmp5*yf) + x0*(_tmp0*a2*b - _tmp17));
     const double _tmp11 = 2*x0;
     const double _tmp12 = 2*L;
     const double _tmp13 = 2*yf;
-    const double _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0);
+    const double _tmp18 = _tmp11 - 2*xf;
+    const double _tmp14 = L*_tmp9*(-_tmp0*_tmp18 + _tmp3*(-_tmp13 + 2*y0));
     /* Outputs */
     double _blk_out[16] = {0.0};
-    _blk_out[4] = -_tmp2 + _tmp3*a1*a2*b - _tmp5;
-    _blk_out[5] = _tmp6 - _tmp7 + _tmp8;
+    _blk_out[4] = -_tmp16 + _tmp3*a1*a2*b;
+    _blk_out[5] = _tmp17 - _tmp7;
     _blk_out[6] = _tmp10;
     _blk_out[7] = -_tmp10;
-    _blk_out[12] = _tmp11 + _tmp12*_tmp3 - 2*xf;
+    _blk_out[12] = _tmp12*_tmp3 + _tmp18;
     _blk_out[13] = _tmp0*_tmp12 - _tmp13 + 2*y0;
     _blk_out[14] = _tmp14;
     _blk_out[15] = -_tmp14;
-    /* Total ops: 84 */
+    /* Total ops: 63 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5086,7 +5122,7 @@ static const nhgen_arg_meta circle_modified_det_factors_D_q_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_det_factors_D_q_meta_ = {
     "circle_modified_det_factors_D_q", "Jacobian of the det Phi factors (circle_modified) with respect to q", 4, circle_modified_det_factors_D_q_args_,
-    2, {4, 4}, 16, 84,
+    2, {4, 4}, 16, 63,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
@@ -5126,22 +5162,22 @@ NHGEN_INLINE void eval_circle_modified_law(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (81) */
+    /* Intermediate terms (88) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = L*_tmp0;
-    const double _tmp2 = y0 - yf;
-    const double _tmp3 = _tmp1 + _tmp2;
+    const double _tmp81 = y0 - yf;
+    const double _tmp3 = _tmp1 + _tmp81;
     const double _tmp4 = nhgen_cos(phi);
     const double _tmp5 = L*_tmp4;
-    const double _tmp6 = x0 - xf;
-    const double _tmp7 = _tmp5 + _tmp6;
+    const double _tmp82 = x0 - xf;
+    const double _tmp7 = _tmp5 + _tmp82;
     const double _tmp8 = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
     const double _tmp9 = (1.0/2.0)*r;
-    const double _tmp10 = _tmp9*(theta_l_dot + theta_r_dot);
-    const double _tmp11 = theta_l_dot - theta_r_dot;
-    const double _tmp12 = -_tmp11;
-    const double _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1);
-    const double _tmp14 = (L*L) + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp83 = theta_l_dot + theta_r_dot;
+    const double _tmp10 = _tmp83*_tmp9;
+    const double _tmp84 = theta_l_dot - theta_r_dot;
+    const double _tmp13 = _tmp10*a1 - _tmp84*_tmp9*a2*(1 - a1);
+    const double _tmp14 = (L*L) + 2*_tmp1*_tmp81 + 2*_tmp5*_tmp82 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp15 = (1.0/sqrt(_tmp14));
     const double _tmp16 = L*_tmp15;
     const double _tmp17 = theta_l_dot*y0;
@@ -5150,64 +5186,71 @@ NHGEN_INLINE void eval_circle_modified_law(const double *_q, const double *_eta,
     const double _tmp20 = L*_tmp19;
     const double _tmp21 = theta_r_dot*xf;
     const double _tmp22 = theta_l_dot*xf;
-    const double _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0;
+    const double _tmp85 = theta_r_dot*y0;
+    const double _tmp86 = theta_l_dot*yf;
+    const double _tmp23 = _tmp17 - _tmp18 + _tmp20*(_tmp21 - _tmp22 + _tmp84*x0) + _tmp85 - _tmp86;
     const double _tmp24 = _tmp0*_tmp9;
     const double _tmp25 = _tmp15*_tmp24;
-    const double _tmp26 = L*_tmp19*theta_l_dot*yf + L*_tmp19*theta_r_dot*y0 - _tmp17*_tmp20 - _tmp18*_tmp20 - _tmp21 - _tmp22 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp26 = L*_tmp19*(_tmp85 + _tmp86) - _tmp20*(_tmp17 + _tmp18) - _tmp21 - _tmp22 + _tmp83*x0;
     const double _tmp27 = _tmp4*_tmp9;
     const double _tmp28 = _tmp15*_tmp27;
     const double _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28;
     const double _tmp30 = _tmp29*k1 + _tmp8*k2;
     const double _tmp31 = k3*(_tmp13 - y2d);
-    const double _tmp32 = _tmp20*y0 - _tmp20*yf;
+    const double _tmp32 = _tmp20*_tmp81;
     const double _tmp33 = _tmp32 - x0 + xf;
     const double _tmp34 = _tmp16*_tmp9;
-    const double _tmp35 = _tmp20*x0 - _tmp20*xf;
-    const double _tmp36 = _tmp25*(_tmp2 + _tmp35) + _tmp34;
-    const double _tmp37 = -_tmp28*_tmp33 + _tmp36;
+    const double _tmp35 = _tmp20*_tmp82;
+    const double _tmp36 = _tmp25*(_tmp35 + _tmp81) + _tmp34;
+    const double _tmp87 = _tmp28*_tmp33 - _tmp36;
     const double _tmp38 = a1*a2;
     const double _tmp39 = -_tmp38 + a1 + a2;
     const double _tmp40 = _tmp39*_tmp9;
     const double _tmp41 = _tmp38 + a1 - a2;
     const double _tmp42 = _tmp35 - y0 + yf;
-    const double _tmp43 = _tmp28*(_tmp32 + _tmp6) + _tmp34;
-    const double _tmp44 = -_tmp25*_tmp42 + _tmp43;
-    const double _tmp45 = -_tmp37*_tmp40 + (1.0/2.0)*_tmp41*_tmp44*r;
+    const double _tmp43 = _tmp28*(_tmp32 + _tmp82) + _tmp34;
+    const double _tmp88 = _tmp25*_tmp42 - _tmp43;
+    const double _tmp45 = _tmp40*_tmp87 - 1.0/2.0*_tmp41*_tmp88*r;
     const double _tmp46 = (1.0/_tmp45);
     const double _tmp47 = L*_tmp10;
     const double _tmp48 = (1.0/(_tmp14*sqrt(_tmp14)));
-    const double _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5);
+    const double _tmp49 = _tmp48*(_tmp1*_tmp82 - _tmp5*_tmp81);
     const double _tmp50 = _tmp23*_tmp24;
     const double _tmp51 = _tmp26*_tmp27;
-    const double _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp47*_tmp49 + _tmp49*_tmp50 + _tmp49*_tmp51);
+    const double _tmp89 = _tmp47 + _tmp50 + _tmp51;
+    const double _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp49*_tmp89);
     const double _tmp53 = _tmp10*_tmp15;
     const double _tmp54 = -_tmp48*_tmp7;
-    const double _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot;
+    const double _tmp55 = _tmp20*_tmp84;
     const double _tmp56 = -_tmp3*_tmp48;
-    const double _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp47*_tmp56 + _tmp50*_tmp56 + _tmp51*_tmp56) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp47*_tmp54 + _tmp50*_tmp54 + _tmp51*_tmp54);
+    const double _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp56*_tmp89) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp54*_tmp89);
     const double _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57);
     const double _tmp59 = _tmp41*_tmp9;
-    const double _tmp60 = _tmp46*(_tmp31*_tmp37 + _tmp58*_tmp59);
-    const double _tmp61 = _tmp46*(-_tmp31*_tmp44 - _tmp40*_tmp58);
+    const double _tmp60 = _tmp46*(-_tmp31*_tmp87 + _tmp58*_tmp59);
+    const double _tmp61 = _tmp46*(_tmp31*_tmp88 - _tmp40*_tmp58);
     const double _tmp62 = (r*r);
     const double _tmp63 = (1.0/4.0)*_tmp62;
-    const double _tmp64 = a2*b;
+    const double _tmp90 = a2*b;
     const double _tmp65 = _tmp38*b;
     const double _tmp66 = _tmp1*a1;
     const double _tmp67 = _tmp5*a1;
-    const double _tmp68 = _tmp4*_tmp64;
-    const double _tmp69 = _tmp0*_tmp64;
+    const double _tmp68 = _tmp4*_tmp90;
+    const double _tmp69 = _tmp0*_tmp90;
     const double _tmp70 = _tmp4*_tmp65;
     const double _tmp71 = _tmp0*_tmp65;
-    const double _tmp72 = -L*_tmp64 + L*_tmp65 - _tmp66*x0 + _tmp66*xf + _tmp67*y0 - _tmp67*yf - _tmp68*x0 + _tmp68*xf - _tmp69*y0 + _tmp69*yf + _tmp70*x0 - _tmp70*xf + _tmp71*y0 - _tmp71*yf;
+    const double _tmp92 = _tmp66 + _tmp68;
+    const double _tmp93 = -_tmp70 + _tmp92;
+    const double _tmp94 = _tmp67 + _tmp71;
+    const double _tmp95 = -_tmp69 + _tmp94;
+    const double _tmp72 = L*(_tmp65 - _tmp90) - _tmp93*x0 + _tmp93*xf + _tmp95*y0 - _tmp95*yf;
     const double _tmp73 = (1.0/(b*b));
     const double _tmp74 = (1.0/4.0)*_tmp73*d*m_c*(r*r*r);
     const double _tmp75 = I_c*_tmp73;
     const double _tmp76 = I_m*_tmp73;
     const double _tmp77 = _tmp73*(d*d);
-    const double _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c);
+    const double _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 + m_c*(1 - _tmp77));
     const double _tmp79 = _tmp63*m_c;
-    const double _tmp80 = I_w + (1.0/2.0)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79;
+    const double _tmp80 = I_w + _tmp62*((1.0/2.0)*_tmp76 + m_w) + _tmp63*_tmp75 + _tmp79*(_tmp77 + 1);
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp8;
@@ -5218,11 +5261,11 @@ NHGEN_INLINE void eval_circle_modified_law(const double *_q, const double *_eta,
     _blk_out[5] = _tmp60;
     _blk_out[6] = _tmp61;
     _blk_out[7] = _tmp45;
-    _blk_out[8] = (1.0/2.0)*((_tmp37*_tmp37) + (_tmp39*_tmp39)*_tmp63 + (_tmp41*_tmp41)*_tmp63 + (_tmp44*_tmp44) + sqrt((((_tmp37 - _tmp40)*(_tmp37 - _tmp40)) + ((_tmp44 + _tmp59)*(_tmp44 + _tmp59)))*(((_tmp37 + _tmp40)*(_tmp37 + _tmp40)) + ((_tmp44 - _tmp59)*(_tmp44 - _tmp59)))))/fabs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43));
-    _blk_out[9] = fabs(_tmp72)/sqrt((_tmp72*_tmp72) + ((L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)*(L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)));
-    _blk_out[10] = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78;
-    _blk_out[11] = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80;
-    /* Total ops: 358 */
+    _blk_out[8] = (1.0/2.0)*(_tmp63*((_tmp39*_tmp39) + (_tmp41*_tmp41)) + (_tmp87*_tmp87) + (_tmp88*_tmp88) + sqrt((((-_tmp40 - _tmp87)*(-_tmp40 - _tmp87)) + ((_tmp59 - _tmp88)*(_tmp59 - _tmp88)))*(((_tmp40 - _tmp87)*(_tmp40 - _tmp87)) + ((-_tmp59 - _tmp88)*(-_tmp59 - _tmp88)))))/fabs(_tmp40*_tmp87 - _tmp59*_tmp88);
+    _blk_out[9] = fabs(_tmp72)/sqrt((_tmp72*_tmp72) + ((-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))*(-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))));
+    _blk_out[10] = _tmp60*_tmp80 + _tmp61*_tmp78 - _tmp74*_tmp84*theta_l_dot;
+    _blk_out[11] = _tmp60*_tmp78 + _tmp61*_tmp80 + _tmp74*_tmp84*theta_r_dot;
+    /* Total ops: 295 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5302,7 +5345,7 @@ static const nhgen_arg_meta circle_modified_law_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_law_meta_ = {
     "circle_modified_law", "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, circle_modified_law_args_,
-    1, {12, 1}, 12, 358,
+    1, {12, 1}, 12, 295,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_law_meta(void)
@@ -5337,43 +5380,47 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (47) */
-    const double _tmp0 = x0 - xf;
+    /* Intermediate terms (51) */
+    const double _tmp47 = x0 - xf;
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = L*_tmp1;
-    const double _tmp3 = y0 - yf;
+    const double _tmp48 = y0 - yf;
     const double _tmp4 = nhgen_sin(phi);
     const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (L*L) + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + (x0*x0) - 2*x0*xf + (xf*xf) + (y0*y0) - 2*y0*yf + (yf*yf);
+    const double _tmp6 = (L*L) + 2*_tmp2*_tmp47 + 2*_tmp48*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp7 = (1.0/2.0)*r;
     const double _tmp8 = _tmp7/sqrt(_tmp6);
     const double _tmp9 = L*_tmp8;
     const double _tmp10 = (1.0/b);
     const double _tmp11 = L*_tmp10;
-    const double _tmp12 = _tmp11*x0 - _tmp11*xf;
+    const double _tmp12 = _tmp11*_tmp47;
     const double _tmp13 = _tmp4*_tmp8;
-    const double _tmp14 = _tmp11*y0 - _tmp11*yf;
+    const double _tmp14 = _tmp11*_tmp48;
     const double _tmp15 = _tmp1*_tmp8;
     const double _tmp16 = a1*a2;
-    const double _tmp17 = theta_l_dot + theta_r_dot;
-    const double _tmp18 = L*_tmp17*_tmp7;
+    const double _tmp49 = theta_l_dot + theta_r_dot;
+    const double _tmp18 = L*_tmp49*_tmp7;
     const double _tmp19 = (1.0/(_tmp6*sqrt(_tmp6)));
-    const double _tmp20 = _tmp19*(_tmp0*_tmp5 - _tmp2*_tmp3);
+    const double _tmp20 = _tmp19*(-_tmp2*_tmp48 + _tmp47*_tmp5);
     const double _tmp21 = theta_l_dot*y0;
     const double _tmp22 = theta_r_dot*yf;
     const double _tmp23 = theta_r_dot*xf;
     const double _tmp24 = theta_l_dot*xf;
-    const double _tmp25 = _tmp11*_tmp23 - _tmp11*_tmp24 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp21 - _tmp22 - theta_l_dot*yf + theta_r_dot*y0;
-    const double _tmp26 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp23 - _tmp24 + theta_l_dot*x0 + theta_r_dot*x0;
+    const double _tmp50 = theta_r_dot*y0;
+    const double _tmp51 = theta_l_dot*yf;
+    const double _tmp52 = theta_l_dot - theta_r_dot;
+    const double _tmp25 = _tmp11*(_tmp23 - _tmp24 + _tmp52*x0) + _tmp21 - _tmp22 + _tmp50 - _tmp51;
+    const double _tmp26 = L*_tmp10*(_tmp50 + _tmp51) - _tmp11*(_tmp21 + _tmp22) - _tmp23 - _tmp24 + _tmp49*x0;
     const double _tmp27 = _tmp4*_tmp7;
     const double _tmp28 = _tmp25*_tmp27;
     const double _tmp29 = _tmp1*_tmp7;
     const double _tmp30 = _tmp26*_tmp29;
-    const double _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp18*_tmp20 + _tmp20*_tmp28 + _tmp20*_tmp30);
-    const double _tmp32 = _tmp19*(-_tmp0 - _tmp2);
-    const double _tmp33 = _tmp11*theta_l_dot - _tmp11*theta_r_dot;
-    const double _tmp34 = _tmp19*(-_tmp3 - _tmp5);
-    const double _tmp35 = _tmp27*(_tmp13*_tmp17 - _tmp15*_tmp33 + _tmp18*_tmp34 + _tmp28*_tmp34 + _tmp30*_tmp34) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp17 + _tmp18*_tmp32 + _tmp28*_tmp32 + _tmp30*_tmp32);
+    const double _tmp53 = _tmp18 + _tmp28 + _tmp30;
+    const double _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp20*_tmp53);
+    const double _tmp32 = _tmp19*(-_tmp2 - _tmp47);
+    const double _tmp33 = _tmp11*_tmp52;
+    const double _tmp34 = _tmp19*(-_tmp48 - _tmp5);
+    const double _tmp35 = _tmp27*(_tmp13*_tmp49 - _tmp15*_tmp33 + _tmp34*_tmp53) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp49 + _tmp32*_tmp53);
     const double _tmp36 = (r*r);
     const double _tmp37 = (1.0/4.0)*_tmp36;
     const double _tmp38 = _tmp37*m_c;
@@ -5381,14 +5428,14 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     const double _tmp40 = I_c*_tmp39;
     const double _tmp41 = I_m*_tmp39;
     const double _tmp42 = _tmp39*(d*d);
-    const double _tmp43 = I_w + (1.0/2.0)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38;
-    const double _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c);
-    const double _tmp45 = theta_l_dot - theta_r_dot;
+    const double _tmp43 = I_w + _tmp36*((1.0/2.0)*_tmp41 + m_w) + _tmp37*_tmp40 + _tmp38*(_tmp42 + 1);
+    const double _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42));
     const double _tmp46 = (1.0/4.0)*_tmp39*d*m_c*(r*r*r);
+    const double _tmp54 = _tmp46*_tmp52;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9;
-    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
+    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp47) + _tmp9;
+    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp48) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
     _blk_Phi[2] = _tmp7*(-_tmp16 + a1 + a2);
     _blk_Phi[3] = _tmp7*(_tmp16 + a1 - a2);
     double _blk_drift[2] = {0.0};
@@ -5399,8 +5446,8 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     _blk_Mr[2] = _tmp44;
     _blk_Mr[3] = _tmp43;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp45*_tmp46*theta_l_dot;
-    _blk_Vr[1] = _tmp45*_tmp46*theta_r_dot;
+    _blk_Vr[0] = -_tmp54*theta_l_dot;
+    _blk_Vr[1] = _tmp54*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -5427,7 +5474,7 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 195 */
+    /* Total ops: 163 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5497,7 +5544,7 @@ static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
     "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 195,
+    1, {2, 1}, 2, 163,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
@@ -5541,9 +5588,9 @@ NHGEN_INLINE void eval_line_modified_output(const double *_q, const double *_eta
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
-    _blk_out[1] = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8);
-    /* Total ops: 48 */
+    _blk_out[1] = _tmp3*(a1*(theta_l_dot + theta_r_dot) + a2*(1 - a1)*(-theta_l_dot + theta_r_dot));
+    _blk_out[2] = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8));
+    /* Total ops: 44 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5610,7 +5657,7 @@ static const nhgen_arg_meta line_modified_output_args_[] = {
 
 static const nhgen_kernel_meta line_modified_output_meta_ = {
     "line_modified_output", "distance to a line and modified speed: outputs and derivatives below r", 4, line_modified_output_args_,
-    1, {3, 1}, 3, 48,
+    1, {3, 1}, 3, 44,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
@@ -5753,11 +5800,11 @@ NHGEN_INLINE void eval_line_modified_drift(const double *_q, const double *_eta,
     const double _tmp5 = B*theta_l_dot;
     const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*nhgen_sin(phi) + (1.0/2.0)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*nhgen_cos(phi);
+    const double _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*nhgen_sin(phi) + (1.0/2.0)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*nhgen_cos(phi));
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1.0/2.0)*_tmp0*_tmp8*r*theta_r_dot;
-    /* Total ops: 41 */
+    _blk_out[0] = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
+    /* Total ops: 36 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5823,7 +5870,7 @@ static const nhgen_arg_meta line_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta line_modified_drift_meta_ = {
     "line_modified_drift", "drift of y^(r) = drift + Phi u (line_modified)", 4, line_modified_drift_args_,
-    1, {2, 1}, 2, 41,
+    1, {2, 1}, 2, 36,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
@@ -5852,11 +5899,11 @@ NHGEN_INLINE void eval_line_modified_det_decoupling(const double *_q, const doub
     /* Intermediate terms (3) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = a2*b;
+    const double _tmp3 = a2*b;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/2.0)*(r*r)*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*sqrt((A*A) + (B*B)));
-    /* Total ops: 36 */
+    _blk_out[0] = (1.0/2.0)*(r*r)*(-_tmp3*(A*_tmp1 + B*_tmp0) + a1*(A*(-L*_tmp0 + _tmp1*a2*b) + B*(L*_tmp1 + _tmp0*_tmp3)))/(b*sqrt((A*A) + (B*B)));
+    /* Total ops: 29 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -5921,7 +5968,7 @@ static const nhgen_arg_meta line_modified_det_decoupling_args_[] = {
 
 static const nhgen_kernel_meta line_modified_det_decoupling_meta_ = {
     "line_modified_det_decoupling", "det Phi (line_modified)", 4, line_modified_det_decoupling_args_,
-    0, {1, 1}, 1, 36,
+    0, {1, 1}, 1, 29,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_det_decoupling_meta(void)
@@ -5950,14 +5997,14 @@ NHGEN_INLINE void eval_line_modified_det_factors(const double *_q, const double 
     /* Intermediate terms (3) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = a2*b;
+    const double _tmp3 = a2*b;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = r;
-    _blk_out[1] = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b;
+    _blk_out[1] = -_tmp3*(A*_tmp1 + B*_tmp0) + a1*(A*(-L*_tmp0 + _tmp1*a2*b) + B*(L*_tmp1 + _tmp0*_tmp3));
     _blk_out[2] = b;
     _blk_out[3] = (A*A) + (B*B);
-    /* Total ops: 29 */
+    /* Total ops: 22 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -6025,7 +6072,7 @@ static const nhgen_arg_meta line_modified_det_factors_args_[] = {
 
 static const nhgen_kernel_meta line_modified_det_factors_meta_ = {
     "line_modified_det_factors", "factors of det Phi (line_modified), ordered as the manifest's singular_set", 4, line_modified_det_factors_args_,
-    1, {4, 1}, 4, 29,
+    1, {4, 1}, 4, 22,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_det_factors_meta(void)
@@ -6056,12 +6103,12 @@ NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *_q, const dou
     const double _tmp1 = L*a1;
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = a2*b;
-    const double _tmp4 = (1.0/2.0)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b;
+    const double _tmp4 = (1.0/2.0)*r*(A*(-_tmp0*_tmp1 + _tmp2*(-_tmp3*a1 + a2*b)) + B*(_tmp0*(-_tmp3 + a1*a2*b) - _tmp1*_tmp2))/b;
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[6] = _tmp4;
     _blk_out[7] = -_tmp4;
-    /* Total ops: 29 */
+    /* Total ops: 23 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -6141,7 +6188,7 @@ static const nhgen_arg_meta line_modified_det_factors_D_q_args_[] = {
 
 static const nhgen_kernel_meta line_modified_det_factors_D_q_meta_ = {
     "line_modified_det_factors_D_q", "Jacobian of the det Phi factors (line_modified) with respect to q", 4, line_modified_det_factors_D_q_args_,
-    2, {4, 4}, 16, 29,
+    2, {4, 4}, 16, 23,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_det_factors_D_q_meta(void)
@@ -6181,27 +6228,26 @@ NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, c
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (56) */
+    /* Intermediate terms (57) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = L*_tmp1;
+    const double _tmp56 = L*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = L*_tmp3;
-    const double _tmp5 = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C);
-    const double _tmp6 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp4 + y0) + C);
+    const double _tmp57 = (1.0/2.0)*r;
     const double _tmp7 = theta_l_dot - theta_r_dot;
-    const double _tmp8 = -_tmp7;
-    const double _tmp9 = _tmp6*_tmp8*a2*(1 - a1) + _tmp6*a1*(theta_l_dot + theta_r_dot);
+    const double _tmp9 = _tmp57*(-_tmp7*a2*(1 - a1) + a1*(theta_l_dot + theta_r_dot));
     const double _tmp10 = A*theta_l_dot;
     const double _tmp11 = A*theta_r_dot;
     const double _tmp12 = B*theta_r_dot;
     const double _tmp13 = (1.0/b);
     const double _tmp14 = L*_tmp13;
     const double _tmp15 = B*theta_l_dot;
-    const double _tmp16 = _tmp10 + _tmp11 + _tmp12*_tmp14 - _tmp14*_tmp15;
-    const double _tmp17 = _tmp0*_tmp6;
+    const double _tmp16 = _tmp10 + _tmp11 + _tmp14*(_tmp12 - _tmp15);
+    const double _tmp17 = _tmp0*_tmp57;
     const double _tmp18 = _tmp1*_tmp17;
-    const double _tmp19 = _tmp10*_tmp14 - _tmp11*_tmp14 + _tmp12 + _tmp15;
+    const double _tmp19 = _tmp12 + _tmp14*(_tmp10 - _tmp11) + _tmp15;
     const double _tmp20 = _tmp17*_tmp3;
     const double _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20;
     const double _tmp22 = _tmp21*k1 + _tmp5*k2;
@@ -6209,35 +6255,37 @@ NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, c
     const double _tmp24 = A*_tmp14;
     const double _tmp25 = B*_tmp14;
     const double _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24);
-    const double _tmp27 = a1*a2;
-    const double _tmp28 = -_tmp27 + a1 + a2;
-    const double _tmp29 = _tmp28*_tmp6;
+    const double _tmp58 = a1*a2;
+    const double _tmp28 = -_tmp58 + a1 + a2;
+    const double _tmp29 = _tmp28*_tmp57;
     const double _tmp30 = _tmp26*_tmp29;
-    const double _tmp31 = _tmp27 + a1 - a2;
+    const double _tmp59 = _tmp58 - a2;
+    const double _tmp31 = _tmp59 + a1;
     const double _tmp32 = _tmp18*(A + _tmp25);
     const double _tmp33 = -B + _tmp24;
-    const double _tmp34 = -_tmp20*_tmp33 + _tmp32;
-    const double _tmp35 = -_tmp30 + (1.0/2.0)*_tmp31*_tmp34*r;
+    const double _tmp60 = -_tmp20*_tmp33 + _tmp32;
+    const double _tmp35 = -_tmp30 + (1.0/2.0)*_tmp31*_tmp60*r;
     const double _tmp36 = (1.0/_tmp35);
-    const double _tmp37 = (1.0/2.0)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20;
-    const double _tmp38 = -_tmp13*_tmp37*_tmp6*theta_r_dot + (1.0/2.0)*_tmp13*_tmp37*r*theta_l_dot - _tmp22;
-    const double _tmp39 = _tmp31*_tmp6;
+    const double _tmp37 = _tmp0*_tmp1*_tmp19*_tmp57 - _tmp16*_tmp20;
+    const double _tmp38 = _tmp13*_tmp37*(-_tmp57*theta_r_dot + (1.0/2.0)*r*theta_l_dot) - _tmp22;
+    const double _tmp39 = _tmp31*_tmp57;
     const double _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39);
-    const double _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38);
+    const double _tmp41 = _tmp36*(-_tmp23*_tmp60 - _tmp29*_tmp38);
     const double _tmp42 = (r*r);
     const double _tmp43 = (1.0/4.0)*_tmp42;
     const double _tmp44 = _tmp4*a1;
-    const double _tmp45 = a2*b;
-    const double _tmp46 = B*_tmp45;
-    const double _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46;
+    const double _tmp62 = a2*b;
+    const double _tmp46 = B*_tmp62;
+    const double _tmp63 = _tmp58*b;
+    const double _tmp47 = A*(_tmp1*(_tmp62 - _tmp63) + _tmp44) - B*a1*(_tmp3*_tmp62 + _tmp56) + _tmp3*_tmp46;
     const double _tmp48 = (1.0/(b*b));
     const double _tmp49 = (1.0/4.0)*_tmp48*d*m_c*(r*r*r);
     const double _tmp50 = I_c*_tmp48;
     const double _tmp51 = I_m*_tmp48;
     const double _tmp52 = _tmp48*(d*d);
-    const double _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c);
+    const double _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 + m_c*(1 - _tmp52));
     const double _tmp54 = _tmp43*m_c;
-    const double _tmp55 = I_w + (1.0/2.0)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54;
+    const double _tmp55 = I_w + _tmp42*((1.0/2.0)*_tmp51 + m_w) + _tmp43*_tmp50 + _tmp54*(_tmp52 + 1);
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp5;
@@ -6248,11 +6296,11 @@ NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, c
     _blk_out[5] = _tmp40;
     _blk_out[6] = _tmp41;
     _blk_out[7] = _tmp35;
-    _blk_out[8] = (1.0/2.0)*((_tmp26*_tmp26) + (_tmp28*_tmp28)*_tmp43 + (_tmp31*_tmp31)*_tmp43 + (_tmp34*_tmp34) + sqrt((((_tmp26 - _tmp29)*(_tmp26 - _tmp29)) + ((_tmp34 + _tmp39)*(_tmp34 + _tmp39)))*(((_tmp26 + _tmp29)*(_tmp26 + _tmp29)) + ((_tmp34 - _tmp39)*(_tmp34 - _tmp39)))))/fabs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32));
-    _blk_out[9] = fabs(_tmp47)/sqrt((_tmp47*_tmp47) + ((-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)*(-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)));
-    _blk_out[10] = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot;
+    _blk_out[8] = (1.0/2.0)*((_tmp26*_tmp26) + _tmp43*((_tmp28*_tmp28) + (_tmp31*_tmp31)) + (_tmp60*_tmp60) + sqrt((((_tmp26 - _tmp29)*(_tmp26 - _tmp29)) + ((_tmp39 + _tmp60)*(_tmp39 + _tmp60)))*(((_tmp26 + _tmp29)*(_tmp26 + _tmp29)) + ((-_tmp39 + _tmp60)*(-_tmp39 + _tmp60)))))/fabs(_tmp30 - _tmp39*_tmp60);
+    _blk_out[9] = fabs(_tmp47)/sqrt((_tmp47*_tmp47) + ((A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)*(A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)));
+    _blk_out[10] = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp49*_tmp7*theta_l_dot;
     _blk_out[11] = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot;
-    /* Total ops: 227 */
+    /* Total ops: 201 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -6332,7 +6380,7 @@ static const nhgen_arg_meta line_modified_law_args_[] = {
 
 static const nhgen_kernel_meta line_modified_law_meta_ = {
     "line_modified_law", "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, line_modified_law_args_,
-    1, {12, 1}, 12, 227,
+    1, {12, 1}, 12, 201,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_law_meta(void)
@@ -6365,14 +6413,14 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (27) */
+    /* Intermediate terms (28) */
     const double _tmp0 = (1.0/b);
     const double _tmp1 = L*_tmp0;
     const double _tmp2 = B*_tmp1;
     const double _tmp3 = nhgen_cos(phi);
     const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp4*_tmp5;
+    const double _tmp27 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp27*_tmp4;
     const double _tmp7 = _tmp3*_tmp6;
     const double _tmp8 = A*_tmp1;
     const double _tmp9 = _tmp6*nhgen_sin(phi);
@@ -6381,7 +6429,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double _tmp12 = A*theta_r_dot;
     const double _tmp13 = B*theta_r_dot;
     const double _tmp14 = B*theta_l_dot;
-    const double _tmp15 = (1.0/2.0)*_tmp3*_tmp4*r*(_tmp1*_tmp11 - _tmp1*_tmp12 + _tmp13 + _tmp14) - _tmp9*(_tmp1*_tmp13 - _tmp1*_tmp14 + _tmp11 + _tmp12);
+    const double _tmp15 = _tmp27*_tmp3*_tmp4*(_tmp1*(_tmp11 - _tmp12) + _tmp13 + _tmp14) - _tmp9*(_tmp1*(_tmp13 - _tmp14) + _tmp11 + _tmp12);
     const double _tmp16 = (r*r);
     const double _tmp17 = (1.0/4.0)*_tmp16;
     const double _tmp18 = _tmp17*m_c;
@@ -6389,26 +6437,27 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double _tmp20 = I_c*_tmp19;
     const double _tmp21 = I_m*_tmp19;
     const double _tmp22 = _tmp19*(d*d);
-    const double _tmp23 = I_w + (1.0/2.0)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18;
-    const double _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c);
+    const double _tmp23 = I_w + _tmp16*((1.0/2.0)*_tmp21 + m_w) + _tmp17*_tmp20 + _tmp18*(_tmp22 + 1);
+    const double _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 + m_c*(1 - _tmp22));
     const double _tmp25 = theta_l_dot - theta_r_dot;
     const double _tmp26 = (1.0/4.0)*_tmp19*d*m_c*(r*r*r);
+    const double _tmp28 = _tmp25*_tmp26;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
     _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
-    _blk_Phi[2] = _tmp5*(-_tmp10 + a1 + a2);
-    _blk_Phi[3] = _tmp5*(_tmp10 + a1 - a2);
+    _blk_Phi[2] = _tmp27*(-_tmp10 + a1 + a2);
+    _blk_Phi[3] = _tmp27*(_tmp10 + a1 - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = -_tmp0*_tmp15*_tmp5*theta_l_dot + (1.0/2.0)*_tmp0*_tmp15*r*theta_r_dot;
+    _blk_drift[0] = _tmp0*_tmp15*(-_tmp27*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp23;
     _blk_Mr[1] = _tmp24;
     _blk_Mr[2] = _tmp24;
     _blk_Mr[3] = _tmp23;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp25*_tmp26*theta_l_dot;
-    _blk_Vr[1] = _tmp25*_tmp26*theta_r_dot;
+    _blk_Vr[0] = -_tmp28*theta_l_dot;
+    _blk_Vr[1] = _tmp28*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -6435,7 +6484,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 97 */
+    /* Total ops: 90 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -6505,7 +6554,7 @@ static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
     "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 97,
+    1, {2, 1}, 2, 90,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)

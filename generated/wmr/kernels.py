@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ce91540bc79270e81d83167f569dc9d7cb7cede028dcb7be804643f35fb733a9
-# content:  sha256:58387655239e27cfe2c328dfa0f9f523173bf429920ea648c61e62b121b74134
+# inputs:   sha256:f590a1a0a48ae642db7c95cab67956022e3bf1b57eeeffd6ad4b3b960bbbb5ca
+# content:  sha256:78d395217a6b4e23399467592ef3010bca88f78d2f02aff48e040f5a8786526f
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -14,6 +14,7 @@ The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 # ruff: noqa: E501, F841
 
 import math
+import struct
 
 import numpy as np
 
@@ -34,7 +35,9 @@ FAMILIES = {
 
 #: Bound once for the one-state path of every kernel below (a global name each instead of a
 #: module attribute and a keyword argument on every call: about 0.4 us a call).
-_asarray, _array, _float = np.asarray, np.array, float
+_asarray, _array, _float, _empty = np.asarray, np.array, float, np.empty
+#: What an argument is that the one-state path takes as it is (otherwise np.asarray(x, float)).
+_ndarray, _float64 = np.ndarray, np.dtype(float)
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -66,59 +69,59 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 36},
-    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 17},
+    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 35},
+    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 16},
     "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)", "ops": 0},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)", "ops": 5},
-    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 13},
+    "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 12},
     "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 5},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 25},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 12},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 38},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 47},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 36},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 24},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 11},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 35},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 42},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 34},
     "observables": {"args": ["q", "eta", "p"], "shape": [14], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "lookahead_distance", "axle_x", "axle_y", "lookahead_x", "lookahead_y", "wheel_right_x", "wheel_right_y", "wheel_left_x", "wheel_left_y"], "blocks": {"axle": {"offset": 6, "shape": [2]}, "forward_speed": {"offset": 1, "shape": []}, "half_track": {"offset": 4, "shape": []}, "heading": {"offset": 0, "shape": []}, "lookahead": {"offset": 8, "shape": [2]}, "lookahead_distance": {"offset": 5, "shape": []}, "wheel_left": {"offset": 12, "shape": [2]}, "wheel_radius": {"offset": 3, "shape": []}, "wheel_right": {"offset": 10, "shape": [2]}, "yaw_rate": {"offset": 2, "shape": []}}, "ops": 18},
-    "state_from_pose": {"args": ["pose", "p"], "shape": [6], "meaning": "[q; eta] of a planar pose and speed", "ops": 9},
+    "state_from_pose": {"args": ["pose", "p"], "shape": [6], "meaning": "[q; eta] of a planar pose and speed", "ops": 8},
     "heading_turn": {"args": ["q", "p"], "shape": [4], "meaning": "dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading", "ops": 2},
-    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 19},
-    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 16},
-    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 24},
+    "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 18},
+    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 14},
+    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 23},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 72},
-    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 88},
-    "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 54},
-    "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)", "ops": 132},
-    "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 45},
-    "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 36},
-    "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 40},
-    "circle_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 272},
-    "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 188},
-    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 41},
+    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 67},
+    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 74},
+    "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 47},
+    "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)", "ops": 107},
+    "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 39},
+    "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 30},
+    "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 31},
+    "circle_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 231},
+    "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 156},
+    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 38},
     "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)", "ops": 24},
-    "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)", "ops": 41},
+    "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)", "ops": 36},
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)", "ops": 17},
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set", "ops": 8},
     "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q", "ops": 9},
-    "line_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 171},
-    "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 90},
-    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 95},
-    "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)", "ops": 61},
-    "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)", "ops": 132},
-    "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 68},
-    "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 62},
-    "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 84},
-    "circle_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 358},
-    "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 195},
-    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 48},
+    "line_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 162},
+    "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 83},
+    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 80},
+    "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)", "ops": 54},
+    "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)", "ops": 107},
+    "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 58},
+    "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 52},
+    "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 63},
+    "circle_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 295},
+    "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 163},
+    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 44},
     "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)", "ops": 31},
-    "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)", "ops": 41},
-    "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)", "ops": 36},
-    "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 29},
-    "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 29},
-    "line_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 227},
-    "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 97},
+    "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)", "ops": 36},
+    "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)", "ops": 29},
+    "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 22},
+    "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 23},
+    "line_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 201},
+    "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 90},
 }
 
 
@@ -126,19 +129,20 @@ def _mass_matrix_constants(_p):
     """The terms of mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 2*m_w
+    _tmp0 = 2.0*m_w
     _tmp1 = _tmp0 + m_c
     _tmp2 = (1/2)*d*m_c*r/b
     _tmp7 = (r*r)
     _tmp8 = (1/2)*_tmp7
-    _tmp9 = 1/(b*b)
+    _tmp9 = 1.0/(b*b)
     _tmp10 = I_c*_tmp9
     _tmp11 = (1/4)*_tmp7
     _tmp12 = I_m*_tmp9
     _tmp13 = _tmp9*(d*d)*m_c
-    _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w
-    _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13)
-    return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15,)
+    _tmp16 = _tmp10 + _tmp13
+    _tmp14 = I_w + _tmp11*_tmp16 + _tmp8*(_tmp12 + m_w)
+    _tmp15 = -_tmp11*(_tmp0 + 2.0*_tmp12 + _tmp16)
+    return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp16, _tmp14, _tmp15,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -152,13 +156,15 @@ def _mass_matrix_single(_q, _p):
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, = _c[1]
+    _k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp16, _tmp14, _tmp15, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp3 = _tmp2*math.sin(phi)
-    _tmp4 = -_tmp3
     _tmp5 = _tmp2*math.cos(phi)
-    _tmp6 = -_tmp5
-    return [_tmp1, 0, _tmp4, _tmp3, 0, _tmp1, _tmp5, _tmp6, _tmp4, _tmp5, _tmp14, _tmp15, _tmp3, _tmp6, _tmp15, _tmp14]
+    _out_0_2 = -_tmp3
+    _out_1_3 = -_tmp5
+    _out_2_0 = -_tmp3
+    _out_3_1 = -_tmp5
+    return [_tmp1, 0, _out_0_2, _tmp3, 0, _tmp1, _tmp5, _out_1_3, _out_2_0, _tmp5, _tmp14, _tmp15, _tmp3, _out_3_1, _tmp15, _tmp14]
 
 
 def _mass_matrix_rows(_q, _p):
@@ -170,9 +176,7 @@ def _mass_matrix_rows(_q, _p):
     _tmp1 = _tmp0 + m_c
     _tmp2 = (1/2)*d*m_c*r/b
     _tmp3 = _tmp2*np.sin(phi)
-    _tmp4 = -_tmp3
     _tmp5 = _tmp2*np.cos(phi)
-    _tmp6 = -_tmp5
     _tmp7 = r**2
     _tmp8 = (1/2)*_tmp7
     _tmp9 = 1/b**2
@@ -180,35 +184,49 @@ def _mass_matrix_rows(_q, _p):
     _tmp11 = (1/4)*_tmp7
     _tmp12 = I_m*_tmp9
     _tmp13 = _tmp9*d**2*m_c
-    _tmp14 = I_w + _tmp10*_tmp11 + _tmp11*_tmp13 + _tmp12*_tmp8 + _tmp8*m_w
-    _tmp15 = -_tmp11*(_tmp0 + _tmp10 + 2*_tmp12 + _tmp13)
-    return [_tmp1, 0, _tmp4, _tmp3, 0, _tmp1, _tmp5, _tmp6, _tmp4, _tmp5, _tmp14, _tmp15, _tmp3, _tmp6, _tmp15, _tmp14]
+    _tmp16 = _tmp10 + _tmp13
+    _tmp14 = I_w + _tmp11*_tmp16 + _tmp8*(_tmp12 + m_w)
+    _tmp15 = -_tmp11*(_tmp0 + 2*_tmp12 + _tmp16)
+    _out_0_2 = -_tmp3
+    _out_1_3 = -_tmp5
+    _out_2_0 = -_tmp3
+    _out_3_1 = -_tmp5
+    return [_tmp1, 0, _out_0_2, _tmp3, 0, _tmp1, _tmp5, _out_1_3, _out_2_0, _tmp5, _tmp14, _tmp15, _tmp3, _out_3_1, _tmp15, _tmp14]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_MASS_MATRIX_PACK = struct.Struct("16d").pack_into
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 4, 4). Operations after CSE: 36.
+    Returns shape (..., 4, 4). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _MASS_MATRIX_CONSTANTS[0]
-            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_mass_matrix_rows, (_q, _p,), (4, 4))
+        _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _bias_constants(_p):
@@ -234,7 +252,7 @@ def _bias_single(_q, _qd, _p):
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = _k1 * (-(theta_l_dot * theta_l_dot) + 2 * theta_l_dot * theta_r_dot - theta_r_dot * theta_r_dot) / _k2
+    _tmp0 = _k1 * (theta_l_dot * (-theta_l_dot + 2.0 * theta_r_dot) - theta_r_dot * theta_r_dot) / _k2
     _out_0_0 = _tmp0*math.cos(phi)
     _out_1_0 = _tmp0*math.sin(phi)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -246,43 +264,53 @@ def _bias_rows(_q, _qd, _p):
     _, _, theta_r_dot, theta_l_dot, = _qd
     m_c, _, _, _, _, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = (1/4)*d*m_c*r**2*(-theta_l_dot**2 + 2*theta_l_dot*theta_r_dot - theta_r_dot**2)/b**2
+    _tmp0 = (1/4)*d*m_c*r**2*(theta_l_dot*(-theta_l_dot + 2*theta_r_dot) - theta_r_dot**2)/b**2
     _out_0_0 = _tmp0*np.cos(phi)
     _out_1_0 = _tmp0*np.sin(phi)
     return [_out_0_0, _out_1_0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_BIAS_PACK = struct.Struct("4d").pack_into
+
+
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 4). Operations after CSE: 17.
+    Returns shape (..., 4). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_bias_rows, (_q, _qd, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _BIAS_CONSTANTS[0]
-            _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_bias_rows, (_q, _qd, _p,), (4,))
+        _BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _input_matrix_constants(_p):
     """The terms of input_matrix that read the parameters alone."""
-    _out_2_0 = 1
-    _out_3_1 = 1
+    _out_2_0 = 1.0
+    _out_3_1 = 1.0
     return (_out_2_0, _out_3_1,)
 
 
@@ -306,30 +334,39 @@ def _input_matrix_rows(_q, _p):
     return [0, 0, 0, 0, _out_2_0, 0, 0, _out_3_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_INPUT_MATRIX_PACK = struct.Struct("8d").pack_into
+
+
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
     Returns shape (..., 4, 2). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _INPUT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _input_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _INPUT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _input_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _INPUT_MATRIX_CONSTANTS[0]
-            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 2))
-    return _batched(_input_matrix_rows, (_q, _p,), (4, 2))
+        _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 2))
+    _INPUT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_matrix_constants(_p):
@@ -371,30 +408,39 @@ def _constraint_matrix_rows(_q, _p):
     return [_tmp0, _tmp1, 0, 0, _out_1_0, _tmp0, _tmp2, _tmp2]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_MATRIX_PACK = struct.Struct("8d").pack_into
+
+
 def constraint_matrix(q, p):
     r"""Constraint matrix A(q).
 
     Returns shape (..., 2, 4). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _constraint_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _constraint_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_matrix_rows, (_q[None, :], _p[None, :], ), (2, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CONSTRAINT_MATRIX_CONSTANTS[0]
-            _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 4))
-    return _batched(_constraint_matrix_rows, (_q, _p,), (2, 4))
+        _CONSTRAINT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 4))
+    _CONSTRAINT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _constraint_residual_constants(_p):
@@ -422,7 +468,7 @@ def _constraint_residual_single(_q, _qd, _p):
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _out_0_0 = -_tmp0*x0_dot + _tmp1*y0_dot
-    _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*(theta_l_dot + theta_r_dot)
     return [_out_0_0, _out_1_0]
 
 
@@ -436,35 +482,45 @@ def _constraint_residual_rows(_q, _qd, _p):
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
     _out_0_0 = -_tmp0*x0_dot + _tmp1*y0_dot
-    _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*theta_l_dot + _tmp2*theta_r_dot
+    _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*(theta_l_dot + theta_r_dot)
     return [_out_0_0, _out_1_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CONSTRAINT_RESIDUAL_PACK = struct.Struct("2d").pack_into
 
 
 def constraint_residual(q, qd, p):
     r"""Constraint residual A(q) q'.
 
-    Returns shape (..., 2). Operations after CSE: 13.
+    Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _constraint_residual_single(_q.tolist(), _qd.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_constraint_residual_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
-            _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_constraint_residual_rows, (_q, _qd, _p,), (2,))
+        _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _CONSTRAINT_RESIDUAL_PACK(_out, 0, *_res)
+    return _out
 
 
 def _null_space_constants(_p):
@@ -472,8 +528,8 @@ def _null_space_constants(_p):
     _, _, _, _, _, _, b, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
-    _out_2_0 = 1
-    _out_3_1 = 1
+    _out_2_0 = 1.0
+    _out_3_1 = 1.0
     return (_k0, _tmp0, _out_2_0, _out_3_1,)
 
 
@@ -508,30 +564,39 @@ def _null_space_rows(_q, _p):
     return [_tmp1, _tmp1, _tmp2, _tmp2, _out_2_0, 0, 0, _out_3_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_NULL_SPACE_PACK = struct.Struct("8d").pack_into
+
+
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 4, 2). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_null_space_rows, (_q, _p,), (4, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _NULL_SPACE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _null_space_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _NULL_SPACE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _null_space_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (4, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _NULL_SPACE_CONSTANTS[0]
-            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 2))
-    return _batched(_null_space_rows, (_q, _p,), (4, 2))
+        _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 2))
+    _NULL_SPACE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_mass_matrix_constants(_p):
@@ -540,12 +605,12 @@ def _reduced_mass_matrix_constants(_p):
     _tmp0 = (r*r)
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
-    _tmp3 = 1/(b*b)
+    _tmp3 = 1.0/(b*b)
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
     _tmp6 = _tmp3*(d*d)
-    _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
-    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
+    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1.0)
+    _tmp8 = _tmp1*(-_tmp4 - 2.0*_tmp5 + m_c*(1.0 - _tmp6))
     return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8,)
 
 
@@ -573,35 +638,44 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
     _tmp6 = _tmp3*d**2
-    _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
-    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
+    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1)
+    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6))
     return [_tmp7, _tmp8, _tmp8, _tmp7]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_MASS_MATRIX_PACK = struct.Struct("4d").pack_into
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 2, 2). Operations after CSE: 25.
+    Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (2, 2))
+        _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _REDUCED_MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_bias_constants(_p):
@@ -624,8 +698,9 @@ def _reduced_bias_single(_q, _eta, _p):
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
     _tmp1, = _c[1]
     _tmp0 = theta_l_dot - theta_r_dot
-    _out_0_0 = -_tmp0*_tmp1*theta_l_dot
-    _out_1_0 = _tmp0*_tmp1*theta_r_dot
+    _tmp2 = _tmp0*_tmp1
+    _out_0_0 = -_tmp2*theta_l_dot
+    _out_1_0 = _tmp2*theta_r_dot
     return [_out_0_0, _out_1_0]
 
 
@@ -635,51 +710,61 @@ def _reduced_bias_rows(_q, _eta, _p):
     m_c, _, _, _, _, d, b, r, _, = _p
     _tmp0 = theta_l_dot - theta_r_dot
     _tmp1 = (1/4)*d*m_c*r**3/b**2
-    _out_0_0 = -_tmp0*_tmp1*theta_l_dot
-    _out_1_0 = _tmp0*_tmp1*theta_r_dot
+    _tmp2 = _tmp0*_tmp1
+    _out_0_0 = -_tmp2*theta_l_dot
+    _out_1_0 = _tmp2*theta_r_dot
     return [_out_0_0, _out_1_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_BIAS_PACK = struct.Struct("2d").pack_into
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 2). Operations after CSE: 12.
+    Returns shape (..., 2). Operations after CSE: 11.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_BIAS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_BIAS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_BIAS_CONSTANTS[0]
-            _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (2,))
+        _REDUCED_BIAS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _REDUCED_BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = (r*r)
-    _tmp1 = 1/(b*b)
+    _tmp1 = 1.0/(b*b)
     _tmp2 = I_c*_tmp1
-    _tmp3 = 2*I_m*_tmp1
+    _tmp3 = 2.0*I_m*_tmp1
     _tmp4 = _tmp1*(d*d)
     _tmp5 = _tmp0*m_c
-    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
-    _k0 = 1 / 4 * _tmp0
-    _k1 = -_tmp2 - _tmp3 - _tmp4 * m_c + m_c
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1,)
+    _tmp6 = (1/2)*I_w + _tmp0*((1/8)*_tmp2 + (1/8)*_tmp3 + (1/2)*m_w) + _tmp5*((1/8)*_tmp4 + 1/8)
+    _k0 = 1 / 4 * _tmp0 * (-_tmp2 - _tmp3 + m_c * (1.0 - _tmp4))
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0,)
 
 
 #: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
@@ -693,8 +778,8 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, _k1, = _c[1]
-    _out_0_0 = _k0 * theta_l_dot * theta_r_dot * _k1 + _tmp6 * (theta_l_dot * theta_l_dot) + _tmp6 * (theta_r_dot * theta_r_dot)
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, = _c[1]
+    _out_0_0 = _k0 * theta_l_dot * theta_r_dot + _tmp6 * (theta_l_dot * theta_l_dot + theta_r_dot * theta_r_dot)
     return [_out_0_0]
 
 
@@ -708,36 +793,40 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp3 = 2*I_m*_tmp1
     _tmp4 = _tmp1*d**2
     _tmp5 = _tmp0*m_c
-    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*_tmp2 + (1/8)*_tmp0*_tmp3 + (1/2)*_tmp0*m_w + (1/8)*_tmp4*_tmp5 + (1/8)*_tmp5
-    _out_0_0 = (1/4)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 - _tmp4*m_c + m_c) + _tmp6*theta_l_dot**2 + _tmp6*theta_r_dot**2
+    _tmp6 = (1/2)*I_w + _tmp0*((1/8)*_tmp2 + (1/8)*_tmp3 + (1/2)*m_w) + _tmp5*((1/8)*_tmp4 + 1/8)
+    _out_0_0 = 1 / 4 * _tmp0 * (-_tmp2 - _tmp3 + m_c * (1 - _tmp4)) * theta_l_dot * theta_r_dot + _tmp6 * (theta_l_dot ** 2 + theta_r_dot ** 2)
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 38.
+    Returns shape (...). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _KINETIC_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _KINETIC_ENERGY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _KINETIC_ENERGY_CONSTANTS[0]
-            _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+        _KINETIC_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _forward_dynamics_constants(_p):
@@ -748,15 +837,15 @@ def _forward_dynamics_constants(_p):
     _tmp3 = (r*r)
     _tmp4 = (1/4)*_tmp3
     _tmp5 = _tmp4*m_c
-    _tmp6 = 1/(b*b)
+    _tmp6 = 1.0/(b*b)
     _tmp7 = I_c*_tmp6
     _tmp8 = I_m*_tmp6
     _tmp9 = _tmp6*(d*d)
-    _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
-    _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
+    _tmp10 = I_w + _tmp3*((1/2)*_tmp8 + m_w) + _tmp4*_tmp7 + _tmp5*(_tmp9 + 1.0)
+    _tmp11 = _tmp4*(-_tmp7 - 2.0*_tmp8 + m_c*(1.0 - _tmp9))
     _tmp13 = (1/4)*_tmp6*d*m_c*r**3
     _det = _tmp10*_tmp10 - _tmp11*_tmp11
-    _inv = 1/_det
+    _inv = 1.0/_det
     _k1 = -_tmp11
     return (_k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1,)
 
@@ -778,10 +867,12 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
     _tmp12 = theta_l_dot - theta_r_dot
-    _qdot_0_0 = _tmp1*theta_l_dot + _tmp1*theta_r_dot
-    _qdot_1_0 = _tmp2*theta_l_dot + _tmp2*theta_r_dot
-    _Vr_0_0 = -_tmp12*_tmp13*theta_l_dot
-    _Vr_1_0 = _tmp12*_tmp13*theta_r_dot
+    _tmp14 = theta_l_dot + theta_r_dot
+    _tmp15 = _tmp12*_tmp13
+    _qdot_0_0 = _tmp1*_tmp14
+    _qdot_1_0 = _tmp14*_tmp2
+    _Vr_0_0 = -_tmp15*theta_l_dot
+    _Vr_1_0 = _tmp15*theta_r_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _etad_0_0 = _inv * (_k1 * _rhs_1_0 + _tmp10 * _rhs_0_0)
@@ -805,49 +896,62 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp7 = I_c*_tmp6
     _tmp8 = I_m*_tmp6
     _tmp9 = _tmp6*d**2
-    _tmp10 = I_w + (1/2)*_tmp3*_tmp8 + _tmp3*m_w + _tmp4*_tmp7 + _tmp5*_tmp9 + _tmp5
-    _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 - _tmp9*m_c + m_c)
+    _tmp10 = I_w + _tmp3*((1/2)*_tmp8 + m_w) + _tmp4*_tmp7 + _tmp5*(_tmp9 + 1)
+    _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 + m_c*(1 - _tmp9))
     _tmp12 = theta_l_dot - theta_r_dot
     _tmp13 = (1/4)*_tmp6*d*m_c*r**3
-    _qdot_0_0 = _tmp1*theta_l_dot + _tmp1*theta_r_dot
-    _qdot_1_0 = _tmp2*theta_l_dot + _tmp2*theta_r_dot
-    _Vr_0_0 = -_tmp12*_tmp13*theta_l_dot
-    _Vr_1_0 = _tmp12*_tmp13*theta_r_dot
+    _tmp14 = theta_l_dot + theta_r_dot
+    _tmp15 = _tmp12*_tmp13
+    _qdot_0_0 = _tmp1*_tmp14
+    _qdot_1_0 = _tmp14*_tmp2
+    _Vr_0_0 = -_tmp15*theta_l_dot
+    _Vr_1_0 = _tmp15*theta_r_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _tmp10*_tmp10 - _tmp11*_tmp11
-    _inv = 1/_det
+    _inv = 1.0/_det
     _etad_0_0 = _inv*(-_tmp11*_rhs_1_0 + _tmp10*_rhs_0_0)
     _etad_1_0 = _inv*(_tmp10*_rhs_1_0 - _tmp11*_rhs_0_0)
     return [_qdot_0_0, _qdot_1_0, theta_r_dot, theta_l_dot, _etad_0_0, _etad_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_FORWARD_DYNAMICS_PACK = struct.Struct("6d").pack_into
+
+
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 6). Operations after CSE: 47.
+    Returns shape (..., 6). Operations after CSE: 42.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _tau = _asarray(tau, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _tau = tau
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_tau) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _tau.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _tau = _asarray(tau, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+            return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (6,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (6,))
+        _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6,))
+    _FORWARD_DYNAMICS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _linearizing_torque_constants(_p):
@@ -856,15 +960,14 @@ def _linearizing_torque_constants(_p):
     _tmp0 = (r*r)
     _tmp1 = (1/4)*_tmp0
     _tmp2 = _tmp1*m_c
-    _tmp3 = 1/(b*b)
+    _tmp3 = 1.0/(b*b)
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
     _tmp6 = _tmp3*(d*d)
-    _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
-    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
+    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1.0)
+    _tmp8 = _tmp1*(-_tmp4 - 2.0*_tmp5 + m_c*(1.0 - _tmp6))
     _tmp10 = (1/4)*_tmp3*d*m_c*r**3
-    _k0 = -_tmp10
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0,)
+    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -878,10 +981,11 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, _k0, = _c[1]
+    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, = _c[1]
     _tmp9 = theta_l_dot - theta_r_dot
-    _Vr_0_0 = _k0 * _tmp9 * theta_l_dot
-    _Vr_1_0 = _tmp10*_tmp9*theta_r_dot
+    _tmp11 = _tmp10*_tmp9
+    _Vr_0_0 = -_tmp11*theta_l_dot
+    _Vr_1_0 = _tmp11*theta_r_dot
     _Mu_0_0 = _tmp7*_u[0] + _tmp8*_u[1]
     _Mu_1_0 = _tmp8*_u[0] + _tmp7*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -900,12 +1004,13 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp4 = I_c*_tmp3
     _tmp5 = I_m*_tmp3
     _tmp6 = _tmp3*d**2
-    _tmp7 = I_w + (1/2)*_tmp0*_tmp5 + _tmp0*m_w + _tmp1*_tmp4 + _tmp2*_tmp6 + _tmp2
-    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 - _tmp6*m_c + m_c)
+    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1)
+    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6))
     _tmp9 = theta_l_dot - theta_r_dot
     _tmp10 = (1/4)*_tmp3*d*m_c*r**3
-    _Vr_0_0 = -_tmp10*_tmp9*theta_l_dot
-    _Vr_1_0 = _tmp10*_tmp9*theta_r_dot
+    _tmp11 = _tmp10*_tmp9
+    _Vr_0_0 = -_tmp11*theta_l_dot
+    _Vr_1_0 = _tmp11*theta_r_dot
     _Mu_0_0 = _tmp7*_u[0] + _tmp8*_u[1]
     _Mu_1_0 = _tmp8*_u[0] + _tmp7*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -913,32 +1018,43 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 2). Operations after CSE: 36.
+    Returns shape (..., 2). Operations after CSE: 34.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _u = _asarray(u, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _u = u
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_u) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _u.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _u = _asarray(u, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+            return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (2,))
+        _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _observables_constants(_p):
@@ -1000,37 +1116,47 @@ def _observables_rows(_q, _eta, _p):
     return [phi, _out_1_0, _out_2_0, r, b, L, x0, y0, _out_8_0, _out_9_0, _out_10_0, _out_11_0, _out_12_0, _out_13_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_OBSERVABLES_PACK = struct.Struct("14d").pack_into
+
+
 def observables(q, eta, p):
     r"""The model's observables and points (manifest observables), one flat vector.
 
     Returns shape (..., 14). Operations after CSE: 18.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_observables_rows, (_q, _eta, _p,), (14,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _OBSERVABLES_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (14,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _OBSERVABLES_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _observables_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (14,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _OBSERVABLES_CONSTANTS[0]
-            _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_observables_rows, (_q, _eta, _p,), (14,))
+        _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((14,))
+    _OBSERVABLES_PACK(_out, 0, *_res)
+    return _out
 
 
 def _state_from_pose_constants(_p):
     """The terms of state_from_pose that read the parameters alone."""
     _, _, _, _, _, _, b, r, _, = _p
-    _tmp0 = 1/r
+    _tmp0 = 1.0/r
     _tmp1 = _tmp0*b
     return (_tmp0, _tmp1,)
 
@@ -1049,9 +1175,10 @@ def _state_from_pose_single(_pose, _p):
     _tmp0, _tmp1, = _c[1]
     _tmp2 = _tmp1*pose_heading
     _tmp3 = _tmp1*pose_yaw_rate
+    _tmp4 = _tmp0*pose_speed
     _out_3_0 = -_tmp2
-    _out_4_0 = _tmp0*pose_speed + _tmp3
-    _out_5_0 = _tmp0*pose_speed - _tmp3
+    _out_4_0 = _tmp3 + _tmp4
+    _out_5_0 = -_tmp3 + _tmp4
     return [pose_x, pose_y, _tmp2, _out_3_0, _out_4_0, _out_5_0]
 
 
@@ -1063,36 +1190,46 @@ def _state_from_pose_rows(_pose, _p):
     _tmp1 = _tmp0*b
     _tmp2 = _tmp1*pose_heading
     _tmp3 = _tmp1*pose_yaw_rate
+    _tmp4 = _tmp0*pose_speed
     _out_3_0 = -_tmp2
-    _out_4_0 = _tmp0*pose_speed + _tmp3
-    _out_5_0 = _tmp0*pose_speed - _tmp3
+    _out_4_0 = _tmp3 + _tmp4
+    _out_5_0 = -_tmp3 + _tmp4
     return [pose_x, pose_y, _tmp2, _out_3_0, _out_4_0, _out_5_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_STATE_FROM_POSE_PACK = struct.Struct("6d").pack_into
 
 
 def state_from_pose(pose, p):
     r"""[q; eta] of a planar pose and speed.
 
-    Returns shape (..., 6). Operations after CSE: 9.
+    Returns shape (..., 6). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _pose = _asarray(pose, _float)
-    _p = _asarray(p, _float)
-    if _pose.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pose = pose
+    _p = p
+    if not (type(_pose) is _ndarray and type(_p) is _ndarray and _pose.dtype is _float64 and _p.dtype is _float64 and _pose.ndim == 1 and _p.ndim == 1):
+        _pose = _asarray(pose, _float)
+        _p = _asarray(p, _float)
+        if not (_pose.ndim == 1 and _p.ndim == 1):
+            return _batched(_state_from_pose_rows, (_pose, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _STATE_FROM_POSE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _state_from_pose_single(_pose.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_state_from_pose_rows, (_pose[None, :], _p[None, :], ), (6,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _STATE_FROM_POSE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _state_from_pose_single(_pose.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_state_from_pose_rows, (_pose[None, :], _p[None, :], ), (6,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _STATE_FROM_POSE_CONSTANTS[0]
-            _STATE_FROM_POSE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_state_from_pose_rows, (_pose, _p,), (6,))
+        _STATE_FROM_POSE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6,))
+    _STATE_FROM_POSE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _heading_turn_constants(_p):
@@ -1125,30 +1262,39 @@ def _heading_turn_rows(_q, _p):
     return [0, 0, _tmp0, _out_3_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_HEADING_TURN_PACK = struct.Struct("4d").pack_into
+
+
 def heading_turn(q, p):
     r"""Dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading.
 
     Returns shape (..., 4). Operations after CSE: 2.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_heading_turn_rows, (_q, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _HEADING_TURN_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _heading_turn_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_heading_turn_rows, (_q[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _HEADING_TURN_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _heading_turn_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_heading_turn_rows, (_q[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _HEADING_TURN_CONSTANTS[0]
-            _HEADING_TURN_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_heading_turn_rows, (_q, _p,), (4,))
+        _HEADING_TURN_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _HEADING_TURN_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_output_constants(_p):
@@ -1180,10 +1326,11 @@ def _lookahead_output_single(_q, _eta, _p):
     _tmp3 = L*_tmp2
     _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
     _tmp6 = theta_l_dot - theta_r_dot
+    _tmp8 = _tmp6*_tmp7
     _out_0_0 = _tmp1 + x0
     _out_1_0 = _tmp3 + y0
-    _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7
-    _out_3_0 = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5
+    _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp8
+    _out_3_0 = -_tmp1*_tmp8 + _tmp2*_tmp5
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -1201,47 +1348,58 @@ def _lookahead_output_rows(_q, _eta, _p):
     _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
     _tmp6 = theta_l_dot - theta_r_dot
     _tmp7 = _tmp4/b
+    _tmp8 = _tmp6*_tmp7
     _out_0_0 = _tmp1 + x0
     _out_1_0 = _tmp3 + y0
-    _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp6*_tmp7
-    _out_3_0 = -_tmp1*_tmp6*_tmp7 + _tmp2*_tmp5
+    _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp8
+    _out_3_0 = -_tmp1*_tmp8 + _tmp2*_tmp5
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_OUTPUT_PACK = struct.Struct("4d").pack_into
 
 
 def lookahead_output(q, eta, p):
     r"""The look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r.
 
-    Returns shape (..., 4). Operations after CSE: 19.
+    Returns shape (..., 4). Operations after CSE: 18.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _lookahead_output_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
-            _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_lookahead_output_rows, (_q, _eta, _p,), (4,))
+        _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _LOOKAHEAD_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_decoupling_constants(_p):
     """The terms of lookahead_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp2 = (1/2)*r
+    _tmp8 = (1/2)*r
     _tmp4 = L/b
-    return (_k0, _tmp2, _tmp4,)
+    return (_k0, _tmp8, _tmp4,)
 
 
 #: (p, _lookahead_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1255,18 +1413,18 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p), None)
-    _k0, _tmp2, _tmp4, = _c[1]
+    _k0, _tmp8, _tmp4, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp3 = _tmp1*_tmp2
+    _tmp3 = _tmp1*_tmp8
     _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp0*_tmp2
+    _tmp6 = _tmp0*_tmp8
     _tmp7 = _tmp4*_tmp6
-    _out_0_0 = (1/2)*_tmp0*r - _tmp5
+    _out_0_0 = _tmp0*_tmp8 - _tmp5
     _out_0_1 = _tmp5 + _tmp6
     _out_1_0 = _tmp3 + _tmp7
-    _out_1_1 = (1/2)*_tmp1*r - _tmp7
+    _out_1_1 = _tmp1*_tmp8 - _tmp7
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
@@ -1277,44 +1435,54 @@ def _lookahead_decoupling_rows(_q, _eta, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
-    _tmp2 = (1/2)*r
-    _tmp3 = _tmp1*_tmp2
+    _tmp8 = (1/2)*r
+    _tmp3 = _tmp1*_tmp8
     _tmp4 = L/b
     _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp0*_tmp2
+    _tmp6 = _tmp0*_tmp8
     _tmp7 = _tmp4*_tmp6
-    _out_0_0 = (1/2)*_tmp0*r - _tmp5
+    _out_0_0 = _tmp0*_tmp8 - _tmp5
     _out_0_1 = _tmp5 + _tmp6
     _out_1_0 = _tmp3 + _tmp7
-    _out_1_1 = (1/2)*_tmp1*r - _tmp7
+    _out_1_1 = _tmp1*_tmp8 - _tmp7
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DECOUPLING_PACK = struct.Struct("4d").pack_into
 
 
 def lookahead_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (lookahead).
 
-    Returns shape (..., 2, 2). Operations after CSE: 16.
+    Returns shape (..., 2, 2). Operations after CSE: 14.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _lookahead_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
-            _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_lookahead_decoupling_rows, (_q, _eta, _p,), (2, 2))
+        _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _LOOKAHEAD_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_drift_constants(_p):
@@ -1347,9 +1515,10 @@ def _lookahead_drift_single(_q, _eta, _p):
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp6 = math.cos(phi)
-    _tmp7 = _k1 * (-_tmp0 - _tmp1 + 2 * theta_l_dot * theta_r_dot) / _k2
-    _out_0_0 = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7
-    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7
+    _tmp7 = _k1 * (-_tmp0 - _tmp1 + 2.0 * theta_l_dot * theta_r_dot) / _k2
+    _tmp8 = _tmp2*_tmp5
+    _out_0_0 = _tmp3*_tmp8 + _tmp6*_tmp7
+    _out_1_0 = _tmp3*_tmp7 - _tmp6*_tmp8
     return [_out_0_0, _out_1_0]
 
 
@@ -1367,36 +1536,47 @@ def _lookahead_drift_rows(_q, _eta, _p):
     _tmp5 = _tmp4/b
     _tmp6 = np.cos(phi)
     _tmp7 = L*_tmp4*(-_tmp0 - _tmp1 + 2*theta_l_dot*theta_r_dot)/b**2
-    _out_0_0 = _tmp2*_tmp3*_tmp5 + _tmp6*_tmp7
-    _out_1_0 = -_tmp2*_tmp5*_tmp6 + _tmp3*_tmp7
+    _tmp8 = _tmp2*_tmp5
+    _out_0_0 = _tmp3*_tmp8 + _tmp6*_tmp7
+    _out_1_0 = _tmp3*_tmp7 - _tmp6*_tmp8
     return [_out_0_0, _out_1_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DRIFT_PACK = struct.Struct("2d").pack_into
 
 
 def lookahead_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (lookahead).
 
-    Returns shape (..., 2). Operations after CSE: 24.
+    Returns shape (..., 2). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LOOKAHEAD_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LOOKAHEAD_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _lookahead_drift_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LOOKAHEAD_DRIFT_CONSTANTS[0]
-            _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_lookahead_drift_rows, (_q, _eta, _p,), (2,))
+        _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LOOKAHEAD_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_det_decoupling_constants(_p):
@@ -1433,25 +1613,29 @@ def lookahead_det_decoupling(q, eta, p):
     Returns shape (...). Operations after CSE: 5.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _lookahead_det_decoupling_single(_q.tolist(), _eta.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_det_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
-            _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_lookahead_det_decoupling_rows, (_q, _eta, _p,), ())
+        _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _lookahead_det_factors_single(_q, _eta, _p):
@@ -1466,23 +1650,33 @@ def _lookahead_det_factors_rows(_q, _eta, _p):
     return [L, r, b]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DET_FACTORS_PACK = struct.Struct("3d").pack_into
+
+
 def lookahead_det_factors(q, eta, p):
     r"""Factors of det Phi (lookahead), ordered as the manifest's singular_set.
 
     Returns shape (..., 3). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
-        return _array(_res, _float)
-    return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (3,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_det_factors_rows, (_q, _eta, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _lookahead_det_factors_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_det_factors_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
+    _out = _empty((3,))
+    _LOOKAHEAD_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_det_factors_D_q_single(_q, _eta, _p):
@@ -1495,45 +1689,55 @@ def _lookahead_det_factors_D_q_rows(_q, _eta, _p):
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_DET_FACTORS_D_Q_PACK = struct.Struct("12d").pack_into
+
+
 def lookahead_det_factors_D_q(q, eta, p):
     r"""Jacobian of the det Phi factors (lookahead) with respect to q.
 
     Returns shape (..., 3, 4). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 4))[0]
-        return _array(_res, _float).reshape((3, 4))
-    return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (3, 4))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_det_factors_D_q_rows, (_q, _eta, _p,), (3, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _lookahead_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3, 4))[0]
+    _out = _empty((3, 4))
+    _LOOKAHEAD_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _lookahead_linearizing_torque_constants(_p):
     """The terms of lookahead_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp2 = (1/2)*r
-    _tmp4 = 1/b
+    _tmp25 = (1/2)*r
+    _tmp4 = 1.0/b
     _tmp5 = L*_tmp4
     _tmp12 = (r*r)
     _tmp13 = (1/4)*_tmp12
     _tmp14 = _tmp13*_tmp4
-    _tmp15 = 1/(b*b)
+    _tmp15 = 1.0/(b*b)
     _k1 = L * _tmp13 * _tmp15
     _tmp17 = _tmp13*m_c
     _tmp18 = I_c*_tmp15
     _tmp19 = I_m*_tmp15
     _tmp20 = _tmp15*(d*d)
-    _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
-    _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
+    _tmp21 = I_w + _tmp12*((1/2)*_tmp19 + m_w) + _tmp13*_tmp18 + _tmp17*(_tmp20 + 1.0)
+    _tmp22 = _tmp13*(-_tmp18 - 2.0*_tmp19 + m_c*(1.0 - _tmp20))
     _tmp24 = (1/4)*_tmp15*d*m_c*r**3
-    return (_k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
+    return (_k0, _tmp25, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
 
 
 #: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1548,31 +1752,33 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
-    _k0, _tmp2, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
+    _k0, _tmp25, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp3 = _tmp1*_tmp2
+    _tmp3 = _tmp1*_tmp25
     _tmp6 = _tmp3*_tmp5
-    _tmp7 = _tmp0*_tmp2
+    _tmp7 = _tmp0*_tmp25
     _tmp8 = _tmp5*_tmp7
     _tmp9 = (theta_l_dot*theta_l_dot)
     _tmp10 = (theta_r_dot*theta_r_dot)
     _tmp11 = -_tmp10 + _tmp9
-    _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2 * theta_l_dot * theta_r_dot)
+    _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2.0 * theta_l_dot * theta_r_dot)
     _tmp23 = theta_l_dot - theta_r_dot
-    _Phi_0_0 = (1/2)*_tmp0*r - _tmp6
+    _tmp26 = _tmp11*_tmp14
+    _tmp27 = _tmp23*_tmp24
+    _Phi_0_0 = _tmp0*_tmp25 - _tmp6
     _Phi_0_1 = _tmp6 + _tmp7
     _Phi_1_0 = _tmp3 + _tmp8
-    _Phi_1_1 = (1/2)*_tmp1*r - _tmp8
-    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14
-    _drift_1_0 = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16
-    _Vr_0_0 = -_tmp23*_tmp24*theta_l_dot
-    _Vr_1_0 = _tmp23*_tmp24*theta_r_dot
+    _Phi_1_1 = _tmp1*_tmp25 - _tmp8
+    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp26
+    _drift_1_0 = -_tmp0*_tmp26 + _tmp1*_tmp16
+    _Vr_0_0 = -_tmp27*theta_l_dot
+    _Vr_1_0 = _tmp27*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp21*_uu_0_0 + _tmp22*_uu_1_0
@@ -1590,12 +1796,12 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
-    _tmp2 = (1/2)*r
-    _tmp3 = _tmp1*_tmp2
+    _tmp25 = (1/2)*r
+    _tmp3 = _tmp1*_tmp25
     _tmp4 = 1/b
     _tmp5 = L*_tmp4
     _tmp6 = _tmp3*_tmp5
-    _tmp7 = _tmp0*_tmp2
+    _tmp7 = _tmp0*_tmp25
     _tmp8 = _tmp5*_tmp7
     _tmp9 = theta_l_dot**2
     _tmp10 = theta_r_dot**2
@@ -1609,22 +1815,24 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp18 = I_c*_tmp15
     _tmp19 = I_m*_tmp15
     _tmp20 = _tmp15*d**2
-    _tmp21 = I_w + (1/2)*_tmp12*_tmp19 + _tmp12*m_w + _tmp13*_tmp18 + _tmp17*_tmp20 + _tmp17
-    _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 - _tmp20*m_c + m_c)
+    _tmp21 = I_w + _tmp12*((1/2)*_tmp19 + m_w) + _tmp13*_tmp18 + _tmp17*(_tmp20 + 1)
+    _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 + m_c*(1 - _tmp20))
     _tmp23 = theta_l_dot - theta_r_dot
     _tmp24 = (1/4)*_tmp15*d*m_c*r**3
-    _Phi_0_0 = (1/2)*_tmp0*r - _tmp6
+    _tmp26 = _tmp11*_tmp14
+    _tmp27 = _tmp23*_tmp24
+    _Phi_0_0 = _tmp0*_tmp25 - _tmp6
     _Phi_0_1 = _tmp6 + _tmp7
     _Phi_1_0 = _tmp3 + _tmp8
-    _Phi_1_1 = (1/2)*_tmp1*r - _tmp8
-    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp11*_tmp14
-    _drift_1_0 = -_tmp0*_tmp11*_tmp14 + _tmp1*_tmp16
-    _Vr_0_0 = -_tmp23*_tmp24*theta_l_dot
-    _Vr_1_0 = _tmp23*_tmp24*theta_r_dot
+    _Phi_1_1 = _tmp1*_tmp25 - _tmp8
+    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp26
+    _drift_1_0 = -_tmp0*_tmp26 + _tmp1*_tmp16
+    _Vr_0_0 = -_tmp27*theta_l_dot
+    _Vr_1_0 = _tmp27*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp21*_uu_0_0 + _tmp22*_uu_1_0
@@ -1634,32 +1842,43 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LOOKAHEAD_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def lookahead_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
-    Returns shape (..., 2). Operations after CSE: 72.
+    Returns shape (..., 2). Operations after CSE: 67.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _p.ndim == 1):
+            return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _lookahead_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_lookahead_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
-            _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_lookahead_linearizing_torque_rows, (_q, _eta, _v, _p,), (2,))
+        _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LOOKAHEAD_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_output_constants(_p):
@@ -1668,7 +1887,7 @@ def _circle_output_constants(_p):
     _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
     _k1 = L * L
-    _tmp11 = 1/b
+    _tmp11 = 1.0/b
     _tmp12 = L*_tmp11
     _k2 = L * _tmp11
     return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
@@ -1695,15 +1914,18 @@ def _circle_output_single(_q, _eta, _c, _p):
     _tmp3 = math.cos(phi)
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
-    _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
+    _tmp16 = theta_l_dot + theta_r_dot
+    _tmp7 = _tmp16*_tmp6
+    _tmp8 = 1.0 / math.sqrt(_k1 + 2.0 * _tmp1 * _tmp2 + 2.0 * _tmp4 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
+    _tmp17 = theta_r_dot*y0
+    _tmp18 = theta_l_dot*yf
     _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_2_0 = L * _tmp7 * _tmp8 + _tmp0 * _tmp15 * (-_tmp10 + _tmp12 * _tmp13 - _tmp12 * _tmp14 + _tmp12 * theta_l_dot * x0 - _tmp12 * theta_r_dot * x0 + _tmp9 - theta_l_dot * yf + theta_r_dot * y0) + _tmp15 * _tmp3 * (_k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp10 * _tmp12 - _tmp12 * _tmp9 - _tmp13 - _tmp14 + theta_l_dot * x0 + theta_r_dot * x0)
+    _out_2_0 = L * _tmp7 * _tmp8 + _tmp15 * (_tmp0 * (-_tmp10 + _tmp12 * (_tmp13 - _tmp14 + x0 * (theta_l_dot - theta_r_dot)) + _tmp17 - _tmp18 + _tmp9) + _tmp3 * (_k2 * (_tmp17 + _tmp18) - _tmp12 * (_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16 * x0))
     return [_out_0_0, _tmp7, _out_2_0]
 
 
@@ -1721,8 +1943,9 @@ def _circle_output_rows(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp6 = (1/2)*r
-    _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1/np.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp16 = theta_l_dot + theta_r_dot
+    _tmp7 = _tmp16*_tmp6
+    _tmp8 = 1/np.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp11 = 1/b
@@ -1730,44 +1953,57 @@ def _circle_output_rows(_q, _eta, _c, _p):
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
+    _tmp17 = theta_r_dot*y0
+    _tmp18 = theta_l_dot*yf
     _out_0_0 = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_2_0 = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
+    _out_2_0 = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + x0*(theta_l_dot - theta_r_dot)) + _tmp17 - _tmp18 + _tmp9) + _tmp3*(L*_tmp11*(_tmp17 + _tmp18) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0))
     return [_out_0_0, _tmp7, _out_2_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_OUTPUT_PACK = struct.Struct("3d").pack_into
 
 
 def circle_output(q, eta, c, p):
     r"""Distance to a circle and forward speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 88.
+    Returns shape (..., 3). Operations after CSE: 74.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_output_rows, (_q, _eta, _c, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_OUTPUT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_OUTPUT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_OUTPUT_CONSTANTS[0]
-            _CIRCLE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_output_rows, (_q, _eta, _c, _p,), (3,))
+        _CIRCLE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3,))
+    _CIRCLE_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_decoupling_constants(_p):
     """The terms of circle_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp2 = 2*L
+    _tmp2 = 2.0*L
     _tmp5 = (1/2)*r
     _k1 = L * L
     _tmp8 = L/b
@@ -1788,18 +2024,18 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
         _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = x0 - xf
+    _tmp13 = x0 - xf
     _tmp1 = math.cos(phi)
-    _tmp3 = y0 - yf
+    _tmp14 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp2 * (_tmp1 * _tmp13 + _tmp14 * _tmp4) + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf)
     _tmp7 = L*_tmp6
-    _tmp9 = _tmp8*x0 - _tmp8*xf
+    _tmp9 = _tmp13*_tmp8
     _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp8*y0 - _tmp8*yf
+    _tmp11 = _tmp14*_tmp8
     _tmp12 = _tmp1*_tmp6
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
-    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp13) + _tmp7
+    _out_0_1 = _tmp10*(_tmp14 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
     return [_out_0_0, _out_0_1, _tmp5, _tmp5]
 
 
@@ -1809,63 +2045,75 @@ def _circle_decoupling_rows(_q, _eta, _c, _p):
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = x0 - xf
+    _tmp13 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = 2*L
-    _tmp3 = y0 - yf
+    _tmp14 = y0 - yf
     _tmp4 = np.sin(phi)
     _tmp5 = (1/2)*r
-    _tmp6 = _tmp5/np.sqrt(L**2 + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp6 = _tmp5/np.sqrt(L**2 + _tmp2*(_tmp1*_tmp13 + _tmp14*_tmp4) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
     _tmp7 = L*_tmp6
     _tmp8 = L/b
-    _tmp9 = _tmp8*x0 - _tmp8*xf
+    _tmp9 = _tmp13*_tmp8
     _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp8*y0 - _tmp8*yf
+    _tmp11 = _tmp14*_tmp8
     _tmp12 = _tmp1*_tmp6
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
-    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp13) + _tmp7
+    _out_0_1 = _tmp10*(_tmp14 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
     return [_out_0_0, _out_0_1, _tmp5, _tmp5]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_DECOUPLING_PACK = struct.Struct("4d").pack_into
 
 
 def circle_decoupling(q, eta, c, p):
     r"""Decoupling matrix Phi (circle).
 
-    Returns shape (..., 2, 2). Operations after CSE: 54.
+    Returns shape (..., 2, 2). Operations after CSE: 47.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_DECOUPLING_CONSTANTS[0]
-            _CIRCLE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_circle_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+        _CIRCLE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _CIRCLE_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_drift_constants(_p):
     """The terms of circle_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 1/b
+    _tmp0 = 1.0/b
     _tmp2 = (1/2)*r
-    _k1 = L * L
+    _k1 = L * _tmp2
+    _k2 = L * L
     _tmp15 = L*_tmp0
-    _k2 = L * _tmp0
-    _k3 = _tmp0 * _tmp2
-    return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
+    _k3 = L * _tmp0
+    _k4 = _tmp0 * _tmp2
+    return (_k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4,)
 
 
 #: (p, _circle_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1881,38 +2129,42 @@ def _circle_drift_single(_q, _eta, _c, _p):
     _c = _CIRCLE_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p), None)
-    _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
+    _k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp1 = theta_l_dot + theta_r_dot
-    _tmp3 = L*_tmp1*_tmp2
+    _tmp33 = theta_l_dot + theta_r_dot
+    _tmp3 = _k1 * _tmp33
     _tmp4 = x0 - xf
     _tmp5 = math.cos(phi)
     _tmp6 = L*_tmp5
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
+    _tmp10 = _k2 + 2.0 * _tmp4 * _tmp6 + 2.0 * _tmp7 * _tmp9 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
     _tmp14 = theta_r_dot*yf
     _tmp16 = theta_r_dot*xf
     _tmp17 = theta_l_dot*xf
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp19 = 1/math.sqrt(_tmp10)
+    _tmp34 = theta_r_dot*y0
+    _tmp35 = theta_l_dot*yf
+    _tmp36 = theta_l_dot - theta_r_dot
+    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
+    _tmp19 = 1.0/math.sqrt(_tmp10)
     _tmp20 = _tmp2*_tmp5
     _tmp21 = _tmp19*_tmp20
-    _tmp22 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp13 * _tmp15 - _tmp14 * _tmp15 - _tmp16 - _tmp17 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp22 = _k3 * (_tmp34 + _tmp35) - _tmp15 * (_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33 * x0
     _tmp23 = _tmp2*_tmp8
     _tmp24 = _tmp19*_tmp23
     _tmp25 = _tmp18*_tmp23
     _tmp26 = _tmp20*_tmp22
-    _tmp27 = _k3 * (_tmp12 * _tmp25 + _tmp12 * _tmp26 + _tmp12 * _tmp3 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
-    _tmp28 = _tmp1*_tmp19
+    _tmp37 = _tmp25 + _tmp26 + _tmp3
+    _tmp27 = _k4 * (_tmp12 * _tmp37 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
+    _tmp28 = _tmp19*_tmp33
     _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
+    _tmp30 = _tmp15*_tmp36
     _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
+    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
@@ -1925,16 +2177,16 @@ def _circle_drift_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp1 = theta_l_dot + theta_r_dot
+    _tmp33 = theta_l_dot + theta_r_dot
     _tmp2 = (1/2)*r
-    _tmp3 = L*_tmp1*_tmp2
+    _tmp3 = L*_tmp2*_tmp33
     _tmp4 = x0 - xf
     _tmp5 = np.cos(phi)
     _tmp6 = L*_tmp5
     _tmp7 = y0 - yf
     _tmp8 = np.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -1942,51 +2194,66 @@ def _circle_drift_rows(_q, _eta, _c, _p):
     _tmp15 = L*_tmp0
     _tmp16 = theta_r_dot*xf
     _tmp17 = theta_l_dot*xf
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp34 = theta_r_dot*y0
+    _tmp35 = theta_l_dot*yf
+    _tmp36 = theta_l_dot - theta_r_dot
+    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
     _tmp19 = 1/np.sqrt(_tmp10)
     _tmp20 = _tmp2*_tmp5
     _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0
     _tmp23 = _tmp2*_tmp8
     _tmp24 = _tmp19*_tmp23
     _tmp25 = _tmp18*_tmp23
     _tmp26 = _tmp20*_tmp22
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24)
-    _tmp28 = _tmp1*_tmp19
+    _tmp37 = _tmp25 + _tmp26 + _tmp3
+    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24)
+    _tmp28 = _tmp19*_tmp33
     _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
+    _tmp30 = _tmp15*_tmp36
     _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
+    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_DRIFT_PACK = struct.Struct("2d").pack_into
 
 
 def circle_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (circle).
 
-    Returns shape (..., 2). Operations after CSE: 132.
+    Returns shape (..., 2). Operations after CSE: 107.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_drift_rows, (_q, _eta, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_DRIFT_CONSTANTS[0]
-            _CIRCLE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_drift_rows, (_q, _eta, _c, _p,), (2,))
+        _CIRCLE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _CIRCLE_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_det_decoupling_constants(_p):
@@ -2014,11 +2281,11 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp2 = 2*xf
-    _tmp3 = 2*yf
+    _tmp2 = 2.0*xf
+    _tmp3 = 2.0*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out_0_0 = _k1 * (_tmp0 * x0 - _tmp0 * xf - _tmp1 * y0 + _tmp1 * yf) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf))
+    _out_0_0 = _k1 * (_tmp0 * (x0 - xf) + _tmp1 * (-y0 + yf)) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp3 * _tmp5 + x0 * (-_tmp2 + 2.0 * _tmp4 + x0) + xf * xf + y0 * (-_tmp3 + 2.0 * _tmp5 + y0) + yf * yf))
     return [_out_0_0]
 
 
@@ -2034,36 +2301,41 @@ def _circle_det_decoupling_rows(_q, _eta, _c, _p):
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out_0_0 = -1/2*L*r**2*(_tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf)/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    _out_0_0 = -1/2*L*r**2*(_tmp0*(x0 - xf) + _tmp1*(-y0 + yf))/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + xf**2 + y0*(-_tmp3 + 2*_tmp5 + y0) + yf**2))
     return [_out_0_0]
 
 
 def circle_det_decoupling(q, eta, c, p):
     r"""Det Phi (circle).
 
-    Returns shape (...). Operations after CSE: 45.
+    Returns shape (...). Operations after CSE: 39.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
-            _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_circle_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+        _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _circle_det_factors_constants(_p):
@@ -2090,12 +2362,12 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp2 = 2*xf
-    _tmp3 = 2*yf
+    _tmp2 = 2.0*xf
+    _tmp3 = 2.0*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out_2_0 = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
-    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp2 * x0 - _tmp3 * _tmp5 - _tmp3 * y0 + 2 * _tmp4 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf
+    _out_2_0 = _tmp0*(x0 - xf) + _tmp1*(-y0 + yf)
+    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp3 * _tmp5 + x0 * (-_tmp2 + 2.0 * _tmp4 + x0) + xf * xf + y0 * (-_tmp3 + 2.0 * _tmp5 + y0) + yf * yf
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -2111,37 +2383,48 @@ def _circle_det_factors_rows(_q, _eta, _c, _p):
     _tmp3 = 2*yf
     _tmp4 = L*_tmp1
     _tmp5 = L*_tmp0
-    _out_2_0 = _tmp0*x0 - _tmp0*xf - _tmp1*y0 + _tmp1*yf
-    _out_4_0 = L**2 - _tmp2*_tmp4 - _tmp2*x0 - _tmp3*_tmp5 - _tmp3*y0 + 2*_tmp4*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _out_2_0 = _tmp0*(x0 - xf) + _tmp1*(-y0 + yf)
+    _out_4_0 = L**2 - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + xf**2 + y0*(-_tmp3 + 2*_tmp5 + y0) + yf**2
     return [L, r, _out_2_0, b, _out_4_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_DET_FACTORS_PACK = struct.Struct("5d").pack_into
 
 
 def circle_det_factors(q, eta, c, p):
     r"""Factors of det Phi (circle), ordered as the manifest's singular_set.
 
-    Returns shape (..., 5). Operations after CSE: 36.
+    Returns shape (..., 5). Operations after CSE: 30.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_det_factors_rows, (_q, _eta, _c, _p,), (5,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_DET_FACTORS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_DET_FACTORS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_DET_FACTORS_CONSTANTS[0]
-            _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_det_factors_rows, (_q, _eta, _c, _p,), (5,))
+        _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5,))
+    _CIRCLE_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_det_factors_D_q_constants(_p):
@@ -2149,10 +2432,9 @@ def _circle_det_factors_D_q_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r/b
-    _tmp5 = 2*L
-    _k1 = -L
-    _k2 = 2 * L
-    return (_k0, _tmp2, _tmp5, _k1, _k2,)
+    _tmp5 = 2.0*L
+    _k1 = L * _tmp2
+    return (_k0, _tmp2, _tmp5, _k1,)
 
 
 #: (p, _circle_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2167,18 +2449,19 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
     _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p), None)
-    _k0, _tmp2, _tmp5, _k1, _k2, = _c[1]
+    _k0, _tmp2, _tmp5, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
-    _tmp4 = 2*x0
-    _tmp6 = 2*yf
-    _tmp7 = _tmp2 * (_k1 * _tmp0 * _tmp4 + _k2 * _tmp0 * xf - L * _tmp1 * _tmp6 + _k2 * _tmp1 * y0)
+    _tmp3 = _tmp2*(_tmp0*(y0 - yf) + _tmp1*(x0 - xf))
+    _tmp4 = 2.0*x0
+    _tmp6 = 2.0*yf
+    _tmp8 = _tmp4 - 2.0*xf
+    _tmp7 = _k1 * (-_tmp0 * _tmp8 + _tmp1 * (-_tmp6 + 2.0 * y0))
     _out_2_1 = -_tmp1
     _out_2_3 = -_tmp3
-    _out_4_0 = _tmp1*_tmp5 + _tmp4 - 2*xf
-    _out_4_1 = _tmp0*_tmp5 - _tmp6 + 2*y0
+    _out_4_0 = _tmp1*_tmp5 + _tmp8
+    _out_4_1 = _tmp0*_tmp5 - _tmp6 + 2.0*y0
     _out_4_3 = -_tmp7
     return [0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_1, _tmp3, _out_2_3, 0, 0, 0, 0, _out_4_0, _out_4_1, _tmp7, _out_4_3]
 
@@ -2192,45 +2475,57 @@ def _circle_det_factors_D_q_rows(_q, _eta, _c, _p):
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r/b
-    _tmp3 = _tmp2*(_tmp0*y0 - _tmp0*yf + _tmp1*x0 - _tmp1*xf)
+    _tmp3 = _tmp2*(_tmp0*(y0 - yf) + _tmp1*(x0 - xf))
     _tmp4 = 2*x0
     _tmp5 = 2*L
     _tmp6 = 2*yf
-    _tmp7 = _tmp2*(-L*_tmp0*_tmp4 + 2*L*_tmp0*xf - L*_tmp1*_tmp6 + 2*L*_tmp1*y0)
+    _tmp8 = _tmp4 - 2*xf
+    _tmp7 = L*_tmp2*(-_tmp0*_tmp8 + _tmp1*(-_tmp6 + 2*y0))
     _out_2_1 = -_tmp1
     _out_2_3 = -_tmp3
-    _out_4_0 = _tmp1*_tmp5 + _tmp4 - 2*xf
+    _out_4_0 = _tmp1*_tmp5 + _tmp8
     _out_4_1 = _tmp0*_tmp5 - _tmp6 + 2*y0
     _out_4_3 = -_tmp7
     return [0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_1, _tmp3, _out_2_3, 0, 0, 0, 0, _out_4_0, _out_4_1, _tmp7, _out_4_3]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_DET_FACTORS_D_Q_PACK = struct.Struct("20d").pack_into
+
+
 def circle_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (circle) with respect to q.
 
-    Returns shape (..., 5, 4). Operations after CSE: 40.
+    Returns shape (..., 5, 4). Operations after CSE: 31.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
-            _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 4))
-    return _batched(_circle_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
+        _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 4))
+    _CIRCLE_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_law_constants(_p):
@@ -2239,23 +2534,22 @@ def _circle_law_constants(_p):
     _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
     _k1 = L * L
-    _tmp16 = 1/b
+    _tmp16 = 1.0/b
     _tmp17 = L*_tmp16
     _k2 = L * _tmp16
     _k3 = _tmp16 * _tmp9
     _tmp50 = (r*r)
     _tmp51 = (1/2)*_tmp50
-    _tmp52 = -_tmp9
-    _tmp55 = 1/(b*b)
+    _tmp55 = 1.0/(b*b)
     _tmp56 = (1/4)*_tmp55*d*m_c*r**3
     _tmp57 = I_c*_tmp55
     _tmp58 = I_m*_tmp55
     _tmp59 = _tmp55*(d*d)
     _tmp60 = (1/4)*_tmp50
-    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
+    _tmp61 = _tmp60*(-_tmp57 - 2.0*_tmp58 + m_c*(1.0 - _tmp59))
     _tmp62 = _tmp60*m_c
-    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
-    return (_k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
+    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp62*(_tmp59 + 1.0)
+    return (_k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
 
 
 #: (p, _circle_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2272,63 +2566,68 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _c = _CIRCLE_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p), None)
-    _k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp52, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
+    _k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
+    _tmp64 = y0 - yf
+    _tmp3 = _tmp1 + _tmp64
     _tmp4 = math.cos(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
+    _tmp65 = x0 - xf
+    _tmp7 = _tmp5 + _tmp65
     _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
-    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
-    _tmp12 = 1/math.sqrt(_tmp11)
+    _tmp66 = theta_l_dot + theta_r_dot
+    _tmp10 = _tmp66*_tmp9
+    _tmp11 = _k1 + 2.0 * _tmp1 * _tmp64 + 2.0 * _tmp5 * _tmp65 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
+    _tmp12 = 1.0/math.sqrt(_tmp11)
     _tmp13 = L*_tmp12
     _tmp14 = theta_l_dot*y0
     _tmp15 = theta_r_dot*yf
     _tmp18 = theta_r_dot*xf
     _tmp19 = theta_l_dot*xf
-    _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp67 = theta_r_dot*y0
+    _tmp68 = theta_l_dot*yf
+    _tmp69 = theta_l_dot - theta_r_dot
+    _tmp20 = _tmp14 - _tmp15 + _tmp17*(_tmp18 - _tmp19 + _tmp69*x0) + _tmp67 - _tmp68
     _tmp21 = _tmp0*_tmp9
     _tmp22 = _tmp12*_tmp21
-    _tmp23 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp14 * _tmp17 - _tmp15 * _tmp17 - _tmp18 - _tmp19 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp23 = _k2 * (_tmp67 + _tmp68) - _tmp17 * (_tmp14 + _tmp15) - _tmp18 - _tmp19 + _tmp66 * x0
     _tmp24 = _tmp4*_tmp9
     _tmp25 = _tmp12*_tmp24
     _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
     _tmp27 = _tmp26*k1 + _tmp8*k2
     _tmp28 = k3*(_tmp10 - y2d)
     _tmp29 = _tmp13*_tmp9
-    _tmp30 = _tmp17*x0 - _tmp17*xf
-    _tmp31 = _tmp17*y0 - _tmp17*yf
-    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp6) + _tmp29
-    _tmp33 = _tmp22*(_tmp2 + _tmp30) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
-    _tmp34 = _tmp32*_tmp9 - _tmp33*_tmp9
-    _tmp35 = 1/_tmp34
+    _tmp30 = _tmp17*_tmp65
+    _tmp31 = _tmp17*_tmp64
+    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp65) + _tmp29
+    _tmp33 = _tmp22*(_tmp30 + _tmp64) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
+    _tmp34 = _tmp9*(_tmp32 - _tmp33)
+    _tmp35 = 1.0/_tmp34
     _tmp36 = L*_tmp10
     _tmp37 = _tmp11**(-3/2)
-    _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp38 = _tmp37*(_tmp1*_tmp65 - _tmp5*_tmp64)
     _tmp39 = _tmp20*_tmp21
     _tmp40 = _tmp23*_tmp24
-    _tmp41 = _k3 * (_tmp20 * _tmp25 - _tmp22 * _tmp23 + _tmp36 * _tmp38 + _tmp38 * _tmp39 + _tmp38 * _tmp40)
+    _tmp70 = _tmp36 + _tmp39 + _tmp40
+    _tmp41 = _k3 * (_tmp20 * _tmp25 - _tmp22 * _tmp23 + _tmp38 * _tmp70)
     _tmp42 = _tmp10*_tmp12
     _tmp43 = -_tmp37*_tmp7
-    _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot
+    _tmp44 = _tmp17*_tmp69
     _tmp45 = -_tmp3*_tmp37
-    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp36*_tmp45 + _tmp39*_tmp45 + _tmp40*_tmp45) + _tmp24*(_tmp22*_tmp44 + _tmp36*_tmp43 + _tmp39*_tmp43 + _tmp4*_tmp42 + _tmp40*_tmp43)
+    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp45*_tmp70) + _tmp24*(_tmp22*_tmp44 + _tmp4*_tmp42 + _tmp43*_tmp70)
     _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
     _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
     _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
-    _tmp53 = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf
-    _tmp54 = theta_l_dot - theta_r_dot
+    _tmp53 = _tmp0*_tmp65 - _tmp4*_tmp64
+    _tmp71 = _tmp56*_tmp69
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = (1/2)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + math.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
-    _out_9_0 = abs(_tmp53)/math.sqrt((_tmp53*_tmp53) + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
-    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
-    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
+    _out_8_0 = (1/2)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + math.sqrt(((_tmp32 - _tmp9)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 - _tmp9)**2)))/abs(_tmp34)
+    _out_9_0 = abs(_tmp53)/math.sqrt((_tmp53*_tmp53) + (_tmp0*_tmp64 + _tmp4*_tmp65)**2)
+    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp71*theta_l_dot
+    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp71*theta_r_dot
     return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
@@ -2342,16 +2641,17 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
     _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
+    _tmp64 = y0 - yf
+    _tmp3 = _tmp1 + _tmp64
     _tmp4 = np.cos(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
+    _tmp65 = x0 - xf
+    _tmp7 = _tmp5 + _tmp65
     _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
     _tmp9 = (1/2)*r
-    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp66 = theta_l_dot + theta_r_dot
+    _tmp10 = _tmp66*_tmp9
+    _tmp11 = L**2 + 2*_tmp1*_tmp64 + 2*_tmp5*_tmp65 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp12 = 1/np.sqrt(_tmp11)
     _tmp13 = L*_tmp12
     _tmp14 = theta_l_dot*y0
@@ -2360,86 +2660,101 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     _tmp17 = L*_tmp16
     _tmp18 = theta_r_dot*xf
     _tmp19 = theta_l_dot*xf
-    _tmp20 = _tmp14 - _tmp15 + _tmp17*_tmp18 - _tmp17*_tmp19 + _tmp17*theta_l_dot*x0 - _tmp17*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp67 = theta_r_dot*y0
+    _tmp68 = theta_l_dot*yf
+    _tmp69 = theta_l_dot - theta_r_dot
+    _tmp20 = _tmp14 - _tmp15 + _tmp17*(_tmp18 - _tmp19 + _tmp69*x0) + _tmp67 - _tmp68
     _tmp21 = _tmp0*_tmp9
     _tmp22 = _tmp12*_tmp21
-    _tmp23 = L*_tmp16*theta_l_dot*yf + L*_tmp16*theta_r_dot*y0 - _tmp14*_tmp17 - _tmp15*_tmp17 - _tmp18 - _tmp19 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp23 = L*_tmp16*(_tmp67 + _tmp68) - _tmp17*(_tmp14 + _tmp15) - _tmp18 - _tmp19 + _tmp66*x0
     _tmp24 = _tmp4*_tmp9
     _tmp25 = _tmp12*_tmp24
     _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
     _tmp27 = _tmp26*k1 + _tmp8*k2
     _tmp28 = k3*(_tmp10 - y2d)
     _tmp29 = _tmp13*_tmp9
-    _tmp30 = _tmp17*x0 - _tmp17*xf
-    _tmp31 = _tmp17*y0 - _tmp17*yf
-    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp6) + _tmp29
-    _tmp33 = _tmp22*(_tmp2 + _tmp30) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
-    _tmp34 = _tmp32*_tmp9 - _tmp33*_tmp9
+    _tmp30 = _tmp17*_tmp65
+    _tmp31 = _tmp17*_tmp64
+    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp65) + _tmp29
+    _tmp33 = _tmp22*(_tmp30 + _tmp64) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
+    _tmp34 = _tmp9*(_tmp32 - _tmp33)
     _tmp35 = 1/_tmp34
     _tmp36 = L*_tmp10
     _tmp37 = _tmp11**(-3/2)
-    _tmp38 = _tmp37*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp38 = _tmp37*(_tmp1*_tmp65 - _tmp5*_tmp64)
     _tmp39 = _tmp20*_tmp21
     _tmp40 = _tmp23*_tmp24
-    _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp36*_tmp38 + _tmp38*_tmp39 + _tmp38*_tmp40)
+    _tmp70 = _tmp36 + _tmp39 + _tmp40
+    _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp38*_tmp70)
     _tmp42 = _tmp10*_tmp12
     _tmp43 = -_tmp37*_tmp7
-    _tmp44 = _tmp17*theta_l_dot - _tmp17*theta_r_dot
+    _tmp44 = _tmp17*_tmp69
     _tmp45 = -_tmp3*_tmp37
-    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp36*_tmp45 + _tmp39*_tmp45 + _tmp40*_tmp45) + _tmp24*(_tmp22*_tmp44 + _tmp36*_tmp43 + _tmp39*_tmp43 + _tmp4*_tmp42 + _tmp40*_tmp43)
+    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp45*_tmp70) + _tmp24*(_tmp22*_tmp44 + _tmp4*_tmp42 + _tmp43*_tmp70)
     _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
     _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
     _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
     _tmp50 = r**2
     _tmp51 = (1/2)*_tmp50
-    _tmp52 = -_tmp9
-    _tmp53 = _tmp0*x0 - _tmp0*xf - _tmp4*y0 + _tmp4*yf
-    _tmp54 = theta_l_dot - theta_r_dot
+    _tmp53 = _tmp0*_tmp65 - _tmp4*_tmp64
     _tmp55 = 1/b**2
     _tmp56 = (1/4)*_tmp55*d*m_c*r**3
     _tmp57 = I_c*_tmp55
     _tmp58 = I_m*_tmp55
     _tmp59 = _tmp55*d**2
     _tmp60 = (1/4)*_tmp50
-    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 - _tmp59*m_c + m_c)
+    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 + m_c*(1 - _tmp59))
     _tmp62 = _tmp60*m_c
-    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp59*_tmp62 + _tmp62
+    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp62*(_tmp59 + 1)
+    _tmp71 = _tmp56*_tmp69
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + np.sqrt(((_tmp32 + _tmp52)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 + _tmp52)**2)))/abs(_tmp34)
-    _out_9_0 = abs(_tmp53)/np.sqrt(_tmp53**2 + (_tmp0*y0 - _tmp0*yf + _tmp4*x0 - _tmp4*xf)**2)
-    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp54*_tmp56*theta_l_dot
-    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp54*_tmp56*theta_r_dot
+    _out_8_0 = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + np.sqrt(((_tmp32 - _tmp9)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 - _tmp9)**2)))/abs(_tmp34)
+    _out_9_0 = abs(_tmp53)/np.sqrt(_tmp53**2 + (_tmp0*_tmp64 + _tmp4*_tmp65)**2)
+    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp71*theta_l_dot
+    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp71*theta_r_dot
     return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_LAW_PACK = struct.Struct("12d").pack_into
 
 
 def circle_law(q, eta, c, g, p):
     r"""Path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 272.
+    Returns shape (..., 12). Operations after CSE: 231.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _g = _asarray(g, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _g = g
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_g) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _g.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _g = _asarray(g, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_LAW_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_LAW_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_LAW_CONSTANTS[0]
-            _CIRCLE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+        _CIRCLE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((12,))
+    _CIRCLE_LAW_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_linearizing_torque_constants(_p):
@@ -2448,21 +2763,22 @@ def _circle_linearizing_torque_constants(_p):
     _k0 = 1 / 2 * r
     _k1 = L * L
     _tmp7 = (1/2)*r
-    _tmp10 = 1/b
+    _tmp10 = 1.0/b
     _tmp11 = L*_tmp10
-    _k2 = L * _tmp10
-    _k3 = _tmp10 * _tmp7
+    _k2 = L * _tmp7
+    _k3 = L * _tmp10
+    _k4 = _tmp10 * _tmp7
     _tmp35 = (r*r)
     _tmp36 = (1/4)*_tmp35
     _tmp37 = _tmp36*m_c
-    _tmp38 = 1/(b*b)
+    _tmp38 = 1.0/(b*b)
     _tmp39 = I_c*_tmp38
     _tmp40 = I_m*_tmp38
     _tmp41 = _tmp38*(d*d)
-    _tmp42 = I_w + (1/2)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37
-    _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
+    _tmp42 = I_w + _tmp35*((1/2)*_tmp40 + m_w) + _tmp36*_tmp39 + _tmp37*(_tmp41 + 1.0)
+    _tmp43 = _tmp36*(-_tmp39 - 2.0*_tmp40 + m_c*(1.0 - _tmp41))
     _tmp45 = (1/4)*_tmp38*d*m_c*r**3
-    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
+    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
 
 
 #: (p, _circle_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2478,50 +2794,54 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p), None)
-    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
+    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = x0 - xf
+    _tmp46 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
-    _tmp3 = y0 - yf
+    _tmp47 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
+    _tmp6 = _k1 + 2.0 * _tmp2 * _tmp46 + 2.0 * _tmp47 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
-    _tmp12 = _tmp11*x0 - _tmp11*xf
+    _tmp12 = _tmp11*_tmp46
     _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*y0 - _tmp11*yf
+    _tmp14 = _tmp11*_tmp47
     _tmp15 = _tmp1*_tmp8
-    _tmp16 = theta_l_dot + theta_r_dot
-    _tmp17 = L*_tmp16*_tmp7
+    _tmp48 = theta_l_dot + theta_r_dot
+    _tmp17 = _k2 * _tmp48
     _tmp18 = _tmp6**(-3/2)
-    _tmp19 = _tmp18*(_tmp0*_tmp5 - _tmp2*_tmp3)
+    _tmp19 = _tmp18*(-_tmp2*_tmp47 + _tmp46*_tmp5)
     _tmp20 = theta_l_dot*y0
     _tmp21 = theta_r_dot*yf
     _tmp22 = theta_r_dot*xf
     _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp11*_tmp22 - _tmp11*_tmp23 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp20 - _tmp21 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp11 * _tmp20 - _tmp11 * _tmp21 - _tmp22 - _tmp23 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp49 = theta_r_dot*y0
+    _tmp50 = theta_l_dot*yf
+    _tmp51 = theta_l_dot - theta_r_dot
+    _tmp24 = _tmp11*(_tmp22 - _tmp23 + _tmp51*x0) + _tmp20 - _tmp21 + _tmp49 - _tmp50
+    _tmp25 = _k3 * (_tmp49 + _tmp50) - _tmp11 * (_tmp20 + _tmp21) - _tmp22 - _tmp23 + _tmp48 * x0
     _tmp26 = _tmp4*_tmp7
     _tmp27 = _tmp24*_tmp26
     _tmp28 = _tmp1*_tmp7
     _tmp29 = _tmp25*_tmp28
-    _tmp30 = _k3 * (-_tmp13 * _tmp25 + _tmp15 * _tmp24 + _tmp17 * _tmp19 + _tmp19 * _tmp27 + _tmp19 * _tmp29)
-    _tmp31 = _tmp18*(-_tmp0 - _tmp2)
-    _tmp32 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
-    _tmp33 = _tmp18*(-_tmp3 - _tmp5)
-    _tmp34 = _tmp26*(_tmp13*_tmp16 - _tmp15*_tmp32 + _tmp17*_tmp33 + _tmp27*_tmp33 + _tmp29*_tmp33) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp16 + _tmp17*_tmp31 + _tmp27*_tmp31 + _tmp29*_tmp31)
-    _tmp44 = theta_l_dot - theta_r_dot
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _tmp52 = _tmp17 + _tmp27 + _tmp29
+    _tmp30 = _k4 * (-_tmp13 * _tmp25 + _tmp15 * _tmp24 + _tmp19 * _tmp52)
+    _tmp31 = _tmp18*(-_tmp2 - _tmp46)
+    _tmp32 = _tmp11*_tmp51
+    _tmp33 = _tmp18*(-_tmp47 - _tmp5)
+    _tmp34 = _tmp26*(_tmp13*_tmp48 - _tmp15*_tmp32 + _tmp33*_tmp52) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp48 + _tmp31*_tmp52)
+    _tmp53 = _tmp45*_tmp51
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp46) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp47) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
     _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
-    _Vr_0_0 = -_tmp44*_tmp45*theta_l_dot
-    _Vr_1_0 = _tmp44*_tmp45*theta_r_dot
+    _Vr_0_0 = -_tmp53*theta_l_dot
+    _Vr_1_0 = _tmp53*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_tmp7 - _Phi_0_1*_tmp7
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp7*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp7*_e_0_0)
     _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
@@ -2538,41 +2858,45 @@ def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     xf, yf, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = x0 - xf
+    _tmp46 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = L*_tmp1
-    _tmp3 = y0 - yf
+    _tmp47 = y0 - yf
     _tmp4 = np.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp6 = L**2 + 2*_tmp2*_tmp46 + 2*_tmp47*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp7 = (1/2)*r
     _tmp8 = _tmp7/np.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
-    _tmp12 = _tmp11*x0 - _tmp11*xf
+    _tmp12 = _tmp11*_tmp46
     _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*y0 - _tmp11*yf
+    _tmp14 = _tmp11*_tmp47
     _tmp15 = _tmp1*_tmp8
-    _tmp16 = theta_l_dot + theta_r_dot
-    _tmp17 = L*_tmp16*_tmp7
+    _tmp48 = theta_l_dot + theta_r_dot
+    _tmp17 = L * _tmp7 * _tmp48
     _tmp18 = _tmp6**(-3/2)
-    _tmp19 = _tmp18*(_tmp0*_tmp5 - _tmp2*_tmp3)
+    _tmp19 = _tmp18*(-_tmp2*_tmp47 + _tmp46*_tmp5)
     _tmp20 = theta_l_dot*y0
     _tmp21 = theta_r_dot*yf
     _tmp22 = theta_r_dot*xf
     _tmp23 = theta_l_dot*xf
-    _tmp24 = _tmp11*_tmp22 - _tmp11*_tmp23 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp20 - _tmp21 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp25 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp20 - _tmp11*_tmp21 - _tmp22 - _tmp23 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp49 = theta_r_dot*y0
+    _tmp50 = theta_l_dot*yf
+    _tmp51 = theta_l_dot - theta_r_dot
+    _tmp24 = _tmp11*(_tmp22 - _tmp23 + _tmp51*x0) + _tmp20 - _tmp21 + _tmp49 - _tmp50
+    _tmp25 = L*_tmp10*(_tmp49 + _tmp50) - _tmp11*(_tmp20 + _tmp21) - _tmp22 - _tmp23 + _tmp48*x0
     _tmp26 = _tmp4*_tmp7
     _tmp27 = _tmp24*_tmp26
     _tmp28 = _tmp1*_tmp7
     _tmp29 = _tmp25*_tmp28
-    _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp17*_tmp19 + _tmp19*_tmp27 + _tmp19*_tmp29)
-    _tmp31 = _tmp18*(-_tmp0 - _tmp2)
-    _tmp32 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
-    _tmp33 = _tmp18*(-_tmp3 - _tmp5)
-    _tmp34 = _tmp26*(_tmp13*_tmp16 - _tmp15*_tmp32 + _tmp17*_tmp33 + _tmp27*_tmp33 + _tmp29*_tmp33) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp16 + _tmp17*_tmp31 + _tmp27*_tmp31 + _tmp29*_tmp31)
+    _tmp52 = _tmp17 + _tmp27 + _tmp29
+    _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp19*_tmp52)
+    _tmp31 = _tmp18*(-_tmp2 - _tmp46)
+    _tmp32 = _tmp11*_tmp51
+    _tmp33 = _tmp18*(-_tmp47 - _tmp5)
+    _tmp34 = _tmp26*(_tmp13*_tmp48 - _tmp15*_tmp32 + _tmp33*_tmp52) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp48 + _tmp31*_tmp52)
     _tmp35 = r**2
     _tmp36 = (1/4)*_tmp35
     _tmp37 = _tmp36*m_c
@@ -2580,19 +2904,19 @@ def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp39 = I_c*_tmp38
     _tmp40 = I_m*_tmp38
     _tmp41 = _tmp38*d**2
-    _tmp42 = I_w + (1/2)*_tmp35*_tmp40 + _tmp35*m_w + _tmp36*_tmp39 + _tmp37*_tmp41 + _tmp37
-    _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 - _tmp41*m_c + m_c)
-    _tmp44 = theta_l_dot - theta_r_dot
+    _tmp42 = I_w + _tmp35*((1/2)*_tmp40 + m_w) + _tmp36*_tmp39 + _tmp37*(_tmp41 + 1)
+    _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 + m_c*(1 - _tmp41))
     _tmp45 = (1/4)*_tmp38*d*m_c*r**3
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _tmp53 = _tmp45*_tmp51
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp46) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp47) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
     _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
-    _Vr_0_0 = -_tmp44*_tmp45*theta_l_dot
-    _Vr_1_0 = _tmp44*_tmp45*theta_r_dot
+    _Vr_0_0 = -_tmp53*theta_l_dot
+    _Vr_1_0 = _tmp53*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_tmp7 - _Phi_0_1*_tmp7
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp7*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp7*_e_0_0)
     _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
@@ -2602,33 +2926,45 @@ def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def circle_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
 
-    Returns shape (..., 2). Operations after CSE: 188.
+    Returns shape (..., 2). Operations after CSE: 156.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
-            _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+        _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _CIRCLE_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_output_constants(_p):
@@ -2655,7 +2991,7 @@ def _line_output_single(_q, _eta, _c, _p):
         _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p), None)
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt((A*A) + (B*B))
+    _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp4 = A*theta_l_dot
@@ -2665,7 +3001,7 @@ def _line_output_single(_q, _eta, _c, _p):
     _tmp9 = _tmp0*_tmp3
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
     _out_1_0 = _tmp3*(theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -2688,36 +3024,47 @@ def _line_output_rows(_q, _eta, _c, _p):
     _tmp9 = _tmp0*_tmp3
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
     _out_1_0 = _tmp3*(theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
     return [_out_0_0, _out_1_0, _out_2_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_OUTPUT_PACK = struct.Struct("3d").pack_into
 
 
 def line_output(q, eta, c, p):
     r"""Distance to a straight line and forward speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 41.
+    Returns shape (..., 3). Operations after CSE: 38.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_output_rows, (_q, _eta, _c, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_OUTPUT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_OUTPUT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_OUTPUT_CONSTANTS[0]
-            _LINE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_output_rows, (_q, _eta, _c, _p,), (3,))
+        _LINE_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3,))
+    _LINE_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_decoupling_constants(_p):
@@ -2771,44 +3118,54 @@ def _line_decoupling_rows(_q, _eta, _c, _p):
     return [_out_0_0, _out_0_1, _tmp2, _tmp2]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_DECOUPLING_PACK = struct.Struct("4d").pack_into
+
+
 def line_decoupling(q, eta, c, p):
     r"""Decoupling matrix Phi (line).
 
     Returns shape (..., 2, 2). Operations after CSE: 24.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_DECOUPLING_CONSTANTS[0]
-            _LINE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_line_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+        _LINE_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _LINE_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_drift_constants(_p):
     """The terms of line_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 1/b
+    _tmp0 = 1.0/b
     _tmp4 = L*_tmp0
     _tmp7 = (1/2)*r
-    _k1 = -_tmp0 * _tmp7
-    _k2 = 1 / 2 * _tmp0
-    return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
+    _k1 = -_tmp7
+    return (_k0, _tmp0, _tmp4, _tmp7, _k1,)
 
 
 #: (p, _line_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2824,15 +3181,15 @@ def _line_drift_single(_q, _eta, _c, _p):
     _c = _LINE_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p), None)
-    _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
+    _k0, _tmp0, _tmp4, _tmp7, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt((A*A) + (B*B))
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
-    _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
+    _tmp6 = 1.0/math.sqrt((A*A) + (B*B))
+    _tmp8 = _tmp6 * (_k1 * (_tmp1 + _tmp2 + _tmp4 * (_tmp3 - _tmp5)) * math.sin(phi) + _k0 * (_tmp3 + _tmp4 * (_tmp1 - _tmp2) + _tmp5) * math.cos(phi))
+    _out_0_0 = _tmp0 * _tmp8 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
     return [_out_0_0, 0]
 
 
@@ -2851,37 +3208,48 @@ def _line_drift_rows(_q, _eta, _c, _p):
     _tmp5 = B*theta_l_dot
     _tmp6 = 1/np.sqrt(A**2 + B**2)
     _tmp7 = (1/2)*r
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*np.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*np.cos(phi)
-    _out_0_0 = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
+    _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*np.sin(phi) + (1/2)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*np.cos(phi))
+    _out_0_0 = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1/2)*r*theta_r_dot)
     return [_out_0_0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_DRIFT_PACK = struct.Struct("2d").pack_into
 
 
 def line_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (line).
 
-    Returns shape (..., 2). Operations after CSE: 41.
+    Returns shape (..., 2). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_drift_rows, (_q, _eta, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_DRIFT_CONSTANTS[0]
-            _LINE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_drift_rows, (_q, _eta, _c, _p,), (2,))
+        _LINE_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LINE_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_det_decoupling_constants(_p):
@@ -2926,26 +3294,31 @@ def line_det_decoupling(q, eta, c, p):
     Returns shape (...). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_DET_DECOUPLING_CONSTANTS[0]
-            _LINE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_line_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+        _LINE_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _line_det_factors_constants(_p):
@@ -2985,32 +3358,43 @@ def _line_det_factors_rows(_q, _eta, _c, _p):
     return [L, r, _out_2_0, b, _out_4_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_DET_FACTORS_PACK = struct.Struct("5d").pack_into
+
+
 def line_det_factors(q, eta, c, p):
     r"""Factors of det Phi (line), ordered as the manifest's singular_set.
 
     Returns shape (..., 5). Operations after CSE: 8.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_det_factors_rows, (_q, _eta, _c, _p,), (5,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_DET_FACTORS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_DET_FACTORS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_DET_FACTORS_CONSTANTS[0]
-            _LINE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_det_factors_rows, (_q, _eta, _c, _p,), (5,))
+        _LINE_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5,))
+    _LINE_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_det_factors_D_q_constants(_p):
@@ -3050,55 +3434,65 @@ def _line_det_factors_D_q_rows(_q, _eta, _c, _p):
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_DET_FACTORS_D_Q_PACK = struct.Struct("20d").pack_into
+
+
 def line_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (line) with respect to q.
 
     Returns shape (..., 5, 4). Operations after CSE: 9.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (5, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
-            _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((5, 4))
-    return _batched(_line_det_factors_D_q_rows, (_q, _eta, _c, _p,), (5, 4))
+        _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((5, 4))
+    _LINE_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_law_constants(_p):
     """The terms of line_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp4 = (1/2)*r
-    _tmp9 = 1/b
+    _tmp47 = (1/2)*r
+    _tmp9 = 1.0/b
     _tmp10 = L*_tmp9
-    _k1 = -_tmp10
+    _k1 = -_tmp47
     _tmp33 = (r*r)
     _tmp34 = (1/2)*_tmp33
-    _tmp35 = -_tmp4
-    _tmp38 = 1/(b*b)
+    _tmp38 = 1.0/(b*b)
     _tmp39 = (1/4)*_tmp38*d*m_c*r**3
     _tmp40 = I_c*_tmp38
     _tmp41 = I_m*_tmp38
     _tmp42 = _tmp38*(d*d)
     _tmp43 = (1/4)*_tmp33
-    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
+    _tmp44 = _tmp43*(-_tmp40 - 2.0*_tmp41 + m_c*(1.0 - _tmp42))
     _tmp45 = _tmp43*m_c
-    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
-    return (_k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
+    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp45*(_tmp42 + 1.0)
+    return (_k0, _tmp47, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
 
 
 #: (p, _line_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3115,21 +3509,21 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _c = _LINE_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p), None)
-    _k0, _tmp4, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp35, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
+    _k0, _tmp47, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt((A*A) + (B*B))
+    _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
+    _tmp5 = _tmp47*(theta_l_dot + theta_r_dot)
     _tmp6 = A*theta_l_dot
     _tmp7 = A*theta_r_dot
     _tmp8 = B*theta_r_dot
     _tmp11 = B*theta_l_dot
-    _tmp12 = _k1 * _tmp11 + _tmp10 * _tmp8 + _tmp6 + _tmp7
-    _tmp13 = _tmp0*_tmp4
+    _tmp12 = _tmp10*(-_tmp11 + _tmp8) + _tmp6 + _tmp7
+    _tmp13 = _tmp0*_tmp47
     _tmp14 = _tmp1*_tmp13
-    _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8
+    _tmp15 = _tmp10*(_tmp6 - _tmp7) + _tmp11 + _tmp8
     _tmp16 = _tmp13*_tmp2
     _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
     _tmp18 = _tmp17*k1 + _tmp3*k2
@@ -3137,24 +3531,25 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _tmp20 = A*_tmp10
     _tmp21 = B*_tmp10
     _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
-    _tmp23 = _tmp22*_tmp4
+    _tmp23 = _tmp22*_tmp47
     _tmp24 = _tmp14*(A + _tmp21)
     _tmp25 = -B + _tmp20
-    _tmp26 = -_tmp16*_tmp25 + _tmp24
-    _tmp27 = -_tmp23 + (1/2)*_tmp26*r
-    _tmp28 = 1/_tmp27
-    _tmp29 = (1/2)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16
-    _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1/2)*_tmp29*_tmp9*r*theta_l_dot)
+    _tmp48 = -_tmp16*_tmp25 + _tmp24
+    _tmp27 = -_tmp23 + _k0 * _tmp48
+    _tmp28 = 1.0/_tmp27
+    _tmp29 = _tmp0*_tmp1*_tmp15*_tmp47 - _tmp12*_tmp16
+    _tmp30 = _tmp47 * (-_tmp18 + _tmp29 * _tmp9 * (_k1 * theta_r_dot + _k0 * theta_l_dot))
     _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
-    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
+    _tmp32 = _tmp28*(-_tmp19*_tmp48 - _tmp30)
     _tmp36 = A*_tmp2 - B*_tmp1
     _tmp37 = theta_l_dot - theta_r_dot
+    _tmp49 = _tmp37*_tmp39
     _out_3_0 = -_tmp18
     _out_4_0 = -_tmp19
-    _out_8_0 = (1/2)*((_tmp22*_tmp22) + (_tmp26*_tmp26) + _tmp34 + math.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
+    _out_8_0 = 1 / 2 * (_tmp22 * _tmp22 + _tmp34 + _tmp48 * _tmp48 + math.sqrt(((_tmp22 - _tmp47) ** 2 + (_tmp47 + _tmp48) ** 2) * ((_tmp22 + _tmp47) ** 2 + (_k1 + _tmp48) ** 2))) / abs(_tmp23 - _tmp47 * _tmp48)
     _out_9_0 = abs(_tmp36)/math.sqrt((_tmp36*_tmp36) + (A*_tmp1 + B*_tmp2)**2)
-    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
-    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
+    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp49*theta_l_dot
+    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp49*theta_r_dot
     return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
@@ -3170,18 +3565,18 @@ def _line_law_rows(_q, _eta, _c, _g, _p):
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
     _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _tmp4 = (1/2)*r
-    _tmp5 = _tmp4*(theta_l_dot + theta_r_dot)
+    _tmp47 = (1/2)*r
+    _tmp5 = _tmp47*(theta_l_dot + theta_r_dot)
     _tmp6 = A*theta_l_dot
     _tmp7 = A*theta_r_dot
     _tmp8 = B*theta_r_dot
     _tmp9 = 1/b
     _tmp10 = L*_tmp9
     _tmp11 = B*theta_l_dot
-    _tmp12 = -_tmp10*_tmp11 + _tmp10*_tmp8 + _tmp6 + _tmp7
-    _tmp13 = _tmp0*_tmp4
+    _tmp12 = _tmp10*(-_tmp11 + _tmp8) + _tmp6 + _tmp7
+    _tmp13 = _tmp0*_tmp47
     _tmp14 = _tmp1*_tmp13
-    _tmp15 = _tmp10*_tmp6 - _tmp10*_tmp7 + _tmp11 + _tmp8
+    _tmp15 = _tmp10*(_tmp6 - _tmp7) + _tmp11 + _tmp8
     _tmp16 = _tmp13*_tmp2
     _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
     _tmp18 = _tmp17*k1 + _tmp3*k2
@@ -3189,19 +3584,18 @@ def _line_law_rows(_q, _eta, _c, _g, _p):
     _tmp20 = A*_tmp10
     _tmp21 = B*_tmp10
     _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
-    _tmp23 = _tmp22*_tmp4
+    _tmp23 = _tmp22*_tmp47
     _tmp24 = _tmp14*(A + _tmp21)
     _tmp25 = -B + _tmp20
-    _tmp26 = -_tmp16*_tmp25 + _tmp24
-    _tmp27 = -_tmp23 + (1/2)*_tmp26*r
+    _tmp48 = -_tmp16*_tmp25 + _tmp24
+    _tmp27 = -_tmp23 + 1 / 2 * r * _tmp48
     _tmp28 = 1/_tmp27
-    _tmp29 = (1/2)*_tmp0*_tmp1*_tmp15*r - _tmp12*_tmp16
-    _tmp30 = _tmp4*(-_tmp18 - _tmp29*_tmp4*_tmp9*theta_r_dot + (1/2)*_tmp29*_tmp9*r*theta_l_dot)
+    _tmp29 = _tmp0*_tmp1*_tmp15*_tmp47 - _tmp12*_tmp16
+    _tmp30 = _tmp47*(-_tmp18 + _tmp29*_tmp9*(-_tmp47*theta_r_dot + (1/2)*r*theta_l_dot))
     _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
-    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
+    _tmp32 = _tmp28*(-_tmp19*_tmp48 - _tmp30)
     _tmp33 = r**2
     _tmp34 = (1/2)*_tmp33
-    _tmp35 = -_tmp4
     _tmp36 = A*_tmp2 - B*_tmp1
     _tmp37 = theta_l_dot - theta_r_dot
     _tmp38 = 1/b**2
@@ -3210,67 +3604,79 @@ def _line_law_rows(_q, _eta, _c, _g, _p):
     _tmp41 = I_m*_tmp38
     _tmp42 = _tmp38*d**2
     _tmp43 = (1/4)*_tmp33
-    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
+    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42))
     _tmp45 = _tmp43*m_c
-    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp42*_tmp45 + _tmp45
+    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp45*(_tmp42 + 1)
+    _tmp49 = _tmp37*_tmp39
     _out_3_0 = -_tmp18
     _out_4_0 = -_tmp19
-    _out_8_0 = (1/2)*(_tmp22**2 + _tmp26**2 + _tmp34 + np.sqrt(((_tmp22 + _tmp35)**2 + (_tmp26 + _tmp4)**2)*((_tmp22 + _tmp4)**2 + (_tmp26 + _tmp35)**2)))/abs(_tmp23 - _tmp4*(-_tmp16*_tmp25 + _tmp24))
+    _out_8_0 = (1/2)*(_tmp22**2 + _tmp34 + _tmp48**2 + np.sqrt(((_tmp22 - _tmp47)**2 + (_tmp47 + _tmp48)**2)*((_tmp22 + _tmp47)**2 + (-_tmp47 + _tmp48)**2)))/abs(_tmp23 - _tmp47*_tmp48)
     _out_9_0 = abs(_tmp36)/np.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
-    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp37*_tmp39*theta_l_dot
-    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp37*_tmp39*theta_r_dot
+    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp49*theta_l_dot
+    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp49*theta_r_dot
     return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_LAW_PACK = struct.Struct("12d").pack_into
 
 
 def line_law(q, eta, c, g, p):
     r"""Path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 171.
+    Returns shape (..., 12). Operations after CSE: 162.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _g = _asarray(g, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _g = g
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_g) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _g.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _g = _asarray(g, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_LAW_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_LAW_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_LAW_CONSTANTS[0]
-            _LINE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+        _LINE_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((12,))
+    _LINE_LAW_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_linearizing_torque_constants(_p):
     """The terms of line_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 1/b
+    _tmp0 = 1.0/b
     _tmp1 = L*_tmp0
-    _tmp5 = (1/2)*r
+    _tmp26 = (1/2)*r
     _tmp15 = (r*r)
     _tmp16 = (1/4)*_tmp15
     _tmp17 = _tmp16*m_c
-    _tmp18 = 1/(b*b)
+    _tmp18 = 1.0/(b*b)
     _tmp19 = I_c*_tmp18
     _tmp20 = I_m*_tmp18
     _tmp21 = _tmp18*(d*d)
-    _tmp22 = I_w + (1/2)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17
-    _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c)
+    _tmp22 = I_w + _tmp15*((1/2)*_tmp20 + m_w) + _tmp16*_tmp19 + _tmp17*(_tmp21 + 1.0)
+    _tmp23 = _tmp16*(-_tmp19 - 2.0*_tmp20 + m_c*(1.0 - _tmp21))
     _tmp25 = (1/4)*_tmp18*d*m_c*r**3
-    _k1 = -_tmp0
-    _k2 = 1 / 2 * _tmp0
-    return (_k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2,)
+    _k1 = -_tmp26
+    return (_k0, _tmp0, _tmp1, _tmp26, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1,)
 
 
 #: (p, _line_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3286,12 +3692,12 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p), None)
-    _k0, _tmp0, _tmp1, _tmp5, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, _k2, = _c[1]
+    _k0, _tmp0, _tmp1, _tmp26, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp4 = 1/math.sqrt((A*A) + (B*B))
-    _tmp6 = _tmp4*_tmp5
+    _tmp4 = 1.0/math.sqrt((A*A) + (B*B))
+    _tmp6 = _tmp26*_tmp4
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
     _tmp9 = _tmp6*math.sin(phi)
@@ -3299,19 +3705,20 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp11 = A*theta_r_dot
     _tmp12 = B*theta_r_dot
     _tmp13 = B*theta_l_dot
-    _tmp14 = (1/2)*_tmp3*_tmp4*r*(_tmp1*_tmp10 - _tmp1*_tmp11 + _tmp12 + _tmp13) - _tmp9*(_tmp1*_tmp12 - _tmp1*_tmp13 + _tmp10 + _tmp11)
+    _tmp14 = _tmp26*_tmp3*_tmp4*(_tmp1*(_tmp10 - _tmp11) + _tmp12 + _tmp13) - _tmp9*(_tmp1*(_tmp12 - _tmp13) + _tmp10 + _tmp11)
     _tmp24 = theta_l_dot - theta_r_dot
+    _tmp27 = _tmp24*_tmp25
     _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
     _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _drift_0_0 = _k1 * _tmp14 * _tmp5 * theta_l_dot + _k2 * _tmp14 * r * theta_r_dot
-    _Vr_0_0 = -_tmp24*_tmp25*theta_l_dot
-    _Vr_1_0 = _tmp24*_tmp25*theta_r_dot
+    _drift_0_0 = _tmp0 * _tmp14 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
+    _Vr_0_0 = -_tmp27*theta_l_dot
+    _Vr_1_0 = _tmp27*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_tmp5 - _Phi_0_1*_tmp5
-    _inv = 1/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp5*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp5*_e_0_0)
+    _det = _Phi_0_0*_tmp26 - _Phi_0_1*_tmp26
+    _inv = 1.0/_det
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp26*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp26*_e_0_0)
     _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
     _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -3331,8 +3738,8 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp2 = B*_tmp1
     _tmp3 = np.cos(phi)
     _tmp4 = 1/np.sqrt(A**2 + B**2)
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp4*_tmp5
+    _tmp26 = (1/2)*r
+    _tmp6 = _tmp26*_tmp4
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
     _tmp9 = _tmp6*np.sin(phi)
@@ -3340,7 +3747,7 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp11 = A*theta_r_dot
     _tmp12 = B*theta_r_dot
     _tmp13 = B*theta_l_dot
-    _tmp14 = (1/2)*_tmp3*_tmp4*r*(_tmp1*_tmp10 - _tmp1*_tmp11 + _tmp12 + _tmp13) - _tmp9*(_tmp1*_tmp12 - _tmp1*_tmp13 + _tmp10 + _tmp11)
+    _tmp14 = _tmp26*_tmp3*_tmp4*(_tmp1*(_tmp10 - _tmp11) + _tmp12 + _tmp13) - _tmp9*(_tmp1*(_tmp12 - _tmp13) + _tmp10 + _tmp11)
     _tmp15 = r**2
     _tmp16 = (1/4)*_tmp15
     _tmp17 = _tmp16*m_c
@@ -3348,21 +3755,22 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp19 = I_c*_tmp18
     _tmp20 = I_m*_tmp18
     _tmp21 = _tmp18*d**2
-    _tmp22 = I_w + (1/2)*_tmp15*_tmp20 + _tmp15*m_w + _tmp16*_tmp19 + _tmp17*_tmp21 + _tmp17
-    _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 - _tmp21*m_c + m_c)
+    _tmp22 = I_w + _tmp15*((1/2)*_tmp20 + m_w) + _tmp16*_tmp19 + _tmp17*(_tmp21 + 1)
+    _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 + m_c*(1 - _tmp21))
     _tmp24 = theta_l_dot - theta_r_dot
     _tmp25 = (1/4)*_tmp18*d*m_c*r**3
+    _tmp27 = _tmp24*_tmp25
     _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
     _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _drift_0_0 = -_tmp0*_tmp14*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp14*r*theta_r_dot
-    _Vr_0_0 = -_tmp24*_tmp25*theta_l_dot
-    _Vr_1_0 = _tmp24*_tmp25*theta_r_dot
+    _drift_0_0 = _tmp0*_tmp14*(-_tmp26*theta_l_dot + (1/2)*r*theta_r_dot)
+    _Vr_0_0 = -_tmp27*theta_l_dot
+    _Vr_1_0 = _tmp27*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_tmp5 - _Phi_0_1*_tmp5
-    _inv = 1/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp5*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp5*_e_0_0)
+    _det = _Phi_0_0*_tmp26 - _Phi_0_1*_tmp26
+    _inv = 1.0/_det
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp26*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp26*_e_0_0)
     _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
     _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -3370,33 +3778,45 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def line_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
 
-    Returns shape (..., 2). Operations after CSE: 90.
+    Returns shape (..., 2). Operations after CSE: 83.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+        _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LINE_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_modified_output_constants(_p):
@@ -3405,7 +3825,7 @@ def _circle_modified_output_constants(_p):
     _k0 = 1 / 2 * r
     _tmp6 = (1/2)*r
     _k1 = L * L
-    _tmp11 = 1/b
+    _tmp11 = 1.0/b
     _tmp12 = L*_tmp11
     _k2 = L * _tmp11
     return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
@@ -3432,16 +3852,20 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     _tmp3 = math.cos(phi)
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
-    _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1 / math.sqrt(_k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp4 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
+    _tmp16 = theta_l_dot + theta_r_dot
+    _tmp7 = _tmp16*_tmp6
+    _tmp8 = 1.0 / math.sqrt(_k1 + 2.0 * _tmp1 * _tmp2 + 2.0 * _tmp4 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
+    _tmp17 = theta_l_dot - theta_r_dot
+    _tmp18 = theta_r_dot*y0
+    _tmp19 = theta_l_dot*yf
     _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_1_0 = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1
-    _out_2_0 = L * _tmp7 * _tmp8 + _tmp0 * _tmp15 * (-_tmp10 + _tmp12 * _tmp13 - _tmp12 * _tmp14 + _tmp12 * theta_l_dot * x0 - _tmp12 * theta_r_dot * x0 + _tmp9 - theta_l_dot * yf + theta_r_dot * y0) + _tmp15 * _tmp3 * (_k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp10 * _tmp12 - _tmp12 * _tmp9 - _tmp13 - _tmp14 + theta_l_dot * x0 + theta_r_dot * x0)
+    _out_1_0 = -_tmp17*_tmp6*a2*(1.0 - a1) + _tmp7*a1
+    _out_2_0 = L * _tmp7 * _tmp8 + _tmp15 * (_tmp0 * (-_tmp10 + _tmp12 * (_tmp13 - _tmp14 + _tmp17 * x0) + _tmp18 - _tmp19 + _tmp9) + _tmp3 * (_k2 * (_tmp18 + _tmp19) - _tmp12 * (_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16 * x0))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3459,8 +3883,9 @@ def _circle_modified_output_rows(_q, _eta, _c, _p):
     _tmp4 = L*_tmp3
     _tmp5 = x0 - xf
     _tmp6 = (1/2)*r
-    _tmp7 = _tmp6*(theta_l_dot + theta_r_dot)
-    _tmp8 = 1/np.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp16 = theta_l_dot + theta_r_dot
+    _tmp7 = _tmp16*_tmp6
+    _tmp8 = 1/np.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
     _tmp9 = theta_l_dot*y0
     _tmp10 = theta_r_dot*yf
     _tmp11 = 1/b
@@ -3468,45 +3893,59 @@ def _circle_modified_output_rows(_q, _eta, _c, _p):
     _tmp13 = theta_r_dot*xf
     _tmp14 = theta_l_dot*xf
     _tmp15 = _tmp6*_tmp8
+    _tmp17 = theta_l_dot - theta_r_dot
+    _tmp18 = theta_r_dot*y0
+    _tmp19 = theta_l_dot*yf
     _out_0_0 = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_1_0 = _tmp6*a2*(1 - a1)*(-theta_l_dot + theta_r_dot) + _tmp7*a1
-    _out_2_0 = L*_tmp7*_tmp8 + _tmp0*_tmp15*(-_tmp10 + _tmp12*_tmp13 - _tmp12*_tmp14 + _tmp12*theta_l_dot*x0 - _tmp12*theta_r_dot*x0 + _tmp9 - theta_l_dot*yf + theta_r_dot*y0) + _tmp15*_tmp3*(L*_tmp11*theta_l_dot*yf + L*_tmp11*theta_r_dot*y0 - _tmp10*_tmp12 - _tmp12*_tmp9 - _tmp13 - _tmp14 + theta_l_dot*x0 + theta_r_dot*x0)
+    _out_1_0 = -_tmp17*_tmp6*a2*(1 - a1) + _tmp7*a1
+    _out_2_0 = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + _tmp17*x0) + _tmp18 - _tmp19 + _tmp9) + _tmp3*(L*_tmp11*(_tmp18 + _tmp19) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0))
     return [_out_0_0, _out_1_0, _out_2_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_MODIFIED_OUTPUT_PACK = struct.Struct("3d").pack_into
 
 
 def circle_modified_output(q, eta, c, p):
     r"""Distance to a circle and modified speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 95.
+    Returns shape (..., 3). Operations after CSE: 80.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_output_rows, (_q, _eta, _c, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
-            _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_modified_output_rows, (_q, _eta, _c, _p,), (3,))
+        _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3,))
+    _CIRCLE_MODIFIED_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_modified_decoupling_constants(_p):
     """The terms of circle_modified_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp2 = 2*L
+    _tmp2 = 2.0*L
     _tmp5 = (1/2)*r
     _k1 = L * L
     _tmp8 = L/b
@@ -3527,19 +3966,19 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
         _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = x0 - xf
+    _tmp14 = x0 - xf
     _tmp1 = math.cos(phi)
-    _tmp3 = y0 - yf
+    _tmp15 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp0 * _tmp1 * _tmp2 + _tmp2 * _tmp3 * _tmp4 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf)
+    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp2 * (_tmp1 * _tmp14 + _tmp15 * _tmp4) + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf)
     _tmp7 = L*_tmp6
-    _tmp9 = _tmp8*x0 - _tmp8*xf
+    _tmp9 = _tmp14*_tmp8
     _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp8*y0 - _tmp8*yf
+    _tmp11 = _tmp15*_tmp8
     _tmp12 = _tmp1*_tmp6
     _tmp13 = a1*a2
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
-    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp14) + _tmp7
+    _out_0_1 = _tmp10*(_tmp15 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
     _out_1_0 = _tmp5*(-_tmp13 + a1 + a2)
     _out_1_1 = _tmp5*(_tmp13 + a1 - a2)
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
@@ -3551,66 +3990,78 @@ def _circle_modified_decoupling_rows(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = x0 - xf
+    _tmp14 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = 2*L
-    _tmp3 = y0 - yf
+    _tmp15 = y0 - yf
     _tmp4 = np.sin(phi)
     _tmp5 = (1/2)*r
-    _tmp6 = _tmp5/np.sqrt(L**2 + _tmp0*_tmp1*_tmp2 + _tmp2*_tmp3*_tmp4 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2)
+    _tmp6 = _tmp5/np.sqrt(L**2 + _tmp2*(_tmp1*_tmp14 + _tmp15*_tmp4) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
     _tmp7 = L*_tmp6
     _tmp8 = L/b
-    _tmp9 = _tmp8*x0 - _tmp8*xf
+    _tmp9 = _tmp14*_tmp8
     _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp8*y0 - _tmp8*yf
+    _tmp11 = _tmp15*_tmp8
     _tmp12 = _tmp1*_tmp6
     _tmp13 = a1*a2
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp0 + _tmp11) + _tmp7
-    _out_0_1 = _tmp10*(_tmp3 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
+    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp14) + _tmp7
+    _out_0_1 = _tmp10*(_tmp15 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
     _out_1_0 = _tmp5*(-_tmp13 + a1 + a2)
     _out_1_1 = _tmp5*(_tmp13 + a1 - a2)
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_MODIFIED_DECOUPLING_PACK = struct.Struct("4d").pack_into
+
+
 def circle_modified_decoupling(q, eta, c, p):
     r"""Decoupling matrix Phi (circle_modified).
 
-    Returns shape (..., 2, 2). Operations after CSE: 61.
+    Returns shape (..., 2, 2). Operations after CSE: 54.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
-            _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_circle_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+        _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _CIRCLE_MODIFIED_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_modified_drift_constants(_p):
     """The terms of circle_modified_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 1/b
+    _tmp0 = 1.0/b
     _tmp2 = (1/2)*r
-    _k1 = L * L
+    _k1 = L * _tmp2
+    _k2 = L * L
     _tmp15 = L*_tmp0
-    _k2 = L * _tmp0
-    _k3 = _tmp0 * _tmp2
-    return (_k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3,)
+    _k3 = L * _tmp0
+    _k4 = _tmp0 * _tmp2
+    return (_k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4,)
 
 
 #: (p, _circle_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3626,38 +4077,42 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p), None)
-    _k0, _tmp0, _tmp2, _k1, _tmp15, _k2, _k3, = _c[1]
+    _k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp1 = theta_l_dot + theta_r_dot
-    _tmp3 = L*_tmp1*_tmp2
+    _tmp33 = theta_l_dot + theta_r_dot
+    _tmp3 = _k1 * _tmp33
     _tmp4 = x0 - xf
     _tmp5 = math.cos(phi)
     _tmp6 = L*_tmp5
     _tmp7 = y0 - yf
     _tmp8 = math.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = _k1 + 2 * _tmp4 * _tmp6 + 2 * _tmp7 * _tmp9 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
+    _tmp10 = _k2 + 2.0 * _tmp4 * _tmp6 + 2.0 * _tmp7 * _tmp9 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
     _tmp14 = theta_r_dot*yf
     _tmp16 = theta_r_dot*xf
     _tmp17 = theta_l_dot*xf
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp19 = 1/math.sqrt(_tmp10)
+    _tmp34 = theta_r_dot*y0
+    _tmp35 = theta_l_dot*yf
+    _tmp36 = theta_l_dot - theta_r_dot
+    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
+    _tmp19 = 1.0/math.sqrt(_tmp10)
     _tmp20 = _tmp2*_tmp5
     _tmp21 = _tmp19*_tmp20
-    _tmp22 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp13 * _tmp15 - _tmp14 * _tmp15 - _tmp16 - _tmp17 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp22 = _k3 * (_tmp34 + _tmp35) - _tmp15 * (_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33 * x0
     _tmp23 = _tmp2*_tmp8
     _tmp24 = _tmp19*_tmp23
     _tmp25 = _tmp18*_tmp23
     _tmp26 = _tmp20*_tmp22
-    _tmp27 = _k3 * (_tmp12 * _tmp25 + _tmp12 * _tmp26 + _tmp12 * _tmp3 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
-    _tmp28 = _tmp1*_tmp19
+    _tmp37 = _tmp25 + _tmp26 + _tmp3
+    _tmp27 = _k4 * (_tmp12 * _tmp37 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
+    _tmp28 = _tmp19*_tmp33
     _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
+    _tmp30 = _tmp15*_tmp36
     _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
+    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
@@ -3670,16 +4125,16 @@ def _circle_modified_drift_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp1 = theta_l_dot + theta_r_dot
+    _tmp33 = theta_l_dot + theta_r_dot
     _tmp2 = (1/2)*r
-    _tmp3 = L*_tmp1*_tmp2
+    _tmp3 = L*_tmp2*_tmp33
     _tmp4 = x0 - xf
     _tmp5 = np.cos(phi)
     _tmp6 = L*_tmp5
     _tmp7 = y0 - yf
     _tmp8 = np.sin(phi)
     _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp11 = _tmp10**(-3/2)
     _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
     _tmp13 = theta_l_dot*y0
@@ -3687,51 +4142,66 @@ def _circle_modified_drift_rows(_q, _eta, _c, _p):
     _tmp15 = L*_tmp0
     _tmp16 = theta_r_dot*xf
     _tmp17 = theta_l_dot*xf
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*_tmp16 - _tmp15*_tmp17 + _tmp15*theta_l_dot*x0 - _tmp15*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp34 = theta_r_dot*y0
+    _tmp35 = theta_l_dot*yf
+    _tmp36 = theta_l_dot - theta_r_dot
+    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
     _tmp19 = 1/np.sqrt(_tmp10)
     _tmp20 = _tmp2*_tmp5
     _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*theta_l_dot*yf + L*_tmp0*theta_r_dot*y0 - _tmp13*_tmp15 - _tmp14*_tmp15 - _tmp16 - _tmp17 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0
     _tmp23 = _tmp2*_tmp8
     _tmp24 = _tmp19*_tmp23
     _tmp25 = _tmp18*_tmp23
     _tmp26 = _tmp20*_tmp22
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp25 + _tmp12*_tmp26 + _tmp12*_tmp3 + _tmp18*_tmp21 - _tmp22*_tmp24)
-    _tmp28 = _tmp1*_tmp19
+    _tmp37 = _tmp25 + _tmp26 + _tmp3
+    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24)
+    _tmp28 = _tmp19*_tmp33
     _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*theta_l_dot - _tmp15*theta_r_dot
+    _tmp30 = _tmp15*_tmp36
     _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp25*_tmp29 + _tmp26*_tmp29 + _tmp29*_tmp3) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp25*_tmp31 + _tmp26*_tmp31 + _tmp3*_tmp31)
+    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_MODIFIED_DRIFT_PACK = struct.Struct("2d").pack_into
 
 
 def circle_modified_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (circle_modified).
 
-    Returns shape (..., 2). Operations after CSE: 132.
+    Returns shape (..., 2). Operations after CSE: 107.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
-            _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
+        _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _CIRCLE_MODIFIED_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_modified_det_decoupling_constants(_p):
@@ -3757,8 +4227,8 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
         _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 2*xf
-    _tmp1 = 2*yf
+    _tmp0 = 2.0*xf
+    _tmp1 = 2.0*yf
     _tmp2 = math.cos(phi)
     _tmp3 = L*_tmp2
     _tmp4 = math.sin(phi)
@@ -3773,7 +4243,7 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    _out_0_0 = _k1 * (-_tmp11 * a1 + _tmp11 - _tmp13 * a1 + _tmp13 + _tmp14 * a1 - _tmp14 + _tmp15 * a1 - _tmp15 + _tmp7 * a1 - _tmp7 - _tmp8 * x0 + _tmp8 * xf + _tmp9 * y0 - _tmp9 * yf) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp0 * x0 - _tmp1 * _tmp5 - _tmp1 * y0 + 2 * _tmp3 * x0 + 2 * _tmp5 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf))
+    _out_0_0 = _k1 * (_tmp11 + _tmp13 - _tmp14 - _tmp15 - _tmp7 + _tmp8 * (-x0 + xf) + _tmp9 * (y0 - yf) + a1 * (-_tmp11 - _tmp13 + _tmp14 + _tmp15 + _tmp7)) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp1 * _tmp5 + x0 * (-_tmp0 + 2.0 * _tmp3 + x0) + xf * xf + y0 * (-_tmp1 + 2.0 * _tmp5 + y0) + yf * yf))
     return [_out_0_0]
 
 
@@ -3799,36 +4269,41 @@ def _circle_modified_det_decoupling_rows(_q, _eta, _c, _p):
     _tmp13 = _tmp12*yf
     _tmp14 = _tmp10*x0
     _tmp15 = _tmp12*y0
-    _out_0_0 = (1/2)*r**2*(-_tmp11*a1 + _tmp11 - _tmp13*a1 + _tmp13 + _tmp14*a1 - _tmp14 + _tmp15*a1 - _tmp15 + _tmp7*a1 - _tmp7 - _tmp8*x0 + _tmp8*xf + _tmp9*y0 - _tmp9*yf)/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp0*x0 - _tmp1*_tmp5 - _tmp1*y0 + 2*_tmp3*x0 + 2*_tmp5*y0 + x0**2 + xf**2 + y0**2 + yf**2))
+    _out_0_0 = (1/2)*r**2*(_tmp11 + _tmp13 - _tmp14 - _tmp15 - _tmp7 + _tmp8*(-x0 + xf) + _tmp9*(y0 - yf) + a1*(-_tmp11 - _tmp13 + _tmp14 + _tmp15 + _tmp7))/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp1*_tmp5 + x0*(-_tmp0 + 2*_tmp3 + x0) + xf**2 + y0*(-_tmp1 + 2*_tmp5 + y0) + yf**2))
     return [_out_0_0]
 
 
 def circle_modified_det_decoupling(q, eta, c, p):
     r"""Det Phi (circle_modified).
 
-    Returns shape (...). Operations after CSE: 68.
+    Returns shape (...). Operations after CSE: 58.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-            _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_circle_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+        _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _circle_modified_det_factors_constants(_p):
@@ -3866,12 +4341,12 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     _tmp10 = _tmp9*yf
     _tmp11 = _tmp7*x0
     _tmp12 = _tmp9*y0
-    _tmp13 = 2*xf
-    _tmp14 = 2*yf
+    _tmp13 = 2.0*xf
+    _tmp14 = 2.0*yf
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
-    _out_1_0 = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
-    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp13 * x0 - _tmp14 * _tmp16 - _tmp14 * y0 + 2 * _tmp15 * x0 + 2 * _tmp16 * y0 + x0 * x0 + xf * xf + y0 * y0 + yf * yf
+    _out_1_0 = -_tmp1 + _tmp10 - _tmp11 - _tmp12 + _tmp4*(-x0 + xf) + _tmp6*(y0 - yf) + _tmp8 + a1*(_tmp1 - _tmp10 + _tmp11 + _tmp12 - _tmp8)
+    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp14 * _tmp16 + x0 * (-_tmp13 + 2.0 * _tmp15 + x0) + xf * xf + y0 * (-_tmp14 + 2.0 * _tmp16 + y0) + yf * yf
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -3898,37 +4373,48 @@ def _circle_modified_det_factors_rows(_q, _eta, _c, _p):
     _tmp14 = 2*yf
     _tmp15 = L*_tmp5
     _tmp16 = L*_tmp2
-    _out_1_0 = _tmp1*a1 - _tmp1 - _tmp10*a1 + _tmp10 + _tmp11*a1 - _tmp11 + _tmp12*a1 - _tmp12 - _tmp4*x0 + _tmp4*xf + _tmp6*y0 - _tmp6*yf - _tmp8*a1 + _tmp8
-    _out_3_0 = L**2 - _tmp13*_tmp15 - _tmp13*x0 - _tmp14*_tmp16 - _tmp14*y0 + 2*_tmp15*x0 + 2*_tmp16*y0 + x0**2 + xf**2 + y0**2 + yf**2
+    _out_1_0 = -_tmp1 + _tmp10 - _tmp11 - _tmp12 + _tmp4*(-x0 + xf) + _tmp6*(y0 - yf) + _tmp8 + a1*(_tmp1 - _tmp10 + _tmp11 + _tmp12 - _tmp8)
+    _out_3_0 = L**2 - _tmp13*_tmp15 - _tmp14*_tmp16 + x0*(-_tmp13 + 2*_tmp15 + x0) + xf**2 + y0*(-_tmp14 + 2*_tmp16 + y0) + yf**2
     return [r, _out_1_0, b, _out_3_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_MODIFIED_DET_FACTORS_PACK = struct.Struct("4d").pack_into
 
 
 def circle_modified_det_factors(q, eta, c, p):
     r"""Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
 
-    Returns shape (..., 4). Operations after CSE: 62.
+    Returns shape (..., 4). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-            _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
+        _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _CIRCLE_MODIFIED_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_modified_det_factors_D_q_constants(_p):
@@ -3936,10 +4422,9 @@ def _circle_modified_det_factors_D_q_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r/b
-    _tmp12 = 2*L
-    _k1 = -L
-    _k2 = 2 * L
-    return (_k0, _tmp9, _tmp12, _k1, _k2,)
+    _tmp12 = 2.0*L
+    _k1 = L * _tmp9
+    return (_k0, _tmp9, _tmp12, _k1,)
 
 
 #: (p, _circle_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3954,26 +4439,29 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p), None)
-    _k0, _tmp9, _tmp12, _k1, _k2, = _c[1]
+    _k0, _tmp9, _tmp12, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*a1
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp4 = a2*b
-    _tmp5 = _tmp3*_tmp4
+    _tmp15 = a2*b
+    _tmp5 = _tmp15*_tmp3
     _tmp6 = _tmp1*_tmp3
-    _tmp7 = _tmp0*_tmp4
+    _tmp7 = _tmp0*_tmp15
     _tmp8 = _tmp7*a1
-    _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0)
-    _tmp11 = 2*x0
-    _tmp13 = 2*yf
-    _tmp14 = _tmp9 * (_k1 * _tmp0 * _tmp11 + _k2 * _tmp0 * xf - L * _tmp13 * _tmp3 + _k2 * _tmp3 * y0)
-    _out_1_0 = -_tmp2 + _tmp3*a1*a2*b - _tmp5
-    _out_1_1 = _tmp6 - _tmp7 + _tmp8
+    _tmp16 = _tmp2 + _tmp5
+    _tmp17 = _tmp6 + _tmp8
+    _tmp10 = _tmp9*(_tmp15*_tmp3*yf - _tmp16*y0 - _tmp7*xf + a1*(L*(_tmp0*yf + _tmp3*xf) + _tmp15*(_tmp0*xf + _tmp3*y0) - _tmp5*yf) + x0*(_tmp0*a2*b - _tmp17))
+    _tmp11 = 2.0*x0
+    _tmp13 = 2.0*yf
+    _tmp18 = _tmp11 - 2.0*xf
+    _tmp14 = _k1 * (-_tmp0 * _tmp18 + _tmp3 * (-_tmp13 + 2.0 * y0))
+    _out_1_0 = -_tmp16 + _tmp3*a1*a2*b
+    _out_1_1 = _tmp17 - _tmp7
     _out_1_3 = -_tmp10
-    _out_3_0 = _tmp11 + _tmp12*_tmp3 - 2*xf
-    _out_3_1 = _tmp0*_tmp12 - _tmp13 + 2*y0
+    _out_3_0 = _tmp12*_tmp3 + _tmp18
+    _out_3_1 = _tmp0*_tmp12 - _tmp13 + 2.0*y0
     _out_3_3 = -_tmp14
     return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _tmp14, _out_3_3]
 
@@ -3988,52 +4476,66 @@ def _circle_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
     _tmp1 = L*a1
     _tmp2 = _tmp0*_tmp1
     _tmp3 = np.cos(phi)
-    _tmp4 = a2*b
-    _tmp5 = _tmp3*_tmp4
+    _tmp15 = a2*b
+    _tmp5 = _tmp15*_tmp3
     _tmp6 = _tmp1*_tmp3
-    _tmp7 = _tmp0*_tmp4
+    _tmp7 = _tmp0*_tmp15
     _tmp8 = _tmp7*a1
     _tmp9 = (1/2)*r/b
-    _tmp10 = _tmp9*(L*_tmp0*a1*yf + L*_tmp3*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 - _tmp2*y0 + _tmp3*a1*a2*b*y0 + _tmp3*a2*b*yf - _tmp5*a1*yf - _tmp5*y0 - _tmp6*x0 - _tmp7*xf - _tmp8*x0)
+    _tmp16 = _tmp2 + _tmp5
+    _tmp17 = _tmp6 + _tmp8
+    _tmp10 = _tmp9*(_tmp15*_tmp3*yf - _tmp16*y0 - _tmp7*xf + a1*(L*(_tmp0*yf + _tmp3*xf) + _tmp15*(_tmp0*xf + _tmp3*y0) - _tmp5*yf) + x0*(_tmp0*a2*b - _tmp17))
     _tmp11 = 2*x0
     _tmp12 = 2*L
     _tmp13 = 2*yf
-    _tmp14 = _tmp9*(-L*_tmp0*_tmp11 + 2*L*_tmp0*xf - L*_tmp13*_tmp3 + 2*L*_tmp3*y0)
-    _out_1_0 = -_tmp2 + _tmp3*a1*a2*b - _tmp5
-    _out_1_1 = _tmp6 - _tmp7 + _tmp8
+    _tmp18 = _tmp11 - 2*xf
+    _tmp14 = L*_tmp9*(-_tmp0*_tmp18 + _tmp3*(-_tmp13 + 2*y0))
+    _out_1_0 = -_tmp16 + _tmp3*a1*a2*b
+    _out_1_1 = _tmp17 - _tmp7
     _out_1_3 = -_tmp10
-    _out_3_0 = _tmp11 + _tmp12*_tmp3 - 2*xf
+    _out_3_0 = _tmp12*_tmp3 + _tmp18
     _out_3_1 = _tmp0*_tmp12 - _tmp13 + 2*y0
     _out_3_3 = -_tmp14
     return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _tmp14, _out_3_3]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_MODIFIED_DET_FACTORS_D_Q_PACK = struct.Struct("16d").pack_into
+
+
 def circle_modified_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (circle_modified) with respect to q.
 
-    Returns shape (..., 4, 4). Operations after CSE: 84.
+    Returns shape (..., 4, 4). Operations after CSE: 63.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-            _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_circle_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
+        _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _CIRCLE_MODIFIED_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_modified_law_constants(_p):
@@ -4042,22 +4544,21 @@ def _circle_modified_law_constants(_p):
     _k0 = 1 / 2 * r
     _tmp9 = (1/2)*r
     _k1 = L * L
-    _tmp19 = 1/b
+    _tmp19 = 1.0/b
     _tmp20 = L*_tmp19
     _k2 = L * _tmp19
     _k3 = _tmp19 * _tmp9
     _tmp62 = (r*r)
     _tmp63 = (1/4)*_tmp62
-    _k4 = -L
-    _tmp73 = 1/(b*b)
+    _tmp73 = 1.0/(b*b)
     _tmp74 = (1/4)*_tmp73*d*m_c*r**3
     _tmp75 = I_c*_tmp73
     _tmp76 = I_m*_tmp73
     _tmp77 = _tmp73*(d*d)
-    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
+    _tmp78 = _tmp63*(-_tmp75 - 2.0*_tmp76 + m_c*(1.0 - _tmp77))
     _tmp79 = _tmp63*m_c
-    _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
-    return (_k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
+    _tmp80 = I_w + _tmp62*((1/2)*_tmp76 + m_w) + _tmp63*_tmp75 + _tmp79*(_tmp77 + 1.0)
+    return (_k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
 
 
 #: (p, _circle_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4074,82 +4575,89 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p), None)
-    _k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _k4, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
+    _k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
+    _tmp81 = y0 - yf
+    _tmp3 = _tmp1 + _tmp81
     _tmp4 = math.cos(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
+    _tmp82 = x0 - xf
+    _tmp7 = _tmp5 + _tmp82
     _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
-    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = theta_l_dot - theta_r_dot
-    _tmp12 = -_tmp11
-    _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
-    _tmp14 = _k1 + 2 * _tmp1 * _tmp2 + 2 * _tmp5 * _tmp6 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
-    _tmp15 = 1/math.sqrt(_tmp14)
+    _tmp83 = theta_l_dot + theta_r_dot
+    _tmp10 = _tmp83*_tmp9
+    _tmp84 = theta_l_dot - theta_r_dot
+    _tmp13 = _tmp10*a1 - _tmp84*_tmp9*a2*(1.0 - a1)
+    _tmp14 = _k1 + 2.0 * _tmp1 * _tmp81 + 2.0 * _tmp5 * _tmp82 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
+    _tmp15 = 1.0/math.sqrt(_tmp14)
     _tmp16 = L*_tmp15
     _tmp17 = theta_l_dot*y0
     _tmp18 = theta_r_dot*yf
     _tmp21 = theta_r_dot*xf
     _tmp22 = theta_l_dot*xf
-    _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp85 = theta_r_dot*y0
+    _tmp86 = theta_l_dot*yf
+    _tmp23 = _tmp17 - _tmp18 + _tmp20*(_tmp21 - _tmp22 + _tmp84*x0) + _tmp85 - _tmp86
     _tmp24 = _tmp0*_tmp9
     _tmp25 = _tmp15*_tmp24
-    _tmp26 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp17 * _tmp20 - _tmp18 * _tmp20 - _tmp21 - _tmp22 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp26 = _k2 * (_tmp85 + _tmp86) - _tmp20 * (_tmp17 + _tmp18) - _tmp21 - _tmp22 + _tmp83 * x0
     _tmp27 = _tmp4*_tmp9
     _tmp28 = _tmp15*_tmp27
     _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
     _tmp30 = _tmp29*k1 + _tmp8*k2
     _tmp31 = k3*(_tmp13 - y2d)
-    _tmp32 = _tmp20*y0 - _tmp20*yf
+    _tmp32 = _tmp20*_tmp81
     _tmp33 = _tmp32 - x0 + xf
     _tmp34 = _tmp16*_tmp9
-    _tmp35 = _tmp20*x0 - _tmp20*xf
-    _tmp36 = _tmp25*(_tmp2 + _tmp35) + _tmp34
-    _tmp37 = -_tmp28*_tmp33 + _tmp36
+    _tmp35 = _tmp20*_tmp82
+    _tmp36 = _tmp25*(_tmp35 + _tmp81) + _tmp34
+    _tmp87 = _tmp28*_tmp33 - _tmp36
     _tmp38 = a1*a2
     _tmp39 = -_tmp38 + a1 + a2
     _tmp40 = _tmp39*_tmp9
     _tmp41 = _tmp38 + a1 - a2
     _tmp42 = _tmp35 - y0 + yf
-    _tmp43 = _tmp28*(_tmp32 + _tmp6) + _tmp34
-    _tmp44 = -_tmp25*_tmp42 + _tmp43
-    _tmp45 = -_tmp37*_tmp40 + (1/2)*_tmp41*_tmp44*r
-    _tmp46 = 1/_tmp45
+    _tmp43 = _tmp28*(_tmp32 + _tmp82) + _tmp34
+    _tmp88 = _tmp25*_tmp42 - _tmp43
+    _tmp45 = _tmp40 * _tmp87 - _k0 * _tmp41 * _tmp88
+    _tmp46 = 1.0/_tmp45
     _tmp47 = L*_tmp10
     _tmp48 = _tmp14**(-3/2)
-    _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp49 = _tmp48*(_tmp1*_tmp82 - _tmp5*_tmp81)
     _tmp50 = _tmp23*_tmp24
     _tmp51 = _tmp26*_tmp27
-    _tmp52 = _k3 * (_tmp23 * _tmp28 - _tmp25 * _tmp26 + _tmp47 * _tmp49 + _tmp49 * _tmp50 + _tmp49 * _tmp51)
+    _tmp89 = _tmp47 + _tmp50 + _tmp51
+    _tmp52 = _k3 * (_tmp23 * _tmp28 - _tmp25 * _tmp26 + _tmp49 * _tmp89)
     _tmp53 = _tmp10*_tmp15
     _tmp54 = -_tmp48*_tmp7
-    _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot
+    _tmp55 = _tmp20*_tmp84
     _tmp56 = -_tmp3*_tmp48
-    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp47*_tmp56 + _tmp50*_tmp56 + _tmp51*_tmp56) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp47*_tmp54 + _tmp50*_tmp54 + _tmp51*_tmp54)
+    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp56*_tmp89) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp54*_tmp89)
     _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
     _tmp59 = _tmp41*_tmp9
-    _tmp60 = _tmp46*(_tmp31*_tmp37 + _tmp58*_tmp59)
-    _tmp61 = _tmp46*(-_tmp31*_tmp44 - _tmp40*_tmp58)
-    _tmp64 = a2*b
+    _tmp60 = _tmp46*(-_tmp31*_tmp87 + _tmp58*_tmp59)
+    _tmp61 = _tmp46*(_tmp31*_tmp88 - _tmp40*_tmp58)
+    _tmp90 = a2*b
     _tmp65 = _tmp38*b
     _tmp66 = _tmp1*a1
     _tmp67 = _tmp5*a1
-    _tmp68 = _tmp4*_tmp64
-    _tmp69 = _tmp0*_tmp64
+    _tmp68 = _tmp4*_tmp90
+    _tmp69 = _tmp0*_tmp90
     _tmp70 = _tmp4*_tmp65
     _tmp71 = _tmp0*_tmp65
-    _tmp72 = _k4 * _tmp64 + L * _tmp65 - _tmp66 * x0 + _tmp66 * xf + _tmp67 * y0 - _tmp67 * yf - _tmp68 * x0 + _tmp68 * xf - _tmp69 * y0 + _tmp69 * yf + _tmp70 * x0 - _tmp70 * xf + _tmp71 * y0 - _tmp71 * yf
+    _tmp92 = _tmp66 + _tmp68
+    _tmp93 = -_tmp70 + _tmp92
+    _tmp94 = _tmp67 + _tmp71
+    _tmp95 = -_tmp69 + _tmp94
+    _tmp72 = L*(_tmp65 - _tmp90) - _tmp93*x0 + _tmp93*xf + _tmp95*y0 - _tmp95*yf
     _out_3_0 = -_tmp30
     _out_4_0 = -_tmp31
-    _out_8_0 = (1/2)*((_tmp37*_tmp37) + (_tmp39*_tmp39)*_tmp63 + (_tmp41*_tmp41)*_tmp63 + (_tmp44*_tmp44) + math.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
-    _out_9_0 = abs(_tmp72)/math.sqrt((_tmp72*_tmp72) + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
-    _out_10_0 = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
-    _out_11_0 = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
+    _out_8_0 = (1/2)*(_tmp63*((_tmp39*_tmp39) + (_tmp41*_tmp41)) + (_tmp87*_tmp87) + (_tmp88*_tmp88) + math.sqrt(((-_tmp40 - _tmp87)**2 + (_tmp59 - _tmp88)**2)*((_tmp40 - _tmp87)**2 + (-_tmp59 - _tmp88)**2)))/abs(_tmp40*_tmp87 - _tmp59*_tmp88)
+    _out_9_0 = abs(_tmp72)/math.sqrt((_tmp72*_tmp72) + (-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))**2)
+    _out_10_0 = _tmp60*_tmp80 + _tmp61*_tmp78 - _tmp74*_tmp84*theta_l_dot
+    _out_11_0 = _tmp60*_tmp78 + _tmp61*_tmp80 + _tmp74*_tmp84*theta_r_dot
     return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
@@ -4163,19 +4671,19 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
     _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
-    _tmp3 = _tmp1 + _tmp2
+    _tmp81 = y0 - yf
+    _tmp3 = _tmp1 + _tmp81
     _tmp4 = np.cos(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = x0 - xf
-    _tmp7 = _tmp5 + _tmp6
+    _tmp82 = x0 - xf
+    _tmp7 = _tmp5 + _tmp82
     _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
     _tmp9 = (1/2)*r
-    _tmp10 = _tmp9*(theta_l_dot + theta_r_dot)
-    _tmp11 = theta_l_dot - theta_r_dot
-    _tmp12 = -_tmp11
-    _tmp13 = _tmp10*a1 + _tmp12*_tmp9*a2*(1 - a1)
-    _tmp14 = L**2 + 2*_tmp1*_tmp2 + 2*_tmp5*_tmp6 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp83 = theta_l_dot + theta_r_dot
+    _tmp10 = _tmp83*_tmp9
+    _tmp84 = theta_l_dot - theta_r_dot
+    _tmp13 = _tmp10*a1 - _tmp84*_tmp9*a2*(1 - a1)
+    _tmp14 = L**2 + 2*_tmp1*_tmp81 + 2*_tmp5*_tmp82 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp15 = 1/np.sqrt(_tmp14)
     _tmp16 = L*_tmp15
     _tmp17 = theta_l_dot*y0
@@ -4184,100 +4692,119 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp20 = L*_tmp19
     _tmp21 = theta_r_dot*xf
     _tmp22 = theta_l_dot*xf
-    _tmp23 = _tmp17 - _tmp18 + _tmp20*_tmp21 - _tmp20*_tmp22 + _tmp20*theta_l_dot*x0 - _tmp20*theta_r_dot*x0 - theta_l_dot*yf + theta_r_dot*y0
+    _tmp85 = theta_r_dot*y0
+    _tmp86 = theta_l_dot*yf
+    _tmp23 = _tmp17 - _tmp18 + _tmp20*(_tmp21 - _tmp22 + _tmp84*x0) + _tmp85 - _tmp86
     _tmp24 = _tmp0*_tmp9
     _tmp25 = _tmp15*_tmp24
-    _tmp26 = L*_tmp19*theta_l_dot*yf + L*_tmp19*theta_r_dot*y0 - _tmp17*_tmp20 - _tmp18*_tmp20 - _tmp21 - _tmp22 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp26 = L*_tmp19*(_tmp85 + _tmp86) - _tmp20*(_tmp17 + _tmp18) - _tmp21 - _tmp22 + _tmp83*x0
     _tmp27 = _tmp4*_tmp9
     _tmp28 = _tmp15*_tmp27
     _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
     _tmp30 = _tmp29*k1 + _tmp8*k2
     _tmp31 = k3*(_tmp13 - y2d)
-    _tmp32 = _tmp20*y0 - _tmp20*yf
+    _tmp32 = _tmp20*_tmp81
     _tmp33 = _tmp32 - x0 + xf
     _tmp34 = _tmp16*_tmp9
-    _tmp35 = _tmp20*x0 - _tmp20*xf
-    _tmp36 = _tmp25*(_tmp2 + _tmp35) + _tmp34
-    _tmp37 = -_tmp28*_tmp33 + _tmp36
+    _tmp35 = _tmp20*_tmp82
+    _tmp36 = _tmp25*(_tmp35 + _tmp81) + _tmp34
+    _tmp87 = _tmp28*_tmp33 - _tmp36
     _tmp38 = a1*a2
     _tmp39 = -_tmp38 + a1 + a2
     _tmp40 = _tmp39*_tmp9
     _tmp41 = _tmp38 + a1 - a2
     _tmp42 = _tmp35 - y0 + yf
-    _tmp43 = _tmp28*(_tmp32 + _tmp6) + _tmp34
-    _tmp44 = -_tmp25*_tmp42 + _tmp43
-    _tmp45 = -_tmp37*_tmp40 + (1/2)*_tmp41*_tmp44*r
+    _tmp43 = _tmp28*(_tmp32 + _tmp82) + _tmp34
+    _tmp88 = _tmp25*_tmp42 - _tmp43
+    _tmp45 = _tmp40 * _tmp87 - 1 / 2 * r * _tmp41 * _tmp88
     _tmp46 = 1/_tmp45
     _tmp47 = L*_tmp10
     _tmp48 = _tmp14**(-3/2)
-    _tmp49 = _tmp48*(_tmp1*_tmp6 - _tmp2*_tmp5)
+    _tmp49 = _tmp48*(_tmp1*_tmp82 - _tmp5*_tmp81)
     _tmp50 = _tmp23*_tmp24
     _tmp51 = _tmp26*_tmp27
-    _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp47*_tmp49 + _tmp49*_tmp50 + _tmp49*_tmp51)
+    _tmp89 = _tmp47 + _tmp50 + _tmp51
+    _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp49*_tmp89)
     _tmp53 = _tmp10*_tmp15
     _tmp54 = -_tmp48*_tmp7
-    _tmp55 = _tmp20*theta_l_dot - _tmp20*theta_r_dot
+    _tmp55 = _tmp20*_tmp84
     _tmp56 = -_tmp3*_tmp48
-    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp47*_tmp56 + _tmp50*_tmp56 + _tmp51*_tmp56) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp47*_tmp54 + _tmp50*_tmp54 + _tmp51*_tmp54)
+    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp56*_tmp89) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp54*_tmp89)
     _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
     _tmp59 = _tmp41*_tmp9
-    _tmp60 = _tmp46*(_tmp31*_tmp37 + _tmp58*_tmp59)
-    _tmp61 = _tmp46*(-_tmp31*_tmp44 - _tmp40*_tmp58)
+    _tmp60 = _tmp46*(-_tmp31*_tmp87 + _tmp58*_tmp59)
+    _tmp61 = _tmp46*(_tmp31*_tmp88 - _tmp40*_tmp58)
     _tmp62 = r**2
     _tmp63 = (1/4)*_tmp62
-    _tmp64 = a2*b
+    _tmp90 = a2*b
     _tmp65 = _tmp38*b
     _tmp66 = _tmp1*a1
     _tmp67 = _tmp5*a1
-    _tmp68 = _tmp4*_tmp64
-    _tmp69 = _tmp0*_tmp64
+    _tmp68 = _tmp4*_tmp90
+    _tmp69 = _tmp0*_tmp90
     _tmp70 = _tmp4*_tmp65
     _tmp71 = _tmp0*_tmp65
-    _tmp72 = -L*_tmp64 + L*_tmp65 - _tmp66*x0 + _tmp66*xf + _tmp67*y0 - _tmp67*yf - _tmp68*x0 + _tmp68*xf - _tmp69*y0 + _tmp69*yf + _tmp70*x0 - _tmp70*xf + _tmp71*y0 - _tmp71*yf
+    _tmp92 = _tmp66 + _tmp68
+    _tmp93 = -_tmp70 + _tmp92
+    _tmp94 = _tmp67 + _tmp71
+    _tmp95 = -_tmp69 + _tmp94
+    _tmp72 = L*(_tmp65 - _tmp90) - _tmp93*x0 + _tmp93*xf + _tmp95*y0 - _tmp95*yf
     _tmp73 = 1/b**2
     _tmp74 = (1/4)*_tmp73*d*m_c*r**3
     _tmp75 = I_c*_tmp73
     _tmp76 = I_m*_tmp73
     _tmp77 = _tmp73*d**2
-    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 - _tmp77*m_c + m_c)
+    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 + m_c*(1 - _tmp77))
     _tmp79 = _tmp63*m_c
-    _tmp80 = I_w + (1/2)*_tmp62*_tmp76 + _tmp62*m_w + _tmp63*_tmp75 + _tmp77*_tmp79 + _tmp79
+    _tmp80 = I_w + _tmp62*((1/2)*_tmp76 + m_w) + _tmp63*_tmp75 + _tmp79*(_tmp77 + 1)
     _out_3_0 = -_tmp30
     _out_4_0 = -_tmp31
-    _out_8_0 = (1/2)*(_tmp37**2 + _tmp39**2*_tmp63 + _tmp41**2*_tmp63 + _tmp44**2 + np.sqrt(((_tmp37 - _tmp40)**2 + (_tmp44 + _tmp59)**2)*((_tmp37 + _tmp40)**2 + (_tmp44 - _tmp59)**2)))/abs(_tmp40*(_tmp28*_tmp33 - _tmp36) - _tmp59*(_tmp25*_tmp42 - _tmp43))
-    _out_9_0 = abs(_tmp72)/np.sqrt(_tmp72**2 + (L*_tmp0*a1*yf + L*_tmp4*a1*xf + _tmp0*a1*a2*b*xf + _tmp0*a2*b*x0 + _tmp4*a1*a2*b*y0 + _tmp4*a2*b*yf - _tmp66*y0 - _tmp67*x0 - _tmp68*y0 - _tmp69*xf - _tmp70*yf - _tmp71*x0)**2)
-    _out_10_0 = _tmp12*_tmp74*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
-    _out_11_0 = _tmp11*_tmp74*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
+    _out_8_0 = (1/2)*(_tmp63*(_tmp39**2 + _tmp41**2) + _tmp87**2 + _tmp88**2 + np.sqrt(((-_tmp40 - _tmp87)**2 + (_tmp59 - _tmp88)**2)*((_tmp40 - _tmp87)**2 + (-_tmp59 - _tmp88)**2)))/abs(_tmp40*_tmp87 - _tmp59*_tmp88)
+    _out_9_0 = abs(_tmp72)/np.sqrt(_tmp72**2 + (-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))**2)
+    _out_10_0 = _tmp60*_tmp80 + _tmp61*_tmp78 - _tmp74*_tmp84*theta_l_dot
+    _out_11_0 = _tmp60*_tmp78 + _tmp61*_tmp80 + _tmp74*_tmp84*theta_r_dot
     return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_MODIFIED_LAW_PACK = struct.Struct("12d").pack_into
 
 
 def circle_modified_law(q, eta, c, g, p):
     r"""Path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 358.
+    Returns shape (..., 12). Operations after CSE: 295.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _g = _asarray(g, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _g = g
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_g) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _g.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _g = _asarray(g, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
-            _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+        _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((12,))
+    _CIRCLE_MODIFIED_LAW_PACK(_out, 0, *_res)
+    return _out
 
 
 def _circle_modified_linearizing_torque_constants(_p):
@@ -4286,21 +4813,22 @@ def _circle_modified_linearizing_torque_constants(_p):
     _k0 = 1 / 2 * r
     _k1 = L * L
     _tmp7 = (1/2)*r
-    _tmp10 = 1/b
+    _tmp10 = 1.0/b
     _tmp11 = L*_tmp10
-    _k2 = L * _tmp10
-    _k3 = _tmp10 * _tmp7
+    _k2 = L * _tmp7
+    _k3 = L * _tmp10
+    _k4 = _tmp10 * _tmp7
     _tmp36 = (r*r)
     _tmp37 = (1/4)*_tmp36
     _tmp38 = _tmp37*m_c
-    _tmp39 = 1/(b*b)
+    _tmp39 = 1.0/(b*b)
     _tmp40 = I_c*_tmp39
     _tmp41 = I_m*_tmp39
     _tmp42 = _tmp39*(d*d)
-    _tmp43 = I_w + (1/2)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38
-    _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
+    _tmp43 = I_w + _tmp36*((1/2)*_tmp41 + m_w) + _tmp37*_tmp40 + _tmp38*(_tmp42 + 1.0)
+    _tmp44 = _tmp37*(-_tmp40 - 2.0*_tmp41 + m_c*(1.0 - _tmp42))
     _tmp46 = (1/4)*_tmp39*d*m_c*r**3
-    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
+    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
 
 
 #: (p, _circle_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4316,53 +4844,57 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p), None)
-    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
+    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = x0 - xf
+    _tmp47 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp2 = L*_tmp1
-    _tmp3 = y0 - yf
+    _tmp48 = y0 - yf
     _tmp4 = math.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2 * _tmp0 * _tmp2 + 2 * _tmp3 * _tmp5 + x0 * x0 - 2 * x0 * xf + xf * xf + y0 * y0 - 2 * y0 * yf + yf * yf
+    _tmp6 = _k1 + 2.0 * _tmp2 * _tmp47 + 2.0 * _tmp48 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
     _tmp8 = _tmp7/math.sqrt(_tmp6)
     _tmp9 = L*_tmp8
-    _tmp12 = _tmp11*x0 - _tmp11*xf
+    _tmp12 = _tmp11*_tmp47
     _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*y0 - _tmp11*yf
+    _tmp14 = _tmp11*_tmp48
     _tmp15 = _tmp1*_tmp8
     _tmp16 = a1*a2
-    _tmp17 = theta_l_dot + theta_r_dot
-    _tmp18 = L*_tmp17*_tmp7
+    _tmp49 = theta_l_dot + theta_r_dot
+    _tmp18 = _k2 * _tmp49
     _tmp19 = _tmp6**(-3/2)
-    _tmp20 = _tmp19*(_tmp0*_tmp5 - _tmp2*_tmp3)
+    _tmp20 = _tmp19*(-_tmp2*_tmp48 + _tmp47*_tmp5)
     _tmp21 = theta_l_dot*y0
     _tmp22 = theta_r_dot*yf
     _tmp23 = theta_r_dot*xf
     _tmp24 = theta_l_dot*xf
-    _tmp25 = _tmp11*_tmp23 - _tmp11*_tmp24 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp21 - _tmp22 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp26 = _k2 * theta_l_dot * yf + _k2 * theta_r_dot * y0 - _tmp11 * _tmp21 - _tmp11 * _tmp22 - _tmp23 - _tmp24 + theta_l_dot * x0 + theta_r_dot * x0
+    _tmp50 = theta_r_dot*y0
+    _tmp51 = theta_l_dot*yf
+    _tmp52 = theta_l_dot - theta_r_dot
+    _tmp25 = _tmp11*(_tmp23 - _tmp24 + _tmp52*x0) + _tmp21 - _tmp22 + _tmp50 - _tmp51
+    _tmp26 = _k3 * (_tmp50 + _tmp51) - _tmp11 * (_tmp21 + _tmp22) - _tmp23 - _tmp24 + _tmp49 * x0
     _tmp27 = _tmp4*_tmp7
     _tmp28 = _tmp25*_tmp27
     _tmp29 = _tmp1*_tmp7
     _tmp30 = _tmp26*_tmp29
-    _tmp31 = _k3 * (-_tmp13 * _tmp26 + _tmp15 * _tmp25 + _tmp18 * _tmp20 + _tmp20 * _tmp28 + _tmp20 * _tmp30)
-    _tmp32 = _tmp19*(-_tmp0 - _tmp2)
-    _tmp33 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
-    _tmp34 = _tmp19*(-_tmp3 - _tmp5)
-    _tmp35 = _tmp27*(_tmp13*_tmp17 - _tmp15*_tmp33 + _tmp18*_tmp34 + _tmp28*_tmp34 + _tmp30*_tmp34) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp17 + _tmp18*_tmp32 + _tmp28*_tmp32 + _tmp30*_tmp32)
-    _tmp45 = theta_l_dot - theta_r_dot
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _tmp53 = _tmp18 + _tmp28 + _tmp30
+    _tmp31 = _k4 * (-_tmp13 * _tmp26 + _tmp15 * _tmp25 + _tmp20 * _tmp53)
+    _tmp32 = _tmp19*(-_tmp2 - _tmp47)
+    _tmp33 = _tmp11*_tmp52
+    _tmp34 = _tmp19*(-_tmp48 - _tmp5)
+    _tmp35 = _tmp27*(_tmp13*_tmp49 - _tmp15*_tmp33 + _tmp34*_tmp53) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp49 + _tmp32*_tmp53)
+    _tmp54 = _tmp46*_tmp52
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp47) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp48) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
     _Phi_1_0 = _tmp7*(-_tmp16 + a1 + a2)
     _Phi_1_1 = _tmp7*(_tmp16 + a1 - a2)
     _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
-    _Vr_0_0 = -_tmp45*_tmp46*theta_l_dot
-    _Vr_1_0 = _tmp45*_tmp46*theta_r_dot
+    _Vr_0_0 = -_tmp54*theta_l_dot
+    _Vr_1_0 = _tmp54*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp43*_uu_0_0 + _tmp44*_uu_1_0
@@ -4379,42 +4911,46 @@ def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     xf, yf, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = x0 - xf
+    _tmp47 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = L*_tmp1
-    _tmp3 = y0 - yf
+    _tmp48 = y0 - yf
     _tmp4 = np.sin(phi)
     _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp0*_tmp2 + 2*_tmp3*_tmp5 + x0**2 - 2*x0*xf + xf**2 + y0**2 - 2*y0*yf + yf**2
+    _tmp6 = L**2 + 2*_tmp2*_tmp47 + 2*_tmp48*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp7 = (1/2)*r
     _tmp8 = _tmp7/np.sqrt(_tmp6)
     _tmp9 = L*_tmp8
     _tmp10 = 1/b
     _tmp11 = L*_tmp10
-    _tmp12 = _tmp11*x0 - _tmp11*xf
+    _tmp12 = _tmp11*_tmp47
     _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*y0 - _tmp11*yf
+    _tmp14 = _tmp11*_tmp48
     _tmp15 = _tmp1*_tmp8
     _tmp16 = a1*a2
-    _tmp17 = theta_l_dot + theta_r_dot
-    _tmp18 = L*_tmp17*_tmp7
+    _tmp49 = theta_l_dot + theta_r_dot
+    _tmp18 = L * _tmp7 * _tmp49
     _tmp19 = _tmp6**(-3/2)
-    _tmp20 = _tmp19*(_tmp0*_tmp5 - _tmp2*_tmp3)
+    _tmp20 = _tmp19*(-_tmp2*_tmp48 + _tmp47*_tmp5)
     _tmp21 = theta_l_dot*y0
     _tmp22 = theta_r_dot*yf
     _tmp23 = theta_r_dot*xf
     _tmp24 = theta_l_dot*xf
-    _tmp25 = _tmp11*_tmp23 - _tmp11*_tmp24 + _tmp11*theta_l_dot*x0 - _tmp11*theta_r_dot*x0 + _tmp21 - _tmp22 - theta_l_dot*yf + theta_r_dot*y0
-    _tmp26 = L*_tmp10*theta_l_dot*yf + L*_tmp10*theta_r_dot*y0 - _tmp11*_tmp21 - _tmp11*_tmp22 - _tmp23 - _tmp24 + theta_l_dot*x0 + theta_r_dot*x0
+    _tmp50 = theta_r_dot*y0
+    _tmp51 = theta_l_dot*yf
+    _tmp52 = theta_l_dot - theta_r_dot
+    _tmp25 = _tmp11*(_tmp23 - _tmp24 + _tmp52*x0) + _tmp21 - _tmp22 + _tmp50 - _tmp51
+    _tmp26 = L*_tmp10*(_tmp50 + _tmp51) - _tmp11*(_tmp21 + _tmp22) - _tmp23 - _tmp24 + _tmp49*x0
     _tmp27 = _tmp4*_tmp7
     _tmp28 = _tmp25*_tmp27
     _tmp29 = _tmp1*_tmp7
     _tmp30 = _tmp26*_tmp29
-    _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp18*_tmp20 + _tmp20*_tmp28 + _tmp20*_tmp30)
-    _tmp32 = _tmp19*(-_tmp0 - _tmp2)
-    _tmp33 = _tmp11*theta_l_dot - _tmp11*theta_r_dot
-    _tmp34 = _tmp19*(-_tmp3 - _tmp5)
-    _tmp35 = _tmp27*(_tmp13*_tmp17 - _tmp15*_tmp33 + _tmp18*_tmp34 + _tmp28*_tmp34 + _tmp30*_tmp34) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp17 + _tmp18*_tmp32 + _tmp28*_tmp32 + _tmp30*_tmp32)
+    _tmp53 = _tmp18 + _tmp28 + _tmp30
+    _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp20*_tmp53)
+    _tmp32 = _tmp19*(-_tmp2 - _tmp47)
+    _tmp33 = _tmp11*_tmp52
+    _tmp34 = _tmp19*(-_tmp48 - _tmp5)
+    _tmp35 = _tmp27*(_tmp13*_tmp49 - _tmp15*_tmp33 + _tmp34*_tmp53) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp49 + _tmp32*_tmp53)
     _tmp36 = r**2
     _tmp37 = (1/4)*_tmp36
     _tmp38 = _tmp37*m_c
@@ -4422,21 +4958,21 @@ def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp40 = I_c*_tmp39
     _tmp41 = I_m*_tmp39
     _tmp42 = _tmp39*d**2
-    _tmp43 = I_w + (1/2)*_tmp36*_tmp41 + _tmp36*m_w + _tmp37*_tmp40 + _tmp38*_tmp42 + _tmp38
-    _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 - _tmp42*m_c + m_c)
-    _tmp45 = theta_l_dot - theta_r_dot
+    _tmp43 = I_w + _tmp36*((1/2)*_tmp41 + m_w) + _tmp37*_tmp40 + _tmp38*(_tmp42 + 1)
+    _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42))
     _tmp46 = (1/4)*_tmp39*d*m_c*r**3
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp0 + _tmp14) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp3) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _tmp54 = _tmp46*_tmp52
+    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp47) + _tmp9
+    _Phi_0_1 = _tmp13*(_tmp12 + _tmp48) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
     _Phi_1_0 = _tmp7*(-_tmp16 + a1 + a2)
     _Phi_1_1 = _tmp7*(_tmp16 + a1 - a2)
     _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
-    _Vr_0_0 = -_tmp45*_tmp46*theta_l_dot
-    _Vr_1_0 = _tmp45*_tmp46*theta_r_dot
+    _Vr_0_0 = -_tmp54*theta_l_dot
+    _Vr_1_0 = _tmp54*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp43*_uu_0_0 + _tmp44*_uu_1_0
@@ -4446,33 +4982,45 @@ def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_CIRCLE_MODIFIED_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def circle_modified_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
 
-    Returns shape (..., 2). Operations after CSE: 195.
+    Returns shape (..., 2). Operations after CSE: 163.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_circle_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_circle_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _circle_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_circle_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-            _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_circle_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+        _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _CIRCLE_MODIFIED_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_modified_output_constants(_p):
@@ -4499,7 +5047,7 @@ def _line_modified_output_single(_q, _eta, _c, _p):
         _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p), None)
     _k0, _tmp3, _tmp7, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt((A*A) + (B*B))
+    _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp4 = A*theta_l_dot
@@ -4508,8 +5056,8 @@ def _line_modified_output_single(_q, _eta, _c, _p):
     _tmp8 = B*theta_l_dot
     _tmp9 = _tmp0*_tmp3
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out_1_0 = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    _out_1_0 = _tmp3*(a1*(theta_l_dot + theta_r_dot) + a2*(1.0 - a1)*(-theta_l_dot + theta_r_dot))
+    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -4531,37 +5079,48 @@ def _line_modified_output_rows(_q, _eta, _c, _p):
     _tmp8 = B*theta_l_dot
     _tmp9 = _tmp0*_tmp3
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out_1_0 = _tmp3*a1*(theta_l_dot + theta_r_dot) + _tmp3*a2*(1 - a1)*(-theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp1*_tmp9*(_tmp4 + _tmp5 + _tmp6*_tmp7 - _tmp7*_tmp8) + _tmp2*_tmp9*(_tmp4*_tmp7 - _tmp5*_tmp7 + _tmp6 + _tmp8)
+    _out_1_0 = _tmp3*(a1*(theta_l_dot + theta_r_dot) + a2*(1 - a1)*(-theta_l_dot + theta_r_dot))
+    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
     return [_out_0_0, _out_1_0, _out_2_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_MODIFIED_OUTPUT_PACK = struct.Struct("3d").pack_into
 
 
 def line_modified_output(q, eta, c, p):
     r"""Distance to a line and modified speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 48.
+    Returns shape (..., 3). Operations after CSE: 44.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_output_rows, (_q, _eta, _c, _p,), (3,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_output_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_output_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (3,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
-            _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_modified_output_rows, (_q, _eta, _c, _p,), (3,))
+        _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((3,))
+    _LINE_MODIFIED_OUTPUT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_modified_decoupling_constants(_p):
@@ -4621,44 +5180,54 @@ def _line_modified_decoupling_rows(_q, _eta, _c, _p):
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_MODIFIED_DECOUPLING_PACK = struct.Struct("4d").pack_into
+
+
 def line_modified_decoupling(q, eta, c, p):
     r"""Decoupling matrix Phi (line_modified).
 
     Returns shape (..., 2, 2). Operations after CSE: 31.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2, 2))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
-            _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((2, 2))
-    return _batched(_line_modified_decoupling_rows, (_q, _eta, _c, _p,), (2, 2))
+        _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2, 2))
+    _LINE_MODIFIED_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_modified_drift_constants(_p):
     """The terms of line_modified_drift that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 1/b
+    _tmp0 = 1.0/b
     _tmp4 = L*_tmp0
     _tmp7 = (1/2)*r
-    _k1 = -_tmp0 * _tmp7
-    _k2 = 1 / 2 * _tmp0
-    return (_k0, _tmp0, _tmp4, _tmp7, _k1, _k2,)
+    _k1 = -_tmp7
+    return (_k0, _tmp0, _tmp4, _tmp7, _k1,)
 
 
 #: (p, _line_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4674,15 +5243,15 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p), None)
-    _k0, _tmp0, _tmp4, _tmp7, _k1, _k2, = _c[1]
+    _k0, _tmp0, _tmp4, _tmp7, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp1 = A*theta_l_dot
     _tmp2 = A*theta_r_dot
     _tmp3 = B*theta_r_dot
     _tmp5 = B*theta_l_dot
-    _tmp6 = 1/math.sqrt((A*A) + (B*B))
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*math.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*math.cos(phi)
-    _out_0_0 = _k1 * _tmp8 * theta_l_dot + _k2 * _tmp8 * r * theta_r_dot
+    _tmp6 = 1.0/math.sqrt((A*A) + (B*B))
+    _tmp8 = _tmp6 * (_k1 * (_tmp1 + _tmp2 + _tmp4 * (_tmp3 - _tmp5)) * math.sin(phi) + _k0 * (_tmp3 + _tmp4 * (_tmp1 - _tmp2) + _tmp5) * math.cos(phi))
+    _out_0_0 = _tmp0 * _tmp8 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
     return [_out_0_0, 0]
 
 
@@ -4701,37 +5270,48 @@ def _line_modified_drift_rows(_q, _eta, _c, _p):
     _tmp5 = B*theta_l_dot
     _tmp6 = 1/np.sqrt(A**2 + B**2)
     _tmp7 = (1/2)*r
-    _tmp8 = -_tmp6*_tmp7*(_tmp1 + _tmp2 + _tmp3*_tmp4 - _tmp4*_tmp5)*np.sin(phi) + (1/2)*_tmp6*r*(_tmp1*_tmp4 - _tmp2*_tmp4 + _tmp3 + _tmp5)*np.cos(phi)
-    _out_0_0 = -_tmp0*_tmp7*_tmp8*theta_l_dot + (1/2)*_tmp0*_tmp8*r*theta_r_dot
+    _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*np.sin(phi) + (1/2)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*np.cos(phi))
+    _out_0_0 = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1/2)*r*theta_r_dot)
     return [_out_0_0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_MODIFIED_DRIFT_PACK = struct.Struct("2d").pack_into
 
 
 def line_modified_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (line_modified).
 
-    Returns shape (..., 2). Operations after CSE: 41.
+    Returns shape (..., 2). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_drift_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_drift_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
-            _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_modified_drift_rows, (_q, _eta, _c, _p,), (2,))
+        _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LINE_MODIFIED_DRIFT_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_modified_det_decoupling_constants(_p):
@@ -4739,7 +5319,8 @@ def _line_modified_det_decoupling_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _k1 = 1 / 2 * (r * r)
-    return (_k0, _k1,)
+    _k2 = -L
+    return (_k0, _k1, _k2,)
 
 
 #: (p, _line_modified_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4754,12 +5335,12 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p), None)
-    _k0, _k1, = _c[1]
+    _k0, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp2 = a2*b
-    _out_0_0 = _k1 * (-A * L * _tmp0 * a1 - A * _tmp1 * _tmp2 + A * _tmp1 * a1 * a2 * b + B * L * _tmp1 * a1 - B * _tmp0 * _tmp2 + B * _tmp0 * a1 * a2 * b) / (b * math.sqrt(A * A + B * B))
+    _tmp3 = a2*b
+    _out_0_0 = _k1 * (-_tmp3 * (A * _tmp1 + B * _tmp0) + a1 * (A * (_k2 * _tmp0 + _tmp1 * a2 * b) + B * (L * _tmp1 + _tmp0 * _tmp3))) / (b * math.sqrt(A * A + B * B))
     return [_out_0_0]
 
 
@@ -4771,44 +5352,50 @@ def _line_modified_det_decoupling_rows(_q, _eta, _c, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
-    _tmp2 = a2*b
-    _out_0_0 = (1/2)*r**2*(-A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b)/(b*np.sqrt(A**2 + B**2))
+    _tmp3 = a2*b
+    _out_0_0 = (1/2)*r**2*(-_tmp3*(A*_tmp1 + B*_tmp0) + a1*(A*(-L*_tmp0 + _tmp1*a2*b) + B*(L*_tmp1 + _tmp0*_tmp3)))/(b*np.sqrt(A**2 + B**2))
     return [_out_0_0]
 
 
 def line_modified_det_decoupling(q, eta, c, p):
     r"""Det Phi (line_modified).
 
-    Returns shape (...). Operations after CSE: 36.
+    Returns shape (...). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_det_decoupling_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_det_decoupling_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
-            _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_line_modified_det_decoupling_rows, (_q, _eta, _c, _p,), ())
+        _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _line_modified_det_factors_constants(_p):
     """The terms of line_modified_det_factors that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    return (_k0,)
+    _k1 = -L
+    return (_k0, _k1,)
 
 
 #: (p, _line_modified_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4823,12 +5410,12 @@ def _line_modified_det_factors_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p), None)
-    _k0, = _c[1]
+    _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp2 = a2*b
-    _out_1_0 = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
+    _tmp3 = a2*b
+    _out_1_0 = -_tmp3 * (A * _tmp1 + B * _tmp0) + a1 * (A * (_k1 * _tmp0 + _tmp1 * a2 * b) + B * (L * _tmp1 + _tmp0 * _tmp3))
     _out_3_0 = (A*A) + (B*B)
     return [r, _out_1_0, b, _out_3_0]
 
@@ -4841,38 +5428,49 @@ def _line_modified_det_factors_rows(_q, _eta, _c, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
-    _tmp2 = a2*b
-    _out_1_0 = -A*L*_tmp0*a1 - A*_tmp1*_tmp2 + A*_tmp1*a1*a2*b + B*L*_tmp1*a1 - B*_tmp0*_tmp2 + B*_tmp0*a1*a2*b
+    _tmp3 = a2*b
+    _out_1_0 = -_tmp3*(A*_tmp1 + B*_tmp0) + a1*(A*(-L*_tmp0 + _tmp1*a2*b) + B*(L*_tmp1 + _tmp0*_tmp3))
     _out_3_0 = A**2 + B**2
     return [r, _out_1_0, b, _out_3_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_MODIFIED_DET_FACTORS_PACK = struct.Struct("4d").pack_into
 
 
 def line_modified_det_factors(q, eta, c, p):
     r"""Factors of det Phi (line_modified), ordered as the manifest's singular_set.
 
-    Returns shape (..., 4). Operations after CSE: 29.
+    Returns shape (..., 4). Operations after CSE: 22.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_det_factors_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_det_factors_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
-            _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_modified_det_factors_rows, (_q, _eta, _c, _p,), (4,))
+        _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4,))
+    _LINE_MODIFIED_DET_FACTORS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_modified_det_factors_D_q_constants(_p):
@@ -4900,7 +5498,7 @@ def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     _tmp1 = L*a1
     _tmp2 = math.sin(phi)
     _tmp3 = a2*b
-    _tmp4 = _k0 * (-A * _tmp0 * _tmp1 - A * _tmp2 * _tmp3 * a1 + A * _tmp2 * a2 * b - B * _tmp0 * _tmp3 + B * _tmp0 * a1 * a2 * b - B * _tmp1 * _tmp2) / b
+    _tmp4 = _k0 * (A * (-_tmp0 * _tmp1 + _tmp2 * (-_tmp3 * a1 + a2 * b)) + B * (_tmp0 * (-_tmp3 + a1 * a2 * b) - _tmp1 * _tmp2)) / b
     _out_1_3 = -_tmp4
     return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
@@ -4915,59 +5513,69 @@ def _line_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
     _tmp1 = L*a1
     _tmp2 = np.sin(phi)
     _tmp3 = a2*b
-    _tmp4 = (1/2)*r*(-A*_tmp0*_tmp1 - A*_tmp2*_tmp3*a1 + A*_tmp2*a2*b - B*_tmp0*_tmp3 + B*_tmp0*a1*a2*b - B*_tmp1*_tmp2)/b
+    _tmp4 = (1/2)*r*(A*(-_tmp0*_tmp1 + _tmp2*(-_tmp3*a1 + a2*b)) + B*(_tmp0*(-_tmp3 + a1*a2*b) - _tmp1*_tmp2))/b
     _out_1_3 = -_tmp4
     return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_MODIFIED_DET_FACTORS_D_Q_PACK = struct.Struct("16d").pack_into
 
 
 def line_modified_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (line_modified) with respect to q.
 
-    Returns shape (..., 4, 4). Operations after CSE: 29.
+    Returns shape (..., 4, 4). Operations after CSE: 23.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_det_factors_D_q_single(_q.tolist(), _eta.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_det_factors_D_q_rows, (_q[None, :], _eta[None, :], _c[None, :], _p[None, :], ), (4, 4))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
-            _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((4, 4))
-    return _batched(_line_modified_det_factors_D_q_rows, (_q, _eta, _c, _p,), (4, 4))
+        _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((4, 4))
+    _LINE_MODIFIED_DET_FACTORS_D_Q_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_modified_law_constants(_p):
     """The terms of line_modified_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp6 = (1/2)*r
-    _tmp13 = 1/b
+    _tmp57 = (1/2)*r
+    _tmp13 = 1.0/b
     _tmp14 = L*_tmp13
-    _k1 = -_tmp13
-    _k2 = 1 / 2 * _tmp13
+    _k1 = -_tmp57
     _tmp42 = (r*r)
     _tmp43 = (1/4)*_tmp42
-    _tmp48 = 1/(b*b)
+    _tmp48 = 1.0/(b*b)
     _tmp49 = (1/4)*_tmp48*d*m_c*r**3
     _tmp50 = I_c*_tmp48
     _tmp51 = I_m*_tmp48
     _tmp52 = _tmp48*(d*d)
-    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
+    _tmp53 = _tmp43*(-_tmp50 - 2.0*_tmp51 + m_c*(1.0 - _tmp52))
     _tmp54 = _tmp43*m_c
-    _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
-    return (_k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
+    _tmp55 = I_w + _tmp42*((1/2)*_tmp51 + m_w) + _tmp43*_tmp50 + _tmp54*(_tmp52 + 1.0)
+    return (_k0, _tmp57, _tmp13, _tmp14, _k1, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
 
 
 #: (p, _line_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4984,25 +5592,24 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _c = _LINE_MODIFIED_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p), None)
-    _k0, _tmp6, _tmp13, _tmp14, _k1, _k2, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
+    _k0, _tmp57, _tmp13, _tmp14, _k1, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 1/math.sqrt((A*A) + (B*B))
+    _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
-    _tmp2 = L*_tmp1
+    _tmp56 = L*_tmp1
     _tmp3 = math.sin(phi)
     _tmp4 = L*_tmp3
-    _tmp5 = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
+    _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp4 + y0) + C)
     _tmp7 = theta_l_dot - theta_r_dot
-    _tmp8 = -_tmp7
-    _tmp9 = _tmp6*_tmp8*a2*(1 - a1) + _tmp6*a1*(theta_l_dot + theta_r_dot)
+    _tmp9 = _tmp57*(-_tmp7*a2*(1.0 - a1) + a1*(theta_l_dot + theta_r_dot))
     _tmp10 = A*theta_l_dot
     _tmp11 = A*theta_r_dot
     _tmp12 = B*theta_r_dot
     _tmp15 = B*theta_l_dot
-    _tmp16 = _tmp10 + _tmp11 + _tmp12*_tmp14 - _tmp14*_tmp15
-    _tmp17 = _tmp0*_tmp6
+    _tmp16 = _tmp10 + _tmp11 + _tmp14*(_tmp12 - _tmp15)
+    _tmp17 = _tmp0*_tmp57
     _tmp18 = _tmp1*_tmp17
-    _tmp19 = _tmp10*_tmp14 - _tmp11*_tmp14 + _tmp12 + _tmp15
+    _tmp19 = _tmp12 + _tmp14*(_tmp10 - _tmp11) + _tmp15
     _tmp20 = _tmp17*_tmp3
     _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20
     _tmp22 = _tmp21*k1 + _tmp5*k2
@@ -5010,30 +5617,32 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp24 = A*_tmp14
     _tmp25 = B*_tmp14
     _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24)
-    _tmp27 = a1*a2
-    _tmp28 = -_tmp27 + a1 + a2
-    _tmp29 = _tmp28*_tmp6
+    _tmp58 = a1*a2
+    _tmp28 = -_tmp58 + a1 + a2
+    _tmp29 = _tmp28*_tmp57
     _tmp30 = _tmp26*_tmp29
-    _tmp31 = _tmp27 + a1 - a2
+    _tmp59 = _tmp58 - a2
+    _tmp31 = _tmp59 + a1
     _tmp32 = _tmp18*(A + _tmp25)
     _tmp33 = -B + _tmp24
-    _tmp34 = -_tmp20*_tmp33 + _tmp32
-    _tmp35 = -_tmp30 + (1/2)*_tmp31*_tmp34*r
-    _tmp36 = 1/_tmp35
-    _tmp37 = (1/2)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20
-    _tmp38 = _k1 * _tmp37 * _tmp6 * theta_r_dot + _k2 * _tmp37 * r * theta_l_dot - _tmp22
-    _tmp39 = _tmp31*_tmp6
+    _tmp60 = -_tmp20*_tmp33 + _tmp32
+    _tmp35 = -_tmp30 + _k0 * _tmp31 * _tmp60
+    _tmp36 = 1.0/_tmp35
+    _tmp37 = _tmp0*_tmp1*_tmp19*_tmp57 - _tmp16*_tmp20
+    _tmp38 = _tmp13 * _tmp37 * (_k1 * theta_r_dot + _k0 * theta_l_dot) - _tmp22
+    _tmp39 = _tmp31*_tmp57
     _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
-    _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38)
+    _tmp41 = _tmp36*(-_tmp23*_tmp60 - _tmp29*_tmp38)
     _tmp44 = _tmp4*a1
-    _tmp45 = a2*b
-    _tmp46 = B*_tmp45
-    _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46
+    _tmp62 = a2*b
+    _tmp46 = B*_tmp62
+    _tmp63 = _tmp58*b
+    _tmp47 = A*(_tmp1*(_tmp62 - _tmp63) + _tmp44) - B*a1*(_tmp3*_tmp62 + _tmp56) + _tmp3*_tmp46
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = (1/2)*((_tmp26*_tmp26) + (_tmp28*_tmp28)*_tmp43 + (_tmp31*_tmp31)*_tmp43 + (_tmp34*_tmp34) + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
-    _out_9_0 = abs(_tmp47)/math.sqrt((_tmp47*_tmp47) + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
-    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
+    _out_8_0 = (1/2)*((_tmp26*_tmp26) + _tmp43*((_tmp28*_tmp28) + (_tmp31*_tmp31)) + (_tmp60*_tmp60) + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp39 + _tmp60)**2)*((_tmp26 + _tmp29)**2 + (-_tmp39 + _tmp60)**2)))/abs(_tmp30 - _tmp39*_tmp60)
+    _out_9_0 = abs(_tmp47)/math.sqrt((_tmp47*_tmp47) + (A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)**2)
+    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp49*_tmp7*theta_l_dot
     _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
     return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
@@ -5048,24 +5657,23 @@ def _line_modified_law_rows(_q, _eta, _c, _g, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
-    _tmp2 = L*_tmp1
+    _tmp56 = L*_tmp1
     _tmp3 = np.sin(phi)
     _tmp4 = L*_tmp3
-    _tmp5 = _tmp0*(A*(_tmp2 + x0) + B*(_tmp4 + y0) + C)
-    _tmp6 = (1/2)*r
+    _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp4 + y0) + C)
+    _tmp57 = (1/2)*r
     _tmp7 = theta_l_dot - theta_r_dot
-    _tmp8 = -_tmp7
-    _tmp9 = _tmp6*_tmp8*a2*(1 - a1) + _tmp6*a1*(theta_l_dot + theta_r_dot)
+    _tmp9 = _tmp57*(-_tmp7*a2*(1 - a1) + a1*(theta_l_dot + theta_r_dot))
     _tmp10 = A*theta_l_dot
     _tmp11 = A*theta_r_dot
     _tmp12 = B*theta_r_dot
     _tmp13 = 1/b
     _tmp14 = L*_tmp13
     _tmp15 = B*theta_l_dot
-    _tmp16 = _tmp10 + _tmp11 + _tmp12*_tmp14 - _tmp14*_tmp15
-    _tmp17 = _tmp0*_tmp6
+    _tmp16 = _tmp10 + _tmp11 + _tmp14*(_tmp12 - _tmp15)
+    _tmp17 = _tmp0*_tmp57
     _tmp18 = _tmp1*_tmp17
-    _tmp19 = _tmp10*_tmp14 - _tmp11*_tmp14 + _tmp12 + _tmp15
+    _tmp19 = _tmp12 + _tmp14*(_tmp10 - _tmp11) + _tmp15
     _tmp20 = _tmp17*_tmp3
     _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20
     _tmp22 = _tmp21*k1 + _tmp5*k2
@@ -5073,93 +5681,106 @@ def _line_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp24 = A*_tmp14
     _tmp25 = B*_tmp14
     _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24)
-    _tmp27 = a1*a2
-    _tmp28 = -_tmp27 + a1 + a2
-    _tmp29 = _tmp28*_tmp6
+    _tmp58 = a1*a2
+    _tmp28 = -_tmp58 + a1 + a2
+    _tmp29 = _tmp28*_tmp57
     _tmp30 = _tmp26*_tmp29
-    _tmp31 = _tmp27 + a1 - a2
+    _tmp59 = _tmp58 - a2
+    _tmp31 = _tmp59 + a1
     _tmp32 = _tmp18*(A + _tmp25)
     _tmp33 = -B + _tmp24
-    _tmp34 = -_tmp20*_tmp33 + _tmp32
-    _tmp35 = -_tmp30 + (1/2)*_tmp31*_tmp34*r
+    _tmp60 = -_tmp20*_tmp33 + _tmp32
+    _tmp35 = -_tmp30 + 1 / 2 * r * _tmp31 * _tmp60
     _tmp36 = 1/_tmp35
-    _tmp37 = (1/2)*_tmp0*_tmp1*_tmp19*r - _tmp16*_tmp20
-    _tmp38 = -_tmp13*_tmp37*_tmp6*theta_r_dot + (1/2)*_tmp13*_tmp37*r*theta_l_dot - _tmp22
-    _tmp39 = _tmp31*_tmp6
+    _tmp37 = _tmp0*_tmp1*_tmp19*_tmp57 - _tmp16*_tmp20
+    _tmp38 = _tmp13*_tmp37*(-_tmp57*theta_r_dot + (1/2)*r*theta_l_dot) - _tmp22
+    _tmp39 = _tmp31*_tmp57
     _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
-    _tmp41 = _tmp36*(-_tmp23*_tmp34 - _tmp29*_tmp38)
+    _tmp41 = _tmp36*(-_tmp23*_tmp60 - _tmp29*_tmp38)
     _tmp42 = r**2
     _tmp43 = (1/4)*_tmp42
     _tmp44 = _tmp4*a1
-    _tmp45 = a2*b
-    _tmp46 = B*_tmp45
-    _tmp47 = A*_tmp1*_tmp45 - A*_tmp1*a1*a2*b + A*_tmp44 - B*L*_tmp1*a1 - B*_tmp3*a1*a2*b + _tmp3*_tmp46
+    _tmp62 = a2*b
+    _tmp46 = B*_tmp62
+    _tmp63 = _tmp58*b
+    _tmp47 = A*(_tmp1*(_tmp62 - _tmp63) + _tmp44) - B*a1*(_tmp3*_tmp62 + _tmp56) + _tmp3*_tmp46
     _tmp48 = 1/b**2
     _tmp49 = (1/4)*_tmp48*d*m_c*r**3
     _tmp50 = I_c*_tmp48
     _tmp51 = I_m*_tmp48
     _tmp52 = _tmp48*d**2
-    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 - _tmp52*m_c + m_c)
+    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 + m_c*(1 - _tmp52))
     _tmp54 = _tmp43*m_c
-    _tmp55 = I_w + (1/2)*_tmp42*_tmp51 + _tmp42*m_w + _tmp43*_tmp50 + _tmp52*_tmp54 + _tmp54
+    _tmp55 = I_w + _tmp42*((1/2)*_tmp51 + m_w) + _tmp43*_tmp50 + _tmp54*(_tmp52 + 1)
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = (1/2)*(_tmp26**2 + _tmp28**2*_tmp43 + _tmp31**2*_tmp43 + _tmp34**2 + np.sqrt(((_tmp26 - _tmp29)**2 + (_tmp34 + _tmp39)**2)*((_tmp26 + _tmp29)**2 + (_tmp34 - _tmp39)**2)))/abs(_tmp30 - _tmp39*(-_tmp20*_tmp33 + _tmp32))
-    _out_9_0 = abs(_tmp47)/np.sqrt(_tmp47**2 + (-A*_tmp2*a1 - A*_tmp27*_tmp3*b + A*_tmp3*a2*b + B*_tmp1*a1*a2*b - B*_tmp44 - _tmp1*_tmp46)**2)
-    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 + _tmp49*_tmp8*theta_l_dot
+    _out_8_0 = (1/2)*(_tmp26**2 + _tmp43*(_tmp28**2 + _tmp31**2) + _tmp60**2 + np.sqrt(((_tmp26 - _tmp29)**2 + (_tmp39 + _tmp60)**2)*((_tmp26 + _tmp29)**2 + (-_tmp39 + _tmp60)**2)))/abs(_tmp30 - _tmp39*_tmp60)
+    _out_9_0 = abs(_tmp47)/np.sqrt(_tmp47**2 + (A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)**2)
+    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp49*_tmp7*theta_l_dot
     _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
     return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_MODIFIED_LAW_PACK = struct.Struct("12d").pack_into
 
 
 def line_modified_law(q, eta, c, g, p):
     r"""Path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 227.
+    Returns shape (..., 12). Operations after CSE: 201.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _c = _asarray(c, _float)
-    _g = _asarray(g, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _c = c
+    _g = g
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_c) is _ndarray and type(_g) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _c.dtype is _float64 and _g.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _c = _asarray(c, _float)
+        _g = _asarray(g, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _c.ndim == 1 and _g.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_LAW_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_LAW_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_law_single(_q.tolist(), _eta.tolist(), _c.tolist(), _g.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_law_rows, (_q[None, :], _eta[None, :], _c[None, :], _g[None, :], _p[None, :], ), (12,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_LAW_CONSTANTS[0]
-            _LINE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_modified_law_rows, (_q, _eta, _c, _g, _p,), (12,))
+        _LINE_MODIFIED_LAW_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((12,))
+    _LINE_MODIFIED_LAW_PACK(_out, 0, *_res)
+    return _out
 
 
 def _line_modified_linearizing_torque_constants(_p):
     """The terms of line_modified_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 1/b
+    _tmp0 = 1.0/b
     _tmp1 = L*_tmp0
-    _tmp5 = (1/2)*r
+    _tmp27 = (1/2)*r
     _tmp16 = (r*r)
     _tmp17 = (1/4)*_tmp16
     _tmp18 = _tmp17*m_c
-    _tmp19 = 1/(b*b)
+    _tmp19 = 1.0/(b*b)
     _tmp20 = I_c*_tmp19
     _tmp21 = I_m*_tmp19
     _tmp22 = _tmp19*(d*d)
-    _tmp23 = I_w + (1/2)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18
-    _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
+    _tmp23 = I_w + _tmp16*((1/2)*_tmp21 + m_w) + _tmp17*_tmp20 + _tmp18*(_tmp22 + 1.0)
+    _tmp24 = _tmp17*(-_tmp20 - 2.0*_tmp21 + m_c*(1.0 - _tmp22))
     _tmp26 = (1/4)*_tmp19*d*m_c*r**3
-    _k1 = -_tmp0
-    _k2 = 1 / 2 * _tmp0
-    return (_k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2,)
+    _k1 = -_tmp27
+    return (_k0, _tmp0, _tmp1, _tmp27, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1,)
 
 
 #: (p, _line_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -5175,12 +5796,12 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p), None)
-    _k0, _tmp0, _tmp1, _tmp5, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, _k2, = _c[1]
+    _k0, _tmp0, _tmp1, _tmp27, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp4 = 1/math.sqrt((A*A) + (B*B))
-    _tmp6 = _tmp4*_tmp5
+    _tmp4 = 1.0/math.sqrt((A*A) + (B*B))
+    _tmp6 = _tmp27*_tmp4
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
     _tmp9 = _tmp6*math.sin(phi)
@@ -5189,19 +5810,20 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp12 = A*theta_r_dot
     _tmp13 = B*theta_r_dot
     _tmp14 = B*theta_l_dot
-    _tmp15 = (1/2)*_tmp3*_tmp4*r*(_tmp1*_tmp11 - _tmp1*_tmp12 + _tmp13 + _tmp14) - _tmp9*(_tmp1*_tmp13 - _tmp1*_tmp14 + _tmp11 + _tmp12)
+    _tmp15 = _tmp27*_tmp3*_tmp4*(_tmp1*(_tmp11 - _tmp12) + _tmp13 + _tmp14) - _tmp9*(_tmp1*(_tmp13 - _tmp14) + _tmp11 + _tmp12)
     _tmp25 = theta_l_dot - theta_r_dot
+    _tmp28 = _tmp25*_tmp26
     _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
     _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _Phi_1_0 = _tmp5*(-_tmp10 + a1 + a2)
-    _Phi_1_1 = _tmp5*(_tmp10 + a1 - a2)
-    _drift_0_0 = _k1 * _tmp15 * _tmp5 * theta_l_dot + _k2 * _tmp15 * r * theta_r_dot
-    _Vr_0_0 = -_tmp25*_tmp26*theta_l_dot
-    _Vr_1_0 = _tmp25*_tmp26*theta_r_dot
+    _Phi_1_0 = _tmp27*(-_tmp10 + a1 + a2)
+    _Phi_1_1 = _tmp27*(_tmp10 + a1 - a2)
+    _drift_0_0 = _tmp0 * _tmp15 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
+    _Vr_0_0 = -_tmp28*theta_l_dot
+    _Vr_1_0 = _tmp28*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp23*_uu_0_0 + _tmp24*_uu_1_0
@@ -5223,8 +5845,8 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp2 = B*_tmp1
     _tmp3 = np.cos(phi)
     _tmp4 = 1/np.sqrt(A**2 + B**2)
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp4*_tmp5
+    _tmp27 = (1/2)*r
+    _tmp6 = _tmp27*_tmp4
     _tmp7 = _tmp3*_tmp6
     _tmp8 = A*_tmp1
     _tmp9 = _tmp6*np.sin(phi)
@@ -5233,7 +5855,7 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp12 = A*theta_r_dot
     _tmp13 = B*theta_r_dot
     _tmp14 = B*theta_l_dot
-    _tmp15 = (1/2)*_tmp3*_tmp4*r*(_tmp1*_tmp11 - _tmp1*_tmp12 + _tmp13 + _tmp14) - _tmp9*(_tmp1*_tmp13 - _tmp1*_tmp14 + _tmp11 + _tmp12)
+    _tmp15 = _tmp27*_tmp3*_tmp4*(_tmp1*(_tmp11 - _tmp12) + _tmp13 + _tmp14) - _tmp9*(_tmp1*(_tmp13 - _tmp14) + _tmp11 + _tmp12)
     _tmp16 = r**2
     _tmp17 = (1/4)*_tmp16
     _tmp18 = _tmp17*m_c
@@ -5241,21 +5863,22 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp20 = I_c*_tmp19
     _tmp21 = I_m*_tmp19
     _tmp22 = _tmp19*d**2
-    _tmp23 = I_w + (1/2)*_tmp16*_tmp21 + _tmp16*m_w + _tmp17*_tmp20 + _tmp18*_tmp22 + _tmp18
-    _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 - _tmp22*m_c + m_c)
+    _tmp23 = I_w + _tmp16*((1/2)*_tmp21 + m_w) + _tmp17*_tmp20 + _tmp18*(_tmp22 + 1)
+    _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 + m_c*(1 - _tmp22))
     _tmp25 = theta_l_dot - theta_r_dot
     _tmp26 = (1/4)*_tmp19*d*m_c*r**3
+    _tmp28 = _tmp25*_tmp26
     _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
     _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _Phi_1_0 = _tmp5*(-_tmp10 + a1 + a2)
-    _Phi_1_1 = _tmp5*(_tmp10 + a1 - a2)
-    _drift_0_0 = -_tmp0*_tmp15*_tmp5*theta_l_dot + (1/2)*_tmp0*_tmp15*r*theta_r_dot
-    _Vr_0_0 = -_tmp25*_tmp26*theta_l_dot
-    _Vr_1_0 = _tmp25*_tmp26*theta_r_dot
+    _Phi_1_0 = _tmp27*(-_tmp10 + a1 + a2)
+    _Phi_1_1 = _tmp27*(_tmp10 + a1 - a2)
+    _drift_0_0 = _tmp0*_tmp15*(-_tmp27*theta_l_dot + (1/2)*r*theta_r_dot)
+    _Vr_0_0 = -_tmp28*theta_l_dot
+    _Vr_1_0 = _tmp28*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
-    _inv = 1/_det
+    _inv = 1.0/_det
     _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp23*_uu_0_0 + _tmp24*_uu_1_0
@@ -5265,33 +5888,45 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     return [_out_0_0, _out_1_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINE_MODIFIED_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
+
+
 def line_modified_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
 
-    Returns shape (..., 2). Operations after CSE: 97.
+    Returns shape (..., 2). Operations after CSE: 90.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _v = _asarray(v, _float)
-    _c = _asarray(c, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _v = v
+    _c = c
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_v) is _ndarray and type(_c) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _v.dtype is _float64 and _c.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _v = _asarray(v, _float)
+        _c = _asarray(c, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _v.ndim == 1 and _c.ndim == 1 and _p.ndim == 1):
+            return _batched(_line_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_line_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _line_modified_linearizing_torque_single(_q.tolist(), _eta.tolist(), _v.tolist(), _c.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_line_modified_linearizing_torque_rows, (_q[None, :], _eta[None, :], _v[None, :], _c[None, :], _p[None, :], ), (2,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_line_modified_linearizing_torque_rows, (_q, _eta, _v, _c, _p,), (2,))
+        _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((2,))
+    _LINE_MODIFIED_LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _rk4_step(_x, _tau, _p, _h):

@@ -1,0 +1,164 @@
+"""A kernel's CSE'd code with its sums of products factored by their shared factors, and the
+factored sums CSE'd again (shared between entries).
+
+CSE names repeated subexpressions but leaves a sum like ``-a*x - a*y - a*z - b*u - b*v``
+(a velocity product times each of several terms) as it is: five multiplications. Factored,
+``-a*(x + y + z) - b*(u + v)`` takes two, and ``x + y + z`` is often a sum that several
+entries share (the same quadratic speed terms times each entry's inertia coefficient), which
+a second CSE then names once.
+
+The factoring is greedy (the multivariate Horner scheme of Ceberio and Kreinovich, "Greedy
+algorithms for optimizing multivariate Horner schemes", ACM SIGSAM Bulletin 38, 2004): in a
+sum, the factor shared by the most terms is taken out of them, ties broken by SymPy's sort
+key, and the same is done inside the bracket and to the remaining terms. It changes the order
+of the floating-point operations, not the value (rounding apart); every backend prints the
+same factored expressions. Deterministic: no hashing order is read.
+"""
+
+from __future__ import annotations
+
+import heapq
+import re
+
+import sympy as sp
+
+__all__ = ["factored"]
+
+
+def _factors(term: sp.Expr) -> dict[sp.Expr, int]:
+    """{base: exponent} of the symbolic factors of ``term`` with a positive integer power."""
+    out: dict[sp.Expr, int] = {}
+    for f in sp.Mul.make_args(term):
+        if f.is_Number:
+            continue
+        base, exp = f.as_base_exp()
+        if exp.is_Integer and exp > 0:
+            out[base] = out.get(base, 0) + int(exp)
+    return out
+
+
+def _factor_sum(terms: list[sp.Expr]) -> sp.Expr:
+    """The sum of ``terms`` (themselves factored), its most shared factor taken out, again
+    and again (module docstring)."""
+    table = [_factors(t) for t in terms]
+    counts: dict[sp.Expr, int] = {}
+    for fs in table:
+        for base in fs:
+            counts[base] = counts.get(base, 0) + 1
+    best = max(counts.values(), default=0)
+    if best < 2:
+        return sp.Add(*terms)
+    base = min((b for b, n in counts.items() if n == best), key=sp.default_sort_key)
+    inner = [t / base for t, fs in zip(terms, table, strict=True) if base in fs]
+    rest = [t for t, fs in zip(terms, table, strict=True) if base not in fs]
+    sign = 1
+    if all(t.could_extract_minus_sign() for t in inner):  # -b*(x + y), printed as a subtraction
+        inner, sign = [-t for t in inner], -1
+    bracket = _factor_sum(inner)
+    head = sp.Mul(sign, base, bracket) if bracket.is_Add else sign * base * bracket
+    return sp.Add(head, _factor_sum(rest)) if rest else head
+
+
+def _factor(expr: sp.Expr, memo: dict) -> sp.Expr:
+    """``expr`` with every sum in it factored, innermost first."""
+    if expr.is_Atom:
+        return expr
+    if expr in memo:
+        return memo[expr]
+    args = [_factor(a, memo) for a in expr.args]
+    out = _factor_sum(list(sp.Add.make_args(sp.Add(*args)))) if expr.is_Add else (
+        expr.func(*args) if args != list(expr.args) else expr)
+    memo[expr] = out
+    return out
+
+
+def _ordered(items: list[tuple[sp.Symbol, sp.Expr]], rank: list, entries: list[sp.Expr]
+             ) -> list[tuple[sp.Symbol, sp.Expr]]:
+    """The assignments ``items`` that the entries read (directly or not), each after every
+    assignment it reads, otherwise by ``rank`` (Kahn's topological order; deterministic)."""
+    index = {s: i for i, (s, _) in enumerate(items)}
+    reads = [v.free_symbols & index.keys() for _, v in items]
+    todo = list(set().union(*(e.free_symbols for e in entries)) & index.keys())
+    live = set(todo)
+    while todo:
+        for s in reads[index[todo.pop()]] - live:
+            live.add(s)
+            todo.append(s)
+    keep = [i for i, (s, _) in enumerate(items) if s in live]
+    waiting = {i: len(reads[i]) for i in keep}
+    readers: dict[int, list[int]] = {}
+    for i in keep:
+        for s in reads[i]:
+            readers.setdefault(index[s], []).append(i)
+    ready = [(rank[i], i) for i in keep if waiting[i] == 0]
+    heapq.heapify(ready)
+    out = []
+    while ready:
+        _, i = heapq.heappop(ready)
+        out.append(items[i])
+        for j in readers.get(i, ()):
+            waiting[j] -= 1
+            if waiting[j] == 0:
+                heapq.heappush(ready, (rank[j], j))
+    assert len(out) == len(keep), "assignments that read each other in a circle"
+    return out
+
+
+def factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Expr]
+             ) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+    """(replacements, reduced) of a CSE with every sum factored (module docstring) and CSE'd
+    again, where that takes fewer operations (SymPy's count_ops), else as given; the new
+    temporaries continue the ``_tmp<i>`` numbering, each placed before the first assignment
+    that reads it. A temporary that became a copy of another is dropped."""
+    got = _factored(replacements, reduced)
+    return got if _ops(*got) < _ops(replacements, reduced) else (replacements, list(reduced))
+
+
+def _factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Expr]
+              ) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+    memo: dict = {}
+    values = [_factor(sp.sympify(v), memo) for _, v in replacements]
+    entries = [_factor(sp.sympify(e), memo) for e in reduced]
+    taken = [int(m.group(1)) for s, _ in replacements
+             if (m := re.fullmatch(r"_tmp(\d+)", s.name))]
+    start = max(taken, default=-1) + 1
+    new, out = sp.cse(values + entries, symbols=sp.numbered_symbols("_tmp", start=start),
+                      order="canonical")
+    values, entries = out[:len(values)], out[len(values):]
+    items = [(s, sp.sympify(v)) for (s, _), v in zip(replacements, values, strict=True)]
+    # rank: an old assignment keeps its place, a new one goes just before its first reader
+    # (a new one reads only earlier new ones: sp.cse's order)
+    n = len(items)
+    new = [(s, sp.sympify(v)) for s, v in new]
+    readers: dict[sp.Symbol, list[int]] = {}
+    for i, (_, v) in enumerate(items + new):
+        for t in v.free_symbols:
+            readers.setdefault(t, []).append(i)
+    rank: list = [(i, 0) for i in range(n)] + [None] * len(new)
+    for k in reversed(range(len(new))):
+        first = min((rank[i] for i in readers.get(new[k][0], ())), default=(n, 0))
+        rank[n + k] = (first[0], k - len(new))
+    items += new
+    # copies (x = y) read through
+    alias = _copies(items)
+    while alias:
+        items = [(s, v.xreplace(alias)) for s, v in items]
+        entries = [e.xreplace(alias) for e in entries]
+        keep = [(s, v) for s, v in items if s not in alias]
+        rank = [r for (s, _), r in zip(items, rank, strict=True) if s not in alias]
+        items = keep
+        alias = _copies(items)
+    return _ordered(items, rank, entries), entries
+
+
+def _copies(items: list[tuple[sp.Symbol, sp.Expr]]) -> dict[sp.Symbol, sp.Expr]:
+    """The assignments that copy a name or a number, or negate a name (x = -y: a second CSE
+    names the negation a sum subtracts)."""
+    alias = {s: v for s, v in items if v.is_Symbol or v.is_Number or (-v).is_Symbol}
+    while any(v.free_symbols & alias.keys() for v in alias.values()):  # a copy of a copy
+        alias = {s: v.xreplace(alias) for s, v in alias.items()}
+    return alias
+
+
+def _ops(replacements: list, reduced: list) -> int:
+    return int(sp.count_ops([v for _, v in replacements] + list(reduced)))
