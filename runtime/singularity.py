@@ -79,7 +79,8 @@ def solve_rows(Phi: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, np.ndarray
         is zero or not finite).
     """
     a, b, c, d = Phi[:, 0], Phi[:, 1], Phi[:, 2], Phi[:, 3]
-    det = a * d - b * c
+    with np.errstate(invalid="ignore", over="ignore"):  # a diverged state's inf entries
+        det = a * d - b * c
     r0, r1 = rhs[:, 0], rhs[:, 1]
     ok = np.isfinite(det) & (det != 0.0)
     u = np.zeros((len(det), 2))

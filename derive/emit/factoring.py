@@ -24,6 +24,8 @@ import sympy as sp
 
 __all__ = ["factored"]
 
+ROUNDS = 4  # of factoring and CSE, while the operations decrease
+
 
 def _factors(term: sp.Expr) -> dict[sp.Expr, int]:
     """{base: exponent} of the symbolic factors of ``term`` with a positive integer power."""
@@ -55,7 +57,11 @@ def _factor_sum(terms: list[sp.Expr]) -> sp.Expr:
     if all(t.could_extract_minus_sign() for t in inner):  # -b*(x + y), printed as a subtraction
         inner, sign = [-t for t in inner], -1
     bracket = _factor_sum(inner)
-    head = sp.Mul(sign, base, bracket) if bracket.is_Add else sign * base * bracket
+    if bracket.is_Add:  # b*(2*x + 2*y) -> 2*b*(x + y)
+        content, bracket = bracket.primitive()
+        head = sp.Mul(sign * content, base, bracket)
+    else:
+        head = sign * base * bracket
     return sp.Add(head, _factor_sum(rest)) if rest else head
 
 
@@ -70,6 +76,25 @@ def _factor(expr: sp.Expr, memo: dict) -> sp.Expr:
         expr.func(*args) if args != list(expr.args) else expr)
     memo[expr] = out
     return out
+
+
+def _monomial(v: sp.Expr) -> bool:
+    """A product of names, numbers, powers and function values (no sum in it)."""
+    return v.is_Mul and not any(f.has(sp.Add) for f in v.args)
+
+
+def _monomials_inlined(replacements, reduced):
+    """The temporaries that are products (CSE's 2*a, 2*a*b) written out where they are read:
+    the factoring sees their factors; the second CSE names the products it needs again."""
+    inline: dict = {}
+    kept = []
+    for s, v in replacements:
+        v = sp.sympify(v).xreplace(inline)
+        if _monomial(v):
+            inline[s] = v
+        else:
+            kept.append((s, v))
+    return kept, [sp.sympify(e).xreplace(inline) for e in reduced]
 
 
 def _ordered(items: list[tuple[sp.Symbol, sp.Expr]], rank: list, entries: list[sp.Expr]
@@ -110,13 +135,22 @@ def factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Exp
     again, where that takes fewer operations (SymPy's count_ops), else as given; the new
     temporaries continue the ``_tmp<i>`` numbering, each placed before the first assignment
     that reads it. A temporary that became a copy of another is dropped."""
-    got = _factored(replacements, reduced)
-    return got if _ops(*got) < _ops(replacements, reduced) else (replacements, list(reduced))
+    best, ops = (replacements, list(reduced)), _ops(replacements, reduced)
+    for _ in range(ROUNDS):  # a factored sum read as a whole can share a factor again
+        got, fewest = min(((t, _ops(*t)) for t in (_factored(*best, inline)
+                                                   for inline in (False, True))),
+                          key=lambda t: t[1])  # the first of the fewest
+        if fewest >= ops:
+            break
+        best, ops = got, fewest
+    return best
 
 
-def _factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Expr]
-              ) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
+def _factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Expr],
+              inline: bool) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
     memo: dict = {}
+    if inline:
+        replacements, reduced = _monomials_inlined(replacements, reduced)
     values = [_factor(sp.sympify(v), memo) for _, v in replacements]
     entries = [_factor(sp.sympify(e), memo) for e in reduced]
     taken = [int(m.group(1)) for s, _ in replacements
@@ -161,4 +195,18 @@ def _copies(items: list[tuple[sp.Symbol, sp.Expr]]) -> dict[sp.Symbol, sp.Expr]:
 
 
 def _ops(replacements: list, reduced: list) -> int:
-    return int(sp.count_ops([v for _, v in replacements] + list(reduced)))
+    """Arithmetic operations and function calls of the assignments and entries: SymPy's
+    count_ops without its rewriting (a - b a subtraction, x**-1 a division), memoized per
+    subexpression."""
+    memo: dict = {}
+
+    def count(e: sp.Basic) -> int:
+        if e.is_Atom:
+            return 0
+        if e not in memo:
+            n = len(e.args) - 1 if e.is_Add or e.is_Mul else 1  # -x*y: a negation, a product
+            memo[e] = n + sum(count(a) for a in e.args)
+        return memo[e]
+
+    return sum(count(sp.sympify(v)) for _, v in replacements) + sum(count(sp.sympify(e))
+                                                                 for e in reduced)

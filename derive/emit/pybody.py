@@ -76,7 +76,8 @@ def python_body(kc, hoist: bool = False) -> dict:
     of (name, code), ``result`` the returned entries in row-major order, and with ``hoist``
     ``constants``: the statements that read the parameters ``p`` alone, taken out of
     ``lines`` (kernels.py computes them once per parameter vector; the same operations, so
-    the same values)."""
+    the same values); ``unpack`` and ``constants_unpack`` the argument unpacking of the names
+    each reads."""
     b = _Body(kc)
     for blk in kc.blocks:
         rows = [["0"] * blk["cols"] for _ in range(blk["rows"])]
@@ -124,6 +125,21 @@ def python_body(kc, hoist: bool = False) -> dict:
     out = {"lines": lines, "result": result, "constants": []}
     if hoist:
         out["lines"], out["constants"] = _hoist(kc, lines)
+    out["unpack"] = _unpacked(kc.unpack, out["lines"], result)
+    out["constants_unpack"] = _unpacked(kc.unpack, out["constants"], [])
+    return out
+
+
+def _unpacked(unpack: list[tuple[list[str], str]], lines: list[tuple[str, str]],
+              result: list[str]) -> list[tuple[list[str], str]]:
+    """The argument unpacking (render.py KernelCode) of the names ``lines`` and ``result``
+    read, the others ``_``; an argument none of whose names is read is not unpacked."""
+    reads = {n for code in [*(c for _, c in lines), *result] for n in NAME.findall(code)}
+    out = []
+    for names, arg in unpack:
+        kept = [n if n in reads else "_" for n in names]
+        if set(kept) != {"_"}:
+            out.append((kept, arg))
     return out
 
 
@@ -174,7 +190,7 @@ def _names(node: ast.AST) -> set[str]:
 
 def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
     """``node`` with, in each product or sum of two or more parameter-only operands among
-    others, these first (x*a*b -> (a*b)*x, a + x - b -> (a - b) + x, -a + x - b ->
+    others, these first (x*a*b -> (a*b)*x, a + x - b -> (a - b) + x, x - a - b ->
     x - (a + b); reassociated, equal up to rounding), so that they are one constant."""
     for field, value in ast.iter_fields(node):
         if isinstance(value, ast.expr):

@@ -2,8 +2,8 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2664a338c9a1f91b1ea3695898dc871d31e1c06a84687d18c4cc90ca796d75f1
-// content:  sha256:7c6ab7ccd709315641314dce7a7b992f273b8652b70f1179233871a0acd7ca24
+// inputs:   sha256:d6c81632b3f9b734ee08660c888a7dcebb6c41e899b5bc74fd5fa3e8057be804
+// content:  sha256:38917c1911d79777592b7644bcb78b132eb604a0d59898e3511731bb3772d745
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -134,30 +134,30 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp1 = d0 - l;
     const double _tmp2 = phi + th1;
     const double _tmp3 = _tmp2 + th2;
-    const double _tmp4 = lc2*m2;
-    const double _tmp5 = _tmp4*nhgen_sin(_tmp3);
-    const double _tmp6 = l1*m2;
-    const double _tmp7 = _tmp6 + lc1*m1;
-    const double _tmp8 = _tmp5 + _tmp7*nhgen_sin(_tmp2);
-    const double _tmp19 = _tmp1*m0;
-    const double _tmp9 = -_tmp19*nhgen_sin(phi) - _tmp8;
-    const double _tmp12 = _tmp4*nhgen_cos(_tmp3);
-    const double _tmp13 = _tmp12 + _tmp7*nhgen_cos(_tmp2);
-    const double _tmp14 = _tmp13 + _tmp19*nhgen_cos(phi);
-    const double _tmp15 = _tmp6*lc2*nhgen_cos(th2);
+    const double _tmp19 = l1*m2;
+    const double _tmp7 = _tmp19 + lc1*m1;
+    const double _tmp20 = lc2*m2;
+    const double _tmp21 = _tmp20*nhgen_sin(_tmp3);
+    const double _tmp8 = _tmp21 + _tmp7*nhgen_sin(_tmp2);
+    const double _tmp22 = _tmp1*m0;
+    const double _tmp9 = -_tmp22*nhgen_sin(phi) - _tmp8;
+    const double _tmp23 = _tmp20*nhgen_cos(_tmp3);
+    const double _tmp13 = _tmp23 + _tmp7*nhgen_cos(_tmp2);
+    const double _tmp14 = _tmp13 + _tmp22*nhgen_cos(phi);
     const double _tmp16 = J2 + (lc2*lc2)*m2;
-    const double _tmp17 = J1 + 2*_tmp15 + _tmp16 + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp18 = _tmp15 + _tmp16;
+    const double _tmp24 = lc2*nhgen_cos(th2);
+    const double _tmp17 = J1 + _tmp16 + _tmp19*(2*_tmp24 + l1) + (lc1*lc1)*m1;
+    const double _tmp18 = _tmp16 + _tmp19*_tmp24;
     /* Outputs */
     double _blk_out[25] = {0.0};
     _blk_out[0] = _tmp0;
     _blk_out[2] = _tmp9;
     _blk_out[3] = -_tmp8;
-    _blk_out[4] = -_tmp5;
+    _blk_out[4] = -_tmp21;
     _blk_out[6] = _tmp0;
     _blk_out[7] = _tmp14;
     _blk_out[8] = _tmp13;
-    _blk_out[9] = _tmp12;
+    _blk_out[9] = _tmp23;
     _blk_out[10] = _tmp9;
     _blk_out[11] = _tmp14;
     _blk_out[12] = J0 + _tmp17 + m0*(d0*(d0 - 2*l) + (l*l));
@@ -168,12 +168,12 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     _blk_out[17] = _tmp17;
     _blk_out[18] = _tmp17;
     _blk_out[19] = _tmp18;
-    _blk_out[20] = -_tmp5;
-    _blk_out[21] = _tmp12;
+    _blk_out[20] = -_tmp21;
+    _blk_out[21] = _tmp23;
     _blk_out[22] = _tmp18;
     _blk_out[23] = _tmp18;
     _blk_out[24] = _tmp16;
-    /* Total ops: 55 */
+    /* Total ops: 54 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -254,7 +254,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 55,
+    2, {5, 5}, 25, 54,
 };
 
 const nhgen_kernel_meta *clmm_mass_matrix_meta(void)
@@ -282,37 +282,33 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (22) */
+    /* Intermediate terms (18) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = phi + th1;
     const double _tmp2 = _tmp1 + th2;
-    const double _tmp3 = lc2*m2;
-    const double _tmp4 = _tmp3*nhgen_cos(_tmp2);
-    const double _tmp5 = 2*phi_dot;
-    const double _tmp6 = _tmp4*th2_dot;
-    const double _tmp7 = 2*th1_dot;
     const double _tmp8 = (th1_dot*th1_dot);
-    const double _tmp9 = l1*m2;
-    const double _tmp10 = _tmp9 + lc1*m1;
-    const double _tmp11 = _tmp10*nhgen_cos(_tmp1) + _tmp4;
-    const double _tmp12 = _tmp5*th1_dot;
+    const double _tmp20 = l1*m2;
+    const double _tmp10 = _tmp20 + lc1*m1;
+    const double _tmp21 = lc2*m2;
+    const double _tmp22 = _tmp21*nhgen_cos(_tmp2);
+    const double _tmp11 = _tmp10*nhgen_cos(_tmp1) + _tmp22;
     const double _tmp13 = (phi_dot*phi_dot);
     const double _tmp14 = -d0 + l;
-    const double _tmp15 = _tmp3*nhgen_sin(_tmp2);
-    const double _tmp16 = _tmp15*th2_dot;
-    const double _tmp17 = _tmp10*nhgen_sin(_tmp1) + _tmp15;
-    const double _tmp18 = _tmp9*lc2*nhgen_sin(th2);
-    const double _tmp20 = _tmp5 + _tmp7;
-    const double _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot);
-    const double _tmp21 = _tmp12 + _tmp8;
+    const double _tmp23 = _tmp21*nhgen_sin(_tmp2);
+    const double _tmp17 = _tmp10*nhgen_sin(_tmp1) + _tmp23;
+    const double _tmp24 = 2*phi_dot;
+    const double _tmp25 = _tmp20*lc2*nhgen_sin(th2);
+    const double _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2*th1_dot + th2_dot);
+    const double _tmp26 = _tmp24*th1_dot + _tmp8;
+    const double _tmp27 = _tmp0 + 2*th2_dot*(phi_dot + th1_dot);
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp20*_tmp6;
-    _blk_out[1] = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21;
+    _blk_out[0] = -_tmp11*_tmp26 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp22*_tmp27;
+    _blk_out[1] = _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp17*_tmp26 - _tmp23*_tmp27;
     _blk_out[2] = _tmp19;
     _blk_out[3] = _tmp19;
-    _blk_out[4] = _tmp18*(_tmp13 + _tmp21);
-    /* Total ops: 58 */
+    _blk_out[4] = _tmp25*(_tmp13 + _tmp26);
+    /* Total ops: 56 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -377,7 +373,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 58,
+    1, {5, 1}, 5, 56,
 };
 
 const nhgen_kernel_meta *clmm_bias_meta(void)
@@ -778,52 +774,47 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (26) */
+    /* Intermediate terms (21) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = (1.0/l);
     const double _tmp2 = th1 + th2;
-    const double _tmp3 = lc2*m2;
-    const double _tmp4 = _tmp3*nhgen_sin(_tmp2);
-    const double _tmp5 = l1*m2;
-    const double _tmp6 = _tmp5 + lc1*m1;
-    const double _tmp7 = _tmp6*nhgen_sin(th1);
-    const double _tmp25 = _tmp4 + _tmp7;
-    const double _tmp8 = -_tmp1*_tmp25;
+    const double _tmp30 = l1*m2;
+    const double _tmp6 = _tmp30 + lc1*m1;
+    const double _tmp31 = lc2*m2;
+    const double _tmp32 = _tmp31*nhgen_sin(_tmp2);
+    const double _tmp25 = _tmp32 + _tmp6*nhgen_sin(th1);
     const double _tmp11 = (1.0/(l*l));
-    const double _tmp12 = (lc1*lc1)*m1;
-    const double _tmp13 = (l1*l1)*m2;
-    const double _tmp14 = (lc2*lc2)*m2;
-    const double _tmp15 = _tmp6*nhgen_cos(th1);
-    const double _tmp16 = 2*_tmp1;
-    const double _tmp17 = _tmp3*nhgen_cos(_tmp2);
-    const double _tmp18 = _tmp5*lc2*nhgen_cos(th2);
-    const double _tmp19 = 2*_tmp18;
-    const double _tmp26 = J2 + _tmp14;
-    const double _tmp27 = J1 + _tmp12 + _tmp13;
-    const double _tmp21 = _tmp26 + _tmp27;
-    const double _tmp28 = _tmp15 + _tmp17;
-    const double _tmp22 = _tmp1*_tmp21 + _tmp16*_tmp18 + _tmp28;
-    const double _tmp29 = _tmp18 + _tmp26;
-    const double _tmp23 = _tmp1*_tmp29 + _tmp17;
+    const double _tmp26 = J2 + (lc2*lc2)*m2;
+    const double _tmp27 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp33 = _tmp26 + _tmp27;
+    const double _tmp34 = _tmp31*nhgen_cos(_tmp2);
+    const double _tmp28 = _tmp34 + _tmp6*nhgen_cos(th1);
+    const double _tmp35 = _tmp30*lc2*nhgen_cos(th2);
+    const double _tmp36 = 2*_tmp35;
+    const double _tmp39 = _tmp33 + _tmp36;
+    const double _tmp22 = _tmp1*_tmp39 + _tmp28;
+    const double _tmp29 = _tmp26 + _tmp35;
+    const double _tmp23 = _tmp1*_tmp29 + _tmp34;
+    const double _tmp38 = -_tmp1*_tmp25;
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp0 + m0;
-    _blk_out[1] = _tmp8;
+    _blk_out[1] = _tmp38;
     _blk_out[2] = -_tmp25;
-    _blk_out[3] = -_tmp4;
-    _blk_out[4] = _tmp8;
-    _blk_out[5] = _tmp0 + _tmp11*(J0 + _tmp19 + _tmp26 + _tmp27 + (d0*d0)*m0) + _tmp16*_tmp28;
+    _blk_out[3] = -_tmp32;
+    _blk_out[4] = _tmp38;
+    _blk_out[5] = _tmp0 + 2*_tmp1*_tmp28 + _tmp11*(J0 + _tmp39 + (d0*d0)*m0);
     _blk_out[6] = _tmp22;
     _blk_out[7] = _tmp23;
     _blk_out[8] = -_tmp25;
     _blk_out[9] = _tmp22;
-    _blk_out[10] = _tmp19 + _tmp21;
+    _blk_out[10] = _tmp39;
     _blk_out[11] = _tmp29;
-    _blk_out[12] = -_tmp4;
+    _blk_out[12] = -_tmp32;
     _blk_out[13] = _tmp23;
     _blk_out[14] = _tmp29;
     _blk_out[15] = _tmp26;
-    /* Total ops: 59 */
+    /* Total ops: 55 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -895,7 +886,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {4, 4}, 16, 59,
+    2, {4, 4}, 16, 55,
 };
 
 const nhgen_kernel_meta *clmm_reduced_mass_matrix_meta(void)
@@ -923,46 +914,35 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (32) */
+    /* Intermediate terms (21) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = th1 + th2;
     const double _tmp2 = nhgen_cos(_tmp1);
-    const double _tmp3 = lc2*m2;
-    const double _tmp4 = _tmp2*_tmp3;
-    const double _tmp5 = 2*th1_dot;
-    const double _tmp6 = _tmp5*th2_dot;
     const double _tmp7 = (1.0/l);
-    const double _tmp8 = _tmp4*_tmp7;
-    const double _tmp9 = 2*th2_dot;
     const double _tmp10 = (th1_dot*th1_dot);
-    const double _tmp11 = l1*m2;
-    const double _tmp12 = _tmp11 + lc1*m1;
-    const double _tmp13 = _tmp12*nhgen_cos(th1);
-    const double _tmp14 = _tmp13 + _tmp4;
-    const double _tmp15 = _tmp7*u2;
-    const double _tmp16 = _tmp15*_tmp5;
-    const double _tmp17 = _tmp7*(_tmp13 + d0*m0) + _tmp8 + m1 + m2;
+    const double _tmp28 = l1*m2;
+    const double _tmp12 = _tmp28 + lc1*m1;
+    const double _tmp29 = lc2*m2;
+    const double _tmp30 = _tmp2*_tmp29;
+    const double _tmp31 = _tmp12*nhgen_cos(th1) + _tmp30;
+    const double _tmp17 = _tmp7*(_tmp31 + d0*m0) + m1 + m2;
     const double _tmp18 = (u2*u2);
-    const double _tmp19 = _tmp18*_tmp7;
     const double _tmp20 = nhgen_sin(_tmp1);
     const double _tmp21 = nhgen_sin(th2);
-    const double _tmp22 = _tmp21*l1;
-    const double _tmp23 = _tmp22*_tmp7;
-    const double _tmp24 = _tmp20 + _tmp23;
-    const double _tmp25 = _tmp24*_tmp3;
-    const double _tmp26 = _tmp15*_tmp9;
-    const double _tmp27 = _tmp12*nhgen_sin(th1) + _tmp20*_tmp3;
-    const double _tmp28 = _tmp11*_tmp21*lc2;
-    const double _tmp29 = _tmp10 + _tmp16;
-    const double _tmp30 = _tmp0 + _tmp6;
-    const double _tmp31 = _tmp26 + _tmp30;
+    const double _tmp32 = _tmp21*l1;
+    const double _tmp24 = _tmp20 + _tmp32*_tmp7;
+    const double _tmp27 = _tmp12*nhgen_sin(th1) + _tmp20*_tmp29;
+    const double _tmp33 = _tmp7*u2;
+    const double _tmp34 = 2*th1_dot;
+    const double _tmp35 = _tmp10 + _tmp33*_tmp34;
+    const double _tmp36 = _tmp0 + 2*th2_dot*(_tmp33 + th1_dot);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = -_tmp14*_tmp29 - _tmp17*_tmp19 - _tmp30*_tmp4 - _tmp8*_tmp9*u2;
-    _blk_out[1] = _tmp17*_tmp7*u1*u2 - _tmp25*_tmp31 - _tmp27*_tmp29;
-    _blk_out[2] = -_tmp28*_tmp31 + _tmp7*(_tmp14*u1*u2 + _tmp18*_tmp27);
-    _blk_out[3] = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2);
-    /* Total ops: 76 */
+    _blk_out[0] = -_tmp17*_tmp18*_tmp7 - _tmp30*_tmp36 - _tmp31*_tmp35;
+    _blk_out[1] = _tmp17*_tmp7*u1*u2 - _tmp24*_tmp29*_tmp36 - _tmp27*_tmp35;
+    _blk_out[2] = -_tmp21*_tmp28*_tmp36*lc2 + _tmp7*(_tmp18*_tmp27 + _tmp31*u1*u2);
+    _blk_out[3] = _tmp29*(_tmp10*_tmp32 + _tmp7*(_tmp18*_tmp24 + u2*(_tmp2*u1 + _tmp32*_tmp34)));
+    /* Total ops: 70 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1026,7 +1006,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {4, 1}, 4, 76,
+    1, {4, 1}, 4, 70,
 };
 
 const nhgen_kernel_meta *clmm_reduced_bias_meta(void)
@@ -1057,32 +1037,30 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (22) */
+    /* Intermediate terms (20) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = th1 + th2;
-    const double _tmp2 = lc2*m2;
-    const double _tmp3 = _tmp2*nhgen_sin(_tmp1);
-    const double _tmp4 = (lc2*lc2)*m2;
-    const double _tmp19 = J2 + _tmp4;
-    const double _tmp6 = l1*m2;
-    const double _tmp7 = _tmp6*lc2*nhgen_cos(th2);
-    const double _tmp8 = _tmp6 + lc1*m1;
-    const double _tmp9 = u1*(_tmp3 + _tmp8*nhgen_sin(th1));
+    const double _tmp19 = J2 + (lc2*lc2)*m2;
+    const double _tmp25 = l1*m2;
+    const double _tmp8 = _tmp25 + lc1*m1;
+    const double _tmp26 = lc2*m2;
+    const double _tmp27 = _tmp26*nhgen_sin(_tmp1);
+    const double _tmp9 = u1*(_tmp27 + _tmp8*nhgen_sin(th1));
     const double _tmp10 = (1.0/l);
-    const double _tmp11 = 2*_tmp7;
-    const double _tmp12 = (lc1*lc1)*m1;
-    const double _tmp13 = (l1*l1)*m2;
-    const double _tmp20 = J1 + _tmp12 + _tmp13;
-    const double _tmp14 = _tmp19 + _tmp20;
-    const double _tmp15 = _tmp2*nhgen_cos(_tmp1);
-    const double _tmp16 = _tmp8*nhgen_cos(th1);
-    const double _tmp17 = 2*_tmp10;
+    const double _tmp20 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp28 = _tmp19 + _tmp20;
     const double _tmp18 = (1.0/(l*l));
-    const double _tmp21 = _tmp19 + _tmp7;
-    const double _tmp22 = _tmp15 + _tmp16;
+    const double _tmp29 = _tmp25*lc2*nhgen_cos(th2);
+    const double _tmp22 = _tmp19 + _tmp29;
+    const double _tmp30 = _tmp26*nhgen_cos(_tmp1);
+    const double _tmp24 = _tmp30 + _tmp8*nhgen_cos(th1);
+    const double _tmp31 = 2*u2;
+    const double _tmp32 = 2*_tmp9;
+    const double _tmp33 = 2*_tmp29;
+    const double _tmp35 = _tmp28 + _tmp33;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = th1_dot*(_tmp21*th2_dot - _tmp9 + (1.0/2.0)*th1_dot*(_tmp11 + _tmp14) + u2*(_tmp10*_tmp14 + _tmp17*_tmp7 + _tmp22)) + th2_dot*((1.0/2.0)*_tmp19*th2_dot - _tmp3*u1 + u2*(_tmp10*_tmp21 + _tmp15)) + (1.0/2.0)*(u1*u1)*(_tmp0 + m0) + u2*(-_tmp10*_tmp9 + (1.0/2.0)*u2*(_tmp0 + _tmp17*_tmp22 + _tmp18*(J0 + _tmp11 + _tmp19 + _tmp20 + (d0*d0)*m0)));
+    _blk_out[0] = (1.0/2.0)*th1_dot*(2*_tmp22*th2_dot + _tmp31*(_tmp10*_tmp35 + _tmp24) - _tmp32 + _tmp35*th1_dot) + (1.0/2.0)*th2_dot*(_tmp19*th2_dot - 2*_tmp27*u1 + _tmp31*(_tmp10*_tmp22 + _tmp30)) + (1.0/2.0)*(u1*u1)*(_tmp0 + m0) + (1.0/2.0)*u2*(-_tmp10*_tmp32 + u2*(_tmp0 + 2*_tmp10*_tmp24 + _tmp18*(J0 + _tmp35 + (d0*d0)*m0)));
     /* Total ops: 80 */
     _out[0 * _ld] = _blk_out[0];
 }
@@ -1176,86 +1154,73 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (50) */
+    /* Intermediate terms (37) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
-    const double _tmp3 = _tmp2*u2;
     const double _tmp4 = m1 + m2;
     const double _tmp5 = th1 + th2;
     const double _tmp6 = nhgen_sin(_tmp5);
-    const double _tmp7 = lc2*m2;
-    const double _tmp8 = _tmp6*_tmp7;
-    const double _tmp9 = l1*m2;
-    const double _tmp10 = _tmp9 + lc1*m1;
-    const double _tmp11 = _tmp10*nhgen_sin(th1);
-    const double _tmp49 = _tmp11 + _tmp8;
-    const double _tmp12 = -_tmp2*_tmp49;
+    const double _tmp54 = l1*m2;
+    const double _tmp10 = _tmp54 + lc1*m1;
+    const double _tmp55 = lc2*m2;
+    const double _tmp56 = _tmp55*_tmp6;
+    const double _tmp49 = _tmp10*nhgen_sin(th1) + _tmp56;
     const double _tmp16 = (1.0/(l*l));
-    const double _tmp17 = (lc1*lc1)*m1;
-    const double _tmp18 = (l1*l1)*m2;
-    const double _tmp19 = (lc2*lc2)*m2;
-    const double _tmp20 = _tmp10*nhgen_cos(th1);
-    const double _tmp21 = _tmp2*_tmp20;
     const double _tmp22 = nhgen_cos(_tmp5);
-    const double _tmp23 = _tmp22*_tmp7;
-    const double _tmp24 = _tmp2*_tmp23;
-    const double _tmp25 = _tmp9*lc2;
-    const double _tmp26 = _tmp25*nhgen_cos(th2);
-    const double _tmp27 = 2*_tmp26;
-    const double _tmp50 = J2 + _tmp19;
-    const double _tmp51 = J1 + _tmp17 + _tmp18;
-    const double _tmp29 = _tmp50 + _tmp51;
-    const double _tmp30 = _tmp2*_tmp26;
-    const double _tmp31 = _tmp20 + _tmp23;
-    const double _tmp32 = _tmp2*_tmp29 + 2*_tmp30 + _tmp31;
-    const double _tmp33 = _tmp2*_tmp50 + _tmp23 + _tmp30;
-    const double _tmp34 = _tmp26 + _tmp50;
+    const double _tmp50 = J2 + (lc2*lc2)*m2;
+    const double _tmp51 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp57 = _tmp50 + _tmp51;
+    const double _tmp58 = _tmp22*_tmp55;
+    const double _tmp59 = _tmp10*nhgen_cos(th1) + _tmp58;
+    const double _tmp60 = _tmp54*lc2;
+    const double _tmp61 = _tmp60*nhgen_cos(th2);
+    const double _tmp62 = 2*_tmp61;
+    const double _tmp71 = _tmp57 + _tmp62;
+    const double _tmp32 = _tmp2*_tmp71 + _tmp59;
+    const double _tmp64 = _tmp50 + _tmp61;
+    const double _tmp33 = _tmp2*_tmp64 + _tmp58;
     const double _tmp35 = (th2_dot*th2_dot);
-    const double _tmp36 = 2*th1_dot;
-    const double _tmp37 = _tmp36*th2_dot;
-    const double _tmp38 = 2*_tmp3*th2_dot;
     const double _tmp39 = (th1_dot*th1_dot);
-    const double _tmp40 = _tmp3*_tmp36;
-    const double _tmp41 = _tmp2*d0*m0 + _tmp21 + _tmp24 + _tmp4;
+    const double _tmp41 = _tmp2*(_tmp59 + d0*m0) + _tmp4;
     const double _tmp42 = (u2*u2);
-    const double _tmp43 = _tmp2*_tmp42;
     const double _tmp44 = nhgen_sin(th2);
-    const double _tmp45 = _tmp44*l1;
-    const double _tmp46 = _tmp2*_tmp45 + _tmp6;
-    const double _tmp47 = _tmp46*_tmp7;
-    const double _tmp48 = _tmp25*_tmp44;
-    const double _tmp52 = _tmp39 + _tmp40;
-    const double _tmp53 = _tmp35 + _tmp37 + _tmp38;
+    const double _tmp65 = _tmp44*l1;
+    const double _tmp46 = _tmp2*_tmp65 + _tmp6;
+    const double _tmp66 = _tmp2*u2;
+    const double _tmp52 = _tmp39 + 2*_tmp66*th1_dot;
+    const double _tmp53 = _tmp35 + 2*th2_dot*(_tmp66 + th1_dot);
+    const double _tmp67 = -_tmp2*_tmp49;
+    const double _tmp70 = u1*u2;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
     _blk_qdot[0] = _tmp0*u1 - _tmp1*u2;
     _blk_qdot[1] = _tmp0*u2 + _tmp1*u1;
-    _blk_qdot[2] = _tmp3;
+    _blk_qdot[2] = _tmp66;
     _blk_qdot[3] = th1_dot;
     _blk_qdot[4] = th2_dot;
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp4 + m0;
-    _blk_Mr[1] = _tmp12;
+    _blk_Mr[1] = _tmp67;
     _blk_Mr[2] = -_tmp49;
-    _blk_Mr[3] = -_tmp8;
-    _blk_Mr[4] = _tmp12;
-    _blk_Mr[5] = _tmp16*(J0 + _tmp27 + _tmp50 + _tmp51 + (d0*d0)*m0) + 2*_tmp21 + 2*_tmp24 + _tmp4;
+    _blk_Mr[3] = -_tmp56;
+    _blk_Mr[4] = _tmp67;
+    _blk_Mr[5] = _tmp16*(J0 + _tmp71 + (d0*d0)*m0) + 2*_tmp2*_tmp59 + _tmp4;
     _blk_Mr[6] = _tmp32;
     _blk_Mr[7] = _tmp33;
     _blk_Mr[8] = -_tmp49;
     _blk_Mr[9] = _tmp32;
-    _blk_Mr[10] = _tmp27 + _tmp29;
-    _blk_Mr[11] = _tmp34;
-    _blk_Mr[12] = -_tmp8;
+    _blk_Mr[10] = _tmp71;
+    _blk_Mr[11] = _tmp64;
+    _blk_Mr[12] = -_tmp56;
     _blk_Mr[13] = _tmp33;
-    _blk_Mr[14] = _tmp34;
+    _blk_Mr[14] = _tmp64;
     _blk_Mr[15] = _tmp50;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp23*_tmp53 - _tmp31*_tmp52 - _tmp41*_tmp43;
-    _blk_Vr[1] = _tmp2*_tmp41*u1*u2 - _tmp47*_tmp53 - _tmp49*_tmp52;
-    _blk_Vr[2] = _tmp2*(_tmp31*u1*u2 + _tmp42*_tmp49) - _tmp48*_tmp53;
-    _blk_Vr[3] = _tmp7*(_tmp22*_tmp3*u1 + _tmp43*_tmp46 + _tmp45*_tmp52);
+    _blk_Vr[0] = -_tmp2*_tmp41*_tmp42 - _tmp52*_tmp59 - _tmp53*_tmp58;
+    _blk_Vr[1] = _tmp2*_tmp41*u1*u2 - _tmp46*_tmp53*_tmp55 - _tmp49*_tmp52;
+    _blk_Vr[2] = _tmp2*(_tmp42*_tmp49 + _tmp59*_tmp70) - _tmp44*_tmp53*_tmp60;
+    _blk_Vr[3] = _tmp55*(_tmp2*(_tmp22*_tmp70 + _tmp42*_tmp46) + _tmp52*_tmp65);
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1334,7 +1299,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 123 */
+    /* Total ops: 112 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1407,7 +1372,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 123,
+    1, {9, 1}, 9, 112,
 };
 
 const nhgen_kernel_meta *clmm_forward_dynamics_meta(void)
@@ -1438,81 +1403,67 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (51) */
+    /* Intermediate terms (37) */
     const double _tmp0 = m1 + m2;
     const double _tmp1 = (1.0/l);
     const double _tmp2 = th1 + th2;
     const double _tmp3 = nhgen_sin(_tmp2);
-    const double _tmp4 = lc2*m2;
-    const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = l1*m2;
-    const double _tmp7 = _tmp6 + lc1*m1;
-    const double _tmp8 = _tmp7*nhgen_sin(th1);
-    const double _tmp49 = _tmp5 + _tmp8;
-    const double _tmp9 = -_tmp1*_tmp49;
+    const double _tmp55 = l1*m2;
+    const double _tmp7 = _tmp55 + lc1*m1;
+    const double _tmp56 = lc2*m2;
+    const double _tmp57 = _tmp3*_tmp56;
+    const double _tmp49 = _tmp57 + _tmp7*nhgen_sin(th1);
     const double _tmp13 = (1.0/(l*l));
-    const double _tmp14 = (lc1*lc1)*m1;
-    const double _tmp15 = (l1*l1)*m2;
-    const double _tmp16 = (lc2*lc2)*m2;
-    const double _tmp17 = _tmp7*nhgen_cos(th1);
-    const double _tmp18 = _tmp1*_tmp17;
     const double _tmp19 = nhgen_cos(_tmp2);
-    const double _tmp20 = _tmp19*_tmp4;
-    const double _tmp21 = _tmp1*_tmp20;
-    const double _tmp22 = 2*_tmp21;
-    const double _tmp23 = _tmp6*lc2;
-    const double _tmp24 = _tmp23*nhgen_cos(th2);
-    const double _tmp25 = 2*_tmp24;
-    const double _tmp50 = J2 + _tmp16;
-    const double _tmp51 = J1 + _tmp14 + _tmp15;
-    const double _tmp27 = _tmp50 + _tmp51;
-    const double _tmp28 = _tmp1*_tmp24;
-    const double _tmp29 = _tmp17 + _tmp20;
-    const double _tmp30 = _tmp1*_tmp27 + 2*_tmp28 + _tmp29;
-    const double _tmp31 = _tmp1*_tmp50 + _tmp20 + _tmp28;
-    const double _tmp32 = _tmp24 + _tmp50;
+    const double _tmp50 = J2 + (lc2*lc2)*m2;
+    const double _tmp51 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp58 = _tmp50 + _tmp51;
+    const double _tmp59 = _tmp19*_tmp56;
+    const double _tmp60 = _tmp59 + _tmp7*nhgen_cos(th1);
+    const double _tmp61 = _tmp55*lc2;
+    const double _tmp62 = _tmp61*nhgen_cos(th2);
+    const double _tmp63 = 2*_tmp62;
+    const double _tmp71 = _tmp58 + _tmp63;
+    const double _tmp30 = _tmp1*_tmp71 + _tmp60;
+    const double _tmp65 = _tmp50 + _tmp62;
+    const double _tmp31 = _tmp1*_tmp65 + _tmp59;
     const double _tmp33 = (th2_dot*th2_dot);
-    const double _tmp34 = 2*th1_dot;
-    const double _tmp35 = _tmp34*th2_dot;
     const double _tmp36 = (th1_dot*th1_dot);
-    const double _tmp37 = _tmp1*u2;
-    const double _tmp38 = _tmp34*_tmp37;
-    const double _tmp39 = _tmp0 + _tmp1*d0*m0 + _tmp18 + _tmp21;
+    const double _tmp39 = _tmp0 + _tmp1*(_tmp60 + d0*m0);
     const double _tmp40 = (u2*u2);
-    const double _tmp41 = _tmp1*_tmp40;
     const double _tmp42 = nhgen_sin(th2);
-    const double _tmp43 = _tmp42*l1;
-    const double _tmp44 = _tmp1*_tmp43;
-    const double _tmp45 = _tmp3 + _tmp44;
-    const double _tmp46 = _tmp4*_tmp45;
-    const double _tmp47 = 2*_tmp37*th2_dot;
-    const double _tmp48 = _tmp23*_tmp42;
-    const double _tmp52 = _tmp33 + _tmp35;
-    const double _tmp53 = _tmp36 + _tmp38;
-    const double _tmp54 = _tmp47 + _tmp52;
+    const double _tmp66 = _tmp42*l1;
+    const double _tmp45 = _tmp1*_tmp66 + _tmp3;
+    const double _tmp67 = 2*th1_dot;
+    const double _tmp52 = _tmp33 + _tmp67*th2_dot;
+    const double _tmp53 = _tmp1*_tmp67*u2 + _tmp36;
+    const double _tmp68 = 2*_tmp1;
+    const double _tmp69 = th2_dot*u2;
+    const double _tmp54 = _tmp52 + _tmp68*_tmp69;
+    const double _tmp70 = -_tmp1*_tmp49;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp0 + m0;
-    _blk_Mr[1] = _tmp9;
+    _blk_Mr[1] = _tmp70;
     _blk_Mr[2] = -_tmp49;
-    _blk_Mr[3] = -_tmp5;
-    _blk_Mr[4] = _tmp9;
-    _blk_Mr[5] = _tmp0 + _tmp13*(J0 + _tmp25 + _tmp50 + _tmp51 + (d0*d0)*m0) + 2*_tmp18 + _tmp22;
+    _blk_Mr[3] = -_tmp57;
+    _blk_Mr[4] = _tmp70;
+    _blk_Mr[5] = _tmp0 + _tmp13*(J0 + _tmp71 + (d0*d0)*m0) + _tmp60*_tmp68;
     _blk_Mr[6] = _tmp30;
     _blk_Mr[7] = _tmp31;
     _blk_Mr[8] = -_tmp49;
     _blk_Mr[9] = _tmp30;
-    _blk_Mr[10] = _tmp25 + _tmp27;
-    _blk_Mr[11] = _tmp32;
-    _blk_Mr[12] = -_tmp5;
+    _blk_Mr[10] = _tmp71;
+    _blk_Mr[11] = _tmp65;
+    _blk_Mr[12] = -_tmp57;
     _blk_Mr[13] = _tmp31;
-    _blk_Mr[14] = _tmp32;
+    _blk_Mr[14] = _tmp65;
     _blk_Mr[15] = _tmp50;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp20*_tmp52 - _tmp22*th2_dot*u2 - _tmp29*_tmp53 - _tmp39*_tmp41;
-    _blk_Vr[1] = _tmp1*_tmp39*u1*u2 - _tmp46*_tmp54 - _tmp49*_tmp53;
-    _blk_Vr[2] = _tmp1*(_tmp29*u1*u2 + _tmp40*_tmp49) - _tmp48*_tmp54;
-    _blk_Vr[3] = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45);
+    _blk_Vr[0] = -_tmp1*(_tmp39*_tmp40 + 2*_tmp59*_tmp69) - _tmp52*_tmp59 - _tmp53*_tmp60;
+    _blk_Vr[1] = _tmp1*_tmp39*u1*u2 - _tmp45*_tmp54*_tmp56 - _tmp49*_tmp53;
+    _blk_Vr[2] = _tmp1*(_tmp40*_tmp49 + _tmp60*u1*u2) - _tmp42*_tmp54*_tmp61;
+    _blk_Vr[3] = _tmp56*(_tmp1*(_tmp40*_tmp45 + u2*(_tmp19*u1 + _tmp66*_tmp67)) + _tmp36*_tmp66);
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
     _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
@@ -1523,7 +1474,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 121 */
+    /* Total ops: 111 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1591,7 +1542,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 121,
+    1, {4, 1}, 4, 111,
 };
 
 const nhgen_kernel_meta *clmm_linearizing_torque_meta(void)
@@ -1926,17 +1877,16 @@ NHGEN_INLINE void eval_platform_drift(const double *_q, const double *_eta, cons
     const double u1 = _eta[0 * _ld];
     const double u2 = _eta[1 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (5) */
+    /* Intermediate terms (4) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = (1.0/l);
-    const double _tmp2 = _tmp1*u1*u2;
     const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = _tmp1*(u2*u2);
+    const double _tmp4 = _tmp1*u2;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp2 - _tmp3*_tmp4;
-    _blk_out[1] = -_tmp0*_tmp4 + _tmp2*_tmp3;
-    /* Total ops: 14 */
+    _blk_out[0] = -_tmp4*(_tmp0*u1 + _tmp3*u2);
+    _blk_out[1] = _tmp4*(-_tmp0*u2 + _tmp3*u1);
+    /* Total ops: 13 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1998,7 +1948,7 @@ static const nhgen_arg_meta platform_drift_args_[] = {
 
 static const nhgen_kernel_meta platform_drift_meta_ = {
     "platform_drift", "drift of y^(r) = drift + Phi u (platform)", 3, platform_drift_args_,
-    1, {2, 1}, 2, 14,
+    1, {2, 1}, 2, 13,
 };
 
 const nhgen_kernel_meta *clmm_platform_drift_meta(void)
@@ -2344,29 +2294,26 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double l1 = _p[6 * _ld];
     const double l2 = _p[7 * _ld];
     const double l = _p[10 * _ld];
-    /* Intermediate terms (15) */
+    /* Intermediate terms (12) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = (1.0/l);
-    const double _tmp2 = _tmp1*u2;
-    const double _tmp3 = _tmp2*u1;
     const double _tmp4 = nhgen_cos(phi);
     const double _tmp5 = (u2*u2);
-    const double _tmp6 = _tmp1*_tmp5;
-    const double _tmp7 = _tmp0*_tmp3 + _tmp4*_tmp6;
-    const double _tmp8 = _tmp0*_tmp6;
+    const double _tmp7 = _tmp1*(_tmp0*u1*u2 + _tmp4*_tmp5);
     const double _tmp9 = phi + th1;
-    const double _tmp10 = 2*th1_dot;
-    const double _tmp11 = _tmp10*_tmp2 + _tmp5/(l*l) + (th1_dot*th1_dot);
-    const double _tmp12 = _tmp11*l1;
+    const double _tmp15 = 2*_tmp1*u2;
+    const double _tmp11 = _tmp5/(l*l) + th1_dot*(_tmp15 + th1_dot);
     const double _tmp13 = _tmp9 + th2;
-    const double _tmp14 = l2*(_tmp11 + th2_dot*(_tmp10 + 2*_tmp2 + th2_dot));
+    const double _tmp14 = l2*(_tmp11 + th2_dot*(_tmp15 + 2*th1_dot + th2_dot));
+    const double _tmp16 = -_tmp0*_tmp5 + _tmp4*u1*u2;
+    const double _tmp17 = _tmp11*l1;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = -_tmp7;
-    _blk_out[1] = _tmp3*_tmp4 - _tmp8;
-    _blk_out[2] = -_tmp12*nhgen_cos(_tmp9) - _tmp14*nhgen_cos(_tmp13) - _tmp7;
-    _blk_out[3] = _tmp1*_tmp4*u1*u2 - _tmp12*nhgen_sin(_tmp9) - _tmp14*nhgen_sin(_tmp13) - _tmp8;
-    /* Total ops: 47 */
+    _blk_out[1] = _tmp1*_tmp16;
+    _blk_out[2] = -_tmp14*nhgen_cos(_tmp13) - _tmp17*nhgen_cos(_tmp9) - _tmp7;
+    _blk_out[3] = _tmp1*_tmp16 - _tmp14*nhgen_sin(_tmp13) - _tmp17*nhgen_sin(_tmp9);
+    /* Total ops: 45 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2430,7 +2377,7 @@ static const nhgen_arg_meta task_drift_args_[] = {
 
 static const nhgen_kernel_meta task_drift_meta_ = {
     "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
-    1, {4, 1}, 4, 47,
+    1, {4, 1}, 4, 45,
 };
 
 const nhgen_kernel_meta *clmm_task_drift_meta(void)
@@ -2729,71 +2676,57 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[12 * _ld];
-    /* Intermediate terms (64) */
+    /* Intermediate terms (50) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp2 = (1.0/l);
     const double _tmp3 = phi + th1;
-    const double _tmp4 = l1*nhgen_sin(_tmp3);
     const double _tmp5 = _tmp3 + th2;
-    const double _tmp6 = l2*nhgen_sin(_tmp5);
-    const double _tmp7 = l1*nhgen_cos(_tmp3);
-    const double _tmp8 = l2*nhgen_cos(_tmp5);
-    const double _tmp9 = _tmp2*u2;
-    const double _tmp10 = _tmp9*u1;
     const double _tmp11 = (u2*u2);
-    const double _tmp12 = _tmp11*_tmp2;
-    const double _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10;
-    const double _tmp14 = _tmp1*_tmp12;
+    const double _tmp68 = u1*u2;
+    const double _tmp13 = _tmp2*(_tmp0*_tmp11 + _tmp1*_tmp68);
     const double _tmp15 = (th1_dot*th1_dot);
     const double _tmp16 = (1.0/(l*l));
-    const double _tmp17 = 2*th1_dot;
-    const double _tmp18 = _tmp17*_tmp9;
-    const double _tmp61 = _tmp15 + _tmp18;
+    const double _tmp69 = _tmp2*u2;
+    const double _tmp70 = 2*th1_dot;
+    const double _tmp61 = _tmp15 + _tmp69*_tmp70;
     const double _tmp19 = _tmp11*_tmp16 + _tmp61;
     const double _tmp20 = (th2_dot*th2_dot);
-    const double _tmp21 = _tmp17*th2_dot;
-    const double _tmp22 = 2*_tmp9*th2_dot;
-    const double _tmp62 = _tmp20 + _tmp21 + _tmp22;
+    const double _tmp62 = _tmp20 + 2*th2_dot*(_tmp69 + th1_dot);
     const double _tmp23 = _tmp19 + _tmp62;
     const double _tmp24 = m1 + m2;
     const double _tmp25 = th1 + th2;
     const double _tmp26 = nhgen_sin(_tmp25);
-    const double _tmp27 = lc2*m2;
-    const double _tmp28 = _tmp26*_tmp27;
-    const double _tmp29 = l1*m2;
-    const double _tmp30 = _tmp29 + lc1*m1;
-    const double _tmp31 = _tmp30*nhgen_sin(th1);
-    const double _tmp63 = _tmp28 + _tmp31;
-    const double _tmp32 = -_tmp2*_tmp63;
-    const double _tmp36 = (lc1*lc1)*m1;
-    const double _tmp37 = (l1*l1)*m2;
-    const double _tmp38 = (lc2*lc2)*m2;
-    const double _tmp39 = _tmp30*nhgen_cos(th1);
-    const double _tmp40 = _tmp2*_tmp39;
+    const double _tmp71 = l1*m2;
+    const double _tmp30 = _tmp71 + lc1*m1;
+    const double _tmp72 = lc2*m2;
+    const double _tmp73 = _tmp26*_tmp72;
+    const double _tmp63 = _tmp30*nhgen_sin(th1) + _tmp73;
     const double _tmp41 = nhgen_cos(_tmp25);
-    const double _tmp42 = _tmp27*_tmp41;
-    const double _tmp43 = _tmp2*_tmp42;
-    const double _tmp44 = _tmp29*lc2;
-    const double _tmp45 = _tmp44*nhgen_cos(th2);
-    const double _tmp46 = 2*_tmp45;
-    const double _tmp64 = J2 + _tmp38;
-    const double _tmp65 = J1 + _tmp36 + _tmp37;
-    const double _tmp48 = _tmp64 + _tmp65;
-    const double _tmp49 = _tmp2*_tmp45;
-    const double _tmp50 = _tmp39 + _tmp42;
-    const double _tmp51 = _tmp2*_tmp48 + 2*_tmp49 + _tmp50;
-    const double _tmp52 = _tmp2*_tmp64 + _tmp42 + _tmp49;
-    const double _tmp53 = _tmp45 + _tmp64;
-    const double _tmp54 = _tmp2*d0*m0 + _tmp24 + _tmp40 + _tmp43;
+    const double _tmp64 = J2 + (lc2*lc2)*m2;
+    const double _tmp65 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp74 = _tmp64 + _tmp65;
+    const double _tmp75 = _tmp41*_tmp72;
+    const double _tmp76 = _tmp30*nhgen_cos(th1) + _tmp75;
+    const double _tmp77 = _tmp71*lc2;
+    const double _tmp78 = _tmp77*nhgen_cos(th2);
+    const double _tmp79 = 2*_tmp78;
+    const double _tmp89 = _tmp74 + _tmp79;
+    const double _tmp51 = _tmp2*_tmp89 + _tmp76;
+    const double _tmp81 = _tmp64 + _tmp78;
+    const double _tmp52 = _tmp2*_tmp81 + _tmp75;
+    const double _tmp54 = _tmp2*(_tmp76 + d0*m0) + _tmp24;
     const double _tmp55 = nhgen_sin(th2);
-    const double _tmp56 = _tmp55*l1;
-    const double _tmp57 = _tmp2*_tmp56;
-    const double _tmp58 = _tmp26 + _tmp57;
-    const double _tmp59 = _tmp27*_tmp58;
-    const double _tmp60 = _tmp44*_tmp55;
-    const double _tmp66 = _tmp4 + _tmp6;
-    const double _tmp67 = _tmp7 + _tmp8;
+    const double _tmp82 = _tmp55*l1;
+    const double _tmp58 = _tmp2*_tmp82 + _tmp26;
+    const double _tmp83 = l1*nhgen_sin(_tmp3);
+    const double _tmp84 = l2*nhgen_sin(_tmp5);
+    const double _tmp66 = _tmp83 + _tmp84;
+    const double _tmp85 = l1*nhgen_cos(_tmp3);
+    const double _tmp86 = l2*nhgen_cos(_tmp5);
+    const double _tmp67 = _tmp85 + _tmp86;
+    const double _tmp87 = _tmp0*_tmp68 - _tmp1*_tmp11;
+    const double _tmp88 = -_tmp2*_tmp63;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp0;
@@ -2803,38 +2736,38 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_Phi[8] = _tmp0;
     _blk_Phi[9] = -_tmp1 - _tmp2*_tmp66;
     _blk_Phi[10] = -_tmp66;
-    _blk_Phi[11] = -_tmp6;
+    _blk_Phi[11] = -_tmp84;
     _blk_Phi[12] = _tmp1;
     _blk_Phi[13] = _tmp0 + _tmp2*_tmp67;
     _blk_Phi[14] = _tmp67;
-    _blk_Phi[15] = _tmp8;
+    _blk_Phi[15] = _tmp86;
     double _blk_drift[4] = {0.0};
     _blk_drift[0] = -_tmp13;
-    _blk_drift[1] = _tmp0*_tmp10 - _tmp14;
-    _blk_drift[2] = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8;
-    _blk_drift[3] = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6;
+    _blk_drift[1] = _tmp2*_tmp87;
+    _blk_drift[2] = -_tmp13 - _tmp19*_tmp85 - _tmp23*_tmp86;
+    _blk_drift[3] = -_tmp19*_tmp83 + _tmp2*_tmp87 - _tmp23*_tmp84;
     double _blk_Mr[16] = {0.0};
     _blk_Mr[0] = _tmp24 + m0;
-    _blk_Mr[1] = _tmp32;
+    _blk_Mr[1] = _tmp88;
     _blk_Mr[2] = -_tmp63;
-    _blk_Mr[3] = -_tmp28;
-    _blk_Mr[4] = _tmp32;
-    _blk_Mr[5] = _tmp16*(J0 + _tmp46 + _tmp64 + _tmp65 + (d0*d0)*m0) + _tmp24 + 2*_tmp40 + 2*_tmp43;
+    _blk_Mr[3] = -_tmp73;
+    _blk_Mr[4] = _tmp88;
+    _blk_Mr[5] = _tmp16*(J0 + _tmp89 + (d0*d0)*m0) + 2*_tmp2*_tmp76 + _tmp24;
     _blk_Mr[6] = _tmp51;
     _blk_Mr[7] = _tmp52;
     _blk_Mr[8] = -_tmp63;
     _blk_Mr[9] = _tmp51;
-    _blk_Mr[10] = _tmp46 + _tmp48;
-    _blk_Mr[11] = _tmp53;
-    _blk_Mr[12] = -_tmp28;
+    _blk_Mr[10] = _tmp89;
+    _blk_Mr[11] = _tmp81;
+    _blk_Mr[12] = -_tmp73;
     _blk_Mr[13] = _tmp52;
-    _blk_Mr[14] = _tmp53;
+    _blk_Mr[14] = _tmp81;
     _blk_Mr[15] = _tmp64;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = -_tmp12*_tmp54 - _tmp42*_tmp62 - _tmp50*_tmp61;
-    _blk_Vr[1] = _tmp2*_tmp54*u1*u2 - _tmp59*_tmp62 - _tmp61*_tmp63;
-    _blk_Vr[2] = _tmp2*(_tmp11*_tmp63 + _tmp50*u1*u2) - _tmp60*_tmp62;
-    _blk_Vr[3] = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2);
+    _blk_Vr[0] = -_tmp11*_tmp2*_tmp54 - _tmp61*_tmp76 - _tmp62*_tmp75;
+    _blk_Vr[1] = _tmp2*_tmp54*u1*u2 - _tmp58*_tmp62*_tmp72 - _tmp61*_tmp63;
+    _blk_Vr[2] = _tmp2*(_tmp11*_tmp63 + _tmp68*_tmp76) - _tmp55*_tmp62*_tmp77;
+    _blk_Vr[3] = _tmp72*(_tmp15*_tmp82 + _tmp2*(_tmp11*_tmp58 + u2*(_tmp41*u1 + _tmp70*_tmp82)));
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2913,7 +2846,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 163 */
+    /* Total ops: 151 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2981,7 +2914,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 163,
+    1, {4, 1}, 4, 151,
 };
 
 const nhgen_kernel_meta *clmm_task_linearizing_torque_meta(void)

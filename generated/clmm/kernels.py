@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2664a338c9a1f91b1ea3695898dc871d31e1c06a84687d18c4cc90ca796d75f1
-# content:  sha256:799209e1244433b1b7116f951a534ef5f20a2560ed56fc78dd983d35140b99fa
+# inputs:   sha256:d6c81632b3f9b734ee08660c888a7dcebb6c41e899b5bc74fd5fa3e8057be804
+# content:  sha256:a2a323e6681feca1c99fad504daef0e91f1ed5e03bcfe893257856b8c565a604
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -66,29 +66,29 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 55},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 58},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 54},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 56},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 4], "meaning": "input matrix E(q)", "ops": 3},
     "constraint_matrix": {"args": ["q", "p"], "shape": [1, 5], "meaning": "constraint matrix A(q)", "ops": 3},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [1], "meaning": "constraint residual A(q) q\u0027", "ops": 7},
     "null_space": {"args": ["q", "p"], "shape": [5, 4], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 4},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 59},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 76},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 55},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 70},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 80},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 123},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 121},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 112},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 111},
     "observables": {"args": ["q", "eta", "p"], "shape": [19], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "front_wheel_rate", "steering_angle", "front_wheel_x", "front_wheel_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "front_wheel": {"offset": 17, "shape": [2]}, "front_wheel_rate": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "steering_angle": {"offset": 16, "shape": []}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_radius": {"offset": 14, "shape": []}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 33},
     "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F] = R(\\phi)\\,[u_1, u_2]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 8},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 3},
-    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 14},
+    "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 13},
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 0},
     "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 35},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 23},
-    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 47},
+    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 45},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 3},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set", "ops": 1},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q", "ops": 1},
-    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 163},
+    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 151},
 }
 
 
@@ -97,16 +97,15 @@ def _mass_matrix_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m0 + m1 + m2
     _tmp1 = d0 - l
-    _tmp4 = lc2*m2
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6 + lc1*m1
-    _tmp19 = _tmp1*m0
-    _k0 = -_tmp19
-    _k1 = _tmp6 * lc2
+    _tmp19 = l1*m2
+    _tmp7 = _tmp19 + lc1*m1
+    _tmp20 = lc2*m2
+    _tmp22 = _tmp1*m0
+    _k0 = -_tmp22
     _tmp16 = J2 + (lc2*lc2)*m2
-    _k2 = J1 + _tmp16 + l1 * l1 * m2 + lc1 * lc1 * m1
-    _k3 = J0 + m0 * (d0 * (d0 - 2.0 * l) + l * l)
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3,)
+    _k1 = J1 + _tmp16 + lc1 * lc1 * m1
+    _k2 = J0 + m0 * (d0 * (d0 - 2.0 * l) + l * l)
+    return (_tmp0, _tmp1, _tmp19, _tmp7, _tmp20, _tmp22, _k0, _tmp16, _k1, _k2,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -116,28 +115,28 @@ _MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _, _, _, _, _, _, l1, _, _, lc2, _, _, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3, = _c[1]
+    _tmp0, _tmp1, _tmp19, _tmp7, _tmp20, _tmp22, _k0, _tmp16, _k1, _k2, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
-    _tmp5 = _tmp4*math.sin(_tmp3)
-    _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
+    _tmp21 = _tmp20*math.sin(_tmp3)
+    _tmp8 = _tmp21 + _tmp7*math.sin(_tmp2)
     _tmp9 = _k0 * math.sin(phi) - _tmp8
-    _tmp12 = _tmp4*math.cos(_tmp3)
-    _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
-    _tmp14 = _tmp13 + _tmp19*math.cos(phi)
-    _tmp15 = _k1 * math.cos(th2)
-    _tmp17 = _k2 + 2.0 * _tmp15
-    _tmp18 = _tmp15 + _tmp16
+    _tmp23 = _tmp20*math.cos(_tmp3)
+    _tmp13 = _tmp23 + _tmp7*math.cos(_tmp2)
+    _tmp14 = _tmp13 + _tmp22*math.cos(phi)
+    _tmp24 = lc2*math.cos(th2)
+    _tmp17 = _k1 + _tmp19 * (2.0 * _tmp24 + l1)
+    _tmp18 = _tmp16 + _tmp19*_tmp24
     _out_0_3 = -_tmp8
-    _out_0_4 = -_tmp5
-    _out_2_2 = _k3 + _tmp17
+    _out_0_4 = -_tmp21
+    _out_2_2 = _k2 + _tmp17
     _out_3_0 = -_tmp8
-    _out_4_0 = -_tmp5
-    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_4_0 = -_tmp21
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp23, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp23, _tmp18, _tmp18, _tmp16]
 
 
 def _mass_matrix_rows(_q, _p):
@@ -148,26 +147,26 @@ def _mass_matrix_rows(_q, _p):
     _tmp1 = d0 - l
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
-    _tmp4 = lc2*m2
-    _tmp5 = _tmp4*np.sin(_tmp3)
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6 + lc1*m1
-    _tmp8 = _tmp5 + _tmp7*np.sin(_tmp2)
-    _tmp19 = _tmp1*m0
-    _tmp9 = -_tmp19*np.sin(phi) - _tmp8
-    _tmp12 = _tmp4*np.cos(_tmp3)
-    _tmp13 = _tmp12 + _tmp7*np.cos(_tmp2)
-    _tmp14 = _tmp13 + _tmp19*np.cos(phi)
-    _tmp15 = _tmp6*lc2*np.cos(th2)
+    _tmp19 = l1*m2
+    _tmp7 = _tmp19 + lc1*m1
+    _tmp20 = lc2*m2
+    _tmp21 = _tmp20*np.sin(_tmp3)
+    _tmp8 = _tmp21 + _tmp7*np.sin(_tmp2)
+    _tmp22 = _tmp1*m0
+    _tmp9 = -_tmp22*np.sin(phi) - _tmp8
+    _tmp23 = _tmp20*np.cos(_tmp3)
+    _tmp13 = _tmp23 + _tmp7*np.cos(_tmp2)
+    _tmp14 = _tmp13 + _tmp22*np.cos(phi)
     _tmp16 = J2 + lc2**2*m2
-    _tmp17 = J1 + _tmp16 + l1 ** 2 * m2 + lc1 ** 2 * m1 + 2 * _tmp15
-    _tmp18 = _tmp15 + _tmp16
+    _tmp24 = lc2*np.cos(th2)
+    _tmp17 = J1 + _tmp16 + lc1 ** 2 * m1 + _tmp19 * (2 * _tmp24 + l1)
+    _tmp18 = _tmp16 + _tmp19*_tmp24
     _out_0_3 = -_tmp8
-    _out_0_4 = -_tmp5
+    _out_0_4 = -_tmp21
     _out_2_2 = J0 + m0 * (d0 * (d0 - 2 * l) + l ** 2) + _tmp17
     _out_3_0 = -_tmp8
-    _out_4_0 = -_tmp5
-    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_4_0 = -_tmp21
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp23, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp23, _tmp18, _tmp18, _tmp16]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -177,7 +176,7 @@ _MASS_MATRIX_PACK = struct.Struct("25d").pack_into
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 5, 5). Operations after CSE: 55.
+    Returns shape (..., 5, 5). Operations after CSE: 54.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -208,13 +207,13 @@ def mass_matrix(q, p):
 def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
-    _tmp3 = lc2*m2
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
+    _tmp20 = l1*m2
+    _tmp10 = _tmp20 + lc1*m1
+    _tmp21 = lc2*m2
     _tmp14 = -d0 + l
-    _k0 = _tmp9 * lc2
+    _k0 = _tmp20 * lc2
     _k1 = _tmp14 * m0
-    return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
+    return (_tmp20, _tmp10, _tmp21, _tmp14, _k0, _k1,)
 
 
 #: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -225,32 +224,27 @@ def _bias_single(_q, _qd, _p):
     """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     _, _, phi_dot, th1_dot, th2_dot, = _qd
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
-    _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
+    _tmp20, _tmp10, _tmp21, _tmp14, _k0, _k1, = _c[1]
     _tmp0 = (th2_dot*th2_dot)
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
-    _tmp4 = _tmp3*math.cos(_tmp2)
-    _tmp5 = 2.0*phi_dot
-    _tmp6 = _tmp4*th2_dot
-    _tmp7 = 2.0*th1_dot
     _tmp8 = (th1_dot*th1_dot)
-    _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
-    _tmp12 = _tmp5*th1_dot
+    _tmp22 = _tmp21*math.cos(_tmp2)
+    _tmp11 = _tmp10*math.cos(_tmp1) + _tmp22
     _tmp13 = (phi_dot*phi_dot)
-    _tmp15 = _tmp3*math.sin(_tmp2)
-    _tmp16 = _tmp15*th2_dot
-    _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
-    _tmp18 = _k0 * math.sin(th2)
-    _tmp20 = _tmp5 + _tmp7
-    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
-    _tmp21 = _tmp12 + _tmp8
-    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp21 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp20 * _tmp6
-    _out_1_0 = -_tmp0 * _tmp15 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp20 - _tmp17 * _tmp21
-    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
+    _tmp23 = _tmp21*math.sin(_tmp2)
+    _tmp17 = _tmp10*math.sin(_tmp1) + _tmp23
+    _tmp24 = 2.0*phi_dot
+    _tmp25 = _k0 * math.sin(th2)
+    _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2.0*th1_dot + th2_dot)
+    _tmp26 = _tmp24*th1_dot + _tmp8
+    _tmp27 = _tmp0 + 2.0*th2_dot*(phi_dot + th1_dot)
+    _out_0_0 = -_tmp11 * _tmp26 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp22 * _tmp27
+    _out_1_0 = _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp17 * _tmp26 - _tmp23 * _tmp27
+    _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
 
@@ -262,28 +256,24 @@ def _bias_rows(_q, _qd, _p):
     _tmp0 = th2_dot**2
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
-    _tmp3 = lc2*m2
-    _tmp4 = _tmp3*np.cos(_tmp2)
-    _tmp5 = 2*phi_dot
-    _tmp6 = _tmp4*th2_dot
-    _tmp7 = 2*th1_dot
     _tmp8 = th1_dot**2
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
-    _tmp11 = _tmp10*np.cos(_tmp1) + _tmp4
-    _tmp12 = _tmp5*th1_dot
+    _tmp20 = l1*m2
+    _tmp10 = _tmp20 + lc1*m1
+    _tmp21 = lc2*m2
+    _tmp22 = _tmp21*np.cos(_tmp2)
+    _tmp11 = _tmp10*np.cos(_tmp1) + _tmp22
     _tmp13 = phi_dot**2
     _tmp14 = -d0 + l
-    _tmp15 = _tmp3*np.sin(_tmp2)
-    _tmp16 = _tmp15*th2_dot
-    _tmp17 = _tmp10*np.sin(_tmp1) + _tmp15
-    _tmp18 = _tmp9*lc2*np.sin(th2)
-    _tmp20 = _tmp5 + _tmp7
-    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
-    _tmp21 = _tmp12 + _tmp8
-    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp20*_tmp6
-    _out_1_0 = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21
-    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
+    _tmp23 = _tmp21*np.sin(_tmp2)
+    _tmp17 = _tmp10*np.sin(_tmp1) + _tmp23
+    _tmp24 = 2*phi_dot
+    _tmp25 = _tmp20*lc2*np.sin(th2)
+    _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2*th1_dot + th2_dot)
+    _tmp26 = _tmp24*th1_dot + _tmp8
+    _tmp27 = _tmp0 + 2*th2_dot*(phi_dot + th1_dot)
+    _out_0_0 = -_tmp11*_tmp26 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp22*_tmp27
+    _out_1_0 = _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp17*_tmp26 - _tmp23*_tmp27
+    _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
 
@@ -294,7 +284,7 @@ _BIAS_PACK = struct.Struct("5d").pack_into
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 5). Operations after CSE: 58.
+    Returns shape (..., 5). Operations after CSE: 56.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -502,7 +492,6 @@ _NULL_SPACE_CONSTANTS = [(None, (), None)]
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
@@ -566,23 +555,19 @@ def _reduced_mass_matrix_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1.0/l
-    _tmp3 = lc2*m2
-    _tmp5 = l1*m2
-    _tmp6 = _tmp5 + lc1*m1
-    _k0 = -_tmp1
+    _tmp30 = l1*m2
+    _tmp6 = _tmp30 + lc1*m1
+    _tmp31 = lc2*m2
     _tmp11 = 1.0/(l*l)
-    _tmp12 = (lc1*lc1)*m1
-    _tmp13 = (l1*l1)*m2
-    _tmp14 = (lc2*lc2)*m2
-    _tmp16 = 2.0*_tmp1
-    _k1 = _tmp5 * lc2
-    _tmp26 = J2 + _tmp14
-    _tmp27 = J1 + _tmp12 + _tmp13
-    _tmp21 = _tmp26 + _tmp27
-    _k2 = _tmp1 * _tmp21
+    _tmp26 = J2 + (lc2*lc2)*m2
+    _tmp27 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1
+    _tmp33 = _tmp26 + _tmp27
+    _k0 = _tmp30 * lc2
+    _k1 = -_tmp1
     _out_0_0 = _tmp0 + m0
-    _k3 = J0 + _tmp26 + _tmp27 + d0 * d0 * m0
-    return (_tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp26, _tmp27, _tmp21, _k2, _out_0_0, _k3,)
+    _k2 = 2.0 * _tmp1
+    _k3 = J0 + d0 * d0 * m0
+    return (_tmp0, _tmp1, _tmp30, _tmp6, _tmp31, _tmp11, _tmp26, _tmp27, _tmp33, _k0, _k1, _out_0_0, _k2, _k3,)
 
 
 #: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -592,31 +577,28 @@ _REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp3, _tmp5, _tmp6, _k0, _tmp11, _tmp12, _tmp13, _tmp14, _tmp16, _k1, _tmp26, _tmp27, _tmp21, _k2, _out_0_0, _k3, = _c[1]
+    _tmp0, _tmp1, _tmp30, _tmp6, _tmp31, _tmp11, _tmp26, _tmp27, _tmp33, _k0, _k1, _out_0_0, _k2, _k3, = _c[1]
     _tmp2 = th1 + th2
-    _tmp4 = _tmp3*math.sin(_tmp2)
-    _tmp7 = _tmp6*math.sin(th1)
-    _tmp25 = _tmp4 + _tmp7
-    _tmp8 = _k0 * _tmp25
-    _tmp15 = _tmp6*math.cos(th1)
-    _tmp17 = _tmp3*math.cos(_tmp2)
-    _tmp18 = _k1 * math.cos(th2)
-    _tmp19 = 2.0*_tmp18
-    _tmp28 = _tmp15 + _tmp17
-    _tmp22 = _k2 + _tmp16 * _tmp18 + _tmp28
-    _tmp29 = _tmp18 + _tmp26
-    _tmp23 = _tmp1*_tmp29 + _tmp17
+    _tmp32 = _tmp31*math.sin(_tmp2)
+    _tmp25 = _tmp32 + _tmp6*math.sin(th1)
+    _tmp34 = _tmp31*math.cos(_tmp2)
+    _tmp28 = _tmp34 + _tmp6*math.cos(th1)
+    _tmp35 = _k0 * math.cos(th2)
+    _tmp36 = 2.0*_tmp35
+    _tmp39 = _tmp33 + _tmp36
+    _tmp22 = _tmp1*_tmp39 + _tmp28
+    _tmp29 = _tmp26 + _tmp35
+    _tmp23 = _tmp1*_tmp29 + _tmp34
+    _tmp38 = _k1 * _tmp25
     _out_0_2 = -_tmp25
-    _out_0_3 = -_tmp4
-    _out_1_1 = _tmp0 + _tmp11 * (_k3 + _tmp19) + _tmp16 * _tmp28
+    _out_0_3 = -_tmp32
+    _out_1_1 = _tmp0 + _k2 * _tmp28 + _tmp11 * (_k3 + _tmp39)
     _out_2_0 = -_tmp25
-    _out_2_2 = _tmp19 + _tmp21
-    _out_3_0 = -_tmp4
-    return [_out_0_0, _tmp8, _out_0_2, _out_0_3, _tmp8, _out_1_1, _tmp22, _tmp23, _out_2_0, _tmp22, _out_2_2, _tmp29, _out_3_0, _tmp23, _tmp29, _tmp26]
+    _out_3_0 = -_tmp32
+    return [_out_0_0, _tmp38, _out_0_2, _out_0_3, _tmp38, _out_1_1, _tmp22, _tmp23, _out_2_0, _tmp22, _tmp39, _tmp29, _out_3_0, _tmp23, _tmp29, _tmp26]
 
 
 def _reduced_mass_matrix_rows(_q, _p):
@@ -626,37 +608,31 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp0 = m1 + m2
     _tmp1 = 1/l
     _tmp2 = th1 + th2
-    _tmp3 = lc2*m2
-    _tmp4 = _tmp3*np.sin(_tmp2)
-    _tmp5 = l1*m2
-    _tmp6 = _tmp5 + lc1*m1
-    _tmp7 = _tmp6*np.sin(th1)
-    _tmp25 = _tmp4 + _tmp7
-    _tmp8 = -_tmp1*_tmp25
+    _tmp30 = l1*m2
+    _tmp6 = _tmp30 + lc1*m1
+    _tmp31 = lc2*m2
+    _tmp32 = _tmp31*np.sin(_tmp2)
+    _tmp25 = _tmp32 + _tmp6*np.sin(th1)
     _tmp11 = 1/l**2
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
-    _tmp14 = lc2**2*m2
-    _tmp15 = _tmp6*np.cos(th1)
-    _tmp16 = 2*_tmp1
-    _tmp17 = _tmp3*np.cos(_tmp2)
-    _tmp18 = _tmp5*lc2*np.cos(th2)
-    _tmp19 = 2*_tmp18
-    _tmp26 = J2 + _tmp14
-    _tmp27 = J1 + _tmp12 + _tmp13
-    _tmp21 = _tmp26 + _tmp27
-    _tmp28 = _tmp15 + _tmp17
-    _tmp22 = _tmp1*_tmp21 + _tmp16*_tmp18 + _tmp28
-    _tmp29 = _tmp18 + _tmp26
-    _tmp23 = _tmp1*_tmp29 + _tmp17
+    _tmp26 = J2 + lc2**2*m2
+    _tmp27 = J1 + l1**2*m2 + lc1**2*m1
+    _tmp33 = _tmp26 + _tmp27
+    _tmp34 = _tmp31*np.cos(_tmp2)
+    _tmp28 = _tmp34 + _tmp6*np.cos(th1)
+    _tmp35 = _tmp30*lc2*np.cos(th2)
+    _tmp36 = 2*_tmp35
+    _tmp39 = _tmp33 + _tmp36
+    _tmp22 = _tmp1*_tmp39 + _tmp28
+    _tmp29 = _tmp26 + _tmp35
+    _tmp23 = _tmp1*_tmp29 + _tmp34
+    _tmp38 = -_tmp1*_tmp25
     _out_0_0 = _tmp0 + m0
     _out_0_2 = -_tmp25
-    _out_0_3 = -_tmp4
-    _out_1_1 = _tmp0 + _tmp11 * (J0 + _tmp26 + _tmp27 + d0 ** 2 * m0 + _tmp19) + _tmp16 * _tmp28
+    _out_0_3 = -_tmp32
+    _out_1_1 = _tmp0 + 2 * _tmp1 * _tmp28 + _tmp11 * (J0 + d0 ** 2 * m0 + _tmp39)
     _out_2_0 = -_tmp25
-    _out_2_2 = _tmp19 + _tmp21
-    _out_3_0 = -_tmp4
-    return [_out_0_0, _tmp8, _out_0_2, _out_0_3, _tmp8, _out_1_1, _tmp22, _tmp23, _out_2_0, _tmp22, _out_2_2, _tmp29, _out_3_0, _tmp23, _tmp29, _tmp26]
+    _out_3_0 = -_tmp32
+    return [_out_0_0, _tmp38, _out_0_2, _out_0_3, _tmp38, _out_1_1, _tmp22, _tmp23, _out_2_0, _tmp22, _tmp39, _tmp29, _out_3_0, _tmp23, _tmp29, _tmp26]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -666,7 +642,7 @@ _REDUCED_MASS_MATRIX_PACK = struct.Struct("16d").pack_into
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 4, 4). Operations after CSE: 59.
+    Returns shape (..., 4, 4). Operations after CSE: 55.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -697,14 +673,14 @@ def reduced_mass_matrix(q, p):
 def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
-    _tmp3 = lc2*m2
     _tmp7 = 1.0/l
-    _tmp11 = l1*m2
-    _tmp12 = _tmp11 + lc1*m1
+    _tmp28 = l1*m2
+    _tmp12 = _tmp28 + lc1*m1
+    _tmp29 = lc2*m2
     _k0 = m1 + m2
     _k1 = d0 * m0
-    _k2 = _tmp11 * lc2
-    return (_tmp3, _tmp7, _tmp11, _tmp12, _k0, _k1, _k2,)
+    _k2 = _tmp28 * lc2
+    return (_tmp7, _tmp28, _tmp12, _tmp29, _k0, _k1, _k2,)
 
 
 #: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -715,43 +691,32 @@ def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, d0, = _p
+    _, _, _, _, _, _, l1, _, _, _, _, _, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
-    _tmp3, _tmp7, _tmp11, _tmp12, _k0, _k1, _k2, = _c[1]
+    _tmp7, _tmp28, _tmp12, _tmp29, _k0, _k1, _k2, = _c[1]
     _tmp0 = (th2_dot*th2_dot)
     _tmp1 = th1 + th2
     _tmp2 = math.cos(_tmp1)
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = 2.0*th1_dot
-    _tmp6 = _tmp5*th2_dot
-    _tmp8 = _tmp4*_tmp7
-    _tmp9 = 2.0*th2_dot
     _tmp10 = (th1_dot*th1_dot)
-    _tmp13 = _tmp12*math.cos(th1)
-    _tmp14 = _tmp13 + _tmp4
-    _tmp15 = _tmp7*u2
-    _tmp16 = _tmp15*_tmp5
-    _tmp17 = _k0 + _tmp7 * (_tmp13 + _k1) + _tmp8
+    _tmp30 = _tmp2*_tmp29
+    _tmp31 = _tmp12*math.cos(th1) + _tmp30
+    _tmp17 = _k0 + _tmp7 * (_tmp31 + _k1)
     _tmp18 = (u2*u2)
-    _tmp19 = _tmp18*_tmp7
     _tmp20 = math.sin(_tmp1)
     _tmp21 = math.sin(th2)
-    _tmp22 = _tmp21*l1
-    _tmp23 = _tmp22*_tmp7
-    _tmp24 = _tmp20 + _tmp23
-    _tmp25 = _tmp24*_tmp3
-    _tmp26 = _tmp15*_tmp9
-    _tmp27 = _tmp12*math.sin(th1) + _tmp20*_tmp3
-    _tmp28 = _k2 * _tmp21
-    _tmp29 = _tmp10 + _tmp16
-    _tmp30 = _tmp0 + _tmp6
-    _tmp31 = _tmp26 + _tmp30
-    _out_0_0 = -_tmp14*_tmp29 - _tmp17*_tmp19 - _tmp30*_tmp4 - _tmp8*_tmp9*u2
-    _out_1_0 = _tmp17*_tmp7*u1*u2 - _tmp25*_tmp31 - _tmp27*_tmp29
-    _out_2_0 = -_tmp28*_tmp31 + _tmp7*(_tmp14*u1*u2 + _tmp18*_tmp27)
-    _out_3_0 = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2)
+    _tmp32 = _tmp21*l1
+    _tmp24 = _tmp20 + _tmp32*_tmp7
+    _tmp27 = _tmp12*math.sin(th1) + _tmp20*_tmp29
+    _tmp33 = _tmp7*u2
+    _tmp34 = 2.0*th1_dot
+    _tmp35 = _tmp10 + _tmp33*_tmp34
+    _tmp36 = _tmp0 + 2.0*th2_dot*(_tmp33 + th1_dot)
+    _out_0_0 = -_tmp17*_tmp18*_tmp7 - _tmp30*_tmp36 - _tmp31*_tmp35
+    _out_1_0 = _tmp17*_tmp7*u1*u2 - _tmp24*_tmp29*_tmp36 - _tmp27*_tmp35
+    _out_2_0 = _k2 * -_tmp21 * _tmp36 + _tmp7 * (_tmp18 * _tmp27 + _tmp31 * u1 * u2)
+    _out_3_0 = _tmp29*(_tmp10*_tmp32 + _tmp7*(_tmp18*_tmp24 + u2*(_tmp2*u1 + _tmp32*_tmp34)))
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -763,39 +728,28 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp0 = th2_dot**2
     _tmp1 = th1 + th2
     _tmp2 = np.cos(_tmp1)
-    _tmp3 = lc2*m2
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = 2*th1_dot
-    _tmp6 = _tmp5*th2_dot
     _tmp7 = 1/l
-    _tmp8 = _tmp4*_tmp7
-    _tmp9 = 2*th2_dot
     _tmp10 = th1_dot**2
-    _tmp11 = l1*m2
-    _tmp12 = _tmp11 + lc1*m1
-    _tmp13 = _tmp12*np.cos(th1)
-    _tmp14 = _tmp13 + _tmp4
-    _tmp15 = _tmp7*u2
-    _tmp16 = _tmp15*_tmp5
-    _tmp17 = m1 + m2 + _tmp7 * (_tmp13 + d0 * m0) + _tmp8
+    _tmp28 = l1*m2
+    _tmp12 = _tmp28 + lc1*m1
+    _tmp29 = lc2*m2
+    _tmp30 = _tmp2*_tmp29
+    _tmp31 = _tmp12*np.cos(th1) + _tmp30
+    _tmp17 = m1 + m2 + _tmp7 * (_tmp31 + d0 * m0)
     _tmp18 = u2**2
-    _tmp19 = _tmp18*_tmp7
     _tmp20 = np.sin(_tmp1)
     _tmp21 = np.sin(th2)
-    _tmp22 = _tmp21*l1
-    _tmp23 = _tmp22*_tmp7
-    _tmp24 = _tmp20 + _tmp23
-    _tmp25 = _tmp24*_tmp3
-    _tmp26 = _tmp15*_tmp9
-    _tmp27 = _tmp12*np.sin(th1) + _tmp20*_tmp3
-    _tmp28 = _tmp11 * lc2 * _tmp21
-    _tmp29 = _tmp10 + _tmp16
-    _tmp30 = _tmp0 + _tmp6
-    _tmp31 = _tmp26 + _tmp30
-    _out_0_0 = -_tmp14*_tmp29 - _tmp17*_tmp19 - _tmp30*_tmp4 - _tmp8*_tmp9*u2
-    _out_1_0 = _tmp17*_tmp7*u1*u2 - _tmp25*_tmp31 - _tmp27*_tmp29
-    _out_2_0 = -_tmp28*_tmp31 + _tmp7*(_tmp14*u1*u2 + _tmp18*_tmp27)
-    _out_3_0 = _tmp3*(_tmp10*_tmp22 + _tmp15*_tmp2*u1 + _tmp19*_tmp24 + _tmp23*_tmp5*u2)
+    _tmp32 = _tmp21*l1
+    _tmp24 = _tmp20 + _tmp32*_tmp7
+    _tmp27 = _tmp12*np.sin(th1) + _tmp20*_tmp29
+    _tmp33 = _tmp7*u2
+    _tmp34 = 2*th1_dot
+    _tmp35 = _tmp10 + _tmp33*_tmp34
+    _tmp36 = _tmp0 + 2*th2_dot*(_tmp33 + th1_dot)
+    _out_0_0 = -_tmp17*_tmp18*_tmp7 - _tmp30*_tmp36 - _tmp31*_tmp35
+    _out_1_0 = _tmp17*_tmp7*u1*u2 - _tmp24*_tmp29*_tmp36 - _tmp27*_tmp35
+    _out_2_0 = _tmp28 * lc2 * -_tmp21 * _tmp36 + _tmp7 * (_tmp18 * _tmp27 + _tmp31 * u1 * u2)
+    _out_3_0 = _tmp29*(_tmp10*_tmp32 + _tmp7*(_tmp18*_tmp24 + u2*(_tmp2*u1 + _tmp32*_tmp34)))
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -806,7 +760,7 @@ _REDUCED_BIAS_PACK = struct.Struct("4d").pack_into
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 4). Operations after CSE: 76.
+    Returns shape (..., 4). Operations after CSE: 70.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -840,25 +794,20 @@ def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
-    _tmp2 = lc2*m2
-    _tmp4 = (lc2*lc2)*m2
-    _tmp19 = J2 + _tmp4
-    _tmp6 = l1*m2
-    _k0 = _tmp6 * lc2
-    _tmp8 = _tmp6 + lc1*m1
+    _tmp19 = J2 + (lc2*lc2)*m2
+    _tmp25 = l1*m2
+    _tmp8 = _tmp25 + lc1*m1
+    _tmp26 = lc2*m2
     _tmp10 = 1.0/l
-    _tmp12 = (lc1*lc1)*m1
-    _tmp13 = (l1*l1)*m2
-    _tmp20 = J1 + _tmp12 + _tmp13
-    _tmp14 = _tmp19 + _tmp20
-    _tmp17 = 2.0*_tmp10
+    _tmp20 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1
+    _tmp28 = _tmp19 + _tmp20
     _tmp18 = 1.0/(l*l)
-    _k1 = _tmp10 * _tmp14
-    _k2 = 1 / 2 * _tmp19
-    _k3 = 1 / 2 * (_tmp0 + m0)
-    _k4 = -_tmp10
-    _k5 = J0 + _tmp19 + _tmp20 + d0 * d0 * m0
-    return (_tmp0, _tmp2, _tmp4, _tmp19, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp20, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5,)
+    _k0 = _tmp25 * lc2
+    _k1 = 1 / 2 * (_tmp0 + m0)
+    _k2 = -_tmp10
+    _k3 = 2.0 * _tmp10
+    _k4 = J0 + d0 * d0 * m0
+    return (_tmp0, _tmp19, _tmp25, _tmp8, _tmp26, _tmp10, _tmp20, _tmp28, _tmp18, _k0, _k1, _k2, _k3, _k4,)
 
 
 #: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
@@ -869,21 +818,22 @@ def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
-    _tmp0, _tmp2, _tmp4, _tmp19, _tmp6, _k0, _tmp8, _tmp10, _tmp12, _tmp13, _tmp20, _tmp14, _tmp17, _tmp18, _k1, _k2, _k3, _k4, _k5, = _c[1]
+    _tmp0, _tmp19, _tmp25, _tmp8, _tmp26, _tmp10, _tmp20, _tmp28, _tmp18, _k0, _k1, _k2, _k3, _k4, = _c[1]
     _tmp1 = th1 + th2
-    _tmp3 = _tmp2*math.sin(_tmp1)
-    _tmp7 = _k0 * math.cos(th2)
-    _tmp9 = u1*(_tmp3 + _tmp8*math.sin(th1))
-    _tmp11 = 2.0*_tmp7
-    _tmp15 = _tmp2*math.cos(_tmp1)
-    _tmp16 = _tmp8*math.cos(th1)
-    _tmp21 = _tmp19 + _tmp7
-    _tmp22 = _tmp15 + _tmp16
-    _out_0_0 = th1_dot * (_tmp21 * th2_dot - _tmp9 + 1 / 2 * th1_dot * (_tmp11 + _tmp14) + u2 * (_k1 + _tmp17 * _tmp7 + _tmp22)) + th2_dot * (_k2 * th2_dot - _tmp3 * u1 + u2 * (_tmp10 * _tmp21 + _tmp15)) + _k3 * (u1 * u1) + u2 * (_k4 * _tmp9 + 1 / 2 * u2 * (_tmp0 + _tmp17 * _tmp22 + _tmp18 * (_k5 + _tmp11)))
+    _tmp27 = _tmp26*math.sin(_tmp1)
+    _tmp9 = u1*(_tmp27 + _tmp8*math.sin(th1))
+    _tmp29 = _k0 * math.cos(th2)
+    _tmp22 = _tmp19 + _tmp29
+    _tmp30 = _tmp26*math.cos(_tmp1)
+    _tmp24 = _tmp30 + _tmp8*math.cos(th1)
+    _tmp31 = 2.0*u2
+    _tmp32 = 2.0*_tmp9
+    _tmp33 = 2.0*_tmp29
+    _tmp35 = _tmp28 + _tmp33
+    _out_0_0 = 1 / 2 * th1_dot * (2.0 * _tmp22 * th2_dot + _tmp31 * (_tmp10 * _tmp35 + _tmp24) - _tmp32 + _tmp35 * th1_dot) + 1 / 2 * th2_dot * (_tmp19 * th2_dot - 2.0 * _tmp27 * u1 + _tmp31 * (_tmp10 * _tmp22 + _tmp30)) + _k1 * (u1 * u1) + 1 / 2 * u2 * (_k2 * _tmp32 + u2 * (_tmp0 + _k3 * _tmp24 + _tmp18 * (_k4 + _tmp35)))
     return [_out_0_0]
 
 
@@ -894,27 +844,25 @@ def _kinetic_energy_rows(_q, _eta, _p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = th1 + th2
-    _tmp2 = lc2*m2
-    _tmp3 = _tmp2*np.sin(_tmp1)
-    _tmp4 = lc2**2*m2
-    _tmp19 = J2 + _tmp4
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6*lc2*np.cos(th2)
-    _tmp8 = _tmp6 + lc1*m1
-    _tmp9 = u1*(_tmp3 + _tmp8*np.sin(th1))
+    _tmp19 = J2 + lc2**2*m2
+    _tmp25 = l1*m2
+    _tmp8 = _tmp25 + lc1*m1
+    _tmp26 = lc2*m2
+    _tmp27 = _tmp26*np.sin(_tmp1)
+    _tmp9 = u1*(_tmp27 + _tmp8*np.sin(th1))
     _tmp10 = 1/l
-    _tmp11 = 2*_tmp7
-    _tmp12 = lc1**2*m1
-    _tmp13 = l1**2*m2
-    _tmp20 = J1 + _tmp12 + _tmp13
-    _tmp14 = _tmp19 + _tmp20
-    _tmp15 = _tmp2*np.cos(_tmp1)
-    _tmp16 = _tmp8*np.cos(th1)
-    _tmp17 = 2*_tmp10
+    _tmp20 = J1 + l1**2*m2 + lc1**2*m1
+    _tmp28 = _tmp19 + _tmp20
     _tmp18 = 1/l**2
-    _tmp21 = _tmp19 + _tmp7
-    _tmp22 = _tmp15 + _tmp16
-    _out_0_0 = th1_dot * (_tmp21 * th2_dot - _tmp9 + 1 / 2 * th1_dot * (_tmp11 + _tmp14) + u2 * (_tmp10 * _tmp14 + _tmp17 * _tmp7 + _tmp22)) + th2_dot * (1 / 2 * _tmp19 * th2_dot - _tmp3 * u1 + u2 * (_tmp10 * _tmp21 + _tmp15)) + 1 / 2 * (_tmp0 + m0) * u1 ** 2 + u2 * (-_tmp10 * _tmp9 + 1 / 2 * u2 * (_tmp0 + _tmp17 * _tmp22 + _tmp18 * (J0 + _tmp19 + _tmp20 + d0 ** 2 * m0 + _tmp11)))
+    _tmp29 = _tmp25*lc2*np.cos(th2)
+    _tmp22 = _tmp19 + _tmp29
+    _tmp30 = _tmp26*np.cos(_tmp1)
+    _tmp24 = _tmp30 + _tmp8*np.cos(th1)
+    _tmp31 = 2*u2
+    _tmp32 = 2*_tmp9
+    _tmp33 = 2*_tmp29
+    _tmp35 = _tmp28 + _tmp33
+    _out_0_0 = 1 / 2 * th1_dot * (2 * _tmp22 * th2_dot + _tmp31 * (_tmp10 * _tmp35 + _tmp24) - _tmp32 + _tmp35 * th1_dot) + 1 / 2 * th2_dot * (_tmp19 * th2_dot - 2 * _tmp27 * u1 + _tmp31 * (_tmp10 * _tmp22 + _tmp30)) + 1 / 2 * (_tmp0 + m0) * u1 ** 2 + 1 / 2 * u2 * (-_tmp10 * _tmp32 + u2 * (_tmp0 + 2 * _tmp10 * _tmp24 + _tmp18 * (J0 + d0 ** 2 * m0 + _tmp35)))
     return [_out_0_0]
 
 
@@ -954,25 +902,21 @@ def _forward_dynamics_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp2 = 1.0/l
     _tmp4 = m1 + m2
-    _tmp7 = lc2*m2
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
-    _k0 = -_tmp2
+    _tmp54 = l1*m2
+    _tmp10 = _tmp54 + lc1*m1
+    _tmp55 = lc2*m2
     _tmp16 = 1.0/(l*l)
-    _tmp17 = (lc1*lc1)*m1
-    _tmp18 = (l1*l1)*m2
-    _tmp19 = (lc2*lc2)*m2
-    _tmp25 = _tmp9*lc2
-    _tmp50 = J2 + _tmp19
-    _tmp51 = J1 + _tmp17 + _tmp18
-    _tmp29 = _tmp50 + _tmp51
-    _k1 = _tmp2 * _tmp29
-    _k2 = _tmp2 * _tmp50
-    _k3 = _tmp2 * d0 * m0 + _tmp4
+    _tmp50 = J2 + (lc2*lc2)*m2
+    _tmp51 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1
+    _tmp57 = _tmp50 + _tmp51
+    _tmp60 = _tmp54*lc2
+    _k0 = d0 * m0
+    _k1 = -_tmp2
     _Mr_0_0 = _tmp4 + m0
-    _k4 = J0 + _tmp50 + _tmp51 + d0 * d0 * m0
+    _k2 = J0 + d0 * d0 * m0
+    _k3 = 2.0 * _tmp2
     _id0 = 1.0/_Mr_0_0
-    return (_tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _k0, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp50, _tmp51, _tmp29, _k1, _k2, _k3, _Mr_0_0, _k4, _id0,)
+    return (_tmp2, _tmp4, _tmp54, _tmp10, _tmp55, _tmp16, _tmp50, _tmp51, _tmp57, _tmp60, _k0, _k1, _Mr_0_0, _k2, _k3, _id0,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -983,74 +927,63 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _, _, _, _, _, _, l1, _, _, _, _, _, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp2, _tmp4, _tmp7, _tmp9, _tmp10, _k0, _tmp16, _tmp17, _tmp18, _tmp19, _tmp25, _tmp50, _tmp51, _tmp29, _k1, _k2, _k3, _Mr_0_0, _k4, _id0, = _c[1]
+    _tmp2, _tmp4, _tmp54, _tmp10, _tmp55, _tmp16, _tmp50, _tmp51, _tmp57, _tmp60, _k0, _k1, _Mr_0_0, _k2, _k3, _id0, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp3 = _tmp2*u2
     _tmp5 = th1 + th2
     _tmp6 = math.sin(_tmp5)
-    _tmp8 = _tmp6*_tmp7
-    _tmp11 = _tmp10*math.sin(th1)
-    _tmp49 = _tmp11 + _tmp8
-    _tmp12 = _k0 * _tmp49
-    _tmp20 = _tmp10*math.cos(th1)
-    _tmp21 = _tmp2*_tmp20
+    _tmp56 = _tmp55*_tmp6
+    _tmp49 = _tmp10*math.sin(th1) + _tmp56
     _tmp22 = math.cos(_tmp5)
-    _tmp23 = _tmp22*_tmp7
-    _tmp24 = _tmp2*_tmp23
-    _tmp26 = _tmp25*math.cos(th2)
-    _tmp27 = 2.0*_tmp26
-    _tmp30 = _tmp2*_tmp26
-    _tmp31 = _tmp20 + _tmp23
-    _tmp32 = _k1 + 2.0 * _tmp30 + _tmp31
-    _tmp33 = _k2 + _tmp23 + _tmp30
-    _tmp34 = _tmp26 + _tmp50
+    _tmp58 = _tmp22*_tmp55
+    _tmp59 = _tmp10*math.cos(th1) + _tmp58
+    _tmp61 = _tmp60*math.cos(th2)
+    _tmp62 = 2.0*_tmp61
+    _tmp71 = _tmp57 + _tmp62
+    _tmp32 = _tmp2*_tmp71 + _tmp59
+    _tmp64 = _tmp50 + _tmp61
+    _tmp33 = _tmp2*_tmp64 + _tmp58
     _tmp35 = (th2_dot*th2_dot)
-    _tmp36 = 2.0*th1_dot
-    _tmp37 = _tmp36*th2_dot
-    _tmp38 = 2.0*_tmp3*th2_dot
     _tmp39 = (th1_dot*th1_dot)
-    _tmp40 = _tmp3*_tmp36
-    _tmp41 = _k3 + _tmp21 + _tmp24
+    _tmp41 = _tmp2 * (_tmp59 + _k0) + _tmp4
     _tmp42 = (u2*u2)
-    _tmp43 = _tmp2*_tmp42
     _tmp44 = math.sin(th2)
-    _tmp45 = _tmp44*l1
-    _tmp46 = _tmp2*_tmp45 + _tmp6
-    _tmp47 = _tmp46*_tmp7
-    _tmp48 = _tmp25*_tmp44
-    _tmp52 = _tmp39 + _tmp40
-    _tmp53 = _tmp35 + _tmp37 + _tmp38
+    _tmp65 = _tmp44*l1
+    _tmp46 = _tmp2*_tmp65 + _tmp6
+    _tmp66 = _tmp2*u2
+    _tmp52 = _tmp39 + 2.0*_tmp66*th1_dot
+    _tmp53 = _tmp35 + 2.0*th2_dot*(_tmp66 + th1_dot)
+    _tmp67 = _k1 * _tmp49
+    _tmp70 = u1*u2
     _qdot_0_0 = _tmp0*u1 - _tmp1*u2
     _qdot_1_0 = _tmp0*u2 + _tmp1*u1
-    _Mr_1_1 = _tmp16 * (_k4 + _tmp27) + 2.0 * _tmp21 + 2.0 * _tmp24 + _tmp4
+    _Mr_1_1 = _tmp16 * (_k2 + _tmp71) + _k3 * _tmp59 + _tmp4
     _Mr_2_0 = -_tmp49
-    _Mr_2_2 = _tmp27 + _tmp29
-    _Mr_3_0 = -_tmp8
-    _Vr_0_0 = -_tmp23*_tmp53 - _tmp31*_tmp52 - _tmp41*_tmp43
-    _Vr_1_0 = _tmp2*_tmp41*u1*u2 - _tmp47*_tmp53 - _tmp49*_tmp52
-    _Vr_2_0 = _tmp2*(_tmp31*u1*u2 + _tmp42*_tmp49) - _tmp48*_tmp53
-    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp43*_tmp46 + _tmp45*_tmp52)
+    _Mr_3_0 = -_tmp56
+    _Vr_0_0 = _k1 * _tmp41 * _tmp42 - _tmp52 * _tmp59 - _tmp53 * _tmp58
+    _Vr_1_0 = _tmp2*_tmp41*u1*u2 - _tmp46*_tmp53*_tmp55 - _tmp49*_tmp52
+    _Vr_2_0 = _tmp2*(_tmp42*_tmp49 + _tmp59*_tmp70) - _tmp44*_tmp53*_tmp60
+    _Vr_3_0 = _tmp55*(_tmp2*(_tmp22*_tmp70 + _tmp42*_tmp46) + _tmp52*_tmp65)
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
     _rhs_3_0 = _tau[3] - _Vr_3_0
-    _l1_0 = _tmp12*_id0
+    _l1_0 = _tmp67*_id0
     _l2_0 = _Mr_2_0*_id0
     _l3_0 = _Mr_3_0*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp12
+    _d1 = _Mr_1_1 - _l1_0*_tmp67
     _id1 = 1.0/_d1
-    _w2_1 = _tmp32 - _l2_0*_tmp12
+    _w2_1 = _tmp32 - _l2_0*_tmp67
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp33 - _l3_0*_tmp12
+    _w3_1 = _tmp33 - _l3_0*_tmp67
     _l3_1 = _w3_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_Mr_2_0 - _l2_1*_w2_1
+    _d2 = _tmp71 - _l2_0*_Mr_2_0 - _l2_1*_w2_1
     _id2 = 1.0/_d2
-    _w3_2 = _tmp34 - _l3_0*_Mr_2_0 - _l3_1*_w2_1
+    _w3_2 = _tmp64 - _l3_0*_Mr_2_0 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
     _d3 = _tmp50 - _l3_0*_Mr_3_0 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1.0/_d3
@@ -1064,7 +997,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_z3_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_z3_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_z3_0
-    return [_qdot_0_0, _qdot_1_0, _tmp3, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
+    return [_qdot_0_0, _qdot_1_0, _tmp66, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
 
 
 def _forward_dynamics_rows(_q, _eta, _tau, _p):
@@ -1075,81 +1008,67 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     _tmp2 = 1/l
-    _tmp3 = _tmp2*u2
     _tmp4 = m1 + m2
     _tmp5 = th1 + th2
     _tmp6 = np.sin(_tmp5)
-    _tmp7 = lc2*m2
-    _tmp8 = _tmp6*_tmp7
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
-    _tmp11 = _tmp10*np.sin(th1)
-    _tmp49 = _tmp11 + _tmp8
-    _tmp12 = -_tmp2*_tmp49
+    _tmp54 = l1*m2
+    _tmp10 = _tmp54 + lc1*m1
+    _tmp55 = lc2*m2
+    _tmp56 = _tmp55*_tmp6
+    _tmp49 = _tmp10*np.sin(th1) + _tmp56
     _tmp16 = 1/l**2
-    _tmp17 = lc1**2*m1
-    _tmp18 = l1**2*m2
-    _tmp19 = lc2**2*m2
-    _tmp20 = _tmp10*np.cos(th1)
-    _tmp21 = _tmp2*_tmp20
     _tmp22 = np.cos(_tmp5)
-    _tmp23 = _tmp22*_tmp7
-    _tmp24 = _tmp2*_tmp23
-    _tmp25 = _tmp9*lc2
-    _tmp26 = _tmp25*np.cos(th2)
-    _tmp27 = 2*_tmp26
-    _tmp50 = J2 + _tmp19
-    _tmp51 = J1 + _tmp17 + _tmp18
-    _tmp29 = _tmp50 + _tmp51
-    _tmp30 = _tmp2*_tmp26
-    _tmp31 = _tmp20 + _tmp23
-    _tmp32 = _tmp2*_tmp29 + 2*_tmp30 + _tmp31
-    _tmp33 = _tmp2*_tmp50 + _tmp23 + _tmp30
-    _tmp34 = _tmp26 + _tmp50
+    _tmp50 = J2 + lc2**2*m2
+    _tmp51 = J1 + l1**2*m2 + lc1**2*m1
+    _tmp57 = _tmp50 + _tmp51
+    _tmp58 = _tmp22*_tmp55
+    _tmp59 = _tmp10*np.cos(th1) + _tmp58
+    _tmp60 = _tmp54*lc2
+    _tmp61 = _tmp60*np.cos(th2)
+    _tmp62 = 2*_tmp61
+    _tmp71 = _tmp57 + _tmp62
+    _tmp32 = _tmp2*_tmp71 + _tmp59
+    _tmp64 = _tmp50 + _tmp61
+    _tmp33 = _tmp2*_tmp64 + _tmp58
     _tmp35 = th2_dot**2
-    _tmp36 = 2*th1_dot
-    _tmp37 = _tmp36*th2_dot
-    _tmp38 = 2*_tmp3*th2_dot
     _tmp39 = th1_dot**2
-    _tmp40 = _tmp3*_tmp36
-    _tmp41 = _tmp2 * d0 * m0 + _tmp4 + _tmp21 + _tmp24
+    _tmp41 = _tmp2*(_tmp59 + d0*m0) + _tmp4
     _tmp42 = u2**2
-    _tmp43 = _tmp2*_tmp42
     _tmp44 = np.sin(th2)
-    _tmp45 = _tmp44*l1
-    _tmp46 = _tmp2*_tmp45 + _tmp6
-    _tmp47 = _tmp46*_tmp7
-    _tmp48 = _tmp25*_tmp44
-    _tmp52 = _tmp39 + _tmp40
-    _tmp53 = _tmp35 + _tmp37 + _tmp38
+    _tmp65 = _tmp44*l1
+    _tmp46 = _tmp2*_tmp65 + _tmp6
+    _tmp66 = _tmp2*u2
+    _tmp52 = _tmp39 + 2*_tmp66*th1_dot
+    _tmp53 = _tmp35 + 2*th2_dot*(_tmp66 + th1_dot)
+    _tmp67 = -_tmp2*_tmp49
+    _tmp70 = u1*u2
     _qdot_0_0 = _tmp0*u1 - _tmp1*u2
     _qdot_1_0 = _tmp0*u2 + _tmp1*u1
     _Mr_0_0 = _tmp4 + m0
-    _Mr_1_1 = _tmp16 * (J0 + _tmp50 + _tmp51 + d0 ** 2 * m0 + _tmp27) + 2 * _tmp21 + 2 * _tmp24 + _tmp4
+    _Mr_1_1 = _tmp16 * (J0 + d0 ** 2 * m0 + _tmp71) + 2 * _tmp2 * _tmp59 + _tmp4
     _Mr_2_0 = -_tmp49
-    _Mr_2_2 = _tmp27 + _tmp29
-    _Mr_3_0 = -_tmp8
-    _Vr_0_0 = -_tmp23*_tmp53 - _tmp31*_tmp52 - _tmp41*_tmp43
-    _Vr_1_0 = _tmp2*_tmp41*u1*u2 - _tmp47*_tmp53 - _tmp49*_tmp52
-    _Vr_2_0 = _tmp2*(_tmp31*u1*u2 + _tmp42*_tmp49) - _tmp48*_tmp53
-    _Vr_3_0 = _tmp7*(_tmp22*_tmp3*u1 + _tmp43*_tmp46 + _tmp45*_tmp52)
+    _Mr_3_0 = -_tmp56
+    _Vr_0_0 = -_tmp2*_tmp41*_tmp42 - _tmp52*_tmp59 - _tmp53*_tmp58
+    _Vr_1_0 = _tmp2*_tmp41*u1*u2 - _tmp46*_tmp53*_tmp55 - _tmp49*_tmp52
+    _Vr_2_0 = _tmp2*(_tmp42*_tmp49 + _tmp59*_tmp70) - _tmp44*_tmp53*_tmp60
+    _Vr_3_0 = _tmp55*(_tmp2*(_tmp22*_tmp70 + _tmp42*_tmp46) + _tmp52*_tmp65)
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
     _rhs_3_0 = _tau[3] - _Vr_3_0
     _id0 = 1.0/_Mr_0_0
-    _l1_0 = _tmp12*_id0
+    _l1_0 = _tmp67*_id0
     _l2_0 = _Mr_2_0*_id0
     _l3_0 = _Mr_3_0*_id0
-    _d1 = _Mr_1_1 - _l1_0*_tmp12
+    _d1 = _Mr_1_1 - _l1_0*_tmp67
     _id1 = 1.0/_d1
-    _w2_1 = _tmp32 - _l2_0*_tmp12
+    _w2_1 = _tmp32 - _l2_0*_tmp67
     _l2_1 = _w2_1*_id1
-    _w3_1 = _tmp33 - _l3_0*_tmp12
+    _w3_1 = _tmp33 - _l3_0*_tmp67
     _l3_1 = _w3_1*_id1
-    _d2 = _Mr_2_2 - _l2_0*_Mr_2_0 - _l2_1*_w2_1
+    _d2 = _tmp71 - _l2_0*_Mr_2_0 - _l2_1*_w2_1
     _id2 = 1.0/_d2
-    _w3_2 = _tmp34 - _l3_0*_Mr_2_0 - _l3_1*_w2_1
+    _w3_2 = _tmp64 - _l3_0*_Mr_2_0 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
     _d3 = _tmp50 - _l3_0*_Mr_3_0 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1.0/_d3
@@ -1163,7 +1082,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _etad_2_0 = _z2_0 - _l3_2*_z3_0
     _etad_1_0 = _z1_0 - _l2_1*_etad_2_0 - _l3_1*_z3_0
     _etad_0_0 = _z0_0 - _l1_0*_etad_1_0 - _l2_0*_etad_2_0 - _l3_0*_z3_0
-    return [_qdot_0_0, _qdot_1_0, _tmp3, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
+    return [_qdot_0_0, _qdot_1_0, _tmp66, th1_dot, th2_dot, _etad_0_0, _etad_1_0, _etad_2_0, _z3_0]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -1173,7 +1092,7 @@ _FORWARD_DYNAMICS_PACK = struct.Struct("9d").pack_into
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 9). Operations after CSE: 123.
+    Returns shape (..., 9). Operations after CSE: 112.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1210,24 +1129,20 @@ def _linearizing_torque_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp0 = m1 + m2
     _tmp1 = 1.0/l
-    _tmp4 = lc2*m2
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6 + lc1*m1
-    _k0 = -_tmp1
+    _tmp55 = l1*m2
+    _tmp7 = _tmp55 + lc1*m1
+    _tmp56 = lc2*m2
     _tmp13 = 1.0/(l*l)
-    _tmp14 = (lc1*lc1)*m1
-    _tmp15 = (l1*l1)*m2
-    _tmp16 = (lc2*lc2)*m2
-    _tmp23 = _tmp6*lc2
-    _tmp50 = J2 + _tmp16
-    _tmp51 = J1 + _tmp14 + _tmp15
-    _tmp27 = _tmp50 + _tmp51
-    _k1 = _tmp1 * _tmp27
-    _k2 = _tmp1 * _tmp50
-    _k3 = _tmp0 + _tmp1 * d0 * m0
+    _tmp50 = J2 + (lc2*lc2)*m2
+    _tmp51 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1
+    _tmp58 = _tmp50 + _tmp51
+    _tmp61 = _tmp55*lc2
+    _k0 = d0 * m0
+    _tmp68 = 2.0*_tmp1
+    _k1 = -_tmp1
     _Mr_0_0 = _tmp0 + m0
-    _k4 = J0 + _tmp50 + _tmp51 + d0 * d0 * m0
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp50, _tmp51, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4,)
+    _k2 = J0 + d0 * d0 * m0
+    return (_tmp0, _tmp1, _tmp55, _tmp7, _tmp56, _tmp13, _tmp50, _tmp51, _tmp58, _tmp61, _k0, _tmp68, _k1, _Mr_0_0, _k2,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1238,63 +1153,50 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
+    _, _, _, _, _, _, l1, _, _, _, _, _, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _k0, _tmp13, _tmp14, _tmp15, _tmp16, _tmp23, _tmp50, _tmp51, _tmp27, _k1, _k2, _k3, _Mr_0_0, _k4, = _c[1]
+    _tmp0, _tmp1, _tmp55, _tmp7, _tmp56, _tmp13, _tmp50, _tmp51, _tmp58, _tmp61, _k0, _tmp68, _k1, _Mr_0_0, _k2, = _c[1]
     _tmp2 = th1 + th2
     _tmp3 = math.sin(_tmp2)
-    _tmp5 = _tmp3*_tmp4
-    _tmp8 = _tmp7*math.sin(th1)
-    _tmp49 = _tmp5 + _tmp8
-    _tmp9 = _k0 * _tmp49
-    _tmp17 = _tmp7*math.cos(th1)
-    _tmp18 = _tmp1*_tmp17
+    _tmp57 = _tmp3*_tmp56
+    _tmp49 = _tmp57 + _tmp7*math.sin(th1)
     _tmp19 = math.cos(_tmp2)
-    _tmp20 = _tmp19*_tmp4
-    _tmp21 = _tmp1*_tmp20
-    _tmp22 = 2.0*_tmp21
-    _tmp24 = _tmp23*math.cos(th2)
-    _tmp25 = 2.0*_tmp24
-    _tmp28 = _tmp1*_tmp24
-    _tmp29 = _tmp17 + _tmp20
-    _tmp30 = _k1 + 2.0 * _tmp28 + _tmp29
-    _tmp31 = _k2 + _tmp20 + _tmp28
-    _tmp32 = _tmp24 + _tmp50
+    _tmp59 = _tmp19*_tmp56
+    _tmp60 = _tmp59 + _tmp7*math.cos(th1)
+    _tmp62 = _tmp61*math.cos(th2)
+    _tmp63 = 2.0*_tmp62
+    _tmp71 = _tmp58 + _tmp63
+    _tmp30 = _tmp1*_tmp71 + _tmp60
+    _tmp65 = _tmp50 + _tmp62
+    _tmp31 = _tmp1*_tmp65 + _tmp59
     _tmp33 = (th2_dot*th2_dot)
-    _tmp34 = 2.0*th1_dot
-    _tmp35 = _tmp34*th2_dot
     _tmp36 = (th1_dot*th1_dot)
-    _tmp37 = _tmp1*u2
-    _tmp38 = _tmp34*_tmp37
-    _tmp39 = _k3 + _tmp18 + _tmp21
+    _tmp39 = _tmp0 + _tmp1 * (_tmp60 + _k0)
     _tmp40 = (u2*u2)
-    _tmp41 = _tmp1*_tmp40
     _tmp42 = math.sin(th2)
-    _tmp43 = _tmp42*l1
-    _tmp44 = _tmp1*_tmp43
-    _tmp45 = _tmp3 + _tmp44
-    _tmp46 = _tmp4*_tmp45
-    _tmp47 = 2.0*_tmp37*th2_dot
-    _tmp48 = _tmp23*_tmp42
-    _tmp52 = _tmp33 + _tmp35
-    _tmp53 = _tmp36 + _tmp38
-    _tmp54 = _tmp47 + _tmp52
+    _tmp66 = _tmp42*l1
+    _tmp45 = _tmp1*_tmp66 + _tmp3
+    _tmp67 = 2.0*th1_dot
+    _tmp52 = _tmp33 + _tmp67*th2_dot
+    _tmp53 = _tmp1*_tmp67*u2 + _tmp36
+    _tmp69 = th2_dot*u2
+    _tmp54 = _tmp52 + _tmp68*_tmp69
+    _tmp70 = _k1 * _tmp49
     _Mr_0_2 = -_tmp49
-    _Mr_0_3 = -_tmp5
-    _Mr_1_1 = _tmp0 + _tmp13 * (_k4 + _tmp25) + 2.0 * _tmp18 + _tmp22
+    _Mr_0_3 = -_tmp57
+    _Mr_1_1 = _tmp0 + _tmp13 * (_k2 + _tmp71) + _tmp60 * _tmp68
     _Mr_2_0 = -_tmp49
-    _Mr_2_2 = _tmp25 + _tmp27
-    _Mr_3_0 = -_tmp5
-    _Vr_0_0 = -_tmp20*_tmp52 - _tmp22*th2_dot*u2 - _tmp29*_tmp53 - _tmp39*_tmp41
-    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp46*_tmp54 - _tmp49*_tmp53
-    _Vr_2_0 = _tmp1*(_tmp29*u1*u2 + _tmp40*_tmp49) - _tmp48*_tmp54
-    _Vr_3_0 = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45)
-    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _Mr_0_2*_u[2] + _Mr_0_3*_u[3]
-    _Mu_1_0 = _tmp9*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
-    _Mu_2_0 = _Mr_2_0*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
-    _Mu_3_0 = _Mr_3_0*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp50*_u[3]
+    _Mr_3_0 = -_tmp57
+    _Vr_0_0 = _k1 * (_tmp39 * _tmp40 + 2.0 * _tmp59 * _tmp69) - _tmp52 * _tmp59 - _tmp53 * _tmp60
+    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp45*_tmp54*_tmp56 - _tmp49*_tmp53
+    _Vr_2_0 = _tmp1*(_tmp40*_tmp49 + _tmp60*u1*u2) - _tmp42*_tmp54*_tmp61
+    _Vr_3_0 = _tmp56*(_tmp1*(_tmp40*_tmp45 + u2*(_tmp19*u1 + _tmp66*_tmp67)) + _tmp36*_tmp66)
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp70*_u[1] + _Mr_0_2*_u[2] + _Mr_0_3*_u[3]
+    _Mu_1_0 = _tmp70*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
+    _Mu_2_0 = _Mr_2_0*_u[0] + _tmp30*_u[1] + _tmp71*_u[2] + _tmp65*_u[3]
+    _Mu_3_0 = _Mr_3_0*_u[0] + _tmp31*_u[1] + _tmp65*_u[2] + _tmp50*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1311,68 +1213,53 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp1 = 1/l
     _tmp2 = th1 + th2
     _tmp3 = np.sin(_tmp2)
-    _tmp4 = lc2*m2
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6 + lc1*m1
-    _tmp8 = _tmp7*np.sin(th1)
-    _tmp49 = _tmp5 + _tmp8
-    _tmp9 = -_tmp1*_tmp49
+    _tmp55 = l1*m2
+    _tmp7 = _tmp55 + lc1*m1
+    _tmp56 = lc2*m2
+    _tmp57 = _tmp3*_tmp56
+    _tmp49 = _tmp57 + _tmp7*np.sin(th1)
     _tmp13 = 1/l**2
-    _tmp14 = lc1**2*m1
-    _tmp15 = l1**2*m2
-    _tmp16 = lc2**2*m2
-    _tmp17 = _tmp7*np.cos(th1)
-    _tmp18 = _tmp1*_tmp17
     _tmp19 = np.cos(_tmp2)
-    _tmp20 = _tmp19*_tmp4
-    _tmp21 = _tmp1*_tmp20
-    _tmp22 = 2*_tmp21
-    _tmp23 = _tmp6*lc2
-    _tmp24 = _tmp23*np.cos(th2)
-    _tmp25 = 2*_tmp24
-    _tmp50 = J2 + _tmp16
-    _tmp51 = J1 + _tmp14 + _tmp15
-    _tmp27 = _tmp50 + _tmp51
-    _tmp28 = _tmp1*_tmp24
-    _tmp29 = _tmp17 + _tmp20
-    _tmp30 = _tmp1*_tmp27 + 2*_tmp28 + _tmp29
-    _tmp31 = _tmp1*_tmp50 + _tmp20 + _tmp28
-    _tmp32 = _tmp24 + _tmp50
+    _tmp50 = J2 + lc2**2*m2
+    _tmp51 = J1 + l1**2*m2 + lc1**2*m1
+    _tmp58 = _tmp50 + _tmp51
+    _tmp59 = _tmp19*_tmp56
+    _tmp60 = _tmp59 + _tmp7*np.cos(th1)
+    _tmp61 = _tmp55*lc2
+    _tmp62 = _tmp61*np.cos(th2)
+    _tmp63 = 2*_tmp62
+    _tmp71 = _tmp58 + _tmp63
+    _tmp30 = _tmp1*_tmp71 + _tmp60
+    _tmp65 = _tmp50 + _tmp62
+    _tmp31 = _tmp1*_tmp65 + _tmp59
     _tmp33 = th2_dot**2
-    _tmp34 = 2*th1_dot
-    _tmp35 = _tmp34*th2_dot
     _tmp36 = th1_dot**2
-    _tmp37 = _tmp1*u2
-    _tmp38 = _tmp34*_tmp37
-    _tmp39 = _tmp0 + _tmp1*d0*m0 + _tmp18 + _tmp21
+    _tmp39 = _tmp0 + _tmp1*(_tmp60 + d0*m0)
     _tmp40 = u2**2
-    _tmp41 = _tmp1*_tmp40
     _tmp42 = np.sin(th2)
-    _tmp43 = _tmp42*l1
-    _tmp44 = _tmp1*_tmp43
-    _tmp45 = _tmp3 + _tmp44
-    _tmp46 = _tmp4*_tmp45
-    _tmp47 = 2*_tmp37*th2_dot
-    _tmp48 = _tmp23*_tmp42
-    _tmp52 = _tmp33 + _tmp35
-    _tmp53 = _tmp36 + _tmp38
-    _tmp54 = _tmp47 + _tmp52
+    _tmp66 = _tmp42*l1
+    _tmp45 = _tmp1*_tmp66 + _tmp3
+    _tmp67 = 2*th1_dot
+    _tmp52 = _tmp33 + _tmp67*th2_dot
+    _tmp53 = _tmp1*_tmp67*u2 + _tmp36
+    _tmp68 = 2*_tmp1
+    _tmp69 = th2_dot*u2
+    _tmp54 = _tmp52 + _tmp68*_tmp69
+    _tmp70 = -_tmp1*_tmp49
     _Mr_0_0 = _tmp0 + m0
     _Mr_0_2 = -_tmp49
-    _Mr_0_3 = -_tmp5
-    _Mr_1_1 = _tmp0 + _tmp13 * (J0 + _tmp50 + _tmp51 + d0 ** 2 * m0 + _tmp25) + 2 * _tmp18 + _tmp22
+    _Mr_0_3 = -_tmp57
+    _Mr_1_1 = _tmp0 + _tmp13 * (J0 + d0 ** 2 * m0 + _tmp71) + _tmp60 * _tmp68
     _Mr_2_0 = -_tmp49
-    _Mr_2_2 = _tmp25 + _tmp27
-    _Mr_3_0 = -_tmp5
-    _Vr_0_0 = -_tmp20*_tmp52 - _tmp22*th2_dot*u2 - _tmp29*_tmp53 - _tmp39*_tmp41
-    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp46*_tmp54 - _tmp49*_tmp53
-    _Vr_2_0 = _tmp1*(_tmp29*u1*u2 + _tmp40*_tmp49) - _tmp48*_tmp54
-    _Vr_3_0 = _tmp4*(_tmp19*_tmp37*u1 + _tmp34*_tmp44*u2 + _tmp36*_tmp43 + _tmp41*_tmp45)
-    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp9*_u[1] + _Mr_0_2*_u[2] + _Mr_0_3*_u[3]
-    _Mu_1_0 = _tmp9*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
-    _Mu_2_0 = _Mr_2_0*_u[0] + _tmp30*_u[1] + _Mr_2_2*_u[2] + _tmp32*_u[3]
-    _Mu_3_0 = _Mr_3_0*_u[0] + _tmp31*_u[1] + _tmp32*_u[2] + _tmp50*_u[3]
+    _Mr_3_0 = -_tmp57
+    _Vr_0_0 = -_tmp1*(_tmp39*_tmp40 + 2*_tmp59*_tmp69) - _tmp52*_tmp59 - _tmp53*_tmp60
+    _Vr_1_0 = _tmp1*_tmp39*u1*u2 - _tmp45*_tmp54*_tmp56 - _tmp49*_tmp53
+    _Vr_2_0 = _tmp1*(_tmp40*_tmp49 + _tmp60*u1*u2) - _tmp42*_tmp54*_tmp61
+    _Vr_3_0 = _tmp56*(_tmp1*(_tmp40*_tmp45 + u2*(_tmp19*u1 + _tmp66*_tmp67)) + _tmp36*_tmp66)
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp70*_u[1] + _Mr_0_2*_u[2] + _Mr_0_3*_u[3]
+    _Mu_1_0 = _tmp70*_u[0] + _Mr_1_1*_u[1] + _tmp30*_u[2] + _tmp31*_u[3]
+    _Mu_2_0 = _Mr_2_0*_u[0] + _tmp30*_u[1] + _tmp71*_u[2] + _tmp65*_u[3]
+    _Mu_3_0 = _Mr_3_0*_u[0] + _tmp31*_u[1] + _tmp65*_u[2] + _tmp50*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1387,7 +1274,7 @@ _LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 4). Operations after CSE: 121.
+    Returns shape (..., 4). Operations after CSE: 111.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1421,7 +1308,7 @@ def linearizing_torque(q, eta, u, p):
 
 def _observables_constants(_p):
     """The terms of observables that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
+    _, _, _, _, _, _, _, _, _, _, l, _, d0, = _p
     _tmp2 = -d0 + l
     return (_tmp2,)
 
@@ -1434,7 +1321,7 @@ def _observables_single(_q, _eta, _p):
     """observables for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, = _q
     u1, u2, _, _, = _eta
-    _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
+    _, _, _, _, _, _, l1, l2, _, _, l, r, _, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
@@ -1631,17 +1518,15 @@ def _platform_drift_single(_q, _eta, _p):
     """platform_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     u1, u2, _, _, = _eta
-    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p), None)
     _tmp1, = _c[1]
     _tmp0 = math.sin(phi)
-    _tmp2 = _tmp1*u1*u2
     _tmp3 = math.cos(phi)
-    _tmp4 = _tmp1*(u2*u2)
-    _out_0_0 = -_tmp0*_tmp2 - _tmp3*_tmp4
-    _out_1_0 = -_tmp0*_tmp4 + _tmp2*_tmp3
+    _tmp4 = _tmp1*u2
+    _out_0_0 = -_tmp4*(_tmp0*u1 + _tmp3*u2)
+    _out_1_0 = _tmp4*(-_tmp0*u2 + _tmp3*u1)
     return [_out_0_0, _out_1_0]
 
 
@@ -1652,11 +1537,10 @@ def _platform_drift_rows(_q, _eta, _p):
     _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _tmp0 = np.sin(phi)
     _tmp1 = 1/l
-    _tmp2 = _tmp1*u1*u2
     _tmp3 = np.cos(phi)
-    _tmp4 = _tmp1*u2**2
-    _out_0_0 = -_tmp0*_tmp2 - _tmp3*_tmp4
-    _out_1_0 = -_tmp0*_tmp4 + _tmp2*_tmp3
+    _tmp4 = _tmp1*u2
+    _out_0_0 = -_tmp4*(_tmp0*u1 + _tmp3*u2)
+    _out_1_0 = _tmp4*(-_tmp0*u2 + _tmp3*u1)
     return [_out_0_0, _out_1_0]
 
 
@@ -1667,7 +1551,7 @@ _PLATFORM_DRIFT_PACK = struct.Struct("2d").pack_into
 def platform_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (platform).
 
-    Returns shape (..., 2). Operations after CSE: 14.
+    Returns shape (..., 2). Operations after CSE: 13.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1834,7 +1718,7 @@ def task_output(q, eta, p):
 
 def _task_decoupling_constants(_p):
     """The terms of task_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _tmp2 = 1.0/l
     return (_tmp2,)
 
@@ -1846,7 +1730,7 @@ _TASK_DECOUPLING_CONSTANTS = [(None, (), None)]
 def _task_decoupling_single(_q, _eta, _p):
     """task_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
     _c = _TASK_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
@@ -1931,10 +1815,11 @@ def task_decoupling(q, eta, p):
 
 def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _, _, _, _, _, _, _, _, _, _, l, _, _, = _p
     _tmp1 = 1.0/l
-    _k0 = l * l
-    return (_tmp1, _k0,)
+    _k0 = 2.0 * _tmp1
+    _k1 = l * l
+    return (_tmp1, _k0, _k1,)
 
 
 #: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1945,29 +1830,26 @@ def _task_drift_single(_q, _eta, _p):
     """task_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
-    _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
     _c = _TASK_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
-    _tmp1, _k0, = _c[1]
+    _tmp1, _k0, _k1, = _c[1]
     _tmp0 = math.sin(phi)
-    _tmp2 = _tmp1*u2
-    _tmp3 = _tmp2*u1
     _tmp4 = math.cos(phi)
     _tmp5 = (u2*u2)
-    _tmp6 = _tmp1*_tmp5
-    _tmp7 = _tmp0*_tmp3 + _tmp4*_tmp6
-    _tmp8 = _tmp0*_tmp6
+    _tmp7 = _tmp1*(_tmp0*u1*u2 + _tmp4*_tmp5)
     _tmp9 = phi + th1
-    _tmp10 = 2.0*th1_dot
-    _tmp11 = _tmp10 * _tmp2 + _tmp5 / _k0 + th1_dot * th1_dot
-    _tmp12 = _tmp11*l1
+    _tmp15 = _k0 * u2
+    _tmp11 = _tmp5 / _k1 + th1_dot * (_tmp15 + th1_dot)
     _tmp13 = _tmp9 + th2
-    _tmp14 = l2*(_tmp11 + th2_dot*(_tmp10 + 2.0*_tmp2 + th2_dot))
+    _tmp14 = l2*(_tmp11 + th2_dot*(_tmp15 + 2.0*th1_dot + th2_dot))
+    _tmp16 = -_tmp0*_tmp5 + _tmp4*u1*u2
+    _tmp17 = _tmp11*l1
     _out_0_0 = -_tmp7
-    _out_1_0 = _tmp3*_tmp4 - _tmp8
-    _out_2_0 = -_tmp12*math.cos(_tmp9) - _tmp14*math.cos(_tmp13) - _tmp7
-    _out_3_0 = _tmp1*_tmp4*u1*u2 - _tmp12*math.sin(_tmp9) - _tmp14*math.sin(_tmp13) - _tmp8
+    _out_1_0 = _tmp1*_tmp16
+    _out_2_0 = -_tmp14*math.cos(_tmp13) - _tmp17*math.cos(_tmp9) - _tmp7
+    _out_3_0 = _tmp1*_tmp16 - _tmp14*math.sin(_tmp13) - _tmp17*math.sin(_tmp9)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -1978,23 +1860,20 @@ def _task_drift_rows(_q, _eta, _p):
     _, _, _, _, _, _, l1, l2, _, _, l, _, _, = _p
     _tmp0 = np.sin(phi)
     _tmp1 = 1/l
-    _tmp2 = _tmp1*u2
-    _tmp3 = _tmp2*u1
     _tmp4 = np.cos(phi)
     _tmp5 = u2**2
-    _tmp6 = _tmp1*_tmp5
-    _tmp7 = _tmp0*_tmp3 + _tmp4*_tmp6
-    _tmp8 = _tmp0*_tmp6
+    _tmp7 = _tmp1*(_tmp0*u1*u2 + _tmp4*_tmp5)
     _tmp9 = phi + th1
-    _tmp10 = 2*th1_dot
-    _tmp11 = _tmp10*_tmp2 + _tmp5/l**2 + th1_dot**2
-    _tmp12 = _tmp11*l1
+    _tmp15 = 2*_tmp1*u2
+    _tmp11 = _tmp5/l**2 + th1_dot*(_tmp15 + th1_dot)
     _tmp13 = _tmp9 + th2
-    _tmp14 = l2*(_tmp11 + th2_dot*(_tmp10 + 2*_tmp2 + th2_dot))
+    _tmp14 = l2*(_tmp11 + th2_dot*(_tmp15 + 2*th1_dot + th2_dot))
+    _tmp16 = -_tmp0*_tmp5 + _tmp4*u1*u2
+    _tmp17 = _tmp11*l1
     _out_0_0 = -_tmp7
-    _out_1_0 = _tmp3*_tmp4 - _tmp8
-    _out_2_0 = -_tmp12*np.cos(_tmp9) - _tmp14*np.cos(_tmp13) - _tmp7
-    _out_3_0 = _tmp1*_tmp4*u1*u2 - _tmp12*np.sin(_tmp9) - _tmp14*np.sin(_tmp13) - _tmp8
+    _out_1_0 = _tmp1*_tmp16
+    _out_2_0 = -_tmp14*np.cos(_tmp13) - _tmp17*np.cos(_tmp9) - _tmp7
+    _out_3_0 = _tmp1*_tmp16 - _tmp14*np.sin(_tmp13) - _tmp17*np.sin(_tmp9)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -2005,7 +1884,7 @@ _TASK_DRIFT_PACK = struct.Struct("4d").pack_into
 def task_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (task).
 
-    Returns shape (..., 4). Operations after CSE: 47.
+    Returns shape (..., 4). Operations after CSE: 45.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2049,7 +1928,6 @@ _TASK_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, = _q
-    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
     _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p), None)
@@ -2187,27 +2065,23 @@ def task_det_factors_D_q(q, eta, p):
 
 def _task_linearizing_torque_constants(_p):
     """The terms of task_linearizing_torque that read the parameters alone."""
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, d0, = _p
     _tmp2 = 1.0/l
     _tmp16 = 1.0/(l*l)
     _tmp24 = m1 + m2
-    _tmp27 = lc2*m2
-    _tmp29 = l1*m2
-    _tmp30 = _tmp29 + lc1*m1
-    _k0 = -_tmp2
-    _tmp36 = (lc1*lc1)*m1
-    _tmp37 = (l1*l1)*m2
-    _tmp38 = (lc2*lc2)*m2
-    _tmp44 = _tmp29*lc2
-    _tmp64 = J2 + _tmp38
-    _tmp65 = J1 + _tmp36 + _tmp37
-    _tmp48 = _tmp64 + _tmp65
-    _k1 = _tmp2 * _tmp48
-    _k2 = _tmp2 * _tmp64
-    _k3 = _tmp2 * d0 * m0 + _tmp24
+    _tmp71 = l1*m2
+    _tmp30 = _tmp71 + lc1*m1
+    _tmp72 = lc2*m2
+    _tmp64 = J2 + (lc2*lc2)*m2
+    _tmp65 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1
+    _tmp74 = _tmp64 + _tmp65
+    _tmp77 = _tmp71*lc2
+    _k0 = d0 * m0
+    _k1 = -_tmp2
     _Mr_0_0 = _tmp24 + m0
-    _k4 = J0 + _tmp64 + _tmp65 + d0 * d0 * m0
-    return (_tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp64, _tmp65, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4,)
+    _k2 = J0 + d0 * d0 * m0
+    _k3 = 2.0 * _tmp2
+    return (_tmp2, _tmp16, _tmp24, _tmp71, _tmp30, _tmp72, _tmp64, _tmp65, _tmp74, _tmp77, _k0, _k1, _Mr_0_0, _k2, _k3,)
 
 
 #: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2218,86 +2092,74 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     """task_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     u1, u2, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, _, d0, = _p
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, = _p
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
-    _tmp2, _tmp16, _tmp24, _tmp27, _tmp29, _tmp30, _k0, _tmp36, _tmp37, _tmp38, _tmp44, _tmp64, _tmp65, _tmp48, _k1, _k2, _k3, _Mr_0_0, _k4, = _c[1]
+    _tmp2, _tmp16, _tmp24, _tmp71, _tmp30, _tmp72, _tmp64, _tmp65, _tmp74, _tmp77, _k0, _k1, _Mr_0_0, _k2, _k3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp3 = phi + th1
-    _tmp4 = l1*math.sin(_tmp3)
     _tmp5 = _tmp3 + th2
-    _tmp6 = l2*math.sin(_tmp5)
-    _tmp7 = l1*math.cos(_tmp3)
-    _tmp8 = l2*math.cos(_tmp5)
-    _tmp9 = _tmp2*u2
-    _tmp10 = _tmp9*u1
     _tmp11 = (u2*u2)
-    _tmp12 = _tmp11*_tmp2
-    _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10
-    _tmp14 = _tmp1*_tmp12
+    _tmp68 = u1*u2
+    _tmp13 = _tmp2*(_tmp0*_tmp11 + _tmp1*_tmp68)
     _tmp15 = (th1_dot*th1_dot)
-    _tmp17 = 2.0*th1_dot
-    _tmp18 = _tmp17*_tmp9
-    _tmp61 = _tmp15 + _tmp18
+    _tmp69 = _tmp2*u2
+    _tmp70 = 2.0*th1_dot
+    _tmp61 = _tmp15 + _tmp69*_tmp70
     _tmp19 = _tmp11*_tmp16 + _tmp61
     _tmp20 = (th2_dot*th2_dot)
-    _tmp21 = _tmp17*th2_dot
-    _tmp22 = 2.0*_tmp9*th2_dot
-    _tmp62 = _tmp20 + _tmp21 + _tmp22
+    _tmp62 = _tmp20 + 2.0*th2_dot*(_tmp69 + th1_dot)
     _tmp23 = _tmp19 + _tmp62
     _tmp25 = th1 + th2
     _tmp26 = math.sin(_tmp25)
-    _tmp28 = _tmp26*_tmp27
-    _tmp31 = _tmp30*math.sin(th1)
-    _tmp63 = _tmp28 + _tmp31
-    _tmp32 = _k0 * _tmp63
-    _tmp39 = _tmp30*math.cos(th1)
-    _tmp40 = _tmp2*_tmp39
+    _tmp73 = _tmp26*_tmp72
+    _tmp63 = _tmp30*math.sin(th1) + _tmp73
     _tmp41 = math.cos(_tmp25)
-    _tmp42 = _tmp27*_tmp41
-    _tmp43 = _tmp2*_tmp42
-    _tmp45 = _tmp44*math.cos(th2)
-    _tmp46 = 2.0*_tmp45
-    _tmp49 = _tmp2*_tmp45
-    _tmp50 = _tmp39 + _tmp42
-    _tmp51 = _k1 + 2.0 * _tmp49 + _tmp50
-    _tmp52 = _k2 + _tmp42 + _tmp49
-    _tmp53 = _tmp45 + _tmp64
-    _tmp54 = _k3 + _tmp40 + _tmp43
+    _tmp75 = _tmp41*_tmp72
+    _tmp76 = _tmp30*math.cos(th1) + _tmp75
+    _tmp78 = _tmp77*math.cos(th2)
+    _tmp79 = 2.0*_tmp78
+    _tmp89 = _tmp74 + _tmp79
+    _tmp51 = _tmp2*_tmp89 + _tmp76
+    _tmp81 = _tmp64 + _tmp78
+    _tmp52 = _tmp2*_tmp81 + _tmp75
+    _tmp54 = _tmp2 * (_tmp76 + _k0) + _tmp24
     _tmp55 = math.sin(th2)
-    _tmp56 = _tmp55*l1
-    _tmp57 = _tmp2*_tmp56
-    _tmp58 = _tmp26 + _tmp57
-    _tmp59 = _tmp27*_tmp58
-    _tmp60 = _tmp44*_tmp55
-    _tmp66 = _tmp4 + _tmp6
-    _tmp67 = _tmp7 + _tmp8
+    _tmp82 = _tmp55*l1
+    _tmp58 = _tmp2*_tmp82 + _tmp26
+    _tmp83 = l1*math.sin(_tmp3)
+    _tmp84 = l2*math.sin(_tmp5)
+    _tmp66 = _tmp83 + _tmp84
+    _tmp85 = l1*math.cos(_tmp3)
+    _tmp86 = l2*math.cos(_tmp5)
+    _tmp67 = _tmp85 + _tmp86
+    _tmp87 = _tmp0*_tmp68 - _tmp1*_tmp11
+    _tmp88 = _k1 * _tmp63
     _Phi_0_1 = -_tmp1
     _Phi_2_1 = -_tmp1 - _tmp2*_tmp66
     _Phi_2_2 = -_tmp66
-    _Phi_2_3 = -_tmp6
+    _Phi_2_3 = -_tmp84
     _Phi_3_1 = _tmp0 + _tmp2*_tmp67
     _drift_0_0 = -_tmp13
-    _drift_1_0 = _tmp0*_tmp10 - _tmp14
-    _drift_2_0 = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
-    _drift_3_0 = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
+    _drift_1_0 = _tmp2*_tmp87
+    _drift_2_0 = -_tmp13 - _tmp19*_tmp85 - _tmp23*_tmp86
+    _drift_3_0 = -_tmp19*_tmp83 + _tmp2*_tmp87 - _tmp23*_tmp84
     _Mr_0_2 = -_tmp63
-    _Mr_0_3 = -_tmp28
-    _Mr_1_1 = _tmp16 * (_k4 + _tmp46) + _tmp24 + 2.0 * _tmp40 + 2.0 * _tmp43
+    _Mr_0_3 = -_tmp73
+    _Mr_1_1 = _tmp16 * (_k2 + _tmp89) + _k3 * _tmp76 + _tmp24
     _Mr_2_0 = -_tmp63
-    _Mr_2_2 = _tmp46 + _tmp48
-    _Mr_3_0 = -_tmp28
-    _Vr_0_0 = -_tmp12*_tmp54 - _tmp42*_tmp62 - _tmp50*_tmp61
-    _Vr_1_0 = _tmp2*_tmp54*u1*u2 - _tmp59*_tmp62 - _tmp61*_tmp63
-    _Vr_2_0 = _tmp2*(_tmp11*_tmp63 + _tmp50*u1*u2) - _tmp60*_tmp62
-    _Vr_3_0 = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2)
+    _Mr_3_0 = -_tmp73
+    _Vr_0_0 = -_tmp11*_tmp2*_tmp54 - _tmp61*_tmp76 - _tmp62*_tmp75
+    _Vr_1_0 = _tmp2*_tmp54*u1*u2 - _tmp58*_tmp62*_tmp72 - _tmp61*_tmp63
+    _Vr_2_0 = _tmp2*(_tmp11*_tmp63 + _tmp68*_tmp76) - _tmp55*_tmp62*_tmp77
+    _Vr_3_0 = _tmp72*(_tmp15*_tmp82 + _tmp2*(_tmp11*_tmp58 + u2*(_tmp41*u1 + _tmp70*_tmp82)))
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
-    _s0 = _Phi_2_2*_tmp8
+    _s0 = _Phi_2_2*_tmp86
     _s3 = _Phi_2_3*_tmp67
     _s6 = _tmp0 * _s0 - _tmp0 * _s3
     _s7 = _tmp1 * _Phi_2_3 * _tmp67 - _tmp1 * _s0
@@ -2305,9 +2167,9 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s9 = _tmp0*_tmp1
     _s11 = _tmp1*_Phi_3_1
     _s12 = _tmp0*_tmp0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp8 * _s12 + _tmp8 * _s8
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp86 * _s12 + _tmp86 * _s8
     _s15 = _tmp1 * _Phi_2_2 * _Phi_3_1 + _tmp0 * _tmp0 * _tmp67 - _Phi_2_2 * _s9 - _tmp67 * _s8
-    _s22 = _tmp0*_tmp8
+    _s22 = _tmp0*_tmp86
     _s23 = _Phi_0_1*_tmp1
     _s24 = _tmp0*_Phi_3_1
     _s25 = _tmp0*_tmp0
@@ -2317,12 +2179,12 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _inv = 1.0/_det
     _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp67 - _Phi_0_1 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp0 * _s0 - _tmp0 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp8 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp8 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp86 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp86 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
     _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (-_Phi_0_1 * _tmp1 * _Phi_2_2 + _Phi_2_2 * _s25))
-    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
-    _Mu_1_0 = _tmp32*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
-    _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
-    _Mu_3_0 = _Mr_3_0*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp64*_uu_3_0
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp88*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
+    _Mu_1_0 = _tmp88*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
+    _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _tmp89*_uu_2_0 + _tmp81*_uu_3_0
+    _Mu_3_0 = _Mr_3_0*_uu_0_0 + _tmp52*_uu_1_0 + _tmp81*_uu_2_0 + _tmp64*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2339,91 +2201,76 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp1 = np.sin(phi)
     _tmp2 = 1/l
     _tmp3 = phi + th1
-    _tmp4 = l1*np.sin(_tmp3)
     _tmp5 = _tmp3 + th2
-    _tmp6 = l2*np.sin(_tmp5)
-    _tmp7 = l1*np.cos(_tmp3)
-    _tmp8 = l2*np.cos(_tmp5)
-    _tmp9 = _tmp2*u2
-    _tmp10 = _tmp9*u1
     _tmp11 = u2**2
-    _tmp12 = _tmp11*_tmp2
-    _tmp13 = _tmp0*_tmp12 + _tmp1*_tmp10
-    _tmp14 = _tmp1*_tmp12
+    _tmp68 = u1*u2
+    _tmp13 = _tmp2*(_tmp0*_tmp11 + _tmp1*_tmp68)
     _tmp15 = th1_dot**2
     _tmp16 = 1/l**2
-    _tmp17 = 2*th1_dot
-    _tmp18 = _tmp17*_tmp9
-    _tmp61 = _tmp15 + _tmp18
+    _tmp69 = _tmp2*u2
+    _tmp70 = 2*th1_dot
+    _tmp61 = _tmp15 + _tmp69*_tmp70
     _tmp19 = _tmp11*_tmp16 + _tmp61
     _tmp20 = th2_dot**2
-    _tmp21 = _tmp17*th2_dot
-    _tmp22 = 2*_tmp9*th2_dot
-    _tmp62 = _tmp20 + _tmp21 + _tmp22
+    _tmp62 = _tmp20 + 2*th2_dot*(_tmp69 + th1_dot)
     _tmp23 = _tmp19 + _tmp62
     _tmp24 = m1 + m2
     _tmp25 = th1 + th2
     _tmp26 = np.sin(_tmp25)
-    _tmp27 = lc2*m2
-    _tmp28 = _tmp26*_tmp27
-    _tmp29 = l1*m2
-    _tmp30 = _tmp29 + lc1*m1
-    _tmp31 = _tmp30*np.sin(th1)
-    _tmp63 = _tmp28 + _tmp31
-    _tmp32 = -_tmp2*_tmp63
-    _tmp36 = lc1**2*m1
-    _tmp37 = l1**2*m2
-    _tmp38 = lc2**2*m2
-    _tmp39 = _tmp30*np.cos(th1)
-    _tmp40 = _tmp2*_tmp39
+    _tmp71 = l1*m2
+    _tmp30 = _tmp71 + lc1*m1
+    _tmp72 = lc2*m2
+    _tmp73 = _tmp26*_tmp72
+    _tmp63 = _tmp30*np.sin(th1) + _tmp73
     _tmp41 = np.cos(_tmp25)
-    _tmp42 = _tmp27*_tmp41
-    _tmp43 = _tmp2*_tmp42
-    _tmp44 = _tmp29*lc2
-    _tmp45 = _tmp44*np.cos(th2)
-    _tmp46 = 2*_tmp45
-    _tmp64 = J2 + _tmp38
-    _tmp65 = J1 + _tmp36 + _tmp37
-    _tmp48 = _tmp64 + _tmp65
-    _tmp49 = _tmp2*_tmp45
-    _tmp50 = _tmp39 + _tmp42
-    _tmp51 = _tmp2*_tmp48 + 2*_tmp49 + _tmp50
-    _tmp52 = _tmp2*_tmp64 + _tmp42 + _tmp49
-    _tmp53 = _tmp45 + _tmp64
-    _tmp54 = _tmp2*d0*m0 + _tmp24 + _tmp40 + _tmp43
+    _tmp64 = J2 + lc2**2*m2
+    _tmp65 = J1 + l1**2*m2 + lc1**2*m1
+    _tmp74 = _tmp64 + _tmp65
+    _tmp75 = _tmp41*_tmp72
+    _tmp76 = _tmp30*np.cos(th1) + _tmp75
+    _tmp77 = _tmp71*lc2
+    _tmp78 = _tmp77*np.cos(th2)
+    _tmp79 = 2*_tmp78
+    _tmp89 = _tmp74 + _tmp79
+    _tmp51 = _tmp2*_tmp89 + _tmp76
+    _tmp81 = _tmp64 + _tmp78
+    _tmp52 = _tmp2*_tmp81 + _tmp75
+    _tmp54 = _tmp2*(_tmp76 + d0*m0) + _tmp24
     _tmp55 = np.sin(th2)
-    _tmp56 = _tmp55*l1
-    _tmp57 = _tmp2*_tmp56
-    _tmp58 = _tmp26 + _tmp57
-    _tmp59 = _tmp27*_tmp58
-    _tmp60 = _tmp44*_tmp55
-    _tmp66 = _tmp4 + _tmp6
-    _tmp67 = _tmp7 + _tmp8
+    _tmp82 = _tmp55*l1
+    _tmp58 = _tmp2*_tmp82 + _tmp26
+    _tmp83 = l1*np.sin(_tmp3)
+    _tmp84 = l2*np.sin(_tmp5)
+    _tmp66 = _tmp83 + _tmp84
+    _tmp85 = l1*np.cos(_tmp3)
+    _tmp86 = l2*np.cos(_tmp5)
+    _tmp67 = _tmp85 + _tmp86
+    _tmp87 = _tmp0*_tmp68 - _tmp1*_tmp11
+    _tmp88 = -_tmp2*_tmp63
     _Phi_0_1 = -_tmp1
     _Phi_2_1 = -_tmp1 - _tmp2*_tmp66
     _Phi_2_2 = -_tmp66
-    _Phi_2_3 = -_tmp6
+    _Phi_2_3 = -_tmp84
     _Phi_3_1 = _tmp0 + _tmp2*_tmp67
     _drift_0_0 = -_tmp13
-    _drift_1_0 = _tmp0*_tmp10 - _tmp14
-    _drift_2_0 = -_tmp13 - _tmp19*_tmp7 - _tmp23*_tmp8
-    _drift_3_0 = _tmp0*_tmp2*u1*u2 - _tmp14 - _tmp19*_tmp4 - _tmp23*_tmp6
+    _drift_1_0 = _tmp2*_tmp87
+    _drift_2_0 = -_tmp13 - _tmp19*_tmp85 - _tmp23*_tmp86
+    _drift_3_0 = -_tmp19*_tmp83 + _tmp2*_tmp87 - _tmp23*_tmp84
     _Mr_0_0 = _tmp24 + m0
     _Mr_0_2 = -_tmp63
-    _Mr_0_3 = -_tmp28
-    _Mr_1_1 = _tmp16 * (J0 + _tmp64 + _tmp65 + d0 ** 2 * m0 + _tmp46) + _tmp24 + 2 * _tmp40 + 2 * _tmp43
+    _Mr_0_3 = -_tmp73
+    _Mr_1_1 = _tmp16 * (J0 + d0 ** 2 * m0 + _tmp89) + 2 * _tmp2 * _tmp76 + _tmp24
     _Mr_2_0 = -_tmp63
-    _Mr_2_2 = _tmp46 + _tmp48
-    _Mr_3_0 = -_tmp28
-    _Vr_0_0 = -_tmp12*_tmp54 - _tmp42*_tmp62 - _tmp50*_tmp61
-    _Vr_1_0 = _tmp2*_tmp54*u1*u2 - _tmp59*_tmp62 - _tmp61*_tmp63
-    _Vr_2_0 = _tmp2*(_tmp11*_tmp63 + _tmp50*u1*u2) - _tmp60*_tmp62
-    _Vr_3_0 = _tmp27*(_tmp10*_tmp41 + _tmp12*_tmp58 + _tmp15*_tmp56 + _tmp17*_tmp57*u2)
+    _Mr_3_0 = -_tmp73
+    _Vr_0_0 = -_tmp11*_tmp2*_tmp54 - _tmp61*_tmp76 - _tmp62*_tmp75
+    _Vr_1_0 = _tmp2*_tmp54*u1*u2 - _tmp58*_tmp62*_tmp72 - _tmp61*_tmp63
+    _Vr_2_0 = _tmp2*(_tmp11*_tmp63 + _tmp68*_tmp76) - _tmp55*_tmp62*_tmp77
+    _Vr_3_0 = _tmp72*(_tmp15*_tmp82 + _tmp2*(_tmp11*_tmp58 + u2*(_tmp41*u1 + _tmp70*_tmp82)))
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
-    _s0 = _Phi_2_2*_tmp8
+    _s0 = _Phi_2_2*_tmp86
     _s3 = _Phi_2_3*_tmp67
     _s6 = _tmp0 * _s0 - _tmp0 * _s3
     _s7 = _tmp1 * _Phi_2_3 * _tmp67 - _tmp1 * _s0
@@ -2431,9 +2278,9 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _s9 = _tmp0*_tmp1
     _s11 = _tmp1*_Phi_3_1
     _s12 = _tmp0*_tmp0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp8 * _s12 + _tmp8 * _s8
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp86 * _s12 + _tmp86 * _s8
     _s15 = _tmp1 * _Phi_2_2 * _Phi_3_1 + _tmp0 * _tmp0 * _tmp67 - _Phi_2_2 * _s9 - _tmp67 * _s8
-    _s22 = _tmp0*_tmp8
+    _s22 = _tmp0*_tmp86
     _s23 = _Phi_0_1*_tmp1
     _s24 = _tmp0*_Phi_3_1
     _s25 = _tmp0*_tmp0
@@ -2443,12 +2290,12 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _inv = 1.0/_det
     _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp67 - _Phi_0_1 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp0 * _s0 - _tmp0 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp8 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp8 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp86 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp86 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
     _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (-_Phi_0_1 * _tmp1 * _Phi_2_2 + _Phi_2_2 * _s25))
-    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp32*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
-    _Mu_1_0 = _tmp32*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
-    _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp53*_uu_3_0
-    _Mu_3_0 = _Mr_3_0*_uu_0_0 + _tmp52*_uu_1_0 + _tmp53*_uu_2_0 + _tmp64*_uu_3_0
+    _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp88*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
+    _Mu_1_0 = _tmp88*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
+    _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _tmp89*_uu_2_0 + _tmp81*_uu_3_0
+    _Mu_3_0 = _Mr_3_0*_uu_0_0 + _tmp52*_uu_1_0 + _tmp81*_uu_2_0 + _tmp64*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2463,7 +2310,7 @@ _TASK_LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
 def task_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
-    Returns shape (..., 4). Operations after CSE: 163.
+    Returns shape (..., 4). Operations after CSE: 151.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q

@@ -2,8 +2,8 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:5abdba1c5acd3efa5ec2857c1684a37a0441fa4db134080135b02fb7f96d6d18
-// content:  sha256:50e2252b6d907ef53dc576fa5cc1466b607caf36bb6a87ec7e46f5dc4949d23b
+// inputs:   sha256:b3bbfee49702a98056441af0d91af9cc1e4396bd4602aea87bdbbf68099cbe6d
+// content:  sha256:a6034b32a95eadff11c5e6595b45b95053e4e7d82d32d36667e77aeadd475304
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *
  * Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -134,30 +134,30 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double _tmp1 = d0 - l;
     const double _tmp2 = phi + th1;
     const double _tmp3 = _tmp2 + th2;
-    const double _tmp4 = lc2*m2;
-    const double _tmp5 = _tmp4*nhgen_sin(_tmp3);
-    const double _tmp6 = l1*m2;
-    const double _tmp7 = _tmp6 + lc1*m1;
-    const double _tmp8 = _tmp5 + _tmp7*nhgen_sin(_tmp2);
-    const double _tmp19 = _tmp1*m0;
-    const double _tmp9 = -_tmp19*nhgen_sin(phi) - _tmp8;
-    const double _tmp12 = _tmp4*nhgen_cos(_tmp3);
-    const double _tmp13 = _tmp12 + _tmp7*nhgen_cos(_tmp2);
-    const double _tmp14 = _tmp13 + _tmp19*nhgen_cos(phi);
-    const double _tmp15 = _tmp6*lc2*nhgen_cos(th2);
+    const double _tmp19 = l1*m2;
+    const double _tmp7 = _tmp19 + lc1*m1;
+    const double _tmp20 = lc2*m2;
+    const double _tmp21 = _tmp20*nhgen_sin(_tmp3);
+    const double _tmp8 = _tmp21 + _tmp7*nhgen_sin(_tmp2);
+    const double _tmp22 = _tmp1*m0;
+    const double _tmp9 = -_tmp22*nhgen_sin(phi) - _tmp8;
+    const double _tmp23 = _tmp20*nhgen_cos(_tmp3);
+    const double _tmp13 = _tmp23 + _tmp7*nhgen_cos(_tmp2);
+    const double _tmp14 = _tmp13 + _tmp22*nhgen_cos(phi);
     const double _tmp16 = J2 + (lc2*lc2)*m2;
-    const double _tmp17 = J1 + 2*_tmp15 + _tmp16 + (l1*l1)*m2 + (lc1*lc1)*m1;
-    const double _tmp18 = _tmp15 + _tmp16;
+    const double _tmp24 = lc2*nhgen_cos(th2);
+    const double _tmp17 = J1 + _tmp16 + _tmp19*(2*_tmp24 + l1) + (lc1*lc1)*m1;
+    const double _tmp18 = _tmp16 + _tmp19*_tmp24;
     /* Outputs */
     double _blk_out[25] = {0.0};
     _blk_out[0] = _tmp0;
     _blk_out[2] = _tmp9;
     _blk_out[3] = -_tmp8;
-    _blk_out[4] = -_tmp5;
+    _blk_out[4] = -_tmp21;
     _blk_out[6] = _tmp0;
     _blk_out[7] = _tmp14;
     _blk_out[8] = _tmp13;
-    _blk_out[9] = _tmp12;
+    _blk_out[9] = _tmp23;
     _blk_out[10] = _tmp9;
     _blk_out[11] = _tmp14;
     _blk_out[12] = J0 + _tmp17 + m0*(d0*(d0 - 2*l) + (l*l));
@@ -168,12 +168,12 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     _blk_out[17] = _tmp17;
     _blk_out[18] = _tmp17;
     _blk_out[19] = _tmp18;
-    _blk_out[20] = -_tmp5;
-    _blk_out[21] = _tmp12;
+    _blk_out[20] = -_tmp21;
+    _blk_out[21] = _tmp23;
     _blk_out[22] = _tmp18;
     _blk_out[23] = _tmp18;
     _blk_out[24] = _tmp16;
-    /* Total ops: 55 */
+    /* Total ops: 54 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -254,7 +254,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {5, 5}, 25, 55,
+    2, {5, 5}, 25, 54,
 };
 
 const nhgen_kernel_meta *ddmm_mass_matrix_meta(void)
@@ -282,37 +282,33 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double lc2 = _p[9 * _ld];
     const double l = _p[10 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (22) */
+    /* Intermediate terms (18) */
     const double _tmp0 = (th2_dot*th2_dot);
     const double _tmp1 = phi + th1;
     const double _tmp2 = _tmp1 + th2;
-    const double _tmp3 = lc2*m2;
-    const double _tmp4 = _tmp3*nhgen_cos(_tmp2);
-    const double _tmp5 = 2*phi_dot;
-    const double _tmp6 = _tmp4*th2_dot;
-    const double _tmp7 = 2*th1_dot;
     const double _tmp8 = (th1_dot*th1_dot);
-    const double _tmp9 = l1*m2;
-    const double _tmp10 = _tmp9 + lc1*m1;
-    const double _tmp11 = _tmp10*nhgen_cos(_tmp1) + _tmp4;
-    const double _tmp12 = _tmp5*th1_dot;
+    const double _tmp20 = l1*m2;
+    const double _tmp10 = _tmp20 + lc1*m1;
+    const double _tmp21 = lc2*m2;
+    const double _tmp22 = _tmp21*nhgen_cos(_tmp2);
+    const double _tmp11 = _tmp10*nhgen_cos(_tmp1) + _tmp22;
     const double _tmp13 = (phi_dot*phi_dot);
     const double _tmp14 = -d0 + l;
-    const double _tmp15 = _tmp3*nhgen_sin(_tmp2);
-    const double _tmp16 = _tmp15*th2_dot;
-    const double _tmp17 = _tmp10*nhgen_sin(_tmp1) + _tmp15;
-    const double _tmp18 = _tmp9*lc2*nhgen_sin(th2);
-    const double _tmp20 = _tmp5 + _tmp7;
-    const double _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot);
-    const double _tmp21 = _tmp12 + _tmp8;
+    const double _tmp23 = _tmp21*nhgen_sin(_tmp2);
+    const double _tmp17 = _tmp10*nhgen_sin(_tmp1) + _tmp23;
+    const double _tmp24 = 2*phi_dot;
+    const double _tmp25 = _tmp20*lc2*nhgen_sin(th2);
+    const double _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2*th1_dot + th2_dot);
+    const double _tmp26 = _tmp24*th1_dot + _tmp8;
+    const double _tmp27 = _tmp0 + 2*th2_dot*(phi_dot + th1_dot);
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp20*_tmp6;
-    _blk_out[1] = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21;
+    _blk_out[0] = -_tmp11*_tmp26 + _tmp13*(-_tmp11 + _tmp14*m0*nhgen_cos(phi)) - _tmp22*_tmp27;
+    _blk_out[1] = _tmp13*(_tmp14*m0*nhgen_sin(phi) - _tmp17) - _tmp17*_tmp26 - _tmp23*_tmp27;
     _blk_out[2] = _tmp19;
     _blk_out[3] = _tmp19;
-    _blk_out[4] = _tmp18*(_tmp13 + _tmp21);
-    /* Total ops: 58 */
+    _blk_out[4] = _tmp25*(_tmp13 + _tmp26);
+    /* Total ops: 56 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -377,7 +373,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 58,
+    1, {5, 1}, 5, 56,
 };
 
 const nhgen_kernel_meta *ddmm_bias_meta(void)
@@ -814,7 +810,8 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp15 = (lc2*lc2)*m2;
     const double _tmp43 = J2 + _tmp15;
     const double _tmp44 = J1 + _tmp13 + _tmp14;
-    const double _tmp16 = _tmp11*(J0 + _tmp43 + _tmp44 + (d0*d0)*m0) + _tmp12*(m1 + m2);
+    const double _tmp49 = _tmp43 + _tmp44;
+    const double _tmp16 = _tmp11*(J0 + _tmp49 + (d0*d0)*m0) + _tmp12*(m1 + m2);
     const double _tmp17 = _tmp1*nhgen_cos(th1);
     const double _tmp18 = _tmp11*_tmp3;
     const double _tmp19 = 2*_tmp18*l;
@@ -832,8 +829,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double _tmp30 = _tmp29*l;
     const double _tmp31 = _tmp20*_tmp30;
     const double _tmp32 = _tmp28 + _tmp31;
-    const double _tmp34 = _tmp43 + _tmp44;
-    const double _tmp46 = _tmp22 + _tmp34;
+    const double _tmp46 = _tmp22 + _tmp49;
     const double _tmp35 = _tmp17*_tmp30 + _tmp29*_tmp46;
     const double _tmp36 = -_tmp27 - _tmp32 - _tmp35;
     const double _tmp47 = _tmp21 + _tmp43;
@@ -861,7 +857,7 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     _blk_out[13] = _tmp41;
     _blk_out[14] = _tmp47;
     _blk_out[15] = _tmp43;
-    /* Total ops: 88 */
+    /* Total ops: 87 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -933,7 +929,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {4, 4}, 16, 88,
+    2, {4, 4}, 16, 87,
 };
 
 const nhgen_kernel_meta *ddmm_reduced_mass_matrix_meta(void)
@@ -963,65 +959,52 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (51) */
+    /* Intermediate terms (38) */
     const double _tmp0 = th1 + th2;
     const double _tmp1 = nhgen_cos(_tmp0);
     const double _tmp2 = nhgen_sin(_tmp0);
-    const double _tmp3 = _tmp2*l;
     const double _tmp4 = (1.0/b);
-    const double _tmp5 = 2*_tmp4;
     const double _tmp6 = nhgen_sin(th2);
-    const double _tmp48 = _tmp6*l1;
-    const double _tmp8 = _tmp48*_tmp5;
-    const double _tmp9 = _tmp3*_tmp5 + _tmp8;
+    const double _tmp43 = _tmp6*l1;
+    const double _tmp44 = _tmp2*l + _tmp43;
+    const double _tmp45 = 2*_tmp4;
+    const double _tmp9 = _tmp44*_tmp45;
     const double _tmp10 = -_tmp1 + _tmp9;
-    const double _tmp49 = lc2*m2;
-    const double _tmp50 = _tmp10*_tmp49;
-    const double _tmp13 = th1_dot*th2_dot;
     const double _tmp14 = (th2_dot*th2_dot);
-    const double _tmp15 = (1.0/2.0)*_tmp14;
-    const double _tmp51 = _tmp4*r;
-    const double _tmp17 = _tmp51*th2_dot;
-    const double _tmp18 = _tmp17*theta_r_dot;
     const double _tmp19 = (r*r);
     const double _tmp20 = (1.0/(b*b));
-    const double _tmp21 = l*m2;
-    const double _tmp22 = l1*m2;
-    const double _tmp23 = _tmp22 + lc1*m1;
-    const double _tmp24 = _tmp1*_tmp49 + _tmp23*nhgen_cos(th1);
-    const double _tmp25 = _tmp21 + _tmp24 + d0*m0 + l*m1;
-    const double _tmp52 = _tmp20*_tmp25;
-    const double _tmp27 = _tmp19*_tmp52;
-    const double _tmp28 = theta_l_dot*theta_r_dot;
+    const double _tmp23 = l1*m2 + lc1*m1;
+    const double _tmp46 = lc2*m2;
+    const double _tmp24 = _tmp1*_tmp46 + _tmp23*nhgen_cos(th1);
+    const double _tmp25 = _tmp24 + d0*m0 + l*(m1 + m2);
     const double _tmp29 = (theta_r_dot*theta_r_dot);
-    const double _tmp30 = _tmp19*_tmp29;
     const double _tmp31 = nhgen_sin(th1);
-    const double _tmp53 = _tmp23*_tmp31;
-    const double _tmp54 = 2*_tmp49;
-    const double _tmp32 = _tmp24 - _tmp4*l*(_tmp2*_tmp54 + 2*_tmp53);
+    const double _tmp47 = l*(_tmp2*_tmp46 + _tmp23*_tmp31);
+    const double _tmp48 = _tmp45*_tmp47;
+    const double _tmp32 = _tmp24 - _tmp48;
     const double _tmp34 = (th1_dot*th1_dot);
-    const double _tmp35 = (1.0/2.0)*_tmp34;
-    const double _tmp36 = _tmp51*th1_dot;
-    const double _tmp37 = _tmp36*theta_r_dot;
     const double _tmp38 = _tmp1 + _tmp9;
-    const double _tmp39 = _tmp38*_tmp49;
     const double _tmp40 = (theta_l_dot*theta_l_dot);
-    const double _tmp42 = _tmp24 + _tmp5*(_tmp2*_tmp21*lc2 + _tmp53*l);
-    const double _tmp43 = _tmp22*_tmp6*lc2;
-    const double _tmp44 = r*theta_r_dot;
-    const double _tmp45 = 2*_tmp19*_tmp20*_tmp28;
-    const double _tmp46 = _tmp8*th1_dot;
-    const double _tmp47 = (1.0/2.0)*_tmp4;
-    const double _tmp55 = _tmp35 + _tmp37;
-    const double _tmp56 = _tmp13 + _tmp15 + _tmp18;
-    const double _tmp57 = r*theta_l_dot;
+    const double _tmp42 = _tmp24 + _tmp48;
+    const double _tmp60 = theta_l_dot*theta_r_dot;
+    const double _tmp50 = _tmp19*_tmp20;
+    const double _tmp51 = _tmp25*_tmp50;
+    const double _tmp52 = theta_l_dot - theta_r_dot;
+    const double _tmp53 = -1.0/2.0*_tmp34 + _tmp4*_tmp52*r*th1_dot;
+    const double _tmp55 = _tmp4*r;
+    const double _tmp56 = 2*th2_dot;
+    const double _tmp57 = (1.0/2.0)*_tmp46;
+    const double _tmp58 = _tmp43*_tmp46;
+    const double _tmp59 = 2*_tmp50*_tmp60;
+    const double _tmp61 = _tmp52*_tmp55 - th1_dot;
+    const double _tmp62 = 4*r;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = r*(_tmp27*_tmp28 - _tmp30*_tmp52 - _tmp32*_tmp55 + _tmp50*_tmp56 + theta_l_dot*(-_tmp17*_tmp50 + _tmp32*_tmp36));
-    _blk_out[1] = r*(-_tmp27*_tmp40 - _tmp39*_tmp56 + _tmp42*(_tmp4*r*th1_dot*theta_l_dot - _tmp55) + theta_l_dot*(_tmp19*_tmp52*theta_r_dot + _tmp38*_tmp49*_tmp51*th2_dot));
-    _blk_out[2] = _tmp4*(_tmp19*((1.0/2.0)*_tmp29*_tmp42 - 1.0/2.0*_tmp32*_tmp40) + _tmp48*_tmp54*_tmp57*th2_dot) - _tmp43*(2*_tmp13 + _tmp14 + _tmp44*_tmp5*th2_dot) - _tmp45*l*(_tmp2*_tmp49 + _tmp53);
-    _blk_out[3] = _tmp49*(_tmp34*_tmp48 - _tmp45*(_tmp3 + _tmp48) + _tmp46*(_tmp44 - _tmp57) + _tmp47*(_tmp10*_tmp19*_tmp40 + _tmp30*_tmp38));
-    /* Total ops: 143 */
+    _blk_out[0] = r*(_tmp10*_tmp57*(_tmp14 - _tmp56*_tmp61) + _tmp32*_tmp53 + _tmp51*(-_tmp29 + _tmp60));
+    _blk_out[1] = r*(_tmp38*_tmp57*(-_tmp14 + 2*_tmp61*th2_dot) + _tmp42*_tmp53 + _tmp51*(-_tmp40 + _tmp60));
+    _blk_out[2] = (1.0/2.0)*_tmp4*(_tmp19*(_tmp29*_tmp42 - _tmp32*_tmp40) + _tmp52*_tmp58*_tmp62*th2_dot) - _tmp47*_tmp59 - _tmp58*(_tmp14 + _tmp56*th1_dot);
+    _blk_out[3] = _tmp46*(_tmp34*_tmp43 + (1.0/2.0)*_tmp4*(_tmp19*(_tmp10*_tmp40 + _tmp29*_tmp38) - _tmp43*_tmp52*_tmp62*th1_dot) - _tmp44*_tmp59);
+    /* Total ops: 110 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1085,7 +1068,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {4, 1}, 4, 143,
+    1, {4, 1}, 4, 110,
 };
 
 const nhgen_kernel_meta *ddmm_reduced_bias_meta(void)
@@ -1118,51 +1101,40 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (40) */
-    const double _tmp0 = (lc2*lc2)*m2;
-    const double _tmp35 = J2 + _tmp0;
-    const double _tmp2 = l1*m2;
-    const double _tmp3 = _tmp2*lc2*nhgen_cos(th2);
-    const double _tmp4 = (lc1*lc1)*m1;
-    const double _tmp5 = (l1*l1)*m2;
-    const double _tmp36 = J1 + _tmp4 + _tmp5;
-    const double _tmp6 = _tmp35 + _tmp36;
+    /* Intermediate terms (29) */
+    const double _tmp35 = J2 + (lc2*lc2)*m2;
+    const double _tmp36 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1;
+    const double _tmp43 = _tmp35 + _tmp36;
     const double _tmp7 = (1.0/b);
-    const double _tmp8 = 2*_tmp7;
-    const double _tmp37 = _tmp3 + _tmp35;
-    const double _tmp9 = _tmp37*_tmp8;
+    const double _tmp44 = l1*m2;
+    const double _tmp45 = _tmp44*lc2*nhgen_cos(th2);
+    const double _tmp37 = _tmp35 + _tmp45;
     const double _tmp10 = th1 + th2;
-    const double _tmp11 = lc2*m2;
-    const double _tmp12 = _tmp11*l*nhgen_cos(_tmp10);
-    const double _tmp13 = _tmp12*_tmp8;
-    const double _tmp14 = _tmp11*nhgen_sin(_tmp10);
-    const double _tmp15 = _tmp13 + _tmp14;
-    const double _tmp16 = (1.0/2.0)*r;
-    const double _tmp17 = _tmp16*theta_l_dot;
-    const double _tmp18 = _tmp13 - _tmp14;
-    const double _tmp19 = _tmp16*theta_r_dot;
-    const double _tmp20 = _tmp2 + lc1*m1;
-    const double _tmp21 = _tmp20*nhgen_sin(th1);
-    const double _tmp22 = _tmp20*l*nhgen_cos(th1);
-    const double _tmp23 = 4*_tmp7;
-    const double _tmp24 = _tmp23*_tmp3 + _tmp8*(_tmp22 + _tmp6);
+    const double _tmp46 = nhgen_sin(_tmp10);
+    const double _tmp47 = nhgen_cos(_tmp10);
+    const double _tmp48 = 2*_tmp7;
+    const double _tmp49 = _tmp47*_tmp48*l;
+    const double _tmp50 = lc2*m2;
+    const double _tmp15 = _tmp50*(_tmp46 + _tmp49);
+    const double _tmp18 = _tmp50*(-_tmp46 + _tmp49);
+    const double _tmp20 = _tmp44 + lc1*m1;
+    const double _tmp51 = _tmp20*nhgen_cos(th1);
+    const double _tmp52 = 2*_tmp45;
+    const double _tmp56 = _tmp43 + _tmp52;
+    const double _tmp24 = _tmp48*(_tmp51*l + _tmp56);
     const double _tmp25 = (r*r);
     const double _tmp26 = (1.0/(b*b));
-    const double _tmp27 = 4*_tmp26;
-    const double _tmp28 = _tmp27*(l*l);
-    const double _tmp29 = 8*_tmp26;
     const double _tmp38 = m1 + m2;
-    const double _tmp30 = _tmp27*(J0 + _tmp35 + _tmp36 + (d0*d0)*m0) + _tmp28*_tmp38 + _tmp29*(_tmp12 + _tmp22 + _tmp3);
-    const double _tmp31 = _tmp21*_tmp23;
-    const double _tmp32 = _tmp14*_tmp23;
+    const double _tmp30 = 4*_tmp26*(J0 + _tmp56 + (d0*d0)*m0 + l*(_tmp38*l + 2*_tmp47*_tmp50 + 2*_tmp51));
     const double _tmp39 = _tmp38 + m0;
     const double _tmp33 = _tmp30 + _tmp39;
-    const double _tmp34 = (1.0/8.0)*_tmp25;
-    const double _tmp40 = _tmp31 + _tmp32;
+    const double _tmp54 = _tmp20*nhgen_sin(th1);
+    const double _tmp42 = 4*_tmp7*(_tmp46*_tmp50 + _tmp54);
+    const double _tmp55 = _tmp37*_tmp48;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/4.0)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + _tmp39) + _tmp34*((theta_l_dot*theta_l_dot)*(_tmp33 + _tmp40) + (theta_r_dot*theta_r_dot)*(_tmp33 - _tmp40)) + th1_dot*(-_tmp17*(_tmp15 + _tmp21 + _tmp24) + _tmp19*(_tmp18 - _tmp21 + _tmp24) + _tmp37*th2_dot + (1.0/2.0)*th1_dot*(2*_tmp3 + _tmp6)) + th2_dot*(-_tmp17*(_tmp15 + _tmp9) + _tmp19*(_tmp18 + _tmp9) + (1.0/2.0)*_tmp35*th2_dot);
-    /* Total ops: 109 */
+    _blk_out[0] = (1.0/8.0)*_tmp25*(theta_l_dot*(theta_l_dot*(_tmp33 + _tmp42) + 2*theta_r_dot*(-_tmp30 + _tmp39)) + (theta_r_dot*theta_r_dot)*(_tmp33 - _tmp42)) + (1.0/2.0)*th1_dot*(2*_tmp37*th2_dot + _tmp56*th1_dot + r*(-theta_l_dot*(_tmp15 + _tmp24 + _tmp54) + theta_r_dot*(_tmp18 + _tmp24 - _tmp54))) + (1.0/2.0)*th2_dot*(_tmp35*th2_dot + r*(-theta_l_dot*(_tmp15 + _tmp55) + theta_r_dot*(_tmp18 + _tmp55)));
+    /* Total ops: 103 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1223,7 +1195,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 109,
+    0, {1, 1}, 1, 103,
 };
 
 const nhgen_kernel_meta *ddmm_kinetic_energy_meta(void)
@@ -1257,131 +1229,113 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (95) */
+    /* Intermediate terms (77) */
     const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = (1.0/2.0)*r;
-    const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp88 = _tmp4*r;
-    const double _tmp6 = _tmp88*l;
-    const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = _tmp1*_tmp3;
-    const double _tmp9 = _tmp0*_tmp6;
-    const double _tmp10 = _tmp88*theta_l_dot;
     const double _tmp11 = nhgen_sin(th1);
-    const double _tmp89 = l1*m2;
-    const double _tmp13 = _tmp89 + lc1*m1;
-    const double _tmp90 = _tmp11*_tmp13;
+    const double _tmp84 = l1*m2;
+    const double _tmp13 = _tmp84 + lc1*m1;
     const double _tmp15 = (r*r);
-    const double _tmp16 = _tmp15*_tmp4;
-    const double _tmp17 = _tmp16*_tmp90;
     const double _tmp18 = th1 + th2;
     const double _tmp19 = nhgen_sin(_tmp18);
-    const double _tmp91 = lc2*m2;
-    const double _tmp21 = _tmp19*_tmp91;
-    const double _tmp22 = _tmp16*_tmp21;
     const double _tmp23 = (1.0/(b*b));
-    const double _tmp24 = _tmp23*(l*l);
-    const double _tmp25 = (lc1*lc1)*m1;
-    const double _tmp26 = (l1*l1)*m2;
-    const double _tmp27 = (lc2*lc2)*m2;
-    const double _tmp92 = J2 + _tmp27;
-    const double _tmp93 = J1 + _tmp25 + _tmp26;
-    const double _tmp28 = _tmp23*(J0 + _tmp92 + _tmp93 + (d0*d0)*m0) + _tmp24*(m1 + m2);
-    const double _tmp29 = _tmp13*nhgen_cos(th1);
-    const double _tmp94 = _tmp15*_tmp23;
-    const double _tmp31 = 2*_tmp94;
-    const double _tmp32 = _tmp31*l;
+    const double _tmp85 = (l*l);
+    const double _tmp86 = (lc1*lc1);
+    const double _tmp87 = (l1*l1);
+    const double _tmp88 = (lc2*lc2);
+    const double _tmp28 = _tmp23*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp85 + _tmp86) + m2*(_tmp85 + _tmp87 + _tmp88));
     const double _tmp33 = nhgen_cos(_tmp18);
-    const double _tmp34 = l*m2;
-    const double _tmp35 = _tmp34*lc2;
-    const double _tmp36 = _tmp33*_tmp35;
-    const double _tmp37 = _tmp89*lc2;
-    const double _tmp38 = _tmp37*nhgen_cos(th2);
-    const double _tmp39 = 2*_tmp38;
-    const double _tmp40 = _tmp29*_tmp32 + _tmp31*_tmp36 + _tmp39*_tmp94;
-    const double _tmp95 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
-    const double _tmp41 = _tmp15*(_tmp28 + _tmp95) + _tmp40;
-    const double _tmp42 = _tmp15*(-_tmp28 + _tmp95) - _tmp40;
-    const double _tmp43 = _tmp1*_tmp90;
-    const double _tmp44 = _tmp1*_tmp21;
-    const double _tmp45 = _tmp36*_tmp88;
-    const double _tmp46 = _tmp44 + _tmp45;
-    const double _tmp48 = _tmp92 + _tmp93;
-    const double _tmp96 = _tmp39 + _tmp48;
-    const double _tmp49 = _tmp29*_tmp6 + _tmp88*_tmp96;
-    const double _tmp50 = -_tmp43 - _tmp46 - _tmp49;
-    const double _tmp97 = _tmp38 + _tmp92;
-    const double _tmp51 = _tmp88*_tmp97;
+    const double _tmp89 = _tmp84*lc2;
+    const double _tmp90 = _tmp89*nhgen_cos(th2);
+    const double _tmp91 = _tmp13*nhgen_cos(th1);
+    const double _tmp92 = lc2*m2;
+    const double _tmp93 = _tmp33*_tmp92 + _tmp91;
+    const double _tmp94 = _tmp15*_tmp23;
+    const double _tmp95 = 2*_tmp94;
+    const double _tmp40 = _tmp95*(_tmp90 + _tmp93*l);
+    const double _tmp96 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp41 = _tmp15*(_tmp28 + _tmp96) + _tmp40;
+    const double _tmp42 = _tmp15*(-_tmp28 + _tmp96) - _tmp40;
+    const double _tmp97 = 2*_tmp4;
+    const double _tmp98 = _tmp97*l;
+    const double _tmp99 = (1.0/2.0)*r;
+    const double _tmp100 = _tmp92*_tmp99;
+    const double _tmp46 = _tmp100*(_tmp19 + _tmp33*_tmp98);
+    const double _tmp47 = J2 + _tmp88*m2;
+    const double _tmp48 = J1 + _tmp47 + _tmp86*m1 + _tmp87*m2;
+    const double _tmp101 = _tmp48 + 2*_tmp90;
+    const double _tmp102 = _tmp4*r;
+    const double _tmp49 = _tmp102*(_tmp101 + _tmp91*l);
+    const double _tmp103 = _tmp11*_tmp13;
+    const double _tmp104 = _tmp103*_tmp99;
+    const double _tmp50 = -_tmp104 - _tmp46 - _tmp49;
+    const double _tmp105 = _tmp47 + _tmp90;
+    const double _tmp51 = _tmp102*_tmp105;
     const double _tmp52 = -_tmp46 - _tmp51;
-    const double _tmp53 = -_tmp44 + _tmp45;
-    const double _tmp54 = -_tmp43 + _tmp49 + _tmp53;
+    const double _tmp53 = _tmp100*(-_tmp19 + 2*_tmp33*_tmp4*l);
+    const double _tmp54 = -_tmp104 + _tmp49 + _tmp53;
     const double _tmp55 = _tmp51 + _tmp53;
-    const double _tmp57 = _tmp19*l;
-    const double _tmp58 = 2*_tmp4;
     const double _tmp59 = nhgen_sin(th2);
-    const double _tmp60 = _tmp59*l1;
-    const double _tmp98 = _tmp57 + _tmp60;
-    const double _tmp61 = _tmp58*_tmp98;
+    const double _tmp106 = _tmp59*l1;
+    const double _tmp107 = _tmp106 + _tmp19*l;
+    const double _tmp61 = _tmp107*_tmp97;
     const double _tmp62 = -_tmp33 + _tmp61;
-    const double _tmp99 = _tmp62*_tmp91;
-    const double _tmp64 = th1_dot*th2_dot;
     const double _tmp65 = (th2_dot*th2_dot);
-    const double _tmp66 = (1.0/2.0)*_tmp65;
-    const double _tmp67 = _tmp88*theta_r_dot;
-    const double _tmp68 = _tmp67*th2_dot;
-    const double _tmp69 = _tmp29 + _tmp33*_tmp91;
-    const double _tmp70 = _tmp34 + _tmp69 + d0*m0 + l*m1;
-    const double _tmp71 = _tmp70*_tmp94;
-    const double _tmp72 = theta_l_dot*theta_r_dot;
+    const double _tmp70 = _tmp93 + d0*m0 + l*(m1 + m2);
     const double _tmp73 = (theta_r_dot*theta_r_dot);
-    const double _tmp74 = -_tmp4*l*(2*_tmp19*_tmp91 + 2*_tmp90) + _tmp69;
+    const double _tmp108 = _tmp103 + _tmp19*_tmp92;
+    const double _tmp109 = _tmp108*_tmp98;
+    const double _tmp74 = -_tmp109 + _tmp93;
     const double _tmp76 = (th1_dot*th1_dot);
-    const double _tmp77 = (1.0/2.0)*_tmp76;
-    const double _tmp78 = _tmp10*th1_dot;
-    const double _tmp79 = _tmp67*th1_dot;
     const double _tmp80 = _tmp33 + _tmp61;
-    const double _tmp81 = _tmp80*_tmp91;
     const double _tmp82 = (theta_l_dot*theta_l_dot);
-    const double _tmp83 = _tmp58*(_tmp19*_tmp35 + _tmp90*l) + _tmp69;
-    const double _tmp84 = _tmp37*_tmp59;
-    const double _tmp85 = 2*_tmp84;
-    const double _tmp86 = 2*_tmp60;
-    const double _tmp87 = (1.0/2.0)*_tmp16;
-    const double _tmp100 = _tmp17 + _tmp22;
-    const double _tmp101 = _tmp77 + _tmp79;
-    const double _tmp102 = _tmp64 + _tmp68;
-    const double _tmp103 = _tmp102 + _tmp66;
+    const double _tmp83 = _tmp109 + _tmp93;
+    const double _tmp110 = _tmp3*_tmp98;
+    const double _tmp111 = _tmp0*_tmp98;
+    const double _tmp112 = theta_l_dot - theta_r_dot;
+    const double _tmp114 = _tmp108*_tmp15;
+    const double _tmp115 = _tmp114*_tmp4;
+    const double _tmp116 = (1.0/2.0)*_tmp76;
+    const double _tmp128 = theta_l_dot*theta_r_dot;
+    const double _tmp118 = _tmp70*_tmp94;
+    const double _tmp119 = _tmp62*_tmp92;
+    const double _tmp120 = _tmp65 + 2*th1_dot*th2_dot;
+    const double _tmp121 = (1.0/2.0)*_tmp120;
+    const double _tmp129 = _tmp112*th1_dot;
+    const double _tmp123 = _tmp80*_tmp92;
+    const double _tmp130 = _tmp112*th2_dot;
+    const double _tmp125 = _tmp59*_tmp89;
+    const double _tmp127 = 4*r;
     /* Outputs */
     double _blk_qdot[5] = {0.0};
-    _blk_qdot[0] = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7);
-    _blk_qdot[1] = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9);
-    _blk_qdot[2] = -_tmp10 + _tmp4*r*theta_r_dot;
+    _blk_qdot[0] = _tmp99*(theta_l_dot*(_tmp0 + _tmp110) + theta_r_dot*(_tmp0 - _tmp110));
+    _blk_qdot[1] = _tmp99*(theta_l_dot*(-_tmp111 + _tmp3) + theta_r_dot*(_tmp111 + _tmp3));
+    _blk_qdot[2] = -_tmp102*_tmp112;
     _blk_qdot[3] = th1_dot;
     _blk_qdot[4] = th2_dot;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp100 + _tmp41;
+    _blk_Mr[0] = _tmp115 + _tmp41;
     _blk_Mr[1] = _tmp42;
     _blk_Mr[2] = _tmp50;
     _blk_Mr[3] = _tmp52;
     _blk_Mr[4] = _tmp42;
-    _blk_Mr[5] = -_tmp100 + _tmp41;
+    _blk_Mr[5] = -_tmp115 + _tmp41;
     _blk_Mr[6] = _tmp54;
     _blk_Mr[7] = _tmp55;
     _blk_Mr[8] = _tmp50;
     _blk_Mr[9] = _tmp54;
-    _blk_Mr[10] = _tmp96;
-    _blk_Mr[11] = _tmp97;
+    _blk_Mr[10] = _tmp101;
+    _blk_Mr[11] = _tmp105;
     _blk_Mr[12] = _tmp52;
     _blk_Mr[13] = _tmp55;
-    _blk_Mr[14] = _tmp97;
-    _blk_Mr[15] = _tmp92;
+    _blk_Mr[14] = _tmp105;
+    _blk_Mr[15] = _tmp47;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(-_tmp10*_tmp99*th2_dot - _tmp101*_tmp74 + _tmp103*_tmp99 + _tmp71*(_tmp72 - _tmp73) + _tmp74*_tmp78);
-    _blk_Vr[1] = r*(-_tmp103*_tmp81 - _tmp71*_tmp82 + _tmp83*(-_tmp101 + _tmp4*r*th1_dot*theta_l_dot) + theta_l_dot*(_tmp70*_tmp94*theta_r_dot + _tmp80*_tmp88*_tmp91*th2_dot));
-    _blk_Vr[2] = -_tmp102*_tmp85 - _tmp32*_tmp72*(_tmp21 + _tmp90) + _tmp4*(_tmp15*((1.0/2.0)*_tmp73*_tmp83 - 1.0/2.0*_tmp74*_tmp82) + 2*_tmp59*_tmp89*lc2*r*th2_dot*theta_l_dot) - _tmp65*_tmp84;
-    _blk_Vr[3] = _tmp91*(-_tmp31*_tmp72*_tmp98 + _tmp60*_tmp76 + _tmp86*(-_tmp78 + _tmp79) + _tmp87*(_tmp62*_tmp82 + _tmp73*_tmp80));
+    _blk_Vr[0] = r*(_tmp102*(-_tmp119*_tmp130 + _tmp129*_tmp74) - _tmp116*_tmp74 + _tmp118*(_tmp128 - _tmp73) + _tmp119*_tmp121);
+    _blk_Vr[1] = r*(_tmp102*(_tmp123*_tmp130 + _tmp129*_tmp83) - _tmp116*_tmp83 + _tmp118*(_tmp128 - _tmp82) - _tmp121*_tmp123);
+    _blk_Vr[2] = -2*_tmp114*_tmp128*_tmp23*l - _tmp120*_tmp125 + (1.0/2.0)*_tmp4*(_tmp125*_tmp127*_tmp130 + _tmp15*(_tmp73*_tmp83 - _tmp74*_tmp82));
+    _blk_Vr[3] = _tmp92*(_tmp106*_tmp76 - _tmp107*_tmp128*_tmp95 + (1.0/2.0)*_tmp4*(-_tmp106*_tmp127*_tmp129 + _tmp15*(_tmp62*_tmp82 + _tmp73*_tmp80)));
     double _blk_rhs[4];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1460,7 +1414,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[6] = _blk_etad[1];
     _blk_out[7] = _blk_etad[2];
     _blk_out[8] = _blk_etad[3];
-    /* Total ops: 225 */
+    /* Total ops: 201 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1533,7 +1487,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {9, 1}, 9, 225,
+    1, {9, 1}, 9, 201,
 };
 
 const nhgen_kernel_meta *ddmm_forward_dynamics_meta(void)
@@ -1566,119 +1520,104 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (89) */
+    /* Intermediate terms (74) */
     const double _tmp0 = nhgen_sin(th1);
-    const double _tmp82 = l1*m2;
-    const double _tmp2 = _tmp82 + lc1*m1;
-    const double _tmp83 = _tmp0*_tmp2;
+    const double _tmp77 = l1*m2;
+    const double _tmp2 = _tmp77 + lc1*m1;
     const double _tmp4 = (r*r);
     const double _tmp5 = (1.0/b);
-    const double _tmp6 = _tmp4*_tmp5;
-    const double _tmp7 = _tmp6*_tmp83;
     const double _tmp8 = th1 + th2;
     const double _tmp9 = nhgen_sin(_tmp8);
-    const double _tmp84 = lc2*m2;
-    const double _tmp11 = _tmp84*_tmp9;
-    const double _tmp12 = _tmp11*_tmp6;
     const double _tmp13 = (1.0/(b*b));
-    const double _tmp14 = _tmp13*(l*l);
-    const double _tmp15 = (lc1*lc1)*m1;
-    const double _tmp16 = (l1*l1)*m2;
-    const double _tmp17 = (lc2*lc2)*m2;
-    const double _tmp85 = J2 + _tmp17;
-    const double _tmp86 = J1 + _tmp15 + _tmp16;
-    const double _tmp18 = _tmp13*(J0 + _tmp85 + _tmp86 + (d0*d0)*m0) + _tmp14*(m1 + m2);
-    const double _tmp19 = _tmp2*nhgen_cos(th1);
-    const double _tmp20 = _tmp19*l;
-    const double _tmp87 = _tmp13*_tmp4;
-    const double _tmp22 = 2*_tmp87;
+    const double _tmp78 = (l*l);
+    const double _tmp79 = (lc1*lc1);
+    const double _tmp80 = (l1*l1);
+    const double _tmp81 = (lc2*lc2);
+    const double _tmp18 = _tmp13*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp78 + _tmp79) + m2*(_tmp78 + _tmp80 + _tmp81));
     const double _tmp23 = nhgen_cos(_tmp8);
-    const double _tmp24 = l*m2;
-    const double _tmp25 = _tmp24*lc2;
-    const double _tmp26 = _tmp23*_tmp25;
-    const double _tmp27 = _tmp82*lc2;
-    const double _tmp28 = _tmp27*nhgen_cos(th2);
-    const double _tmp29 = 2*_tmp28;
-    const double _tmp30 = _tmp22*(_tmp20 + _tmp26) + _tmp29*_tmp87;
-    const double _tmp88 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
-    const double _tmp31 = _tmp30 + _tmp4*(_tmp18 + _tmp88);
-    const double _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + _tmp88);
-    const double _tmp33 = (1.0/2.0)*r;
-    const double _tmp34 = _tmp33*_tmp83;
-    const double _tmp35 = _tmp11*_tmp33;
-    const double _tmp89 = _tmp5*r;
-    const double _tmp37 = _tmp26*_tmp89;
-    const double _tmp38 = _tmp35 + _tmp37;
-    const double _tmp40 = _tmp85 + _tmp86;
-    const double _tmp90 = _tmp29 + _tmp40;
-    const double _tmp41 = _tmp89*(_tmp20 + _tmp90);
-    const double _tmp42 = -_tmp34 - _tmp38 - _tmp41;
-    const double _tmp91 = _tmp28 + _tmp85;
-    const double _tmp43 = _tmp89*_tmp91;
+    const double _tmp82 = _tmp77*lc2;
+    const double _tmp83 = _tmp82*nhgen_cos(th2);
+    const double _tmp84 = _tmp2*nhgen_cos(th1);
+    const double _tmp85 = lc2*m2;
+    const double _tmp86 = _tmp23*_tmp85 + _tmp84;
+    const double _tmp87 = _tmp13*_tmp4;
+    const double _tmp88 = 2*_tmp87;
+    const double _tmp30 = _tmp88*(_tmp83 + _tmp86*l);
+    const double _tmp89 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp31 = _tmp30 + _tmp4*(_tmp18 + _tmp89);
+    const double _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + _tmp89);
+    const double _tmp90 = 2*_tmp5;
+    const double _tmp91 = _tmp90*l;
+    const double _tmp92 = _tmp23*_tmp91;
+    const double _tmp93 = (1.0/2.0)*r;
+    const double _tmp94 = _tmp85*_tmp93;
+    const double _tmp38 = _tmp94*(_tmp9 + _tmp92);
+    const double _tmp39 = J2 + _tmp81*m2;
+    const double _tmp40 = J1 + _tmp39 + _tmp79*m1 + _tmp80*m2;
+    const double _tmp95 = _tmp40 + 2*_tmp83;
+    const double _tmp96 = _tmp5*r;
+    const double _tmp41 = _tmp96*(_tmp84*l + _tmp95);
+    const double _tmp97 = _tmp0*_tmp2;
+    const double _tmp98 = _tmp93*_tmp97;
+    const double _tmp42 = -_tmp38 - _tmp41 - _tmp98;
+    const double _tmp99 = _tmp39 + _tmp83;
+    const double _tmp43 = _tmp96*_tmp99;
     const double _tmp44 = -_tmp38 - _tmp43;
-    const double _tmp45 = -_tmp35 + _tmp37;
-    const double _tmp46 = -_tmp34 + _tmp41 + _tmp45;
+    const double _tmp45 = _tmp94*(-_tmp9 + _tmp92);
+    const double _tmp46 = _tmp41 + _tmp45 - _tmp98;
     const double _tmp47 = _tmp43 + _tmp45;
-    const double _tmp49 = _tmp9*l;
-    const double _tmp50 = 2*_tmp5;
     const double _tmp51 = nhgen_sin(th2);
-    const double _tmp52 = _tmp51*l1;
-    const double _tmp92 = _tmp49 + _tmp52;
-    const double _tmp53 = _tmp50*_tmp92;
+    const double _tmp100 = _tmp51*l1;
+    const double _tmp101 = _tmp100 + _tmp9*l;
+    const double _tmp53 = _tmp101*_tmp90;
     const double _tmp54 = -_tmp23 + _tmp53;
-    const double _tmp93 = _tmp54*_tmp84;
-    const double _tmp56 = th1_dot*th2_dot;
     const double _tmp57 = (th2_dot*th2_dot);
-    const double _tmp58 = (1.0/2.0)*_tmp57;
-    const double _tmp59 = _tmp89*th2_dot;
-    const double _tmp60 = _tmp59*theta_r_dot;
-    const double _tmp61 = _tmp19 + _tmp23*_tmp84;
-    const double _tmp62 = _tmp24 + _tmp61 + d0*m0 + l*m1;
-    const double _tmp63 = _tmp62*_tmp87;
-    const double _tmp64 = theta_l_dot*theta_r_dot;
+    const double _tmp62 = _tmp86 + d0*m0 + l*(m1 + m2);
     const double _tmp65 = (theta_r_dot*theta_r_dot);
-    const double _tmp66 = -_tmp5*l*(2*_tmp83 + 2*_tmp84*_tmp9) + _tmp61;
+    const double _tmp102 = _tmp85*_tmp9 + _tmp97;
+    const double _tmp103 = _tmp102*_tmp91;
+    const double _tmp66 = -_tmp103 + _tmp86;
     const double _tmp68 = (th1_dot*th1_dot);
-    const double _tmp69 = (1.0/2.0)*_tmp68;
-    const double _tmp70 = _tmp89*th1_dot;
-    const double _tmp71 = _tmp70*theta_l_dot;
-    const double _tmp72 = _tmp70*theta_r_dot;
     const double _tmp73 = _tmp23 + _tmp53;
-    const double _tmp74 = _tmp73*_tmp84;
     const double _tmp75 = (theta_l_dot*theta_l_dot);
-    const double _tmp76 = _tmp50*(_tmp25*_tmp9 + _tmp83*l) + _tmp61;
-    const double _tmp77 = _tmp27*_tmp51;
-    const double _tmp78 = 2*_tmp77;
-    const double _tmp79 = _tmp22*_tmp64;
-    const double _tmp80 = 2*_tmp52;
-    const double _tmp81 = (1.0/2.0)*_tmp6;
-    const double _tmp94 = _tmp12 + _tmp7;
-    const double _tmp95 = _tmp69 + _tmp72;
-    const double _tmp96 = _tmp56 + _tmp60;
-    const double _tmp97 = _tmp58 + _tmp96;
+    const double _tmp76 = _tmp103 + _tmp86;
+    const double _tmp104 = _tmp102*_tmp4;
+    const double _tmp105 = _tmp104*_tmp5;
+    const double _tmp106 = (1.0/2.0)*_tmp68;
+    const double _tmp120 = theta_l_dot*theta_r_dot;
+    const double _tmp108 = _tmp62*_tmp87;
+    const double _tmp109 = _tmp54*_tmp85;
+    const double _tmp110 = _tmp57 + 2*th1_dot*th2_dot;
+    const double _tmp111 = (1.0/2.0)*_tmp110;
+    const double _tmp112 = theta_l_dot - theta_r_dot;
+    const double _tmp121 = _tmp112*th1_dot;
+    const double _tmp115 = _tmp73*_tmp85;
+    const double _tmp122 = _tmp112*th2_dot;
+    const double _tmp117 = _tmp51*_tmp82;
+    const double _tmp119 = 4*r;
     /* Outputs */
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp31 + _tmp94;
+    _blk_Mr[0] = _tmp105 + _tmp31;
     _blk_Mr[1] = _tmp32;
     _blk_Mr[2] = _tmp42;
     _blk_Mr[3] = _tmp44;
     _blk_Mr[4] = _tmp32;
-    _blk_Mr[5] = _tmp31 - _tmp94;
+    _blk_Mr[5] = -_tmp105 + _tmp31;
     _blk_Mr[6] = _tmp46;
     _blk_Mr[7] = _tmp47;
     _blk_Mr[8] = _tmp42;
     _blk_Mr[9] = _tmp46;
-    _blk_Mr[10] = _tmp90;
-    _blk_Mr[11] = _tmp91;
+    _blk_Mr[10] = _tmp95;
+    _blk_Mr[11] = _tmp99;
     _blk_Mr[12] = _tmp44;
     _blk_Mr[13] = _tmp47;
-    _blk_Mr[14] = _tmp91;
-    _blk_Mr[15] = _tmp85;
+    _blk_Mr[14] = _tmp99;
+    _blk_Mr[15] = _tmp39;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(-_tmp59*_tmp93*theta_l_dot + _tmp63*(_tmp64 - _tmp65) + _tmp66*_tmp71 - _tmp66*_tmp95 + _tmp93*_tmp97);
-    _blk_Vr[1] = r*(-_tmp63*_tmp75 - _tmp74*_tmp97 + _tmp76*(_tmp5*r*th1_dot*theta_l_dot - _tmp95) + theta_l_dot*(_tmp62*_tmp87*theta_r_dot + _tmp73*_tmp84*_tmp89*th2_dot));
-    _blk_Vr[2] = _tmp5*(_tmp4*((1.0/2.0)*_tmp65*_tmp76 - 1.0/2.0*_tmp66*_tmp75) + 2*_tmp51*_tmp82*lc2*r*th2_dot*theta_l_dot) - _tmp57*_tmp77 - _tmp78*_tmp96 - _tmp79*l*(_tmp11 + _tmp83);
-    _blk_Vr[3] = _tmp84*(_tmp52*_tmp68 - _tmp79*_tmp92 + _tmp80*(-_tmp71 + _tmp72) + _tmp81*(_tmp54*_tmp75 + _tmp65*_tmp73));
+    _blk_Vr[0] = r*(-_tmp106*_tmp66 + _tmp108*(_tmp120 - _tmp65) + _tmp109*_tmp111 + _tmp96*(-_tmp109*_tmp122 + _tmp121*_tmp66));
+    _blk_Vr[1] = r*(-_tmp106*_tmp76 + _tmp108*(_tmp120 - _tmp75) - _tmp111*_tmp115 + _tmp96*(_tmp115*_tmp122 + _tmp121*_tmp76));
+    _blk_Vr[2] = -2*_tmp104*_tmp120*_tmp13*l - _tmp110*_tmp117 + (1.0/2.0)*_tmp5*(_tmp117*_tmp119*_tmp122 + _tmp4*(_tmp65*_tmp76 - _tmp66*_tmp75));
+    _blk_Vr[3] = _tmp85*(_tmp100*_tmp68 - _tmp101*_tmp120*_tmp88 + (1.0/2.0)*_tmp5*(-_tmp100*_tmp119*_tmp121 + _tmp4*(_tmp54*_tmp75 + _tmp65*_tmp73)));
     double _blk_Mu[4];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld] + _blk_Mr[2]*_u[2 * _ld] + _blk_Mr[3]*_u[3 * _ld];
     _blk_Mu[1] = _blk_Mr[4]*_u[0 * _ld] + _blk_Mr[5]*_u[1 * _ld] + _blk_Mr[6]*_u[2 * _ld] + _blk_Mr[7]*_u[3 * _ld];
@@ -1689,7 +1628,7 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 203 */
+    /* Total ops: 180 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1757,7 +1696,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {4, 1}, 4, 203,
+    1, {4, 1}, 4, 180,
 };
 
 const nhgen_kernel_meta *ddmm_linearizing_torque_meta(void)
@@ -2491,34 +2430,34 @@ NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const d
     const double r = _p[12 * _ld];
     /* Intermediate terms (18) */
     const double _tmp0 = phi + th1;
-    const double _tmp1 = l1*nhgen_cos(_tmp0);
     const double _tmp2 = _tmp0 + th2;
-    const double _tmp3 = l2*nhgen_cos(_tmp2);
-    const double _tmp4 = l1*nhgen_sin(_tmp0);
-    const double _tmp5 = l2*nhgen_sin(_tmp2);
     const double _tmp6 = nhgen_cos(phi);
     const double _tmp7 = (1.0/2.0)*r*(theta_l_dot + theta_r_dot);
     const double _tmp8 = nhgen_sin(phi);
-    const double _tmp9 = theta_l_dot - theta_r_dot;
+    const double _tmp17 = theta_l_dot - theta_r_dot;
     const double _tmp10 = (1.0/b);
-    const double _tmp17 = _tmp10*r;
-    const double _tmp12 = _tmp17*l;
-    const double _tmp18 = _tmp12*_tmp9;
-    const double _tmp13 = _tmp18*_tmp8 + _tmp6*_tmp7;
-    const double _tmp14 = -_tmp18*_tmp6 + _tmp7*_tmp8;
-    const double _tmp15 = -_tmp17*theta_l_dot + _tmp17*theta_r_dot + th1_dot;
+    const double _tmp18 = _tmp10*r;
+    const double _tmp24 = _tmp17*_tmp18;
+    const double _tmp19 = _tmp24*l;
+    const double _tmp13 = _tmp19*_tmp8 + _tmp6*_tmp7;
+    const double _tmp14 = -_tmp19*_tmp6 + _tmp7*_tmp8;
+    const double _tmp15 = -_tmp24 + th1_dot;
     const double _tmp16 = _tmp15 + th2_dot;
+    const double _tmp20 = l1*nhgen_cos(_tmp0);
+    const double _tmp21 = l2*nhgen_cos(_tmp2);
+    const double _tmp22 = l1*nhgen_sin(_tmp0);
+    const double _tmp23 = l2*nhgen_sin(_tmp2);
     /* Outputs */
     double _blk_out[8] = {0.0};
     _blk_out[0] = x_F;
     _blk_out[1] = y_F;
-    _blk_out[2] = _tmp1 + _tmp3 + x_F;
-    _blk_out[3] = _tmp4 + _tmp5 + y_F;
+    _blk_out[2] = _tmp20 + _tmp21 + x_F;
+    _blk_out[3] = _tmp22 + _tmp23 + y_F;
     _blk_out[4] = _tmp13;
     _blk_out[5] = _tmp14;
-    _blk_out[6] = _tmp13 - _tmp15*_tmp4 - _tmp16*_tmp5;
-    _blk_out[7] = _tmp1*_tmp15 + _tmp14 + _tmp16*_tmp3;
-    /* Total ops: 43 */
+    _blk_out[6] = _tmp13 - _tmp15*_tmp22 - _tmp16*_tmp23;
+    _blk_out[7] = _tmp14 + _tmp15*_tmp20 + _tmp16*_tmp21;
+    /* Total ops: 40 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2586,7 +2525,7 @@ static const nhgen_arg_meta task_output_args_[] = {
 
 static const nhgen_kernel_meta task_output_meta_ = {
     "task_output", "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", 3, task_output_args_,
-    1, {8, 1}, 8, 43,
+    1, {8, 1}, 8, 40,
 };
 
 const nhgen_kernel_meta *ddmm_task_output_meta(void)
@@ -2747,38 +2686,36 @@ NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const do
     const double l = _p[10 * _ld];
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
-    /* Intermediate terms (24) */
+    /* Intermediate terms (22) */
     const double _tmp0 = (theta_l_dot*theta_l_dot);
     const double _tmp1 = (theta_r_dot*theta_r_dot);
     const double _tmp2 = _tmp0 - _tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (r*r);
     const double _tmp5 = (1.0/b);
-    const double _tmp6 = (1.0/2.0)*_tmp4*_tmp5;
     const double _tmp7 = nhgen_cos(phi);
     const double _tmp8 = (1.0/(b*b));
-    const double _tmp19 = _tmp4*_tmp8;
-    const double _tmp20 = _tmp0 + _tmp1;
-    const double _tmp10 = _tmp19*l*(-_tmp20 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp21 = _tmp2*_tmp6;
+    const double _tmp19 = _tmp0 + _tmp1 - 2*theta_l_dot*theta_r_dot;
+    const double _tmp20 = _tmp4*_tmp8;
+    const double _tmp24 = _tmp19*_tmp20;
+    const double _tmp10 = -_tmp24*l;
+    const double _tmp21 = (1.0/2.0)*_tmp2*_tmp4*_tmp5;
     const double _tmp11 = _tmp10*_tmp7 + _tmp21*_tmp3;
     const double _tmp12 = _tmp10*_tmp3 - _tmp21*_tmp7;
     const double _tmp13 = phi + th1;
-    const double _tmp22 = 2*theta_r_dot;
-    const double _tmp23 = _tmp5*r;
-    const double _tmp14 = _tmp22*_tmp23;
-    const double _tmp24 = _tmp14 - 2*_tmp23*theta_l_dot;
-    const double _tmp15 = _tmp19*_tmp20 - _tmp19*_tmp22*theta_l_dot + th1_dot*(_tmp24 + th1_dot);
-    const double _tmp16 = -_tmp15*l1;
+    const double _tmp22 = theta_l_dot - theta_r_dot;
+    const double _tmp25 = 2*_tmp22*_tmp5*r;
+    const double _tmp15 = _tmp24 + th1_dot*(-_tmp25 + th1_dot);
     const double _tmp17 = _tmp13 + th2;
-    const double _tmp18 = l2*(-_tmp15 + th2_dot*(-_tmp24 - 2*th1_dot - th2_dot));
+    const double _tmp18 = l2*(-_tmp15 + th2_dot*(_tmp25 - 2*th1_dot - th2_dot));
+    const double _tmp23 = _tmp15*l1;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = _tmp11;
     _blk_out[1] = _tmp12;
-    _blk_out[2] = _tmp11 + _tmp16*nhgen_cos(_tmp13) + _tmp18*nhgen_cos(_tmp17);
-    _blk_out[3] = _tmp12 + _tmp16*nhgen_sin(_tmp13) + _tmp18*nhgen_sin(_tmp17);
-    /* Total ops: 61 */
+    _blk_out[2] = _tmp11 + _tmp18*nhgen_cos(_tmp17) - _tmp23*nhgen_cos(_tmp13);
+    _blk_out[3] = _tmp12 + _tmp18*nhgen_sin(_tmp17) - _tmp23*nhgen_sin(_tmp13);
+    /* Total ops: 54 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2842,7 +2779,7 @@ static const nhgen_arg_meta task_drift_args_[] = {
 
 static const nhgen_kernel_meta task_drift_meta_ = {
     "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
-    1, {4, 1}, 4, 61,
+    1, {4, 1}, 4, 54,
 };
 
 const nhgen_kernel_meta *ddmm_task_drift_meta(void)
@@ -3170,167 +3107,150 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (119) */
+    /* Intermediate terms (102) */
     const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = (1.0/2.0)*r;
-    const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp108 = _tmp4*r;
-    const double _tmp6 = _tmp108*l;
-    const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = _tmp2 + _tmp7;
-    const double _tmp9 = _tmp1*_tmp3;
-    const double _tmp10 = _tmp0*_tmp6;
-    const double _tmp11 = _tmp10 + _tmp9;
+    const double _tmp157 = 2*_tmp4;
+    const double _tmp107 = _tmp157*l;
+    const double _tmp108 = _tmp107*_tmp3;
+    const double _tmp158 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp158*(_tmp0 + _tmp108);
+    const double _tmp110 = _tmp0*_tmp107;
+    const double _tmp11 = _tmp158*(_tmp110 + _tmp3);
     const double _tmp12 = phi + th1;
-    const double _tmp13 = l1*nhgen_sin(_tmp12);
     const double _tmp14 = _tmp12 + th2;
-    const double _tmp15 = l2*nhgen_sin(_tmp14);
-    const double _tmp109 = _tmp13 + _tmp15;
-    const double _tmp16 = _tmp108*_tmp109;
-    const double _tmp17 = l1*nhgen_cos(_tmp12);
-    const double _tmp18 = l2*nhgen_cos(_tmp14);
-    const double _tmp110 = _tmp17 + _tmp18;
-    const double _tmp19 = _tmp108*_tmp110;
+    const double _tmp111 = l1*nhgen_sin(_tmp12);
+    const double _tmp112 = l2*nhgen_sin(_tmp14);
+    const double _tmp113 = _tmp111 + _tmp112;
+    const double _tmp114 = _tmp4*r;
+    const double _tmp16 = _tmp113*_tmp114;
+    const double _tmp115 = l1*nhgen_cos(_tmp12);
+    const double _tmp116 = l2*nhgen_cos(_tmp14);
+    const double _tmp117 = _tmp115 + _tmp116;
+    const double _tmp19 = _tmp114*_tmp117;
     const double _tmp20 = (theta_l_dot*theta_l_dot);
     const double _tmp21 = (theta_r_dot*theta_r_dot);
     const double _tmp22 = _tmp20 - _tmp21;
     const double _tmp23 = (r*r);
-    const double _tmp24 = _tmp23*_tmp4;
-    const double _tmp25 = (1.0/2.0)*_tmp24;
     const double _tmp26 = (1.0/(b*b));
-    const double _tmp111 = _tmp23*_tmp26;
-    const double _tmp28 = _tmp111*l;
-    const double _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp112 = _tmp22*_tmp25;
-    const double _tmp30 = _tmp0*_tmp29 + _tmp112*_tmp3;
-    const double _tmp31 = -_tmp0*_tmp112 + _tmp29*_tmp3;
+    const double _tmp159 = theta_l_dot*theta_r_dot;
+    const double _tmp160 = 2*_tmp159;
+    const double _tmp118 = -_tmp160 + _tmp20 + _tmp21;
+    const double _tmp119 = _tmp23*_tmp26;
+    const double _tmp120 = _tmp119*l;
+    const double _tmp29 = -_tmp118*_tmp120;
+    const double _tmp121 = _tmp23*_tmp4;
+    const double _tmp122 = (1.0/2.0)*_tmp121*_tmp22;
+    const double _tmp30 = _tmp0*_tmp29 + _tmp122*_tmp3;
+    const double _tmp31 = -_tmp0*_tmp122 + _tmp29*_tmp3;
     const double _tmp32 = (th1_dot*th1_dot);
-    const double _tmp113 = 2*theta_r_dot;
-    const double _tmp34 = _tmp108*_tmp113;
-    const double _tmp35 = _tmp34*th1_dot;
-    const double _tmp36 = _tmp111*_tmp20;
-    const double _tmp37 = _tmp111*_tmp21;
-    const double _tmp114 = 2*th1_dot;
-    const double _tmp115 = _tmp32 + _tmp35;
-    const double _tmp38 = _tmp115 + _tmp36 + _tmp37 - theta_l_dot*(_tmp108*_tmp114 + _tmp111*_tmp113);
+    const double _tmp123 = theta_l_dot - theta_r_dot;
+    const double _tmp161 = _tmp114*_tmp123;
+    const double _tmp38 = _tmp118*_tmp119 - 2*_tmp161*th1_dot + _tmp32;
     const double _tmp40 = (th2_dot*th2_dot);
-    const double _tmp42 = _tmp114*th2_dot;
-    const double _tmp43 = _tmp34*th2_dot;
-    const double _tmp116 = _tmp40 + _tmp42 + _tmp43;
-    const double _tmp44 = -_tmp116 - _tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot;
+    const double _tmp162 = 2*th2_dot;
+    const double _tmp125 = -_tmp162*(_tmp161 - th1_dot) + _tmp40;
+    const double _tmp44 = -_tmp125 - _tmp38;
     const double _tmp45 = nhgen_sin(th1);
-    const double _tmp117 = l1*m2;
-    const double _tmp47 = _tmp117 + lc1*m1;
-    const double _tmp118 = _tmp45*_tmp47;
-    const double _tmp49 = _tmp118*_tmp24;
+    const double _tmp126 = l1*m2;
+    const double _tmp47 = _tmp126 + lc1*m1;
     const double _tmp50 = th1 + th2;
     const double _tmp51 = nhgen_sin(_tmp50);
-    const double _tmp119 = lc2*m2;
-    const double _tmp53 = _tmp119*_tmp51;
-    const double _tmp54 = _tmp24*_tmp53;
-    const double _tmp55 = _tmp26*(l*l);
-    const double _tmp56 = (lc1*lc1)*m1;
-    const double _tmp57 = (l1*l1)*m2;
-    const double _tmp58 = (lc2*lc2)*m2;
-    const double _tmp120 = J2 + _tmp58;
-    const double _tmp121 = J1 + _tmp56 + _tmp57;
-    const double _tmp59 = _tmp26*(J0 + _tmp120 + _tmp121 + (d0*d0)*m0) + _tmp55*(m1 + m2);
-    const double _tmp60 = _tmp47*nhgen_cos(th1);
+    const double _tmp127 = (l*l);
+    const double _tmp128 = (lc1*lc1);
+    const double _tmp129 = (l1*l1);
+    const double _tmp130 = (lc2*lc2);
+    const double _tmp59 = _tmp26*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp127 + _tmp128) + m2*(_tmp127 + _tmp129 + _tmp130));
     const double _tmp61 = nhgen_cos(_tmp50);
-    const double _tmp62 = l*m2;
-    const double _tmp63 = _tmp62*lc2;
-    const double _tmp64 = _tmp61*_tmp63;
-    const double _tmp65 = _tmp117*lc2;
-    const double _tmp66 = _tmp65*nhgen_cos(th2);
-    const double _tmp67 = 2*_tmp66;
-    const double _tmp68 = _tmp111*(2*_tmp64 + _tmp67) + 2*_tmp28*_tmp60;
-    const double _tmp122 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
-    const double _tmp69 = _tmp23*(_tmp122 + _tmp59) + _tmp68;
-    const double _tmp70 = _tmp23*(_tmp122 - _tmp59) - _tmp68;
-    const double _tmp71 = _tmp1*_tmp118;
-    const double _tmp72 = _tmp1*_tmp53;
-    const double _tmp73 = _tmp108*_tmp64;
-    const double _tmp74 = _tmp72 + _tmp73;
-    const double _tmp76 = _tmp120 + _tmp121;
-    const double _tmp123 = _tmp67 + _tmp76;
-    const double _tmp77 = _tmp108*_tmp123 + _tmp6*_tmp60;
-    const double _tmp78 = -_tmp71 - _tmp74 - _tmp77;
-    const double _tmp124 = _tmp120 + _tmp66;
-    const double _tmp79 = _tmp108*_tmp124;
+    const double _tmp131 = _tmp126*lc2;
+    const double _tmp132 = _tmp131*nhgen_cos(th2);
+    const double _tmp133 = _tmp47*nhgen_cos(th1);
+    const double _tmp134 = lc2*m2;
+    const double _tmp135 = _tmp133 + _tmp134*_tmp61;
+    const double _tmp68 = 2*_tmp119*(_tmp132 + _tmp135*l);
+    const double _tmp136 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp69 = _tmp23*(_tmp136 + _tmp59) + _tmp68;
+    const double _tmp70 = _tmp23*(_tmp136 - _tmp59) - _tmp68;
+    const double _tmp137 = _tmp107*_tmp61;
+    const double _tmp138 = _tmp134*_tmp158;
+    const double _tmp74 = _tmp138*(_tmp137 + _tmp51);
+    const double _tmp75 = J2 + _tmp130*m2;
+    const double _tmp76 = J1 + _tmp128*m1 + _tmp129*m2 + _tmp75;
+    const double _tmp139 = 2*_tmp132 + _tmp76;
+    const double _tmp77 = _tmp114*(_tmp133*l + _tmp139);
+    const double _tmp140 = _tmp45*_tmp47;
+    const double _tmp141 = _tmp140*_tmp158;
+    const double _tmp78 = -_tmp141 - _tmp74 - _tmp77;
+    const double _tmp142 = _tmp132 + _tmp75;
+    const double _tmp79 = _tmp114*_tmp142;
     const double _tmp80 = -_tmp74 - _tmp79;
-    const double _tmp81 = -_tmp72 + _tmp73;
-    const double _tmp82 = -_tmp71 + _tmp77 + _tmp81;
+    const double _tmp81 = _tmp138*(_tmp137 - _tmp51);
+    const double _tmp82 = -_tmp141 + _tmp77 + _tmp81;
     const double _tmp83 = _tmp79 + _tmp81;
-    const double _tmp85 = _tmp51*l;
-    const double _tmp86 = 2*_tmp4;
     const double _tmp87 = nhgen_sin(th2);
-    const double _tmp88 = _tmp87*l1;
-    const double _tmp125 = _tmp85 + _tmp88;
-    const double _tmp89 = _tmp125*_tmp86;
+    const double _tmp143 = _tmp87*l1;
+    const double _tmp144 = _tmp143 + _tmp51*l;
+    const double _tmp89 = _tmp144*_tmp157;
     const double _tmp90 = -_tmp61 + _tmp89;
-    const double _tmp126 = _tmp119*_tmp90;
-    const double _tmp92 = th1_dot*th2_dot;
-    const double _tmp93 = (1.0/2.0)*_tmp40;
-    const double _tmp94 = _tmp108*theta_l_dot;
-    const double _tmp95 = _tmp108*theta_r_dot;
-    const double _tmp96 = _tmp95*th2_dot;
-    const double _tmp97 = _tmp119*_tmp61 + _tmp60;
-    const double _tmp98 = _tmp62 + _tmp97 + d0*m0 + l*m1;
-    const double _tmp99 = -_tmp4*l*(2*_tmp118 + 2*_tmp119*_tmp51) + _tmp97;
-    const double _tmp101 = (1.0/2.0)*_tmp32;
-    const double _tmp102 = _tmp95*th1_dot;
+    const double _tmp98 = _tmp135 + d0*m0 + l*(m1 + m2);
+    const double _tmp145 = _tmp134*_tmp51 + _tmp140;
+    const double _tmp146 = _tmp107*_tmp145;
+    const double _tmp99 = _tmp135 - _tmp146;
     const double _tmp103 = _tmp61 + _tmp89;
-    const double _tmp104 = _tmp103*_tmp119;
-    const double _tmp105 = _tmp86*(_tmp118*l + _tmp51*_tmp63) + _tmp97;
-    const double _tmp106 = _tmp65*_tmp87;
-    const double _tmp107 = _tmp113*theta_l_dot;
-    const double _tmp127 = _tmp49 + _tmp54;
-    const double _tmp128 = _tmp101 + _tmp102;
-    const double _tmp129 = _tmp92 + _tmp93 + _tmp96;
-    const double _tmp130 = theta_l_dot*theta_r_dot;
+    const double _tmp105 = _tmp135 + _tmp146;
+    const double _tmp147 = _tmp0 - _tmp108;
+    const double _tmp148 = -_tmp110 + _tmp3;
+    const double _tmp149 = _tmp121*_tmp145;
+    const double _tmp151 = _tmp119*_tmp98;
+    const double _tmp152 = _tmp162*th1_dot + _tmp40;
+    const double _tmp153 = _tmp134*_tmp90;
+    const double _tmp154 = _tmp131*_tmp87;
+    const double _tmp156 = 4*r;
+    const double _tmp163 = _tmp123*_tmp156;
+    const double _tmp165 = _tmp147*_tmp158;
+    const double _tmp166 = _tmp148*_tmp158;
     /* Outputs */
     double _blk_Phi[16] = {0.0};
     _blk_Phi[0] = _tmp8;
-    _blk_Phi[1] = _tmp2 - _tmp7;
-    _blk_Phi[4] = -_tmp10 + _tmp9;
+    _blk_Phi[1] = _tmp165;
+    _blk_Phi[4] = _tmp166;
     _blk_Phi[5] = _tmp11;
     _blk_Phi[8] = _tmp16 + _tmp8;
-    _blk_Phi[9] = (1.0/2.0)*_tmp0*r - _tmp16 - _tmp7;
-    _blk_Phi[10] = -_tmp109;
-    _blk_Phi[11] = -_tmp15;
-    _blk_Phi[12] = -_tmp10 - _tmp19 + (1.0/2.0)*_tmp3*r;
+    _blk_Phi[9] = -_tmp16 + _tmp165;
+    _blk_Phi[10] = -_tmp113;
+    _blk_Phi[11] = -_tmp112;
+    _blk_Phi[12] = _tmp166 - _tmp19;
     _blk_Phi[13] = _tmp11 + _tmp19;
-    _blk_Phi[14] = _tmp110;
-    _blk_Phi[15] = _tmp18;
+    _blk_Phi[14] = _tmp117;
+    _blk_Phi[15] = _tmp116;
     double _blk_drift[4] = {0.0};
     _blk_drift[0] = _tmp30;
     _blk_drift[1] = _tmp31;
-    _blk_drift[2] = -_tmp17*_tmp38 + _tmp18*_tmp44 + _tmp30;
-    _blk_drift[3] = -_tmp13*_tmp38 + _tmp15*_tmp44 + _tmp31;
+    _blk_drift[2] = -_tmp115*_tmp38 + _tmp116*_tmp44 + _tmp30;
+    _blk_drift[3] = -_tmp111*_tmp38 + _tmp112*_tmp44 + _tmp31;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp127 + _tmp69;
+    _blk_Mr[0] = _tmp149 + _tmp69;
     _blk_Mr[1] = _tmp70;
     _blk_Mr[2] = _tmp78;
     _blk_Mr[3] = _tmp80;
     _blk_Mr[4] = _tmp70;
-    _blk_Mr[5] = -_tmp127 + _tmp69;
+    _blk_Mr[5] = -_tmp149 + _tmp69;
     _blk_Mr[6] = _tmp82;
     _blk_Mr[7] = _tmp83;
     _blk_Mr[8] = _tmp78;
     _blk_Mr[9] = _tmp82;
-    _blk_Mr[10] = _tmp123;
-    _blk_Mr[11] = _tmp124;
+    _blk_Mr[10] = _tmp139;
+    _blk_Mr[11] = _tmp142;
     _blk_Mr[12] = _tmp80;
     _blk_Mr[13] = _tmp83;
-    _blk_Mr[14] = _tmp124;
-    _blk_Mr[15] = _tmp120;
+    _blk_Mr[14] = _tmp142;
+    _blk_Mr[15] = _tmp75;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(_tmp126*_tmp129 - _tmp128*_tmp99 + _tmp94*(-_tmp126*th2_dot + _tmp99*th1_dot) + _tmp98*(_tmp111*_tmp130 - _tmp37));
-    _blk_Vr[1] = r*(_tmp103*_tmp108*_tmp119*th2_dot*theta_l_dot - _tmp104*_tmp129 + _tmp105*(-_tmp128 + _tmp4*r*th1_dot*theta_l_dot) + _tmp98*(_tmp111*_tmp130 - _tmp36));
-    _blk_Vr[2] = -_tmp106*_tmp116 - _tmp107*_tmp28*(_tmp118 + _tmp53) + _tmp4*(2*_tmp117*_tmp87*lc2*r*th2_dot*theta_l_dot + _tmp23*((1.0/2.0)*_tmp105*_tmp21 - 1.0/2.0*_tmp20*_tmp99));
-    _blk_Vr[3] = _tmp119*(-_tmp107*_tmp111*_tmp125 + _tmp25*(_tmp103*_tmp21 + _tmp20*_tmp90) + _tmp88*(-_tmp114*_tmp94 + _tmp115));
+    _blk_Vr[0] = r*(_tmp151*(_tmp159 - _tmp21) + (1.0/2.0)*_tmp152*_tmp153 + _tmp161*(-_tmp153*th2_dot + _tmp99*th1_dot) - 1.0/2.0*_tmp32*_tmp99);
+    _blk_Vr[1] = r*(-1.0/2.0*_tmp103*_tmp125*_tmp134 + (1.0/2.0)*_tmp105*(_tmp123*_tmp157*r*th1_dot - _tmp32) + _tmp151*(_tmp159 - _tmp20));
+    _blk_Vr[2] = -_tmp120*_tmp145*_tmp160 - _tmp152*_tmp154 + (1.0/2.0)*_tmp4*(_tmp154*_tmp163*th2_dot + _tmp23*(_tmp105*_tmp21 - _tmp20*_tmp99));
+    _blk_Vr[3] = _tmp134*(-_tmp119*_tmp144*_tmp160 + _tmp143*_tmp32 + (1.0/2.0)*_tmp4*(-_tmp143*_tmp163*th1_dot + _tmp23*(_tmp103*_tmp21 + _tmp20*_tmp90)));
     double _blk_e[4];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3409,7 +3329,7 @@ NHGEN_INLINE void eval_task_linearizing_torque(const double *_q, const double *_
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
     _blk_out[2] = _blk_Mu[2] + _blk_Vr[2];
     _blk_out[3] = _blk_Mu[3] + _blk_Vr[3];
-    /* Total ops: 281 */
+    /* Total ops: 244 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3477,7 +3397,7 @@ static const nhgen_arg_meta task_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta task_linearizing_torque_meta_ = {
     "task_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task)", 4, task_linearizing_torque_args_,
-    1, {4, 1}, 4, 281,
+    1, {4, 1}, 4, 244,
 };
 
 const nhgen_kernel_meta *ddmm_task_linearizing_torque_meta(void)
@@ -3548,7 +3468,8 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp34 = (lc2*lc2)*m2;
     const double _tmp61 = J2 + _tmp34;
     const double _tmp62 = J1 + _tmp32 + _tmp33;
-    const double _tmp35 = _tmp30*(J0 + _tmp61 + _tmp62 + (d0*d0)*m0) + _tmp31*(m1 + m2);
+    const double _tmp67 = _tmp61 + _tmp62;
+    const double _tmp35 = _tmp30*(J0 + _tmp67 + (d0*d0)*m0) + _tmp31*(m1 + m2);
     const double _tmp36 = _tmp21*nhgen_cos(th1);
     const double _tmp37 = _tmp23*_tmp30;
     const double _tmp38 = 2*_tmp37*l;
@@ -3563,8 +3484,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
     const double _tmp46 = _tmp1*_tmp28;
     const double _tmp47 = _tmp39*_tmp6;
     const double _tmp48 = _tmp46 + _tmp47;
-    const double _tmp50 = _tmp61 + _tmp62;
-    const double _tmp64 = _tmp41 + _tmp50;
+    const double _tmp64 = _tmp41 + _tmp67;
     const double _tmp51 = _tmp36*_tmp6 + _tmp5*_tmp64;
     const double _tmp52 = -_tmp45 - _tmp48 - _tmp51;
     const double _tmp65 = _tmp40 + _tmp61;
@@ -3820,7 +3740,7 @@ NHGEN_INLINE void eval_task_operational_mass(const double *_q, const double *_p,
         (void)_a2_0; (void)_a2_1; (void)_a2_2; (void)_a2_3; (void)_b2_0; (void)_b2_1; (void)_b2_2; (void)_b2_3;
         (void)_a3_0; (void)_a3_1; (void)_a3_2; (void)_a3_3; (void)_b3_0; (void)_b3_1; (void)_b3_2; (void)_b3_3;
     }
-    /* Total ops: 124 */
+    /* Total ops: 123 */
     _out[0 * _ld] = _blk_Mbar[0];
     _out[1 * _ld] = _blk_Mbar[1];
     _out[2 * _ld] = _blk_Mbar[2];
@@ -3892,7 +3812,7 @@ static const nhgen_arg_meta task_operational_mass_args_[] = {
 
 static const nhgen_kernel_meta task_operational_mass_meta_ = {
     "task_operational_mass", "Mbar = J^-T M' J^-1 (task, eq. 24)", 2, task_operational_mass_args_,
-    2, {4, 4}, 16, 124,
+    2, {4, 4}, 16, 123,
 };
 
 const nhgen_kernel_meta *ddmm_task_operational_mass_meta(void)
@@ -3927,165 +3847,150 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     const double b = _p[11 * _ld];
     const double r = _p[12 * _ld];
     const double d0 = _p[13 * _ld];
-    /* Intermediate terms (117) */
+    /* Intermediate terms (102) */
     const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = (1.0/2.0)*r;
-    const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
     const double _tmp4 = (1.0/b);
-    const double _tmp107 = _tmp4*r;
-    const double _tmp6 = _tmp107*l;
-    const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = _tmp2 + _tmp7;
-    const double _tmp9 = _tmp1*_tmp3;
-    const double _tmp10 = _tmp0*_tmp6;
+    const double _tmp107 = 2*_tmp4;
+    const double _tmp108 = _tmp107*l;
+    const double _tmp109 = _tmp108*_tmp3;
+    const double _tmp162 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp162*(_tmp0 + _tmp109);
     const double _tmp11 = phi + th1;
-    const double _tmp12 = l1*nhgen_sin(_tmp11);
     const double _tmp13 = _tmp11 + th2;
-    const double _tmp14 = l2*nhgen_sin(_tmp13);
-    const double _tmp108 = _tmp12 + _tmp14;
-    const double _tmp15 = _tmp107*_tmp108;
-    const double _tmp16 = l1*nhgen_cos(_tmp11);
-    const double _tmp17 = l2*nhgen_cos(_tmp13);
-    const double _tmp109 = _tmp16 + _tmp17;
-    const double _tmp18 = _tmp107*_tmp109;
-    const double _tmp19 = _tmp10 + _tmp9;
+    const double _tmp111 = l1*nhgen_sin(_tmp11);
+    const double _tmp112 = l2*nhgen_sin(_tmp13);
+    const double _tmp113 = _tmp111 + _tmp112;
+    const double _tmp114 = _tmp4*r;
+    const double _tmp15 = _tmp113*_tmp114;
+    const double _tmp115 = l1*nhgen_cos(_tmp11);
+    const double _tmp116 = l2*nhgen_cos(_tmp13);
+    const double _tmp117 = _tmp115 + _tmp116;
+    const double _tmp18 = _tmp114*_tmp117;
+    const double _tmp118 = _tmp0*_tmp108;
+    const double _tmp19 = _tmp162*(_tmp118 + _tmp3);
     const double _tmp20 = nhgen_sin(th1);
-    const double _tmp110 = l1*m2;
-    const double _tmp22 = _tmp110 + lc1*m1;
-    const double _tmp111 = _tmp20*_tmp22;
+    const double _tmp119 = l1*m2;
+    const double _tmp22 = _tmp119 + lc1*m1;
     const double _tmp24 = (r*r);
-    const double _tmp25 = _tmp24*_tmp4;
-    const double _tmp26 = _tmp111*_tmp25;
     const double _tmp27 = th1 + th2;
     const double _tmp28 = nhgen_sin(_tmp27);
-    const double _tmp112 = lc2*m2;
-    const double _tmp30 = _tmp112*_tmp28;
-    const double _tmp31 = _tmp25*_tmp30;
     const double _tmp32 = (1.0/(b*b));
-    const double _tmp33 = _tmp32*(l*l);
-    const double _tmp34 = (lc1*lc1)*m1;
-    const double _tmp35 = (l1*l1)*m2;
-    const double _tmp36 = (lc2*lc2)*m2;
-    const double _tmp113 = J2 + _tmp36;
-    const double _tmp114 = J1 + _tmp34 + _tmp35;
-    const double _tmp37 = _tmp32*(J0 + _tmp113 + _tmp114 + (d0*d0)*m0) + _tmp33*(m1 + m2);
-    const double _tmp38 = _tmp22*nhgen_cos(th1);
-    const double _tmp115 = _tmp24*_tmp32;
-    const double _tmp40 = _tmp115*l;
+    const double _tmp120 = (l*l);
+    const double _tmp121 = (lc1*lc1);
+    const double _tmp122 = (l1*l1);
+    const double _tmp123 = (lc2*lc2);
+    const double _tmp37 = _tmp32*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp120 + _tmp121) + m2*(_tmp120 + _tmp122 + _tmp123));
     const double _tmp41 = nhgen_cos(_tmp27);
-    const double _tmp42 = l*m2;
-    const double _tmp43 = _tmp42*lc2;
-    const double _tmp44 = _tmp41*_tmp43;
-    const double _tmp45 = _tmp110*lc2;
-    const double _tmp46 = _tmp45*nhgen_cos(th2);
-    const double _tmp47 = 2*_tmp46;
-    const double _tmp48 = _tmp115*(2*_tmp44 + _tmp47) + 2*_tmp38*_tmp40;
-    const double _tmp116 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
-    const double _tmp49 = _tmp24*(_tmp116 + _tmp37) + _tmp48;
-    const double _tmp50 = _tmp24*(_tmp116 - _tmp37) - _tmp48;
-    const double _tmp51 = _tmp1*_tmp111;
-    const double _tmp52 = _tmp1*_tmp30;
-    const double _tmp53 = _tmp107*_tmp44;
-    const double _tmp54 = _tmp52 + _tmp53;
-    const double _tmp56 = _tmp113 + _tmp114;
-    const double _tmp117 = _tmp47 + _tmp56;
-    const double _tmp57 = _tmp107*_tmp117 + _tmp38*_tmp6;
-    const double _tmp58 = -_tmp51 - _tmp54 - _tmp57;
-    const double _tmp118 = _tmp113 + _tmp46;
-    const double _tmp59 = _tmp107*_tmp118;
+    const double _tmp124 = _tmp119*lc2;
+    const double _tmp125 = _tmp124*nhgen_cos(th2);
+    const double _tmp126 = _tmp22*nhgen_cos(th1);
+    const double _tmp127 = lc2*m2;
+    const double _tmp128 = _tmp126 + _tmp127*_tmp41;
+    const double _tmp129 = _tmp24*_tmp32;
+    const double _tmp48 = 2*_tmp129*(_tmp125 + _tmp128*l);
+    const double _tmp130 = (1.0/4.0)*m0 + (1.0/4.0)*m1 + (1.0/4.0)*m2;
+    const double _tmp49 = _tmp24*(_tmp130 + _tmp37) + _tmp48;
+    const double _tmp50 = _tmp24*(_tmp130 - _tmp37) - _tmp48;
+    const double _tmp131 = _tmp127*_tmp162;
+    const double _tmp54 = _tmp131*(_tmp108*_tmp41 + _tmp28);
+    const double _tmp55 = J2 + _tmp123*m2;
+    const double _tmp56 = J1 + _tmp121*m1 + _tmp122*m2 + _tmp55;
+    const double _tmp132 = 2*_tmp125 + _tmp56;
+    const double _tmp57 = _tmp114*(_tmp126*l + _tmp132);
+    const double _tmp133 = _tmp20*_tmp22;
+    const double _tmp134 = _tmp133*_tmp162;
+    const double _tmp58 = -_tmp134 - _tmp54 - _tmp57;
+    const double _tmp135 = _tmp125 + _tmp55;
+    const double _tmp59 = _tmp114*_tmp135;
     const double _tmp60 = -_tmp54 - _tmp59;
-    const double _tmp61 = -_tmp52 + _tmp53;
-    const double _tmp62 = -_tmp51 + _tmp57 + _tmp61;
+    const double _tmp61 = _tmp131*(-_tmp28 + 2*_tmp4*_tmp41*l);
+    const double _tmp62 = -_tmp134 + _tmp57 + _tmp61;
     const double _tmp63 = _tmp59 + _tmp61;
-    const double _tmp65 = th1_dot*th2_dot;
-    const double _tmp66 = _tmp28*l;
-    const double _tmp67 = 2*_tmp4;
     const double _tmp68 = nhgen_sin(th2);
-    const double _tmp69 = _tmp68*l1;
-    const double _tmp119 = _tmp66 + _tmp69;
-    const double _tmp70 = _tmp119*_tmp67;
+    const double _tmp136 = _tmp68*l1;
+    const double _tmp137 = _tmp136 + _tmp28*l;
+    const double _tmp70 = _tmp107*_tmp137;
     const double _tmp71 = -_tmp41 + _tmp70;
-    const double _tmp120 = _tmp112*_tmp71;
     const double _tmp73 = (th2_dot*th2_dot);
-    const double _tmp74 = (1.0/2.0)*_tmp73;
-    const double _tmp75 = _tmp107*th2_dot;
-    const double _tmp121 = _tmp75*theta_r_dot;
-    const double _tmp77 = _tmp112*_tmp41 + _tmp38;
-    const double _tmp78 = _tmp42 + _tmp77 + d0*m0 + l*m1;
-    const double _tmp122 = theta_l_dot*theta_r_dot;
+    const double _tmp78 = _tmp128 + d0*m0 + l*(m1 + m2);
     const double _tmp80 = (theta_r_dot*theta_r_dot);
-    const double _tmp81 = _tmp115*_tmp80;
-    const double _tmp82 = -_tmp4*l*(2*_tmp111 + 2*_tmp112*_tmp28) + _tmp77;
+    const double _tmp138 = _tmp127*_tmp28 + _tmp133;
+    const double _tmp139 = _tmp108*_tmp138;
+    const double _tmp82 = _tmp128 - _tmp139;
     const double _tmp84 = (th1_dot*th1_dot);
-    const double _tmp85 = (1.0/2.0)*_tmp84;
-    const double _tmp86 = _tmp107*th1_dot;
-    const double _tmp87 = _tmp86*theta_l_dot;
-    const double _tmp88 = _tmp86*theta_r_dot;
     const double _tmp89 = _tmp41 + _tmp70;
-    const double _tmp90 = _tmp112*_tmp89;
     const double _tmp91 = (theta_l_dot*theta_l_dot);
-    const double _tmp92 = _tmp115*_tmp91;
-    const double _tmp93 = _tmp67*(_tmp111*l + _tmp28*_tmp43) + _tmp77;
-    const double _tmp94 = _tmp45*_tmp68;
-    const double _tmp95 = 2*_tmp65;
-    const double _tmp96 = 2*_tmp121;
-    const double _tmp97 = 2*_tmp122;
-    const double _tmp98 = 2*_tmp88;
-    const double _tmp99 = (1.0/2.0)*_tmp25;
+    const double _tmp93 = _tmp128 + _tmp139;
     const double _tmp100 = -_tmp80 + _tmp91;
-    const double _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp123 = _tmp100*_tmp99;
-    const double _tmp102 = _tmp0*_tmp101 + _tmp123*_tmp3;
-    const double _tmp103 = -_tmp0*_tmp123 + _tmp101*_tmp3;
-    const double _tmp124 = _tmp84 + _tmp98;
-    const double _tmp104 = _tmp124 + _tmp81 + _tmp92 - theta_l_dot*(2*_tmp107*th1_dot + 2*_tmp115*theta_r_dot);
-    const double _tmp125 = _tmp73 + _tmp95 + _tmp96;
-    const double _tmp106 = -_tmp104 - _tmp125 + 2*_tmp4*r*th2_dot*theta_l_dot;
-    const double _tmp126 = _tmp26 + _tmp31;
-    const double _tmp127 = _tmp85 + _tmp88;
-    const double _tmp128 = _tmp121 + _tmp65 + _tmp74;
+    const double _tmp163 = theta_l_dot*theta_r_dot;
+    const double _tmp164 = 2*_tmp163;
+    const double _tmp140 = -_tmp164 + _tmp80 + _tmp91;
+    const double _tmp141 = _tmp129*l;
+    const double _tmp101 = -_tmp140*_tmp141;
+    const double _tmp142 = _tmp24*_tmp4;
+    const double _tmp143 = (1.0/2.0)*_tmp100*_tmp142;
+    const double _tmp102 = _tmp0*_tmp101 + _tmp143*_tmp3;
+    const double _tmp103 = -_tmp0*_tmp143 + _tmp101*_tmp3;
+    const double _tmp144 = theta_l_dot - theta_r_dot;
+    const double _tmp165 = _tmp144*th1_dot;
+    const double _tmp104 = -2*_tmp114*_tmp165 + _tmp129*_tmp140 + _tmp84;
+    const double _tmp106 = -_tmp104 - _tmp73 + 2*th2_dot*(_tmp114*_tmp144 - th1_dot);
+    const double _tmp147 = -_tmp118 + _tmp3;
+    const double _tmp148 = _tmp0 - _tmp109;
+    const double _tmp149 = _tmp138*_tmp142;
+    const double _tmp150 = (1.0/2.0)*_tmp84;
+    const double _tmp152 = _tmp129*_tmp78;
+    const double _tmp153 = _tmp127*_tmp71;
+    const double _tmp154 = _tmp73 + 2*th1_dot*th2_dot;
+    const double _tmp155 = (1.0/2.0)*_tmp154;
+    const double _tmp157 = _tmp127*_tmp89;
+    const double _tmp166 = _tmp144*th2_dot;
+    const double _tmp159 = _tmp124*_tmp68;
+    const double _tmp161 = 4*r;
+    const double _tmp168 = _tmp147*_tmp162;
+    const double _tmp169 = _tmp148*_tmp162;
     /* Outputs */
     double _blk_JT[16] = {0.0};
     _blk_JT[0] = _tmp8;
-    _blk_JT[1] = -_tmp10 + _tmp9;
+    _blk_JT[1] = _tmp168;
     _blk_JT[2] = _tmp15 + _tmp8;
-    _blk_JT[3] = -_tmp10 - _tmp18 + (1.0/2.0)*_tmp3*r;
-    _blk_JT[4] = _tmp2 - _tmp7;
+    _blk_JT[3] = _tmp168 - _tmp18;
+    _blk_JT[4] = _tmp169;
     _blk_JT[5] = _tmp19;
-    _blk_JT[6] = (1.0/2.0)*_tmp0*r - _tmp15 - _tmp7;
+    _blk_JT[6] = -_tmp15 + _tmp169;
     _blk_JT[7] = _tmp18 + _tmp19;
-    _blk_JT[10] = -_tmp108;
-    _blk_JT[11] = _tmp109;
-    _blk_JT[14] = -_tmp14;
-    _blk_JT[15] = _tmp17;
+    _blk_JT[10] = -_tmp113;
+    _blk_JT[11] = _tmp117;
+    _blk_JT[14] = -_tmp112;
+    _blk_JT[15] = _tmp116;
     double _blk_Mr[16] = {0.0};
-    _blk_Mr[0] = _tmp126 + _tmp49;
+    _blk_Mr[0] = _tmp149 + _tmp49;
     _blk_Mr[1] = _tmp50;
     _blk_Mr[2] = _tmp58;
     _blk_Mr[3] = _tmp60;
     _blk_Mr[4] = _tmp50;
-    _blk_Mr[5] = -_tmp126 + _tmp49;
+    _blk_Mr[5] = -_tmp149 + _tmp49;
     _blk_Mr[6] = _tmp62;
     _blk_Mr[7] = _tmp63;
     _blk_Mr[8] = _tmp58;
     _blk_Mr[9] = _tmp62;
-    _blk_Mr[10] = _tmp117;
-    _blk_Mr[11] = _tmp118;
+    _blk_Mr[10] = _tmp132;
+    _blk_Mr[11] = _tmp135;
     _blk_Mr[12] = _tmp60;
     _blk_Mr[13] = _tmp63;
-    _blk_Mr[14] = _tmp118;
-    _blk_Mr[15] = _tmp113;
+    _blk_Mr[14] = _tmp135;
+    _blk_Mr[15] = _tmp55;
     double _blk_Vr[4] = {0.0};
-    _blk_Vr[0] = r*(_tmp120*_tmp128 - _tmp120*_tmp75*theta_l_dot - _tmp127*_tmp82 + _tmp78*(_tmp115*_tmp122 - _tmp81) + _tmp82*_tmp87);
-    _blk_Vr[1] = r*(_tmp107*_tmp112*_tmp89*th2_dot*theta_l_dot - _tmp128*_tmp90 + _tmp78*(_tmp115*_tmp122 - _tmp92) + _tmp93*(-_tmp127 + _tmp4*r*th1_dot*theta_l_dot));
-    _blk_Vr[2] = -_tmp125*_tmp94 + _tmp4*(2*_tmp110*_tmp68*lc2*r*th2_dot*theta_l_dot + _tmp24*((1.0/2.0)*_tmp80*_tmp93 - 1.0/2.0*_tmp82*_tmp91)) - _tmp40*_tmp97*(_tmp111 + _tmp30);
-    _blk_Vr[3] = _tmp112*(-_tmp115*_tmp119*_tmp97 + _tmp69*(_tmp124 - 2*_tmp87) + _tmp99*(_tmp71*_tmp91 + _tmp80*_tmp89));
+    _blk_Vr[0] = r*(_tmp114*(-_tmp153*_tmp166 + _tmp165*_tmp82) - _tmp150*_tmp82 + _tmp152*(_tmp163 - _tmp80) + _tmp153*_tmp155);
+    _blk_Vr[1] = r*(_tmp114*(_tmp157*_tmp166 + _tmp165*_tmp93) - _tmp150*_tmp93 + _tmp152*(_tmp163 - _tmp91) - _tmp155*_tmp157);
+    _blk_Vr[2] = -_tmp138*_tmp141*_tmp164 - _tmp154*_tmp159 + (1.0/2.0)*_tmp4*(_tmp159*_tmp161*_tmp166 + _tmp24*(_tmp80*_tmp93 - _tmp82*_tmp91));
+    _blk_Vr[3] = _tmp127*(-_tmp129*_tmp137*_tmp164 + _tmp136*_tmp84 + (1.0/2.0)*_tmp4*(-_tmp136*_tmp161*_tmp165 + _tmp24*(_tmp71*_tmp91 + _tmp80*_tmp89)));
     double _blk_Jdv[4] = {0.0};
     _blk_Jdv[0] = _tmp102;
     _blk_Jdv[1] = _tmp103;
-    _blk_Jdv[2] = _tmp102 - _tmp104*_tmp16 + _tmp106*_tmp17;
-    _blk_Jdv[3] = _tmp103 - _tmp104*_tmp12 + _tmp106*_tmp14;
+    _blk_Jdv[2] = _tmp102 - _tmp104*_tmp115 + _tmp106*_tmp116;
+    _blk_Jdv[3] = _tmp103 - _tmp104*_tmp111 + _tmp106*_tmp112;
     double _blk_Z[16];
     /* _Z = _JT^-1 _Mr (adjugate over determinant) */
     {
@@ -4374,7 +4279,7 @@ NHGEN_INLINE void eval_task_operational_bias(const double *_q, const double *_et
     _blk_out[1] = _blk_a[1] - _blk_b[1];
     _blk_out[2] = _blk_a[2] - _blk_b[2];
     _blk_out[3] = _blk_a[3] - _blk_b[3];
-    /* Total ops: 281 */
+    /* Total ops: 247 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4438,7 +4343,7 @@ static const nhgen_arg_meta task_operational_bias_args_[] = {
 
 static const nhgen_kernel_meta task_operational_bias_meta_ = {
     "task_operational_bias", "Vbar = J^-T V' - Mbar J' eta (task, eq. 24)", 3, task_operational_bias_args_,
-    1, {4, 1}, 4, 281,
+    1, {4, 1}, 4, 247,
 };
 
 const nhgen_kernel_meta *ddmm_task_operational_bias_meta(void)

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5abdba1c5acd3efa5ec2857c1684a37a0441fa4db134080135b02fb7f96d6d18
-# content:  sha256:7d5af97ffd693d0c28ccb2b511a0613328112f51714deaca173774dce7ff2a82
+# inputs:   sha256:b3bbfee49702a98056441af0d91af9cc1e4396bd4602aea87bdbbf68099cbe6d
+# content:  sha256:29c2caa2f7a8f0732d4a904a083cdad4fb75e6160f6174a9147e336a3eae5648
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -66,17 +66,17 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 55},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 58},
+    "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 54},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 56},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 4], "meaning": "input matrix E(q)", "ops": 8},
     "constraint_matrix": {"args": ["q", "p"], "shape": [1, 5], "meaning": "constraint matrix A(q)", "ops": 3},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [1], "meaning": "constraint residual A(q) q\u0027", "ops": 7},
     "null_space": {"args": ["q", "p"], "shape": [5, 4], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 14},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 88},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 143},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 109},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 225},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 203},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "reduced mass matrix S^T M S", "ops": 87},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 110},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 103},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [9], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 201},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [4], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 180},
     "observables": {"args": ["q", "eta", "p"], "shape": [20], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "wheel_left_x", "wheel_left_y", "wheel_right_x", "wheel_right_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "forward_speed": {"offset": 12, "shape": []}, "half_track": {"offset": 15, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "tip": {"offset": 10, "shape": [2]}, "wheel_base": {"offset": 1, "shape": []}, "wheel_left": {"offset": 16, "shape": [2]}, "wheel_radius": {"offset": 14, "shape": []}, "wheel_right": {"offset": 18, "shape": [2]}, "yaw_rate": {"offset": 13, "shape": []}}, "ops": 44},
     "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 16},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 13},
@@ -84,15 +84,15 @@ KERNELS = {
     "platform_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (platform)", "ops": 3},
     "platform_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (platform), ordered as the manifest\u0027s singular_set", "ops": 0},
     "platform_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 5], "meaning": "Jacobian of the det Phi factors (platform) with respect to q", "ops": 0},
-    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 43},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [8], "meaning": "mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_E", "y_E", "x_F_dot", "y_F_dot", "x_E_dot", "y_E_dot"], "ops": 40},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [4, 4], "meaning": "decoupling matrix Phi (task)", "ops": 39},
-    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 61},
+    "task_drift": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 54},
     "task_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (task)", "ops": 7},
     "task_det_factors": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "factors of det Phi (task), ordered as the manifest\u0027s singular_set", "ops": 1},
     "task_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [6, 5], "meaning": "Jacobian of the det Phi factors (task) with respect to q", "ops": 1},
-    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 281},
-    "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)", "ops": 124},
-    "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)", "ops": 281},
+    "task_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [4], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (task)", "ops": 244},
+    "task_operational_mass": {"args": ["q", "p"], "shape": [4, 4], "meaning": "Mbar = J^-T M\u0027 J^-1 (task, eq. 24)", "ops": 123},
+    "task_operational_bias": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "Vbar = J^-T V\u0027 - Mbar J\u0027 eta (task, eq. 24)", "ops": 247},
 }
 
 
@@ -101,16 +101,15 @@ def _mass_matrix_constants(_p):
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _p
     _tmp0 = m0 + m1 + m2
     _tmp1 = d0 - l
-    _tmp4 = lc2*m2
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6 + lc1*m1
-    _tmp19 = _tmp1*m0
-    _k0 = -_tmp19
-    _k1 = _tmp6 * lc2
+    _tmp19 = l1*m2
+    _tmp7 = _tmp19 + lc1*m1
+    _tmp20 = lc2*m2
+    _tmp22 = _tmp1*m0
+    _k0 = -_tmp22
     _tmp16 = J2 + (lc2*lc2)*m2
-    _k2 = J1 + _tmp16 + l1 * l1 * m2 + lc1 * lc1 * m1
-    _k3 = J0 + m0 * (d0 * (d0 - 2.0 * l) + l * l)
-    return (_tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3,)
+    _k1 = J1 + _tmp16 + lc1 * lc1 * m1
+    _k2 = J0 + m0 * (d0 * (d0 - 2.0 * l) + l * l)
+    return (_tmp0, _tmp1, _tmp19, _tmp7, _tmp20, _tmp22, _k0, _tmp16, _k1, _k2,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -120,28 +119,28 @@ _MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, _, _, d0, = _p
+    _, _, _, _, _, _, l1, _, _, lc2, _, _, _, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp4, _tmp6, _tmp7, _tmp19, _k0, _k1, _tmp16, _k2, _k3, = _c[1]
+    _tmp0, _tmp1, _tmp19, _tmp7, _tmp20, _tmp22, _k0, _tmp16, _k1, _k2, = _c[1]
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
-    _tmp5 = _tmp4*math.sin(_tmp3)
-    _tmp8 = _tmp5 + _tmp7*math.sin(_tmp2)
+    _tmp21 = _tmp20*math.sin(_tmp3)
+    _tmp8 = _tmp21 + _tmp7*math.sin(_tmp2)
     _tmp9 = _k0 * math.sin(phi) - _tmp8
-    _tmp12 = _tmp4*math.cos(_tmp3)
-    _tmp13 = _tmp12 + _tmp7*math.cos(_tmp2)
-    _tmp14 = _tmp13 + _tmp19*math.cos(phi)
-    _tmp15 = _k1 * math.cos(th2)
-    _tmp17 = _k2 + 2.0 * _tmp15
-    _tmp18 = _tmp15 + _tmp16
+    _tmp23 = _tmp20*math.cos(_tmp3)
+    _tmp13 = _tmp23 + _tmp7*math.cos(_tmp2)
+    _tmp14 = _tmp13 + _tmp22*math.cos(phi)
+    _tmp24 = lc2*math.cos(th2)
+    _tmp17 = _k1 + _tmp19 * (2.0 * _tmp24 + l1)
+    _tmp18 = _tmp16 + _tmp19*_tmp24
     _out_0_3 = -_tmp8
-    _out_0_4 = -_tmp5
-    _out_2_2 = _k3 + _tmp17
+    _out_0_4 = -_tmp21
+    _out_2_2 = _k2 + _tmp17
     _out_3_0 = -_tmp8
-    _out_4_0 = -_tmp5
-    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_4_0 = -_tmp21
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp23, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp23, _tmp18, _tmp18, _tmp16]
 
 
 def _mass_matrix_rows(_q, _p):
@@ -152,26 +151,26 @@ def _mass_matrix_rows(_q, _p):
     _tmp1 = d0 - l
     _tmp2 = phi + th1
     _tmp3 = _tmp2 + th2
-    _tmp4 = lc2*m2
-    _tmp5 = _tmp4*np.sin(_tmp3)
-    _tmp6 = l1*m2
-    _tmp7 = _tmp6 + lc1*m1
-    _tmp8 = _tmp5 + _tmp7*np.sin(_tmp2)
-    _tmp19 = _tmp1*m0
-    _tmp9 = -_tmp19*np.sin(phi) - _tmp8
-    _tmp12 = _tmp4*np.cos(_tmp3)
-    _tmp13 = _tmp12 + _tmp7*np.cos(_tmp2)
-    _tmp14 = _tmp13 + _tmp19*np.cos(phi)
-    _tmp15 = _tmp6*lc2*np.cos(th2)
+    _tmp19 = l1*m2
+    _tmp7 = _tmp19 + lc1*m1
+    _tmp20 = lc2*m2
+    _tmp21 = _tmp20*np.sin(_tmp3)
+    _tmp8 = _tmp21 + _tmp7*np.sin(_tmp2)
+    _tmp22 = _tmp1*m0
+    _tmp9 = -_tmp22*np.sin(phi) - _tmp8
+    _tmp23 = _tmp20*np.cos(_tmp3)
+    _tmp13 = _tmp23 + _tmp7*np.cos(_tmp2)
+    _tmp14 = _tmp13 + _tmp22*np.cos(phi)
     _tmp16 = J2 + lc2**2*m2
-    _tmp17 = J1 + _tmp16 + l1 ** 2 * m2 + lc1 ** 2 * m1 + 2 * _tmp15
-    _tmp18 = _tmp15 + _tmp16
+    _tmp24 = lc2*np.cos(th2)
+    _tmp17 = J1 + _tmp16 + lc1 ** 2 * m1 + _tmp19 * (2 * _tmp24 + l1)
+    _tmp18 = _tmp16 + _tmp19*_tmp24
     _out_0_3 = -_tmp8
-    _out_0_4 = -_tmp5
+    _out_0_4 = -_tmp21
     _out_2_2 = J0 + m0 * (d0 * (d0 - 2 * l) + l ** 2) + _tmp17
     _out_3_0 = -_tmp8
-    _out_4_0 = -_tmp5
-    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp12, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp12, _tmp18, _tmp18, _tmp16]
+    _out_4_0 = -_tmp21
+    return [_tmp0, 0, _tmp9, _out_0_3, _out_0_4, 0, _tmp0, _tmp14, _tmp13, _tmp23, _tmp9, _tmp14, _out_2_2, _tmp17, _tmp18, _out_3_0, _tmp13, _tmp17, _tmp17, _tmp18, _out_4_0, _tmp23, _tmp18, _tmp18, _tmp16]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -181,7 +180,7 @@ _MASS_MATRIX_PACK = struct.Struct("25d").pack_into
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 5, 5). Operations after CSE: 55.
+    Returns shape (..., 5, 5). Operations after CSE: 54.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -212,13 +211,13 @@ def mass_matrix(q, p):
 def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _p
-    _tmp3 = lc2*m2
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
+    _tmp20 = l1*m2
+    _tmp10 = _tmp20 + lc1*m1
+    _tmp21 = lc2*m2
     _tmp14 = -d0 + l
-    _k0 = _tmp9 * lc2
+    _k0 = _tmp20 * lc2
     _k1 = _tmp14 * m0
-    return (_tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1,)
+    return (_tmp20, _tmp10, _tmp21, _tmp14, _k0, _k1,)
 
 
 #: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -229,32 +228,27 @@ def _bias_single(_q, _qd, _p):
     """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     _, _, phi_dot, th1_dot, th2_dot, = _qd
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, _, _, d0, = _p
     _c = _BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
-    _tmp3, _tmp9, _tmp10, _tmp14, _k0, _k1, = _c[1]
+    _tmp20, _tmp10, _tmp21, _tmp14, _k0, _k1, = _c[1]
     _tmp0 = (th2_dot*th2_dot)
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
-    _tmp4 = _tmp3*math.cos(_tmp2)
-    _tmp5 = 2.0*phi_dot
-    _tmp6 = _tmp4*th2_dot
-    _tmp7 = 2.0*th1_dot
     _tmp8 = (th1_dot*th1_dot)
-    _tmp11 = _tmp10*math.cos(_tmp1) + _tmp4
-    _tmp12 = _tmp5*th1_dot
+    _tmp22 = _tmp21*math.cos(_tmp2)
+    _tmp11 = _tmp10*math.cos(_tmp1) + _tmp22
     _tmp13 = (phi_dot*phi_dot)
-    _tmp15 = _tmp3*math.sin(_tmp2)
-    _tmp16 = _tmp15*th2_dot
-    _tmp17 = _tmp10*math.sin(_tmp1) + _tmp15
-    _tmp18 = _k0 * math.sin(th2)
-    _tmp20 = _tmp5 + _tmp7
-    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
-    _tmp21 = _tmp12 + _tmp8
-    _out_0_0 = -_tmp0 * _tmp4 - _tmp11 * _tmp21 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp20 * _tmp6
-    _out_1_0 = -_tmp0 * _tmp15 + _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp16 * _tmp20 - _tmp17 * _tmp21
-    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
+    _tmp23 = _tmp21*math.sin(_tmp2)
+    _tmp17 = _tmp10*math.sin(_tmp1) + _tmp23
+    _tmp24 = 2.0*phi_dot
+    _tmp25 = _k0 * math.sin(th2)
+    _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2.0*th1_dot + th2_dot)
+    _tmp26 = _tmp24*th1_dot + _tmp8
+    _tmp27 = _tmp0 + 2.0*th2_dot*(phi_dot + th1_dot)
+    _out_0_0 = -_tmp11 * _tmp26 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp22 * _tmp27
+    _out_1_0 = _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp17 * _tmp26 - _tmp23 * _tmp27
+    _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
 
@@ -266,28 +260,24 @@ def _bias_rows(_q, _qd, _p):
     _tmp0 = th2_dot**2
     _tmp1 = phi + th1
     _tmp2 = _tmp1 + th2
-    _tmp3 = lc2*m2
-    _tmp4 = _tmp3*np.cos(_tmp2)
-    _tmp5 = 2*phi_dot
-    _tmp6 = _tmp4*th2_dot
-    _tmp7 = 2*th1_dot
     _tmp8 = th1_dot**2
-    _tmp9 = l1*m2
-    _tmp10 = _tmp9 + lc1*m1
-    _tmp11 = _tmp10*np.cos(_tmp1) + _tmp4
-    _tmp12 = _tmp5*th1_dot
+    _tmp20 = l1*m2
+    _tmp10 = _tmp20 + lc1*m1
+    _tmp21 = lc2*m2
+    _tmp22 = _tmp21*np.cos(_tmp2)
+    _tmp11 = _tmp10*np.cos(_tmp1) + _tmp22
     _tmp13 = phi_dot**2
     _tmp14 = -d0 + l
-    _tmp15 = _tmp3*np.sin(_tmp2)
-    _tmp16 = _tmp15*th2_dot
-    _tmp17 = _tmp10*np.sin(_tmp1) + _tmp15
-    _tmp18 = _tmp9*lc2*np.sin(th2)
-    _tmp20 = _tmp5 + _tmp7
-    _tmp19 = -_tmp18*th2_dot*(_tmp20 + th2_dot)
-    _tmp21 = _tmp12 + _tmp8
-    _out_0_0 = -_tmp0*_tmp4 - _tmp11*_tmp21 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp20*_tmp6
-    _out_1_0 = -_tmp0*_tmp15 + _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp16*_tmp20 - _tmp17*_tmp21
-    _out_4_0 = _tmp18*(_tmp13 + _tmp21)
+    _tmp23 = _tmp21*np.sin(_tmp2)
+    _tmp17 = _tmp10*np.sin(_tmp1) + _tmp23
+    _tmp24 = 2*phi_dot
+    _tmp25 = _tmp20*lc2*np.sin(th2)
+    _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2*th1_dot + th2_dot)
+    _tmp26 = _tmp24*th1_dot + _tmp8
+    _tmp27 = _tmp0 + 2*th2_dot*(phi_dot + th1_dot)
+    _out_0_0 = -_tmp11*_tmp26 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp22*_tmp27
+    _out_1_0 = _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp17*_tmp26 - _tmp23*_tmp27
+    _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
 
 
@@ -298,7 +288,7 @@ _BIAS_PACK = struct.Struct("5d").pack_into
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 5). Operations after CSE: 58.
+    Returns shape (..., 5). Operations after CSE: 56.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -346,7 +336,6 @@ _INPUT_MATRIX_CONSTANTS = [(None, (), None)]
 def _input_matrix_single(_q, _p):
     """input_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
-    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _c = _INPUT_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _INPUT_MATRIX_CONSTANTS[0] = (_p[:], _input_matrix_constants(_p), None)
@@ -516,7 +505,6 @@ _NULL_SPACE_CONSTANTS = [(None, (), None)]
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
@@ -608,7 +596,8 @@ def _reduced_mass_matrix_constants(_p):
     _tmp15 = (lc2*lc2)*m2
     _tmp43 = J2 + _tmp15
     _tmp44 = J1 + _tmp13 + _tmp14
-    _tmp16 = _tmp11*(J0 + _tmp43 + _tmp44 + (d0*d0)*m0) + _tmp12*(m1 + m2)
+    _tmp49 = _tmp43 + _tmp44
+    _tmp16 = _tmp11*(J0 + _tmp49 + (d0*d0)*m0) + _tmp12*(m1 + m2)
     _tmp18 = _tmp11*_tmp3
     _tmp19 = 2.0*_tmp18*l
     _k0 = _tmp0 * lc2
@@ -618,8 +607,7 @@ def _reduced_mass_matrix_constants(_p):
     _tmp26 = (1/2)*r
     _tmp29 = _tmp4*r
     _tmp30 = _tmp29*l
-    _tmp34 = _tmp43 + _tmp44
-    return (_tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp43, _tmp44, _tmp16, _tmp18, _tmp19, _k0, _tmp45, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp34,)
+    return (_tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp43, _tmp44, _tmp49, _tmp16, _tmp18, _tmp19, _k0, _tmp45, _k1, _k2, _tmp26, _tmp29, _tmp30,)
 
 
 #: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -629,11 +617,10 @@ _REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp43, _tmp44, _tmp16, _tmp18, _tmp19, _k0, _tmp45, _k1, _k2, _tmp26, _tmp29, _tmp30, _tmp34, = _c[1]
+    _tmp0, _tmp1, _tmp3, _tmp4, _tmp5, _tmp8, _tmp11, _tmp12, _tmp13, _tmp14, _tmp15, _tmp43, _tmp44, _tmp49, _tmp16, _tmp18, _tmp19, _k0, _tmp45, _k1, _k2, _tmp26, _tmp29, _tmp30, = _c[1]
     _tmp2 = _tmp1*math.sin(th1)
     _tmp6 = _tmp2*_tmp5
     _tmp7 = th1 + th2
@@ -650,7 +637,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp28 = _tmp26*_tmp9
     _tmp31 = _tmp20*_tmp30
     _tmp32 = _tmp28 + _tmp31
-    _tmp46 = _tmp22 + _tmp34
+    _tmp46 = _tmp22 + _tmp49
     _tmp35 = _tmp17*_tmp30 + _tmp29*_tmp46
     _tmp36 = -_tmp27 - _tmp32 - _tmp35
     _tmp47 = _tmp21 + _tmp43
@@ -687,7 +674,8 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp15 = lc2**2*m2
     _tmp43 = J2 + _tmp15
     _tmp44 = J1 + _tmp13 + _tmp14
-    _tmp16 = _tmp11*(J0 + _tmp43 + _tmp44 + d0**2*m0) + _tmp12*(m1 + m2)
+    _tmp49 = _tmp43 + _tmp44
+    _tmp16 = _tmp11*(J0 + _tmp49 + d0**2*m0) + _tmp12*(m1 + m2)
     _tmp17 = _tmp1*np.cos(th1)
     _tmp18 = _tmp11*_tmp3
     _tmp19 = 2*_tmp18*l
@@ -705,8 +693,7 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp30 = _tmp29*l
     _tmp31 = _tmp20*_tmp30
     _tmp32 = _tmp28 + _tmp31
-    _tmp34 = _tmp43 + _tmp44
-    _tmp46 = _tmp22 + _tmp34
+    _tmp46 = _tmp22 + _tmp49
     _tmp35 = _tmp17*_tmp30 + _tmp29*_tmp46
     _tmp36 = -_tmp27 - _tmp32 - _tmp35
     _tmp47 = _tmp21 + _tmp43
@@ -728,7 +715,7 @@ _REDUCED_MASS_MATRIX_PACK = struct.Struct("16d").pack_into
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 4, 4). Operations after CSE: 88.
+    Returns shape (..., 4, 4). Operations after CSE: 87.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -760,24 +747,20 @@ def _reduced_bias_constants(_p):
     """The terms of reduced_bias that read the parameters alone."""
     m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp4 = 1.0/b
-    _tmp5 = 2.0*_tmp4
-    _tmp49 = lc2*m2
-    _tmp51 = _tmp4*r
+    _tmp45 = 2.0*_tmp4
     _tmp19 = (r*r)
     _tmp20 = 1.0/(b*b)
-    _tmp21 = l*m2
-    _tmp22 = l1*m2
-    _tmp23 = _tmp22 + lc1*m1
-    _k0 = _tmp21 + d0 * m0 + l * m1
-    _tmp54 = 2.0*_tmp49
-    _k1 = _tmp4 * l
-    _k2 = _tmp21 * lc2
-    _k3 = _tmp22 * lc2
-    _k4 = 2.0 * _tmp19 * _tmp20
-    _tmp47 = (1/2)*_tmp4
-    _k5 = _tmp4 * r
-    _k6 = _tmp49 * _tmp51
-    return (_tmp4, _tmp5, _tmp49, _tmp51, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _tmp54, _k1, _k2, _k3, _k4, _tmp47, _k5, _k6,)
+    _tmp23 = l1*m2 + lc1*m1
+    _tmp46 = lc2*m2
+    _k0 = d0 * m0 + l * (m1 + m2)
+    _tmp50 = _tmp19*_tmp20
+    _k1 = _tmp4 * r
+    _tmp55 = _tmp4*r
+    _tmp57 = (1/2)*_tmp46
+    _k2 = 2.0 * _tmp50
+    _tmp62 = 4.0*r
+    _k3 = 1 / 2 * _tmp4
+    return (_tmp4, _tmp45, _tmp19, _tmp20, _tmp23, _tmp46, _k0, _tmp50, _k1, _tmp55, _tmp57, _k2, _tmp62, _k3,)
 
 
 #: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -788,55 +771,43 @@ def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    m0, _, m1, _, m2, _, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _, _, _, _, _, _, l1, _, _, _, l, _, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
-    _tmp4, _tmp5, _tmp49, _tmp51, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _k0, _tmp54, _k1, _k2, _k3, _k4, _tmp47, _k5, _k6, = _c[1]
+    _tmp4, _tmp45, _tmp19, _tmp20, _tmp23, _tmp46, _k0, _tmp50, _k1, _tmp55, _tmp57, _k2, _tmp62, _k3, = _c[1]
     _tmp0 = th1 + th2
     _tmp1 = math.cos(_tmp0)
     _tmp2 = math.sin(_tmp0)
-    _tmp3 = _tmp2*l
     _tmp6 = math.sin(th2)
-    _tmp48 = _tmp6*l1
-    _tmp8 = _tmp48*_tmp5
-    _tmp9 = _tmp3*_tmp5 + _tmp8
+    _tmp43 = _tmp6*l1
+    _tmp44 = _tmp2*l + _tmp43
+    _tmp9 = _tmp44*_tmp45
     _tmp10 = -_tmp1 + _tmp9
-    _tmp50 = _tmp10*_tmp49
-    _tmp13 = th1_dot*th2_dot
     _tmp14 = (th2_dot*th2_dot)
-    _tmp15 = (1/2)*_tmp14
-    _tmp17 = _tmp51*th2_dot
-    _tmp18 = _tmp17*theta_r_dot
-    _tmp24 = _tmp1*_tmp49 + _tmp23*math.cos(th1)
+    _tmp24 = _tmp1*_tmp46 + _tmp23*math.cos(th1)
     _tmp25 = _k0 + _tmp24
-    _tmp52 = _tmp20*_tmp25
-    _tmp27 = _tmp19*_tmp52
-    _tmp28 = theta_l_dot*theta_r_dot
     _tmp29 = (theta_r_dot*theta_r_dot)
-    _tmp30 = _tmp19*_tmp29
     _tmp31 = math.sin(th1)
-    _tmp53 = _tmp23*_tmp31
-    _tmp32 = _tmp24 - _k1 * (_tmp2 * _tmp54 + 2.0 * _tmp53)
+    _tmp47 = l*(_tmp2*_tmp46 + _tmp23*_tmp31)
+    _tmp48 = _tmp45*_tmp47
+    _tmp32 = _tmp24 - _tmp48
     _tmp34 = (th1_dot*th1_dot)
-    _tmp35 = (1/2)*_tmp34
-    _tmp36 = _tmp51*th1_dot
-    _tmp37 = _tmp36*theta_r_dot
     _tmp38 = _tmp1 + _tmp9
-    _tmp39 = _tmp38*_tmp49
     _tmp40 = (theta_l_dot*theta_l_dot)
-    _tmp42 = _tmp24 + _tmp5 * (_k2 * _tmp2 + _tmp53 * l)
-    _tmp43 = _k3 * _tmp6
-    _tmp44 = r*theta_r_dot
-    _tmp45 = _k4 * _tmp28
-    _tmp46 = _tmp8*th1_dot
-    _tmp55 = _tmp35 + _tmp37
-    _tmp56 = _tmp13 + _tmp15 + _tmp18
-    _tmp57 = r*theta_l_dot
-    _out_0_0 = r*(_tmp27*_tmp28 - _tmp30*_tmp52 - _tmp32*_tmp55 + _tmp50*_tmp56 + theta_l_dot*(-_tmp17*_tmp50 + _tmp32*_tmp36))
-    _out_1_0 = r * (-_tmp27 * _tmp40 - _tmp39 * _tmp56 + _tmp42 * (_k5 * th1_dot * theta_l_dot - _tmp55) + theta_l_dot * (_tmp19 * _tmp52 * theta_r_dot + _k6 * _tmp38 * th2_dot))
-    _out_2_0 = _tmp4*(_tmp19*((1/2)*_tmp29*_tmp42 - 1/2*_tmp32*_tmp40) + _tmp48*_tmp54*_tmp57*th2_dot) - _tmp43*(2.0*_tmp13 + _tmp14 + _tmp44*_tmp5*th2_dot) - _tmp45*l*(_tmp2*_tmp49 + _tmp53)
-    _out_3_0 = _tmp49*(_tmp34*_tmp48 - _tmp45*(_tmp3 + _tmp48) + _tmp46*(_tmp44 - _tmp57) + _tmp47*(_tmp10*_tmp19*_tmp40 + _tmp30*_tmp38))
+    _tmp42 = _tmp24 + _tmp48
+    _tmp60 = theta_l_dot*theta_r_dot
+    _tmp51 = _tmp25*_tmp50
+    _tmp52 = theta_l_dot - theta_r_dot
+    _tmp53 = -1 / 2 * _tmp34 + _k1 * _tmp52 * th1_dot
+    _tmp56 = 2.0*th2_dot
+    _tmp58 = _tmp43*_tmp46
+    _tmp59 = _k2 * _tmp60
+    _tmp61 = _tmp52*_tmp55 - th1_dot
+    _out_0_0 = r*(_tmp10*_tmp57*(_tmp14 - _tmp56*_tmp61) + _tmp32*_tmp53 + _tmp51*(-_tmp29 + _tmp60))
+    _out_1_0 = r*(_tmp38*_tmp57*(-_tmp14 + 2.0*_tmp61*th2_dot) + _tmp42*_tmp53 + _tmp51*(-_tmp40 + _tmp60))
+    _out_2_0 = _k3 * (_tmp19 * (_tmp29 * _tmp42 - _tmp32 * _tmp40) + _tmp52 * _tmp58 * _tmp62 * th2_dot) - _tmp47 * _tmp59 - _tmp58 * (_tmp14 + _tmp56 * th1_dot)
+    _out_3_0 = _tmp46 * (_tmp34 * _tmp43 + _k3 * (_tmp19 * (_tmp10 * _tmp40 + _tmp29 * _tmp38) - _tmp43 * _tmp52 * _tmp62 * th1_dot) - _tmp44 * _tmp59)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -848,58 +819,45 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp0 = th1 + th2
     _tmp1 = np.cos(_tmp0)
     _tmp2 = np.sin(_tmp0)
-    _tmp3 = _tmp2*l
     _tmp4 = 1/b
-    _tmp5 = 2*_tmp4
     _tmp6 = np.sin(th2)
-    _tmp48 = _tmp6*l1
-    _tmp8 = _tmp48*_tmp5
-    _tmp9 = _tmp3*_tmp5 + _tmp8
+    _tmp43 = _tmp6*l1
+    _tmp44 = _tmp2*l + _tmp43
+    _tmp45 = 2*_tmp4
+    _tmp9 = _tmp44*_tmp45
     _tmp10 = -_tmp1 + _tmp9
-    _tmp49 = lc2*m2
-    _tmp50 = _tmp10*_tmp49
-    _tmp13 = th1_dot*th2_dot
     _tmp14 = th2_dot**2
-    _tmp15 = (1/2)*_tmp14
-    _tmp51 = _tmp4*r
-    _tmp17 = _tmp51*th2_dot
-    _tmp18 = _tmp17*theta_r_dot
     _tmp19 = r**2
     _tmp20 = 1/b**2
-    _tmp21 = l*m2
-    _tmp22 = l1*m2
-    _tmp23 = _tmp22 + lc1*m1
-    _tmp24 = _tmp1*_tmp49 + _tmp23*np.cos(th1)
-    _tmp25 = _tmp21 + d0 * m0 + l * m1 + _tmp24
-    _tmp52 = _tmp20*_tmp25
-    _tmp27 = _tmp19*_tmp52
-    _tmp28 = theta_l_dot*theta_r_dot
+    _tmp23 = l1*m2 + lc1*m1
+    _tmp46 = lc2*m2
+    _tmp24 = _tmp1*_tmp46 + _tmp23*np.cos(th1)
+    _tmp25 = d0 * m0 + l * (m1 + m2) + _tmp24
     _tmp29 = theta_r_dot**2
-    _tmp30 = _tmp19*_tmp29
     _tmp31 = np.sin(th1)
-    _tmp53 = _tmp23*_tmp31
-    _tmp54 = 2*_tmp49
-    _tmp32 = _tmp24 - _tmp4*l*(_tmp2*_tmp54 + 2*_tmp53)
+    _tmp47 = l*(_tmp2*_tmp46 + _tmp23*_tmp31)
+    _tmp48 = _tmp45*_tmp47
+    _tmp32 = _tmp24 - _tmp48
     _tmp34 = th1_dot**2
-    _tmp35 = (1/2)*_tmp34
-    _tmp36 = _tmp51*th1_dot
-    _tmp37 = _tmp36*theta_r_dot
     _tmp38 = _tmp1 + _tmp9
-    _tmp39 = _tmp38*_tmp49
     _tmp40 = theta_l_dot**2
-    _tmp42 = _tmp24 + _tmp5 * (_tmp21 * lc2 * _tmp2 + _tmp53 * l)
-    _tmp43 = _tmp22 * lc2 * _tmp6
-    _tmp44 = r*theta_r_dot
-    _tmp45 = 2*_tmp19*_tmp20*_tmp28
-    _tmp46 = _tmp8*th1_dot
-    _tmp47 = (1/2)*_tmp4
-    _tmp55 = _tmp35 + _tmp37
-    _tmp56 = _tmp13 + _tmp15 + _tmp18
-    _tmp57 = r*theta_l_dot
-    _out_0_0 = r*(_tmp27*_tmp28 - _tmp30*_tmp52 - _tmp32*_tmp55 + _tmp50*_tmp56 + theta_l_dot*(-_tmp17*_tmp50 + _tmp32*_tmp36))
-    _out_1_0 = r * (-_tmp27 * _tmp40 - _tmp39 * _tmp56 + _tmp42 * (_tmp4 * r * th1_dot * theta_l_dot - _tmp55) + theta_l_dot * (_tmp19 * _tmp52 * theta_r_dot + _tmp49 * _tmp51 * _tmp38 * th2_dot))
-    _out_2_0 = _tmp4*(_tmp19*((1/2)*_tmp29*_tmp42 - 1/2*_tmp32*_tmp40) + _tmp48*_tmp54*_tmp57*th2_dot) - _tmp43*(2*_tmp13 + _tmp14 + _tmp44*_tmp5*th2_dot) - _tmp45*l*(_tmp2*_tmp49 + _tmp53)
-    _out_3_0 = _tmp49*(_tmp34*_tmp48 - _tmp45*(_tmp3 + _tmp48) + _tmp46*(_tmp44 - _tmp57) + _tmp47*(_tmp10*_tmp19*_tmp40 + _tmp30*_tmp38))
+    _tmp42 = _tmp24 + _tmp48
+    _tmp60 = theta_l_dot*theta_r_dot
+    _tmp50 = _tmp19*_tmp20
+    _tmp51 = _tmp25*_tmp50
+    _tmp52 = theta_l_dot - theta_r_dot
+    _tmp53 = -1 / 2 * _tmp34 + _tmp4 * r * _tmp52 * th1_dot
+    _tmp55 = _tmp4*r
+    _tmp56 = 2*th2_dot
+    _tmp57 = (1/2)*_tmp46
+    _tmp58 = _tmp43*_tmp46
+    _tmp59 = 2*_tmp50*_tmp60
+    _tmp61 = _tmp52*_tmp55 - th1_dot
+    _tmp62 = 4*r
+    _out_0_0 = r*(_tmp10*_tmp57*(_tmp14 - _tmp56*_tmp61) + _tmp32*_tmp53 + _tmp51*(-_tmp29 + _tmp60))
+    _out_1_0 = r*(_tmp38*_tmp57*(-_tmp14 + 2*_tmp61*th2_dot) + _tmp42*_tmp53 + _tmp51*(-_tmp40 + _tmp60))
+    _out_2_0 = (1/2)*_tmp4*(_tmp19*(_tmp29*_tmp42 - _tmp32*_tmp40) + _tmp52*_tmp58*_tmp62*th2_dot) - _tmp47*_tmp59 - _tmp58*(_tmp14 + _tmp56*th1_dot)
+    _out_3_0 = _tmp46*(_tmp34*_tmp43 + (1/2)*_tmp4*(_tmp19*(_tmp10*_tmp40 + _tmp29*_tmp38) - _tmp43*_tmp52*_tmp62*th1_dot) - _tmp44*_tmp59)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -910,7 +868,7 @@ _REDUCED_BIAS_PACK = struct.Struct("4d").pack_into
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 4). Operations after CSE: 143.
+    Returns shape (..., 4). Operations after CSE: 110.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -943,34 +901,27 @@ def reduced_bias(q, eta, p):
 def _kinetic_energy_constants(_p):
     """The terms of kinetic_energy that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
-    _tmp0 = (lc2*lc2)*m2
-    _tmp35 = J2 + _tmp0
-    _tmp2 = l1*m2
-    _k0 = _tmp2 * lc2
-    _tmp4 = (lc1*lc1)*m1
-    _tmp5 = (l1*l1)*m2
-    _tmp36 = J1 + _tmp4 + _tmp5
-    _tmp6 = _tmp35 + _tmp36
+    _tmp35 = J2 + (lc2*lc2)*m2
+    _tmp36 = J1 + (l1*l1)*m2 + (lc1*lc1)*m1
+    _tmp43 = _tmp35 + _tmp36
     _tmp7 = 1.0/b
-    _tmp8 = 2.0*_tmp7
-    _tmp11 = lc2*m2
-    _k1 = _tmp11 * l
-    _tmp16 = (1/2)*r
-    _tmp20 = _tmp2 + lc1*m1
-    _k2 = _tmp20 * l
-    _tmp23 = 4.0*_tmp7
+    _tmp44 = l1*m2
+    _k0 = _tmp44 * lc2
+    _tmp48 = 2.0*_tmp7
+    _k1 = _tmp48 * l
+    _tmp50 = lc2*m2
+    _tmp20 = _tmp44 + lc1*m1
     _tmp25 = (r*r)
     _tmp26 = 1.0/(b*b)
-    _tmp27 = 4.0*_tmp26
-    _tmp28 = _tmp27*(l*l)
-    _tmp29 = 8.0*_tmp26
     _tmp38 = m1 + m2
-    _k3 = _tmp27 * (J0 + _tmp35 + _tmp36 + d0 * d0 * m0) + _tmp28 * _tmp38
+    _k2 = 4.0 * _tmp26
+    _k3 = J0 + d0 * d0 * m0
+    _k4 = _tmp38 * l
+    _k5 = 2.0 * _tmp50
     _tmp39 = _tmp38 + m0
-    _tmp34 = (1/8)*_tmp25
-    _k4 = 1 / 4 * _tmp25
-    _k5 = 1 / 2 * _tmp35
-    return (_tmp0, _tmp35, _tmp2, _k0, _tmp4, _tmp5, _tmp36, _tmp6, _tmp7, _tmp8, _tmp11, _k1, _tmp16, _tmp20, _k2, _tmp23, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp38, _k3, _tmp39, _tmp34, _k4, _k5,)
+    _k6 = 4.0 * _tmp7
+    _k7 = 1 / 8 * _tmp25
+    return (_tmp35, _tmp36, _tmp43, _tmp7, _tmp44, _k0, _tmp48, _k1, _tmp50, _tmp20, _tmp25, _tmp26, _tmp38, _k2, _k3, _k4, _k5, _tmp39, _k6, _k7,)
 
 
 #: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
@@ -981,31 +932,29 @@ def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _, _, _, _, _, _, _, _, _, _, l, _, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
-    _tmp0, _tmp35, _tmp2, _k0, _tmp4, _tmp5, _tmp36, _tmp6, _tmp7, _tmp8, _tmp11, _k1, _tmp16, _tmp20, _k2, _tmp23, _tmp25, _tmp26, _tmp27, _tmp28, _tmp29, _tmp38, _k3, _tmp39, _tmp34, _k4, _k5, = _c[1]
-    _tmp3 = _k0 * math.cos(th2)
-    _tmp37 = _tmp3 + _tmp35
-    _tmp9 = _tmp37*_tmp8
+    _tmp35, _tmp36, _tmp43, _tmp7, _tmp44, _k0, _tmp48, _k1, _tmp50, _tmp20, _tmp25, _tmp26, _tmp38, _k2, _k3, _k4, _k5, _tmp39, _k6, _k7, = _c[1]
+    _tmp45 = _k0 * math.cos(th2)
+    _tmp37 = _tmp35 + _tmp45
     _tmp10 = th1 + th2
-    _tmp12 = _k1 * math.cos(_tmp10)
-    _tmp13 = _tmp12*_tmp8
-    _tmp14 = _tmp11*math.sin(_tmp10)
-    _tmp15 = _tmp13 + _tmp14
-    _tmp17 = _tmp16*theta_l_dot
-    _tmp18 = _tmp13 - _tmp14
-    _tmp19 = _tmp16*theta_r_dot
-    _tmp21 = _tmp20*math.sin(th1)
-    _tmp22 = _k2 * math.cos(th1)
-    _tmp24 = _tmp23*_tmp3 + _tmp8*(_tmp22 + _tmp6)
-    _tmp30 = _k3 + _tmp29 * (_tmp12 + _tmp22 + _tmp3)
-    _tmp31 = _tmp21*_tmp23
-    _tmp32 = _tmp14*_tmp23
+    _tmp46 = math.sin(_tmp10)
+    _tmp47 = math.cos(_tmp10)
+    _tmp49 = _k1 * _tmp47
+    _tmp15 = _tmp50*(_tmp46 + _tmp49)
+    _tmp18 = _tmp50*(-_tmp46 + _tmp49)
+    _tmp51 = _tmp20*math.cos(th1)
+    _tmp52 = 2.0*_tmp45
+    _tmp56 = _tmp43 + _tmp52
+    _tmp24 = _tmp48*(_tmp51*l + _tmp56)
+    _tmp30 = _k2 * (_k3 + _tmp56 + l * (_k4 + _k5 * _tmp47 + 2.0 * _tmp51))
     _tmp33 = _tmp30 + _tmp39
-    _tmp40 = _tmp31 + _tmp32
-    _out_0_0 = _k4 * theta_l_dot * theta_r_dot * (-_tmp30 + _tmp39) + _tmp34 * (theta_l_dot * theta_l_dot * (_tmp33 + _tmp40) + theta_r_dot * theta_r_dot * (_tmp33 - _tmp40)) + th1_dot * (-_tmp17 * (_tmp15 + _tmp21 + _tmp24) + _tmp19 * (_tmp18 - _tmp21 + _tmp24) + _tmp37 * th2_dot + 1 / 2 * th1_dot * (2.0 * _tmp3 + _tmp6)) + th2_dot * (-_tmp17 * (_tmp15 + _tmp9) + _tmp19 * (_tmp18 + _tmp9) + _k5 * th2_dot)
+    _tmp54 = _tmp20*math.sin(th1)
+    _tmp42 = _k6 * (_tmp46 * _tmp50 + _tmp54)
+    _tmp55 = _tmp37*_tmp48
+    _out_0_0 = _k7 * (theta_l_dot * (theta_l_dot * (_tmp33 + _tmp42) + 2.0 * theta_r_dot * (-_tmp30 + _tmp39)) + theta_r_dot * theta_r_dot * (_tmp33 - _tmp42)) + 1 / 2 * th1_dot * (2.0 * _tmp37 * th2_dot + _tmp56 * th1_dot + r * (-theta_l_dot * (_tmp15 + _tmp24 + _tmp54) + theta_r_dot * (_tmp18 + _tmp24 - _tmp54))) + 1 / 2 * th2_dot * (_tmp35 * th2_dot + r * (-theta_l_dot * (_tmp15 + _tmp55) + theta_r_dot * (_tmp18 + _tmp55)))
     return [_out_0_0]
 
 
@@ -1014,54 +963,43 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _, _, _, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
-    _tmp0 = lc2**2*m2
-    _tmp35 = J2 + _tmp0
-    _tmp2 = l1*m2
-    _tmp3 = _tmp2*lc2*np.cos(th2)
-    _tmp4 = lc1**2*m1
-    _tmp5 = l1**2*m2
-    _tmp36 = J1 + _tmp4 + _tmp5
-    _tmp6 = _tmp35 + _tmp36
+    _tmp35 = J2 + lc2**2*m2
+    _tmp36 = J1 + l1**2*m2 + lc1**2*m1
+    _tmp43 = _tmp35 + _tmp36
     _tmp7 = 1/b
-    _tmp8 = 2*_tmp7
-    _tmp37 = _tmp3 + _tmp35
-    _tmp9 = _tmp37*_tmp8
+    _tmp44 = l1*m2
+    _tmp45 = _tmp44*lc2*np.cos(th2)
+    _tmp37 = _tmp35 + _tmp45
     _tmp10 = th1 + th2
-    _tmp11 = lc2*m2
-    _tmp12 = _tmp11*l*np.cos(_tmp10)
-    _tmp13 = _tmp12*_tmp8
-    _tmp14 = _tmp11*np.sin(_tmp10)
-    _tmp15 = _tmp13 + _tmp14
-    _tmp16 = (1/2)*r
-    _tmp17 = _tmp16*theta_l_dot
-    _tmp18 = _tmp13 - _tmp14
-    _tmp19 = _tmp16*theta_r_dot
-    _tmp20 = _tmp2 + lc1*m1
-    _tmp21 = _tmp20*np.sin(th1)
-    _tmp22 = _tmp20*l*np.cos(th1)
-    _tmp23 = 4*_tmp7
-    _tmp24 = _tmp23*_tmp3 + _tmp8*(_tmp22 + _tmp6)
+    _tmp46 = np.sin(_tmp10)
+    _tmp47 = np.cos(_tmp10)
+    _tmp48 = 2*_tmp7
+    _tmp49 = _tmp48 * l * _tmp47
+    _tmp50 = lc2*m2
+    _tmp15 = _tmp50*(_tmp46 + _tmp49)
+    _tmp18 = _tmp50*(-_tmp46 + _tmp49)
+    _tmp20 = _tmp44 + lc1*m1
+    _tmp51 = _tmp20*np.cos(th1)
+    _tmp52 = 2*_tmp45
+    _tmp56 = _tmp43 + _tmp52
+    _tmp24 = _tmp48*(_tmp51*l + _tmp56)
     _tmp25 = r**2
     _tmp26 = 1/b**2
-    _tmp27 = 4*_tmp26
-    _tmp28 = _tmp27*l**2
-    _tmp29 = 8*_tmp26
     _tmp38 = m1 + m2
-    _tmp30 = _tmp27*(J0 + _tmp35 + _tmp36 + d0**2*m0) + _tmp28*_tmp38 + _tmp29*(_tmp12 + _tmp22 + _tmp3)
-    _tmp31 = _tmp21*_tmp23
-    _tmp32 = _tmp14*_tmp23
+    _tmp30 = 4 * _tmp26 * (J0 + d0 ** 2 * m0 + _tmp56 + l * (_tmp38 * l + 2 * _tmp50 * _tmp47 + 2 * _tmp51))
     _tmp39 = _tmp38 + m0
     _tmp33 = _tmp30 + _tmp39
-    _tmp34 = (1/8)*_tmp25
-    _tmp40 = _tmp31 + _tmp32
-    _out_0_0 = (1/4)*_tmp25*theta_l_dot*theta_r_dot*(-_tmp30 + _tmp39) + _tmp34*(theta_l_dot**2*(_tmp33 + _tmp40) + theta_r_dot**2*(_tmp33 - _tmp40)) + th1_dot*(-_tmp17*(_tmp15 + _tmp21 + _tmp24) + _tmp19*(_tmp18 - _tmp21 + _tmp24) + _tmp37*th2_dot + (1/2)*th1_dot*(2*_tmp3 + _tmp6)) + th2_dot*(-_tmp17*(_tmp15 + _tmp9) + _tmp19*(_tmp18 + _tmp9) + (1/2)*_tmp35*th2_dot)
+    _tmp54 = _tmp20*np.sin(th1)
+    _tmp42 = 4*_tmp7*(_tmp46*_tmp50 + _tmp54)
+    _tmp55 = _tmp37*_tmp48
+    _out_0_0 = (1/8)*_tmp25*(theta_l_dot*(theta_l_dot*(_tmp33 + _tmp42) + 2*theta_r_dot*(-_tmp30 + _tmp39)) + theta_r_dot**2*(_tmp33 - _tmp42)) + (1/2)*th1_dot*(2*_tmp37*th2_dot + _tmp56*th1_dot + r*(-theta_l_dot*(_tmp15 + _tmp24 + _tmp54) + theta_r_dot*(_tmp18 + _tmp24 - _tmp54))) + (1/2)*th2_dot*(_tmp35*th2_dot + r*(-theta_l_dot*(_tmp15 + _tmp55) + theta_r_dot*(_tmp18 + _tmp55)))
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 109.
+    Returns shape (...). Operations after CSE: 103.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1092,43 +1030,37 @@ def kinetic_energy(q, eta, p):
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
-    _tmp1 = (1/2)*r
     _tmp4 = 1.0/b
-    _tmp88 = _tmp4*r
-    _tmp6 = _tmp88*l
-    _tmp89 = l1*m2
-    _tmp13 = _tmp89 + lc1*m1
+    _tmp84 = l1*m2
+    _tmp13 = _tmp84 + lc1*m1
     _tmp15 = (r*r)
-    _tmp16 = _tmp15*_tmp4
-    _tmp91 = lc2*m2
     _tmp23 = 1.0/(b*b)
-    _tmp24 = _tmp23*(l*l)
-    _tmp25 = (lc1*lc1)*m1
-    _tmp26 = (l1*l1)*m2
-    _tmp27 = (lc2*lc2)*m2
-    _tmp92 = J2 + _tmp27
-    _tmp93 = J1 + _tmp25 + _tmp26
-    _tmp28 = _tmp23*(J0 + _tmp92 + _tmp93 + (d0*d0)*m0) + _tmp24*(m1 + m2)
+    _tmp85 = (l*l)
+    _tmp86 = (lc1*lc1)
+    _tmp87 = (l1*l1)
+    _tmp88 = (lc2*lc2)
+    _tmp28 = _tmp23*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp85 + _tmp86) + m2*(_tmp85 + _tmp87 + _tmp88))
+    _tmp89 = _tmp84*lc2
+    _tmp92 = lc2*m2
     _tmp94 = _tmp15*_tmp23
-    _tmp31 = 2.0*_tmp94
-    _tmp32 = _tmp31*l
-    _tmp34 = l*m2
-    _tmp35 = _tmp34*lc2
-    _tmp37 = _tmp89*lc2
-    _tmp95 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _k0 = _tmp15 * (_tmp28 + _tmp95)
-    _k1 = _tmp15 * (-_tmp28 + _tmp95)
-    _tmp48 = _tmp92 + _tmp93
-    _tmp58 = 2.0*_tmp4
-    _k2 = _tmp34 + d0 * m0 + l * m1
-    _k3 = -_tmp4 * l
-    _k4 = 2.0 * _tmp91
-    _tmp87 = (1/2)*_tmp16
-    _k5 = _tmp4 * r
-    _k6 = _tmp88 * _tmp91
-    _k7 = 2.0 * _tmp89 * lc2 * r
-    _k8 = -_tmp31
-    return (_tmp1, _tmp4, _tmp88, _tmp6, _tmp89, _tmp13, _tmp15, _tmp16, _tmp91, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp92, _tmp93, _tmp28, _tmp94, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _tmp95, _k0, _k1, _tmp48, _tmp58, _k2, _k3, _k4, _tmp87, _k5, _k6, _k7, _k8,)
+    _tmp95 = 2.0*_tmp94
+    _tmp96 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k0 = _tmp15 * (_tmp28 + _tmp96)
+    _k1 = _tmp15 * (-_tmp28 + _tmp96)
+    _tmp97 = 2.0*_tmp4
+    _tmp98 = _tmp97*l
+    _tmp99 = (1/2)*r
+    _tmp100 = _tmp92*_tmp99
+    _tmp47 = J2 + _tmp88*m2
+    _tmp48 = J1 + _tmp47 + _tmp86*m1 + _tmp87*m2
+    _tmp102 = _tmp4*r
+    _k2 = 2.0 * _tmp4 * l
+    _k3 = d0 * m0 + l * (m1 + m2)
+    _tmp127 = 4.0*r
+    _k4 = -_tmp102
+    _k5 = -2.0 * _tmp23 * l
+    _k6 = 1 / 2 * _tmp4
+    return (_tmp4, _tmp84, _tmp13, _tmp15, _tmp23, _tmp85, _tmp86, _tmp87, _tmp88, _tmp28, _tmp89, _tmp92, _tmp94, _tmp95, _tmp96, _k0, _k1, _tmp97, _tmp98, _tmp99, _tmp100, _tmp47, _tmp48, _tmp102, _k2, _k3, _tmp127, _k4, _k5, _k6,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1139,88 +1071,74 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _, _, _, _, _, _, l1, _, _, _, l, _, r, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp1, _tmp4, _tmp88, _tmp6, _tmp89, _tmp13, _tmp15, _tmp16, _tmp91, _tmp23, _tmp24, _tmp25, _tmp26, _tmp27, _tmp92, _tmp93, _tmp28, _tmp94, _tmp31, _tmp32, _tmp34, _tmp35, _tmp37, _tmp95, _k0, _k1, _tmp48, _tmp58, _k2, _k3, _k4, _tmp87, _k5, _k6, _k7, _k8, = _c[1]
+    _tmp4, _tmp84, _tmp13, _tmp15, _tmp23, _tmp85, _tmp86, _tmp87, _tmp88, _tmp28, _tmp89, _tmp92, _tmp94, _tmp95, _tmp96, _k0, _k1, _tmp97, _tmp98, _tmp99, _tmp100, _tmp47, _tmp48, _tmp102, _k2, _k3, _tmp127, _k4, _k5, _k6, = _c[1]
     _tmp0 = math.cos(phi)
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp1*_tmp3
-    _tmp9 = _tmp0*_tmp6
-    _tmp10 = _tmp88*theta_l_dot
     _tmp11 = math.sin(th1)
-    _tmp90 = _tmp11*_tmp13
-    _tmp17 = _tmp16*_tmp90
     _tmp18 = th1 + th2
     _tmp19 = math.sin(_tmp18)
-    _tmp21 = _tmp19*_tmp91
-    _tmp22 = _tmp16*_tmp21
-    _tmp29 = _tmp13*math.cos(th1)
     _tmp33 = math.cos(_tmp18)
-    _tmp36 = _tmp33*_tmp35
-    _tmp38 = _tmp37*math.cos(th2)
-    _tmp39 = 2.0*_tmp38
-    _tmp40 = _tmp29*_tmp32 + _tmp31*_tmp36 + _tmp39*_tmp94
+    _tmp90 = _tmp89*math.cos(th2)
+    _tmp91 = _tmp13*math.cos(th1)
+    _tmp93 = _tmp33*_tmp92 + _tmp91
+    _tmp40 = _tmp95*(_tmp90 + _tmp93*l)
     _tmp41 = _k0 + _tmp40
     _tmp42 = _k1 - _tmp40
-    _tmp43 = _tmp1*_tmp90
-    _tmp44 = _tmp1*_tmp21
-    _tmp45 = _tmp36*_tmp88
-    _tmp46 = _tmp44 + _tmp45
-    _tmp96 = _tmp39 + _tmp48
-    _tmp49 = _tmp29*_tmp6 + _tmp88*_tmp96
-    _tmp50 = -_tmp43 - _tmp46 - _tmp49
-    _tmp97 = _tmp38 + _tmp92
-    _tmp51 = _tmp88*_tmp97
+    _tmp46 = _tmp100*(_tmp19 + _tmp33*_tmp98)
+    _tmp101 = _tmp48 + 2.0*_tmp90
+    _tmp49 = _tmp102*(_tmp101 + _tmp91*l)
+    _tmp103 = _tmp11*_tmp13
+    _tmp104 = _tmp103*_tmp99
+    _tmp50 = -_tmp104 - _tmp46 - _tmp49
+    _tmp105 = _tmp47 + _tmp90
+    _tmp51 = _tmp102*_tmp105
     _tmp52 = -_tmp46 - _tmp51
-    _tmp53 = -_tmp44 + _tmp45
-    _tmp54 = -_tmp43 + _tmp49 + _tmp53
+    _tmp53 = _tmp100 * (-_tmp19 + _k2 * _tmp33)
+    _tmp54 = -_tmp104 + _tmp49 + _tmp53
     _tmp55 = _tmp51 + _tmp53
-    _tmp57 = _tmp19*l
     _tmp59 = math.sin(th2)
-    _tmp60 = _tmp59*l1
-    _tmp98 = _tmp57 + _tmp60
-    _tmp61 = _tmp58*_tmp98
+    _tmp106 = _tmp59*l1
+    _tmp107 = _tmp106 + _tmp19*l
+    _tmp61 = _tmp107*_tmp97
     _tmp62 = -_tmp33 + _tmp61
-    _tmp99 = _tmp62*_tmp91
-    _tmp64 = th1_dot*th2_dot
     _tmp65 = (th2_dot*th2_dot)
-    _tmp66 = (1/2)*_tmp65
-    _tmp67 = _tmp88*theta_r_dot
-    _tmp68 = _tmp67*th2_dot
-    _tmp69 = _tmp29 + _tmp33*_tmp91
-    _tmp70 = _k2 + _tmp69
-    _tmp71 = _tmp70*_tmp94
-    _tmp72 = theta_l_dot*theta_r_dot
+    _tmp70 = _k3 + _tmp93
     _tmp73 = (theta_r_dot*theta_r_dot)
-    _tmp74 = _k3 * (_k4 * _tmp19 + 2.0 * _tmp90) + _tmp69
+    _tmp108 = _tmp103 + _tmp19*_tmp92
+    _tmp109 = _tmp108*_tmp98
+    _tmp74 = -_tmp109 + _tmp93
     _tmp76 = (th1_dot*th1_dot)
-    _tmp77 = (1/2)*_tmp76
-    _tmp78 = _tmp10*th1_dot
-    _tmp79 = _tmp67*th1_dot
     _tmp80 = _tmp33 + _tmp61
-    _tmp81 = _tmp80*_tmp91
     _tmp82 = (theta_l_dot*theta_l_dot)
-    _tmp83 = _tmp58*(_tmp19*_tmp35 + _tmp90*l) + _tmp69
-    _tmp84 = _tmp37*_tmp59
-    _tmp85 = 2.0*_tmp84
-    _tmp86 = 2.0*_tmp60
-    _tmp100 = _tmp17 + _tmp22
-    _tmp101 = _tmp77 + _tmp79
-    _tmp102 = _tmp64 + _tmp68
-    _tmp103 = _tmp102 + _tmp66
-    _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
-    _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot_2_0 = -_tmp10 + _k5 * theta_r_dot
-    _Mr_0_0 = _tmp100 + _tmp41
-    _Mr_1_1 = -_tmp100 + _tmp41
-    _Vr_0_0 = r*(-_tmp10*_tmp99*th2_dot - _tmp101*_tmp74 + _tmp103*_tmp99 + _tmp71*(_tmp72 - _tmp73) + _tmp74*_tmp78)
-    _Vr_1_0 = r * (-_tmp103 * _tmp81 - _tmp71 * _tmp82 + _tmp83 * (-_tmp101 + _k5 * th1_dot * theta_l_dot) + theta_l_dot * (_tmp70 * _tmp94 * theta_r_dot + _k6 * _tmp80 * th2_dot))
-    _Vr_2_0 = -_tmp102 * _tmp85 - _tmp32 * _tmp72 * (_tmp21 + _tmp90) + _tmp4 * (_tmp15 * (1 / 2 * _tmp73 * _tmp83 - 1 / 2 * _tmp74 * _tmp82) + _k7 * _tmp59 * th2_dot * theta_l_dot) - _tmp65 * _tmp84
-    _Vr_3_0 = _tmp91 * (_k8 * _tmp72 * _tmp98 + _tmp60 * _tmp76 + _tmp86 * (-_tmp78 + _tmp79) + _tmp87 * (_tmp62 * _tmp82 + _tmp73 * _tmp80))
+    _tmp83 = _tmp109 + _tmp93
+    _tmp110 = _tmp3*_tmp98
+    _tmp111 = _tmp0*_tmp98
+    _tmp112 = theta_l_dot - theta_r_dot
+    _tmp114 = _tmp108*_tmp15
+    _tmp115 = _tmp114*_tmp4
+    _tmp116 = (1/2)*_tmp76
+    _tmp128 = theta_l_dot*theta_r_dot
+    _tmp118 = _tmp70*_tmp94
+    _tmp119 = _tmp62*_tmp92
+    _tmp120 = _tmp65 + 2.0*th1_dot*th2_dot
+    _tmp121 = (1/2)*_tmp120
+    _tmp129 = _tmp112*th1_dot
+    _tmp123 = _tmp80*_tmp92
+    _tmp130 = _tmp112*th2_dot
+    _tmp125 = _tmp59*_tmp89
+    _qdot_0_0 = _tmp99*(theta_l_dot*(_tmp0 + _tmp110) + theta_r_dot*(_tmp0 - _tmp110))
+    _qdot_1_0 = _tmp99*(theta_l_dot*(-_tmp111 + _tmp3) + theta_r_dot*(_tmp111 + _tmp3))
+    _qdot_2_0 = _k4 * _tmp112
+    _Mr_0_0 = _tmp115 + _tmp41
+    _Mr_1_1 = -_tmp115 + _tmp41
+    _Vr_0_0 = r*(_tmp102*(-_tmp119*_tmp130 + _tmp129*_tmp74) - _tmp116*_tmp74 + _tmp118*(_tmp128 - _tmp73) + _tmp119*_tmp121)
+    _Vr_1_0 = r*(_tmp102*(_tmp123*_tmp130 + _tmp129*_tmp83) - _tmp116*_tmp83 + _tmp118*(_tmp128 - _tmp82) - _tmp121*_tmp123)
+    _Vr_2_0 = _k5 * _tmp114 * _tmp128 - _tmp120 * _tmp125 + _k6 * (_tmp125 * _tmp127 * _tmp130 + _tmp15 * (_tmp73 * _tmp83 - _tmp74 * _tmp82))
+    _Vr_3_0 = _tmp92 * (_tmp106 * _tmp76 - _tmp107 * _tmp128 * _tmp95 + _k6 * (-_tmp106 * _tmp127 * _tmp129 + _tmp15 * (_tmp62 * _tmp82 + _tmp73 * _tmp80)))
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
@@ -1235,11 +1153,11 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _l2_1 = _w2_1*_id1
     _w3_1 = _tmp55 - _l3_0*_tmp42
     _l3_1 = _w3_1*_id1
-    _d2 = _tmp96 - _l2_0*_tmp50 - _l2_1*_w2_1
+    _d2 = _tmp101 - _l2_0*_tmp50 - _l2_1*_w2_1
     _id2 = 1.0/_d2
-    _w3_2 = _tmp97 - _l3_0*_tmp50 - _l3_1*_w2_1
+    _w3_2 = _tmp105 - _l3_0*_tmp50 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _d3 = _tmp92 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _tmp47 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1.0/_d3
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -1260,109 +1178,91 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = np.sin(phi)
     _tmp4 = 1/b
-    _tmp88 = _tmp4*r
-    _tmp6 = _tmp88*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp1*_tmp3
-    _tmp9 = _tmp0*_tmp6
-    _tmp10 = _tmp88*theta_l_dot
     _tmp11 = np.sin(th1)
-    _tmp89 = l1*m2
-    _tmp13 = _tmp89 + lc1*m1
-    _tmp90 = _tmp11*_tmp13
+    _tmp84 = l1*m2
+    _tmp13 = _tmp84 + lc1*m1
     _tmp15 = r**2
-    _tmp16 = _tmp15*_tmp4
-    _tmp17 = _tmp16*_tmp90
     _tmp18 = th1 + th2
     _tmp19 = np.sin(_tmp18)
-    _tmp91 = lc2*m2
-    _tmp21 = _tmp19*_tmp91
-    _tmp22 = _tmp16*_tmp21
     _tmp23 = 1/b**2
-    _tmp24 = _tmp23*l**2
-    _tmp25 = lc1**2*m1
-    _tmp26 = l1**2*m2
-    _tmp27 = lc2**2*m2
-    _tmp92 = J2 + _tmp27
-    _tmp93 = J1 + _tmp25 + _tmp26
-    _tmp28 = _tmp23*(J0 + _tmp92 + _tmp93 + d0**2*m0) + _tmp24*(m1 + m2)
-    _tmp29 = _tmp13*np.cos(th1)
-    _tmp94 = _tmp15*_tmp23
-    _tmp31 = 2*_tmp94
-    _tmp32 = _tmp31*l
+    _tmp85 = l**2
+    _tmp86 = lc1**2
+    _tmp87 = l1**2
+    _tmp88 = lc2**2
+    _tmp28 = _tmp23*(J0 + J1 + J2 + d0**2*m0 + m1*(_tmp85 + _tmp86) + m2*(_tmp85 + _tmp87 + _tmp88))
     _tmp33 = np.cos(_tmp18)
-    _tmp34 = l*m2
-    _tmp35 = _tmp34*lc2
-    _tmp36 = _tmp33*_tmp35
-    _tmp37 = _tmp89*lc2
-    _tmp38 = _tmp37*np.cos(th2)
-    _tmp39 = 2*_tmp38
-    _tmp40 = _tmp29*_tmp32 + _tmp31*_tmp36 + _tmp39*_tmp94
-    _tmp95 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp41 = _tmp15*(_tmp28 + _tmp95) + _tmp40
-    _tmp42 = _tmp15*(-_tmp28 + _tmp95) - _tmp40
-    _tmp43 = _tmp1*_tmp90
-    _tmp44 = _tmp1*_tmp21
-    _tmp45 = _tmp36*_tmp88
-    _tmp46 = _tmp44 + _tmp45
-    _tmp48 = _tmp92 + _tmp93
-    _tmp96 = _tmp39 + _tmp48
-    _tmp49 = _tmp29*_tmp6 + _tmp88*_tmp96
-    _tmp50 = -_tmp43 - _tmp46 - _tmp49
-    _tmp97 = _tmp38 + _tmp92
-    _tmp51 = _tmp88*_tmp97
+    _tmp89 = _tmp84*lc2
+    _tmp90 = _tmp89*np.cos(th2)
+    _tmp91 = _tmp13*np.cos(th1)
+    _tmp92 = lc2*m2
+    _tmp93 = _tmp33*_tmp92 + _tmp91
+    _tmp94 = _tmp15*_tmp23
+    _tmp95 = 2*_tmp94
+    _tmp40 = _tmp95*(_tmp90 + _tmp93*l)
+    _tmp96 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp41 = _tmp15*(_tmp28 + _tmp96) + _tmp40
+    _tmp42 = _tmp15*(-_tmp28 + _tmp96) - _tmp40
+    _tmp97 = 2*_tmp4
+    _tmp98 = _tmp97*l
+    _tmp99 = (1/2)*r
+    _tmp100 = _tmp92*_tmp99
+    _tmp46 = _tmp100*(_tmp19 + _tmp33*_tmp98)
+    _tmp47 = J2 + _tmp88*m2
+    _tmp48 = J1 + _tmp47 + _tmp86*m1 + _tmp87*m2
+    _tmp101 = _tmp48 + 2*_tmp90
+    _tmp102 = _tmp4*r
+    _tmp49 = _tmp102*(_tmp101 + _tmp91*l)
+    _tmp103 = _tmp11*_tmp13
+    _tmp104 = _tmp103*_tmp99
+    _tmp50 = -_tmp104 - _tmp46 - _tmp49
+    _tmp105 = _tmp47 + _tmp90
+    _tmp51 = _tmp102*_tmp105
     _tmp52 = -_tmp46 - _tmp51
-    _tmp53 = -_tmp44 + _tmp45
-    _tmp54 = -_tmp43 + _tmp49 + _tmp53
+    _tmp53 = _tmp100 * (-_tmp19 + 2 * _tmp4 * l * _tmp33)
+    _tmp54 = -_tmp104 + _tmp49 + _tmp53
     _tmp55 = _tmp51 + _tmp53
-    _tmp57 = _tmp19*l
-    _tmp58 = 2*_tmp4
     _tmp59 = np.sin(th2)
-    _tmp60 = _tmp59*l1
-    _tmp98 = _tmp57 + _tmp60
-    _tmp61 = _tmp58*_tmp98
+    _tmp106 = _tmp59*l1
+    _tmp107 = _tmp106 + _tmp19*l
+    _tmp61 = _tmp107*_tmp97
     _tmp62 = -_tmp33 + _tmp61
-    _tmp99 = _tmp62*_tmp91
-    _tmp64 = th1_dot*th2_dot
     _tmp65 = th2_dot**2
-    _tmp66 = (1/2)*_tmp65
-    _tmp67 = _tmp88*theta_r_dot
-    _tmp68 = _tmp67*th2_dot
-    _tmp69 = _tmp29 + _tmp33*_tmp91
-    _tmp70 = _tmp34 + d0 * m0 + l * m1 + _tmp69
-    _tmp71 = _tmp70*_tmp94
-    _tmp72 = theta_l_dot*theta_r_dot
+    _tmp70 = d0 * m0 + l * (m1 + m2) + _tmp93
     _tmp73 = theta_r_dot**2
-    _tmp74 = -_tmp4 * l * (2 * _tmp91 * _tmp19 + 2 * _tmp90) + _tmp69
+    _tmp108 = _tmp103 + _tmp19*_tmp92
+    _tmp109 = _tmp108*_tmp98
+    _tmp74 = -_tmp109 + _tmp93
     _tmp76 = th1_dot**2
-    _tmp77 = (1/2)*_tmp76
-    _tmp78 = _tmp10*th1_dot
-    _tmp79 = _tmp67*th1_dot
     _tmp80 = _tmp33 + _tmp61
-    _tmp81 = _tmp80*_tmp91
     _tmp82 = theta_l_dot**2
-    _tmp83 = _tmp58*(_tmp19*_tmp35 + _tmp90*l) + _tmp69
-    _tmp84 = _tmp37*_tmp59
-    _tmp85 = 2*_tmp84
-    _tmp86 = 2*_tmp60
-    _tmp87 = (1/2)*_tmp16
-    _tmp100 = _tmp17 + _tmp22
-    _tmp101 = _tmp77 + _tmp79
-    _tmp102 = _tmp64 + _tmp68
-    _tmp103 = _tmp102 + _tmp66
-    _qdot_0_0 = theta_l_dot*(_tmp2 + _tmp7) + theta_r_dot*(_tmp2 - _tmp7)
-    _qdot_1_0 = theta_l_dot*(_tmp8 - _tmp9) + theta_r_dot*(_tmp8 + _tmp9)
-    _qdot_2_0 = -_tmp10 + _tmp4*r*theta_r_dot
-    _Mr_0_0 = _tmp100 + _tmp41
-    _Mr_1_1 = -_tmp100 + _tmp41
-    _Vr_0_0 = r*(-_tmp10*_tmp99*th2_dot - _tmp101*_tmp74 + _tmp103*_tmp99 + _tmp71*(_tmp72 - _tmp73) + _tmp74*_tmp78)
-    _Vr_1_0 = r * (-_tmp103 * _tmp81 - _tmp71 * _tmp82 + _tmp83 * (-_tmp101 + _tmp4 * r * th1_dot * theta_l_dot) + theta_l_dot * (_tmp70 * _tmp94 * theta_r_dot + _tmp88 * _tmp91 * _tmp80 * th2_dot))
-    _Vr_2_0 = -_tmp102 * _tmp85 - _tmp32 * _tmp72 * (_tmp21 + _tmp90) + _tmp4 * (_tmp15 * (1 / 2 * _tmp73 * _tmp83 - 1 / 2 * _tmp74 * _tmp82) + 2 * _tmp89 * lc2 * r * _tmp59 * th2_dot * theta_l_dot) - _tmp65 * _tmp84
-    _Vr_3_0 = _tmp91*(-_tmp31*_tmp72*_tmp98 + _tmp60*_tmp76 + _tmp86*(-_tmp78 + _tmp79) + _tmp87*(_tmp62*_tmp82 + _tmp73*_tmp80))
+    _tmp83 = _tmp109 + _tmp93
+    _tmp110 = _tmp3*_tmp98
+    _tmp111 = _tmp0*_tmp98
+    _tmp112 = theta_l_dot - theta_r_dot
+    _tmp114 = _tmp108*_tmp15
+    _tmp115 = _tmp114*_tmp4
+    _tmp116 = (1/2)*_tmp76
+    _tmp128 = theta_l_dot*theta_r_dot
+    _tmp118 = _tmp70*_tmp94
+    _tmp119 = _tmp62*_tmp92
+    _tmp120 = _tmp65 + 2*th1_dot*th2_dot
+    _tmp121 = (1/2)*_tmp120
+    _tmp129 = _tmp112*th1_dot
+    _tmp123 = _tmp80*_tmp92
+    _tmp130 = _tmp112*th2_dot
+    _tmp125 = _tmp59*_tmp89
+    _tmp127 = 4*r
+    _qdot_0_0 = _tmp99*(theta_l_dot*(_tmp0 + _tmp110) + theta_r_dot*(_tmp0 - _tmp110))
+    _qdot_1_0 = _tmp99*(theta_l_dot*(-_tmp111 + _tmp3) + theta_r_dot*(_tmp111 + _tmp3))
+    _qdot_2_0 = -_tmp102*_tmp112
+    _Mr_0_0 = _tmp115 + _tmp41
+    _Mr_1_1 = -_tmp115 + _tmp41
+    _Vr_0_0 = r*(_tmp102*(-_tmp119*_tmp130 + _tmp129*_tmp74) - _tmp116*_tmp74 + _tmp118*(_tmp128 - _tmp73) + _tmp119*_tmp121)
+    _Vr_1_0 = r*(_tmp102*(_tmp123*_tmp130 + _tmp129*_tmp83) - _tmp116*_tmp83 + _tmp118*(_tmp128 - _tmp82) - _tmp121*_tmp123)
+    _Vr_2_0 = -2 * _tmp23 * l * _tmp114 * _tmp128 - _tmp120 * _tmp125 + 1 / 2 * _tmp4 * (_tmp125 * _tmp127 * _tmp130 + _tmp15 * (_tmp73 * _tmp83 - _tmp74 * _tmp82))
+    _Vr_3_0 = _tmp92*(_tmp106*_tmp76 - _tmp107*_tmp128*_tmp95 + (1/2)*_tmp4*(-_tmp106*_tmp127*_tmp129 + _tmp15*(_tmp62*_tmp82 + _tmp73*_tmp80)))
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
@@ -1377,11 +1277,11 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _l2_1 = _w2_1*_id1
     _w3_1 = _tmp55 - _l3_0*_tmp42
     _l3_1 = _w3_1*_id1
-    _d2 = _tmp96 - _l2_0*_tmp50 - _l2_1*_w2_1
+    _d2 = _tmp101 - _l2_0*_tmp50 - _l2_1*_w2_1
     _id2 = 1.0/_d2
-    _w3_2 = _tmp97 - _l3_0*_tmp50 - _l3_1*_w2_1
+    _w3_2 = _tmp105 - _l3_0*_tmp50 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _d3 = _tmp92 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _d3 = _tmp47 - _l3_0*_tmp52 - _l3_1*_w3_1 - _l3_2*_w3_2
     _id3 = 1.0/_d3
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
@@ -1403,7 +1303,7 @@ _FORWARD_DYNAMICS_PACK = struct.Struct("9d").pack_into
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 9). Operations after CSE: 225.
+    Returns shape (..., 9). Operations after CSE: 201.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1438,40 +1338,35 @@ def forward_dynamics(q, eta, tau, p):
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
-    _tmp82 = l1*m2
-    _tmp2 = _tmp82 + lc1*m1
+    _tmp77 = l1*m2
+    _tmp2 = _tmp77 + lc1*m1
     _tmp4 = (r*r)
     _tmp5 = 1.0/b
-    _tmp6 = _tmp4*_tmp5
-    _tmp84 = lc2*m2
     _tmp13 = 1.0/(b*b)
-    _tmp14 = _tmp13*(l*l)
-    _tmp15 = (lc1*lc1)*m1
-    _tmp16 = (l1*l1)*m2
-    _tmp17 = (lc2*lc2)*m2
-    _tmp85 = J2 + _tmp17
-    _tmp86 = J1 + _tmp15 + _tmp16
-    _tmp18 = _tmp13*(J0 + _tmp85 + _tmp86 + (d0*d0)*m0) + _tmp14*(m1 + m2)
+    _tmp78 = (l*l)
+    _tmp79 = (lc1*lc1)
+    _tmp80 = (l1*l1)
+    _tmp81 = (lc2*lc2)
+    _tmp18 = _tmp13*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp78 + _tmp79) + m2*(_tmp78 + _tmp80 + _tmp81))
+    _tmp82 = _tmp77*lc2
+    _tmp85 = lc2*m2
     _tmp87 = _tmp13*_tmp4
-    _tmp22 = 2.0*_tmp87
-    _tmp24 = l*m2
-    _tmp25 = _tmp24*lc2
-    _tmp27 = _tmp82*lc2
-    _tmp88 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _k0 = _tmp4 * (_tmp18 + _tmp88)
-    _k1 = _tmp4 * (-_tmp18 + _tmp88)
-    _tmp33 = (1/2)*r
-    _tmp89 = _tmp5*r
-    _tmp40 = _tmp85 + _tmp86
-    _tmp50 = 2.0*_tmp5
-    _k2 = _tmp24 + d0 * m0 + l * m1
-    _k3 = -_tmp5 * l
-    _k4 = 2.0 * _tmp84
-    _tmp81 = (1/2)*_tmp6
-    _k5 = _tmp5 * r
-    _k6 = _tmp84 * _tmp89
-    _k7 = 2.0 * _tmp82 * lc2 * r
-    return (_tmp82, _tmp2, _tmp4, _tmp5, _tmp6, _tmp84, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp85, _tmp86, _tmp18, _tmp87, _tmp22, _tmp24, _tmp25, _tmp27, _tmp88, _k0, _k1, _tmp33, _tmp89, _tmp40, _tmp50, _k2, _k3, _k4, _tmp81, _k5, _k6, _k7,)
+    _tmp88 = 2.0*_tmp87
+    _tmp89 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k0 = _tmp4 * (_tmp18 + _tmp89)
+    _k1 = _tmp4 * (-_tmp18 + _tmp89)
+    _tmp90 = 2.0*_tmp5
+    _tmp91 = _tmp90*l
+    _tmp93 = (1/2)*r
+    _tmp94 = _tmp85*_tmp93
+    _tmp39 = J2 + _tmp81*m2
+    _tmp40 = J1 + _tmp39 + _tmp79*m1 + _tmp80*m2
+    _tmp96 = _tmp5*r
+    _k2 = d0 * m0 + l * (m1 + m2)
+    _tmp119 = 4.0*r
+    _k3 = -2.0 * _tmp13 * l
+    _k4 = 1 / 2 * _tmp5
+    return (_tmp77, _tmp2, _tmp4, _tmp5, _tmp13, _tmp78, _tmp79, _tmp80, _tmp81, _tmp18, _tmp82, _tmp85, _tmp87, _tmp88, _tmp89, _k0, _k1, _tmp90, _tmp91, _tmp93, _tmp94, _tmp39, _tmp40, _tmp96, _k2, _tmp119, _k3, _k4,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1482,85 +1377,72 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
+    _, _, _, _, _, _, l1, _, _, _, l, _, r, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp82, _tmp2, _tmp4, _tmp5, _tmp6, _tmp84, _tmp13, _tmp14, _tmp15, _tmp16, _tmp17, _tmp85, _tmp86, _tmp18, _tmp87, _tmp22, _tmp24, _tmp25, _tmp27, _tmp88, _k0, _k1, _tmp33, _tmp89, _tmp40, _tmp50, _k2, _k3, _k4, _tmp81, _k5, _k6, _k7, = _c[1]
+    _tmp77, _tmp2, _tmp4, _tmp5, _tmp13, _tmp78, _tmp79, _tmp80, _tmp81, _tmp18, _tmp82, _tmp85, _tmp87, _tmp88, _tmp89, _k0, _k1, _tmp90, _tmp91, _tmp93, _tmp94, _tmp39, _tmp40, _tmp96, _k2, _tmp119, _k3, _k4, = _c[1]
     _tmp0 = math.sin(th1)
-    _tmp83 = _tmp0*_tmp2
-    _tmp7 = _tmp6*_tmp83
     _tmp8 = th1 + th2
     _tmp9 = math.sin(_tmp8)
-    _tmp11 = _tmp84*_tmp9
-    _tmp12 = _tmp11*_tmp6
-    _tmp19 = _tmp2*math.cos(th1)
-    _tmp20 = _tmp19*l
     _tmp23 = math.cos(_tmp8)
-    _tmp26 = _tmp23*_tmp25
-    _tmp28 = _tmp27*math.cos(th2)
-    _tmp29 = 2.0*_tmp28
-    _tmp30 = _tmp22*(_tmp20 + _tmp26) + _tmp29*_tmp87
+    _tmp83 = _tmp82*math.cos(th2)
+    _tmp84 = _tmp2*math.cos(th1)
+    _tmp86 = _tmp23*_tmp85 + _tmp84
+    _tmp30 = _tmp88*(_tmp83 + _tmp86*l)
     _tmp31 = _tmp30 + _k0
     _tmp32 = -_tmp30 + _k1
-    _tmp34 = _tmp33*_tmp83
-    _tmp35 = _tmp11*_tmp33
-    _tmp37 = _tmp26*_tmp89
-    _tmp38 = _tmp35 + _tmp37
-    _tmp90 = _tmp29 + _tmp40
-    _tmp41 = _tmp89*(_tmp20 + _tmp90)
-    _tmp42 = -_tmp34 - _tmp38 - _tmp41
-    _tmp91 = _tmp28 + _tmp85
-    _tmp43 = _tmp89*_tmp91
+    _tmp92 = _tmp23*_tmp91
+    _tmp38 = _tmp94*(_tmp9 + _tmp92)
+    _tmp95 = _tmp40 + 2.0*_tmp83
+    _tmp41 = _tmp96*(_tmp84*l + _tmp95)
+    _tmp97 = _tmp0*_tmp2
+    _tmp98 = _tmp93*_tmp97
+    _tmp42 = -_tmp38 - _tmp41 - _tmp98
+    _tmp99 = _tmp39 + _tmp83
+    _tmp43 = _tmp96*_tmp99
     _tmp44 = -_tmp38 - _tmp43
-    _tmp45 = -_tmp35 + _tmp37
-    _tmp46 = -_tmp34 + _tmp41 + _tmp45
+    _tmp45 = _tmp94*(-_tmp9 + _tmp92)
+    _tmp46 = _tmp41 + _tmp45 - _tmp98
     _tmp47 = _tmp43 + _tmp45
-    _tmp49 = _tmp9*l
     _tmp51 = math.sin(th2)
-    _tmp52 = _tmp51*l1
-    _tmp92 = _tmp49 + _tmp52
-    _tmp53 = _tmp50*_tmp92
+    _tmp100 = _tmp51*l1
+    _tmp101 = _tmp100 + _tmp9*l
+    _tmp53 = _tmp101*_tmp90
     _tmp54 = -_tmp23 + _tmp53
-    _tmp93 = _tmp54*_tmp84
-    _tmp56 = th1_dot*th2_dot
     _tmp57 = (th2_dot*th2_dot)
-    _tmp58 = (1/2)*_tmp57
-    _tmp59 = _tmp89*th2_dot
-    _tmp60 = _tmp59*theta_r_dot
-    _tmp61 = _tmp19 + _tmp23*_tmp84
-    _tmp62 = _k2 + _tmp61
-    _tmp63 = _tmp62*_tmp87
-    _tmp64 = theta_l_dot*theta_r_dot
+    _tmp62 = _k2 + _tmp86
     _tmp65 = (theta_r_dot*theta_r_dot)
-    _tmp66 = _k3 * (2.0 * _tmp83 + _k4 * _tmp9) + _tmp61
+    _tmp102 = _tmp85*_tmp9 + _tmp97
+    _tmp103 = _tmp102*_tmp91
+    _tmp66 = -_tmp103 + _tmp86
     _tmp68 = (th1_dot*th1_dot)
-    _tmp69 = (1/2)*_tmp68
-    _tmp70 = _tmp89*th1_dot
-    _tmp71 = _tmp70*theta_l_dot
-    _tmp72 = _tmp70*theta_r_dot
     _tmp73 = _tmp23 + _tmp53
-    _tmp74 = _tmp73*_tmp84
     _tmp75 = (theta_l_dot*theta_l_dot)
-    _tmp76 = _tmp50*(_tmp25*_tmp9 + _tmp83*l) + _tmp61
-    _tmp77 = _tmp27*_tmp51
-    _tmp78 = 2.0*_tmp77
-    _tmp79 = _tmp22*_tmp64
-    _tmp80 = 2.0*_tmp52
-    _tmp94 = _tmp12 + _tmp7
-    _tmp95 = _tmp69 + _tmp72
-    _tmp96 = _tmp56 + _tmp60
-    _tmp97 = _tmp58 + _tmp96
-    _Mr_0_0 = _tmp31 + _tmp94
-    _Mr_1_1 = _tmp31 - _tmp94
-    _Vr_0_0 = r*(-_tmp59*_tmp93*theta_l_dot + _tmp63*(_tmp64 - _tmp65) + _tmp66*_tmp71 - _tmp66*_tmp95 + _tmp93*_tmp97)
-    _Vr_1_0 = r * (-_tmp63 * _tmp75 - _tmp74 * _tmp97 + _tmp76 * (_k5 * th1_dot * theta_l_dot - _tmp95) + theta_l_dot * (_tmp62 * _tmp87 * theta_r_dot + _k6 * _tmp73 * th2_dot))
-    _Vr_2_0 = _tmp5 * (_tmp4 * (1 / 2 * _tmp65 * _tmp76 - 1 / 2 * _tmp66 * _tmp75) + _k7 * _tmp51 * th2_dot * theta_l_dot) - _tmp57 * _tmp77 - _tmp78 * _tmp96 - _tmp79 * l * (_tmp11 + _tmp83)
-    _Vr_3_0 = _tmp84*(_tmp52*_tmp68 - _tmp79*_tmp92 + _tmp80*(-_tmp71 + _tmp72) + _tmp81*(_tmp54*_tmp75 + _tmp65*_tmp73))
+    _tmp76 = _tmp103 + _tmp86
+    _tmp104 = _tmp102*_tmp4
+    _tmp105 = _tmp104*_tmp5
+    _tmp106 = (1/2)*_tmp68
+    _tmp120 = theta_l_dot*theta_r_dot
+    _tmp108 = _tmp62*_tmp87
+    _tmp109 = _tmp54*_tmp85
+    _tmp110 = _tmp57 + 2.0*th1_dot*th2_dot
+    _tmp111 = (1/2)*_tmp110
+    _tmp112 = theta_l_dot - theta_r_dot
+    _tmp121 = _tmp112*th1_dot
+    _tmp115 = _tmp73*_tmp85
+    _tmp122 = _tmp112*th2_dot
+    _tmp117 = _tmp51*_tmp82
+    _Mr_0_0 = _tmp105 + _tmp31
+    _Mr_1_1 = -_tmp105 + _tmp31
+    _Vr_0_0 = r*(-_tmp106*_tmp66 + _tmp108*(_tmp120 - _tmp65) + _tmp109*_tmp111 + _tmp96*(-_tmp109*_tmp122 + _tmp121*_tmp66))
+    _Vr_1_0 = r*(-_tmp106*_tmp76 + _tmp108*(_tmp120 - _tmp75) - _tmp111*_tmp115 + _tmp96*(_tmp115*_tmp122 + _tmp121*_tmp76))
+    _Vr_2_0 = _k3 * _tmp104 * _tmp120 - _tmp110 * _tmp117 + _k4 * (_tmp117 * _tmp119 * _tmp122 + _tmp4 * (_tmp65 * _tmp76 - _tmp66 * _tmp75))
+    _Vr_3_0 = _tmp85 * (_tmp100 * _tmp68 - _tmp101 * _tmp120 * _tmp88 + _k4 * (-_tmp100 * _tmp119 * _tmp121 + _tmp4 * (_tmp54 * _tmp75 + _tmp65 * _tmp73)))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp32*_u[1] + _tmp42*_u[2] + _tmp44*_u[3]
     _Mu_1_0 = _tmp32*_u[0] + _Mr_1_1*_u[1] + _tmp46*_u[2] + _tmp47*_u[3]
-    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp90*_u[2] + _tmp91*_u[3]
-    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp91*_u[2] + _tmp85*_u[3]
+    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp95*_u[2] + _tmp99*_u[3]
+    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp99*_u[2] + _tmp39*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1574,104 +1456,89 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = np.sin(th1)
-    _tmp82 = l1*m2
-    _tmp2 = _tmp82 + lc1*m1
-    _tmp83 = _tmp0*_tmp2
+    _tmp77 = l1*m2
+    _tmp2 = _tmp77 + lc1*m1
     _tmp4 = r**2
     _tmp5 = 1/b
-    _tmp6 = _tmp4*_tmp5
-    _tmp7 = _tmp6*_tmp83
     _tmp8 = th1 + th2
     _tmp9 = np.sin(_tmp8)
-    _tmp84 = lc2*m2
-    _tmp11 = _tmp84*_tmp9
-    _tmp12 = _tmp11*_tmp6
     _tmp13 = 1/b**2
-    _tmp14 = _tmp13*l**2
-    _tmp15 = lc1**2*m1
-    _tmp16 = l1**2*m2
-    _tmp17 = lc2**2*m2
-    _tmp85 = J2 + _tmp17
-    _tmp86 = J1 + _tmp15 + _tmp16
-    _tmp18 = _tmp13*(J0 + _tmp85 + _tmp86 + d0**2*m0) + _tmp14*(m1 + m2)
-    _tmp19 = _tmp2*np.cos(th1)
-    _tmp20 = _tmp19*l
-    _tmp87 = _tmp13*_tmp4
-    _tmp22 = 2*_tmp87
+    _tmp78 = l**2
+    _tmp79 = lc1**2
+    _tmp80 = l1**2
+    _tmp81 = lc2**2
+    _tmp18 = _tmp13*(J0 + J1 + J2 + d0**2*m0 + m1*(_tmp78 + _tmp79) + m2*(_tmp78 + _tmp80 + _tmp81))
     _tmp23 = np.cos(_tmp8)
-    _tmp24 = l*m2
-    _tmp25 = _tmp24*lc2
-    _tmp26 = _tmp23*_tmp25
-    _tmp27 = _tmp82*lc2
-    _tmp28 = _tmp27*np.cos(th2)
-    _tmp29 = 2*_tmp28
-    _tmp30 = _tmp22*(_tmp20 + _tmp26) + _tmp29*_tmp87
-    _tmp88 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp31 = _tmp30 + _tmp4*(_tmp18 + _tmp88)
-    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + _tmp88)
-    _tmp33 = (1/2)*r
-    _tmp34 = _tmp33*_tmp83
-    _tmp35 = _tmp11*_tmp33
-    _tmp89 = _tmp5*r
-    _tmp37 = _tmp26*_tmp89
-    _tmp38 = _tmp35 + _tmp37
-    _tmp40 = _tmp85 + _tmp86
-    _tmp90 = _tmp29 + _tmp40
-    _tmp41 = _tmp89*(_tmp20 + _tmp90)
-    _tmp42 = -_tmp34 - _tmp38 - _tmp41
-    _tmp91 = _tmp28 + _tmp85
-    _tmp43 = _tmp89*_tmp91
+    _tmp82 = _tmp77*lc2
+    _tmp83 = _tmp82*np.cos(th2)
+    _tmp84 = _tmp2*np.cos(th1)
+    _tmp85 = lc2*m2
+    _tmp86 = _tmp23*_tmp85 + _tmp84
+    _tmp87 = _tmp13*_tmp4
+    _tmp88 = 2*_tmp87
+    _tmp30 = _tmp88*(_tmp83 + _tmp86*l)
+    _tmp89 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp31 = _tmp30 + _tmp4*(_tmp18 + _tmp89)
+    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + _tmp89)
+    _tmp90 = 2*_tmp5
+    _tmp91 = _tmp90*l
+    _tmp92 = _tmp23*_tmp91
+    _tmp93 = (1/2)*r
+    _tmp94 = _tmp85*_tmp93
+    _tmp38 = _tmp94*(_tmp9 + _tmp92)
+    _tmp39 = J2 + _tmp81*m2
+    _tmp40 = J1 + _tmp39 + _tmp79*m1 + _tmp80*m2
+    _tmp95 = _tmp40 + 2*_tmp83
+    _tmp96 = _tmp5*r
+    _tmp41 = _tmp96*(_tmp84*l + _tmp95)
+    _tmp97 = _tmp0*_tmp2
+    _tmp98 = _tmp93*_tmp97
+    _tmp42 = -_tmp38 - _tmp41 - _tmp98
+    _tmp99 = _tmp39 + _tmp83
+    _tmp43 = _tmp96*_tmp99
     _tmp44 = -_tmp38 - _tmp43
-    _tmp45 = -_tmp35 + _tmp37
-    _tmp46 = -_tmp34 + _tmp41 + _tmp45
+    _tmp45 = _tmp94*(-_tmp9 + _tmp92)
+    _tmp46 = _tmp41 + _tmp45 - _tmp98
     _tmp47 = _tmp43 + _tmp45
-    _tmp49 = _tmp9*l
-    _tmp50 = 2*_tmp5
     _tmp51 = np.sin(th2)
-    _tmp52 = _tmp51*l1
-    _tmp92 = _tmp49 + _tmp52
-    _tmp53 = _tmp50*_tmp92
+    _tmp100 = _tmp51*l1
+    _tmp101 = _tmp100 + _tmp9*l
+    _tmp53 = _tmp101*_tmp90
     _tmp54 = -_tmp23 + _tmp53
-    _tmp93 = _tmp54*_tmp84
-    _tmp56 = th1_dot*th2_dot
     _tmp57 = th2_dot**2
-    _tmp58 = (1/2)*_tmp57
-    _tmp59 = _tmp89*th2_dot
-    _tmp60 = _tmp59*theta_r_dot
-    _tmp61 = _tmp19 + _tmp23*_tmp84
-    _tmp62 = _tmp24 + d0 * m0 + l * m1 + _tmp61
-    _tmp63 = _tmp62*_tmp87
-    _tmp64 = theta_l_dot*theta_r_dot
+    _tmp62 = d0 * m0 + l * (m1 + m2) + _tmp86
     _tmp65 = theta_r_dot**2
-    _tmp66 = -_tmp5*l*(2*_tmp83 + 2*_tmp84*_tmp9) + _tmp61
+    _tmp102 = _tmp85*_tmp9 + _tmp97
+    _tmp103 = _tmp102*_tmp91
+    _tmp66 = -_tmp103 + _tmp86
     _tmp68 = th1_dot**2
-    _tmp69 = (1/2)*_tmp68
-    _tmp70 = _tmp89*th1_dot
-    _tmp71 = _tmp70*theta_l_dot
-    _tmp72 = _tmp70*theta_r_dot
     _tmp73 = _tmp23 + _tmp53
-    _tmp74 = _tmp73*_tmp84
     _tmp75 = theta_l_dot**2
-    _tmp76 = _tmp50*(_tmp25*_tmp9 + _tmp83*l) + _tmp61
-    _tmp77 = _tmp27*_tmp51
-    _tmp78 = 2*_tmp77
-    _tmp79 = _tmp22*_tmp64
-    _tmp80 = 2*_tmp52
-    _tmp81 = (1/2)*_tmp6
-    _tmp94 = _tmp12 + _tmp7
-    _tmp95 = _tmp69 + _tmp72
-    _tmp96 = _tmp56 + _tmp60
-    _tmp97 = _tmp58 + _tmp96
-    _Mr_0_0 = _tmp31 + _tmp94
-    _Mr_1_1 = _tmp31 - _tmp94
-    _Vr_0_0 = r*(-_tmp59*_tmp93*theta_l_dot + _tmp63*(_tmp64 - _tmp65) + _tmp66*_tmp71 - _tmp66*_tmp95 + _tmp93*_tmp97)
-    _Vr_1_0 = r * (-_tmp63 * _tmp75 - _tmp74 * _tmp97 + _tmp76 * (_tmp5 * r * th1_dot * theta_l_dot - _tmp95) + theta_l_dot * (_tmp62 * _tmp87 * theta_r_dot + _tmp84 * _tmp89 * _tmp73 * th2_dot))
-    _Vr_2_0 = _tmp5 * (_tmp4 * (1 / 2 * _tmp65 * _tmp76 - 1 / 2 * _tmp66 * _tmp75) + 2 * _tmp82 * lc2 * r * _tmp51 * th2_dot * theta_l_dot) - _tmp57 * _tmp77 - _tmp78 * _tmp96 - _tmp79 * l * (_tmp11 + _tmp83)
-    _Vr_3_0 = _tmp84*(_tmp52*_tmp68 - _tmp79*_tmp92 + _tmp80*(-_tmp71 + _tmp72) + _tmp81*(_tmp54*_tmp75 + _tmp65*_tmp73))
+    _tmp76 = _tmp103 + _tmp86
+    _tmp104 = _tmp102*_tmp4
+    _tmp105 = _tmp104*_tmp5
+    _tmp106 = (1/2)*_tmp68
+    _tmp120 = theta_l_dot*theta_r_dot
+    _tmp108 = _tmp62*_tmp87
+    _tmp109 = _tmp54*_tmp85
+    _tmp110 = _tmp57 + 2*th1_dot*th2_dot
+    _tmp111 = (1/2)*_tmp110
+    _tmp112 = theta_l_dot - theta_r_dot
+    _tmp121 = _tmp112*th1_dot
+    _tmp115 = _tmp73*_tmp85
+    _tmp122 = _tmp112*th2_dot
+    _tmp117 = _tmp51*_tmp82
+    _tmp119 = 4*r
+    _Mr_0_0 = _tmp105 + _tmp31
+    _Mr_1_1 = -_tmp105 + _tmp31
+    _Vr_0_0 = r*(-_tmp106*_tmp66 + _tmp108*(_tmp120 - _tmp65) + _tmp109*_tmp111 + _tmp96*(-_tmp109*_tmp122 + _tmp121*_tmp66))
+    _Vr_1_0 = r*(-_tmp106*_tmp76 + _tmp108*(_tmp120 - _tmp75) - _tmp111*_tmp115 + _tmp96*(_tmp115*_tmp122 + _tmp121*_tmp76))
+    _Vr_2_0 = -2 * _tmp13 * l * _tmp104 * _tmp120 - _tmp110 * _tmp117 + 1 / 2 * _tmp5 * (_tmp117 * _tmp119 * _tmp122 + _tmp4 * (_tmp65 * _tmp76 - _tmp66 * _tmp75))
+    _Vr_3_0 = _tmp85*(_tmp100*_tmp68 - _tmp101*_tmp120*_tmp88 + (1/2)*_tmp5*(-_tmp100*_tmp119*_tmp121 + _tmp4*(_tmp54*_tmp75 + _tmp65*_tmp73)))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp32*_u[1] + _tmp42*_u[2] + _tmp44*_u[3]
     _Mu_1_0 = _tmp32*_u[0] + _Mr_1_1*_u[1] + _tmp46*_u[2] + _tmp47*_u[3]
-    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp90*_u[2] + _tmp91*_u[3]
-    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp91*_u[2] + _tmp85*_u[3]
+    _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp95*_u[2] + _tmp99*_u[3]
+    _Mu_3_0 = _tmp44*_u[0] + _tmp47*_u[1] + _tmp99*_u[2] + _tmp39*_u[3]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -1686,7 +1553,7 @@ _LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 4). Operations after CSE: 203.
+    Returns shape (..., 4). Operations after CSE: 180.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1720,7 +1587,7 @@ def linearizing_torque(q, eta, u, p):
 
 def _observables_constants(_p):
     """The terms of observables that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, d0, = _p
+    _, _, _, _, _, _, _, _, _, _, l, b, r, d0, = _p
     _tmp6 = -d0 + l
     _tmp11 = (1/2)*b
     _k0 = 1 / 2 * r
@@ -1735,7 +1602,7 @@ def _observables_single(_q, _eta, _p):
     """observables for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, = _q
     theta_l_dot, theta_r_dot, _, _, = _eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, d0, = _p
+    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _c = _OBSERVABLES_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
@@ -1840,7 +1707,7 @@ def observables(q, eta, p):
 
 def _platform_output_constants(_p):
     """The terms of platform_output that read the parameters alone."""
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, l, b, _, _, = _p
     _tmp4 = l/b
     return (_tmp4,)
 
@@ -1853,7 +1720,7 @@ def _platform_output_single(_q, _eta, _p):
     """platform_output for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, _, _, = _q
     theta_l_dot, theta_r_dot, _, _, = _eta
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, _, _, r, _, = _p
     _c = _PLATFORM_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _PLATFORM_OUTPUT_CONSTANTS[0] = (_p[:], _platform_output_constants(_p), None)
@@ -1936,7 +1803,6 @@ _PLATFORM_DECOUPLING_CONSTANTS = [(None, (), None)]
 def _platform_decoupling_single(_q, _eta, _p):
     """platform_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _PLATFORM_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_decoupling_constants(_p), None)
@@ -2012,7 +1878,7 @@ def platform_decoupling(q, eta, p):
 
 def _platform_drift_constants(_p):
     """The terms of platform_drift that read the parameters alone."""
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _tmp3 = (r*r)
     _tmp5 = (1/2)/b
     _k0 = b * b
@@ -2027,7 +1893,7 @@ def _platform_drift_single(_q, _eta, _p):
     """platform_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, _, _, = _q
     theta_l_dot, theta_r_dot, _, _, = _eta
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, l, _, _, _, = _p
     _c = _PLATFORM_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _PLATFORM_DRIFT_CONSTANTS[0] = (_p[:], _platform_drift_constants(_p), None)
@@ -2113,7 +1979,6 @@ _PLATFORM_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 def _platform_det_decoupling_single(_q, _eta, _p):
     """platform_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
-    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _PLATFORM_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _platform_det_decoupling_constants(_p), None)
@@ -2241,13 +2106,11 @@ def platform_det_factors_D_q(q, eta, p):
 
 def _task_output_constants(_p):
     """The terms of task_output that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp10 = 1.0/b
-    _tmp17 = _tmp10*r
-    _tmp12 = _tmp17*l
-    _k1 = -_tmp17
-    return (_k0, _tmp10, _tmp17, _tmp12, _k1,)
+    _tmp18 = _tmp10*r
+    return (_k0, _tmp10, _tmp18,)
 
 
 #: (p, _task_output_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2258,30 +2121,31 @@ def _task_output_single(_q, _eta, _p):
     """task_output for one state: arguments lists of floats, a list of floats returned."""
     x_F, y_F, phi, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, _, = _p
     _c = _TASK_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_OUTPUT_CONSTANTS[0] = (_p[:], _task_output_constants(_p), None)
-    _k0, _tmp10, _tmp17, _tmp12, _k1, = _c[1]
+    _k0, _tmp10, _tmp18, = _c[1]
     _tmp0 = phi + th1
-    _tmp1 = l1*math.cos(_tmp0)
     _tmp2 = _tmp0 + th2
-    _tmp3 = l2*math.cos(_tmp2)
-    _tmp4 = l1*math.sin(_tmp0)
-    _tmp5 = l2*math.sin(_tmp2)
     _tmp6 = math.cos(phi)
     _tmp7 = _k0 * (theta_l_dot + theta_r_dot)
     _tmp8 = math.sin(phi)
-    _tmp9 = theta_l_dot - theta_r_dot
-    _tmp18 = _tmp12*_tmp9
-    _tmp13 = _tmp18*_tmp8 + _tmp6*_tmp7
-    _tmp14 = -_tmp18*_tmp6 + _tmp7*_tmp8
-    _tmp15 = _k1 * theta_l_dot + _tmp17 * theta_r_dot + th1_dot
+    _tmp17 = theta_l_dot - theta_r_dot
+    _tmp24 = _tmp17*_tmp18
+    _tmp19 = _tmp24*l
+    _tmp13 = _tmp19*_tmp8 + _tmp6*_tmp7
+    _tmp14 = -_tmp19*_tmp6 + _tmp7*_tmp8
+    _tmp15 = -_tmp24 + th1_dot
     _tmp16 = _tmp15 + th2_dot
-    _out_2_0 = _tmp1 + _tmp3 + x_F
-    _out_3_0 = _tmp4 + _tmp5 + y_F
-    _out_6_0 = _tmp13 - _tmp15*_tmp4 - _tmp16*_tmp5
-    _out_7_0 = _tmp1*_tmp15 + _tmp14 + _tmp16*_tmp3
+    _tmp20 = l1*math.cos(_tmp0)
+    _tmp21 = l2*math.cos(_tmp2)
+    _tmp22 = l1*math.sin(_tmp0)
+    _tmp23 = l2*math.sin(_tmp2)
+    _out_2_0 = _tmp20 + _tmp21 + x_F
+    _out_3_0 = _tmp22 + _tmp23 + y_F
+    _out_6_0 = _tmp13 - _tmp15*_tmp22 - _tmp16*_tmp23
+    _out_7_0 = _tmp14 + _tmp15*_tmp20 + _tmp16*_tmp21
     return [x_F, y_F, _out_2_0, _out_3_0, _tmp13, _tmp14, _out_6_0, _out_7_0]
 
 
@@ -2291,27 +2155,27 @@ def _task_output_rows(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
     _tmp0 = phi + th1
-    _tmp1 = l1*np.cos(_tmp0)
     _tmp2 = _tmp0 + th2
-    _tmp3 = l2*np.cos(_tmp2)
-    _tmp4 = l1*np.sin(_tmp0)
-    _tmp5 = l2*np.sin(_tmp2)
     _tmp6 = np.cos(phi)
     _tmp7 = (1/2)*r*(theta_l_dot + theta_r_dot)
     _tmp8 = np.sin(phi)
-    _tmp9 = theta_l_dot - theta_r_dot
+    _tmp17 = theta_l_dot - theta_r_dot
     _tmp10 = 1/b
-    _tmp17 = _tmp10*r
-    _tmp12 = _tmp17*l
-    _tmp18 = _tmp12*_tmp9
-    _tmp13 = _tmp18*_tmp8 + _tmp6*_tmp7
-    _tmp14 = -_tmp18*_tmp6 + _tmp7*_tmp8
-    _tmp15 = -_tmp17*theta_l_dot + _tmp17*theta_r_dot + th1_dot
+    _tmp18 = _tmp10*r
+    _tmp24 = _tmp17*_tmp18
+    _tmp19 = _tmp24*l
+    _tmp13 = _tmp19*_tmp8 + _tmp6*_tmp7
+    _tmp14 = -_tmp19*_tmp6 + _tmp7*_tmp8
+    _tmp15 = -_tmp24 + th1_dot
     _tmp16 = _tmp15 + th2_dot
-    _out_2_0 = _tmp1 + _tmp3 + x_F
-    _out_3_0 = _tmp4 + _tmp5 + y_F
-    _out_6_0 = _tmp13 - _tmp15*_tmp4 - _tmp16*_tmp5
-    _out_7_0 = _tmp1*_tmp15 + _tmp14 + _tmp16*_tmp3
+    _tmp20 = l1*np.cos(_tmp0)
+    _tmp21 = l2*np.cos(_tmp2)
+    _tmp22 = l1*np.sin(_tmp0)
+    _tmp23 = l2*np.sin(_tmp2)
+    _out_2_0 = _tmp20 + _tmp21 + x_F
+    _out_3_0 = _tmp22 + _tmp23 + y_F
+    _out_6_0 = _tmp13 - _tmp15*_tmp22 - _tmp16*_tmp23
+    _out_7_0 = _tmp14 + _tmp15*_tmp20 + _tmp16*_tmp21
     return [x_F, y_F, _out_2_0, _out_3_0, _tmp13, _tmp14, _out_6_0, _out_7_0]
 
 
@@ -2322,7 +2186,7 @@ _TASK_OUTPUT_PACK = struct.Struct("8d").pack_into
 def task_output(q, eta, p):
     r"""Mount point $F$ and end effector $E$, $x = [x_F, y_F, x_E, y_E]$: outputs and derivatives below r.
 
-    Returns shape (..., 8). Operations after CSE: 43.
+    Returns shape (..., 8). Operations after CSE: 40.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2354,7 +2218,7 @@ def task_output(q, eta, p):
 
 def _task_decoupling_constants(_p):
     """The terms of task_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
     _tmp1 = (1/2)*r
     _tmp4 = r/b
     _tmp5 = _tmp4*l
@@ -2369,7 +2233,7 @@ _TASK_DECOUPLING_CONSTANTS = [(None, (), None)]
 def _task_decoupling_single(_q, _eta, _p):
     """task_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, _, = _p
     _c = _TASK_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DECOUPLING_CONSTANTS[0] = (_p[:], _task_decoupling_constants(_p), None)
@@ -2478,16 +2342,14 @@ def task_decoupling(q, eta, p):
 
 def _task_drift_constants(_p):
     """The terms of task_drift that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, _, b, r, _, = _p
     _tmp4 = (r*r)
     _tmp5 = 1.0/b
-    _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp8 = 1.0/(b*b)
-    _tmp19 = _tmp4*_tmp8
-    _k0 = _tmp19 * l
-    _tmp23 = _tmp5*r
-    _k1 = 2.0 * _tmp23
-    return (_tmp4, _tmp5, _tmp6, _tmp8, _tmp19, _k0, _tmp23, _k1,)
+    _tmp20 = _tmp4*_tmp8
+    _k0 = 1 / 2 * _tmp4 * _tmp5
+    _k1 = 2.0 * _tmp5 * r
+    return (_tmp4, _tmp5, _tmp8, _tmp20, _k0, _k1,)
 
 
 #: (p, _task_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2498,31 +2360,31 @@ def _task_drift_single(_q, _eta, _p):
     """task_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, l1, l2, _, _, l, _, _, _, = _p
     _c = _TASK_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DRIFT_CONSTANTS[0] = (_p[:], _task_drift_constants(_p), None)
-    _tmp4, _tmp5, _tmp6, _tmp8, _tmp19, _k0, _tmp23, _k1, = _c[1]
+    _tmp4, _tmp5, _tmp8, _tmp20, _k0, _k1, = _c[1]
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
     _tmp3 = math.sin(phi)
     _tmp7 = math.cos(phi)
-    _tmp20 = _tmp0 + _tmp1
-    _tmp10 = _k0 * (-_tmp20 + 2.0 * theta_l_dot * theta_r_dot)
-    _tmp21 = _tmp2*_tmp6
+    _tmp19 = _tmp0 + _tmp1 - 2.0*theta_l_dot*theta_r_dot
+    _tmp24 = _tmp19*_tmp20
+    _tmp10 = -_tmp24*l
+    _tmp21 = _k0 * _tmp2
     _tmp11 = _tmp10*_tmp7 + _tmp21*_tmp3
     _tmp12 = _tmp10*_tmp3 - _tmp21*_tmp7
     _tmp13 = phi + th1
-    _tmp22 = 2.0*theta_r_dot
-    _tmp14 = _tmp22*_tmp23
-    _tmp24 = _tmp14 - _k1 * theta_l_dot
-    _tmp15 = _tmp19*_tmp20 - _tmp19*_tmp22*theta_l_dot + th1_dot*(_tmp24 + th1_dot)
-    _tmp16 = -_tmp15*l1
+    _tmp22 = theta_l_dot - theta_r_dot
+    _tmp25 = _k1 * _tmp22
+    _tmp15 = _tmp24 + th1_dot*(-_tmp25 + th1_dot)
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2*(-_tmp15 + th2_dot*(-_tmp24 - 2.0*th1_dot - th2_dot))
-    _out_2_0 = _tmp11 + _tmp16*math.cos(_tmp13) + _tmp18*math.cos(_tmp17)
-    _out_3_0 = _tmp12 + _tmp16*math.sin(_tmp13) + _tmp18*math.sin(_tmp17)
+    _tmp18 = l2*(-_tmp15 + th2_dot*(_tmp25 - 2.0*th1_dot - th2_dot))
+    _tmp23 = _tmp15*l1
+    _out_2_0 = _tmp11 + _tmp18*math.cos(_tmp17) - _tmp23*math.cos(_tmp13)
+    _out_3_0 = _tmp12 + _tmp18*math.sin(_tmp17) - _tmp23*math.sin(_tmp13)
     return [_tmp11, _tmp12, _out_2_0, _out_3_0]
 
 
@@ -2537,26 +2399,24 @@ def _task_drift_rows(_q, _eta, _p):
     _tmp3 = np.sin(phi)
     _tmp4 = r**2
     _tmp5 = 1/b
-    _tmp6 = (1/2)*_tmp4*_tmp5
     _tmp7 = np.cos(phi)
     _tmp8 = 1/b**2
-    _tmp19 = _tmp4*_tmp8
-    _tmp20 = _tmp0 + _tmp1
-    _tmp10 = _tmp19*l*(-_tmp20 + 2*theta_l_dot*theta_r_dot)
-    _tmp21 = _tmp2*_tmp6
+    _tmp19 = _tmp0 + _tmp1 - 2*theta_l_dot*theta_r_dot
+    _tmp20 = _tmp4*_tmp8
+    _tmp24 = _tmp19*_tmp20
+    _tmp10 = -_tmp24*l
+    _tmp21 = 1 / 2 * _tmp4 * _tmp5 * _tmp2
     _tmp11 = _tmp10*_tmp7 + _tmp21*_tmp3
     _tmp12 = _tmp10*_tmp3 - _tmp21*_tmp7
     _tmp13 = phi + th1
-    _tmp22 = 2*theta_r_dot
-    _tmp23 = _tmp5*r
-    _tmp14 = _tmp22*_tmp23
-    _tmp24 = _tmp14 - 2*_tmp23*theta_l_dot
-    _tmp15 = _tmp19*_tmp20 - _tmp19*_tmp22*theta_l_dot + th1_dot*(_tmp24 + th1_dot)
-    _tmp16 = -_tmp15*l1
+    _tmp22 = theta_l_dot - theta_r_dot
+    _tmp25 = 2 * _tmp5 * r * _tmp22
+    _tmp15 = _tmp24 + th1_dot*(-_tmp25 + th1_dot)
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2*(-_tmp15 + th2_dot*(-_tmp24 - 2*th1_dot - th2_dot))
-    _out_2_0 = _tmp11 + _tmp16*np.cos(_tmp13) + _tmp18*np.cos(_tmp17)
-    _out_3_0 = _tmp12 + _tmp16*np.sin(_tmp13) + _tmp18*np.sin(_tmp17)
+    _tmp18 = l2*(-_tmp15 + th2_dot*(_tmp25 - 2*th1_dot - th2_dot))
+    _tmp23 = _tmp15*l1
+    _out_2_0 = _tmp11 + _tmp18*np.cos(_tmp17) - _tmp23*np.cos(_tmp13)
+    _out_3_0 = _tmp12 + _tmp18*np.sin(_tmp17) - _tmp23*np.sin(_tmp13)
     return [_tmp11, _tmp12, _out_2_0, _out_3_0]
 
 
@@ -2567,7 +2427,7 @@ _TASK_DRIFT_PACK = struct.Struct("4d").pack_into
 def task_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (task).
 
-    Returns shape (..., 4). Operations after CSE: 61.
+    Returns shape (..., 4). Operations after CSE: 54.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2599,7 +2459,7 @@ def task_drift(q, eta, p):
 
 def _task_det_decoupling_constants(_p):
     """The terms of task_det_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, l1, l2, _, _, l, _, r, _, = _p
     _k0 = l * l1 * l2 * (r * r)
     return (_k0,)
 
@@ -2611,7 +2471,7 @@ _TASK_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 def _task_det_decoupling_single(_q, _eta, _p):
     """task_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, _, th2, = _q
-    _, _, _, _, _, _, l1, l2, _, _, l, b, r, _, = _p
+    _, _, _, _, _, _, _, _, _, _, _, b, _, _, = _p
     _c = _TASK_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _task_det_decoupling_constants(_p), None)
@@ -2749,45 +2609,42 @@ def task_det_factors_D_q(q, eta, p):
 
 def _task_linearizing_torque_constants(_p):
     """The terms of task_linearizing_torque that read the parameters alone."""
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
-    _tmp1 = (1/2)*r
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp4 = 1.0/b
-    _tmp108 = _tmp4*r
-    _tmp6 = _tmp108*l
+    _tmp157 = 2.0*_tmp4
+    _tmp107 = _tmp157*l
+    _tmp158 = (1/2)*r
+    _tmp114 = _tmp4*r
     _tmp23 = (r*r)
-    _tmp24 = _tmp23*_tmp4
-    _tmp25 = (1/2)*_tmp24
     _tmp26 = 1.0/(b*b)
-    _tmp111 = _tmp23*_tmp26
-    _tmp28 = _tmp111*l
-    _k0 = 2.0 * _tmp4 * r
-    _tmp117 = l1*m2
-    _tmp47 = _tmp117 + lc1*m1
-    _tmp119 = lc2*m2
-    _tmp55 = _tmp26*(l*l)
-    _tmp56 = (lc1*lc1)*m1
-    _tmp57 = (l1*l1)*m2
-    _tmp58 = (lc2*lc2)*m2
-    _tmp120 = J2 + _tmp58
-    _tmp121 = J1 + _tmp56 + _tmp57
-    _tmp59 = _tmp26*(J0 + _tmp120 + _tmp121 + (d0*d0)*m0) + _tmp55*(m1 + m2)
-    _tmp62 = l*m2
-    _tmp63 = _tmp62*lc2
-    _tmp65 = _tmp117*lc2
-    _k1 = 2.0 * _tmp28
-    _tmp122 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _k2 = _tmp23 * (_tmp122 + _tmp59)
-    _k3 = _tmp23 * (_tmp122 - _tmp59)
-    _tmp76 = _tmp120 + _tmp121
-    _tmp86 = 2.0*_tmp4
-    _k4 = _tmp62 + d0 * m0 + l * m1
-    _k5 = -_tmp4 * l
-    _k6 = 2.0 * _tmp119
-    _k7 = 1 / 2 * r
-    _k8 = _tmp108 * _tmp119
-    _k9 = _tmp4 * r
-    _k10 = 2.0 * _tmp117 * lc2 * r
-    return (_tmp1, _tmp4, _tmp108, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp111, _tmp28, _k0, _tmp117, _tmp47, _tmp119, _tmp55, _tmp56, _tmp57, _tmp58, _tmp120, _tmp121, _tmp59, _tmp62, _tmp63, _tmp65, _k1, _tmp122, _k2, _k3, _tmp76, _tmp86, _k4, _k5, _k6, _k7, _k8, _k9, _k10,)
+    _tmp119 = _tmp23*_tmp26
+    _tmp120 = _tmp119*l
+    _tmp121 = _tmp23*_tmp4
+    _k0 = 1 / 2 * _tmp121
+    _tmp126 = l1*m2
+    _tmp47 = _tmp126 + lc1*m1
+    _tmp127 = (l*l)
+    _tmp128 = (lc1*lc1)
+    _tmp129 = (l1*l1)
+    _tmp130 = (lc2*lc2)
+    _tmp59 = _tmp26*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp127 + _tmp128) + m2*(_tmp127 + _tmp129 + _tmp130))
+    _tmp131 = _tmp126*lc2
+    _tmp134 = lc2*m2
+    _k1 = 2.0 * _tmp119
+    _tmp136 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k2 = _tmp23 * (_tmp136 + _tmp59)
+    _k3 = _tmp23 * (_tmp136 - _tmp59)
+    _tmp138 = _tmp134*_tmp158
+    _tmp75 = J2 + _tmp130*m2
+    _tmp76 = J1 + _tmp128*m1 + _tmp129*m2 + _tmp75
+    _k4 = d0 * m0 + l * (m1 + m2)
+    _tmp156 = 4.0*r
+    _k5 = -1 / 2 * _tmp134
+    _k6 = _tmp157 * r
+    _k7 = -_tmp120
+    _k8 = 1 / 2 * _tmp4
+    _k9 = -_tmp119
+    return (_tmp4, _tmp157, _tmp107, _tmp158, _tmp114, _tmp23, _tmp26, _tmp119, _tmp120, _tmp121, _k0, _tmp126, _tmp47, _tmp127, _tmp128, _tmp129, _tmp130, _tmp59, _tmp131, _tmp134, _k1, _tmp136, _k2, _k3, _tmp138, _tmp75, _tmp76, _k4, _tmp156, _k5, _k6, _k7, _k8, _k9,)
 
 
 #: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2798,150 +2655,133 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     """task_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
+    _, _, _, _, _, _, l1, l2, _, _, l, _, r, _, = _p
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
-    _tmp1, _tmp4, _tmp108, _tmp6, _tmp23, _tmp24, _tmp25, _tmp26, _tmp111, _tmp28, _k0, _tmp117, _tmp47, _tmp119, _tmp55, _tmp56, _tmp57, _tmp58, _tmp120, _tmp121, _tmp59, _tmp62, _tmp63, _tmp65, _k1, _tmp122, _k2, _k3, _tmp76, _tmp86, _k4, _k5, _k6, _k7, _k8, _k9, _k10, = _c[1]
+    _tmp4, _tmp157, _tmp107, _tmp158, _tmp114, _tmp23, _tmp26, _tmp119, _tmp120, _tmp121, _k0, _tmp126, _tmp47, _tmp127, _tmp128, _tmp129, _tmp130, _tmp59, _tmp131, _tmp134, _k1, _tmp136, _k2, _k3, _tmp138, _tmp75, _tmp76, _k4, _tmp156, _k5, _k6, _k7, _k8, _k9, = _c[1]
     _tmp0 = math.cos(phi)
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp1*_tmp3
-    _tmp10 = _tmp0*_tmp6
-    _tmp11 = _tmp10 + _tmp9
+    _tmp108 = _tmp107*_tmp3
+    _tmp8 = _tmp158*(_tmp0 + _tmp108)
+    _tmp110 = _tmp0*_tmp107
+    _tmp11 = _tmp158*(_tmp110 + _tmp3)
     _tmp12 = phi + th1
-    _tmp13 = l1*math.sin(_tmp12)
     _tmp14 = _tmp12 + th2
-    _tmp15 = l2*math.sin(_tmp14)
-    _tmp109 = _tmp13 + _tmp15
-    _tmp16 = _tmp108*_tmp109
-    _tmp17 = l1*math.cos(_tmp12)
-    _tmp18 = l2*math.cos(_tmp14)
-    _tmp110 = _tmp17 + _tmp18
-    _tmp19 = _tmp108*_tmp110
+    _tmp111 = l1*math.sin(_tmp12)
+    _tmp112 = l2*math.sin(_tmp14)
+    _tmp113 = _tmp111 + _tmp112
+    _tmp16 = _tmp113*_tmp114
+    _tmp115 = l1*math.cos(_tmp12)
+    _tmp116 = l2*math.cos(_tmp14)
+    _tmp117 = _tmp115 + _tmp116
+    _tmp19 = _tmp114*_tmp117
     _tmp20 = (theta_l_dot*theta_l_dot)
     _tmp21 = (theta_r_dot*theta_r_dot)
     _tmp22 = _tmp20 - _tmp21
-    _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2.0*theta_l_dot*theta_r_dot)
-    _tmp112 = _tmp22*_tmp25
-    _tmp30 = _tmp0*_tmp29 + _tmp112*_tmp3
-    _tmp31 = -_tmp0*_tmp112 + _tmp29*_tmp3
+    _tmp159 = theta_l_dot*theta_r_dot
+    _tmp160 = 2.0*_tmp159
+    _tmp118 = -_tmp160 + _tmp20 + _tmp21
+    _tmp29 = -_tmp118*_tmp120
+    _tmp122 = _k0 * _tmp22
+    _tmp30 = _tmp0*_tmp29 + _tmp122*_tmp3
+    _tmp31 = -_tmp0*_tmp122 + _tmp29*_tmp3
     _tmp32 = (th1_dot*th1_dot)
-    _tmp113 = 2.0*theta_r_dot
-    _tmp34 = _tmp108*_tmp113
-    _tmp35 = _tmp34*th1_dot
-    _tmp36 = _tmp111*_tmp20
-    _tmp37 = _tmp111*_tmp21
-    _tmp114 = 2.0*th1_dot
-    _tmp115 = _tmp32 + _tmp35
-    _tmp38 = _tmp115 + _tmp36 + _tmp37 - theta_l_dot*(_tmp108*_tmp114 + _tmp111*_tmp113)
+    _tmp123 = theta_l_dot - theta_r_dot
+    _tmp161 = _tmp114*_tmp123
+    _tmp38 = _tmp118*_tmp119 - 2.0*_tmp161*th1_dot + _tmp32
     _tmp40 = (th2_dot*th2_dot)
-    _tmp42 = _tmp114*th2_dot
-    _tmp43 = _tmp34*th2_dot
-    _tmp116 = _tmp40 + _tmp42 + _tmp43
-    _tmp44 = -_tmp116 - _tmp38 + _k0 * th2_dot * theta_l_dot
+    _tmp162 = 2.0*th2_dot
+    _tmp125 = -_tmp162*(_tmp161 - th1_dot) + _tmp40
+    _tmp44 = -_tmp125 - _tmp38
     _tmp45 = math.sin(th1)
-    _tmp118 = _tmp45*_tmp47
-    _tmp49 = _tmp118*_tmp24
     _tmp50 = th1 + th2
     _tmp51 = math.sin(_tmp50)
-    _tmp53 = _tmp119*_tmp51
-    _tmp54 = _tmp24*_tmp53
-    _tmp60 = _tmp47*math.cos(th1)
     _tmp61 = math.cos(_tmp50)
-    _tmp64 = _tmp61*_tmp63
-    _tmp66 = _tmp65*math.cos(th2)
-    _tmp67 = 2.0*_tmp66
-    _tmp68 = _tmp111 * (2.0 * _tmp64 + _tmp67) + _k1 * _tmp60
+    _tmp132 = _tmp131*math.cos(th2)
+    _tmp133 = _tmp47*math.cos(th1)
+    _tmp135 = _tmp133 + _tmp134*_tmp61
+    _tmp68 = _k1 * (_tmp132 + _tmp135 * l)
     _tmp69 = _k2 + _tmp68
     _tmp70 = _k3 - _tmp68
-    _tmp71 = _tmp1*_tmp118
-    _tmp72 = _tmp1*_tmp53
-    _tmp73 = _tmp108*_tmp64
-    _tmp74 = _tmp72 + _tmp73
-    _tmp123 = _tmp67 + _tmp76
-    _tmp77 = _tmp108*_tmp123 + _tmp6*_tmp60
-    _tmp78 = -_tmp71 - _tmp74 - _tmp77
-    _tmp124 = _tmp120 + _tmp66
-    _tmp79 = _tmp108*_tmp124
+    _tmp137 = _tmp107*_tmp61
+    _tmp74 = _tmp138*(_tmp137 + _tmp51)
+    _tmp139 = 2.0*_tmp132 + _tmp76
+    _tmp77 = _tmp114*(_tmp133*l + _tmp139)
+    _tmp140 = _tmp45*_tmp47
+    _tmp141 = _tmp140*_tmp158
+    _tmp78 = -_tmp141 - _tmp74 - _tmp77
+    _tmp142 = _tmp132 + _tmp75
+    _tmp79 = _tmp114*_tmp142
     _tmp80 = -_tmp74 - _tmp79
-    _tmp81 = -_tmp72 + _tmp73
-    _tmp82 = -_tmp71 + _tmp77 + _tmp81
+    _tmp81 = _tmp138*(_tmp137 - _tmp51)
+    _tmp82 = -_tmp141 + _tmp77 + _tmp81
     _tmp83 = _tmp79 + _tmp81
-    _tmp85 = _tmp51*l
     _tmp87 = math.sin(th2)
-    _tmp88 = _tmp87*l1
-    _tmp125 = _tmp85 + _tmp88
-    _tmp89 = _tmp125*_tmp86
+    _tmp143 = _tmp87*l1
+    _tmp144 = _tmp143 + _tmp51*l
+    _tmp89 = _tmp144*_tmp157
     _tmp90 = -_tmp61 + _tmp89
-    _tmp126 = _tmp119*_tmp90
-    _tmp92 = th1_dot*th2_dot
-    _tmp93 = (1/2)*_tmp40
-    _tmp94 = _tmp108*theta_l_dot
-    _tmp95 = _tmp108*theta_r_dot
-    _tmp96 = _tmp95*th2_dot
-    _tmp97 = _tmp119*_tmp61 + _tmp60
-    _tmp98 = _k4 + _tmp97
-    _tmp99 = _k5 * (2.0 * _tmp118 + _k6 * _tmp51) + _tmp97
-    _tmp101 = (1/2)*_tmp32
-    _tmp102 = _tmp95*th1_dot
+    _tmp98 = _k4 + _tmp135
+    _tmp145 = _tmp134*_tmp51 + _tmp140
+    _tmp146 = _tmp107*_tmp145
+    _tmp99 = _tmp135 - _tmp146
     _tmp103 = _tmp61 + _tmp89
-    _tmp104 = _tmp103*_tmp119
-    _tmp105 = _tmp86*(_tmp118*l + _tmp51*_tmp63) + _tmp97
-    _tmp106 = _tmp65*_tmp87
-    _tmp107 = _tmp113*theta_l_dot
-    _tmp127 = _tmp49 + _tmp54
-    _tmp128 = _tmp101 + _tmp102
-    _tmp129 = _tmp92 + _tmp93 + _tmp96
-    _tmp130 = theta_l_dot*theta_r_dot
-    _Phi_0_1 = _tmp2 - _tmp7
-    _Phi_1_0 = -_tmp10 + _tmp9
+    _tmp105 = _tmp135 + _tmp146
+    _tmp147 = _tmp0 - _tmp108
+    _tmp148 = -_tmp110 + _tmp3
+    _tmp149 = _tmp121*_tmp145
+    _tmp151 = _tmp119*_tmp98
+    _tmp152 = _tmp162*th1_dot + _tmp40
+    _tmp153 = _tmp134*_tmp90
+    _tmp154 = _tmp131*_tmp87
+    _tmp163 = _tmp123*_tmp156
+    _tmp165 = _tmp147*_tmp158
+    _tmp166 = _tmp148*_tmp158
     _Phi_2_0 = _tmp16 + _tmp8
-    _Phi_2_1 = _k7 * _tmp0 - _tmp16 - _tmp7
-    _Phi_2_2 = -_tmp109
-    _Phi_2_3 = -_tmp15
-    _Phi_3_0 = -_tmp10 - _tmp19 + _k7 * _tmp3
+    _Phi_2_1 = -_tmp16 + _tmp165
+    _Phi_2_2 = -_tmp113
+    _Phi_2_3 = -_tmp112
+    _Phi_3_0 = _tmp166 - _tmp19
     _Phi_3_1 = _tmp11 + _tmp19
-    _drift_2_0 = -_tmp17*_tmp38 + _tmp18*_tmp44 + _tmp30
-    _drift_3_0 = -_tmp13*_tmp38 + _tmp15*_tmp44 + _tmp31
-    _Mr_0_0 = _tmp127 + _tmp69
-    _Mr_1_1 = -_tmp127 + _tmp69
-    _Vr_0_0 = r*(_tmp126*_tmp129 - _tmp128*_tmp99 + _tmp94*(-_tmp126*th2_dot + _tmp99*th1_dot) + _tmp98*(_tmp111*_tmp130 - _tmp37))
-    _Vr_1_0 = r * (_k8 * _tmp103 * th2_dot * theta_l_dot - _tmp104 * _tmp129 + _tmp105 * (-_tmp128 + _k9 * th1_dot * theta_l_dot) + _tmp98 * (_tmp111 * _tmp130 - _tmp36))
-    _Vr_2_0 = -_tmp106 * _tmp116 - _tmp107 * _tmp28 * (_tmp118 + _tmp53) + _tmp4 * (_k10 * _tmp87 * th2_dot * theta_l_dot + _tmp23 * (1 / 2 * _tmp105 * _tmp21 - 1 / 2 * _tmp20 * _tmp99))
-    _Vr_3_0 = _tmp119*(-_tmp107*_tmp111*_tmp125 + _tmp25*(_tmp103*_tmp21 + _tmp20*_tmp90) + _tmp88*(-_tmp114*_tmp94 + _tmp115))
+    _drift_2_0 = -_tmp115*_tmp38 + _tmp116*_tmp44 + _tmp30
+    _drift_3_0 = -_tmp111*_tmp38 + _tmp112*_tmp44 + _tmp31
+    _Mr_0_0 = _tmp149 + _tmp69
+    _Mr_1_1 = -_tmp149 + _tmp69
+    _Vr_0_0 = r*(_tmp151*(_tmp159 - _tmp21) + (1/2)*_tmp152*_tmp153 + _tmp161*(-_tmp153*th2_dot + _tmp99*th1_dot) - 1/2*_tmp32*_tmp99)
+    _Vr_1_0 = r * (_k5 * _tmp103 * _tmp125 + 1 / 2 * _tmp105 * (_k6 * _tmp123 * th1_dot - _tmp32) + _tmp151 * (_tmp159 - _tmp20))
+    _Vr_2_0 = _k7 * _tmp145 * _tmp160 - _tmp152 * _tmp154 + _k8 * (_tmp154 * _tmp163 * th2_dot + _tmp23 * (_tmp105 * _tmp21 - _tmp20 * _tmp99))
+    _Vr_3_0 = _tmp134 * (_k9 * _tmp144 * _tmp160 + _tmp143 * _tmp32 + _k8 * (-_tmp143 * _tmp163 * th1_dot + _tmp23 * (_tmp103 * _tmp21 + _tmp20 * _tmp90)))
     _e_0_0 = _v[0] - _tmp30
     _e_1_0 = _v[1] - _tmp31
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
-    _s0 = _Phi_2_2*_tmp18
-    _s3 = _Phi_2_3*_tmp110
+    _s0 = _Phi_2_2*_tmp116
+    _s3 = _Phi_2_3*_tmp117
     _s6 = _tmp11 * _s0 - _tmp11 * _s3
-    _s7 = _Phi_1_0 * _Phi_2_3 * _tmp110 - _Phi_1_0 * _s0
-    _s8 = _Phi_1_0*_Phi_2_1
+    _s7 = _tmp166 * _Phi_2_3 * _tmp117 - _tmp166 * _s0
+    _s8 = _tmp166*_Phi_2_1
     _s9 = _tmp11*_Phi_3_0
-    _s11 = _Phi_1_0*_Phi_3_1
+    _s11 = _tmp166*_Phi_3_1
     _s12 = _tmp11*_Phi_2_0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp18 * _s12 + _tmp18 * _s8
-    _s15 = _Phi_1_0 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp110 - _Phi_2_2 * _s9 - _tmp110 * _s8
-    _s22 = _tmp8*_tmp18
-    _s23 = _Phi_0_1*_Phi_3_0
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp116 * _s12 + _tmp116 * _s8
+    _s15 = _tmp166 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp117 - _Phi_2_2 * _s9 - _tmp117 * _s8
+    _s22 = _tmp8*_tmp116
+    _s23 = _tmp165*_Phi_3_0
     _s24 = _tmp8*_Phi_3_1
     _s25 = _tmp8*_tmp11
-    _s26 = _Phi_0_1*_Phi_2_0
+    _s26 = _tmp165*_Phi_2_0
     _s27 = _tmp8*_Phi_2_1
-    _det = _tmp8 * _s6 + _Phi_0_1 * _s7
+    _det = _tmp8 * _s6 + _tmp165 * _s7
     _inv = 1.0/_det
-    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp110 - _Phi_0_1 * _s0))
+    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_tmp165 * _Phi_2_3 * _tmp117 - _tmp165 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp8 * _s0 - _tmp8 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _Phi_2_0 * _tmp18 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _Phi_1_0 * _tmp18 + _tmp11 * _s22) + _e_3_0 * (_Phi_0_1 * _Phi_1_0 * _Phi_2_3 - _Phi_2_3 * _s25))
-    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp110 * _s26 + _tmp110 * _s27) + _e_2_0 * (_Phi_0_1 * _Phi_1_0 * _tmp110 - _tmp110 * _s25) + _e_3_0 * (-_Phi_0_1 * _Phi_1_0 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _tmp165 * _Phi_2_0 * _tmp116 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_tmp165 * _tmp166 * _tmp116 + _tmp11 * _s22) + _e_3_0 * (_tmp165 * _tmp166 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp117 * _s26 + _tmp117 * _s27) + _e_2_0 * (_tmp165 * _tmp166 * _tmp117 - _tmp117 * _s25) + _e_3_0 * (-_tmp165 * _tmp166 * _Phi_2_2 + _Phi_2_2 * _s25))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp70*_uu_1_0 + _tmp78*_uu_2_0 + _tmp80*_uu_3_0
     _Mu_1_0 = _tmp70*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp82*_uu_2_0 + _tmp83*_uu_3_0
-    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp123*_uu_2_0 + _tmp124*_uu_3_0
-    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp124*_uu_2_0 + _tmp120*_uu_3_0
+    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp139*_uu_2_0 + _tmp142*_uu_3_0
+    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp142*_uu_2_0 + _tmp75*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2955,170 +2795,151 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = np.sin(phi)
     _tmp4 = 1/b
-    _tmp108 = _tmp4*r
-    _tmp6 = _tmp108*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp1*_tmp3
-    _tmp10 = _tmp0*_tmp6
-    _tmp11 = _tmp10 + _tmp9
+    _tmp157 = 2*_tmp4
+    _tmp107 = _tmp157*l
+    _tmp108 = _tmp107*_tmp3
+    _tmp158 = (1/2)*r
+    _tmp8 = _tmp158*(_tmp0 + _tmp108)
+    _tmp110 = _tmp0*_tmp107
+    _tmp11 = _tmp158*(_tmp110 + _tmp3)
     _tmp12 = phi + th1
-    _tmp13 = l1*np.sin(_tmp12)
     _tmp14 = _tmp12 + th2
-    _tmp15 = l2*np.sin(_tmp14)
-    _tmp109 = _tmp13 + _tmp15
-    _tmp16 = _tmp108*_tmp109
-    _tmp17 = l1*np.cos(_tmp12)
-    _tmp18 = l2*np.cos(_tmp14)
-    _tmp110 = _tmp17 + _tmp18
-    _tmp19 = _tmp108*_tmp110
+    _tmp111 = l1*np.sin(_tmp12)
+    _tmp112 = l2*np.sin(_tmp14)
+    _tmp113 = _tmp111 + _tmp112
+    _tmp114 = _tmp4*r
+    _tmp16 = _tmp113*_tmp114
+    _tmp115 = l1*np.cos(_tmp12)
+    _tmp116 = l2*np.cos(_tmp14)
+    _tmp117 = _tmp115 + _tmp116
+    _tmp19 = _tmp114*_tmp117
     _tmp20 = theta_l_dot**2
     _tmp21 = theta_r_dot**2
     _tmp22 = _tmp20 - _tmp21
     _tmp23 = r**2
-    _tmp24 = _tmp23*_tmp4
-    _tmp25 = (1/2)*_tmp24
     _tmp26 = 1/b**2
-    _tmp111 = _tmp23*_tmp26
-    _tmp28 = _tmp111*l
-    _tmp29 = _tmp28*(-_tmp20 - _tmp21 + 2*theta_l_dot*theta_r_dot)
-    _tmp112 = _tmp22*_tmp25
-    _tmp30 = _tmp0*_tmp29 + _tmp112*_tmp3
-    _tmp31 = -_tmp0*_tmp112 + _tmp29*_tmp3
+    _tmp159 = theta_l_dot*theta_r_dot
+    _tmp160 = 2*_tmp159
+    _tmp118 = -_tmp160 + _tmp20 + _tmp21
+    _tmp119 = _tmp23*_tmp26
+    _tmp120 = _tmp119*l
+    _tmp29 = -_tmp118*_tmp120
+    _tmp121 = _tmp23*_tmp4
+    _tmp122 = (1/2)*_tmp121*_tmp22
+    _tmp30 = _tmp0*_tmp29 + _tmp122*_tmp3
+    _tmp31 = -_tmp0*_tmp122 + _tmp29*_tmp3
     _tmp32 = th1_dot**2
-    _tmp113 = 2*theta_r_dot
-    _tmp34 = _tmp108*_tmp113
-    _tmp35 = _tmp34*th1_dot
-    _tmp36 = _tmp111*_tmp20
-    _tmp37 = _tmp111*_tmp21
-    _tmp114 = 2*th1_dot
-    _tmp115 = _tmp32 + _tmp35
-    _tmp38 = _tmp115 + _tmp36 + _tmp37 - theta_l_dot*(_tmp108*_tmp114 + _tmp111*_tmp113)
+    _tmp123 = theta_l_dot - theta_r_dot
+    _tmp161 = _tmp114*_tmp123
+    _tmp38 = _tmp118*_tmp119 - 2*_tmp161*th1_dot + _tmp32
     _tmp40 = th2_dot**2
-    _tmp42 = _tmp114*th2_dot
-    _tmp43 = _tmp34*th2_dot
-    _tmp116 = _tmp40 + _tmp42 + _tmp43
-    _tmp44 = -_tmp116 - _tmp38 + 2*_tmp4*r*th2_dot*theta_l_dot
+    _tmp162 = 2*th2_dot
+    _tmp125 = -_tmp162*(_tmp161 - th1_dot) + _tmp40
+    _tmp44 = -_tmp125 - _tmp38
     _tmp45 = np.sin(th1)
-    _tmp117 = l1*m2
-    _tmp47 = _tmp117 + lc1*m1
-    _tmp118 = _tmp45*_tmp47
-    _tmp49 = _tmp118*_tmp24
+    _tmp126 = l1*m2
+    _tmp47 = _tmp126 + lc1*m1
     _tmp50 = th1 + th2
     _tmp51 = np.sin(_tmp50)
-    _tmp119 = lc2*m2
-    _tmp53 = _tmp119*_tmp51
-    _tmp54 = _tmp24*_tmp53
-    _tmp55 = _tmp26*l**2
-    _tmp56 = lc1**2*m1
-    _tmp57 = l1**2*m2
-    _tmp58 = lc2**2*m2
-    _tmp120 = J2 + _tmp58
-    _tmp121 = J1 + _tmp56 + _tmp57
-    _tmp59 = _tmp26*(J0 + _tmp120 + _tmp121 + d0**2*m0) + _tmp55*(m1 + m2)
-    _tmp60 = _tmp47*np.cos(th1)
+    _tmp127 = l**2
+    _tmp128 = lc1**2
+    _tmp129 = l1**2
+    _tmp130 = lc2**2
+    _tmp59 = _tmp26*(J0 + J1 + J2 + d0**2*m0 + m1*(_tmp127 + _tmp128) + m2*(_tmp127 + _tmp129 + _tmp130))
     _tmp61 = np.cos(_tmp50)
-    _tmp62 = l*m2
-    _tmp63 = _tmp62*lc2
-    _tmp64 = _tmp61*_tmp63
-    _tmp65 = _tmp117*lc2
-    _tmp66 = _tmp65*np.cos(th2)
-    _tmp67 = 2*_tmp66
-    _tmp68 = _tmp111*(2*_tmp64 + _tmp67) + 2*_tmp28*_tmp60
-    _tmp122 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp69 = _tmp23*(_tmp122 + _tmp59) + _tmp68
-    _tmp70 = _tmp23*(_tmp122 - _tmp59) - _tmp68
-    _tmp71 = _tmp1*_tmp118
-    _tmp72 = _tmp1*_tmp53
-    _tmp73 = _tmp108*_tmp64
-    _tmp74 = _tmp72 + _tmp73
-    _tmp76 = _tmp120 + _tmp121
-    _tmp123 = _tmp67 + _tmp76
-    _tmp77 = _tmp108*_tmp123 + _tmp6*_tmp60
-    _tmp78 = -_tmp71 - _tmp74 - _tmp77
-    _tmp124 = _tmp120 + _tmp66
-    _tmp79 = _tmp108*_tmp124
+    _tmp131 = _tmp126*lc2
+    _tmp132 = _tmp131*np.cos(th2)
+    _tmp133 = _tmp47*np.cos(th1)
+    _tmp134 = lc2*m2
+    _tmp135 = _tmp133 + _tmp134*_tmp61
+    _tmp68 = 2*_tmp119*(_tmp132 + _tmp135*l)
+    _tmp136 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp69 = _tmp23*(_tmp136 + _tmp59) + _tmp68
+    _tmp70 = _tmp23*(_tmp136 - _tmp59) - _tmp68
+    _tmp137 = _tmp107*_tmp61
+    _tmp138 = _tmp134*_tmp158
+    _tmp74 = _tmp138*(_tmp137 + _tmp51)
+    _tmp75 = J2 + _tmp130*m2
+    _tmp76 = J1 + _tmp128*m1 + _tmp129*m2 + _tmp75
+    _tmp139 = 2*_tmp132 + _tmp76
+    _tmp77 = _tmp114*(_tmp133*l + _tmp139)
+    _tmp140 = _tmp45*_tmp47
+    _tmp141 = _tmp140*_tmp158
+    _tmp78 = -_tmp141 - _tmp74 - _tmp77
+    _tmp142 = _tmp132 + _tmp75
+    _tmp79 = _tmp114*_tmp142
     _tmp80 = -_tmp74 - _tmp79
-    _tmp81 = -_tmp72 + _tmp73
-    _tmp82 = -_tmp71 + _tmp77 + _tmp81
+    _tmp81 = _tmp138*(_tmp137 - _tmp51)
+    _tmp82 = -_tmp141 + _tmp77 + _tmp81
     _tmp83 = _tmp79 + _tmp81
-    _tmp85 = _tmp51*l
-    _tmp86 = 2*_tmp4
     _tmp87 = np.sin(th2)
-    _tmp88 = _tmp87*l1
-    _tmp125 = _tmp85 + _tmp88
-    _tmp89 = _tmp125*_tmp86
+    _tmp143 = _tmp87*l1
+    _tmp144 = _tmp143 + _tmp51*l
+    _tmp89 = _tmp144*_tmp157
     _tmp90 = -_tmp61 + _tmp89
-    _tmp126 = _tmp119*_tmp90
-    _tmp92 = th1_dot*th2_dot
-    _tmp93 = (1/2)*_tmp40
-    _tmp94 = _tmp108*theta_l_dot
-    _tmp95 = _tmp108*theta_r_dot
-    _tmp96 = _tmp95*th2_dot
-    _tmp97 = _tmp119*_tmp61 + _tmp60
-    _tmp98 = _tmp62 + d0 * m0 + l * m1 + _tmp97
-    _tmp99 = -_tmp4*l*(2*_tmp118 + 2*_tmp119*_tmp51) + _tmp97
-    _tmp101 = (1/2)*_tmp32
-    _tmp102 = _tmp95*th1_dot
+    _tmp98 = d0 * m0 + l * (m1 + m2) + _tmp135
+    _tmp145 = _tmp134*_tmp51 + _tmp140
+    _tmp146 = _tmp107*_tmp145
+    _tmp99 = _tmp135 - _tmp146
     _tmp103 = _tmp61 + _tmp89
-    _tmp104 = _tmp103*_tmp119
-    _tmp105 = _tmp86*(_tmp118*l + _tmp51*_tmp63) + _tmp97
-    _tmp106 = _tmp65*_tmp87
-    _tmp107 = _tmp113*theta_l_dot
-    _tmp127 = _tmp49 + _tmp54
-    _tmp128 = _tmp101 + _tmp102
-    _tmp129 = _tmp92 + _tmp93 + _tmp96
-    _tmp130 = theta_l_dot*theta_r_dot
-    _Phi_0_1 = _tmp2 - _tmp7
-    _Phi_1_0 = -_tmp10 + _tmp9
+    _tmp105 = _tmp135 + _tmp146
+    _tmp147 = _tmp0 - _tmp108
+    _tmp148 = -_tmp110 + _tmp3
+    _tmp149 = _tmp121*_tmp145
+    _tmp151 = _tmp119*_tmp98
+    _tmp152 = _tmp162*th1_dot + _tmp40
+    _tmp153 = _tmp134*_tmp90
+    _tmp154 = _tmp131*_tmp87
+    _tmp156 = 4*r
+    _tmp163 = _tmp123*_tmp156
+    _tmp165 = _tmp147*_tmp158
+    _tmp166 = _tmp148*_tmp158
     _Phi_2_0 = _tmp16 + _tmp8
-    _Phi_2_1 = 1 / 2 * r * _tmp0 - _tmp16 - _tmp7
-    _Phi_2_2 = -_tmp109
-    _Phi_2_3 = -_tmp15
-    _Phi_3_0 = -_tmp10 - _tmp19 + 1 / 2 * r * _tmp3
+    _Phi_2_1 = -_tmp16 + _tmp165
+    _Phi_2_2 = -_tmp113
+    _Phi_2_3 = -_tmp112
+    _Phi_3_0 = _tmp166 - _tmp19
     _Phi_3_1 = _tmp11 + _tmp19
-    _drift_2_0 = -_tmp17*_tmp38 + _tmp18*_tmp44 + _tmp30
-    _drift_3_0 = -_tmp13*_tmp38 + _tmp15*_tmp44 + _tmp31
-    _Mr_0_0 = _tmp127 + _tmp69
-    _Mr_1_1 = -_tmp127 + _tmp69
-    _Vr_0_0 = r*(_tmp126*_tmp129 - _tmp128*_tmp99 + _tmp94*(-_tmp126*th2_dot + _tmp99*th1_dot) + _tmp98*(_tmp111*_tmp130 - _tmp37))
-    _Vr_1_0 = r * (_tmp108 * _tmp119 * _tmp103 * th2_dot * theta_l_dot - _tmp104 * _tmp129 + _tmp105 * (-_tmp128 + _tmp4 * r * th1_dot * theta_l_dot) + _tmp98 * (_tmp111 * _tmp130 - _tmp36))
-    _Vr_2_0 = -_tmp106 * _tmp116 - _tmp107 * _tmp28 * (_tmp118 + _tmp53) + _tmp4 * (2 * _tmp117 * lc2 * r * _tmp87 * th2_dot * theta_l_dot + _tmp23 * (1 / 2 * _tmp105 * _tmp21 - 1 / 2 * _tmp20 * _tmp99))
-    _Vr_3_0 = _tmp119*(-_tmp107*_tmp111*_tmp125 + _tmp25*(_tmp103*_tmp21 + _tmp20*_tmp90) + _tmp88*(-_tmp114*_tmp94 + _tmp115))
+    _drift_2_0 = -_tmp115*_tmp38 + _tmp116*_tmp44 + _tmp30
+    _drift_3_0 = -_tmp111*_tmp38 + _tmp112*_tmp44 + _tmp31
+    _Mr_0_0 = _tmp149 + _tmp69
+    _Mr_1_1 = -_tmp149 + _tmp69
+    _Vr_0_0 = r*(_tmp151*(_tmp159 - _tmp21) + (1/2)*_tmp152*_tmp153 + _tmp161*(-_tmp153*th2_dot + _tmp99*th1_dot) - 1/2*_tmp32*_tmp99)
+    _Vr_1_0 = r * (-1 / 2 * _tmp134 * _tmp103 * _tmp125 + 1 / 2 * _tmp105 * (_tmp157 * r * _tmp123 * th1_dot - _tmp32) + _tmp151 * (_tmp159 - _tmp20))
+    _Vr_2_0 = -_tmp120*_tmp145*_tmp160 - _tmp152*_tmp154 + (1/2)*_tmp4*(_tmp154*_tmp163*th2_dot + _tmp23*(_tmp105*_tmp21 - _tmp20*_tmp99))
+    _Vr_3_0 = _tmp134*(-_tmp119*_tmp144*_tmp160 + _tmp143*_tmp32 + (1/2)*_tmp4*(-_tmp143*_tmp163*th1_dot + _tmp23*(_tmp103*_tmp21 + _tmp20*_tmp90)))
     _e_0_0 = _v[0] - _tmp30
     _e_1_0 = _v[1] - _tmp31
     _e_2_0 = _v[2] - _drift_2_0
     _e_3_0 = _v[3] - _drift_3_0
-    _s0 = _Phi_2_2*_tmp18
-    _s3 = _Phi_2_3*_tmp110
+    _s0 = _Phi_2_2*_tmp116
+    _s3 = _Phi_2_3*_tmp117
     _s6 = _tmp11 * _s0 - _tmp11 * _s3
-    _s7 = _Phi_1_0 * _Phi_2_3 * _tmp110 - _Phi_1_0 * _s0
-    _s8 = _Phi_1_0*_Phi_2_1
+    _s7 = _tmp166 * _Phi_2_3 * _tmp117 - _tmp166 * _s0
+    _s8 = _tmp166*_Phi_2_1
     _s9 = _tmp11*_Phi_3_0
-    _s11 = _Phi_1_0*_Phi_3_1
+    _s11 = _tmp166*_Phi_3_1
     _s12 = _tmp11*_Phi_2_0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp18 * _s12 + _tmp18 * _s8
-    _s15 = _Phi_1_0 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp110 - _Phi_2_2 * _s9 - _tmp110 * _s8
-    _s22 = _tmp8*_tmp18
-    _s23 = _Phi_0_1*_Phi_3_0
+    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp116 * _s12 + _tmp116 * _s8
+    _s15 = _tmp166 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp117 - _Phi_2_2 * _s9 - _tmp117 * _s8
+    _s22 = _tmp8*_tmp116
+    _s23 = _tmp165*_Phi_3_0
     _s24 = _tmp8*_Phi_3_1
     _s25 = _tmp8*_tmp11
-    _s26 = _Phi_0_1*_Phi_2_0
+    _s26 = _tmp165*_Phi_2_0
     _s27 = _tmp8*_Phi_2_1
-    _det = _tmp8 * _s6 + _Phi_0_1 * _s7
+    _det = _tmp8 * _s6 + _tmp165 * _s7
     _inv = 1.0/_det
-    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp110 - _Phi_0_1 * _s0))
+    _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_tmp165 * _Phi_2_3 * _tmp117 - _tmp165 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp8 * _s0 - _tmp8 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _Phi_2_0 * _tmp18 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _Phi_1_0 * _tmp18 + _tmp11 * _s22) + _e_3_0 * (_Phi_0_1 * _Phi_1_0 * _Phi_2_3 - _Phi_2_3 * _s25))
-    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp110 * _s26 + _tmp110 * _s27) + _e_2_0 * (_Phi_0_1 * _Phi_1_0 * _tmp110 - _tmp110 * _s25) + _e_3_0 * (-_Phi_0_1 * _Phi_1_0 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _tmp165 * _Phi_2_0 * _tmp116 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_tmp165 * _tmp166 * _tmp116 + _tmp11 * _s22) + _e_3_0 * (_tmp165 * _tmp166 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp117 * _s26 + _tmp117 * _s27) + _e_2_0 * (_tmp165 * _tmp166 * _tmp117 - _tmp117 * _s25) + _e_3_0 * (-_tmp165 * _tmp166 * _Phi_2_2 + _Phi_2_2 * _s25))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp70*_uu_1_0 + _tmp78*_uu_2_0 + _tmp80*_uu_3_0
     _Mu_1_0 = _tmp70*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp82*_uu_2_0 + _tmp83*_uu_3_0
-    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp123*_uu_2_0 + _tmp124*_uu_3_0
-    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp124*_uu_2_0 + _tmp120*_uu_3_0
+    _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp139*_uu_2_0 + _tmp142*_uu_3_0
+    _Mu_3_0 = _tmp80*_uu_0_0 + _tmp83*_uu_1_0 + _tmp142*_uu_2_0 + _tmp75*_uu_3_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -3133,7 +2954,7 @@ _TASK_LINEARIZING_TORQUE_PACK = struct.Struct("4d").pack_into
 def task_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task).
 
-    Returns shape (..., 4). Operations after CSE: 281.
+    Returns shape (..., 4). Operations after CSE: 244.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -3167,7 +2988,7 @@ def task_linearizing_torque(q, eta, v, p):
 
 def _task_operational_mass_constants(_p):
     """The terms of task_operational_mass that read the parameters alone."""
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp1 = (1/2)*r
     _tmp4 = 1.0/b
     _tmp5 = _tmp4*r
@@ -3184,16 +3005,16 @@ def _task_operational_mass_constants(_p):
     _tmp34 = (lc2*lc2)*m2
     _tmp61 = J2 + _tmp34
     _tmp62 = J1 + _tmp32 + _tmp33
-    _tmp35 = _tmp30*(J0 + _tmp61 + _tmp62 + (d0*d0)*m0) + _tmp31*(m1 + m2)
+    _tmp67 = _tmp61 + _tmp62
+    _tmp35 = _tmp30*(J0 + _tmp67 + (d0*d0)*m0) + _tmp31*(m1 + m2)
     _tmp37 = _tmp23*_tmp30
     _tmp38 = 2.0*_tmp37*l
     _k0 = _tmp20 * lc2
     _tmp63 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _k1 = _tmp23 * (_tmp35 + _tmp63)
     _k2 = _tmp23 * (-_tmp35 + _tmp63)
-    _tmp50 = _tmp61 + _tmp62
     _k3 = 1 / 2 * r
-    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp61, _tmp62, _tmp35, _tmp37, _tmp38, _k0, _tmp63, _k1, _k2, _tmp50, _k3,)
+    return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp61, _tmp62, _tmp67, _tmp35, _tmp37, _tmp38, _k0, _tmp63, _k1, _k2, _k3,)
 
 
 #: (p, _task_operational_mass_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3203,11 +3024,11 @@ _TASK_OPERATIONAL_MASS_CONSTANTS = [(None, (), None)]
 def _task_operational_mass_single(_q, _p):
     """task_operational_mass for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
+    _, _, _, _, _, _, l1, l2, _, _, _, _, _, _, = _p
     _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_OPERATIONAL_MASS_CONSTANTS[0] = (_p[:], _task_operational_mass_constants(_p), None)
-    _tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp61, _tmp62, _tmp35, _tmp37, _tmp38, _k0, _tmp63, _k1, _k2, _tmp50, _k3, = _c[1]
+    _tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp61, _tmp62, _tmp67, _tmp35, _tmp37, _tmp38, _k0, _tmp63, _k1, _k2, _k3, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
@@ -3242,7 +3063,7 @@ def _task_operational_mass_single(_q, _p):
     _tmp46 = _tmp1*_tmp28
     _tmp47 = _tmp39*_tmp6
     _tmp48 = _tmp46 + _tmp47
-    _tmp64 = _tmp41 + _tmp50
+    _tmp64 = _tmp41 + _tmp67
     _tmp51 = _tmp36*_tmp6 + _tmp5*_tmp64
     _tmp52 = -_tmp45 - _tmp48 - _tmp51
     _tmp65 = _tmp40 + _tmp61
@@ -3392,7 +3213,8 @@ def _task_operational_mass_rows(_q, _p):
     _tmp34 = lc2**2*m2
     _tmp61 = J2 + _tmp34
     _tmp62 = J1 + _tmp32 + _tmp33
-    _tmp35 = _tmp30*(J0 + _tmp61 + _tmp62 + d0**2*m0) + _tmp31*(m1 + m2)
+    _tmp67 = _tmp61 + _tmp62
+    _tmp35 = _tmp30*(J0 + _tmp67 + d0**2*m0) + _tmp31*(m1 + m2)
     _tmp36 = _tmp21*np.cos(th1)
     _tmp37 = _tmp23*_tmp30
     _tmp38 = 2*_tmp37*l
@@ -3407,8 +3229,7 @@ def _task_operational_mass_rows(_q, _p):
     _tmp46 = _tmp1*_tmp28
     _tmp47 = _tmp39*_tmp6
     _tmp48 = _tmp46 + _tmp47
-    _tmp50 = _tmp61 + _tmp62
-    _tmp64 = _tmp41 + _tmp50
+    _tmp64 = _tmp41 + _tmp67
     _tmp51 = _tmp36*_tmp6 + _tmp5*_tmp64
     _tmp52 = -_tmp45 - _tmp48 - _tmp51
     _tmp65 = _tmp40 + _tmp61
@@ -3522,7 +3343,7 @@ _TASK_OPERATIONAL_MASS_PACK = struct.Struct("16d").pack_into
 def task_operational_mass(q, p):
     r"""Mbar = J^-T M' J^-1 (task, eq. 24).
 
-    Returns shape (..., 4, 4). Operations after CSE: 124.
+    Returns shape (..., 4, 4). Operations after CSE: 123.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -3552,48 +3373,41 @@ def task_operational_mass(q, p):
 
 def _task_operational_bias_constants(_p):
     """The terms of task_operational_bias that read the parameters alone."""
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
-    _tmp1 = (1/2)*r
+    m0, J0, m1, J1, m2, J2, l1, _, lc1, lc2, l, b, r, d0, = _p
     _tmp4 = 1.0/b
-    _tmp107 = _tmp4*r
-    _tmp6 = _tmp107*l
-    _tmp110 = l1*m2
-    _tmp22 = _tmp110 + lc1*m1
+    _tmp107 = 2.0*_tmp4
+    _tmp108 = _tmp107*l
+    _tmp162 = (1/2)*r
+    _tmp114 = _tmp4*r
+    _tmp119 = l1*m2
+    _tmp22 = _tmp119 + lc1*m1
     _tmp24 = (r*r)
-    _tmp25 = _tmp24*_tmp4
-    _tmp112 = lc2*m2
     _tmp32 = 1.0/(b*b)
-    _tmp33 = _tmp32*(l*l)
-    _tmp34 = (lc1*lc1)*m1
-    _tmp35 = (l1*l1)*m2
-    _tmp36 = (lc2*lc2)*m2
-    _tmp113 = J2 + _tmp36
-    _tmp114 = J1 + _tmp34 + _tmp35
-    _tmp37 = _tmp32*(J0 + _tmp113 + _tmp114 + (d0*d0)*m0) + _tmp33*(m1 + m2)
-    _tmp115 = _tmp24*_tmp32
-    _tmp40 = _tmp115*l
-    _tmp42 = l*m2
-    _tmp43 = _tmp42*lc2
-    _tmp45 = _tmp110*lc2
-    _k0 = 2.0 * _tmp40
-    _tmp116 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _k1 = _tmp24 * (_tmp116 + _tmp37)
-    _k2 = _tmp24 * (_tmp116 - _tmp37)
-    _tmp56 = _tmp113 + _tmp114
-    _tmp67 = 2.0*_tmp4
-    _k3 = _tmp42 + d0 * m0 + l * m1
-    _k4 = -_tmp4 * l
-    _k5 = 2.0 * _tmp112
-    _tmp99 = (1/2)*_tmp25
-    _k6 = 2.0 * _tmp107
-    _k7 = 2.0 * _tmp115
-    _k8 = 2.0 * _tmp4 * r
-    _k9 = 1 / 2 * r
-    _k10 = _tmp107 * _tmp112
-    _k11 = _tmp4 * r
-    _k12 = 2.0 * _tmp110 * lc2 * r
-    _k13 = -_tmp115
-    return (_tmp1, _tmp4, _tmp107, _tmp6, _tmp110, _tmp22, _tmp24, _tmp25, _tmp112, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp113, _tmp114, _tmp37, _tmp115, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _tmp116, _k1, _k2, _tmp56, _tmp67, _k3, _k4, _k5, _tmp99, _k6, _k7, _k8, _k9, _k10, _k11, _k12, _k13,)
+    _tmp120 = (l*l)
+    _tmp121 = (lc1*lc1)
+    _tmp122 = (l1*l1)
+    _tmp123 = (lc2*lc2)
+    _tmp37 = _tmp32*(J0 + J1 + J2 + (d0*d0)*m0 + m1*(_tmp120 + _tmp121) + m2*(_tmp120 + _tmp122 + _tmp123))
+    _tmp124 = _tmp119*lc2
+    _tmp127 = lc2*m2
+    _tmp129 = _tmp24*_tmp32
+    _k0 = 2.0 * _tmp129
+    _tmp130 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _k1 = _tmp24 * (_tmp130 + _tmp37)
+    _k2 = _tmp24 * (_tmp130 - _tmp37)
+    _tmp131 = _tmp127*_tmp162
+    _tmp55 = J2 + _tmp123*m2
+    _tmp56 = J1 + _tmp121*m1 + _tmp122*m2 + _tmp55
+    _k3 = 2.0 * _tmp4 * l
+    _k4 = d0 * m0 + l * (m1 + m2)
+    _tmp141 = _tmp129*l
+    _tmp142 = _tmp24*_tmp4
+    _k5 = 1 / 2 * _tmp142
+    _k6 = -2.0 * _tmp114
+    _tmp161 = 4.0*r
+    _k7 = 1 / 2 * _tmp4
+    _k8 = -_tmp129
+    return (_tmp4, _tmp107, _tmp108, _tmp162, _tmp114, _tmp119, _tmp22, _tmp24, _tmp32, _tmp120, _tmp121, _tmp122, _tmp123, _tmp37, _tmp124, _tmp127, _tmp129, _k0, _tmp130, _k1, _k2, _tmp131, _tmp55, _tmp56, _k3, _k4, _tmp141, _tmp142, _k5, _k6, _tmp161, _k7, _k8,)
 
 
 #: (p, _task_operational_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3604,187 +3418,172 @@ def _task_operational_bias_single(_q, _eta, _p):
     """task_operational_bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
-    m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
+    _, _, _, _, _, _, l1, l2, _, _, l, _, r, _, = _p
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p), None)
-    _tmp1, _tmp4, _tmp107, _tmp6, _tmp110, _tmp22, _tmp24, _tmp25, _tmp112, _tmp32, _tmp33, _tmp34, _tmp35, _tmp36, _tmp113, _tmp114, _tmp37, _tmp115, _tmp40, _tmp42, _tmp43, _tmp45, _k0, _tmp116, _k1, _k2, _tmp56, _tmp67, _k3, _k4, _k5, _tmp99, _k6, _k7, _k8, _k9, _k10, _k11, _k12, _k13, = _c[1]
+    _tmp4, _tmp107, _tmp108, _tmp162, _tmp114, _tmp119, _tmp22, _tmp24, _tmp32, _tmp120, _tmp121, _tmp122, _tmp123, _tmp37, _tmp124, _tmp127, _tmp129, _k0, _tmp130, _k1, _k2, _tmp131, _tmp55, _tmp56, _k3, _k4, _tmp141, _tmp142, _k5, _k6, _tmp161, _k7, _k8, = _c[1]
     _tmp0 = math.cos(phi)
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(phi)
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp1*_tmp3
-    _tmp10 = _tmp0*_tmp6
+    _tmp109 = _tmp108*_tmp3
+    _tmp8 = _tmp162*(_tmp0 + _tmp109)
     _tmp11 = phi + th1
-    _tmp12 = l1*math.sin(_tmp11)
     _tmp13 = _tmp11 + th2
-    _tmp14 = l2*math.sin(_tmp13)
-    _tmp108 = _tmp12 + _tmp14
-    _tmp15 = _tmp107*_tmp108
-    _tmp16 = l1*math.cos(_tmp11)
-    _tmp17 = l2*math.cos(_tmp13)
-    _tmp109 = _tmp16 + _tmp17
-    _tmp18 = _tmp107*_tmp109
-    _tmp19 = _tmp10 + _tmp9
+    _tmp111 = l1*math.sin(_tmp11)
+    _tmp112 = l2*math.sin(_tmp13)
+    _tmp113 = _tmp111 + _tmp112
+    _tmp15 = _tmp113*_tmp114
+    _tmp115 = l1*math.cos(_tmp11)
+    _tmp116 = l2*math.cos(_tmp13)
+    _tmp117 = _tmp115 + _tmp116
+    _tmp18 = _tmp114*_tmp117
+    _tmp118 = _tmp0*_tmp108
+    _tmp19 = _tmp162*(_tmp118 + _tmp3)
     _tmp20 = math.sin(th1)
-    _tmp111 = _tmp20*_tmp22
-    _tmp26 = _tmp111*_tmp25
     _tmp27 = th1 + th2
     _tmp28 = math.sin(_tmp27)
-    _tmp30 = _tmp112*_tmp28
-    _tmp31 = _tmp25*_tmp30
-    _tmp38 = _tmp22*math.cos(th1)
     _tmp41 = math.cos(_tmp27)
-    _tmp44 = _tmp41*_tmp43
-    _tmp46 = _tmp45*math.cos(th2)
-    _tmp47 = 2.0*_tmp46
-    _tmp48 = _tmp115 * (2.0 * _tmp44 + _tmp47) + _k0 * _tmp38
+    _tmp125 = _tmp124*math.cos(th2)
+    _tmp126 = _tmp22*math.cos(th1)
+    _tmp128 = _tmp126 + _tmp127*_tmp41
+    _tmp48 = _k0 * (_tmp125 + _tmp128 * l)
     _tmp49 = _k1 + _tmp48
     _tmp50 = _k2 - _tmp48
-    _tmp51 = _tmp1*_tmp111
-    _tmp52 = _tmp1*_tmp30
-    _tmp53 = _tmp107*_tmp44
-    _tmp54 = _tmp52 + _tmp53
-    _tmp117 = _tmp47 + _tmp56
-    _tmp57 = _tmp107*_tmp117 + _tmp38*_tmp6
-    _tmp58 = -_tmp51 - _tmp54 - _tmp57
-    _tmp118 = _tmp113 + _tmp46
-    _tmp59 = _tmp107*_tmp118
+    _tmp54 = _tmp131*(_tmp108*_tmp41 + _tmp28)
+    _tmp132 = 2.0*_tmp125 + _tmp56
+    _tmp57 = _tmp114*(_tmp126*l + _tmp132)
+    _tmp133 = _tmp20*_tmp22
+    _tmp134 = _tmp133*_tmp162
+    _tmp58 = -_tmp134 - _tmp54 - _tmp57
+    _tmp135 = _tmp125 + _tmp55
+    _tmp59 = _tmp114*_tmp135
     _tmp60 = -_tmp54 - _tmp59
-    _tmp61 = -_tmp52 + _tmp53
-    _tmp62 = -_tmp51 + _tmp57 + _tmp61
+    _tmp61 = _tmp131 * (-_tmp28 + _k3 * _tmp41)
+    _tmp62 = -_tmp134 + _tmp57 + _tmp61
     _tmp63 = _tmp59 + _tmp61
-    _tmp65 = th1_dot*th2_dot
-    _tmp66 = _tmp28*l
     _tmp68 = math.sin(th2)
-    _tmp69 = _tmp68*l1
-    _tmp119 = _tmp66 + _tmp69
-    _tmp70 = _tmp119*_tmp67
+    _tmp136 = _tmp68*l1
+    _tmp137 = _tmp136 + _tmp28*l
+    _tmp70 = _tmp107*_tmp137
     _tmp71 = -_tmp41 + _tmp70
-    _tmp120 = _tmp112*_tmp71
     _tmp73 = (th2_dot*th2_dot)
-    _tmp74 = (1/2)*_tmp73
-    _tmp75 = _tmp107*th2_dot
-    _tmp121 = _tmp75*theta_r_dot
-    _tmp77 = _tmp112*_tmp41 + _tmp38
-    _tmp78 = _k3 + _tmp77
-    _tmp122 = theta_l_dot*theta_r_dot
+    _tmp78 = _k4 + _tmp128
     _tmp80 = (theta_r_dot*theta_r_dot)
-    _tmp81 = _tmp115*_tmp80
-    _tmp82 = _k4 * (2.0 * _tmp111 + _k5 * _tmp28) + _tmp77
+    _tmp138 = _tmp127*_tmp28 + _tmp133
+    _tmp139 = _tmp108*_tmp138
+    _tmp82 = _tmp128 - _tmp139
     _tmp84 = (th1_dot*th1_dot)
-    _tmp85 = (1/2)*_tmp84
-    _tmp86 = _tmp107*th1_dot
-    _tmp87 = _tmp86*theta_l_dot
-    _tmp88 = _tmp86*theta_r_dot
     _tmp89 = _tmp41 + _tmp70
-    _tmp90 = _tmp112*_tmp89
     _tmp91 = (theta_l_dot*theta_l_dot)
-    _tmp92 = _tmp115*_tmp91
-    _tmp93 = _tmp67*(_tmp111*l + _tmp28*_tmp43) + _tmp77
-    _tmp94 = _tmp45*_tmp68
-    _tmp95 = 2.0*_tmp65
-    _tmp96 = 2.0*_tmp121
-    _tmp97 = 2.0*_tmp122
-    _tmp98 = 2.0*_tmp88
+    _tmp93 = _tmp128 + _tmp139
     _tmp100 = -_tmp80 + _tmp91
-    _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2.0*theta_l_dot*theta_r_dot)
-    _tmp123 = _tmp100*_tmp99
-    _tmp102 = _tmp0*_tmp101 + _tmp123*_tmp3
-    _tmp103 = -_tmp0*_tmp123 + _tmp101*_tmp3
-    _tmp124 = _tmp84 + _tmp98
-    _tmp104 = _tmp124 + _tmp81 + _tmp92 - theta_l_dot * (_k6 * th1_dot + _k7 * theta_r_dot)
-    _tmp125 = _tmp73 + _tmp95 + _tmp96
-    _tmp106 = -_tmp104 - _tmp125 + _k8 * th2_dot * theta_l_dot
-    _tmp126 = _tmp26 + _tmp31
-    _tmp127 = _tmp85 + _tmp88
-    _tmp128 = _tmp121 + _tmp65 + _tmp74
-    _JT_0_1 = -_tmp10 + _tmp9
+    _tmp163 = theta_l_dot*theta_r_dot
+    _tmp164 = 2.0*_tmp163
+    _tmp140 = -_tmp164 + _tmp80 + _tmp91
+    _tmp101 = -_tmp140*_tmp141
+    _tmp143 = _k5 * _tmp100
+    _tmp102 = _tmp0*_tmp101 + _tmp143*_tmp3
+    _tmp103 = -_tmp0*_tmp143 + _tmp101*_tmp3
+    _tmp144 = theta_l_dot - theta_r_dot
+    _tmp165 = _tmp144*th1_dot
+    _tmp104 = _k6 * _tmp165 + _tmp129 * _tmp140 + _tmp84
+    _tmp106 = -_tmp104 - _tmp73 + 2.0*th2_dot*(_tmp114*_tmp144 - th1_dot)
+    _tmp147 = -_tmp118 + _tmp3
+    _tmp148 = _tmp0 - _tmp109
+    _tmp149 = _tmp138*_tmp142
+    _tmp150 = (1/2)*_tmp84
+    _tmp152 = _tmp129*_tmp78
+    _tmp153 = _tmp127*_tmp71
+    _tmp154 = _tmp73 + 2.0*th1_dot*th2_dot
+    _tmp155 = (1/2)*_tmp154
+    _tmp157 = _tmp127*_tmp89
+    _tmp166 = _tmp144*th2_dot
+    _tmp159 = _tmp124*_tmp68
+    _tmp168 = _tmp147*_tmp162
+    _tmp169 = _tmp148*_tmp162
     _JT_0_2 = _tmp15 + _tmp8
-    _JT_0_3 = -_tmp10 - _tmp18 + _k9 * _tmp3
-    _JT_1_0 = _tmp2 - _tmp7
-    _JT_1_2 = _k9 * _tmp0 - _tmp15 - _tmp7
+    _JT_0_3 = _tmp168 - _tmp18
+    _JT_1_2 = -_tmp15 + _tmp169
     _JT_1_3 = _tmp18 + _tmp19
-    _JT_2_2 = -_tmp108
-    _JT_3_2 = -_tmp14
-    _Mr_0_0 = _tmp126 + _tmp49
-    _Mr_1_1 = -_tmp126 + _tmp49
-    _Vr_0_0 = r*(_tmp120*_tmp128 - _tmp120*_tmp75*theta_l_dot - _tmp127*_tmp82 + _tmp78*(_tmp115*_tmp122 - _tmp81) + _tmp82*_tmp87)
-    _Vr_1_0 = r * (_k10 * _tmp89 * th2_dot * theta_l_dot - _tmp128 * _tmp90 + _tmp78 * (_tmp115 * _tmp122 - _tmp92) + _tmp93 * (-_tmp127 + _k11 * th1_dot * theta_l_dot))
-    _Vr_2_0 = -_tmp125 * _tmp94 + _tmp4 * (_k12 * _tmp68 * th2_dot * theta_l_dot + _tmp24 * (1 / 2 * _tmp80 * _tmp93 - 1 / 2 * _tmp82 * _tmp91)) - _tmp40 * _tmp97 * (_tmp111 + _tmp30)
-    _Vr_3_0 = _tmp112 * (_k13 * _tmp119 * _tmp97 + _tmp69 * (_tmp124 - 2.0 * _tmp87) + _tmp99 * (_tmp71 * _tmp91 + _tmp80 * _tmp89))
-    _Jdv_2_0 = _tmp102 - _tmp104*_tmp16 + _tmp106*_tmp17
-    _Jdv_3_0 = _tmp103 - _tmp104*_tmp12 + _tmp106*_tmp14
-    _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_tmp109
+    _JT_2_2 = -_tmp113
+    _JT_3_2 = -_tmp112
+    _Mr_0_0 = _tmp149 + _tmp49
+    _Mr_1_1 = -_tmp149 + _tmp49
+    _Vr_0_0 = r*(_tmp114*(-_tmp153*_tmp166 + _tmp165*_tmp82) - _tmp150*_tmp82 + _tmp152*(_tmp163 - _tmp80) + _tmp153*_tmp155)
+    _Vr_1_0 = r*(_tmp114*(_tmp157*_tmp166 + _tmp165*_tmp93) - _tmp150*_tmp93 + _tmp152*(_tmp163 - _tmp91) - _tmp155*_tmp157)
+    _Vr_2_0 = -_tmp138 * _tmp141 * _tmp164 - _tmp154 * _tmp159 + _k7 * (_tmp159 * _tmp161 * _tmp166 + _tmp24 * (_tmp80 * _tmp93 - _tmp82 * _tmp91))
+    _Vr_3_0 = _tmp127 * (_k8 * _tmp137 * _tmp164 + _tmp136 * _tmp84 + _k7 * (-_tmp136 * _tmp161 * _tmp165 + _tmp24 * (_tmp71 * _tmp91 + _tmp80 * _tmp89)))
+    _Jdv_2_0 = _tmp102 - _tmp104*_tmp115 + _tmp106*_tmp116
+    _Jdv_3_0 = _tmp103 - _tmp104*_tmp111 + _tmp106*_tmp112
+    _s0 = _JT_2_2*_tmp116
+    _s1 = _JT_1_2*_tmp117
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _tmp109*_JT_3_2
-    _s4 = _JT_1_2*_tmp17
+    _s3 = _tmp117*_JT_3_2
+    _s4 = _JT_1_2*_tmp116
     _s5 = _JT_1_3*_JT_2_2
     _s6 = _tmp19 * _s0 - _tmp19 * _s3
-    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
+    _s7 = _tmp169 * _tmp117 * _JT_3_2 - _tmp169 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
-    _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
+    _s19 = _JT_0_2*_tmp116
+    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
-    _s24 = _JT_0_2*_tmp109
+    _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp117
     _s25 = _tmp8 * _s0 - _tmp8 * _s3
-    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
-    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
-    _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
+    _s28 = _tmp8*_tmp116
+    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
-    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
-    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
+    _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp50*_s18 + _tmp58*_s20 + _tmp60*_s23)
     _Z_0_1 = _inv*(_tmp50*_s6 + _Mr_1_1*_s18 + _tmp62*_s20 + _tmp63*_s23)
-    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _tmp117*_s20 + _tmp118*_s23)
-    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp118*_s20 + _tmp113*_s23)
+    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _tmp132*_s20 + _tmp135*_s23)
+    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp135*_s20 + _tmp55*_s23)
     _Z_1_0 = _inv*(_Mr_0_0*_s7 + _tmp50*_s25 + _tmp58*_s26 + _tmp60*_s27)
     _Z_1_1 = _inv*(_tmp50*_s7 + _Mr_1_1*_s25 + _tmp62*_s26 + _tmp63*_s27)
-    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _tmp117*_s26 + _tmp118*_s27)
-    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp118*_s26 + _tmp113*_s27)
+    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _tmp132*_s26 + _tmp135*_s27)
+    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp135*_s26 + _tmp55*_s27)
     _Z_2_0 = _inv * (_tmp58 * _s32 + _tmp60 * _s35)
     _Z_2_1 = _inv * (_tmp62 * _s32 + _tmp63 * _s35)
-    _Z_2_2 = _inv * (_tmp117 * _s32 + _tmp118 * _s35)
-    _Z_2_3 = _inv * (_tmp118 * _s32 + _tmp113 * _s35)
+    _Z_2_2 = _inv * (_tmp132 * _s32 + _tmp135 * _s35)
+    _Z_2_3 = _inv * (_tmp135 * _s32 + _tmp55 * _s35)
     _Z_3_0 = _inv * (_tmp58 * _s38 + _tmp60 * _s39)
     _Z_3_1 = _inv * (_tmp62 * _s38 + _tmp63 * _s39)
-    _Z_3_2 = _inv * (_tmp117 * _s38 + _tmp118 * _s39)
-    _Z_3_3 = _inv * (_tmp118 * _s38 + _tmp113 * _s39)
-    _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_tmp109
+    _Z_3_2 = _inv * (_tmp132 * _s38 + _tmp135 * _s39)
+    _Z_3_3 = _inv * (_tmp135 * _s38 + _tmp55 * _s39)
+    _s0 = _JT_2_2*_tmp116
+    _s1 = _JT_1_2*_tmp117
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _tmp109*_JT_3_2
-    _s4 = _JT_1_2*_tmp17
+    _s3 = _tmp117*_JT_3_2
+    _s4 = _JT_1_2*_tmp116
     _s5 = _JT_1_3*_JT_2_2
     _s6 = _tmp19 * _s0 - _tmp19 * _s3
-    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
+    _s7 = _tmp169 * _tmp117 * _JT_3_2 - _tmp169 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
-    _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
+    _s19 = _JT_0_2*_tmp116
+    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
-    _s24 = _JT_0_2*_tmp109
+    _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp117
     _s25 = _tmp8 * _s0 - _tmp8 * _s3
-    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
-    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
-    _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
+    _s28 = _tmp8*_tmp116
+    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
-    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
-    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
+    _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
     _Mbar_0_1 = _inv*(_Z_1_0*_s6 + _Z_1_1*_s18 + _Z_1_2*_s20 + _Z_1_3*_s23)
@@ -3802,26 +3601,26 @@ def _task_operational_bias_single(_q, _eta, _p):
     _Mbar_3_1 = _inv * (_Z_1_2 * _s38 + _Z_1_3 * _s39)
     _Mbar_3_2 = _inv * (_Z_2_2 * _s38 + _Z_2_3 * _s39)
     _Mbar_3_3 = _inv * (_Z_3_2 * _s38 + _Z_3_3 * _s39)
-    _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_tmp109
+    _s0 = _JT_2_2*_tmp116
+    _s1 = _JT_1_2*_tmp117
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _tmp109*_JT_3_2
-    _s4 = _JT_1_2*_tmp17
+    _s3 = _tmp117*_JT_3_2
+    _s4 = _JT_1_2*_tmp116
     _s5 = _JT_1_3*_JT_2_2
     _s6 = _tmp19 * _s0 - _tmp19 * _s3
-    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
+    _s7 = _tmp169 * _tmp117 * _JT_3_2 - _tmp169 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_2*_tmp17
+    _s18 = _JT_0_2*_tmp116
     _s20 = _JT_0_3*_JT_2_2
-    _s21 = _JT_0_2*_tmp109
-    _s22 = _tmp8*_tmp17
+    _s21 = _JT_0_2*_tmp117
+    _s22 = _tmp8*_tmp116
     _s25 = _tmp8*_tmp19
-    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
-    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0) + _Vr_2_0 * (-_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s20))
-    _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s20 - _JT_1_0 * _s21))
-    _a_2_0 = _inv * (_Vr_2_0 * (-_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s22) + _Vr_3_0 * (_JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s25))
-    _a_3_0 = _inv * (_Vr_2_0 * (_JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s25))
+    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0) + _Vr_2_0 * (-_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s20))
+    _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s20 - _tmp169 * _s21))
+    _a_2_0 = _inv * (_Vr_2_0 * (-_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s22) + _Vr_3_0 * (_tmp168 * _tmp169 * _tmp117 - _tmp117 * _s25))
+    _a_3_0 = _inv * (_Vr_2_0 * (_tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s25))
     _b_0_0 = _Mbar_0_0*_tmp102 + _Mbar_0_1*_tmp103 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0
     _b_1_0 = _Mbar_1_0*_tmp102 + _Mbar_1_1*_tmp103 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0
     _b_2_0 = _Mbar_2_0*_tmp102 + _Mbar_2_1*_tmp103 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0
@@ -3839,207 +3638,190 @@ def _task_operational_bias_rows(_q, _eta, _p):
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, = _eta
     m0, J0, m1, J1, m2, J2, l1, l2, lc1, lc2, l, b, r, d0, = _p
     _tmp0 = np.cos(phi)
-    _tmp1 = (1/2)*r
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = np.sin(phi)
     _tmp4 = 1/b
-    _tmp107 = _tmp4*r
-    _tmp6 = _tmp107*l
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = _tmp2 + _tmp7
-    _tmp9 = _tmp1*_tmp3
-    _tmp10 = _tmp0*_tmp6
+    _tmp107 = 2*_tmp4
+    _tmp108 = _tmp107*l
+    _tmp109 = _tmp108*_tmp3
+    _tmp162 = (1/2)*r
+    _tmp8 = _tmp162*(_tmp0 + _tmp109)
     _tmp11 = phi + th1
-    _tmp12 = l1*np.sin(_tmp11)
     _tmp13 = _tmp11 + th2
-    _tmp14 = l2*np.sin(_tmp13)
-    _tmp108 = _tmp12 + _tmp14
-    _tmp15 = _tmp107*_tmp108
-    _tmp16 = l1*np.cos(_tmp11)
-    _tmp17 = l2*np.cos(_tmp13)
-    _tmp109 = _tmp16 + _tmp17
-    _tmp18 = _tmp107*_tmp109
-    _tmp19 = _tmp10 + _tmp9
+    _tmp111 = l1*np.sin(_tmp11)
+    _tmp112 = l2*np.sin(_tmp13)
+    _tmp113 = _tmp111 + _tmp112
+    _tmp114 = _tmp4*r
+    _tmp15 = _tmp113*_tmp114
+    _tmp115 = l1*np.cos(_tmp11)
+    _tmp116 = l2*np.cos(_tmp13)
+    _tmp117 = _tmp115 + _tmp116
+    _tmp18 = _tmp114*_tmp117
+    _tmp118 = _tmp0*_tmp108
+    _tmp19 = _tmp162*(_tmp118 + _tmp3)
     _tmp20 = np.sin(th1)
-    _tmp110 = l1*m2
-    _tmp22 = _tmp110 + lc1*m1
-    _tmp111 = _tmp20*_tmp22
+    _tmp119 = l1*m2
+    _tmp22 = _tmp119 + lc1*m1
     _tmp24 = r**2
-    _tmp25 = _tmp24*_tmp4
-    _tmp26 = _tmp111*_tmp25
     _tmp27 = th1 + th2
     _tmp28 = np.sin(_tmp27)
-    _tmp112 = lc2*m2
-    _tmp30 = _tmp112*_tmp28
-    _tmp31 = _tmp25*_tmp30
     _tmp32 = 1/b**2
-    _tmp33 = _tmp32*l**2
-    _tmp34 = lc1**2*m1
-    _tmp35 = l1**2*m2
-    _tmp36 = lc2**2*m2
-    _tmp113 = J2 + _tmp36
-    _tmp114 = J1 + _tmp34 + _tmp35
-    _tmp37 = _tmp32*(J0 + _tmp113 + _tmp114 + d0**2*m0) + _tmp33*(m1 + m2)
-    _tmp38 = _tmp22*np.cos(th1)
-    _tmp115 = _tmp24*_tmp32
-    _tmp40 = _tmp115*l
+    _tmp120 = l**2
+    _tmp121 = lc1**2
+    _tmp122 = l1**2
+    _tmp123 = lc2**2
+    _tmp37 = _tmp32*(J0 + J1 + J2 + d0**2*m0 + m1*(_tmp120 + _tmp121) + m2*(_tmp120 + _tmp122 + _tmp123))
     _tmp41 = np.cos(_tmp27)
-    _tmp42 = l*m2
-    _tmp43 = _tmp42*lc2
-    _tmp44 = _tmp41*_tmp43
-    _tmp45 = _tmp110*lc2
-    _tmp46 = _tmp45*np.cos(th2)
-    _tmp47 = 2*_tmp46
-    _tmp48 = _tmp115 * (2 * _tmp44 + _tmp47) + 2 * _tmp40 * _tmp38
-    _tmp116 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
-    _tmp49 = _tmp24*(_tmp116 + _tmp37) + _tmp48
-    _tmp50 = _tmp24*(_tmp116 - _tmp37) - _tmp48
-    _tmp51 = _tmp1*_tmp111
-    _tmp52 = _tmp1*_tmp30
-    _tmp53 = _tmp107*_tmp44
-    _tmp54 = _tmp52 + _tmp53
-    _tmp56 = _tmp113 + _tmp114
-    _tmp117 = _tmp47 + _tmp56
-    _tmp57 = _tmp107*_tmp117 + _tmp38*_tmp6
-    _tmp58 = -_tmp51 - _tmp54 - _tmp57
-    _tmp118 = _tmp113 + _tmp46
-    _tmp59 = _tmp107*_tmp118
+    _tmp124 = _tmp119*lc2
+    _tmp125 = _tmp124*np.cos(th2)
+    _tmp126 = _tmp22*np.cos(th1)
+    _tmp127 = lc2*m2
+    _tmp128 = _tmp126 + _tmp127*_tmp41
+    _tmp129 = _tmp24*_tmp32
+    _tmp48 = 2*_tmp129*(_tmp125 + _tmp128*l)
+    _tmp130 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
+    _tmp49 = _tmp24*(_tmp130 + _tmp37) + _tmp48
+    _tmp50 = _tmp24*(_tmp130 - _tmp37) - _tmp48
+    _tmp131 = _tmp127*_tmp162
+    _tmp54 = _tmp131*(_tmp108*_tmp41 + _tmp28)
+    _tmp55 = J2 + _tmp123*m2
+    _tmp56 = J1 + _tmp121*m1 + _tmp122*m2 + _tmp55
+    _tmp132 = 2*_tmp125 + _tmp56
+    _tmp57 = _tmp114*(_tmp126*l + _tmp132)
+    _tmp133 = _tmp20*_tmp22
+    _tmp134 = _tmp133*_tmp162
+    _tmp58 = -_tmp134 - _tmp54 - _tmp57
+    _tmp135 = _tmp125 + _tmp55
+    _tmp59 = _tmp114*_tmp135
     _tmp60 = -_tmp54 - _tmp59
-    _tmp61 = -_tmp52 + _tmp53
-    _tmp62 = -_tmp51 + _tmp57 + _tmp61
+    _tmp61 = _tmp131 * (-_tmp28 + 2 * _tmp4 * l * _tmp41)
+    _tmp62 = -_tmp134 + _tmp57 + _tmp61
     _tmp63 = _tmp59 + _tmp61
-    _tmp65 = th1_dot*th2_dot
-    _tmp66 = _tmp28*l
-    _tmp67 = 2*_tmp4
     _tmp68 = np.sin(th2)
-    _tmp69 = _tmp68*l1
-    _tmp119 = _tmp66 + _tmp69
-    _tmp70 = _tmp119*_tmp67
+    _tmp136 = _tmp68*l1
+    _tmp137 = _tmp136 + _tmp28*l
+    _tmp70 = _tmp107*_tmp137
     _tmp71 = -_tmp41 + _tmp70
-    _tmp120 = _tmp112*_tmp71
     _tmp73 = th2_dot**2
-    _tmp74 = (1/2)*_tmp73
-    _tmp75 = _tmp107*th2_dot
-    _tmp121 = _tmp75*theta_r_dot
-    _tmp77 = _tmp112*_tmp41 + _tmp38
-    _tmp78 = _tmp42 + d0 * m0 + l * m1 + _tmp77
-    _tmp122 = theta_l_dot*theta_r_dot
+    _tmp78 = d0 * m0 + l * (m1 + m2) + _tmp128
     _tmp80 = theta_r_dot**2
-    _tmp81 = _tmp115*_tmp80
-    _tmp82 = -_tmp4*l*(2*_tmp111 + 2*_tmp112*_tmp28) + _tmp77
+    _tmp138 = _tmp127*_tmp28 + _tmp133
+    _tmp139 = _tmp108*_tmp138
+    _tmp82 = _tmp128 - _tmp139
     _tmp84 = th1_dot**2
-    _tmp85 = (1/2)*_tmp84
-    _tmp86 = _tmp107*th1_dot
-    _tmp87 = _tmp86*theta_l_dot
-    _tmp88 = _tmp86*theta_r_dot
     _tmp89 = _tmp41 + _tmp70
-    _tmp90 = _tmp112*_tmp89
     _tmp91 = theta_l_dot**2
-    _tmp92 = _tmp115*_tmp91
-    _tmp93 = _tmp67*(_tmp111*l + _tmp28*_tmp43) + _tmp77
-    _tmp94 = _tmp45*_tmp68
-    _tmp95 = 2*_tmp65
-    _tmp96 = 2*_tmp121
-    _tmp97 = 2*_tmp122
-    _tmp98 = 2*_tmp88
-    _tmp99 = (1/2)*_tmp25
+    _tmp93 = _tmp128 + _tmp139
     _tmp100 = -_tmp80 + _tmp91
-    _tmp101 = _tmp40*(-_tmp80 - _tmp91 + 2*theta_l_dot*theta_r_dot)
-    _tmp123 = _tmp100*_tmp99
-    _tmp102 = _tmp0*_tmp101 + _tmp123*_tmp3
-    _tmp103 = -_tmp0*_tmp123 + _tmp101*_tmp3
-    _tmp124 = _tmp84 + _tmp98
-    _tmp104 = _tmp124 + _tmp81 + _tmp92 - theta_l_dot*(2*_tmp107*th1_dot + 2*_tmp115*theta_r_dot)
-    _tmp125 = _tmp73 + _tmp95 + _tmp96
-    _tmp106 = -_tmp104 - _tmp125 + 2*_tmp4*r*th2_dot*theta_l_dot
-    _tmp126 = _tmp26 + _tmp31
-    _tmp127 = _tmp85 + _tmp88
-    _tmp128 = _tmp121 + _tmp65 + _tmp74
-    _JT_0_1 = -_tmp10 + _tmp9
+    _tmp163 = theta_l_dot*theta_r_dot
+    _tmp164 = 2*_tmp163
+    _tmp140 = -_tmp164 + _tmp80 + _tmp91
+    _tmp141 = _tmp129*l
+    _tmp101 = -_tmp140*_tmp141
+    _tmp142 = _tmp24*_tmp4
+    _tmp143 = 1 / 2 * _tmp142 * _tmp100
+    _tmp102 = _tmp0*_tmp101 + _tmp143*_tmp3
+    _tmp103 = -_tmp0*_tmp143 + _tmp101*_tmp3
+    _tmp144 = theta_l_dot - theta_r_dot
+    _tmp165 = _tmp144*th1_dot
+    _tmp104 = -2*_tmp114*_tmp165 + _tmp129*_tmp140 + _tmp84
+    _tmp106 = -_tmp104 - _tmp73 + 2*th2_dot*(_tmp114*_tmp144 - th1_dot)
+    _tmp147 = -_tmp118 + _tmp3
+    _tmp148 = _tmp0 - _tmp109
+    _tmp149 = _tmp138*_tmp142
+    _tmp150 = (1/2)*_tmp84
+    _tmp152 = _tmp129*_tmp78
+    _tmp153 = _tmp127*_tmp71
+    _tmp154 = _tmp73 + 2*th1_dot*th2_dot
+    _tmp155 = (1/2)*_tmp154
+    _tmp157 = _tmp127*_tmp89
+    _tmp166 = _tmp144*th2_dot
+    _tmp159 = _tmp124*_tmp68
+    _tmp161 = 4*r
+    _tmp168 = _tmp147*_tmp162
+    _tmp169 = _tmp148*_tmp162
     _JT_0_2 = _tmp15 + _tmp8
-    _JT_0_3 = -_tmp10 - _tmp18 + 1 / 2 * r * _tmp3
-    _JT_1_0 = _tmp2 - _tmp7
-    _JT_1_2 = 1 / 2 * r * _tmp0 - _tmp15 - _tmp7
+    _JT_0_3 = _tmp168 - _tmp18
+    _JT_1_2 = -_tmp15 + _tmp169
     _JT_1_3 = _tmp18 + _tmp19
-    _JT_2_2 = -_tmp108
-    _JT_3_2 = -_tmp14
-    _Mr_0_0 = _tmp126 + _tmp49
-    _Mr_1_1 = -_tmp126 + _tmp49
-    _Vr_0_0 = r*(_tmp120*_tmp128 - _tmp120*_tmp75*theta_l_dot - _tmp127*_tmp82 + _tmp78*(_tmp115*_tmp122 - _tmp81) + _tmp82*_tmp87)
-    _Vr_1_0 = r*(_tmp107*_tmp112*_tmp89*th2_dot*theta_l_dot - _tmp128*_tmp90 + _tmp78*(_tmp115*_tmp122 - _tmp92) + _tmp93*(-_tmp127 + _tmp4*r*th1_dot*theta_l_dot))
-    _Vr_2_0 = -_tmp125 * _tmp94 + _tmp4 * (2 * _tmp110 * lc2 * r * _tmp68 * th2_dot * theta_l_dot + _tmp24 * (1 / 2 * _tmp80 * _tmp93 - 1 / 2 * _tmp82 * _tmp91)) - _tmp40 * _tmp97 * (_tmp111 + _tmp30)
-    _Vr_3_0 = _tmp112*(-_tmp115*_tmp119*_tmp97 + _tmp69*(_tmp124 - 2*_tmp87) + _tmp99*(_tmp71*_tmp91 + _tmp80*_tmp89))
-    _Jdv_2_0 = _tmp102 - _tmp104*_tmp16 + _tmp106*_tmp17
-    _Jdv_3_0 = _tmp103 - _tmp104*_tmp12 + _tmp106*_tmp14
-    _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_tmp109
+    _JT_2_2 = -_tmp113
+    _JT_3_2 = -_tmp112
+    _Mr_0_0 = _tmp149 + _tmp49
+    _Mr_1_1 = -_tmp149 + _tmp49
+    _Vr_0_0 = r*(_tmp114*(-_tmp153*_tmp166 + _tmp165*_tmp82) - _tmp150*_tmp82 + _tmp152*(_tmp163 - _tmp80) + _tmp153*_tmp155)
+    _Vr_1_0 = r*(_tmp114*(_tmp157*_tmp166 + _tmp165*_tmp93) - _tmp150*_tmp93 + _tmp152*(_tmp163 - _tmp91) - _tmp155*_tmp157)
+    _Vr_2_0 = -_tmp138*_tmp141*_tmp164 - _tmp154*_tmp159 + (1/2)*_tmp4*(_tmp159*_tmp161*_tmp166 + _tmp24*(_tmp80*_tmp93 - _tmp82*_tmp91))
+    _Vr_3_0 = _tmp127*(-_tmp129*_tmp137*_tmp164 + _tmp136*_tmp84 + (1/2)*_tmp4*(-_tmp136*_tmp161*_tmp165 + _tmp24*(_tmp71*_tmp91 + _tmp80*_tmp89)))
+    _Jdv_2_0 = _tmp102 - _tmp104*_tmp115 + _tmp106*_tmp116
+    _Jdv_3_0 = _tmp103 - _tmp104*_tmp111 + _tmp106*_tmp112
+    _s0 = _JT_2_2*_tmp116
+    _s1 = _JT_1_2*_tmp117
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _tmp109*_JT_3_2
-    _s4 = _JT_1_2*_tmp17
+    _s3 = _tmp117*_JT_3_2
+    _s4 = _JT_1_2*_tmp116
     _s5 = _JT_1_3*_JT_2_2
     _s6 = _tmp19 * _s0 - _tmp19 * _s3
-    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
+    _s7 = _tmp169 * _tmp117 * _JT_3_2 - _tmp169 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
-    _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
+    _s19 = _JT_0_2*_tmp116
+    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
-    _s24 = _JT_0_2*_tmp109
+    _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp117
     _s25 = _tmp8 * _s0 - _tmp8 * _s3
-    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
-    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
-    _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
+    _s28 = _tmp8*_tmp116
+    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
-    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
-    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
+    _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp50*_s18 + _tmp58*_s20 + _tmp60*_s23)
     _Z_0_1 = _inv*(_tmp50*_s6 + _Mr_1_1*_s18 + _tmp62*_s20 + _tmp63*_s23)
-    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _tmp117*_s20 + _tmp118*_s23)
-    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp118*_s20 + _tmp113*_s23)
+    _Z_0_2 = _inv*(_tmp58*_s6 + _tmp62*_s18 + _tmp132*_s20 + _tmp135*_s23)
+    _Z_0_3 = _inv*(_tmp60*_s6 + _tmp63*_s18 + _tmp135*_s20 + _tmp55*_s23)
     _Z_1_0 = _inv*(_Mr_0_0*_s7 + _tmp50*_s25 + _tmp58*_s26 + _tmp60*_s27)
     _Z_1_1 = _inv*(_tmp50*_s7 + _Mr_1_1*_s25 + _tmp62*_s26 + _tmp63*_s27)
-    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _tmp117*_s26 + _tmp118*_s27)
-    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp118*_s26 + _tmp113*_s27)
+    _Z_1_2 = _inv*(_tmp58*_s7 + _tmp62*_s25 + _tmp132*_s26 + _tmp135*_s27)
+    _Z_1_3 = _inv*(_tmp60*_s7 + _tmp63*_s25 + _tmp135*_s26 + _tmp55*_s27)
     _Z_2_0 = _inv * (_tmp58 * _s32 + _tmp60 * _s35)
     _Z_2_1 = _inv * (_tmp62 * _s32 + _tmp63 * _s35)
-    _Z_2_2 = _inv * (_tmp117 * _s32 + _tmp118 * _s35)
-    _Z_2_3 = _inv * (_tmp118 * _s32 + _tmp113 * _s35)
+    _Z_2_2 = _inv * (_tmp132 * _s32 + _tmp135 * _s35)
+    _Z_2_3 = _inv * (_tmp135 * _s32 + _tmp55 * _s35)
     _Z_3_0 = _inv * (_tmp58 * _s38 + _tmp60 * _s39)
     _Z_3_1 = _inv * (_tmp62 * _s38 + _tmp63 * _s39)
-    _Z_3_2 = _inv * (_tmp117 * _s38 + _tmp118 * _s39)
-    _Z_3_3 = _inv * (_tmp118 * _s38 + _tmp113 * _s39)
-    _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_tmp109
+    _Z_3_2 = _inv * (_tmp132 * _s38 + _tmp135 * _s39)
+    _Z_3_3 = _inv * (_tmp135 * _s38 + _tmp55 * _s39)
+    _s0 = _JT_2_2*_tmp116
+    _s1 = _JT_1_2*_tmp117
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _tmp109*_JT_3_2
-    _s4 = _JT_1_2*_tmp17
+    _s3 = _tmp117*_JT_3_2
+    _s4 = _JT_1_2*_tmp116
     _s5 = _JT_1_3*_JT_2_2
     _s6 = _tmp19 * _s0 - _tmp19 * _s3
-    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
+    _s7 = _tmp169 * _tmp117 * _JT_3_2 - _tmp169 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0
-    _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
+    _s19 = _JT_0_2*_tmp116
+    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
-    _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s22
-    _s24 = _JT_0_2*_tmp109
+    _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
+    _s24 = _JT_0_2*_tmp117
     _s25 = _tmp8 * _s0 - _tmp8 * _s3
-    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
-    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
-    _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
+    _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
+    _s28 = _tmp8*_tmp116
+    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
     _s33 = _tmp8*_tmp19
-    _s35 = _JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s33
-    _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
-    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
+    _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
+    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
     _Mbar_0_1 = _inv*(_Z_1_0*_s6 + _Z_1_1*_s18 + _Z_1_2*_s20 + _Z_1_3*_s23)
@@ -4057,26 +3839,26 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _Mbar_3_1 = _inv * (_Z_1_2 * _s38 + _Z_1_3 * _s39)
     _Mbar_3_2 = _inv * (_Z_2_2 * _s38 + _Z_2_3 * _s39)
     _Mbar_3_3 = _inv * (_Z_3_2 * _s38 + _Z_3_3 * _s39)
-    _s0 = _JT_2_2*_tmp17
-    _s1 = _JT_1_2*_tmp109
+    _s0 = _JT_2_2*_tmp116
+    _s1 = _JT_1_2*_tmp117
     _s2 = _JT_1_3*_JT_3_2
-    _s3 = _tmp109*_JT_3_2
-    _s4 = _JT_1_2*_tmp17
+    _s3 = _tmp117*_JT_3_2
+    _s4 = _JT_1_2*_tmp116
     _s5 = _JT_1_3*_JT_2_2
     _s6 = _tmp19 * _s0 - _tmp19 * _s3
-    _s7 = _JT_1_0 * _tmp109 * _JT_3_2 - _JT_1_0 * _s0
+    _s7 = _tmp169 * _tmp117 * _JT_3_2 - _tmp169 * _s0
     _s17 = _JT_0_3*_JT_3_2
-    _s18 = _JT_0_2*_tmp17
+    _s18 = _JT_0_2*_tmp116
     _s20 = _JT_0_3*_JT_2_2
-    _s21 = _JT_0_2*_tmp109
-    _s22 = _tmp8*_tmp17
+    _s21 = _JT_0_2*_tmp117
+    _s22 = _tmp8*_tmp116
     _s25 = _tmp8*_tmp19
-    _det = _tmp8 * _s6 + _JT_0_1 * _s7
+    _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
-    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_JT_0_1 * _tmp109 * _JT_3_2 - _JT_0_1 * _s0) + _Vr_2_0 * (-_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp109 - _tmp19 * _s20))
-    _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s20 - _JT_1_0 * _s21))
-    _a_2_0 = _inv * (_Vr_2_0 * (-_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s22) + _Vr_3_0 * (_JT_0_1 * _JT_1_0 * _tmp109 - _tmp109 * _s25))
-    _a_3_0 = _inv * (_Vr_2_0 * (_JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s25))
+    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0) + _Vr_2_0 * (-_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s20))
+    _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s20 - _tmp169 * _s21))
+    _a_2_0 = _inv * (_Vr_2_0 * (-_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s22) + _Vr_3_0 * (_tmp168 * _tmp169 * _tmp117 - _tmp117 * _s25))
+    _a_3_0 = _inv * (_Vr_2_0 * (_tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s25))
     _b_0_0 = _Mbar_0_0*_tmp102 + _Mbar_0_1*_tmp103 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0
     _b_1_0 = _Mbar_1_0*_tmp102 + _Mbar_1_1*_tmp103 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0
     _b_2_0 = _Mbar_2_0*_tmp102 + _Mbar_2_1*_tmp103 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0
@@ -4095,7 +3877,7 @@ _TASK_OPERATIONAL_BIAS_PACK = struct.Struct("4d").pack_into
 def task_operational_bias(q, eta, p):
     r"""Vbar = J^-T V' - Mbar J' eta (task, eq. 24).
 
-    Returns shape (..., 4). Operations after CSE: 281.
+    Returns shape (..., 4). Operations after CSE: 247.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q

@@ -2,8 +2,8 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d026db9b80003f05e6376aa0cd1b1aec6d37f56ca760d594048c1217e165700d
-// content:  sha256:f36131e18dc10dfe6f8bc66bb3459582125d1cbb395a98250d58f35ffd03658c
+// inputs:   sha256:e650d962afa4acbbc1efd0104d02fc25eb4e0bed046328cb82192dea07687615
+// content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -205,14 +205,13 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double joint2 = _q[1 * _ld];
     const double joint1_dot = _qd[0 * _ld];
     const double joint2_dot = _qd[1 * _ld];
-    /* Intermediate terms (2) */
+    /* Intermediate terms (1) */
     const double _tmp0 = 10088000000000*nhgen_sin(joint2) - 19371*nhgen_cos(joint2);
-    const double _tmp1 = (16619.0/50000000000000000000.0)*_tmp0;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp1*joint2_dot*(2*joint1_dot + joint2_dot);
-    _blk_out[1] = _tmp1*(joint1_dot*joint1_dot);
-    /* Total ops: 14 */
+    _blk_out[0] = -16619.0/50000000000000000000.0*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot);
+    _blk_out[1] = (16619.0/50000000000000000000.0)*_tmp0*(joint1_dot*joint1_dot);
+    /* Total ops: 16 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -274,7 +273,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {2, 1}, 2, 14,
+    1, {2, 1}, 2, 16,
 };
 
 const nhgen_kernel_meta *double_pendulum_bias_meta(void)
@@ -540,14 +539,13 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double joint2 = _q[1 * _ld];
     const double joint1_dot = _eta[0 * _ld];
     const double joint2_dot = _eta[1 * _ld];
-    /* Intermediate terms (2) */
+    /* Intermediate terms (1) */
     const double _tmp0 = 10088000000000*nhgen_sin(joint2) - 19371*nhgen_cos(joint2);
-    const double _tmp1 = (16619.0/50000000000000000000.0)*_tmp0;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp1*joint2_dot*(2*joint1_dot + joint2_dot);
-    _blk_out[1] = _tmp1*(joint1_dot*joint1_dot);
-    /* Total ops: 14 */
+    _blk_out[0] = -16619.0/50000000000000000000.0*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot);
+    _blk_out[1] = (16619.0/50000000000000000000.0)*_tmp0*(joint1_dot*joint1_dot);
+    /* Total ops: 16 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -609,7 +607,7 @@ static const nhgen_arg_meta reduced_bias_args_[] = {
 
 static const nhgen_kernel_meta reduced_bias_meta_ = {
     "reduced_bias", "reduced velocity terms S^T M S' eta + S^T V", 3, reduced_bias_args_,
-    1, {2, 1}, 2, 14,
+    1, {2, 1}, 2, 16,
 };
 
 const nhgen_kernel_meta *double_pendulum_reduced_bias_meta(void)
@@ -632,7 +630,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp1 = nhgen_cos(joint2);
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = joint1_dot*((1.0/1000000000000000000000000000000000.0)*joint1_dot*(6.43853298e+21*_tmp0 + 3.35304944e+30*_tmp1 + 4.3181139543524345e+30) + (1.0/500000000000000000000000000000000.0)*joint2_dot*(3.21926649e+21*_tmp0 + 1.67652472e+30*_tmp1 + 2.278928137536e+30)) + (2278928137536000006236041117779.0/1000000000000000000000000000000000.0)*(joint2_dot*joint2_dot);
+    _blk_out[0] = (1.0/1000000000000000000000000000000000.0)*joint1_dot*(joint1_dot*(6.43853298e+21*_tmp0 + 3.35304944e+30*_tmp1 + 4.3181139543524345e+30) + 2*joint2_dot*(3.21926649e+21*_tmp0 + 1.67652472e+30*_tmp1 + 2.278928137536e+30)) + (2278928137536000006236041117779.0/1000000000000000000000000000000000.0)*(joint2_dot*joint2_dot);
     /* Total ops: 20 */
     _out[0 * _ld] = _blk_out[0];
 }
@@ -713,14 +711,13 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double joint1_dot = _eta[0 * _ld];
     const double joint2_dot = _eta[1 * _ld];
     const double g = _p[0 * _ld];
-    /* Intermediate terms (7) */
+    /* Intermediate terms (6) */
     const double _tmp0 = nhgen_sin(joint2);
     const double _tmp1 = nhgen_cos(joint2);
     const double _tmp2 = (321926649.0/50000000000000000000.0)*_tmp0 + (20956559.0/6250000000.0)*_tmp1 + 2278928137536000006236041117779.0/500000000000000000000000000000000.0;
     const double _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1;
     const double _tmp4 = joint1 + joint2;
-    const double _tmp5 = g*(-20956559.0/625000000.0*nhgen_sin(_tmp4) + (321926649.0/5000000000000000000.0)*nhgen_cos(_tmp4));
-    const double _tmp6 = (16619.0/50000000000000000000.0)*_tmp3;
+    const double _tmp5 = -20956559.0/625000000.0*g*nhgen_sin(_tmp4) + (321926649.0/5000000000000000000.0)*g*nhgen_cos(_tmp4);
     /* Outputs */
     double _blk_qdot[2] = {0.0};
     _blk_qdot[0] = joint1_dot;
@@ -731,8 +728,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_Mr[2] = _tmp2;
     _blk_Mr[3] = 2278928137536000006236041117779.0/500000000000000000000000000000000.0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = _tmp5 - _tmp6*joint2_dot*(2*joint1_dot + joint2_dot) + g*(-1071357109.0/25000000000.0*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*nhgen_cos(joint1));
-    _blk_Vr[1] = _tmp5 + _tmp6*(joint1_dot*joint1_dot);
+    _blk_Vr[0] = -16619.0/50000000000000000000.0*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109.0/25000000000.0*g*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*g*nhgen_cos(joint1);
+    _blk_Vr[1] = (16619.0/50000000000000000000.0)*_tmp3*(joint1_dot*joint1_dot) + _tmp5;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -758,7 +755,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[1] = _blk_qdot[1];
     _blk_out[2] = _blk_etad[0];
     _blk_out[3] = _blk_etad[1];
-    /* Total ops: 48 */
+    /* Total ops: 52 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -826,7 +823,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')]", 4, forward_dynamics_args_,
-    1, {4, 1}, 4, 48,
+    1, {4, 1}, 4, 52,
 };
 
 const nhgen_kernel_meta *double_pendulum_forward_dynamics_meta(void)
@@ -845,14 +842,13 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double joint1_dot = _eta[0 * _ld];
     const double joint2_dot = _eta[1 * _ld];
     const double g = _p[0 * _ld];
-    /* Intermediate terms (7) */
+    /* Intermediate terms (6) */
     const double _tmp0 = nhgen_sin(joint2);
     const double _tmp1 = nhgen_cos(joint2);
     const double _tmp2 = (321926649.0/50000000000000000000.0)*_tmp0 + (20956559.0/6250000000.0)*_tmp1 + 2278928137536000006236041117779.0/500000000000000000000000000000000.0;
     const double _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1;
     const double _tmp4 = joint1 + joint2;
-    const double _tmp5 = g*(-20956559.0/625000000.0*nhgen_sin(_tmp4) + (321926649.0/5000000000000000000.0)*nhgen_cos(_tmp4));
-    const double _tmp6 = (16619.0/50000000000000000000.0)*_tmp3;
+    const double _tmp5 = -20956559.0/625000000.0*g*nhgen_sin(_tmp4) + (321926649.0/5000000000000000000.0)*g*nhgen_cos(_tmp4);
     /* Outputs */
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = (321926649.0/25000000000000000000.0)*_tmp0 + (20956559.0/3125000000.0)*_tmp1 + 4318113954352434291830391117779.0/500000000000000000000000000000000.0;
@@ -860,15 +856,15 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_Mr[2] = _tmp2;
     _blk_Mr[3] = 2278928137536000006236041117779.0/500000000000000000000000000000000.0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = _tmp5 - _tmp6*joint2_dot*(2*joint1_dot + joint2_dot) + g*(-1071357109.0/25000000000.0*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*nhgen_cos(joint1));
-    _blk_Vr[1] = _tmp5 + _tmp6*(joint1_dot*joint1_dot);
+    _blk_Vr[0] = -16619.0/50000000000000000000.0*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109.0/25000000000.0*g*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*g*nhgen_cos(joint1);
+    _blk_Vr[1] = (16619.0/50000000000000000000.0)*_tmp3*(joint1_dot*joint1_dot) + _tmp5;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
     _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 48 */
+    /* Total ops: 52 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -934,7 +930,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' + G'", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 48,
+    1, {2, 1}, 2, 52,
 };
 
 const nhgen_kernel_meta *double_pendulum_linearizing_torque_meta(void)
@@ -955,8 +951,8 @@ NHGEN_INLINE void eval_potential_energy(const double *_q, const double *_p, doub
     const double _tmp0 = joint1 + joint2;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = g*((321926649.0/5000000000000000000.0)*nhgen_sin(_tmp0) + (580176081.0/1000000000000000.0)*nhgen_sin(joint1) + (20956559.0/625000000.0)*nhgen_cos(_tmp0) + (1071357109.0/25000000000.0)*nhgen_cos(joint1) + 419587.0/20000000.0);
-    /* Total ops: 19 */
+    _blk_out[0] = (1.0/5000000000000000000.0)*g*(321926649*nhgen_sin(_tmp0) + 2900880405000*nhgen_sin(joint1) + 1.67652472e+17*nhgen_cos(_tmp0) + 2.142714218e+17*nhgen_cos(joint1) + 1.0489675e+17);
+    /* Total ops: 15 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1013,7 +1009,7 @@ static const nhgen_arg_meta potential_energy_args_[] = {
 
 static const nhgen_kernel_meta potential_energy_meta_ = {
     "potential_energy", "potential energy U(q) = -sum m g . p", 2, potential_energy_args_,
-    0, {1, 1}, 1, 19,
+    0, {1, 1}, 1, 15,
 };
 
 const nhgen_kernel_meta *double_pendulum_potential_energy_meta(void)
@@ -1032,12 +1028,12 @@ NHGEN_INLINE void eval_gravity(const double *_q, const double *_p, double *_out,
     const double g = _p[0 * _ld];
     /* Intermediate terms (2) */
     const double _tmp0 = joint1 + joint2;
-    const double _tmp1 = g*((20956559.0/625000000.0)*nhgen_sin(_tmp0) - 321926649.0/5000000000000000000.0*nhgen_cos(_tmp0));
+    const double _tmp1 = (20956559.0/625000000.0)*g*nhgen_sin(_tmp0) - 321926649.0/5000000000000000000.0*g*nhgen_cos(_tmp0);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp1 + g*(-1071357109.0/25000000000.0*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*nhgen_cos(joint1));
+    _blk_out[0] = -_tmp1 - 1071357109.0/25000000000.0*g*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*g*nhgen_cos(joint1);
     _blk_out[1] = -_tmp1;
-    /* Total ops: 19 */
+    /* Total ops: 21 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1095,7 +1091,7 @@ static const nhgen_arg_meta gravity_args_[] = {
 
 static const nhgen_kernel_meta gravity_meta_ = {
     "gravity", "generalized gravity forces G(q) = dU/dq", 2, gravity_args_,
-    1, {2, 1}, 2, 19,
+    1, {2, 1}, 2, 21,
 };
 
 const nhgen_kernel_meta *double_pendulum_gravity_meta(void)
@@ -1114,12 +1110,12 @@ NHGEN_INLINE void eval_reduced_gravity(const double *_q, const double *_p, doubl
     const double g = _p[0 * _ld];
     /* Intermediate terms (2) */
     const double _tmp0 = joint1 + joint2;
-    const double _tmp1 = g*((20956559.0/625000000.0)*nhgen_sin(_tmp0) - 321926649.0/5000000000000000000.0*nhgen_cos(_tmp0));
+    const double _tmp1 = (20956559.0/625000000.0)*g*nhgen_sin(_tmp0) - 321926649.0/5000000000000000000.0*g*nhgen_cos(_tmp0);
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp1 + g*(-1071357109.0/25000000000.0*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*nhgen_cos(joint1));
+    _blk_out[0] = -_tmp1 - 1071357109.0/25000000000.0*g*nhgen_sin(joint1) + (580176081.0/1000000000000000.0)*g*nhgen_cos(joint1);
     _blk_out[1] = -_tmp1;
-    /* Total ops: 19 */
+    /* Total ops: 21 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1177,7 +1173,7 @@ static const nhgen_arg_meta reduced_gravity_args_[] = {
 
 static const nhgen_kernel_meta reduced_gravity_meta_ = {
     "reduced_gravity", "reduced gravity forces G' = S^T G", 2, reduced_gravity_args_,
-    1, {2, 1}, 2, 19,
+    1, {2, 1}, 2, 21,
 };
 
 const nhgen_kernel_meta *double_pendulum_reduced_gravity_meta(void)

@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d026db9b80003f05e6376aa0cd1b1aec6d37f56ca760d594048c1217e165700d
-# content:  sha256:4370298b9e17ded3e214c861b2c60d3327571c46891b88f838e759c396c495ad
+# inputs:   sha256:e650d962afa4acbbc1efd0104d02fc25eb4e0bed046328cb82192dea07687615
+# content:  sha256:57f72fe28c4a6fab81f21df088f77e3d08752ea9cd52038c205cdfea87f34c7d
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -65,17 +65,17 @@ def _batched(rows, args, shape):
 
 KERNELS = {
     "mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "mass matrix M(q)", "ops": 17},
-    "bias": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 14},
+    "bias": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 16},
     "input_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "input matrix E(q)", "ops": 0},
     "null_space": {"args": ["q", "p"], "shape": [2, 2], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 0},
     "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 17},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 14},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 16},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 20},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [4], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 48},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 48},
-    "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 19},
-    "gravity": {"args": ["q", "p"], "shape": [2], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 19},
-    "reduced_gravity": {"args": ["q", "p"], "shape": [2], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 19},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [4], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 52},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 52},
+    "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 15},
+    "gravity": {"args": ["q", "p"], "shape": [2], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 21},
+    "reduced_gravity": {"args": ["q", "p"], "shape": [2], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 21},
 }
 
 
@@ -154,9 +154,8 @@ def _bias_single(_q, _qd, _p):
     _, joint2, = _q
     joint1_dot, joint2_dot, = _qd
     _tmp0 = 10088000000000.0*math.sin(joint2) - 19371.0*math.cos(joint2)
-    _tmp1 = (16619/50000000000000000000)*_tmp0
-    _out_0_0 = -_tmp1*joint2_dot*(2.0*joint1_dot + joint2_dot)
-    _out_1_0 = _tmp1*(joint1_dot*joint1_dot)
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2.0*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*(joint1_dot*joint1_dot)
     return [_out_0_0, _out_1_0]
 
 
@@ -165,9 +164,8 @@ def _bias_rows(_q, _qd, _p):
     _, joint2, = _q
     joint1_dot, joint2_dot, = _qd
     _tmp0 = 10088000000000*np.sin(joint2) - 19371*np.cos(joint2)
-    _tmp1 = (16619/50000000000000000000)*_tmp0
-    _out_0_0 = -_tmp1*joint2_dot*(2*joint1_dot + joint2_dot)
-    _out_1_0 = _tmp1*joint1_dot**2
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
     return [_out_0_0, _out_1_0]
 
 
@@ -178,7 +176,7 @@ _BIAS_PACK = struct.Struct("2d").pack_into
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 2). Operations after CSE: 14.
+    Returns shape (..., 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -399,9 +397,8 @@ def _reduced_bias_single(_q, _eta, _p):
     _, joint2, = _q
     joint1_dot, joint2_dot, = _eta
     _tmp0 = 10088000000000.0*math.sin(joint2) - 19371.0*math.cos(joint2)
-    _tmp1 = (16619/50000000000000000000)*_tmp0
-    _out_0_0 = -_tmp1*joint2_dot*(2.0*joint1_dot + joint2_dot)
-    _out_1_0 = _tmp1*(joint1_dot*joint1_dot)
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2.0*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*(joint1_dot*joint1_dot)
     return [_out_0_0, _out_1_0]
 
 
@@ -410,9 +407,8 @@ def _reduced_bias_rows(_q, _eta, _p):
     _, joint2, = _q
     joint1_dot, joint2_dot, = _eta
     _tmp0 = 10088000000000*np.sin(joint2) - 19371*np.cos(joint2)
-    _tmp1 = (16619/50000000000000000000)*_tmp0
-    _out_0_0 = -_tmp1*joint2_dot*(2*joint1_dot + joint2_dot)
-    _out_1_0 = _tmp1*joint1_dot**2
+    _out_0_0 = -16619/50000000000000000000*_tmp0*joint2_dot*(2*joint1_dot + joint2_dot)
+    _out_1_0 = (16619/50000000000000000000)*_tmp0*joint1_dot**2
     return [_out_0_0, _out_1_0]
 
 
@@ -423,7 +419,7 @@ _REDUCED_BIAS_PACK = struct.Struct("2d").pack_into
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 2). Operations after CSE: 14.
+    Returns shape (..., 2). Operations after CSE: 16.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -451,7 +447,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     joint1_dot, joint2_dot, = _eta
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
-    _out_0_0 = joint1_dot*((1/1000000000000000000000000000000000)*joint1_dot*(6.43853298e+21*_tmp0 + 3.35304944e+30*_tmp1 + 4.3181139543524345e+30) + (1/500000000000000000000000000000000)*joint2_dot*(3.21926649e+21*_tmp0 + 1.67652472e+30*_tmp1 + 2.278928137536e+30)) + (2278928137536000006236041117779/1000000000000000000000000000000000)*(joint2_dot*joint2_dot)
+    _out_0_0 = (1/1000000000000000000000000000000000)*joint1_dot*(joint1_dot*(6.43853298e+21*_tmp0 + 3.35304944e+30*_tmp1 + 4.3181139543524345e+30) + 2.0*joint2_dot*(3.21926649e+21*_tmp0 + 1.67652472e+30*_tmp1 + 2.278928137536e+30)) + (2278928137536000006236041117779/1000000000000000000000000000000000)*(joint2_dot*joint2_dot)
     return [_out_0_0]
 
 
@@ -461,7 +457,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     joint1_dot, joint2_dot, = _eta
     _tmp0 = np.sin(joint2)
     _tmp1 = np.cos(joint2)
-    _out_0_0 = joint1_dot*((1/1000000000000000000000000000000000)*joint1_dot*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + (1/500000000000000000000000000000000)*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779)) + (2278928137536000006236041117779/1000000000000000000000000000000000)*joint2_dot**2
+    _out_0_0 = (1/1000000000000000000000000000000000)*joint1_dot*(joint1_dot*(6438532980000000000000*_tmp0 + 3353049440000000000000000000000*_tmp1 + 4318113954352434291830391117779) + 2*joint2_dot*(3219266490000000000000*_tmp0 + 1676524720000000000000000000000*_tmp1 + 2278928137536000006236041117779)) + (2278928137536000006236041117779/1000000000000000000000000000000000)*joint2_dot**2
     return [_out_0_0]
 
 
@@ -491,8 +487,12 @@ def kinetic_energy(q, eta, p):
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     g, = _p
+    _k0 = -20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
     _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
-    return (_Mr_1_1,)
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -503,21 +503,19 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
     joint1_dot, joint2_dot, = _eta
-    g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _Mr_1_1, = _c[1]
+    _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000.0*_tmp0 - 19371.0*_tmp1
     _tmp4 = joint1 + joint2
-    _tmp5 = g*(-20956559/625000000*math.sin(_tmp4) + (321926649/5000000000000000000)*math.cos(_tmp4))
-    _tmp6 = (16619/50000000000000000000)*_tmp3
+    _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _Vr_0_0 = _tmp5 - _tmp6*joint2_dot*(2.0*joint1_dot + joint2_dot) + g*(-1071357109/25000000000*math.sin(joint1) + (580176081/1000000000000000)*math.cos(joint1))
-    _Vr_1_0 = _tmp5 + _tmp6*(joint1_dot*joint1_dot)
+    _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2.0 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*(joint1_dot*joint1_dot) + _tmp5
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _Mr_0_0*_Mr_1_1 - _tmp2*_tmp2
@@ -537,12 +535,11 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
     _tmp4 = joint1 + joint2
-    _tmp5 = g*(-20956559/625000000*np.sin(_tmp4) + (321926649/5000000000000000000)*np.cos(_tmp4))
-    _tmp6 = (16619/50000000000000000000)*_tmp3
+    _tmp5 = -20956559/625000000*g*np.sin(_tmp4) + (321926649/5000000000000000000)*g*np.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
     _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
-    _Vr_0_0 = _tmp5 - _tmp6*joint2_dot*(2*joint1_dot + joint2_dot) + g*(-1071357109/25000000000*np.sin(joint1) + (580176081/1000000000000000)*np.cos(joint1))
-    _Vr_1_0 = _tmp5 + _tmp6*joint1_dot**2
+    _Vr_0_0 = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _Mr_0_0*_Mr_1_1 - _tmp2*_tmp2
@@ -559,7 +556,7 @@ _FORWARD_DYNAMICS_PACK = struct.Struct("4d").pack_into
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 4). Operations after CSE: 48.
+    Returns shape (..., 4). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -594,8 +591,12 @@ def forward_dynamics(q, eta, tau, p):
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     g, = _p
+    _k0 = -20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
     _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
-    return (_Mr_1_1,)
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -606,21 +607,19 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
     joint1_dot, joint2_dot, = _eta
-    g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _Mr_1_1, = _c[1]
+    _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp0 = math.sin(joint2)
     _tmp1 = math.cos(joint2)
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000.0*_tmp0 - 19371.0*_tmp1
     _tmp4 = joint1 + joint2
-    _tmp5 = g*(-20956559/625000000*math.sin(_tmp4) + (321926649/5000000000000000000)*math.cos(_tmp4))
-    _tmp6 = (16619/50000000000000000000)*_tmp3
+    _tmp5 = _k0 * math.sin(_tmp4) + _k1 * math.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
-    _Vr_0_0 = _tmp5 - _tmp6*joint2_dot*(2.0*joint1_dot + joint2_dot) + g*(-1071357109/25000000000*math.sin(joint1) + (580176081/1000000000000000)*math.cos(joint1))
-    _Vr_1_0 = _tmp5 + _tmp6*(joint1_dot*joint1_dot)
+    _Vr_0_0 = -16619 / 50000000000000000000 * _tmp3 * joint2_dot * (2.0 * joint1_dot + joint2_dot) + _tmp5 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*(joint1_dot*joint1_dot) + _tmp5
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp2*_u[1]
     _Mu_1_0 = _tmp2*_u[0] + _Mr_1_1*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -638,12 +637,11 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp2 = (321926649/50000000000000000000)*_tmp0 + (20956559/6250000000)*_tmp1 + 2278928137536000006236041117779/500000000000000000000000000000000
     _tmp3 = 10088000000000*_tmp0 - 19371*_tmp1
     _tmp4 = joint1 + joint2
-    _tmp5 = g*(-20956559/625000000*np.sin(_tmp4) + (321926649/5000000000000000000)*np.cos(_tmp4))
-    _tmp6 = (16619/50000000000000000000)*_tmp3
+    _tmp5 = -20956559/625000000*g*np.sin(_tmp4) + (321926649/5000000000000000000)*g*np.cos(_tmp4)
     _Mr_0_0 = (321926649/25000000000000000000)*_tmp0 + (20956559/3125000000)*_tmp1 + 4318113954352434291830391117779/500000000000000000000000000000000
     _Mr_1_1 = 2278928137536000006236041117779/500000000000000000000000000000000
-    _Vr_0_0 = _tmp5 - _tmp6*joint2_dot*(2*joint1_dot + joint2_dot) + g*(-1071357109/25000000000*np.sin(joint1) + (580176081/1000000000000000)*np.cos(joint1))
-    _Vr_1_0 = _tmp5 + _tmp6*joint1_dot**2
+    _Vr_0_0 = -16619/50000000000000000000*_tmp3*joint2_dot*(2*joint1_dot + joint2_dot) + _tmp5 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
+    _Vr_1_0 = (16619/50000000000000000000)*_tmp3*joint1_dot**2 + _tmp5
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp2*_u[1]
     _Mu_1_0 = _tmp2*_u[0] + _Mr_1_1*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -658,7 +656,7 @@ _LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' + G'.
 
-    Returns shape (..., 2). Operations after CSE: 48.
+    Returns shape (..., 2). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -690,12 +688,26 @@ def linearizing_torque(q, eta, u, p):
     return _out
 
 
+def _potential_energy_constants(_p):
+    """The terms of potential_energy that read the parameters alone."""
+    g, = _p
+    _k0 = 1 / 5000000000000000000 * g
+    return (_k0,)
+
+
+#: (p, _potential_energy_constants(p), p's bytes or None) of the latest parameter vector.
+_POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
+
+
 def _potential_energy_single(_q, _p):
     """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
-    g, = _p
+    _c = _POTENTIAL_ENERGY_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
+    _k0, = _c[1]
     _tmp0 = joint1 + joint2
-    _out_0_0 = g*((321926649/5000000000000000000)*math.sin(_tmp0) + (580176081/1000000000000000)*math.sin(joint1) + (20956559/625000000)*math.cos(_tmp0) + (1071357109/25000000000)*math.cos(joint1) + 419587/20000000)
+    _out_0_0 = _k0 * (321926649.0 * math.sin(_tmp0) + 2900880405000.0 * math.sin(joint1) + 1.67652472e+17 * math.cos(_tmp0) + 2.142714218e+17 * math.cos(joint1) + 1.0489675e+17)
     return [_out_0_0]
 
 
@@ -704,14 +716,14 @@ def _potential_energy_rows(_q, _p):
     joint1, joint2, = _q
     g, = _p
     _tmp0 = joint1 + joint2
-    _out_0_0 = g*((321926649/5000000000000000000)*np.sin(_tmp0) + (580176081/1000000000000000)*np.sin(joint1) + (20956559/625000000)*np.cos(_tmp0) + (1071357109/25000000000)*np.cos(joint1) + 419587/20000000)
+    _out_0_0 = (1/5000000000000000000)*g*(321926649*np.sin(_tmp0) + 2900880405000*np.sin(joint1) + 167652472000000000*np.cos(_tmp0) + 214271421800000000*np.cos(joint1) + 104896750000000000)
     return [_out_0_0]
 
 
 def potential_energy(q, p):
     r"""Potential energy U(q) = -sum m g . p.
 
-    Returns shape (...). Operations after CSE: 19.
+    Returns shape (...). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -722,20 +734,45 @@ def potential_energy(q, p):
         if not (_q.ndim == 1 and _p.ndim == 1):
             return _batched(_potential_energy_rows, (_q, _p,), ())
     # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
     try:
-        _res = _potential_energy_single(_q.tolist(), _p.tolist())
+        _res = _potential_energy_single(_q.tolist(), _pl)
     except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
         return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+        _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
     return _array(_res[0], _float)
+
+
+def _gravity_constants(_p):
+    """The terms of gravity that read the parameters alone."""
+    g, = _p
+    _k0 = 20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _k2, _k3,)
+
+
+#: (p, _gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_GRAVITY_CONSTANTS = [(None, (), None)]
 
 
 def _gravity_single(_q, _p):
     """gravity for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
-    g, = _p
+    _c = _GRAVITY_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
+    _k0, _k1, _k2, _k3, = _c[1]
     _tmp0 = joint1 + joint2
-    _tmp1 = g*((20956559/625000000)*math.sin(_tmp0) - 321926649/5000000000000000000*math.cos(_tmp0))
-    _out_0_0 = -_tmp1 + g*(-1071357109/25000000000*math.sin(joint1) + (580176081/1000000000000000)*math.cos(joint1))
+    _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
+    _out_0_0 = -_tmp1 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
     _out_1_0 = -_tmp1
     return [_out_0_0, _out_1_0]
 
@@ -745,8 +782,8 @@ def _gravity_rows(_q, _p):
     joint1, joint2, = _q
     g, = _p
     _tmp0 = joint1 + joint2
-    _tmp1 = g*((20956559/625000000)*np.sin(_tmp0) - 321926649/5000000000000000000*np.cos(_tmp0))
-    _out_0_0 = -_tmp1 + g*(-1071357109/25000000000*np.sin(joint1) + (580176081/1000000000000000)*np.cos(joint1))
+    _tmp1 = (20956559/625000000)*g*np.sin(_tmp0) - 321926649/5000000000000000000*g*np.cos(_tmp0)
+    _out_0_0 = -_tmp1 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
     _out_1_0 = -_tmp1
     return [_out_0_0, _out_1_0]
 
@@ -758,7 +795,7 @@ _GRAVITY_PACK = struct.Struct("2d").pack_into
 def gravity(q, p):
     r"""Generalized gravity forces G(q) = dU/dq.
 
-    Returns shape (..., 2). Operations after CSE: 19.
+    Returns shape (..., 2). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -769,22 +806,47 @@ def gravity(q, p):
         if not (_q.ndim == 1 and _p.ndim == 1):
             return _batched(_gravity_rows, (_q, _p,), (2,))
     # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _GRAVITY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
     try:
-        _res = _gravity_single(_q.tolist(), _p.tolist())
+        _res = _gravity_single(_q.tolist(), _pl)
     except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
         return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _GRAVITY_CONSTANTS[0]
+        _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
     _out = _empty((2,))
     _GRAVITY_PACK(_out, 0, *_res)
     return _out
 
 
+def _reduced_gravity_constants(_p):
+    """The terms of reduced_gravity that read the parameters alone."""
+    g, = _p
+    _k0 = 20956559 / 625000000 * g
+    _k1 = 321926649 / 5000000000000000000 * g
+    _k2 = 1071357109 / 25000000000 * g
+    _k3 = 580176081 / 1000000000000000 * g
+    return (_k0, _k1, _k2, _k3,)
+
+
+#: (p, _reduced_gravity_constants(p), p's bytes or None) of the latest parameter vector.
+_REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
+
+
 def _reduced_gravity_single(_q, _p):
     """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     joint1, joint2, = _q
-    g, = _p
+    _c = _REDUCED_GRAVITY_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
+    _k0, _k1, _k2, _k3, = _c[1]
     _tmp0 = joint1 + joint2
-    _tmp1 = g*((20956559/625000000)*math.sin(_tmp0) - 321926649/5000000000000000000*math.cos(_tmp0))
-    _out_0_0 = -_tmp1 + g*(-1071357109/25000000000*math.sin(joint1) + (580176081/1000000000000000)*math.cos(joint1))
+    _tmp1 = _k0 * math.sin(_tmp0) - _k1 * math.cos(_tmp0)
+    _out_0_0 = -_tmp1 - _k2 * math.sin(joint1) + _k3 * math.cos(joint1)
     _out_1_0 = -_tmp1
     return [_out_0_0, _out_1_0]
 
@@ -794,8 +856,8 @@ def _reduced_gravity_rows(_q, _p):
     joint1, joint2, = _q
     g, = _p
     _tmp0 = joint1 + joint2
-    _tmp1 = g*((20956559/625000000)*np.sin(_tmp0) - 321926649/5000000000000000000*np.cos(_tmp0))
-    _out_0_0 = -_tmp1 + g*(-1071357109/25000000000*np.sin(joint1) + (580176081/1000000000000000)*np.cos(joint1))
+    _tmp1 = (20956559/625000000)*g*np.sin(_tmp0) - 321926649/5000000000000000000*g*np.cos(_tmp0)
+    _out_0_0 = -_tmp1 - 1071357109/25000000000*g*np.sin(joint1) + (580176081/1000000000000000)*g*np.cos(joint1)
     _out_1_0 = -_tmp1
     return [_out_0_0, _out_1_0]
 
@@ -807,7 +869,7 @@ _REDUCED_GRAVITY_PACK = struct.Struct("2d").pack_into
 def reduced_gravity(q, p):
     r"""Reduced gravity forces G' = S^T G.
 
-    Returns shape (..., 2). Operations after CSE: 19.
+    Returns shape (..., 2). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -818,10 +880,18 @@ def reduced_gravity(q, p):
         if not (_q.ndim == 1 and _p.ndim == 1):
             return _batched(_reduced_gravity_rows, (_q, _p,), (2,))
     # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
     try:
-        _res = _reduced_gravity_single(_q.tolist(), _p.tolist())
+        _res = _reduced_gravity_single(_q.tolist(), _pl)
     except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
         return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (2,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+        _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
     _out = _empty((2,))
     _REDUCED_GRAVITY_PACK(_out, 0, *_res)
     return _out

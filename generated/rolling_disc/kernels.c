@@ -2,8 +2,8 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1c2506ab42bef8ae97aebd06063b3c287773e8f602c53d6a1da06f8313205658
-// content:  sha256:74e8ebd3a47632c6d6ea986f423fcc823076c10a4037cb2d9875c17e4d3ffbcc
+// inputs:   sha256:3645102f0d9733da9ddac9a105e699576c81e801d4bad24f90111a2f50263d1f
+// content:  sha256:018b40325f4270a7a8065eaabed04638644cd277b56708aa5b9b6ce0ab80a0dd
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *
  * Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -253,29 +253,27 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double phi_dot = _qd[4 * _ld];
     const double m = _p[0 * _ld];
     const double r = _p[1 * _ld];
-    /* Intermediate terms (14) */
+    /* Intermediate terms (12) */
     const double _tmp0 = (psi_dot*psi_dot);
     const double _tmp1 = nhgen_sin(psi);
     const double _tmp2 = nhgen_sin(theta);
-    const double _tmp3 = _tmp1*_tmp2;
     const double _tmp4 = (theta_dot*theta_dot);
     const double _tmp5 = nhgen_cos(psi);
     const double _tmp6 = nhgen_cos(theta);
-    const double _tmp7 = m*r;
-    const double _tmp8 = _tmp2*_tmp5;
+    const double _tmp7 = _tmp2*(_tmp0 + _tmp4);
+    const double _tmp8 = m*r;
     const double _tmp9 = _tmp6*psi_dot*theta_dot;
     const double _tmp10 = _tmp6*phi_dot;
     const double _tmp11 = 5*psi_dot*nhgen_sin(2*theta);
     const double _tmp12 = m*(r*r);
-    const double _tmp13 = _tmp0 + _tmp4;
     /* Outputs */
     double _blk_out[5] = {0.0};
-    _blk_out[0] = _tmp7*(-_tmp13*_tmp3 + 2*_tmp5*_tmp6*psi_dot*theta_dot);
-    _blk_out[1] = _tmp7*(2*_tmp1*_tmp9 + _tmp13*_tmp8);
+    _blk_out[0] = _tmp8*(-_tmp1*_tmp7 + 2*_tmp5*_tmp6*psi_dot*theta_dot);
+    _blk_out[1] = _tmp8*(2*_tmp1*_tmp9 + _tmp5*_tmp7);
     _blk_out[2] = (1.0/4.0)*_tmp12*theta_dot*(2*_tmp10 + _tmp11);
     _blk_out[3] = -1.0/8.0*_tmp12*psi_dot*(4*_tmp10 + _tmp11);
     _blk_out[4] = (1.0/2.0)*_tmp12*_tmp9;
-    /* Total ops: 44 */
+    /* Total ops: 43 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -340,7 +338,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {5, 1}, 5, 44,
+    1, {5, 1}, 5, 43,
 };
 
 const nhgen_kernel_meta *rolling_disc_bias_meta(void)
@@ -919,7 +917,7 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     /* Intermediate terms (0) */
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/16.0)*m*(r*r)*(phi_dot*(12*phi_dot + 24*psi_dot*nhgen_sin(theta)) - (psi_dot*psi_dot)*(5*nhgen_cos(2*theta) - 7) + 10*(theta_dot*theta_dot));
+    _blk_out[0] = (1.0/16.0)*m*(r*r)*(12*phi_dot*(phi_dot + 2*psi_dot*nhgen_sin(theta)) - (psi_dot*psi_dot)*(5*nhgen_cos(2*theta) - 7) + 10*(theta_dot*theta_dot));
     /* Total ops: 20 */
     _out[0 * _ld] = _blk_out[0];
 }

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1c2506ab42bef8ae97aebd06063b3c287773e8f602c53d6a1da06f8313205658
+// inputs:   sha256:3645102f0d9733da9ddac9a105e699576c81e801d4bad24f90111a2f50263d1f
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

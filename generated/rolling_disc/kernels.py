@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:1c2506ab42bef8ae97aebd06063b3c287773e8f602c53d6a1da06f8313205658
-# content:  sha256:994b154177b190a8540e2576c3ae7d909ad8ae6ae2c0775b370d9fa8cc142860
+# inputs:   sha256:3645102f0d9733da9ddac9a105e699576c81e801d4bad24f90111a2f50263d1f
+# content:  sha256:dc3dd8f5e01c7057335b30393ff266de85bc2fa105e5960da8df0fd117bac8ac
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -65,7 +65,7 @@ def _batched(rows, args, shape):
 
 KERNELS = {
     "mass_matrix": {"args": ["q", "p"], "shape": [5, 5], "meaning": "mass matrix M(q)", "ops": 26},
-    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 44},
+    "bias": {"args": ["q", "qd", "p"], "shape": [5], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 43},
     "input_matrix": {"args": ["q", "p"], "shape": [5, 3], "meaning": "input matrix E(q)", "ops": 0},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 5], "meaning": "constraint matrix A(q)", "ops": 4},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 10},
@@ -102,7 +102,7 @@ _MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, theta, _, = _q
-    m, r, _, = _p
+    m, _, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
@@ -182,12 +182,12 @@ def mass_matrix(q, p):
 def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m, r, _, = _p
-    _tmp7 = m*r
+    _tmp8 = m*r
     _tmp12 = m*(r*r)
     _k0 = 1 / 4 * _tmp12
     _k1 = -1 / 8 * _tmp12
     _k2 = 1 / 2 * _tmp12
-    return (_tmp7, _tmp12, _k0, _k1, _k2,)
+    return (_tmp8, _tmp12, _k0, _k1, _k2,)
 
 
 #: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -198,25 +198,22 @@ def _bias_single(_q, _qd, _p):
     """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, theta, _, = _q
     _, _, psi_dot, theta_dot, phi_dot, = _qd
-    m, r, _, = _p
     _c = _BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
-    _tmp7, _tmp12, _k0, _k1, _k2, = _c[1]
+    _tmp8, _tmp12, _k0, _k1, _k2, = _c[1]
     _tmp0 = (psi_dot*psi_dot)
     _tmp1 = math.sin(psi)
     _tmp2 = math.sin(theta)
-    _tmp3 = _tmp1*_tmp2
     _tmp4 = (theta_dot*theta_dot)
     _tmp5 = math.cos(psi)
     _tmp6 = math.cos(theta)
-    _tmp8 = _tmp2*_tmp5
+    _tmp7 = _tmp2*(_tmp0 + _tmp4)
     _tmp9 = _tmp6*psi_dot*theta_dot
     _tmp10 = _tmp6*phi_dot
     _tmp11 = 5.0*psi_dot*math.sin(2.0*theta)
-    _tmp13 = _tmp0 + _tmp4
-    _out_0_0 = _tmp7*(-_tmp13*_tmp3 + 2.0*_tmp5*_tmp6*psi_dot*theta_dot)
-    _out_1_0 = _tmp7*(2.0*_tmp1*_tmp9 + _tmp13*_tmp8)
+    _out_0_0 = _tmp8*(-_tmp1*_tmp7 + 2.0*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_1_0 = _tmp8*(2.0*_tmp1*_tmp9 + _tmp5*_tmp7)
     _out_2_0 = _k0 * theta_dot * (2.0 * _tmp10 + _tmp11)
     _out_3_0 = _k1 * psi_dot * (4.0 * _tmp10 + _tmp11)
     _out_4_0 = _k2 * _tmp9
@@ -231,19 +228,17 @@ def _bias_rows(_q, _qd, _p):
     _tmp0 = psi_dot**2
     _tmp1 = np.sin(psi)
     _tmp2 = np.sin(theta)
-    _tmp3 = _tmp1*_tmp2
     _tmp4 = theta_dot**2
     _tmp5 = np.cos(psi)
     _tmp6 = np.cos(theta)
-    _tmp7 = m*r
-    _tmp8 = _tmp2*_tmp5
+    _tmp7 = _tmp2*(_tmp0 + _tmp4)
+    _tmp8 = m*r
     _tmp9 = _tmp6*psi_dot*theta_dot
     _tmp10 = _tmp6*phi_dot
     _tmp11 = 5*psi_dot*np.sin(2*theta)
     _tmp12 = m*r**2
-    _tmp13 = _tmp0 + _tmp4
-    _out_0_0 = _tmp7*(-_tmp13*_tmp3 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
-    _out_1_0 = _tmp7*(2*_tmp1*_tmp9 + _tmp13*_tmp8)
+    _out_0_0 = _tmp8*(-_tmp1*_tmp7 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_1_0 = _tmp8*(2*_tmp1*_tmp9 + _tmp5*_tmp7)
     _out_2_0 = (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11)
     _out_3_0 = -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11)
     _out_4_0 = (1/2)*_tmp12*_tmp9
@@ -257,7 +252,7 @@ _BIAS_PACK = struct.Struct("5d").pack_into
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 5). Operations after CSE: 44.
+    Returns shape (..., 5). Operations after CSE: 43.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -365,7 +360,6 @@ _CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, _, _, = _q
-    _, r, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
@@ -477,7 +471,6 @@ def constraint_residual(q, qd, p):
 
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
-    _, r, _, = _p
     _out_2_0 = 1.0
     _out_3_1 = 1.0
     _out_4_2 = 1.0
@@ -567,7 +560,6 @@ _REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
-    m, r, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
@@ -641,7 +633,6 @@ def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
-    m, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
@@ -724,12 +715,11 @@ def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
-    m, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
     _k0, = _c[1]
-    _out_0_0 = _k0 * (phi_dot * (12.0 * phi_dot + 24.0 * psi_dot * math.sin(theta)) - psi_dot * psi_dot * (5.0 * math.cos(2.0 * theta) - 7.0) + 10.0 * (theta_dot * theta_dot))
+    _out_0_0 = _k0 * (12.0 * phi_dot * (phi_dot + 2.0 * psi_dot * math.sin(theta)) - psi_dot * psi_dot * (5.0 * math.cos(2.0 * theta) - 7.0) + 10.0 * (theta_dot * theta_dot))
     return [_out_0_0]
 
 
@@ -738,7 +728,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
     m, r, _, = _p
-    _out_0_0 = (1/16)*m*r**2*(phi_dot*(12*phi_dot + 24*psi_dot*np.sin(theta)) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
+    _out_0_0 = (1/16)*m*r**2*(12*phi_dot*(phi_dot + 2*psi_dot*np.sin(theta)) - psi_dot**2*(5*np.cos(2*theta) - 7) + 10*theta_dot**2)
     return [_out_0_0]
 
 
@@ -796,7 +786,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, psi, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
-    m, r, g, = _p
+    _, r, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
@@ -924,7 +914,6 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
     psi_dot, theta_dot, phi_dot, = _eta
-    m, r, g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
@@ -1031,7 +1020,6 @@ _POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 def _potential_energy_single(_q, _p):
     """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
-    m, r, g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
@@ -1091,7 +1079,6 @@ _GRAVITY_CONSTANTS = [(None, (), None)]
 def _gravity_single(_q, _p):
     """gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
-    m, r, g, = _p
     _c = _GRAVITY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
@@ -1157,7 +1144,6 @@ _REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 def _reduced_gravity_single(_q, _p):
     """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     _, _, _, theta, _, = _q
-    m, r, g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)

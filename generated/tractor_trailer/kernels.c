@@ -2,8 +2,8 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2dc797ea7234c4b8eaf663625baca8e70aefa06e1df033423b50eac1042259eb
-// content:  sha256:67d0c3c92e89a45c4bdf06c8aafb9c03661c0aa0b289e70795f263490ef0da16
+// inputs:   sha256:18f438973f822b01e0248ce7bd5ad5a998f226a3821a97c775bb75efbaac1b2a
+// content:  sha256:dcd95c400ff022525c50b1624f5b38b2ceccd1a14714b8d5bead483cf995b88c
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *
  * Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -242,15 +242,16 @@ NHGEN_INLINE void eval_bias(const double *_q, const double *_qd, const double *_
     const double m1 = _p[3 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (3) */
-    const double _tmp0 = d0*m0*(theta0_dot*theta0_dot);
+    /* Intermediate terms (4) */
     const double _tmp1 = (theta1_dot*theta1_dot);
     const double _tmp2 = d1 - e1;
+    const double _tmp3 = _tmp1*_tmp2*m1;
+    const double _tmp4 = d0*m0*(theta0_dot*theta0_dot);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = -_tmp0*nhgen_cos(theta0) + _tmp1*_tmp2*m1*nhgen_cos(theta1);
-    _blk_out[1] = -_tmp0*nhgen_sin(theta0) + _tmp1*_tmp2*m1*nhgen_sin(theta1);
-    /* Total ops: 19 */
+    _blk_out[0] = _tmp3*nhgen_cos(theta1) - _tmp4*nhgen_cos(theta0);
+    _blk_out[1] = _tmp3*nhgen_sin(theta1) - _tmp4*nhgen_sin(theta0);
+    /* Total ops: 17 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -314,7 +315,7 @@ static const nhgen_arg_meta bias_args_[] = {
 
 static const nhgen_kernel_meta bias_meta_ = {
     "bias", "velocity terms V(q, q') (Christoffel form)", 3, bias_args_,
-    1, {4, 1}, 4, 19,
+    1, {4, 1}, 4, 17,
 };
 
 const nhgen_kernel_meta *tractor_trailer_bias_meta(void)
@@ -687,16 +688,14 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (4) */
-    const double _tmp0 = (1.0/2.0)*m1;
+    /* Intermediate terms (2) */
     const double _tmp1 = (1.0/(d1*d1));
-    const double _tmp2 = J1*_tmp1;
-    const double _tmp3 = _tmp1*(e1*e1);
+    const double _tmp2 = _tmp1*(J1 + (e1*e1)*m1);
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp0*_tmp3 + _tmp0 + (1.0/2.0)*_tmp2 + m0 + (1.0/2.0)*(-_tmp2 - _tmp3*m1 + m1)*nhgen_cos(2*theta0 - 2*theta1);
+    _blk_out[0] = (1.0/2.0)*_tmp2 + m0 + (1.0/2.0)*m1 + (1.0/2.0)*(-_tmp2 + m1)*nhgen_cos(2*theta0 - 2*theta1);
     _blk_out[3] = J0 + (d0*d0)*m0;
-    /* Total ops: 24 */
+    /* Total ops: 21 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -756,7 +755,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {2, 2}, 4, 24,
+    2, {2, 2}, 4, 21,
 };
 
 const nhgen_kernel_meta *tractor_trailer_reduced_mass_matrix_meta(void)
@@ -787,7 +786,7 @@ NHGEN_INLINE void eval_reduced_bias(const double *_q, const double *_eta, const 
     const double _tmp3 = v*w;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*(w*w) + _tmp2*((1.0/2.0)*_tmp3*nhgen_sin(2*theta0 - 2*theta1) + (1.0/4.0)*(v*v)*(-nhgen_cos(theta0 - theta1) + nhgen_cos(3*theta0 - 3*theta1))/d1);
+    _blk_out[0] = -_tmp0*(w*w) + (1.0/4.0)*_tmp2*(2*_tmp3*nhgen_sin(2*theta0 - 2*theta1) + (v*v)*(-nhgen_cos(theta0 - theta1) + nhgen_cos(3*theta0 - 3*theta1))/d1);
     _blk_out[1] = _tmp0*_tmp3;
     /* Total ops: 32 */
     _out[0 * _ld] = _blk_out[0];
@@ -968,29 +967,27 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (10) */
+    /* Intermediate terms (8) */
     const double _tmp0 = (1.0/d1);
     const double _tmp1 = theta0 - theta1;
-    const double _tmp2 = (1.0/2.0)*m1;
     const double _tmp3 = (1.0/(d1*d1));
-    const double _tmp4 = J1*_tmp3;
-    const double _tmp5 = _tmp3*(e1*e1);
     const double _tmp6 = 2*theta0 - 2*theta1;
-    const double _tmp7 = _tmp4 + m1*(_tmp5 - 1);
-    const double _tmp9 = d0*m0;
-    const double _tmp10 = v*w;
+    const double _tmp8 = _tmp3*(J1 + (e1*e1)*m1);
+    const double _tmp7 = _tmp8 - m1;
+    const double _tmp9 = _tmp0*v;
+    const double _tmp10 = d0*m0;
     /* Outputs */
     double _blk_qdot[4] = {0.0};
     _blk_qdot[0] = v*nhgen_cos(theta0);
     _blk_qdot[1] = v*nhgen_sin(theta0);
     _blk_qdot[2] = w;
-    _blk_qdot[3] = _tmp0*v*nhgen_sin(_tmp1);
+    _blk_qdot[3] = _tmp9*nhgen_sin(_tmp1);
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp2*(_tmp5 + 1) + (1.0/2.0)*_tmp4 - 1.0/2.0*_tmp7*nhgen_cos(_tmp6) + m0;
+    _blk_Mr[0] = -1.0/2.0*_tmp7*nhgen_cos(_tmp6) + (1.0/2.0)*_tmp8 + m0 + (1.0/2.0)*m1;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp0*(v*v)*(-_tmp7*nhgen_cos(_tmp1) + _tmp7*nhgen_cos(3*theta0 - 3*theta1)) + (1.0/2.0)*_tmp10*_tmp7*nhgen_sin(_tmp6) - _tmp9*(w*w);
-    _blk_Vr[1] = _tmp10*_tmp9;
+    _blk_Vr[0] = -_tmp10*(w*w) + (1.0/4.0)*_tmp7*v*(_tmp9*(-nhgen_cos(_tmp1) + nhgen_cos(3*theta0 - 3*theta1)) + 2*w*nhgen_sin(_tmp6));
+    _blk_Vr[1] = _tmp10*v*w;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1018,7 +1015,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 56 */
+    /* Total ops: 50 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1088,7 +1085,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 56,
+    1, {6, 1}, 6, 50,
 };
 
 const nhgen_kernel_meta *tractor_trailer_forward_dynamics_meta(void)
@@ -1113,29 +1110,26 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (8) */
-    const double _tmp0 = (1.0/2.0)*m1;
+    /* Intermediate terms (5) */
     const double _tmp1 = (1.0/(d1*d1));
-    const double _tmp2 = J1*_tmp1;
-    const double _tmp3 = _tmp1*(e1*e1);
     const double _tmp4 = 2*theta0 - 2*theta1;
-    const double _tmp5 = _tmp2 + m1*(_tmp3 - 1);
+    const double _tmp6 = _tmp1*(J1 + (e1*e1)*m1);
+    const double _tmp5 = _tmp6 - m1;
     const double _tmp7 = d0*m0;
-    const double _tmp8 = v*w;
     /* Outputs */
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = _tmp0*(_tmp3 + 1) + (1.0/2.0)*_tmp2 - 1.0/2.0*_tmp5*nhgen_cos(_tmp4) + m0;
+    _blk_Mr[0] = -1.0/2.0*_tmp5*nhgen_cos(_tmp4) + (1.0/2.0)*_tmp6 + m0 + (1.0/2.0)*m1;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/2.0)*_tmp5*_tmp8*nhgen_sin(_tmp4) - _tmp7*(w*w) + (1.0/4.0)*(v*v)*(-_tmp5*nhgen_cos(theta0 - theta1) + _tmp5*nhgen_cos(3*theta0 - 3*theta1))/d1;
-    _blk_Vr[1] = _tmp7*_tmp8;
+    _blk_Vr[0] = (1.0/4.0)*_tmp5*v*(2*w*nhgen_sin(_tmp4) + v*(-nhgen_cos(theta0 - theta1) + nhgen_cos(3*theta0 - 3*theta1))/d1) - _tmp7*(w*w);
+    _blk_Vr[1] = _tmp7*v*w;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
     _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 48 */
+    /* Total ops: 43 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1201,7 +1195,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 48,
+    1, {2, 1}, 2, 43,
 };
 
 const nhgen_kernel_meta *tractor_trailer_linearizing_torque_meta(void)
@@ -1407,12 +1401,12 @@ NHGEN_INLINE void eval_lookahead_drift(const double *_q, const double *_eta, con
     /* Intermediate terms (3) */
     const double _tmp0 = nhgen_sin(theta0);
     const double _tmp1 = nhgen_cos(theta0);
-    const double _tmp2 = L*(w*w);
+    const double _tmp2 = L*w;
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = -_tmp0*v*w - _tmp1*_tmp2;
-    _blk_out[1] = -_tmp0*_tmp2 + _tmp1*v*w;
-    /* Total ops: 13 */
+    _blk_out[0] = -w*(_tmp0*v + _tmp1*_tmp2);
+    _blk_out[1] = w*(-_tmp0*_tmp2 + _tmp1*v);
+    /* Total ops: 12 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1474,7 +1468,7 @@ static const nhgen_arg_meta lookahead_drift_args_[] = {
 
 static const nhgen_kernel_meta lookahead_drift_meta_ = {
     "lookahead_drift", "drift of y^(r) = drift + Phi u (lookahead)", 3, lookahead_drift_args_,
-    1, {2, 1}, 2, 13,
+    1, {2, 1}, 2, 12,
 };
 
 const nhgen_kernel_meta *tractor_trailer_lookahead_drift_meta(void)
@@ -1748,35 +1742,33 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
     const double L = _p[7 * _ld];
-    /* Intermediate terms (13) */
+    /* Intermediate terms (11) */
     const double _tmp0 = nhgen_cos(theta0);
     const double _tmp1 = nhgen_sin(theta0);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp3 = L*_tmp0;
-    const double _tmp14 = v*w;
     const double _tmp5 = (w*w);
-    const double _tmp6 = (1.0/2.0)*m1;
     const double _tmp7 = (1.0/(d1*d1));
-    const double _tmp8 = J1*_tmp7;
-    const double _tmp9 = _tmp7*(e1*e1);
     const double _tmp10 = 2*theta0 - 2*theta1;
-    const double _tmp11 = _tmp8 + m1*(_tmp9 - 1);
-    const double _tmp13 = d0*m0;
+    const double _tmp12 = _tmp7*(J1 + (e1*e1)*m1);
+    const double _tmp11 = _tmp12 - m1;
+    const double _tmp13 = L*_tmp1;
+    const double _tmp14 = L*_tmp0;
+    const double _tmp17 = v*w;
+    const double _tmp16 = d0*m0;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp0;
-    _blk_Phi[1] = -_tmp2;
+    _blk_Phi[1] = -_tmp13;
     _blk_Phi[2] = _tmp1;
-    _blk_Phi[3] = _tmp3;
+    _blk_Phi[3] = _tmp14;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = -_tmp1*_tmp14 - _tmp3*_tmp5;
-    _blk_drift[1] = _tmp0*_tmp14 - _tmp2*_tmp5;
+    _blk_drift[0] = -_tmp1*_tmp17 - _tmp14*_tmp5;
+    _blk_drift[1] = _tmp0*_tmp17 - _tmp13*_tmp5;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = -1.0/2.0*_tmp11*nhgen_cos(_tmp10) + _tmp6*(_tmp9 + 1) + (1.0/2.0)*_tmp8 + m0;
+    _blk_Mr[0] = -1.0/2.0*_tmp11*nhgen_cos(_tmp10) + (1.0/2.0)*_tmp12 + m0 + (1.0/2.0)*m1;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/2.0)*_tmp11*_tmp14*nhgen_sin(_tmp10) - _tmp13*_tmp5 + (1.0/4.0)*(v*v)*(-_tmp11*nhgen_cos(theta0 - theta1) + _tmp11*nhgen_cos(3*theta0 - 3*theta1))/d1;
-    _blk_Vr[1] = _tmp13*_tmp14;
+    _blk_Vr[0] = (1.0/4.0)*_tmp11*v*(2*w*nhgen_sin(_tmp10) + v*(-nhgen_cos(theta0 - theta1) + nhgen_cos(3*theta0 - 3*theta1))/d1) - _tmp16*_tmp5;
+    _blk_Vr[1] = _tmp16*_tmp17;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -1803,7 +1795,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 60 */
+    /* Total ops: 55 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1869,7 +1861,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 60,
+    1, {2, 1}, 2, 55,
 };
 
 const nhgen_kernel_meta *tractor_trailer_lookahead_linearizing_torque_meta(void)
@@ -2068,8 +2060,8 @@ NHGEN_INLINE void eval_headings_drift(const double *_q, const double *_eta, cons
     /* Intermediate terms (0) */
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = v*(w*nhgen_cos(theta0 - theta1)/d1 - 1.0/2.0*v*nhgen_sin(2*theta0 - 2*theta1)/(d1*d1));
-    /* Total ops: 14 */
+    _blk_out[0] = v*w*nhgen_cos(theta0 - theta1)/d1 - 1.0/2.0*(v*v)*nhgen_sin(2*theta0 - 2*theta1)/(d1*d1);
+    /* Total ops: 15 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2131,7 +2123,7 @@ static const nhgen_arg_meta headings_drift_args_[] = {
 
 static const nhgen_kernel_meta headings_drift_meta_ = {
     "headings_drift", "drift of y^(r) = drift + Phi u (headings)", 3, headings_drift_args_,
-    1, {2, 1}, 2, 14,
+    1, {2, 1}, 2, 15,
 };
 
 const nhgen_kernel_meta *tractor_trailer_headings_drift_meta(void)
@@ -2416,32 +2408,30 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     const double J1 = _p[4 * _ld];
     const double d1 = _p[5 * _ld];
     const double e1 = _p[6 * _ld];
-    /* Intermediate terms (13) */
+    /* Intermediate terms (11) */
     const double _tmp0 = (1.0/d1);
     const double _tmp1 = theta0 - theta1;
     const double _tmp2 = nhgen_cos(_tmp1);
-    const double _tmp3 = v*w;
     const double _tmp4 = (1.0/(d1*d1));
     const double _tmp5 = (v*v);
     const double _tmp6 = 2*theta0 - 2*theta1;
-    const double _tmp7 = (1.0/2.0)*nhgen_sin(_tmp6);
-    const double _tmp8 = (1.0/2.0)*m1;
-    const double _tmp9 = J1*_tmp4;
-    const double _tmp10 = _tmp4*(e1*e1);
-    const double _tmp11 = _tmp9 + m1*(_tmp10 - 1);
-    const double _tmp13 = d0*m0;
+    const double _tmp12 = _tmp4*(J1 + (e1*e1)*m1);
+    const double _tmp11 = _tmp12 - m1;
+    const double _tmp13 = v*w;
+    const double _tmp14 = nhgen_sin(_tmp6);
+    const double _tmp15 = d0*m0;
     /* Outputs */
     double _blk_Phi[4] = {0.0};
     _blk_Phi[0] = _tmp0*nhgen_sin(_tmp1);
     _blk_Phi[3] = 1;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7;
+    _blk_drift[0] = _tmp0*_tmp13*_tmp2 - 1.0/2.0*_tmp14*_tmp4*_tmp5;
     double _blk_Mr[4] = {0.0};
-    _blk_Mr[0] = -1.0/2.0*_tmp11*nhgen_cos(_tmp6) + _tmp8*(_tmp10 + 1) + (1.0/2.0)*_tmp9 + m0;
+    _blk_Mr[0] = -1.0/2.0*_tmp11*nhgen_cos(_tmp6) + (1.0/2.0)*_tmp12 + m0 + (1.0/2.0)*m1;
     _blk_Mr[3] = J0 + (d0*d0)*m0;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = (1.0/4.0)*_tmp0*_tmp5*(-_tmp11*_tmp2 + _tmp11*nhgen_cos(3*theta0 - 3*theta1)) + _tmp11*_tmp3*_tmp7 - _tmp13*(w*w);
-    _blk_Vr[1] = _tmp13*_tmp3;
+    _blk_Vr[0] = (1.0/4.0)*_tmp11*(_tmp0*_tmp5*(-_tmp2 + nhgen_cos(3*theta0 - 3*theta1)) + 2*_tmp13*_tmp14) - _tmp15*(w*w);
+    _blk_Vr[1] = _tmp13*_tmp15;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2468,7 +2458,7 @@ NHGEN_INLINE void eval_headings_linearizing_torque(const double *_q, const doubl
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 56 */
+    /* Total ops: 52 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2534,7 +2524,7 @@ static const nhgen_arg_meta headings_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta headings_linearizing_torque_meta_ = {
     "headings_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings)", 4, headings_linearizing_torque_args_,
-    1, {2, 1}, 2, 56,
+    1, {2, 1}, 2, 52,
 };
 
 const nhgen_kernel_meta *tractor_trailer_headings_linearizing_torque_meta(void)

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2dc797ea7234c4b8eaf663625baca8e70aefa06e1df033423b50eac1042259eb
+// inputs:   sha256:18f438973f822b01e0248ce7bd5ad5a998f226a3821a97c775bb75efbaac1b2a
 // content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

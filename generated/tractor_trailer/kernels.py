@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2dc797ea7234c4b8eaf663625baca8e70aefa06e1df033423b50eac1042259eb
-# content:  sha256:4676d94ab3b68d72b778f3ac713e9d43832a00d0221fcc7a47451e0aa1203de7
+# inputs:   sha256:18f438973f822b01e0248ce7bd5ad5a998f226a3821a97c775bb75efbaac1b2a
+# content:  sha256:d9f5498234dcd3aaaaba09fcfa2c7a9b063bf15c0bfb9b747be71ba5cd8061c3
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -67,30 +67,30 @@ def _batched(rows, args, shape):
 
 KERNELS = {
     "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 24},
-    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 19},
+    "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 17},
     "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)", "ops": 2},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)", "ops": 7},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 12},
     "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 5},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 24},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 21},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 32},
     "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 26},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 56},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 48},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 50},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 43},
     "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "point $L$ ahead of the tractor axle: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 12},
     "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 5},
-    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 13},
+    "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 12},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 0},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [1], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [1, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 60},
+    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 55},
     "headings_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "trailer and tractor headings: outputs and derivatives below r", "entries": ["theta1", "theta0", "theta1_dot", "theta0_dot"], "ops": 4},
     "headings_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (headings)", "ops": 3},
-    "headings_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (headings)", "ops": 14},
+    "headings_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (headings)", "ops": 15},
     "headings_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (headings)", "ops": 3},
     "headings_det_factors": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "factors of det Phi (headings), ordered as the manifest\u0027s singular_set", "ops": 2},
     "headings_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [2, 4], "meaning": "Jacobian of the det Phi factors (headings) with respect to q", "ops": 3},
-    "headings_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (headings)", "ops": 56},
+    "headings_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (headings)", "ops": 52},
 }
 
 
@@ -115,7 +115,6 @@ _MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
-    m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
@@ -182,10 +181,10 @@ def mass_matrix(q, p):
 def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
     m0, _, d0, m1, _, d1, e1, _, = _p
-    _k0 = d0 * m0
     _tmp2 = d1 - e1
-    _k1 = _tmp2 * m1
-    return (_k0, _tmp2, _k1,)
+    _k0 = _tmp2 * m1
+    _k1 = d0 * m0
+    return (_tmp2, _k0, _k1,)
 
 
 #: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -196,15 +195,15 @@ def _bias_single(_q, _qd, _p):
     """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     _, _, theta0_dot, theta1_dot, = _qd
-    m0, _, d0, m1, _, d1, e1, _, = _p
     _c = _BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
-    _k0, _tmp2, _k1, = _c[1]
-    _tmp0 = _k0 * (theta0_dot * theta0_dot)
+    _tmp2, _k0, _k1, = _c[1]
     _tmp1 = (theta1_dot*theta1_dot)
-    _out_0_0 = -_tmp0 * math.cos(theta0) + _k1 * _tmp1 * math.cos(theta1)
-    _out_1_0 = -_tmp0 * math.sin(theta0) + _k1 * _tmp1 * math.sin(theta1)
+    _tmp3 = _k0 * _tmp1
+    _tmp4 = _k1 * (theta0_dot * theta0_dot)
+    _out_0_0 = _tmp3*math.cos(theta1) - _tmp4*math.cos(theta0)
+    _out_1_0 = _tmp3*math.sin(theta1) - _tmp4*math.sin(theta0)
     return [_out_0_0, _out_1_0, 0, 0]
 
 
@@ -213,11 +212,12 @@ def _bias_rows(_q, _qd, _p):
     _, _, theta0, theta1, = _q
     _, _, theta0_dot, theta1_dot, = _qd
     m0, _, d0, m1, _, d1, e1, _, = _p
-    _tmp0 = d0*m0*theta0_dot**2
     _tmp1 = theta1_dot**2
     _tmp2 = d1 - e1
-    _out_0_0 = -_tmp0 * np.cos(theta0) + _tmp2 * m1 * _tmp1 * np.cos(theta1)
-    _out_1_0 = -_tmp0 * np.sin(theta0) + _tmp2 * m1 * _tmp1 * np.sin(theta1)
+    _tmp3 = _tmp2 * m1 * _tmp1
+    _tmp4 = d0*m0*theta0_dot**2
+    _out_0_0 = _tmp3*np.cos(theta1) - _tmp4*np.cos(theta0)
+    _out_1_0 = _tmp3*np.sin(theta1) - _tmp4*np.sin(theta0)
     return [_out_0_0, _out_1_0, 0, 0]
 
 
@@ -228,7 +228,7 @@ _BIAS_PACK = struct.Struct("4d").pack_into
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 4). Operations after CSE: 19.
+    Returns shape (..., 4). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -338,7 +338,6 @@ _CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
-    _, _, _, _, _, d1, _, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
@@ -412,7 +411,6 @@ def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     x0_dot, y0_dot, _, theta1_dot, = _qd
-    _, _, _, _, _, d1, _, _, = _p
     _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
@@ -471,7 +469,6 @@ def constraint_residual(q, qd, p):
 
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
-    _, _, _, _, _, d1, _, _, = _p
     _out_2_1 = 1.0
     return (_out_2_1,)
 
@@ -543,14 +540,12 @@ def null_space(q, p):
 def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = (1/2)*m1
     _tmp1 = 1.0/(d1*d1)
-    _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*(e1*e1)
-    _k0 = _tmp0 * _tmp3 + _tmp0 + 1 / 2 * _tmp2 + m0
-    _k1 = 1 / 2 * (-_tmp2 - _tmp3 * m1 + m1)
+    _tmp2 = _tmp1*(J1 + (e1*e1)*m1)
+    _k0 = 1 / 2 * _tmp2 + m0 + 1 / 2 * m1
+    _k1 = 1 / 2 * (-_tmp2 + m1)
     _out_1_1 = J0 + (d0*d0)*m0
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1,)
+    return (_tmp1, _tmp2, _k0, _k1, _out_1_1,)
 
 
 #: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -560,11 +555,10 @@ _REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
-    m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _k0, _k1, _out_1_1, = _c[1]
+    _tmp1, _tmp2, _k0, _k1, _out_1_1, = _c[1]
     _out_0_0 = _k0 + _k1 * math.cos(2.0 * theta0 - 2.0 * theta1)
     return [_out_0_0, 0, 0, _out_1_1]
 
@@ -573,11 +567,9 @@ def _reduced_mass_matrix_rows(_q, _p):
     """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta0, theta1, = _q
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = (1/2)*m1
     _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
-    _out_0_0 = _tmp0*_tmp3 + _tmp0 + (1/2)*_tmp2 + m0 + (1/2)*(-_tmp2 - _tmp3*m1 + m1)*np.cos(2*theta0 - 2*theta1)
+    _tmp2 = _tmp1*(J1 + e1**2*m1)
+    _out_0_0 = (1/2)*_tmp2 + m0 + (1/2)*m1 + (1/2)*(-_tmp2 + m1)*np.cos(2*theta0 - 2*theta1)
     _out_1_1 = J0 + d0**2*m0
     return [_out_0_0, 0, 0, _out_1_1]
 
@@ -589,7 +581,7 @@ _REDUCED_MASS_MATRIX_PACK = struct.Struct("4d").pack_into
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 2, 2). Operations after CSE: 24.
+    Returns shape (..., 2, 2). Operations after CSE: 21.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -624,7 +616,8 @@ def _reduced_bias_constants(_p):
     _tmp1 = 1.0/(d1*d1)
     _tmp2 = _tmp1*(J1 + (e1*e1)*m1) - m1
     _k0 = -_tmp0
-    return (_tmp0, _tmp1, _tmp2, _k0,)
+    _k1 = 1 / 4 * _tmp2
+    return (_tmp0, _tmp1, _tmp2, _k0, _k1,)
 
 
 #: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -635,13 +628,13 @@ def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
-    m0, _, d0, m1, J1, d1, e1, _, = _p
+    _, _, _, _, _, d1, _, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _k0, = _c[1]
+    _tmp0, _tmp1, _tmp2, _k0, _k1, = _c[1]
     _tmp3 = v*w
-    _out_0_0 = _k0 * (w * w) + _tmp2 * (1 / 2 * _tmp3 * math.sin(2.0 * theta0 - 2.0 * theta1) + 1 / 4 * (v * v) * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1)
+    _out_0_0 = _k0 * (w * w) + _k1 * (2.0 * _tmp3 * math.sin(2.0 * theta0 - 2.0 * theta1) + v * v * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1)
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -655,7 +648,7 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp1 = 1/d1**2
     _tmp2 = _tmp1*(J1 + e1**2*m1) - m1
     _tmp3 = v*w
-    _out_0_0 = -_tmp0*w**2 + _tmp2*((1/2)*_tmp3*np.sin(2*theta0 - 2*theta1) + (1/4)*v**2*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1)
+    _out_0_0 = -_tmp0*w**2 + (1/4)*_tmp2*(2*_tmp3*np.sin(2*theta0 - 2*theta1) + v**2*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1)
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -716,7 +709,6 @@ def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
-    m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
@@ -771,18 +763,16 @@ def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1.0/d1
-    _tmp2 = (1/2)*m1
     _tmp3 = 1.0/(d1*d1)
-    _tmp4 = J1*_tmp3
-    _tmp5 = _tmp3*(e1*e1)
-    _tmp7 = _tmp4 + m1*(_tmp5 - 1.0)
-    _tmp9 = d0*m0
-    _k0 = _tmp2 * (_tmp5 + 1.0) + 1 / 2 * _tmp4 + m0
-    _k1 = 1 / 2 * _tmp7
+    _tmp8 = _tmp3*(J1 + (e1*e1)*m1)
+    _tmp7 = _tmp8 - m1
+    _tmp10 = d0*m0
+    _k0 = 1 / 2 * _tmp8 + m0 + 1 / 2 * m1
+    _k1 = -1 / 2 * _tmp7
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k2 = 1 / 4 * _tmp0
-    _k3 = -_tmp7
-    return (_tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp9, _k0, _k1, _Mr_1_1, _k2, _k3,)
+    _k2 = -_tmp10
+    _k3 = 1 / 4 * _tmp7
+    return (_tmp0, _tmp3, _tmp8, _tmp7, _tmp10, _k0, _k1, _Mr_1_1, _k2, _k3,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -793,20 +783,19 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
-    m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp0, _tmp2, _tmp3, _tmp4, _tmp5, _tmp7, _tmp9, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
+    _tmp0, _tmp3, _tmp8, _tmp7, _tmp10, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp6 = 2.0*theta0 - 2.0*theta1
-    _tmp10 = v*w
+    _tmp9 = _tmp0*v
     _qdot_0_0 = v*math.cos(theta0)
     _qdot_1_0 = v*math.sin(theta0)
-    _qdot_3_0 = _tmp0*v*math.sin(_tmp1)
-    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp6)
-    _Vr_0_0 = _k2 * (v * v) * (_k3 * math.cos(_tmp1) + _tmp7 * math.cos(3.0 * theta0 - 3.0 * theta1)) + _k1 * _tmp10 * math.sin(_tmp6) - _tmp9 * (w * w)
-    _Vr_1_0 = _tmp10*_tmp9
+    _qdot_3_0 = _tmp9*math.sin(_tmp1)
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6)
+    _Vr_0_0 = _k2 * (w * w) + _k3 * v * (_tmp9 * (-math.cos(_tmp1) + math.cos(3.0 * theta0 - 3.0 * theta1)) + 2.0 * w * math.sin(_tmp6))
+    _Vr_1_0 = _tmp10*v*w
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _Mr_0_0 * _Mr_1_1
@@ -823,21 +812,19 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
-    _tmp2 = (1/2)*m1
     _tmp3 = 1/d1**2
-    _tmp4 = J1*_tmp3
-    _tmp5 = _tmp3*e1**2
     _tmp6 = 2*theta0 - 2*theta1
-    _tmp7 = _tmp4 + m1*(_tmp5 - 1)
-    _tmp9 = d0*m0
-    _tmp10 = v*w
+    _tmp8 = _tmp3*(J1 + e1**2*m1)
+    _tmp7 = _tmp8 - m1
+    _tmp9 = _tmp0*v
+    _tmp10 = d0*m0
     _qdot_0_0 = v*np.cos(theta0)
     _qdot_1_0 = v*np.sin(theta0)
-    _qdot_3_0 = _tmp0*v*np.sin(_tmp1)
-    _Mr_0_0 = _tmp2 * (_tmp5 + 1) + 1 / 2 * _tmp4 + m0 - 1 / 2 * _tmp7 * np.cos(_tmp6)
+    _qdot_3_0 = _tmp9*np.sin(_tmp1)
+    _Mr_0_0 = 1 / 2 * _tmp8 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp7 * np.cos(_tmp6)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = 1 / 4 * _tmp0 * v ** 2 * (-_tmp7 * np.cos(_tmp1) + _tmp7 * np.cos(3 * theta0 - 3 * theta1)) + 1 / 2 * _tmp7 * _tmp10 * np.sin(_tmp6) - _tmp9 * w ** 2
-    _Vr_1_0 = _tmp10*_tmp9
+    _Vr_0_0 = -_tmp10*w**2 + (1/4)*_tmp7*v*(_tmp9*(-np.cos(_tmp1) + np.cos(3*theta0 - 3*theta1)) + 2*w*np.sin(_tmp6))
+    _Vr_1_0 = _tmp10*v*w
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _Mr_0_0 * _Mr_1_1
@@ -854,7 +841,7 @@ _FORWARD_DYNAMICS_PACK = struct.Struct("6d").pack_into
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 6). Operations after CSE: 56.
+    Returns shape (..., 6). Operations after CSE: 50.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -889,17 +876,15 @@ def forward_dynamics(q, eta, tau, p):
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = (1/2)*m1
     _tmp1 = 1.0/(d1*d1)
-    _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*(e1*e1)
-    _tmp5 = _tmp2 + m1*(_tmp3 - 1.0)
+    _tmp6 = _tmp1*(J1 + (e1*e1)*m1)
+    _tmp5 = _tmp6 - m1
     _tmp7 = d0*m0
-    _k0 = _tmp0 * (_tmp3 + 1.0) + 1 / 2 * _tmp2 + m0
-    _k1 = 1 / 2 * _tmp5
+    _k0 = 1 / 2 * _tmp6 + m0 + 1 / 2 * m1
+    _k1 = -1 / 2 * _tmp5
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k2 = -_tmp5
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
+    _k2 = 1 / 4 * _tmp5
+    return (_tmp1, _tmp6, _tmp5, _tmp7, _k0, _k1, _Mr_1_1, _k2,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -910,16 +895,15 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
-    m0, J0, d0, m1, J1, d1, e1, _, = _p
+    _, _, _, _, _, d1, _, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp5, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
+    _tmp1, _tmp6, _tmp5, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp4 = 2.0*theta0 - 2.0*theta1
-    _tmp8 = v*w
-    _Mr_0_0 = _k0 - _k1 * math.cos(_tmp4)
-    _Vr_0_0 = _k1 * _tmp8 * math.sin(_tmp4) - _tmp7 * (w * w) + 1 / 4 * (v * v) * (_k2 * math.cos(theta0 - theta1) + _tmp5 * math.cos(3.0 * theta0 - 3.0 * theta1)) / d1
-    _Vr_1_0 = _tmp7*_tmp8
+    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp4)
+    _Vr_0_0 = _k2 * v * (2.0 * w * math.sin(_tmp4) + v * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1) - _tmp7 * (w * w)
+    _Vr_1_0 = _tmp7*v*w
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -932,18 +916,15 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _, _, theta0, theta1, = _q
     v, w, = _eta
     m0, J0, d0, m1, J1, d1, e1, _, = _p
-    _tmp0 = (1/2)*m1
     _tmp1 = 1/d1**2
-    _tmp2 = J1*_tmp1
-    _tmp3 = _tmp1*e1**2
     _tmp4 = 2*theta0 - 2*theta1
-    _tmp5 = _tmp2 + m1*(_tmp3 - 1)
+    _tmp6 = _tmp1*(J1 + e1**2*m1)
+    _tmp5 = _tmp6 - m1
     _tmp7 = d0*m0
-    _tmp8 = v*w
-    _Mr_0_0 = _tmp0 * (_tmp3 + 1) + 1 / 2 * _tmp2 + m0 - 1 / 2 * _tmp5 * np.cos(_tmp4)
+    _Mr_0_0 = 1 / 2 * _tmp6 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp5 * np.cos(_tmp4)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/2)*_tmp5*_tmp8*np.sin(_tmp4) - _tmp7*w**2 + (1/4)*v**2*(-_tmp5*np.cos(theta0 - theta1) + _tmp5*np.cos(3*theta0 - 3*theta1))/d1
-    _Vr_1_0 = _tmp7*_tmp8
+    _Vr_0_0 = (1/4)*_tmp5*v*(2*w*np.sin(_tmp4) + v*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1) - _tmp7*w**2
+    _Vr_1_0 = _tmp7*v*w
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -958,7 +939,7 @@ _LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 2). Operations after CSE: 48.
+    Returns shape (..., 2). Operations after CSE: 43.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1132,9 +1113,9 @@ def _lookahead_drift_single(_q, _eta, _p):
     _, _, _, _, _, _, _, L, = _p
     _tmp0 = math.sin(theta0)
     _tmp1 = math.cos(theta0)
-    _tmp2 = L*(w*w)
-    _out_0_0 = -_tmp0*v*w - _tmp1*_tmp2
-    _out_1_0 = -_tmp0*_tmp2 + _tmp1*v*w
+    _tmp2 = L*w
+    _out_0_0 = -w*(_tmp0*v + _tmp1*_tmp2)
+    _out_1_0 = w*(-_tmp0*_tmp2 + _tmp1*v)
     return [_out_0_0, _out_1_0]
 
 
@@ -1145,9 +1126,9 @@ def _lookahead_drift_rows(_q, _eta, _p):
     _, _, _, _, _, _, _, L, = _p
     _tmp0 = np.sin(theta0)
     _tmp1 = np.cos(theta0)
-    _tmp2 = L*w**2
-    _out_0_0 = -_tmp0*v*w - _tmp1*_tmp2
-    _out_1_0 = -_tmp0*_tmp2 + _tmp1*v*w
+    _tmp2 = L*w
+    _out_0_0 = -w*(_tmp0*v + _tmp1*_tmp2)
+    _out_1_0 = w*(-_tmp0*_tmp2 + _tmp1*v)
     return [_out_0_0, _out_1_0]
 
 
@@ -1158,7 +1139,7 @@ _LOOKAHEAD_DRIFT_PACK = struct.Struct("2d").pack_into
 def lookahead_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (lookahead).
 
-    Returns shape (..., 2). Operations after CSE: 13.
+    Returns shape (..., 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1297,19 +1278,16 @@ def lookahead_det_factors_D_q(q, eta, p):
 
 def _lookahead_linearizing_torque_constants(_p):
     """The terms of lookahead_linearizing_torque that read the parameters alone."""
-    m0, J0, d0, m1, J1, d1, e1, L, = _p
-    _tmp6 = (1/2)*m1
+    m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp7 = 1.0/(d1*d1)
-    _tmp8 = J1*_tmp7
-    _tmp9 = _tmp7*(e1*e1)
-    _tmp11 = _tmp8 + m1*(_tmp9 - 1.0)
-    _tmp13 = d0*m0
-    _k0 = _tmp6 * (_tmp9 + 1.0) + 1 / 2 * _tmp8 + m0
+    _tmp12 = _tmp7*(J1 + (e1*e1)*m1)
+    _tmp11 = _tmp12 - m1
+    _tmp16 = d0*m0
+    _k0 = 1 / 2 * _tmp12 + m0 + 1 / 2 * m1
     _k1 = -1 / 2 * _tmp11
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k2 = 1 / 2 * _tmp11
-    _k3 = -_tmp11
-    return (_tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp13, _k0, _k1, _Mr_1_1, _k2, _k3,)
+    _k2 = 1 / 4 * _tmp11
+    return (_tmp7, _tmp12, _tmp11, _tmp16, _k0, _k1, _Mr_1_1, _k2,)
 
 
 #: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1320,29 +1298,29 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     """lookahead_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
-    m0, J0, d0, m1, J1, d1, e1, L, = _p
+    _, _, _, _, _, d1, _, L, = _p
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
-    _tmp6, _tmp7, _tmp8, _tmp9, _tmp11, _tmp13, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
+    _tmp7, _tmp12, _tmp11, _tmp16, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp0 = math.cos(theta0)
     _tmp1 = math.sin(theta0)
-    _tmp2 = L*_tmp1
-    _tmp3 = L*_tmp0
-    _tmp14 = v*w
     _tmp5 = (w*w)
     _tmp10 = 2.0*theta0 - 2.0*theta1
-    _Phi_0_1 = -_tmp2
-    _drift_0_0 = -_tmp1*_tmp14 - _tmp3*_tmp5
-    _drift_1_0 = _tmp0*_tmp14 - _tmp2*_tmp5
+    _tmp13 = L*_tmp1
+    _tmp14 = L*_tmp0
+    _tmp17 = v*w
+    _Phi_0_1 = -_tmp13
+    _drift_0_0 = -_tmp1*_tmp17 - _tmp14*_tmp5
+    _drift_1_0 = _tmp0*_tmp17 - _tmp13*_tmp5
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp10)
-    _Vr_0_0 = _k2 * _tmp14 * math.sin(_tmp10) - _tmp13 * _tmp5 + 1 / 4 * (v * v) * (_k3 * math.cos(theta0 - theta1) + _tmp11 * math.cos(3.0 * theta0 - 3.0 * theta1)) / d1
-    _Vr_1_0 = _tmp13*_tmp14
+    _Vr_0_0 = _k2 * v * (2.0 * w * math.sin(_tmp10) + v * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1) - _tmp16 * _tmp5
+    _Vr_1_0 = _tmp16*_tmp17
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
-    _det = _tmp0*_tmp3 - _Phi_0_1*_tmp1
+    _det = _tmp0*_tmp14 - _Phi_0_1*_tmp1
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp3*_e_0_0)
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp14*_e_0_0)
     _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
     _Mu_1_0 = _Mr_1_1*_uu_1_0
@@ -1358,29 +1336,27 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     m0, J0, d0, m1, J1, d1, e1, L, = _p
     _tmp0 = np.cos(theta0)
     _tmp1 = np.sin(theta0)
-    _tmp2 = L*_tmp1
-    _tmp3 = L*_tmp0
-    _tmp14 = v*w
     _tmp5 = w**2
-    _tmp6 = (1/2)*m1
     _tmp7 = 1/d1**2
-    _tmp8 = J1*_tmp7
-    _tmp9 = _tmp7*e1**2
     _tmp10 = 2*theta0 - 2*theta1
-    _tmp11 = _tmp8 + m1*(_tmp9 - 1)
-    _tmp13 = d0*m0
-    _Phi_0_1 = -_tmp2
-    _drift_0_0 = -_tmp1*_tmp14 - _tmp3*_tmp5
-    _drift_1_0 = _tmp0*_tmp14 - _tmp2*_tmp5
-    _Mr_0_0 = _tmp6 * (_tmp9 + 1) + 1 / 2 * _tmp8 + m0 + -1 / 2 * _tmp11 * np.cos(_tmp10)
+    _tmp12 = _tmp7*(J1 + e1**2*m1)
+    _tmp11 = _tmp12 - m1
+    _tmp13 = L*_tmp1
+    _tmp14 = L*_tmp0
+    _tmp17 = v*w
+    _tmp16 = d0*m0
+    _Phi_0_1 = -_tmp13
+    _drift_0_0 = -_tmp1*_tmp17 - _tmp14*_tmp5
+    _drift_1_0 = _tmp0*_tmp17 - _tmp13*_tmp5
+    _Mr_0_0 = 1 / 2 * _tmp12 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp11 * np.cos(_tmp10)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/2)*_tmp11*_tmp14*np.sin(_tmp10) - _tmp13*_tmp5 + (1/4)*v**2*(-_tmp11*np.cos(theta0 - theta1) + _tmp11*np.cos(3*theta0 - 3*theta1))/d1
-    _Vr_1_0 = _tmp13*_tmp14
+    _Vr_0_0 = (1/4)*_tmp11*v*(2*w*np.sin(_tmp10) + v*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1) - _tmp16*_tmp5
+    _Vr_1_0 = _tmp16*_tmp17
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
-    _det = _tmp0*_tmp3 - _Phi_0_1*_tmp1
+    _det = _tmp0*_tmp14 - _Phi_0_1*_tmp1
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp3*_e_0_0)
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp14*_e_0_0)
     _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
     _Mu_1_0 = _Mr_1_1*_uu_1_0
@@ -1396,7 +1372,7 @@ _LOOKAHEAD_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def lookahead_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
-    Returns shape (..., 2). Operations after CSE: 60.
+    Returns shape (..., 2). Operations after CSE: 55.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1477,7 +1453,6 @@ def headings_output(q, eta, p):
 
 def _headings_decoupling_constants(_p):
     """The terms of headings_decoupling that read the parameters alone."""
-    _, _, _, _, _, d1, _, _, = _p
     _out_1_1 = 1.0
     return (_out_1_1,)
 
@@ -1564,7 +1539,7 @@ def _headings_drift_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _HEADINGS_DRIFT_CONSTANTS[0] = (_p[:], _headings_drift_constants(_p), None)
     _k0, = _c[1]
-    _out_0_0 = v * (w * math.cos(theta0 - theta1) / d1 - 1 / 2 * v * math.sin(2.0 * theta0 - 2.0 * theta1) / _k0)
+    _out_0_0 = v * w * math.cos(theta0 - theta1) / d1 - 1 / 2 * (v * v) * math.sin(2.0 * theta0 - 2.0 * theta1) / _k0
     return [_out_0_0, 0]
 
 
@@ -1573,7 +1548,7 @@ def _headings_drift_rows(_q, _eta, _p):
     _, _, theta0, theta1, = _q
     v, w, = _eta
     _, _, _, _, _, d1, _, _, = _p
-    _out_0_0 = v*(w*np.cos(theta0 - theta1)/d1 - 1/2*v*np.sin(2*theta0 - 2*theta1)/d1**2)
+    _out_0_0 = v*w*np.cos(theta0 - theta1)/d1 - 1/2*v**2*np.sin(2*theta0 - 2*theta1)/d1**2
     return [_out_0_0, 0]
 
 
@@ -1584,7 +1559,7 @@ _HEADINGS_DRIFT_PACK = struct.Struct("2d").pack_into
 def headings_drift(q, eta, p):
     r"""Drift of y^(r) = drift + Phi u (headings).
 
-    Returns shape (..., 2). Operations after CSE: 14.
+    Returns shape (..., 2). Operations after CSE: 15.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1748,18 +1723,16 @@ def _headings_linearizing_torque_constants(_p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1.0/d1
     _tmp4 = 1.0/(d1*d1)
-    _tmp8 = (1/2)*m1
-    _tmp9 = J1*_tmp4
-    _tmp10 = _tmp4*(e1*e1)
-    _tmp11 = _tmp9 + m1*(_tmp10 - 1.0)
-    _tmp13 = d0*m0
+    _tmp12 = _tmp4*(J1 + (e1*e1)*m1)
+    _tmp11 = _tmp12 - m1
+    _tmp15 = d0*m0
     _Phi_1_1 = 1.0
-    _k0 = _tmp8 * (_tmp10 + 1.0) + 1 / 2 * _tmp9 + m0
-    _k1 = -1 / 2 * _tmp11
+    _k0 = 1 / 2 * _tmp4
+    _k1 = 1 / 2 * _tmp12 + m0 + 1 / 2 * m1
+    _k2 = -1 / 2 * _tmp11
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k2 = 1 / 4 * _tmp0
-    _k3 = -_tmp11
-    return (_tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _Phi_1_1, _k0, _k1, _Mr_1_1, _k2, _k3,)
+    _k3 = 1 / 4 * _tmp11
+    return (_tmp0, _tmp4, _tmp12, _tmp11, _tmp15, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3,)
 
 
 #: (p, _headings_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1770,22 +1743,21 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     """headings_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta0, theta1, = _q
     v, w, = _eta
-    m0, J0, d0, m1, J1, d1, e1, _, = _p
     _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _HEADINGS_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _headings_linearizing_torque_constants(_p), None)
-    _tmp0, _tmp4, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _Phi_1_1, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
+    _tmp0, _tmp4, _tmp12, _tmp11, _tmp15, _Phi_1_1, _k0, _k1, _k2, _Mr_1_1, _k3, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp2 = math.cos(_tmp1)
-    _tmp3 = v*w
     _tmp5 = (v*v)
     _tmp6 = 2.0*theta0 - 2.0*theta1
-    _tmp7 = (1/2)*math.sin(_tmp6)
+    _tmp13 = v*w
+    _tmp14 = math.sin(_tmp6)
     _Phi_0_0 = _tmp0*math.sin(_tmp1)
-    _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
-    _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6)
-    _Vr_0_0 = _k2 * _tmp5 * (_k3 * _tmp2 + _tmp11 * math.cos(3.0 * theta0 - 3.0 * theta1)) + _tmp11 * _tmp3 * _tmp7 - _tmp13 * (w * w)
-    _Vr_1_0 = _tmp13*_tmp3
+    _drift_0_0 = _tmp0 * _tmp13 * _tmp2 - _k0 * _tmp14 * _tmp5
+    _Mr_0_0 = _k1 + _k2 * math.cos(_tmp6)
+    _Vr_0_0 = _k3 * (_tmp0 * _tmp5 * (-_tmp2 + math.cos(3.0 * theta0 - 3.0 * theta1)) + 2.0 * _tmp13 * _tmp14) - _tmp15 * (w * w)
+    _Vr_1_0 = _tmp13*_tmp15
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0 * _Phi_1_1
@@ -1807,23 +1779,21 @@ def _headings_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp0 = 1/d1
     _tmp1 = theta0 - theta1
     _tmp2 = np.cos(_tmp1)
-    _tmp3 = v*w
     _tmp4 = 1/d1**2
     _tmp5 = v**2
     _tmp6 = 2*theta0 - 2*theta1
-    _tmp7 = (1/2)*np.sin(_tmp6)
-    _tmp8 = (1/2)*m1
-    _tmp9 = J1*_tmp4
-    _tmp10 = _tmp4*e1**2
-    _tmp11 = _tmp9 + m1*(_tmp10 - 1)
-    _tmp13 = d0*m0
+    _tmp12 = _tmp4*(J1 + e1**2*m1)
+    _tmp11 = _tmp12 - m1
+    _tmp13 = v*w
+    _tmp14 = np.sin(_tmp6)
+    _tmp15 = d0*m0
     _Phi_0_0 = _tmp0*np.sin(_tmp1)
     _Phi_1_1 = 1
-    _drift_0_0 = _tmp0*_tmp2*_tmp3 - _tmp4*_tmp5*_tmp7
-    _Mr_0_0 = _tmp8 * (_tmp10 + 1) + 1 / 2 * _tmp9 + m0 + -1 / 2 * _tmp11 * np.cos(_tmp6)
+    _drift_0_0 = _tmp0 * _tmp13 * _tmp2 - 1 / 2 * _tmp4 * _tmp14 * _tmp5
+    _Mr_0_0 = 1 / 2 * _tmp12 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp11 * np.cos(_tmp6)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/4)*_tmp0*_tmp5*(-_tmp11*_tmp2 + _tmp11*np.cos(3*theta0 - 3*theta1)) + _tmp11*_tmp3*_tmp7 - _tmp13*w**2
-    _Vr_1_0 = _tmp13*_tmp3
+    _Vr_0_0 = (1/4)*_tmp11*(_tmp0*_tmp5*(-_tmp2 + np.cos(3*theta0 - 3*theta1)) + 2*_tmp13*_tmp14) - _tmp15*w**2
+    _Vr_1_0 = _tmp13*_tmp15
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0 * _Phi_1_1
@@ -1844,7 +1814,7 @@ _HEADINGS_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def headings_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (headings).
 
-    Returns shape (..., 2). Operations after CSE: 56.
+    Returns shape (..., 2). Operations after CSE: 52.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:28c007d147ae4caf9d128be7165a1de508e4c4c60377971b66fd5be2e2b40236
-# content:  sha256:e844643ad772d5e250b93365c62471227ef97c4d68ff8f3bd758f7266245a207
+# inputs:   sha256:43ff42a52d79a47ad497c26eeb38d2192a32aed9d8ddd40afedcb41e2a15e2a7
+# content:  sha256:4f5cfc441b61b662b70b7357045eea8f3d1c8488d4903a2591e74921f2c024cb
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "ce1e42b2963e6c8ee7c406a51cee3c8d6ad2c326b8b8617ca4af3e8efcc49fba"
+MANIFEST_SHA256 = "18509a8b61a10657d3db8008224bace7b4e833fa12e05f852e13ee07fdcd3691"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

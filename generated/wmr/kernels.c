@@ -2,8 +2,8 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f590a1a0a48ae642db7c95cab67956022e3bf1b57eeeffd6ad4b3b960bbbb5ca
-// content:  sha256:03fc2fe8d8ad6fbb4b6732990018916d5bcdb12146443c732c4b9d06d8cbff24
+// inputs:   sha256:4180b8bfa694fbe488b08997aff5c66a63557b39fc52eb24713d5b0b2dfc08f7
+// content:  sha256:6db32502f75cef1d8871da66b4a413bfaef78cb3774c6e0f3f15dfa3e2e669fb
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
  * Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -127,39 +127,33 @@ NHGEN_INLINE void eval_mass_matrix(const double *_q, const double *_p, double *_
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (15) */
-    const double _tmp0 = 2*m_w;
-    const double _tmp1 = _tmp0 + m_c;
-    const double _tmp2 = (1.0/2.0)*d*m_c*r/b;
-    const double _tmp3 = _tmp2*nhgen_sin(phi);
-    const double _tmp5 = _tmp2*nhgen_cos(phi);
+    /* Intermediate terms (9) */
+    const double _tmp16 = 2*m_w;
+    const double _tmp1 = _tmp16 + m_c;
     const double _tmp7 = (r*r);
-    const double _tmp8 = (1.0/2.0)*_tmp7;
     const double _tmp9 = (1.0/(b*b));
-    const double _tmp10 = I_c*_tmp9;
-    const double _tmp11 = (1.0/4.0)*_tmp7;
-    const double _tmp12 = I_m*_tmp9;
-    const double _tmp13 = _tmp9*(d*d)*m_c;
-    const double _tmp16 = _tmp10 + _tmp13;
-    const double _tmp14 = I_w + _tmp11*_tmp16 + _tmp8*(_tmp12 + m_w);
-    const double _tmp15 = -_tmp11*(_tmp0 + 2*_tmp12 + _tmp16);
+    const double _tmp17 = (1.0/4.0)*_tmp7*(_tmp16 + _tmp9*(I_c + 2*I_m + (d*d)*m_c));
+    const double _tmp14 = I_w + _tmp17;
+    const double _tmp18 = (1.0/2.0)*d*m_c*r/b;
+    const double _tmp19 = _tmp18*nhgen_sin(phi);
+    const double _tmp21 = _tmp18*nhgen_cos(phi);
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[0] = _tmp1;
-    _blk_out[2] = -_tmp3;
-    _blk_out[3] = _tmp3;
+    _blk_out[2] = -_tmp19;
+    _blk_out[3] = _tmp19;
     _blk_out[5] = _tmp1;
-    _blk_out[6] = _tmp5;
-    _blk_out[7] = -_tmp5;
-    _blk_out[8] = -_tmp3;
-    _blk_out[9] = _tmp5;
+    _blk_out[6] = _tmp21;
+    _blk_out[7] = -_tmp21;
+    _blk_out[8] = -_tmp19;
+    _blk_out[9] = _tmp21;
     _blk_out[10] = _tmp14;
-    _blk_out[11] = _tmp15;
-    _blk_out[12] = _tmp3;
-    _blk_out[13] = -_tmp5;
-    _blk_out[14] = _tmp15;
+    _blk_out[11] = -_tmp17;
+    _blk_out[12] = _tmp19;
+    _blk_out[13] = -_tmp21;
+    _blk_out[14] = -_tmp17;
     _blk_out[15] = _tmp14;
-    /* Total ops: 35 */
+    /* Total ops: 29 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -231,7 +225,7 @@ static const nhgen_arg_meta mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta mass_matrix_meta_ = {
     "mass_matrix", "mass matrix M(q)", 2, mass_matrix_args_,
-    2, {4, 4}, 16, 35,
+    2, {4, 4}, 16, 29,
 };
 
 const nhgen_kernel_meta *wmr_mass_matrix_meta(void)
@@ -719,23 +713,20 @@ NHGEN_INLINE void eval_reduced_mass_matrix(const double *_q, const double *_p, d
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (9) */
+    /* Intermediate terms (6) */
     const double _tmp0 = (r*r);
-    const double _tmp1 = (1.0/4.0)*_tmp0;
-    const double _tmp2 = _tmp1*m_c;
     const double _tmp3 = (1.0/(b*b));
-    const double _tmp4 = I_c*_tmp3;
-    const double _tmp5 = I_m*_tmp3;
-    const double _tmp6 = _tmp3*(d*d);
-    const double _tmp7 = I_w + _tmp0*((1.0/2.0)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1);
-    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6));
+    const double _tmp9 = _tmp3*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp10 = (1.0/4.0)*_tmp0;
+    const double _tmp7 = I_w + _tmp10*(_tmp9 + m_c + 4*m_w);
+    const double _tmp8 = _tmp10*(-_tmp9 + m_c);
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = _tmp7;
     _blk_out[1] = _tmp8;
     _blk_out[2] = _tmp8;
     _blk_out[3] = _tmp7;
-    /* Total ops: 24 */
+    /* Total ops: 17 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -795,7 +786,7 @@ static const nhgen_arg_meta reduced_mass_matrix_args_[] = {
 
 static const nhgen_kernel_meta reduced_mass_matrix_meta_ = {
     "reduced_mass_matrix", "reduced mass matrix S^T M S", 2, reduced_mass_matrix_args_,
-    2, {2, 2}, 4, 24,
+    2, {2, 2}, 4, 17,
 };
 
 const nhgen_kernel_meta *wmr_reduced_mass_matrix_meta(void)
@@ -911,18 +902,15 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (7) */
+    /* Intermediate terms (4) */
     const double _tmp0 = (r*r);
     const double _tmp1 = (1.0/(b*b));
-    const double _tmp2 = I_c*_tmp1;
-    const double _tmp3 = 2*I_m*_tmp1;
-    const double _tmp4 = _tmp1*(d*d);
-    const double _tmp5 = _tmp0*m_c;
-    const double _tmp6 = (1.0/2.0)*I_w + _tmp0*((1.0/8.0)*_tmp2 + (1.0/8.0)*_tmp3 + (1.0/2.0)*m_w) + _tmp5*((1.0/8.0)*_tmp4 + 1.0/8.0);
+    const double _tmp7 = _tmp1*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp6 = (1.0/2.0)*I_w + (1.0/8.0)*_tmp0*(_tmp7 + m_c + 4*m_w);
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/4.0)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp2 - _tmp3 + m_c*(1 - _tmp4)) + _tmp6*((theta_l_dot*theta_l_dot) + (theta_r_dot*theta_r_dot));
-    /* Total ops: 35 */
+    _blk_out[0] = (1.0/4.0)*_tmp0*theta_l_dot*theta_r_dot*(-_tmp7 + m_c) + _tmp6*((theta_l_dot*theta_l_dot) + (theta_r_dot*theta_r_dot));
+    /* Total ops: 26 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -983,7 +971,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 35,
+    0, {1, 1}, 1, 26,
 };
 
 const nhgen_kernel_meta *wmr_kinetic_energy_meta(void)
@@ -1011,27 +999,20 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     const double r = _p[7 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (16) */
-    const double _tmp0 = (1.0/2.0)*r;
-    const double _tmp1 = _tmp0*nhgen_cos(phi);
-    const double _tmp2 = _tmp0*nhgen_sin(phi);
+    /* Intermediate terms (9) */
     const double _tmp3 = (r*r);
-    const double _tmp4 = (1.0/4.0)*_tmp3;
-    const double _tmp5 = _tmp4*m_c;
     const double _tmp6 = (1.0/(b*b));
-    const double _tmp7 = I_c*_tmp6;
-    const double _tmp8 = I_m*_tmp6;
-    const double _tmp9 = _tmp6*(d*d);
-    const double _tmp10 = I_w + _tmp3*((1.0/2.0)*_tmp8 + m_w) + _tmp4*_tmp7 + _tmp5*(_tmp9 + 1);
-    const double _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 + m_c*(1 - _tmp9));
+    const double _tmp13 = _tmp6*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp14 = (1.0/4.0)*_tmp3;
+    const double _tmp10 = I_w + _tmp14*(_tmp13 + m_c + 4*m_w);
+    const double _tmp11 = _tmp14*(-_tmp13 + m_c);
     const double _tmp12 = theta_l_dot - theta_r_dot;
-    const double _tmp13 = (1.0/4.0)*_tmp6*d*m_c*(r*r*r);
-    const double _tmp14 = theta_l_dot + theta_r_dot;
-    const double _tmp15 = _tmp12*_tmp13;
+    const double _tmp15 = (1.0/2.0)*r*(theta_l_dot + theta_r_dot);
+    const double _tmp16 = (1.0/4.0)*_tmp12*_tmp6*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_qdot[4] = {0.0};
-    _blk_qdot[0] = _tmp1*_tmp14;
-    _blk_qdot[1] = _tmp14*_tmp2;
+    _blk_qdot[0] = _tmp15*nhgen_cos(phi);
+    _blk_qdot[1] = _tmp15*nhgen_sin(phi);
     _blk_qdot[2] = theta_r_dot;
     _blk_qdot[3] = theta_l_dot;
     double _blk_Mr[4] = {0.0};
@@ -1040,8 +1021,8 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_Mr[2] = _tmp11;
     _blk_Mr[3] = _tmp10;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp15*theta_l_dot;
-    _blk_Vr[1] = _tmp15*theta_r_dot;
+    _blk_Vr[0] = -_tmp16*theta_l_dot;
+    _blk_Vr[1] = _tmp16*theta_r_dot;
     double _blk_rhs[2];
     _blk_rhs[0] = _tau[0 * _ld] - _blk_Vr[0];
     _blk_rhs[1] = _tau[1 * _ld] - _blk_Vr[1];
@@ -1069,7 +1050,7 @@ NHGEN_INLINE void eval_forward_dynamics(const double *_q, const double *_eta, co
     _blk_out[3] = _blk_qdot[3];
     _blk_out[4] = _blk_etad[0];
     _blk_out[5] = _blk_etad[1];
-    /* Total ops: 42 */
+    /* Total ops: 34 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1139,7 +1120,7 @@ static const nhgen_arg_meta forward_dynamics_args_[] = {
 
 static const nhgen_kernel_meta forward_dynamics_meta_ = {
     "forward_dynamics", "[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')]", 4, forward_dynamics_args_,
-    1, {6, 1}, 6, 42,
+    1, {6, 1}, 6, 34,
 };
 
 const nhgen_kernel_meta *wmr_forward_dynamics_meta(void)
@@ -1164,19 +1145,15 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     const double d = _p[5 * _ld];
     const double b = _p[6 * _ld];
     const double r = _p[7 * _ld];
-    /* Intermediate terms (12) */
+    /* Intermediate terms (8) */
     const double _tmp0 = (r*r);
-    const double _tmp1 = (1.0/4.0)*_tmp0;
-    const double _tmp2 = _tmp1*m_c;
     const double _tmp3 = (1.0/(b*b));
-    const double _tmp4 = I_c*_tmp3;
-    const double _tmp5 = I_m*_tmp3;
-    const double _tmp6 = _tmp3*(d*d);
-    const double _tmp7 = I_w + _tmp0*((1.0/2.0)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1);
-    const double _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6));
+    const double _tmp10 = _tmp3*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp11 = (1.0/4.0)*_tmp0;
+    const double _tmp7 = I_w + _tmp11*(_tmp10 + m_c + 4*m_w);
+    const double _tmp8 = _tmp11*(-_tmp10 + m_c);
     const double _tmp9 = theta_l_dot - theta_r_dot;
-    const double _tmp10 = (1.0/4.0)*_tmp3*d*m_c*(r*r*r);
-    const double _tmp11 = _tmp10*_tmp9;
+    const double _tmp12 = (1.0/4.0)*_tmp3*_tmp9*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp7;
@@ -1184,15 +1161,15 @@ NHGEN_INLINE void eval_linearizing_torque(const double *_q, const double *_eta, 
     _blk_Mr[2] = _tmp8;
     _blk_Mr[3] = _tmp7;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp11*theta_l_dot;
-    _blk_Vr[1] = _tmp11*theta_r_dot;
+    _blk_Vr[0] = -_tmp12*theta_l_dot;
+    _blk_Vr[1] = _tmp12*theta_r_dot;
     double _blk_Mu[2];
     _blk_Mu[0] = _blk_Mr[0]*_u[0 * _ld] + _blk_Mr[1]*_u[1 * _ld];
     _blk_Mu[1] = _blk_Mr[2]*_u[0 * _ld] + _blk_Mr[3]*_u[1 * _ld];
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 34 */
+    /* Total ops: 27 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -1258,7 +1235,7 @@ static const nhgen_arg_meta linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta linearizing_torque_meta_ = {
     "linearizing_torque", "tau = S^T M S u + V' (paper 000 eq. 12)", 4, linearizing_torque_args_,
-    1, {2, 1}, 2, 34,
+    1, {2, 1}, 2, 27,
 };
 
 const nhgen_kernel_meta *wmr_linearizing_torque_meta(void)
@@ -1690,18 +1667,18 @@ NHGEN_INLINE void eval_lookahead_decoupling(const double *_q, const double *_eta
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
     const double _tmp8 = (1.0/2.0)*r;
-    const double _tmp3 = _tmp1*_tmp8;
+    const double _tmp9 = _tmp1*_tmp8;
     const double _tmp4 = L/b;
-    const double _tmp5 = _tmp3*_tmp4;
-    const double _tmp6 = _tmp0*_tmp8;
-    const double _tmp7 = _tmp4*_tmp6;
+    const double _tmp5 = _tmp4*_tmp9;
+    const double _tmp10 = _tmp0*_tmp8;
+    const double _tmp7 = _tmp10*_tmp4;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp0*_tmp8 - _tmp5;
-    _blk_out[1] = _tmp5 + _tmp6;
-    _blk_out[2] = _tmp3 + _tmp7;
-    _blk_out[3] = _tmp1*_tmp8 - _tmp7;
-    /* Total ops: 14 */
+    _blk_out[0] = _tmp10 - _tmp5;
+    _blk_out[1] = _tmp10 + _tmp5;
+    _blk_out[2] = _tmp7 + _tmp9;
+    _blk_out[3] = -_tmp7 + _tmp9;
+    /* Total ops: 12 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -1765,7 +1742,7 @@ static const nhgen_arg_meta lookahead_decoupling_args_[] = {
 
 static const nhgen_kernel_meta lookahead_decoupling_meta_ = {
     "lookahead_decoupling", "decoupling matrix Phi (lookahead)", 3, lookahead_decoupling_args_,
-    2, {2, 2}, 4, 14,
+    2, {2, 2}, 4, 12,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_decoupling_meta(void)
@@ -2157,51 +2134,44 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (27) */
+    /* Intermediate terms (20) */
     const double _tmp0 = nhgen_cos(phi);
     const double _tmp1 = nhgen_sin(phi);
-    const double _tmp25 = (1.0/2.0)*r;
-    const double _tmp3 = _tmp1*_tmp25;
     const double _tmp4 = (1.0/b);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = _tmp3*_tmp5;
-    const double _tmp7 = _tmp0*_tmp25;
-    const double _tmp8 = _tmp5*_tmp7;
     const double _tmp9 = (theta_l_dot*theta_l_dot);
     const double _tmp10 = (theta_r_dot*theta_r_dot);
     const double _tmp11 = -_tmp10 + _tmp9;
     const double _tmp12 = (r*r);
-    const double _tmp13 = (1.0/4.0)*_tmp12;
-    const double _tmp14 = _tmp13*_tmp4;
     const double _tmp15 = (1.0/(b*b));
-    const double _tmp16 = L*_tmp13*_tmp15*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot);
-    const double _tmp17 = _tmp13*m_c;
-    const double _tmp18 = I_c*_tmp15;
-    const double _tmp19 = I_m*_tmp15;
-    const double _tmp20 = _tmp15*(d*d);
-    const double _tmp21 = I_w + _tmp12*((1.0/2.0)*_tmp19 + m_w) + _tmp13*_tmp18 + _tmp17*(_tmp20 + 1);
-    const double _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 + m_c*(1 - _tmp20));
+    const double _tmp24 = (1.0/4.0)*_tmp12;
+    const double _tmp16 = L*_tmp15*_tmp24*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot);
+    const double _tmp25 = _tmp15*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp21 = I_w + _tmp24*(_tmp25 + m_c + 4*m_w);
+    const double _tmp22 = _tmp24*(-_tmp25 + m_c);
     const double _tmp23 = theta_l_dot - theta_r_dot;
-    const double _tmp24 = (1.0/4.0)*_tmp15*d*m_c*(r*r*r);
-    const double _tmp26 = _tmp11*_tmp14;
-    const double _tmp27 = _tmp23*_tmp24;
+    const double _tmp26 = L*_tmp4;
+    const double _tmp27 = _tmp1*_tmp26;
+    const double _tmp28 = (1.0/2.0)*r;
+    const double _tmp29 = _tmp0*_tmp26;
+    const double _tmp30 = _tmp11*_tmp24*_tmp4;
+    const double _tmp31 = (1.0/4.0)*_tmp15*_tmp23*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp0*_tmp25 - _tmp6;
-    _blk_Phi[1] = _tmp6 + _tmp7;
-    _blk_Phi[2] = _tmp3 + _tmp8;
-    _blk_Phi[3] = _tmp1*_tmp25 - _tmp8;
+    _blk_Phi[0] = _tmp28*(_tmp0 - _tmp27);
+    _blk_Phi[1] = _tmp28*(_tmp0 + _tmp27);
+    _blk_Phi[2] = _tmp28*(_tmp1 + _tmp29);
+    _blk_Phi[3] = _tmp28*(_tmp1 - _tmp29);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp0*_tmp16 + _tmp1*_tmp26;
-    _blk_drift[1] = -_tmp0*_tmp26 + _tmp1*_tmp16;
+    _blk_drift[0] = _tmp0*_tmp16 + _tmp1*_tmp30;
+    _blk_drift[1] = -_tmp0*_tmp30 + _tmp1*_tmp16;
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp21;
     _blk_Mr[1] = _tmp22;
     _blk_Mr[2] = _tmp22;
     _blk_Mr[3] = _tmp21;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp27*theta_l_dot;
-    _blk_Vr[1] = _tmp27*theta_r_dot;
+    _blk_Vr[0] = -_tmp31*theta_l_dot;
+    _blk_Vr[1] = _tmp31*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -2228,7 +2198,7 @@ NHGEN_INLINE void eval_lookahead_linearizing_torque(const double *_q, const doub
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 67 */
+    /* Total ops: 60 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2294,7 +2264,7 @@ static const nhgen_arg_meta lookahead_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta lookahead_linearizing_torque_meta_ = {
     "lookahead_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead)", 4, lookahead_linearizing_torque_args_,
-    1, {2, 1}, 2, 67,
+    1, {2, 1}, 2, 60,
 };
 
 const nhgen_kernel_meta *wmr_lookahead_linearizing_torque_meta(void)
@@ -2322,32 +2292,23 @@ NHGEN_INLINE void eval_circle_output(const double *_q, const double *_eta, const
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (19) */
+    /* Intermediate terms (10) */
     const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = y0 - yf;
+    const double _tmp12 = y0 - yf;
     const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = x0 - xf;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp16 = theta_l_dot + theta_r_dot;
-    const double _tmp7 = _tmp16*_tmp6;
-    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
-    const double _tmp9 = theta_l_dot*y0;
-    const double _tmp10 = theta_r_dot*yf;
+    const double _tmp13 = x0 - xf;
+    const double _tmp14 = theta_l_dot + theta_r_dot;
+    const double _tmp8 = (1.0/sqrt(L*(L + 2*_tmp0*_tmp12 + 2*_tmp13*_tmp3) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
     const double _tmp11 = (1.0/b);
-    const double _tmp12 = L*_tmp11;
-    const double _tmp13 = theta_r_dot*xf;
-    const double _tmp14 = theta_l_dot*xf;
-    const double _tmp15 = _tmp6*_tmp8;
-    const double _tmp17 = theta_r_dot*y0;
-    const double _tmp18 = theta_l_dot*yf;
+    const double _tmp15 = theta_l_dot - theta_r_dot;
+    const double _tmp16 = (1.0/2.0)*r;
+    const double _tmp17 = L*_tmp11*_tmp15;
     /* Outputs */
     double _blk_out[3] = {0.0};
-    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
-    _blk_out[1] = _tmp7;
-    _blk_out[2] = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + x0*(theta_l_dot - theta_r_dot)) + _tmp17 - _tmp18 + _tmp9) + _tmp3*(L*_tmp11*(_tmp17 + _tmp18) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0));
-    /* Total ops: 74 */
+    _blk_out[0] = -R + sqrt(((L*_tmp0 + _tmp12)*(L*_tmp0 + _tmp12)) + ((L*_tmp3 + _tmp13)*(L*_tmp3 + _tmp13)));
+    _blk_out[1] = _tmp14*_tmp16;
+    _blk_out[2] = _tmp16*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp17) + _tmp3*(-_tmp12*_tmp17 + _tmp13*_tmp14));
+    /* Total ops: 56 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2414,7 +2375,7 @@ static const nhgen_arg_meta circle_output_args_[] = {
 
 static const nhgen_kernel_meta circle_output_meta_ = {
     "circle_output", "distance to a circle and forward speed: outputs and derivatives below r", 4, circle_output_args_,
-    1, {3, 1}, 3, 74,
+    1, {3, 1}, 3, 56,
 };
 
 const nhgen_kernel_meta *wmr_circle_output_meta(void)
@@ -2440,27 +2401,23 @@ NHGEN_INLINE void eval_circle_decoupling(const double *_q, const double *_eta, c
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (13) */
+    /* Intermediate terms (9) */
     const double _tmp13 = x0 - xf;
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = 2*L;
     const double _tmp14 = y0 - yf;
     const double _tmp4 = nhgen_sin(phi);
-    const double _tmp5 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp5/sqrt((L*L) + _tmp2*(_tmp1*_tmp13 + _tmp14*_tmp4) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf));
-    const double _tmp7 = L*_tmp6;
-    const double _tmp8 = L/b;
-    const double _tmp9 = _tmp13*_tmp8;
-    const double _tmp10 = _tmp4*_tmp6;
-    const double _tmp11 = _tmp14*_tmp8;
-    const double _tmp12 = _tmp1*_tmp6;
+    const double _tmp15 = (1.0/2.0)*r;
+    const double _tmp6 = _tmp15/sqrt(L*(L + 2*_tmp1*_tmp13 + 2*_tmp14*_tmp4) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf));
+    const double _tmp16 = L/b;
+    const double _tmp17 = _tmp14*_tmp16;
+    const double _tmp18 = _tmp13*_tmp16;
     /* Outputs */
     double _blk_out[4] = {0.0};
-    _blk_out[0] = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp13) + _tmp7;
-    _blk_out[1] = _tmp10*(_tmp14 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7;
-    _blk_out[2] = _tmp5;
-    _blk_out[3] = _tmp5;
-    /* Total ops: 47 */
+    _blk_out[0] = _tmp6*(L + _tmp1*(_tmp13 + _tmp17) + _tmp4*(-_tmp18 + y0 - yf));
+    _blk_out[1] = _tmp6*(L + _tmp1*(-_tmp17 + x0 - xf) + _tmp4*(_tmp14 + _tmp18));
+    _blk_out[2] = _tmp15;
+    _blk_out[3] = _tmp15;
+    /* Total ops: 46 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2528,7 +2485,7 @@ static const nhgen_arg_meta circle_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_decoupling_meta_ = {
     "circle_decoupling", "decoupling matrix Phi (circle)", 4, circle_decoupling_args_,
-    2, {2, 2}, 4, 47,
+    2, {2, 2}, 4, 46,
 };
 
 const nhgen_kernel_meta *wmr_circle_decoupling_meta(void)
@@ -2555,48 +2512,32 @@ NHGEN_INLINE void eval_circle_drift(const double *_q, const double *_eta, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (37) */
+    /* Intermediate terms (21) */
     const double _tmp0 = (1.0/b);
-    const double _tmp33 = theta_l_dot + theta_r_dot;
-    const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = L*_tmp2*_tmp33;
-    const double _tmp4 = x0 - xf;
+    const double _tmp39 = theta_l_dot + theta_r_dot;
+    const double _tmp33 = x0 - xf;
     const double _tmp5 = nhgen_cos(phi);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = y0 - yf;
+    const double _tmp34 = y0 - yf;
     const double _tmp8 = nhgen_sin(phi);
-    const double _tmp9 = L*_tmp8;
-    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
+    const double _tmp10 = L*(L + 2*_tmp33*_tmp5 + 2*_tmp34*_tmp8) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
-    const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
-    const double _tmp13 = theta_l_dot*y0;
-    const double _tmp14 = theta_r_dot*yf;
-    const double _tmp15 = L*_tmp0;
-    const double _tmp16 = theta_r_dot*xf;
-    const double _tmp17 = theta_l_dot*xf;
-    const double _tmp34 = theta_r_dot*y0;
-    const double _tmp35 = theta_l_dot*yf;
-    const double _tmp36 = theta_l_dot - theta_r_dot;
-    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35;
+    const double _tmp12 = L*_tmp11*(_tmp33*_tmp8 - _tmp34*_tmp5);
+    const double _tmp40 = theta_l_dot - theta_r_dot;
+    const double _tmp41 = L*_tmp0;
+    const double _tmp44 = _tmp40*_tmp41;
+    const double _tmp18 = _tmp33*_tmp44 + _tmp34*_tmp39;
     const double _tmp19 = (1.0/sqrt(_tmp10));
-    const double _tmp20 = _tmp2*_tmp5;
-    const double _tmp21 = _tmp19*_tmp20;
-    const double _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0;
-    const double _tmp23 = _tmp2*_tmp8;
-    const double _tmp24 = _tmp19*_tmp23;
-    const double _tmp25 = _tmp18*_tmp23;
-    const double _tmp26 = _tmp20*_tmp22;
-    const double _tmp37 = _tmp25 + _tmp26 + _tmp3;
-    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24);
-    const double _tmp28 = _tmp19*_tmp33;
-    const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
-    const double _tmp30 = _tmp15*_tmp36;
-    const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
-    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37);
+    const double _tmp22 = _tmp33*_tmp39 - _tmp34*_tmp44;
+    const double _tmp38 = L*_tmp39 + _tmp18*_tmp8 + _tmp22*_tmp5;
+    const double _tmp43 = (1.0/4.0)*(r*r);
+    const double _tmp27 = _tmp0*_tmp43*(_tmp12*_tmp38 + _tmp19*(_tmp18*_tmp5 - _tmp22*_tmp8));
+    const double _tmp29 = _tmp11*(-L*_tmp5 - _tmp33);
+    const double _tmp31 = _tmp11*(-L*_tmp8 - _tmp34);
+    const double _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38));
     /* Outputs */
     double _blk_out[2] = {0.0};
     _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
-    /* Total ops: 107 */
+    /* Total ops: 89 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -2662,7 +2603,7 @@ static const nhgen_arg_meta circle_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_drift_meta_ = {
     "circle_drift", "drift of y^(r) = drift + Phi u (circle)", 4, circle_drift_args_,
-    1, {2, 1}, 2, 107,
+    1, {2, 1}, 2, 89,
 };
 
 const nhgen_kernel_meta *wmr_circle_drift_meta(void)
@@ -2688,17 +2629,15 @@ NHGEN_INLINE void eval_circle_det_decoupling(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (6) */
+    /* Intermediate terms (4) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = 2*xf;
-    const double _tmp3 = 2*yf;
-    const double _tmp4 = L*_tmp1;
-    const double _tmp5 = L*_tmp0;
+    const double _tmp2 = x0 - xf;
+    const double _tmp3 = y0 - yf;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*(x0 - xf) + _tmp1*(-y0 + yf))/(b*sqrt((L*L) - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + (xf*xf) + y0*(-_tmp3 + 2*_tmp5 + y0) + (yf*yf)));
-    /* Total ops: 39 */
+    _blk_out[0] = -1.0/2.0*L*(r*r)*(_tmp0*_tmp2 - _tmp1*_tmp3)/(b*sqrt(L*(L + 2*_tmp0*_tmp3 + 2*_tmp1*_tmp2) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
+    /* Total ops: 35 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -2763,7 +2702,7 @@ static const nhgen_arg_meta circle_det_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_det_decoupling_meta_ = {
     "circle_det_decoupling", "det Phi (circle)", 4, circle_det_decoupling_args_,
-    0, {1, 1}, 1, 39,
+    0, {1, 1}, 1, 35,
 };
 
 const nhgen_kernel_meta *wmr_circle_det_decoupling_meta(void)
@@ -2789,21 +2728,19 @@ NHGEN_INLINE void eval_circle_det_factors(const double *_q, const double *_eta, 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (6) */
+    /* Intermediate terms (4) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = 2*xf;
-    const double _tmp3 = 2*yf;
-    const double _tmp4 = L*_tmp1;
-    const double _tmp5 = L*_tmp0;
+    const double _tmp2 = x0 - xf;
+    const double _tmp3 = y0 - yf;
     /* Outputs */
     double _blk_out[5] = {0.0};
     _blk_out[0] = L;
     _blk_out[1] = r;
-    _blk_out[2] = _tmp0*(x0 - xf) + _tmp1*(-y0 + yf);
+    _blk_out[2] = _tmp0*_tmp2 - _tmp1*_tmp3;
     _blk_out[3] = b;
-    _blk_out[4] = (L*L) - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + (xf*xf) + y0*(-_tmp3 + 2*_tmp5 + y0) + (yf*yf);
-    /* Total ops: 30 */
+    _blk_out[4] = L*(L + 2*_tmp0*_tmp3 + 2*_tmp1*_tmp2) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
+    /* Total ops: 26 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -2872,7 +2809,7 @@ static const nhgen_arg_meta circle_det_factors_args_[] = {
 
 static const nhgen_kernel_meta circle_det_factors_meta_ = {
     "circle_det_factors", "factors of det Phi (circle), ordered as the manifest's singular_set", 4, circle_det_factors_args_,
-    1, {5, 1}, 5, 30,
+    1, {5, 1}, 5, 26,
 };
 
 const nhgen_kernel_meta *wmr_circle_det_factors_meta(void)
@@ -2898,27 +2835,26 @@ NHGEN_INLINE void eval_circle_det_factors_D_q(const double *_q, const double *_e
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
+    /* Intermediate terms (8) */
     const double _tmp0 = nhgen_sin(phi);
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = (1.0/2.0)*r/b;
-    const double _tmp3 = _tmp2*(_tmp0*(y0 - yf) + _tmp1*(x0 - xf));
-    const double _tmp4 = 2*x0;
-    const double _tmp5 = 2*L;
-    const double _tmp6 = 2*yf;
-    const double _tmp8 = _tmp4 - 2*xf;
-    const double _tmp7 = L*_tmp2*(-_tmp0*_tmp8 + _tmp1*(-_tmp6 + 2*y0));
+    const double _tmp8 = y0 - yf;
+    const double _tmp9 = x0 - xf;
+    const double _tmp10 = r/b;
+    const double _tmp3 = (1.0/2.0)*_tmp10*(_tmp0*_tmp8 + _tmp1*_tmp9);
+    const double _tmp7 = L*_tmp10*(-_tmp0*_tmp9 + _tmp1*_tmp8);
+    const double _tmp11 = 2*L;
     /* Outputs */
     double _blk_out[20] = {0.0};
     _blk_out[8] = _tmp0;
     _blk_out[9] = -_tmp1;
     _blk_out[10] = _tmp3;
     _blk_out[11] = -_tmp3;
-    _blk_out[16] = _tmp1*_tmp5 + _tmp8;
-    _blk_out[17] = _tmp0*_tmp5 - _tmp6 + 2*y0;
+    _blk_out[16] = _tmp1*_tmp11 + 2*x0 - 2*xf;
+    _blk_out[17] = _tmp0*_tmp11 + 2*y0 - 2*yf;
     _blk_out[18] = _tmp7;
     _blk_out[19] = -_tmp7;
-    /* Total ops: 31 */
+    /* Total ops: 29 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3002,7 +2938,7 @@ static const nhgen_arg_meta circle_det_factors_D_q_args_[] = {
 
 static const nhgen_kernel_meta circle_det_factors_D_q_meta_ = {
     "circle_det_factors_D_q", "Jacobian of the det Phi factors (circle) with respect to q", 4, circle_det_factors_D_q_args_,
-    2, {5, 4}, 20, 31,
+    2, {5, 4}, 20, 29,
 };
 
 const nhgen_kernel_meta *wmr_circle_det_factors_D_q_meta(void)
@@ -3040,90 +2976,73 @@ NHGEN_INLINE void eval_circle_law(const double *_q, const double *_eta, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (68) */
+    /* Intermediate terms (51) */
     const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L*_tmp0;
     const double _tmp64 = y0 - yf;
-    const double _tmp3 = _tmp1 + _tmp64;
+    const double _tmp96 = L*_tmp0;
+    const double _tmp3 = _tmp64 + _tmp96;
     const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = L*_tmp4;
     const double _tmp65 = x0 - xf;
-    const double _tmp7 = _tmp5 + _tmp65;
+    const double _tmp97 = L*_tmp4;
+    const double _tmp7 = _tmp65 + _tmp97;
     const double _tmp8 = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
-    const double _tmp9 = (1.0/2.0)*r;
-    const double _tmp66 = theta_l_dot + theta_r_dot;
-    const double _tmp10 = _tmp66*_tmp9;
-    const double _tmp11 = (L*L) + 2*_tmp1*_tmp64 + 2*_tmp5*_tmp65 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
+    const double _tmp83 = theta_l_dot + theta_r_dot;
+    const double _tmp98 = _tmp0*_tmp64;
+    const double _tmp99 = _tmp4*_tmp65;
+    const double _tmp11 = L*(L + 2*_tmp98 + 2*_tmp99) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp12 = (1.0/sqrt(_tmp11));
-    const double _tmp13 = L*_tmp12;
-    const double _tmp14 = theta_l_dot*y0;
-    const double _tmp15 = theta_r_dot*yf;
     const double _tmp16 = (1.0/b);
-    const double _tmp17 = L*_tmp16;
-    const double _tmp18 = theta_r_dot*xf;
-    const double _tmp19 = theta_l_dot*xf;
-    const double _tmp67 = theta_r_dot*y0;
-    const double _tmp68 = theta_l_dot*yf;
-    const double _tmp69 = theta_l_dot - theta_r_dot;
-    const double _tmp20 = _tmp14 - _tmp15 + _tmp17*(_tmp18 - _tmp19 + _tmp69*x0) + _tmp67 - _tmp68;
-    const double _tmp21 = _tmp0*_tmp9;
-    const double _tmp22 = _tmp12*_tmp21;
-    const double _tmp23 = L*_tmp16*(_tmp67 + _tmp68) - _tmp17*(_tmp14 + _tmp15) - _tmp18 - _tmp19 + _tmp66*x0;
-    const double _tmp24 = _tmp4*_tmp9;
-    const double _tmp25 = _tmp12*_tmp24;
-    const double _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25;
-    const double _tmp27 = _tmp26*k1 + _tmp8*k2;
-    const double _tmp28 = k3*(_tmp10 - y2d);
-    const double _tmp29 = _tmp13*_tmp9;
-    const double _tmp30 = _tmp17*_tmp65;
-    const double _tmp31 = _tmp17*_tmp64;
-    const double _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp65) + _tmp29;
-    const double _tmp33 = _tmp22*(_tmp30 + _tmp64) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29;
-    const double _tmp34 = _tmp9*(_tmp32 - _tmp33);
+    const double _tmp87 = theta_l_dot - theta_r_dot;
+    const double _tmp100 = L*_tmp16;
+    const double _tmp101 = _tmp100*_tmp65;
+    const double _tmp20 = _tmp101*_tmp87 + _tmp64*_tmp83;
+    const double _tmp102 = _tmp100*_tmp64;
+    const double _tmp23 = -_tmp102*_tmp87 + _tmp65*_tmp83;
+    const double _tmp74 = r*(L*_tmp83 + _tmp0*_tmp20 + _tmp23*_tmp4);
+    const double _tmp103 = (1.0/2.0)*_tmp74;
+    const double _tmp104 = _tmp103*_tmp12;
+    const double _tmp27 = _tmp104*k1 + _tmp8*k2;
+    const double _tmp105 = (1.0/2.0)*r;
+    const double _tmp106 = _tmp105*_tmp83;
+    const double _tmp28 = k3*(_tmp106 - y2d);
+    const double _tmp107 = _tmp105*_tmp12;
+    const double _tmp32 = _tmp107*(L + _tmp0*(-_tmp101 + y0 - yf) + _tmp4*(_tmp102 + _tmp65));
+    const double _tmp33 = _tmp107*(L + _tmp0*(_tmp101 + _tmp64) + _tmp4*(-_tmp102 + x0 - xf));
+    const double _tmp34 = _tmp105*(_tmp32 - _tmp33);
     const double _tmp35 = (1.0/_tmp34);
-    const double _tmp36 = L*_tmp10;
     const double _tmp37 = (1.0/(_tmp11*sqrt(_tmp11)));
-    const double _tmp38 = _tmp37*(_tmp1*_tmp65 - _tmp5*_tmp64);
-    const double _tmp39 = _tmp20*_tmp21;
-    const double _tmp40 = _tmp23*_tmp24;
-    const double _tmp70 = _tmp36 + _tmp39 + _tmp40;
-    const double _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp38*_tmp70);
-    const double _tmp42 = _tmp10*_tmp12;
-    const double _tmp43 = -_tmp37*_tmp7;
-    const double _tmp44 = _tmp17*_tmp69;
-    const double _tmp45 = -_tmp3*_tmp37;
-    const double _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp45*_tmp70) + _tmp24*(_tmp22*_tmp44 + _tmp4*_tmp42 + _tmp43*_tmp70);
-    const double _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46));
+    const double _tmp95 = _tmp0*_tmp65 - _tmp4*_tmp64;
+    const double _tmp108 = (r*r);
+    const double _tmp109 = _tmp37*_tmp95;
+    const double _tmp110 = L*_tmp109;
+    const double _tmp117 = (1.0/4.0)*_tmp108;
+    const double _tmp41 = _tmp117*_tmp16*((L*L)*_tmp109*_tmp83 + _tmp0*(_tmp110*_tmp20 - _tmp12*_tmp23) + _tmp4*(_tmp110*_tmp23 + _tmp12*_tmp20));
+    const double _tmp111 = _tmp103*_tmp37;
+    const double _tmp112 = _tmp16*_tmp87;
+    const double _tmp46 = _tmp105*(_tmp0*(_tmp107*(_tmp0*_tmp83 - _tmp112*_tmp97) - _tmp111*_tmp3) + _tmp4*(_tmp107*(_tmp112*_tmp96 + _tmp4*_tmp83) - _tmp111*_tmp7));
+    const double _tmp47 = _tmp105*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46));
     const double _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47);
     const double _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47);
-    const double _tmp50 = (r*r);
-    const double _tmp51 = (1.0/2.0)*_tmp50;
-    const double _tmp53 = _tmp0*_tmp65 - _tmp4*_tmp64;
     const double _tmp55 = (1.0/(b*b));
-    const double _tmp56 = (1.0/4.0)*_tmp55*d*m_c*(r*r*r);
-    const double _tmp57 = I_c*_tmp55;
-    const double _tmp58 = I_m*_tmp55;
-    const double _tmp59 = _tmp55*(d*d);
-    const double _tmp60 = (1.0/4.0)*_tmp50;
-    const double _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 + m_c*(1 - _tmp59));
-    const double _tmp62 = _tmp60*m_c;
-    const double _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp62*(_tmp59 + 1);
-    const double _tmp71 = _tmp56*_tmp69;
+    const double _tmp80 = _tmp55*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp61 = _tmp117*(-_tmp80 + m_c);
+    const double _tmp63 = I_w + _tmp117*(_tmp80 + m_c + 4*m_w);
+    const double _tmp115 = (1.0/4.0)*_tmp55*_tmp87*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp8;
-    _blk_out[1] = _tmp10;
-    _blk_out[2] = _tmp26;
+    _blk_out[1] = _tmp106;
+    _blk_out[2] = _tmp104;
     _blk_out[3] = -_tmp27;
     _blk_out[4] = -_tmp28;
     _blk_out[5] = _tmp48;
     _blk_out[6] = _tmp49;
     _blk_out[7] = _tmp34;
-    _blk_out[8] = (1.0/2.0)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + sqrt((((_tmp32 - _tmp9)*(_tmp32 - _tmp9)) + ((_tmp33 + _tmp9)*(_tmp33 + _tmp9)))*(((_tmp32 + _tmp9)*(_tmp32 + _tmp9)) + ((_tmp33 - _tmp9)*(_tmp33 - _tmp9)))))/fabs(_tmp34);
-    _blk_out[9] = fabs(_tmp53)/sqrt((_tmp53*_tmp53) + ((_tmp0*_tmp64 + _tmp4*_tmp65)*(_tmp0*_tmp64 + _tmp4*_tmp65)));
-    _blk_out[10] = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp71*theta_l_dot;
-    _blk_out[11] = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp71*theta_r_dot;
-    /* Total ops: 231 */
+    _blk_out[8] = (1.0/2.0)*((1.0/2.0)*_tmp108 + (_tmp32*_tmp32) + (_tmp33*_tmp33) + sqrt((((-_tmp105 + _tmp32)*(-_tmp105 + _tmp32)) + ((_tmp105 + _tmp33)*(_tmp105 + _tmp33)))*(((-_tmp105 + _tmp33)*(-_tmp105 + _tmp33)) + ((_tmp105 + _tmp32)*(_tmp105 + _tmp32)))))/fabs(_tmp34);
+    _blk_out[9] = fabs(_tmp95)/sqrt((_tmp95*_tmp95) + ((_tmp98 + _tmp99)*(_tmp98 + _tmp99)));
+    _blk_out[10] = -_tmp115*theta_l_dot + _tmp48*_tmp63 + _tmp49*_tmp61;
+    _blk_out[11] = _tmp115*theta_r_dot + _tmp48*_tmp61 + _tmp49*_tmp63;
+    /* Total ops: 204 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3203,7 +3122,7 @@ static const nhgen_arg_meta circle_law_args_[] = {
 
 static const nhgen_kernel_meta circle_law_meta_ = {
     "circle_law", "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, circle_law_args_,
-    1, {12, 1}, 12, 231,
+    1, {12, 1}, 12, 204,
 };
 
 const nhgen_kernel_meta *wmr_circle_law_meta(void)
@@ -3236,63 +3155,46 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (50) */
-    const double _tmp46 = x0 - xf;
+    /* Intermediate terms (33) */
+    const double _tmp45 = x0 - xf;
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp47 = y0 - yf;
+    const double _tmp46 = y0 - yf;
     const double _tmp4 = nhgen_sin(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (L*L) + 2*_tmp2*_tmp46 + 2*_tmp47*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
-    const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = _tmp7/sqrt(_tmp6);
-    const double _tmp9 = L*_tmp8;
+    const double _tmp6 = L*(L + 2*_tmp1*_tmp45 + 2*_tmp4*_tmp46) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp10 = (1.0/b);
-    const double _tmp11 = L*_tmp10;
-    const double _tmp12 = _tmp11*_tmp46;
-    const double _tmp13 = _tmp4*_tmp8;
-    const double _tmp14 = _tmp11*_tmp47;
-    const double _tmp15 = _tmp1*_tmp8;
-    const double _tmp48 = theta_l_dot + theta_r_dot;
-    const double _tmp17 = L*_tmp48*_tmp7;
+    const double _tmp58 = theta_l_dot + theta_r_dot;
     const double _tmp18 = (1.0/(_tmp6*sqrt(_tmp6)));
-    const double _tmp19 = _tmp18*(-_tmp2*_tmp47 + _tmp46*_tmp5);
-    const double _tmp20 = theta_l_dot*y0;
-    const double _tmp21 = theta_r_dot*yf;
-    const double _tmp22 = theta_r_dot*xf;
-    const double _tmp23 = theta_l_dot*xf;
-    const double _tmp49 = theta_r_dot*y0;
-    const double _tmp50 = theta_l_dot*yf;
-    const double _tmp51 = theta_l_dot - theta_r_dot;
-    const double _tmp24 = _tmp11*(_tmp22 - _tmp23 + _tmp51*x0) + _tmp20 - _tmp21 + _tmp49 - _tmp50;
-    const double _tmp25 = L*_tmp10*(_tmp49 + _tmp50) - _tmp11*(_tmp20 + _tmp21) - _tmp22 - _tmp23 + _tmp48*x0;
-    const double _tmp26 = _tmp4*_tmp7;
-    const double _tmp27 = _tmp24*_tmp26;
-    const double _tmp28 = _tmp1*_tmp7;
-    const double _tmp29 = _tmp25*_tmp28;
-    const double _tmp52 = _tmp17 + _tmp27 + _tmp29;
-    const double _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp19*_tmp52);
-    const double _tmp31 = _tmp18*(-_tmp2 - _tmp46);
-    const double _tmp32 = _tmp11*_tmp51;
-    const double _tmp33 = _tmp18*(-_tmp47 - _tmp5);
-    const double _tmp34 = _tmp26*(_tmp13*_tmp48 - _tmp15*_tmp32 + _tmp33*_tmp52) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp48 + _tmp31*_tmp52);
-    const double _tmp35 = (r*r);
-    const double _tmp36 = (1.0/4.0)*_tmp35;
-    const double _tmp37 = _tmp36*m_c;
+    const double _tmp19 = L*_tmp18*(-_tmp1*_tmp46 + _tmp4*_tmp45);
+    const double _tmp59 = theta_l_dot - theta_r_dot;
+    const double _tmp60 = L*_tmp10;
+    const double _tmp61 = _tmp45*_tmp60;
+    const double _tmp24 = _tmp46*_tmp58 + _tmp59*_tmp61;
+    const double _tmp62 = _tmp46*_tmp60;
+    const double _tmp25 = _tmp45*_tmp58 - _tmp59*_tmp62;
+    const double _tmp50 = (1.0/sqrt(_tmp6));
+    const double _tmp53 = L*_tmp58 + _tmp1*_tmp25 + _tmp24*_tmp4;
+    const double _tmp54 = (r*r);
+    const double _tmp63 = (1.0/4.0)*_tmp54;
+    const double _tmp30 = _tmp10*_tmp63*(_tmp19*_tmp53 + _tmp50*(_tmp1*_tmp24 - _tmp25*_tmp4));
+    const double _tmp64 = L*_tmp1;
+    const double _tmp31 = _tmp18*(-_tmp45 - _tmp64);
+    const double _tmp65 = L*_tmp4;
+    const double _tmp33 = _tmp18*(-_tmp46 - _tmp65);
+    const double _tmp66 = _tmp10*_tmp59;
+    const double _tmp34 = _tmp63*(_tmp1*(_tmp31*_tmp53 + _tmp50*(_tmp1*_tmp58 + _tmp65*_tmp66)) + _tmp4*(_tmp33*_tmp53 + _tmp50*(_tmp4*_tmp58 - _tmp64*_tmp66)));
     const double _tmp38 = (1.0/(b*b));
-    const double _tmp39 = I_c*_tmp38;
-    const double _tmp40 = I_m*_tmp38;
-    const double _tmp41 = _tmp38*(d*d);
-    const double _tmp42 = I_w + _tmp35*((1.0/2.0)*_tmp40 + m_w) + _tmp36*_tmp39 + _tmp37*(_tmp41 + 1);
-    const double _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 + m_c*(1 - _tmp41));
-    const double _tmp45 = (1.0/4.0)*_tmp38*d*m_c*(r*r*r);
-    const double _tmp53 = _tmp45*_tmp51;
+    const double _tmp57 = _tmp38*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp42 = I_w + _tmp63*(_tmp57 + m_c + 4*m_w);
+    const double _tmp43 = _tmp63*(-_tmp57 + m_c);
+    const double _tmp67 = (1.0/2.0)*r;
+    const double _tmp68 = _tmp50*_tmp67;
+    const double _tmp69 = (1.0/4.0)*_tmp38*_tmp59*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp46) + _tmp9;
-    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp47) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
-    _blk_Phi[2] = _tmp7;
-    _blk_Phi[3] = _tmp7;
+    _blk_Phi[0] = _tmp68*(L + _tmp1*(_tmp45 + _tmp62) + _tmp4*(-_tmp61 + y0 - yf));
+    _blk_Phi[1] = _tmp68*(L + _tmp1*(-_tmp62 + x0 - xf) + _tmp4*(_tmp46 + _tmp61));
+    _blk_Phi[2] = _tmp67;
+    _blk_Phi[3] = _tmp67;
     double _blk_drift[2] = {0.0};
     _blk_drift[0] = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34);
     double _blk_Mr[4] = {0.0};
@@ -3301,8 +3203,8 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     _blk_Mr[2] = _tmp43;
     _blk_Mr[3] = _tmp42;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp53*theta_l_dot;
-    _blk_Vr[1] = _tmp53*theta_r_dot;
+    _blk_Vr[0] = -_tmp69*theta_l_dot;
+    _blk_Vr[1] = _tmp69*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -3329,7 +3231,7 @@ NHGEN_INLINE void eval_circle_linearizing_torque(const double *_q, const double 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 156 */
+    /* Total ops: 133 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3399,7 +3301,7 @@ static const nhgen_arg_meta circle_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_linearizing_torque_meta_ = {
     "circle_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle)", 5, circle_linearizing_torque_args_,
-    1, {2, 1}, 2, 156,
+    1, {2, 1}, 2, 133,
 };
 
 const nhgen_kernel_meta *wmr_circle_linearizing_torque_meta(void)
@@ -3427,23 +3329,21 @@ NHGEN_INLINE void eval_line_output(const double *_q, const double *_eta, const d
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (10) */
+    /* Intermediate terms (8) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = nhgen_sin(phi);
-    const double _tmp3 = (1.0/2.0)*r;
-    const double _tmp4 = A*theta_l_dot;
-    const double _tmp5 = A*theta_r_dot;
-    const double _tmp6 = B*theta_r_dot;
-    const double _tmp7 = L/b;
-    const double _tmp8 = B*theta_l_dot;
-    const double _tmp9 = _tmp0*_tmp3;
+    const double _tmp3 = theta_l_dot + theta_r_dot;
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = (1.0/b);
+    const double _tmp6 = _tmp5*(theta_l_dot - theta_r_dot);
+    const double _tmp7 = L*_tmp6;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
-    _blk_out[1] = _tmp3*(theta_l_dot + theta_r_dot);
-    _blk_out[2] = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8));
-    /* Total ops: 38 */
+    _blk_out[1] = _tmp3*_tmp4;
+    _blk_out[2] = _tmp0*_tmp4*(_tmp1*(A*_tmp3 - B*_tmp7) + _tmp2*(A*_tmp7 + B*_tmp3));
+    /* Total ops: 35 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -3510,7 +3410,7 @@ static const nhgen_arg_meta line_output_args_[] = {
 
 static const nhgen_kernel_meta line_output_meta_ = {
     "line_output", "distance to a straight line and forward speed: outputs and derivatives below r", 4, line_output_args_,
-    1, {3, 1}, 3, 38,
+    1, {3, 1}, 3, 35,
 };
 
 const nhgen_kernel_meta *wmr_line_output_meta(void)
@@ -3641,20 +3541,19 @@ NHGEN_INLINE void eval_line_drift(const double *_q, const double *_eta, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
+    /* Intermediate terms (8) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = A*theta_l_dot;
-    const double _tmp2 = A*theta_r_dot;
-    const double _tmp3 = B*theta_r_dot;
-    const double _tmp4 = L*_tmp0;
-    const double _tmp5 = B*theta_l_dot;
     const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*nhgen_sin(phi) + (1.0/2.0)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*nhgen_cos(phi));
+    const double _tmp9 = theta_l_dot + theta_r_dot;
+    const double _tmp10 = theta_l_dot - theta_r_dot;
+    const double _tmp11 = _tmp0*_tmp10;
+    const double _tmp12 = L*_tmp11;
+    const double _tmp13 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp13*_tmp6*((A*_tmp12 + B*_tmp9)*nhgen_cos(phi) - (A*_tmp9 - B*_tmp12)*nhgen_sin(phi));
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
-    /* Total ops: 36 */
+    _blk_out[0] = -_tmp11*_tmp13*_tmp8;
+    /* Total ops: 28 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -3720,7 +3619,7 @@ static const nhgen_arg_meta line_drift_args_[] = {
 
 static const nhgen_kernel_meta line_drift_meta_ = {
     "line_drift", "drift of y^(r) = drift + Phi u (line)", 4, line_drift_args_,
-    1, {2, 1}, 2, 36,
+    1, {2, 1}, 2, 28,
 };
 
 const nhgen_kernel_meta *wmr_line_drift_meta(void)
@@ -4065,54 +3964,44 @@ NHGEN_INLINE void eval_line_law(const double *_q, const double *_eta, const doub
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (47) */
+    /* Intermediate terms (37) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = nhgen_sin(phi);
     const double _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
-    const double _tmp47 = (1.0/2.0)*r;
-    const double _tmp5 = _tmp47*(theta_l_dot + theta_r_dot);
-    const double _tmp6 = A*theta_l_dot;
-    const double _tmp7 = A*theta_r_dot;
-    const double _tmp8 = B*theta_r_dot;
+    const double _tmp47 = theta_l_dot + theta_r_dot;
+    const double _tmp48 = (1.0/2.0)*r;
+    const double _tmp5 = _tmp47*_tmp48;
     const double _tmp9 = (1.0/b);
-    const double _tmp10 = L*_tmp9;
-    const double _tmp11 = B*theta_l_dot;
-    const double _tmp12 = _tmp10*(-_tmp11 + _tmp8) + _tmp6 + _tmp7;
-    const double _tmp13 = _tmp0*_tmp47;
-    const double _tmp14 = _tmp1*_tmp13;
-    const double _tmp15 = _tmp10*(_tmp6 - _tmp7) + _tmp11 + _tmp8;
-    const double _tmp16 = _tmp13*_tmp2;
-    const double _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16;
+    const double _tmp49 = theta_l_dot - theta_r_dot;
+    const double _tmp50 = L*_tmp9;
+    const double _tmp51 = B*_tmp50;
+    const double _tmp12 = A*_tmp47 - _tmp49*_tmp51;
+    const double _tmp52 = A*_tmp50;
+    const double _tmp15 = B*_tmp47 + _tmp49*_tmp52;
+    const double _tmp53 = _tmp0*_tmp48;
+    const double _tmp17 = _tmp53*(_tmp1*_tmp12 + _tmp15*_tmp2);
     const double _tmp18 = _tmp17*k1 + _tmp3*k2;
     const double _tmp19 = k3*(_tmp5 - y2d);
-    const double _tmp20 = A*_tmp10;
-    const double _tmp21 = B*_tmp10;
-    const double _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20);
-    const double _tmp23 = _tmp22*_tmp47;
-    const double _tmp24 = _tmp14*(A + _tmp21);
-    const double _tmp25 = -B + _tmp20;
-    const double _tmp48 = -_tmp16*_tmp25 + _tmp24;
-    const double _tmp27 = -_tmp23 + (1.0/2.0)*_tmp48*r;
+    const double _tmp22 = _tmp53*(_tmp1*(A - _tmp51) + _tmp2*(B + _tmp52));
+    const double _tmp24 = _tmp1*_tmp53*(A + _tmp51);
+    const double _tmp25 = -B + _tmp52;
+    const double _tmp54 = _tmp2*_tmp25;
+    const double _tmp26 = _tmp24 - _tmp53*_tmp54;
+    const double _tmp27 = _tmp48*(-_tmp22 + _tmp26);
     const double _tmp28 = (1.0/_tmp27);
-    const double _tmp29 = _tmp0*_tmp1*_tmp15*_tmp47 - _tmp12*_tmp16;
-    const double _tmp30 = _tmp47*(-_tmp18 + _tmp29*_tmp9*(-_tmp47*theta_r_dot + (1.0/2.0)*r*theta_l_dot));
+    const double _tmp29 = _tmp53*(_tmp1*_tmp15 - _tmp12*_tmp2);
+    const double _tmp30 = _tmp48*(-_tmp18 + (1.0/2.0)*_tmp29*_tmp49*_tmp9*r);
     const double _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30);
-    const double _tmp32 = _tmp28*(-_tmp19*_tmp48 - _tmp30);
+    const double _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30);
     const double _tmp33 = (r*r);
-    const double _tmp34 = (1.0/2.0)*_tmp33;
     const double _tmp36 = A*_tmp2 - B*_tmp1;
-    const double _tmp37 = theta_l_dot - theta_r_dot;
     const double _tmp38 = (1.0/(b*b));
-    const double _tmp39 = (1.0/4.0)*_tmp38*d*m_c*(r*r*r);
-    const double _tmp40 = I_c*_tmp38;
-    const double _tmp41 = I_m*_tmp38;
-    const double _tmp42 = _tmp38*(d*d);
-    const double _tmp43 = (1.0/4.0)*_tmp33;
-    const double _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42));
-    const double _tmp45 = _tmp43*m_c;
-    const double _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp45*(_tmp42 + 1);
-    const double _tmp49 = _tmp37*_tmp39;
+    const double _tmp55 = _tmp38*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp56 = (1.0/4.0)*_tmp33;
+    const double _tmp44 = _tmp56*(-_tmp55 + m_c);
+    const double _tmp46 = I_w + _tmp56*(_tmp55 + m_c + 4*m_w);
+    const double _tmp58 = (1.0/4.0)*_tmp38*_tmp49*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp3;
@@ -4123,11 +4012,11 @@ NHGEN_INLINE void eval_line_law(const double *_q, const double *_eta, const doub
     _blk_out[5] = _tmp31;
     _blk_out[6] = _tmp32;
     _blk_out[7] = _tmp27;
-    _blk_out[8] = (1.0/2.0)*((_tmp22*_tmp22) + _tmp34 + (_tmp48*_tmp48) + sqrt((((_tmp22 - _tmp47)*(_tmp22 - _tmp47)) + ((_tmp47 + _tmp48)*(_tmp47 + _tmp48)))*(((_tmp22 + _tmp47)*(_tmp22 + _tmp47)) + ((-_tmp47 + _tmp48)*(-_tmp47 + _tmp48)))))/fabs(_tmp23 - _tmp47*_tmp48);
+    _blk_out[8] = 2*((_tmp22*_tmp22) + (_tmp26*_tmp26) + (1.0/2.0)*_tmp33 + sqrt((((_tmp22 - _tmp48)*(_tmp22 - _tmp48)) + ((_tmp26 + _tmp48)*(_tmp26 + _tmp48)))*(((_tmp22 + _tmp48)*(_tmp22 + _tmp48)) + ((_tmp26 - _tmp48)*(_tmp26 - _tmp48)))))/fabs(r*(_tmp0*_tmp54*r + 2*_tmp22 - 2*_tmp24));
     _blk_out[9] = fabs(_tmp36)/sqrt((_tmp36*_tmp36) + ((A*_tmp1 + B*_tmp2)*(A*_tmp1 + B*_tmp2)));
-    _blk_out[10] = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp49*theta_l_dot;
-    _blk_out[11] = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp49*theta_r_dot;
-    /* Total ops: 162 */
+    _blk_out[10] = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp58*theta_l_dot;
+    _blk_out[11] = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp58*theta_r_dot;
+    /* Total ops: 152 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4207,7 +4096,7 @@ static const nhgen_arg_meta line_law_args_[] = {
 
 static const nhgen_kernel_meta line_law_meta_ = {
     "line_law", "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, line_law_args_,
-    1, {12, 1}, 12, 162,
+    1, {12, 1}, 12, 152,
 };
 
 const nhgen_kernel_meta *wmr_line_law_meta(void)
@@ -4238,50 +4127,42 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (27) */
+    /* Intermediate terms (19) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = B*_tmp1;
     const double _tmp3 = nhgen_cos(phi);
     const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp26 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp26*_tmp4;
-    const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = A*_tmp1;
-    const double _tmp9 = _tmp6*nhgen_sin(phi);
-    const double _tmp10 = A*theta_l_dot;
-    const double _tmp11 = A*theta_r_dot;
-    const double _tmp12 = B*theta_r_dot;
-    const double _tmp13 = B*theta_l_dot;
-    const double _tmp14 = _tmp26*_tmp3*_tmp4*(_tmp1*(_tmp10 - _tmp11) + _tmp12 + _tmp13) - _tmp9*(_tmp1*(_tmp12 - _tmp13) + _tmp10 + _tmp11);
+    const double _tmp25 = theta_l_dot + theta_r_dot;
+    const double _tmp26 = theta_l_dot - theta_r_dot;
+    const double _tmp27 = L*_tmp0;
+    const double _tmp28 = A*_tmp27;
+    const double _tmp29 = nhgen_sin(phi);
+    const double _tmp31 = B*_tmp27;
+    const double _tmp32 = (1.0/2.0)*r;
+    const double _tmp33 = _tmp32*_tmp4;
+    const double _tmp14 = _tmp33*(-_tmp29*(A*_tmp25 - _tmp26*_tmp31) + _tmp3*(B*_tmp25 + _tmp26*_tmp28));
     const double _tmp15 = (r*r);
-    const double _tmp16 = (1.0/4.0)*_tmp15;
-    const double _tmp17 = _tmp16*m_c;
     const double _tmp18 = (1.0/(b*b));
-    const double _tmp19 = I_c*_tmp18;
-    const double _tmp20 = I_m*_tmp18;
-    const double _tmp21 = _tmp18*(d*d);
-    const double _tmp22 = I_w + _tmp15*((1.0/2.0)*_tmp20 + m_w) + _tmp16*_tmp19 + _tmp17*(_tmp21 + 1);
-    const double _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 + m_c*(1 - _tmp21));
-    const double _tmp24 = theta_l_dot - theta_r_dot;
-    const double _tmp25 = (1.0/4.0)*_tmp18*d*m_c*(r*r*r);
-    const double _tmp27 = _tmp24*_tmp25;
+    const double _tmp34 = _tmp18*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp35 = (1.0/4.0)*_tmp15;
+    const double _tmp22 = I_w + _tmp35*(_tmp34 + m_c + 4*m_w);
+    const double _tmp23 = _tmp35*(-_tmp34 + m_c);
+    const double _tmp36 = (1.0/4.0)*_tmp18*_tmp26*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
-    _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
-    _blk_Phi[2] = _tmp26;
-    _blk_Phi[3] = _tmp26;
+    _blk_Phi[0] = _tmp33*(_tmp29*(B - _tmp28) + _tmp3*(A + _tmp31));
+    _blk_Phi[1] = _tmp33*(_tmp29*(B + _tmp28) + _tmp3*(A - _tmp31));
+    _blk_Phi[2] = _tmp32;
+    _blk_Phi[3] = _tmp32;
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp0*_tmp14*(-_tmp26*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
+    _blk_drift[0] = -_tmp0*_tmp14*_tmp26*_tmp32;
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp22;
     _blk_Mr[1] = _tmp23;
     _blk_Mr[2] = _tmp23;
     _blk_Mr[3] = _tmp22;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp27*theta_l_dot;
-    _blk_Vr[1] = _tmp27*theta_r_dot;
+    _blk_Vr[0] = -_tmp36*theta_l_dot;
+    _blk_Vr[1] = _tmp36*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -4308,7 +4189,7 @@ NHGEN_INLINE void eval_line_linearizing_torque(const double *_q, const double *_
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 83 */
+    /* Total ops: 68 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4378,7 +4259,7 @@ static const nhgen_arg_meta line_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_linearizing_torque_meta_ = {
     "line_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line)", 5, line_linearizing_torque_args_,
-    1, {2, 1}, 2, 83,
+    1, {2, 1}, 2, 68,
 };
 
 const nhgen_kernel_meta *wmr_line_linearizing_torque_meta(void)
@@ -4408,33 +4289,23 @@ NHGEN_INLINE void eval_circle_modified_output(const double *_q, const double *_e
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (20) */
+    /* Intermediate terms (10) */
     const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = y0 - yf;
+    const double _tmp12 = y0 - yf;
     const double _tmp3 = nhgen_cos(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = x0 - xf;
-    const double _tmp6 = (1.0/2.0)*r;
-    const double _tmp16 = theta_l_dot + theta_r_dot;
-    const double _tmp7 = _tmp16*_tmp6;
-    const double _tmp8 = (1.0/sqrt((L*L) + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
-    const double _tmp9 = theta_l_dot*y0;
-    const double _tmp10 = theta_r_dot*yf;
+    const double _tmp13 = x0 - xf;
+    const double _tmp14 = theta_l_dot + theta_r_dot;
+    const double _tmp8 = (1.0/sqrt(L*(L + 2*_tmp0*_tmp12 + 2*_tmp13*_tmp3) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
     const double _tmp11 = (1.0/b);
-    const double _tmp12 = L*_tmp11;
-    const double _tmp13 = theta_r_dot*xf;
-    const double _tmp14 = theta_l_dot*xf;
-    const double _tmp15 = _tmp6*_tmp8;
-    const double _tmp17 = theta_l_dot - theta_r_dot;
-    const double _tmp18 = theta_r_dot*y0;
-    const double _tmp19 = theta_l_dot*yf;
+    const double _tmp16 = theta_l_dot - theta_r_dot;
+    const double _tmp17 = (1.0/2.0)*r;
+    const double _tmp18 = L*_tmp11*_tmp16;
     /* Outputs */
     double _blk_out[3] = {0.0};
-    _blk_out[0] = -R + sqrt(((_tmp1 + _tmp2)*(_tmp1 + _tmp2)) + ((_tmp4 + _tmp5)*(_tmp4 + _tmp5)));
-    _blk_out[1] = -_tmp17*_tmp6*a2*(1 - a1) + _tmp7*a1;
-    _blk_out[2] = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + _tmp17*x0) + _tmp18 - _tmp19 + _tmp9) + _tmp3*(L*_tmp11*(_tmp18 + _tmp19) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0));
-    /* Total ops: 80 */
+    _blk_out[0] = -R + sqrt(((L*_tmp0 + _tmp12)*(L*_tmp0 + _tmp12)) + ((L*_tmp3 + _tmp13)*(L*_tmp3 + _tmp13)));
+    _blk_out[1] = _tmp17*(_tmp14*a1 - _tmp16*a2*(1 - a1));
+    _blk_out[2] = _tmp17*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp18) + _tmp3*(-_tmp12*_tmp18 + _tmp13*_tmp14));
+    /* Total ops: 61 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4501,7 +4372,7 @@ static const nhgen_arg_meta circle_modified_output_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_output_meta_ = {
     "circle_modified_output", "distance to a circle and modified speed: outputs and derivatives below r", 4, circle_modified_output_args_,
-    1, {3, 1}, 3, 80,
+    1, {3, 1}, 3, 61,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_output_meta(void)
@@ -4645,48 +4516,32 @@ NHGEN_INLINE void eval_circle_modified_drift(const double *_q, const double *_et
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (37) */
+    /* Intermediate terms (21) */
     const double _tmp0 = (1.0/b);
-    const double _tmp33 = theta_l_dot + theta_r_dot;
-    const double _tmp2 = (1.0/2.0)*r;
-    const double _tmp3 = L*_tmp2*_tmp33;
-    const double _tmp4 = x0 - xf;
+    const double _tmp39 = theta_l_dot + theta_r_dot;
+    const double _tmp33 = x0 - xf;
     const double _tmp5 = nhgen_cos(phi);
-    const double _tmp6 = L*_tmp5;
-    const double _tmp7 = y0 - yf;
+    const double _tmp34 = y0 - yf;
     const double _tmp8 = nhgen_sin(phi);
-    const double _tmp9 = L*_tmp8;
-    const double _tmp10 = (L*L) + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
+    const double _tmp10 = L*(L + 2*_tmp33*_tmp5 + 2*_tmp34*_tmp8) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp11 = (1.0/(_tmp10*sqrt(_tmp10)));
-    const double _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7);
-    const double _tmp13 = theta_l_dot*y0;
-    const double _tmp14 = theta_r_dot*yf;
-    const double _tmp15 = L*_tmp0;
-    const double _tmp16 = theta_r_dot*xf;
-    const double _tmp17 = theta_l_dot*xf;
-    const double _tmp34 = theta_r_dot*y0;
-    const double _tmp35 = theta_l_dot*yf;
-    const double _tmp36 = theta_l_dot - theta_r_dot;
-    const double _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35;
+    const double _tmp12 = L*_tmp11*(_tmp33*_tmp8 - _tmp34*_tmp5);
+    const double _tmp40 = theta_l_dot - theta_r_dot;
+    const double _tmp41 = L*_tmp0;
+    const double _tmp44 = _tmp40*_tmp41;
+    const double _tmp18 = _tmp33*_tmp44 + _tmp34*_tmp39;
     const double _tmp19 = (1.0/sqrt(_tmp10));
-    const double _tmp20 = _tmp2*_tmp5;
-    const double _tmp21 = _tmp19*_tmp20;
-    const double _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0;
-    const double _tmp23 = _tmp2*_tmp8;
-    const double _tmp24 = _tmp19*_tmp23;
-    const double _tmp25 = _tmp18*_tmp23;
-    const double _tmp26 = _tmp20*_tmp22;
-    const double _tmp37 = _tmp25 + _tmp26 + _tmp3;
-    const double _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24);
-    const double _tmp28 = _tmp19*_tmp33;
-    const double _tmp29 = _tmp11*(-_tmp4 - _tmp6);
-    const double _tmp30 = _tmp15*_tmp36;
-    const double _tmp31 = _tmp11*(-_tmp7 - _tmp9);
-    const double _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37);
+    const double _tmp22 = _tmp33*_tmp39 - _tmp34*_tmp44;
+    const double _tmp38 = L*_tmp39 + _tmp18*_tmp8 + _tmp22*_tmp5;
+    const double _tmp43 = (1.0/4.0)*(r*r);
+    const double _tmp27 = _tmp0*_tmp43*(_tmp12*_tmp38 + _tmp19*(_tmp18*_tmp5 - _tmp22*_tmp8));
+    const double _tmp29 = _tmp11*(-L*_tmp5 - _tmp33);
+    const double _tmp31 = _tmp11*(-L*_tmp8 - _tmp34);
+    const double _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38));
     /* Outputs */
     double _blk_out[2] = {0.0};
     _blk_out[0] = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32);
-    /* Total ops: 107 */
+    /* Total ops: 89 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -4752,7 +4607,7 @@ static const nhgen_arg_meta circle_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_drift_meta_ = {
     "circle_modified_drift", "drift of y^(r) = drift + Phi u (circle_modified)", 4, circle_modified_drift_args_,
-    1, {2, 1}, 2, 107,
+    1, {2, 1}, 2, 89,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_drift_meta(void)
@@ -4780,27 +4635,18 @@ NHGEN_INLINE void eval_circle_modified_det_decoupling(const double *_q, const do
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (16) */
-    const double _tmp0 = 2*xf;
-    const double _tmp1 = 2*yf;
+    /* Intermediate terms (7) */
     const double _tmp2 = nhgen_cos(phi);
-    const double _tmp3 = L*_tmp2;
     const double _tmp4 = nhgen_sin(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = a2*b;
-    const double _tmp7 = L*_tmp6;
-    const double _tmp8 = _tmp5*a1;
-    const double _tmp9 = _tmp3*a1;
-    const double _tmp10 = _tmp2*_tmp6;
-    const double _tmp11 = _tmp10*xf;
-    const double _tmp12 = _tmp4*_tmp6;
-    const double _tmp13 = _tmp12*yf;
-    const double _tmp14 = _tmp10*x0;
-    const double _tmp15 = _tmp12*y0;
+    const double _tmp5 = x0 - xf;
+    const double _tmp7 = y0 - yf;
+    const double _tmp8 = _tmp2*_tmp5;
+    const double _tmp9 = _tmp4*_tmp7;
+    const double _tmp10 = L + _tmp8 + _tmp9;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/2.0)*(r*r)*(_tmp11 + _tmp13 - _tmp14 - _tmp15 - _tmp7 + _tmp8*(-x0 + xf) + _tmp9*(y0 - yf) + a1*(-_tmp11 - _tmp13 + _tmp14 + _tmp15 + _tmp7))/(b*sqrt((L*L) - _tmp0*_tmp3 - _tmp1*_tmp5 + x0*(-_tmp0 + 2*_tmp3 + x0) + (xf*xf) + y0*(-_tmp1 + 2*_tmp5 + y0) + (yf*yf)));
-    /* Total ops: 58 */
+    _blk_out[0] = (1.0/2.0)*(r*r)*(L*a1*(_tmp2*_tmp7 - _tmp4*_tmp5) + _tmp10*a2*b*(a1 - 1))/(b*sqrt(L*(L + 2*_tmp8 + 2*_tmp9) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf)));
+    /* Total ops: 42 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -4865,7 +4711,7 @@ static const nhgen_arg_meta circle_modified_det_decoupling_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_det_decoupling_meta_ = {
     "circle_modified_det_decoupling", "det Phi (circle_modified)", 4, circle_modified_det_decoupling_args_,
-    0, {1, 1}, 1, 58,
+    0, {1, 1}, 1, 42,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_det_decoupling_meta(void)
@@ -4893,31 +4739,21 @@ NHGEN_INLINE void eval_circle_modified_det_factors(const double *_q, const doubl
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (17) */
-    const double _tmp0 = a2*b;
-    const double _tmp1 = L*_tmp0;
+    /* Intermediate terms (7) */
     const double _tmp2 = nhgen_sin(phi);
-    const double _tmp3 = L*a1;
-    const double _tmp4 = _tmp2*_tmp3;
     const double _tmp5 = nhgen_cos(phi);
-    const double _tmp6 = _tmp3*_tmp5;
-    const double _tmp7 = _tmp0*_tmp5;
-    const double _tmp8 = _tmp7*xf;
-    const double _tmp9 = _tmp0*_tmp2;
-    const double _tmp10 = _tmp9*yf;
-    const double _tmp11 = _tmp7*x0;
-    const double _tmp12 = _tmp9*y0;
-    const double _tmp13 = 2*xf;
-    const double _tmp14 = 2*yf;
-    const double _tmp15 = L*_tmp5;
-    const double _tmp16 = L*_tmp2;
+    const double _tmp6 = x0 - xf;
+    const double _tmp8 = y0 - yf;
+    const double _tmp9 = _tmp2*_tmp8;
+    const double _tmp10 = _tmp5*_tmp6;
+    const double _tmp11 = L + _tmp10 + _tmp9;
     /* Outputs */
     double _blk_out[4] = {0.0};
     _blk_out[0] = r;
-    _blk_out[1] = -_tmp1 + _tmp10 - _tmp11 - _tmp12 + _tmp4*(-x0 + xf) + _tmp6*(y0 - yf) + _tmp8 + a1*(_tmp1 - _tmp10 + _tmp11 + _tmp12 - _tmp8);
+    _blk_out[1] = L*a1*(-_tmp2*_tmp6 + _tmp5*_tmp8) + _tmp11*a2*b*(a1 - 1);
     _blk_out[2] = b;
-    _blk_out[3] = (L*L) - _tmp13*_tmp15 - _tmp14*_tmp16 + x0*(-_tmp13 + 2*_tmp15 + x0) + (xf*xf) + y0*(-_tmp14 + 2*_tmp16 + y0) + (yf*yf);
-    /* Total ops: 52 */
+    _blk_out[3] = L*(L + 2*_tmp10 + 2*_tmp9) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
+    /* Total ops: 35 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -4985,7 +4821,7 @@ static const nhgen_arg_meta circle_modified_det_factors_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_det_factors_meta_ = {
     "circle_modified_det_factors", "factors of det Phi (circle_modified), ordered as the manifest's singular_set", 4, circle_modified_det_factors_args_,
-    1, {4, 1}, 4, 52,
+    1, {4, 1}, 4, 35,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_meta(void)
@@ -5013,36 +4849,31 @@ NHGEN_INLINE void eval_circle_modified_det_factors_D_q(const double *_q, const d
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (18) */
+    /* Intermediate terms (13) */
     const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L*a1;
-    const double _tmp2 = _tmp0*_tmp1;
     const double _tmp3 = nhgen_cos(phi);
-    const double _tmp15 = a2*b;
-    const double _tmp5 = _tmp15*_tmp3;
-    const double _tmp6 = _tmp1*_tmp3;
-    const double _tmp7 = _tmp0*_tmp15;
-    const double _tmp8 = _tmp7*a1;
-    const double _tmp9 = (1.0/2.0)*r/b;
-    const double _tmp16 = _tmp2 + _tmp5;
-    const double _tmp17 = _tmp6 + _tmp8;
-    const double _tmp10 = _tmp9*(_tmp15*_tmp3*yf - _tmp16*y0 - _tmp7*xf + a1*(L*(_tmp0*yf + _tmp3*xf) + _tmp15*(_tmp0*xf + _tmp3*y0) - _tmp5*yf) + x0*(_tmp0*a2*b - _tmp17));
-    const double _tmp11 = 2*x0;
-    const double _tmp12 = 2*L;
-    const double _tmp13 = 2*yf;
-    const double _tmp18 = _tmp11 - 2*xf;
-    const double _tmp14 = L*_tmp9*(-_tmp0*_tmp18 + _tmp3*(-_tmp13 + 2*y0));
+    const double _tmp15 = x0 - xf;
+    const double _tmp16 = y0 - yf;
+    const double _tmp25 = _tmp0*_tmp15 - _tmp16*_tmp3;
+    const double _tmp26 = a2*b;
+    const double _tmp27 = _tmp25*_tmp26;
+    const double _tmp28 = r/b;
+    const double _tmp10 = (1.0/2.0)*_tmp28*(_tmp27 + a1*(L*(-_tmp0*_tmp16 - _tmp15*_tmp3) - _tmp27));
+    const double _tmp23 = a1 - 1;
+    const double _tmp29 = L*a1;
+    const double _tmp30 = 2*L;
+    const double _tmp31 = L*_tmp25*_tmp28;
     /* Outputs */
     double _blk_out[16] = {0.0};
-    _blk_out[4] = -_tmp16 + _tmp3*a1*a2*b;
-    _blk_out[5] = _tmp17 - _tmp7;
+    _blk_out[4] = -_tmp0*_tmp29 + _tmp23*_tmp3*a2*b;
+    _blk_out[5] = _tmp0*_tmp23*_tmp26 + _tmp29*_tmp3;
     _blk_out[6] = _tmp10;
     _blk_out[7] = -_tmp10;
-    _blk_out[12] = _tmp12*_tmp3 + _tmp18;
-    _blk_out[13] = _tmp0*_tmp12 - _tmp13 + 2*y0;
-    _blk_out[14] = _tmp14;
-    _blk_out[15] = -_tmp14;
-    /* Total ops: 63 */
+    _blk_out[12] = _tmp3*_tmp30 + 2*x0 - 2*xf;
+    _blk_out[13] = _tmp0*_tmp30 + 2*y0 - 2*yf;
+    _blk_out[14] = -_tmp31;
+    _blk_out[15] = _tmp31;
+    /* Total ops: 46 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5122,7 +4953,7 @@ static const nhgen_arg_meta circle_modified_det_factors_D_q_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_det_factors_D_q_meta_ = {
     "circle_modified_det_factors_D_q", "Jacobian of the det Phi factors (circle_modified) with respect to q", 4, circle_modified_det_factors_D_q_args_,
-    2, {4, 4}, 16, 63,
+    2, {4, 4}, 16, 46,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_det_factors_D_q_meta(void)
@@ -5162,110 +4993,91 @@ NHGEN_INLINE void eval_circle_modified_law(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (88) */
+    /* Intermediate terms (69) */
     const double _tmp0 = nhgen_sin(phi);
-    const double _tmp1 = L*_tmp0;
     const double _tmp81 = y0 - yf;
-    const double _tmp3 = _tmp1 + _tmp81;
+    const double _tmp106 = L*_tmp0;
+    const double _tmp3 = _tmp106 + _tmp81;
     const double _tmp4 = nhgen_cos(phi);
-    const double _tmp5 = L*_tmp4;
     const double _tmp82 = x0 - xf;
-    const double _tmp7 = _tmp5 + _tmp82;
+    const double _tmp107 = L*_tmp4;
+    const double _tmp7 = _tmp107 + _tmp82;
     const double _tmp8 = -R + sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7));
-    const double _tmp9 = (1.0/2.0)*r;
-    const double _tmp83 = theta_l_dot + theta_r_dot;
-    const double _tmp10 = _tmp83*_tmp9;
-    const double _tmp84 = theta_l_dot - theta_r_dot;
-    const double _tmp13 = _tmp10*a1 - _tmp84*_tmp9*a2*(1 - a1);
-    const double _tmp14 = (L*L) + 2*_tmp1*_tmp81 + 2*_tmp5*_tmp82 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
+    const double _tmp108 = theta_l_dot + theta_r_dot;
+    const double _tmp109 = (1.0/2.0)*r;
+    const double _tmp10 = _tmp108*_tmp109;
+    const double _tmp110 = theta_l_dot - theta_r_dot;
+    const double _tmp134 = a1 - 1;
+    const double _tmp13 = _tmp10*a1 + _tmp109*_tmp110*_tmp134*a2;
+    const double _tmp111 = _tmp0*_tmp81;
+    const double _tmp112 = _tmp4*_tmp82;
+    const double _tmp14 = L*(L + 2*_tmp111 + 2*_tmp112) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp15 = (1.0/sqrt(_tmp14));
-    const double _tmp16 = L*_tmp15;
-    const double _tmp17 = theta_l_dot*y0;
-    const double _tmp18 = theta_r_dot*yf;
     const double _tmp19 = (1.0/b);
-    const double _tmp20 = L*_tmp19;
-    const double _tmp21 = theta_r_dot*xf;
-    const double _tmp22 = theta_l_dot*xf;
-    const double _tmp85 = theta_r_dot*y0;
-    const double _tmp86 = theta_l_dot*yf;
-    const double _tmp23 = _tmp17 - _tmp18 + _tmp20*(_tmp21 - _tmp22 + _tmp84*x0) + _tmp85 - _tmp86;
-    const double _tmp24 = _tmp0*_tmp9;
-    const double _tmp25 = _tmp15*_tmp24;
-    const double _tmp26 = L*_tmp19*(_tmp85 + _tmp86) - _tmp20*(_tmp17 + _tmp18) - _tmp21 - _tmp22 + _tmp83*x0;
-    const double _tmp27 = _tmp4*_tmp9;
-    const double _tmp28 = _tmp15*_tmp27;
-    const double _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28;
-    const double _tmp30 = _tmp29*k1 + _tmp8*k2;
+    const double _tmp113 = L*_tmp19;
+    const double _tmp114 = _tmp113*_tmp82;
+    const double _tmp23 = _tmp108*_tmp81 + _tmp110*_tmp114;
+    const double _tmp115 = _tmp113*_tmp81;
+    const double _tmp26 = _tmp108*_tmp82 - _tmp110*_tmp115;
+    const double _tmp116 = L*_tmp10;
+    const double _tmp93 = 2*_tmp116 + r*(_tmp0*_tmp23 + _tmp26*_tmp4);
+    const double _tmp117 = (1.0/2.0)*_tmp15;
+    const double _tmp118 = _tmp117*_tmp93;
+    const double _tmp30 = _tmp118*k1 + _tmp8*k2;
     const double _tmp31 = k3*(_tmp13 - y2d);
-    const double _tmp32 = _tmp20*_tmp81;
-    const double _tmp33 = _tmp32 - x0 + xf;
-    const double _tmp34 = _tmp16*_tmp9;
-    const double _tmp35 = _tmp20*_tmp82;
-    const double _tmp36 = _tmp25*(_tmp35 + _tmp81) + _tmp34;
-    const double _tmp87 = _tmp28*_tmp33 - _tmp36;
-    const double _tmp38 = a1*a2;
-    const double _tmp39 = -_tmp38 + a1 + a2;
-    const double _tmp40 = _tmp39*_tmp9;
-    const double _tmp41 = _tmp38 + a1 - a2;
-    const double _tmp42 = _tmp35 - y0 + yf;
-    const double _tmp43 = _tmp28*(_tmp32 + _tmp82) + _tmp34;
-    const double _tmp88 = _tmp25*_tmp42 - _tmp43;
-    const double _tmp45 = _tmp40*_tmp87 - 1.0/2.0*_tmp41*_tmp88*r;
+    const double _tmp33 = _tmp115 - x0 + xf;
+    const double _tmp119 = _tmp109*_tmp15;
+    const double _tmp36 = _tmp119*(L + _tmp0*(_tmp114 + _tmp81));
+    const double _tmp96 = _tmp119*_tmp33*_tmp4 - _tmp36;
+    const double _tmp39 = a1*(1 - a2) + a2;
+    const double _tmp41 = a1*(a2 + 1) - a2;
+    const double _tmp42 = _tmp114 - y0 + yf;
+    const double _tmp43 = _tmp119*(L + _tmp4*(_tmp115 + _tmp82));
+    const double _tmp97 = _tmp0*_tmp119*_tmp42 - _tmp43;
+    const double _tmp120 = r*(_tmp39*_tmp96 - _tmp41*_tmp97);
+    const double _tmp45 = (1.0/2.0)*_tmp120;
     const double _tmp46 = (1.0/_tmp45);
-    const double _tmp47 = L*_tmp10;
     const double _tmp48 = (1.0/(_tmp14*sqrt(_tmp14)));
-    const double _tmp49 = _tmp48*(_tmp1*_tmp82 - _tmp5*_tmp81);
-    const double _tmp50 = _tmp23*_tmp24;
-    const double _tmp51 = _tmp26*_tmp27;
-    const double _tmp89 = _tmp47 + _tmp50 + _tmp51;
-    const double _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp49*_tmp89);
-    const double _tmp53 = _tmp10*_tmp15;
-    const double _tmp54 = -_tmp48*_tmp7;
-    const double _tmp55 = _tmp20*_tmp84;
-    const double _tmp56 = -_tmp3*_tmp48;
-    const double _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp56*_tmp89) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp54*_tmp89);
+    const double _tmp121 = _tmp0*_tmp82 - _tmp4*_tmp81;
+    const double _tmp130 = L*_tmp121;
+    const double _tmp49 = _tmp130*_tmp48;
+    const double _tmp52 = _tmp109*_tmp19*(_tmp109*(_tmp0*(-_tmp15*_tmp26 + _tmp23*_tmp49) + _tmp4*(_tmp15*_tmp23 + _tmp26*_tmp49)) + _tmp116*_tmp49);
+    const double _tmp122 = (1.0/2.0)*_tmp48*_tmp93;
+    const double _tmp123 = _tmp110*_tmp19*r;
+    const double _tmp131 = 2*_tmp10;
+    const double _tmp57 = _tmp109*(_tmp0*(_tmp117*(_tmp0*_tmp131 - _tmp107*_tmp123) - _tmp122*_tmp3) + _tmp4*(_tmp117*(_tmp106*_tmp123 + _tmp131*_tmp4) - _tmp122*_tmp7));
     const double _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57);
-    const double _tmp59 = _tmp41*_tmp9;
-    const double _tmp60 = _tmp46*(-_tmp31*_tmp87 + _tmp58*_tmp59);
-    const double _tmp61 = _tmp46*(_tmp31*_tmp88 - _tmp40*_tmp58);
+    const double _tmp60 = _tmp46*(-_tmp31*_tmp96 + (1.0/2.0)*_tmp41*_tmp58*r);
+    const double _tmp124 = _tmp109*_tmp39;
+    const double _tmp61 = _tmp46*(-_tmp124*_tmp58 + _tmp31*_tmp97);
     const double _tmp62 = (r*r);
-    const double _tmp63 = (1.0/4.0)*_tmp62;
-    const double _tmp90 = a2*b;
-    const double _tmp65 = _tmp38*b;
-    const double _tmp66 = _tmp1*a1;
-    const double _tmp67 = _tmp5*a1;
-    const double _tmp68 = _tmp4*_tmp90;
-    const double _tmp69 = _tmp0*_tmp90;
-    const double _tmp70 = _tmp4*_tmp65;
-    const double _tmp71 = _tmp0*_tmp65;
-    const double _tmp92 = _tmp66 + _tmp68;
-    const double _tmp93 = -_tmp70 + _tmp92;
-    const double _tmp94 = _tmp67 + _tmp71;
-    const double _tmp95 = -_tmp69 + _tmp94;
-    const double _tmp72 = L*(_tmp65 - _tmp90) - _tmp93*x0 + _tmp93*xf + _tmp95*y0 - _tmp95*yf;
+    const double _tmp125 = _tmp111 + _tmp112;
+    const double _tmp126 = a2*b;
+    const double _tmp132 = L + _tmp125;
+    const double _tmp72 = _tmp126*_tmp132*_tmp134 - _tmp130*a1;
     const double _tmp73 = (1.0/(b*b));
-    const double _tmp74 = (1.0/4.0)*_tmp73*d*m_c*(r*r*r);
-    const double _tmp75 = I_c*_tmp73;
-    const double _tmp76 = I_m*_tmp73;
-    const double _tmp77 = _tmp73*(d*d);
-    const double _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 + m_c*(1 - _tmp77));
-    const double _tmp79 = _tmp63*m_c;
-    const double _tmp80 = I_w + _tmp62*((1.0/2.0)*_tmp76 + m_w) + _tmp63*_tmp75 + _tmp79*(_tmp77 + 1);
+    const double _tmp105 = _tmp73*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp127 = (1.0/4.0)*_tmp62;
+    const double _tmp78 = _tmp127*(-_tmp105 + m_c);
+    const double _tmp80 = I_w + _tmp127*(_tmp105 + m_c + 4*m_w);
+    const double _tmp128 = _tmp109*_tmp41;
+    const double _tmp129 = (1.0/4.0)*_tmp110*_tmp73*d*m_c*(r*r*r);
+    const double _tmp133 = _tmp121*_tmp126;
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp8;
     _blk_out[1] = _tmp13;
-    _blk_out[2] = _tmp29;
+    _blk_out[2] = _tmp118;
     _blk_out[3] = -_tmp30;
     _blk_out[4] = -_tmp31;
     _blk_out[5] = _tmp60;
     _blk_out[6] = _tmp61;
     _blk_out[7] = _tmp45;
-    _blk_out[8] = (1.0/2.0)*(_tmp63*((_tmp39*_tmp39) + (_tmp41*_tmp41)) + (_tmp87*_tmp87) + (_tmp88*_tmp88) + sqrt((((-_tmp40 - _tmp87)*(-_tmp40 - _tmp87)) + ((_tmp59 - _tmp88)*(_tmp59 - _tmp88)))*(((_tmp40 - _tmp87)*(_tmp40 - _tmp87)) + ((-_tmp59 - _tmp88)*(-_tmp59 - _tmp88)))))/fabs(_tmp40*_tmp87 - _tmp59*_tmp88);
-    _blk_out[9] = fabs(_tmp72)/sqrt((_tmp72*_tmp72) + ((-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))*(-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))));
-    _blk_out[10] = _tmp60*_tmp80 + _tmp61*_tmp78 - _tmp74*_tmp84*theta_l_dot;
-    _blk_out[11] = _tmp60*_tmp78 + _tmp61*_tmp80 + _tmp74*_tmp84*theta_r_dot;
-    /* Total ops: 295 */
+    _blk_out[8] = (_tmp127*((_tmp39*_tmp39) + (_tmp41*_tmp41)) + (_tmp96*_tmp96) + (_tmp97*_tmp97) + sqrt((((-_tmp124 - _tmp96)*(-_tmp124 - _tmp96)) + ((_tmp128 - _tmp97)*(_tmp128 - _tmp97)))*(((_tmp124 - _tmp96)*(_tmp124 - _tmp96)) + ((-_tmp128 - _tmp97)*(-_tmp128 - _tmp97)))))/fabs(_tmp120);
+    _blk_out[9] = fabs(_tmp72)/sqrt((_tmp72*_tmp72) + ((_tmp133 + a1*(-L*_tmp125 - _tmp133))*(_tmp133 + a1*(-L*_tmp125 - _tmp133))));
+    _blk_out[10] = -_tmp129*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78;
+    _blk_out[11] = _tmp129*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80;
+    /* Total ops: 244 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5345,7 +5157,7 @@ static const nhgen_arg_meta circle_modified_law_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_law_meta_ = {
     "circle_modified_law", "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, circle_modified_law_args_,
-    1, {12, 1}, 12, 295,
+    1, {12, 1}, 12, 244,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_law_meta(void)
@@ -5380,64 +5192,46 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (51) */
-    const double _tmp47 = x0 - xf;
+    /* Intermediate terms (33) */
+    const double _tmp46 = x0 - xf;
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp2 = L*_tmp1;
-    const double _tmp48 = y0 - yf;
+    const double _tmp47 = y0 - yf;
     const double _tmp4 = nhgen_sin(phi);
-    const double _tmp5 = L*_tmp4;
-    const double _tmp6 = (L*L) + 2*_tmp2*_tmp47 + 2*_tmp48*_tmp5 + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
-    const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = _tmp7/sqrt(_tmp6);
-    const double _tmp9 = L*_tmp8;
+    const double _tmp6 = L*(L + 2*_tmp1*_tmp46 + 2*_tmp4*_tmp47) + x0*(x0 - 2*xf) + (xf*xf) + y0*(y0 - 2*yf) + (yf*yf);
     const double _tmp10 = (1.0/b);
-    const double _tmp11 = L*_tmp10;
-    const double _tmp12 = _tmp11*_tmp47;
-    const double _tmp13 = _tmp4*_tmp8;
-    const double _tmp14 = _tmp11*_tmp48;
-    const double _tmp15 = _tmp1*_tmp8;
-    const double _tmp16 = a1*a2;
-    const double _tmp49 = theta_l_dot + theta_r_dot;
-    const double _tmp18 = L*_tmp49*_tmp7;
+    const double _tmp59 = theta_l_dot + theta_r_dot;
     const double _tmp19 = (1.0/(_tmp6*sqrt(_tmp6)));
-    const double _tmp20 = _tmp19*(-_tmp2*_tmp48 + _tmp47*_tmp5);
-    const double _tmp21 = theta_l_dot*y0;
-    const double _tmp22 = theta_r_dot*yf;
-    const double _tmp23 = theta_r_dot*xf;
-    const double _tmp24 = theta_l_dot*xf;
-    const double _tmp50 = theta_r_dot*y0;
-    const double _tmp51 = theta_l_dot*yf;
-    const double _tmp52 = theta_l_dot - theta_r_dot;
-    const double _tmp25 = _tmp11*(_tmp23 - _tmp24 + _tmp52*x0) + _tmp21 - _tmp22 + _tmp50 - _tmp51;
-    const double _tmp26 = L*_tmp10*(_tmp50 + _tmp51) - _tmp11*(_tmp21 + _tmp22) - _tmp23 - _tmp24 + _tmp49*x0;
-    const double _tmp27 = _tmp4*_tmp7;
-    const double _tmp28 = _tmp25*_tmp27;
-    const double _tmp29 = _tmp1*_tmp7;
-    const double _tmp30 = _tmp26*_tmp29;
-    const double _tmp53 = _tmp18 + _tmp28 + _tmp30;
-    const double _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp20*_tmp53);
-    const double _tmp32 = _tmp19*(-_tmp2 - _tmp47);
-    const double _tmp33 = _tmp11*_tmp52;
-    const double _tmp34 = _tmp19*(-_tmp48 - _tmp5);
-    const double _tmp35 = _tmp27*(_tmp13*_tmp49 - _tmp15*_tmp33 + _tmp34*_tmp53) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp49 + _tmp32*_tmp53);
-    const double _tmp36 = (r*r);
-    const double _tmp37 = (1.0/4.0)*_tmp36;
-    const double _tmp38 = _tmp37*m_c;
+    const double _tmp20 = L*_tmp19*(-_tmp1*_tmp47 + _tmp4*_tmp46);
+    const double _tmp60 = theta_l_dot - theta_r_dot;
+    const double _tmp61 = L*_tmp10;
+    const double _tmp62 = _tmp46*_tmp61;
+    const double _tmp25 = _tmp47*_tmp59 + _tmp60*_tmp62;
+    const double _tmp63 = _tmp47*_tmp61;
+    const double _tmp26 = _tmp46*_tmp59 - _tmp60*_tmp63;
+    const double _tmp51 = (1.0/sqrt(_tmp6));
+    const double _tmp54 = L*_tmp59 + _tmp1*_tmp26 + _tmp25*_tmp4;
+    const double _tmp55 = (r*r);
+    const double _tmp64 = (1.0/4.0)*_tmp55;
+    const double _tmp31 = _tmp10*_tmp64*(_tmp20*_tmp54 + _tmp51*(_tmp1*_tmp25 - _tmp26*_tmp4));
+    const double _tmp65 = L*_tmp1;
+    const double _tmp32 = _tmp19*(-_tmp46 - _tmp65);
+    const double _tmp66 = L*_tmp4;
+    const double _tmp34 = _tmp19*(-_tmp47 - _tmp66);
+    const double _tmp67 = _tmp10*_tmp60;
+    const double _tmp35 = _tmp64*(_tmp1*(_tmp32*_tmp54 + _tmp51*(_tmp1*_tmp59 + _tmp66*_tmp67)) + _tmp4*(_tmp34*_tmp54 + _tmp51*(_tmp4*_tmp59 - _tmp65*_tmp67)));
     const double _tmp39 = (1.0/(b*b));
-    const double _tmp40 = I_c*_tmp39;
-    const double _tmp41 = I_m*_tmp39;
-    const double _tmp42 = _tmp39*(d*d);
-    const double _tmp43 = I_w + _tmp36*((1.0/2.0)*_tmp41 + m_w) + _tmp37*_tmp40 + _tmp38*(_tmp42 + 1);
-    const double _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42));
-    const double _tmp46 = (1.0/4.0)*_tmp39*d*m_c*(r*r*r);
-    const double _tmp54 = _tmp46*_tmp52;
+    const double _tmp58 = _tmp39*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp43 = I_w + _tmp64*(_tmp58 + m_c + 4*m_w);
+    const double _tmp44 = _tmp64*(-_tmp58 + m_c);
+    const double _tmp68 = (1.0/2.0)*r;
+    const double _tmp69 = _tmp51*_tmp68;
+    const double _tmp70 = (1.0/4.0)*_tmp39*_tmp60*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp47) + _tmp9;
-    _blk_Phi[1] = _tmp13*(_tmp12 + _tmp48) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9;
-    _blk_Phi[2] = _tmp7*(-_tmp16 + a1 + a2);
-    _blk_Phi[3] = _tmp7*(_tmp16 + a1 - a2);
+    _blk_Phi[0] = _tmp69*(L + _tmp1*(_tmp46 + _tmp63) + _tmp4*(-_tmp62 + y0 - yf));
+    _blk_Phi[1] = _tmp69*(L + _tmp1*(-_tmp63 + x0 - xf) + _tmp4*(_tmp47 + _tmp62));
+    _blk_Phi[2] = _tmp68*(a1*(1 - a2) + a2);
+    _blk_Phi[3] = _tmp68*(a1*(a2 + 1) - a2);
     double _blk_drift[2] = {0.0};
     _blk_drift[0] = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35);
     double _blk_Mr[4] = {0.0};
@@ -5446,8 +5240,8 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     _blk_Mr[2] = _tmp44;
     _blk_Mr[3] = _tmp43;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp54*theta_l_dot;
-    _blk_Vr[1] = _tmp54*theta_r_dot;
+    _blk_Vr[0] = -_tmp70*theta_l_dot;
+    _blk_Vr[1] = _tmp70*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -5474,7 +5268,7 @@ NHGEN_INLINE void eval_circle_modified_linearizing_torque(const double *_q, cons
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 163 */
+    /* Total ops: 141 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5544,7 +5338,7 @@ static const nhgen_arg_meta circle_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta circle_modified_linearizing_torque_meta_ = {
     "circle_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified)", 5, circle_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 163,
+    1, {2, 1}, 2, 141,
 };
 
 const nhgen_kernel_meta *wmr_circle_modified_linearizing_torque_meta(void)
@@ -5574,23 +5368,22 @@ NHGEN_INLINE void eval_line_modified_output(const double *_q, const double *_eta
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (10) */
+    /* Intermediate terms (9) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
     const double _tmp2 = nhgen_sin(phi);
-    const double _tmp3 = (1.0/2.0)*r;
-    const double _tmp4 = A*theta_l_dot;
-    const double _tmp5 = A*theta_r_dot;
-    const double _tmp6 = B*theta_r_dot;
-    const double _tmp7 = L/b;
-    const double _tmp8 = B*theta_l_dot;
-    const double _tmp9 = _tmp0*_tmp3;
+    const double _tmp3 = theta_l_dot + theta_r_dot;
+    const double _tmp4 = (1.0/2.0)*r;
+    const double _tmp5 = (1.0/b);
+    const double _tmp7 = theta_l_dot - theta_r_dot;
+    const double _tmp6 = _tmp5*_tmp7;
+    const double _tmp8 = L*_tmp6;
     /* Outputs */
     double _blk_out[3] = {0.0};
     _blk_out[0] = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C);
-    _blk_out[1] = _tmp3*(a1*(theta_l_dot + theta_r_dot) + a2*(1 - a1)*(-theta_l_dot + theta_r_dot));
-    _blk_out[2] = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8));
-    /* Total ops: 44 */
+    _blk_out[1] = _tmp4*(_tmp3*a1 - _tmp7*a2*(1 - a1));
+    _blk_out[2] = _tmp0*_tmp4*(_tmp1*(A*_tmp3 - B*_tmp8) + _tmp2*(A*_tmp8 + B*_tmp3));
+    /* Total ops: 40 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -5657,7 +5450,7 @@ static const nhgen_arg_meta line_modified_output_args_[] = {
 
 static const nhgen_kernel_meta line_modified_output_meta_ = {
     "line_modified_output", "distance to a line and modified speed: outputs and derivatives below r", 4, line_modified_output_args_,
-    1, {3, 1}, 3, 44,
+    1, {3, 1}, 3, 40,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_output_meta(void)
@@ -5791,20 +5584,19 @@ NHGEN_INLINE void eval_line_modified_drift(const double *_q, const double *_eta,
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (9) */
+    /* Intermediate terms (8) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = A*theta_l_dot;
-    const double _tmp2 = A*theta_r_dot;
-    const double _tmp3 = B*theta_r_dot;
-    const double _tmp4 = L*_tmp0;
-    const double _tmp5 = B*theta_l_dot;
     const double _tmp6 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp7 = (1.0/2.0)*r;
-    const double _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*nhgen_sin(phi) + (1.0/2.0)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*nhgen_cos(phi));
+    const double _tmp9 = theta_l_dot + theta_r_dot;
+    const double _tmp10 = theta_l_dot - theta_r_dot;
+    const double _tmp11 = _tmp0*_tmp10;
+    const double _tmp12 = L*_tmp11;
+    const double _tmp13 = (1.0/2.0)*r;
+    const double _tmp8 = _tmp13*_tmp6*((A*_tmp12 + B*_tmp9)*nhgen_cos(phi) - (A*_tmp9 - B*_tmp12)*nhgen_sin(phi));
     /* Outputs */
     double _blk_out[2] = {0.0};
-    _blk_out[0] = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
-    /* Total ops: 36 */
+    _blk_out[0] = -_tmp11*_tmp13*_tmp8;
+    /* Total ops: 28 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -5870,7 +5662,7 @@ static const nhgen_arg_meta line_modified_drift_args_[] = {
 
 static const nhgen_kernel_meta line_modified_drift_meta_ = {
     "line_modified_drift", "drift of y^(r) = drift + Phi u (line_modified)", 4, line_modified_drift_args_,
-    1, {2, 1}, 2, 36,
+    1, {2, 1}, 2, 28,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_drift_meta(void)
@@ -6098,12 +5890,11 @@ NHGEN_INLINE void eval_line_modified_det_factors_D_q(const double *_q, const dou
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (5) */
+    /* Intermediate terms (4) */
     const double _tmp0 = nhgen_cos(phi);
-    const double _tmp1 = L*a1;
     const double _tmp2 = nhgen_sin(phi);
-    const double _tmp3 = a2*b;
-    const double _tmp4 = (1.0/2.0)*r*(A*(-_tmp0*_tmp1 + _tmp2*(-_tmp3*a1 + a2*b)) + B*(_tmp0*(-_tmp3 + a1*a2*b) - _tmp1*_tmp2))/b;
+    const double _tmp5 = a2*b;
+    const double _tmp4 = (1.0/2.0)*r*(_tmp5*(A*_tmp2 - B*_tmp0) + a1*(-A*(L*_tmp0 + _tmp2*_tmp5) + B*(-L*_tmp2 + _tmp0*a2*b)))/b;
     /* Outputs */
     double _blk_out[16] = {0.0};
     _blk_out[6] = _tmp4;
@@ -6228,64 +6019,54 @@ NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, c
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (57) */
+    /* Intermediate terms (47) */
     const double _tmp0 = (1.0/sqrt((A*A) + (B*B)));
     const double _tmp1 = nhgen_cos(phi);
-    const double _tmp56 = L*_tmp1;
     const double _tmp3 = nhgen_sin(phi);
-    const double _tmp4 = L*_tmp3;
-    const double _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp4 + y0) + C);
-    const double _tmp57 = (1.0/2.0)*r;
-    const double _tmp7 = theta_l_dot - theta_r_dot;
-    const double _tmp9 = _tmp57*(-_tmp7*a2*(1 - a1) + a1*(theta_l_dot + theta_r_dot));
-    const double _tmp10 = A*theta_l_dot;
-    const double _tmp11 = A*theta_r_dot;
-    const double _tmp12 = B*theta_r_dot;
+    const double _tmp56 = L*_tmp1;
+    const double _tmp57 = L*_tmp3;
+    const double _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp57 + y0) + C);
+    const double _tmp58 = theta_l_dot - theta_r_dot;
+    const double _tmp59 = theta_l_dot + theta_r_dot;
+    const double _tmp60 = (1.0/2.0)*r;
+    const double _tmp9 = _tmp60*(-_tmp58*a2*(1 - a1) + _tmp59*a1);
     const double _tmp13 = (1.0/b);
-    const double _tmp14 = L*_tmp13;
-    const double _tmp15 = B*theta_l_dot;
-    const double _tmp16 = _tmp10 + _tmp11 + _tmp14*(_tmp12 - _tmp15);
-    const double _tmp17 = _tmp0*_tmp57;
-    const double _tmp18 = _tmp1*_tmp17;
-    const double _tmp19 = _tmp12 + _tmp14*(_tmp10 - _tmp11) + _tmp15;
-    const double _tmp20 = _tmp17*_tmp3;
-    const double _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20;
+    const double _tmp61 = L*_tmp13;
+    const double _tmp62 = B*_tmp61;
+    const double _tmp16 = A*_tmp59 - _tmp58*_tmp62;
+    const double _tmp63 = A*_tmp61;
+    const double _tmp19 = B*_tmp59 + _tmp58*_tmp63;
+    const double _tmp64 = _tmp0*_tmp60;
+    const double _tmp21 = _tmp64*(_tmp1*_tmp16 + _tmp19*_tmp3);
     const double _tmp22 = _tmp21*k1 + _tmp5*k2;
     const double _tmp23 = k3*(_tmp9 - y2d);
-    const double _tmp24 = A*_tmp14;
-    const double _tmp25 = B*_tmp14;
-    const double _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24);
-    const double _tmp58 = a1*a2;
-    const double _tmp28 = -_tmp58 + a1 + a2;
-    const double _tmp29 = _tmp28*_tmp57;
-    const double _tmp30 = _tmp26*_tmp29;
-    const double _tmp59 = _tmp58 - a2;
-    const double _tmp31 = _tmp59 + a1;
-    const double _tmp32 = _tmp18*(A + _tmp25);
-    const double _tmp33 = -B + _tmp24;
-    const double _tmp60 = -_tmp20*_tmp33 + _tmp32;
-    const double _tmp35 = -_tmp30 + (1.0/2.0)*_tmp31*_tmp60*r;
+    const double _tmp26 = _tmp64*(_tmp1*(A - _tmp62) + _tmp3*(B + _tmp63));
+    const double _tmp28 = a1*(1 - a2) + a2;
+    const double _tmp31 = a1*(a2 + 1) - a2;
+    const double _tmp32 = _tmp1*_tmp64*(A + _tmp62);
+    const double _tmp33 = -B + _tmp63;
+    const double _tmp65 = _tmp3*_tmp33*_tmp64 - _tmp32;
+    const double _tmp66 = _tmp26*_tmp28;
+    const double _tmp76 = _tmp31*_tmp65 + _tmp66;
+    const double _tmp35 = -_tmp60*_tmp76;
     const double _tmp36 = (1.0/_tmp35);
-    const double _tmp37 = _tmp0*_tmp1*_tmp19*_tmp57 - _tmp16*_tmp20;
-    const double _tmp38 = _tmp13*_tmp37*(-_tmp57*theta_r_dot + (1.0/2.0)*r*theta_l_dot) - _tmp22;
-    const double _tmp39 = _tmp31*_tmp57;
-    const double _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39);
-    const double _tmp41 = _tmp36*(-_tmp23*_tmp60 - _tmp29*_tmp38);
+    const double _tmp37 = _tmp64*(_tmp1*_tmp19 - _tmp16*_tmp3);
+    const double _tmp38 = _tmp13*_tmp37*_tmp58*_tmp60 - _tmp22;
+    const double _tmp68 = _tmp31*_tmp60;
+    const double _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp68);
+    const double _tmp69 = _tmp28*_tmp60;
+    const double _tmp41 = _tmp36*(_tmp23*_tmp65 - _tmp38*_tmp69);
     const double _tmp42 = (r*r);
-    const double _tmp43 = (1.0/4.0)*_tmp42;
-    const double _tmp44 = _tmp4*a1;
-    const double _tmp62 = a2*b;
-    const double _tmp46 = B*_tmp62;
-    const double _tmp63 = _tmp58*b;
-    const double _tmp47 = A*(_tmp1*(_tmp62 - _tmp63) + _tmp44) - B*a1*(_tmp3*_tmp62 + _tmp56) + _tmp3*_tmp46;
+    const double _tmp70 = a2*b;
+    const double _tmp71 = -_tmp1*_tmp70 + _tmp57;
+    const double _tmp72 = _tmp3*_tmp70 + _tmp56;
+    const double _tmp47 = _tmp70*(A*_tmp1 + B*_tmp3) + a1*(A*_tmp71 - B*_tmp72);
     const double _tmp48 = (1.0/(b*b));
-    const double _tmp49 = (1.0/4.0)*_tmp48*d*m_c*(r*r*r);
-    const double _tmp50 = I_c*_tmp48;
-    const double _tmp51 = I_m*_tmp48;
-    const double _tmp52 = _tmp48*(d*d);
-    const double _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 + m_c*(1 - _tmp52));
-    const double _tmp54 = _tmp43*m_c;
-    const double _tmp55 = I_w + _tmp42*((1.0/2.0)*_tmp51 + m_w) + _tmp43*_tmp50 + _tmp54*(_tmp52 + 1);
+    const double _tmp73 = _tmp48*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp74 = (1.0/4.0)*_tmp42;
+    const double _tmp53 = _tmp74*(-_tmp73 + m_c);
+    const double _tmp55 = I_w + _tmp74*(_tmp73 + m_c + 4*m_w);
+    const double _tmp75 = (1.0/4.0)*_tmp48*_tmp58*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_out[12] = {0.0};
     _blk_out[0] = _tmp5;
@@ -6296,11 +6077,11 @@ NHGEN_INLINE void eval_line_modified_law(const double *_q, const double *_eta, c
     _blk_out[5] = _tmp40;
     _blk_out[6] = _tmp41;
     _blk_out[7] = _tmp35;
-    _blk_out[8] = (1.0/2.0)*((_tmp26*_tmp26) + _tmp43*((_tmp28*_tmp28) + (_tmp31*_tmp31)) + (_tmp60*_tmp60) + sqrt((((_tmp26 - _tmp29)*(_tmp26 - _tmp29)) + ((_tmp39 + _tmp60)*(_tmp39 + _tmp60)))*(((_tmp26 + _tmp29)*(_tmp26 + _tmp29)) + ((-_tmp39 + _tmp60)*(-_tmp39 + _tmp60)))))/fabs(_tmp30 - _tmp39*_tmp60);
-    _blk_out[9] = fabs(_tmp47)/sqrt((_tmp47*_tmp47) + ((A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)*(A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)));
-    _blk_out[10] = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp49*_tmp7*theta_l_dot;
-    _blk_out[11] = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot;
-    /* Total ops: 201 */
+    _blk_out[8] = ((_tmp26*_tmp26) + (_tmp65*_tmp65) + _tmp74*((_tmp28*_tmp28) + (_tmp31*_tmp31)) + sqrt((((_tmp26 - _tmp69)*(_tmp26 - _tmp69)) + ((-_tmp65 + _tmp68)*(-_tmp65 + _tmp68)))*(((_tmp26 + _tmp69)*(_tmp26 + _tmp69)) + ((-_tmp65 - _tmp68)*(-_tmp65 - _tmp68)))))/fabs(_tmp76*r);
+    _blk_out[9] = fabs(_tmp47)/sqrt((_tmp47*_tmp47) + ((_tmp70*(A*_tmp3 - B*_tmp1) + a1*(-A*_tmp72 - B*_tmp71))*(_tmp70*(A*_tmp3 - B*_tmp1) + a1*(-A*_tmp72 - B*_tmp71))));
+    _blk_out[10] = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp75*theta_l_dot;
+    _blk_out[11] = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp75*theta_r_dot;
+    /* Total ops: 181 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
     _out[2 * _ld] = _blk_out[2];
@@ -6380,7 +6161,7 @@ static const nhgen_arg_meta line_modified_law_args_[] = {
 
 static const nhgen_kernel_meta line_modified_law_meta_ = {
     "line_modified_law", "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", 5, line_modified_law_args_,
-    1, {12, 1}, 12, 201,
+    1, {12, 1}, 12, 181,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_law_meta(void)
@@ -6413,51 +6194,42 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     const double L = _p[8 * _ld];
     /* Abbreviations */
     const double phi = (1.0/2.0)*r*(-theta_l + theta_r)/b;
-    /* Intermediate terms (28) */
+    /* Intermediate terms (19) */
     const double _tmp0 = (1.0/b);
-    const double _tmp1 = L*_tmp0;
-    const double _tmp2 = B*_tmp1;
     const double _tmp3 = nhgen_cos(phi);
     const double _tmp4 = (1.0/sqrt((A*A) + (B*B)));
-    const double _tmp27 = (1.0/2.0)*r;
-    const double _tmp6 = _tmp27*_tmp4;
-    const double _tmp7 = _tmp3*_tmp6;
-    const double _tmp8 = A*_tmp1;
-    const double _tmp9 = _tmp6*nhgen_sin(phi);
-    const double _tmp10 = a1*a2;
-    const double _tmp11 = A*theta_l_dot;
-    const double _tmp12 = A*theta_r_dot;
-    const double _tmp13 = B*theta_r_dot;
-    const double _tmp14 = B*theta_l_dot;
-    const double _tmp15 = _tmp27*_tmp3*_tmp4*(_tmp1*(_tmp11 - _tmp12) + _tmp13 + _tmp14) - _tmp9*(_tmp1*(_tmp13 - _tmp14) + _tmp11 + _tmp12);
+    const double _tmp26 = theta_l_dot + theta_r_dot;
+    const double _tmp27 = theta_l_dot - theta_r_dot;
+    const double _tmp28 = L*_tmp0;
+    const double _tmp29 = A*_tmp28;
+    const double _tmp30 = nhgen_sin(phi);
+    const double _tmp32 = B*_tmp28;
+    const double _tmp33 = (1.0/2.0)*r;
+    const double _tmp34 = _tmp33*_tmp4;
+    const double _tmp15 = _tmp34*(_tmp3*(B*_tmp26 + _tmp27*_tmp29) - _tmp30*(A*_tmp26 - _tmp27*_tmp32));
     const double _tmp16 = (r*r);
-    const double _tmp17 = (1.0/4.0)*_tmp16;
-    const double _tmp18 = _tmp17*m_c;
     const double _tmp19 = (1.0/(b*b));
-    const double _tmp20 = I_c*_tmp19;
-    const double _tmp21 = I_m*_tmp19;
-    const double _tmp22 = _tmp19*(d*d);
-    const double _tmp23 = I_w + _tmp16*((1.0/2.0)*_tmp21 + m_w) + _tmp17*_tmp20 + _tmp18*(_tmp22 + 1);
-    const double _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 + m_c*(1 - _tmp22));
-    const double _tmp25 = theta_l_dot - theta_r_dot;
-    const double _tmp26 = (1.0/4.0)*_tmp19*d*m_c*(r*r*r);
-    const double _tmp28 = _tmp25*_tmp26;
+    const double _tmp35 = _tmp19*(I_c + 2*I_m + (d*d)*m_c);
+    const double _tmp36 = (1.0/4.0)*_tmp16;
+    const double _tmp23 = I_w + _tmp36*(_tmp35 + m_c + 4*m_w);
+    const double _tmp24 = _tmp36*(-_tmp35 + m_c);
+    const double _tmp37 = (1.0/4.0)*_tmp19*_tmp27*d*m_c*(r*r*r);
     /* Outputs */
     double _blk_Phi[4] = {0.0};
-    _blk_Phi[0] = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8);
-    _blk_Phi[1] = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8);
-    _blk_Phi[2] = _tmp27*(-_tmp10 + a1 + a2);
-    _blk_Phi[3] = _tmp27*(_tmp10 + a1 - a2);
+    _blk_Phi[0] = _tmp34*(_tmp3*(A + _tmp32) + _tmp30*(B - _tmp29));
+    _blk_Phi[1] = _tmp34*(_tmp3*(A - _tmp32) + _tmp30*(B + _tmp29));
+    _blk_Phi[2] = _tmp33*(a1*(1 - a2) + a2);
+    _blk_Phi[3] = _tmp33*(a1*(a2 + 1) - a2);
     double _blk_drift[2] = {0.0};
-    _blk_drift[0] = _tmp0*_tmp15*(-_tmp27*theta_l_dot + (1.0/2.0)*r*theta_r_dot);
+    _blk_drift[0] = -_tmp0*_tmp15*_tmp27*_tmp33;
     double _blk_Mr[4] = {0.0};
     _blk_Mr[0] = _tmp23;
     _blk_Mr[1] = _tmp24;
     _blk_Mr[2] = _tmp24;
     _blk_Mr[3] = _tmp23;
     double _blk_Vr[2] = {0.0};
-    _blk_Vr[0] = -_tmp28*theta_l_dot;
-    _blk_Vr[1] = _tmp28*theta_r_dot;
+    _blk_Vr[0] = -_tmp37*theta_l_dot;
+    _blk_Vr[1] = _tmp37*theta_r_dot;
     double _blk_e[2];
     _blk_e[0] = _v[0 * _ld] - _blk_drift[0];
     _blk_e[1] = _v[1 * _ld] - _blk_drift[1];
@@ -6484,7 +6256,7 @@ NHGEN_INLINE void eval_line_modified_linearizing_torque(const double *_q, const 
     double _blk_out[2];
     _blk_out[0] = _blk_Mu[0] + _blk_Vr[0];
     _blk_out[1] = _blk_Mu[1] + _blk_Vr[1];
-    /* Total ops: 90 */
+    /* Total ops: 76 */
     _out[0 * _ld] = _blk_out[0];
     _out[1 * _ld] = _blk_out[1];
 }
@@ -6554,7 +6326,7 @@ static const nhgen_arg_meta line_modified_linearizing_torque_args_[] = {
 
 static const nhgen_kernel_meta line_modified_linearizing_torque_meta_ = {
     "line_modified_linearizing_torque", "tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified)", 5, line_modified_linearizing_torque_args_,
-    1, {2, 1}, 2, 90,
+    1, {2, 1}, 2, 76,
 };
 
 const nhgen_kernel_meta *wmr_line_modified_linearizing_torque_meta(void)

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f590a1a0a48ae642db7c95cab67956022e3bf1b57eeeffd6ad4b3b960bbbb5ca
-# content:  sha256:78d395217a6b4e23399467592ef3010bca88f78d2f02aff48e040f5a8786526f
+# inputs:   sha256:4180b8bfa694fbe488b08997aff5c66a63557b39fc52eb24713d5b0b2dfc08f7
+# content:  sha256:538e5cc5c408fbbf49f0a3851acc119891df2988caf5ba5792760272d0710247
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -69,59 +69,59 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 35},
+    "mass_matrix": {"args": ["q", "p"], "shape": [4, 4], "meaning": "mass matrix M(q)", "ops": 29},
     "bias": {"args": ["q", "qd", "p"], "shape": [4], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 16},
     "input_matrix": {"args": ["q", "p"], "shape": [4, 2], "meaning": "input matrix E(q)", "ops": 0},
     "constraint_matrix": {"args": ["q", "p"], "shape": [2, 4], "meaning": "constraint matrix A(q)", "ops": 5},
     "constraint_residual": {"args": ["q", "qd", "p"], "shape": [2], "meaning": "constraint residual A(q) q\u0027", "ops": 12},
     "null_space": {"args": ["q", "p"], "shape": [4, 2], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 5},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 24},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [2, 2], "meaning": "reduced mass matrix S^T M S", "ops": 17},
     "reduced_bias": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 11},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 35},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 42},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 34},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 26},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [6], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (tau - V\u0027)]", "ops": 34},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [2], "meaning": "tau = S^T M S u + V\u0027 (paper 000 eq. 12)", "ops": 27},
     "observables": {"args": ["q", "eta", "p"], "shape": [14], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "lookahead_distance", "axle_x", "axle_y", "lookahead_x", "lookahead_y", "wheel_right_x", "wheel_right_y", "wheel_left_x", "wheel_left_y"], "blocks": {"axle": {"offset": 6, "shape": [2]}, "forward_speed": {"offset": 1, "shape": []}, "half_track": {"offset": 4, "shape": []}, "heading": {"offset": 0, "shape": []}, "lookahead": {"offset": 8, "shape": [2]}, "lookahead_distance": {"offset": 5, "shape": []}, "wheel_left": {"offset": 12, "shape": [2]}, "wheel_radius": {"offset": 3, "shape": []}, "wheel_right": {"offset": 10, "shape": [2]}, "yaw_rate": {"offset": 2, "shape": []}}, "ops": 18},
     "state_from_pose": {"args": ["pose", "p"], "shape": [6], "meaning": "[q; eta] of a planar pose and speed", "ops": 8},
     "heading_turn": {"args": ["q", "p"], "shape": [4], "meaning": "dq of a unit turn of the heading at fixed position and zero speed, d q(pose) / d pose_heading", "ops": 2},
     "lookahead_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "the look-ahead point, $L$ ahead of the axle centre: outputs and derivatives below r", "entries": ["xL", "yL", "xL_dot", "yL_dot"], "ops": 18},
-    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 14},
+    "lookahead_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (lookahead)", "ops": 12},
     "lookahead_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (lookahead)", "ops": 23},
     "lookahead_det_decoupling": {"args": ["q", "eta", "p"], "shape": [], "meaning": "det Phi (lookahead)", "ops": 5},
     "lookahead_det_factors": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "factors of det Phi (lookahead), ordered as the manifest\u0027s singular_set", "ops": 0},
     "lookahead_det_factors_D_q": {"args": ["q", "eta", "p"], "shape": [3, 4], "meaning": "Jacobian of the det Phi factors (lookahead) with respect to q", "ops": 0},
-    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 67},
-    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 74},
-    "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 47},
-    "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)", "ops": 107},
-    "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 39},
-    "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 30},
-    "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 31},
-    "circle_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 231},
-    "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 156},
-    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 38},
+    "lookahead_linearizing_torque": {"args": ["q", "eta", "v", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (lookahead)", "ops": 60},
+    "circle_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 56},
+    "circle_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle)", "ops": 46},
+    "circle_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle)", "ops": 89},
+    "circle_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle)", "ops": 35},
+    "circle_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (circle), ordered as the manifest\u0027s singular_set", "ops": 26},
+    "circle_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (circle) with respect to q", "ops": 29},
+    "circle_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 204},
+    "circle_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle)", "ops": 133},
+    "line_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a straight line and forward speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 35},
     "line_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line)", "ops": 24},
-    "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)", "ops": 36},
+    "line_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line)", "ops": 28},
     "line_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line)", "ops": 17},
     "line_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [5], "meaning": "factors of det Phi (line), ordered as the manifest\u0027s singular_set", "ops": 8},
     "line_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [5, 4], "meaning": "Jacobian of the det Phi factors (line) with respect to q", "ops": 9},
-    "line_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 162},
-    "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 83},
-    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 80},
+    "line_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 152},
+    "line_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line)", "ops": 68},
+    "circle_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a circle and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 61},
     "circle_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (circle_modified)", "ops": 54},
-    "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)", "ops": 107},
-    "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 58},
-    "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 52},
-    "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 63},
-    "circle_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 295},
-    "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 163},
-    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 44},
+    "circle_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (circle_modified)", "ops": 89},
+    "circle_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (circle_modified)", "ops": 42},
+    "circle_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (circle_modified), ordered as the manifest\u0027s singular_set", "ops": 35},
+    "circle_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (circle_modified) with respect to q", "ops": 46},
+    "circle_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 244},
+    "circle_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (circle_modified)", "ops": 141},
+    "line_modified_output": {"args": ["q", "eta", "c", "p"], "shape": [3], "meaning": "distance to a line and modified speed: outputs and derivatives below r", "entries": ["y1", "y2", "y1_dot"], "ops": 40},
     "line_modified_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (line_modified)", "ops": 31},
-    "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)", "ops": 36},
+    "line_modified_drift": {"args": ["q", "eta", "c", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (line_modified)", "ops": 28},
     "line_modified_det_decoupling": {"args": ["q", "eta", "c", "p"], "shape": [], "meaning": "det Phi (line_modified)", "ops": 29},
     "line_modified_det_factors": {"args": ["q", "eta", "c", "p"], "shape": [4], "meaning": "factors of det Phi (line_modified), ordered as the manifest\u0027s singular_set", "ops": 22},
     "line_modified_det_factors_D_q": {"args": ["q", "eta", "c", "p"], "shape": [4, 4], "meaning": "Jacobian of the det Phi factors (line_modified) with respect to q", "ops": 23},
-    "line_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 201},
-    "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 90},
+    "line_modified_law": {"args": ["q", "eta", "c", "g", "p"], "shape": [12], "meaning": "path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque", "entries": ["y1", "y2", "y1_dot", "v1", "v2", "u1", "u2", "det", "cond", "factor1", "tau1", "tau2"], "blocks": {"accelerations": {"offset": 5, "shape": [2]}, "cond": {"offset": 8, "shape": [1]}, "designed": {"offset": 3, "shape": [2]}, "det": {"offset": 7, "shape": [1]}, "factors": {"offset": 9, "shape": [1]}, "output": {"offset": 0, "shape": [3]}, "tau": {"offset": 10, "shape": [2]}}, "ops": 181},
+    "line_modified_linearizing_torque": {"args": ["q", "eta", "v", "c", "p"], "shape": [2], "meaning": "tau giving y^(r) = v: M\u0027 Phi^-1 (v - drift) + V\u0027 (line_modified)", "ops": 76},
 }
 
 
@@ -129,20 +129,16 @@ def _mass_matrix_constants(_p):
     """The terms of mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = 2.0*m_w
-    _tmp1 = _tmp0 + m_c
-    _tmp2 = (1/2)*d*m_c*r/b
+    _tmp16 = 2.0*m_w
+    _tmp1 = _tmp16 + m_c
     _tmp7 = (r*r)
-    _tmp8 = (1/2)*_tmp7
     _tmp9 = 1.0/(b*b)
-    _tmp10 = I_c*_tmp9
-    _tmp11 = (1/4)*_tmp7
-    _tmp12 = I_m*_tmp9
-    _tmp13 = _tmp9*(d*d)*m_c
-    _tmp16 = _tmp10 + _tmp13
-    _tmp14 = I_w + _tmp11*_tmp16 + _tmp8*(_tmp12 + m_w)
-    _tmp15 = -_tmp11*(_tmp0 + 2.0*_tmp12 + _tmp16)
-    return (_k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp16, _tmp14, _tmp15,)
+    _tmp17 = (1/4)*_tmp7*(_tmp16 + _tmp9*(I_c + 2.0*I_m + (d*d)*m_c))
+    _tmp14 = I_w + _tmp17
+    _tmp18 = (1/2)*d*m_c*r/b
+    _out_2_3 = -_tmp17
+    _out_3_2 = -_tmp17
+    return (_k0, _tmp16, _tmp1, _tmp7, _tmp9, _tmp17, _tmp14, _tmp18, _out_2_3, _out_3_2,)
 
 
 #: (p, _mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -152,19 +148,19 @@ _MASS_MATRIX_CONSTANTS = [(None, (), None)]
 def _mass_matrix_single(_q, _p):
     """mass_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
-    _k0, _tmp0, _tmp1, _tmp2, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp12, _tmp13, _tmp16, _tmp14, _tmp15, = _c[1]
+    _k0, _tmp16, _tmp1, _tmp7, _tmp9, _tmp17, _tmp14, _tmp18, _out_2_3, _out_3_2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp3 = _tmp2*math.sin(phi)
-    _tmp5 = _tmp2*math.cos(phi)
-    _out_0_2 = -_tmp3
-    _out_1_3 = -_tmp5
-    _out_2_0 = -_tmp3
-    _out_3_1 = -_tmp5
-    return [_tmp1, 0, _out_0_2, _tmp3, 0, _tmp1, _tmp5, _out_1_3, _out_2_0, _tmp5, _tmp14, _tmp15, _tmp3, _out_3_1, _tmp15, _tmp14]
+    _tmp19 = _tmp18*math.sin(phi)
+    _tmp21 = _tmp18*math.cos(phi)
+    _out_0_2 = -_tmp19
+    _out_1_3 = -_tmp21
+    _out_2_0 = -_tmp19
+    _out_3_1 = -_tmp21
+    return [_tmp1, 0, _out_0_2, _tmp19, 0, _tmp1, _tmp21, _out_1_3, _out_2_0, _tmp21, _tmp14, _out_2_3, _tmp19, _out_3_1, _out_3_2, _tmp14]
 
 
 def _mass_matrix_rows(_q, _p):
@@ -172,26 +168,22 @@ def _mass_matrix_rows(_q, _p):
     _, _, theta_r, theta_l, = _q
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 2*m_w
-    _tmp1 = _tmp0 + m_c
-    _tmp2 = (1/2)*d*m_c*r/b
-    _tmp3 = _tmp2*np.sin(phi)
-    _tmp5 = _tmp2*np.cos(phi)
+    _tmp16 = 2*m_w
+    _tmp1 = _tmp16 + m_c
     _tmp7 = r**2
-    _tmp8 = (1/2)*_tmp7
     _tmp9 = 1/b**2
-    _tmp10 = I_c*_tmp9
-    _tmp11 = (1/4)*_tmp7
-    _tmp12 = I_m*_tmp9
-    _tmp13 = _tmp9*d**2*m_c
-    _tmp16 = _tmp10 + _tmp13
-    _tmp14 = I_w + _tmp11*_tmp16 + _tmp8*(_tmp12 + m_w)
-    _tmp15 = -_tmp11*(_tmp0 + 2*_tmp12 + _tmp16)
-    _out_0_2 = -_tmp3
-    _out_1_3 = -_tmp5
-    _out_2_0 = -_tmp3
-    _out_3_1 = -_tmp5
-    return [_tmp1, 0, _out_0_2, _tmp3, 0, _tmp1, _tmp5, _out_1_3, _out_2_0, _tmp5, _tmp14, _tmp15, _tmp3, _out_3_1, _tmp15, _tmp14]
+    _tmp17 = (1/4)*_tmp7*(_tmp16 + _tmp9*(I_c + 2*I_m + d**2*m_c))
+    _tmp14 = I_w + _tmp17
+    _tmp18 = (1/2)*d*m_c*r/b
+    _tmp19 = _tmp18*np.sin(phi)
+    _tmp21 = _tmp18*np.cos(phi)
+    _out_0_2 = -_tmp19
+    _out_1_3 = -_tmp21
+    _out_2_0 = -_tmp19
+    _out_2_3 = -_tmp17
+    _out_3_1 = -_tmp21
+    _out_3_2 = -_tmp17
+    return [_tmp1, 0, _out_0_2, _tmp19, 0, _tmp1, _tmp21, _out_1_3, _out_2_0, _tmp21, _tmp14, _out_2_3, _tmp19, _out_3_1, _out_3_2, _tmp14]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -201,7 +193,7 @@ _MASS_MATRIX_PACK = struct.Struct("16d").pack_into
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 4, 4). Operations after CSE: 35.
+    Returns shape (..., 4, 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -246,7 +238,7 @@ def _bias_single(_q, _qd, _p):
     """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     _, _, theta_r_dot, theta_l_dot, = _qd
-    m_c, _, _, _, _, d, b, r, _, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
@@ -371,7 +363,7 @@ def input_matrix(q, p):
 
 def _constraint_matrix_constants(_p):
     """The terms of constraint_matrix that read the parameters alone."""
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r
     return (_k0, _tmp2,)
@@ -384,7 +376,7 @@ _CONSTRAINT_MATRIX_CONSTANTS = [(None, (), None)]
 def _constraint_matrix_single(_q, _p):
     """constraint_matrix for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _CONSTRAINT_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
@@ -445,7 +437,7 @@ def constraint_matrix(q, p):
 
 def _constraint_residual_constants(_p):
     """The terms of constraint_residual that read the parameters alone."""
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp2 = (1/2)*r
     return (_k0, _tmp2,)
@@ -459,7 +451,7 @@ def _constraint_residual_single(_q, _qd, _p):
     """constraint_residual for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _qd
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
@@ -525,7 +517,7 @@ def constraint_residual(q, qd, p):
 
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
     _out_2_0 = 1.0
@@ -540,7 +532,7 @@ _NULL_SPACE_CONSTANTS = [(None, (), None)]
 def _null_space_single(_q, _p):
     """null_space for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _NULL_SPACE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
@@ -603,15 +595,12 @@ def _reduced_mass_matrix_constants(_p):
     """The terms of reduced_mass_matrix that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = (r*r)
-    _tmp1 = (1/4)*_tmp0
-    _tmp2 = _tmp1*m_c
     _tmp3 = 1.0/(b*b)
-    _tmp4 = I_c*_tmp3
-    _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*(d*d)
-    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1.0)
-    _tmp8 = _tmp1*(-_tmp4 - 2.0*_tmp5 + m_c*(1.0 - _tmp6))
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8,)
+    _tmp9 = _tmp3*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp10 = (1/4)*_tmp0
+    _tmp7 = I_w + _tmp10*(_tmp9 + m_c + 4.0*m_w)
+    _tmp8 = _tmp10*(-_tmp9 + m_c)
+    return (_tmp0, _tmp3, _tmp9, _tmp10, _tmp7, _tmp8,)
 
 
 #: (p, _reduced_mass_matrix_constants(p), p's bytes or None) of the latest parameter vector.
@@ -620,11 +609,10 @@ _REDUCED_MASS_MATRIX_CONSTANTS = [(None, (), None)]
 
 def _reduced_mass_matrix_single(_q, _p):
     """reduced_mass_matrix for one state: arguments lists of floats, a list of floats returned."""
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _REDUCED_MASS_MATRIX_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_p[:], _reduced_mass_matrix_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, = _c[1]
+    _tmp0, _tmp3, _tmp9, _tmp10, _tmp7, _tmp8, = _c[1]
     return [_tmp7, _tmp8, _tmp8, _tmp7]
 
 
@@ -632,14 +620,11 @@ def _reduced_mass_matrix_rows(_q, _p):
     """reduced_mass_matrix over states: each argument a list of one array (or scalar) per entry."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
-    _tmp1 = (1/4)*_tmp0
-    _tmp2 = _tmp1*m_c
     _tmp3 = 1/b**2
-    _tmp4 = I_c*_tmp3
-    _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*d**2
-    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1)
-    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6))
+    _tmp9 = _tmp3*(I_c + 2*I_m + d**2*m_c)
+    _tmp10 = (1/4)*_tmp0
+    _tmp7 = I_w + _tmp10*(_tmp9 + m_c + 4*m_w)
+    _tmp8 = _tmp10*(-_tmp9 + m_c)
     return [_tmp7, _tmp8, _tmp8, _tmp7]
 
 
@@ -650,7 +635,7 @@ _REDUCED_MASS_MATRIX_PACK = struct.Struct("4d").pack_into
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 2, 2). Operations after CSE: 24.
+    Returns shape (..., 2, 2). Operations after CSE: 17.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -692,7 +677,6 @@ _REDUCED_BIAS_CONSTANTS = [(None, (), None)]
 def _reduced_bias_single(_q, _eta, _p):
     """reduced_bias for one state: arguments lists of floats, a list of floats returned."""
     theta_r_dot, theta_l_dot, = _eta
-    m_c, _, _, _, _, d, b, r, _, = _p
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
@@ -758,13 +742,10 @@ def _kinetic_energy_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = (r*r)
     _tmp1 = 1.0/(b*b)
-    _tmp2 = I_c*_tmp1
-    _tmp3 = 2.0*I_m*_tmp1
-    _tmp4 = _tmp1*(d*d)
-    _tmp5 = _tmp0*m_c
-    _tmp6 = (1/2)*I_w + _tmp0*((1/8)*_tmp2 + (1/8)*_tmp3 + (1/2)*m_w) + _tmp5*((1/8)*_tmp4 + 1/8)
-    _k0 = 1 / 4 * _tmp0 * (-_tmp2 - _tmp3 + m_c * (1.0 - _tmp4))
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0,)
+    _tmp7 = _tmp1*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*(_tmp7 + m_c + 4.0*m_w)
+    _k0 = 1 / 4 * _tmp0 * (-_tmp7 + m_c)
+    return (_tmp0, _tmp1, _tmp7, _tmp6, _k0,)
 
 
 #: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
@@ -774,11 +755,10 @@ _KINETIC_ENERGY_CONSTANTS = [(None, (), None)]
 def _kinetic_energy_single(_q, _eta, _p):
     """kinetic_energy for one state: arguments lists of floats, a list of floats returned."""
     theta_r_dot, theta_l_dot, = _eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _k0, = _c[1]
+    _tmp0, _tmp1, _tmp7, _tmp6, _k0, = _c[1]
     _out_0_0 = _k0 * theta_l_dot * theta_r_dot + _tmp6 * (theta_l_dot * theta_l_dot + theta_r_dot * theta_r_dot)
     return [_out_0_0]
 
@@ -789,19 +769,16 @@ def _kinetic_energy_rows(_q, _eta, _p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
     _tmp1 = 1/b**2
-    _tmp2 = I_c*_tmp1
-    _tmp3 = 2*I_m*_tmp1
-    _tmp4 = _tmp1*d**2
-    _tmp5 = _tmp0*m_c
-    _tmp6 = (1/2)*I_w + _tmp0*((1/8)*_tmp2 + (1/8)*_tmp3 + (1/2)*m_w) + _tmp5*((1/8)*_tmp4 + 1/8)
-    _out_0_0 = 1 / 4 * _tmp0 * (-_tmp2 - _tmp3 + m_c * (1 - _tmp4)) * theta_l_dot * theta_r_dot + _tmp6 * (theta_l_dot ** 2 + theta_r_dot ** 2)
+    _tmp7 = _tmp1*(I_c + 2*I_m + d**2*m_c)
+    _tmp6 = (1/2)*I_w + (1/8)*_tmp0*(_tmp7 + m_c + 4*m_w)
+    _out_0_0 = 1 / 4 * _tmp0 * (-_tmp7 + m_c) * theta_l_dot * theta_r_dot + _tmp6 * (theta_l_dot ** 2 + theta_r_dot ** 2)
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 35.
+    Returns shape (...). Operations after CSE: 26.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -833,21 +810,17 @@ def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _tmp0 = (1/2)*r
     _tmp3 = (r*r)
-    _tmp4 = (1/4)*_tmp3
-    _tmp5 = _tmp4*m_c
     _tmp6 = 1.0/(b*b)
-    _tmp7 = I_c*_tmp6
-    _tmp8 = I_m*_tmp6
-    _tmp9 = _tmp6*(d*d)
-    _tmp10 = I_w + _tmp3*((1/2)*_tmp8 + m_w) + _tmp4*_tmp7 + _tmp5*(_tmp9 + 1.0)
-    _tmp11 = _tmp4*(-_tmp7 - 2.0*_tmp8 + m_c*(1.0 - _tmp9))
-    _tmp13 = (1/4)*_tmp6*d*m_c*r**3
+    _tmp13 = _tmp6*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp14 = (1/4)*_tmp3
+    _tmp10 = I_w + _tmp14*(_tmp13 + m_c + 4.0*m_w)
+    _tmp11 = _tmp14*(-_tmp13 + m_c)
+    _k1 = 1 / 4 * _tmp6 * d * m_c * r ** 3
     _det = _tmp10*_tmp10 - _tmp11*_tmp11
     _inv = 1.0/_det
-    _k1 = -_tmp11
-    return (_k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1,)
+    _k2 = -_tmp11
+    return (_k0, _tmp3, _tmp6, _tmp13, _tmp14, _tmp10, _tmp11, _k1, _det, _inv, _k2,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -858,24 +831,22 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _k0, _tmp0, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp9, _tmp10, _tmp11, _tmp13, _det, _inv, _k1, = _c[1]
+    _k0, _tmp3, _tmp6, _tmp13, _tmp14, _tmp10, _tmp11, _k1, _det, _inv, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp1 = _tmp0*math.cos(phi)
-    _tmp2 = _tmp0*math.sin(phi)
     _tmp12 = theta_l_dot - theta_r_dot
-    _tmp14 = theta_l_dot + theta_r_dot
-    _tmp15 = _tmp12*_tmp13
-    _qdot_0_0 = _tmp1*_tmp14
-    _qdot_1_0 = _tmp14*_tmp2
-    _Vr_0_0 = -_tmp15*theta_l_dot
-    _Vr_1_0 = _tmp15*theta_r_dot
+    _tmp15 = _k0 * (theta_l_dot + theta_r_dot)
+    _tmp16 = _k1 * _tmp12
+    _qdot_0_0 = _tmp15*math.cos(phi)
+    _qdot_1_0 = _tmp15*math.sin(phi)
+    _Vr_0_0 = -_tmp16*theta_l_dot
+    _Vr_1_0 = _tmp16*theta_r_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _etad_0_0 = _inv * (_k1 * _rhs_1_0 + _tmp10 * _rhs_0_0)
+    _etad_0_0 = _inv * (_k2 * _rhs_1_0 + _tmp10 * _rhs_0_0)
     _etad_1_0 = _inv*(_tmp10*_rhs_1_0 - _tmp11*_rhs_0_0)
     return [_qdot_0_0, _qdot_1_0, theta_r_dot, theta_l_dot, _etad_0_0, _etad_1_0]
 
@@ -886,26 +857,19 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = (1/2)*r
-    _tmp1 = _tmp0*np.cos(phi)
-    _tmp2 = _tmp0*np.sin(phi)
     _tmp3 = r**2
-    _tmp4 = (1/4)*_tmp3
-    _tmp5 = _tmp4*m_c
     _tmp6 = 1/b**2
-    _tmp7 = I_c*_tmp6
-    _tmp8 = I_m*_tmp6
-    _tmp9 = _tmp6*d**2
-    _tmp10 = I_w + _tmp3*((1/2)*_tmp8 + m_w) + _tmp4*_tmp7 + _tmp5*(_tmp9 + 1)
-    _tmp11 = _tmp4*(-_tmp7 - 2*_tmp8 + m_c*(1 - _tmp9))
+    _tmp13 = _tmp6*(I_c + 2*I_m + d**2*m_c)
+    _tmp14 = (1/4)*_tmp3
+    _tmp10 = I_w + _tmp14*(_tmp13 + m_c + 4*m_w)
+    _tmp11 = _tmp14*(-_tmp13 + m_c)
     _tmp12 = theta_l_dot - theta_r_dot
-    _tmp13 = (1/4)*_tmp6*d*m_c*r**3
-    _tmp14 = theta_l_dot + theta_r_dot
-    _tmp15 = _tmp12*_tmp13
-    _qdot_0_0 = _tmp1*_tmp14
-    _qdot_1_0 = _tmp14*_tmp2
-    _Vr_0_0 = -_tmp15*theta_l_dot
-    _Vr_1_0 = _tmp15*theta_r_dot
+    _tmp15 = (1/2)*r*(theta_l_dot + theta_r_dot)
+    _tmp16 = 1 / 4 * _tmp6 * d * m_c * r ** 3 * _tmp12
+    _qdot_0_0 = _tmp15*np.cos(phi)
+    _qdot_1_0 = _tmp15*np.sin(phi)
+    _Vr_0_0 = -_tmp16*theta_l_dot
+    _Vr_1_0 = _tmp16*theta_r_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _tmp10*_tmp10 - _tmp11*_tmp11
@@ -922,7 +886,7 @@ _FORWARD_DYNAMICS_PACK = struct.Struct("6d").pack_into
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (tau - V')].
 
-    Returns shape (..., 6). Operations after CSE: 42.
+    Returns shape (..., 6). Operations after CSE: 34.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -958,16 +922,13 @@ def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = (r*r)
-    _tmp1 = (1/4)*_tmp0
-    _tmp2 = _tmp1*m_c
     _tmp3 = 1.0/(b*b)
-    _tmp4 = I_c*_tmp3
-    _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*(d*d)
-    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1.0)
-    _tmp8 = _tmp1*(-_tmp4 - 2.0*_tmp5 + m_c*(1.0 - _tmp6))
-    _tmp10 = (1/4)*_tmp3*d*m_c*r**3
-    return (_tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10,)
+    _tmp10 = _tmp3*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp11 = (1/4)*_tmp0
+    _tmp7 = I_w + _tmp11*(_tmp10 + m_c + 4.0*m_w)
+    _tmp8 = _tmp11*(-_tmp10 + m_c)
+    _k0 = 1 / 4 * _tmp3 * d * m_c * r ** 3
+    return (_tmp0, _tmp3, _tmp10, _tmp11, _tmp7, _tmp8, _k0,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -977,15 +938,14 @@ _LINEARIZING_TORQUE_CONSTANTS = [(None, (), None)]
 def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     theta_r_dot, theta_l_dot, = _eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _tmp3, _tmp4, _tmp5, _tmp6, _tmp7, _tmp8, _tmp10, = _c[1]
+    _tmp0, _tmp3, _tmp10, _tmp11, _tmp7, _tmp8, _k0, = _c[1]
     _tmp9 = theta_l_dot - theta_r_dot
-    _tmp11 = _tmp10*_tmp9
-    _Vr_0_0 = -_tmp11*theta_l_dot
-    _Vr_1_0 = _tmp11*theta_r_dot
+    _tmp12 = _k0 * _tmp9
+    _Vr_0_0 = -_tmp12*theta_l_dot
+    _Vr_1_0 = _tmp12*theta_r_dot
     _Mu_0_0 = _tmp7*_u[0] + _tmp8*_u[1]
     _Mu_1_0 = _tmp8*_u[0] + _tmp7*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -998,19 +958,15 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
     _tmp0 = r**2
-    _tmp1 = (1/4)*_tmp0
-    _tmp2 = _tmp1*m_c
     _tmp3 = 1/b**2
-    _tmp4 = I_c*_tmp3
-    _tmp5 = I_m*_tmp3
-    _tmp6 = _tmp3*d**2
-    _tmp7 = I_w + _tmp0*((1/2)*_tmp5 + m_w) + _tmp1*_tmp4 + _tmp2*(_tmp6 + 1)
-    _tmp8 = _tmp1*(-_tmp4 - 2*_tmp5 + m_c*(1 - _tmp6))
+    _tmp10 = _tmp3*(I_c + 2*I_m + d**2*m_c)
+    _tmp11 = (1/4)*_tmp0
+    _tmp7 = I_w + _tmp11*(_tmp10 + m_c + 4*m_w)
+    _tmp8 = _tmp11*(-_tmp10 + m_c)
     _tmp9 = theta_l_dot - theta_r_dot
-    _tmp10 = (1/4)*_tmp3*d*m_c*r**3
-    _tmp11 = _tmp10*_tmp9
-    _Vr_0_0 = -_tmp11*theta_l_dot
-    _Vr_1_0 = _tmp11*theta_r_dot
+    _tmp12 = 1 / 4 * _tmp3 * d * m_c * r ** 3 * _tmp9
+    _Vr_0_0 = -_tmp12*theta_l_dot
+    _Vr_1_0 = _tmp12*theta_r_dot
     _Mu_0_0 = _tmp7*_u[0] + _tmp8*_u[1]
     _Mu_1_0 = _tmp8*_u[0] + _tmp7*_u[1]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -1025,7 +981,7 @@ _LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' (paper 000 eq. 12).
 
-    Returns shape (..., 2). Operations after CSE: 34.
+    Returns shape (..., 2). Operations after CSE: 27.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1059,7 +1015,7 @@ def linearizing_torque(q, eta, u, p):
 
 def _observables_constants(_p):
     """The terms of observables that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp0 = (1/2)*r
     return (_k0, _tmp0,)
@@ -1168,7 +1124,6 @@ _STATE_FROM_POSE_CONSTANTS = [(None, (), None)]
 def _state_from_pose_single(_pose, _p):
     """state_from_pose for one state: arguments lists of floats, a list of floats returned."""
     pose_x, pose_y, pose_heading, pose_speed, pose_yaw_rate, = _pose
-    _, _, _, _, _, _, b, r, _, = _p
     _c = _STATE_FROM_POSE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _STATE_FROM_POSE_CONSTANTS[0] = (_p[:], _state_from_pose_constants(_p), None)
@@ -1246,7 +1201,6 @@ _HEADING_TURN_CONSTANTS = [(None, (), None)]
 
 def _heading_turn_single(_q, _p):
     """heading_turn for one state: arguments lists of floats, a list of floats returned."""
-    _, _, _, _, _, _, b, r, _, = _p
     _c = _HEADING_TURN_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _HEADING_TURN_CONSTANTS[0] = (_p[:], _heading_turn_constants(_p), None)
@@ -1299,7 +1253,7 @@ def heading_turn(q, p):
 
 def _lookahead_output_constants(_p):
     """The terms of lookahead_output that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp4 = (1/2)*r
     _tmp7 = _tmp4/b
@@ -1314,7 +1268,7 @@ def _lookahead_output_single(_q, _eta, _p):
     """lookahead_output for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p), None)
@@ -1409,7 +1363,7 @@ _LOOKAHEAD_DECOUPLING_CONSTANTS = [(None, (), None)]
 def _lookahead_decoupling_single(_q, _eta, _p):
     """lookahead_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p), None)
@@ -1417,14 +1371,14 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp3 = _tmp1*_tmp8
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp0*_tmp8
-    _tmp7 = _tmp4*_tmp6
-    _out_0_0 = _tmp0*_tmp8 - _tmp5
-    _out_0_1 = _tmp5 + _tmp6
-    _out_1_0 = _tmp3 + _tmp7
-    _out_1_1 = _tmp1*_tmp8 - _tmp7
+    _tmp9 = _tmp1*_tmp8
+    _tmp5 = _tmp4*_tmp9
+    _tmp10 = _tmp0*_tmp8
+    _tmp7 = _tmp10*_tmp4
+    _out_0_0 = _tmp10 - _tmp5
+    _out_0_1 = _tmp10 + _tmp5
+    _out_1_0 = _tmp7 + _tmp9
+    _out_1_1 = -_tmp7 + _tmp9
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
@@ -1436,15 +1390,15 @@ def _lookahead_decoupling_rows(_q, _eta, _p):
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     _tmp8 = (1/2)*r
-    _tmp3 = _tmp1*_tmp8
+    _tmp9 = _tmp1*_tmp8
     _tmp4 = L/b
-    _tmp5 = _tmp3*_tmp4
-    _tmp6 = _tmp0*_tmp8
-    _tmp7 = _tmp4*_tmp6
-    _out_0_0 = _tmp0*_tmp8 - _tmp5
-    _out_0_1 = _tmp5 + _tmp6
-    _out_1_0 = _tmp3 + _tmp7
-    _out_1_1 = _tmp1*_tmp8 - _tmp7
+    _tmp5 = _tmp4*_tmp9
+    _tmp10 = _tmp0*_tmp8
+    _tmp7 = _tmp10*_tmp4
+    _out_0_0 = _tmp10 - _tmp5
+    _out_0_1 = _tmp10 + _tmp5
+    _out_1_0 = _tmp7 + _tmp9
+    _out_1_1 = -_tmp7 + _tmp9
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
@@ -1455,7 +1409,7 @@ _LOOKAHEAD_DECOUPLING_PACK = struct.Struct("4d").pack_into
 def lookahead_decoupling(q, eta, p):
     r"""Decoupling matrix Phi (lookahead).
 
-    Returns shape (..., 2, 2). Operations after CSE: 14.
+    Returns shape (..., 2, 2). Operations after CSE: 12.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1504,7 +1458,7 @@ def _lookahead_drift_single(_q, _eta, _p):
     """lookahead_drift for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LOOKAHEAD_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p), None)
@@ -1592,7 +1546,6 @@ _LOOKAHEAD_DET_DECOUPLING_CONSTANTS = [(None, (), None)]
 
 def _lookahead_det_decoupling_single(_q, _eta, _p):
     """lookahead_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
-    _, _, _, _, _, _, b, r, L, = _p
     _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_det_decoupling_constants(_p), None)
@@ -1722,22 +1675,19 @@ def _lookahead_linearizing_torque_constants(_p):
     """The terms of lookahead_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp25 = (1/2)*r
     _tmp4 = 1.0/b
-    _tmp5 = L*_tmp4
     _tmp12 = (r*r)
-    _tmp13 = (1/4)*_tmp12
-    _tmp14 = _tmp13*_tmp4
     _tmp15 = 1.0/(b*b)
-    _k1 = L * _tmp13 * _tmp15
-    _tmp17 = _tmp13*m_c
-    _tmp18 = I_c*_tmp15
-    _tmp19 = I_m*_tmp15
-    _tmp20 = _tmp15*(d*d)
-    _tmp21 = I_w + _tmp12*((1/2)*_tmp19 + m_w) + _tmp13*_tmp18 + _tmp17*(_tmp20 + 1.0)
-    _tmp22 = _tmp13*(-_tmp18 - 2.0*_tmp19 + m_c*(1.0 - _tmp20))
-    _tmp24 = (1/4)*_tmp15*d*m_c*r**3
-    return (_k0, _tmp25, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24,)
+    _tmp24 = (1/4)*_tmp12
+    _k1 = L * _tmp15 * _tmp24
+    _tmp25 = _tmp15*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp21 = I_w + _tmp24*(_tmp25 + m_c + 4.0*m_w)
+    _tmp22 = _tmp24*(-_tmp25 + m_c)
+    _tmp26 = L*_tmp4
+    _tmp28 = (1/2)*r
+    _k2 = _tmp24 * _tmp4
+    _k3 = 1 / 4 * _tmp15 * d * m_c * r ** 3
+    return (_k0, _tmp4, _tmp12, _tmp15, _tmp24, _k1, _tmp25, _tmp21, _tmp22, _tmp26, _tmp28, _k2, _k3,)
 
 
 #: (p, _lookahead_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1748,33 +1698,31 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     """lookahead_linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
-    _k0, _tmp25, _tmp4, _tmp5, _tmp12, _tmp13, _tmp14, _tmp15, _k1, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp24, = _c[1]
+    _k0, _tmp4, _tmp12, _tmp15, _tmp24, _k1, _tmp25, _tmp21, _tmp22, _tmp26, _tmp28, _k2, _k3, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
-    _tmp3 = _tmp1*_tmp25
-    _tmp6 = _tmp3*_tmp5
-    _tmp7 = _tmp0*_tmp25
-    _tmp8 = _tmp5*_tmp7
     _tmp9 = (theta_l_dot*theta_l_dot)
     _tmp10 = (theta_r_dot*theta_r_dot)
     _tmp11 = -_tmp10 + _tmp9
     _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2.0 * theta_l_dot * theta_r_dot)
     _tmp23 = theta_l_dot - theta_r_dot
-    _tmp26 = _tmp11*_tmp14
-    _tmp27 = _tmp23*_tmp24
-    _Phi_0_0 = _tmp0*_tmp25 - _tmp6
-    _Phi_0_1 = _tmp6 + _tmp7
-    _Phi_1_0 = _tmp3 + _tmp8
-    _Phi_1_1 = _tmp1*_tmp25 - _tmp8
-    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp26
-    _drift_1_0 = -_tmp0*_tmp26 + _tmp1*_tmp16
-    _Vr_0_0 = -_tmp27*theta_l_dot
-    _Vr_1_0 = _tmp27*theta_r_dot
+    _tmp27 = _tmp1*_tmp26
+    _tmp29 = _tmp0*_tmp26
+    _tmp30 = _k2 * _tmp11
+    _tmp31 = _k3 * _tmp23
+    _Phi_0_0 = _tmp28*(_tmp0 - _tmp27)
+    _Phi_0_1 = _tmp28*(_tmp0 + _tmp27)
+    _Phi_1_0 = _tmp28*(_tmp1 + _tmp29)
+    _Phi_1_1 = _tmp28*(_tmp1 - _tmp29)
+    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp30
+    _drift_1_0 = -_tmp0*_tmp30 + _tmp1*_tmp16
+    _Vr_0_0 = -_tmp31*theta_l_dot
+    _Vr_1_0 = _tmp31*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
@@ -1796,39 +1744,32 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
-    _tmp25 = (1/2)*r
-    _tmp3 = _tmp1*_tmp25
     _tmp4 = 1/b
-    _tmp5 = L*_tmp4
-    _tmp6 = _tmp3*_tmp5
-    _tmp7 = _tmp0*_tmp25
-    _tmp8 = _tmp5*_tmp7
     _tmp9 = theta_l_dot**2
     _tmp10 = theta_r_dot**2
     _tmp11 = -_tmp10 + _tmp9
     _tmp12 = r**2
-    _tmp13 = (1/4)*_tmp12
-    _tmp14 = _tmp13*_tmp4
     _tmp15 = 1/b**2
-    _tmp16 = L*_tmp13*_tmp15*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot)
-    _tmp17 = _tmp13*m_c
-    _tmp18 = I_c*_tmp15
-    _tmp19 = I_m*_tmp15
-    _tmp20 = _tmp15*d**2
-    _tmp21 = I_w + _tmp12*((1/2)*_tmp19 + m_w) + _tmp13*_tmp18 + _tmp17*(_tmp20 + 1)
-    _tmp22 = _tmp13*(-_tmp18 - 2*_tmp19 + m_c*(1 - _tmp20))
+    _tmp24 = (1/4)*_tmp12
+    _tmp16 = L*_tmp15*_tmp24*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot)
+    _tmp25 = _tmp15*(I_c + 2*I_m + d**2*m_c)
+    _tmp21 = I_w + _tmp24*(_tmp25 + m_c + 4*m_w)
+    _tmp22 = _tmp24*(-_tmp25 + m_c)
     _tmp23 = theta_l_dot - theta_r_dot
-    _tmp24 = (1/4)*_tmp15*d*m_c*r**3
-    _tmp26 = _tmp11*_tmp14
-    _tmp27 = _tmp23*_tmp24
-    _Phi_0_0 = _tmp0*_tmp25 - _tmp6
-    _Phi_0_1 = _tmp6 + _tmp7
-    _Phi_1_0 = _tmp3 + _tmp8
-    _Phi_1_1 = _tmp1*_tmp25 - _tmp8
-    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp26
-    _drift_1_0 = -_tmp0*_tmp26 + _tmp1*_tmp16
-    _Vr_0_0 = -_tmp27*theta_l_dot
-    _Vr_1_0 = _tmp27*theta_r_dot
+    _tmp26 = L*_tmp4
+    _tmp27 = _tmp1*_tmp26
+    _tmp28 = (1/2)*r
+    _tmp29 = _tmp0*_tmp26
+    _tmp30 = _tmp24 * _tmp4 * _tmp11
+    _tmp31 = 1 / 4 * _tmp15 * d * m_c * r ** 3 * _tmp23
+    _Phi_0_0 = _tmp28*(_tmp0 - _tmp27)
+    _Phi_0_1 = _tmp28*(_tmp0 + _tmp27)
+    _Phi_1_0 = _tmp28*(_tmp1 + _tmp29)
+    _Phi_1_1 = _tmp28*(_tmp1 - _tmp29)
+    _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp30
+    _drift_1_0 = -_tmp0*_tmp30 + _tmp1*_tmp16
+    _Vr_0_0 = -_tmp31*theta_l_dot
+    _Vr_1_0 = _tmp31*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
@@ -1849,7 +1790,7 @@ _LOOKAHEAD_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def lookahead_linearizing_torque(q, eta, v, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (lookahead).
 
-    Returns shape (..., 2). Operations after CSE: 67.
+    Returns shape (..., 2). Operations after CSE: 60.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -1885,12 +1826,10 @@ def _circle_output_constants(_p):
     """The terms of circle_output that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp6 = (1/2)*r
-    _k1 = L * L
     _tmp11 = 1.0/b
-    _tmp12 = L*_tmp11
-    _k2 = L * _tmp11
-    return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
+    _tmp16 = (1/2)*r
+    _k1 = L * _tmp11
+    return (_k0, _tmp11, _tmp16, _k1,)
 
 
 #: (p, _circle_output_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1902,31 +1841,24 @@ def _circle_output_single(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p), None)
-    _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
+    _k0, _tmp11, _tmp16, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
+    _tmp12 = y0 - yf
     _tmp3 = math.cos(phi)
-    _tmp4 = L*_tmp3
-    _tmp5 = x0 - xf
-    _tmp16 = theta_l_dot + theta_r_dot
-    _tmp7 = _tmp16*_tmp6
-    _tmp8 = 1.0 / math.sqrt(_k1 + 2.0 * _tmp1 * _tmp2 + 2.0 * _tmp4 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf)
-    _tmp9 = theta_l_dot*y0
-    _tmp10 = theta_r_dot*yf
-    _tmp13 = theta_r_dot*xf
-    _tmp14 = theta_l_dot*xf
-    _tmp15 = _tmp6*_tmp8
-    _tmp17 = theta_r_dot*y0
-    _tmp18 = theta_l_dot*yf
-    _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_2_0 = L * _tmp7 * _tmp8 + _tmp15 * (_tmp0 * (-_tmp10 + _tmp12 * (_tmp13 - _tmp14 + x0 * (theta_l_dot - theta_r_dot)) + _tmp17 - _tmp18 + _tmp9) + _tmp3 * (_k2 * (_tmp17 + _tmp18) - _tmp12 * (_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16 * x0))
-    return [_out_0_0, _tmp7, _out_2_0]
+    _tmp13 = x0 - xf
+    _tmp14 = theta_l_dot + theta_r_dot
+    _tmp8 = 1.0/math.sqrt(L*(L + 2.0*_tmp0*_tmp12 + 2.0*_tmp13*_tmp3) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf))
+    _tmp15 = theta_l_dot - theta_r_dot
+    _tmp17 = _k1 * _tmp15
+    _out_0_0 = -R + math.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_1_0 = _tmp14*_tmp16
+    _out_2_0 = _tmp16*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp17) + _tmp3*(-_tmp12*_tmp17 + _tmp13*_tmp14))
+    return [_out_0_0, _out_1_0, _out_2_0]
 
 
 def _circle_output_rows(_q, _eta, _c, _p):
@@ -1937,27 +1869,19 @@ def _circle_output_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
+    _tmp12 = y0 - yf
     _tmp3 = np.cos(phi)
-    _tmp4 = L*_tmp3
-    _tmp5 = x0 - xf
-    _tmp6 = (1/2)*r
-    _tmp16 = theta_l_dot + theta_r_dot
-    _tmp7 = _tmp16*_tmp6
-    _tmp8 = 1/np.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
-    _tmp9 = theta_l_dot*y0
-    _tmp10 = theta_r_dot*yf
+    _tmp13 = x0 - xf
+    _tmp14 = theta_l_dot + theta_r_dot
+    _tmp8 = 1/np.sqrt(L*(L + 2*_tmp0*_tmp12 + 2*_tmp13*_tmp3) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
     _tmp11 = 1/b
-    _tmp12 = L*_tmp11
-    _tmp13 = theta_r_dot*xf
-    _tmp14 = theta_l_dot*xf
-    _tmp15 = _tmp6*_tmp8
-    _tmp17 = theta_r_dot*y0
-    _tmp18 = theta_l_dot*yf
-    _out_0_0 = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_2_0 = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + x0*(theta_l_dot - theta_r_dot)) + _tmp17 - _tmp18 + _tmp9) + _tmp3*(L*_tmp11*(_tmp17 + _tmp18) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0))
-    return [_out_0_0, _tmp7, _out_2_0]
+    _tmp15 = theta_l_dot - theta_r_dot
+    _tmp16 = (1/2)*r
+    _tmp17 = L*_tmp11*_tmp15
+    _out_0_0 = -R + np.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_1_0 = _tmp14*_tmp16
+    _out_2_0 = _tmp16*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp17) + _tmp3*(-_tmp12*_tmp17 + _tmp13*_tmp14))
+    return [_out_0_0, _out_1_0, _out_2_0]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -1967,7 +1891,7 @@ _CIRCLE_OUTPUT_PACK = struct.Struct("3d").pack_into
 def circle_output(q, eta, c, p):
     r"""Distance to a circle and forward speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 74.
+    Returns shape (..., 3). Operations after CSE: 56.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2003,11 +1927,9 @@ def _circle_decoupling_constants(_p):
     """The terms of circle_decoupling that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp2 = 2.0*L
-    _tmp5 = (1/2)*r
-    _k1 = L * L
-    _tmp8 = L/b
-    return (_k0, _tmp2, _tmp5, _k1, _tmp8,)
+    _tmp15 = (1/2)*r
+    _tmp16 = L/b
+    return (_k0, _tmp15, _tmp16,)
 
 
 #: (p, _circle_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2018,25 +1940,22 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
     """circle_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p), None)
-    _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
+    _k0, _tmp15, _tmp16, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp13 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp14 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp6 = _tmp5 / math.sqrt(_k1 + _tmp2 * (_tmp1 * _tmp13 + _tmp14 * _tmp4) + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf)
-    _tmp7 = L*_tmp6
-    _tmp9 = _tmp13*_tmp8
-    _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp14*_tmp8
-    _tmp12 = _tmp1*_tmp6
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp13) + _tmp7
-    _out_0_1 = _tmp10*(_tmp14 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
-    return [_out_0_0, _out_0_1, _tmp5, _tmp5]
+    _tmp6 = _tmp15/math.sqrt(L*(L + 2.0*_tmp1*_tmp13 + 2.0*_tmp14*_tmp4) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf))
+    _tmp17 = _tmp14*_tmp16
+    _tmp18 = _tmp13*_tmp16
+    _out_0_0 = _tmp6*(L + _tmp1*(_tmp13 + _tmp17) + _tmp4*(-_tmp18 + y0 - yf))
+    _out_0_1 = _tmp6*(L + _tmp1*(-_tmp17 + x0 - xf) + _tmp4*(_tmp14 + _tmp18))
+    return [_out_0_0, _out_0_1, _tmp15, _tmp15]
 
 
 def _circle_decoupling_rows(_q, _eta, _c, _p):
@@ -2047,20 +1966,16 @@ def _circle_decoupling_rows(_q, _eta, _c, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp13 = x0 - xf
     _tmp1 = np.cos(phi)
-    _tmp2 = 2*L
     _tmp14 = y0 - yf
     _tmp4 = np.sin(phi)
-    _tmp5 = (1/2)*r
-    _tmp6 = _tmp5/np.sqrt(L**2 + _tmp2*(_tmp1*_tmp13 + _tmp14*_tmp4) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
-    _tmp7 = L*_tmp6
-    _tmp8 = L/b
-    _tmp9 = _tmp13*_tmp8
-    _tmp10 = _tmp4*_tmp6
-    _tmp11 = _tmp14*_tmp8
-    _tmp12 = _tmp1*_tmp6
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp13) + _tmp7
-    _out_0_1 = _tmp10*(_tmp14 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
-    return [_out_0_0, _out_0_1, _tmp5, _tmp5]
+    _tmp15 = (1/2)*r
+    _tmp6 = _tmp15/np.sqrt(L*(L + 2*_tmp1*_tmp13 + 2*_tmp14*_tmp4) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
+    _tmp16 = L/b
+    _tmp17 = _tmp14*_tmp16
+    _tmp18 = _tmp13*_tmp16
+    _out_0_0 = _tmp6*(L + _tmp1*(_tmp13 + _tmp17) + _tmp4*(-_tmp18 + y0 - yf))
+    _out_0_1 = _tmp6*(L + _tmp1*(-_tmp17 + x0 - xf) + _tmp4*(_tmp14 + _tmp18))
+    return [_out_0_0, _out_0_1, _tmp15, _tmp15]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -2070,7 +1985,7 @@ _CIRCLE_DECOUPLING_PACK = struct.Struct("4d").pack_into
 def circle_decoupling(q, eta, c, p):
     r"""Decoupling matrix Phi (circle).
 
-    Returns shape (..., 2, 2). Operations after CSE: 47.
+    Returns shape (..., 2, 2). Operations after CSE: 46.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2107,13 +2022,11 @@ def _circle_drift_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp0 = 1.0/b
-    _tmp2 = (1/2)*r
-    _k1 = L * _tmp2
-    _k2 = L * L
-    _tmp15 = L*_tmp0
-    _k3 = L * _tmp0
-    _k4 = _tmp0 * _tmp2
-    return (_k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4,)
+    _tmp41 = L*_tmp0
+    _tmp43 = (1/4)*(r*r)
+    _k1 = _tmp0 * _tmp43
+    _k2 = -L
+    return (_k0, _tmp0, _tmp41, _tmp43, _k1, _k2,)
 
 
 #: (p, _circle_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2125,46 +2038,30 @@ def _circle_drift_single(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p), None)
-    _k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4, = _c[1]
+    _k0, _tmp0, _tmp41, _tmp43, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp33 = theta_l_dot + theta_r_dot
-    _tmp3 = _k1 * _tmp33
-    _tmp4 = x0 - xf
+    _tmp39 = theta_l_dot + theta_r_dot
+    _tmp33 = x0 - xf
     _tmp5 = math.cos(phi)
-    _tmp6 = L*_tmp5
-    _tmp7 = y0 - yf
+    _tmp34 = y0 - yf
     _tmp8 = math.sin(phi)
-    _tmp9 = L*_tmp8
-    _tmp10 = _k2 + 2.0 * _tmp4 * _tmp6 + 2.0 * _tmp7 * _tmp9 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
+    _tmp10 = L*(L + 2.0*_tmp33*_tmp5 + 2.0*_tmp34*_tmp8) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     _tmp11 = _tmp10**(-3/2)
-    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
-    _tmp13 = theta_l_dot*y0
-    _tmp14 = theta_r_dot*yf
-    _tmp16 = theta_r_dot*xf
-    _tmp17 = theta_l_dot*xf
-    _tmp34 = theta_r_dot*y0
-    _tmp35 = theta_l_dot*yf
-    _tmp36 = theta_l_dot - theta_r_dot
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
+    _tmp12 = L*_tmp11*(_tmp33*_tmp8 - _tmp34*_tmp5)
+    _tmp40 = theta_l_dot - theta_r_dot
+    _tmp44 = _tmp40*_tmp41
+    _tmp18 = _tmp33*_tmp44 + _tmp34*_tmp39
     _tmp19 = 1.0/math.sqrt(_tmp10)
-    _tmp20 = _tmp2*_tmp5
-    _tmp21 = _tmp19*_tmp20
-    _tmp22 = _k3 * (_tmp34 + _tmp35) - _tmp15 * (_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33 * x0
-    _tmp23 = _tmp2*_tmp8
-    _tmp24 = _tmp19*_tmp23
-    _tmp25 = _tmp18*_tmp23
-    _tmp26 = _tmp20*_tmp22
-    _tmp37 = _tmp25 + _tmp26 + _tmp3
-    _tmp27 = _k4 * (_tmp12 * _tmp37 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
-    _tmp28 = _tmp19*_tmp33
-    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*_tmp36
-    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
+    _tmp22 = _tmp33*_tmp39 - _tmp34*_tmp44
+    _tmp38 = L*_tmp39 + _tmp18*_tmp8 + _tmp22*_tmp5
+    _tmp27 = _k1 * (_tmp12 * _tmp38 + _tmp19 * (_tmp18 * _tmp5 - _tmp22 * _tmp8))
+    _tmp29 = _tmp11 * (_k2 * _tmp5 - _tmp33)
+    _tmp31 = _tmp11 * (_k2 * _tmp8 - _tmp34)
+    _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
@@ -2177,42 +2074,26 @@ def _circle_drift_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp33 = theta_l_dot + theta_r_dot
-    _tmp2 = (1/2)*r
-    _tmp3 = L*_tmp2*_tmp33
-    _tmp4 = x0 - xf
+    _tmp39 = theta_l_dot + theta_r_dot
+    _tmp33 = x0 - xf
     _tmp5 = np.cos(phi)
-    _tmp6 = L*_tmp5
-    _tmp7 = y0 - yf
+    _tmp34 = y0 - yf
     _tmp8 = np.sin(phi)
-    _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
+    _tmp10 = L*(L + 2*_tmp33*_tmp5 + 2*_tmp34*_tmp8) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp11 = _tmp10**(-3/2)
-    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
-    _tmp13 = theta_l_dot*y0
-    _tmp14 = theta_r_dot*yf
-    _tmp15 = L*_tmp0
-    _tmp16 = theta_r_dot*xf
-    _tmp17 = theta_l_dot*xf
-    _tmp34 = theta_r_dot*y0
-    _tmp35 = theta_l_dot*yf
-    _tmp36 = theta_l_dot - theta_r_dot
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
+    _tmp12 = L*_tmp11*(_tmp33*_tmp8 - _tmp34*_tmp5)
+    _tmp40 = theta_l_dot - theta_r_dot
+    _tmp41 = L*_tmp0
+    _tmp44 = _tmp40*_tmp41
+    _tmp18 = _tmp33*_tmp44 + _tmp34*_tmp39
     _tmp19 = 1/np.sqrt(_tmp10)
-    _tmp20 = _tmp2*_tmp5
-    _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0
-    _tmp23 = _tmp2*_tmp8
-    _tmp24 = _tmp19*_tmp23
-    _tmp25 = _tmp18*_tmp23
-    _tmp26 = _tmp20*_tmp22
-    _tmp37 = _tmp25 + _tmp26 + _tmp3
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24)
-    _tmp28 = _tmp19*_tmp33
-    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*_tmp36
-    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
+    _tmp22 = _tmp33*_tmp39 - _tmp34*_tmp44
+    _tmp38 = L*_tmp39 + _tmp18*_tmp8 + _tmp22*_tmp5
+    _tmp43 = (1/4)*r**2
+    _tmp27 = _tmp0*_tmp43*(_tmp12*_tmp38 + _tmp19*(_tmp18*_tmp5 - _tmp22*_tmp8))
+    _tmp29 = _tmp11*(-L*_tmp5 - _tmp33)
+    _tmp31 = _tmp11*(-L*_tmp8 - _tmp34)
+    _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
@@ -2224,7 +2105,7 @@ _CIRCLE_DRIFT_PACK = struct.Struct("2d").pack_into
 def circle_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (circle).
 
-    Returns shape (..., 2). Operations after CSE: 107.
+    Returns shape (..., 2). Operations after CSE: 89.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2258,11 +2139,10 @@ def circle_drift(q, eta, c, p):
 
 def _circle_det_decoupling_constants(_p):
     """The terms of circle_det_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, L, = _p
     _k0 = 1 / 2 * r
     _k1 = -1 / 2 * L * (r * r)
-    _k2 = L * L
-    return (_k0, _k1, _k2,)
+    return (_k0, _k1,)
 
 
 #: (p, _circle_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2273,19 +2153,17 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
     """circle_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p), None)
-    _k0, _k1, _k2, = _c[1]
+    _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp2 = 2.0*xf
-    _tmp3 = 2.0*yf
-    _tmp4 = L*_tmp1
-    _tmp5 = L*_tmp0
-    _out_0_0 = _k1 * (_tmp0 * (x0 - xf) + _tmp1 * (-y0 + yf)) / (b * math.sqrt(_k2 - _tmp2 * _tmp4 - _tmp3 * _tmp5 + x0 * (-_tmp2 + 2.0 * _tmp4 + x0) + xf * xf + y0 * (-_tmp3 + 2.0 * _tmp5 + y0) + yf * yf))
+    _tmp2 = x0 - xf
+    _tmp3 = y0 - yf
+    _out_0_0 = _k1 * (_tmp0 * _tmp2 - _tmp1 * _tmp3) / (b * math.sqrt(L * (L + 2.0 * _tmp0 * _tmp3 + 2.0 * _tmp1 * _tmp2) + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf))
     return [_out_0_0]
 
 
@@ -2297,18 +2175,16 @@ def _circle_det_decoupling_rows(_q, _eta, _c, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
-    _tmp2 = 2*xf
-    _tmp3 = 2*yf
-    _tmp4 = L*_tmp1
-    _tmp5 = L*_tmp0
-    _out_0_0 = -1/2*L*r**2*(_tmp0*(x0 - xf) + _tmp1*(-y0 + yf))/(b*np.sqrt(L**2 - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + xf**2 + y0*(-_tmp3 + 2*_tmp5 + y0) + yf**2))
+    _tmp2 = x0 - xf
+    _tmp3 = y0 - yf
+    _out_0_0 = -1/2*L*r**2*(_tmp0*_tmp2 - _tmp1*_tmp3)/(b*np.sqrt(L*(L + 2*_tmp0*_tmp3 + 2*_tmp1*_tmp2) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2))
     return [_out_0_0]
 
 
 def circle_det_decoupling(q, eta, c, p):
     r"""Det Phi (circle).
 
-    Returns shape (...). Operations after CSE: 39.
+    Returns shape (...). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2340,10 +2216,9 @@ def circle_det_decoupling(q, eta, c, p):
 
 def _circle_det_factors_constants(_p):
     """The terms of circle_det_factors that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
-    _k1 = L * L
-    return (_k0, _k1,)
+    return (_k0,)
 
 
 #: (p, _circle_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2358,16 +2233,14 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     _c = _CIRCLE_DET_FACTORS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p), None)
-    _k0, _k1, = _c[1]
+    _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp2 = 2.0*xf
-    _tmp3 = 2.0*yf
-    _tmp4 = L*_tmp1
-    _tmp5 = L*_tmp0
-    _out_2_0 = _tmp0*(x0 - xf) + _tmp1*(-y0 + yf)
-    _out_4_0 = _k1 - _tmp2 * _tmp4 - _tmp3 * _tmp5 + x0 * (-_tmp2 + 2.0 * _tmp4 + x0) + xf * xf + y0 * (-_tmp3 + 2.0 * _tmp5 + y0) + yf * yf
+    _tmp2 = x0 - xf
+    _tmp3 = y0 - yf
+    _out_2_0 = _tmp0*_tmp2 - _tmp1*_tmp3
+    _out_4_0 = L*(L + 2.0*_tmp0*_tmp3 + 2.0*_tmp1*_tmp2) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -2379,12 +2252,10 @@ def _circle_det_factors_rows(_q, _eta, _c, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
-    _tmp2 = 2*xf
-    _tmp3 = 2*yf
-    _tmp4 = L*_tmp1
-    _tmp5 = L*_tmp0
-    _out_2_0 = _tmp0*(x0 - xf) + _tmp1*(-y0 + yf)
-    _out_4_0 = L**2 - _tmp2*_tmp4 - _tmp3*_tmp5 + x0*(-_tmp2 + 2*_tmp4 + x0) + xf**2 + y0*(-_tmp3 + 2*_tmp5 + y0) + yf**2
+    _tmp2 = x0 - xf
+    _tmp3 = y0 - yf
+    _out_2_0 = _tmp0*_tmp2 - _tmp1*_tmp3
+    _out_4_0 = L*(L + 2*_tmp0*_tmp3 + 2*_tmp1*_tmp2) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     return [L, r, _out_2_0, b, _out_4_0]
 
 
@@ -2395,7 +2266,7 @@ _CIRCLE_DET_FACTORS_PACK = struct.Struct("5d").pack_into
 def circle_det_factors(q, eta, c, p):
     r"""Factors of det Phi (circle), ordered as the manifest's singular_set.
 
-    Returns shape (..., 5). Operations after CSE: 30.
+    Returns shape (..., 5). Operations after CSE: 26.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2431,10 +2302,11 @@ def _circle_det_factors_D_q_constants(_p):
     """The terms of circle_det_factors_D_q that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp2 = (1/2)*r/b
-    _tmp5 = 2.0*L
-    _k1 = L * _tmp2
-    return (_k0, _tmp2, _tmp5, _k1,)
+    _tmp10 = r/b
+    _k1 = 1 / 2 * _tmp10
+    _k2 = L * _tmp10
+    _tmp11 = 2.0*L
+    return (_k0, _tmp10, _k1, _k2, _tmp11,)
 
 
 #: (p, _circle_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2445,23 +2317,22 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
     """circle_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p), None)
-    _k0, _tmp2, _tmp5, _k1, = _c[1]
+    _k0, _tmp10, _k1, _k2, _tmp11, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _tmp3 = _tmp2*(_tmp0*(y0 - yf) + _tmp1*(x0 - xf))
-    _tmp4 = 2.0*x0
-    _tmp6 = 2.0*yf
-    _tmp8 = _tmp4 - 2.0*xf
-    _tmp7 = _k1 * (-_tmp0 * _tmp8 + _tmp1 * (-_tmp6 + 2.0 * y0))
+    _tmp8 = y0 - yf
+    _tmp9 = x0 - xf
+    _tmp3 = _k1 * (_tmp0 * _tmp8 + _tmp1 * _tmp9)
+    _tmp7 = _k2 * (-_tmp0 * _tmp9 + _tmp1 * _tmp8)
     _out_2_1 = -_tmp1
     _out_2_3 = -_tmp3
-    _out_4_0 = _tmp1*_tmp5 + _tmp8
-    _out_4_1 = _tmp0*_tmp5 - _tmp6 + 2.0*y0
+    _out_4_0 = _tmp1*_tmp11 + 2.0*x0 - 2.0*xf
+    _out_4_1 = _tmp0*_tmp11 + 2.0*y0 - 2.0*yf
     _out_4_3 = -_tmp7
     return [0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_1, _tmp3, _out_2_3, 0, 0, 0, 0, _out_4_0, _out_4_1, _tmp7, _out_4_3]
 
@@ -2474,17 +2345,16 @@ def _circle_det_factors_D_q_rows(_q, _eta, _c, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
-    _tmp2 = (1/2)*r/b
-    _tmp3 = _tmp2*(_tmp0*(y0 - yf) + _tmp1*(x0 - xf))
-    _tmp4 = 2*x0
-    _tmp5 = 2*L
-    _tmp6 = 2*yf
-    _tmp8 = _tmp4 - 2*xf
-    _tmp7 = L*_tmp2*(-_tmp0*_tmp8 + _tmp1*(-_tmp6 + 2*y0))
+    _tmp8 = y0 - yf
+    _tmp9 = x0 - xf
+    _tmp10 = r/b
+    _tmp3 = (1/2)*_tmp10*(_tmp0*_tmp8 + _tmp1*_tmp9)
+    _tmp7 = L*_tmp10*(-_tmp0*_tmp9 + _tmp1*_tmp8)
+    _tmp11 = 2*L
     _out_2_1 = -_tmp1
     _out_2_3 = -_tmp3
-    _out_4_0 = _tmp1*_tmp5 + _tmp8
-    _out_4_1 = _tmp0*_tmp5 - _tmp6 + 2*y0
+    _out_4_0 = _tmp1*_tmp11 + 2*x0 - 2*xf
+    _out_4_1 = _tmp0*_tmp11 + 2*y0 - 2*yf
     _out_4_3 = -_tmp7
     return [0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_1, _tmp3, _out_2_3, 0, 0, 0, 0, _out_4_0, _out_4_1, _tmp7, _out_4_3]
 
@@ -2496,7 +2366,7 @@ _CIRCLE_DET_FACTORS_D_Q_PACK = struct.Struct("20d").pack_into
 def circle_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (circle) with respect to q.
 
-    Returns shape (..., 5, 4). Operations after CSE: 31.
+    Returns shape (..., 5, 4). Operations after CSE: 29.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2532,24 +2402,21 @@ def _circle_law_constants(_p):
     """The terms of circle_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp9 = (1/2)*r
-    _k1 = L * L
     _tmp16 = 1.0/b
-    _tmp17 = L*_tmp16
-    _k2 = L * _tmp16
-    _k3 = _tmp16 * _tmp9
-    _tmp50 = (r*r)
-    _tmp51 = (1/2)*_tmp50
+    _tmp100 = L*_tmp16
+    _tmp105 = (1/2)*r
+    _tmp108 = (r*r)
+    _tmp117 = (1/4)*_tmp108
+    _k1 = _tmp117 * _tmp16
+    _k2 = L * L
     _tmp55 = 1.0/(b*b)
-    _tmp56 = (1/4)*_tmp55*d*m_c*r**3
-    _tmp57 = I_c*_tmp55
-    _tmp58 = I_m*_tmp55
-    _tmp59 = _tmp55*(d*d)
-    _tmp60 = (1/4)*_tmp50
-    _tmp61 = _tmp60*(-_tmp57 - 2.0*_tmp58 + m_c*(1.0 - _tmp59))
-    _tmp62 = _tmp60*m_c
-    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp62*(_tmp59 + 1.0)
-    return (_k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63,)
+    _tmp80 = _tmp55*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp61 = _tmp117*(-_tmp80 + m_c)
+    _tmp63 = I_w + _tmp117*(_tmp80 + m_c + 4.0*m_w)
+    _k3 = 1 / 4 * _tmp55 * d * m_c * r ** 3
+    _k4 = 1 / 2 * _tmp108
+    _k5 = -_tmp105
+    return (_k0, _tmp16, _tmp100, _tmp105, _tmp108, _tmp117, _k1, _k2, _tmp55, _tmp80, _tmp61, _tmp63, _k3, _k4, _k5,)
 
 
 #: (p, _circle_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2562,73 +2429,61 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, = _c
     k1, k2, k3, y2d, = _g
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p), None)
-    _k0, _tmp9, _k1, _tmp16, _tmp17, _k2, _k3, _tmp50, _tmp51, _tmp55, _tmp56, _tmp57, _tmp58, _tmp59, _tmp60, _tmp61, _tmp62, _tmp63, = _c[1]
+    _k0, _tmp16, _tmp100, _tmp105, _tmp108, _tmp117, _k1, _k2, _tmp55, _tmp80, _tmp61, _tmp63, _k3, _k4, _k5, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
     _tmp64 = y0 - yf
-    _tmp3 = _tmp1 + _tmp64
+    _tmp96 = L*_tmp0
+    _tmp3 = _tmp64 + _tmp96
     _tmp4 = math.cos(phi)
-    _tmp5 = L*_tmp4
     _tmp65 = x0 - xf
-    _tmp7 = _tmp5 + _tmp65
+    _tmp97 = L*_tmp4
+    _tmp7 = _tmp65 + _tmp97
     _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
-    _tmp66 = theta_l_dot + theta_r_dot
-    _tmp10 = _tmp66*_tmp9
-    _tmp11 = _k1 + 2.0 * _tmp1 * _tmp64 + 2.0 * _tmp5 * _tmp65 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
+    _tmp83 = theta_l_dot + theta_r_dot
+    _tmp98 = _tmp0*_tmp64
+    _tmp99 = _tmp4*_tmp65
+    _tmp11 = L*(L + 2.0*_tmp98 + 2.0*_tmp99) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     _tmp12 = 1.0/math.sqrt(_tmp11)
-    _tmp13 = L*_tmp12
-    _tmp14 = theta_l_dot*y0
-    _tmp15 = theta_r_dot*yf
-    _tmp18 = theta_r_dot*xf
-    _tmp19 = theta_l_dot*xf
-    _tmp67 = theta_r_dot*y0
-    _tmp68 = theta_l_dot*yf
-    _tmp69 = theta_l_dot - theta_r_dot
-    _tmp20 = _tmp14 - _tmp15 + _tmp17*(_tmp18 - _tmp19 + _tmp69*x0) + _tmp67 - _tmp68
-    _tmp21 = _tmp0*_tmp9
-    _tmp22 = _tmp12*_tmp21
-    _tmp23 = _k2 * (_tmp67 + _tmp68) - _tmp17 * (_tmp14 + _tmp15) - _tmp18 - _tmp19 + _tmp66 * x0
-    _tmp24 = _tmp4*_tmp9
-    _tmp25 = _tmp12*_tmp24
-    _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
-    _tmp27 = _tmp26*k1 + _tmp8*k2
-    _tmp28 = k3*(_tmp10 - y2d)
-    _tmp29 = _tmp13*_tmp9
-    _tmp30 = _tmp17*_tmp65
-    _tmp31 = _tmp17*_tmp64
-    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp65) + _tmp29
-    _tmp33 = _tmp22*(_tmp30 + _tmp64) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
-    _tmp34 = _tmp9*(_tmp32 - _tmp33)
+    _tmp87 = theta_l_dot - theta_r_dot
+    _tmp101 = _tmp100*_tmp65
+    _tmp20 = _tmp101*_tmp87 + _tmp64*_tmp83
+    _tmp102 = _tmp100*_tmp64
+    _tmp23 = -_tmp102*_tmp87 + _tmp65*_tmp83
+    _tmp74 = r*(L*_tmp83 + _tmp0*_tmp20 + _tmp23*_tmp4)
+    _tmp103 = (1/2)*_tmp74
+    _tmp104 = _tmp103*_tmp12
+    _tmp27 = _tmp104*k1 + _tmp8*k2
+    _tmp106 = _tmp105*_tmp83
+    _tmp28 = k3*(_tmp106 - y2d)
+    _tmp107 = _tmp105*_tmp12
+    _tmp32 = _tmp107*(L + _tmp0*(-_tmp101 + y0 - yf) + _tmp4*(_tmp102 + _tmp65))
+    _tmp33 = _tmp107*(L + _tmp0*(_tmp101 + _tmp64) + _tmp4*(-_tmp102 + x0 - xf))
+    _tmp34 = _tmp105*(_tmp32 - _tmp33)
     _tmp35 = 1.0/_tmp34
-    _tmp36 = L*_tmp10
     _tmp37 = _tmp11**(-3/2)
-    _tmp38 = _tmp37*(_tmp1*_tmp65 - _tmp5*_tmp64)
-    _tmp39 = _tmp20*_tmp21
-    _tmp40 = _tmp23*_tmp24
-    _tmp70 = _tmp36 + _tmp39 + _tmp40
-    _tmp41 = _k3 * (_tmp20 * _tmp25 - _tmp22 * _tmp23 + _tmp38 * _tmp70)
-    _tmp42 = _tmp10*_tmp12
-    _tmp43 = -_tmp37*_tmp7
-    _tmp44 = _tmp17*_tmp69
-    _tmp45 = -_tmp3*_tmp37
-    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp45*_tmp70) + _tmp24*(_tmp22*_tmp44 + _tmp4*_tmp42 + _tmp43*_tmp70)
-    _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
+    _tmp95 = _tmp0*_tmp65 - _tmp4*_tmp64
+    _tmp109 = _tmp37*_tmp95
+    _tmp110 = L*_tmp109
+    _tmp41 = _k1 * (_k2 * _tmp109 * _tmp83 + _tmp0 * (_tmp110 * _tmp20 - _tmp12 * _tmp23) + _tmp4 * (_tmp110 * _tmp23 + _tmp12 * _tmp20))
+    _tmp111 = _tmp103*_tmp37
+    _tmp112 = _tmp16*_tmp87
+    _tmp46 = _tmp105*(_tmp0*(_tmp107*(_tmp0*_tmp83 - _tmp112*_tmp97) - _tmp111*_tmp3) + _tmp4*(_tmp107*(_tmp112*_tmp96 + _tmp4*_tmp83) - _tmp111*_tmp7))
+    _tmp47 = _tmp105*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
     _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
     _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
-    _tmp53 = _tmp0*_tmp65 - _tmp4*_tmp64
-    _tmp71 = _tmp56*_tmp69
+    _tmp115 = _k3 * _tmp87
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = (1/2)*((_tmp32*_tmp32) + (_tmp33*_tmp33) + _tmp51 + math.sqrt(((_tmp32 - _tmp9)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 - _tmp9)**2)))/abs(_tmp34)
-    _out_9_0 = abs(_tmp53)/math.sqrt((_tmp53*_tmp53) + (_tmp0*_tmp64 + _tmp4*_tmp65)**2)
-    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp71*theta_l_dot
-    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp71*theta_r_dot
-    return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+    _out_8_0 = 1 / 2 * (_k4 + _tmp32 * _tmp32 + _tmp33 * _tmp33 + math.sqrt(((_k5 + _tmp32) ** 2 + (_tmp105 + _tmp33) ** 2) * ((_k5 + _tmp33) ** 2 + (_tmp105 + _tmp32) ** 2))) / abs(_tmp34)
+    _out_9_0 = abs(_tmp95)/math.sqrt((_tmp95*_tmp95) + (_tmp98 + _tmp99)**2)
+    _out_10_0 = -_tmp115*theta_l_dot + _tmp48*_tmp63 + _tmp49*_tmp61
+    _out_11_0 = _tmp115*theta_r_dot + _tmp48*_tmp61 + _tmp49*_tmp63
+    return [_tmp8, _tmp106, _tmp104, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
 def _circle_law_rows(_q, _eta, _c, _g, _p):
@@ -2640,80 +2495,63 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
     _tmp64 = y0 - yf
-    _tmp3 = _tmp1 + _tmp64
+    _tmp96 = L*_tmp0
+    _tmp3 = _tmp64 + _tmp96
     _tmp4 = np.cos(phi)
-    _tmp5 = L*_tmp4
     _tmp65 = x0 - xf
-    _tmp7 = _tmp5 + _tmp65
+    _tmp97 = L*_tmp4
+    _tmp7 = _tmp65 + _tmp97
     _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
-    _tmp9 = (1/2)*r
-    _tmp66 = theta_l_dot + theta_r_dot
-    _tmp10 = _tmp66*_tmp9
-    _tmp11 = L**2 + 2*_tmp1*_tmp64 + 2*_tmp5*_tmp65 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
+    _tmp83 = theta_l_dot + theta_r_dot
+    _tmp98 = _tmp0*_tmp64
+    _tmp99 = _tmp4*_tmp65
+    _tmp11 = L*(L + 2*_tmp98 + 2*_tmp99) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp12 = 1/np.sqrt(_tmp11)
-    _tmp13 = L*_tmp12
-    _tmp14 = theta_l_dot*y0
-    _tmp15 = theta_r_dot*yf
     _tmp16 = 1/b
-    _tmp17 = L*_tmp16
-    _tmp18 = theta_r_dot*xf
-    _tmp19 = theta_l_dot*xf
-    _tmp67 = theta_r_dot*y0
-    _tmp68 = theta_l_dot*yf
-    _tmp69 = theta_l_dot - theta_r_dot
-    _tmp20 = _tmp14 - _tmp15 + _tmp17*(_tmp18 - _tmp19 + _tmp69*x0) + _tmp67 - _tmp68
-    _tmp21 = _tmp0*_tmp9
-    _tmp22 = _tmp12*_tmp21
-    _tmp23 = L*_tmp16*(_tmp67 + _tmp68) - _tmp17*(_tmp14 + _tmp15) - _tmp18 - _tmp19 + _tmp66*x0
-    _tmp24 = _tmp4*_tmp9
-    _tmp25 = _tmp12*_tmp24
-    _tmp26 = _tmp10*_tmp13 + _tmp20*_tmp22 + _tmp23*_tmp25
-    _tmp27 = _tmp26*k1 + _tmp8*k2
-    _tmp28 = k3*(_tmp10 - y2d)
-    _tmp29 = _tmp13*_tmp9
-    _tmp30 = _tmp17*_tmp65
-    _tmp31 = _tmp17*_tmp64
-    _tmp32 = _tmp22*(-_tmp30 + y0 - yf) + _tmp25*(_tmp31 + _tmp65) + _tmp29
-    _tmp33 = _tmp22*(_tmp30 + _tmp64) + _tmp25*(-_tmp31 + x0 - xf) + _tmp29
-    _tmp34 = _tmp9*(_tmp32 - _tmp33)
+    _tmp87 = theta_l_dot - theta_r_dot
+    _tmp100 = L*_tmp16
+    _tmp101 = _tmp100*_tmp65
+    _tmp20 = _tmp101*_tmp87 + _tmp64*_tmp83
+    _tmp102 = _tmp100*_tmp64
+    _tmp23 = -_tmp102*_tmp87 + _tmp65*_tmp83
+    _tmp74 = r*(L*_tmp83 + _tmp0*_tmp20 + _tmp23*_tmp4)
+    _tmp103 = (1/2)*_tmp74
+    _tmp104 = _tmp103*_tmp12
+    _tmp27 = _tmp104*k1 + _tmp8*k2
+    _tmp105 = (1/2)*r
+    _tmp106 = _tmp105*_tmp83
+    _tmp28 = k3*(_tmp106 - y2d)
+    _tmp107 = _tmp105*_tmp12
+    _tmp32 = _tmp107*(L + _tmp0*(-_tmp101 + y0 - yf) + _tmp4*(_tmp102 + _tmp65))
+    _tmp33 = _tmp107*(L + _tmp0*(_tmp101 + _tmp64) + _tmp4*(-_tmp102 + x0 - xf))
+    _tmp34 = _tmp105*(_tmp32 - _tmp33)
     _tmp35 = 1/_tmp34
-    _tmp36 = L*_tmp10
     _tmp37 = _tmp11**(-3/2)
-    _tmp38 = _tmp37*(_tmp1*_tmp65 - _tmp5*_tmp64)
-    _tmp39 = _tmp20*_tmp21
-    _tmp40 = _tmp23*_tmp24
-    _tmp70 = _tmp36 + _tmp39 + _tmp40
-    _tmp41 = _tmp16*_tmp9*(_tmp20*_tmp25 - _tmp22*_tmp23 + _tmp38*_tmp70)
-    _tmp42 = _tmp10*_tmp12
-    _tmp43 = -_tmp37*_tmp7
-    _tmp44 = _tmp17*_tmp69
-    _tmp45 = -_tmp3*_tmp37
-    _tmp46 = _tmp21*(_tmp0*_tmp42 - _tmp25*_tmp44 + _tmp45*_tmp70) + _tmp24*(_tmp22*_tmp44 + _tmp4*_tmp42 + _tmp43*_tmp70)
-    _tmp47 = _tmp9*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
+    _tmp95 = _tmp0*_tmp65 - _tmp4*_tmp64
+    _tmp108 = r**2
+    _tmp109 = _tmp37*_tmp95
+    _tmp110 = L*_tmp109
+    _tmp117 = (1/4)*_tmp108
+    _tmp41 = _tmp117*_tmp16*(L**2*_tmp109*_tmp83 + _tmp0*(_tmp110*_tmp20 - _tmp12*_tmp23) + _tmp4*(_tmp110*_tmp23 + _tmp12*_tmp20))
+    _tmp111 = _tmp103*_tmp37
+    _tmp112 = _tmp16*_tmp87
+    _tmp46 = _tmp105*(_tmp0*(_tmp107*(_tmp0*_tmp83 - _tmp112*_tmp97) - _tmp111*_tmp3) + _tmp4*(_tmp107*(_tmp112*_tmp96 + _tmp4*_tmp83) - _tmp111*_tmp7))
+    _tmp47 = _tmp105*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
     _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
     _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
-    _tmp50 = r**2
-    _tmp51 = (1/2)*_tmp50
-    _tmp53 = _tmp0*_tmp65 - _tmp4*_tmp64
     _tmp55 = 1/b**2
-    _tmp56 = (1/4)*_tmp55*d*m_c*r**3
-    _tmp57 = I_c*_tmp55
-    _tmp58 = I_m*_tmp55
-    _tmp59 = _tmp55*d**2
-    _tmp60 = (1/4)*_tmp50
-    _tmp61 = _tmp60*(-_tmp57 - 2*_tmp58 + m_c*(1 - _tmp59))
-    _tmp62 = _tmp60*m_c
-    _tmp63 = I_w + _tmp50*m_w + _tmp51*_tmp58 + _tmp57*_tmp60 + _tmp62*(_tmp59 + 1)
-    _tmp71 = _tmp56*_tmp69
+    _tmp80 = _tmp55*(I_c + 2*I_m + d**2*m_c)
+    _tmp61 = _tmp117*(-_tmp80 + m_c)
+    _tmp63 = I_w + _tmp117*(_tmp80 + m_c + 4*m_w)
+    _tmp115 = 1 / 4 * _tmp55 * d * m_c * r ** 3 * _tmp87
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = (1/2)*(_tmp32**2 + _tmp33**2 + _tmp51 + np.sqrt(((_tmp32 - _tmp9)**2 + (_tmp33 + _tmp9)**2)*((_tmp32 + _tmp9)**2 + (_tmp33 - _tmp9)**2)))/abs(_tmp34)
-    _out_9_0 = abs(_tmp53)/np.sqrt(_tmp53**2 + (_tmp0*_tmp64 + _tmp4*_tmp65)**2)
-    _out_10_0 = _tmp48*_tmp63 + _tmp49*_tmp61 - _tmp71*theta_l_dot
-    _out_11_0 = _tmp48*_tmp61 + _tmp49*_tmp63 + _tmp71*theta_r_dot
-    return [_tmp8, _tmp10, _tmp26, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+    _out_8_0 = (1/2)*((1/2)*_tmp108 + _tmp32**2 + _tmp33**2 + np.sqrt(((-_tmp105 + _tmp32)**2 + (_tmp105 + _tmp33)**2)*((-_tmp105 + _tmp33)**2 + (_tmp105 + _tmp32)**2)))/abs(_tmp34)
+    _out_9_0 = abs(_tmp95)/np.sqrt(_tmp95**2 + (_tmp98 + _tmp99)**2)
+    _out_10_0 = -_tmp115*theta_l_dot + _tmp48*_tmp63 + _tmp49*_tmp61
+    _out_11_0 = _tmp115*theta_r_dot + _tmp48*_tmp61 + _tmp49*_tmp63
+    return [_tmp8, _tmp106, _tmp104, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -2723,7 +2561,7 @@ _CIRCLE_LAW_PACK = struct.Struct("12d").pack_into
 def circle_law(q, eta, c, g, p):
     r"""Path-following law (circle): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 231.
+    Returns shape (..., 12). Operations after CSE: 204.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2761,24 +2599,18 @@ def _circle_linearizing_torque_constants(_p):
     """The terms of circle_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L * L
-    _tmp7 = (1/2)*r
     _tmp10 = 1.0/b
-    _tmp11 = L*_tmp10
-    _k2 = L * _tmp7
-    _k3 = L * _tmp10
-    _k4 = _tmp10 * _tmp7
-    _tmp35 = (r*r)
-    _tmp36 = (1/4)*_tmp35
-    _tmp37 = _tmp36*m_c
+    _tmp60 = L*_tmp10
+    _tmp54 = (r*r)
+    _tmp63 = (1/4)*_tmp54
+    _k1 = _tmp10 * _tmp63
     _tmp38 = 1.0/(b*b)
-    _tmp39 = I_c*_tmp38
-    _tmp40 = I_m*_tmp38
-    _tmp41 = _tmp38*(d*d)
-    _tmp42 = I_w + _tmp35*((1/2)*_tmp40 + m_w) + _tmp36*_tmp39 + _tmp37*(_tmp41 + 1.0)
-    _tmp43 = _tmp36*(-_tmp39 - 2.0*_tmp40 + m_c*(1.0 - _tmp41))
-    _tmp45 = (1/4)*_tmp38*d*m_c*r**3
-    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45,)
+    _tmp57 = _tmp38*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp42 = I_w + _tmp63*(_tmp57 + m_c + 4.0*m_w)
+    _tmp43 = _tmp63*(-_tmp57 + m_c)
+    _tmp67 = (1/2)*r
+    _k2 = 1 / 4 * _tmp38 * d * m_c * r ** 3
+    return (_k0, _tmp10, _tmp60, _tmp54, _tmp63, _k1, _tmp38, _tmp57, _tmp42, _tmp43, _tmp67, _k2,)
 
 
 #: (p, _circle_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2790,60 +2622,47 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, = _c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p), None)
-    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp35, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp45, = _c[1]
+    _k0, _tmp10, _tmp60, _tmp54, _tmp63, _k1, _tmp38, _tmp57, _tmp42, _tmp43, _tmp67, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp46 = x0 - xf
+    _tmp45 = x0 - xf
     _tmp1 = math.cos(phi)
-    _tmp2 = L*_tmp1
-    _tmp47 = y0 - yf
+    _tmp46 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2.0 * _tmp2 * _tmp46 + 2.0 * _tmp47 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
-    _tmp8 = _tmp7/math.sqrt(_tmp6)
-    _tmp9 = L*_tmp8
-    _tmp12 = _tmp11*_tmp46
-    _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*_tmp47
-    _tmp15 = _tmp1*_tmp8
-    _tmp48 = theta_l_dot + theta_r_dot
-    _tmp17 = _k2 * _tmp48
+    _tmp6 = L*(L + 2.0*_tmp1*_tmp45 + 2.0*_tmp4*_tmp46) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
+    _tmp58 = theta_l_dot + theta_r_dot
     _tmp18 = _tmp6**(-3/2)
-    _tmp19 = _tmp18*(-_tmp2*_tmp47 + _tmp46*_tmp5)
-    _tmp20 = theta_l_dot*y0
-    _tmp21 = theta_r_dot*yf
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp49 = theta_r_dot*y0
-    _tmp50 = theta_l_dot*yf
-    _tmp51 = theta_l_dot - theta_r_dot
-    _tmp24 = _tmp11*(_tmp22 - _tmp23 + _tmp51*x0) + _tmp20 - _tmp21 + _tmp49 - _tmp50
-    _tmp25 = _k3 * (_tmp49 + _tmp50) - _tmp11 * (_tmp20 + _tmp21) - _tmp22 - _tmp23 + _tmp48 * x0
-    _tmp26 = _tmp4*_tmp7
-    _tmp27 = _tmp24*_tmp26
-    _tmp28 = _tmp1*_tmp7
-    _tmp29 = _tmp25*_tmp28
-    _tmp52 = _tmp17 + _tmp27 + _tmp29
-    _tmp30 = _k4 * (-_tmp13 * _tmp25 + _tmp15 * _tmp24 + _tmp19 * _tmp52)
-    _tmp31 = _tmp18*(-_tmp2 - _tmp46)
-    _tmp32 = _tmp11*_tmp51
-    _tmp33 = _tmp18*(-_tmp47 - _tmp5)
-    _tmp34 = _tmp26*(_tmp13*_tmp48 - _tmp15*_tmp32 + _tmp33*_tmp52) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp48 + _tmp31*_tmp52)
-    _tmp53 = _tmp45*_tmp51
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp46) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp47) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _tmp19 = L*_tmp18*(-_tmp1*_tmp46 + _tmp4*_tmp45)
+    _tmp59 = theta_l_dot - theta_r_dot
+    _tmp61 = _tmp45*_tmp60
+    _tmp24 = _tmp46*_tmp58 + _tmp59*_tmp61
+    _tmp62 = _tmp46*_tmp60
+    _tmp25 = _tmp45*_tmp58 - _tmp59*_tmp62
+    _tmp50 = 1.0/math.sqrt(_tmp6)
+    _tmp53 = L*_tmp58 + _tmp1*_tmp25 + _tmp24*_tmp4
+    _tmp30 = _k1 * (_tmp19 * _tmp53 + _tmp50 * (_tmp1 * _tmp24 - _tmp25 * _tmp4))
+    _tmp64 = L*_tmp1
+    _tmp31 = _tmp18*(-_tmp45 - _tmp64)
+    _tmp65 = L*_tmp4
+    _tmp33 = _tmp18*(-_tmp46 - _tmp65)
+    _tmp66 = _tmp10*_tmp59
+    _tmp34 = _tmp63*(_tmp1*(_tmp31*_tmp53 + _tmp50*(_tmp1*_tmp58 + _tmp65*_tmp66)) + _tmp4*(_tmp33*_tmp53 + _tmp50*(_tmp4*_tmp58 - _tmp64*_tmp66)))
+    _tmp68 = _tmp50*_tmp67
+    _tmp69 = _k2 * _tmp59
+    _Phi_0_0 = _tmp68*(L + _tmp1*(_tmp45 + _tmp62) + _tmp4*(-_tmp61 + y0 - yf))
+    _Phi_0_1 = _tmp68*(L + _tmp1*(-_tmp62 + x0 - xf) + _tmp4*(_tmp46 + _tmp61))
     _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
-    _Vr_0_0 = -_tmp53*theta_l_dot
-    _Vr_1_0 = _tmp53*theta_r_dot
+    _Vr_0_0 = -_tmp69*theta_l_dot
+    _Vr_1_0 = _tmp69*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_tmp7 - _Phi_0_1*_tmp7
+    _det = _Phi_0_0*_tmp67 - _Phi_0_1*_tmp67
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp7*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp7*_e_0_0)
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp67*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp67*_e_0_0)
     _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
     _Mu_1_0 = _tmp43*_uu_0_0 + _tmp42*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -2858,67 +2677,50 @@ def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     xf, yf, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp46 = x0 - xf
+    _tmp45 = x0 - xf
     _tmp1 = np.cos(phi)
-    _tmp2 = L*_tmp1
-    _tmp47 = y0 - yf
+    _tmp46 = y0 - yf
     _tmp4 = np.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp2*_tmp46 + 2*_tmp47*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
-    _tmp7 = (1/2)*r
-    _tmp8 = _tmp7/np.sqrt(_tmp6)
-    _tmp9 = L*_tmp8
+    _tmp6 = L*(L + 2*_tmp1*_tmp45 + 2*_tmp4*_tmp46) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp10 = 1/b
-    _tmp11 = L*_tmp10
-    _tmp12 = _tmp11*_tmp46
-    _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*_tmp47
-    _tmp15 = _tmp1*_tmp8
-    _tmp48 = theta_l_dot + theta_r_dot
-    _tmp17 = L * _tmp7 * _tmp48
+    _tmp58 = theta_l_dot + theta_r_dot
     _tmp18 = _tmp6**(-3/2)
-    _tmp19 = _tmp18*(-_tmp2*_tmp47 + _tmp46*_tmp5)
-    _tmp20 = theta_l_dot*y0
-    _tmp21 = theta_r_dot*yf
-    _tmp22 = theta_r_dot*xf
-    _tmp23 = theta_l_dot*xf
-    _tmp49 = theta_r_dot*y0
-    _tmp50 = theta_l_dot*yf
-    _tmp51 = theta_l_dot - theta_r_dot
-    _tmp24 = _tmp11*(_tmp22 - _tmp23 + _tmp51*x0) + _tmp20 - _tmp21 + _tmp49 - _tmp50
-    _tmp25 = L*_tmp10*(_tmp49 + _tmp50) - _tmp11*(_tmp20 + _tmp21) - _tmp22 - _tmp23 + _tmp48*x0
-    _tmp26 = _tmp4*_tmp7
-    _tmp27 = _tmp24*_tmp26
-    _tmp28 = _tmp1*_tmp7
-    _tmp29 = _tmp25*_tmp28
-    _tmp52 = _tmp17 + _tmp27 + _tmp29
-    _tmp30 = _tmp10*_tmp7*(-_tmp13*_tmp25 + _tmp15*_tmp24 + _tmp19*_tmp52)
-    _tmp31 = _tmp18*(-_tmp2 - _tmp46)
-    _tmp32 = _tmp11*_tmp51
-    _tmp33 = _tmp18*(-_tmp47 - _tmp5)
-    _tmp34 = _tmp26*(_tmp13*_tmp48 - _tmp15*_tmp32 + _tmp33*_tmp52) + _tmp28*(_tmp13*_tmp32 + _tmp15*_tmp48 + _tmp31*_tmp52)
-    _tmp35 = r**2
-    _tmp36 = (1/4)*_tmp35
-    _tmp37 = _tmp36*m_c
+    _tmp19 = L*_tmp18*(-_tmp1*_tmp46 + _tmp4*_tmp45)
+    _tmp59 = theta_l_dot - theta_r_dot
+    _tmp60 = L*_tmp10
+    _tmp61 = _tmp45*_tmp60
+    _tmp24 = _tmp46*_tmp58 + _tmp59*_tmp61
+    _tmp62 = _tmp46*_tmp60
+    _tmp25 = _tmp45*_tmp58 - _tmp59*_tmp62
+    _tmp50 = 1/np.sqrt(_tmp6)
+    _tmp53 = L*_tmp58 + _tmp1*_tmp25 + _tmp24*_tmp4
+    _tmp54 = r**2
+    _tmp63 = (1/4)*_tmp54
+    _tmp30 = _tmp10*_tmp63*(_tmp19*_tmp53 + _tmp50*(_tmp1*_tmp24 - _tmp25*_tmp4))
+    _tmp64 = L*_tmp1
+    _tmp31 = _tmp18*(-_tmp45 - _tmp64)
+    _tmp65 = L*_tmp4
+    _tmp33 = _tmp18*(-_tmp46 - _tmp65)
+    _tmp66 = _tmp10*_tmp59
+    _tmp34 = _tmp63*(_tmp1*(_tmp31*_tmp53 + _tmp50*(_tmp1*_tmp58 + _tmp65*_tmp66)) + _tmp4*(_tmp33*_tmp53 + _tmp50*(_tmp4*_tmp58 - _tmp64*_tmp66)))
     _tmp38 = 1/b**2
-    _tmp39 = I_c*_tmp38
-    _tmp40 = I_m*_tmp38
-    _tmp41 = _tmp38*d**2
-    _tmp42 = I_w + _tmp35*((1/2)*_tmp40 + m_w) + _tmp36*_tmp39 + _tmp37*(_tmp41 + 1)
-    _tmp43 = _tmp36*(-_tmp39 - 2*_tmp40 + m_c*(1 - _tmp41))
-    _tmp45 = (1/4)*_tmp38*d*m_c*r**3
-    _tmp53 = _tmp45*_tmp51
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp46) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp47) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
+    _tmp57 = _tmp38*(I_c + 2*I_m + d**2*m_c)
+    _tmp42 = I_w + _tmp63*(_tmp57 + m_c + 4*m_w)
+    _tmp43 = _tmp63*(-_tmp57 + m_c)
+    _tmp67 = (1/2)*r
+    _tmp68 = _tmp50*_tmp67
+    _tmp69 = 1 / 4 * _tmp38 * d * m_c * r ** 3 * _tmp59
+    _Phi_0_0 = _tmp68*(L + _tmp1*(_tmp45 + _tmp62) + _tmp4*(-_tmp61 + y0 - yf))
+    _Phi_0_1 = _tmp68*(L + _tmp1*(-_tmp62 + x0 - xf) + _tmp4*(_tmp46 + _tmp61))
     _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
-    _Vr_0_0 = -_tmp53*theta_l_dot
-    _Vr_1_0 = _tmp53*theta_r_dot
+    _Vr_0_0 = -_tmp69*theta_l_dot
+    _Vr_1_0 = _tmp69*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_tmp7 - _Phi_0_1*_tmp7
+    _det = _Phi_0_0*_tmp67 - _Phi_0_1*_tmp67
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp7*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp7*_e_0_0)
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp67*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp67*_e_0_0)
     _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
     _Mu_1_0 = _tmp43*_uu_0_0 + _tmp42*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -2933,7 +2735,7 @@ _CIRCLE_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def circle_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle).
 
-    Returns shape (..., 2). Operations after CSE: 156.
+    Returns shape (..., 2). Operations after CSE: 133.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -2969,11 +2771,11 @@ def circle_linearizing_torque(q, eta, v, c, p):
 
 def _line_output_constants(_p):
     """The terms of line_output that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _tmp3 = (1/2)*r
-    _tmp7 = L/b
-    return (_k0, _tmp3, _tmp7,)
+    _tmp4 = (1/2)*r
+    _tmp5 = 1.0/b
+    return (_k0, _tmp4, _tmp5,)
 
 
 #: (p, _line_output_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2985,23 +2787,21 @@ def _line_output_single(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _LINE_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p), None)
-    _k0, _tmp3, _tmp7, = _c[1]
+    _k0, _tmp4, _tmp5, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
-    _tmp4 = A*theta_l_dot
-    _tmp5 = A*theta_r_dot
-    _tmp6 = B*theta_r_dot
-    _tmp8 = B*theta_l_dot
-    _tmp9 = _tmp0*_tmp3
+    _tmp3 = theta_l_dot + theta_r_dot
+    _tmp6 = _tmp5*(theta_l_dot - theta_r_dot)
+    _tmp7 = L*_tmp6
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out_1_0 = _tmp3*(theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
+    _out_1_0 = _tmp3*_tmp4
+    _out_2_0 = _tmp0*_tmp4*(_tmp1*(A*_tmp3 - B*_tmp7) + _tmp2*(A*_tmp7 + B*_tmp3))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3015,16 +2815,14 @@ def _line_output_rows(_q, _eta, _c, _p):
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
-    _tmp3 = (1/2)*r
-    _tmp4 = A*theta_l_dot
-    _tmp5 = A*theta_r_dot
-    _tmp6 = B*theta_r_dot
-    _tmp7 = L/b
-    _tmp8 = B*theta_l_dot
-    _tmp9 = _tmp0*_tmp3
+    _tmp3 = theta_l_dot + theta_r_dot
+    _tmp4 = (1/2)*r
+    _tmp5 = 1/b
+    _tmp6 = _tmp5*(theta_l_dot - theta_r_dot)
+    _tmp7 = L*_tmp6
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out_1_0 = _tmp3*(theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
+    _out_1_0 = _tmp3*_tmp4
+    _out_2_0 = _tmp0*_tmp4*(_tmp1*(A*_tmp3 - B*_tmp7) + _tmp2*(A*_tmp7 + B*_tmp3))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3035,7 +2833,7 @@ _LINE_OUTPUT_PACK = struct.Struct("3d").pack_into
 def line_output(q, eta, c, p):
     r"""Distance to a straight line and forward speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 38.
+    Returns shape (..., 3). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -3084,7 +2882,7 @@ def _line_decoupling_single(_q, _eta, _c, _p):
     """line_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LINE_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p), None)
@@ -3159,13 +2957,11 @@ def line_decoupling(q, eta, c, p):
 
 def _line_drift_constants(_p):
     """The terms of line_drift that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp0 = 1.0/b
-    _tmp4 = L*_tmp0
-    _tmp7 = (1/2)*r
-    _k1 = -_tmp7
-    return (_k0, _tmp0, _tmp4, _tmp7, _k1,)
+    _tmp13 = (1/2)*r
+    return (_k0, _tmp0, _tmp13,)
 
 
 #: (p, _line_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3177,19 +2973,19 @@ def _line_drift_single(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _LINE_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p), None)
-    _k0, _tmp0, _tmp4, _tmp7, _k1, = _c[1]
+    _k0, _tmp0, _tmp13, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp1 = A*theta_l_dot
-    _tmp2 = A*theta_r_dot
-    _tmp3 = B*theta_r_dot
-    _tmp5 = B*theta_l_dot
     _tmp6 = 1.0/math.sqrt((A*A) + (B*B))
-    _tmp8 = _tmp6 * (_k1 * (_tmp1 + _tmp2 + _tmp4 * (_tmp3 - _tmp5)) * math.sin(phi) + _k0 * (_tmp3 + _tmp4 * (_tmp1 - _tmp2) + _tmp5) * math.cos(phi))
-    _out_0_0 = _tmp0 * _tmp8 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
+    _tmp9 = theta_l_dot + theta_r_dot
+    _tmp10 = theta_l_dot - theta_r_dot
+    _tmp11 = _tmp0*_tmp10
+    _tmp12 = L*_tmp11
+    _tmp8 = _tmp13*_tmp6*((A*_tmp12 + B*_tmp9)*math.cos(phi) - (A*_tmp9 - B*_tmp12)*math.sin(phi))
+    _out_0_0 = -_tmp11*_tmp13*_tmp8
     return [_out_0_0, 0]
 
 
@@ -3201,15 +2997,14 @@ def _line_drift_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp1 = A*theta_l_dot
-    _tmp2 = A*theta_r_dot
-    _tmp3 = B*theta_r_dot
-    _tmp4 = L*_tmp0
-    _tmp5 = B*theta_l_dot
     _tmp6 = 1/np.sqrt(A**2 + B**2)
-    _tmp7 = (1/2)*r
-    _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*np.sin(phi) + (1/2)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*np.cos(phi))
-    _out_0_0 = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1/2)*r*theta_r_dot)
+    _tmp9 = theta_l_dot + theta_r_dot
+    _tmp10 = theta_l_dot - theta_r_dot
+    _tmp11 = _tmp0*_tmp10
+    _tmp12 = L*_tmp11
+    _tmp13 = (1/2)*r
+    _tmp8 = _tmp13*_tmp6*((A*_tmp12 + B*_tmp9)*np.cos(phi) - (A*_tmp9 - B*_tmp12)*np.sin(phi))
+    _out_0_0 = -_tmp11*_tmp13*_tmp8
     return [_out_0_0, 0]
 
 
@@ -3220,7 +3015,7 @@ _LINE_DRIFT_PACK = struct.Struct("2d").pack_into
 def line_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (line).
 
-    Returns shape (..., 2). Operations after CSE: 36.
+    Returns shape (..., 2). Operations after CSE: 28.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -3254,7 +3049,7 @@ def line_drift(q, eta, c, p):
 
 def _line_det_decoupling_constants(_p):
     """The terms of line_det_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, L, = _p
     _k0 = 1 / 2 * r
     _k1 = -1 / 2 * L * (r * r)
     return (_k0, _k1,)
@@ -3268,7 +3063,7 @@ def _line_det_decoupling_single(_q, _eta, _c, _p):
     """line_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LINE_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p), None)
@@ -3323,7 +3118,7 @@ def line_det_decoupling(q, eta, c, p):
 
 def _line_det_factors_constants(_p):
     """The terms of line_det_factors that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     return (_k0,)
 
@@ -3399,7 +3194,7 @@ def line_det_factors(q, eta, c, p):
 
 def _line_det_factors_D_q_constants(_p):
     """The terms of line_det_factors_D_q that read the parameters alone."""
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     return (_k0,)
 
@@ -3412,7 +3207,7 @@ def _line_det_factors_D_q_single(_q, _eta, _c, _p):
     """line_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
-    _, _, _, _, _, _, b, r, _, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p), None)
@@ -3477,22 +3272,19 @@ def _line_law_constants(_p):
     """The terms of line_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp47 = (1/2)*r
+    _tmp48 = (1/2)*r
     _tmp9 = 1.0/b
-    _tmp10 = L*_tmp9
-    _k1 = -_tmp47
+    _tmp50 = L*_tmp9
+    _k1 = 1 / 2 * _tmp9 * r
     _tmp33 = (r*r)
-    _tmp34 = (1/2)*_tmp33
     _tmp38 = 1.0/(b*b)
-    _tmp39 = (1/4)*_tmp38*d*m_c*r**3
-    _tmp40 = I_c*_tmp38
-    _tmp41 = I_m*_tmp38
-    _tmp42 = _tmp38*(d*d)
-    _tmp43 = (1/4)*_tmp33
-    _tmp44 = _tmp43*(-_tmp40 - 2.0*_tmp41 + m_c*(1.0 - _tmp42))
-    _tmp45 = _tmp43*m_c
-    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp45*(_tmp42 + 1.0)
-    return (_k0, _tmp47, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46,)
+    _tmp55 = _tmp38*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp56 = (1/4)*_tmp33
+    _tmp44 = _tmp56*(-_tmp55 + m_c)
+    _tmp46 = I_w + _tmp56*(_tmp55 + m_c + 4.0*m_w)
+    _k2 = 1 / 4 * _tmp38 * d * m_c * r ** 3
+    _k3 = 1 / 2 * _tmp33
+    return (_k0, _tmp48, _tmp9, _tmp50, _k1, _tmp33, _tmp38, _tmp55, _tmp56, _tmp44, _tmp46, _k2, _k3,)
 
 
 #: (p, _line_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3505,51 +3297,46 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, = _c
     k1, k2, k3, y2d, = _g
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p), None)
-    _k0, _tmp47, _tmp9, _tmp10, _k1, _tmp33, _tmp34, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp45, _tmp46, = _c[1]
+    _k0, _tmp48, _tmp9, _tmp50, _k1, _tmp33, _tmp38, _tmp55, _tmp56, _tmp44, _tmp46, _k2, _k3, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _tmp5 = _tmp47*(theta_l_dot + theta_r_dot)
-    _tmp6 = A*theta_l_dot
-    _tmp7 = A*theta_r_dot
-    _tmp8 = B*theta_r_dot
-    _tmp11 = B*theta_l_dot
-    _tmp12 = _tmp10*(-_tmp11 + _tmp8) + _tmp6 + _tmp7
-    _tmp13 = _tmp0*_tmp47
-    _tmp14 = _tmp1*_tmp13
-    _tmp15 = _tmp10*(_tmp6 - _tmp7) + _tmp11 + _tmp8
-    _tmp16 = _tmp13*_tmp2
-    _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
+    _tmp47 = theta_l_dot + theta_r_dot
+    _tmp5 = _tmp47*_tmp48
+    _tmp49 = theta_l_dot - theta_r_dot
+    _tmp51 = B*_tmp50
+    _tmp12 = A*_tmp47 - _tmp49*_tmp51
+    _tmp52 = A*_tmp50
+    _tmp15 = B*_tmp47 + _tmp49*_tmp52
+    _tmp53 = _tmp0*_tmp48
+    _tmp17 = _tmp53*(_tmp1*_tmp12 + _tmp15*_tmp2)
     _tmp18 = _tmp17*k1 + _tmp3*k2
     _tmp19 = k3*(_tmp5 - y2d)
-    _tmp20 = A*_tmp10
-    _tmp21 = B*_tmp10
-    _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
-    _tmp23 = _tmp22*_tmp47
-    _tmp24 = _tmp14*(A + _tmp21)
-    _tmp25 = -B + _tmp20
-    _tmp48 = -_tmp16*_tmp25 + _tmp24
-    _tmp27 = -_tmp23 + _k0 * _tmp48
+    _tmp22 = _tmp53*(_tmp1*(A - _tmp51) + _tmp2*(B + _tmp52))
+    _tmp24 = _tmp1*_tmp53*(A + _tmp51)
+    _tmp25 = -B + _tmp52
+    _tmp54 = _tmp2*_tmp25
+    _tmp26 = _tmp24 - _tmp53*_tmp54
+    _tmp27 = _tmp48*(-_tmp22 + _tmp26)
     _tmp28 = 1.0/_tmp27
-    _tmp29 = _tmp0*_tmp1*_tmp15*_tmp47 - _tmp12*_tmp16
-    _tmp30 = _tmp47 * (-_tmp18 + _tmp29 * _tmp9 * (_k1 * theta_r_dot + _k0 * theta_l_dot))
+    _tmp29 = _tmp53*(_tmp1*_tmp15 - _tmp12*_tmp2)
+    _tmp30 = _tmp48 * (-_tmp18 + _k1 * _tmp29 * _tmp49)
     _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
-    _tmp32 = _tmp28*(-_tmp19*_tmp48 - _tmp30)
+    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
     _tmp36 = A*_tmp2 - B*_tmp1
-    _tmp37 = theta_l_dot - theta_r_dot
-    _tmp49 = _tmp37*_tmp39
+    _tmp58 = _k2 * _tmp49
     _out_3_0 = -_tmp18
     _out_4_0 = -_tmp19
-    _out_8_0 = 1 / 2 * (_tmp22 * _tmp22 + _tmp34 + _tmp48 * _tmp48 + math.sqrt(((_tmp22 - _tmp47) ** 2 + (_tmp47 + _tmp48) ** 2) * ((_tmp22 + _tmp47) ** 2 + (_k1 + _tmp48) ** 2))) / abs(_tmp23 - _tmp47 * _tmp48)
+    _out_8_0 = 2.0 * (_tmp22 * _tmp22 + _tmp26 * _tmp26 + _k3 + math.sqrt(((_tmp22 - _tmp48) ** 2 + (_tmp26 + _tmp48) ** 2) * ((_tmp22 + _tmp48) ** 2 + (_tmp26 - _tmp48) ** 2))) / abs(r * (_tmp0 * _tmp54 * r + 2.0 * _tmp22 - 2.0 * _tmp24))
     _out_9_0 = abs(_tmp36)/math.sqrt((_tmp36*_tmp36) + (A*_tmp1 + B*_tmp2)**2)
-    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp49*theta_l_dot
-    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp49*theta_r_dot
+    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp58*theta_l_dot
+    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp58*theta_r_dot
     return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
@@ -3565,55 +3352,45 @@ def _line_law_rows(_q, _eta, _c, _g, _p):
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
     _tmp3 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _tmp47 = (1/2)*r
-    _tmp5 = _tmp47*(theta_l_dot + theta_r_dot)
-    _tmp6 = A*theta_l_dot
-    _tmp7 = A*theta_r_dot
-    _tmp8 = B*theta_r_dot
+    _tmp47 = theta_l_dot + theta_r_dot
+    _tmp48 = (1/2)*r
+    _tmp5 = _tmp47*_tmp48
     _tmp9 = 1/b
-    _tmp10 = L*_tmp9
-    _tmp11 = B*theta_l_dot
-    _tmp12 = _tmp10*(-_tmp11 + _tmp8) + _tmp6 + _tmp7
-    _tmp13 = _tmp0*_tmp47
-    _tmp14 = _tmp1*_tmp13
-    _tmp15 = _tmp10*(_tmp6 - _tmp7) + _tmp11 + _tmp8
-    _tmp16 = _tmp13*_tmp2
-    _tmp17 = _tmp12*_tmp14 + _tmp15*_tmp16
+    _tmp49 = theta_l_dot - theta_r_dot
+    _tmp50 = L*_tmp9
+    _tmp51 = B*_tmp50
+    _tmp12 = A*_tmp47 - _tmp49*_tmp51
+    _tmp52 = A*_tmp50
+    _tmp15 = B*_tmp47 + _tmp49*_tmp52
+    _tmp53 = _tmp0*_tmp48
+    _tmp17 = _tmp53*(_tmp1*_tmp12 + _tmp15*_tmp2)
     _tmp18 = _tmp17*k1 + _tmp3*k2
     _tmp19 = k3*(_tmp5 - y2d)
-    _tmp20 = A*_tmp10
-    _tmp21 = B*_tmp10
-    _tmp22 = _tmp14*(A - _tmp21) + _tmp16*(B + _tmp20)
-    _tmp23 = _tmp22*_tmp47
-    _tmp24 = _tmp14*(A + _tmp21)
-    _tmp25 = -B + _tmp20
-    _tmp48 = -_tmp16*_tmp25 + _tmp24
-    _tmp27 = -_tmp23 + 1 / 2 * r * _tmp48
+    _tmp22 = _tmp53*(_tmp1*(A - _tmp51) + _tmp2*(B + _tmp52))
+    _tmp24 = _tmp1*_tmp53*(A + _tmp51)
+    _tmp25 = -B + _tmp52
+    _tmp54 = _tmp2*_tmp25
+    _tmp26 = _tmp24 - _tmp53*_tmp54
+    _tmp27 = _tmp48*(-_tmp22 + _tmp26)
     _tmp28 = 1/_tmp27
-    _tmp29 = _tmp0*_tmp1*_tmp15*_tmp47 - _tmp12*_tmp16
-    _tmp30 = _tmp47*(-_tmp18 + _tmp29*_tmp9*(-_tmp47*theta_r_dot + (1/2)*r*theta_l_dot))
+    _tmp29 = _tmp53*(_tmp1*_tmp15 - _tmp12*_tmp2)
+    _tmp30 = _tmp48 * (-_tmp18 + 1 / 2 * _tmp9 * r * _tmp29 * _tmp49)
     _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
-    _tmp32 = _tmp28*(-_tmp19*_tmp48 - _tmp30)
+    _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
     _tmp33 = r**2
-    _tmp34 = (1/2)*_tmp33
     _tmp36 = A*_tmp2 - B*_tmp1
-    _tmp37 = theta_l_dot - theta_r_dot
     _tmp38 = 1/b**2
-    _tmp39 = (1/4)*_tmp38*d*m_c*r**3
-    _tmp40 = I_c*_tmp38
-    _tmp41 = I_m*_tmp38
-    _tmp42 = _tmp38*d**2
-    _tmp43 = (1/4)*_tmp33
-    _tmp44 = _tmp43*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42))
-    _tmp45 = _tmp43*m_c
-    _tmp46 = I_w + _tmp33*m_w + _tmp34*_tmp41 + _tmp40*_tmp43 + _tmp45*(_tmp42 + 1)
-    _tmp49 = _tmp37*_tmp39
+    _tmp55 = _tmp38*(I_c + 2*I_m + d**2*m_c)
+    _tmp56 = (1/4)*_tmp33
+    _tmp44 = _tmp56*(-_tmp55 + m_c)
+    _tmp46 = I_w + _tmp56*(_tmp55 + m_c + 4*m_w)
+    _tmp58 = 1 / 4 * _tmp38 * d * m_c * r ** 3 * _tmp49
     _out_3_0 = -_tmp18
     _out_4_0 = -_tmp19
-    _out_8_0 = (1/2)*(_tmp22**2 + _tmp34 + _tmp48**2 + np.sqrt(((_tmp22 - _tmp47)**2 + (_tmp47 + _tmp48)**2)*((_tmp22 + _tmp47)**2 + (-_tmp47 + _tmp48)**2)))/abs(_tmp23 - _tmp47*_tmp48)
+    _out_8_0 = 2*(_tmp22**2 + _tmp26**2 + (1/2)*_tmp33 + np.sqrt(((_tmp22 - _tmp48)**2 + (_tmp26 + _tmp48)**2)*((_tmp22 + _tmp48)**2 + (_tmp26 - _tmp48)**2)))/abs(r*(_tmp0*_tmp54*r + 2*_tmp22 - 2*_tmp24))
     _out_9_0 = abs(_tmp36)/np.sqrt(_tmp36**2 + (A*_tmp1 + B*_tmp2)**2)
-    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp49*theta_l_dot
-    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp49*theta_r_dot
+    _out_10_0 = _tmp31*_tmp46 + _tmp32*_tmp44 - _tmp58*theta_l_dot
+    _out_11_0 = _tmp31*_tmp44 + _tmp32*_tmp46 + _tmp58*theta_r_dot
     return [_tmp3, _tmp5, _tmp17, _out_3_0, _out_4_0, _tmp31, _tmp32, _tmp27, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
@@ -3624,7 +3401,7 @@ _LINE_LAW_PACK = struct.Struct("12d").pack_into
 def line_law(q, eta, c, g, p):
     r"""Path-following law (line): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 162.
+    Returns shape (..., 12). Operations after CSE: 152.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -3663,20 +3440,17 @@ def _line_linearizing_torque_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp0 = 1.0/b
-    _tmp1 = L*_tmp0
-    _tmp26 = (1/2)*r
+    _tmp27 = L*_tmp0
+    _tmp32 = (1/2)*r
     _tmp15 = (r*r)
-    _tmp16 = (1/4)*_tmp15
-    _tmp17 = _tmp16*m_c
     _tmp18 = 1.0/(b*b)
-    _tmp19 = I_c*_tmp18
-    _tmp20 = I_m*_tmp18
-    _tmp21 = _tmp18*(d*d)
-    _tmp22 = I_w + _tmp15*((1/2)*_tmp20 + m_w) + _tmp16*_tmp19 + _tmp17*(_tmp21 + 1.0)
-    _tmp23 = _tmp16*(-_tmp19 - 2.0*_tmp20 + m_c*(1.0 - _tmp21))
-    _tmp25 = (1/4)*_tmp18*d*m_c*r**3
-    _k1 = -_tmp26
-    return (_k0, _tmp0, _tmp1, _tmp26, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1,)
+    _tmp34 = _tmp18*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp35 = (1/4)*_tmp15
+    _tmp22 = I_w + _tmp35*(_tmp34 + m_c + 4.0*m_w)
+    _tmp23 = _tmp35*(-_tmp34 + m_c)
+    _k1 = 1 / 4 * _tmp18 * d * m_c * r ** 3
+    _k2 = -_tmp0 * _tmp32
+    return (_k0, _tmp0, _tmp27, _tmp32, _tmp15, _tmp18, _tmp34, _tmp35, _tmp22, _tmp23, _k1, _k2,)
 
 
 #: (p, _line_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3688,37 +3462,33 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, = _c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p), None)
-    _k0, _tmp0, _tmp1, _tmp26, _tmp15, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp25, _k1, = _c[1]
+    _k0, _tmp0, _tmp27, _tmp32, _tmp15, _tmp18, _tmp34, _tmp35, _tmp22, _tmp23, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
     _tmp4 = 1.0/math.sqrt((A*A) + (B*B))
-    _tmp6 = _tmp26*_tmp4
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = A*_tmp1
-    _tmp9 = _tmp6*math.sin(phi)
-    _tmp10 = A*theta_l_dot
-    _tmp11 = A*theta_r_dot
-    _tmp12 = B*theta_r_dot
-    _tmp13 = B*theta_l_dot
-    _tmp14 = _tmp26*_tmp3*_tmp4*(_tmp1*(_tmp10 - _tmp11) + _tmp12 + _tmp13) - _tmp9*(_tmp1*(_tmp12 - _tmp13) + _tmp10 + _tmp11)
-    _tmp24 = theta_l_dot - theta_r_dot
-    _tmp27 = _tmp24*_tmp25
-    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
-    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _drift_0_0 = _tmp0 * _tmp14 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
-    _Vr_0_0 = -_tmp27*theta_l_dot
-    _Vr_1_0 = _tmp27*theta_r_dot
+    _tmp25 = theta_l_dot + theta_r_dot
+    _tmp26 = theta_l_dot - theta_r_dot
+    _tmp28 = A*_tmp27
+    _tmp29 = math.sin(phi)
+    _tmp31 = B*_tmp27
+    _tmp33 = _tmp32*_tmp4
+    _tmp14 = _tmp33*(-_tmp29*(A*_tmp25 - _tmp26*_tmp31) + _tmp3*(B*_tmp25 + _tmp26*_tmp28))
+    _tmp36 = _k1 * _tmp26
+    _Phi_0_0 = _tmp33*(_tmp29*(B - _tmp28) + _tmp3*(A + _tmp31))
+    _Phi_0_1 = _tmp33*(_tmp29*(B + _tmp28) + _tmp3*(A - _tmp31))
+    _drift_0_0 = _k2 * _tmp14 * _tmp26
+    _Vr_0_0 = -_tmp36*theta_l_dot
+    _Vr_1_0 = _tmp36*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_tmp26 - _Phi_0_1*_tmp26
+    _det = _Phi_0_0*_tmp32 - _Phi_0_1*_tmp32
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp26*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp26*_e_0_0)
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp32*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp32*_e_0_0)
     _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
     _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -3734,43 +3504,35 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp1 = L*_tmp0
-    _tmp2 = B*_tmp1
     _tmp3 = np.cos(phi)
     _tmp4 = 1/np.sqrt(A**2 + B**2)
-    _tmp26 = (1/2)*r
-    _tmp6 = _tmp26*_tmp4
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = A*_tmp1
-    _tmp9 = _tmp6*np.sin(phi)
-    _tmp10 = A*theta_l_dot
-    _tmp11 = A*theta_r_dot
-    _tmp12 = B*theta_r_dot
-    _tmp13 = B*theta_l_dot
-    _tmp14 = _tmp26*_tmp3*_tmp4*(_tmp1*(_tmp10 - _tmp11) + _tmp12 + _tmp13) - _tmp9*(_tmp1*(_tmp12 - _tmp13) + _tmp10 + _tmp11)
+    _tmp25 = theta_l_dot + theta_r_dot
+    _tmp26 = theta_l_dot - theta_r_dot
+    _tmp27 = L*_tmp0
+    _tmp28 = A*_tmp27
+    _tmp29 = np.sin(phi)
+    _tmp31 = B*_tmp27
+    _tmp32 = (1/2)*r
+    _tmp33 = _tmp32*_tmp4
+    _tmp14 = _tmp33*(-_tmp29*(A*_tmp25 - _tmp26*_tmp31) + _tmp3*(B*_tmp25 + _tmp26*_tmp28))
     _tmp15 = r**2
-    _tmp16 = (1/4)*_tmp15
-    _tmp17 = _tmp16*m_c
     _tmp18 = 1/b**2
-    _tmp19 = I_c*_tmp18
-    _tmp20 = I_m*_tmp18
-    _tmp21 = _tmp18*d**2
-    _tmp22 = I_w + _tmp15*((1/2)*_tmp20 + m_w) + _tmp16*_tmp19 + _tmp17*(_tmp21 + 1)
-    _tmp23 = _tmp16*(-_tmp19 - 2*_tmp20 + m_c*(1 - _tmp21))
-    _tmp24 = theta_l_dot - theta_r_dot
-    _tmp25 = (1/4)*_tmp18*d*m_c*r**3
-    _tmp27 = _tmp24*_tmp25
-    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
-    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _drift_0_0 = _tmp0*_tmp14*(-_tmp26*theta_l_dot + (1/2)*r*theta_r_dot)
-    _Vr_0_0 = -_tmp27*theta_l_dot
-    _Vr_1_0 = _tmp27*theta_r_dot
+    _tmp34 = _tmp18*(I_c + 2*I_m + d**2*m_c)
+    _tmp35 = (1/4)*_tmp15
+    _tmp22 = I_w + _tmp35*(_tmp34 + m_c + 4*m_w)
+    _tmp23 = _tmp35*(-_tmp34 + m_c)
+    _tmp36 = 1 / 4 * _tmp18 * d * m_c * r ** 3 * _tmp26
+    _Phi_0_0 = _tmp33*(_tmp29*(B - _tmp28) + _tmp3*(A + _tmp31))
+    _Phi_0_1 = _tmp33*(_tmp29*(B + _tmp28) + _tmp3*(A - _tmp31))
+    _drift_0_0 = -_tmp0 * _tmp32 * _tmp14 * _tmp26
+    _Vr_0_0 = -_tmp36*theta_l_dot
+    _Vr_1_0 = _tmp36*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
-    _det = _Phi_0_0*_tmp26 - _Phi_0_1*_tmp26
+    _det = _Phi_0_0*_tmp32 - _Phi_0_1*_tmp32
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp26*_e_0_0)
-    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp26*_e_0_0)
+    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp32*_e_0_0)
+    _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp32*_e_0_0)
     _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
     _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
     _out_0_0 = _Mu_0_0 + _Vr_0_0
@@ -3785,7 +3547,7 @@ _LINE_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def line_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line).
 
-    Returns shape (..., 2). Operations after CSE: 83.
+    Returns shape (..., 2). Operations after CSE: 68.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -3823,12 +3585,10 @@ def _circle_modified_output_constants(_p):
     """The terms of circle_modified_output that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp6 = (1/2)*r
-    _k1 = L * L
     _tmp11 = 1.0/b
-    _tmp12 = L*_tmp11
-    _k2 = L * _tmp11
-    return (_k0, _tmp6, _k1, _tmp11, _tmp12, _k2,)
+    _tmp17 = (1/2)*r
+    _k1 = L * _tmp11
+    return (_k0, _tmp11, _tmp17, _k1,)
 
 
 #: (p, _circle_modified_output_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3840,32 +3600,23 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p), None)
-    _k0, _tmp6, _k1, _tmp11, _tmp12, _k2, = _c[1]
+    _k0, _tmp11, _tmp17, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
+    _tmp12 = y0 - yf
     _tmp3 = math.cos(phi)
-    _tmp4 = L*_tmp3
-    _tmp5 = x0 - xf
-    _tmp16 = theta_l_dot + theta_r_dot
-    _tmp7 = _tmp16*_tmp6
-    _tmp8 = 1.0 / math.sqrt(_k1 + 2.0 * _tmp1 * _tmp2 + 2.0 * _tmp4 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf)
-    _tmp9 = theta_l_dot*y0
-    _tmp10 = theta_r_dot*yf
-    _tmp13 = theta_r_dot*xf
-    _tmp14 = theta_l_dot*xf
-    _tmp15 = _tmp6*_tmp8
-    _tmp17 = theta_l_dot - theta_r_dot
-    _tmp18 = theta_r_dot*y0
-    _tmp19 = theta_l_dot*yf
-    _out_0_0 = -R + math.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_1_0 = -_tmp17*_tmp6*a2*(1.0 - a1) + _tmp7*a1
-    _out_2_0 = L * _tmp7 * _tmp8 + _tmp15 * (_tmp0 * (-_tmp10 + _tmp12 * (_tmp13 - _tmp14 + _tmp17 * x0) + _tmp18 - _tmp19 + _tmp9) + _tmp3 * (_k2 * (_tmp18 + _tmp19) - _tmp12 * (_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16 * x0))
+    _tmp13 = x0 - xf
+    _tmp14 = theta_l_dot + theta_r_dot
+    _tmp8 = 1.0/math.sqrt(L*(L + 2.0*_tmp0*_tmp12 + 2.0*_tmp13*_tmp3) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf))
+    _tmp16 = theta_l_dot - theta_r_dot
+    _tmp18 = _k1 * _tmp16
+    _out_0_0 = -R + math.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_1_0 = _tmp17*(_tmp14*a1 - _tmp16*a2*(1.0 - a1))
+    _out_2_0 = _tmp17*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp18) + _tmp3*(-_tmp12*_tmp18 + _tmp13*_tmp14))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3877,28 +3628,18 @@ def _circle_modified_output_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
-    _tmp2 = y0 - yf
+    _tmp12 = y0 - yf
     _tmp3 = np.cos(phi)
-    _tmp4 = L*_tmp3
-    _tmp5 = x0 - xf
-    _tmp6 = (1/2)*r
-    _tmp16 = theta_l_dot + theta_r_dot
-    _tmp7 = _tmp16*_tmp6
-    _tmp8 = 1/np.sqrt(L**2 + 2*_tmp1*_tmp2 + 2*_tmp4*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
-    _tmp9 = theta_l_dot*y0
-    _tmp10 = theta_r_dot*yf
+    _tmp13 = x0 - xf
+    _tmp14 = theta_l_dot + theta_r_dot
+    _tmp8 = 1/np.sqrt(L*(L + 2*_tmp0*_tmp12 + 2*_tmp13*_tmp3) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2)
     _tmp11 = 1/b
-    _tmp12 = L*_tmp11
-    _tmp13 = theta_r_dot*xf
-    _tmp14 = theta_l_dot*xf
-    _tmp15 = _tmp6*_tmp8
-    _tmp17 = theta_l_dot - theta_r_dot
-    _tmp18 = theta_r_dot*y0
-    _tmp19 = theta_l_dot*yf
-    _out_0_0 = -R + np.sqrt((_tmp1 + _tmp2)**2 + (_tmp4 + _tmp5)**2)
-    _out_1_0 = -_tmp17*_tmp6*a2*(1 - a1) + _tmp7*a1
-    _out_2_0 = L*_tmp7*_tmp8 + _tmp15*(_tmp0*(-_tmp10 + _tmp12*(_tmp13 - _tmp14 + _tmp17*x0) + _tmp18 - _tmp19 + _tmp9) + _tmp3*(L*_tmp11*(_tmp18 + _tmp19) - _tmp12*(_tmp10 + _tmp9) - _tmp13 - _tmp14 + _tmp16*x0))
+    _tmp16 = theta_l_dot - theta_r_dot
+    _tmp17 = (1/2)*r
+    _tmp18 = L*_tmp11*_tmp16
+    _out_0_0 = -R + np.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_1_0 = _tmp17*(_tmp14*a1 - _tmp16*a2*(1 - a1))
+    _out_2_0 = _tmp17*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp18) + _tmp3*(-_tmp12*_tmp18 + _tmp13*_tmp14))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3909,7 +3650,7 @@ _CIRCLE_MODIFIED_OUTPUT_PACK = struct.Struct("3d").pack_into
 def circle_modified_output(q, eta, c, p):
     r"""Distance to a circle and modified speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 80.
+    Returns shape (..., 3). Operations after CSE: 61.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -3960,7 +3701,7 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     """circle_modified_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p), None)
@@ -4055,13 +3796,11 @@ def _circle_modified_drift_constants(_p):
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp0 = 1.0/b
-    _tmp2 = (1/2)*r
-    _k1 = L * _tmp2
-    _k2 = L * L
-    _tmp15 = L*_tmp0
-    _k3 = L * _tmp0
-    _k4 = _tmp0 * _tmp2
-    return (_k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4,)
+    _tmp41 = L*_tmp0
+    _tmp43 = (1/4)*(r*r)
+    _k1 = _tmp0 * _tmp43
+    _k2 = -L
+    return (_k0, _tmp0, _tmp41, _tmp43, _k1, _k2,)
 
 
 #: (p, _circle_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4073,46 +3812,30 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, _, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p), None)
-    _k0, _tmp0, _tmp2, _k1, _k2, _tmp15, _k3, _k4, = _c[1]
+    _k0, _tmp0, _tmp41, _tmp43, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp33 = theta_l_dot + theta_r_dot
-    _tmp3 = _k1 * _tmp33
-    _tmp4 = x0 - xf
+    _tmp39 = theta_l_dot + theta_r_dot
+    _tmp33 = x0 - xf
     _tmp5 = math.cos(phi)
-    _tmp6 = L*_tmp5
-    _tmp7 = y0 - yf
+    _tmp34 = y0 - yf
     _tmp8 = math.sin(phi)
-    _tmp9 = L*_tmp8
-    _tmp10 = _k2 + 2.0 * _tmp4 * _tmp6 + 2.0 * _tmp7 * _tmp9 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
+    _tmp10 = L*(L + 2.0*_tmp33*_tmp5 + 2.0*_tmp34*_tmp8) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     _tmp11 = _tmp10**(-3/2)
-    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
-    _tmp13 = theta_l_dot*y0
-    _tmp14 = theta_r_dot*yf
-    _tmp16 = theta_r_dot*xf
-    _tmp17 = theta_l_dot*xf
-    _tmp34 = theta_r_dot*y0
-    _tmp35 = theta_l_dot*yf
-    _tmp36 = theta_l_dot - theta_r_dot
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
+    _tmp12 = L*_tmp11*(_tmp33*_tmp8 - _tmp34*_tmp5)
+    _tmp40 = theta_l_dot - theta_r_dot
+    _tmp44 = _tmp40*_tmp41
+    _tmp18 = _tmp33*_tmp44 + _tmp34*_tmp39
     _tmp19 = 1.0/math.sqrt(_tmp10)
-    _tmp20 = _tmp2*_tmp5
-    _tmp21 = _tmp19*_tmp20
-    _tmp22 = _k3 * (_tmp34 + _tmp35) - _tmp15 * (_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33 * x0
-    _tmp23 = _tmp2*_tmp8
-    _tmp24 = _tmp19*_tmp23
-    _tmp25 = _tmp18*_tmp23
-    _tmp26 = _tmp20*_tmp22
-    _tmp37 = _tmp25 + _tmp26 + _tmp3
-    _tmp27 = _k4 * (_tmp12 * _tmp37 + _tmp18 * _tmp21 - _tmp22 * _tmp24)
-    _tmp28 = _tmp19*_tmp33
-    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*_tmp36
-    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
+    _tmp22 = _tmp33*_tmp39 - _tmp34*_tmp44
+    _tmp38 = L*_tmp39 + _tmp18*_tmp8 + _tmp22*_tmp5
+    _tmp27 = _k1 * (_tmp12 * _tmp38 + _tmp19 * (_tmp18 * _tmp5 - _tmp22 * _tmp8))
+    _tmp29 = _tmp11 * (_k2 * _tmp5 - _tmp33)
+    _tmp31 = _tmp11 * (_k2 * _tmp8 - _tmp34)
+    _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
@@ -4125,42 +3848,26 @@ def _circle_modified_drift_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp33 = theta_l_dot + theta_r_dot
-    _tmp2 = (1/2)*r
-    _tmp3 = L*_tmp2*_tmp33
-    _tmp4 = x0 - xf
+    _tmp39 = theta_l_dot + theta_r_dot
+    _tmp33 = x0 - xf
     _tmp5 = np.cos(phi)
-    _tmp6 = L*_tmp5
-    _tmp7 = y0 - yf
+    _tmp34 = y0 - yf
     _tmp8 = np.sin(phi)
-    _tmp9 = L*_tmp8
-    _tmp10 = L**2 + 2*_tmp4*_tmp6 + 2*_tmp7*_tmp9 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
+    _tmp10 = L*(L + 2*_tmp33*_tmp5 + 2*_tmp34*_tmp8) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp11 = _tmp10**(-3/2)
-    _tmp12 = _tmp11*(_tmp4*_tmp9 - _tmp6*_tmp7)
-    _tmp13 = theta_l_dot*y0
-    _tmp14 = theta_r_dot*yf
-    _tmp15 = L*_tmp0
-    _tmp16 = theta_r_dot*xf
-    _tmp17 = theta_l_dot*xf
-    _tmp34 = theta_r_dot*y0
-    _tmp35 = theta_l_dot*yf
-    _tmp36 = theta_l_dot - theta_r_dot
-    _tmp18 = _tmp13 - _tmp14 + _tmp15*(_tmp16 - _tmp17 + _tmp36*x0) + _tmp34 - _tmp35
+    _tmp12 = L*_tmp11*(_tmp33*_tmp8 - _tmp34*_tmp5)
+    _tmp40 = theta_l_dot - theta_r_dot
+    _tmp41 = L*_tmp0
+    _tmp44 = _tmp40*_tmp41
+    _tmp18 = _tmp33*_tmp44 + _tmp34*_tmp39
     _tmp19 = 1/np.sqrt(_tmp10)
-    _tmp20 = _tmp2*_tmp5
-    _tmp21 = _tmp19*_tmp20
-    _tmp22 = L*_tmp0*(_tmp34 + _tmp35) - _tmp15*(_tmp13 + _tmp14) - _tmp16 - _tmp17 + _tmp33*x0
-    _tmp23 = _tmp2*_tmp8
-    _tmp24 = _tmp19*_tmp23
-    _tmp25 = _tmp18*_tmp23
-    _tmp26 = _tmp20*_tmp22
-    _tmp37 = _tmp25 + _tmp26 + _tmp3
-    _tmp27 = _tmp0*_tmp2*(_tmp12*_tmp37 + _tmp18*_tmp21 - _tmp22*_tmp24)
-    _tmp28 = _tmp19*_tmp33
-    _tmp29 = _tmp11*(-_tmp4 - _tmp6)
-    _tmp30 = _tmp15*_tmp36
-    _tmp31 = _tmp11*(-_tmp7 - _tmp9)
-    _tmp32 = _tmp20*(_tmp20*_tmp28 + _tmp24*_tmp30 + _tmp29*_tmp37) + _tmp23*(-_tmp21*_tmp30 + _tmp23*_tmp28 + _tmp31*_tmp37)
+    _tmp22 = _tmp33*_tmp39 - _tmp34*_tmp44
+    _tmp38 = L*_tmp39 + _tmp18*_tmp8 + _tmp22*_tmp5
+    _tmp43 = (1/4)*r**2
+    _tmp27 = _tmp0*_tmp43*(_tmp12*_tmp38 + _tmp19*(_tmp18*_tmp5 - _tmp22*_tmp8))
+    _tmp29 = _tmp11*(-L*_tmp5 - _tmp33)
+    _tmp31 = _tmp11*(-L*_tmp8 - _tmp34)
+    _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
     _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
@@ -4172,7 +3879,7 @@ _CIRCLE_MODIFIED_DRIFT_PACK = struct.Struct("2d").pack_into
 def circle_modified_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (circle_modified).
 
-    Returns shape (..., 2). Operations after CSE: 107.
+    Returns shape (..., 2). Operations after CSE: 89.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -4206,11 +3913,10 @@ def circle_modified_drift(q, eta, c, p):
 
 def _circle_modified_det_decoupling_constants(_p):
     """The terms of circle_modified_det_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     _k1 = 1 / 2 * (r * r)
-    _k2 = L * L
-    return (_k0, _k1, _k2,)
+    return (_k0, _k1,)
 
 
 #: (p, _circle_modified_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4221,29 +3927,20 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     """circle_modified_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p), None)
-    _k0, _k1, _k2, = _c[1]
+    _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = 2.0*xf
-    _tmp1 = 2.0*yf
     _tmp2 = math.cos(phi)
-    _tmp3 = L*_tmp2
     _tmp4 = math.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = a2*b
-    _tmp7 = L*_tmp6
-    _tmp8 = _tmp5*a1
-    _tmp9 = _tmp3*a1
-    _tmp10 = _tmp2*_tmp6
-    _tmp11 = _tmp10*xf
-    _tmp12 = _tmp4*_tmp6
-    _tmp13 = _tmp12*yf
-    _tmp14 = _tmp10*x0
-    _tmp15 = _tmp12*y0
-    _out_0_0 = _k1 * (_tmp11 + _tmp13 - _tmp14 - _tmp15 - _tmp7 + _tmp8 * (-x0 + xf) + _tmp9 * (y0 - yf) + a1 * (-_tmp11 - _tmp13 + _tmp14 + _tmp15 + _tmp7)) / (b * math.sqrt(_k2 - _tmp0 * _tmp3 - _tmp1 * _tmp5 + x0 * (-_tmp0 + 2.0 * _tmp3 + x0) + xf * xf + y0 * (-_tmp1 + 2.0 * _tmp5 + y0) + yf * yf))
+    _tmp5 = x0 - xf
+    _tmp7 = y0 - yf
+    _tmp8 = _tmp2*_tmp5
+    _tmp9 = _tmp4*_tmp7
+    _tmp10 = L + _tmp8 + _tmp9
+    _out_0_0 = _k1 * (L * a1 * (_tmp2 * _tmp7 - _tmp4 * _tmp5) + _tmp10 * a2 * b * (a1 - 1.0)) / (b * math.sqrt(L * (L + 2.0 * _tmp8 + 2.0 * _tmp9) + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf))
     return [_out_0_0]
 
 
@@ -4253,30 +3950,21 @@ def _circle_modified_det_decoupling_rows(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = 2*xf
-    _tmp1 = 2*yf
     _tmp2 = np.cos(phi)
-    _tmp3 = L*_tmp2
     _tmp4 = np.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = a2*b
-    _tmp7 = L*_tmp6
-    _tmp8 = _tmp5*a1
-    _tmp9 = _tmp3*a1
-    _tmp10 = _tmp2*_tmp6
-    _tmp11 = _tmp10*xf
-    _tmp12 = _tmp4*_tmp6
-    _tmp13 = _tmp12*yf
-    _tmp14 = _tmp10*x0
-    _tmp15 = _tmp12*y0
-    _out_0_0 = (1/2)*r**2*(_tmp11 + _tmp13 - _tmp14 - _tmp15 - _tmp7 + _tmp8*(-x0 + xf) + _tmp9*(y0 - yf) + a1*(-_tmp11 - _tmp13 + _tmp14 + _tmp15 + _tmp7))/(b*np.sqrt(L**2 - _tmp0*_tmp3 - _tmp1*_tmp5 + x0*(-_tmp0 + 2*_tmp3 + x0) + xf**2 + y0*(-_tmp1 + 2*_tmp5 + y0) + yf**2))
+    _tmp5 = x0 - xf
+    _tmp7 = y0 - yf
+    _tmp8 = _tmp2*_tmp5
+    _tmp9 = _tmp4*_tmp7
+    _tmp10 = L + _tmp8 + _tmp9
+    _out_0_0 = (1/2)*r**2*(L*a1*(_tmp2*_tmp7 - _tmp4*_tmp5) + _tmp10*a2*b*(a1 - 1))/(b*np.sqrt(L*(L + 2*_tmp8 + 2*_tmp9) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2))
     return [_out_0_0]
 
 
 def circle_modified_det_decoupling(q, eta, c, p):
     r"""Det Phi (circle_modified).
 
-    Returns shape (...). Operations after CSE: 58.
+    Returns shape (...). Operations after CSE: 42.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -4308,10 +3996,9 @@ def circle_modified_det_decoupling(q, eta, c, p):
 
 def _circle_modified_det_factors_constants(_p):
     """The terms of circle_modified_det_factors that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
-    _k1 = L * L
-    return (_k0, _k1,)
+    return (_k0,)
 
 
 #: (p, _circle_modified_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4326,27 +4013,17 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p), None)
-    _k0, _k1, = _c[1]
+    _k0, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = a2*b
-    _tmp1 = L*_tmp0
     _tmp2 = math.sin(phi)
-    _tmp3 = L*a1
-    _tmp4 = _tmp2*_tmp3
     _tmp5 = math.cos(phi)
-    _tmp6 = _tmp3*_tmp5
-    _tmp7 = _tmp0*_tmp5
-    _tmp8 = _tmp7*xf
-    _tmp9 = _tmp0*_tmp2
-    _tmp10 = _tmp9*yf
-    _tmp11 = _tmp7*x0
-    _tmp12 = _tmp9*y0
-    _tmp13 = 2.0*xf
-    _tmp14 = 2.0*yf
-    _tmp15 = L*_tmp5
-    _tmp16 = L*_tmp2
-    _out_1_0 = -_tmp1 + _tmp10 - _tmp11 - _tmp12 + _tmp4*(-x0 + xf) + _tmp6*(y0 - yf) + _tmp8 + a1*(_tmp1 - _tmp10 + _tmp11 + _tmp12 - _tmp8)
-    _out_3_0 = _k1 - _tmp13 * _tmp15 - _tmp14 * _tmp16 + x0 * (-_tmp13 + 2.0 * _tmp15 + x0) + xf * xf + y0 * (-_tmp14 + 2.0 * _tmp16 + y0) + yf * yf
+    _tmp6 = x0 - xf
+    _tmp8 = y0 - yf
+    _tmp9 = _tmp2*_tmp8
+    _tmp10 = _tmp5*_tmp6
+    _tmp11 = L + _tmp10 + _tmp9
+    _out_1_0 = L*a1*(-_tmp2*_tmp6 + _tmp5*_tmp8) + _tmp11*a2*b*(a1 - 1.0)
+    _out_3_0 = L*(L + 2.0*_tmp10 + 2.0*_tmp9) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -4356,25 +4033,15 @@ def _circle_modified_det_factors_rows(_q, _eta, _c, _p):
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = a2*b
-    _tmp1 = L*_tmp0
     _tmp2 = np.sin(phi)
-    _tmp3 = L*a1
-    _tmp4 = _tmp2*_tmp3
     _tmp5 = np.cos(phi)
-    _tmp6 = _tmp3*_tmp5
-    _tmp7 = _tmp0*_tmp5
-    _tmp8 = _tmp7*xf
-    _tmp9 = _tmp0*_tmp2
-    _tmp10 = _tmp9*yf
-    _tmp11 = _tmp7*x0
-    _tmp12 = _tmp9*y0
-    _tmp13 = 2*xf
-    _tmp14 = 2*yf
-    _tmp15 = L*_tmp5
-    _tmp16 = L*_tmp2
-    _out_1_0 = -_tmp1 + _tmp10 - _tmp11 - _tmp12 + _tmp4*(-x0 + xf) + _tmp6*(y0 - yf) + _tmp8 + a1*(_tmp1 - _tmp10 + _tmp11 + _tmp12 - _tmp8)
-    _out_3_0 = L**2 - _tmp13*_tmp15 - _tmp14*_tmp16 + x0*(-_tmp13 + 2*_tmp15 + x0) + xf**2 + y0*(-_tmp14 + 2*_tmp16 + y0) + yf**2
+    _tmp6 = x0 - xf
+    _tmp8 = y0 - yf
+    _tmp9 = _tmp2*_tmp8
+    _tmp10 = _tmp5*_tmp6
+    _tmp11 = L + _tmp10 + _tmp9
+    _out_1_0 = L*a1*(-_tmp2*_tmp6 + _tmp5*_tmp8) + _tmp11*a2*b*(a1 - 1)
+    _out_3_0 = L*(L + 2*_tmp10 + 2*_tmp9) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     return [r, _out_1_0, b, _out_3_0]
 
 
@@ -4385,7 +4052,7 @@ _CIRCLE_MODIFIED_DET_FACTORS_PACK = struct.Struct("4d").pack_into
 def circle_modified_det_factors(q, eta, c, p):
     r"""Factors of det Phi (circle_modified), ordered as the manifest's singular_set.
 
-    Returns shape (..., 4). Operations after CSE: 52.
+    Returns shape (..., 4). Operations after CSE: 35.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -4421,10 +4088,11 @@ def _circle_modified_det_factors_D_q_constants(_p):
     """The terms of circle_modified_det_factors_D_q that read the parameters alone."""
     _, _, _, _, _, _, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp9 = (1/2)*r/b
-    _tmp12 = 2.0*L
-    _k1 = L * _tmp9
-    return (_k0, _tmp9, _tmp12, _k1,)
+    _tmp28 = r/b
+    _k1 = 1 / 2 * _tmp28
+    _tmp30 = 2.0*L
+    _k2 = L * _tmp28
+    return (_k0, _tmp28, _k1, _tmp30, _k2,)
 
 
 #: (p, _circle_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4435,35 +4103,30 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     """circle_modified_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p), None)
-    _k0, _tmp9, _tmp12, _k1, = _c[1]
+    _k0, _tmp28, _k1, _tmp30, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
-    _tmp1 = L*a1
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = math.cos(phi)
-    _tmp15 = a2*b
-    _tmp5 = _tmp15*_tmp3
-    _tmp6 = _tmp1*_tmp3
-    _tmp7 = _tmp0*_tmp15
-    _tmp8 = _tmp7*a1
-    _tmp16 = _tmp2 + _tmp5
-    _tmp17 = _tmp6 + _tmp8
-    _tmp10 = _tmp9*(_tmp15*_tmp3*yf - _tmp16*y0 - _tmp7*xf + a1*(L*(_tmp0*yf + _tmp3*xf) + _tmp15*(_tmp0*xf + _tmp3*y0) - _tmp5*yf) + x0*(_tmp0*a2*b - _tmp17))
-    _tmp11 = 2.0*x0
-    _tmp13 = 2.0*yf
-    _tmp18 = _tmp11 - 2.0*xf
-    _tmp14 = _k1 * (-_tmp0 * _tmp18 + _tmp3 * (-_tmp13 + 2.0 * y0))
-    _out_1_0 = -_tmp16 + _tmp3*a1*a2*b
-    _out_1_1 = _tmp17 - _tmp7
+    _tmp15 = x0 - xf
+    _tmp16 = y0 - yf
+    _tmp25 = _tmp0*_tmp15 - _tmp16*_tmp3
+    _tmp26 = a2*b
+    _tmp27 = _tmp25*_tmp26
+    _tmp10 = _k1 * (_tmp27 + a1 * (L * (-_tmp0 * _tmp16 - _tmp15 * _tmp3) - _tmp27))
+    _tmp23 = a1 - 1.0
+    _tmp29 = L*a1
+    _tmp31 = _k2 * _tmp25
+    _out_1_0 = -_tmp0*_tmp29 + _tmp23*_tmp3*a2*b
+    _out_1_1 = _tmp0*_tmp23*_tmp26 + _tmp29*_tmp3
     _out_1_3 = -_tmp10
-    _out_3_0 = _tmp12*_tmp3 + _tmp18
-    _out_3_1 = _tmp0*_tmp12 - _tmp13 + 2.0*y0
-    _out_3_3 = -_tmp14
-    return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _tmp14, _out_3_3]
+    _out_3_0 = _tmp3*_tmp30 + 2.0*x0 - 2.0*xf
+    _out_3_1 = _tmp0*_tmp30 + 2.0*y0 - 2.0*yf
+    _out_3_2 = -_tmp31
+    return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _out_3_2, _tmp31]
 
 
 def _circle_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
@@ -4473,30 +4136,25 @@ def _circle_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
-    _tmp1 = L*a1
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = np.cos(phi)
-    _tmp15 = a2*b
-    _tmp5 = _tmp15*_tmp3
-    _tmp6 = _tmp1*_tmp3
-    _tmp7 = _tmp0*_tmp15
-    _tmp8 = _tmp7*a1
-    _tmp9 = (1/2)*r/b
-    _tmp16 = _tmp2 + _tmp5
-    _tmp17 = _tmp6 + _tmp8
-    _tmp10 = _tmp9*(_tmp15*_tmp3*yf - _tmp16*y0 - _tmp7*xf + a1*(L*(_tmp0*yf + _tmp3*xf) + _tmp15*(_tmp0*xf + _tmp3*y0) - _tmp5*yf) + x0*(_tmp0*a2*b - _tmp17))
-    _tmp11 = 2*x0
-    _tmp12 = 2*L
-    _tmp13 = 2*yf
-    _tmp18 = _tmp11 - 2*xf
-    _tmp14 = L*_tmp9*(-_tmp0*_tmp18 + _tmp3*(-_tmp13 + 2*y0))
-    _out_1_0 = -_tmp16 + _tmp3*a1*a2*b
-    _out_1_1 = _tmp17 - _tmp7
+    _tmp15 = x0 - xf
+    _tmp16 = y0 - yf
+    _tmp25 = _tmp0*_tmp15 - _tmp16*_tmp3
+    _tmp26 = a2*b
+    _tmp27 = _tmp25*_tmp26
+    _tmp28 = r/b
+    _tmp10 = (1/2)*_tmp28*(_tmp27 + a1*(L*(-_tmp0*_tmp16 - _tmp15*_tmp3) - _tmp27))
+    _tmp23 = a1 - 1
+    _tmp29 = L*a1
+    _tmp30 = 2*L
+    _tmp31 = L * _tmp28 * _tmp25
+    _out_1_0 = -_tmp0*_tmp29 + _tmp23*_tmp3*a2*b
+    _out_1_1 = _tmp0*_tmp23*_tmp26 + _tmp29*_tmp3
     _out_1_3 = -_tmp10
-    _out_3_0 = _tmp12*_tmp3 + _tmp18
-    _out_3_1 = _tmp0*_tmp12 - _tmp13 + 2*y0
-    _out_3_3 = -_tmp14
-    return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _tmp14, _out_3_3]
+    _out_3_0 = _tmp3*_tmp30 + 2*x0 - 2*xf
+    _out_3_1 = _tmp0*_tmp30 + 2*y0 - 2*yf
+    _out_3_2 = -_tmp31
+    return [0, 0, 0, 0, _out_1_0, _out_1_1, _tmp10, _out_1_3, 0, 0, 0, 0, _out_3_0, _out_3_1, _out_3_2, _tmp31]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -4506,7 +4164,7 @@ _CIRCLE_MODIFIED_DET_FACTORS_D_Q_PACK = struct.Struct("16d").pack_into
 def circle_modified_det_factors_D_q(q, eta, c, p):
     r"""Jacobian of the det Phi factors (circle_modified) with respect to q.
 
-    Returns shape (..., 4, 4). Operations after CSE: 63.
+    Returns shape (..., 4, 4). Operations after CSE: 46.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -4542,23 +4200,20 @@ def _circle_modified_law_constants(_p):
     """The terms of circle_modified_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp9 = (1/2)*r
-    _k1 = L * L
+    _tmp109 = (1/2)*r
     _tmp19 = 1.0/b
-    _tmp20 = L*_tmp19
-    _k2 = L * _tmp19
-    _k3 = _tmp19 * _tmp9
+    _tmp113 = L*_tmp19
+    _k1 = _tmp109 * _tmp19
+    _k2 = _tmp19 * r
     _tmp62 = (r*r)
-    _tmp63 = (1/4)*_tmp62
     _tmp73 = 1.0/(b*b)
-    _tmp74 = (1/4)*_tmp73*d*m_c*r**3
-    _tmp75 = I_c*_tmp73
-    _tmp76 = I_m*_tmp73
-    _tmp77 = _tmp73*(d*d)
-    _tmp78 = _tmp63*(-_tmp75 - 2.0*_tmp76 + m_c*(1.0 - _tmp77))
-    _tmp79 = _tmp63*m_c
-    _tmp80 = I_w + _tmp62*((1/2)*_tmp76 + m_w) + _tmp63*_tmp75 + _tmp79*(_tmp77 + 1.0)
-    return (_k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80,)
+    _tmp105 = _tmp73*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp127 = (1/4)*_tmp62
+    _tmp78 = _tmp127*(-_tmp105 + m_c)
+    _tmp80 = I_w + _tmp127*(_tmp105 + m_c + 4.0*m_w)
+    _k3 = 1 / 4 * _tmp73 * d * m_c * r ** 3
+    _k4 = -L
+    return (_k0, _tmp109, _tmp19, _tmp113, _k1, _k2, _tmp62, _tmp73, _tmp105, _tmp127, _tmp78, _tmp80, _k3, _k4,)
 
 
 #: (p, _circle_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4571,94 +4226,79 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, a1, a2, = _c
     k1, k2, k3, y2d, = _g
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, r, L, = _p
     _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p), None)
-    _k0, _tmp9, _k1, _tmp19, _tmp20, _k2, _k3, _tmp62, _tmp63, _tmp73, _tmp74, _tmp75, _tmp76, _tmp77, _tmp78, _tmp79, _tmp80, = _c[1]
+    _k0, _tmp109, _tmp19, _tmp113, _k1, _k2, _tmp62, _tmp73, _tmp105, _tmp127, _tmp78, _tmp80, _k3, _k4, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.sin(phi)
-    _tmp1 = L*_tmp0
     _tmp81 = y0 - yf
-    _tmp3 = _tmp1 + _tmp81
+    _tmp106 = L*_tmp0
+    _tmp3 = _tmp106 + _tmp81
     _tmp4 = math.cos(phi)
-    _tmp5 = L*_tmp4
     _tmp82 = x0 - xf
-    _tmp7 = _tmp5 + _tmp82
+    _tmp107 = L*_tmp4
+    _tmp7 = _tmp107 + _tmp82
     _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
-    _tmp83 = theta_l_dot + theta_r_dot
-    _tmp10 = _tmp83*_tmp9
-    _tmp84 = theta_l_dot - theta_r_dot
-    _tmp13 = _tmp10*a1 - _tmp84*_tmp9*a2*(1.0 - a1)
-    _tmp14 = _k1 + 2.0 * _tmp1 * _tmp81 + 2.0 * _tmp5 * _tmp82 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
+    _tmp108 = theta_l_dot + theta_r_dot
+    _tmp10 = _tmp108*_tmp109
+    _tmp110 = theta_l_dot - theta_r_dot
+    _tmp134 = a1 - 1.0
+    _tmp13 = _tmp10*a1 + _tmp109*_tmp110*_tmp134*a2
+    _tmp111 = _tmp0*_tmp81
+    _tmp112 = _tmp4*_tmp82
+    _tmp14 = L*(L + 2.0*_tmp111 + 2.0*_tmp112) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     _tmp15 = 1.0/math.sqrt(_tmp14)
-    _tmp16 = L*_tmp15
-    _tmp17 = theta_l_dot*y0
-    _tmp18 = theta_r_dot*yf
-    _tmp21 = theta_r_dot*xf
-    _tmp22 = theta_l_dot*xf
-    _tmp85 = theta_r_dot*y0
-    _tmp86 = theta_l_dot*yf
-    _tmp23 = _tmp17 - _tmp18 + _tmp20*(_tmp21 - _tmp22 + _tmp84*x0) + _tmp85 - _tmp86
-    _tmp24 = _tmp0*_tmp9
-    _tmp25 = _tmp15*_tmp24
-    _tmp26 = _k2 * (_tmp85 + _tmp86) - _tmp20 * (_tmp17 + _tmp18) - _tmp21 - _tmp22 + _tmp83 * x0
-    _tmp27 = _tmp4*_tmp9
-    _tmp28 = _tmp15*_tmp27
-    _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
-    _tmp30 = _tmp29*k1 + _tmp8*k2
+    _tmp114 = _tmp113*_tmp82
+    _tmp23 = _tmp108*_tmp81 + _tmp110*_tmp114
+    _tmp115 = _tmp113*_tmp81
+    _tmp26 = _tmp108*_tmp82 - _tmp110*_tmp115
+    _tmp116 = L*_tmp10
+    _tmp93 = 2.0*_tmp116 + r*(_tmp0*_tmp23 + _tmp26*_tmp4)
+    _tmp117 = (1/2)*_tmp15
+    _tmp118 = _tmp117*_tmp93
+    _tmp30 = _tmp118*k1 + _tmp8*k2
     _tmp31 = k3*(_tmp13 - y2d)
-    _tmp32 = _tmp20*_tmp81
-    _tmp33 = _tmp32 - x0 + xf
-    _tmp34 = _tmp16*_tmp9
-    _tmp35 = _tmp20*_tmp82
-    _tmp36 = _tmp25*(_tmp35 + _tmp81) + _tmp34
-    _tmp87 = _tmp28*_tmp33 - _tmp36
-    _tmp38 = a1*a2
-    _tmp39 = -_tmp38 + a1 + a2
-    _tmp40 = _tmp39*_tmp9
-    _tmp41 = _tmp38 + a1 - a2
-    _tmp42 = _tmp35 - y0 + yf
-    _tmp43 = _tmp28*(_tmp32 + _tmp82) + _tmp34
-    _tmp88 = _tmp25*_tmp42 - _tmp43
-    _tmp45 = _tmp40 * _tmp87 - _k0 * _tmp41 * _tmp88
+    _tmp33 = _tmp115 - x0 + xf
+    _tmp119 = _tmp109*_tmp15
+    _tmp36 = _tmp119*(L + _tmp0*(_tmp114 + _tmp81))
+    _tmp96 = _tmp119*_tmp33*_tmp4 - _tmp36
+    _tmp39 = a1*(1.0 - a2) + a2
+    _tmp41 = a1*(a2 + 1.0) - a2
+    _tmp42 = _tmp114 - y0 + yf
+    _tmp43 = _tmp119*(L + _tmp4*(_tmp115 + _tmp82))
+    _tmp97 = _tmp0*_tmp119*_tmp42 - _tmp43
+    _tmp120 = r*(_tmp39*_tmp96 - _tmp41*_tmp97)
+    _tmp45 = (1/2)*_tmp120
     _tmp46 = 1.0/_tmp45
-    _tmp47 = L*_tmp10
     _tmp48 = _tmp14**(-3/2)
-    _tmp49 = _tmp48*(_tmp1*_tmp82 - _tmp5*_tmp81)
-    _tmp50 = _tmp23*_tmp24
-    _tmp51 = _tmp26*_tmp27
-    _tmp89 = _tmp47 + _tmp50 + _tmp51
-    _tmp52 = _k3 * (_tmp23 * _tmp28 - _tmp25 * _tmp26 + _tmp49 * _tmp89)
-    _tmp53 = _tmp10*_tmp15
-    _tmp54 = -_tmp48*_tmp7
-    _tmp55 = _tmp20*_tmp84
-    _tmp56 = -_tmp3*_tmp48
-    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp56*_tmp89) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp54*_tmp89)
+    _tmp121 = _tmp0*_tmp82 - _tmp4*_tmp81
+    _tmp130 = L*_tmp121
+    _tmp49 = _tmp130*_tmp48
+    _tmp52 = _k1 * (_tmp109 * (_tmp0 * (-_tmp15 * _tmp26 + _tmp23 * _tmp49) + _tmp4 * (_tmp15 * _tmp23 + _tmp26 * _tmp49)) + _tmp116 * _tmp49)
+    _tmp122 = (1/2)*_tmp48*_tmp93
+    _tmp123 = _k2 * _tmp110
+    _tmp131 = 2.0*_tmp10
+    _tmp57 = _tmp109*(_tmp0*(_tmp117*(_tmp0*_tmp131 - _tmp107*_tmp123) - _tmp122*_tmp3) + _tmp4*(_tmp117*(_tmp106*_tmp123 + _tmp131*_tmp4) - _tmp122*_tmp7))
     _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
-    _tmp59 = _tmp41*_tmp9
-    _tmp60 = _tmp46*(-_tmp31*_tmp87 + _tmp58*_tmp59)
-    _tmp61 = _tmp46*(_tmp31*_tmp88 - _tmp40*_tmp58)
-    _tmp90 = a2*b
-    _tmp65 = _tmp38*b
-    _tmp66 = _tmp1*a1
-    _tmp67 = _tmp5*a1
-    _tmp68 = _tmp4*_tmp90
-    _tmp69 = _tmp0*_tmp90
-    _tmp70 = _tmp4*_tmp65
-    _tmp71 = _tmp0*_tmp65
-    _tmp92 = _tmp66 + _tmp68
-    _tmp93 = -_tmp70 + _tmp92
-    _tmp94 = _tmp67 + _tmp71
-    _tmp95 = -_tmp69 + _tmp94
-    _tmp72 = L*(_tmp65 - _tmp90) - _tmp93*x0 + _tmp93*xf + _tmp95*y0 - _tmp95*yf
+    _tmp60 = _tmp46 * (-_tmp31 * _tmp96 + _k0 * _tmp41 * _tmp58)
+    _tmp124 = _tmp109*_tmp39
+    _tmp61 = _tmp46*(-_tmp124*_tmp58 + _tmp31*_tmp97)
+    _tmp125 = _tmp111 + _tmp112
+    _tmp126 = a2*b
+    _tmp132 = L + _tmp125
+    _tmp72 = _tmp126*_tmp132*_tmp134 - _tmp130*a1
+    _tmp128 = _tmp109*_tmp41
+    _tmp129 = _k3 * _tmp110
+    _tmp133 = _tmp121*_tmp126
     _out_3_0 = -_tmp30
     _out_4_0 = -_tmp31
-    _out_8_0 = (1/2)*(_tmp63*((_tmp39*_tmp39) + (_tmp41*_tmp41)) + (_tmp87*_tmp87) + (_tmp88*_tmp88) + math.sqrt(((-_tmp40 - _tmp87)**2 + (_tmp59 - _tmp88)**2)*((_tmp40 - _tmp87)**2 + (-_tmp59 - _tmp88)**2)))/abs(_tmp40*_tmp87 - _tmp59*_tmp88)
-    _out_9_0 = abs(_tmp72)/math.sqrt((_tmp72*_tmp72) + (-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))**2)
-    _out_10_0 = _tmp60*_tmp80 + _tmp61*_tmp78 - _tmp74*_tmp84*theta_l_dot
-    _out_11_0 = _tmp60*_tmp78 + _tmp61*_tmp80 + _tmp74*_tmp84*theta_r_dot
-    return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+    _out_8_0 = (_tmp127*((_tmp39*_tmp39) + (_tmp41*_tmp41)) + (_tmp96*_tmp96) + (_tmp97*_tmp97) + math.sqrt(((-_tmp124 - _tmp96)**2 + (_tmp128 - _tmp97)**2)*((_tmp124 - _tmp96)**2 + (-_tmp128 - _tmp97)**2)))/abs(_tmp120)
+    _out_9_0 = abs(_tmp72) / math.sqrt(_tmp72 * _tmp72 + (_tmp133 + a1 * (_k4 * _tmp125 - _tmp133)) ** 2)
+    _out_10_0 = -_tmp129*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
+    _out_11_0 = _tmp129*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
+    return [_tmp8, _tmp13, _tmp118, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
 def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
@@ -4670,100 +4310,81 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.sin(phi)
-    _tmp1 = L*_tmp0
     _tmp81 = y0 - yf
-    _tmp3 = _tmp1 + _tmp81
+    _tmp106 = L*_tmp0
+    _tmp3 = _tmp106 + _tmp81
     _tmp4 = np.cos(phi)
-    _tmp5 = L*_tmp4
     _tmp82 = x0 - xf
-    _tmp7 = _tmp5 + _tmp82
+    _tmp107 = L*_tmp4
+    _tmp7 = _tmp107 + _tmp82
     _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
-    _tmp9 = (1/2)*r
-    _tmp83 = theta_l_dot + theta_r_dot
-    _tmp10 = _tmp83*_tmp9
-    _tmp84 = theta_l_dot - theta_r_dot
-    _tmp13 = _tmp10*a1 - _tmp84*_tmp9*a2*(1 - a1)
-    _tmp14 = L**2 + 2*_tmp1*_tmp81 + 2*_tmp5*_tmp82 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
+    _tmp108 = theta_l_dot + theta_r_dot
+    _tmp109 = (1/2)*r
+    _tmp10 = _tmp108*_tmp109
+    _tmp110 = theta_l_dot - theta_r_dot
+    _tmp134 = a1 - 1
+    _tmp13 = _tmp10*a1 + _tmp109*_tmp110*_tmp134*a2
+    _tmp111 = _tmp0*_tmp81
+    _tmp112 = _tmp4*_tmp82
+    _tmp14 = L*(L + 2*_tmp111 + 2*_tmp112) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp15 = 1/np.sqrt(_tmp14)
-    _tmp16 = L*_tmp15
-    _tmp17 = theta_l_dot*y0
-    _tmp18 = theta_r_dot*yf
     _tmp19 = 1/b
-    _tmp20 = L*_tmp19
-    _tmp21 = theta_r_dot*xf
-    _tmp22 = theta_l_dot*xf
-    _tmp85 = theta_r_dot*y0
-    _tmp86 = theta_l_dot*yf
-    _tmp23 = _tmp17 - _tmp18 + _tmp20*(_tmp21 - _tmp22 + _tmp84*x0) + _tmp85 - _tmp86
-    _tmp24 = _tmp0*_tmp9
-    _tmp25 = _tmp15*_tmp24
-    _tmp26 = L*_tmp19*(_tmp85 + _tmp86) - _tmp20*(_tmp17 + _tmp18) - _tmp21 - _tmp22 + _tmp83*x0
-    _tmp27 = _tmp4*_tmp9
-    _tmp28 = _tmp15*_tmp27
-    _tmp29 = _tmp10*_tmp16 + _tmp23*_tmp25 + _tmp26*_tmp28
-    _tmp30 = _tmp29*k1 + _tmp8*k2
+    _tmp113 = L*_tmp19
+    _tmp114 = _tmp113*_tmp82
+    _tmp23 = _tmp108*_tmp81 + _tmp110*_tmp114
+    _tmp115 = _tmp113*_tmp81
+    _tmp26 = _tmp108*_tmp82 - _tmp110*_tmp115
+    _tmp116 = L*_tmp10
+    _tmp93 = 2*_tmp116 + r*(_tmp0*_tmp23 + _tmp26*_tmp4)
+    _tmp117 = (1/2)*_tmp15
+    _tmp118 = _tmp117*_tmp93
+    _tmp30 = _tmp118*k1 + _tmp8*k2
     _tmp31 = k3*(_tmp13 - y2d)
-    _tmp32 = _tmp20*_tmp81
-    _tmp33 = _tmp32 - x0 + xf
-    _tmp34 = _tmp16*_tmp9
-    _tmp35 = _tmp20*_tmp82
-    _tmp36 = _tmp25*(_tmp35 + _tmp81) + _tmp34
-    _tmp87 = _tmp28*_tmp33 - _tmp36
-    _tmp38 = a1*a2
-    _tmp39 = -_tmp38 + a1 + a2
-    _tmp40 = _tmp39*_tmp9
-    _tmp41 = _tmp38 + a1 - a2
-    _tmp42 = _tmp35 - y0 + yf
-    _tmp43 = _tmp28*(_tmp32 + _tmp82) + _tmp34
-    _tmp88 = _tmp25*_tmp42 - _tmp43
-    _tmp45 = _tmp40 * _tmp87 - 1 / 2 * r * _tmp41 * _tmp88
+    _tmp33 = _tmp115 - x0 + xf
+    _tmp119 = _tmp109*_tmp15
+    _tmp36 = _tmp119*(L + _tmp0*(_tmp114 + _tmp81))
+    _tmp96 = _tmp119*_tmp33*_tmp4 - _tmp36
+    _tmp39 = a1*(1 - a2) + a2
+    _tmp41 = a1*(a2 + 1) - a2
+    _tmp42 = _tmp114 - y0 + yf
+    _tmp43 = _tmp119*(L + _tmp4*(_tmp115 + _tmp82))
+    _tmp97 = _tmp0*_tmp119*_tmp42 - _tmp43
+    _tmp120 = r*(_tmp39*_tmp96 - _tmp41*_tmp97)
+    _tmp45 = (1/2)*_tmp120
     _tmp46 = 1/_tmp45
-    _tmp47 = L*_tmp10
     _tmp48 = _tmp14**(-3/2)
-    _tmp49 = _tmp48*(_tmp1*_tmp82 - _tmp5*_tmp81)
-    _tmp50 = _tmp23*_tmp24
-    _tmp51 = _tmp26*_tmp27
-    _tmp89 = _tmp47 + _tmp50 + _tmp51
-    _tmp52 = _tmp19*_tmp9*(_tmp23*_tmp28 - _tmp25*_tmp26 + _tmp49*_tmp89)
-    _tmp53 = _tmp10*_tmp15
-    _tmp54 = -_tmp48*_tmp7
-    _tmp55 = _tmp20*_tmp84
-    _tmp56 = -_tmp3*_tmp48
-    _tmp57 = _tmp24*(_tmp0*_tmp53 - _tmp28*_tmp55 + _tmp56*_tmp89) + _tmp27*(_tmp25*_tmp55 + _tmp4*_tmp53 + _tmp54*_tmp89)
+    _tmp121 = _tmp0*_tmp82 - _tmp4*_tmp81
+    _tmp130 = L*_tmp121
+    _tmp49 = _tmp130*_tmp48
+    _tmp52 = _tmp109*_tmp19*(_tmp109*(_tmp0*(-_tmp15*_tmp26 + _tmp23*_tmp49) + _tmp4*(_tmp15*_tmp23 + _tmp26*_tmp49)) + _tmp116*_tmp49)
+    _tmp122 = (1/2)*_tmp48*_tmp93
+    _tmp123 = _tmp19 * r * _tmp110
+    _tmp131 = 2*_tmp10
+    _tmp57 = _tmp109*(_tmp0*(_tmp117*(_tmp0*_tmp131 - _tmp107*_tmp123) - _tmp122*_tmp3) + _tmp4*(_tmp117*(_tmp106*_tmp123 + _tmp131*_tmp4) - _tmp122*_tmp7))
     _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
-    _tmp59 = _tmp41*_tmp9
-    _tmp60 = _tmp46*(-_tmp31*_tmp87 + _tmp58*_tmp59)
-    _tmp61 = _tmp46*(_tmp31*_tmp88 - _tmp40*_tmp58)
+    _tmp60 = _tmp46 * (-_tmp31 * _tmp96 + 1 / 2 * r * _tmp41 * _tmp58)
+    _tmp124 = _tmp109*_tmp39
+    _tmp61 = _tmp46*(-_tmp124*_tmp58 + _tmp31*_tmp97)
     _tmp62 = r**2
-    _tmp63 = (1/4)*_tmp62
-    _tmp90 = a2*b
-    _tmp65 = _tmp38*b
-    _tmp66 = _tmp1*a1
-    _tmp67 = _tmp5*a1
-    _tmp68 = _tmp4*_tmp90
-    _tmp69 = _tmp0*_tmp90
-    _tmp70 = _tmp4*_tmp65
-    _tmp71 = _tmp0*_tmp65
-    _tmp92 = _tmp66 + _tmp68
-    _tmp93 = -_tmp70 + _tmp92
-    _tmp94 = _tmp67 + _tmp71
-    _tmp95 = -_tmp69 + _tmp94
-    _tmp72 = L*(_tmp65 - _tmp90) - _tmp93*x0 + _tmp93*xf + _tmp95*y0 - _tmp95*yf
+    _tmp125 = _tmp111 + _tmp112
+    _tmp126 = a2*b
+    _tmp132 = L + _tmp125
+    _tmp72 = _tmp126*_tmp132*_tmp134 - _tmp130*a1
     _tmp73 = 1/b**2
-    _tmp74 = (1/4)*_tmp73*d*m_c*r**3
-    _tmp75 = I_c*_tmp73
-    _tmp76 = I_m*_tmp73
-    _tmp77 = _tmp73*d**2
-    _tmp78 = _tmp63*(-_tmp75 - 2*_tmp76 + m_c*(1 - _tmp77))
-    _tmp79 = _tmp63*m_c
-    _tmp80 = I_w + _tmp62*((1/2)*_tmp76 + m_w) + _tmp63*_tmp75 + _tmp79*(_tmp77 + 1)
+    _tmp105 = _tmp73*(I_c + 2*I_m + d**2*m_c)
+    _tmp127 = (1/4)*_tmp62
+    _tmp78 = _tmp127*(-_tmp105 + m_c)
+    _tmp80 = I_w + _tmp127*(_tmp105 + m_c + 4*m_w)
+    _tmp128 = _tmp109*_tmp41
+    _tmp129 = 1 / 4 * _tmp73 * d * m_c * r ** 3 * _tmp110
+    _tmp133 = _tmp121*_tmp126
     _out_3_0 = -_tmp30
     _out_4_0 = -_tmp31
-    _out_8_0 = (1/2)*(_tmp63*(_tmp39**2 + _tmp41**2) + _tmp87**2 + _tmp88**2 + np.sqrt(((-_tmp40 - _tmp87)**2 + (_tmp59 - _tmp88)**2)*((_tmp40 - _tmp87)**2 + (-_tmp59 - _tmp88)**2)))/abs(_tmp40*_tmp87 - _tmp59*_tmp88)
-    _out_9_0 = abs(_tmp72)/np.sqrt(_tmp72**2 + (-_tmp69*xf - _tmp92*y0 + a1*(L*(_tmp0*yf + _tmp4*xf) + _tmp90*(_tmp0*xf + _tmp4*y0)) + x0*(_tmp0*a2*b - _tmp94) + yf*(_tmp4*_tmp90 - _tmp70))**2)
-    _out_10_0 = _tmp60*_tmp80 + _tmp61*_tmp78 - _tmp74*_tmp84*theta_l_dot
-    _out_11_0 = _tmp60*_tmp78 + _tmp61*_tmp80 + _tmp74*_tmp84*theta_r_dot
-    return [_tmp8, _tmp13, _tmp29, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+    _out_8_0 = (_tmp127*(_tmp39**2 + _tmp41**2) + _tmp96**2 + _tmp97**2 + np.sqrt(((-_tmp124 - _tmp96)**2 + (_tmp128 - _tmp97)**2)*((_tmp124 - _tmp96)**2 + (-_tmp128 - _tmp97)**2)))/abs(_tmp120)
+    _out_9_0 = abs(_tmp72)/np.sqrt(_tmp72**2 + (_tmp133 + a1*(-L*_tmp125 - _tmp133))**2)
+    _out_10_0 = -_tmp129*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
+    _out_11_0 = _tmp129*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
+    return [_tmp8, _tmp13, _tmp118, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
 #: The one-state result's floats into a fresh array (cheaper than np.array of their list).
@@ -4773,7 +4394,7 @@ _CIRCLE_MODIFIED_LAW_PACK = struct.Struct("12d").pack_into
 def circle_modified_law(q, eta, c, g, p):
     r"""Path-following law (circle_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 295.
+    Returns shape (..., 12). Operations after CSE: 244.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -4811,24 +4432,18 @@ def _circle_modified_linearizing_torque_constants(_p):
     """The terms of circle_modified_linearizing_torque that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _k1 = L * L
-    _tmp7 = (1/2)*r
     _tmp10 = 1.0/b
-    _tmp11 = L*_tmp10
-    _k2 = L * _tmp7
-    _k3 = L * _tmp10
-    _k4 = _tmp10 * _tmp7
-    _tmp36 = (r*r)
-    _tmp37 = (1/4)*_tmp36
-    _tmp38 = _tmp37*m_c
+    _tmp61 = L*_tmp10
+    _tmp55 = (r*r)
+    _tmp64 = (1/4)*_tmp55
+    _k1 = _tmp10 * _tmp64
     _tmp39 = 1.0/(b*b)
-    _tmp40 = I_c*_tmp39
-    _tmp41 = I_m*_tmp39
-    _tmp42 = _tmp39*(d*d)
-    _tmp43 = I_w + _tmp36*((1/2)*_tmp41 + m_w) + _tmp37*_tmp40 + _tmp38*(_tmp42 + 1.0)
-    _tmp44 = _tmp37*(-_tmp40 - 2.0*_tmp41 + m_c*(1.0 - _tmp42))
-    _tmp46 = (1/4)*_tmp39*d*m_c*r**3
-    return (_k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46,)
+    _tmp58 = _tmp39*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp43 = I_w + _tmp64*(_tmp58 + m_c + 4.0*m_w)
+    _tmp44 = _tmp64*(-_tmp58 + m_c)
+    _tmp68 = (1/2)*r
+    _k2 = 1 / 4 * _tmp39 * d * m_c * r ** 3
+    return (_k0, _tmp10, _tmp61, _tmp55, _tmp64, _k1, _tmp39, _tmp58, _tmp43, _tmp44, _tmp68, _k2,)
 
 
 #: (p, _circle_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4840,57 +4455,43 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, a1, a2, = _c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p), None)
-    _k0, _k1, _tmp7, _tmp10, _tmp11, _k2, _k3, _k4, _tmp36, _tmp37, _tmp38, _tmp39, _tmp40, _tmp41, _tmp42, _tmp43, _tmp44, _tmp46, = _c[1]
+    _k0, _tmp10, _tmp61, _tmp55, _tmp64, _k1, _tmp39, _tmp58, _tmp43, _tmp44, _tmp68, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp47 = x0 - xf
+    _tmp46 = x0 - xf
     _tmp1 = math.cos(phi)
-    _tmp2 = L*_tmp1
-    _tmp48 = y0 - yf
+    _tmp47 = y0 - yf
     _tmp4 = math.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = _k1 + 2.0 * _tmp2 * _tmp47 + 2.0 * _tmp48 * _tmp5 + x0 * (x0 - 2.0 * xf) + xf * xf + y0 * (y0 - 2.0 * yf) + yf * yf
-    _tmp8 = _tmp7/math.sqrt(_tmp6)
-    _tmp9 = L*_tmp8
-    _tmp12 = _tmp11*_tmp47
-    _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*_tmp48
-    _tmp15 = _tmp1*_tmp8
-    _tmp16 = a1*a2
-    _tmp49 = theta_l_dot + theta_r_dot
-    _tmp18 = _k2 * _tmp49
+    _tmp6 = L*(L + 2.0*_tmp1*_tmp46 + 2.0*_tmp4*_tmp47) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
+    _tmp59 = theta_l_dot + theta_r_dot
     _tmp19 = _tmp6**(-3/2)
-    _tmp20 = _tmp19*(-_tmp2*_tmp48 + _tmp47*_tmp5)
-    _tmp21 = theta_l_dot*y0
-    _tmp22 = theta_r_dot*yf
-    _tmp23 = theta_r_dot*xf
-    _tmp24 = theta_l_dot*xf
-    _tmp50 = theta_r_dot*y0
-    _tmp51 = theta_l_dot*yf
-    _tmp52 = theta_l_dot - theta_r_dot
-    _tmp25 = _tmp11*(_tmp23 - _tmp24 + _tmp52*x0) + _tmp21 - _tmp22 + _tmp50 - _tmp51
-    _tmp26 = _k3 * (_tmp50 + _tmp51) - _tmp11 * (_tmp21 + _tmp22) - _tmp23 - _tmp24 + _tmp49 * x0
-    _tmp27 = _tmp4*_tmp7
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp1*_tmp7
-    _tmp30 = _tmp26*_tmp29
-    _tmp53 = _tmp18 + _tmp28 + _tmp30
-    _tmp31 = _k4 * (-_tmp13 * _tmp26 + _tmp15 * _tmp25 + _tmp20 * _tmp53)
-    _tmp32 = _tmp19*(-_tmp2 - _tmp47)
-    _tmp33 = _tmp11*_tmp52
-    _tmp34 = _tmp19*(-_tmp48 - _tmp5)
-    _tmp35 = _tmp27*(_tmp13*_tmp49 - _tmp15*_tmp33 + _tmp34*_tmp53) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp49 + _tmp32*_tmp53)
-    _tmp54 = _tmp46*_tmp52
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp47) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp48) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
-    _Phi_1_0 = _tmp7*(-_tmp16 + a1 + a2)
-    _Phi_1_1 = _tmp7*(_tmp16 + a1 - a2)
+    _tmp20 = L*_tmp19*(-_tmp1*_tmp47 + _tmp4*_tmp46)
+    _tmp60 = theta_l_dot - theta_r_dot
+    _tmp62 = _tmp46*_tmp61
+    _tmp25 = _tmp47*_tmp59 + _tmp60*_tmp62
+    _tmp63 = _tmp47*_tmp61
+    _tmp26 = _tmp46*_tmp59 - _tmp60*_tmp63
+    _tmp51 = 1.0/math.sqrt(_tmp6)
+    _tmp54 = L*_tmp59 + _tmp1*_tmp26 + _tmp25*_tmp4
+    _tmp31 = _k1 * (_tmp20 * _tmp54 + _tmp51 * (_tmp1 * _tmp25 - _tmp26 * _tmp4))
+    _tmp65 = L*_tmp1
+    _tmp32 = _tmp19*(-_tmp46 - _tmp65)
+    _tmp66 = L*_tmp4
+    _tmp34 = _tmp19*(-_tmp47 - _tmp66)
+    _tmp67 = _tmp10*_tmp60
+    _tmp35 = _tmp64*(_tmp1*(_tmp32*_tmp54 + _tmp51*(_tmp1*_tmp59 + _tmp66*_tmp67)) + _tmp4*(_tmp34*_tmp54 + _tmp51*(_tmp4*_tmp59 - _tmp65*_tmp67)))
+    _tmp69 = _tmp51*_tmp68
+    _tmp70 = _k2 * _tmp60
+    _Phi_0_0 = _tmp69*(L + _tmp1*(_tmp46 + _tmp63) + _tmp4*(-_tmp62 + y0 - yf))
+    _Phi_0_1 = _tmp69*(L + _tmp1*(-_tmp63 + x0 - xf) + _tmp4*(_tmp47 + _tmp62))
+    _Phi_1_0 = _tmp68*(a1*(1.0 - a2) + a2)
+    _Phi_1_1 = _tmp68*(a1*(a2 + 1.0) - a2)
     _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
-    _Vr_0_0 = -_tmp54*theta_l_dot
-    _Vr_1_0 = _tmp54*theta_r_dot
+    _Vr_0_0 = -_tmp70*theta_l_dot
+    _Vr_1_0 = _tmp70*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
@@ -4911,64 +4512,46 @@ def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     xf, yf, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp47 = x0 - xf
+    _tmp46 = x0 - xf
     _tmp1 = np.cos(phi)
-    _tmp2 = L*_tmp1
-    _tmp48 = y0 - yf
+    _tmp47 = y0 - yf
     _tmp4 = np.sin(phi)
-    _tmp5 = L*_tmp4
-    _tmp6 = L**2 + 2*_tmp2*_tmp47 + 2*_tmp48*_tmp5 + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
-    _tmp7 = (1/2)*r
-    _tmp8 = _tmp7/np.sqrt(_tmp6)
-    _tmp9 = L*_tmp8
+    _tmp6 = L*(L + 2*_tmp1*_tmp46 + 2*_tmp4*_tmp47) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     _tmp10 = 1/b
-    _tmp11 = L*_tmp10
-    _tmp12 = _tmp11*_tmp47
-    _tmp13 = _tmp4*_tmp8
-    _tmp14 = _tmp11*_tmp48
-    _tmp15 = _tmp1*_tmp8
-    _tmp16 = a1*a2
-    _tmp49 = theta_l_dot + theta_r_dot
-    _tmp18 = L * _tmp7 * _tmp49
+    _tmp59 = theta_l_dot + theta_r_dot
     _tmp19 = _tmp6**(-3/2)
-    _tmp20 = _tmp19*(-_tmp2*_tmp48 + _tmp47*_tmp5)
-    _tmp21 = theta_l_dot*y0
-    _tmp22 = theta_r_dot*yf
-    _tmp23 = theta_r_dot*xf
-    _tmp24 = theta_l_dot*xf
-    _tmp50 = theta_r_dot*y0
-    _tmp51 = theta_l_dot*yf
-    _tmp52 = theta_l_dot - theta_r_dot
-    _tmp25 = _tmp11*(_tmp23 - _tmp24 + _tmp52*x0) + _tmp21 - _tmp22 + _tmp50 - _tmp51
-    _tmp26 = L*_tmp10*(_tmp50 + _tmp51) - _tmp11*(_tmp21 + _tmp22) - _tmp23 - _tmp24 + _tmp49*x0
-    _tmp27 = _tmp4*_tmp7
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp1*_tmp7
-    _tmp30 = _tmp26*_tmp29
-    _tmp53 = _tmp18 + _tmp28 + _tmp30
-    _tmp31 = _tmp10*_tmp7*(-_tmp13*_tmp26 + _tmp15*_tmp25 + _tmp20*_tmp53)
-    _tmp32 = _tmp19*(-_tmp2 - _tmp47)
-    _tmp33 = _tmp11*_tmp52
-    _tmp34 = _tmp19*(-_tmp48 - _tmp5)
-    _tmp35 = _tmp27*(_tmp13*_tmp49 - _tmp15*_tmp33 + _tmp34*_tmp53) + _tmp29*(_tmp13*_tmp33 + _tmp15*_tmp49 + _tmp32*_tmp53)
-    _tmp36 = r**2
-    _tmp37 = (1/4)*_tmp36
-    _tmp38 = _tmp37*m_c
+    _tmp20 = L*_tmp19*(-_tmp1*_tmp47 + _tmp4*_tmp46)
+    _tmp60 = theta_l_dot - theta_r_dot
+    _tmp61 = L*_tmp10
+    _tmp62 = _tmp46*_tmp61
+    _tmp25 = _tmp47*_tmp59 + _tmp60*_tmp62
+    _tmp63 = _tmp47*_tmp61
+    _tmp26 = _tmp46*_tmp59 - _tmp60*_tmp63
+    _tmp51 = 1/np.sqrt(_tmp6)
+    _tmp54 = L*_tmp59 + _tmp1*_tmp26 + _tmp25*_tmp4
+    _tmp55 = r**2
+    _tmp64 = (1/4)*_tmp55
+    _tmp31 = _tmp10*_tmp64*(_tmp20*_tmp54 + _tmp51*(_tmp1*_tmp25 - _tmp26*_tmp4))
+    _tmp65 = L*_tmp1
+    _tmp32 = _tmp19*(-_tmp46 - _tmp65)
+    _tmp66 = L*_tmp4
+    _tmp34 = _tmp19*(-_tmp47 - _tmp66)
+    _tmp67 = _tmp10*_tmp60
+    _tmp35 = _tmp64*(_tmp1*(_tmp32*_tmp54 + _tmp51*(_tmp1*_tmp59 + _tmp66*_tmp67)) + _tmp4*(_tmp34*_tmp54 + _tmp51*(_tmp4*_tmp59 - _tmp65*_tmp67)))
     _tmp39 = 1/b**2
-    _tmp40 = I_c*_tmp39
-    _tmp41 = I_m*_tmp39
-    _tmp42 = _tmp39*d**2
-    _tmp43 = I_w + _tmp36*((1/2)*_tmp41 + m_w) + _tmp37*_tmp40 + _tmp38*(_tmp42 + 1)
-    _tmp44 = _tmp37*(-_tmp40 - 2*_tmp41 + m_c*(1 - _tmp42))
-    _tmp46 = (1/4)*_tmp39*d*m_c*r**3
-    _tmp54 = _tmp46*_tmp52
-    _Phi_0_0 = _tmp13*(-_tmp12 + y0 - yf) + _tmp15*(_tmp14 + _tmp47) + _tmp9
-    _Phi_0_1 = _tmp13*(_tmp12 + _tmp48) + _tmp15*(-_tmp14 + x0 - xf) + _tmp9
-    _Phi_1_0 = _tmp7*(-_tmp16 + a1 + a2)
-    _Phi_1_1 = _tmp7*(_tmp16 + a1 - a2)
+    _tmp58 = _tmp39*(I_c + 2*I_m + d**2*m_c)
+    _tmp43 = I_w + _tmp64*(_tmp58 + m_c + 4*m_w)
+    _tmp44 = _tmp64*(-_tmp58 + m_c)
+    _tmp68 = (1/2)*r
+    _tmp69 = _tmp51*_tmp68
+    _tmp70 = 1 / 4 * _tmp39 * d * m_c * r ** 3 * _tmp60
+    _Phi_0_0 = _tmp69*(L + _tmp1*(_tmp46 + _tmp63) + _tmp4*(-_tmp62 + y0 - yf))
+    _Phi_0_1 = _tmp69*(L + _tmp1*(-_tmp63 + x0 - xf) + _tmp4*(_tmp47 + _tmp62))
+    _Phi_1_0 = _tmp68*(a1*(1 - a2) + a2)
+    _Phi_1_1 = _tmp68*(a1*(a2 + 1) - a2)
     _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
-    _Vr_0_0 = -_tmp54*theta_l_dot
-    _Vr_1_0 = _tmp54*theta_r_dot
+    _Vr_0_0 = -_tmp70*theta_l_dot
+    _Vr_1_0 = _tmp70*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
@@ -4989,7 +4572,7 @@ _CIRCLE_MODIFIED_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def circle_modified_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (circle_modified).
 
-    Returns shape (..., 2). Operations after CSE: 163.
+    Returns shape (..., 2). Operations after CSE: 141.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -5025,11 +4608,11 @@ def circle_modified_linearizing_torque(q, eta, v, c, p):
 
 def _line_modified_output_constants(_p):
     """The terms of line_modified_output that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, r, _, = _p
     _k0 = 1 / 2 * r
-    _tmp3 = (1/2)*r
-    _tmp7 = L/b
-    return (_k0, _tmp3, _tmp7,)
+    _tmp4 = (1/2)*r
+    _tmp5 = 1.0/b
+    return (_k0, _tmp4, _tmp5,)
 
 
 #: (p, _line_modified_output_constants(p), p's bytes or None) of the latest parameter vector.
@@ -5041,23 +4624,22 @@ def _line_modified_output_single(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p), None)
-    _k0, _tmp3, _tmp7, = _c[1]
+    _k0, _tmp4, _tmp5, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
-    _tmp4 = A*theta_l_dot
-    _tmp5 = A*theta_r_dot
-    _tmp6 = B*theta_r_dot
-    _tmp8 = B*theta_l_dot
-    _tmp9 = _tmp0*_tmp3
+    _tmp3 = theta_l_dot + theta_r_dot
+    _tmp7 = theta_l_dot - theta_r_dot
+    _tmp6 = _tmp5*_tmp7
+    _tmp8 = L*_tmp6
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out_1_0 = _tmp3*(a1*(theta_l_dot + theta_r_dot) + a2*(1.0 - a1)*(-theta_l_dot + theta_r_dot))
-    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
+    _out_1_0 = _tmp4*(_tmp3*a1 - _tmp7*a2*(1.0 - a1))
+    _out_2_0 = _tmp0*_tmp4*(_tmp1*(A*_tmp3 - B*_tmp8) + _tmp2*(A*_tmp8 + B*_tmp3))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -5071,16 +4653,15 @@ def _line_modified_output_rows(_q, _eta, _c, _p):
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
-    _tmp3 = (1/2)*r
-    _tmp4 = A*theta_l_dot
-    _tmp5 = A*theta_r_dot
-    _tmp6 = B*theta_r_dot
-    _tmp7 = L/b
-    _tmp8 = B*theta_l_dot
-    _tmp9 = _tmp0*_tmp3
+    _tmp3 = theta_l_dot + theta_r_dot
+    _tmp4 = (1/2)*r
+    _tmp5 = 1/b
+    _tmp7 = theta_l_dot - theta_r_dot
+    _tmp6 = _tmp5*_tmp7
+    _tmp8 = L*_tmp6
     _out_0_0 = _tmp0*(A*(L*_tmp1 + x0) + B*(L*_tmp2 + y0) + C)
-    _out_1_0 = _tmp3*(a1*(theta_l_dot + theta_r_dot) + a2*(1 - a1)*(-theta_l_dot + theta_r_dot))
-    _out_2_0 = _tmp9*(_tmp1*(_tmp4 + _tmp5 + _tmp7*(_tmp6 - _tmp8)) + _tmp2*(_tmp6 + _tmp7*(_tmp4 - _tmp5) + _tmp8))
+    _out_1_0 = _tmp4*(_tmp3*a1 - _tmp7*a2*(1 - a1))
+    _out_2_0 = _tmp0*_tmp4*(_tmp1*(A*_tmp3 - B*_tmp8) + _tmp2*(A*_tmp8 + B*_tmp3))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -5091,7 +4672,7 @@ _LINE_MODIFIED_OUTPUT_PACK = struct.Struct("3d").pack_into
 def line_modified_output(q, eta, c, p):
     r"""Distance to a line and modified speed: outputs and derivatives below r.
 
-    Returns shape (..., 3). Operations after CSE: 44.
+    Returns shape (..., 3). Operations after CSE: 40.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -5140,7 +4721,7 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     """line_modified_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p), None)
@@ -5221,13 +4802,11 @@ def line_modified_decoupling(q, eta, c, p):
 
 def _line_modified_drift_constants(_p):
     """The terms of line_modified_drift that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, r, _, = _p
     _k0 = 1 / 2 * r
     _tmp0 = 1.0/b
-    _tmp4 = L*_tmp0
-    _tmp7 = (1/2)*r
-    _k1 = -_tmp7
-    return (_k0, _tmp0, _tmp4, _tmp7, _k1,)
+    _tmp13 = (1/2)*r
+    return (_k0, _tmp0, _tmp13,)
 
 
 #: (p, _line_modified_drift_constants(p), p's bytes or None) of the latest parameter vector.
@@ -5239,19 +4818,19 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, _, _, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p), None)
-    _k0, _tmp0, _tmp4, _tmp7, _k1, = _c[1]
+    _k0, _tmp0, _tmp13, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp1 = A*theta_l_dot
-    _tmp2 = A*theta_r_dot
-    _tmp3 = B*theta_r_dot
-    _tmp5 = B*theta_l_dot
     _tmp6 = 1.0/math.sqrt((A*A) + (B*B))
-    _tmp8 = _tmp6 * (_k1 * (_tmp1 + _tmp2 + _tmp4 * (_tmp3 - _tmp5)) * math.sin(phi) + _k0 * (_tmp3 + _tmp4 * (_tmp1 - _tmp2) + _tmp5) * math.cos(phi))
-    _out_0_0 = _tmp0 * _tmp8 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
+    _tmp9 = theta_l_dot + theta_r_dot
+    _tmp10 = theta_l_dot - theta_r_dot
+    _tmp11 = _tmp0*_tmp10
+    _tmp12 = L*_tmp11
+    _tmp8 = _tmp13*_tmp6*((A*_tmp12 + B*_tmp9)*math.cos(phi) - (A*_tmp9 - B*_tmp12)*math.sin(phi))
+    _out_0_0 = -_tmp11*_tmp13*_tmp8
     return [_out_0_0, 0]
 
 
@@ -5263,15 +4842,14 @@ def _line_modified_drift_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp1 = A*theta_l_dot
-    _tmp2 = A*theta_r_dot
-    _tmp3 = B*theta_r_dot
-    _tmp4 = L*_tmp0
-    _tmp5 = B*theta_l_dot
     _tmp6 = 1/np.sqrt(A**2 + B**2)
-    _tmp7 = (1/2)*r
-    _tmp8 = _tmp6*(-_tmp7*(_tmp1 + _tmp2 + _tmp4*(_tmp3 - _tmp5))*np.sin(phi) + (1/2)*r*(_tmp3 + _tmp4*(_tmp1 - _tmp2) + _tmp5)*np.cos(phi))
-    _out_0_0 = _tmp0*_tmp8*(-_tmp7*theta_l_dot + (1/2)*r*theta_r_dot)
+    _tmp9 = theta_l_dot + theta_r_dot
+    _tmp10 = theta_l_dot - theta_r_dot
+    _tmp11 = _tmp0*_tmp10
+    _tmp12 = L*_tmp11
+    _tmp13 = (1/2)*r
+    _tmp8 = _tmp13*_tmp6*((A*_tmp12 + B*_tmp9)*np.cos(phi) - (A*_tmp9 - B*_tmp12)*np.sin(phi))
+    _out_0_0 = -_tmp11*_tmp13*_tmp8
     return [_out_0_0, 0]
 
 
@@ -5282,7 +4860,7 @@ _LINE_MODIFIED_DRIFT_PACK = struct.Struct("2d").pack_into
 def line_modified_drift(q, eta, c, p):
     r"""Drift of y^(r) = drift + Phi u (line_modified).
 
-    Returns shape (..., 2). Operations after CSE: 36.
+    Returns shape (..., 2). Operations after CSE: 28.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -5316,7 +4894,7 @@ def line_modified_drift(q, eta, c, p):
 
 def _line_modified_det_decoupling_constants(_p):
     """The terms of line_modified_det_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, L, = _p
     _k0 = 1 / 2 * r
     _k1 = 1 / 2 * (r * r)
     _k2 = -L
@@ -5331,7 +4909,7 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     """line_modified_det_decoupling for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p), None)
@@ -5392,7 +4970,7 @@ def line_modified_det_decoupling(q, eta, c, p):
 
 def _line_modified_det_factors_constants(_p):
     """The terms of line_modified_det_factors that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, L, = _p
     _k0 = 1 / 2 * r
     _k1 = -L
     return (_k0, _k1,)
@@ -5475,9 +5053,10 @@ def line_modified_det_factors(q, eta, c, p):
 
 def _line_modified_det_factors_D_q_constants(_p):
     """The terms of line_modified_det_factors_D_q that read the parameters alone."""
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, _, r, L, = _p
     _k0 = 1 / 2 * r
-    return (_k0,)
+    _k1 = -L
+    return (_k0, _k1,)
 
 
 #: (p, _line_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
@@ -5488,17 +5067,16 @@ def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     """line_modified_det_factors_D_q for one state: arguments lists of floats, a list of floats returned."""
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
-    _, _, _, _, _, _, b, r, L, = _p
+    _, _, _, _, _, _, b, _, L, = _p
     _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p), None)
-    _k0, = _c[1]
+    _k0, _k1, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = math.cos(phi)
-    _tmp1 = L*a1
     _tmp2 = math.sin(phi)
-    _tmp3 = a2*b
-    _tmp4 = _k0 * (A * (-_tmp0 * _tmp1 + _tmp2 * (-_tmp3 * a1 + a2 * b)) + B * (_tmp0 * (-_tmp3 + a1 * a2 * b) - _tmp1 * _tmp2)) / b
+    _tmp5 = a2*b
+    _tmp4 = _k0 * (_tmp5 * (A * _tmp2 - B * _tmp0) + a1 * (-A * (L * _tmp0 + _tmp2 * _tmp5) + B * (_k1 * _tmp2 + _tmp0 * a2 * b))) / b
     _out_1_3 = -_tmp4
     return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
@@ -5510,10 +5088,9 @@ def _line_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
     _, _, _, _, _, _, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = np.cos(phi)
-    _tmp1 = L*a1
     _tmp2 = np.sin(phi)
-    _tmp3 = a2*b
-    _tmp4 = (1/2)*r*(A*(-_tmp0*_tmp1 + _tmp2*(-_tmp3*a1 + a2*b)) + B*(_tmp0*(-_tmp3 + a1*a2*b) - _tmp1*_tmp2))/b
+    _tmp5 = a2*b
+    _tmp4 = (1/2)*r*(_tmp5*(A*_tmp2 - B*_tmp0) + a1*(-A*(L*_tmp0 + _tmp2*_tmp5) + B*(-L*_tmp2 + _tmp0*a2*b)))/b
     _out_1_3 = -_tmp4
     return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
@@ -5561,21 +5138,19 @@ def _line_modified_law_constants(_p):
     """The terms of line_modified_law that read the parameters alone."""
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
-    _tmp57 = (1/2)*r
+    _tmp60 = (1/2)*r
     _tmp13 = 1.0/b
-    _tmp14 = L*_tmp13
-    _k1 = -_tmp57
+    _tmp61 = L*_tmp13
+    _k1 = -_tmp60
+    _k2 = _tmp13 * _tmp60
     _tmp42 = (r*r)
-    _tmp43 = (1/4)*_tmp42
     _tmp48 = 1.0/(b*b)
-    _tmp49 = (1/4)*_tmp48*d*m_c*r**3
-    _tmp50 = I_c*_tmp48
-    _tmp51 = I_m*_tmp48
-    _tmp52 = _tmp48*(d*d)
-    _tmp53 = _tmp43*(-_tmp50 - 2.0*_tmp51 + m_c*(1.0 - _tmp52))
-    _tmp54 = _tmp43*m_c
-    _tmp55 = I_w + _tmp42*((1/2)*_tmp51 + m_w) + _tmp43*_tmp50 + _tmp54*(_tmp52 + 1.0)
-    return (_k0, _tmp57, _tmp13, _tmp14, _k1, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55,)
+    _tmp73 = _tmp48*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp74 = (1/4)*_tmp42
+    _tmp53 = _tmp74*(-_tmp73 + m_c)
+    _tmp55 = I_w + _tmp74*(_tmp73 + m_c + 4.0*m_w)
+    _k3 = 1 / 4 * _tmp48 * d * m_c * r ** 3
+    return (_k0, _tmp60, _tmp13, _tmp61, _k1, _k2, _tmp42, _tmp48, _tmp73, _tmp74, _tmp53, _tmp55, _k3,)
 
 
 #: (p, _line_modified_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -5588,62 +5163,56 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, a1, a2, = _c
     k1, k2, k3, y2d, = _g
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, r, L, = _p
     _c = _LINE_MODIFIED_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p), None)
-    _k0, _tmp57, _tmp13, _tmp14, _k1, _tmp42, _tmp43, _tmp48, _tmp49, _tmp50, _tmp51, _tmp52, _tmp53, _tmp54, _tmp55, = _c[1]
+    _k0, _tmp60, _tmp13, _tmp61, _k1, _k2, _tmp42, _tmp48, _tmp73, _tmp74, _tmp53, _tmp55, _k3, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
-    _tmp56 = L*_tmp1
     _tmp3 = math.sin(phi)
-    _tmp4 = L*_tmp3
-    _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp4 + y0) + C)
-    _tmp7 = theta_l_dot - theta_r_dot
-    _tmp9 = _tmp57*(-_tmp7*a2*(1.0 - a1) + a1*(theta_l_dot + theta_r_dot))
-    _tmp10 = A*theta_l_dot
-    _tmp11 = A*theta_r_dot
-    _tmp12 = B*theta_r_dot
-    _tmp15 = B*theta_l_dot
-    _tmp16 = _tmp10 + _tmp11 + _tmp14*(_tmp12 - _tmp15)
-    _tmp17 = _tmp0*_tmp57
-    _tmp18 = _tmp1*_tmp17
-    _tmp19 = _tmp12 + _tmp14*(_tmp10 - _tmp11) + _tmp15
-    _tmp20 = _tmp17*_tmp3
-    _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20
+    _tmp56 = L*_tmp1
+    _tmp57 = L*_tmp3
+    _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp57 + y0) + C)
+    _tmp58 = theta_l_dot - theta_r_dot
+    _tmp59 = theta_l_dot + theta_r_dot
+    _tmp9 = _tmp60*(-_tmp58*a2*(1.0 - a1) + _tmp59*a1)
+    _tmp62 = B*_tmp61
+    _tmp16 = A*_tmp59 - _tmp58*_tmp62
+    _tmp63 = A*_tmp61
+    _tmp19 = B*_tmp59 + _tmp58*_tmp63
+    _tmp64 = _tmp0*_tmp60
+    _tmp21 = _tmp64*(_tmp1*_tmp16 + _tmp19*_tmp3)
     _tmp22 = _tmp21*k1 + _tmp5*k2
     _tmp23 = k3*(_tmp9 - y2d)
-    _tmp24 = A*_tmp14
-    _tmp25 = B*_tmp14
-    _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24)
-    _tmp58 = a1*a2
-    _tmp28 = -_tmp58 + a1 + a2
-    _tmp29 = _tmp28*_tmp57
-    _tmp30 = _tmp26*_tmp29
-    _tmp59 = _tmp58 - a2
-    _tmp31 = _tmp59 + a1
-    _tmp32 = _tmp18*(A + _tmp25)
-    _tmp33 = -B + _tmp24
-    _tmp60 = -_tmp20*_tmp33 + _tmp32
-    _tmp35 = -_tmp30 + _k0 * _tmp31 * _tmp60
+    _tmp26 = _tmp64*(_tmp1*(A - _tmp62) + _tmp3*(B + _tmp63))
+    _tmp28 = a1*(1.0 - a2) + a2
+    _tmp31 = a1*(a2 + 1.0) - a2
+    _tmp32 = _tmp1*_tmp64*(A + _tmp62)
+    _tmp33 = -B + _tmp63
+    _tmp65 = _tmp3*_tmp33*_tmp64 - _tmp32
+    _tmp66 = _tmp26*_tmp28
+    _tmp76 = _tmp31*_tmp65 + _tmp66
+    _tmp35 = _k1 * _tmp76
     _tmp36 = 1.0/_tmp35
-    _tmp37 = _tmp0*_tmp1*_tmp19*_tmp57 - _tmp16*_tmp20
-    _tmp38 = _tmp13 * _tmp37 * (_k1 * theta_r_dot + _k0 * theta_l_dot) - _tmp22
-    _tmp39 = _tmp31*_tmp57
-    _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
-    _tmp41 = _tmp36*(-_tmp23*_tmp60 - _tmp29*_tmp38)
-    _tmp44 = _tmp4*a1
-    _tmp62 = a2*b
-    _tmp46 = B*_tmp62
-    _tmp63 = _tmp58*b
-    _tmp47 = A*(_tmp1*(_tmp62 - _tmp63) + _tmp44) - B*a1*(_tmp3*_tmp62 + _tmp56) + _tmp3*_tmp46
+    _tmp37 = _tmp64*(_tmp1*_tmp19 - _tmp16*_tmp3)
+    _tmp38 = _k2 * _tmp37 * _tmp58 - _tmp22
+    _tmp68 = _tmp31*_tmp60
+    _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp68)
+    _tmp69 = _tmp28*_tmp60
+    _tmp41 = _tmp36*(_tmp23*_tmp65 - _tmp38*_tmp69)
+    _tmp70 = a2*b
+    _tmp71 = -_tmp1*_tmp70 + _tmp57
+    _tmp72 = _tmp3*_tmp70 + _tmp56
+    _tmp47 = _tmp70*(A*_tmp1 + B*_tmp3) + a1*(A*_tmp71 - B*_tmp72)
+    _tmp75 = _k3 * _tmp58
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = (1/2)*((_tmp26*_tmp26) + _tmp43*((_tmp28*_tmp28) + (_tmp31*_tmp31)) + (_tmp60*_tmp60) + math.sqrt(((_tmp26 - _tmp29)**2 + (_tmp39 + _tmp60)**2)*((_tmp26 + _tmp29)**2 + (-_tmp39 + _tmp60)**2)))/abs(_tmp30 - _tmp39*_tmp60)
-    _out_9_0 = abs(_tmp47)/math.sqrt((_tmp47*_tmp47) + (A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)**2)
-    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp49*_tmp7*theta_l_dot
-    _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
+    _out_8_0 = ((_tmp26*_tmp26) + (_tmp65*_tmp65) + _tmp74*((_tmp28*_tmp28) + (_tmp31*_tmp31)) + math.sqrt(((_tmp26 - _tmp69)**2 + (-_tmp65 + _tmp68)**2)*((_tmp26 + _tmp69)**2 + (-_tmp65 - _tmp68)**2)))/abs(_tmp76*r)
+    _out_9_0 = abs(_tmp47)/math.sqrt((_tmp47*_tmp47) + (_tmp70*(A*_tmp3 - B*_tmp1) + a1*(-A*_tmp72 - B*_tmp71))**2)
+    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp75*theta_l_dot
+    _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp75*theta_r_dot
     return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
@@ -5657,67 +5226,57 @@ def _line_modified_law_rows(_q, _eta, _c, _g, _p):
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
-    _tmp56 = L*_tmp1
     _tmp3 = np.sin(phi)
-    _tmp4 = L*_tmp3
-    _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp4 + y0) + C)
-    _tmp57 = (1/2)*r
-    _tmp7 = theta_l_dot - theta_r_dot
-    _tmp9 = _tmp57*(-_tmp7*a2*(1 - a1) + a1*(theta_l_dot + theta_r_dot))
-    _tmp10 = A*theta_l_dot
-    _tmp11 = A*theta_r_dot
-    _tmp12 = B*theta_r_dot
+    _tmp56 = L*_tmp1
+    _tmp57 = L*_tmp3
+    _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp57 + y0) + C)
+    _tmp58 = theta_l_dot - theta_r_dot
+    _tmp59 = theta_l_dot + theta_r_dot
+    _tmp60 = (1/2)*r
+    _tmp9 = _tmp60*(-_tmp58*a2*(1 - a1) + _tmp59*a1)
     _tmp13 = 1/b
-    _tmp14 = L*_tmp13
-    _tmp15 = B*theta_l_dot
-    _tmp16 = _tmp10 + _tmp11 + _tmp14*(_tmp12 - _tmp15)
-    _tmp17 = _tmp0*_tmp57
-    _tmp18 = _tmp1*_tmp17
-    _tmp19 = _tmp12 + _tmp14*(_tmp10 - _tmp11) + _tmp15
-    _tmp20 = _tmp17*_tmp3
-    _tmp21 = _tmp16*_tmp18 + _tmp19*_tmp20
+    _tmp61 = L*_tmp13
+    _tmp62 = B*_tmp61
+    _tmp16 = A*_tmp59 - _tmp58*_tmp62
+    _tmp63 = A*_tmp61
+    _tmp19 = B*_tmp59 + _tmp58*_tmp63
+    _tmp64 = _tmp0*_tmp60
+    _tmp21 = _tmp64*(_tmp1*_tmp16 + _tmp19*_tmp3)
     _tmp22 = _tmp21*k1 + _tmp5*k2
     _tmp23 = k3*(_tmp9 - y2d)
-    _tmp24 = A*_tmp14
-    _tmp25 = B*_tmp14
-    _tmp26 = _tmp18*(A - _tmp25) + _tmp20*(B + _tmp24)
-    _tmp58 = a1*a2
-    _tmp28 = -_tmp58 + a1 + a2
-    _tmp29 = _tmp28*_tmp57
-    _tmp30 = _tmp26*_tmp29
-    _tmp59 = _tmp58 - a2
-    _tmp31 = _tmp59 + a1
-    _tmp32 = _tmp18*(A + _tmp25)
-    _tmp33 = -B + _tmp24
-    _tmp60 = -_tmp20*_tmp33 + _tmp32
-    _tmp35 = -_tmp30 + 1 / 2 * r * _tmp31 * _tmp60
+    _tmp26 = _tmp64*(_tmp1*(A - _tmp62) + _tmp3*(B + _tmp63))
+    _tmp28 = a1*(1 - a2) + a2
+    _tmp31 = a1*(a2 + 1) - a2
+    _tmp32 = _tmp1*_tmp64*(A + _tmp62)
+    _tmp33 = -B + _tmp63
+    _tmp65 = _tmp3*_tmp33*_tmp64 - _tmp32
+    _tmp66 = _tmp26*_tmp28
+    _tmp76 = _tmp31*_tmp65 + _tmp66
+    _tmp35 = -_tmp60*_tmp76
     _tmp36 = 1/_tmp35
-    _tmp37 = _tmp0*_tmp1*_tmp19*_tmp57 - _tmp16*_tmp20
-    _tmp38 = _tmp13*_tmp37*(-_tmp57*theta_r_dot + (1/2)*r*theta_l_dot) - _tmp22
-    _tmp39 = _tmp31*_tmp57
-    _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp39)
-    _tmp41 = _tmp36*(-_tmp23*_tmp60 - _tmp29*_tmp38)
+    _tmp37 = _tmp64*(_tmp1*_tmp19 - _tmp16*_tmp3)
+    _tmp38 = _tmp13 * _tmp60 * _tmp37 * _tmp58 - _tmp22
+    _tmp68 = _tmp31*_tmp60
+    _tmp40 = _tmp36*(_tmp23*_tmp26 + _tmp38*_tmp68)
+    _tmp69 = _tmp28*_tmp60
+    _tmp41 = _tmp36*(_tmp23*_tmp65 - _tmp38*_tmp69)
     _tmp42 = r**2
-    _tmp43 = (1/4)*_tmp42
-    _tmp44 = _tmp4*a1
-    _tmp62 = a2*b
-    _tmp46 = B*_tmp62
-    _tmp63 = _tmp58*b
-    _tmp47 = A*(_tmp1*(_tmp62 - _tmp63) + _tmp44) - B*a1*(_tmp3*_tmp62 + _tmp56) + _tmp3*_tmp46
+    _tmp70 = a2*b
+    _tmp71 = -_tmp1*_tmp70 + _tmp57
+    _tmp72 = _tmp3*_tmp70 + _tmp56
+    _tmp47 = _tmp70*(A*_tmp1 + B*_tmp3) + a1*(A*_tmp71 - B*_tmp72)
     _tmp48 = 1/b**2
-    _tmp49 = (1/4)*_tmp48*d*m_c*r**3
-    _tmp50 = I_c*_tmp48
-    _tmp51 = I_m*_tmp48
-    _tmp52 = _tmp48*d**2
-    _tmp53 = _tmp43*(-_tmp50 - 2*_tmp51 + m_c*(1 - _tmp52))
-    _tmp54 = _tmp43*m_c
-    _tmp55 = I_w + _tmp42*((1/2)*_tmp51 + m_w) + _tmp43*_tmp50 + _tmp54*(_tmp52 + 1)
+    _tmp73 = _tmp48*(I_c + 2*I_m + d**2*m_c)
+    _tmp74 = (1/4)*_tmp42
+    _tmp53 = _tmp74*(-_tmp73 + m_c)
+    _tmp55 = I_w + _tmp74*(_tmp73 + m_c + 4*m_w)
+    _tmp75 = 1 / 4 * _tmp48 * d * m_c * r ** 3 * _tmp58
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = (1/2)*(_tmp26**2 + _tmp43*(_tmp28**2 + _tmp31**2) + _tmp60**2 + np.sqrt(((_tmp26 - _tmp29)**2 + (_tmp39 + _tmp60)**2)*((_tmp26 + _tmp29)**2 + (-_tmp39 + _tmp60)**2)))/abs(_tmp30 - _tmp39*_tmp60)
-    _out_9_0 = abs(_tmp47)/np.sqrt(_tmp47**2 + (A*(-_tmp3*_tmp59*b - _tmp56*a1) + B*(_tmp1*_tmp63 - _tmp44) - _tmp1*_tmp46)**2)
-    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp49*_tmp7*theta_l_dot
-    _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp49*_tmp7*theta_r_dot
+    _out_8_0 = (_tmp26**2 + _tmp65**2 + _tmp74*(_tmp28**2 + _tmp31**2) + np.sqrt(((_tmp26 - _tmp69)**2 + (-_tmp65 + _tmp68)**2)*((_tmp26 + _tmp69)**2 + (-_tmp65 - _tmp68)**2)))/abs(_tmp76*r)
+    _out_9_0 = abs(_tmp47)/np.sqrt(_tmp47**2 + (_tmp70*(A*_tmp3 - B*_tmp1) + a1*(-A*_tmp72 - B*_tmp71))**2)
+    _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp75*theta_l_dot
+    _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp75*theta_r_dot
     return [_tmp5, _tmp9, _tmp21, _out_3_0, _out_4_0, _tmp40, _tmp41, _tmp35, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
 
@@ -5728,7 +5287,7 @@ _LINE_MODIFIED_LAW_PACK = struct.Struct("12d").pack_into
 def line_modified_law(q, eta, c, g, p):
     r"""Path-following law (line_modified): outputs, v, u = Phi^-1 (v - drift), det and cond Phi, normalised state factors, linearizing torque.
 
-    Returns shape (..., 12). Operations after CSE: 201.
+    Returns shape (..., 12). Operations after CSE: 181.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q
@@ -5767,20 +5326,17 @@ def _line_modified_linearizing_torque_constants(_p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     _k0 = 1 / 2 * r
     _tmp0 = 1.0/b
-    _tmp1 = L*_tmp0
-    _tmp27 = (1/2)*r
+    _tmp28 = L*_tmp0
+    _tmp33 = (1/2)*r
     _tmp16 = (r*r)
-    _tmp17 = (1/4)*_tmp16
-    _tmp18 = _tmp17*m_c
     _tmp19 = 1.0/(b*b)
-    _tmp20 = I_c*_tmp19
-    _tmp21 = I_m*_tmp19
-    _tmp22 = _tmp19*(d*d)
-    _tmp23 = I_w + _tmp16*((1/2)*_tmp21 + m_w) + _tmp17*_tmp20 + _tmp18*(_tmp22 + 1.0)
-    _tmp24 = _tmp17*(-_tmp20 - 2.0*_tmp21 + m_c*(1.0 - _tmp22))
-    _tmp26 = (1/4)*_tmp19*d*m_c*r**3
-    _k1 = -_tmp27
-    return (_k0, _tmp0, _tmp1, _tmp27, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1,)
+    _tmp35 = _tmp19*(I_c + 2.0*I_m + (d*d)*m_c)
+    _tmp36 = (1/4)*_tmp16
+    _tmp23 = I_w + _tmp36*(_tmp35 + m_c + 4.0*m_w)
+    _tmp24 = _tmp36*(-_tmp35 + m_c)
+    _k1 = 1 / 4 * _tmp19 * d * m_c * r ** 3
+    _k2 = -_tmp0 * _tmp33
+    return (_k0, _tmp0, _tmp28, _tmp33, _tmp16, _tmp19, _tmp35, _tmp36, _tmp23, _tmp24, _k1, _k2,)
 
 
 #: (p, _line_modified_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -5792,34 +5348,29 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, a1, a2, = _c
-    m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
+    _, _, _, _, _, _, b, _, _, = _p
     _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p), None)
-    _k0, _tmp0, _tmp1, _tmp27, _tmp16, _tmp17, _tmp18, _tmp19, _tmp20, _tmp21, _tmp22, _tmp23, _tmp24, _tmp26, _k1, = _c[1]
+    _k0, _tmp0, _tmp28, _tmp33, _tmp16, _tmp19, _tmp35, _tmp36, _tmp23, _tmp24, _k1, _k2, = _c[1]
     phi = _k0 * (-theta_l + theta_r) / b
-    _tmp2 = B*_tmp1
     _tmp3 = math.cos(phi)
     _tmp4 = 1.0/math.sqrt((A*A) + (B*B))
-    _tmp6 = _tmp27*_tmp4
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = A*_tmp1
-    _tmp9 = _tmp6*math.sin(phi)
-    _tmp10 = a1*a2
-    _tmp11 = A*theta_l_dot
-    _tmp12 = A*theta_r_dot
-    _tmp13 = B*theta_r_dot
-    _tmp14 = B*theta_l_dot
-    _tmp15 = _tmp27*_tmp3*_tmp4*(_tmp1*(_tmp11 - _tmp12) + _tmp13 + _tmp14) - _tmp9*(_tmp1*(_tmp13 - _tmp14) + _tmp11 + _tmp12)
-    _tmp25 = theta_l_dot - theta_r_dot
-    _tmp28 = _tmp25*_tmp26
-    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
-    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _Phi_1_0 = _tmp27*(-_tmp10 + a1 + a2)
-    _Phi_1_1 = _tmp27*(_tmp10 + a1 - a2)
-    _drift_0_0 = _tmp0 * _tmp15 * (_k1 * theta_l_dot + _k0 * theta_r_dot)
-    _Vr_0_0 = -_tmp28*theta_l_dot
-    _Vr_1_0 = _tmp28*theta_r_dot
+    _tmp26 = theta_l_dot + theta_r_dot
+    _tmp27 = theta_l_dot - theta_r_dot
+    _tmp29 = A*_tmp28
+    _tmp30 = math.sin(phi)
+    _tmp32 = B*_tmp28
+    _tmp34 = _tmp33*_tmp4
+    _tmp15 = _tmp34*(_tmp3*(B*_tmp26 + _tmp27*_tmp29) - _tmp30*(A*_tmp26 - _tmp27*_tmp32))
+    _tmp37 = _k1 * _tmp27
+    _Phi_0_0 = _tmp34*(_tmp3*(A + _tmp32) + _tmp30*(B - _tmp29))
+    _Phi_0_1 = _tmp34*(_tmp3*(A - _tmp32) + _tmp30*(B + _tmp29))
+    _Phi_1_0 = _tmp33*(a1*(1.0 - a2) + a2)
+    _Phi_1_1 = _tmp33*(a1*(a2 + 1.0) - a2)
+    _drift_0_0 = _k2 * _tmp15 * _tmp27
+    _Vr_0_0 = -_tmp37*theta_l_dot
+    _Vr_1_0 = _tmp37*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
@@ -5841,40 +5392,31 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
     phi = (1/2)*r*(-theta_l + theta_r)/b
     _tmp0 = 1/b
-    _tmp1 = L*_tmp0
-    _tmp2 = B*_tmp1
     _tmp3 = np.cos(phi)
     _tmp4 = 1/np.sqrt(A**2 + B**2)
-    _tmp27 = (1/2)*r
-    _tmp6 = _tmp27*_tmp4
-    _tmp7 = _tmp3*_tmp6
-    _tmp8 = A*_tmp1
-    _tmp9 = _tmp6*np.sin(phi)
-    _tmp10 = a1*a2
-    _tmp11 = A*theta_l_dot
-    _tmp12 = A*theta_r_dot
-    _tmp13 = B*theta_r_dot
-    _tmp14 = B*theta_l_dot
-    _tmp15 = _tmp27*_tmp3*_tmp4*(_tmp1*(_tmp11 - _tmp12) + _tmp13 + _tmp14) - _tmp9*(_tmp1*(_tmp13 - _tmp14) + _tmp11 + _tmp12)
+    _tmp26 = theta_l_dot + theta_r_dot
+    _tmp27 = theta_l_dot - theta_r_dot
+    _tmp28 = L*_tmp0
+    _tmp29 = A*_tmp28
+    _tmp30 = np.sin(phi)
+    _tmp32 = B*_tmp28
+    _tmp33 = (1/2)*r
+    _tmp34 = _tmp33*_tmp4
+    _tmp15 = _tmp34*(_tmp3*(B*_tmp26 + _tmp27*_tmp29) - _tmp30*(A*_tmp26 - _tmp27*_tmp32))
     _tmp16 = r**2
-    _tmp17 = (1/4)*_tmp16
-    _tmp18 = _tmp17*m_c
     _tmp19 = 1/b**2
-    _tmp20 = I_c*_tmp19
-    _tmp21 = I_m*_tmp19
-    _tmp22 = _tmp19*d**2
-    _tmp23 = I_w + _tmp16*((1/2)*_tmp21 + m_w) + _tmp17*_tmp20 + _tmp18*(_tmp22 + 1)
-    _tmp24 = _tmp17*(-_tmp20 - 2*_tmp21 + m_c*(1 - _tmp22))
-    _tmp25 = theta_l_dot - theta_r_dot
-    _tmp26 = (1/4)*_tmp19*d*m_c*r**3
-    _tmp28 = _tmp25*_tmp26
-    _Phi_0_0 = _tmp7*(A + _tmp2) + _tmp9*(B - _tmp8)
-    _Phi_0_1 = _tmp7*(A - _tmp2) + _tmp9*(B + _tmp8)
-    _Phi_1_0 = _tmp27*(-_tmp10 + a1 + a2)
-    _Phi_1_1 = _tmp27*(_tmp10 + a1 - a2)
-    _drift_0_0 = _tmp0*_tmp15*(-_tmp27*theta_l_dot + (1/2)*r*theta_r_dot)
-    _Vr_0_0 = -_tmp28*theta_l_dot
-    _Vr_1_0 = _tmp28*theta_r_dot
+    _tmp35 = _tmp19*(I_c + 2*I_m + d**2*m_c)
+    _tmp36 = (1/4)*_tmp16
+    _tmp23 = I_w + _tmp36*(_tmp35 + m_c + 4*m_w)
+    _tmp24 = _tmp36*(-_tmp35 + m_c)
+    _tmp37 = 1 / 4 * _tmp19 * d * m_c * r ** 3 * _tmp27
+    _Phi_0_0 = _tmp34*(_tmp3*(A + _tmp32) + _tmp30*(B - _tmp29))
+    _Phi_0_1 = _tmp34*(_tmp3*(A - _tmp32) + _tmp30*(B + _tmp29))
+    _Phi_1_0 = _tmp33*(a1*(1 - a2) + a2)
+    _Phi_1_1 = _tmp33*(a1*(a2 + 1) - a2)
+    _drift_0_0 = -_tmp0 * _tmp33 * _tmp15 * _tmp27
+    _Vr_0_0 = -_tmp37*theta_l_dot
+    _Vr_1_0 = _tmp37*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
@@ -5895,7 +5437,7 @@ _LINE_MODIFIED_LINEARIZING_TORQUE_PACK = struct.Struct("2d").pack_into
 def line_modified_linearizing_torque(q, eta, v, c, p):
     r"""Tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (line_modified).
 
-    Returns shape (..., 2). Operations after CSE: 90.
+    Returns shape (..., 2). Operations after CSE: 76.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
     _q = q

@@ -178,3 +178,11 @@ def test_solve_rows_matches_numpy():
                                    atol=1e-14 * np.linalg.cond(A[i]))
     u, det, cond = solve_rows(np.zeros((1, 4)), np.ones((1, 2)))
     assert det[0] == 0.0 and np.all(u == 0.0) and cond[0] == math.inf
+
+
+def test_solve_rows_of_a_diverged_states_infinite_phi_is_zero_without_a_warning():
+    # a diverged run's stop event solves the Phi of its last state: entries of inf give
+    # inf - inf in det Phi, which is not finite (u = 0, cond = inf), not a RuntimeWarning
+    u, det, cond = solve_rows(np.array([[-np.inf, -np.inf, 0.04, 0.04], [1e200, 0, 0, 1e200]]),
+                              np.ones((2, 2)))
+    assert not np.isfinite(det).any() and np.all(u == 0.0) and np.all(cond == math.inf)
