@@ -5,7 +5,11 @@ kernels.py runs one body two ways: on plain floats for one state (``_<kernel>_si
 printed with the ``math`` module, several times faster than NumPy scalars) and on one
 contiguous array per entry for a batch (``_<kernel>_rows``, printed with NumPy ufuncs, a few
 thousand states per pass so the temporaries stay in the cache). Both are the same statements
-in the same order: only the functions called differ.
+in the same order: only the functions called differ (and the literals: 2.0 on floats, where
+2 is as exact, printers.MathKernelPrinter). Before either is printed, the statements the
+result does not read are dropped, the closed-form solve's terms of zero entries left out and
+each product's or sum's parameter-only operands gathered (:func:`_gathered`); the one-state
+body then computes those once per parameter vector (:func:`_hoist`).
 
 The steps (derive/emit/kernels.py, ``Step``) are unrolled here, entry by entry, with the
 zero entries of the blocks dropped:

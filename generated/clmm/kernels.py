@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d6c81632b3f9b734ee08660c888a7dcebb6c41e899b5bc74fd5fa3e8057be804
+# inputs:   sha256:6dfb52d9e2afc1a38faac9538fbdf195dc6cb9496f3eda1d47112a215084c69e
 # content:  sha256:a2a323e6681feca1c99fad504daef0e91f1ed5e03bcfe893257856b8c565a604
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:689c8eb3ccafacaf449def081786dd36215b3188954c9a411135449398d2dc56
+# inputs:   sha256:a31683b52203bacd9c21dff74b56c29aaec41f00644b6d80e57bdd2d074d5226
 # content:  sha256:127e81f1546d69ad60c7b2fb961ca34f3d99a03f4473a7ae20b0d1c92eb78fb3
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

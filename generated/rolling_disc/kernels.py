@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3645102f0d9733da9ddac9a105e699576c81e801d4bad24f90111a2f50263d1f
+# inputs:   sha256:1db518f436abca21245319f595a6d1611d5ea710a3c6d9b0f182f99670e0af3c
 # content:  sha256:dc3dd8f5e01c7057335b30393ff266de85bc2fa105e5960da8df0fd117bac8ac
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
