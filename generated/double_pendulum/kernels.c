@@ -2,8 +2,8 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7b76ac3e56c6ab71323b15618b202bf28e4e4a36dd38a04386f12cede9477a67
-// content:  sha256:58e65dea72d3fd9854a1536f4d13d12f63f212ddce247a7cb46f5c58516b6577
+// inputs:   sha256:e23805504a61b0e81776db2db0b1c9fe238b17c09448d173de2e7e754d56827a
+// content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -630,8 +630,8 @@ NHGEN_INLINE void eval_kinetic_energy(const double *_q, const double *_eta, cons
     const double _tmp1 = nhgen_cos(joint2);
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (1.0/1000000000000000000000000000000000.0)*(joint1_dot*joint1_dot)*(6.43853298e+21*_tmp0 + 3.35304944e+30*_tmp1 + 4.3181139543524345e+30) + (1.0/500000000000000000000000000000000.0)*joint1_dot*joint2_dot*(3.21926649e+21*_tmp0 + 1.67652472e+30*_tmp1 + 2.278928137536e+30) + (2278928137536000006236041117779.0/1000000000000000000000000000000000.0)*(joint2_dot*joint2_dot);
-    /* Total ops: 21 */
+    _blk_out[0] = (1.0/1000000000000000000000000000000000.0)*joint1_dot*(joint1_dot*(6.43853298e+21*_tmp0 + 3.35304944e+30*_tmp1 + 4.3181139543524345e+30) + 2*joint2_dot*(3.21926649e+21*_tmp0 + 1.67652472e+30*_tmp1 + 2.278928137536e+30)) + (2278928137536000006236041117779.0/1000000000000000000000000000000000.0)*(joint2_dot*joint2_dot);
+    /* Total ops: 20 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -692,7 +692,7 @@ static const nhgen_arg_meta kinetic_energy_args_[] = {
 
 static const nhgen_kernel_meta kinetic_energy_meta_ = {
     "kinetic_energy", "kinetic energy 1/2 eta^T S^T M S eta", 3, kinetic_energy_args_,
-    0, {1, 1}, 1, 21,
+    0, {1, 1}, 1, 20,
 };
 
 const nhgen_kernel_meta *double_pendulum_kinetic_energy_meta(void)
@@ -951,8 +951,8 @@ NHGEN_INLINE void eval_potential_energy(const double *_q, const double *_p, doub
     const double _tmp0 = joint1 + joint2;
     /* Outputs */
     double _blk_out[1] = {0.0};
-    _blk_out[0] = (321926649.0/5000000000000000000.0)*g*nhgen_sin(_tmp0) + (580176081.0/1000000000000000.0)*g*nhgen_sin(joint1) + (20956559.0/625000000.0)*g*nhgen_cos(_tmp0) + (1071357109.0/25000000000.0)*g*nhgen_cos(joint1) + (419587.0/20000000.0)*g;
-    /* Total ops: 23 */
+    _blk_out[0] = (1.0/5000000000000000000.0)*g*(321926649*nhgen_sin(_tmp0) + 2900880405000*nhgen_sin(joint1) + 1.67652472e+17*nhgen_cos(_tmp0) + 2.142714218e+17*nhgen_cos(joint1) + 1.0489675e+17);
+    /* Total ops: 15 */
     _out[0 * _ld] = _blk_out[0];
 }
 
@@ -1009,7 +1009,7 @@ static const nhgen_arg_meta potential_energy_args_[] = {
 
 static const nhgen_kernel_meta potential_energy_meta_ = {
     "potential_energy", "potential energy U(q) = -sum m g . p", 2, potential_energy_args_,
-    0, {1, 1}, 1, 23,
+    0, {1, 1}, 1, 15,
 };
 
 const nhgen_kernel_meta *double_pendulum_potential_energy_meta(void)

@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:801a9f3983f16abf64bd11c75b0ec587cdfae94417abd5d5e03fcdb32e2dda2a
-# content:  sha256:9a1761a31fd6321aad1882f5c09b717065eaf9c2871f2509d7a54eb1bc894c71
+# inputs:   sha256:a31683b52203bacd9c21dff74b56c29aaec41f00644b6d80e57bdd2d074d5226
+# content:  sha256:f1dafce7bfc78f65805df6400cf2938c44e23f3b3a3991502109f07c9bd37bbb
 r"""Generated kernels of the `mobile_ur5` model (UR5 on a differential-drive base (URDF assembly)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "55deba1a017e562bc1185423382ab9f996e2672cd48b7e011ef72eba06cc5d5f"
+MANIFEST_SHA256 = "0bc8366e4e4b423594f457ee0170be786b8982c7a27f659ffae9f06212a24a10"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:1fc9550fc2bdb2cf445dd3075dd50edcb273bfb89b0f046417ff697ff0fee79e
-# content:  sha256:811628ecdbca45d75257c01ea7ad3b6774e9bdcc75903bb09b21c4c998113ee1
+# inputs:   sha256:2f05afc224cffa913c45eca01e5b515030169b4cc32278eb0f675a0627fee817
+# content:  sha256:f475bf1662477b811b008e6d1222d9cee49f774d5275d8a540d03366397796a9
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -14,6 +14,7 @@ The parameter vector p is the last argument, ordered as PARAMS. No SymPy needed.
 # ruff: noqa: E501, F841
 
 import math
+import struct
 
 import numpy as np
 
@@ -29,7 +30,9 @@ FAMILIES = {
 
 #: Bound once for the one-state path of every kernel below (a global name each instead of a
 #: module attribute and a keyword argument on every call: about 0.4 us a call).
-_asarray, _array, _float = np.asarray, np.array, float
+_asarray, _array, _float, _empty = np.asarray, np.array, float, np.empty
+#: What an argument is that the one-state path takes as it is (otherwise np.asarray(x, float)).
+_ndarray, _float64 = np.ndarray, np.dtype(float)
 
 #: States per pass of a batched call: one pass's temporaries (a few hundred arrays of this
 #: length) stay in the cache.
@@ -61,16 +64,16 @@ def _batched(rows, args, shape):
 
 
 KERNELS = {
-    "mass_matrix": {"args": ["q", "p"], "shape": [6, 6], "meaning": "mass matrix M(q)", "ops": 398},
-    "bias": {"args": ["q", "qd", "p"], "shape": [6], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 1170},
+    "mass_matrix": {"args": ["q", "p"], "shape": [6, 6], "meaning": "mass matrix M(q)", "ops": 222},
+    "bias": {"args": ["q", "qd", "p"], "shape": [6], "meaning": "velocity terms V(q, q\u0027) (Christoffel form)", "ops": 484},
     "input_matrix": {"args": ["q", "p"], "shape": [6, 6], "meaning": "input matrix E(q)", "ops": 0},
     "null_space": {"args": ["q", "p"], "shape": [6, 6], "meaning": "null-space basis S(q), q\u0027 = S eta", "ops": 0},
-    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [6, 6], "meaning": "reduced mass matrix S^T M S", "ops": 398},
-    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 1170},
-    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 414},
-    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [12], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 729},
-    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [6], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 1550},
-    "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 28},
+    "reduced_mass_matrix": {"args": ["q", "p"], "shape": [6, 6], "meaning": "reduced mass matrix S^T M S", "ops": 222},
+    "reduced_bias": {"args": ["q", "eta", "p"], "shape": [6], "meaning": "reduced velocity terms S^T M S\u0027 eta + S^T V", "ops": 484},
+    "kinetic_energy": {"args": ["q", "eta", "p"], "shape": [], "meaning": "kinetic energy 1/2 eta^T S^T M S eta", "ops": 254},
+    "forward_dynamics": {"args": ["q", "eta", "tau", "p"], "shape": [12], "meaning": "[q\u0027, eta\u0027] = [S eta, (S^T M S)^-1 (S^T E tau - V\u0027 - G\u0027)]", "ops": 649},
+    "linearizing_torque": {"args": ["q", "eta", "u", "p"], "shape": [6], "meaning": "tau = S^T M S u + V\u0027 + G\u0027", "ops": 703},
+    "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 22},
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 36},
     "reduced_gravity": {"args": ["q", "p"], "shape": [6], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 36},
 }
@@ -96,111 +99,76 @@ def _mass_matrix_single(_q, _p):
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
     _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
     _tmp7 = (_tmp6*_tmp6)
-    _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
     _tmp10 = (_tmp9*_tmp9)
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
     _tmp16 = (_tmp15*_tmp15)
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
     _tmp25 = math.sin(shoulder_lift)
     _tmp26 = math.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp4*_tmp6
-    _tmp35 = _tmp25*_tmp34
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp35
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp35
-    _tmp47 = _tmp2*_tmp43
-    _tmp48 = _tmp45*_tmp7
-    _tmp49 = _tmp40*_tmp5
-    _tmp50 = _tmp15*math.sin(wrist_3)
-    _tmp51 = _tmp50*_tmp9
-    _tmp52 = (83427634273/2500000000000)*_tmp51
-    _tmp53 = _tmp0*_tmp26
-    _tmp54 = _tmp25*_tmp6
-    _tmp55 = _tmp2*_tmp4
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp46
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp47*_tmp59
-    _tmp61 = _tmp48*_tmp59
-    _tmp62 = _tmp49*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = (83427634273/1250000000000)*_tmp51
-    _tmp65 = _tmp1*_tmp64
-    _tmp66 = _tmp64*_tmp7
-    _tmp67 = _tmp5*_tmp64
-    _tmp68 = (83427634273/625000000000)*_tmp51
-    _tmp69 = _tmp5*_tmp68
-    _tmp70 = _tmp11*_tmp16
-    _tmp71 = _tmp11 - _tmp70
-    _tmp72 = _tmp25*_tmp26
-    _tmp73 = _tmp4*_tmp72
-    _tmp74 = (7764815301/4000000000000)*_tmp2
-    _tmp75 = _tmp0*_tmp34
-    _tmp76 = _tmp2*_tmp72
+    _tmp135 = _tmp16 - 1.0
+    _tmp136 = _tmp10*_tmp135
+    _tmp142 = (83427634273/5000000000000)*_tmp136
     _tmp77 = math.sin(wrist_2)
-    _tmp78 = (83427634273/5000000000000)*_tmp77
-    _tmp79 = _tmp78*_tmp9
-    _tmp80 = _tmp27*_tmp4
-    _tmp81 = _tmp29*_tmp6
-    _tmp82 = _tmp50*_tmp78
-    _tmp83 = _tmp2*_tmp82
-    _tmp84 = _tmp17*_tmp77*_tmp9
-    _tmp85 = -_tmp27*_tmp74 + _tmp27*_tmp83 - _tmp39*_tmp74 + _tmp39*_tmp83 + _tmp44*_tmp79 - _tmp44*_tmp84 + _tmp73*_tmp82 - 7764815301/4000000000000*_tmp73 - _tmp75*_tmp82 + (7764815301/4000000000000)*_tmp75 - _tmp76*_tmp79 + _tmp76*_tmp84 + _tmp79*_tmp80 + _tmp79*_tmp81 - _tmp80*_tmp84 - _tmp81*_tmp84
-    _tmp86 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp85
+    _tmp102 = _tmp2*_tmp6 + _tmp25*_tmp4
+    _tmp103 = _tmp102*_tmp26
+    _tmp104 = _tmp2*_tmp25
+    _tmp137 = _tmp4*_tmp6
+    _tmp105 = _tmp104 - _tmp137
+    _tmp106 = _tmp15*math.sin(wrist_3)
+    _tmp107 = (83427634273/5000000000000)*_tmp77
+    _tmp138 = _tmp0*_tmp105
+    _tmp139 = _tmp0*_tmp102
+    _tmp85 = -7764815301/4000000000000*_tmp103 + _tmp107*(_tmp106*(_tmp103 + _tmp138) + _tmp9*(-_tmp135*_tmp139 + _tmp26*(-_tmp104 + _tmp105*_tmp16 + _tmp137))) - 7764815301/4000000000000*_tmp138
+    _tmp86 = (61714095293/800000000000)*_tmp0*_tmp25 + (61714095293/800000000000)*_tmp26*_tmp6 + _tmp85
     _tmp87 = (3267993671/8000000000)*_tmp25 + _tmp86
-    _tmp88 = (1182782365727/5000000000000)*_tmp2
-    _tmp89 = _tmp17*_tmp2
-    _tmp90 = (83427634273/5000000000000)*_tmp51
-    _tmp91 = _tmp17*_tmp73 - _tmp17*_tmp75 + _tmp27*_tmp88 + _tmp27*_tmp89 + _tmp39*_tmp88 + _tmp39*_tmp89 + _tmp44*_tmp90 + (1182782365727/5000000000000)*_tmp73 - 1182782365727/5000000000000*_tmp75 - _tmp76*_tmp90 + _tmp80*_tmp90 + _tmp81*_tmp90
-    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp2*_tmp25*_tmp26 - _tmp44 - _tmp80 - _tmp81)
-    _tmp93 = _tmp17 + _tmp71
-    _tmp94 = _tmp3 + _tmp93
+    _tmp108 = _tmp106*_tmp9
+    _tmp109 = 83427634273.0*_tmp108
+    _tmp110 = 83427634273.0*_tmp16 + 1182782365727.0
+    _tmp111 = _tmp109*_tmp25 - _tmp110*_tmp6
+    _tmp112 = _tmp109*_tmp6 + _tmp110*_tmp25
+    _tmp91 = (1/5000000000000)*_tmp0*(_tmp111*_tmp4 + _tmp112*_tmp2) + (1/5000000000000)*_tmp26*(-_tmp111*_tmp2 + _tmp112*_tmp4)
+    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp105*_tmp26 - _tmp139)
+    _tmp113 = (83427634273/5000000000000)*_tmp16
+    _tmp93 = _tmp113 - _tmp142
+    _tmp94 = (5580849843/400000000000)*_tmp2 + _tmp93
     _tmp95 = _tmp94 - 1707005575809/2000000000000
-    _tmp96 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
+    _tmp114 = _tmp26*_tmp4
+    _tmp96 = (60468099/8000000000)*_tmp0*_tmp2 + (60468099/8000000000)*_tmp114
     _tmp97 = (1087156307/1600000000)*_tmp0 - _tmp95 - _tmp96
     _tmp98 = (5580849843/800000000000)*_tmp2 + _tmp93 - 1031403344919/4000000000000
     _tmp99 = -_tmp96 - _tmp98
-    _tmp100 = (85682365727/5000000000000)*_tmp9
-    _tmp101 = -_tmp98
-    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
-    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _tmp115 = _tmp108*_tmp4
+    _tmp117 = 333710537092.0*_tmp16 + 4296223275405.0
+    _tmp143 = _tmp117 + 333710537092.0*_tmp136
+    _tmp119 = 2.0*_tmp5
+    _tmp120 = _tmp119 - 1.0
+    _tmp121 = 333710537092.0*_tmp108
+    _tmp122 = 4296223275405.0*_tmp5
+    _tmp123 = _tmp2*(667421074184.0*_tmp115 + 139521246075.0)
+    _tmp140 = _tmp120*_tmp16
+    _tmp126 = 166855268546.0*_tmp10
+    _tmp144 = _tmp122 - _tmp123 + 166855268546.0*_tmp140
+    _tmp127 = _tmp126*(_tmp120 - _tmp140) - _tmp144
+    _tmp128 = _tmp127 - 3767457879045.0
+    _tmp129 = 2.0*_tmp1
+    _tmp131 = 75585123750.0*_tmp2
+    _tmp133 = _tmp106*_tmp107
+    _tmp134 = (85682365727/5000000000000)*_tmp9
+    _tmp141 = _tmp120*_tmp121
+    _tmp146 = _tmp143*_tmp2 + 139521246075.0
+    _tmp147 = 1.0 - _tmp129
+    _out_0_0 = (1/10000000000000)*_tmp0*_tmp26*(_tmp141 + _tmp146*_tmp4) + (1/10000000000000)*_tmp1*_tmp128 - _tmp142 + (1/20000000000000)*_tmp143*_tmp5 - 1/10000000000000*_tmp2*(333710537092.0*_tmp115 + 139521246075.0) + (1/10000000000000)*_tmp25*_tmp6*(_tmp141*_tmp147 + 2.0*_tmp26*(_tmp0*_tmp128 + _tmp131 - 6794726918750.0) + _tmp4*(-151170247500.0*_tmp0 - 279042492150.0*_tmp1 + _tmp143*_tmp147*_tmp2 + 139521246075.0)) + (1/10000000000000)*_tmp7*(2.0*_tmp0*(-_tmp131 + _tmp26*(-_tmp141 - _tmp146*_tmp4) + 6794726918750.0) - 151170247500.0*_tmp114 + _tmp127 + _tmp129*(_tmp126*(-_tmp119 + _tmp140 + 1.0) + _tmp144 + 3767457879045.0) + 13782737505055.0) + 20623041469853/20000000000000
+    _out_1_1 = (17/4000000000)*_tmp0*(319751855.0 - 3556947.0*_tmp2) - 60468099/4000000000*_tmp114 - _tmp94 + 5247259452629/2000000000000
     _out_2_2 = -_tmp95
-    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
-    _out_4_4 = _tmp17 + 1182782365727/5000000000000
-    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
+    _out_2_3 = -_tmp98
+    _out_3_2 = -_tmp98
+    _out_3_3 = -_tmp113 + _tmp142 + 1031403344919/4000000000000
+    _out_4_4 = _tmp113 + 1182782365727/5000000000000
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp133, _tmp134, _tmp86, _tmp97, _out_2_2, _out_2_3, _tmp133, _tmp134, _tmp85, _tmp99, _out_3_2, _out_3_3, _tmp133, _tmp134, _tmp91, _tmp133, _tmp133, _tmp133, _out_4_4, 0, _tmp92, _tmp134, _tmp134, _tmp134, 0, _out_5_5]
 
 
 def _mass_matrix_rows(_q, _p):
@@ -209,138 +177,112 @@ def _mass_matrix_rows(_q, _p):
     _tmp0 = np.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = np.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = np.cos(wrist_1)
     _tmp5 = _tmp4**2
     _tmp6 = np.cos(shoulder_lift)
     _tmp7 = _tmp6**2
-    _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = np.cos(wrist_2)
     _tmp10 = _tmp9**2
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
     _tmp15 = np.cos(wrist_3)
     _tmp16 = _tmp15**2
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
     _tmp25 = np.sin(shoulder_lift)
     _tmp26 = np.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp4*_tmp6
-    _tmp35 = _tmp25*_tmp34
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp35
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp35
-    _tmp47 = _tmp2*_tmp43
-    _tmp48 = _tmp45*_tmp7
-    _tmp49 = _tmp40*_tmp5
-    _tmp50 = _tmp15*np.sin(wrist_3)
-    _tmp51 = _tmp50*_tmp9
-    _tmp52 = (83427634273/2500000000000)*_tmp51
-    _tmp53 = _tmp0*_tmp26
-    _tmp54 = _tmp25*_tmp6
-    _tmp55 = _tmp2*_tmp4
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp46
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp47*_tmp59
-    _tmp61 = _tmp48*_tmp59
-    _tmp62 = _tmp49*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = (83427634273/1250000000000)*_tmp51
-    _tmp65 = _tmp1*_tmp64
-    _tmp66 = _tmp64*_tmp7
-    _tmp67 = _tmp5*_tmp64
-    _tmp68 = (83427634273/625000000000)*_tmp51
-    _tmp69 = _tmp5*_tmp68
-    _tmp70 = _tmp11*_tmp16
-    _tmp71 = _tmp11 - _tmp70
-    _tmp72 = _tmp25*_tmp26
-    _tmp73 = _tmp4*_tmp72
-    _tmp74 = (7764815301/4000000000000)*_tmp2
-    _tmp75 = _tmp0*_tmp34
-    _tmp76 = _tmp2*_tmp72
+    _tmp135 = _tmp16 - 1
+    _tmp136 = _tmp10*_tmp135
+    _tmp142 = (83427634273/5000000000000)*_tmp136
     _tmp77 = np.sin(wrist_2)
-    _tmp78 = (83427634273/5000000000000)*_tmp77
-    _tmp79 = _tmp78*_tmp9
-    _tmp80 = _tmp27*_tmp4
-    _tmp81 = _tmp29*_tmp6
-    _tmp82 = _tmp50*_tmp78
-    _tmp83 = _tmp2*_tmp82
-    _tmp84 = _tmp17*_tmp77*_tmp9
-    _tmp85 = -_tmp27*_tmp74 + _tmp27*_tmp83 - _tmp39*_tmp74 + _tmp39*_tmp83 + _tmp44*_tmp79 - _tmp44*_tmp84 + _tmp73*_tmp82 - 7764815301/4000000000000*_tmp73 - _tmp75*_tmp82 + (7764815301/4000000000000)*_tmp75 - _tmp76*_tmp79 + _tmp76*_tmp84 + _tmp79*_tmp80 + _tmp79*_tmp81 - _tmp80*_tmp84 - _tmp81*_tmp84
-    _tmp86 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp85
+    _tmp102 = _tmp2*_tmp6 + _tmp25*_tmp4
+    _tmp103 = _tmp102*_tmp26
+    _tmp104 = _tmp2*_tmp25
+    _tmp137 = _tmp4*_tmp6
+    _tmp105 = _tmp104 - _tmp137
+    _tmp106 = _tmp15*np.sin(wrist_3)
+    _tmp107 = (83427634273/5000000000000)*_tmp77
+    _tmp138 = _tmp0*_tmp105
+    _tmp139 = _tmp0*_tmp102
+    _tmp85 = -7764815301/4000000000000*_tmp103 + _tmp107*(_tmp106*(_tmp103 + _tmp138) + _tmp9*(-_tmp135*_tmp139 + _tmp26*(-_tmp104 + _tmp105*_tmp16 + _tmp137))) - 7764815301/4000000000000*_tmp138
+    _tmp86 = (61714095293/800000000000)*_tmp0*_tmp25 + (61714095293/800000000000)*_tmp26*_tmp6 + _tmp85
     _tmp87 = (3267993671/8000000000)*_tmp25 + _tmp86
-    _tmp88 = (1182782365727/5000000000000)*_tmp2
-    _tmp89 = _tmp17*_tmp2
-    _tmp90 = (83427634273/5000000000000)*_tmp51
-    _tmp91 = _tmp17*_tmp73 - _tmp17*_tmp75 + _tmp27*_tmp88 + _tmp27*_tmp89 + _tmp39*_tmp88 + _tmp39*_tmp89 + _tmp44*_tmp90 + (1182782365727/5000000000000)*_tmp73 - 1182782365727/5000000000000*_tmp75 - _tmp76*_tmp90 + _tmp80*_tmp90 + _tmp81*_tmp90
-    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp2*_tmp25*_tmp26 - _tmp44 - _tmp80 - _tmp81)
-    _tmp93 = _tmp17 + _tmp71
-    _tmp94 = _tmp3 + _tmp93
+    _tmp108 = _tmp106*_tmp9
+    _tmp109 = 83427634273*_tmp108
+    _tmp110 = 83427634273*_tmp16 + 1182782365727
+    _tmp111 = _tmp109*_tmp25 - _tmp110*_tmp6
+    _tmp112 = _tmp109*_tmp6 + _tmp110*_tmp25
+    _tmp91 = (1/5000000000000)*_tmp0*(_tmp111*_tmp4 + _tmp112*_tmp2) + (1/5000000000000)*_tmp26*(-_tmp111*_tmp2 + _tmp112*_tmp4)
+    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp105*_tmp26 - _tmp139)
+    _tmp113 = (83427634273/5000000000000)*_tmp16
+    _tmp93 = _tmp113 - _tmp142
+    _tmp94 = (5580849843/400000000000)*_tmp2 + _tmp93
     _tmp95 = _tmp94 - 1707005575809/2000000000000
-    _tmp96 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
+    _tmp114 = _tmp26*_tmp4
+    _tmp96 = (60468099/8000000000)*_tmp0*_tmp2 + (60468099/8000000000)*_tmp114
     _tmp97 = (1087156307/1600000000)*_tmp0 - _tmp95 - _tmp96
     _tmp98 = (5580849843/800000000000)*_tmp2 + _tmp93 - 1031403344919/4000000000000
     _tmp99 = -_tmp96 - _tmp98
-    _tmp100 = (85682365727/5000000000000)*_tmp9
-    _tmp101 = -_tmp98
-    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
-    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _tmp115 = _tmp108*_tmp4
+    _tmp117 = 333710537092*_tmp16 + 4296223275405
+    _tmp143 = _tmp117 + 333710537092*_tmp136
+    _tmp119 = 2*_tmp5
+    _tmp120 = _tmp119 - 1
+    _tmp121 = 333710537092*_tmp108
+    _tmp122 = 4296223275405*_tmp5
+    _tmp123 = _tmp2*(667421074184*_tmp115 + 139521246075)
+    _tmp140 = _tmp120*_tmp16
+    _tmp126 = 166855268546*_tmp10
+    _tmp144 = _tmp122 - _tmp123 + 166855268546*_tmp140
+    _tmp127 = _tmp126*(_tmp120 - _tmp140) - _tmp144
+    _tmp128 = _tmp127 - 3767457879045
+    _tmp129 = 2*_tmp1
+    _tmp131 = 75585123750*_tmp2
+    _tmp133 = _tmp106*_tmp107
+    _tmp134 = (85682365727/5000000000000)*_tmp9
+    _tmp141 = _tmp120*_tmp121
+    _tmp146 = _tmp143*_tmp2 + 139521246075
+    _tmp147 = 1 - _tmp129
+    _out_0_0 = (1/10000000000000)*_tmp0*_tmp26*(_tmp141 + _tmp146*_tmp4) + (1/10000000000000)*_tmp1*_tmp128 - _tmp142 + (1/20000000000000)*_tmp143*_tmp5 - 1/10000000000000*_tmp2*(333710537092*_tmp115 + 139521246075) + (1/10000000000000)*_tmp25*_tmp6*(_tmp141*_tmp147 + 2*_tmp26*(_tmp0*_tmp128 + _tmp131 - 6794726918750) + _tmp4*(-151170247500*_tmp0 - 279042492150*_tmp1 + _tmp143*_tmp147*_tmp2 + 139521246075)) + (1/10000000000000)*_tmp7*(2*_tmp0*(-_tmp131 + _tmp26*(-_tmp141 - _tmp146*_tmp4) + 6794726918750) - 151170247500*_tmp114 + _tmp127 + _tmp129*(_tmp126*(-_tmp119 + _tmp140 + 1) + _tmp144 + 3767457879045) + 13782737505055) + 20623041469853/20000000000000
+    _out_1_1 = (17/4000000000)*_tmp0*(319751855 - 3556947*_tmp2) - 60468099/4000000000*_tmp114 - _tmp94 + 5247259452629/2000000000000
     _out_2_2 = -_tmp95
-    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
-    _out_4_4 = _tmp17 + 1182782365727/5000000000000
+    _out_2_3 = -_tmp98
+    _out_3_2 = -_tmp98
+    _out_3_3 = -_tmp113 + _tmp142 + 1031403344919/4000000000000
+    _out_4_4 = _tmp113 + 1182782365727/5000000000000
     _out_5_5 = 85682365727/5000000000000
-    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp133, _tmp134, _tmp86, _tmp97, _out_2_2, _out_2_3, _tmp133, _tmp134, _tmp85, _tmp99, _out_3_2, _out_3_3, _tmp133, _tmp134, _tmp91, _tmp133, _tmp133, _tmp133, _out_4_4, 0, _tmp92, _tmp134, _tmp134, _tmp134, 0, _out_5_5]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_MASS_MATRIX_PACK = struct.Struct("36d").pack_into
 
 
 def mass_matrix(q, p):
     r"""Mass matrix M(q).
 
-    Returns shape (..., 6, 6). Operations after CSE: 398.
+    Returns shape (..., 6, 6). Operations after CSE: 222.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _MASS_MATRIX_CONSTANTS[0]
-            _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((6, 6))
-    return _batched(_mass_matrix_rows, (_q, _p,), (6, 6))
+        _MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6, 6))
+    _MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _bias_single(_q, _qd, _p):
@@ -351,234 +293,137 @@ def _bias_single(_q, _qd, _p):
     _tmp1 = math.sin(elbow)
     _tmp2 = math.cos(shoulder_lift)
     _tmp3 = math.cos(wrist_1)
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = _tmp1*_tmp4
     _tmp6 = math.sin(shoulder_lift)
     _tmp7 = math.cos(elbow)
-    _tmp8 = _tmp3*_tmp7
-    _tmp9 = _tmp6*_tmp8
     _tmp10 = math.sin(wrist_1)
-    _tmp11 = _tmp2*_tmp7
-    _tmp12 = _tmp10*_tmp11
     _tmp13 = math.cos(wrist_3)
     _tmp14 = math.sin(wrist_3)
-    _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
-    _tmp17 = _tmp15*_tmp16
-    _tmp18 = _tmp0*elbow_dot
-    _tmp19 = 1127365727*_tmp3
-    _tmp20 = _tmp10*_tmp6*_tmp7
-    _tmp21 = _tmp1*_tmp10
-    _tmp22 = _tmp2*_tmp21
-    _tmp23 = _tmp1*_tmp6
     _tmp24 = (_tmp13*_tmp13)
-    _tmp25 = 83427634273*_tmp24
-    _tmp26 = _tmp25*_tmp3
-    _tmp27 = _tmp10*_tmp23
     _tmp28 = math.cos(wrist_2)
-    _tmp29 = _tmp15*_tmp28
-    _tmp30 = 83427634273*_tmp29
-    _tmp31 = -_tmp11*_tmp26 + _tmp12*_tmp30 + _tmp20*_tmp25 + _tmp22*_tmp25 + _tmp23*_tmp26 - _tmp27*_tmp30 + _tmp30*_tmp5 + _tmp30*_tmp9
-    _tmp32 = (1/2500000000000)*wrist_3_dot
-    _tmp33 = _tmp32*(-_tmp11*_tmp19 + _tmp19*_tmp23 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31)
-    _tmp34 = _tmp0*_tmp33
-    _tmp35 = 84555000000*_tmp28
-    _tmp36 = 83427634273*_tmp15
-    _tmp37 = _tmp3*_tmp36
-    _tmp38 = _tmp23*_tmp37
-    _tmp39 = _tmp22*_tmp36
-    _tmp40 = _tmp20*_tmp36
-    _tmp41 = _tmp11*_tmp37
-    _tmp42 = _tmp24*_tmp28
-    _tmp43 = 83427634273*_tmp42
-    _tmp44 = _tmp27*_tmp43
-    _tmp45 = _tmp43*_tmp5
-    _tmp46 = _tmp43*_tmp9
-    _tmp47 = _tmp12*_tmp43
-    _tmp48 = (1/2500000000000)*wrist_2_dot
-    _tmp49 = _tmp48*wrist_3_dot
-    _tmp50 = _tmp25*_tmp27
-    _tmp51 = _tmp12*_tmp25
-    _tmp52 = _tmp25*_tmp9
-    _tmp53 = _tmp25*_tmp5
+    _tmp347 = _tmp13*_tmp14
+    _tmp348 = _tmp28*_tmp347
+    _tmp349 = _tmp2*_tmp348
+    _tmp220 = _tmp24*_tmp6 + _tmp349
+    _tmp350 = _tmp348*_tmp6
+    _tmp222 = -_tmp2*_tmp24 + _tmp350
+    _tmp31 = 83427634273.0*_tmp1*(-_tmp10*_tmp222 + _tmp220*_tmp3) + 83427634273.0*_tmp7*(_tmp10*_tmp220 + _tmp222*_tmp3)
+    _tmp351 = _tmp10*_tmp2
+    _tmp352 = _tmp3*_tmp6
+    _tmp314 = _tmp351 + _tmp352
+    _tmp315 = _tmp10*_tmp6 - _tmp2*_tmp3
+    _tmp353 = _tmp1*_tmp314
+    _tmp354 = _tmp315*_tmp7
+    _tmp355 = (1/2500000000000)*wrist_3_dot
+    _tmp33 = _tmp355*(_tmp31 + 1127365727.0*_tmp353 + 1127365727.0*_tmp354)
     _tmp54 = (_tmp28*_tmp28)
-    _tmp55 = 83427634273*_tmp54
-    _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
-    _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
-    _tmp58 = (1/10000000000000)*elbow_dot
-    _tmp59 = 38824076505*_tmp5
-    _tmp60 = 38824076505*_tmp9
-    _tmp61 = 38824076505*_tmp12
-    _tmp62 = _tmp0*_tmp28
-    _tmp63 = 333710537092*_tmp62
-    _tmp64 = _tmp3*_tmp63
-    _tmp65 = _tmp23*_tmp64
-    _tmp66 = _tmp22*_tmp63
-    _tmp67 = _tmp20*_tmp63
-    _tmp68 = 333710537092*_tmp0
-    _tmp69 = _tmp15*_tmp68
-    _tmp70 = _tmp27*_tmp69
-    _tmp71 = _tmp11*_tmp3
-    _tmp72 = _tmp42*_tmp68
-    _tmp73 = _tmp71*_tmp72
-    _tmp74 = -333710537092*_tmp0*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28 - 333710537092*_tmp0*_tmp1*_tmp13*_tmp14*_tmp2*_tmp3 - 333710537092*_tmp0*_tmp1*_tmp24*_tmp28*_tmp3*_tmp6 - 333710537092*_tmp0*_tmp10*_tmp13*_tmp14*_tmp2*_tmp7 - 333710537092*_tmp0*_tmp10*_tmp24*_tmp28*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp13*_tmp14*_tmp3*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp2*_tmp28*_tmp3*_tmp7 - 38824076505*_tmp1*_tmp10*_tmp6 + _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73
-    _tmp75 = -_tmp74
-    _tmp76 = _tmp75*wrist_1_dot
-    _tmp77 = (1/10000000000000)*shoulder_lift_dot
+    _tmp231 = _tmp24 - 1.0
+    _tmp356 = _tmp1*_tmp315
+    _tmp357 = _tmp314*_tmp7
+    _tmp358 = _tmp356 - _tmp357
+    _tmp56 = 83427634273.0*_tmp231*_tmp358*_tmp54
+    _tmp359 = 83427634273.0*_tmp24
+    _tmp236 = _tmp359 + 549677365727.0
+    _tmp360 = (1/2500000000000)*wrist_2_dot
+    _tmp57 = _tmp360*(-_tmp236*_tmp358 + _tmp56)
+    _tmp361 = _tmp353 + _tmp354
+    _tmp362 = _tmp231*_tmp28
+    _tmp363 = _tmp347*_tmp358 - _tmp361*_tmp362
+    _tmp364 = 333710537092.0*_tmp0
+    _tmp406 = _tmp363*_tmp364
+    _tmp74 = -38824076505.0*_tmp356 + 38824076505.0*_tmp357 + _tmp406
     _tmp78 = (wrist_1_dot*wrist_1_dot)
-    _tmp79 = 1542852382325*_tmp23
-    _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
+    _tmp365 = _tmp1*_tmp6
+    _tmp80 = 1542852382325.0*_tmp2*_tmp7 - 1542852382325.0*_tmp365 - _tmp74
     _tmp81 = (elbow_dot*elbow_dot)
     _tmp82 = (shoulder_lift_dot*shoulder_lift_dot)
-    _tmp83 = _tmp23*_tmp3
     _tmp84 = (_tmp7*_tmp7)
     _tmp85 = (_tmp2*_tmp2)
     _tmp86 = (_tmp3*_tmp3)
-    _tmp87 = _tmp28*_tmp84
-    _tmp88 = _tmp24*_tmp87
-    _tmp89 = _tmp28*_tmp85
-    _tmp90 = _tmp24*_tmp89
-    _tmp91 = _tmp28*_tmp86
-    _tmp92 = 2*_tmp87
-    _tmp93 = 2*_tmp89
-    _tmp94 = _tmp1*_tmp7
-    _tmp95 = _tmp15*_tmp85
-    _tmp96 = 2*_tmp95
-    _tmp97 = _tmp15*_tmp86
-    _tmp98 = 2*_tmp97
-    _tmp99 = _tmp2*_tmp6
-    _tmp100 = _tmp15*_tmp84
-    _tmp101 = 2*_tmp100
-    _tmp102 = _tmp10*_tmp3
-    _tmp103 = _tmp11*_tmp23
-    _tmp104 = 4*_tmp103
-    _tmp105 = 2*_tmp42
-    _tmp106 = 4*_tmp102
-    _tmp107 = _tmp105*_tmp94
-    _tmp108 = _tmp105*_tmp99
-    _tmp109 = _tmp102*_tmp15
-    _tmp110 = _tmp85*_tmp88
-    _tmp111 = 4*_tmp86
-    _tmp112 = -4*_tmp1*_tmp10*_tmp24*_tmp28*_tmp3*_tmp7*_tmp85 - 2*_tmp1*_tmp10*_tmp28*_tmp3*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp13*_tmp14*_tmp7 - 4*_tmp1*_tmp2*_tmp24*_tmp28*_tmp6*_tmp7*_tmp86 - 2*_tmp1*_tmp2*_tmp28*_tmp6*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp13*_tmp14*_tmp3 - 4*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp84 - 2*_tmp10*_tmp2*_tmp28*_tmp3*_tmp6 + _tmp101*_tmp102 + _tmp101*_tmp99 + _tmp102*_tmp107 + _tmp102*_tmp108 + _tmp102*_tmp96 + _tmp103*_tmp105 + _tmp104*_tmp109 + _tmp104*_tmp91 + _tmp106*_tmp87*_tmp99 + _tmp106*_tmp89*_tmp94 + _tmp110*_tmp111 - 4*_tmp13*_tmp14*_tmp2*_tmp6*_tmp84*_tmp86 - _tmp13*_tmp14*_tmp2*_tmp6 - 2*_tmp24*_tmp28*_tmp84*_tmp85 - 2*_tmp24*_tmp28*_tmp84*_tmp86 - 2*_tmp24*_tmp28*_tmp85*_tmp86 - _tmp24*_tmp28 + _tmp24*_tmp91 - 4*_tmp28*_tmp84*_tmp85*_tmp86 - _tmp28*_tmp84 - _tmp28*_tmp85 - _tmp28*_tmp86 + _tmp28 + _tmp85*_tmp92 + _tmp86*_tmp92 + _tmp86*_tmp93 + _tmp88 + _tmp90 + _tmp94*_tmp96 + _tmp94*_tmp98 + _tmp98*_tmp99
-    _tmp113 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp114 = _tmp0*shoulder_pan_dot
-    _tmp115 = 2*_tmp91
-    _tmp116 = _tmp15*_tmp54
-    _tmp117 = _tmp116*_tmp86
-    _tmp118 = _tmp15*_tmp94
-    _tmp119 = 2*_tmp102
-    _tmp120 = _tmp15*_tmp99
-    _tmp121 = 2*_tmp116
-    _tmp122 = _tmp102*_tmp121
-    _tmp123 = 8*_tmp86
-    _tmp124 = _tmp84*_tmp85
-    _tmp125 = -4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp54*_tmp7*_tmp85 - 4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp7*_tmp85 - 8*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp54*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp85 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp86 - 4*_tmp1*_tmp28*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp28*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp54*_tmp6*_tmp84 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp6*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp85 - 4*_tmp10*_tmp28*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp28*_tmp3 + _tmp100*_tmp111*_tmp85 + _tmp100 + _tmp102*_tmp104*_tmp28 + _tmp102*_tmp105 + 8*_tmp102*_tmp110 + _tmp102*_tmp92 + _tmp102*_tmp93 + _tmp103*_tmp121 + 2*_tmp103*_tmp15 + _tmp107 + _tmp108 + _tmp115*_tmp94 + _tmp115*_tmp99 + _tmp116*_tmp84 + _tmp116*_tmp85 + 4*_tmp117*_tmp124 + _tmp117 + _tmp118*_tmp119 + _tmp119*_tmp120 + _tmp122*_tmp94 + _tmp122*_tmp99 + _tmp123*_tmp88*_tmp99 + _tmp123*_tmp90*_tmp94 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp54*_tmp85*_tmp86 - _tmp13*_tmp14*_tmp54 - 2*_tmp13*_tmp14*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp85*_tmp86 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp84 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp86 - 4*_tmp2*_tmp28*_tmp6*_tmp84*_tmp86 - _tmp2*_tmp28*_tmp6 + _tmp92*_tmp99 + _tmp93*_tmp94 + _tmp95 + _tmp97
-    _tmp126 = shoulder_pan_dot*wrist_3_dot
-    _tmp127 = 139521246075*_tmp3
-    _tmp128 = 279042492150*_tmp3
-    _tmp129 = _tmp128*_tmp84
-    _tmp130 = 139521246075*_tmp10
-    _tmp131 = _tmp84*_tmp99
-    _tmp132 = _tmp85*_tmp94
-    _tmp133 = 279042492150*_tmp10
-    _tmp134 = 151170247500*_tmp8
-    _tmp135 = _tmp1*_tmp85
-    _tmp136 = _tmp10*_tmp135
-    _tmp137 = _tmp12*_tmp6
-    _tmp138 = _tmp23*_tmp4
-    _tmp139 = 333710537092*_tmp24
-    _tmp140 = _tmp139*_tmp94
-    _tmp141 = _tmp139*_tmp99
-    _tmp142 = _tmp102*_tmp139
-    _tmp143 = 333710537092*_tmp54
-    _tmp144 = 8592446550810*_tmp102
-    _tmp145 = 8592446550810*_tmp86
-    _tmp146 = _tmp102*_tmp124
-    _tmp147 = 17184893101620*_tmp86
-    _tmp148 = 667421074184*_tmp54
-    _tmp149 = _tmp131*_tmp148
-    _tmp150 = _tmp102*_tmp148
-    _tmp151 = _tmp150*_tmp84
-    _tmp152 = 667421074184*_tmp15
-    _tmp153 = _tmp132*_tmp148
-    _tmp154 = _tmp150*_tmp85
-    _tmp155 = _tmp148*_tmp86
-    _tmp156 = _tmp155*_tmp94
-    _tmp157 = _tmp155*_tmp99
-    _tmp158 = 667421074184*_tmp24
-    _tmp159 = _tmp102*_tmp158
-    _tmp160 = _tmp158*_tmp86
-    _tmp161 = 1334842148368*_tmp24
-    _tmp162 = _tmp146*_tmp161
-    _tmp163 = _tmp161*_tmp86
-    _tmp164 = _tmp131*_tmp163
-    _tmp165 = _tmp132*_tmp163
-    _tmp166 = 1334842148368*_tmp54
-    _tmp167 = 1334842148368*_tmp87
-    _tmp168 = _tmp166*_tmp86
-    _tmp169 = 2669684296736*_tmp87
-    _tmp170 = _tmp102*_tmp103
-    _tmp171 = 1334842148368*_tmp109
-    _tmp172 = _tmp161*_tmp170
-    _tmp173 = 2669684296736*_tmp102*_tmp118*_tmp89 + _tmp102*_tmp120*_tmp169 + _tmp102*_tmp143 - 4296223275405*_tmp102 + 2669684296736*_tmp103*_tmp15*_tmp91 - 1334842148368*_tmp103*_tmp29 - _tmp127 - _tmp131*_tmp147 + _tmp131*_tmp158 + _tmp131*_tmp168 - _tmp132*_tmp147 + _tmp132*_tmp158 + _tmp132*_tmp168 - _tmp140*_tmp54 - _tmp140 - _tmp141*_tmp54 - _tmp141 - _tmp142*_tmp54 - _tmp142 + _tmp143*_tmp94 + _tmp143*_tmp99 + _tmp144*_tmp84 + _tmp144*_tmp85 + _tmp145*_tmp94 + _tmp145*_tmp99 + _tmp146*_tmp166 - 17184893101620*_tmp146 + _tmp149*_tmp24 - _tmp149 + _tmp151*_tmp24 - _tmp151 - _tmp152*_tmp87 - _tmp152*_tmp89 - _tmp152*_tmp91 + _tmp153*_tmp24 - _tmp153 + _tmp154*_tmp24 - _tmp154 + _tmp156*_tmp24 - _tmp156 + _tmp157*_tmp24 - _tmp157 + _tmp159*_tmp84 + _tmp159*_tmp85 + _tmp160*_tmp94 + _tmp160*_tmp99 - _tmp162*_tmp54 - _tmp162 - _tmp164*_tmp54 - _tmp164 - _tmp165*_tmp54 - _tmp165 - _tmp166*_tmp170 + _tmp167*_tmp95 + _tmp167*_tmp97 - _tmp169*_tmp86*_tmp95 + 17184893101620*_tmp170 - _tmp171*_tmp28*_tmp94 - _tmp171*_tmp28*_tmp99 + _tmp172*_tmp54 + _tmp172 + 333710537092*_tmp29 + 1334842148368*_tmp89*_tmp97
-    _tmp174 = -_tmp134*_tmp85 + 151170247500*_tmp136 + 151170247500*_tmp137 + 151170247500*_tmp138 + _tmp173
-    _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp84 + _tmp127*_tmp85 - _tmp129*_tmp85 - _tmp130*_tmp94 - _tmp130*_tmp99 + _tmp131*_tmp133 + 8592446550810*_tmp131 + _tmp132*_tmp133 + 8592446550810*_tmp132 + _tmp174 - 4296223275405*_tmp94 - 4296223275405*_tmp99
-    _tmp176 = shoulder_pan_dot*wrist_1_dot
-    _tmp177 = 13589453837500*_tmp1
-    _tmp178 = _tmp11*_tmp6
-    _tmp179 = 558084984300*_tmp3
-    _tmp180 = 558084984300*_tmp10
-    _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
-    _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
-    _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
+    _tmp366 = 2.0*_tmp85
+    _tmp245 = _tmp366 - 1.0
+    _tmp367 = 2.0*_tmp84
+    _tmp331 = _tmp367 - 1.0
+    _tmp368 = 2.0*_tmp86
+    _tmp251 = _tmp368 - 1.0
+    _tmp369 = _tmp351*_tmp352
+    _tmp256 = _tmp251 + 4.0*_tmp369
+    _tmp335 = _tmp251*_tmp366 - _tmp256
+    _tmp370 = _tmp1*_tmp7
+    _tmp371 = _tmp335*_tmp370
+    _tmp372 = _tmp10*_tmp3
+    _tmp373 = _tmp2*_tmp6
+    _tmp374 = _tmp245*_tmp372 + _tmp251*_tmp373
+    _tmp259 = -_tmp331*_tmp374 - _tmp371
+    _tmp375 = _tmp335*_tmp84
+    _tmp376 = _tmp251*_tmp85
+    _tmp377 = 2.0*_tmp370*_tmp374
+    _tmp378 = 2.0*_tmp369
+    _tmp263 = _tmp375 - _tmp376 - _tmp377 + _tmp378 + _tmp86
+    _tmp264 = _tmp263 - 1.0
+    _tmp112 = _tmp259*_tmp347 + _tmp28*(_tmp24*_tmp264 - _tmp375 + _tmp376 + _tmp377 - _tmp378 - _tmp86 + 1.0)
+    _tmp125 = _tmp28*(2.0*_tmp24*(_tmp371 + _tmp372*(_tmp245*_tmp367 - _tmp366 + 1.0) + _tmp373*(_tmp251*_tmp367 - _tmp368 + 1.0)) + _tmp259) + _tmp347*(_tmp263 + _tmp264*_tmp54)
+    _tmp379 = _tmp2*_tmp365*_tmp7
+    _tmp407 = _tmp245*_tmp331
+    _tmp268 = -4.0*_tmp379 + _tmp407
+    _tmp346 = _tmp245*_tmp370 + _tmp331*_tmp373
+    _tmp380 = 333710537092.0*_tmp54
+    _tmp381 = 333710537092.0*_tmp348
+    _tmp382 = 8592446550810.0*_tmp85
+    _tmp383 = 8592446550810.0*_tmp84
+    _tmp384 = 1334842148368.0*_tmp348
+    _tmp173 = 333710537092.0*_tmp24*_tmp259*(_tmp54 + 1.0) + _tmp268*_tmp381 + _tmp3*(_tmp10*(-_tmp245*_tmp383 + _tmp268*_tmp380 + _tmp346*_tmp384 + 17184893101620.0*_tmp379 + _tmp382 - 4296223275405.0) - 139521246075.0) - _tmp346*_tmp380 + _tmp368*(_tmp370*(_tmp245*_tmp380 + _tmp373*_tmp384 - _tmp382 + 4296223275405.0) + _tmp373*(_tmp331*_tmp380 - _tmp383 + 4296223275405.0) - _tmp381*_tmp407)
+    _tmp385 = _tmp2*_tmp352
+    _tmp386 = _tmp3*_tmp85
+    _tmp387 = _tmp351*_tmp6
+    _tmp174 = 151170247500.0*_tmp1*(_tmp10*_tmp85 + _tmp385) + _tmp173 + 151170247500.0*_tmp7*(-_tmp386 + _tmp387)
+    _tmp388 = 9301416405.0*_tmp10
+    _tmp175 = _tmp174 + 139521246075.0*_tmp3*(-_tmp245*_tmp84 + _tmp85) + 15.0*_tmp370*(_tmp245*_tmp388 + 18602832810.0*_tmp385 + 572829770054.0*_tmp85 - 286414885027.0) + 15.0*_tmp373*(_tmp331*_tmp388 + 572829770054.0*_tmp84 - 286414885027.0)
+    _tmp389 = _tmp245*_tmp3
+    _tmp390 = 3100472135.0*_tmp10
+    _tmp391 = 2.0*_tmp373
+    _tmp181 = 90.0*_tmp370*(_tmp245*_tmp390 + 6200944270.0*_tmp385 - 167442572402.0*_tmp85 + 83721286201.0) + 279042492150.0*_tmp386 - 279042492150.0*_tmp387 + 90.0*_tmp84*(-3100472135.0*_tmp389 + _tmp391*(_tmp390 - 83721286201.0))
+    _tmp182 = -13589453837500.0*_tmp1*_tmp85 + _tmp174 + _tmp181 + 10.0*_tmp373*(753491575809.0 - 1358945383750.0*_tmp7)
+    _tmp392 = 3556947.0*_tmp10
+    _tmp281 = _tmp392 - 319751855.0
+    _tmp183 = 42500.0*_tmp1*(_tmp245*_tmp392 + 7113894.0*_tmp385 - 639503710.0*_tmp85 + 319751855.0) + _tmp173 + _tmp181 - 27565475010110.0*_tmp373 + 42500.0*_tmp7*(_tmp281*_tmp391 - 3556947.0*_tmp389)
     _tmp184 = (shoulder_pan_dot*shoulder_pan_dot)
-    _tmp185 = (1/20000000000000)*_tmp184
-    _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
-    _tmp187 = -_tmp186
-    _tmp188 = -1700*_tmp1*_tmp10 + 1569*_tmp3 + 1700*_tmp8
-    _tmp189 = -_tmp188
-    _tmp190 = elbow_dot*shoulder_lift_dot
-    _tmp191 = elbow_dot*wrist_1_dot
-    _tmp192 = (3556947/400000000000)*_tmp189
-    _tmp193 = shoulder_lift_dot*wrist_1_dot
-    _tmp194 = -633105000000*_tmp12 + _tmp20*_tmp30 + _tmp22*_tmp30 + 633105000000*_tmp27 - _tmp30*_tmp71 + _tmp30*_tmp83 - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9
-    _tmp195 = _tmp48*shoulder_pan_dot
-    _tmp196 = 84555000000*_tmp3
-    _tmp197 = _tmp11*_tmp196 - _tmp196*_tmp23 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31
-    _tmp198 = (1/2500000000000)*_tmp126
-    _tmp199 = _tmp24 - 1
-    _tmp200 = -_tmp113*_tmp199
-    _tmp201 = _tmp54 - 1
-    _tmp202 = _tmp15*wrist_3_dot
-    _tmp203 = -83427634273/2500000000000*_tmp201*_tmp202
-    _tmp204 = _tmp200*_tmp62
-    _tmp205 = _tmp0*_tmp197*_tmp198 + _tmp0*_tmp49*(_tmp25 - 84555000000) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*elbow_dot + _tmp203*shoulder_lift_dot + _tmp203*wrist_1_dot + _tmp204*shoulder_lift_dot + _tmp204*wrist_1_dot
-    _tmp206 = (5580849843/800000000000)*_tmp3
-    _tmp207 = (5580849843/400000000000)*_tmp3
-    _tmp208 = _tmp25 + 1127365727
-    _tmp209 = _tmp208*_tmp32
-    _tmp210 = _tmp0*_tmp209
-    _tmp211 = _tmp199*_tmp62
-    _tmp212 = (83427634273/2500000000000)*_tmp211
-    _tmp213 = (83427634273/5000000000000)*_tmp81
-    _tmp214 = (83427634273/5000000000000)*_tmp211
-    _tmp215 = 1127365727*_tmp28
-    _tmp216 = _tmp12*_tmp215 - _tmp215*_tmp27 + _tmp215*_tmp5 + _tmp215*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47
-    _tmp217 = -1/2500000000000*_tmp194
-    _tmp218 = _tmp217*shoulder_pan_dot
-    _tmp219 = (83427634273/5000000000000)*_tmp184
-    _tmp220 = _tmp208*_tmp48
-    _tmp221 = _tmp0*_tmp220
-    _tmp222 = _tmp15*_tmp201
-    _tmp223 = (83427634273/2500000000000)*_tmp222
-    _tmp224 = (83427634273/5000000000000)*_tmp222
-    _tmp225 = -1/2500000000000*_tmp197
-    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
-    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
-    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
-    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
-    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
-    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    _tmp186 = -_tmp1*_tmp281 + 3556947.0*_tmp3*_tmp7
+    _tmp188 = -1700.0*_tmp1*_tmp10 + _tmp3*(1700.0*_tmp7 + 1569.0)
+    _tmp283 = 83427634273.0*_tmp349 + 633105000000.0*_tmp6
+    _tmp284 = -633105000000.0*_tmp2 + 83427634273.0*_tmp350
+    _tmp194 = _tmp1*(_tmp10*_tmp283 + _tmp284*_tmp3) + _tmp56 + _tmp7*(_tmp10*_tmp284 - _tmp283*_tmp3)
+    _tmp197 = _tmp31 - 84555000000.0*_tmp353 - 84555000000.0*_tmp354
+    _tmp201 = _tmp54 - 1.0
+    _tmp286 = elbow_dot + shoulder_lift_dot
+    _tmp287 = _tmp286 + wrist_1_dot
+    _tmp291 = _tmp359 - 84555000000.0
+    _tmp393 = _tmp197*shoulder_pan_dot
+    _tmp394 = 83427634273.0*_tmp347
+    _tmp395 = 2.0*shoulder_pan_dot
+    _tmp396 = 83427634273.0*wrist_2_dot
+    _tmp397 = 83427634273.0*_tmp362
+    _tmp205 = _tmp355*(_tmp0*_tmp393 - _tmp201*_tmp287*_tmp394) + (1/5000000000000)*wrist_2_dot*(2.0*_tmp0*(-_tmp287*_tmp397 + _tmp291*wrist_3_dot) + _tmp194*_tmp395 + _tmp348*_tmp396)
+    _tmp293 = _tmp359 + 1127365727.0
+    _tmp294 = -_tmp361*_tmp394
+    _tmp398 = -_tmp28*_tmp358
+    _tmp216 = _tmp293*_tmp398 + _tmp294
+    _tmp295 = 10000000000000.0*_tmp57 - _tmp74*wrist_1_dot
+    _tmp297 = 7764815301.0*_tmp10 - 308570476465.0
+    _tmp399 = 2.0*elbow_dot
+    _tmp301 = _tmp399*shoulder_lift_dot + _tmp81
+    _tmp400 = 2.0*wrist_1_dot
+    _tmp303 = _tmp286*_tmp400 + _tmp78
+    _tmp307 = _tmp399*(shoulder_lift_dot + wrist_1_dot) + _tmp400*shoulder_lift_dot + _tmp78 + _tmp81 + _tmp82
+    _tmp401 = (1/5000000000000)*_tmp0
+    _tmp403 = (1/20000000000000)*_tmp184
+    _tmp404 = (3556947/800000000000)*_tmp188
+    _tmp405 = (5580849843/800000000000)*_tmp3
+    _out_0_0 = _tmp355*wrist_2_dot*(_tmp291*_tmp398 + _tmp294) + _tmp401*(5000000000000.0*_tmp287*_tmp33 + _tmp396*(-_tmp112*_tmp395 + _tmp13*_tmp14*_tmp358*wrist_2_dot)) + _tmp57*wrist_1_dot - 1/20000000000000*_tmp74*_tmp78 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(5.0*_tmp2*(-7764815301.0*_tmp1*_tmp3 - _tmp297*_tmp7 + 1633996835500.0) - _tmp406 + 5.0*_tmp6*(_tmp1*_tmp297 - 7764815301.0*_tmp3*_tmp7)) + (1/10000000000000)*elbow_dot*(_tmp182*shoulder_pan_dot + _tmp295 + _tmp80*shoulder_lift_dot) + (1/10000000000000)*shoulder_lift_dot*(_tmp183*shoulder_pan_dot + _tmp295) + (1/10000000000000)*shoulder_pan_dot*(-333710537092.0*_tmp125*wrist_3_dot + _tmp175*wrist_1_dot)
+    _out_1_0 = -_tmp183*_tmp403 - 17/8000000000*_tmp186*_tmp301 + _tmp205 - _tmp303*_tmp404
+    _out_2_0 = -_tmp182*_tmp403 + (17/8000000000)*_tmp186*_tmp82 + _tmp205 - _tmp303*_tmp405
+    _out_3_0 = -_tmp175*_tmp403 + _tmp205 + _tmp301*_tmp405 + _tmp404*_tmp82
+    _out_4_0 = -83427634273/2500000000000*_tmp347*wrist_2_dot*wrist_3_dot + _tmp401*(83427634273.0*_tmp112*_tmp184 + 2.0*_tmp287*_tmp293*wrist_3_dot + _tmp307*_tmp397) + (1/2500000000000)*shoulder_pan_dot*(-_tmp194*_tmp287 + _tmp216*wrist_3_dot)
+    _out_5_0 = -1/2500000000000*_tmp0*_tmp287*(_tmp293*wrist_2_dot + _tmp393) + (83427634273/5000000000000)*_tmp125*_tmp184 + (83427634273/5000000000000)*_tmp13*_tmp14*(_tmp201*_tmp307 + (wrist_2_dot*wrist_2_dot)) - _tmp216*_tmp360*shoulder_pan_dot
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
 
@@ -590,264 +435,177 @@ def _bias_rows(_q, _qd, _p):
     _tmp1 = np.sin(elbow)
     _tmp2 = np.cos(shoulder_lift)
     _tmp3 = np.cos(wrist_1)
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = _tmp1*_tmp4
     _tmp6 = np.sin(shoulder_lift)
     _tmp7 = np.cos(elbow)
-    _tmp8 = _tmp3*_tmp7
-    _tmp9 = _tmp6*_tmp8
     _tmp10 = np.sin(wrist_1)
-    _tmp11 = _tmp2*_tmp7
-    _tmp12 = _tmp10*_tmp11
     _tmp13 = np.cos(wrist_3)
     _tmp14 = np.sin(wrist_3)
-    _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*wrist_2_dot**2
-    _tmp17 = _tmp15*_tmp16
-    _tmp18 = _tmp0*elbow_dot
-    _tmp19 = 1127365727*_tmp3
-    _tmp20 = _tmp10*_tmp6*_tmp7
-    _tmp21 = _tmp1*_tmp10
-    _tmp22 = _tmp2*_tmp21
-    _tmp23 = _tmp1*_tmp6
     _tmp24 = _tmp13**2
-    _tmp25 = 83427634273*_tmp24
-    _tmp26 = _tmp25*_tmp3
-    _tmp27 = _tmp10*_tmp23
     _tmp28 = np.cos(wrist_2)
-    _tmp29 = _tmp15*_tmp28
-    _tmp30 = 83427634273*_tmp29
-    _tmp31 = -_tmp11*_tmp26 + _tmp12*_tmp30 + _tmp20*_tmp25 + _tmp22*_tmp25 + _tmp23*_tmp26 - _tmp27*_tmp30 + _tmp30*_tmp5 + _tmp30*_tmp9
-    _tmp32 = (1/2500000000000)*wrist_3_dot
-    _tmp33 = _tmp32*(-_tmp11*_tmp19 + _tmp19*_tmp23 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31)
-    _tmp34 = _tmp0*_tmp33
-    _tmp35 = 84555000000*_tmp28
-    _tmp36 = 83427634273*_tmp15
-    _tmp37 = _tmp3*_tmp36
-    _tmp38 = _tmp23*_tmp37
-    _tmp39 = _tmp22*_tmp36
-    _tmp40 = _tmp20*_tmp36
-    _tmp41 = _tmp11*_tmp37
-    _tmp42 = _tmp24*_tmp28
-    _tmp43 = 83427634273*_tmp42
-    _tmp44 = _tmp27*_tmp43
-    _tmp45 = _tmp43*_tmp5
-    _tmp46 = _tmp43*_tmp9
-    _tmp47 = _tmp12*_tmp43
-    _tmp48 = (1/2500000000000)*wrist_2_dot
-    _tmp49 = _tmp48*wrist_3_dot
-    _tmp50 = _tmp25*_tmp27
-    _tmp51 = _tmp12*_tmp25
-    _tmp52 = _tmp25*_tmp9
-    _tmp53 = _tmp25*_tmp5
+    _tmp347 = _tmp13*_tmp14
+    _tmp348 = _tmp28*_tmp347
+    _tmp349 = _tmp2*_tmp348
+    _tmp220 = _tmp24*_tmp6 + _tmp349
+    _tmp350 = _tmp348*_tmp6
+    _tmp222 = -_tmp2*_tmp24 + _tmp350
+    _tmp31 = 83427634273*_tmp1*(-_tmp10*_tmp222 + _tmp220*_tmp3) + 83427634273*_tmp7*(_tmp10*_tmp220 + _tmp222*_tmp3)
+    _tmp351 = _tmp10*_tmp2
+    _tmp352 = _tmp3*_tmp6
+    _tmp314 = _tmp351 + _tmp352
+    _tmp315 = _tmp10*_tmp6 - _tmp2*_tmp3
+    _tmp353 = _tmp1*_tmp314
+    _tmp354 = _tmp315*_tmp7
+    _tmp355 = (1/2500000000000)*wrist_3_dot
+    _tmp33 = _tmp355*(_tmp31 + 1127365727*_tmp353 + 1127365727*_tmp354)
     _tmp54 = _tmp28**2
-    _tmp55 = 83427634273*_tmp54
-    _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
-    _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
-    _tmp58 = (1/10000000000000)*elbow_dot
-    _tmp59 = 38824076505*_tmp5
-    _tmp60 = 38824076505*_tmp9
-    _tmp61 = 38824076505*_tmp12
-    _tmp62 = _tmp0*_tmp28
-    _tmp63 = 333710537092*_tmp62
-    _tmp64 = _tmp3*_tmp63
-    _tmp65 = _tmp23*_tmp64
-    _tmp66 = _tmp22*_tmp63
-    _tmp67 = _tmp20*_tmp63
-    _tmp68 = 333710537092*_tmp0
-    _tmp69 = _tmp15*_tmp68
-    _tmp70 = _tmp27*_tmp69
-    _tmp71 = _tmp11*_tmp3
-    _tmp72 = _tmp42*_tmp68
-    _tmp73 = _tmp71*_tmp72
-    _tmp74 = -333710537092*_tmp0*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28 - 333710537092*_tmp0*_tmp1*_tmp13*_tmp14*_tmp2*_tmp3 - 333710537092*_tmp0*_tmp1*_tmp24*_tmp28*_tmp3*_tmp6 - 333710537092*_tmp0*_tmp10*_tmp13*_tmp14*_tmp2*_tmp7 - 333710537092*_tmp0*_tmp10*_tmp24*_tmp28*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp13*_tmp14*_tmp3*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp2*_tmp28*_tmp3*_tmp7 - 38824076505*_tmp1*_tmp10*_tmp6 + _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73
-    _tmp75 = -_tmp74
-    _tmp76 = _tmp75*wrist_1_dot
-    _tmp77 = (1/10000000000000)*shoulder_lift_dot
+    _tmp231 = _tmp24 - 1
+    _tmp356 = _tmp1*_tmp315
+    _tmp357 = _tmp314*_tmp7
+    _tmp358 = _tmp356 - _tmp357
+    _tmp56 = 83427634273*_tmp231*_tmp358*_tmp54
+    _tmp359 = 83427634273*_tmp24
+    _tmp236 = _tmp359 + 549677365727
+    _tmp360 = (1/2500000000000)*wrist_2_dot
+    _tmp57 = _tmp360*(-_tmp236*_tmp358 + _tmp56)
+    _tmp361 = _tmp353 + _tmp354
+    _tmp362 = _tmp231*_tmp28
+    _tmp363 = _tmp347*_tmp358 - _tmp361*_tmp362
+    _tmp364 = 333710537092*_tmp0
+    _tmp406 = _tmp363*_tmp364
+    _tmp74 = -38824076505*_tmp356 + 38824076505*_tmp357 + _tmp406
     _tmp78 = wrist_1_dot**2
-    _tmp79 = 1542852382325*_tmp23
-    _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
+    _tmp365 = _tmp1*_tmp6
+    _tmp80 = 1542852382325*_tmp2*_tmp7 - 1542852382325*_tmp365 - _tmp74
     _tmp81 = elbow_dot**2
     _tmp82 = shoulder_lift_dot**2
-    _tmp83 = _tmp23*_tmp3
     _tmp84 = _tmp7**2
     _tmp85 = _tmp2**2
     _tmp86 = _tmp3**2
-    _tmp87 = _tmp28*_tmp84
-    _tmp88 = _tmp24*_tmp87
-    _tmp89 = _tmp28*_tmp85
-    _tmp90 = _tmp24*_tmp89
-    _tmp91 = _tmp28*_tmp86
-    _tmp92 = 2*_tmp87
-    _tmp93 = 2*_tmp89
-    _tmp94 = _tmp1*_tmp7
-    _tmp95 = _tmp15*_tmp85
-    _tmp96 = 2*_tmp95
-    _tmp97 = _tmp15*_tmp86
-    _tmp98 = 2*_tmp97
-    _tmp99 = _tmp2*_tmp6
-    _tmp100 = _tmp15*_tmp84
-    _tmp101 = 2*_tmp100
-    _tmp102 = _tmp10*_tmp3
-    _tmp103 = _tmp11*_tmp23
-    _tmp104 = 4*_tmp103
-    _tmp105 = 2*_tmp42
-    _tmp106 = 4*_tmp102
-    _tmp107 = _tmp105*_tmp94
-    _tmp108 = _tmp105*_tmp99
-    _tmp109 = _tmp102*_tmp15
-    _tmp110 = _tmp85*_tmp88
-    _tmp111 = 4*_tmp86
-    _tmp112 = -4*_tmp1*_tmp10*_tmp24*_tmp28*_tmp3*_tmp7*_tmp85 - 2*_tmp1*_tmp10*_tmp28*_tmp3*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp13*_tmp14*_tmp7 - 4*_tmp1*_tmp2*_tmp24*_tmp28*_tmp6*_tmp7*_tmp86 - 2*_tmp1*_tmp2*_tmp28*_tmp6*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp13*_tmp14*_tmp3 - 4*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp84 - 2*_tmp10*_tmp2*_tmp28*_tmp3*_tmp6 + _tmp101*_tmp102 + _tmp101*_tmp99 + _tmp102*_tmp107 + _tmp102*_tmp108 + _tmp102*_tmp96 + _tmp103*_tmp105 + _tmp104*_tmp109 + _tmp104*_tmp91 + _tmp106*_tmp87*_tmp99 + _tmp106*_tmp89*_tmp94 + _tmp110*_tmp111 - 4*_tmp13*_tmp14*_tmp2*_tmp6*_tmp84*_tmp86 - _tmp13*_tmp14*_tmp2*_tmp6 - 2*_tmp24*_tmp28*_tmp84*_tmp85 - 2*_tmp24*_tmp28*_tmp84*_tmp86 - 2*_tmp24*_tmp28*_tmp85*_tmp86 - _tmp24*_tmp28 + _tmp24*_tmp91 - 4*_tmp28*_tmp84*_tmp85*_tmp86 - _tmp28*_tmp84 - _tmp28*_tmp85 - _tmp28*_tmp86 + _tmp28 + _tmp85*_tmp92 + _tmp86*_tmp92 + _tmp86*_tmp93 + _tmp88 + _tmp90 + _tmp94*_tmp96 + _tmp94*_tmp98 + _tmp98*_tmp99
-    _tmp113 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp114 = _tmp0*shoulder_pan_dot
-    _tmp115 = 2*_tmp91
-    _tmp116 = _tmp15*_tmp54
-    _tmp117 = _tmp116*_tmp86
-    _tmp118 = _tmp15*_tmp94
-    _tmp119 = 2*_tmp102
-    _tmp120 = _tmp15*_tmp99
-    _tmp121 = 2*_tmp116
-    _tmp122 = _tmp102*_tmp121
-    _tmp123 = 8*_tmp86
-    _tmp124 = _tmp84*_tmp85
-    _tmp125 = -4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp54*_tmp7*_tmp85 - 4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp7*_tmp85 - 8*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp54*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp85 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp86 - 4*_tmp1*_tmp28*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp28*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp54*_tmp6*_tmp84 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp6*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp85 - 4*_tmp10*_tmp28*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp28*_tmp3 + _tmp100*_tmp111*_tmp85 + _tmp100 + _tmp102*_tmp104*_tmp28 + _tmp102*_tmp105 + 8*_tmp102*_tmp110 + _tmp102*_tmp92 + _tmp102*_tmp93 + _tmp103*_tmp121 + 2*_tmp103*_tmp15 + _tmp107 + _tmp108 + _tmp115*_tmp94 + _tmp115*_tmp99 + _tmp116*_tmp84 + _tmp116*_tmp85 + 4*_tmp117*_tmp124 + _tmp117 + _tmp118*_tmp119 + _tmp119*_tmp120 + _tmp122*_tmp94 + _tmp122*_tmp99 + _tmp123*_tmp88*_tmp99 + _tmp123*_tmp90*_tmp94 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp54*_tmp85*_tmp86 - _tmp13*_tmp14*_tmp54 - 2*_tmp13*_tmp14*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp85*_tmp86 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp84 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp86 - 4*_tmp2*_tmp28*_tmp6*_tmp84*_tmp86 - _tmp2*_tmp28*_tmp6 + _tmp92*_tmp99 + _tmp93*_tmp94 + _tmp95 + _tmp97
-    _tmp126 = shoulder_pan_dot*wrist_3_dot
-    _tmp127 = 139521246075*_tmp3
-    _tmp128 = 279042492150*_tmp3
-    _tmp129 = _tmp128*_tmp84
-    _tmp130 = 139521246075*_tmp10
-    _tmp131 = _tmp84*_tmp99
-    _tmp132 = _tmp85*_tmp94
-    _tmp133 = 279042492150*_tmp10
-    _tmp134 = 151170247500*_tmp8
-    _tmp135 = _tmp1*_tmp85
-    _tmp136 = _tmp10*_tmp135
-    _tmp137 = _tmp12*_tmp6
-    _tmp138 = _tmp23*_tmp4
-    _tmp139 = 333710537092*_tmp24
-    _tmp140 = _tmp139*_tmp94
-    _tmp141 = _tmp139*_tmp99
-    _tmp142 = _tmp102*_tmp139
-    _tmp143 = 333710537092*_tmp54
-    _tmp144 = 8592446550810*_tmp102
-    _tmp145 = 8592446550810*_tmp86
-    _tmp146 = _tmp102*_tmp124
-    _tmp147 = 17184893101620*_tmp86
-    _tmp148 = 667421074184*_tmp54
-    _tmp149 = _tmp131*_tmp148
-    _tmp150 = _tmp102*_tmp148
-    _tmp151 = _tmp150*_tmp84
-    _tmp152 = 667421074184*_tmp15
-    _tmp153 = _tmp132*_tmp148
-    _tmp154 = _tmp150*_tmp85
-    _tmp155 = _tmp148*_tmp86
-    _tmp156 = _tmp155*_tmp94
-    _tmp157 = _tmp155*_tmp99
-    _tmp158 = 667421074184*_tmp24
-    _tmp159 = _tmp102*_tmp158
-    _tmp160 = _tmp158*_tmp86
-    _tmp161 = 1334842148368*_tmp24
-    _tmp162 = _tmp146*_tmp161
-    _tmp163 = _tmp161*_tmp86
-    _tmp164 = _tmp131*_tmp163
-    _tmp165 = _tmp132*_tmp163
-    _tmp166 = 1334842148368*_tmp54
-    _tmp167 = 1334842148368*_tmp87
-    _tmp168 = _tmp166*_tmp86
-    _tmp169 = 2669684296736*_tmp87
-    _tmp170 = _tmp102*_tmp103
-    _tmp171 = 1334842148368*_tmp109
-    _tmp172 = _tmp161*_tmp170
-    _tmp173 = 2669684296736*_tmp102*_tmp118*_tmp89 + _tmp102*_tmp120*_tmp169 + _tmp102*_tmp143 - 4296223275405*_tmp102 + 2669684296736*_tmp103*_tmp15*_tmp91 - 1334842148368*_tmp103*_tmp29 - _tmp127 - _tmp131*_tmp147 + _tmp131*_tmp158 + _tmp131*_tmp168 - _tmp132*_tmp147 + _tmp132*_tmp158 + _tmp132*_tmp168 - _tmp140*_tmp54 - _tmp140 - _tmp141*_tmp54 - _tmp141 - _tmp142*_tmp54 - _tmp142 + _tmp143*_tmp94 + _tmp143*_tmp99 + _tmp144*_tmp84 + _tmp144*_tmp85 + _tmp145*_tmp94 + _tmp145*_tmp99 + _tmp146*_tmp166 - 17184893101620*_tmp146 + _tmp149*_tmp24 - _tmp149 + _tmp151*_tmp24 - _tmp151 - _tmp152*_tmp87 - _tmp152*_tmp89 - _tmp152*_tmp91 + _tmp153*_tmp24 - _tmp153 + _tmp154*_tmp24 - _tmp154 + _tmp156*_tmp24 - _tmp156 + _tmp157*_tmp24 - _tmp157 + _tmp159*_tmp84 + _tmp159*_tmp85 + _tmp160*_tmp94 + _tmp160*_tmp99 - _tmp162*_tmp54 - _tmp162 - _tmp164*_tmp54 - _tmp164 - _tmp165*_tmp54 - _tmp165 - _tmp166*_tmp170 + _tmp167*_tmp95 + _tmp167*_tmp97 - _tmp169*_tmp86*_tmp95 + 17184893101620*_tmp170 - _tmp171*_tmp28*_tmp94 - _tmp171*_tmp28*_tmp99 + _tmp172*_tmp54 + _tmp172 + 333710537092*_tmp29 + 1334842148368*_tmp89*_tmp97
-    _tmp174 = -_tmp134*_tmp85 + 151170247500*_tmp136 + 151170247500*_tmp137 + 151170247500*_tmp138 + _tmp173
-    _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp84 + _tmp127*_tmp85 - _tmp129*_tmp85 - _tmp130*_tmp94 - _tmp130*_tmp99 + _tmp131*_tmp133 + 8592446550810*_tmp131 + _tmp132*_tmp133 + 8592446550810*_tmp132 + _tmp174 - 4296223275405*_tmp94 - 4296223275405*_tmp99
-    _tmp176 = shoulder_pan_dot*wrist_1_dot
-    _tmp177 = 13589453837500*_tmp1
-    _tmp178 = _tmp11*_tmp6
-    _tmp179 = 558084984300*_tmp3
-    _tmp180 = 558084984300*_tmp10
-    _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
-    _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
-    _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
+    _tmp366 = 2*_tmp85
+    _tmp245 = _tmp366 - 1
+    _tmp367 = 2*_tmp84
+    _tmp331 = _tmp367 - 1
+    _tmp368 = 2*_tmp86
+    _tmp251 = _tmp368 - 1
+    _tmp369 = _tmp351*_tmp352
+    _tmp256 = _tmp251 + 4*_tmp369
+    _tmp335 = _tmp251*_tmp366 - _tmp256
+    _tmp370 = _tmp1*_tmp7
+    _tmp371 = _tmp335*_tmp370
+    _tmp372 = _tmp10*_tmp3
+    _tmp373 = _tmp2*_tmp6
+    _tmp374 = _tmp245*_tmp372 + _tmp251*_tmp373
+    _tmp259 = -_tmp331*_tmp374 - _tmp371
+    _tmp375 = _tmp335*_tmp84
+    _tmp376 = _tmp251*_tmp85
+    _tmp377 = 2*_tmp370*_tmp374
+    _tmp378 = 2*_tmp369
+    _tmp263 = _tmp375 - _tmp376 - _tmp377 + _tmp378 + _tmp86
+    _tmp264 = _tmp263 - 1
+    _tmp112 = _tmp259*_tmp347 + _tmp28*(_tmp24*_tmp264 - _tmp375 + _tmp376 + _tmp377 - _tmp378 - _tmp86 + 1)
+    _tmp125 = _tmp28*(2*_tmp24*(_tmp371 + _tmp372*(_tmp245*_tmp367 - _tmp366 + 1) + _tmp373*(_tmp251*_tmp367 - _tmp368 + 1)) + _tmp259) + _tmp347*(_tmp263 + _tmp264*_tmp54)
+    _tmp379 = _tmp2*_tmp365*_tmp7
+    _tmp407 = _tmp245*_tmp331
+    _tmp268 = -4*_tmp379 + _tmp407
+    _tmp346 = _tmp245*_tmp370 + _tmp331*_tmp373
+    _tmp380 = 333710537092*_tmp54
+    _tmp381 = 333710537092*_tmp348
+    _tmp382 = 8592446550810*_tmp85
+    _tmp383 = 8592446550810*_tmp84
+    _tmp384 = 1334842148368*_tmp348
+    _tmp173 = 333710537092*_tmp24*_tmp259*(_tmp54 + 1) + _tmp268*_tmp381 + _tmp3*(_tmp10*(-_tmp245*_tmp383 + _tmp268*_tmp380 + _tmp346*_tmp384 + 17184893101620*_tmp379 + _tmp382 - 4296223275405) - 139521246075) - _tmp346*_tmp380 + _tmp368*(_tmp370*(_tmp245*_tmp380 + _tmp373*_tmp384 - _tmp382 + 4296223275405) + _tmp373*(_tmp331*_tmp380 - _tmp383 + 4296223275405) - _tmp381*_tmp407)
+    _tmp385 = _tmp2*_tmp352
+    _tmp386 = _tmp3*_tmp85
+    _tmp387 = _tmp351*_tmp6
+    _tmp174 = 151170247500*_tmp1*(_tmp10*_tmp85 + _tmp385) + _tmp173 + 151170247500*_tmp7*(-_tmp386 + _tmp387)
+    _tmp388 = 9301416405*_tmp10
+    _tmp175 = _tmp174 + 139521246075*_tmp3*(-_tmp245*_tmp84 + _tmp85) + 15*_tmp370*(_tmp245*_tmp388 + 18602832810*_tmp385 + 572829770054*_tmp85 - 286414885027) + 15*_tmp373*(_tmp331*_tmp388 + 572829770054*_tmp84 - 286414885027)
+    _tmp389 = _tmp245*_tmp3
+    _tmp390 = 3100472135*_tmp10
+    _tmp391 = 2*_tmp373
+    _tmp181 = 90*_tmp370*(_tmp245*_tmp390 + 6200944270*_tmp385 - 167442572402*_tmp85 + 83721286201) + 279042492150*_tmp386 - 279042492150*_tmp387 + 90*_tmp84*(-3100472135*_tmp389 + _tmp391*(_tmp390 - 83721286201))
+    _tmp182 = -13589453837500*_tmp1*_tmp85 + _tmp174 + _tmp181 + 10*_tmp373*(753491575809 - 1358945383750*_tmp7)
+    _tmp392 = 3556947*_tmp10
+    _tmp281 = _tmp392 - 319751855
+    _tmp183 = 42500*_tmp1*(_tmp245*_tmp392 + 7113894*_tmp385 - 639503710*_tmp85 + 319751855) + _tmp173 + _tmp181 - 27565475010110*_tmp373 + 42500*_tmp7*(_tmp281*_tmp391 - 3556947*_tmp389)
     _tmp184 = shoulder_pan_dot**2
-    _tmp185 = (1/20000000000000)*_tmp184
-    _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
-    _tmp187 = -_tmp186
-    _tmp188 = -1700*_tmp1*_tmp10 + 1569*_tmp3 + 1700*_tmp8
-    _tmp189 = -_tmp188
-    _tmp190 = elbow_dot*shoulder_lift_dot
-    _tmp191 = elbow_dot*wrist_1_dot
-    _tmp192 = (3556947/400000000000)*_tmp189
-    _tmp193 = shoulder_lift_dot*wrist_1_dot
-    _tmp194 = -633105000000*_tmp12 + _tmp20*_tmp30 + _tmp22*_tmp30 + 633105000000*_tmp27 - _tmp30*_tmp71 + _tmp30*_tmp83 - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9
-    _tmp195 = _tmp48*shoulder_pan_dot
-    _tmp196 = 84555000000*_tmp3
-    _tmp197 = _tmp11*_tmp196 - _tmp196*_tmp23 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31
-    _tmp198 = (1/2500000000000)*_tmp126
-    _tmp199 = _tmp24 - 1
-    _tmp200 = -_tmp113*_tmp199
+    _tmp186 = -_tmp1*_tmp281 + 3556947*_tmp3*_tmp7
+    _tmp188 = -1700*_tmp1*_tmp10 + _tmp3*(1700*_tmp7 + 1569)
+    _tmp283 = 83427634273*_tmp349 + 633105000000*_tmp6
+    _tmp284 = -633105000000*_tmp2 + 83427634273*_tmp350
+    _tmp194 = _tmp1*(_tmp10*_tmp283 + _tmp284*_tmp3) + _tmp56 + _tmp7*(_tmp10*_tmp284 - _tmp283*_tmp3)
+    _tmp197 = _tmp31 - 84555000000*_tmp353 - 84555000000*_tmp354
     _tmp201 = _tmp54 - 1
-    _tmp202 = _tmp15*wrist_3_dot
-    _tmp203 = -83427634273/2500000000000*_tmp201*_tmp202
-    _tmp204 = _tmp200*_tmp62
-    _tmp205 = _tmp0*_tmp197*_tmp198 + _tmp0*_tmp49*(_tmp25 - 84555000000) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*elbow_dot + _tmp203*shoulder_lift_dot + _tmp203*wrist_1_dot + _tmp204*shoulder_lift_dot + _tmp204*wrist_1_dot
-    _tmp206 = (5580849843/800000000000)*_tmp3
-    _tmp207 = (5580849843/400000000000)*_tmp3
-    _tmp208 = _tmp25 + 1127365727
-    _tmp209 = _tmp208*_tmp32
-    _tmp210 = _tmp0*_tmp209
-    _tmp211 = _tmp199*_tmp62
-    _tmp212 = (83427634273/2500000000000)*_tmp211
-    _tmp213 = (83427634273/5000000000000)*_tmp81
-    _tmp214 = (83427634273/5000000000000)*_tmp211
-    _tmp215 = 1127365727*_tmp28
-    _tmp216 = _tmp12*_tmp215 - _tmp215*_tmp27 + _tmp215*_tmp5 + _tmp215*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47
-    _tmp217 = -1/2500000000000*_tmp194
-    _tmp218 = _tmp217*shoulder_pan_dot
-    _tmp219 = (83427634273/5000000000000)*_tmp184
-    _tmp220 = _tmp208*_tmp48
-    _tmp221 = _tmp0*_tmp220
-    _tmp222 = _tmp15*_tmp201
-    _tmp223 = (83427634273/2500000000000)*_tmp222
-    _tmp224 = (83427634273/5000000000000)*_tmp222
-    _tmp225 = -1/2500000000000*_tmp197
-    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
-    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
-    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
-    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
-    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
-    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    _tmp286 = elbow_dot + shoulder_lift_dot
+    _tmp287 = _tmp286 + wrist_1_dot
+    _tmp291 = _tmp359 - 84555000000
+    _tmp393 = _tmp197*shoulder_pan_dot
+    _tmp394 = 83427634273*_tmp347
+    _tmp395 = 2*shoulder_pan_dot
+    _tmp396 = 83427634273*wrist_2_dot
+    _tmp397 = 83427634273*_tmp362
+    _tmp205 = _tmp355*(_tmp0*_tmp393 - _tmp201*_tmp287*_tmp394) + (1/5000000000000)*wrist_2_dot*(2*_tmp0*(-_tmp287*_tmp397 + _tmp291*wrist_3_dot) + _tmp194*_tmp395 + _tmp348*_tmp396)
+    _tmp293 = _tmp359 + 1127365727
+    _tmp294 = -_tmp361*_tmp394
+    _tmp398 = -_tmp28*_tmp358
+    _tmp216 = _tmp293*_tmp398 + _tmp294
+    _tmp295 = 10000000000000*_tmp57 - _tmp74*wrist_1_dot
+    _tmp297 = 7764815301*_tmp10 - 308570476465
+    _tmp399 = 2*elbow_dot
+    _tmp301 = _tmp399*shoulder_lift_dot + _tmp81
+    _tmp400 = 2*wrist_1_dot
+    _tmp303 = _tmp286*_tmp400 + _tmp78
+    _tmp307 = _tmp399*(shoulder_lift_dot + wrist_1_dot) + _tmp400*shoulder_lift_dot + _tmp78 + _tmp81 + _tmp82
+    _tmp401 = (1/5000000000000)*_tmp0
+    _tmp403 = (1/20000000000000)*_tmp184
+    _tmp404 = (3556947/800000000000)*_tmp188
+    _tmp405 = (5580849843/800000000000)*_tmp3
+    _out_0_0 = _tmp355*wrist_2_dot*(_tmp291*_tmp398 + _tmp294) + _tmp401*(5000000000000*_tmp287*_tmp33 + _tmp396*(-_tmp112*_tmp395 + _tmp13*_tmp14*_tmp358*wrist_2_dot)) + _tmp57*wrist_1_dot - 1/20000000000000*_tmp74*_tmp78 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(5*_tmp2*(-7764815301*_tmp1*_tmp3 - _tmp297*_tmp7 + 1633996835500) - _tmp406 + 5*_tmp6*(_tmp1*_tmp297 - 7764815301*_tmp3*_tmp7)) + (1/10000000000000)*elbow_dot*(_tmp182*shoulder_pan_dot + _tmp295 + _tmp80*shoulder_lift_dot) + (1/10000000000000)*shoulder_lift_dot*(_tmp183*shoulder_pan_dot + _tmp295) + (1/10000000000000)*shoulder_pan_dot*(-333710537092*_tmp125*wrist_3_dot + _tmp175*wrist_1_dot)
+    _out_1_0 = -_tmp183*_tmp403 - 17/8000000000*_tmp186*_tmp301 + _tmp205 - _tmp303*_tmp404
+    _out_2_0 = -_tmp182*_tmp403 + (17/8000000000)*_tmp186*_tmp82 + _tmp205 - _tmp303*_tmp405
+    _out_3_0 = -_tmp175*_tmp403 + _tmp205 + _tmp301*_tmp405 + _tmp404*_tmp82
+    _out_4_0 = -83427634273/2500000000000*_tmp347*wrist_2_dot*wrist_3_dot + _tmp401*(83427634273*_tmp112*_tmp184 + 2*_tmp287*_tmp293*wrist_3_dot + _tmp307*_tmp397) + (1/2500000000000)*shoulder_pan_dot*(-_tmp194*_tmp287 + _tmp216*wrist_3_dot)
+    _out_5_0 = -1/2500000000000*_tmp0*_tmp287*(_tmp293*wrist_2_dot + _tmp393) + (83427634273/5000000000000)*_tmp125*_tmp184 + (83427634273/5000000000000)*_tmp13*_tmp14*(_tmp201*_tmp307 + wrist_2_dot**2) - _tmp216*_tmp360*shoulder_pan_dot
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_BIAS_PACK = struct.Struct("6d").pack_into
 
 
 def bias(q, qd, p):
     r"""Velocity terms V(q, q') (Christoffel form).
 
-    Returns shape (..., 6). Operations after CSE: 1170.
+    Returns shape (..., 6). Operations after CSE: 484.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _qd = _asarray(qd, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
-        return _array(_res, _float)
-    return _batched(_bias_rows, (_q, _qd, _p,), (6,))
+    _q = q
+    _qd = qd
+    _p = p
+    if not (type(_q) is _ndarray and type(_qd) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _qd.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _qd = _asarray(qd, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _qd.ndim == 1 and _p.ndim == 1):
+            return _batched(_bias_rows, (_q, _qd, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _bias_single(_q.tolist(), _qd.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_bias_rows, (_q[None, :], _qd[None, :], _p[None, :], ), (6,))[0]
+    _out = _empty((6,))
+    _BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _input_matrix_constants(_p):
     """The terms of input_matrix that read the parameters alone."""
-    _out_0_0 = 1
-    _out_1_1 = 1
-    _out_2_2 = 1
-    _out_3_3 = 1
-    _out_4_4 = 1
-    _out_5_5 = 1
+    _out_0_0 = 1.0
+    _out_1_1 = 1.0
+    _out_2_2 = 1.0
+    _out_3_3 = 1.0
+    _out_4_4 = 1.0
+    _out_5_5 = 1.0
     return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
 
 
@@ -875,40 +633,49 @@ def _input_matrix_rows(_q, _p):
     return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_INPUT_MATRIX_PACK = struct.Struct("36d").pack_into
+
+
 def input_matrix(q, p):
     r"""Input matrix E(q).
 
     Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_input_matrix_rows, (_q, _p,), (6, 6))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _INPUT_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _input_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _INPUT_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _input_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_input_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _INPUT_MATRIX_CONSTANTS[0]
-            _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((6, 6))
-    return _batched(_input_matrix_rows, (_q, _p,), (6, 6))
+        _INPUT_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6, 6))
+    _INPUT_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _null_space_constants(_p):
     """The terms of null_space that read the parameters alone."""
-    _out_0_0 = 1
-    _out_1_1 = 1
-    _out_2_2 = 1
-    _out_3_3 = 1
-    _out_4_4 = 1
-    _out_5_5 = 1
+    _out_0_0 = 1.0
+    _out_1_1 = 1.0
+    _out_2_2 = 1.0
+    _out_3_3 = 1.0
+    _out_4_4 = 1.0
+    _out_5_5 = 1.0
     return (_out_0_0, _out_1_1, _out_2_2, _out_3_3, _out_4_4, _out_5_5,)
 
 
@@ -936,30 +703,39 @@ def _null_space_rows(_q, _p):
     return [_out_0_0, 0, 0, 0, 0, 0, 0, _out_1_1, 0, 0, 0, 0, 0, 0, _out_2_2, 0, 0, 0, 0, 0, 0, _out_3_3, 0, 0, 0, 0, 0, 0, _out_4_4, 0, 0, 0, 0, 0, 0, _out_5_5]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_NULL_SPACE_PACK = struct.Struct("36d").pack_into
+
+
 def null_space(q, p):
     r"""Null-space basis S(q), q' = S eta.
 
     Returns shape (..., 6, 6). Operations after CSE: 0.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_null_space_rows, (_q, _p,), (6, 6))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _NULL_SPACE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _null_space_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _NULL_SPACE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _null_space_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_null_space_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _NULL_SPACE_CONSTANTS[0]
-            _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((6, 6))
-    return _batched(_null_space_rows, (_q, _p,), (6, 6))
+        _NULL_SPACE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6, 6))
+    _NULL_SPACE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_mass_matrix_constants(_p):
@@ -982,111 +758,76 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
     _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
     _tmp7 = (_tmp6*_tmp6)
-    _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
     _tmp10 = (_tmp9*_tmp9)
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
     _tmp16 = (_tmp15*_tmp15)
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
     _tmp25 = math.sin(shoulder_lift)
     _tmp26 = math.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp4*_tmp6
-    _tmp35 = _tmp25*_tmp34
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp35
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp35
-    _tmp47 = _tmp2*_tmp43
-    _tmp48 = _tmp45*_tmp7
-    _tmp49 = _tmp40*_tmp5
-    _tmp50 = _tmp15*math.sin(wrist_3)
-    _tmp51 = _tmp50*_tmp9
-    _tmp52 = (83427634273/2500000000000)*_tmp51
-    _tmp53 = _tmp0*_tmp26
-    _tmp54 = _tmp25*_tmp6
-    _tmp55 = _tmp2*_tmp4
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp46
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp47*_tmp59
-    _tmp61 = _tmp48*_tmp59
-    _tmp62 = _tmp49*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = (83427634273/1250000000000)*_tmp51
-    _tmp65 = _tmp1*_tmp64
-    _tmp66 = _tmp64*_tmp7
-    _tmp67 = _tmp5*_tmp64
-    _tmp68 = (83427634273/625000000000)*_tmp51
-    _tmp69 = _tmp5*_tmp68
-    _tmp70 = _tmp11*_tmp16
-    _tmp71 = _tmp11 - _tmp70
-    _tmp72 = _tmp25*_tmp26
-    _tmp73 = _tmp4*_tmp72
-    _tmp74 = (7764815301/4000000000000)*_tmp2
-    _tmp75 = _tmp0*_tmp34
-    _tmp76 = _tmp2*_tmp72
+    _tmp135 = _tmp16 - 1.0
+    _tmp136 = _tmp10*_tmp135
+    _tmp142 = (83427634273/5000000000000)*_tmp136
     _tmp77 = math.sin(wrist_2)
-    _tmp78 = (83427634273/5000000000000)*_tmp77
-    _tmp79 = _tmp78*_tmp9
-    _tmp80 = _tmp27*_tmp4
-    _tmp81 = _tmp29*_tmp6
-    _tmp82 = _tmp50*_tmp78
-    _tmp83 = _tmp2*_tmp82
-    _tmp84 = _tmp17*_tmp77*_tmp9
-    _tmp85 = -_tmp27*_tmp74 + _tmp27*_tmp83 - _tmp39*_tmp74 + _tmp39*_tmp83 + _tmp44*_tmp79 - _tmp44*_tmp84 + _tmp73*_tmp82 - 7764815301/4000000000000*_tmp73 - _tmp75*_tmp82 + (7764815301/4000000000000)*_tmp75 - _tmp76*_tmp79 + _tmp76*_tmp84 + _tmp79*_tmp80 + _tmp79*_tmp81 - _tmp80*_tmp84 - _tmp81*_tmp84
-    _tmp86 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp85
+    _tmp102 = _tmp2*_tmp6 + _tmp25*_tmp4
+    _tmp103 = _tmp102*_tmp26
+    _tmp104 = _tmp2*_tmp25
+    _tmp137 = _tmp4*_tmp6
+    _tmp105 = _tmp104 - _tmp137
+    _tmp106 = _tmp15*math.sin(wrist_3)
+    _tmp107 = (83427634273/5000000000000)*_tmp77
+    _tmp138 = _tmp0*_tmp105
+    _tmp139 = _tmp0*_tmp102
+    _tmp85 = -7764815301/4000000000000*_tmp103 + _tmp107*(_tmp106*(_tmp103 + _tmp138) + _tmp9*(-_tmp135*_tmp139 + _tmp26*(-_tmp104 + _tmp105*_tmp16 + _tmp137))) - 7764815301/4000000000000*_tmp138
+    _tmp86 = (61714095293/800000000000)*_tmp0*_tmp25 + (61714095293/800000000000)*_tmp26*_tmp6 + _tmp85
     _tmp87 = (3267993671/8000000000)*_tmp25 + _tmp86
-    _tmp88 = (1182782365727/5000000000000)*_tmp2
-    _tmp89 = _tmp17*_tmp2
-    _tmp90 = (83427634273/5000000000000)*_tmp51
-    _tmp91 = _tmp17*_tmp73 - _tmp17*_tmp75 + _tmp27*_tmp88 + _tmp27*_tmp89 + _tmp39*_tmp88 + _tmp39*_tmp89 + _tmp44*_tmp90 + (1182782365727/5000000000000)*_tmp73 - 1182782365727/5000000000000*_tmp75 - _tmp76*_tmp90 + _tmp80*_tmp90 + _tmp81*_tmp90
-    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp2*_tmp25*_tmp26 - _tmp44 - _tmp80 - _tmp81)
-    _tmp93 = _tmp17 + _tmp71
-    _tmp94 = _tmp3 + _tmp93
+    _tmp108 = _tmp106*_tmp9
+    _tmp109 = 83427634273.0*_tmp108
+    _tmp110 = 83427634273.0*_tmp16 + 1182782365727.0
+    _tmp111 = _tmp109*_tmp25 - _tmp110*_tmp6
+    _tmp112 = _tmp109*_tmp6 + _tmp110*_tmp25
+    _tmp91 = (1/5000000000000)*_tmp0*(_tmp111*_tmp4 + _tmp112*_tmp2) + (1/5000000000000)*_tmp26*(-_tmp111*_tmp2 + _tmp112*_tmp4)
+    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp105*_tmp26 - _tmp139)
+    _tmp113 = (83427634273/5000000000000)*_tmp16
+    _tmp93 = _tmp113 - _tmp142
+    _tmp94 = (5580849843/400000000000)*_tmp2 + _tmp93
     _tmp95 = _tmp94 - 1707005575809/2000000000000
-    _tmp96 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
+    _tmp114 = _tmp26*_tmp4
+    _tmp96 = (60468099/8000000000)*_tmp0*_tmp2 + (60468099/8000000000)*_tmp114
     _tmp97 = (1087156307/1600000000)*_tmp0 - _tmp95 - _tmp96
     _tmp98 = (5580849843/800000000000)*_tmp2 + _tmp93 - 1031403344919/4000000000000
     _tmp99 = -_tmp96 - _tmp98
-    _tmp100 = (85682365727/5000000000000)*_tmp9
-    _tmp101 = -_tmp98
-    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
-    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _tmp115 = _tmp108*_tmp4
+    _tmp117 = 333710537092.0*_tmp16 + 4296223275405.0
+    _tmp143 = _tmp117 + 333710537092.0*_tmp136
+    _tmp119 = 2.0*_tmp5
+    _tmp120 = _tmp119 - 1.0
+    _tmp121 = 333710537092.0*_tmp108
+    _tmp122 = 4296223275405.0*_tmp5
+    _tmp123 = _tmp2*(667421074184.0*_tmp115 + 139521246075.0)
+    _tmp140 = _tmp120*_tmp16
+    _tmp126 = 166855268546.0*_tmp10
+    _tmp144 = _tmp122 - _tmp123 + 166855268546.0*_tmp140
+    _tmp127 = _tmp126*(_tmp120 - _tmp140) - _tmp144
+    _tmp128 = _tmp127 - 3767457879045.0
+    _tmp129 = 2.0*_tmp1
+    _tmp131 = 75585123750.0*_tmp2
+    _tmp133 = _tmp106*_tmp107
+    _tmp134 = (85682365727/5000000000000)*_tmp9
+    _tmp141 = _tmp120*_tmp121
+    _tmp146 = _tmp143*_tmp2 + 139521246075.0
+    _tmp147 = 1.0 - _tmp129
+    _out_0_0 = (1/10000000000000)*_tmp0*_tmp26*(_tmp141 + _tmp146*_tmp4) + (1/10000000000000)*_tmp1*_tmp128 - _tmp142 + (1/20000000000000)*_tmp143*_tmp5 - 1/10000000000000*_tmp2*(333710537092.0*_tmp115 + 139521246075.0) + (1/10000000000000)*_tmp25*_tmp6*(_tmp141*_tmp147 + 2.0*_tmp26*(_tmp0*_tmp128 + _tmp131 - 6794726918750.0) + _tmp4*(-151170247500.0*_tmp0 - 279042492150.0*_tmp1 + _tmp143*_tmp147*_tmp2 + 139521246075.0)) + (1/10000000000000)*_tmp7*(2.0*_tmp0*(-_tmp131 + _tmp26*(-_tmp141 - _tmp146*_tmp4) + 6794726918750.0) - 151170247500.0*_tmp114 + _tmp127 + _tmp129*(_tmp126*(-_tmp119 + _tmp140 + 1.0) + _tmp144 + 3767457879045.0) + 13782737505055.0) + 20623041469853/20000000000000
+    _out_1_1 = (17/4000000000)*_tmp0*(319751855.0 - 3556947.0*_tmp2) - 60468099/4000000000*_tmp114 - _tmp94 + 5247259452629/2000000000000
     _out_2_2 = -_tmp95
-    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
-    _out_4_4 = _tmp17 + 1182782365727/5000000000000
-    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
+    _out_2_3 = -_tmp98
+    _out_3_2 = -_tmp98
+    _out_3_3 = -_tmp113 + _tmp142 + 1031403344919/4000000000000
+    _out_4_4 = _tmp113 + 1182782365727/5000000000000
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp133, _tmp134, _tmp86, _tmp97, _out_2_2, _out_2_3, _tmp133, _tmp134, _tmp85, _tmp99, _out_3_2, _out_3_3, _tmp133, _tmp134, _tmp91, _tmp133, _tmp133, _tmp133, _out_4_4, 0, _tmp92, _tmp134, _tmp134, _tmp134, 0, _out_5_5]
 
 
 def _reduced_mass_matrix_rows(_q, _p):
@@ -1095,138 +836,112 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp0 = np.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = np.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = np.cos(wrist_1)
     _tmp5 = _tmp4**2
     _tmp6 = np.cos(shoulder_lift)
     _tmp7 = _tmp6**2
-    _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = np.cos(wrist_2)
     _tmp10 = _tmp9**2
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
     _tmp15 = np.cos(wrist_3)
     _tmp16 = _tmp15**2
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
     _tmp25 = np.sin(shoulder_lift)
     _tmp26 = np.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp4*_tmp6
-    _tmp35 = _tmp25*_tmp34
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp35
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp35
-    _tmp47 = _tmp2*_tmp43
-    _tmp48 = _tmp45*_tmp7
-    _tmp49 = _tmp40*_tmp5
-    _tmp50 = _tmp15*np.sin(wrist_3)
-    _tmp51 = _tmp50*_tmp9
-    _tmp52 = (83427634273/2500000000000)*_tmp51
-    _tmp53 = _tmp0*_tmp26
-    _tmp54 = _tmp25*_tmp6
-    _tmp55 = _tmp2*_tmp4
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp46
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp47*_tmp59
-    _tmp61 = _tmp48*_tmp59
-    _tmp62 = _tmp49*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = (83427634273/1250000000000)*_tmp51
-    _tmp65 = _tmp1*_tmp64
-    _tmp66 = _tmp64*_tmp7
-    _tmp67 = _tmp5*_tmp64
-    _tmp68 = (83427634273/625000000000)*_tmp51
-    _tmp69 = _tmp5*_tmp68
-    _tmp70 = _tmp11*_tmp16
-    _tmp71 = _tmp11 - _tmp70
-    _tmp72 = _tmp25*_tmp26
-    _tmp73 = _tmp4*_tmp72
-    _tmp74 = (7764815301/4000000000000)*_tmp2
-    _tmp75 = _tmp0*_tmp34
-    _tmp76 = _tmp2*_tmp72
+    _tmp135 = _tmp16 - 1
+    _tmp136 = _tmp10*_tmp135
+    _tmp142 = (83427634273/5000000000000)*_tmp136
     _tmp77 = np.sin(wrist_2)
-    _tmp78 = (83427634273/5000000000000)*_tmp77
-    _tmp79 = _tmp78*_tmp9
-    _tmp80 = _tmp27*_tmp4
-    _tmp81 = _tmp29*_tmp6
-    _tmp82 = _tmp50*_tmp78
-    _tmp83 = _tmp2*_tmp82
-    _tmp84 = _tmp17*_tmp77*_tmp9
-    _tmp85 = -_tmp27*_tmp74 + _tmp27*_tmp83 - _tmp39*_tmp74 + _tmp39*_tmp83 + _tmp44*_tmp79 - _tmp44*_tmp84 + _tmp73*_tmp82 - 7764815301/4000000000000*_tmp73 - _tmp75*_tmp82 + (7764815301/4000000000000)*_tmp75 - _tmp76*_tmp79 + _tmp76*_tmp84 + _tmp79*_tmp80 + _tmp79*_tmp81 - _tmp80*_tmp84 - _tmp81*_tmp84
-    _tmp86 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp85
+    _tmp102 = _tmp2*_tmp6 + _tmp25*_tmp4
+    _tmp103 = _tmp102*_tmp26
+    _tmp104 = _tmp2*_tmp25
+    _tmp137 = _tmp4*_tmp6
+    _tmp105 = _tmp104 - _tmp137
+    _tmp106 = _tmp15*np.sin(wrist_3)
+    _tmp107 = (83427634273/5000000000000)*_tmp77
+    _tmp138 = _tmp0*_tmp105
+    _tmp139 = _tmp0*_tmp102
+    _tmp85 = -7764815301/4000000000000*_tmp103 + _tmp107*(_tmp106*(_tmp103 + _tmp138) + _tmp9*(-_tmp135*_tmp139 + _tmp26*(-_tmp104 + _tmp105*_tmp16 + _tmp137))) - 7764815301/4000000000000*_tmp138
+    _tmp86 = (61714095293/800000000000)*_tmp0*_tmp25 + (61714095293/800000000000)*_tmp26*_tmp6 + _tmp85
     _tmp87 = (3267993671/8000000000)*_tmp25 + _tmp86
-    _tmp88 = (1182782365727/5000000000000)*_tmp2
-    _tmp89 = _tmp17*_tmp2
-    _tmp90 = (83427634273/5000000000000)*_tmp51
-    _tmp91 = _tmp17*_tmp73 - _tmp17*_tmp75 + _tmp27*_tmp88 + _tmp27*_tmp89 + _tmp39*_tmp88 + _tmp39*_tmp89 + _tmp44*_tmp90 + (1182782365727/5000000000000)*_tmp73 - 1182782365727/5000000000000*_tmp75 - _tmp76*_tmp90 + _tmp80*_tmp90 + _tmp81*_tmp90
-    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp2*_tmp25*_tmp26 - _tmp44 - _tmp80 - _tmp81)
-    _tmp93 = _tmp17 + _tmp71
-    _tmp94 = _tmp3 + _tmp93
+    _tmp108 = _tmp106*_tmp9
+    _tmp109 = 83427634273*_tmp108
+    _tmp110 = 83427634273*_tmp16 + 1182782365727
+    _tmp111 = _tmp109*_tmp25 - _tmp110*_tmp6
+    _tmp112 = _tmp109*_tmp6 + _tmp110*_tmp25
+    _tmp91 = (1/5000000000000)*_tmp0*(_tmp111*_tmp4 + _tmp112*_tmp2) + (1/5000000000000)*_tmp26*(-_tmp111*_tmp2 + _tmp112*_tmp4)
+    _tmp92 = (85682365727/5000000000000)*_tmp77*(_tmp105*_tmp26 - _tmp139)
+    _tmp113 = (83427634273/5000000000000)*_tmp16
+    _tmp93 = _tmp113 - _tmp142
+    _tmp94 = (5580849843/400000000000)*_tmp2 + _tmp93
     _tmp95 = _tmp94 - 1707005575809/2000000000000
-    _tmp96 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
+    _tmp114 = _tmp26*_tmp4
+    _tmp96 = (60468099/8000000000)*_tmp0*_tmp2 + (60468099/8000000000)*_tmp114
     _tmp97 = (1087156307/1600000000)*_tmp0 - _tmp95 - _tmp96
     _tmp98 = (5580849843/800000000000)*_tmp2 + _tmp93 - 1031403344919/4000000000000
     _tmp99 = -_tmp96 - _tmp98
-    _tmp100 = (85682365727/5000000000000)*_tmp9
-    _tmp101 = -_tmp98
-    _out_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp54*_tmp69 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 - _tmp18*_tmp55*_tmp68 + (753491575809/1000000000000)*_tmp18 + _tmp2*_tmp27*_tmp44*_tmp68 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + (5580849843/400000000000)*_tmp35 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp46 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 753491575809/1000000000000*_tmp40 - _tmp42 - 5580849843/200000000000*_tmp43 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 + (859244655081/2000000000000)*_tmp46 + _tmp47*_tmp63 - 859244655081/1000000000000*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 - _tmp52*_tmp53 - _tmp52*_tmp54 - _tmp52*_tmp55 + _tmp53*_tmp66 + _tmp53*_tmp67 - _tmp53*_tmp69*_tmp7 + _tmp54*_tmp65 + _tmp54*_tmp67 + _tmp55*_tmp65 + _tmp55*_tmp66 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp71 + 20623041469853/20000000000000
-    _out_1_1 = (1087156307/800000000)*_tmp0 - _tmp30 - _tmp32 - _tmp94 + 5247259452629/2000000000000
+    _tmp115 = _tmp108*_tmp4
+    _tmp117 = 333710537092*_tmp16 + 4296223275405
+    _tmp143 = _tmp117 + 333710537092*_tmp136
+    _tmp119 = 2*_tmp5
+    _tmp120 = _tmp119 - 1
+    _tmp121 = 333710537092*_tmp108
+    _tmp122 = 4296223275405*_tmp5
+    _tmp123 = _tmp2*(667421074184*_tmp115 + 139521246075)
+    _tmp140 = _tmp120*_tmp16
+    _tmp126 = 166855268546*_tmp10
+    _tmp144 = _tmp122 - _tmp123 + 166855268546*_tmp140
+    _tmp127 = _tmp126*(_tmp120 - _tmp140) - _tmp144
+    _tmp128 = _tmp127 - 3767457879045
+    _tmp129 = 2*_tmp1
+    _tmp131 = 75585123750*_tmp2
+    _tmp133 = _tmp106*_tmp107
+    _tmp134 = (85682365727/5000000000000)*_tmp9
+    _tmp141 = _tmp120*_tmp121
+    _tmp146 = _tmp143*_tmp2 + 139521246075
+    _tmp147 = 1 - _tmp129
+    _out_0_0 = (1/10000000000000)*_tmp0*_tmp26*(_tmp141 + _tmp146*_tmp4) + (1/10000000000000)*_tmp1*_tmp128 - _tmp142 + (1/20000000000000)*_tmp143*_tmp5 - 1/10000000000000*_tmp2*(333710537092*_tmp115 + 139521246075) + (1/10000000000000)*_tmp25*_tmp6*(_tmp141*_tmp147 + 2*_tmp26*(_tmp0*_tmp128 + _tmp131 - 6794726918750) + _tmp4*(-151170247500*_tmp0 - 279042492150*_tmp1 + _tmp143*_tmp147*_tmp2 + 139521246075)) + (1/10000000000000)*_tmp7*(2*_tmp0*(-_tmp131 + _tmp26*(-_tmp141 - _tmp146*_tmp4) + 6794726918750) - 151170247500*_tmp114 + _tmp127 + _tmp129*(_tmp126*(-_tmp119 + _tmp140 + 1) + _tmp144 + 3767457879045) + 13782737505055) + 20623041469853/20000000000000
+    _out_1_1 = (17/4000000000)*_tmp0*(319751855 - 3556947*_tmp2) - 60468099/4000000000*_tmp114 - _tmp94 + 5247259452629/2000000000000
     _out_2_2 = -_tmp95
-    _out_3_3 = -_tmp11 - _tmp17 + _tmp70 + 1031403344919/4000000000000
-    _out_4_4 = _tmp17 + 1182782365727/5000000000000
+    _out_2_3 = -_tmp98
+    _out_3_2 = -_tmp98
+    _out_3_3 = -_tmp113 + _tmp142 + 1031403344919/4000000000000
+    _out_4_4 = _tmp113 + 1182782365727/5000000000000
     _out_5_5 = 85682365727/5000000000000
-    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp82, _tmp100, _tmp86, _tmp97, _out_2_2, _tmp101, _tmp82, _tmp100, _tmp85, _tmp99, _tmp101, _out_3_3, _tmp82, _tmp100, _tmp91, _tmp82, _tmp82, _tmp82, _out_4_4, 0, _tmp92, _tmp100, _tmp100, _tmp100, 0, _out_5_5]
+    return [_out_0_0, _tmp87, _tmp86, _tmp85, _tmp91, _tmp92, _tmp87, _out_1_1, _tmp97, _tmp99, _tmp133, _tmp134, _tmp86, _tmp97, _out_2_2, _out_2_3, _tmp133, _tmp134, _tmp85, _tmp99, _out_3_2, _out_3_3, _tmp133, _tmp134, _tmp91, _tmp133, _tmp133, _tmp133, _out_4_4, 0, _tmp92, _tmp134, _tmp134, _tmp134, 0, _out_5_5]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_MASS_MATRIX_PACK = struct.Struct("36d").pack_into
 
 
 def reduced_mass_matrix(q, p):
     r"""Reduced mass matrix S^T M S.
 
-    Returns shape (..., 6, 6). Operations after CSE: 398.
+    Returns shape (..., 6, 6). Operations after CSE: 222.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_mass_matrix_rows, (_q, _p,), (6, 6))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_mass_matrix_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_mass_matrix_rows, (_q[None, :], _p[None, :], ), (6, 6))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_MASS_MATRIX_CONSTANTS[0]
-            _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float).reshape((6, 6))
-    return _batched(_reduced_mass_matrix_rows, (_q, _p,), (6, 6))
+        _REDUCED_MASS_MATRIX_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6, 6))
+    _REDUCED_MASS_MATRIX_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_bias_single(_q, _eta, _p):
@@ -1237,234 +952,137 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp1 = math.sin(elbow)
     _tmp2 = math.cos(shoulder_lift)
     _tmp3 = math.cos(wrist_1)
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = _tmp1*_tmp4
     _tmp6 = math.sin(shoulder_lift)
     _tmp7 = math.cos(elbow)
-    _tmp8 = _tmp3*_tmp7
-    _tmp9 = _tmp6*_tmp8
     _tmp10 = math.sin(wrist_1)
-    _tmp11 = _tmp2*_tmp7
-    _tmp12 = _tmp10*_tmp11
     _tmp13 = math.cos(wrist_3)
     _tmp14 = math.sin(wrist_3)
-    _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*(wrist_2_dot*wrist_2_dot)
-    _tmp17 = _tmp15*_tmp16
-    _tmp18 = _tmp0*elbow_dot
-    _tmp19 = 1127365727*_tmp3
-    _tmp20 = _tmp10*_tmp6*_tmp7
-    _tmp21 = _tmp1*_tmp10
-    _tmp22 = _tmp2*_tmp21
-    _tmp23 = _tmp1*_tmp6
     _tmp24 = (_tmp13*_tmp13)
-    _tmp25 = 83427634273*_tmp24
-    _tmp26 = _tmp25*_tmp3
-    _tmp27 = _tmp10*_tmp23
     _tmp28 = math.cos(wrist_2)
-    _tmp29 = _tmp15*_tmp28
-    _tmp30 = 83427634273*_tmp29
-    _tmp31 = -_tmp11*_tmp26 + _tmp12*_tmp30 + _tmp20*_tmp25 + _tmp22*_tmp25 + _tmp23*_tmp26 - _tmp27*_tmp30 + _tmp30*_tmp5 + _tmp30*_tmp9
-    _tmp32 = (1/2500000000000)*wrist_3_dot
-    _tmp33 = _tmp32*(-_tmp11*_tmp19 + _tmp19*_tmp23 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31)
-    _tmp34 = _tmp0*_tmp33
-    _tmp35 = 84555000000*_tmp28
-    _tmp36 = 83427634273*_tmp15
-    _tmp37 = _tmp3*_tmp36
-    _tmp38 = _tmp23*_tmp37
-    _tmp39 = _tmp22*_tmp36
-    _tmp40 = _tmp20*_tmp36
-    _tmp41 = _tmp11*_tmp37
-    _tmp42 = _tmp24*_tmp28
-    _tmp43 = 83427634273*_tmp42
-    _tmp44 = _tmp27*_tmp43
-    _tmp45 = _tmp43*_tmp5
-    _tmp46 = _tmp43*_tmp9
-    _tmp47 = _tmp12*_tmp43
-    _tmp48 = (1/2500000000000)*wrist_2_dot
-    _tmp49 = _tmp48*wrist_3_dot
-    _tmp50 = _tmp25*_tmp27
-    _tmp51 = _tmp12*_tmp25
-    _tmp52 = _tmp25*_tmp9
-    _tmp53 = _tmp25*_tmp5
+    _tmp347 = _tmp13*_tmp14
+    _tmp348 = _tmp28*_tmp347
+    _tmp349 = _tmp2*_tmp348
+    _tmp220 = _tmp24*_tmp6 + _tmp349
+    _tmp350 = _tmp348*_tmp6
+    _tmp222 = -_tmp2*_tmp24 + _tmp350
+    _tmp31 = 83427634273.0*_tmp1*(-_tmp10*_tmp222 + _tmp220*_tmp3) + 83427634273.0*_tmp7*(_tmp10*_tmp220 + _tmp222*_tmp3)
+    _tmp351 = _tmp10*_tmp2
+    _tmp352 = _tmp3*_tmp6
+    _tmp314 = _tmp351 + _tmp352
+    _tmp315 = _tmp10*_tmp6 - _tmp2*_tmp3
+    _tmp353 = _tmp1*_tmp314
+    _tmp354 = _tmp315*_tmp7
+    _tmp355 = (1/2500000000000)*wrist_3_dot
+    _tmp33 = _tmp355*(_tmp31 + 1127365727.0*_tmp353 + 1127365727.0*_tmp354)
     _tmp54 = (_tmp28*_tmp28)
-    _tmp55 = 83427634273*_tmp54
-    _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
-    _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
-    _tmp58 = (1/10000000000000)*elbow_dot
-    _tmp59 = 38824076505*_tmp5
-    _tmp60 = 38824076505*_tmp9
-    _tmp61 = 38824076505*_tmp12
-    _tmp62 = _tmp0*_tmp28
-    _tmp63 = 333710537092*_tmp62
-    _tmp64 = _tmp3*_tmp63
-    _tmp65 = _tmp23*_tmp64
-    _tmp66 = _tmp22*_tmp63
-    _tmp67 = _tmp20*_tmp63
-    _tmp68 = 333710537092*_tmp0
-    _tmp69 = _tmp15*_tmp68
-    _tmp70 = _tmp27*_tmp69
-    _tmp71 = _tmp11*_tmp3
-    _tmp72 = _tmp42*_tmp68
-    _tmp73 = _tmp71*_tmp72
-    _tmp74 = -333710537092*_tmp0*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28 - 333710537092*_tmp0*_tmp1*_tmp13*_tmp14*_tmp2*_tmp3 - 333710537092*_tmp0*_tmp1*_tmp24*_tmp28*_tmp3*_tmp6 - 333710537092*_tmp0*_tmp10*_tmp13*_tmp14*_tmp2*_tmp7 - 333710537092*_tmp0*_tmp10*_tmp24*_tmp28*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp13*_tmp14*_tmp3*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp2*_tmp28*_tmp3*_tmp7 - 38824076505*_tmp1*_tmp10*_tmp6 + _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73
-    _tmp75 = -_tmp74
-    _tmp76 = _tmp75*wrist_1_dot
-    _tmp77 = (1/10000000000000)*shoulder_lift_dot
+    _tmp231 = _tmp24 - 1.0
+    _tmp356 = _tmp1*_tmp315
+    _tmp357 = _tmp314*_tmp7
+    _tmp358 = _tmp356 - _tmp357
+    _tmp56 = 83427634273.0*_tmp231*_tmp358*_tmp54
+    _tmp359 = 83427634273.0*_tmp24
+    _tmp236 = _tmp359 + 549677365727.0
+    _tmp360 = (1/2500000000000)*wrist_2_dot
+    _tmp57 = _tmp360*(-_tmp236*_tmp358 + _tmp56)
+    _tmp361 = _tmp353 + _tmp354
+    _tmp362 = _tmp231*_tmp28
+    _tmp363 = _tmp347*_tmp358 - _tmp361*_tmp362
+    _tmp364 = 333710537092.0*_tmp0
+    _tmp406 = _tmp363*_tmp364
+    _tmp74 = -38824076505.0*_tmp356 + 38824076505.0*_tmp357 + _tmp406
     _tmp78 = (wrist_1_dot*wrist_1_dot)
-    _tmp79 = 1542852382325*_tmp23
-    _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
+    _tmp365 = _tmp1*_tmp6
+    _tmp80 = 1542852382325.0*_tmp2*_tmp7 - 1542852382325.0*_tmp365 - _tmp74
     _tmp81 = (elbow_dot*elbow_dot)
     _tmp82 = (shoulder_lift_dot*shoulder_lift_dot)
-    _tmp83 = _tmp23*_tmp3
     _tmp84 = (_tmp7*_tmp7)
     _tmp85 = (_tmp2*_tmp2)
     _tmp86 = (_tmp3*_tmp3)
-    _tmp87 = _tmp28*_tmp84
-    _tmp88 = _tmp24*_tmp87
-    _tmp89 = _tmp28*_tmp85
-    _tmp90 = _tmp24*_tmp89
-    _tmp91 = _tmp28*_tmp86
-    _tmp92 = 2*_tmp87
-    _tmp93 = 2*_tmp89
-    _tmp94 = _tmp1*_tmp7
-    _tmp95 = _tmp15*_tmp85
-    _tmp96 = 2*_tmp95
-    _tmp97 = _tmp15*_tmp86
-    _tmp98 = 2*_tmp97
-    _tmp99 = _tmp2*_tmp6
-    _tmp100 = _tmp15*_tmp84
-    _tmp101 = 2*_tmp100
-    _tmp102 = _tmp10*_tmp3
-    _tmp103 = _tmp11*_tmp23
-    _tmp104 = 4*_tmp103
-    _tmp105 = 2*_tmp42
-    _tmp106 = 4*_tmp102
-    _tmp107 = _tmp105*_tmp94
-    _tmp108 = _tmp105*_tmp99
-    _tmp109 = _tmp102*_tmp15
-    _tmp110 = _tmp85*_tmp88
-    _tmp111 = 4*_tmp86
-    _tmp112 = -4*_tmp1*_tmp10*_tmp24*_tmp28*_tmp3*_tmp7*_tmp85 - 2*_tmp1*_tmp10*_tmp28*_tmp3*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp13*_tmp14*_tmp7 - 4*_tmp1*_tmp2*_tmp24*_tmp28*_tmp6*_tmp7*_tmp86 - 2*_tmp1*_tmp2*_tmp28*_tmp6*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp13*_tmp14*_tmp3 - 4*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp84 - 2*_tmp10*_tmp2*_tmp28*_tmp3*_tmp6 + _tmp101*_tmp102 + _tmp101*_tmp99 + _tmp102*_tmp107 + _tmp102*_tmp108 + _tmp102*_tmp96 + _tmp103*_tmp105 + _tmp104*_tmp109 + _tmp104*_tmp91 + _tmp106*_tmp87*_tmp99 + _tmp106*_tmp89*_tmp94 + _tmp110*_tmp111 - 4*_tmp13*_tmp14*_tmp2*_tmp6*_tmp84*_tmp86 - _tmp13*_tmp14*_tmp2*_tmp6 - 2*_tmp24*_tmp28*_tmp84*_tmp85 - 2*_tmp24*_tmp28*_tmp84*_tmp86 - 2*_tmp24*_tmp28*_tmp85*_tmp86 - _tmp24*_tmp28 + _tmp24*_tmp91 - 4*_tmp28*_tmp84*_tmp85*_tmp86 - _tmp28*_tmp84 - _tmp28*_tmp85 - _tmp28*_tmp86 + _tmp28 + _tmp85*_tmp92 + _tmp86*_tmp92 + _tmp86*_tmp93 + _tmp88 + _tmp90 + _tmp94*_tmp96 + _tmp94*_tmp98 + _tmp98*_tmp99
-    _tmp113 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp114 = _tmp0*shoulder_pan_dot
-    _tmp115 = 2*_tmp91
-    _tmp116 = _tmp15*_tmp54
-    _tmp117 = _tmp116*_tmp86
-    _tmp118 = _tmp15*_tmp94
-    _tmp119 = 2*_tmp102
-    _tmp120 = _tmp15*_tmp99
-    _tmp121 = 2*_tmp116
-    _tmp122 = _tmp102*_tmp121
-    _tmp123 = 8*_tmp86
-    _tmp124 = _tmp84*_tmp85
-    _tmp125 = -4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp54*_tmp7*_tmp85 - 4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp7*_tmp85 - 8*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp54*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp85 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp86 - 4*_tmp1*_tmp28*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp28*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp54*_tmp6*_tmp84 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp6*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp85 - 4*_tmp10*_tmp28*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp28*_tmp3 + _tmp100*_tmp111*_tmp85 + _tmp100 + _tmp102*_tmp104*_tmp28 + _tmp102*_tmp105 + 8*_tmp102*_tmp110 + _tmp102*_tmp92 + _tmp102*_tmp93 + _tmp103*_tmp121 + 2*_tmp103*_tmp15 + _tmp107 + _tmp108 + _tmp115*_tmp94 + _tmp115*_tmp99 + _tmp116*_tmp84 + _tmp116*_tmp85 + 4*_tmp117*_tmp124 + _tmp117 + _tmp118*_tmp119 + _tmp119*_tmp120 + _tmp122*_tmp94 + _tmp122*_tmp99 + _tmp123*_tmp88*_tmp99 + _tmp123*_tmp90*_tmp94 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp54*_tmp85*_tmp86 - _tmp13*_tmp14*_tmp54 - 2*_tmp13*_tmp14*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp85*_tmp86 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp84 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp86 - 4*_tmp2*_tmp28*_tmp6*_tmp84*_tmp86 - _tmp2*_tmp28*_tmp6 + _tmp92*_tmp99 + _tmp93*_tmp94 + _tmp95 + _tmp97
-    _tmp126 = shoulder_pan_dot*wrist_3_dot
-    _tmp127 = 139521246075*_tmp3
-    _tmp128 = 279042492150*_tmp3
-    _tmp129 = _tmp128*_tmp84
-    _tmp130 = 139521246075*_tmp10
-    _tmp131 = _tmp84*_tmp99
-    _tmp132 = _tmp85*_tmp94
-    _tmp133 = 279042492150*_tmp10
-    _tmp134 = 151170247500*_tmp8
-    _tmp135 = _tmp1*_tmp85
-    _tmp136 = _tmp10*_tmp135
-    _tmp137 = _tmp12*_tmp6
-    _tmp138 = _tmp23*_tmp4
-    _tmp139 = 333710537092*_tmp24
-    _tmp140 = _tmp139*_tmp94
-    _tmp141 = _tmp139*_tmp99
-    _tmp142 = _tmp102*_tmp139
-    _tmp143 = 333710537092*_tmp54
-    _tmp144 = 8592446550810*_tmp102
-    _tmp145 = 8592446550810*_tmp86
-    _tmp146 = _tmp102*_tmp124
-    _tmp147 = 17184893101620*_tmp86
-    _tmp148 = 667421074184*_tmp54
-    _tmp149 = _tmp131*_tmp148
-    _tmp150 = _tmp102*_tmp148
-    _tmp151 = _tmp150*_tmp84
-    _tmp152 = 667421074184*_tmp15
-    _tmp153 = _tmp132*_tmp148
-    _tmp154 = _tmp150*_tmp85
-    _tmp155 = _tmp148*_tmp86
-    _tmp156 = _tmp155*_tmp94
-    _tmp157 = _tmp155*_tmp99
-    _tmp158 = 667421074184*_tmp24
-    _tmp159 = _tmp102*_tmp158
-    _tmp160 = _tmp158*_tmp86
-    _tmp161 = 1334842148368*_tmp24
-    _tmp162 = _tmp146*_tmp161
-    _tmp163 = _tmp161*_tmp86
-    _tmp164 = _tmp131*_tmp163
-    _tmp165 = _tmp132*_tmp163
-    _tmp166 = 1334842148368*_tmp54
-    _tmp167 = 1334842148368*_tmp87
-    _tmp168 = _tmp166*_tmp86
-    _tmp169 = 2669684296736*_tmp87
-    _tmp170 = _tmp102*_tmp103
-    _tmp171 = 1334842148368*_tmp109
-    _tmp172 = _tmp161*_tmp170
-    _tmp173 = 2669684296736*_tmp102*_tmp118*_tmp89 + _tmp102*_tmp120*_tmp169 + _tmp102*_tmp143 - 4296223275405*_tmp102 + 2669684296736*_tmp103*_tmp15*_tmp91 - 1334842148368*_tmp103*_tmp29 - _tmp127 - _tmp131*_tmp147 + _tmp131*_tmp158 + _tmp131*_tmp168 - _tmp132*_tmp147 + _tmp132*_tmp158 + _tmp132*_tmp168 - _tmp140*_tmp54 - _tmp140 - _tmp141*_tmp54 - _tmp141 - _tmp142*_tmp54 - _tmp142 + _tmp143*_tmp94 + _tmp143*_tmp99 + _tmp144*_tmp84 + _tmp144*_tmp85 + _tmp145*_tmp94 + _tmp145*_tmp99 + _tmp146*_tmp166 - 17184893101620*_tmp146 + _tmp149*_tmp24 - _tmp149 + _tmp151*_tmp24 - _tmp151 - _tmp152*_tmp87 - _tmp152*_tmp89 - _tmp152*_tmp91 + _tmp153*_tmp24 - _tmp153 + _tmp154*_tmp24 - _tmp154 + _tmp156*_tmp24 - _tmp156 + _tmp157*_tmp24 - _tmp157 + _tmp159*_tmp84 + _tmp159*_tmp85 + _tmp160*_tmp94 + _tmp160*_tmp99 - _tmp162*_tmp54 - _tmp162 - _tmp164*_tmp54 - _tmp164 - _tmp165*_tmp54 - _tmp165 - _tmp166*_tmp170 + _tmp167*_tmp95 + _tmp167*_tmp97 - _tmp169*_tmp86*_tmp95 + 17184893101620*_tmp170 - _tmp171*_tmp28*_tmp94 - _tmp171*_tmp28*_tmp99 + _tmp172*_tmp54 + _tmp172 + 333710537092*_tmp29 + 1334842148368*_tmp89*_tmp97
-    _tmp174 = -_tmp134*_tmp85 + 151170247500*_tmp136 + 151170247500*_tmp137 + 151170247500*_tmp138 + _tmp173
-    _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp84 + _tmp127*_tmp85 - _tmp129*_tmp85 - _tmp130*_tmp94 - _tmp130*_tmp99 + _tmp131*_tmp133 + 8592446550810*_tmp131 + _tmp132*_tmp133 + 8592446550810*_tmp132 + _tmp174 - 4296223275405*_tmp94 - 4296223275405*_tmp99
-    _tmp176 = shoulder_pan_dot*wrist_1_dot
-    _tmp177 = 13589453837500*_tmp1
-    _tmp178 = _tmp11*_tmp6
-    _tmp179 = 558084984300*_tmp3
-    _tmp180 = 558084984300*_tmp10
-    _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
-    _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
-    _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
+    _tmp366 = 2.0*_tmp85
+    _tmp245 = _tmp366 - 1.0
+    _tmp367 = 2.0*_tmp84
+    _tmp331 = _tmp367 - 1.0
+    _tmp368 = 2.0*_tmp86
+    _tmp251 = _tmp368 - 1.0
+    _tmp369 = _tmp351*_tmp352
+    _tmp256 = _tmp251 + 4.0*_tmp369
+    _tmp335 = _tmp251*_tmp366 - _tmp256
+    _tmp370 = _tmp1*_tmp7
+    _tmp371 = _tmp335*_tmp370
+    _tmp372 = _tmp10*_tmp3
+    _tmp373 = _tmp2*_tmp6
+    _tmp374 = _tmp245*_tmp372 + _tmp251*_tmp373
+    _tmp259 = -_tmp331*_tmp374 - _tmp371
+    _tmp375 = _tmp335*_tmp84
+    _tmp376 = _tmp251*_tmp85
+    _tmp377 = 2.0*_tmp370*_tmp374
+    _tmp378 = 2.0*_tmp369
+    _tmp263 = _tmp375 - _tmp376 - _tmp377 + _tmp378 + _tmp86
+    _tmp264 = _tmp263 - 1.0
+    _tmp112 = _tmp259*_tmp347 + _tmp28*(_tmp24*_tmp264 - _tmp375 + _tmp376 + _tmp377 - _tmp378 - _tmp86 + 1.0)
+    _tmp125 = _tmp28*(2.0*_tmp24*(_tmp371 + _tmp372*(_tmp245*_tmp367 - _tmp366 + 1.0) + _tmp373*(_tmp251*_tmp367 - _tmp368 + 1.0)) + _tmp259) + _tmp347*(_tmp263 + _tmp264*_tmp54)
+    _tmp379 = _tmp2*_tmp365*_tmp7
+    _tmp407 = _tmp245*_tmp331
+    _tmp268 = -4.0*_tmp379 + _tmp407
+    _tmp346 = _tmp245*_tmp370 + _tmp331*_tmp373
+    _tmp380 = 333710537092.0*_tmp54
+    _tmp381 = 333710537092.0*_tmp348
+    _tmp382 = 8592446550810.0*_tmp85
+    _tmp383 = 8592446550810.0*_tmp84
+    _tmp384 = 1334842148368.0*_tmp348
+    _tmp173 = 333710537092.0*_tmp24*_tmp259*(_tmp54 + 1.0) + _tmp268*_tmp381 + _tmp3*(_tmp10*(-_tmp245*_tmp383 + _tmp268*_tmp380 + _tmp346*_tmp384 + 17184893101620.0*_tmp379 + _tmp382 - 4296223275405.0) - 139521246075.0) - _tmp346*_tmp380 + _tmp368*(_tmp370*(_tmp245*_tmp380 + _tmp373*_tmp384 - _tmp382 + 4296223275405.0) + _tmp373*(_tmp331*_tmp380 - _tmp383 + 4296223275405.0) - _tmp381*_tmp407)
+    _tmp385 = _tmp2*_tmp352
+    _tmp386 = _tmp3*_tmp85
+    _tmp387 = _tmp351*_tmp6
+    _tmp174 = 151170247500.0*_tmp1*(_tmp10*_tmp85 + _tmp385) + _tmp173 + 151170247500.0*_tmp7*(-_tmp386 + _tmp387)
+    _tmp388 = 9301416405.0*_tmp10
+    _tmp175 = _tmp174 + 139521246075.0*_tmp3*(-_tmp245*_tmp84 + _tmp85) + 15.0*_tmp370*(_tmp245*_tmp388 + 18602832810.0*_tmp385 + 572829770054.0*_tmp85 - 286414885027.0) + 15.0*_tmp373*(_tmp331*_tmp388 + 572829770054.0*_tmp84 - 286414885027.0)
+    _tmp389 = _tmp245*_tmp3
+    _tmp390 = 3100472135.0*_tmp10
+    _tmp391 = 2.0*_tmp373
+    _tmp181 = 90.0*_tmp370*(_tmp245*_tmp390 + 6200944270.0*_tmp385 - 167442572402.0*_tmp85 + 83721286201.0) + 279042492150.0*_tmp386 - 279042492150.0*_tmp387 + 90.0*_tmp84*(-3100472135.0*_tmp389 + _tmp391*(_tmp390 - 83721286201.0))
+    _tmp182 = -13589453837500.0*_tmp1*_tmp85 + _tmp174 + _tmp181 + 10.0*_tmp373*(753491575809.0 - 1358945383750.0*_tmp7)
+    _tmp392 = 3556947.0*_tmp10
+    _tmp281 = _tmp392 - 319751855.0
+    _tmp183 = 42500.0*_tmp1*(_tmp245*_tmp392 + 7113894.0*_tmp385 - 639503710.0*_tmp85 + 319751855.0) + _tmp173 + _tmp181 - 27565475010110.0*_tmp373 + 42500.0*_tmp7*(_tmp281*_tmp391 - 3556947.0*_tmp389)
     _tmp184 = (shoulder_pan_dot*shoulder_pan_dot)
-    _tmp185 = (1/20000000000000)*_tmp184
-    _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
-    _tmp187 = -_tmp186
-    _tmp188 = -1700*_tmp1*_tmp10 + 1569*_tmp3 + 1700*_tmp8
-    _tmp189 = -_tmp188
-    _tmp190 = elbow_dot*shoulder_lift_dot
-    _tmp191 = elbow_dot*wrist_1_dot
-    _tmp192 = (3556947/400000000000)*_tmp189
-    _tmp193 = shoulder_lift_dot*wrist_1_dot
-    _tmp194 = -633105000000*_tmp12 + _tmp20*_tmp30 + _tmp22*_tmp30 + 633105000000*_tmp27 - _tmp30*_tmp71 + _tmp30*_tmp83 - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9
-    _tmp195 = _tmp48*shoulder_pan_dot
-    _tmp196 = 84555000000*_tmp3
-    _tmp197 = _tmp11*_tmp196 - _tmp196*_tmp23 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31
-    _tmp198 = (1/2500000000000)*_tmp126
-    _tmp199 = _tmp24 - 1
-    _tmp200 = -_tmp113*_tmp199
-    _tmp201 = _tmp54 - 1
-    _tmp202 = _tmp15*wrist_3_dot
-    _tmp203 = -83427634273/2500000000000*_tmp201*_tmp202
-    _tmp204 = _tmp200*_tmp62
-    _tmp205 = _tmp0*_tmp197*_tmp198 + _tmp0*_tmp49*(_tmp25 - 84555000000) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*elbow_dot + _tmp203*shoulder_lift_dot + _tmp203*wrist_1_dot + _tmp204*shoulder_lift_dot + _tmp204*wrist_1_dot
-    _tmp206 = (5580849843/800000000000)*_tmp3
-    _tmp207 = (5580849843/400000000000)*_tmp3
-    _tmp208 = _tmp25 + 1127365727
-    _tmp209 = _tmp208*_tmp32
-    _tmp210 = _tmp0*_tmp209
-    _tmp211 = _tmp199*_tmp62
-    _tmp212 = (83427634273/2500000000000)*_tmp211
-    _tmp213 = (83427634273/5000000000000)*_tmp81
-    _tmp214 = (83427634273/5000000000000)*_tmp211
-    _tmp215 = 1127365727*_tmp28
-    _tmp216 = _tmp12*_tmp215 - _tmp215*_tmp27 + _tmp215*_tmp5 + _tmp215*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47
-    _tmp217 = -1/2500000000000*_tmp194
-    _tmp218 = _tmp217*shoulder_pan_dot
-    _tmp219 = (83427634273/5000000000000)*_tmp184
-    _tmp220 = _tmp208*_tmp48
-    _tmp221 = _tmp0*_tmp220
-    _tmp222 = _tmp15*_tmp201
-    _tmp223 = (83427634273/2500000000000)*_tmp222
-    _tmp224 = (83427634273/5000000000000)*_tmp222
-    _tmp225 = -1/2500000000000*_tmp197
-    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
-    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
-    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
-    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
-    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
-    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    _tmp186 = -_tmp1*_tmp281 + 3556947.0*_tmp3*_tmp7
+    _tmp188 = -1700.0*_tmp1*_tmp10 + _tmp3*(1700.0*_tmp7 + 1569.0)
+    _tmp283 = 83427634273.0*_tmp349 + 633105000000.0*_tmp6
+    _tmp284 = -633105000000.0*_tmp2 + 83427634273.0*_tmp350
+    _tmp194 = _tmp1*(_tmp10*_tmp283 + _tmp284*_tmp3) + _tmp56 + _tmp7*(_tmp10*_tmp284 - _tmp283*_tmp3)
+    _tmp197 = _tmp31 - 84555000000.0*_tmp353 - 84555000000.0*_tmp354
+    _tmp201 = _tmp54 - 1.0
+    _tmp286 = elbow_dot + shoulder_lift_dot
+    _tmp287 = _tmp286 + wrist_1_dot
+    _tmp291 = _tmp359 - 84555000000.0
+    _tmp393 = _tmp197*shoulder_pan_dot
+    _tmp394 = 83427634273.0*_tmp347
+    _tmp395 = 2.0*shoulder_pan_dot
+    _tmp396 = 83427634273.0*wrist_2_dot
+    _tmp397 = 83427634273.0*_tmp362
+    _tmp205 = _tmp355*(_tmp0*_tmp393 - _tmp201*_tmp287*_tmp394) + (1/5000000000000)*wrist_2_dot*(2.0*_tmp0*(-_tmp287*_tmp397 + _tmp291*wrist_3_dot) + _tmp194*_tmp395 + _tmp348*_tmp396)
+    _tmp293 = _tmp359 + 1127365727.0
+    _tmp294 = -_tmp361*_tmp394
+    _tmp398 = -_tmp28*_tmp358
+    _tmp216 = _tmp293*_tmp398 + _tmp294
+    _tmp295 = 10000000000000.0*_tmp57 - _tmp74*wrist_1_dot
+    _tmp297 = 7764815301.0*_tmp10 - 308570476465.0
+    _tmp399 = 2.0*elbow_dot
+    _tmp301 = _tmp399*shoulder_lift_dot + _tmp81
+    _tmp400 = 2.0*wrist_1_dot
+    _tmp303 = _tmp286*_tmp400 + _tmp78
+    _tmp307 = _tmp399*(shoulder_lift_dot + wrist_1_dot) + _tmp400*shoulder_lift_dot + _tmp78 + _tmp81 + _tmp82
+    _tmp401 = (1/5000000000000)*_tmp0
+    _tmp403 = (1/20000000000000)*_tmp184
+    _tmp404 = (3556947/800000000000)*_tmp188
+    _tmp405 = (5580849843/800000000000)*_tmp3
+    _out_0_0 = _tmp355*wrist_2_dot*(_tmp291*_tmp398 + _tmp294) + _tmp401*(5000000000000.0*_tmp287*_tmp33 + _tmp396*(-_tmp112*_tmp395 + _tmp13*_tmp14*_tmp358*wrist_2_dot)) + _tmp57*wrist_1_dot - 1/20000000000000*_tmp74*_tmp78 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(5.0*_tmp2*(-7764815301.0*_tmp1*_tmp3 - _tmp297*_tmp7 + 1633996835500.0) - _tmp406 + 5.0*_tmp6*(_tmp1*_tmp297 - 7764815301.0*_tmp3*_tmp7)) + (1/10000000000000)*elbow_dot*(_tmp182*shoulder_pan_dot + _tmp295 + _tmp80*shoulder_lift_dot) + (1/10000000000000)*shoulder_lift_dot*(_tmp183*shoulder_pan_dot + _tmp295) + (1/10000000000000)*shoulder_pan_dot*(-333710537092.0*_tmp125*wrist_3_dot + _tmp175*wrist_1_dot)
+    _out_1_0 = -_tmp183*_tmp403 - 17/8000000000*_tmp186*_tmp301 + _tmp205 - _tmp303*_tmp404
+    _out_2_0 = -_tmp182*_tmp403 + (17/8000000000)*_tmp186*_tmp82 + _tmp205 - _tmp303*_tmp405
+    _out_3_0 = -_tmp175*_tmp403 + _tmp205 + _tmp301*_tmp405 + _tmp404*_tmp82
+    _out_4_0 = -83427634273/2500000000000*_tmp347*wrist_2_dot*wrist_3_dot + _tmp401*(83427634273.0*_tmp112*_tmp184 + 2.0*_tmp287*_tmp293*wrist_3_dot + _tmp307*_tmp397) + (1/2500000000000)*shoulder_pan_dot*(-_tmp194*_tmp287 + _tmp216*wrist_3_dot)
+    _out_5_0 = -1/2500000000000*_tmp0*_tmp287*(_tmp293*wrist_2_dot + _tmp393) + (83427634273/5000000000000)*_tmp125*_tmp184 + (83427634273/5000000000000)*_tmp13*_tmp14*(_tmp201*_tmp307 + (wrist_2_dot*wrist_2_dot)) - _tmp216*_tmp360*shoulder_pan_dot
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
 
@@ -1476,254 +1094,167 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp1 = np.sin(elbow)
     _tmp2 = np.cos(shoulder_lift)
     _tmp3 = np.cos(wrist_1)
-    _tmp4 = _tmp2*_tmp3
-    _tmp5 = _tmp1*_tmp4
     _tmp6 = np.sin(shoulder_lift)
     _tmp7 = np.cos(elbow)
-    _tmp8 = _tmp3*_tmp7
-    _tmp9 = _tmp6*_tmp8
     _tmp10 = np.sin(wrist_1)
-    _tmp11 = _tmp2*_tmp7
-    _tmp12 = _tmp10*_tmp11
     _tmp13 = np.cos(wrist_3)
     _tmp14 = np.sin(wrist_3)
-    _tmp15 = _tmp13*_tmp14
-    _tmp16 = (83427634273/5000000000000)*wrist_2_dot**2
-    _tmp17 = _tmp15*_tmp16
-    _tmp18 = _tmp0*elbow_dot
-    _tmp19 = 1127365727*_tmp3
-    _tmp20 = _tmp10*_tmp6*_tmp7
-    _tmp21 = _tmp1*_tmp10
-    _tmp22 = _tmp2*_tmp21
-    _tmp23 = _tmp1*_tmp6
     _tmp24 = _tmp13**2
-    _tmp25 = 83427634273*_tmp24
-    _tmp26 = _tmp25*_tmp3
-    _tmp27 = _tmp10*_tmp23
     _tmp28 = np.cos(wrist_2)
-    _tmp29 = _tmp15*_tmp28
-    _tmp30 = 83427634273*_tmp29
-    _tmp31 = -_tmp11*_tmp26 + _tmp12*_tmp30 + _tmp20*_tmp25 + _tmp22*_tmp25 + _tmp23*_tmp26 - _tmp27*_tmp30 + _tmp30*_tmp5 + _tmp30*_tmp9
-    _tmp32 = (1/2500000000000)*wrist_3_dot
-    _tmp33 = _tmp32*(-_tmp11*_tmp19 + _tmp19*_tmp23 + 1127365727*_tmp20 + 1127365727*_tmp22 + _tmp31)
-    _tmp34 = _tmp0*_tmp33
-    _tmp35 = 84555000000*_tmp28
-    _tmp36 = 83427634273*_tmp15
-    _tmp37 = _tmp3*_tmp36
-    _tmp38 = _tmp23*_tmp37
-    _tmp39 = _tmp22*_tmp36
-    _tmp40 = _tmp20*_tmp36
-    _tmp41 = _tmp11*_tmp37
-    _tmp42 = _tmp24*_tmp28
-    _tmp43 = 83427634273*_tmp42
-    _tmp44 = _tmp27*_tmp43
-    _tmp45 = _tmp43*_tmp5
-    _tmp46 = _tmp43*_tmp9
-    _tmp47 = _tmp12*_tmp43
-    _tmp48 = (1/2500000000000)*wrist_2_dot
-    _tmp49 = _tmp48*wrist_3_dot
-    _tmp50 = _tmp25*_tmp27
-    _tmp51 = _tmp12*_tmp25
-    _tmp52 = _tmp25*_tmp9
-    _tmp53 = _tmp25*_tmp5
+    _tmp347 = _tmp13*_tmp14
+    _tmp348 = _tmp28*_tmp347
+    _tmp349 = _tmp2*_tmp348
+    _tmp220 = _tmp24*_tmp6 + _tmp349
+    _tmp350 = _tmp348*_tmp6
+    _tmp222 = -_tmp2*_tmp24 + _tmp350
+    _tmp31 = 83427634273*_tmp1*(-_tmp10*_tmp222 + _tmp220*_tmp3) + 83427634273*_tmp7*(_tmp10*_tmp220 + _tmp222*_tmp3)
+    _tmp351 = _tmp10*_tmp2
+    _tmp352 = _tmp3*_tmp6
+    _tmp314 = _tmp351 + _tmp352
+    _tmp315 = _tmp10*_tmp6 - _tmp2*_tmp3
+    _tmp353 = _tmp1*_tmp314
+    _tmp354 = _tmp315*_tmp7
+    _tmp355 = (1/2500000000000)*wrist_3_dot
+    _tmp33 = _tmp355*(_tmp31 + 1127365727*_tmp353 + 1127365727*_tmp354)
     _tmp54 = _tmp28**2
-    _tmp55 = 83427634273*_tmp54
-    _tmp56 = _tmp12*_tmp55 - _tmp27*_tmp55 + _tmp5*_tmp55 + _tmp50*_tmp54 - _tmp51*_tmp54 - _tmp52*_tmp54 - _tmp53*_tmp54 + _tmp55*_tmp9
-    _tmp57 = _tmp48*(549677365727*_tmp12 - 549677365727*_tmp27 + 549677365727*_tmp5 - _tmp50 + _tmp51 + _tmp52 + _tmp53 + _tmp56 + 549677365727*_tmp9)
-    _tmp58 = (1/10000000000000)*elbow_dot
-    _tmp59 = 38824076505*_tmp5
-    _tmp60 = 38824076505*_tmp9
-    _tmp61 = 38824076505*_tmp12
-    _tmp62 = _tmp0*_tmp28
-    _tmp63 = 333710537092*_tmp62
-    _tmp64 = _tmp3*_tmp63
-    _tmp65 = _tmp23*_tmp64
-    _tmp66 = _tmp22*_tmp63
-    _tmp67 = _tmp20*_tmp63
-    _tmp68 = 333710537092*_tmp0
-    _tmp69 = _tmp15*_tmp68
-    _tmp70 = _tmp27*_tmp69
-    _tmp71 = _tmp11*_tmp3
-    _tmp72 = _tmp42*_tmp68
-    _tmp73 = _tmp71*_tmp72
-    _tmp74 = -333710537092*_tmp0*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28 - 333710537092*_tmp0*_tmp1*_tmp13*_tmp14*_tmp2*_tmp3 - 333710537092*_tmp0*_tmp1*_tmp24*_tmp28*_tmp3*_tmp6 - 333710537092*_tmp0*_tmp10*_tmp13*_tmp14*_tmp2*_tmp7 - 333710537092*_tmp0*_tmp10*_tmp24*_tmp28*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp13*_tmp14*_tmp3*_tmp6*_tmp7 - 333710537092*_tmp0*_tmp2*_tmp28*_tmp3*_tmp7 - 38824076505*_tmp1*_tmp10*_tmp6 + _tmp59 + _tmp60 + _tmp61 + _tmp65 + _tmp66 + _tmp67 + _tmp70 + _tmp73
-    _tmp75 = -_tmp74
-    _tmp76 = _tmp75*wrist_1_dot
-    _tmp77 = (1/10000000000000)*shoulder_lift_dot
+    _tmp231 = _tmp24 - 1
+    _tmp356 = _tmp1*_tmp315
+    _tmp357 = _tmp314*_tmp7
+    _tmp358 = _tmp356 - _tmp357
+    _tmp56 = 83427634273*_tmp231*_tmp358*_tmp54
+    _tmp359 = 83427634273*_tmp24
+    _tmp236 = _tmp359 + 549677365727
+    _tmp360 = (1/2500000000000)*wrist_2_dot
+    _tmp57 = _tmp360*(-_tmp236*_tmp358 + _tmp56)
+    _tmp361 = _tmp353 + _tmp354
+    _tmp362 = _tmp231*_tmp28
+    _tmp363 = _tmp347*_tmp358 - _tmp361*_tmp362
+    _tmp364 = 333710537092*_tmp0
+    _tmp406 = _tmp363*_tmp364
+    _tmp74 = -38824076505*_tmp356 + 38824076505*_tmp357 + _tmp406
     _tmp78 = wrist_1_dot**2
-    _tmp79 = 1542852382325*_tmp23
-    _tmp80 = 1542852382325*_tmp2*_tmp7 - _tmp74 - _tmp79
+    _tmp365 = _tmp1*_tmp6
+    _tmp80 = 1542852382325*_tmp2*_tmp7 - 1542852382325*_tmp365 - _tmp74
     _tmp81 = elbow_dot**2
     _tmp82 = shoulder_lift_dot**2
-    _tmp83 = _tmp23*_tmp3
     _tmp84 = _tmp7**2
     _tmp85 = _tmp2**2
     _tmp86 = _tmp3**2
-    _tmp87 = _tmp28*_tmp84
-    _tmp88 = _tmp24*_tmp87
-    _tmp89 = _tmp28*_tmp85
-    _tmp90 = _tmp24*_tmp89
-    _tmp91 = _tmp28*_tmp86
-    _tmp92 = 2*_tmp87
-    _tmp93 = 2*_tmp89
-    _tmp94 = _tmp1*_tmp7
-    _tmp95 = _tmp15*_tmp85
-    _tmp96 = 2*_tmp95
-    _tmp97 = _tmp15*_tmp86
-    _tmp98 = 2*_tmp97
-    _tmp99 = _tmp2*_tmp6
-    _tmp100 = _tmp15*_tmp84
-    _tmp101 = 2*_tmp100
-    _tmp102 = _tmp10*_tmp3
-    _tmp103 = _tmp11*_tmp23
-    _tmp104 = 4*_tmp103
-    _tmp105 = 2*_tmp42
-    _tmp106 = 4*_tmp102
-    _tmp107 = _tmp105*_tmp94
-    _tmp108 = _tmp105*_tmp99
-    _tmp109 = _tmp102*_tmp15
-    _tmp110 = _tmp85*_tmp88
-    _tmp111 = 4*_tmp86
-    _tmp112 = -4*_tmp1*_tmp10*_tmp24*_tmp28*_tmp3*_tmp7*_tmp85 - 2*_tmp1*_tmp10*_tmp28*_tmp3*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp13*_tmp14*_tmp7 - 4*_tmp1*_tmp2*_tmp24*_tmp28*_tmp6*_tmp7*_tmp86 - 2*_tmp1*_tmp2*_tmp28*_tmp6*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp13*_tmp14*_tmp3 - 4*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp84 - 2*_tmp10*_tmp2*_tmp28*_tmp3*_tmp6 + _tmp101*_tmp102 + _tmp101*_tmp99 + _tmp102*_tmp107 + _tmp102*_tmp108 + _tmp102*_tmp96 + _tmp103*_tmp105 + _tmp104*_tmp109 + _tmp104*_tmp91 + _tmp106*_tmp87*_tmp99 + _tmp106*_tmp89*_tmp94 + _tmp110*_tmp111 - 4*_tmp13*_tmp14*_tmp2*_tmp6*_tmp84*_tmp86 - _tmp13*_tmp14*_tmp2*_tmp6 - 2*_tmp24*_tmp28*_tmp84*_tmp85 - 2*_tmp24*_tmp28*_tmp84*_tmp86 - 2*_tmp24*_tmp28*_tmp85*_tmp86 - _tmp24*_tmp28 + _tmp24*_tmp91 - 4*_tmp28*_tmp84*_tmp85*_tmp86 - _tmp28*_tmp84 - _tmp28*_tmp85 - _tmp28*_tmp86 + _tmp28 + _tmp85*_tmp92 + _tmp86*_tmp92 + _tmp86*_tmp93 + _tmp88 + _tmp90 + _tmp94*_tmp96 + _tmp94*_tmp98 + _tmp98*_tmp99
-    _tmp113 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp114 = _tmp0*shoulder_pan_dot
-    _tmp115 = 2*_tmp91
-    _tmp116 = _tmp15*_tmp54
-    _tmp117 = _tmp116*_tmp86
-    _tmp118 = _tmp15*_tmp94
-    _tmp119 = 2*_tmp102
-    _tmp120 = _tmp15*_tmp99
-    _tmp121 = 2*_tmp116
-    _tmp122 = _tmp102*_tmp121
-    _tmp123 = 8*_tmp86
-    _tmp124 = _tmp84*_tmp85
-    _tmp125 = -4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp54*_tmp7*_tmp85 - 4*_tmp1*_tmp10*_tmp13*_tmp14*_tmp3*_tmp7*_tmp85 - 8*_tmp1*_tmp10*_tmp2*_tmp24*_tmp28*_tmp3*_tmp6*_tmp7 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp54*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp13*_tmp14*_tmp2*_tmp6*_tmp7*_tmp86 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp85 - 4*_tmp1*_tmp24*_tmp28*_tmp7*_tmp86 - 4*_tmp1*_tmp28*_tmp7*_tmp85*_tmp86 - _tmp1*_tmp28*_tmp7 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp54*_tmp6*_tmp84 - 4*_tmp10*_tmp13*_tmp14*_tmp2*_tmp3*_tmp6*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp84 - 4*_tmp10*_tmp24*_tmp28*_tmp3*_tmp85 - 4*_tmp10*_tmp28*_tmp3*_tmp84*_tmp85 - _tmp10*_tmp28*_tmp3 + _tmp100*_tmp111*_tmp85 + _tmp100 + _tmp102*_tmp104*_tmp28 + _tmp102*_tmp105 + 8*_tmp102*_tmp110 + _tmp102*_tmp92 + _tmp102*_tmp93 + _tmp103*_tmp121 + 2*_tmp103*_tmp15 + _tmp107 + _tmp108 + _tmp115*_tmp94 + _tmp115*_tmp99 + _tmp116*_tmp84 + _tmp116*_tmp85 + 4*_tmp117*_tmp124 + _tmp117 + _tmp118*_tmp119 + _tmp119*_tmp120 + _tmp122*_tmp94 + _tmp122*_tmp99 + _tmp123*_tmp88*_tmp99 + _tmp123*_tmp90*_tmp94 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp54*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp54*_tmp85*_tmp86 - _tmp13*_tmp14*_tmp54 - 2*_tmp13*_tmp14*_tmp84*_tmp85 - 2*_tmp13*_tmp14*_tmp84*_tmp86 - 2*_tmp13*_tmp14*_tmp85*_tmp86 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp84 - 4*_tmp2*_tmp24*_tmp28*_tmp6*_tmp86 - 4*_tmp2*_tmp28*_tmp6*_tmp84*_tmp86 - _tmp2*_tmp28*_tmp6 + _tmp92*_tmp99 + _tmp93*_tmp94 + _tmp95 + _tmp97
-    _tmp126 = shoulder_pan_dot*wrist_3_dot
-    _tmp127 = 139521246075*_tmp3
-    _tmp128 = 279042492150*_tmp3
-    _tmp129 = _tmp128*_tmp84
-    _tmp130 = 139521246075*_tmp10
-    _tmp131 = _tmp84*_tmp99
-    _tmp132 = _tmp85*_tmp94
-    _tmp133 = 279042492150*_tmp10
-    _tmp134 = 151170247500*_tmp8
-    _tmp135 = _tmp1*_tmp85
-    _tmp136 = _tmp10*_tmp135
-    _tmp137 = _tmp12*_tmp6
-    _tmp138 = _tmp23*_tmp4
-    _tmp139 = 333710537092*_tmp24
-    _tmp140 = _tmp139*_tmp94
-    _tmp141 = _tmp139*_tmp99
-    _tmp142 = _tmp102*_tmp139
-    _tmp143 = 333710537092*_tmp54
-    _tmp144 = 8592446550810*_tmp102
-    _tmp145 = 8592446550810*_tmp86
-    _tmp146 = _tmp102*_tmp124
-    _tmp147 = 17184893101620*_tmp86
-    _tmp148 = 667421074184*_tmp54
-    _tmp149 = _tmp131*_tmp148
-    _tmp150 = _tmp102*_tmp148
-    _tmp151 = _tmp150*_tmp84
-    _tmp152 = 667421074184*_tmp15
-    _tmp153 = _tmp132*_tmp148
-    _tmp154 = _tmp150*_tmp85
-    _tmp155 = _tmp148*_tmp86
-    _tmp156 = _tmp155*_tmp94
-    _tmp157 = _tmp155*_tmp99
-    _tmp158 = 667421074184*_tmp24
-    _tmp159 = _tmp102*_tmp158
-    _tmp160 = _tmp158*_tmp86
-    _tmp161 = 1334842148368*_tmp24
-    _tmp162 = _tmp146*_tmp161
-    _tmp163 = _tmp161*_tmp86
-    _tmp164 = _tmp131*_tmp163
-    _tmp165 = _tmp132*_tmp163
-    _tmp166 = 1334842148368*_tmp54
-    _tmp167 = 1334842148368*_tmp87
-    _tmp168 = _tmp166*_tmp86
-    _tmp169 = 2669684296736*_tmp87
-    _tmp170 = _tmp102*_tmp103
-    _tmp171 = 1334842148368*_tmp109
-    _tmp172 = _tmp161*_tmp170
-    _tmp173 = 2669684296736*_tmp102*_tmp118*_tmp89 + _tmp102*_tmp120*_tmp169 + _tmp102*_tmp143 - 4296223275405*_tmp102 + 2669684296736*_tmp103*_tmp15*_tmp91 - 1334842148368*_tmp103*_tmp29 - _tmp127 - _tmp131*_tmp147 + _tmp131*_tmp158 + _tmp131*_tmp168 - _tmp132*_tmp147 + _tmp132*_tmp158 + _tmp132*_tmp168 - _tmp140*_tmp54 - _tmp140 - _tmp141*_tmp54 - _tmp141 - _tmp142*_tmp54 - _tmp142 + _tmp143*_tmp94 + _tmp143*_tmp99 + _tmp144*_tmp84 + _tmp144*_tmp85 + _tmp145*_tmp94 + _tmp145*_tmp99 + _tmp146*_tmp166 - 17184893101620*_tmp146 + _tmp149*_tmp24 - _tmp149 + _tmp151*_tmp24 - _tmp151 - _tmp152*_tmp87 - _tmp152*_tmp89 - _tmp152*_tmp91 + _tmp153*_tmp24 - _tmp153 + _tmp154*_tmp24 - _tmp154 + _tmp156*_tmp24 - _tmp156 + _tmp157*_tmp24 - _tmp157 + _tmp159*_tmp84 + _tmp159*_tmp85 + _tmp160*_tmp94 + _tmp160*_tmp99 - _tmp162*_tmp54 - _tmp162 - _tmp164*_tmp54 - _tmp164 - _tmp165*_tmp54 - _tmp165 - _tmp166*_tmp170 + _tmp167*_tmp95 + _tmp167*_tmp97 - _tmp169*_tmp86*_tmp95 + 17184893101620*_tmp170 - _tmp171*_tmp28*_tmp94 - _tmp171*_tmp28*_tmp99 + _tmp172*_tmp54 + _tmp172 + 333710537092*_tmp29 + 1334842148368*_tmp89*_tmp97
-    _tmp174 = -_tmp134*_tmp85 + 151170247500*_tmp136 + 151170247500*_tmp137 + 151170247500*_tmp138 + _tmp173
-    _tmp175 = _tmp103*_tmp128 + _tmp127*_tmp84 + _tmp127*_tmp85 - _tmp129*_tmp85 - _tmp130*_tmp94 - _tmp130*_tmp99 + _tmp131*_tmp133 + 8592446550810*_tmp131 + _tmp132*_tmp133 + 8592446550810*_tmp132 + _tmp174 - 4296223275405*_tmp94 - 4296223275405*_tmp99
-    _tmp176 = shoulder_pan_dot*wrist_1_dot
-    _tmp177 = 13589453837500*_tmp1
-    _tmp178 = _tmp11*_tmp6
-    _tmp179 = 558084984300*_tmp3
-    _tmp180 = 558084984300*_tmp10
-    _tmp181 = _tmp103*_tmp179 - _tmp124*_tmp179 + _tmp128*_tmp85 + _tmp129 + _tmp131*_tmp180 - 15069831516180*_tmp131 + _tmp132*_tmp180 - 15069831516180*_tmp132 - _tmp133*_tmp94 - _tmp133*_tmp99 + 7534915758090*_tmp94
-    _tmp182 = _tmp174 - _tmp177*_tmp85 - 13589453837500*_tmp178 + _tmp181 + 7534915758090*_tmp99
-    _tmp183 = _tmp134 - 27178907675000*_tmp135 + 302340495000*_tmp136 + 302340495000*_tmp137 + 302340495000*_tmp138 + _tmp173 + _tmp177 - 27178907675000*_tmp178 + _tmp181 - 151170247500*_tmp21 - 302340495000*_tmp8*_tmp85 - 27565475010110*_tmp99
+    _tmp366 = 2*_tmp85
+    _tmp245 = _tmp366 - 1
+    _tmp367 = 2*_tmp84
+    _tmp331 = _tmp367 - 1
+    _tmp368 = 2*_tmp86
+    _tmp251 = _tmp368 - 1
+    _tmp369 = _tmp351*_tmp352
+    _tmp256 = _tmp251 + 4*_tmp369
+    _tmp335 = _tmp251*_tmp366 - _tmp256
+    _tmp370 = _tmp1*_tmp7
+    _tmp371 = _tmp335*_tmp370
+    _tmp372 = _tmp10*_tmp3
+    _tmp373 = _tmp2*_tmp6
+    _tmp374 = _tmp245*_tmp372 + _tmp251*_tmp373
+    _tmp259 = -_tmp331*_tmp374 - _tmp371
+    _tmp375 = _tmp335*_tmp84
+    _tmp376 = _tmp251*_tmp85
+    _tmp377 = 2*_tmp370*_tmp374
+    _tmp378 = 2*_tmp369
+    _tmp263 = _tmp375 - _tmp376 - _tmp377 + _tmp378 + _tmp86
+    _tmp264 = _tmp263 - 1
+    _tmp112 = _tmp259*_tmp347 + _tmp28*(_tmp24*_tmp264 - _tmp375 + _tmp376 + _tmp377 - _tmp378 - _tmp86 + 1)
+    _tmp125 = _tmp28*(2*_tmp24*(_tmp371 + _tmp372*(_tmp245*_tmp367 - _tmp366 + 1) + _tmp373*(_tmp251*_tmp367 - _tmp368 + 1)) + _tmp259) + _tmp347*(_tmp263 + _tmp264*_tmp54)
+    _tmp379 = _tmp2*_tmp365*_tmp7
+    _tmp407 = _tmp245*_tmp331
+    _tmp268 = -4*_tmp379 + _tmp407
+    _tmp346 = _tmp245*_tmp370 + _tmp331*_tmp373
+    _tmp380 = 333710537092*_tmp54
+    _tmp381 = 333710537092*_tmp348
+    _tmp382 = 8592446550810*_tmp85
+    _tmp383 = 8592446550810*_tmp84
+    _tmp384 = 1334842148368*_tmp348
+    _tmp173 = 333710537092*_tmp24*_tmp259*(_tmp54 + 1) + _tmp268*_tmp381 + _tmp3*(_tmp10*(-_tmp245*_tmp383 + _tmp268*_tmp380 + _tmp346*_tmp384 + 17184893101620*_tmp379 + _tmp382 - 4296223275405) - 139521246075) - _tmp346*_tmp380 + _tmp368*(_tmp370*(_tmp245*_tmp380 + _tmp373*_tmp384 - _tmp382 + 4296223275405) + _tmp373*(_tmp331*_tmp380 - _tmp383 + 4296223275405) - _tmp381*_tmp407)
+    _tmp385 = _tmp2*_tmp352
+    _tmp386 = _tmp3*_tmp85
+    _tmp387 = _tmp351*_tmp6
+    _tmp174 = 151170247500*_tmp1*(_tmp10*_tmp85 + _tmp385) + _tmp173 + 151170247500*_tmp7*(-_tmp386 + _tmp387)
+    _tmp388 = 9301416405*_tmp10
+    _tmp175 = _tmp174 + 139521246075*_tmp3*(-_tmp245*_tmp84 + _tmp85) + 15*_tmp370*(_tmp245*_tmp388 + 18602832810*_tmp385 + 572829770054*_tmp85 - 286414885027) + 15*_tmp373*(_tmp331*_tmp388 + 572829770054*_tmp84 - 286414885027)
+    _tmp389 = _tmp245*_tmp3
+    _tmp390 = 3100472135*_tmp10
+    _tmp391 = 2*_tmp373
+    _tmp181 = 90*_tmp370*(_tmp245*_tmp390 + 6200944270*_tmp385 - 167442572402*_tmp85 + 83721286201) + 279042492150*_tmp386 - 279042492150*_tmp387 + 90*_tmp84*(-3100472135*_tmp389 + _tmp391*(_tmp390 - 83721286201))
+    _tmp182 = -13589453837500*_tmp1*_tmp85 + _tmp174 + _tmp181 + 10*_tmp373*(753491575809 - 1358945383750*_tmp7)
+    _tmp392 = 3556947*_tmp10
+    _tmp281 = _tmp392 - 319751855
+    _tmp183 = 42500*_tmp1*(_tmp245*_tmp392 + 7113894*_tmp385 - 639503710*_tmp85 + 319751855) + _tmp173 + _tmp181 - 27565475010110*_tmp373 + 42500*_tmp7*(_tmp281*_tmp391 - 3556947*_tmp389)
     _tmp184 = shoulder_pan_dot**2
-    _tmp185 = (1/20000000000000)*_tmp184
-    _tmp186 = -3556947*_tmp1*_tmp10 + 319751855*_tmp1 + 3556947*_tmp8
-    _tmp187 = -_tmp186
-    _tmp188 = -1700*_tmp1*_tmp10 + 1569*_tmp3 + 1700*_tmp8
-    _tmp189 = -_tmp188
-    _tmp190 = elbow_dot*shoulder_lift_dot
-    _tmp191 = elbow_dot*wrist_1_dot
-    _tmp192 = (3556947/400000000000)*_tmp189
-    _tmp193 = shoulder_lift_dot*wrist_1_dot
-    _tmp194 = -633105000000*_tmp12 + _tmp20*_tmp30 + _tmp22*_tmp30 + 633105000000*_tmp27 - _tmp30*_tmp71 + _tmp30*_tmp83 - 633105000000*_tmp5 + _tmp56 - 633105000000*_tmp9
-    _tmp195 = _tmp48*shoulder_pan_dot
-    _tmp196 = 84555000000*_tmp3
-    _tmp197 = _tmp11*_tmp196 - _tmp196*_tmp23 - 84555000000*_tmp20 - 84555000000*_tmp22 + _tmp31
-    _tmp198 = (1/2500000000000)*_tmp126
-    _tmp199 = _tmp24 - 1
-    _tmp200 = -_tmp113*_tmp199
+    _tmp186 = -_tmp1*_tmp281 + 3556947*_tmp3*_tmp7
+    _tmp188 = -1700*_tmp1*_tmp10 + _tmp3*(1700*_tmp7 + 1569)
+    _tmp283 = 83427634273*_tmp349 + 633105000000*_tmp6
+    _tmp284 = -633105000000*_tmp2 + 83427634273*_tmp350
+    _tmp194 = _tmp1*(_tmp10*_tmp283 + _tmp284*_tmp3) + _tmp56 + _tmp7*(_tmp10*_tmp284 - _tmp283*_tmp3)
+    _tmp197 = _tmp31 - 84555000000*_tmp353 - 84555000000*_tmp354
     _tmp201 = _tmp54 - 1
-    _tmp202 = _tmp15*wrist_3_dot
-    _tmp203 = -83427634273/2500000000000*_tmp201*_tmp202
-    _tmp204 = _tmp200*_tmp62
-    _tmp205 = _tmp0*_tmp197*_tmp198 + _tmp0*_tmp49*(_tmp25 - 84555000000) + _tmp16*_tmp29 + _tmp18*_tmp200*_tmp28 + _tmp194*_tmp195 + _tmp203*elbow_dot + _tmp203*shoulder_lift_dot + _tmp203*wrist_1_dot + _tmp204*shoulder_lift_dot + _tmp204*wrist_1_dot
-    _tmp206 = (5580849843/800000000000)*_tmp3
-    _tmp207 = (5580849843/400000000000)*_tmp3
-    _tmp208 = _tmp25 + 1127365727
-    _tmp209 = _tmp208*_tmp32
-    _tmp210 = _tmp0*_tmp209
-    _tmp211 = _tmp199*_tmp62
-    _tmp212 = (83427634273/2500000000000)*_tmp211
-    _tmp213 = (83427634273/5000000000000)*_tmp81
-    _tmp214 = (83427634273/5000000000000)*_tmp211
-    _tmp215 = 1127365727*_tmp28
-    _tmp216 = _tmp12*_tmp215 - _tmp215*_tmp27 + _tmp215*_tmp5 + _tmp215*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47
-    _tmp217 = -1/2500000000000*_tmp194
-    _tmp218 = _tmp217*shoulder_pan_dot
-    _tmp219 = (83427634273/5000000000000)*_tmp184
-    _tmp220 = _tmp208*_tmp48
-    _tmp221 = _tmp0*_tmp220
-    _tmp222 = _tmp15*_tmp201
-    _tmp223 = (83427634273/2500000000000)*_tmp222
-    _tmp224 = (83427634273/5000000000000)*_tmp222
-    _tmp225 = -1/2500000000000*_tmp197
-    _out_0_0 = _tmp0*_tmp17*(_tmp1*_tmp10*_tmp6 - _tmp12 - _tmp5 - _tmp9) - _tmp112*_tmp113*_tmp114 - 83427634273/2500000000000*_tmp125*_tmp126 + (1/10000000000000)*_tmp175*_tmp176 + _tmp18*_tmp33 + _tmp182*_tmp58*shoulder_pan_dot + _tmp183*_tmp77*shoulder_pan_dot + _tmp34*shoulder_lift_dot + _tmp34*wrist_1_dot + _tmp49*(84555000000*_tmp1*_tmp10*_tmp28*_tmp6 - _tmp12*_tmp35 - _tmp35*_tmp5 - _tmp35*_tmp9 - _tmp38 - _tmp39 - _tmp40 + _tmp41 - _tmp44 + _tmp45 + _tmp46 + _tmp47) + _tmp57*elbow_dot + _tmp57*shoulder_lift_dot + _tmp57*wrist_1_dot + _tmp58*_tmp76 + _tmp58*_tmp80*shoulder_lift_dot + (1/20000000000000)*_tmp75*_tmp78 + _tmp76*_tmp77 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(_tmp11*_tmp64 + 1542852382325*_tmp11 + _tmp12*_tmp69 + 8169984177500*_tmp2 + _tmp20*_tmp72 + _tmp22*_tmp72 + 38824076505*_tmp27 + _tmp5*_tmp69 - _tmp59 - _tmp60 - _tmp61 - _tmp65 - _tmp66 - _tmp67 + _tmp69*_tmp9 - _tmp70 + _tmp72*_tmp83 - _tmp73 - _tmp79)
-    _out_1_0 = -_tmp183*_tmp185 + (17/4000000000)*_tmp187*_tmp190 + (17/8000000000)*_tmp187*_tmp81 + (3556947/800000000000)*_tmp189*_tmp78 + _tmp191*_tmp192 + _tmp192*_tmp193 + _tmp205
-    _out_2_0 = -_tmp182*_tmp185 + (17/8000000000)*_tmp186*_tmp82 - _tmp191*_tmp207 - _tmp193*_tmp207 + _tmp205 - _tmp206*_tmp78
-    _out_3_0 = -_tmp175*_tmp185 + (3556947/800000000000)*_tmp188*_tmp82 + _tmp190*_tmp207 + _tmp205 + _tmp206*_tmp81
-    _out_4_0 = _tmp0*_tmp112*_tmp219 - _tmp113*_tmp202 + _tmp176*_tmp217 + _tmp18*_tmp209 + _tmp190*_tmp212 + _tmp191*_tmp212 + _tmp193*_tmp212 + _tmp198*_tmp216 + _tmp210*shoulder_lift_dot + _tmp210*wrist_1_dot + _tmp211*_tmp213 + _tmp214*_tmp78 + _tmp214*_tmp82 + _tmp218*elbow_dot + _tmp218*shoulder_lift_dot
-    _out_5_0 = _tmp0*_tmp176*_tmp225 + _tmp114*_tmp225*shoulder_lift_dot + _tmp125*_tmp219 + _tmp17 - _tmp18*_tmp220 + _tmp18*_tmp225*shoulder_pan_dot + _tmp190*_tmp223 + _tmp191*_tmp223 + _tmp193*_tmp223 - _tmp195*_tmp216 + _tmp213*_tmp222 - _tmp221*shoulder_lift_dot - _tmp221*wrist_1_dot + _tmp224*_tmp78 + _tmp224*_tmp82
+    _tmp286 = elbow_dot + shoulder_lift_dot
+    _tmp287 = _tmp286 + wrist_1_dot
+    _tmp291 = _tmp359 - 84555000000
+    _tmp393 = _tmp197*shoulder_pan_dot
+    _tmp394 = 83427634273*_tmp347
+    _tmp395 = 2*shoulder_pan_dot
+    _tmp396 = 83427634273*wrist_2_dot
+    _tmp397 = 83427634273*_tmp362
+    _tmp205 = _tmp355*(_tmp0*_tmp393 - _tmp201*_tmp287*_tmp394) + (1/5000000000000)*wrist_2_dot*(2*_tmp0*(-_tmp287*_tmp397 + _tmp291*wrist_3_dot) + _tmp194*_tmp395 + _tmp348*_tmp396)
+    _tmp293 = _tmp359 + 1127365727
+    _tmp294 = -_tmp361*_tmp394
+    _tmp398 = -_tmp28*_tmp358
+    _tmp216 = _tmp293*_tmp398 + _tmp294
+    _tmp295 = 10000000000000*_tmp57 - _tmp74*wrist_1_dot
+    _tmp297 = 7764815301*_tmp10 - 308570476465
+    _tmp399 = 2*elbow_dot
+    _tmp301 = _tmp399*shoulder_lift_dot + _tmp81
+    _tmp400 = 2*wrist_1_dot
+    _tmp303 = _tmp286*_tmp400 + _tmp78
+    _tmp307 = _tmp399*(shoulder_lift_dot + wrist_1_dot) + _tmp400*shoulder_lift_dot + _tmp78 + _tmp81 + _tmp82
+    _tmp401 = (1/5000000000000)*_tmp0
+    _tmp403 = (1/20000000000000)*_tmp184
+    _tmp404 = (3556947/800000000000)*_tmp188
+    _tmp405 = (5580849843/800000000000)*_tmp3
+    _out_0_0 = _tmp355*wrist_2_dot*(_tmp291*_tmp398 + _tmp294) + _tmp401*(5000000000000*_tmp287*_tmp33 + _tmp396*(-_tmp112*_tmp395 + _tmp13*_tmp14*_tmp358*wrist_2_dot)) + _tmp57*wrist_1_dot - 1/20000000000000*_tmp74*_tmp78 + (1/20000000000000)*_tmp80*_tmp81 + (1/20000000000000)*_tmp82*(5*_tmp2*(-7764815301*_tmp1*_tmp3 - _tmp297*_tmp7 + 1633996835500) - _tmp406 + 5*_tmp6*(_tmp1*_tmp297 - 7764815301*_tmp3*_tmp7)) + (1/10000000000000)*elbow_dot*(_tmp182*shoulder_pan_dot + _tmp295 + _tmp80*shoulder_lift_dot) + (1/10000000000000)*shoulder_lift_dot*(_tmp183*shoulder_pan_dot + _tmp295) + (1/10000000000000)*shoulder_pan_dot*(-333710537092*_tmp125*wrist_3_dot + _tmp175*wrist_1_dot)
+    _out_1_0 = -_tmp183*_tmp403 - 17/8000000000*_tmp186*_tmp301 + _tmp205 - _tmp303*_tmp404
+    _out_2_0 = -_tmp182*_tmp403 + (17/8000000000)*_tmp186*_tmp82 + _tmp205 - _tmp303*_tmp405
+    _out_3_0 = -_tmp175*_tmp403 + _tmp205 + _tmp301*_tmp405 + _tmp404*_tmp82
+    _out_4_0 = -83427634273/2500000000000*_tmp347*wrist_2_dot*wrist_3_dot + _tmp401*(83427634273*_tmp112*_tmp184 + 2*_tmp287*_tmp293*wrist_3_dot + _tmp307*_tmp397) + (1/2500000000000)*shoulder_pan_dot*(-_tmp194*_tmp287 + _tmp216*wrist_3_dot)
+    _out_5_0 = -1/2500000000000*_tmp0*_tmp287*(_tmp293*wrist_2_dot + _tmp393) + (83427634273/5000000000000)*_tmp125*_tmp184 + (83427634273/5000000000000)*_tmp13*_tmp14*(_tmp201*_tmp307 + wrist_2_dot**2) - _tmp216*_tmp360*shoulder_pan_dot
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_BIAS_PACK = struct.Struct("6d").pack_into
 
 
 def reduced_bias(q, eta, p):
     r"""Reduced velocity terms S^T M S' eta + S^T V.
 
-    Returns shape (..., 6). Operations after CSE: 1170.
+    Returns shape (..., 6). Operations after CSE: 484.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
-        return _array(_res, _float)
-    return _batched(_reduced_bias_rows, (_q, _eta, _p,), (6,))
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_bias_rows, (_q, _eta, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _reduced_bias_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_bias_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (6,))[0]
+    _out = _empty((6,))
+    _REDUCED_BIAS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _kinetic_energy_single(_q, _eta, _p):
@@ -1731,106 +1262,68 @@ def _kinetic_energy_single(_q, _eta, _p):
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     _tmp0 = math.cos(wrist_2)
-    _tmp1 = (85682365727/5000000000000)*wrist_3_dot
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = math.sin(wrist_2)
     _tmp4 = math.cos(wrist_3)
-    _tmp5 = _tmp4*math.sin(wrist_3)
-    _tmp6 = _tmp3*_tmp5
-    _tmp7 = (83427634273/5000000000000)*_tmp6*wrist_2_dot
     _tmp8 = (_tmp4*_tmp4)
-    _tmp9 = 83427634273*_tmp8
     _tmp10 = (_tmp0*_tmp0)
-    _tmp11 = 333710537092*_tmp10
-    _tmp12 = 333710537092*_tmp8
-    _tmp13 = _tmp11*_tmp8
     _tmp14 = math.sin(wrist_1)
-    _tmp15 = 139521246075*_tmp14
-    _tmp16 = _tmp11 - _tmp13
-    _tmp17 = _tmp12 + _tmp15 + _tmp16 - 5157016724595
-    _tmp18 = (1/20000000000000)*elbow_dot
-    _tmp19 = -166855268546*_tmp10*_tmp8 + 166855268546*_tmp10 + _tmp15 + 166855268546*_tmp8
-    _tmp20 = _tmp19 - 8535027879045
+    _tmp56 = _tmp8 - 1.0
+    _tmp107 = 333710537092.0*_tmp8
+    _tmp108 = _tmp10*_tmp56
+    _tmp109 = 333710537092.0*_tmp108
+    _tmp110 = -_tmp107 + _tmp109 + 5157016724595.0
+    _tmp17 = -_tmp110 + 139521246075.0*_tmp14
+    _tmp111 = 139521246075.0*_tmp14
+    _tmp112 = 166855268546.0*_tmp8
+    _tmp113 = 166855268546.0*_tmp108
+    _tmp19 = _tmp111 + _tmp112 - _tmp113
+    _tmp20 = _tmp19 - 8535027879045.0
     _tmp21 = math.cos(shoulder_lift)
     _tmp22 = math.cos(wrist_1)
     _tmp23 = math.sin(elbow)
-    _tmp24 = _tmp22*_tmp23
-    _tmp25 = _tmp21*_tmp24
     _tmp26 = math.cos(elbow)
     _tmp27 = math.sin(shoulder_lift)
-    _tmp28 = _tmp26*_tmp27
-    _tmp29 = _tmp22*_tmp28
-    _tmp30 = _tmp14*_tmp26
-    _tmp31 = _tmp21*_tmp30
-    _tmp32 = 151170247500*_tmp24 + 151170247500*_tmp30
-    _tmp33 = (1/20000000000000)*shoulder_lift_dot
-    _tmp34 = 1182782365727*_tmp27
-    _tmp35 = _tmp21*_tmp23
-    _tmp36 = _tmp14*_tmp35
-    _tmp37 = _tmp21*_tmp22
-    _tmp38 = _tmp26*_tmp37
-    _tmp39 = _tmp27*_tmp9
-    _tmp40 = _tmp14*_tmp27
-    _tmp41 = _tmp23*_tmp40
-    _tmp42 = _tmp0*_tmp5
-    _tmp43 = 83427634273*_tmp42
-    _tmp44 = 38824076505*_tmp27
-    _tmp45 = _tmp0*_tmp3
-    _tmp46 = 333710537092*_tmp45
-    _tmp47 = 333710537092*_tmp6
-    _tmp48 = _tmp27*_tmp47
-    _tmp49 = _tmp12*_tmp45
-    _tmp50 = -_tmp24*_tmp44 + _tmp24*_tmp48 + _tmp25*_tmp46 - _tmp25*_tmp49 + _tmp29*_tmp46 - _tmp29*_tmp49 - _tmp30*_tmp44 + _tmp30*_tmp48 + _tmp31*_tmp46 - _tmp31*_tmp49 + _tmp36*_tmp47 - 38824076505*_tmp36 - _tmp38*_tmp47 + 38824076505*_tmp38 - _tmp41*_tmp46 + _tmp41*_tmp49
-    _tmp51 = 1542852382325*_tmp28 + 1542852382325*_tmp35 + _tmp50
+    _tmp114 = 151170247500.0*_tmp26
+    _tmp115 = _tmp22*_tmp23
+    _tmp32 = _tmp114*_tmp14 + 151170247500.0*_tmp115
+    _tmp116 = _tmp21*_tmp23
+    _tmp117 = _tmp26*_tmp27
+    _tmp100 = _tmp116 + _tmp117
+    _tmp101 = _tmp21*_tmp26 - _tmp23*_tmp27
+    _tmp118 = _tmp100*_tmp14
+    _tmp119 = _tmp101*_tmp22
+    _tmp120 = -_tmp100*_tmp22 - _tmp101*_tmp14
+    _tmp121 = _tmp4*math.sin(wrist_3)
+    _tmp122 = 333710537092.0*_tmp3
+    _tmp50 = -38824076505.0*_tmp118 + 38824076505.0*_tmp119 + _tmp122*(_tmp0*_tmp120*_tmp56 + _tmp121*(_tmp118 - _tmp119))
+    _tmp51 = 1542852382325.0*_tmp116 + 1542852382325.0*_tmp117 + _tmp50
     _tmp52 = (_tmp26*_tmp26)
-    _tmp53 = 279042492150*_tmp14
     _tmp54 = (_tmp22*_tmp22)
     _tmp55 = (_tmp21*_tmp21)
-    _tmp56 = 8592446550810*_tmp54
-    _tmp57 = _tmp11*_tmp52
-    _tmp58 = _tmp11*_tmp55
-    _tmp59 = _tmp11*_tmp54
-    _tmp60 = _tmp52*_tmp55
-    _tmp61 = _tmp26*_tmp55
-    _tmp62 = _tmp27*_tmp35
-    _tmp63 = 667421074184*_tmp8
-    _tmp64 = _tmp60*_tmp63
-    _tmp65 = _tmp54*_tmp63
-    _tmp66 = _tmp52*_tmp65
-    _tmp67 = _tmp55*_tmp65
-    _tmp68 = _tmp14*_tmp60
-    _tmp69 = 302340495000*_tmp55
-    _tmp70 = _tmp27*_tmp37
-    _tmp71 = 667421074184*_tmp10
-    _tmp72 = _tmp54*_tmp71
-    _tmp73 = _tmp54*_tmp60
-    _tmp74 = _tmp28*_tmp35
-    _tmp75 = 1334842148368*_tmp73
-    _tmp76 = _tmp10*_tmp75
-    _tmp77 = _tmp24*_tmp30
-    _tmp78 = _tmp37*_tmp40
-    _tmp79 = _tmp52*_tmp78
-    _tmp80 = _tmp55*_tmp77
-    _tmp81 = _tmp54*_tmp74
-    _tmp82 = 667421074184*_tmp42
-    _tmp83 = _tmp23*_tmp26
-    _tmp84 = _tmp21*_tmp27
-    _tmp85 = _tmp14*_tmp22
-    _tmp86 = _tmp63*_tmp74
-    _tmp87 = _tmp63*_tmp77
-    _tmp88 = _tmp63*_tmp78
-    _tmp89 = 1334842148368*_tmp8
-    _tmp90 = _tmp79*_tmp89
-    _tmp91 = _tmp80*_tmp89
-    _tmp92 = _tmp81*_tmp89
-    _tmp93 = 1334842148368*_tmp10
-    _tmp94 = 1334842148368*_tmp42
-    _tmp95 = _tmp52*_tmp94
-    _tmp96 = _tmp23*_tmp61
-    _tmp97 = _tmp54*_tmp94
-    _tmp98 = 2669684296736*_tmp42
-    _tmp99 = _tmp54*_tmp98
-    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*(elbow_dot*elbow_dot) + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*(shoulder_lift_dot*shoulder_lift_dot)*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*(shoulder_pan_dot*shoulder_pan_dot)*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*(wrist_1_dot*wrist_1_dot)*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*(wrist_2_dot*wrist_2_dot)*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*(wrist_3_dot*wrist_3_dot)
+    _tmp74 = 83427634273.0*_tmp8 + 1182782365727.0
+    _tmp123 = _tmp0*wrist_3_dot
+    _tmp124 = _tmp121*wrist_2_dot
+    _tmp79 = _tmp122*_tmp124 + 342729462908.0*_tmp123
+    _tmp125 = _tmp0*_tmp121
+    _tmp126 = 83427634273.0*_tmp125
+    _tmp82 = _tmp126*_tmp26 + _tmp23*_tmp74
+    _tmp83 = _tmp126*_tmp23 - _tmp26*_tmp74
+    _tmp85 = _tmp107 + 4296223275405.0
+    _tmp86 = _tmp109 + _tmp85
+    _tmp104 = 2.0*_tmp54 - 1.0
+    _tmp92 = _tmp112 - 3767457879045.0
+    _tmp93 = -_tmp104*_tmp113 - _tmp54*_tmp85 + _tmp92
+    _tmp127 = 2.0*_tmp52
+    _tmp128 = _tmp127 - 1.0
+    _tmp129 = _tmp23*_tmp26
+    _tmp97 = 1334842148368.0*_tmp125*_tmp129 - _tmp128*_tmp85
+    _tmp98 = -_tmp114 - 279042492150.0*_tmp52 + 139521246075.0
+    _tmp130 = _tmp125*_tmp22
+    _tmp131 = 333710537092.0*_tmp125
+    _tmp132 = -_tmp104*_tmp128
+    _tmp133 = 2.0*_tmp23
+    _tmp134 = 4.0*_tmp115*_tmp14*_tmp26
+    _out_0_0 = (1/10000000000000)*_tmp74*(wrist_2_dot*wrist_2_dot) + (1/20000000000000)*elbow_dot*(-_tmp17*wrist_1_dot - _tmp20*elbow_dot + _tmp51*shoulder_pan_dot + _tmp79 + 2.0*shoulder_lift_dot*(-75585123750.0*_tmp115 - _tmp20 + 21250.0*_tmp26*(319751855.0 - 3556947.0*_tmp14))) + (1/20000000000000)*shoulder_lift_dot*(_tmp79 + shoulder_lift_dot*(-_tmp19 + 13589453837500.0*_tmp26 - _tmp32 + 26236297263145.0) + shoulder_pan_dot*(8169984177500.0*_tmp27 + _tmp51) + wrist_1_dot*(-_tmp17 - _tmp32)) + (1/40000000000000)*shoulder_pan_dot*(685458925816.0*_tmp120*_tmp3*wrist_3_dot + 2.0*_tmp50*wrist_1_dot + shoulder_pan_dot*(-_tmp109 + _tmp127*(_tmp14*(667421074184.0*_tmp130 + 139521246075.0) + _tmp93) + 2.0*_tmp129*(_tmp104*_tmp131 + _tmp22*(_tmp14*_tmp86 + 139521246075.0)) - 2.0*_tmp14*(333710537092.0*_tmp130 + 139521246075.0) + 2.0*_tmp21*_tmp27*(_tmp131*_tmp132 + _tmp133*(75585123750.0*_tmp14 + _tmp26*(_tmp111 + _tmp93) - 6794726918750.0) + _tmp22*(_tmp14*(-_tmp109*_tmp128 + _tmp97) + _tmp98)) + _tmp54*_tmp86 + 2.0*_tmp55*(166855268546.0*_tmp10*(_tmp132 + _tmp134 + _tmp8*(_tmp104*_tmp128 - _tmp134)) + _tmp112 - _tmp127*_tmp92 + _tmp133*(_tmp131*_tmp26 - 88923675.0*_tmp22*(1569.0*_tmp26 + 850.0)) + _tmp14*(2.0*_tmp22*(-_tmp128*_tmp131 - _tmp129*_tmp85) + _tmp98) + 13589453837500.0*_tmp26 - _tmp54*_tmp97 + 13782737505055.0) + 20623041469853.0) + 8.0*wrist_2_dot*(_tmp14*(_tmp21*_tmp82 - _tmp27*_tmp83) + _tmp22*(_tmp21*_tmp83 + _tmp27*_tmp82))) + (1/40000000000000)*wrist_1_dot*(_tmp110*wrist_1_dot + 685458925816.0*_tmp123 + 667421074184.0*_tmp124*_tmp3) + (85682365727/10000000000000)*(wrist_3_dot*wrist_3_dot)
     return [_out_0_0]
 
 
@@ -1839,133 +1332,103 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     _tmp0 = np.cos(wrist_2)
-    _tmp1 = (85682365727/5000000000000)*wrist_3_dot
-    _tmp2 = _tmp0*_tmp1
     _tmp3 = np.sin(wrist_2)
     _tmp4 = np.cos(wrist_3)
-    _tmp5 = _tmp4*np.sin(wrist_3)
-    _tmp6 = _tmp3*_tmp5
-    _tmp7 = (83427634273/5000000000000)*_tmp6*wrist_2_dot
     _tmp8 = _tmp4**2
-    _tmp9 = 83427634273*_tmp8
     _tmp10 = _tmp0**2
-    _tmp11 = 333710537092*_tmp10
-    _tmp12 = 333710537092*_tmp8
-    _tmp13 = _tmp11*_tmp8
     _tmp14 = np.sin(wrist_1)
-    _tmp15 = 139521246075*_tmp14
-    _tmp16 = _tmp11 - _tmp13
-    _tmp17 = _tmp12 + _tmp15 + _tmp16 - 5157016724595
-    _tmp18 = (1/20000000000000)*elbow_dot
-    _tmp19 = -166855268546*_tmp10*_tmp8 + 166855268546*_tmp10 + _tmp15 + 166855268546*_tmp8
+    _tmp56 = _tmp8 - 1
+    _tmp107 = 333710537092*_tmp8
+    _tmp108 = _tmp10*_tmp56
+    _tmp109 = 333710537092*_tmp108
+    _tmp110 = -_tmp107 + _tmp109 + 5157016724595
+    _tmp17 = -_tmp110 + 139521246075*_tmp14
+    _tmp111 = 139521246075*_tmp14
+    _tmp112 = 166855268546*_tmp8
+    _tmp113 = 166855268546*_tmp108
+    _tmp19 = _tmp111 + _tmp112 - _tmp113
     _tmp20 = _tmp19 - 8535027879045
     _tmp21 = np.cos(shoulder_lift)
     _tmp22 = np.cos(wrist_1)
     _tmp23 = np.sin(elbow)
-    _tmp24 = _tmp22*_tmp23
-    _tmp25 = _tmp21*_tmp24
     _tmp26 = np.cos(elbow)
     _tmp27 = np.sin(shoulder_lift)
-    _tmp28 = _tmp26*_tmp27
-    _tmp29 = _tmp22*_tmp28
-    _tmp30 = _tmp14*_tmp26
-    _tmp31 = _tmp21*_tmp30
-    _tmp32 = 151170247500*_tmp24 + 151170247500*_tmp30
-    _tmp33 = (1/20000000000000)*shoulder_lift_dot
-    _tmp34 = 1182782365727*_tmp27
-    _tmp35 = _tmp21*_tmp23
-    _tmp36 = _tmp14*_tmp35
-    _tmp37 = _tmp21*_tmp22
-    _tmp38 = _tmp26*_tmp37
-    _tmp39 = _tmp27*_tmp9
-    _tmp40 = _tmp14*_tmp27
-    _tmp41 = _tmp23*_tmp40
-    _tmp42 = _tmp0*_tmp5
-    _tmp43 = 83427634273*_tmp42
-    _tmp44 = 38824076505*_tmp27
-    _tmp45 = _tmp0*_tmp3
-    _tmp46 = 333710537092*_tmp45
-    _tmp47 = 333710537092*_tmp6
-    _tmp48 = _tmp27*_tmp47
-    _tmp49 = _tmp12*_tmp45
-    _tmp50 = -_tmp24*_tmp44 + _tmp24*_tmp48 + _tmp25*_tmp46 - _tmp25*_tmp49 + _tmp29*_tmp46 - _tmp29*_tmp49 - _tmp30*_tmp44 + _tmp30*_tmp48 + _tmp31*_tmp46 - _tmp31*_tmp49 + _tmp36*_tmp47 - 38824076505*_tmp36 - _tmp38*_tmp47 + 38824076505*_tmp38 - _tmp41*_tmp46 + _tmp41*_tmp49
-    _tmp51 = 1542852382325*_tmp28 + 1542852382325*_tmp35 + _tmp50
+    _tmp114 = 151170247500*_tmp26
+    _tmp115 = _tmp22*_tmp23
+    _tmp32 = _tmp114*_tmp14 + 151170247500*_tmp115
+    _tmp116 = _tmp21*_tmp23
+    _tmp117 = _tmp26*_tmp27
+    _tmp100 = _tmp116 + _tmp117
+    _tmp101 = _tmp21*_tmp26 - _tmp23*_tmp27
+    _tmp118 = _tmp100*_tmp14
+    _tmp119 = _tmp101*_tmp22
+    _tmp120 = -_tmp100*_tmp22 - _tmp101*_tmp14
+    _tmp121 = _tmp4*np.sin(wrist_3)
+    _tmp122 = 333710537092*_tmp3
+    _tmp50 = -38824076505*_tmp118 + 38824076505*_tmp119 + _tmp122*(_tmp0*_tmp120*_tmp56 + _tmp121*(_tmp118 - _tmp119))
+    _tmp51 = 1542852382325*_tmp116 + 1542852382325*_tmp117 + _tmp50
     _tmp52 = _tmp26**2
-    _tmp53 = 279042492150*_tmp14
     _tmp54 = _tmp22**2
     _tmp55 = _tmp21**2
-    _tmp56 = 8592446550810*_tmp54
-    _tmp57 = _tmp11*_tmp52
-    _tmp58 = _tmp11*_tmp55
-    _tmp59 = _tmp11*_tmp54
-    _tmp60 = _tmp52*_tmp55
-    _tmp61 = _tmp26*_tmp55
-    _tmp62 = _tmp27*_tmp35
-    _tmp63 = 667421074184*_tmp8
-    _tmp64 = _tmp60*_tmp63
-    _tmp65 = _tmp54*_tmp63
-    _tmp66 = _tmp52*_tmp65
-    _tmp67 = _tmp55*_tmp65
-    _tmp68 = _tmp14*_tmp60
-    _tmp69 = 302340495000*_tmp55
-    _tmp70 = _tmp27*_tmp37
-    _tmp71 = 667421074184*_tmp10
-    _tmp72 = _tmp54*_tmp71
-    _tmp73 = _tmp54*_tmp60
-    _tmp74 = _tmp28*_tmp35
-    _tmp75 = 1334842148368*_tmp73
-    _tmp76 = _tmp10*_tmp75
-    _tmp77 = _tmp24*_tmp30
-    _tmp78 = _tmp37*_tmp40
-    _tmp79 = _tmp52*_tmp78
-    _tmp80 = _tmp55*_tmp77
-    _tmp81 = _tmp54*_tmp74
-    _tmp82 = 667421074184*_tmp42
-    _tmp83 = _tmp23*_tmp26
-    _tmp84 = _tmp21*_tmp27
-    _tmp85 = _tmp14*_tmp22
-    _tmp86 = _tmp63*_tmp74
-    _tmp87 = _tmp63*_tmp77
-    _tmp88 = _tmp63*_tmp78
-    _tmp89 = 1334842148368*_tmp8
-    _tmp90 = _tmp79*_tmp89
-    _tmp91 = _tmp80*_tmp89
-    _tmp92 = _tmp81*_tmp89
-    _tmp93 = 1334842148368*_tmp10
-    _tmp94 = 1334842148368*_tmp42
-    _tmp95 = _tmp52*_tmp94
-    _tmp96 = _tmp23*_tmp61
-    _tmp97 = _tmp54*_tmp94
-    _tmp98 = 2669684296736*_tmp42
-    _tmp99 = _tmp54*_tmp98
-    _out_0_0 = _tmp1*_tmp3*shoulder_pan_dot*(_tmp14*_tmp23*_tmp27 - _tmp25 - _tmp29 - _tmp31) - _tmp17*_tmp18*wrist_1_dot + _tmp18*_tmp51*shoulder_pan_dot + _tmp2*elbow_dot + _tmp2*shoulder_lift_dot + _tmp2*wrist_1_dot - 1/20000000000000*_tmp20*elbow_dot**2 + _tmp33*shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + _tmp33*wrist_1_dot*(-_tmp17 - _tmp32) + (1/20000000000000)*_tmp50*shoulder_pan_dot*wrist_1_dot + _tmp7*elbow_dot + _tmp7*shoulder_lift_dot + _tmp7*wrist_1_dot + (1/10000000000000)*elbow_dot*shoulder_lift_dot*(-_tmp20 - 75585123750*_tmp24 + 6794726918750*_tmp26 - 75585123750*_tmp30) + (1/20000000000000)*shoulder_lift_dot**2*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + (1/40000000000000)*shoulder_pan_dot**2*(-_tmp10*_tmp64 - _tmp10*_tmp66 - _tmp10*_tmp67 + _tmp10*_tmp86 + _tmp10*_tmp87 + _tmp10*_tmp88 - _tmp10*_tmp90 - _tmp10*_tmp91 - _tmp10*_tmp92 + _tmp12*_tmp52 + _tmp12*_tmp54 + _tmp12*_tmp55 + _tmp16 - 302340495000*_tmp21*_tmp29 - _tmp22*_tmp68*_tmp98 + 279042492150*_tmp24*_tmp26 + _tmp24*_tmp27*_tmp31*_tmp98 - 558084984300*_tmp24*_tmp61 - _tmp24*_tmp69 + 558084984300*_tmp30*_tmp62 - _tmp30*_tmp69 + 302340495000*_tmp35*_tmp40 + _tmp52*_tmp53 - _tmp52*_tmp56 - 558084984300*_tmp52*_tmp70 + _tmp52*_tmp72 - _tmp52*_tmp84*_tmp99 - 7534915758090*_tmp52 + _tmp53*_tmp55 - _tmp53 + 4296223275405*_tmp54 - _tmp55*_tmp56 + _tmp55*_tmp72 + _tmp55*_tmp85*_tmp94 + 27565475010110*_tmp55 + _tmp57*_tmp8 - _tmp57 + _tmp58*_tmp8 - _tmp58 + _tmp59*_tmp8 - _tmp59 + _tmp60*_tmp71 + 15069831516180*_tmp60 + 27178907675000*_tmp61 - 27178907675000*_tmp62 - _tmp64 - _tmp66 - _tmp67 - 558084984300*_tmp68 + 279042492150*_tmp70 - _tmp71*_tmp74 - _tmp71*_tmp77 - _tmp71*_tmp78 + 17184893101620*_tmp73 - 15069831516180*_tmp74 + _tmp75*_tmp8 + _tmp76*_tmp8 - _tmp76 + 8592446550810*_tmp77 + 8592446550810*_tmp78 + _tmp79*_tmp93 - 17184893101620*_tmp79 + _tmp80*_tmp93 - 17184893101620*_tmp80 + _tmp81*_tmp93 - 17184893101620*_tmp81 - _tmp82*_tmp83 - _tmp82*_tmp84 - _tmp82*_tmp85 + _tmp83*_tmp97 + _tmp84*_tmp95 + _tmp84*_tmp97 + _tmp85*_tmp95 + _tmp86 + _tmp87 + _tmp88 - _tmp90 - _tmp91 - _tmp92 + _tmp94*_tmp96 - _tmp96*_tmp99 + 20623041469853) + (1/5000000000000)*shoulder_pan_dot*wrist_2_dot*(_tmp24*_tmp34 + _tmp24*_tmp39 + _tmp25*_tmp43 + _tmp29*_tmp43 + _tmp30*_tmp34 + _tmp30*_tmp39 + _tmp31*_tmp43 + _tmp36*_tmp9 + 1182782365727*_tmp36 - _tmp38*_tmp9 - 1182782365727*_tmp38 - _tmp41*_tmp43) + (1/40000000000000)*wrist_1_dot**2*(-_tmp11 - _tmp12 + _tmp13 + 5157016724595) + (1/10000000000000)*wrist_2_dot**2*(_tmp9 + 1182782365727) + (85682365727/10000000000000)*wrist_3_dot**2
+    _tmp74 = 83427634273*_tmp8 + 1182782365727
+    _tmp123 = _tmp0*wrist_3_dot
+    _tmp124 = _tmp121*wrist_2_dot
+    _tmp79 = _tmp122*_tmp124 + 342729462908*_tmp123
+    _tmp125 = _tmp0*_tmp121
+    _tmp126 = 83427634273*_tmp125
+    _tmp82 = _tmp126*_tmp26 + _tmp23*_tmp74
+    _tmp83 = _tmp126*_tmp23 - _tmp26*_tmp74
+    _tmp85 = _tmp107 + 4296223275405
+    _tmp86 = _tmp109 + _tmp85
+    _tmp104 = 2*_tmp54 - 1
+    _tmp92 = _tmp112 - 3767457879045
+    _tmp93 = -_tmp104*_tmp113 - _tmp54*_tmp85 + _tmp92
+    _tmp127 = 2*_tmp52
+    _tmp128 = _tmp127 - 1
+    _tmp129 = _tmp23*_tmp26
+    _tmp97 = 1334842148368*_tmp125*_tmp129 - _tmp128*_tmp85
+    _tmp98 = -_tmp114 - 279042492150*_tmp52 + 139521246075
+    _tmp130 = _tmp125*_tmp22
+    _tmp131 = 333710537092*_tmp125
+    _tmp132 = -_tmp104*_tmp128
+    _tmp133 = 2*_tmp23
+    _tmp134 = 4*_tmp115*_tmp14*_tmp26
+    _out_0_0 = (1/10000000000000)*_tmp74*wrist_2_dot**2 + (1/20000000000000)*elbow_dot*(-_tmp17*wrist_1_dot - _tmp20*elbow_dot + _tmp51*shoulder_pan_dot + _tmp79 + 2*shoulder_lift_dot*(-75585123750*_tmp115 - _tmp20 + 21250*_tmp26*(319751855 - 3556947*_tmp14))) + (1/20000000000000)*shoulder_lift_dot*(_tmp79 + shoulder_lift_dot*(-_tmp19 + 13589453837500*_tmp26 - _tmp32 + 26236297263145) + shoulder_pan_dot*(8169984177500*_tmp27 + _tmp51) + wrist_1_dot*(-_tmp17 - _tmp32)) + (1/40000000000000)*shoulder_pan_dot*(685458925816*_tmp120*_tmp3*wrist_3_dot + 2*_tmp50*wrist_1_dot + shoulder_pan_dot*(-_tmp109 + _tmp127*(_tmp14*(667421074184*_tmp130 + 139521246075) + _tmp93) + 2*_tmp129*(_tmp104*_tmp131 + _tmp22*(_tmp14*_tmp86 + 139521246075)) - 2*_tmp14*(333710537092*_tmp130 + 139521246075) + 2*_tmp21*_tmp27*(_tmp131*_tmp132 + _tmp133*(75585123750*_tmp14 + _tmp26*(_tmp111 + _tmp93) - 6794726918750) + _tmp22*(_tmp14*(-_tmp109*_tmp128 + _tmp97) + _tmp98)) + _tmp54*_tmp86 + 2*_tmp55*(166855268546*_tmp10*(_tmp132 + _tmp134 + _tmp8*(_tmp104*_tmp128 - _tmp134)) + _tmp112 - _tmp127*_tmp92 + _tmp133*(_tmp131*_tmp26 - 88923675*_tmp22*(1569*_tmp26 + 850)) + _tmp14*(2*_tmp22*(-_tmp128*_tmp131 - _tmp129*_tmp85) + _tmp98) + 13589453837500*_tmp26 - _tmp54*_tmp97 + 13782737505055) + 20623041469853) + 8*wrist_2_dot*(_tmp14*(_tmp21*_tmp82 - _tmp27*_tmp83) + _tmp22*(_tmp21*_tmp83 + _tmp27*_tmp82))) + (1/40000000000000)*wrist_1_dot*(_tmp110*wrist_1_dot + 685458925816*_tmp123 + 667421074184*_tmp124*_tmp3) + (85682365727/10000000000000)*wrist_3_dot**2
     return [_out_0_0]
 
 
 def kinetic_energy(q, eta, p):
     r"""Kinetic energy 1/2 eta^T S^T M S eta.
 
-    Returns shape (...). Operations after CSE: 414.
+    Returns shape (...). Operations after CSE: 254.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        try:
-            _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
-        return _array(_res[0], _float)
-    return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_kinetic_energy_rows, (_q, _eta, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _kinetic_energy_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_kinetic_energy_rows, (_q[None, :], _eta[None, :], _p[None, :], ), ())[0]
+    return _array(_res[0], _float)
 
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
     g, = _p
+    _k0 = 25.0 * g
+    _k1 = 8393 / 1000 * g
+    _k2 = 40.0 * g
+    _k3 = 10000.0 * g
     _Mr_5_5 = 85682365727/5000000000000
-    return (_Mr_5_5,)
+    return (_k0, _k1, _k2, _k3, _Mr_5_5,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1976,281 +1439,238 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
-    g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _Mr_5_5, = _c[1]
-    _tmp0 = math.sin(wrist_3)
-    _tmp1 = (_tmp0*_tmp0)
-    _tmp2 = math.cos(wrist_3)
-    _tmp3 = (_tmp2*_tmp2)
-    _tmp4 = math.cos(wrist_2)
-    _tmp5 = (_tmp4*_tmp4)
-    _tmp6 = math.sin(wrist_2)
-    _tmp7 = (_tmp6*_tmp6)
-    _tmp8 = _tmp4*_tmp6
-    _tmp11 = math.sin(wrist_1)
-    _tmp12 = (3556947/200000000)*_tmp11
-    _tmp13 = math.cos(wrist_1)
-    _tmp14 = (3556947/200000000)*_tmp13
-    _tmp21 = math.cos(elbow)
-    _tmp23 = math.sin(elbow)
-    _tmp34 = math.cos(shoulder_lift)
-    _tmp35 = math.sin(shoulder_lift)
-    _tmp52 = _tmp34*shoulder_pan_dot
-    _tmp53 = _tmp35*shoulder_pan_dot
-    _cr0 = (16911/500000)*_tmp1 + (85682365727/5000000000000)*_tmp3 + 90284864559/800000000000
-    _cr1 = (83427634273/5000000000000)*_tmp0*_tmp2
-    _tmp9 = _cr1*_tmp4
-    _tmp10 = _cr1*_tmp6
-    _cr2 = (85682365727/5000000000000)*_tmp1 + (16911/500000)*_tmp3 + 10971/50000
-    _cr3 = _cr0*_tmp5 + (2599851076883/20000000000000)*_tmp7 + 123341033631/1000000000000
-    _cr4 = _cr0*_tmp8 - 2599851076883/20000000000000*_tmp8
-    _tmp15 = _tmp11*_tmp9
-    _tmp16 = _cr3*_tmp13 + _tmp15
-    _cr6 = _cr0*_tmp7 + (2599851076883/20000000000000)*_tmp5 + 111172755531/1000000000000
-    _cr7 = _tmp10 - 330796071/200000000000
-    _tmp18 = _cr4*_tmp13 + _cr7*_tmp11
-    _tmp19 = -_cr4*_tmp11 + _cr7*_tmp13
-    _cr8 = _cr2 + 2315882781/10000000000
-    _tmp17 = _cr8*_tmp11 + _tmp13*_tmp9
-    _tmp20 = 2382607806699/4000000000000 - 1569/2000*_tmp12
-    _tmp22 = _tmp14*_tmp21
-    _tmp27 = _tmp14*_tmp23
-    _cr11 = _tmp11*_tmp17 + _tmp13*_tmp16
-    _cr13 = -_tmp11*_tmp16 + _tmp13*_tmp17
-    _cr15 = -_tmp11*(-_cr3*_tmp11 + _tmp13*_tmp9) + _tmp13*(_cr8*_tmp13 - _tmp15)
-    _cr16 = 63950371/40000000 - _tmp12
-    _tmp24 = _cr16*_tmp23
-    _tmp25 = _tmp22 + _tmp24
-    _tmp26 = _cr16*_tmp21
-    _tmp31 = (17/20)*_tmp26 - 17/20*_tmp27
-    _cr17 = _cr15 + _tmp20
-    _cr18 = -_cr13 - 1569/4000*_tmp14
-    _tmp28 = _cr18*_tmp23
-    _tmp29 = _cr17*_tmp21 + _tmp28
-    _cr19 = _cr6 + _tmp20
-    _cr20 = -_tmp18 - 2052906273/40000000000
-    _tmp32 = _cr20*_tmp23 + _tmp19*_tmp21
-    _tmp33 = _cr20*_tmp21 - _tmp19*_tmp23
-    _cr21 = _cr11 + 819/200000
-    _tmp30 = _cr18*_tmp21 + _cr21*_tmp23
-    _cr23 = _tmp26 - _tmp27 + 1773169/400000
-    _tmp36 = _cr23*_tmp35 + _tmp25*_tmp34
-    _cr24 = _tmp21*_tmp29 + _tmp23*_tmp30 + _tmp31 + 1809023971711/1000000000000
-    _cr25 = (1197/10000)*_tmp22 + (1197/10000)*_tmp24 + _tmp32
-    _cr26 = _tmp21*_tmp30 - 17/40*_tmp22 - _tmp23*_tmp29 - 17/40*_tmp24
-    _tmp38 = _cr26*_tmp35
-    _tmp39 = _cr24*_tmp34 + _tmp38
-    _cr27 = _cr19 + _tmp31 + 177012693841/100000000000
-    _cr28 = (1197/10000)*_tmp26 - 1197/10000*_tmp27 + _tmp33 + 774853251/4000000000
-    _tmp41 = _cr25*_tmp34 + _cr28*_tmp35
-    _cr29 = _tmp21*(_cr21*_tmp21 - _tmp28) - _tmp23*(-_cr17*_tmp23 + _cr18*_tmp21) + 54004433301/1000000000000
-    _tmp40 = _cr26*_tmp34 + _cr29*_tmp35
-    _cr32 = _tmp34*_tmp39 + _tmp35*_tmp40
-    _cr41 = _cr32 + 512648404167/4000000000000
-    _cr50 = -85682365727/5000000000000*_tmp6
-    _cr51 = (85682365727/5000000000000)*_tmp4
-    _cr52 = _cr50*_tmp13
-    _cr53 = -_cr50*_tmp11
-    _cr54 = -_cr52*_tmp23 + _cr53*_tmp21
-    _cr55 = -_cr52*_tmp21 - _cr53*_tmp23
-    _cr56 = _cr54*_tmp34 + _cr55*_tmp35
-    _cr60 = _cr2*_tmp11 + _tmp13*_tmp9
-    _cr61 = _cr2*_tmp13 - _tmp11*_tmp9
-    _cr62 = -_cr60*_tmp23 + _cr61*_tmp21
-    _cr63 = -_cr60*_tmp21 - _cr61*_tmp23
-    _cr64 = _cr62*_tmp34 + _cr63*_tmp35
-    _cr70 = _cr6 - 1569/4000*_tmp12
-    _cr71 = -_tmp12*_tmp21 - _tmp14*_tmp23
-    _cr72 = _tmp12*_tmp23 - _tmp14*_tmp21
-    _cr73 = -1197/10000*_cr72 - _tmp18*_tmp23 + _tmp19*_tmp21
-    _cr74 = _cr70 + (17/40)*_cr71
-    _cr75 = (1197/10000)*_cr71 - _tmp18*_tmp21 - _tmp19*_tmp23
-    _cr77 = -_cr71*_tmp35 + _cr72*_tmp34
-    _cr78 = _cr73*_tmp34 + _cr75*_tmp35
-    _cr81 = -2717/20000*_cr77 - _cr78
-    _cr82 = _cr16*_tmp21 - _tmp27
-    _cr84 = (1197/10000)*_tmp25 + _tmp32
-    _cr85 = _cr19 + (17/40)*_cr82
-    _cr86 = (1197/10000)*_cr82 + _tmp33
-    _cr88 = -_cr82*_tmp35 - _tmp25*_tmp34
-    _cr89 = _cr84*_tmp34 + _cr86*_tmp35
-    _cr92 = -2717/20000*_cr88 - _cr89
-    _cr98 = (2717/20000)*_tmp36 - _tmp41
-    _ne1 = -2717/20000*(shoulder_pan_dot*shoulder_pan_dot)
-    _tmp55 = (_tmp52*_tmp52)
-    _tmp54 = -58751/25000*_tmp53
-    _tmp56 = -21178327591/100000000000*_tmp53
-    _tmp57 = -1197/10000*_tmp53 + (17/40)*shoulder_lift_dot
-    _tmp58 = -_tmp21*_tmp52 + _tmp23*_tmp53
-    _tmp59 = -_tmp21*_tmp53 - _tmp23*_tmp52
-    _ne4 = _tmp53*shoulder_lift_dot
-    _ne5 = -_tmp52*shoulder_lift_dot
-    _ne6 = -_tmp34*g
-    _ne7 = -_tmp35*g
-    _ne8 = (8393/1000)*_ne6 - _tmp52*_tmp54
-    _ne9 = (8393/1000)*_ne1 - 58751/25000*_ne4 + _tmp54*shoulder_lift_dot
-    _ne10 = (8393/1000)*_ne7 - 58751/25000*_tmp55 - 58751/25000*(shoulder_lift_dot*shoulder_lift_dot)
-    _ne11 = (22689067591/100000000000)*_ne4 - 7/25*_ne9 - _tmp56*shoulder_lift_dot
-    _ne12 = (7/25)*_ne8 - _tmp52*_tmp56
-    _ne13 = (75537/5000000)*_ne5
-    _ne14 = (1197/10000)*_ne5 + _ne6 + (17/40)*_tmp52*_tmp53 + (1197/10000)*_tmp52*shoulder_lift_dot
-    _ne15 = _ne1 - 17/40*_ne4 - _tmp53*_tmp57 + (1197/10000)*_tmp55
-    _ne16 = -1197/10000*_ne4 + _ne7 - 17/40*_tmp55 - _tmp57*shoulder_lift_dot
-    _tmp61 = (_tmp58*_tmp58)
-    _ne18 = elbow_dot + shoulder_lift_dot
-    _tmp62 = (_ne18*_ne18)
-    _tmp60 = (91/160)*_tmp59
-    _tmp63 = (11337078389/250000000000)*_tmp59
-    _tmp64 = (1569/4000)*_tmp59
-    _tmp65 = -_tmp11*_tmp58 - _tmp13*_tmp59
-    _tmp66 = -_tmp11*_tmp59 + _tmp13*_tmp58
-    _ne20 = _ne4*_tmp21 - _ne5*_tmp23 - _tmp59*elbow_dot
-    _ne21 = _ne4*_tmp23 + _ne5*_tmp21 + _tmp58*elbow_dot
-    _ne22 = _ne14*_tmp21 - _ne16*_tmp23
-    _ne23 = _ne14*_tmp23 + _ne16*_tmp21
-    _ne24 = (91/40)*_ne22 + _tmp58*_tmp60
-    _ne25 = (91/40)*_ne15 + _ne18*_tmp60 - 91/160*_ne20
-    _ne26 = (91/40)*_ne23 - 91/160*_tmp61 - 91/160*_tmp62
-    _ne27 = -_ne18*_tmp63 + (12360828389/250000000000)*_ne20 - 1/4*_ne25
-    _ne28 = (1/4)*_ne24 + _tmp58*_tmp63
-    _ne29 = (819/200000)*_ne21
-    _ne30 = _ne22 + _tmp58*_tmp64
-    _ne31 = _ne15 + _ne18*_tmp64 - 1569/4000*_ne20
-    _ne32 = _ne23 - 1569/4000*_tmp61 - 1569/4000*_tmp62
-    _ne34 = _ne18 + wrist_1_dot
-    _tmp69 = (93/1000)*_ne34
-    _tmp70 = _ne34*_tmp6 + _tmp4*_tmp65
-    _tmp71 = _ne34*_tmp4 - _tmp6*_tmp65
-    _tmp67 = (108247244469/1000000000000)*_tmp66
-    _ne36 = -_ne20*_tmp11 - _ne21*_tmp13 - _tmp66*wrist_1_dot
-    _ne37 = _ne20*_tmp13 - _ne21*_tmp11 + _tmp65*wrist_1_dot
-    _tmp68 = (10971/50000)*_ne37
-    _ne38 = -_ne30*_tmp11 - _ne32*_tmp13
-    _ne39 = _ne30*_tmp13 - _ne32*_tmp11
-    _ne40 = (1219/1000)*_ne38
-    _ne41 = (1219/1000)*_ne31
-    _ne42 = (1219/1000)*_ne39
-    _ne43 = _ne34*_tmp67 + (111172755531/1000000000000)*_ne36
-    _ne44 = -_tmp65*_tmp67
-    _ne46 = -93/1000*_ne37 + _ne38 + _tmp65*_tmp69
-    _ne47 = _ne31 - 93/1000*(_tmp65*_tmp65) - 93/1000*(_tmp66*_tmp66)
-    _ne48 = (93/1000)*_ne36 + _ne39 + _tmp66*_tmp69
-    _ne51 = _tmp66 + wrist_2_dot
-    _tmp72 = (108247244469/1000000000000)*_ne51
-    _tmp73 = (1893/20000)*_ne51
-    _tmp74 = -_ne51*_tmp0 + _tmp2*_tmp70
-    _tmp75 = _ne51*_tmp2 + _tmp0*_tmp70
-    _ne52 = _ne36*_tmp4 + _tmp71*wrist_2_dot
-    _ne53 = -_ne36*_tmp6 - _tmp70*wrist_2_dot
-    _ne54 = _ne46*_tmp4 + _ne47*_tmp6
-    _ne55 = -_ne46*_tmp6 + _ne47*_tmp4
-    _ne56 = (1219/1000)*_ne54
-    _ne57 = (1219/1000)*_ne55
-    _ne58 = (1219/1000)*_ne48
-    _ne59 = (111172755531/1000000000000)*_ne52 + _tmp71*_tmp72
-    _ne60 = (111172755531/1000000000000)*_ne53 - _tmp70*_tmp72
-    _ne62 = (1893/20000)*_ne53 + _ne54 + _tmp70*_tmp73
-    _ne63 = -1893/20000*_ne52 + _ne55 + _tmp71*_tmp73
-    _ne64 = _ne48 - 1893/20000*(_tmp70*_tmp70) - 1893/20000*(_tmp71*_tmp71)
-    _ne66 = _tmp71 + wrist_3_dot
-    _tmp76 = (83427634273/5000000000000)*_tmp75
-    _ne68 = -_ne37*_tmp0 + _ne52*_tmp2 - _tmp75*wrist_3_dot
-    _ne69 = _ne37*_tmp2 + _ne52*_tmp0 + _tmp74*wrist_3_dot
-    _ne70 = _ne62*_tmp2 - _ne64*_tmp0
-    _ne71 = _ne62*_tmp0 + _ne64*_tmp2
-    _ne72 = (1879/10000)*_ne70
-    _tmp77 = _ne72*_tmp2
-    _ne73 = (1879/10000)*_ne63
-    _ne74 = (1879/10000)*_ne71
-    _tmp78 = _ne74*_tmp0
-    _ne75 = _ne66*_tmp76 + (85682365727/5000000000000)*_ne68
-    _ne76 = (85682365727/5000000000000)*_ne53 - _tmp74*_tmp76
-    _ne77 = (16911/500000)*_ne69
-    _ne78 = _ne56 + _tmp77 + _tmp78
-    _tmp79 = _ne78*_tmp4
-    _ne79 = _ne57 + _ne73
-    _tmp80 = _ne79*_tmp6
-    _ne80 = _ne58 - _ne72*_tmp0 + _ne74*_tmp2
-    _ne81 = _ne59 - 1893/20000*_ne73 + _ne75*_tmp2 + _ne77*_tmp0
-    _ne82 = _ne60 + _ne76 + (1893/20000)*_tmp77 + (1893/20000)*_tmp78
-    _ne83 = -_ne75*_tmp0 + _ne77*_tmp2 + _tmp68
-    _ne84 = _ne40 + _tmp79 - _tmp80
-    _ne85 = _ne41 + _ne78*_tmp6 + _ne79*_tmp4
-    _ne86 = _ne42 + _ne80
-    _ne87 = _ne43 + (93/1000)*_ne80 + _ne81*_tmp4 - _ne82*_tmp6
-    _ne88 = _ne44 + _ne81*_tmp6 + _ne82*_tmp4
-    _ne89 = _ne83 + _tmp68 - 93/1000*_tmp79 + (93/1000)*_tmp80
-    _ne90 = _ne84*_tmp13 + _ne86*_tmp11
-    _ne91 = -_ne84*_tmp11 + _ne86*_tmp13
-    _ne92 = _ne87*_tmp13 + _ne89*_tmp11
-    _ne93 = -_ne87*_tmp11 + _ne89*_tmp13
+    _k0, _k1, _k2, _k3, _Mr_5_5, = _c[1]
+    _tmp0 = math.cos(shoulder_lift)
+    _tmp2 = math.sin(shoulder_lift)
+    _tmp8 = math.cos(elbow)
+    _tmp9 = math.sin(elbow)
+    _tmp17 = math.sin(wrist_1)
+    _tmp18 = math.cos(wrist_1)
+    _tmp24 = math.cos(wrist_2)
+    _tmp25 = math.sin(wrist_2)
+    _tmp30 = math.cos(wrist_3)
+    _tmp31 = math.sin(wrist_3)
+    _tmp48 = (_tmp8*_tmp8)
+    _tmp50 = (_tmp18*_tmp18)
+    _tmp139 = (_tmp0*_tmp0)
+    _tmp53 = (_tmp24*_tmp24)
+    _tmp58 = (_tmp30*_tmp30)
+    _tmp140 = _tmp58 - 1.0
+    _tmp203 = _tmp140*_tmp53
+    _tmp210 = (83427634273/5000000000000)*_tmp203
+    _tmp143 = _tmp17*_tmp8
+    _tmp144 = _tmp18*_tmp9
+    _tmp204 = _tmp143 + _tmp144
+    _tmp146 = _tmp2*_tmp204
+    _tmp147 = _tmp17*_tmp9
+    _tmp205 = _tmp147 - _tmp18*_tmp8
+    _tmp149 = _tmp30*_tmp31
+    _tmp150 = (83427634273/5000000000000)*_tmp25
+    _tmp206 = _tmp0*_tmp205
+    _tmp211 = -_tmp0*_tmp204 + _tmp2*_tmp205
+    _tmp124 = -7764815301/4000000000000*_tmp146 + _tmp150*(_tmp140*_tmp211*_tmp24 + _tmp149*(_tmp146 + _tmp206)) - 7764815301/4000000000000*_tmp206
+    _tmp151 = _tmp0*_tmp9
+    _tmp152 = _tmp2*_tmp8
+    _tmp125 = _tmp124 + (61714095293/800000000000)*_tmp151 + (61714095293/800000000000)*_tmp152
+    _tmp126 = _tmp125 + (3267993671/8000000000)*_tmp2
+    _tmp153 = _tmp149*_tmp24
+    _tmp154 = 83427634273.0*_tmp153
+    _tmp155 = 83427634273.0*_tmp58 + 1182782365727.0
+    _tmp156 = _tmp154*_tmp9 - _tmp155*_tmp8
+    _tmp157 = _tmp154*_tmp8 + _tmp155*_tmp9
+    _tmp130 = (1/5000000000000)*_tmp0*(_tmp156*_tmp18 + _tmp157*_tmp17) + (1/5000000000000)*_tmp2*(-_tmp156*_tmp17 + _tmp157*_tmp18)
+    _tmp131 = (85682365727/5000000000000)*_tmp211*_tmp25
+    _tmp158 = (83427634273/5000000000000)*_tmp58
+    _tmp132 = _tmp158 - _tmp210
+    _tmp133 = _tmp132 + (5580849843/400000000000)*_tmp17
+    _tmp134 = _tmp133 - 1707005575809/2000000000000
+    _tmp135 = (60468099/8000000000)*_tmp143 + (60468099/8000000000)*_tmp144
+    _tmp136 = -_tmp134 - _tmp135 + (1087156307/1600000000)*_tmp8
+    _tmp137 = _tmp132 + (5580849843/800000000000)*_tmp17 - 1031403344919/4000000000000
+    _tmp138 = -_tmp135 - _tmp137
+    _tmp7 = -1197/10000*_tmp2*shoulder_pan_dot + (17/40)*shoulder_lift_dot
+    _tmp159 = shoulder_pan_dot*(-_tmp0*_tmp8 + _tmp2*_tmp9)
+    _tmp160 = _tmp151 + _tmp152
+    _tmp11 = -_tmp160*shoulder_pan_dot
+    _tmp161 = (shoulder_pan_dot*shoulder_pan_dot)
+    _tmp162 = _tmp161*_tmp2
+    _ne8 = 8393 / 25000 * _tmp0 * (7.0 * _tmp162 - _k0)
+    _ne9 = -8393/20000000*shoulder_pan_dot*(11200.0*_tmp2*shoulder_lift_dot + 2717.0*shoulder_pan_dot)
+    _tmp163 = _tmp139*_tmp161
+    _ne10 = -58751 / 25000 * _tmp163 - _k1 * _tmp2 - 58751 / 25000 * (shoulder_lift_dot * shoulder_lift_dot)
+    _ne11 = -7/25*_ne9 + (21933697591/50000000000)*_tmp2*shoulder_lift_dot*shoulder_pan_dot
+    _ne12 = (7/25)*_ne8 + (21178327591/100000000000)*_tmp0*_tmp162
+    _ne14 = 1 / 40 * _tmp0 * (17.0 * _tmp162 - _k2)
+    _ne15 = (1/20000)*shoulder_pan_dot*(-500.0*_tmp2*(40.0*_tmp7 + 17.0*shoulder_lift_dot) + 19.0*shoulder_pan_dot*(126.0*_tmp139 - 143.0))
+    _tmp164 = shoulder_lift_dot*shoulder_pan_dot
+    _ne16 = -17 / 40 * _tmp163 - 1 / 10000 * _tmp2 * (1197.0 * _tmp164 + _k3) - _tmp7 * shoulder_lift_dot
+    _tmp13 = (_tmp159*_tmp159)
+    _tmp207 = elbow_dot + shoulder_lift_dot
+    _tmp14 = (_tmp207*_tmp207)
+    _tmp19 = -_tmp11*_tmp18 - _tmp159*_tmp17
+    _tmp20 = -_tmp11*_tmp17 + _tmp159*_tmp18
+    _ne20 = -_tmp11*elbow_dot + _tmp160*shoulder_lift_dot*shoulder_pan_dot
+    _ne21 = _tmp159*_tmp207
+    _ne22 = _ne14*_tmp8 - _ne16*_tmp9
+    _ne23 = _ne14*_tmp9 + _ne16*_tmp8
+    _tmp165 = (91/160)*_tmp11
+    _ne24 = (91/40)*_ne22 + _tmp159*_tmp165
+    _ne25 = (91/40)*_ne15 - 91/160*_ne20 + _tmp165*_tmp207
+    _ne26 = (91/40)*_ne23 - 91/160*_tmp13 - 91/160*_tmp14
+    _tmp166 = (11337078389/250000000000)*_tmp11
+    _ne27 = (12360828389/250000000000)*_ne20 - 1/4*_ne25 - _tmp166*_tmp207
+    _ne28 = (1/4)*_ne24 + _tmp159*_tmp166
+    _tmp167 = (1569/4000)*_tmp11
+    _ne30 = _ne22 + _tmp159*_tmp167
+    _ne31 = _ne15 - 1569/4000*_ne20 + _tmp167*_tmp207
+    _ne32 = _ne23 - 1569/4000*_tmp13 - 1569/4000*_tmp14
+    _ne34 = _tmp207 + wrist_1_dot
+    _tmp26 = _ne34*_tmp25 + _tmp19*_tmp24
+    _tmp27 = _ne34*_tmp24 - _tmp19*_tmp25
+    _ne36 = -_ne20*_tmp17 - _ne21*_tmp18 - _tmp20*wrist_1_dot
+    _ne37 = _ne20*_tmp18 - _ne21*_tmp17 + _tmp19*wrist_1_dot
+    _ne38 = -_ne30*_tmp17 - _ne32*_tmp18
+    _ne39 = _ne30*_tmp18 - _ne32*_tmp17
+    _tmp168 = _ne34*_tmp20
+    _ne43 = (111172755531/1000000000000)*_ne36 + (108247244469/1000000000000)*_tmp168
+    _ne46 = (93/1000)*_ne34*_tmp19 - 93/1000*_ne37 + _ne38
+    _ne47 = _ne31 - 93/1000*(_tmp19*_tmp19) - 93/1000*(_tmp20*_tmp20)
+    _ne48 = (93/1000)*_ne36 + _ne39 + (93/1000)*_tmp168
+    _ne51 = _tmp20 + wrist_2_dot
+    _tmp32 = -_ne51*_tmp31 + _tmp26*_tmp30
+    _tmp33 = _ne51*_tmp30 + _tmp26*_tmp31
+    _ne52 = _ne36*_tmp24 + _tmp27*wrist_2_dot
+    _ne53 = -_ne36*_tmp25 - _tmp26*wrist_2_dot
+    _ne54 = _ne46*_tmp24 + _ne47*_tmp25
+    _ne55 = -_ne46*_tmp25 + _ne47*_tmp24
+    _tmp169 = (108247244469/1000000000000)*_ne51
+    _ne59 = (111172755531/1000000000000)*_ne52 + _tmp169*_tmp27
+    _ne60 = (111172755531/1000000000000)*_ne53 - _tmp169*_tmp26
+    _tmp170 = (1893/20000)*_ne51
+    _ne62 = (1893/20000)*_ne53 + _ne54 + _tmp170*_tmp26
+    _ne63 = -1893/20000*_ne52 + _ne55 + _tmp170*_tmp27
+    _ne64 = _ne48 - 1893/20000*(_tmp26*_tmp26) - 1893/20000*(_tmp27*_tmp27)
+    _ne66 = _tmp27 + wrist_3_dot
+    _ne68 = -_ne37*_tmp31 + _ne52*_tmp30 - _tmp33*wrist_3_dot
+    _ne69 = _ne37*_tmp30 + _ne52*_tmp31 + _tmp32*wrist_3_dot
+    _ne70 = _ne62*_tmp30 - _ne64*_tmp31
+    _ne71 = _ne62*_tmp31 + _ne64*_tmp30
+    _tmp171 = (83427634273/5000000000000)*_tmp33
+    _ne75 = _ne66*_tmp171 + (85682365727/5000000000000)*_ne68
+    _ne76 = (85682365727/5000000000000)*_ne53 - _tmp171*_tmp32
+    _tmp172 = (1879/10000)*_ne70
+    _tmp173 = (1879/10000)*_ne71
+    _ne78 = (1219/1000)*_ne54 + _tmp172*_tmp30 + _tmp173*_tmp31
+    _ne79 = (1219/1000)*_ne55 + (1879/10000)*_ne63
+    _ne80 = (1219/1000)*_ne48 - _tmp172*_tmp31 + _tmp173*_tmp30
+    _tmp174 = (16911/500000)*_ne69
+    _ne81 = _ne59 - 3556947/200000000*_ne63 + _ne75*_tmp30 + _tmp174*_tmp31
+    _ne82 = _ne60 + (3556947/200000000)*_ne70*_tmp30 + (3556947/200000000)*_ne71*_tmp31 + _ne76
+    _tmp175 = (10971/50000)*_ne37
+    _ne83 = -_ne75*_tmp31 + _tmp174*_tmp30 + _tmp175
+    _tmp176 = _ne78*_tmp24
+    _tmp177 = _ne79*_tmp25
+    _ne84 = (1219/1000)*_ne38 + _tmp176 - _tmp177
+    _ne85 = (1219/1000)*_ne31 + _ne78*_tmp25 + _ne79*_tmp24
+    _ne86 = (1219/1000)*_ne39 + _ne80
+    _ne87 = _ne43 + (93/1000)*_ne80 + _ne81*_tmp24 - _ne82*_tmp25
+    _ne88 = _ne81*_tmp25 + _ne82*_tmp24 - 108247244469/1000000000000*_tmp19*_tmp20
+    _ne89 = _ne83 + _tmp175 - 93/1000*_tmp176 + (93/1000)*_tmp177
+    _ne90 = _ne84*_tmp18 + _ne86*_tmp17
+    _ne91 = -_ne84*_tmp17 + _ne86*_tmp18
+    _ne92 = _ne87*_tmp18 + _ne89*_tmp17
+    _ne93 = -_ne87*_tmp17 + _ne89*_tmp18
     _ne94 = _ne24 + _ne91
-    _tmp81 = _ne94*_tmp21
-    _tmp84 = _ne94*_tmp23
     _ne95 = _ne25 + _ne85
     _ne96 = _ne26 - _ne90
-    _tmp82 = _ne96*_tmp23
-    _tmp83 = _ne96*_tmp21
     _ne97 = _ne27 - 1569/4000*_ne85 + _ne93
     _ne98 = _ne28 + _ne88 + (1569/4000)*_ne91
-    _ne99 = _ne29 - _ne92
-    _ne100 = _ne8 + _tmp81 + _tmp82
-    _ne102 = _ne10 + _tmp83 - _tmp84
-    _ne103 = _ne11 - 17/40*_ne95 + _ne97*_tmp21 + _ne99*_tmp23 - 1197/10000*_tmp83 + (1197/10000)*_tmp84
-    _ne104 = _ne12 + _ne98 + (17/40)*_tmp81 + (17/40)*_tmp82
-    _ne105 = _ne13 - _ne97*_tmp23 + _ne99*_tmp21 + (1197/10000)*_tmp81 + (1197/10000)*_tmp82
-    _ne107 = -_ne100*_tmp35 + _ne102*_tmp34
-    _ne108 = _ne103*_tmp34 + _ne105*_tmp35
+    _ne99 = (819/200000)*_ne21 - _ne92
+    _tmp178 = _ne94*_tmp8
+    _tmp179 = _ne96*_tmp9
+    _ne100 = _ne8 + _tmp178 + _tmp179
+    _ne102 = _ne10 - _ne94*_tmp9 + _ne96*_tmp8
+    _tmp180 = 1197.0*_ne96 - 10000.0*_ne97
+    _tmp181 = (1/10000)*_tmp8
+    _tmp182 = 1197.0*_ne94 + 10000.0*_ne99
+    _tmp183 = (1/10000)*_tmp9
+    _ne103 = _ne11 - 17/40*_ne95 - _tmp180*_tmp181 + _tmp182*_tmp183
+    _ne104 = _ne12 + _ne98 + (17/40)*_tmp178 + (17/40)*_tmp179
+    _ne105 = -75537/5000000*_tmp0*_tmp164 + _tmp180*_tmp183 + _tmp181*_tmp182
+    _ne107 = -_ne100*_tmp2 + _ne102*_tmp0
+    _ne108 = _ne103*_tmp0 + _ne105*_tmp2
     _ne112 = -2717/20000*_ne107 - _ne108
-    _Mr_0_4 = -_cr64
-    _Mr_0_5 = -_cr56
-    _Mr_4_0 = -_cr64
-    _Mr_5_0 = -_cr56
+    _tmp184 = _tmp153*_tmp18
+    _tmp186 = 333710537092.0*_tmp58 + 4296223275405.0
+    _tmp212 = _tmp186 + 333710537092.0*_tmp203
+    _tmp215 = _tmp212*_tmp50
+    _tmp189 = 2.0*_tmp50 - 1.0
+    _tmp190 = 333710537092.0*_tmp153
+    _tmp191 = _tmp8*_tmp9
+    _tmp192 = _tmp17*(667421074184.0*_tmp184 + 139521246075.0)
+    _tmp193 = 166855268546.0*_tmp58
+    _tmp213 = 166855268546.0*_tmp203
+    _tmp216 = _tmp193 + _tmp213
+    _tmp208 = -_tmp215 + _tmp216
+    _tmp197 = _tmp208 - 3767457879045.0
+    _tmp199 = 2.0*_tmp48
+    _tmp200 = 75585123750.0*_tmp17
+    _tmp201 = _tmp149*_tmp150
+    _tmp202 = (85682365727/5000000000000)*_tmp24
+    _tmp209 = _tmp189*_tmp190
+    _tmp217 = _tmp17*_tmp212 + 139521246075.0
+    _tmp218 = 1.0 - _tmp199
+    _Mr_0_0 = (1/10000000000000)*_tmp0*_tmp2*(_tmp18*(_tmp17*(1334842148368.0*_tmp153*_tmp191 + _tmp212*_tmp218) - 279042492150.0*_tmp48 - 151170247500.0*_tmp8 + 139521246075.0) + _tmp209*_tmp218 + 2.0*_tmp9*(_tmp200 + _tmp8*(139521246075.0*_tmp17 + _tmp197) - 6794726918750.0)) + (1/10000000000000)*_tmp139*(-151170247500.0*_tmp144 + _tmp192 + _tmp199*(-_tmp192 + _tmp215 - _tmp216 + 3767457879045.0) + _tmp208 + 2.0*_tmp8*(-_tmp200 + _tmp9*(-_tmp18*_tmp217 - _tmp209) + 6794726918750.0) + 13782737505055.0) - 1/10000000000000*_tmp17*(333710537092.0*_tmp184 + 139521246075.0) + (1/10000000000000)*_tmp191*(_tmp18*_tmp217 + _tmp209) - _tmp210 + (1/20000000000000)*_tmp215 + (1/10000000000000)*_tmp48*(_tmp192 + _tmp197) + 20623041469853/20000000000000
+    _Mr_1_1 = -_tmp133 - 60468099/4000000000*_tmp144 + (17/4000000000)*_tmp8*(319751855.0 - 3556947.0*_tmp17) + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp134
+    _Mr_3_2 = -_tmp137
+    _Mr_3_3 = -_tmp158 + _tmp210 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp158 + 1182782365727/5000000000000
     _rhs_0_0 = _tau[0] - _ne112
     _rhs_1_0 = _tau[1] - _ne104
     _rhs_2_0 = _tau[2] - _ne98
     _rhs_3_0 = _tau[3] - _ne88
     _rhs_4_0 = _tau[4] - _ne83
     _rhs_5_0 = _tau[5] - _ne76
-    _id0 = 1/_cr41
-    _l1_0 = _cr98*_id0
-    _l2_0 = _cr92*_id0
-    _l3_0 = _cr81*_id0
-    _l4_0 = _Mr_4_0*_id0
-    _l5_0 = _Mr_5_0*_id0
-    _d1 = _cr27 - _l1_0*_cr98
-    _id1 = 1/_d1
-    _w2_1 = _cr85 - _l2_0*_cr98
+    _id0 = 1.0/_Mr_0_0
+    _l1_0 = _tmp126*_id0
+    _l2_0 = _tmp125*_id0
+    _l3_0 = _tmp124*_id0
+    _l4_0 = _tmp130*_id0
+    _l5_0 = _tmp131*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp126
+    _id1 = 1.0/_d1
+    _w2_1 = _tmp136 - _l2_0*_tmp126
     _l2_1 = _w2_1*_id1
-    _w3_1 = _cr74 - _l3_0*_cr98
+    _w3_1 = _tmp138 - _l3_0*_tmp126
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp10 - _l4_0*_cr98
+    _w4_1 = _tmp201 - _l4_0*_tmp126
     _l4_1 = _w4_1*_id1
-    _w5_1 = _cr51 - _l5_0*_cr98
+    _w5_1 = _tmp202 - _l5_0*_tmp126
     _l5_1 = _w5_1*_id1
-    _d2 = _cr19 - _l2_0*_cr92 - _l2_1*_w2_1
-    _id2 = 1/_d2
-    _w3_2 = _cr70 - _l3_0*_cr92 - _l3_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp125 - _l2_1*_w2_1
+    _id2 = 1.0/_d2
+    _w3_2 = _Mr_3_2 - _l3_0*_tmp125 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp10 - _l4_0*_cr92 - _l4_1*_w2_1
+    _w4_2 = _tmp201 - _l4_0*_tmp125 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _w5_2 = _cr51 - _l5_0*_cr92 - _l5_1*_w2_1
+    _w5_2 = _tmp202 - _l5_0*_tmp125 - _l5_1*_w2_1
     _l5_2 = _w5_2*_id2
-    _d3 = _cr6 - _l3_0*_cr81 - _l3_1*_w3_1 - _l3_2*_w3_2
-    _id3 = 1/_d3
-    _w4_3 = _tmp10 - _l4_0*_cr81 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp124 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1.0/_d3
+    _w4_3 = _tmp201 - _l4_0*_tmp124 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _w5_3 = _cr51 - _l5_0*_cr81 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _w5_3 = _tmp202 - _l5_0*_tmp124 - _l5_1*_w3_1 - _l5_2*_w3_2
     _l5_3 = _w5_3*_id3
-    _d4 = _cr2 - _l4_0*_Mr_4_0 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
-    _id4 = 1/_d4
-    _w5_4 = -_l5_0*_Mr_4_0 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _d4 = _Mr_4_4 - _l4_0*_tmp130 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _id4 = 1.0/_d4
+    _w5_4 = -_l5_0*_tmp130 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
     _l5_4 = _w5_4*_id4
-    _d5 = _Mr_5_5 - _l5_0*_Mr_5_0 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
-    _id5 = 1/_d5
+    _d5 = _Mr_5_5 - _l5_0*_tmp131 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _id5 = 1.0/_d5
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
     _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
@@ -2275,234 +1695,192 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
     g, = _p
-    _tmp0 = np.sin(wrist_3)
-    _tmp1 = _tmp0**2
-    _tmp2 = np.cos(wrist_3)
-    _tmp3 = _tmp2**2
-    _tmp4 = np.cos(wrist_2)
-    _tmp5 = _tmp4**2
-    _tmp6 = np.sin(wrist_2)
-    _tmp7 = _tmp6**2
-    _tmp8 = _tmp4*_tmp6
-    _tmp11 = np.sin(wrist_1)
-    _tmp12 = (3556947/200000000)*_tmp11
-    _tmp13 = np.cos(wrist_1)
-    _tmp14 = (3556947/200000000)*_tmp13
-    _tmp21 = np.cos(elbow)
-    _tmp23 = np.sin(elbow)
-    _tmp34 = np.cos(shoulder_lift)
-    _tmp35 = np.sin(shoulder_lift)
-    _tmp52 = _tmp34*shoulder_pan_dot
-    _tmp53 = _tmp35*shoulder_pan_dot
-    _cr0 = (16911/500000)*_tmp1 + (85682365727/5000000000000)*_tmp3 + 90284864559/800000000000
-    _cr1 = (83427634273/5000000000000)*_tmp0*_tmp2
-    _tmp9 = _cr1*_tmp4
-    _tmp10 = _cr1*_tmp6
-    _cr2 = (85682365727/5000000000000)*_tmp1 + (16911/500000)*_tmp3 + 10971/50000
-    _cr3 = _cr0*_tmp5 + (2599851076883/20000000000000)*_tmp7 + 123341033631/1000000000000
-    _cr4 = _cr0*_tmp8 - 2599851076883/20000000000000*_tmp8
-    _tmp15 = _tmp11*_tmp9
-    _tmp16 = _cr3*_tmp13 + _tmp15
-    _cr6 = _cr0*_tmp7 + (2599851076883/20000000000000)*_tmp5 + 111172755531/1000000000000
-    _cr7 = _tmp10 - 330796071/200000000000
-    _tmp18 = _cr4*_tmp13 + _cr7*_tmp11
-    _tmp19 = -_cr4*_tmp11 + _cr7*_tmp13
-    _cr8 = _cr2 + 2315882781/10000000000
-    _tmp17 = _cr8*_tmp11 + _tmp13*_tmp9
-    _tmp20 = 2382607806699/4000000000000 - 1569/2000*_tmp12
-    _tmp22 = _tmp14*_tmp21
-    _tmp27 = _tmp14*_tmp23
-    _cr11 = _tmp11*_tmp17 + _tmp13*_tmp16
-    _cr13 = -_tmp11*_tmp16 + _tmp13*_tmp17
-    _cr15 = -_tmp11*(-_cr3*_tmp11 + _tmp13*_tmp9) + _tmp13*(_cr8*_tmp13 - _tmp15)
-    _cr16 = 63950371/40000000 - _tmp12
-    _tmp24 = _cr16*_tmp23
-    _tmp25 = _tmp22 + _tmp24
-    _tmp26 = _cr16*_tmp21
-    _tmp31 = (17/20)*_tmp26 - 17/20*_tmp27
-    _cr17 = _cr15 + _tmp20
-    _cr18 = -_cr13 - 1569/4000*_tmp14
-    _tmp28 = _cr18*_tmp23
-    _tmp29 = _cr17*_tmp21 + _tmp28
-    _cr19 = _cr6 + _tmp20
-    _cr20 = -_tmp18 - 2052906273/40000000000
-    _tmp32 = _cr20*_tmp23 + _tmp19*_tmp21
-    _tmp33 = _cr20*_tmp21 - _tmp19*_tmp23
-    _cr21 = _cr11 + 819/200000
-    _tmp30 = _cr18*_tmp21 + _cr21*_tmp23
-    _cr23 = _tmp26 - _tmp27 + 1773169/400000
-    _tmp36 = _cr23*_tmp35 + _tmp25*_tmp34
-    _cr24 = _tmp21*_tmp29 + _tmp23*_tmp30 + _tmp31 + 1809023971711/1000000000000
-    _cr25 = (1197/10000)*_tmp22 + (1197/10000)*_tmp24 + _tmp32
-    _cr26 = _tmp21*_tmp30 - 17/40*_tmp22 - _tmp23*_tmp29 - 17/40*_tmp24
-    _tmp38 = _cr26*_tmp35
-    _tmp39 = _cr24*_tmp34 + _tmp38
-    _cr27 = _cr19 + _tmp31 + 177012693841/100000000000
-    _cr28 = (1197/10000)*_tmp26 - 1197/10000*_tmp27 + _tmp33 + 774853251/4000000000
-    _tmp41 = _cr25*_tmp34 + _cr28*_tmp35
-    _cr29 = _tmp21*(_cr21*_tmp21 - _tmp28) - _tmp23*(-_cr17*_tmp23 + _cr18*_tmp21) + 54004433301/1000000000000
-    _tmp40 = _cr26*_tmp34 + _cr29*_tmp35
-    _cr32 = _tmp34*_tmp39 + _tmp35*_tmp40
-    _cr41 = _cr32 + 512648404167/4000000000000
-    _cr50 = -85682365727/5000000000000*_tmp6
-    _cr51 = (85682365727/5000000000000)*_tmp4
-    _cr52 = _cr50*_tmp13
-    _cr53 = -_cr50*_tmp11
-    _cr54 = -_cr52*_tmp23 + _cr53*_tmp21
-    _cr55 = -_cr52*_tmp21 - _cr53*_tmp23
-    _cr56 = _cr54*_tmp34 + _cr55*_tmp35
-    _cr60 = _cr2*_tmp11 + _tmp13*_tmp9
-    _cr61 = _cr2*_tmp13 - _tmp11*_tmp9
-    _cr62 = -_cr60*_tmp23 + _cr61*_tmp21
-    _cr63 = -_cr60*_tmp21 - _cr61*_tmp23
-    _cr64 = _cr62*_tmp34 + _cr63*_tmp35
-    _cr70 = _cr6 - 1569/4000*_tmp12
-    _cr71 = -_tmp12*_tmp21 - _tmp14*_tmp23
-    _cr72 = _tmp12*_tmp23 - _tmp14*_tmp21
-    _cr73 = -1197/10000*_cr72 - _tmp18*_tmp23 + _tmp19*_tmp21
-    _cr74 = _cr70 + (17/40)*_cr71
-    _cr75 = (1197/10000)*_cr71 - _tmp18*_tmp21 - _tmp19*_tmp23
-    _cr77 = -_cr71*_tmp35 + _cr72*_tmp34
-    _cr78 = _cr73*_tmp34 + _cr75*_tmp35
-    _cr81 = -2717/20000*_cr77 - _cr78
-    _cr82 = _cr16*_tmp21 - _tmp27
-    _cr84 = (1197/10000)*_tmp25 + _tmp32
-    _cr85 = _cr19 + (17/40)*_cr82
-    _cr86 = (1197/10000)*_cr82 + _tmp33
-    _cr88 = -_cr82*_tmp35 - _tmp25*_tmp34
-    _cr89 = _cr84*_tmp34 + _cr86*_tmp35
-    _cr92 = -2717/20000*_cr88 - _cr89
-    _cr98 = (2717/20000)*_tmp36 - _tmp41
-    _ne1 = -2717/20000*shoulder_pan_dot**2
-    _tmp55 = _tmp52**2
-    _tmp54 = -58751/25000*_tmp53
-    _tmp56 = -21178327591/100000000000*_tmp53
-    _tmp57 = -1197/10000*_tmp53 + (17/40)*shoulder_lift_dot
-    _tmp58 = -_tmp21*_tmp52 + _tmp23*_tmp53
-    _tmp59 = -_tmp21*_tmp53 - _tmp23*_tmp52
-    _ne4 = _tmp53*shoulder_lift_dot
-    _ne5 = -_tmp52*shoulder_lift_dot
-    _ne6 = -_tmp34*g
-    _ne7 = -_tmp35*g
-    _ne8 = (8393/1000)*_ne6 - _tmp52*_tmp54
-    _ne9 = (8393/1000)*_ne1 - 58751/25000*_ne4 + _tmp54*shoulder_lift_dot
-    _ne10 = (8393/1000)*_ne7 - 58751/25000*_tmp55 - 58751/25000*shoulder_lift_dot**2
-    _ne11 = (22689067591/100000000000)*_ne4 - 7/25*_ne9 - _tmp56*shoulder_lift_dot
-    _ne12 = (7/25)*_ne8 - _tmp52*_tmp56
-    _ne13 = (75537/5000000)*_ne5
-    _ne14 = (1197/10000)*_ne5 + _ne6 + (17/40)*_tmp52*_tmp53 + (1197/10000)*_tmp52*shoulder_lift_dot
-    _ne15 = _ne1 - 17/40*_ne4 - _tmp53*_tmp57 + (1197/10000)*_tmp55
-    _ne16 = -1197/10000*_ne4 + _ne7 - 17/40*_tmp55 - _tmp57*shoulder_lift_dot
-    _tmp61 = _tmp58**2
-    _ne18 = elbow_dot + shoulder_lift_dot
-    _tmp62 = _ne18**2
-    _tmp60 = (91/160)*_tmp59
-    _tmp63 = (11337078389/250000000000)*_tmp59
-    _tmp64 = (1569/4000)*_tmp59
-    _tmp65 = -_tmp11*_tmp58 - _tmp13*_tmp59
-    _tmp66 = -_tmp11*_tmp59 + _tmp13*_tmp58
-    _ne20 = _ne4*_tmp21 - _ne5*_tmp23 - _tmp59*elbow_dot
-    _ne21 = _ne4*_tmp23 + _ne5*_tmp21 + _tmp58*elbow_dot
-    _ne22 = _ne14*_tmp21 - _ne16*_tmp23
-    _ne23 = _ne14*_tmp23 + _ne16*_tmp21
-    _ne24 = (91/40)*_ne22 + _tmp58*_tmp60
-    _ne25 = (91/40)*_ne15 + _ne18*_tmp60 - 91/160*_ne20
-    _ne26 = (91/40)*_ne23 - 91/160*_tmp61 - 91/160*_tmp62
-    _ne27 = -_ne18*_tmp63 + (12360828389/250000000000)*_ne20 - 1/4*_ne25
-    _ne28 = (1/4)*_ne24 + _tmp58*_tmp63
-    _ne29 = (819/200000)*_ne21
-    _ne30 = _ne22 + _tmp58*_tmp64
-    _ne31 = _ne15 + _ne18*_tmp64 - 1569/4000*_ne20
-    _ne32 = _ne23 - 1569/4000*_tmp61 - 1569/4000*_tmp62
-    _ne34 = _ne18 + wrist_1_dot
-    _tmp69 = (93/1000)*_ne34
-    _tmp70 = _ne34*_tmp6 + _tmp4*_tmp65
-    _tmp71 = _ne34*_tmp4 - _tmp6*_tmp65
-    _tmp67 = (108247244469/1000000000000)*_tmp66
-    _ne36 = -_ne20*_tmp11 - _ne21*_tmp13 - _tmp66*wrist_1_dot
-    _ne37 = _ne20*_tmp13 - _ne21*_tmp11 + _tmp65*wrist_1_dot
-    _tmp68 = (10971/50000)*_ne37
-    _ne38 = -_ne30*_tmp11 - _ne32*_tmp13
-    _ne39 = _ne30*_tmp13 - _ne32*_tmp11
-    _ne40 = (1219/1000)*_ne38
-    _ne41 = (1219/1000)*_ne31
-    _ne42 = (1219/1000)*_ne39
-    _ne43 = _ne34*_tmp67 + (111172755531/1000000000000)*_ne36
-    _ne44 = -_tmp65*_tmp67
-    _ne46 = -93/1000*_ne37 + _ne38 + _tmp65*_tmp69
-    _ne47 = _ne31 - 93/1000*_tmp65**2 - 93/1000*_tmp66**2
-    _ne48 = (93/1000)*_ne36 + _ne39 + _tmp66*_tmp69
-    _ne51 = _tmp66 + wrist_2_dot
-    _tmp72 = (108247244469/1000000000000)*_ne51
-    _tmp73 = (1893/20000)*_ne51
-    _tmp74 = -_ne51*_tmp0 + _tmp2*_tmp70
-    _tmp75 = _ne51*_tmp2 + _tmp0*_tmp70
-    _ne52 = _ne36*_tmp4 + _tmp71*wrist_2_dot
-    _ne53 = -_ne36*_tmp6 - _tmp70*wrist_2_dot
-    _ne54 = _ne46*_tmp4 + _ne47*_tmp6
-    _ne55 = -_ne46*_tmp6 + _ne47*_tmp4
-    _ne56 = (1219/1000)*_ne54
-    _ne57 = (1219/1000)*_ne55
-    _ne58 = (1219/1000)*_ne48
-    _ne59 = (111172755531/1000000000000)*_ne52 + _tmp71*_tmp72
-    _ne60 = (111172755531/1000000000000)*_ne53 - _tmp70*_tmp72
-    _ne62 = (1893/20000)*_ne53 + _ne54 + _tmp70*_tmp73
-    _ne63 = -1893/20000*_ne52 + _ne55 + _tmp71*_tmp73
-    _ne64 = _ne48 - 1893/20000*_tmp70**2 - 1893/20000*_tmp71**2
-    _ne66 = _tmp71 + wrist_3_dot
-    _tmp76 = (83427634273/5000000000000)*_tmp75
-    _ne68 = -_ne37*_tmp0 + _ne52*_tmp2 - _tmp75*wrist_3_dot
-    _ne69 = _ne37*_tmp2 + _ne52*_tmp0 + _tmp74*wrist_3_dot
-    _ne70 = _ne62*_tmp2 - _ne64*_tmp0
-    _ne71 = _ne62*_tmp0 + _ne64*_tmp2
-    _ne72 = (1879/10000)*_ne70
-    _tmp77 = _ne72*_tmp2
-    _ne73 = (1879/10000)*_ne63
-    _ne74 = (1879/10000)*_ne71
-    _tmp78 = _ne74*_tmp0
-    _ne75 = _ne66*_tmp76 + (85682365727/5000000000000)*_ne68
-    _ne76 = (85682365727/5000000000000)*_ne53 - _tmp74*_tmp76
-    _ne77 = (16911/500000)*_ne69
-    _ne78 = _ne56 + _tmp77 + _tmp78
-    _tmp79 = _ne78*_tmp4
-    _ne79 = _ne57 + _ne73
-    _tmp80 = _ne79*_tmp6
-    _ne80 = _ne58 - _ne72*_tmp0 + _ne74*_tmp2
-    _ne81 = _ne59 - 1893/20000*_ne73 + _ne75*_tmp2 + _ne77*_tmp0
-    _ne82 = _ne60 + _ne76 + (1893/20000)*_tmp77 + (1893/20000)*_tmp78
-    _ne83 = -_ne75*_tmp0 + _ne77*_tmp2 + _tmp68
-    _ne84 = _ne40 + _tmp79 - _tmp80
-    _ne85 = _ne41 + _ne78*_tmp6 + _ne79*_tmp4
-    _ne86 = _ne42 + _ne80
-    _ne87 = _ne43 + (93/1000)*_ne80 + _ne81*_tmp4 - _ne82*_tmp6
-    _ne88 = _ne44 + _ne81*_tmp6 + _ne82*_tmp4
-    _ne89 = _ne83 + _tmp68 - 93/1000*_tmp79 + (93/1000)*_tmp80
-    _ne90 = _ne84*_tmp13 + _ne86*_tmp11
-    _ne91 = -_ne84*_tmp11 + _ne86*_tmp13
-    _ne92 = _ne87*_tmp13 + _ne89*_tmp11
-    _ne93 = -_ne87*_tmp11 + _ne89*_tmp13
+    _tmp0 = np.cos(shoulder_lift)
+    _tmp2 = np.sin(shoulder_lift)
+    _tmp8 = np.cos(elbow)
+    _tmp9 = np.sin(elbow)
+    _tmp17 = np.sin(wrist_1)
+    _tmp18 = np.cos(wrist_1)
+    _tmp24 = np.cos(wrist_2)
+    _tmp25 = np.sin(wrist_2)
+    _tmp30 = np.cos(wrist_3)
+    _tmp31 = np.sin(wrist_3)
+    _tmp48 = _tmp8**2
+    _tmp50 = _tmp18**2
+    _tmp139 = _tmp0**2
+    _tmp53 = _tmp24**2
+    _tmp58 = _tmp30**2
+    _tmp140 = _tmp58 - 1
+    _tmp203 = _tmp140*_tmp53
+    _tmp210 = (83427634273/5000000000000)*_tmp203
+    _tmp143 = _tmp17*_tmp8
+    _tmp144 = _tmp18*_tmp9
+    _tmp204 = _tmp143 + _tmp144
+    _tmp146 = _tmp2*_tmp204
+    _tmp147 = _tmp17*_tmp9
+    _tmp205 = _tmp147 - _tmp18*_tmp8
+    _tmp149 = _tmp30*_tmp31
+    _tmp150 = (83427634273/5000000000000)*_tmp25
+    _tmp206 = _tmp0*_tmp205
+    _tmp211 = -_tmp0*_tmp204 + _tmp2*_tmp205
+    _tmp124 = -7764815301/4000000000000*_tmp146 + _tmp150*(_tmp140*_tmp211*_tmp24 + _tmp149*(_tmp146 + _tmp206)) - 7764815301/4000000000000*_tmp206
+    _tmp151 = _tmp0*_tmp9
+    _tmp152 = _tmp2*_tmp8
+    _tmp125 = _tmp124 + (61714095293/800000000000)*_tmp151 + (61714095293/800000000000)*_tmp152
+    _tmp126 = _tmp125 + (3267993671/8000000000)*_tmp2
+    _tmp153 = _tmp149*_tmp24
+    _tmp154 = 83427634273*_tmp153
+    _tmp155 = 83427634273*_tmp58 + 1182782365727
+    _tmp156 = _tmp154*_tmp9 - _tmp155*_tmp8
+    _tmp157 = _tmp154*_tmp8 + _tmp155*_tmp9
+    _tmp130 = (1/5000000000000)*_tmp0*(_tmp156*_tmp18 + _tmp157*_tmp17) + (1/5000000000000)*_tmp2*(-_tmp156*_tmp17 + _tmp157*_tmp18)
+    _tmp131 = (85682365727/5000000000000)*_tmp211*_tmp25
+    _tmp158 = (83427634273/5000000000000)*_tmp58
+    _tmp132 = _tmp158 - _tmp210
+    _tmp133 = _tmp132 + (5580849843/400000000000)*_tmp17
+    _tmp134 = _tmp133 - 1707005575809/2000000000000
+    _tmp135 = (60468099/8000000000)*_tmp143 + (60468099/8000000000)*_tmp144
+    _tmp136 = -_tmp134 - _tmp135 + (1087156307/1600000000)*_tmp8
+    _tmp137 = _tmp132 + (5580849843/800000000000)*_tmp17 - 1031403344919/4000000000000
+    _tmp138 = -_tmp135 - _tmp137
+    _tmp7 = -1197/10000*_tmp2*shoulder_pan_dot + (17/40)*shoulder_lift_dot
+    _tmp159 = shoulder_pan_dot*(-_tmp0*_tmp8 + _tmp2*_tmp9)
+    _tmp160 = _tmp151 + _tmp152
+    _tmp11 = -_tmp160*shoulder_pan_dot
+    _tmp161 = shoulder_pan_dot**2
+    _tmp162 = _tmp161*_tmp2
+    _ne8 = (8393/25000)*_tmp0*(7*_tmp162 - 25*g)
+    _ne9 = -8393/20000000*shoulder_pan_dot*(11200*_tmp2*shoulder_lift_dot + 2717*shoulder_pan_dot)
+    _tmp163 = _tmp139*_tmp161
+    _ne10 = -58751 / 25000 * _tmp163 - 8393 / 1000 * g * _tmp2 - 58751 / 25000 * shoulder_lift_dot ** 2
+    _ne11 = -7/25*_ne9 + (21933697591/50000000000)*_tmp2*shoulder_lift_dot*shoulder_pan_dot
+    _ne12 = (7/25)*_ne8 + (21178327591/100000000000)*_tmp0*_tmp162
+    _ne14 = (1/40)*_tmp0*(17*_tmp162 - 40*g)
+    _ne15 = (1/20000)*shoulder_pan_dot*(-500*_tmp2*(40*_tmp7 + 17*shoulder_lift_dot) + 19*shoulder_pan_dot*(126*_tmp139 - 143))
+    _tmp164 = shoulder_lift_dot*shoulder_pan_dot
+    _ne16 = -17/40*_tmp163 - 1/10000*_tmp2*(1197*_tmp164 + 10000*g) - _tmp7*shoulder_lift_dot
+    _tmp13 = _tmp159**2
+    _tmp207 = elbow_dot + shoulder_lift_dot
+    _tmp14 = _tmp207**2
+    _tmp19 = -_tmp11*_tmp18 - _tmp159*_tmp17
+    _tmp20 = -_tmp11*_tmp17 + _tmp159*_tmp18
+    _ne20 = -_tmp11*elbow_dot + _tmp160*shoulder_lift_dot*shoulder_pan_dot
+    _ne21 = _tmp159*_tmp207
+    _ne22 = _ne14*_tmp8 - _ne16*_tmp9
+    _ne23 = _ne14*_tmp9 + _ne16*_tmp8
+    _tmp165 = (91/160)*_tmp11
+    _ne24 = (91/40)*_ne22 + _tmp159*_tmp165
+    _ne25 = (91/40)*_ne15 - 91/160*_ne20 + _tmp165*_tmp207
+    _ne26 = (91/40)*_ne23 - 91/160*_tmp13 - 91/160*_tmp14
+    _tmp166 = (11337078389/250000000000)*_tmp11
+    _ne27 = (12360828389/250000000000)*_ne20 - 1/4*_ne25 - _tmp166*_tmp207
+    _ne28 = (1/4)*_ne24 + _tmp159*_tmp166
+    _tmp167 = (1569/4000)*_tmp11
+    _ne30 = _ne22 + _tmp159*_tmp167
+    _ne31 = _ne15 - 1569/4000*_ne20 + _tmp167*_tmp207
+    _ne32 = _ne23 - 1569/4000*_tmp13 - 1569/4000*_tmp14
+    _ne34 = _tmp207 + wrist_1_dot
+    _tmp26 = _ne34*_tmp25 + _tmp19*_tmp24
+    _tmp27 = _ne34*_tmp24 - _tmp19*_tmp25
+    _ne36 = -_ne20*_tmp17 - _ne21*_tmp18 - _tmp20*wrist_1_dot
+    _ne37 = _ne20*_tmp18 - _ne21*_tmp17 + _tmp19*wrist_1_dot
+    _ne38 = -_ne30*_tmp17 - _ne32*_tmp18
+    _ne39 = _ne30*_tmp18 - _ne32*_tmp17
+    _tmp168 = _ne34*_tmp20
+    _ne43 = (111172755531/1000000000000)*_ne36 + (108247244469/1000000000000)*_tmp168
+    _ne46 = (93/1000)*_ne34*_tmp19 - 93/1000*_ne37 + _ne38
+    _ne47 = _ne31 - 93/1000*_tmp19**2 - 93/1000*_tmp20**2
+    _ne48 = (93/1000)*_ne36 + _ne39 + (93/1000)*_tmp168
+    _ne51 = _tmp20 + wrist_2_dot
+    _tmp32 = -_ne51*_tmp31 + _tmp26*_tmp30
+    _tmp33 = _ne51*_tmp30 + _tmp26*_tmp31
+    _ne52 = _ne36*_tmp24 + _tmp27*wrist_2_dot
+    _ne53 = -_ne36*_tmp25 - _tmp26*wrist_2_dot
+    _ne54 = _ne46*_tmp24 + _ne47*_tmp25
+    _ne55 = -_ne46*_tmp25 + _ne47*_tmp24
+    _tmp169 = (108247244469/1000000000000)*_ne51
+    _ne59 = (111172755531/1000000000000)*_ne52 + _tmp169*_tmp27
+    _ne60 = (111172755531/1000000000000)*_ne53 - _tmp169*_tmp26
+    _tmp170 = (1893/20000)*_ne51
+    _ne62 = (1893/20000)*_ne53 + _ne54 + _tmp170*_tmp26
+    _ne63 = -1893/20000*_ne52 + _ne55 + _tmp170*_tmp27
+    _ne64 = _ne48 - 1893/20000*_tmp26**2 - 1893/20000*_tmp27**2
+    _ne66 = _tmp27 + wrist_3_dot
+    _ne68 = -_ne37*_tmp31 + _ne52*_tmp30 - _tmp33*wrist_3_dot
+    _ne69 = _ne37*_tmp30 + _ne52*_tmp31 + _tmp32*wrist_3_dot
+    _ne70 = _ne62*_tmp30 - _ne64*_tmp31
+    _ne71 = _ne62*_tmp31 + _ne64*_tmp30
+    _tmp171 = (83427634273/5000000000000)*_tmp33
+    _ne75 = _ne66*_tmp171 + (85682365727/5000000000000)*_ne68
+    _ne76 = (85682365727/5000000000000)*_ne53 - _tmp171*_tmp32
+    _tmp172 = (1879/10000)*_ne70
+    _tmp173 = (1879/10000)*_ne71
+    _ne78 = (1219/1000)*_ne54 + _tmp172*_tmp30 + _tmp173*_tmp31
+    _ne79 = (1219/1000)*_ne55 + (1879/10000)*_ne63
+    _ne80 = (1219/1000)*_ne48 - _tmp172*_tmp31 + _tmp173*_tmp30
+    _tmp174 = (16911/500000)*_ne69
+    _ne81 = _ne59 - 3556947/200000000*_ne63 + _ne75*_tmp30 + _tmp174*_tmp31
+    _ne82 = _ne60 + (3556947/200000000)*_ne70*_tmp30 + (3556947/200000000)*_ne71*_tmp31 + _ne76
+    _tmp175 = (10971/50000)*_ne37
+    _ne83 = -_ne75*_tmp31 + _tmp174*_tmp30 + _tmp175
+    _tmp176 = _ne78*_tmp24
+    _tmp177 = _ne79*_tmp25
+    _ne84 = (1219/1000)*_ne38 + _tmp176 - _tmp177
+    _ne85 = (1219/1000)*_ne31 + _ne78*_tmp25 + _ne79*_tmp24
+    _ne86 = (1219/1000)*_ne39 + _ne80
+    _ne87 = _ne43 + (93/1000)*_ne80 + _ne81*_tmp24 - _ne82*_tmp25
+    _ne88 = _ne81*_tmp25 + _ne82*_tmp24 - 108247244469/1000000000000*_tmp19*_tmp20
+    _ne89 = _ne83 + _tmp175 - 93/1000*_tmp176 + (93/1000)*_tmp177
+    _ne90 = _ne84*_tmp18 + _ne86*_tmp17
+    _ne91 = -_ne84*_tmp17 + _ne86*_tmp18
+    _ne92 = _ne87*_tmp18 + _ne89*_tmp17
+    _ne93 = -_ne87*_tmp17 + _ne89*_tmp18
     _ne94 = _ne24 + _ne91
-    _tmp81 = _ne94*_tmp21
-    _tmp84 = _ne94*_tmp23
     _ne95 = _ne25 + _ne85
     _ne96 = _ne26 - _ne90
-    _tmp82 = _ne96*_tmp23
-    _tmp83 = _ne96*_tmp21
     _ne97 = _ne27 - 1569/4000*_ne85 + _ne93
     _ne98 = _ne28 + _ne88 + (1569/4000)*_ne91
-    _ne99 = _ne29 - _ne92
-    _ne100 = _ne8 + _tmp81 + _tmp82
-    _ne102 = _ne10 + _tmp83 - _tmp84
-    _ne103 = _ne11 - 17/40*_ne95 + _ne97*_tmp21 + _ne99*_tmp23 - 1197/10000*_tmp83 + (1197/10000)*_tmp84
-    _ne104 = _ne12 + _ne98 + (17/40)*_tmp81 + (17/40)*_tmp82
-    _ne105 = _ne13 - _ne97*_tmp23 + _ne99*_tmp21 + (1197/10000)*_tmp81 + (1197/10000)*_tmp82
-    _ne107 = -_ne100*_tmp35 + _ne102*_tmp34
-    _ne108 = _ne103*_tmp34 + _ne105*_tmp35
+    _ne99 = (819/200000)*_ne21 - _ne92
+    _tmp178 = _ne94*_tmp8
+    _tmp179 = _ne96*_tmp9
+    _ne100 = _ne8 + _tmp178 + _tmp179
+    _ne102 = _ne10 - _ne94*_tmp9 + _ne96*_tmp8
+    _tmp180 = 1197*_ne96 - 10000*_ne97
+    _tmp181 = (1/10000)*_tmp8
+    _tmp182 = 1197*_ne94 + 10000*_ne99
+    _tmp183 = (1/10000)*_tmp9
+    _ne103 = _ne11 - 17/40*_ne95 - _tmp180*_tmp181 + _tmp182*_tmp183
+    _ne104 = _ne12 + _ne98 + (17/40)*_tmp178 + (17/40)*_tmp179
+    _ne105 = -75537/5000000*_tmp0*_tmp164 + _tmp180*_tmp183 + _tmp181*_tmp182
+    _ne107 = -_ne100*_tmp2 + _ne102*_tmp0
+    _ne108 = _ne103*_tmp0 + _ne105*_tmp2
     _ne112 = -2717/20000*_ne107 - _ne108
-    _Mr_0_4 = -_cr64
-    _Mr_0_5 = -_cr56
-    _Mr_4_0 = -_cr64
-    _Mr_5_0 = -_cr56
+    _tmp184 = _tmp153*_tmp18
+    _tmp186 = 333710537092*_tmp58 + 4296223275405
+    _tmp212 = _tmp186 + 333710537092*_tmp203
+    _tmp215 = _tmp212*_tmp50
+    _tmp189 = 2*_tmp50 - 1
+    _tmp190 = 333710537092*_tmp153
+    _tmp191 = _tmp8*_tmp9
+    _tmp192 = _tmp17*(667421074184*_tmp184 + 139521246075)
+    _tmp193 = 166855268546*_tmp58
+    _tmp213 = 166855268546*_tmp203
+    _tmp216 = _tmp193 + _tmp213
+    _tmp208 = -_tmp215 + _tmp216
+    _tmp197 = _tmp208 - 3767457879045
+    _tmp199 = 2*_tmp48
+    _tmp200 = 75585123750*_tmp17
+    _tmp201 = _tmp149*_tmp150
+    _tmp202 = (85682365727/5000000000000)*_tmp24
+    _tmp209 = _tmp189*_tmp190
+    _tmp217 = _tmp17*_tmp212 + 139521246075
+    _tmp218 = 1 - _tmp199
+    _Mr_0_0 = (1/10000000000000)*_tmp0*_tmp2*(_tmp18*(_tmp17*(1334842148368*_tmp153*_tmp191 + _tmp212*_tmp218) - 279042492150*_tmp48 - 151170247500*_tmp8 + 139521246075) + _tmp209*_tmp218 + 2*_tmp9*(_tmp200 + _tmp8*(139521246075*_tmp17 + _tmp197) - 6794726918750)) + (1/10000000000000)*_tmp139*(-151170247500*_tmp144 + _tmp192 + _tmp199*(-_tmp192 + _tmp215 - _tmp216 + 3767457879045) + _tmp208 + 2*_tmp8*(-_tmp200 + _tmp9*(-_tmp18*_tmp217 - _tmp209) + 6794726918750) + 13782737505055) - 1/10000000000000*_tmp17*(333710537092*_tmp184 + 139521246075) + (1/10000000000000)*_tmp191*(_tmp18*_tmp217 + _tmp209) - _tmp210 + (1/20000000000000)*_tmp215 + (1/10000000000000)*_tmp48*(_tmp192 + _tmp197) + 20623041469853/20000000000000
+    _Mr_1_1 = -_tmp133 - 60468099/4000000000*_tmp144 + (17/4000000000)*_tmp8*(319751855 - 3556947*_tmp17) + 5247259452629/2000000000000
+    _Mr_2_2 = -_tmp134
+    _Mr_3_2 = -_tmp137
+    _Mr_3_3 = -_tmp158 + _tmp210 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp158 + 1182782365727/5000000000000
     _Mr_5_5 = 85682365727/5000000000000
     _rhs_0_0 = _tau[0] - _ne112
     _rhs_1_0 = _tau[1] - _ne104
@@ -2510,42 +1888,42 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _rhs_3_0 = _tau[3] - _ne88
     _rhs_4_0 = _tau[4] - _ne83
     _rhs_5_0 = _tau[5] - _ne76
-    _id0 = 1/_cr41
-    _l1_0 = _cr98*_id0
-    _l2_0 = _cr92*_id0
-    _l3_0 = _cr81*_id0
-    _l4_0 = _Mr_4_0*_id0
-    _l5_0 = _Mr_5_0*_id0
-    _d1 = _cr27 - _l1_0*_cr98
-    _id1 = 1/_d1
-    _w2_1 = _cr85 - _l2_0*_cr98
+    _id0 = 1.0/_Mr_0_0
+    _l1_0 = _tmp126*_id0
+    _l2_0 = _tmp125*_id0
+    _l3_0 = _tmp124*_id0
+    _l4_0 = _tmp130*_id0
+    _l5_0 = _tmp131*_id0
+    _d1 = _Mr_1_1 - _l1_0*_tmp126
+    _id1 = 1.0/_d1
+    _w2_1 = _tmp136 - _l2_0*_tmp126
     _l2_1 = _w2_1*_id1
-    _w3_1 = _cr74 - _l3_0*_cr98
+    _w3_1 = _tmp138 - _l3_0*_tmp126
     _l3_1 = _w3_1*_id1
-    _w4_1 = _tmp10 - _l4_0*_cr98
+    _w4_1 = _tmp201 - _l4_0*_tmp126
     _l4_1 = _w4_1*_id1
-    _w5_1 = _cr51 - _l5_0*_cr98
+    _w5_1 = _tmp202 - _l5_0*_tmp126
     _l5_1 = _w5_1*_id1
-    _d2 = _cr19 - _l2_0*_cr92 - _l2_1*_w2_1
-    _id2 = 1/_d2
-    _w3_2 = _cr70 - _l3_0*_cr92 - _l3_1*_w2_1
+    _d2 = _Mr_2_2 - _l2_0*_tmp125 - _l2_1*_w2_1
+    _id2 = 1.0/_d2
+    _w3_2 = _Mr_3_2 - _l3_0*_tmp125 - _l3_1*_w2_1
     _l3_2 = _w3_2*_id2
-    _w4_2 = _tmp10 - _l4_0*_cr92 - _l4_1*_w2_1
+    _w4_2 = _tmp201 - _l4_0*_tmp125 - _l4_1*_w2_1
     _l4_2 = _w4_2*_id2
-    _w5_2 = _cr51 - _l5_0*_cr92 - _l5_1*_w2_1
+    _w5_2 = _tmp202 - _l5_0*_tmp125 - _l5_1*_w2_1
     _l5_2 = _w5_2*_id2
-    _d3 = _cr6 - _l3_0*_cr81 - _l3_1*_w3_1 - _l3_2*_w3_2
-    _id3 = 1/_d3
-    _w4_3 = _tmp10 - _l4_0*_cr81 - _l4_1*_w3_1 - _l4_2*_w3_2
+    _d3 = _Mr_3_3 - _l3_0*_tmp124 - _l3_1*_w3_1 - _l3_2*_w3_2
+    _id3 = 1.0/_d3
+    _w4_3 = _tmp201 - _l4_0*_tmp124 - _l4_1*_w3_1 - _l4_2*_w3_2
     _l4_3 = _w4_3*_id3
-    _w5_3 = _cr51 - _l5_0*_cr81 - _l5_1*_w3_1 - _l5_2*_w3_2
+    _w5_3 = _tmp202 - _l5_0*_tmp124 - _l5_1*_w3_1 - _l5_2*_w3_2
     _l5_3 = _w5_3*_id3
-    _d4 = _cr2 - _l4_0*_Mr_4_0 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
-    _id4 = 1/_d4
-    _w5_4 = -_l5_0*_Mr_4_0 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
+    _d4 = _Mr_4_4 - _l4_0*_tmp130 - _l4_1*_w4_1 - _l4_2*_w4_2 - _l4_3*_w4_3
+    _id4 = 1.0/_d4
+    _w5_4 = -_l5_0*_tmp130 - _l5_1*_w4_1 - _l5_2*_w4_2 - _l5_3*_w4_3
     _l5_4 = _w5_4*_id4
-    _d5 = _Mr_5_5 - _l5_0*_Mr_5_0 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
-    _id5 = 1/_d5
+    _d5 = _Mr_5_5 - _l5_0*_tmp131 - _l5_1*_w5_1 - _l5_2*_w5_2 - _l5_3*_w5_3 - _l5_4*_w5_4
+    _id5 = 1.0/_d5
     _y1_0 = _rhs_1_0 - _l1_0*_rhs_0_0
     _y2_0 = _rhs_2_0 - _l2_0*_rhs_0_0 - _l2_1*_y1_0
     _y3_0 = _rhs_3_0 - _l3_0*_rhs_0_0 - _l3_1*_y1_0 - _l3_2*_y2_0
@@ -2565,40 +1943,52 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     return [shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, _etad_0_0, _etad_1_0, _etad_2_0, _etad_3_0, _etad_4_0, _z5_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_FORWARD_DYNAMICS_PACK = struct.Struct("12d").pack_into
+
+
 def forward_dynamics(q, eta, tau, p):
     r"""[q', eta'] = [S eta, (S^T M S)^-1 (S^T E tau - V' - G')].
 
-    Returns shape (..., 12). Operations after CSE: 729.
+    Returns shape (..., 12). Operations after CSE: 649.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _tau = _asarray(tau, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _tau = tau
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_tau) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _tau.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _tau = _asarray(tau, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _tau.ndim == 1 and _p.ndim == 1):
+            return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (12,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (12,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _forward_dynamics_single(_q.tolist(), _eta.tolist(), _tau.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_forward_dynamics_rows, (_q[None, :], _eta[None, :], _tau[None, :], _p[None, :], ), (12,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _FORWARD_DYNAMICS_CONSTANTS[0]
-            _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_forward_dynamics_rows, (_q, _eta, _tau, _p,), (12,))
+        _FORWARD_DYNAMICS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((12,))
+    _FORWARD_DYNAMICS_PACK(_out, 0, *_res)
+    return _out
 
 
 def _linearizing_torque_constants(_p):
     """The terms of linearizing_torque that read the parameters alone."""
     g, = _p
-    _tmp256 = (1/200000000)*g
     _Mr_5_5 = 85682365727/5000000000000
-    return (_tmp256, _Mr_5_5,)
+    _k0 = 1 / 200000000 * g
+    _k1 = 3556947 / 200000000 * g
+    return (_Mr_5_5, _k0, _k1,)
 
 
 #: (p, _linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2609,323 +1999,201 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     """linearizing_torque for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3, = _q
     shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, wrist_3_dot, = _eta
-    g, = _p
     _c = _LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _linearizing_torque_constants(_p), None)
-    _tmp256, _Mr_5_5, = _c[1]
+    _Mr_5_5, _k0, _k1, = _c[1]
     _tmp0 = math.cos(elbow)
     _tmp1 = (_tmp0*_tmp0)
     _tmp2 = math.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = math.cos(wrist_1)
     _tmp5 = (_tmp4*_tmp4)
     _tmp6 = math.cos(shoulder_lift)
     _tmp7 = (_tmp6*_tmp6)
-    _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = math.cos(wrist_2)
     _tmp10 = (_tmp9*_tmp9)
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
     _tmp15 = math.cos(wrist_3)
     _tmp16 = (_tmp15*_tmp15)
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
     _tmp25 = math.sin(shoulder_lift)
     _tmp26 = math.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp25*_tmp6
-    _tmp35 = (5580849843/400000000000)*_tmp4
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp34
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp4
-    _tmp47 = _tmp34*_tmp46
-    _tmp48 = _tmp43*_tmp46
-    _tmp49 = _tmp45*_tmp7
-    _tmp50 = _tmp40*_tmp5
-    _tmp51 = _tmp0*_tmp26
     _tmp52 = math.sin(wrist_3)
-    _tmp53 = _tmp15*_tmp52
-    _tmp54 = (83427634273/2500000000000)*_tmp53
-    _tmp55 = _tmp34*_tmp9
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp47
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp48*_tmp59
-    _tmp61 = _tmp49*_tmp59
-    _tmp62 = _tmp50*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = _tmp34*_tmp53
-    _tmp65 = _tmp1*_tmp9
-    _tmp66 = (83427634273/1250000000000)*_tmp65
-    _tmp67 = _tmp46*_tmp53
-    _tmp68 = _tmp51*_tmp53
-    _tmp69 = _tmp7*_tmp9
-    _tmp70 = (83427634273/1250000000000)*_tmp69
-    _tmp71 = _tmp5*_tmp9
-    _tmp72 = (83427634273/1250000000000)*_tmp71
-    _tmp73 = _tmp53*_tmp7
-    _tmp74 = _tmp65*_tmp73
-    _tmp75 = _tmp5*_tmp53
-    _tmp76 = _tmp69*_tmp75
-    _tmp77 = _tmp2*_tmp27
-    _tmp78 = _tmp44*_tmp77
-    _tmp79 = _tmp11*_tmp16
-    _tmp80 = _tmp11 - _tmp79
-    _tmp81 = _tmp25*_tmp26
-    _tmp82 = (7764815301/4000000000000)*_tmp4
-    _tmp83 = (7764815301/4000000000000)*_tmp2
-    _tmp84 = _tmp0*_tmp6
-    _tmp85 = _tmp2*_tmp81
+    _tmp405 = _tmp16 - 1.0
+    _tmp406 = (83427634273/5000000000000)*_tmp10*_tmp405
     _tmp86 = math.sin(wrist_2)
-    _tmp87 = _tmp86*_tmp9
-    _tmp88 = (83427634273/5000000000000)*_tmp87
-    _tmp89 = _tmp27*_tmp4
-    _tmp90 = _tmp29*_tmp6
-    _tmp91 = (83427634273/5000000000000)*_tmp53
-    _tmp92 = _tmp86*_tmp91
-    _tmp93 = _tmp4*_tmp92
-    _tmp94 = _tmp2*_tmp39
-    _tmp95 = _tmp17*_tmp87
-    _tmp96 = -_tmp27*_tmp83 - _tmp39*_tmp83 + _tmp44*_tmp88 - _tmp44*_tmp95 + _tmp77*_tmp92 - _tmp81*_tmp82 + _tmp81*_tmp93 + _tmp82*_tmp84 - _tmp84*_tmp93 - _tmp85*_tmp88 + _tmp85*_tmp95 + _tmp88*_tmp89 + _tmp88*_tmp90 - _tmp89*_tmp95 - _tmp90*_tmp95 + _tmp92*_tmp94
-    _tmp97 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp96
+    _tmp290 = _tmp2*_tmp6
+    _tmp291 = _tmp25*_tmp4
+    _tmp292 = _tmp290 + _tmp291
+    _tmp293 = _tmp26*_tmp292
+    _tmp294 = _tmp2*_tmp25
+    _tmp295 = _tmp4*_tmp6
+    _tmp296 = _tmp294 - _tmp295
+    _tmp407 = _tmp0*_tmp296
+    _tmp300 = _tmp15*_tmp52
+    _tmp301 = _tmp16*_tmp292
+    _tmp302 = _tmp292 - _tmp301
+    _tmp303 = _tmp16*_tmp296
+    _tmp304 = -_tmp294 + _tmp295 + _tmp303
+    _tmp305 = _tmp0*_tmp302 + _tmp26*_tmp304
+    _tmp306 = (83427634273/5000000000000)*_tmp86
+    _tmp423 = _tmp293 + _tmp407
+    _tmp433 = _tmp300*_tmp423
+    _tmp96 = -7764815301/4000000000000*_tmp293 + _tmp306*(_tmp305*_tmp9 + _tmp433) - 7764815301/4000000000000*_tmp407
+    _tmp307 = _tmp0*_tmp25
+    _tmp308 = _tmp26*_tmp6
+    _tmp97 = (61714095293/800000000000)*_tmp307 + (61714095293/800000000000)*_tmp308 + _tmp96
     _tmp98 = (3267993671/8000000000)*_tmp25 + _tmp97
-    _tmp99 = (1182782365727/5000000000000)*_tmp4
-    _tmp100 = (1182782365727/5000000000000)*_tmp2
-    _tmp101 = _tmp17*_tmp4
-    _tmp102 = _tmp17*_tmp2
-    _tmp103 = _tmp9*_tmp91
-    _tmp104 = _tmp100*_tmp27 + _tmp100*_tmp39 + _tmp101*_tmp81 - _tmp101*_tmp84 + _tmp102*_tmp27 + _tmp102*_tmp39 + _tmp103*_tmp44 - _tmp103*_tmp85 + _tmp103*_tmp89 + _tmp103*_tmp90 + _tmp81*_tmp99 - _tmp84*_tmp99
-    _tmp105 = -_tmp2*_tmp25*_tmp26 + _tmp44 + _tmp89 + _tmp90
-    _tmp106 = -_tmp105*_tmp86
-    _tmp107 = (85682365727/5000000000000)*_tmp106
-    _tmp108 = _tmp17 + _tmp80
-    _tmp109 = _tmp108 + _tmp3
+    _tmp309 = _tmp300*_tmp9
+    _tmp310 = 83427634273.0*_tmp309
+    _tmp311 = 83427634273.0*_tmp16
+    _tmp312 = _tmp311 + 1182782365727.0
+    _tmp313 = _tmp25*_tmp310 - _tmp312*_tmp6
+    _tmp314 = _tmp25*_tmp312 + _tmp310*_tmp6
+    _tmp104 = (1/5000000000000)*_tmp0*(_tmp2*_tmp314 + _tmp313*_tmp4) + (1/5000000000000)*_tmp26*(-_tmp2*_tmp313 + _tmp314*_tmp4)
+    _tmp315 = _tmp0*_tmp292
+    _tmp409 = _tmp26*_tmp296
+    _tmp424 = _tmp315 - _tmp409
+    _tmp318 = (83427634273/5000000000000)*_tmp16
+    _tmp108 = _tmp318 - _tmp406
+    _tmp109 = _tmp108 + (5580849843/400000000000)*_tmp2
     _tmp110 = _tmp109 - 1707005575809/2000000000000
-    _tmp111 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
+    _tmp319 = _tmp26*_tmp4
+    _tmp111 = (60468099/8000000000)*_tmp0*_tmp2 + (60468099/8000000000)*_tmp319
     _tmp112 = (1087156307/1600000000)*_tmp0 - _tmp110 - _tmp111
     _tmp113 = _tmp108 + (5580849843/800000000000)*_tmp2 - 1031403344919/4000000000000
     _tmp114 = -_tmp111 - _tmp113
-    _tmp115 = (85682365727/5000000000000)*_tmp9
-    _tmp116 = -_tmp113
-    _tmp117 = _tmp91*(wrist_2_dot*wrist_2_dot)
-    _tmp118 = _tmp86*elbow_dot
-    _tmp119 = 1127365727*_tmp4
-    _tmp120 = 1127365727*_tmp2
-    _tmp121 = 83427634273*_tmp16
-    _tmp122 = _tmp121*_tmp4
-    _tmp123 = _tmp121*_tmp2
-    _tmp124 = 83427634273*_tmp53
-    _tmp125 = _tmp124*_tmp9
-    _tmp126 = _tmp122*_tmp81 - _tmp122*_tmp84 + _tmp123*_tmp27 + _tmp123*_tmp39 + _tmp125*_tmp44 - _tmp125*_tmp85 + _tmp125*_tmp89 + _tmp125*_tmp90
-    _tmp127 = (1/2500000000000)*wrist_3_dot
-    _tmp128 = _tmp127*(_tmp119*_tmp81 - _tmp119*_tmp84 + _tmp120*_tmp27 + _tmp120*_tmp39 + _tmp126)
-    _tmp129 = _tmp128*_tmp86
-    _tmp130 = 84555000000*_tmp9
-    _tmp131 = _tmp124*_tmp4
-    _tmp132 = _tmp131*_tmp81
-    _tmp133 = _tmp124*_tmp77
-    _tmp134 = _tmp124*_tmp94
-    _tmp135 = _tmp131*_tmp84
-    _tmp136 = _tmp16*_tmp9
-    _tmp137 = 83427634273*_tmp136
-    _tmp138 = _tmp137*_tmp85
-    _tmp139 = _tmp137*_tmp89
-    _tmp140 = _tmp137*_tmp44
-    _tmp141 = _tmp137*_tmp90
-    _tmp142 = (1/2500000000000)*wrist_2_dot
-    _tmp143 = _tmp142*wrist_3_dot
-    _tmp144 = _tmp121*_tmp85
-    _tmp145 = _tmp121*_tmp90
-    _tmp146 = _tmp121*_tmp44
-    _tmp147 = _tmp121*_tmp89
-    _tmp148 = 83427634273*_tmp10
-    _tmp149 = _tmp10*_tmp144 - _tmp10*_tmp145 - _tmp10*_tmp146 - _tmp10*_tmp147 + _tmp148*_tmp44 - _tmp148*_tmp85 + _tmp148*_tmp89 + _tmp148*_tmp90
-    _tmp150 = _tmp142*(-_tmp144 + _tmp145 + _tmp146 + _tmp147 + _tmp149 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90)
-    _tmp151 = (1/10000000000000)*elbow_dot
-    _tmp152 = 38824076505*_tmp89
-    _tmp153 = 38824076505*_tmp44
-    _tmp154 = 38824076505*_tmp90
-    _tmp155 = 333710537092*_tmp9
-    _tmp156 = _tmp155*_tmp86
-    _tmp157 = _tmp156*_tmp4
-    _tmp158 = _tmp157*_tmp81
-    _tmp159 = _tmp156*_tmp77
-    _tmp160 = _tmp156*_tmp94
-    _tmp161 = 333710537092*_tmp86
-    _tmp162 = _tmp161*_tmp53
-    _tmp163 = _tmp162*_tmp85
-    _tmp164 = _tmp136*_tmp161
-    _tmp165 = _tmp164*_tmp4
-    _tmp166 = _tmp165*_tmp84
-    _tmp167 = -333710537092*_tmp0*_tmp15*_tmp2*_tmp52*_tmp6*_tmp86 - 333710537092*_tmp0*_tmp15*_tmp25*_tmp4*_tmp52*_tmp86 - 333710537092*_tmp0*_tmp16*_tmp2*_tmp25*_tmp86*_tmp9 - 333710537092*_tmp0*_tmp4*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp15*_tmp26*_tmp4*_tmp52*_tmp6*_tmp86 + _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 - 333710537092*_tmp16*_tmp2*_tmp26*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp16*_tmp25*_tmp26*_tmp4*_tmp86*_tmp9 + _tmp160 + _tmp163 + _tmp166 - 38824076505*_tmp2*_tmp25*_tmp26
-    _tmp168 = -_tmp167
-    _tmp169 = _tmp168*wrist_1_dot
-    _tmp170 = (1/10000000000000)*shoulder_lift_dot
+    _tmp320 = _tmp292*_tmp309
+    _tmp126 = 83427634273.0*_tmp0*(_tmp303 + _tmp320) + 83427634273.0*_tmp26*(-_tmp296*_tmp309 + _tmp301)
+    _tmp321 = (1/2500000000000)*wrist_3_dot
+    _tmp128 = _tmp321*(_tmp126 + 1127365727.0*_tmp293 + 1127365727.0*_tmp407)
+    _tmp149 = 83427634273.0*_tmp10*_tmp305
+    _tmp322 = 83427634273.0*_tmp301
+    _tmp323 = -_tmp296*_tmp311
+    _tmp324 = (1/2500000000000)*wrist_2_dot
+    _tmp150 = _tmp324*(_tmp0*(549677365727.0*_tmp290 + 549677365727.0*_tmp291 + _tmp322) + _tmp149 + _tmp26*(-549677365727.0*_tmp294 + 549677365727.0*_tmp295 + _tmp323))
+    _tmp325 = 333710537092.0*_tmp86
+    _tmp410 = _tmp26*_tmp302
+    _tmp435 = _tmp300*_tmp424
+    _tmp167 = 38824076505.0*_tmp315 + _tmp325*(-_tmp435 + _tmp9*(-_tmp405*_tmp407 + _tmp410)) - 38824076505.0*_tmp409
     _tmp171 = (wrist_1_dot*wrist_1_dot)
-    _tmp172 = 1542852382325*_tmp81
-    _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
+    _tmp173 = 1542852382325.0*_tmp0*_tmp6 - _tmp167 - 1542852382325.0*_tmp25*_tmp26
     _tmp174 = (elbow_dot*elbow_dot)
     _tmp175 = (shoulder_lift_dot*shoulder_lift_dot)
-    _tmp176 = _tmp16*_tmp65
-    _tmp177 = _tmp16*_tmp69
-    _tmp178 = 2*_tmp65
-    _tmp179 = 2*_tmp69
-    _tmp180 = 2*_tmp73
-    _tmp181 = 2*_tmp75
-    _tmp182 = _tmp1*_tmp53
-    _tmp183 = 2*_tmp182
-    _tmp184 = 2*_tmp136
-    _tmp185 = 4*_tmp78
-    _tmp186 = _tmp176*_tmp7
-    _tmp187 = -4*_tmp0*_tmp15*_tmp26*_tmp5*_tmp52*_tmp7 - _tmp0*_tmp15*_tmp26*_tmp52 - 4*_tmp0*_tmp16*_tmp2*_tmp26*_tmp4*_tmp7*_tmp9 - 4*_tmp0*_tmp16*_tmp25*_tmp26*_tmp5*_tmp6*_tmp9 - 2*_tmp0*_tmp2*_tmp26*_tmp4*_tmp9 - 2*_tmp0*_tmp25*_tmp26*_tmp6*_tmp9 - 4*_tmp1*_tmp15*_tmp2*_tmp4*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp25*_tmp5*_tmp52*_tmp6 - 4*_tmp1*_tmp16*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 - 2*_tmp1*_tmp16*_tmp5*_tmp9 - 2*_tmp1*_tmp16*_tmp7*_tmp9 - 4*_tmp1*_tmp5*_tmp7*_tmp9 - _tmp1*_tmp9 - _tmp15*_tmp2*_tmp4*_tmp52 - _tmp15*_tmp25*_tmp52*_tmp6 - 2*_tmp16*_tmp5*_tmp7*_tmp9 + _tmp16*_tmp71 - _tmp16*_tmp9 + _tmp176 + _tmp177 + _tmp178*_tmp5 + _tmp178*_tmp7 + _tmp179*_tmp5 + _tmp180*_tmp46 + _tmp180*_tmp51 + _tmp181*_tmp34 + _tmp181*_tmp51 + _tmp183*_tmp34 + _tmp183*_tmp46 + _tmp184*_tmp40 + _tmp184*_tmp45 + _tmp184*_tmp47 + _tmp185*_tmp53 + 4*_tmp186*_tmp5 - 2*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 + 4*_tmp40*_tmp71 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 - _tmp5*_tmp9 - _tmp7*_tmp9 + _tmp9
-    _tmp188 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp189 = _tmp86*shoulder_pan_dot
-    _tmp190 = 2*_tmp71
-    _tmp191 = _tmp10*_tmp53
-    _tmp192 = 2*_tmp53
-    _tmp193 = 2*_tmp191
-    _tmp194 = 8*_tmp5
-    _tmp195 = -4*_tmp0*_tmp10*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp10*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 4*_tmp0*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 8*_tmp0*_tmp16*_tmp2*_tmp25*_tmp26*_tmp4*_tmp6*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp5*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp7*_tmp9 - 4*_tmp0*_tmp26*_tmp5*_tmp7*_tmp9 - _tmp0*_tmp26*_tmp9 - 4*_tmp1*_tmp10*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp10*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp10*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp16*_tmp2*_tmp4*_tmp9 - 4*_tmp1*_tmp16*_tmp25*_tmp6*_tmp9 + _tmp1*_tmp191 - 4*_tmp1*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp1*_tmp25*_tmp5*_tmp6*_tmp9 - 2*_tmp10*_tmp15*_tmp5*_tmp52*_tmp7 - _tmp10*_tmp15*_tmp52 - 2*_tmp15*_tmp5*_tmp52*_tmp7 - 4*_tmp16*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp16*_tmp25*_tmp5*_tmp6*_tmp9 + _tmp176*_tmp194*_tmp34 + _tmp177*_tmp194*_tmp51 + _tmp178*_tmp34 + _tmp178*_tmp46 + _tmp179*_tmp46 + _tmp179*_tmp51 + 4*_tmp18*_tmp75 + _tmp182 + _tmp184*_tmp34 + _tmp184*_tmp46 + _tmp184*_tmp51 + _tmp185*_tmp9 + 8*_tmp186*_tmp46 + _tmp190*_tmp34 + _tmp190*_tmp51 + 4*_tmp191*_tmp38 + _tmp191*_tmp5 + _tmp191*_tmp7 + _tmp192*_tmp40 + _tmp192*_tmp45 + _tmp193*_tmp40 + _tmp193*_tmp45 + _tmp193*_tmp47 - _tmp2*_tmp4*_tmp9 - _tmp25*_tmp6*_tmp9 + 2*_tmp46*_tmp64 + _tmp73 + _tmp75
-    _tmp196 = shoulder_pan_dot*wrist_3_dot
-    _tmp197 = 139521246075*_tmp4
-    _tmp198 = 279042492150*_tmp4
-    _tmp199 = _tmp26*_tmp29
-    _tmp200 = _tmp2*_tmp34
-    _tmp201 = _tmp51*_tmp7
-    _tmp202 = _tmp2*_tmp43
-    _tmp203 = _tmp26*_tmp7
-    _tmp204 = _tmp203*_tmp29
-    _tmp205 = _tmp27*_tmp44
-    _tmp206 = _tmp0*_tmp4
-    _tmp207 = 151170247500*_tmp206
-    _tmp208 = _tmp2*_tmp203
-    _tmp209 = _tmp39*_tmp6
-    _tmp210 = _tmp2*_tmp209
-    _tmp211 = _tmp25*_tmp89
-    _tmp212 = 333710537092*_tmp16
-    _tmp213 = _tmp212*_tmp51
-    _tmp214 = _tmp212*_tmp34
-    _tmp215 = _tmp212*_tmp46
-    _tmp216 = 333710537092*_tmp10
-    _tmp217 = 8592446550810*_tmp46
-    _tmp218 = 8592446550810*_tmp5
-    _tmp219 = _tmp18*_tmp46
-    _tmp220 = 17184893101620*_tmp5
-    _tmp221 = 667421074184*_tmp10
-    _tmp222 = _tmp221*_tmp43
-    _tmp223 = _tmp221*_tmp46
-    _tmp224 = _tmp1*_tmp223
-    _tmp225 = 667421074184*_tmp53
-    _tmp226 = _tmp201*_tmp221
-    _tmp227 = _tmp223*_tmp7
-    _tmp228 = _tmp221*_tmp5
-    _tmp229 = _tmp228*_tmp51
-    _tmp230 = _tmp228*_tmp34
-    _tmp231 = 667421074184*_tmp16
-    _tmp232 = _tmp231*_tmp46
-    _tmp233 = _tmp231*_tmp5
-    _tmp234 = 1334842148368*_tmp16
-    _tmp235 = _tmp219*_tmp234
-    _tmp236 = _tmp234*_tmp5
-    _tmp237 = _tmp236*_tmp43
-    _tmp238 = _tmp201*_tmp236
-    _tmp239 = 1334842148368*_tmp10
-    _tmp240 = 1334842148368*_tmp65
-    _tmp241 = _tmp239*_tmp5
-    _tmp242 = _tmp40*_tmp53
-    _tmp243 = 1334842148368*_tmp9
-    _tmp244 = _tmp45*_tmp53
-    _tmp245 = _tmp234*_tmp78
-    _tmp246 = _tmp1*_tmp217 + _tmp1*_tmp232 - _tmp10*_tmp213 - _tmp10*_tmp214 - _tmp10*_tmp215 - _tmp10*_tmp235 - _tmp10*_tmp237 - _tmp10*_tmp238 + _tmp10*_tmp245 + _tmp155*_tmp53 + _tmp16*_tmp222 + _tmp16*_tmp224 + _tmp16*_tmp226 + _tmp16*_tmp227 + _tmp16*_tmp229 + _tmp16*_tmp230 - _tmp197 - _tmp201*_tmp220 + _tmp201*_tmp231 + _tmp201*_tmp241 - _tmp213 - _tmp214 - _tmp215 + _tmp216*_tmp34 + _tmp216*_tmp46 + _tmp216*_tmp51 + _tmp217*_tmp7 + _tmp218*_tmp34 + _tmp218*_tmp51 + _tmp219*_tmp239 - 17184893101620*_tmp219 - _tmp220*_tmp43 - _tmp222 - _tmp224 - _tmp225*_tmp65 - _tmp225*_tmp69 - _tmp225*_tmp71 - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp231*_tmp43 + _tmp232*_tmp7 + _tmp233*_tmp34 + _tmp233*_tmp51 - _tmp235 - _tmp237 - _tmp238 - _tmp239*_tmp78 + _tmp240*_tmp73 + _tmp240*_tmp75 + _tmp241*_tmp43 - _tmp242*_tmp243 + 2669684296736*_tmp242*_tmp71 - _tmp243*_tmp244 + 2669684296736*_tmp244*_tmp69 + _tmp245 + 2669684296736*_tmp46*_tmp64*_tmp65 - 4296223275405*_tmp46 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76 + 17184893101620*_tmp78
-    _tmp247 = -_tmp207*_tmp7 + 151170247500*_tmp208 + 151170247500*_tmp210 + 151170247500*_tmp211 + _tmp246
-    _tmp248 = _tmp1*_tmp197 - _tmp18*_tmp198 + _tmp197*_tmp7 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp34 + 8592446550810*_tmp43 - 4296223275405*_tmp51
-    _tmp249 = shoulder_pan_dot*wrist_1_dot
-    _tmp250 = 13589453837500*_tmp26
-    _tmp251 = _tmp1*_tmp198 - 558084984300*_tmp18*_tmp4 + _tmp198*_tmp7 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 - 15069831516180*_tmp43 + 7534915758090*_tmp51
-    _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp34
-    _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
-    _tmp254 = 319751855*_tmp26
-    _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
+    _tmp326 = 2.0*_tmp7 - 1.0
+    _tmp328 = _tmp2*_tmp4
+    _tmp411 = 2.0*_tmp5
+    _tmp330 = _tmp411 - 1.0
+    _tmp332 = _tmp25*_tmp6
+    _tmp412 = _tmp326*_tmp328 + _tmp330*_tmp332
+    _tmp413 = 2.0*_tmp1
+    _tmp414 = _tmp326*_tmp5
+    _tmp336 = _tmp290*_tmp291
+    _tmp337 = _tmp326 + 4.0*_tmp336
+    _tmp338 = _tmp337 - 2.0*_tmp414
+    _tmp339 = _tmp0*_tmp26
+    _tmp437 = _tmp413 - 1.0
+    _tmp438 = _tmp412*_tmp437
+    _tmp341 = _tmp338*_tmp339 - _tmp438
+    _tmp342 = 2.0*_tmp336
+    _tmp343 = 2.0*_tmp339
+    _tmp344 = _tmp326*_tmp411 - _tmp337
+    _tmp429 = _tmp343*_tmp412
+    _tmp345 = _tmp1*_tmp344 + _tmp342 - _tmp414 - _tmp429 + _tmp7
+    _tmp346 = _tmp345 - 1.0
+    _tmp187 = _tmp300*_tmp341 + _tmp9*(_tmp1*_tmp338 + _tmp16*_tmp346 - _tmp342 + _tmp414 + _tmp429 - _tmp7 + 1.0)
+    _tmp347 = _tmp339*_tmp344 + _tmp438
+    _tmp195 = _tmp300*(_tmp10*_tmp346 + _tmp345) + _tmp9*(2.0*_tmp16*_tmp347 + _tmp341)
+    _tmp348 = 333710537092.0*_tmp16
+    _tmp349 = 333710537092.0*_tmp309
+    _tmp350 = _tmp348 + 4296223275405.0
+    _tmp351 = _tmp332*_tmp350
+    _tmp352 = 8592446550810.0*_tmp7
+    _tmp353 = 1334842148368.0*_tmp309*_tmp332
+    _tmp415 = _tmp326*_tmp348 + _tmp352 - _tmp353 - 4296223275405.0
+    _tmp416 = _tmp326*_tmp349 + _tmp351
+    _tmp417 = 333710537092.0*_tmp10
+    _tmp246 = _tmp348*(_tmp326*_tmp339 + _tmp332*_tmp437) + _tmp349*(-4.0*_tmp307*_tmp308 + _tmp326*_tmp437) + _tmp4*(_tmp2*(4.0*_tmp339*_tmp416 - _tmp415*_tmp437) - 139521246075.0) + _tmp411*(-_tmp339*_tmp415 - _tmp416*_tmp437) + _tmp417*(_tmp16*_tmp341 + _tmp347)
+    _tmp357 = _tmp291*_tmp6
+    _tmp358 = _tmp4*_tmp7
+    _tmp359 = _tmp25*_tmp290
+    _tmp360 = 151170247500.0*_tmp0
+    _tmp247 = _tmp246 + 151170247500.0*_tmp26*(_tmp2*_tmp7 + _tmp357) + _tmp360*(-_tmp358 + _tmp359)
+    _tmp361 = 9301416405.0*_tmp2
+    _tmp362 = _tmp332*(_tmp361 + 286414885027.0)
+    _tmp363 = -_tmp326*_tmp4
+    _tmp248 = 15.0*_tmp1*(2.0*_tmp362 + 9301416405.0*_tmp363) + _tmp247 + 15.0*_tmp339*(_tmp326*_tmp361 + 18602832810.0*_tmp357 + 572829770054.0*_tmp7 - 286414885027.0) + 139521246075.0*_tmp358 - 15.0*_tmp362
+    _tmp364 = 3100472135.0*_tmp2
+    _tmp251 = 90.0*_tmp1*(2.0*_tmp332*(_tmp364 - 83721286201.0) + 3100472135.0*_tmp363) + 90.0*_tmp339*(_tmp326*_tmp364 + 6200944270.0*_tmp357 - 167442572402.0*_tmp7 + 83721286201.0) + 279042492150.0*_tmp358 - 279042492150.0*_tmp359
+    _tmp252 = _tmp247 + _tmp251 - 13589453837500.0*_tmp26*_tmp7 + 10.0*_tmp332*(753491575809.0 - 1358945383750.0*_tmp0)
+    _tmp365 = 3556947.0*_tmp2
+    _tmp366 = _tmp365 - 319751855.0
+    _tmp367 = _tmp366*_tmp6
+    _tmp253 = 42500.0*_tmp0*(2.0*_tmp25*_tmp367 + 3556947.0*_tmp363) + _tmp246 + _tmp251 + 42500.0*_tmp26*(_tmp326*_tmp365 + 7113894.0*_tmp357 - 639503710.0*_tmp7 + 319751855.0) - 27565475010110.0*_tmp332
+    _tmp255 = _tmp0*(3556947.0*_tmp291 + _tmp367) + _tmp26*(-_tmp25*_tmp366 + 3556947.0*_tmp295)
     _tmp257 = (shoulder_pan_dot*shoulder_pan_dot)
-    _tmp258 = (1/20000000000000)*_tmp257
-    _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
-    _tmp260 = -_tmp259
-    _tmp261 = -1700*_tmp2*_tmp26 + 1700*_tmp206 + 1569*_tmp4
-    _tmp262 = -_tmp261
-    _tmp263 = elbow_dot*shoulder_lift_dot
-    _tmp264 = elbow_dot*wrist_1_dot
-    _tmp265 = (3556947/400000000000)*_tmp262
-    _tmp266 = shoulder_lift_dot*wrist_1_dot
-    _tmp267 = _tmp132*_tmp9 + _tmp133*_tmp9 + _tmp134*_tmp9 - _tmp135*_tmp9 + _tmp149 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90
-    _tmp268 = _tmp142*shoulder_pan_dot
-    _tmp269 = 84555000000*_tmp2
-    _tmp270 = 84555000000*_tmp4
-    _tmp271 = _tmp126 - _tmp269*_tmp27 - _tmp269*_tmp39 - _tmp270*_tmp81 + _tmp270*_tmp84
-    _tmp272 = (1/2500000000000)*_tmp196
-    _tmp273 = _tmp16 - 1
-    _tmp274 = -_tmp188*_tmp273
-    _tmp275 = _tmp10 - 1
-    _tmp276 = _tmp53*wrist_3_dot
-    _tmp277 = -83427634273/2500000000000*_tmp275*_tmp276
-    _tmp278 = _tmp274*_tmp87
-    _tmp279 = _tmp117*_tmp9 + _tmp118*_tmp274*_tmp9 + _tmp143*_tmp86*(_tmp121 - 84555000000) + _tmp267*_tmp268 + _tmp271*_tmp272*_tmp86 + _tmp277*elbow_dot + _tmp277*shoulder_lift_dot + _tmp277*wrist_1_dot + _tmp278*shoulder_lift_dot + _tmp278*wrist_1_dot
-    _tmp280 = (5580849843/800000000000)*_tmp4
-    _tmp281 = _tmp121 + 1127365727
-    _tmp282 = _tmp127*_tmp281
-    _tmp283 = _tmp282*_tmp86
-    _tmp284 = (83427634273/2500000000000)*_tmp273*_tmp87
-    _tmp285 = _tmp273*_tmp88
-    _tmp286 = 1127365727*_tmp9
-    _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp44 - _tmp286*_tmp85 + _tmp286*_tmp89 + _tmp286*_tmp90
-    _tmp288 = -1/2500000000000*_tmp267
-    _tmp289 = _tmp288*shoulder_pan_dot
-    _tmp290 = (83427634273/5000000000000)*_tmp257
-    _tmp291 = _tmp142*_tmp281
-    _tmp292 = _tmp291*_tmp86
-    _tmp293 = _tmp275*_tmp54
-    _tmp294 = _tmp275*_tmp91
-    _tmp295 = -1/2500000000000*_tmp271
-    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
-    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
+    _tmp369 = _tmp0*_tmp4
+    _tmp259 = -_tmp26*_tmp366 + 3556947.0*_tmp369
+    _tmp261 = -1700.0*_tmp2*_tmp26 + _tmp4*(1700.0*_tmp0 + 1569.0)
+    _tmp267 = _tmp0*(83427634273.0*_tmp15*_tmp296*_tmp52*_tmp9 - 633105000000.0*_tmp290 - 633105000000.0*_tmp291) + _tmp149 + _tmp26*(633105000000.0*_tmp294 - 633105000000.0*_tmp295 + 83427634273.0*_tmp320)
+    _tmp271 = _tmp126 - 84555000000.0*_tmp293 - 84555000000.0*_tmp407
+    _tmp275 = _tmp10 - 1.0
+    _tmp370 = elbow_dot + shoulder_lift_dot
+    _tmp371 = _tmp370 + wrist_1_dot
+    _tmp372 = 83427634273.0*_tmp371
+    _tmp373 = 2.0*shoulder_pan_dot
+    _tmp374 = 83427634273.0*wrist_2_dot
+    _tmp375 = _tmp405*_tmp9
+    _tmp419 = _tmp271*shoulder_pan_dot
+    _tmp279 = _tmp321*(-_tmp275*_tmp300*_tmp372 + _tmp419*_tmp86) + (1/5000000000000)*wrist_2_dot*(_tmp267*_tmp373 + _tmp309*_tmp374 + 2.0*_tmp86*(-_tmp372*_tmp375 + wrist_3_dot*(_tmp311 - 84555000000.0)))
+    _tmp281 = _tmp311 + 1127365727.0
+    _tmp376 = -83427634273.0*_tmp433
+    _tmp287 = _tmp376 + _tmp9*(_tmp0*(1127365727.0*_tmp290 + 1127365727.0*_tmp291 + _tmp322) + _tmp26*(-1127365727.0*_tmp294 + 1127365727.0*_tmp295 + _tmp323))
+    _tmp430 = _tmp350 + _tmp405*_tmp417
+    _tmp378 = 4296223275405.0*_tmp5
+    _tmp379 = _tmp2*(667421074184.0*_tmp309*_tmp4 + 139521246075.0)
+    _tmp420 = _tmp16*_tmp330
+    _tmp381 = 166855268546.0*_tmp10
+    _tmp431 = _tmp378 - _tmp379 + 166855268546.0*_tmp420
+    _tmp382 = _tmp381*(_tmp330 - _tmp420) - _tmp431
+    _tmp383 = _tmp382 - 3767457879045.0
+    _tmp385 = 75585123750.0*_tmp2
+    _tmp387 = -85682365727/5000000000000*_tmp424*_tmp86
+    _tmp388 = _tmp300*_tmp306
+    _tmp389 = (85682365727/5000000000000)*_tmp9
+    _tmp391 = 10000000000000.0*_tmp150 - _tmp167*wrist_1_dot
+    _tmp392 = _tmp300*wrist_2_dot
+    _tmp393 = (1/5000000000000)*_tmp86
+    _tmp394 = 7764815301.0*_tmp2 - 308570476465.0
+    _tmp395 = (1/20000000000000)*_tmp257
+    _tmp396 = 2.0*elbow_dot
+    _tmp397 = _tmp174 + _tmp396*shoulder_lift_dot
+    _tmp398 = (17/8000000000)*_tmp259
+    _tmp399 = 2.0*wrist_1_dot
+    _tmp400 = _tmp171 + _tmp370*_tmp399
+    _tmp401 = (3556947/800000000000)*_tmp261
+    _tmp402 = (5580849843/800000000000)*_tmp4
+    _tmp403 = _tmp281*_tmp371
+    _tmp404 = _tmp171 + _tmp174 + _tmp175 + _tmp396*(shoulder_lift_dot + wrist_1_dot) + _tmp399*shoulder_lift_dot
+    _tmp421 = _tmp330*_tmp349
+    _tmp439 = _tmp2*_tmp430 + 139521246075.0
+    _Mr_0_0 = (1/10000000000000)*_tmp1*_tmp383 - 1/10000000000000*_tmp2*(_tmp349*_tmp4 + 139521246075.0) + (1/10000000000000)*_tmp332*(2.0*_tmp26*(_tmp0*_tmp383 + _tmp385 - 6794726918750.0) + _tmp4*(-279042492150.0*_tmp1 - _tmp2*_tmp430*_tmp437 - _tmp360 + 139521246075.0) - _tmp421*_tmp437) + (1/10000000000000)*_tmp339*(_tmp4*_tmp439 + _tmp421) - _tmp406 + (1/20000000000000)*_tmp430*_tmp5 + (1/10000000000000)*_tmp7*(2.0*_tmp0*(_tmp26*(-_tmp4*_tmp439 - _tmp421) - _tmp385 + 6794726918750.0) - 151170247500.0*_tmp319 + _tmp382 + _tmp413*(_tmp381*(-_tmp411 + _tmp420 + 1.0) + _tmp431 + 3767457879045.0) + 13782737505055.0) + 20623041469853/20000000000000
+    _Mr_1_1 = -17/4000000000*_tmp0*_tmp366 - _tmp109 - 60468099/4000000000*_tmp319 + 5247259452629/2000000000000
     _Mr_2_2 = -_tmp110
-    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
-    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
-    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
-    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
-    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
-    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
-    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
-    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
-    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp98*_u[1] + _tmp97*_u[2] + _tmp96*_u[3] + _tmp104*_u[4] + _tmp107*_u[5]
-    _Mu_1_0 = _tmp98*_u[0] + _Mr_1_1*_u[1] + _tmp112*_u[2] + _tmp114*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
-    _Mu_2_0 = _tmp97*_u[0] + _tmp112*_u[1] + _Mr_2_2*_u[2] + _tmp116*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
-    _Mu_3_0 = _tmp96*_u[0] + _tmp114*_u[1] + _tmp116*_u[2] + _Mr_3_3*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
-    _Mu_4_0 = _tmp104*_u[0] + _tmp92*_u[1] + _tmp92*_u[2] + _tmp92*_u[3] + _Mr_4_4*_u[4]
-    _Mu_5_0 = _tmp107*_u[0] + _tmp115*_u[1] + _tmp115*_u[2] + _tmp115*_u[3] + _Mr_5_5*_u[5]
+    _Mr_2_3 = -_tmp113
+    _Mr_3_2 = -_tmp113
+    _Mr_3_3 = -_tmp318 + _tmp406 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp318 + 1182782365727/5000000000000
+    _Vr_0_0 = _tmp150*wrist_1_dot - 1/20000000000000*_tmp167*_tmp171 + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(5.0*_tmp25*(_tmp26*_tmp394 - 7764815301.0*_tmp369) + _tmp325*(_tmp435 + _tmp9*(_tmp0*_tmp304 - _tmp410)) + 5.0*_tmp6*(-_tmp0*_tmp394 - 7764815301.0*_tmp319 + 1633996835500.0)) + _tmp321*wrist_2_dot*(_tmp376 + _tmp9*(_tmp0*(83427634273.0*_tmp16*_tmp292 - 84555000000.0*_tmp290 - 84555000000.0*_tmp291) + _tmp26*(84555000000.0*_tmp294 - 84555000000.0*_tmp295 + _tmp323))) + _tmp393*(5000000000000.0*_tmp128*_tmp371 - _tmp374*(_tmp187*_tmp373 + _tmp392*_tmp424)) + (1/10000000000000)*elbow_dot*(_tmp173*shoulder_lift_dot + _tmp252*shoulder_pan_dot + _tmp391) + (1/10000000000000)*shoulder_lift_dot*(_tmp253*shoulder_pan_dot + _tmp391) + (1/10000000000000)*shoulder_pan_dot*(-333710537092.0*_tmp195*wrist_3_dot + _tmp248*wrist_1_dot)
+    _Vr_1_0 = -_tmp253 * _tmp395 + _tmp279 - _tmp397 * _tmp398 - _tmp400 * _tmp401 + _k0 * (_tmp255 - 886584500.0 * _tmp6)
+    _Vr_2_0 = _tmp175 * _tmp398 - _tmp252 * _tmp395 + _k0 * _tmp255 + _tmp279 - _tmp400 * _tmp402
+    _Vr_3_0 = _tmp175 * _tmp401 - _tmp248 * _tmp395 + _tmp279 + _tmp397 * _tmp402 + _k1 * _tmp424
+    _Vr_4_0 = -83427634273/2500000000000*_tmp392*wrist_3_dot + _tmp393*(83427634273.0*_tmp187*_tmp257 + 83427634273.0*_tmp375*_tmp404 + 2.0*_tmp403*wrist_3_dot) + (1/2500000000000)*shoulder_pan_dot*(-_tmp267*_tmp371 + _tmp287*wrist_3_dot)
+    _Vr_5_0 = (83427634273/5000000000000)*_tmp195*_tmp257 - _tmp287*_tmp324*shoulder_pan_dot + (83427634273/5000000000000)*_tmp300*(_tmp275*_tmp404 + (wrist_2_dot*wrist_2_dot)) - 1/2500000000000*_tmp86*(_tmp371*_tmp419 + _tmp403*wrist_2_dot)
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp98*_u[1] + _tmp97*_u[2] + _tmp96*_u[3] + _tmp104*_u[4] + _tmp387*_u[5]
+    _Mu_1_0 = _tmp98*_u[0] + _Mr_1_1*_u[1] + _tmp112*_u[2] + _tmp114*_u[3] + _tmp388*_u[4] + _tmp389*_u[5]
+    _Mu_2_0 = _tmp97*_u[0] + _tmp112*_u[1] + _Mr_2_2*_u[2] + _Mr_2_3*_u[3] + _tmp388*_u[4] + _tmp389*_u[5]
+    _Mu_3_0 = _tmp96*_u[0] + _tmp114*_u[1] + _Mr_3_2*_u[2] + _Mr_3_3*_u[3] + _tmp388*_u[4] + _tmp389*_u[5]
+    _Mu_4_0 = _tmp104*_u[0] + _tmp388*_u[1] + _tmp388*_u[2] + _tmp388*_u[3] + _Mr_4_4*_u[4]
+    _Mu_5_0 = _tmp387*_u[0] + _tmp389*_u[1] + _tmp389*_u[2] + _tmp389*_u[3] + _Mr_5_5*_u[5]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -2943,317 +2211,195 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp0 = np.cos(elbow)
     _tmp1 = _tmp0**2
     _tmp2 = np.sin(wrist_1)
-    _tmp3 = (5580849843/400000000000)*_tmp2
     _tmp4 = np.cos(wrist_1)
     _tmp5 = _tmp4**2
     _tmp6 = np.cos(shoulder_lift)
     _tmp7 = _tmp6**2
-    _tmp8 = (859244655081/2000000000000)*_tmp5
     _tmp9 = np.cos(wrist_2)
     _tmp10 = _tmp9**2
-    _tmp11 = (83427634273/5000000000000)*_tmp10
-    _tmp12 = _tmp1*_tmp11
-    _tmp13 = _tmp11*_tmp7
-    _tmp14 = _tmp11*_tmp5
     _tmp15 = np.cos(wrist_3)
     _tmp16 = _tmp15**2
-    _tmp17 = (83427634273/5000000000000)*_tmp16
-    _tmp18 = _tmp1*_tmp7
-    _tmp19 = (83427634273/2500000000000)*_tmp16
-    _tmp20 = _tmp18*_tmp19
-    _tmp21 = _tmp19*_tmp5
-    _tmp22 = _tmp1*_tmp21
-    _tmp23 = _tmp21*_tmp7
-    _tmp24 = (5580849843/200000000000)*_tmp2
     _tmp25 = np.sin(shoulder_lift)
     _tmp26 = np.sin(elbow)
-    _tmp27 = _tmp26*_tmp6
-    _tmp28 = _tmp25*_tmp27
-    _tmp29 = _tmp0*_tmp2
-    _tmp30 = (60468099/4000000000)*_tmp29
-    _tmp31 = _tmp26*_tmp4
-    _tmp32 = (60468099/4000000000)*_tmp31
-    _tmp33 = _tmp0*_tmp31
-    _tmp34 = _tmp25*_tmp6
-    _tmp35 = (5580849843/400000000000)*_tmp4
-    _tmp36 = (83427634273/2500000000000)*_tmp10
-    _tmp37 = _tmp36*_tmp5
-    _tmp38 = _tmp18*_tmp5
-    _tmp39 = _tmp0*_tmp25
-    _tmp40 = _tmp27*_tmp39
-    _tmp41 = (83427634273/1250000000000)*_tmp38
-    _tmp42 = _tmp10*_tmp41
-    _tmp43 = _tmp1*_tmp34
-    _tmp44 = _tmp39*_tmp4
-    _tmp45 = _tmp29*_tmp31
-    _tmp46 = _tmp2*_tmp4
-    _tmp47 = _tmp34*_tmp46
-    _tmp48 = _tmp43*_tmp46
-    _tmp49 = _tmp45*_tmp7
-    _tmp50 = _tmp40*_tmp5
-    _tmp51 = _tmp0*_tmp26
     _tmp52 = np.sin(wrist_3)
-    _tmp53 = _tmp15*_tmp52
-    _tmp54 = (83427634273/2500000000000)*_tmp53
-    _tmp55 = _tmp34*_tmp9
-    _tmp56 = _tmp19*_tmp40
-    _tmp57 = _tmp19*_tmp45
-    _tmp58 = _tmp19*_tmp47
-    _tmp59 = (83427634273/1250000000000)*_tmp16
-    _tmp60 = _tmp48*_tmp59
-    _tmp61 = _tmp49*_tmp59
-    _tmp62 = _tmp50*_tmp59
-    _tmp63 = (83427634273/1250000000000)*_tmp10
-    _tmp64 = _tmp34*_tmp53
-    _tmp65 = _tmp1*_tmp9
-    _tmp66 = (83427634273/1250000000000)*_tmp65
-    _tmp67 = _tmp46*_tmp53
-    _tmp68 = _tmp51*_tmp53
-    _tmp69 = _tmp7*_tmp9
-    _tmp70 = (83427634273/1250000000000)*_tmp69
-    _tmp71 = _tmp5*_tmp9
-    _tmp72 = (83427634273/1250000000000)*_tmp71
-    _tmp73 = _tmp53*_tmp7
-    _tmp74 = _tmp65*_tmp73
-    _tmp75 = _tmp5*_tmp53
-    _tmp76 = _tmp69*_tmp75
-    _tmp77 = _tmp2*_tmp27
-    _tmp78 = _tmp44*_tmp77
-    _tmp79 = _tmp11*_tmp16
-    _tmp80 = _tmp11 - _tmp79
-    _tmp81 = _tmp25*_tmp26
-    _tmp82 = (7764815301/4000000000000)*_tmp4
-    _tmp83 = (7764815301/4000000000000)*_tmp2
-    _tmp84 = _tmp0*_tmp6
-    _tmp85 = _tmp2*_tmp81
+    _tmp405 = _tmp16 - 1
+    _tmp406 = (83427634273/5000000000000)*_tmp10*_tmp405
     _tmp86 = np.sin(wrist_2)
-    _tmp87 = _tmp86*_tmp9
-    _tmp88 = (83427634273/5000000000000)*_tmp87
-    _tmp89 = _tmp27*_tmp4
-    _tmp90 = _tmp29*_tmp6
-    _tmp91 = (83427634273/5000000000000)*_tmp53
-    _tmp92 = _tmp86*_tmp91
-    _tmp93 = _tmp4*_tmp92
-    _tmp94 = _tmp2*_tmp39
-    _tmp95 = _tmp17*_tmp87
-    _tmp96 = -_tmp27*_tmp83 - _tmp39*_tmp83 + _tmp44*_tmp88 - _tmp44*_tmp95 + _tmp77*_tmp92 - _tmp81*_tmp82 + _tmp81*_tmp93 + _tmp82*_tmp84 - _tmp84*_tmp93 - _tmp85*_tmp88 + _tmp85*_tmp95 + _tmp88*_tmp89 + _tmp88*_tmp90 - _tmp89*_tmp95 - _tmp90*_tmp95 + _tmp92*_tmp94
-    _tmp97 = (61714095293/800000000000)*_tmp27 + (61714095293/800000000000)*_tmp39 + _tmp96
+    _tmp290 = _tmp2*_tmp6
+    _tmp291 = _tmp25*_tmp4
+    _tmp292 = _tmp290 + _tmp291
+    _tmp293 = _tmp26*_tmp292
+    _tmp294 = _tmp2*_tmp25
+    _tmp295 = _tmp4*_tmp6
+    _tmp296 = _tmp294 - _tmp295
+    _tmp407 = _tmp0*_tmp296
+    _tmp300 = _tmp15*_tmp52
+    _tmp301 = _tmp16*_tmp292
+    _tmp302 = _tmp292 - _tmp301
+    _tmp303 = _tmp16*_tmp296
+    _tmp304 = -_tmp294 + _tmp295 + _tmp303
+    _tmp305 = _tmp0*_tmp302 + _tmp26*_tmp304
+    _tmp306 = (83427634273/5000000000000)*_tmp86
+    _tmp423 = _tmp293 + _tmp407
+    _tmp433 = _tmp300*_tmp423
+    _tmp96 = -7764815301/4000000000000*_tmp293 + _tmp306*(_tmp305*_tmp9 + _tmp433) - 7764815301/4000000000000*_tmp407
+    _tmp307 = _tmp0*_tmp25
+    _tmp308 = _tmp26*_tmp6
+    _tmp97 = (61714095293/800000000000)*_tmp307 + (61714095293/800000000000)*_tmp308 + _tmp96
     _tmp98 = (3267993671/8000000000)*_tmp25 + _tmp97
-    _tmp99 = (1182782365727/5000000000000)*_tmp4
-    _tmp100 = (1182782365727/5000000000000)*_tmp2
-    _tmp101 = _tmp17*_tmp4
-    _tmp102 = _tmp17*_tmp2
-    _tmp103 = _tmp9*_tmp91
-    _tmp104 = _tmp100*_tmp27 + _tmp100*_tmp39 + _tmp101*_tmp81 - _tmp101*_tmp84 + _tmp102*_tmp27 + _tmp102*_tmp39 + _tmp103*_tmp44 - _tmp103*_tmp85 + _tmp103*_tmp89 + _tmp103*_tmp90 + _tmp81*_tmp99 - _tmp84*_tmp99
-    _tmp105 = -_tmp2*_tmp25*_tmp26 + _tmp44 + _tmp89 + _tmp90
-    _tmp106 = -_tmp105*_tmp86
-    _tmp107 = (85682365727/5000000000000)*_tmp106
-    _tmp108 = _tmp17 + _tmp80
-    _tmp109 = _tmp108 + _tmp3
+    _tmp309 = _tmp300*_tmp9
+    _tmp310 = 83427634273*_tmp309
+    _tmp311 = 83427634273*_tmp16
+    _tmp312 = _tmp311 + 1182782365727
+    _tmp313 = _tmp25*_tmp310 - _tmp312*_tmp6
+    _tmp314 = _tmp25*_tmp312 + _tmp310*_tmp6
+    _tmp104 = (1/5000000000000)*_tmp0*(_tmp2*_tmp314 + _tmp313*_tmp4) + (1/5000000000000)*_tmp26*(-_tmp2*_tmp313 + _tmp314*_tmp4)
+    _tmp315 = _tmp0*_tmp292
+    _tmp409 = _tmp26*_tmp296
+    _tmp424 = _tmp315 - _tmp409
+    _tmp318 = (83427634273/5000000000000)*_tmp16
+    _tmp108 = _tmp318 - _tmp406
+    _tmp109 = _tmp108 + (5580849843/400000000000)*_tmp2
     _tmp110 = _tmp109 - 1707005575809/2000000000000
-    _tmp111 = (60468099/8000000000)*_tmp29 + (60468099/8000000000)*_tmp31
+    _tmp319 = _tmp26*_tmp4
+    _tmp111 = (60468099/8000000000)*_tmp0*_tmp2 + (60468099/8000000000)*_tmp319
     _tmp112 = (1087156307/1600000000)*_tmp0 - _tmp110 - _tmp111
     _tmp113 = _tmp108 + (5580849843/800000000000)*_tmp2 - 1031403344919/4000000000000
     _tmp114 = -_tmp111 - _tmp113
-    _tmp115 = (85682365727/5000000000000)*_tmp9
-    _tmp116 = -_tmp113
-    _tmp117 = _tmp91*wrist_2_dot**2
-    _tmp118 = _tmp86*elbow_dot
-    _tmp119 = 1127365727*_tmp4
-    _tmp120 = 1127365727*_tmp2
-    _tmp121 = 83427634273*_tmp16
-    _tmp122 = _tmp121*_tmp4
-    _tmp123 = _tmp121*_tmp2
-    _tmp124 = 83427634273*_tmp53
-    _tmp125 = _tmp124*_tmp9
-    _tmp126 = _tmp122*_tmp81 - _tmp122*_tmp84 + _tmp123*_tmp27 + _tmp123*_tmp39 + _tmp125*_tmp44 - _tmp125*_tmp85 + _tmp125*_tmp89 + _tmp125*_tmp90
-    _tmp127 = (1/2500000000000)*wrist_3_dot
-    _tmp128 = _tmp127*(_tmp119*_tmp81 - _tmp119*_tmp84 + _tmp120*_tmp27 + _tmp120*_tmp39 + _tmp126)
-    _tmp129 = _tmp128*_tmp86
-    _tmp130 = 84555000000*_tmp9
-    _tmp131 = _tmp124*_tmp4
-    _tmp132 = _tmp131*_tmp81
-    _tmp133 = _tmp124*_tmp77
-    _tmp134 = _tmp124*_tmp94
-    _tmp135 = _tmp131*_tmp84
-    _tmp136 = _tmp16*_tmp9
-    _tmp137 = 83427634273*_tmp136
-    _tmp138 = _tmp137*_tmp85
-    _tmp139 = _tmp137*_tmp89
-    _tmp140 = _tmp137*_tmp44
-    _tmp141 = _tmp137*_tmp90
-    _tmp142 = (1/2500000000000)*wrist_2_dot
-    _tmp143 = _tmp142*wrist_3_dot
-    _tmp144 = _tmp121*_tmp85
-    _tmp145 = _tmp121*_tmp90
-    _tmp146 = _tmp121*_tmp44
-    _tmp147 = _tmp121*_tmp89
-    _tmp148 = 83427634273*_tmp10
-    _tmp149 = _tmp10*_tmp144 - _tmp10*_tmp145 - _tmp10*_tmp146 - _tmp10*_tmp147 + _tmp148*_tmp44 - _tmp148*_tmp85 + _tmp148*_tmp89 + _tmp148*_tmp90
-    _tmp150 = _tmp142*(-_tmp144 + _tmp145 + _tmp146 + _tmp147 + _tmp149 + 549677365727*_tmp44 - 549677365727*_tmp85 + 549677365727*_tmp89 + 549677365727*_tmp90)
-    _tmp151 = (1/10000000000000)*elbow_dot
-    _tmp152 = 38824076505*_tmp89
-    _tmp153 = 38824076505*_tmp44
-    _tmp154 = 38824076505*_tmp90
-    _tmp155 = 333710537092*_tmp9
-    _tmp156 = _tmp155*_tmp86
-    _tmp157 = _tmp156*_tmp4
-    _tmp158 = _tmp157*_tmp81
-    _tmp159 = _tmp156*_tmp77
-    _tmp160 = _tmp156*_tmp94
-    _tmp161 = 333710537092*_tmp86
-    _tmp162 = _tmp161*_tmp53
-    _tmp163 = _tmp162*_tmp85
-    _tmp164 = _tmp136*_tmp161
-    _tmp165 = _tmp164*_tmp4
-    _tmp166 = _tmp165*_tmp84
-    _tmp167 = -333710537092*_tmp0*_tmp15*_tmp2*_tmp52*_tmp6*_tmp86 - 333710537092*_tmp0*_tmp15*_tmp25*_tmp4*_tmp52*_tmp86 - 333710537092*_tmp0*_tmp16*_tmp2*_tmp25*_tmp86*_tmp9 - 333710537092*_tmp0*_tmp4*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp15*_tmp26*_tmp4*_tmp52*_tmp6*_tmp86 + _tmp152 + _tmp153 + _tmp154 + _tmp158 + _tmp159 - 333710537092*_tmp16*_tmp2*_tmp26*_tmp6*_tmp86*_tmp9 - 333710537092*_tmp16*_tmp25*_tmp26*_tmp4*_tmp86*_tmp9 + _tmp160 + _tmp163 + _tmp166 - 38824076505*_tmp2*_tmp25*_tmp26
-    _tmp168 = -_tmp167
-    _tmp169 = _tmp168*wrist_1_dot
-    _tmp170 = (1/10000000000000)*shoulder_lift_dot
+    _tmp320 = _tmp292*_tmp309
+    _tmp126 = 83427634273*_tmp0*(_tmp303 + _tmp320) + 83427634273*_tmp26*(-_tmp296*_tmp309 + _tmp301)
+    _tmp321 = (1/2500000000000)*wrist_3_dot
+    _tmp128 = _tmp321*(_tmp126 + 1127365727*_tmp293 + 1127365727*_tmp407)
+    _tmp149 = 83427634273*_tmp10*_tmp305
+    _tmp322 = 83427634273*_tmp301
+    _tmp323 = -_tmp296*_tmp311
+    _tmp324 = (1/2500000000000)*wrist_2_dot
+    _tmp150 = _tmp324*(_tmp0*(549677365727*_tmp290 + 549677365727*_tmp291 + _tmp322) + _tmp149 + _tmp26*(-549677365727*_tmp294 + 549677365727*_tmp295 + _tmp323))
+    _tmp325 = 333710537092*_tmp86
+    _tmp410 = _tmp26*_tmp302
+    _tmp435 = _tmp300*_tmp424
+    _tmp167 = 38824076505*_tmp315 + _tmp325*(-_tmp435 + _tmp9*(-_tmp405*_tmp407 + _tmp410)) - 38824076505*_tmp409
     _tmp171 = wrist_1_dot**2
-    _tmp172 = 1542852382325*_tmp81
-    _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - _tmp172
+    _tmp173 = 1542852382325*_tmp0*_tmp6 - _tmp167 - 1542852382325*_tmp25*_tmp26
     _tmp174 = elbow_dot**2
     _tmp175 = shoulder_lift_dot**2
-    _tmp176 = _tmp16*_tmp65
-    _tmp177 = _tmp16*_tmp69
-    _tmp178 = 2*_tmp65
-    _tmp179 = 2*_tmp69
-    _tmp180 = 2*_tmp73
-    _tmp181 = 2*_tmp75
-    _tmp182 = _tmp1*_tmp53
-    _tmp183 = 2*_tmp182
-    _tmp184 = 2*_tmp136
-    _tmp185 = 4*_tmp78
-    _tmp186 = _tmp176*_tmp7
-    _tmp187 = -4*_tmp0*_tmp15*_tmp26*_tmp5*_tmp52*_tmp7 - _tmp0*_tmp15*_tmp26*_tmp52 - 4*_tmp0*_tmp16*_tmp2*_tmp26*_tmp4*_tmp7*_tmp9 - 4*_tmp0*_tmp16*_tmp25*_tmp26*_tmp5*_tmp6*_tmp9 - 2*_tmp0*_tmp2*_tmp26*_tmp4*_tmp9 - 2*_tmp0*_tmp25*_tmp26*_tmp6*_tmp9 - 4*_tmp1*_tmp15*_tmp2*_tmp4*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp25*_tmp5*_tmp52*_tmp6 - 4*_tmp1*_tmp16*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 - 2*_tmp1*_tmp16*_tmp5*_tmp9 - 2*_tmp1*_tmp16*_tmp7*_tmp9 - 4*_tmp1*_tmp5*_tmp7*_tmp9 - _tmp1*_tmp9 - _tmp15*_tmp2*_tmp4*_tmp52 - _tmp15*_tmp25*_tmp52*_tmp6 - 2*_tmp16*_tmp5*_tmp7*_tmp9 + _tmp16*_tmp71 - _tmp16*_tmp9 + _tmp176 + _tmp177 + _tmp178*_tmp5 + _tmp178*_tmp7 + _tmp179*_tmp5 + _tmp180*_tmp46 + _tmp180*_tmp51 + _tmp181*_tmp34 + _tmp181*_tmp51 + _tmp183*_tmp34 + _tmp183*_tmp46 + _tmp184*_tmp40 + _tmp184*_tmp45 + _tmp184*_tmp47 + _tmp185*_tmp53 + 4*_tmp186*_tmp5 - 2*_tmp2*_tmp25*_tmp4*_tmp6*_tmp9 + 4*_tmp40*_tmp71 + 4*_tmp45*_tmp69 + 4*_tmp47*_tmp65 - _tmp5*_tmp9 - _tmp7*_tmp9 + _tmp9
-    _tmp188 = (83427634273/2500000000000)*wrist_2_dot
-    _tmp189 = _tmp86*shoulder_pan_dot
-    _tmp190 = 2*_tmp71
-    _tmp191 = _tmp10*_tmp53
-    _tmp192 = 2*_tmp53
-    _tmp193 = 2*_tmp191
-    _tmp194 = 8*_tmp5
-    _tmp195 = -4*_tmp0*_tmp10*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp10*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 4*_tmp0*_tmp15*_tmp2*_tmp26*_tmp4*_tmp52*_tmp7 - 4*_tmp0*_tmp15*_tmp25*_tmp26*_tmp5*_tmp52*_tmp6 - 8*_tmp0*_tmp16*_tmp2*_tmp25*_tmp26*_tmp4*_tmp6*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp5*_tmp9 - 4*_tmp0*_tmp16*_tmp26*_tmp7*_tmp9 - 4*_tmp0*_tmp26*_tmp5*_tmp7*_tmp9 - _tmp0*_tmp26*_tmp9 - 4*_tmp1*_tmp10*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp10*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp10*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp15*_tmp2*_tmp25*_tmp4*_tmp52*_tmp6 - 2*_tmp1*_tmp15*_tmp5*_tmp52 - 2*_tmp1*_tmp15*_tmp52*_tmp7 - 4*_tmp1*_tmp16*_tmp2*_tmp4*_tmp9 - 4*_tmp1*_tmp16*_tmp25*_tmp6*_tmp9 + _tmp1*_tmp191 - 4*_tmp1*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp1*_tmp25*_tmp5*_tmp6*_tmp9 - 2*_tmp10*_tmp15*_tmp5*_tmp52*_tmp7 - _tmp10*_tmp15*_tmp52 - 2*_tmp15*_tmp5*_tmp52*_tmp7 - 4*_tmp16*_tmp2*_tmp4*_tmp7*_tmp9 - 4*_tmp16*_tmp25*_tmp5*_tmp6*_tmp9 + _tmp176*_tmp194*_tmp34 + _tmp177*_tmp194*_tmp51 + _tmp178*_tmp34 + _tmp178*_tmp46 + _tmp179*_tmp46 + _tmp179*_tmp51 + 4*_tmp18*_tmp75 + _tmp182 + _tmp184*_tmp34 + _tmp184*_tmp46 + _tmp184*_tmp51 + _tmp185*_tmp9 + 8*_tmp186*_tmp46 + _tmp190*_tmp34 + _tmp190*_tmp51 + 4*_tmp191*_tmp38 + _tmp191*_tmp5 + _tmp191*_tmp7 + _tmp192*_tmp40 + _tmp192*_tmp45 + _tmp193*_tmp40 + _tmp193*_tmp45 + _tmp193*_tmp47 - _tmp2*_tmp4*_tmp9 - _tmp25*_tmp6*_tmp9 + 2*_tmp46*_tmp64 + _tmp73 + _tmp75
-    _tmp196 = shoulder_pan_dot*wrist_3_dot
-    _tmp197 = 139521246075*_tmp4
-    _tmp198 = 279042492150*_tmp4
-    _tmp199 = _tmp26*_tmp29
-    _tmp200 = _tmp2*_tmp34
-    _tmp201 = _tmp51*_tmp7
-    _tmp202 = _tmp2*_tmp43
-    _tmp203 = _tmp26*_tmp7
-    _tmp204 = _tmp203*_tmp29
-    _tmp205 = _tmp27*_tmp44
-    _tmp206 = _tmp0*_tmp4
-    _tmp207 = 151170247500*_tmp206
-    _tmp208 = _tmp2*_tmp203
-    _tmp209 = _tmp39*_tmp6
-    _tmp210 = _tmp2*_tmp209
-    _tmp211 = _tmp25*_tmp89
-    _tmp212 = 333710537092*_tmp16
-    _tmp213 = _tmp212*_tmp51
-    _tmp214 = _tmp212*_tmp34
-    _tmp215 = _tmp212*_tmp46
-    _tmp216 = 333710537092*_tmp10
-    _tmp217 = 8592446550810*_tmp46
-    _tmp218 = 8592446550810*_tmp5
-    _tmp219 = _tmp18*_tmp46
-    _tmp220 = 17184893101620*_tmp5
-    _tmp221 = 667421074184*_tmp10
-    _tmp222 = _tmp221*_tmp43
-    _tmp223 = _tmp221*_tmp46
-    _tmp224 = _tmp1*_tmp223
-    _tmp225 = 667421074184*_tmp53
-    _tmp226 = _tmp201*_tmp221
-    _tmp227 = _tmp223*_tmp7
-    _tmp228 = _tmp221*_tmp5
-    _tmp229 = _tmp228*_tmp51
-    _tmp230 = _tmp228*_tmp34
-    _tmp231 = 667421074184*_tmp16
-    _tmp232 = _tmp231*_tmp46
-    _tmp233 = _tmp231*_tmp5
-    _tmp234 = 1334842148368*_tmp16
-    _tmp235 = _tmp219*_tmp234
-    _tmp236 = _tmp234*_tmp5
-    _tmp237 = _tmp236*_tmp43
-    _tmp238 = _tmp201*_tmp236
-    _tmp239 = 1334842148368*_tmp10
-    _tmp240 = 1334842148368*_tmp65
-    _tmp241 = _tmp239*_tmp5
-    _tmp242 = _tmp40*_tmp53
-    _tmp243 = 1334842148368*_tmp9
-    _tmp244 = _tmp45*_tmp53
-    _tmp245 = _tmp234*_tmp78
-    _tmp246 = _tmp1*_tmp217 + _tmp1*_tmp232 - _tmp10*_tmp213 - _tmp10*_tmp214 - _tmp10*_tmp215 - _tmp10*_tmp235 - _tmp10*_tmp237 - _tmp10*_tmp238 + _tmp10*_tmp245 + _tmp155*_tmp53 + _tmp16*_tmp222 + _tmp16*_tmp224 + _tmp16*_tmp226 + _tmp16*_tmp227 + _tmp16*_tmp229 + _tmp16*_tmp230 - _tmp197 - _tmp201*_tmp220 + _tmp201*_tmp231 + _tmp201*_tmp241 - _tmp213 - _tmp214 - _tmp215 + _tmp216*_tmp34 + _tmp216*_tmp46 + _tmp216*_tmp51 + _tmp217*_tmp7 + _tmp218*_tmp34 + _tmp218*_tmp51 + _tmp219*_tmp239 - 17184893101620*_tmp219 - _tmp220*_tmp43 - _tmp222 - _tmp224 - _tmp225*_tmp65 - _tmp225*_tmp69 - _tmp225*_tmp71 - _tmp226 - _tmp227 - _tmp229 - _tmp230 + _tmp231*_tmp43 + _tmp232*_tmp7 + _tmp233*_tmp34 + _tmp233*_tmp51 - _tmp235 - _tmp237 - _tmp238 - _tmp239*_tmp78 + _tmp240*_tmp73 + _tmp240*_tmp75 + _tmp241*_tmp43 - _tmp242*_tmp243 + 2669684296736*_tmp242*_tmp71 - _tmp243*_tmp244 + 2669684296736*_tmp244*_tmp69 + _tmp245 + 2669684296736*_tmp46*_tmp64*_tmp65 - 4296223275405*_tmp46 - 2669684296736*_tmp5*_tmp74 - 1334842148368*_tmp55*_tmp67 + 1334842148368*_tmp76 + 17184893101620*_tmp78
-    _tmp247 = -_tmp207*_tmp7 + 151170247500*_tmp208 + 151170247500*_tmp210 + 151170247500*_tmp211 + _tmp246
-    _tmp248 = _tmp1*_tmp197 - _tmp18*_tmp198 + _tmp197*_tmp7 - 139521246075*_tmp199 - 139521246075*_tmp200 + 8592446550810*_tmp201 + 279042492150*_tmp202 + 279042492150*_tmp204 + 279042492150*_tmp205 + _tmp247 - 4296223275405*_tmp34 + 8592446550810*_tmp43 - 4296223275405*_tmp51
-    _tmp249 = shoulder_pan_dot*wrist_1_dot
-    _tmp250 = 13589453837500*_tmp26
-    _tmp251 = _tmp1*_tmp198 - 558084984300*_tmp18*_tmp4 + _tmp198*_tmp7 - 279042492150*_tmp199 - 279042492150*_tmp200 - 15069831516180*_tmp201 + 558084984300*_tmp202 + 558084984300*_tmp204 + 558084984300*_tmp205 - 15069831516180*_tmp43 + 7534915758090*_tmp51
-    _tmp252 = -13589453837500*_tmp209 + _tmp247 - _tmp250*_tmp7 + _tmp251 + 7534915758090*_tmp34
-    _tmp253 = -151170247500*_tmp2*_tmp26 - 27178907675000*_tmp203 - 302340495000*_tmp206*_tmp7 + _tmp207 + 302340495000*_tmp208 - 27178907675000*_tmp209 + 302340495000*_tmp210 + 302340495000*_tmp211 + _tmp246 + _tmp250 + _tmp251 - 27565475010110*_tmp34
-    _tmp254 = 319751855*_tmp26
-    _tmp255 = _tmp25*_tmp254 + 3556947*_tmp44 - 319751855*_tmp84 - 3556947*_tmp85 + 3556947*_tmp89 + 3556947*_tmp90
-    _tmp256 = (1/200000000)*g
+    _tmp326 = 2*_tmp7 - 1
+    _tmp328 = _tmp2*_tmp4
+    _tmp411 = 2*_tmp5
+    _tmp330 = _tmp411 - 1
+    _tmp332 = _tmp25*_tmp6
+    _tmp412 = _tmp326*_tmp328 + _tmp330*_tmp332
+    _tmp413 = 2*_tmp1
+    _tmp414 = _tmp326*_tmp5
+    _tmp336 = _tmp290*_tmp291
+    _tmp337 = _tmp326 + 4*_tmp336
+    _tmp338 = _tmp337 - 2*_tmp414
+    _tmp339 = _tmp0*_tmp26
+    _tmp437 = _tmp413 - 1
+    _tmp438 = _tmp412*_tmp437
+    _tmp341 = _tmp338*_tmp339 - _tmp438
+    _tmp342 = 2*_tmp336
+    _tmp343 = 2*_tmp339
+    _tmp344 = _tmp326*_tmp411 - _tmp337
+    _tmp429 = _tmp343*_tmp412
+    _tmp345 = _tmp1*_tmp344 + _tmp342 - _tmp414 - _tmp429 + _tmp7
+    _tmp346 = _tmp345 - 1
+    _tmp187 = _tmp300*_tmp341 + _tmp9*(_tmp1*_tmp338 + _tmp16*_tmp346 - _tmp342 + _tmp414 + _tmp429 - _tmp7 + 1)
+    _tmp347 = _tmp339*_tmp344 + _tmp438
+    _tmp195 = _tmp300*(_tmp10*_tmp346 + _tmp345) + _tmp9*(2*_tmp16*_tmp347 + _tmp341)
+    _tmp348 = 333710537092*_tmp16
+    _tmp349 = 333710537092*_tmp309
+    _tmp350 = _tmp348 + 4296223275405
+    _tmp351 = _tmp332*_tmp350
+    _tmp352 = 8592446550810*_tmp7
+    _tmp353 = 1334842148368*_tmp309*_tmp332
+    _tmp415 = _tmp326*_tmp348 + _tmp352 - _tmp353 - 4296223275405
+    _tmp416 = _tmp326*_tmp349 + _tmp351
+    _tmp417 = 333710537092*_tmp10
+    _tmp246 = _tmp348*(_tmp326*_tmp339 + _tmp332*_tmp437) + _tmp349*(-4*_tmp307*_tmp308 + _tmp326*_tmp437) + _tmp4*(_tmp2*(4*_tmp339*_tmp416 - _tmp415*_tmp437) - 139521246075) + _tmp411*(-_tmp339*_tmp415 - _tmp416*_tmp437) + _tmp417*(_tmp16*_tmp341 + _tmp347)
+    _tmp357 = _tmp291*_tmp6
+    _tmp358 = _tmp4*_tmp7
+    _tmp359 = _tmp25*_tmp290
+    _tmp360 = 151170247500*_tmp0
+    _tmp247 = _tmp246 + 151170247500*_tmp26*(_tmp2*_tmp7 + _tmp357) + _tmp360*(-_tmp358 + _tmp359)
+    _tmp361 = 9301416405*_tmp2
+    _tmp362 = _tmp332*(_tmp361 + 286414885027)
+    _tmp363 = -_tmp326*_tmp4
+    _tmp248 = 15*_tmp1*(2*_tmp362 + 9301416405*_tmp363) + _tmp247 + 15*_tmp339*(_tmp326*_tmp361 + 18602832810*_tmp357 + 572829770054*_tmp7 - 286414885027) + 139521246075*_tmp358 - 15*_tmp362
+    _tmp364 = 3100472135*_tmp2
+    _tmp251 = 90*_tmp1*(2*_tmp332*(_tmp364 - 83721286201) + 3100472135*_tmp363) + 90*_tmp339*(_tmp326*_tmp364 + 6200944270*_tmp357 - 167442572402*_tmp7 + 83721286201) + 279042492150*_tmp358 - 279042492150*_tmp359
+    _tmp252 = _tmp247 + _tmp251 - 13589453837500*_tmp26*_tmp7 + 10*_tmp332*(753491575809 - 1358945383750*_tmp0)
+    _tmp365 = 3556947*_tmp2
+    _tmp366 = _tmp365 - 319751855
+    _tmp367 = _tmp366*_tmp6
+    _tmp253 = 42500*_tmp0*(2*_tmp25*_tmp367 + 3556947*_tmp363) + _tmp246 + _tmp251 + 42500*_tmp26*(_tmp326*_tmp365 + 7113894*_tmp357 - 639503710*_tmp7 + 319751855) - 27565475010110*_tmp332
+    _tmp255 = _tmp0*(3556947*_tmp291 + _tmp367) + _tmp26*(-_tmp25*_tmp366 + 3556947*_tmp295)
     _tmp257 = shoulder_pan_dot**2
-    _tmp258 = (1/20000000000000)*_tmp257
-    _tmp259 = -3556947*_tmp2*_tmp26 + 3556947*_tmp206 + _tmp254
-    _tmp260 = -_tmp259
-    _tmp261 = -1700*_tmp2*_tmp26 + 1700*_tmp206 + 1569*_tmp4
-    _tmp262 = -_tmp261
-    _tmp263 = elbow_dot*shoulder_lift_dot
-    _tmp264 = elbow_dot*wrist_1_dot
-    _tmp265 = (3556947/400000000000)*_tmp262
-    _tmp266 = shoulder_lift_dot*wrist_1_dot
-    _tmp267 = _tmp132*_tmp9 + _tmp133*_tmp9 + _tmp134*_tmp9 - _tmp135*_tmp9 + _tmp149 - 633105000000*_tmp44 + 633105000000*_tmp85 - 633105000000*_tmp89 - 633105000000*_tmp90
-    _tmp268 = _tmp142*shoulder_pan_dot
-    _tmp269 = 84555000000*_tmp2
-    _tmp270 = 84555000000*_tmp4
-    _tmp271 = _tmp126 - _tmp269*_tmp27 - _tmp269*_tmp39 - _tmp270*_tmp81 + _tmp270*_tmp84
-    _tmp272 = (1/2500000000000)*_tmp196
-    _tmp273 = _tmp16 - 1
-    _tmp274 = -_tmp188*_tmp273
+    _tmp369 = _tmp0*_tmp4
+    _tmp259 = -_tmp26*_tmp366 + 3556947*_tmp369
+    _tmp261 = -1700*_tmp2*_tmp26 + _tmp4*(1700*_tmp0 + 1569)
+    _tmp267 = _tmp0*(83427634273*_tmp15*_tmp296*_tmp52*_tmp9 - 633105000000*_tmp290 - 633105000000*_tmp291) + _tmp149 + _tmp26*(633105000000*_tmp294 - 633105000000*_tmp295 + 83427634273*_tmp320)
+    _tmp271 = _tmp126 - 84555000000*_tmp293 - 84555000000*_tmp407
     _tmp275 = _tmp10 - 1
-    _tmp276 = _tmp53*wrist_3_dot
-    _tmp277 = -83427634273/2500000000000*_tmp275*_tmp276
-    _tmp278 = _tmp274*_tmp87
-    _tmp279 = _tmp117*_tmp9 + _tmp118*_tmp274*_tmp9 + _tmp143*_tmp86*(_tmp121 - 84555000000) + _tmp267*_tmp268 + _tmp271*_tmp272*_tmp86 + _tmp277*elbow_dot + _tmp277*shoulder_lift_dot + _tmp277*wrist_1_dot + _tmp278*shoulder_lift_dot + _tmp278*wrist_1_dot
-    _tmp280 = (5580849843/800000000000)*_tmp4
-    _tmp281 = _tmp121 + 1127365727
-    _tmp282 = _tmp127*_tmp281
-    _tmp283 = _tmp282*_tmp86
-    _tmp284 = (83427634273/2500000000000)*_tmp273*_tmp87
-    _tmp285 = _tmp273*_tmp88
-    _tmp286 = 1127365727*_tmp9
-    _tmp287 = -_tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + _tmp286*_tmp44 - _tmp286*_tmp85 + _tmp286*_tmp89 + _tmp286*_tmp90
-    _tmp288 = -1/2500000000000*_tmp267
-    _tmp289 = _tmp288*shoulder_pan_dot
-    _tmp290 = (83427634273/5000000000000)*_tmp257
-    _tmp291 = _tmp142*_tmp281
-    _tmp292 = _tmp291*_tmp86
-    _tmp293 = _tmp275*_tmp54
-    _tmp294 = _tmp275*_tmp91
-    _tmp295 = -1/2500000000000*_tmp271
-    _Mr_0_0 = (1087156307/800000000)*_tmp0*_tmp7 + _tmp1*_tmp17 + _tmp1*_tmp3 + _tmp1*_tmp37 - _tmp1*_tmp8 - 753491575809/2000000000000*_tmp1 - _tmp10*_tmp20 - _tmp10*_tmp22 - _tmp10*_tmp23 + _tmp10*_tmp56 + _tmp10*_tmp57 + _tmp10*_tmp58 - _tmp10*_tmp60 - _tmp10*_tmp61 - _tmp10*_tmp62 + _tmp12*_tmp16 - _tmp12 + _tmp13*_tmp16 - _tmp13 + _tmp14*_tmp16 - _tmp14 + _tmp16*_tmp41 + _tmp16*_tmp42 + _tmp17*_tmp5 + _tmp17*_tmp7 - _tmp18*_tmp24 + _tmp18*_tmp36 + (753491575809/1000000000000)*_tmp18 + (60468099/4000000000)*_tmp2*_tmp28 - _tmp20 - _tmp22 - _tmp23 + _tmp24*_tmp40 - 1087156307/800000000*_tmp28 + _tmp3*_tmp7 - _tmp3 - _tmp30*_tmp7 - _tmp32*_tmp7 - 5580849843/200000000000*_tmp33*_tmp7 + (5580849843/400000000000)*_tmp33 + _tmp34*_tmp35 - 83427634273/625000000000*_tmp34*_tmp65*_tmp75 - _tmp36*_tmp40 - _tmp36*_tmp45 - _tmp36*_tmp47 + _tmp37*_tmp7 + (859244655081/1000000000000)*_tmp38 - 5580849843/200000000000*_tmp4*_tmp43 - 753491575809/1000000000000*_tmp40 - _tmp42 - 60468099/4000000000*_tmp44*_tmp6 + (859244655081/2000000000000)*_tmp45 - _tmp46*_tmp54*_tmp9 - 83427634273/625000000000*_tmp46*_tmp74 + (859244655081/2000000000000)*_tmp47 + _tmp48*_tmp63 - 859244655081/1000000000000*_tmp48 + _tmp49*_tmp63 - 859244655081/1000000000000*_tmp49 + (859244655081/4000000000000)*_tmp5 + _tmp50*_tmp63 - 859244655081/1000000000000*_tmp50 - _tmp51*_tmp54*_tmp9 - 83427634273/625000000000*_tmp51*_tmp76 + (83427634273/625000000000)*_tmp53*_tmp78*_tmp9 - _tmp54*_tmp55 + _tmp56 + _tmp57 + _tmp58 - _tmp60 - _tmp61 - _tmp62 + _tmp64*_tmp66 + _tmp64*_tmp72 + _tmp66*_tmp67 + _tmp67*_tmp70 + _tmp68*_tmp70 + _tmp68*_tmp72 - _tmp7*_tmp8 + (2756547501011/2000000000000)*_tmp7 + _tmp80 + 20623041469853/20000000000000
-    _Mr_1_1 = (1087156307/800000000)*_tmp0 - _tmp109 - _tmp30 - _tmp32 + 5247259452629/2000000000000
+    _tmp370 = elbow_dot + shoulder_lift_dot
+    _tmp371 = _tmp370 + wrist_1_dot
+    _tmp372 = 83427634273*_tmp371
+    _tmp373 = 2*shoulder_pan_dot
+    _tmp374 = 83427634273*wrist_2_dot
+    _tmp375 = _tmp405*_tmp9
+    _tmp419 = _tmp271*shoulder_pan_dot
+    _tmp279 = _tmp321*(-_tmp275*_tmp300*_tmp372 + _tmp419*_tmp86) + (1/5000000000000)*wrist_2_dot*(_tmp267*_tmp373 + _tmp309*_tmp374 + 2*_tmp86*(-_tmp372*_tmp375 + wrist_3_dot*(_tmp311 - 84555000000)))
+    _tmp281 = _tmp311 + 1127365727
+    _tmp376 = -83427634273*_tmp433
+    _tmp287 = _tmp376 + _tmp9*(_tmp0*(1127365727*_tmp290 + 1127365727*_tmp291 + _tmp322) + _tmp26*(-1127365727*_tmp294 + 1127365727*_tmp295 + _tmp323))
+    _tmp430 = _tmp350 + _tmp405*_tmp417
+    _tmp378 = 4296223275405*_tmp5
+    _tmp379 = _tmp2*(667421074184*_tmp309*_tmp4 + 139521246075)
+    _tmp420 = _tmp16*_tmp330
+    _tmp381 = 166855268546*_tmp10
+    _tmp431 = _tmp378 - _tmp379 + 166855268546*_tmp420
+    _tmp382 = _tmp381*(_tmp330 - _tmp420) - _tmp431
+    _tmp383 = _tmp382 - 3767457879045
+    _tmp385 = 75585123750*_tmp2
+    _tmp387 = -85682365727/5000000000000*_tmp424*_tmp86
+    _tmp388 = _tmp300*_tmp306
+    _tmp389 = (85682365727/5000000000000)*_tmp9
+    _tmp391 = 10000000000000*_tmp150 - _tmp167*wrist_1_dot
+    _tmp392 = _tmp300*wrist_2_dot
+    _tmp393 = (1/5000000000000)*_tmp86
+    _tmp394 = 7764815301*_tmp2 - 308570476465
+    _tmp395 = (1/20000000000000)*_tmp257
+    _tmp396 = 2*elbow_dot
+    _tmp397 = _tmp174 + _tmp396*shoulder_lift_dot
+    _tmp398 = (17/8000000000)*_tmp259
+    _tmp399 = 2*wrist_1_dot
+    _tmp400 = _tmp171 + _tmp370*_tmp399
+    _tmp401 = (3556947/800000000000)*_tmp261
+    _tmp402 = (5580849843/800000000000)*_tmp4
+    _tmp403 = _tmp281*_tmp371
+    _tmp404 = _tmp171 + _tmp174 + _tmp175 + _tmp396*(shoulder_lift_dot + wrist_1_dot) + _tmp399*shoulder_lift_dot
+    _tmp421 = _tmp330*_tmp349
+    _tmp439 = _tmp2*_tmp430 + 139521246075
+    _Mr_0_0 = (1/10000000000000)*_tmp1*_tmp383 - 1/10000000000000*_tmp2*(_tmp349*_tmp4 + 139521246075) + (1/10000000000000)*_tmp332*(2*_tmp26*(_tmp0*_tmp383 + _tmp385 - 6794726918750) + _tmp4*(-279042492150*_tmp1 - _tmp2*_tmp430*_tmp437 - _tmp360 + 139521246075) - _tmp421*_tmp437) + (1/10000000000000)*_tmp339*(_tmp4*_tmp439 + _tmp421) - _tmp406 + (1/20000000000000)*_tmp430*_tmp5 + (1/10000000000000)*_tmp7*(2*_tmp0*(_tmp26*(-_tmp4*_tmp439 - _tmp421) - _tmp385 + 6794726918750) - 151170247500*_tmp319 + _tmp382 + _tmp413*(_tmp381*(-_tmp411 + _tmp420 + 1) + _tmp431 + 3767457879045) + 13782737505055) + 20623041469853/20000000000000
+    _Mr_1_1 = -17/4000000000*_tmp0*_tmp366 - _tmp109 - 60468099/4000000000*_tmp319 + 5247259452629/2000000000000
     _Mr_2_2 = -_tmp110
-    _Mr_3_3 = -_tmp11 - _tmp17 + _tmp79 + 1031403344919/4000000000000
-    _Mr_4_4 = _tmp17 + 1182782365727/5000000000000
+    _Mr_2_3 = -_tmp113
+    _Mr_3_2 = -_tmp113
+    _Mr_3_3 = -_tmp318 + _tmp406 + 1031403344919/4000000000000
+    _Mr_4_4 = _tmp318 + 1182782365727/5000000000000
     _Mr_5_5 = 85682365727/5000000000000
-    _Vr_0_0 = _tmp106*_tmp117 + _tmp118*_tmp128 + _tmp129*shoulder_lift_dot + _tmp129*wrist_1_dot + _tmp143*(-_tmp130*_tmp44 - _tmp130*_tmp89 - _tmp130*_tmp90 - _tmp132 - _tmp133 - _tmp134 + _tmp135 - _tmp138 + _tmp139 + _tmp140 + _tmp141 + 84555000000*_tmp2*_tmp25*_tmp26*_tmp9) + _tmp150*elbow_dot + _tmp150*shoulder_lift_dot + _tmp150*wrist_1_dot + _tmp151*_tmp169 + _tmp151*_tmp173*shoulder_lift_dot + _tmp151*_tmp252*shoulder_pan_dot + (1/20000000000000)*_tmp168*_tmp171 + _tmp169*_tmp170 + _tmp170*_tmp253*shoulder_pan_dot + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(-_tmp152 - _tmp153 - _tmp154 + _tmp157*_tmp84 - _tmp158 - _tmp159 - _tmp160 + _tmp162*_tmp44 + _tmp162*_tmp89 + _tmp162*_tmp90 - _tmp163 + _tmp164*_tmp77 + _tmp164*_tmp94 + _tmp165*_tmp81 - _tmp166 - _tmp172 + 8169984177500*_tmp6 + 1542852382325*_tmp84 + 38824076505*_tmp85) - _tmp187*_tmp188*_tmp189 - 83427634273/2500000000000*_tmp195*_tmp196 + (1/10000000000000)*_tmp248*_tmp249
-    _Vr_1_0 = (3556947/800000000000)*_tmp171*_tmp262 + (17/8000000000)*_tmp174*_tmp260 - _tmp253*_tmp258 + _tmp256*(_tmp255 - 886584500*_tmp6) + (17/4000000000)*_tmp260*_tmp263 + _tmp264*_tmp265 + _tmp265*_tmp266 + _tmp279
-    _Vr_2_0 = -_tmp171*_tmp280 + (17/8000000000)*_tmp175*_tmp259 - _tmp252*_tmp258 + _tmp255*_tmp256 - _tmp264*_tmp35 - _tmp266*_tmp35 + _tmp279
-    _Vr_3_0 = (3556947/200000000)*_tmp105*g + _tmp174*_tmp280 + (3556947/800000000000)*_tmp175*_tmp261 - _tmp248*_tmp258 + _tmp263*_tmp35 + _tmp279
-    _Vr_4_0 = _tmp118*_tmp282 + _tmp171*_tmp285 + _tmp174*_tmp285 + _tmp175*_tmp285 + _tmp187*_tmp290*_tmp86 - _tmp188*_tmp276 + _tmp249*_tmp288 + _tmp263*_tmp284 + _tmp264*_tmp284 + _tmp266*_tmp284 + _tmp272*_tmp287 + _tmp283*shoulder_lift_dot + _tmp283*wrist_1_dot + _tmp289*elbow_dot + _tmp289*shoulder_lift_dot
-    _Vr_5_0 = _tmp117 - _tmp118*_tmp291 + _tmp118*_tmp295*shoulder_pan_dot + _tmp171*_tmp294 + _tmp174*_tmp294 + _tmp175*_tmp294 + _tmp189*_tmp295*shoulder_lift_dot + _tmp195*_tmp290 + _tmp249*_tmp295*_tmp86 + _tmp263*_tmp293 + _tmp264*_tmp293 + _tmp266*_tmp293 - _tmp268*_tmp287 - _tmp292*shoulder_lift_dot - _tmp292*wrist_1_dot
-    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp98*_u[1] + _tmp97*_u[2] + _tmp96*_u[3] + _tmp104*_u[4] + _tmp107*_u[5]
-    _Mu_1_0 = _tmp98*_u[0] + _Mr_1_1*_u[1] + _tmp112*_u[2] + _tmp114*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
-    _Mu_2_0 = _tmp97*_u[0] + _tmp112*_u[1] + _Mr_2_2*_u[2] + _tmp116*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
-    _Mu_3_0 = _tmp96*_u[0] + _tmp114*_u[1] + _tmp116*_u[2] + _Mr_3_3*_u[3] + _tmp92*_u[4] + _tmp115*_u[5]
-    _Mu_4_0 = _tmp104*_u[0] + _tmp92*_u[1] + _tmp92*_u[2] + _tmp92*_u[3] + _Mr_4_4*_u[4]
-    _Mu_5_0 = _tmp107*_u[0] + _tmp115*_u[1] + _tmp115*_u[2] + _tmp115*_u[3] + _Mr_5_5*_u[5]
+    _Vr_0_0 = _tmp150*wrist_1_dot - 1/20000000000000*_tmp167*_tmp171 + (1/20000000000000)*_tmp173*_tmp174 + (1/20000000000000)*_tmp175*(5*_tmp25*(_tmp26*_tmp394 - 7764815301*_tmp369) + _tmp325*(_tmp435 + _tmp9*(_tmp0*_tmp304 - _tmp410)) + 5*_tmp6*(-_tmp0*_tmp394 - 7764815301*_tmp319 + 1633996835500)) + _tmp321*wrist_2_dot*(_tmp376 + _tmp9*(_tmp0*(83427634273*_tmp16*_tmp292 - 84555000000*_tmp290 - 84555000000*_tmp291) + _tmp26*(84555000000*_tmp294 - 84555000000*_tmp295 + _tmp323))) + _tmp393*(5000000000000*_tmp128*_tmp371 - _tmp374*(_tmp187*_tmp373 + _tmp392*_tmp424)) + (1/10000000000000)*elbow_dot*(_tmp173*shoulder_lift_dot + _tmp252*shoulder_pan_dot + _tmp391) + (1/10000000000000)*shoulder_lift_dot*(_tmp253*shoulder_pan_dot + _tmp391) + (1/10000000000000)*shoulder_pan_dot*(-333710537092*_tmp195*wrist_3_dot + _tmp248*wrist_1_dot)
+    _Vr_1_0 = -_tmp253*_tmp395 + _tmp279 - _tmp397*_tmp398 - _tmp400*_tmp401 + (1/200000000)*g*(_tmp255 - 886584500*_tmp6)
+    _Vr_2_0 = _tmp175 * _tmp398 - _tmp252 * _tmp395 + 1 / 200000000 * g * _tmp255 + _tmp279 - _tmp400 * _tmp402
+    _Vr_3_0 = _tmp175 * _tmp401 - _tmp248 * _tmp395 + _tmp279 + _tmp397 * _tmp402 + 3556947 / 200000000 * g * _tmp424
+    _Vr_4_0 = -83427634273/2500000000000*_tmp392*wrist_3_dot + _tmp393*(83427634273*_tmp187*_tmp257 + 83427634273*_tmp375*_tmp404 + 2*_tmp403*wrist_3_dot) + (1/2500000000000)*shoulder_pan_dot*(-_tmp267*_tmp371 + _tmp287*wrist_3_dot)
+    _Vr_5_0 = (83427634273/5000000000000)*_tmp195*_tmp257 - _tmp287*_tmp324*shoulder_pan_dot + (83427634273/5000000000000)*_tmp300*(_tmp275*_tmp404 + wrist_2_dot**2) - 1/2500000000000*_tmp86*(_tmp371*_tmp419 + _tmp403*wrist_2_dot)
+    _Mu_0_0 = _Mr_0_0*_u[0] + _tmp98*_u[1] + _tmp97*_u[2] + _tmp96*_u[3] + _tmp104*_u[4] + _tmp387*_u[5]
+    _Mu_1_0 = _tmp98*_u[0] + _Mr_1_1*_u[1] + _tmp112*_u[2] + _tmp114*_u[3] + _tmp388*_u[4] + _tmp389*_u[5]
+    _Mu_2_0 = _tmp97*_u[0] + _tmp112*_u[1] + _Mr_2_2*_u[2] + _Mr_2_3*_u[3] + _tmp388*_u[4] + _tmp389*_u[5]
+    _Mu_3_0 = _tmp96*_u[0] + _tmp114*_u[1] + _Mr_3_2*_u[2] + _Mr_3_3*_u[3] + _tmp388*_u[4] + _tmp389*_u[5]
+    _Mu_4_0 = _tmp104*_u[0] + _tmp388*_u[1] + _tmp388*_u[2] + _tmp388*_u[3] + _Mr_4_4*_u[4]
+    _Mu_5_0 = _tmp387*_u[0] + _tmp389*_u[1] + _tmp389*_u[2] + _tmp389*_u[3] + _Mr_5_5*_u[5]
     _out_0_0 = _Mu_0_0 + _Vr_0_0
     _out_1_0 = _Mu_1_0 + _Vr_1_0
     _out_2_0 = _Mu_2_0 + _Vr_2_0
@@ -3263,32 +2409,43 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_LINEARIZING_TORQUE_PACK = struct.Struct("6d").pack_into
+
+
 def linearizing_torque(q, eta, u, p):
     r"""Tau = S^T M S u + V' + G'.
 
-    Returns shape (..., 6). Operations after CSE: 1550.
+    Returns shape (..., 6). Operations after CSE: 703.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _eta = _asarray(eta, _float)
-    _u = _asarray(u, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _eta = eta
+    _u = u
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_u) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _u.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _u = _asarray(u, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _u.ndim == 1 and _p.ndim == 1):
+            return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (6,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _linearizing_torque_single(_q.tolist(), _eta.tolist(), _u.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_linearizing_torque_rows, (_q[None, :], _eta[None, :], _u[None, :], _p[None, :], ), (6,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _LINEARIZING_TORQUE_CONSTANTS[0]
-            _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_linearizing_torque_rows, (_q, _eta, _u, _p,), (6,))
+        _LINEARIZING_TORQUE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6,))
+    _LINEARIZING_TORQUE_PACK(_out, 0, *_res)
+    return _out
 
 
 def _potential_energy_constants(_p):
@@ -3305,7 +2462,6 @@ _POTENTIAL_ENERGY_CONSTANTS = [(None, (), None)]
 def _potential_energy_single(_q, _p):
     """potential_energy for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
-    g, = _p
     _c = _POTENTIAL_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _POTENTIAL_ENERGY_CONSTANTS[0] = (_p[:], _potential_energy_constants(_p), None)
@@ -3313,12 +2469,10 @@ def _potential_energy_single(_q, _p):
     _tmp0 = math.sin(shoulder_lift)
     _tmp1 = math.cos(shoulder_lift)
     _tmp2 = math.sin(elbow)
-    _tmp3 = _tmp1*_tmp2
     _tmp4 = math.cos(elbow)
-    _tmp5 = _tmp0*_tmp4
-    _tmp6 = 177847350*math.cos(wrist_1)
-    _tmp7 = 177847350*math.sin(wrist_1)
-    _out_0_0 = _k0 * (_tmp0 * _tmp2 * _tmp6 - 44329225000 * _tmp0 - _tmp1 * _tmp4 * _tmp6 + _tmp3 * _tmp7 - 15987592750 * _tmp3 + _tmp5 * _tmp7 - 15987592750 * _tmp5 + 15151591301)
+    _tmp8 = 177847350.0*math.sin(wrist_1) - 15987592750.0
+    _tmp9 = 177847350.0*math.cos(wrist_1)
+    _out_0_0 = _k0 * (_tmp0 * (_tmp2 * _tmp9 + _tmp4 * _tmp8 - 44329225000.0) + _tmp1 * (_tmp2 * _tmp8 - _tmp4 * _tmp9) + 15151591301.0)
     return [_out_0_0]
 
 
@@ -3329,39 +2483,40 @@ def _potential_energy_rows(_q, _p):
     _tmp0 = np.sin(shoulder_lift)
     _tmp1 = np.cos(shoulder_lift)
     _tmp2 = np.sin(elbow)
-    _tmp3 = _tmp1*_tmp2
     _tmp4 = np.cos(elbow)
-    _tmp5 = _tmp0*_tmp4
-    _tmp6 = 177847350*np.cos(wrist_1)
-    _tmp7 = 177847350*np.sin(wrist_1)
-    _out_0_0 = (1/10000000000)*g*(_tmp0*_tmp2*_tmp6 - 44329225000*_tmp0 - _tmp1*_tmp4*_tmp6 + _tmp3*_tmp7 - 15987592750*_tmp3 + _tmp5*_tmp7 - 15987592750*_tmp5 + 15151591301)
+    _tmp8 = 177847350*np.sin(wrist_1) - 15987592750
+    _tmp9 = 177847350*np.cos(wrist_1)
+    _out_0_0 = (1/10000000000)*g*(_tmp0*(_tmp2*_tmp9 + _tmp4*_tmp8 - 44329225000) + _tmp1*(_tmp2*_tmp8 - _tmp4*_tmp9) + 15151591301)
     return [_out_0_0]
 
 
 def potential_energy(q, p):
     r"""Potential energy U(q) = -sum m g . p.
 
-    Returns shape (...). Operations after CSE: 28.
+    Returns shape (...). Operations after CSE: 22.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_potential_energy_rows, (_q, _p,), ())
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _potential_energy_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _potential_energy_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_potential_energy_rows, (_q[None, :], _p[None, :], ), ())[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _POTENTIAL_ENERGY_CONSTANTS[0]
-            _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res[0], _float)
-    return _batched(_potential_energy_rows, (_q, _p,), ())
+        _POTENTIAL_ENERGY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    return _array(_res[0], _float)
 
 
 def _gravity_constants(_p):
@@ -3379,7 +2534,6 @@ _GRAVITY_CONSTANTS = [(None, (), None)]
 def _gravity_single(_q, _p):
     """gravity for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
-    g, = _p
     _c = _GRAVITY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _GRAVITY_CONSTANTS[0] = (_p[:], _gravity_constants(_p), None)
@@ -3396,8 +2550,8 @@ def _gravity_single(_q, _p):
     _tmp9 = _tmp0*_tmp1*_tmp8
     _tmp10 = _tmp2*_tmp4*_tmp8
     _tmp11 = _tmp5*_tmp6
-    _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
-    _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
+    _tmp12 = 3556947.0*_tmp10 + 3556947.0*_tmp11 + 319751855.0*_tmp3 - 319751855.0*_tmp5 - 3556947.0*_tmp7 + 3556947.0*_tmp9
+    _out_1_0 = _tmp13*(-886584500.0*_tmp0 + _tmp12)
     _out_2_0 = _tmp12*_tmp13
     _out_3_0 = _k0 * (_tmp10 + _tmp11 - _tmp7 + _tmp9)
     return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
@@ -3427,30 +2581,39 @@ def _gravity_rows(_q, _p):
     return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_GRAVITY_PACK = struct.Struct("6d").pack_into
+
+
 def gravity(q, p):
     r"""Generalized gravity forces G(q) = dU/dq.
 
     Returns shape (..., 6). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_gravity_rows, (_q, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _GRAVITY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _gravity_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _GRAVITY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _gravity_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _GRAVITY_CONSTANTS[0]
-            _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_gravity_rows, (_q, _p,), (6,))
+        _GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6,))
+    _GRAVITY_PACK(_out, 0, *_res)
+    return _out
 
 
 def _reduced_gravity_constants(_p):
@@ -3468,7 +2631,6 @@ _REDUCED_GRAVITY_CONSTANTS = [(None, (), None)]
 def _reduced_gravity_single(_q, _p):
     """reduced_gravity for one state: arguments lists of floats, a list of floats returned."""
     _, shoulder_lift, elbow, wrist_1, _, _, = _q
-    g, = _p
     _c = _REDUCED_GRAVITY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_GRAVITY_CONSTANTS[0] = (_p[:], _reduced_gravity_constants(_p), None)
@@ -3485,8 +2647,8 @@ def _reduced_gravity_single(_q, _p):
     _tmp9 = _tmp0*_tmp1*_tmp8
     _tmp10 = _tmp2*_tmp4*_tmp8
     _tmp11 = _tmp5*_tmp6
-    _tmp12 = 3556947*_tmp10 + 3556947*_tmp11 + 319751855*_tmp3 - 319751855*_tmp5 - 3556947*_tmp7 + 3556947*_tmp9
-    _out_1_0 = _tmp13*(-886584500*_tmp0 + _tmp12)
+    _tmp12 = 3556947.0*_tmp10 + 3556947.0*_tmp11 + 319751855.0*_tmp3 - 319751855.0*_tmp5 - 3556947.0*_tmp7 + 3556947.0*_tmp9
+    _out_1_0 = _tmp13*(-886584500.0*_tmp0 + _tmp12)
     _out_2_0 = _tmp12*_tmp13
     _out_3_0 = _k0 * (_tmp10 + _tmp11 - _tmp7 + _tmp9)
     return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
@@ -3516,30 +2678,39 @@ def _reduced_gravity_rows(_q, _p):
     return [0, _out_1_0, _out_2_0, _out_3_0, 0, 0]
 
 
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_REDUCED_GRAVITY_PACK = struct.Struct("6d").pack_into
+
+
 def reduced_gravity(q, p):
     r"""Reduced gravity forces G' = S^T G.
 
     Returns shape (..., 6). Operations after CSE: 36.
     """
     # Inputs (bound to _-prefixed locals: model names cannot shadow them)
-    _q = _asarray(q, _float)
-    _p = _asarray(p, _float)
-    if _q.ndim == 1 and _p.ndim == 1:
-        # one state: plain floats are several times faster than NumPy scalars
-        # the same parameter bytes as the constants' last computation: their own list, which
-        # the single body knows by identity (no list conversion, no float-by-float compare)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_reduced_gravity_rows, (_q, _p,), (6,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _REDUCED_GRAVITY_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _reduced_gravity_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
         _pk = _REDUCED_GRAVITY_CONSTANTS[0]
-        _pb = _p.tobytes()
-        _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
-        try:
-            _res = _reduced_gravity_single(_q.tolist(), _pl)
-        except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
-            return _batched(_reduced_gravity_rows, (_q[None, :], _p[None, :], ), (6,))[0]
-        if _pb != _pk[2]:  # the constants now hold this parameter vector
-            _pk = _REDUCED_GRAVITY_CONSTANTS[0]
-            _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
-        return _array(_res, _float)
-    return _batched(_reduced_gravity_rows, (_q, _p,), (6,))
+        _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((6,))
+    _REDUCED_GRAVITY_PACK(_out, 0, *_res)
+    return _out
 
 
 def _rk4_step(_x, _tau, _p, _h):
