@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6dfb52d9e2afc1a38faac9538fbdf195dc6cb9496f3eda1d47112a215084c69e
+// inputs:   sha256:d24356ea5baa214924029523c92586643c4f00dcb6a4aa7103dbf85367bb6841
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

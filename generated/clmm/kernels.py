@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6dfb52d9e2afc1a38faac9538fbdf195dc6cb9496f3eda1d47112a215084c69e
+# inputs:   sha256:d24356ea5baa214924029523c92586643c4f00dcb6a4aa7103dbf85367bb6841
 # content:  sha256:a2a323e6681feca1c99fad504daef0e91f1ed5e03bcfe893257856b8c565a604
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

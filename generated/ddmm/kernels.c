@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9cc3fc7fb9c6d9da907697ed45835f2608d47a27baf27ab4b22324a9bcd874f2
+// inputs:   sha256:62f1b2886177e5d6a2ef214e364d5046427079163e115b57d3cb84b8bbd331a4
 // content:  sha256:a6034b32a95eadff11c5e6595b45b95053e4e7d82d32d36667e77aeadd475304
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

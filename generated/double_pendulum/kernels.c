@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e23805504a61b0e81776db2db0b1c9fe238b17c09448d173de2e7e754d56827a
+// inputs:   sha256:233fd45a805aaf25d0df5ede9cd75bf7e40f9c2cec0bfc4700835ab399e2f46d
 // content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

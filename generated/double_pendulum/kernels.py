@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e23805504a61b0e81776db2db0b1c9fe238b17c09448d173de2e7e754d56827a
+# inputs:   sha256:233fd45a805aaf25d0df5ede9cd75bf7e40f9c2cec0bfc4700835ab399e2f46d
 # content:  sha256:57f72fe28c4a6fab81f21df088f77e3d08752ea9cd52038c205cdfea87f34c7d
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:120267fbf868d06f55eb3a5f97e05b6c11c4ff79b18fe917ae28aad5137ab9c0
+// inputs:   sha256:5a9d8efab28963b0d2c2ccfe2da20f512ee3f930f8c2a25207e4f825a4430bde
 // content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

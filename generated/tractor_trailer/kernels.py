@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:af2ed8e6cd9f7fd05d3787a50453b2514f40a03e68da3570a19857c1fafe2b09
+# inputs:   sha256:a0bd344bde6b0c6138b6e9f86b03825e9d8de2350addb8bdaf62eb8cd9743ea7
 # content:  sha256:d9f5498234dcd3aaaaba09fcfa2c7a9b063bf15c0bfb9b747be71ba5cd8061c3
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
