@@ -463,7 +463,7 @@ def markdown(res: dict[str, Any]) -> str:
             lines.append(f"| {m} | {r['checks']:.2f} | {r['dynamics']:.2f} | "
                          f"{r['kanes_s']:.2f} | {r['outputs']:.2f} | {r['emit']:.2f} | "
                          f"{r['report']:.2f} | {r['total']:.2f} |")
-        lines += ["", "Operations per kernel (sympy count_ops after CSE):", "",
+        lines += ["", "Operations per kernel (sympy count_ops after CSE and factoring):", "",
                   "| model | " + " | ".join(CORE_OPS) + " | all kernels |",
                   "|---|" + "---|" * (len(CORE_OPS) + 1)]
         for m, r in e.items():

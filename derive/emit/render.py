@@ -219,9 +219,9 @@ def _ldlt_code(n: int, cols: int, printer) -> dict:
 
 def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
              ops: list[int] | None = None, agreement: list[dict] | None = None) -> dict:
-    """The model's manifest.json; ``ops`` are the kernels' operation counts after CSE
-    (sympy's count_ops of the temporaries and entries, the linear-algebra steps excluded),
-    ``agreement`` the rows of the paper-agreement check (derive/emit/paper.py)."""
+    """The model's manifest.json; ``ops`` are the kernels' operation counts after CSE and
+    factoring (sympy's count_ops of the temporaries and entries, the linear-algebra steps
+    excluded), ``agreement`` the rows of the paper-agreement check (derive/emit/paper.py)."""
     mdl = dv.model
     return {
         "model": mdl.name,

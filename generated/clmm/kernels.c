@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6dfb52d9e2afc1a38faac9538fbdf195dc6cb9496f3eda1d47112a215084c69e
+// inputs:   sha256:4fa0490b5d816c2b4fb2c438a6f27791ea56b5d2be297e6fc3e0a31f3e7725e5
 // content:  sha256:38917c1911d79777592b7644bcb78b132eb604a0d59898e3511731bb3772d745
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

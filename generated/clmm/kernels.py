@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6dfb52d9e2afc1a38faac9538fbdf195dc6cb9496f3eda1d47112a215084c69e
+# inputs:   sha256:4fa0490b5d816c2b4fb2c438a6f27791ea56b5d2be297e6fc3e0a31f3e7725e5
 # content:  sha256:a2a323e6681feca1c99fad504daef0e91f1ed5e03bcfe893257856b8c565a604
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

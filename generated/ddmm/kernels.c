@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9cc3fc7fb9c6d9da907697ed45835f2608d47a27baf27ab4b22324a9bcd874f2
+// inputs:   sha256:5be4aa77d68b7289c74f339961d70e8f4e1277627da5701cca595029df58b402
 // content:  sha256:a6034b32a95eadff11c5e6595b45b95053e4e7d82d32d36667e77aeadd475304
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9cc3fc7fb9c6d9da907697ed45835f2608d47a27baf27ab4b22324a9bcd874f2
+# inputs:   sha256:5be4aa77d68b7289c74f339961d70e8f4e1277627da5701cca595029df58b402
 # content:  sha256:29c2caa2f7a8f0732d4a904a083cdad4fb75e6160f6174a9147e336a3eae5648
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e23805504a61b0e81776db2db0b1c9fe238b17c09448d173de2e7e754d56827a
+# inputs:   sha256:daf0270f726969772aebcf134b2194986c588f515d197ad680d0df2d22185abd
 # content:  sha256:57f72fe28c4a6fab81f21df088f77e3d08752ea9cd52038c205cdfea87f34c7d
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a31683b52203bacd9c21dff74b56c29aaec41f00644b6d80e57bdd2d074d5226
+// inputs:   sha256:3a64bf30aa32cfb6ef3f19245ef67160c4bd7b968cdac96b493e70a505fd7905
 // content:  sha256:f410d0561d21ae177d45904798fe6e0126fd170ee803c435b23c7e47836bca46
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a31683b52203bacd9c21dff74b56c29aaec41f00644b6d80e57bdd2d074d5226
+# inputs:   sha256:3a64bf30aa32cfb6ef3f19245ef67160c4bd7b968cdac96b493e70a505fd7905
 # content:  sha256:127e81f1546d69ad60c7b2fb961ca34f3d99a03f4473a7ae20b0d1c92eb78fb3
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

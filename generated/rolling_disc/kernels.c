@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1db518f436abca21245319f595a6d1611d5ea710a3c6d9b0f182f99670e0af3c
+// inputs:   sha256:01f67fceb63d67d0e5c95330133573ea4b0fdb860895ff3b2fb781847904febc
 // content:  sha256:018b40325f4270a7a8065eaabed04638644cd277b56708aa5b9b6ce0ab80a0dd
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1db518f436abca21245319f595a6d1611d5ea710a3c6d9b0f182f99670e0af3c
+// inputs:   sha256:01f67fceb63d67d0e5c95330133573ea4b0fdb860895ff3b2fb781847904febc
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:1db518f436abca21245319f595a6d1611d5ea710a3c6d9b0f182f99670e0af3c
+# inputs:   sha256:01f67fceb63d67d0e5c95330133573ea4b0fdb860895ff3b2fb781847904febc
 # content:  sha256:dc3dd8f5e01c7057335b30393ff266de85bc2fa105e5960da8df0fd117bac8ac
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:120267fbf868d06f55eb3a5f97e05b6c11c4ff79b18fe917ae28aad5137ab9c0
-# content:  sha256:613de12c04e59a561c864e69eb76fe5095cf5551b0c278749c1a55a40aa8df72
+# inputs:   sha256:1589637ad1e5b5b41c01dbfbe7d3e9db35d777a259c79202bd93c4aed562843d
+# content:  sha256:0d466479481b134f5fe1cfffdc36ec275d14d853495c4b6ad0d8557a6a4730a5
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "a1a674f1295c7e5ded5ef0f46a97217f8c56ed200f44d5d8f0f3082952004368"
+MANIFEST_SHA256 = "912ec0a6d6dfac5dd127c057a6cde4b696731e71319d6e721feb7cd2c6f74b1f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:120267fbf868d06f55eb3a5f97e05b6c11c4ff79b18fe917ae28aad5137ab9c0
+// inputs:   sha256:1589637ad1e5b5b41c01dbfbe7d3e9db35d777a259c79202bd93c4aed562843d
 // content:  sha256:c90efb333161e4a144f5f04a36d1c7f808958c0727fe67da23cb9e2f16890740
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:af2ed8e6cd9f7fd05d3787a50453b2514f40a03e68da3570a19857c1fafe2b09
+// inputs:   sha256:85bfd3d4143d136f95e1b86fb040454c0424228b03b1e146a5151ad17b7a9fc8
 // content:  sha256:dcd95c400ff022525c50b1624f5b38b2ceccd1a14714b8d5bead483cf995b88c
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

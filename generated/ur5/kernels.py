@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2f05afc224cffa913c45eca01e5b515030169b4cc32278eb0f675a0627fee817
+# inputs:   sha256:bf87de93a4ac994a4a92cb67f8126b32e4cc15190c5a0283149ef1ab9fbdd386
 # content:  sha256:f475bf1662477b811b008e6d1222d9cee49f774d5275d8a540d03366397796a9
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

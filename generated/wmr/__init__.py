@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b3fb9710aa4160ae715a5f36f79de5f40ea08346e2c1842a3dcd6732e758e7c7
-# content:  sha256:e7d7ed76115b9551abc6c39a56aad2b8d9af8cfc6d6bca6d8ced8a86af3dbf4f
+# inputs:   sha256:c21ddd874ce79b4cb83b28b4b074ad082af8cc5d6237ace171b6e2bf41acc84e
+# content:  sha256:f95c1254652f801e0db86d8a608f8978624c8c0c8a246a886daa853b815358eb
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "baf80b5ce4960b6f9eb21a0f54e244d028e87651a3f4d6e32945a7c84bc3291e"
+MANIFEST_SHA256 = "ee09591740e9357f5ed16c4da1617b99667ed9f037c94f070226903649950dd2"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b3fb9710aa4160ae715a5f36f79de5f40ea08346e2c1842a3dcd6732e758e7c7
+// inputs:   sha256:c21ddd874ce79b4cb83b28b4b074ad082af8cc5d6237ace171b6e2bf41acc84e
 // content:  sha256:6db32502f75cef1d8871da66b4a413bfaef78cb3774c6e0f3f15dfa3e2e669fb
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b3fb9710aa4160ae715a5f36f79de5f40ea08346e2c1842a3dcd6732e758e7c7
+// inputs:   sha256:c21ddd874ce79b4cb83b28b4b074ad082af8cc5d6237ace171b6e2bf41acc84e
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

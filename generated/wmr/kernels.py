@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b3fb9710aa4160ae715a5f36f79de5f40ea08346e2c1842a3dcd6732e758e7c7
+# inputs:   sha256:c21ddd874ce79b4cb83b28b4b074ad082af8cc5d6237ace171b6e2bf41acc84e
 # content:  sha256:538e5cc5c408fbbf49f0a3851acc119891df2988caf5ba5792760272d0710247
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
