@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:62f1b2886177e5d6a2ef214e364d5046427079163e115b57d3cb84b8bbd331a4
-# content:  sha256:7eb245f03f1739ecdc3ebdfa79d712a011c9d511101c42b0bee9c0ff828c4435
+# inputs:   sha256:e107f00497a892fd8d25f3bcedaba50eef09880af1d76be7dd0bcbda98694921
+# content:  sha256:5a877d650ef207585f8ef35653cc87697c13b7932c695f832e82eaa47e2d1011
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "85345e160fbfc38d986f6da406f7c76cbd1ba61a0ffb213a3eff3e309508df45"
+MANIFEST_SHA256 = "e8f84d272cd371c20f2241056a2ef4aecad3743856ecf478816d9c2cd5307c79"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

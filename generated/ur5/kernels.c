@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6683975c8b69cd7e4d3b1396862b44236849d921aca34dac19be3a689308700f
+// inputs:   sha256:0cef6c7a6967f14a46419206cfa72516f6cbee5c1af5ab1157a591cc6a0aec0c
 // content:  sha256:54c0e5dd9c3ffd499ce93bbb63ed08cbd5559635da0c9bc8c6ca5d39f8c66890
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

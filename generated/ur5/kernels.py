@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6683975c8b69cd7e4d3b1396862b44236849d921aca34dac19be3a689308700f
+# inputs:   sha256:0cef6c7a6967f14a46419206cfa72516f6cbee5c1af5ab1157a591cc6a0aec0c
 # content:  sha256:c5530565e928a573d7806ce3d8ebd8bce4c6c088cce590a4746283fee003728f
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

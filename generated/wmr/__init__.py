@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c29df31e07fa50a2aba660f45050ab078c38885e062935dc83466710434c0699
-# content:  sha256:c3c74a05889b1408d7c1d70907d7a3399933d79fd7665378bb026b35a8e94bc8
+# inputs:   sha256:76d71c6b4648a08795e9b38fe90e7de9530a3823624a58e45bc73b0ea5dcc744
+# content:  sha256:de75287ecfea734d2bcce7f196d8fbb92c9e110537dc0b7727c8dc26b06c3d2a
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "ee4f749b29c60fb5be0fc251b35421f4783d02c0d2438b81caaa4543ed034285"
+MANIFEST_SHA256 = "a09cd80f6ada05f1dc2f38f6f0556e37aded1c4093c8d6d9f157f1f2b38acc88"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
