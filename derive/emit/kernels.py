@@ -16,6 +16,7 @@ import sympy as sp
 
 from derive.derivation import Derivation
 from derive.emit import law
+from derive.emit.factoring import factored
 from derive.errors import ModelError
 from derive.mechanics import composite_inertia, newton_euler
 from derive.mechanics.outputs import FamilyAnalysis
@@ -170,16 +171,17 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     (derive/mechanics/newton_euler.py; O(n) against the Christoffel form's O(n^3) terms) and
     M' from the subtrees' composite inertias (derive/mechanics/composite_inertia.py), their
     frames kept as definitions. Each is taken where the kernel then counts fewer operations
-    after CSE than with the derived expressions, V' + G' first (with the derived M'), then
-    M' (with that V' + G'): the UR5's forward dynamics 1550 -> 842 -> 729 operations,
-    mobile_ur5 3520 -> 2355 -> 1017, spatial_mm 556 -> 496 -> 429; the double pendulum and
+    than with the derived expressions: V' + G' first (after CSE, with the derived M'), then M'
+    (after CSE and the factoring of sums, derive/emit/factoring.py, with that V' + G'). The
+    forward dynamics as printed: ur5 1550 -> 649 (the recursion; its derived M' factors
+    well), mobile_ur5 3520 -> 888 and spatial_mm 556 -> 391 (both); the double pendulum and
     the rolling disc keep the derived forms (fewer operations)."""
     derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
     inputs = [dv.E_red] if dv.E_red != sp.eye(*dv.E_red.shape) else []
 
-    def ops(Mr: tuple, Vr: tuple) -> int:
+    def ops(Mr: tuple, Vr: tuple, factor: bool = False) -> int:
         # counted over the blocks in the order render.py CSEs them: the winner's CSE is reused
-        return _cse_ops([qdot, Mr[1], Vr[1], *inputs], (*Mr[0], *Vr[0]))
+        return _cse_ops([qdot, Mr[1], Vr[1], *inputs], (*Mr[0], *Vr[0]), factor)
 
     mass: list[tuple] = [((), dv.M_red)]  # (definitions, matrix): the first of the fewest ops
     bias: list[tuple] = [((), derived)]
@@ -190,7 +192,9 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     if composite is not None:
         mass.append((tuple(composite[0]), composite[1]))
     Vc = min(bias, key=lambda Vc: ops(mass[0], Vc))
-    Mc = min(mass, key=lambda Mc: ops(Mc, Vc))
+    # M' after factoring: the derived M''s expanded sums factor well (the UR5's 649 against
+    # the composite inertias' 720); its candidates are two, the winner's factoring reused
+    Mc = min(mass, key=lambda Mc: ops(Mc, Vc, factor=True))
     definitions, Mr, Vr = (*Mc[0], *Vc[0]), Mc[1], Vc[1]
     blocks = {"qdot": qdot, "Mr": Mr, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]
@@ -263,11 +267,25 @@ def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
     return out, [sp.sympify(e).xreplace(alias) for e in reduced[k:]]
 
 
-def _cse_ops(blocks: list[sp.Matrix], definitions=()) -> int:
-    """Operations of the blocks' entries (and definitions) after CSE, as render.py counts a
-    kernel."""
-    replacements, reduced = cse_with_definitions([e for blk in blocks for e in blk],
-                                                 definitions)
+def cse_factored(exprs: list, definitions=()) -> tuple[list, list]:
+    """:func:`cse_with_definitions` with the sums factored (derive/emit/factoring.py): what
+    render.py prints. Memoized like it (the forward dynamics' M' is chosen by this count)."""
+    replacements, reduced = _cse_factored(tuple(exprs), tuple(definitions))
+    return list(replacements), list(reduced)
+
+
+@functools.lru_cache(maxsize=16)
+def _cse_factored(exprs: tuple, definitions: tuple) -> tuple[tuple, tuple]:
+    replacements, reduced = factored(*cse_with_definitions(list(exprs), definitions))
+    return tuple(replacements), tuple(reduced)
+
+
+def _cse_ops(blocks: list[sp.Matrix], definitions=(), factor: bool = False) -> int:
+    """Operations of the blocks' entries (and definitions) after CSE (and the factoring of
+    its sums), as render.py counts a kernel."""
+    exprs = [e for blk in blocks for e in blk]
+    replacements, reduced = (cse_factored if factor else cse_with_definitions)(exprs,
+                                                                              definitions)
     return int(sp.count_ops([v for _, v in replacements] + list(reduced)))
 
 

@@ -17,8 +17,7 @@ import sympy as sp
 
 from derive.derivation import ROOT, Derivation, tool_versions
 from derive.emit import latex, law, paper
-from derive.emit.factoring import factored
-from derive.emit.kernels import OPS, KernelSpec, cse_with_definitions, dims, kernel_specs
+from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
@@ -84,7 +83,7 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     shared by every language's printer), their sums factored (derive/emit/factoring.py)."""
     mdl = dv.model
     exprs = [e for blk in spec.blocks.values() for e in blk]
-    replacements, reduced = factored(*cse_with_definitions(exprs, spec.definitions))
+    replacements, reduced = cse_factored(exprs, spec.definitions)
     # what the code reads (a definition left out for want of readers reads nothing)
     reads = [v for _, v in replacements] + list(reduced)
     used = set().union(*(sp.sympify(e).free_symbols for e in reads)) if reads else set()

@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d33f4a7dcd9fdcc93a44a982d7b56216e41d1a20ce3a78fa056c0cc41b07bc17
+// inputs:   sha256:de61b80b9cd463151f333bc27f057e19b9e6f8066dd6d40abade199d00cd7a7e
 // content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

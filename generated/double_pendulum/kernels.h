@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d33f4a7dcd9fdcc93a44a982d7b56216e41d1a20ce3a78fa056c0cc41b07bc17
+// inputs:   sha256:de61b80b9cd463151f333bc27f057e19b9e6f8066dd6d40abade199d00cd7a7e
 // content:  sha256:ff931cb87a962b202d5480d5d8f1dfd5289043c61e423c14437fd70c2e6053fe
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ebfe583e1a56e483ec09f1400e23f1ba4a1c470bc79b280462d5b2c29a425765
-# content:  sha256:ed98aa8fd5ed980a00830685d6876e2611d350ff3549bcef95fa8f252c726293
+# inputs:   sha256:473dbf94387c61e7146dcff41f0fbb3a360f03b8d2a9428d6165f4518e088a25
+# content:  sha256:ecf5bf0805de3f8d68b8277dcd5d3e760a492b2a656cb51bc9d66504da6f3ef4
 r"""Generated kernels of the `mobile_ur5` model (UR5 on a differential-drive base (URDF assembly)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "f45feb18784b0923fd942411f2276d57caff5aa6c7a4550329c4320661e420fa"
+MANIFEST_SHA256 = "10ef0469ae94884fe387a85beb29d3f385f6a2c7343c9df92314fc138f0cd6a9"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ebfe583e1a56e483ec09f1400e23f1ba4a1c470bc79b280462d5b2c29a425765
+# inputs:   sha256:473dbf94387c61e7146dcff41f0fbb3a360f03b8d2a9428d6165f4518e088a25
 # content:  sha256:b0e9e34b75bf9955706969fcc37e674c4694f5ac2ef2dcb3b06947fe7374522c
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

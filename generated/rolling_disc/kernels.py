@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:615a82d1d6928fcba4bf6fe008f446da1fa6f6664c41e54a33913d83f60a220b
+# inputs:   sha256:00ef5b6d4f90b476db1bb06f27f5926482a51c2bbff7f53018f260dcd87fbdf6
 # content:  sha256:dc3dd8f5e01c7057335b30393ff266de85bc2fa105e5960da8df0fd117bac8ac
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -3,7 +3,8 @@
 reduced.py): two formulations of the same kinetic energy, equal at random states and
 parameters to 1e-12 relative, for a fixed base (the UR5), a differential-drive base carrying
 an arm (spatial_mm, mobile_ur5: the yaw and the translation enter through S) and a leaning,
-rolling wheel. The kernel takes the algorithm only where it is the shorter code."""
+rolling wheel. The kernel takes the algorithm only where it is the shorter code (counted
+after CSE and the factoring of sums, derive/emit/factoring.py)."""
 
 from __future__ import annotations
 
@@ -62,7 +63,8 @@ def _forward_dynamics_mass(dv):
     return newton_euler.resolve(fd.definitions, fd.blocks["Mr"])
 
 
-@pytest.mark.parametrize("name", ["ur5", "spatial_mm"])
+@pytest.mark.parametrize("name", ["spatial_mm", pytest.param("mobile_ur5",
+                                                               marks=pytest.mark.slow)])
 def test_the_kernel_evaluates_the_composite_inertias_where_they_are_shorter(name):
     dv = stored(name)
     assert _forward_dynamics_mass(dv) == newton_euler.resolve(
@@ -70,7 +72,9 @@ def test_the_kernel_evaluates_the_composite_inertias_where_they_are_shorter(name
     assert _forward_dynamics_mass(dv) != dv.M_red
 
 
-@pytest.mark.parametrize("name", ["double_pendulum", "rolling_disc"])
+@pytest.mark.parametrize("name", ["double_pendulum", "rolling_disc", "ur5"])
 def test_the_kernel_keeps_the_derived_mass_matrix_where_that_is_shorter(name):
-    dv = stored(name)  # 17 operations; 19 and 60 by the composite inertias
+    # 17 operations against 19 and 60 by the composite inertias; the UR5's derived M' is the
+    # longer after CSE (398 against 285) but the shorter once its sums are factored
+    dv = stored(name)
     assert _forward_dynamics_mass(dv) == dv.M_red
