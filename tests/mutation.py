@@ -40,7 +40,10 @@ PHYSICS = ["tests/physics"]
 SYMBOLIC = ["tests/symbolic"]
 # (fast, independent references first: pytest -x stops at the first failure)
 WMR_KERNELS = ["tests/numeric/test_wmr_kernels_vs_geometry.py",
-               "tests/numeric/test_wmr_kernels.py"]
+               "tests/numeric/test_wmr_kernels.py",
+               # the one-state bodies hoist parameter-only terms: a mutant of a batched body
+               # alone meets the one-state-equals-batch check
+               "tests/numeric/test_numpy_kernels.py"]
 CONTROL = ["tests/scenarios/test_initial_state.py", "tests/scenarios/test_singular_events.py",
            "tests/numeric/test_path_following_numeric.py",
            "tests/numeric/test_path_following_law.py", "tests/golden/test_golden.py",
@@ -189,7 +192,8 @@ MUTATIONS: tuple[Mutation, ...] = (
     M("pose_map_length_gt", "derive/mechanics/checks.py", "if got != n:", "if got > n:", WEAK,
       note="issue 22: only a too-long pose map was refused"),
     M("ddmm_forward_speed_x1.01", DDMM_PY, "(1/2)*r*(theta_l_dot + theta_r_dot)",
-      "(1.01/2)*r*(theta_l_dot + theta_r_dot)", WEAK, within="observables",
+      "(1.01/2)*r*(theta_l_dot + theta_r_dot)", WEAK, ["tests/numeric/test_numpy_kernels.py"],
+      within="observables",
       note="issue 22: a declared observable of a model other than wmr"),
     M("content_hash_8_digits", "runtime/integrity.py",
       "hexdigest() != m.group(1).decode():", "hexdigest()[:8] != m.group(1).decode()[:8]:",
