@@ -188,6 +188,16 @@ def _hoist(kc, lines: list[tuple[str, str]]) -> tuple[list, list]:
     return state, constants
 
 
+def _map_children(node: ast.AST, fn) -> ast.AST:
+    """``node`` with each child expression replaced by ``fn`` of it (in place)."""
+    for field, value in ast.iter_fields(node):
+        if isinstance(value, ast.expr):
+            setattr(node, field, fn(value))
+        elif isinstance(value, list):
+            setattr(node, field, [fn(v) if isinstance(v, ast.expr) else v for v in value])
+    return node
+
+
 def _names(node: ast.AST) -> set[str]:
     return {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
 
@@ -196,12 +206,7 @@ def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
     """``node`` with, in each product or sum of two or more parameter-only operands among
     others, these first (x*a*b -> (a*b)*x, a + x - b -> (a - b) + x, x - a - b ->
     x - (a + b); reassociated, equal up to rounding), so that they are one constant."""
-    for field, value in ast.iter_fields(node):
-        if isinstance(value, ast.expr):
-            setattr(node, field, _gathered(value, varying))
-        elif isinstance(value, list):
-            setattr(node, field, [_gathered(v, varying) if isinstance(v, ast.expr) else v
-                                  for v in value])
+    node = _map_children(node, lambda child: _gathered(child, varying))
     if not (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mult | ast.Add | ast.Sub)):
         return node
     product = isinstance(node.op, ast.Mult)
@@ -258,13 +263,7 @@ def _fold(code: str, varying: set[str], folded: dict[str, str],
                 constants.append((folded[key], key))
             changed = True
             return ast.Name(folded[key], ast.Load())
-        for field, value in ast.iter_fields(node):
-            if isinstance(value, ast.expr):
-                setattr(node, field, visit(value))
-            elif isinstance(value, list):
-                setattr(node, field, [visit(v) if isinstance(v, ast.expr) else v
-                                      for v in value])
-        return node
+        return _map_children(node, visit)
 
     tree = visit(ast.parse(code, mode="eval").body)
     return ast.unparse(tree) if changed else code
@@ -302,12 +301,7 @@ def _drop_zeros(node: ast.AST) -> ast.AST:
     """``node`` without the products by the literal 0 and the sums with it: 0*x -> 0,
     x + 0 -> x, 0 - x -> -x, -0 -> 0, and the negations this leaves moved into the sums:
     x*-(y) -> -(x*y), x + -(y) -> x - y (bottom up; each the same value in floating point)."""
-    for field, value in ast.iter_fields(node):
-        if isinstance(value, ast.expr):
-            setattr(node, field, _drop_zeros(value))
-        elif isinstance(value, list):
-            setattr(node, field, [_drop_zeros(v) if isinstance(v, ast.expr) else v
-                                  for v in value])
+    node = _map_children(node, _drop_zeros)
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub | ast.UAdd) \
             and _is_zero(node.operand):
         return node.operand

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5e28bf9724ba29e265e2db8d37b7f9c3b2008f20defaecce825d45f9c698a5aa
+# inputs:   sha256:b20a20c25654c69015fb674ba4c2d42a37b57ecd015994925a34406028e332a5
 # content:  sha256:29c2caa2f7a8f0732d4a904a083cdad4fb75e6160f6174a9147e336a3eae5648
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

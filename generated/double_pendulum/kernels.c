@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:de61b80b9cd463151f333bc27f057e19b9e6f8066dd6d40abade199d00cd7a7e
+// inputs:   sha256:0c3b7f0fc095083936b800ef0156d107f5421c0ff700e7e0e9c50fd1285e85d5
 // content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:de61b80b9cd463151f333bc27f057e19b9e6f8066dd6d40abade199d00cd7a7e
+# inputs:   sha256:0c3b7f0fc095083936b800ef0156d107f5421c0ff700e7e0e9c50fd1285e85d5
 # content:  sha256:57f72fe28c4a6fab81f21df088f77e3d08752ea9cd52038c205cdfea87f34c7d
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

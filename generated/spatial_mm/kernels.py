@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e74edf717b6dfa19f3016e476479cce641b64884f9f346f4cb79d68d41f7166a
+# inputs:   sha256:8eeabeca18d573be55df8383a4e2079697dd9367ae0bfe365ccf579f72dbecee
 # content:  sha256:d1d17db0126dbe5d9f64b03df436057fd23c679266f1fd6b067e21689f4a7545
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2d06708d13ce0f899200917cabc0128621385da602a3730e5969b73816c575cb
+# inputs:   sha256:e006365802ef6ca2e153a4bf67cc6745c363fa3c286124fe6a4eab05d296ac23
 # content:  sha256:d9f5498234dcd3aaaaba09fcfa2c7a9b063bf15c0bfb9b747be71ba5cd8061c3
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3fc552e572b5d1ec28c4263c3b40daeed4741cc12df8048cca28edfd0be4fb04
+# inputs:   sha256:f01c864e24531b42b04d2b3319332333221b34176cdaae3d57395bd2ea28194d
 # content:  sha256:6bfea3279733915327f93b09566a4d035a2ef581aac51d298a1dc65b3d1f3b87
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a3e5d9be5bdb679f4d8c41fed6f7c61a6ee648d5388af70cf07e67e371e8a1fc
-# content:  sha256:206339b604ba5a8c6d047700e77d65890d8ec7edd926d04caf11159d9be7c477
+# inputs:   sha256:119b0c529fc47e370d810ad479ea3b6b7b12e4c46a1733a61974bb21c3fdfdb1
+# content:  sha256:8e01ec0854ee00170a722f4bdbcecb4142c54893a78eeb7f75f035fda0c31176
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "b2a56d8e0509f8095a6b2aea3ca13f85b2a8dcc983a195eedd302a5a49930cf6"
+MANIFEST_SHA256 = "beec00c7bbe7efcea6bc1b87111627a614560daa5631922a4d9a31ccbcde07ec"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

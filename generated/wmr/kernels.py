@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:a3e5d9be5bdb679f4d8c41fed6f7c61a6ee648d5388af70cf07e67e371e8a1fc
+# inputs:   sha256:119b0c529fc47e370d810ad479ea3b6b7b12e4c46a1733a61974bb21c3fdfdb1
 # content:  sha256:538e5cc5c408fbbf49f0a3851acc119891df2988caf5ba5792760272d0710247
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
