@@ -8,8 +8,9 @@ thousand states per pass so the temporaries stay in the cache). Both are the sam
 in the same order: only the functions called differ (and the literals: 2.0 on floats, where
 2 is as exact, printers.MathKernelPrinter). Before either is printed, the statements the
 result does not read are dropped, the closed-form solve's terms of zero entries left out and
-each product's or sum's parameter-only operands gathered (:func:`_gathered`); the one-state
-body then computes those once per parameter vector (:func:`_hoist`).
+each product's or sum's parameter-only operands gathered (:func:`_gathered`) and a sum's
+leading -x + y written y - x (:func:`_negation_second`); the one-state body then computes
+the parameter-only parts once per parameter vector (:func:`_hoist`).
 
 The steps (derive/emit/kernels.py, ``Step``) are unrolled here, entry by entry, with the
 zero entries of the blocks dropped:
@@ -125,7 +126,8 @@ def python_body(kc, hoist: bool = False) -> dict:
     result = [c for row in res for c in row]
     lines = _read(b.lines, result)
     varying = _varying(kc, lines)
-    lines = [(n, _reassociated(c, varying) if n in varying else c) for n, c in lines]
+    lines = [(n, _negation_second(_reassociated(c, varying) if n in varying else c))
+             for n, c in lines]
     out = {"lines": lines, "result": result, "constants": []}
     if hoist:
         out["lines"], out["constants"] = _hoist(kc, lines)
@@ -237,6 +239,37 @@ def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
     for o, t in rest[1:]:
         out = ast.BinOp(out, o, t)
     return ast.BinOp(out, ast.Sub(), k)
+
+
+def _without_negation(node: ast.AST) -> ast.AST | None:
+    """x for a term -x or (-x)*y*... (the negation leftmost in the product: -(x*y...)),
+    else None."""
+    if _is_negated(node):
+        return node.operand
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mult):
+        inner = _without_negation(node.left)
+        return None if inner is None else ast.BinOp(inner, ast.Mult(), node.right)
+    return None
+
+
+def _swapped(node: ast.AST) -> ast.AST:
+    node = _map_children(node, _swapped)
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Add):
+        x = _without_negation(node.left)
+        if x is not None and _without_negation(node.right) is None:
+            return ast.BinOp(node.right, ast.Sub(), x)
+    return node
+
+
+def _negation_second(code: str) -> str:
+    """``code`` with each sum's leading pair -x + y written y - x (and -x*z + y as
+    y - x*z): one negation fewer and the same value in floating point (y - x is -x + y
+    exactly; (-x)*z is -(x*z)); the later terms are added as before."""
+    if "-" not in code:
+        return code
+    before = ast.parse(code, mode="eval").body
+    after = _swapped(ast.parse(code, mode="eval").body)
+    return code if ast.dump(after) == ast.dump(before) else ast.unparse(after)
 
 
 def _reassociated(code: str, varying: set[str]) -> str:

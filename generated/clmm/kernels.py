@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:656b5f250ba18c167c6237d46d51f3d12c6083eda885542acf9c7cca24061bef
-# content:  sha256:a2a323e6681feca1c99fad504daef0e91f1ed5e03bcfe893257856b8c565a604
+# inputs:   sha256:b5fe09b1bc50175f065cc97ec9cd11d6ad8d4f1a518e15cfdbbe74c902e19be9
+# content:  sha256:b7607e253615c82cb006593fad5b45b58529120641fbf9a6869ac2f939136499
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (8)-(15).
@@ -210,7 +210,7 @@ def _bias_constants(_p):
     _tmp20 = l1*m2
     _tmp10 = _tmp20 + lc1*m1
     _tmp21 = lc2*m2
-    _tmp14 = -d0 + l
+    _tmp14 = l - d0
     _k0 = _tmp20 * lc2
     _k1 = _tmp14 * m0
     return (_tmp20, _tmp10, _tmp21, _tmp14, _k0, _k1,)
@@ -242,7 +242,7 @@ def _bias_single(_q, _qd, _p):
     _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2.0*th1_dot + th2_dot)
     _tmp26 = _tmp24*th1_dot + _tmp8
     _tmp27 = _tmp0 + 2.0*th2_dot*(phi_dot + th1_dot)
-    _out_0_0 = -_tmp11 * _tmp26 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp22 * _tmp27
+    _out_0_0 = _tmp13 * (_k1 * math.cos(phi) - _tmp11) - _tmp11 * _tmp26 - _tmp22 * _tmp27
     _out_1_0 = _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp17 * _tmp26 - _tmp23 * _tmp27
     _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
@@ -263,7 +263,7 @@ def _bias_rows(_q, _qd, _p):
     _tmp22 = _tmp21*np.cos(_tmp2)
     _tmp11 = _tmp10*np.cos(_tmp1) + _tmp22
     _tmp13 = phi_dot**2
-    _tmp14 = -d0 + l
+    _tmp14 = l - d0
     _tmp23 = _tmp21*np.sin(_tmp2)
     _tmp17 = _tmp10*np.sin(_tmp1) + _tmp23
     _tmp24 = 2*phi_dot
@@ -271,7 +271,7 @@ def _bias_rows(_q, _qd, _p):
     _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2*th1_dot + th2_dot)
     _tmp26 = _tmp24*th1_dot + _tmp8
     _tmp27 = _tmp0 + 2*th2_dot*(phi_dot + th1_dot)
-    _out_0_0 = -_tmp11*_tmp26 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp22*_tmp27
+    _out_0_0 = _tmp13 * (_tmp14 * m0 * np.cos(phi) - _tmp11) - _tmp11 * _tmp26 - _tmp22 * _tmp27
     _out_1_0 = _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp17*_tmp26 - _tmp23*_tmp27
     _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
@@ -804,10 +804,9 @@ def _kinetic_energy_constants(_p):
     _tmp18 = 1.0/(l*l)
     _k0 = _tmp25 * lc2
     _k1 = 1 / 2 * (_tmp0 + m0)
-    _k2 = -_tmp10
-    _k3 = 2.0 * _tmp10
-    _k4 = J0 + d0 * d0 * m0
-    return (_tmp0, _tmp19, _tmp25, _tmp8, _tmp26, _tmp10, _tmp20, _tmp28, _tmp18, _k0, _k1, _k2, _k3, _k4,)
+    _k2 = 2.0 * _tmp10
+    _k3 = J0 + d0 * d0 * m0
+    return (_tmp0, _tmp19, _tmp25, _tmp8, _tmp26, _tmp10, _tmp20, _tmp28, _tmp18, _k0, _k1, _k2, _k3,)
 
 
 #: (p, _kinetic_energy_constants(p), p's bytes or None) of the latest parameter vector.
@@ -821,7 +820,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _c = _KINETIC_ENERGY_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _KINETIC_ENERGY_CONSTANTS[0] = (_p[:], _kinetic_energy_constants(_p), None)
-    _tmp0, _tmp19, _tmp25, _tmp8, _tmp26, _tmp10, _tmp20, _tmp28, _tmp18, _k0, _k1, _k2, _k3, _k4, = _c[1]
+    _tmp0, _tmp19, _tmp25, _tmp8, _tmp26, _tmp10, _tmp20, _tmp28, _tmp18, _k0, _k1, _k2, _k3, = _c[1]
     _tmp1 = th1 + th2
     _tmp27 = _tmp26*math.sin(_tmp1)
     _tmp9 = u1*(_tmp27 + _tmp8*math.sin(th1))
@@ -833,7 +832,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp32 = 2.0*_tmp9
     _tmp33 = 2.0*_tmp29
     _tmp35 = _tmp28 + _tmp33
-    _out_0_0 = 1 / 2 * th1_dot * (2.0 * _tmp22 * th2_dot + _tmp31 * (_tmp10 * _tmp35 + _tmp24) - _tmp32 + _tmp35 * th1_dot) + 1 / 2 * th2_dot * (_tmp19 * th2_dot - 2.0 * _tmp27 * u1 + _tmp31 * (_tmp10 * _tmp22 + _tmp30)) + _k1 * (u1 * u1) + 1 / 2 * u2 * (_k2 * _tmp32 + u2 * (_tmp0 + _k3 * _tmp24 + _tmp18 * (_k4 + _tmp35)))
+    _out_0_0 = 1 / 2 * th1_dot * (2.0 * _tmp22 * th2_dot + _tmp31 * (_tmp10 * _tmp35 + _tmp24) - _tmp32 + _tmp35 * th1_dot) + 1 / 2 * th2_dot * (_tmp19 * th2_dot - 2.0 * _tmp27 * u1 + _tmp31 * (_tmp10 * _tmp22 + _tmp30)) + _k1 * (u1 * u1) + 1 / 2 * u2 * (u2 * (_tmp0 + _k2 * _tmp24 + _tmp18 * (_k3 + _tmp35)) - _tmp10 * _tmp32)
     return [_out_0_0]
 
 
@@ -862,7 +861,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp32 = 2*_tmp9
     _tmp33 = 2*_tmp29
     _tmp35 = _tmp28 + _tmp33
-    _out_0_0 = 1 / 2 * th1_dot * (2 * _tmp22 * th2_dot + _tmp31 * (_tmp10 * _tmp35 + _tmp24) - _tmp32 + _tmp35 * th1_dot) + 1 / 2 * th2_dot * (_tmp19 * th2_dot - 2 * _tmp27 * u1 + _tmp31 * (_tmp10 * _tmp22 + _tmp30)) + 1 / 2 * (_tmp0 + m0) * u1 ** 2 + 1 / 2 * u2 * (-_tmp10 * _tmp32 + u2 * (_tmp0 + 2 * _tmp10 * _tmp24 + _tmp18 * (J0 + d0 ** 2 * m0 + _tmp35)))
+    _out_0_0 = 1 / 2 * th1_dot * (2 * _tmp22 * th2_dot + _tmp31 * (_tmp10 * _tmp35 + _tmp24) - _tmp32 + _tmp35 * th1_dot) + 1 / 2 * th2_dot * (_tmp19 * th2_dot - 2 * _tmp27 * u1 + _tmp31 * (_tmp10 * _tmp22 + _tmp30)) + 1 / 2 * (_tmp0 + m0) * u1 ** 2 + 1 / 2 * u2 * (u2 * (_tmp0 + 2 * _tmp10 * _tmp24 + _tmp18 * (J0 + d0 ** 2 * m0 + _tmp35)) - _tmp10 * _tmp32)
     return [_out_0_0]
 
 
@@ -1309,7 +1308,7 @@ def linearizing_torque(q, eta, u, p):
 def _observables_constants(_p):
     """The terms of observables that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, l, _, d0, = _p
-    _tmp2 = -d0 + l
+    _tmp2 = l - d0
     return (_tmp2,)
 
 
@@ -1332,10 +1331,10 @@ def _observables_single(_q, _eta, _p):
     _tmp4 = l1*math.cos(_tmp3) + x_F
     _tmp5 = l1*math.sin(_tmp3) + y_F
     _tmp6 = _tmp3 + th2
-    _out_2_0 = -_tmp0*l + x_F
-    _out_3_0 = -_tmp1*l + y_F
-    _out_4_0 = -_tmp0*_tmp2 + x_F
-    _out_5_0 = -_tmp1*_tmp2 + y_F
+    _out_2_0 = x_F - _tmp0 * l
+    _out_3_0 = y_F - _tmp1 * l
+    _out_4_0 = x_F - _tmp0 * _tmp2
+    _out_5_0 = y_F - _tmp1 * _tmp2
     _out_10_0 = _tmp4 + l2*math.cos(_tmp6)
     _out_11_0 = _tmp5 + l2*math.sin(_tmp6)
     _out_13_0 = u2/l
@@ -1351,15 +1350,15 @@ def _observables_rows(_q, _eta, _p):
     _, _, _, _, _, _, l1, l2, _, _, l, r, d0, = _p
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
-    _tmp2 = -d0 + l
+    _tmp2 = l - d0
     _tmp3 = phi + th1
     _tmp4 = l1*np.cos(_tmp3) + x_F
     _tmp5 = l1*np.sin(_tmp3) + y_F
     _tmp6 = _tmp3 + th2
-    _out_2_0 = -_tmp0*l + x_F
-    _out_3_0 = -_tmp1*l + y_F
-    _out_4_0 = -_tmp0*_tmp2 + x_F
-    _out_5_0 = -_tmp1*_tmp2 + y_F
+    _out_2_0 = x_F - _tmp0 * l
+    _out_3_0 = y_F - _tmp1 * l
+    _out_4_0 = x_F - _tmp0 * _tmp2
+    _out_5_0 = y_F - _tmp1 * _tmp2
     _out_10_0 = _tmp4 + l2*np.cos(_tmp6)
     _out_11_0 = _tmp5 + l2*np.sin(_tmp6)
     _out_13_0 = u2/l
@@ -1526,7 +1525,7 @@ def _platform_drift_single(_q, _eta, _p):
     _tmp3 = math.cos(phi)
     _tmp4 = _tmp1*u2
     _out_0_0 = -_tmp4*(_tmp0*u1 + _tmp3*u2)
-    _out_1_0 = _tmp4*(-_tmp0*u2 + _tmp3*u1)
+    _out_1_0 = _tmp4 * (_tmp3 * u1 - _tmp0 * u2)
     return [_out_0_0, _out_1_0]
 
 
@@ -1540,7 +1539,7 @@ def _platform_drift_rows(_q, _eta, _p):
     _tmp3 = np.cos(phi)
     _tmp4 = _tmp1*u2
     _out_0_0 = -_tmp4*(_tmp0*u1 + _tmp3*u2)
-    _out_1_0 = _tmp4*(-_tmp0*u2 + _tmp3*u1)
+    _out_1_0 = _tmp4 * (_tmp3 * u1 - _tmp0 * u2)
     return [_out_0_0, _out_1_0]
 
 
@@ -1844,7 +1843,7 @@ def _task_drift_single(_q, _eta, _p):
     _tmp11 = _tmp5 / _k1 + th1_dot * (_tmp15 + th1_dot)
     _tmp13 = _tmp9 + th2
     _tmp14 = l2*(_tmp11 + th2_dot*(_tmp15 + 2.0*th1_dot + th2_dot))
-    _tmp16 = -_tmp0*_tmp5 + _tmp4*u1*u2
+    _tmp16 = _tmp4 * u1 * u2 - _tmp0 * _tmp5
     _tmp17 = _tmp11*l1
     _out_0_0 = -_tmp7
     _out_1_0 = _tmp1*_tmp16
@@ -1868,7 +1867,7 @@ def _task_drift_rows(_q, _eta, _p):
     _tmp11 = _tmp5/l**2 + th1_dot*(_tmp15 + th1_dot)
     _tmp13 = _tmp9 + th2
     _tmp14 = l2*(_tmp11 + th2_dot*(_tmp15 + 2*th1_dot + th2_dot))
-    _tmp16 = -_tmp0*_tmp5 + _tmp4*u1*u2
+    _tmp16 = _tmp4 * u1 * u2 - _tmp0 * _tmp5
     _tmp17 = _tmp11*l1
     _out_0_0 = -_tmp7
     _out_1_0 = _tmp1*_tmp16
@@ -2145,7 +2144,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _drift_0_0 = -_tmp13
     _drift_1_0 = _tmp2*_tmp87
     _drift_2_0 = -_tmp13 - _tmp19*_tmp85 - _tmp23*_tmp86
-    _drift_3_0 = -_tmp19*_tmp83 + _tmp2*_tmp87 - _tmp23*_tmp84
+    _drift_3_0 = _tmp2 * _tmp87 - _tmp19 * _tmp83 - _tmp23 * _tmp84
     _Mr_0_2 = -_tmp63
     _Mr_0_3 = -_tmp73
     _Mr_1_1 = _tmp16 * (_k2 + _tmp89) + _k3 * _tmp76 + _tmp24
@@ -2167,7 +2166,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s9 = _tmp0*_tmp1
     _s11 = _tmp1*_Phi_3_1
     _s12 = _tmp0*_tmp0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp86 * _s12 + _tmp86 * _s8
+    _s14 = _Phi_2_3 * _s9 - _Phi_2_3 * _s11 - _tmp86 * _s12 + _tmp86 * _s8
     _s15 = _tmp1 * _Phi_2_2 * _Phi_3_1 + _tmp0 * _tmp0 * _tmp67 - _Phi_2_2 * _s9 - _tmp67 * _s8
     _s22 = _tmp0*_tmp86
     _s23 = _Phi_0_1*_tmp1
@@ -2179,8 +2178,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _inv = 1.0/_det
     _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp67 - _Phi_0_1 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp0 * _s0 - _tmp0 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp86 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp86 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
-    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (-_Phi_0_1 * _tmp1 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp86 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (_tmp0 * _s22 - _Phi_0_1 * _tmp1 * _tmp86) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (_Phi_2_2 * _s25 - _Phi_0_1 * _tmp1 * _Phi_2_2))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp88*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
     _Mu_1_0 = _tmp88*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
     _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _tmp89*_uu_2_0 + _tmp81*_uu_3_0
@@ -2255,7 +2254,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _drift_0_0 = -_tmp13
     _drift_1_0 = _tmp2*_tmp87
     _drift_2_0 = -_tmp13 - _tmp19*_tmp85 - _tmp23*_tmp86
-    _drift_3_0 = -_tmp19*_tmp83 + _tmp2*_tmp87 - _tmp23*_tmp84
+    _drift_3_0 = _tmp2 * _tmp87 - _tmp19 * _tmp83 - _tmp23 * _tmp84
     _Mr_0_0 = _tmp24 + m0
     _Mr_0_2 = -_tmp63
     _Mr_0_3 = -_tmp73
@@ -2278,7 +2277,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _s9 = _tmp0*_tmp1
     _s11 = _tmp1*_Phi_3_1
     _s12 = _tmp0*_tmp0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp86 * _s12 + _tmp86 * _s8
+    _s14 = _Phi_2_3 * _s9 - _Phi_2_3 * _s11 - _tmp86 * _s12 + _tmp86 * _s8
     _s15 = _tmp1 * _Phi_2_2 * _Phi_3_1 + _tmp0 * _tmp0 * _tmp67 - _Phi_2_2 * _s9 - _tmp67 * _s8
     _s22 = _tmp0*_tmp86
     _s23 = _Phi_0_1*_tmp1
@@ -2290,8 +2289,8 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _inv = 1.0/_det
     _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_Phi_0_1 * _Phi_2_3 * _tmp67 - _Phi_0_1 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp0 * _s0 - _tmp0 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp86 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_Phi_0_1 * _tmp1 * _tmp86 + _tmp0 * _s22) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
-    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (-_Phi_0_1 * _tmp1 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp0 * _Phi_2_3 * _Phi_3_1 + _Phi_0_1 * _tmp0 * _tmp86 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (_tmp0 * _s22 - _Phi_0_1 * _tmp1 * _tmp86) + _e_3_0 * (_Phi_0_1 * _tmp1 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp67 * _s26 + _tmp67 * _s27) + _e_2_0 * (_Phi_0_1 * _tmp1 * _tmp67 - _tmp67 * _s25) + _e_3_0 * (_Phi_2_2 * _s25 - _Phi_0_1 * _tmp1 * _Phi_2_2))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp88*_uu_1_0 + _Mr_0_2*_uu_2_0 + _Mr_0_3*_uu_3_0
     _Mu_1_0 = _tmp88*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp51*_uu_2_0 + _tmp52*_uu_3_0
     _Mu_2_0 = _Mr_2_0*_uu_0_0 + _tmp51*_uu_1_0 + _tmp89*_uu_2_0 + _tmp81*_uu_3_0

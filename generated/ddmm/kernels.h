@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b20a20c25654c69015fb674ba4c2d42a37b57ecd015994925a34406028e332a5
+// inputs:   sha256:a40865ccb38eac80b6c816be7e6f3c37580909bc6883a75eb8585aa01570bfe4
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

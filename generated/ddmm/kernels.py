@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b20a20c25654c69015fb674ba4c2d42a37b57ecd015994925a34406028e332a5
-# content:  sha256:29c2caa2f7a8f0732d4a904a083cdad4fb75e6160f6174a9147e336a3eae5648
+# inputs:   sha256:a40865ccb38eac80b6c816be7e6f3c37580909bc6883a75eb8585aa01570bfe4
+# content:  sha256:1c068a067d16a214d9d06189038fabed4f824cbe753230358f620b0ee8aee05e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
 Source: paper 001 (planning and model-based control of mobile manipulators), eq. (1)-(27).
@@ -214,7 +214,7 @@ def _bias_constants(_p):
     _tmp20 = l1*m2
     _tmp10 = _tmp20 + lc1*m1
     _tmp21 = lc2*m2
-    _tmp14 = -d0 + l
+    _tmp14 = l - d0
     _k0 = _tmp20 * lc2
     _k1 = _tmp14 * m0
     return (_tmp20, _tmp10, _tmp21, _tmp14, _k0, _k1,)
@@ -246,7 +246,7 @@ def _bias_single(_q, _qd, _p):
     _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2.0*th1_dot + th2_dot)
     _tmp26 = _tmp24*th1_dot + _tmp8
     _tmp27 = _tmp0 + 2.0*th2_dot*(phi_dot + th1_dot)
-    _out_0_0 = -_tmp11 * _tmp26 + _tmp13 * (-_tmp11 + _k1 * math.cos(phi)) - _tmp22 * _tmp27
+    _out_0_0 = _tmp13 * (_k1 * math.cos(phi) - _tmp11) - _tmp11 * _tmp26 - _tmp22 * _tmp27
     _out_1_0 = _tmp13 * (_k1 * math.sin(phi) - _tmp17) - _tmp17 * _tmp26 - _tmp23 * _tmp27
     _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
@@ -267,7 +267,7 @@ def _bias_rows(_q, _qd, _p):
     _tmp22 = _tmp21*np.cos(_tmp2)
     _tmp11 = _tmp10*np.cos(_tmp1) + _tmp22
     _tmp13 = phi_dot**2
-    _tmp14 = -d0 + l
+    _tmp14 = l - d0
     _tmp23 = _tmp21*np.sin(_tmp2)
     _tmp17 = _tmp10*np.sin(_tmp1) + _tmp23
     _tmp24 = 2*phi_dot
@@ -275,7 +275,7 @@ def _bias_rows(_q, _qd, _p):
     _tmp19 = -_tmp25*th2_dot*(_tmp24 + 2*th1_dot + th2_dot)
     _tmp26 = _tmp24*th1_dot + _tmp8
     _tmp27 = _tmp0 + 2*th2_dot*(phi_dot + th1_dot)
-    _out_0_0 = -_tmp11*_tmp26 + _tmp13*(-_tmp11 + _tmp14*m0*np.cos(phi)) - _tmp22*_tmp27
+    _out_0_0 = _tmp13 * (_tmp14 * m0 * np.cos(phi) - _tmp11) - _tmp11 * _tmp26 - _tmp22 * _tmp27
     _out_1_0 = _tmp13*(_tmp14*m0*np.sin(phi) - _tmp17) - _tmp17*_tmp26 - _tmp23*_tmp27
     _out_4_0 = _tmp25*(_tmp13 + _tmp26)
     return [_out_0_0, _out_1_0, _tmp19, _tmp19, _out_4_0]
@@ -603,7 +603,7 @@ def _reduced_mass_matrix_constants(_p):
     _k0 = _tmp0 * lc2
     _tmp45 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _k1 = _tmp3 * (_tmp16 + _tmp45)
-    _k2 = _tmp3 * (-_tmp16 + _tmp45)
+    _k2 = _tmp3 * (_tmp45 - _tmp16)
     _tmp26 = (1/2)*r
     _tmp29 = _tmp4*r
     _tmp30 = _tmp29*l
@@ -632,7 +632,7 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp22 = 2.0*_tmp21
     _tmp23 = _tmp18*_tmp22 + _tmp19*(_tmp17 + _tmp20)
     _tmp24 = _tmp23 + _k1
-    _tmp25 = -_tmp23 + _k2
+    _tmp25 = _k2 - _tmp23
     _tmp27 = _tmp2*_tmp26
     _tmp28 = _tmp26*_tmp9
     _tmp31 = _tmp20*_tmp30
@@ -643,8 +643,8 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp47 = _tmp21 + _tmp43
     _tmp37 = _tmp29*_tmp47
     _tmp38 = -_tmp32 - _tmp37
-    _tmp39 = -_tmp28 + _tmp31
-    _tmp40 = -_tmp27 + _tmp35 + _tmp39
+    _tmp39 = _tmp31 - _tmp28
+    _tmp40 = _tmp35 - _tmp27 + _tmp39
     _tmp41 = _tmp37 + _tmp39
     _tmp48 = _tmp10 + _tmp6
     _out_0_0 = _tmp24 + _tmp48
@@ -685,7 +685,7 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp23 = _tmp18*_tmp22 + _tmp19*(_tmp17 + _tmp20)
     _tmp45 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _tmp24 = _tmp23 + _tmp3*(_tmp16 + _tmp45)
-    _tmp25 = -_tmp23 + _tmp3*(-_tmp16 + _tmp45)
+    _tmp25 = _tmp3 * (_tmp45 - _tmp16) - _tmp23
     _tmp26 = (1/2)*r
     _tmp27 = _tmp2*_tmp26
     _tmp28 = _tmp26*_tmp9
@@ -699,8 +699,8 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp47 = _tmp21 + _tmp43
     _tmp37 = _tmp29*_tmp47
     _tmp38 = -_tmp32 - _tmp37
-    _tmp39 = -_tmp28 + _tmp31
-    _tmp40 = -_tmp27 + _tmp35 + _tmp39
+    _tmp39 = _tmp31 - _tmp28
+    _tmp40 = _tmp35 - _tmp27 + _tmp39
     _tmp41 = _tmp37 + _tmp39
     _tmp48 = _tmp10 + _tmp6
     _out_0_0 = _tmp24 + _tmp48
@@ -783,7 +783,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp43 = _tmp6*l1
     _tmp44 = _tmp2*l + _tmp43
     _tmp9 = _tmp44*_tmp45
-    _tmp10 = -_tmp1 + _tmp9
+    _tmp10 = _tmp9 - _tmp1
     _tmp14 = (th2_dot*th2_dot)
     _tmp24 = _tmp1*_tmp46 + _tmp23*math.cos(th1)
     _tmp25 = _k0 + _tmp24
@@ -804,8 +804,8 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp58 = _tmp43*_tmp46
     _tmp59 = _k2 * _tmp60
     _tmp61 = _tmp52*_tmp55 - th1_dot
-    _out_0_0 = r*(_tmp10*_tmp57*(_tmp14 - _tmp56*_tmp61) + _tmp32*_tmp53 + _tmp51*(-_tmp29 + _tmp60))
-    _out_1_0 = r*(_tmp38*_tmp57*(-_tmp14 + 2.0*_tmp61*th2_dot) + _tmp42*_tmp53 + _tmp51*(-_tmp40 + _tmp60))
+    _out_0_0 = r * (_tmp10 * _tmp57 * (_tmp14 - _tmp56 * _tmp61) + _tmp32 * _tmp53 + _tmp51 * (_tmp60 - _tmp29))
+    _out_1_0 = r * (_tmp38 * _tmp57 * (2.0 * _tmp61 * th2_dot - _tmp14) + _tmp42 * _tmp53 + _tmp51 * (_tmp60 - _tmp40))
     _out_2_0 = _k3 * (_tmp19 * (_tmp29 * _tmp42 - _tmp32 * _tmp40) + _tmp52 * _tmp58 * _tmp62 * th2_dot) - _tmp47 * _tmp59 - _tmp58 * (_tmp14 + _tmp56 * th1_dot)
     _out_3_0 = _tmp46 * (_tmp34 * _tmp43 + _k3 * (_tmp19 * (_tmp10 * _tmp40 + _tmp29 * _tmp38) - _tmp43 * _tmp52 * _tmp62 * th1_dot) - _tmp44 * _tmp59)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
@@ -825,7 +825,7 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp44 = _tmp2*l + _tmp43
     _tmp45 = 2*_tmp4
     _tmp9 = _tmp44*_tmp45
-    _tmp10 = -_tmp1 + _tmp9
+    _tmp10 = _tmp9 - _tmp1
     _tmp14 = th2_dot**2
     _tmp19 = r**2
     _tmp20 = 1/b**2
@@ -854,8 +854,8 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp59 = 2*_tmp50*_tmp60
     _tmp61 = _tmp52*_tmp55 - th1_dot
     _tmp62 = 4*r
-    _out_0_0 = r*(_tmp10*_tmp57*(_tmp14 - _tmp56*_tmp61) + _tmp32*_tmp53 + _tmp51*(-_tmp29 + _tmp60))
-    _out_1_0 = r*(_tmp38*_tmp57*(-_tmp14 + 2*_tmp61*th2_dot) + _tmp42*_tmp53 + _tmp51*(-_tmp40 + _tmp60))
+    _out_0_0 = r * (_tmp10 * _tmp57 * (_tmp14 - _tmp56 * _tmp61) + _tmp32 * _tmp53 + _tmp51 * (_tmp60 - _tmp29))
+    _out_1_0 = r * (_tmp38 * _tmp57 * (2 * _tmp61 * th2_dot - _tmp14) + _tmp42 * _tmp53 + _tmp51 * (_tmp60 - _tmp40))
     _out_2_0 = (1/2)*_tmp4*(_tmp19*(_tmp29*_tmp42 - _tmp32*_tmp40) + _tmp52*_tmp58*_tmp62*th2_dot) - _tmp47*_tmp59 - _tmp58*(_tmp14 + _tmp56*th1_dot)
     _out_3_0 = _tmp46*(_tmp34*_tmp43 + (1/2)*_tmp4*(_tmp19*(_tmp10*_tmp40 + _tmp29*_tmp38) - _tmp43*_tmp52*_tmp62*th1_dot) - _tmp44*_tmp59)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
@@ -944,7 +944,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp47 = math.cos(_tmp10)
     _tmp49 = _k1 * _tmp47
     _tmp15 = _tmp50*(_tmp46 + _tmp49)
-    _tmp18 = _tmp50*(-_tmp46 + _tmp49)
+    _tmp18 = _tmp50 * (_tmp49 - _tmp46)
     _tmp51 = _tmp20*math.cos(th1)
     _tmp52 = 2.0*_tmp45
     _tmp56 = _tmp43 + _tmp52
@@ -954,7 +954,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp54 = _tmp20*math.sin(th1)
     _tmp42 = _k6 * (_tmp46 * _tmp50 + _tmp54)
     _tmp55 = _tmp37*_tmp48
-    _out_0_0 = _k7 * (theta_l_dot * (theta_l_dot * (_tmp33 + _tmp42) + 2.0 * theta_r_dot * (-_tmp30 + _tmp39)) + theta_r_dot * theta_r_dot * (_tmp33 - _tmp42)) + 1 / 2 * th1_dot * (2.0 * _tmp37 * th2_dot + _tmp56 * th1_dot + r * (-theta_l_dot * (_tmp15 + _tmp24 + _tmp54) + theta_r_dot * (_tmp18 + _tmp24 - _tmp54))) + 1 / 2 * th2_dot * (_tmp35 * th2_dot + r * (-theta_l_dot * (_tmp15 + _tmp55) + theta_r_dot * (_tmp18 + _tmp55)))
+    _out_0_0 = _k7 * (theta_l_dot * (theta_l_dot * (_tmp33 + _tmp42) + 2.0 * theta_r_dot * (_tmp39 - _tmp30)) + theta_r_dot * theta_r_dot * (_tmp33 - _tmp42)) + 1 / 2 * th1_dot * (2.0 * _tmp37 * th2_dot + _tmp56 * th1_dot + r * (theta_r_dot * (_tmp18 + _tmp24 - _tmp54) - theta_l_dot * (_tmp15 + _tmp24 + _tmp54))) + 1 / 2 * th2_dot * (_tmp35 * th2_dot + r * (theta_r_dot * (_tmp18 + _tmp55) - theta_l_dot * (_tmp15 + _tmp55)))
     return [_out_0_0]
 
 
@@ -977,7 +977,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp49 = _tmp48 * l * _tmp47
     _tmp50 = lc2*m2
     _tmp15 = _tmp50*(_tmp46 + _tmp49)
-    _tmp18 = _tmp50*(-_tmp46 + _tmp49)
+    _tmp18 = _tmp50 * (_tmp49 - _tmp46)
     _tmp20 = _tmp44 + lc1*m1
     _tmp51 = _tmp20*np.cos(th1)
     _tmp52 = 2*_tmp45
@@ -992,7 +992,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp54 = _tmp20*np.sin(th1)
     _tmp42 = 4*_tmp7*(_tmp46*_tmp50 + _tmp54)
     _tmp55 = _tmp37*_tmp48
-    _out_0_0 = (1/8)*_tmp25*(theta_l_dot*(theta_l_dot*(_tmp33 + _tmp42) + 2*theta_r_dot*(-_tmp30 + _tmp39)) + theta_r_dot**2*(_tmp33 - _tmp42)) + (1/2)*th1_dot*(2*_tmp37*th2_dot + _tmp56*th1_dot + r*(-theta_l_dot*(_tmp15 + _tmp24 + _tmp54) + theta_r_dot*(_tmp18 + _tmp24 - _tmp54))) + (1/2)*th2_dot*(_tmp35*th2_dot + r*(-theta_l_dot*(_tmp15 + _tmp55) + theta_r_dot*(_tmp18 + _tmp55)))
+    _out_0_0 = 1 / 8 * _tmp25 * (theta_l_dot * (theta_l_dot * (_tmp33 + _tmp42) + 2 * theta_r_dot * (_tmp39 - _tmp30)) + theta_r_dot ** 2 * (_tmp33 - _tmp42)) + 1 / 2 * th1_dot * (2 * _tmp37 * th2_dot + _tmp56 * th1_dot + r * (theta_r_dot * (_tmp18 + _tmp24 - _tmp54) - theta_l_dot * (_tmp15 + _tmp24 + _tmp54))) + 1 / 2 * th2_dot * (_tmp35 * th2_dot + r * (theta_r_dot * (_tmp18 + _tmp55) - theta_l_dot * (_tmp15 + _tmp55)))
     return [_out_0_0]
 
 
@@ -1046,7 +1046,7 @@ def _forward_dynamics_constants(_p):
     _tmp95 = 2.0*_tmp94
     _tmp96 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _k0 = _tmp15 * (_tmp28 + _tmp96)
-    _k1 = _tmp15 * (-_tmp28 + _tmp96)
+    _k1 = _tmp15 * (_tmp96 - _tmp28)
     _tmp97 = 2.0*_tmp4
     _tmp98 = _tmp97*l
     _tmp99 = (1/2)*r
@@ -1097,20 +1097,20 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp105 = _tmp47 + _tmp90
     _tmp51 = _tmp102*_tmp105
     _tmp52 = -_tmp46 - _tmp51
-    _tmp53 = _tmp100 * (-_tmp19 + _k2 * _tmp33)
-    _tmp54 = -_tmp104 + _tmp49 + _tmp53
+    _tmp53 = _tmp100 * (_k2 * _tmp33 - _tmp19)
+    _tmp54 = _tmp49 - _tmp104 + _tmp53
     _tmp55 = _tmp51 + _tmp53
     _tmp59 = math.sin(th2)
     _tmp106 = _tmp59*l1
     _tmp107 = _tmp106 + _tmp19*l
     _tmp61 = _tmp107*_tmp97
-    _tmp62 = -_tmp33 + _tmp61
+    _tmp62 = _tmp61 - _tmp33
     _tmp65 = (th2_dot*th2_dot)
     _tmp70 = _k3 + _tmp93
     _tmp73 = (theta_r_dot*theta_r_dot)
     _tmp108 = _tmp103 + _tmp19*_tmp92
     _tmp109 = _tmp108*_tmp98
-    _tmp74 = -_tmp109 + _tmp93
+    _tmp74 = _tmp93 - _tmp109
     _tmp76 = (th1_dot*th1_dot)
     _tmp80 = _tmp33 + _tmp61
     _tmp82 = (theta_l_dot*theta_l_dot)
@@ -1131,14 +1131,14 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp130 = _tmp112*th2_dot
     _tmp125 = _tmp59*_tmp89
     _qdot_0_0 = _tmp99*(theta_l_dot*(_tmp0 + _tmp110) + theta_r_dot*(_tmp0 - _tmp110))
-    _qdot_1_0 = _tmp99*(theta_l_dot*(-_tmp111 + _tmp3) + theta_r_dot*(_tmp111 + _tmp3))
+    _qdot_1_0 = _tmp99 * (theta_l_dot * (_tmp3 - _tmp111) + theta_r_dot * (_tmp111 + _tmp3))
     _qdot_2_0 = _k4 * _tmp112
     _Mr_0_0 = _tmp115 + _tmp41
-    _Mr_1_1 = -_tmp115 + _tmp41
-    _Vr_0_0 = r*(_tmp102*(-_tmp119*_tmp130 + _tmp129*_tmp74) - _tmp116*_tmp74 + _tmp118*(_tmp128 - _tmp73) + _tmp119*_tmp121)
+    _Mr_1_1 = _tmp41 - _tmp115
+    _Vr_0_0 = r * (_tmp102 * (_tmp129 * _tmp74 - _tmp119 * _tmp130) - _tmp116 * _tmp74 + _tmp118 * (_tmp128 - _tmp73) + _tmp119 * _tmp121)
     _Vr_1_0 = r*(_tmp102*(_tmp123*_tmp130 + _tmp129*_tmp83) - _tmp116*_tmp83 + _tmp118*(_tmp128 - _tmp82) - _tmp121*_tmp123)
     _Vr_2_0 = _k5 * _tmp114 * _tmp128 - _tmp120 * _tmp125 + _k6 * (_tmp125 * _tmp127 * _tmp130 + _tmp15 * (_tmp73 * _tmp83 - _tmp74 * _tmp82))
-    _Vr_3_0 = _tmp92 * (_tmp106 * _tmp76 - _tmp107 * _tmp128 * _tmp95 + _k6 * (-_tmp106 * _tmp127 * _tmp129 + _tmp15 * (_tmp62 * _tmp82 + _tmp73 * _tmp80)))
+    _Vr_3_0 = _tmp92 * (_tmp106 * _tmp76 - _tmp107 * _tmp128 * _tmp95 + _k6 * (_tmp15 * (_tmp62 * _tmp82 + _tmp73 * _tmp80) - _tmp106 * _tmp127 * _tmp129))
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
@@ -1203,7 +1203,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp40 = _tmp95*(_tmp90 + _tmp93*l)
     _tmp96 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _tmp41 = _tmp15*(_tmp28 + _tmp96) + _tmp40
-    _tmp42 = _tmp15*(-_tmp28 + _tmp96) - _tmp40
+    _tmp42 = _tmp15 * (_tmp96 - _tmp28) - _tmp40
     _tmp97 = 2*_tmp4
     _tmp98 = _tmp97*l
     _tmp99 = (1/2)*r
@@ -1220,20 +1220,20 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp105 = _tmp47 + _tmp90
     _tmp51 = _tmp102*_tmp105
     _tmp52 = -_tmp46 - _tmp51
-    _tmp53 = _tmp100 * (-_tmp19 + 2 * _tmp4 * l * _tmp33)
-    _tmp54 = -_tmp104 + _tmp49 + _tmp53
+    _tmp53 = _tmp100 * (2 * _tmp4 * l * _tmp33 - _tmp19)
+    _tmp54 = _tmp49 - _tmp104 + _tmp53
     _tmp55 = _tmp51 + _tmp53
     _tmp59 = np.sin(th2)
     _tmp106 = _tmp59*l1
     _tmp107 = _tmp106 + _tmp19*l
     _tmp61 = _tmp107*_tmp97
-    _tmp62 = -_tmp33 + _tmp61
+    _tmp62 = _tmp61 - _tmp33
     _tmp65 = th2_dot**2
     _tmp70 = d0 * m0 + l * (m1 + m2) + _tmp93
     _tmp73 = theta_r_dot**2
     _tmp108 = _tmp103 + _tmp19*_tmp92
     _tmp109 = _tmp108*_tmp98
-    _tmp74 = -_tmp109 + _tmp93
+    _tmp74 = _tmp93 - _tmp109
     _tmp76 = th1_dot**2
     _tmp80 = _tmp33 + _tmp61
     _tmp82 = theta_l_dot**2
@@ -1255,14 +1255,14 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp125 = _tmp59*_tmp89
     _tmp127 = 4*r
     _qdot_0_0 = _tmp99*(theta_l_dot*(_tmp0 + _tmp110) + theta_r_dot*(_tmp0 - _tmp110))
-    _qdot_1_0 = _tmp99*(theta_l_dot*(-_tmp111 + _tmp3) + theta_r_dot*(_tmp111 + _tmp3))
+    _qdot_1_0 = _tmp99 * (theta_l_dot * (_tmp3 - _tmp111) + theta_r_dot * (_tmp111 + _tmp3))
     _qdot_2_0 = -_tmp102*_tmp112
     _Mr_0_0 = _tmp115 + _tmp41
-    _Mr_1_1 = -_tmp115 + _tmp41
-    _Vr_0_0 = r*(_tmp102*(-_tmp119*_tmp130 + _tmp129*_tmp74) - _tmp116*_tmp74 + _tmp118*(_tmp128 - _tmp73) + _tmp119*_tmp121)
+    _Mr_1_1 = _tmp41 - _tmp115
+    _Vr_0_0 = r * (_tmp102 * (_tmp129 * _tmp74 - _tmp119 * _tmp130) - _tmp116 * _tmp74 + _tmp118 * (_tmp128 - _tmp73) + _tmp119 * _tmp121)
     _Vr_1_0 = r*(_tmp102*(_tmp123*_tmp130 + _tmp129*_tmp83) - _tmp116*_tmp83 + _tmp118*(_tmp128 - _tmp82) - _tmp121*_tmp123)
     _Vr_2_0 = -2 * _tmp23 * l * _tmp114 * _tmp128 - _tmp120 * _tmp125 + 1 / 2 * _tmp4 * (_tmp125 * _tmp127 * _tmp130 + _tmp15 * (_tmp73 * _tmp83 - _tmp74 * _tmp82))
-    _Vr_3_0 = _tmp92*(_tmp106*_tmp76 - _tmp107*_tmp128*_tmp95 + (1/2)*_tmp4*(-_tmp106*_tmp127*_tmp129 + _tmp15*(_tmp62*_tmp82 + _tmp73*_tmp80)))
+    _Vr_3_0 = _tmp92 * (_tmp106 * _tmp76 - _tmp107 * _tmp128 * _tmp95 + 1 / 2 * _tmp4 * (_tmp15 * (_tmp62 * _tmp82 + _tmp73 * _tmp80) - _tmp106 * _tmp127 * _tmp129))
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _rhs_2_0 = _tau[2] - _Vr_2_0
@@ -1354,7 +1354,7 @@ def _linearizing_torque_constants(_p):
     _tmp88 = 2.0*_tmp87
     _tmp89 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _k0 = _tmp4 * (_tmp18 + _tmp89)
-    _k1 = _tmp4 * (-_tmp18 + _tmp89)
+    _k1 = _tmp4 * (_tmp89 - _tmp18)
     _tmp90 = 2.0*_tmp5
     _tmp91 = _tmp90*l
     _tmp93 = (1/2)*r
@@ -1391,7 +1391,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp86 = _tmp23*_tmp85 + _tmp84
     _tmp30 = _tmp88*(_tmp83 + _tmp86*l)
     _tmp31 = _tmp30 + _k0
-    _tmp32 = -_tmp30 + _k1
+    _tmp32 = _k1 - _tmp30
     _tmp92 = _tmp23*_tmp91
     _tmp38 = _tmp94*(_tmp9 + _tmp92)
     _tmp95 = _tmp40 + 2.0*_tmp83
@@ -1402,20 +1402,20 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp99 = _tmp39 + _tmp83
     _tmp43 = _tmp96*_tmp99
     _tmp44 = -_tmp38 - _tmp43
-    _tmp45 = _tmp94*(-_tmp9 + _tmp92)
+    _tmp45 = _tmp94 * (_tmp92 - _tmp9)
     _tmp46 = _tmp41 + _tmp45 - _tmp98
     _tmp47 = _tmp43 + _tmp45
     _tmp51 = math.sin(th2)
     _tmp100 = _tmp51*l1
     _tmp101 = _tmp100 + _tmp9*l
     _tmp53 = _tmp101*_tmp90
-    _tmp54 = -_tmp23 + _tmp53
+    _tmp54 = _tmp53 - _tmp23
     _tmp57 = (th2_dot*th2_dot)
     _tmp62 = _k2 + _tmp86
     _tmp65 = (theta_r_dot*theta_r_dot)
     _tmp102 = _tmp85*_tmp9 + _tmp97
     _tmp103 = _tmp102*_tmp91
-    _tmp66 = -_tmp103 + _tmp86
+    _tmp66 = _tmp86 - _tmp103
     _tmp68 = (th1_dot*th1_dot)
     _tmp73 = _tmp23 + _tmp53
     _tmp75 = (theta_l_dot*theta_l_dot)
@@ -1434,11 +1434,11 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp122 = _tmp112*th2_dot
     _tmp117 = _tmp51*_tmp82
     _Mr_0_0 = _tmp105 + _tmp31
-    _Mr_1_1 = -_tmp105 + _tmp31
-    _Vr_0_0 = r*(-_tmp106*_tmp66 + _tmp108*(_tmp120 - _tmp65) + _tmp109*_tmp111 + _tmp96*(-_tmp109*_tmp122 + _tmp121*_tmp66))
-    _Vr_1_0 = r*(-_tmp106*_tmp76 + _tmp108*(_tmp120 - _tmp75) - _tmp111*_tmp115 + _tmp96*(_tmp115*_tmp122 + _tmp121*_tmp76))
+    _Mr_1_1 = _tmp31 - _tmp105
+    _Vr_0_0 = r * (_tmp108 * (_tmp120 - _tmp65) - _tmp106 * _tmp66 + _tmp109 * _tmp111 + _tmp96 * (_tmp121 * _tmp66 - _tmp109 * _tmp122))
+    _Vr_1_0 = r * (_tmp108 * (_tmp120 - _tmp75) - _tmp106 * _tmp76 - _tmp111 * _tmp115 + _tmp96 * (_tmp115 * _tmp122 + _tmp121 * _tmp76))
     _Vr_2_0 = _k3 * _tmp104 * _tmp120 - _tmp110 * _tmp117 + _k4 * (_tmp117 * _tmp119 * _tmp122 + _tmp4 * (_tmp65 * _tmp76 - _tmp66 * _tmp75))
-    _Vr_3_0 = _tmp85 * (_tmp100 * _tmp68 - _tmp101 * _tmp120 * _tmp88 + _k4 * (-_tmp100 * _tmp119 * _tmp121 + _tmp4 * (_tmp54 * _tmp75 + _tmp65 * _tmp73)))
+    _Vr_3_0 = _tmp85 * (_tmp100 * _tmp68 - _tmp101 * _tmp120 * _tmp88 + _k4 * (_tmp4 * (_tmp54 * _tmp75 + _tmp65 * _tmp73) - _tmp100 * _tmp119 * _tmp121))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp32*_u[1] + _tmp42*_u[2] + _tmp44*_u[3]
     _Mu_1_0 = _tmp32*_u[0] + _Mr_1_1*_u[1] + _tmp46*_u[2] + _tmp47*_u[3]
     _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp95*_u[2] + _tmp99*_u[3]
@@ -1479,7 +1479,7 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp30 = _tmp88*(_tmp83 + _tmp86*l)
     _tmp89 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _tmp31 = _tmp30 + _tmp4*(_tmp18 + _tmp89)
-    _tmp32 = -_tmp30 + _tmp4*(-_tmp18 + _tmp89)
+    _tmp32 = _tmp4 * (_tmp89 - _tmp18) - _tmp30
     _tmp90 = 2*_tmp5
     _tmp91 = _tmp90*l
     _tmp92 = _tmp23*_tmp91
@@ -1497,20 +1497,20 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp99 = _tmp39 + _tmp83
     _tmp43 = _tmp96*_tmp99
     _tmp44 = -_tmp38 - _tmp43
-    _tmp45 = _tmp94*(-_tmp9 + _tmp92)
+    _tmp45 = _tmp94 * (_tmp92 - _tmp9)
     _tmp46 = _tmp41 + _tmp45 - _tmp98
     _tmp47 = _tmp43 + _tmp45
     _tmp51 = np.sin(th2)
     _tmp100 = _tmp51*l1
     _tmp101 = _tmp100 + _tmp9*l
     _tmp53 = _tmp101*_tmp90
-    _tmp54 = -_tmp23 + _tmp53
+    _tmp54 = _tmp53 - _tmp23
     _tmp57 = th2_dot**2
     _tmp62 = d0 * m0 + l * (m1 + m2) + _tmp86
     _tmp65 = theta_r_dot**2
     _tmp102 = _tmp85*_tmp9 + _tmp97
     _tmp103 = _tmp102*_tmp91
-    _tmp66 = -_tmp103 + _tmp86
+    _tmp66 = _tmp86 - _tmp103
     _tmp68 = th1_dot**2
     _tmp73 = _tmp23 + _tmp53
     _tmp75 = theta_l_dot**2
@@ -1530,11 +1530,11 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp117 = _tmp51*_tmp82
     _tmp119 = 4*r
     _Mr_0_0 = _tmp105 + _tmp31
-    _Mr_1_1 = -_tmp105 + _tmp31
-    _Vr_0_0 = r*(-_tmp106*_tmp66 + _tmp108*(_tmp120 - _tmp65) + _tmp109*_tmp111 + _tmp96*(-_tmp109*_tmp122 + _tmp121*_tmp66))
-    _Vr_1_0 = r*(-_tmp106*_tmp76 + _tmp108*(_tmp120 - _tmp75) - _tmp111*_tmp115 + _tmp96*(_tmp115*_tmp122 + _tmp121*_tmp76))
+    _Mr_1_1 = _tmp31 - _tmp105
+    _Vr_0_0 = r * (_tmp108 * (_tmp120 - _tmp65) - _tmp106 * _tmp66 + _tmp109 * _tmp111 + _tmp96 * (_tmp121 * _tmp66 - _tmp109 * _tmp122))
+    _Vr_1_0 = r * (_tmp108 * (_tmp120 - _tmp75) - _tmp106 * _tmp76 - _tmp111 * _tmp115 + _tmp96 * (_tmp115 * _tmp122 + _tmp121 * _tmp76))
     _Vr_2_0 = -2 * _tmp13 * l * _tmp104 * _tmp120 - _tmp110 * _tmp117 + 1 / 2 * _tmp5 * (_tmp117 * _tmp119 * _tmp122 + _tmp4 * (_tmp65 * _tmp76 - _tmp66 * _tmp75))
-    _Vr_3_0 = _tmp85*(_tmp100*_tmp68 - _tmp101*_tmp120*_tmp88 + (1/2)*_tmp5*(-_tmp100*_tmp119*_tmp121 + _tmp4*(_tmp54*_tmp75 + _tmp65*_tmp73)))
+    _Vr_3_0 = _tmp85 * (_tmp100 * _tmp68 - _tmp101 * _tmp120 * _tmp88 + 1 / 2 * _tmp5 * (_tmp4 * (_tmp54 * _tmp75 + _tmp65 * _tmp73) - _tmp100 * _tmp119 * _tmp121))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp32*_u[1] + _tmp42*_u[2] + _tmp44*_u[3]
     _Mu_1_0 = _tmp32*_u[0] + _Mr_1_1*_u[1] + _tmp46*_u[2] + _tmp47*_u[3]
     _Mu_2_0 = _tmp42*_u[0] + _tmp46*_u[1] + _tmp95*_u[2] + _tmp99*_u[3]
@@ -1588,7 +1588,7 @@ def linearizing_torque(q, eta, u, p):
 def _observables_constants(_p):
     """The terms of observables that read the parameters alone."""
     _, _, _, _, _, _, _, _, _, _, l, b, r, d0, = _p
-    _tmp6 = -d0 + l
+    _tmp6 = l - d0
     _tmp11 = (1/2)*b
     _k0 = 1 / 2 * r
     return (_tmp6, _tmp11, _k0,)
@@ -1621,15 +1621,15 @@ def _observables_single(_q, _eta, _p):
     _tmp13 = _tmp0*_tmp11
     _out_2_0 = -_tmp2
     _out_3_0 = -_tmp5
-    _out_4_0 = -_tmp0*_tmp6 + x_F
-    _out_5_0 = -_tmp3*_tmp6 + y_F
+    _out_4_0 = x_F - _tmp0 * _tmp6
+    _out_5_0 = y_F - _tmp3 * _tmp6
     _out_10_0 = _tmp8 + l2*math.cos(_tmp10)
     _out_11_0 = _tmp9 + l2*math.sin(_tmp10)
     _out_12_0 = _k0 * (theta_l_dot + theta_r_dot)
-    _out_13_0 = r*(-theta_l_dot + theta_r_dot)/b
+    _out_13_0 = r * (theta_r_dot - theta_l_dot) / b
     _out_16_0 = -_tmp12 - _tmp2
     _out_17_0 = _tmp13 - _tmp4 + y_F
-    _out_18_0 = -_tmp1 + _tmp12 + x_F
+    _out_18_0 = _tmp12 - _tmp1 + x_F
     _out_19_0 = -_tmp13 - _tmp5
     return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp8, _tmp9, _out_10_0, _out_11_0, _out_12_0, _out_13_0, r, _tmp11, _out_16_0, _out_17_0, _out_18_0, _out_19_0]
 
@@ -1645,7 +1645,7 @@ def _observables_rows(_q, _eta, _p):
     _tmp3 = np.sin(phi)
     _tmp4 = _tmp3*l
     _tmp5 = _tmp4 - y_F
-    _tmp6 = -d0 + l
+    _tmp6 = l - d0
     _tmp7 = phi + th1
     _tmp8 = l1*np.cos(_tmp7) + x_F
     _tmp9 = l1*np.sin(_tmp7) + y_F
@@ -1655,15 +1655,15 @@ def _observables_rows(_q, _eta, _p):
     _tmp13 = _tmp0*_tmp11
     _out_2_0 = -_tmp2
     _out_3_0 = -_tmp5
-    _out_4_0 = -_tmp0*_tmp6 + x_F
-    _out_5_0 = -_tmp3*_tmp6 + y_F
+    _out_4_0 = x_F - _tmp0 * _tmp6
+    _out_5_0 = y_F - _tmp3 * _tmp6
     _out_10_0 = _tmp8 + l2*np.cos(_tmp10)
     _out_11_0 = _tmp9 + l2*np.sin(_tmp10)
     _out_12_0 = (1/2)*r*(theta_l_dot + theta_r_dot)
-    _out_13_0 = r*(-theta_l_dot + theta_r_dot)/b
+    _out_13_0 = r * (theta_r_dot - theta_l_dot) / b
     _out_16_0 = -_tmp12 - _tmp2
     _out_17_0 = _tmp13 - _tmp4 + y_F
-    _out_18_0 = -_tmp1 + _tmp12 + x_F
+    _out_18_0 = _tmp12 - _tmp1 + x_F
     _out_19_0 = -_tmp13 - _tmp5
     return [phi, l, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x_F, y_F, _tmp8, _tmp9, _out_10_0, _out_11_0, _out_12_0, _out_13_0, r, _tmp11, _out_16_0, _out_17_0, _out_18_0, _out_19_0]
 
@@ -1731,7 +1731,7 @@ def _platform_output_single(_q, _eta, _p):
     _tmp3 = r*math.sin(phi)
     _tmp5 = _tmp2*_tmp4
     _out_2_0 = _tmp0*_tmp1 + _tmp3*_tmp5
-    _out_3_0 = -_tmp0*_tmp5 + _tmp1*_tmp3
+    _out_3_0 = _tmp1 * _tmp3 - _tmp0 * _tmp5
     return [x_F, y_F, _out_2_0, _out_3_0]
 
 
@@ -1747,7 +1747,7 @@ def _platform_output_rows(_q, _eta, _p):
     _tmp4 = l/b
     _tmp5 = _tmp2*_tmp4
     _out_2_0 = _tmp0*_tmp1 + _tmp3*_tmp5
-    _out_3_0 = -_tmp0*_tmp5 + _tmp1*_tmp3
+    _out_3_0 = _tmp1 * _tmp3 - _tmp0 * _tmp5
     return [x_F, y_F, _out_2_0, _out_3_0]
 
 
@@ -2135,8 +2135,8 @@ def _task_output_single(_q, _eta, _p):
     _tmp24 = _tmp17*_tmp18
     _tmp19 = _tmp24*l
     _tmp13 = _tmp19*_tmp8 + _tmp6*_tmp7
-    _tmp14 = -_tmp19*_tmp6 + _tmp7*_tmp8
-    _tmp15 = -_tmp24 + th1_dot
+    _tmp14 = _tmp7 * _tmp8 - _tmp19 * _tmp6
+    _tmp15 = th1_dot - _tmp24
     _tmp16 = _tmp15 + th2_dot
     _tmp20 = l1*math.cos(_tmp0)
     _tmp21 = l2*math.cos(_tmp2)
@@ -2165,8 +2165,8 @@ def _task_output_rows(_q, _eta, _p):
     _tmp24 = _tmp17*_tmp18
     _tmp19 = _tmp24*l
     _tmp13 = _tmp19*_tmp8 + _tmp6*_tmp7
-    _tmp14 = -_tmp19*_tmp6 + _tmp7*_tmp8
-    _tmp15 = -_tmp24 + th1_dot
+    _tmp14 = _tmp7 * _tmp8 - _tmp19 * _tmp6
+    _tmp15 = th1_dot - _tmp24
     _tmp16 = _tmp15 + th2_dot
     _tmp20 = l1*np.cos(_tmp0)
     _tmp21 = l2*np.cos(_tmp2)
@@ -2262,7 +2262,7 @@ def _task_decoupling_single(_q, _eta, _p):
     _out_2_1 = _k0 * _tmp0 - _tmp15 - _tmp6
     _out_2_2 = -_tmp19
     _out_2_3 = -_tmp14
-    _out_3_0 = -_tmp18 + _k0 * _tmp3 - _tmp9
+    _out_3_0 = _k0 * _tmp3 - _tmp18 - _tmp9
     _out_3_1 = _tmp10 + _tmp18
     return [_tmp7, _out_0_1, 0, 0, _out_1_0, _tmp10, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_3_0, _out_3_1, _tmp20, _tmp17]
 
@@ -2298,7 +2298,7 @@ def _task_decoupling_rows(_q, _eta, _p):
     _out_2_1 = 1 / 2 * r * _tmp0 - _tmp15 - _tmp6
     _out_2_2 = -_tmp19
     _out_2_3 = -_tmp14
-    _out_3_0 = -_tmp18 + 1 / 2 * r * _tmp3 - _tmp9
+    _out_3_0 = 1 / 2 * r * _tmp3 - _tmp18 - _tmp9
     _out_3_1 = _tmp10 + _tmp18
     return [_tmp7, _out_0_1, 0, 0, _out_1_0, _tmp10, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_3_0, _out_3_1, _tmp20, _tmp17]
 
@@ -2379,9 +2379,9 @@ def _task_drift_single(_q, _eta, _p):
     _tmp13 = phi + th1
     _tmp22 = theta_l_dot - theta_r_dot
     _tmp25 = _k1 * _tmp22
-    _tmp15 = _tmp24 + th1_dot*(-_tmp25 + th1_dot)
+    _tmp15 = _tmp24 + th1_dot * (th1_dot - _tmp25)
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2*(-_tmp15 + th2_dot*(_tmp25 - 2.0*th1_dot - th2_dot))
+    _tmp18 = l2 * (th2_dot * (_tmp25 - 2.0 * th1_dot - th2_dot) - _tmp15)
     _tmp23 = _tmp15*l1
     _out_2_0 = _tmp11 + _tmp18*math.cos(_tmp17) - _tmp23*math.cos(_tmp13)
     _out_3_0 = _tmp12 + _tmp18*math.sin(_tmp17) - _tmp23*math.sin(_tmp13)
@@ -2411,9 +2411,9 @@ def _task_drift_rows(_q, _eta, _p):
     _tmp13 = phi + th1
     _tmp22 = theta_l_dot - theta_r_dot
     _tmp25 = 2 * _tmp5 * r * _tmp22
-    _tmp15 = _tmp24 + th1_dot*(-_tmp25 + th1_dot)
+    _tmp15 = _tmp24 + th1_dot * (th1_dot - _tmp25)
     _tmp17 = _tmp13 + th2
-    _tmp18 = l2*(-_tmp15 + th2_dot*(_tmp25 - 2*th1_dot - th2_dot))
+    _tmp18 = l2 * (th2_dot * (_tmp25 - 2 * th1_dot - th2_dot) - _tmp15)
     _tmp23 = _tmp15*l1
     _out_2_0 = _tmp11 + _tmp18*np.cos(_tmp17) - _tmp23*np.cos(_tmp13)
     _out_3_0 = _tmp12 + _tmp18*np.sin(_tmp17) - _tmp23*np.sin(_tmp13)
@@ -2643,8 +2643,7 @@ def _task_linearizing_torque_constants(_p):
     _k6 = _tmp157 * r
     _k7 = -_tmp120
     _k8 = 1 / 2 * _tmp4
-    _k9 = -_tmp119
-    return (_tmp4, _tmp157, _tmp107, _tmp158, _tmp114, _tmp23, _tmp26, _tmp119, _tmp120, _tmp121, _k0, _tmp126, _tmp47, _tmp127, _tmp128, _tmp129, _tmp130, _tmp59, _tmp131, _tmp134, _k1, _tmp136, _k2, _k3, _tmp138, _tmp75, _tmp76, _k4, _tmp156, _k5, _k6, _k7, _k8, _k9,)
+    return (_tmp4, _tmp157, _tmp107, _tmp158, _tmp114, _tmp23, _tmp26, _tmp119, _tmp120, _tmp121, _k0, _tmp126, _tmp47, _tmp127, _tmp128, _tmp129, _tmp130, _tmp59, _tmp131, _tmp134, _k1, _tmp136, _k2, _k3, _tmp138, _tmp75, _tmp76, _k4, _tmp156, _k5, _k6, _k7, _k8,)
 
 
 #: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2659,7 +2658,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
-    _tmp4, _tmp157, _tmp107, _tmp158, _tmp114, _tmp23, _tmp26, _tmp119, _tmp120, _tmp121, _k0, _tmp126, _tmp47, _tmp127, _tmp128, _tmp129, _tmp130, _tmp59, _tmp131, _tmp134, _k1, _tmp136, _k2, _k3, _tmp138, _tmp75, _tmp76, _k4, _tmp156, _k5, _k6, _k7, _k8, _k9, = _c[1]
+    _tmp4, _tmp157, _tmp107, _tmp158, _tmp114, _tmp23, _tmp26, _tmp119, _tmp120, _tmp121, _k0, _tmp126, _tmp47, _tmp127, _tmp128, _tmp129, _tmp130, _tmp59, _tmp131, _tmp134, _k1, _tmp136, _k2, _k3, _tmp138, _tmp75, _tmp76, _k4, _tmp156, _k5, _k6, _k7, _k8, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp3 = math.sin(phi)
     _tmp108 = _tmp107*_tmp3
@@ -2681,18 +2680,18 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp22 = _tmp20 - _tmp21
     _tmp159 = theta_l_dot*theta_r_dot
     _tmp160 = 2.0*_tmp159
-    _tmp118 = -_tmp160 + _tmp20 + _tmp21
+    _tmp118 = _tmp20 - _tmp160 + _tmp21
     _tmp29 = -_tmp118*_tmp120
     _tmp122 = _k0 * _tmp22
     _tmp30 = _tmp0*_tmp29 + _tmp122*_tmp3
-    _tmp31 = -_tmp0*_tmp122 + _tmp29*_tmp3
+    _tmp31 = _tmp29 * _tmp3 - _tmp0 * _tmp122
     _tmp32 = (th1_dot*th1_dot)
     _tmp123 = theta_l_dot - theta_r_dot
     _tmp161 = _tmp114*_tmp123
     _tmp38 = _tmp118*_tmp119 - 2.0*_tmp161*th1_dot + _tmp32
     _tmp40 = (th2_dot*th2_dot)
     _tmp162 = 2.0*th2_dot
-    _tmp125 = -_tmp162*(_tmp161 - th1_dot) + _tmp40
+    _tmp125 = _tmp40 - _tmp162 * (_tmp161 - th1_dot)
     _tmp44 = -_tmp125 - _tmp38
     _tmp45 = math.sin(th1)
     _tmp50 = th1 + th2
@@ -2715,13 +2714,13 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp79 = _tmp114*_tmp142
     _tmp80 = -_tmp74 - _tmp79
     _tmp81 = _tmp138*(_tmp137 - _tmp51)
-    _tmp82 = -_tmp141 + _tmp77 + _tmp81
+    _tmp82 = _tmp77 - _tmp141 + _tmp81
     _tmp83 = _tmp79 + _tmp81
     _tmp87 = math.sin(th2)
     _tmp143 = _tmp87*l1
     _tmp144 = _tmp143 + _tmp51*l
     _tmp89 = _tmp144*_tmp157
-    _tmp90 = -_tmp61 + _tmp89
+    _tmp90 = _tmp89 - _tmp61
     _tmp98 = _k4 + _tmp135
     _tmp145 = _tmp134*_tmp51 + _tmp140
     _tmp146 = _tmp107*_tmp145
@@ -2729,7 +2728,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp103 = _tmp61 + _tmp89
     _tmp105 = _tmp135 + _tmp146
     _tmp147 = _tmp0 - _tmp108
-    _tmp148 = -_tmp110 + _tmp3
+    _tmp148 = _tmp3 - _tmp110
     _tmp149 = _tmp121*_tmp145
     _tmp151 = _tmp119*_tmp98
     _tmp152 = _tmp162*th1_dot + _tmp40
@@ -2739,19 +2738,19 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp165 = _tmp147*_tmp158
     _tmp166 = _tmp148*_tmp158
     _Phi_2_0 = _tmp16 + _tmp8
-    _Phi_2_1 = -_tmp16 + _tmp165
+    _Phi_2_1 = _tmp165 - _tmp16
     _Phi_2_2 = -_tmp113
     _Phi_2_3 = -_tmp112
     _Phi_3_0 = _tmp166 - _tmp19
     _Phi_3_1 = _tmp11 + _tmp19
-    _drift_2_0 = -_tmp115*_tmp38 + _tmp116*_tmp44 + _tmp30
-    _drift_3_0 = -_tmp111*_tmp38 + _tmp112*_tmp44 + _tmp31
+    _drift_2_0 = _tmp116 * _tmp44 - _tmp115 * _tmp38 + _tmp30
+    _drift_3_0 = _tmp112 * _tmp44 - _tmp111 * _tmp38 + _tmp31
     _Mr_0_0 = _tmp149 + _tmp69
-    _Mr_1_1 = -_tmp149 + _tmp69
-    _Vr_0_0 = r*(_tmp151*(_tmp159 - _tmp21) + (1/2)*_tmp152*_tmp153 + _tmp161*(-_tmp153*th2_dot + _tmp99*th1_dot) - 1/2*_tmp32*_tmp99)
+    _Mr_1_1 = _tmp69 - _tmp149
+    _Vr_0_0 = r * (_tmp151 * (_tmp159 - _tmp21) + 1 / 2 * _tmp152 * _tmp153 + _tmp161 * (_tmp99 * th1_dot - _tmp153 * th2_dot) - 1 / 2 * _tmp32 * _tmp99)
     _Vr_1_0 = r * (_k5 * _tmp103 * _tmp125 + 1 / 2 * _tmp105 * (_k6 * _tmp123 * th1_dot - _tmp32) + _tmp151 * (_tmp159 - _tmp20))
     _Vr_2_0 = _k7 * _tmp145 * _tmp160 - _tmp152 * _tmp154 + _k8 * (_tmp154 * _tmp163 * th2_dot + _tmp23 * (_tmp105 * _tmp21 - _tmp20 * _tmp99))
-    _Vr_3_0 = _tmp134 * (_k9 * _tmp144 * _tmp160 + _tmp143 * _tmp32 + _k8 * (-_tmp143 * _tmp163 * th1_dot + _tmp23 * (_tmp103 * _tmp21 + _tmp20 * _tmp90)))
+    _Vr_3_0 = _tmp134 * (_tmp143 * _tmp32 - _tmp119 * _tmp144 * _tmp160 + _k8 * (_tmp23 * (_tmp103 * _tmp21 + _tmp20 * _tmp90) - _tmp143 * _tmp163 * th1_dot))
     _e_0_0 = _v[0] - _tmp30
     _e_1_0 = _v[1] - _tmp31
     _e_2_0 = _v[2] - _drift_2_0
@@ -2764,7 +2763,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s9 = _tmp11*_Phi_3_0
     _s11 = _tmp166*_Phi_3_1
     _s12 = _tmp11*_Phi_2_0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp116 * _s12 + _tmp116 * _s8
+    _s14 = _Phi_2_3 * _s9 - _Phi_2_3 * _s11 - _tmp116 * _s12 + _tmp116 * _s8
     _s15 = _tmp166 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp117 - _Phi_2_2 * _s9 - _tmp117 * _s8
     _s22 = _tmp8*_tmp116
     _s23 = _tmp165*_Phi_3_0
@@ -2776,8 +2775,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _inv = 1.0/_det
     _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_tmp165 * _Phi_2_3 * _tmp117 - _tmp165 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp8 * _s0 - _tmp8 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _tmp165 * _Phi_2_0 * _tmp116 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_tmp165 * _tmp166 * _tmp116 + _tmp11 * _s22) + _e_3_0 * (_tmp165 * _tmp166 * _Phi_2_3 - _Phi_2_3 * _s25))
-    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp117 * _s26 + _tmp117 * _s27) + _e_2_0 * (_tmp165 * _tmp166 * _tmp117 - _tmp117 * _s25) + _e_3_0 * (-_tmp165 * _tmp166 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _tmp165 * _Phi_2_0 * _tmp116 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (_tmp11 * _s22 - _tmp165 * _tmp166 * _tmp116) + _e_3_0 * (_tmp165 * _tmp166 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp117 * _s26 + _tmp117 * _s27) + _e_2_0 * (_tmp165 * _tmp166 * _tmp117 - _tmp117 * _s25) + _e_3_0 * (_Phi_2_2 * _s25 - _tmp165 * _tmp166 * _Phi_2_2))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp70*_uu_1_0 + _tmp78*_uu_2_0 + _tmp80*_uu_3_0
     _Mu_1_0 = _tmp70*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp82*_uu_2_0 + _tmp83*_uu_3_0
     _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp139*_uu_2_0 + _tmp142*_uu_3_0
@@ -2822,21 +2821,21 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp26 = 1/b**2
     _tmp159 = theta_l_dot*theta_r_dot
     _tmp160 = 2*_tmp159
-    _tmp118 = -_tmp160 + _tmp20 + _tmp21
+    _tmp118 = _tmp20 - _tmp160 + _tmp21
     _tmp119 = _tmp23*_tmp26
     _tmp120 = _tmp119*l
     _tmp29 = -_tmp118*_tmp120
     _tmp121 = _tmp23*_tmp4
     _tmp122 = (1/2)*_tmp121*_tmp22
     _tmp30 = _tmp0*_tmp29 + _tmp122*_tmp3
-    _tmp31 = -_tmp0*_tmp122 + _tmp29*_tmp3
+    _tmp31 = _tmp29 * _tmp3 - _tmp0 * _tmp122
     _tmp32 = th1_dot**2
     _tmp123 = theta_l_dot - theta_r_dot
     _tmp161 = _tmp114*_tmp123
     _tmp38 = _tmp118*_tmp119 - 2*_tmp161*th1_dot + _tmp32
     _tmp40 = th2_dot**2
     _tmp162 = 2*th2_dot
-    _tmp125 = -_tmp162*(_tmp161 - th1_dot) + _tmp40
+    _tmp125 = _tmp40 - _tmp162 * (_tmp161 - th1_dot)
     _tmp44 = -_tmp125 - _tmp38
     _tmp45 = np.sin(th1)
     _tmp126 = l1*m2
@@ -2872,13 +2871,13 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp79 = _tmp114*_tmp142
     _tmp80 = -_tmp74 - _tmp79
     _tmp81 = _tmp138*(_tmp137 - _tmp51)
-    _tmp82 = -_tmp141 + _tmp77 + _tmp81
+    _tmp82 = _tmp77 - _tmp141 + _tmp81
     _tmp83 = _tmp79 + _tmp81
     _tmp87 = np.sin(th2)
     _tmp143 = _tmp87*l1
     _tmp144 = _tmp143 + _tmp51*l
     _tmp89 = _tmp144*_tmp157
-    _tmp90 = -_tmp61 + _tmp89
+    _tmp90 = _tmp89 - _tmp61
     _tmp98 = d0 * m0 + l * (m1 + m2) + _tmp135
     _tmp145 = _tmp134*_tmp51 + _tmp140
     _tmp146 = _tmp107*_tmp145
@@ -2886,7 +2885,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp103 = _tmp61 + _tmp89
     _tmp105 = _tmp135 + _tmp146
     _tmp147 = _tmp0 - _tmp108
-    _tmp148 = -_tmp110 + _tmp3
+    _tmp148 = _tmp3 - _tmp110
     _tmp149 = _tmp121*_tmp145
     _tmp151 = _tmp119*_tmp98
     _tmp152 = _tmp162*th1_dot + _tmp40
@@ -2897,19 +2896,19 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp165 = _tmp147*_tmp158
     _tmp166 = _tmp148*_tmp158
     _Phi_2_0 = _tmp16 + _tmp8
-    _Phi_2_1 = -_tmp16 + _tmp165
+    _Phi_2_1 = _tmp165 - _tmp16
     _Phi_2_2 = -_tmp113
     _Phi_2_3 = -_tmp112
     _Phi_3_0 = _tmp166 - _tmp19
     _Phi_3_1 = _tmp11 + _tmp19
-    _drift_2_0 = -_tmp115*_tmp38 + _tmp116*_tmp44 + _tmp30
-    _drift_3_0 = -_tmp111*_tmp38 + _tmp112*_tmp44 + _tmp31
+    _drift_2_0 = _tmp116 * _tmp44 - _tmp115 * _tmp38 + _tmp30
+    _drift_3_0 = _tmp112 * _tmp44 - _tmp111 * _tmp38 + _tmp31
     _Mr_0_0 = _tmp149 + _tmp69
-    _Mr_1_1 = -_tmp149 + _tmp69
-    _Vr_0_0 = r*(_tmp151*(_tmp159 - _tmp21) + (1/2)*_tmp152*_tmp153 + _tmp161*(-_tmp153*th2_dot + _tmp99*th1_dot) - 1/2*_tmp32*_tmp99)
+    _Mr_1_1 = _tmp69 - _tmp149
+    _Vr_0_0 = r * (_tmp151 * (_tmp159 - _tmp21) + 1 / 2 * _tmp152 * _tmp153 + _tmp161 * (_tmp99 * th1_dot - _tmp153 * th2_dot) - 1 / 2 * _tmp32 * _tmp99)
     _Vr_1_0 = r * (-1 / 2 * _tmp134 * _tmp103 * _tmp125 + 1 / 2 * _tmp105 * (_tmp157 * r * _tmp123 * th1_dot - _tmp32) + _tmp151 * (_tmp159 - _tmp20))
     _Vr_2_0 = -_tmp120*_tmp145*_tmp160 - _tmp152*_tmp154 + (1/2)*_tmp4*(_tmp154*_tmp163*th2_dot + _tmp23*(_tmp105*_tmp21 - _tmp20*_tmp99))
-    _Vr_3_0 = _tmp134*(-_tmp119*_tmp144*_tmp160 + _tmp143*_tmp32 + (1/2)*_tmp4*(-_tmp143*_tmp163*th1_dot + _tmp23*(_tmp103*_tmp21 + _tmp20*_tmp90)))
+    _Vr_3_0 = _tmp134 * (_tmp143 * _tmp32 - _tmp119 * _tmp144 * _tmp160 + 1 / 2 * _tmp4 * (_tmp23 * (_tmp103 * _tmp21 + _tmp20 * _tmp90) - _tmp143 * _tmp163 * th1_dot))
     _e_0_0 = _v[0] - _tmp30
     _e_1_0 = _v[1] - _tmp31
     _e_2_0 = _v[2] - _drift_2_0
@@ -2922,7 +2921,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _s9 = _tmp11*_Phi_3_0
     _s11 = _tmp166*_Phi_3_1
     _s12 = _tmp11*_Phi_2_0
-    _s14 = -(_Phi_2_3 * _s11) + _Phi_2_3 * _s9 - _tmp116 * _s12 + _tmp116 * _s8
+    _s14 = _Phi_2_3 * _s9 - _Phi_2_3 * _s11 - _tmp116 * _s12 + _tmp116 * _s8
     _s15 = _tmp166 * _Phi_2_2 * _Phi_3_1 + _tmp11 * _Phi_2_0 * _tmp117 - _Phi_2_2 * _s9 - _tmp117 * _s8
     _s22 = _tmp8*_tmp116
     _s23 = _tmp165*_Phi_3_0
@@ -2934,8 +2933,8 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _inv = 1.0/_det
     _uu_0_0 = _inv * (_e_0_0 * _s6 + _e_1_0 * (_tmp165 * _Phi_2_3 * _tmp117 - _tmp165 * _s0))
     _uu_1_0 = _inv * (_e_0_0 * _s7 + _e_1_0 * (_tmp8 * _s0 - _tmp8 * _s3))
-    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _tmp165 * _Phi_2_0 * _tmp116 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (-_tmp165 * _tmp166 * _tmp116 + _tmp11 * _s22) + _e_3_0 * (_tmp165 * _tmp166 * _Phi_2_3 - _Phi_2_3 * _s25))
-    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp117 * _s26 + _tmp117 * _s27) + _e_2_0 * (_tmp165 * _tmp166 * _tmp117 - _tmp117 * _s25) + _e_3_0 * (-_tmp165 * _tmp166 * _Phi_2_2 + _Phi_2_2 * _s25))
+    _uu_2_0 = _inv * (_e_0_0 * _s14 + _e_1_0 * (_tmp8 * _Phi_2_3 * _Phi_3_1 + _tmp165 * _Phi_2_0 * _tmp116 - _Phi_2_1 * _s22 - _Phi_2_3 * _s23) + _e_2_0 * (_tmp11 * _s22 - _tmp165 * _tmp166 * _tmp116) + _e_3_0 * (_tmp165 * _tmp166 * _Phi_2_3 - _Phi_2_3 * _s25))
+    _uu_3_0 = _inv * (_e_0_0 * _s15 + _e_1_0 * (_Phi_2_2 * _s23 - _Phi_2_2 * _s24 - _tmp117 * _s26 + _tmp117 * _s27) + _e_2_0 * (_tmp165 * _tmp166 * _tmp117 - _tmp117 * _s25) + _e_3_0 * (_Phi_2_2 * _s25 - _tmp165 * _tmp166 * _Phi_2_2))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp70*_uu_1_0 + _tmp78*_uu_2_0 + _tmp80*_uu_3_0
     _Mu_1_0 = _tmp70*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp82*_uu_2_0 + _tmp83*_uu_3_0
     _Mu_2_0 = _tmp78*_uu_0_0 + _tmp82*_uu_1_0 + _tmp139*_uu_2_0 + _tmp142*_uu_3_0
@@ -3012,7 +3011,7 @@ def _task_operational_mass_constants(_p):
     _k0 = _tmp20 * lc2
     _tmp63 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _k1 = _tmp23 * (_tmp35 + _tmp63)
-    _k2 = _tmp23 * (-_tmp35 + _tmp63)
+    _k2 = _tmp23 * (_tmp63 - _tmp35)
     _k3 = 1 / 2 * r
     return (_tmp1, _tmp4, _tmp5, _tmp6, _tmp20, _tmp21, _tmp23, _tmp24, _tmp27, _tmp30, _tmp31, _tmp32, _tmp33, _tmp34, _tmp61, _tmp62, _tmp67, _tmp35, _tmp37, _tmp38, _k0, _tmp63, _k1, _k2, _k3,)
 
@@ -3069,11 +3068,11 @@ def _task_operational_mass_single(_q, _p):
     _tmp65 = _tmp40 + _tmp61
     _tmp53 = _tmp5*_tmp65
     _tmp54 = -_tmp48 - _tmp53
-    _tmp55 = -_tmp46 + _tmp47
-    _tmp56 = -_tmp45 + _tmp51 + _tmp55
+    _tmp55 = _tmp47 - _tmp46
+    _tmp56 = _tmp51 - _tmp45 + _tmp55
     _tmp57 = _tmp53 + _tmp55
     _tmp66 = _tmp25 + _tmp29
-    _JT_0_1 = -_tmp10 + _tmp9
+    _JT_0_1 = _tmp9 - _tmp10
     _JT_0_2 = _tmp15 + _tmp8
     _JT_0_3 = -_tmp10 - _tmp18 + _k3 * _tmp3
     _JT_1_0 = _tmp2 - _tmp7
@@ -3094,7 +3093,7 @@ def _task_operational_mass_single(_q, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _JT_0_1 * _s4 - _JT_0_1 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
     _s24 = _JT_0_2*_tmp60
@@ -3102,11 +3101,11 @@ def _task_operational_mass_single(_q, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _JT_0_1 * _JT_1_0 * _tmp17
     _s33 = _tmp8*_tmp19
     _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
     _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _JT_0_1 * _JT_1_0 * _JT_2_2
     _det = _tmp8 * _s6 + _JT_0_1 * _s7
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp44*_s18 + _tmp52*_s20 + _tmp54*_s23)
@@ -3136,7 +3135,7 @@ def _task_operational_mass_single(_q, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _JT_0_1 * _s4 - _JT_0_1 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
     _s24 = _JT_0_2*_tmp60
@@ -3144,11 +3143,11 @@ def _task_operational_mass_single(_q, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _JT_0_1 * _JT_1_0 * _tmp17
     _s33 = _tmp8*_tmp19
     _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
     _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _JT_0_1 * _JT_1_0 * _JT_2_2
     _det = _tmp8 * _s6 + _JT_0_1 * _s7
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
@@ -3224,7 +3223,7 @@ def _task_operational_mass_rows(_q, _p):
     _tmp42 = _tmp37*_tmp41 + _tmp38*(_tmp36 + _tmp39)
     _tmp63 = (1/4)*m0 + (1/4)*m1 + (1/4)*m2
     _tmp43 = _tmp23*(_tmp35 + _tmp63) + _tmp42
-    _tmp44 = _tmp23*(-_tmp35 + _tmp63) - _tmp42
+    _tmp44 = _tmp23 * (_tmp63 - _tmp35) - _tmp42
     _tmp45 = _tmp1*_tmp22
     _tmp46 = _tmp1*_tmp28
     _tmp47 = _tmp39*_tmp6
@@ -3235,11 +3234,11 @@ def _task_operational_mass_rows(_q, _p):
     _tmp65 = _tmp40 + _tmp61
     _tmp53 = _tmp5*_tmp65
     _tmp54 = -_tmp48 - _tmp53
-    _tmp55 = -_tmp46 + _tmp47
-    _tmp56 = -_tmp45 + _tmp51 + _tmp55
+    _tmp55 = _tmp47 - _tmp46
+    _tmp56 = _tmp51 - _tmp45 + _tmp55
     _tmp57 = _tmp53 + _tmp55
     _tmp66 = _tmp25 + _tmp29
-    _JT_0_1 = -_tmp10 + _tmp9
+    _JT_0_1 = _tmp9 - _tmp10
     _JT_0_2 = _tmp15 + _tmp8
     _JT_0_3 = -_tmp10 - _tmp18 + 1 / 2 * r * _tmp3
     _JT_1_0 = _tmp2 - _tmp7
@@ -3260,7 +3259,7 @@ def _task_operational_mass_rows(_q, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _JT_0_1 * _s4 - _JT_0_1 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
     _s24 = _JT_0_2*_tmp60
@@ -3268,11 +3267,11 @@ def _task_operational_mass_rows(_q, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _JT_0_1 * _JT_1_0 * _tmp17
     _s33 = _tmp8*_tmp19
     _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
     _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _JT_0_1 * _JT_1_0 * _JT_2_2
     _det = _tmp8 * _s6 + _JT_0_1 * _s7
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp44*_s18 + _tmp52*_s20 + _tmp54*_s23)
@@ -3302,7 +3301,7 @@ def _task_operational_mass_rows(_q, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _JT_0_1 * _tmp60 * _JT_3_2 - _JT_0_1 * _s0
     _s19 = _JT_0_2*_tmp17
-    _s20 = -_JT_0_1 * _s2 + _JT_0_1 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _JT_0_1 * _s4 - _JT_0_1 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _JT_0_1 * _JT_1_3 * _JT_2_2 - _JT_0_1 * _s1 + _JT_0_2 * _tmp19 * _tmp60 - _tmp19 * _s22
     _s24 = _JT_0_2*_tmp60
@@ -3310,11 +3309,11 @@ def _task_operational_mass_rows(_q, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _JT_1_0 * _tmp17 - _JT_1_0 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _JT_1_0 * _s22 - _JT_1_0 * _s24
     _s28 = _tmp8*_tmp17
-    _s32 = -_JT_0_1 * _JT_1_0 * _tmp17 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _JT_0_1 * _JT_1_0 * _tmp17
     _s33 = _tmp8*_tmp19
     _s35 = _JT_0_1 * _JT_1_0 * _tmp60 - _tmp60 * _s33
     _s38 = _JT_0_1 * _JT_1_0 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_JT_0_1 * _JT_1_0 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _JT_0_1 * _JT_1_0 * _JT_2_2
     _det = _tmp8 * _s6 + _JT_0_1 * _s7
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
@@ -3403,11 +3402,10 @@ def _task_operational_bias_constants(_p):
     _tmp141 = _tmp129*l
     _tmp142 = _tmp24*_tmp4
     _k5 = 1 / 2 * _tmp142
-    _k6 = -2.0 * _tmp114
+    _k6 = 2.0 * _tmp114
     _tmp161 = 4.0*r
     _k7 = 1 / 2 * _tmp4
-    _k8 = -_tmp129
-    return (_tmp4, _tmp107, _tmp108, _tmp162, _tmp114, _tmp119, _tmp22, _tmp24, _tmp32, _tmp120, _tmp121, _tmp122, _tmp123, _tmp37, _tmp124, _tmp127, _tmp129, _k0, _tmp130, _k1, _k2, _tmp131, _tmp55, _tmp56, _k3, _k4, _tmp141, _tmp142, _k5, _k6, _tmp161, _k7, _k8,)
+    return (_tmp4, _tmp107, _tmp108, _tmp162, _tmp114, _tmp119, _tmp22, _tmp24, _tmp32, _tmp120, _tmp121, _tmp122, _tmp123, _tmp37, _tmp124, _tmp127, _tmp129, _k0, _tmp130, _k1, _k2, _tmp131, _tmp55, _tmp56, _k3, _k4, _tmp141, _tmp142, _k5, _k6, _tmp161, _k7,)
 
 
 #: (p, _task_operational_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3422,7 +3420,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_OPERATIONAL_BIAS_CONSTANTS[0] = (_p[:], _task_operational_bias_constants(_p), None)
-    _tmp4, _tmp107, _tmp108, _tmp162, _tmp114, _tmp119, _tmp22, _tmp24, _tmp32, _tmp120, _tmp121, _tmp122, _tmp123, _tmp37, _tmp124, _tmp127, _tmp129, _k0, _tmp130, _k1, _k2, _tmp131, _tmp55, _tmp56, _k3, _k4, _tmp141, _tmp142, _k5, _k6, _tmp161, _k7, _k8, = _c[1]
+    _tmp4, _tmp107, _tmp108, _tmp162, _tmp114, _tmp119, _tmp22, _tmp24, _tmp32, _tmp120, _tmp121, _tmp122, _tmp123, _tmp37, _tmp124, _tmp127, _tmp129, _k0, _tmp130, _k1, _k2, _tmp131, _tmp55, _tmp56, _k3, _k4, _tmp141, _tmp142, _k5, _k6, _tmp161, _k7, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp3 = math.sin(phi)
     _tmp109 = _tmp108*_tmp3
@@ -3458,14 +3456,14 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp135 = _tmp125 + _tmp55
     _tmp59 = _tmp114*_tmp135
     _tmp60 = -_tmp54 - _tmp59
-    _tmp61 = _tmp131 * (-_tmp28 + _k3 * _tmp41)
-    _tmp62 = -_tmp134 + _tmp57 + _tmp61
+    _tmp61 = _tmp131 * (_k3 * _tmp41 - _tmp28)
+    _tmp62 = _tmp57 - _tmp134 + _tmp61
     _tmp63 = _tmp59 + _tmp61
     _tmp68 = math.sin(th2)
     _tmp136 = _tmp68*l1
     _tmp137 = _tmp136 + _tmp28*l
     _tmp70 = _tmp107*_tmp137
-    _tmp71 = -_tmp41 + _tmp70
+    _tmp71 = _tmp70 - _tmp41
     _tmp73 = (th2_dot*th2_dot)
     _tmp78 = _k4 + _tmp128
     _tmp80 = (theta_r_dot*theta_r_dot)
@@ -3476,19 +3474,19 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp89 = _tmp41 + _tmp70
     _tmp91 = (theta_l_dot*theta_l_dot)
     _tmp93 = _tmp128 + _tmp139
-    _tmp100 = -_tmp80 + _tmp91
+    _tmp100 = _tmp91 - _tmp80
     _tmp163 = theta_l_dot*theta_r_dot
     _tmp164 = 2.0*_tmp163
-    _tmp140 = -_tmp164 + _tmp80 + _tmp91
+    _tmp140 = _tmp80 - _tmp164 + _tmp91
     _tmp101 = -_tmp140*_tmp141
     _tmp143 = _k5 * _tmp100
     _tmp102 = _tmp0*_tmp101 + _tmp143*_tmp3
-    _tmp103 = -_tmp0*_tmp143 + _tmp101*_tmp3
+    _tmp103 = _tmp101 * _tmp3 - _tmp0 * _tmp143
     _tmp144 = theta_l_dot - theta_r_dot
     _tmp165 = _tmp144*th1_dot
-    _tmp104 = _k6 * _tmp165 + _tmp129 * _tmp140 + _tmp84
+    _tmp104 = _tmp129 * _tmp140 - _k6 * _tmp165 + _tmp84
     _tmp106 = -_tmp104 - _tmp73 + 2.0*th2_dot*(_tmp114*_tmp144 - th1_dot)
-    _tmp147 = -_tmp118 + _tmp3
+    _tmp147 = _tmp3 - _tmp118
     _tmp148 = _tmp0 - _tmp109
     _tmp149 = _tmp138*_tmp142
     _tmp150 = (1/2)*_tmp84
@@ -3503,16 +3501,16 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp169 = _tmp148*_tmp162
     _JT_0_2 = _tmp15 + _tmp8
     _JT_0_3 = _tmp168 - _tmp18
-    _JT_1_2 = -_tmp15 + _tmp169
+    _JT_1_2 = _tmp169 - _tmp15
     _JT_1_3 = _tmp18 + _tmp19
     _JT_2_2 = -_tmp113
     _JT_3_2 = -_tmp112
     _Mr_0_0 = _tmp149 + _tmp49
-    _Mr_1_1 = -_tmp149 + _tmp49
-    _Vr_0_0 = r*(_tmp114*(-_tmp153*_tmp166 + _tmp165*_tmp82) - _tmp150*_tmp82 + _tmp152*(_tmp163 - _tmp80) + _tmp153*_tmp155)
+    _Mr_1_1 = _tmp49 - _tmp149
+    _Vr_0_0 = r * (_tmp114 * (_tmp165 * _tmp82 - _tmp153 * _tmp166) - _tmp150 * _tmp82 + _tmp152 * (_tmp163 - _tmp80) + _tmp153 * _tmp155)
     _Vr_1_0 = r*(_tmp114*(_tmp157*_tmp166 + _tmp165*_tmp93) - _tmp150*_tmp93 + _tmp152*(_tmp163 - _tmp91) - _tmp155*_tmp157)
     _Vr_2_0 = -_tmp138 * _tmp141 * _tmp164 - _tmp154 * _tmp159 + _k7 * (_tmp159 * _tmp161 * _tmp166 + _tmp24 * (_tmp80 * _tmp93 - _tmp82 * _tmp91))
-    _Vr_3_0 = _tmp127 * (_k8 * _tmp137 * _tmp164 + _tmp136 * _tmp84 + _k7 * (-_tmp136 * _tmp161 * _tmp165 + _tmp24 * (_tmp71 * _tmp91 + _tmp80 * _tmp89)))
+    _Vr_3_0 = _tmp127 * (_tmp136 * _tmp84 - _tmp129 * _tmp137 * _tmp164 + _k7 * (_tmp24 * (_tmp71 * _tmp91 + _tmp80 * _tmp89) - _tmp136 * _tmp161 * _tmp165))
     _Jdv_2_0 = _tmp102 - _tmp104*_tmp115 + _tmp106*_tmp116
     _Jdv_3_0 = _tmp103 - _tmp104*_tmp111 + _tmp106*_tmp112
     _s0 = _JT_2_2*_tmp116
@@ -3526,7 +3524,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
     _s19 = _JT_0_2*_tmp116
-    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _tmp168 * _s4 - _tmp168 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
@@ -3535,11 +3533,11 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
     _s28 = _tmp8*_tmp116
-    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _tmp168 * _tmp169 * _tmp116
     _s33 = _tmp8*_tmp19
     _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
     _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _tmp168 * _tmp169 * _JT_2_2
     _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp50*_s18 + _tmp58*_s20 + _tmp60*_s23)
@@ -3569,7 +3567,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
     _s19 = _JT_0_2*_tmp116
-    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _tmp168 * _s4 - _tmp168 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
@@ -3578,11 +3576,11 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
     _s28 = _tmp8*_tmp116
-    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _tmp168 * _tmp169 * _tmp116
     _s33 = _tmp8*_tmp19
     _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
     _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _tmp168 * _tmp169 * _JT_2_2
     _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
@@ -3617,10 +3615,10 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s25 = _tmp8*_tmp19
     _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
-    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0) + _Vr_2_0 * (-_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s20))
+    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0) + _Vr_2_0 * (_tmp168 * _s4 - _tmp168 * _s2 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s20))
     _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s20 - _tmp169 * _s21))
-    _a_2_0 = _inv * (_Vr_2_0 * (-_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s22) + _Vr_3_0 * (_tmp168 * _tmp169 * _tmp117 - _tmp117 * _s25))
-    _a_3_0 = _inv * (_Vr_2_0 * (_tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s25))
+    _a_2_0 = _inv * (_Vr_2_0 * (_tmp19 * _s22 - _tmp168 * _tmp169 * _tmp116) + _Vr_3_0 * (_tmp168 * _tmp169 * _tmp117 - _tmp117 * _s25))
+    _a_3_0 = _inv * (_Vr_2_0 * (_tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (_JT_2_2 * _s25 - _tmp168 * _tmp169 * _JT_2_2))
     _b_0_0 = _Mbar_0_0*_tmp102 + _Mbar_0_1*_tmp103 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0
     _b_1_0 = _Mbar_1_0*_tmp102 + _Mbar_1_1*_tmp103 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0
     _b_2_0 = _Mbar_2_0*_tmp102 + _Mbar_2_1*_tmp103 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0
@@ -3693,14 +3691,14 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp135 = _tmp125 + _tmp55
     _tmp59 = _tmp114*_tmp135
     _tmp60 = -_tmp54 - _tmp59
-    _tmp61 = _tmp131 * (-_tmp28 + 2 * _tmp4 * l * _tmp41)
-    _tmp62 = -_tmp134 + _tmp57 + _tmp61
+    _tmp61 = _tmp131 * (2 * _tmp4 * l * _tmp41 - _tmp28)
+    _tmp62 = _tmp57 - _tmp134 + _tmp61
     _tmp63 = _tmp59 + _tmp61
     _tmp68 = np.sin(th2)
     _tmp136 = _tmp68*l1
     _tmp137 = _tmp136 + _tmp28*l
     _tmp70 = _tmp107*_tmp137
-    _tmp71 = -_tmp41 + _tmp70
+    _tmp71 = _tmp70 - _tmp41
     _tmp73 = th2_dot**2
     _tmp78 = d0 * m0 + l * (m1 + m2) + _tmp128
     _tmp80 = theta_r_dot**2
@@ -3711,21 +3709,21 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp89 = _tmp41 + _tmp70
     _tmp91 = theta_l_dot**2
     _tmp93 = _tmp128 + _tmp139
-    _tmp100 = -_tmp80 + _tmp91
+    _tmp100 = _tmp91 - _tmp80
     _tmp163 = theta_l_dot*theta_r_dot
     _tmp164 = 2*_tmp163
-    _tmp140 = -_tmp164 + _tmp80 + _tmp91
+    _tmp140 = _tmp80 - _tmp164 + _tmp91
     _tmp141 = _tmp129*l
     _tmp101 = -_tmp140*_tmp141
     _tmp142 = _tmp24*_tmp4
     _tmp143 = 1 / 2 * _tmp142 * _tmp100
     _tmp102 = _tmp0*_tmp101 + _tmp143*_tmp3
-    _tmp103 = -_tmp0*_tmp143 + _tmp101*_tmp3
+    _tmp103 = _tmp101 * _tmp3 - _tmp0 * _tmp143
     _tmp144 = theta_l_dot - theta_r_dot
     _tmp165 = _tmp144*th1_dot
-    _tmp104 = -2*_tmp114*_tmp165 + _tmp129*_tmp140 + _tmp84
+    _tmp104 = _tmp129 * _tmp140 - 2 * _tmp114 * _tmp165 + _tmp84
     _tmp106 = -_tmp104 - _tmp73 + 2*th2_dot*(_tmp114*_tmp144 - th1_dot)
-    _tmp147 = -_tmp118 + _tmp3
+    _tmp147 = _tmp3 - _tmp118
     _tmp148 = _tmp0 - _tmp109
     _tmp149 = _tmp138*_tmp142
     _tmp150 = (1/2)*_tmp84
@@ -3741,16 +3739,16 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp169 = _tmp148*_tmp162
     _JT_0_2 = _tmp15 + _tmp8
     _JT_0_3 = _tmp168 - _tmp18
-    _JT_1_2 = -_tmp15 + _tmp169
+    _JT_1_2 = _tmp169 - _tmp15
     _JT_1_3 = _tmp18 + _tmp19
     _JT_2_2 = -_tmp113
     _JT_3_2 = -_tmp112
     _Mr_0_0 = _tmp149 + _tmp49
-    _Mr_1_1 = -_tmp149 + _tmp49
-    _Vr_0_0 = r*(_tmp114*(-_tmp153*_tmp166 + _tmp165*_tmp82) - _tmp150*_tmp82 + _tmp152*(_tmp163 - _tmp80) + _tmp153*_tmp155)
+    _Mr_1_1 = _tmp49 - _tmp149
+    _Vr_0_0 = r * (_tmp114 * (_tmp165 * _tmp82 - _tmp153 * _tmp166) - _tmp150 * _tmp82 + _tmp152 * (_tmp163 - _tmp80) + _tmp153 * _tmp155)
     _Vr_1_0 = r*(_tmp114*(_tmp157*_tmp166 + _tmp165*_tmp93) - _tmp150*_tmp93 + _tmp152*(_tmp163 - _tmp91) - _tmp155*_tmp157)
     _Vr_2_0 = -_tmp138*_tmp141*_tmp164 - _tmp154*_tmp159 + (1/2)*_tmp4*(_tmp159*_tmp161*_tmp166 + _tmp24*(_tmp80*_tmp93 - _tmp82*_tmp91))
-    _Vr_3_0 = _tmp127*(-_tmp129*_tmp137*_tmp164 + _tmp136*_tmp84 + (1/2)*_tmp4*(-_tmp136*_tmp161*_tmp165 + _tmp24*(_tmp71*_tmp91 + _tmp80*_tmp89)))
+    _Vr_3_0 = _tmp127 * (_tmp136 * _tmp84 - _tmp129 * _tmp137 * _tmp164 + 1 / 2 * _tmp4 * (_tmp24 * (_tmp71 * _tmp91 + _tmp80 * _tmp89) - _tmp136 * _tmp161 * _tmp165))
     _Jdv_2_0 = _tmp102 - _tmp104*_tmp115 + _tmp106*_tmp116
     _Jdv_3_0 = _tmp103 - _tmp104*_tmp111 + _tmp106*_tmp112
     _s0 = _JT_2_2*_tmp116
@@ -3764,7 +3762,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
     _s19 = _JT_0_2*_tmp116
-    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _tmp168 * _s4 - _tmp168 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
@@ -3773,11 +3771,11 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
     _s28 = _tmp8*_tmp116
-    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _tmp168 * _tmp169 * _tmp116
     _s33 = _tmp8*_tmp19
     _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
     _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _tmp168 * _tmp169 * _JT_2_2
     _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s6 + _tmp50*_s18 + _tmp58*_s20 + _tmp60*_s23)
@@ -3807,7 +3805,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s17 = _JT_0_3*_JT_3_2
     _s18 = _tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0
     _s19 = _JT_0_2*_tmp116
-    _s20 = -_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s19
+    _s20 = _tmp168 * _s4 - _tmp168 * _s2 + _tmp19 * _s17 - _tmp19 * _s19
     _s21 = _JT_0_2*_JT_1_3
     _s22 = _JT_0_3*_JT_2_2
     _s23 = _tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s22
@@ -3816,11 +3814,11 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s26 = _tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17
     _s27 = _tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s22 - _tmp169 * _s24
     _s28 = _tmp8*_tmp116
-    _s32 = -_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s28
+    _s32 = _tmp19 * _s28 - _tmp168 * _tmp169 * _tmp116
     _s33 = _tmp8*_tmp19
     _s35 = _tmp168 * _tmp169 * _tmp117 - _tmp117 * _s33
     _s38 = _tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s33
-    _s39 = -_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s33
+    _s39 = _JT_2_2 * _s33 - _tmp168 * _tmp169 * _JT_2_2
     _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s6 + _Z_0_1*_s18 + _Z_0_2*_s20 + _Z_0_3*_s23)
@@ -3855,10 +3853,10 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s25 = _tmp8*_tmp19
     _det = _tmp8 * _s6 + _tmp168 * _s7
     _inv = 1.0/_det
-    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0) + _Vr_2_0 * (-_tmp168 * _s2 + _tmp168 * _s4 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s20))
+    _a_0_0 = _inv * (_Vr_0_0 * _s6 + _Vr_1_0 * (_tmp168 * _tmp117 * _JT_3_2 - _tmp168 * _s0) + _Vr_2_0 * (_tmp168 * _s4 - _tmp168 * _s2 + _tmp19 * _s17 - _tmp19 * _s18) + _Vr_3_0 * (_tmp168 * _JT_1_3 * _JT_2_2 - _tmp168 * _s1 + _JT_0_2 * _tmp19 * _tmp117 - _tmp19 * _s20))
     _a_1_0 = _inv * (_Vr_0_0 * _s7 + _Vr_1_0 * (_tmp8 * _s0 - _tmp8 * _s3) + _Vr_2_0 * (_tmp8 * _JT_1_3 * _JT_3_2 - _tmp8 * _s4 + _JT_0_2 * _tmp169 * _tmp116 - _tmp169 * _s17) + _Vr_3_0 * (_tmp8 * _s1 - _tmp8 * _s5 + _tmp169 * _s20 - _tmp169 * _s21))
-    _a_2_0 = _inv * (_Vr_2_0 * (-_tmp168 * _tmp169 * _tmp116 + _tmp19 * _s22) + _Vr_3_0 * (_tmp168 * _tmp169 * _tmp117 - _tmp117 * _s25))
-    _a_3_0 = _inv * (_Vr_2_0 * (_tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (-_tmp168 * _tmp169 * _JT_2_2 + _JT_2_2 * _s25))
+    _a_2_0 = _inv * (_Vr_2_0 * (_tmp19 * _s22 - _tmp168 * _tmp169 * _tmp116) + _Vr_3_0 * (_tmp168 * _tmp169 * _tmp117 - _tmp117 * _s25))
+    _a_3_0 = _inv * (_Vr_2_0 * (_tmp168 * _tmp169 * _JT_3_2 - _JT_3_2 * _s25) + _Vr_3_0 * (_JT_2_2 * _s25 - _tmp168 * _tmp169 * _JT_2_2))
     _b_0_0 = _Mbar_0_0*_tmp102 + _Mbar_0_1*_tmp103 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0
     _b_1_0 = _Mbar_1_0*_tmp102 + _Mbar_1_1*_tmp103 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0
     _b_2_0 = _Mbar_2_0*_tmp102 + _Mbar_2_1*_tmp103 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0

@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0c3b7f0fc095083936b800ef0156d107f5421c0ff700e7e0e9c50fd1285e85d5
-# content:  sha256:e4b7f095c2bbf08056bb7b2b2c3331f226511666c7af2f7ea6933dbce6488566
+# inputs:   sha256:ab7948d6826e95598bceb96532faf7700ee33c8871b73d23665db8e463c7699d
+# content:  sha256:6be08bc65333c05a2a3be360edf4274c09f23d1163bfc7df16ddbf5a1cfbefde
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "add17ed863da49d68e5024a747eb43afed513fe8b00c67a0d2c19318020eb752"
+MANIFEST_SHA256 = "93104b92e8946e16364c7a24579e36ebeb503aa1a17e16644a7b37bb4021f2af"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

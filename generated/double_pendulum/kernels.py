@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0c3b7f0fc095083936b800ef0156d107f5421c0ff700e7e0e9c50fd1285e85d5
-# content:  sha256:57f72fe28c4a6fab81f21df088f77e3d08752ea9cd52038c205cdfea87f34c7d
+# inputs:   sha256:ab7948d6826e95598bceb96532faf7700ee33c8871b73d23665db8e463c7699d
+# content:  sha256:7a0582007497563d06077692171c7a0c89773c1c4a39123a89ccf21a561bf392
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -520,7 +520,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _Mr_0_0*_Mr_1_1 - _tmp2*_tmp2
     _inv = 1.0/_det
-    _etad_0_0 = _inv*(-_tmp2*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
+    _etad_0_0 = _inv * (_Mr_1_1 * _rhs_0_0 - _tmp2 * _rhs_1_0)
     _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - _tmp2*_rhs_0_0)
     return [joint1_dot, joint2_dot, _etad_0_0, _etad_1_0]
 
@@ -544,7 +544,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _Mr_0_0*_Mr_1_1 - _tmp2*_tmp2
     _inv = 1.0/_det
-    _etad_0_0 = _inv*(-_tmp2*_rhs_1_0 + _Mr_1_1*_rhs_0_0)
+    _etad_0_0 = _inv * (_Mr_1_1 * _rhs_0_0 - _tmp2 * _rhs_1_0)
     _etad_1_0 = _inv*(_Mr_0_0*_rhs_1_0 - _tmp2*_rhs_0_0)
     return [joint1_dot, joint2_dot, _etad_0_0, _etad_1_0]
 

@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:64e614a9ad3719be9ff3e6c3da22e970dc8fdc8fef114fa25e0e8e4a12d5c34e
+// inputs:   sha256:77e7de83bd296d9c6f881b8c244261c3dd44863eb74330efaf63b49f5af9573e
 // content:  sha256:73e61f8248343ae52dc28981b8bf5fd34dd4820e335a400ce1ec24805b2fe45e
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

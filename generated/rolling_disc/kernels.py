@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8f5a9d94cb1597b606bd429c5b87df5f508607ce1a89924a238c3b4ceea6e561
-# content:  sha256:dc3dd8f5e01c7057335b30393ff266de85bc2fa105e5960da8df0fd117bac8ac
+# inputs:   sha256:4e53495dd3ee07a9de6996fce8692aa2dabd978244f24c9080a073181c8aef4e
+# content:  sha256:552b951d6d68cf8f0f5b2021158bcaf9d6fe339613db5e1f3a7824117027a2db
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
 Source: reference robot of issue 18 (checked against sympy.physics.mechanics' KanesMethod).
@@ -212,7 +212,7 @@ def _bias_single(_q, _qd, _p):
     _tmp9 = _tmp6*psi_dot*theta_dot
     _tmp10 = _tmp6*phi_dot
     _tmp11 = 5.0*psi_dot*math.sin(2.0*theta)
-    _out_0_0 = _tmp8*(-_tmp1*_tmp7 + 2.0*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_0_0 = _tmp8 * (2.0 * _tmp5 * _tmp6 * psi_dot * theta_dot - _tmp1 * _tmp7)
     _out_1_0 = _tmp8*(2.0*_tmp1*_tmp9 + _tmp5*_tmp7)
     _out_2_0 = _k0 * theta_dot * (2.0 * _tmp10 + _tmp11)
     _out_3_0 = _k1 * psi_dot * (4.0 * _tmp10 + _tmp11)
@@ -237,7 +237,7 @@ def _bias_rows(_q, _qd, _p):
     _tmp10 = _tmp6*phi_dot
     _tmp11 = 5*psi_dot*np.sin(2*theta)
     _tmp12 = m*r**2
-    _out_0_0 = _tmp8*(-_tmp1*_tmp7 + 2*_tmp5*_tmp6*psi_dot*theta_dot)
+    _out_0_0 = _tmp8 * (2 * _tmp5 * _tmp6 * psi_dot * theta_dot - _tmp1 * _tmp7)
     _out_1_0 = _tmp8*(2*_tmp1*_tmp9 + _tmp5*_tmp7)
     _out_2_0 = (1/4)*_tmp12*theta_dot*(2*_tmp10 + _tmp11)
     _out_3_0 = -1/8*_tmp12*psi_dot*(4*_tmp10 + _tmp11)
@@ -1201,7 +1201,7 @@ def _observables_single(_q, _eta, _p):
     _, r, _, = _p
     _tmp0 = r*math.sin(theta)
     _out_2_0 = _tmp0*math.sin(psi) + x_c
-    _out_3_0 = -_tmp0*math.cos(psi) + y_c
+    _out_3_0 = y_c - _tmp0 * math.cos(psi)
     return [x_c, y_c, _out_2_0, _out_3_0]
 
 
@@ -1211,7 +1211,7 @@ def _observables_rows(_q, _eta, _p):
     _, r, _, = _p
     _tmp0 = r*np.sin(theta)
     _out_2_0 = _tmp0*np.sin(psi) + x_c
-    _out_3_0 = -_tmp0*np.cos(psi) + y_c
+    _out_3_0 = y_c - _tmp0 * np.cos(psi)
     return [x_c, y_c, _out_2_0, _out_3_0]
 
 

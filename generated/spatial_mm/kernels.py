@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8eeabeca18d573be55df8383a4e2079697dd9367ae0bfe365ccf579f72dbecee
-# content:  sha256:d1d17db0126dbe5d9f64b03df436057fd23c679266f1fd6b067e21689f4a7545
+# inputs:   sha256:2da33229fed631445fdd01ba613ad4aae16cd0bdfe4d13fd26f6d5beb06f7078
+# content:  sha256:6ad59f06919cea9065137b2983b2101b8dd896be3e8e19f02577094d1e20dc0f
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -120,8 +120,8 @@ def _mass_matrix_constants(_p):
     _tmp31 = _tmp8*lc2
     _tmp34 = _tmp28 + _tmp29
     _k1 = 1 / 2 * I1_xx + 1 / 2 * I1_zz + 1 / 2 * I2_xx + 1 / 2 * I2_zz + It_zz + 1 / 2 * _tmp28 + 1 / 2 * _tmp29 + 1 / 2 * _tmp30
-    _k2 = 1 / 2 * (-I1_xx + I1_zz + _tmp34)
-    _k3 = 1 / 2 * (-I2_xx + I2_zz + _tmp30)
+    _k2 = 1 / 2 * (I1_zz - I1_xx + _tmp34)
+    _k3 = 1 / 2 * (I2_zz - I2_xx + _tmp30)
     _k4 = -I1_xy
     _tmp39 = I2_yy + _tmp30
     _k5 = I0_zz + l * l * m0
@@ -149,7 +149,7 @@ def _mass_matrix_single(_q, _p):
     _tmp7 = math.cos(th2)
     _tmp10 = _tmp7*_tmp9
     _tmp11 = _tmp10*_tmp2 + _tmp2*_tmp6
-    _tmp12 = -_tmp11 + _k0 * math.sin(phi)
+    _tmp12 = _k0 * math.sin(phi) - _tmp11
     _tmp13 = -_tmp11
     _tmp14 = math.cos(_tmp1)
     _tmp15 = math.sin(_tmp3)
@@ -193,7 +193,7 @@ def _mass_matrix_rows(_q, _p):
     _tmp9 = _tmp8 + lc1*m1
     _tmp10 = _tmp7*_tmp9
     _tmp11 = _tmp10*_tmp2 + _tmp2*_tmp6
-    _tmp12 = -_tmp11 + l*m0*np.sin(phi)
+    _tmp12 = l * m0 * np.sin(phi) - _tmp11
     _tmp13 = -_tmp11
     _tmp14 = np.cos(_tmp1)
     _tmp15 = np.sin(_tmp3)
@@ -216,7 +216,7 @@ def _mass_matrix_rows(_q, _p):
     _tmp32 = _tmp31*np.cos(th3)
     _tmp33 = _tmp27 + 2*th3
     _tmp34 = _tmp28 + _tmp29
-    _tmp35 = 1 / 2 * I1_xx + 1 / 2 * I1_zz + 1 / 2 * I2_xx + 1 / 2 * I2_zz + It_zz + 1 / 2 * _tmp28 + 1 / 2 * _tmp29 + 1 / 2 * _tmp30 + I1_xz * np.sin(_tmp27) + I2_xz * np.sin(_tmp33) + _tmp31 * np.cos(_tmp27 + th3) + _tmp32 + 1 / 2 * (-I1_xx + I1_zz + _tmp34) * np.cos(_tmp27) + 1 / 2 * (-I2_xx + I2_zz + _tmp30) * np.cos(_tmp33)
+    _tmp35 = 1 / 2 * I1_xx + 1 / 2 * I1_zz + 1 / 2 * I2_xx + 1 / 2 * I2_zz + It_zz + 1 / 2 * _tmp28 + 1 / 2 * _tmp29 + 1 / 2 * _tmp30 + I1_xz * np.sin(_tmp27) + I2_xz * np.sin(_tmp33) + _tmp31 * np.cos(_tmp27 + th3) + _tmp32 + 1 / 2 * (I1_zz - I1_xx + _tmp34) * np.cos(_tmp27) + 1 / 2 * (I2_zz - I2_xx + _tmp30) * np.cos(_tmp33)
     _tmp36 = I2_xy*_tmp15 + I2_yz*_tmp4
     _tmp37 = -I1_xy*_tmp18 - I1_yz*_tmp7 - _tmp36
     _tmp38 = -_tmp36
@@ -264,19 +264,18 @@ def mass_matrix(q, p):
 
 def _bias_constants(_p):
     """The terms of bias that read the parameters alone."""
-    m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, _, l1, lc1, m2, I2_xx, _, I2_zz, _, I2_xz, _, _, lc2, l, _, _, _, = _p
+    m0, _, _, _, _, _, _, _, _, _, _, m1, I1_xx, _, I1_zz, _, I1_xz, _, l1, lc1, m2, I2_xx, _, I2_zz, _, I2_xz, _, _, lc2, l, _, _, _, = _p
     _tmp72 = l1*m2
     _tmp18 = _tmp72 + lc1*m1
     _tmp73 = lc2*m2
-    _tmp42 = -I2_xx + I2_zz + (lc2*lc2)*m2
-    _k0 = -2.0 * I2_xz
+    _tmp42 = I2_zz - I2_xx + lc2 * lc2 * m2
+    _k0 = 2.0 * I2_xz
     _tmp78 = _tmp72*lc2
     _tmp79 = 2.0*_tmp78
-    _k1 = -2.0 * I1_xz
-    _k2 = -I1_xx + I1_zz + l1 * l1 * m2 + lc1 * lc1 * m1
-    _k3 = -I1_xy
-    _k4 = l * m0
-    return (_tmp72, _tmp18, _tmp73, _tmp42, _k0, _tmp78, _tmp79, _k1, _k2, _k3, _k4,)
+    _k1 = 2.0 * I1_xz
+    _k2 = I1_zz - I1_xx + l1 * l1 * m2 + lc1 * lc1 * m1
+    _k3 = l * m0
+    return (_tmp72, _tmp18, _tmp73, _tmp42, _k0, _tmp78, _tmp79, _k1, _k2, _k3,)
 
 
 #: (p, _bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -287,11 +286,11 @@ def _bias_single(_q, _qd, _p):
     """bias for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, th3, = _q
     _, _, phi_dot, th1_dot, th2_dot, th3_dot, = _qd
-    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, I1_yz, _, _, _, _, _, _, I2_xy, _, I2_yz, _, _, _, _, _, _, = _p
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, I1_xy, _, I1_yz, _, _, _, _, _, _, I2_xy, _, I2_yz, _, _, _, _, _, _, = _p
     _c = _BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
-    _tmp72, _tmp18, _tmp73, _tmp42, _k0, _tmp78, _tmp79, _k1, _k2, _k3, _k4, = _c[1]
+    _tmp72, _tmp18, _tmp73, _tmp42, _k0, _tmp78, _tmp79, _k1, _k2, _k3, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = math.sin(_tmp0)
     _tmp3 = th2 + th3
@@ -313,21 +312,21 @@ def _bias_single(_q, _qd, _p):
     _tmp77 = 2.0*th2
     _tmp36 = _tmp77 + 2.0*th3
     _tmp41 = math.sin(_tmp36)
-    _tmp71 = _k0 * math.cos(_tmp36) + _tmp41 * _tmp42
+    _tmp71 = _tmp41 * _tmp42 - _k0 * math.cos(_tmp36)
     _tmp80 = _tmp16*_tmp4*_tmp79 + _tmp71
     _tmp43 = -_tmp80*th3_dot
-    _tmp45 = _k1 * math.cos(_tmp77) + _tmp71 + _tmp79 * math.sin(_tmp77 + th3) + _k2 * math.sin(_tmp77)
+    _tmp45 = _tmp71 - _k1 * math.cos(_tmp77) + _tmp79 * math.sin(_tmp77 + th3) + _k2 * math.sin(_tmp77)
     _tmp63 = phi_dot + th1_dot
     _tmp81 = 2.0*th3_dot
-    _tmp47 = -_tmp15 * _tmp33 + _tmp28 * (_k3 * _tmp16 + I1_yz * _tmp24 - _tmp33) + _tmp43 * _tmp63 - th2_dot * (_tmp33 * _tmp81 + _tmp45 * _tmp63)
+    _tmp47 = _tmp28 * (I1_yz * _tmp24 - I1_xy * _tmp16 - _tmp33) - _tmp15 * _tmp33 + _tmp43 * _tmp63 - th2_dot * (_tmp33 * _tmp81 + _tmp45 * _tmp63)
     _tmp65 = _tmp63*(_tmp25 + _tmp75*_tmp81)
     _tmp66 = _tmp27 + 2.0*phi_dot*th1_dot
     _tmp67 = _tmp15 + _tmp76*th3_dot
     _tmp68 = _tmp54*(_tmp28 + _tmp66) + _tmp67*_tmp74
     _tmp69 = (1/2)*_tmp29 + (1/2)*_tmp66
     _tmp82 = _tmp78*math.sin(th3)
-    _out_0_0 = _tmp1 * _tmp65 + _tmp29 * (-_tmp54 * _tmp9 + _k4 * math.cos(phi)) - _tmp68 * _tmp9
-    _out_1_0 = -_tmp1 * _tmp68 + _tmp29 * (-_tmp1 * _tmp54 + _k4 * math.sin(phi)) - _tmp65 * _tmp9
+    _out_0_0 = _tmp1 * _tmp65 + _tmp29 * (_k3 * math.cos(phi) - _tmp54 * _tmp9) - _tmp68 * _tmp9
+    _out_1_0 = _tmp29 * (_k3 * math.sin(phi) - _tmp1 * _tmp54) - _tmp1 * _tmp68 - _tmp65 * _tmp9
     _out_4_0 = _tmp45*_tmp69 - _tmp67*_tmp82
     _out_5_0 = _tmp28*_tmp82 + _tmp69*_tmp80
     return [_out_0_0, _out_1_0, _tmp47, _tmp47, _out_4_0, _out_5_0]
@@ -362,24 +361,24 @@ def _bias_rows(_q, _qd, _p):
     _tmp77 = 2*th2
     _tmp36 = _tmp77 + 2*th3
     _tmp41 = np.sin(_tmp36)
-    _tmp42 = -I2_xx + I2_zz + lc2**2*m2
-    _tmp71 = -2*I2_xz*np.cos(_tmp36) + _tmp41*_tmp42
+    _tmp42 = I2_zz - I2_xx + lc2 ** 2 * m2
+    _tmp71 = _tmp41 * _tmp42 - 2 * I2_xz * np.cos(_tmp36)
     _tmp78 = _tmp72*lc2
     _tmp79 = 2*_tmp78
     _tmp80 = _tmp16*_tmp4*_tmp79 + _tmp71
     _tmp43 = -_tmp80*th3_dot
-    _tmp45 = -2*I1_xz*np.cos(_tmp77) + _tmp71 + _tmp79*np.sin(_tmp77 + th3) + (-I1_xx + I1_zz + l1**2*m2 + lc1**2*m1)*np.sin(_tmp77)
+    _tmp45 = _tmp71 - 2 * I1_xz * np.cos(_tmp77) + _tmp79 * np.sin(_tmp77 + th3) + (I1_zz - I1_xx + l1 ** 2 * m2 + lc1 ** 2 * m1) * np.sin(_tmp77)
     _tmp63 = phi_dot + th1_dot
     _tmp81 = 2*th3_dot
-    _tmp47 = -_tmp15*_tmp33 + _tmp28*(-I1_xy*_tmp16 + I1_yz*_tmp24 - _tmp33) + _tmp43*_tmp63 - th2_dot*(_tmp33*_tmp81 + _tmp45*_tmp63)
+    _tmp47 = _tmp28 * (I1_yz * _tmp24 - I1_xy * _tmp16 - _tmp33) - _tmp15 * _tmp33 + _tmp43 * _tmp63 - th2_dot * (_tmp33 * _tmp81 + _tmp45 * _tmp63)
     _tmp65 = _tmp63*(_tmp25 + _tmp75*_tmp81)
     _tmp66 = _tmp27 + 2*phi_dot*th1_dot
     _tmp67 = _tmp15 + _tmp76*th3_dot
     _tmp68 = _tmp54*(_tmp28 + _tmp66) + _tmp67*_tmp74
     _tmp69 = (1/2)*_tmp29 + (1/2)*_tmp66
     _tmp82 = _tmp78*np.sin(th3)
-    _out_0_0 = _tmp1*_tmp65 + _tmp29*(-_tmp54*_tmp9 + l*m0*np.cos(phi)) - _tmp68*_tmp9
-    _out_1_0 = -_tmp1*_tmp68 + _tmp29*(-_tmp1*_tmp54 + l*m0*np.sin(phi)) - _tmp65*_tmp9
+    _out_0_0 = _tmp1 * _tmp65 + _tmp29 * (l * m0 * np.cos(phi) - _tmp54 * _tmp9) - _tmp68 * _tmp9
+    _out_1_0 = _tmp29 * (l * m0 * np.sin(phi) - _tmp1 * _tmp54) - _tmp1 * _tmp68 - _tmp65 * _tmp9
     _out_4_0 = _tmp45*_tmp69 - _tmp67*_tmp82
     _out_5_0 = _tmp28*_tmp82 + _tmp69*_tmp80
     return [_out_0_0, _out_1_0, _tmp47, _tmp47, _out_4_0, _out_5_0]
@@ -704,9 +703,9 @@ def _reduced_mass_matrix_constants(_p):
     _tmp88 = (1/2)*I1_xx + (1/2)*I1_zz + (1/2)*I2_xx + (1/2)*I2_zz + It_zz + (1/2)*_tmp100 + _tmp103*(_tmp101 + _tmp102)
     _tmp28 = _tmp16*(I0_zz + _tmp88 + _tmp99*(l*l))
     _tmp104 = _tmp102*m2
-    _tmp29 = -I2_xx + I2_zz + _tmp104
+    _tmp29 = I2_zz - I2_xx + _tmp104
     _tmp35 = _tmp100 + _tmp101*m2
-    _tmp36 = -I1_xx + I1_zz + _tmp35
+    _tmp36 = I1_zz - I1_xx + _tmp35
     _tmp106 = lc2*m2
     _tmp109 = _tmp98*lc2
     _k0 = 2.0 * _tmp109
@@ -716,7 +715,7 @@ def _reduced_mass_matrix_constants(_p):
     _k2 = 1 / 4 * _tmp6
     _k3 = _tmp113 + _tmp123
     _k4 = 4.0 * _tmp16
-    _k5 = -_tmp113 + _tmp123
+    _k5 = _tmp123 - _tmp113
     _k6 = 2.0 * _tmp16
     _tmp114 = _tmp7*r
     _tmp116 = (1/2)*r
@@ -760,24 +759,24 @@ def _reduced_mass_matrix_single(_q, _p):
     _tmp91 = (1/2)*_tmp111 + (1/2)*_tmp112
     _tmp49 = _tmp48 + _k2 * (_k3 + _k4 * _tmp91)
     _tmp92 = -_tmp111 - _tmp112
-    _tmp52 = -_tmp48 + _k2 * (_k5 + _k6 * _tmp92)
+    _tmp52 = _k2 * (_k5 + _k6 * _tmp92) - _tmp48
     _tmp93 = _tmp88 + _tmp89
     _tmp59 = _tmp114*(_tmp108 + _tmp110 + _tmp93)
     _tmp115 = _tmp0*_tmp107
     _tmp94 = _tmp115*_tmp116
-    _tmp60 = -_tmp59 + _k7 * _tmp92 - _tmp94
+    _tmp60 = _k7 * _tmp92 - _tmp59 - _tmp94
     _tmp62 = math.sin(th2)
     _tmp65 = math.sin(_tmp10)
     _tmp95 = I2_xy*_tmp65 + I2_yz*_tmp11
     _tmp117 = _tmp0*l
     _tmp71 = _tmp114*(_tmp106*_tmp117*_tmp65 + _tmp95)
     _tmp118 = _k8 * _tmp41 * _tmp65
-    _tmp72 = -_tmp118 + _tmp71
+    _tmp72 = _tmp71 - _tmp118
     _tmp96 = I1_xy*_tmp62 + I1_yz*_tmp1
     _tmp119 = _tmp3*_tmp62
     _tmp75 = _tmp114*(_tmp117*_tmp119 + _tmp96)
     _tmp120 = _tmp116*_tmp119*_tmp41
-    _tmp76 = -_tmp120 + _tmp72 + _tmp75
+    _tmp76 = _tmp72 - _tmp120 + _tmp75
     _tmp77 = _tmp114*_tmp91 + _tmp59 - _tmp94
     _tmp78 = _tmp118 + _tmp71
     _tmp79 = -_tmp120 - _tmp75 - _tmp78
@@ -818,12 +817,12 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp88 = (1/2)*I1_xx + (1/2)*I1_zz + (1/2)*I2_xx + (1/2)*I2_zz + It_zz + (1/2)*_tmp100 + _tmp103*(_tmp101 + _tmp102)
     _tmp28 = _tmp16*(I0_zz + _tmp88 + _tmp99*l**2)
     _tmp104 = _tmp102*m2
-    _tmp29 = -I2_xx + I2_zz + _tmp104
+    _tmp29 = I2_zz - I2_xx + _tmp104
     _tmp105 = 2*th2
     _tmp31 = _tmp105 + 2*th3
     _tmp32 = np.cos(_tmp31)
     _tmp35 = _tmp100 + _tmp101*m2
-    _tmp36 = -I1_xx + I1_zz + _tmp35
+    _tmp36 = I1_zz - I1_xx + _tmp35
     _tmp37 = np.cos(_tmp105)
     _tmp41 = np.cos(th1)
     _tmp89 = I1_xz*np.sin(_tmp105) + I2_xz*np.sin(_tmp31)
@@ -841,26 +840,26 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp123 = _tmp99 + m0
     _tmp49 = _tmp48 + (1/4)*_tmp6*(_tmp113 + _tmp123 + 4*_tmp16*_tmp91)
     _tmp92 = -_tmp111 - _tmp112
-    _tmp52 = -_tmp48 + (1/4)*_tmp6*(-_tmp113 + _tmp123 + 2*_tmp16*_tmp92)
+    _tmp52 = 1 / 4 * _tmp6 * (_tmp123 - _tmp113 + 2 * _tmp16 * _tmp92) - _tmp48
     _tmp93 = _tmp88 + _tmp89
     _tmp114 = _tmp7*r
     _tmp59 = _tmp114*(_tmp108 + _tmp110 + _tmp93)
     _tmp115 = _tmp0*_tmp107
     _tmp116 = (1/2)*r
     _tmp94 = _tmp115*_tmp116
-    _tmp60 = -_tmp59 + 1 / 2 * _tmp7 * r * _tmp92 - _tmp94
+    _tmp60 = 1 / 2 * _tmp7 * r * _tmp92 - _tmp59 - _tmp94
     _tmp62 = np.sin(th2)
     _tmp65 = np.sin(_tmp10)
     _tmp95 = I2_xy*_tmp65 + I2_yz*_tmp11
     _tmp117 = _tmp0*l
     _tmp71 = _tmp114*(_tmp106*_tmp117*_tmp65 + _tmp95)
     _tmp118 = _tmp103 * lc2 * r * _tmp41 * _tmp65
-    _tmp72 = -_tmp118 + _tmp71
+    _tmp72 = _tmp71 - _tmp118
     _tmp96 = I1_xy*_tmp62 + I1_yz*_tmp1
     _tmp119 = _tmp3*_tmp62
     _tmp75 = _tmp114*(_tmp117*_tmp119 + _tmp96)
     _tmp120 = _tmp116*_tmp119*_tmp41
-    _tmp76 = -_tmp120 + _tmp72 + _tmp75
+    _tmp76 = _tmp72 - _tmp120 + _tmp75
     _tmp77 = _tmp114*_tmp91 + _tmp59 - _tmp94
     _tmp78 = _tmp118 + _tmp71
     _tmp79 = -_tmp120 - _tmp75 - _tmp78
@@ -928,13 +927,13 @@ def _reduced_bias_constants(_p):
     _tmp36 = 1.0/(b*b)
     _tmp204 = 2.0*l
     _k0 = _tmp204 * (m1 + m2 + mt)
-    _tmp59 = -I2_xx + I2_zz + (lc2*lc2)*m2
-    _k1 = -2.0 * I2_xz
+    _tmp59 = I2_zz - I2_xx + lc2 * lc2 * m2
+    _k1 = 2.0 * I2_xz
     _k2 = _tmp191 * l
     _tmp210 = _tmp196*lc2
-    _tmp93 = -I1_xx + I1_zz + (l1*l1)*m2 + (lc1*lc1)*m1
+    _tmp93 = I1_zz - I1_xx + l1 * l1 * m2 + lc1 * lc1 * m1
     _k3 = _tmp22 * l
-    _k4 = -2.0 * I1_xz
+    _k4 = 2.0 * I1_xz
     _tmp217 = (1/2)*_tmp7
     _k5 = 1 / 2 * _tmp34
     _k6 = _tmp34 * _tmp36
@@ -962,7 +961,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp10 = math.sin(th1)
     _tmp190 = I2_yz*_tmp6
     _tmp192 = _tmp10*l
-    _tmp15 = _tmp193*(-_tmp190 + _tmp2*(I2_xy + _tmp191*_tmp192))
+    _tmp15 = _tmp193 * (_tmp2 * (I2_xy + _tmp191 * _tmp192) - _tmp190)
     _tmp194 = _tmp191*_tmp2
     _tmp195 = _tmp0*_tmp194
     _tmp16 = _tmp15 - _tmp195
@@ -989,7 +988,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp205 = 2.0*th2
     _tmp57 = _tmp205 + 2.0*th3
     _tmp58 = math.sin(_tmp57)
-    _tmp184 = _k1 * math.cos(_tmp57) + _tmp58 * _tmp59
+    _tmp184 = _tmp58 * _tmp59 - _k1 * math.cos(_tmp57)
     _tmp206 = _tmp191*_tmp6
     _tmp207 = _tmp0*_tmp204
     _tmp155 = _tmp184 + _tmp206*_tmp207
@@ -1003,7 +1002,7 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp79 = math.sin(_tmp39)
     _tmp157 = _k2 * (_tmp77 + _tmp79)
     _tmp80 = _tmp193*(_tmp157 + _tmp184)
-    _tmp81 = -_tmp203 + _tmp80
+    _tmp81 = _tmp80 - _tmp203
     _tmp83 = _tmp210*math.sin(_tmp205 + th3)
     _tmp211 = _tmp210*math.sin(th3)
     _tmp160 = _tmp211 + _tmp83
@@ -1012,16 +1011,16 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp92 = math.sin(_tmp205)
     _tmp103 = math.sin(_tmp37)
     _tmp105 = math.sin(_tmp42)
-    _tmp161 = _k3 * (-_tmp103 + _tmp105)
-    _tmp162 = _k4 * math.cos(_tmp205) + 2.0 * _tmp83 + _tmp92 * _tmp93
+    _tmp161 = _k3 * (_tmp105 - _tmp103)
+    _tmp162 = 2.0 * _tmp83 - _k4 * math.cos(_tmp205) + _tmp92 * _tmp93
     _tmp106 = _tmp193*(_tmp161 + _tmp162)
     _tmp107 = _tmp106 - _tmp202 + _tmp41 + _tmp81
     _tmp109 = -_tmp15 - _tmp195
     _tmp110 = _tmp0*_tmp142 + _tmp197*_tmp198
     _tmp111 = _tmp110 + _tmp194*_tmp198
     _tmp112 = (theta_l_dot*theta_l_dot)
-    _tmp115 = -_tmp208 + _tmp209
-    _tmp116 = -_tmp201 + _tmp80
+    _tmp115 = _tmp209 - _tmp208
+    _tmp116 = _tmp80 - _tmp201
     _tmp117 = _tmp116 + _tmp203 + _tmp212
     _tmp119 = _tmp106 + _tmp116 - _tmp200 + _tmp46
     _tmp121 = I2_xy*_tmp2 - _tmp190
@@ -1051,10 +1050,10 @@ def _reduced_bias_single(_q, _eta, _p):
     _tmp230 = _tmp184 + 2.0*_tmp226
     _tmp231 = 4.0*_tmp218*th1_dot
     _out_0_0 = r*(_tmp16*_tmp215 - _tmp169*_tmp219 - _tmp216*_tmp27 + _tmp221*(_tmp234 - _tmp51) + _tmp223*(_tmp16 - _tmp197*_tmp199 + _tmp222) + th1_dot*(th2_dot*(_tmp224 + _tmp225 + _tmp69) + th3_dot*(_tmp227 + _tmp69)))
-    _out_1_0 = r*(_tmp109*_tmp215 - _tmp111*_tmp216 + _tmp177*_tmp219 + _tmp221*(-_tmp112 + _tmp234) + _tmp223*(-_tmp110 - _tmp15 - _tmp222) + th1_dot*(th2_dot*(_tmp115 - _tmp224 + _tmp225) + th3_dot*(_tmp115 - _tmp227)))
+    _out_1_0 = r * (_tmp109 * _tmp215 - _tmp111 * _tmp216 + _tmp177 * _tmp219 + _tmp221 * (_tmp234 - _tmp112) + _tmp223 * (-_tmp110 - _tmp15 - _tmp222) + th1_dot * (th2_dot * (_tmp115 - _tmp224 + _tmp225) + th3_dot * (_tmp115 - _tmp227)))
     _out_2_0 = -_tmp10*_tmp142*_tmp204*_tmp228 - _tmp121*_tmp164 + _tmp217*(2.0*_tmp218*(_tmp127*th3_dot + _tmp229) + _tmp34*(_tmp111*_tmp51 - _tmp112*_tmp27)) + _tmp74*(-_tmp121 - _tmp156) + th1_dot*(-_tmp229 - _tmp230*th3_dot)
-    _out_3_0 = _tmp129*_tmp216 - _tmp164*_tmp211 - _tmp228*(_tmp129 + _tmp157 + _tmp161) + _tmp232*(-_tmp129*_tmp231 + _tmp34*(_tmp107*_tmp112 + _tmp119*_tmp51))
-    _out_4_0 = _tmp211*_tmp74 + _tmp216*_tmp230 - _tmp228*(_tmp127 + _tmp157) + _tmp232*(-_tmp127*_tmp231 + _tmp34*(_tmp112*_tmp86 + _tmp117*_tmp51))
+    _out_3_0 = _tmp129 * _tmp216 - _tmp164 * _tmp211 - _tmp228 * (_tmp129 + _tmp157 + _tmp161) + _tmp232 * (_tmp34 * (_tmp107 * _tmp112 + _tmp119 * _tmp51) - _tmp129 * _tmp231)
+    _out_4_0 = _tmp211 * _tmp74 + _tmp216 * _tmp230 - _tmp228 * (_tmp127 + _tmp157) + _tmp232 * (_tmp34 * (_tmp112 * _tmp86 + _tmp117 * _tmp51) - _tmp127 * _tmp231)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
@@ -1073,7 +1072,7 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp191 = lc2*m2
     _tmp192 = _tmp10*l
     _tmp193 = 2*_tmp7
-    _tmp15 = _tmp193*(-_tmp190 + _tmp2*(I2_xy + _tmp191*_tmp192))
+    _tmp15 = _tmp193 * (_tmp2 * (I2_xy + _tmp191 * _tmp192) - _tmp190)
     _tmp194 = _tmp191*_tmp2
     _tmp195 = _tmp0*_tmp194
     _tmp16 = _tmp15 - _tmp195
@@ -1105,8 +1104,8 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp205 = 2*th2
     _tmp57 = _tmp205 + 2*th3
     _tmp58 = np.sin(_tmp57)
-    _tmp59 = -I2_xx + I2_zz + lc2**2*m2
-    _tmp184 = -2*I2_xz*np.cos(_tmp57) + _tmp58*_tmp59
+    _tmp59 = I2_zz - I2_xx + lc2 ** 2 * m2
+    _tmp184 = _tmp58 * _tmp59 - 2 * I2_xz * np.cos(_tmp57)
     _tmp206 = _tmp191*_tmp6
     _tmp207 = _tmp0*_tmp204
     _tmp155 = _tmp184 + _tmp206*_tmp207
@@ -1120,7 +1119,7 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp79 = np.sin(_tmp39)
     _tmp157 = _tmp191*l*(_tmp77 + _tmp79)
     _tmp80 = _tmp193*(_tmp157 + _tmp184)
-    _tmp81 = -_tmp203 + _tmp80
+    _tmp81 = _tmp80 - _tmp203
     _tmp210 = _tmp196*lc2
     _tmp83 = _tmp210*np.sin(_tmp205 + th3)
     _tmp211 = _tmp210*np.sin(th3)
@@ -1128,19 +1127,19 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp212 = _tmp160*_tmp193
     _tmp86 = _tmp201 + _tmp212 + _tmp81
     _tmp92 = np.sin(_tmp205)
-    _tmp93 = -I1_xx + I1_zz + l1**2*m2 + lc1**2*m1
+    _tmp93 = I1_zz - I1_xx + l1 ** 2 * m2 + lc1 ** 2 * m1
     _tmp103 = np.sin(_tmp37)
     _tmp105 = np.sin(_tmp42)
-    _tmp161 = _tmp22*l*(-_tmp103 + _tmp105)
-    _tmp162 = -2*I1_xz*np.cos(_tmp205) + 2*_tmp83 + _tmp92*_tmp93
+    _tmp161 = _tmp22 * l * (_tmp105 - _tmp103)
+    _tmp162 = 2 * _tmp83 - 2 * I1_xz * np.cos(_tmp205) + _tmp92 * _tmp93
     _tmp106 = _tmp193*(_tmp161 + _tmp162)
     _tmp107 = _tmp106 - _tmp202 + _tmp41 + _tmp81
     _tmp109 = -_tmp15 - _tmp195
     _tmp110 = _tmp0*_tmp142 + _tmp197*_tmp198
     _tmp111 = _tmp110 + _tmp194*_tmp198
     _tmp112 = theta_l_dot**2
-    _tmp115 = -_tmp208 + _tmp209
-    _tmp116 = -_tmp201 + _tmp80
+    _tmp115 = _tmp209 - _tmp208
+    _tmp116 = _tmp80 - _tmp201
     _tmp117 = _tmp116 + _tmp203 + _tmp212
     _tmp119 = _tmp106 + _tmp116 - _tmp200 + _tmp46
     _tmp121 = I2_xy*_tmp2 - _tmp190
@@ -1172,10 +1171,10 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp231 = 4*_tmp218*th1_dot
     _tmp232 = (1/4)*_tmp7
     _out_0_0 = r*(_tmp16*_tmp215 - _tmp169*_tmp219 - _tmp216*_tmp27 + _tmp221*(_tmp234 - _tmp51) + _tmp223*(_tmp16 - _tmp197*_tmp199 + _tmp222) + th1_dot*(th2_dot*(_tmp224 + _tmp225 + _tmp69) + th3_dot*(_tmp227 + _tmp69)))
-    _out_1_0 = r*(_tmp109*_tmp215 - _tmp111*_tmp216 + _tmp177*_tmp219 + _tmp221*(-_tmp112 + _tmp234) + _tmp223*(-_tmp110 - _tmp15 - _tmp222) + th1_dot*(th2_dot*(_tmp115 - _tmp224 + _tmp225) + th3_dot*(_tmp115 - _tmp227)))
+    _out_1_0 = r * (_tmp109 * _tmp215 - _tmp111 * _tmp216 + _tmp177 * _tmp219 + _tmp221 * (_tmp234 - _tmp112) + _tmp223 * (-_tmp110 - _tmp15 - _tmp222) + th1_dot * (th2_dot * (_tmp115 - _tmp224 + _tmp225) + th3_dot * (_tmp115 - _tmp227)))
     _out_2_0 = -_tmp10*_tmp142*_tmp204*_tmp228 - _tmp121*_tmp164 + _tmp217*(2*_tmp218*(_tmp127*th3_dot + _tmp229) + _tmp34*(_tmp111*_tmp51 - _tmp112*_tmp27)) + _tmp74*(-_tmp121 - _tmp156) + th1_dot*(-_tmp229 - _tmp230*th3_dot)
-    _out_3_0 = _tmp129*_tmp216 - _tmp164*_tmp211 - _tmp228*(_tmp129 + _tmp157 + _tmp161) + _tmp232*(-_tmp129*_tmp231 + _tmp34*(_tmp107*_tmp112 + _tmp119*_tmp51))
-    _out_4_0 = _tmp211*_tmp74 + _tmp216*_tmp230 - _tmp228*(_tmp127 + _tmp157) + _tmp232*(-_tmp127*_tmp231 + _tmp34*(_tmp112*_tmp86 + _tmp117*_tmp51))
+    _out_3_0 = _tmp129 * _tmp216 - _tmp164 * _tmp211 - _tmp228 * (_tmp129 + _tmp157 + _tmp161) + _tmp232 * (_tmp34 * (_tmp107 * _tmp112 + _tmp119 * _tmp51) - _tmp129 * _tmp231)
+    _out_4_0 = _tmp211 * _tmp74 + _tmp216 * _tmp230 - _tmp228 * (_tmp127 + _tmp157) + _tmp232 * (_tmp34 * (_tmp112 * _tmp86 + _tmp117 * _tmp51) - _tmp127 * _tmp231)
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
 
 
@@ -1230,9 +1229,9 @@ def _kinetic_energy_constants(_p):
     _tmp112 = l1*m2
     _tmp31 = _tmp112 + lc1*m1
     _tmp37 = I2_zz + _tmp105
-    _k0 = -I2_xx + _tmp37
+    _k0 = _tmp37 - I2_xx
     _tmp39 = I1_zz + _tmp17
-    _k1 = -I1_xx + _tmp39
+    _k1 = _tmp39 - I1_xx
     _tmp89 = I1_xx + I2_xx + 2.0*It_zz
     _tmp43 = _tmp37 + _tmp39 + _tmp89
     _tmp115 = _tmp112*lc2
@@ -1279,7 +1278,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp25 = _tmp110*(_tmp106 + _tmp6*(I2_xy + _tmp108*_tmp109))
     _tmp111 = _tmp109*_tmp18*_tmp6
     _tmp26 = _tmp111 + _tmp25
-    _tmp29 = -_tmp111 + _tmp25
+    _tmp29 = _tmp25 - _tmp111
     _tmp113 = I1_yz*_tmp13
     _tmp34 = _tmp110*(_tmp11*(I1_xy + _tmp108*_tmp31) + _tmp113)
     _tmp114 = 2.0*th2
@@ -1312,7 +1311,7 @@ def _kinetic_energy_single(_q, _eta, _p):
     _tmp122 = _tmp11*_tmp18*_tmp31
     _tmp123 = 2.0*th2_dot
     _tmp124 = _tmp110*_tmp120
-    _out_0_0 = _k8 * (th3_dot * th3_dot) + _k9 * (theta_l_dot * (theta_l_dot * (_tmp124 + _tmp77) - 2.0 * theta_r_dot * (_tmp72 - _tmp99)) + theta_r_dot * theta_r_dot * (-_tmp124 + _tmp77)) + _k10 * (theta_l_dot * (_tmp121 * _tmp29 + _tmp123 * (-_tmp122 + _tmp29 + _tmp34) - th1_dot * (_tmp120 + _tmp62)) + theta_r_dot * (-_tmp121 * _tmp26 - _tmp123 * (_tmp122 + _tmp26 + _tmp34) + th1_dot * (-_tmp120 + _tmp62))) + 1 / 4 * th1_dot * (-4.0 * _tmp10 * th3_dot + th1_dot * (_k11 * _tmp13 * _tmp8 + _tmp97) - 4.0 * th2_dot * (I1_xy * _tmp11 + _tmp10 + _tmp113)) + 1 / 2 * th2_dot * (_tmp121 * (_tmp1 + _tmp112 * _tmp117) + th2_dot * (_k12 + _tmp119))
+    _out_0_0 = _k8 * (th3_dot * th3_dot) + _k9 * (theta_l_dot * (theta_l_dot * (_tmp124 + _tmp77) - 2.0 * theta_r_dot * (_tmp72 - _tmp99)) + theta_r_dot * theta_r_dot * (_tmp77 - _tmp124)) + _k10 * (theta_l_dot * (_tmp121 * _tmp29 + _tmp123 * (_tmp29 - _tmp122 + _tmp34) - th1_dot * (_tmp120 + _tmp62)) + theta_r_dot * (-_tmp121 * _tmp26 - _tmp123 * (_tmp122 + _tmp26 + _tmp34) + th1_dot * (_tmp62 - _tmp120))) + 1 / 4 * th1_dot * (th1_dot * (_k11 * _tmp13 * _tmp8 + _tmp97) - 4.0 * _tmp10 * th3_dot - 4.0 * th2_dot * (I1_xy * _tmp11 + _tmp10 + _tmp113)) + 1 / 2 * th2_dot * (_tmp121 * (_tmp1 + _tmp112 * _tmp117) + th2_dot * (_k12 + _tmp119))
     return [_out_0_0]
 
 
@@ -1341,7 +1340,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp25 = _tmp110*(_tmp106 + _tmp6*(I2_xy + _tmp108*_tmp109))
     _tmp111 = _tmp109*_tmp18*_tmp6
     _tmp26 = _tmp111 + _tmp25
-    _tmp29 = -_tmp111 + _tmp25
+    _tmp29 = _tmp25 - _tmp111
     _tmp112 = l1*m2
     _tmp31 = _tmp112 + lc1*m1
     _tmp113 = I1_yz*_tmp13
@@ -1349,9 +1348,9 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp114 = 2*th2
     _tmp36 = _tmp114 + 2*th3
     _tmp37 = I2_zz + _tmp105
-    _tmp38 = (-I2_xx + _tmp37)*np.cos(_tmp36)
+    _tmp38 = (_tmp37 - I2_xx) * np.cos(_tmp36)
     _tmp39 = I1_zz + _tmp17
-    _tmp40 = (-I1_xx + _tmp39)*np.cos(_tmp114)
+    _tmp40 = (_tmp39 - I1_xx) * np.cos(_tmp114)
     _tmp89 = I1_xx + I2_xx + 2*It_zz
     _tmp43 = _tmp37 + _tmp39 + _tmp89
     _tmp44 = th1 + th2
@@ -1385,7 +1384,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp122 = _tmp11*_tmp18*_tmp31
     _tmp123 = 2*th2_dot
     _tmp124 = _tmp110*_tmp120
-    _out_0_0 = 1 / 2 * _tmp1 * th3_dot ** 2 + 1 / 8 * _tmp65 * (theta_l_dot * (theta_l_dot * (_tmp124 + _tmp77) - 2 * theta_r_dot * (_tmp72 - _tmp99)) + theta_r_dot ** 2 * (-_tmp124 + _tmp77)) + 1 / 4 * r * (theta_l_dot * (_tmp121 * _tmp29 + _tmp123 * (-_tmp122 + _tmp29 + _tmp34) - th1_dot * (_tmp120 + _tmp62)) + theta_r_dot * (-_tmp121 * _tmp26 - _tmp123 * (_tmp122 + _tmp26 + _tmp34) + th1_dot * (-_tmp120 + _tmp62))) + 1 / 4 * th1_dot * (-4 * _tmp10 * th3_dot + th1_dot * (4 * _tmp115 * _tmp13 * _tmp8 + _tmp97) - 4 * th2_dot * (I1_xy * _tmp11 + _tmp10 + _tmp113)) + 1 / 2 * th2_dot * (_tmp121 * (_tmp1 + _tmp112 * _tmp117) + th2_dot * (I1_yy + _tmp1 + _tmp17 + _tmp119))
+    _out_0_0 = 1 / 2 * _tmp1 * th3_dot ** 2 + 1 / 8 * _tmp65 * (theta_l_dot * (theta_l_dot * (_tmp124 + _tmp77) - 2 * theta_r_dot * (_tmp72 - _tmp99)) + theta_r_dot ** 2 * (_tmp77 - _tmp124)) + 1 / 4 * r * (theta_l_dot * (_tmp121 * _tmp29 + _tmp123 * (_tmp29 - _tmp122 + _tmp34) - th1_dot * (_tmp120 + _tmp62)) + theta_r_dot * (-_tmp121 * _tmp26 - _tmp123 * (_tmp122 + _tmp26 + _tmp34) + th1_dot * (_tmp62 - _tmp120))) + 1 / 4 * th1_dot * (th1_dot * (4 * _tmp115 * _tmp13 * _tmp8 + _tmp97) - 4 * _tmp10 * th3_dot - 4 * th2_dot * (I1_xy * _tmp11 + _tmp10 + _tmp113)) + 1 / 2 * th2_dot * (_tmp121 * (_tmp1 + _tmp112 * _tmp117) + th2_dot * (I1_yy + _tmp1 + _tmp17 + _tmp119))
     return [_out_0_0]
 
 
@@ -1422,7 +1421,7 @@ def kinetic_energy(q, eta, p):
 
 def _forward_dynamics_constants(_p):
     """The terms of forward_dynamics that read the parameters alone."""
-    m0, _, _, I0_zz, _, mt, _, _, _, _, _, m1, _, I1_yy, I1_zz, _, _, _, l1, lc1, m2, _, I2_yy, I2_zz, _, _, _, _, lc2, l, b, r, _, = _p
+    m0, _, _, I0_zz, _, mt, _, _, _, _, _, m1, _, I1_yy, _, _, _, _, l1, lc1, m2, _, I2_yy, I2_zz, _, _, _, _, lc2, l, b, r, _, = _p
     _tmp37 = (l*l)
     _tmp50 = 1.0/b
     _tmp157 = _tmp50*r
@@ -1434,26 +1433,21 @@ def _forward_dynamics_constants(_p):
     _tmp160 = (lc2*lc2)*m2
     _cr1 = I2_yy + _tmp160
     _cr2 = I2_zz + _tmp160
-    _k1 = -_cr2
-    _k2 = lc1 * m1
+    _k1 = lc1 * m1
     _tmp163 = lc2*m2
-    _k3 = -_tmp159 * lc2
-    _k4 = I1_yy + _cr1
+    _k2 = _tmp159 * lc2
+    _k3 = I1_yy + _cr1
     _tmp166 = l*m0
     _tmp168 = 2.0*_tmp50*l
     _tmp170 = (1/2)*r
-    _k5 = -_tmp170
+    _k4 = -_tmp170
     _tmp171 = (1/2)*_tmp113*_tmp50
-    _k6 = I0_zz + _tmp37 * m0
-    _k7 = _tmp37 * (m0 + m1 + m2 + mt)
-    _k8 = -_tmp113
-    _k9 = _tmp50 * r
-    _k10 = _tmp113 * _tmp56 * l
-    _k11 = -I1_yy
-    _k12 = -I1_zz
-    _k13 = -I2_zz
-    _k14 = -2.0 * _tmp157
-    return (_tmp37, _tmp50, _tmp157, _tmp113, _tmp56, _tmp92, _tmp159, _k0, _tmp160, _cr1, _cr2, _k1, _k2, _tmp163, _k3, _k4, _tmp166, _tmp168, _tmp170, _k5, _tmp171, _k6, _k7, _k8, _k9, _k10, _k11, _k12, _k13, _k14,)
+    _k5 = I0_zz + _tmp37 * m0
+    _k6 = _tmp37 * (m0 + m1 + m2 + mt)
+    _k7 = _tmp50 * r
+    _k8 = _tmp113 * _tmp56 * l
+    _k9 = 2.0 * _tmp157
+    return (_tmp37, _tmp50, _tmp157, _tmp113, _tmp56, _tmp92, _tmp159, _k0, _tmp160, _cr1, _cr2, _k1, _tmp163, _k2, _k3, _tmp166, _tmp168, _tmp170, _k4, _tmp171, _k5, _k6, _k7, _k8, _k9,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -1464,11 +1458,11 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     """forward_dynamics for one state: arguments lists of floats, a list of floats returned."""
     _, _, phi, th1, th2, th3, = _q
     theta_l_dot, theta_r_dot, th1_dot, th2_dot, th3_dot, = _eta
-    m0, _, _, _, _, mt, _, _, It_zz, _, _, m1, I1_xx, _, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, g, = _p
+    m0, _, _, _, _, mt, _, _, It_zz, _, _, m1, I1_xx, I1_yy, I1_zz, I1_xy, I1_xz, I1_yz, l1, lc1, m2, I2_xx, I2_yy, I2_zz, I2_xy, I2_xz, I2_yz, _, lc2, l, _, _, g, = _p
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp37, _tmp50, _tmp157, _tmp113, _tmp56, _tmp92, _tmp159, _k0, _tmp160, _cr1, _cr2, _k1, _k2, _tmp163, _k3, _k4, _tmp166, _tmp168, _tmp170, _k5, _tmp171, _k6, _k7, _k8, _k9, _k10, _k11, _k12, _k13, _k14, = _c[1]
+    _tmp37, _tmp50, _tmp157, _tmp113, _tmp56, _tmp92, _tmp159, _k0, _tmp160, _cr1, _cr2, _k1, _tmp163, _k2, _k3, _tmp166, _tmp168, _tmp170, _k4, _tmp171, _k5, _k6, _k7, _k8, _k9, = _c[1]
     _tmp1 = math.cos(th3)
     _tmp3 = math.sin(th3)
     _tmp156 = I2_xz*_tmp3
@@ -1481,23 +1475,23 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp27 = math.sin(th1)
     _tmp40 = math.cos(phi)
     _tmp41 = math.sin(phi)
-    _tmp52 = _tmp157*(-theta_l_dot + theta_r_dot)
+    _tmp52 = _tmp157 * (theta_r_dot - theta_l_dot)
     _tmp53 = (theta_l_dot*theta_l_dot)
     _tmp54 = (theta_r_dot*theta_r_dot)
     _tmp62 = (th2_dot*th2_dot)
     _tmp158 = _tmp1*lc2
     _tmp10 = _tmp159 * (2.0 * _tmp158 + l1) + _k0
     _tmp161 = I2_xz*_tmp1
-    _tmp8 = _k1 * _tmp3 + _tmp161
-    _cr3 = _k2 + m2 * (_tmp158 + l1)
+    _tmp8 = _tmp161 - _cr2 * _tmp3
+    _cr3 = _k1 + m2 * (_tmp158 + l1)
     _tmp162 = _tmp13*_tmp3
     _tmp14 = _cr3*_tmp12 - _tmp162*_tmp163
     _tmp164 = _tmp12*_tmp3
     _tmp18 = _cr3*_tmp13 + _tmp163*_tmp164
     _cr5 = I1_xx + _tmp1*_tmp6 - _tmp3*_tmp8
     _cr6 = I1_xy + _tmp9
-    _cr7 = I1_xz + _tmp1 * _tmp8 + _tmp3 * (_k3 + _tmp6)
-    _cr8 = _k4 + _tmp10
+    _cr7 = I1_xz + _tmp1 * _tmp8 + _tmp3 * (_tmp6 - _k2)
+    _cr8 = _k3 + _tmp10
     _cr9 = I1_yz + _tmp11
     _tmp24 = _cr6*_tmp13 + _cr9*_tmp12
     _cr10 = I1_zz + _tmp1*(_cr2*_tmp1 + _tmp156) + _tmp10 + _tmp3*(I2_xx*_tmp3 + _tmp161)
@@ -1506,12 +1500,12 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _cr19 = _tmp165 - _tmp166
     _tmp167 = _tmp14*_tmp27
     _tmp169 = _cr19*_tmp168
-    _tmp86 = _k5 * (_tmp167 + _tmp169)
-    _tmp95 = _tmp171*(-_tmp167 + _tmp169)
-    _cr27 = _k6 + _cr18
-    _tmp128 = _tmp56 * (_cr27 + _k7)
+    _tmp86 = _k4 * (_tmp167 + _tmp169)
+    _tmp95 = _tmp171 * (_tmp169 - _tmp167)
+    _cr27 = _k5 + _cr18
+    _tmp128 = _tmp56 * (_cr27 + _k6)
     _tmp94 = _tmp113*(_tmp128 + _tmp92)
-    _tmp96 = _k8 * (_tmp128 - _tmp92) + _k9 * _tmp86 - _tmp95
+    _tmp96 = _k7 * _tmp86 - _tmp113 * (_tmp128 - _tmp92) - _tmp95
     _cr39 = _cr1 + _tmp158*_tmp159
     _tmp129 = _tmp1*_tmp13 + _tmp164
     _cr45 = _tmp11*_tmp12 + _tmp13*_tmp9
@@ -1529,14 +1523,14 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp97 = _tmp157*(_cr18 + _tmp165*l)
     _tmp177 = _tmp167*_tmp170
     _tmp98 = -_tmp177 - _tmp97
-    _tmp105 = -_tmp177 + _tmp97
-    _ne1 = _k10 * (-_tmp53 - _tmp54 + 2.0 * theta_l_dot * theta_r_dot)
-    _ne2 = _tmp171*(-_tmp53 + _tmp54)
+    _tmp105 = _tmp97 - _tmp177
+    _ne1 = _k8 * (-_tmp53 - _tmp54 + 2.0 * theta_l_dot * theta_r_dot)
+    _ne2 = _tmp171 * (_tmp54 - _tmp53)
     _ne3 = m0*(_ne1 + (_tmp52*_tmp52)*l)
     _ne8 = _tmp52 + th1_dot
     _ne9 = _ne1*_tmp25 + _ne2*_tmp27
-    _ne10 = -_ne1*_tmp27 + _ne2*_tmp25
-    _tmp64 = _k11 * th2_dot + _ne8 * (I1_xy * _tmp13 + I1_yz * _tmp12)
+    _ne10 = _ne2 * _tmp25 - _ne1 * _tmp27
+    _tmp64 = _ne8 * (I1_xy * _tmp13 + I1_yz * _tmp12) - I1_yy * th2_dot
     _tmp178 = I1_yz*th2_dot
     _tmp179 = I1_xz*_tmp13
     _tmp65 = _ne8*(I1_zz*_tmp12 + _tmp179) - _tmp178
@@ -1545,7 +1539,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp66 = _ne8*(I1_xx*_tmp13 + _tmp181) - _tmp180
     _tmp140 = _ne8*(_tmp1*_tmp12 - _tmp162)
     _ne18 = _ne9*_tmp12 + _tmp13*g
-    _ne19 = -_ne9*_tmp13 + _tmp12*g
+    _ne19 = _tmp12 * g - _ne9 * _tmp13
     _tmp141 = (_ne8*_ne8)
     _tmp142 = (_tmp12*_tmp12)*_tmp141 + _tmp62
     _ne20 = m1*(_ne18 - _tmp142*lc1)
@@ -1555,8 +1549,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp184 = _tmp12*_tmp141
     _ne22 = m1*(_ne19 + _tmp182*_tmp184)
     _ne23 = _ne8*(_tmp12*(I1_xx*th2_dot - _tmp64) - _tmp179*th2_dot) - _tmp65*th2_dot
-    _ne24 = -_ne22*lc1 + _ne8*(_tmp12*(_tmp180 + _tmp66) - _tmp13*(_tmp178 + _tmp65))
-    _ne25 = _ne21 * lc1 + _ne8 * (_tmp13 * (_k12 * th2_dot + _tmp64) + _tmp181 * th2_dot) + _tmp66 * th2_dot
+    _ne24 = _ne8 * (_tmp12 * (_tmp180 + _tmp66) - _tmp13 * (_tmp178 + _tmp65)) - _ne22 * lc1
+    _ne25 = _ne21 * lc1 + _ne8 * (_tmp13 * (_tmp64 - I1_zz * th2_dot) + _tmp181 * th2_dot) + _tmp66 * th2_dot
     _ne26 = _ne18 - _tmp142*l1
     _tmp186 = _tmp13*l1
     _ne27 = _ne10 - _tmp183*_tmp186
@@ -1571,15 +1565,15 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _tmp191 = I2_xy*_tmp155
     _tmp73 = I2_xx*_tmp188 + _tmp190 - _tmp191
     _ne34 = _ne26*_tmp1 + _ne28*_tmp3
-    _ne35 = -_ne26*_tmp3 + _ne28*_tmp1
+    _ne35 = _ne28 * _tmp1 - _ne26 * _tmp3
     _ne36 = m2*(_ne34 - lc2*((_tmp140*_tmp140) + (_tmp155*_tmp155)))
     _tmp192 = _tmp188*lc2
     _ne37 = m2*(_ne27 - 2.0*_tmp155*_tmp192)
     _ne38 = m2*(_ne35 + _tmp140*_tmp192)
     _tmp74 = _ne36*_tmp3 + _ne38*_tmp1
-    _ne39 = -_tmp140*_tmp72 + _tmp155*(I2_xx*_tmp140 - _tmp189 - _tmp71)
-    _ne40 = -_ne38*lc2 + _tmp140*(_tmp191 + _tmp73) - _tmp188*(_tmp187 + _tmp71)
-    _ne41 = _ne37 * lc2 + _tmp155 * (_k13 * _tmp188 + _tmp190 + _tmp73) + _tmp188 * _tmp72
+    _ne39 = _tmp155 * (I2_xx * _tmp140 - _tmp189 - _tmp71) - _tmp140 * _tmp72
+    _ne40 = _tmp140 * (_tmp191 + _tmp73) - _ne38 * lc2 - _tmp188 * (_tmp187 + _tmp71)
+    _ne41 = _ne37 * lc2 + _tmp155 * (_tmp190 - I2_zz * _tmp188 + _tmp73) + _tmp188 * _tmp72
     _ne42 = _ne20 + _ne36*_tmp1 - _ne38*_tmp3
     _ne43 = _ne21 + _ne37
     _ne44 = _ne22 + _tmp74
@@ -1594,18 +1588,18 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _ne53 = _ne45*_tmp13 + _ne47*_tmp12
     _ne54 = _ne3 + _tmp76
     _ne55 = _ne2*m0 + _tmp77
-    _ne59 = -_ne2*_tmp166 + _ne53
+    _ne59 = _ne53 - _ne2 * _tmp166
     _tmp110 = _tmp157*(_ne55*l + _ne59)
     _tmp193 = _tmp168*_tmp41
     _tmp194 = _tmp168*_tmp40
     _tmp197 = _ne54*_tmp170
-    _qdot_0_0 = _tmp170*(theta_l_dot*(_tmp193 + _tmp40) + theta_r_dot*(-_tmp193 + _tmp40))
-    _qdot_1_0 = _tmp170*(theta_l_dot*(-_tmp194 + _tmp41) + theta_r_dot*(_tmp194 + _tmp41))
-    _Mr_0_0 = _k14 * _tmp86 + _tmp94
+    _qdot_0_0 = _tmp170 * (theta_l_dot * (_tmp193 + _tmp40) + theta_r_dot * (_tmp40 - _tmp193))
+    _qdot_1_0 = _tmp170 * (theta_l_dot * (_tmp41 - _tmp194) + theta_r_dot * (_tmp194 + _tmp41))
+    _Mr_0_0 = _tmp94 - _k9 * _tmp86
     _Mr_1_1 = _tmp94 + 2.0*_tmp95
     _Mr_3_2 = -_tmp24
     _Mr_4_2 = -_cr45
-    _Vr_0_0 = -_tmp110 + _tmp197
+    _Vr_0_0 = _tmp197 - _tmp110
     _Vr_1_0 = _tmp110 + _tmp197
     _Vr_3_0 = -_ne46
     _Vr_4_0 = -_ne40
@@ -1675,7 +1669,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp41 = np.sin(phi)
     _tmp50 = 1/b
     _tmp157 = _tmp50*r
-    _tmp52 = _tmp157*(-theta_l_dot + theta_r_dot)
+    _tmp52 = _tmp157 * (theta_r_dot - theta_l_dot)
     _tmp53 = theta_l_dot**2
     _tmp54 = theta_r_dot**2
     _tmp113 = r**2
@@ -1689,7 +1683,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _cr1 = I2_yy + _tmp160
     _cr2 = I2_zz + _tmp160
     _tmp161 = I2_xz*_tmp1
-    _tmp8 = -_cr2*_tmp3 + _tmp161
+    _tmp8 = _tmp161 - _cr2 * _tmp3
     _cr3 = lc1*m1 + m2*(_tmp158 + l1)
     _tmp162 = _tmp13*_tmp3
     _tmp163 = lc2*m2
@@ -1698,7 +1692,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp18 = _cr3*_tmp13 + _tmp163*_tmp164
     _cr5 = I1_xx + _tmp1*_tmp6 - _tmp3*_tmp8
     _cr6 = I1_xy + _tmp9
-    _cr7 = I1_xz + _tmp1*_tmp8 + _tmp3*(-_tmp159*lc2 + _tmp6)
+    _cr7 = I1_xz + _tmp1 * _tmp8 + _tmp3 * (_tmp6 - _tmp159 * lc2)
     _cr8 = I1_yy + _cr1 + _tmp10
     _cr9 = I1_yz + _tmp11
     _tmp24 = _cr6*_tmp13 + _cr9*_tmp12
@@ -1713,11 +1707,11 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp170 = (1/2)*r
     _tmp86 = -_tmp170*(_tmp167 + _tmp169)
     _tmp171 = (1/2)*_tmp113*_tmp50
-    _tmp95 = _tmp171*(-_tmp167 + _tmp169)
+    _tmp95 = _tmp171 * (_tmp169 - _tmp167)
     _cr27 = I0_zz + _tmp37 * m0 + _cr18
     _tmp128 = _tmp56*(_cr27 + _tmp37*(m0 + m1 + m2 + mt))
     _tmp94 = _tmp113*(_tmp128 + _tmp92)
-    _tmp96 = -_tmp113 * (_tmp128 - _tmp92) + _tmp50 * r * _tmp86 - _tmp95
+    _tmp96 = _tmp50 * r * _tmp86 - _tmp113 * (_tmp128 - _tmp92) - _tmp95
     _cr39 = _cr1 + _tmp158*_tmp159
     _tmp129 = _tmp1*_tmp13 + _tmp164
     _cr45 = _tmp11*_tmp12 + _tmp13*_tmp9
@@ -1735,14 +1729,14 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp97 = _tmp157*(_cr18 + _tmp165*l)
     _tmp177 = _tmp167*_tmp170
     _tmp98 = -_tmp177 - _tmp97
-    _tmp105 = -_tmp177 + _tmp97
+    _tmp105 = _tmp97 - _tmp177
     _ne1 = _tmp113*_tmp56*l*(-_tmp53 - _tmp54 + 2*theta_l_dot*theta_r_dot)
-    _ne2 = _tmp171*(-_tmp53 + _tmp54)
+    _ne2 = _tmp171 * (_tmp54 - _tmp53)
     _ne3 = m0*(_ne1 + _tmp52**2*l)
     _ne8 = _tmp52 + th1_dot
     _ne9 = _ne1*_tmp25 + _ne2*_tmp27
-    _ne10 = -_ne1*_tmp27 + _ne2*_tmp25
-    _tmp64 = -I1_yy*th2_dot + _ne8*(I1_xy*_tmp13 + I1_yz*_tmp12)
+    _ne10 = _ne2 * _tmp25 - _ne1 * _tmp27
+    _tmp64 = _ne8 * (I1_xy * _tmp13 + I1_yz * _tmp12) - I1_yy * th2_dot
     _tmp178 = I1_yz*th2_dot
     _tmp179 = I1_xz*_tmp13
     _tmp65 = _ne8*(I1_zz*_tmp12 + _tmp179) - _tmp178
@@ -1751,7 +1745,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp66 = _ne8*(I1_xx*_tmp13 + _tmp181) - _tmp180
     _tmp140 = _ne8*(_tmp1*_tmp12 - _tmp162)
     _ne18 = _ne9*_tmp12 + _tmp13*g
-    _ne19 = -_ne9*_tmp13 + _tmp12*g
+    _ne19 = _tmp12 * g - _ne9 * _tmp13
     _tmp141 = _ne8**2
     _tmp142 = _tmp12**2*_tmp141 + _tmp62
     _ne20 = m1*(_ne18 - _tmp142*lc1)
@@ -1761,8 +1755,8 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp184 = _tmp12*_tmp141
     _ne22 = m1*(_ne19 + _tmp182*_tmp184)
     _ne23 = _ne8*(_tmp12*(I1_xx*th2_dot - _tmp64) - _tmp179*th2_dot) - _tmp65*th2_dot
-    _ne24 = -_ne22*lc1 + _ne8*(_tmp12*(_tmp180 + _tmp66) - _tmp13*(_tmp178 + _tmp65))
-    _ne25 = _ne21*lc1 + _ne8*(_tmp13*(-I1_zz*th2_dot + _tmp64) + _tmp181*th2_dot) + _tmp66*th2_dot
+    _ne24 = _ne8 * (_tmp12 * (_tmp180 + _tmp66) - _tmp13 * (_tmp178 + _tmp65)) - _ne22 * lc1
+    _ne25 = _ne21 * lc1 + _ne8 * (_tmp13 * (_tmp64 - I1_zz * th2_dot) + _tmp181 * th2_dot) + _tmp66 * th2_dot
     _ne26 = _ne18 - _tmp142*l1
     _tmp186 = _tmp13*l1
     _ne27 = _ne10 - _tmp183*_tmp186
@@ -1777,15 +1771,15 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _tmp191 = I2_xy*_tmp155
     _tmp73 = I2_xx*_tmp188 + _tmp190 - _tmp191
     _ne34 = _ne26*_tmp1 + _ne28*_tmp3
-    _ne35 = -_ne26*_tmp3 + _ne28*_tmp1
+    _ne35 = _ne28 * _tmp1 - _ne26 * _tmp3
     _ne36 = m2*(_ne34 - lc2*(_tmp140**2 + _tmp155**2))
     _tmp192 = _tmp188*lc2
     _ne37 = m2*(_ne27 - 2*_tmp155*_tmp192)
     _ne38 = m2*(_ne35 + _tmp140*_tmp192)
     _tmp74 = _ne36*_tmp3 + _ne38*_tmp1
-    _ne39 = -_tmp140*_tmp72 + _tmp155*(I2_xx*_tmp140 - _tmp189 - _tmp71)
-    _ne40 = -_ne38*lc2 + _tmp140*(_tmp191 + _tmp73) - _tmp188*(_tmp187 + _tmp71)
-    _ne41 = _ne37*lc2 + _tmp155*(-I2_zz*_tmp188 + _tmp190 + _tmp73) + _tmp188*_tmp72
+    _ne39 = _tmp155 * (I2_xx * _tmp140 - _tmp189 - _tmp71) - _tmp140 * _tmp72
+    _ne40 = _tmp140 * (_tmp191 + _tmp73) - _ne38 * lc2 - _tmp188 * (_tmp187 + _tmp71)
+    _ne41 = _ne37 * lc2 + _tmp155 * (_tmp190 - I2_zz * _tmp188 + _tmp73) + _tmp188 * _tmp72
     _ne42 = _ne20 + _ne36*_tmp1 - _ne38*_tmp3
     _ne43 = _ne21 + _ne37
     _ne44 = _ne22 + _tmp74
@@ -1800,18 +1794,18 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _ne53 = _ne45*_tmp13 + _ne47*_tmp12
     _ne54 = _ne3 + _tmp76
     _ne55 = _ne2*m0 + _tmp77
-    _ne59 = -_ne2*_tmp166 + _ne53
+    _ne59 = _ne53 - _ne2 * _tmp166
     _tmp110 = _tmp157*(_ne55*l + _ne59)
     _tmp193 = _tmp168*_tmp41
     _tmp194 = _tmp168*_tmp40
     _tmp197 = _ne54*_tmp170
-    _qdot_0_0 = _tmp170*(theta_l_dot*(_tmp193 + _tmp40) + theta_r_dot*(-_tmp193 + _tmp40))
-    _qdot_1_0 = _tmp170*(theta_l_dot*(-_tmp194 + _tmp41) + theta_r_dot*(_tmp194 + _tmp41))
-    _Mr_0_0 = -2*_tmp157*_tmp86 + _tmp94
+    _qdot_0_0 = _tmp170 * (theta_l_dot * (_tmp193 + _tmp40) + theta_r_dot * (_tmp40 - _tmp193))
+    _qdot_1_0 = _tmp170 * (theta_l_dot * (_tmp41 - _tmp194) + theta_r_dot * (_tmp194 + _tmp41))
+    _Mr_0_0 = _tmp94 - 2 * _tmp157 * _tmp86
     _Mr_1_1 = _tmp94 + 2*_tmp95
     _Mr_3_2 = -_tmp24
     _Mr_4_2 = -_cr45
-    _Vr_0_0 = -_tmp110 + _tmp197
+    _Vr_0_0 = _tmp197 - _tmp110
     _Vr_1_0 = _tmp110 + _tmp197
     _Vr_3_0 = -_ne46
     _Vr_4_0 = -_ne40
@@ -1916,9 +1910,9 @@ def _linearizing_torque_constants(_p):
     _tmp199 = m2*(_tmp197 + _tmp198)
     _tmp28 = (1/2)*_tmp16*(2.0*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2.0*It_zz + _tmp194 + _tmp196*(l*l) + _tmp199)
     _tmp200 = _tmp198*m2
-    _tmp29 = -I2_xx + I2_zz + _tmp200
+    _tmp29 = I2_zz - I2_xx + _tmp200
     _tmp35 = _tmp194 + _tmp197*m2
-    _tmp36 = -I1_xx + I1_zz + _tmp35
+    _tmp36 = I1_zz - I1_xx + _tmp35
     _tmp202 = _tmp3*l
     _tmp204 = _tmp193*lc2
     _tmp207 = lc2*m2
@@ -1939,8 +1933,8 @@ def _linearizing_torque_constants(_p):
     _tmp243 = _tmp207*l
     _k5 = 2.0 * I2_xz
     _k6 = 2.0 * _tmp243
-    _k7 = -2.0 * I1_xz
-    _k8 = 2.0 * _tmp204
+    _k7 = 2.0 * _tmp204
+    _k8 = 2.0 * I1_xz
     _k9 = _tmp6 * _tmp7
     _tmp266 = (1/2)*_tmp220
     _tmp282 = (1/4)*_tmp7
@@ -1988,7 +1982,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp217 = _k0 * _tmp216
     _tmp283 = _tmp213 + _tmp217
     _tmp51 = _tmp50 + _k1 * (_tmp218 + _tmp283)
-    _tmp54 = -_tmp50 + _k1 * (_tmp218 - _tmp283)
+    _tmp54 = _k1 * (_tmp218 - _tmp283) - _tmp50
     _tmp219 = _tmp211 + _tmp58
     _tmp61 = _tmp220*(_tmp1*(_tmp203 + 2.0*_tmp205) + _tmp210 + _tmp219)
     _tmp221 = _tmp1*_tmp3
@@ -2004,13 +1998,13 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp73 = _tmp220*(_tmp225 + _tmp227*_tmp67)
     _tmp228 = _tmp224*_tmp43
     _tmp229 = _tmp207*_tmp228*_tmp67
-    _tmp74 = -_tmp229 + _tmp73
+    _tmp74 = _tmp73 - _tmp229
     _tmp230 = I1_yz*_tmp1
     _tmp78 = _tmp220*(_tmp230 + _tmp63*(I1_xy + _tmp0*_tmp202))
     _tmp231 = _tmp3*_tmp63
     _tmp232 = _tmp228*_tmp231
-    _tmp79 = -_tmp232 + _tmp74 + _tmp78
-    _tmp80 = _tmp224*(-_tmp223 + _tmp284) + _tmp61
+    _tmp79 = _tmp74 - _tmp232 + _tmp78
+    _tmp80 = _tmp224 * (_tmp284 - _tmp223) + _tmp61
     _tmp81 = _tmp229 + _tmp73
     _tmp82 = -_tmp232 - _tmp78 - _tmp81
     _tmp85 = _tmp201 + th3
@@ -2021,7 +2015,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp90 = _tmp234 + _tmp89
     _tmp235 = I2_yz*_tmp67
     _tmp95 = _tmp236*(_tmp11*_tmp227 - _tmp235)
-    _tmp96 = -_tmp209 + _tmp95
+    _tmp96 = _tmp95 - _tmp209
     _tmp98 = (th3_dot*th3_dot)
     _tmp101 = _tmp222*_tmp43
     _tmp102 = _tmp101 - _tmp223*_tmp237
@@ -2059,8 +2053,8 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp148 = _tmp143 + _tmp147 + _tmp239
     _tmp161 = math.sin(_tmp107)
     _tmp163 = math.sin(_tmp112)
-    _tmp253 = _tmp202*(-_tmp161 + _tmp163)
-    _tmp254 = _k7 * _tmp37 + _k8 * _tmp250 + _tmp36 * _tmp39
+    _tmp253 = _tmp202 * (_tmp163 - _tmp161)
+    _tmp254 = _k7 * _tmp250 - _k8 * _tmp37 + _tmp36 * _tmp39
     _tmp164 = _tmp236*(_tmp253 + _tmp254)
     _tmp165 = _tmp111 + _tmp143 + _tmp164 - _tmp240
     _tmp167 = -_tmp209 - _tmp95
@@ -2104,17 +2098,17 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp298 = _tmp266*_tmp290
     _tmp300 = _tmp267 + _tmp286
     _Mr_0_0 = _tmp256 + _tmp51
-    _Mr_1_1 = -_tmp256 + _tmp51
+    _Mr_1_1 = _tmp51 - _tmp256
     _Mr_1_4 = -_tmp81
     _Mr_2_2 = _tmp204*(_tmp233 + math.cos(_tmp85)) + (1/2)*_tmp214 + (1/2)*_tmp215 + _tmp219
     _Mr_2_4 = -_tmp86
     _Mr_3_3 = _k10 + 2.0 * _tmp234
     _Mr_4_1 = -_tmp81
     _Mr_4_2 = -_tmp86
-    _Vr_0_0 = r*(_tmp261*_tmp96 + _tmp263*(-_tmp121 + _tmp288) + _tmp264*(_tmp135 + _tmp221*(_tmp255 - _tmp43) + _tmp96) - _tmp265*_tmp298 + _tmp272*(_tmp259*(_tmp132 + _tmp270 + _tmp294) + _tmp269*(_tmp132 + _tmp268) - _tmp289))
-    _Vr_1_0 = r*(_tmp167*_tmp261 + _tmp263*(-_tmp170 + _tmp288) + _tmp264*(-_tmp135 - _tmp168 - _tmp95) + _tmp272*(_tmp259*(_tmp173 + _tmp270 - _tmp294) + _tmp269*(_tmp173 - _tmp268) - _tmp273) + _tmp274*_tmp298)
-    _Vr_2_0 = _tmp136 * (-_tmp179 - _tmp248) - _tmp179 * _tmp260 - _k11 * _tmp223 * _tmp275 + _k12 * (2.0 * _tmp291 * (_tmp185 * th3_dot + _tmp276) + _tmp6 * (-_tmp102 * _tmp170 + _tmp121 * _tmp169)) + th1_dot * (-_tmp276 - _tmp300 * th3_dot)
-    _Vr_3_0 = _tmp187*_tmp278 + _tmp207*(-_tmp260*_tmp280 + _tmp279) + _tmp221*g - _tmp275*(_tmp187 + _tmp249 + _tmp253) + _tmp282*(_tmp187*_tmp281 + _tmp6*(_tmp121*_tmp177 + _tmp165*_tmp170))
+    _Vr_0_0 = r * (_tmp261 * _tmp96 + _tmp263 * (_tmp288 - _tmp121) + _tmp264 * (_tmp135 + _tmp221 * (_tmp255 - _tmp43) + _tmp96) - _tmp265 * _tmp298 + _tmp272 * (_tmp259 * (_tmp132 + _tmp270 + _tmp294) + _tmp269 * (_tmp132 + _tmp268) - _tmp289))
+    _Vr_1_0 = r * (_tmp167 * _tmp261 + _tmp263 * (_tmp288 - _tmp170) + _tmp264 * (-_tmp135 - _tmp168 - _tmp95) + _tmp272 * (_tmp259 * (_tmp173 + _tmp270 - _tmp294) + _tmp269 * (_tmp173 - _tmp268) - _tmp273) + _tmp274 * _tmp298)
+    _Vr_2_0 = _tmp136 * (-_tmp179 - _tmp248) - _tmp179 * _tmp260 - _k11 * _tmp223 * _tmp275 + _k12 * (2.0 * _tmp291 * (_tmp185 * th3_dot + _tmp276) + _tmp6 * (_tmp121 * _tmp169 - _tmp102 * _tmp170)) + th1_dot * (-_tmp276 - _tmp300 * th3_dot)
+    _Vr_3_0 = _tmp187 * _tmp278 + _tmp207 * (_tmp279 - _tmp260 * _tmp280) + _tmp221 * g - _tmp275 * (_tmp187 + _tmp249 + _tmp253) + _tmp282 * (_tmp187 * _tmp281 + _tmp6 * (_tmp121 * _tmp177 + _tmp165 * _tmp170))
     _Vr_4_0 = _tmp207*(_tmp136*_tmp280 + _tmp279) - _tmp275*(_tmp185 + _tmp249) + _tmp278*_tmp300 + _tmp282*(_tmp185*_tmp281 + _tmp6*(_tmp121*_tmp175 + _tmp148*_tmp170))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp54*_u[1] + _tmp62*_u[2] + _tmp79*_u[3] + _tmp74*_u[4]
     _Mu_1_0 = _tmp54*_u[0] + _Mr_1_1*_u[1] + _tmp80*_u[2] + _tmp82*_u[3] + _Mr_1_4*_u[4]
@@ -2151,12 +2145,12 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp199 = m2*(_tmp197 + _tmp198)
     _tmp28 = (1/2)*_tmp16*(2*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2*It_zz + _tmp194 + _tmp196*l**2 + _tmp199)
     _tmp200 = _tmp198*m2
-    _tmp29 = -I2_xx + I2_zz + _tmp200
+    _tmp29 = I2_zz - I2_xx + _tmp200
     _tmp201 = 2*th2
     _tmp31 = _tmp201 + 2*th3
     _tmp32 = np.cos(_tmp31)
     _tmp35 = _tmp194 + _tmp197*m2
-    _tmp36 = -I1_xx + I1_zz + _tmp35
+    _tmp36 = I1_zz - I1_xx + _tmp35
     _tmp37 = np.cos(_tmp201)
     _tmp39 = np.sin(_tmp201)
     _tmp41 = np.sin(_tmp31)
@@ -2181,7 +2175,7 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp218 = _tmp195 + m0
     _tmp283 = _tmp213 + _tmp217
     _tmp51 = _tmp50 + (1/4)*_tmp6*(_tmp218 + _tmp283)
-    _tmp54 = -_tmp50 + (1/4)*_tmp6*(_tmp218 - _tmp283)
+    _tmp54 = 1 / 4 * _tmp6 * (_tmp218 - _tmp283) - _tmp50
     _tmp58 = (1/2)*I1_xx + (1/2)*I1_zz + (1/2)*I2_xx + (1/2)*I2_zz + It_zz + (1/2)*_tmp194 + (1/2)*_tmp199
     _tmp219 = _tmp211 + _tmp58
     _tmp220 = _tmp7*r
@@ -2200,13 +2194,13 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp73 = _tmp220*(_tmp225 + _tmp227*_tmp67)
     _tmp228 = _tmp224*_tmp43
     _tmp229 = _tmp207*_tmp228*_tmp67
-    _tmp74 = -_tmp229 + _tmp73
+    _tmp74 = _tmp73 - _tmp229
     _tmp230 = I1_yz*_tmp1
     _tmp78 = _tmp220*(_tmp230 + _tmp63*(I1_xy + _tmp0*_tmp202))
     _tmp231 = _tmp3*_tmp63
     _tmp232 = _tmp228*_tmp231
-    _tmp79 = -_tmp232 + _tmp74 + _tmp78
-    _tmp80 = _tmp224*(-_tmp223 + _tmp284) + _tmp61
+    _tmp79 = _tmp74 - _tmp232 + _tmp78
+    _tmp80 = _tmp224 * (_tmp284 - _tmp223) + _tmp61
     _tmp81 = _tmp229 + _tmp73
     _tmp82 = -_tmp232 - _tmp78 - _tmp81
     _tmp85 = _tmp201 + th3
@@ -2219,7 +2213,7 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp235 = I2_yz*_tmp67
     _tmp236 = 2*_tmp7
     _tmp95 = _tmp236*(_tmp11*_tmp227 - _tmp235)
-    _tmp96 = -_tmp209 + _tmp95
+    _tmp96 = _tmp95 - _tmp209
     _tmp98 = th3_dot**2
     _tmp101 = _tmp222*_tmp43
     _tmp237 = _tmp236*l
@@ -2259,8 +2253,8 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp148 = _tmp143 + _tmp147 + _tmp239
     _tmp161 = np.sin(_tmp107)
     _tmp163 = np.sin(_tmp112)
-    _tmp253 = _tmp202*(-_tmp161 + _tmp163)
-    _tmp254 = -2*I1_xz*_tmp37 + 2*_tmp204*_tmp250 + _tmp36*_tmp39
+    _tmp253 = _tmp202 * (_tmp163 - _tmp161)
+    _tmp254 = 2 * _tmp204 * _tmp250 - 2 * I1_xz * _tmp37 + _tmp36 * _tmp39
     _tmp164 = _tmp236*(_tmp253 + _tmp254)
     _tmp165 = _tmp111 + _tmp143 + _tmp164 - _tmp240
     _tmp167 = -_tmp209 - _tmp95
@@ -2306,17 +2300,17 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp298 = _tmp266*_tmp290
     _tmp300 = _tmp267 + _tmp286
     _Mr_0_0 = _tmp256 + _tmp51
-    _Mr_1_1 = -_tmp256 + _tmp51
+    _Mr_1_1 = _tmp51 - _tmp256
     _Mr_1_4 = -_tmp81
     _Mr_2_2 = _tmp204*(_tmp233 + np.cos(_tmp85)) + (1/2)*_tmp214 + (1/2)*_tmp215 + _tmp219
     _Mr_2_4 = -_tmp86
     _Mr_3_3 = I1_yy + _tmp35 + _tmp89 + 2 * _tmp234
     _Mr_4_1 = -_tmp81
     _Mr_4_2 = -_tmp86
-    _Vr_0_0 = r*(_tmp261*_tmp96 + _tmp263*(-_tmp121 + _tmp288) + _tmp264*(_tmp135 + _tmp221*(_tmp255 - _tmp43) + _tmp96) - _tmp265*_tmp298 + _tmp272*(_tmp259*(_tmp132 + _tmp270 + _tmp294) + _tmp269*(_tmp132 + _tmp268) - _tmp289))
-    _Vr_1_0 = r*(_tmp167*_tmp261 + _tmp263*(-_tmp170 + _tmp288) + _tmp264*(-_tmp135 - _tmp168 - _tmp95) + _tmp272*(_tmp259*(_tmp173 + _tmp270 - _tmp294) + _tmp269*(_tmp173 - _tmp268) - _tmp273) + _tmp274*_tmp298)
-    _Vr_2_0 = _tmp136 * (-_tmp179 - _tmp248) - _tmp179 * _tmp260 - 2 * l * _tmp223 * _tmp275 + 1 / 2 * _tmp7 * (2 * _tmp291 * (_tmp185 * th3_dot + _tmp276) + _tmp6 * (-_tmp102 * _tmp170 + _tmp121 * _tmp169)) + th1_dot * (-_tmp276 - _tmp300 * th3_dot)
-    _Vr_3_0 = _tmp187*_tmp278 + _tmp207*(-_tmp260*_tmp280 + _tmp279) + _tmp221*g - _tmp275*(_tmp187 + _tmp249 + _tmp253) + _tmp282*(_tmp187*_tmp281 + _tmp6*(_tmp121*_tmp177 + _tmp165*_tmp170))
+    _Vr_0_0 = r * (_tmp261 * _tmp96 + _tmp263 * (_tmp288 - _tmp121) + _tmp264 * (_tmp135 + _tmp221 * (_tmp255 - _tmp43) + _tmp96) - _tmp265 * _tmp298 + _tmp272 * (_tmp259 * (_tmp132 + _tmp270 + _tmp294) + _tmp269 * (_tmp132 + _tmp268) - _tmp289))
+    _Vr_1_0 = r * (_tmp167 * _tmp261 + _tmp263 * (_tmp288 - _tmp170) + _tmp264 * (-_tmp135 - _tmp168 - _tmp95) + _tmp272 * (_tmp259 * (_tmp173 + _tmp270 - _tmp294) + _tmp269 * (_tmp173 - _tmp268) - _tmp273) + _tmp274 * _tmp298)
+    _Vr_2_0 = _tmp136 * (-_tmp179 - _tmp248) - _tmp179 * _tmp260 - 2 * l * _tmp223 * _tmp275 + 1 / 2 * _tmp7 * (2 * _tmp291 * (_tmp185 * th3_dot + _tmp276) + _tmp6 * (_tmp121 * _tmp169 - _tmp102 * _tmp170)) + th1_dot * (-_tmp276 - _tmp300 * th3_dot)
+    _Vr_3_0 = _tmp187 * _tmp278 + _tmp207 * (_tmp279 - _tmp260 * _tmp280) + _tmp221 * g - _tmp275 * (_tmp187 + _tmp249 + _tmp253) + _tmp282 * (_tmp187 * _tmp281 + _tmp6 * (_tmp121 * _tmp177 + _tmp165 * _tmp170))
     _Vr_4_0 = _tmp207*(_tmp136*_tmp280 + _tmp279) - _tmp275*(_tmp185 + _tmp249) + _tmp278*_tmp300 + _tmp282*(_tmp185*_tmp281 + _tmp6*(_tmp121*_tmp175 + _tmp148*_tmp170))
     _Mu_0_0 = _Mr_0_0*_u[0] + _tmp54*_u[1] + _tmp62*_u[2] + _tmp79*_u[3] + _tmp74*_u[4]
     _Mu_1_0 = _tmp54*_u[0] + _Mr_1_1*_u[1] + _tmp80*_u[2] + _tmp82*_u[3] + _Mr_1_4*_u[4]
@@ -2612,10 +2606,10 @@ def _observables_single(_q, _eta, _p):
     _out_11_0 = _tmp11*_tmp13 + y_F
     _out_14_0 = _tmp14 + l2*math.sin(_tmp12)
     _out_15_0 = _k0 * (theta_l_dot + theta_r_dot)
-    _out_16_0 = r*(-theta_l_dot + theta_r_dot)/b
+    _out_16_0 = r * (theta_r_dot - theta_l_dot) / b
     _out_19_0 = -_tmp16 - _tmp2
     _out_20_0 = _tmp17 - _tmp5 + y_F
-    _out_21_0 = -_tmp1 + _tmp16 + x_F
+    _out_21_0 = _tmp16 - _tmp1 + x_F
     _out_22_0 = -_tmp17 - _tmp6
     return [phi, l, _tmp3, _tmp7, _tmp3, _tmp7, x_F, y_F, _out_8_0, _out_9_0, _out_10_0, _out_11_0, h, _tmp14, _out_14_0, _out_15_0, _out_16_0, r, _tmp15, _out_19_0, _out_20_0, _out_21_0, _out_22_0]
 
@@ -2649,10 +2643,10 @@ def _observables_rows(_q, _eta, _p):
     _out_11_0 = _tmp11*_tmp13 + y_F
     _out_14_0 = _tmp14 + l2*np.sin(_tmp12)
     _out_15_0 = (1/2)*r*(theta_l_dot + theta_r_dot)
-    _out_16_0 = r*(-theta_l_dot + theta_r_dot)/b
+    _out_16_0 = r * (theta_r_dot - theta_l_dot) / b
     _out_19_0 = -_tmp16 - _tmp2
     _out_20_0 = _tmp17 - _tmp5 + y_F
-    _out_21_0 = -_tmp1 + _tmp16 + x_F
+    _out_21_0 = _tmp16 - _tmp1 + x_F
     _out_22_0 = -_tmp17 - _tmp6
     return [phi, l, _tmp3, _tmp7, _tmp3, _tmp7, x_F, y_F, _out_8_0, _out_9_0, _out_10_0, _out_11_0, h, _tmp14, _out_14_0, _out_15_0, _out_16_0, r, _tmp15, _out_19_0, _out_20_0, _out_21_0, _out_22_0]
 
@@ -2720,7 +2714,7 @@ def _platform_output_single(_q, _eta, _p):
     _tmp3 = r*math.sin(phi)
     _tmp5 = _tmp2*_tmp4
     _out_2_0 = _tmp0*_tmp1 + _tmp3*_tmp5
-    _out_3_0 = -_tmp0*_tmp5 + _tmp1*_tmp3
+    _out_3_0 = _tmp1 * _tmp3 - _tmp0 * _tmp5
     return [x_F, y_F, _out_2_0, _out_3_0]
 
 
@@ -2736,7 +2730,7 @@ def _platform_output_rows(_q, _eta, _p):
     _tmp4 = l/b
     _tmp5 = _tmp2*_tmp4
     _out_2_0 = _tmp0*_tmp1 + _tmp3*_tmp5
-    _out_3_0 = -_tmp0*_tmp5 + _tmp1*_tmp3
+    _out_3_0 = _tmp1 * _tmp3 - _tmp0 * _tmp5
     return [x_F, y_F, _out_2_0, _out_3_0]
 
 
@@ -3101,8 +3095,7 @@ def _arm_output_constants(_p):
     _tmp10 = _tmp9*l
     _tmp16 = (1/2)*l1
     _tmp22 = (1/2)*l2
-    _k1 = -_tmp16
-    return (_k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1,)
+    return (_k0, _tmp9, _tmp10, _tmp16, _tmp22,)
 
 
 #: (p, _arm_output_constants(p), p's bytes or None) of the latest parameter vector.
@@ -3117,7 +3110,7 @@ def _arm_output_single(_q, _eta, _p):
     _c = _ARM_OUTPUT_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _ARM_OUTPUT_CONSTANTS[0] = (_p[:], _arm_output_constants(_p), None)
-    _k0, _tmp9, _tmp10, _tmp16, _tmp22, _k1, = _c[1]
+    _k0, _tmp9, _tmp10, _tmp16, _tmp22, = _c[1]
     _tmp0 = phi + th1
     _tmp1 = l1*math.cos(th2)
     _tmp2 = th2 + th3
@@ -3143,7 +3136,7 @@ def _arm_output_single(_q, _eta, _p):
     _out_0_0 = _tmp4*math.cos(_tmp0) + x_F
     _out_1_0 = _tmp4*math.sin(_tmp0) + y_F
     _out_2_0 = h + l1*math.sin(th2) + l2*math.sin(_tmp2)
-    _out_3_0 = _k1 * (_tmp14 * math.sin(_tmp15) + _tmp17 * math.sin(_tmp18)) + _tmp22 * (-_tmp20 * math.sin(_tmp21) + _tmp23 * math.sin(_tmp24)) + _tmp26 * _tmp7 + _tmp5 * _tmp6
+    _out_3_0 = _tmp22 * (_tmp23 * math.sin(_tmp24) - _tmp20 * math.sin(_tmp21)) - _tmp16 * (_tmp14 * math.sin(_tmp15) + _tmp17 * math.sin(_tmp18)) + _tmp26 * _tmp7 + _tmp5 * _tmp6
     _out_4_0 = _tmp16*(_tmp14*math.cos(_tmp15) + _tmp17*math.cos(_tmp18)) + _tmp22*(_tmp20*math.cos(_tmp21) - _tmp23*math.cos(_tmp24)) - _tmp26*_tmp5 + _tmp6*_tmp7
     _out_5_0 = _tmp1*th2_dot + _tmp19*_tmp3
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
@@ -3183,7 +3176,7 @@ def _arm_output_rows(_q, _eta, _p):
     _out_0_0 = _tmp4*np.cos(_tmp0) + x_F
     _out_1_0 = _tmp4*np.sin(_tmp0) + y_F
     _out_2_0 = h + l1*np.sin(th2) + l2*np.sin(_tmp2)
-    _out_3_0 = -_tmp16*(_tmp14*np.sin(_tmp15) + _tmp17*np.sin(_tmp18)) + _tmp22*(-_tmp20*np.sin(_tmp21) + _tmp23*np.sin(_tmp24)) + _tmp26*_tmp7 + _tmp5*_tmp6
+    _out_3_0 = _tmp22 * (_tmp23 * np.sin(_tmp24) - _tmp20 * np.sin(_tmp21)) - _tmp16 * (_tmp14 * np.sin(_tmp15) + _tmp17 * np.sin(_tmp18)) + _tmp26 * _tmp7 + _tmp5 * _tmp6
     _out_4_0 = _tmp16*(_tmp14*np.cos(_tmp15) + _tmp17*np.cos(_tmp18)) + _tmp22*(_tmp20*np.cos(_tmp21) - _tmp23*np.cos(_tmp24)) - _tmp26*_tmp5 + _tmp6*_tmp7
     _out_5_0 = _tmp1*th2_dot + _tmp19*_tmp3
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0, _out_5_0]
@@ -3260,15 +3253,15 @@ def _arm_decoupling_single(_q, _eta, _p):
     _tmp13 = math.cos(_tmp1)
     _tmp14 = math.cos(_tmp5)
     _tmp21 = math.cos(_tmp10)
-    _tmp17 = _tmp20*(-_tmp14 + _tmp21)
+    _tmp17 = _tmp20 * (_tmp21 - _tmp14)
     _tmp22 = math.sin(_tmp1)
     _tmp23 = math.sin(_tmp8)
     _tmp25 = math.cos(_tmp8)
     _tmp26 = l2*math.cos(_tmp4)
     _out_0_0 = _k0 * (_tmp18 + _tmp19) - _tmp24 * (_tmp22 + _tmp23)
-    _out_0_1 = _tmp12 + _tmp24*(-_tmp22 + _tmp23)
+    _out_0_1 = _tmp12 + _tmp24 * (_tmp23 - _tmp22)
     _out_1_0 = _tmp20*(_tmp14 + _tmp21) + _tmp24*(_tmp13 + _tmp25)
-    _out_1_1 = -_tmp17 + _k1 * (_tmp13 - _tmp25)
+    _out_1_1 = _k1 * (_tmp13 - _tmp25) - _tmp17
     _out_1_2 = -_tmp17
     _out_2_1 = _tmp26 + l1*math.cos(th2)
     return [_out_0_0, _out_0_1, _tmp12, _out_1_0, _out_1_1, _out_1_2, 0, _out_2_1, _tmp26]
@@ -3291,16 +3284,16 @@ def _arm_decoupling_rows(_q, _eta, _p):
     _tmp13 = np.cos(_tmp1)
     _tmp14 = np.cos(_tmp5)
     _tmp21 = np.cos(_tmp10)
-    _tmp17 = _tmp20*(-_tmp14 + _tmp21)
+    _tmp17 = _tmp20 * (_tmp21 - _tmp14)
     _tmp22 = np.sin(_tmp1)
     _tmp23 = np.sin(_tmp8)
     _tmp24 = (1/2)*l1
     _tmp25 = np.cos(_tmp8)
     _tmp26 = l2*np.cos(_tmp4)
     _out_0_0 = -_tmp20*(_tmp18 + _tmp19) - _tmp24*(_tmp22 + _tmp23)
-    _out_0_1 = _tmp12 + _tmp24*(-_tmp22 + _tmp23)
+    _out_0_1 = _tmp12 + _tmp24 * (_tmp23 - _tmp22)
     _out_1_0 = _tmp20*(_tmp14 + _tmp21) + _tmp24*(_tmp13 + _tmp25)
-    _out_1_1 = -_tmp17 + (1/2)*l1*(_tmp13 - _tmp25)
+    _out_1_1 = 1 / 2 * l1 * (_tmp13 - _tmp25) - _tmp17
     _out_1_2 = -_tmp17
     _out_2_1 = _tmp26 + l1*np.cos(th2)
     return [_out_0_0, _out_0_1, _tmp12, _out_1_0, _out_1_1, _out_1_2, 0, _out_2_1, _tmp26]
@@ -3381,8 +3374,8 @@ def _arm_drift_single(_q, _eta, _p):
     _tmp18 = (th2_dot*th2_dot)
     _tmp40 = theta_l_dot - theta_r_dot
     _tmp48 = _tmp40*_tmp41
-    _tmp20 = (1/2)*_tmp18 + (1/2)*_tmp47 + (1/2)*th1_dot*(-2.0*_tmp48 + th1_dot)
-    _tmp43 = -_tmp48 + th1_dot
+    _tmp20 = 1 / 2 * _tmp18 + 1 / 2 * _tmp47 + 1 / 2 * th1_dot * (th1_dot - 2.0 * _tmp48)
+    _tmp43 = th1_dot - _tmp48
     _tmp21 = _tmp20 + _tmp43*th2_dot
     _tmp23 = _tmp11 - th2
     _tmp44 = _tmp48 - th1_dot
@@ -3425,8 +3418,8 @@ def _arm_drift_rows(_q, _eta, _p):
     _tmp40 = theta_l_dot - theta_r_dot
     _tmp41 = _tmp5*r
     _tmp48 = _tmp40*_tmp41
-    _tmp20 = (1/2)*_tmp18 + (1/2)*_tmp47 + (1/2)*th1_dot*(-2*_tmp48 + th1_dot)
-    _tmp43 = -_tmp48 + th1_dot
+    _tmp20 = 1 / 2 * _tmp18 + 1 / 2 * _tmp47 + 1 / 2 * th1_dot * (th1_dot - 2 * _tmp48)
+    _tmp43 = th1_dot - _tmp48
     _tmp21 = _tmp20 + _tmp43*th2_dot
     _tmp23 = _tmp11 - th2
     _tmp44 = _tmp48 - th1_dot
@@ -3678,7 +3671,7 @@ def _task_output_single(_q, _eta, _p):
     _tmp8 = theta_l_dot - theta_r_dot
     _tmp27 = _tmp10*_tmp8
     _tmp11 = _tmp27*_tmp7 + _tmp5*_tmp6
-    _tmp12 = -_tmp27*_tmp5 + _tmp6*_tmp7
+    _tmp12 = _tmp6 * _tmp7 - _tmp27 * _tmp5
     _tmp13 = _tmp9*theta_r_dot
     _tmp14 = _tmp9*theta_l_dot
     _tmp28 = _tmp13 - _tmp14 + th1_dot
@@ -3695,7 +3688,7 @@ def _task_output_single(_q, _eta, _p):
     _out_3_0 = _tmp4*math.sin(_tmp0) + y_F
     _out_4_0 = h + l1*math.sin(th2) + l2*math.sin(_tmp2)
     _out_7_0 = _tmp11 - _tmp18*(_tmp16*math.sin(_tmp17) + _tmp19*math.sin(_tmp20)) + _tmp24*(_tmp22*math.sin(_tmp23) - _tmp25*math.sin(_tmp26))
-    _out_8_0 = _tmp12 + _tmp18*(_tmp16*math.cos(_tmp17) + _tmp19*math.cos(_tmp20)) + _tmp24*(-_tmp22*math.cos(_tmp23) + _tmp25*math.cos(_tmp26))
+    _out_8_0 = _tmp12 + _tmp18 * (_tmp16 * math.cos(_tmp17) + _tmp19 * math.cos(_tmp20)) + _tmp24 * (_tmp25 * math.cos(_tmp26) - _tmp22 * math.cos(_tmp23))
     _out_9_0 = _tmp1*th2_dot + _tmp21*_tmp3
     return [x_F, y_F, _out_2_0, _out_3_0, _out_4_0, _tmp11, _tmp12, _out_7_0, _out_8_0, _out_9_0]
 
@@ -3718,7 +3711,7 @@ def _task_output_rows(_q, _eta, _p):
     _tmp10 = _tmp9*l
     _tmp27 = _tmp10*_tmp8
     _tmp11 = _tmp27*_tmp7 + _tmp5*_tmp6
-    _tmp12 = -_tmp27*_tmp5 + _tmp6*_tmp7
+    _tmp12 = _tmp6 * _tmp7 - _tmp27 * _tmp5
     _tmp13 = _tmp9*theta_r_dot
     _tmp14 = _tmp9*theta_l_dot
     _tmp28 = _tmp13 - _tmp14 + th1_dot
@@ -3737,7 +3730,7 @@ def _task_output_rows(_q, _eta, _p):
     _out_3_0 = _tmp4*np.sin(_tmp0) + y_F
     _out_4_0 = h + l1*np.sin(th2) + l2*np.sin(_tmp2)
     _out_7_0 = _tmp11 - _tmp18*(_tmp16*np.sin(_tmp17) + _tmp19*np.sin(_tmp20)) + _tmp24*(_tmp22*np.sin(_tmp23) - _tmp25*np.sin(_tmp26))
-    _out_8_0 = _tmp12 + _tmp18*(_tmp16*np.cos(_tmp17) + _tmp19*np.cos(_tmp20)) + _tmp24*(-_tmp22*np.cos(_tmp23) + _tmp25*np.cos(_tmp26))
+    _out_8_0 = _tmp12 + _tmp18 * (_tmp16 * np.cos(_tmp17) + _tmp19 * np.cos(_tmp20)) + _tmp24 * (_tmp25 * np.cos(_tmp26) - _tmp22 * np.cos(_tmp23))
     _out_9_0 = _tmp1*th2_dot + _tmp21*_tmp3
     return [x_F, y_F, _out_2_0, _out_3_0, _out_4_0, _tmp11, _tmp12, _out_7_0, _out_8_0, _out_9_0]
 
@@ -3823,7 +3816,7 @@ def _task_decoupling_single(_q, _eta, _p):
     _tmp44 = l1*(_tmp13 + _tmp17)
     _tmp45 = l2*(_tmp20 + _tmp23)
     _tmp24 = _tmp46*(_tmp44 + _tmp45)
-    _tmp31 = _tmp47*(-_tmp20 + _tmp23)
+    _tmp31 = _tmp47 * (_tmp23 - _tmp20)
     _tmp32 = math.cos(_tmp12)
     _tmp33 = math.cos(_tmp16)
     _tmp34 = math.cos(_tmp19)
@@ -3831,20 +3824,20 @@ def _task_decoupling_single(_q, _eta, _p):
     _tmp48 = l1*(_tmp32 + _tmp33)
     _tmp49 = l2*(_tmp34 + _tmp35)
     _tmp36 = _tmp46*(_tmp48 + _tmp49)
-    _tmp39 = _tmp47*(-_tmp34 + _tmp35)
+    _tmp39 = _tmp47 * (_tmp35 - _tmp34)
     _tmp50 = _tmp0 - _tmp41
     _tmp51 = _tmp3 - _tmp43
     _tmp52 = l2*math.cos(_tmp18)
     _out_0_1 = _tmp42*_tmp50
     _out_1_0 = _tmp42*_tmp51
     _out_2_0 = _tmp24 + _tmp7
-    _out_2_1 = -_tmp24 + _k0 * _tmp50
+    _out_2_1 = _k0 * _tmp50 - _tmp24
     _out_2_2 = -1/2*_tmp44 - 1/2*_tmp45
-    _out_2_3 = _tmp31 + _k1 * (-_tmp13 + _tmp17)
-    _out_3_0 = -_tmp36 + _k0 * _tmp51
+    _out_2_3 = _tmp31 + _k1 * (_tmp17 - _tmp13)
+    _out_3_0 = _k0 * _tmp51 - _tmp36
     _out_3_1 = _tmp10 + _tmp36
     _out_3_2 = (1/2)*_tmp48 + (1/2)*_tmp49
-    _out_3_3 = -_tmp39 + _k1 * (_tmp32 - _tmp33)
+    _out_3_3 = _k1 * (_tmp32 - _tmp33) - _tmp39
     _out_3_4 = -_tmp39
     _out_4_3 = _tmp52 + l1*math.cos(th2)
     return [_tmp7, _out_0_1, 0, 0, 0, _out_1_0, _tmp10, 0, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _tmp31, _out_3_0, _out_3_1, _out_3_2, _out_3_3, _out_3_4, 0, 0, 0, _out_4_3, _tmp52]
@@ -3878,7 +3871,7 @@ def _task_decoupling_rows(_q, _eta, _p):
     _tmp46 = _tmp4*_tmp42
     _tmp24 = _tmp46*(_tmp44 + _tmp45)
     _tmp47 = (1/2)*l2
-    _tmp31 = _tmp47*(-_tmp20 + _tmp23)
+    _tmp31 = _tmp47 * (_tmp23 - _tmp20)
     _tmp32 = np.cos(_tmp12)
     _tmp33 = np.cos(_tmp16)
     _tmp34 = np.cos(_tmp19)
@@ -3886,20 +3879,20 @@ def _task_decoupling_rows(_q, _eta, _p):
     _tmp48 = l1*(_tmp32 + _tmp33)
     _tmp49 = l2*(_tmp34 + _tmp35)
     _tmp36 = _tmp46*(_tmp48 + _tmp49)
-    _tmp39 = _tmp47*(-_tmp34 + _tmp35)
+    _tmp39 = _tmp47 * (_tmp35 - _tmp34)
     _tmp50 = _tmp0 - _tmp41
     _tmp51 = _tmp3 - _tmp43
     _tmp52 = l2*np.cos(_tmp18)
     _out_0_1 = _tmp42*_tmp50
     _out_1_0 = _tmp42*_tmp51
     _out_2_0 = _tmp24 + _tmp7
-    _out_2_1 = -_tmp24 + 1 / 2 * r * _tmp50
+    _out_2_1 = 1 / 2 * r * _tmp50 - _tmp24
     _out_2_2 = -1/2*_tmp44 - 1/2*_tmp45
-    _out_2_3 = _tmp31 + (1/2)*l1*(-_tmp13 + _tmp17)
-    _out_3_0 = -_tmp36 + 1 / 2 * r * _tmp51
+    _out_2_3 = _tmp31 + 1 / 2 * l1 * (_tmp17 - _tmp13)
+    _out_3_0 = 1 / 2 * r * _tmp51 - _tmp36
     _out_3_1 = _tmp10 + _tmp36
     _out_3_2 = (1/2)*_tmp48 + (1/2)*_tmp49
-    _out_3_3 = -_tmp39 + (1/2)*l1*(_tmp32 - _tmp33)
+    _out_3_3 = 1 / 2 * l1 * (_tmp32 - _tmp33) - _tmp39
     _out_3_4 = -_tmp39
     _out_4_3 = _tmp52 + l1*np.cos(th2)
     return [_tmp7, _out_0_1, 0, 0, 0, _out_1_0, _tmp10, 0, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _tmp31, _out_3_0, _out_3_1, _out_3_2, _out_3_3, _out_3_4, 0, 0, 0, _out_4_3, _tmp52]
@@ -3983,11 +3976,11 @@ def _task_drift_single(_q, _eta, _p):
     _tmp20 = (th2_dot*th2_dot)
     _tmp43 = theta_l_dot - theta_r_dot
     _tmp50 = _tmp43*_tmp44
-    _tmp22 = (1/2)*_tmp20 + (1/2)*_tmp49 + (1/2)*th1_dot*(-2.0*_tmp50 + th1_dot)
+    _tmp22 = 1 / 2 * _tmp20 + 1 / 2 * _tmp49 + 1 / 2 * th1_dot * (th1_dot - 2.0 * _tmp50)
     _tmp46 = _tmp50 - th1_dot
     _tmp23 = _tmp22 + _tmp46*th2_dot
     _tmp25 = _tmp13 + th2
-    _tmp47 = -_tmp50 + th1_dot
+    _tmp47 = th1_dot - _tmp50
     _tmp26 = _tmp22 + _tmp47*th2_dot
     _tmp28 = _tmp14 - th3
     _tmp33 = (th3_dot*th3_dot)
@@ -4029,11 +4022,11 @@ def _task_drift_rows(_q, _eta, _p):
     _tmp43 = theta_l_dot - theta_r_dot
     _tmp44 = _tmp5*r
     _tmp50 = _tmp43*_tmp44
-    _tmp22 = (1/2)*_tmp20 + (1/2)*_tmp49 + (1/2)*th1_dot*(-2*_tmp50 + th1_dot)
+    _tmp22 = 1 / 2 * _tmp20 + 1 / 2 * _tmp49 + 1 / 2 * th1_dot * (th1_dot - 2 * _tmp50)
     _tmp46 = _tmp50 - th1_dot
     _tmp23 = _tmp22 + _tmp46*th2_dot
     _tmp25 = _tmp13 + th2
-    _tmp47 = -_tmp50 + th1_dot
+    _tmp47 = th1_dot - _tmp50
     _tmp26 = _tmp22 + _tmp47*th2_dot
     _tmp28 = _tmp14 - th3
     _tmp33 = th3_dot**2
@@ -4274,9 +4267,9 @@ def _task_linearizing_torque_constants(_p):
     _tmp279 = m2*(_tmp277 + _tmp278)
     _tmp111 = _tmp268*(2.0*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2.0*It_zz + _tmp274 + _tmp276*(l*l) + _tmp279)
     _tmp280 = _tmp278*m2
-    _tmp112 = -I2_xx + I2_zz + _tmp280
+    _tmp112 = I2_zz - I2_xx + _tmp280
     _tmp117 = _tmp274 + _tmp277*m2
-    _tmp118 = -I1_xx + I1_zz + _tmp117
+    _tmp118 = I1_zz - I1_xx + _tmp117
     _tmp283 = lc2*m2
     _tmp288 = _tmp273*lc2
     _tmp289 = 2.0*_tmp288
@@ -4288,19 +4281,18 @@ def _task_linearizing_torque_constants(_p):
     _tmp307 = _tmp92*l
     _k3 = -I1_xy
     _tmp166 = I2_yy + _tmp280
-    _k4 = -_tmp247
-    _k5 = _tmp276 * l
+    _k4 = _tmp276 * l
     _tmp319 = _tmp283*l
-    _k6 = 2.0 * I2_xz
-    _k7 = -2.0 * I1_xz
-    _k8 = _tmp4 * _tmp50
-    _k9 = _tmp246 * _tmp288
+    _k5 = 2.0 * I2_xz
+    _k6 = 2.0 * I1_xz
+    _k7 = _tmp4 * _tmp50
+    _k8 = _tmp246 * _tmp288
     _tmp354 = (1/4)*_tmp4
-    _k10 = 1 / 2 * r
-    _k11 = 1 / 2 * l1
-    _k12 = I1_yy + _tmp117 + _tmp166
-    _k13 = 2.0 * _tmp4 * l
-    return (_tmp4, _tmp246, _tmp247, _tmp355, _tmp253, _tmp254, _tmp50, _tmp53, _tmp258, _tmp259, _tmp260, _k0, _tmp266, _tmp268, _tmp269, _tmp273, _tmp92, _tmp274, _tmp275, _tmp276, _tmp277, _tmp278, _tmp279, _tmp111, _tmp280, _tmp112, _tmp117, _tmp118, _tmp283, _tmp288, _tmp289, _tmp293, _k1, _tmp298, _k2, _tmp138, _tmp307, _k3, _tmp166, _k4, _k5, _tmp319, _k6, _k7, _k8, _k9, _tmp354, _k10, _k11, _k12, _k13,)
+    _k9 = 1 / 2 * r
+    _k10 = 1 / 2 * l1
+    _k11 = I1_yy + _tmp117 + _tmp166
+    _k12 = 2.0 * _tmp4 * l
+    return (_tmp4, _tmp246, _tmp247, _tmp355, _tmp253, _tmp254, _tmp50, _tmp53, _tmp258, _tmp259, _tmp260, _k0, _tmp266, _tmp268, _tmp269, _tmp273, _tmp92, _tmp274, _tmp275, _tmp276, _tmp277, _tmp278, _tmp279, _tmp111, _tmp280, _tmp112, _tmp117, _tmp118, _tmp283, _tmp288, _tmp289, _tmp293, _k1, _tmp298, _k2, _tmp138, _tmp307, _k3, _tmp166, _k4, _tmp319, _k5, _k6, _k7, _k8, _tmp354, _k9, _k10, _k11, _k12,)
 
 
 #: (p, _task_linearizing_torque_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4315,7 +4307,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _TASK_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _task_linearizing_torque_constants(_p), None)
-    _tmp4, _tmp246, _tmp247, _tmp355, _tmp253, _tmp254, _tmp50, _tmp53, _tmp258, _tmp259, _tmp260, _k0, _tmp266, _tmp268, _tmp269, _tmp273, _tmp92, _tmp274, _tmp275, _tmp276, _tmp277, _tmp278, _tmp279, _tmp111, _tmp280, _tmp112, _tmp117, _tmp118, _tmp283, _tmp288, _tmp289, _tmp293, _k1, _tmp298, _k2, _tmp138, _tmp307, _k3, _tmp166, _k4, _k5, _tmp319, _k6, _k7, _k8, _k9, _tmp354, _k10, _k11, _k12, _k13, = _c[1]
+    _tmp4, _tmp246, _tmp247, _tmp355, _tmp253, _tmp254, _tmp50, _tmp53, _tmp258, _tmp259, _tmp260, _k0, _tmp266, _tmp268, _tmp269, _tmp273, _tmp92, _tmp274, _tmp275, _tmp276, _tmp277, _tmp278, _tmp279, _tmp111, _tmp280, _tmp112, _tmp117, _tmp118, _tmp283, _tmp288, _tmp289, _tmp293, _k1, _tmp298, _k2, _tmp138, _tmp307, _k3, _tmp166, _k4, _tmp319, _k5, _k6, _k7, _k8, _tmp354, _k9, _k10, _k11, _k12, = _c[1]
     _tmp0 = math.cos(phi)
     _tmp3 = math.sin(phi)
     _tmp248 = _tmp247*_tmp3
@@ -4337,7 +4329,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp251 = l1*(_tmp14 + _tmp19)
     _tmp252 = l2*(_tmp23 + _tmp26)
     _tmp27 = _tmp253*(_tmp251 + _tmp252)
-    _tmp34 = _tmp254*(-_tmp23 + _tmp26)
+    _tmp34 = _tmp254 * (_tmp26 - _tmp23)
     _tmp35 = math.cos(_tmp13)
     _tmp36 = math.cos(_tmp18)
     _tmp37 = math.cos(_tmp22)
@@ -4345,7 +4337,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp255 = l1*(_tmp35 + _tmp36)
     _tmp256 = l2*(_tmp37 + _tmp38)
     _tmp39 = _tmp253*(_tmp255 + _tmp256)
-    _tmp42 = _tmp254*(-_tmp37 + _tmp38)
+    _tmp42 = _tmp254 * (_tmp38 - _tmp37)
     _tmp43 = math.cos(th2)
     _tmp45 = math.cos(_tmp20)
     _tmp47 = (theta_l_dot*theta_l_dot)
@@ -4353,11 +4345,11 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp49 = _tmp47 - _tmp48
     _tmp356 = theta_l_dot*theta_r_dot
     _tmp369 = 2.0*_tmp356
-    _tmp257 = -_tmp369 + _tmp47 + _tmp48
+    _tmp257 = _tmp47 - _tmp369 + _tmp48
     _tmp56 = -_tmp257*_tmp259
     _tmp261 = _k0 * _tmp49
     _tmp57 = _tmp0*_tmp56 + _tmp261*_tmp3
-    _tmp58 = -_tmp0*_tmp261 + _tmp3*_tmp56
+    _tmp58 = _tmp3 * _tmp56 - _tmp0 * _tmp261
     _tmp63 = (th1_dot*th1_dot)
     _tmp65 = (th2_dot*th2_dot)
     _tmp262 = (1/2)*_tmp63
@@ -4368,7 +4360,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp370 = _tmp358 - th1_dot
     _tmp378 = _tmp370*th2_dot
     _tmp73 = _tmp378 + _tmp72
-    _tmp75 = -_tmp378 + _tmp72
+    _tmp75 = _tmp72 - _tmp378
     _tmp81 = (th3_dot*th3_dot)
     _tmp272 = th2_dot*th3_dot
     _tmp84 = _tmp272 + (1/2)*_tmp81
@@ -4400,7 +4392,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp297 = _k1 * _tmp296
     _tmp359 = _tmp293 + _tmp297
     _tmp132 = _tmp131 + _k2 * (_tmp298 + _tmp359)
-    _tmp135 = -_tmp131 + _k2 * (_tmp298 - _tmp359)
+    _tmp135 = _k2 * (_tmp298 - _tmp359) - _tmp131
     _tmp139 = _tmp266*(_tmp138 + _tmp287 + _tmp292)
     _tmp299 = _tmp296*_tmp4
     _tmp300 = _tmp285*_tmp90
@@ -4430,7 +4422,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp172 = _tmp246*(_tmp303*_tmp45 - _tmp312)
     _tmp313 = _tmp125*_tmp284
     _tmp173 = _tmp172 - _tmp313
-    _tmp176 = _k4 * _tmp300 + _tmp286
+    _tmp176 = _tmp286 - _tmp247 * _tmp300
     _tmp180 = _tmp20 - th1
     _tmp314 = _tmp92*math.cos(_tmp17)
     _tmp315 = _tmp283*math.cos(_tmp180)
@@ -4438,11 +4430,11 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp316 = _tmp92*math.cos(_tmp12)
     _tmp317 = _tmp283*math.cos(_tmp21)
     _tmp185 = _tmp316 + _tmp317
-    _tmp186 = _tmp182 + _tmp185 + _k5
+    _tmp186 = _tmp182 + _tmp185 + _k4
     _tmp318 = _tmp302*_tmp88
     _tmp320 = 2.0*_tmp125
     _tmp321 = _tmp112*_tmp123
-    _tmp322 = _k6 * _tmp115
+    _tmp322 = _k5 * _tmp115
     _tmp361 = _tmp321 - _tmp322
     _tmp324 = _tmp319*_tmp320*_tmp88 + _tmp361
     _tmp362 = _tmp324*_tmp4
@@ -4461,8 +4453,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp211 = _tmp206 + _tmp210 + _tmp315
     _tmp221 = math.sin(_tmp17)
     _tmp223 = math.sin(_tmp12)
-    _tmp330 = _tmp307*(-_tmp221 + _tmp223)
-    _tmp331 = _k7 * _tmp119 + _tmp118 * _tmp121 + _tmp289 * _tmp327
+    _tmp330 = _tmp307 * (_tmp223 - _tmp221)
+    _tmp331 = _tmp118 * _tmp121 - _k6 * _tmp119 + _tmp289 * _tmp327
     _tmp224 = _tmp246*(_tmp330 + _tmp331)
     _tmp225 = _tmp182 + _tmp206 + _tmp224 - _tmp316
     _tmp227 = -_tmp172 - _tmp313
@@ -4477,15 +4469,15 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp241 = _tmp329 + _tmp361
     _tmp242 = _tmp331 + _tmp361
     _tmp333 = _tmp0 - _tmp248
-    _tmp334 = -_tmp250 + _tmp3
+    _tmp334 = _tmp3 - _tmp250
     _tmp335 = _tmp45*l2
     _tmp336 = 2.0*_tmp272 + _tmp81
-    _tmp337 = _k8 * _tmp300
+    _tmp337 = _k7 * _tmp300
     _tmp340 = (1/2)*_tmp336
     _tmp342 = _tmp186*_tmp269
     _tmp363 = 2.0*th1_dot
-    _tmp343 = -_tmp176*_tmp363 + _tmp211*th3_dot + _tmp225*th2_dot
-    _tmp344 = _k9 * _tmp43 * _tmp88
+    _tmp343 = _tmp211 * th3_dot - _tmp176 * _tmp363 + _tmp225 * th2_dot
+    _tmp344 = _k8 * _tmp43 * _tmp88
     _tmp345 = _tmp308*_tmp90
     _tmp346 = _tmp307*_tmp320*_tmp87 + _tmp331
     _tmp347 = _tmp229*_tmp363 + _tmp233*th3_dot + _tmp235*th2_dot
@@ -4501,13 +4493,13 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _tmp376 = _tmp350 + _tmp361
     _Phi_0_1 = _tmp333*_tmp355
     _Phi_2_0 = _tmp27 + _tmp8
-    _Phi_2_1 = -_tmp27 + _k10 * _tmp333
+    _Phi_2_1 = _k9 * _tmp333 - _tmp27
     _Phi_2_2 = -1/2*_tmp251 - 1/2*_tmp252
-    _Phi_2_3 = _tmp34 + _k11 * (-_tmp14 + _tmp19)
+    _Phi_2_3 = _tmp34 + _k10 * (_tmp19 - _tmp14)
     _Phi_3_0 = _tmp372 - _tmp39
     _Phi_3_1 = _tmp11 + _tmp39
     _Phi_3_2 = (1/2)*_tmp255 + (1/2)*_tmp256
-    _Phi_3_3 = -_tmp42 + _k11 * (_tmp35 - _tmp36)
+    _Phi_3_3 = _k10 * (_tmp35 - _tmp36) - _tmp42
     _Phi_3_4 = -_tmp42
     _Phi_4_3 = _tmp335 + _tmp43*l1
     _drift_2_0 = _tmp37*_tmp86 + _tmp38*_tmp85 + _tmp57 - l1*(_tmp35*_tmp75 + _tmp36*_tmp73)
@@ -4518,12 +4510,12 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _Mr_1_4 = -_tmp157
     _Mr_2_2 = _tmp138 + _tmp288*(_tmp310 + math.cos(_tmp162)) + _tmp291 + (1/2)*_tmp294 + (1/2)*_tmp295
     _Mr_2_4 = -_tmp163
-    _Mr_3_3 = _k12 + 2.0 * _tmp311
+    _Mr_3_3 = _k11 + 2.0 * _tmp311
     _Mr_4_1 = -_tmp157
     _Mr_4_2 = -_tmp163
-    _Vr_0_0 = r * (_tmp173 * _tmp340 - _tmp176 * _tmp262 + _tmp263 * (_tmp173 + _tmp200 + _tmp282 * (-_tmp125 + _k13 * _tmp90)) + _tmp342 * (_tmp356 - _tmp48) - _tmp343 * _tmp375 + th1_dot * (th2_dot * (_tmp198 + _tmp345 + _tmp367) + th3_dot * (_tmp198 + _tmp344)))
+    _Vr_0_0 = r * (_tmp173 * _tmp340 - _tmp176 * _tmp262 + _tmp263 * (_tmp173 + _tmp200 + _tmp282 * (_k12 * _tmp90 - _tmp125)) + _tmp342 * (_tmp356 - _tmp48) - _tmp343 * _tmp375 + th1_dot * (th2_dot * (_tmp198 + _tmp345 + _tmp367) + th3_dot * (_tmp198 + _tmp344)))
     _Vr_1_0 = r*(_tmp227*_tmp340 - _tmp229*_tmp262 + _tmp263*(-_tmp172 - _tmp200 - _tmp228) + _tmp342*(_tmp356 - _tmp47) + _tmp347*_tmp375 + th1_dot*(th2_dot*(_tmp231 + _tmp345 - _tmp367) + th3_dot*(_tmp231 - _tmp344)))
-    _Vr_2_0 = -_tmp237*_tmp336 - _tmp259*_tmp300*_tmp369 + _tmp260*(2.0*_tmp364*(_tmp241*th3_dot + _tmp349) + _tmp50*(-_tmp176*_tmp47 + _tmp229*_tmp48)) + _tmp65*(-_tmp237 - _tmp325) + th1_dot*(-_tmp349 - _tmp376*th3_dot)
+    _Vr_2_0 = -_tmp237 * _tmp336 - _tmp259 * _tmp300 * _tmp369 + _tmp260 * (2.0 * _tmp364 * (_tmp241 * th3_dot + _tmp349) + _tmp50 * (_tmp229 * _tmp48 - _tmp176 * _tmp47)) + _tmp65 * (-_tmp237 - _tmp325) + th1_dot * (-_tmp349 - _tmp376 * th3_dot)
     _Vr_3_0 = _tmp242*_tmp262 - _tmp336*_tmp351 - _tmp352*(_tmp242 + _tmp326 + _tmp330) + _tmp354*(_tmp242*_tmp353 + _tmp50*(_tmp225*_tmp47 + _tmp235*_tmp48))
     _Vr_4_0 = _tmp262*_tmp376 + _tmp351*_tmp65 - _tmp352*(_tmp241 + _tmp326) + _tmp354*(_tmp241*_tmp353 + _tmp50*(_tmp211*_tmp47 + _tmp233*_tmp48))
     _e_0_0 = _v[0] - _tmp57
@@ -4538,7 +4530,7 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s22 = -_s21
     _s23 = _Phi_2_3*_Phi_3_2
     _s26 = _Phi_3_4*_Phi_4_3
-    _s27 = -_Phi_3_3*_tmp335 + _s26
+    _s27 = _s26 - _Phi_3_3 * _tmp335
     _s30 = _Phi_3_2 * _Phi_3_3
     _s31 = _Phi_3_2*_Phi_4_3
     _s34 = _Phi_3_3*_tmp335 - _s26
@@ -4583,13 +4575,13 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _s140 = _Phi_2_3 + _tmp335
     _s141 = -_s140
     _s145 = _tmp34*_Phi_4_3
-    _s146 = -_Phi_2_3*_tmp335 + _s145
+    _s146 = _s145 - _Phi_2_3 * _tmp335
     _s149 = _Phi_2_2*_Phi_4_3
     _s150 = _Phi_2_3*_tmp335 - _s145
     _s170 = _Phi_2_3 + _Phi_3_4
     _s171 = -_s170
     _s173 = _tmp34*_Phi_3_3
-    _s174 = -_Phi_2_3*_Phi_3_4 + _s173
+    _s174 = _s173 - _Phi_2_3 * _Phi_3_4
     _s176 = _tmp34*_Phi_3_2
     _s177 = _Phi_2_2*_Phi_3_3
     _s178 = _Phi_2_3*_Phi_3_4 - _s173
@@ -4609,8 +4601,8 @@ def _task_linearizing_torque_single(_q, _eta, _v, _p):
     _uu_0_0 = _inv * (_e_0_0 * _s90 + _e_1_0 * (_Phi_0_1 * _s35))
     _uu_1_0 = _inv * (_e_0_0 * _s37 + _e_1_0 * (-_tmp8 * _s35))
     _uu_2_0 = _inv * (_e_0_0 * _s100 + _e_1_0 * (_tmp8 * _s98 + _Phi_0_1 * _s94 + _s97 * _s210 - _s99 * (-_Phi_0_1 * _s91)) + _e_2_0 * (-_tmp8 * (-_tmp11 * _s34) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s21) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s22 - _s27)) + _e_3_0 * (_tmp8 * (-_tmp11 * _s150) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s140) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s141 - _s146)) + _e_4_0 * (-_tmp8 * (-_tmp11 * _s178) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s170) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s171 - _s174)))
-    _uu_3_0 = _inv * (_e_0_0 * _s71 + _e_1_0 * (-_tmp8 * _s69 - _Phi_0_1 * _s49 - _s61 * _s210 + _s70 * (-_Phi_0_1 * _s39)) + _e_2_0 * (_tmp8 * (-_tmp11 * _s68) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s55) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s56 - _s60)) + _e_3_0 * (-_tmp8 * (-_tmp11 * (_Phi_2_2 * _tmp335)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s251) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s252 + _Phi_2_2 * _tmp335)) + _e_4_0 * (_tmp8 * (-_tmp11 * (_Phi_2_2 * _Phi_3_4 - _s176)) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s245) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s246 + _Phi_2_2 * _Phi_3_4 - _s176)))
-    _uu_4_0 = _inv * (_e_0_0 * _s124 + _e_1_0 * (_tmp8 * _s122 + _Phi_0_1 * _s107 + _s117 * _s210 - _s123 * (-_Phi_0_1 * _s39)) + _e_2_0 * (-_tmp8 * (-_tmp11 * _s31) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s111) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s112 - _s116)) + _e_3_0 * (_tmp8 * (-_tmp11 * _s149) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s260) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s261 + _Phi_2_2 * _Phi_4_3)) + _e_4_0 * (-_tmp8 * (-_tmp11 * (_s177 - _s23)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s272) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s273 + _Phi_2_2 * _Phi_3_3 - _s23)))
+    _uu_3_0 = _inv * (_e_0_0 * _s71 + _e_1_0 * (-_tmp8 * _s69 - _Phi_0_1 * _s49 - _s61 * _s210 + _s70 * (-_Phi_0_1 * _s39)) + _e_2_0 * (_tmp8 * (-_tmp11 * _s68) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s55) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s56 - _s60)) + _e_3_0 * (-_tmp8 * (-_tmp11 * (_Phi_2_2 * _tmp335)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s251) * (-_Phi_0_1 * _s211) + -_s219 * (_Phi_2_2 * _tmp335 - _tmp11 * _s252)) + _e_4_0 * (_tmp8 * (-_tmp11 * (_Phi_2_2 * _Phi_3_4 - _s176)) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s245) * (-_Phi_0_1 * _s211) - -_s219 * (_Phi_2_2 * _Phi_3_4 - _tmp11 * _s246 - _s176)))
+    _uu_4_0 = _inv * (_e_0_0 * _s124 + _e_1_0 * (_tmp8 * _s122 + _Phi_0_1 * _s107 + _s117 * _s210 - _s123 * (-_Phi_0_1 * _s39)) + _e_2_0 * (-_tmp8 * (-_tmp11 * _s31) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s111) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s112 - _s116)) + _e_3_0 * (_tmp8 * (-_tmp11 * _s149) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s260) * (-_Phi_0_1 * _s211) - -_s219 * (_Phi_2_2 * _Phi_4_3 - _tmp11 * _s261)) + _e_4_0 * (-_tmp8 * (-_tmp11 * (_s177 - _s23)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s272) * (-_Phi_0_1 * _s211) + -_s219 * (_Phi_2_2 * _Phi_3_3 - _tmp11 * _s273 - _s23)))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp135*_uu_1_0 + _tmp140*_uu_2_0 + _tmp155*_uu_3_0 + _tmp150*_uu_4_0
     _Mu_1_0 = _tmp135*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp156*_uu_2_0 + _tmp158*_uu_3_0 + _Mr_1_4*_uu_4_0
     _Mu_2_0 = _tmp140*_uu_0_0 + _tmp156*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp164*_uu_3_0 + _Mr_2_4*_uu_4_0
@@ -4656,7 +4648,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp253 = _tmp355*_tmp4
     _tmp27 = _tmp253*(_tmp251 + _tmp252)
     _tmp254 = (1/2)*l2
-    _tmp34 = _tmp254*(-_tmp23 + _tmp26)
+    _tmp34 = _tmp254 * (_tmp26 - _tmp23)
     _tmp35 = np.cos(_tmp13)
     _tmp36 = np.cos(_tmp18)
     _tmp37 = np.cos(_tmp22)
@@ -4664,7 +4656,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp255 = l1*(_tmp35 + _tmp36)
     _tmp256 = l2*(_tmp37 + _tmp38)
     _tmp39 = _tmp253*(_tmp255 + _tmp256)
-    _tmp42 = _tmp254*(-_tmp37 + _tmp38)
+    _tmp42 = _tmp254 * (_tmp38 - _tmp37)
     _tmp43 = np.cos(th2)
     _tmp45 = np.cos(_tmp20)
     _tmp47 = theta_l_dot**2
@@ -4674,14 +4666,14 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp53 = 1/b**2
     _tmp356 = theta_l_dot*theta_r_dot
     _tmp369 = 2*_tmp356
-    _tmp257 = -_tmp369 + _tmp47 + _tmp48
+    _tmp257 = _tmp47 - _tmp369 + _tmp48
     _tmp258 = _tmp50*_tmp53
     _tmp259 = _tmp258*l
     _tmp56 = -_tmp257*_tmp259
     _tmp260 = (1/2)*_tmp4
     _tmp261 = _tmp260 * _tmp50 * _tmp49
     _tmp57 = _tmp0*_tmp56 + _tmp261*_tmp3
-    _tmp58 = -_tmp0*_tmp261 + _tmp3*_tmp56
+    _tmp58 = _tmp3 * _tmp56 - _tmp0 * _tmp261
     _tmp63 = th1_dot**2
     _tmp65 = th2_dot**2
     _tmp262 = (1/2)*_tmp63
@@ -4695,7 +4687,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp370 = _tmp358 - th1_dot
     _tmp378 = _tmp370*th2_dot
     _tmp73 = _tmp378 + _tmp72
-    _tmp75 = -_tmp378 + _tmp72
+    _tmp75 = _tmp72 - _tmp378
     _tmp81 = th3_dot**2
     _tmp272 = th2_dot*th3_dot
     _tmp84 = _tmp272 + (1/2)*_tmp81
@@ -4715,12 +4707,12 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp279 = m2*(_tmp277 + _tmp278)
     _tmp111 = _tmp268*(2*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2*It_zz + _tmp274 + _tmp276*l**2 + _tmp279)
     _tmp280 = _tmp278*m2
-    _tmp112 = -I2_xx + I2_zz + _tmp280
+    _tmp112 = I2_zz - I2_xx + _tmp280
     _tmp281 = 2*th2
     _tmp114 = _tmp281 + 2*th3
     _tmp115 = np.cos(_tmp114)
     _tmp117 = _tmp274 + _tmp277*m2
-    _tmp118 = -I1_xx + I1_zz + _tmp117
+    _tmp118 = I1_zz - I1_xx + _tmp117
     _tmp119 = np.cos(_tmp281)
     _tmp121 = np.sin(_tmp281)
     _tmp123 = np.sin(_tmp114)
@@ -4745,7 +4737,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp298 = _tmp275 + m0
     _tmp359 = _tmp293 + _tmp297
     _tmp132 = _tmp131 + (1/4)*_tmp50*(_tmp298 + _tmp359)
-    _tmp135 = -_tmp131 + (1/4)*_tmp50*(_tmp298 - _tmp359)
+    _tmp135 = 1 / 4 * _tmp50 * (_tmp298 - _tmp359) - _tmp131
     _tmp138 = (1/2)*I1_xx + (1/2)*I1_zz + (1/2)*I2_xx + (1/2)*I2_zz + It_zz + (1/2)*_tmp274 + (1/2)*_tmp279
     _tmp139 = _tmp266*(_tmp138 + _tmp287 + _tmp292)
     _tmp299 = _tmp296*_tmp4
@@ -4778,7 +4770,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp172 = _tmp246*(_tmp303*_tmp45 - _tmp312)
     _tmp313 = _tmp125*_tmp284
     _tmp173 = _tmp172 - _tmp313
-    _tmp176 = -_tmp247*_tmp300 + _tmp286
+    _tmp176 = _tmp286 - _tmp247 * _tmp300
     _tmp180 = _tmp20 - th1
     _tmp314 = _tmp92*np.cos(_tmp17)
     _tmp315 = _tmp283*np.cos(_tmp180)
@@ -4810,8 +4802,8 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp211 = _tmp206 + _tmp210 + _tmp315
     _tmp221 = np.sin(_tmp17)
     _tmp223 = np.sin(_tmp12)
-    _tmp330 = _tmp307*(-_tmp221 + _tmp223)
-    _tmp331 = -2*I1_xz*_tmp119 + _tmp118*_tmp121 + _tmp289*_tmp327
+    _tmp330 = _tmp307 * (_tmp223 - _tmp221)
+    _tmp331 = _tmp118 * _tmp121 - 2 * I1_xz * _tmp119 + _tmp289 * _tmp327
     _tmp224 = _tmp246*(_tmp330 + _tmp331)
     _tmp225 = _tmp182 + _tmp206 + _tmp224 - _tmp316
     _tmp227 = -_tmp172 - _tmp313
@@ -4826,14 +4818,14 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp241 = _tmp329 + _tmp361
     _tmp242 = _tmp331 + _tmp361
     _tmp333 = _tmp0 - _tmp248
-    _tmp334 = -_tmp250 + _tmp3
+    _tmp334 = _tmp3 - _tmp250
     _tmp335 = _tmp45*l2
     _tmp336 = 2*_tmp272 + _tmp81
     _tmp337 = _tmp4 * _tmp50 * _tmp300
     _tmp340 = (1/2)*_tmp336
     _tmp342 = _tmp186*_tmp269
     _tmp363 = 2*th1_dot
-    _tmp343 = -_tmp176*_tmp363 + _tmp211*th3_dot + _tmp225*th2_dot
+    _tmp343 = _tmp211 * th3_dot - _tmp176 * _tmp363 + _tmp225 * th2_dot
     _tmp344 = _tmp246*_tmp288*_tmp43*_tmp88
     _tmp345 = _tmp308*_tmp90
     _tmp346 = _tmp307*_tmp320*_tmp87 + _tmp331
@@ -4851,13 +4843,13 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _tmp376 = _tmp350 + _tmp361
     _Phi_0_1 = _tmp333*_tmp355
     _Phi_2_0 = _tmp27 + _tmp8
-    _Phi_2_1 = -_tmp27 + 1 / 2 * r * _tmp333
+    _Phi_2_1 = 1 / 2 * r * _tmp333 - _tmp27
     _Phi_2_2 = -1/2*_tmp251 - 1/2*_tmp252
-    _Phi_2_3 = _tmp34 + (1/2)*l1*(-_tmp14 + _tmp19)
+    _Phi_2_3 = _tmp34 + 1 / 2 * l1 * (_tmp19 - _tmp14)
     _Phi_3_0 = _tmp372 - _tmp39
     _Phi_3_1 = _tmp11 + _tmp39
     _Phi_3_2 = (1/2)*_tmp255 + (1/2)*_tmp256
-    _Phi_3_3 = -_tmp42 + (1/2)*l1*(_tmp35 - _tmp36)
+    _Phi_3_3 = 1 / 2 * l1 * (_tmp35 - _tmp36) - _tmp42
     _Phi_3_4 = -_tmp42
     _Phi_4_3 = _tmp335 + _tmp43*l1
     _drift_2_0 = _tmp37*_tmp86 + _tmp38*_tmp85 + _tmp57 - l1*(_tmp35*_tmp75 + _tmp36*_tmp73)
@@ -4871,9 +4863,9 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _Mr_3_3 = I1_yy + _tmp117 + _tmp166 + 2*_tmp311
     _Mr_4_1 = -_tmp157
     _Mr_4_2 = -_tmp163
-    _Vr_0_0 = r * (_tmp173 * _tmp340 - _tmp176 * _tmp262 + _tmp263 * (_tmp173 + _tmp200 + _tmp282 * (-_tmp125 + 2 * _tmp4 * l * _tmp90)) + _tmp342 * (_tmp356 - _tmp48) - _tmp343 * _tmp375 + th1_dot * (th2_dot * (_tmp198 + _tmp345 + _tmp367) + th3_dot * (_tmp198 + _tmp344)))
+    _Vr_0_0 = r * (_tmp173 * _tmp340 - _tmp176 * _tmp262 + _tmp263 * (_tmp173 + _tmp200 + _tmp282 * (2 * _tmp4 * l * _tmp90 - _tmp125)) + _tmp342 * (_tmp356 - _tmp48) - _tmp343 * _tmp375 + th1_dot * (th2_dot * (_tmp198 + _tmp345 + _tmp367) + th3_dot * (_tmp198 + _tmp344)))
     _Vr_1_0 = r*(_tmp227*_tmp340 - _tmp229*_tmp262 + _tmp263*(-_tmp172 - _tmp200 - _tmp228) + _tmp342*(_tmp356 - _tmp47) + _tmp347*_tmp375 + th1_dot*(th2_dot*(_tmp231 + _tmp345 - _tmp367) + th3_dot*(_tmp231 - _tmp344)))
-    _Vr_2_0 = -_tmp237*_tmp336 - _tmp259*_tmp300*_tmp369 + _tmp260*(2*_tmp364*(_tmp241*th3_dot + _tmp349) + _tmp50*(-_tmp176*_tmp47 + _tmp229*_tmp48)) + _tmp65*(-_tmp237 - _tmp325) + th1_dot*(-_tmp349 - _tmp376*th3_dot)
+    _Vr_2_0 = -_tmp237 * _tmp336 - _tmp259 * _tmp300 * _tmp369 + _tmp260 * (2 * _tmp364 * (_tmp241 * th3_dot + _tmp349) + _tmp50 * (_tmp229 * _tmp48 - _tmp176 * _tmp47)) + _tmp65 * (-_tmp237 - _tmp325) + th1_dot * (-_tmp349 - _tmp376 * th3_dot)
     _Vr_3_0 = _tmp242*_tmp262 - _tmp336*_tmp351 - _tmp352*(_tmp242 + _tmp326 + _tmp330) + _tmp354*(_tmp242*_tmp353 + _tmp50*(_tmp225*_tmp47 + _tmp235*_tmp48))
     _Vr_4_0 = _tmp262*_tmp376 + _tmp351*_tmp65 - _tmp352*(_tmp241 + _tmp326) + _tmp354*(_tmp241*_tmp353 + _tmp50*(_tmp211*_tmp47 + _tmp233*_tmp48))
     _e_0_0 = _v[0] - _tmp57
@@ -4888,7 +4880,7 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _s22 = -_s21
     _s23 = _Phi_2_3*_Phi_3_2
     _s26 = _Phi_3_4*_Phi_4_3
-    _s27 = -_Phi_3_3*_tmp335 + _s26
+    _s27 = _s26 - _Phi_3_3 * _tmp335
     _s30 = _Phi_3_2 * _Phi_3_3
     _s31 = _Phi_3_2*_Phi_4_3
     _s34 = _Phi_3_3*_tmp335 - _s26
@@ -4933,13 +4925,13 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _s140 = _Phi_2_3 + _tmp335
     _s141 = -_s140
     _s145 = _tmp34*_Phi_4_3
-    _s146 = -_Phi_2_3*_tmp335 + _s145
+    _s146 = _s145 - _Phi_2_3 * _tmp335
     _s149 = _Phi_2_2*_Phi_4_3
     _s150 = _Phi_2_3*_tmp335 - _s145
     _s170 = _Phi_2_3 + _Phi_3_4
     _s171 = -_s170
     _s173 = _tmp34*_Phi_3_3
-    _s174 = -_Phi_2_3*_Phi_3_4 + _s173
+    _s174 = _s173 - _Phi_2_3 * _Phi_3_4
     _s176 = _tmp34*_Phi_3_2
     _s177 = _Phi_2_2*_Phi_3_3
     _s178 = _Phi_2_3*_Phi_3_4 - _s173
@@ -4959,8 +4951,8 @@ def _task_linearizing_torque_rows(_q, _eta, _v, _p):
     _uu_0_0 = _inv * (_e_0_0 * _s90 + _e_1_0 * (_Phi_0_1 * _s35))
     _uu_1_0 = _inv * (_e_0_0 * _s37 + _e_1_0 * (-_tmp8 * _s35))
     _uu_2_0 = _inv * (_e_0_0 * _s100 + _e_1_0 * (_tmp8 * _s98 + _Phi_0_1 * _s94 + _s97 * _s210 - _s99 * (-_Phi_0_1 * _s91)) + _e_2_0 * (-_tmp8 * (-_tmp11 * _s34) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s21) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s22 - _s27)) + _e_3_0 * (_tmp8 * (-_tmp11 * _s150) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s140) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s141 - _s146)) + _e_4_0 * (-_tmp8 * (-_tmp11 * _s178) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s170) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s171 - _s174)))
-    _uu_3_0 = _inv * (_e_0_0 * _s71 + _e_1_0 * (-_tmp8 * _s69 - _Phi_0_1 * _s49 - _s61 * _s210 + _s70 * (-_Phi_0_1 * _s39)) + _e_2_0 * (_tmp8 * (-_tmp11 * _s68) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s55) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s56 - _s60)) + _e_3_0 * (-_tmp8 * (-_tmp11 * (_Phi_2_2 * _tmp335)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s251) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s252 + _Phi_2_2 * _tmp335)) + _e_4_0 * (_tmp8 * (-_tmp11 * (_Phi_2_2 * _Phi_3_4 - _s176)) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s245) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s246 + _Phi_2_2 * _Phi_3_4 - _s176)))
-    _uu_4_0 = _inv * (_e_0_0 * _s124 + _e_1_0 * (_tmp8 * _s122 + _Phi_0_1 * _s107 + _s117 * _s210 - _s123 * (-_Phi_0_1 * _s39)) + _e_2_0 * (-_tmp8 * (-_tmp11 * _s31) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s111) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s112 - _s116)) + _e_3_0 * (_tmp8 * (-_tmp11 * _s149) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s260) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s261 + _Phi_2_2 * _Phi_4_3)) + _e_4_0 * (-_tmp8 * (-_tmp11 * (_s177 - _s23)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s272) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s273 + _Phi_2_2 * _Phi_3_3 - _s23)))
+    _uu_3_0 = _inv * (_e_0_0 * _s71 + _e_1_0 * (-_tmp8 * _s69 - _Phi_0_1 * _s49 - _s61 * _s210 + _s70 * (-_Phi_0_1 * _s39)) + _e_2_0 * (_tmp8 * (-_tmp11 * _s68) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s55) * (-_Phi_0_1 * _s211) - -_s219 * (-_tmp11 * _s56 - _s60)) + _e_3_0 * (-_tmp8 * (-_tmp11 * (_Phi_2_2 * _tmp335)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s251) * (-_Phi_0_1 * _s211) + -_s219 * (_Phi_2_2 * _tmp335 - _tmp11 * _s252)) + _e_4_0 * (_tmp8 * (-_tmp11 * (_Phi_2_2 * _Phi_3_4 - _s176)) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s245) * (-_Phi_0_1 * _s211) - -_s219 * (_Phi_2_2 * _Phi_3_4 - _tmp11 * _s246 - _s176)))
+    _uu_4_0 = _inv * (_e_0_0 * _s124 + _e_1_0 * (_tmp8 * _s122 + _Phi_0_1 * _s107 + _s117 * _s210 - _s123 * (-_Phi_0_1 * _s39)) + _e_2_0 * (-_tmp8 * (-_tmp11 * _s31) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s111) * (-_Phi_0_1 * _s211) + -_s219 * (-_tmp11 * _s112 - _s116)) + _e_3_0 * (_tmp8 * (-_tmp11 * _s149) + _Phi_0_1 * (_tmp11 * _s211) - (-_tmp11 - _s260) * (-_Phi_0_1 * _s211) - -_s219 * (_Phi_2_2 * _Phi_4_3 - _tmp11 * _s261)) + _e_4_0 * (-_tmp8 * (-_tmp11 * (_s177 - _s23)) - _Phi_0_1 * (_tmp11 * _s211) + (-_tmp11 - _s272) * (-_Phi_0_1 * _s211) + -_s219 * (_Phi_2_2 * _Phi_3_3 - _tmp11 * _s273 - _s23)))
     _Mu_0_0 = _Mr_0_0*_uu_0_0 + _tmp135*_uu_1_0 + _tmp140*_uu_2_0 + _tmp155*_uu_3_0 + _tmp150*_uu_4_0
     _Mu_1_0 = _tmp135*_uu_0_0 + _Mr_1_1*_uu_1_0 + _tmp156*_uu_2_0 + _tmp158*_uu_3_0 + _Mr_1_4*_uu_4_0
     _Mu_2_0 = _tmp140*_uu_0_0 + _tmp156*_uu_1_0 + _Mr_2_2*_uu_2_0 + _tmp164*_uu_3_0 + _Mr_2_4*_uu_4_0
@@ -5033,9 +5025,9 @@ def _task_operational_mass_constants(_p):
     _tmp181 = (lc1*lc1)*m1
     _tmp69 = (1/2)*_tmp57*(2.0*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2.0*It_zz + 2.0*_tmp138*(l*l) + _tmp141 + _tmp181)
     _tmp182 = _tmp140*m2
-    _tmp70 = -I2_xx + I2_zz + _tmp182
+    _tmp70 = I2_zz - I2_xx + _tmp182
     _tmp76 = _tmp139*m2 + _tmp181
-    _tmp77 = -I1_xx + I1_zz + _tmp76
+    _tmp77 = I1_zz - I1_xx + _tmp76
     _tmp187 = _tmp47*l
     _k0 = _tmp50 * _tmp57
     _tmp156 = _tmp138 + m0
@@ -5094,8 +5086,8 @@ def _task_operational_mass_single(_q, _p):
     _tmp29 = _tmp177*(_tmp132 + _tmp133)
     _tmp178 = _tmp0*_tmp174
     _tmp30 = _tmp176*(_tmp178 + _tmp3)
-    _tmp39 = _tmp179*(-_tmp20 + _tmp23)
-    _tmp40 = _tmp179*(-_tmp27 + _tmp28)
+    _tmp39 = _tmp179 * (_tmp23 - _tmp20)
+    _tmp40 = _tmp179 * (_tmp28 - _tmp27)
     _tmp41 = math.cos(th2)
     _tmp43 = math.cos(_tmp18)
     _tmp45 = math.sin(th1)
@@ -5133,7 +5125,7 @@ def _task_operational_mass_single(_q, _p):
     _tmp112 = _tmp194*(_tmp200 + _tmp99*(I1_xy + _tmp187*_tmp45))
     _tmp201 = _tmp198*_tmp47*_tmp99
     _tmp113 = _tmp109 + _tmp112 - _tmp201
-    _tmp114 = _tmp176*(-_tmp161 + _tmp195) + _tmp96
+    _tmp114 = _tmp176 * (_tmp195 - _tmp161) + _tmp96
     _tmp115 = _tmp108 + _tmp199
     _tmp116 = -_tmp112 - _tmp115 - _tmp201
     _tmp120 = I2_xy*_tmp102 + _tmp196
@@ -5141,7 +5133,7 @@ def _task_operational_mass_single(_q, _p):
     _tmp168 = math.cos(th3)
     _tmp203 = _tmp168*_tmp202
     _tmp124 = _tmp123 + _tmp203
-    _tmp171 = -_tmp178 + _tmp3
+    _tmp171 = _tmp3 - _tmp178
     _tmp172 = _tmp0 - _tmp175
     _tmp204 = _tmp171*_tmp176
     _tmp205 = _tmp172*_tmp176
@@ -5153,12 +5145,12 @@ def _task_operational_mass_single(_q, _p):
     _JT_1_3 = _tmp29 + _tmp30
     _JT_2_2 = -1/2*_tmp129 - 1/2*_tmp130
     _JT_2_3 = (1/2)*_tmp132 + (1/2)*_tmp133
-    _JT_3_2 = _tmp39 + _k7 * (-_tmp13 + _tmp17)
-    _JT_3_3 = -_tmp40 + _k7 * (_tmp25 - _tmp26)
+    _JT_3_2 = _tmp39 + _k7 * (_tmp17 - _tmp13)
+    _JT_3_3 = _k7 * (_tmp25 - _tmp26) - _tmp40
     _JT_3_4 = _tmp206 + _tmp41*l1
     _JT_4_3 = -_tmp40
     _Mr_0_0 = _tmp207 + _tmp89
-    _Mr_1_1 = -_tmp207 + _tmp89
+    _Mr_1_1 = _tmp89 - _tmp207
     _Mr_1_4 = -_tmp115
     _Mr_2_2 = _tmp158 + (1/2)*_tmp190 + (1/2)*_tmp191 + _tmp202*(_tmp168 + math.cos(_tmp183 + th3))
     _Mr_2_4 = -_tmp120
@@ -5169,7 +5161,7 @@ def _task_operational_mass_single(_q, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp206 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp206
     _s29 = _JT_3_4*_tmp39
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -5178,14 +5170,14 @@ def _task_operational_mass_single(_q, _p):
     _s37 = _tmp205 * _s35
     _s55 = _JT_3_2 + _tmp206
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp206 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp206
     _s68 = _JT_3_2*_tmp206 - _s29
     _s90 = -_tmp30 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp39
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _tmp204 * _s35
     _s128 = _tmp30*_JT_1_2
     _s132 = _tmp30*_JT_2_2
@@ -5234,18 +5226,18 @@ def _task_operational_mass_single(_q, _p):
     _s250 = _tmp8 * (-_tmp30 * _s68) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s55) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp30 * _s259)
     _s266 = _JT_2_2 + _tmp206
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s267 + _JT_2_2 * _tmp206)
+    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _tmp206 - _tmp30 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp39
-    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp30 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp30 * _s121) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s111) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp30 * _s292 - _s23)
     _det = _tmp8 * _s90 + _tmp204 * _s37
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp92*_s127 + _tmp97*_s163 + _tmp113*_s154 + _tmp109*_s184)
@@ -5277,7 +5269,7 @@ def _task_operational_mass_single(_q, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp206 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp206
     _s29 = _JT_3_4*_tmp39
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -5286,14 +5278,14 @@ def _task_operational_mass_single(_q, _p):
     _s37 = _tmp205 * _s35
     _s55 = _JT_3_2 + _tmp206
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp206 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp206
     _s68 = _JT_3_2*_tmp206 - _s29
     _s90 = -_tmp30 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp39
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _tmp204 * _s35
     _s128 = _tmp30*_JT_1_2
     _s132 = _tmp30*_JT_2_2
@@ -5342,18 +5334,18 @@ def _task_operational_mass_single(_q, _p):
     _s250 = _tmp8 * (-_tmp30 * _s68) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s55) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp30 * _s259)
     _s266 = _JT_2_2 + _tmp206
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s267 + _JT_2_2 * _tmp206)
+    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _tmp206 - _tmp30 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp39
-    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp30 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp30 * _s121) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s111) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp30 * _s292 - _s23)
     _det = _tmp8 * _s90 + _tmp204 * _s37
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
@@ -5420,8 +5412,8 @@ def _task_operational_mass_rows(_q, _p):
     _tmp178 = _tmp0*_tmp174
     _tmp30 = _tmp176*(_tmp178 + _tmp3)
     _tmp179 = (1/2)*l2
-    _tmp39 = _tmp179*(-_tmp20 + _tmp23)
-    _tmp40 = _tmp179*(-_tmp27 + _tmp28)
+    _tmp39 = _tmp179 * (_tmp23 - _tmp20)
+    _tmp40 = _tmp179 * (_tmp28 - _tmp27)
     _tmp41 = np.cos(th2)
     _tmp43 = np.cos(_tmp18)
     _tmp45 = np.sin(th1)
@@ -5436,12 +5428,12 @@ def _task_operational_mass_rows(_q, _p):
     _tmp181 = lc1**2*m1
     _tmp69 = (1/2)*_tmp57*(2*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2*It_zz + 2*_tmp138*l**2 + _tmp141 + _tmp181)
     _tmp182 = _tmp140*m2
-    _tmp70 = -I2_xx + I2_zz + _tmp182
+    _tmp70 = I2_zz - I2_xx + _tmp182
     _tmp183 = 2*th2
     _tmp72 = _tmp183 + 2*th3
     _tmp73 = np.cos(_tmp72)
     _tmp76 = _tmp139*m2 + _tmp181
-    _tmp77 = -I1_xx + I1_zz + _tmp76
+    _tmp77 = I1_zz - I1_xx + _tmp76
     _tmp78 = np.cos(_tmp183)
     _tmp82 = np.cos(th1)
     _tmp150 = I1_xz*np.sin(_tmp183) + I2_xz*np.sin(_tmp72)
@@ -5479,7 +5471,7 @@ def _task_operational_mass_rows(_q, _p):
     _tmp112 = _tmp194*(_tmp200 + _tmp99*(I1_xy + _tmp187*_tmp45))
     _tmp201 = _tmp198*_tmp47*_tmp99
     _tmp113 = _tmp109 + _tmp112 - _tmp201
-    _tmp114 = _tmp176*(-_tmp161 + _tmp195) + _tmp96
+    _tmp114 = _tmp176 * (_tmp195 - _tmp161) + _tmp96
     _tmp115 = _tmp108 + _tmp199
     _tmp116 = -_tmp112 - _tmp115 - _tmp201
     _tmp120 = I2_xy*_tmp102 + _tmp196
@@ -5489,7 +5481,7 @@ def _task_operational_mass_rows(_q, _p):
     _tmp202 = _tmp180*lc2
     _tmp203 = _tmp168*_tmp202
     _tmp124 = _tmp123 + _tmp203
-    _tmp171 = -_tmp178 + _tmp3
+    _tmp171 = _tmp3 - _tmp178
     _tmp172 = _tmp0 - _tmp175
     _tmp204 = _tmp171*_tmp176
     _tmp205 = _tmp172*_tmp176
@@ -5501,12 +5493,12 @@ def _task_operational_mass_rows(_q, _p):
     _JT_1_3 = _tmp29 + _tmp30
     _JT_2_2 = -1/2*_tmp129 - 1/2*_tmp130
     _JT_2_3 = (1/2)*_tmp132 + (1/2)*_tmp133
-    _JT_3_2 = _tmp39 + (1/2)*l1*(-_tmp13 + _tmp17)
-    _JT_3_3 = -_tmp40 + (1/2)*l1*(_tmp25 - _tmp26)
+    _JT_3_2 = _tmp39 + 1 / 2 * l1 * (_tmp17 - _tmp13)
+    _JT_3_3 = 1 / 2 * l1 * (_tmp25 - _tmp26) - _tmp40
     _JT_3_4 = _tmp206 + _tmp41*l1
     _JT_4_3 = -_tmp40
     _Mr_0_0 = _tmp207 + _tmp89
-    _Mr_1_1 = -_tmp207 + _tmp89
+    _Mr_1_1 = _tmp89 - _tmp207
     _Mr_1_4 = -_tmp115
     _Mr_2_2 = _tmp158 + (1/2)*_tmp190 + (1/2)*_tmp191 + _tmp202*(_tmp168 + np.cos(_tmp183 + th3))
     _Mr_2_4 = -_tmp120
@@ -5517,7 +5509,7 @@ def _task_operational_mass_rows(_q, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp206 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp206
     _s29 = _JT_3_4*_tmp39
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -5526,14 +5518,14 @@ def _task_operational_mass_rows(_q, _p):
     _s37 = _tmp205 * _s35
     _s55 = _JT_3_2 + _tmp206
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp206 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp206
     _s68 = _JT_3_2*_tmp206 - _s29
     _s90 = -_tmp30 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp39
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _tmp204 * _s35
     _s128 = _tmp30*_JT_1_2
     _s132 = _tmp30*_JT_2_2
@@ -5582,18 +5574,18 @@ def _task_operational_mass_rows(_q, _p):
     _s250 = _tmp8 * (-_tmp30 * _s68) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s55) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp30 * _s259)
     _s266 = _JT_2_2 + _tmp206
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s267 + _JT_2_2 * _tmp206)
+    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _tmp206 - _tmp30 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp39
-    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp30 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp30 * _s121) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s111) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp30 * _s292 - _s23)
     _det = _tmp8 * _s90 + _tmp204 * _s37
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp92*_s127 + _tmp97*_s163 + _tmp113*_s154 + _tmp109*_s184)
@@ -5625,7 +5617,7 @@ def _task_operational_mass_rows(_q, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp206 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp206
     _s29 = _JT_3_4*_tmp39
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -5634,14 +5626,14 @@ def _task_operational_mass_rows(_q, _p):
     _s37 = _tmp205 * _s35
     _s55 = _JT_3_2 + _tmp206
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp206 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp206
     _s68 = _JT_3_2*_tmp206 - _s29
     _s90 = -_tmp30 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp39
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _tmp204 * _s35
     _s128 = _tmp30*_JT_1_2
     _s132 = _tmp30*_JT_2_2
@@ -5690,18 +5682,18 @@ def _task_operational_mass_rows(_q, _p):
     _s250 = _tmp8 * (-_tmp30 * _s68) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s55) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp30 * (_JT_2_2 * _JT_3_4)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s258) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp30 * _s259)
     _s266 = _JT_2_2 + _tmp206
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s267 + _JT_2_2 * _tmp206)
+    _s269 = -_tmp8 * (-_tmp30 * (_JT_2_2 * _tmp206)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s266) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _tmp206 - _tmp30 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp39
-    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (-_tmp30 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp30 * (_s150 - _s279)) + _tmp204 * (_tmp30 * _s220) - (-_tmp30 - _s277) * (-_tmp204 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp30 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp30 * _s121) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s111) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (-_tmp30 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp30 * (_s180 - _s23)) - _tmp204 * (_tmp30 * _s220) + (-_tmp30 - _s291) * (-_tmp204 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp30 * _s292 - _s23)
     _det = _tmp8 * _s90 + _tmp204 * _s37
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
@@ -5789,9 +5781,9 @@ def _task_operational_bias_constants(_p):
     _tmp265 = (1/2)*_tmp59
     _tmp71 = _tmp265*(2.0*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2.0*It_zz + _tmp259 + _tmp261*(l*l) + _tmp264)
     _tmp266 = _tmp263*m2
-    _tmp72 = -I2_xx + I2_zz + _tmp266
+    _tmp72 = I2_zz - I2_xx + _tmp266
     _tmp78 = _tmp259 + _tmp262*m2
-    _tmp79 = -I1_xx + I1_zz + _tmp78
+    _tmp79 = I1_zz - I1_xx + _tmp78
     _tmp268 = _tmp49*l
     _tmp270 = _tmp258*lc2
     _tmp273 = lc2*m2
@@ -5808,8 +5800,8 @@ def _task_operational_bias_constants(_p):
     _tmp308 = _tmp273*l
     _k3 = 2.0 * I2_xz
     _k4 = 2.0 * _tmp308
-    _k5 = -2.0 * I1_xz
-    _k6 = 2.0 * _tmp270
+    _k5 = 2.0 * _tmp270
+    _k6 = 2.0 * I1_xz
     _tmp322 = _tmp278*l
     _tmp323 = (1/2)*_tmp4
     _k7 = _tmp323 * _tmp52
@@ -5863,8 +5855,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp31 = _tmp253*(_tmp254 + _tmp255)
     _tmp256 = _tmp0*_tmp248
     _tmp32 = _tmp250*(_tmp256 + _tmp3)
-    _tmp41 = _tmp257*(-_tmp22 + _tmp25)
-    _tmp42 = _tmp257*(-_tmp29 + _tmp30)
+    _tmp41 = _tmp257 * (_tmp25 - _tmp22)
+    _tmp42 = _tmp257 * (_tmp30 - _tmp29)
     _tmp43 = math.cos(th2)
     _tmp45 = math.cos(_tmp19)
     _tmp47 = math.sin(th1)
@@ -5958,8 +5950,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp187 = _tmp182 + _tmp186 + _tmp304
     _tmp198 = math.sin(_tmp16)
     _tmp200 = math.sin(_tmp11)
-    _tmp318 = _tmp268*(-_tmp198 + _tmp200)
-    _tmp319 = _k5 * _tmp80 + _k6 * _tmp315 + _tmp79 * _tmp82
+    _tmp318 = _tmp268 * (_tmp200 - _tmp198)
+    _tmp319 = _k5 * _tmp315 - _k6 * _tmp80 + _tmp79 * _tmp82
     _tmp201 = _tmp247*(_tmp318 + _tmp319)
     _tmp202 = _tmp151 + _tmp182 + _tmp201 - _tmp305
     _tmp204 = -_tmp135 - _tmp275
@@ -5974,14 +5966,14 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp216 = I2_xy*_tmp45 - _tmp302
     _tmp222 = _tmp317 + _tmp358
     _tmp227 = _tmp319 + _tmp358
-    _tmp235 = -_tmp160 + _tmp207
+    _tmp235 = _tmp207 - _tmp160
     _tmp360 = theta_l_dot*theta_r_dot
     _tmp369 = 2.0*_tmp360
     _tmp321 = _tmp160 + _tmp207 - _tmp369
     _tmp236 = -_tmp321*_tmp322
     _tmp324 = _k7 * _tmp235
     _tmp237 = _tmp0*_tmp236 + _tmp3*_tmp324
-    _tmp238 = -_tmp0*_tmp324 + _tmp236*_tmp3
+    _tmp238 = _tmp236 * _tmp3 - _tmp0 * _tmp324
     _tmp325 = (1/2)*_tmp144
     _tmp326 = (1/2)*_tmp175
     _tmp361 = theta_l_dot - theta_r_dot
@@ -5996,7 +5988,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp378 = _tmp370*th3_dot
     _tmp245 = l2*(-_tmp240 - _tmp244 - _tmp378)
     _tmp246 = l2*(-_tmp242 - _tmp244 + _tmp378)
-    _tmp334 = -_tmp256 + _tmp3
+    _tmp334 = _tmp3 - _tmp256
     _tmp335 = _tmp0 - _tmp249
     _tmp336 = _tmp45*l2
     _tmp337 = _k8 * _tmp291
@@ -6004,7 +5996,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp341 = (1/2)*_tmp340
     _tmp343 = _tmp155*_tmp330
     _tmp363 = 2.0*th1_dot
-    _tmp344 = -_tmp142*_tmp363 + _tmp187*th3_dot + _tmp202*th2_dot
+    _tmp344 = _tmp187 * th3_dot - _tmp142 * _tmp363 + _tmp202 * th2_dot
     _tmp345 = _tmp106*_tmp270*_tmp272
     _tmp346 = _tmp345*_tmp4
     _tmp347 = _tmp298*_tmp47
@@ -6020,27 +6012,27 @@ def _task_operational_bias_single(_q, _eta, _p):
     _tmp375 = _tmp345 + _tmp358
     _JT_0_1 = _tmp250*_tmp334
     _JT_0_2 = _tmp26 + _tmp8
-    _JT_0_3 = -_tmp31 + _k9 * _tmp334
+    _JT_0_3 = _k9 * _tmp334 - _tmp31
     _JT_1_0 = _tmp250*_tmp335
-    _JT_1_2 = -_tmp26 + _k9 * _tmp335
+    _JT_1_2 = _k9 * _tmp335 - _tmp26
     _JT_1_3 = _tmp31 + _tmp32
     _JT_2_2 = -1/2*_tmp251 - 1/2*_tmp252
     _JT_2_3 = (1/2)*_tmp254 + (1/2)*_tmp255
-    _JT_3_2 = _tmp41 + _k10 * (-_tmp13 + _tmp18)
-    _JT_3_3 = -_tmp42 + _k10 * (_tmp27 - _tmp28)
+    _JT_3_2 = _tmp41 + _k10 * (_tmp18 - _tmp13)
+    _JT_3_3 = _k10 * (_tmp27 - _tmp28) - _tmp42
     _JT_3_4 = _tmp336 + _tmp43*l1
     _JT_4_3 = -_tmp42
     _Mr_0_0 = _tmp337 + _tmp93
-    _Mr_1_1 = -_tmp337 + _tmp93
+    _Mr_1_1 = _tmp93 - _tmp337
     _Mr_1_4 = -_tmp120
     _Mr_2_2 = _tmp270*(_tmp300 + math.cos(_tmp125)) + (1/2)*_tmp280 + (1/2)*_tmp281 + _tmp286
     _Mr_2_4 = -_tmp126
     _Mr_3_3 = _k11 + 2.0 * _tmp301
     _Mr_4_1 = -_tmp120
     _Mr_4_2 = -_tmp126
-    _Vr_0_0 = r*(_tmp136*_tmp341 - _tmp142*_tmp325 + _tmp326*(_tmp136 + _tmp174 + _tmp289*(_tmp320 - _tmp86)) + _tmp343*(-_tmp160 + _tmp360) - _tmp344*_tmp373 + th1_dot*(th2_dot*(_tmp171 + _tmp347 + _tmp367) + th3_dot*(_tmp171 + _tmp346)))
-    _Vr_1_0 = r*(_tmp204*_tmp341 - _tmp206*_tmp325 + _tmp326*(-_tmp135 - _tmp174 - _tmp205) + _tmp343*(-_tmp207 + _tmp360) + _tmp349*_tmp373 + th1_dot*(th2_dot*(_tmp210 + _tmp347 - _tmp367) + th3_dot*(_tmp210 - _tmp346)))
-    _Vr_2_0 = _tmp175*(-_tmp216 - _tmp313) - _tmp216*_tmp340 - _tmp291*_tmp322*_tmp369 + _tmp323*(2.0*_tmp364*(_tmp222*th3_dot + _tmp351) + _tmp52*(-_tmp142*_tmp207 + _tmp160*_tmp206)) + th1_dot*(-_tmp351 - _tmp375*th3_dot)
+    _Vr_0_0 = r * (_tmp136 * _tmp341 - _tmp142 * _tmp325 + _tmp326 * (_tmp136 + _tmp174 + _tmp289 * (_tmp320 - _tmp86)) + _tmp343 * (_tmp360 - _tmp160) - _tmp344 * _tmp373 + th1_dot * (th2_dot * (_tmp171 + _tmp347 + _tmp367) + th3_dot * (_tmp171 + _tmp346)))
+    _Vr_1_0 = r * (_tmp204 * _tmp341 - _tmp206 * _tmp325 + _tmp326 * (-_tmp135 - _tmp174 - _tmp205) + _tmp343 * (_tmp360 - _tmp207) + _tmp349 * _tmp373 + th1_dot * (th2_dot * (_tmp210 + _tmp347 - _tmp367) + th3_dot * (_tmp210 - _tmp346)))
+    _Vr_2_0 = _tmp175 * (-_tmp216 - _tmp313) - _tmp216 * _tmp340 - _tmp291 * _tmp322 * _tmp369 + _tmp323 * (2.0 * _tmp364 * (_tmp222 * th3_dot + _tmp351) + _tmp52 * (_tmp160 * _tmp206 - _tmp142 * _tmp207)) + th1_dot * (-_tmp351 - _tmp375 * th3_dot)
     _Vr_3_0 = _tmp227*_tmp325 - _tmp340*_tmp352 - _tmp353*(_tmp227 + _tmp314 + _tmp318) + _tmp355*(_tmp227*_tmp354 + _tmp52*(_tmp160*_tmp214 + _tmp202*_tmp207))
     _Vr_4_0 = _tmp175*_tmp352 + _tmp325*_tmp375 - _tmp353*(_tmp222 + _tmp314) + _tmp355*(_tmp222*_tmp354 + _tmp52*(_tmp160*_tmp212 + _tmp187*_tmp207))
     _Jdv_2_0 = _tmp237 + _tmp245*_tmp30 + _tmp246*_tmp29 - l1*(_tmp240*_tmp28 + _tmp242*_tmp27)
@@ -6050,7 +6042,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp336 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp336
     _s29 = _JT_3_4*_tmp41
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -6059,14 +6051,14 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s37 = _JT_1_0 * _s35
     _s55 = _JT_3_2 + _tmp336
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp336 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp336
     _s68 = _JT_3_2*_tmp336 - _s29
     _s90 = -_tmp32 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp41
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _JT_0_1 * _s35
     _s128 = _tmp32*_JT_1_2
     _s132 = _tmp32*_JT_2_2
@@ -6115,18 +6107,18 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s250 = _tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s55) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp32 * _s259)
     _s266 = _JT_2_2 + _tmp336
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s267 + _JT_2_2 * _tmp336)
+    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _tmp336 - _tmp32 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp41
-    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp32 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s111) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp32 * _s292 - _s23)
     _det = _tmp8 * _s90 + _JT_0_1 * _s37
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp96*_s127 + _tmp101*_s163 + _tmp118*_s154 + _tmp113*_s184)
@@ -6158,7 +6150,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp336 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp336
     _s29 = _JT_3_4*_tmp41
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -6167,14 +6159,14 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s37 = _JT_1_0 * _s35
     _s55 = _JT_3_2 + _tmp336
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp336 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp336
     _s68 = _JT_3_2*_tmp336 - _s29
     _s90 = -_tmp32 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp41
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _JT_0_1 * _s35
     _s128 = _tmp32*_JT_1_2
     _s132 = _tmp32*_JT_2_2
@@ -6223,18 +6215,18 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s250 = _tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s55) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp32 * _s259)
     _s266 = _JT_2_2 + _tmp336
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s267 + _JT_2_2 * _tmp336)
+    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _tmp336 - _tmp32 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp41
-    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp32 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s111) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp32 * _s292 - _s23)
     _det = _tmp8 * _s90 + _JT_0_1 * _s37
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
@@ -6266,7 +6258,7 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp336 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp336
     _s29 = _JT_3_4*_tmp41
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -6275,14 +6267,14 @@ def _task_operational_bias_single(_q, _eta, _p):
     _s37 = _JT_1_0 * _s35
     _s55 = _JT_3_2 + _tmp336
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp336 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp336
     _s68 = _JT_3_2*_tmp336 - _s29
     _s90 = -_tmp32 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp41
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _tmp32*_JT_1_2
     _s131 = _tmp32*_JT_2_2
     _s135 = _tmp32*_tmp41
@@ -6331,8 +6323,8 @@ def _task_operational_bias_single(_q, _eta, _p):
     _a_0_0 = _inv * (_Vr_0_0 * _s90 + _Vr_1_0 * (_JT_0_1 * _s35) + _Vr_2_0 * (-_JT_0_1 * _s159 - _JT_0_2 * (_JT_1_2 * _s127 + _JT_1_3 * _s154) - _JT_0_3 * (_JT_3_2 * _s127 + _JT_3_3 * _s154 + _JT_3_4 * _s135) - _s158 * _s138 + _s160 * (-_JT_0_2 * _s127 - _JT_0_3 * _s154)) + _Vr_3_0 * (_JT_0_1 * _s151 + _JT_0_2 * (_JT_1_2 * _s127 + _JT_1_3 * _s131) + _JT_0_3 * (_JT_2_2 * _s127 + _JT_2_3 * _s131) + _s147 * _s138 - _s152 * (-_JT_0_2 * _s127 - _JT_0_3 * _s131)) + _Vr_4_0 * (-_JT_0_1 * _s179 - _JT_0_2 * (_JT_1_2 * _s127 + _JT_1_3 * _s131) - _JT_0_3 * (_JT_2_2 * _s127 + _JT_2_3 * _s131) - _s175 * _s138 + _s180 * (-_JT_0_2 * _s127 - _JT_0_3 * _s131)))
     _a_1_0 = _inv * (_Vr_0_0 * _s37 + _Vr_1_0 * (-_tmp8 * _s35) + _Vr_2_0 * (_tmp8 * _s159 + _JT_0_2 * (_JT_1_2 * _s181 + _JT_1_3 * _s183) + _JT_0_3 * (_JT_3_2 * _s181 + _JT_3_3 * _s183 + _JT_3_4 * _s185) + _s158 * _s187 - _s160 * (-_JT_0_2 * _s181 - _JT_0_3 * _s183)) + _Vr_3_0 * (-_tmp8 * _s151 - _JT_0_2 * (_JT_1_2 * _s181 + _JT_1_3 * _s197) - _JT_0_3 * (_JT_2_2 * _s181 + _JT_2_3 * _s197) - _s147 * _s187 + _s152 * (-_JT_0_2 * _s181 - _JT_0_3 * _s197)) + _Vr_4_0 * (_tmp8 * _s179 + _JT_0_2 * (_JT_1_2 * _s181 + _JT_1_3 * _s197) + _JT_0_3 * (_JT_2_2 * _s181 + _JT_2_3 * _s197) + _s175 * _s187 - _s180 * (-_JT_0_2 * _s181 - _JT_0_3 * _s197)))
     _a_2_0 = _inv * (_Vr_2_0 * (-_tmp8 * (-_tmp32 * _s34) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s21) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s22 - _s27)) + _Vr_3_0 * (_tmp8 * (-_tmp32 * _s150) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s140) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s141 - _s146)) + _Vr_4_0 * (-_tmp8 * (-_tmp32 * _s178) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s170) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s171 - _s174)))
-    _a_3_0 = _inv * (_Vr_2_0 * (_tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s55) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s56 - _s60)) + _Vr_3_0 * (-_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s251) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s252 + _JT_2_2 * _tmp336)) + _Vr_4_0 * (_tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s245) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s246 + _JT_2_2 * _JT_3_4)))
-    _a_4_0 = _inv * (_Vr_2_0 * (-_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s111) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s112 - _s116)) + _Vr_3_0 * (_tmp8 * (-_tmp32 * (_s149 - _s262)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s260) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s261 + _JT_2_2 * _JT_4_3 - _s262)) + _Vr_4_0 * (-_tmp8 * (-_tmp32 * (_s177 - _s23)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s272) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s273 + _JT_2_2 * _JT_3_3 - _s23)))
+    _a_3_0 = _inv * (_Vr_2_0 * (_tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s55) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s56 - _s60)) + _Vr_3_0 * (-_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s251) * (-_JT_0_1 * _s211) + -_s219 * (_JT_2_2 * _tmp336 - _tmp32 * _s252)) + _Vr_4_0 * (_tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s245) * (-_JT_0_1 * _s211) - -_s219 * (_JT_2_2 * _JT_3_4 - _tmp32 * _s246)))
+    _a_4_0 = _inv * (_Vr_2_0 * (-_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s111) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s112 - _s116)) + _Vr_3_0 * (_tmp8 * (-_tmp32 * (_s149 - _s262)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s260) * (-_JT_0_1 * _s211) - -_s219 * (_JT_2_2 * _JT_4_3 - _tmp32 * _s261 - _s262)) + _Vr_4_0 * (-_tmp8 * (-_tmp32 * (_s177 - _s23)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s272) * (-_JT_0_1 * _s211) + -_s219 * (_JT_2_2 * _JT_3_3 - _tmp32 * _s273 - _s23)))
     _b_0_0 = _Mbar_0_0*_tmp237 + _Mbar_0_1*_tmp238 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0 + _Mbar_0_4*_Jdv_4_0
     _b_1_0 = _Mbar_1_0*_tmp237 + _Mbar_1_1*_tmp238 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0 + _Mbar_1_4*_Jdv_4_0
     _b_2_0 = _Mbar_2_0*_tmp237 + _Mbar_2_1*_tmp238 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0 + _Mbar_2_4*_Jdv_4_0
@@ -6385,8 +6377,8 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp256 = _tmp0*_tmp248
     _tmp32 = _tmp250*(_tmp256 + _tmp3)
     _tmp257 = (1/2)*l2
-    _tmp41 = _tmp257*(-_tmp22 + _tmp25)
-    _tmp42 = _tmp257*(-_tmp29 + _tmp30)
+    _tmp41 = _tmp257 * (_tmp25 - _tmp22)
+    _tmp42 = _tmp257 * (_tmp30 - _tmp29)
     _tmp43 = np.cos(th2)
     _tmp45 = np.cos(_tmp19)
     _tmp47 = np.sin(th1)
@@ -6403,12 +6395,12 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp265 = (1/2)*_tmp59
     _tmp71 = _tmp265*(2*I0_zz + I1_xx + I1_zz + I2_xx + I2_zz + 2*It_zz + _tmp259 + _tmp261*l**2 + _tmp264)
     _tmp266 = _tmp263*m2
-    _tmp72 = -I2_xx + I2_zz + _tmp266
+    _tmp72 = I2_zz - I2_xx + _tmp266
     _tmp267 = 2*th2
     _tmp74 = _tmp267 + 2*th3
     _tmp75 = np.cos(_tmp74)
     _tmp78 = _tmp259 + _tmp262*m2
-    _tmp79 = -I1_xx + I1_zz + _tmp78
+    _tmp79 = I1_zz - I1_xx + _tmp78
     _tmp80 = np.cos(_tmp267)
     _tmp82 = np.sin(_tmp267)
     _tmp84 = np.sin(_tmp74)
@@ -6507,8 +6499,8 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp187 = _tmp182 + _tmp186 + _tmp304
     _tmp198 = np.sin(_tmp16)
     _tmp200 = np.sin(_tmp11)
-    _tmp318 = _tmp268*(-_tmp198 + _tmp200)
-    _tmp319 = -2*I1_xz*_tmp80 + 2*_tmp270*_tmp315 + _tmp79*_tmp82
+    _tmp318 = _tmp268 * (_tmp200 - _tmp198)
+    _tmp319 = 2 * _tmp270 * _tmp315 - 2 * I1_xz * _tmp80 + _tmp79 * _tmp82
     _tmp201 = _tmp247*(_tmp318 + _tmp319)
     _tmp202 = _tmp151 + _tmp182 + _tmp201 - _tmp305
     _tmp204 = -_tmp135 - _tmp275
@@ -6523,7 +6515,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp216 = I2_xy*_tmp45 - _tmp302
     _tmp222 = _tmp317 + _tmp358
     _tmp227 = _tmp319 + _tmp358
-    _tmp235 = -_tmp160 + _tmp207
+    _tmp235 = _tmp207 - _tmp160
     _tmp360 = theta_l_dot*theta_r_dot
     _tmp369 = 2*_tmp360
     _tmp321 = _tmp160 + _tmp207 - _tmp369
@@ -6532,7 +6524,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp323 = (1/2)*_tmp4
     _tmp324 = _tmp323 * _tmp52 * _tmp235
     _tmp237 = _tmp0*_tmp236 + _tmp3*_tmp324
-    _tmp238 = -_tmp0*_tmp324 + _tmp236*_tmp3
+    _tmp238 = _tmp236 * _tmp3 - _tmp0 * _tmp324
     _tmp325 = (1/2)*_tmp144
     _tmp326 = (1/2)*_tmp175
     _tmp361 = theta_l_dot - theta_r_dot
@@ -6548,7 +6540,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp378 = _tmp370*th3_dot
     _tmp245 = l2*(-_tmp240 - _tmp244 - _tmp378)
     _tmp246 = l2*(-_tmp242 - _tmp244 + _tmp378)
-    _tmp334 = -_tmp256 + _tmp3
+    _tmp334 = _tmp3 - _tmp256
     _tmp335 = _tmp0 - _tmp249
     _tmp336 = _tmp45*l2
     _tmp337 = _tmp4 * _tmp52 * _tmp291
@@ -6556,7 +6548,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp341 = (1/2)*_tmp340
     _tmp343 = _tmp155*_tmp330
     _tmp363 = 2*th1_dot
-    _tmp344 = -_tmp142*_tmp363 + _tmp187*th3_dot + _tmp202*th2_dot
+    _tmp344 = _tmp187 * th3_dot - _tmp142 * _tmp363 + _tmp202 * th2_dot
     _tmp345 = _tmp106*_tmp270*_tmp272
     _tmp346 = _tmp345*_tmp4
     _tmp347 = _tmp298*_tmp47
@@ -6573,27 +6565,27 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _tmp375 = _tmp345 + _tmp358
     _JT_0_1 = _tmp250*_tmp334
     _JT_0_2 = _tmp26 + _tmp8
-    _JT_0_3 = -_tmp31 + 1 / 2 * r * _tmp334
+    _JT_0_3 = 1 / 2 * r * _tmp334 - _tmp31
     _JT_1_0 = _tmp250*_tmp335
-    _JT_1_2 = -_tmp26 + 1 / 2 * r * _tmp335
+    _JT_1_2 = 1 / 2 * r * _tmp335 - _tmp26
     _JT_1_3 = _tmp31 + _tmp32
     _JT_2_2 = -1/2*_tmp251 - 1/2*_tmp252
     _JT_2_3 = (1/2)*_tmp254 + (1/2)*_tmp255
-    _JT_3_2 = _tmp41 + (1/2)*l1*(-_tmp13 + _tmp18)
-    _JT_3_3 = -_tmp42 + (1/2)*l1*(_tmp27 - _tmp28)
+    _JT_3_2 = _tmp41 + 1 / 2 * l1 * (_tmp18 - _tmp13)
+    _JT_3_3 = 1 / 2 * l1 * (_tmp27 - _tmp28) - _tmp42
     _JT_3_4 = _tmp336 + _tmp43*l1
     _JT_4_3 = -_tmp42
     _Mr_0_0 = _tmp337 + _tmp93
-    _Mr_1_1 = -_tmp337 + _tmp93
+    _Mr_1_1 = _tmp93 - _tmp337
     _Mr_1_4 = -_tmp120
     _Mr_2_2 = _tmp270*(_tmp300 + np.cos(_tmp125)) + (1/2)*_tmp280 + (1/2)*_tmp281 + _tmp286
     _Mr_2_4 = -_tmp126
     _Mr_3_3 = I1_yy + _tmp129 + _tmp78 + 2 * _tmp301
     _Mr_4_1 = -_tmp120
     _Mr_4_2 = -_tmp126
-    _Vr_0_0 = r*(_tmp136*_tmp341 - _tmp142*_tmp325 + _tmp326*(_tmp136 + _tmp174 + _tmp289*(_tmp320 - _tmp86)) + _tmp343*(-_tmp160 + _tmp360) - _tmp344*_tmp373 + th1_dot*(th2_dot*(_tmp171 + _tmp347 + _tmp367) + th3_dot*(_tmp171 + _tmp346)))
-    _Vr_1_0 = r*(_tmp204*_tmp341 - _tmp206*_tmp325 + _tmp326*(-_tmp135 - _tmp174 - _tmp205) + _tmp343*(-_tmp207 + _tmp360) + _tmp349*_tmp373 + th1_dot*(th2_dot*(_tmp210 + _tmp347 - _tmp367) + th3_dot*(_tmp210 - _tmp346)))
-    _Vr_2_0 = _tmp175*(-_tmp216 - _tmp313) - _tmp216*_tmp340 - _tmp291*_tmp322*_tmp369 + _tmp323*(2*_tmp364*(_tmp222*th3_dot + _tmp351) + _tmp52*(-_tmp142*_tmp207 + _tmp160*_tmp206)) + th1_dot*(-_tmp351 - _tmp375*th3_dot)
+    _Vr_0_0 = r * (_tmp136 * _tmp341 - _tmp142 * _tmp325 + _tmp326 * (_tmp136 + _tmp174 + _tmp289 * (_tmp320 - _tmp86)) + _tmp343 * (_tmp360 - _tmp160) - _tmp344 * _tmp373 + th1_dot * (th2_dot * (_tmp171 + _tmp347 + _tmp367) + th3_dot * (_tmp171 + _tmp346)))
+    _Vr_1_0 = r * (_tmp204 * _tmp341 - _tmp206 * _tmp325 + _tmp326 * (-_tmp135 - _tmp174 - _tmp205) + _tmp343 * (_tmp360 - _tmp207) + _tmp349 * _tmp373 + th1_dot * (th2_dot * (_tmp210 + _tmp347 - _tmp367) + th3_dot * (_tmp210 - _tmp346)))
+    _Vr_2_0 = _tmp175 * (-_tmp216 - _tmp313) - _tmp216 * _tmp340 - _tmp291 * _tmp322 * _tmp369 + _tmp323 * (2 * _tmp364 * (_tmp222 * th3_dot + _tmp351) + _tmp52 * (_tmp160 * _tmp206 - _tmp142 * _tmp207)) + th1_dot * (-_tmp351 - _tmp375 * th3_dot)
     _Vr_3_0 = _tmp227*_tmp325 - _tmp340*_tmp352 - _tmp353*(_tmp227 + _tmp314 + _tmp318) + _tmp355*(_tmp227*_tmp354 + _tmp52*(_tmp160*_tmp214 + _tmp202*_tmp207))
     _Vr_4_0 = _tmp175*_tmp352 + _tmp325*_tmp375 - _tmp353*(_tmp222 + _tmp314) + _tmp355*(_tmp222*_tmp354 + _tmp52*(_tmp160*_tmp212 + _tmp187*_tmp207))
     _Jdv_2_0 = _tmp237 + _tmp245*_tmp30 + _tmp246*_tmp29 - l1*(_tmp240*_tmp28 + _tmp242*_tmp27)
@@ -6603,7 +6595,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp336 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp336
     _s29 = _JT_3_4*_tmp41
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -6612,14 +6604,14 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s37 = _JT_1_0 * _s35
     _s55 = _JT_3_2 + _tmp336
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp336 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp336
     _s68 = _JT_3_2*_tmp336 - _s29
     _s90 = -_tmp32 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp41
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _JT_0_1 * _s35
     _s128 = _tmp32*_JT_1_2
     _s132 = _tmp32*_JT_2_2
@@ -6668,18 +6660,18 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s250 = _tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s55) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp32 * _s259)
     _s266 = _JT_2_2 + _tmp336
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s267 + _JT_2_2 * _tmp336)
+    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _tmp336 - _tmp32 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp41
-    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp32 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s111) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp32 * _s292 - _s23)
     _det = _tmp8 * _s90 + _JT_0_1 * _s37
     _inv = 1.0/_det
     _Z_0_0 = _inv*(_Mr_0_0*_s90 + _tmp96*_s127 + _tmp101*_s163 + _tmp118*_s154 + _tmp113*_s184)
@@ -6711,7 +6703,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp336 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp336
     _s29 = _JT_3_4*_tmp41
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -6720,14 +6712,14 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s37 = _JT_1_0 * _s35
     _s55 = _JT_3_2 + _tmp336
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp336 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp336
     _s68 = _JT_3_2*_tmp336 - _s29
     _s90 = -_tmp32 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp41
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _JT_0_1 * _s35
     _s128 = _tmp32*_JT_1_2
     _s132 = _tmp32*_JT_2_2
@@ -6776,18 +6768,18 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s250 = _tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s55) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s56 - _s60)
     _s258 = _JT_2_2 + _JT_3_4
     _s259 = -_s258
-    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s259 + _JT_2_2 * _JT_3_4)
+    _s261 = _tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s258) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_3_4 - _tmp32 * _s259)
     _s266 = _JT_2_2 + _tmp336
     _s267 = -_s266
-    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s267 + _JT_2_2 * _tmp336)
+    _s269 = -_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s266) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _tmp336 - _tmp32 * _s267)
     _s277 = _JT_2_2 + _JT_4_3
     _s278 = -_s277
     _s279 = _JT_2_3*_tmp41
-    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (-_tmp32 * _s278 + _JT_2_2 * _JT_4_3 - _s279)
+    _s282 = _tmp8 * (-_tmp32 * (_s150 - _s279)) + _JT_0_1 * (_tmp32 * _s220) - (-_tmp32 - _s277) * (-_JT_0_1 * _s220) - -_s228 * (_JT_2_2 * _JT_4_3 - _tmp32 * _s278 - _s279)
     _s287 = -_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s111) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s112 - _s116)
     _s291 = _JT_2_2 + _JT_3_3
     _s292 = -_s291
-    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (-_tmp32 * _s292 + _JT_2_2 * _JT_3_3 - _s23)
+    _s294 = -_tmp8 * (-_tmp32 * (_s180 - _s23)) - _JT_0_1 * (_tmp32 * _s220) + (-_tmp32 - _s291) * (-_JT_0_1 * _s220) + -_s228 * (_JT_2_2 * _JT_3_3 - _tmp32 * _s292 - _s23)
     _det = _tmp8 * _s90 + _JT_0_1 * _s37
     _inv = 1.0/_det
     _Mbar_0_0 = _inv*(_Z_0_0*_s90 + _Z_0_1*_s127 + _Z_0_2*_s163 + _Z_0_3*_s154 + _Z_0_4*_s184)
@@ -6819,7 +6811,7 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s22 = -_s21
     _s23 = _JT_2_3*_JT_3_2
     _s26 = _JT_3_4*_JT_4_3
-    _s27 = -_JT_3_3*_tmp336 + _s26
+    _s27 = _s26 - _JT_3_3 * _tmp336
     _s29 = _JT_3_4*_tmp41
     _s30 = _JT_3_2*_JT_3_3 + _s29
     _s31 = _JT_3_2*_JT_4_3
@@ -6828,14 +6820,14 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _s37 = _JT_1_0 * _s35
     _s55 = _JT_3_2 + _tmp336
     _s56 = -_s55
-    _s60 = -_JT_3_2*_tmp336 + _s29
+    _s60 = _s29 - _JT_3_2 * _tmp336
     _s68 = _JT_3_2*_tmp336 - _s29
     _s90 = -_tmp32 * _s35
     _s111 = _JT_3_2 + _JT_4_3
     _s112 = -_s111
     _s115 = _JT_3_3*_tmp41
-    _s116 = -_JT_3_2*_JT_4_3 + _s115
-    _s121 = -_s115 + _s31
+    _s116 = _s115 - _JT_3_2 * _JT_4_3
+    _s121 = _s31 - _s115
     _s127 = _tmp32*_JT_1_2
     _s131 = _tmp32*_JT_2_2
     _s135 = _tmp32*_tmp41
@@ -6884,8 +6876,8 @@ def _task_operational_bias_rows(_q, _eta, _p):
     _a_0_0 = _inv * (_Vr_0_0 * _s90 + _Vr_1_0 * (_JT_0_1 * _s35) + _Vr_2_0 * (-_JT_0_1 * _s159 - _JT_0_2 * (_JT_1_2 * _s127 + _JT_1_3 * _s154) - _JT_0_3 * (_JT_3_2 * _s127 + _JT_3_3 * _s154 + _JT_3_4 * _s135) - _s158 * _s138 + _s160 * (-_JT_0_2 * _s127 - _JT_0_3 * _s154)) + _Vr_3_0 * (_JT_0_1 * _s151 + _JT_0_2 * (_JT_1_2 * _s127 + _JT_1_3 * _s131) + _JT_0_3 * (_JT_2_2 * _s127 + _JT_2_3 * _s131) + _s147 * _s138 - _s152 * (-_JT_0_2 * _s127 - _JT_0_3 * _s131)) + _Vr_4_0 * (-_JT_0_1 * _s179 - _JT_0_2 * (_JT_1_2 * _s127 + _JT_1_3 * _s131) - _JT_0_3 * (_JT_2_2 * _s127 + _JT_2_3 * _s131) - _s175 * _s138 + _s180 * (-_JT_0_2 * _s127 - _JT_0_3 * _s131)))
     _a_1_0 = _inv * (_Vr_0_0 * _s37 + _Vr_1_0 * (-_tmp8 * _s35) + _Vr_2_0 * (_tmp8 * _s159 + _JT_0_2 * (_JT_1_2 * _s181 + _JT_1_3 * _s183) + _JT_0_3 * (_JT_3_2 * _s181 + _JT_3_3 * _s183 + _JT_3_4 * _s185) + _s158 * _s187 - _s160 * (-_JT_0_2 * _s181 - _JT_0_3 * _s183)) + _Vr_3_0 * (-_tmp8 * _s151 - _JT_0_2 * (_JT_1_2 * _s181 + _JT_1_3 * _s197) - _JT_0_3 * (_JT_2_2 * _s181 + _JT_2_3 * _s197) - _s147 * _s187 + _s152 * (-_JT_0_2 * _s181 - _JT_0_3 * _s197)) + _Vr_4_0 * (_tmp8 * _s179 + _JT_0_2 * (_JT_1_2 * _s181 + _JT_1_3 * _s197) + _JT_0_3 * (_JT_2_2 * _s181 + _JT_2_3 * _s197) + _s175 * _s187 - _s180 * (-_JT_0_2 * _s181 - _JT_0_3 * _s197)))
     _a_2_0 = _inv * (_Vr_2_0 * (-_tmp8 * (-_tmp32 * _s34) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s21) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s22 - _s27)) + _Vr_3_0 * (_tmp8 * (-_tmp32 * _s150) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s140) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s141 - _s146)) + _Vr_4_0 * (-_tmp8 * (-_tmp32 * _s178) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s170) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s171 - _s174)))
-    _a_3_0 = _inv * (_Vr_2_0 * (_tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s55) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s56 - _s60)) + _Vr_3_0 * (-_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s251) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s252 + _JT_2_2 * _tmp336)) + _Vr_4_0 * (_tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s245) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s246 + _JT_2_2 * _JT_3_4)))
-    _a_4_0 = _inv * (_Vr_2_0 * (-_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s111) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s112 - _s116)) + _Vr_3_0 * (_tmp8 * (-_tmp32 * (_s149 - _s262)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s260) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s261 + _JT_2_2 * _JT_4_3 - _s262)) + _Vr_4_0 * (-_tmp8 * (-_tmp32 * (_s177 - _s23)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s272) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s273 + _JT_2_2 * _JT_3_3 - _s23)))
+    _a_3_0 = _inv * (_Vr_2_0 * (_tmp8 * (-_tmp32 * _s68) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s55) * (-_JT_0_1 * _s211) - -_s219 * (-_tmp32 * _s56 - _s60)) + _Vr_3_0 * (-_tmp8 * (-_tmp32 * (_JT_2_2 * _tmp336)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s251) * (-_JT_0_1 * _s211) + -_s219 * (_JT_2_2 * _tmp336 - _tmp32 * _s252)) + _Vr_4_0 * (_tmp8 * (-_tmp32 * (_JT_2_2 * _JT_3_4)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s245) * (-_JT_0_1 * _s211) - -_s219 * (_JT_2_2 * _JT_3_4 - _tmp32 * _s246)))
+    _a_4_0 = _inv * (_Vr_2_0 * (-_tmp8 * (-_tmp32 * _s121) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s111) * (-_JT_0_1 * _s211) + -_s219 * (-_tmp32 * _s112 - _s116)) + _Vr_3_0 * (_tmp8 * (-_tmp32 * (_s149 - _s262)) + _JT_0_1 * (_tmp32 * _s211) - (-_tmp32 - _s260) * (-_JT_0_1 * _s211) - -_s219 * (_JT_2_2 * _JT_4_3 - _tmp32 * _s261 - _s262)) + _Vr_4_0 * (-_tmp8 * (-_tmp32 * (_s177 - _s23)) - _JT_0_1 * (_tmp32 * _s211) + (-_tmp32 - _s272) * (-_JT_0_1 * _s211) + -_s219 * (_JT_2_2 * _JT_3_3 - _tmp32 * _s273 - _s23)))
     _b_0_0 = _Mbar_0_0*_tmp237 + _Mbar_0_1*_tmp238 + _Mbar_0_2*_Jdv_2_0 + _Mbar_0_3*_Jdv_3_0 + _Mbar_0_4*_Jdv_4_0
     _b_1_0 = _Mbar_1_0*_tmp237 + _Mbar_1_1*_tmp238 + _Mbar_1_2*_Jdv_2_0 + _Mbar_1_3*_Jdv_3_0 + _Mbar_1_4*_Jdv_4_0
     _b_2_0 = _Mbar_2_0*_tmp237 + _Mbar_2_1*_tmp238 + _Mbar_2_2*_Jdv_2_0 + _Mbar_2_3*_Jdv_3_0 + _Mbar_2_4*_Jdv_4_0

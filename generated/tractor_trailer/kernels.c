@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e006365802ef6ca2e153a4bf67cc6745c363fa3c286124fe6a4eab05d296ac23
+// inputs:   sha256:2b0d172b285edb092f53f00494cc445b115efda66538faef4348ae7e98ff3cf0
 // content:  sha256:dcd95c400ff022525c50b1624f5b38b2ceccd1a14714b8d5bead483cf995b88c
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

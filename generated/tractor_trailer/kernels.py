@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e006365802ef6ca2e153a4bf67cc6745c363fa3c286124fe6a4eab05d296ac23
-# content:  sha256:d9f5498234dcd3aaaaba09fcfa2c7a9b063bf15c0bfb9b747be71ba5cd8061c3
+# inputs:   sha256:2b0d172b285edb092f53f00494cc445b115efda66538faef4348ae7e98ff3cf0
+# content:  sha256:689cd184e9fdc1140a51f8851b9a15fb90e989c117a2bffd4d1364fb6ddb776d
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
 Source: worked example of docs/adding-a-robot.md (not a paper model).
@@ -415,7 +415,7 @@ def _constraint_residual_single(_q, _qd, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
     _k0, = _c[1]
-    _out_0_0 = -x0_dot*math.sin(theta0) + y0_dot*math.cos(theta0)
+    _out_0_0 = y0_dot * math.cos(theta0) - x0_dot * math.sin(theta0)
     _out_1_0 = _k0 * theta1_dot - x0_dot * math.sin(theta1) + y0_dot * math.cos(theta1)
     return [_out_0_0, _out_1_0]
 
@@ -425,7 +425,7 @@ def _constraint_residual_rows(_q, _qd, _p):
     _, _, theta0, theta1, = _q
     x0_dot, y0_dot, _, theta1_dot, = _qd
     _, _, _, _, _, d1, _, _, = _p
-    _out_0_0 = -x0_dot*np.sin(theta0) + y0_dot*np.cos(theta0)
+    _out_0_0 = y0_dot * np.cos(theta0) - x0_dot * np.sin(theta0)
     _out_1_0 = -d1*theta1_dot - x0_dot*np.sin(theta1) + y0_dot*np.cos(theta1)
     return [_out_0_0, _out_1_0]
 
@@ -543,7 +543,7 @@ def _reduced_mass_matrix_constants(_p):
     _tmp1 = 1.0/(d1*d1)
     _tmp2 = _tmp1*(J1 + (e1*e1)*m1)
     _k0 = 1 / 2 * _tmp2 + m0 + 1 / 2 * m1
-    _k1 = 1 / 2 * (-_tmp2 + m1)
+    _k1 = 1 / 2 * (m1 - _tmp2)
     _out_1_1 = J0 + (d0*d0)*m0
     return (_tmp1, _tmp2, _k0, _k1, _out_1_1,)
 
@@ -569,7 +569,7 @@ def _reduced_mass_matrix_rows(_q, _p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp1 = 1/d1**2
     _tmp2 = _tmp1*(J1 + e1**2*m1)
-    _out_0_0 = (1/2)*_tmp2 + m0 + (1/2)*m1 + (1/2)*(-_tmp2 + m1)*np.cos(2*theta0 - 2*theta1)
+    _out_0_0 = 1 / 2 * _tmp2 + m0 + 1 / 2 * m1 + 1 / 2 * (m1 - _tmp2) * np.cos(2 * theta0 - 2 * theta1)
     _out_1_1 = J0 + d0**2*m0
     return [_out_0_0, 0, 0, _out_1_1]
 
@@ -615,9 +615,8 @@ def _reduced_bias_constants(_p):
     _tmp0 = d0*m0
     _tmp1 = 1.0/(d1*d1)
     _tmp2 = _tmp1*(J1 + (e1*e1)*m1) - m1
-    _k0 = -_tmp0
-    _k1 = 1 / 4 * _tmp2
-    return (_tmp0, _tmp1, _tmp2, _k0, _k1,)
+    _k0 = 1 / 4 * _tmp2
+    return (_tmp0, _tmp1, _tmp2, _k0,)
 
 
 #: (p, _reduced_bias_constants(p), p's bytes or None) of the latest parameter vector.
@@ -632,9 +631,9 @@ def _reduced_bias_single(_q, _eta, _p):
     _c = _REDUCED_BIAS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _REDUCED_BIAS_CONSTANTS[0] = (_p[:], _reduced_bias_constants(_p), None)
-    _tmp0, _tmp1, _tmp2, _k0, _k1, = _c[1]
+    _tmp0, _tmp1, _tmp2, _k0, = _c[1]
     _tmp3 = v*w
-    _out_0_0 = _k0 * (w * w) + _k1 * (2.0 * _tmp3 * math.sin(2.0 * theta0 - 2.0 * theta1) + v * v * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1)
+    _out_0_0 = _k0 * (2.0 * _tmp3 * math.sin(2.0 * theta0 - 2.0 * theta1) + v * v * (math.cos(3.0 * theta0 - 3.0 * theta1) - math.cos(theta0 - theta1)) / d1) - _tmp0 * (w * w)
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -648,7 +647,7 @@ def _reduced_bias_rows(_q, _eta, _p):
     _tmp1 = 1/d1**2
     _tmp2 = _tmp1*(J1 + e1**2*m1) - m1
     _tmp3 = v*w
-    _out_0_0 = -_tmp0*w**2 + (1/4)*_tmp2*(2*_tmp3*np.sin(2*theta0 - 2*theta1) + v**2*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1)
+    _out_0_0 = 1 / 4 * _tmp2 * (2 * _tmp3 * np.sin(2 * theta0 - 2 * theta1) + v ** 2 * (np.cos(3 * theta0 - 3 * theta1) - np.cos(theta0 - theta1)) / d1) - _tmp0 * w ** 2
     _out_1_0 = _tmp0*_tmp3
     return [_out_0_0, _out_1_0]
 
@@ -696,7 +695,7 @@ def _kinetic_energy_constants(_p):
     _tmp0 = 1.0/(d1*d1)
     _tmp1 = _tmp0*(J1 + (e1*e1)*m1)
     _k0 = _tmp1 + 2.0 * m0 + m1
-    _k1 = -_tmp1 + m1
+    _k1 = m1 - _tmp1
     _k2 = 1 / 2 * (J0 + d0 * d0 * m0)
     return (_tmp0, _tmp1, _k0, _k1, _k2,)
 
@@ -724,7 +723,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     m0, J0, d0, m1, J1, d1, e1, _, = _p
     _tmp0 = 1/d1**2
     _tmp1 = _tmp0*(J1 + e1**2*m1)
-    _out_0_0 = 1 / 4 * v ** 2 * (_tmp1 + 2 * m0 + m1 + (-_tmp1 + m1) * np.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * (J0 + d0 ** 2 * m0) * w ** 2
+    _out_0_0 = 1 / 4 * v ** 2 * (_tmp1 + 2 * m0 + m1 + (m1 - _tmp1) * np.cos(2 * theta0 - 2 * theta1)) + 1 / 2 * (J0 + d0 ** 2 * m0) * w ** 2
     return [_out_0_0]
 
 
@@ -770,9 +769,8 @@ def _forward_dynamics_constants(_p):
     _k0 = 1 / 2 * _tmp8 + m0 + 1 / 2 * m1
     _k1 = -1 / 2 * _tmp7
     _Mr_1_1 = J0 + (d0*d0)*m0
-    _k2 = -_tmp10
-    _k3 = 1 / 4 * _tmp7
-    return (_tmp0, _tmp3, _tmp8, _tmp7, _tmp10, _k0, _k1, _Mr_1_1, _k2, _k3,)
+    _k2 = 1 / 4 * _tmp7
+    return (_tmp0, _tmp3, _tmp8, _tmp7, _tmp10, _k0, _k1, _Mr_1_1, _k2,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -786,7 +784,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _tmp0, _tmp3, _tmp8, _tmp7, _tmp10, _k0, _k1, _Mr_1_1, _k2, _k3, = _c[1]
+    _tmp0, _tmp3, _tmp8, _tmp7, _tmp10, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp1 = theta0 - theta1
     _tmp6 = 2.0*theta0 - 2.0*theta1
     _tmp9 = _tmp0*v
@@ -794,7 +792,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _qdot_1_0 = v*math.sin(theta0)
     _qdot_3_0 = _tmp9*math.sin(_tmp1)
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp6)
-    _Vr_0_0 = _k2 * (w * w) + _k3 * v * (_tmp9 * (-math.cos(_tmp1) + math.cos(3.0 * theta0 - 3.0 * theta1)) + 2.0 * w * math.sin(_tmp6))
+    _Vr_0_0 = _k2 * v * (_tmp9 * (math.cos(3.0 * theta0 - 3.0 * theta1) - math.cos(_tmp1)) + 2.0 * w * math.sin(_tmp6)) - _tmp10 * (w * w)
     _Vr_1_0 = _tmp10*v*w
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
@@ -823,7 +821,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _qdot_3_0 = _tmp9*np.sin(_tmp1)
     _Mr_0_0 = 1 / 2 * _tmp8 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp7 * np.cos(_tmp6)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = -_tmp10*w**2 + (1/4)*_tmp7*v*(_tmp9*(-np.cos(_tmp1) + np.cos(3*theta0 - 3*theta1)) + 2*w*np.sin(_tmp6))
+    _Vr_0_0 = 1 / 4 * _tmp7 * v * (_tmp9 * (np.cos(3 * theta0 - 3 * theta1) - np.cos(_tmp1)) + 2 * w * np.sin(_tmp6)) - _tmp10 * w ** 2
     _Vr_1_0 = _tmp10*v*w
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
@@ -902,7 +900,7 @@ def _linearizing_torque_single(_q, _eta, _u, _p):
     _tmp1, _tmp6, _tmp5, _tmp7, _k0, _k1, _Mr_1_1, _k2, = _c[1]
     _tmp4 = 2.0*theta0 - 2.0*theta1
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp4)
-    _Vr_0_0 = _k2 * v * (2.0 * w * math.sin(_tmp4) + v * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1) - _tmp7 * (w * w)
+    _Vr_0_0 = _k2 * v * (2.0 * w * math.sin(_tmp4) + v * (math.cos(3.0 * theta0 - 3.0 * theta1) - math.cos(theta0 - theta1)) / d1) - _tmp7 * (w * w)
     _Vr_1_0 = _tmp7*v*w
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -923,7 +921,7 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp7 = d0*m0
     _Mr_0_0 = 1 / 2 * _tmp6 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp5 * np.cos(_tmp4)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/4)*_tmp5*v*(2*w*np.sin(_tmp4) + v*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1) - _tmp7*w**2
+    _Vr_0_0 = 1 / 4 * _tmp5 * v * (2 * w * np.sin(_tmp4) + v * (np.cos(3 * theta0 - 3 * theta1) - np.cos(theta0 - theta1)) / d1) - _tmp7 * w ** 2
     _Vr_1_0 = _tmp7*v*w
     _Mu_0_0 = _Mr_0_0*_u[0]
     _Mu_1_0 = _Mr_1_1*_u[1]
@@ -1115,7 +1113,7 @@ def _lookahead_drift_single(_q, _eta, _p):
     _tmp1 = math.cos(theta0)
     _tmp2 = L*w
     _out_0_0 = -w*(_tmp0*v + _tmp1*_tmp2)
-    _out_1_0 = w*(-_tmp0*_tmp2 + _tmp1*v)
+    _out_1_0 = w * (_tmp1 * v - _tmp0 * _tmp2)
     return [_out_0_0, _out_1_0]
 
 
@@ -1128,7 +1126,7 @@ def _lookahead_drift_rows(_q, _eta, _p):
     _tmp1 = np.cos(theta0)
     _tmp2 = L*w
     _out_0_0 = -w*(_tmp0*v + _tmp1*_tmp2)
-    _out_1_0 = w*(-_tmp0*_tmp2 + _tmp1*v)
+    _out_1_0 = w * (_tmp1 * v - _tmp0 * _tmp2)
     return [_out_0_0, _out_1_0]
 
 
@@ -1314,13 +1312,13 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _drift_0_0 = -_tmp1*_tmp17 - _tmp14*_tmp5
     _drift_1_0 = _tmp0*_tmp17 - _tmp13*_tmp5
     _Mr_0_0 = _k0 + _k1 * math.cos(_tmp10)
-    _Vr_0_0 = _k2 * v * (2.0 * w * math.sin(_tmp10) + v * (-math.cos(theta0 - theta1) + math.cos(3.0 * theta0 - 3.0 * theta1)) / d1) - _tmp16 * _tmp5
+    _Vr_0_0 = _k2 * v * (2.0 * w * math.sin(_tmp10) + v * (math.cos(3.0 * theta0 - 3.0 * theta1) - math.cos(theta0 - theta1)) / d1) - _tmp16 * _tmp5
     _Vr_1_0 = _tmp16*_tmp17
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _tmp0*_tmp14 - _Phi_0_1*_tmp1
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp14*_e_0_0)
+    _uu_0_0 = _inv * (_tmp14 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
     _Mu_1_0 = _Mr_1_1*_uu_1_0
@@ -1350,13 +1348,13 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     _drift_1_0 = _tmp0*_tmp17 - _tmp13*_tmp5
     _Mr_0_0 = 1 / 2 * _tmp12 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp11 * np.cos(_tmp10)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/4)*_tmp11*v*(2*w*np.sin(_tmp10) + v*(-np.cos(theta0 - theta1) + np.cos(3*theta0 - 3*theta1))/d1) - _tmp16*_tmp5
+    _Vr_0_0 = 1 / 4 * _tmp11 * v * (2 * w * np.sin(_tmp10) + v * (np.cos(3 * theta0 - 3 * theta1) - np.cos(theta0 - theta1)) / d1) - _tmp16 * _tmp5
     _Vr_1_0 = _tmp16*_tmp17
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _tmp0*_tmp14 - _Phi_0_1*_tmp1
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp14*_e_0_0)
+    _uu_0_0 = _inv * (_tmp14 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_tmp0*_e_1_0 - _tmp1*_e_0_0)
     _Mu_0_0 = _Mr_0_0*_uu_0_0
     _Mu_1_0 = _Mr_1_1*_uu_1_0
@@ -1756,7 +1754,7 @@ def _headings_linearizing_torque_single(_q, _eta, _v, _p):
     _Phi_0_0 = _tmp0*math.sin(_tmp1)
     _drift_0_0 = _tmp0 * _tmp13 * _tmp2 - _k0 * _tmp14 * _tmp5
     _Mr_0_0 = _k1 + _k2 * math.cos(_tmp6)
-    _Vr_0_0 = _k3 * (_tmp0 * _tmp5 * (-_tmp2 + math.cos(3.0 * theta0 - 3.0 * theta1)) + 2.0 * _tmp13 * _tmp14) - _tmp15 * (w * w)
+    _Vr_0_0 = _k3 * (_tmp0 * _tmp5 * (math.cos(3.0 * theta0 - 3.0 * theta1) - _tmp2) + 2.0 * _tmp13 * _tmp14) - _tmp15 * (w * w)
     _Vr_1_0 = _tmp13*_tmp15
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
@@ -1792,7 +1790,7 @@ def _headings_linearizing_torque_rows(_q, _eta, _v, _p):
     _drift_0_0 = _tmp0 * _tmp13 * _tmp2 - 1 / 2 * _tmp4 * _tmp14 * _tmp5
     _Mr_0_0 = 1 / 2 * _tmp12 + m0 + 1 / 2 * m1 + -1 / 2 * _tmp11 * np.cos(_tmp6)
     _Mr_1_1 = J0 + d0**2*m0
-    _Vr_0_0 = (1/4)*_tmp11*(_tmp0*_tmp5*(-_tmp2 + np.cos(3*theta0 - 3*theta1)) + 2*_tmp13*_tmp14) - _tmp15*w**2
+    _Vr_0_0 = 1 / 4 * _tmp11 * (_tmp0 * _tmp5 * (np.cos(3 * theta0 - 3 * theta1) - _tmp2) + 2 * _tmp13 * _tmp14) - _tmp15 * w ** 2
     _Vr_1_0 = _tmp13*_tmp15
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:119b0c529fc47e370d810ad479ea3b6b7b12e4c46a1733a61974bb21c3fdfdb1
-# content:  sha256:8e01ec0854ee00170a722f4bdbcecb4142c54893a78eeb7f75f035fda0c31176
+# inputs:   sha256:48f8a86e864cd79b765b9338f9e82de48908d82b30269d3416f494a3579c2097
+# content:  sha256:d505c954ca56b7c319b69353332e8c6d7f1472e8b75026fc619a61970fc746db
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "beec00c7bbe7efcea6bc1b87111627a614560daa5631922a4d9a31ccbcde07ec"
+MANIFEST_SHA256 = "5a7d84c72c5676b9c90ee38a361093ce34db1b6b2aa225115502e146ea216ec9"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

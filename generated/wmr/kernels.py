@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:119b0c529fc47e370d810ad479ea3b6b7b12e4c46a1733a61974bb21c3fdfdb1
-# content:  sha256:538e5cc5c408fbbf49f0a3851acc119891df2988caf5ba5792760272d0710247
+# inputs:   sha256:48f8a86e864cd79b765b9338f9e82de48908d82b30269d3416f494a3579c2097
+# content:  sha256:1b14a946dea7869fe4df88f6228337c64ed4186604c245d9d9e3ecaf92d069c5
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
 Source: paper 000 (dynamic path following with a temporary path generator), eq. (1)-(31).
@@ -153,7 +153,7 @@ def _mass_matrix_single(_q, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _MASS_MATRIX_CONSTANTS[0] = (_p[:], _mass_matrix_constants(_p), None)
     _k0, _tmp16, _tmp1, _tmp7, _tmp9, _tmp17, _tmp14, _tmp18, _out_2_3, _out_3_2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp19 = _tmp18*math.sin(phi)
     _tmp21 = _tmp18*math.cos(phi)
     _out_0_2 = -_tmp19
@@ -167,7 +167,7 @@ def _mass_matrix_rows(_q, _p):
     """mass_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp16 = 2*m_w
     _tmp1 = _tmp16 + m_c
     _tmp7 = r**2
@@ -243,8 +243,8 @@ def _bias_single(_q, _qd, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _BIAS_CONSTANTS[0] = (_p[:], _bias_constants(_p), None)
     _k0, _k1, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
-    _tmp0 = _k1 * (theta_l_dot * (-theta_l_dot + 2.0 * theta_r_dot) - theta_r_dot * theta_r_dot) / _k2
+    phi = _k0 * (theta_r - theta_l) / b
+    _tmp0 = _k1 * (theta_l_dot * (2.0 * theta_r_dot - theta_l_dot) - theta_r_dot * theta_r_dot) / _k2
     _out_0_0 = _tmp0*math.cos(phi)
     _out_1_0 = _tmp0*math.sin(phi)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -255,8 +255,8 @@ def _bias_rows(_q, _qd, _p):
     _, _, theta_r, theta_l, = _q
     _, _, theta_r_dot, theta_l_dot, = _qd
     m_c, _, _, _, _, d, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
-    _tmp0 = (1/4)*d*m_c*r**2*(theta_l_dot*(-theta_l_dot + 2*theta_r_dot) - theta_r_dot**2)/b**2
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
+    _tmp0 = 1 / 4 * d * m_c * r ** 2 * (theta_l_dot * (2 * theta_r_dot - theta_l_dot) - theta_r_dot ** 2) / b ** 2
     _out_0_0 = _tmp0*np.cos(phi)
     _out_1_0 = _tmp0*np.sin(phi)
     return [_out_0_0, _out_1_0, 0, 0]
@@ -381,7 +381,7 @@ def _constraint_matrix_single(_q, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_MATRIX_CONSTANTS[0] = (_p[:], _constraint_matrix_constants(_p), None)
     _k0, _tmp2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = -math.sin(phi)
     _tmp1 = math.cos(phi)
     _out_1_0 = -_tmp1
@@ -392,7 +392,7 @@ def _constraint_matrix_rows(_q, _p):
     """constraint_matrix over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = -np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
@@ -456,10 +456,10 @@ def _constraint_residual_single(_q, _qd, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CONSTRAINT_RESIDUAL_CONSTANTS[0] = (_p[:], _constraint_residual_constants(_p), None)
     _k0, _tmp2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
-    _out_0_0 = -_tmp0*x0_dot + _tmp1*y0_dot
+    _out_0_0 = _tmp1 * y0_dot - _tmp0 * x0_dot
     _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*(theta_l_dot + theta_r_dot)
     return [_out_0_0, _out_1_0]
 
@@ -469,11 +469,11 @@ def _constraint_residual_rows(_q, _qd, _p):
     _, _, theta_r, theta_l, = _q
     x0_dot, y0_dot, theta_r_dot, theta_l_dot, = _qd
     _, _, _, _, _, _, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp2 = (1/2)*r
-    _out_0_0 = -_tmp0*x0_dot + _tmp1*y0_dot
+    _out_0_0 = _tmp1 * y0_dot - _tmp0 * x0_dot
     _out_1_0 = -_tmp0*y0_dot - _tmp1*x0_dot + _tmp2*(theta_l_dot + theta_r_dot)
     return [_out_0_0, _out_1_0]
 
@@ -537,7 +537,7 @@ def _null_space_single(_q, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _NULL_SPACE_CONSTANTS[0] = (_p[:], _null_space_constants(_p), None)
     _k0, _tmp0, _out_2_0, _out_3_1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp1 = _tmp0*math.cos(phi)
     _tmp2 = _tmp0*math.sin(phi)
     return [_tmp1, _tmp1, _tmp2, _tmp2, _out_2_0, 0, 0, _out_3_1]
@@ -547,7 +547,7 @@ def _null_space_rows(_q, _p):
     """null_space over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = (1/2)*r
     _tmp1 = _tmp0*np.cos(phi)
     _tmp2 = _tmp0*np.sin(phi)
@@ -599,7 +599,7 @@ def _reduced_mass_matrix_constants(_p):
     _tmp9 = _tmp3*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp10 = (1/4)*_tmp0
     _tmp7 = I_w + _tmp10*(_tmp9 + m_c + 4.0*m_w)
-    _tmp8 = _tmp10*(-_tmp9 + m_c)
+    _tmp8 = _tmp10 * (m_c - _tmp9)
     return (_tmp0, _tmp3, _tmp9, _tmp10, _tmp7, _tmp8,)
 
 
@@ -624,7 +624,7 @@ def _reduced_mass_matrix_rows(_q, _p):
     _tmp9 = _tmp3*(I_c + 2*I_m + d**2*m_c)
     _tmp10 = (1/4)*_tmp0
     _tmp7 = I_w + _tmp10*(_tmp9 + m_c + 4*m_w)
-    _tmp8 = _tmp10*(-_tmp9 + m_c)
+    _tmp8 = _tmp10 * (m_c - _tmp9)
     return [_tmp7, _tmp8, _tmp8, _tmp7]
 
 
@@ -744,7 +744,7 @@ def _kinetic_energy_constants(_p):
     _tmp1 = 1.0/(b*b)
     _tmp7 = _tmp1*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp6 = (1/2)*I_w + (1/8)*_tmp0*(_tmp7 + m_c + 4.0*m_w)
-    _k0 = 1 / 4 * _tmp0 * (-_tmp7 + m_c)
+    _k0 = 1 / 4 * _tmp0 * (m_c - _tmp7)
     return (_tmp0, _tmp1, _tmp7, _tmp6, _k0,)
 
 
@@ -771,7 +771,7 @@ def _kinetic_energy_rows(_q, _eta, _p):
     _tmp1 = 1/b**2
     _tmp7 = _tmp1*(I_c + 2*I_m + d**2*m_c)
     _tmp6 = (1/2)*I_w + (1/8)*_tmp0*(_tmp7 + m_c + 4*m_w)
-    _out_0_0 = 1 / 4 * _tmp0 * (-_tmp7 + m_c) * theta_l_dot * theta_r_dot + _tmp6 * (theta_l_dot ** 2 + theta_r_dot ** 2)
+    _out_0_0 = 1 / 4 * _tmp0 * (m_c - _tmp7) * theta_l_dot * theta_r_dot + _tmp6 * (theta_l_dot ** 2 + theta_r_dot ** 2)
     return [_out_0_0]
 
 
@@ -815,12 +815,11 @@ def _forward_dynamics_constants(_p):
     _tmp13 = _tmp6*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp14 = (1/4)*_tmp3
     _tmp10 = I_w + _tmp14*(_tmp13 + m_c + 4.0*m_w)
-    _tmp11 = _tmp14*(-_tmp13 + m_c)
+    _tmp11 = _tmp14 * (m_c - _tmp13)
     _k1 = 1 / 4 * _tmp6 * d * m_c * r ** 3
     _det = _tmp10*_tmp10 - _tmp11*_tmp11
     _inv = 1.0/_det
-    _k2 = -_tmp11
-    return (_k0, _tmp3, _tmp6, _tmp13, _tmp14, _tmp10, _tmp11, _k1, _det, _inv, _k2,)
+    return (_k0, _tmp3, _tmp6, _tmp13, _tmp14, _tmp10, _tmp11, _k1, _det, _inv,)
 
 
 #: (p, _forward_dynamics_constants(p), p's bytes or None) of the latest parameter vector.
@@ -835,8 +834,8 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _c = _FORWARD_DYNAMICS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _FORWARD_DYNAMICS_CONSTANTS[0] = (_p[:], _forward_dynamics_constants(_p), None)
-    _k0, _tmp3, _tmp6, _tmp13, _tmp14, _tmp10, _tmp11, _k1, _det, _inv, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    _k0, _tmp3, _tmp6, _tmp13, _tmp14, _tmp10, _tmp11, _k1, _det, _inv, = _c[1]
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp12 = theta_l_dot - theta_r_dot
     _tmp15 = _k0 * (theta_l_dot + theta_r_dot)
     _tmp16 = _k1 * _tmp12
@@ -846,7 +845,7 @@ def _forward_dynamics_single(_q, _eta, _tau, _p):
     _Vr_1_0 = _tmp16*theta_r_dot
     _rhs_0_0 = _tau[0] - _Vr_0_0
     _rhs_1_0 = _tau[1] - _Vr_1_0
-    _etad_0_0 = _inv * (_k2 * _rhs_1_0 + _tmp10 * _rhs_0_0)
+    _etad_0_0 = _inv * (_tmp10 * _rhs_0_0 - _tmp11 * _rhs_1_0)
     _etad_1_0 = _inv*(_tmp10*_rhs_1_0 - _tmp11*_rhs_0_0)
     return [_qdot_0_0, _qdot_1_0, theta_r_dot, theta_l_dot, _etad_0_0, _etad_1_0]
 
@@ -856,13 +855,13 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp3 = r**2
     _tmp6 = 1/b**2
     _tmp13 = _tmp6*(I_c + 2*I_m + d**2*m_c)
     _tmp14 = (1/4)*_tmp3
     _tmp10 = I_w + _tmp14*(_tmp13 + m_c + 4*m_w)
-    _tmp11 = _tmp14*(-_tmp13 + m_c)
+    _tmp11 = _tmp14 * (m_c - _tmp13)
     _tmp12 = theta_l_dot - theta_r_dot
     _tmp15 = (1/2)*r*(theta_l_dot + theta_r_dot)
     _tmp16 = 1 / 4 * _tmp6 * d * m_c * r ** 3 * _tmp12
@@ -874,7 +873,7 @@ def _forward_dynamics_rows(_q, _eta, _tau, _p):
     _rhs_1_0 = _tau[1] - _Vr_1_0
     _det = _tmp10*_tmp10 - _tmp11*_tmp11
     _inv = 1.0/_det
-    _etad_0_0 = _inv*(-_tmp11*_rhs_1_0 + _tmp10*_rhs_0_0)
+    _etad_0_0 = _inv * (_tmp10 * _rhs_0_0 - _tmp11 * _rhs_1_0)
     _etad_1_0 = _inv*(_tmp10*_rhs_1_0 - _tmp11*_rhs_0_0)
     return [_qdot_0_0, _qdot_1_0, theta_r_dot, theta_l_dot, _etad_0_0, _etad_1_0]
 
@@ -926,7 +925,7 @@ def _linearizing_torque_constants(_p):
     _tmp10 = _tmp3*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp11 = (1/4)*_tmp0
     _tmp7 = I_w + _tmp11*(_tmp10 + m_c + 4.0*m_w)
-    _tmp8 = _tmp11*(-_tmp10 + m_c)
+    _tmp8 = _tmp11 * (m_c - _tmp10)
     _k0 = 1 / 4 * _tmp3 * d * m_c * r ** 3
     return (_tmp0, _tmp3, _tmp10, _tmp11, _tmp7, _tmp8, _k0,)
 
@@ -962,7 +961,7 @@ def _linearizing_torque_rows(_q, _eta, _u, _p):
     _tmp10 = _tmp3*(I_c + 2*I_m + d**2*m_c)
     _tmp11 = (1/4)*_tmp0
     _tmp7 = I_w + _tmp11*(_tmp10 + m_c + 4*m_w)
-    _tmp8 = _tmp11*(-_tmp10 + m_c)
+    _tmp8 = _tmp11 * (m_c - _tmp10)
     _tmp9 = theta_l_dot - theta_r_dot
     _tmp12 = 1 / 4 * _tmp3 * d * m_c * r ** 3 * _tmp9
     _Vr_0_0 = -_tmp12*theta_l_dot
@@ -1034,18 +1033,18 @@ def _observables_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _OBSERVABLES_CONSTANTS[0] = (_p[:], _observables_constants(_p), None)
     _k0, _tmp0, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp3 = _tmp2*b
     _tmp4 = _tmp1*b
     _out_1_0 = _tmp0*(theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp0*(-theta_l_dot + theta_r_dot)/b
+    _out_2_0 = _tmp0 * (theta_r_dot - theta_l_dot) / b
     _out_8_0 = L*_tmp1 + x0
     _out_9_0 = L*_tmp2 + y0
     _out_10_0 = _tmp3 + x0
-    _out_11_0 = -_tmp4 + y0
-    _out_12_0 = -_tmp3 + x0
+    _out_11_0 = y0 - _tmp4
+    _out_12_0 = x0 - _tmp3
     _out_13_0 = _tmp4 + y0
     return [phi, _out_1_0, _out_2_0, r, b, L, x0, y0, _out_8_0, _out_9_0, _out_10_0, _out_11_0, _out_12_0, _out_13_0]
 
@@ -1055,19 +1054,19 @@ def _observables_rows(_q, _eta, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = (1/2)*r
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
     _tmp3 = _tmp2*b
     _tmp4 = _tmp1*b
     _out_1_0 = _tmp0*(theta_l_dot + theta_r_dot)
-    _out_2_0 = _tmp0*(-theta_l_dot + theta_r_dot)/b
+    _out_2_0 = _tmp0 * (theta_r_dot - theta_l_dot) / b
     _out_8_0 = L*_tmp1 + x0
     _out_9_0 = L*_tmp2 + y0
     _out_10_0 = _tmp3 + x0
-    _out_11_0 = -_tmp4 + y0
-    _out_12_0 = -_tmp3 + x0
+    _out_11_0 = y0 - _tmp4
+    _out_12_0 = x0 - _tmp3
     _out_13_0 = _tmp4 + y0
     return [phi, _out_1_0, _out_2_0, r, b, L, x0, y0, _out_8_0, _out_9_0, _out_10_0, _out_11_0, _out_12_0, _out_13_0]
 
@@ -1133,7 +1132,7 @@ def _state_from_pose_single(_pose, _p):
     _tmp4 = _tmp0*pose_speed
     _out_3_0 = -_tmp2
     _out_4_0 = _tmp3 + _tmp4
-    _out_5_0 = -_tmp3 + _tmp4
+    _out_5_0 = _tmp4 - _tmp3
     return [pose_x, pose_y, _tmp2, _out_3_0, _out_4_0, _out_5_0]
 
 
@@ -1148,7 +1147,7 @@ def _state_from_pose_rows(_pose, _p):
     _tmp4 = _tmp0*pose_speed
     _out_3_0 = -_tmp2
     _out_4_0 = _tmp3 + _tmp4
-    _out_5_0 = -_tmp3 + _tmp4
+    _out_5_0 = _tmp4 - _tmp3
     return [pose_x, pose_y, _tmp2, _out_3_0, _out_4_0, _out_5_0]
 
 
@@ -1273,7 +1272,7 @@ def _lookahead_output_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_OUTPUT_CONSTANTS[0] = (_p[:], _lookahead_output_constants(_p), None)
     _k0, _tmp4, _tmp7, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.cos(phi)
     _tmp1 = L*_tmp0
     _tmp2 = math.sin(phi)
@@ -1284,7 +1283,7 @@ def _lookahead_output_single(_q, _eta, _p):
     _out_0_0 = _tmp1 + x0
     _out_1_0 = _tmp3 + y0
     _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp8
-    _out_3_0 = -_tmp1*_tmp8 + _tmp2*_tmp5
+    _out_3_0 = _tmp2 * _tmp5 - _tmp1 * _tmp8
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -1293,7 +1292,7 @@ def _lookahead_output_rows(_q, _eta, _p):
     x0, y0, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.cos(phi)
     _tmp1 = L*_tmp0
     _tmp2 = np.sin(phi)
@@ -1306,7 +1305,7 @@ def _lookahead_output_rows(_q, _eta, _p):
     _out_0_0 = _tmp1 + x0
     _out_1_0 = _tmp3 + y0
     _out_2_0 = _tmp0*_tmp5 + _tmp3*_tmp8
-    _out_3_0 = -_tmp1*_tmp8 + _tmp2*_tmp5
+    _out_3_0 = _tmp2 * _tmp5 - _tmp1 * _tmp8
     return [_out_0_0, _out_1_0, _out_2_0, _out_3_0]
 
 
@@ -1368,7 +1367,7 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_DECOUPLING_CONSTANTS[0] = (_p[:], _lookahead_decoupling_constants(_p), None)
     _k0, _tmp8, _tmp4, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp9 = _tmp1*_tmp8
@@ -1378,7 +1377,7 @@ def _lookahead_decoupling_single(_q, _eta, _p):
     _out_0_0 = _tmp10 - _tmp5
     _out_0_1 = _tmp10 + _tmp5
     _out_1_0 = _tmp7 + _tmp9
-    _out_1_1 = -_tmp7 + _tmp9
+    _out_1_1 = _tmp9 - _tmp7
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
@@ -1386,7 +1385,7 @@ def _lookahead_decoupling_rows(_q, _eta, _p):
     """lookahead_decoupling over states: each argument a list of one array (or scalar) per entry."""
     _, _, theta_r, theta_l, = _q
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     _tmp8 = (1/2)*r
@@ -1398,7 +1397,7 @@ def _lookahead_decoupling_rows(_q, _eta, _p):
     _out_0_0 = _tmp10 - _tmp5
     _out_0_1 = _tmp10 + _tmp5
     _out_1_0 = _tmp7 + _tmp9
-    _out_1_1 = -_tmp7 + _tmp9
+    _out_1_1 = _tmp9 - _tmp7
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
 
@@ -1463,7 +1462,7 @@ def _lookahead_drift_single(_q, _eta, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_DRIFT_CONSTANTS[0] = (_p[:], _lookahead_drift_constants(_p), None)
     _k0, _tmp4, _tmp5, _k1, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = (theta_l_dot*theta_l_dot)
     _tmp1 = (theta_r_dot*theta_r_dot)
     _tmp2 = _tmp0 - _tmp1
@@ -1481,7 +1480,7 @@ def _lookahead_drift_rows(_q, _eta, _p):
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = theta_l_dot**2
     _tmp1 = theta_r_dot**2
     _tmp2 = _tmp0 - _tmp1
@@ -1682,7 +1681,7 @@ def _lookahead_linearizing_torque_constants(_p):
     _k1 = L * _tmp15 * _tmp24
     _tmp25 = _tmp15*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp21 = I_w + _tmp24*(_tmp25 + m_c + 4.0*m_w)
-    _tmp22 = _tmp24*(-_tmp25 + m_c)
+    _tmp22 = _tmp24 * (m_c - _tmp25)
     _tmp26 = L*_tmp4
     _tmp28 = (1/2)*r
     _k2 = _tmp24 * _tmp4
@@ -1703,12 +1702,12 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LOOKAHEAD_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _lookahead_linearizing_torque_constants(_p), None)
     _k0, _tmp4, _tmp12, _tmp15, _tmp24, _k1, _tmp25, _tmp21, _tmp22, _tmp26, _tmp28, _k2, _k3, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.cos(phi)
     _tmp1 = math.sin(phi)
     _tmp9 = (theta_l_dot*theta_l_dot)
     _tmp10 = (theta_r_dot*theta_r_dot)
-    _tmp11 = -_tmp10 + _tmp9
+    _tmp11 = _tmp9 - _tmp10
     _tmp16 = _k1 * (-_tmp10 - _tmp9 + 2.0 * theta_l_dot * theta_r_dot)
     _tmp23 = theta_l_dot - theta_r_dot
     _tmp27 = _tmp1*_tmp26
@@ -1720,14 +1719,14 @@ def _lookahead_linearizing_torque_single(_q, _eta, _v, _p):
     _Phi_1_0 = _tmp28*(_tmp1 + _tmp29)
     _Phi_1_1 = _tmp28*(_tmp1 - _tmp29)
     _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp30
-    _drift_1_0 = -_tmp0*_tmp30 + _tmp1*_tmp16
+    _drift_1_0 = _tmp1 * _tmp16 - _tmp0 * _tmp30
     _Vr_0_0 = -_tmp31*theta_l_dot
     _Vr_1_0 = _tmp31*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp21*_uu_0_0 + _tmp22*_uu_1_0
     _Mu_1_0 = _tmp22*_uu_0_0 + _tmp21*_uu_1_0
@@ -1741,20 +1740,20 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     _, _, theta_r, theta_l, = _q
     theta_r_dot, theta_l_dot, = _eta
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.cos(phi)
     _tmp1 = np.sin(phi)
     _tmp4 = 1/b
     _tmp9 = theta_l_dot**2
     _tmp10 = theta_r_dot**2
-    _tmp11 = -_tmp10 + _tmp9
+    _tmp11 = _tmp9 - _tmp10
     _tmp12 = r**2
     _tmp15 = 1/b**2
     _tmp24 = (1/4)*_tmp12
     _tmp16 = L*_tmp15*_tmp24*(-_tmp10 - _tmp9 + 2*theta_l_dot*theta_r_dot)
     _tmp25 = _tmp15*(I_c + 2*I_m + d**2*m_c)
     _tmp21 = I_w + _tmp24*(_tmp25 + m_c + 4*m_w)
-    _tmp22 = _tmp24*(-_tmp25 + m_c)
+    _tmp22 = _tmp24 * (m_c - _tmp25)
     _tmp23 = theta_l_dot - theta_r_dot
     _tmp26 = L*_tmp4
     _tmp27 = _tmp1*_tmp26
@@ -1767,14 +1766,14 @@ def _lookahead_linearizing_torque_rows(_q, _eta, _v, _p):
     _Phi_1_0 = _tmp28*(_tmp1 + _tmp29)
     _Phi_1_1 = _tmp28*(_tmp1 - _tmp29)
     _drift_0_0 = _tmp0*_tmp16 + _tmp1*_tmp30
-    _drift_1_0 = -_tmp0*_tmp30 + _tmp1*_tmp16
+    _drift_1_0 = _tmp1 * _tmp16 - _tmp0 * _tmp30
     _Vr_0_0 = -_tmp31*theta_l_dot
     _Vr_1_0 = _tmp31*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1] - _drift_1_0
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp21*_uu_0_0 + _tmp22*_uu_1_0
     _Mu_1_0 = _tmp22*_uu_0_0 + _tmp21*_uu_1_0
@@ -1846,7 +1845,7 @@ def _circle_output_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_OUTPUT_CONSTANTS[0] = (_p[:], _circle_output_constants(_p), None)
     _k0, _tmp11, _tmp16, _k1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp12 = y0 - yf
     _tmp3 = math.cos(phi)
@@ -1855,9 +1854,9 @@ def _circle_output_single(_q, _eta, _c, _p):
     _tmp8 = 1.0/math.sqrt(L*(L + 2.0*_tmp0*_tmp12 + 2.0*_tmp13*_tmp3) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf))
     _tmp15 = theta_l_dot - theta_r_dot
     _tmp17 = _k1 * _tmp15
-    _out_0_0 = -R + math.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_0_0 = math.sqrt((L * _tmp0 + _tmp12) ** 2 + (L * _tmp3 + _tmp13) ** 2) - R
     _out_1_0 = _tmp14*_tmp16
-    _out_2_0 = _tmp16*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp17) + _tmp3*(-_tmp12*_tmp17 + _tmp13*_tmp14))
+    _out_2_0 = _tmp16 * _tmp8 * (L * _tmp14 + _tmp0 * (_tmp12 * _tmp14 + _tmp13 * _tmp17) + _tmp3 * (_tmp13 * _tmp14 - _tmp12 * _tmp17))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -1867,7 +1866,7 @@ def _circle_output_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp12 = y0 - yf
     _tmp3 = np.cos(phi)
@@ -1878,9 +1877,9 @@ def _circle_output_rows(_q, _eta, _c, _p):
     _tmp15 = theta_l_dot - theta_r_dot
     _tmp16 = (1/2)*r
     _tmp17 = L*_tmp11*_tmp15
-    _out_0_0 = -R + np.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_0_0 = np.sqrt((L * _tmp0 + _tmp12) ** 2 + (L * _tmp3 + _tmp13) ** 2) - R
     _out_1_0 = _tmp14*_tmp16
-    _out_2_0 = _tmp16*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp17) + _tmp3*(-_tmp12*_tmp17 + _tmp13*_tmp14))
+    _out_2_0 = _tmp16 * _tmp8 * (L * _tmp14 + _tmp0 * (_tmp12 * _tmp14 + _tmp13 * _tmp17) + _tmp3 * (_tmp13 * _tmp14 - _tmp12 * _tmp17))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -1945,7 +1944,7 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_decoupling_constants(_p), None)
     _k0, _tmp15, _tmp16, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp13 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp14 = y0 - yf
@@ -1953,8 +1952,8 @@ def _circle_decoupling_single(_q, _eta, _c, _p):
     _tmp6 = _tmp15/math.sqrt(L*(L + 2.0*_tmp1*_tmp13 + 2.0*_tmp14*_tmp4) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf))
     _tmp17 = _tmp14*_tmp16
     _tmp18 = _tmp13*_tmp16
-    _out_0_0 = _tmp6*(L + _tmp1*(_tmp13 + _tmp17) + _tmp4*(-_tmp18 + y0 - yf))
-    _out_0_1 = _tmp6*(L + _tmp1*(-_tmp17 + x0 - xf) + _tmp4*(_tmp14 + _tmp18))
+    _out_0_0 = _tmp6 * (L + _tmp1 * (_tmp13 + _tmp17) + _tmp4 * (y0 - _tmp18 - yf))
+    _out_0_1 = _tmp6 * (L + _tmp1 * (x0 - _tmp17 - xf) + _tmp4 * (_tmp14 + _tmp18))
     return [_out_0_0, _out_0_1, _tmp15, _tmp15]
 
 
@@ -1963,7 +1962,7 @@ def _circle_decoupling_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp13 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp14 = y0 - yf
@@ -1973,8 +1972,8 @@ def _circle_decoupling_rows(_q, _eta, _c, _p):
     _tmp16 = L/b
     _tmp17 = _tmp14*_tmp16
     _tmp18 = _tmp13*_tmp16
-    _out_0_0 = _tmp6*(L + _tmp1*(_tmp13 + _tmp17) + _tmp4*(-_tmp18 + y0 - yf))
-    _out_0_1 = _tmp6*(L + _tmp1*(-_tmp17 + x0 - xf) + _tmp4*(_tmp14 + _tmp18))
+    _out_0_0 = _tmp6 * (L + _tmp1 * (_tmp13 + _tmp17) + _tmp4 * (y0 - _tmp18 - yf))
+    _out_0_1 = _tmp6 * (L + _tmp1 * (x0 - _tmp17 - xf) + _tmp4 * (_tmp14 + _tmp18))
     return [_out_0_0, _out_0_1, _tmp15, _tmp15]
 
 
@@ -2043,7 +2042,7 @@ def _circle_drift_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DRIFT_CONSTANTS[0] = (_p[:], _circle_drift_constants(_p), None)
     _k0, _tmp0, _tmp41, _tmp43, _k1, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp39 = theta_l_dot + theta_r_dot
     _tmp33 = x0 - xf
     _tmp5 = math.cos(phi)
@@ -2062,7 +2061,7 @@ def _circle_drift_single(_q, _eta, _c, _p):
     _tmp29 = _tmp11 * (_k2 * _tmp5 - _tmp33)
     _tmp31 = _tmp11 * (_k2 * _tmp8 - _tmp34)
     _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
-    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    _out_0_0 = theta_l_dot * (_tmp32 - _tmp27) + theta_r_dot * (_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
 
@@ -2072,7 +2071,7 @@ def _circle_drift_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/b
     _tmp39 = theta_l_dot + theta_r_dot
     _tmp33 = x0 - xf
@@ -2094,7 +2093,7 @@ def _circle_drift_rows(_q, _eta, _c, _p):
     _tmp29 = _tmp11*(-L*_tmp5 - _tmp33)
     _tmp31 = _tmp11*(-L*_tmp8 - _tmp34)
     _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
-    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    _out_0_0 = theta_l_dot * (_tmp32 - _tmp27) + theta_r_dot * (_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
 
@@ -2158,7 +2157,7 @@ def _circle_det_decoupling_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_det_decoupling_constants(_p), None)
     _k0, _k1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = x0 - xf
@@ -2172,7 +2171,7 @@ def _circle_det_decoupling_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp2 = x0 - xf
@@ -2234,7 +2233,7 @@ def _circle_det_factors_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_det_factors_constants(_p), None)
     _k0, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp2 = x0 - xf
@@ -2249,7 +2248,7 @@ def _circle_det_factors_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp2 = x0 - xf
@@ -2322,13 +2321,13 @@ def _circle_det_factors_D_q_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_det_factors_D_q_constants(_p), None)
     _k0, _tmp10, _k1, _k2, _tmp11, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp8 = y0 - yf
     _tmp9 = x0 - xf
     _tmp3 = _k1 * (_tmp0 * _tmp8 + _tmp1 * _tmp9)
-    _tmp7 = _k2 * (-_tmp0 * _tmp9 + _tmp1 * _tmp8)
+    _tmp7 = _k2 * (_tmp1 * _tmp8 - _tmp0 * _tmp9)
     _out_2_1 = -_tmp1
     _out_2_3 = -_tmp3
     _out_4_0 = _tmp1*_tmp11 + 2.0*x0 - 2.0*xf
@@ -2342,14 +2341,14 @@ def _circle_det_factors_D_q_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp8 = y0 - yf
     _tmp9 = x0 - xf
     _tmp10 = r/b
     _tmp3 = (1/2)*_tmp10*(_tmp0*_tmp8 + _tmp1*_tmp9)
-    _tmp7 = L*_tmp10*(-_tmp0*_tmp9 + _tmp1*_tmp8)
+    _tmp7 = L * _tmp10 * (_tmp1 * _tmp8 - _tmp0 * _tmp9)
     _tmp11 = 2*L
     _out_2_1 = -_tmp1
     _out_2_3 = -_tmp3
@@ -2411,12 +2410,11 @@ def _circle_law_constants(_p):
     _k2 = L * L
     _tmp55 = 1.0/(b*b)
     _tmp80 = _tmp55*(I_c + 2.0*I_m + (d*d)*m_c)
-    _tmp61 = _tmp117*(-_tmp80 + m_c)
+    _tmp61 = _tmp117 * (m_c - _tmp80)
     _tmp63 = I_w + _tmp117*(_tmp80 + m_c + 4.0*m_w)
     _k3 = 1 / 4 * _tmp55 * d * m_c * r ** 3
     _k4 = 1 / 2 * _tmp108
-    _k5 = -_tmp105
-    return (_k0, _tmp16, _tmp100, _tmp105, _tmp108, _tmp117, _k1, _k2, _tmp55, _tmp80, _tmp61, _tmp63, _k3, _k4, _k5,)
+    return (_k0, _tmp16, _tmp100, _tmp105, _tmp108, _tmp117, _k1, _k2, _tmp55, _tmp80, _tmp61, _tmp63, _k3, _k4,)
 
 
 #: (p, _circle_law_constants(p), p's bytes or None) of the latest parameter vector.
@@ -2433,8 +2431,8 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _c = _CIRCLE_LAW_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_LAW_CONSTANTS[0] = (_p[:], _circle_law_constants(_p), None)
-    _k0, _tmp16, _tmp100, _tmp105, _tmp108, _tmp117, _k1, _k2, _tmp55, _tmp80, _tmp61, _tmp63, _k3, _k4, _k5, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    _k0, _tmp16, _tmp100, _tmp105, _tmp108, _tmp117, _k1, _k2, _tmp55, _tmp80, _tmp61, _tmp63, _k3, _k4, = _c[1]
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp64 = y0 - yf
     _tmp96 = L*_tmp0
@@ -2443,7 +2441,7 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp65 = x0 - xf
     _tmp97 = L*_tmp4
     _tmp7 = _tmp65 + _tmp97
-    _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
+    _tmp8 = math.sqrt(_tmp3 * _tmp3 + _tmp7 * _tmp7) - R
     _tmp83 = theta_l_dot + theta_r_dot
     _tmp98 = _tmp0*_tmp64
     _tmp99 = _tmp4*_tmp65
@@ -2453,7 +2451,7 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp101 = _tmp100*_tmp65
     _tmp20 = _tmp101*_tmp87 + _tmp64*_tmp83
     _tmp102 = _tmp100*_tmp64
-    _tmp23 = -_tmp102*_tmp87 + _tmp65*_tmp83
+    _tmp23 = _tmp65 * _tmp83 - _tmp102 * _tmp87
     _tmp74 = r*(L*_tmp83 + _tmp0*_tmp20 + _tmp23*_tmp4)
     _tmp103 = (1/2)*_tmp74
     _tmp104 = _tmp103*_tmp12
@@ -2461,8 +2459,8 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp106 = _tmp105*_tmp83
     _tmp28 = k3*(_tmp106 - y2d)
     _tmp107 = _tmp105*_tmp12
-    _tmp32 = _tmp107*(L + _tmp0*(-_tmp101 + y0 - yf) + _tmp4*(_tmp102 + _tmp65))
-    _tmp33 = _tmp107*(L + _tmp0*(_tmp101 + _tmp64) + _tmp4*(-_tmp102 + x0 - xf))
+    _tmp32 = _tmp107 * (L + _tmp0 * (y0 - _tmp101 - yf) + _tmp4 * (_tmp102 + _tmp65))
+    _tmp33 = _tmp107 * (L + _tmp0 * (_tmp101 + _tmp64) + _tmp4 * (x0 - _tmp102 - xf))
     _tmp34 = _tmp105*(_tmp32 - _tmp33)
     _tmp35 = 1.0/_tmp34
     _tmp37 = _tmp11**(-3/2)
@@ -2473,15 +2471,15 @@ def _circle_law_single(_q, _eta, _c, _g, _p):
     _tmp111 = _tmp103*_tmp37
     _tmp112 = _tmp16*_tmp87
     _tmp46 = _tmp105*(_tmp0*(_tmp107*(_tmp0*_tmp83 - _tmp112*_tmp97) - _tmp111*_tmp3) + _tmp4*(_tmp107*(_tmp112*_tmp96 + _tmp4*_tmp83) - _tmp111*_tmp7))
-    _tmp47 = _tmp105*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
+    _tmp47 = _tmp105 * (-_tmp27 - theta_l_dot * (_tmp46 - _tmp41) - theta_r_dot * (_tmp41 + _tmp46))
     _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
     _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
     _tmp115 = _k3 * _tmp87
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = 1 / 2 * (_k4 + _tmp32 * _tmp32 + _tmp33 * _tmp33 + math.sqrt(((_k5 + _tmp32) ** 2 + (_tmp105 + _tmp33) ** 2) * ((_k5 + _tmp33) ** 2 + (_tmp105 + _tmp32) ** 2))) / abs(_tmp34)
+    _out_8_0 = 1 / 2 * (_k4 + _tmp32 * _tmp32 + _tmp33 * _tmp33 + math.sqrt(((_tmp32 - _tmp105) ** 2 + (_tmp105 + _tmp33) ** 2) * ((_tmp33 - _tmp105) ** 2 + (_tmp105 + _tmp32) ** 2))) / abs(_tmp34)
     _out_9_0 = abs(_tmp95)/math.sqrt((_tmp95*_tmp95) + (_tmp98 + _tmp99)**2)
-    _out_10_0 = -_tmp115*theta_l_dot + _tmp48*_tmp63 + _tmp49*_tmp61
+    _out_10_0 = _tmp48 * _tmp63 - _tmp115 * theta_l_dot + _tmp49 * _tmp61
     _out_11_0 = _tmp115*theta_r_dot + _tmp48*_tmp61 + _tmp49*_tmp63
     return [_tmp8, _tmp106, _tmp104, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
@@ -2493,7 +2491,7 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     xf, yf, R, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp64 = y0 - yf
     _tmp96 = L*_tmp0
@@ -2502,7 +2500,7 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     _tmp65 = x0 - xf
     _tmp97 = L*_tmp4
     _tmp7 = _tmp65 + _tmp97
-    _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp8 = np.sqrt(_tmp3 ** 2 + _tmp7 ** 2) - R
     _tmp83 = theta_l_dot + theta_r_dot
     _tmp98 = _tmp0*_tmp64
     _tmp99 = _tmp4*_tmp65
@@ -2514,7 +2512,7 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     _tmp101 = _tmp100*_tmp65
     _tmp20 = _tmp101*_tmp87 + _tmp64*_tmp83
     _tmp102 = _tmp100*_tmp64
-    _tmp23 = -_tmp102*_tmp87 + _tmp65*_tmp83
+    _tmp23 = _tmp65 * _tmp83 - _tmp102 * _tmp87
     _tmp74 = r*(L*_tmp83 + _tmp0*_tmp20 + _tmp23*_tmp4)
     _tmp103 = (1/2)*_tmp74
     _tmp104 = _tmp103*_tmp12
@@ -2523,8 +2521,8 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     _tmp106 = _tmp105*_tmp83
     _tmp28 = k3*(_tmp106 - y2d)
     _tmp107 = _tmp105*_tmp12
-    _tmp32 = _tmp107*(L + _tmp0*(-_tmp101 + y0 - yf) + _tmp4*(_tmp102 + _tmp65))
-    _tmp33 = _tmp107*(L + _tmp0*(_tmp101 + _tmp64) + _tmp4*(-_tmp102 + x0 - xf))
+    _tmp32 = _tmp107 * (L + _tmp0 * (y0 - _tmp101 - yf) + _tmp4 * (_tmp102 + _tmp65))
+    _tmp33 = _tmp107 * (L + _tmp0 * (_tmp101 + _tmp64) + _tmp4 * (x0 - _tmp102 - xf))
     _tmp34 = _tmp105*(_tmp32 - _tmp33)
     _tmp35 = 1/_tmp34
     _tmp37 = _tmp11**(-3/2)
@@ -2537,19 +2535,19 @@ def _circle_law_rows(_q, _eta, _c, _g, _p):
     _tmp111 = _tmp103*_tmp37
     _tmp112 = _tmp16*_tmp87
     _tmp46 = _tmp105*(_tmp0*(_tmp107*(_tmp0*_tmp83 - _tmp112*_tmp97) - _tmp111*_tmp3) + _tmp4*(_tmp107*(_tmp112*_tmp96 + _tmp4*_tmp83) - _tmp111*_tmp7))
-    _tmp47 = _tmp105*(-_tmp27 - theta_l_dot*(-_tmp41 + _tmp46) - theta_r_dot*(_tmp41 + _tmp46))
+    _tmp47 = _tmp105 * (-_tmp27 - theta_l_dot * (_tmp46 - _tmp41) - theta_r_dot * (_tmp41 + _tmp46))
     _tmp48 = _tmp35*(_tmp28*_tmp33 + _tmp47)
     _tmp49 = _tmp35*(-_tmp28*_tmp32 - _tmp47)
     _tmp55 = 1/b**2
     _tmp80 = _tmp55*(I_c + 2*I_m + d**2*m_c)
-    _tmp61 = _tmp117*(-_tmp80 + m_c)
+    _tmp61 = _tmp117 * (m_c - _tmp80)
     _tmp63 = I_w + _tmp117*(_tmp80 + m_c + 4*m_w)
     _tmp115 = 1 / 4 * _tmp55 * d * m_c * r ** 3 * _tmp87
     _out_3_0 = -_tmp27
     _out_4_0 = -_tmp28
-    _out_8_0 = (1/2)*((1/2)*_tmp108 + _tmp32**2 + _tmp33**2 + np.sqrt(((-_tmp105 + _tmp32)**2 + (_tmp105 + _tmp33)**2)*((-_tmp105 + _tmp33)**2 + (_tmp105 + _tmp32)**2)))/abs(_tmp34)
+    _out_8_0 = 1 / 2 * (1 / 2 * _tmp108 + _tmp32 ** 2 + _tmp33 ** 2 + np.sqrt(((_tmp32 - _tmp105) ** 2 + (_tmp105 + _tmp33) ** 2) * ((_tmp33 - _tmp105) ** 2 + (_tmp105 + _tmp32) ** 2))) / abs(_tmp34)
     _out_9_0 = abs(_tmp95)/np.sqrt(_tmp95**2 + (_tmp98 + _tmp99)**2)
-    _out_10_0 = -_tmp115*theta_l_dot + _tmp48*_tmp63 + _tmp49*_tmp61
+    _out_10_0 = _tmp48 * _tmp63 - _tmp115 * theta_l_dot + _tmp49 * _tmp61
     _out_11_0 = _tmp115*theta_r_dot + _tmp48*_tmp61 + _tmp49*_tmp63
     return [_tmp8, _tmp106, _tmp104, _out_3_0, _out_4_0, _tmp48, _tmp49, _tmp34, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
@@ -2607,7 +2605,7 @@ def _circle_linearizing_torque_constants(_p):
     _tmp38 = 1.0/(b*b)
     _tmp57 = _tmp38*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp42 = I_w + _tmp63*(_tmp57 + m_c + 4.0*m_w)
-    _tmp43 = _tmp63*(-_tmp57 + m_c)
+    _tmp43 = _tmp63 * (m_c - _tmp57)
     _tmp67 = (1/2)*r
     _k2 = 1 / 4 * _tmp38 * d * m_c * r ** 3
     return (_k0, _tmp10, _tmp60, _tmp54, _tmp63, _k1, _tmp38, _tmp57, _tmp42, _tmp43, _tmp67, _k2,)
@@ -2627,7 +2625,7 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_linearizing_torque_constants(_p), None)
     _k0, _tmp10, _tmp60, _tmp54, _tmp63, _k1, _tmp38, _tmp57, _tmp42, _tmp43, _tmp67, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp45 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp46 = y0 - yf
@@ -2635,7 +2633,7 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp6 = L*(L + 2.0*_tmp1*_tmp45 + 2.0*_tmp4*_tmp46) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     _tmp58 = theta_l_dot + theta_r_dot
     _tmp18 = _tmp6**(-3/2)
-    _tmp19 = L*_tmp18*(-_tmp1*_tmp46 + _tmp4*_tmp45)
+    _tmp19 = L * _tmp18 * (_tmp4 * _tmp45 - _tmp1 * _tmp46)
     _tmp59 = theta_l_dot - theta_r_dot
     _tmp61 = _tmp45*_tmp60
     _tmp24 = _tmp46*_tmp58 + _tmp59*_tmp61
@@ -2652,16 +2650,16 @@ def _circle_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp34 = _tmp63*(_tmp1*(_tmp31*_tmp53 + _tmp50*(_tmp1*_tmp58 + _tmp65*_tmp66)) + _tmp4*(_tmp33*_tmp53 + _tmp50*(_tmp4*_tmp58 - _tmp64*_tmp66)))
     _tmp68 = _tmp50*_tmp67
     _tmp69 = _k2 * _tmp59
-    _Phi_0_0 = _tmp68*(L + _tmp1*(_tmp45 + _tmp62) + _tmp4*(-_tmp61 + y0 - yf))
-    _Phi_0_1 = _tmp68*(L + _tmp1*(-_tmp62 + x0 - xf) + _tmp4*(_tmp46 + _tmp61))
-    _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
+    _Phi_0_0 = _tmp68 * (L + _tmp1 * (_tmp45 + _tmp62) + _tmp4 * (y0 - _tmp61 - yf))
+    _Phi_0_1 = _tmp68 * (L + _tmp1 * (x0 - _tmp62 - xf) + _tmp4 * (_tmp46 + _tmp61))
+    _drift_0_0 = theta_l_dot * (_tmp34 - _tmp30) + theta_r_dot * (_tmp30 + _tmp34)
     _Vr_0_0 = -_tmp69*theta_l_dot
     _Vr_1_0 = _tmp69*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_tmp67 - _Phi_0_1*_tmp67
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp67*_e_0_0)
+    _uu_0_0 = _inv * (_tmp67 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp67*_e_0_0)
     _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
     _Mu_1_0 = _tmp43*_uu_0_0 + _tmp42*_uu_1_0
@@ -2676,7 +2674,7 @@ def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp45 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp46 = y0 - yf
@@ -2685,7 +2683,7 @@ def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp10 = 1/b
     _tmp58 = theta_l_dot + theta_r_dot
     _tmp18 = _tmp6**(-3/2)
-    _tmp19 = L*_tmp18*(-_tmp1*_tmp46 + _tmp4*_tmp45)
+    _tmp19 = L * _tmp18 * (_tmp4 * _tmp45 - _tmp1 * _tmp46)
     _tmp59 = theta_l_dot - theta_r_dot
     _tmp60 = L*_tmp10
     _tmp61 = _tmp45*_tmp60
@@ -2706,20 +2704,20 @@ def _circle_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp38 = 1/b**2
     _tmp57 = _tmp38*(I_c + 2*I_m + d**2*m_c)
     _tmp42 = I_w + _tmp63*(_tmp57 + m_c + 4*m_w)
-    _tmp43 = _tmp63*(-_tmp57 + m_c)
+    _tmp43 = _tmp63 * (m_c - _tmp57)
     _tmp67 = (1/2)*r
     _tmp68 = _tmp50*_tmp67
     _tmp69 = 1 / 4 * _tmp38 * d * m_c * r ** 3 * _tmp59
-    _Phi_0_0 = _tmp68*(L + _tmp1*(_tmp45 + _tmp62) + _tmp4*(-_tmp61 + y0 - yf))
-    _Phi_0_1 = _tmp68*(L + _tmp1*(-_tmp62 + x0 - xf) + _tmp4*(_tmp46 + _tmp61))
-    _drift_0_0 = theta_l_dot*(-_tmp30 + _tmp34) + theta_r_dot*(_tmp30 + _tmp34)
+    _Phi_0_0 = _tmp68 * (L + _tmp1 * (_tmp45 + _tmp62) + _tmp4 * (y0 - _tmp61 - yf))
+    _Phi_0_1 = _tmp68 * (L + _tmp1 * (x0 - _tmp62 - xf) + _tmp4 * (_tmp46 + _tmp61))
+    _drift_0_0 = theta_l_dot * (_tmp34 - _tmp30) + theta_r_dot * (_tmp30 + _tmp34)
     _Vr_0_0 = -_tmp69*theta_l_dot
     _Vr_1_0 = _tmp69*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_tmp67 - _Phi_0_1*_tmp67
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp67*_e_0_0)
+    _uu_0_0 = _inv * (_tmp67 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp67*_e_0_0)
     _Mu_0_0 = _tmp42*_uu_0_0 + _tmp43*_uu_1_0
     _Mu_1_0 = _tmp43*_uu_0_0 + _tmp42*_uu_1_0
@@ -2792,7 +2790,7 @@ def _line_output_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_OUTPUT_CONSTANTS[0] = (_p[:], _line_output_constants(_p), None)
     _k0, _tmp4, _tmp5, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
@@ -2811,7 +2809,7 @@ def _line_output_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
@@ -2887,7 +2885,7 @@ def _line_decoupling_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DECOUPLING_CONSTANTS[0] = (_p[:], _line_decoupling_constants(_p), None)
     _k0, _tmp0, _tmp2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp1 = B*_tmp0
     _tmp3 = _tmp2/math.sqrt((A*A) + (B*B))
     _tmp4 = _tmp3*math.cos(phi)
@@ -2903,7 +2901,7 @@ def _line_decoupling_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = L/b
     _tmp1 = B*_tmp0
     _tmp2 = (1/2)*r
@@ -2978,7 +2976,7 @@ def _line_drift_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DRIFT_CONSTANTS[0] = (_p[:], _line_drift_constants(_p), None)
     _k0, _tmp0, _tmp13, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp6 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp9 = theta_l_dot + theta_r_dot
     _tmp10 = theta_l_dot - theta_r_dot
@@ -2995,7 +2993,7 @@ def _line_drift_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/b
     _tmp6 = 1/np.sqrt(A**2 + B**2)
     _tmp9 = theta_l_dot + theta_r_dot
@@ -3068,7 +3066,7 @@ def _line_det_decoupling_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_det_decoupling_constants(_p), None)
     _k0, _k1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _out_0_0 = _k1 * (A * math.sin(phi) - B * math.cos(phi)) / (b * math.sqrt(A * A + B * B))
     return [_out_0_0]
 
@@ -3078,7 +3076,7 @@ def _line_det_decoupling_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _out_0_0 = -1/2*L*r**2*(A*np.sin(phi) - B*np.cos(phi))/(b*np.sqrt(A**2 + B**2))
     return [_out_0_0]
 
@@ -3136,7 +3134,7 @@ def _line_det_factors_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_det_factors_constants(_p), None)
     _k0, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _out_2_0 = A*math.sin(phi) - B*math.cos(phi)
     _out_4_0 = (A*A) + (B*B)
     return [L, r, _out_2_0, b, _out_4_0]
@@ -3147,7 +3145,7 @@ def _line_det_factors_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _out_2_0 = A*np.sin(phi) - B*np.cos(phi)
     _out_4_0 = A**2 + B**2
     return [L, r, _out_2_0, b, _out_4_0]
@@ -3212,7 +3210,7 @@ def _line_det_factors_D_q_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_det_factors_D_q_constants(_p), None)
     _k0, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = _k0 * (A * math.cos(phi) + B * math.sin(phi)) / b
     _out_2_3 = -_tmp0
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_3, 0, 0, 0, 0, 0, 0, 0, 0]
@@ -3223,7 +3221,7 @@ def _line_det_factors_D_q_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, = _c
     _, _, _, _, _, _, b, r, _, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = (1/2)*r*(A*np.cos(phi) + B*np.sin(phi))/b
     _out_2_3 = -_tmp0
     return [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, _tmp0, _out_2_3, 0, 0, 0, 0, 0, 0, 0, 0]
@@ -3280,7 +3278,7 @@ def _line_law_constants(_p):
     _tmp38 = 1.0/(b*b)
     _tmp55 = _tmp38*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp56 = (1/4)*_tmp33
-    _tmp44 = _tmp56*(-_tmp55 + m_c)
+    _tmp44 = _tmp56 * (m_c - _tmp55)
     _tmp46 = I_w + _tmp56*(_tmp55 + m_c + 4.0*m_w)
     _k2 = 1 / 4 * _tmp38 * d * m_c * r ** 3
     _k3 = 1 / 2 * _tmp33
@@ -3302,7 +3300,7 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_LAW_CONSTANTS[0] = (_p[:], _line_law_constants(_p), None)
     _k0, _tmp48, _tmp9, _tmp50, _k1, _tmp33, _tmp38, _tmp55, _tmp56, _tmp44, _tmp46, _k2, _k3, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
@@ -3320,13 +3318,13 @@ def _line_law_single(_q, _eta, _c, _g, _p):
     _tmp19 = k3*(_tmp5 - y2d)
     _tmp22 = _tmp53*(_tmp1*(A - _tmp51) + _tmp2*(B + _tmp52))
     _tmp24 = _tmp1*_tmp53*(A + _tmp51)
-    _tmp25 = -B + _tmp52
+    _tmp25 = _tmp52 - B
     _tmp54 = _tmp2*_tmp25
     _tmp26 = _tmp24 - _tmp53*_tmp54
-    _tmp27 = _tmp48*(-_tmp22 + _tmp26)
+    _tmp27 = _tmp48 * (_tmp26 - _tmp22)
     _tmp28 = 1.0/_tmp27
     _tmp29 = _tmp53*(_tmp1*_tmp15 - _tmp12*_tmp2)
-    _tmp30 = _tmp48 * (-_tmp18 + _k1 * _tmp29 * _tmp49)
+    _tmp30 = _tmp48 * (_k1 * _tmp29 * _tmp49 - _tmp18)
     _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
     _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
     _tmp36 = A*_tmp2 - B*_tmp1
@@ -3347,7 +3345,7 @@ def _line_law_rows(_q, _eta, _c, _g, _p):
     A, B, C, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
@@ -3368,13 +3366,13 @@ def _line_law_rows(_q, _eta, _c, _g, _p):
     _tmp19 = k3*(_tmp5 - y2d)
     _tmp22 = _tmp53*(_tmp1*(A - _tmp51) + _tmp2*(B + _tmp52))
     _tmp24 = _tmp1*_tmp53*(A + _tmp51)
-    _tmp25 = -B + _tmp52
+    _tmp25 = _tmp52 - B
     _tmp54 = _tmp2*_tmp25
     _tmp26 = _tmp24 - _tmp53*_tmp54
-    _tmp27 = _tmp48*(-_tmp22 + _tmp26)
+    _tmp27 = _tmp48 * (_tmp26 - _tmp22)
     _tmp28 = 1/_tmp27
     _tmp29 = _tmp53*(_tmp1*_tmp15 - _tmp12*_tmp2)
-    _tmp30 = _tmp48 * (-_tmp18 + 1 / 2 * _tmp9 * r * _tmp29 * _tmp49)
+    _tmp30 = _tmp48 * (1 / 2 * _tmp9 * r * _tmp29 * _tmp49 - _tmp18)
     _tmp31 = _tmp28*(_tmp19*_tmp22 + _tmp30)
     _tmp32 = _tmp28*(-_tmp19*_tmp26 - _tmp30)
     _tmp33 = r**2
@@ -3382,7 +3380,7 @@ def _line_law_rows(_q, _eta, _c, _g, _p):
     _tmp38 = 1/b**2
     _tmp55 = _tmp38*(I_c + 2*I_m + d**2*m_c)
     _tmp56 = (1/4)*_tmp33
-    _tmp44 = _tmp56*(-_tmp55 + m_c)
+    _tmp44 = _tmp56 * (m_c - _tmp55)
     _tmp46 = I_w + _tmp56*(_tmp55 + m_c + 4*m_w)
     _tmp58 = 1 / 4 * _tmp38 * d * m_c * r ** 3 * _tmp49
     _out_3_0 = -_tmp18
@@ -3447,7 +3445,7 @@ def _line_linearizing_torque_constants(_p):
     _tmp34 = _tmp18*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp35 = (1/4)*_tmp15
     _tmp22 = I_w + _tmp35*(_tmp34 + m_c + 4.0*m_w)
-    _tmp23 = _tmp35*(-_tmp34 + m_c)
+    _tmp23 = _tmp35 * (m_c - _tmp34)
     _k1 = 1 / 4 * _tmp18 * d * m_c * r ** 3
     _k2 = -_tmp0 * _tmp32
     return (_k0, _tmp0, _tmp27, _tmp32, _tmp15, _tmp18, _tmp34, _tmp35, _tmp22, _tmp23, _k1, _k2,)
@@ -3467,7 +3465,7 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_linearizing_torque_constants(_p), None)
     _k0, _tmp0, _tmp27, _tmp32, _tmp15, _tmp18, _tmp34, _tmp35, _tmp22, _tmp23, _k1, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp3 = math.cos(phi)
     _tmp4 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp25 = theta_l_dot + theta_r_dot
@@ -3476,7 +3474,7 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp29 = math.sin(phi)
     _tmp31 = B*_tmp27
     _tmp33 = _tmp32*_tmp4
-    _tmp14 = _tmp33*(-_tmp29*(A*_tmp25 - _tmp26*_tmp31) + _tmp3*(B*_tmp25 + _tmp26*_tmp28))
+    _tmp14 = _tmp33 * (_tmp3 * (B * _tmp25 + _tmp26 * _tmp28) - _tmp29 * (A * _tmp25 - _tmp26 * _tmp31))
     _tmp36 = _k1 * _tmp26
     _Phi_0_0 = _tmp33*(_tmp29*(B - _tmp28) + _tmp3*(A + _tmp31))
     _Phi_0_1 = _tmp33*(_tmp29*(B + _tmp28) + _tmp3*(A - _tmp31))
@@ -3487,7 +3485,7 @@ def _line_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_tmp32 - _Phi_0_1*_tmp32
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp32*_e_0_0)
+    _uu_0_0 = _inv * (_tmp32 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp32*_e_0_0)
     _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
     _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
@@ -3502,7 +3500,7 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/b
     _tmp3 = np.cos(phi)
     _tmp4 = 1/np.sqrt(A**2 + B**2)
@@ -3514,13 +3512,13 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp31 = B*_tmp27
     _tmp32 = (1/2)*r
     _tmp33 = _tmp32*_tmp4
-    _tmp14 = _tmp33*(-_tmp29*(A*_tmp25 - _tmp26*_tmp31) + _tmp3*(B*_tmp25 + _tmp26*_tmp28))
+    _tmp14 = _tmp33 * (_tmp3 * (B * _tmp25 + _tmp26 * _tmp28) - _tmp29 * (A * _tmp25 - _tmp26 * _tmp31))
     _tmp15 = r**2
     _tmp18 = 1/b**2
     _tmp34 = _tmp18*(I_c + 2*I_m + d**2*m_c)
     _tmp35 = (1/4)*_tmp15
     _tmp22 = I_w + _tmp35*(_tmp34 + m_c + 4*m_w)
-    _tmp23 = _tmp35*(-_tmp34 + m_c)
+    _tmp23 = _tmp35 * (m_c - _tmp34)
     _tmp36 = 1 / 4 * _tmp18 * d * m_c * r ** 3 * _tmp26
     _Phi_0_0 = _tmp33*(_tmp29*(B - _tmp28) + _tmp3*(A + _tmp31))
     _Phi_0_1 = _tmp33*(_tmp29*(B + _tmp28) + _tmp3*(A - _tmp31))
@@ -3531,7 +3529,7 @@ def _line_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_tmp32 - _Phi_0_1*_tmp32
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _tmp32*_e_0_0)
+    _uu_0_0 = _inv * (_tmp32 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _tmp32*_e_0_0)
     _Mu_0_0 = _tmp22*_uu_0_0 + _tmp23*_uu_1_0
     _Mu_1_0 = _tmp23*_uu_0_0 + _tmp22*_uu_1_0
@@ -3605,7 +3603,7 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _circle_modified_output_constants(_p), None)
     _k0, _tmp11, _tmp17, _k1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp12 = y0 - yf
     _tmp3 = math.cos(phi)
@@ -3614,9 +3612,9 @@ def _circle_modified_output_single(_q, _eta, _c, _p):
     _tmp8 = 1.0/math.sqrt(L*(L + 2.0*_tmp0*_tmp12 + 2.0*_tmp13*_tmp3) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf))
     _tmp16 = theta_l_dot - theta_r_dot
     _tmp18 = _k1 * _tmp16
-    _out_0_0 = -R + math.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_0_0 = math.sqrt((L * _tmp0 + _tmp12) ** 2 + (L * _tmp3 + _tmp13) ** 2) - R
     _out_1_0 = _tmp17*(_tmp14*a1 - _tmp16*a2*(1.0 - a1))
-    _out_2_0 = _tmp17*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp18) + _tmp3*(-_tmp12*_tmp18 + _tmp13*_tmp14))
+    _out_2_0 = _tmp17 * _tmp8 * (L * _tmp14 + _tmp0 * (_tmp12 * _tmp14 + _tmp13 * _tmp18) + _tmp3 * (_tmp13 * _tmp14 - _tmp12 * _tmp18))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3626,7 +3624,7 @@ def _circle_modified_output_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, R, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp12 = y0 - yf
     _tmp3 = np.cos(phi)
@@ -3637,9 +3635,9 @@ def _circle_modified_output_rows(_q, _eta, _c, _p):
     _tmp16 = theta_l_dot - theta_r_dot
     _tmp17 = (1/2)*r
     _tmp18 = L*_tmp11*_tmp16
-    _out_0_0 = -R + np.sqrt((L*_tmp0 + _tmp12)**2 + (L*_tmp3 + _tmp13)**2)
+    _out_0_0 = np.sqrt((L * _tmp0 + _tmp12) ** 2 + (L * _tmp3 + _tmp13) ** 2) - R
     _out_1_0 = _tmp17*(_tmp14*a1 - _tmp16*a2*(1 - a1))
-    _out_2_0 = _tmp17*_tmp8*(L*_tmp14 + _tmp0*(_tmp12*_tmp14 + _tmp13*_tmp18) + _tmp3*(-_tmp12*_tmp18 + _tmp13*_tmp14))
+    _out_2_0 = _tmp17 * _tmp8 * (L * _tmp14 + _tmp0 * (_tmp12 * _tmp14 + _tmp13 * _tmp18) + _tmp3 * (_tmp13 * _tmp14 - _tmp12 * _tmp18))
     return [_out_0_0, _out_1_0, _out_2_0]
 
 
@@ -3706,7 +3704,7 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_decoupling_constants(_p), None)
     _k0, _tmp2, _tmp5, _k1, _tmp8, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp14 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp15 = y0 - yf
@@ -3718,9 +3716,9 @@ def _circle_modified_decoupling_single(_q, _eta, _c, _p):
     _tmp11 = _tmp15*_tmp8
     _tmp12 = _tmp1*_tmp6
     _tmp13 = a1*a2
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp14) + _tmp7
-    _out_0_1 = _tmp10*(_tmp15 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
-    _out_1_0 = _tmp5*(-_tmp13 + a1 + a2)
+    _out_0_0 = _tmp10 * (y0 - _tmp9 - yf) + _tmp12 * (_tmp11 + _tmp14) + _tmp7
+    _out_0_1 = _tmp10 * (_tmp15 + _tmp9) + _tmp12 * (x0 - _tmp11 - xf) + _tmp7
+    _out_1_0 = _tmp5 * (a1 - _tmp13 + a2)
     _out_1_1 = _tmp5*(_tmp13 + a1 - a2)
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
@@ -3730,7 +3728,7 @@ def _circle_modified_decoupling_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp14 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp2 = 2*L
@@ -3745,9 +3743,9 @@ def _circle_modified_decoupling_rows(_q, _eta, _c, _p):
     _tmp11 = _tmp15*_tmp8
     _tmp12 = _tmp1*_tmp6
     _tmp13 = a1*a2
-    _out_0_0 = _tmp10*(-_tmp9 + y0 - yf) + _tmp12*(_tmp11 + _tmp14) + _tmp7
-    _out_0_1 = _tmp10*(_tmp15 + _tmp9) + _tmp12*(-_tmp11 + x0 - xf) + _tmp7
-    _out_1_0 = _tmp5*(-_tmp13 + a1 + a2)
+    _out_0_0 = _tmp10 * (y0 - _tmp9 - yf) + _tmp12 * (_tmp11 + _tmp14) + _tmp7
+    _out_0_1 = _tmp10 * (_tmp15 + _tmp9) + _tmp12 * (x0 - _tmp11 - xf) + _tmp7
+    _out_1_0 = _tmp5 * (a1 - _tmp13 + a2)
     _out_1_1 = _tmp5*(_tmp13 + a1 - a2)
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
@@ -3817,7 +3815,7 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _circle_modified_drift_constants(_p), None)
     _k0, _tmp0, _tmp41, _tmp43, _k1, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp39 = theta_l_dot + theta_r_dot
     _tmp33 = x0 - xf
     _tmp5 = math.cos(phi)
@@ -3836,7 +3834,7 @@ def _circle_modified_drift_single(_q, _eta, _c, _p):
     _tmp29 = _tmp11 * (_k2 * _tmp5 - _tmp33)
     _tmp31 = _tmp11 * (_k2 * _tmp8 - _tmp34)
     _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
-    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    _out_0_0 = theta_l_dot * (_tmp32 - _tmp27) + theta_r_dot * (_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
 
@@ -3846,7 +3844,7 @@ def _circle_modified_drift_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, _, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/b
     _tmp39 = theta_l_dot + theta_r_dot
     _tmp33 = x0 - xf
@@ -3868,7 +3866,7 @@ def _circle_modified_drift_rows(_q, _eta, _c, _p):
     _tmp29 = _tmp11*(-L*_tmp5 - _tmp33)
     _tmp31 = _tmp11*(-L*_tmp8 - _tmp34)
     _tmp32 = _tmp43*(_tmp5*(_tmp19*(_tmp39*_tmp5 + _tmp44*_tmp8) + _tmp29*_tmp38) + _tmp8*(_tmp19*(_tmp39*_tmp8 - _tmp44*_tmp5) + _tmp31*_tmp38))
-    _out_0_0 = theta_l_dot*(-_tmp27 + _tmp32) + theta_r_dot*(_tmp27 + _tmp32)
+    _out_0_0 = theta_l_dot * (_tmp32 - _tmp27) + theta_r_dot * (_tmp27 + _tmp32)
     return [_out_0_0, 0]
 
 
@@ -3932,7 +3930,7 @@ def _circle_modified_det_decoupling_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _circle_modified_det_decoupling_constants(_p), None)
     _k0, _k1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp2 = math.cos(phi)
     _tmp4 = math.sin(phi)
     _tmp5 = x0 - xf
@@ -3949,7 +3947,7 @@ def _circle_modified_det_decoupling_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp2 = np.cos(phi)
     _tmp4 = np.sin(phi)
     _tmp5 = x0 - xf
@@ -4014,7 +4012,7 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_constants(_p), None)
     _k0, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp2 = math.sin(phi)
     _tmp5 = math.cos(phi)
     _tmp6 = x0 - xf
@@ -4022,7 +4020,7 @@ def _circle_modified_det_factors_single(_q, _eta, _c, _p):
     _tmp9 = _tmp2*_tmp8
     _tmp10 = _tmp5*_tmp6
     _tmp11 = L + _tmp10 + _tmp9
-    _out_1_0 = L*a1*(-_tmp2*_tmp6 + _tmp5*_tmp8) + _tmp11*a2*b*(a1 - 1.0)
+    _out_1_0 = L * a1 * (_tmp5 * _tmp8 - _tmp2 * _tmp6) + _tmp11 * a2 * b * (a1 - 1.0)
     _out_3_0 = L*(L + 2.0*_tmp10 + 2.0*_tmp9) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     return [r, _out_1_0, b, _out_3_0]
 
@@ -4032,7 +4030,7 @@ def _circle_modified_det_factors_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp2 = np.sin(phi)
     _tmp5 = np.cos(phi)
     _tmp6 = x0 - xf
@@ -4040,7 +4038,7 @@ def _circle_modified_det_factors_rows(_q, _eta, _c, _p):
     _tmp9 = _tmp2*_tmp8
     _tmp10 = _tmp5*_tmp6
     _tmp11 = L + _tmp10 + _tmp9
-    _out_1_0 = L*a1*(-_tmp2*_tmp6 + _tmp5*_tmp8) + _tmp11*a2*b*(a1 - 1)
+    _out_1_0 = L * a1 * (_tmp5 * _tmp8 - _tmp2 * _tmp6) + _tmp11 * a2 * b * (a1 - 1)
     _out_3_0 = L*(L + 2*_tmp10 + 2*_tmp9) + x0*(x0 - 2*xf) + xf**2 + y0*(y0 - 2*yf) + yf**2
     return [r, _out_1_0, b, _out_3_0]
 
@@ -4108,7 +4106,7 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _circle_modified_det_factors_D_q_constants(_p), None)
     _k0, _tmp28, _k1, _tmp30, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp3 = math.cos(phi)
     _tmp15 = x0 - xf
@@ -4120,7 +4118,7 @@ def _circle_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     _tmp23 = a1 - 1.0
     _tmp29 = L*a1
     _tmp31 = _k2 * _tmp25
-    _out_1_0 = -_tmp0*_tmp29 + _tmp23*_tmp3*a2*b
+    _out_1_0 = _tmp23 * _tmp3 * a2 * b - _tmp0 * _tmp29
     _out_1_1 = _tmp0*_tmp23*_tmp26 + _tmp29*_tmp3
     _out_1_3 = -_tmp10
     _out_3_0 = _tmp3*_tmp30 + 2.0*x0 - 2.0*xf
@@ -4134,7 +4132,7 @@ def _circle_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
     x0, y0, theta_r, theta_l, = _q
     xf, yf, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp3 = np.cos(phi)
     _tmp15 = x0 - xf
@@ -4148,7 +4146,7 @@ def _circle_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
     _tmp29 = L*a1
     _tmp30 = 2*L
     _tmp31 = L * _tmp28 * _tmp25
-    _out_1_0 = -_tmp0*_tmp29 + _tmp23*_tmp3*a2*b
+    _out_1_0 = _tmp23 * _tmp3 * a2 * b - _tmp0 * _tmp29
     _out_1_1 = _tmp0*_tmp23*_tmp26 + _tmp29*_tmp3
     _out_1_3 = -_tmp10
     _out_3_0 = _tmp3*_tmp30 + 2*x0 - 2*xf
@@ -4209,7 +4207,7 @@ def _circle_modified_law_constants(_p):
     _tmp73 = 1.0/(b*b)
     _tmp105 = _tmp73*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp127 = (1/4)*_tmp62
-    _tmp78 = _tmp127*(-_tmp105 + m_c)
+    _tmp78 = _tmp127 * (m_c - _tmp105)
     _tmp80 = I_w + _tmp127*(_tmp105 + m_c + 4.0*m_w)
     _k3 = 1 / 4 * _tmp73 * d * m_c * r ** 3
     _k4 = -L
@@ -4231,7 +4229,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _circle_modified_law_constants(_p), None)
     _k0, _tmp109, _tmp19, _tmp113, _k1, _k2, _tmp62, _tmp73, _tmp105, _tmp127, _tmp78, _tmp80, _k3, _k4, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp81 = y0 - yf
     _tmp106 = L*_tmp0
@@ -4240,7 +4238,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp82 = x0 - xf
     _tmp107 = L*_tmp4
     _tmp7 = _tmp107 + _tmp82
-    _tmp8 = -R + math.sqrt((_tmp3*_tmp3) + (_tmp7*_tmp7))
+    _tmp8 = math.sqrt(_tmp3 * _tmp3 + _tmp7 * _tmp7) - R
     _tmp108 = theta_l_dot + theta_r_dot
     _tmp10 = _tmp108*_tmp109
     _tmp110 = theta_l_dot - theta_r_dot
@@ -4276,15 +4274,15 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp121 = _tmp0*_tmp82 - _tmp4*_tmp81
     _tmp130 = L*_tmp121
     _tmp49 = _tmp130*_tmp48
-    _tmp52 = _k1 * (_tmp109 * (_tmp0 * (-_tmp15 * _tmp26 + _tmp23 * _tmp49) + _tmp4 * (_tmp15 * _tmp23 + _tmp26 * _tmp49)) + _tmp116 * _tmp49)
+    _tmp52 = _k1 * (_tmp109 * (_tmp0 * (_tmp23 * _tmp49 - _tmp15 * _tmp26) + _tmp4 * (_tmp15 * _tmp23 + _tmp26 * _tmp49)) + _tmp116 * _tmp49)
     _tmp122 = (1/2)*_tmp48*_tmp93
     _tmp123 = _k2 * _tmp110
     _tmp131 = 2.0*_tmp10
     _tmp57 = _tmp109*(_tmp0*(_tmp117*(_tmp0*_tmp131 - _tmp107*_tmp123) - _tmp122*_tmp3) + _tmp4*(_tmp117*(_tmp106*_tmp123 + _tmp131*_tmp4) - _tmp122*_tmp7))
-    _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
-    _tmp60 = _tmp46 * (-_tmp31 * _tmp96 + _k0 * _tmp41 * _tmp58)
+    _tmp58 = -_tmp30 - theta_l_dot * (_tmp57 - _tmp52) - theta_r_dot * (_tmp52 + _tmp57)
+    _tmp60 = _tmp46 * (_k0 * _tmp41 * _tmp58 - _tmp31 * _tmp96)
     _tmp124 = _tmp109*_tmp39
-    _tmp61 = _tmp46*(-_tmp124*_tmp58 + _tmp31*_tmp97)
+    _tmp61 = _tmp46 * (_tmp31 * _tmp97 - _tmp124 * _tmp58)
     _tmp125 = _tmp111 + _tmp112
     _tmp126 = a2*b
     _tmp132 = L + _tmp125
@@ -4296,7 +4294,7 @@ def _circle_modified_law_single(_q, _eta, _c, _g, _p):
     _out_4_0 = -_tmp31
     _out_8_0 = (_tmp127*((_tmp39*_tmp39) + (_tmp41*_tmp41)) + (_tmp96*_tmp96) + (_tmp97*_tmp97) + math.sqrt(((-_tmp124 - _tmp96)**2 + (_tmp128 - _tmp97)**2)*((_tmp124 - _tmp96)**2 + (-_tmp128 - _tmp97)**2)))/abs(_tmp120)
     _out_9_0 = abs(_tmp72) / math.sqrt(_tmp72 * _tmp72 + (_tmp133 + a1 * (_k4 * _tmp125 - _tmp133)) ** 2)
-    _out_10_0 = -_tmp129*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
+    _out_10_0 = _tmp60 * _tmp80 - _tmp129 * theta_l_dot + _tmp61 * _tmp78
     _out_11_0 = _tmp129*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
     return [_tmp8, _tmp13, _tmp118, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
@@ -4308,7 +4306,7 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     xf, yf, R, a1, a2, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp81 = y0 - yf
     _tmp106 = L*_tmp0
@@ -4317,7 +4315,7 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp82 = x0 - xf
     _tmp107 = L*_tmp4
     _tmp7 = _tmp107 + _tmp82
-    _tmp8 = -R + np.sqrt(_tmp3**2 + _tmp7**2)
+    _tmp8 = np.sqrt(_tmp3 ** 2 + _tmp7 ** 2) - R
     _tmp108 = theta_l_dot + theta_r_dot
     _tmp109 = (1/2)*r
     _tmp10 = _tmp108*_tmp109
@@ -4356,15 +4354,15 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp121 = _tmp0*_tmp82 - _tmp4*_tmp81
     _tmp130 = L*_tmp121
     _tmp49 = _tmp130*_tmp48
-    _tmp52 = _tmp109*_tmp19*(_tmp109*(_tmp0*(-_tmp15*_tmp26 + _tmp23*_tmp49) + _tmp4*(_tmp15*_tmp23 + _tmp26*_tmp49)) + _tmp116*_tmp49)
+    _tmp52 = _tmp109 * _tmp19 * (_tmp109 * (_tmp0 * (_tmp23 * _tmp49 - _tmp15 * _tmp26) + _tmp4 * (_tmp15 * _tmp23 + _tmp26 * _tmp49)) + _tmp116 * _tmp49)
     _tmp122 = (1/2)*_tmp48*_tmp93
     _tmp123 = _tmp19 * r * _tmp110
     _tmp131 = 2*_tmp10
     _tmp57 = _tmp109*(_tmp0*(_tmp117*(_tmp0*_tmp131 - _tmp107*_tmp123) - _tmp122*_tmp3) + _tmp4*(_tmp117*(_tmp106*_tmp123 + _tmp131*_tmp4) - _tmp122*_tmp7))
-    _tmp58 = -_tmp30 - theta_l_dot*(-_tmp52 + _tmp57) - theta_r_dot*(_tmp52 + _tmp57)
-    _tmp60 = _tmp46 * (-_tmp31 * _tmp96 + 1 / 2 * r * _tmp41 * _tmp58)
+    _tmp58 = -_tmp30 - theta_l_dot * (_tmp57 - _tmp52) - theta_r_dot * (_tmp52 + _tmp57)
+    _tmp60 = _tmp46 * (1 / 2 * r * _tmp41 * _tmp58 - _tmp31 * _tmp96)
     _tmp124 = _tmp109*_tmp39
-    _tmp61 = _tmp46*(-_tmp124*_tmp58 + _tmp31*_tmp97)
+    _tmp61 = _tmp46 * (_tmp31 * _tmp97 - _tmp124 * _tmp58)
     _tmp62 = r**2
     _tmp125 = _tmp111 + _tmp112
     _tmp126 = a2*b
@@ -4373,7 +4371,7 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp73 = 1/b**2
     _tmp105 = _tmp73*(I_c + 2*I_m + d**2*m_c)
     _tmp127 = (1/4)*_tmp62
-    _tmp78 = _tmp127*(-_tmp105 + m_c)
+    _tmp78 = _tmp127 * (m_c - _tmp105)
     _tmp80 = I_w + _tmp127*(_tmp105 + m_c + 4*m_w)
     _tmp128 = _tmp109*_tmp41
     _tmp129 = 1 / 4 * _tmp73 * d * m_c * r ** 3 * _tmp110
@@ -4382,7 +4380,7 @@ def _circle_modified_law_rows(_q, _eta, _c, _g, _p):
     _out_4_0 = -_tmp31
     _out_8_0 = (_tmp127*(_tmp39**2 + _tmp41**2) + _tmp96**2 + _tmp97**2 + np.sqrt(((-_tmp124 - _tmp96)**2 + (_tmp128 - _tmp97)**2)*((_tmp124 - _tmp96)**2 + (-_tmp128 - _tmp97)**2)))/abs(_tmp120)
     _out_9_0 = abs(_tmp72)/np.sqrt(_tmp72**2 + (_tmp133 + a1*(-L*_tmp125 - _tmp133))**2)
-    _out_10_0 = -_tmp129*theta_l_dot + _tmp60*_tmp80 + _tmp61*_tmp78
+    _out_10_0 = _tmp60 * _tmp80 - _tmp129 * theta_l_dot + _tmp61 * _tmp78
     _out_11_0 = _tmp129*theta_r_dot + _tmp60*_tmp78 + _tmp61*_tmp80
     return [_tmp8, _tmp13, _tmp118, _out_3_0, _out_4_0, _tmp60, _tmp61, _tmp45, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
 
@@ -4440,7 +4438,7 @@ def _circle_modified_linearizing_torque_constants(_p):
     _tmp39 = 1.0/(b*b)
     _tmp58 = _tmp39*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp43 = I_w + _tmp64*(_tmp58 + m_c + 4.0*m_w)
-    _tmp44 = _tmp64*(-_tmp58 + m_c)
+    _tmp44 = _tmp64 * (m_c - _tmp58)
     _tmp68 = (1/2)*r
     _k2 = 1 / 4 * _tmp39 * d * m_c * r ** 3
     return (_k0, _tmp10, _tmp61, _tmp55, _tmp64, _k1, _tmp39, _tmp58, _tmp43, _tmp44, _tmp68, _k2,)
@@ -4460,7 +4458,7 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _CIRCLE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _circle_modified_linearizing_torque_constants(_p), None)
     _k0, _tmp10, _tmp61, _tmp55, _tmp64, _k1, _tmp39, _tmp58, _tmp43, _tmp44, _tmp68, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp46 = x0 - xf
     _tmp1 = math.cos(phi)
     _tmp47 = y0 - yf
@@ -4468,7 +4466,7 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp6 = L*(L + 2.0*_tmp1*_tmp46 + 2.0*_tmp4*_tmp47) + x0*(x0 - 2.0*xf) + (xf*xf) + y0*(y0 - 2.0*yf) + (yf*yf)
     _tmp59 = theta_l_dot + theta_r_dot
     _tmp19 = _tmp6**(-3/2)
-    _tmp20 = L*_tmp19*(-_tmp1*_tmp47 + _tmp4*_tmp46)
+    _tmp20 = L * _tmp19 * (_tmp4 * _tmp46 - _tmp1 * _tmp47)
     _tmp60 = theta_l_dot - theta_r_dot
     _tmp62 = _tmp46*_tmp61
     _tmp25 = _tmp47*_tmp59 + _tmp60*_tmp62
@@ -4485,18 +4483,18 @@ def _circle_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _tmp35 = _tmp64*(_tmp1*(_tmp32*_tmp54 + _tmp51*(_tmp1*_tmp59 + _tmp66*_tmp67)) + _tmp4*(_tmp34*_tmp54 + _tmp51*(_tmp4*_tmp59 - _tmp65*_tmp67)))
     _tmp69 = _tmp51*_tmp68
     _tmp70 = _k2 * _tmp60
-    _Phi_0_0 = _tmp69*(L + _tmp1*(_tmp46 + _tmp63) + _tmp4*(-_tmp62 + y0 - yf))
-    _Phi_0_1 = _tmp69*(L + _tmp1*(-_tmp63 + x0 - xf) + _tmp4*(_tmp47 + _tmp62))
+    _Phi_0_0 = _tmp69 * (L + _tmp1 * (_tmp46 + _tmp63) + _tmp4 * (y0 - _tmp62 - yf))
+    _Phi_0_1 = _tmp69 * (L + _tmp1 * (x0 - _tmp63 - xf) + _tmp4 * (_tmp47 + _tmp62))
     _Phi_1_0 = _tmp68*(a1*(1.0 - a2) + a2)
     _Phi_1_1 = _tmp68*(a1*(a2 + 1.0) - a2)
-    _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
+    _drift_0_0 = theta_l_dot * (_tmp35 - _tmp31) + theta_r_dot * (_tmp31 + _tmp35)
     _Vr_0_0 = -_tmp70*theta_l_dot
     _Vr_1_0 = _tmp70*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp43*_uu_0_0 + _tmp44*_uu_1_0
     _Mu_1_0 = _tmp44*_uu_0_0 + _tmp43*_uu_1_0
@@ -4511,7 +4509,7 @@ def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     xf, yf, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp46 = x0 - xf
     _tmp1 = np.cos(phi)
     _tmp47 = y0 - yf
@@ -4520,7 +4518,7 @@ def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp10 = 1/b
     _tmp59 = theta_l_dot + theta_r_dot
     _tmp19 = _tmp6**(-3/2)
-    _tmp20 = L*_tmp19*(-_tmp1*_tmp47 + _tmp4*_tmp46)
+    _tmp20 = L * _tmp19 * (_tmp4 * _tmp46 - _tmp1 * _tmp47)
     _tmp60 = theta_l_dot - theta_r_dot
     _tmp61 = L*_tmp10
     _tmp62 = _tmp46*_tmp61
@@ -4541,22 +4539,22 @@ def _circle_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp39 = 1/b**2
     _tmp58 = _tmp39*(I_c + 2*I_m + d**2*m_c)
     _tmp43 = I_w + _tmp64*(_tmp58 + m_c + 4*m_w)
-    _tmp44 = _tmp64*(-_tmp58 + m_c)
+    _tmp44 = _tmp64 * (m_c - _tmp58)
     _tmp68 = (1/2)*r
     _tmp69 = _tmp51*_tmp68
     _tmp70 = 1 / 4 * _tmp39 * d * m_c * r ** 3 * _tmp60
-    _Phi_0_0 = _tmp69*(L + _tmp1*(_tmp46 + _tmp63) + _tmp4*(-_tmp62 + y0 - yf))
-    _Phi_0_1 = _tmp69*(L + _tmp1*(-_tmp63 + x0 - xf) + _tmp4*(_tmp47 + _tmp62))
+    _Phi_0_0 = _tmp69 * (L + _tmp1 * (_tmp46 + _tmp63) + _tmp4 * (y0 - _tmp62 - yf))
+    _Phi_0_1 = _tmp69 * (L + _tmp1 * (x0 - _tmp63 - xf) + _tmp4 * (_tmp47 + _tmp62))
     _Phi_1_0 = _tmp68*(a1*(1 - a2) + a2)
     _Phi_1_1 = _tmp68*(a1*(a2 + 1) - a2)
-    _drift_0_0 = theta_l_dot*(-_tmp31 + _tmp35) + theta_r_dot*(_tmp31 + _tmp35)
+    _drift_0_0 = theta_l_dot * (_tmp35 - _tmp31) + theta_r_dot * (_tmp31 + _tmp35)
     _Vr_0_0 = -_tmp70*theta_l_dot
     _Vr_1_0 = _tmp70*theta_r_dot
     _e_0_0 = _v[0] - _drift_0_0
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp43*_uu_0_0 + _tmp44*_uu_1_0
     _Mu_1_0 = _tmp44*_uu_0_0 + _tmp43*_uu_1_0
@@ -4629,7 +4627,7 @@ def _line_modified_output_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_OUTPUT_CONSTANTS[0] = (_p[:], _line_modified_output_constants(_p), None)
     _k0, _tmp4, _tmp5, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp2 = math.sin(phi)
@@ -4649,7 +4647,7 @@ def _line_modified_output_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, C, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp2 = np.sin(phi)
@@ -4726,7 +4724,7 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_decoupling_constants(_p), None)
     _k0, _tmp0, _tmp2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp1 = B*_tmp0
     _tmp3 = _tmp2/math.sqrt((A*A) + (B*B))
     _tmp4 = _tmp3*math.cos(phi)
@@ -4735,7 +4733,7 @@ def _line_modified_decoupling_single(_q, _eta, _c, _p):
     _tmp7 = a1*a2
     _out_0_0 = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
     _out_0_1 = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
-    _out_1_0 = _tmp2*(-_tmp7 + a1 + a2)
+    _out_1_0 = _tmp2 * (a1 - _tmp7 + a2)
     _out_1_1 = _tmp2*(_tmp7 + a1 - a2)
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
@@ -4745,7 +4743,7 @@ def _line_modified_decoupling_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = L/b
     _tmp1 = B*_tmp0
     _tmp2 = (1/2)*r
@@ -4756,7 +4754,7 @@ def _line_modified_decoupling_rows(_q, _eta, _c, _p):
     _tmp7 = a1*a2
     _out_0_0 = _tmp4*(A + _tmp1) + _tmp6*(B - _tmp5)
     _out_0_1 = _tmp4*(A - _tmp1) + _tmp6*(B + _tmp5)
-    _out_1_0 = _tmp2*(-_tmp7 + a1 + a2)
+    _out_1_0 = _tmp2 * (a1 - _tmp7 + a2)
     _out_1_1 = _tmp2*(_tmp7 + a1 - a2)
     return [_out_0_0, _out_0_1, _out_1_0, _out_1_1]
 
@@ -4823,7 +4821,7 @@ def _line_modified_drift_single(_q, _eta, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DRIFT_CONSTANTS[0] = (_p[:], _line_modified_drift_constants(_p), None)
     _k0, _tmp0, _tmp13, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp6 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp9 = theta_l_dot + theta_r_dot
     _tmp10 = theta_l_dot - theta_r_dot
@@ -4840,7 +4838,7 @@ def _line_modified_drift_rows(_q, _eta, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, _, _, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/b
     _tmp6 = 1/np.sqrt(A**2 + B**2)
     _tmp9 = theta_l_dot + theta_r_dot
@@ -4894,11 +4892,10 @@ def line_modified_drift(q, eta, c, p):
 
 def _line_modified_det_decoupling_constants(_p):
     """The terms of line_modified_det_decoupling that read the parameters alone."""
-    _, _, _, _, _, _, _, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
     _k1 = 1 / 2 * (r * r)
-    _k2 = -L
-    return (_k0, _k1, _k2,)
+    return (_k0, _k1,)
 
 
 #: (p, _line_modified_det_decoupling_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4913,12 +4910,12 @@ def _line_modified_det_decoupling_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DET_DECOUPLING_CONSTANTS[0] = (_p[:], _line_modified_det_decoupling_constants(_p), None)
-    _k0, _k1, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    _k0, _k1, = _c[1]
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp3 = a2*b
-    _out_0_0 = _k1 * (-_tmp3 * (A * _tmp1 + B * _tmp0) + a1 * (A * (_k2 * _tmp0 + _tmp1 * a2 * b) + B * (L * _tmp1 + _tmp0 * _tmp3))) / (b * math.sqrt(A * A + B * B))
+    _out_0_0 = _k1 * (a1 * (A * (_tmp1 * a2 * b - L * _tmp0) + B * (L * _tmp1 + _tmp0 * _tmp3)) - _tmp3 * (A * _tmp1 + B * _tmp0)) / (b * math.sqrt(A * A + B * B))
     return [_out_0_0]
 
 
@@ -4927,11 +4924,11 @@ def _line_modified_det_decoupling_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp3 = a2*b
-    _out_0_0 = (1/2)*r**2*(-_tmp3*(A*_tmp1 + B*_tmp0) + a1*(A*(-L*_tmp0 + _tmp1*a2*b) + B*(L*_tmp1 + _tmp0*_tmp3)))/(b*np.sqrt(A**2 + B**2))
+    _out_0_0 = 1 / 2 * r ** 2 * (a1 * (A * (_tmp1 * a2 * b - L * _tmp0) + B * (L * _tmp1 + _tmp0 * _tmp3)) - _tmp3 * (A * _tmp1 + B * _tmp0)) / (b * np.sqrt(A ** 2 + B ** 2))
     return [_out_0_0]
 
 
@@ -4970,10 +4967,9 @@ def line_modified_det_decoupling(q, eta, c, p):
 
 def _line_modified_det_factors_constants(_p):
     """The terms of line_modified_det_factors that read the parameters alone."""
-    _, _, _, _, _, _, _, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
-    _k1 = -L
-    return (_k0, _k1,)
+    return (_k0,)
 
 
 #: (p, _line_modified_det_factors_constants(p), p's bytes or None) of the latest parameter vector.
@@ -4988,12 +4984,12 @@ def _line_modified_det_factors_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DET_FACTORS_CONSTANTS[0] = (_p[:], _line_modified_det_factors_constants(_p), None)
-    _k0, _k1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    _k0, = _c[1]
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.sin(phi)
     _tmp1 = math.cos(phi)
     _tmp3 = a2*b
-    _out_1_0 = -_tmp3 * (A * _tmp1 + B * _tmp0) + a1 * (A * (_k1 * _tmp0 + _tmp1 * a2 * b) + B * (L * _tmp1 + _tmp0 * _tmp3))
+    _out_1_0 = a1 * (A * (_tmp1 * a2 * b - L * _tmp0) + B * (L * _tmp1 + _tmp0 * _tmp3)) - _tmp3 * (A * _tmp1 + B * _tmp0)
     _out_3_0 = (A*A) + (B*B)
     return [r, _out_1_0, b, _out_3_0]
 
@@ -5003,11 +4999,11 @@ def _line_modified_det_factors_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.sin(phi)
     _tmp1 = np.cos(phi)
     _tmp3 = a2*b
-    _out_1_0 = -_tmp3*(A*_tmp1 + B*_tmp0) + a1*(A*(-L*_tmp0 + _tmp1*a2*b) + B*(L*_tmp1 + _tmp0*_tmp3))
+    _out_1_0 = a1 * (A * (_tmp1 * a2 * b - L * _tmp0) + B * (L * _tmp1 + _tmp0 * _tmp3)) - _tmp3 * (A * _tmp1 + B * _tmp0)
     _out_3_0 = A**2 + B**2
     return [r, _out_1_0, b, _out_3_0]
 
@@ -5053,10 +5049,9 @@ def line_modified_det_factors(q, eta, c, p):
 
 def _line_modified_det_factors_D_q_constants(_p):
     """The terms of line_modified_det_factors_D_q that read the parameters alone."""
-    _, _, _, _, _, _, _, r, L, = _p
+    _, _, _, _, _, _, _, r, _, = _p
     _k0 = 1 / 2 * r
-    _k1 = -L
-    return (_k0, _k1,)
+    return (_k0,)
 
 
 #: (p, _line_modified_det_factors_D_q_constants(p), p's bytes or None) of the latest parameter vector.
@@ -5071,12 +5066,12 @@ def _line_modified_det_factors_D_q_single(_q, _eta, _c, _p):
     _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0]
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_DET_FACTORS_D_Q_CONSTANTS[0] = (_p[:], _line_modified_det_factors_D_q_constants(_p), None)
-    _k0, _k1, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    _k0, = _c[1]
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = math.cos(phi)
     _tmp2 = math.sin(phi)
     _tmp5 = a2*b
-    _tmp4 = _k0 * (_tmp5 * (A * _tmp2 - B * _tmp0) + a1 * (-A * (L * _tmp0 + _tmp2 * _tmp5) + B * (_k1 * _tmp2 + _tmp0 * a2 * b))) / b
+    _tmp4 = _k0 * (_tmp5 * (A * _tmp2 - B * _tmp0) + a1 * (B * (_tmp0 * a2 * b - L * _tmp2) - A * (L * _tmp0 + _tmp2 * _tmp5))) / b
     _out_1_3 = -_tmp4
     return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
@@ -5086,11 +5081,11 @@ def _line_modified_det_factors_D_q_rows(_q, _eta, _c, _p):
     _, _, theta_r, theta_l, = _q
     A, B, _, a1, a2, = _c
     _, _, _, _, _, _, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = np.cos(phi)
     _tmp2 = np.sin(phi)
     _tmp5 = a2*b
-    _tmp4 = (1/2)*r*(_tmp5*(A*_tmp2 - B*_tmp0) + a1*(-A*(L*_tmp0 + _tmp2*_tmp5) + B*(-L*_tmp2 + _tmp0*a2*b)))/b
+    _tmp4 = 1 / 2 * r * (_tmp5 * (A * _tmp2 - B * _tmp0) + a1 * (B * (_tmp0 * a2 * b - L * _tmp2) - A * (L * _tmp0 + _tmp2 * _tmp5))) / b
     _out_1_3 = -_tmp4
     return [0, 0, 0, 0, 0, 0, _tmp4, _out_1_3, 0, 0, 0, 0, 0, 0, 0, 0]
 
@@ -5147,7 +5142,7 @@ def _line_modified_law_constants(_p):
     _tmp48 = 1.0/(b*b)
     _tmp73 = _tmp48*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp74 = (1/4)*_tmp42
-    _tmp53 = _tmp74*(-_tmp73 + m_c)
+    _tmp53 = _tmp74 * (m_c - _tmp73)
     _tmp55 = I_w + _tmp74*(_tmp73 + m_c + 4.0*m_w)
     _k3 = 1 / 4 * _tmp48 * d * m_c * r ** 3
     return (_k0, _tmp60, _tmp13, _tmp61, _k1, _k2, _tmp42, _tmp48, _tmp73, _tmp74, _tmp53, _tmp55, _k3,)
@@ -5168,7 +5163,7 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_LAW_CONSTANTS[0] = (_p[:], _line_modified_law_constants(_p), None)
     _k0, _tmp60, _tmp13, _tmp61, _k1, _k2, _tmp42, _tmp48, _tmp73, _tmp74, _tmp53, _tmp55, _k3, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp0 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp1 = math.cos(phi)
     _tmp3 = math.sin(phi)
@@ -5177,7 +5172,7 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp5 = _tmp0*(A*(_tmp56 + x0) + B*(_tmp57 + y0) + C)
     _tmp58 = theta_l_dot - theta_r_dot
     _tmp59 = theta_l_dot + theta_r_dot
-    _tmp9 = _tmp60*(-_tmp58*a2*(1.0 - a1) + _tmp59*a1)
+    _tmp9 = _tmp60 * (_tmp59 * a1 - _tmp58 * a2 * (1.0 - a1))
     _tmp62 = B*_tmp61
     _tmp16 = A*_tmp59 - _tmp58*_tmp62
     _tmp63 = A*_tmp61
@@ -5190,7 +5185,7 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp28 = a1*(1.0 - a2) + a2
     _tmp31 = a1*(a2 + 1.0) - a2
     _tmp32 = _tmp1*_tmp64*(A + _tmp62)
-    _tmp33 = -B + _tmp63
+    _tmp33 = _tmp63 - B
     _tmp65 = _tmp3*_tmp33*_tmp64 - _tmp32
     _tmp66 = _tmp26*_tmp28
     _tmp76 = _tmp31*_tmp65 + _tmp66
@@ -5203,13 +5198,13 @@ def _line_modified_law_single(_q, _eta, _c, _g, _p):
     _tmp69 = _tmp28*_tmp60
     _tmp41 = _tmp36*(_tmp23*_tmp65 - _tmp38*_tmp69)
     _tmp70 = a2*b
-    _tmp71 = -_tmp1*_tmp70 + _tmp57
+    _tmp71 = _tmp57 - _tmp1 * _tmp70
     _tmp72 = _tmp3*_tmp70 + _tmp56
     _tmp47 = _tmp70*(A*_tmp1 + B*_tmp3) + a1*(A*_tmp71 - B*_tmp72)
     _tmp75 = _k3 * _tmp58
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = ((_tmp26*_tmp26) + (_tmp65*_tmp65) + _tmp74*((_tmp28*_tmp28) + (_tmp31*_tmp31)) + math.sqrt(((_tmp26 - _tmp69)**2 + (-_tmp65 + _tmp68)**2)*((_tmp26 + _tmp69)**2 + (-_tmp65 - _tmp68)**2)))/abs(_tmp76*r)
+    _out_8_0 = (_tmp26 * _tmp26 + _tmp65 * _tmp65 + _tmp74 * (_tmp28 * _tmp28 + _tmp31 * _tmp31) + math.sqrt(((_tmp26 - _tmp69) ** 2 + (_tmp68 - _tmp65) ** 2) * ((_tmp26 + _tmp69) ** 2 + (-_tmp65 - _tmp68) ** 2))) / abs(_tmp76 * r)
     _out_9_0 = abs(_tmp47)/math.sqrt((_tmp47*_tmp47) + (_tmp70*(A*_tmp3 - B*_tmp1) + a1*(-A*_tmp72 - B*_tmp71))**2)
     _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp75*theta_l_dot
     _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp75*theta_r_dot
@@ -5223,7 +5218,7 @@ def _line_modified_law_rows(_q, _eta, _c, _g, _p):
     A, B, C, a1, a2, = _c
     k1, k2, k3, y2d, = _g
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/np.sqrt(A**2 + B**2)
     _tmp1 = np.cos(phi)
     _tmp3 = np.sin(phi)
@@ -5233,7 +5228,7 @@ def _line_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp58 = theta_l_dot - theta_r_dot
     _tmp59 = theta_l_dot + theta_r_dot
     _tmp60 = (1/2)*r
-    _tmp9 = _tmp60*(-_tmp58*a2*(1 - a1) + _tmp59*a1)
+    _tmp9 = _tmp60 * (_tmp59 * a1 - _tmp58 * a2 * (1 - a1))
     _tmp13 = 1/b
     _tmp61 = L*_tmp13
     _tmp62 = B*_tmp61
@@ -5248,7 +5243,7 @@ def _line_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp28 = a1*(1 - a2) + a2
     _tmp31 = a1*(a2 + 1) - a2
     _tmp32 = _tmp1*_tmp64*(A + _tmp62)
-    _tmp33 = -B + _tmp63
+    _tmp33 = _tmp63 - B
     _tmp65 = _tmp3*_tmp33*_tmp64 - _tmp32
     _tmp66 = _tmp26*_tmp28
     _tmp76 = _tmp31*_tmp65 + _tmp66
@@ -5262,18 +5257,18 @@ def _line_modified_law_rows(_q, _eta, _c, _g, _p):
     _tmp41 = _tmp36*(_tmp23*_tmp65 - _tmp38*_tmp69)
     _tmp42 = r**2
     _tmp70 = a2*b
-    _tmp71 = -_tmp1*_tmp70 + _tmp57
+    _tmp71 = _tmp57 - _tmp1 * _tmp70
     _tmp72 = _tmp3*_tmp70 + _tmp56
     _tmp47 = _tmp70*(A*_tmp1 + B*_tmp3) + a1*(A*_tmp71 - B*_tmp72)
     _tmp48 = 1/b**2
     _tmp73 = _tmp48*(I_c + 2*I_m + d**2*m_c)
     _tmp74 = (1/4)*_tmp42
-    _tmp53 = _tmp74*(-_tmp73 + m_c)
+    _tmp53 = _tmp74 * (m_c - _tmp73)
     _tmp55 = I_w + _tmp74*(_tmp73 + m_c + 4*m_w)
     _tmp75 = 1 / 4 * _tmp48 * d * m_c * r ** 3 * _tmp58
     _out_3_0 = -_tmp22
     _out_4_0 = -_tmp23
-    _out_8_0 = (_tmp26**2 + _tmp65**2 + _tmp74*(_tmp28**2 + _tmp31**2) + np.sqrt(((_tmp26 - _tmp69)**2 + (-_tmp65 + _tmp68)**2)*((_tmp26 + _tmp69)**2 + (-_tmp65 - _tmp68)**2)))/abs(_tmp76*r)
+    _out_8_0 = (_tmp26 ** 2 + _tmp65 ** 2 + _tmp74 * (_tmp28 ** 2 + _tmp31 ** 2) + np.sqrt(((_tmp26 - _tmp69) ** 2 + (_tmp68 - _tmp65) ** 2) * ((_tmp26 + _tmp69) ** 2 + (-_tmp65 - _tmp68) ** 2))) / abs(_tmp76 * r)
     _out_9_0 = abs(_tmp47)/np.sqrt(_tmp47**2 + (_tmp70*(A*_tmp3 - B*_tmp1) + a1*(-A*_tmp72 - B*_tmp71))**2)
     _out_10_0 = _tmp40*_tmp55 + _tmp41*_tmp53 - _tmp75*theta_l_dot
     _out_11_0 = _tmp40*_tmp53 + _tmp41*_tmp55 + _tmp75*theta_r_dot
@@ -5333,7 +5328,7 @@ def _line_modified_linearizing_torque_constants(_p):
     _tmp35 = _tmp19*(I_c + 2.0*I_m + (d*d)*m_c)
     _tmp36 = (1/4)*_tmp16
     _tmp23 = I_w + _tmp36*(_tmp35 + m_c + 4.0*m_w)
-    _tmp24 = _tmp36*(-_tmp35 + m_c)
+    _tmp24 = _tmp36 * (m_c - _tmp35)
     _k1 = 1 / 4 * _tmp19 * d * m_c * r ** 3
     _k2 = -_tmp0 * _tmp33
     return (_k0, _tmp0, _tmp28, _tmp33, _tmp16, _tmp19, _tmp35, _tmp36, _tmp23, _tmp24, _k1, _k2,)
@@ -5353,7 +5348,7 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     if _p is not _c[0] and _p != _c[0]:
         _c = _LINE_MODIFIED_LINEARIZING_TORQUE_CONSTANTS[0] = (_p[:], _line_modified_linearizing_torque_constants(_p), None)
     _k0, _tmp0, _tmp28, _tmp33, _tmp16, _tmp19, _tmp35, _tmp36, _tmp23, _tmp24, _k1, _k2, = _c[1]
-    phi = _k0 * (-theta_l + theta_r) / b
+    phi = _k0 * (theta_r - theta_l) / b
     _tmp3 = math.cos(phi)
     _tmp4 = 1.0/math.sqrt((A*A) + (B*B))
     _tmp26 = theta_l_dot + theta_r_dot
@@ -5375,7 +5370,7 @@ def _line_modified_linearizing_torque_single(_q, _eta, _v, _c, _p):
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp23*_uu_0_0 + _tmp24*_uu_1_0
     _Mu_1_0 = _tmp24*_uu_0_0 + _tmp23*_uu_1_0
@@ -5390,7 +5385,7 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     theta_r_dot, theta_l_dot, = _eta
     A, B, _, a1, a2, = _c
     m_c, m_w, I_c, I_w, I_m, d, b, r, L, = _p
-    phi = (1/2)*r*(-theta_l + theta_r)/b
+    phi = 1 / 2 * r * (theta_r - theta_l) / b
     _tmp0 = 1/b
     _tmp3 = np.cos(phi)
     _tmp4 = 1/np.sqrt(A**2 + B**2)
@@ -5408,7 +5403,7 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _tmp35 = _tmp19*(I_c + 2*I_m + d**2*m_c)
     _tmp36 = (1/4)*_tmp16
     _tmp23 = I_w + _tmp36*(_tmp35 + m_c + 4*m_w)
-    _tmp24 = _tmp36*(-_tmp35 + m_c)
+    _tmp24 = _tmp36 * (m_c - _tmp35)
     _tmp37 = 1 / 4 * _tmp19 * d * m_c * r ** 3 * _tmp27
     _Phi_0_0 = _tmp34*(_tmp3*(A + _tmp32) + _tmp30*(B - _tmp29))
     _Phi_0_1 = _tmp34*(_tmp3*(A - _tmp32) + _tmp30*(B + _tmp29))
@@ -5421,7 +5416,7 @@ def _line_modified_linearizing_torque_rows(_q, _eta, _v, _c, _p):
     _e_1_0 = _v[1]
     _det = _Phi_0_0*_Phi_1_1 - _Phi_0_1*_Phi_1_0
     _inv = 1.0/_det
-    _uu_0_0 = _inv*(-_Phi_0_1*_e_1_0 + _Phi_1_1*_e_0_0)
+    _uu_0_0 = _inv * (_Phi_1_1 * _e_0_0 - _Phi_0_1 * _e_1_0)
     _uu_1_0 = _inv*(_Phi_0_0*_e_1_0 - _Phi_1_0*_e_0_0)
     _Mu_0_0 = _tmp23*_uu_0_0 + _tmp24*_uu_1_0
     _Mu_1_0 = _tmp24*_uu_0_0 + _tmp23*_uu_1_0
