@@ -22,7 +22,7 @@ import re
 
 import sympy as sp
 
-__all__ = ["factored"]
+__all__ = ["factored", "topological"]
 
 ROUNDS = 4  # of factoring and CSE, while the operations decrease
 
@@ -97,7 +97,7 @@ def _monomials_inlined(replacements, reduced):
     return kept, [sp.sympify(e).xreplace(inline) for e in reduced]
 
 
-def _ordered(items: list[tuple[sp.Symbol, sp.Expr]], rank: list, entries: list[sp.Expr]
+def topological(items: list[tuple[sp.Symbol, sp.Expr]], rank: list, entries: list[sp.Expr]
              ) -> list[tuple[sp.Symbol, sp.Expr]]:
     """The assignments ``items`` that the entries read (directly or not), each after every
     assignment it reads, otherwise by ``rank`` (Kahn's topological order; deterministic)."""
@@ -182,7 +182,7 @@ def _factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Ex
         rank = [r for (s, _), r in zip(items, rank, strict=True) if s not in alias]
         items = keep
         alias = _copies(items)
-    return _ordered(items, rank, entries), entries
+    return topological(items, rank, entries), entries
 
 
 def _copies(items: list[tuple[sp.Symbol, sp.Expr]]) -> dict[sp.Symbol, sp.Expr]:

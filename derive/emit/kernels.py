@@ -9,14 +9,13 @@ generated code. Templates turn a KernelSpec into Python or C; no decisions are m
 from __future__ import annotations
 
 import functools
-import heapq
 from dataclasses import dataclass, field
 
 import sympy as sp
 
 from derive.derivation import Derivation
 from derive.emit import law
-from derive.emit.factoring import factored
+from derive.emit.factoring import factored, topological
 from derive.errors import ModelError
 from derive.mechanics import composite_inertia, newton_euler
 from derive.mechanics.outputs import FamilyAnalysis
@@ -230,36 +229,14 @@ def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
                                    order="canonical")
     items = list(replacements) + [(s, v) for (s, _), v in zip(definitions, reduced[:k],
                                                                strict=True)]
-    index = {s: i for i, (s, _) in enumerate(items)}
-    reads = [sp.sympify(v).free_symbols & index.keys() for _, v in items]
-    readers: dict[sp.Symbol, list[int]] = {}
-    for i, r in enumerate(reads):
-        for s in r:
-            readers.setdefault(s, []).append(i)
-    waiting = [len(r) for r in reads]
-    ready = [i for i, n in enumerate(waiting) if n == 0]
-    heapq.heapify(ready)
-    ordered = []
-    while ready:
-        i = heapq.heappop(ready)
-        ordered.append(items[i])
-        for j in readers.get(items[i][0], ()):
-            waiting[j] -= 1
-            if waiting[j] == 0:
-                heapq.heappush(ready, j)
-    assert len(ordered) == len(items), "definitions that read each other in a circle"
     # what the entries never read (the root frame's moment: no joint turns it) is dropped
-    live = set().union(*(sp.sympify(e).free_symbols for e in reduced[k:]))
-    kept = []
-    for s, v in reversed(ordered):
-        if s in live:
-            kept.append((s, v))
-            live |= sp.sympify(v).free_symbols
+    kept = topological([(s, sp.sympify(v)) for s, v in items], list(range(len(items))),
+                       [sp.sympify(e) for e in reduced[k:]])
     # a definition CSE'd down to another name (or its negative) is that name: no copy
     alias: dict[sp.Symbol, sp.Expr] = {}
     out = []
-    for s, v in reversed(kept):
-        v = sp.sympify(v).xreplace(alias)
+    for s, v in kept:
+        v = v.xreplace(alias)
         if v.is_Symbol or (v.could_extract_minus_sign() and (-v).is_Symbol):
             alias[s] = v
         else:

@@ -265,18 +265,20 @@ def _negation_second(code: str) -> str:
     """``code`` with each sum's leading pair -x + y written y - x (and -x*z + y as
     y - x*z): one negation fewer and the same value in floating point (y - x is -x + y
     exactly; (-x)*z is -(x*z)); the later terms are added as before."""
-    if "-" not in code:
-        return code
+    return _rewritten(code, _swapped) if "-" in code else code
+
+
+def _rewritten(code: str, transform) -> str:
+    """``code`` through ``transform`` of its expression tree (unchanged text where nothing
+    moves)."""
     before = ast.parse(code, mode="eval").body
-    after = _swapped(ast.parse(code, mode="eval").body)
+    after = transform(ast.parse(code, mode="eval").body)
     return code if ast.dump(after) == ast.dump(before) else ast.unparse(after)
 
 
 def _reassociated(code: str, varying: set[str]) -> str:
     """``code`` through :func:`_gathered` (unchanged text where nothing moves)."""
-    before = ast.parse(code, mode="eval").body
-    after = _gathered(ast.parse(code, mode="eval").body, varying)
-    return code if ast.dump(after) == ast.dump(before) else ast.unparse(after)
+    return _rewritten(code, lambda tree: _gathered(tree, varying))
 
 
 def _fold(code: str, varying: set[str], folded: dict[str, str],

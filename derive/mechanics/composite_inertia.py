@@ -34,7 +34,13 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derive.mechanics.newton_euler import Definitions, axis_vector, body_chains, offsets
+from derive.mechanics.newton_euler import (
+    Definitions,
+    axis_vector,
+    body_chains,
+    offsets,
+    seen_from_first_frame,
+)
 from derive.mechanics.planar import canon
 from derive.spec import ROTATIONS
 
@@ -99,8 +105,7 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
     Jt = model.jacobian(t) * S
     moving = Jt != sp.zeros(*Jt.shape)
     # the translation seen from each first frame, R^T t' (a mobile base's yaw cancels)
-    seen = {c: (ROTATIONS[c[0][0]](c[0][1]).T * Jt).applyfunc(canon) for c in nodes
-            if len(c) == 1}
+    seen = {c: seen_from_first_frame(c, Jt) for c in nodes if len(c) == 1}
     Mr = (comp[()][0] * (Jt.T * Jt)).applyfunc(canon) if moving else sp.zeros(m, m)
     for joint in deepest_first:
         if not joint or rates[joint] == none:

@@ -95,6 +95,14 @@ def _translation(model, p: sp.Matrix) -> sp.Matrix:
                       for e in p])
 
 
+def seen_from_first_frame(chain: tuple, X: sp.Matrix) -> sp.Matrix:
+    """R^T X for a first frame (a chain of one factor, R its rotation) and X a world-frame
+    quantity of the root (its translation's Jacobian, its acceleration), simplified: a
+    mobile base's yaw cancels."""
+    axis, angle = chain[0]
+    return (ROTATIONS[axis](angle).T * X).applyfunc(canon)
+
+
 def offsets(model) -> tuple[sp.Matrix, dict, dict] | None:
     """(t, {chain prefix of j + 1 factors: d_j}, {body: d_K}) of the module docstring, or None
     where the points are not of that form."""
@@ -189,8 +197,8 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
             d = edges[chain]
             axis, angle = chain[-1]
             e, T = axis_vector(axis), ROTATIONS[axis](angle).T
-            if len(chain) == 1:  # the root's acceleration seen from a first frame: R^T a_0
-                acc = (T * acc).applyfunc(canon)  # (a mobile base's yaw cancels)
+            if len(chain) == 1:  # the root's acceleration seen from a first frame
+                acc = seen_from_first_frame(chain, acc)
             else:
                 acc = T * named(acc + alpha.cross(d) + w.cross(w.cross(d)))
             da = rate(angle)
@@ -224,7 +232,7 @@ def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:
         Q += (model.jacobian(sp.Matrix([angle])) * S).T * N["xyz".index(axis)]
         Rm = ROTATIONS[axis](angle)
         if len(chain) == 1:  # the translation seen from this frame, R^T J_t, takes its force
-            Q += (Rm.T * Jt).applyfunc(canon).T * F
+            Q += seen_from_first_frame(chain, Jt).T * F
             continue
         Fp = Rm * F
         add(chain[:-1], Fp, Rm * N + edges[chain].cross(Fp))

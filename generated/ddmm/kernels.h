@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a40865ccb38eac80b6c816be7e6f3c37580909bc6883a75eb8585aa01570bfe4
+// inputs:   sha256:fde303d786b5d55623188d6386eb28d693e6a70f1217560e035d5823cebbc029
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4e53495dd3ee07a9de6996fce8692aa2dabd978244f24c9080a073181c8aef4e
+// inputs:   sha256:eedf7bbfdff696c6b02423e65281666a23e13d94e1443d2b6bc38287d306eabb
 // content:  sha256:018b40325f4270a7a8065eaabed04638644cd277b56708aa5b9b6ce0ab80a0dd
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2da33229fed631445fdd01ba613ad4aae16cd0bdfe4d13fd26f6d5beb06f7078
+// inputs:   sha256:333fbc9d146ffd69a60b7e8448c7056ad93edb444bbb8c19787c0bf57c7fc49a
 // content:  sha256:5b1e7f285d1c5d61f8c8d62c9bef3fbf74c96d922eb3e96eb2b0cf013232f01e
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:48f8a86e864cd79b765b9338f9e82de48908d82b30269d3416f494a3579c2097
+// inputs:   sha256:433f4ca7b22654fc083996c287c8d3921543ad389cff1900263f750b1e707ceb
 // content:  sha256:6db32502f75cef1d8871da66b4a413bfaef78cb3774c6e0f3f15dfa3e2e669fb
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
