@@ -60,6 +60,9 @@ class Derivation:
     trig_form: str = "fourier"  # the trigonometric form of every result (trigform.choose)
     #: {body name: J_w (3, n)}, the body-frame angular velocity Jacobians (the report's)
     angular_jacobians: dict | None = None
+    #: Named intermediates (symbol, value), in order, that M, V, G, M', V', G', T and U read
+    #: when the dynamics come from the kinematic tree (derive/mechanics/tree/); () otherwise
+    definitions: tuple = ()
 
     @property
     def holonomic(self) -> sp.Matrix:
@@ -96,6 +99,8 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         gram_det = constraints.check_null_space(model, A, S)
         lap("checks")
         angular = spatial.angular_jacobians(model)
+        if model.tree_dynamics:  # recursions over the tree, intermediates named
+            return _tree_derivation(model, A, S, gram_det, rows, form, angular, lap)
         ring = (polynomial_dynamics.dynamics(model, S, angular)
                 if form == "product" and polynomial_dynamics.applies(model) else None)
         if ring is not None:  # long rotation chains: exact polynomial arithmetic
@@ -133,6 +138,27 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         lap("outputs")
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families,
                       U, G, G_red, rows, form, angular)
+
+
+def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap) -> Derivation:
+    """The Derivation of a model whose dynamics come from its kinematic tree: M, V, G and the
+    reduced forms by the recursions of derive/mechanics/tree/dynamics.py, in named
+    definitions (no expanded entry; the kernels CSE the definitions with their blocks)."""
+    from derive.mechanics.tree import dynamics as tree
+
+    dyn = tree.tree_dynamics(model, S)
+    tree.check_regular(model, dyn)
+    E = lagrangian.input_matrix(model)
+    E_red = (S.T * E).applyfunc(canon)
+    eta = list(model.eta)
+    T = sp.Add(*(dyn.M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
+                 for j in range(len(eta)) for k in range(j, len(eta))))
+    lap("dynamics")
+    families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
+    lap("outputs")
+    return Derivation(model, dyn.M, dyn.V, E, A, S, gram_det, dyn.M_red, dyn.V_red, E_red, T,
+                      families, dyn.U, dyn.G, dyn.G_red, rows, form, angular,
+                      dyn.definitions)
 
 
 def tool_versions() -> str:

@@ -175,6 +175,124 @@ class Body:
         return sp.Matrix([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
 
 
+JOINT_KINDS = ("revolute", "continuous", "prismatic", "fixed")
+TREE_BASES = ("fixed", "floor")
+
+
+@dataclass(frozen=True)
+class TreeJoint:
+    """A joint of a kinematic tree: ``child`` (a body) moves relative to ``parent``.
+
+    The joint frame sits in the parent's frame at ``xyz`` (m), turned by ``rotation`` (a 3x3
+    matrix) or else by ``rpy`` (roll, pitch, yaw about fixed x, y, z: R = rot_z(yaw)
+    rot_y(pitch) rot_x(roll), URDF's convention); the child's frame is the joint frame
+    turned by q about ``axis`` (revolute, continuous) or moved by q along it (prismatic),
+    q the coordinate named ``coordinate``. A fixed joint has no coordinate. ``mimic`` =
+    (leader joint, multiplier, offset): q = multiplier q_leader + offset, no coordinate of
+    its own. One line per joint:
+
+        TreeJoint("elbow", "revolute", "upper_arm", "forearm", xyz=(0, 0, 0.4),
+                  axis=(0, 1, 0), coordinate="q2")
+    """
+
+    name: str
+    kind: str
+    parent: str
+    child: str
+    xyz: tuple = (0, 0, 0)
+    rpy: tuple = (0, 0, 0)
+    axis: tuple = (0, 0, 1)
+    coordinate: str | None = None
+    mimic: tuple[str, float, float] | None = None
+    rotation: sp.Matrix | None = None
+
+    def __post_init__(self) -> None:
+        where = f"joint {self.name!r}"
+        if self.kind not in JOINT_KINDS:
+            raise ValueError(f"{where}: kind {self.kind!r} is not one of {JOINT_KINDS}")
+        for part in ("xyz", "rpy", "axis"):
+            if len(getattr(self, part)) != 3:
+                raise ValueError(f"{where} {part}: {len(getattr(self, part))} entries; give 3")
+        moving = self.kind != "fixed"
+        if moving and (self.coordinate is None) == (self.mimic is None):
+            raise ValueError(f"{where}: a {self.kind} joint names its coordinate "
+                             "(coordinate='q1') or the joint it mimics (mimic=(leader, "
+                             "multiplier, offset)), one of the two")
+        if not moving and (self.coordinate is not None or self.mimic is not None):
+            raise ValueError(f"{where}: a fixed joint has no coordinate and mimics nothing")
+
+    @property
+    def origin(self) -> tuple[sp.Matrix, sp.Matrix]:
+        """(R, p): the joint frame in the parent's frame."""
+        if self.rotation is not None:
+            R = sp.Matrix(self.rotation)
+        else:
+            roll, pitch, yaw = (sp.sympify(a) for a in self.rpy)
+            R = rot_z(yaw) * rot_y(pitch) * rot_x(roll)
+        return R, sp.Matrix([sp.sympify(e) for e in self.xyz])
+
+    @property
+    def unit_axis(self) -> sp.Matrix:
+        return sp.Matrix([sp.sympify(e) for e in self.axis])
+
+
+@dataclass(frozen=True)
+class TreeBody:
+    """A rigid body of a kinematic tree: mass (kg), centre of mass (m) and the inertia tensor
+    about it (kg m^2; Ixx, Iyy, Izz, Ixy, Ixz, Iyz), both in the body's frame (the frame of
+    the joint that moves it)."""
+
+    name: str
+    mass: sp.Expr
+    com: tuple = (0, 0, 0)
+    inertia: tuple = (0, 0, 0, 0, 0, 0)
+
+    def __post_init__(self) -> None:
+        if len(self.com) != 3 or len(self.inertia) != 6:
+            raise ValueError(f"body {self.name!r}: com takes 3 entries, inertia 6 "
+                             f"{INERTIA_ENTRIES}")
+
+    @property
+    def inertia_tensor(self) -> sp.Matrix:
+        ixx, iyy, izz, ixy, ixz, iyz = (sp.sympify(e) for e in self.inertia)
+        return sp.Matrix([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+
+
+@dataclass(frozen=True)
+class KinematicTree:
+    """Bodies joined by joints, the dynamics' input for articulated robots
+    (derive/mechanics/tree/). ``root`` is fixed in the world (base "fixed") or moves on the
+    floor (base "floor": its frame at (x, y, ``height``) turned by yaw about the vertical,
+    x, y, yaw the model's first three coordinates, named in ``base_coordinates``).
+    ``joints`` list every parent before its children."""
+
+    base: str
+    root: str
+    bodies: tuple[TreeBody, ...]
+    joints: tuple[TreeJoint, ...]
+    height: sp.Expr = sp.S.Zero
+    base_coordinates: tuple[str, str, str] = ("x", "y", "yaw")
+
+    def __post_init__(self) -> None:
+        if self.base not in TREE_BASES:
+            raise ValueError(f"tree base {self.base!r} is not one of {TREE_BASES}")
+        known = {self.root}
+        names = {b.name for b in self.bodies}
+        for j in self.joints:
+            if j.parent not in known:
+                raise ValueError(f"joint {j.name!r}: parent {j.parent!r} is not the root or "
+                                 "the child of an earlier joint; list parents first")
+            if j.child in known:
+                raise ValueError(f"joint {j.name!r}: body {j.child!r} already has a parent")
+            known.add(j.child)
+        missing = sorted(names - known)
+        if missing:
+            raise ValueError(f"body {missing[0]!r} is not joined to the tree; add its joint")
+
+    def body(self, name: str) -> TreeBody | None:
+        return next((b for b in self.bodies if b.name == name), None)
+
+
 @dataclass(frozen=True)
 class Wheel:
     """A wheel rolling without slipping on the ground plane z = 0.
@@ -376,6 +494,17 @@ speeds are the coordinate rates.
     #: Coordinate names the configuration constraints (with the wheels' contact heights)
     #: determine, one per constraint.
     dependent: tuple[str, ...] = ()
+    #: The kinematic tree of an articulated robot (joints, bodies, base). With it and no body
+    #: of nonzero mass in ``bodies``, M, V, G and the reduced forms come from recursions over
+    #: the tree with named intermediates (derive/mechanics/tree/); ``bodies`` then only carry
+    #: what wheels need. With massive bodies too, the bodies give the dynamics (expressions)
+    #: and the tree the forward-dynamics kernel's recursive candidates.
+    tree: KinematicTree | None = None
+
+    @property
+    def tree_dynamics(self) -> bool:
+        """Whether the dynamics come from the tree (the ``tree`` field's comment)."""
+        return self.tree is not None and all(sp.sympify(b.mass) == 0 for b in self.bodies)
 
     @property
     def q(self) -> sp.Matrix:

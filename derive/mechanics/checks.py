@@ -42,6 +42,10 @@ def check_model(model: Model) -> None:
     _check_free_symbols(model)
     _check_declarations(model)
     _check_spatial(model)
+    if model.tree is not None:
+        from derive.mechanics.tree.kinematics import check_tree
+
+        check_tree(model)
 
 
 def reference_point(model: Model) -> dict:
@@ -82,7 +86,8 @@ def _check_spatial(model: Model) -> None:
     if model.gravity is not None and len(model.gravity) != 3:
         raise ModelError(model.name, "gravity", f"{len(model.gravity)} entries; give the "
                          "world vector (gx, gy, gz), e.g. (0, 0, -g)")
-    if model.gravity is not None and not any(b.spatial for b in model.bodies):
+    if model.gravity is not None and not any(b.spatial for b in model.bodies) \
+            and model.tree is None:
         raise ModelError(model.name, "gravity", "no spatial body: planar bodies move in the "
                          "horizontal plane, where gravity does no work")
 

@@ -33,11 +33,29 @@ import sympy as sp
 
 from derive.emit.texmath import symbol_tex
 from derive.errors import ModelError
-from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
+from derive.spec import (
+    Body,
+    KinematicTree,
+    Model,
+    Param,
+    TreeBody,
+    TreeJoint,
+    Var,
+    Wheel,
+    chain_matrix,
+    rate,
+    rot_z,
+)
 from derive.urdf.read import Values, code, error, identifier, read, subscripted
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
 
 BASES = ("floor", "fixed")
+DYNAMICS = ("auto", "tree", "expressions")
+#: The largest arm (moving joints besides the wheels) whose dynamics ``dynamics="auto"``
+#: derives as expressions (when every axis is +-x, +-y or +-z, every origin at right angles
+#: and no joint prismatic or mimic: the UR5, the double pendulum, the mobile UR5); larger or
+#: other trees take the recursions over the tree (derive/mechanics/tree/).
+EXPRESSION_JOINTS = 6
 BASE_COORDINATES = (("x", "m", "base $x$ on the floor"), ("y", "m", "base $y$ on the floor"),
                     ("yaw", "rad", "base heading about the vertical"))
 
@@ -65,6 +83,7 @@ class UrdfRobot:
     inputs: tuple[Var, ...]
     actuated_rates: tuple[sp.Expr, ...]
     tex_names: dict[str, str]  # symbol name -> report LaTeX (parameters, coordinates, inputs)
+    dynamics: str = "auto"  # "tree", "expressions" or "auto" (EXPRESSION_JOINTS)
 
     def point(self, link: str, xyz=(0, 0, 0)) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         """World position (x, y, z)(q) of the point ``xyz`` (m) fixed in ``link``'s frame."""
@@ -81,20 +100,61 @@ class UrdfRobot:
         body, frame = self.tree.frames[link]
         return self.world[body].R * frame.R
 
+    def uses_expressions(self) -> bool:
+        """Whether the Model's dynamics are expressions of its bodies (``dynamics``)."""
+        if self.dynamics != "auto":
+            return self.dynamics == "expressions"
+        arm = [j for j in self.tree.joints if j.name not in self.wheel_joints]
+        return (len(arm) <= EXPRESSION_JOINTS
+                and all(self.chains[j.child] is not None for j in self.tree.joints)
+                and not any(j.kind == "prismatic" or getattr(j, "mimic", None)
+                            for j in self.tree.joints))
+
+    def kinematic_tree(self) -> KinematicTree:
+        """The tree of the file as the engine's input (derive/spec.py, KinematicTree): one
+        joint per moving joint (origins in the parent body's frame, fixed joints welded),
+        one body per rigid body (inertia about its centre, in its frame)."""
+        joints = []
+        for jt in self.tree.joints:
+            mimic = getattr(jt, "mimic", None)
+            q = self.joint_coordinates.get(jt.name)
+            joints.append(TreeJoint(jt.name, jt.kind, jt.parent, jt.child,
+                                    xyz=tuple(jt.origin.p), axis=tuple(jt.axis),
+                                    rotation=jt.origin.R,
+                                    coordinate=None if mimic else q.name,
+                                    mimic=mimic))
+        bodies = []
+        for name, rb in self.tree.bodies.items():
+            if rb.mass == 0:
+                continue
+            J = rb.inertia
+            bodies.append(TreeBody(name, rb.mass, tuple(rb.com),
+                                   (J[0, 0], J[1, 1], J[2, 2], J[0, 1], J[0, 2], J[1, 2])))
+        root = self.world[self.tree.root].p[2] if self.base == "floor" else sp.S.Zero
+        return KinematicTree(self.base, self.tree.root, tuple(bodies), tuple(joints),
+                             height=root)
+
     def model(self, **fields) -> Model:
         """The Model; ``fields`` sets or overrides any other Model field (title, outputs,
         observables, configurations, summary, ...)."""
+        kinematic = self.kinematic_tree()
+        expressions = self.uses_expressions()
         bodies = []
+        wheel_bodies = {w.body for w in self.wheels}
         for name, rb in self.tree.bodies.items():
             if rb.mass == 0 or (self.base == "fixed" and name == self.tree.root):
                 continue  # a massless link, or the fixed base: no energy
+            if not expressions and identifier(name) not in wheel_bodies:
+                continue  # the tree gives the dynamics; a wheel's body its rolling rows
             W = self.world[name]
             com = W.p + W.R * rb.com
             J = rb.inertia
             chain = self.chains[name]
-            bodies.append(Body(identifier(name), rb.mass, tuple(com),
-                               orientation=W.R if chain is None else chain,
-                               inertia=(J[0, 0], J[1, 1], J[2, 2], J[0, 1], J[0, 2], J[1, 2])))
+            orientation = W.R if chain is None else chain
+            bodies.append(Body(identifier(name), rb.mass, tuple(com), orientation=orientation,
+                               inertia=(J[0, 0], J[1, 1], J[2, 2], J[0, 1], J[0, 2], J[1, 2]))
+                          if expressions else
+                          Body(identifier(name), 0, tuple(com), orientation=orientation))
         urdf = self.tree.urdf
         speeds = tuple(Var(rate(v.symbol).name, f"{v.unit}/s", f"rate of {v.meaning}")
                        for v in self.coordinates[3 if self.wheels else 0:])
@@ -120,11 +180,13 @@ class UrdfRobot:
             frame_angle=self.coordinates[2].symbol if self.base == "floor" else None,
             wheels=self.wheels,
             gravity=(0, 0, -sp.Symbol("g", real=True)),
+            tree=kinematic,
             configurations={"zero": tuple(0.0 for _ in self.coordinates)},
             tex_names=tex,
             summary=f"Imported from the URDF file {code(urdf.path.name)} "
                     f"(robot {code(urdf.robot)}): "
-                    f"{len(bodies)} rigid bodies, {len(self.tree.joints)} moving joints; the "
+                    f"{len(kinematic.bodies)} rigid bodies, {len(self.tree.joints)} moving "
+                    "joints; the "
                     f"base {base}{wheels}. The numbers of the file not kept as parameters "
                     "are exact rationals in the kernels (shown to 6 digits in the report).",
         )
@@ -135,12 +197,15 @@ class UrdfRobot:
 def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                massless: tuple[str, ...] = (), locked: dict[str, float] | None = None,
                actuated: tuple[str, ...] | None = None, symbolic: tuple[str, ...] = (),
-               names: dict[str, str] | None = None, text: str | None = None) -> UrdfRobot:
+               names: dict[str, str] | None = None, text: str | None = None,
+               dynamics: str = "auto") -> UrdfRobot:
     """Read a URDF file for nhgen (see :func:`derive.urdf.from_urdf` for the options)."""
     locked = dict(locked or {})
     names = dict(names or {})
     if base not in BASES:
         raise ModelError(name, "base", f"{base!r} is not one of {', '.join(BASES)}")
+    if dynamics not in DYNAMICS:
+        raise ModelError(name, "dynamics", f"{dynamics!r} is not one of {', '.join(DYNAMICS)}")
     radii = dict(wheels) if isinstance(wheels, dict) else {w: None for w in wheels}
     values = Values(tuple(symbolic))
     urdf = read(path, name, values, text)
@@ -161,10 +226,24 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         coordinates += [Var(n, u, m) for n, u, m in BASE_COORDINATES]
     joint_q: dict[str, sp.Symbol] = {}
     for jt in tree.joints:
+        if getattr(jt, "mimic", None):
+            continue  # q = multiplier q_leader + offset: no coordinate of its own (below)
         qname = names.get(jt.name) or identifier(jt.name).removesuffix("_joint")
         unit = "m" if jt.kind == "prismatic" else "rad"
         coordinates.append(Var(qname, unit, f"joint {code(jt.name)} ({jt.kind})"))
         joint_q[jt.name] = sp.Symbol(qname, real=True)
+    followers = [jt for jt in tree.joints if getattr(jt, "mimic", None)]
+    while followers:  # a leader may itself mimic another joint
+        ready = [jt for jt in followers if jt.mimic[0] in joint_q]
+        if not ready:
+            raise error(name, urdf.where("joint", followers[0].name),
+                        f"mimics '{followers[0].mimic[0]}', which is not a moving joint of "
+                        "the model (or the mimic tags form a cycle); fix the <mimic> tag")
+        for jt in ready:
+            leader, multiplier, offset = jt.mimic
+            joint_q[jt.name] = (sp.nsimplify(multiplier) * joint_q[leader]
+                                + sp.nsimplify(offset))
+            followers.remove(jt)
 
     # Wheels: spin joints on the base, axis horizontal; they set the base's height.
     wheel_specs = []
@@ -248,6 +327,8 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                               "N" if v.unit == "m" else "N m", f"base {what}"))
             rates.append(rate(v.symbol))
     for jt in tree.joints:
+        if getattr(jt, "mimic", None):
+            continue  # moved by its leader's input
         if actuated is None or jt.name in actuated:
             qj = joint_q[jt.name]
             prismatic = jt.kind == "prismatic"
@@ -268,7 +349,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
     return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, chains,
                      tuple(wheels_out),
                      tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),
-                     tuple(rates), tex)
+                     tuple(rates), tex, dynamics)
 
 
 def right_angles(R: sp.Matrix) -> tuple | None:
@@ -326,7 +407,7 @@ def _null_space(name, urdf, coordinates, joint_q, wheel_specs) -> sp.Matrix:
                          "axle's wheels and make the others massless or locked casters")
     n = len(coordinates)
     yaw = coordinates[2].symbol
-    index = {q: 3 + k for k, q in enumerate(joint_q.values())}
+    index = {v.symbol: k for k, v in enumerate(coordinates)}
     S = sp.zeros(n, n - 3)
     S[3:, :] = sp.eye(n - 3)
     for k, (jt, _, _) in enumerate(wheel_specs):

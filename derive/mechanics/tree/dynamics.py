@@ -1,0 +1,341 @@
+"""M, V, G and their reduced forms by recursion over a kinematic tree, every intermediate a
+named definition (Featherstone, Rigid Body Dynamics Algorithms, 2008: RNEA ch. 5.3, CRBA
+ch. 6.2; in 3-vector form as Luh, Walker and Paul 1980 and Walker and Orin 1982).
+
+Tree velocities nu: for a floor base its twist in the base frame (u_x, u_y, w_z), then one
+rate per moving joint (kinematics.py). With q' = S eta they are nu = J eta, J = [R(yaw)^T
+S_xy; S_yaw; d theta_j/dq S] (a mimic joint's row m times its leader's), and at eta' = 0
+nu' = (d(J eta)/dq) S eta. For the unreduced M, V, G take S = 1 (J = T, eta = q').
+
+RNEA, each frame's angular velocity w, angular acceleration alpha and origin acceleration a
+in its own coordinates; the root at a = (u', 0) + w x (u, 0) - R^T g (gravity entered as an
+upward acceleration), a joint (R, d, axis e, rate nu_j, nu_j'):
+
+    w_c = R^T w + e nu_j,   alpha_c = R^T alpha + (R^T w) x e nu_j + e nu_j'    (revolute)
+    a_c = R^T (a + alpha x d + w x (w x d))   [+ 2 w_c x e nu_j + e nu_j'  (prismatic)]
+    body (mass m, centre c, inertia I about c):  f = m (a + alpha x c + w x (w x c)),
+        n = I alpha + w x I w + c x f    (about the frame's origin);
+    backward: F_p += R F,  N_p += R N + d x R F;  tau_j = e . N (revolute), e . F (prismatic);
+    a floor root: tau_base = (F_x, F_y, N_z).
+
+CRBA: the composite of a subtree in its root's frame about its origin (mass, first moment
+h, inertia I_o), a child added by m += m', h += m' d + R h', I_o += R I_o' R^T + m' (|d|^2
+1 - d d^T) + 2 (d . R h') 1 - (R h') d^T - d (R h')^T. A unit rate of joint l moves its
+subtree with momentum f = e x h, moment n = I_o e (revolute) or f = m e, n = h x e
+(prismatic); carried up (f <- R f, n <- R n + d x f) it gives M_kl = e_k . n (revolute k) or
+e_k . f (prismatic k), and the floor base's (f_x, f_y, n_z); the base block is
+[[m, 0, -h_y], [0, m, h_x], [-h_y, h_x, I_zz]] of the whole tree.
+
+Then M' = J^T M_nu J, V' = J^T RNEA(nu = J eta, nu' = J' eta, g = 0) = S^T (M S' eta + V),
+G' = J^T RNEA(0, 0, g) = S^T G, U = -sum m g . p (world frames R_w, p_w along the tree).
+tests/engine/test_tree.py and tests/urdf/test_chains.py check them against Pinocchio.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from derive.mechanics.planar import canon
+from derive.mechanics.tree.kinematics import displacements, transform
+from derive.mechanics.tree.named import Definitions
+from derive.spec import Model, rot_z
+
+ZERO = sp.zeros(3, 1)
+
+
+def _moment(d: sp.Matrix, h: sp.Matrix, mass: sp.Expr) -> sp.Matrix:
+    """The parallel-axis terms of a subtree (mass, first moment h) moved by d (docstring)."""
+    one = sp.eye(3)
+    return mass * (d.dot(d) * one - d * d.T) + 2 * d.dot(h) * one - h * d.T - d * h.T
+
+
+@dataclass(frozen=True)
+class Link:
+    """A joint of the tree with its transform: child frame in the parent's (R, d)."""
+
+    name: str
+    kind: str
+    parent: str
+    child: str
+    R: sp.Matrix
+    d: sp.Matrix
+    e: sp.Matrix
+    dof: int | None  # its index in nu (None: a fixed joint)
+
+
+class Recursion:
+    """The tree of ``model`` ready for the recursions; intermediates named in ``named``."""
+
+    def __init__(self, model: Model, named: Definitions) -> None:
+        self.model, self.named = model, named
+        tree = model.tree
+        self.tree = tree
+        self.floor = tree.base == "floor"
+        self.theta = displacements(model)
+        dof = 3 if self.floor else 0
+        self.links: list[Link] = []
+        for j in tree.joints:
+            R, d = transform(j, self.theta.get(j.name))
+            self.links.append(Link(j.name, j.kind, j.parent, j.child, R, d, j.unit_axis,
+                                   None if j.kind == "fixed" else dof))
+            dof += j.kind != "fixed"
+        self.size = dof
+        self.link_of = {ln.child: ln for ln in self.links}
+        self.bodies = {b.name: b for b in tree.bodies}
+        self.yaw = (sp.Symbol(tree.base_coordinates[2], real=True) if self.floor else None)
+        self.gravity = (sp.Matrix([sp.sympify(e) for e in model.gravity])
+                        if model.gravity is not None else None)
+
+    # -- velocities ---------------------------------------------------------------------
+    def velocity_map(self, S: sp.Matrix, speeds: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
+        """(J (size, m), nu' at eta' = 0 (size,)) for q' = S ``speeds`` (module docstring)."""
+        model = self.model
+        rows = []
+        if self.floor:
+            Rt = rot_z(self.yaw)[:2, :2].T
+            rows += [(Rt * S[0:2, :]).applyfunc(canon), S[2:3, :]]
+        for ln in self.links:
+            if ln.dof is not None:
+                rows.append(model.jacobian(sp.Matrix([self.theta[ln.name]])) * S)
+        J = sp.Matrix.vstack(*rows) if rows else sp.zeros(0, S.cols)
+        nu = J * speeds
+        nud = (model.jacobian(nu) * (S * speeds)).applyfunc(canon)
+        return J, nud
+
+    # -- recursive Newton-Euler ---------------------------------------------------------
+    def rnea(self, nu: sp.Matrix | None, nud: sp.Matrix | None, gravity: bool) -> sp.Matrix:
+        """tau (size,) of the tree moving at nu, nu' (None: at rest), with gravity or not."""
+        named = self.named
+        nu = sp.zeros(self.size, 1) if nu is None else named(nu)
+        nud = sp.zeros(self.size, 1) if nud is None else named(nud)
+        w, alpha, acc = ZERO, ZERO, ZERO
+        if self.floor:
+            w, alpha = sp.Matrix([0, 0, nu[2]]), sp.Matrix([0, 0, nud[2]])
+            acc = sp.Matrix([nud[0], nud[1], 0]) + w.cross(sp.Matrix([nu[0], nu[1], 0]))
+        if gravity and self.gravity is not None:
+            g = self.gravity
+            if self.floor:
+                g = (rot_z(self.yaw).T * g).applyfunc(canon)
+            acc = acc - g
+        state = {self.tree.root: (w, alpha, named(acc))}
+        for ln in self.links:
+            w, alpha, acc = state[ln.parent]
+            Rt = ln.R.T
+            if w != ZERO or alpha != ZERO:
+                acc = named(acc + alpha.cross(ln.d) + w.cross(w.cross(ln.d)))
+            w, alpha, acc = Rt * w, Rt * alpha, Rt * acc
+            if ln.dof is not None and ln.kind == "prismatic":
+                acc = acc + 2 * w.cross(ln.e * nu[ln.dof]) + ln.e * nud[ln.dof]
+            elif ln.dof is not None:
+                turn = ln.e * nu[ln.dof]
+                alpha = alpha + w.cross(turn) + ln.e * nud[ln.dof]
+                w = w + turn
+            state[ln.child] = (named(w), named(alpha), named(acc))
+        wrench: dict[str, tuple[sp.Matrix, sp.Matrix]] = {}
+        for name, (w, alpha, acc) in state.items():
+            b = self.bodies.get(name)
+            if b is None or (name == self.tree.root and not self.floor):
+                continue
+            m, c, inertia = sp.sympify(b.mass), sp.Matrix(b.com), b.inertia_tensor
+            f = named(m * (acc + alpha.cross(c) + w.cross(w.cross(c))))
+            n = inertia * alpha + w.cross(inertia * w) + c.cross(f)
+            wrench[name] = (f, named(n))
+        tau = [sp.S.Zero] * self.size
+        for ln in reversed(self.links):
+            F, N = wrench.pop(ln.child, (ZERO, ZERO))
+            if ln.dof is not None:
+                tau[ln.dof] = ln.e.dot(F if ln.kind == "prismatic" else N)
+            if ln.parent == self.tree.root and not self.floor:
+                continue
+            Fp = named(ln.R * F)
+            Np = ln.R * N + ln.d.cross(Fp)
+            F0, N0 = wrench.get(ln.parent, (ZERO, ZERO))
+            wrench[ln.parent] = (named(F0 + Fp), named(N0 + Np))
+        if self.floor:
+            F, N = wrench.get(self.tree.root, (ZERO, ZERO))
+            tau[0:3] = [F[0], F[1], N[2]]
+        return sp.Matrix(tau)
+
+    # -- composite-rigid-body algorithm -------------------------------------------------
+    def crba(self) -> sp.Matrix:
+        """M_nu (size, size), its entries named (module docstring)."""
+        named = self.named
+        comp: dict[str, tuple] = {}
+        for name in (self.tree.root, *(ln.child for ln in self.links)):
+            b = self.bodies.get(name)
+            if b is None:
+                comp[name] = (sp.S.Zero, ZERO, sp.zeros(3, 3))
+                continue
+            m, c = sp.sympify(b.mass), sp.Matrix(b.com)
+            comp[name] = (m, m * c, b.inertia_tensor + _moment(c, ZERO, m))
+        for ln in reversed(self.links):  # children before parents
+            m, h, inertia = comp[ln.child]
+            h, inertia = named(h), named.symmetric(inertia)
+            comp[ln.child] = (m, h, inertia)
+            hr = ln.R * h
+            m0, h0, i0 = comp[ln.parent]
+            comp[ln.parent] = (m0 + m, h0 + m * ln.d + hr,
+                               i0 + ln.R * inertia * ln.R.T + _moment(ln.d, hr, m))
+        M = sp.zeros(self.size, self.size)
+        if self.floor:
+            m, h, inertia = comp[self.tree.root]
+            h = named(h)
+            M[:3, :3] = sp.Matrix([[m, 0, -h[1]], [0, m, h[0]], [-h[1], h[0], inertia[2, 2]]])
+        for ln in self.links:
+            if ln.dof is None:
+                continue
+            m, h, inertia = comp[ln.child]
+            if ln.kind == "prismatic":
+                f, n = m * ln.e, h.cross(ln.e)
+            else:
+                f, n = ln.e.cross(h), inertia * ln.e
+            M[ln.dof, ln.dof] = ln.e.dot(f if ln.kind == "prismatic" else n)
+            up = ln
+            while up.parent != self.tree.root or self.floor:
+                if not self._moves_above(up):
+                    break
+                f = named(up.R * f)
+                n = named(up.R * n + up.d.cross(f))
+                if up.parent == self.tree.root:
+                    M[0, ln.dof], M[1, ln.dof], M[2, ln.dof] = f[0], f[1], n[2]
+                    break
+                up = self.link_of[up.parent]
+                if up.dof is not None:
+                    M[up.dof, ln.dof] = up.e.dot(f if up.kind == "prismatic" else n)
+        for i in range(self.size):
+            for j in range(i + 1, self.size):
+                M[j, i] = M[i, j]
+        return named.symmetric(M)
+
+    def _moves_above(self, ln: Link) -> bool:
+        """Whether a moving joint (or the floor base) lies above ``ln``."""
+        while ln.parent != self.tree.root:
+            ln = self.link_of[ln.parent]
+            if ln.dof is not None:
+                return True
+        return self.floor
+
+    # -- potential energy ---------------------------------------------------------------
+    def potential_energy(self) -> sp.Expr:
+        """U = -sum m g . (p_w + R_w c) over the bodies (world frames along the tree)."""
+        if self.gravity is None:
+            return sp.S.Zero
+        named, tree = self.named, self.tree
+        if self.floor:
+            x, y = (sp.Symbol(n, real=True) for n in tree.base_coordinates[:2])
+            world = {tree.root: (rot_z(self.yaw), sp.Matrix([x, y, tree.height]))}
+        else:
+            world = {tree.root: (sp.eye(3), ZERO)}
+        for ln in self.links:
+            Rw, pw = world[ln.parent]
+            world[ln.child] = (named(Rw * ln.R), named(pw + Rw * ln.d))
+        U = sp.S.Zero
+        for name, (Rw, pw) in world.items():
+            b = self.bodies.get(name)
+            if b is None or sp.sympify(b.mass) == 0:
+                continue
+            U -= sp.sympify(b.mass) * self.gravity.dot(pw + Rw * sp.Matrix(b.com))
+        return U
+
+
+def sandwich(J: sp.Matrix, M: sp.Matrix) -> sp.Matrix:
+    """J^T M J, summing only the nonzero entries of J."""
+    if J == sp.eye(J.rows) and J.rows == J.cols:
+        return M
+    cols = [[(k, J[k, a]) for k in range(J.rows) if J[k, a] != 0] for a in range(J.cols)]
+    m = J.cols
+    out = sp.zeros(m, m)
+    for a in range(m):
+        for b in range(a, m):
+            out[a, b] = out[b, a] = sp.Add(*(ja * M[k, l] * jb for k, ja in cols[a]
+                                            for l, jb in cols[b]))
+    return out
+
+
+def project(J: sp.Matrix, tau: sp.Matrix) -> sp.Matrix:
+    """J^T tau."""
+    if J == sp.eye(J.rows) and J.rows == J.cols:
+        return tau
+    return sp.Matrix([sp.Add(*(J[k, a] * tau[k] for k in range(J.rows) if J[k, a] != 0))
+                      for a in range(J.cols)])
+
+
+@dataclass(frozen=True)
+class TreeDynamics:
+    """The dynamics of a tree model in named definitions ((symbol, value), in order)."""
+
+    definitions: tuple[tuple[sp.Symbol, sp.Expr], ...]
+    M: sp.Matrix  # (n, n) over q'
+    V: sp.Matrix  # (n,) in q, q'
+    G: sp.Matrix | None  # (n,)
+    M_red: sp.Matrix  # (m, m)
+    V_red: sp.Matrix  # (m,) S^T (M S' eta + V)
+    G_red: sp.Matrix | None  # (m,)
+    U: sp.Expr
+
+
+def tree_dynamics(model: Model, S: sp.Matrix, prefix: str = "_tr") -> TreeDynamics:
+    """M, V, G, M', V', G', U of ``model``'s tree (module docstring), definitions named
+    ``<prefix><i>``."""
+    named = Definitions(prefix)
+    rec = Recursion(model, named)
+    n = len(model.q)
+    eta, qd = model.eta, model.qd
+    M_nu = rec.crba()
+    T, Td = rec.velocity_map(sp.eye(n), qd)
+    M = named.symmetric(sandwich(T, M_nu))
+    V = named(project(T, rec.rnea(T * qd, Td, gravity=False)))
+    J, Jd = rec.velocity_map(S, eta)
+    M_red = M if J == T else named.symmetric(sandwich(J, M_nu))
+    V_red = named(project(J, rec.rnea(J * eta, Jd, gravity=False)))
+    G = G_red = None
+    if model.gravity is not None:
+        tau_g = rec.rnea(None, None, gravity=True)
+        G, G_red = named(project(T, tau_g)), named(project(J, tau_g))
+    U = rec.potential_energy()
+    return TreeDynamics(tuple(named.items), M, V, G, M_red, V_red, G_red, U)
+
+
+def bias_and_gravity(model: Model, S: sp.Matrix, prefix: str = "_ne") -> tuple[list, sp.Matrix]:
+    """(definitions, V' + G'): one RNEA pass with gravity (the forward-dynamics kernel's)."""
+    named = Definitions(prefix)
+    rec = Recursion(model, named)
+    J, Jd = rec.velocity_map(S, model.eta)
+    return named.items, project(J, rec.rnea(J * model.eta, Jd, gravity=True))
+
+
+def reduced_mass(model: Model, S: sp.Matrix, prefix: str = "_cr") -> tuple[list, sp.Matrix]:
+    """(definitions, M' = J^T M_nu J) by the CRBA (the forward-dynamics kernel's)."""
+    named = Definitions(prefix)
+    rec = Recursion(model, named)
+    J, _ = rec.velocity_map(S, model.eta)
+    return named.items, sandwich(J, rec.crba())
+
+
+def check_regular(model: Model, dyn: TreeDynamics) -> None:
+    """M' invertible at the default parameters, evaluated through the definitions at three
+    random coordinate points (as checks.check_mass_at_defaults does for expressions)."""
+    import numpy as np
+
+    from derive.errors import ModelError
+    from derive.mechanics.checks import TINY, probe_points
+    from derive.mechanics.tree.named import evaluate, needed
+
+    defaults = {prm.symbol: sp.Float(prm.default) for prm in model.params}
+    definitions = needed(dyn.definitions, dyn.M_red)
+    for pt in probe_points(model, 3):
+        at = {s: sp.Float(v) for s, v in pt.items()}
+        at.update(defaults)
+        arr = np.array(evaluate(definitions, dyn.M_red, at).tolist(), dtype=float)
+        scale = np.abs(arr).max() if arr.size else 0.0
+        if np.isfinite(arr).all() and scale >= TINY and np.linalg.matrix_rank(
+                arr / scale, tol=1e-12) == arr.shape[0]:
+            return
+    light = [b.name for b in model.tree.bodies if float(sp.sympify(b.mass).xreplace(
+        defaults)) <= 0]
+    raise ModelError(model.name, "tree bodies", "the reduced mass matrix M' is singular at "
+                     "the default values" + (f" (massless: {', '.join(light)})" if light
+                                             else "") + ": forward dynamics would divide by "
+                     "zero; give every moving body a positive mass and inertia")
