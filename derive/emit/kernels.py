@@ -18,6 +18,8 @@ from derive.emit import law
 from derive.emit.factoring import factored, topological
 from derive.errors import ModelError
 from derive.mechanics import composite_inertia, newton_euler
+from derive.mechanics.tree import dynamics as tree_dynamics
+from derive.mechanics.tree.named import needed, resolve
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
@@ -157,6 +159,11 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
     specs += _observable_specs(dv, q, eta, p)
     for fam in dv.families:
         specs.extend(_family_specs(dv, fam, q, eta, p))
+    if dv.definitions:  # the tree's named intermediates, those each kernel reads
+        for spec in specs:
+            if not spec.definitions:
+                spec.definitions = needed(dv.definitions, [e for blk in spec.blocks.values()
+                                                           for e in blk])
     return specs
 
 
@@ -182,18 +189,28 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
         # counted over the blocks in the order render.py CSEs them: the winner's CSE is reused
         return _cse_ops([qdot, Mr[1], Vr[1], *inputs], (*Mr[0], *Vr[0]), factor)
 
-    mass: list[tuple] = [((), dv.M_red)]  # (definitions, matrix): the first of the fewest ops
-    bias: list[tuple] = [((), derived)]
-    recursive = newton_euler.steps(dv.model, dv.S)
-    if recursive is not None:
-        bias += [((), newton_euler.resolve(*recursive)), (tuple(recursive[0]), recursive[1])]
-    composite = composite_inertia.steps(dv.model, dv.S)
-    if composite is not None:
-        mass.append((tuple(composite[0]), composite[1]))
-    Vc = min(bias, key=lambda Vc: ops(mass[0], Vc))
-    # M' after factoring: the derived M''s expanded sums factor well (the UR5's 649 against
-    # the composite inertias' 720); its candidates are two, the winner's factoring reused
-    Mc = min(mass, key=lambda Mc: ops(Mc, Vc, factor=True))
+    mdl = dv.model
+    if mdl.tree_dynamics:  # the tree's CRBA and one RNEA pass with gravity: no choice to make
+        ne = tree_dynamics.bias_and_gravity(mdl, dv.S)
+        Mc = (needed(dv.definitions, dv.M_red), dv.M_red)
+        Vc = (tuple(ne[0]), ne[1])
+    else:
+        mass: list[tuple] = [((), dv.M_red)]  # (definitions, matrix): the first of the fewest
+        bias: list[tuple] = [((), derived)]
+        if mdl.tree is not None:  # the recursions over the tree, their definitions kept
+            recursive = tree_dynamics.bias_and_gravity(mdl, dv.S)
+            composite = tree_dynamics.reduced_mass(mdl, dv.S)
+        else:  # chains recovered from the bodies' expressions (hand-written models)
+            recursive = newton_euler.steps(mdl, dv.S)
+            composite = composite_inertia.steps(mdl, dv.S)
+        if recursive is not None:
+            bias += [((), resolve(*recursive)), (tuple(recursive[0]), recursive[1])]
+        if composite is not None:
+            mass.append((tuple(composite[0]), composite[1]))
+        Vc = min(bias, key=lambda Vc: ops(mass[0], Vc))
+        # M' after factoring: the derived M''s expanded sums factor well (the UR5's 649
+        # against the composite inertias' 720); the winner's factoring reused
+        Mc = min(mass, key=lambda Mc: ops(Mc, Vc, factor=True))
     definitions, Mr, Vr = (*Mc[0], *Vc[0]), Mc[1], Vc[1]
     blocks = {"qdot": qdot, "Mr": Mr, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]

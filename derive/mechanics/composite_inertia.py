@@ -35,13 +35,13 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.mechanics.newton_euler import (
-    Definitions,
     axis_vector,
     body_chains,
     offsets,
     seen_from_first_frame,
 )
 from derive.mechanics.planar import canon
+from derive.mechanics.tree.named import Definitions
 from derive.spec import ROTATIONS
 
 

@@ -42,32 +42,13 @@ from __future__ import annotations
 import sympy as sp
 
 from derive.mechanics.planar import canon
+from derive.mechanics.tree.named import Definitions, resolve
 from derive.mechanics.trigform import product_form
 from derive.spec import ROTATIONS
 
 
 def axis_vector(axis: str) -> sp.Matrix:
     return sp.eye(3)[:, "xyz".index(axis)]
-
-
-class Definitions:
-    """Straight-line code: calling it on a matrix gives the matrix with every compound entry
-    replaced by a fresh symbol ``<prefix><i>``, its value appended to ``items`` ((symbol,
-    value), each reading only the arguments and earlier symbols)."""
-
-    def __init__(self, prefix: str) -> None:
-        self.prefix = prefix
-        self.items: list[tuple[sp.Symbol, sp.Expr]] = []
-
-    def __call__(self, v: sp.Matrix) -> sp.Matrix:
-        out = []
-        for x in v:
-            if x.is_Atom or (x.could_extract_minus_sign() and (-x).is_Atom):
-                out.append(x)
-            else:
-                self.items.append((sp.Symbol(f"{self.prefix}{len(self.items)}"), x))
-                out.append(self.items[-1][0])
-        return sp.Matrix(v.rows, v.cols, out)
 
 
 def body_chains(model) -> dict[str, tuple] | None:
@@ -155,14 +136,6 @@ def bias(model, S: sp.Matrix) -> sp.Matrix | None:
     None where :func:`offsets` is: :func:`steps` with its definitions substituted."""
     found = steps(model, S)
     return None if found is None else resolve(*found)
-
-
-def resolve(definitions, X: sp.Matrix) -> sp.Matrix:
-    """X with the symbols of ``definitions`` ((symbol, value), in order) substituted."""
-    value: dict[sp.Symbol, sp.Expr] = {}
-    for sym, e in definitions:
-        value[sym] = e.xreplace(value)
-    return X.xreplace(value)
 
 
 def steps(model, S: sp.Matrix) -> tuple[list, sp.Matrix] | None:

@@ -74,7 +74,7 @@ class UrdfRobot:
     base: str
     coordinates: tuple[Var, ...]
     joint_coordinates: dict[str, sp.Symbol]  # joint name -> coordinate
-    world: dict[str, Frame]  # body -> its frame in the world
+    world: WorldFrames  # body -> its frame in the world
     chains: dict[str, tuple | None]  # body -> its orientation as elementary rotations, if one
     wheels: tuple[Wheel, ...]
     wheel_joints: tuple[str, ...]
@@ -298,14 +298,12 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         root = Frame(rot_z(yaw), sp.Matrix([x, y, height if height is not None else 0]))
     else:
         root = Frame(sp.eye(3), sp.zeros(3, 1))
-    world = {tree.root: root}
+    world = WorldFrames(tree, joint_q, root)
     # Orientations also as chains of elementary rotations where every factor is one (right-
     # angle origins, axes along x, y or z): the engine builds a chain's angular velocity
     # factor by factor instead of from R^T R'.
     chains: dict[str, tuple | None] = {tree.root: (("z", x_yaw),) if base == "floor" else ()}
     for jt in tree.joints:
-        world[jt.child] = world[jt.parent].then(jt.origin).then(
-            joint_motion(jt, joint_q[jt.name]))
         parent = chains[jt.parent]
         origin, turn = right_angles(jt.origin.R), axis_factor(jt, joint_q[jt.name])
         chains[jt.child] = (None if parent is None or origin is None or turn is None
@@ -350,6 +348,23 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                      tuple(wheels_out),
                      tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),
                      tuple(rates), tex, dynamics)
+
+
+class WorldFrames:
+    """{body: its frame in the world}, each computed when first asked for (a deep chain's
+    world rotation is a long expression that only points, wheels and the expression route
+    read; the tree route never does)."""
+
+    def __init__(self, tree: Tree, joint_q: dict, root: Frame) -> None:
+        self.tree, self.joint_q = tree, joint_q
+        self.frames = {tree.root: root}
+
+    def __getitem__(self, body: str) -> Frame:
+        if body not in self.frames:
+            jt = self.tree.joint_of(body)
+            self.frames[body] = self[jt.parent].then(jt.origin).then(
+                joint_motion(jt, self.joint_q[jt.name]))
+        return self.frames[body]
 
 
 def right_angles(R: sp.Matrix) -> tuple | None:

@@ -321,18 +321,19 @@ def check_regular(model: Model, dyn: TreeDynamics) -> None:
 
     from derive.errors import ModelError
     from derive.mechanics.checks import TINY, probe_points
-    from derive.mechanics.tree.named import evaluate, needed
+    from derive.mechanics.tree.named import numeric
 
-    defaults = {prm.symbol: sp.Float(prm.default) for prm in model.params}
-    definitions = needed(dyn.definitions, dyn.M_red)
+    args = [*model.q, *(prm.symbol for prm in model.params)]
+    f = numeric(dyn.definitions, list(dyn.M_red), args)
+    defaults = [float(prm.default) for prm in model.params]
+    m = dyn.M_red.rows
     for pt in probe_points(model, 3):
-        at = {s: sp.Float(v) for s, v in pt.items()}
-        at.update(defaults)
-        arr = np.array(evaluate(definitions, dyn.M_red, at).tolist(), dtype=float)
+        arr = np.array(f(*(float(pt[s]) for s in model.q), *defaults), float).reshape(m, m)
         scale = np.abs(arr).max() if arr.size else 0.0
         if np.isfinite(arr).all() and scale >= TINY and np.linalg.matrix_rank(
                 arr / scale, tol=1e-12) == arr.shape[0]:
             return
+    defaults = {prm.symbol: prm.default for prm in model.params}
     light = [b.name for b in model.tree.bodies if float(sp.sympify(b.mass).xreplace(
         defaults)) <= 0]
     raise ModelError(model.name, "tree bodies", "the reduced mass matrix M' is singular at "

@@ -18,7 +18,8 @@ class Definitions:
         out = []
         for x in v:
             x = sp.sympify(x)
-            if x.is_Atom or (x.could_extract_minus_sign() and (-x).is_Atom):
+            if x.is_Atom or (x.is_Mul and len(x.args) == 2 and x.args[0] == -1
+                             and x.args[1].is_Atom):
                 out.append(x)
             else:
                 self.items.append((sp.Symbol(f"{self.prefix}{len(self.items)}"), x))
@@ -63,3 +64,22 @@ def evaluate(definitions, X: sp.Matrix, point: dict) -> sp.Matrix:
     for sym, e in definitions:
         value[sym] = e.xreplace(value)
     return X.xreplace(value)
+
+
+def numeric(definitions, outputs: list, args: list):
+    """A float function f(*values of ``args``) -> [value of each output], the definitions
+    evaluated as straight-line Python (math module): a numerical check without expansion."""
+    from sympy.printing.pycode import PythonCodePrinter
+
+    printer = PythonCodePrinter({"fully_qualified_modules": False})
+    names = [f"_a{k}" for k in range(len(args))]
+    rename = dict(zip(args, (sp.Symbol(n) for n in names), strict=True))
+    lines = [f"def _f({', '.join(names)}):"]
+    kept = needed(definitions, outputs)
+    for s, v in kept:
+        lines.append(f"    {s.name} = {printer.doprint(sp.sympify(v).xreplace(rename))}")
+    body = ", ".join(printer.doprint(sp.sympify(e).xreplace(rename)) for e in outputs)
+    lines.append(f"    return [{body}]")
+    scope: dict = {}
+    exec("from math import *\n" + "\n".join(lines), scope)  # noqa: S102 - our own printed code
+    return scope["_f"]
