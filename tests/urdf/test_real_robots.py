@@ -1,0 +1,181 @@
+"""Robots as their makers ship them (example-robot-data), imported, derived and checked
+against Pinocchio on the same URDF text at 20 random states each, to 1e-9 relative:
+
+    fixed base (ur3, ur10, panda with its fingers locked, kinova, xarm7, z1):
+        M = CRBA,  V = RNEA(q, q', 0) - g,  G = g,  and the forward-dynamics kernel's
+        M', V' + G' and q'' = M'^-1 (tau - V' - G') = ABA;
+    tiago_no_hand on its differential-drive base (wheels declared, head locked), through
+        Pinocchio's planar root projected by S (pin_reference.py): M' = S_pin^T M_pin S_pin,
+        V' = S_pin^T (M_pin S_pin' eta + b_pin), G' = S_pin^T g_pin, and M = T^T M_pin T.
+
+The UR arms and the kinova have six right-angle joints, whose dynamics the importer derives
+as expressions; the others (seven joints, tilted axes, a prismatic torso) by the recursions
+over the tree (derive/urdf/model.py, ``dynamics="auto"``). Results are evaluated through
+the named definitions (derive/mechanics/tree/named.py, numeric).
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+
+import numpy as np
+import pytest
+import sympy as sp
+
+pin = pytest.importorskip("pinocchio")
+
+import pin_reference  # noqa: E402
+
+TOL = 1e-9
+TIAGO_WHEELS = ("wheel_left_joint", "wheel_right_joint")
+ROBOTS = {
+    "ur3": ("ur_description/urdf/ur3_robot.urdf", {}),
+    "ur10": ("ur_description/urdf/ur10_robot.urdf", {}),
+    "panda": ("panda_description/urdf/panda.urdf",
+              {"locked": {"panda_finger_joint1": 0.0, "panda_finger_joint2": 0.0}}),
+    "kinova": ("kinova_description/robots/kinova.urdf", {}),
+    "xarm7": ("xarm_description/urdf/xarm7.urdf", {}),
+    "z1": ("z1_description/urdf/z1.urdf", {}),
+    "tiago_no_hand": ("tiago_description/robots/tiago_no_hand.urdf",
+                      {"base": "floor", "wheels": TIAGO_WHEELS,
+                       "locked": {"head_1_joint": 0.0, "head_2_joint": 0.0}}),
+}
+BLOCK = re.compile(r"<inertial>.*?</inertial>", re.S)
+INERTIA = re.compile(r"<inertia\s+([^>]*?)/>")
+
+
+def patched(text: str) -> str:
+    """TIAGo's file has links with a positive mass and a zero inertia tensor (point masses)
+    and tensors indefinite by round-off (eigenvalues -3.5e-8), which the importer refuses
+    today; until the urdf importer accepts them, each such tensor is replaced by an
+    isotropic one (trace / 3, at least 1e-6 kg m^2), in the text both nhgen and Pinocchio
+    read. Every other link is as shipped."""
+
+    def fix(block: re.Match) -> str:
+        text = block.group(0)
+        mass = float(re.search(r'<mass\s+value\s*=\s*"([^"]*)"', text).group(1))
+        tag = INERTIA.search(text)
+        v = {k: float(x) for k, x in re.findall(r'(\w+)\s*=\s*"([^"]*)"', tag.group(1))}
+        inertia = np.array([[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]],
+                            [v["ixz"], v["iyz"], v["izz"]]])
+        e = np.linalg.eigvalsh(inertia)
+        if mass == 0 or (e.min() > 1e-9 * abs(e).max() and 2 * e.max() <= e.sum() + 1e-12):
+            return text
+        d = max(1e-6, float(np.trace(inertia)) / 3)
+        return text.replace(tag.group(0), f'<inertia ixx="{d!r}" iyy="{d!r}" izz="{d!r}" '
+                            'ixy="0" ixz="0" iyz="0"/>')
+
+    return BLOCK.sub(fix, text)
+
+
+@functools.cache
+def robot(key: str):
+    """(URDF text, UrdfRobot, Derivation, forward-dynamics KernelSpec) of ``key``."""
+    from derive.derivation import derive
+    from derive.emit.kernels import kernel_specs
+    from derive.urdf import packaged, urdf_robot
+
+    path, options = ROBOTS[key]
+    options = {"base": "fixed", **options}
+    text = packaged(path).read_text()
+    if key.startswith("tiago"):
+        text = patched(text)
+    imported = urdf_robot(packaged(path), name=key, text=text, **options)
+    dv = derive(imported.model())
+    fd = next(s for s in kernel_specs(dv) if s.name == "forward_dynamics")
+    return text, imported, dv, fd
+
+
+def reference(key: str):
+    """(Pinocchio model, Mapping): the same text, locked joints locked in Pinocchio too."""
+    text, imported, _, _ = robot(key)
+    options = ROBOTS[key][1]
+    floor = options.get("base") == "floor"
+    height = float(imported.world[imported.tree.root].p[2]) if floor else 0.0
+    pm = pin_reference.model(text, floor, height)
+    locked = options.get("locked", {})
+    if locked:
+        pm = pin.buildReducedModel(pm, [pm.getJointId(j) for j in locked], pin.neutral(pm))
+    names = [v.name for v in imported.coordinates]
+    joints = {j: q.name for j, q in imported.joint_coordinates.items()}
+    return pm, pin_reference.Mapping(pm, names, joints, floor)
+
+
+def close(a, b, what):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    assert np.linalg.norm(a - b) <= TOL * max(np.linalg.norm(b), 1e-300), (
+        f"{what}: |nhgen - pinocchio| = {np.linalg.norm(a - b):.3g}, |pinocchio| = "
+        f"{np.linalg.norm(b):.3g}")
+
+
+def symmetric(M):
+    return np.triu(M) + np.triu(M, 1).T
+
+
+@pytest.mark.parametrize("key", ["ur3", "ur10", "panda", "kinova", "xarm7", "z1"])
+def test_fixed_base_robot_agrees_with_pinocchio(key):
+    from derive.mechanics.tree.named import numeric
+
+    _, imported, dv, fd = robot(key)
+    mdl = dv.model
+    pm, mp = reference(key)
+    data = pm.createData()
+    n = len(mdl.q)
+    args = [*mdl.q, *mdl.qd, *mdl.eta, *mdl.p]
+    derived = numeric(dv.definitions, [*dv.M, *dv.V, *dv.G], args)
+    kernel = numeric(fd.definitions, [*fd.blocks["Mr"], *fd.blocks["Vr"]], args)
+    p = [prm.default for prm in mdl.params]
+    rng = np.random.default_rng(2801)
+    for _ in range(20):
+        q, qd = rng.uniform(-np.pi, np.pi, n), rng.uniform(-2, 2, n)
+        qp = mp.q(q)
+        M = symmetric(pin.crba(pm, data, qp))
+        g = pin.computeGeneralizedGravity(pm, data, qp)
+        b = pin.nonLinearEffects(pm, data, qp, qd)
+        out = np.array(derived(*q, *qd, *qd, *p), float)
+        close(out[:n * n].reshape(n, n), M, "M")
+        close(out[n * n:n * n + n], b - g, "V")
+        close(out[n * n + n:], g, "G")
+        out = np.array(kernel(*q, *qd, *qd, *p), float)
+        Mr, Vr = out[:n * n].reshape(n, n), out[n * n:]
+        close(Mr, M, "the kernel's M'")
+        close(Vr, b, "the kernel's V' + G'")
+        tau = rng.uniform(-5, 5, n)
+        close(np.linalg.solve(Mr, tau - Vr), pin.aba(pm, data, qp, qd, tau), "ABA")
+
+
+def test_tiago_on_its_wheels_agrees_with_pinocchio_projected_through_S():
+    from derive.mechanics.tree.named import numeric
+
+    _, imported, dv, fd = robot("tiago_no_hand")
+    mdl = dv.model
+    assert mdl.tree_dynamics and dv.S.shape == (13, 10)
+    pm, mp = reference("tiago_no_hand")
+    n, m = dv.S.shape
+    args = [*mdl.q, *mdl.qd, *mdl.eta, *mdl.p]
+    derived = numeric(dv.definitions, [*dv.M_red, *dv.V_red, *dv.G_red, *dv.M], args)
+    kernel = numeric(fd.definitions, [*fd.blocks["Mr"], *fd.blocks["Vr"]], args)
+    q_sym = list(mdl.q)
+    S_of = sp.lambdify([q_sym], dv.S)
+    qd_sym = sp.symbols(f"_qd0:{n}", real=True)
+    S_dot = sp.lambdify([q_sym, qd_sym], sum(
+        (dv.S.diff(qi) * qdi for qi, qdi in zip(q_sym, qd_sym, strict=True)), sp.zeros(n, m)))
+    p = [prm.default for prm in mdl.params]
+    rng = np.random.default_rng(2802)
+    for _ in range(20):
+        q, eta = rng.uniform(-np.pi, np.pi, n), rng.uniform(-2, 2, m)
+        S = np.asarray(S_of(q), float)
+        qd = S @ eta
+        M_red, V_red, G_red = pin_reference.reduced(pm, mp, q, eta, S,
+                                                    np.asarray(S_dot(q, qd), float))
+        out = np.array(derived(*q, *qd, *eta, *p), float)
+        close(out[:m * m].reshape(m, m), M_red, "M'")
+        close(out[m * m:m * m + m], V_red, "V'")
+        close(out[m * m + m:m * m + 2 * m], G_red, "G'")
+        T = mp.T(q)
+        close(out[m * m + 2 * m:].reshape(n, n),
+              T.T @ symmetric(pin.crba(pm, pm.createData(), mp.q(q))) @ T, "M = T^T M_pin T")
+        out = np.array(kernel(*q, *qd, *eta, *p), float)
+        close(out[:m * m].reshape(m, m), M_red, "the kernel's M'")
+        close(out[m * m:], V_red + G_red, "the kernel's V' + G'")
