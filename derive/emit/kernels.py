@@ -18,10 +18,10 @@ from derive.emit import law
 from derive.emit.factoring import factored, topological
 from derive.errors import ModelError
 from derive.mechanics import composite_inertia, newton_euler
-from derive.mechanics.tree import dynamics as tree_dynamics
-from derive.mechanics.tree.named import needed, resolve
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
+from derive.mechanics.tree import dynamics as tree_dynamics
+from derive.mechanics.tree.named import needed, resolve
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")

@@ -4,7 +4,9 @@ reduced.py): two formulations of the same kinetic energy, equal at random states
 parameters to 1e-12 relative, for a fixed base (the UR5), a differential-drive base carrying
 an arm (spatial_mm, mobile_ur5: the yaw and the translation enter through S) and a leaning,
 rolling wheel. The kernel takes the algorithm only where it is the shorter code (counted
-after CSE and the factoring of sums, derive/emit/factoring.py)."""
+after CSE and the factoring of sums, derive/emit/factoring.py). A model with a kinematic tree
+(the URDF robots) takes the composite inertias over the tree instead (derive/mechanics/tree/),
+checked here against the same derived M'."""
 
 from __future__ import annotations
 
@@ -16,6 +18,7 @@ import sympy as sp
 
 from derive.emit.kernels import kernel_specs
 from derive.mechanics import composite_inertia, newton_euler
+from derive.mechanics.tree import dynamics as tree_dynamics
 
 from .conftest import stored
 
@@ -34,10 +37,19 @@ def _at_random_states(dv, exprs, k=6):
             for _ in range(k)]
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_composite_inertia_mass_matrix_equals_the_derived_one(name):
+def _composite(dv, over_tree: bool):
+    if over_tree:
+        return tree_dynamics.reduced_mass(dv.model, dv.S)
+    return composite_inertia.steps(dv.model, dv.S)
+
+
+@pytest.mark.parametrize("name, over_tree", [
+    *((name, False) for name in MODELS),
+    ("ur5", True), ("double_pendulum", True),
+    pytest.param("mobile_ur5", True, marks=pytest.mark.slow)])
+def test_composite_inertia_mass_matrix_equals_the_derived_one(name, over_tree):
     dv = stored(name)
-    found = composite_inertia.steps(dv.model, dv.S)
+    found = _composite(dv, over_tree)
     assert found is not None
     m = len(dv.model.eta)
     got = _at_random_states(dv, list(newton_euler.resolve(*found)))
@@ -66,9 +78,9 @@ def _forward_dynamics_mass(dv):
 @pytest.mark.parametrize("name", ["spatial_mm", pytest.param("mobile_ur5",
                                                                marks=pytest.mark.slow)])
 def test_the_kernel_evaluates_the_composite_inertias_where_they_are_shorter(name):
-    dv = stored(name)
+    dv = stored(name)  # spatial_mm over the chains of its bodies, mobile_ur5 over its tree
     assert _forward_dynamics_mass(dv) == newton_euler.resolve(
-        *composite_inertia.steps(dv.model, dv.S))
+        *_composite(dv, dv.model.tree is not None))
     assert _forward_dynamics_mass(dv) != dv.M_red
 
 

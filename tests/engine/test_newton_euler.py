@@ -5,7 +5,9 @@ formulations of the same forces, equal at random states and parameters to 1e-10 
 with and without a null space S(q) (the rolling disc's S' eta enters as the root of the
 recursion's accelerations). The frame offsets rebuild every centre of mass exactly, a model
 whose points do not hang on its chains gets no recursion, and the kernel takes the recursion
-only where it is the shorter code (the UR5, not the double pendulum)."""
+only where it is the shorter code (the UR5, not the double pendulum). A model with a kinematic
+tree (the URDF robots) takes the recursion over the tree instead (derive/mechanics/tree/),
+checked here against the same derived V' + G'."""
 
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ import sympy as sp
 
 from derive.emit.kernels import kernel_specs
 from derive.mechanics import newton_euler
+from derive.mechanics.tree import dynamics as tree_dynamics
 from derive.mechanics.trigform import product_form
 from derive.spec import ROTATIONS
 
@@ -32,11 +35,20 @@ def _numeric(dv, exprs):
     return sp.lambdify(args, [mdl.expand_abbreviations(e) for e in exprs], modules="math")
 
 
-@pytest.mark.parametrize("name", MODELS)
-def test_recursive_bias_equals_the_derived_v_and_g(name):
+def _recursive_bias(dv, over_tree: bool):
+    if over_tree:
+        return newton_euler.resolve(*tree_dynamics.bias_and_gravity(dv.model, dv.S))
+    return newton_euler.bias(dv.model, dv.S)
+
+
+@pytest.mark.parametrize("name, over_tree", [
+    *((name, False) for name in MODELS),
+    ("ur5", True), ("double_pendulum", True),
+    pytest.param("mobile_ur5", True, marks=pytest.mark.slow)])
+def test_recursive_bias_equals_the_derived_v_and_g(name, over_tree):
     dv = stored(name)
     mdl = dv.model
-    recursive = newton_euler.bias(mdl, dv.S)
+    recursive = _recursive_bias(dv, over_tree)
     assert recursive is not None
     derived = dv.V_red + (dv.G_red if dv.G_red is not None else sp.zeros(len(mdl.eta), 1))
     f, g = _numeric(dv, recursive), _numeric(dv, derived)
@@ -83,12 +95,12 @@ def _forward_dynamics_bias(dv):
 
 @pytest.mark.parametrize("name", ["ur5", "spatial_mm"])
 def test_the_kernel_evaluates_the_recursion_where_it_is_shorter(name):
-    dv = stored(name)
-    assert _forward_dynamics_bias(dv) == newton_euler.bias(dv.model, dv.S)
+    dv = stored(name)  # the UR5 over its tree, spatial_mm over the chains of its bodies
+    assert _forward_dynamics_bias(dv) == _recursive_bias(dv, dv.model.tree is not None)
     assert _forward_dynamics_bias(dv) != dv.V_red + dv.G_red  # not the derived expressions
 
 
 def test_the_kernel_keeps_the_derived_bias_where_that_is_shorter():
-    dv = stored("double_pendulum")  # 52 operations, 90 by the recursion
-    assert newton_euler.bias(dv.model, dv.S) is not None
+    dv = stored("double_pendulum")  # 52 operations, more by the recursion
+    assert _recursive_bias(dv, True) is not None
     assert _forward_dynamics_bias(dv) == dv.V_red + dv.G_red

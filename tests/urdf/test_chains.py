@@ -1,5 +1,5 @@
-"""Serial chains of 5, 10, 20 and 40 joints (tests/urdf/chains.py: revolute about alternating
-axes and prismatic), imported from URDF text and derived by the recursions over the tree
+"""Serial chains of 5, 10, 20 and 40 joints (bench/tree.py, chain_urdf: revolute about
+alternating axes and prismatic), imported from URDF text and derived by the recursions over the tree
 (derive/mechanics/tree/), against Pinocchio on the same text at random states, to 1e-9
 relative:
 
@@ -21,7 +21,8 @@ import pytest
 pin = pytest.importorskip("pinocchio")
 
 import pin_reference  # noqa: E402
-from chains import chain_urdf  # noqa: E402
+
+from bench.tree import chain_urdf  # noqa: E402
 
 TOL = 1e-9
 

@@ -8,16 +8,16 @@ against Pinocchio on the same URDF text at 20 random states each, to 1e-9 relati
         Pinocchio's planar root projected by S (pin_reference.py): M' = S_pin^T M_pin S_pin,
         V' = S_pin^T (M_pin S_pin' eta + b_pin), G' = S_pin^T g_pin, and M = T^T M_pin T.
 
-The UR arms and the kinova have six right-angle joints, whose dynamics the importer derives
-as expressions; the others (seven joints, tilted axes, a prismatic torso) by the recursions
-over the tree (derive/urdf/model.py, ``dynamics="auto"``). Results are evaluated through
+The files and options are bench/tree.py's (ROBOTS). The UR arms and the kinova have six
+right-angle joints, whose dynamics the importer derives as expressions; the others (seven
+joints, tilted axes, a prismatic torso) by the recursions over the tree
+(derive/urdf/model.py, ``dynamics="auto"``). Results are evaluated through
 the named definitions (derive/mechanics/tree/named.py, numeric).
 """
 
 from __future__ import annotations
 
 import functools
-import re
 
 import numpy as np
 import pytest
@@ -27,61 +27,20 @@ pin = pytest.importorskip("pinocchio")
 
 import pin_reference  # noqa: E402
 
+from bench.tree import ROBOTS, robot_source  # noqa: E402
+
 TOL = 1e-9
-TIAGO_WHEELS = ("wheel_left_joint", "wheel_right_joint")
-ROBOTS = {
-    "ur3": ("ur_description/urdf/ur3_robot.urdf", {}),
-    "ur10": ("ur_description/urdf/ur10_robot.urdf", {}),
-    "panda": ("panda_description/urdf/panda.urdf",
-              {"locked": {"panda_finger_joint1": 0.0, "panda_finger_joint2": 0.0}}),
-    "kinova": ("kinova_description/robots/kinova.urdf", {}),
-    "xarm7": ("xarm_description/urdf/xarm7.urdf", {}),
-    "z1": ("z1_description/urdf/z1.urdf", {}),
-    "tiago_no_hand": ("tiago_description/robots/tiago_no_hand.urdf",
-                      {"base": "floor", "wheels": TIAGO_WHEELS,
-                       "locked": {"head_1_joint": 0.0, "head_2_joint": 0.0}}),
-}
-BLOCK = re.compile(r"<inertial>.*?</inertial>", re.S)
-INERTIA = re.compile(r"<inertia\s+([^>]*?)/>")
-
-
-def patched(text: str) -> str:
-    """TIAGo's file has links with a positive mass and a zero inertia tensor (point masses)
-    and tensors indefinite by round-off (eigenvalues -3.5e-8), which the importer refuses
-    today; until the urdf importer accepts them, each such tensor is replaced by an
-    isotropic one (trace / 3, at least 1e-6 kg m^2), in the text both nhgen and Pinocchio
-    read. Every other link is as shipped."""
-
-    def fix(block: re.Match) -> str:
-        text = block.group(0)
-        mass = float(re.search(r'<mass\s+value\s*=\s*"([^"]*)"', text).group(1))
-        tag = INERTIA.search(text)
-        v = {k: float(x) for k, x in re.findall(r'(\w+)\s*=\s*"([^"]*)"', tag.group(1))}
-        inertia = np.array([[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]],
-                            [v["ixz"], v["iyz"], v["izz"]]])
-        e = np.linalg.eigvalsh(inertia)
-        if mass == 0 or (e.min() > 1e-9 * abs(e).max() and 2 * e.max() <= e.sum() + 1e-12):
-            return text
-        d = max(1e-6, float(np.trace(inertia)) / 3)
-        return text.replace(tag.group(0), f'<inertia ixx="{d!r}" iyy="{d!r}" izz="{d!r}" '
-                            'ixy="0" ixz="0" iyz="0"/>')
-
-    return BLOCK.sub(fix, text)
-
-
 @functools.cache
 def robot(key: str):
     """(URDF text, UrdfRobot, Derivation, forward-dynamics KernelSpec) of ``key``."""
     from derive.derivation import derive
     from derive.emit.kernels import kernel_specs
-    from derive.urdf import packaged, urdf_robot
+    from derive.urdf import urdf_robot
 
-    path, options = ROBOTS[key]
-    options = {"base": "fixed", **options}
-    text = packaged(path).read_text()
-    if key.startswith("tiago"):
-        text = patched(text)
-    imported = urdf_robot(packaged(path), name=key, text=text, **options)
+    # TIAGo's point-mass links and round-off-indefinite tensors, which the importer refuses
+    # today, are made isotropic in the text both read (bench/tree.py, patched)
+    path, text, options = robot_source(key)
+    imported = urdf_robot(path, name=key, text=text, **options)
     dv = derive(imported.model())
     fd = next(s for s in kernel_specs(dv) if s.name == "forward_dynamics")
     return text, imported, dv, fd

@@ -249,8 +249,8 @@ def sandwich(J: sp.Matrix, M: sp.Matrix) -> sp.Matrix:
     out = sp.zeros(m, m)
     for a in range(m):
         for b in range(a, m):
-            out[a, b] = out[b, a] = sp.Add(*(ja * M[k, l] * jb for k, ja in cols[a]
-                                            for l, jb in cols[b]))
+            out[a, b] = out[b, a] = sp.Add(*(ja * M[k, k2] * jb for k, ja in cols[a]
+                                            for k2, jb in cols[b]))
     return out
 
 
