@@ -190,10 +190,18 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
         return _cse_ops([qdot, Mr[1], Vr[1], *inputs], (*Mr[0], *Vr[0]), factor)
 
     mdl = dv.model
-    if mdl.tree_dynamics:  # the tree's CRBA and one RNEA pass with gravity: no choice to make
+    if mdl.tree_dynamics:  # the tree's CRBA and one RNEA pass with gravity, or the ABA
         ne = tree_dynamics.bias_and_gravity(mdl, dv.S)
         Mc = (needed(dv.definitions, dv.M_red), dv.M_red)
         Vc = (tuple(ne[0]), ne[1])
+        aba = tree_dynamics.articulated(mdl, dv.S, dv.E_red * sp.Matrix(tau.symbols))
+        if aba is not None and _cse_ops([aba[1]], tuple(aba[0])) < (
+                ops(Mc, Vc) + solve_ops(len(mdl.eta))):
+            return KernelSpec("forward_dynamics", "[q', eta'] = [S eta, eta'] by the "
+                              "articulated-body algorithm (M' eta' = S^T E tau - V' - G')",
+                              (q, eta, tau, p), {"qdot": qdot, "etad": aba[1]},
+                              (Step("concat", "out", ("qdot", "etad")),),
+                              definitions=tuple(aba[0]))
     else:
         mass: list[tuple] = [((), dv.M_red)]  # (definitions, matrix): the first of the fewest
         bias: list[tuple] = [((), derived)]
@@ -223,6 +231,13 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     return KernelSpec("forward_dynamics", meaning, (q, eta, tau, p), blocks,
                       (*steps, Step("solve", "etad", ("Mr", "rhs"), spd=True),
                        Step("concat", "out", ("qdot", "etad"))), definitions=definitions)
+
+
+def solve_ops(m: int) -> int:
+    """About the operations of an unrolled LDL^T solve of m equations (m^3/3 + 2 m^2: the
+    factorization and the two substitutions), which a kernel's count of its blocks leaves
+    out: what the articulated-body algorithm, which solves as it goes, is weighed against."""
+    return m ** 3 // 3 + 2 * m * m
 
 
 def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:

@@ -217,6 +217,83 @@ class Recursion:
                 return True
         return self.floor
 
+    # -- articulated-body algorithm -----------------------------------------------------
+    def aba(self, qd: sp.Matrix, Q: sp.Matrix) -> sp.Matrix:
+        """q'' (size,) of a fixed-base tree without mimic joints (nu = q') under the
+        generalized forces Q, by the articulated-body algorithm (module docstring of
+        :func:`articulated`); O(n) definitions."""
+        named, zero6 = self.named, sp.zeros(6, 1)
+
+        def motion(ln: Link) -> sp.Matrix:  # S: (e, 0) revolute, (0, e) prismatic
+            return (sp.Matrix([*ln.e, 0, 0, 0]) if ln.kind != "prismatic"
+                    else sp.Matrix([0, 0, 0, *ln.e]))
+
+        def X(ln: Link) -> sp.Matrix:  # parent motion -> child motion, 6 x 6
+            Rt = ln.R.T
+            out = sp.zeros(6, 6)
+            out[:3, :3] = Rt
+            out[3:, 3:] = Rt
+            out[3:, :3] = -Rt * _skew(ln.d)
+            return out
+
+        def cross(m: sp.Matrix, k: sp.Matrix) -> sp.Matrix:  # motion x motion
+            w, v, w2, v2 = m[:3, 0], m[3:, 0], k[:3, 0], k[3:, 0]
+            return sp.Matrix([*w.cross(w2), *(w.cross(v2) + v.cross(w2))])
+
+        def cross_force(m: sp.Matrix, f: sp.Matrix) -> sp.Matrix:  # motion x* force
+            w, v, n, f3 = m[:3, 0], m[3:, 0], f[:3, 0], f[3:, 0]
+            return sp.Matrix([*(w.cross(n) + v.cross(f3)), *w.cross(f3)])
+
+        inertia: dict[str, sp.Matrix] = {}
+        for name in (self.tree.root, *(ln.child for ln in self.links)):
+            b = self.bodies.get(name)
+            if b is None:
+                inertia[name] = sp.zeros(6, 6)
+                continue
+            m, h = sp.sympify(b.mass), sp.sympify(b.mass) * sp.Matrix(b.com)
+            I_o = b.inertia_tensor + _moment(sp.Matrix(b.com), ZERO, m)
+            K = _skew(h)
+            inertia[name] = sp.Matrix(sp.BlockMatrix([[I_o, K], [-K, m * sp.eye(3)]]))
+        v = {self.tree.root: zero6}
+        c, IA, pA, Xs, Ss = {}, {}, {}, {}, {}
+        for name in inertia:
+            IA[name], pA[name] = inertia[name], zero6
+        for ln in self.links:
+            Xs[ln.child], Ss[ln.child] = X(ln), motion(ln)
+            vJ = Ss[ln.child] * qd[ln.dof] if ln.dof is not None else zero6
+            vi = named(Xs[ln.child] * v[ln.parent] + vJ)
+            v[ln.child] = vi
+            c[ln.child] = named(cross(vi, vJ))
+            pA[ln.child] = named(cross_force(vi, inertia[ln.child] * vi))
+        U, D, u = {}, {}, {}
+        for ln in reversed(self.links):
+            i = ln.child
+            IA[i], pA[i] = named.symmetric(IA[i]), named(pA[i])
+            if ln.dof is not None:
+                U[i] = named(IA[i] * Ss[i])
+                D[i] = named(sp.Matrix([Ss[i].dot(U[i])]))[0]
+                u[i] = named(sp.Matrix([Q[ln.dof] - Ss[i].dot(pA[i])]))[0]
+                Ia = IA[i] - U[i] * U[i].T / D[i]
+                pa = pA[i] + Ia * c[i] + U[i] * (u[i] / D[i])
+            else:
+                Ia, pa = IA[i], pA[i] + IA[i] * c[i]
+            if ln.parent == self.tree.root:
+                continue
+            Ia, pa = named.symmetric(Ia), named(pa)
+            IA[ln.parent] = IA[ln.parent] + Xs[i].T * Ia * Xs[i]
+            pA[ln.parent] = pA[ln.parent] + Xs[i].T * pa
+        g = self.gravity if self.gravity is not None else ZERO
+        a = {self.tree.root: sp.Matrix([0, 0, 0, *(-g)])}
+        qdd = [sp.S.Zero] * self.size
+        for ln in self.links:
+            i = ln.child
+            ai = named(Xs[i] * a[ln.parent] + c[i])
+            if ln.dof is not None:
+                qdd[ln.dof] = named(sp.Matrix([(u[i] - U[i].dot(ai)) / D[i]]))[0]
+                ai = ai + Ss[i] * qdd[ln.dof]
+            a[i] = ai
+        return sp.Matrix(qdd)
+
     # -- potential energy ---------------------------------------------------------------
     def potential_energy(self) -> sp.Expr:
         """U = -sum m g . (p_w + R_w c) over the bodies (world frames along the tree)."""
@@ -238,6 +315,10 @@ class Recursion:
                 continue
             U -= sp.sympify(b.mass) * self.gravity.dot(pw + Rw * sp.Matrix(b.com))
         return U
+
+
+def _skew(w) -> sp.Matrix:
+    return sp.Matrix([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
 
 
 def sandwich(J: sp.Matrix, M: sp.Matrix) -> sp.Matrix:
@@ -304,6 +385,29 @@ def bias_and_gravity(model: Model, S: sp.Matrix, prefix: str = "_ne") -> tuple[l
     rec = Recursion(model, named)
     J, Jd = rec.velocity_map(S, model.eta)
     return named.items, project(J, rec.rnea(J * model.eta, Jd, gravity=True))
+
+
+def articulated(model: Model, S: sp.Matrix, Q: sp.Matrix, prefix: str = "_ab"
+                ) -> tuple[list, sp.Matrix] | None:
+    """(definitions, eta') of the forward dynamics M' eta' = Q - V' - G' by the
+    articulated-body algorithm (Featherstone 2008, ch. 7.3), for a fixed-base tree without
+    mimic joints (eta = q'; else None), in spatial vectors at each frame's origin:
+
+        v_i = X_i v_p + s_i q_i',  c_i = v_i x s_i q_i',  p_i = v_i x* I_i v_i;
+        inward: U = I^A s, D = s . U, u = Q_i - s . p^A,
+            I^A_p += X^T (I^A - U U^T / D) X,  p^A_p += X^T (p^A + I^a c + U u / D);
+        outward from a_0 = (0, -g): a' = X a_p + c,  q_i'' = (u - U . a') / D,
+            a = a' + s q_i''.
+
+    X = [[R^T, 0], [-R^T [d]x, R^T]] (parent motion to child), I = [[I_o, [h]x],
+    [-[h]x, m 1]], s = (e, 0) revolute or (0, e) prismatic. O(n) definitions, against the
+    CRBA's O(n d) and the solve's O(n^3)."""
+    named = Definitions(prefix)
+    rec = Recursion(model, named)
+    if rec.floor or S != sp.eye(len(model.q)) or any(
+            j.mimic is not None for j in model.tree.joints):
+        return None
+    return named.items, rec.aba(model.eta, Q)
 
 
 def reduced_mass(model: Model, S: sp.Matrix, prefix: str = "_cr") -> tuple[list, sp.Matrix]:
