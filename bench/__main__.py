@@ -15,7 +15,10 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
    and emission in a fresh interpreter (wall and CPU seconds) against issue 18's limits;
    the canonical trig form's growth with the number of angles (bench/trig_form.py).
 3. The URDF robot (bench/urdf.py): the UR5 on the differential-drive base imported, derived
-   and emitted cold, and its C forward dynamics beside Pinocchio's ABA on the same URDF.
+   and emitted cold, and its C forward dynamics beside Pinocchio's ABA on the same URDF;
+   serial chains of 10/20/40 joints and example-robot-data's robots by their kinematic tree
+   (bench/tree.py: derive + emit seconds and forward-dynamics operations per joint, TIAGo's
+   C call against Pinocchio's ABA).
 4. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
    paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
 
@@ -682,6 +685,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"URDF robot {urdf.MODEL}: import, derivation, emission, C vs Pinocchio ...",
               flush=True)
         res["urdf"] = urdf.urdf_times(per_call, with_kanes=not args.quick)
+        from bench import tree
+
+        print("articulated robots by their kinematic tree (bench/tree.py) ...", flush=True)
+        res["tree"] = (tree.measure(per_call) if not args.quick else
+                       tree.measure(per_call, chains=(10,), robots=("tiago_no_hand",),
+                                    with_c=False))
         if not args.quick:
             print("scenarios ...", flush=True)
             res["scenarios"] = scenario_times(dvs, tmp, args.lambdify_all)
@@ -690,12 +699,13 @@ def main(argv: list[str] | None = None) -> int:
 
             res["sweep"] = sweep_throughput(out_dir=tmp / "sweep")
             res["closed_loop"] = closed_loop.measure()
-    res["targets"] = targets(res) + urdf.targets(res["urdf"])
+    res["targets"] = targets(res) + urdf.targets(res["urdf"]) + tree.targets(res["tree"])
     if "closed_loop" in res:
         res["targets"] += closed_loop.targets(res["closed_loop"], res.get("sweep"))
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "bench.json").write_text(json.dumps(res, indent=2, sort_keys=True, default=str))
-    md = markdown(res) + "\n".join(urdf.markdown(res["urdf"]))
+    md = (markdown(res) + "\n".join(urdf.markdown(res["urdf"])) + "\n"
+          + "\n".join(tree.markdown(res["tree"])))
     (args.out / "bench.md").write_text(md)
     print(md)
     print(f"wrote {args.out / 'bench.md'} and {args.out / 'bench.json'}")

@@ -4,7 +4,7 @@ same robot declared twice: once as a tree (one line per joint), once as bodies w
 positions and orientations this test multiplies out itself (homogeneous transforms,
 Rodrigues' formula). The tree has every joint type: a floor base (x, y, yaw), a revolute
 joint about a tilted axis behind a general origin, a prismatic joint, a fixed joint and a
-mimic joint (q = 2 q1 + 1/10); M, V, G, M', V', G' and U agree at random states to 1e-10.
+mimic joint (q = 2 q1 + pi/2); M, V, G, M', V', G' and U agree at random states to 1e-10.
 Origins are exact rational rotations (Pythagorean triples), so the expression route's
 canonical forms stay small.
 """
@@ -41,7 +41,7 @@ JOINTS = (
     TreeJoint("weld", "fixed", "slider", "tool", xyz=(R(1, 20), 0, R(1, 10)),
               rotation=turn(1, R(8, 17), R(15, 17))),
     TreeJoint("follow", "revolute", "tool", "fin", xyz=(0, 0.1, 0), axis=(1, 0, 0),
-              mimic=("tilt", 2, 0.1)),
+              mimic=("tilt", 2, sp.pi / 2)),
 )
 BODIES = (
     TreeBody("base", 5, (0.01, -0.02, 0.1), (0.3, 0.4, 0.5, 0.01, 0, 0.02)),
@@ -75,7 +75,7 @@ def model(as_tree: bool) -> Model:
                      tree=KinematicTree("floor", "base", BODIES, JOINTS, height=0.2))
     # the same robot as bodies: world frames multiplied out here, independently of the tree
     world = {"base": (rodrigues((0, 0, 1), q["yaw"]), sp.Matrix([q["x"], q["y"], 0.2]))}
-    theta = {"tilt": q["q1"], "slide": q["q2"], "follow": 2 * q["q1"] + sp.Rational(1, 10)}
+    theta = {"tilt": q["q1"], "slide": q["q2"], "follow": 2 * q["q1"] + sp.pi / 2}
     for j in JOINTS:
         R, p = world[j.parent]
         Ro = j.rotation if j.rotation is not None else sp.eye(3)
@@ -133,7 +133,7 @@ def test_the_tree_recursions_equal_the_expression_route_at_random_states():
 
 
 def test_a_mimic_joint_is_its_leader_projected():
-    """A mimic joint as its own coordinate, projected by q_f = 2 q1 + 1/10, q_f' = 2 q1':
+    """A mimic joint as its own coordinate, projected by q_f = 2 q1 + pi/2, q_f' = 2 q1':
     M'_mimic = P^T M_free P, V'_mimic = P^T V_free (P the 6 x 5 map), G likewise."""
     from derive.mechanics.tree.dynamics import tree_dynamics
     from derive.mechanics.tree.named import numeric
@@ -157,7 +157,7 @@ def test_a_mimic_joint_is_its_leader_projected():
     Pn = np.array(P.tolist(), float)
     for _ in range(5):
         q, qd = rng.uniform(-2, 2, 5), rng.uniform(-2, 2, 5)
-        qb = np.append(q, 2 * q[3] + 0.1)
+        qb = np.append(q, 2 * q[3] + np.pi / 2)
         got = np.array(fa(*q, *qd, 1.5, 9.81), float)
         ref = np.array(fb(*qb, *(Pn @ qd), 1.5, 9.81), float)
         Ma, Mb = got[:25].reshape(5, 5), ref[:36].reshape(6, 6)
