@@ -22,10 +22,6 @@ from derive.mechanics.tree import dynamics as tree_dynamics
 
 from .conftest import stored
 
-MODELS = ["ur5", "spatial_mm", "double_pendulum", "rolling_disc",
-          pytest.param("mobile_ur5", marks=pytest.mark.slow)]
-
-
 def _at_random_states(dv, exprs, k=6):
     mdl = dv.model
     args = [*mdl.q, *mdl.eta, *(p.symbol for p in mdl.params)]
@@ -44,7 +40,8 @@ def _composite(dv, over_tree: bool):
 
 
 @pytest.mark.parametrize("name, over_tree", [
-    *((name, False) for name in MODELS),
+    ("ur5", False), ("spatial_mm", False), ("double_pendulum", False),
+    ("rolling_disc", False), pytest.param("mobile_ur5", False, marks=pytest.mark.slow),
     ("ur5", True), ("double_pendulum", True),
     pytest.param("mobile_ur5", True, marks=pytest.mark.slow)])
 def test_composite_inertia_mass_matrix_equals_the_derived_one(name, over_tree):

@@ -25,10 +25,6 @@ from derive.spec import ROTATIONS
 
 from .conftest import stored
 
-MODELS = ["ur5", "spatial_mm", "double_pendulum", "rolling_disc",
-          pytest.param("mobile_ur5", marks=pytest.mark.slow)]
-
-
 def _numeric(dv, exprs):
     mdl = dv.model
     args = [*mdl.q, *mdl.eta, *(p.symbol for p in mdl.params)]
@@ -42,7 +38,8 @@ def _recursive_bias(dv, over_tree: bool):
 
 
 @pytest.mark.parametrize("name, over_tree", [
-    *((name, False) for name in MODELS),
+    ("ur5", False), ("spatial_mm", False), ("double_pendulum", False),
+    ("rolling_disc", False), pytest.param("mobile_ur5", False, marks=pytest.mark.slow),
     ("ur5", True), ("double_pendulum", True),
     pytest.param("mobile_ur5", True, marks=pytest.mark.slow)])
 def test_recursive_bias_equals_the_derived_v_and_g(name, over_tree):
