@@ -10,6 +10,13 @@ mechanics code); a template or printer change re-emits from the stored derivatio
     python -m derive --check         regenerate into a scratch folder, fail on any difference
     python -m derive --models DIR    model files from DIR instead of derive/models/
     python -m derive --out DIR       write the packages into DIR (default generated/)
+    python -m derive --timeout S     stop after S seconds (exit 124, nothing written)
+    python -m derive --replace       let a --models DIR model replace a package of another file
+
+Each stage of each model is printed on stderr as it starts and with its time as it ends
+(``derive: ur5: dynamics ...`` / ``derive: ur5: dynamics 12.3 s``), a stage expected to be
+long with its estimate (derive/progress.py). Ctrl-C (exit 130) or ``--timeout`` stops every
+worker at once; as nothing is written before every model is derived, nothing is half-written.
 
 ``--out`` follows the rules of ``runtime.sim --out`` (runtime/output.py): a new folder, an
 empty one or an earlier output of ``python -m derive`` (a generated ``__init__.py`` and model
@@ -21,27 +28,38 @@ fails on the way (disk full) is one line, exit 1, with the earlier packages inta
 A model kept outside the repository (``--models DIR``) lands in ``--out`` like any other
 (default the repository's ``generated/``); its manifest records its model file
 (``model_file``), so the runtime's stale check, ``make derive MODELS=DIR`` and the error
-messages know where it lives. Its C kernels are built right after it is written.
+messages know where it lives, and every file's header names that file and the command that
+regenerates the package. Its C kernels are built right after it is written. It never
+replaces a package derived from another model file (a repository model's of the same name
+above all) unless ``--replace`` is given: one line, exit 2, before anything is derived.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import filecmp
 import fnmatch
 import json
+import math
 import os
 import re
+import shlex
 import shutil
+import signal
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
-from derive.build import build_all
+from derive.build import Timeout, build_all
+from derive.derivation import CACHE, CacheError, check_cache
 from derive.emit.render import ROOT, environment, header
 from derive.errors import ModelError
-from derive.models import NAMES, discover
+from derive.models import FOLDER, NAMES, discover, source
+from derive.progress import remember
+from runtime.integrity import model_file
 from runtime.output import OutputError, check_destination, claim, probe_writable, write_error
 
 
@@ -166,21 +184,77 @@ def compare(a: Path, b: Path) -> list[str]:
     return diffs
 
 
-def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = None) -> int:
-    """Derive models (:func:`derive.build.build_all`), then write them all: a model error
-    leaves out/ untouched (exit 2, its one-line message)."""
-    results: dict[str, tuple[str, dict | None, str]] = {}
-    errors: list[str] = []
-    for name, result, exc in build_all(names, out, force, folder):
-        if isinstance(exc, ModelError):
-            errors.append(f"error: {exc}")
-        elif exc is not None:  # an engine bug: one line, not a traceback
-            errors.append(f"error: model '{name}': derivation failed: "
-                          f"{type(exc).__name__}: {exc}")
+def regenerate_command(name: str, folder: Path | None, out: Path) -> str:
+    """The command that regenerates package ``name`` as it is being written now (named in
+    every header and the report): ``make derive`` for a repository model in generated/,
+    else ``python -m derive`` with the same ``--models``, ``--model`` and ``--out``."""
+    outside = folder is not None and Path(folder).resolve() != FOLDER
+    here = Path(out).resolve() == (ROOT / "generated").resolve()
+    if not outside and here:
+        return "make derive"
+    words = ["python", "-m", "derive"]
+    if outside:
+        words += ["--models", str(Path(folder).resolve())]
+    words += ["--model", name]
+    if not here:
+        words += ["--out", str(Path(out).resolve())]
+    return shlex.join(words)
+
+
+def collisions(names: list[str], folder: Path | None, out: Path) -> list[str]:
+    """One line per model of ``--models DIR`` that would replace a package of ``out`` derived
+    from another model file (a repository model's above all: generated/wmr from another
+    wmr.py), which only ``--replace`` allows (issue 30)."""
+    if folder is None or Path(folder).resolve() == FOLDER:
+        return []
+    lines = []
+    repo = Path(out).resolve() == (ROOT / "generated").resolve()
+    for name in names:
+        mine = source(name, folder).resolve()
+        target = Path(out) / name
+        if repo and name in NAMES:
+            theirs = f"the repository's model derive/models/{name}.py"
+        elif (target / "manifest.json").is_file():
+            recorded = model_file(target)
+            if recorded is None:
+                theirs = f"the repository's model derive/models/{name}.py"
+            elif recorded.resolve() == mine:
+                continue
+            else:
+                theirs = str(recorded)
         else:
-            results[name] = result
-            if result[1] is None:
-                print(f"{name}: {result[2]}", flush=True)
+            continue
+        lines.append(f"error: --models {folder}: {name}.py would replace {target}/, derived "
+                     f"from {theirs}; rename the file and its name=, write it elsewhere with "
+                     "--out DIR, or pass --replace to replace it")
+    return lines
+
+
+def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = None,
+               command_out: Path | None = None, timeout: float | None = None,
+               build_c: bool = True) -> int:
+    """Derive models (:func:`derive.build.build_all`), then write them all: a model error
+    leaves out/ untouched (exit 2, its one-line message). ``command_out`` is the folder the
+    headers' regeneration command names (default ``out``; ``--check`` derives into a scratch
+    folder for ``--out``); past ``timeout`` seconds a :class:`derive.build.Timeout`."""
+    results: dict[str, tuple] = {}
+    errors: list[str] = []
+    target = out if command_out is None else command_out
+    command = {name: regenerate_command(name, folder, target) for name in names}
+    deadline = None if timeout is None else time.monotonic() + timeout
+    with _alarm(timeout if len(names) == 1 else None):
+        for name, result, exc in build_all(names, out, force, folder, command, deadline):
+            if isinstance(exc, ModelError):
+                errors.append(f"error: {exc}")
+            elif exc is not None:  # an engine bug: one line, not a traceback
+                errors.append(f"error: model '{name}': derivation failed: {exc}")
+            else:
+                results[name] = result
+                if result[1] is None:
+                    print(f"{name}: {result[2]}", flush=True)
+    for name, (_, files, _, timing) in sorted(results.items()):
+        if files is not None:
+            remember(CACHE, name, timing.get("size"), timing.get("stages", {}))
     if errors:
         print("\n".join(errors), file=sys.stderr)  # one line per failing model; none written
         return 2
@@ -188,18 +262,73 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
     _clean_temporaries(out)
     rebuild, fresh = [], []
     for name in names:
-        _, files, what = results[name]
+        _, files, what, _ = results[name]
         if files is not None:
             print(f"{name}: {what}", flush=True)
             if write_model(name, out, files):
                 rebuild.append(name)
             elif folder is not None:  # an external model: its C build follows its derivation
                 fresh.append(name)
-    if rebuild or fresh:  # the runtime's builder (no SymPy), one process per core
+    if build_c and (rebuild or fresh):  # the runtime's builder (no SymPy), one per core
         from runtime import cbuild
 
+        print(f"derive: C build of {', '.join(rebuild + fresh)} ...", file=sys.stderr,
+              flush=True)
+        t0 = time.perf_counter()
         cbuild.build_all(out, names=rebuild + fresh, force=True)
+        print(f"derive: C build {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
     return 0
+
+
+@contextlib.contextmanager
+def _alarm(seconds: float | None) -> Iterator[None]:
+    """Raise :class:`derive.build.Timeout` in this (main) thread after ``seconds`` (None:
+    never): the in-process derivation of one model stops wherever SymPy is."""
+    if seconds is None or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def ring(signum, frame):
+        raise Timeout
+
+    before = signal.signal(signal.SIGALRM, ring)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, before)
+
+
+def _positive_seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds > 0 "
+                                         "(e.g. --timeout 600)")
+    return value
+
+
+def check_compare(out: Path, fresh: Path, names: list[str], every: bool) -> list[str]:
+    """The differences between ``out`` and a fresh derivation of ``names``: their packages,
+    and when every model was derived (``every``) the package ``__init__.py`` and packages of
+    models that no longer exist."""
+    diffs = []
+    for name in names:
+        if not (out / name).is_dir():
+            diffs.append(f"{name}/: only in fresh derivation")
+            continue
+        diffs += [f"{name}/{d}" for d in compare(out / name, fresh / name)]
+    if every:
+        init = "__init__.py"
+        if not (out / init).is_file() or not filecmp.cmp(out / init, fresh / init,
+                                                          shallow=False):
+            diffs.append(f"{init}: content differs")
+        diffs += [f"{p.parent.name}/: only in generated"
+                  for p in sorted(out.glob("*/manifest.json")) if p.parent.name not in names]
+    return diffs
 
 
 def main(argv=None) -> int:
@@ -213,6 +342,12 @@ def main(argv=None) -> int:
                     help="derive even if inputs are unchanged (no stored derivation)")
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a scratch folder and compare with --out")
+    ap.add_argument("--replace", action="store_true",
+                    help="let a model of --models DIR replace a package of --out derived from "
+                         "another model file (a repository model's of the same name)")
+    ap.add_argument("--timeout", type=_positive_seconds, default=None, metavar="S",
+                    help="stop after S seconds of deriving and emitting (exit 124, nothing "
+                         "written)")
     args = ap.parse_args(argv)
     if args.models is not None and not args.models.is_dir():
         print(f"error: --models {args.models}: no such folder", file=sys.stderr)
@@ -228,24 +363,23 @@ def main(argv=None) -> int:
               "model is a file <name>.py in the models folder defining MODEL)", file=sys.stderr)
         return 2
     names = sorted(set(args.model or known))
-    if args.check:
-        with tempfile.TemporaryDirectory() as scratch:
-            fresh = Path(scratch)
-            if derive_all(names, fresh, force=True, folder=args.models):
-                return 2
-            write_package_init(fresh)
-            diffs = compare(args.out, fresh)
-        if diffs:
-            print("generated/ differs from a fresh derivation:\n  " + "\n  ".join(diffs)
-                  + "\nRun `make derive` and commit the result.", file=sys.stderr)
-            return 1
-        print("generated/ is up to date")
-        return 0
+    try:
+        check_cache()
+    except CacheError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if not args.replace and not args.check:
+        clash = collisions(names, args.models, args.out)
+        if clash:
+            print("\n".join(clash), file=sys.stderr)
+            return 2
     t0 = time.perf_counter()
     try:
+        if args.check:
+            return _check(args, names, every=not args.model)
         out = check_out(args.out)
         with claim(out, "--out"):
-            status = derive_all(names, out, args.force, args.models)
+            status = derive_all(names, out, args.force, args.models, timeout=args.timeout)
             if status:
                 return status
             write_package_init(out)
@@ -255,11 +389,35 @@ def main(argv=None) -> int:
     except OSError as exc:  # disk full, read-only on the way: the earlier packages are intact
         print(f"error: {write_error(exc, args.out)}", file=sys.stderr)
         return 1
+    except Timeout:
+        print(f"\nerror: --timeout {args.timeout:g} s reached before the derivation was done; "
+              "stopped, nothing written (give more time, or derive fewer models with "
+              "--model)", file=sys.stderr)
+        return 124
     except KeyboardInterrupt:
-        print("\ninterrupted: nothing more written (packages already replaced are complete)",
-              file=sys.stderr)
+        print("\ninterrupted: stopped, nothing more written (packages already replaced are "
+              "complete)", file=sys.stderr)
         return 130
     print(f"done in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+def _check(args, names: list[str], every: bool) -> int:
+    """``--check``: the named models (all by default) derived afresh into a scratch folder and
+    compared with ``--out``, package by package."""
+    with tempfile.TemporaryDirectory() as scratch:
+        fresh = Path(scratch)
+        if derive_all(names, fresh, force=True, folder=args.models, command_out=args.out,
+                      timeout=args.timeout, build_c=False):
+            return 2
+        if every:
+            write_package_init(fresh)
+        diffs = check_compare(args.out, fresh, names, every)
+    if diffs:
+        print(f"{args.out} differs from a fresh derivation:\n  " + "\n  ".join(diffs)
+              + "\nRun `make derive` and commit the result.", file=sys.stderr)
+        return 1
+    print(f"{args.out} is up to date ({', '.join(names)})")
     return 0
 
 

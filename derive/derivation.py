@@ -9,7 +9,6 @@ from __future__ import annotations
 import os
 import pickle
 import sys
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,6 +27,7 @@ from derive.mechanics import (
     trigform,
 )
 from derive.mechanics.planar import canon, trig_form
+from derive.progress import Progress
 from derive.spec import Model
 from runtime import integrity
 
@@ -67,11 +67,13 @@ class Derivation:
         return self.constraints.f if self.constraints is not None else sp.zeros(0, 1)
 
 
-def derive(model: Model, timings: dict | None = None) -> Derivation:
+def derive(model: Model, timings: dict | None = None,
+           progress: Progress | None = None) -> Derivation:
     """Derive everything the kernels and the report need, checking the model on the way.
 
     ``timings``, if given, receives the seconds of each stage: "checks" (declarations, A, S),
-    "dynamics" (M, V, E, M', V', T) and "outputs" (every family).
+    "dynamics" (M, V, E, M', V', T) and "outputs" (every family); ``progress``
+    (derive/progress.py) prints each stage as it starts and ends.
 
     M, V, M', V' come from polynomial arithmetic where the model is in the product form
     (derive/mechanics/polynomial_dynamics.py; a six-joint arm on wheels in seconds), else
@@ -79,14 +81,9 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
     body), or M' = M, V' = V when q' = eta (S = I). Both routes are checked against each
     other (tests/engine/test_polynomial_dynamics.py).
     """
-    clock = [time.perf_counter()]
-
-    def lap(stage: str) -> None:
-        now = time.perf_counter()
-        if timings is not None:
-            timings[stage] = now - clock[0]
-        clock[0] = now
-
+    prog = progress if progress is not None else Progress(model.name, out=lambda _: None)
+    lap = prog.begin
+    lap("checks", " (declarations, A, S)")
     checks.check_model(model)
     form = trigform.choose(model)
     with trig_form(form):
@@ -94,7 +91,7 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         A = rows.A
         S = constraints.null_space(model, A, rows.dependent)
         gram_det = constraints.check_null_space(model, A, S)
-        lap("checks")
+        lap("dynamics", " (M, V, M', V', G')")
         angular = spatial.angular_jacobians(model)
         ring = (polynomial_dynamics.dynamics(model, S, angular)
                 if form == "product" and polynomial_dynamics.applies(model) else None)
@@ -128,9 +125,11 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
             T = sp.factor_terms(trigform.compact_quadratic(sp.Matrix([T]), eta)[0])
             if G is not None:
                 G, G_red = G.applyfunc(trigform.compact), G_red.applyfunc(trigform.compact)
-        lap("dynamics")
+        lap("outputs", " (output families: Phi, det Phi, singular sets)")
         families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
-        lap("outputs")
+        prog.done()
+    if timings is not None:
+        timings.update({k: prog.record[k] for k in ("checks", "dynamics", "outputs")})
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families,
                       U, G, G_red, rows, form, angular)
 
@@ -151,47 +150,122 @@ def derivation_hash(model_name: str, folder: Path | None = None) -> str:
     return integrity.derivation_hash(ROOT, model_name, tool_versions(), folder)
 
 
+class CacheError(ValueError):
+    """The derivation store cannot be used (a file where its folder should be)."""
+
+
+def check_cache(store: Path | None = None) -> Path:
+    """The derivation store's folder (``store`` or :data:`CACHE`), or a one-line
+    :class:`CacheError` when it, or a folder above it, is something other than a folder."""
+    store = CACHE if store is None else Path(store)
+    for p in (store, *store.parents):
+        if p.exists() or p.is_symlink():
+            if not p.is_dir():
+                what = "a dangling symlink" if p.is_symlink() and not p.exists() else "a file"
+                raise CacheError(f"derivation store {store}: {p} is {what}, not a folder; "
+                                 "remove or rename it, or set NHGEN_DERIVE_CACHE to a folder")
+            break
+    return store
+
+
 def stored(name: str, cache: Path | None = None, refresh: bool = False,
-           folder: Path | None = None) -> Derivation:
+           folder: Path | None = None, progress: Progress | None = None) -> Derivation:
     """The derivation of model ``name``: loaded from the cache when its inputs are unchanged
-    (about a second for sympy's import and the unpickling), else (or with ``refresh``)
-    derived and stored. Each entry records its model name and derivation hash; one that does
-    not match what is asked for (a file copied under another name) is derived again, with a
-    note on stderr.
+    (under a second for a 13-coordinate robot, sympy's import apart: :func:`dumps`), else
+    (or with ``refresh``) derived and stored. Each entry records its model name and
+    derivation hash; one that does not match what is asked for (a file copied under another
+    name) is derived again, with a note on stderr. A store that is a file is a
+    :class:`CacheError` (:func:`check_cache`).
 
     ``folder`` is the models folder of a model kept outside the repository (what
-    ``python -m derive --models DIR`` was given): ``stored("my_robot", folder="~/robots")``.
+    ``python -m derive --models DIR`` was given): ``stored("my_robot", folder="~/robots")``;
+    ``progress`` (derive/progress.py) prints each stage.
 
         from derive.derivation import stored
         dv = stored("wmr"); dv.M_red, dv.families[0].decoupling, dv.families[0].det
     """
-    from derive.models import load
+    from derive.models import load, source
 
     folder = None if folder is None else Path(folder).expanduser()
-    store = CACHE if cache is None else Path(cache)
+    store = check_cache(cache)
+    prog = progress if progress is not None else Progress(name, out=lambda _: None)
     digest = derivation_hash(name, folder)
     path = store / f"{name}-{digest}.pickle"
     if path.is_file() and not refresh:
+        prog.begin("loading the stored derivation")
         dv, why = _load_entry(path, name, digest)
+        prog.done()
         if dv is not None:
             return dv
         print(f"derive: note: {path.name} in {store} {why}; deriving {name} again",
               file=sys.stderr)
-    dv = derive(load(name, folder))
-    store.mkdir(parents=True, exist_ok=True)
-    for old in store.glob(f"{name}-*.pickle"):
-        old.unlink(missing_ok=True)
-    data = pickle.dumps({"model": name, "derivation_hash": digest, "derivation": dv},
-                        protocol=pickle.HIGHEST_PROTOCOL)
+    prog.begin("importing", f" {_shown(source(name, folder))}")
+    model = load(name, folder)
+    prog.size = len(model.coordinates)
+    dv = derive(model, progress=prog)
+    prog.begin("storing the derivation")
+    # Unpickling re-evaluates (e.g. (r**2 + 2)/2 -> r**2/2 + 1): emit from the stored form
+    # in both cases so a fresh and a cached derivation give the same bytes; that form is
+    # stored as it is (dumps), so that loading it need not evaluate anything again.
+    dv = pickle.loads(pickle.dumps(dv, protocol=pickle.HIGHEST_PROTOCOL))
+    data = dumps({"model": name, "derivation_hash": digest, "derivation": dv})
+    try:
+        store.mkdir(parents=True, exist_ok=True)
+        for old in store.glob(f"{name}-*.pickle"):
+            old.unlink(missing_ok=True)
+    except OSError:
+        pass
     part = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
         part.write_bytes(data)
         os.replace(part, path)
     except OSError:  # a full or read-only cache only costs the next run a derivation
+        pass
+    finally:  # nothing half-written is left (Ctrl-C, --timeout)
         part.unlink(missing_ok=True)
-    # Unpickling re-evaluates (e.g. (r**2 + 2)/2 -> r**2/2 + 1): emit from the stored form
-    # in both cases so a fresh and a cached derivation give the same bytes.
-    return pickle.loads(data)["derivation"]
+    prog.done()
+    return dv
+
+
+def _shown(path: Path) -> str:
+    """A model file as the user knows it: relative to the repository when inside it."""
+    path = Path(path).resolve()
+    return path.relative_to(ROOT).as_posix() if path.is_relative_to(ROOT) else str(path)
+
+
+def _rebuilt(cls, args):
+    """A sum or product from its stored arguments as they are (already in canonical order):
+    no flattening, sorting or collecting again."""
+    return cls._from_args(args)
+
+
+def _unevaluated(cls, args):
+    """A power or function value from its stored arguments, not evaluated again."""
+    return cls(*args, evaluate=False)
+
+
+class _Pickler(pickle.Pickler):
+    def reducer_override(self, obj):
+        cls = type(obj)
+        if cls is sp.Add or cls is sp.Mul:
+            return _rebuilt, (cls, obj.args)
+        if cls is sp.Pow or (isinstance(obj, sp.Function) and cls.__module__.startswith(
+                "sympy.functions")):
+            return _unevaluated, (cls, obj.args)
+        return NotImplemented
+
+
+def dumps(obj) -> bytes:
+    """``pickle.dumps`` of an object holding SymPy expressions that loads them as they are:
+    sums, products, powers and function values are rebuilt from their arguments without
+    SymPy's evaluation (plain pickle calls ``Add(*args)``, which flattens, sorts and
+    collects once more: 25 s for TIAGo's derivation, under a second so). What loads is the
+    same tree as what was dumped (``==`` and the printed code alike)."""
+    import io
+
+    buf = io.BytesIO()
+    _Pickler(buf, protocol=pickle.HIGHEST_PROTOCOL).dump(obj)
+    return buf.getvalue()
 
 
 def _load_entry(path: Path, name: str, digest: str) -> tuple[Derivation | None, str]:

@@ -98,6 +98,8 @@ def _libraries() -> list[str]:
     return [] if os.name == "nt" else ["m"]
 
 
+#: Start of the reason :func:`build` gives when the extension cannot be written.
+CANNOT_WRITE = "C build not written: cannot write"
 #: Start of the reason :func:`build` gives when there is no C compiler at all.
 NO_COMPILER = "C build failed (no C compiler"
 
@@ -210,10 +212,14 @@ def build(model_dir: Path, force: bool = False, target: Path | None = None,
             first = first_error(log.read_text(errors="replace")) if log.is_file() else None
             detail = first or " ".join(str(exc).split())[:300]
             return None, f"C build failed ({type(exc).__name__}: {detail})"
-        dest.parent.mkdir(parents=True, exist_ok=True)
         part = dest.with_name(f".{dest.name}.{os.getpid()}.tmp")
-        shutil.copyfile(built, part)
-        os.replace(part, dest)  # atomic: a running process keeps the old inode
+        try:
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(built, part)
+            os.replace(part, dest)  # atomic: a running process keeps the old inode
+        except OSError as exc:
+            part.unlink(missing_ok=True)
+            return None, f"{CANNOT_WRITE} {dest} ({exc.strerror}); make {dest.parent} writable"
     return dest, "built"
 
 
@@ -262,7 +268,8 @@ def build_all(root: Path = GENERATED, names: list[str] | None = None, force: boo
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m runtime.cbuild``: exit status 1 if a build failed with a compiler present
-    (or ``--strict`` and any build failed), 0 when there is no compiler at all."""
+    (or ``--strict`` and any build failed), 0 when there is no compiler at all; 2 (one line,
+    nothing compiled) for a ``--model`` with no package or a folder it cannot write in."""
     ap = argparse.ArgumentParser(prog="python -m runtime.cbuild", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", action="append", help="model to build (repeatable)")
@@ -271,13 +278,47 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--root", type=Path, default=GENERATED,
                     help="folder of the model packages (default generated/)")
     args = ap.parse_args(argv)
+    if not model_dirs(args.root) and not args.model:
+        print(f"runtime.cbuild: no generated package with a kernels.c in {args.root}: nothing "
+              "to build (run make derive)", file=sys.stderr)
+        return 0
+    refused = _refusals(args.root, args.model, args.force)
+    if refused:
+        print(f"error: {refused}", file=sys.stderr)
+        return 2
     reasons: dict[str, str] = {}
     built = build_all(args.root, names=args.model, force=args.force, reasons=reasons)
     failed = [m for m, path in built.items() if path is None]
     hard = [m for m in failed if not reasons[m].startswith((NO_COMPILER, "cffi is not"))]
     for m in hard:
         print(f"error: {m}: {reasons[m]}", file=sys.stderr)
+    if any(reasons[m].startswith(CANNOT_WRITE) for m in hard):
+        return 2
     return 1 if hard or (args.strict and failed) else 0
+
+
+def _refusals(root: Path, names: list[str] | None, force: bool) -> str | None:
+    """Why ``python -m runtime.cbuild`` refuses before compiling anything (None: it may
+    build): a ``--model`` without a package under ``root``, or a package folder that a
+    build would have to write in and cannot."""
+    dirs = model_dirs(root)
+    known = [d.name for d in dirs]
+    unknown = sorted(set(names or ()) - set(known))
+    if unknown:
+        return (f"--model {', '.join(unknown)}: no generated package with a kernels.c in "
+                f"{root} (known: {', '.join(known) or 'none'}); derive it first "
+                f"(python -m derive --model {unknown[0]})")
+    from runtime.output import OutputError, probe_writable
+
+    for d in (d for d in dirs if names is None or d.name in names):
+        if force or built_hash(d) != source_hash(d):
+            try:
+                probe_writable(d, f"{d}")
+            except OutputError as exc:
+                return (f"{exc}: the C extension is built into the package folder; make it "
+                        "writable (or copy the packages elsewhere and build there with "
+                        "--root DIR)")
+    return None
 
 
 if __name__ == "__main__":

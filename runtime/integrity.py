@@ -20,6 +20,7 @@ import ast
 import hashlib
 import json
 import re
+import shlex
 from pathlib import Path
 
 __all__ = ["FILES", "derivation_hash", "file_problem", "inputs_hash", "model_file",
@@ -185,12 +186,21 @@ def model_file(model_dir: Path) -> Path | None:
 
 
 def rederive_command(model_dir: Path) -> str:
-    """The command that derives this package again: ``make derive`` for the repository's
-    models, ``python -m derive --models DIR --model NAME`` for an external one."""
+    """The command that derives this package again where it lies (what its headers say):
+    ``make derive`` for a repository model in the repository's generated/, else ``python -m
+    derive`` with ``--models DIR`` for an external one and ``--out`` for another folder."""
+    model_dir = Path(model_dir)
     external = model_file(model_dir)
-    if external is None:
+    here = model_dir.parent.resolve() == (_TREE / "generated").resolve()
+    if external is None and here:
         return "`make derive`"
-    return f"`python -m derive --models {external.parent} --model {Path(model_dir).name}`"
+    words = ["python", "-m", "derive"]
+    if external is not None:
+        words += ["--models", str(external.parent)]
+    words += ["--model", model_dir.name]
+    if not here:
+        words += ["--out", str(model_dir.parent.resolve())]
+    return f"`{shlex.join(words)}`"
 
 
 def stale(model_dir: Path) -> bool:

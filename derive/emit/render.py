@@ -21,6 +21,7 @@ from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_spec
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
+from derive.progress import Progress
 from derive.spec import Point
 from runtime import integrity
 
@@ -52,15 +53,25 @@ def inputs_hash(model_name: str, folder: Path | None = None) -> str:
     return integrity.inputs_hash(ROOT, model_name, tool_versions(), folder)
 
 
-def header(prefix: str, model_name: str, template: str, digest: str, body: str) -> str:
+def header(prefix: str, model_file: str, template: str, digest: str, body: str,
+           command: str = "make derive") -> str:
+    """The six header lines of a generated file: the command that regenerates it, its model
+    file (``derive/models/<name>.py`` or the outside file's path), template, tool versions,
+    inputs hash and the hash of its own content (runtime/integrity.py reads the last)."""
     content = hashlib.sha256(body.encode()).hexdigest()
-    lines = ["GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.",
-             f"model:    derive/models/{model_name}.py",
+    lines = [f"GENERATED FILE - DO NOT EDIT. Regenerate with `{command}`.",
+             f"model:    {model_file}",
              f"template: {template}",
              f"tools:    {tool_versions()}",
              f"inputs:   sha256:{digest}",
              f"content:  sha256:{content}"]
     return "".join(f"{prefix} {line}\n" for line in lines)
+
+
+def model_file(name: str, origin: Path | None = None) -> str:
+    """The model file as the headers and the report name it: ``derive/models/<name>.py``
+    (the repository's), else the outside file's absolute path."""
+    return f"derive/models/{name}.py" if origin is None else str(origin)
 
 
 @dataclass
@@ -282,23 +293,35 @@ def mass_params(mdl) -> list[str]:
     return [prm.name for prm in mdl.params if prm.symbol in used]
 
 
-def render_model(dv: Derivation, digest: str, origin: Path | None = None) -> dict[str, str]:
+def render_model(dv: Derivation, digest: str, origin: Path | None = None,
+                 progress: Progress | None = None, command: str = "make derive"
+                 ) -> dict[str, str]:
     """All files of ``generated/<model>/`` as {file name: text} (in the derivation's
     trigonometric form, derive/mechanics/trigform.py); ``origin``, the model file of a model
-    outside derive/models/, is recorded in the manifest (``model_file``)."""
+    outside derive/models/, is recorded in the manifest (``model_file``); ``command``, what
+    regenerates the package, is in every header (runtime/integrity.py's rederive_command
+    gives the same from where the package lies). The templates see both as ``model_file``
+    and ``regenerate_command``. ``progress`` (derive/progress.py) prints the stages:
+    kernels (CSE and factoring), report, files."""
+    prog = progress if progress is not None else Progress(dv.model.name, out=lambda _: None)
     with trig_form(getattr(dv, "trig_form", "fourier")):
-        return _render_model(dv, digest, origin)
+        return _render_model(dv, digest, origin, prog, command)
 
 
-def _render_model(dv: Derivation, digest: str, origin: Path | None = None) -> dict[str, str]:
+def _render_model(dv: Derivation, digest: str, origin: Path | None, prog: Progress,
+                  command: str) -> dict[str, str]:
+    prog.begin("kernels", " (forms, CSE, factoring)")
     env = environment()
     specs = kernel_specs(dv)
     name = dv.model.name
     cses = [cse_kernel(s, dv) for s in specs]
+    prog.begin("report", " (paper agreement, equations.tex)")
     agreement = paper.check(dv)
     man = manifest(dv, specs, digest, [int(c[-1]) for c in cses], agreement)
     if origin is not None:  # where the runtime's stale check and error messages find it
         man["model_file"] = str(origin)
+    report = latex.report(dv, agreement)
+    prog.begin("files", " (NumPy, C, LaTeX, manifest)")
     py, single, c = ([kernel_code(s, cse, printer, ldlt_from)
                       for s, cse in zip(specs, cses, strict=True)]
                      for printer, ldlt_from in ((numpy_code, PY_LDLT_FROM),
@@ -307,7 +330,8 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None = None) -> di
                "single_kernels": single, "bodies": [python_body(k) for k in py],
                "single_bodies": [python_body(k, hoist=True) for k in single],
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
-               "report": latex.report(dv, agreement), "stepper": law.stepper_context(man)}
+               "report": report, "stepper": law.stepper_context(man),
+               "model_file": model_file(name, origin), "regenerate_command": command}
     files = {}
     for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),
                           ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),
@@ -315,5 +339,7 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None = None) -> di
                           ("manifest.json.jinja", "manifest.json")):
         body = env.get_template(template).render(**context)
         prefix = COMMENT[Path(out).suffix]
-        files[out] = body if prefix is None else header(prefix, name, template, digest, body) + body
+        files[out] = body if prefix is None else header(
+            prefix, model_file(name, origin), template, digest, body, command) + body
+    prog.done()
     return files

@@ -2,10 +2,14 @@
 :class:`derive.spec.Model`) with ``name="<name>"``. The registry is the folder: a new file here
 is a new model (no list to edit). Shared parts live in ``derive/models/parts/``."""
 
+import contextlib
 import importlib
 import importlib.util
+import io
 import keyword
 import re
+import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 from derive.errors import ModelError
@@ -28,6 +32,18 @@ def source(name: str, folder: Path | None = None) -> Path:
     return (FOLDER if folder is None else Path(folder)) / f"{name}.py"
 
 
+@contextlib.contextmanager
+def _no_input() -> Iterator[None]:
+    """Standard input closed while a model file is imported: a file that asks for input
+    (``input()``) fails at once instead of waiting for an answer no one is asked for."""
+    saved = sys.stdin
+    sys.stdin = io.StringIO()
+    try:
+        yield
+    finally:
+        sys.stdin = saved
+
+
 def load(name: str, folder: Path | None = None):
     """The ``MODEL`` of ``derive/models/<name>.py`` (or ``<folder>/<name>.py``).
 
@@ -46,14 +62,19 @@ def load(name: str, folder: Path | None = None):
                          f"package generated/{name}/; rename the file to {fix}.py and set "
                          f"name={fix!r}")
     try:
-        if folder is None or Path(folder).resolve() == FOLDER:
-            module = importlib.import_module(f"derive.models.{name}")
-        else:  # a model file outside the package: imported by path
-            spec = importlib.util.spec_from_file_location(f"nhgen_model_{name}", path)
-            module = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(module)
+        with _no_input():
+            if folder is None or Path(folder).resolve() == FOLDER:
+                module = importlib.import_module(f"derive.models.{name}")
+            else:  # a model file outside the package: imported by path
+                spec = importlib.util.spec_from_file_location(f"nhgen_model_{name}", path)
+                module = importlib.util.module_from_spec(spec)
+                spec.loader.exec_module(module)
     except ModelError:
         raise
+    except SystemExit as exc:  # sys.exit(0) at import must not end the derivation with 0
+        raise ModelError(name, str(path), f"calls sys.exit({exc.code!r}) while it is imported; "
+                         "a model file defines MODEL and returns: remove the exit "
+                         "(guard script code with if __name__ == '__main__':)") from None
     except Exception as exc:  # noqa: BLE001 - a model file's own bug, reported in one line
         raise ModelError(name, str(path.name),
                          f"fails to import: {type(exc).__name__}: {exc}") from None

@@ -47,3 +47,29 @@ def test_stored_derivation_round_trips(tmp_path):
     assert stored("tractor_trailer", cache=tmp_path).V_red == dv.V_red  # loaded, same
     d1, th0, th1 = sp.symbols("d1 theta0 theta1", real=True)
     assert dv.families[1].det == sp.sin(th0 - th1) / d1
+
+
+def test_a_stored_derivation_loads_as_it_was_stored_without_evaluating(tmp_path,
+                                                                       monkeypatch):
+    """Plain pickle rebuilds every sum and product through Add(*args) / Mul(*args), which
+    sort and collect again (25 s for TIAGo); the store rebuilds them from their arguments as
+    they are: the same tree (srepr), and SymPy's flattening never runs while loading."""
+    dv = stored("spatial_mm", cache=tmp_path)
+    entry = next(tmp_path.glob("spatial_mm-*.pickle")).read_bytes()
+    calls = []
+    for cls in (sp.Add, sp.Mul):
+        real = cls.flatten.__func__
+
+        def counting(c, seq, real=real):
+            calls.append(c.__name__)
+            return real(c, seq)
+
+        monkeypatch.setattr(cls, "flatten", classmethod(counting))
+    loaded = pickle.loads(entry)["derivation"]
+    monkeypatch.undo()
+    assert calls == []
+    for name in ("M", "V", "S", "M_red", "V_red", "G_red", "kinetic_energy"):
+        assert sp.srepr(getattr(loaded, name)) == sp.srepr(getattr(dv, name)), name
+    assert sp.srepr(loaded.families[0].det) == sp.srepr(dv.families[0].det)
+    # the loaded tree is a valid expression: evaluating it again changes nothing
+    assert sp.expand(loaded.M_red - dv.M_red) == sp.zeros(*dv.M_red.shape)

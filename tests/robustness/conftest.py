@@ -104,11 +104,11 @@ NO_CC = {"CC": "nhgen-test-no-such-cc"}
 
 
 def error_line(proc: subprocess.CompletedProcess) -> str:
-    """The one ``error: ...`` line of a failed CLI run (notes and warnings aside); no
-    traceback."""
+    """The one ``error: ...`` line of a failed CLI run (notes, warnings and derive's progress
+    lines aside); no traceback."""
     assert "Traceback" not in proc.stderr, proc.stderr
     lines = [ln for ln in proc.stderr.splitlines()
-             if ln.strip() and not ln.startswith(("nhgen: ", "warning: ", "derive: note"))]
+             if ln.strip() and not ln.startswith(("nhgen: ", "warning: ", "derive: "))]
     assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
     return lines[0]
 

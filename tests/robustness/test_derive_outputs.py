@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 
@@ -31,6 +32,12 @@ def earlier(tmp_path_factory):
     proc = derive_cli(["--models", str(models), "--out", str(out)], base)
     assert proc.returncode == 0, proc.stderr
     return models, out
+
+
+def without_command(files: dict[str, bytes]) -> dict[str, bytes]:
+    """The files with the first header line (the command that regenerates them) left out."""
+    return {k: re.sub(rb"^(..?) GENERATED FILE - DO NOT EDIT. Regenerate with .*\n", b"", v)
+            for k, v in files.items()}
 
 
 def listing(folder):
@@ -87,7 +94,9 @@ def test_a_symlink_to_an_earlier_result_is_followed_not_replaced(tmp_path, earli
     proc = derive_cli(["--models", str(models), "--out", str(link)], tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert link.is_symlink() and link.resolve() == real.resolve()
-    assert snapshot(real) == snapshot(out)  # the package written again, byte for byte
+    # the package written again, byte for byte but the command in its headers (its --out)
+    assert without_command(snapshot(real)) == without_command(snapshot(out))
+    assert f"--out {real.resolve()}`." in (real / "cart" / "kernels.py").read_text()
     assert listing(tmp_path) == ["L", "real"] and not [p for p in real.iterdir()
                                                       if p.name.startswith(".")]
 
@@ -132,8 +141,8 @@ def test_a_full_disk_is_one_line_and_the_earlier_package_stays(tmp_path, earlier
         (models.parent / "models_m3").mkdir(exist_ok=True)
         cart(models.parent / "models_m3", m="3.0")  # other inputs: the package is replaced
         before = snapshot(disk)
-        proc = derive_cli(["--models", str(models.parent / "models_m3"), "--out", str(dest)],
-                          tmp_path)
+        proc = derive_cli(["--models", str(models.parent / "models_m3"), "--out", str(dest),
+                           "--replace"], tmp_path)  # (another cart.py: asked to replace)
         assert proc.returncode == 1, proc.stderr
         assert "No space left on device" in error_line(proc)
         assert snapshot(disk) == before and listing(dest) == ["__init__.py", "cart"]
@@ -240,9 +249,9 @@ def test_a_cache_entry_copied_under_another_name_is_derived_again(tmp_path, monk
     calls = []
     real = derivation.derive
 
-    def counting(model, timings=None):
+    def counting(model, timings=None, progress=None):
         calls.append(model.name)
-        return real(model, timings)
+        return real(model, timings, progress)
 
     monkeypatch.setattr(derivation, "derive", counting)
     dv = derivation.stored("tractor_trailer", cache=cache)
@@ -267,7 +276,8 @@ def test_an_external_package_records_its_model_file_and_goes_stale_when_edited(
     assert proc.returncode == 0, proc.stderr
     man = json.loads((out / "cart" / "manifest.json").read_text())
     assert man["model_file"] == str((models / "cart.py").resolve())
-    command = f"`python -m derive --models {models.resolve()} --model cart`"
+    command = (f"`python -m derive --models {models.resolve()} --model cart --out "
+               f"{out.resolve()}`")
     assert integrity.rederive_command(out / "cart") == command
     assert not integrity.stale(out / "cart")
     cart(models, m="2.5")  # the user edits the mass
