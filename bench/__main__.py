@@ -19,9 +19,15 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
 4. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
    paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
 
+5. Derivation against emission (bench/emission.py): per model, in a fresh interpreter, the
+   derivation's and the emission's stages in CPU seconds, loading the stored derivation and
+   the C build; targets: emission and C build <= 2x derivation, stored() <= 2 s
+   (``--emission`` alone, ``--chains 4 8`` adding URDF serial chains).
+
 A peer that is not installed or does not build is listed as "unavailable (reason)".
 
     python -m bench [--models wmr ddmm] [--n 100000] [--quick] [--out out/bench]
+    python -m bench --emission [--models wmr ur5] [--chains 4 8]
 """
 
 from __future__ import annotations
@@ -573,6 +579,22 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
     return out
 
 
+def _emission_only(models: list[str] | None, chains: list[int], out: Path) -> int:
+    from bench import emission
+    from derive.models import NAMES
+
+    res = emission.measure_all(models or list(NAMES), chains)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "emission.json").write_text(json.dumps(res, indent=2, sort_keys=True))
+    rows = emission.targets(res)
+    md = "\n".join(emission.markdown(res) + ["| target | measured | met |", "|---|---|---|"]
+                   + [f"| {t['target']} | {t['measured']} | {'yes' if t['met'] else 'no'} |"
+                      for t in rows]) + "\n"
+    (out / "emission.md").write_text(md)
+    print(md)
+    return 0
+
+
 def _closed_loop_only(out: Path) -> int:
     """``python -m bench --closed-loop``: issue 20's Speed rows with the sweep, nothing else."""
     from bench.sweep import sweep_throughput
@@ -628,6 +650,10 @@ def main(argv: list[str] | None = None) -> int:
                     help="only the closed-loop rows (issue 20's Speed table) and the estimates")
     ap.add_argument("--numpy-kernels", action="store_true",
                     help="only the NumPy kernels against lambdify(cse=True) (issue 20 item 5)")
+    ap.add_argument("--emission", action="store_true",
+                    help="only derivation against emission per model (bench/emission.py)")
+    ap.add_argument("--chains", nargs="*", type=int, default=[],
+                    help="with --emission: also URDF serial chains of these joint counts")
     ap.add_argument("--lambdify-all", action="store_true",
                     help="run every path-following scenario on lambdify kernels (not only fig5)")
     args = ap.parse_args(argv)
@@ -636,6 +662,8 @@ def main(argv: list[str] | None = None) -> int:
         return _closed_loop_only(args.out)
     if args.numpy_kernels:
         return _numpy_kernels_only(args.models, args.n, args.out)
+    if args.emission:
+        return _emission_only(args.models, args.chains, args.out)
     from bench import urdf
     from derive.derivation import derive
     from derive.models import NAMES, load
@@ -664,6 +692,10 @@ def main(argv: list[str] | None = None) -> int:
             res["derive_cpu"][m] = derive_cpu(m)
             print(f"{m}: derive + emit (fresh interpreter) {res['derive_cpu'][m]['wall_s']:.2f}"
                   f" s wall, {res['derive_cpu'][m]['cpu_s']:.2f} s CPU", flush=True)
+        from bench import emission
+
+        print("derivation against emission (fresh interpreter per model) ...", flush=True)
+        res["emission"] = emission.measure_all(models)
         res["engine"] = {}
         for m in models:
             res["engine"][m] = engine_times(m)
@@ -690,12 +722,16 @@ def main(argv: list[str] | None = None) -> int:
 
             res["sweep"] = sweep_throughput(out_dir=tmp / "sweep")
             res["closed_loop"] = closed_loop.measure()
-    res["targets"] = targets(res) + urdf.targets(res["urdf"])
+    from bench import emission
+
+    res["targets"] = targets(res) + urdf.targets(res["urdf"]) + emission.targets(
+        res.get("emission", {}))
     if "closed_loop" in res:
         res["targets"] += closed_loop.targets(res["closed_loop"], res.get("sweep"))
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "bench.json").write_text(json.dumps(res, indent=2, sort_keys=True, default=str))
-    md = markdown(res) + "\n".join(urdf.markdown(res["urdf"]))
+    md = markdown(res) + "\n".join(urdf.markdown(res["urdf"])
+                                   + emission.markdown(res.get("emission", {})))
     (args.out / "bench.md").write_text(md)
     print(md)
     print(f"wrote {args.out / 'bench.md'} and {args.out / 'bench.json'}")

@@ -25,6 +25,7 @@ import sympy as sp
 __all__ = ["factored", "topological"]
 
 ROUNDS = 4  # of factoring and CSE, while the operations decrease
+_KEYS = ("sort keys",)  # where _factor's memo keeps the sort keys of the factors
 
 
 def _factors(term: sp.Expr) -> dict[sp.Expr, int]:
@@ -39,10 +40,15 @@ def _factors(term: sp.Expr) -> dict[sp.Expr, int]:
     return out
 
 
-def _factor_sum(terms: list[sp.Expr]) -> sp.Expr:
+def _factor_sum(terms: list[sp.Expr], table: list[dict] | None = None,
+                keys: dict | None = None) -> sp.Expr:
     """The sum of ``terms`` (themselves factored), its most shared factor taken out, again
-    and again (module docstring)."""
-    table = [_factors(t) for t in terms]
+    and again (module docstring). ``table``: the terms' :func:`_factors`, carried down the
+    recursion (a term's factors less the one taken out are its quotient's: no new product
+    is read again); ``keys``: the factors' sort keys met so far (SymPy's own cache of them
+    holds a thousand)."""
+    table = [_factors(t) for t in terms] if table is None else table
+    keys = {} if keys is None else keys
     counts: dict[sp.Expr, int] = {}
     for fs in table:
         for base in fs:
@@ -50,29 +56,82 @@ def _factor_sum(terms: list[sp.Expr]) -> sp.Expr:
     best = max(counts.values(), default=0)
     if best < 2:
         return sp.Add(*terms)
-    base = min((b for b, n in counts.items() if n == best), key=sp.default_sort_key)
-    inner = [t / base for t, fs in zip(terms, table, strict=True) if base in fs]
-    rest = [t for t, fs in zip(terms, table, strict=True) if base not in fs]
+    tied = [b for b, n in counts.items() if n == best]
+    for b in tied:
+        if b not in keys:
+            keys[b] = sp.default_sort_key(b)
+    base = min(tied, key=keys.__getitem__)
+    inner, inner_table, rest, rest_table = [], [], [], []
+    for t, fs in zip(terms, table, strict=True):
+        if base in fs:
+            q = _quotient(t, base, fs[base])
+            if q is None:  # SymPy's own quotient (it may distribute a number over a sum)
+                q = t / base
+                inner_table.append(_factors(q))
+            else:
+                inner_table.append({b: e - (b == base) for b, e in fs.items()
+                                    if b != base or e > 1})
+            inner.append(q)
+        else:
+            rest.append(t)
+            rest_table.append(fs)
     sign = 1
     if all(t.could_extract_minus_sign() for t in inner):  # -b*(x + y), printed as a subtraction
-        inner, sign = [-t for t in inner], -1
-    bracket = _factor_sum(inner)
+        negated = [_negated(t) for t in inner]
+        inner_table = [fs if n is not None else _factors(-t)
+                       for t, n, fs in zip(inner, negated, inner_table, strict=True)]
+        inner = [n if n is not None else -t for t, n in zip(inner, negated, strict=True)]
+        sign = -1
+    bracket = _factor_sum(inner, inner_table, keys)
     if bracket.is_Add:  # b*(2*x + 2*y) -> 2*b*(x + y)
         content, bracket = bracket.primitive()
         head = sp.Mul(sign * content, base, bracket)
     else:
         head = sign * base * bracket
-    return sp.Add(head, _factor_sum(rest)) if rest else head
+    return sp.Add(head, _factor_sum(rest, rest_table, keys)) if rest else head
+
+
+def _quotient(term: sp.Expr, base: sp.Expr, exp: int) -> sp.Expr | None:
+    """``term / base`` for ``base`` a factor of the product ``term`` with exponent 1: the
+    product less that factor, as SymPy builds it (its other factors are in canonical order
+    already), without SymPy building it from scratch; None where that is not certain."""
+    if exp == 1 and term.is_Mul:
+        args = [a for a in term.args if a != base]
+        if len(args) == len(term.args) - 1 and _plain(args):
+            return args[0] if len(args) == 1 else sp.Mul._from_args(args)
+    return None
+
+
+def _negated(term: sp.Expr) -> sp.Expr | None:
+    """``-term`` of a product with a negative coefficient, as :func:`_quotient` builds it
+    (None where that is not certain)."""
+    if term.is_Mul and term.args[0].is_Number:
+        c = -term.args[0]
+        args = list(term.args[1:]) if c == 1 else [c, *term.args[1:]]
+        if _plain(args):
+            return args[0] if len(args) == 1 else sp.Mul._from_args(args)
+    return None
+
+
+def _plain(args: list) -> bool:
+    """Factors that SymPy's product keeps as they are: not a number times a single sum (which
+    it would distribute), not empty."""
+    if not args:
+        return False
+    rest = [a for a in args if not a.is_Number]
+    return not (len(rest) == 1 and rest[0].is_Add and len(args) == 2)
 
 
 def _factor(expr: sp.Expr, memo: dict) -> sp.Expr:
-    """``expr`` with every sum in it factored, innermost first."""
+    """``expr`` with every sum in it factored, innermost first (``memo``: expressions done,
+    and under the key ``_KEYS`` the sort keys of :func:`_factor_sum`)."""
     if expr.is_Atom:
         return expr
     if expr in memo:
         return memo[expr]
     args = [_factor(a, memo) for a in expr.args]
-    out = _factor_sum(list(sp.Add.make_args(sp.Add(*args)))) if expr.is_Add else (
+    out = _factor_sum(list(sp.Add.make_args(sp.Add(*args))), None,
+                      memo.setdefault(_KEYS, {})) if expr.is_Add else (
         expr.func(*args) if args != list(expr.args) else expr)
     memo[expr] = out
     return out
@@ -136,8 +195,9 @@ def factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Exp
     temporaries continue the ``_tmp<i>`` numbering, each placed before the first assignment
     that reads it. A temporary that became a copy of another is dropped."""
     best, ops = (replacements, list(reduced)), _ops(replacements, reduced)
+    memo: dict = {}  # _factor is a function of its expression alone: shared by every round
     for _ in range(ROUNDS):  # a factored sum read as a whole can share a factor again
-        got, fewest = min(((t, _ops(*t)) for t in (_factored(*best, inline)
+        got, fewest = min(((t, _ops(*t)) for t in (_factored(*best, inline, memo)
                                                    for inline in (False, True))),
                           key=lambda t: t[1])  # the first of the fewest
         if fewest >= ops:
@@ -147,8 +207,8 @@ def factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Exp
 
 
 def _factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Expr],
-              inline: bool) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
-    memo: dict = {}
+              inline: bool, memo: dict
+              ) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
     if inline:
         replacements, reduced = _monomials_inlined(replacements, reduced)
     values = [_factor(sp.sympify(v), memo) for _, v in replacements]
