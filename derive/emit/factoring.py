@@ -25,6 +25,11 @@ import sympy as sp
 __all__ = ["factored", "topological"]
 
 ROUNDS = 4  # of factoring and CSE, while the operations decrease
+#: The budget: a kernel of more operations than this after its CSE gets one round. The first
+#: round takes most of what factoring gains (a 5-joint chain's forward dynamics 3938 -> 1341
+#: operations; four rounds, 1222) and every round is a CSE of the whole kernel, twice. No
+#: kernel of the repository's models comes near it (the largest, mobile_ur5's, about 3,500).
+ROUND_BUDGET = 10_000
 _KEYS = ("sort keys",)  # where _factor's memo keeps the sort keys of the factors
 
 
@@ -191,12 +196,14 @@ def topological(items: list[tuple[sp.Symbol, sp.Expr]], rank: list, entries: lis
 def factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Expr]
              ) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[sp.Expr]]:
     """(replacements, reduced) of a CSE with every sum factored (module docstring) and CSE'd
-    again, where that takes fewer operations (SymPy's count_ops), else as given; the new
+    again, where that takes fewer operations (SymPy's count_ops), else as given (up to
+    :data:`ROUNDS` rounds, one beyond :data:`ROUND_BUDGET` operations); the new
     temporaries continue the ``_tmp<i>`` numbering, each placed before the first assignment
     that reads it. A temporary that became a copy of another is dropped."""
     best, ops = (replacements, list(reduced)), _ops(replacements, reduced)
     memo: dict = {}  # _factor is a function of its expression alone: shared by every round
-    for _ in range(ROUNDS):  # a factored sum read as a whole can share a factor again
+    for _ in range(ROUNDS if ops <= ROUND_BUDGET else 1):  # a factored sum read as a whole
+        # can share a factor again
         got, fewest = min(((t, _ops(*t)) for t in (_factored(*best, inline, memo)
                                                    for inline in (False, True))),
                           key=lambda t: t[1])  # the first of the fewest

@@ -7,6 +7,7 @@ template, tool versions, the inputs hash and the hash of its own content.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 from dataclasses import dataclass
@@ -175,18 +176,27 @@ def _adjugate_code(n: int, cols: int, printer) -> dict:
     No pivoting is needed and the only failure is det A = 0, which the runtime monitors before
     solving. Its size grows like n! (an 8 x 8 adjugate takes minutes to CSE): small A only.
     """
-    A = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"_a{i}_{j}"))
-    B = sp.Matrix(n, cols, lambda i, j: sp.Symbol(f"_b{i}_{j}"))
-    adj = A.adjugate()
-    det_expr = sum(A[0, j] * adj[j, 0] for j in range(n))  # shares the cofactors of adj
-    repl, (det_expr, *entries) = sp.cse([det_expr, *(adj * B)],
-                                        symbols=sp.numbered_symbols("_s"), order="canonical")
+    repl, det_expr, entries = _adjugate(n, cols)
     # the template binds _det = det, _inv = 1/_det after the temporaries; X = (adj B) _inv
     return {"n": n, "cols": cols, "method": "adjugate over determinant",
             "det": printer(det_expr),
             "solve_temps": [(s.name, printer(v)) for s, v in repl],
             "solve_entries": [(i, j, printer(entries[i * cols + j] * sp.Symbol("_inv")))
                               for i in range(n) for j in range(cols)]}
+
+
+@functools.cache
+def _adjugate(n: int, cols: int) -> tuple[list, sp.Expr, list]:
+    """(CSE temporaries, det A, entries of adj(A) B) over the entry symbols, for
+    :func:`_adjugate_code`: the same for every kernel and printer of a given size, so made
+    once (a 5 x 5 one was most of spatial_mm's emission, made 18 times)."""
+    A = sp.Matrix(n, n, lambda i, j: sp.Symbol(f"_a{i}_{j}"))
+    B = sp.Matrix(n, cols, lambda i, j: sp.Symbol(f"_b{i}_{j}"))
+    adj = A.adjugate()
+    det_expr = sum(A[0, j] * adj[j, 0] for j in range(n))  # shares the cofactors of adj
+    repl, (det_expr, *entries) = sp.cse([det_expr, *(adj * B)],
+                                        symbols=sp.numbered_symbols("_s"), order="canonical")
+    return repl, det_expr, entries
 
 
 def _ldlt_code(n: int, cols: int, printer) -> dict:
