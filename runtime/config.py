@@ -38,6 +38,7 @@ __all__ = [
     "check_value",
     "check_params",
     "check_bound",
+    "check_body",
     "dotted",
 ]
 
@@ -363,3 +364,85 @@ def check_params(
         p[names.index(key)] = check_value(
             dotted(where, key), value, Field(float, bound=bounds.get(key, "any")))
     return p
+
+
+#: M' counts as positive definite when its smallest eigenvalue exceeds this fraction of its
+#: largest (a body that is physically possible keeps it far above: the models' smallest
+#: ratio at their named configurations is ~1e-6; round-off of a singular M' is ~1e-16).
+PD_RATIO = 1e-12
+
+
+#: (model, backend, parameter bytes) whose M' passed at the named configurations.
+_NAMED_OK: set[tuple[str, str, bytes]] = set()
+
+
+def _reduced_mass_problem(K: ModuleType, p: np.ndarray, q: np.ndarray) -> str | None:
+    """Why M'(q) = S^T M S is not positive definite (None if it is): not finite, or its
+    smallest eigenvalue at most :data:`PD_RATIO` times its largest."""
+    with np.errstate(all="ignore"):
+        Mr = np.asarray(K.reduced_mass_matrix(np.ascontiguousarray(q, dtype=float),
+                                              np.ascontiguousarray(p, dtype=float)), float)
+    if not np.all(np.isfinite(Mr)):
+        return "is not finite"
+    ev = np.linalg.eigvalsh(0.5 * (Mr + Mr.T))
+    if ev[0] > PD_RATIO * max(abs(ev[-1]), 1e-300):
+        return None
+    return f"has eigenvalue {ev[0]:.3g}" if ev[0] < 0 else \
+        f"is singular (smallest eigenvalue {ev[0]:.3g} of largest {ev[-1]:.3g})"
+
+
+def check_body(
+    K: ModuleType,
+    p: np.ndarray,
+    where: str,
+    values: Mapping[str, Any] | None,
+    start: np.ndarray | None = None,
+    manifest: Mapping[str, Any] | None = None,
+) -> None:
+    """Refuse parameters that make the body impossible: the reduced mass matrix
+    M'(q) = S^T M(q) S of the generated kernels (``reduced_mass_matrix``) must be positive
+    definite (kinetic energy eta^T M' eta / 2 > 0 for every motion) at the scenario's start
+    posture ``start`` and at the model's named configurations (``manifest["configurations"]``).
+
+    Checked numerically; the model file's defaults are checked by derive, so a failure names
+    the scenario's overrides ``values`` at fault: those that, set back to their default alone,
+    make M' positive definite again (all of them if none does).
+
+    Raises
+    ------
+    ScenarioError
+        One line: the parameter(s) and values, where M' fails, and the fix.
+    """
+    if not hasattr(K, "reduced_mass_matrix"):
+        return
+    places: list[tuple[str, np.ndarray]] = []
+    if start is not None:
+        places.append(("at the scenario's start", np.asarray(start, float)))
+    named = (getattr(K, "MODEL", ""), getattr(K, "BACKEND", ""), np.asarray(p, float).tobytes())
+    if named not in _NAMED_OK:  # a sweep builds thousands of setups with a few parameter sets
+        for name, q in ((manifest or {}).get("configurations") or {}).items():
+            q = np.asarray(q, float)
+            if q.shape == (len(K.COORDINATES),):
+                places.append((f"at the model's configuration {name!r}", q))
+    for label, q in places:
+        why = _reduced_mass_problem(K, p, q)
+        if why is None:
+            continue
+        names = tuple(K.PARAMS)
+        given = [k for k in (values or {}) if k in names]
+        defaults = np.asarray(K.DEFAULTS, float)
+        culprits = []
+        for key in given:
+            trial = np.array(p, float)
+            trial[names.index(key)] = defaults[names.index(key)]
+            if _reduced_mass_problem(K, trial, q) is None:
+                culprits.append(key)
+        blamed = culprits or given
+        what = (", ".join(f"{dotted(where, k)} = {float(p[names.index(k)]):g}" for k in blamed)
+                if blamed else f"{where} (the model's defaults)")
+        raise ScenarioError(
+            f"{what}: not a physical body: the reduced mass matrix M' {why} {label} (it must "
+            "be positive definite: positive masses, inertia tensors positive definite with "
+            "each principal moment at most the sum of the other two); change "
+            + ("this value" if len(blamed) == 1 else "these values"))
+    _NAMED_OK.add(named)

@@ -33,8 +33,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
 
-__all__ = ["MAX_SECONDS", "MEMORY_BUDGET", "Estimate", "calibrate", "estimate_run",
-           "estimate_sweep", "load_ratio", "record_every"]
+__all__ = ["MAX_SECONDS", "MEMORY_BUDGET", "Estimate", "calibrate", "calibrate_sweep",
+           "estimate_run", "estimate_sweep", "load_ratio", "ordinal", "parallel", "record_every",
+           "size_text", "startup_seconds"]
 
 #: Wall-clock seconds of one control step (scalar runs), by integrator kind; rounded up.
 STEP_SECONDS = {"rk4": 1.0e-4, "solve_ivp": 3.0e-3}
@@ -42,6 +43,15 @@ STEP_SECONDS = {"rk4": 1.0e-4, "solve_ivp": 3.0e-3}
 SUBSTEP_SECONDS = 1.0e-5
 #: Seconds per run and control step of a batched sweep chunk (C kernels; NumPy ~3x).
 RUN_STEP_SECONDS = {"c": 4.0e-7, "numpy": 1.2e-6}
+#: Seconds per run of a sweep besides its steps: its scenario built and checked (~1.2 ms)
+#: and its row written, rounded up.
+RUN_SECONDS = 2.0e-3
+#: Seconds to start a local cluster and to close it, and per worker process (each imports
+#: NumPy, the runtime and the kernels before its first chunk): measured on the reference
+#: machine under load, 4.3 s to start 2 worker processes and 7.2 s for 4, 1.6 s for their
+#: first chunk, 0.6-2.2 s to close; worker threads share this process's imports.
+CLUSTER_SECONDS = 3.0
+WORKER_SECONDS = {"processes": 2.0, "threads": 0.3}
 #: Bytes held per recorded sample (state, input, diagnostics, controller memory), rounded up.
 SAMPLE_BYTES = 2048
 #: Default memory budget of the recorded trajectory [bytes].
@@ -68,7 +78,7 @@ class Estimate:
         runs = f"{self.runs:,} runs x " if self.runs > 1 else ""
         when = (f"{_duration(self.spread[0])} to {_duration(self.spread[1])} estimated "
                 "(machine loaded)" if self.spread else f"~{_duration(self.seconds)} estimated")
-        return (f"{runs}{_count(self.steps)} control steps, ~{_bytes(self.memory)} memory, "
+        return (f"{runs}{_count(self.steps)} control steps, ~{size_text(self.memory)} memory, "
                 f"{when}")
 
     def refusal(self, force_flag: str = "--force") -> str | None:
@@ -84,11 +94,18 @@ def _count(n: float) -> str:
     return f"{n:,.0f}" if n < 1e9 else f"{n:.3g}".replace("e+0", "e").replace("e+", "e")
 
 
-def _bytes(b: float) -> str:
+def size_text(b: float) -> str:
+    """A byte count as text: ``32.8 kB``, ``1.07 GB``."""
     for unit, size in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
         if b >= size:
             return f"{b / size:.3g} {unit}"
     return f"{b:.0f} B"
+
+
+def ordinal(k: int) -> str:
+    """``1st``, ``2nd``, ``3rd``, ``4th``, ..., ``11th``, ``21st``."""
+    suffix = "th" if k % 100 in (11, 12, 13) else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix}"
 
 
 def _duration(s: float) -> str:
@@ -128,18 +145,71 @@ def estimate_run(scenario: dict[str, Any]) -> Estimate | None:
     return Estimate(steps, steps / rec * SAMPLE_BYTES, steps * per)
 
 
+def startup_seconds(workers: int, processes: bool = True, local: bool = True) -> float:
+    """Seconds a sweep spends starting and closing its cluster (:data:`CLUSTER_SECONDS`,
+    :data:`WORKER_SECONDS` per worker; a given scheduler's workers are running already)."""
+    if not local:
+        return WORKER_SECONDS["threads"]
+    return CLUSTER_SECONDS + workers * WORKER_SECONDS["processes" if processes else "threads"]
+
+
+def parallel(workers: int, runs: int, chunk: int) -> int:
+    """Chunks computed at once: no more than the workers, the chunks, or -- for a local
+    cluster's workers, which share this machine -- its cores."""
+    chunks = max(1, math.ceil(runs / max(1, chunk)))
+    return max(1, min(workers, chunks, os.cpu_count() or 1))
+
+
 def estimate_sweep(scenario: dict[str, Any], runs: int, workers: int, chunk: int,
-                   backend: str) -> Estimate | None:
-    """Steps per run, memory of one chunk's batch, and wall time of a sweep."""
+                   backend: str, processes: bool = True, local: bool = True) -> Estimate | None:
+    """Steps per run, memory of one chunk's batch, and wall time of a sweep on the reference
+    machine's costs: the cluster's start-up (:func:`startup_seconds`) and, divided over the
+    chunks computed at once (:func:`parallel`), each run's fixed cost (:data:`RUN_SECONDS`)
+    and steps (:data:`RUN_STEP_SECONDS`)."""
     it = _integrator(scenario)
-    if it is None:
+    if it is None or chunk < 1 or runs < 1:
         return None
     dur, rate, sub, _kind, _rec = it
     steps = dur * rate
     per = RUN_STEP_SECONDS["numpy" if backend == "numpy" else "c"] * (1 + 0.25 * (sub - 1))
     # A chunk holds a few KB per member; the workers share the chunks.
     memory = min(chunk, runs) * 8192 * max(1, workers)
-    return Estimate(steps, memory, runs * steps * per / max(1, min(workers, runs)), runs)
+    work = runs * (RUN_SECONDS + steps * per)
+    return Estimate(steps, memory, startup_seconds(workers, processes, local)
+                    + work / parallel(workers if local else max(1, workers), runs, chunk),
+                    runs)
+
+
+def calibrate_sweep(estimate: Estimate, probe: Callable[[int], tuple[float, int]],
+                    runs: int, workers: int, chunk: int, processes: bool = True,
+                    local: bool = True, budget: float = 0.3) -> Estimate:
+    """``estimate`` with its seconds measured on this machine: ``probe(steps)`` simulates a
+    sample of the sweep's own runs (their scenarios built and checked, as a chunk does) over
+    ``steps`` control steps on one core and returns (seconds, runs simulated); timed over P1
+    and over P2 steps (sized to take about ``budget`` s), a run costs fixed + n slope with
+    slope = (t2 - t1) / (P2 - P1) per run; the sweep, its start-up
+    (:func:`startup_seconds`) plus runs x that over the chunks computed at once
+    (:func:`parallel`). A probe that fails leaves the estimate as it was (the sweep itself
+    reports the error)."""
+    n = max(1, int(round(estimate.steps)))
+    try:
+        probe(1)  # loads the kernels and warms the caches: not counted
+        p1 = min(n, 20)
+        t1, m = probe(p1)
+        if p1 >= n:
+            per_run = t1 / m
+        else:
+            p2 = int(min(n, max(4 * p1, p1 * budget / max(t1, 1e-6))))
+            t2, m2 = probe(p2)
+            slope = max(t2 / m2 - t1 / m, 0.0) / (p2 - p1)
+            per_run = max(t1 / m - slope * p1, 0.0) + slope * n
+    except Exception:  # noqa: BLE001 - the sweep itself reports a bad scenario in one line
+        return estimate
+    seconds = startup_seconds(workers, processes, local) + runs * per_run / parallel(
+        workers, runs, chunk)
+    ratio = load_ratio()
+    spread = (seconds / math.sqrt(ratio), seconds * math.sqrt(ratio)) if ratio > 1.2 else None
+    return replace(estimate, seconds=seconds, spread=spread, basis="probed")
 
 
 def record_every(estimate: Estimate, budget: float = MEMORY_BUDGET) -> int:

@@ -35,7 +35,10 @@ from runtime.config import Field, check_table
 __all__ = [
     "INTEGRATOR_SCHEMA",
     "IntegratorConfig",
+    "OBSERVE_BLOCK",
+    "Observed",
     "Result",
+    "Samples",
     "StopRun",
     "Progress",
     "parse_integrator",
@@ -89,6 +92,14 @@ class IntegratorConfig:
     def n_steps(self) -> int:
         """Number of control periods in the horizon."""
         return int(round(self.duration * self.control_rate))
+
+    def summary(self, recorded: int) -> dict[str, Any]:
+        """What a run's ``summary.json`` says of its integration and record: the method,
+        rates, every how many control instants a sample was kept (``record_every``) and how
+        many were (``recorded_samples``); the metrics saw every instant."""
+        return {"method": self.method, "control_rate": self.control_rate,
+                "substeps": self.substeps, "feedback": self.feedback,
+                "record_every": self.record_every, "recorded_samples": int(recorded)}
 
 
 def parse_integrator(table: dict[str, Any], where: str = "integrator") -> IntegratorConfig:
@@ -185,6 +196,56 @@ class Progress:
             sys.stderr.write("\n")
             sys.stderr.flush()
             self._next = 2.0
+
+
+@dataclass(frozen=True)
+class Samples:
+    """Control instants as arrays: times (N,), states (N, n), inputs (N, m), diagnostics
+    (N, k); what an ``observe`` callback of :func:`simulate` receives, every instant once
+    and in order, whatever is recorded."""
+
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+    diag: np.ndarray
+
+
+#: Control instants an ``observe`` callback receives at a time (the last block shorter).
+OBSERVE_BLOCK = 4096
+
+
+class Observed:
+    """Every control instant of a run handed to ``observe`` in blocks of
+    :data:`OBSERVE_BLOCK` (:meth:`add` one instant, :meth:`add_block` several,
+    :meth:`flush` at the end); ``observe`` None: nothing is kept."""
+
+    def __init__(self, observe: Callable[[Samples], None] | None):
+        self.observe = observe
+        self.rows: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
+
+    def add(self, t: float, x: np.ndarray, u: np.ndarray, diag: np.ndarray) -> None:
+        """One instant."""
+        if self.observe is None:
+            return
+        self.rows.append((t, np.array(x, float), np.array(u, float),
+                          np.atleast_1d(np.array(diag, float))))
+        if len(self.rows) >= OBSERVE_BLOCK:
+            self.flush()
+
+    def add_block(self, block: Samples) -> None:
+        """Several instants (after those added one at a time so far)."""
+        if self.observe is None or not len(block.t):
+            return
+        self.flush()
+        self.observe(block)
+
+    def flush(self) -> None:
+        """Hand over the instants added one at a time."""
+        if self.observe is None or not self.rows:
+            return
+        t, x, u, d = zip(*self.rows, strict=True)
+        self.rows = []
+        self.observe(Samples(np.array(t), np.array(x), np.array(u), np.array(d)))
 
 
 @dataclass
@@ -296,6 +357,7 @@ def simulate(
     progress: Callable[[float], None] | None = None,
     keep_memory: bool = False,
     advance: Callable[[np.ndarray, np.ndarray, float, int], np.ndarray] | None = None,
+    observe: Callable[[Samples], None] | None = None,
 ) -> Result:
     """Integrate ``plant`` under ``controller`` over ``cfg.duration``.
 
@@ -327,6 +389,11 @@ def simulate(
         ``advance(x, u, h, substeps) -> x_next``: the ``substeps`` RK4 steps of ``h`` with
         ``u`` held done in one call (the compiled stepper of the C backend); used for
         ``method = "rk4"`` with sampled feedback instead of calling ``plant`` 4x a step.
+    observe : callable, optional
+        ``observe(samples)`` with every control instant applied, in order, in blocks
+        (:class:`Samples`; :class:`Observed`), whatever ``cfg.record_every`` keeps: what a
+        run's metrics are computed from, so that thinning the record thins only the
+        trajectory.
 
     Returns
     -------
@@ -352,6 +419,7 @@ def simulate(
     last: tuple[Any, ...] | None = None  # the latest instant not recorded (decimation)
     if isinstance(progress, Progress) and progress.total is None:
         progress.total = n
+    seen = Observed(observe)
 
     def record(t, x, u, diag, mem) -> None:
         ts.append(t)
@@ -365,6 +433,7 @@ def simulate(
         for k in range(n):
             t = t0 + k * h
             u, mem, diag = controller.step(t, x, mem)
+            seen.add(t, x, u, diag)
             if k % every == 0:
                 record(t, x, u, diag, mem)
                 last = None
@@ -409,6 +478,7 @@ def simulate(
                        "message": "interrupted by the user (Ctrl-C)"})
     if last is not None:  # the final instant is always recorded
         record(*last)
+    seen.flush()
     wall = time.perf_counter() - wall0
     m = len(us[0]) if us else 0
     return Result(

@@ -10,7 +10,8 @@
 * **Peak torque**: the largest |tau_j| applied.
 
 :class:`Tracker` accumulates them instant by instant over many members (the batch keeps no
-trajectory); :func:`from_series` applies the same rules to a recorded single run.
+trajectory) and over a single run's every instant, whatever its record keeps
+(runtime/path_following/run.py, ``Reduction``).
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["TAIL", "Metrics", "Tracker", "direction", "from_series", "settled", "tail_start"]
+__all__ = ["TAIL", "Metrics", "Tracker", "direction", "settled", "tail_start"]
 
 #: Fraction of the run after which the heading projection is averaged.
 TAIL = 0.8
@@ -154,25 +155,3 @@ class Tracker:
             final_speed_error=float(abs(m["last_ev"][i])) if n else None,
             mean_projection=float(m["proj_sum"][i] / cnt) if cnt else None,
         )
-
-
-def from_series(t: np.ndarray, y1: np.ndarray, speed_error: np.ndarray, tau: np.ndarray,
-                projection: np.ndarray, settle_distance: float, settle_speed: float,
-                completed: bool) -> Metrics:
-    """The :class:`Tracker` rules applied to one recorded run (samples at times ``t``)."""
-    n = len(t)
-    if n == 0:
-        return Metrics(None, None, None, None, None)
-    ok = settled(y1, speed_error, settle_distance, settle_speed)
-    bad = np.flatnonzero(~ok)
-    conv = None
-    if completed and ok[-1]:
-        conv = float(t[0]) if len(bad) == 0 else float(t[bad[-1] + 1])
-    tail = projection[tail_start(n):]
-    return Metrics(
-        convergence_time=conv,
-        peak_torque=float(np.max(np.abs(tau))),
-        final_distance_error=float(abs(y1[-1])),
-        final_speed_error=float(abs(speed_error[-1])),
-        mean_projection=float(np.mean(tail)) if len(tail) else None,
-    )

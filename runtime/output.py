@@ -268,10 +268,13 @@ def safe_name(name: str, what: str = "--name") -> str:
         If the name could escape the output root.
     """
     parts = Path(name).parts
+    steps = name.split("/")
     if (not name.strip() or Path(name).is_absolute() or ".." in parts
-            or any(p.startswith("~") for p in parts) or "\\" in name):
-        raise OutputError(f"{what} {json.dumps(name)}: must be a plain relative name (no '..', "
-                          "not absolute) so the output stays under --out")
+            or any(p.startswith("~") for p in parts) or "\\" in name
+            or any(step in ("", ".") for step in steps)):
+        raise OutputError(f"{what} {json.dumps(name)}: must be a plain relative name (no '.', "
+                          "'..' or empty part, not absolute) so the output stays in its own "
+                          "folder under --out")
     return Path(name).as_posix()
 
 
@@ -336,6 +339,7 @@ class RunOutput:
         self._tmp: Path | None = None
         self.committed = False
         self.incomplete = False
+        self._summary: dict[str, Any] | None = None  # as last written
 
     @property
     def destination(self) -> Path:
@@ -381,6 +385,7 @@ class RunOutput:
         if "completed" not in summary:
             raise ValueError("summary must contain 'completed'")
         self.incomplete = not summary["completed"]
+        self._summary = summary
         if "out_dir" in summary:
             summary["out_dir"] = str(self.destination)
         dest = self.file(name)
@@ -441,6 +446,17 @@ class RunOutput:
         if exc_type is None:
             if not self.committed:
                 self.commit()
+        elif isinstance(exc, KeyboardInterrupt) and self._summary is not None \
+                and not self.committed:
+            # Ctrl-C while figures were drawn: what is written is kept, marked incomplete
+            # (beside an earlier complete result, as an interrupted run); the caller learns
+            # where from the exception's ``out_dir``
+            summary = dict(self._summary, completed=False)
+            summary["events"] = [*summary.get("events", []), {
+                "type": "interrupted", "message": "interrupted by the user (Ctrl-C) while "
+                "the output was written: figures may be missing"}]
+            self.write_summary(summary)
+            exc.out_dir = self.commit()  # type: ignore[union-attr]
         else:
             self.discard()
             if isinstance(exc, OSError):  # disk full, read-only: one line, nothing left

@@ -149,7 +149,9 @@ def time_series(panels: Sequence[Panel], *, title: str = "", xlabel: str = "time
             ax.axhline(h, color="0.6", lw=0.6, ls="--")
         for tm, _lab in markers:
             ax.axvline(tm, color="0.5", lw=0.6, ls=":")
-        if panel.logy:
+        positive = any(np.any(np.isfinite(y) & (y > 0))
+                       for y in (np.asarray(s.y, float) for s in panel.series))
+        if panel.logy and positive:  # no positive value (a run stopped at its start): linear
             ax.set_yscale("log")
         elif panel.symlog is not None:
             ax.set_yscale("symlog", linthresh=panel.symlog)

@@ -145,8 +145,9 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
         if k > 1:
             integ = scenario["integrator"]
             integ["record_every"] = k * int(integ.get("record_every", 1))
-            print(f"{name}: recording every {integ['record_every']}th control instant to stay "
-                  f"within {max_memory / 1e6:.0f} MB (--max-memory)", file=sys.stderr)
+            print(f"{name}: recording every {cost.ordinal(integ['record_every'])} control "
+                  f"instant to stay within {cost.size_text(max_memory)} (--max-memory; the "
+                  "metrics still see every instant)", file=sys.stderr)
     # The contract is run(scenario, out_dir, backend, animate); `progress` and `name` are
     # passed only to experiments that accept them.
     params = inspect.signature(module.run).parameters
@@ -272,7 +273,13 @@ def main(argv: list[str] | None = None) -> int:
               f"({getattr(exc, 'filename', None) or 'output'}); an earlier result, if any, "
               "is unchanged", file=sys.stderr)
         return 1
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
+        written = getattr(exc, "out_dir", None)
+        if written is not None:  # while its figures were drawn: the rest kept
+            print(f"\n{scenario_name(args.scenario)}: interrupted while writing; partial "
+                  f"output in {written} (figures may be missing; an earlier complete result, "
+                  "if any, is kept)", file=sys.stderr)
+            return 130
         print("\ninterrupted before the run finished: nothing written (an earlier result, "
               "if any, is unchanged)", file=sys.stderr)
         return 130

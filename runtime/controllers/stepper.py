@@ -31,14 +31,15 @@ import numpy as np
 
 from runtime import layout
 from runtime.controllers.path_following import _FIELDS, DIAG, Memory, PathFollowing, SingleRun
-from runtime.integrate import IntegratorConfig, Progress, Result, StopRun
+from runtime.integrate import IntegratorConfig, Observed, Progress, Result, Samples, StopRun
 from runtime.paths import TWO_PI, Circle, Line, Path
 
 __all__ = ["CALL_INSTANTS", "available", "settings", "simulate", "simulate_rows"]
 
-#: Control instants of a single run per call into C at most (a few ms: Ctrl-C and the
-#: progress line are seen between calls).
-CALL_INSTANTS = 20_000
+#: Control instants of a single run per call into C at most (about a millisecond: Ctrl-C
+#: and the progress line are seen between calls; each call's instants, all recorded into a
+#: buffer of this many rows, are one block of the run's metrics).
+CALL_INSTANTS = 4096
 
 
 def available(K: Any, cfg: IntegratorConfig, single: bool = False) -> bool:
@@ -96,9 +97,12 @@ def settings(ctrl: PathFollowing, mem: Memory) -> np.ndarray:
 
 
 def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
-             keep_memory: bool = True) -> Result:
+             keep_memory: bool = True, observe: Any = None) -> Result:
     """The closed loop of a one-member setup (:class:`runtime.path_following.scenario.Setup`)
-    through the compiled stepper, with the result :func:`runtime.integrate.simulate` gives."""
+    through the compiled stepper, with the result :func:`runtime.integrate.simulate` gives
+    (``observe``: every instant, whatever is recorded, as there). Each call into the stepper
+    records every instant it applies into a buffer of :data:`CALL_INSTANTS` rows; the block
+    goes to ``observe`` and every ``record_every``-th instant of it is kept."""
     K = setup.K
     _check(K)
     cfg = setup.integrator
@@ -110,8 +114,7 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
     st = layout.state(K)
     nx, nu = len(st.names), len(K.INPUTS)
     width = nx + nu + len(DIAG)
-    cap = n // every + 2
-    rec = np.empty((1, cap, width))
+    rec = np.empty((1, min(n, CALL_INSTANTS) + 1, width))
     nrec = np.zeros(1, dtype=np.int_)
     last_buf = np.empty((1, width))
     why = np.zeros(1, dtype=np.intc)
@@ -120,9 +123,11 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
     pp = np.ascontiguousarray(np.asarray(setup.p_plant, dtype=float)[None, :])
     x = np.array(setup.x0, dtype=float)[None, :].copy()
     mem = single.initial_memory()
-    ks: list[np.ndarray] = []     # instants of the records, in runs
+    seen = Observed(observe)
+    ks: list[np.ndarray] = []     # instants of the kept records, in runs
+    kept: list[np.ndarray] = []   # their rows [x, u, diag]
     mems: list[Memory] = []
-    last: tuple[int, np.ndarray, Memory] | None = None  # latest applied instant not recorded
+    last: tuple[int, np.ndarray, Memory] | None = None  # latest applied instant not kept
     events: list[dict[str, Any]] = []
     completed = True
     k = 0
@@ -130,21 +135,29 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
     wall0 = time.perf_counter()
     if isinstance(progress, Progress) and progress.total is None:
         progress.total = n
+
+    def keep(kv: np.ndarray, rows: np.ndarray, m: Memory) -> None:
+        nonlocal last
+        seen.add_block(Samples(kv * h, rows[:, :nx], rows[:, nx:nx + nu], rows[:, nx + nu:]))
+        on = kv % every == 0
+        if on.any():
+            ks.append(kv[on])
+            kept.append(rows[on].copy())
+            mems.extend([m] * int(on.sum()))
+        last = None if on[-1] else (int(kv[-1]), rows[-1].copy(), m)
+
     sets = settings(ctrl, mem)
     try:
         while k < n:
             a = mem.a.copy()  # C writes the memory it applies: a new Memory
             kk[0] = k
-            n0 = int(nrec[0])
+            nrec[0] = 0
             K.path_following_run(x, a, pc, pp, sets, kk, min(n, k + CALL_INSTANTS), h,
-                                 cfg.substeps, every, rec, nrec, last_buf, why)
+                                 cfg.substeps, 1, rec, nrec, last_buf, why)
             k1 = int(kk[0])
             if k1 > k:  # instants k .. k1 - 1 applied in C
                 mem = Memory(a, mem.temps)
-                first = -(-k // every) * every
-                ks.append(np.arange(first, k1, every))
-                mems.extend([mem] * (int(nrec[0]) - n0))
-                last = None if (k1 - 1) % every == 0 else (k1 - 1, last_buf[0].copy(), mem)
+                keep(np.arange(k, k1), rec[0, :k1 - k], mem)
                 k = k1
             t = k * h
             if progress is not None:
@@ -156,15 +169,7 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
             # instant k in Python: a decision, a stop, or a test too close to call
             xk = x[0].copy()
             u, mem, diag = single.step(t, xk, mem)
-            row = np.concatenate([xk, u, diag])
-            if k % every == 0:
-                rec[0, nrec[0]] = row
-                nrec[0] += 1
-                ks.append(np.array([k]))
-                mems.append(mem)
-                last = None
-            else:
-                last = (k, row, mem)
+            keep(np.array([k]), np.concatenate([xk, u, diag])[None, :], mem)
             xn = setup.advance(xk, u, hsub, cfg.substeps)
             if not np.all(np.isfinite(xn)):
                 raise StopRun({"type": "integration_failure", "time": t + h, "state": xk,
@@ -180,12 +185,11 @@ def simulate(setup: Any, ctrl: PathFollowing, progress: Any = None,
         completed = False
         events.append({"type": "interrupted", "time": t, "state": x[0].copy(),
                        "message": "interrupted by the user (Ctrl-C)"})
-    m = int(nrec[0])
-    data = rec[0, :m]
     if last is not None:  # the final instant is always recorded
-        data = np.vstack([data, last[1][None, :]])
         ks.append(np.array([last[0]]))
+        kept.append(last[1][None, :])
         mems.append(last[2])
+    data = np.vstack(kept) if kept else np.zeros((0, width))
     return Result(
         t=(np.concatenate(ks) if ks else np.zeros(0, int)).astype(float) * h,
         x=data[:, :nx].copy(),

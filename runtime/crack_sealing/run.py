@@ -30,7 +30,7 @@ import numpy as np
 
 from runtime import kernels as kernel_packages
 from runtime import layout
-from runtime.config import ScenarioError, check_params, check_table
+from runtime.config import ScenarioError, check_body, check_params, check_table
 from runtime.crack_sealing import figures
 from runtime.crack_sealing.control import ModelBasedController, linear_error_response
 from runtime.crack_sealing.planner import (
@@ -48,8 +48,8 @@ from runtime.crack_sealing.scenario import CONTROL_SCHEMA, PLAN_SCHEMA, build_se
 from runtime.integrate import Progress, StopRun, parse_integrator, simulate
 from runtime.output import RunOutput
 
-__all__ = ["axle_centre", "cusp_times", "platform_extras", "probe", "run_control",
-           "run_plan", "settle_time"]
+__all__ = ["Settling", "axle_centre", "cusp_times", "platform_extras", "probe", "run_control",
+           "run_plan"]
 
 
 def cusp_times(t: np.ndarray, forward_speed: np.ndarray, eps: float = 1e-6) -> list[float]:
@@ -132,7 +132,8 @@ def run_plan(scenario: dict[str, Any], out_dir: Path, backend: str, animate: boo
     })
     summary = {"scenario": name, "kind": sc["kind"], "title": sc["title"], "model": model,
                "completed": not events, "events": events, "metrics": metrics,
-               "params": par, "out_dir": str(out_dir)}
+               "params": par, "backend": getattr(k, "BACKEND", "numpy"),
+               "out_dir": str(out_dir)}
     cols = (["t", *k.COORDINATES, *k.SPEEDS, "x_E", "y_E", "x_F_d", "y_F_d", "x_E_d", "y_E_d",
              "det_J", "cond_J"] + (["omega", "gamma"] if model == "clmm" else []))
     data = [pl.t[:, None], pl.q, pl.v, pl.x[:, E], pl.x_d, pl.det_J[:, None], pl.cond_J[:, None]]
@@ -185,12 +186,29 @@ class _Loop:
         return self.torque(t, x), mem, np.array([np.linalg.det(J)])
 
 
-def settle_time(t: np.ndarray, err: np.ndarray, bound: float) -> float | None:
-    """First time after which ``err`` stays below ``bound`` (None if it never does)."""
-    above = np.nonzero(err >= bound)[0]
-    if above.size == 0:
-        return float(t[0])
-    return None if above[-1] == len(t) - 1 else float(t[above[-1] + 1])
+class Settling:
+    """The first time after which an error stays below a bound, over samples that come in
+    blocks (every control instant of a run, whatever its record keeps): the time of the
+    sample after the last one at or above the bound, the first sample's time if none is,
+    None while the latest sample is."""
+
+    def __init__(self, bound: float):
+        self.bound = bound
+        self.time: float | None = None
+        self._first = True
+
+    def add(self, t: np.ndarray, err: np.ndarray) -> None:
+        """The next samples ``err`` at times ``t``."""
+        if not len(t):
+            return
+        above = np.nonzero(np.asarray(err) >= self.bound)[0]
+        if self._first:
+            self.time, self._first = float(t[0]), False
+        if above.size == 0:
+            if self.time is None:  # the sample before this block was above
+                self.time = float(t[0])
+            return
+        self.time = None if above[-1] == len(t) - 1 else float(t[above[-1] + 1])
 
 
 def run_control(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool,
@@ -220,53 +238,71 @@ def run_control(scenario: dict[str, Any], out_dir: Path, backend: str, animate: 
     state = layout.state(k)
     x0 = np.zeros(len(state.names))
     x0[state.q] = setup.q0 + dq  # at rest: eta = 0
+    man = kernel_packages.manifest(setup.model)
+    check_body(k, p, "plant.params", plant_table.get("params"), x0[state.q], man)
+    if ctl_t["params"] is not None:
+        check_body(k, p_ctl, "controller.params", ctl_t["params"], setup.q0, man)
     ctl = ModelBasedController(k, p_ctl, setup.task, ctl_t["kp"], ctl_t["kv"])
     loop = _Loop(ctl, state, setup.check["singular_tol"])
 
     def plant(t: float, x: np.ndarray, tau: np.ndarray) -> np.ndarray:
         return k.forward_dynamics(*state.split(x), tau, p)
 
-    bar = Progress(name or "crack_sealing_control", enabled=progress)
-    res = simulate(plant, loop, x0, None, cfg, progress=bar)
-    bar.close()
-    ts = np.append(res.t, res.t_final)
-    xs = np.vstack([res.x, res.x_final])
-    tau = np.vstack([res.u, loop.torque(res.t_final, res.x_final)])
-    q, v = state.split(xs)
-    task_x = np.array([ctl.task_state(qi, vi)[0] for qi, vi in zip(q, v, strict=True)])
-    task_xd = np.array([ctl.task_state(qi, vi)[1] for qi, vi in zip(q, v, strict=True)])
-    des = [setup.task.at(t) for t in ts]
-    xd = np.array([d[0] for d in des])
-    xd_dot = np.array([d[1] for d in des])
-    e, e_dot = xd - task_x, xd_dot - task_xd
-    e_lin = linear_error_response(e[0], e_dot[0], ctl_t["kp"], ctl_t["kv"], ts)
-    err_F = np.hypot(*e[:, F].T)
-    err_E = np.hypot(*e[:, E].T)
-    det_J = np.array([k.task_det_decoupling(qi, vi, p) for qi, vi in zip(q, v, strict=True)])
-    bound = ctl_t["error_bound"]
     names = list(k.INPUTS)
     wheels, joints = speed_groups(k)  # tau = J^T (...) is indexed like the speeds, eq. (25)
     wheel_names, joint_names = [names[i] for i in wheels], [names[i] for i in joints]
-    peak = np.abs(tau).max(0)
+    bound = ctl_t["error_bound"]
+
+    def series(t: np.ndarray, xs: np.ndarray, tau: np.ndarray) -> dict[str, np.ndarray]:
+        """The per-instant quantities of the summary and the trajectory at times ``t``."""
+        q, v = state.split(xs)
+        task = [ctl.task_state(qi, vi) for qi, vi in zip(q, v, strict=True)]
+        des = [setup.task.at(ti) for ti in t]
+        task_x = np.array([a for a, _ in task])
+        e = np.array([d[0] for d in des]) - task_x
+        e_dot = np.array([d[1] for d in des]) - np.array([b for _, b in task])
+        det = np.array([k.task_det_decoupling(qi, vi, p) for qi, vi in zip(q, v, strict=True)])
+        return {"t": t, "q": q, "v": v, "task_x": task_x, "xd": e + task_x, "e": e,
+                "e_dot": e_dot, "tau": tau, "err_F": np.hypot(*e[:, F].T),
+                "err_E": np.hypot(*e[:, E].T), "det_J": det}
+
+    seen = _ControlMetrics(bound, ctl_t["kp"], ctl_t["kv"])
+    bar = Progress(name or "crack_sealing_control", enabled=progress)
+    res = simulate(plant, loop, x0, None, cfg, progress=bar,
+                   observe=lambda b: seen.add(series(b.t, b.x, b.u)))
+    bar.close()
+    tau_final = loop.torque(res.t_final, res.x_final)
+    final = series(np.array([res.t_final]), res.x_final[None, :], tau_final[None, :])
+    steps = seen.instants  # control instants applied
+    seen.add(final)  # the state the run ended in, as the record's last row
+    rec = series(res.t, res.x, res.u) if len(res.t) else None
+    cs = {c: np.concatenate([rec[c], final[c]]) if rec is not None else final[c]
+          for c in final}
+    ts, q, v, tau, e, task_x = cs["t"], cs["q"], cs["v"], cs["tau"], cs["e"], cs["task_x"]
+    xd, err_F, err_E, det_J = cs["xd"], cs["err_F"], cs["err_E"], cs["det_J"]
+    peak = seen.peak
     metrics = {
-        "final_time": float(ts[-1]),
-        "initial_F_error": float(err_F[0]), "initial_E_error": float(err_E[0]),
-        "final_F_error": float(err_F[-1]), "final_E_error": float(err_E[-1]),
-        "F_error_below_bound_after": settle_time(ts, err_F, bound),
-        "E_error_below_bound_after": settle_time(ts, err_E, bound),
+        "final_time": float(res.t_final),
+        "initial_F_error": seen.initial[0], "initial_E_error": seen.initial[1],
+        "final_F_error": float(final["err_F"][0]), "final_E_error": float(final["err_E"][0]),
+        "F_error_below_bound_after": seen.settle_F.time,
+        "E_error_below_bound_after": seen.settle_E.time,
         "error_bound": bound,
-        "max_error_after_3s": float(np.abs(e[ts >= 3.0]).max()) if ts[-1] >= 3.0 else None,
+        "max_error_after_3s": seen.after_3s if res.t_final >= 3.0 else None,
         "peak_torques": dict(zip(names, peak, strict=True)),
         "peak_wheel_torque": float(peak[wheels].max()),
         "peak_joint_torque": float(peak[joints].max()),
-        "error_model_deviation": float(np.abs(e - e_lin).max()),
-        "min_abs_det_J": float(np.abs(det_J).min()),
+        "error_model_deviation": seen.deviation,
+        "min_abs_det_J": seen.det_min,
         "kp": ctl_t["kp"], "kv": ctl_t["kv"],
         "exact_model": bool(np.array_equal(p, p_ctl)),
+        "steps": steps,
     }
     summary = {"scenario": name, "kind": sc["kind"], "title": sc["title"], "model": setup.model,
                "completed": res.completed, "events": res.events, "metrics": metrics,
                "params": par, "controller_params": dict(zip(k.PARAMS, p_ctl, strict=True)),
+               "integrator": cfg.summary(len(res.t)),
+               "backend": getattr(k, "BACKEND", "numpy"),
                "out_dir": str(out_dir)}
     cols = ["t", *k.COORDINATES, *k.SPEEDS, "x_E", "y_E", "x_F_d", "y_F_d", "x_E_d", "y_E_d",
             "e_x_F", "e_y_F", "e_x_E", "e_y_E", *names, "det_J"]
@@ -289,6 +325,44 @@ def run_control(scenario: dict[str, Any], out_dir: Path, backend: str, animate: 
         if animate:
             figures.animate(out.file("animation.gif"), k, p, ts, q, crack, platform)
     return summary
+
+
+class _ControlMetrics:
+    """The control run's metrics over every control instant (and the final state), block by
+    block: initial and peak values, settling times (:class:`Settling`), the largest error
+    after 3 s, the largest departure from e'' + Kv e' + Kp e = 0 started at the first
+    instant's error (eq. 27), the smallest |det J|."""
+
+    def __init__(self, bound: float, kp: float, kv: float):
+        self.kp, self.kv = kp, kv
+        self.settle_F, self.settle_E = Settling(bound), Settling(bound)
+        self.start: tuple[np.ndarray, np.ndarray] | None = None
+        self.initial: tuple[float, float] = (np.nan, np.nan)
+        self.peak: np.ndarray | None = None
+        self.after_3s: float | None = None
+        self.deviation = 0.0
+        self.det_min = np.inf
+        self.instants = 0
+
+    def add(self, s: dict[str, np.ndarray]) -> None:
+        """The next instants' series (``series`` of :func:`run_control`)."""
+        t = s["t"]
+        if not len(t):
+            return
+        if self.start is None:
+            self.start = (s["e"][0], s["e_dot"][0])
+            self.initial = (float(s["err_F"][0]), float(s["err_E"][0]))
+        self.instants += len(t)
+        self.settle_F.add(t, s["err_F"])
+        self.settle_E.add(t, s["err_E"])
+        peak = np.abs(s["tau"]).max(0)
+        self.peak = peak if self.peak is None else np.maximum(self.peak, peak)
+        late = t >= 3.0
+        if late.any():
+            self.after_3s = max(self.after_3s or 0.0, float(np.abs(s["e"][late]).max()))
+        e_lin = linear_error_response(*self.start, self.kp, self.kv, t)
+        self.deviation = max(self.deviation, float(np.abs(s["e"] - e_lin).max()))
+        self.det_min = min(self.det_min, float(np.abs(s["det_J"]).min()))
 
 
 def probe(scenario: dict[str, Any], backend: str = "numpy") -> None:

@@ -20,7 +20,14 @@ import numpy as np
 
 from runtime import kernels as kernel_packages
 from runtime import layout
-from runtime.config import TASK_CONTROLLER, Field, ScenarioError, check_params, check_table
+from runtime.config import (
+    TASK_CONTROLLER,
+    Field,
+    ScenarioError,
+    check_body,
+    check_params,
+    check_table,
+)
 from runtime.crack_sealing.curves import (
     Curve,
     QuadraticPath,
@@ -125,6 +132,8 @@ def build_setup(scenario: dict[str, Any], backend: str) -> Setup:
     model, k, p = parse_plant(scenario.get("plant"), backend)
     params = dict(zip(k.PARAMS, (float(v) for v in p), strict=True))
     q0 = initial_posture(k, scenario.get("initial"))
+    check_body(k, p, "plant.params", (scenario.get("plant") or {}).get("params"), q0,
+               kernel_packages.manifest(model))
     task_t = check_table(scenario.get("task"), TASK, "task")
     check = check_table(scenario.get("check", {}), CHECK, "check")
     st = layout.state(k)

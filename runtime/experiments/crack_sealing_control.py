@@ -15,8 +15,8 @@ The entry point only: the run is :func:`runtime.crack_sealing.run.run_control`, 
 tables :mod:`runtime.crack_sealing.scenario`, the figures :mod:`runtime.crack_sealing.figures`.
 """
 
-from runtime.crack_sealing.run import probe, settle_time
+from runtime.crack_sealing.run import probe
 from runtime.crack_sealing.run import run_control as run
 from runtime.crack_sealing.scenario import CONTROL_SCHEMA as SCHEMA
 
-__all__ = ["SCHEMA", "probe", "run", "settle_time"]
+__all__ = ["SCHEMA", "probe", "run"]

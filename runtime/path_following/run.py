@@ -19,7 +19,8 @@ from runtime.path_following.scenario import Setup, build
 from runtime.path_following.simulated import Run
 from runtime.paths import project
 
-__all__ = ["Run", "columns", "execute", "probe", "run", "simulate_setup", "summarise"]
+__all__ = ["Reduction", "Run", "columns", "execute", "probe", "run", "simulate_setup",
+           "summarise"]
 
 
 def controller(setup: Setup) -> SingleRun:
@@ -27,11 +28,14 @@ def controller(setup: Setup) -> SingleRun:
     return SingleRun(PathFollowing(setup.K, [setup.member]))
 
 
-def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True) -> Result:
-    """Run the closed loop of a :class:`Setup`."""
+def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True,
+                   observe: Any = None) -> Result:
+    """Run the closed loop of a :class:`Setup` (``observe``: every control instant, in
+    blocks, whatever is recorded: a :class:`Reduction`)."""
     ctrl = controller(setup)
     if stepper.available(setup.K, setup.integrator, single=True):  # the law between decisions
-        return stepper.simulate(setup, ctrl.ctrl, progress=progress, keep_memory=keep_memory)
+        return stepper.simulate(setup, ctrl.ctrl, progress=progress, keep_memory=keep_memory,
+                                observe=observe)
     return simulate(
         setup.plant, ctrl, setup.x0, ctrl.initial_memory(), setup.integrator,
         ivp_events=ctrl.det_event if setup.integrator.method != "rk4" else None,
@@ -40,7 +44,65 @@ def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True)
         progress=progress,
         keep_memory=keep_memory,
         advance=setup.advance if hasattr(setup.K, "rk4_forward_dynamics") else None,
+        observe=observe,
     )
+
+
+class Reduction:
+    """The metrics of one run over every control instant, accumulated block by block as the
+    simulation hands the instants over (``observe``), whatever the record keeps: the columns
+    of :func:`columns` for each block, reduced to peaks, minima, the last values, the mode
+    switches and the settling and direction rules of :class:`runtime.metrics.Tracker` (the
+    one definition batches and sweeps use)."""
+
+    def __init__(self, setup: Setup):
+        out = setup.table["output"]
+        self.setup = setup
+        self.h = setup.integrator.control_dt
+        self.tracker = metrics.Tracker(np.array([out["settle_distance"]]),
+                                       np.array([out["settle_speed"]]),
+                                       setup.integrator.n_steps, self.h)
+        self.instants = 0
+        self.t_first: float | None = None
+        self.mode: float | None = None
+        self.switches: list[float] = []
+        self.peak = {n: 0.0 for n in ("y1", "speed_error", *setup.K.INPUTS)}
+        self.peak_after_1s: float | None = None  # None until an instant 1 s in
+        self.det_min, self.cond_max, self.residual_max = np.inf, -np.inf, -np.inf
+        self.final_projection: float | None = None
+
+    def __call__(self, block: Any) -> None:
+        """Reduce a block of instants (:class:`runtime.integrate.Samples`)."""
+        _, _, cols = columns(self.setup, block)
+        t = cols["t"]
+        k = np.rint(t / self.h).astype(int)
+        tau = np.abs(np.column_stack([cols[n] for n in self.setup.K.INPUTS]))
+        y1, ev, proj = cols["y1"], cols["speed_error"], cols["heading_projection"]
+        self.tracker.add_many(np.zeros(len(t), int), k, y1, ev, tau.max(axis=1), proj)
+        if self.t_first is None:
+            self.t_first = float(t[0])
+        self.instants += len(t)
+        mode = cols["mode"]
+        prev = np.r_[mode[0] if self.mode is None else self.mode, mode[:-1]]
+        self.switches += [float(v) for v in t[mode != prev]]
+        self.mode = float(mode[-1])
+        pk = self.peak
+        pk["y1"] = max(pk["y1"], float(np.max(np.abs(y1))))
+        pk["speed_error"] = max(pk["speed_error"], float(np.max(np.abs(ev))))
+        for j, name in enumerate(self.setup.K.INPUTS):
+            pk[name] = max(pk[name], float(np.max(tau[:, j])))
+        late = t >= self.t_first + 1.0
+        if late.any():
+            self.peak_after_1s = max(self.peak_after_1s or 0.0, float(np.max(tau[late])))
+        self.det_min = min(self.det_min, float(np.min(np.abs(cols["det_phi"]))))
+        self.cond_max = max(self.cond_max, float(np.max(cols["cond_phi"])))
+        self.residual_max = max(self.residual_max, float(np.max(cols["constraint_residual"])))
+        self.final_projection = float(proj[-1])
+
+    def metrics(self, completed: bool) -> metrics.Metrics:
+        """The :class:`runtime.metrics.Metrics` of the run."""
+        self.tracker.retire(np.array([0]), np.array([0]))
+        return self.tracker.result(0, completed)
 
 
 def columns(setup: Setup, res: Result) -> tuple[list[str], np.ndarray, dict[str, np.ndarray]]:
@@ -93,48 +155,37 @@ def columns(setup: Setup, res: Result) -> tuple[list[str], np.ndarray, dict[str,
     return names, data, cols
 
 
-def summarise(setup: Setup, res: Result, cols: dict[str, np.ndarray]) -> dict[str, Any]:
-    """Metrics and events of a run (the body of ``summary.json``)."""
+def summarise(setup: Setup, res: Result, seen: Reduction) -> dict[str, Any]:
+    """Metrics and events of a run (the body of ``summary.json``): computed over every control
+    instant (``seen``, the :class:`Reduction` the simulation fed), not over the record."""
     out = setup.table["output"]
-    t = cols["t"]
-    n = len(t)
-    y1 = cols["y1"]
-    ev = cols["speed_error"]
-    tau = np.abs(np.column_stack([cols[name] for name in setup.K.INPUTS])) if n else \
-        np.zeros((0, len(setup.K.INPUTS)))
-    mt = metrics.from_series(t, y1, ev, tau, cols["heading_projection"], out["settle_distance"],
-                             out["settle_speed"], res.completed)
-    proj = cols["heading_projection"]
-    mode = cols["mode"]
-    switches = np.flatnonzero(np.diff(mode)) + 1 if len(mode) > 1 else np.zeros(0, int)
-    det = cols["det_phi"]
+    n = seen.instants
+    mt = seen.metrics(res.completed)
     last = res.mem[-1] if res.mem else None
     metrics_: dict[str, Any] = {
-        "duration": float(t[-1] - t[0]) if n else 0.0,
+        "duration": float(res.t[-1] - res.t[0]) if len(res.t) else 0.0,
         "final_time": res.t_final,
         "steps": int(n),
         "final_distance_error": mt.final_distance_error,
         "final_speed_error": mt.final_speed_error,
-        "peak_distance_error": float(np.max(np.abs(y1))) if n else None,
-        "peak_speed_error": float(np.max(np.abs(ev))) if n else None,
+        "peak_distance_error": seen.peak["y1"] if n else None,
+        "peak_speed_error": seen.peak["speed_error"] if n else None,
         "settle_distance": out["settle_distance"],
         "settle_speed": out["settle_speed"],
         "converged": mt.convergence_time is not None,
         "convergence_time": mt.convergence_time,
         "peak_torque": mt.peak_torque,
-        **{f"peak_torque_{name}": float(np.max(tau[:, j])) if n else None
-           for j, name in enumerate(setup.K.INPUTS)},
-        "peak_torque_after_1s": (float(np.max(tau[t >= t[0] + 1.0]))
-                                 if n and np.any(t >= t[0] + 1.0) else None),
-        "final_heading_projection": float(proj[-1]) if n else None,
+        **{f"peak_torque_{name}": seen.peak[name] if n else None for name in setup.K.INPUTS},
+        "peak_torque_after_1s": seen.peak_after_1s,
+        "final_heading_projection": seen.final_projection,
         "mean_heading_projection_last_20pct": mt.mean_projection,
         "direction": mt.direction,
         "temporary_paths": int(last.n_temporary[0]) if last is not None else 0,
         "hand_backs": int(last.n_hand_back[0]) if last is not None else 0,
-        "mode_switch_times": [float(t[i]) for i in switches],
-        "min_abs_det_phi": float(np.min(np.abs(det))) if len(det) else None,
-        "max_cond_phi": float(np.max(cols["cond_phi"])) if len(det) else None,
-        "max_constraint_residual": float(np.max(cols["constraint_residual"])) if n else None,
+        "mode_switch_times": seen.switches,
+        "min_abs_det_phi": seen.det_min if n else None,
+        "max_cond_phi": seen.cond_max if n else None,
+        "max_constraint_residual": seen.residual_max if n else None,
         "wall_time": res.wall_time,
     }
     m = setup.member
@@ -152,13 +203,8 @@ def summarise(setup: Setup, res: Result, cols: dict[str, np.ndarray]) -> dict[st
             "params": dict(zip(setup.K.PARAMS, setup.p_ctrl.tolist(), strict=True)),
         },
         "plant": {"params": dict(zip(setup.K.PARAMS, setup.p_plant.tolist(), strict=True))},
-        "integrator": {
-            "method": setup.integrator.method,
-            "control_rate": setup.integrator.control_rate,
-            "substeps": setup.integrator.substeps,
-            "feedback": setup.integrator.feedback,
-            "record_every": setup.integrator.record_every,
-        },
+        "integrator": setup.integrator.summary(len(res.t)),
+        "backend": getattr(setup.K, "BACKEND", "numpy"),
     }
 
 
@@ -166,9 +212,10 @@ def execute(scenario: dict[str, Any], backend: str = "numpy", progress: Any = No
     """Validate and simulate a scenario; nothing is written (see :func:`run`)."""
     t0 = time.perf_counter()
     setup = build(scenario, backend)
-    res = simulate_setup(setup, progress=progress)
+    seen = Reduction(setup)
+    res = simulate_setup(setup, progress=progress, observe=seen)
     names, data, cols = columns(setup, res)
-    summary = summarise(setup, res, cols)
+    summary = summarise(setup, res, seen)
     summary["metrics"]["total_wall_time"] = time.perf_counter() - t0
     return Run(setup, res, names, data, cols, summary)
 
@@ -221,10 +268,10 @@ def run(scenario: dict[str, Any], out_dir: FsPath, backend: str = "numpy", anima
         if len(r.data) and rows[-1] != len(r.data) - 1:
             rows = np.r_[rows, len(r.data) - 1]
         out.write_trajectory(r.columns, r.data[rows])
+        r.summary["out_dir"] = str(out_dir)
+        out.write_summary(r.summary)  # before the figures: a Ctrl-C while they are drawn keeps it
         if r.setup.table["output"]["figures"]:
             figures.figures(r, out)
         if animate:
             figures.animation(r, out)
-        r.summary["out_dir"] = str(out_dir)
-        out.write_summary(r.summary)
     return r.summary

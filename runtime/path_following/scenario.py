@@ -40,7 +40,14 @@ import numpy as np
 
 from runtime import kernels as kernel_loader
 from runtime import layout
-from runtime.config import Field, ScenarioError, check_params, check_table, check_value
+from runtime.config import (
+    Field,
+    ScenarioError,
+    check_body,
+    check_params,
+    check_table,
+    check_value,
+)
 from runtime.controllers.path_following import Gains, Member, Options, require
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig
 from runtime.paths import Path, parse_path
@@ -212,6 +219,9 @@ def build(scenario: dict[str, Any], backend: str = "numpy") -> Setup:
     st = layout.state(K)
     set_by_name(x0, st.q, st.q_names, ini["coordinates"], "initial.coordinates", "coordinate")
     set_by_name(x0, st.eta, st.eta_names, ini["speeds"], "initial.speeds", "speed")
+    check_body(K, p_plant, "plant.params", t["plant"]["params"], x0[st.q], man)
+    if ctl["params"] is not None:
+        check_body(K, p_ctrl, "controller.params", ctl["params"], x0[st.q], man)
     integ = IntegratorConfig(**t["integrator"])
     if integ.n_steps < 1:
         raise ScenarioError(f"integrator.duration = {integ.duration!r}: shorter than one "

@@ -27,7 +27,9 @@ the sweep keeping every finished chunk (exit status 130); rerun the same command
 from __future__ import annotations
 
 import argparse
+import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -35,10 +37,25 @@ from runtime import estimate as cost
 from runtime.config import ScenarioError, load_scenario
 from runtime.output import safe_name
 from runtime.sweep.cluster import ClusterError, check_address, plain_tcp_warning, tls_security
-from runtime.sweep.runner import run_sweep
+from runtime.sweep.runner import probe_runs, run_sweep
 from runtime.sweep.spec import CONTROLLERS, SweepSpec, check_overrides, parse_vary
 
-__all__ = ["main"]
+__all__ = ["MAX_WORKERS_PER_CORE", "main"]
+
+#: Local workers (processes or threads) a core at most: beyond, each worker's start-up and
+#: memory cost more than it computes (200 workers on 2 cores: a minute of Dask warnings
+#: and leaked semaphores before the first chunk).
+MAX_WORKERS_PER_CORE = 4
+
+
+def _refuse(est: cost.Estimate | None, name: str, force: bool) -> None:
+    """A sweep estimated over an hour, refused without ``--force`` (one line naming the
+    flags that shorten it)."""
+    refusal = est.refusal("--force") if est is not None else None
+    if refusal and not force:
+        flagged = refusal.replace("integrator.duration", "--duration").replace(
+            "integrator.control_rate", "--control-rate")
+        raise ScenarioError(f"sweep {name}: {flagged}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -90,8 +107,19 @@ def main(argv: list[str] | None = None) -> int:
         vary = [parse_vary(v) for v in a.vary]
         ctrls = [c.strip() for c in a.controller.split(",")] if a.controller else None
         check_overrides(a.duration, a.control_rate)
+        if not a.out.strip():
+            raise ScenarioError(f"--out {json.dumps(a.out)}: empty path; give a folder such "
+                                "as out (the sweep goes to OUT/sweep/NAME/)")
+        if a.chunk < 1:
+            raise ScenarioError(f"--chunk {a.chunk}: must be at least 1 (runs per chunk)")
         if a.workers < 1:
             raise ScenarioError(f"--workers {a.workers}: must be at least 1")
+        most = MAX_WORKERS_PER_CORE * (os.cpu_count() or 1)
+        if not a.scheduler and a.workers > most:
+            raise ScenarioError(f"--workers {a.workers}: more local workers than this "
+                                f"machine's {os.cpu_count() or 1} core(s) can run "
+                                f"({MAX_WORKERS_PER_CORE} a core at most: give --workers "
+                                f"{most} or fewer, or --scheduler for a cluster)")
         for flag, v in (("--connect-timeout", a.connect_timeout),
                         ("--worker-timeout", a.worker_timeout),
                         ("--stall-timeout", a.stall_timeout)):
@@ -105,24 +133,26 @@ def main(argv: list[str] | None = None) -> int:
             warning = plain_tcp_warning(a.scheduler)
             if warning:
                 print(f"warning: {warning}", file=sys.stderr)
-        # Estimated before the axes are validated (a long axis is validated on a sample, but
-        # the estimate is what tells a user a sweep is too big: it comes first).
+        # Estimated first on the reference machine's costs, before the axes are validated (a
+        # long axis is validated on a sample, but the estimate is what tells a user a sweep
+        # is too big: it comes first), then measured on a sample of the sweep's own runs.
         n_runs = (len(ctrls) if ctrls else 1) * math.prod(len(v) for _, v in vary)
         integ = dict(sc.get("integrator") or {}) if isinstance(sc.get("integrator"), dict) \
             else {}
         integ.update({k: v for k, v in (("duration", a.duration),
                                         ("control_rate", a.control_rate)) if v is not None})
-        est = cost.estimate_sweep({**sc, "integrator": integ}, n_runs,
-                                  2 if a.scheduler else a.workers, a.chunk, a.backend)
-        if est is not None:
-            refusal = est.refusal("--force")
-            if refusal and not a.force:
-                flagged = refusal.replace("integrator.duration", "--duration").replace(
-                    "integrator.control_rate", "--control-rate")
-                raise ScenarioError(f"sweep {name}: {flagged}")
+        workers = 2 if a.scheduler else a.workers
+        where = {"processes": not a.threads, "local": not a.scheduler}
+        est = cost.estimate_sweep({**sc, "integrator": integ}, n_runs, workers, a.chunk,
+                                  a.backend, **where)
+        _refuse(est, name, a.force)
+        spec = SweepSpec(sc, vary, ctrls, a.chunk, a.duration, a.control_rate, a.backend)
+        if est is not None:  # measured here: a sample of the sweep's own runs, timed
+            est = cost.calibrate_sweep(est, lambda steps: probe_runs(spec, steps), spec.n_runs,
+                                       workers, spec.chunk, **where)
+            _refuse(est, name, a.force)
             if not a.quiet:
                 print(f"sweep {name}: {est.line()}", file=sys.stderr, flush=True)
-        spec = SweepSpec(sc, vary, ctrls, a.chunk, a.duration, a.control_rate, a.backend)
     except ScenarioError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

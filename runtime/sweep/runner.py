@@ -22,21 +22,26 @@ At the end: ``results.parquet``, ``summary.json`` and the figures (runtime/sweep
 from __future__ import annotations
 
 import contextlib
+import copy
 import json
 import logging
 import os
+import signal
 import sys
+import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from runtime import estimate as cost
 from runtime.batch import simulate_batch
 from runtime.output import safe_name
 from runtime.sweep.cluster import ClusterError, Watchdog, connect
 from runtime.sweep.figures import basin_maps, outcome_fractions
-from runtime.sweep.spec import SweepSpec, apply_values
+from runtime.sweep.spec import SweepSpec, apply_values, code_hash, model_hashes
 from runtime.sweep.store import (
     check_root,
     chunk_path,
@@ -44,12 +49,13 @@ from runtime.sweep.store import (
     merge,
     prepare_root,
     read_verified,
+    stale_chunks,
     write_atomic,
     write_chunk,
 )
 from runtime.sweep.tables import chunk_columns, summarise_table, to_table
 
-__all__ = ["run_chunk", "run_sweep"]
+__all__ = ["PROBE_RUNS", "probe_runs", "run_chunk", "run_sweep"]
 
 
 #: Test hook, read by each chunk task in the worker's environment: a folder. When it is set,
@@ -101,6 +107,27 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
     return chunk_columns(index, runs, vals, res.members, [n for n, _ in vary], used)
 
 
+#: Runs of a sweep its estimate probes (evenly spread over the run ids: every controller
+#: option and every part of the axes is sampled).
+PROBE_RUNS = 24
+
+
+def probe_runs(spec: SweepSpec, steps: int, sample: int = PROBE_RUNS) -> tuple[float, int]:
+    """(seconds, runs): a sample of the sweep's runs over ``steps`` control steps on one core,
+    their scenarios built and checked as :func:`run_chunk` does, nothing written (what
+    :func:`runtime.estimate.calibrate_sweep` times)."""
+    from runtime.experiments.path_following import build
+
+    runs = sorted({int(r) for r in np.linspace(0, spec.n_runs - 1, min(sample, spec.n_runs))})
+    base = copy.deepcopy(spec.scenario)
+    base["integrator"]["duration"] = steps / float(base["integrator"].get("control_rate",
+                                                                          1000.0))
+    t0 = time.perf_counter()
+    setups = [build(apply_values(base, spec.values(r)), spec.backend) for r in runs]
+    simulate_batch(setups, threads=1)
+    return time.perf_counter() - t0, len(runs)
+
+
 @contextlib.contextmanager
 def quiet_dask() -> Iterator[None]:
     """Dask's loggers at CRITICAL for the duration (its shutdown chatter is not ours to show)."""
@@ -114,6 +141,25 @@ def quiet_dask() -> Iterator[None]:
     finally:
         for n, lv in levels.items():
             logging.getLogger(n).setLevel(lv)
+
+
+@contextlib.contextmanager
+def sigint_held() -> Iterator[None]:
+    """SIGINT ignored for the duration (in the main thread; elsewhere there is no handler to
+    change): what must finish once started -- closing the cluster -- is not interrupted
+    half-way, so a Ctrl-C then ends the sweep after it, with no traceback from Dask's
+    shutdown. A Ctrl-C pressed meanwhile is delivered as KeyboardInterrupt at the end."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pressed: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda *_: pressed.append(1))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if pressed:
+        raise KeyboardInterrupt
 
 
 def local_cluster(workers: int, processes: bool) -> tuple[Any, Any]:
@@ -236,6 +282,14 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                 verified[i] = table
         return bad
 
+    identity = {"models": model_hashes(spec.scenario), "code": code_hash()[:12]}
+    stale, why = stale_chunks(chunks_dir, dg, identity)
+    if stale:  # another sweep's rows: never resumed on, never merged
+        print(f"sweep {name}: {why} since the {len(stale)} chunk(s) on disk were computed; "
+              "starting afresh (they are removed)", file=sys.stderr)
+        for path in [*stale, *(root / f for f in ("results.parquet", "summary.json",
+                                                  "basin.png", "outcomes.png"))]:
+            path.unlink(missing_ok=True)
     todo = bad_chunks(notice=True)
     done_chunks = spec.n_chunks - len(todo)
     done_runs = spec.n_runs - sum(len(spec.chunk_runs(i)) for i in todo)
@@ -289,7 +343,7 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                         pending[fut] = idx
                         fetch_timeout[idx] = 2.0 * fetch_timeout.get(idx, FETCH_TIMEOUT)
                         continue
-                    write_chunk(to_table(cols), chunks_dir, idx, dg)
+                    write_chunk(to_table(cols), chunks_dir, idx, dg, identity)
                     done_chunks += 1
                     done_runs += len(cols["run"])
                     dog.progressed()
@@ -298,7 +352,9 @@ def run_sweep(spec: SweepSpec, out_dir: Path, name: str, scheduler: str | None =
                 if pending:
                     dog.check()
         finally:
-            with quiet_dask():  # closing on Ctrl-C: no CancelledError or nanny traceback
+            # closing on Ctrl-C: no CancelledError or nanny traceback, and a second Ctrl-C
+            # while the cluster closes does not break into Dask's shutdown
+            with quiet_dask(), sigint_held():
                 client.close()
                 if cluster is not None:
                     cluster.close()

@@ -18,9 +18,11 @@ and modified output), ``modified`` (modified output only); default: the scenario
 from __future__ import annotations
 
 import copy
+import functools
 import hashlib
 import json
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -29,7 +31,7 @@ from runtime.config import ScenarioError
 from runtime.sweep.tables import SCHEMA_VERSION
 
 __all__ = ["CONTROLLERS", "SweepSpec", "apply_values", "check_overrides", "checked_values",
-           "parse_vary"]
+           "code_hash", "model_hashes", "parse_vary"]
 
 #: Controller option presets of the controller axis: (temporary_path, modified_output).
 CONTROLLERS = {
@@ -187,9 +189,13 @@ class SweepSpec:
         return math.ceil(self.n_runs / self.chunk)
 
     def digest(self) -> str:
-        """Hash of everything that determines the table (12 hex digits)."""
+        """Hash of everything that determines the table (12 hex digits): the scenario, the
+        axes, the chunking and backend, each model's inputs hash (:func:`model_hashes`:
+        a model derived again from an edited model file is another sweep) and the runtime
+        code that computes the rows (:func:`code_hash`)."""
         doc = {"v": SCHEMA_VERSION, "scenario": self.scenario, "vary": self.vary,
-               "controllers": self.controllers, "chunk": self.chunk, "backend": self.backend}
+               "controllers": self.controllers, "chunk": self.chunk, "backend": self.backend,
+               "models": model_hashes(self.scenario), "code": code_hash()}
         blob = json.dumps(doc, sort_keys=True, default=str).encode()
         return hashlib.sha256(blob).hexdigest()[:12]
 
@@ -217,6 +223,45 @@ class SweepSpec:
     def chunk_runs(self, index: int) -> list[int]:
         """Run indices of chunk ``index``."""
         return list(range(index * self.chunk, min(self.n_runs, (index + 1) * self.chunk)))
+
+
+def model_hashes(scenario: dict[str, Any]) -> dict[str, str]:
+    """``{model: inputs hash}`` of the models a sweep's runs use (the plant's; the
+    controller uses the same model): ``generated/<model>/manifest.json``'s ``inputs_hash``,
+    what the package was derived from (model file, engine, emitters, tool versions), or the
+    sha256 of the manifest itself where it records none."""
+    from runtime import kernels
+
+    model = (scenario.get("plant") or {}).get("model", "wmr")
+    man = kernels.manifest(model)
+    recorded = man.get("inputs_hash")
+    if not isinstance(recorded, str):
+        recorded = hashlib.sha256(json.dumps(man, sort_keys=True).encode()).hexdigest()
+    return {model: recorded}
+
+
+#: Runtime files that do not compute a sweep's rows (they draw, estimate, talk to the
+#: cluster or run other experiments): an edit to them keeps a sweep's chunks valid.
+NOT_RESULT_CODE = ("estimate.py", "plots.py", "sim.py", "output.py", "cbuild.py",
+                   "crack_sealing", "task_tracking", "experiments/crack_sealing_control.py",
+                   "experiments/crack_sealing_plan.py", "experiments/task_line_control.py",
+                   "path_following/figures.py", "sweep/__main__.py", "sweep/cli.py",
+                   "sweep/cluster.py", "sweep/figures.py", "sweep/quiet_worker.py")
+
+
+@functools.cache
+def code_hash() -> str:
+    """sha256 of the runtime's source files that compute a sweep's rows (every
+    ``runtime/**/*.py`` but :data:`NOT_RESULT_CODE`): a changed integrator, controller or
+    metric is another sweep, never resumed on rows the old code computed."""
+    root = Path(__file__).resolve().parent.parent
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        rel = path.relative_to(root).as_posix()
+        if any(rel == x or rel.startswith(x + "/") for x in NOT_RESULT_CODE):
+            continue
+        h.update(rel.encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()
 
 
 def _copy_tree(value: Any) -> Any:

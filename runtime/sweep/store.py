@@ -20,8 +20,9 @@ from typing import Any
 
 from runtime.output import MARKER, OutputError, is_ours, probe_writable, write_marker
 
-__all__ = ["check_root", "checksum", "chunk_path", "clean_temporaries", "merge", "prepare_root",
-           "read_verified", "verify_chunk", "write_atomic", "write_chunk"]
+__all__ = ["check_root", "checksum", "chunk_meta", "chunk_path", "clean_temporaries", "merge",
+           "prepare_root", "read_verified", "stale_chunks", "verify_chunk", "write_atomic",
+           "write_chunk"]
 
 _META = b"nhgen"
 
@@ -77,11 +78,14 @@ def write_atomic(table: Any, path: Path) -> None:
     os.replace(tmp, path)
 
 
-def write_chunk(table: Any, chunks_dir: Path, index: int, digest: str) -> Path:
-    """Write chunk ``index`` with the metadata :func:`verify_chunk` checks."""
+def write_chunk(table: Any, chunks_dir: Path, index: int, digest: str,
+                identity: dict[str, Any] | None = None) -> Path:
+    """Write chunk ``index`` with the metadata :func:`verify_chunk` checks and the sweep's
+    ``identity`` (its models' inputs hashes and code hash: :func:`stale_chunks` names what
+    changed)."""
     runs = table["run"].to_pylist()
     meta = {"digest": digest, "chunk": index, "first_run": runs[0] if runs else None,
-            "rows": table.num_rows, "checksum": checksum(table)}
+            "rows": table.num_rows, "checksum": checksum(table), **(identity or {})}
     table = table.replace_schema_metadata({_META: json.dumps(meta).encode()})
     path = chunk_path(chunks_dir, index, digest)
     write_atomic(table, path)
@@ -143,3 +147,39 @@ def merge(tables: list[Any], n_runs: int) -> Any:
         raise RuntimeError(f"merged table is not one row per run (missing {missing}, "
                            f"{dup} duplicated); not written")
     return table
+
+
+def chunk_meta(path: Path) -> dict[str, Any]:
+    """The ``nhgen`` metadata of a chunk file (``{}`` if unreadable or absent)."""
+    import pyarrow.parquet as pq
+
+    try:
+        raw = (pq.read_schema(path).metadata or {}).get(_META)
+        meta = json.loads(raw) if raw else {}
+    except Exception:  # noqa: BLE001 - an unreadable file has no identity
+        return {}
+    return meta if isinstance(meta, dict) else {}
+
+
+def stale_chunks(chunks_dir: Path, digest: str, identity: dict[str, Any]) -> tuple[list[Path],
+                                                                                   str]:
+    """The chunk files of another sweep than ``digest`` in ``chunks_dir`` and what differs:
+    ``"generated/<model> changed (inputs hash a -> b)"``, ``"the runtime code changed"`` or
+    ``"the scenario or the axes changed"`` (from the first such chunk's metadata)."""
+    files = sorted(p for p in Path(chunks_dir).glob("chunk-*.parquet")
+                   if not p.name.endswith(f"-{digest}.parquet"))
+    if not files:
+        return [], ""
+    meta = chunk_meta(files[0])
+    was, now = meta.get("models") or {}, identity.get("models") or {}
+    changed = [f"generated/{m} changed (inputs hash {str(was.get(m))[:8]} -> {h[:8]})"
+               for m, h in now.items() if m in was and was[m] != h]
+    if changed:
+        why = "; ".join(changed)
+    elif was and set(was) != set(now):
+        why = f"the model changed ({', '.join(was)} -> {', '.join(now)})"
+    elif meta.get("code") and meta.get("code") != identity.get("code"):
+        why = "the runtime code that computes the rows changed"
+    else:
+        why = "the scenario, the axes, the chunking or the backend changed"
+    return files, why

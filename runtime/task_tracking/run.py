@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from runtime import layout
-from runtime.experiments.crack_sealing_control import settle_time
+from runtime.crack_sealing.run import Settling
 from runtime.integrate import Progress, simulate
 from runtime.output import RunOutput
 from runtime.task_tracking import figures
@@ -45,48 +45,66 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
     def plant(t: float, x: np.ndarray, tau: np.ndarray) -> np.ndarray:
         return k.forward_dynamics(*state.split(x), tau, p)
 
+    line = np.array([su.task.x0[su.tip], su.task.x1[su.tip]])
+    base = [i for i in range(len(su.output.names)) if i not in su.tip]
+    bound = ctl_t["error_bound"]
+
+    def series(t: np.ndarray, xs: np.ndarray, tau: np.ndarray) -> dict[str, np.ndarray]:
+        """The per-instant quantities of the summary and the trajectory at times ``t``."""
+        q, eta = state.split(xs)
+        x = np.array([su.output(qi, ei, p)[0] for qi, ei in zip(q, eta, strict=True)])
+        xd = np.array([su.task.at(ti)[0] for ti in t])
+        tip = x[:, su.tip]
+        return {"t": t, "q": q, "eta": eta, "x": x, "xd": xd, "e": xd - x, "tau": tau,
+                "det": np.array([ctl.det(qi, ei) for qi, ei in zip(q, eta, strict=True)]),
+                "cond": np.array([np.linalg.cond(ctl.jacobian(qi, ei))
+                                  for qi, ei in zip(q, eta, strict=True)]),
+                "tip_err": np.linalg.norm(tip - xd[:, su.tip], axis=1),
+                "dist": line_distance(tip, *line)}
+
+    seen = _LineMetrics(bound)
     bar = Progress(name or "task_line_control", enabled=progress)
 
     def singular(t: float, x: np.ndarray) -> float:  # solve_ivp marks it terminal
         return loop.margin(t, x)
 
     res = simulate(plant, loop, x0, None, su.integrator, progress=bar,
-                   ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event)
+                   ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event,
+                   observe=lambda b: seen.add(series(b.t, b.x, b.u)))
     bar.close()
-    ts, xs = np.append(res.t, res.t_final), np.vstack([res.x, res.x_final])
-    q, eta = state.split(xs)
-    out = [su.output(qi, ei, p) for qi, ei in zip(q, eta, strict=True)]  # the plant's task
-    x = np.array([o[0] for o in out])
-    xd = np.array([su.task.at(t)[0] for t in ts])
-    e = xd - x
-    tau = np.vstack([res.u, loop.torque(res.t_final, res.x_final)]) if res.completed else \
-        np.vstack([res.u, res.u[-1:]]) if len(res.u) else np.zeros((1, len(k.INPUTS)))
-    det = np.array([ctl.det(qi, ei) for qi, ei in zip(q, eta, strict=True)])
-    cond = np.array([np.linalg.cond(ctl.jacobian(qi, ei)) for qi, ei in zip(q, eta, strict=True)])
-    tip, tip_d = x[:, su.tip], xd[:, su.tip]
-    line = np.array([su.task.x0[su.tip], su.task.x1[su.tip]])
-    tip_err = np.linalg.norm(tip - tip_d, axis=1)
-    dist = line_distance(tip, *line)
-    base = [i for i in range(x.shape[1]) if i not in su.tip]
-    bound = ctl_t["error_bound"]
-    peak = np.abs(tau).max(0)
+    steps = seen.instants  # control instants applied
+    tau_final = loop.torque(res.t_final, res.x_final) if res.completed else \
+        res.u[-1] if len(res.u) else np.zeros(len(k.INPUTS))
+    final = series(np.array([res.t_final]), res.x_final[None, :], tau_final[None, :])
+    seen.add(final)  # the state the run ended in, as the record's last row
+    rec = series(res.t, res.x, res.u) if len(res.t) else None
+    cs = {c: np.concatenate([rec[c], final[c]]) if rec is not None else final[c]
+          for c in final}
+    ts, q, eta, x, xd, e, tau = (cs[c] for c in ("t", "q", "eta", "x", "xd", "e", "tau"))
+    det, cond, tip_err, dist = (cs[c] for c in ("det", "cond", "tip_err", "dist"))
+    tip = x[:, su.tip]
     stop = None if res.completed else float(res.t_final)
     metrics = {
-        "final_time": float(ts[-1]),
-        "initial_tip_error": float(tip_err[0]), "final_tip_error": float(tip_err[-1]),
-        "max_tip_error": float(tip_err.max()),
-        "tip_error_below_bound_after": settle_time(ts, tip_err, bound),
-        "max_tip_line_distance": float(dist.max()),
-        "max_task_error": float(np.abs(e).max()), "final_task_error": float(np.abs(e[-1]).max()),
+        "final_time": float(res.t_final),
+        "initial_tip_error": seen.initial_tip_error,
+        "final_tip_error": float(final["tip_err"][0]),
+        "max_tip_error": seen.max_tip_error,
+        "tip_error_below_bound_after": seen.settle.time,
+        "max_tip_line_distance": seen.max_line_distance,
+        "max_task_error": seen.max_task_error,
+        "final_task_error": float(np.abs(final["e"][0]).max()),
         "error_bound": bound,
-        "peak_torques": dict(zip(k.INPUTS, peak.tolist(), strict=True)),
-        "min_abs_det_J": float(np.abs(det).min()), "max_cond_J": float(cond.max()),
+        "peak_torques": dict(zip(k.INPUTS, seen.peak.tolist(), strict=True)),
+        "min_abs_det_J": seen.det_min, "max_cond_J": seen.cond_max,
         "kp": ctl_t["kp"], "kv": ctl_t["kv"], "exact_model": bool(np.array_equal(p, su.p_ctl)),
+        "steps": steps,
     }
     summary = {"scenario": name, "kind": "task_line_control", "title": scenario.get("title", ""),
                "model": su.model, "family": su.family, "completed": res.completed,
                "events": res.events, "metrics": metrics, "params": su.params,
                "controller_params": dict(zip(k.PARAMS, su.p_ctl.tolist(), strict=True)),
+               "integrator": su.integrator.summary(len(res.t)),
+               "backend": getattr(k, "BACKEND", "numpy"),
                "out_dir": str(out_dir)}
     names = su.output.names
     cols = ["t", *k.COORDINATES, *k.SPEEDS, *names, *(f"{n}_d" for n in names), *k.INPUTS,
@@ -111,3 +129,34 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
         folder.save_figure(figures.fig_errors(ts, tip_err, dist, np.linalg.norm(e, axis=1),
                                               bound, title), "errors.png")
     return summary
+
+
+class _LineMetrics:
+    """The task-line run's metrics over every control instant (and the final state), block by
+    block: the first tip error, the largest tip error, line distance and task error, the tip's
+    settling time (:class:`~runtime.crack_sealing.run.Settling`), peak torques, the smallest
+    |det J| and the largest cond J."""
+
+    def __init__(self, bound: float):
+        self.settle = Settling(bound)
+        self.initial_tip_error: float | None = None
+        self.max_tip_error = self.max_line_distance = self.max_task_error = 0.0
+        self.peak: np.ndarray | None = None
+        self.det_min, self.cond_max = np.inf, 0.0
+        self.instants = 0
+
+    def add(self, s: dict[str, np.ndarray]) -> None:
+        """The next instants' series (``series`` of :func:`run`)."""
+        if not len(s["t"]):
+            return
+        if self.initial_tip_error is None:
+            self.initial_tip_error = float(s["tip_err"][0])
+        self.instants += len(s["t"])
+        self.settle.add(s["t"], s["tip_err"])
+        self.max_tip_error = max(self.max_tip_error, float(s["tip_err"].max()))
+        self.max_line_distance = max(self.max_line_distance, float(s["dist"].max()))
+        self.max_task_error = max(self.max_task_error, float(np.abs(s["e"]).max()))
+        peak = np.abs(s["tau"]).max(0)
+        self.peak = peak if self.peak is None else np.maximum(self.peak, peak)
+        self.det_min = min(self.det_min, float(np.abs(s["det"]).min()))
+        self.cond_max = max(self.cond_max, float(s["cond"].max()))

@@ -26,7 +26,14 @@ import numpy as np
 
 from runtime import kernels as kernel_packages
 from runtime import layout
-from runtime.config import TASK_CONTROLLER, Field, ScenarioError, check_params, check_table
+from runtime.config import (
+    TASK_CONTROLLER,
+    Field,
+    ScenarioError,
+    check_body,
+    check_params,
+    check_table,
+)
 from runtime.crack_sealing.curves import TimeLaw
 from runtime.crack_sealing.planner import TaskOutput
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig, parse_integrator
@@ -155,6 +162,9 @@ def build(scenario: dict[str, Any], backend: str) -> Setup:
     output = TaskOutput(k, fam.name, expected=None)
     q_plan = posture(k, sc["initial"], "initial")
     dq = posture(k, plant["initial_offset"], "plant.initial_offset", default=0.0)
+    check_body(k, p, "plant.params", plant["params"], q_plan + dq, man)
+    if ctl["params"] is not None:
+        check_body(k, p_ctl, "controller.params", ctl["params"], q_plan, man)
     x0 = output(q_plan, np.zeros(len(layout.state(k).eta_names)), p)[0]
     x1 = np.array([end[n] for n in fam.outputs])
     check = sc["check"]

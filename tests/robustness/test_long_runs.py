@@ -46,17 +46,20 @@ def test_forced_run_records_within_the_memory_bound(tmp_path, monkeypatch, capsy
     assert "recording every 10th control instant" in err
     summary = json.loads((out / "summary.json").read_text())
     assert summary["integrator"]["record_every"] == 10
-    assert summary["metrics"]["steps"] == 101  # instants 0, 10, ..., 990 and the last, 999
+    assert summary["metrics"]["steps"] == 1000  # the metrics saw every instant
+    # the record kept instants 0, 10, ..., 990 and the last, 999
+    assert summary["integrator"]["recorded_samples"] == 101
     assert summary["completed"] is True
 
 
 def test_decimated_recording_holds_less_memory(tmp_path):
-    """Traced peak memory of the closed loop over 2000 steps: every instant vs every 25th."""
+    """Traced peak memory of the closed loop over 20,000 steps: every instant vs every 25th
+    (the stepper's block of at most 4096 instants is the fixed cost beside the record)."""
     import tomllib
 
     from runtime.experiments.path_following import build, simulate_setup
 
-    doc = tomllib.loads(QUICK.replace("duration = 0.05", "duration = 2.0"))
+    doc = tomllib.loads(QUICK.replace("duration = 0.05", "duration = 20.0"))
     peaks = {}
     for every in (1, 25):
         doc["integrator"]["record_every"] = every
@@ -65,8 +68,7 @@ def test_decimated_recording_holds_less_memory(tmp_path):
         res = simulate_setup(setup)
         peaks[every] = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        assert len(res.t) == (2000 if every == 1 else 81)  # 0, 25, ..., 1975 and 1999
-    # recorded samples are ~1.6 kB each; 81 instead of 2000 leaves the fixed cost only
+        assert len(res.t) == (20000 if every == 1 else 801)  # 0, 25, ..., 19975 and 19999
     assert peaks[25] < peaks[1] / 5, peaks
 
 

@@ -35,7 +35,7 @@ def test_a_budget_ratio_that_is_not_whole_records_every_third_instant(tmp_path, 
     proc = run_cli("runtime.sim", [str(quick), "--out", str(tmp_path / "o"),
                                    "--max-memory", "0.04096"], tmp_path)
     assert proc.returncode == 0, proc.stderr
-    assert "recording every 3th control instant" in proc.stderr
+    assert "recording every 3rd control instant" in proc.stderr
     summary = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert summary["integrator"]["record_every"] == 3
 

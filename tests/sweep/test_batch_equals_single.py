@@ -10,7 +10,8 @@ import pytest
 from runtime.batch import simulate_batch
 from runtime.config import load_scenario
 from runtime.controllers.path_following import PathFollowing
-from runtime.experiments.path_following import build, columns, simulate_setup, summarise
+from runtime.experiments.path_following import build, simulate_setup, summarise
+from runtime.path_following.run import Reduction
 from runtime.sweep.spec import apply_values
 
 SCEN = Path(__file__).resolve().parents[2] / "scenarios" / "paper000"
@@ -56,9 +57,9 @@ def batch_and_single(request, cbuilt):
     batch = simulate_batch(setups, record=True)
     single = []
     for s in setups:
-        r = simulate_setup(s, keep_memory=True)
-        _, _, cols = columns(s, r)
-        single.append((r, summarise(s, r, cols)))
+        seen = Reduction(s)
+        r = simulate_setup(s, keep_memory=True, observe=seen)
+        single.append((r, summarise(s, r, seen)))
     return setups, batch, single
 
 
