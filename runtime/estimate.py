@@ -34,8 +34,8 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 __all__ = ["MAX_SECONDS", "MEMORY_BUDGET", "Estimate", "calibrate", "calibrate_sweep",
-           "estimate_run", "estimate_sweep", "load_ratio", "ordinal", "parallel", "record_every",
-           "size_text", "startup_seconds"]
+           "chunk_rounds", "estimate_run", "estimate_sweep", "load_ratio", "ordinal",
+           "parallel", "record_every", "size_text", "startup_seconds"]
 
 #: Wall-clock seconds of one control step (scalar runs), by integrator kind; rounded up.
 STEP_SECONDS = {"rk4": 1.0e-4, "solve_ivp": 3.0e-3}
@@ -153,18 +153,36 @@ def startup_seconds(workers: int, processes: bool = True, local: bool = True) ->
     return CLUSTER_SECONDS + workers * WORKER_SECONDS["processes" if processes else "threads"]
 
 
-def parallel(workers: int, runs: int, chunk: int) -> int:
+def parallel(workers: int, runs: int, chunk: int, local: bool = True) -> int:
     """Chunks computed at once: no more than the workers, the chunks, or -- for a local
-    cluster's workers, which share this machine -- its cores."""
+    cluster's workers, which share this machine -- its idle cores (the cores less the load
+    average: on a loaded machine a second worker shares the cores the first has, measured:
+    4,000 runs took 15.1 s on one worker and 16.7 s on two at a load of 10 on 2 cores)."""
     chunks = max(1, math.ceil(runs / max(1, chunk)))
-    return max(1, min(workers, chunks, os.cpu_count() or 1))
+    par = min(workers, chunks)
+    if local:
+        cores = os.cpu_count() or 1
+        par = min(par, max(1, round(cores - load_ratio() * cores)))
+    return max(1, par)
+
+
+def chunk_rounds(runs: int, workers: int, chunk: int, local: bool = True) -> float:
+    """Chunk times a sweep's wall time holds: its chunks in rounds of :func:`parallel`, the
+    last round's partly full (4 chunks of 1000 runs on 2 workers: 2 rounds, not 1.6 as runs
+    over workers would say)."""
+    full, rest = divmod(runs, max(1, chunk))
+    par = parallel(workers, runs, chunk, local)
+    rounds, left = divmod(full, par)
+    if left or rest:  # the last round: its chunks side by side, the longest full
+        rounds += 1 if left else rest / max(1, chunk)
+    return float(max(rounds, 1e-9))
 
 
 def estimate_sweep(scenario: dict[str, Any], runs: int, workers: int, chunk: int,
                    backend: str, processes: bool = True, local: bool = True) -> Estimate | None:
     """Steps per run, memory of one chunk's batch, and wall time of a sweep on the reference
-    machine's costs: the cluster's start-up (:func:`startup_seconds`) and, divided over the
-    chunks computed at once (:func:`parallel`), each run's fixed cost (:data:`RUN_SECONDS`)
+    machine's costs: the cluster's start-up (:func:`startup_seconds`) and its chunks' rounds
+    (:func:`chunk_rounds`) times a chunk's runs x each run's fixed cost (:data:`RUN_SECONDS`)
     and steps (:data:`RUN_STEP_SECONDS`)."""
     it = _integrator(scenario)
     if it is None or chunk < 1 or runs < 1:
@@ -174,22 +192,22 @@ def estimate_sweep(scenario: dict[str, Any], runs: int, workers: int, chunk: int
     per = RUN_STEP_SECONDS["numpy" if backend == "numpy" else "c"] * (1 + 0.25 * (sub - 1))
     # A chunk holds a few KB per member; the workers share the chunks.
     memory = min(chunk, runs) * 8192 * max(1, workers)
-    work = runs * (RUN_SECONDS + steps * per)
+    per_run = RUN_SECONDS + steps * per
     return Estimate(steps, memory, startup_seconds(workers, processes, local)
-                    + work / parallel(workers if local else max(1, workers), runs, chunk),
+                    + chunk_rounds(runs, workers, chunk, local) * min(chunk, runs) * per_run,
                     runs)
 
 
 def calibrate_sweep(estimate: Estimate, probe: Callable[[int], tuple[float, int]],
                     runs: int, workers: int, chunk: int, processes: bool = True,
-                    local: bool = True, budget: float = 0.3) -> Estimate:
+                    local: bool = True, budget: float = 1.0) -> Estimate:
     """``estimate`` with its seconds measured on this machine: ``probe(steps)`` simulates a
     sample of the sweep's own runs (their scenarios built and checked, as a chunk does) over
     ``steps`` control steps on one core and returns (seconds, runs simulated); timed over P1
     and over P2 steps (sized to take about ``budget`` s), a run costs fixed + n slope with
     slope = (t2 - t1) / (P2 - P1) per run; the sweep, its start-up
-    (:func:`startup_seconds`) plus runs x that over the chunks computed at once
-    (:func:`parallel`). A probe that fails leaves the estimate as it was (the sweep itself
+    (:func:`startup_seconds`) plus its chunks' rounds (:func:`chunk_rounds`) times a chunk's
+    runs x that. A probe that fails leaves the estimate as it was (the sweep itself
     reports the error)."""
     n = max(1, int(round(estimate.steps)))
     try:
@@ -205,8 +223,8 @@ def calibrate_sweep(estimate: Estimate, probe: Callable[[int], tuple[float, int]
             per_run = max(t1 / m - slope * p1, 0.0) + slope * n
     except Exception:  # noqa: BLE001 - the sweep itself reports a bad scenario in one line
         return estimate
-    seconds = startup_seconds(workers, processes, local) + runs * per_run / parallel(
-        workers, runs, chunk)
+    seconds = startup_seconds(workers, processes, local) + chunk_rounds(
+        runs, workers, chunk, local) * min(chunk, runs) * per_run
     ratio = load_ratio()
     spread = (seconds / math.sqrt(ratio), seconds * math.sqrt(ratio)) if ratio > 1.2 else None
     return replace(estimate, seconds=seconds, spread=spread, basis="probed")

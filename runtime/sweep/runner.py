@@ -109,7 +109,7 @@ def run_chunk(scenario: dict[str, Any], vary: list[tuple[str, list[float]]],
 
 #: Runs of a sweep its estimate probes (evenly spread over the run ids: every controller
 #: option and every part of the axes is sampled).
-PROBE_RUNS = 24
+PROBE_RUNS = 32
 
 
 def probe_runs(spec: SweepSpec, steps: int, sample: int = PROBE_RUNS) -> tuple[float, int]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 import tracemalloc
 
 from conftest import QUICK, run_cli, snapshot
@@ -88,3 +89,60 @@ def test_sweep_estimate_refuses_without_force(tmp_path):
     (line,) = [ln for ln in proc.stderr.splitlines() if ln.startswith("error")]
     assert "200 runs x 200,000,000 control steps" in line and "--force" in line
     assert not (tmp_path / "o").exists()
+
+
+# ---- sweeps: estimated with their start-up, measured on their own runs (issue 30, Why 9)
+
+def test_a_sweep_over_an_hour_by_its_measured_cost_is_refused(tmp_path, monkeypatch, capsys):
+    """The issue's case: the reference figures (steps x 400 ns) said minutes for a sweep of
+    hours, as they did not count what each run costs besides its steps (its scenario built
+    and checked, the controller's decisions in Python). Here the reference per-run costs are
+    zeroed, so only the measurement (a sample of the sweep's own runs, timed) can refuse:
+    10^7 runs of at least the ~1.2 ms a build takes are hours on any 2 cores."""
+    from conftest import BASIN
+
+    from runtime.sweep.cli import main
+
+    monkeypatch.setattr(estimate, "RUN_SECONDS", 0.0)
+    monkeypatch.setattr(estimate, "RUN_STEP_SECONDS", {"c": 1e-12, "numpy": 1e-12})
+    t0 = time.perf_counter()
+    code = main([str(BASIN), "--vary", "x0=-3:3:1000", "--vary", "y0=-3:3:1000",
+                 "--vary", "heading=0:315:10", "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2, err
+    (line,) = [ln for ln in err.splitlines() if ln.startswith("error")]
+    assert line.startswith("error: sweep sweep_basin: 10,000,000 runs x 1,200 control steps")
+    assert "refusing a run over 1 h" in line and "--force" in line
+    assert time.perf_counter() - t0 < 120 and not (tmp_path / "o").exists()
+
+
+def test_a_sweeps_estimate_is_within_twice_its_wall_time(tmp_path):
+    """1,200 runs of the basin scenario on a local cluster of 2 worker processes: the time
+    estimated before it starts (start-up included) against the command's wall time. On a
+    loaded machine the estimate is a range (the load may change while the sweep runs): the
+    wall time within half its low end and twice its high end."""
+    import re
+
+    from conftest import BASIN
+
+    t0 = time.perf_counter()
+    proc = run_cli("runtime.sweep", [str(BASIN), "--vary", "x0=-3:3:20", "--vary",
+                                     "y0=-3:3:10", "--vary", "heading=0:180:3", "--controller",
+                                     "baseline,generator+modified", "--chunk", "200",
+                                     "--no-figures", "--out", str(tmp_path / "o")], tmp_path,
+                   timeout=600)
+    wall = time.perf_counter() - t0
+    assert proc.returncode == 0, proc.stderr
+    line = proc.stderr.replace("\r", "\n").splitlines()[0]
+    assert line.startswith("sweep sweep_basin: 1,200 runs x 1,200 control steps"), line
+
+    def seconds(text: str) -> float:
+        value, unit = text.split()
+        return float(value) * {"s": 1.0, "min": 60.0, "h": 3600.0}[unit]
+
+    span = re.search(r"(\S+ (?:s|min|h)) to (\S+ (?:s|min|h)) estimated", line)
+    if span:
+        low, high = seconds(span[1]), seconds(span[2])
+    else:
+        low = high = seconds(re.search(r"~(\S+ (?:s|min|h)) estimated", line)[1])
+    assert low / 2 <= wall <= 2 * high, (line, wall)

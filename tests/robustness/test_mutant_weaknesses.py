@@ -6,7 +6,10 @@
 * every model's declared observables must agree with independent formulas and with finite
   differences of its declared points (only wmr's were cross-checked: ddmm's forward_speed
   off by 1 % survived);
-* the content hash must be compared in full: a changed *last* hex digit is an edit.
+* the content hash must be compared in full: a changed *last* hex digit is an edit;
+* (issue 30) the stepper's past-the-end test of a line must subtract the segment's start
+  abscissa: every scenario's lines start at their own point (abscissa 0), so the test moves
+  the line's point ahead of the segment's start.
 """
 
 from __future__ import annotations
@@ -134,3 +137,46 @@ def test_a_changed_last_digit_of_a_content_hash_is_an_edit(tmp_path):
     proc = run_cli("runtime.cbuild", ["--root", str(tmp_path / "generated")], tmp_path)
     assert proc.returncode == 1
     assert "C build refused: generated/wmr/kernels.c: edited by hand" in error_line(proc)
+
+
+# ---- the C stepper's end of a line: its start abscissa subtracted (issue 30, Deliver 8)
+
+def _line_ahead_of_its_start(setup, ahead: float):
+    """``setup`` with the first segment's line given by a point ``ahead`` m past the
+    segment's start (the same line, the same segment): its start abscissa is -ahead, where
+    every scenario's lines have 0 (Line.through their start), so a sign slip in the
+    stepper's past-the-end test cannot hide."""
+    from runtime.paths import Line, Path
+
+    seg = setup.path.segments[0]
+    line = seg.primitive
+    moved = Line(seg.start[0] + ahead * line.dx, seg.start[1] + ahead * line.dy, line.dx,
+                 line.dy)
+    assert moved.abscissa(*seg.start) == pytest.approx(-ahead)
+    path = Path((dataclasses.replace(seg, primitive=moved), *setup.path.segments[1:]))
+    setup.member = dataclasses.replace(setup.member, path=path)
+    setup.path = path
+    return setup
+
+
+@pytest.mark.parametrize("backend", ["c", "numpy"])
+def test_a_line_segment_ends_at_its_end_on_the_stepper(backend, cbuilt):
+    """fig5's controller on line (0.6 m) - arc - line: the single run through the stepper
+    leaves the first line at the instant the Python controller does, stepped instant by
+    instant (tests/stepper_reference.py); with the start abscissa added instead of
+    subtracted (kernels.c pf_past_end) the stepper runs 0.6 m past the line's end."""
+    from stepper_reference import decision_setups, python_instants
+
+    from runtime.path_following.run import simulate_setup
+
+    if backend == "c":
+        cbuilt("wmr")
+    setup = _line_ahead_of_its_start(decision_setups(backend)[0], 0.3)
+    assert setup.K.BACKEND == "c" if backend == "c" else not hasattr(setup.K, "BACKEND")
+    k_ref, kind, _x, _mem = python_instants(setup, setup.integrator.n_steps)
+    assert kind == "segment" and k_ref > 100
+    res = simulate_setup(setup, keep_memory=True)
+    segment = np.array([m.segment[0] for m in res.mem])
+    assert len(segment) == setup.integrator.n_steps  # every instant recorded
+    left = np.flatnonzero(segment != segment[0])  # the instants on a later segment
+    assert len(left) and left[0] == k_ref, "the run stayed on its first line past its end"
