@@ -133,6 +133,8 @@ def run_plan(scenario: dict[str, Any], out_dir: Path, backend: str, animate: boo
     summary = {"scenario": name, "kind": sc["kind"], "title": sc["title"], "model": model,
                "completed": not events, "events": events, "metrics": metrics,
                "params": par, "backend": getattr(k, "BACKEND", "numpy"),
+               # the plan keeps every instant it plans, whatever integrator.record_every says
+               "integrator": {**cfg.summary(len(pl.t)), "record_every": 1},
                "out_dir": str(out_dir)}
     cols = (["t", *k.COORDINATES, *k.SPEEDS, "x_E", "y_E", "x_F_d", "y_F_d", "x_E_d", "y_E_d",
              "det_J", "cond_J"] + (["omega", "gamma"] if model == "clmm" else []))
@@ -262,23 +264,26 @@ def run_control(scenario: dict[str, Any], out_dir: Path, backend: str, animate: 
         e = np.array([d[0] for d in des]) - task_x
         e_dot = np.array([d[1] for d in des]) - np.array([b for _, b in task])
         det = np.array([k.task_det_decoupling(qi, vi, p) for qi, vi in zip(q, v, strict=True)])
-        return {"t": t, "q": q, "v": v, "task_x": task_x, "xd": e + task_x, "e": e,
+        return {"t": t, "q": q, "speeds": v, "task_x": task_x, "xd": e + task_x, "e": e,
                 "e_dot": e_dot, "tau": tau, "err_F": np.hypot(*e[:, F].T),
                 "err_E": np.hypot(*e[:, E].T), "det_J": det}
 
     seen = _ControlMetrics(bound, ctl_t["kp"], ctl_t["kv"])
     bar = Progress(name or "crack_sealing_control", enabled=progress)
+    thinned = cfg.record_every > 1  # else the record holds every instant
     res = simulate(plant, loop, x0, None, cfg, progress=bar,
-                   observe=lambda b: seen.add(series(b.t, b.x, b.u)))
+                   observe=(lambda b: seen.add(series(b.t, b.x, b.u))) if thinned else None)
     bar.close()
+    rec = series(res.t, res.x, res.u) if len(res.t) else None
+    if rec is not None and not thinned:
+        seen.add(rec)
     tau_final = loop.torque(res.t_final, res.x_final)
     final = series(np.array([res.t_final]), res.x_final[None, :], tau_final[None, :])
     steps = seen.instants  # control instants applied
     seen.add(final)  # the state the run ended in, as the record's last row
-    rec = series(res.t, res.x, res.u) if len(res.t) else None
     cs = {c: np.concatenate([rec[c], final[c]]) if rec is not None else final[c]
           for c in final}
-    ts, q, v, tau, e, task_x = cs["t"], cs["q"], cs["v"], cs["tau"], cs["e"], cs["task_x"]
+    ts, q, v, tau, e, task_x = (cs[c] for c in ("t", "q", "speeds", "tau", "e", "task_x"))
     xd, err_F, err_E, det_J = cs["xd"], cs["err_F"], cs["err_E"], cs["det_J"]
     peak = seen.peak
     metrics = {

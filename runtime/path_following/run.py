@@ -73,8 +73,13 @@ class Reduction:
 
     def __call__(self, block: Any) -> None:
         """Reduce a block of instants (:class:`runtime.integrate.Samples`)."""
-        _, _, cols = columns(self.setup, block)
+        self.add(columns(self.setup, block)[2])
+
+    def add(self, cols: dict[str, np.ndarray]) -> None:
+        """Reduce the next instants, given as their :func:`columns`."""
         t = cols["t"]
+        if not len(t):
+            return
         k = np.rint(t / self.h).astype(int)
         tau = np.abs(np.column_stack([cols[n] for n in self.setup.K.INPUTS]))
         y1, ev, proj = cols["y1"], cols["speed_error"], cols["heading_projection"]
@@ -213,8 +218,11 @@ def execute(scenario: dict[str, Any], backend: str = "numpy", progress: Any = No
     t0 = time.perf_counter()
     setup = build(scenario, backend)
     seen = Reduction(setup)
-    res = simulate_setup(setup, progress=progress, observe=seen)
+    thinned = setup.integrator.record_every > 1  # else the record holds every instant
+    res = simulate_setup(setup, progress=progress, observe=seen if thinned else None)
     names, data, cols = columns(setup, res)
+    if not thinned:
+        seen.add(cols)
     summary = summarise(setup, res, seen)
     summary["metrics"]["total_wall_time"] = time.perf_counter() - t0
     return Run(setup, res, names, data, cols, summary)

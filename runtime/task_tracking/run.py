@@ -55,7 +55,7 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
         x = np.array([su.output(qi, ei, p)[0] for qi, ei in zip(q, eta, strict=True)])
         xd = np.array([su.task.at(ti)[0] for ti in t])
         tip = x[:, su.tip]
-        return {"t": t, "q": q, "eta": eta, "x": x, "xd": xd, "e": xd - x, "tau": tau,
+        return {"t": t, "q": q, "eta": eta, "task_x": x, "xd": xd, "e": xd - x, "tau": tau,
                 "det": np.array([ctl.det(qi, ei) for qi, ei in zip(q, eta, strict=True)]),
                 "cond": np.array([np.linalg.cond(ctl.jacobian(qi, ei))
                                   for qi, ei in zip(q, eta, strict=True)]),
@@ -68,19 +68,22 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
     def singular(t: float, x: np.ndarray) -> float:  # solve_ivp marks it terminal
         return loop.margin(t, x)
 
+    thinned = su.integrator.record_every > 1  # else the record holds every instant
     res = simulate(plant, loop, x0, None, su.integrator, progress=bar,
                    ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event,
-                   observe=lambda b: seen.add(series(b.t, b.x, b.u)))
+                   observe=(lambda b: seen.add(series(b.t, b.x, b.u))) if thinned else None)
     bar.close()
+    rec = series(res.t, res.x, res.u) if len(res.t) else None
+    if rec is not None and not thinned:
+        seen.add(rec)
     steps = seen.instants  # control instants applied
     tau_final = loop.torque(res.t_final, res.x_final) if res.completed else \
         res.u[-1] if len(res.u) else np.zeros(len(k.INPUTS))
     final = series(np.array([res.t_final]), res.x_final[None, :], tau_final[None, :])
     seen.add(final)  # the state the run ended in, as the record's last row
-    rec = series(res.t, res.x, res.u) if len(res.t) else None
     cs = {c: np.concatenate([rec[c], final[c]]) if rec is not None else final[c]
           for c in final}
-    ts, q, eta, x, xd, e, tau = (cs[c] for c in ("t", "q", "eta", "x", "xd", "e", "tau"))
+    ts, q, eta, x, xd, e, tau = (cs[c] for c in ("t", "q", "eta", "task_x", "xd", "e", "tau"))
     det, cond, tip_err, dist = (cs[c] for c in ("det", "cond", "tip_err", "dist"))
     tip = x[:, su.tip]
     stop = None if res.completed else float(res.t_final)

@@ -74,6 +74,19 @@ def compare_run(name: str, backend: str) -> None:
     assert (dev <= tol).all(), [r.columns[j] for j in np.flatnonzero((dev > tol).any(axis=0))]
     want_s = json.loads((OUT / f"{name}-{backend}.json").read_text())
     got_s = clean_summary(r.summary)
+    # recorded since the golden results (issue 30): the backend and the samples kept
+    assert got_s.pop("backend") == backend
+    assert got_s["integrator"].pop("recorded_samples") == len(r.data)
+    if not got_s["completed"]:
+        # a run stopped before the last 20 % of its horizon has no direction: the batch's
+        # rule (runtime/metrics.py Tracker), since issue 30 the single run's too (the golden
+        # results took the last 20 % of the instants it ran)
+        from runtime.metrics import tail_start
+
+        assert got_s["metrics"]["steps"] < tail_start(r.setup.integrator.n_steps)
+        for key in ("direction", "mean_heading_projection_last_20pct"):
+            assert got_s["metrics"].pop(key) is None
+            want_s["metrics"].pop(key)
     _close(got_s["events"], want_s["events"], 1e-9, "events")
     _close(got_s["metrics"], want_s["metrics"], 1e-12, "metrics")
     _close({k: v for k, v in got_s.items() if k not in ("events", "metrics")},
