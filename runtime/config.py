@@ -367,8 +367,8 @@ def check_params(
 
 
 #: M' counts as positive definite when its smallest eigenvalue exceeds this fraction of its
-#: largest (a body that is physically possible keeps it far above: the models' smallest
-#: ratio at their named configurations is ~1e-6; round-off of a singular M' is ~1e-16).
+#: largest (the models' defaults keep it far above: their smallest ratio at a named
+#: configuration is 4.2e-4, clmm "stretched"; round-off of a singular M' is ~1e-16).
 PD_RATIO = 1e-12
 
 

@@ -194,7 +194,7 @@ def estimate_sweep(scenario: dict[str, Any], runs: int, workers: int, chunk: int
     memory = min(chunk, runs) * 8192 * max(1, workers)
     per_run = RUN_SECONDS + steps * per
     return Estimate(steps, memory, startup_seconds(workers, processes, local)
-                    + chunk_rounds(runs, workers, chunk, local) * min(chunk, runs) * per_run,
+                    + chunk_rounds(runs, workers, chunk, local) * chunk * per_run,
                     runs)
 
 
@@ -224,7 +224,7 @@ def calibrate_sweep(estimate: Estimate, probe: Callable[[int], tuple[float, int]
     except Exception:  # noqa: BLE001 - the sweep itself reports a bad scenario in one line
         return estimate
     seconds = startup_seconds(workers, processes, local) + chunk_rounds(
-        runs, workers, chunk, local) * min(chunk, runs) * per_run
+        runs, workers, chunk, local) * chunk * per_run
     ratio = load_ratio()
     spread = (seconds / math.sqrt(ratio), seconds * math.sqrt(ratio)) if ratio > 1.2 else None
     return replace(estimate, seconds=seconds, spread=spread, basis="probed")

@@ -145,10 +145,10 @@ def quiet_dask() -> Iterator[None]:
 
 @contextlib.contextmanager
 def sigint_held() -> Iterator[None]:
-    """SIGINT ignored for the duration (in the main thread; elsewhere there is no handler to
+    """SIGINT deferred for the duration (in the main thread; elsewhere there is no handler to
     change): what must finish once started -- closing the cluster -- is not interrupted
-    half-way, so a Ctrl-C then ends the sweep after it, with no traceback from Dask's
-    shutdown. A Ctrl-C pressed meanwhile is delivered as KeyboardInterrupt at the end."""
+    half-way, so there is no traceback from Dask's shutdown; a Ctrl-C pressed meanwhile is
+    raised as KeyboardInterrupt once it is done."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return

@@ -146,3 +146,19 @@ def test_a_sweeps_estimate_is_within_twice_its_wall_time(tmp_path):
     else:
         low = high = seconds(re.search(r"~(\S+ (?:s|min|h)) estimated", line)[1])
     assert low / 2 <= wall <= 2 * high, (line, wall)
+
+
+def test_a_sweeps_chunks_run_in_rounds_on_the_idle_cores(monkeypatch):
+    """The wall time holds whole rounds of chunks (the last one as long as its longest chunk);
+    on a loaded machine a second worker shares the first's cores (measured: 4,000 runs in
+    15.1 s on one worker, 16.7 s on two, at a load of 10 on 2 cores)."""
+    monkeypatch.setattr(estimate.os, "cpu_count", lambda: 2)
+    monkeypatch.setattr(estimate, "load_ratio", lambda: 0.0)
+    assert estimate.chunk_rounds(4000, 2, 1000) == 2.0
+    assert estimate.chunk_rounds(3200, 2, 1000) == 2.0   # chunks of 1000, 1000 | 1000, 200
+    assert estimate.chunk_rounds(2200, 2, 1000) == 1.2   # 1000, 1000 | 200
+    assert estimate.chunk_rounds(200, 2, 1000) == 0.2    # one chunk of 200 runs
+    assert estimate.chunk_rounds(4000, 8, 1000) == 2.0   # 2 cores, whatever the workers
+    assert estimate.chunk_rounds(4000, 8, 1000, local=False) == 1.0  # a cluster's own
+    monkeypatch.setattr(estimate, "load_ratio", lambda: 1.0)  # every core busy already
+    assert estimate.chunk_rounds(4000, 2, 1000) == 4.0
