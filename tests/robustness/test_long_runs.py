@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 import tracemalloc
 
 from conftest import QUICK, run_cli, snapshot
@@ -46,17 +47,20 @@ def test_forced_run_records_within_the_memory_bound(tmp_path, monkeypatch, capsy
     assert "recording every 10th control instant" in err
     summary = json.loads((out / "summary.json").read_text())
     assert summary["integrator"]["record_every"] == 10
-    assert summary["metrics"]["steps"] == 101  # instants 0, 10, ..., 990 and the last, 999
+    assert summary["metrics"]["steps"] == 1000  # the metrics saw every instant
+    # the record kept instants 0, 10, ..., 990 and the last, 999
+    assert summary["integrator"]["recorded_samples"] == 101
     assert summary["completed"] is True
 
 
 def test_decimated_recording_holds_less_memory(tmp_path):
-    """Traced peak memory of the closed loop over 2000 steps: every instant vs every 25th."""
+    """Traced peak memory of the closed loop over 20,000 steps: every instant vs every 25th
+    (the stepper's block of at most 4096 instants is the fixed cost beside the record)."""
     import tomllib
 
     from runtime.experiments.path_following import build, simulate_setup
 
-    doc = tomllib.loads(QUICK.replace("duration = 0.05", "duration = 2.0"))
+    doc = tomllib.loads(QUICK.replace("duration = 0.05", "duration = 20.0"))
     peaks = {}
     for every in (1, 25):
         doc["integrator"]["record_every"] = every
@@ -65,8 +69,7 @@ def test_decimated_recording_holds_less_memory(tmp_path):
         res = simulate_setup(setup)
         peaks[every] = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        assert len(res.t) == (2000 if every == 1 else 81)  # 0, 25, ..., 1975 and 1999
-    # recorded samples are ~1.6 kB each; 81 instead of 2000 leaves the fixed cost only
+        assert len(res.t) == (20000 if every == 1 else 801)  # 0, 25, ..., 19975 and 19999
     assert peaks[25] < peaks[1] / 5, peaks
 
 
@@ -86,3 +89,76 @@ def test_sweep_estimate_refuses_without_force(tmp_path):
     (line,) = [ln for ln in proc.stderr.splitlines() if ln.startswith("error")]
     assert "200 runs x 200,000,000 control steps" in line and "--force" in line
     assert not (tmp_path / "o").exists()
+
+
+# ---- sweeps: estimated with their start-up, measured on their own runs (issue 30, Why 9)
+
+def test_a_sweep_over_an_hour_by_its_measured_cost_is_refused(tmp_path, monkeypatch, capsys):
+    """The issue's case: the reference figures (steps x 400 ns) said minutes for a sweep of
+    hours, as they did not count what each run costs besides its steps (its scenario built
+    and checked, the controller's decisions in Python). Here the reference per-run costs are
+    zeroed, so only the measurement (a sample of the sweep's own runs, timed) can refuse:
+    10^7 runs of at least the ~1.2 ms a build takes are hours on any 2 cores."""
+    from conftest import BASIN
+
+    from runtime.sweep.cli import main
+
+    monkeypatch.setattr(estimate, "RUN_SECONDS", 0.0)
+    monkeypatch.setattr(estimate, "RUN_STEP_SECONDS", {"c": 1e-12, "numpy": 1e-12})
+    t0 = time.perf_counter()
+    code = main([str(BASIN), "--vary", "x0=-3:3:1000", "--vary", "y0=-3:3:1000",
+                 "--vary", "heading=0:315:10", "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2, err
+    (line,) = [ln for ln in err.splitlines() if ln.startswith("error")]
+    assert line.startswith("error: sweep sweep_basin: 10,000,000 runs x 1,200 control steps")
+    assert "refusing a run over 1 h" in line and "--force" in line
+    assert time.perf_counter() - t0 < 120 and not (tmp_path / "o").exists()
+
+
+def test_a_sweeps_estimate_is_within_twice_its_wall_time(tmp_path):
+    """1,200 runs of the basin scenario on a local cluster of 2 worker processes: the time
+    estimated before it starts (start-up included) against the command's wall time. On a
+    loaded machine the estimate is a range (the load may change while the sweep runs): the
+    wall time within half its low end and twice its high end."""
+    import re
+
+    from conftest import BASIN
+
+    t0 = time.perf_counter()
+    proc = run_cli("runtime.sweep", [str(BASIN), "--vary", "x0=-3:3:20", "--vary",
+                                     "y0=-3:3:10", "--vary", "heading=0:180:3", "--controller",
+                                     "baseline,generator+modified", "--chunk", "200",
+                                     "--no-figures", "--out", str(tmp_path / "o")], tmp_path,
+                   timeout=600)
+    wall = time.perf_counter() - t0
+    assert proc.returncode == 0, proc.stderr
+    line = proc.stderr.replace("\r", "\n").splitlines()[0]
+    assert line.startswith("sweep sweep_basin: 1,200 runs x 1,200 control steps"), line
+
+    def seconds(text: str) -> float:
+        value, unit = text.split()
+        return float(value) * {"s": 1.0, "min": 60.0, "h": 3600.0}[unit]
+
+    span = re.search(r"(\S+ (?:s|min|h)) to (\S+ (?:s|min|h)) estimated", line)
+    if span:
+        low, high = seconds(span[1]), seconds(span[2])
+    else:
+        low = high = seconds(re.search(r"~(\S+ (?:s|min|h)) estimated", line)[1])
+    assert low / 2 <= wall <= 2 * high, (line, wall)
+
+
+def test_a_sweeps_chunks_run_in_rounds_on_the_idle_cores(monkeypatch):
+    """The wall time holds whole rounds of chunks (the last one as long as its longest chunk);
+    on a loaded machine a second worker shares the first's cores (measured: 4,000 runs in
+    15.1 s on one worker, 16.7 s on two, at a load of 10 on 2 cores)."""
+    monkeypatch.setattr(estimate.os, "cpu_count", lambda: 2)
+    monkeypatch.setattr(estimate, "load_ratio", lambda: 0.0)
+    assert estimate.chunk_rounds(4000, 2, 1000) == 2.0
+    assert estimate.chunk_rounds(3200, 2, 1000) == 2.0   # chunks of 1000, 1000 | 1000, 200
+    assert estimate.chunk_rounds(2200, 2, 1000) == 1.2   # 1000, 1000 | 200
+    assert estimate.chunk_rounds(200, 2, 1000) == 0.2    # one chunk of 200 runs
+    assert estimate.chunk_rounds(4000, 8, 1000) == 2.0   # 2 cores, whatever the workers
+    assert estimate.chunk_rounds(4000, 8, 1000, local=False) == 1.0  # a cluster's own
+    monkeypatch.setattr(estimate, "load_ratio", lambda: 1.0)  # every core busy already
+    assert estimate.chunk_rounds(4000, 2, 1000) == 4.0
