@@ -195,15 +195,17 @@ def rederive_command(model_dir: Path) -> str:
 
 def stale(model_dir: Path) -> bool:
     """True if ``model_dir`` (``<root>/generated/<model>``) was derived from other inputs
-    than ``<root>/derive`` holds now (False where there is no such source tree). An external
-    model's inputs are its recorded model file's (:func:`model_file`)."""
+    than ``<root>/derive`` holds now (False where there is no such source tree). A package
+    written elsewhere (``python -m derive --out DIR``) is checked against the source tree of
+    this runtime; an external model's inputs are its recorded model file's
+    (:func:`model_file`)."""
     model_dir = Path(model_dir)
     root = model_dir.parent.parent
     model = model_dir.name
     external = model_file(model_dir)
     folder = None if external is None else external.parent
-    if external is not None and not (root / "derive" / "models").is_dir():
-        root = _TREE  # an external package written elsewhere: the engine beside this runtime
+    if not (root / "derive" / "models").is_dir():
+        root = _TREE  # a package written elsewhere (--out DIR): the engine beside this runtime
     if not (root / "derive" / "models").is_dir():
         return False
     if not ((root / "derive" / "models" / f"{model}.py") if folder is None

@@ -43,6 +43,7 @@ from typing import Any
 import numpy as np
 
 from runtime import estimate as cost
+from runtime import kernels as kernel_packages
 from runtime.config import ScenarioError, load_scenario
 from runtime.output import check_run_destination, claim
 
@@ -121,6 +122,7 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
         long (without ``force``); nothing is written then.
     """
     scenario = load_scenario(path)
+    kernel_packages.scenario_packages(scenario, path)  # `packages = "DIR"`: --out DIR's models
     if "kind" not in scenario:
         raise ScenarioError("kind: missing required key (the experiment to run, one of "
                             + ", ".join(EXPERIMENTS) + ")")

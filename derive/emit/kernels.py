@@ -325,6 +325,8 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
                      {"out": fa.decoupling})
     yield KernelSpec(f"{name}_drift", f"drift of y^(r) = drift + Phi u ({name})",
                      (q, eta, *c, p), {"out": fa.drift})
+    if fa.det is None:  # a redundant task (J wide): no det, no J^-1 (the runtime resolves it)
+        return
     yield KernelSpec(f"{name}_det_decoupling", f"det Phi ({name})", (q, eta, *c, p),
                      {"out": sp.Matrix([fa.det])}, scalar=True)
     factors = sp.Matrix([f.factor for f in fa.factors])

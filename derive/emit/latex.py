@@ -584,6 +584,12 @@ def family_report(rp: Report, fa) -> dict:
     else:
         out["chain"] = []
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
+    out["redundant"] = fa.det is None
+    if fa.det is None:  # a redundant task (derive/mechanics/task.py): J wide, no det
+        r, c = Phi.shape
+        out["det"] = [rf"\Phi \in \mathbb{{R}}^{{{r} \times {c}}}"]
+        out.update(factors=[], never=[], special=[], zero=None)
+        return out
     det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
     consts = [v.symbol for v in fam.constants]
     if det.is_Mul:

@@ -242,7 +242,7 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
             "relative_degrees": list(fa.relative_degrees),
             "speeds": list(fa.family.speeds) or [v.name for v in mdl.speeds],
             "output_entries": [n for n, _ in fa.lower_derivatives],
-            "det_decoupling": sp.sstr(fa.det),
+            "det_decoupling": None if fa.det is None else sp.sstr(fa.det),
             "singular_set": [{"factor": sp.sstr(f.factor), "kind": f.kind,
                               "condition": f.condition} for f in fa.factors],
             "zero_dynamics_dimension": (None if fa.zero_dynamics is None

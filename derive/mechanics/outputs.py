@@ -47,7 +47,7 @@ class FamilyAnalysis:
     lower_derivatives: tuple[tuple[str, sp.Expr], ...]  # (name, expr) ordered by derivative order
     decoupling: sp.Matrix
     drift: sp.Matrix
-    det: sp.Expr
+    det: sp.Expr | None  # None for a redundant task (fewer outputs than speeds)
     factors: tuple[SingularFactor, ...]
     special_cases: tuple[tuple[str, sp.Expr], ...]  # (label, det Phi under the substitution)
     zero_dynamics: dict | None  # None for a velocity map over a subset of the speeds
@@ -180,14 +180,20 @@ def analyse_family(model: Model, family: OutputFamily, S: sp.Matrix) -> FamilyAn
     lower = [entry for k in range(MAX_RELATIVE_DEGREE) for chain in derivs
              if k < len(chain) for entry in [chain[k]]]
     Phi = sp.Matrix.vstack(*rows)
-    if Phi.shape[0] != Phi.shape[1]:
+    redundant = Phi.rows < Phi.cols and not family.speeds and set(degrees) == {2}
+    if Phi.shape[0] != Phi.shape[1] and not redundant:
         raise ModelError(model.name, f"output family {family.name}",
-                         f"{Phi.shape[0]} outputs for {Phi.shape[1]} inputs: Phi is not square")
+                         f"{Phi.shape[0]} outputs for {Phi.shape[1]} inputs: Phi is not square "
+                         "(fewer outputs than speeds is a redundant task: outputs of q alone, "
+                         "over all the speeds)")
     rank = checks.rank_everywhere(model, Phi)
     if rank < Phi.rows:
         raise ModelError(model.name, f"output family {family.name}",
                          f"Phi is singular at every state (rank {rank} < {Phi.rows}): the outputs "
                          "are not independent; drop or change one of them")
+    if redundant:  # a redundant task (derive/mechanics/task.py): J wide, no det J
+        return FamilyAnalysis(family, consts, tuple(degrees), tuple(lower), Phi,
+                              sp.Matrix(drift), None, (), (), None)
     det = trig_factors.factored(sp.factor(_simplify(Phi.det())))  # singular sets apart
     special = tuple((label, sp.simplify(det.subs({sp.Symbol(k, real=True): v
                                                   for k, v in subs.items()})))

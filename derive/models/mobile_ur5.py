@@ -19,12 +19,16 @@ slipping (the engine's rolling contacts), so q' = S(q) eta with x' = (r/2)(wl' +
 yaw' = (r/b)(wr' - wl'), r = 0.1 m, b = 0.46 m. The caster is declared massless (it carries
 weight only, which the planar base's dynamics never sees). The UR5's payload mass (its last
 link, m_wrist_3_link) stays a parameter; every other number is the files'.
+
+Task (one declaration, derive/mechanics/task.py): the arm mount's ground point B (0.15 m
+ahead of the axle, so it can move sideways) and the tool flange T, x = [x_B, y_B, x_T, y_T,
+z_T]: 5 outputs for 8 speeds, a redundant task (J is 5 x 8, no det J).
 """
 
 from pathlib import Path
 
 from derive.spec import Observable
-from derive.urdf import packaged, urdf_robot
+from derive.urdf import TaskDeclaration, packaged, urdf_robot
 from derive.urdf.assemble import mount
 
 URDF = mount(Path(__file__).parent / "urdf" / "diff_drive_base.urdf",
@@ -36,6 +40,7 @@ ROBOT = urdf_robot("mobile_ur5.urdf", text=URDF, name="mobile_ur5", base="floor"
 TOOL = ROBOT.point("tool0")
 
 MODEL = ROBOT.model(
+    task=TaskDeclaration(tool="tool0", base="arm_mount"),
     title="UR5 on a differential-drive base (URDF assembly)",
     observables=tuple(Observable(f"tool_{ax}", TOOL[k], "m", f"UR5 tool flange {ax}")
                       for k, ax in enumerate("xyz")),

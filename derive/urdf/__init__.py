@@ -22,6 +22,10 @@ Options (every joint named must be a joint of the file; each mistake is one erro
     names      {joint: coordinate name}; by default the joint's name without "_joint".
     text       the URDF itself as a string (``path`` then only names it in messages), e.g.
                what derive.urdf.assemble.mount returns.
+    task       TaskDeclaration(tool="<link>", base="<link>", axis=None): the output family
+               "task" of the tool link's origin (and, with axis, that axis' direction) and,
+               for a floor base, a base link's origin on the ground (derive/mechanics/task.py);
+               J is derived, and det J where it is square.
 and any other Model field (title, outputs, observables, configurations, summary, ...).
 Fixed joints weld their links to the parent with the parallel-axis theorem; mimic joints
 are refused (lock them). ``urdf_robot(...)`` gives the same import before the Model is made,
@@ -32,6 +36,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from derive.mechanics.task import TaskDeclaration
 from derive.urdf.model import UrdfRobot, urdf_robot
 
 IMPORT_OPTIONS = ("base", "wheels", "massless", "locked", "actuated", "symbolic", "names",
@@ -56,4 +61,4 @@ def packaged(relative: str) -> Path:
     raise FileNotFoundError(f"example-robot-data has no robots/{relative}")
 
 
-__all__ = ["UrdfRobot", "from_urdf", "packaged", "urdf_robot"]
+__all__ = ["TaskDeclaration", "UrdfRobot", "from_urdf", "packaged", "urdf_robot"]

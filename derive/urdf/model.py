@@ -33,6 +33,7 @@ import sympy as sp
 
 from derive.emit.texmath import symbol_tex
 from derive.errors import ModelError
+from derive.mechanics.task import TaskDeclaration, task_family
 from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
 from derive.urdf.read import Values, code, error, identifier, read, subscripted
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
@@ -81,9 +82,13 @@ class UrdfRobot:
         body, frame = self.tree.frames[link]
         return self.world[body].R * frame.R
 
-    def model(self, **fields) -> Model:
-        """The Model; ``fields`` sets or overrides any other Model field (title, outputs,
+    def model(self, task: TaskDeclaration | None = None, **fields) -> Model:
+        """The Model; ``task`` adds the task family its links declare (derive/mechanics/
+        task.py); ``fields`` sets or overrides any other Model field (title, outputs,
         observables, configurations, summary, ...)."""
+        if task is not None:
+            fields["outputs"] = (*fields.get("outputs", ()), task_family(
+                self.name, task, self.point, self.rotation, self.base == "floor"))
         bodies = []
         for name, rb in self.tree.bodies.items():
             if rb.mass == 0 or (self.base == "fixed" and name == self.tree.root):
