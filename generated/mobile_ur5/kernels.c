@@ -2,8 +2,8 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1cb8a3774890b812ec41960232396ca5236ee62800485054b3fc1cb02d3e8f2c
-// content:  sha256:73e61f8248343ae52dc28981b8bf5fd34dd4820e335a400ce1ec24805b2fe45e
+// inputs:   sha256:3315dd2f7717abef84521cccf1aa8a532c0fd86443ea622aaa15e2751c368c0c
+// content:  sha256:91b80cbc4b90317d0add33bd02ac41dfcba51bec3068ab08af5052085db20dd5
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *
  * Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -3961,6 +3961,564 @@ const nhgen_kernel_meta *mobile_ur5_observables_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * task_output: task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_p;
+    const double x = _q[0 * _ld];
+    const double y = _q[1 * _ld];
+    const double yaw = _q[2 * _ld];
+    const double shoulder_pan = _q[5 * _ld];
+    const double shoulder_lift = _q[6 * _ld];
+    const double elbow = _q[7 * _ld];
+    const double wrist_1 = _q[8 * _ld];
+    const double wrist_2 = _q[9 * _ld];
+    const double left_wheel_dot = _eta[0 * _ld];
+    const double right_wheel_dot = _eta[1 * _ld];
+    const double shoulder_pan_dot = _eta[2 * _ld];
+    const double shoulder_lift_dot = _eta[3 * _ld];
+    const double elbow_dot = _eta[4 * _ld];
+    const double wrist_1_dot = _eta[5 * _ld];
+    const double wrist_2_dot = _eta[6 * _ld];
+    /* Intermediate terms (56) */
+    const double _tmp0 = nhgen_cos(yaw);
+    const double _tmp1 = (3.0/20.0)*_tmp0 + x;
+    const double _tmp2 = nhgen_sin(yaw);
+    const double _tmp3 = (3.0/20.0)*_tmp2 + y;
+    const double _tmp4 = nhgen_cos(shoulder_pan);
+    const double _tmp7 = nhgen_sin(shoulder_pan);
+    const double _tmp10 = nhgen_cos(wrist_1);
+    const double _tmp157 = _tmp0*_tmp4;
+    const double _tmp158 = _tmp2*_tmp7;
+    const double _tmp12 = _tmp157 - _tmp158;
+    const double _tmp13 = nhgen_sin(elbow);
+    const double _tmp14 = nhgen_sin(shoulder_lift);
+    const double _tmp17 = nhgen_cos(elbow);
+    const double _tmp18 = nhgen_cos(shoulder_lift);
+    const double _tmp159 = _tmp13*_tmp14;
+    const double _tmp52 = _tmp159 - _tmp17*_tmp18;
+    const double _tmp22 = nhgen_sin(wrist_1);
+    const double _tmp160 = _tmp13*_tmp18;
+    const double _tmp54 = _tmp14*_tmp17 + _tmp160;
+    const double _tmp26 = nhgen_sin(wrist_2);
+    const double _tmp161 = _tmp0*_tmp7;
+    const double _tmp162 = _tmp2*_tmp4;
+    const double _tmp29 = _tmp161 + _tmp162;
+    const double _tmp30 = nhgen_cos(wrist_2);
+    const double _tmp57 = (1.0/20.0)*left_wheel_dot + (1.0/20.0)*right_wheel_dot;
+    const double _tmp58 = left_wheel_dot - right_wheel_dot;
+    const double _tmp163 = (3.0/92.0)*_tmp58;
+    const double _tmp48 = _tmp0*_tmp57 + _tmp163*_tmp2;
+    const double _tmp61 = 1569*_tmp17 + 1700;
+    const double _tmp62 = -1569*_tmp159 + _tmp18*_tmp61;
+    const double _tmp68 = -5*left_wheel_dot + 5*right_wheel_dot + 23*shoulder_pan_dot;
+    const double _tmp164 = 1646*_tmp26;
+    const double _tmp72 = _tmp164*(elbow_dot + shoulder_lift_dot + wrist_1_dot);
+    const double _tmp165 = 1646*_tmp30;
+    const double _tmp74 = -_tmp165*wrist_2_dot + 1893*elbow_dot + 1893*shoulder_lift_dot + 1893*wrist_1_dot;
+    const double _tmp115 = _tmp10*_tmp74 + _tmp22*_tmp72;
+    const double _tmp77 = _tmp10*_tmp72 + 7845*elbow_dot + 7845*shoulder_lift_dot;
+    const double _tmp116 = _tmp22*_tmp74 - _tmp77;
+    const double _tmp147 = _tmp115*_tmp13 + _tmp116*_tmp17 - 8500*shoulder_lift_dot;
+    const double _tmp153 = _tmp115*_tmp17 - _tmp116*_tmp13;
+    const double _tmp166 = -23*_tmp14*_tmp147 + 23*_tmp153*_tmp18 + _tmp165*_tmp68 - 10915*left_wheel_dot + 10915*right_wheel_dot + 50209*shoulder_pan_dot;
+    const double _tmp167 = 1893*_tmp10;
+    const double _tmp125 = _tmp68*(_tmp164*_tmp22 + _tmp167);
+    const double _tmp129 = _tmp10*_tmp164 - 1893*_tmp22;
+    const double _tmp156 = _tmp129*_tmp68 - 39225*left_wheel_dot + 39225*right_wheel_dot + 180435*shoulder_pan_dot;
+    const double _tmp168 = 37858*_tmp26*wrist_2_dot;
+    const double _tmp169 = _tmp125*_tmp17 + _tmp13*_tmp156;
+    const double _tmp170 = -_tmp125*_tmp13 + _tmp156*_tmp17 - 42500*left_wheel_dot + 42500*right_wheel_dot + 195500*shoulder_pan_dot;
+    const double _tmp99 = _tmp14*_tmp169 + _tmp168 - _tmp170*_tmp18;
+    const double _tmp100 = -_tmp166*_tmp4 + _tmp7*_tmp99;
+    const double _tmp171 = _tmp10*_tmp52;
+    const double _tmp172 = _tmp22*_tmp54;
+    const double _tmp137 = -_tmp164*(_tmp171 + _tmp172) - _tmp167*_tmp54 + 1893*_tmp22*_tmp52 + 5*_tmp62;
+    const double _tmp173 = (823.0/10000.0)*_tmp30;
+    const double _tmp174 = (1.0/460000.0)*_tmp0;
+    const double _tmp175 = (1.0/460000.0)*_tmp2;
+    /* Outputs */
+    double _blk_out[10] = {0.0};
+    _blk_out[0] = _tmp1;
+    _blk_out[1] = _tmp3;
+    _blk_out[2] = _tmp1 + (1.0/20000.0)*_tmp12*_tmp137 - 2183.0/20000.0*_tmp161 - 2183.0/20000.0*_tmp162 - _tmp173*_tmp29;
+    _blk_out[3] = _tmp12*_tmp173 + (1.0/20000.0)*_tmp137*_tmp29 + (2183.0/20000.0)*_tmp157 - 2183.0/20000.0*_tmp158 + _tmp3;
+    _blk_out[4] = -1.0/4000.0*_tmp14*_tmp61 - 1569.0/4000.0*_tmp160 + (1893.0/20000.0)*_tmp171 + (1893.0/20000.0)*_tmp172 - 823.0/10000.0*_tmp26*(_tmp10*_tmp54 - _tmp22*_tmp52) + 314159.0/1000000.0;
+    _blk_out[5] = _tmp48;
+    _blk_out[6] = -_tmp0*_tmp163 + _tmp2*_tmp57;
+    _blk_out[7] = _tmp100*_tmp174 + _tmp175*(_tmp166*_tmp7 + _tmp4*_tmp99) + _tmp48;
+    _blk_out[8] = _tmp174*(-_tmp166*_tmp7 + _tmp4*(-_tmp14*_tmp169 - _tmp168 + _tmp170*_tmp18) - 15000*left_wheel_dot + 15000*right_wheel_dot) + _tmp175*(_tmp100 + 23000*left_wheel_dot + 23000*right_wheel_dot);
+    _blk_out[9] = (1.0/20000.0)*_tmp14*_tmp153 + (1.0/20000.0)*_tmp147*_tmp18;
+    /* Total ops: 217 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_output(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_output(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void mobile_ur5_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_output(q, eta, p, out);
+}
+
+void mobile_ur5_task_output_packed(const double *restrict in, double *restrict out)
+{
+    one_task_output(in + 0, in + 11, in + 19, out);
+}
+
+void mobile_ur5_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[11 * NHGEN_LANES];
+    double b_eta[8 * NHGEN_LANES];
+    double b_p[2 * NHGEN_LANES];
+    double b_out[10 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 11; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 8; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_output(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 10; ++j)
+                out[(i0 + l) * 10 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_output_args_[] = {
+    {"q", 11, "x,y,yaw,left_wheel,right_wheel,shoulder_pan,shoulder_lift,elbow,wrist_1,wrist_2,wrist_3", "generalized coordinates"},
+    {"eta", 8, "left_wheel_dot,right_wheel_dot,shoulder_pan_dot,shoulder_lift_dot,elbow_dot,wrist_1_dot,wrist_2_dot,wrist_3_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 2, "m_wrist_3_link,g", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_output_meta_ = {
+    "task_output", "task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r", 3, task_output_args_,
+    1, {10, 1}, 10, 217,
+};
+
+const nhgen_kernel_meta *mobile_ur5_task_output_meta(void)
+{
+    return &task_output_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_decoupling: decoupling matrix Phi (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_decoupling(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_eta;
+    (void)_p;
+    const double yaw = _q[2 * _ld];
+    const double shoulder_pan = _q[5 * _ld];
+    const double shoulder_lift = _q[6 * _ld];
+    const double elbow = _q[7 * _ld];
+    const double wrist_1 = _q[8 * _ld];
+    const double wrist_2 = _q[9 * _ld];
+    /* Intermediate terms (70) */
+    const double _tmp0 = nhgen_sin(yaw);
+    const double _tmp2 = nhgen_cos(yaw);
+    const double _tmp94 = (1.0/20.0)*_tmp0;
+    const double _tmp95 = (3.0/92.0)*_tmp2;
+    const double _tmp8 = _tmp94 - _tmp95;
+    const double _tmp9 = nhgen_cos(shoulder_pan);
+    const double _tmp11 = nhgen_sin(shoulder_pan);
+    const double _tmp13 = nhgen_cos(wrist_2);
+    const double _tmp16 = nhgen_cos(shoulder_lift);
+    const double _tmp19 = nhgen_cos(elbow);
+    const double _tmp22 = nhgen_sin(elbow);
+    const double _tmp23 = nhgen_sin(shoulder_lift);
+    const double _tmp26 = nhgen_sin(wrist_1);
+    const double _tmp31 = nhgen_cos(wrist_1);
+    const double _tmp38 = nhgen_sin(wrist_2);
+    const double _tmp96 = 1646*_tmp13 + 2183;
+    const double _tmp97 = _tmp11*_tmp96;
+    const double _tmp98 = 1646*_tmp38;
+    const double _tmp99 = _tmp26*_tmp98 + 1893*_tmp31;
+    const double _tmp100 = _tmp19*_tmp99;
+    const double _tmp101 = 1893*_tmp26;
+    const double _tmp102 = _tmp31*_tmp98;
+    const double _tmp103 = -_tmp101 + _tmp102 + 7845;
+    const double _tmp143 = _tmp100 + _tmp103*_tmp22;
+    const double _tmp105 = _tmp22*_tmp99;
+    const double _tmp144 = _tmp103*_tmp19 - _tmp105;
+    const double _tmp154 = _tmp143*_tmp23;
+    const double _tmp155 = _tmp144 + 8500;
+    const double _tmp160 = _tmp154 - _tmp155*_tmp16;
+    const double _tmp108 = _tmp160*_tmp9 + _tmp97;
+    const double _tmp109 = (1.0/92000.0)*_tmp0;
+    const double _tmp110 = _tmp9*_tmp96;
+    const double _tmp111 = _tmp11*_tmp160 - _tmp110;
+    const double _tmp112 = (1.0/92000.0)*_tmp2;
+    const double _tmp46 = _tmp109*(_tmp108 - 3000) + _tmp111*_tmp112;
+    const double _tmp113 = _tmp0*_tmp11;
+    const double _tmp114 = _tmp101 - _tmp102;
+    const double _tmp145 = _tmp105 + _tmp114*_tmp19;
+    const double _tmp146 = (1.0/20000.0)*_tmp23;
+    const double _tmp147 = _tmp100 - _tmp114*_tmp22;
+    const double _tmp148 = (1.0/20000.0)*_tmp16;
+    const double _tmp116 = _tmp145*_tmp146 - _tmp147*_tmp148;
+    const double _tmp120 = _tmp2*_tmp9;
+    const double _tmp69 = _tmp113*_tmp116 + (1.0/20000.0)*_tmp120*(-_tmp145*_tmp23 + _tmp147*_tmp16);
+    const double _tmp149 = (1569.0/4000.0)*_tmp16;
+    const double _tmp150 = (1569.0/4000.0)*_tmp23;
+    const double _tmp121 = _tmp149*_tmp22 + _tmp150*_tmp19;
+    const double _tmp156 = _tmp113 - _tmp120;
+    const double _tmp70 = -_tmp121*_tmp156 + _tmp69;
+    const double _tmp74 = _tmp108*_tmp112 + _tmp109*(-_tmp11*_tmp160 + _tmp110);
+    const double _tmp124 = _tmp0*_tmp9;
+    const double _tmp125 = _tmp143*_tmp148 + _tmp144*_tmp146;
+    const double _tmp126 = _tmp11*_tmp2;
+    const double _tmp152 = _tmp124 + _tmp126;
+    const double _tmp87 = _tmp125*_tmp152;
+    const double _tmp92 = _tmp145*_tmp148 + _tmp146*_tmp147;
+    const double _tmp93 = -_tmp149*_tmp19 + _tmp150*_tmp22 + _tmp92;
+    const double _tmp127 = (3.0/92.0)*_tmp0;
+    const double _tmp128 = (1.0/20.0)*_tmp2;
+    const double _tmp129 = _tmp94 + _tmp95;
+    const double _tmp130 = (1.0/20000.0)*_tmp0;
+    const double _tmp131 = (1.0/20000.0)*_tmp2;
+    const double _tmp134 = (17.0/40.0)*_tmp23;
+    const double _tmp136 = (823.0/10000.0)*_tmp38;
+    const double _tmp137 = _tmp19*_tmp26 + _tmp22*_tmp31;
+    const double _tmp138 = _tmp137*_tmp23;
+    const double _tmp139 = _tmp19*_tmp31 - _tmp22*_tmp26;
+    const double _tmp153 = _tmp138 - _tmp139*_tmp16;
+    const double _tmp142 = (823.0/10000.0)*_tmp13;
+    const double _tmp159 = _tmp142*_tmp153;
+    /* Outputs */
+    double _blk_out[40] = {0.0};
+    _blk_out[0] = _tmp127 + _tmp128;
+    _blk_out[1] = -_tmp127 + (1.0/20.0)*_tmp2;
+    _blk_out[8] = _tmp8;
+    _blk_out[9] = _tmp129;
+    _blk_out[16] = _tmp128 - _tmp46;
+    _blk_out[17] = _tmp128 + _tmp46;
+    _blk_out[18] = _tmp108*_tmp130 + _tmp111*_tmp131;
+    _blk_out[19] = _tmp134*_tmp156 - _tmp70;
+    _blk_out[20] = -_tmp70;
+    _blk_out[21] = -_tmp69;
+    _blk_out[22] = _tmp136*_tmp152 + _tmp156*_tmp159;
+    _blk_out[24] = _tmp74 + _tmp8;
+    _blk_out[25] = _tmp129 - _tmp74;
+    _blk_out[26] = _tmp111*_tmp130 + _tmp131*(-_tmp160*_tmp9 - _tmp97);
+    _blk_out[27] = -_tmp134*_tmp152 - _tmp87;
+    _blk_out[28] = -_tmp87;
+    _blk_out[29] = _tmp116*_tmp152;
+    _blk_out[30] = _tmp136*_tmp156 - _tmp152*_tmp159;
+    _blk_out[35] = -17.0/40.0*_tmp16 + _tmp93;
+    _blk_out[36] = _tmp93;
+    _blk_out[37] = _tmp92;
+    _blk_out[38] = _tmp142*(-_tmp137*_tmp16 - _tmp139*_tmp23);
+    /* Total ops: 157 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+    _out[34 * _ld] = _blk_out[34];
+    _out[35 * _ld] = _blk_out[35];
+    _out[36 * _ld] = _blk_out[36];
+    _out[37 * _ld] = _blk_out[37];
+    _out[38 * _ld] = _blk_out[38];
+    _out[39 * _ld] = _blk_out[39];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_decoupling(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_decoupling(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void mobile_ur5_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_decoupling(q, eta, p, out);
+}
+
+void mobile_ur5_task_decoupling_packed(const double *restrict in, double *restrict out)
+{
+    one_task_decoupling(in + 0, in + 11, in + 19, out);
+}
+
+void mobile_ur5_task_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[11 * NHGEN_LANES];
+    double b_eta[8 * NHGEN_LANES];
+    double b_p[2 * NHGEN_LANES];
+    double b_out[40 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 11; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 8; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_decoupling(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 40; ++j)
+                out[(i0 + l) * 40 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_decoupling_args_[] = {
+    {"q", 11, "x,y,yaw,left_wheel,right_wheel,shoulder_pan,shoulder_lift,elbow,wrist_1,wrist_2,wrist_3", "generalized coordinates"},
+    {"eta", 8, "left_wheel_dot,right_wheel_dot,shoulder_pan_dot,shoulder_lift_dot,elbow_dot,wrist_1_dot,wrist_2_dot,wrist_3_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 2, "m_wrist_3_link,g", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_decoupling_meta_ = {
+    "task_decoupling", "decoupling matrix Phi (task)", 3, task_decoupling_args_,
+    2, {5, 8}, 40, 157,
+};
+
+const nhgen_kernel_meta *mobile_ur5_task_decoupling_meta(void)
+{
+    return &task_decoupling_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * task_drift: drift of y^(r) = drift + Phi u (task)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_task_drift(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_p;
+    const double yaw = _q[2 * _ld];
+    const double shoulder_pan = _q[5 * _ld];
+    const double shoulder_lift = _q[6 * _ld];
+    const double elbow = _q[7 * _ld];
+    const double wrist_1 = _q[8 * _ld];
+    const double wrist_2 = _q[9 * _ld];
+    const double left_wheel_dot = _eta[0 * _ld];
+    const double right_wheel_dot = _eta[1 * _ld];
+    const double shoulder_pan_dot = _eta[2 * _ld];
+    const double shoulder_lift_dot = _eta[3 * _ld];
+    const double elbow_dot = _eta[4 * _ld];
+    const double wrist_1_dot = _eta[5 * _ld];
+    const double wrist_2_dot = _eta[6 * _ld];
+    /* Intermediate terms (71) */
+    const double _tmp0 = nhgen_cos(yaw);
+    const double _tmp1 = nhgen_sin(yaw);
+    const double _tmp2 = (left_wheel_dot*left_wheel_dot);
+    const double _tmp5 = (right_wheel_dot*right_wheel_dot);
+    const double _tmp16 = nhgen_sin(shoulder_pan);
+    const double _tmp19 = nhgen_cos(shoulder_pan);
+    const double _tmp28 = (shoulder_pan_dot*shoulder_pan_dot);
+    const double _tmp30 = nhgen_cos(shoulder_lift);
+    const double _tmp34 = nhgen_cos(wrist_2);
+    const double _tmp40 = nhgen_sin(shoulder_lift);
+    const double _tmp46 = nhgen_sin(wrist_2);
+    const double _tmp71 = (shoulder_lift_dot*shoulder_lift_dot);
+    const double _tmp77 = (wrist_2_dot*wrist_2_dot);
+    const double _tmp79 = nhgen_sin(elbow);
+    const double _tmp84 = nhgen_cos(elbow);
+    const double _tmp119 = (elbow_dot*elbow_dot);
+    const double _tmp128 = nhgen_cos(wrist_1);
+    const double _tmp133 = nhgen_sin(wrist_1);
+    const double _tmp232 = (wrist_1_dot*wrist_1_dot);
+    const double _tmp233 = _tmp2 - _tmp5;
+    const double _tmp234 = -15.0/2116.0*_tmp2 - 15.0/2116.0*_tmp5 + (15.0/1058.0)*left_wheel_dot*right_wheel_dot;
+    const double _tmp291 = 5*right_wheel_dot + 23*shoulder_pan_dot;
+    const double _tmp318 = _tmp291 - 5*left_wheel_dot;
+    const double _tmp293 = elbow_dot + shoulder_lift_dot;
+    const double _tmp294 = _tmp318*(_tmp293 + wrist_1_dot);
+    const double _tmp319 = 1646*_tmp34;
+    const double _tmp247 = -_tmp319*wrist_2_dot + 1893*elbow_dot + 1893*shoulder_lift_dot + 1893*wrist_1_dot;
+    const double _tmp320 = _tmp247*_tmp318;
+    const double _tmp321 = 1646*_tmp46;
+    const double _tmp322 = _tmp294*_tmp321;
+    const double _tmp323 = _tmp128*_tmp320 + _tmp133*_tmp322;
+    const double _tmp324 = _tmp128*_tmp322 - _tmp133*_tmp320 + 7845*_tmp293*_tmp318;
+    const double _tmp325 = _tmp291*left_wheel_dot;
+    const double _tmp326 = right_wheel_dot*shoulder_pan_dot;
+    const double _tmp261 = 25*_tmp2 + 529*_tmp28 - 10*_tmp325 + 230*_tmp326 + 25*_tmp5 + 529*_tmp77;
+    const double _tmp262 = 54575*_tmp2 + 1154807*_tmp28 - 21830*_tmp325 + 502090*_tmp326 + 54575*_tmp5;
+    const double _tmp303 = _tmp261*_tmp319 + _tmp262;
+    const double _tmp327 = 46*_tmp30;
+    const double _tmp328 = 8500*_tmp318*shoulder_lift_dot;
+    const double _tmp329 = 46*_tmp40;
+    const double _tmp344 = _tmp323*_tmp84 + _tmp324*_tmp79;
+    const double _tmp345 = -_tmp323*_tmp79 + _tmp324*_tmp84 + _tmp328;
+    const double _tmp263 = _tmp303 + _tmp327*_tmp344 + _tmp329*_tmp345;
+    const double _tmp265 = shoulder_lift_dot + wrist_1_dot;
+    const double _tmp330 = _tmp265*elbow_dot;
+    const double _tmp331 = shoulder_lift_dot*wrist_1_dot;
+    const double _tmp268 = 529*_tmp119 + 529*_tmp232 + _tmp261 + 1058*_tmp330 + 1058*_tmp331 + 529*_tmp71;
+    const double _tmp270 = _tmp265 + elbow_dot;
+    const double _tmp332 = _tmp270*_tmp34*wrist_2_dot;
+    const double _tmp271 = 1001397*_tmp119 + 47325*_tmp2 + 1001397*_tmp232 + 1001397*_tmp28 - 18930*_tmp325 + 435390*_tmp326 + 2002794*_tmp330 + 2002794*_tmp331 - 1741468*_tmp332 + 47325*_tmp5 + 1001397*_tmp71;
+    const double _tmp333 = _tmp268*_tmp321;
+    const double _tmp307 = _tmp128*_tmp271 + _tmp133*_tmp333;
+    const double _tmp334 = elbow_dot*shoulder_lift_dot;
+    const double _tmp275 = 4150005*_tmp119 + 196125*_tmp2 + 4150005*_tmp28 - 78450*_tmp325 + 1804350*_tmp326 + 8300010*_tmp334 + 196125*_tmp5 + 4150005*_tmp71;
+    const double _tmp310 = _tmp128*_tmp333 - _tmp133*_tmp271 + _tmp275;
+    const double _tmp279 = 212500*_tmp2 + 4496500*_tmp28 - 85000*_tmp325 + 1955000*_tmp326 + 212500*_tmp5 + 4496500*_tmp71;
+    const double _tmp335 = 75716*_tmp318*_tmp46*wrist_2_dot;
+    const double _tmp336 = _tmp307*_tmp84 + _tmp310*_tmp79;
+    const double _tmp337 = _tmp279 - _tmp307*_tmp79 + _tmp310*_tmp84;
+    const double _tmp346 = -_tmp30*_tmp337 + _tmp335 + _tmp336*_tmp40;
+    const double _tmp283 = _tmp16*_tmp263 + _tmp19*_tmp346 - 75000*_tmp2 - 75000*_tmp5 + 150000*left_wheel_dot*right_wheel_dot;
+    const double _tmp286 = _tmp119 + _tmp232 + 2*_tmp330 + 2*_tmp331 + _tmp71 + _tmp77;
+    const double _tmp288 = 1893*_tmp119 + 1893*_tmp232 + 3786*_tmp330 + 3786*_tmp331 - 3292*_tmp332 + 1893*_tmp71;
+    const double _tmp338 = _tmp286*_tmp321;
+    const double _tmp290 = 7845*_tmp119 + _tmp128*_tmp338 - _tmp133*_tmp288 + 15690*_tmp334 + 7845*_tmp71;
+    const double _tmp317 = _tmp128*_tmp288 + _tmp133*_tmp338;
+    const double _tmp339 = (1.0/92.0)*_tmp233;
+    const double _tmp340 = (1.0/10580000.0)*_tmp0;
+    const double _tmp341 = 115000*_tmp2;
+    const double _tmp342 = 115000*_tmp5;
+    const double _tmp343 = (1.0/10580000.0)*_tmp1;
+    /* Outputs */
+    double _blk_out[5] = {0.0};
+    _blk_out[0] = _tmp0*_tmp234 + _tmp1*_tmp339;
+    _blk_out[1] = -_tmp0*_tmp339 + _tmp1*_tmp234;
+    _blk_out[2] = _tmp283*_tmp340 + _tmp343*(-_tmp16*_tmp346 + _tmp19*_tmp263 + _tmp341 - _tmp342);
+    _blk_out[3] = _tmp283*_tmp343 + _tmp340*(_tmp16*_tmp346 + _tmp19*(-_tmp303 - _tmp327*_tmp344 - _tmp329*_tmp345) - _tmp341 + _tmp342);
+    _blk_out[4] = (1.0/20000.0)*_tmp30*(_tmp290*_tmp79 + _tmp317*_tmp84) + (1.0/20000.0)*_tmp40*(_tmp290*_tmp84 - _tmp317*_tmp79 + 8500*_tmp71);
+    /* Total ops: 268 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    eval_task_drift(q, eta, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_task_drift(q + l, eta + l, p + l, out + l, NHGEN_LANES);
+}
+
+void mobile_ur5_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out)
+{
+    one_task_drift(q, eta, p, out);
+}
+
+void mobile_ur5_task_drift_packed(const double *restrict in, double *restrict out)
+{
+    one_task_drift(in + 0, in + 11, in + 19, out);
+}
+
+void mobile_ur5_task_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[11 * NHGEN_LANES];
+    double b_eta[8 * NHGEN_LANES];
+    double b_p[2 * NHGEN_LANES];
+    double b_out[5 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 11; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 8; ++j)
+                b_eta[j * NHGEN_LANES + (ptrdiff_t)l] = eta[i * eta_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_task_drift(b_q, b_eta, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 5; ++j)
+                out[(i0 + l) * 5 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta task_drift_args_[] = {
+    {"q", 11, "x,y,yaw,left_wheel,right_wheel,shoulder_pan,shoulder_lift,elbow,wrist_1,wrist_2,wrist_3", "generalized coordinates"},
+    {"eta", 8, "left_wheel_dot,right_wheel_dot,shoulder_pan_dot,shoulder_lift_dot,elbow_dot,wrist_1_dot,wrist_2_dot,wrist_3_dot", "independent speeds, q' = S(q) eta"},
+    {"p", 2, "m_wrist_3_link,g", "model parameters"},
+};
+
+static const nhgen_kernel_meta task_drift_meta_ = {
+    "task_drift", "drift of y^(r) = drift + Phi u (task)", 3, task_drift_args_,
+    1, {5, 1}, 5, 268,
+};
+
+const nhgen_kernel_meta *mobile_ur5_task_drift_meta(void)
+{
+    return &task_drift_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * Kernel table and model metadata
  * ------------------------------------------------------------------------------------- */
 static const nhgen_kernel_meta *const kernel_table_[MOBILE_UR5_N_KERNELS] = {
@@ -3979,6 +4537,9 @@ static const nhgen_kernel_meta *const kernel_table_[MOBILE_UR5_N_KERNELS] = {
     &gravity_meta_,
     &reduced_gravity_meta_,
     &observables_meta_,
+    &task_output_meta_,
+    &task_decoupling_meta_,
+    &task_drift_meta_,
 };
 
 const nhgen_kernel_meta *mobile_ur5_kernel_meta(size_t i)

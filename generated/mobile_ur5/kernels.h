@@ -2,8 +2,8 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1cb8a3774890b812ec41960232396ca5236ee62800485054b3fc1cb02d3e8f2c
-// content:  sha256:ae705c77564c6e057f534f60d5a3440b407a29a02512e136b0863d2d03c618c0
+// inputs:   sha256:3315dd2f7717abef84521cccf1aa8a532c0fd86443ea622aaa15e2751c368c0c
+// content:  sha256:0d05556689207cf646f43e63a2261369e19a819370a88d2cb33b487373dd021d
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -37,7 +37,7 @@ extern "C" {
 #define MOBILE_UR5_NTAU 8
 #define MOBILE_UR5_NP 2
 #define MOBILE_UR5_NX (MOBILE_UR5_NQ + MOBILE_UR5_NETA)
-#define MOBILE_UR5_N_KERNELS 15
+#define MOBILE_UR5_N_KERNELS 18
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -168,6 +168,24 @@ void mobile_ur5_observables(const double *restrict q, const double *restrict eta
 void mobile_ur5_observables_packed(const double *restrict in, double *restrict out);
 void mobile_ur5_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *mobile_ur5_observables_meta(void);
+
+/* task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r. Args: q[11], eta[8], p[2]; out[10]. */
+void mobile_ur5_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void mobile_ur5_task_output_packed(const double *restrict in, double *restrict out);
+void mobile_ur5_task_output_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *mobile_ur5_task_output_meta(void);
+
+/* decoupling matrix Phi (task). Args: q[11], eta[8], p[2]; out[40] (5 x 8, row-major). */
+void mobile_ur5_task_decoupling(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void mobile_ur5_task_decoupling_packed(const double *restrict in, double *restrict out);
+void mobile_ur5_task_decoupling_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *mobile_ur5_task_decoupling_meta(void);
+
+/* drift of y^(r) = drift + Phi u (task). Args: q[11], eta[8], p[2]; out[5]. */
+void mobile_ur5_task_drift(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);
+void mobile_ur5_task_drift_packed(const double *restrict in, double *restrict out);
+void mobile_ur5_task_drift_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *mobile_ur5_task_drift_meta(void);
 
 /* RK4 of x = [q, eta] from (q, eta) over nsteps steps of dt, tau of step k at
    tau + k * tau_step_stride (0: one tau held throughout); writes the state after each step,

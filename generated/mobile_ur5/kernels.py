@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:1cb8a3774890b812ec41960232396ca5236ee62800485054b3fc1cb02d3e8f2c
-# content:  sha256:90825e71e140bce4134d6bd5cc55fdb552949c702a62af34a2df73efa2f2412a
+# inputs:   sha256:3315dd2f7717abef84521cccf1aa8a532c0fd86443ea622aaa15e2751c368c0c
+# content:  sha256:5dd6d9f459355d6ded66b447ee82e5316cddf26f8b5ca88ab553d7c839200a9d
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 
 Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -25,6 +25,7 @@ COORDINATES = ("x", "y", "yaw", "left_wheel", "right_wheel", "shoulder_pan", "sh
 SPEEDS = ("left_wheel_dot", "right_wheel_dot", "shoulder_pan_dot", "shoulder_lift_dot", "elbow_dot", "wrist_1_dot", "wrist_2_dot", "wrist_3_dot", )
 INPUTS = ("tau_left_wheel", "tau_right_wheel", "tau_shoulder_pan", "tau_shoulder_lift", "tau_elbow", "tau_wrist_1", "tau_wrist_2", "tau_wrist_3", )
 FAMILIES = {
+    "task": {"outputs": ["x_arm_mount", "y_arm_mount", "x_tool0", "y_tool0", "z_tool0"], "constants": [], "output_entries": ["x_arm_mount", "y_arm_mount", "x_tool0", "y_tool0", "z_tool0", "x_arm_mount_dot", "y_arm_mount_dot", "x_tool0_dot", "y_tool0_dot", "z_tool0_dot"]},
 }
 
 
@@ -79,6 +80,9 @@ KERNELS = {
     "gravity": {"args": ["q", "p"], "shape": [11], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 54},
     "reduced_gravity": {"args": ["q", "p"], "shape": [8], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 54},
     "observables": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["tool_x", "tool_y", "tool_z"], "blocks": {"tool_x": {"offset": 0, "shape": []}, "tool_y": {"offset": 1, "shape": []}, "tool_z": {"offset": 2, "shape": []}}, "ops": 91},
+    "task_output": {"args": ["q", "eta", "p"], "shape": [10], "meaning": "task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r", "entries": ["x_arm_mount", "y_arm_mount", "x_tool0", "y_tool0", "z_tool0", "x_arm_mount_dot", "y_arm_mount_dot", "x_tool0_dot", "y_tool0_dot", "z_tool0_dot"], "ops": 217},
+    "task_decoupling": {"args": ["q", "eta", "p"], "shape": [5, 8], "meaning": "decoupling matrix Phi (task)", "ops": 157},
+    "task_drift": {"args": ["q", "eta", "p"], "shape": [5], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 268},
 }
 
 
@@ -4682,6 +4686,587 @@ def observables(q, eta, p):
         return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
     _out = _empty((3,))
     _OBSERVABLES_PACK(_out, 0, *_res)
+    return _out
+
+
+def _task_output_single(_q, _eta, _p):
+    """task_output for one state: arguments lists of floats, a list of floats returned."""
+    x, y, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, _, = _eta
+    _tmp0 = math.cos(yaw)
+    _tmp1 = (3/20)*_tmp0 + x
+    _tmp2 = math.sin(yaw)
+    _tmp3 = (3/20)*_tmp2 + y
+    _tmp4 = math.cos(shoulder_pan)
+    _tmp7 = math.sin(shoulder_pan)
+    _tmp10 = math.cos(wrist_1)
+    _tmp157 = _tmp0*_tmp4
+    _tmp158 = _tmp2*_tmp7
+    _tmp12 = _tmp157 - _tmp158
+    _tmp13 = math.sin(elbow)
+    _tmp14 = math.sin(shoulder_lift)
+    _tmp17 = math.cos(elbow)
+    _tmp18 = math.cos(shoulder_lift)
+    _tmp159 = _tmp13*_tmp14
+    _tmp52 = _tmp159 - _tmp17*_tmp18
+    _tmp22 = math.sin(wrist_1)
+    _tmp160 = _tmp13*_tmp18
+    _tmp54 = _tmp14*_tmp17 + _tmp160
+    _tmp26 = math.sin(wrist_2)
+    _tmp161 = _tmp0*_tmp7
+    _tmp162 = _tmp2*_tmp4
+    _tmp29 = _tmp161 + _tmp162
+    _tmp30 = math.cos(wrist_2)
+    _tmp57 = (1/20)*left_wheel_dot + (1/20)*right_wheel_dot
+    _tmp58 = left_wheel_dot - right_wheel_dot
+    _tmp163 = (3/92)*_tmp58
+    _tmp48 = _tmp0*_tmp57 + _tmp163*_tmp2
+    _tmp61 = 1569.0*_tmp17 + 1700.0
+    _tmp62 = _tmp18 * _tmp61 - 1569.0 * _tmp159
+    _tmp68 = 5.0 * right_wheel_dot - 5.0 * left_wheel_dot + 23.0 * shoulder_pan_dot
+    _tmp164 = 1646.0*_tmp26
+    _tmp72 = _tmp164*(elbow_dot + shoulder_lift_dot + wrist_1_dot)
+    _tmp165 = 1646.0*_tmp30
+    _tmp74 = 1893.0 * elbow_dot - _tmp165 * wrist_2_dot + 1893.0 * shoulder_lift_dot + 1893.0 * wrist_1_dot
+    _tmp115 = _tmp10*_tmp74 + _tmp22*_tmp72
+    _tmp77 = _tmp10*_tmp72 + 7845.0*elbow_dot + 7845.0*shoulder_lift_dot
+    _tmp116 = _tmp22*_tmp74 - _tmp77
+    _tmp147 = _tmp115*_tmp13 + _tmp116*_tmp17 - 8500.0*shoulder_lift_dot
+    _tmp153 = _tmp115*_tmp17 - _tmp116*_tmp13
+    _tmp166 = 23.0 * _tmp153 * _tmp18 - 23.0 * _tmp14 * _tmp147 + _tmp165 * _tmp68 - 10915.0 * left_wheel_dot + 10915.0 * right_wheel_dot + 50209.0 * shoulder_pan_dot
+    _tmp167 = 1893.0*_tmp10
+    _tmp125 = _tmp68*(_tmp164*_tmp22 + _tmp167)
+    _tmp129 = _tmp10*_tmp164 - 1893.0*_tmp22
+    _tmp156 = _tmp129*_tmp68 - 39225.0*left_wheel_dot + 39225.0*right_wheel_dot + 180435.0*shoulder_pan_dot
+    _tmp168 = 37858.0*_tmp26*wrist_2_dot
+    _tmp169 = _tmp125*_tmp17 + _tmp13*_tmp156
+    _tmp170 = _tmp156 * _tmp17 - _tmp125 * _tmp13 - 42500.0 * left_wheel_dot + 42500.0 * right_wheel_dot + 195500.0 * shoulder_pan_dot
+    _tmp99 = _tmp14*_tmp169 + _tmp168 - _tmp170*_tmp18
+    _tmp100 = _tmp7 * _tmp99 - _tmp166 * _tmp4
+    _tmp171 = _tmp10*_tmp52
+    _tmp172 = _tmp22*_tmp54
+    _tmp137 = -_tmp164*(_tmp171 + _tmp172) - _tmp167*_tmp54 + 1893.0*_tmp22*_tmp52 + 5.0*_tmp62
+    _tmp173 = (823/10000)*_tmp30
+    _tmp174 = (1/460000)*_tmp0
+    _tmp175 = (1/460000)*_tmp2
+    _out_2_0 = _tmp1 + (1/20000)*_tmp12*_tmp137 - 2183/20000*_tmp161 - 2183/20000*_tmp162 - _tmp173*_tmp29
+    _out_3_0 = _tmp12*_tmp173 + (1/20000)*_tmp137*_tmp29 + (2183/20000)*_tmp157 - 2183/20000*_tmp158 + _tmp3
+    _out_4_0 = -1/4000*_tmp14*_tmp61 - 1569/4000*_tmp160 + (1893/20000)*_tmp171 + (1893/20000)*_tmp172 - 823/10000*_tmp26*(_tmp10*_tmp54 - _tmp22*_tmp52) + 314159/1000000
+    _out_6_0 = _tmp2 * _tmp57 - _tmp0 * _tmp163
+    _out_7_0 = _tmp100*_tmp174 + _tmp175*(_tmp166*_tmp7 + _tmp4*_tmp99) + _tmp48
+    _out_8_0 = _tmp174 * (_tmp4 * (-_tmp14 * _tmp169 - _tmp168 + _tmp170 * _tmp18) - _tmp166 * _tmp7 - 15000.0 * left_wheel_dot + 15000.0 * right_wheel_dot) + _tmp175 * (_tmp100 + 23000.0 * left_wheel_dot + 23000.0 * right_wheel_dot)
+    _out_9_0 = (1/20000)*_tmp14*_tmp153 + (1/20000)*_tmp147*_tmp18
+    return [_tmp1, _tmp3, _out_2_0, _out_3_0, _out_4_0, _tmp48, _out_6_0, _out_7_0, _out_8_0, _out_9_0]
+
+
+def _task_output_rows(_q, _eta, _p):
+    """task_output over states: each argument a list of one array (or scalar) per entry."""
+    x, y, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, _, = _eta
+    _tmp0 = np.cos(yaw)
+    _tmp1 = (3/20)*_tmp0 + x
+    _tmp2 = np.sin(yaw)
+    _tmp3 = (3/20)*_tmp2 + y
+    _tmp4 = np.cos(shoulder_pan)
+    _tmp7 = np.sin(shoulder_pan)
+    _tmp10 = np.cos(wrist_1)
+    _tmp157 = _tmp0*_tmp4
+    _tmp158 = _tmp2*_tmp7
+    _tmp12 = _tmp157 - _tmp158
+    _tmp13 = np.sin(elbow)
+    _tmp14 = np.sin(shoulder_lift)
+    _tmp17 = np.cos(elbow)
+    _tmp18 = np.cos(shoulder_lift)
+    _tmp159 = _tmp13*_tmp14
+    _tmp52 = _tmp159 - _tmp17*_tmp18
+    _tmp22 = np.sin(wrist_1)
+    _tmp160 = _tmp13*_tmp18
+    _tmp54 = _tmp14*_tmp17 + _tmp160
+    _tmp26 = np.sin(wrist_2)
+    _tmp161 = _tmp0*_tmp7
+    _tmp162 = _tmp2*_tmp4
+    _tmp29 = _tmp161 + _tmp162
+    _tmp30 = np.cos(wrist_2)
+    _tmp57 = (1/20)*left_wheel_dot + (1/20)*right_wheel_dot
+    _tmp58 = left_wheel_dot - right_wheel_dot
+    _tmp163 = (3/92)*_tmp58
+    _tmp48 = _tmp0*_tmp57 + _tmp163*_tmp2
+    _tmp61 = 1569*_tmp17 + 1700
+    _tmp62 = _tmp18 * _tmp61 - 1569 * _tmp159
+    _tmp68 = 5 * right_wheel_dot - 5 * left_wheel_dot + 23 * shoulder_pan_dot
+    _tmp164 = 1646*_tmp26
+    _tmp72 = _tmp164*(elbow_dot + shoulder_lift_dot + wrist_1_dot)
+    _tmp165 = 1646*_tmp30
+    _tmp74 = 1893 * elbow_dot - _tmp165 * wrist_2_dot + 1893 * shoulder_lift_dot + 1893 * wrist_1_dot
+    _tmp115 = _tmp10*_tmp74 + _tmp22*_tmp72
+    _tmp77 = _tmp10*_tmp72 + 7845*elbow_dot + 7845*shoulder_lift_dot
+    _tmp116 = _tmp22*_tmp74 - _tmp77
+    _tmp147 = _tmp115*_tmp13 + _tmp116*_tmp17 - 8500*shoulder_lift_dot
+    _tmp153 = _tmp115*_tmp17 - _tmp116*_tmp13
+    _tmp166 = 23 * _tmp153 * _tmp18 - 23 * _tmp14 * _tmp147 + _tmp165 * _tmp68 - 10915 * left_wheel_dot + 10915 * right_wheel_dot + 50209 * shoulder_pan_dot
+    _tmp167 = 1893*_tmp10
+    _tmp125 = _tmp68*(_tmp164*_tmp22 + _tmp167)
+    _tmp129 = _tmp10*_tmp164 - 1893*_tmp22
+    _tmp156 = _tmp129*_tmp68 - 39225*left_wheel_dot + 39225*right_wheel_dot + 180435*shoulder_pan_dot
+    _tmp168 = 37858*_tmp26*wrist_2_dot
+    _tmp169 = _tmp125*_tmp17 + _tmp13*_tmp156
+    _tmp170 = _tmp156 * _tmp17 - _tmp125 * _tmp13 - 42500 * left_wheel_dot + 42500 * right_wheel_dot + 195500 * shoulder_pan_dot
+    _tmp99 = _tmp14*_tmp169 + _tmp168 - _tmp170*_tmp18
+    _tmp100 = _tmp7 * _tmp99 - _tmp166 * _tmp4
+    _tmp171 = _tmp10*_tmp52
+    _tmp172 = _tmp22*_tmp54
+    _tmp137 = -_tmp164*(_tmp171 + _tmp172) - _tmp167*_tmp54 + 1893*_tmp22*_tmp52 + 5*_tmp62
+    _tmp173 = (823/10000)*_tmp30
+    _tmp174 = (1/460000)*_tmp0
+    _tmp175 = (1/460000)*_tmp2
+    _out_2_0 = _tmp1 + (1/20000)*_tmp12*_tmp137 - 2183/20000*_tmp161 - 2183/20000*_tmp162 - _tmp173*_tmp29
+    _out_3_0 = _tmp12*_tmp173 + (1/20000)*_tmp137*_tmp29 + (2183/20000)*_tmp157 - 2183/20000*_tmp158 + _tmp3
+    _out_4_0 = -1/4000*_tmp14*_tmp61 - 1569/4000*_tmp160 + (1893/20000)*_tmp171 + (1893/20000)*_tmp172 - 823/10000*_tmp26*(_tmp10*_tmp54 - _tmp22*_tmp52) + 314159/1000000
+    _out_6_0 = _tmp2 * _tmp57 - _tmp0 * _tmp163
+    _out_7_0 = _tmp100*_tmp174 + _tmp175*(_tmp166*_tmp7 + _tmp4*_tmp99) + _tmp48
+    _out_8_0 = _tmp174 * (_tmp4 * (-_tmp14 * _tmp169 - _tmp168 + _tmp170 * _tmp18) - _tmp166 * _tmp7 - 15000 * left_wheel_dot + 15000 * right_wheel_dot) + _tmp175 * (_tmp100 + 23000 * left_wheel_dot + 23000 * right_wheel_dot)
+    _out_9_0 = (1/20000)*_tmp14*_tmp153 + (1/20000)*_tmp147*_tmp18
+    return [_tmp1, _tmp3, _out_2_0, _out_3_0, _out_4_0, _tmp48, _out_6_0, _out_7_0, _out_8_0, _out_9_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_OUTPUT_PACK = struct.Struct("10d").pack_into
+
+
+def task_output(q, eta, p):
+    r"""Task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r.
+
+    Returns shape (..., 10). Operations after CSE: 217.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_output_rows, (_q, _eta, _p,), (10,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_output_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_output_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (10,))[0]
+    _out = _empty((10,))
+    _TASK_OUTPUT_PACK(_out, 0, *_res)
+    return _out
+
+
+def _task_decoupling_single(_q, _eta, _p):
+    """task_decoupling for one state: arguments lists of floats, a list of floats returned."""
+    _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    _tmp0 = math.sin(yaw)
+    _tmp2 = math.cos(yaw)
+    _tmp94 = (1/20)*_tmp0
+    _tmp95 = (3/92)*_tmp2
+    _tmp8 = _tmp94 - _tmp95
+    _tmp9 = math.cos(shoulder_pan)
+    _tmp11 = math.sin(shoulder_pan)
+    _tmp13 = math.cos(wrist_2)
+    _tmp16 = math.cos(shoulder_lift)
+    _tmp19 = math.cos(elbow)
+    _tmp22 = math.sin(elbow)
+    _tmp23 = math.sin(shoulder_lift)
+    _tmp26 = math.sin(wrist_1)
+    _tmp31 = math.cos(wrist_1)
+    _tmp38 = math.sin(wrist_2)
+    _tmp96 = 1646.0*_tmp13 + 2183.0
+    _tmp97 = _tmp11*_tmp96
+    _tmp98 = 1646.0*_tmp38
+    _tmp99 = _tmp26*_tmp98 + 1893.0*_tmp31
+    _tmp100 = _tmp19*_tmp99
+    _tmp101 = 1893.0*_tmp26
+    _tmp102 = _tmp31*_tmp98
+    _tmp103 = _tmp102 - _tmp101 + 7845.0
+    _tmp143 = _tmp100 + _tmp103*_tmp22
+    _tmp105 = _tmp22*_tmp99
+    _tmp144 = _tmp103*_tmp19 - _tmp105
+    _tmp154 = _tmp143*_tmp23
+    _tmp155 = _tmp144 + 8500.0
+    _tmp160 = _tmp154 - _tmp155*_tmp16
+    _tmp108 = _tmp160*_tmp9 + _tmp97
+    _tmp109 = (1/92000)*_tmp0
+    _tmp110 = _tmp9*_tmp96
+    _tmp111 = _tmp11*_tmp160 - _tmp110
+    _tmp112 = (1/92000)*_tmp2
+    _tmp46 = _tmp109*(_tmp108 - 3000.0) + _tmp111*_tmp112
+    _tmp113 = _tmp0*_tmp11
+    _tmp114 = _tmp101 - _tmp102
+    _tmp145 = _tmp105 + _tmp114*_tmp19
+    _tmp146 = (1/20000)*_tmp23
+    _tmp147 = _tmp100 - _tmp114*_tmp22
+    _tmp148 = (1/20000)*_tmp16
+    _tmp116 = _tmp145*_tmp146 - _tmp147*_tmp148
+    _tmp120 = _tmp2*_tmp9
+    _tmp69 = _tmp113 * _tmp116 + 1 / 20000 * _tmp120 * (_tmp147 * _tmp16 - _tmp145 * _tmp23)
+    _tmp149 = (1569/4000)*_tmp16
+    _tmp150 = (1569/4000)*_tmp23
+    _tmp121 = _tmp149*_tmp22 + _tmp150*_tmp19
+    _tmp156 = _tmp113 - _tmp120
+    _tmp70 = _tmp69 - _tmp121 * _tmp156
+    _tmp74 = _tmp108 * _tmp112 + _tmp109 * (_tmp110 - _tmp11 * _tmp160)
+    _tmp124 = _tmp0*_tmp9
+    _tmp125 = _tmp143*_tmp148 + _tmp144*_tmp146
+    _tmp126 = _tmp11*_tmp2
+    _tmp152 = _tmp124 + _tmp126
+    _tmp87 = _tmp125*_tmp152
+    _tmp92 = _tmp145*_tmp148 + _tmp146*_tmp147
+    _tmp93 = _tmp150 * _tmp22 - _tmp149 * _tmp19 + _tmp92
+    _tmp127 = (3/92)*_tmp0
+    _tmp128 = (1/20)*_tmp2
+    _tmp129 = _tmp94 + _tmp95
+    _tmp130 = (1/20000)*_tmp0
+    _tmp131 = (1/20000)*_tmp2
+    _tmp134 = (17/40)*_tmp23
+    _tmp136 = (823/10000)*_tmp38
+    _tmp137 = _tmp19*_tmp26 + _tmp22*_tmp31
+    _tmp138 = _tmp137*_tmp23
+    _tmp139 = _tmp19*_tmp31 - _tmp22*_tmp26
+    _tmp153 = _tmp138 - _tmp139*_tmp16
+    _tmp142 = (823/10000)*_tmp13
+    _tmp159 = _tmp142*_tmp153
+    _out_0_0 = _tmp127 + _tmp128
+    _out_0_1 = 1 / 20 * _tmp2 - _tmp127
+    _out_2_0 = _tmp128 - _tmp46
+    _out_2_1 = _tmp128 + _tmp46
+    _out_2_2 = _tmp108*_tmp130 + _tmp111*_tmp131
+    _out_2_3 = _tmp134*_tmp156 - _tmp70
+    _out_2_4 = -_tmp70
+    _out_2_5 = -_tmp69
+    _out_2_6 = _tmp136*_tmp152 + _tmp156*_tmp159
+    _out_3_0 = _tmp74 + _tmp8
+    _out_3_1 = _tmp129 - _tmp74
+    _out_3_2 = _tmp111*_tmp130 + _tmp131*(-_tmp160*_tmp9 - _tmp97)
+    _out_3_3 = -_tmp134*_tmp152 - _tmp87
+    _out_3_4 = -_tmp87
+    _out_3_5 = _tmp116*_tmp152
+    _out_3_6 = _tmp136*_tmp156 - _tmp152*_tmp159
+    _out_4_3 = -17/40*_tmp16 + _tmp93
+    _out_4_6 = _tmp142*(-_tmp137*_tmp16 - _tmp139*_tmp23)
+    return [_out_0_0, _out_0_1, 0, 0, 0, 0, 0, 0, _tmp8, _tmp129, 0, 0, 0, 0, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_2_4, _out_2_5, _out_2_6, 0, _out_3_0, _out_3_1, _out_3_2, _out_3_3, _out_3_4, _out_3_5, _out_3_6, 0, 0, 0, 0, _out_4_3, _tmp93, _tmp92, _out_4_6, 0]
+
+
+def _task_decoupling_rows(_q, _eta, _p):
+    """task_decoupling over states: each argument a list of one array (or scalar) per entry."""
+    _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    _tmp0 = np.sin(yaw)
+    _tmp2 = np.cos(yaw)
+    _tmp94 = (1/20)*_tmp0
+    _tmp95 = (3/92)*_tmp2
+    _tmp8 = _tmp94 - _tmp95
+    _tmp9 = np.cos(shoulder_pan)
+    _tmp11 = np.sin(shoulder_pan)
+    _tmp13 = np.cos(wrist_2)
+    _tmp16 = np.cos(shoulder_lift)
+    _tmp19 = np.cos(elbow)
+    _tmp22 = np.sin(elbow)
+    _tmp23 = np.sin(shoulder_lift)
+    _tmp26 = np.sin(wrist_1)
+    _tmp31 = np.cos(wrist_1)
+    _tmp38 = np.sin(wrist_2)
+    _tmp96 = 1646*_tmp13 + 2183
+    _tmp97 = _tmp11*_tmp96
+    _tmp98 = 1646*_tmp38
+    _tmp99 = _tmp26*_tmp98 + 1893*_tmp31
+    _tmp100 = _tmp19*_tmp99
+    _tmp101 = 1893*_tmp26
+    _tmp102 = _tmp31*_tmp98
+    _tmp103 = _tmp102 - _tmp101 + 7845
+    _tmp143 = _tmp100 + _tmp103*_tmp22
+    _tmp105 = _tmp22*_tmp99
+    _tmp144 = _tmp103*_tmp19 - _tmp105
+    _tmp154 = _tmp143*_tmp23
+    _tmp155 = _tmp144 + 8500
+    _tmp160 = _tmp154 - _tmp155*_tmp16
+    _tmp108 = _tmp160*_tmp9 + _tmp97
+    _tmp109 = (1/92000)*_tmp0
+    _tmp110 = _tmp9*_tmp96
+    _tmp111 = _tmp11*_tmp160 - _tmp110
+    _tmp112 = (1/92000)*_tmp2
+    _tmp46 = _tmp109*(_tmp108 - 3000) + _tmp111*_tmp112
+    _tmp113 = _tmp0*_tmp11
+    _tmp114 = _tmp101 - _tmp102
+    _tmp145 = _tmp105 + _tmp114*_tmp19
+    _tmp146 = (1/20000)*_tmp23
+    _tmp147 = _tmp100 - _tmp114*_tmp22
+    _tmp148 = (1/20000)*_tmp16
+    _tmp116 = _tmp145*_tmp146 - _tmp147*_tmp148
+    _tmp120 = _tmp2*_tmp9
+    _tmp69 = _tmp113 * _tmp116 + 1 / 20000 * _tmp120 * (_tmp147 * _tmp16 - _tmp145 * _tmp23)
+    _tmp149 = (1569/4000)*_tmp16
+    _tmp150 = (1569/4000)*_tmp23
+    _tmp121 = _tmp149*_tmp22 + _tmp150*_tmp19
+    _tmp156 = _tmp113 - _tmp120
+    _tmp70 = _tmp69 - _tmp121 * _tmp156
+    _tmp74 = _tmp108 * _tmp112 + _tmp109 * (_tmp110 - _tmp11 * _tmp160)
+    _tmp124 = _tmp0*_tmp9
+    _tmp125 = _tmp143*_tmp148 + _tmp144*_tmp146
+    _tmp126 = _tmp11*_tmp2
+    _tmp152 = _tmp124 + _tmp126
+    _tmp87 = _tmp125*_tmp152
+    _tmp92 = _tmp145*_tmp148 + _tmp146*_tmp147
+    _tmp93 = _tmp150 * _tmp22 - _tmp149 * _tmp19 + _tmp92
+    _tmp127 = (3/92)*_tmp0
+    _tmp128 = (1/20)*_tmp2
+    _tmp129 = _tmp94 + _tmp95
+    _tmp130 = (1/20000)*_tmp0
+    _tmp131 = (1/20000)*_tmp2
+    _tmp134 = (17/40)*_tmp23
+    _tmp136 = (823/10000)*_tmp38
+    _tmp137 = _tmp19*_tmp26 + _tmp22*_tmp31
+    _tmp138 = _tmp137*_tmp23
+    _tmp139 = _tmp19*_tmp31 - _tmp22*_tmp26
+    _tmp153 = _tmp138 - _tmp139*_tmp16
+    _tmp142 = (823/10000)*_tmp13
+    _tmp159 = _tmp142*_tmp153
+    _out_0_0 = _tmp127 + _tmp128
+    _out_0_1 = 1 / 20 * _tmp2 - _tmp127
+    _out_2_0 = _tmp128 - _tmp46
+    _out_2_1 = _tmp128 + _tmp46
+    _out_2_2 = _tmp108*_tmp130 + _tmp111*_tmp131
+    _out_2_3 = _tmp134*_tmp156 - _tmp70
+    _out_2_4 = -_tmp70
+    _out_2_5 = -_tmp69
+    _out_2_6 = _tmp136*_tmp152 + _tmp156*_tmp159
+    _out_3_0 = _tmp74 + _tmp8
+    _out_3_1 = _tmp129 - _tmp74
+    _out_3_2 = _tmp111*_tmp130 + _tmp131*(-_tmp160*_tmp9 - _tmp97)
+    _out_3_3 = -_tmp134*_tmp152 - _tmp87
+    _out_3_4 = -_tmp87
+    _out_3_5 = _tmp116*_tmp152
+    _out_3_6 = _tmp136*_tmp156 - _tmp152*_tmp159
+    _out_4_3 = -17/40*_tmp16 + _tmp93
+    _out_4_6 = _tmp142*(-_tmp137*_tmp16 - _tmp139*_tmp23)
+    return [_out_0_0, _out_0_1, 0, 0, 0, 0, 0, 0, _tmp8, _tmp129, 0, 0, 0, 0, 0, 0, _out_2_0, _out_2_1, _out_2_2, _out_2_3, _out_2_4, _out_2_5, _out_2_6, 0, _out_3_0, _out_3_1, _out_3_2, _out_3_3, _out_3_4, _out_3_5, _out_3_6, 0, 0, 0, 0, _out_4_3, _tmp93, _tmp92, _out_4_6, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DECOUPLING_PACK = struct.Struct("40d").pack_into
+
+
+def task_decoupling(q, eta, p):
+    r"""Decoupling matrix Phi (task).
+
+    Returns shape (..., 5, 8). Operations after CSE: 157.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_decoupling_rows, (_q, _eta, _p,), (5, 8))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_decoupling_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_decoupling_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5, 8))[0]
+    _out = _empty((5, 8))
+    _TASK_DECOUPLING_PACK(_out, 0, *_res)
+    return _out
+
+
+def _task_drift_single(_q, _eta, _p):
+    """task_drift for one state: arguments lists of floats, a list of floats returned."""
+    _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, _, = _eta
+    _tmp0 = math.cos(yaw)
+    _tmp1 = math.sin(yaw)
+    _tmp2 = (left_wheel_dot*left_wheel_dot)
+    _tmp5 = (right_wheel_dot*right_wheel_dot)
+    _tmp16 = math.sin(shoulder_pan)
+    _tmp19 = math.cos(shoulder_pan)
+    _tmp28 = (shoulder_pan_dot*shoulder_pan_dot)
+    _tmp30 = math.cos(shoulder_lift)
+    _tmp34 = math.cos(wrist_2)
+    _tmp40 = math.sin(shoulder_lift)
+    _tmp46 = math.sin(wrist_2)
+    _tmp71 = (shoulder_lift_dot*shoulder_lift_dot)
+    _tmp77 = (wrist_2_dot*wrist_2_dot)
+    _tmp79 = math.sin(elbow)
+    _tmp84 = math.cos(elbow)
+    _tmp119 = (elbow_dot*elbow_dot)
+    _tmp128 = math.cos(wrist_1)
+    _tmp133 = math.sin(wrist_1)
+    _tmp232 = (wrist_1_dot*wrist_1_dot)
+    _tmp233 = _tmp2 - _tmp5
+    _tmp234 = -15/2116*_tmp2 - 15/2116*_tmp5 + (15/1058)*left_wheel_dot*right_wheel_dot
+    _tmp291 = 5.0*right_wheel_dot + 23.0*shoulder_pan_dot
+    _tmp318 = _tmp291 - 5.0*left_wheel_dot
+    _tmp293 = elbow_dot + shoulder_lift_dot
+    _tmp294 = _tmp318*(_tmp293 + wrist_1_dot)
+    _tmp319 = 1646.0*_tmp34
+    _tmp247 = 1893.0 * elbow_dot - _tmp319 * wrist_2_dot + 1893.0 * shoulder_lift_dot + 1893.0 * wrist_1_dot
+    _tmp320 = _tmp247*_tmp318
+    _tmp321 = 1646.0*_tmp46
+    _tmp322 = _tmp294*_tmp321
+    _tmp323 = _tmp128*_tmp320 + _tmp133*_tmp322
+    _tmp324 = _tmp128*_tmp322 - _tmp133*_tmp320 + 7845.0*_tmp293*_tmp318
+    _tmp325 = _tmp291*left_wheel_dot
+    _tmp326 = right_wheel_dot*shoulder_pan_dot
+    _tmp261 = 25.0*_tmp2 + 529.0*_tmp28 - 10.0*_tmp325 + 230.0*_tmp326 + 25.0*_tmp5 + 529.0*_tmp77
+    _tmp262 = 54575.0*_tmp2 + 1154807.0*_tmp28 - 21830.0*_tmp325 + 502090.0*_tmp326 + 54575.0*_tmp5
+    _tmp303 = _tmp261*_tmp319 + _tmp262
+    _tmp327 = 46.0*_tmp30
+    _tmp328 = 8500.0*_tmp318*shoulder_lift_dot
+    _tmp329 = 46.0*_tmp40
+    _tmp344 = _tmp323*_tmp84 + _tmp324*_tmp79
+    _tmp345 = _tmp324 * _tmp84 - _tmp323 * _tmp79 + _tmp328
+    _tmp263 = _tmp303 + _tmp327*_tmp344 + _tmp329*_tmp345
+    _tmp265 = shoulder_lift_dot + wrist_1_dot
+    _tmp330 = _tmp265*elbow_dot
+    _tmp331 = shoulder_lift_dot*wrist_1_dot
+    _tmp268 = 529.0*_tmp119 + 529.0*_tmp232 + _tmp261 + 1058.0*_tmp330 + 1058.0*_tmp331 + 529.0*_tmp71
+    _tmp270 = _tmp265 + elbow_dot
+    _tmp332 = _tmp270*_tmp34*wrist_2_dot
+    _tmp271 = 1001397.0*_tmp119 + 47325.0*_tmp2 + 1001397.0*_tmp232 + 1001397.0*_tmp28 - 18930.0*_tmp325 + 435390.0*_tmp326 + 2002794.0*_tmp330 + 2002794.0*_tmp331 - 1741468.0*_tmp332 + 47325.0*_tmp5 + 1001397.0*_tmp71
+    _tmp333 = _tmp268*_tmp321
+    _tmp307 = _tmp128*_tmp271 + _tmp133*_tmp333
+    _tmp334 = elbow_dot*shoulder_lift_dot
+    _tmp275 = 4150005.0*_tmp119 + 196125.0*_tmp2 + 4150005.0*_tmp28 - 78450.0*_tmp325 + 1804350.0*_tmp326 + 8300010.0*_tmp334 + 196125.0*_tmp5 + 4150005.0*_tmp71
+    _tmp310 = _tmp128*_tmp333 - _tmp133*_tmp271 + _tmp275
+    _tmp279 = 212500.0*_tmp2 + 4496500.0*_tmp28 - 85000.0*_tmp325 + 1955000.0*_tmp326 + 212500.0*_tmp5 + 4496500.0*_tmp71
+    _tmp335 = 75716.0*_tmp318*_tmp46*wrist_2_dot
+    _tmp336 = _tmp307*_tmp84 + _tmp310*_tmp79
+    _tmp337 = _tmp279 - _tmp307*_tmp79 + _tmp310*_tmp84
+    _tmp346 = _tmp335 - _tmp30 * _tmp337 + _tmp336 * _tmp40
+    _tmp283 = _tmp16*_tmp263 + _tmp19*_tmp346 - 75000.0*_tmp2 - 75000.0*_tmp5 + 150000.0*left_wheel_dot*right_wheel_dot
+    _tmp286 = _tmp119 + _tmp232 + 2.0*_tmp330 + 2.0*_tmp331 + _tmp71 + _tmp77
+    _tmp288 = 1893.0*_tmp119 + 1893.0*_tmp232 + 3786.0*_tmp330 + 3786.0*_tmp331 - 3292.0*_tmp332 + 1893.0*_tmp71
+    _tmp338 = _tmp286*_tmp321
+    _tmp290 = 7845.0*_tmp119 + _tmp128*_tmp338 - _tmp133*_tmp288 + 15690.0*_tmp334 + 7845.0*_tmp71
+    _tmp317 = _tmp128*_tmp288 + _tmp133*_tmp338
+    _tmp339 = (1/92)*_tmp233
+    _tmp340 = (1/10580000)*_tmp0
+    _tmp341 = 115000.0*_tmp2
+    _tmp342 = 115000.0*_tmp5
+    _tmp343 = (1/10580000)*_tmp1
+    _out_0_0 = _tmp0*_tmp234 + _tmp1*_tmp339
+    _out_1_0 = _tmp1 * _tmp234 - _tmp0 * _tmp339
+    _out_2_0 = _tmp283 * _tmp340 + _tmp343 * (_tmp19 * _tmp263 - _tmp16 * _tmp346 + _tmp341 - _tmp342)
+    _out_3_0 = _tmp283*_tmp343 + _tmp340*(_tmp16*_tmp346 + _tmp19*(-_tmp303 - _tmp327*_tmp344 - _tmp329*_tmp345) - _tmp341 + _tmp342)
+    _out_4_0 = (1/20000)*_tmp30*(_tmp290*_tmp79 + _tmp317*_tmp84) + (1/20000)*_tmp40*(_tmp290*_tmp84 - _tmp317*_tmp79 + 8500.0*_tmp71)
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
+
+
+def _task_drift_rows(_q, _eta, _p):
+    """task_drift over states: each argument a list of one array (or scalar) per entry."""
+    _, _, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    left_wheel_dot, right_wheel_dot, shoulder_pan_dot, shoulder_lift_dot, elbow_dot, wrist_1_dot, wrist_2_dot, _, = _eta
+    _tmp0 = np.cos(yaw)
+    _tmp1 = np.sin(yaw)
+    _tmp2 = left_wheel_dot**2
+    _tmp5 = right_wheel_dot**2
+    _tmp16 = np.sin(shoulder_pan)
+    _tmp19 = np.cos(shoulder_pan)
+    _tmp28 = shoulder_pan_dot**2
+    _tmp30 = np.cos(shoulder_lift)
+    _tmp34 = np.cos(wrist_2)
+    _tmp40 = np.sin(shoulder_lift)
+    _tmp46 = np.sin(wrist_2)
+    _tmp71 = shoulder_lift_dot**2
+    _tmp77 = wrist_2_dot**2
+    _tmp79 = np.sin(elbow)
+    _tmp84 = np.cos(elbow)
+    _tmp119 = elbow_dot**2
+    _tmp128 = np.cos(wrist_1)
+    _tmp133 = np.sin(wrist_1)
+    _tmp232 = wrist_1_dot**2
+    _tmp233 = _tmp2 - _tmp5
+    _tmp234 = -15/2116*_tmp2 - 15/2116*_tmp5 + (15/1058)*left_wheel_dot*right_wheel_dot
+    _tmp291 = 5*right_wheel_dot + 23*shoulder_pan_dot
+    _tmp318 = _tmp291 - 5*left_wheel_dot
+    _tmp293 = elbow_dot + shoulder_lift_dot
+    _tmp294 = _tmp318*(_tmp293 + wrist_1_dot)
+    _tmp319 = 1646*_tmp34
+    _tmp247 = 1893 * elbow_dot - _tmp319 * wrist_2_dot + 1893 * shoulder_lift_dot + 1893 * wrist_1_dot
+    _tmp320 = _tmp247*_tmp318
+    _tmp321 = 1646*_tmp46
+    _tmp322 = _tmp294*_tmp321
+    _tmp323 = _tmp128*_tmp320 + _tmp133*_tmp322
+    _tmp324 = _tmp128*_tmp322 - _tmp133*_tmp320 + 7845*_tmp293*_tmp318
+    _tmp325 = _tmp291*left_wheel_dot
+    _tmp326 = right_wheel_dot*shoulder_pan_dot
+    _tmp261 = 25*_tmp2 + 529*_tmp28 - 10*_tmp325 + 230*_tmp326 + 25*_tmp5 + 529*_tmp77
+    _tmp262 = 54575*_tmp2 + 1154807*_tmp28 - 21830*_tmp325 + 502090*_tmp326 + 54575*_tmp5
+    _tmp303 = _tmp261*_tmp319 + _tmp262
+    _tmp327 = 46*_tmp30
+    _tmp328 = 8500*_tmp318*shoulder_lift_dot
+    _tmp329 = 46*_tmp40
+    _tmp344 = _tmp323*_tmp84 + _tmp324*_tmp79
+    _tmp345 = _tmp324 * _tmp84 - _tmp323 * _tmp79 + _tmp328
+    _tmp263 = _tmp303 + _tmp327*_tmp344 + _tmp329*_tmp345
+    _tmp265 = shoulder_lift_dot + wrist_1_dot
+    _tmp330 = _tmp265*elbow_dot
+    _tmp331 = shoulder_lift_dot*wrist_1_dot
+    _tmp268 = 529*_tmp119 + 529*_tmp232 + _tmp261 + 1058*_tmp330 + 1058*_tmp331 + 529*_tmp71
+    _tmp270 = _tmp265 + elbow_dot
+    _tmp332 = _tmp270*_tmp34*wrist_2_dot
+    _tmp271 = 1001397*_tmp119 + 47325*_tmp2 + 1001397*_tmp232 + 1001397*_tmp28 - 18930*_tmp325 + 435390*_tmp326 + 2002794*_tmp330 + 2002794*_tmp331 - 1741468*_tmp332 + 47325*_tmp5 + 1001397*_tmp71
+    _tmp333 = _tmp268*_tmp321
+    _tmp307 = _tmp128*_tmp271 + _tmp133*_tmp333
+    _tmp334 = elbow_dot*shoulder_lift_dot
+    _tmp275 = 4150005*_tmp119 + 196125*_tmp2 + 4150005*_tmp28 - 78450*_tmp325 + 1804350*_tmp326 + 8300010*_tmp334 + 196125*_tmp5 + 4150005*_tmp71
+    _tmp310 = _tmp128*_tmp333 - _tmp133*_tmp271 + _tmp275
+    _tmp279 = 212500*_tmp2 + 4496500*_tmp28 - 85000*_tmp325 + 1955000*_tmp326 + 212500*_tmp5 + 4496500*_tmp71
+    _tmp335 = 75716*_tmp318*_tmp46*wrist_2_dot
+    _tmp336 = _tmp307*_tmp84 + _tmp310*_tmp79
+    _tmp337 = _tmp279 - _tmp307*_tmp79 + _tmp310*_tmp84
+    _tmp346 = _tmp335 - _tmp30 * _tmp337 + _tmp336 * _tmp40
+    _tmp283 = _tmp16*_tmp263 + _tmp19*_tmp346 - 75000*_tmp2 - 75000*_tmp5 + 150000*left_wheel_dot*right_wheel_dot
+    _tmp286 = _tmp119 + _tmp232 + 2*_tmp330 + 2*_tmp331 + _tmp71 + _tmp77
+    _tmp288 = 1893*_tmp119 + 1893*_tmp232 + 3786*_tmp330 + 3786*_tmp331 - 3292*_tmp332 + 1893*_tmp71
+    _tmp338 = _tmp286*_tmp321
+    _tmp290 = 7845*_tmp119 + _tmp128*_tmp338 - _tmp133*_tmp288 + 15690*_tmp334 + 7845*_tmp71
+    _tmp317 = _tmp128*_tmp288 + _tmp133*_tmp338
+    _tmp339 = (1/92)*_tmp233
+    _tmp340 = (1/10580000)*_tmp0
+    _tmp341 = 115000*_tmp2
+    _tmp342 = 115000*_tmp5
+    _tmp343 = (1/10580000)*_tmp1
+    _out_0_0 = _tmp0*_tmp234 + _tmp1*_tmp339
+    _out_1_0 = _tmp1 * _tmp234 - _tmp0 * _tmp339
+    _out_2_0 = _tmp283 * _tmp340 + _tmp343 * (_tmp19 * _tmp263 - _tmp16 * _tmp346 + _tmp341 - _tmp342)
+    _out_3_0 = _tmp283*_tmp343 + _tmp340*(_tmp16*_tmp346 + _tmp19*(-_tmp303 - _tmp327*_tmp344 - _tmp329*_tmp345) - _tmp341 + _tmp342)
+    _out_4_0 = (1/20000)*_tmp30*(_tmp290*_tmp79 + _tmp317*_tmp84) + (1/20000)*_tmp40*(_tmp290*_tmp84 - _tmp317*_tmp79 + 8500*_tmp71)
+    return [_out_0_0, _out_1_0, _out_2_0, _out_3_0, _out_4_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_TASK_DRIFT_PACK = struct.Struct("5d").pack_into
+
+
+def task_drift(q, eta, p):
+    r"""Drift of y^(r) = drift + Phi u (task).
+
+    Returns shape (..., 5). Operations after CSE: 268.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _eta = eta
+    _p = p
+    if not (type(_q) is _ndarray and type(_eta) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _eta.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _eta = _asarray(eta, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _eta.ndim == 1 and _p.ndim == 1):
+            return _batched(_task_drift_rows, (_q, _eta, _p,), (5,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _task_drift_single(_q.tolist(), _eta.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_task_drift_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (5,))[0]
+    _out = _empty((5,))
+    _TASK_DRIFT_PACK(_out, 0, *_res)
     return _out
 
 
