@@ -311,6 +311,18 @@ class Point:
 
 
 @dataclass(frozen=True)
+class Polyline:
+    """A line of world points (x, y, z)(q, p) drawn in the posture figure (issue 29, item
+    5): ``kind`` "link" (a link as the segment between two joint origins) or "base" (a
+    closed outline: the base's footprint, a wheel). Emitted as the kernels
+    ``posture_links`` and ``posture_base``, one block of shape (points, 3) per line."""
+
+    name: str
+    points: tuple[tuple[sp.Expr, sp.Expr, sp.Expr], ...]
+    kind: str = "link"
+
+
+@dataclass(frozen=True)
 class Pose:
     """The state [q; eta] of a planar pose and speed: expressions in POSE and the parameters
     (kernel state_from_pose). The model then declares an observable named ``heading``."""
@@ -365,6 +377,8 @@ speeds are the coordinate rates.
     summary: str = ""
     #: What the runtime reads of the state (Observable and Point), kernel observables.
     observables: tuple[Observable | Point, ...] = ()
+    #: The robot as lines for the posture figure (kernels posture_links, posture_base).
+    drawing: tuple[Polyline, ...] = ()
     #: The state of a planar pose and speed (kernels state_from_pose, heading_turn).
     pose: Pose | None = None
     #: Wheels rolling without slipping on the ground plane (rows of A derived by the engine).

@@ -286,6 +286,22 @@ def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSp
                                 "observables), one flat vector", (q, eta, p),
                                 {"out": sp.Matrix(exprs)}, entries=tuple(entries),
                                 layout=layout))
+    odd = [ln.name for ln in mdl.drawing if ln.kind not in ("link", "base")]
+    if odd:
+        raise ModelError(mdl.name, f"drawing {odd[0]!r}", "kind must be 'link' or 'base'")
+    for kind in ("link", "base"):  # the posture figure's lines (spec.Polyline)
+        lines = [ln for ln in mdl.drawing if ln.kind == kind]
+        if lines:
+            exprs, layout = [], {}
+            for ln in lines:
+                layout[ln.name] = (len(exprs), (len(ln.points), 3))
+                exprs += [c for pt in ln.points for c in pt]
+            what = ("links as segments between joint origins" if kind == "link"
+                    else "closed outlines of the base and its wheels")
+            specs.append(KernelSpec(f"posture_{kind}{'s' if kind == 'link' else ''}",
+                                    f"posture figure: {what}, world points (x, y, z) per "
+                                    "line (manifest blocks)", (q, p),
+                                    {"out": sp.Matrix(exprs)}, layout=layout))
     if mdl.pose is None:
         return specs
     pose = Arg("pose", POSE, "planar pose and speed: x, y, heading, forward speed, yaw rate")

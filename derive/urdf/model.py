@@ -35,6 +35,7 @@ from derive.emit.texmath import symbol_tex
 from derive.errors import ModelError
 from derive.mechanics.task import TaskDeclaration, task_family
 from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
+from derive.urdf.posture import drawing
 from derive.urdf.read import Values, code, error, identifier, read, subscripted
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
 
@@ -124,6 +125,7 @@ class UrdfRobot:
             null_space=self.null_space,
             frame_angle=self.coordinates[2].symbol if self.base == "floor" else None,
             wheels=self.wheels,
+            drawing=drawing(self),
             gravity=(0, 0, -sp.Symbol("g", real=True)),
             configurations={"zero": tuple(0.0 for _ in self.coordinates)},
             tex_names=tex,

@@ -1,5 +1,6 @@
 """Computed-torque control of an output family along a desired task, with the singularity
-monitor of paper 000 watching its decoupling matrix.
+monitor of paper 000 watching its decoupling matrix (a square J; the redundant task's
+smallest-singular-value watch is runtime/task_tracking/sigma_loop.py).
 
 With the family's outputs x = h(q) (relative degree 2), x'' = drift + J eta' where J = Phi
 (the generated ``<family>_decoupling``) and drift = J' eta (``<family>_drift``). The law
@@ -22,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from runtime import layout
+from runtime.controllers.task_square import SquareTask
 from runtime.crack_sealing.planner import TaskOutput
 from runtime.integrate import StopRun
 from runtime.singularity import DetFactors, SingularityMonitor
@@ -29,7 +31,9 @@ from runtime.singularity import DetFactors, SingularityMonitor
 
 @dataclass
 class ComputedTorque:
-    """The law of the module docstring on ``family``, with the controller's parameters ``p``."""
+    """The law of the module docstring on ``family``, with the controller's parameters ``p``;
+    ``resolver`` turns x''* into eta'* (default the square J^-1, runtime/controllers/
+    task_square.py; runtime/controllers/task_redundant.py for fewer outputs than speeds)."""
 
     kernels: Any
     p: np.ndarray
@@ -37,26 +41,26 @@ class ComputedTorque:
     kp: float  # [1/s^2]
     kv: float  # [1/s]
     family: str = "task"
+    resolver: Any = None
 
     def __post_init__(self) -> None:
-        k, f = self.kernels, self.family
-        self.output = TaskOutput(k, f, expected=None)
-        self._J, self._drift = getattr(k, f"{f}_decoupling"), getattr(k, f"{f}_drift")
-        self._det = getattr(k, f"{f}_det_decoupling")
+        self.output = TaskOutput(self.kernels, self.family, expected=None)
+        if self.resolver is None:
+            self.resolver = SquareTask(self.kernels, self.p, self.family)
 
     def jacobian(self, q: np.ndarray, eta: np.ndarray) -> np.ndarray:
-        return self._J(q, eta, self.p)
+        return self.resolver.jacobian(q, eta)
 
     def det(self, q: np.ndarray, eta: np.ndarray) -> float:
-        return float(self._det(q, eta, self.p))
+        return self.resolver.det(q, eta)
 
     def torque(self, t: float, q: np.ndarray, eta: np.ndarray) -> np.ndarray:
         """tau [N m] (indexed like the inputs)."""
         x, x_dot = self.output(q, eta, self.p)
         xd, xd_dot, xd_ddot = self.task.at(t)
         accel = xd_ddot + self.kv * (xd_dot - x_dot) + self.kp * (xd - x)
-        u = np.linalg.solve(self.jacobian(q, eta), accel - self._drift(q, eta, self.p))
-        return self.kernels.linearizing_torque(q, eta, u, self.p)
+        return self.kernels.linearizing_torque(q, eta, self.resolver.accel(q, eta, accel),
+                                               self.p)
 
 
 @dataclass

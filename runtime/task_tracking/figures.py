@@ -78,3 +78,15 @@ def fig_errors(t: np.ndarray, tip_error: np.ndarray, line_distance: np.ndarray,
         Series(t, np.maximum(line_distance, floor), "tip distance from its line"),
         Series(t, np.maximum(task_error, floor), "task |x - x_d|", {"ls": ":"}),
     ], logy=True, hlines=(bound,))], title=title, height_per_panel=3.0)
+
+
+def fig_sigma(t: np.ndarray, sigma: np.ndarray, bound: float, posture_error: np.ndarray,
+              title: str, stop: float | None) -> Any:
+    """A redundant task: sigma_min(J) against its bound, and the null-space posture error."""
+    floor = 1e-16
+    return time_series([
+        Panel("sigma_min(J)", [Series(t, np.maximum(sigma, floor), "sigma_min(J)")],
+              logy=True, hlines=(bound,)),
+        Panel("null-space posture error", [Series(t, np.maximum(posture_error, floor),
+                                                  "|N W^-1 S_P^T (q_P^d - q_P)|")], logy=True),
+    ], title=title, height_per_panel=3.0, markers=[] if stop is None else [(stop, "stop")])

@@ -1,6 +1,7 @@
 """Run a task-line scenario: simulate the plant (the generated ``forward_dynamics`` of
 M' eta' + V' + G' = tau) under computed torque and write trajectory.csv, summary.json and the
-figures tip_path.png, angles.png, det_J.png, errors.png.
+figures tip_path.png, angles.png, det_J.png (a redundant task: sigma_J.png, the smallest
+singular value of J and the null-space posture error), errors.png.
 
 The summary's metrics: the tip's error |E - E_d| (initial, final, peak, and the time after
 which it stays below ``controller.error_bound``), the tip's largest distance from its line
@@ -20,7 +21,9 @@ from runtime.experiments.crack_sealing_control import settle_time
 from runtime.integrate import Progress, simulate
 from runtime.output import RunOutput
 from runtime.task_tracking import figures
+from runtime.controllers.task_redundant import sigma_min
 from runtime.task_tracking.control import ComputedTorque, Loop
+from runtime.task_tracking.sigma_loop import SigmaLoop
 from runtime.task_tracking.scenario import build
 
 
@@ -37,8 +40,10 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
     su = build(scenario, backend)
     k, p, ctl_t = su.kernels, su.p, su.controller
     state = layout.state(k)
-    ctl = ComputedTorque(k, su.p_ctl, su.task, ctl_t["kp"], ctl_t["kv"], su.family)
-    loop = Loop(ctl, su.monitor)
+    ctl = ComputedTorque(k, su.p_ctl, su.task, ctl_t["kp"], ctl_t["kv"], su.family,
+                         su.resolver)
+    redundant = su.resolver is not None
+    loop: Loop | SigmaLoop = SigmaLoop(ctl, su.sigma_min) if redundant else Loop(ctl, su.monitor)
     x0 = np.zeros(len(state.names))
     x0[state.q] = su.q0  # at rest
 
@@ -61,8 +66,13 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
     e = xd - x
     tau = np.vstack([res.u, loop.torque(res.t_final, res.x_final)]) if res.completed else \
         np.vstack([res.u, res.u[-1:]]) if len(res.u) else np.zeros((1, len(k.INPUTS)))
-    det = np.array([ctl.det(qi, ei) for qi, ei in zip(q, eta, strict=True)])
-    cond = np.array([np.linalg.cond(ctl.jacobian(qi, ei)) for qi, ei in zip(q, eta, strict=True)])
+    Js = [ctl.jacobian(qi, ei) for qi, ei in zip(q, eta, strict=True)]
+    sigma = np.array([sigma_min(J) for J in Js])
+    cond = np.array([np.linalg.cond(J) for J in Js])
+    # a square J: det J; a redundant one: sigma_min(J) (no det) and the null-space posture error
+    det = sigma if redundant else np.array([ctl.det(qi, ei) for qi, ei in zip(q, eta, strict=True)])
+    posture_err = (np.array([su.resolver.posture_error(qi, ei) for qi, ei in zip(q, eta, strict=True)])
+                   if redundant else None)
     tip, tip_d = x[:, su.tip], xd[:, su.tip]
     line = np.array([su.task.x0[su.tip], su.task.x1[su.tip]])
     tip_err = np.linalg.norm(tip - tip_d, axis=1)
@@ -80,9 +90,16 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
         "max_task_error": float(np.abs(e).max()), "final_task_error": float(np.abs(e[-1]).max()),
         "error_bound": bound,
         "peak_torques": dict(zip(k.INPUTS, peak.tolist(), strict=True)),
-        "min_abs_det_J": float(np.abs(det).min()), "max_cond_J": float(cond.max()),
+        "max_cond_J": float(cond.max()), "min_sigma_J": float(sigma.min()),
         "kp": ctl_t["kp"], "kv": ctl_t["kv"], "exact_model": bool(np.array_equal(p, su.p_ctl)),
+        "redundant": redundant,
     }
+    if redundant:
+        metrics.update({"initial_posture_error": float(posture_err[0]),
+                        "final_posture_error": float(posture_err[-1]),
+                        "max_posture_error": float(posture_err.max())})
+    else:
+        metrics["min_abs_det_J"] = float(np.abs(det).min())
     summary = {"scenario": name, "kind": "task_line_control", "title": scenario.get("title", ""),
                "model": su.model, "family": su.family, "completed": res.completed,
                "events": res.events, "metrics": metrics, "params": su.params,
@@ -90,9 +107,11 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
                "out_dir": str(out_dir)}
     names = su.output.names
     cols = ["t", *k.COORDINATES, *k.SPEEDS, *names, *(f"{n}_d" for n in names), *k.INPUTS,
-            "det_J", "cond_J", "tip_error", "tip_line_distance"]
+            "sigma_min_J" if redundant else "det_J", "cond_J", "tip_error", "tip_line_distance",
+            *(["posture_error"] if redundant else [])]
     data = np.hstack([ts[:, None], q, eta, x, xd, tau, det[:, None], cond[:, None],
-                      tip_err[:, None], dist[:, None]])
+                      tip_err[:, None], dist[:, None],
+                      *([posture_err[:, None]] if redundant else [])])
     angles = [i for i, c in enumerate(k.MANIFEST["coordinates"]) if c.get("unit") == "rad"]
     title = scenario.get("title") or su.model
     with RunOutput(out_dir) as folder:
@@ -104,10 +123,15 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
             f"{su.model}: tip against its line"), "tip_path.png")
         folder.save_figure(figures.fig_angles(ts, q[:, angles], [k.COORDINATES[i] for i in angles],
                                               f"{su.model}: posture angles", stop), "angles.png")
-        why = next((e.get("factor_condition") for e in res.events if "factor" in e), None)
-        folder.save_figure(figures.fig_det(
-            ts, det, f"{su.model}: |det J| ({su.family})"
-            + (f", stopped where {why}" if why else ""), stop), "det_J.png")
+        if redundant:
+            folder.save_figure(figures.fig_sigma(ts, sigma, su.sigma_min, posture_err,
+                                                 f"{su.model}: redundant task ({su.family})",
+                                                 stop), "sigma_J.png")
+        else:
+            why = next((e.get("factor_condition") for e in res.events if "factor" in e), None)
+            folder.save_figure(figures.fig_det(
+                ts, det, f"{su.model}: |det J| ({su.family})"
+                + (f", stopped where {why}" if why else ""), stop), "det_J.png")
         folder.save_figure(figures.fig_errors(ts, tip_err, dist, np.linalg.norm(e, axis=1),
                                               bound, title), "errors.png")
     return summary

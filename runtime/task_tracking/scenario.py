@@ -10,7 +10,13 @@
                    space); tip = [output, ...]: the two or three outputs that are the tip
                    point, whose path is drawn and measured against its line
     [controller]   kp [1/s^2], kv [1/s], params (the controller's model), error_bound [m]
+    [redundancy]   for a redundant task (fewer outputs than speeds; runtime/controllers/
+                   task_redundant.py): posture = {coordinate = value} (``<name>_deg`` in
+                   degrees), the null-space posture task's target; weights = {speed = w}
+                   (W's diagonal, default 1); kp [1/s^2], kv [1/s] of the posture task
     [check]        cond_max, factor_min: the singularity monitor's bounds (runtime/singularity.py)
+                   for a square J; sigma_min: the smallest singular value of J below which a
+                   redundant task stops
     [integrator]   as every experiment (runtime/integrate.py)
 
 A straight line in task space is a straight line in space for the tip and a straight path of
@@ -27,6 +33,7 @@ import numpy as np
 from runtime import kernels as kernel_packages
 from runtime import layout
 from runtime.config import TASK_CONTROLLER, Field, ScenarioError, check_params, check_table
+from runtime.controllers.task_redundant import RedundantTask
 from runtime.crack_sealing.curves import TimeLaw
 from runtime.crack_sealing.planner import TaskOutput
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig, parse_integrator
@@ -49,6 +56,14 @@ CHECK = {
                       doc="stop when cond J exceeds this"),
     "factor_min": Field(float, required=False, default=1e-3, bound="positive",
                         doc="stop when a normalised state factor of det J falls below this"),
+    "sigma_min": Field(float, required=False, default=1e-3, bound="positive",
+                       doc="a redundant task stops when sigma_min(J) falls below this"),
+}
+REDUNDANCY = {
+    "posture": Field(dict, doc="the null-space posture target, {coordinate = value}"),
+    "weights": Field(dict, required=False, default={}, doc="W's diagonal, {speed = w}"),
+    "kp": Field(float, bound="positive", doc="posture task Kp_n [1/s^2]"),
+    "kv": Field(float, bound="positive", doc="posture task Kv_n [1/s]"),
 }
 SCHEMA = {
     "kind": Field(str, choices=("task_line_control",)),
@@ -58,6 +73,7 @@ SCHEMA = {
     "initial": Field(dict),
     "task": Field(dict, schema=TASK),
     "controller": Field(dict, schema=TASK_CONTROLLER),
+    "redundancy": Field(dict, required=False, default=None, schema=REDUNDANCY),
     "check": Field(dict, required=False, default={}, schema=CHECK),
     "integrator": Field(dict, schema=INTEGRATOR_SCHEMA),
 }
@@ -95,6 +111,8 @@ class Setup:
     controller: dict[str, Any]
     monitor: SingularityMonitor
     integrator: IntegratorConfig
+    resolver: Any = None  # a RedundantTask for a redundant family, None for a square J
+    sigma_min: float = 1e-3
 
 
 def posture(K: Any, table: Any, where: str, default: float | None = None) -> np.ndarray:
@@ -134,15 +152,7 @@ def build(scenario: dict[str, Any], backend: str) -> Setup:
     p_ctl = p.copy() if ctl["params"] is None else check_params(ctl["params"], k,
                                                                  "controller.params", man)
     fam = layout.family(k, task_t["family"])
-    for kernel in ("decoupling", "drift", "det_decoupling", "output"):
-        if not hasattr(k, f"{fam.name}_{kernel}"):
-            raise ScenarioError(f"task.family = {fam.name!r}: the model has no "
-                                f"{fam.name}_{kernel} kernel (a family with speeds= is a "
-                                "velocity map; track one that maps all the speeds)")
-    if len(fam.outputs) != len(layout.state(k).eta_names):
-        raise ScenarioError(f"task.family = {fam.name!r}: {len(fam.outputs)} outputs for "
-                            f"{len(layout.state(k).eta_names)} speeds; computed torque needs "
-                            "a square J")
+    resolver = task_resolver(k, fam, p_ctl, sc["redundancy"])
     end = check_table(task_t["end"], {n: Field(float, doc=f"final {n}") for n in fam.outputs},
                       "task.end")
     unknown = [n for n in task_t["tip"] if n not in fam.outputs]
@@ -162,4 +172,45 @@ def build(scenario: dict[str, Any], backend: str) -> Setup:
                  fam.name, output, q_plan + dq, TaskLine(x0, x1, TimeLaw(task_t["duration"])),
                  [fam.outputs.index(n) for n in task_t["tip"]], ctl,
                  SingularityMonitor(cond_max=check["cond_max"], factor_min=check["factor_min"]),
-                 parse_integrator(scenario["integrator"]))
+                 parse_integrator(scenario["integrator"]), resolver, check["sigma_min"])
+
+
+def task_resolver(K: Any, fam: layout.Family, p_ctl: np.ndarray,
+                  table: dict[str, Any] | None, where: str = "task.family") -> Any:
+    """None for a square family (the det-J law), a RedundantTask from the ``[redundancy]``
+    table for one with fewer outputs than speeds; a ScenarioError naming what is missing."""
+    needed = ("decoupling", "drift", "output")
+    for kernel in needed:
+        if not hasattr(K, f"{fam.name}_{kernel}"):
+            raise ScenarioError(f"{where} = {fam.name!r}: the model has no "
+                                f"{fam.name}_{kernel} kernel (a family with speeds= is a "
+                                "velocity map; track one that maps all the speeds)")
+    eta = layout.state(K).eta_names
+    k, m = len(fam.outputs), len(eta)
+    if k > m:
+        raise ScenarioError(f"{where} = {fam.name!r}: {k} outputs for {m} speeds; a task "
+                            "needs at most as many outputs as speeds")
+    if k == m:
+        if not hasattr(K, f"{fam.name}_det_decoupling"):
+            raise ScenarioError(f"{where} = {fam.name!r}: the model has no "
+                                f"{fam.name}_det_decoupling kernel (re-derive it)")
+        if table is not None:
+            raise ScenarioError(f"redundancy: the {fam.name} family is square ({k} outputs for "
+                                f"{m} speeds): there is no redundancy to resolve; drop the "
+                                "table")
+        return None
+    if table is None:
+        raise ScenarioError(f"{where} = {fam.name!r} is redundant ({k} outputs for {m} "
+                            "speeds): give a [redundancy] table with posture = {coordinate "
+                            "= value}, kp and kv (runtime/controllers/task_redundant.py)")
+    q_names = layout.state(K).q_names
+    target = posture(K, table["posture"], "redundancy.posture", default=np.nan)
+    rows = {i: float(v) for i, v in enumerate(target) if not np.isnan(v)}
+    if not rows:
+        raise ScenarioError("redundancy.posture: set at least one coordinate (allowed: "
+                            f"{', '.join(q_names)})")
+    weights = check_table(table["weights"], {n: Field(float, required=False, default=1.0,
+                                                      bound="positive") for n in eta},
+                          "redundancy.weights")
+    return RedundantTask(K, p_ctl, fam.name, np.array([weights[n] for n in eta]), rows,
+                         table["kp"], table["kv"])
