@@ -2,8 +2,8 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3315dd2f7717abef84521cccf1aa8a532c0fd86443ea622aaa15e2751c368c0c
-// content:  sha256:91b80cbc4b90317d0add33bd02ac41dfcba51bec3068ab08af5052085db20dd5
+// inputs:   sha256:30ab2052df9536bd3f65ef01e98705b6edbc8457ec799c65a7e240fc117d1672
+// content:  sha256:d751280a5da99ae3829119a744d853da40e87a4a2c5f5d54811d33eccb94a3f0
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *
  * Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -3961,6 +3961,609 @@ const nhgen_kernel_meta *mobile_ur5_observables_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * posture_links: posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_posture_links(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_p;
+    const double x = _q[0 * _ld];
+    const double y = _q[1 * _ld];
+    const double yaw = _q[2 * _ld];
+    const double shoulder_pan = _q[5 * _ld];
+    const double shoulder_lift = _q[6 * _ld];
+    const double elbow = _q[7 * _ld];
+    const double wrist_1 = _q[8 * _ld];
+    const double wrist_2 = _q[9 * _ld];
+    /* Intermediate terms (55) */
+    const double _tmp0 = nhgen_sin(yaw);
+    const double _tmp2 = nhgen_cos(yaw);
+    const double _tmp4 = (3.0/20.0)*_tmp2 + x;
+    const double _tmp5 = (3.0/20.0)*_tmp0 + y;
+    const double _tmp6 = nhgen_cos(shoulder_pan);
+    const double _tmp8 = nhgen_sin(shoulder_pan);
+    const double _tmp77 = _tmp0*_tmp6;
+    const double _tmp78 = _tmp2*_tmp8;
+    const double _tmp10 = _tmp4 - 2717.0/20000.0*_tmp77 - 2717.0/20000.0*_tmp78;
+    const double _tmp79 = _tmp0*_tmp8;
+    const double _tmp97 = _tmp2*_tmp6;
+    const double _tmp13 = _tmp5 - 2717.0/20000.0*_tmp79 + (2717.0/20000.0)*_tmp97;
+    const double _tmp14 = -_tmp79 + _tmp97;
+    const double _tmp15 = nhgen_cos(shoulder_lift);
+    const double _tmp81 = (17.0/40.0)*_tmp15;
+    const double _tmp17 = _tmp14*_tmp81 + _tmp4;
+    const double _tmp18 = _tmp17 - 323.0/20000.0*_tmp77 - 323.0/20000.0*_tmp78;
+    const double _tmp19 = _tmp77 + _tmp78;
+    const double _tmp20 = _tmp19*_tmp81 + _tmp5;
+    const double _tmp21 = _tmp20 - 323.0/20000.0*_tmp79 + (323.0/20000.0)*_tmp97;
+    const double _tmp22 = nhgen_sin(shoulder_lift);
+    const double _tmp24 = (17.0/40.0)*_tmp22 - 314159.0/1000000.0;
+    const double _tmp26 = nhgen_sin(elbow);
+    const double _tmp29 = nhgen_cos(elbow);
+    const double _tmp70 = _tmp15*_tmp29 - _tmp22*_tmp26;
+    const double _tmp98 = (1569.0/4000.0)*_tmp70;
+    const double _tmp100 = _tmp14*_tmp98;
+    const double _tmp33 = _tmp100 + _tmp18;
+    const double _tmp84 = _tmp19*_tmp98;
+    const double _tmp37 = _tmp21 + _tmp84;
+    const double _tmp85 = _tmp15*_tmp26;
+    const double _tmp86 = (1569.0/4000.0)*_tmp85;
+    const double _tmp87 = _tmp22*_tmp29;
+    const double _tmp42 = _tmp24 + _tmp86 + (1569.0/4000.0)*_tmp87;
+    const double _tmp44 = _tmp100 + _tmp17 - 2183.0/20000.0*_tmp77 - 2183.0/20000.0*_tmp78;
+    const double _tmp45 = _tmp20 - 2183.0/20000.0*_tmp79 + _tmp84 + (2183.0/20000.0)*_tmp97;
+    const double _tmp47 = nhgen_sin(wrist_1);
+    const double _tmp76 = _tmp85 + _tmp87;
+    const double _tmp50 = nhgen_cos(wrist_1);
+    const double _tmp88 = _tmp47*_tmp70 + _tmp50*_tmp76;
+    const double _tmp89 = (1893.0/20000.0)*_tmp88;
+    const double _tmp52 = -_tmp14*_tmp89 + _tmp44;
+    const double _tmp55 = -_tmp19*_tmp89 + _tmp45;
+    const double _tmp90 = _tmp50*_tmp70;
+    const double _tmp99 = _tmp47*_tmp76;
+    const double _tmp91 = (1893.0/20000.0)*_tmp90 - 1893.0/20000.0*_tmp99;
+    const double _tmp58 = -1.0/4000.0*_tmp22*(1569*_tmp29 + 1700) - _tmp86 - _tmp91 + 314159.0/1000000.0;
+    const double _tmp92 = (823.0/10000.0)*nhgen_cos(wrist_2);
+    const double _tmp93 = (823.0/10000.0)*nhgen_sin(wrist_2);
+    const double _tmp94 = _tmp93*(-_tmp90 + _tmp99);
+    const double _tmp61 = -_tmp14*_tmp94 - _tmp19*_tmp92 + _tmp52;
+    const double _tmp62 = _tmp14*_tmp92 - _tmp19*_tmp94 + _tmp55;
+    const double _tmp63 = -_tmp42 - _tmp88*_tmp93 - _tmp91;
+    const double _tmp95 = (23.0/100.0)*_tmp0;
+    const double _tmp96 = (23.0/100.0)*_tmp2;
+    /* Outputs */
+    double _blk_out[78] = {0.0};
+    _blk_out[0] = x;
+    _blk_out[1] = y;
+    _blk_out[2] = 1.0/10.0;
+    _blk_out[3] = -_tmp95 + x;
+    _blk_out[4] = _tmp96 + y;
+    _blk_out[5] = 1.0/10.0;
+    _blk_out[6] = x;
+    _blk_out[7] = y;
+    _blk_out[8] = 1.0/10.0;
+    _blk_out[9] = _tmp95 + x;
+    _blk_out[10] = -_tmp96 + y;
+    _blk_out[11] = 1.0/10.0;
+    _blk_out[12] = x;
+    _blk_out[13] = y;
+    _blk_out[14] = 1.0/10.0;
+    _blk_out[15] = _tmp4;
+    _blk_out[16] = _tmp5;
+    _blk_out[17] = 9.0/40.0;
+    _blk_out[18] = _tmp4;
+    _blk_out[19] = _tmp5;
+    _blk_out[20] = 9.0/40.0;
+    _blk_out[21] = _tmp4;
+    _blk_out[22] = _tmp5;
+    _blk_out[23] = 9.0/40.0;
+    _blk_out[24] = _tmp4;
+    _blk_out[25] = _tmp5;
+    _blk_out[26] = 9.0/40.0;
+    _blk_out[27] = _tmp4;
+    _blk_out[28] = _tmp5;
+    _blk_out[29] = 314159.0/1000000.0;
+    _blk_out[30] = _tmp4;
+    _blk_out[31] = _tmp5;
+    _blk_out[32] = 9.0/40.0;
+    _blk_out[33] = _tmp4;
+    _blk_out[34] = _tmp5;
+    _blk_out[35] = 9.0/40.0;
+    _blk_out[36] = _tmp4;
+    _blk_out[37] = _tmp5;
+    _blk_out[38] = 314159.0/1000000.0;
+    _blk_out[39] = _tmp10;
+    _blk_out[40] = _tmp13;
+    _blk_out[41] = 314159.0/1000000.0;
+    _blk_out[42] = _tmp10;
+    _blk_out[43] = _tmp13;
+    _blk_out[44] = 314159.0/1000000.0;
+    _blk_out[45] = _tmp18;
+    _blk_out[46] = _tmp21;
+    _blk_out[47] = -_tmp24;
+    _blk_out[48] = _tmp18;
+    _blk_out[49] = _tmp21;
+    _blk_out[50] = -_tmp24;
+    _blk_out[51] = _tmp33;
+    _blk_out[52] = _tmp37;
+    _blk_out[53] = -_tmp42;
+    _blk_out[54] = _tmp33;
+    _blk_out[55] = _tmp37;
+    _blk_out[56] = -_tmp42;
+    _blk_out[57] = _tmp44;
+    _blk_out[58] = _tmp45;
+    _blk_out[59] = -_tmp42;
+    _blk_out[60] = _tmp44;
+    _blk_out[61] = _tmp45;
+    _blk_out[62] = -_tmp42;
+    _blk_out[63] = _tmp52;
+    _blk_out[64] = _tmp55;
+    _blk_out[65] = _tmp58;
+    _blk_out[66] = _tmp52;
+    _blk_out[67] = _tmp55;
+    _blk_out[68] = _tmp58;
+    _blk_out[69] = _tmp61;
+    _blk_out[70] = _tmp62;
+    _blk_out[71] = _tmp63;
+    _blk_out[72] = _tmp52;
+    _blk_out[73] = _tmp55;
+    _blk_out[74] = _tmp58;
+    _blk_out[75] = _tmp61;
+    _blk_out[76] = _tmp62;
+    _blk_out[77] = _tmp63;
+    /* Total ops: 161 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+    _out[34 * _ld] = _blk_out[34];
+    _out[35 * _ld] = _blk_out[35];
+    _out[36 * _ld] = _blk_out[36];
+    _out[37 * _ld] = _blk_out[37];
+    _out[38 * _ld] = _blk_out[38];
+    _out[39 * _ld] = _blk_out[39];
+    _out[40 * _ld] = _blk_out[40];
+    _out[41 * _ld] = _blk_out[41];
+    _out[42 * _ld] = _blk_out[42];
+    _out[43 * _ld] = _blk_out[43];
+    _out[44 * _ld] = _blk_out[44];
+    _out[45 * _ld] = _blk_out[45];
+    _out[46 * _ld] = _blk_out[46];
+    _out[47 * _ld] = _blk_out[47];
+    _out[48 * _ld] = _blk_out[48];
+    _out[49 * _ld] = _blk_out[49];
+    _out[50 * _ld] = _blk_out[50];
+    _out[51 * _ld] = _blk_out[51];
+    _out[52 * _ld] = _blk_out[52];
+    _out[53 * _ld] = _blk_out[53];
+    _out[54 * _ld] = _blk_out[54];
+    _out[55 * _ld] = _blk_out[55];
+    _out[56 * _ld] = _blk_out[56];
+    _out[57 * _ld] = _blk_out[57];
+    _out[58 * _ld] = _blk_out[58];
+    _out[59 * _ld] = _blk_out[59];
+    _out[60 * _ld] = _blk_out[60];
+    _out[61 * _ld] = _blk_out[61];
+    _out[62 * _ld] = _blk_out[62];
+    _out[63 * _ld] = _blk_out[63];
+    _out[64 * _ld] = _blk_out[64];
+    _out[65 * _ld] = _blk_out[65];
+    _out[66 * _ld] = _blk_out[66];
+    _out[67 * _ld] = _blk_out[67];
+    _out[68 * _ld] = _blk_out[68];
+    _out[69 * _ld] = _blk_out[69];
+    _out[70 * _ld] = _blk_out[70];
+    _out[71 * _ld] = _blk_out[71];
+    _out[72 * _ld] = _blk_out[72];
+    _out[73 * _ld] = _blk_out[73];
+    _out[74 * _ld] = _blk_out[74];
+    _out[75 * _ld] = _blk_out[75];
+    _out[76 * _ld] = _blk_out[76];
+    _out[77 * _ld] = _blk_out[77];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_posture_links(q, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_posture_links(q + l, p + l, out + l, NHGEN_LANES);
+}
+
+void mobile_ur5_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_posture_links(q, p, out);
+}
+
+void mobile_ur5_posture_links_packed(const double *restrict in, double *restrict out)
+{
+    one_posture_links(in + 0, in + 11, out);
+}
+
+void mobile_ur5_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[11 * NHGEN_LANES];
+    double b_p[2 * NHGEN_LANES];
+    double b_out[78 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 11; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_posture_links(b_q, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 78; ++j)
+                out[(i0 + l) * 78 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta posture_links_args_[] = {
+    {"q", 11, "x,y,yaw,left_wheel,right_wheel,shoulder_pan,shoulder_lift,elbow,wrist_1,wrist_2,wrist_3", "generalized coordinates"},
+    {"p", 2, "m_wrist_3_link,g", "model parameters"},
+};
+
+static const nhgen_kernel_meta posture_links_meta_ = {
+    "posture_links", "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", 2, posture_links_args_,
+    1, {78, 1}, 78, 161,
+};
+
+const nhgen_kernel_meta *mobile_ur5_posture_links_meta(void)
+{
+    return &posture_links_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * posture_base: posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_posture_base(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_p;
+    const double x = _q[0 * _ld];
+    const double y = _q[1 * _ld];
+    const double yaw = _q[2 * _ld];
+    /* Intermediate terms (49) */
+    const double _tmp0 = nhgen_cos(yaw);
+    const double _tmp1 = (7.0/20.0)*_tmp0;
+    const double _tmp2 = nhgen_sin(yaw);
+    const double _tmp3 = (7.0/25.0)*_tmp2;
+    const double _tmp4 = _tmp3 + x;
+    const double _tmp5 = -_tmp1 + _tmp4;
+    const double _tmp7 = (7.0/20.0)*_tmp2;
+    const double _tmp8 = (7.0/25.0)*_tmp0;
+    const double _tmp9 = -_tmp7 - _tmp8 + y;
+    const double _tmp10 = (1.0/5.0)*_tmp0;
+    const double _tmp11 = (1.0/5.0)*_tmp2 + y;
+    const double _tmp13 = (1.0/10.0)*_tmp0;
+    const double _tmp14 = (23.0/100.0)*_tmp2;
+    const double _tmp15 = _tmp14 - x;
+    const double _tmp16 = -_tmp13 - _tmp15;
+    const double _tmp17 = (1.0/10.0)*_tmp2;
+    const double _tmp18 = (23.0/100.0)*_tmp0;
+    const double _tmp19 = _tmp18 + y;
+    const double _tmp20 = -_tmp17 + _tmp19;
+    const double _tmp21 = sqrt(3);
+    const double _tmp22 = (1.0/20.0)*_tmp0;
+    const double _tmp23 = _tmp21*_tmp22;
+    const double _tmp24 = -_tmp15 - _tmp23;
+    const double _tmp25 = (1.0/20.0)*_tmp2;
+    const double _tmp26 = _tmp21*_tmp25;
+    const double _tmp27 = _tmp19 - _tmp26;
+    const double _tmp28 = -_tmp15 - _tmp22;
+    const double _tmp29 = _tmp19 - _tmp25;
+    const double _tmp30 = (1.0/20.0)*_tmp21;
+    const double _tmp31 = _tmp30 + 1.0/10.0;
+    const double _tmp32 = -_tmp14 + x;
+    const double _tmp33 = _tmp22 + _tmp32;
+    const double _tmp34 = _tmp19 + _tmp25;
+    const double _tmp35 = _tmp23 + _tmp32;
+    const double _tmp36 = _tmp19 + _tmp26;
+    const double _tmp37 = 1.0/10.0 - _tmp30;
+    const double _tmp38 = _tmp14 + x;
+    const double _tmp39 = -_tmp13 + _tmp38;
+    const double _tmp40 = _tmp18 - y;
+    const double _tmp41 = -_tmp17 - _tmp40;
+    const double _tmp42 = -_tmp23 + _tmp38;
+    const double _tmp43 = -_tmp26 - _tmp40;
+    const double _tmp44 = -_tmp22 + _tmp38;
+    const double _tmp45 = -_tmp25 - _tmp40;
+    const double _tmp46 = -_tmp18 + y;
+    const double _tmp47 = _tmp22 + _tmp38;
+    const double _tmp48 = _tmp25 + _tmp46;
+    const double _tmp49 = _tmp23 + _tmp38;
+    const double _tmp50 = _tmp26 + _tmp46;
+    /* Outputs */
+    double _blk_out[93] = {0.0};
+    _blk_out[0] = _tmp5;
+    _blk_out[1] = _tmp9;
+    _blk_out[2] = 1.0/10.0;
+    _blk_out[3] = _tmp10 + _tmp4;
+    _blk_out[4] = _tmp11 - _tmp8;
+    _blk_out[5] = 1.0/10.0;
+    _blk_out[6] = _tmp10 - _tmp3 + x;
+    _blk_out[7] = _tmp11 + _tmp8;
+    _blk_out[8] = 1.0/10.0;
+    _blk_out[9] = -_tmp1 - _tmp3 + x;
+    _blk_out[10] = -_tmp7 + _tmp8 + y;
+    _blk_out[11] = 1.0/10.0;
+    _blk_out[12] = _tmp5;
+    _blk_out[13] = _tmp9;
+    _blk_out[14] = 1.0/10.0;
+    _blk_out[15] = _tmp16;
+    _blk_out[16] = _tmp20;
+    _blk_out[17] = 1.0/10.0;
+    _blk_out[18] = _tmp24;
+    _blk_out[19] = _tmp27;
+    _blk_out[20] = 3.0/20.0;
+    _blk_out[21] = _tmp28;
+    _blk_out[22] = _tmp29;
+    _blk_out[23] = _tmp31;
+    _blk_out[24] = _tmp32;
+    _blk_out[25] = _tmp19;
+    _blk_out[26] = 1.0/5.0;
+    _blk_out[27] = _tmp33;
+    _blk_out[28] = _tmp34;
+    _blk_out[29] = _tmp31;
+    _blk_out[30] = _tmp35;
+    _blk_out[31] = _tmp36;
+    _blk_out[32] = 3.0/20.0;
+    _blk_out[33] = _tmp13 + _tmp32;
+    _blk_out[34] = _tmp17 + _tmp19;
+    _blk_out[35] = 1.0/10.0;
+    _blk_out[36] = _tmp35;
+    _blk_out[37] = _tmp36;
+    _blk_out[38] = 1.0/20.0;
+    _blk_out[39] = _tmp33;
+    _blk_out[40] = _tmp34;
+    _blk_out[41] = _tmp37;
+    _blk_out[42] = _tmp32;
+    _blk_out[43] = _tmp19;
+    _blk_out[45] = _tmp28;
+    _blk_out[46] = _tmp29;
+    _blk_out[47] = _tmp37;
+    _blk_out[48] = _tmp24;
+    _blk_out[49] = _tmp27;
+    _blk_out[50] = 1.0/20.0;
+    _blk_out[51] = _tmp16;
+    _blk_out[52] = _tmp20;
+    _blk_out[53] = 1.0/10.0;
+    _blk_out[54] = _tmp39;
+    _blk_out[55] = _tmp41;
+    _blk_out[56] = 1.0/10.0;
+    _blk_out[57] = _tmp42;
+    _blk_out[58] = _tmp43;
+    _blk_out[59] = 3.0/20.0;
+    _blk_out[60] = _tmp44;
+    _blk_out[61] = _tmp45;
+    _blk_out[62] = _tmp31;
+    _blk_out[63] = _tmp38;
+    _blk_out[64] = _tmp46;
+    _blk_out[65] = 1.0/5.0;
+    _blk_out[66] = _tmp47;
+    _blk_out[67] = _tmp48;
+    _blk_out[68] = _tmp31;
+    _blk_out[69] = _tmp49;
+    _blk_out[70] = _tmp50;
+    _blk_out[71] = 3.0/20.0;
+    _blk_out[72] = _tmp13 + _tmp38;
+    _blk_out[73] = _tmp17 + _tmp46;
+    _blk_out[74] = 1.0/10.0;
+    _blk_out[75] = _tmp49;
+    _blk_out[76] = _tmp50;
+    _blk_out[77] = 1.0/20.0;
+    _blk_out[78] = _tmp47;
+    _blk_out[79] = _tmp48;
+    _blk_out[80] = _tmp37;
+    _blk_out[81] = _tmp38;
+    _blk_out[82] = _tmp46;
+    _blk_out[84] = _tmp44;
+    _blk_out[85] = _tmp45;
+    _blk_out[86] = _tmp37;
+    _blk_out[87] = _tmp42;
+    _blk_out[88] = _tmp43;
+    _blk_out[89] = 1.0/20.0;
+    _blk_out[90] = _tmp39;
+    _blk_out[91] = _tmp41;
+    _blk_out[92] = 1.0/10.0;
+    /* Total ops: 100 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+    _out[34 * _ld] = _blk_out[34];
+    _out[35 * _ld] = _blk_out[35];
+    _out[36 * _ld] = _blk_out[36];
+    _out[37 * _ld] = _blk_out[37];
+    _out[38 * _ld] = _blk_out[38];
+    _out[39 * _ld] = _blk_out[39];
+    _out[40 * _ld] = _blk_out[40];
+    _out[41 * _ld] = _blk_out[41];
+    _out[42 * _ld] = _blk_out[42];
+    _out[43 * _ld] = _blk_out[43];
+    _out[44 * _ld] = _blk_out[44];
+    _out[45 * _ld] = _blk_out[45];
+    _out[46 * _ld] = _blk_out[46];
+    _out[47 * _ld] = _blk_out[47];
+    _out[48 * _ld] = _blk_out[48];
+    _out[49 * _ld] = _blk_out[49];
+    _out[50 * _ld] = _blk_out[50];
+    _out[51 * _ld] = _blk_out[51];
+    _out[52 * _ld] = _blk_out[52];
+    _out[53 * _ld] = _blk_out[53];
+    _out[54 * _ld] = _blk_out[54];
+    _out[55 * _ld] = _blk_out[55];
+    _out[56 * _ld] = _blk_out[56];
+    _out[57 * _ld] = _blk_out[57];
+    _out[58 * _ld] = _blk_out[58];
+    _out[59 * _ld] = _blk_out[59];
+    _out[60 * _ld] = _blk_out[60];
+    _out[61 * _ld] = _blk_out[61];
+    _out[62 * _ld] = _blk_out[62];
+    _out[63 * _ld] = _blk_out[63];
+    _out[64 * _ld] = _blk_out[64];
+    _out[65 * _ld] = _blk_out[65];
+    _out[66 * _ld] = _blk_out[66];
+    _out[67 * _ld] = _blk_out[67];
+    _out[68 * _ld] = _blk_out[68];
+    _out[69 * _ld] = _blk_out[69];
+    _out[70 * _ld] = _blk_out[70];
+    _out[71 * _ld] = _blk_out[71];
+    _out[72 * _ld] = _blk_out[72];
+    _out[73 * _ld] = _blk_out[73];
+    _out[74 * _ld] = _blk_out[74];
+    _out[75 * _ld] = _blk_out[75];
+    _out[76 * _ld] = _blk_out[76];
+    _out[77 * _ld] = _blk_out[77];
+    _out[78 * _ld] = _blk_out[78];
+    _out[79 * _ld] = _blk_out[79];
+    _out[80 * _ld] = _blk_out[80];
+    _out[81 * _ld] = _blk_out[81];
+    _out[82 * _ld] = _blk_out[82];
+    _out[83 * _ld] = _blk_out[83];
+    _out[84 * _ld] = _blk_out[84];
+    _out[85 * _ld] = _blk_out[85];
+    _out[86 * _ld] = _blk_out[86];
+    _out[87 * _ld] = _blk_out[87];
+    _out[88 * _ld] = _blk_out[88];
+    _out[89 * _ld] = _blk_out[89];
+    _out[90 * _ld] = _blk_out[90];
+    _out[91 * _ld] = _blk_out[91];
+    _out[92 * _ld] = _blk_out[92];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_posture_base(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_posture_base(q, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_posture_base(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_posture_base(q + l, p + l, out + l, NHGEN_LANES);
+}
+
+void mobile_ur5_posture_base(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_posture_base(q, p, out);
+}
+
+void mobile_ur5_posture_base_packed(const double *restrict in, double *restrict out)
+{
+    one_posture_base(in + 0, in + 11, out);
+}
+
+void mobile_ur5_posture_base_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[11 * NHGEN_LANES];
+    double b_p[2 * NHGEN_LANES];
+    double b_out[93 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 11; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_posture_base(b_q, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 93; ++j)
+                out[(i0 + l) * 93 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta posture_base_args_[] = {
+    {"q", 11, "x,y,yaw,left_wheel,right_wheel,shoulder_pan,shoulder_lift,elbow,wrist_1,wrist_2,wrist_3", "generalized coordinates"},
+    {"p", 2, "m_wrist_3_link,g", "model parameters"},
+};
+
+static const nhgen_kernel_meta posture_base_meta_ = {
+    "posture_base", "posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks)", 2, posture_base_args_,
+    1, {93, 1}, 93, 100,
+};
+
+const nhgen_kernel_meta *mobile_ur5_posture_base_meta(void)
+{
+    return &posture_base_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * task_output: task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r
  * ------------------------------------------------------------------------------------- */
 NHGEN_INLINE void eval_task_output(const double *_q, const double *_eta, const double *_p, double *_out, const ptrdiff_t _ld)
@@ -4537,6 +5140,8 @@ static const nhgen_kernel_meta *const kernel_table_[MOBILE_UR5_N_KERNELS] = {
     &gravity_meta_,
     &reduced_gravity_meta_,
     &observables_meta_,
+    &posture_links_meta_,
+    &posture_base_meta_,
     &task_output_meta_,
     &task_decoupling_meta_,
     &task_drift_meta_,

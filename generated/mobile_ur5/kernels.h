@@ -2,8 +2,8 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3315dd2f7717abef84521cccf1aa8a532c0fd86443ea622aaa15e2751c368c0c
-// content:  sha256:0d05556689207cf646f43e63a2261369e19a819370a88d2cb33b487373dd021d
+// inputs:   sha256:30ab2052df9536bd3f65ef01e98705b6edbc8457ec799c65a7e240fc117d1672
+// content:  sha256:fdc488fc6b53d8f5feb273dfb71caf50ed1e4624925e4c8670c7f8db6f8daf56
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -37,7 +37,7 @@ extern "C" {
 #define MOBILE_UR5_NTAU 8
 #define MOBILE_UR5_NP 2
 #define MOBILE_UR5_NX (MOBILE_UR5_NQ + MOBILE_UR5_NETA)
-#define MOBILE_UR5_N_KERNELS 18
+#define MOBILE_UR5_N_KERNELS 20
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -168,6 +168,18 @@ void mobile_ur5_observables(const double *restrict q, const double *restrict eta
 void mobile_ur5_observables_packed(const double *restrict in, double *restrict out);
 void mobile_ur5_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *mobile_ur5_observables_meta(void);
+
+/* posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks). Args: q[11], p[2]; out[78]. */
+void mobile_ur5_posture_links(const double *restrict q, const double *restrict p, double *restrict out);
+void mobile_ur5_posture_links_packed(const double *restrict in, double *restrict out);
+void mobile_ur5_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *mobile_ur5_posture_links_meta(void);
+
+/* posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks). Args: q[11], p[2]; out[93]. */
+void mobile_ur5_posture_base(const double *restrict q, const double *restrict p, double *restrict out);
+void mobile_ur5_posture_base_packed(const double *restrict in, double *restrict out);
+void mobile_ur5_posture_base_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *mobile_ur5_posture_base_meta(void);
 
 /* task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r. Args: q[11], eta[8], p[2]; out[10]. */
 void mobile_ur5_task_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3315dd2f7717abef84521cccf1aa8a532c0fd86443ea622aaa15e2751c368c0c
-# content:  sha256:5dd6d9f459355d6ded66b447ee82e5316cddf26f8b5ca88ab553d7c839200a9d
+# inputs:   sha256:30ab2052df9536bd3f65ef01e98705b6edbc8457ec799c65a7e240fc117d1672
+# content:  sha256:315bb593d02b93f3cc3b8b15b7dd0cea54c56f787aace7b1c95949568afa0c9c
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 
 Source: URDF mobile_ur5.urdf (robot 'mobile_ur5'), imported by derive/urdf.
@@ -80,6 +80,8 @@ KERNELS = {
     "gravity": {"args": ["q", "p"], "shape": [11], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 54},
     "reduced_gravity": {"args": ["q", "p"], "shape": [8], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 54},
     "observables": {"args": ["q", "eta", "p"], "shape": [3], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["tool_x", "tool_y", "tool_z"], "blocks": {"tool_x": {"offset": 0, "shape": []}, "tool_y": {"offset": 1, "shape": []}, "tool_z": {"offset": 2, "shape": []}}, "ops": 91},
+    "posture_links": {"args": ["q", "p"], "shape": [78], "meaning": "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", "blocks": {"arm_mount_joint": {"offset": 12, "shape": [2, 3]}, "arm_mount_to_base_link": {"offset": 18, "shape": [2, 3]}, "base_link_base_fixed_joint": {"offset": 30, "shape": [2, 3]}, "ee_fixed_joint": {"offset": 66, "shape": [2, 3]}, "elbow_joint": {"offset": 42, "shape": [2, 3]}, "left_wheel_joint": {"offset": 0, "shape": [2, 3]}, "right_wheel_joint": {"offset": 6, "shape": [2, 3]}, "shoulder_lift_joint": {"offset": 36, "shape": [2, 3]}, "shoulder_pan_joint": {"offset": 24, "shape": [2, 3]}, "wrist_1_joint": {"offset": 48, "shape": [2, 3]}, "wrist_2_joint": {"offset": 54, "shape": [2, 3]}, "wrist_3_joint": {"offset": 60, "shape": [2, 3]}, "wrist_3_link_tool0_fixed_joint": {"offset": 72, "shape": [2, 3]}}, "ops": 161},
+    "posture_base": {"args": ["q", "p"], "shape": [93], "meaning": "posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks)", "blocks": {"base_outline": {"offset": 0, "shape": [5, 3]}, "wheel_left_wheel_joint": {"offset": 15, "shape": [13, 3]}, "wheel_right_wheel_joint": {"offset": 54, "shape": [13, 3]}}, "ops": 100},
     "task_output": {"args": ["q", "eta", "p"], "shape": [10], "meaning": "task: the base point (link arm_mount), the tool point (link tool0) (declared by link names, derive/mechanics/task.py): outputs and derivatives below r", "entries": ["x_arm_mount", "y_arm_mount", "x_tool0", "y_tool0", "z_tool0", "x_arm_mount_dot", "y_arm_mount_dot", "x_tool0_dot", "y_tool0_dot", "z_tool0_dot"], "ops": 217},
     "task_decoupling": {"args": ["q", "eta", "p"], "shape": [5, 8], "meaning": "decoupling matrix Phi (task)", "ops": 157},
     "task_drift": {"args": ["q", "eta", "p"], "shape": [5], "meaning": "drift of y^(r) = drift + Phi u (task)", "ops": 268},
@@ -4686,6 +4688,446 @@ def observables(q, eta, p):
         return _batched(_observables_rows, (_q[None, :], _eta[None, :], _p[None, :], ), (3,))[0]
     _out = _empty((3,))
     _OBSERVABLES_PACK(_out, 0, *_res)
+    return _out
+
+
+def _posture_links_constants(_p):
+    """The terms of posture_links that read the parameters alone."""
+    _out_2_0 = 1/10
+    _out_5_0 = 1/10
+    _out_8_0 = 1/10
+    _out_11_0 = 1/10
+    _out_14_0 = 1/10
+    _out_17_0 = 9/40
+    _out_20_0 = 9/40
+    _out_23_0 = 9/40
+    _out_26_0 = 9/40
+    _out_29_0 = 314159/1000000
+    _out_32_0 = 9/40
+    _out_35_0 = 9/40
+    _out_38_0 = 314159/1000000
+    _out_41_0 = 314159/1000000
+    _out_44_0 = 314159/1000000
+    return (_out_2_0, _out_5_0, _out_8_0, _out_11_0, _out_14_0, _out_17_0, _out_20_0, _out_23_0, _out_26_0, _out_29_0, _out_32_0, _out_35_0, _out_38_0, _out_41_0, _out_44_0,)
+
+
+#: (p, _posture_links_constants(p), p's bytes or None) of the latest parameter vector.
+_POSTURE_LINKS_CONSTANTS = [(None, (), None)]
+
+
+def _posture_links_single(_q, _p):
+    """posture_links for one state: arguments lists of floats, a list of floats returned."""
+    x, y, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    _c = _POSTURE_LINKS_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POSTURE_LINKS_CONSTANTS[0] = (_p[:], _posture_links_constants(_p), None)
+    _out_2_0, _out_5_0, _out_8_0, _out_11_0, _out_14_0, _out_17_0, _out_20_0, _out_23_0, _out_26_0, _out_29_0, _out_32_0, _out_35_0, _out_38_0, _out_41_0, _out_44_0, = _c[1]
+    _tmp0 = math.sin(yaw)
+    _tmp2 = math.cos(yaw)
+    _tmp4 = (3/20)*_tmp2 + x
+    _tmp5 = (3/20)*_tmp0 + y
+    _tmp6 = math.cos(shoulder_pan)
+    _tmp8 = math.sin(shoulder_pan)
+    _tmp77 = _tmp0*_tmp6
+    _tmp78 = _tmp2*_tmp8
+    _tmp10 = _tmp4 - 2717/20000*_tmp77 - 2717/20000*_tmp78
+    _tmp79 = _tmp0*_tmp8
+    _tmp97 = _tmp2*_tmp6
+    _tmp13 = _tmp5 - 2717/20000*_tmp79 + (2717/20000)*_tmp97
+    _tmp14 = _tmp97 - _tmp79
+    _tmp15 = math.cos(shoulder_lift)
+    _tmp81 = (17/40)*_tmp15
+    _tmp17 = _tmp14*_tmp81 + _tmp4
+    _tmp18 = _tmp17 - 323/20000*_tmp77 - 323/20000*_tmp78
+    _tmp19 = _tmp77 + _tmp78
+    _tmp20 = _tmp19*_tmp81 + _tmp5
+    _tmp21 = _tmp20 - 323/20000*_tmp79 + (323/20000)*_tmp97
+    _tmp22 = math.sin(shoulder_lift)
+    _tmp24 = (17/40)*_tmp22 - 314159/1000000
+    _tmp26 = math.sin(elbow)
+    _tmp29 = math.cos(elbow)
+    _tmp70 = _tmp15*_tmp29 - _tmp22*_tmp26
+    _tmp98 = (1569/4000)*_tmp70
+    _tmp100 = _tmp14*_tmp98
+    _tmp33 = _tmp100 + _tmp18
+    _tmp84 = _tmp19*_tmp98
+    _tmp37 = _tmp21 + _tmp84
+    _tmp85 = _tmp15*_tmp26
+    _tmp86 = (1569/4000)*_tmp85
+    _tmp87 = _tmp22*_tmp29
+    _tmp42 = _tmp24 + _tmp86 + (1569/4000)*_tmp87
+    _tmp44 = _tmp100 + _tmp17 - 2183/20000*_tmp77 - 2183/20000*_tmp78
+    _tmp45 = _tmp20 - 2183/20000*_tmp79 + _tmp84 + (2183/20000)*_tmp97
+    _tmp47 = math.sin(wrist_1)
+    _tmp76 = _tmp85 + _tmp87
+    _tmp50 = math.cos(wrist_1)
+    _tmp88 = _tmp47*_tmp70 + _tmp50*_tmp76
+    _tmp89 = (1893/20000)*_tmp88
+    _tmp52 = _tmp44 - _tmp14 * _tmp89
+    _tmp55 = _tmp45 - _tmp19 * _tmp89
+    _tmp90 = _tmp50*_tmp70
+    _tmp99 = _tmp47*_tmp76
+    _tmp91 = (1893/20000)*_tmp90 - 1893/20000*_tmp99
+    _tmp58 = -1/4000*_tmp22*(1569.0*_tmp29 + 1700.0) - _tmp86 - _tmp91 + 314159/1000000
+    _tmp92 = (823/10000)*math.cos(wrist_2)
+    _tmp93 = (823/10000)*math.sin(wrist_2)
+    _tmp94 = _tmp93 * (_tmp99 - _tmp90)
+    _tmp61 = -_tmp14*_tmp94 - _tmp19*_tmp92 + _tmp52
+    _tmp62 = _tmp14*_tmp92 - _tmp19*_tmp94 + _tmp55
+    _tmp63 = -_tmp42 - _tmp88*_tmp93 - _tmp91
+    _tmp95 = (23/100)*_tmp0
+    _tmp96 = (23/100)*_tmp2
+    _out_3_0 = x - _tmp95
+    _out_4_0 = _tmp96 + y
+    _out_9_0 = _tmp95 + x
+    _out_10_0 = y - _tmp96
+    _out_47_0 = -_tmp24
+    _out_50_0 = -_tmp24
+    _out_53_0 = -_tmp42
+    _out_56_0 = -_tmp42
+    _out_59_0 = -_tmp42
+    _out_62_0 = -_tmp42
+    return [x, y, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x, y, _out_8_0, _out_9_0, _out_10_0, _out_11_0, x, y, _out_14_0, _tmp4, _tmp5, _out_17_0, _tmp4, _tmp5, _out_20_0, _tmp4, _tmp5, _out_23_0, _tmp4, _tmp5, _out_26_0, _tmp4, _tmp5, _out_29_0, _tmp4, _tmp5, _out_32_0, _tmp4, _tmp5, _out_35_0, _tmp4, _tmp5, _out_38_0, _tmp10, _tmp13, _out_41_0, _tmp10, _tmp13, _out_44_0, _tmp18, _tmp21, _out_47_0, _tmp18, _tmp21, _out_50_0, _tmp33, _tmp37, _out_53_0, _tmp33, _tmp37, _out_56_0, _tmp44, _tmp45, _out_59_0, _tmp44, _tmp45, _out_62_0, _tmp52, _tmp55, _tmp58, _tmp52, _tmp55, _tmp58, _tmp61, _tmp62, _tmp63, _tmp52, _tmp55, _tmp58, _tmp61, _tmp62, _tmp63]
+
+
+def _posture_links_rows(_q, _p):
+    """posture_links over states: each argument a list of one array (or scalar) per entry."""
+    x, y, yaw, _, _, shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    _tmp0 = np.sin(yaw)
+    _tmp2 = np.cos(yaw)
+    _tmp4 = (3/20)*_tmp2 + x
+    _tmp5 = (3/20)*_tmp0 + y
+    _tmp6 = np.cos(shoulder_pan)
+    _tmp8 = np.sin(shoulder_pan)
+    _tmp77 = _tmp0*_tmp6
+    _tmp78 = _tmp2*_tmp8
+    _tmp10 = _tmp4 - 2717/20000*_tmp77 - 2717/20000*_tmp78
+    _tmp79 = _tmp0*_tmp8
+    _tmp97 = _tmp2*_tmp6
+    _tmp13 = _tmp5 - 2717/20000*_tmp79 + (2717/20000)*_tmp97
+    _tmp14 = _tmp97 - _tmp79
+    _tmp15 = np.cos(shoulder_lift)
+    _tmp81 = (17/40)*_tmp15
+    _tmp17 = _tmp14*_tmp81 + _tmp4
+    _tmp18 = _tmp17 - 323/20000*_tmp77 - 323/20000*_tmp78
+    _tmp19 = _tmp77 + _tmp78
+    _tmp20 = _tmp19*_tmp81 + _tmp5
+    _tmp21 = _tmp20 - 323/20000*_tmp79 + (323/20000)*_tmp97
+    _tmp22 = np.sin(shoulder_lift)
+    _tmp24 = (17/40)*_tmp22 - 314159/1000000
+    _tmp26 = np.sin(elbow)
+    _tmp29 = np.cos(elbow)
+    _tmp70 = _tmp15*_tmp29 - _tmp22*_tmp26
+    _tmp98 = (1569/4000)*_tmp70
+    _tmp100 = _tmp14*_tmp98
+    _tmp33 = _tmp100 + _tmp18
+    _tmp84 = _tmp19*_tmp98
+    _tmp37 = _tmp21 + _tmp84
+    _tmp85 = _tmp15*_tmp26
+    _tmp86 = (1569/4000)*_tmp85
+    _tmp87 = _tmp22*_tmp29
+    _tmp42 = _tmp24 + _tmp86 + (1569/4000)*_tmp87
+    _tmp44 = _tmp100 + _tmp17 - 2183/20000*_tmp77 - 2183/20000*_tmp78
+    _tmp45 = _tmp20 - 2183/20000*_tmp79 + _tmp84 + (2183/20000)*_tmp97
+    _tmp47 = np.sin(wrist_1)
+    _tmp76 = _tmp85 + _tmp87
+    _tmp50 = np.cos(wrist_1)
+    _tmp88 = _tmp47*_tmp70 + _tmp50*_tmp76
+    _tmp89 = (1893/20000)*_tmp88
+    _tmp52 = _tmp44 - _tmp14 * _tmp89
+    _tmp55 = _tmp45 - _tmp19 * _tmp89
+    _tmp90 = _tmp50*_tmp70
+    _tmp99 = _tmp47*_tmp76
+    _tmp91 = (1893/20000)*_tmp90 - 1893/20000*_tmp99
+    _tmp58 = -1/4000*_tmp22*(1569*_tmp29 + 1700) - _tmp86 - _tmp91 + 314159/1000000
+    _tmp92 = (823/10000)*np.cos(wrist_2)
+    _tmp93 = (823/10000)*np.sin(wrist_2)
+    _tmp94 = _tmp93 * (_tmp99 - _tmp90)
+    _tmp61 = -_tmp14*_tmp94 - _tmp19*_tmp92 + _tmp52
+    _tmp62 = _tmp14*_tmp92 - _tmp19*_tmp94 + _tmp55
+    _tmp63 = -_tmp42 - _tmp88*_tmp93 - _tmp91
+    _tmp95 = (23/100)*_tmp0
+    _tmp96 = (23/100)*_tmp2
+    _out_2_0 = 1/10
+    _out_3_0 = x - _tmp95
+    _out_4_0 = _tmp96 + y
+    _out_5_0 = 1/10
+    _out_8_0 = 1/10
+    _out_9_0 = _tmp95 + x
+    _out_10_0 = y - _tmp96
+    _out_11_0 = 1/10
+    _out_14_0 = 1/10
+    _out_17_0 = 9/40
+    _out_20_0 = 9/40
+    _out_23_0 = 9/40
+    _out_26_0 = 9/40
+    _out_29_0 = 314159/1000000
+    _out_32_0 = 9/40
+    _out_35_0 = 9/40
+    _out_38_0 = 314159/1000000
+    _out_41_0 = 314159/1000000
+    _out_44_0 = 314159/1000000
+    _out_47_0 = -_tmp24
+    _out_50_0 = -_tmp24
+    _out_53_0 = -_tmp42
+    _out_56_0 = -_tmp42
+    _out_59_0 = -_tmp42
+    _out_62_0 = -_tmp42
+    return [x, y, _out_2_0, _out_3_0, _out_4_0, _out_5_0, x, y, _out_8_0, _out_9_0, _out_10_0, _out_11_0, x, y, _out_14_0, _tmp4, _tmp5, _out_17_0, _tmp4, _tmp5, _out_20_0, _tmp4, _tmp5, _out_23_0, _tmp4, _tmp5, _out_26_0, _tmp4, _tmp5, _out_29_0, _tmp4, _tmp5, _out_32_0, _tmp4, _tmp5, _out_35_0, _tmp4, _tmp5, _out_38_0, _tmp10, _tmp13, _out_41_0, _tmp10, _tmp13, _out_44_0, _tmp18, _tmp21, _out_47_0, _tmp18, _tmp21, _out_50_0, _tmp33, _tmp37, _out_53_0, _tmp33, _tmp37, _out_56_0, _tmp44, _tmp45, _out_59_0, _tmp44, _tmp45, _out_62_0, _tmp52, _tmp55, _tmp58, _tmp52, _tmp55, _tmp58, _tmp61, _tmp62, _tmp63, _tmp52, _tmp55, _tmp58, _tmp61, _tmp62, _tmp63]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_POSTURE_LINKS_PACK = struct.Struct("78d").pack_into
+
+
+def posture_links(q, p):
+    r"""Posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks).
+
+    Returns shape (..., 78). Operations after CSE: 161.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_posture_links_rows, (_q, _p,), (78,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POSTURE_LINKS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _posture_links_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_posture_links_rows, (_q[None, :], _p[None, :], ), (78,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _POSTURE_LINKS_CONSTANTS[0]
+        _POSTURE_LINKS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((78,))
+    _POSTURE_LINKS_PACK(_out, 0, *_res)
+    return _out
+
+
+def _posture_base_constants(_p):
+    """The terms of posture_base that read the parameters alone."""
+    _tmp21 = math.sqrt(3.0)
+    _tmp30 = (1/20)*_tmp21
+    _tmp31 = _tmp30 + 1/10
+    _tmp37 = 1/10 - _tmp30
+    _out_2_0 = 1/10
+    _out_5_0 = 1/10
+    _out_8_0 = 1/10
+    _out_11_0 = 1/10
+    _out_14_0 = 1/10
+    _out_17_0 = 1/10
+    _out_20_0 = 3/20
+    _out_26_0 = 1/5
+    _out_32_0 = 3/20
+    _out_35_0 = 1/10
+    _out_38_0 = 1/20
+    _out_50_0 = 1/20
+    _out_53_0 = 1/10
+    _out_56_0 = 1/10
+    _out_59_0 = 3/20
+    _out_65_0 = 1/5
+    _out_71_0 = 3/20
+    _out_74_0 = 1/10
+    _out_77_0 = 1/20
+    _out_89_0 = 1/20
+    _out_92_0 = 1/10
+    return (_tmp21, _tmp30, _tmp31, _tmp37, _out_2_0, _out_5_0, _out_8_0, _out_11_0, _out_14_0, _out_17_0, _out_20_0, _out_26_0, _out_32_0, _out_35_0, _out_38_0, _out_50_0, _out_53_0, _out_56_0, _out_59_0, _out_65_0, _out_71_0, _out_74_0, _out_77_0, _out_89_0, _out_92_0,)
+
+
+#: (p, _posture_base_constants(p), p's bytes or None) of the latest parameter vector.
+_POSTURE_BASE_CONSTANTS = [(None, (), None)]
+
+
+def _posture_base_single(_q, _p):
+    """posture_base for one state: arguments lists of floats, a list of floats returned."""
+    x, y, yaw, _, _, _, _, _, _, _, _, = _q
+    _c = _POSTURE_BASE_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POSTURE_BASE_CONSTANTS[0] = (_p[:], _posture_base_constants(_p), None)
+    _tmp21, _tmp30, _tmp31, _tmp37, _out_2_0, _out_5_0, _out_8_0, _out_11_0, _out_14_0, _out_17_0, _out_20_0, _out_26_0, _out_32_0, _out_35_0, _out_38_0, _out_50_0, _out_53_0, _out_56_0, _out_59_0, _out_65_0, _out_71_0, _out_74_0, _out_77_0, _out_89_0, _out_92_0, = _c[1]
+    _tmp0 = math.cos(yaw)
+    _tmp1 = (7/20)*_tmp0
+    _tmp2 = math.sin(yaw)
+    _tmp3 = (7/25)*_tmp2
+    _tmp4 = _tmp3 + x
+    _tmp5 = _tmp4 - _tmp1
+    _tmp7 = (7/20)*_tmp2
+    _tmp8 = (7/25)*_tmp0
+    _tmp9 = -_tmp7 - _tmp8 + y
+    _tmp10 = (1/5)*_tmp0
+    _tmp11 = (1/5)*_tmp2 + y
+    _tmp13 = (1/10)*_tmp0
+    _tmp14 = (23/100)*_tmp2
+    _tmp15 = _tmp14 - x
+    _tmp16 = -_tmp13 - _tmp15
+    _tmp17 = (1/10)*_tmp2
+    _tmp18 = (23/100)*_tmp0
+    _tmp19 = _tmp18 + y
+    _tmp20 = _tmp19 - _tmp17
+    _tmp22 = (1/20)*_tmp0
+    _tmp23 = _tmp21*_tmp22
+    _tmp24 = -_tmp15 - _tmp23
+    _tmp25 = (1/20)*_tmp2
+    _tmp26 = _tmp21*_tmp25
+    _tmp27 = _tmp19 - _tmp26
+    _tmp28 = -_tmp15 - _tmp22
+    _tmp29 = _tmp19 - _tmp25
+    _tmp32 = x - _tmp14
+    _tmp33 = _tmp22 + _tmp32
+    _tmp34 = _tmp19 + _tmp25
+    _tmp35 = _tmp23 + _tmp32
+    _tmp36 = _tmp19 + _tmp26
+    _tmp38 = _tmp14 + x
+    _tmp39 = _tmp38 - _tmp13
+    _tmp40 = _tmp18 - y
+    _tmp41 = -_tmp17 - _tmp40
+    _tmp42 = _tmp38 - _tmp23
+    _tmp43 = -_tmp26 - _tmp40
+    _tmp44 = _tmp38 - _tmp22
+    _tmp45 = -_tmp25 - _tmp40
+    _tmp46 = y - _tmp18
+    _tmp47 = _tmp22 + _tmp38
+    _tmp48 = _tmp25 + _tmp46
+    _tmp49 = _tmp23 + _tmp38
+    _tmp50 = _tmp26 + _tmp46
+    _out_3_0 = _tmp10 + _tmp4
+    _out_4_0 = _tmp11 - _tmp8
+    _out_6_0 = _tmp10 - _tmp3 + x
+    _out_7_0 = _tmp11 + _tmp8
+    _out_9_0 = -_tmp1 - _tmp3 + x
+    _out_10_0 = _tmp8 - _tmp7 + y
+    _out_33_0 = _tmp13 + _tmp32
+    _out_34_0 = _tmp17 + _tmp19
+    _out_72_0 = _tmp13 + _tmp38
+    _out_73_0 = _tmp17 + _tmp46
+    return [_tmp5, _tmp9, _out_2_0, _out_3_0, _out_4_0, _out_5_0, _out_6_0, _out_7_0, _out_8_0, _out_9_0, _out_10_0, _out_11_0, _tmp5, _tmp9, _out_14_0, _tmp16, _tmp20, _out_17_0, _tmp24, _tmp27, _out_20_0, _tmp28, _tmp29, _tmp31, _tmp32, _tmp19, _out_26_0, _tmp33, _tmp34, _tmp31, _tmp35, _tmp36, _out_32_0, _out_33_0, _out_34_0, _out_35_0, _tmp35, _tmp36, _out_38_0, _tmp33, _tmp34, _tmp37, _tmp32, _tmp19, 0, _tmp28, _tmp29, _tmp37, _tmp24, _tmp27, _out_50_0, _tmp16, _tmp20, _out_53_0, _tmp39, _tmp41, _out_56_0, _tmp42, _tmp43, _out_59_0, _tmp44, _tmp45, _tmp31, _tmp38, _tmp46, _out_65_0, _tmp47, _tmp48, _tmp31, _tmp49, _tmp50, _out_71_0, _out_72_0, _out_73_0, _out_74_0, _tmp49, _tmp50, _out_77_0, _tmp47, _tmp48, _tmp37, _tmp38, _tmp46, 0, _tmp44, _tmp45, _tmp37, _tmp42, _tmp43, _out_89_0, _tmp39, _tmp41, _out_92_0]
+
+
+def _posture_base_rows(_q, _p):
+    """posture_base over states: each argument a list of one array (or scalar) per entry."""
+    x, y, yaw, _, _, _, _, _, _, _, _, = _q
+    _tmp0 = np.cos(yaw)
+    _tmp1 = (7/20)*_tmp0
+    _tmp2 = np.sin(yaw)
+    _tmp3 = (7/25)*_tmp2
+    _tmp4 = _tmp3 + x
+    _tmp5 = _tmp4 - _tmp1
+    _tmp7 = (7/20)*_tmp2
+    _tmp8 = (7/25)*_tmp0
+    _tmp9 = -_tmp7 - _tmp8 + y
+    _tmp10 = (1/5)*_tmp0
+    _tmp11 = (1/5)*_tmp2 + y
+    _tmp13 = (1/10)*_tmp0
+    _tmp14 = (23/100)*_tmp2
+    _tmp15 = _tmp14 - x
+    _tmp16 = -_tmp13 - _tmp15
+    _tmp17 = (1/10)*_tmp2
+    _tmp18 = (23/100)*_tmp0
+    _tmp19 = _tmp18 + y
+    _tmp20 = _tmp19 - _tmp17
+    _tmp21 = np.sqrt(3)
+    _tmp22 = (1/20)*_tmp0
+    _tmp23 = _tmp21*_tmp22
+    _tmp24 = -_tmp15 - _tmp23
+    _tmp25 = (1/20)*_tmp2
+    _tmp26 = _tmp21*_tmp25
+    _tmp27 = _tmp19 - _tmp26
+    _tmp28 = -_tmp15 - _tmp22
+    _tmp29 = _tmp19 - _tmp25
+    _tmp30 = (1/20)*_tmp21
+    _tmp31 = _tmp30 + 1/10
+    _tmp32 = x - _tmp14
+    _tmp33 = _tmp22 + _tmp32
+    _tmp34 = _tmp19 + _tmp25
+    _tmp35 = _tmp23 + _tmp32
+    _tmp36 = _tmp19 + _tmp26
+    _tmp37 = 1/10 - _tmp30
+    _tmp38 = _tmp14 + x
+    _tmp39 = _tmp38 - _tmp13
+    _tmp40 = _tmp18 - y
+    _tmp41 = -_tmp17 - _tmp40
+    _tmp42 = _tmp38 - _tmp23
+    _tmp43 = -_tmp26 - _tmp40
+    _tmp44 = _tmp38 - _tmp22
+    _tmp45 = -_tmp25 - _tmp40
+    _tmp46 = y - _tmp18
+    _tmp47 = _tmp22 + _tmp38
+    _tmp48 = _tmp25 + _tmp46
+    _tmp49 = _tmp23 + _tmp38
+    _tmp50 = _tmp26 + _tmp46
+    _out_2_0 = 1/10
+    _out_3_0 = _tmp10 + _tmp4
+    _out_4_0 = _tmp11 - _tmp8
+    _out_5_0 = 1/10
+    _out_6_0 = _tmp10 - _tmp3 + x
+    _out_7_0 = _tmp11 + _tmp8
+    _out_8_0 = 1/10
+    _out_9_0 = -_tmp1 - _tmp3 + x
+    _out_10_0 = _tmp8 - _tmp7 + y
+    _out_11_0 = 1/10
+    _out_14_0 = 1/10
+    _out_17_0 = 1/10
+    _out_20_0 = 3/20
+    _out_26_0 = 1/5
+    _out_32_0 = 3/20
+    _out_33_0 = _tmp13 + _tmp32
+    _out_34_0 = _tmp17 + _tmp19
+    _out_35_0 = 1/10
+    _out_38_0 = 1/20
+    _out_50_0 = 1/20
+    _out_53_0 = 1/10
+    _out_56_0 = 1/10
+    _out_59_0 = 3/20
+    _out_65_0 = 1/5
+    _out_71_0 = 3/20
+    _out_72_0 = _tmp13 + _tmp38
+    _out_73_0 = _tmp17 + _tmp46
+    _out_74_0 = 1/10
+    _out_77_0 = 1/20
+    _out_89_0 = 1/20
+    _out_92_0 = 1/10
+    return [_tmp5, _tmp9, _out_2_0, _out_3_0, _out_4_0, _out_5_0, _out_6_0, _out_7_0, _out_8_0, _out_9_0, _out_10_0, _out_11_0, _tmp5, _tmp9, _out_14_0, _tmp16, _tmp20, _out_17_0, _tmp24, _tmp27, _out_20_0, _tmp28, _tmp29, _tmp31, _tmp32, _tmp19, _out_26_0, _tmp33, _tmp34, _tmp31, _tmp35, _tmp36, _out_32_0, _out_33_0, _out_34_0, _out_35_0, _tmp35, _tmp36, _out_38_0, _tmp33, _tmp34, _tmp37, _tmp32, _tmp19, 0, _tmp28, _tmp29, _tmp37, _tmp24, _tmp27, _out_50_0, _tmp16, _tmp20, _out_53_0, _tmp39, _tmp41, _out_56_0, _tmp42, _tmp43, _out_59_0, _tmp44, _tmp45, _tmp31, _tmp38, _tmp46, _out_65_0, _tmp47, _tmp48, _tmp31, _tmp49, _tmp50, _out_71_0, _out_72_0, _out_73_0, _out_74_0, _tmp49, _tmp50, _out_77_0, _tmp47, _tmp48, _tmp37, _tmp38, _tmp46, 0, _tmp44, _tmp45, _tmp37, _tmp42, _tmp43, _out_89_0, _tmp39, _tmp41, _out_92_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_POSTURE_BASE_PACK = struct.Struct("93d").pack_into
+
+
+def posture_base(q, p):
+    r"""Posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks).
+
+    Returns shape (..., 93). Operations after CSE: 100.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_posture_base_rows, (_q, _p,), (93,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POSTURE_BASE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _posture_base_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_posture_base_rows, (_q[None, :], _p[None, :], ), (93,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _POSTURE_BASE_CONSTANTS[0]
+        _POSTURE_BASE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((93,))
+    _POSTURE_BASE_PACK(_out, 0, *_res)
     return _out
 
 

@@ -2,8 +2,8 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d0d7f9190b10c4e49732852c7b5d07bf624adcc42839eb4c3a7e2415622248cb
-// content:  sha256:4341daad76557f14a1ae2a3e15c20b41db12cca92d7837f809a597c92cfbf6d4
+// inputs:   sha256:598c4293d9911d88e78ff78a00852a77a73a9c2fbd77f31e3c8137f1b68217bf
+// content:  sha256:7d023d2f2515e4448e235f6dd4a1df00bf0c55bee5f9a42c8a799f9cc3a10bae
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -2462,6 +2462,233 @@ const nhgen_kernel_meta *ur5_reduced_gravity_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * posture_links: posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_posture_links(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_p;
+    const double shoulder_pan = _q[0 * _ld];
+    const double shoulder_lift = _q[1 * _ld];
+    const double elbow = _q[2 * _ld];
+    const double wrist_1 = _q[3 * _ld];
+    const double wrist_2 = _q[4 * _ld];
+    /* Intermediate terms (47) */
+    const double _tmp0 = nhgen_sin(shoulder_pan);
+    const double _tmp2 = nhgen_cos(shoulder_pan);
+    const double _tmp4 = nhgen_cos(shoulder_lift);
+    const double _tmp86 = (17.0/40.0)*_tmp4;
+    const double _tmp6 = (323.0/20000.0)*_tmp0 - _tmp2*_tmp86;
+    const double _tmp10 = _tmp0*_tmp86 + (323.0/20000.0)*_tmp2;
+    const double _tmp11 = nhgen_sin(shoulder_lift);
+    const double _tmp13 = (17.0/40.0)*_tmp11 - 89159.0/1000000.0;
+    const double _tmp15 = nhgen_cos(elbow);
+    const double _tmp16 = nhgen_sin(elbow);
+    const double _tmp87 = _tmp11*_tmp16;
+    const double _tmp60 = -_tmp15*_tmp4 + _tmp87;
+    const double _tmp88 = (1569.0/4000.0)*_tmp60;
+    const double _tmp21 = -_tmp2*_tmp88 - _tmp6;
+    const double _tmp26 = -_tmp0*_tmp88 + _tmp10;
+    const double _tmp89 = _tmp11*_tmp15;
+    const double _tmp90 = _tmp16*_tmp4;
+    const double _tmp91 = (1569.0/4000.0)*_tmp90;
+    const double _tmp31 = _tmp13 + (1569.0/4000.0)*_tmp89 + _tmp91;
+    const double _tmp77 = 1700*_tmp4 - 1569*_tmp60;
+    const double _tmp92 = (2183.0/20000.0)*_tmp0;
+    const double _tmp93 = (1.0/4000.0)*_tmp77;
+    const double _tmp34 = -_tmp2*_tmp93 + _tmp92;
+    const double _tmp36 = _tmp0*_tmp93 + (2183.0/20000.0)*_tmp2;
+    const double _tmp39 = nhgen_sin(wrist_1);
+    const double _tmp66 = _tmp89 + _tmp90;
+    const double _tmp42 = nhgen_cos(wrist_1);
+    const double _tmp69 = 1569*_tmp15 + 1700;
+    const double _tmp94 = _tmp39*_tmp60;
+    const double _tmp104 = _tmp42*_tmp66;
+    const double _tmp79 = 1893*_tmp104 - 1893*_tmp94;
+    const double _tmp44 = (1.0/20000.0)*_tmp2*(5*_tmp4*_tmp69 - _tmp79 - 7845*_tmp87) - _tmp92;
+    const double _tmp80 = -_tmp104 + _tmp94;
+    const double _tmp47 = (1893.0/20000.0)*_tmp0*_tmp80 + _tmp36;
+    const double _tmp95 = _tmp39*_tmp66;
+    const double _tmp96 = _tmp42*_tmp60;
+    const double _tmp97 = (1893.0/20000.0)*_tmp95 + (1893.0/20000.0)*_tmp96;
+    const double _tmp50 = -1.0/4000.0*_tmp11*_tmp69 - _tmp91 + _tmp97 + 89159.0/1000000.0;
+    const double _tmp84 = nhgen_sin(wrist_2);
+    const double _tmp85 = _tmp84*(_tmp95 + _tmp96);
+    const double _tmp98 = nhgen_cos(wrist_2);
+    const double _tmp99 = (823.0/10000.0)*_tmp0;
+    const double _tmp53 = (1.0/20000.0)*_tmp2*(-_tmp79 - 1646*_tmp85) - _tmp34 - _tmp98*_tmp99;
+    const double _tmp54 = (823.0/10000.0)*_tmp2*_tmp98 + _tmp47 - _tmp85*_tmp99;
+    const double _tmp55 = -_tmp31 + (823.0/10000.0)*_tmp80*_tmp84 + _tmp97;
+    const double _tmp101 = -2717.0/20000.0*_tmp0;
+    const double _tmp102 = (2717.0/20000.0)*_tmp2;
+    /* Outputs */
+    double _blk_out[60] = {0.0};
+    _blk_out[5] = 89159.0/1000000.0;
+    _blk_out[8] = 89159.0/1000000.0;
+    _blk_out[9] = _tmp101;
+    _blk_out[10] = _tmp102;
+    _blk_out[11] = 89159.0/1000000.0;
+    _blk_out[12] = _tmp101;
+    _blk_out[13] = _tmp102;
+    _blk_out[14] = 89159.0/1000000.0;
+    _blk_out[15] = -_tmp6;
+    _blk_out[16] = _tmp10;
+    _blk_out[17] = -_tmp13;
+    _blk_out[18] = -_tmp6;
+    _blk_out[19] = _tmp10;
+    _blk_out[20] = -_tmp13;
+    _blk_out[21] = _tmp21;
+    _blk_out[22] = _tmp26;
+    _blk_out[23] = -_tmp31;
+    _blk_out[24] = _tmp21;
+    _blk_out[25] = _tmp26;
+    _blk_out[26] = -_tmp31;
+    _blk_out[27] = -_tmp34;
+    _blk_out[28] = _tmp36;
+    _blk_out[29] = -_tmp31;
+    _blk_out[30] = -_tmp34;
+    _blk_out[31] = _tmp36;
+    _blk_out[32] = -_tmp31;
+    _blk_out[33] = _tmp44;
+    _blk_out[34] = _tmp47;
+    _blk_out[35] = _tmp50;
+    _blk_out[36] = _tmp44;
+    _blk_out[37] = _tmp47;
+    _blk_out[38] = _tmp50;
+    _blk_out[39] = _tmp53;
+    _blk_out[40] = _tmp54;
+    _blk_out[41] = _tmp55;
+    _blk_out[48] = _tmp44;
+    _blk_out[49] = _tmp47;
+    _blk_out[50] = _tmp50;
+    _blk_out[51] = _tmp53;
+    _blk_out[52] = _tmp54;
+    _blk_out[53] = _tmp55;
+    /* Total ops: 130 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+    _out[34 * _ld] = _blk_out[34];
+    _out[35 * _ld] = _blk_out[35];
+    _out[36 * _ld] = _blk_out[36];
+    _out[37 * _ld] = _blk_out[37];
+    _out[38 * _ld] = _blk_out[38];
+    _out[39 * _ld] = _blk_out[39];
+    _out[40 * _ld] = _blk_out[40];
+    _out[41 * _ld] = _blk_out[41];
+    _out[42 * _ld] = _blk_out[42];
+    _out[43 * _ld] = _blk_out[43];
+    _out[44 * _ld] = _blk_out[44];
+    _out[45 * _ld] = _blk_out[45];
+    _out[46 * _ld] = _blk_out[46];
+    _out[47 * _ld] = _blk_out[47];
+    _out[48 * _ld] = _blk_out[48];
+    _out[49 * _ld] = _blk_out[49];
+    _out[50 * _ld] = _blk_out[50];
+    _out[51 * _ld] = _blk_out[51];
+    _out[52 * _ld] = _blk_out[52];
+    _out[53 * _ld] = _blk_out[53];
+    _out[54 * _ld] = _blk_out[54];
+    _out[55 * _ld] = _blk_out[55];
+    _out[56 * _ld] = _blk_out[56];
+    _out[57 * _ld] = _blk_out[57];
+    _out[58 * _ld] = _blk_out[58];
+    _out[59 * _ld] = _blk_out[59];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_posture_links(q, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_posture_links(q + l, p + l, out + l, NHGEN_LANES);
+}
+
+void ur5_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_posture_links(q, p, out);
+}
+
+void ur5_posture_links_packed(const double *restrict in, double *restrict out)
+{
+    one_posture_links(in + 0, in + 6, out);
+}
+
+void ur5_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[6 * NHGEN_LANES];
+    double b_p[1 * NHGEN_LANES];
+    double b_out[60 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 6; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 1; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_posture_links(b_q, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 60; ++j)
+                out[(i0 + l) * 60 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta posture_links_args_[] = {
+    {"q", 6, "shoulder_pan,shoulder_lift,elbow,wrist_1,wrist_2,wrist_3", "generalized coordinates"},
+    {"p", 1, "g", "model parameters"},
+};
+
+static const nhgen_kernel_meta posture_links_meta_ = {
+    "posture_links", "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", 2, posture_links_args_,
+    1, {60, 1}, 60, 130,
+};
+
+const nhgen_kernel_meta *ur5_posture_links_meta(void)
+{
+    return &posture_links_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * Kernel table and model metadata
  * ------------------------------------------------------------------------------------- */
 static const nhgen_kernel_meta *const kernel_table_[UR5_N_KERNELS] = {
@@ -2477,6 +2704,7 @@ static const nhgen_kernel_meta *const kernel_table_[UR5_N_KERNELS] = {
     &potential_energy_meta_,
     &gravity_meta_,
     &reduced_gravity_meta_,
+    &posture_links_meta_,
 };
 
 const nhgen_kernel_meta *ur5_kernel_meta(size_t i)

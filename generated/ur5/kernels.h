@@ -2,8 +2,8 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d0d7f9190b10c4e49732852c7b5d07bf624adcc42839eb4c3a7e2415622248cb
-// content:  sha256:e3234ba444e9db31554eff6e556770ab57acbb54baf11beb746bfd797031486a
+// inputs:   sha256:598c4293d9911d88e78ff78a00852a77a73a9c2fbd77f31e3c8137f1b68217bf
+// content:  sha256:bbbb22f3d9fef1fd3cfa46b9273302b03e9fd68f22ebe5ac235fa6b5f8c12c3e
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -37,7 +37,7 @@ extern "C" {
 #define UR5_NTAU 6
 #define UR5_NP 1
 #define UR5_NX (UR5_NQ + UR5_NETA)
-#define UR5_N_KERNELS 12
+#define UR5_N_KERNELS 13
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -150,6 +150,12 @@ void ur5_reduced_gravity(const double *restrict q, const double *restrict p, dou
 void ur5_reduced_gravity_packed(const double *restrict in, double *restrict out);
 void ur5_reduced_gravity_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *ur5_reduced_gravity_meta(void);
+
+/* posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks). Args: q[6], p[1]; out[60]. */
+void ur5_posture_links(const double *restrict q, const double *restrict p, double *restrict out);
+void ur5_posture_links_packed(const double *restrict in, double *restrict out);
+void ur5_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *ur5_posture_links_meta(void);
 
 /* RK4 of x = [q, eta] from (q, eta) over nsteps steps of dt, tau of step k at
    tau + k * tau_step_stride (0: one tau held throughout); writes the state after each step,

@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d0d7f9190b10c4e49732852c7b5d07bf624adcc42839eb4c3a7e2415622248cb
-# content:  sha256:d7a25ae9a9ad73155d7e419c5d48730d6b5532cbeeceb2bc4ad7df6782926fee
+# inputs:   sha256:598c4293d9911d88e78ff78a00852a77a73a9c2fbd77f31e3c8137f1b68217bf
+# content:  sha256:4a3109d56b866a063ca896a7a21603b8812f8d71b4310872aae5a250de2251c8
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
 Source: URDF ur5_robot.urdf (robot 'ur5'), imported by derive/urdf.
@@ -76,6 +76,7 @@ KERNELS = {
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 22},
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 36},
     "reduced_gravity": {"args": ["q", "p"], "shape": [6], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 36},
+    "posture_links": {"args": ["q", "p"], "shape": [60], "meaning": "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", "blocks": {"base_link_base_fixed_joint": {"offset": 42, "shape": [2, 3]}, "ee_fixed_joint": {"offset": 36, "shape": [2, 3]}, "elbow_joint": {"offset": 12, "shape": [2, 3]}, "shoulder_lift_joint": {"offset": 6, "shape": [2, 3]}, "shoulder_pan_joint": {"offset": 0, "shape": [2, 3]}, "world_joint": {"offset": 54, "shape": [2, 3]}, "wrist_1_joint": {"offset": 18, "shape": [2, 3]}, "wrist_2_joint": {"offset": 24, "shape": [2, 3]}, "wrist_3_joint": {"offset": 30, "shape": [2, 3]}, "wrist_3_link_tool0_fixed_joint": {"offset": 48, "shape": [2, 3]}}, "ops": 130},
 }
 
 
@@ -2710,6 +2711,188 @@ def reduced_gravity(q, p):
         _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
     _out = _empty((6,))
     _REDUCED_GRAVITY_PACK(_out, 0, *_res)
+    return _out
+
+
+def _posture_links_constants(_p):
+    """The terms of posture_links that read the parameters alone."""
+    _out_5_0 = 89159/1000000
+    _out_8_0 = 89159/1000000
+    _out_11_0 = 89159/1000000
+    _out_14_0 = 89159/1000000
+    return (_out_5_0, _out_8_0, _out_11_0, _out_14_0,)
+
+
+#: (p, _posture_links_constants(p), p's bytes or None) of the latest parameter vector.
+_POSTURE_LINKS_CONSTANTS = [(None, (), None)]
+
+
+def _posture_links_single(_q, _p):
+    """posture_links for one state: arguments lists of floats, a list of floats returned."""
+    shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    _c = _POSTURE_LINKS_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POSTURE_LINKS_CONSTANTS[0] = (_p[:], _posture_links_constants(_p), None)
+    _out_5_0, _out_8_0, _out_11_0, _out_14_0, = _c[1]
+    _tmp0 = math.sin(shoulder_pan)
+    _tmp2 = math.cos(shoulder_pan)
+    _tmp4 = math.cos(shoulder_lift)
+    _tmp86 = (17/40)*_tmp4
+    _tmp6 = (323/20000)*_tmp0 - _tmp2*_tmp86
+    _tmp10 = _tmp0*_tmp86 + (323/20000)*_tmp2
+    _tmp11 = math.sin(shoulder_lift)
+    _tmp13 = (17/40)*_tmp11 - 89159/1000000
+    _tmp15 = math.cos(elbow)
+    _tmp16 = math.sin(elbow)
+    _tmp87 = _tmp11*_tmp16
+    _tmp60 = _tmp87 - _tmp15 * _tmp4
+    _tmp88 = (1569/4000)*_tmp60
+    _tmp21 = -_tmp2*_tmp88 - _tmp6
+    _tmp26 = _tmp10 - _tmp0 * _tmp88
+    _tmp89 = _tmp11*_tmp15
+    _tmp90 = _tmp16*_tmp4
+    _tmp91 = (1569/4000)*_tmp90
+    _tmp31 = _tmp13 + (1569/4000)*_tmp89 + _tmp91
+    _tmp77 = 1700.0*_tmp4 - 1569.0*_tmp60
+    _tmp92 = (2183/20000)*_tmp0
+    _tmp93 = (1/4000)*_tmp77
+    _tmp34 = _tmp92 - _tmp2 * _tmp93
+    _tmp36 = _tmp0*_tmp93 + (2183/20000)*_tmp2
+    _tmp39 = math.sin(wrist_1)
+    _tmp66 = _tmp89 + _tmp90
+    _tmp42 = math.cos(wrist_1)
+    _tmp69 = 1569.0*_tmp15 + 1700.0
+    _tmp94 = _tmp39*_tmp60
+    _tmp104 = _tmp42*_tmp66
+    _tmp79 = 1893.0*_tmp104 - 1893.0*_tmp94
+    _tmp44 = (1/20000)*_tmp2*(5.0*_tmp4*_tmp69 - _tmp79 - 7845.0*_tmp87) - _tmp92
+    _tmp80 = _tmp94 - _tmp104
+    _tmp47 = (1893/20000)*_tmp0*_tmp80 + _tmp36
+    _tmp95 = _tmp39*_tmp66
+    _tmp96 = _tmp42*_tmp60
+    _tmp97 = (1893/20000)*_tmp95 + (1893/20000)*_tmp96
+    _tmp50 = -1/4000*_tmp11*_tmp69 - _tmp91 + _tmp97 + 89159/1000000
+    _tmp84 = math.sin(wrist_2)
+    _tmp85 = _tmp84*(_tmp95 + _tmp96)
+    _tmp98 = math.cos(wrist_2)
+    _tmp99 = (823/10000)*_tmp0
+    _tmp53 = (1/20000)*_tmp2*(-_tmp79 - 1646.0*_tmp85) - _tmp34 - _tmp98*_tmp99
+    _tmp54 = (823/10000)*_tmp2*_tmp98 + _tmp47 - _tmp85*_tmp99
+    _tmp55 = 823 / 10000 * _tmp80 * _tmp84 - _tmp31 + _tmp97
+    _tmp101 = -2717/20000*_tmp0
+    _tmp102 = (2717/20000)*_tmp2
+    _out_15_0 = -_tmp6
+    _out_17_0 = -_tmp13
+    _out_18_0 = -_tmp6
+    _out_20_0 = -_tmp13
+    _out_23_0 = -_tmp31
+    _out_26_0 = -_tmp31
+    _out_27_0 = -_tmp34
+    _out_29_0 = -_tmp31
+    _out_30_0 = -_tmp34
+    _out_32_0 = -_tmp31
+    return [0, 0, 0, 0, 0, _out_5_0, 0, 0, _out_8_0, _tmp101, _tmp102, _out_11_0, _tmp101, _tmp102, _out_14_0, _out_15_0, _tmp10, _out_17_0, _out_18_0, _tmp10, _out_20_0, _tmp21, _tmp26, _out_23_0, _tmp21, _tmp26, _out_26_0, _out_27_0, _tmp36, _out_29_0, _out_30_0, _tmp36, _out_32_0, _tmp44, _tmp47, _tmp50, _tmp44, _tmp47, _tmp50, _tmp53, _tmp54, _tmp55, 0, 0, 0, 0, 0, 0, _tmp44, _tmp47, _tmp50, _tmp53, _tmp54, _tmp55, 0, 0, 0, 0, 0, 0]
+
+
+def _posture_links_rows(_q, _p):
+    """posture_links over states: each argument a list of one array (or scalar) per entry."""
+    shoulder_pan, shoulder_lift, elbow, wrist_1, wrist_2, _, = _q
+    _tmp0 = np.sin(shoulder_pan)
+    _tmp2 = np.cos(shoulder_pan)
+    _tmp4 = np.cos(shoulder_lift)
+    _tmp86 = (17/40)*_tmp4
+    _tmp6 = (323/20000)*_tmp0 - _tmp2*_tmp86
+    _tmp10 = _tmp0*_tmp86 + (323/20000)*_tmp2
+    _tmp11 = np.sin(shoulder_lift)
+    _tmp13 = (17/40)*_tmp11 - 89159/1000000
+    _tmp15 = np.cos(elbow)
+    _tmp16 = np.sin(elbow)
+    _tmp87 = _tmp11*_tmp16
+    _tmp60 = _tmp87 - _tmp15 * _tmp4
+    _tmp88 = (1569/4000)*_tmp60
+    _tmp21 = -_tmp2*_tmp88 - _tmp6
+    _tmp26 = _tmp10 - _tmp0 * _tmp88
+    _tmp89 = _tmp11*_tmp15
+    _tmp90 = _tmp16*_tmp4
+    _tmp91 = (1569/4000)*_tmp90
+    _tmp31 = _tmp13 + (1569/4000)*_tmp89 + _tmp91
+    _tmp77 = 1700*_tmp4 - 1569*_tmp60
+    _tmp92 = (2183/20000)*_tmp0
+    _tmp93 = (1/4000)*_tmp77
+    _tmp34 = _tmp92 - _tmp2 * _tmp93
+    _tmp36 = _tmp0*_tmp93 + (2183/20000)*_tmp2
+    _tmp39 = np.sin(wrist_1)
+    _tmp66 = _tmp89 + _tmp90
+    _tmp42 = np.cos(wrist_1)
+    _tmp69 = 1569*_tmp15 + 1700
+    _tmp94 = _tmp39*_tmp60
+    _tmp104 = _tmp42*_tmp66
+    _tmp79 = 1893*_tmp104 - 1893*_tmp94
+    _tmp44 = (1/20000)*_tmp2*(5*_tmp4*_tmp69 - _tmp79 - 7845*_tmp87) - _tmp92
+    _tmp80 = _tmp94 - _tmp104
+    _tmp47 = (1893/20000)*_tmp0*_tmp80 + _tmp36
+    _tmp95 = _tmp39*_tmp66
+    _tmp96 = _tmp42*_tmp60
+    _tmp97 = (1893/20000)*_tmp95 + (1893/20000)*_tmp96
+    _tmp50 = -1/4000*_tmp11*_tmp69 - _tmp91 + _tmp97 + 89159/1000000
+    _tmp84 = np.sin(wrist_2)
+    _tmp85 = _tmp84*(_tmp95 + _tmp96)
+    _tmp98 = np.cos(wrist_2)
+    _tmp99 = (823/10000)*_tmp0
+    _tmp53 = (1/20000)*_tmp2*(-_tmp79 - 1646*_tmp85) - _tmp34 - _tmp98*_tmp99
+    _tmp54 = (823/10000)*_tmp2*_tmp98 + _tmp47 - _tmp85*_tmp99
+    _tmp55 = 823 / 10000 * _tmp80 * _tmp84 - _tmp31 + _tmp97
+    _tmp101 = -2717/20000*_tmp0
+    _tmp102 = (2717/20000)*_tmp2
+    _out_5_0 = 89159/1000000
+    _out_8_0 = 89159/1000000
+    _out_11_0 = 89159/1000000
+    _out_14_0 = 89159/1000000
+    _out_15_0 = -_tmp6
+    _out_17_0 = -_tmp13
+    _out_18_0 = -_tmp6
+    _out_20_0 = -_tmp13
+    _out_23_0 = -_tmp31
+    _out_26_0 = -_tmp31
+    _out_27_0 = -_tmp34
+    _out_29_0 = -_tmp31
+    _out_30_0 = -_tmp34
+    _out_32_0 = -_tmp31
+    return [0, 0, 0, 0, 0, _out_5_0, 0, 0, _out_8_0, _tmp101, _tmp102, _out_11_0, _tmp101, _tmp102, _out_14_0, _out_15_0, _tmp10, _out_17_0, _out_18_0, _tmp10, _out_20_0, _tmp21, _tmp26, _out_23_0, _tmp21, _tmp26, _out_26_0, _out_27_0, _tmp36, _out_29_0, _out_30_0, _tmp36, _out_32_0, _tmp44, _tmp47, _tmp50, _tmp44, _tmp47, _tmp50, _tmp53, _tmp54, _tmp55, 0, 0, 0, 0, 0, 0, _tmp44, _tmp47, _tmp50, _tmp53, _tmp54, _tmp55, 0, 0, 0, 0, 0, 0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_POSTURE_LINKS_PACK = struct.Struct("60d").pack_into
+
+
+def posture_links(q, p):
+    r"""Posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks).
+
+    Returns shape (..., 60). Operations after CSE: 130.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_posture_links_rows, (_q, _p,), (60,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POSTURE_LINKS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _posture_links_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_posture_links_rows, (_q[None, :], _p[None, :], ), (60,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _POSTURE_LINKS_CONSTANTS[0]
+        _POSTURE_LINKS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((60,))
+    _POSTURE_LINKS_PACK(_out, 0, *_res)
     return _out
 
 
