@@ -56,7 +56,18 @@ from derive.models.parts.differential_drive import (
     null_space,
 )
 from derive.models.parts.planar_arm import NO_SIDE_SLIP, l, phi, x_F, y_F
-from derive.spec import Body, Model, Observable, Output, OutputFamily, Param, Point, Var, rate
+from derive.spec import (
+    Body,
+    Model,
+    Observable,
+    Output,
+    OutputFamily,
+    Param,
+    Point,
+    Polyline,
+    Var,
+    rate,
+)
 
 th1, th2, th3 = sp.symbols("th1 th2 th3", real=True)
 m0, mt, m1, m2, g = sp.symbols("m0 mt m1 m2 g", real=True)
@@ -121,6 +132,32 @@ OBSERVABLES = (
     Observable("elbow_height", elbow[2], "m", "elbow height above the ground"),
     Observable("tip_height", z_E, "m", "tip height above the ground"),
     *drive_observables(_G),
+)
+# The posture figure (runtime/posture.py): the turret, the two links, the platform's plate
+# (a drawing: 0.25 m behind G to 0.1 m ahead of F, the track plus 2 cm wide, at h0) and the
+# wheels (circles of radius r about their centres b/2 beside G).
+_r, _b = sp.symbols("r b", real=True)
+_u = (sp.cos(phi), sp.sin(phi))  # platform forward
+_v = (-sp.sin(phi), sp.cos(phi))  # platform left
+
+
+def _on_plate(ahead: sp.Expr, left: sp.Expr, up: sp.Expr) -> tuple[sp.Expr, ...]:
+    """The point ``ahead`` of G along the platform axis, ``left`` of it, at height ``up``."""
+    return (_G[0] + ahead * _u[0] + left * _v[0], _G[1] + ahead * _u[1] + left * _v[1], up)
+
+
+_plate = [(-sp.Rational(1, 4), -1), (l + sp.Rational(1, 10), -1), (l + sp.Rational(1, 10), 1),
+          (-sp.Rational(1, 4), 1), (-sp.Rational(1, 4), -1)]
+_half = _b / 2 + sp.Rational(1, 50)
+DRAWING = (
+    Polyline("turret", ((x_F, y_F, h0), (x_F, y_F, h))),
+    Polyline("upper_arm", ((x_F, y_F, h), elbow)),
+    Polyline("forearm", (elbow, (x_E, y_E, z_E))),
+    Polyline("plate", tuple(_on_plate(a, side * _half, h0) for a, side in _plate), "base"),
+    *(Polyline(f"wheel_{side}", tuple(_on_plate(_r * sp.cos(2 * sp.pi * k / 12), sign * _b / 2,
+                                                _r + _r * sp.sin(2 * sp.pi * k / 12))
+                                      for k in range(13)), "base")
+      for side, sign in (("left", 1), ("right", -1))),
 )
 # What the singular sets mean (the report prints them beside det J).
 MOUNT_ON_AXLE = ("the mount point $F$ is the axle centre, which cannot move sideways: the "
@@ -216,4 +253,5 @@ MODEL = Model(
             "its square Jacobian $J$ and $\\det J$, singular where the arm is stretched or "
             "folded, where the tip is over the shoulder axis, and for $l = 0$.",
     observables=OBSERVABLES,
+    drawing=DRAWING,
 )

@@ -1,7 +1,8 @@
 """Run a task-line scenario: simulate the plant (the generated ``forward_dynamics`` of
 M' eta' + V' + G' = tau) under computed torque and write trajectory.csv, summary.json and the
 figures tip_path.png, angles.png, det_J.png (a redundant task: sigma_J.png, the smallest
-singular value of J and the null-space posture error), errors.png.
+singular value of J and the null-space posture error), errors.png and, where the package
+draws its robot (runtime/posture.py), posture.png (posture.gif with --animate).
 
 The summary's metrics: the tip's error |E - E_d| (initial, final, peak, and the time after
 which it stays below ``controller.error_bound``), the tip's largest distance from its line
@@ -16,10 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
+from runtime import layout, posture
 from runtime.experiments.crack_sealing_control import settle_time
 from runtime.integrate import Progress, simulate
 from runtime.output import RunOutput
+from runtime.posture import Path3
 from runtime.task_tracking import figures
 from runtime.controllers.task_redundant import sigma_min
 from runtime.task_tracking.control import ComputedTorque, Loop
@@ -134,4 +136,22 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
                 + (f", stopped where {why}" if why else ""), stop), "det_J.png")
         folder.save_figure(figures.fig_errors(ts, tip_err, dist, np.linalg.norm(e, axis=1),
                                               bound, title), "errors.png")
+        if posture.available(k):  # the robot itself, from the package's posture kernels
+            paths = task_paths(tip, line, x[:, base] if len(base) == 2 else None)
+            folder.save_figure(posture.fig_posture(k, p, ts, q, paths, title), "posture.png")
+            if animate:
+                posture.animate(folder.file("posture.gif"), k, p, ts, q, paths, su.model)
     return summary
+
+
+def task_paths(tip: np.ndarray, line: np.ndarray, base: np.ndarray | None) -> list[Path3]:
+    """The tip's path and its desired line (on the ground where the tip is planar) and the
+    base point's path on the ground, for the posture figure."""
+
+    def space(pts: np.ndarray) -> np.ndarray:
+        return pts if pts.shape[1] == 3 else np.c_[pts, np.zeros(len(pts))]
+
+    out = [Path3(space(line), "k--", "desired tip path"), Path3(space(tip), "r-", "tip")]
+    if base is not None:
+        out.append(Path3(space(base), "b-", "base point (ground)"))
+    return out
