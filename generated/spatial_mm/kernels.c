@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:333fbc9d146ffd69a60b7e8448c7056ad93edb444bbb8c19787c0bf57c7fc49a
-// content:  sha256:5b1e7f285d1c5d61f8c8d62c9bef3fbf74c96d922eb3e96eb2b0cf013232f01e
+// inputs:   sha256:3369ddb82667b5e23543f736de39febe4edc24214583df3346ba6c886187eac2
+// content:  sha256:deb22bc89e1e2e161f8ddf59c215f662f2970666c1126f6b5c9184b2b37e3582
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *
  * Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -2666,6 +2666,454 @@ static const nhgen_kernel_meta observables_meta_ = {
 const nhgen_kernel_meta *spatial_mm_observables_meta(void)
 {
     return &observables_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * posture_links: posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_posture_links(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double th1 = _q[3 * _ld];
+    const double th2 = _q[4 * _ld];
+    const double th3 = _q[5 * _ld];
+    const double h0 = _p[4 * _ld];
+    const double h = _p[10 * _ld];
+    const double l1 = _p[18 * _ld];
+    const double l2 = _p[27 * _ld];
+    /* Intermediate terms (9) */
+    const double _tmp0 = phi + th1;
+    const double _tmp1 = nhgen_cos(_tmp0);
+    const double _tmp2 = l1*nhgen_cos(th2);
+    const double _tmp3 = _tmp1*_tmp2 + x_F;
+    const double _tmp4 = nhgen_sin(_tmp0);
+    const double _tmp5 = _tmp2*_tmp4 + y_F;
+    const double _tmp6 = h + l1*nhgen_sin(th2);
+    const double _tmp7 = th2 + th3;
+    const double _tmp8 = _tmp2 + l2*nhgen_cos(_tmp7);
+    /* Outputs */
+    double _blk_out[18] = {0.0};
+    _blk_out[0] = x_F;
+    _blk_out[1] = y_F;
+    _blk_out[2] = h0;
+    _blk_out[3] = x_F;
+    _blk_out[4] = y_F;
+    _blk_out[5] = h;
+    _blk_out[6] = x_F;
+    _blk_out[7] = y_F;
+    _blk_out[8] = h;
+    _blk_out[9] = _tmp3;
+    _blk_out[10] = _tmp5;
+    _blk_out[11] = _tmp6;
+    _blk_out[12] = _tmp3;
+    _blk_out[13] = _tmp5;
+    _blk_out[14] = _tmp6;
+    _blk_out[15] = _tmp1*_tmp8 + x_F;
+    _blk_out[16] = _tmp4*_tmp8 + y_F;
+    _blk_out[17] = _tmp6 + l2*nhgen_sin(_tmp7);
+    /* Total ops: 23 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_posture_links(q, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_posture_links(q + l, p + l, out + l, NHGEN_LANES);
+}
+
+void spatial_mm_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_posture_links(q, p, out);
+}
+
+void spatial_mm_posture_links_packed(const double *restrict in, double *restrict out)
+{
+    one_posture_links(in + 0, in + 6, out);
+}
+
+void spatial_mm_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[6 * NHGEN_LANES];
+    double b_p[33 * NHGEN_LANES];
+    double b_out[18 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 6; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 33; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_posture_links(b_q, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 18; ++j)
+                out[(i0 + l) * 18 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta posture_links_args_[] = {
+    {"q", 6, "x_F,y_F,phi,th1,th2,th3", "generalized coordinates"},
+    {"p", 33, "m0,I0_xx,I0_yy,I0_zz,h0,mt,It_xx,It_yy,It_zz,ht,h,m1,I1_xx,I1_yy,I1_zz,I1_xy,I1_xz,I1_yz,l1,lc1,m2,I2_xx,I2_yy,I2_zz,I2_xy,I2_xz,I2_yz,l2,lc2,l,b,r,g", "model parameters"},
+};
+
+static const nhgen_kernel_meta posture_links_meta_ = {
+    "posture_links", "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", 2, posture_links_args_,
+    1, {18, 1}, 18, 23,
+};
+
+const nhgen_kernel_meta *spatial_mm_posture_links_meta(void)
+{
+    return &posture_links_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
+ * posture_base: posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_posture_base(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    const double x_F = _q[0 * _ld];
+    const double y_F = _q[1 * _ld];
+    const double phi = _q[2 * _ld];
+    const double h0 = _p[4 * _ld];
+    const double l = _p[29 * _ld];
+    const double b = _p[30 * _ld];
+    const double r = _p[31 * _ld];
+    /* Intermediate terms (56) */
+    const double _tmp0 = nhgen_cos(phi);
+    const double _tmp2 = nhgen_sin(phi);
+    const double _tmp66 = (1.0/2.0)*b;
+    const double _tmp4 = _tmp66 + 1.0/50.0;
+    const double _tmp67 = _tmp0*l;
+    const double _tmp7 = _tmp67 - x_F;
+    const double _tmp68 = _tmp2*_tmp4;
+    const double _tmp8 = -_tmp68 + _tmp7;
+    const double _tmp69 = (1.0/4.0)*_tmp0;
+    const double _tmp9 = -_tmp69 - _tmp8;
+    const double _tmp70 = _tmp2*l - y_F;
+    const double _tmp12 = (1.0/4.0)*_tmp2 + _tmp70;
+    const double _tmp71 = _tmp0*_tmp4;
+    const double _tmp13 = -_tmp12 - _tmp71;
+    const double _tmp14 = l + 1.0/10.0;
+    const double _tmp17 = _tmp14*_tmp2 - _tmp70;
+    const double _tmp18 = _tmp68 + _tmp7;
+    const double _tmp72 = _tmp2*_tmp66;
+    const double _tmp22 = _tmp7 + _tmp72;
+    const double _tmp74 = _tmp0*r;
+    const double _tmp23 = -_tmp22 + _tmp74;
+    const double _tmp75 = _tmp0*_tmp66;
+    const double _tmp26 = -_tmp70 + _tmp75;
+    const double _tmp76 = _tmp2*r;
+    const double _tmp27 = _tmp26 + _tmp76;
+    const double _tmp28 = sqrt(3);
+    const double _tmp77 = (1.0/2.0)*_tmp74;
+    const double _tmp78 = _tmp28*_tmp77;
+    const double _tmp32 = -_tmp22 + _tmp78;
+    const double _tmp79 = (1.0/2.0)*_tmp76;
+    const double _tmp80 = _tmp28*_tmp79;
+    const double _tmp35 = _tmp26 + _tmp80;
+    const double _tmp38 = -_tmp22 + _tmp77;
+    const double _tmp39 = _tmp26 + _tmp79;
+    const double _tmp81 = (1.0/2.0)*r;
+    const double _tmp42 = _tmp81*(_tmp28 + 2);
+    const double _tmp45 = -_tmp22 - _tmp77;
+    const double _tmp47 = _tmp26 - _tmp79;
+    const double _tmp48 = -_tmp22 - _tmp78;
+    const double _tmp50 = _tmp26 - _tmp80;
+    const double _tmp52 = _tmp81*(2 - _tmp28);
+    const double _tmp53 = -_tmp67 + _tmp72 + x_F;
+    const double _tmp54 = _tmp53 + _tmp74;
+    const double _tmp55 = _tmp70 + _tmp75;
+    const double _tmp56 = -_tmp55 + _tmp76;
+    const double _tmp57 = _tmp53 + _tmp78;
+    const double _tmp58 = -_tmp55 + _tmp80;
+    const double _tmp59 = _tmp53 + _tmp77;
+    const double _tmp60 = -_tmp55 + _tmp79;
+    const double _tmp62 = _tmp53 - _tmp77;
+    const double _tmp63 = -_tmp55 - _tmp79;
+    const double _tmp64 = _tmp53 - _tmp78;
+    const double _tmp65 = -_tmp55 - _tmp80;
+    const double _tmp85 = _tmp0*_tmp14;
+    const double _tmp86 = (3.0/2.0)*r;
+    const double _tmp87 = 2*r;
+    /* Outputs */
+    double _blk_out[93] = {0.0};
+    _blk_out[0] = _tmp9;
+    _blk_out[1] = _tmp13;
+    _blk_out[2] = h0;
+    _blk_out[3] = -_tmp8 + _tmp85;
+    _blk_out[4] = _tmp17 - _tmp71;
+    _blk_out[5] = h0;
+    _blk_out[6] = -_tmp18 + _tmp85;
+    _blk_out[7] = _tmp17 + _tmp71;
+    _blk_out[8] = h0;
+    _blk_out[9] = -_tmp18 - _tmp69;
+    _blk_out[10] = -_tmp12 + _tmp71;
+    _blk_out[11] = h0;
+    _blk_out[12] = _tmp9;
+    _blk_out[13] = _tmp13;
+    _blk_out[14] = h0;
+    _blk_out[15] = _tmp23;
+    _blk_out[16] = _tmp27;
+    _blk_out[17] = r;
+    _blk_out[18] = _tmp32;
+    _blk_out[19] = _tmp35;
+    _blk_out[20] = _tmp86;
+    _blk_out[21] = _tmp38;
+    _blk_out[22] = _tmp39;
+    _blk_out[23] = _tmp42;
+    _blk_out[24] = -_tmp22;
+    _blk_out[25] = _tmp26;
+    _blk_out[26] = _tmp87;
+    _blk_out[27] = _tmp45;
+    _blk_out[28] = _tmp47;
+    _blk_out[29] = _tmp42;
+    _blk_out[30] = _tmp48;
+    _blk_out[31] = _tmp50;
+    _blk_out[32] = _tmp86;
+    _blk_out[33] = -_tmp22 - _tmp74;
+    _blk_out[34] = _tmp26 - _tmp76;
+    _blk_out[35] = r;
+    _blk_out[36] = _tmp48;
+    _blk_out[37] = _tmp50;
+    _blk_out[38] = _tmp81;
+    _blk_out[39] = _tmp45;
+    _blk_out[40] = _tmp47;
+    _blk_out[41] = _tmp52;
+    _blk_out[42] = -_tmp22;
+    _blk_out[43] = _tmp26;
+    _blk_out[45] = _tmp38;
+    _blk_out[46] = _tmp39;
+    _blk_out[47] = _tmp52;
+    _blk_out[48] = _tmp32;
+    _blk_out[49] = _tmp35;
+    _blk_out[50] = _tmp81;
+    _blk_out[51] = _tmp23;
+    _blk_out[52] = _tmp27;
+    _blk_out[53] = r;
+    _blk_out[54] = _tmp54;
+    _blk_out[55] = _tmp56;
+    _blk_out[56] = r;
+    _blk_out[57] = _tmp57;
+    _blk_out[58] = _tmp58;
+    _blk_out[59] = _tmp86;
+    _blk_out[60] = _tmp59;
+    _blk_out[61] = _tmp60;
+    _blk_out[62] = _tmp42;
+    _blk_out[63] = _tmp53;
+    _blk_out[64] = -_tmp55;
+    _blk_out[65] = _tmp87;
+    _blk_out[66] = _tmp62;
+    _blk_out[67] = _tmp63;
+    _blk_out[68] = _tmp42;
+    _blk_out[69] = _tmp64;
+    _blk_out[70] = _tmp65;
+    _blk_out[71] = _tmp86;
+    _blk_out[72] = _tmp53 - _tmp74;
+    _blk_out[73] = -_tmp55 - _tmp76;
+    _blk_out[74] = r;
+    _blk_out[75] = _tmp64;
+    _blk_out[76] = _tmp65;
+    _blk_out[77] = _tmp81;
+    _blk_out[78] = _tmp62;
+    _blk_out[79] = _tmp63;
+    _blk_out[80] = _tmp52;
+    _blk_out[81] = _tmp53;
+    _blk_out[82] = -_tmp55;
+    _blk_out[84] = _tmp59;
+    _blk_out[85] = _tmp60;
+    _blk_out[86] = _tmp52;
+    _blk_out[87] = _tmp57;
+    _blk_out[88] = _tmp58;
+    _blk_out[89] = _tmp81;
+    _blk_out[90] = _tmp54;
+    _blk_out[91] = _tmp56;
+    _blk_out[92] = r;
+    /* Total ops: 89 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+    _out[12 * _ld] = _blk_out[12];
+    _out[13 * _ld] = _blk_out[13];
+    _out[14 * _ld] = _blk_out[14];
+    _out[15 * _ld] = _blk_out[15];
+    _out[16 * _ld] = _blk_out[16];
+    _out[17 * _ld] = _blk_out[17];
+    _out[18 * _ld] = _blk_out[18];
+    _out[19 * _ld] = _blk_out[19];
+    _out[20 * _ld] = _blk_out[20];
+    _out[21 * _ld] = _blk_out[21];
+    _out[22 * _ld] = _blk_out[22];
+    _out[23 * _ld] = _blk_out[23];
+    _out[24 * _ld] = _blk_out[24];
+    _out[25 * _ld] = _blk_out[25];
+    _out[26 * _ld] = _blk_out[26];
+    _out[27 * _ld] = _blk_out[27];
+    _out[28 * _ld] = _blk_out[28];
+    _out[29 * _ld] = _blk_out[29];
+    _out[30 * _ld] = _blk_out[30];
+    _out[31 * _ld] = _blk_out[31];
+    _out[32 * _ld] = _blk_out[32];
+    _out[33 * _ld] = _blk_out[33];
+    _out[34 * _ld] = _blk_out[34];
+    _out[35 * _ld] = _blk_out[35];
+    _out[36 * _ld] = _blk_out[36];
+    _out[37 * _ld] = _blk_out[37];
+    _out[38 * _ld] = _blk_out[38];
+    _out[39 * _ld] = _blk_out[39];
+    _out[40 * _ld] = _blk_out[40];
+    _out[41 * _ld] = _blk_out[41];
+    _out[42 * _ld] = _blk_out[42];
+    _out[43 * _ld] = _blk_out[43];
+    _out[44 * _ld] = _blk_out[44];
+    _out[45 * _ld] = _blk_out[45];
+    _out[46 * _ld] = _blk_out[46];
+    _out[47 * _ld] = _blk_out[47];
+    _out[48 * _ld] = _blk_out[48];
+    _out[49 * _ld] = _blk_out[49];
+    _out[50 * _ld] = _blk_out[50];
+    _out[51 * _ld] = _blk_out[51];
+    _out[52 * _ld] = _blk_out[52];
+    _out[53 * _ld] = _blk_out[53];
+    _out[54 * _ld] = _blk_out[54];
+    _out[55 * _ld] = _blk_out[55];
+    _out[56 * _ld] = _blk_out[56];
+    _out[57 * _ld] = _blk_out[57];
+    _out[58 * _ld] = _blk_out[58];
+    _out[59 * _ld] = _blk_out[59];
+    _out[60 * _ld] = _blk_out[60];
+    _out[61 * _ld] = _blk_out[61];
+    _out[62 * _ld] = _blk_out[62];
+    _out[63 * _ld] = _blk_out[63];
+    _out[64 * _ld] = _blk_out[64];
+    _out[65 * _ld] = _blk_out[65];
+    _out[66 * _ld] = _blk_out[66];
+    _out[67 * _ld] = _blk_out[67];
+    _out[68 * _ld] = _blk_out[68];
+    _out[69 * _ld] = _blk_out[69];
+    _out[70 * _ld] = _blk_out[70];
+    _out[71 * _ld] = _blk_out[71];
+    _out[72 * _ld] = _blk_out[72];
+    _out[73 * _ld] = _blk_out[73];
+    _out[74 * _ld] = _blk_out[74];
+    _out[75 * _ld] = _blk_out[75];
+    _out[76 * _ld] = _blk_out[76];
+    _out[77 * _ld] = _blk_out[77];
+    _out[78 * _ld] = _blk_out[78];
+    _out[79 * _ld] = _blk_out[79];
+    _out[80 * _ld] = _blk_out[80];
+    _out[81 * _ld] = _blk_out[81];
+    _out[82 * _ld] = _blk_out[82];
+    _out[83 * _ld] = _blk_out[83];
+    _out[84 * _ld] = _blk_out[84];
+    _out[85 * _ld] = _blk_out[85];
+    _out[86 * _ld] = _blk_out[86];
+    _out[87 * _ld] = _blk_out[87];
+    _out[88 * _ld] = _blk_out[88];
+    _out[89 * _ld] = _blk_out[89];
+    _out[90 * _ld] = _blk_out[90];
+    _out[91 * _ld] = _blk_out[91];
+    _out[92 * _ld] = _blk_out[92];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_posture_base(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_posture_base(q, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_posture_base(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_posture_base(q + l, p + l, out + l, NHGEN_LANES);
+}
+
+void spatial_mm_posture_base(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_posture_base(q, p, out);
+}
+
+void spatial_mm_posture_base_packed(const double *restrict in, double *restrict out)
+{
+    one_posture_base(in + 0, in + 6, out);
+}
+
+void spatial_mm_posture_base_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[6 * NHGEN_LANES];
+    double b_p[33 * NHGEN_LANES];
+    double b_out[93 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 6; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 33; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_posture_base(b_q, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 93; ++j)
+                out[(i0 + l) * 93 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta posture_base_args_[] = {
+    {"q", 6, "x_F,y_F,phi,th1,th2,th3", "generalized coordinates"},
+    {"p", 33, "m0,I0_xx,I0_yy,I0_zz,h0,mt,It_xx,It_yy,It_zz,ht,h,m1,I1_xx,I1_yy,I1_zz,I1_xy,I1_xz,I1_yz,l1,lc1,m2,I2_xx,I2_yy,I2_zz,I2_xy,I2_xz,I2_yz,l2,lc2,l,b,r,g", "model parameters"},
+};
+
+static const nhgen_kernel_meta posture_base_meta_ = {
+    "posture_base", "posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks)", 2, posture_base_args_,
+    1, {93, 1}, 93, 89,
+};
+
+const nhgen_kernel_meta *spatial_mm_posture_base_meta(void)
+{
+    return &posture_base_meta_;
 }
 
 /* ---------------------------------------------------------------------------------------
@@ -7986,6 +8434,8 @@ static const nhgen_kernel_meta *const kernel_table_[SPATIAL_MM_N_KERNELS] = {
     &gravity_meta_,
     &reduced_gravity_meta_,
     &observables_meta_,
+    &posture_links_meta_,
+    &posture_base_meta_,
     &platform_output_meta_,
     &platform_decoupling_meta_,
     &platform_drift_meta_,

@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:333fbc9d146ffd69a60b7e8448c7056ad93edb444bbb8c19787c0bf57c7fc49a
-// content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
+// inputs:   sha256:3369ddb82667b5e23543f736de39febe4edc24214583df3346ba6c886187eac2
+// content:  sha256:bf4a5e37029b8a330eec296d8169313ec08e003e29d1dee30394378d248f15bf
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -37,7 +37,7 @@ extern "C" {
 #define SPATIAL_MM_NTAU 5
 #define SPATIAL_MM_NP 33
 #define SPATIAL_MM_NX (SPATIAL_MM_NQ + SPATIAL_MM_NETA)
-#define SPATIAL_MM_N_KERNELS 36
+#define SPATIAL_MM_N_KERNELS 38
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -168,6 +168,18 @@ void spatial_mm_observables(const double *restrict q, const double *restrict eta
 void spatial_mm_observables_packed(const double *restrict in, double *restrict out);
 void spatial_mm_observables_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *spatial_mm_observables_meta(void);
+
+/* posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks). Args: q[6], p[33]; out[18]. */
+void spatial_mm_posture_links(const double *restrict q, const double *restrict p, double *restrict out);
+void spatial_mm_posture_links_packed(const double *restrict in, double *restrict out);
+void spatial_mm_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *spatial_mm_posture_links_meta(void);
+
+/* posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks). Args: q[6], p[33]; out[93]. */
+void spatial_mm_posture_base(const double *restrict q, const double *restrict p, double *restrict out);
+void spatial_mm_posture_base_packed(const double *restrict in, double *restrict out);
+void spatial_mm_posture_base_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *spatial_mm_posture_base_meta(void);
 
 /* platform map $[\dot x_F, \dot y_F]$ from the wheel rates: outputs and derivatives below r. Args: q[6], eta[5], p[33]; out[4]. */
 void spatial_mm_platform_output(const double *restrict q, const double *restrict eta, const double *restrict p, double *restrict out);

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:333fbc9d146ffd69a60b7e8448c7056ad93edb444bbb8c19787c0bf57c7fc49a
-# content:  sha256:6ad59f06919cea9065137b2983b2101b8dd896be3e8e19f02577094d1e20dc0f
+# inputs:   sha256:3369ddb82667b5e23543f736de39febe4edc24214583df3346ba6c886187eac2
+# content:  sha256:f1a1bf5290398c4ee4bd6ceb68645dc8d6d8ed993e1490fa92cc5eed6552d225
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 
 Source: derive/models/spatial_mm.py (issue 18); the platform of paper 001's DDMM.
@@ -82,6 +82,8 @@ KERNELS = {
     "gravity": {"args": ["q", "p"], "shape": [6], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 12},
     "reduced_gravity": {"args": ["q", "p"], "shape": [5], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 12},
     "observables": {"args": ["q", "eta", "p"], "shape": [23], "meaning": "the model\u0027s observables and points (manifest observables), one flat vector", "entries": ["heading", "wheel_base", "axle_x", "axle_y", "platform_com_x", "platform_com_y", "shoulder_x", "shoulder_y", "elbow_x", "elbow_y", "tip_x", "tip_y", "shoulder_height", "elbow_height", "tip_height", "forward_speed", "yaw_rate", "wheel_radius", "half_track", "wheel_left_x", "wheel_left_y", "wheel_right_x", "wheel_right_y"], "blocks": {"axle": {"offset": 2, "shape": [2]}, "elbow": {"offset": 8, "shape": [2]}, "elbow_height": {"offset": 13, "shape": []}, "forward_speed": {"offset": 15, "shape": []}, "half_track": {"offset": 18, "shape": []}, "heading": {"offset": 0, "shape": []}, "platform_com": {"offset": 4, "shape": [2]}, "shoulder": {"offset": 6, "shape": [2]}, "shoulder_height": {"offset": 12, "shape": []}, "tip": {"offset": 10, "shape": [2]}, "tip_height": {"offset": 14, "shape": []}, "wheel_base": {"offset": 1, "shape": []}, "wheel_left": {"offset": 19, "shape": [2]}, "wheel_radius": {"offset": 17, "shape": []}, "wheel_right": {"offset": 21, "shape": [2]}, "yaw_rate": {"offset": 16, "shape": []}}, "ops": 48},
+    "posture_links": {"args": ["q", "p"], "shape": [18], "meaning": "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", "blocks": {"forearm": {"offset": 12, "shape": [2, 3]}, "turret": {"offset": 0, "shape": [2, 3]}, "upper_arm": {"offset": 6, "shape": [2, 3]}}, "ops": 23},
+    "posture_base": {"args": ["q", "p"], "shape": [93], "meaning": "posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks)", "blocks": {"plate": {"offset": 0, "shape": [5, 3]}, "wheel_left": {"offset": 15, "shape": [13, 3]}, "wheel_right": {"offset": 54, "shape": [13, 3]}}, "ops": 89},
     "platform_output": {"args": ["q", "eta", "p"], "shape": [4], "meaning": "platform map $[\\dot x_F, \\dot y_F]$ from the wheel rates: outputs and derivatives below r", "entries": ["x_F", "y_F", "x_F_dot", "y_F_dot"], "ops": 16},
     "platform_decoupling": {"args": ["q", "eta", "p"], "shape": [2, 2], "meaning": "decoupling matrix Phi (platform)", "ops": 13},
     "platform_drift": {"args": ["q", "eta", "p"], "shape": [2], "meaning": "drift of y^(r) = drift + Phi u (platform)", "ops": 24},
@@ -2685,6 +2687,274 @@ def observables(q, eta, p):
         _OBSERVABLES_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
     _out = _empty((23,))
     _OBSERVABLES_PACK(_out, 0, *_res)
+    return _out
+
+
+def _posture_links_single(_q, _p):
+    """posture_links for one state: arguments lists of floats, a list of floats returned."""
+    x_F, y_F, phi, th1, th2, th3, = _q
+    _, _, _, _, h0, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _tmp0 = phi + th1
+    _tmp1 = math.cos(_tmp0)
+    _tmp2 = l1*math.cos(th2)
+    _tmp3 = _tmp1*_tmp2 + x_F
+    _tmp4 = math.sin(_tmp0)
+    _tmp5 = _tmp2*_tmp4 + y_F
+    _tmp6 = h + l1*math.sin(th2)
+    _tmp7 = th2 + th3
+    _tmp8 = _tmp2 + l2*math.cos(_tmp7)
+    _out_15_0 = _tmp1*_tmp8 + x_F
+    _out_16_0 = _tmp4*_tmp8 + y_F
+    _out_17_0 = _tmp6 + l2*math.sin(_tmp7)
+    return [x_F, y_F, h0, x_F, y_F, h, x_F, y_F, h, _tmp3, _tmp5, _tmp6, _tmp3, _tmp5, _tmp6, _out_15_0, _out_16_0, _out_17_0]
+
+
+def _posture_links_rows(_q, _p):
+    """posture_links over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, th1, th2, th3, = _q
+    _, _, _, _, h0, _, _, _, _, _, h, _, _, _, _, _, _, _, l1, _, _, _, _, _, _, _, _, l2, _, _, _, _, _, = _p
+    _tmp0 = phi + th1
+    _tmp1 = np.cos(_tmp0)
+    _tmp2 = l1*np.cos(th2)
+    _tmp3 = _tmp1*_tmp2 + x_F
+    _tmp4 = np.sin(_tmp0)
+    _tmp5 = _tmp2*_tmp4 + y_F
+    _tmp6 = h + l1*np.sin(th2)
+    _tmp7 = th2 + th3
+    _tmp8 = _tmp2 + l2*np.cos(_tmp7)
+    _out_15_0 = _tmp1*_tmp8 + x_F
+    _out_16_0 = _tmp4*_tmp8 + y_F
+    _out_17_0 = _tmp6 + l2*np.sin(_tmp7)
+    return [x_F, y_F, h0, x_F, y_F, h, x_F, y_F, h, _tmp3, _tmp5, _tmp6, _tmp3, _tmp5, _tmp6, _out_15_0, _out_16_0, _out_17_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_POSTURE_LINKS_PACK = struct.Struct("18d").pack_into
+
+
+def posture_links(q, p):
+    r"""Posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks).
+
+    Returns shape (..., 18). Operations after CSE: 23.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_posture_links_rows, (_q, _p,), (18,))
+    # one state: plain floats are several times faster than NumPy scalars
+    try:
+        _res = _posture_links_single(_q.tolist(), _p.tolist())
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_posture_links_rows, (_q[None, :], _p[None, :], ), (18,))[0]
+    _out = _empty((18,))
+    _POSTURE_LINKS_PACK(_out, 0, *_res)
+    return _out
+
+
+def _posture_base_constants(_p):
+    """The terms of posture_base that read the parameters alone."""
+    _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp66 = (1/2)*b
+    _tmp4 = _tmp66 + 1/50
+    _tmp14 = l + 1/10
+    _tmp28 = math.sqrt(3.0)
+    _tmp81 = (1/2)*r
+    _tmp42 = _tmp81*(_tmp28 + 2.0)
+    _tmp52 = _tmp81*(2.0 - _tmp28)
+    _tmp86 = (3/2)*r
+    _tmp87 = 2.0*r
+    return (_tmp66, _tmp4, _tmp14, _tmp28, _tmp81, _tmp42, _tmp52, _tmp86, _tmp87,)
+
+
+#: (p, _posture_base_constants(p), p's bytes or None) of the latest parameter vector.
+_POSTURE_BASE_CONSTANTS = [(None, (), None)]
+
+
+def _posture_base_single(_q, _p):
+    """posture_base for one state: arguments lists of floats, a list of floats returned."""
+    x_F, y_F, phi, _, _, _, = _q
+    _, _, _, _, h0, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, _, r, _, = _p
+    _c = _POSTURE_BASE_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POSTURE_BASE_CONSTANTS[0] = (_p[:], _posture_base_constants(_p), None)
+    _tmp66, _tmp4, _tmp14, _tmp28, _tmp81, _tmp42, _tmp52, _tmp86, _tmp87, = _c[1]
+    _tmp0 = math.cos(phi)
+    _tmp2 = math.sin(phi)
+    _tmp67 = _tmp0*l
+    _tmp7 = _tmp67 - x_F
+    _tmp68 = _tmp2*_tmp4
+    _tmp8 = _tmp7 - _tmp68
+    _tmp69 = (1/4)*_tmp0
+    _tmp9 = -_tmp69 - _tmp8
+    _tmp70 = _tmp2*l - y_F
+    _tmp12 = (1/4)*_tmp2 + _tmp70
+    _tmp71 = _tmp0*_tmp4
+    _tmp13 = -_tmp12 - _tmp71
+    _tmp17 = _tmp14*_tmp2 - _tmp70
+    _tmp18 = _tmp68 + _tmp7
+    _tmp72 = _tmp2*_tmp66
+    _tmp22 = _tmp7 + _tmp72
+    _tmp74 = _tmp0*r
+    _tmp23 = _tmp74 - _tmp22
+    _tmp75 = _tmp0*_tmp66
+    _tmp26 = _tmp75 - _tmp70
+    _tmp76 = _tmp2*r
+    _tmp27 = _tmp26 + _tmp76
+    _tmp77 = (1/2)*_tmp74
+    _tmp78 = _tmp28*_tmp77
+    _tmp32 = _tmp78 - _tmp22
+    _tmp79 = (1/2)*_tmp76
+    _tmp80 = _tmp28*_tmp79
+    _tmp35 = _tmp26 + _tmp80
+    _tmp38 = _tmp77 - _tmp22
+    _tmp39 = _tmp26 + _tmp79
+    _tmp45 = -_tmp22 - _tmp77
+    _tmp47 = _tmp26 - _tmp79
+    _tmp48 = -_tmp22 - _tmp78
+    _tmp50 = _tmp26 - _tmp80
+    _tmp53 = _tmp72 - _tmp67 + x_F
+    _tmp54 = _tmp53 + _tmp74
+    _tmp55 = _tmp70 + _tmp75
+    _tmp56 = _tmp76 - _tmp55
+    _tmp57 = _tmp53 + _tmp78
+    _tmp58 = _tmp80 - _tmp55
+    _tmp59 = _tmp53 + _tmp77
+    _tmp60 = _tmp79 - _tmp55
+    _tmp62 = _tmp53 - _tmp77
+    _tmp63 = -_tmp55 - _tmp79
+    _tmp64 = _tmp53 - _tmp78
+    _tmp65 = -_tmp55 - _tmp80
+    _tmp85 = _tmp0*_tmp14
+    _out_3_0 = _tmp85 - _tmp8
+    _out_4_0 = _tmp17 - _tmp71
+    _out_6_0 = _tmp85 - _tmp18
+    _out_7_0 = _tmp17 + _tmp71
+    _out_9_0 = -_tmp18 - _tmp69
+    _out_10_0 = _tmp71 - _tmp12
+    _out_24_0 = -_tmp22
+    _out_33_0 = -_tmp22 - _tmp74
+    _out_34_0 = _tmp26 - _tmp76
+    _out_42_0 = -_tmp22
+    _out_64_0 = -_tmp55
+    _out_72_0 = _tmp53 - _tmp74
+    _out_73_0 = -_tmp55 - _tmp76
+    _out_82_0 = -_tmp55
+    return [_tmp9, _tmp13, h0, _out_3_0, _out_4_0, h0, _out_6_0, _out_7_0, h0, _out_9_0, _out_10_0, h0, _tmp9, _tmp13, h0, _tmp23, _tmp27, r, _tmp32, _tmp35, _tmp86, _tmp38, _tmp39, _tmp42, _out_24_0, _tmp26, _tmp87, _tmp45, _tmp47, _tmp42, _tmp48, _tmp50, _tmp86, _out_33_0, _out_34_0, r, _tmp48, _tmp50, _tmp81, _tmp45, _tmp47, _tmp52, _out_42_0, _tmp26, 0, _tmp38, _tmp39, _tmp52, _tmp32, _tmp35, _tmp81, _tmp23, _tmp27, r, _tmp54, _tmp56, r, _tmp57, _tmp58, _tmp86, _tmp59, _tmp60, _tmp42, _tmp53, _out_64_0, _tmp87, _tmp62, _tmp63, _tmp42, _tmp64, _tmp65, _tmp86, _out_72_0, _out_73_0, r, _tmp64, _tmp65, _tmp81, _tmp62, _tmp63, _tmp52, _tmp53, _out_82_0, 0, _tmp59, _tmp60, _tmp52, _tmp57, _tmp58, _tmp81, _tmp54, _tmp56, r]
+
+
+def _posture_base_rows(_q, _p):
+    """posture_base over states: each argument a list of one array (or scalar) per entry."""
+    x_F, y_F, phi, _, _, _, = _q
+    _, _, _, _, h0, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, _, l, b, r, _, = _p
+    _tmp0 = np.cos(phi)
+    _tmp2 = np.sin(phi)
+    _tmp66 = (1/2)*b
+    _tmp4 = _tmp66 + 1/50
+    _tmp67 = _tmp0*l
+    _tmp7 = _tmp67 - x_F
+    _tmp68 = _tmp2*_tmp4
+    _tmp8 = _tmp7 - _tmp68
+    _tmp69 = (1/4)*_tmp0
+    _tmp9 = -_tmp69 - _tmp8
+    _tmp70 = _tmp2*l - y_F
+    _tmp12 = (1/4)*_tmp2 + _tmp70
+    _tmp71 = _tmp0*_tmp4
+    _tmp13 = -_tmp12 - _tmp71
+    _tmp14 = l + 1/10
+    _tmp17 = _tmp14*_tmp2 - _tmp70
+    _tmp18 = _tmp68 + _tmp7
+    _tmp72 = _tmp2*_tmp66
+    _tmp22 = _tmp7 + _tmp72
+    _tmp74 = _tmp0*r
+    _tmp23 = _tmp74 - _tmp22
+    _tmp75 = _tmp0*_tmp66
+    _tmp26 = _tmp75 - _tmp70
+    _tmp76 = _tmp2*r
+    _tmp27 = _tmp26 + _tmp76
+    _tmp28 = np.sqrt(3)
+    _tmp77 = (1/2)*_tmp74
+    _tmp78 = _tmp28*_tmp77
+    _tmp32 = _tmp78 - _tmp22
+    _tmp79 = (1/2)*_tmp76
+    _tmp80 = _tmp28*_tmp79
+    _tmp35 = _tmp26 + _tmp80
+    _tmp38 = _tmp77 - _tmp22
+    _tmp39 = _tmp26 + _tmp79
+    _tmp81 = (1/2)*r
+    _tmp42 = _tmp81*(_tmp28 + 2)
+    _tmp45 = -_tmp22 - _tmp77
+    _tmp47 = _tmp26 - _tmp79
+    _tmp48 = -_tmp22 - _tmp78
+    _tmp50 = _tmp26 - _tmp80
+    _tmp52 = _tmp81*(2 - _tmp28)
+    _tmp53 = _tmp72 - _tmp67 + x_F
+    _tmp54 = _tmp53 + _tmp74
+    _tmp55 = _tmp70 + _tmp75
+    _tmp56 = _tmp76 - _tmp55
+    _tmp57 = _tmp53 + _tmp78
+    _tmp58 = _tmp80 - _tmp55
+    _tmp59 = _tmp53 + _tmp77
+    _tmp60 = _tmp79 - _tmp55
+    _tmp62 = _tmp53 - _tmp77
+    _tmp63 = -_tmp55 - _tmp79
+    _tmp64 = _tmp53 - _tmp78
+    _tmp65 = -_tmp55 - _tmp80
+    _tmp85 = _tmp0*_tmp14
+    _tmp86 = (3/2)*r
+    _tmp87 = 2*r
+    _out_3_0 = _tmp85 - _tmp8
+    _out_4_0 = _tmp17 - _tmp71
+    _out_6_0 = _tmp85 - _tmp18
+    _out_7_0 = _tmp17 + _tmp71
+    _out_9_0 = -_tmp18 - _tmp69
+    _out_10_0 = _tmp71 - _tmp12
+    _out_24_0 = -_tmp22
+    _out_33_0 = -_tmp22 - _tmp74
+    _out_34_0 = _tmp26 - _tmp76
+    _out_42_0 = -_tmp22
+    _out_64_0 = -_tmp55
+    _out_72_0 = _tmp53 - _tmp74
+    _out_73_0 = -_tmp55 - _tmp76
+    _out_82_0 = -_tmp55
+    return [_tmp9, _tmp13, h0, _out_3_0, _out_4_0, h0, _out_6_0, _out_7_0, h0, _out_9_0, _out_10_0, h0, _tmp9, _tmp13, h0, _tmp23, _tmp27, r, _tmp32, _tmp35, _tmp86, _tmp38, _tmp39, _tmp42, _out_24_0, _tmp26, _tmp87, _tmp45, _tmp47, _tmp42, _tmp48, _tmp50, _tmp86, _out_33_0, _out_34_0, r, _tmp48, _tmp50, _tmp81, _tmp45, _tmp47, _tmp52, _out_42_0, _tmp26, 0, _tmp38, _tmp39, _tmp52, _tmp32, _tmp35, _tmp81, _tmp23, _tmp27, r, _tmp54, _tmp56, r, _tmp57, _tmp58, _tmp86, _tmp59, _tmp60, _tmp42, _tmp53, _out_64_0, _tmp87, _tmp62, _tmp63, _tmp42, _tmp64, _tmp65, _tmp86, _out_72_0, _out_73_0, r, _tmp64, _tmp65, _tmp81, _tmp62, _tmp63, _tmp52, _tmp53, _out_82_0, 0, _tmp59, _tmp60, _tmp52, _tmp57, _tmp58, _tmp81, _tmp54, _tmp56, r]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_POSTURE_BASE_PACK = struct.Struct("93d").pack_into
+
+
+def posture_base(q, p):
+    r"""Posture figure: closed outlines of the base and its wheels, world points (x, y, z) per line (manifest blocks).
+
+    Returns shape (..., 93). Operations after CSE: 89.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_posture_base_rows, (_q, _p,), (93,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POSTURE_BASE_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _posture_base_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_posture_base_rows, (_q[None, :], _p[None, :], ), (93,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _POSTURE_BASE_CONSTANTS[0]
+        _POSTURE_BASE_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((93,))
+    _POSTURE_BASE_PACK(_out, 0, *_res)
     return _out
 
 
