@@ -56,6 +56,7 @@ EXPERIMENTS: dict[str, str] = {
     "crack_sealing_plan": "runtime.experiments.crack_sealing_plan",
     "crack_sealing_control": "runtime.experiments.crack_sealing_control",
     "task_line_control": "runtime.experiments.task_line_control",
+    "crack_sealing_task": "runtime.experiments.crack_sealing_task",
 }
 
 ROOT = Path(__file__).resolve().parent.parent
