@@ -11,7 +11,6 @@ of the file's radius about the wheel origins, and posture.png is written by a ti
 
 from __future__ import annotations
 
-import io
 import json
 import math
 from pathlib import Path
@@ -22,40 +21,21 @@ import pytest
 pin = pytest.importorskip("pinocchio")
 yourdfpy = pytest.importorskip("yourdfpy")
 
+from pin_fk import CASES, Kinematics, parsed  # noqa: E402
+
 from runtime import kernels, layout, posture, sim  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _urdf(model: str) -> str:
-    """The URDF text the model was imported from (its model file's, assembled for mobile_ur5)."""
-    if model == "mobile_ur5":
-        from derive.models.mobile_ur5 import URDF
-
-        return URDF
-    from derive.urdf import packaged
-
-    return packaged("ur_description/urdf/ur5_robot.urdf").read_text()
-
-
-CASES = {"ur5": (False, 0.0, ()), "mobile_ur5": (True, 0.1, ("caster_swivel_joint",
-                                                              "caster_wheel_joint"))}
-
-
 @pytest.mark.parametrize("model", sorted(CASES))
 def test_every_link_segment_ends_at_the_forward_kinematics(model):
-    floor, height, dropped = CASES[model]
-    text = _urdf(model)
+    _, _, dropped = CASES[model]
     K = kernels.load(model)
     p = np.array(K.DEFAULTS)
     names = layout.state(K).q_names
-    pm = pin.buildModelFromXML(text, pin.JointModelPlanar()) if floor else \
-        pin.buildModelFromXML(text)
-    if floor:  # the base frame at the height its wheels (radius 0.1 m, on the axle) set
-        pm.jointPlacements[1] = pin.SE3(np.eye(3), np.array([0.0, 0.0, height]))
-    data = pm.createData()
-    robot = yourdfpy.URDF.load(io.BytesIO(text.encode()), load_meshes=False,
-                               build_scene_graph=False)
+    fk = Kinematics(model, names)
+    robot = parsed(model)
     joints = {j.name: j for j in robot.robot.joints if j.name not in dropped
               and not any(j.parent == robot.joint_map[d].child for d in dropped)}
     blocks = layout.blocks(K, "posture_links")
@@ -63,29 +43,12 @@ def test_every_link_segment_ends_at_the_forward_kinematics(model):
     rng = np.random.default_rng(29)
     for _ in range(8):
         q = rng.uniform(-math.pi, math.pi, len(names))
-        qp = pin.neutral(pm)
-        if floor:
-            qp[:4] = [q[0], q[1], math.cos(q[2]), math.sin(q[2])]
-        for jid in range(2 if floor else 1, pm.njoints):
-            jn = pm.joints[jid]
-            name = pm.names[jid].removesuffix("_joint")
-            if name not in names:
-                continue
-            v = q[names.index(name)]
-            if jn.nq == 2:
-                qp[jn.idx_q:jn.idx_q + 2] = [math.cos(v), math.sin(v)]
-            else:
-                qp[jn.idx_q] = v
-        pin.framesForwardKinematics(pm, data, qp)
-
-        def at(link: str) -> np.ndarray:
-            return data.oMf[pm.getFrameId(link)].translation
-
+        at = fk(q)
         flat = K.posture_links(q, p)
         for jname, j in joints.items():
             seg = blocks[jname.replace("-", "_")].take(flat)
-            assert np.abs(seg[0] - at(j.parent)).max() < 1e-10, (jname, "start")
-            assert np.abs(seg[1] - at(j.child)).max() < 1e-10, (jname, "end")
+            assert np.abs(seg[0] - at[j.parent]).max() < 1e-10, (jname, "start")
+            assert np.abs(seg[1] - at[j.child]).max() < 1e-10, (jname, "end")
         ends = {j.child for j in joints.values()}
         kept = {ln.name for ln in robot.robot.links} - {robot.joint_map[d].child
                                                          for d in dropped}
