@@ -4,7 +4,9 @@ A scenario is a TOML file under ``scenarios/`` whose top-level ``kind`` names th
 (``path_following``, ``crack_sealing_plan``, ``crack_sealing_control``); the experiment module
 ``runtime/experiments/<module>.py`` validates the rest, simulates and writes
 ``out/<scenario>/`` (``trajectory.csv``, ``summary.json``, PNG figures; a GIF with
-``--animate``). ``python -m runtime.sim --list`` prints one line per scenario.
+``--animate``). ``python -m runtime.sim --list`` prints one line per scenario. A top-level
+``packages = "DIR"`` takes the scenario's models from a folder ``python -m derive --out DIR``
+wrote (relative to the scenario file; :func:`runtime.kernels.scenario_packages`).
 
 Before it starts, a run is estimated (control steps, memory, wall time:
 :mod:`runtime.estimate`); one estimated over an hour is refused unless ``--force`` is given,
