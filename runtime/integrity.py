@@ -186,11 +186,16 @@ def model_file(model_dir: Path) -> Path | None:
 
 def rederive_command(model_dir: Path) -> str:
     """The command that derives this package again: ``make derive`` for the repository's
-    models, ``python -m derive --models DIR --model NAME`` for an external one."""
+    models in its ``generated/``, ``python -m derive --model NAME --out DIR`` for one of them
+    written elsewhere, ``python -m derive --models DIR --model NAME`` for an external one."""
+    model_dir = Path(model_dir)
     external = model_file(model_dir)
-    if external is None:
-        return "`make derive`"
-    return f"`python -m derive --models {external.parent} --model {Path(model_dir).name}`"
+    if external is not None:
+        return f"`python -m derive --models {external.parent} --model {model_dir.name}`"
+    # a package folder other than a `generated` package (this tree's or an installed one)
+    elsewhere = model_dir.parent.name != "generated"
+    return (f"`python -m derive --model {model_dir.name} --out {model_dir.parent}`"
+            if elsewhere else "`make derive`")
 
 
 def stale(model_dir: Path) -> bool:

@@ -116,6 +116,7 @@ def test_a_package_from_other_inputs_warns_that_it_is_stale(packages, tmp_path, 
     kernels.load("wmr", folder=copy)
     err = capsys.readouterr().err
     assert f"{copy / 'wmr'} was derived from other inputs" in err
+    assert f"python -m derive --model wmr --out {copy}" in err  # not `make derive`
 
 
 def test_a_missing_folder_or_model_is_one_clear_error(packages, tmp_path):
