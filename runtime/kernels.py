@@ -126,9 +126,9 @@ def known_models() -> list[str]:
     return sorted(names)
 
 
-#: Models whose package passed :func:`_check_model` in this process (a sweep builds
-#: thousands of setups: one folder scan and one verification per model, not per setup).
-_CHECKED: set[str] = set()
+#: Models whose package passed :func:`_check_model` in this process, with its folder (a
+#: sweep builds thousands of setups: one folder scan and one verification per model).
+_CHECKED: dict[str, Path] = {}
 
 
 def _check_model(model: str, folder: Path | None = None) -> Path:
@@ -147,10 +147,10 @@ def _check_model(model: str, folder: Path | None = None) -> Path:
             known = ", ".join(known_models()) or "none (run `make derive`)"
             raise ScenarioError(f"model = {model!r}: unknown model (known: {known})")
         verify(model)
-        _CHECKED.add(model)
-    d = _model_dir(model)
-    assert d is not None
-    return d
+        d = _model_dir(model)
+        assert d is not None
+        _CHECKED[model] = d
+    return _CHECKED[model]
 
 
 def _shown(model_dir: Path) -> str:
