@@ -26,6 +26,7 @@ import numpy as np  # noqa: E402
 from runtime import layout, posture  # noqa: E402
 from runtime.controllers.task_redundant import sigma_min  # noqa: E402
 from runtime.crack_sealing import figures  # noqa: E402
+from runtime.crack_sealing.run import settle_time  # noqa: E402
 from runtime.crack_sealing.task_scenario import build  # noqa: E402
 from runtime.integrate import Progress, simulate  # noqa: E402
 from runtime.output import RunOutput  # noqa: E402
@@ -33,14 +34,6 @@ from runtime.posture import Path3  # noqa: E402
 from runtime.task_tracking import figures as task_figures  # noqa: E402
 from runtime.task_tracking.control import ComputedTorque, Loop  # noqa: E402
 from runtime.task_tracking.sigma_loop import SigmaLoop  # noqa: E402
-
-
-def settle_time(t: np.ndarray, err: np.ndarray, bound: float) -> float | None:
-    """First time after which ``err`` stays below ``bound`` (None if it never does)."""
-    above = np.nonzero(err >= bound)[0]
-    if above.size == 0:
-        return float(t[0])
-    return None if above[-1] == len(t) - 1 else float(t[above[-1] + 1])
 
 
 def fig_paths(crack: np.ndarray, platform: np.ndarray, tip: np.ndarray, base: np.ndarray,

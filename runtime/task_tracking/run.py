@@ -18,15 +18,15 @@ from typing import Any
 import numpy as np
 
 from runtime import layout, posture
+from runtime.controllers.task_redundant import sigma_min
 from runtime.experiments.crack_sealing_control import settle_time
 from runtime.integrate import Progress, simulate
 from runtime.output import RunOutput
 from runtime.posture import Path3
 from runtime.task_tracking import figures
-from runtime.controllers.task_redundant import sigma_min
 from runtime.task_tracking.control import ComputedTorque, Loop
-from runtime.task_tracking.sigma_loop import SigmaLoop
 from runtime.task_tracking.scenario import build
+from runtime.task_tracking.sigma_loop import SigmaLoop
 
 
 def line_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -72,8 +72,9 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
     sigma = np.array([sigma_min(J) for J in Js])
     cond = np.array([np.linalg.cond(J) for J in Js])
     # a square J: det J; a redundant one: sigma_min(J) (no det) and the null-space posture error
-    det = sigma if redundant else np.array([ctl.det(qi, ei) for qi, ei in zip(q, eta, strict=True)])
-    posture_err = (np.array([su.resolver.posture_error(qi, ei) for qi, ei in zip(q, eta, strict=True)])
+    states = list(zip(q, eta, strict=True))
+    det = sigma if redundant else np.array([ctl.det(qi, ei) for qi, ei in states])
+    posture_err = (np.array([su.resolver.posture_error(qi, ei) for qi, ei in states])
                    if redundant else None)
     tip, tip_d = x[:, su.tip], xd[:, su.tip]
     line = np.array([su.task.x0[su.tip], su.task.x1[su.tip]])

@@ -70,6 +70,7 @@ def test_load_with_folder_imports_that_package_not_the_repositorys(packages):
     q, eta = np.array([0.3, -0.2, 0.4, 0.1]), np.array([0.5, -0.7])
     p = np.array(K.DEFAULTS)
     assert np.array_equal(K.reduced_mass_matrix(q, p), repo.reduced_mass_matrix(q, p))
+    assert np.array_equal(K.reduced_bias(q, eta, p), repo.reduced_bias(q, eta, p))
     assert kernels.manifest("wmr", folder=packages)["model"] == "wmr"
 
 
