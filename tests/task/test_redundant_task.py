@@ -209,3 +209,31 @@ def test_a_posture_key_that_is_no_coordinate_names_the_key(tmp_path):
     doc["redundancy"]["posture"]["knee_deg"] = 3.0
     with pytest.raises(ScenarioError, match=r"redundancy\.posture\.knee_deg: not a coordinate"):
         task_line_control.build(doc, "numpy")
+
+
+@pytest.mark.parametrize("edit, match", [
+    (lambda d: d["task"].update(base=["x_arm_mount", "x_hand"]),
+     r"task\.base: 'x_hand' is not an output of the task family \(its outputs: x_arm_mount"),
+    (lambda d: d["task"].update(tip=["x_tool0", "x_arm_mount"]),
+     r"task\.tip: 'x_arm_mount' is named twice"),
+    (lambda d: d["task"].update(hold={}), r"task\.hold\.z_tool0: missing required key"),
+    (lambda d: d["task"].update(end_base=[0.15, 0.0]), r"task\.end_base = \[0\.15, 0\.0\]: a "
+                                                       r"path y = f\(x\) needs a final x"),
+])
+def test_crack_sealing_bad_input_is_one_clear_error(edit, match):
+    from runtime.experiments import crack_sealing_task
+
+    doc = _doc("urdf/mobile_ur5_crack_sealing")
+    edit(doc)
+    with pytest.raises(ScenarioError, match=match):
+        crack_sealing_task.build(doc, "numpy")
+
+
+def test_the_cli_exits_1_at_the_singular_posture_and_2_on_bad_input(tmp_path):
+    assert sim.main([str(SCEN / "urdf" / "mobile_ur5_out_of_reach.toml"), "--out",
+                     str(tmp_path / "far"), "--quiet"]) == 1
+    bad = tmp_path / "bad.toml"
+    bad.write_text((SCEN / "urdf" / "mobile_ur5_tip_line.toml").read_text()
+                   .replace("[redundancy]", "[redundancy]\nposture_gain = 3.0"))
+    assert sim.main([str(bad), "--out", str(tmp_path / "bad"), "--quiet"]) == 2
+    assert not (tmp_path / "bad").exists()
