@@ -106,6 +106,11 @@ def test_a_tool_axis_adds_its_world_x_and_y_components():
     model = _robot().model(task=TaskDeclaration(tool="tool", axis="z"))
     names = [o.name for o in model.outputs[0].outputs]
     assert names == ["x_tool", "y_tool", "z_tool", "tool_z_x", "tool_z_y"]
+    # the tool's z axis R_z(q1) R_y(q2 + q3) e_z = (sin(q2 + q3) cos q1, sin(q2 + q3) sin q1, .)
+    axis = sp.lambdify(list(model.q), [o.expr for o in model.outputs[0].outputs[3:]], "numpy")
+    for q1, q2, q3 in np.random.default_rng(5).uniform(-3, 3, (5, 3)):
+        assert np.allclose(axis(q1, q2, q3), [math.sin(q2 + q3) * math.cos(q1),
+                                              math.sin(q2 + q3) * math.sin(q1)], atol=1e-12)
     with pytest.raises(ModelError, match="5 outputs for 3 inputs: Phi is not square"):
         outputs.analyse_family(model, model.outputs[0], sp.eye(3))
 
