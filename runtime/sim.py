@@ -4,7 +4,9 @@ A scenario is a TOML file under ``scenarios/`` whose top-level ``kind`` names th
 (``path_following``, ``crack_sealing_plan``, ``crack_sealing_control``); the experiment module
 ``runtime/experiments/<module>.py`` validates the rest, simulates and writes
 ``out/<scenario>/`` (``trajectory.csv``, ``summary.json``, PNG figures; a GIF with
-``--animate``). ``python -m runtime.sim --list`` prints one line per scenario.
+``--animate``). ``python -m runtime.sim --list`` prints one line per scenario. A top-level
+``packages = "DIR"`` takes the scenario's models from a folder ``python -m derive --out DIR``
+wrote (relative to the scenario file; :func:`runtime.kernels.scenario_packages`).
 
 Before it starts, a run is estimated (control steps, memory, wall time:
 :mod:`runtime.estimate`); one estimated over an hour is refused unless ``--force`` is given,
@@ -43,6 +45,7 @@ from typing import Any
 import numpy as np
 
 from runtime import estimate as cost
+from runtime import kernels as kernel_packages
 from runtime.config import ScenarioError, load_scenario
 from runtime.output import check_run_destination, claim
 
@@ -55,6 +58,7 @@ EXPERIMENTS: dict[str, str] = {
     "crack_sealing_plan": "runtime.experiments.crack_sealing_plan",
     "crack_sealing_control": "runtime.experiments.crack_sealing_control",
     "task_line_control": "runtime.experiments.task_line_control",
+    "crack_sealing_task": "runtime.experiments.crack_sealing_task",
 }
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -121,6 +125,7 @@ def run_scenario(path: str | Path, out_dir: str | Path | None = None, backend: s
         long (without ``force``); nothing is written then.
     """
     scenario = load_scenario(path)
+    kernel_packages.scenario_packages(scenario, path)  # `packages = "DIR"`: --out DIR's models
     if "kind" not in scenario:
         raise ScenarioError("kind: missing required key (the experiment to run, one of "
                             + ", ".join(EXPERIMENTS) + ")")

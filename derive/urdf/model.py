@@ -33,6 +33,7 @@ import sympy as sp
 
 from derive.emit.texmath import symbol_tex
 from derive.errors import ModelError
+from derive.mechanics.task import TaskDeclaration, task_family
 from derive.spec import (
     Body,
     KinematicTree,
@@ -46,6 +47,7 @@ from derive.spec import (
     rate,
     rot_z,
 )
+from derive.urdf.posture import drawing
 from derive.urdf.read import Values, code, error, identifier, read, subscripted
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
 
@@ -134,9 +136,13 @@ class UrdfRobot:
         return KinematicTree(self.base, self.tree.root, tuple(bodies), tuple(joints),
                              height=root)
 
-    def model(self, **fields) -> Model:
-        """The Model; ``fields`` sets or overrides any other Model field (title, outputs,
+    def model(self, task: TaskDeclaration | None = None, **fields) -> Model:
+        """The Model; ``task`` adds the task family its links declare (derive/mechanics/
+        task.py); ``fields`` sets or overrides any other Model field (title, outputs,
         observables, configurations, summary, ...)."""
+        if task is not None:
+            fields["outputs"] = (*fields.get("outputs", ()), task_family(
+                self.name, task, self.point, self.rotation, self.base == "floor"))
         kinematic = self.kinematic_tree()
         expressions = self.uses_expressions()
         bodies = []
@@ -179,6 +185,7 @@ class UrdfRobot:
             null_space=self.null_space,
             frame_angle=self.coordinates[2].symbol if self.base == "floor" else None,
             wheels=self.wheels,
+            drawing=drawing(self),
             gravity=(0, 0, -sp.Symbol("g", real=True)),
             tree=kinematic,
             configurations={"zero": tuple(0.0 for _ in self.coordinates)},
