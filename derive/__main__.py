@@ -173,7 +173,7 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
     errors: list[str] = []
     for name, result, exc in build_all(names, out, force, folder):
         if isinstance(exc, ModelError):
-            errors.append(f"error: {exc}")
+            errors += [f"error: {line}" for line in exc.lines]  # one per problem
         elif exc is not None:  # an engine bug: one line, not a traceback
             errors.append(f"error: model '{name}': derivation failed: "
                           f"{type(exc).__name__}: {exc}")

@@ -147,12 +147,20 @@ def _check_names(model: Model) -> None:
 
 
 def _check_identifier(model: Model, what: str, name: str) -> None:
+    problem = name_problem(name)
+    if problem:
+        raise ModelError(model.name, what, problem)
+
+
+def name_problem(name: str) -> str | None:
+    """Why ``name`` cannot name a symbol of the kernels, or None."""
     if not IDENTIFIER.match(name):
-        raise ModelError(model.name, what, "not a valid name: use letters, digits and '_', "
-                         "starting with a letter (names starting with '_' are the kernels' own)")
+        return ("not a valid name: use letters, digits and '_', starting with a letter "
+                "(names starting with '_' are the kernels' own)")
     if keyword.iskeyword(name) or name in C_KEYWORDS or name in CALLED:
-        raise ModelError(model.name, what, "the name is a Python/C keyword or a function the "
-                         "generated kernels call; rename it (e.g. append '_')")
+        return ("the name is a Python/C keyword or a function the generated kernels call; "
+                "rename it (e.g. append '_')")
+    return None
 
 
 def _check_inputs(model: Model) -> None:

@@ -32,10 +32,19 @@ from pathlib import Path
 import sympy as sp
 
 from derive.emit.texmath import symbol_tex
-from derive.errors import ModelError
+from derive.errors import ModelError, Problems
 from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
-from derive.urdf.read import Values, code, error, identifier, read, subscripted
-from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
+from derive.urdf.read import Values, code, exact_number, identifier, read, subscripted
+from derive.urdf.tree import (
+    Frame,
+    Tree,
+    build,
+    check_names,
+    coordinate_names,
+    joint_motion,
+    options,
+)
+from runtime import physical
 
 BASES = ("floor", "fixed")
 BASE_COORDINATES = (("x", "m", "base $x$ on the floor"), ("y", "m", "base $y$ on the floor"),
@@ -137,34 +146,49 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                actuated: tuple[str, ...] | None = None, symbolic: tuple[str, ...] = (),
                names: dict[str, str] | None = None, text: str | None = None) -> UrdfRobot:
     """Read a URDF file for nhgen (see :func:`derive.urdf.from_urdf` for the options)."""
-    locked = dict(locked or {})
-    names = dict(names or {})
+    problems = Problems(name)
+    wheels, massless, locked, actuated, symbolic, names = options(
+        name, problems, Path(path).name, wheels=wheels, massless=massless, locked=locked,
+        actuated=actuated, symbolic=symbolic, names=names)
     if base not in BASES:
         raise ModelError(name, "base", f"{base!r} is not one of {', '.join(BASES)}")
     radii = dict(wheels) if isinstance(wheels, dict) else {w: None for w in wheels}
     values = Values(tuple(symbolic))
-    urdf = read(path, name, values, text)
+    urdf = read(path, name, values, text, tuple(massless), problems)
     for option, given in (("wheels", radii), ("massless", massless), ("locked", locked),
                           ("names", names), ("actuated", actuated or ())):
-        check_names(urdf, name, option, given)
-    tree = build(urdf, name, locked, tuple(massless))
+        check_names(urdf, name, option, given, problems)
+    known = set(urdf.joints)
+    radii = {j: r for j, r in radii.items() if j in known}
+    locked = {j: v for j, v in locked.items() if j in known}
+    names = {j: v for j, v in names.items() if j in known}
+    tree = build(urdf, name, locked, tuple(j for j in massless if j in known), problems)
     moving = {j.name for j in tree.joints}
+    mimic = {j.name for j in tree.joints if j.mimic is not None}
     for option, given in (("wheels", radii), ("actuated", actuated or ()), ("names", names)):
         for joint in given:
-            if joint not in moving:
-                why = ("locked" if joint in locked else "a fixed joint"
-                       if urdf.joints[joint].kind == "fixed" else "dropped as massless")
-                raise error(name, urdf.where("joint", joint), f"listed in {option} but {why}; "
-                            "only a moving joint (revolute, continuous, prismatic) can be")
+            if joint in known and (joint not in moving or joint in mimic and option != "names"):
+                why = ("a mimic joint (it has no coordinate of its own: its leader's drives "
+                       "it)" if joint in mimic else "locked" if joint in locked
+                       else "a fixed joint" if urdf.joints[joint].kind == "fixed"
+                       else "dropped as massless")
+                problems.add(urdf.where("joint", joint), f"listed in {option} but {why}; only a "
+                             "moving joint (revolute, continuous, prismatic) can be")
+    radii = {j: r for j, r in radii.items() if j in moving and j not in mimic}
     coordinates: list[Var] = []
     if base == "floor":
         coordinates += [Var(n, u, m) for n, u, m in BASE_COORDINATES]
+    qnames = coordinate_names(tree, names, [v.name for v in coordinates], problems)
     joint_q: dict[str, sp.Symbol] = {}
     for jt in tree.joints:
-        qname = names.get(jt.name) or identifier(jt.name).removesuffix("_joint")
-        unit = "m" if jt.kind == "prismatic" else "rad"
-        coordinates.append(Var(qname, unit, f"joint {code(jt.name)} ({jt.kind})"))
-        joint_q[jt.name] = sp.Symbol(qname, real=True)
+        if jt.mimic is None:
+            unit = "m" if jt.kind == "prismatic" else "rad"
+            coordinates.append(Var(qnames[jt.name], unit, f"joint {code(jt.name)} ({jt.kind})"))
+            joint_q[jt.name] = sp.Symbol(qnames[jt.name], real=True)
+    # A mimic joint's value: multiplier * its leader's coordinate + offset (no coordinate).
+    joint_value = {jt.name: exact_number(jt.mimic[1]) * joint_q[jt.mimic[0]]
+                   + exact_number(jt.mimic[2]) if jt.mimic else joint_q[jt.name]
+                   for jt in tree.joints}
 
     # Wheels: spin joints on the base, axis horizontal; they set the base's height.
     wheel_specs = []
@@ -173,32 +197,50 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         jt = next(j for j in tree.joints if j.name == joint)
         where = urdf.where("joint", joint)
         if base != "floor":
-            raise error(name, where, "a wheel needs base='floor' (a fixed base has no "
-                        "wheels); drop wheels or set base='floor'")
+            problems.add(where, "a wheel needs base='floor' (a fixed base has no wheels); drop "
+                         "wheels or set base='floor'")
+            continue
         if jt.kind not in ("revolute", "continuous"):
-            raise error(name, where, f"a wheel joint must be continuous or revolute, not "
-                        f"{jt.kind}; fix its type or do not list it in wheels")
+            problems.add(where, f"a wheel joint must be continuous or revolute, not "
+                         f"{jt.kind}; fix its type or do not list it in wheels")
+            continue
         if jt.parent != tree.root:
-            raise error(name, where, f"a wheel must turn on the base '{tree.root}', not on "
-                        f"'{jt.parent}'; mount it on the base (a fixed joint is fine)")
+            problems.add(where, f"a wheel must turn on the base '{tree.root}', not on "
+                         f"'{jt.parent}'; mount it on the base (a fixed joint is fine)")
+            continue
         axis = jt.origin.R * jt.axis
         if axis[2] != 0:
-            raise error(name, where, f"spin axis {tuple(float(a) for a in axis)} is not "
-                        "horizontal in the base frame; a wheel rolling on the floor spins "
-                        "about a horizontal axis: fix <axis> or the joint's rpy")
+            problems.add(where, f"spin axis {tuple(float(a) for a in axis)} is not horizontal "
+                         "in the base frame; a wheel rolling on the floor spins about a "
+                         "horizontal axis: fix <axis> or the joint's rpy")
+            continue
         child = urdf.links[urdf.joints[joint].child]
         if isinstance(given, str):  # a parameter name: the radius kept symbolic
             if child.radius is None:
-                raise error(name, where, f"no default for radius '{given}': link "
-                            f"'{child.name}' has no cylinder or sphere geometry; give the "
-                            f"radius in metres, wheels={{'{joint}': 0.1}}")
-            values.symbolic += (given,)
-            radius = values(given, child.radius, "m", "wheel radius", bound="positive")
+                problems.add(where, f"no default for radius '{given}': link '{child.name}' "
+                             "has no cylinder or sphere geometry; give the radius in metres, "
+                             f"wheels={{'{joint}': 0.1}}")
+                continue
+            radius_value = child.radius
         else:
             radius_value = given if given is not None else child.radius
             if radius_value is None:
-                raise error(name, where, f"no wheel radius: link '{child.name}' has no "
-                            f"cylinder or sphere geometry; give it, wheels={{'{joint}': r}}")
+                problems.add(where, f"no wheel radius: link '{child.name}' has no cylinder "
+                             f"or sphere geometry; give it, wheels={{'{joint}': r}}")
+                continue
+        bad = physical.radius_problems(radius_value, "wheel radius")
+        if bad:
+            source = (f"given in wheels={{'{joint}': ...}}" if given is not None
+                      and not isinstance(given, str)
+                      else f"the radius of the geometry of link '{child.name}'")
+            problems.add(where, f"{bad[0]} ({source}); a wheel's radius is the distance from "
+                         "its axle to the floor: give it in metres, "
+                         f"wheels={{'{joint}': 0.1}}")
+            continue
+        if isinstance(given, str):
+            values.symbolic += (given,)
+            radius = values(given, float(radius_value), "m", "wheel radius", bound="positive")
+        else:
             radius = values(f"r_{identifier(joint)}", float(radius_value), "m",
                             f"radius of wheel {code(joint)}", bound="positive",
                             tex=subscripted("r", joint))
@@ -206,11 +248,13 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         if height is None:
             height = z0
         elif sp.simplify(height - z0) != 0:
-            raise error(name, where, f"its centre is {float(jt.origin.p[2]):g} m above the "
-                        f"base frame and its radius {radius}: it would not touch the floor "
-                        "with the other wheels; fix its origin z or radius (symbolic radii: "
-                        "one parameter for all, wheels={'left': 'r', 'right': 'r'})")
+            problems.add(where, f"its centre is {float(jt.origin.p[2]):g} m above the base "
+                         f"frame and its radius {radius}: it would not touch the floor with "
+                         "the other wheels; fix its origin z or radius (symbolic radii: one "
+                         "parameter for all, wheels={'left': 'r', 'right': 'r'})")
+            continue
         wheel_specs.append((jt, axis, radius))
+    problems.check()
 
     # World frames of the bodies.
     x_yaw = coordinates[2].symbol if base == "floor" else None
@@ -226,9 +270,9 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
     chains: dict[str, tuple | None] = {tree.root: (("z", x_yaw),) if base == "floor" else ()}
     for jt in tree.joints:
         world[jt.child] = world[jt.parent].then(jt.origin).then(
-            joint_motion(jt, joint_q[jt.name]))
+            joint_motion(jt, joint_value[jt.name]))
         parent = chains[jt.parent]
-        origin, turn = right_angles(jt.origin.R), axis_factor(jt, joint_q[jt.name])
+        origin, turn = right_angles(jt.origin.R), axis_factor(jt, joint_value[jt.name])
         chains[jt.child] = (None if parent is None or origin is None or turn is None
                             else (*parent, *origin, *turn))
     wheels_out = []
@@ -248,7 +292,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                               "N" if v.unit == "m" else "N m", f"base {what}"))
             rates.append(rate(v.symbol))
     for jt in tree.joints:
-        if actuated is None or jt.name in actuated:
+        if jt.mimic is None and (actuated is None or jt.name in actuated):
             qj = joint_q[jt.name]
             prismatic = jt.kind == "prismatic"
             inputs.append(Var(f"{'f' if prismatic else 'tau'}_{qj.name}",
@@ -259,11 +303,12 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
             sub = _tex(qj.name) if "_" in qj.name else symbol_tex(qj.name)
             tex[inputs[-1].name] = ("f" if prismatic else r"\tau") + "_{" + sub + "}"
             rates.append(rate(qj))
-    unused = [pat for pat in symbolic if pat not in values.used]
-    if unused:
-        raise ModelError(name, "symbolic", f"{unused[0]!r} matches no value of "
-                         f"{urdf.path.name}; names are m_<link>, cx_<link>, Ixx_<link>, "
-                         "x_<joint>, r_<wheel joint>, ... (derive/urdf/read.py, Values)")
+    for pat in symbolic:
+        if pat not in values.used:
+            problems.add("symbolic", f"{pat!r} matches no value of {urdf.path.name}; names are "
+                         "m_<link>, cx_<link>, Ixx_<link>, x_<joint>, r_<wheel joint>, ... "
+                         "(derive/urdf/read.py, Values)")
+    problems.check()
     params = (*values.params.values(), Param("g", 9.81, "m/s^2", "gravity along $-z$"))
     return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, chains,
                      tuple(wheels_out),

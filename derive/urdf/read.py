@@ -18,14 +18,16 @@ from __future__ import annotations
 import fnmatch
 import io
 import re
+import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import sympy as sp
 
-from derive.errors import ModelError
+from derive.errors import ModelError, Problems
 from derive.spec import Param
+from runtime import physical
 
 #: Rotation entries within this of -1, 0 or 1 are read as exactly that: URDF exporters write
 #: pi/2 as 1.5707963267..., whose cosine 5e-12 would otherwise keep every term it touches.
@@ -36,8 +38,10 @@ MOVING = ("revolute", "continuous", "prismatic")
 
 
 def identifier(name: str) -> str:
-    """A URDF name as a symbol name: every character other than a letter, digit or _ -> _."""
-    out = re.sub(r"\W", "_", name)
+    """A URDF name as a symbol name: accents dropped (épaule -> epaule), then every
+    character other than an ASCII letter, digit or _ -> _; n_ before a leading digit."""
+    ascii_name = unicodedata.normalize("NFKD", name).encode("ascii", "ignore").decode()
+    out = re.sub(r"[^A-Za-z0-9_]", "_", ascii_name)
     return out if out[:1].isalpha() else f"n_{out}"
 
 
@@ -130,7 +134,8 @@ class Joint:
     rotation: sp.Matrix  # (3, 3) exact, joint frame -> parent link frame
     offset: sp.Matrix  # (3, 1) joint origin in the parent link frame
     axis: sp.Matrix  # (3, 1) unit axis in the joint frame
-    mimic: str | None = None
+    #: (leader joint, multiplier, offset): q = multiplier * q_leader + offset.
+    mimic: tuple[str, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -154,16 +159,74 @@ def error(model: str, where: str, problem: str) -> ModelError:
     return ModelError(model, where, problem)
 
 
-def read(path: Path | str, model: str, values: Values, text: str | None = None) -> Urdf:
+#: Numeric attributes of a URDF file, by element: (attribute, entries, unit, what it is).
+NUMBERS = {
+    "mass": (("value", 1, "kg", "mass"),),
+    "inertia": tuple((a, 1, "kg m^2", "inertia entry") for a in
+                     ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")),
+    "origin": (("xyz", 3, "m", "position"), ("rpy", 3, "rad", "roll pitch yaw")),
+    "axis": (("xyz", 3, "", "axis"),),
+    "cylinder": (("radius", 1, "m", "radius"), ("length", 1, "m", "length")),
+    "sphere": (("radius", 1, "m", "radius"),),
+    "box": (("size", 3, "m", "size"),),
+    "mimic": (("multiplier", 1, "", "multiplier"), ("offset", 1, "", "offset")),
+    "limit": tuple((a, 1, "", "limit") for a in ("lower", "upper", "effort", "velocity")),
+}
+
+
+def _numbers(element, file: str, problems: Problems) -> None:
+    """Every numeric attribute below ``element`` (a <link> or <joint>) is one or three real
+    finite numbers of physical size (runtime/physical.py, number_problems)."""
+    owner = f"{element.tag} '{element.get('name')}'"
+    for sub in element.iter():
+        for attr, count, unit, what in NUMBERS.get(sub.tag, ()):
+            text = sub.get(attr)
+            if text is None:
+                continue
+            where = f"{file}:{sub.sourceline}: {owner}"
+            fix = (f"give {count} numbers{' in ' + unit if unit else ''}, e.g. "
+                   f"{attr}=\"{' '.join(['0'] * count) if count > 1 else '1.5'}\"")
+            parts = text.split()
+            try:
+                numbers = [float(v) for v in parts]
+            except ValueError:
+                problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: not a number; {fix}")
+                continue
+            if len(numbers) != count:
+                problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: {len(numbers)} numbers, "
+                             f"not {count}; {fix}")
+                continue
+            for v in numbers:
+                bad = physical.number_problems(v, what, unit)
+                if bad:
+                    problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: {bad[0]}; give its "
+                                 "real value in SI units")
+                    break
+
+
+def _xacro(data: bytes, path: Path) -> bool:
+    """A xacro source (macros, ``${...}`` expressions), not its expanded URDF (which may
+    keep the xmlns:xacro declaration)."""
+    return path.suffix == ".xacro" or b"<xacro:" in data or b"${" in data
+
+
+def read(path: Path | str, model: str, values: Values, text: str | None = None,
+         massless: tuple[str, ...] = (), problems: Problems | None = None) -> Urdf:
     """Parse the URDF file ``path`` (or ``text``, shown as ``path``) with yourdfpy.
 
-    Raises ModelError (one line: the file, the line, the link or joint, the fix) for a file
-    that does not parse, a joint of an unknown kind or with a missing link, a floating or
-    planar joint, and an <inertial> without a usable <mass> or <inertia>.
+    Raises ModelError (the file, the line, the link or joint, the fix; one line per problem
+    of the file, all of them) for a file that does not parse (a xacro file: run xacro
+    first), a number that is not one, a joint of an unknown kind or with a missing link, a
+    floating or planar joint, and an <inertial> without a usable <mass> or <inertia> or with
+    values no body has (runtime/physical.py). The links below the ``massless`` joints are
+    not checked (they are left out). ``problems`` collects the problems of the caller's
+    later checks too; without it they are raised here.
     """
     import yourdfpy
     from lxml import etree
 
+    own = problems is None
+    problems = Problems(model) if own else problems
     path = Path(path)
     if text is None:
         if not path.is_file():
@@ -171,14 +234,22 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None) 
         data = path.read_bytes()
     else:
         data = text.encode()
+    xacro = _xacro(data, path)
+    hint = (f"; it is a xacro file: expand it first, `xacro {path.name} > "
+            f"{path.stem.removesuffix('.urdf')}.urdf` (ROS), and import the result"
+            if xacro else "")
     try:
         root = etree.fromstring(data, parser=etree.XMLParser(remove_blank_text=True))
     except etree.XMLSyntaxError as exc:
         raise error(model, f"{path.name}:{exc.lineno}",
-                    f"not well-formed XML ({exc.msg}); fix the file at that line") from None
+                    f"not well-formed XML ({exc.msg}); fix the file at that line{hint}") from None
     if root.tag != "robot":
         raise error(model, f"{path.name}:{root.sourceline}",
-                    f"the root element is <{root.tag}>, not <robot>; this is not a URDF file")
+                    f"the root element is <{root.tag}>, not <robot>; this is not a URDF file"
+                    f"{hint}")
+    if xacro:
+        raise error(model, path.name, "xacro macros (<xacro:...>, ${...}) are not URDF"
+                    + hint)
     lines = {}
     for element in root:
         if element.tag in ("link", "joint"):
@@ -197,6 +268,8 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None) 
                     if tag is None or not tag.get("link"):
                         raise error(model, f"{path.name}:{element.sourceline}: joint '{name}'",
                                     f"no <{part} link=\"...\"/>; name the joint's {part} link")
+            _numbers(element, path.name, problems)
+    problems.check()  # yourdfpy cannot read what is not a number
     try:
         parsed = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False,
                                     load_meshes=False, build_collision_scene_graph=False)
@@ -204,18 +277,65 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None) 
         raise error(model, path.name, f"yourdfpy cannot read it: {type(exc).__name__}: "
                     f"{exc}") from None
     urdf = Urdf(path, parsed.robot.name, {}, {})
+    dropped = _below(parsed.robot, massless)
+    kept = [ln for ln in parsed.robot.links if ln.name not in dropped]
+    moments = [physical.principal_moments(ln.inertial.inertia)[-1] for ln in kept
+               if ln.inertial is not None and ln.inertial.inertia is not None
+               and np.isfinite(np.asarray(ln.inertial.inertia, float)).all()]
+    scale = max(moments, default=0.0)
     for ln in parsed.robot.links:
-        urdf.links[ln.name] = _link(urdf, ln, lines["link", ln.name], model, values)
+        line = lines["link", ln.name]
+        urdf.links[ln.name] = (
+            Link(ln.name, line, None, sp.zeros(3, 1), sp.zeros(3, 3), False)
+            if ln.name in dropped else _link(urdf, ln, line, values, problems, scale))
     for jt in parsed.robot.joints:
-        urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], model, values)
+        urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], values, problems)
+    _unique(urdf, [ln for ln in urdf.links.values() if ln.name not in dropped], "link",
+            problems)
+    if own:
+        problems.check()
     return urdf
+
+
+def _below(robot, joints: tuple[str, ...]) -> set[str]:
+    """The links below the named joints (their children and everything under them)."""
+    children: dict[str, list[str]] = {}
+    for jt in robot.joints:
+        children.setdefault(jt.parent, []).append(jt.child)
+    todo = [jt.child for jt in robot.joints if jt.name in joints]
+    out: set[str] = set()
+    while todo:
+        link = todo.pop()
+        if link not in out:
+            out.add(link)
+            todo += children.get(link, [])
+    return out
+
+
+def _unique(urdf: Urdf, items, kind: str, problems: Problems) -> None:
+    """Two links whose names are one identifier (``l-1``, ``l_1``) would share a body name and
+    parameters in the kernels: both named, refused."""
+    seen: dict[str, Link | Joint] = {}
+    for item in items:
+        key = identifier(item.name)
+        first = seen.setdefault(key, item)
+        if first is not item:
+            problems.add(urdf.where(kind, item.name),
+                         f"its name and that of {kind} '{first.name}' (line {first.line}) are "
+                         f"both '{key}' as a symbol name (every character other than a "
+                         "letter, digit or _ becomes _): they would share one body and its "
+                         "parameters; rename one of them in the file")
 
 
 def _rotation(T: np.ndarray) -> sp.Matrix:
     return sp.Matrix(3, 3, [exact_number(snap(v)) for v in np.asarray(T)[:3, :3].ravel()])
 
 
-def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
+def _link(urdf: Urdf, ln, line: int, values: Values, problems: Problems,
+          scale: float) -> Link:
+    """One link's inertial values; a problem is added to ``problems`` (and the link read as
+    a unit body, so that the later checks go on); ``scale`` is the file's largest principal
+    moment, which the inertia rules' tolerance is relative to."""
     where = f"{urdf.path.name}:{line}: link '{ln.name}'"
     key = identifier(ln.name)
     geometry = bool(ln.visuals or ln.collisions)
@@ -226,29 +346,47 @@ def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
             radius = float(shape.radius)
             break
     zero3 = sp.zeros(3, 1)
+    placeholder = Link(ln.name, line, sp.Integer(1), zero3, sp.eye(3), geometry, radius)
     inertial = ln.inertial
     if inertial is None:
         if geometry:
-            raise error(model, where, "has visual/collision geometry but no <inertial> "
-                        "block; add <inertial> with <mass>, <origin> and <inertia>, or drop "
-                        "the link with massless=(its joint,)")
+            problems.add(where, "has visual/collision geometry but no <inertial> block; add "
+                         "<inertial> with <mass>, <origin> and <inertia>, or drop the link "
+                         "with massless=(its joint,)")
+            return placeholder
         return Link(ln.name, line, None, zero3, sp.zeros(3, 3), False, radius)
     if inertial.mass is None:
-        raise error(model, where, "<inertial> has no <mass>; add <mass value=\"...\"/> (kg)")
+        problems.add(where, "<inertial> has no <mass>; add <mass value=\"...\"/> (kg)")
+        return placeholder
     mass = float(inertial.mass)
     if inertial.inertia is None:
-        raise error(model, where, "<inertial> has no <inertia>; add <inertia ixx=... iyy=... "
-                    "izz=... ixy=... ixz=... iyz=.../> (kg m^2, about the centre of mass)")
+        problems.add(where, "<inertial> has no <inertia>; add <inertia ixx=... iyy=... "
+                     "izz=... ixy=... ixz=... iyz=.../> (kg m^2, about the centre of mass)")
+        return placeholder
     tensor_file = np.asarray(inertial.inertia, dtype=float)
-    if mass < 0 or (mass == 0 and np.any(tensor_file != 0)):
-        raise error(model, where, f"mass {mass:g} kg is not positive; give the link's mass "
-                    "(a massless frame has mass 0 and inertia 0)")
+    bad = physical.mass_problems(mass)
+    if not bad and mass == 0 and np.any(tensor_file != 0):
+        bad = ["mass 0 kg with a non-zero inertia tensor"]
+    if bad:
+        problems.add(where, f"{bad[0]}; give the link's mass in kg (a massless frame has "
+                     "mass 0 and inertia 0)")
+        return placeholder
     if mass == 0:  # a massless frame (e.g. a tool flange): nothing to carry
         return Link(ln.name, line, None, zero3, sp.zeros(3, 3), geometry, radius)
-    eig = np.linalg.eigvalsh(tensor_file)
-    if eig.min() <= 0:
-        raise error(model, where, f"inertia tensor is not positive definite (eigenvalues "
-                    f"{', '.join(f'{e:.4g}' for e in eig)} kg m^2); fix ixx..iyz of <inertia>")
+    bad = physical.inertia_problems(mass, tensor_file, scale=scale)
+    if bad:
+        problems.add(where, f"{bad[0]}; fix ixx..iyz of <inertia> (kg m^2, about the centre "
+                     "of mass, in the axes of <inertial><origin rpy>)")
+        return placeholder
+    if physical.principal_moments(tensor_file)[0] < 0:  # within the tolerance: round-off
+        fixed, change = physical.nearest_psd(tensor_file)
+        problems.warn(where, "inertia tensor indefinite by round-off (principal moments "
+                      f"{', '.join(f'{e:.4g}' for e in physical.principal_moments(tensor_file))}"
+                      f" kg m^2, the smallest within {physical.TOLERANCE:g} x the file's "
+                      f"largest principal moment {scale:.4g} kg m^2); used the nearest "
+                      "positive semi-definite tensor (negative moment set to 0, Frobenius "
+                      f"change {change:.3g} kg m^2)")
+        tensor_file = fixed
     origin = np.eye(4) if inertial.origin is None else np.asarray(inertial.origin)
     m = values(f"m_{key}", mass, "kg", f"mass of link {code(ln.name)}", bound="positive",
                tex=subscripted("m", ln.name))
@@ -273,20 +411,20 @@ def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
     return Link(ln.name, line, m, com, tensor, geometry, radius)
 
 
-def _joint(urdf: Urdf, jt, line: int, model: str, values: Values) -> Joint:
+def _joint(urdf: Urdf, jt, line: int, values: Values, problems: Problems) -> Joint:
     where = f"{urdf.path.name}:{line}: joint '{jt.name}'"
     if jt.type in ("floating", "planar"):
-        raise error(model, where, f"a {jt.type} joint inside the tree; nhgen gives the base "
-                    "its own motion (from_urdf(base='floor' or 'fixed')): remove the joint "
-                    "and let its child be the root, or make it fixed")
-    if jt.type not in JOINT_KINDS:
-        raise error(model, where, f"type {jt.type!r} is not one of {', '.join(JOINT_KINDS)}; "
-                    "fix the joint's type attribute")
+        problems.add(where, f"a {jt.type} joint inside the tree; nhgen gives the base its own "
+                     "motion (from_urdf(base='floor' or 'fixed')): remove the joint and let "
+                     "its child be the root, or make it fixed")
+    elif jt.type not in JOINT_KINDS:
+        problems.add(where, f"type {jt.type!r} is not one of {', '.join(JOINT_KINDS)}; fix "
+                     "the joint's type attribute")
     for part in ("parent", "child"):
         name = getattr(jt, part)
         if name not in urdf.links:
-            raise error(model, where, f"{part} link '{name}' is not a <link> of the file; "
-                        "declare it or fix the name")
+            problems.add(where, f"{part} link '{name}' is not a <link> of the file; declare "
+                         "it or fix the name")
     key = identifier(jt.name)
     origin = np.eye(4) if jt.origin is None else np.asarray(jt.origin)
     offset = sp.Matrix([values(f"{ax}_{key}", origin[i, 3], "m",
@@ -296,9 +434,14 @@ def _joint(urdf: Urdf, jt, line: int, model: str, values: Values) -> Joint:
     axis = sp.Matrix([exact_number(snap(v)) for v in np.asarray(jt.axis, dtype=float)])
     norm2 = sp.nsimplify(axis.dot(axis))
     if jt.type in MOVING and norm2 == 0:
-        raise error(model, where, "axis is the zero vector; give <axis xyz=\"...\"/>")
+        problems.add(where, "axis is the zero vector; give <axis xyz=\"...\"/>")
+        axis, norm2 = sp.Matrix([1, 0, 0]), 1
     if norm2 not in (0, 1):
         axis = axis / sp.sqrt(norm2)
-    mimic = jt.mimic.joint if jt.mimic is not None else None
+    mimic = None
+    if jt.mimic is not None:
+        mimic = (jt.mimic.joint, float(jt.mimic.multiplier if jt.mimic.multiplier is not None
+                                       else 1.0),
+                 float(jt.mimic.offset if jt.mimic.offset is not None else 0.0))
     return Joint(jt.name, line, jt.type, jt.parent, jt.child, _rotation(origin), offset,
                  axis, mimic)

@@ -18,9 +18,10 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from derive.errors import ModelError
+from derive.errors import Problems
 from derive.spec import rot_x, rot_y, rot_z
-from derive.urdf.read import MOVING, Joint, Urdf, error
+from derive.urdf.read import MOVING, Joint, Urdf, identifier
+from runtime import physical
 
 
 @dataclass(frozen=True)
@@ -61,6 +62,9 @@ class BodyJoint:
     origin: Frame
     axis: sp.Matrix
     line: int
+    #: A mimic joint: (leader joint, multiplier, offset), its value q = multiplier * q_leader
+    #: + offset and its rate multiplier * the leader's rate; it has no coordinate of its own.
+    mimic: tuple[str, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -122,32 +126,40 @@ def combine(parts: list[tuple[sp.Expr, sp.Matrix, sp.Matrix, Frame]]) -> tuple:
     return mass, com, inertia.applyfunc(sp.cancel)
 
 
-def build(urdf: Urdf, model: str, locked: dict[str, float], massless: tuple[str, ...]) -> Tree:
+def build(urdf: Urdf, model: str, locked: dict[str, float], massless: tuple[str, ...],
+          problems: Problems | None = None) -> Tree:
     """The tree of rigid bodies of ``urdf``: ``locked`` joints (name -> value, rad or m) and
-    fixed ones welded, ``massless`` joints dropped with their subtrees.
+    fixed ones welded, ``massless`` joints dropped with their subtrees; a mimic joint moves
+    its body by its leader's coordinate (multiplier * q_leader + offset), welded at that
+    value when its leader is locked.
 
-    Raises ModelError for a closed loop, a file with no root or several, a mimic joint, and
-    a moving joint whose whole subtree carries no mass.
+    Adds to ``problems`` (raised here without it) a closed loop, a file with no root or
+    several, a mimic joint whose leader is not a free moving joint, and a moving joint whose
+    whole subtree carries no mass.
     """
+    own = problems is None
+    problems = Problems(model) if own else problems
     children: dict[str, list[Joint]] = {name: [] for name in urdf.links}
     parent_of: dict[str, Joint] = {}
     for jt in urdf.joints.values():
         if jt.child in parent_of:
             first = parent_of[jt.child].name
-            raise error(model, urdf.where("joint", jt.name),
-                        f"link '{jt.child}' is already the child of joint '{first}': a closed "
-                        "loop, which URDF cannot describe; remove one of the two joints (and "
-                        "declare the loop as a configuration constraint)")
+            problems.add(urdf.where("joint", jt.name),
+                         f"link '{jt.child}' is already the child of joint '{first}': a closed "
+                         "loop, which URDF cannot describe; remove one of the two joints (and "
+                         "declare the loop as a configuration constraint)")
+            problems.check()
         parent_of[jt.child] = jt
         children[jt.parent].append(jt)
     roots = [name for name in urdf.links if name not in parent_of]
     if not roots:
-        raise error(model, urdf.path.name, "every link is some joint's child: the joints form "
-                    "a closed loop; remove one joint so that one link is the root")
-    if len(roots) > 1:
-        raise error(model, urdf.where("link", roots[1]),
-                    f"a second root (links '{roots[0]}' and '{roots[1]}' have no parent "
-                    "joint); join them with a joint or remove one")
+        problems.add(urdf.path.name, "every link is some joint's child: the joints form a "
+                     "closed loop; remove one joint so that one link is the root")
+    elif len(roots) > 1:
+        problems.add(urdf.where("link", roots[1]),
+                     f"a second root (links '{roots[0]}' and '{roots[1]}' have no parent "
+                     "joint); join them with a joint or remove one")
+    problems.check()
     reached = set()
 
     def mark(link: str) -> None:
@@ -158,13 +170,13 @@ def build(urdf: Urdf, model: str, locked: dict[str, float], massless: tuple[str,
     mark(roots[0])
     loop = next((name for name in urdf.links if name not in reached), None)
     if loop is not None:
-        raise error(model, urdf.where("link", loop), "lies on a closed loop of joints "
-                    "unreachable from the root; remove one joint of the loop")
-    for jt in urdf.joints.values():
-        if jt.mimic is not None and jt.name not in locked and jt.name not in massless:
-            raise error(model, urdf.where("joint", jt.name),
-                        f"mimics joint '{jt.mimic}': mimic joints are not supported; lock it "
-                        f"(locked={{'{jt.name}': value}}) or remove its <mimic> tag")
+        problems.add(urdf.where("link", loop), "lies on a closed loop of joints unreachable "
+                     "from the root; remove one joint of the loop")
+        problems.check()
+    dropped = {link for jt in urdf.joints.values() if jt.name in massless
+               for link in _subtree(children, jt.child)}
+    locked = dict(locked)
+    mimics = _mimics(urdf, locked, massless, dropped, problems)
 
     bodies: dict[str, list] = {}
     joints: list[BodyJoint] = []
@@ -183,13 +195,13 @@ def build(urdf: Urdf, model: str, locked: dict[str, float], massless: tuple[str,
             if jt.kind in MOVING and jt.name not in locked:
                 bodies[jt.child] = []
                 joints.append(BodyJoint(jt.name, jt.kind, body, jt.child, origin, jt.axis,
-                                        jt.line))
+                                        jt.line, mimics.get(jt.name)))
                 has_mass = visit(jt.child, jt.child, IDENTITY)
                 if not has_mass:
-                    raise error(model, urdf.where("joint", jt.name),
-                                f"moves link '{jt.child}' and nothing below it has mass; "
-                                "give the link an <inertial> block, lock the joint or "
-                                f"declare it massless (massless=('{jt.name}',))")
+                    problems.add(urdf.where("joint", jt.name),
+                                 f"moves link '{jt.child}' and nothing below it has mass; "
+                                 "give the link an <inertial> block, lock the joint or "
+                                 f"declare it massless (massless=('{jt.name}',))")
                 heavy = True
             else:
                 value = sp.nsimplify(locked.get(jt.name, 0))
@@ -203,14 +215,147 @@ def build(urdf: Urdf, model: str, locked: dict[str, float], massless: tuple[str,
         mass, com, inertia = combine(parts)
         links = tuple(link for link, (b, _) in frames.items() if b == name)
         rigid[name] = RigidBody(name, links, mass, com, inertia)
+    if own:
+        problems.check()
     return Tree(urdf, roots[0], rigid, tuple(joints), frames)
 
 
-def check_names(urdf: Urdf, model: str, option: str, names) -> None:
-    """Every name in ``names`` is a joint of the file (else ModelError listing them)."""
+def _subtree(children: dict[str, list[Joint]], link: str) -> list[str]:
+    out = [link]
+    for jt in children[link]:
+        out += _subtree(children, jt.child)
+    return out
+
+
+def _mimics(urdf: Urdf, locked: dict, massless, dropped: set[str],
+            problems: Problems) -> dict[str, tuple[str, float, float]]:
+    """{follower: (leader, multiplier, offset)} of the moving mimic joints that move; a
+    follower of a locked leader is locked at multiplier * value + offset (added to
+    ``locked``). A leader must be a moving joint of the file, kept, and no mimic itself."""
+    out = {}
+    for jt in urdf.joints.values():
+        if (jt.mimic is None or jt.kind not in MOVING or jt.name in locked
+                or jt.child in dropped):
+            continue
+        leader, multiplier, offset = jt.mimic
+        where = urdf.where("joint", jt.name)
+        lead = urdf.joints.get(leader)
+        why = ("is not a joint of the file" if lead is None
+               else "is fixed" if lead.kind not in MOVING
+               else "is dropped as massless" if lead.child in dropped
+               else f"mimics '{lead.mimic[0]}' itself" if lead.mimic is not None
+               and lead.kind in MOVING and lead.name not in locked else None)
+        if why is not None:
+            problems.add(where, f"mimics joint '{leader}', which {why}; a mimic joint "
+                         "follows a moving joint with a coordinate of its own: fix <mimic "
+                         f"joint=...> or lock it (locked={{'{jt.name}': value}})")
+        elif leader in locked:
+            locked[jt.name] = multiplier * float(sp.sympify(locked[leader])) + offset
+        else:
+            out[jt.name] = (leader, multiplier, offset)
+    return out
+
+
+def check_names(urdf: Urdf, model: str, option: str, names,
+                problems: Problems | None = None) -> None:
+    """Every name in ``names`` is a joint of the file (else a problem listing them)."""
+    own = problems is None
+    problems = Problems(model) if own else problems
     for name in names:
         if name not in urdf.joints:
             known = ", ".join(urdf.joints) or "none"
-            raise ModelError(model, f"{urdf.path.name}: {option}",
-                             f"'{name}' is not a joint of the file (its joints: {known}); "
-                             "fix the name")
+            problems.add(f"{urdf.path.name}: {option}",
+                         f"'{name}' is not a joint of the file (its joints: {known}); "
+                         "fix the name")
+    if own:
+        problems.check()
+
+
+def options(model: str, problems: Problems, file: str, **given) -> tuple:
+    """The import options (derive/urdf/__init__.py) in their forms: ``wheels`` a tuple of
+    joint names or a {joint: radius (m) or parameter name} dict; ``massless``, ``actuated``
+    (or None) and ``symbolic`` tuples of names; ``locked`` {joint: a number, rad or m};
+    ``names`` {joint: coordinate name}. A single name where a tuple belongs is read as the
+    one-name tuple and said (wheels='j' would otherwise be the joints 'j', ...)."""
+    out = {}
+    for option in ("wheels", "massless", "actuated", "symbolic"):
+        value = given[option]
+        if value is None and option == "actuated":
+            out[option] = None
+        elif isinstance(value, str):
+            problems.add(f"{file}: {option}", f"{option}={value!r} is one name, not a tuple of "
+                         f"names; write {option}=({value!r},)")
+            out[option] = (value,)
+        elif isinstance(value, dict) and option == "wheels":
+            out[option] = dict(value)
+            for joint, radius in value.items():
+                if not isinstance(radius, str | None) and physical.number_problems(
+                        _number(radius), "radius", "m"):
+                    problems.add(f"{file}: wheels", f"radius {radius!r} of '{joint}' is not a "
+                                 f"number; give metres, wheels={{'{joint}': 0.1}}, or a "
+                                 "parameter name")
+        elif isinstance(value, list | tuple | set | frozenset) and all(
+                isinstance(v, str) for v in value):
+            out[option] = tuple(value)
+        else:
+            problems.add(f"{file}: {option}", f"{value!r} is not a tuple of joint names "
+                         f"(e.g. {option}=('joint_a', 'joint_b'))")
+            out[option] = () if option != "actuated" else None
+    for option, kind in (("locked", "a number (rad, or m for a prismatic joint)"),
+                         ("names", "a coordinate name")):
+        value = given[option] or {}
+        if not isinstance(value, dict):
+            problems.add(f"{file}: {option}", f"{value!r} is not a dict {{joint: {kind}}}")
+            value = {}
+        out[option] = {}
+        for joint, v in value.items():
+            ok = isinstance(v, str) if option == "names" else not physical.number_problems(
+                _number(v), "value", "")
+            if ok:
+                out[option][joint] = v
+            else:
+                example = "'q1'" if option == "names" else "0.0"
+                problems.add(f"{file}: {option}", f"the value {v!r} of joint '{joint}' is not "
+                             f"{kind}; give it, e.g. {option}={{'{joint}': {example}}}")
+    return (out["wheels"], out["massless"], out["locked"], out["actuated"], out["symbolic"],
+            out["names"])
+
+
+def _number(value):
+    """A float of a number (Python or SymPy, e.g. -sp.pi/2), else the value itself."""
+    if isinstance(value, bool | str):
+        return value
+    try:
+        return float(sp.sympify(value))
+    except (TypeError, ValueError, sp.SympifyError):
+        return value
+
+
+def coordinate_names(tree: Tree, names: dict[str, str], taken: list[str],
+                     problems: Problems) -> dict[str, str]:
+    """{joint: coordinate name} of the moving joints that have a coordinate (not mimic ones):
+    ``names`` or the joint's name as a symbol without "_joint". Each is a valid symbol name
+    and unique, else a problem naming the joint (both joints for a clash) and the names= fix;
+    ``taken`` are the base's coordinates (x, y, yaw on the floor)."""
+    from derive.mechanics.checks import name_problem
+
+    owner = {t: f"the base's coordinate '{t}'" for t in taken}
+    owner["g"] = "the gravity parameter 'g'"
+    out = {}
+    urdf = tree.urdf
+    for jt in tree.joints:
+        if jt.mimic is not None:
+            continue
+        qname = names.get(jt.name) or identifier(jt.name).removesuffix("_joint")
+        where = urdf.where("joint", jt.name)
+        fix = f"names={{'{jt.name}': '{identifier(qname) + '_q'}'}}"
+        problem = name_problem(qname)
+        if problem:
+            problems.add(where, f"its coordinate name '{qname}': {problem.split(':')[0]}; "
+                         f"give it another with {fix}")
+        elif qname in owner:
+            problems.add(where, f"its coordinate name '{qname}' is also {owner[qname]}; give "
+                         f"one of them another with {fix}")
+        out[jt.name] = qname
+        owner.setdefault(qname, f"the coordinate of joint '{jt.name}' (line {jt.line})")
+    return out

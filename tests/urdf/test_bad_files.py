@@ -30,18 +30,59 @@ def line_of(text: str, needle: str) -> int:
     return text[:text.index(needle)].count("\n") + 1
 
 
+def arm(*joints: tuple[str, str, str]) -> str:
+    """URDF text of links on arm_mount: (joint name, joint type, link name) each, 1 kg."""
+    parts = []
+    for joint, kind, link in joints:
+        parts.append(f"""  <joint name="{joint}" type="{kind}">
+    <parent link="arm_mount"/><child link="{link}"/><axis xyz="0 0 1"/>
+  </joint>
+  <link name="{link}"><inertial><origin xyz="0.1 0 0"/><mass value="1"/>
+    <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>""")
+    return "\n".join(parts) + "\n</robot>"
+
+
+def SAME(text: str) -> str:  # noqa: N802 - a case that changes only the options
+    return text
+
+
+def chassis_mass(value: str):
+    return lambda t: t.replace('<mass value="20.0"/>', f'<mass value="{value}"/>')
+
+
+XACRO = """<?xml version="1.0"?>
+<robot name="base" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:property name="r" value="0.1"/>
+  <link name="chassis"/>
+</robot>"""
+MIMIC = ('<axis xyz="0 1 0"/>\n  </joint>\n  <link name="right_wheel">',
+         '<axis xyz="0 1 0"/>\n    <mimic joint="{leader}"/>\n  </joint>\n'
+         '  <link name="right_wheel">')
+
 # (id, edit of the base file's text, options of from_urdf, what the one line must contain)
 CASES = [
     ("missing mass", lambda t: t.replace('      <mass value="20.0"/>\n', ""), WHEELS,
      ["link 'chassis'", "no <mass>", "add <mass"]),
-    ("negative mass", lambda t: t.replace('<mass value="20.0"/>', '<mass value="-2"/>'),
-     WHEELS, ["link 'chassis'", "mass -2 kg is not positive", "give the link's mass"]),
-    ("zero mass with inertia", lambda t: t.replace('<mass value="20.0"/>',
-                                                   '<mass value="0"/>'),
-     WHEELS, ["link 'chassis'", "not positive"]),
+    ("negative mass", chassis_mass("-2"),
+     WHEELS, ["link 'chassis'", "mass -2 kg is negative", "give the link's mass"]),
+    ("zero mass with inertia", chassis_mass("0"),
+     WHEELS, ["link 'chassis'", "mass 0 kg with a non-zero inertia tensor"]),
+    ("infinite mass", chassis_mass("inf"), WHEELS,
+     ["robot.urdf:10: link 'chassis'", '<mass value="inf">', "not finite"]),
+    ("mass not a number", chassis_mass("heavy"), WHEELS,
+     ["robot.urdf:10: link 'chassis'", '<mass value="heavy">', "not a number", "give 1 number"]),
+    ("huge mass", chassis_mass("1e15"), WHEELS,
+     ["robot.urdf:10: link 'chassis'", "1e+15 kg is larger than 1e+12"]),
+    ("origin not a number", lambda t: t.replace('<origin xyz="0 0.23 0" rpy="0 0 0"/>',
+                                                '<origin xyz="0 0.23" rpy="0 0 0"/>'), WHEELS,
+     ["joint 'left_wheel_joint'", '<origin xyz="0 0.23">: 2 numbers, not 3']),
     ("inertia not positive definite",
      lambda t: t.replace('ixx="0.304166666667"', 'ixx="-0.3"'), WHEELS,
-     ["link 'chassis'", "not positive definite", "fix ixx..iyz"]),
+     ["link 'chassis'", "not positive semi-definite", "tolerance", "fix ixx..iyz"]),
+    ("triangle inequality",  # Ixx = Iyy = 0.001, Izz = 1: no mass distribution has them
+     lambda t: t.replace('ixx="0.304166666667" iyy="0.6375" izz="0.866666666667"',
+                         'ixx="0.001" iyy="0.001" izz="1"'), WHEELS,
+     ["link 'chassis'", "triangle inequality", "fix ixx..iyz"]),
     ("wheel joint prismatic",
      lambda t: t.replace('name="left_wheel_joint" type="continuous"',
                          'name="left_wheel_joint" type="prismatic"'), WHEELS,
@@ -56,9 +97,23 @@ CASES = [
      lambda t: t.replace('<origin xyz="0 0.23 0" rpy="0 0 0"/>',
                          '<origin xyz="0 0.23 0" rpy="0.3 0 0"/>'), WHEELS,
      ["joint 'left_wheel_joint'", "not horizontal"]),
-    ("unknown wheel", lambda t: t, "wheels=('left_wheel_joint', 'front_wheel_joint')",
+    ("wheel radius zero", SAME, "wheels={'left_wheel_joint': 0, 'right_wheel_joint': "
+     "0.1}, massless=('caster_swivel_joint',)",
+     ["joint 'left_wheel_joint'", "wheel radius 0 m is not positive", "wheels={'left_wheel_"]),
+    ("wheel radius negative in the file", lambda t: t.replace(
+        '<cylinder radius="0.1" length="0.04"/>', '<cylinder radius="-0.1" length="0.04"/>', 1),
+     WHEELS, ["joint 'left_wheel_joint'", "wheel radius -0.1 m is not positive",
+              "geometry of link 'left_wheel'"]),
+    ("wheels one string", SAME, "wheels='left_wheel_joint'",
+     ["wheels", "is one name, not a tuple", "wheels=('left_wheel_joint',)"]),
+    ("locked value a word", SAME, WHEELS.replace(
+        "massless=('caster_swivel_joint',)", "locked={'caster_swivel_joint': 'straight', "
+        "'caster_wheel_joint': 0}"),
+     ["locked", "'straight' of joint 'caster_swivel_joint' is not a number",
+      "locked={'caster_swivel_joint': 0.0}"]),
+    ("unknown wheel", SAME, "wheels=('left_wheel_joint', 'front_wheel_joint')",
      ["wheels", "'front_wheel_joint' is not a joint of the file", "fix the name"]),
-    ("unknown locked joint", lambda t: t, WHEELS + ", locked={'caster_joint': 0.0}",
+    ("unknown locked joint", SAME, WHEELS + ", locked={'caster_joint': 0.0}",
      ["locked", "'caster_joint' is not a joint of the file", "caster_swivel_joint"]),
     ("floating joint", lambda t: t.replace("</robot>", FLOATING_ARM), WHEELS,
      ["joint 'arm_joint'", "floating joint inside the tree", "remove the joint"]),
@@ -72,6 +127,8 @@ CASES = [
 </robot>"""), WHEELS, ["joint 'loop_joint'", "closed loop", "remove one of the two joints"]),
     ("does not parse", lambda t: t.replace('<link name="caster_fork">', '<link name="caster_fork"'),
      WHEELS, ["not well-formed XML", "fix the file at that line"]),
+    ("xacro source", lambda t: XACRO, "base='fixed'",
+     ["robot.urdf", "xacro", "`xacro robot.urdf > robot.urdf`"]),
     ("mesh-only link", lambda t: re.sub(
         r'<link name="left_wheel">.*?</link>',
         '<link name="left_wheel">\n    <visual><geometry><mesh filename="wheel.stl"/>'
@@ -79,11 +136,33 @@ CASES = [
      "wheels={'left_wheel_joint': 0.1, 'right_wheel_joint': 0.1}, "
      "massless=('caster_swivel_joint',)",
      ["link 'left_wheel'", "geometry but no <inertial>", "add <inertial>"]),
-    ("mimic joint", lambda t: t.replace(
-        '<axis xyz="0 1 0"/>\n  </joint>\n  <link name="right_wheel">',
-        '<axis xyz="0 1 0"/>\n    <mimic joint="left_wheel_joint"/>\n  </joint>\n'
-        '  <link name="right_wheel">'), WHEELS,
-     ["joint 'right_wheel_joint'", "mimic joints are not supported", "lock it"]),
+    ("mimic of an unknown joint", lambda t: t.replace(MIMIC[0], MIMIC[1].format(leader="axle")),
+     WHEELS.replace("wheels=('left_wheel_joint', 'right_wheel_joint')",
+                    "wheels=('left_wheel_joint',)"),
+     ["joint 'right_wheel_joint'", "mimics joint 'axle', which is not a joint of the file"]),
+    ("mimic joint as a wheel", lambda t: t.replace(MIMIC[0],
+                                                   MIMIC[1].format(leader="left_wheel_joint")),
+     WHEELS, ["joint 'right_wheel_joint'", "listed in wheels but a mimic joint"]),
+    # names that are one symbol after sanitizing: refused naming both, with the fix
+    ("links one symbol", lambda t: t.replace("</robot>", arm(("j1", "fixed", "l-1"),
+                                                             ("j2", "fixed", "l_1"))), WHEELS,
+     ["link 'l_1'", "link 'l-1' (line", "both 'l_1' as a symbol name", "rename one"]),
+    ("joints one symbol", lambda t: t.replace("</robot>", arm(("a-b", "revolute", "l1"),
+                                                              ("a_b", "revolute", "l2"))),
+     WHEELS, ["joint 'a_b'", "also the coordinate of joint 'a-b'", "names={'a_b': 'a_b_q'}"]),
+    ("joint named like the base's x", lambda t: t.replace("</robot>", arm(
+        ("x_joint", "revolute", "l1"))), WHEELS,
+     ["joint 'x_joint'", "also the base's coordinate 'x'", "names={'x_joint': 'x_q'}"]),
+    ("joint named a keyword", lambda t: t.replace("</robot>", arm(
+        ("lambda_joint", "revolute", "l1"))), WHEELS,
+     ["joint 'lambda_joint'", "coordinate name 'lambda'", "keyword",
+      "names={'lambda_joint': 'lambda_q'}"]),
+    ("accented names one symbol", lambda t: t.replace("</robot>", arm(
+        ("épaule", "revolute", "l1"), ("epaule", "revolute", "l2"))), WHEELS,
+     ["joint 'epaule'", "also the coordinate of joint 'épaule'"]),
+    ("names= gives a clash", lambda t: t.replace("</robot>", arm(("j1", "revolute", "l1"))),
+     WHEELS + ", names={'j1': 'left_wheel'}",
+     ["joint 'j1'", "'left_wheel' is also the coordinate of joint 'left_wheel_joint'"]),
 ]
 
 
@@ -93,7 +172,7 @@ def test_bad_file_one_line_exit_2_nothing_written(tmp_path, edit, options, expec
     models = tmp_path / "models"
     models.mkdir()
     text = edit(BASE.read_text())
-    assert text != BASE.read_text() or "is not a joint" in expected[1]
+    assert (text != BASE.read_text()) == (edit is not SAME)
     (models / "robot.urdf").write_text(text)
     (models / "bad.py").write_text(
         "from pathlib import Path\n"
