@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from derive.errors import ModelError
-from derive.urdf.read import Values, read
+from derive.urdf.read import Values, read, resolve
 
 
 def mount(base: Path | str, arm: Path | str, *, at: str, name: str,
@@ -27,6 +27,7 @@ def mount(base: Path | str, arm: Path | str, *, at: str, name: str,
     import trimesh.transformations as tra
     import yourdfpy
 
+    base, arm = resolve(base), resolve(arm)  # relative to the model file's folder
     for path in (base, arm):
         read(path, name, Values())  # every check, with the file's own line numbers
     load = dict(build_scene_graph=False, load_meshes=False, build_collision_scene_graph=False)
@@ -50,6 +51,13 @@ def mount(base: Path | str, arm: Path | str, *, at: str, name: str,
             joints.append(jt)
             todo.append(jt.child)
     links = [ln for ln in a.links if ln.name in keep]
+    if not any(ln.inertial is not None and ln.inertial.mass for ln in links):
+        heavy = [ln.name for ln in a.links if ln.inertial is not None and ln.inertial.mass]
+        raise ModelError(name, f"{Path(arm).name}: arm_root '{root}'",
+                         "carries no mass and nothing below it does: the mounted arm would be "
+                         "empty; mount by a link at or above its links with mass ("
+                         f"{', '.join(heavy) or 'none'}), e.g. arm_root="
+                         f"{(heavy or sorted(roots))[0]!r}")
     clash = sorted(keep & {ln.name for ln in b.links}) or sorted(
         {jt.name for jt in joints} & {jt.name for jt in b.joints})
     if clash:

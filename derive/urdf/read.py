@@ -18,6 +18,7 @@ from __future__ import annotations
 import fnmatch
 import io
 import re
+import sys
 import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -204,10 +205,38 @@ def _numbers(element, file: str, problems: Problems) -> None:
                     break
 
 
-def _xacro(data: bytes, path: Path) -> bool:
-    """A xacro source (macros, ``${...}`` expressions), not its expanded URDF (which may
-    keep the xmlns:xacro declaration)."""
-    return path.suffix == ".xacro" or b"<xacro:" in data or b"${" in data
+def _xacro(data: bytes, path: Path, root=None) -> bool:
+    """A xacro source (a .xacro file, xacro elements, ``${...}`` attributes), not its
+    expanded URDF (which may keep the xmlns:xacro declaration and xacro in comments);
+    before the file parses (``root`` None), its name and text tell."""
+    if path.suffix == ".xacro":
+        return True
+    if root is None:
+        return b"<xacro:" in data
+    return any(isinstance(el.tag, str) and ("xacro" in el.tag or any(
+        "${" in v for v in el.attrib.values())) for el in root.iter())
+
+
+def resolve(path: Path | str) -> Path:
+    """A relative file name is relative to the folder of the file that names it: the model
+    file calling from_urdf/urdf_robot/mount (the first caller outside derive/urdf), not the
+    current folder; the current folder only for a caller without a file (an interpreter)."""
+    path = Path(path)
+    if path.is_absolute():
+        return path
+    here = Path(__file__).resolve().parent
+    frame = sys._getframe(1)
+    while frame is not None:
+        name = frame.f_globals.get("__file__")
+        if name and Path(name).resolve().parent != here:
+            return Path(name).resolve().parent / path
+        frame = frame.f_back
+    return path
+
+
+def _xacro_hint(path: Path) -> str:
+    return (f"; it is a xacro file: expand it first, `xacro {path.name} > "
+            f"{path.stem.removesuffix('.urdf')}.urdf` (ROS), and import the result")
 
 
 def read(path: Path | str, model: str, values: Values, text: str | None = None,
@@ -227,17 +256,15 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
 
     own = problems is None
     problems = Problems(model) if own else problems
-    path = Path(path)
+    path = Path(path) if text is not None else resolve(path)
     if text is None:
         if not path.is_file():
-            raise error(model, str(path), "no such URDF file")
+            raise error(model, str(path), "no such URDF file (a relative name is relative to "
+                        "the model file's folder); fix the name")
         data = path.read_bytes()
     else:
         data = text.encode()
-    xacro = _xacro(data, path)
-    hint = (f"; it is a xacro file: expand it first, `xacro {path.name} > "
-            f"{path.stem.removesuffix('.urdf')}.urdf` (ROS), and import the result"
-            if xacro else "")
+    hint = _xacro_hint(path) if _xacro(data, path) else ""
     try:
         root = etree.fromstring(data, parser=etree.XMLParser(remove_blank_text=True))
     except etree.XMLSyntaxError as exc:
@@ -247,7 +274,8 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
         raise error(model, f"{path.name}:{root.sourceline}",
                     f"the root element is <{root.tag}>, not <robot>; this is not a URDF file"
                     f"{hint}")
-    if xacro:
+    if _xacro(data, path, root):
+        hint = hint or _xacro_hint(path)
         raise error(model, path.name, "xacro macros (<xacro:...>, ${...}) are not URDF"
                     + hint)
     lines = {}
