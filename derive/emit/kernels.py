@@ -176,7 +176,8 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     well), mobile_ur5 3520 -> 888 and spatial_mm 556 -> 391 (both); the double pendulum and
     the rolling disc keep the derived forms (fewer operations)."""
     derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
-    inputs = [dv.E_red] if dv.E_red != sp.eye(*dv.E_red.shape) else []
+    # E' = I only when square (eye(2, 1) is the 2x1 [1, 0]: one input of two speeds)
+    inputs = [] if dv.E_red == sp.eye(dv.E_red.shape[0]) else [dv.E_red]
 
     def ops(Mr: tuple, Vr: tuple, factor: bool = False) -> int:
         # counted over the blocks in the order render.py CSEs them: the winner's CSE is reused

@@ -318,6 +318,9 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
             if ln.name in dropped else _link(urdf, ln, line, values, problems, scale))
     for jt in parsed.robot.joints:
         urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], values, problems)
+    if any(name not in urdf.links for jt in urdf.joints.values()
+           for name in (jt.parent, jt.child)):
+        problems.check()  # no tree to check further
     _unique(urdf, [ln for ln in urdf.links.values() if ln.name not in dropped], "link",
             problems)
     if own:

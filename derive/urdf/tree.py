@@ -159,7 +159,8 @@ def build(urdf: Urdf, model: str, locked: dict[str, float], massless: tuple[str,
         problems.add(urdf.where("link", roots[1]),
                      f"a second root (links '{roots[0]}' and '{roots[1]}' have no parent "
                      "joint); join them with a joint or remove one")
-    problems.check()
+    if len(roots) != 1:
+        problems.check()
     reached = set()
 
     def mark(link: str) -> None:

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pytest
 
+from derive.errors import ModelError
+
 ROOT = Path(__file__).resolve().parents[2]
 BASE = ROOT / "derive" / "models" / "urdf" / "diff_drive_base.urdf"
 WHEELS = "wheels=('left_wheel_joint', 'right_wheel_joint'), massless=('caster_swivel_joint',)"
@@ -58,6 +60,8 @@ XACRO = """<?xml version="1.0"?>
 MIMIC = ('<axis xyz="0 1 0"/>\n  </joint>\n  <link name="right_wheel">',
          '<axis xyz="0 1 0"/>\n    <mimic joint="{leader}"/>\n  </joint>\n'
          '  <link name="right_wheel">')
+
+ARM_LAMBDA = arm(("lambda_joint", "revolute", "l1"))
 
 # (id, edit of the base file's text, options of from_urdf, what the one line must contain)
 CASES = [
@@ -208,3 +212,74 @@ def test_error_names_the_line(tmp_path):
     line = line_of(broken, '<link name="caster_fork"') + 1  # where the tag should have closed
     with pytest.raises(ModelError, match=rf"robot.urdf:{line}: not well-formed XML"):
         from_urdf(path, name="bad")
+
+
+def derive_cli(tmp_path, files: dict[str, str]):
+    """``python -m derive --models DIR --out OUT`` on the files: (exit status, stderr lines,
+    OUT)."""
+    models = tmp_path / "models"
+    models.mkdir()
+    for name, text in files.items():
+        (models / name).write_text(text)
+    out = tmp_path / "out"
+    res = subprocess.run([sys.executable, "-m", "derive", "--models", str(models), "--out",
+                          str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    return res.returncode, res.stderr.strip().splitlines(), out
+
+
+def test_four_defects_four_lines_in_one_run(tmp_path):
+    """A negative mass, an indefinite tensor beyond the tolerance, a wheel with a vertical axis
+    and an unknown joint in locked: all four reported by one run, one line each, exit 2,
+    nothing written."""
+    text = BASE.read_text().replace('<mass value="20.0"/>', '<mass value="-20"/>')
+    text = text.replace('<inertia ixx="0.00014" iyy="0.00014" izz="0.00025"',
+                        '<inertia ixx="0.00014" iyy="-0.00014" izz="0.00025"')  # caster wheel
+    text = text.replace('<origin xyz="0 -0.23 0" rpy="0 0 0"/>\n    <axis xyz="0 1 0"/>',
+                        '<origin xyz="0 -0.23 0" rpy="0 0 0"/>\n    <axis xyz="0 0 1"/>')
+    status, err, out = derive_cli(tmp_path, {"robot.urdf": text, "bad.py": (
+        "from derive.urdf import from_urdf\n"
+        "MODEL = from_urdf('robot.urdf', name='bad', wheels=('left_wheel_joint', "
+        "'right_wheel_joint'), locked={'caster_swivel_joint': 0.0, 'caster_joint': 0.0})\n")})
+    assert status == 2
+    assert len(err) == 4, err
+    assert all(line.startswith("error: model 'bad': robot.urdf") for line in err), err
+    def at(tag: str) -> str:
+        return f"robot.urdf:{line_of(text, tag)}"
+
+    expected = [
+        (f"{at('<link name=' + chr(34) + 'chassis')}: link 'chassis'", "mass -20 kg is negative"),
+        (f"{at('<link name=' + chr(34) + 'caster_wheel')}: link 'caster_wheel'",
+         "not positive semi-definite"),
+        ("robot.urdf: locked", "'caster_joint' is not a joint of the file"),
+        (f"{at('<joint name=' + chr(34) + 'right_wheel_joint')}: joint 'right_wheel_joint'",
+         "not horizontal"),
+    ]
+    for (where, problem), line in zip(expected, err, strict=True):
+        assert where in line and problem in line, (where, problem, line)
+    assert not out.exists()
+
+
+def test_massless_names_and_locked_apply_before_the_checks():
+    """What massless= removes is not checked (a bad caster below the massless swivel); names=
+    renames before the name checks (a joint named lambda_joint); locked= fixes a joint before
+    the mass check of what it moves."""
+    from derive.urdf import urdf_robot
+
+    text = BASE.read_text().replace('<inertia ixx="0.0001" iyy="0.0001" izz="0.00005"',
+                                    '<inertia ixx="-1" iyy="0.0001" izz="0.00005"')
+    text = text.replace("</robot>", ARM_LAMBDA)
+    wheels = ("left_wheel_joint", "right_wheel_joint")
+    with pytest.raises(ModelError) as info:
+        urdf_robot("robot.urdf", name="m", text=text, wheels=wheels)
+    assert [line.split(": ")[2] for line in info.value.lines] == [
+        "link 'caster_fork'", "joint 'lambda_joint'"]
+    robot = urdf_robot("robot.urdf", name="m", text=text, wheels=wheels,
+                       massless=("caster_swivel_joint",), names={"lambda_joint": "lam"})
+    assert "lam" in [v.name for v in robot.coordinates]
+    locked = urdf_robot("robot.urdf", name="m", text=text.replace(
+        '<link name="l1"><inertial><origin xyz="0.1 0 0"/><mass value="1"/>',
+        '<link name="l1"><inertial><origin xyz="0.1 0 0"/><mass value="0"/>').replace(
+        '<inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>',
+        '<inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial>'),
+        wheels=wheels, massless=("caster_swivel_joint",), locked={"lambda_joint": 0.5})
+    assert "lambda" not in [v.name for v in locked.coordinates]
