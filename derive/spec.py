@@ -48,6 +48,10 @@ class Param:
     def __post_init__(self) -> None:
         if self.bound not in BOUNDS:
             raise ValueError(f"parameter {self.name}: bound {self.bound!r} is not one of {BOUNDS}")
+        if isinstance(self.default, bool) or not isinstance(self.default, int | float):
+            raise ValueError(f"parameter {self.name}: default {self.default!r} is not a number; "
+                             f"give its nominal value in SI units, e.g. Param({self.name!r}, "
+                             f"1.0, {self.unit!r}, ...)")
 
     @property
     def symbol(self) -> sp.Symbol:

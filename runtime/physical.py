@@ -58,11 +58,12 @@ def principal_moments(tensor) -> np.ndarray:
     return np.linalg.eigvalsh(np.asarray(tensor, dtype=float))
 
 
-def inertia_problems(mass: float, tensor, tol: float = TOLERANCE,
+def inertia_problems(mass: float | None, tensor, tol: float = TOLERANCE,
                      scale: float | None = None) -> list[str]:
     """The rules of the module docstring for the inertia ``tensor`` (3x3, kg m^2, about the
-    centre of mass) of a body of ``mass`` kg; ``scale`` (kg m^2) is what ``tol`` is
-    relative to (default: the tensor's largest principal moment)."""
+    centre of mass) of a body of ``mass`` kg (None: a body whose mass is counted elsewhere,
+    e.g. a rotor of a model file); ``scale`` (kg m^2) is what ``tol`` is relative to
+    (default: the tensor's largest principal moment)."""
     J = np.asarray(tensor, dtype=float)
     if J.shape != (3, 3):
         return [f"inertia tensor of shape {J.shape}, not 3x3"]

@@ -37,6 +37,9 @@ CALLED = frozenset(
 def check_model(model: Model) -> None:
     """Names, symbol declarations, parameter defaults: everything checkable before deriving."""
     _check_names(model)
+    if model.gravity is not None:
+        _check_gravity(model, {prm.symbol: float(prm.default) for prm in model.params
+                               if isinstance(prm.default, int | float)})
     _check_inputs(model)
     _check_defaults(model)
     _check_free_symbols(model)
@@ -54,21 +57,29 @@ def reference_point(model: Model) -> dict:
 
 
 def _check_spatial(model: Model) -> None:
-    """Inertia tensors symmetric positive definite at the defaults, orientations rotation
-    matrices (R^T R = I, det R = 1 at random states), gravity a 3-vector."""
+    """Inertia tensors at the defaults those of a mass distribution (runtime/physical.py:
+    positive semi-definite and the triangle inequality of the principal moments, within 1e-6
+    of the model's largest principal moment), orientations rotation matrices (R^T R = I,
+    det R = 1 at random states), gravity three finite numbers at the defaults."""
     import numpy as np
 
+    from runtime import physical
+
     defaults = {prm.symbol: float(prm.default) for prm in model.params}
+    tensors = []
     for b in model.bodies:
-        inertia = b.inertia_tensor
-        if inertia is not None:
-            val = np.array(inertia.xreplace(defaults).evalf().tolist(), dtype=float)
-            eig = np.linalg.eigvalsh(val)
-            if not eig.min() > 1e-12 * max(abs(eig).max(), 1e-300):
-                raise ModelError(model.name, f"body {b.name!r} inertia",
-                                 f"not positive definite at the defaults (eigenvalues "
-                                 f"{', '.join(f'{e:.4g}' for e in eig)}); the six entries are "
-                                 "(Ixx, Iyy, Izz, Ixy, Ixz, Iyz) about the centre of mass")
+        if b.inertia_tensor is not None:
+            val = np.array(b.inertia_tensor.xreplace(defaults).evalf().tolist(), dtype=float)
+            tensors.append((b, val))
+    scale = max((physical.principal_moments(v)[-1] for _, v in tensors
+                 if np.isfinite(v).all()), default=0.0)
+    for b, val in tensors:
+        bad = physical.inertia_problems(None, val, scale=scale)
+        if bad:
+            raise ModelError(model.name, f"body {b.name!r} inertia",
+                             f"{bad[0]} at the defaults; the six entries are (Ixx, Iyy, Izz, "
+                             "Ixy, Ixz, Iyz) about the centre of mass")
+    for b in model.bodies:
         R = b.rotation
         if R is not None and not isinstance(b.orientation, tuple):
             for pt in probe_points(model, 2):
@@ -79,12 +90,39 @@ def _check_spatial(model: Model) -> None:
                     raise ModelError(model.name, f"body {b.name!r} orientation",
                                      f"not a rotation matrix (|R^T R - I| = {err:.3g}, det R = "
                                      f"{np.linalg.det(val):.3g} at a random state)")
-    if model.gravity is not None and len(model.gravity) != 3:
-        raise ModelError(model.name, "gravity", f"{len(model.gravity)} entries; give the "
-                         "world vector (gx, gy, gz), e.g. (0, 0, -g)")
+    for w in model.wheels:
+        radius = sp.sympify(w.radius).xreplace(
+            {k: sp.Float(v, 30) for k, v in defaults.items()})
+        bad = (physical.radius_problems(float(radius), "radius") if radius.is_number
+               else ["not a number at the defaults"])
+        if bad:
+            raise ModelError(model.name, f"wheel {w.name!r} radius",
+                             f"{bad[0]} at the defaults (its centre would be on or below the "
+                             "floor); give the rim's radius, positive")
     if model.gravity is not None and not any(b.spatial for b in model.bodies):
         raise ModelError(model.name, "gravity", "no spatial body: planar bodies move in the "
                          "horizontal plane, where gravity does no work")
+
+
+def _check_gravity(model: Model, defaults: dict) -> None:
+    """Gravity: the world vector (gx, gy, gz) of expressions in the parameters, finite at
+    the defaults (runtime/physical.py, gravity_problems)."""
+    from runtime import physical
+
+    g = model.gravity
+    if not isinstance(g, tuple | list):
+        raise ModelError(model.name, "gravity", f"{g!r} is not a vector; give the world vector "
+                         "(gx, gy, gz), e.g. gravity=(0, 0, -g)")
+    try:
+        values = [sp.sympify(e).xreplace(defaults) for e in g]
+    except (sp.SympifyError, TypeError) as exc:
+        raise ModelError(model.name, "gravity", f"{g!r} is not a vector of expressions "
+                         f"({exc}); give (gx, gy, gz), e.g. (0, 0, -g)") from None
+    values = [float(v) if v.is_number and v.is_extended_real else v for v in values]
+    bad = physical.gravity_problems(values)
+    if bad:
+        raise ModelError(model.name, "gravity", f"{bad[0]} at the defaults; give the world "
+                         "vector (gx, gy, gz) in m/s^2, finite, e.g. (0, 0, -g)")
 
 
 def _check_declarations(model: Model) -> None:
@@ -123,6 +161,13 @@ def _check_names(model: Model) -> None:
                                  f"the name is also a {other}; every coordinate, speed, "
                                  "input and parameter needs its own name")
             seen.setdefault(v.name, kind)
+    bodies: dict[str, int] = {}
+    for k, b in enumerate(model.bodies):
+        first = bodies.setdefault(b.name, k)
+        if first != k:
+            raise ModelError(model.name, f"body {b.name!r}",
+                             f"the name of bodies {first} and {k} (in bodies=(...)); the "
+                             "kernels and the report name each body: give each its own name")
     speeds = {v.name for v in model.speeds}
     for v in model.coordinates:
         name = rate(v.symbol).name  # the rate symbol of a coordinate
@@ -193,33 +238,46 @@ def _check_defaults(model: Model) -> None:
 
 def check_mass_at_defaults(model: Model, M_red: sp.Matrix) -> None:
     """M' = S^T M S must be invertible at the default parameters (the runtime solves
-    M' eta' = ... with it): checked at a few coordinate points (numerical rank relative to its
-    largest entry, 1e-12; an M' below :data:`TINY` throughout counts as zero); singular at
-    all of them is a ModelError naming the mass and inertia parameters whose defaults are
-    zero or negligible (below 1e-12 of the largest, or below TINY)."""
+    M' eta' = ... with it): at a few coordinate points (numerical rank relative to its
+    largest entry, 1e-12; an M' below :data:`TINY` throughout counts as zero) and at every
+    named configuration of the model (where scenarios start). Singular at all the points or
+    at a named configuration is a ModelError naming the mass and inertia parameters whose
+    defaults are zero or negligible (below 1e-12 of the largest, or below TINY)."""
     import numpy as np
 
     defaults = {prm.symbol: sp.Float(prm.default, 30) for prm in model.params}
     M = model.expand_abbreviations(sp.Matrix(M_red))
     free_eta = set(model.eta) | set(model.qd)
-    for pt in probe_points(model, 3):
-        pt = {s: v for s, v in pt.items() if s not in defaults and s not in free_eta}
+
+    def invertible(pt: dict) -> bool:
         arr = np.array(M.xreplace({**pt, **defaults}).evalf(30).tolist(), dtype=float)
         scale = np.abs(arr).max() if arr.size else 0.0
-        if np.isfinite(arr).all() and scale >= TINY and np.linalg.matrix_rank(
-                arr / scale, tol=1e-12) == arr.shape[0]:
-            return
+        return bool(np.isfinite(arr).all() and scale >= TINY and np.linalg.matrix_rank(
+            arr / scale, tol=1e-12) == arr.shape[0])
+
+    where = None
+    if not any(invertible({s: v for s, v in pt.items() if s not in defaults
+                           and s not in free_eta}) for pt in probe_points(model, 3)):
+        where = "at the default values"
+    else:
+        for name, q0 in model.configurations.items():
+            if len(q0) == len(model.q) and not invertible(
+                    {s: sp.Float(v, 30) for s, v in zip(model.q, q0, strict=True)}):
+                where = f"at the model's configuration {name!r} with the default values"
+                break
+    if where is None:
+        return
     inertial = [prm for prm in model.params
                 if any(prm.symbol in sp.sympify(e).free_symbols for b in model.bodies
-                       for e in (b.mass, *(i for i, _ in b.rotations)))]
+                       for e in (b.mass, *(i for i, _ in b.rotations), *(b.inertia or ())))]
     big = max((abs(prm.default) for prm in inertial), default=0.0)
     zero = [prm for prm in inertial if abs(prm.default) <= max(1e-12 * big, TINY)]
     which = (f"parameter {', '.join(prm.name for prm in zero)}" if zero else "parameters")
     said = ", ".join(f"{prm.name} = {prm.default:g}" for prm in zero)
-    raise ModelError(model.name, which, "the reduced mass matrix M' is singular at the default "
-                     "values" + (f" ({said})" if zero else "") + ": forward dynamics would "
-                     "divide by zero; give every body a positive mass and every rotation a "
-                     "positive inertia")
+    raise ModelError(model.name, which, "the reduced mass matrix M' is singular " + where
+                     + (f" ({said})" if zero else "") + ": forward dynamics would divide by "
+                     "zero; give every body a positive mass and every rotation a positive "
+                     "inertia")
 
 
 def _check_free_symbols(model: Model) -> None:

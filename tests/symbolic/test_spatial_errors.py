@@ -13,10 +13,10 @@ DISC = (ROOT / "derive" / "models" / "rolling_disc.py").read_text()
 PENDULUM = (ROOT / "tests" / "fixtures" / "spatial_models" / "pendulum.py").read_text()
 
 CASES = {
-    "inertia not positive definite": (
+    "inertia not positive semi-definite": (
         "rolling_disc", DISC, "inertia=(m * r**2 / 4, m * r**2 / 2,",
         "inertia=(m * r**2 / 4, -m * r**2 / 2,",
-        "model 'rolling_disc': body 'disc' inertia: not positive definite at the defaults"),
+        "model 'rolling_disc': body 'disc' inertia: inertia tensor is not positive semi-definite"),
     "rotation not orthonormal": (
         "rolling_disc", DISC, 'orientation=(("z", psi), ("x", theta), ("y", phi))',
         "orientation=sp.diag(1, 2, 1) * rot_z(psi)",
