@@ -17,9 +17,11 @@ from sympy.core.function import AppliedUndef
 
 from derive.errors import ModelError
 from derive.spec import POSE, Model, Point, rate
+from runtime import physical
 
-#: The largest parameter default (the runtime refuses larger scenario values: SI units).
-MAX_DEFAULT = 1e12
+#: The largest parameter default (the runtime refuses larger scenario values: SI units), the
+#: largest number of a URDF file too (runtime/physical.py, one rule).
+MAX_DEFAULT = physical.MAX_VALUE
 #: Inertial defaults below this are zero (M'^-1 would overflow a double).
 TINY = 1e-300
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
@@ -63,8 +65,6 @@ def _check_spatial(model: Model) -> None:
     det R = 1 at random states), gravity three finite numbers at the defaults."""
     import numpy as np
 
-    from runtime import physical
-
     defaults = {prm.symbol: float(prm.default) for prm in model.params}
     tensors = []
     for b in model.bodies:
@@ -107,8 +107,6 @@ def _check_spatial(model: Model) -> None:
 def _check_gravity(model: Model, defaults: dict) -> None:
     """Gravity: the world vector (gx, gy, gz) of expressions in the parameters, finite at
     the defaults (runtime/physical.py, gravity_problems)."""
-    from runtime import physical
-
     g = model.gravity
     if not isinstance(g, tuple | list):
         raise ModelError(model.name, "gravity", f"{g!r} is not a vector; give the world vector "

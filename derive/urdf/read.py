@@ -62,6 +62,11 @@ class Values:
     params: dict[str, Param] = field(default_factory=dict)
     used: set[str] = field(default_factory=set)
     tex: dict[str, str] = field(default_factory=dict)  # parameter name -> its report symbol
+    #: Where the values being read come from (``file:line: link 'a'``), and the parameter
+    #: names two of them gave: (name, first place, second place).
+    owner: str = ""
+    owners: dict[str, str] = field(default_factory=dict)
+    clashes: list[tuple[str, str, str]] = field(default_factory=list)
 
     def __call__(self, name: str, number: float, unit: str, meaning: str,
                  bound: str = "any", tex: str | None = None) -> sp.Expr:
@@ -75,6 +80,9 @@ class Values:
                 self.used.add(pat)
         if bound == "positive" and number <= 0:
             bound = "any"
+        first = self.owners.setdefault(name, self.owner)
+        if first != self.owner:
+            self.clashes.append((name, first, self.owner))
         self.params[name] = Param(name, float(number), unit, meaning, bound)
         if tex is not None:
             self.tex[name] = tex
@@ -323,6 +331,9 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
         problems.check()  # no tree to check further
     _unique(urdf, [ln for ln in urdf.links.values() if ln.name not in dropped], "link",
             problems)
+    for name, first, second in values.clashes:
+        problems.add(second, f"its parameter {name} (symbolic=) is also that of {first} (the "
+                     "names are one symbol after sanitizing); rename one of them in the file")
     if own:
         problems.check()
     return urdf
@@ -367,7 +378,7 @@ def _link(urdf: Urdf, ln, line: int, values: Values, problems: Problems,
     """One link's inertial values; a problem is added to ``problems`` (and the link read as
     a unit body, so that the later checks go on); ``scale`` is the file's largest principal
     moment, which the inertia rules' tolerance is relative to."""
-    where = f"{urdf.path.name}:{line}: link '{ln.name}'"
+    where = values.owner = f"{urdf.path.name}:{line}: link '{ln.name}'"
     key = identifier(ln.name)
     geometry = bool(ln.visuals or ln.collisions)
     radius = None
@@ -443,7 +454,7 @@ def _link(urdf: Urdf, ln, line: int, values: Values, problems: Problems,
 
 
 def _joint(urdf: Urdf, jt, line: int, values: Values, problems: Problems) -> Joint:
-    where = f"{urdf.path.name}:{line}: joint '{jt.name}'"
+    where = values.owner = f"{urdf.path.name}:{line}: joint '{jt.name}'"
     if jt.type in ("floating", "planar"):
         problems.add(where, f"a {jt.type} joint inside the tree; nhgen gives the base its own "
                      "motion (from_urdf(base='floor' or 'fixed')): remove the joint and let "

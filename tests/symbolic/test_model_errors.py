@@ -84,6 +84,10 @@ FILE_CASES = {
         "rolling_disc", 'Param("r", 0.3, "m", "disc radius"),',
         'Param("r", -0.3, "m", "disc radius", bound="any"),',
         ["wheel 'disc' radius: radius -0.3 m is not positive at the defaults"]),
+    "disc radius zero": (  # was "0 dependent coordinate(s)"
+        "rolling_disc", 'Param("r", 0.3, "m", "disc radius"),',
+        'Param("r", 0.0, "m", "disc radius", bound="nonnegative"),',
+        ["wheel 'disc' radius: radius 0 m is not positive at the defaults"]),
     "principal moments break the triangle inequality": (
         "rolling_disc", "inertia=(m * r**2 / 4, m * r**2 / 2,",
         "inertia=(m * r**2 / 8, m * r**2 / 2,",

@@ -154,6 +154,10 @@ CASES = [
     ("joints one symbol", lambda t: t.replace("</robot>", arm(("a-b", "revolute", "l1"),
                                                               ("a_b", "revolute", "l2"))),
      WHEELS, ["joint 'a_b'", "also the coordinate of joint 'a-b'", "names={'a_b': 'a_b_q'}"]),
+    ("joints one symbol, kept symbolic", lambda t: t.replace("</robot>", arm(
+        ("a-b", "revolute", "l1"), ("a_b", "revolute", "l2"))),
+     WHEELS + ", names={'a-b': 'ab1', 'a_b': 'ab2'}, symbolic=('x_a_b',)",
+     ["joint 'a_b'", "its parameter x_a_b (symbolic=) is also that of robot.urdf:", "joint 'a-b'"]),
     ("joint named like the base's x", lambda t: t.replace("</robot>", arm(
         ("x_joint", "revolute", "l1"))), WHEELS,
      ["joint 'x_joint'", "also the base's coordinate 'x'", "names={'x_joint': 'x_q'}"]),
@@ -283,3 +287,22 @@ def test_massless_names_and_locked_apply_before_the_checks():
         '<inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial>'),
         wheels=wheels, massless=("caster_swivel_joint",), locked={"lambda_joint": 0.5})
     assert "lambda" not in [v.name for v in locked.coordinates]
+
+
+def test_mount_by_a_massless_frame_is_refused(tmp_path):
+    """mount(..., arm_root="base") on the UR5: its link 'base' is a massless frame with nothing
+    below it, so the arm would be empty (a base with no arm and no warning): refused."""
+    status, err, out = derive_cli(tmp_path, {"bad.py": (
+        "from derive.urdf import from_urdf, packaged\n"
+        "from derive.urdf.assemble import mount\n"
+        f"TEXT = mount({str(BASE)!r}, packaged('ur_description/urdf/ur5_robot.urdf'), "
+        "at='arm_mount', arm_root='base', name='bad')\n"
+        "MODEL = from_urdf('bad.urdf', name='bad', text=TEXT, wheels=('left_wheel_joint', "
+        "'right_wheel_joint'), massless=('caster_swivel_joint',))\n")})
+    assert status == 2
+    assert err == ["error: model 'bad': ur5_robot.urdf: arm_root 'base': carries no mass and "
+                   "nothing below it does: the mounted arm would be empty; mount by a link at "
+                   "or above its links with mass (base_link, shoulder_link, upper_arm_link, "
+                   "forearm_link, wrist_1_link, wrist_2_link, wrist_3_link), e.g. "
+                   "arm_root='base_link'"], err
+    assert not out.exists()

@@ -122,3 +122,28 @@ def test_wheels_put_the_base_on_the_floor_and_roll():
     assert model.null_space.shape == (11, 8)
     assert [v.name for v in model.speeds][:2] == ["left_wheel_dot", "right_wheel_dot"]
 
+
+
+def test_physical_rules_tolerance_and_nearest_tensor():
+    """runtime/physical.py: the tolerance is relative to the given scale (the file's largest
+    principal moment), the triangle inequality is checked with it, and nearest_psd is the
+    nearest positive semi-definite tensor (no random PSD tensor is closer)."""
+    from runtime import physical
+
+    antenna = np.array([[2.371e-08, 6.119e-08, 1.179e-08], [6.119e-08, 2.833e-08, 7.74e-09],
+                        [1.179e-08, 7.74e-09, 3.849e-08]])
+    assert physical.inertia_problems(1e-6, antenna) != []  # alone: far from PSD
+    assert physical.inertia_problems(1e-6, antenna, scale=0.551) == []  # in TIAGo: round-off
+    assert "triangle" in physical.inertia_problems(1.0, np.diag([1e-3, 1e-3, 1.0]))[0]
+    assert physical.inertia_problems(1.0, np.diag([0.5, 0.5, 1.0])) == []  # a thin disc
+    assert physical.inertia_problems(0.1, np.zeros((3, 3))) == []  # a point mass
+    assert physical.mass_problems(1e15) and physical.mass_problems(float("inf"))
+    assert physical.radius_problems(0.0) and physical.gravity_problems((0, 0, float("-inf")))
+    fixed, change = physical.nearest_psd(antenna)
+    assert np.linalg.eigvalsh(fixed).min() >= -1e-22
+    assert change == pytest.approx(-np.linalg.eigvalsh(antenna).min(), rel=1e-9)
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        A = rng.normal(size=(3, 3)) * 1e-8
+        candidate = fixed + A @ A.T * rng.uniform(0, 1)
+        assert np.linalg.norm(candidate - antenna) >= change * (1 - 1e-12)
