@@ -4,6 +4,12 @@
     MODEL = from_urdf(packaged("ur_description/urdf/ur5_robot.urdf"), name="ur5",
                       base="fixed")
 
+``path`` relative: relative to the folder of the model file that calls from_urdf. Every
+problem of the file and the options is reported in one run, one line each (file:line, link or
+joint, problem, fix); the numbers obey runtime/physical.py (a point mass is fine; a tensor
+indefinite only by round-off, within 1e-6 of the file's largest principal moment, is replaced
+by the nearest positive semi-definite one with a warning line).
+
 Options (every joint named must be a joint of the file; each mistake is one error line):
     base       "floor" (default): the root link moves on the floor, coordinates x, y, yaw;
                "fixed": the root link is the world frame.
@@ -19,12 +25,15 @@ Options (every joint named must be a joint of the file; each mistake is one erro
                "x_elbow_joint")); every other number of the file is an exact rational.
                Names: m_<link>, cx_/cy_/cz_<link>, Ixx_ ... Iyz_<link>, x_/y_/z_<joint>,
                r_<wheel joint> (derive/urdf/read.py, Values); g (9.81 m/s^2) always is one.
-    names      {joint: coordinate name}; by default the joint's name without "_joint".
+    names      {joint: coordinate name}; by default the joint's name without "_joint" (as a
+               symbol: accents dropped, other characters _); each must be a valid, unique
+               name, else the error names the joint and this fix.
     text       the URDF itself as a string (``path`` then only names it in messages), e.g.
                what derive.urdf.assemble.mount returns.
 and any other Model field (title, outputs, observables, configurations, summary, ...).
-Fixed joints weld their links to the parent with the parallel-axis theorem; mimic joints
-are refused (lock them). ``urdf_robot(...)`` gives the same import before the Model is made,
+Fixed joints weld their links to the parent with the parallel-axis theorem; a mimic joint
+moves its body by its leader's coordinate, q = multiplier * q_leader + offset (no coordinate
+or input of its own; welded at that value when the leader is locked). ``urdf_robot(...)`` gives the same import before the Model is made,
 with ``point(link, xyz)``, the world position of a point of a link, for outputs.
 """
 
