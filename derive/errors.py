@@ -50,10 +50,6 @@ class Problems:
     def add(self, quantity: str, problem: str) -> None:
         self.errors.append(ModelError(self.model, quantity, problem))
 
-    def extend(self, error: ModelError) -> None:
-        self.errors.append(ModelError(error.model, error.quantity, error.problem))
-        self.errors += [ModelError(e.model, e.quantity, e.problem) for e in error.others]
-
     def warn(self, quantity: str, problem: str) -> None:
         line = f"model '{self.model}': {quantity}: {problem}"
         self.warnings.append(line)
@@ -63,6 +59,3 @@ class Problems:
         if self.errors:
             first, *rest = self.errors
             raise ModelError(first.model, first.quantity, first.problem, tuple(rest))
-
-    def __bool__(self) -> bool:
-        return bool(self.errors)

@@ -33,8 +33,9 @@ Options (every joint named must be a joint of the file; each mistake is one erro
 and any other Model field (title, outputs, observables, configurations, summary, ...).
 Fixed joints weld their links to the parent with the parallel-axis theorem; a mimic joint
 moves its body by its leader's coordinate, q = multiplier * q_leader + offset (no coordinate
-or input of its own; welded at that value when the leader is locked). ``urdf_robot(...)`` gives the same import before the Model is made,
-with ``point(link, xyz)``, the world position of a point of a link, for outputs.
+or input of its own; welded at that value when the leader is locked). ``urdf_robot(...)``
+gives the same import before the Model is made, with ``point(link, xyz)``, the world
+position of a point of a link, for outputs.
 """
 
 from __future__ import annotations

@@ -228,6 +228,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                 problems.add(where, f"no wheel radius: link '{child.name}' has no cylinder "
                              f"or sphere geometry; give it, wheels={{'{joint}': r}}")
                 continue
+        radius_value = float(sp.sympify(radius_value))  # a number (tree.options checked)
         bad = physical.radius_problems(radius_value, "wheel radius")
         if bad:
             source = (f"given in wheels={{'{joint}': ...}}" if given is not None

@@ -121,3 +121,23 @@ def test_bad_model_file_is_one_line_exit_2_nothing_written(tmp_path, case):
     for piece in expected:
         assert piece in lines[0], lines[0]
     assert not out.exists()
+
+
+def test_several_problems_are_one_error_with_a_line_each():
+    """derive.errors.Problems: every problem found is kept and raised at once, one line each,
+    and survives the worker processes of `python -m derive` (pickle)."""
+    import pickle
+
+    from derive.errors import Problems
+
+    problems = Problems("m")
+    problems.add("robot.urdf:7: link 'a'", "mass -2 kg is negative")
+    problems.add("robot.urdf: locked", "'j' is not a joint of the file")
+    with pytest.raises(ModelError) as info:
+        problems.check()
+    lines = ["model 'm': robot.urdf:7: link 'a': mass -2 kg is negative",
+             "model 'm': robot.urdf: locked: 'j' is not a joint of the file"]
+    assert info.value.lines == lines
+    assert pickle.loads(pickle.dumps(info.value)).lines == lines
+    assert str(info.value) == "\n".join(lines)
+    Problems("m").check()  # nothing found: nothing raised

@@ -7,7 +7,8 @@ through the mimic map q_pin = P q + o (P constant, so v_pin = P q'):
 
     M' = P^T M_pin P,   V' = P^T (nle(q_pin, P q') - g_pin),   G' = P^T g_pin,
 
-to 1e-9 relative at 20 random states; and Pinocchio's own mimic model (mimic=True), whose
+and the forward dynamics eta' = M'^-1 (tau - V' - G'), to 1e-9 relative at 20 random
+states; and Pinocchio's own mimic model (mimic=True), whose
 coordinates are ours, gives the same M and g.
 """
 
@@ -82,6 +83,9 @@ def test_mimic_pair_agrees_with_pinocchio_through_the_mimic_map():
         close(k.reduced_mass_matrix(q, p), P.T @ M @ P, "M' = P^T M P")
         close(k.reduced_gravity(q, p), P.T @ g, "G' = P^T g")
         close(k.reduced_bias(q, qd, p), P.T @ b, "V' = P^T (C v)")
+        tau = rng.uniform(-3, 3, 2)  # the forward-dynamics kernel (its own V' + G' form)
+        close(k.forward_dynamics(q, qd, tau, p)[2:],
+              np.linalg.solve(P.T @ M @ P, tau - P.T @ (b + g)), "eta' = M'^-1 (tau - V' - G')")
         Mc = pin.crba(coupled, cdata, q)
         close(k.reduced_mass_matrix(q, p), np.triu(Mc) + np.triu(Mc, 1).T,
               "M' = Pinocchio's mimic model")
