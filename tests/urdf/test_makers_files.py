@@ -196,3 +196,31 @@ def test_tiago_unedited_agrees_with_pinocchio():
     robot = urdf_robot(path, name="tiago", wheels=TIAGO_WHEELS)
     pm, mp = reference(robot, path.read_text())
     compare_wheeled(k, p, robot, pm, mp, states=10)
+
+
+def test_tiago_bodies_are_pinocchios():
+    """Fast, in the default suite: TIAGo's rigid bodies as imported from the unedited file
+    (fixed links welded, casters included, point masses kept, antennas corrected) are
+    Pinocchio's bodies of the same file: mass, centre of mass and inertia about it in the
+    joint frame, and every joint's placement in its parent body. The inertia of the base
+    (which carries the antennas) within the correction, TOLERANCE x the file's scale."""
+    path = packaged(TIAGO)
+    robot = urdf_robot(path, name="tiago", wheels=TIAGO_WHEELS)
+    pm = pin.buildModelFromXML(path.read_text(), pin.JointModelPlanar())
+    bound = physical.TOLERANCE * 0.551
+    for jid in range(1, pm.njoints):
+        name = pm.names[jid]
+        joint = None if jid == 1 else next(j for j in robot.tree.joints if j.name == name)
+        body = robot.tree.bodies[robot.tree.root if joint is None else joint.child]
+        inertia = pm.inertias[jid]
+        assert float(body.mass) == pytest.approx(inertia.mass, rel=1e-14), name
+        np.testing.assert_allclose(np.array(body.com, float).ravel(), inertia.lever,
+                                   rtol=0, atol=1e-12, err_msg=name)  # Pinocchio's sums
+        np.testing.assert_allclose(np.array(body.inertia, float), inertia.inertia, rtol=0,
+                                   atol=bound if joint is None else 1e-12, err_msg=name)
+        if joint is not None:
+            placement = pm.jointPlacements[jid]
+            np.testing.assert_allclose(np.array(joint.origin.p, float).ravel(),
+                                       placement.translation, atol=1e-12, err_msg=name)
+            np.testing.assert_allclose(np.array(joint.origin.R, float), placement.rotation,
+                                       atol=1e-9, err_msg=name)
