@@ -40,10 +40,11 @@ class Problems:
     """The problems of one model found so far: :meth:`add` each, :meth:`check` raises them
     all as one ModelError (in the order found) where going on would be meaningless, and at
     the end. :meth:`warn` prints a line to stderr (``warning: model 'm': ...``) and keeps it
-    in :attr:`warnings`."""
+    in :attr:`warnings` (``quiet``: only keeps it, for a file read twice)."""
 
-    def __init__(self, model: str):
+    def __init__(self, model: str, quiet: bool = False):
         self.model = model
+        self.quiet = quiet
         self.errors: list[ModelError] = []
         self.warnings: list[str] = []
 
@@ -53,7 +54,8 @@ class Problems:
     def warn(self, quantity: str, problem: str) -> None:
         line = f"model '{self.model}': {quantity}: {problem}"
         self.warnings.append(line)
-        print(f"warning: {line}", file=sys.stderr, flush=True)
+        if not self.quiet:
+            print(f"warning: {line}", file=sys.stderr, flush=True)
 
     def check(self) -> None:
         if self.errors:

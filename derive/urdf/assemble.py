@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from derive.errors import ModelError
+from derive.errors import ModelError, Problems
 from derive.urdf.read import Values, read, resolve
 
 
@@ -28,8 +28,10 @@ def mount(base: Path | str, arm: Path | str, *, at: str, name: str,
     import yourdfpy
 
     base, arm = resolve(base), resolve(arm)  # relative to the model file's folder
-    for path in (base, arm):
-        read(path, name, Values())  # every check, with the file's own line numbers
+    for path in (base, arm):  # every check, with the file's own line numbers (the warnings
+        problems = Problems(name, quiet=True)  # come when the mounted text is read)
+        read(path, name, Values(), problems=problems)
+        problems.check()
     load = dict(build_scene_graph=False, load_meshes=False, build_collision_scene_graph=False)
     b = yourdfpy.URDF.load(str(base), **load).robot
     a = yourdfpy.URDF.load(str(arm), **load).robot

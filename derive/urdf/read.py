@@ -181,6 +181,9 @@ NUMBERS = {
     "mimic": (("multiplier", 1, "", "multiplier"), ("offset", 1, "", "offset")),
     "limit": tuple((a, 1, "", "limit") for a in ("lower", "upper", "effort", "velocity")),
 }
+#: Elements whose numbers only need to be numbers: nhgen does not use joint limits, and
+#: makers write "unlimited" as 1e16 or inf.
+UNUSED = ("limit",)
 
 
 def _numbers(element, file: str, problems: Problems) -> None:
@@ -205,7 +208,7 @@ def _numbers(element, file: str, problems: Problems) -> None:
                 problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: {len(numbers)} numbers, "
                              f"not {count}; {fix}")
                 continue
-            for v in numbers:
+            for v in () if sub.tag in UNUSED else numbers:
                 bad = physical.number_problems(v, what, unit)
                 if bad:
                     problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: {bad[0]}; give its "
