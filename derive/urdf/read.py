@@ -246,8 +246,10 @@ def resolve(path: Path | str) -> Path:
 
 
 def _xacro_hint(path: Path) -> str:
-    return (f"; it is a xacro file: expand it first, `xacro {path.name} > "
-            f"{path.stem.removesuffix('.urdf')}.urdf` (ROS), and import the result")
+    stem = path.stem.removesuffix(".urdf")
+    target = f"{stem}.urdf" if path.suffix == ".xacro" else f"{stem}_expanded.urdf"
+    return (f"; it is a xacro file: expand it first, `xacro {path.name} > {target}` (ROS), "
+            "and import the result")
 
 
 def read(path: Path | str, model: str, values: Values, text: str | None = None,

@@ -132,7 +132,7 @@ CASES = [
     ("does not parse", lambda t: t.replace('<link name="caster_fork">', '<link name="caster_fork"'),
      WHEELS, ["not well-formed XML", "fix the file at that line"]),
     ("xacro source", lambda t: XACRO, "base='fixed'",
-     ["robot.urdf", "xacro", "`xacro robot.urdf > robot.urdf`"]),
+     ["robot.urdf", "xacro", "`xacro robot.urdf > robot_expanded.urdf`"]),
     ("mesh-only link", lambda t: re.sub(
         r'<link name="left_wheel">.*?</link>',
         '<link name="left_wheel">\n    <visual><geometry><mesh filename="wheel.stl"/>'
