@@ -196,7 +196,8 @@ def _numbers(element, file: str, problems: Problems) -> None:
             if text is None:
                 continue
             where = f"{file}:{sub.sourceline}: {owner}"
-            fix = (f"give {count} numbers{' in ' + unit if unit else ''}, e.g. "
+            fix = (f"give {'one number' if count == 1 else f'{count} numbers'}"
+                   f"{' in ' + unit if unit else ''}, e.g. "
                    f"{attr}=\"{' '.join(['0'] * count) if count > 1 else '1.5'}\"")
             parts = text.split()
             try:

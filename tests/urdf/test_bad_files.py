@@ -74,7 +74,7 @@ CASES = [
     ("infinite mass", chassis_mass("inf"), WHEELS,
      ["robot.urdf:10: link 'chassis'", '<mass value="inf">', "not finite"]),
     ("mass not a number", chassis_mass("heavy"), WHEELS,
-     ["robot.urdf:10: link 'chassis'", '<mass value="heavy">', "not a number", "give 1 number"]),
+     ["robot.urdf:10: link 'chassis'", '<mass value="heavy">', "not a number", "give one number in kg"]),
     ("huge mass", chassis_mass("1e15"), WHEELS,
      ["robot.urdf:10: link 'chassis'", "1e+15 kg is larger than 1e+12"]),
     ("origin not a number", lambda t: t.replace('<origin xyz="0 0.23 0" rpy="0 0 0"/>',
