@@ -186,10 +186,13 @@ NUMBERS = {
 UNUSED = ("limit",)
 
 
-def _numbers(element, file: str, problems: Problems) -> None:
+def _numbers(element, file: str, problems: Problems) -> bool:
     """Every numeric attribute below ``element`` (a <link> or <joint>) is one or three real
-    finite numbers of physical size (runtime/physical.py, number_problems)."""
+    finite numbers of physical size (runtime/physical.py, number_problems); a bad one is
+    added to ``problems`` and replaced by a placeholder (1 or 1 0 0) so that the rest of the
+    file is read and checked in the same run. Whether all were good."""
     owner = f"{element.tag} '{element.get('name')}'"
+    good = True
     for sub in element.iter():
         for attr, count, unit, what in NUMBERS.get(sub.tag, ()):
             text = sub.get(attr)
@@ -199,22 +202,26 @@ def _numbers(element, file: str, problems: Problems) -> None:
             fix = (f"give {'one number' if count == 1 else f'{count} numbers'}"
                    f"{' in ' + unit if unit else ''}, e.g. "
                    f"{attr}=\"{' '.join(['0'] * count) if count > 1 else '1.5'}\"")
-            parts = text.split()
+            problem = None
             try:
-                numbers = [float(v) for v in parts]
+                numbers = [float(v) for v in text.split()]
             except ValueError:
-                problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: not a number; {fix}")
-                continue
-            if len(numbers) != count:
-                problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: {len(numbers)} numbers, "
-                             f"not {count}; {fix}")
-                continue
-            for v in () if sub.tag in UNUSED else numbers:
-                bad = physical.number_problems(v, what, unit)
-                if bad:
-                    problems.add(where, f"<{sub.tag} {attr}=\"{text}\">: {bad[0]}; give its "
-                                 "real value in SI units")
-                    break
+                problem = f"<{sub.tag} {attr}=\"{text}\">: not a number; {fix}"
+            else:
+                if len(numbers) != count:
+                    problem = (f"<{sub.tag} {attr}=\"{text}\">: {len(numbers)} numbers, not "
+                               f"{count}; {fix}")
+                for v in () if problem or sub.tag in UNUSED else numbers:
+                    bad = physical.number_problems(v, what, unit)
+                    if bad:
+                        problem = (f"<{sub.tag} {attr}=\"{text}\">: {bad[0]}; give its real "
+                                   "value in SI units")
+                        break
+            if problem:
+                problems.add(where, problem)
+                sub.set(attr, " ".join(["1"] + ["0"] * (count - 1)))
+                good = False
+    return good
 
 
 def _xacro(data: bytes, path: Path, root=None) -> bool:
@@ -293,6 +300,7 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
         raise error(model, path.name, "xacro macros (<xacro:...>, ${...}) are not URDF"
                     + hint)
     lines = {}
+    faulty: set[str] = set()  # links and joints with a bad number (already reported)
     for element in root:
         if element.tag in ("link", "joint"):
             name = element.get("name")
@@ -310,8 +318,10 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
                     if tag is None or not tag.get("link"):
                         raise error(model, f"{path.name}:{element.sourceline}: joint '{name}'",
                                     f"no <{part} link=\"...\"/>; name the joint's {part} link")
-            _numbers(element, path.name, problems)
-    problems.check()  # yourdfpy cannot read what is not a number
+            if not _numbers(element, path.name, problems):
+                faulty.add(name)
+    if faulty:  # the placeholders for yourdfpy, which cannot read what is not a number
+        data = etree.tostring(root)
     try:
         parsed = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False,
                                     load_meshes=False, build_collision_scene_graph=False)
@@ -329,7 +339,9 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
         line = lines["link", ln.name]
         urdf.links[ln.name] = (
             Link(ln.name, line, None, sp.zeros(3, 1), sp.zeros(3, 3), False)
-            if ln.name in dropped else _link(urdf, ln, line, values, problems, scale))
+            if ln.name in dropped else _link(urdf, ln, line, values, problems, scale)
+            if ln.name not in faulty else
+            Link(ln.name, line, sp.Integer(1), sp.zeros(3, 1), sp.eye(3), True))
     for jt in parsed.robot.joints:
         urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], values, problems)
     if any(name not in urdf.links for jt in urdf.joints.values()

@@ -74,7 +74,8 @@ CASES = [
     ("infinite mass", chassis_mass("inf"), WHEELS,
      ["robot.urdf:10: link 'chassis'", '<mass value="inf">', "not finite"]),
     ("mass not a number", chassis_mass("heavy"), WHEELS,
-     ["robot.urdf:10: link 'chassis'", '<mass value="heavy">', "not a number", "give one number in kg"]),
+     ["robot.urdf:10: link 'chassis'", '<mass value="heavy">', "not a number",
+      "give one number in kg"]),
     ("huge mass", chassis_mass("1e15"), WHEELS,
      ["robot.urdf:10: link 'chassis'", "1e+15 kg is larger than 1e+12"]),
     ("origin not a number", lambda t: t.replace('<origin xyz="0 0.23 0" rpy="0 0 0"/>',
@@ -306,3 +307,21 @@ def test_mount_by_a_massless_frame_is_refused(tmp_path):
                    "forearm_link, wrist_1_link, wrist_2_link, wrist_3_link), e.g. "
                    "arm_root='base_link'"], err
     assert not out.exists()
+
+
+def test_a_bad_number_does_not_hide_the_other_problems():
+    """A number yourdfpy cannot read is reported with the file's other problems: each gets
+    its line (the element's), in file order."""
+    from derive.urdf import urdf_robot
+
+    text = BASE.read_text().replace('<mass value="20.0"/>', '<mass value="heavy"/>')
+    text = text.replace('<mass value="0.3"/>', '<mass value="-1"/>')
+    text = text.replace('<origin xyz="0 0.23 0" rpy="0 0 0"/>', '<origin xyz="0 inf 0"/>')
+    with pytest.raises(ModelError) as info:
+        urdf_robot("robot.urdf", name="m", text=text,
+                   wheels=("left_wheel_joint", "right_wheel_joint"))
+    assert [line.split(": ", 3)[1:3] for line in info.value.lines] == [
+        [f"robot.urdf:{line_of(text, 'heavy')}", "link 'chassis'"],
+        [f"robot.urdf:{line_of(text, '0 inf 0')}", "joint 'left_wheel_joint'"],
+        [f"robot.urdf:{line_of(text, '<link name=' + chr(34) + 'caster_fork')}",
+         "link 'caster_fork'"]]
