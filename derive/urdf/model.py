@@ -32,7 +32,7 @@ from pathlib import Path
 import sympy as sp
 
 from derive.emit.texmath import symbol_tex
-from derive.errors import ModelError
+from derive.errors import ModelError, Problems
 from derive.mechanics.task import TaskDeclaration, task_family
 from derive.spec import (
     Body,
@@ -48,8 +48,17 @@ from derive.spec import (
     rot_z,
 )
 from derive.urdf.posture import drawing
-from derive.urdf.read import Values, code, error, identifier, read, subscripted
-from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
+from derive.urdf.read import Values, code, error, exact_number, identifier, read, subscripted
+from derive.urdf.tree import (
+    Frame,
+    Tree,
+    build,
+    check_names,
+    coordinate_names,
+    joint_motion,
+    options,
+)
+from runtime import physical
 
 BASES = ("floor", "fixed")
 DYNAMICS = ("auto", "tree", "expressions")
@@ -207,39 +216,49 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                names: dict[str, str] | None = None, text: str | None = None,
                dynamics: str = "auto") -> UrdfRobot:
     """Read a URDF file for nhgen (see :func:`derive.urdf.from_urdf` for the options)."""
-    locked = dict(locked or {})
-    names = dict(names or {})
+    problems = Problems(name)
+    wheels, massless, locked, actuated, symbolic, names = options(
+        name, problems, Path(path).name, wheels=wheels, massless=massless, locked=locked,
+        actuated=actuated, symbolic=symbolic, names=names)
     if base not in BASES:
         raise ModelError(name, "base", f"{base!r} is not one of {', '.join(BASES)}")
     if dynamics not in DYNAMICS:
         raise ModelError(name, "dynamics", f"{dynamics!r} is not one of {', '.join(DYNAMICS)}")
     radii = dict(wheels) if isinstance(wheels, dict) else {w: None for w in wheels}
     values = Values(tuple(symbolic))
-    urdf = read(path, name, values, text)
+    urdf = read(path, name, values, text, tuple(massless), problems)
     for option, given in (("wheels", radii), ("massless", massless), ("locked", locked),
                           ("names", names), ("actuated", actuated or ())):
-        check_names(urdf, name, option, given)
-    tree = build(urdf, name, locked, tuple(massless))
+        check_names(urdf, name, option, given, problems)
+    known = set(urdf.joints)
+    radii = {j: r for j, r in radii.items() if j in known}
+    locked = {j: v for j, v in locked.items() if j in known}
+    names = {j: v for j, v in names.items() if j in known}
+    tree = build(urdf, name, locked, tuple(j for j in massless if j in known), problems)
     moving = {j.name for j in tree.joints}
+    mimic = {j.name for j in tree.joints if j.mimic is not None}
     for option, given in (("wheels", radii), ("actuated", actuated or ()), ("names", names)):
         for joint in given:
-            if joint not in moving:
-                why = ("locked" if joint in locked else "a fixed joint"
-                       if urdf.joints[joint].kind == "fixed" else "dropped as massless")
-                raise error(name, urdf.where("joint", joint), f"listed in {option} but {why}; "
-                            "only a moving joint (revolute, continuous, prismatic) can be")
+            if joint in known and (joint not in moving or joint in mimic and option != "names"):
+                why = ("a mimic joint (it has no coordinate of its own: its leader's drives "
+                       "it)" if joint in mimic else "locked" if joint in locked
+                       else "a fixed joint" if urdf.joints[joint].kind == "fixed"
+                       else "dropped as massless")
+                problems.add(urdf.where("joint", joint), f"listed in {option} but {why}; only a "
+                             "moving joint (revolute, continuous, prismatic) can be")
+    radii = {j: r for j, r in radii.items() if j in moving and j not in mimic}
     coordinates: list[Var] = []
     if base == "floor":
         coordinates += [Var(n, u, m) for n, u, m in BASE_COORDINATES]
+    qnames = coordinate_names(tree, names, [v.name for v in coordinates], problems)
     joint_q: dict[str, sp.Symbol] = {}
     for jt in tree.joints:
-        if getattr(jt, "mimic", None):
+        if jt.mimic is not None:
             continue  # q = multiplier q_leader + offset: no coordinate of its own (below)
-        qname = names.get(jt.name) or identifier(jt.name).removesuffix("_joint")
         unit = "m" if jt.kind == "prismatic" else "rad"
-        coordinates.append(Var(qname, unit, f"joint {code(jt.name)} ({jt.kind})"))
-        joint_q[jt.name] = sp.Symbol(qname, real=True)
-    followers = [jt for jt in tree.joints if getattr(jt, "mimic", None)]
+        coordinates.append(Var(qnames[jt.name], unit, f"joint {code(jt.name)} ({jt.kind})"))
+        joint_q[jt.name] = sp.Symbol(qnames[jt.name], real=True)
+    followers = [jt for jt in tree.joints if jt.mimic is not None]
     while followers:  # a leader may itself mimic another joint
         ready = [jt for jt in followers if jt.mimic[0] in joint_q]
         if not ready:
@@ -248,8 +267,8 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                         "the model (or the mimic tags form a cycle); fix the <mimic> tag")
         for jt in ready:
             leader, multiplier, offset = jt.mimic
-            joint_q[jt.name] = (sp.nsimplify(multiplier) * joint_q[leader]
-                                + sp.nsimplify(offset))
+            joint_q[jt.name] = (exact_number(multiplier) * joint_q[leader]
+                                + exact_number(offset))
             followers.remove(jt)
 
     # Wheels: spin joints on the base, axis horizontal; they set the base's height.
@@ -259,32 +278,51 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         jt = next(j for j in tree.joints if j.name == joint)
         where = urdf.where("joint", joint)
         if base != "floor":
-            raise error(name, where, "a wheel needs base='floor' (a fixed base has no "
-                        "wheels); drop wheels or set base='floor'")
+            problems.add(where, "a wheel needs base='floor' (a fixed base has no wheels); drop "
+                         "wheels or set base='floor'")
+            continue
         if jt.kind not in ("revolute", "continuous"):
-            raise error(name, where, f"a wheel joint must be continuous or revolute, not "
-                        f"{jt.kind}; fix its type or do not list it in wheels")
+            problems.add(where, f"a wheel joint must be continuous or revolute, not "
+                         f"{jt.kind}; fix its type or do not list it in wheels")
+            continue
         if jt.parent != tree.root:
-            raise error(name, where, f"a wheel must turn on the base '{tree.root}', not on "
-                        f"'{jt.parent}'; mount it on the base (a fixed joint is fine)")
+            problems.add(where, f"a wheel must turn on the base '{tree.root}', not on "
+                         f"'{jt.parent}'; mount it on the base (a fixed joint is fine)")
+            continue
         axis = jt.origin.R * jt.axis
         if axis[2] != 0:
-            raise error(name, where, f"spin axis {tuple(float(a) for a in axis)} is not "
-                        "horizontal in the base frame; a wheel rolling on the floor spins "
-                        "about a horizontal axis: fix <axis> or the joint's rpy")
+            problems.add(where, f"spin axis {tuple(float(a) for a in axis)} is not horizontal "
+                         "in the base frame; a wheel rolling on the floor spins about a "
+                         "horizontal axis: fix <axis> or the joint's rpy")
+            continue
         child = urdf.links[urdf.joints[joint].child]
         if isinstance(given, str):  # a parameter name: the radius kept symbolic
             if child.radius is None:
-                raise error(name, where, f"no default for radius '{given}': link "
-                            f"'{child.name}' has no cylinder or sphere geometry; give the "
-                            f"radius in metres, wheels={{'{joint}': 0.1}}")
-            values.symbolic += (given,)
-            radius = values(given, child.radius, "m", "wheel radius", bound="positive")
+                problems.add(where, f"no default for radius '{given}': link '{child.name}' "
+                             "has no cylinder or sphere geometry; give the radius in metres, "
+                             f"wheels={{'{joint}': 0.1}}")
+                continue
+            radius_value = child.radius
         else:
             radius_value = given if given is not None else child.radius
             if radius_value is None:
-                raise error(name, where, f"no wheel radius: link '{child.name}' has no "
-                            f"cylinder or sphere geometry; give it, wheels={{'{joint}': r}}")
+                problems.add(where, f"no wheel radius: link '{child.name}' has no cylinder "
+                             f"or sphere geometry; give it, wheels={{'{joint}': r}}")
+                continue
+        radius_value = float(sp.sympify(radius_value))  # a number (tree.options checked)
+        bad = physical.radius_problems(radius_value, "wheel radius")
+        if bad:
+            source = (f"given in wheels={{'{joint}': ...}}" if given is not None
+                      and not isinstance(given, str)
+                      else f"the radius of the geometry of link '{child.name}'")
+            problems.add(where, f"{bad[0]} ({source}); a wheel's radius is the distance from "
+                         "its axle to the floor: give it in metres, "
+                         f"wheels={{'{joint}': 0.1}}")
+            continue
+        if isinstance(given, str):
+            values.symbolic += (given,)
+            radius = values(given, float(radius_value), "m", "wheel radius", bound="positive")
+        else:
             radius = values(f"r_{identifier(joint)}", float(radius_value), "m",
                             f"radius of wheel {code(joint)}", bound="positive",
                             tex=subscripted("r", joint))
@@ -292,11 +330,13 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         if height is None:
             height = z0
         elif sp.simplify(height - z0) != 0:
-            raise error(name, where, f"its centre is {float(jt.origin.p[2]):g} m above the "
-                        f"base frame and its radius {radius}: it would not touch the floor "
-                        "with the other wheels; fix its origin z or radius (symbolic radii: "
-                        "one parameter for all, wheels={'left': 'r', 'right': 'r'})")
+            problems.add(where, f"its centre is {float(jt.origin.p[2]):g} m above the base "
+                         f"frame and its radius {radius}: it would not touch the floor with "
+                         "the other wheels; fix its origin z or radius (symbolic radii: one "
+                         "parameter for all, wheels={'left': 'r', 'right': 'r'})")
+            continue
         wheel_specs.append((jt, axis, radius))
+    problems.check()
 
     # World frames of the bodies.
     x_yaw = coordinates[2].symbol if base == "floor" else None
@@ -332,9 +372,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                               "N" if v.unit == "m" else "N m", f"base {what}"))
             rates.append(rate(v.symbol))
     for jt in tree.joints:
-        if getattr(jt, "mimic", None):
-            continue  # moved by its leader's input
-        if actuated is None or jt.name in actuated:
+        if jt.mimic is None and (actuated is None or jt.name in actuated):
             qj = joint_q[jt.name]
             prismatic = jt.kind == "prismatic"
             inputs.append(Var(f"{'f' if prismatic else 'tau'}_{qj.name}",
@@ -345,11 +383,12 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
             sub = _tex(qj.name) if "_" in qj.name else symbol_tex(qj.name)
             tex[inputs[-1].name] = ("f" if prismatic else r"\tau") + "_{" + sub + "}"
             rates.append(rate(qj))
-    unused = [pat for pat in symbolic if pat not in values.used]
-    if unused:
-        raise ModelError(name, "symbolic", f"{unused[0]!r} matches no value of "
-                         f"{urdf.path.name}; names are m_<link>, cx_<link>, Ixx_<link>, "
-                         "x_<joint>, r_<wheel joint>, ... (derive/urdf/read.py, Values)")
+    for pat in symbolic:
+        if pat not in values.used:
+            problems.add("symbolic", f"{pat!r} matches no value of {urdf.path.name}; names are "
+                         "m_<link>, cx_<link>, Ixx_<link>, x_<joint>, r_<wheel joint>, ... "
+                         "(derive/urdf/read.py, Values)")
+    problems.check()
     params = (*values.params.values(), Param("g", 9.81, "m/s^2", "gravity along $-z$"))
     return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, chains,
                      tuple(wheels_out),

@@ -18,14 +18,17 @@ from __future__ import annotations
 import fnmatch
 import io
 import re
+import sys
+import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import sympy as sp
 
-from derive.errors import ModelError
+from derive.errors import ModelError, Problems
 from derive.spec import Param
+from runtime import physical
 
 #: Rotation entries within this of -1, 0 or 1 are read as exactly that: URDF exporters write
 #: pi/2 as 1.5707963267..., whose cosine 5e-12 would otherwise keep every term it touches.
@@ -36,8 +39,10 @@ MOVING = ("revolute", "continuous", "prismatic")
 
 
 def identifier(name: str) -> str:
-    """A URDF name as a symbol name: every character other than a letter, digit or _ -> _."""
-    out = re.sub(r"\W", "_", name)
+    """A URDF name as a symbol name: accents dropped (épaule -> epaule), then every
+    character other than an ASCII letter, digit or _ -> _; n_ before a leading digit."""
+    ascii_name = unicodedata.normalize("NFKD", name).encode("ascii", "ignore").decode()
+    out = re.sub(r"[^A-Za-z0-9_]", "_", ascii_name)
     return out if out[:1].isalpha() else f"n_{out}"
 
 
@@ -57,6 +62,11 @@ class Values:
     params: dict[str, Param] = field(default_factory=dict)
     used: set[str] = field(default_factory=set)
     tex: dict[str, str] = field(default_factory=dict)  # parameter name -> its report symbol
+    #: Where the values being read come from (``file:line: link 'a'``), and the parameter
+    #: names two of them gave: (name, first place, second place).
+    owner: str = ""
+    owners: dict[str, str] = field(default_factory=dict)
+    clashes: list[tuple[str, str, str]] = field(default_factory=list)
 
     def __call__(self, name: str, number: float, unit: str, meaning: str,
                  bound: str = "any", tex: str | None = None) -> sp.Expr:
@@ -70,6 +80,9 @@ class Values:
                 self.used.add(pat)
         if bound == "positive" and number <= 0:
             bound = "any"
+        first = self.owners.setdefault(name, self.owner)
+        if first != self.owner:
+            self.clashes.append((name, first, self.owner))
         self.params[name] = Param(name, float(number), unit, meaning, bound)
         if tex is not None:
             self.tex[name] = tex
@@ -130,7 +143,8 @@ class Joint:
     rotation: sp.Matrix  # (3, 3) exact, joint frame -> parent link frame
     offset: sp.Matrix  # (3, 1) joint origin in the parent link frame
     axis: sp.Matrix  # (3, 1) unit axis in the joint frame
-    mimic: str | None = None
+    #: (leader joint, multiplier, offset): q = multiplier * q_leader + offset.
+    mimic: tuple[str, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -154,32 +168,139 @@ def error(model: str, where: str, problem: str) -> ModelError:
     return ModelError(model, where, problem)
 
 
-def read(path: Path | str, model: str, values: Values, text: str | None = None) -> Urdf:
+#: Numeric attributes of a URDF file, by element: (attribute, entries, unit, what it is).
+NUMBERS = {
+    "mass": (("value", 1, "kg", "mass"),),
+    "inertia": tuple((a, 1, "kg m^2", "inertia entry") for a in
+                     ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")),
+    "origin": (("xyz", 3, "m", "position"), ("rpy", 3, "rad", "roll pitch yaw")),
+    "axis": (("xyz", 3, "", "axis"),),
+    "cylinder": (("radius", 1, "m", "radius"), ("length", 1, "m", "length")),
+    "sphere": (("radius", 1, "m", "radius"),),
+    "box": (("size", 3, "m", "size"),),
+    "mimic": (("multiplier", 1, "", "multiplier"), ("offset", 1, "", "offset")),
+    "limit": tuple((a, 1, "", "limit") for a in ("lower", "upper", "effort", "velocity")),
+}
+#: Elements whose numbers only need to be numbers: nhgen does not use joint limits, and
+#: makers write "unlimited" as 1e16 or inf.
+UNUSED = ("limit",)
+
+
+def _numbers(element, file: str, problems: Problems) -> bool:
+    """Every numeric attribute below ``element`` (a <link> or <joint>) is one or three real
+    finite numbers of physical size (runtime/physical.py, number_problems); a bad one is
+    added to ``problems`` and replaced by a placeholder (1 or 1 0 0) so that the rest of the
+    file is read and checked in the same run. Whether all were good."""
+    owner = f"{element.tag} '{element.get('name')}'"
+    good = True
+    for sub in element.iter():
+        for attr, count, unit, what in NUMBERS.get(sub.tag, ()):
+            text = sub.get(attr)
+            if text is None:
+                continue
+            where = f"{file}:{sub.sourceline}: {owner}"
+            fix = (f"give {'one number' if count == 1 else f'{count} numbers'}"
+                   f"{' in ' + unit if unit else ''}, e.g. "
+                   f"{attr}=\"{' '.join(['0'] * count) if count > 1 else '1.5'}\"")
+            problem = None
+            try:
+                numbers = [float(v) for v in text.split()]
+            except ValueError:
+                problem = f"<{sub.tag} {attr}=\"{text}\">: not a number; {fix}"
+            else:
+                if len(numbers) != count:
+                    problem = (f"<{sub.tag} {attr}=\"{text}\">: {len(numbers)} numbers, not "
+                               f"{count}; {fix}")
+                for v in () if problem or sub.tag in UNUSED else numbers:
+                    bad = physical.number_problems(v, what, unit)
+                    if bad:
+                        problem = (f"<{sub.tag} {attr}=\"{text}\">: {bad[0]}; give its real "
+                                   "value in SI units")
+                        break
+            if problem:
+                problems.add(where, problem)
+                sub.set(attr, " ".join(["1"] + ["0"] * (count - 1)))
+                good = False
+    return good
+
+
+def _xacro(data: bytes, path: Path, root=None) -> bool:
+    """A xacro source (a .xacro file, xacro elements, ``${...}`` attributes), not its
+    expanded URDF (which may keep the xmlns:xacro declaration and xacro in comments);
+    before the file parses (``root`` None), its name and text tell."""
+    if path.suffix == ".xacro":
+        return True
+    if root is None:
+        return b"<xacro:" in data
+    return any(isinstance(el.tag, str) and ("xacro" in el.tag or any(
+        "${" in v for v in el.attrib.values())) for el in root.iter())
+
+
+def resolve(path: Path | str) -> Path:
+    """A relative file name is relative to the folder of the file that names it: the model
+    file calling from_urdf/urdf_robot/mount (the first caller outside derive/urdf), not the
+    current folder; the current folder only for a caller without a file (an interpreter)."""
+    path = Path(path)
+    if path.is_absolute():
+        return path
+    here = Path(__file__).resolve().parent
+    frame = sys._getframe(1)
+    while frame is not None:
+        name = frame.f_globals.get("__file__")
+        if name and Path(name).resolve().parent != here:
+            return Path(name).resolve().parent / path
+        frame = frame.f_back
+    return path
+
+
+def _xacro_hint(path: Path) -> str:
+    stem = path.stem.removesuffix(".urdf")
+    target = f"{stem}.urdf" if path.suffix == ".xacro" else f"{stem}_expanded.urdf"
+    return (f"; it is a xacro file: expand it first, `xacro {path.name} > {target}` (ROS), "
+            "and import the result")
+
+
+def read(path: Path | str, model: str, values: Values, text: str | None = None,
+         massless: tuple[str, ...] = (), problems: Problems | None = None) -> Urdf:
     """Parse the URDF file ``path`` (or ``text``, shown as ``path``) with yourdfpy.
 
-    Raises ModelError (one line: the file, the line, the link or joint, the fix) for a file
-    that does not parse, a joint of an unknown kind or with a missing link, a floating or
-    planar joint, and an <inertial> without a usable <mass> or <inertia>.
+    Raises ModelError (the file, the line, the link or joint, the fix; one line per problem
+    of the file, all of them) for a file that does not parse (a xacro file: run xacro
+    first), a number that is not one, a joint of an unknown kind or with a missing link, a
+    floating or planar joint, and an <inertial> without a usable <mass> or <inertia> or with
+    values no body has (runtime/physical.py). The links below the ``massless`` joints are
+    not checked (they are left out). ``problems`` collects the problems of the caller's
+    later checks too; without it they are raised here.
     """
     import yourdfpy
     from lxml import etree
 
-    path = Path(path)
+    own = problems is None
+    problems = Problems(model) if own else problems
+    path = Path(path) if text is not None else resolve(path)
     if text is None:
         if not path.is_file():
-            raise error(model, str(path), "no such URDF file")
+            raise error(model, str(path), "no such URDF file (a relative name is relative to "
+                        "the model file's folder); fix the name")
         data = path.read_bytes()
     else:
         data = text.encode()
+    hint = _xacro_hint(path) if _xacro(data, path) else ""
     try:
         root = etree.fromstring(data, parser=etree.XMLParser(remove_blank_text=True))
     except etree.XMLSyntaxError as exc:
         raise error(model, f"{path.name}:{exc.lineno}",
-                    f"not well-formed XML ({exc.msg}); fix the file at that line") from None
+                    f"not well-formed XML ({exc.msg}); fix the file at that line{hint}") from None
     if root.tag != "robot":
         raise error(model, f"{path.name}:{root.sourceline}",
-                    f"the root element is <{root.tag}>, not <robot>; this is not a URDF file")
+                    f"the root element is <{root.tag}>, not <robot>; this is not a URDF file"
+                    f"{hint}")
+    if _xacro(data, path, root):
+        hint = hint or _xacro_hint(path)
+        raise error(model, path.name, "xacro macros (<xacro:...>, ${...}) are not URDF"
+                    + hint)
     lines = {}
+    faulty: set[str] = set()  # links and joints with a bad number (already reported)
     for element in root:
         if element.tag in ("link", "joint"):
             name = element.get("name")
@@ -197,6 +318,10 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None) 
                     if tag is None or not tag.get("link"):
                         raise error(model, f"{path.name}:{element.sourceline}: joint '{name}'",
                                     f"no <{part} link=\"...\"/>; name the joint's {part} link")
+            if not _numbers(element, path.name, problems):
+                faulty.add(name)
+    if faulty:  # the placeholders for yourdfpy, which cannot read what is not a number
+        data = etree.tostring(root)
     try:
         parsed = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False,
                                     load_meshes=False, build_collision_scene_graph=False)
@@ -204,19 +329,74 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None) 
         raise error(model, path.name, f"yourdfpy cannot read it: {type(exc).__name__}: "
                     f"{exc}") from None
     urdf = Urdf(path, parsed.robot.name, {}, {})
+    dropped = _below(parsed.robot, massless)
+    kept = [ln for ln in parsed.robot.links if ln.name not in dropped]
+    moments = [physical.principal_moments(ln.inertial.inertia)[-1] for ln in kept
+               if ln.inertial is not None and ln.inertial.inertia is not None
+               and np.isfinite(np.asarray(ln.inertial.inertia, float)).all()]
+    scale = max(moments, default=0.0)
     for ln in parsed.robot.links:
-        urdf.links[ln.name] = _link(urdf, ln, lines["link", ln.name], model, values)
+        line = lines["link", ln.name]
+        urdf.links[ln.name] = (
+            Link(ln.name, line, None, sp.zeros(3, 1), sp.zeros(3, 3), False)
+            if ln.name in dropped else _link(urdf, ln, line, values, problems, scale)
+            if ln.name not in faulty else
+            Link(ln.name, line, sp.Integer(1), sp.zeros(3, 1), sp.eye(3), True))
     for jt in parsed.robot.joints:
-        urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], model, values)
+        urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], values, problems)
+    if any(name not in urdf.links for jt in urdf.joints.values()
+           for name in (jt.parent, jt.child)):
+        problems.check()  # no tree to check further
+    _unique(urdf, [ln for ln in urdf.links.values() if ln.name not in dropped], "link",
+            problems)
+    for name, first, second in values.clashes:
+        problems.add(second, f"its parameter {name} (symbolic=) is also that of {first} (the "
+                     "names are one symbol after sanitizing); rename one of them in the file")
+    if own:
+        problems.check()
     return urdf
+
+
+def _below(robot, joints: tuple[str, ...]) -> set[str]:
+    """The links below the named joints (their children and everything under them)."""
+    children: dict[str, list[str]] = {}
+    for jt in robot.joints:
+        children.setdefault(jt.parent, []).append(jt.child)
+    todo = [jt.child for jt in robot.joints if jt.name in joints]
+    out: set[str] = set()
+    while todo:
+        link = todo.pop()
+        if link not in out:
+            out.add(link)
+            todo += children.get(link, [])
+    return out
+
+
+def _unique(urdf: Urdf, items, kind: str, problems: Problems) -> None:
+    """Two links whose names are one identifier (``l-1``, ``l_1``) would share a body name and
+    parameters in the kernels: both named, refused."""
+    seen: dict[str, Link | Joint] = {}
+    for item in items:
+        key = identifier(item.name)
+        first = seen.setdefault(key, item)
+        if first is not item:
+            problems.add(urdf.where(kind, item.name),
+                         f"its name and that of {kind} '{first.name}' (line {first.line}) are "
+                         f"both '{key}' as a symbol name (every character other than a "
+                         "letter, digit or _ becomes _): they would share one body and its "
+                         "parameters; rename one of them in the file")
 
 
 def _rotation(T: np.ndarray) -> sp.Matrix:
     return sp.Matrix(3, 3, [exact_number(snap(v)) for v in np.asarray(T)[:3, :3].ravel()])
 
 
-def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
-    where = f"{urdf.path.name}:{line}: link '{ln.name}'"
+def _link(urdf: Urdf, ln, line: int, values: Values, problems: Problems,
+          scale: float) -> Link:
+    """One link's inertial values; a problem is added to ``problems`` (and the link read as
+    a unit body, so that the later checks go on); ``scale`` is the file's largest principal
+    moment, which the inertia rules' tolerance is relative to."""
+    where = values.owner = f"{urdf.path.name}:{line}: link '{ln.name}'"
     key = identifier(ln.name)
     geometry = bool(ln.visuals or ln.collisions)
     radius = None
@@ -226,29 +406,47 @@ def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
             radius = float(shape.radius)
             break
     zero3 = sp.zeros(3, 1)
+    placeholder = Link(ln.name, line, sp.Integer(1), zero3, sp.eye(3), geometry, radius)
     inertial = ln.inertial
     if inertial is None:
         if geometry:
-            raise error(model, where, "has visual/collision geometry but no <inertial> "
-                        "block; add <inertial> with <mass>, <origin> and <inertia>, or drop "
-                        "the link with massless=(its joint,)")
+            problems.add(where, "has visual/collision geometry but no <inertial> block; add "
+                         "<inertial> with <mass>, <origin> and <inertia>, or drop the link "
+                         "with massless=(its joint,)")
+            return placeholder
         return Link(ln.name, line, None, zero3, sp.zeros(3, 3), False, radius)
     if inertial.mass is None:
-        raise error(model, where, "<inertial> has no <mass>; add <mass value=\"...\"/> (kg)")
+        problems.add(where, "<inertial> has no <mass>; add <mass value=\"...\"/> (kg)")
+        return placeholder
     mass = float(inertial.mass)
     if inertial.inertia is None:
-        raise error(model, where, "<inertial> has no <inertia>; add <inertia ixx=... iyy=... "
-                    "izz=... ixy=... ixz=... iyz=.../> (kg m^2, about the centre of mass)")
+        problems.add(where, "<inertial> has no <inertia>; add <inertia ixx=... iyy=... "
+                     "izz=... ixy=... ixz=... iyz=.../> (kg m^2, about the centre of mass)")
+        return placeholder
     tensor_file = np.asarray(inertial.inertia, dtype=float)
-    if mass < 0 or (mass == 0 and np.any(tensor_file != 0)):
-        raise error(model, where, f"mass {mass:g} kg is not positive; give the link's mass "
-                    "(a massless frame has mass 0 and inertia 0)")
+    bad = physical.mass_problems(mass)
+    if not bad and mass == 0 and np.any(tensor_file != 0):
+        bad = ["mass 0 kg with a non-zero inertia tensor"]
+    if bad:
+        problems.add(where, f"{bad[0]}; give the link's mass in kg (a massless frame has "
+                     "mass 0 and inertia 0)")
+        return placeholder
     if mass == 0:  # a massless frame (e.g. a tool flange): nothing to carry
         return Link(ln.name, line, None, zero3, sp.zeros(3, 3), geometry, radius)
-    eig = np.linalg.eigvalsh(tensor_file)
-    if eig.min() <= 0:
-        raise error(model, where, f"inertia tensor is not positive definite (eigenvalues "
-                    f"{', '.join(f'{e:.4g}' for e in eig)} kg m^2); fix ixx..iyz of <inertia>")
+    bad = physical.inertia_problems(mass, tensor_file, scale=scale)
+    if bad:
+        problems.add(where, f"{bad[0]}; fix ixx..iyz of <inertia> (kg m^2, about the centre "
+                     "of mass, in the axes of <inertial><origin rpy>)")
+        return placeholder
+    if physical.principal_moments(tensor_file)[0] < 0:  # within the tolerance: round-off
+        fixed, change = physical.nearest_psd(tensor_file)
+        problems.warn(where, "inertia tensor indefinite by round-off (principal moments "
+                      f"{', '.join(f'{e:.4g}' for e in physical.principal_moments(tensor_file))}"
+                      f" kg m^2, the smallest within {physical.TOLERANCE:g} x the file's "
+                      f"largest principal moment {scale:.4g} kg m^2); used the nearest "
+                      "positive semi-definite tensor (negative moment set to 0, Frobenius "
+                      f"change {change:.3g} kg m^2)")
+        tensor_file = fixed
     origin = np.eye(4) if inertial.origin is None else np.asarray(inertial.origin)
     m = values(f"m_{key}", mass, "kg", f"mass of link {code(ln.name)}", bound="positive",
                tex=subscripted("m", ln.name))
@@ -273,20 +471,20 @@ def _link(urdf: Urdf, ln, line: int, model: str, values: Values) -> Link:
     return Link(ln.name, line, m, com, tensor, geometry, radius)
 
 
-def _joint(urdf: Urdf, jt, line: int, model: str, values: Values) -> Joint:
-    where = f"{urdf.path.name}:{line}: joint '{jt.name}'"
+def _joint(urdf: Urdf, jt, line: int, values: Values, problems: Problems) -> Joint:
+    where = values.owner = f"{urdf.path.name}:{line}: joint '{jt.name}'"
     if jt.type in ("floating", "planar"):
-        raise error(model, where, f"a {jt.type} joint inside the tree; nhgen gives the base "
-                    "its own motion (from_urdf(base='floor' or 'fixed')): remove the joint "
-                    "and let its child be the root, or make it fixed")
-    if jt.type not in JOINT_KINDS:
-        raise error(model, where, f"type {jt.type!r} is not one of {', '.join(JOINT_KINDS)}; "
-                    "fix the joint's type attribute")
+        problems.add(where, f"a {jt.type} joint inside the tree; nhgen gives the base its own "
+                     "motion (from_urdf(base='floor' or 'fixed')): remove the joint and let "
+                     "its child be the root, or make it fixed")
+    elif jt.type not in JOINT_KINDS:
+        problems.add(where, f"type {jt.type!r} is not one of {', '.join(JOINT_KINDS)}; fix "
+                     "the joint's type attribute")
     for part in ("parent", "child"):
         name = getattr(jt, part)
         if name not in urdf.links:
-            raise error(model, where, f"{part} link '{name}' is not a <link> of the file; "
-                        "declare it or fix the name")
+            problems.add(where, f"{part} link '{name}' is not a <link> of the file; declare "
+                         "it or fix the name")
     key = identifier(jt.name)
     origin = np.eye(4) if jt.origin is None else np.asarray(jt.origin)
     offset = sp.Matrix([values(f"{ax}_{key}", origin[i, 3], "m",
@@ -296,9 +494,14 @@ def _joint(urdf: Urdf, jt, line: int, model: str, values: Values) -> Joint:
     axis = sp.Matrix([exact_number(snap(v)) for v in np.asarray(jt.axis, dtype=float)])
     norm2 = sp.nsimplify(axis.dot(axis))
     if jt.type in MOVING and norm2 == 0:
-        raise error(model, where, "axis is the zero vector; give <axis xyz=\"...\"/>")
+        problems.add(where, "axis is the zero vector; give <axis xyz=\"...\"/>")
+        axis, norm2 = sp.Matrix([1, 0, 0]), 1
     if norm2 not in (0, 1):
         axis = axis / sp.sqrt(norm2)
-    mimic = jt.mimic.joint if jt.mimic is not None else None
+    mimic = None
+    if jt.mimic is not None:
+        mimic = (jt.mimic.joint, float(jt.mimic.multiplier if jt.mimic.multiplier is not None
+                                       else 1.0),
+                 float(jt.mimic.offset if jt.mimic.offset is not None else 0.0))
     return Joint(jt.name, line, jt.type, jt.parent, jt.child, _rotation(origin), offset,
                  axis, mimic)
