@@ -26,7 +26,7 @@ import numpy as np  # noqa: E402
 from runtime import layout, posture  # noqa: E402
 from runtime.controllers.task_redundant import sigma_min  # noqa: E402
 from runtime.crack_sealing import figures  # noqa: E402
-from runtime.crack_sealing.run import settle_time  # noqa: E402
+from runtime.crack_sealing.run import Settling  # noqa: E402
 from runtime.crack_sealing.task_scenario import build  # noqa: E402
 from runtime.integrate import Progress, simulate  # noqa: E402
 from runtime.output import RunOutput  # noqa: E402
@@ -98,8 +98,8 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
         "final_time": float(ts[-1]),
         "initial_base_error": float(err_B[0]), "initial_tip_error": float(err_T[0]),
         "final_base_error": float(err_B[-1]), "final_tip_error": float(err_T[-1]),
-        "base_error_below_bound_after": settle_time(ts, err_B, bound),
-        "tip_error_below_bound_after": settle_time(ts, err_T, bound),
+        "base_error_below_bound_after": _settled(ts, err_B, bound),
+        "tip_error_below_bound_after": _settled(ts, err_T, bound),
         "max_task_error": float(np.abs(e).max()), "final_task_error": float(np.abs(e[-1]).max()),
         "error_bound": bound,
         "peak_torques": dict(zip(k.INPUTS, peak.tolist(), strict=True)),
@@ -155,3 +155,10 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
                 posture.animate(folder.file("posture.gif"), k, p, ts, q, paths, su.model,
                                 su.plot["frames"])
     return summary
+
+
+def _settled(ts: np.ndarray, err: np.ndarray, bound: float) -> float | None:
+    """The time after which ``err`` stays below ``bound`` (runtime.crack_sealing.run.Settling)."""
+    settling = Settling(bound)
+    settling.add(ts, err)
+    return settling.time
