@@ -340,10 +340,11 @@ def _family_specs(dv: Derivation, fa: FamilyAnalysis, q: Arg, eta: Arg, p: Arg):
         yield _law(dv, fa, q, eta, c, p)
     if fa.family.speeds:  # a velocity map over some speeds: no torque kernels
         return
+    gravity = ("", dv.V_red) if dv.G_red is None else (" + G'", dv.V_red + dv.G_red)
     yield KernelSpec(f"{name}_linearizing_torque",
-                     f"tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' ({name})",
+                     f"tau giving y^(r) = v: M' Phi^-1 (v - drift) + V'{gravity[0]} ({name})",
                      (q, eta, v, *c, p),
-                     {"Phi": fa.decoupling, "drift": fa.drift, "Mr": dv.M_red, "Vr": dv.V_red},
+                     {"Phi": fa.decoupling, "drift": fa.drift, "Mr": dv.M_red, "Vr": gravity[1]},
                      (Step("sub", "e", ("v", "drift")), Step("solve", "uu", ("Phi", "e")),
                       Step("matvec", "Mu", ("Mr", "uu")), Step("add", "out", ("Mu", "Vr"))))
     if fa.family.operational_space:

@@ -19,7 +19,7 @@ from functools import cached_property
 import sympy as sp
 
 from derive.derivation import Derivation
-from derive.emit import paper, texmath
+from derive.emit import paper, statespace, texmath
 from derive.emit.forms import _MEMO, Names, dotted, pythagoras, task_blocks, tex_name
 from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
 from derive.spec import POSE, Point, ReportName
@@ -655,6 +655,7 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
                             kernel="reduced_bias"),
         "E_red": rp.shown("S^{T} E", dv.E_red),
         "energy": energy_rows(dv.M_red, rp),
+        "dynamics": statespace.dynamics(dv),
         "families": fams,
         "runtime": runtime_rows(rp),
         "agreement": [paper.tex_row(row, rp) for row in agreement],
