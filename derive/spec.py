@@ -231,7 +231,9 @@ class PaperStatement:
     ``note`` says why). ``relation``: "equal" (exact), "proportional" (the paper states the
     quantity up to a factor; derived = scale x printed is checked, and a state-dependent
     ratio is a difference), "factor" (printed vanishes exactly where a factor of the derived
-    quantity does). ``subs`` maps the model to the paper's conventions before comparing
+    quantity does), "reading" (equal to the project's reading of a garbled or unprinted
+    equation, derive/emit/paper.py), "differs" (printed None: the project does otherwise).
+    ``subs`` maps the model to the paper's conventions before comparing
     (applied to the derived side, e.g. d0 = 0 or a1 as a function of the state).
     """
 
@@ -320,6 +322,25 @@ class Pose:
 
 
 @dataclass(frozen=True)
+class JointRow:
+    """One joint of an imported robot as its file gives it, for the report's joint and inertia
+    tables (derive/urdf/model.py fills them): the joint frame in the parent body's frame
+    (``xyz`` [m], roll-pitch-yaw ``rpy`` [rad], fixed joints welded in), the axis in the
+    joint frame, the coordinate it moves, and the child body's centre of mass in the child's
+    frame [m]. A floating or floor base is a row of kind "floor" from parent "world"."""
+
+    name: str
+    kind: str
+    parent: str
+    child: str
+    coordinate: str
+    axis: tuple
+    xyz: tuple
+    rpy: tuple
+    com: tuple
+
+
+@dataclass(frozen=True)
 class Model:
     """A wheeled robot: coordinates, speeds, parameters, bodies, constraints, inputs, outputs.
 
@@ -376,6 +397,8 @@ speeds are the coordinate rates.
     #: Coordinate names the configuration constraints (with the wheels' contact heights)
     #: determine, one per constraint.
     dependent: tuple[str, ...] = ()
+    #: An imported robot's joints (derive/urdf), shown as the report's joint table.
+    joints: tuple[JointRow, ...] = ()
 
     @property
     def q(self) -> sp.Matrix:

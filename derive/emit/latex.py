@@ -18,8 +18,8 @@ from functools import cached_property
 
 import sympy as sp
 
-from derive.derivation import Derivation
-from derive.emit import paper, statespace, texmath
+from derive.derivation import ROOT, Derivation
+from derive.emit import evidence, paper, robot, statespace, texmath
 from derive.emit.forms import _MEMO, Names, dotted, pythagoras, task_blocks, tex_name
 from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
 from derive.spec import POSE, Point, ReportName
@@ -55,7 +55,7 @@ class Report:
 
     def __init__(self, dv: Derivation):
         self.dv = dv
-        mdl = self.model = dv.model
+        mdl = self.model = robot.renamed(dv.model) if robot.imported(dv.model) else dv.model
         syms = set(mdl.q) | set(mdl.qd) | set(mdl.eta) | set(mdl.p)
         syms |= {s for s, _ in mdl.abbreviations}
         for fa in dv.families:
@@ -72,7 +72,7 @@ class Report:
             names[_dot(nm.symbol)] = dotted(nm.tex)
             names[_ddot(nm.symbol)] = dotted(nm.tex, "ddot")
         angles = {sp.Symbol(k, real=True): v for k, v in mdl.angle_labels.items()}
-        self.printer = ReportPrinter(names, angles)
+        self.printer = ReportPrinter(names, angles, every_decimal=robot.imported(mdl))
         self.names = Names(mdl, mdl.report_names)
         self.state = set(mdl.q) | set(mdl.eta) | {s for s, _ in mdl.abbreviations}
 
@@ -624,14 +624,22 @@ def family_report(rp: Report, fa) -> dict:
     return out
 
 
-def report(dv: Derivation, agreement: list[dict]) -> dict:
-    """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check."""
+def report(dv: Derivation, agreement: list[dict], kernels=None) -> dict:
+    """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check,
+    ``kernels`` the model's generated NumPy kernels (evidence.kernels_from_text; default the
+    emitted generated/<model>/kernels.py) for the numbers the report computes."""
+    if kernels is None:
+        kernels = evidence.kernels_from_file(ROOT / "generated" / dv.model.name / "kernels.py")
     rp = Report(dv)
+    rp.kernels = kernels
     mdl, names = rp.model, rp.names
     var = lambda vs: [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))  # noqa: E731
                       for v in vs]
     fams = [family_report(rp, fa) for fa in dv.families]
     qd = sp.Matrix(mdl.qd)
+    if robot.imported(mdl):
+        return {**_common(dv, rp, agreement, fams), **robot_report(dv, rp),
+                "checks": checks_rows(dv, rp, agreement)}
     Mq = rp.shown("M", dv.M, names, grouped=True, symmetric=True, speeds=[],
                   kernel="mass_matrix")
     data = {
@@ -642,8 +650,10 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
                           for s, v in mdl.abbreviations],
         "names": named_rows(mdl.report_names, rp),
-        "A": rp.shown("A(q)", dv.A) if dv.A.rows else None, "S": rp.shown("S(q)", dv.S),
-        "gram_det": rp.equation(r"\det(S^{T} S)", sp.factor(dv.gram_det)),
+        "A": rp.shown("A(q)", unit_rows(dv.A)) if dv.A.rows else None,
+        "S": rp.shown("S(q)", dv.S),
+        "robot": None,
+        "checks": checks_rows(dv, rp, agreement),
         "M": Mq,
         "V": rp.entries("V", dv.V, names, grouped=True, speeds=list(qd), repeated=True,
                         kernel="bias"),
@@ -654,6 +664,7 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
         "V_red": rp.entries("V'", dv.V_red, names, grouped=True, repeated=True,
                             kernel="reduced_bias"),
         "E_red": rp.shown("S^{T} E", dv.E_red),
+        "E_red_identity": False,
         "energy": energy_rows(dv.M_red, rp),
         "dynamics": statespace.dynamics(dv),
         "families": fams,
@@ -670,6 +681,155 @@ def report(dv: Derivation, agreement: list[dict]) -> dict:
     return data
 
 
+def _common(dv: Derivation, rp: Report, agreement: list[dict], fams: list) -> dict:
+    """What every report prints the same way (the summary, tables, families, runtime)."""
+    mdl = rp.model
+    var = lambda vs: [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))  # noqa: E731
+                      for v in vs]
+    return {
+        "coordinates": var(mdl.coordinates), "speeds": var(mdl.speeds),
+        "inputs": var(mdl.inputs),
+        "params": [(tex_name(p.name, mdl), p.default, texmath.unit_tex(p.unit),
+                    markup(p.meaning)) for p in mdl.params],
+        "abbreviations": [rows(tex_name(s.name, mdl), pieces(v, rp.printer))
+                          for s, v in mdl.abbreviations],
+        "names": named_rows(mdl.report_names, rp),
+        "A": rp.shown("A(q)", unit_rows(dv.A)) if dv.A.rows else None,
+        "S": rp.shown("S(q)", dv.S),
+        "E": rp.shown("E(q)", dv.E),
+        "E_red": rp.shown("S^{T} E", dv.E_red),
+        "E_red_identity": dv.E_red == sp.eye(*dv.E_red.shape),
+        "dynamics": statespace.dynamics(dv),
+        "families": fams,
+        "runtime": runtime_rows(rp),
+        "agreement": [paper.tex_row(row, rp) for row in agreement],
+        "agreement_counts": paper.counts(agreement),
+        "summary": markup(mdl.summary),
+        "conventions": markup(mdl.conventions),
+        "title": markup(mdl.title),
+        "has_paper": bool(mdl.paper),
+        "frame": None if mdl.frame_angle is None else rp.tex(mdl.frame_angle),
+    }
+
+
+#: Display lines above which an entry of an imported robot's M' or G' is given by its values
+#: at the named configurations only (the kernels compute it exactly).
+ROBOT_LINES = 4
+#: Expression-tree nodes above which an entry is not rewritten in the angle sums (first) or
+#: not printed after it (second): both would exceed ROBOT_LINES, and cost emission time.
+ROBOT_NODES = (2500, 400)
+
+
+def robot_report(dv: Derivation, rp: Report) -> dict:
+    """An imported robot in the engineer's form (derive/emit/robot.py): the joint and inertia
+    tables, M' and G' entries in the angle sums where they take at most ROBOT_LINES display
+    lines, V' by its values, and M', G', V'(eta = 1) at two named configurations."""
+    mdl, names = rp.model, rp.names
+    sums = robot.AngleSums(mdl)
+    dropped = 0
+
+    def entries(sym: str, X: sp.Matrix, symmetric: bool) -> dict:
+        nonlocal dropped
+        shown, long, zeros, total = [], [], 0, 0
+        for i in range(X.rows):
+            for j in range(X.cols):
+                if symmetric and j < i:
+                    continue
+                total += 1
+                e = X[i, j]
+                if e == 0:
+                    zeros += 1
+                    continue
+                lhs = entry(sym, index(X, i, j))
+                if robot.size(e) > ROBOT_NODES[0]:  # not worth rewriting: values only
+                    long.append(f"${lhs}$")
+                    continue
+                e, n = robot.drop_tiny(sp.expand(sums(e)))
+                eq = ([] if robot.size(e) > ROBOT_NODES[1]
+                      else rows(lhs, pieces(robot.grouped(e), rp.printer)))
+                if not eq or len(eq) > ROBOT_LINES:
+                    long.append(f"${lhs}$")
+                    continue
+                dropped += n
+                shown.append(eq)
+        return {"matrix": None, "rows": shown, "zeros": zeros, "total": total,
+                "symmetric": symmetric, "where": [], "omitted": None, "long": long}
+
+    configs = robot.configurations(mdl)
+    vals = evidence.values(rp.kernels, mdl, configs)
+    out = {
+        "robot": {
+            "joints": robot.joint_rows(mdl, rp.tex),
+            "inertias": robot.inertia_rows(mdl, rp.tex),
+            "chains": [", ".join(f"${rp.tex(q)}$" for q, _ in c) for c in sums.chains],
+            "sum_example": _sum_example(sums.chains, rp.tex),
+            "values": [{"name": v["name"],
+                        "q": ", ".join(robot.number(x) for x in v["q"]),
+                        "M": texmath.bmatrix([[robot.number(x) for x in r] for r in v["M"]]),
+                        "G": None if v["G"] is None else
+                        texmath.bmatrix([[robot.number(x)] for x in v["G"]]),
+                        "V": texmath.bmatrix([[robot.number(x)] for x in v["V"]])}
+                       for v in vals],
+            "identity": dv.S == sp.eye(dv.S.rows),
+        },
+        "M_red": entries("M'", dv.M_red, True),
+        "G_red": None if dv.G_red is None else entries("G'", dv.G_red, False),
+        "energy": energy_rows(dv.M_red, rp),
+        "spatial": spatial_rows(dv, rp),
+        "M": None, "V": None, "V_red": None, "M_red_matrix": None, "gram_det": None,
+    }
+    out["robot"]["dropped"] = dropped
+    return out
+
+
+def unit_rows(A: sp.Matrix) -> sp.Matrix:
+    """A with each row divided by the size of its first entry's number (100 c_psi, -23, -10
+    reads c_psi, -0.23, -0.1): a row of A q' = 0 holds at any scale, and the engine's rows
+    carry the common denominator of a file's decimals. Printing only."""
+    out = A.copy()
+    for i in range(A.rows):
+        first = next((e for e in A.row(i) if e != 0), None)
+        if first is None:
+            continue
+        k = abs(sp.Mul.make_args(sp.factor_terms(first))[0]) if first.is_Mul else abs(
+            first.as_coeff_Mul()[0])
+        if k.is_Number and k not in (0, 1):
+            out[i, :] = (A.row(i) / k).applyfunc(sp.expand)
+    return out
+
+
+def _sum_example(chains, tex) -> str | None:
+    """'c_{23} = cos(q_2 + q_3)' (and s_{234}) for the first chain of parallel joints."""
+    if not chains:
+        return None
+    qs = [q for q, sign in chains[0] if sign > 0]
+    two = sp.Add(*qs[:2])
+    out = rf"${tex(sp.cos(two))} = \cos({tex(two)})$"
+    if len(qs) > 2:
+        three = sp.Add(*qs[:3])
+        out += rf", ${tex(sp.sin(three))} = \sin({tex(three)})$"
+    return out
+
+
+def checks_rows(dv: Derivation, rp: Report, agreement: list[dict]) -> dict:
+    """The checks section: what the engine proved and how, a free run's energy by the
+    kernels, the suite's independent comparisons, the textbook rows (derive/emit/evidence.py)."""
+    mdl = rp.model
+    q0 = robot.configurations(mdl)[0][1] if mdl.configurations else [0.0] * len(mdl.q)
+    run = evidence.free_run(rp.kernels, mdl, q0)
+    name = robot.configurations(mdl)[0][0]
+    return {"proven": [{**p, "how": ("symbolically" if p["method"] == "symbolic"
+                                     else f"by evaluation at {p['points']} points")}
+                       for p in evidence.proven(dv)],
+            "run": {"drift": evidence.bound(run["drift"]),
+                    "residual": None if run["residual"] is None
+                    else evidence.bound(run["residual"]),
+                    "time": f"{run['time']:g}", "steps": run["steps"], "start": name,
+                    "gravity": dv.G is not None},
+            "comparisons": evidence.comparisons(mdl),
+            "textbook": [r for r in agreement if r["paper"] == "textbook"]}
+
+
 def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
     """The 3-D part of the report (None for a planar model): per spatial body its centre of
     mass, rotation matrix R(q) and inertia tensor (matrices whole where they fit the line,
@@ -683,7 +843,7 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         return None
     bodies = []
     for b in mdl.bodies:
-        if not b.spatial:
+        if not b.spatial or robot.imported(mdl):  # an imported robot: its tables instead
             continue
         R, inertia = b.rotation, b.inertia_tensor
         bodies.append({
@@ -694,14 +854,16 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
             "I": None if inertia is None else rp.shown("I", inertia),
         })
     wheels = [{"name": w.name, "body": w.body, "radius": rp.tex(sp.sympify(w.radius)),
-               "offset": rp.shown(r"r\,d", wheel_geometry(mdl, w)[0])} for w in mdl.wheels]
+               "offset": None if robot.imported(mdl) else
+               rp.shown(r"r\,d", wheel_geometry(mdl, w)[0])} for w in mdl.wheels]
     rows_of = dv.constraints.labels if dv.constraints is not None else ()
     gravity = None
     if dv.G is not None:
         gravity = {"vector": rp.matrix(sp.Matrix([sp.sympify(e) for e in mdl.gravity])),
-                   "U": rp.equation("U", dv.potential_energy),
-                   "G": rp.shown("G(q)", dv.G, kernel="gravity"),
-                   "G_red": rp.shown("G'", dv.G_red, kernel="reduced_gravity")}
+                   "U": None if robot.imported(mdl) else rp.equation("U", dv.potential_energy),
+                   "G": None if robot.imported(mdl) else rp.shown("G(q)", dv.G, kernel="gravity"),
+                   "G_red": None if robot.imported(mdl) else
+                   rp.shown("G'", dv.G_red, kernel="reduced_gravity")}
     return {
         "bodies": bodies, "wheels": wheels,
         "rows": [label_tex(lbl) for lbl in rows_of],

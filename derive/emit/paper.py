@@ -6,6 +6,10 @@ mapped to the paper's conventions (``subs``) and written in the report names; th
     proportional:  derived - scale printed == 0 (else the ratio, or the difference)
     factor:        printed is, up to a nonzero constant, a factor of the derived quantity
     shape:         the derived matrix has the printed shape
+    reading:       as equal, against the project's reading of a garbled or unprinted equation
+                   (status "matches our reading", never "agrees")
+    differs:       with printed None: the project deliberately does otherwise (the note says
+                   how and why)
 Zero is decided exactly (sp.simplify) for small expressions and, for the large ones (V'
 against S^T (M S' eta + V)), at 6 random points to 1e-9 relative; the status says which.
 Status (STATUSES): "agrees (exact)", "agrees (at random points)", "agrees (shape only)",
@@ -24,8 +28,8 @@ from derive.emit.forms import Names, numeric_zero, pythagoras, task_blocks, tex_
 from derive.mechanics.reduced import null_space_rate
 from derive.spec import PaperStatement
 
-STATUSES = ("agrees (exact)", "agrees (at random points)", "agrees (shape only)", "differs",
-            "not derived")
+STATUSES = ("agrees (exact)", "agrees (at random points)", "agrees (shape only)",
+            "matches our reading", "differs", "not derived")
 _AGREES = {"exact": STATUSES[0], "numeric": STATUSES[1], "shape": STATUSES[2]}
 EXACT_LIMIT = 400  # count_ops above which zero is decided numerically
 _SLICE = re.compile(r"^(.*)\[(\d+):(\d+),(\d+):(\d+)\]$")
@@ -86,6 +90,8 @@ def _quantity(dv: Derivation, key: str):
             zd = fa.zero_dynamics
             return sp.Integer(zd["dimension"]) if what == "zero_dimension" else zd["qdot"]
         raise KeyError(f"{mdl.name}: unknown family quantity {what!r}")
+    if key.startswith("critical_spin:"):
+        return critical_spin(dv, *key.split(":")[1:])
     if key.startswith("damping_ratio:"):
         # zeta = k_v / (2 sqrt(k_p)) of e'' + k_v e' + k_p e = 0, gains from the key
         kv, kp = (sp.nsimplify(x) for x in key.split(":")[1].split(","))
@@ -98,6 +104,9 @@ def _quantity(dv: Derivation, key: str):
               "gram_det": lambda: dv.gram_det, "M_red": lambda: dv.M_red,
               "V_red": lambda: dv.V_red, "E_red": lambda: dv.E_red,
               "qdot": lambda: dv.S * mdl.eta,
+              # V' + G': zero at a steady motion (eta' = 0 with no input)
+              "bias_gravity": lambda: dv.V_red + (dv.G_red if dv.G_red is not None
+                                                  else sp.zeros(*dv.V_red.shape)),
               "energy_q": lambda: sp.expand((qd.T * dv.M * qd)[0] / 2),
               # S^T (M S' eta + V) on the constraint manifold: the second formulation (eq. 22)
               "V_red_christoffel": lambda: quantity(dv, "christoffel"),
@@ -111,6 +120,30 @@ def _quantity(dv: Derivation, key: str):
     if key in simple:
         return simple[key]()
     raise KeyError(f"{mdl.name}: unknown paper quantity {key!r}")
+
+
+def critical_spin(dv: Derivation, coordinate: str, speed: str) -> sp.Expr:
+    """The speed s at which steady motion at q = 0, ``speed`` = s (every other speed zero)
+    stops being stable in ``coordinate``: the positive root of the lowest nonvanishing
+    coefficient of det(lambda I - A), A the exact linearization of the state
+    (coordinate, eta) there (at a steady motion eta' = 0, so d eta'/dx = -M'^-1 d(V' + G')/dx;
+    the rolling disc's lean, Routh's critical speed)."""
+    mdl = dv.model
+    s, lam = sp.Symbol("s", positive=True), sp.Symbol("lambda")
+    q = next(v.symbol for v in mdl.coordinates if v.name == coordinate)
+    eta = list(mdl.eta)
+    at = {c: 0 for c in mdl.q}
+    at.update({e: (s if e.name == speed else 0) for e in eta})
+    F = quantity(dv, "bias_gravity")
+    J = -dv.M_red.xreplace(at).inv() * F.jacobian([q, *eta]).xreplace(at)
+    rate = (dv.S * mdl.eta).jacobian([q, *eta]).xreplace(at)[list(mdl.q).index(q), :]
+    A = sp.Matrix.vstack(rate, J).applyfunc(sp.simplify)
+    coeffs = [c for c in sp.Poly(A.charpoly(lam).as_expr(), lam).all_coeffs() if c != 0]
+    defaults = {prm.symbol: prm.default for prm in mdl.params}
+    roots = [r for r in sp.solve(coeffs[-1], s) if r.xreplace(defaults) > 0]
+    if len(roots) != 1:
+        raise ValueError(f"{mdl.name}: no single critical {speed} for {coordinate}: {roots}")
+    return roots[0]
 
 
 def _as_list(X):
@@ -142,8 +175,8 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
            "display": st.display, "scale": st.scale, "subs": st.subs,
            "relation": st.relation, "printed": st.printed, "derived": None,
            "difference": None, "ratio": None, "method": ""}
-    if st.printed is None:
-        return {**row, "status": "not derived"}
+    if st.printed is None:  # nothing to compare; "differs": the note says how and why
+        return {**row, "status": "differs" if st.relation == "differs" else "not derived"}
     derived = quantity(dv, st.quantity)
     subs = {sp.Symbol(k, real=True): v for k, v in st.subs}
     if subs:
@@ -165,8 +198,9 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
     diffs = [sp.expand(d - scale * p) for d, p in zip(d_list, p_list, strict=True)]
     zero, method = _is_zero(diffs, rng)
     row["method"] = method
-    if zero:
-        return {**row, "status": _AGREES[method]}
+    if zero:  # a reading (a garbled equation, a count) agrees with the reading, not the paper
+        return {**row, "status": "matches our reading" if st.relation == "reading"
+                else _AGREES[method]}
     # Differs: the ratio when it is one expression of the parameters, else the difference.
     state = set(dv.model.q) | set(dv.model.eta) | {s for s, _ in dv.model.abbreviations}
     def tidy(e):

@@ -16,7 +16,7 @@ import jinja2
 import sympy as sp
 
 from derive.derivation import ROOT, Derivation, tool_versions
-from derive.emit import latex, law, paper
+from derive.emit import evidence, latex, law, paper
 from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
@@ -307,13 +307,17 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None = None) -> di
                "single_kernels": single, "bodies": [python_body(k) for k in py],
                "single_bodies": [python_body(k, hoist=True) for k in single],
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
-               "report": latex.report(dv, agreement), "stepper": law.stepper_context(man)}
+               "stepper": law.stepper_context(man)}
+    # the report's numbers (values at configurations, a free run's energy) are the kernels'
+    kernels_py = env.get_template("kernels.py.jinja").render(**context)
+    context["report"] = latex.report(dv, agreement, evidence.kernels_from_text(kernels_py, name))
     files = {}
     for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),
                           ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),
                           ("equations.tex.jinja", "equations.tex"),
                           ("manifest.json.jinja", "manifest.json")):
-        body = env.get_template(template).render(**context)
+        body = (kernels_py if template == "kernels.py.jinja"
+                else env.get_template(template).render(**context))
         prefix = COMMENT[Path(out).suffix]
         files[out] = body if prefix is None else header(prefix, name, template, digest, body) + body
     return files

@@ -22,13 +22,14 @@ WIDTH = 66  # units per display line after the left-hand side
 REPORT_DIGITS = 6
 
 
-def decimals(e):
+def decimals(e, every: bool = False):
     """``e`` with every rational of more than REPORT_DIGITS digits (numerator or denominator)
-    as a 6-digit float: 4318113954352434291830391117779/5e32 reads 8.63623e-3."""
+    as a 6-digit float: 4318113954352434291830391117779/5e32 reads 8.63623e-3; ``every``:
+    every non-integer rational (a file's data in one number format: 0.425, not 17/40)."""
     if not isinstance(e, sp.Basic):
         return e
     big = {r: sp.Float(r, REPORT_DIGITS) for r in e.atoms(sp.Rational)
-           if max(abs(r.p), r.q) >= 10 ** REPORT_DIGITS}
+           if max(abs(r.p), r.q) >= 10 ** REPORT_DIGITS or (every and r.q != 1)}
     return e.xreplace(big) if big else e
 
 
@@ -80,19 +81,26 @@ def spread(e):
 class ReportPrinter(LatexPrinter):
     """LaTeX with the model's symbol names; cos/sin of declared angles as c_{..}, s_{..}."""
 
-    def __init__(self, names: dict[sp.Symbol, str], angles: dict[sp.Symbol, str]):
+    def __init__(self, names: dict[sp.Symbol, str], angles: dict[sp.Symbol, str],
+                 every_decimal: bool = False):
         super().__init__({"symbol_names": names, "fold_frac_powers": True})
         self.angles = angles
+        self.every_decimal = every_decimal
         self.angle_order = list(angles)
 
     def _angle_label(self, arg) -> str | None:
         terms = sp.Add.make_args(arg)
         if not self.angles or any(t not in self.angles for t in terms):
             return None
-        return "".join(self.angles[t] for t in sorted(terms, key=self.angle_order.index))
+        return "".join(self.angles[t] for t in sorted(terms, key=self.angle_order.index)
+                       ).rstrip(",")
 
     def _trig(self, letter, expr, exp=None):
         label = self._angle_label(expr.args[0])
+        if label is None and expr.args[0].is_Symbol:  # cos phi: no parentheses, no c_phi
+            fn = type(expr).__name__
+            head = rf"\{fn}" if exp is None else rf"\{fn}^{{{exp}}}"
+            return rf"{head} {self._print(expr.args[0])}"
         if label is None:
             fn = type(expr).__name__
             head = rf"\{fn}" if exp is None else rf"\{fn}^{{{exp}}}"
@@ -111,12 +119,12 @@ class ReportPrinter(LatexPrinter):
                         for i in range(expr.rows)])
 
     def doprint(self, expr):
-        return super().doprint(self.prepared(expr))
+        return super().doprint(self.prepared(expr, self.every_decimal))
 
     @staticmethod
-    def prepared(e):
+    def prepared(e, every_decimal: bool = False):
         """e as the report prints it: long rationals as decimals, numbers spread into sums."""
-        return spread(decimals(sp.sympify(e)))
+        return spread(decimals(sp.sympify(e), every_decimal))
 
     def tex(self, e) -> str:
         out = _plain_parentheses(self.doprint(sp.sympify(e)))
@@ -241,7 +249,7 @@ def sum_pieces(terms: list[str]) -> list[str]:
 def pieces(e, pr: ReportPrinter, limit: float = WIDTH) -> list[str]:
     """Breakable pieces of e: its terms if a sum; a long product c (t1 + t2 + ...) as
     'c \\Bigl(', terms, '\\Bigr)'; one piece otherwise."""
-    e = pr.prepared(e)
+    e = pr.prepared(e, pr.every_decimal)
     whole = pr.tex(e)
     if width(whole) <= limit:
         return [whole]

@@ -114,11 +114,14 @@ PAPER = (
                    "separate result"),
     PaperStatement("001", "11", "family:platform:decoupling",
                    sp.Matrix([[c, -s], [s, c]]),
-                   r"$[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$"),
+                   r"$[\dot x_F, \dot y_F] = R(\phi)\,[u_1, u_2]$: our reading of the garbled "
+                   "equation", relation="reading"),
     PaperStatement("001", "12", "family:task:J[2:4,0:4]", _Jc[2:4, :],
                    r"$\dot E$ in the platform frame with $\dot\phi = u_2/l$ (eq. 9c); our "
-                   "reading of the garbled matrix"),
-    PaperStatement("001", "13", "family:task:J", _Jc, r"$\dot x = R J_c w$"),
+                   "reading of the garbled matrix", relation="reading"),
+    PaperStatement("001", "13", "family:task:J", _Jc,
+                   r"$\dot x = R J_c w$, $J_c$ as we read the garbled eq. (12)",
+                   relation="reading"),
     PaperStatement("001", "15", "family:task:det", l1 * l2 * r**2 * sp.sin(th2),
                    r"the OCR reads $\det J_c = l_1 l_2 r^2\sin\theta_2$: the paper's speeds "
                    "carry the wheel radius; the model's $u_1$, $u_2$ are velocities of $F$, so "

@@ -19,10 +19,36 @@ at zero.
 
 import sympy as sp
 
-from derive.spec import Body, Model, Param, Point, Var, Wheel, rate
+from derive.spec import Body, Model, PaperStatement, Param, Point, Var, Wheel, rate
 
 x, y, psi, theta, phi = sp.symbols("x_c y_c psi theta phi", real=True)
 m, r, g = sp.symbols("m r g", real=True)
+Omega = sp.Symbol("Omega", real=True)
+
+# The classical results (Routh; Neimark and Fufaev, Dynamics of Nonholonomic Systems): steady
+# turning at lean theta and heading rate Omega needs the spin
+#     s = -(4 g sin(theta) + 5 Omega^2 r cos(theta) sin(theta)) / (6 Omega r cos(theta))
+# (Newton-Euler about the centre, tests/physics/test_rolling_disc.py; for a large circle
+# tan(theta) = -(3/2) v^2 / (g R)), and rolling straight upright is stable in the lean above
+# the spin sqrt(g / (3 r)), the critical speed v^2 = g r / 3.
+STEADY_SPIN = -(4 * g * sp.sin(theta) + 5 * Omega**2 * r * sp.cos(theta) * sp.sin(theta)) / (
+    6 * Omega * r * sp.cos(theta))
+TEXTBOOK = (
+    PaperStatement("textbook", "steady turning", "bias_gravity", sp.zeros(3, 1),
+                   r"$V' + G' = 0$ (so $\dot\eta = 0$ with no input) at $\dot\theta = 0$, "
+                   r"$\dot\psi = \Omega$, $\dot\phi = -(4 g s_{\theta} + 5\Omega^2 r c_{\theta} "
+                   r"s_{\theta})/(6\Omega r c_{\theta})$, Routh's steady motion of a thin disc",
+                   subs=(("theta_dot", sp.Integer(0)), ("psi_dot", Omega),
+                         ("phi_dot", STEADY_SPIN)),
+                   display=r"V' + G' = 0"),
+    PaperStatement("textbook", "critical speed", "critical_spin:theta:phi_dot",
+                   sp.sqrt(g / (3 * r)),
+                   r"upright straight rolling at spin $\dot\phi = s$ is stable in the lean "
+                   r"exactly for $s > \sqrt{g/(3r)}$ (critical speed $v^2 = g r/3$): the "
+                   r"positive root of the lowest coefficient of the characteristic polynomial "
+                   r"of the exact linearization in $(\theta, \eta)$",
+                   display=r"s_c = \sqrt{g/(3 r)}"),
+)
 
 centre = (x + r * sp.sin(psi) * sp.sin(theta), y - r * sp.cos(psi) * sp.sin(theta),
           r * sp.cos(theta))
@@ -61,6 +87,7 @@ MODEL = Model(
                 "the disc's axis is its body $y$ axis.",
     configurations={"upright": (0.0, 0.0, 0.0, 0.0, 0.0)},
     angle_labels={"psi": r"\psi", "theta": r"\theta", "phi": r"\phi"},
+    paper=TEXTBOOK,
     observables=(Point("contact", x, y, "contact point"),
                  Point("centre", centre[0], centre[1], "disc centre (ground projection)")),
     summary="A thin uniform disc of mass $m$ and radius $r$ rolling without slipping on a "

@@ -111,8 +111,10 @@ CENTRE = "the look-ahead point at the circle's centre, where the distance has no
 NO_LINE = "no line: $A = B = 0$"
 MODIFIED = ("driving (weight $a_1$) and turning (weight $a_2(1 - a_1)$) act on the distance's "
             "acceleration in the same proportion as on the modified speed, so the two outputs "
-            r"cannot be set independently; $a_1$ is kept above $a_{1,\min}$ to stay off this set "
-            "(eq. 32-36)")
+            "cannot be set independently. The paper (eq. 32-36) keeps $a_1$ above "
+            r"$a_{1,\min}$ to stay off this set, but that does not suffice: with the runtime's "
+            r"$a_1$, $a_2$ this factor changes sign in a thin wedge of headings beside the "
+            "reversed heading (docs/path-following.md), where $\Phi$ is singular")
 HELD = (r"$a_1$ and $a_2$ are treated as constants, so the drift has no $\dot a_1$ terms, "
         r"although $a_1 = \frac{1}{2}(1 + \xi\cdot u)$ depends on the state (eq. 30): the "
         "control law is a sampled-data one, with $a_1$, $a_2$ computed from the path direction "
@@ -182,8 +184,8 @@ PAPER = (
                    r"$v_2 = \dot y_{2d} - k_3(y_2 - y_{2d})$: " + _NOT_DERIVED),
     PaperStatement("000", "21", "family:circle:decoupling",
                    sp.Matrix.vstack(_Jh * _S, sp.Matrix([[_cb, _cb]])),
-                   r"$\Phi = [J_h S;\ c b,\ c b]$ (the printed matrix is illegible; this is its "
-                   "reading from eq. 17-18)"),
+                   r"$\Phi = [J_h S;\ c b,\ c b]$: the printed matrix is illegible; compared "
+                   "with our reading of it from eq. 17-18", relation="reading"),
     PaperStatement("000", "22", "family:circle:det",
                    (y0 - yf) * sp.cos(phi) - (x0 - xf) * sp.sin(phi),
                    "the factor in front is illegible in the OCR; the derived one is "
@@ -201,14 +203,18 @@ PAPER = (
                    "singular set of the line output", relation="factor"),
     PaperStatement("000", "29", "family:circle_modified:outputs[1:2,0:1]",
                    sp.Matrix([a1 * _cb * (thrd + thld) + a2 * (1 - a1) * _cb * (thrd - thld)]),
-                   r"the last factor $(\eta_1 - \eta_2)$ is uncertain in the OCR"),
+                   r"our reading: the last factor $(\eta_1 - \eta_2)$ is uncertain in the OCR",
+                   relation="reading"),
     PaperStatement("000", "30", "qdot", None,
                    r"$a_1 = \frac{1}{2}(1 + \xi\cdot u)$: computed by the runtime from the path "
                    "direction at each control instant and held over the control period (the "
                    "modified families' simplification)"),
     PaperStatement("000", "31", "qdot", None,
-                   r"$a_2 = \operatorname{sign}((\xi\times u)\cdot k)$: computed by the runtime, "
-                   "held like $a_1$"),
+                   r"the paper prints $a_2 = \operatorname{sign}((\xi\times u)\cdot k)$; the "
+                   r"runtime uses the opposite sign, $\operatorname{sign}((u\times\xi)\cdot k)$: "
+                   "with the paper's sign the nearly reversed robot turns away from the path "
+                   "direction and chatters about the reversed heading (docs/path-following.md)",
+                   relation="differs"),
     *(PaperStatement("000", k, "qdot", None,
                      "illegible in the OCR (the singularity study of the modified output); "
                      r"its $\det\Phi$ is derived in the section of the family circle_modified")
@@ -223,10 +229,13 @@ PAPER = (
     PaperStatement("000", "37", "family:circle:zero_dimension", sp.Integer(3),
                    "$z = T(x)$, a diffeomorphism: the OCR shows $y_1$, $y_2$, $\\dot y_1$ and "
                    "three more coordinates; the derived zero-output manifold has dimension "
-                   "$6 - 3 = 3$"),
+                   "$6 - 3 = 3$; the paper prints no dimension: compared is our count",
+                   relation="reading"),
     PaperStatement("000", "38", "family:circle:zero_qdot", sp.zeros(4, 1),
                    r"$\dot z_4 = \dot z_5 = \dot z_6 = 0$: on the zero-output manifold "
-                   r"$\dot q = S\eta^* = 0$, Lagrange stable but not asymptotically stable"),
+                   r"$\dot q = S\eta^* = 0$, Lagrange stable but not asymptotically stable; "
+                   "compared is our reading of that statement, not a printed equation",
+                   relation="reading"),
 )
 
 # What the runtime reads of the state (kernel observables), and the state of a planar pose:
@@ -336,7 +345,6 @@ MODEL = Model(
     conventions="Wheels ordered [right, left]; $b$ is half the wheel track, $c = r/(2b)$.",
     configurations={"origin": (0.0, 0.0, 0.0, 0.0)},
     tex_names={"xf": "x_f", "yf": "y_f", "xL": "x_L", "yL": "y_L"},
-    angle_labels={"phi": r"\phi"},
     report_names=(C_NAME,),
     paper=PAPER,
     summary="A differential-drive platform (paper 000, after Sarkar, Yun and Kumar): two driven "

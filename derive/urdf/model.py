@@ -33,7 +33,17 @@ import sympy as sp
 
 from derive.emit.texmath import symbol_tex
 from derive.errors import ModelError
-from derive.spec import Body, Model, Param, Var, Wheel, chain_matrix, rate, rot_z
+from derive.spec import (
+    Body,
+    JointRow,
+    Model,
+    Param,
+    Var,
+    Wheel,
+    chain_matrix,
+    rate,
+    rot_z,
+)
 from derive.urdf.read import Values, code, error, identifier, read, subscripted
 from derive.urdf.tree import Frame, Tree, build, check_names, joint_motion
 
@@ -81,6 +91,23 @@ class UrdfRobot:
         body, frame = self.tree.frames[link]
         return self.world[body].R * frame.R
 
+    def joint_rows(self) -> tuple[JointRow, ...]:
+        """The joints as the report's joint table shows them (spec.JointRow)."""
+        tree, out = self.tree, []
+        if self.base == "floor":
+            root = self.world[tree.root]
+            out.append(JointRow("(base)", "floor", "world", tree.root,
+                                ", ".join(v.name for v in self.coordinates[:3]),
+                                (0, 0, 1), tuple(root.p.subs({v.symbol: 0 for v in
+                                                              self.coordinates[:3]})),
+                                (0, 0, 0), tuple(tree.bodies[tree.root].com)))
+        for jt in tree.joints:
+            out.append(JointRow(jt.name, jt.kind, jt.parent, jt.child,
+                                self.joint_coordinates[jt.name].name, tuple(jt.axis),
+                                tuple(jt.origin.p), rpy(jt.origin.R),
+                                tuple(tree.bodies[jt.child].com)))
+        return tuple(out)
+
     def model(self, **fields) -> Model:
         """The Model; ``fields`` sets or overrides any other Model field (title, outputs,
         observables, configurations, summary, ...)."""
@@ -121,6 +148,7 @@ class UrdfRobot:
             wheels=self.wheels,
             gravity=(0, 0, -sp.Symbol("g", real=True)),
             configurations={"zero": tuple(0.0 for _ in self.coordinates)},
+            joints=self.joint_rows(),
             tex_names=tex,
             summary=f"Imported from the URDF file {code(urdf.path.name)} "
                     f"(robot {code(urdf.robot)}): "
@@ -269,6 +297,18 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
                      tuple(wheels_out),
                      tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),
                      tuple(rates), tex)
+
+
+def rpy(R: sp.Matrix) -> tuple[float, float, float]:
+    """URDF roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) [rad] (floats)."""
+    import math
+
+    r = [[float(R[i, j]) for j in range(3)] for i in range(3)]
+    pitch = math.asin(max(-1.0, min(1.0, -r[2][0])))
+    if abs(r[2][0]) > 1 - 1e-12:  # gimbal lock: roll folded into yaw
+        return (0.0, pitch, math.atan2(-r[0][1], r[1][1]))
+    return tuple(a + 0.0 if a else 0.0 for a in (math.atan2(r[2][1], r[2][2]), pitch,
+                                                 math.atan2(r[1][0], r[0][0])))
 
 
 def right_angles(R: sp.Matrix) -> tuple | None:

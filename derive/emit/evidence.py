@@ -1,0 +1,170 @@
+"""What the report says was checked, and the numbers it computes with the generated kernels.
+
+The report is emitted with the model's freshly generated NumPy kernels (render.py renders
+kernels.py first and hands it here): the values of M', G' and V' at named configurations
+and the energy of a free run are the kernels' own, computed at emission with fixed seeds
+(deterministic: the same text on every run). Nothing here is typed in: a residual printed
+is a residual computed.
+
+* ``proven``: what the engine proved, and how: the derivation's ``proofs`` record
+  (CONTRACTS.md section 1, ``getattr(dv, "proofs", ())``) where it exists, else what
+  derive/derivation.py proves today on every derivation (A S = 0 exactly, rank S, M'
+  invertible at the defaults);
+* ``free_run``: energy T + U along an RK4 run of ``forward_dynamics`` with no input
+  (ideal constraints do no work: it is conserved), its largest relative change, and the
+  constraint residual A q' along the run;
+* ``comparisons``: the independent comparisons of the test suite, named with the test that
+  runs them (KanesMethod, Pinocchio): their residuals are not recomputed at emission (seconds
+  to minutes), so the report names the test and its tolerance instead of a number.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import sys
+import types
+
+import numpy as np
+import sympy as sp
+
+#: The free run: seconds, steps (RK4), seed of the start speeds.
+RUN_TIME, RUN_STEPS, RUN_SEED = 0.25, 250, 31
+
+
+def kernels_from_text(text: str, name: str) -> types.ModuleType:
+    """The generated kernels.py ``text`` as a module (NumPy only), not registered."""
+    spec = importlib.util.spec_from_loader(f"_nhgen_report_kernels_{name}", loader=None)
+    mod = importlib.util.module_from_spec(spec)
+    exec(compile(text, f"generated/{name}/kernels.py", "exec"), mod.__dict__)  # noqa: S102
+    return mod
+
+
+def kernels_from_file(path) -> types.ModuleType:
+    """An emitted kernels.py from disk (tests, /tmp previews)."""
+    spec = importlib.util.spec_from_file_location(f"_nhgen_k_{abs(hash(str(path)))}", path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault(spec.name, mod)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def defaults(model) -> np.ndarray:
+    return np.array([prm.default for prm in model.params], dtype=float)
+
+
+def values(k, model, configurations, tiny: float = 1e-9) -> list[dict]:
+    """M', G' and V' at eta = 1 at each (name, q) by the kernels, parameters at their
+    defaults; a value below ``tiny`` of its matrix's largest is round-off and reads 0."""
+    p = defaults(model)
+    ones = np.ones(len(model.speeds))
+
+    def clean(a):
+        a = np.asarray(a, dtype=float)
+        big = np.abs(a).max() if a.size else 0.0
+        return np.where(np.abs(a) < tiny * big, 0.0, a)
+
+    out = []
+    for name, q in configurations:
+        q = np.asarray(q, dtype=float)
+        out.append({"name": name, "q": tuple(q), "M": clean(k.reduced_mass_matrix(q, p)),
+                    "G": clean(k.reduced_gravity(q, p)) if hasattr(k, "reduced_gravity")
+                    else None, "V": clean(k.reduced_bias(q, ones, p))})
+    return out
+
+
+def free_run(k, model, q0) -> dict:
+    """An RK4 run of forward_dynamics with tau = 0 from q0 and seeded speeds in [-1, 1]:
+    {"drift": max |E - E0| / max(|E0|, T0), "residual": max |A q'| (None without A),
+    "time", "steps"}; E = T + U from the kinetic_energy (and potential_energy) kernels."""
+    p = defaults(model)
+    n, m = len(model.coordinates), len(model.speeds)
+    rng = np.random.default_rng(RUN_SEED)
+    x = np.concatenate([np.asarray(q0, dtype=float), rng.uniform(-1, 1, m)])
+    tau = np.zeros(len(model.inputs))
+    gravity = hasattr(k, "potential_energy")
+
+    def energy(x):
+        return float(k.kinetic_energy(x[:n], x[n:], p)) + (
+            float(k.potential_energy(x[:n], p)) if gravity else 0.0)
+
+    def f(x):
+        return np.asarray(k.forward_dynamics(x[:n], x[n:], tau, p), dtype=float)
+
+    E0, T0 = energy(x), float(k.kinetic_energy(x[:n], x[n:], p))
+    dt = RUN_TIME / RUN_STEPS
+    worst, row = 0.0, None if not hasattr(k, "constraint_residual") else 0.0
+    for _ in range(RUN_STEPS):
+        k1 = f(x)
+        k2 = f(x + dt / 2 * k1)
+        k3 = f(x + dt / 2 * k2)
+        k4 = f(x + dt * k3)
+        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        worst = max(worst, abs(energy(x) - E0))
+        if row is not None:
+            qd = np.asarray(k.null_space(x[:n], p)) @ x[n:]
+            row = max(row, float(np.abs(k.constraint_residual(x[:n], qd, p)).max()))
+    return {"drift": worst / max(abs(E0), T0, 1e-300), "residual": row,
+            "time": RUN_TIME, "steps": RUN_STEPS}
+
+
+def bound(x: float) -> str:
+    """A residual as LaTeX, rounded up to a power of ten so that it reads the same on
+    every machine: 3.2e-13 -> 10^{-12}; 0 -> 0."""
+    if x == 0 or not math.isfinite(x):
+        return "0" if x == 0 else r"\infty"
+    return rf"10^{{{math.ceil(math.log10(x))}}}"
+
+
+def proven(dv) -> list[dict]:
+    """What the engine proved: the derivation's proofs record where it exists (CONTRACTS.md
+    section 1), else what every derivation proves today (derive/derivation.py)."""
+    record = getattr(dv, "proofs", ())
+    if record:
+        return [{"tex": r["tex"], "method": r["method"], "points": r.get("points", 0),
+                 "note": r.get("note", "")} for r in record]
+    out = []
+    if dv.A.rows:
+        out.append({"tex": "A S = 0", "method": "symbolic", "points": 0,
+                    "note": "every entry simplified to zero"})
+    if dv.S != sp.eye(dv.S.rows):
+        out.append({"tex": r"\operatorname{rank} S = " + str(dv.S.cols),
+                    "method": "evaluation", "points": 3,
+                    "note": r"and $\det(S^{T}S) \not\equiv 0$ exactly"})
+    out.append({"tex": r"\operatorname{rank} M' = " + str(dv.M_red.rows),
+                "method": "evaluation", "points": 3,
+                "note": "at the parameter defaults, to $10^{-12}$"})
+    return out
+
+
+def comparisons(model) -> list[dict]:
+    """The independent comparisons of the test suite that cover this model, with the test
+    that runs them and its tolerance (not rerun at emission)."""
+    out = [{"what": "KanesMethod (sympy.physics.mechanics, dependent speeds) on the same "
+                    "bodies and constraints, $M'$, $V' + G'$ and the forward dynamics at four "
+                    "random states", "where": "tests/engine/test_kanes_crosscheck.py",
+            "tolerance": r"10^{-12}\ \text{relative}",
+            "slow": model.name in ("ur5", "mobile_ur5")}]
+    if model.joints:
+        try:
+            import importlib.util as iu
+            have = iu.find_spec("pinocchio") is not None
+        except (ImportError, ValueError):
+            have = False
+        out.append({"what": "Pinocchio on the same URDF text, at 20 random states: "
+                    + ("CRBA for $M$, RNEA for $V$ and $G$, ABA for $\\ddot q$"
+                       if not model.wheels else "$M'$, $V'$, $G'$ projected by Pinocchio's "
+                       "planar root joint and nhgen's $S$")
+                    + ("" if have else " (pinocchio is not installed here: the test skips)"),
+                    "where": "tests/urdf/test_dynamics_vs_pinocchio.py",
+                    "tolerance": r"10^{-9}\ \text{relative}", "slow": False})
+    return out
+
+
+def textbook_rows(agreement: list[dict]) -> list[dict]:
+    """The agreement rows of textbook results the model declares (paper "textbook")."""
+    return [r for r in agreement if r["paper"] == "textbook"]
+
+
+def as_float(x) -> float:
+    return float(sp.sympify(x))

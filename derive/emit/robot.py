@@ -1,0 +1,270 @@
+"""The report's reading of an imported 3-D robot, in the form an engineer writes it down.
+
+One place reads what the model exposes (``Model.joints``, ``Model.bodies``, the
+configurations; derive/urdf fills them) and the derivation (M', V', G'), so that a change of
+the engine's representation is adapted here only:
+
+* the joint table (parent, child, type, axis, origin xyz/rpy, coordinate) and the inertia
+  table (mass, centre of mass, tensor about it) instead of per-body R(q) and J_omega;
+* joint coordinates printed q_1 .. q_k (their joint names in the coordinate table), the base
+  heading psi, inputs tau_i;
+* sums of the angles of consecutive parallel joints printed c_23, s_234: an entry is
+  rewritten in the cumulative angles q_2, q_2 + q_3, ... (exactly, by the trigonometric
+  ring of derive/mechanics/trigpoly.py) where that counts fewer operations;
+* terms below 1e-9 of their entry's largest coefficient dropped (a file's round-off);
+* M', G' and V' at eta = 1 as numbers at two named configurations.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import sympy as sp
+
+from derive.mechanics.trigpoly import NotTrigPolynomial, TrigPolys, angles_of
+from derive.spec import Model
+
+#: Significant digits of every number of an imported robot's report (the file's data).
+DIGITS = 6
+#: A term whose coefficient is below this fraction of its entry's largest is dropped.
+TINY = 1e-9
+
+
+def imported(model: Model) -> bool:
+    """A robot read from a file (joint table known)."""
+    return bool(model.joints)
+
+
+def _joints(model: Model):
+    return [j for j in model.joints if j.kind != "floor"]
+
+
+def renamed(model: Model) -> Model:
+    """The model with joint coordinates printed q_i, the base heading psi, inputs tau_i /
+    f_i, and revolute coordinates labelled i for c_i, s_i (c_{i,j} past nine joints)."""
+    tex, labels = dict(model.tex_names), dict(model.angle_labels)
+    joints = _joints(model)
+    wide = len(joints) > 9
+    for i, jt in enumerate(joints, start=1):
+        tex[jt.coordinate] = f"q_{{{i}}}"
+        for pre, sym in (("tau_", r"\tau"), ("f_", "f")):
+            tex[pre + jt.coordinate] = f"{sym}_{{{i}}}"
+        if jt.kind in ("revolute", "continuous"):
+            labels[jt.coordinate] = f"{i}," if wide else f"{i}"
+    if any(j.kind == "floor" for j in model.joints):
+        tex["yaw"] = r"\psi"
+        labels["yaw"] = r"\psi"
+    return replace(model, tex_names=tex, angle_labels=labels)
+
+
+def parallel_chains(model: Model) -> list[list[tuple[sp.Symbol, int]]]:
+    """Runs of consecutive revolute joints (each the parent body's only moving joint's
+    child) whose axes are parallel: [(coordinate, +1 or -1 for an antiparallel axis), ...];
+    the angle of body k of a run about the common axis is the signed sum of the first k."""
+    joints = _joints(model)
+    by_child = {j.child: j for j in joints}
+    chains, current = [], []
+    for jt in joints:
+        prev = by_child.get(jt.parent)
+        sign = _parallel(prev, jt) if prev is not None and prev.kind != "prismatic" else 0
+        if jt.kind == "prismatic":
+            sign = 0
+        if sign and current and current[-1][0] == sp.Symbol(prev.coordinate, real=True):
+            current.append((sp.Symbol(jt.coordinate, real=True), sign * current[-1][1]))
+        else:
+            if len(current) > 1:
+                chains.append(current)
+            current = [] if jt.kind == "prismatic" else [(sp.Symbol(jt.coordinate, real=True), 1)]
+    if len(current) > 1:
+        chains.append(current)
+    return chains
+
+
+def _parallel(prev, jt) -> int:
+    """+1 / -1 if jt's axis, seen in prev's child frame, is (anti)parallel to prev's axis."""
+    r, p, y = (float(a) for a in jt.rpy)
+    R = (sp.Matrix(_rot("z", y)) * sp.Matrix(_rot("y", p)) * sp.Matrix(_rot("x", r)))
+    a = R * sp.Matrix([float(v) for v in jt.axis])
+    b = sp.Matrix([float(v) for v in prev.axis])
+    dot = float((a.T * b)[0])
+    return 1 if dot > 1 - 1e-9 else -1 if dot < -1 + 1e-9 else 0
+
+
+def _rot(axis: str, t: float):
+    c, s = math.cos(t), math.sin(t)
+    return {"x": [[1, 0, 0], [0, c, -s], [0, s, c]], "y": [[c, 0, s], [0, 1, 0], [-s, 0, c]],
+            "z": [[c, -s, 0], [s, c, 0], [0, 0, 1]]}[axis]
+
+
+class AngleSums:
+    """Rewrites an expression in the cumulative angles of the model's parallel chains."""
+
+    def __init__(self, model: Model):
+        self.chains = parallel_chains(model)
+        self.to_sums, self.back = {}, {}
+        for k, chain in enumerate(self.chains):
+            cum = [sp.Symbol(f"_A{k}_{i}", real=True) for i in range(len(chain))]
+            total = sp.S.Zero
+            for i, (qi, sign) in enumerate(chain):
+                total += sign * qi
+                self.back[cum[i]] = total
+                # q_i = sign (A_i - A_{i-1})
+                self.to_sums[qi] = sign * (cum[i] - (cum[i - 1] if i else 0))
+        self._rings: dict = {}
+
+    def __call__(self, e):
+        """e, or e in the angle sums if that counts fewer operations (exact either way)."""
+        if not self.chains or not isinstance(e, sp.Basic) or not e.has(*self.to_sums):
+            return e
+        f = e.xreplace({t: t.func(t.args[0].xreplace(self.to_sums))
+                        for t in e.atoms(sp.sin, sp.cos) if t.args[0].has(*self.to_sums)})
+        angles = angles_of(f)
+        symbols = sorted(f.free_symbols - set(angles), key=sp.default_sort_key)
+        key = (tuple(angles), tuple(symbols))
+        try:
+            if key not in self._rings:
+                self._rings[key] = TrigPolys(angles, symbols)
+            P = self._rings[key]
+            g = P.expr(P(f))
+        except NotTrigPolynomial:
+            return e
+        g = g.xreplace({t: t.func(t.args[0].xreplace(self.back))
+                        for t in g.atoms(sp.sin, sp.cos)})
+        return g if size(g) < size(e) else e
+
+
+def size(e) -> int:
+    """Nodes of an expression tree: a cheap stand-in for count_ops when comparing forms."""
+    return sum(1 for _ in sp.preorder_traversal(e))
+
+
+def grouped(e):
+    """An expanded sum collected by its sines and cosines, the most frequent first:
+    (-0.015117 c_2 - 0.0139521 c_23) s_234 + ..."""
+    terms = sp.Add.make_args(e)
+    if len(terms) < 3:
+        return e
+    powers = [t.as_powers_dict() for t in terms]
+    count: dict = {}
+    for pw in powers:
+        for a in pw:
+            if isinstance(a, sp.sin | sp.cos):
+                count[a] = count.get(a, 0) + 1
+    if not count or max(count.values()) < 2:
+        return e
+    a = min(count, key=lambda a: (-count[a], sp.default_sort_key(a)))
+    inner = [t / a for t, pw in zip(terms, powers, strict=True) if a in pw]
+    rest = [t for t, pw in zip(terms, powers, strict=True) if a not in pw]
+    return sp.Add(sp.Mul(grouped(sp.Add(*inner)), a, evaluate=False), grouped(sp.Add(*rest)),
+                  evaluate=False)
+
+
+def drop_tiny(e) -> tuple[sp.Expr, int]:
+    """e without the terms (of its expanded sum) whose numeric coefficient is below TINY of
+    the largest one, and how many were dropped."""
+    if not isinstance(e, sp.Basic) or not e.is_Add:
+        if isinstance(e, sp.Basic) and e.is_Mul:
+            c, rest = e.as_independent(*e.free_symbols, as_Add=False)
+            inner = [f for f in sp.Mul.make_args(rest) if f.is_Add]
+            if len(inner) == 1:
+                kept, n = drop_tiny(inner[0])
+                return (e / inner[0] * kept, n) if n else (e, 0)
+        return e, 0
+    terms = sp.Add.make_args(e)
+    sizes = [abs(float(t.as_coeff_Mul()[0])) for t in terms]
+    big = max(sizes)
+    kept = [t for t, s in zip(terms, sizes, strict=True) if s >= TINY * big]
+    return (sp.Add(*kept), len(terms) - len(kept)) if len(kept) < len(terms) else (e, 0)
+
+
+def number(x: float) -> str:
+    """A value to DIGITS significant digits, a power of ten as LaTeX: 5.6 \\cdot 10^{-5}."""
+    if x == 0:
+        return "0"
+    mant, _, exp = f"{x:.{DIGITS}g}".partition("e")
+    return mant if not exp else rf"{mant} \cdot 10^{{{int(exp)}}}"
+
+
+def configurations(model: Model) -> list[tuple[str, tuple[float, ...]]]:
+    """Two named configurations: the model's (sorted), completed by ``zero`` (q = 0)."""
+    out = sorted(model.configurations.items())[:2]
+    if len(out) < 2 and "zero" not in model.configurations:
+        out.append(("zero", tuple(0.0 for _ in model.coordinates)))
+    return out
+
+
+def values(dv, names: list[tuple[str, tuple[float, ...]]]) -> list[dict]:
+    """M', G' and V' at eta = 1 (every speed 1) at each named configuration, parameters at
+    their defaults: {"name", "M": rows of floats, "G": floats or None, "V": floats}."""
+    mdl = dv.model
+    out = []
+    for name, q in names:
+        pt = {prm.symbol: sp.Float(prm.default, 20) for prm in mdl.params}
+        pt.update({s: sp.Float(v, 20) for s, v in zip(mdl.q, q, strict=True)})
+        pt.update({s: sp.Integer(1) for s in mdl.eta})
+
+        def ev(X):  # a value below TINY of the matrix's largest is round-off: 0
+            X = X.applyfunc(mdl.expand_abbreviations) if mdl.abbreviations else X
+            v = [[float(X[i, j].xreplace(pt)) for j in range(X.cols)] for i in range(X.rows)]
+            big = max((abs(x) for r in v for x in r), default=0.0)
+            return [[0.0 if abs(x) < TINY * big else x for x in r] for r in v]
+
+        out.append({"name": name, "q": q, "M": ev(dv.M_red),
+                    "G": None if dv.G_red is None else [r[0] for r in ev(dv.G_red)],
+                    "V": [r[0] for r in ev(dv.V_red)]})
+    return out
+
+
+def joint_rows(model: Model, tex) -> list[str]:
+    """Rows of the joint table: coordinate, joint, type, parent -> child, axis, xyz, rpy."""
+    names = renamed(model).tex_names
+    rows = []
+    for jt in model.joints:
+        q = (r"$x, y, \psi$" if jt.kind == "floor"
+             else f"${names.get(jt.coordinate, jt.coordinate)}$")
+        rows.append(" & ".join([
+            q, _code(jt.name), jt.kind, _code(jt.parent), _code(jt.child),
+            _vector(jt.axis, tex), _vector(jt.xyz, tex), _vector(jt.rpy, tex)]))
+    return rows
+
+
+def inertia_rows(model: Model, tex) -> list[tuple[str, str]]:
+    """Rows of the two body tables: (body, mass, centre of mass in the body frame) and
+    (body, Ixx .. Iyz about the centre of mass)."""
+    from derive.urdf.read import identifier
+
+    com = {identifier(j.child): j.com for j in model.joints}
+    rows = []
+    for b in model.bodies:
+        inertia = [sp.sympify(v) for v in (b.inertia or (0,) * 6)]
+        big = max((abs(float(v)) for v in inertia if v.is_number), default=0.0)
+        inertia = [sp.S.Zero if v.is_number and abs(float(v)) < TINY * big else v
+                   for v in inertia]  # a product of inertia of 1e-15 is the file's round-off
+        rows.append((" & ".join([_code(b.name), _num(b.mass, tex),
+                                 *(_num(c, tex) for c in com.get(b.name, (0, 0, 0)))]),
+                     " & ".join([_code(b.name), *(_num(v, tex) for v in inertia)])))
+    return rows
+
+
+def _code(name: str) -> str:
+    return r"\texttt{" + name.replace("_", r"\_") + "}"
+
+
+def _num(v, tex) -> str:
+    v = sp.sympify(v)
+    return f"${number(float(v))}$" if v.is_number else f"${tex(v)}$"
+
+
+def _vector(v, tex) -> str:
+    return "$(" + ",\\ ".join(_angle(x, tex) for x in v) + ")$"
+
+
+def _angle(x, tex) -> str:
+    """A number, a multiple of pi/2 as such (a file's rpy 1.5708 reads pi/2)."""
+    x = sp.sympify(x)
+    if x.is_number and x != 0:
+        k = sp.nsimplify(float(x) / (math.pi / 2), tolerance=1e-9, rational=True)
+        if k.is_Integer or (k.is_Rational and k.q <= 2):
+            return tex(k * sp.pi / 2)
+    return _num(x, tex).strip("$")
