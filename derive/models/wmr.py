@@ -114,7 +114,7 @@ MODIFIED = ("driving (weight $a_1$) and turning (weight $a_2(1 - a_1)$) act on t
             "cannot be set independently. The paper (eq. 32-36) keeps $a_1$ above "
             r"$a_{1,\min}$ to stay off this set, but that does not suffice: with the runtime's "
             r"$a_1$, $a_2$ this factor changes sign in a thin wedge of headings beside the "
-            "reversed heading (docs/path-following.md), where $\Phi$ is singular")
+            r"reversed heading (docs/path-following.md), where $\Phi$ is singular")
 HELD = (r"$a_1$ and $a_2$ are treated as constants, so the drift has no $\dot a_1$ terms, "
         r"although $a_1 = \frac{1}{2}(1 + \xi\cdot u)$ depends on the state (eq. 30): the "
         "control law is a sampled-data one, with $a_1$, $a_2$ computed from the path direction "

@@ -15,22 +15,27 @@ from derive.models import load
 
 GENERATED = Path(__file__).resolve().parents[2] / "generated"
 
-# (paper, eq) -> status, per model (eq. 21 of paper 001 and eq. 9 and 27 have two rows, keyed
-# by their quantity); a change of any status fails the test. The five statuses say how a row
-# was decided: exact, at random points, shape only, differs, not derived.
+# (paper, eq) -> status, per model (eq. 21 of paper 001 and eq. 9 have two rows, keyed by their
+# quantity); a change of any status fails the test. The six statuses say how a row was
+# decided: exact, at random points, shape only, against the project's reading of a garbled or
+# unprinted equation (never "agrees", issue 31), differs, not derived.
 EXACT, RANDOM, SHAPE = "agrees (exact)", "agrees (at random points)", "agrees (shape only)"
+READING = "matches our reading"
 EXPECTED = {
     "wmr": {
         **{("000", eq): EXACT for eq in
            ("1", "2", "3", "4", "6", "7", "14", "15", "16", "17", "18", "23-24", "25", "26",
-            "27", "28", "29")},
+            "27", "28")},
+        ("000", "29"): READING,  # the OCR's last factor is uncertain
+        ("000", "21"): READING,  # the printed matrix is illegible
         ("000", "9", "E_red"): EXACT, ("000", "9", "V_red"): EXACT,
         ("000", "5"): SHAPE,  # the paper prints no entries of M, V, E
         ("000", "12"): EXACT,  # the feedback of section 4 against the paper's form
-        ("000", "21"): RANDOM, ("000", "22"): RANDOM,
-        ("000", "37"): EXACT, ("000", "38"): EXACT,  # zero dynamics: dimension 3, q' = 0
+        ("000", "22"): RANDOM,
+        ("000", "37"): READING, ("000", "38"): READING,  # zero dynamics: a count, q' = 0
+        ("000", "31"): "differs",  # the runtime's a2 has the opposite sign, deliberately
         **{("000", eq): "not derived" for eq in
-           ("8", "10", "11", "13", "19", "20", "30", "31", "32", "33", "34", "35", "36a")},
+           ("8", "10", "11", "13", "19", "20", "30", "32", "33", "34", "35", "36a")},
         ("000", "36b"): "differs",
     },
     "ddmm": {
@@ -42,11 +47,11 @@ EXPECTED = {
         ("001", "14"): "differs",
         **{("001", eq): "not derived" for eq in ("18", "24", "25", "26")},
         # the error dynamics need relative degree 2 per output; the gains critical damping
-        ("001", "27", "family:task:relative_degrees"): EXACT,
-        ("001", "27", "damping_ratio:12,36"): EXACT,
+        ("001", "27"): EXACT, ("001", "27, gains"): READING,
     },
     "clmm": {
-        **{("001", eq): EXACT for eq in ("8", "9", "11", "12", "13")},
+        **{("001", eq): EXACT for eq in ("8", "9")},
+        **{("001", eq): READING for eq in ("11", "12", "13")},  # the garbled eq. 11-13
         ("001", "10"): "not derived",
         ("001", "15"): "differs",
     },
@@ -70,10 +75,10 @@ def test_every_status_is_as_recorded(model):
     assert got == EXPECTED[model]
 
 
-def test_the_statuses_are_the_five_of_the_report():
+def test_the_statuses_are_the_six_of_the_report():
     from derive.emit.paper import STATUSES
 
-    assert STATUSES == (EXACT, RANDOM, SHAPE, "differs", "not derived")
+    assert STATUSES == (EXACT, RANDOM, SHAPE, READING, "differs", "not derived")
     assert {r["status"] for m in EXPECTED for r in table(m)} == set(STATUSES)
 
 

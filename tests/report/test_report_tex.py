@@ -36,7 +36,10 @@ def test_no_scaled_formula_no_operation_count_no_code(model):
     t = tex(model)
     assert not re.search(r"\\(resizebox|scalebox|fitline)", t)
     assert "operations" not in t
-    assert r"\texttt{" not in t.split(r"\begin{document}")[1].replace(
+    # the checks section names the kernels and tests that check (issue 31): code by design
+    body = re.sub(r"\\section\{Checks\}.*?\\section", "", t.split(r"\begin{document}")[1],
+                  flags=re.S)
+    assert r"\texttt{" not in body.replace(
         r"\texttt{derive/emit/paper.py}", "").replace(f"\\texttt{{derive/models/{model}.py}}", "")
     assert "never" not in t
 
@@ -51,12 +54,14 @@ def test_display_math_only_and_short_equations(model):
 
 
 @pytest.mark.parametrize("model, symbols", [
-    ("wmr", [r"x_f", r"x_L", r"\dot{\theta}_{r}", r"c_{\phi}", r"d_k", r"\alpha", r"\beta"]),
+    # wmr: cos phi, not c_phi beside the paper's c = r/(2b) (issue 31)
+    ("wmr", [r"x_f", r"x_L", r"\dot{\theta}_{r}", r"\cos \phi", r"d_k", r"\alpha", r"\beta"]),
     ("ddmm", [r"\theta_1", r"l_{c1}", r"l_{c2}", r"\mu_1", r"s_{12}", r"R(\phi)"]),
     ("clmm", [r"\theta_2", r"l_{c1}", r"c_{\phi}", r"R(\phi)"]),
 ])
 def test_the_papers_notation(model, symbols):
     t = tex(model)
+    assert model != "wmr" or r"c_{\phi}" not in t
     for s in symbols:
         assert s in t, s
     # distinct symbols: drift delta, relative degree rho, Lagrangian \mathcal{L}

@@ -109,7 +109,9 @@ def test_a_pulled_out_gcd_prints_spread_into_the_sum():
 def test_urdf_parameters_and_inputs_print_with_the_link_or_joint_name():
     report = tex("mobile_ur5")
     assert r"m_{\texttt{wrist\_3\_link}}" in report and r"\mathrm{m\_wrist" not in report
-    assert r"\tau_{\mathrm{left\_wheel}}" in report and r"\tau_{left wheel}" not in report
+    # joint coordinates print q_i, inputs tau_i, the joint's name in the coordinate table
+    assert r"$\tau_{1}$" in report and r"\tau_{left wheel}" not in report
+    assert r"torque at joint $\texttt{left\_wheel\_joint}$" in report
 
 
 def test_symbols_from_the_models_names():

@@ -1,0 +1,100 @@
+"""Imported robots in the engineer's form (issue 31, item 2; derive/emit/robot.py): a joint
+table and an inertia table instead of per-body R and J_omega, q_i with the joint names,
+entries in the sums of parallel joint angles (c_23, s_234) and M', G', V' at eta = 1 as numbers
+at two named configurations, which are the kernels' values there.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from derive.derivation import stored
+from derive.emit import evidence, robot
+
+GENERATED = Path(__file__).resolve().parents[2] / "generated"
+ROBOTS = ("ur5", "mobile_ur5", "double_pendulum")
+
+
+def tex(model: str) -> str:
+    return (GENERATED / model / "equations.tex").read_text()
+
+
+def matrices(block: str, name: str) -> list[np.ndarray]:
+    """Every printed '<name> = \\begin{bmatrix} ... \\end{bmatrix}' as numbers."""
+    out = []
+    for m in re.finditer(re.escape(name) + r" = \\begin\{bmatrix\}(.*?)\\end\{bmatrix\}", block,
+                         re.S):
+        rows = [r.split("&") for r in m.group(1).split(r"\\")]
+        out.append(np.array([[float(c.strip().replace(r" \cdot 10^{", "e").rstrip("}"))
+                              for c in r] for r in rows]))
+    return out
+
+
+@pytest.mark.parametrize("model", ROBOTS)
+def test_no_rotation_matrix_or_angular_jacobian_per_body(model):
+    text = tex(model)
+    assert r"J_{\omega}" not in text and "R = " not in text
+    assert "shoulder_lift" not in re.sub(r"\\texttt\{[^}]*\}", "", text.replace(r"\_", "_"))
+
+
+@pytest.mark.parametrize("model", ROBOTS)
+def test_the_joint_table_names_every_coordinate(model):
+    man = json.loads((GENERATED / model / "manifest.json").read_text())
+    text = tex(model)
+    rows = re.findall(r"^\$q_\{(\d+)\}\$ & \\texttt\{([^}]*)\}", text, re.M)
+    named = [c for c in man["coordinates"] if c["meaning"].startswith("joint")]
+    assert [int(i) for i, _ in rows] == list(range(1, len(named) + 1))
+    for (_, joint), c in zip(rows, named, strict=True):  # the coordinate table's joint
+        assert joint in c["meaning"].replace("$", "")
+
+
+@pytest.mark.parametrize("model", ROBOTS)
+def test_values_at_two_configurations_are_the_kernels(model):
+    """M', G', V'(eta = 1) printed at the named configurations equal the generated kernels
+    there to the six digits printed."""
+    dv = stored(model)
+    k = evidence.kernels_from_file(GENERATED / model / "kernels.py")
+    text = tex(model)
+    configs = robot.configurations(dv.model)
+    assert len(configs) == 2
+    Ms, Gs, Vs = matrices(text, "M'"), matrices(text, "G'"), matrices(text, r"V'|_{\eta = 1}")
+    assert len(Ms) == len(Gs) == len(Vs) == 2
+    p = evidence.defaults(dv.model)
+    for (name, q), M, G, V in zip(configs, Ms, Gs, Vs, strict=True):
+        assert f"Configuration \\texttt{{{name.replace('_', chr(92) + '_')}}}" in text
+        q = np.asarray(q)
+        for printed, exact in ((M, k.reduced_mass_matrix(q, p)), (G[:, 0], k.reduced_gravity(q, p)),
+                               (V[:, 0], k.reduced_bias(q, np.ones(len(dv.model.speeds)), p))):
+            scale = np.abs(exact).max()
+            np.testing.assert_allclose(printed, exact, rtol=1e-5, atol=1e-9 * scale)
+
+
+@pytest.mark.parametrize("model", ["ur5", "mobile_ur5"])
+def test_angle_sums_are_exact_and_used(model):
+    """The rewriting in the cumulative angles of parallel joints changes no value, and the
+    arm's gravity forces read in c_23, s_234 (UR5: shoulder lift, elbow, wrist 1)."""
+    dv = stored(model)
+    mdl = robot.renamed(dv.model)
+    sums = robot.AngleSums(mdl)
+    assert [len(c) for c in sums.chains] == [3]
+    rng = random.Random(5)
+    for e in [*dv.G_red, dv.M_red[-3, -3], dv.M_red[-5, -5]]:
+        f = sums(e)
+        pt = {s: rng.uniform(-2, 2) for s in e.free_symbols | f.free_symbols}
+        assert abs(float((e - f).xreplace(pt))) < 1e-12 * (1 + abs(float(e.xreplace(pt))))
+    assert re.search(r"G'_\{\d\} &= .*s_\{\d{3}\}", tex(model))
+
+
+def test_tiny_terms_are_dropped_below_their_entry():
+    x = sp.Symbol("x", real=True)
+    e = sp.Rational(1, 3) * sp.cos(x) + sp.Rational(1, 10**12) * sp.sin(x) + 2
+    kept, n = robot.drop_tiny(e)
+    assert n == 1 and kept == sp.Rational(1, 3) * sp.cos(x) + 2
+    assert robot.drop_tiny(sp.cos(x) + sp.Rational(1, 10**8) * sp.sin(x))[1] == 0
