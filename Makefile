@@ -48,10 +48,11 @@ mutation: $(STAMP)
 sim: derive
 	$(BIN)/python -m runtime.sim $(SCENARIO)
 
-## report: PDF of every generated/*/equations.tex (needs pdflatex); run twice for the
-## cross-references, then fail on any overfull box wider than 5 pt or any scaled formula, and
-## on what derive/emit/texlint.py finds (a text-style fraction in a matrix, an ASCII formula,
-## a multi-letter symbol set as a product)
+## report: PDF of every generated/*/equations.tex (needs pdflatex), imported robots (make
+## derive MODELS=DIR) included; run twice for the cross-references, then fail on any overfull
+## box wider than 5 pt or any scaled formula, and on what derive/emit/texlint.py finds (a
+## text-style fraction in a matrix, an ASCII formula, a multi-letter symbol set as a product,
+## a word-length symbol in math, a scaled row, two number formats, a page budget exceeded)
 REPORT_CHECK = awk '/^Overfull \\hbox/ { w = $$3; gsub(/[(pt]/, "", w); if (w + 0 > 5) { print FILENAME ": " $$0; bad = 1 } } END { exit bad }'
 report: derive
 	@command -v pdflatex >/dev/null || { echo "pdflatex not found: install it with" \
@@ -65,7 +66,7 @@ report: derive
 	    -jobname $$m $$tex >out/report/$$m.log 2>&1 || { tail -30 out/report/$$m.log; exit 1; }; \
 	  $(REPORT_CHECK) out/report/$$m.log || exit 1; \
 	  ! grep -nE '\\(resizebox|scalebox|fitline)' $$tex || { echo "$$tex: scaled formula"; exit 1; }; \
-	  $(BIN)/python -m derive.emit.texlint $$tex || exit 1; \
+	  $(BIN)/python -m derive.emit.texlint --pages out/report/$$m.log $$tex || exit 1; \
 	  echo "out/report/$$m.pdf"; \
 	done
 

@@ -897,7 +897,7 @@ def runtime_rows(rp: Report) -> dict[str, list[str]]:
         items = ([(f"{ob.name}_x", ob.x), (f"{ob.name}_y", ob.y)] if isinstance(ob, Point)
                  else [(ob.name, ob.expr)])
         for name, expr in items:
-            label = r"\mathrm{" + name.replace("_", r"\_") + "}"
+            label = r"\texttt{" + name.replace("_", r"\_") + "}"  # a code name, as code
             eq = rows(label, pieces(sp.sympify(expr), rp.printer))
             if len(eq) == 1:
                 eq[-1] += rf" && \text{{{markup(ob.meaning)}}}"

@@ -14,7 +14,18 @@
    2.0 \\cdot 10^{-13} s_1 \\Bigl( 8.34276 \\cdot 10^{10} c_3 + .. \\Bigr): the report spreads
    the factor into the terms (texmath.spread), 0.0166855 c_3 + ...
 
+5. No word-length symbol in math: a code name such as \\mathrm{shoulder\\_lift} set as a
+   symbol (a subscript naming a link or joint is fine: m_{\\texttt{wrist\\_3\\_link}}), no dot
+   over a word.
+6. No scaled rows: a row of A(q) starts with a plain number factor (100 c_psi, -23, -10 is
+   c_psi, -0.23, -0.1 scaled by 100; the report prints each row at unit leading factor).
+7. One number format: no fraction of numbers with several digits (17/40, 1/20000) in math
+   beside decimals (0.425): a file's data reads as decimals throughout (1/2, 3/2 are fine).
+8. Page budgets (``--pages LOG``): the page count pdflatex logged is at most the model's
+   budget (PAGES; an imported robot not listed: IMPORTED_PAGES).
+
     python -m derive.emit.texlint generated/wmr/equations.tex [...]
+    python -m derive.emit.texlint --pages out/report/wmr.log generated/wmr/equations.tex
 
 The model's names come from the manifest.json beside the report.
 """
@@ -142,6 +153,12 @@ def problems(tex: str, names) -> list[str]:
         for hit in scientific_factors(m):
             out.append(f"a factor in scientific notation before a bracket of such numbers: "
                        f"{' '.join(hit.split())[:80]}")
+        for hit in word_symbols(m):
+            out.append(f"a word-length symbol in math: {hit}")
+    for row in scaled_rows(body):
+        out.append(f"a scaled row of A(q): {row}")
+    for frac in sorted(set(mixed_numbers(math))):
+        out.append(f"two number formats: {frac} beside decimals")
     words = [re.compile(r"(?<![\w\\])" + re.escape(n).replace("_", r"\\_") + r"(?!\w)")
              for n in code_names(names)]
     for t in text:
@@ -195,6 +212,58 @@ def _multiplied_bracket(math: str, i: int) -> tuple[int, int] | None:
     return None
 
 
+_WORD_SYMBOL = re.compile(r"\\mathrm\{[A-Za-z]+\\_[^}]*\}")
+_NUMBER_FRACTION = re.compile(r"\\frac\{(\d+)\}\{(\d+)\}")
+_DECIMAL = re.compile(r"(?<![\w.{])\d+\.\d+")
+_A_MATRIX = re.compile(r"A\(q\) = \\begin\{bmatrix\}(.*?)\\end\{bmatrix\}", re.S)
+_LEADING_NUMBER = re.compile(r"^-?\s*(\d+(?:\.\d+)?)\s*\\?,?\s*[A-Za-z\\]")
+
+#: Page budgets (issue 31): the paper models no longer than before it, the UR5 six pages,
+#: the UR5 on wheels ten; an imported robot not listed (a TIAGo-class one) IMPORTED_PAGES.
+PAGES = {"wmr": 13, "ddmm": 10, "clmm": 7, "tractor_trailer": 5, "spatial_mm": 16,
+         "rolling_disc": 5, "double_pendulum": 4, "ur5": 6, "mobile_ur5": 10}
+IMPORTED_PAGES = 14
+
+
+def word_symbols(math: str) -> list[str]:
+    r"""Code names set as math symbols: \mathrm{a\_b} outside a subscript, a dotted word."""
+    out = []
+    for hit in _WORD_SYMBOL.finditer(math):
+        before = math[:hit.start()].rstrip()
+        if not before.endswith("_{"):
+            out.append(hit.group(0))
+    out += re.findall(r"\\(?:dot|ddot)\{\\mathrm\{[^}]*\}", math)
+    return out
+
+
+def scaled_rows(tex: str) -> list[str]:
+    """Rows of A(q) whose first nonzero entry has a number factor other than 1."""
+    out = []
+    for m in _A_MATRIX.finditer(tex):
+        for row in m.group(1).split(r"\\"):
+            cells = [c.strip() for c in row.split("&") if c.strip() not in ("", "0")]
+            if cells and (hit := _LEADING_NUMBER.match(cells[0])) and float(hit.group(1)) != 1:
+                out.append(row.strip()[:60])
+    return out
+
+
+def mixed_numbers(math: list[str]) -> list[str]:
+    """Fractions of multi-digit numbers in a report that also prints decimals."""
+    if not any(_DECIMAL.search(m) for m in math):
+        return []
+    return [f"\\frac{{{a}}}{{{b}}}" for m in math for a, b in _NUMBER_FRACTION.findall(m)
+            if max(len(a), len(b)) > 1]
+
+
+def page_problems(log: str, model: str, imported: bool) -> list[str]:
+    """The page budget against the page count of a pdflatex log."""
+    hit = re.search(r"Output written on .*?\((\d+) pages?", log, re.S)
+    budget = PAGES.get(model, IMPORTED_PAGES if imported else None)
+    if hit is None or budget is None or int(hit.group(1)) <= budget:
+        return []
+    return [f"{hit.group(1)} pages, over the budget of {budget} (texlint.PAGES)"]
+
+
 def model_names(manifest: dict) -> list[str]:
     """The symbol names a model declares (manifest.json)."""
     names = [v["name"] for key in ("params", "coordinates", "speeds", "inputs")
@@ -205,10 +274,17 @@ def model_names(manifest: dict) -> list[str]:
 
 
 def main(argv: list[str]) -> int:
-    bad = 0
+    bad, log = 0, None
+    if argv[:1] == ["--pages"]:
+        log, argv = Path(argv[1]), argv[2:]
     for path in map(Path, argv):
         manifest = json.loads((path.parent / "manifest.json").read_text())
-        for line in problems(path.read_text(), model_names(manifest)):
+        text = path.read_text()
+        found = problems(text, model_names(manifest))
+        if log is not None:
+            found += page_problems(log.read_text(errors="replace"), manifest["model"],
+                                   r"\section{Joints and bodies}" in text)
+        for line in found:
             print(f"{path}: {line}")
             bad = 1
     return bad
