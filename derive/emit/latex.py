@@ -127,7 +127,7 @@ class Report:
         key = (e, names.names, speeds)
         if key in self._groups:
             return self._groups[key]
-        e = sp.expand(names.rewrite(e, literal=False))
+        e = half_angles(sp.expand(names.rewrite(e, literal=False)))
         present = [s for s in speeds if e.has(s)]
         terms = speed_terms(e, present) if present else None
         if e == 0:
@@ -369,6 +369,28 @@ class Report:
             return {"matrix": f"{sym} = {mat}", "rows": [], "zeros": 0, "where": [],
                     "omitted": None}
         return self.entries(sym, X, names, grouped, symmetric, speeds, kernel=kernel)
+
+
+#: Operations above which half_angles is not tried (it expands).
+HALF_ANGLE_OPS = 120
+
+
+def half_angles(e):
+    """e with cos 2u = 1 - 2 sin^2 u and sin 2u = 2 sin u cos u where that is shorter:
+    m_0 + m_1 + (J_1 + m_1 e_1^2 - m_1 d_1^2) sin^2(theta_0 - theta_1)/d_1^2, not the same
+    with cos(2 theta_0 - 2 theta_1) and three halves (issue 31). Printing only."""
+    doubles = {}
+    for f in e.atoms(sp.sin, sp.cos):
+        u = f.args[0]
+        half = u / 2
+        if all(t.as_coeff_Mul()[0].is_Integer and t.as_coeff_Mul()[0] % 2 == 0
+               for t in sp.Add.make_args(u)):
+            doubles[f] = (1 - 2 * sp.sin(half) ** 2 if isinstance(f, sp.cos)
+                          else 2 * sp.sin(half) * sp.cos(half))
+    if not doubles or ops(e) > HALF_ANGLE_OPS:
+        return e
+    other = pythagoras(sp.expand(e.xreplace(doubles)))
+    return other if ops(other) < ops(e) else e
 
 
 def speed_terms(e, speeds):
@@ -678,6 +700,8 @@ def report(dv: Derivation, agreement: list[dict], kernels=None) -> dict:
         "frame": None if mdl.frame_angle is None else rp.tex(mdl.frame_angle),
         "spatial": spatial_rows(dv, rp),
     }
+    rest = "\n".join(_strings({k: v for k, v in data.items() if k != "names"}))
+    data["names"] = named_rows(used_names(mdl.report_names, rest), rp)
     return data
 
 
@@ -911,6 +935,32 @@ def runtime_rows(rp: Report) -> dict[str, list[str]]:
             pose.extend(rows(tex_name(v.name, mdl),
                              pieces(sp.sympify(expr).subs(_POSE_TEX), rp.printer)))
     return {"observables": obs, "pose": pose}
+
+
+def _strings(x):
+    """Every string inside nested dicts, lists and tuples (the report's printed text)."""
+    if isinstance(x, str):
+        yield x
+    elif isinstance(x, dict):
+        for v in x.values():
+            yield from _strings(v)
+    elif isinstance(x, (list, tuple)):
+        for v in x:
+            yield from _strings(v)
+
+
+def used_names(names, printed: str) -> list:
+    """The names whose LaTeX occurs in ``printed`` (the rest of the report), or in the
+    definition of a name that does: a name defined and never used is not listed (issue 31)."""
+    names = list(names)
+    used = {nm.name for nm in names
+            if re.search(re.escape(nm.tex) + r"(?![A-Za-z0-9{])", printed)}
+    while True:
+        needed = set().union(*(nm.definition.free_symbols for nm in names if nm.name in used))
+        more = {nm.name for nm in names if nm.name not in used and nm.symbol in needed}
+        if not more:
+            return [nm for nm in names if nm.name in used]
+        used |= more
 
 
 def named_rows(names, rp: Report) -> list[str]:

@@ -295,7 +295,8 @@ def tex_row(r: dict, rp) -> dict:
             # too wide for a matrix: one nonzero entry per line, with its index
             lines = [rf"({i + 1}, {j + 1})\colon\ {rp.tex(rp.names.rewrite(X[i, j]))}"
                      for i in range(X.rows) for j in range(X.cols) if X[i, j] != 0]
-            return r"$\newline$\displaystyle ".join(lines)
+            # one entry a line, apart enough that stacked fractions do not touch
+            return r"$\par\vspace{3pt}\noindent$\displaystyle ".join(lines)
         return rp.tex(rp.names.rewrite(X))
     printed = r["display"] or show(r["printed"])
     extra = None
