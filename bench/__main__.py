@@ -557,6 +557,8 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
                         "measured": f"{r['wall_s']:.2f} s wall, {r['cpu_s']:.2f} s CPU",
                         "met": r["cpu_s"] <= limit})
     for m, r in res.get("engine", {}).items():
+        out.append({"target": f"{m}: report emitted <= 1 s (issue 31)",
+                    "measured": f"{r['report']:.2f} s", "met": r["report"] <= 1})
         out.append({"target": f"{m}: derivation + emission <= 5 s (in-process)",
                     "measured": f"{r['total']:.2f} s", "met": r["total"] <= 5})
         out.append({"target": f"{m}: dynamics no slower than KanesMethod",

@@ -40,7 +40,9 @@ TEXTBOOK = (
                    r"s_{\theta})/(6\Omega r c_{\theta})$, Routh's steady motion of a thin disc",
                    subs=(("theta_dot", sp.Integer(0)), ("psi_dot", Omega),
                          ("phi_dot", STEADY_SPIN)),
-                   display=r"V' + G' = 0"),
+                   display=r"V' + G' = 0 \text{ at } \dot\theta = 0,\ \dot\psi = \Omega,\ "
+                           r"\dot\phi = -\frac{4 g s_{\theta} + 5\Omega^2 r c_{\theta} s_{\theta}}"
+                           r"{6\Omega r c_{\theta}}"),
     PaperStatement("textbook", "critical speed", "critical_spin:theta:phi_dot",
                    sp.sqrt(g / (3 * r)),
                    r"upright straight rolling at spin $\dot\phi = s$ is stable in the lean "
