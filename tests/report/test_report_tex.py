@@ -38,8 +38,8 @@ def test_no_scaled_formula_no_operation_count_no_code(model):
     assert "operations" not in t
     # the checks section names the kernels and tests that check (issue 31), the runtime's
     # section the identifiers the runtime reads: code by design
-    body = re.sub(r"\\section\{(Checks|What the runtime reads)\}.*?\\section", r"\\section",
-                  t.split(r"\begin{document}")[1], flags=re.S)
+    body = re.sub(r"\\section\{(Checks|What the runtime reads)\}.*?(?=\\section|\\end\{document)",
+                  "", t.split(r"\begin{document}")[1], flags=re.S)
     assert r"\texttt{" not in body.replace(
         r"\texttt{derive/emit/paper.py}", "").replace(f"\\texttt{{derive/models/{model}.py}}", "")
     assert "never" not in t
