@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3643a7b01e7cd58237fa596cc52c7e77c6a1ff454239b45174b22aa6f979424d
+// inputs:   sha256:5dd7aeeff26ccb7acfb79d5774236394ff48242a4960c12ce12e3f0623d77a3e
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

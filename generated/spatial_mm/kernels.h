@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:333fbc9d146ffd69a60b7e8448c7056ad93edb444bbb8c19787c0bf57c7fc49a
-// content:  sha256:6b9b4ad586d08f423def212f1548af1a25c33d9b545744abda6fee8d2028d098
+// inputs:   sha256:10019ac1cc74f3cc104d7e91ca8f673b07c029a59a7967be9259f234e1f59e2e
+// content:  sha256:645034779f2aa4ccea72e0070215b4d89827fd10ba559a7116419a706cdeb4d0
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -277,7 +277,7 @@ void spatial_mm_task_det_factors_D_q_packed(const double *restrict in, double *r
 void spatial_mm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *spatial_mm_task_det_factors_D_q_meta(void);
 
-/* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[6], eta[5], v[5], p[33]; out[5]. */
+/* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' + G' (task). Args: q[6], eta[5], v[5], p[33]; out[5]. */
 void spatial_mm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void spatial_mm_task_linearizing_torque_packed(const double *restrict in, double *restrict out);
 void spatial_mm_task_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
