@@ -73,6 +73,7 @@ class Report:
             names[_ddot(nm.symbol)] = dotted(nm.tex, "ddot")
         angles = {sp.Symbol(k, real=True): v for k, v in mdl.angle_labels.items()}
         self.printer = ReportPrinter(names, angles, every_decimal=robot.imported(mdl))
+        self.sums = robot.AngleSums(mdl) if robot.imported(mdl) else None
         self.names = Names(mdl, mdl.report_names)
         self.state = set(mdl.q) | set(mdl.eta) | {s for s, _ in mdl.abbreviations}
 
@@ -673,7 +674,7 @@ def report(dv: Derivation, agreement: list[dict], kernels=None) -> dict:
                           for s, v in mdl.abbreviations],
         "names": named_rows(mdl.report_names, rp),
         "A": rp.shown("A(q)", unit_rows(dv.A)) if dv.A.rows else None,
-        "S": rp.shown("S(q)", dv.S),
+        **_null_space_rows(dv, rp),
         "robot": None,
         "checks": checks_rows(dv, rp, agreement),
         "M": Mq,
@@ -719,7 +720,7 @@ def _common(dv: Derivation, rp: Report, agreement: list[dict], fams: list) -> di
                           for s, v in mdl.abbreviations],
         "names": named_rows(mdl.report_names, rp),
         "A": rp.shown("A(q)", unit_rows(dv.A)) if dv.A.rows else None,
-        "S": rp.shown("S(q)", dv.S),
+        **_null_space_rows(dv, rp),
         "E": rp.shown("E(q)", dv.E),
         "E_red": rp.shown("S^{T} E", dv.E_red),
         "E_red_identity": dv.E_red == sp.eye(*dv.E_red.shape),
@@ -740,8 +741,9 @@ def _common(dv: Derivation, rp: Report, agreement: list[dict], fams: list) -> di
 #: at the named configurations only (the kernels compute it exactly).
 ROBOT_LINES = 4
 #: Expression-tree nodes above which an entry is not rewritten in the angle sums (first) or
-#: not printed after it (second): both would exceed ROBOT_LINES, and cost emission time.
-ROBOT_NODES = (2500, 400)
+#: not printed after it (second): both would exceed ROBOT_LINES, and cost emission time;
+#: below the third, sin^2 + cos^2 = 1 is tried too (forms.pythagoras).
+ROBOT_NODES = (2500, 400, 160)
 
 
 def robot_report(dv: Derivation, rp: Report) -> dict:
@@ -749,7 +751,7 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
     tables, M' and G' entries in the angle sums where they take at most ROBOT_LINES display
     lines, V' by its values, and M', G', V'(eta = 1) at two named configurations."""
     mdl, names = rp.model, rp.names
-    sums = robot.AngleSums(mdl)
+    sums = rp.sums
     dropped = 0
 
     def entries(sym: str, X: sp.Matrix, symmetric: bool) -> dict:
@@ -769,6 +771,8 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
                     long.append(f"${lhs}$")
                     continue
                 e, n = robot.drop_tiny(sp.expand(sums(e)))
+                if robot.size(e) < ROBOT_NODES[2]:  # c_5^2 (c_6^2 - 1) reads -s_5^2 s_6^2
+                    e = min(e, pythagoras(e), key=robot.size)
                 eq = ([] if robot.size(e) > ROBOT_NODES[1]
                       else rows(lhs, pieces(robot.grouped(e), rp.printer)))
                 if not eq or len(eq) > ROBOT_LINES:
@@ -822,16 +826,22 @@ def unit_rows(A: sp.Matrix) -> sp.Matrix:
     return out
 
 
+def _null_space_rows(dv: Derivation, rp: Report) -> dict:
+    """S whole, or S = diag(S_b, I_k) and S_b where the last k speeds are joint rates."""
+    k = robot.identity_block(dv.S) if robot.imported(rp.model) else 0
+    S = dv.S[:-k, :-k] if k else dv.S
+    return {"S": rp.shown("S_b" if k else "S(q)", S), "S_block": k}
+
+
 def _sum_example(chains, tex) -> str | None:
     """'c_{23} = cos(q_2 + q_3)' (and s_{234}) for the first chain of parallel joints."""
     if not chains:
         return None
     qs = [q for q, sign in chains[0] if sign > 0]
-    two = sp.Add(*qs[:2])
-    out = rf"${tex(sp.cos(two))} = \cos({tex(two)})$"
+    two, three = sp.Add(*qs[:2]), sp.Add(*qs[:3])
+    out = rf"${tex(sp.cos(two))} = \cos({' + '.join(tex(q) for q in qs[:2])})$"
     if len(qs) > 2:
-        three = sp.Add(*qs[:3])
-        out += rf", ${tex(sp.sin(three))} = \sin({tex(three)})$"
+        out += rf", ${tex(sp.sin(three))} = \sin({' + '.join(tex(q) for q in qs[:3])})$"
     return out
 
 
@@ -922,7 +932,10 @@ def runtime_rows(rp: Report) -> dict[str, list[str]]:
                  else [(ob.name, ob.expr)])
         for name, expr in items:
             label = r"\texttt{" + name.replace("_", r"\_") + "}"  # a code name, as code
-            eq = rows(label, pieces(sp.sympify(expr), rp.printer))
+            expr = sp.sympify(expr)
+            if rp.sums is not None:  # an imported robot's point: in its angle sums
+                expr = robot.grouped(robot.drop_tiny(sp.expand(rp.sums(expr)))[0])
+            eq = rows(label, pieces(expr, rp.printer))
             if len(eq) == 1:
                 eq[-1] += rf" && \text{{{markup(ob.meaning)}}}"
             else:  # a column of text beside a formula of several full lines would overflow

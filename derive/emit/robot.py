@@ -54,31 +54,49 @@ def renamed(model: Model) -> Model:
             labels[jt.coordinate] = f"{i}," if wide else f"{i}"
     if any(j.kind == "floor" for j in model.joints):
         tex["yaw"] = r"\psi"
-        labels["yaw"] = r"\psi"
+        labels = {"yaw": r"\psi", **labels}  # first: c_{\psi 3}, the heading before a joint
     return replace(model, tex_names=tex, angle_labels=labels)
 
 
+def identity_block(S: sp.Matrix) -> int:
+    """The size k of a trailing identity block, S = diag(S_b, I_k) (an arm's joint rates
+    on a wheeled base); 0 if there is none."""
+    best = 0
+    for k in range(1, min(S.shape)):
+        if (S[-k:, -k:] == sp.eye(k) and not any(S[:-k, -k:]) and not any(S[-k:, :-k])):
+            best = k
+    return best
+
+
 def parallel_chains(model: Model) -> list[list[tuple[sp.Symbol, int]]]:
-    """Runs of consecutive revolute joints (each the parent body's only moving joint's
-    child) whose axes are parallel: [(coordinate, +1 or -1 for an antiparallel axis), ...];
-    the angle of body k of a run about the common axis is the signed sum of the first k."""
-    joints = _joints(model)
-    by_child = {j.child: j for j in joints}
-    chains, current = [], []
-    for jt in joints:
+    """Runs of revolute joints, each the child of the one before, whose axes are parallel
+    (the base's heading about z counts as the root's joint): [(coordinate, +1 or -1 for an
+    antiparallel axis), ...]; the angle of body k of a run about the common axis is the
+    signed sum of the first k coordinates."""
+    rows = []
+    for jt in model.joints:
+        if jt.kind == "floor":  # the heading turns the base about the vertical
+            jt = replace(jt, kind="revolute", coordinate="yaw", axis=(0, 0, 1), rpy=(0, 0, 0))
+        rows.append(jt)
+    by_child = {j.child: j for j in rows}
+    open_: dict[str, list] = {}  # last coordinate of a run -> the run
+    for jt in rows:
+        if jt.kind not in ("revolute", "continuous"):
+            continue
         prev = by_child.get(jt.parent)
-        sign = _parallel(prev, jt) if prev is not None and prev.kind != "prismatic" else 0
-        if jt.kind == "prismatic":
-            sign = 0
-        if sign and current and current[-1][0] == sp.Symbol(prev.coordinate, real=True):
-            current.append((sp.Symbol(jt.coordinate, real=True), sign * current[-1][1]))
+        sign = _parallel(prev, jt) if prev is not None and prev.coordinate in open_ else 0
+        q = sp.Symbol(jt.coordinate, real=True)
+        if sign:
+            run = open_[prev.coordinate]
+            open_[jt.coordinate] = [*run, (q, sign * run[-1][1])]
         else:
-            if len(current) > 1:
-                chains.append(current)
-            current = [] if jt.kind == "prismatic" else [(sp.Symbol(jt.coordinate, real=True), 1)]
-    if len(current) > 1:
-        chains.append(current)
-    return chains
+            open_[jt.coordinate] = [(q, 1)]
+    runs = sorted(open_.values(), key=len, reverse=True)
+    out = []
+    for run in runs:  # the longest runs, none inside another
+        if len(run) > 1 and not any(set(run) <= set(o) for o in out):
+            out.append(run)
+    return sorted(out, key=lambda r: [v.name for v, _ in r])
 
 
 def _parallel(prev, jt) -> int:
@@ -264,7 +282,8 @@ def _angle(x, tex) -> str:
     """A number, a multiple of pi/2 as such (a file's rpy 1.5708 reads pi/2)."""
     x = sp.sympify(x)
     if x.is_number and x != 0:
-        k = sp.nsimplify(float(x) / (math.pi / 2), tolerance=1e-9, rational=True)
-        if k.is_Integer or (k.is_Rational and k.q <= 2):
-            return tex(k * sp.pi / 2)
+        k = round(float(x) / (math.pi / 2))
+        if k and abs(float(x) - k * math.pi / 2) < 1e-9:
+            sign, k = ("-" if k < 0 else ""), abs(k)
+            return sign + {1: r"\pi/2", 2: r"\pi"}.get(k, rf"{k}\pi/2")
     return _num(x, tex).strip("$")
