@@ -22,6 +22,7 @@ from derive.derivation import ROOT, Derivation
 from derive.emit import evidence, paper, robot, statespace, texmath
 from derive.emit.forms import _MEMO, Names, dotted, pythagoras, task_blocks, tex_name
 from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
+from derive.mechanics import trigform
 from derive.spec import POSE, Point, ReportName
 
 MATRIX_WIDTH = 70  # a matrix is shown whole when its estimated width fits this
@@ -74,6 +75,7 @@ class Report:
         angles = {sp.Symbol(k, real=True): v for k, v in mdl.angle_labels.items()}
         self.printer = ReportPrinter(names, angles, every_decimal=robot.imported(mdl))
         self.sums = robot.AngleSums(mdl) if robot.imported(mdl) else None
+        self.spatial = any(b.spatial for b in mdl.bodies)
         self.names = Names(mdl, mdl.report_names)
         self.state = set(mdl.q) | set(mdl.eta) | {s for s, _ in mdl.abbreviations}
 
@@ -134,10 +136,10 @@ class Report:
         if e == 0:
             out = sp.Integer(0)
         elif terms is None:
-            out = self.coefficient(e, names)
+            out = self.coefficient(self.pairs(e), names)
         else:
             out = [(sp.Mul(*(s**k for s, k in zip(present, monom, strict=True))),
-                    self.coefficient(coeff, names)) for monom, coeff in terms]
+                    self.coefficient(self.pairs(coeff), names)) for monom, coeff in terms]
         self._groups[key] = out
         return out
 
@@ -199,6 +201,15 @@ class Report:
             out.extend([texmath.signed(sub[0], k == 0), *sub[1:]])
         return out
 
+    def pairs(self, e):
+        """A 3-D model's Fourier-form sum with pairs folded by sum-to-product where shorter:
+        -(l_1 c_2 + l_2 c_23) s_(phi 1), not l_1 sin(phi + th_1 - th_2) + l_1 s_(phi 1 2) + ..
+        (derive/mechanics/trigform.py, mixed_form; issue 31). Printing only."""
+        if self.dv.trig_form != "fourier" or not self.spatial or ops(e) > LARGE:
+            return e
+        other = trigform.mixed_form(e)
+        return other if other is not e and ops(other) < ops(e) else e
+
     # -- layouts --------------------------------------------------------------------------
 
     def equation(self, lhs: str, e, names: Names | None = None, grouped=False,
@@ -209,7 +220,7 @@ class Report:
         else:
             e = names.rewrite(e)
             if ops(e) < 400:
-                e = sp.factor_terms(pythagoras(sp.expand(e)))
+                e = sp.factor_terms(self.pairs(pythagoras(sp.expand(e))))
             items = pieces(e, self.printer)
             if max(width(t) for t in items) > texmath.WIDTH:
                 return self._with_named_roots(lhs, e)
@@ -643,8 +654,23 @@ def family_report(rp: Report, fa) -> dict:
     zd = fa.zero_dynamics
     out["zero"] = None if zd is None else {
         "dim": zd["dimension"], "static": zd["qdot"] is not None and not any(zd["qdot"]),
-        "eta": None if zd["eta"] is None else tex(zd["eta"].T)}
+        "eta": None if zd["eta"] is None else tex(zd["eta"].T),
+        "singular": zero_output_singular(mdl, fa)}
     return out
+
+
+def zero_output_singular(mdl, fa) -> bool:
+    """Do outputs that are coordinates themselves (headings), held at zero, put det Phi at
+    zero? Then the zero-output set lies in the singular set and the zero dynamics computed
+    at a generic state do not apply there (tractor_trailer's headings: theta_0 = theta_1)."""
+    zero = {}
+    for o in fa.family.outputs:
+        expr = sp.sympify(o.expr)
+        if expr.is_Symbol and expr in set(mdl.q):
+            zero[expr] = 0
+        else:
+            return False
+    return sp.simplify(fa.det.xreplace(zero)) == 0
 
 
 def report(dv: Derivation, agreement: list[dict], kernels=None) -> dict:

@@ -60,7 +60,7 @@ def _with_textbook(model):
         r"inertias about $x$ and joint offset, the centre of mass of link 2 taken where the "
         r"file puts it (off the link line by $1.9\cdot 10^{-10}$ m, a $\sin q_2$ term)",
         display=r"M = \begin{bmatrix} I_1 + I_2 + m_1 l_{c1}^2 + m_2(l_1^2 + l_{c2}^2 + 2 l_1 "
-                r"l_{c2} c_2) & \cdot \\ I_2 + m_2(l_{c2}^2 + l_1 l_{c2} c_2) & I_2 + m_2 "
+                r"l_{c2} c_2) & \text{sym.} \\ I_2 + m_2(l_{c2}^2 + l_1 l_{c2} c_2) & I_2 + m_2 "
                 r"l_{c2}^2\end{bmatrix}"),))
 
 

@@ -95,6 +95,10 @@ MODEL = Model(
             "axle centre (a worked example, not a paper model). Two nonholonomic constraints "
             "(no side slip of either axle) leave two speeds, the tractor's forward speed $v$ "
             "and yaw rate $w$; the inputs are the force along the tractor axis and the yaw "
-            "torque. Outputs: a point $L$ ahead of the tractor axle, and the two headings.",
+            "torque. Outputs: a point $L$ ahead of the tractor axle, and the two headings. "
+            r"The hitch angle $\gamma = \theta_0 - \theta_1$ obeys "
+            r"$\dot\gamma = w - (v/d_1)\sin\gamma$: driving forward ($v > 0$, $w = 0$) it "
+            "decays, reversing ($v < 0$) it grows: the trailer jackknifes unless the tractor "
+            "steers against it.",
     configurations={"aligned": (0.0, 0.0, 0.0, 0.0), "bent": (0.0, 0.0, 0.6, 0.0)},
 )

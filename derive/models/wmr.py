@@ -174,7 +174,7 @@ PAPER = (
     PaperStatement("000", "16", "family:lookahead:outputs[1:2,0:1]", sp.Matrix([_yL])),
     PaperStatement("000", "17", "family:circle:outputs[1:2,0:1]",
                    sp.Matrix([_cb * (thrd + thld)]),
-                   r"$y_2 = \dot x_0 c_\phi + \dot y_0 s_\phi = c b(\eta_1 + \eta_2)$"),
+                   r"$y_2 = \dot x_0 \cos\phi + \dot y_0 \sin\phi = c b(\eta_1 + \eta_2)$"),
     PaperStatement("000", "18", "family:circle:jacobian[0:1,0:4]", _Jh,
                    r"$J_h = \partial h_1/\partial q$; the OCR writes $x_0 - x_f$ where "
                    "$x_L - x_f$ would be expected in the last two entries, which is the same "
