@@ -159,12 +159,3 @@ def comparisons(model) -> list[dict]:
                     "where": "tests/urdf/test_dynamics_vs_pinocchio.py",
                     "tolerance": r"10^{-9}\ \text{relative}", "slow": False})
     return out
-
-
-def textbook_rows(agreement: list[dict]) -> list[dict]:
-    """The agreement rows of textbook results the model declares (paper "textbook")."""
-    return [r for r in agreement if r["paper"] == "textbook"]
-
-
-def as_float(x) -> float:
-    return float(sp.sympify(x))

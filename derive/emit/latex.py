@@ -776,7 +776,7 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
     """An imported robot in the engineer's form (derive/emit/robot.py): the joint and inertia
     tables, M' and G' entries in the angle sums where they take at most ROBOT_LINES display
     lines, V' by its values, and M', G', V'(eta = 1) at two named configurations."""
-    mdl, names = rp.model, rp.names
+    mdl = rp.model
     sums = rp.sums
     dropped = 0
 

@@ -12,7 +12,7 @@ the engine's representation is adapted here only:
   rewritten in the cumulative angles q_2, q_2 + q_3, ... (exactly, by the trigonometric
   ring of derive/mechanics/trigpoly.py) where that counts fewer operations;
 * terms below 1e-9 of their entry's largest coefficient dropped (a file's round-off);
-* M', G' and V' at eta = 1 as numbers at two named configurations.
+* two named configurations for the values of M', G' and V' (derive/emit/evidence.py).
 """
 
 from __future__ import annotations
@@ -209,28 +209,6 @@ def configurations(model: Model) -> list[tuple[str, tuple[float, ...]]]:
     out = sorted(model.configurations.items())[:2]
     if len(out) < 2 and "zero" not in model.configurations:
         out.append(("zero", tuple(0.0 for _ in model.coordinates)))
-    return out
-
-
-def values(dv, names: list[tuple[str, tuple[float, ...]]]) -> list[dict]:
-    """M', G' and V' at eta = 1 (every speed 1) at each named configuration, parameters at
-    their defaults: {"name", "M": rows of floats, "G": floats or None, "V": floats}."""
-    mdl = dv.model
-    out = []
-    for name, q in names:
-        pt = {prm.symbol: sp.Float(prm.default, 20) for prm in mdl.params}
-        pt.update({s: sp.Float(v, 20) for s, v in zip(mdl.q, q, strict=True)})
-        pt.update({s: sp.Integer(1) for s in mdl.eta})
-
-        def ev(X):  # a value below TINY of the matrix's largest is round-off: 0
-            X = X.applyfunc(mdl.expand_abbreviations) if mdl.abbreviations else X
-            v = [[float(X[i, j].xreplace(pt)) for j in range(X.cols)] for i in range(X.rows)]
-            big = max((abs(x) for r in v for x in r), default=0.0)
-            return [[0.0 if abs(x) < TINY * big else x for x in r] for r in v]
-
-        out.append({"name": name, "q": q, "M": ev(dv.M_red),
-                    "G": None if dv.G_red is None else [r[0] for r in ev(dv.G_red)],
-                    "V": [r[0] for r in ev(dv.V_red)]})
     return out
 
 

@@ -44,7 +44,7 @@ class Dynamics:
     @property
     def full(self) -> str:
         lam = r" - A^{T}(q)\lambda" if self.constrained else ""
-        bias = " + ".join(rf"V(q,\dot q)" if b == "V" else f"{b}(q)" for b in self.full_bias)
+        bias = " + ".join(r"V(q,\dot q)" if b == "V" else f"{b}(q)" for b in self.full_bias)
         return rf"M(q)\ddot q + {bias} = E(q)\tau{lam}"
 
     @property
