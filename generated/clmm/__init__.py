@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:5dd7aeeff26ccb7acfb79d5774236394ff48242a4960c12ce12e3f0623d77a3e
-# content:  sha256:9811319a24a4fb84d0c9fc274ba518d0a87806ad00cc919e91a5e06f86f30220
+# inputs:   sha256:666b4afa395661ce329bb02dc973d1c869bd64bfef78abac6bac749bee4eaa2a
+# content:  sha256:06f913b64e799b846aee930448e45ef781bfca5d551042eaa00b06d52593787d
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "8e67e33eabfeb35b498135bc05dc1a6845526dbf8d650ac7d39a789ee282db45"
+MANIFEST_SHA256 = "64bc816ba9d4ba5cfe2748f12fd986319c7b18868451acc177a9b46f67da5409"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c4e039713cd5adcb7ef3635fba942ef3b69f3b4aa9356b959da27ec64ea16876
-# content:  sha256:3705da039da4ce99b66e34d49fac941ccf587bc7cc04fbbeb951b41cb3d878f5
+# inputs:   sha256:73a3d7ae7de33123ac339e338627bb1064078bf4c0daf9aa0d5d7a7baf32d8af
+# content:  sha256:8730791fcddc704f10c9b4eedaff6b98154478d384d0338634651064fb2434b3
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "a485bbf60c1e20d05667f270df37e76e55ffa2235f9d40f5d1701fe547090cd4"
+MANIFEST_SHA256 = "28bea5914eec63e849c9cf082c83e393ea3ffbc9bb2765028745175e3bc0e592"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/mobile_ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e9c8cf6b96a41977c137cfd0947c944d017f23815eca8860eec8717e466c4ca7
-# content:  sha256:87a3c6990ce544a7b39803dd0e568fc3f3ff2fee5178d86db5980b4e1e7c7a21
+# inputs:   sha256:3d884872080e2802afee66ccce8e3d2cb4225274e8ef8556680f43ba19a531ab
+# content:  sha256:3f9b8662e6aba0e0aeefcc6d7d6692a648a864474b373ddc7cba5c10c912cb96
 r"""Generated kernels of the `mobile_ur5` model (UR5 on a differential-drive base (URDF assembly)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "2698a5ed11709bc2d8af3ca5997d4610d37b2e4370a04f65295d94242c78c2e2"
+MANIFEST_SHA256 = "11ef7c4b3f4dd65079ed54362dd3753b6efbc7bd451652047224c8ec5f6ff0ff"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e9c8cf6b96a41977c137cfd0947c944d017f23815eca8860eec8717e466c4ca7
+// inputs:   sha256:3d884872080e2802afee66ccce8e3d2cb4225274e8ef8556680f43ba19a531ab
 // content:  sha256:73e61f8248343ae52dc28981b8bf5fd34dd4820e335a400ce1ec24805b2fe45e
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

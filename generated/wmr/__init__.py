@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7f7b370bc5d569ffb0fabd1c4b5db5ae8ff5a39ecc8713311fbfd5b7862b22f3
-# content:  sha256:3f6d3621d9300ae604a55ed4e9d9d8ab33d237fd101bfa95df54269ccb698e9e
+# inputs:   sha256:bb33977c9e2b36f3eecb9f8f8a71a54402da2460b6b620008858b1df90ca51f9
+# content:  sha256:92efe6c3d7fc5b38c7fe960b9dec35a170b43f1adb3dd84c75f4eb8f101e15a6
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "df8b5c153e5d426556dcf0451b6553dda19391d8b296afca6d73ac378af49a84"
+MANIFEST_SHA256 = "aeb063d1e15362bbe2cec1aa02f04d7aca46a974afbfb6f46fb4152830ee7cd3"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
