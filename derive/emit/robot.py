@@ -116,27 +116,40 @@ def _rot(axis: str, t: float):
 
 
 class AngleSums:
-    """Rewrites an expression in the cumulative angles of the model's parallel chains."""
+    """Rewrites an expression in the cumulative angles of the model's parallel chains, one
+    chain at a time, each kept only where it shortens the expression (the base heading's
+    run psi, psi + q_3 shortens a point's position, not the heading-free M')."""
 
     def __init__(self, model: Model):
         self.chains = parallel_chains(model)
-        self.to_sums, self.back = {}, {}
+        self.maps = []  # per chain: (q -> in cumulative angles, cumulative angle -> sum)
         for k, chain in enumerate(self.chains):
             cum = [sp.Symbol(f"_A{k}_{i}", real=True) for i in range(len(chain))]
-            total = sp.S.Zero
+            to_sums, back, total = {}, {}, sp.S.Zero
             for i, (qi, sign) in enumerate(chain):
                 total += sign * qi
-                self.back[cum[i]] = total
-                # q_i = sign (A_i - A_{i-1})
-                self.to_sums[qi] = sign * (cum[i] - (cum[i - 1] if i else 0))
+                back[cum[i]] = total
+                to_sums[qi] = sign * (cum[i] - (cum[i - 1] if i else 0))  # q_i = +-(A_i - A_i-1)
+            self.maps.append((to_sums, back))
         self._rings: dict = {}
 
     def __call__(self, e):
-        """e, or e in the angle sums if that counts fewer operations (exact either way)."""
-        if not self.chains or not isinstance(e, sp.Basic) or not e.has(*self.to_sums):
+        """e, or e in the angle sums where that counts fewer nodes (exact either way)."""
+        if not isinstance(e, sp.Basic):
             return e
-        f = e.xreplace({t: t.func(t.args[0].xreplace(self.to_sums))
-                        for t in e.atoms(sp.sin, sp.cos) if t.args[0].has(*self.to_sums)})
+        one = e
+        for to_sums, back in self.maps:  # chain by chain, each where it helps
+            if one.has(*to_sums):
+                one = self._one(one, to_sums, back)
+        if len(self.maps) < 2:
+            return one
+        every = self._one(e, *(dict(kv for m in self.maps for kv in m[i].items())
+                               for i in (0, 1)))  # all chains at once (psi + q_3 with the arm's)
+        return min((one, every), key=size)
+
+    def _one(self, e, to_sums, back):
+        f = e.xreplace({t: t.func(t.args[0].xreplace(to_sums))
+                        for t in e.atoms(sp.sin, sp.cos) if t.args[0].has(*to_sums)})
         angles = angles_of(f)
         symbols = sorted(f.free_symbols - set(angles), key=sp.default_sort_key)
         key = (tuple(angles), tuple(symbols))
@@ -147,8 +160,7 @@ class AngleSums:
             g = P.expr(P(f))
         except NotTrigPolynomial:
             return e
-        g = g.xreplace({t: t.func(t.args[0].xreplace(self.back))
-                        for t in g.atoms(sp.sin, sp.cos)})
+        g = g.xreplace({t: t.func(t.args[0].xreplace(back)) for t in g.atoms(sp.sin, sp.cos)})
         return g if size(g) < size(e) else e
 
 
