@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:73a3d7ae7de33123ac339e338627bb1064078bf4c0daf9aa0d5d7a7baf32d8af
-# content:  sha256:8730791fcddc704f10c9b4eedaff6b98154478d384d0338634651064fb2434b3
+# inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
+# content:  sha256:d8640800c4f116324a3578e596766cc93d79a0f02afa11cf26c4533290a7d6a8
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "28bea5914eec63e849c9cf082c83e393ea3ffbc9bb2765028745175e3bc0e592"
+MANIFEST_SHA256 = "3319aaca22f6a01f62cbc36c328d593eb50f932394c73636e4609335377bd018"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

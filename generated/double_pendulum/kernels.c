@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:73a3d7ae7de33123ac339e338627bb1064078bf4c0daf9aa0d5d7a7baf32d8af
+// inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
 // content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:73a3d7ae7de33123ac339e338627bb1064078bf4c0daf9aa0d5d7a7baf32d8af
+// inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
 // content:  sha256:ff931cb87a962b202d5480d5d8f1dfd5289043c61e423c14437fd70c2e6053fe
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

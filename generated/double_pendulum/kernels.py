@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:73a3d7ae7de33123ac339e338627bb1064078bf4c0daf9aa0d5d7a7baf32d8af
+# inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
 # content:  sha256:7a0582007497563d06077692171c7a0c89773c1c4a39123a89ccf21a561bf392
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

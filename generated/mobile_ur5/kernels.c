@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3d884872080e2802afee66ccce8e3d2cb4225274e8ef8556680f43ba19a531ab
+// inputs:   sha256:4621af0dc9e9194cfb21cc3b421e788e08435bb2ae0ab210e30c65d46dc02f88
 // content:  sha256:73e61f8248343ae52dc28981b8bf5fd34dd4820e335a400ce1ec24805b2fe45e
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

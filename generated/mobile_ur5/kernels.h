@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3d884872080e2802afee66ccce8e3d2cb4225274e8ef8556680f43ba19a531ab
+// inputs:   sha256:4621af0dc9e9194cfb21cc3b421e788e08435bb2ae0ab210e30c65d46dc02f88
 // content:  sha256:ae705c77564c6e057f534f60d5a3440b407a29a02512e136b0863d2d03c618c0
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *

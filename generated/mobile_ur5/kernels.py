@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3d884872080e2802afee66ccce8e3d2cb4225274e8ef8556680f43ba19a531ab
+# inputs:   sha256:4621af0dc9e9194cfb21cc3b421e788e08435bb2ae0ab210e30c65d46dc02f88
 # content:  sha256:90825e71e140bce4134d6bd5cc55fdb552949c702a62af34a2df73efa2f2412a
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

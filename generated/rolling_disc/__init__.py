@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8896ef20992432ab82d6acd586a6ef8411b83b9ee83fddff631ad638eb8d35a1
-# content:  sha256:7251cdca14cbfa1b687bc59b18afad738416a0315adbbfe26010bd8134948261
+# inputs:   sha256:741cd02f4d7a466ee6ede3f2ced4ce54373496fee02321f770506bd707c92950
+# content:  sha256:ed1e920ed82147f23b6117460b854ed3bfb4e1af45c6171804d9ee663edc5cc9
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "fd46e1dc785a5b8b215d03cf2f08546c33db786b5296ebab55a4d08bb22eafcb"
+MANIFEST_SHA256 = "4b7fa29c8f87dbb430148b5a238b037431c2297dcfeab5a0517a939e50c9fb64"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:79a88a454bffb435c2c0c0f33fb7725d4dd99ea2d24ba0fc4fd3f2ef8b118627
-# content:  sha256:f401ee6c16671617809ae2667363f2085a63e93d7add221e145ee8e693673ac7
+# inputs:   sha256:99cc9f84d3a9d05626a47b8c969e8d53b9d01e53300af5b104ad726a58e568d8
+# content:  sha256:6621d6a4d89c255f1ed3deb32c280c9c7edd3a5245850af36c95491b86b67743
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "04f854757b82f90f2c9d9558cb146408006a0010e3781eeac17f2b9618af21ed"
+MANIFEST_SHA256 = "dfb612c61b65eb079aaa00d717187d0579e5d525425d9a637160844e95106b24"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:79a88a454bffb435c2c0c0f33fb7725d4dd99ea2d24ba0fc4fd3f2ef8b118627
+// inputs:   sha256:99cc9f84d3a9d05626a47b8c969e8d53b9d01e53300af5b104ad726a58e568d8
 // content:  sha256:896644f7b751650363224291a6c581e145cce9dad0da8f73c8c2b53053e3a5c9
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4a95da02f5e6ed304dd24cb12fb877f285d4e54978cc8118fb956b97ba79bba7
+// inputs:   sha256:88acf44be7c48da68c8bb3de5b1192851f05c3d857f81a8777d1305ad96d564e
 // content:  sha256:e3234ba444e9db31554eff6e556770ab57acbb54baf11beb746bfd797031486a
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *

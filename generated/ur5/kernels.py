@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4a95da02f5e6ed304dd24cb12fb877f285d4e54978cc8118fb956b97ba79bba7
+# inputs:   sha256:88acf44be7c48da68c8bb3de5b1192851f05c3d857f81a8777d1305ad96d564e
 # content:  sha256:d7a25ae9a9ad73155d7e419c5d48730d6b5532cbeeceb2bc4ad7df6782926fee
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
