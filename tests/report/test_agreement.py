@@ -47,7 +47,7 @@ EXPECTED = {
         ("001", "14"): "differs",
         **{("001", eq): "not derived" for eq in ("18", "24", "25", "26")},
         # the error dynamics need relative degree 2 per output; the gains critical damping
-        ("001", "27"): EXACT, ("001", "27, gains"): READING,
+        ("001", "27"): EXACT, ("001", "27b"): READING,
     },
     "clmm": {
         **{("001", eq): EXACT for eq in ("8", "9")},
