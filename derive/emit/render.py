@@ -17,7 +17,7 @@ import jinja2
 import sympy as sp
 
 from derive.derivation import ROOT, Derivation, tool_versions
-from derive.emit import latex, law, paper
+from derive.emit import evidence, latex, law, paper
 from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
@@ -325,13 +325,11 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None, prog: Progre
     specs = kernel_specs(dv)
     name = dv.model.name
     cses = [cse_kernel(s, dv) for s in specs]
-    prog.begin("report", " (paper agreement, equations.tex)")
+    prog.begin("report", " (paper agreement, kernel code, equations.tex)")
     agreement = paper.check(dv)
     man = manifest(dv, specs, digest, [int(c[-1]) for c in cses], agreement)
     if origin is not None:  # where the runtime's stale check and error messages find it
         man["model_file"] = str(origin)
-    report = latex.report(dv, agreement)
-    prog.begin("files", " (NumPy, C, LaTeX, manifest)")
     py, single, c = ([kernel_code(s, cse, printer, ldlt_from)
                       for s, cse in zip(specs, cses, strict=True)]
                      for printer, ldlt_from in ((numpy_code, PY_LDLT_FROM),
@@ -340,14 +338,19 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None, prog: Progre
                "single_kernels": single, "bodies": [python_body(k) for k in py],
                "single_bodies": [python_body(k, hoist=True) for k in single],
                "manifest_json": json.dumps(man, indent=2, sort_keys=True),
-               "report": report, "stepper": law.stepper_context(man),
+               "stepper": law.stepper_context(man),
                "model_file": model_file(name, origin), "regenerate_command": command}
+    # the report's numbers (values at configurations, a free run's energy) are the kernels'
+    kernels_py = env.get_template("kernels.py.jinja").render(**context)
+    context["report"] = latex.report(dv, agreement, evidence.kernels_from_text(kernels_py, name))
+    prog.begin("files", " (NumPy, C, LaTeX, manifest)")
     files = {}
     for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),
                           ("kernels.c.jinja", "kernels.c"), ("kernels.h.jinja", "kernels.h"),
                           ("equations.tex.jinja", "equations.tex"),
                           ("manifest.json.jinja", "manifest.json")):
-        body = env.get_template(template).render(**context)
+        body = (kernels_py if template == "kernels.py.jinja"
+                else env.get_template(template).render(**context))
         prefix = COMMENT[Path(out).suffix]
         files[out] = body if prefix is None else header(
             prefix, model_file(name, origin), template, digest, body, command) + body

@@ -36,6 +36,7 @@ from derive.errors import ModelError, Problems
 from derive.mechanics.task import TaskDeclaration, task_family
 from derive.spec import (
     Body,
+    JointRow,
     KinematicTree,
     Model,
     Param,
@@ -110,6 +111,23 @@ class UrdfRobot:
         """R(q) of ``link``'s frame (link axes to world axes)."""
         body, frame = self.tree.frames[link]
         return self.world[body].R * frame.R
+
+    def joint_rows(self) -> tuple[JointRow, ...]:
+        """The joints as the report's joint table shows them (spec.JointRow)."""
+        tree, out = self.tree, []
+        if self.base == "floor":
+            root = self.world[tree.root]
+            out.append(JointRow("(base)", "floor", "world", tree.root,
+                                ", ".join(v.name for v in self.coordinates[:3]),
+                                (0, 0, 1), tuple(root.p.subs({v.symbol: 0 for v in
+                                                              self.coordinates[:3]})),
+                                (0, 0, 0), tuple(tree.bodies[tree.root].com)))
+        for jt in tree.joints:
+            out.append(JointRow(jt.name, jt.kind, jt.parent, jt.child,
+                                _coordinate_name(self.joint_coordinates[jt.name]), tuple(jt.axis),
+                                tuple(jt.origin.p), rpy(jt.origin.R),
+                                tuple(tree.bodies[jt.child].com)))
+        return tuple(out)
 
     def uses_expressions(self) -> bool:
         """Whether the Model's dynamics are expressions of its bodies (``dynamics``)."""
@@ -198,6 +216,7 @@ class UrdfRobot:
             gravity=(0, 0, -sp.Symbol("g", real=True)),
             tree=kinematic,
             configurations={"zero": tuple(0.0 for _ in self.coordinates)},
+            joints=self.joint_rows(),
             tex_names=tex,
             summary=f"Imported from the URDF file {code(urdf.path.name)} "
                     f"(robot {code(urdf.robot)}): "
@@ -411,6 +430,23 @@ class WorldFrames:
             self.frames[body] = self[jt.parent].then(jt.origin).then(
                 joint_motion(jt, self.joint_q[jt.name]))
         return self.frames[body]
+
+
+def _coordinate_name(q: sp.Expr) -> str:
+    """A joint's coordinate as the joint table names it (a mimic follower: its expression)."""
+    return q.name if isinstance(q, sp.Symbol) else str(q)
+
+
+def rpy(R: sp.Matrix) -> tuple[float, float, float]:
+    """URDF roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) [rad] (floats)."""
+    import math
+
+    r = [[float(R[i, j]) for j in range(3)] for i in range(3)]
+    pitch = math.asin(max(-1.0, min(1.0, -r[2][0])))
+    if abs(r[2][0]) > 1 - 1e-12:  # gimbal lock: roll folded into yaw
+        return (0.0, pitch, math.atan2(-r[0][1], r[1][1]))
+    return tuple(a + 0.0 if a else 0.0 for a in (math.atan2(r[2][1], r[2][2]), pitch,
+                                                 math.atan2(r[1][0], r[0][0])))
 
 
 def right_angles(R: sp.Matrix) -> tuple | None:
