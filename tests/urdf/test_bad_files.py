@@ -191,7 +191,9 @@ def test_bad_file_one_line_exit_2_nothing_written(tmp_path, edit, options, expec
     # through the CLI in its own process (a forked pool worker of pytest's process died here)
     res = subprocess.run([sys.executable, "-m", "derive", "--models", str(models), "--out",
                           str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300)
-    status, err = res.returncode, res.stderr.strip()
+    status = res.returncode
+    err = "\n".join(ln for ln in res.stderr.strip().splitlines()
+                    if not ln.startswith("derive: "))  # derive's progress lines aside
     assert status == 2
     assert len(err.splitlines()) == 1, err
     assert err.startswith("error: model 'bad': robot.urdf"), err
@@ -229,7 +231,8 @@ def derive_cli(tmp_path, files: dict[str, str]):
     out = tmp_path / "out"
     res = subprocess.run([sys.executable, "-m", "derive", "--models", str(models), "--out",
                           str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300)
-    return res.returncode, res.stderr.strip().splitlines(), out
+    return res.returncode, [ln for ln in res.stderr.strip().splitlines()
+                            if not ln.startswith("derive: ")], out  # progress lines aside
 
 
 def test_four_defects_four_lines_in_one_run(tmp_path):
