@@ -60,6 +60,9 @@ class Derivation:
     trig_form: str = "fourier"  # the trigonometric form of every result (trigform.choose)
     #: {body name: J_w (3, n)}, the body-frame angular velocity Jacobians (the report's)
     angular_jacobians: dict | None = None
+    #: How each identity was proven (checks.proof records: A S = 0, rank S = m, M'
+    #: symmetric and positive definite), symbolically or by evaluation at random points
+    proofs: tuple[dict, ...] = ()
 
     @property
     def holonomic(self) -> sp.Matrix:
@@ -93,7 +96,8 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         rows = constraints.all_constraints(model)
         A = rows.A
         S = constraints.null_space(model, A, rows.dependent)
-        gram_det = constraints.check_null_space(model, A, S)
+        proofs: list[dict] = []
+        gram_det = constraints.check_null_space(model, A, S, proofs)
         lap("checks")
         angular = spatial.angular_jacobians(model)
         ring = (polynomial_dynamics.dynamics(model, S, angular)
@@ -110,6 +114,7 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
                 M_red, V_red = reduced.reduced_mass_and_bias(model, S, angular)
         E = lagrangian.input_matrix(model)
         checks.check_mass_at_defaults(model, M_red)
+        proofs += checks.prove_reduced_mass(model, M_red)
         E_red = (S.T * E).applyfunc(canon)
         eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
         T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j]
@@ -132,7 +137,7 @@ def derive(model: Model, timings: dict | None = None) -> Derivation:
         families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
         lap("outputs")
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families,
-                      U, G, G_red, rows, form, angular)
+                      U, G, G_red, rows, form, angular, tuple(proofs))
 
 
 def tool_versions() -> str:

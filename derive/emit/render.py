@@ -265,6 +265,7 @@ def manifest(dv: Derivation, specs: list[KernelSpec], digest: str,
         "inputs_hash": digest,
         "sympy": sp.__version__,
         "paper_agreement": paper.manifest_rows(agreement or []),
+        "proofs": list(getattr(dv, "proofs", ())),
         **({"holonomic": {"dependent": list(mdl.dependent),
                           "constraints": [sp.sstr(f) for f in dv.holonomic],
                           "reference": list(dv.constraints.q_reference)}}

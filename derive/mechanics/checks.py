@@ -345,3 +345,229 @@ def state_poles(model: Model, e: sp.Expr) -> list[sp.Expr]:
     _, factors = sp.factor_list(den)
     return [f for f, _ in factors
             if f.free_symbols & q and not f.xreplace(positive).is_positive]
+
+
+# --- identities decided by evaluation when expanding them would exceed a budget ---------
+
+#: Terms an identity's expansion may reach (sum over an entry's products of the factors'
+#: term counts) before it is decided by exact evaluation instead of canonical expansion.
+EXPANSION_BUDGET = 4000
+#: Random points at which an identity too large to expand is evaluated.
+EVALUATION_POINTS = 8
+#: Random points at which M' is checked positive definite (a sample, not a proof).
+DEFINITENESS_POINTS = 3
+#: Digits of the evaluation when the point is not rational (a square root of a non-square).
+DIGITS = 60
+
+
+def terms(e: sp.Expr) -> int:
+    """Number of summands of an entry (1 for a product or an atom)."""
+    return len(sp.Add.make_args(e))
+
+
+def product_terms(X: sp.Matrix, Y: sp.Matrix) -> int:
+    """The largest number of terms an entry of X Y has before any cancellation:
+    max_ij sum_k terms(X_ik) terms(Y_kj) (what expanding it costs)."""
+    tx = [[terms(e) for e in X.row(i)] for i in range(X.rows)]
+    ty = [[terms(e) for e in Y.col(j)] for j in range(Y.cols)]
+    return max((sum(a * b for a, b in zip(row, col, strict=True)) for row in tx for col in ty),
+               default=0)
+
+
+def determinant_terms(model: Model, X: sp.Matrix) -> int:
+    """An estimate of the terms det X expands to: the product over the rows of the terms
+    of their entries that depend on q (constant entries cost nothing)."""
+    q = set(model.q) | {sym for sym, _ in model.abbreviations}
+    return math.prod(max(1, sum(terms(e) for e in X.row(i) if e.free_symbols & q))
+                     for i in range(X.rows))
+
+
+def proof(identity: str, tex: str, method: str, points: int = 0, note: str = "") -> dict:
+    """One entry of derivation.proofs (CONTRACTS.md section 1)."""
+    return {"identity": identity, "tex": tex, "method": method, "points": points,
+            "note": note}
+
+
+def exact_points(model: Model, count: int = EVALUATION_POINTS, seed: int = 1) -> list[dict]:
+    """Random points at which sin and cos of every symbol are rational: each symbol s gets a
+    rational value (where it appears outside sin and cos) and a rational point of the unit
+    circle (cos s, sin s) = ((1 - u^2), 2 u) / (1 + u^2), u rational. A polynomial identity in
+    s, cos s and sin s that holds for every real s holds at every such pair (s and e^{is} are
+    algebraically independent), so these points decide identities exactly.
+
+    Returns [{symbol: (value, (cos, sin))}], coordinates, speeds and output constants in
+    [-2, 2], parameters within +-20 % of their defaults."""
+    import random
+
+    rng = random.Random(seed)
+    consts = {c.symbol for fam in model.outputs for c in fam.constants}
+    pts = []
+    for _ in range(count):
+        pt = {}
+        for s in (*model.q, *model.eta, *model.qd, *consts, *model.p):
+            prm = next((p for p in model.params if p.symbol == s), None)
+            if prm is None:
+                value = sp.Rational(rng.randint(-2000, 2000), 1000)
+            else:
+                base = prm.default if prm.default != 0 else 1.0
+                value = sp.Rational(round(base * rng.uniform(0.8, 1.2) * 10**6), 10**6)
+            u = sp.Rational(rng.randint(-1000, 1000), 997)
+            pt[s] = (value, ((1 - u**2) / (1 + u**2), 2 * u / (1 + u**2)))
+        pts.append(pt)
+    return pts
+
+
+def _trig_value(arg: sp.Expr, point: dict) -> tuple[sp.Expr, sp.Expr] | None:
+    """(cos arg, sin arg) exactly when arg is an integer combination of the point's symbols
+    (by products of the rational circle points), else None."""
+    c, s = sp.S.One, sp.S.Zero
+    for term in sp.Add.make_args(sp.expand(arg)):
+        k, sym = term.as_coeff_Mul()
+        if not (k.is_Integer and sym.is_Symbol and sym in point):
+            return None
+        ck, sk = point[sym][1]
+        if k < 0:
+            sk, k = -sk, -k
+        for _ in range(int(k)):
+            c, s = c * ck - s * sk, c * sk + s * ck
+    return c, s
+
+
+def evaluate(model: Model, X: sp.Matrix, point: dict, real: bool = False
+             ) -> tuple[sp.Matrix, bool]:
+    """X at one point of :func:`exact_points` (abbreviations expanded): (values, exact).
+    Exact when every sin and cos has an integer-combination argument (their values the
+    point's circle points) and no square root of a non-square remains; otherwise X is
+    evaluated to DIGITS digits at the symbols' values (sin and cos of those values: one
+    consistent real point). ``real``: the exact route only where it is a real configuration
+    too (no symbol inside a sin or cos also appears outside one), for inequalities."""
+    X = model.expand_abbreviations(sp.Matrix(X)).applyfunc(as_sin_cos)
+    values = {s: v for s, (v, _) in point.items()}
+    trig = {}
+    atoms = X.atoms(sp.sin, sp.cos)
+    if real:
+        inside = set().union(*(f.free_symbols for f in atoms)) if atoms else set()
+        outside = X.xreplace({f: sp.Dummy() for f in atoms}).free_symbols
+        if inside & outside:
+            atoms = {sp.sin(sp.Dummy())}  # not exact: a consistent real point instead
+    for f in atoms:
+        val = _trig_value(f.args[0], point)
+        if val is None:
+            break
+        trig[f] = val[0] if isinstance(f, sp.cos) else val[1]
+    else:
+        Y = X.xreplace(trig).xreplace(values)
+        if all(e.is_Rational for e in Y):
+            return Y, True
+    return X.evalf(DIGITS, subs=values), False
+
+
+def vanishes_by_evaluation(model: Model, X: sp.Matrix, scale: sp.Matrix | None = None,
+                           count: int = EVALUATION_POINTS) -> tuple[bool, str]:
+    """Whether every entry of X vanishes at ``count`` random points (:func:`exact_points`):
+    exactly zero at a rational point, or below 10^-(DIGITS-15) of the largest entry of
+    ``scale`` (the factors X was formed from) at a float one. (ok, note on how)."""
+    kinds = set()
+    for pt in exact_points(model, count):
+        Y, exact = evaluate(model, X, pt)
+        kinds.add("exact rational" if exact else f"{DIGITS}-digit")
+        if exact:
+            if any(e != 0 for e in Y):
+                return False, ""
+            continue
+        big = 1.0
+        if scale is not None:
+            S_, _ = evaluate(model, scale, pt)
+            big = max([abs(complex(e)) for e in S_] + [1.0])
+        if max(abs(complex(e)) for e in Y) > big * 10.0 ** (15 - DIGITS):
+            return False, ""
+    return True, f"{' and '.join(sorted(kinds))} evaluation at {count} random points"
+
+
+def full_rank_by_evaluation(model: Model, X: sp.Matrix, seed: int = 1) -> tuple[bool, str]:
+    """Whether X (n, m) has rank m at a random point of :func:`exact_points`: exact rank of
+    a rational matrix (a proof that det(X^T X) is not identically zero), or the
+    DIGITS-digit singular values when the point is not rational."""
+    import mpmath
+
+    for pt in exact_points(model, 3, seed):
+        Y, exact = evaluate(model, X, pt)
+        if exact:
+            if Y.rank() == X.cols:
+                return True, "exact rank at a rational point"
+            continue
+        with mpmath.workdps(DIGITS):
+            sv = mpmath.svd_r(mpmath.matrix(Y.tolist()), compute_uv=False)
+            if min(sv) > max(sv) * mpmath.mpf(10) ** (20 - DIGITS):
+                return True, f"{DIGITS}-digit singular values at a random point"
+    return False, ""
+
+
+def _ldl_positive(Y: sp.Matrix) -> bool:
+    """Whether a symmetric rational matrix is positive definite: every pivot of its
+    LDL^T factorization (Gaussian elimination in exact fractions) is positive."""
+    from fractions import Fraction
+
+    a = [[Fraction(int(e.p), int(e.q)) for e in Y.row(i)] for i in range(Y.rows)]
+    for k in range(len(a)):
+        if a[k][k] <= 0:
+            return False
+        for i in range(k + 1, len(a)):
+            f = a[i][k] / a[k][k]
+            for j in range(k, len(a)):
+                a[i][j] -= f * a[k][j]
+    return True
+
+
+def prove_reduced_mass(model: Model, M_red: sp.Matrix, budget: int = EXPANSION_BUDGET
+                       ) -> list[dict]:
+    """Proof records for M' = S^T M S: symmetric (entry pairs identical, or their difference
+    expanded within ``budget`` terms, else evaluated at random rational points) and positive
+    definite at random points (the exact pivots of LDL^T of a rational M' all positive,
+    else DIGITS-digit eigenvalues; the parameters near their defaults). A failure is a ModelError."""
+    import mpmath
+
+    m = M_red.rows
+    pairs = [(i, j) for i in range(m) for j in range(i + 1, m) if M_red[i, j] != M_red[j, i]]
+    records = []
+    if not pairs:
+        records.append(proof("M' symmetric", r"M'^{T} = M'", "symbolic", 0,
+                             "mirror entries identical"))
+    else:
+        diff = sp.Matrix([M_red[i, j] - M_red[j, i] for i, j in pairs])
+        if sum(terms(e) for e in diff) <= budget:
+            from derive.mechanics.planar import canon
+
+            if any(canon(e) != 0 for e in diff):
+                raise ModelError(model.name, "reduced mass matrix M'", "not symmetric")
+            records.append(proof("M' symmetric", r"M'^{T} = M'", "symbolic", 0,
+                                 "differences of mirror entries expanded to zero"))
+        else:
+            ok, how = vanishes_by_evaluation(model, diff, M_red)
+            if not ok:
+                raise ModelError(model.name, "reduced mass matrix M'", "not symmetric at a "
+                                 "random point")
+            records.append(proof("M' symmetric", r"M'^{T} = M'", "evaluation",
+                                 EVALUATION_POINTS, how))
+    kinds = set()
+    for pt in exact_points(model, DEFINITENESS_POINTS):
+        Y, exact = evaluate(model, M_red, pt, real=True)
+        if exact:
+            kinds.add("exact LDL^T pivots")
+            ok = _ldl_positive(Y)
+        else:
+            kinds.add(f"{DIGITS}-digit eigenvalues")
+            with mpmath.workdps(DIGITS):
+                ok = min(mpmath.eigsy(mpmath.matrix(((Y + Y.T) / 2).tolist()))[0]) > 0
+        if not ok:
+            angle = {s: v for s, (v, (c, sn)) in pt.items()}
+            if exact:  # the circle points are the configuration's angles
+                angle.update({s: sp.atan2(pt[s][1][1], pt[s][1][0])
+                              for f in M_red.atoms(sp.sin, sp.cos) for s in f.free_symbols})
+            where = ", ".join(f"{s} = {float(angle[s]):.4g}" for s in model.q)
+            raise ModelError(model.name, "reduced mass matrix M'", "not positive definite "
+                             f"at {where}: check the masses and inertias")
+    records.append(proof("M' positive definite", r"M' \succ 0", "evaluation",
+                         DEFINITENESS_POINTS, f"{' and '.join(sorted(kinds))} at random points "
+                         "(coordinates in [-2, 2], parameters within 20 % of their defaults)"))
+    return records

@@ -99,12 +99,32 @@ def all_constraints(model: Model) -> Constraints:
                        tuple(float(x) for x in q_ref))
 
 
-def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> sp.Matrix:
-    """S(q), shape (n, m): the model's choice if it gives one, else a computed basis of ker A.
+def dependent_speeds(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()
+                     ) -> list[int]:
+    """The coordinates whose rates the constraints determine, A = [A_d A_i] with A_d
+    invertible (KanesMethod's partition): the dependent coordinates first, then the others
+    in declaration order, each kept when it raises the generic rank of the chosen columns
+    (numerically at random points: the pivots rref would take, without deciding any
+    symbolic pivot)."""
+    order = [*dependent, *(i for i in range(len(model.q)) if i not in dependent)]
+    chosen: list[int] = []
+    for i in order:
+        if len(chosen) == A.rows:
+            break
+        if checks.rank_everywhere(model, A[:, [*chosen, i]]) > len(chosen):
+            chosen.append(i)
+    return chosen
 
-    A computed basis has its entries simplified (trigsimp: r/cos psi - r sin^2 psi/cos psi
-    is r cos psi) and then its columns multiplied by their remaining denominators (tan, cot,
-    sec, csc written with sin and cos first), so it has no poles: ker A of [cos t, -sin t ...] gives
+
+def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> sp.Matrix:
+    """S(q), shape (n, m): the model's choice if it gives one, else computed from the
+    partition A = [A_d A_i] (:func:`dependent_speeds`): A_d q'_d = -A_i q'_i, so the column
+    of S for the independent rate j is e_j on the independent rows and the solution of
+    A_d x = -A_i[:, j] on the dependent ones.
+
+    Each column is then simplified (trigsimp: r/cos psi - r sin^2 psi/cos psi is
+    r cos psi) and multiplied by its remaining denominators (tan, cot, sec, csc written with
+    sin and cos first), so it has no poles: ker A of [cos t, -sin t ...] gives
     [cos t, sin t], not [1/tan t, 1].
     """
     if model.null_space is not None:
@@ -112,17 +132,20 @@ def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> s
     n = len(model.q)
     if A.rows == 0:
         return sp.eye(n)  # nothing constrains the robot: eta = q'
-    # dependent coordinates first, so that they are pivots and the speeds are the others'
-    order = [*dependent, *(i for i in range(n) if i not in dependent)]
-    basis = [sp.Matrix([col[order.index(i)] for i in range(n)])
-             for col in A[:, order].nullspace(simplify=canon if model.wheels or dependent
-                                               else True)]
-    if len(basis) != len(model.speeds):
+    dep = dependent_speeds(model, A, dependent)
+    ind = [i for i in range(n) if i not in dep]
+    if len(ind) != len(model.speeds):
         raise ModelError(model.name, "null space S",
-                         f"ker A has dimension {len(basis)} but {len(model.speeds)} speeds are "
+                         f"ker A has dimension {len(ind)} but {len(model.speeds)} speeds are "
                          "declared")
+    simplify = canon if model.wheels or dependent else sp.simplify
+    solved = _solve(model, A[:, dep], -A[:, ind], simplify)
     cols = []
-    for col in basis:
+    for j in range(len(ind)):
+        col = sp.zeros(n, 1)
+        col[ind[j]] = 1
+        for row, d in enumerate(dep):
+            col[d] = solved[row, j]
         col = col.applyfunc(lambda e: sp.together(checks.as_sin_cos(
             sp.trigsimp(checks.as_sin_cos(e)))))
         den = sp.lcm([sp.fraction(e)[1] for e in col])
@@ -130,13 +153,45 @@ def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> s
     return sp.Matrix.hstack(*cols)
 
 
-def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
-    """Prove A S = 0 and rank S = m symbolically; return det(S^T S) (nonzero: full rank).
+def _solve(model: Model, Ad: sp.Matrix, B: sp.Matrix, simplify) -> sp.Matrix:
+    """X with Ad X = B by Gauss-Jordan elimination on [Ad B] (Ad invertible generically by
+    :func:`dependent_speeds`): each pivot is an entry that is nonzero at a random point,
+    never decided symbolically, and each entry is simplified after its step so that it
+    stays compact."""
+    M = sp.Matrix.hstack(Ad, B)
+    k = Ad.rows
+    probe = checks.probe_points(model, 1)[0]
+    for c in range(k):
+        # the shortest entry of the column that is nonzero at a random point (never zero
+        # identically: the remaining block stays invertible generically)
+        live = [r for r in range(c, k) if M[r, c] != 0 and abs(complex(
+            model.expand_abbreviations(M[r, c]).xreplace(probe).evalf(30))) > 1e-20]
+        r = min(live, key=lambda r: sp.count_ops(M[r, c]))
+        if r != c:
+            M.row_swap(c, r)
+        pivot = M[c, c]
+        M[c, :] = (M[c, :] / pivot).applyfunc(simplify)
+        for r in range(k):
+            if r != c and M[r, c] != 0:
+                M[r, :] = (M[r, :] - M[r, c] * M[c, :]).applyfunc(simplify)
+    return M[:, k:]
 
-    Raises ModelError naming S when A S does not simplify to zero or det(S^T S) is identically
-    zero.
+
+def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix, proofs: list | None = None,
+                     budget: int | None = None) -> sp.Expr:
+    """Prove A S = 0 and rank S = m; return det(S^T S) (nonzero: full rank).
+
+    Each identity is proven symbolically (canonical expansion) when its expansion stays
+    within ``budget`` terms (default checks.EXPANSION_BUDGET; :func:`checks.product_terms`),
+    else by exact evaluation at random rational points (checks.vanishes_by_evaluation; the
+    rank by the exact rank at a rational point, and det(S^T S) is then kept as the
+    unevaluated determinant). ``proofs``, if given, receives one record per identity
+    (checks.proof: which, how, at how many points). Raises ModelError naming S when A S is
+    not zero or S is rank deficient.
     """
+    budget = checks.EXPANSION_BUDGET if budget is None else budget
     n, m = len(model.coordinates), len(model.speeds)
+    record = proofs.append if proofs is not None else (lambda _: None)
     if S.shape != (n, m):
         raise ModelError(model.name, "null space S", f"shape {S.shape}, expected {(n, m)}")
     for e in S:
@@ -146,13 +201,39 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix) -> sp.Expr:
             raise ModelError(model.name, "null space S",
                              f"entry {sp.sstr(e)} has a pole where {where}; give a basis "
                              "without it (multiply that column by the denominator)")
-    residual = (A * S).applyfunc(canon)
-    if residual != sp.zeros(*residual.shape):
-        raise ModelError(model.name, "null space S",
-                         f"not in the null space of A: A S = {residual.tolist()}")
+    if A.rows and checks.product_terms(A, S) <= budget:
+        residual = (A * S).applyfunc(canon)
+        if residual != sp.zeros(*residual.shape):
+            raise ModelError(model.name, "null space S",
+                             f"not in the null space of A: A S = {residual.tolist()}")
+        record(checks.proof("A S = 0", r"A S = 0", "symbolic", 0,
+                            "every entry expanded to its canonical form"))
+    elif A.rows:
+        ok, how = checks.vanishes_by_evaluation(model, A * S, sp.Matrix.hstack(A.T, S))
+        if not ok:
+            raise ModelError(model.name, "null space S", "not in the null space of A: A S "
+                             "is not zero at a random point")
+        record(checks.proof("A S = 0", r"A S = 0", "evaluation", checks.EVALUATION_POINTS,
+                            f"{how} (expansion would reach {checks.product_terms(A, S)} "
+                            f"terms, budget {budget})"))
     if checks.rank_everywhere(model, S) < m:
         raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
-    gram_det = sp.factor(canon((S.T * S).applyfunc(canon).det(method="berkowitz")))
-    if gram_det == 0:
+    gram = S.T * S
+    cost = checks.product_terms(S.T, S)
+    if cost <= budget:
+        gram = gram.applyfunc(canon)
+        cost = checks.determinant_terms(model, gram)
+    if cost <= budget:
+        gram_det = sp.factor(canon(gram.det(method="berkowitz")))
+        if gram_det == 0:
+            raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
+        record(checks.proof("rank S = m", r"\operatorname{rank} S = m", "symbolic", 0,
+                            "det(S^T S) expanded and factored: not identically zero"))
+        return gram_det
+    ok, how = checks.full_rank_by_evaluation(model, S)
+    if not ok:
         raise ModelError(model.name, "null space S", "rank deficient: det(S^T S) = 0")
-    return gram_det
+    record(checks.proof("rank S = m", r"\operatorname{rank} S = m", "evaluation", 1,
+                        f"{how}: a nonzero m x m minor, so det(S^T S) is not identically "
+                        "zero (det(S^T S) kept unexpanded)"))
+    return sp.Determinant(sp.ImmutableMatrix(gram))
