@@ -15,6 +15,7 @@ residual |f| seen before and after projecting is kept for summary.json
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from types import ModuleType
 
 import numpy as np
@@ -68,3 +69,28 @@ class Projection:
         return {"method": METHOD, "dependent": len(self.dependent),
                 "max_residual_before_projection": self.before,
                 "max_residual": self.after}
+
+
+def state_projector(kernels: ModuleType, p: np.ndarray, manifest: dict | None = None
+                    ) -> Callable[[np.ndarray], np.ndarray] | None:
+    """x = [q; eta] -> the same with q projected onto f(q) = 0 (:class:`Projection`), or
+    None when the model has no configuration constraints. ``manifest`` defaults to the
+    generated package's (runtime.kernels.manifest of ``kernels.MODEL``); the returned
+    function carries its :class:`Projection` as ``.projection`` (for the summary)."""
+    if manifest is None:
+        from runtime.kernels import manifest as read
+
+        manifest = read(kernels.MODEL)
+    proj = Projection(kernels, manifest)
+    if not proj.active:
+        return None
+    n = len(manifest["coordinates"])
+    p = np.asarray(p, dtype=float)
+
+    def project(x: np.ndarray) -> np.ndarray:
+        x = np.array(x, dtype=float)
+        x[..., :n] = proj.restore(x[..., :n], p)
+        return x
+
+    project.projection = proj  # type: ignore[attr-defined]
+    return project

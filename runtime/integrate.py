@@ -296,6 +296,7 @@ def simulate(
     progress: Callable[[float], None] | None = None,
     keep_memory: bool = False,
     advance: Callable[[np.ndarray, np.ndarray, float, int], np.ndarray] | None = None,
+    project: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> Result:
     """Integrate ``plant`` under ``controller`` over ``cfg.duration``.
 
@@ -394,7 +395,7 @@ def simulate(
             if not np.all(np.isfinite(xn)):
                 raise StopRun({"type": "integration_failure", "time": t + h, "state": x,
                                "message": "state became non-finite"})
-            x = xn
+            x = xn if project is None else project(xn)
             t = t0 + (k + 1) * h
             if check is not None:
                 check(t, x)

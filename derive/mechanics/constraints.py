@@ -106,12 +106,18 @@ def dependent_speeds(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()
     in declaration order, each kept when it raises the generic rank of the chosen columns
     (numerically at random points: the pivots rref would take, without deciding any
     symbolic pivot)."""
+    import numpy as np
+
     order = [*dependent, *(i for i in range(len(model.q)) if i not in dependent)]
+    values = [np.array(model.expand_abbreviations(A).xreplace(pt).evalf(30).tolist(),
+                       dtype=float) for pt in checks.probe_points(model)]
     chosen: list[int] = []
     for i in order:
         if len(chosen) == A.rows:
             break
-        if checks.rank_everywhere(model, A[:, [*chosen, i]]) > len(chosen):
+        cols = [*chosen, i]
+        if max(np.linalg.matrix_rank(v[:, cols] / max(np.abs(v).max(), 1e-300), tol=1e-10)
+               for v in values) > len(chosen):
             chosen.append(i)
     return chosen
 

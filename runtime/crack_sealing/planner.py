@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import brentq
 
-from runtime import layout
+from runtime import holonomic, layout
 from runtime.config import ScenarioError
 from runtime.crack_sealing.curves import Curve, TimeLaw
 from runtime.integrate import IntegratorConfig, StopRun, simulate
@@ -222,9 +222,11 @@ def plan(kernels: Any, p: np.ndarray, q0: np.ndarray, task: Task, cfg: Integrato
         def singular(t: float, q: np.ndarray) -> float:
             return ik.margin(t, q)
 
-        res = simulate(lambda t, q, v: kernels.null_space(q, p) @ v, ik, np.asarray(q0, float),
+        project = holonomic.state_projector(kernels, p)  # the state is q alone
+        q_start = np.asarray(q0, float) if project is None else project(q0)
+        res = simulate(lambda t, q, v: kernels.null_space(q, p) @ v, ik, q_start,
                        None, run_cfg, check=ik.check, ivp_events=lambda mem: [singular],
-                       on_ivp_event=ik.singular_event)
+                       on_ivp_event=ik.singular_event, project=project)
         ts = np.append(res.t, res.t_final)
         qs = np.vstack([res.x, res.x_final])
         if not res.completed:  # singular (or failed) before the horizon; keep the cause too

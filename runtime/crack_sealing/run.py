@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from runtime import kernels as kernel_packages
-from runtime import layout
+from runtime import holonomic, layout
 from runtime.config import ScenarioError, check_params, check_table
 from runtime.crack_sealing import figures
 from runtime.crack_sealing.control import ModelBasedController, linear_error_response
@@ -227,7 +227,9 @@ def run_control(scenario: dict[str, Any], out_dir: Path, backend: str, animate: 
         return k.forward_dynamics(*state.split(x), tau, p)
 
     bar = Progress(name or "crack_sealing_control", enabled=progress)
-    res = simulate(plant, loop, x0, None, cfg, progress=bar)
+    project = holonomic.state_projector(k, p)  # None without configuration constraints
+    res = simulate(plant, loop, x0 if project is None else project(x0), None, cfg,
+                   progress=bar, project=project)
     bar.close()
     ts = np.append(res.t, res.t_final)
     xs = np.vstack([res.x, res.x_final])

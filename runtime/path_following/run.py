@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout, metrics
+from runtime import holonomic, layout, metrics
 from runtime.controllers import stepper
 from runtime.controllers.path_following import DIAG, PathFollowing, SingleRun
 from runtime.integrate import Progress, Result, simulate
@@ -30,16 +30,19 @@ def controller(setup: Setup) -> SingleRun:
 def simulate_setup(setup: Setup, progress: Any = None, keep_memory: bool = True) -> Result:
     """Run the closed loop of a :class:`Setup`."""
     ctrl = controller(setup)
-    if stepper.available(setup.K, setup.integrator, single=True):  # the law between decisions
+    project = holonomic.state_projector(setup.K, setup.p_plant)  # f(q) = 0 kept, if any
+    if project is None and stepper.available(setup.K, setup.integrator, single=True):
         return stepper.simulate(setup, ctrl.ctrl, progress=progress, keep_memory=keep_memory)
     return simulate(
-        setup.plant, ctrl, setup.x0, ctrl.initial_memory(), setup.integrator,
+        setup.plant, ctrl, setup.x0 if project is None else project(setup.x0),
+        ctrl.initial_memory(), setup.integrator,
         ivp_events=ctrl.det_event if setup.integrator.method != "rk4" else None,
         on_ivp_event=lambda te, xe, mem: ctrl.singular_event(
             te, xe, mem, "det Phi changed sign (solve_ivp zero crossing)"),
         progress=progress,
         keep_memory=keep_memory,
         advance=setup.advance if hasattr(setup.K, "rk4_forward_dynamics") else None,
+        project=project,
     )
 
 

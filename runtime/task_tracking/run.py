@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
+from runtime import holonomic, layout
 from runtime.experiments.crack_sealing_control import settle_time
 from runtime.integrate import Progress, simulate
 from runtime.output import RunOutput
@@ -50,8 +50,10 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
     def singular(t: float, x: np.ndarray) -> float:  # solve_ivp marks it terminal
         return loop.margin(t, x)
 
-    res = simulate(plant, loop, x0, None, su.integrator, progress=bar,
-                   ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event)
+    project = holonomic.state_projector(k, p)  # None without configuration constraints
+    res = simulate(plant, loop, x0 if project is None else project(x0), None, su.integrator,
+                   progress=bar, ivp_events=lambda mem: [singular],
+                   on_ivp_event=loop.on_event, project=project)
     bar.close()
     ts, xs = np.append(res.t, res.t_final), np.vstack([res.x, res.x_final])
     q, eta = state.split(xs)
