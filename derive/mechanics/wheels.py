@@ -31,12 +31,20 @@ from derive.mechanics.spatial import body_angular_jacobians, skew
 from derive.spec import Model, Wheel
 
 
+#: Terms of a square's canonical form above which it is not simplified in search of a
+#: perfect square (trigsimp and factor grow with it): its root stays sqrt(square).
+ROOT_BUDGET = 200
+
+
 def _root(model: Model, square: sp.Expr) -> sp.Expr:
     """sqrt of a sum of squares (products of sines and cosines, simplified with trigsimp,
     which writes sin^2 psi cos^2 theta + cos^2 psi cos^2 theta as cos^2 theta; the canonical
     Fourier form would hide the square), with |x| resolved to the sign x has at the
-    reference configuration."""
+    reference configuration. A square of more than ROOT_BUDGET terms keeps its root
+    unsimplified (a contact that needs a genuine square root, as a steered wheel's)."""
     square = canon(square)  # the Fourier form first: the heading cancels out of h^2
+    if checks.terms(square) > ROOT_BUDGET:
+        return sp.sqrt(square)
     if square.free_symbols & set(model.q):
         square = sp.trigsimp(square)
     root = sp.sqrt(sp.factor(square))
@@ -48,12 +56,26 @@ def _root(model: Model, square: sp.Expr) -> sp.Expr:
     return root.replace(sp.Abs, unabs)
 
 
+def _norms(model: Model, a: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
+    """(|a|, h = |(a_x, a_y)|). When |a|^2 is a number (a column of a rotation matrix, or
+    a multiple of one; decided by exact evaluation, checks.vanishes_by_evaluation, so the
+    sum of squares is never expanded), h^2 = |a|^2 - a_z^2."""
+    square = a.dot(a)
+    q = set(model.q) | {sym for sym, _ in model.abbreviations}
+    if square.free_symbols & q:
+        ref = checks.reference_point(model)
+        number = sp.nsimplify(float(model.expand_abbreviations(square).xreplace(ref)),
+                              rational=True)
+        if checks.vanishes_by_evaluation(model, sp.Matrix([square - number]))[0]:
+            return sp.sqrt(number), _root(model, number - a[2] ** 2)
+    return _root(model, square), _root(model, a[0] ** 2 + a[1] ** 2)
+
+
 def wheel_geometry(model: Model, wheel: Wheel) -> tuple[sp.Matrix, sp.Expr, sp.Expr]:
     """(r d, |a|, h) of a wheel: the contact point's offset from the centre and the norms."""
     a = sp.Matrix([sp.sympify(e) for e in wheel.axis])
     r = sp.sympify(wheel.radius)
-    norm = _root(model, a.dot(a))
-    h = _root(model, a[0] ** 2 + a[1] ** 2)
+    norm, h = _norms(model, a)
     rd = (r * (a[2] * a - norm**2 * sp.Matrix([0, 0, 1])) / (norm * h)).applyfunc(canon)
     return rd, norm, h
 
@@ -87,8 +109,12 @@ def wheel_rows(model: Model, wheel: Wheel) -> sp.Matrix:
 
 def _without_common_factor(model: Model, row: sp.Matrix) -> sp.Matrix:
     """The row divided by the common factor of its entries that depends on q (2 cos psi cos
-    theta, -2 r cos theta -> cos psi, -r): a factor such as cos(lean) only scales the row."""
+    theta, -2 r cos theta -> cos psi, -r): a factor such as cos(lean) only scales the row.
+    A row of more than ROOT_BUDGET terms is kept as it is (factoring it would cost more
+    than the factor saves)."""
     q = set(model.q)
+    if sum(checks.terms(x) for x in row) > ROOT_BUDGET:  # factoring would grow with it
+        return row
     prod = [sp.factor(sp.expand_trig(x)) for x in row]
     common = functools.reduce(sp.gcd, [x for x in prod if x != 0], sp.S.Zero)
     content, factors = sp.factor_list(common)
