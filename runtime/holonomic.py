@@ -87,10 +87,10 @@ def state_projector(kernels: ModuleType, p: np.ndarray, manifest: dict | None = 
     n = len(manifest["coordinates"])
     p = np.asarray(p, dtype=float)
 
-    def project(x: np.ndarray) -> np.ndarray:
+    def onto_constraints(x: np.ndarray) -> np.ndarray:
         x = np.array(x, dtype=float)
         x[..., :n] = proj.restore(x[..., :n], p)
         return x
 
-    project.projection = proj  # type: ignore[attr-defined]
-    return project
+    onto_constraints.projection = proj  # type: ignore[attr-defined]
+    return onto_constraints

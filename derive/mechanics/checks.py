@@ -388,7 +388,8 @@ def proof(identity: str, tex: str, method: str, points: int = 0, note: str = "")
             "note": note}
 
 
-def exact_points(model: Model, count: int = EVALUATION_POINTS, seed: int = 1) -> list[dict]:
+def exact_points(model: Model, count: int = EVALUATION_POINTS, seed: int = 1,
+                 at_defaults: bool = False) -> list[dict]:
     """Random points at which sin and cos of every symbol are rational: each symbol s gets a
     rational value (where it appears outside sin and cos) and a rational point of the unit
     circle (cos s, sin s) = ((1 - u^2), 2 u) / (1 + u^2), u rational. A polynomial identity in
@@ -396,7 +397,8 @@ def exact_points(model: Model, count: int = EVALUATION_POINTS, seed: int = 1) ->
     algebraically independent), so these points decide identities exactly.
 
     Returns [{symbol: (value, (cos, sin))}], coordinates, speeds and output constants in
-    [-2, 2], parameters within +-20 % of their defaults."""
+    [-2, 2], parameters within +-20 % of their defaults (``at_defaults``: the defaults
+    themselves, exactly)."""
     import random
 
     rng = random.Random(seed)
@@ -408,6 +410,8 @@ def exact_points(model: Model, count: int = EVALUATION_POINTS, seed: int = 1) ->
             prm = next((p for p in model.params if p.symbol == s), None)
             if prm is None:
                 value = sp.Rational(rng.randint(-2000, 2000), 1000)
+            elif at_defaults:
+                value = sp.Rational(prm.default)
             else:
                 base = prm.default if prm.default != 0 else 1.0
                 value = sp.Rational(round(base * rng.uniform(0.8, 1.2) * 10**6), 10**6)
@@ -523,8 +527,9 @@ def prove_reduced_mass(model: Model, M_red: sp.Matrix, budget: int = EXPANSION_B
                        ) -> list[dict]:
     """Proof records for M' = S^T M S: symmetric (entry pairs identical, or their difference
     expanded within ``budget`` terms, else evaluated at random rational points) and positive
-    definite at random points (the exact pivots of LDL^T of a rational M' all positive,
-    else DIGITS-digit eigenvalues; the parameters near their defaults). A failure is a ModelError."""
+    definite at random states (the exact pivots of LDL^T of a rational M' all positive,
+    else DIGITS-digit eigenvalues; the parameters at their defaults: a scenario's own
+    values are the runtime's to check). A failure is a ModelError."""
     import mpmath
 
     m = M_red.rows
@@ -550,7 +555,7 @@ def prove_reduced_mass(model: Model, M_red: sp.Matrix, budget: int = EXPANSION_B
             records.append(proof("M' symmetric", r"M'^{T} = M'", "evaluation",
                                  EVALUATION_POINTS, how))
     kinds = set()
-    for pt in exact_points(model, DEFINITENESS_POINTS):
+    for pt in exact_points(model, DEFINITENESS_POINTS, at_defaults=True):
         Y, exact = evaluate(model, M_red, pt, real=True)
         if exact:
             kinds.add("exact LDL^T pivots")
@@ -568,6 +573,6 @@ def prove_reduced_mass(model: Model, M_red: sp.Matrix, budget: int = EXPANSION_B
             raise ModelError(model.name, "reduced mass matrix M'", "not positive definite "
                              f"at {where}: check the masses and inertias")
     records.append(proof("M' positive definite", r"M' \succ 0", "evaluation",
-                         DEFINITENESS_POINTS, f"{' and '.join(sorted(kinds))} at random points "
-                         "(coordinates in [-2, 2], parameters within 20 % of their defaults)"))
+                         DEFINITENESS_POINTS, f"{' and '.join(sorted(kinds))} at random states "
+                         "(coordinates in [-2, 2], parameters at their defaults)"))
     return records
