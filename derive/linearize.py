@@ -21,6 +21,12 @@ coordinates the dynamics do not depend on (positions, headings, spins) can be le
     from derive.linearize import linearize
     lin = linearize(stored("rolling_disc"), q0, eta0)
     np.linalg.eigvals(lin.A)
+
+A model whose symbolic S or reduced dynamics do not finish (the Whipple bicycle of
+tests/fixtures/constrained_models/bicycle.py) is linearized from its declarations by
+:func:`linearize_numeric`: the same state, the partition's A_d solved at each state, Kane's
+sums evaluated numerically and complex-step derivatives (tests/engine/test_bicycle_linear.py
+against the Meijaard et al. 2007 benchmark).
 """
 
 from __future__ import annotations
@@ -144,7 +150,7 @@ class _Assembly:
 
         A = rows.A
         self.A = fn([q, p], A)
-        self.Adot = fn([q, qd, p], model.jacobian(A * sp.Matrix(qd)))  # (dA/dq q') as rows
+        self.Adot = fn([q, qd, p], model.jacobian(A * sp.Matrix(qd)))  # d(A v)/dq, (k, n)
         self.f, self.F = fn([q, p], rows.f), fn([q, p], rows.F)
         self.E = fn([q, p], lagrangian.input_matrix(model))
         self.g = fn([p], sp.Matrix(model.gravity) if model.gravity is not None
@@ -185,9 +191,8 @@ class _Assembly:
         """(q', eta') at one state."""
         S, A = self.S(q, p)
         qd = S @ eta
-        Adot = np.asarray(self.Adot(q, qd, p), dtype=complex)  # (k, n): d(A q')/dq
-        # A' S eta = (dA/dq q') q'-free part: (d(A v)/dq)|_{v=q'} q' reads A' q'
-        Adq = Adot @ qd  # A' q' (k,)
+        # A' q' = (d(A v)/dq at v = q') q'; A q'' = -A' q' gives S' eta on the dependent rows
+        Adq = np.asarray(self.Adot(q, qd, p), dtype=complex) @ qd
         Sdot_eta = np.zeros_like(qd)
         Sdot_eta[self.dep_rates] = -np.linalg.solve(A[:, self.dep_rates], Adq)
         Mr = np.zeros((S.shape[1],) * 2, dtype=complex)

@@ -6,8 +6,8 @@ Meijaard, Papadopoulos, Ruina, Schwab (2007), Proc. R. Soc. A 463, eq. (A 2)-(A 
 
     M q'' + v C1 q' + (g K0 + v^2 K2) q = 0,   q = (lean, steer),
 
-with the benchmark's M, C1, K0, K2 (its Table 1 parameters, the fixture's) and its weave and
-capsize speeds v_w = 4.292382799920155, v_c = 6.024262155444138 m/s. The benchmark's
+with the benchmark's M, C1, K0, K2 (its Table 1 parameters, the fixture's; 14 digits) and
+the weave and capsize speeds they give, about 4.2924 and 6.0243 m/s. The benchmark's
 frame has z down: its steer angle is the fixture's with the opposite sign, so the
 comparison is made with q = (phi, -delta).
 """
@@ -33,7 +33,6 @@ C1 = np.array([[0.0, 33.86641391492494], [-0.85035641456978, 1.68540397397560]])
 K0 = np.array([[-80.95, -2.59951685249872], [-2.59951685249872, -0.80329488458618]])
 K2 = np.array([[0.0, 76.59734589573222], [0.0, 2.65431523794604]])
 G = 9.81
-V_WEAVE, V_CAPSIZE = 4.292382799920155, 6.024262155444138
 
 
 def benchmark(v):
@@ -67,14 +66,53 @@ def test_lean_and_steer_match_the_benchmark(assembly, v):
     np.testing.assert_allclose(ours, ref, rtol=0, atol=1e-9 * np.abs(ref).max())
 
 
+def _speeds(matrix):
+    """(weave, capsize) speeds of a state matrix function of v: where the oscillatory
+    pair's real part and the real eigenvalue near zero cross zero."""
+    def weave(v):
+        return max(e.real for e in np.linalg.eigvals(matrix(v)) if abs(e.imag) > 1e-6)
+
+    def capsize(v):
+        return min((e.real for e in np.linalg.eigvals(matrix(v)) if abs(e.imag) < 1e-9),
+                   key=abs)
+
+    return brentq(weave, 3.5, 5.0, xtol=1e-13), brentq(capsize, 5.5, 6.5, xtol=1e-13)
+
+
 def test_weave_and_capsize_speeds_are_the_benchmarks(assembly):
-    def weave(v):  # the largest real part of the oscillatory pair
-        ev = np.linalg.eigvals(lean_steer(assembly, v))
-        return max(e.real for e in ev if abs(e.imag) > 1e-6)
+    ref = _speeds(benchmark)
+    assert ref == pytest.approx((4.2924, 6.0243), abs=1e-4)  # as the paper prints them
+    ours = _speeds(lambda v: lean_steer(assembly, v))
+    assert ours == pytest.approx(ref, abs=1e-9)
 
-    def capsize(v):  # the real eigenvalue near zero
-        ev = np.linalg.eigvals(lean_steer(assembly, v))
-        return min((e.real for e in ev if abs(e.imag) < 1e-9), key=abs)
 
-    assert brentq(weave, 3.5, 5.0, xtol=1e-12) == pytest.approx(V_WEAVE, abs=1e-7)
-    assert brentq(capsize, 5.5, 6.5, xtol=1e-12) == pytest.approx(V_CAPSIZE, abs=1e-7)
+def test_a_small_lean_at_a_self_stable_speed_decays_and_every_constraint_holds(assembly):
+    """From upright rolling at 5 m/s (between the weave and capsize speeds: self-stable)
+    with a lean of 0.02 rad, RK4 on the numerically assembled equations, the pitch put back
+    on the front contact's constraint after each step: both wheels' rolling rows A q' = 0
+    and the contact height f(q) = 0 stay below 1e-9, and the lean decays."""
+    p = np.array([prm.default for prm in MODEL.params])
+    names = [v.name for v in MODEL.coordinates]
+    q = assembly.on_manifold(np.eye(8)[names.index("phi")] * 0.02, p).real
+    eta = np.array([0.0, 0.0, 5.0 / R_R])
+
+    def f(q, eta):
+        qd, etad = assembly.rates(q.astype(complex), eta.astype(complex), np.zeros(3), p)
+        return qd.real, etad.real
+
+    dt, worst, leans = 1e-2, 0.0, []
+    for _ in range(400):  # 4 s
+        k1 = f(q, eta)
+        k2 = f(q + dt / 2 * k1[0], eta + dt / 2 * k1[1])
+        k3 = f(q + dt / 2 * k2[0], eta + dt / 2 * k2[1])
+        k4 = f(q + dt * k3[0], eta + dt * k3[1])
+        q = q + dt / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        eta = eta + dt / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        q = assembly.on_manifold(q, p).real
+        qd = f(q, eta)[0]
+        rows = np.asarray(assembly.A(q, p), dtype=float) @ qd
+        height = np.asarray(assembly.f(q, p), dtype=float).ravel()
+        worst = max(worst, np.abs(rows).max(), np.abs(height).max())
+        leans.append(abs(q[names.index("phi")]))
+    assert worst <= 1e-9
+    assert max(leans[-50:]) < 0.5 * 0.02  # weave damped: it rights itself
