@@ -86,22 +86,27 @@ def test_weave_and_capsize_speeds_are_the_benchmarks(assembly):
     assert ours == pytest.approx(ref, abs=1e-9)
 
 
-def test_a_small_lean_at_a_self_stable_speed_decays_and_every_constraint_holds(assembly):
+def test_a_small_lean_at_a_self_stable_speed_follows_the_linearization(assembly):
     """From upright rolling at 5 m/s (between the weave and capsize speeds: self-stable)
     with a lean of 0.02 rad, RK4 on the numerically assembled equations, the pitch put back
     on the front contact's constraint after each step: both wheels' rolling rows A q' = 0
-    and the contact height f(q) = 0 stay below 1e-9, and the lean decays."""
+    and the contact height f(q) = 0 stay below 1e-9, and after 4 s the lean is the
+    linearization's exp(4 A) x0 to within 5 % of the perturbation (the rest is second
+    order), having decayed."""
+    from scipy.linalg import expm
+
     p = np.array([prm.default for prm in MODEL.params])
     names = [v.name for v in MODEL.coordinates]
-    q = assembly.on_manifold(np.eye(8)[names.index("phi")] * 0.02, p).real
-    eta = np.array([0.0, 0.0, 5.0 / R_R])
+    lean0, v = 0.02, 5.0
+    q = assembly.on_manifold(np.eye(8)[names.index("phi")] * lean0, p).real
+    eta = np.array([0.0, 0.0, v / R_R])
 
     def f(q, eta):
         qd, etad = assembly.rates(q.astype(complex), eta.astype(complex), np.zeros(3), p)
         return qd.real, etad.real
 
-    dt, worst, leans = 1e-2, 0.0, []
-    for _ in range(400):  # 4 s
+    dt, steps, worst = 2e-2, 200, 0.0  # 4 s
+    for _ in range(steps):
         k1 = f(q, eta)
         k2 = f(q + dt / 2 * k1[0], eta + dt / 2 * k1[1])
         k3 = f(q + dt / 2 * k2[0], eta + dt / 2 * k2[1])
@@ -113,6 +118,8 @@ def test_a_small_lean_at_a_self_stable_speed_decays_and_every_constraint_holds(a
         rows = np.asarray(assembly.A(q, p), dtype=float) @ qd
         height = np.asarray(assembly.f(q, p), dtype=float).ravel()
         worst = max(worst, np.abs(rows).max(), np.abs(height).max())
-        leans.append(abs(q[names.index("phi")]))
     assert worst <= 1e-9
-    assert max(leans[-50:]) < 0.5 * 0.02  # weave damped: it rights itself
+    linear = expm(steps * dt * lean_steer(assembly, v)) @ np.array([lean0, 0.0, 0.0, 0.0])
+    lean = q[names.index("phi")]
+    assert abs(lean - linear[0]) < 0.05 * lean0
+    assert abs(lean) < 0.6 * lean0  # it rights itself
