@@ -63,6 +63,9 @@ class Derivation:
     #: Named intermediates (symbol, value), in order, that M, V, G, M', V', G', T and U read
     #: when the dynamics come from the kinematic tree (derive/mechanics/tree/); () otherwise
     definitions: tuple = ()
+    #: How each identity was proven (checks.proof records: A S = 0, rank S = m, M'
+    #: symmetric and positive definite), symbolically or by evaluation at random points
+    proofs: tuple[dict, ...] = ()
 
     @property
     def holonomic(self) -> sp.Matrix:
@@ -93,11 +96,12 @@ def derive(model: Model, timings: dict | None = None,
         rows = constraints.all_constraints(model)
         A = rows.A
         S = constraints.null_space(model, A, rows.dependent)
-        gram_det = constraints.check_null_space(model, A, S)
+        proofs: list[dict] = []
+        gram_det = constraints.check_null_space(model, A, S, proofs)
         lap("dynamics", " (M, V, M', V', G')")
         angular = spatial.angular_jacobians(model)
         if model.tree_dynamics:  # recursions over the tree, intermediates named
-            return _tree_derivation(model, A, S, gram_det, rows, form, angular, lap)
+            return _tree_derivation(model, A, S, gram_det, rows, form, angular, lap, proofs)
         ring = (polynomial_dynamics.dynamics(model, S, angular)
                 if form == "product" and polynomial_dynamics.applies(model) else None)
         if ring is not None:  # long rotation chains: exact polynomial arithmetic
@@ -112,6 +116,7 @@ def derive(model: Model, timings: dict | None = None,
                 M_red, V_red = reduced.reduced_mass_and_bias(model, S, angular)
         E = lagrangian.input_matrix(model)
         checks.check_mass_at_defaults(model, M_red)
+        proofs += checks.prove_reduced_mass(model, M_red)
         E_red = (S.T * E).applyfunc(canon)
         eta = list(model.eta)  # T = 1/2 eta^T M' eta by speed products, M' already canonical
         T = sp.factor_terms(sp.Add(*(M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j]
@@ -136,10 +141,11 @@ def derive(model: Model, timings: dict | None = None,
     if timings is not None:
         timings.update({k: prog.record[k] for k in ("checks", "dynamics", "outputs")})
     return Derivation(model, M, V, E, A, S, gram_det, M_red, V_red, E_red, T, families,
-                      U, G, G_red, rows, form, angular)
+                      U, G, G_red, rows, form, angular, proofs=tuple(proofs))
 
 
-def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap) -> Derivation:
+def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap,
+                     proofs: list[dict]) -> Derivation:
     """The Derivation of a model whose dynamics come from its kinematic tree: M, V, G and the
     reduced forms by the recursions of derive/mechanics/tree/dynamics.py, in named
     definitions (no expanded entry; the kernels CSE the definitions with their blocks)."""
@@ -157,7 +163,7 @@ def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap) -> 
     lap("outputs")
     return Derivation(model, dyn.M, dyn.V, E, A, S, gram_det, dyn.M_red, dyn.V_red, E_red, T,
                       families, dyn.U, dyn.G, dyn.G_red, rows, form, angular,
-                      dyn.definitions)
+                      definitions=dyn.definitions, proofs=tuple(proofs))
 
 
 def tool_versions() -> str:

@@ -358,6 +358,7 @@ def simulate(
     keep_memory: bool = False,
     advance: Callable[[np.ndarray, np.ndarray, float, int], np.ndarray] | None = None,
     observe: Callable[[Samples], None] | None = None,
+    project: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> Result:
     """Integrate ``plant`` under ``controller`` over ``cfg.duration``.
 
@@ -463,7 +464,7 @@ def simulate(
             if not np.all(np.isfinite(xn)):
                 raise StopRun({"type": "integration_failure", "time": t + h, "state": x,
                                "message": "state became non-finite"})
-            x = xn
+            x = xn if project is None else project(xn)
             t = t0 + (k + 1) * h
             if check is not None:
                 check(t, x)

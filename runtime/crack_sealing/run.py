@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from runtime import kernels as kernel_packages
-from runtime import layout
+from runtime import holonomic, layout
 from runtime.config import ScenarioError, check_body, check_params, check_table
 from runtime.crack_sealing import figures
 from runtime.crack_sealing.control import ModelBasedController, linear_error_response
@@ -271,7 +271,9 @@ def run_control(scenario: dict[str, Any], out_dir: Path, backend: str, animate: 
     seen = _ControlMetrics(bound, ctl_t["kp"], ctl_t["kv"])
     bar = Progress(name or "crack_sealing_control", enabled=progress)
     thinned = cfg.record_every > 1  # else the record holds every instant
-    res = simulate(plant, loop, x0, None, cfg, progress=bar,
+    project = holonomic.state_projector(k, p)  # None without configuration constraints
+    res = simulate(plant, loop, x0 if project is None else project(x0), None, cfg,
+                   progress=bar, project=project,
                    observe=(lambda b: seen.add(series(b.t, b.x, b.u))) if thinned else None)
     bar.close()
     rec = series(res.t, res.x, res.u) if len(res.t) else None

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout, posture
+from runtime import holonomic, layout, posture
 from runtime.controllers.task_redundant import sigma_min
 from runtime.crack_sealing.run import Settling
 from runtime.integrate import Progress, simulate
@@ -81,9 +81,11 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
         return loop.margin(t, x)
 
     thinned = su.integrator.record_every > 1  # else the record holds every instant
-    res = simulate(plant, loop, x0, None, su.integrator, progress=bar,
-                   ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event,
-                   observe=(lambda b: seen.add(series(b.t, b.x, b.u))) if thinned else None)
+    project = holonomic.state_projector(k, p)  # None without configuration constraints
+    res = simulate(plant, loop, x0 if project is None else project(x0), None, su.integrator,
+                   progress=bar, ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event,
+                   observe=(lambda b: seen.add(series(b.t, b.x, b.u))) if thinned else None,
+                   project=project)
     bar.close()
     rec = series(res.t, res.x, res.u) if len(res.t) else None
     if rec is not None and not thinned:
