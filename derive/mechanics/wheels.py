@@ -30,7 +30,6 @@ from derive.mechanics.planar import canon
 from derive.mechanics.spatial import body_angular_jacobians, skew
 from derive.spec import Model, Wheel
 
-
 #: Terms of a square's canonical form above which it is not simplified in search of a
 #: perfect square (trigsimp and factor grow with it): its root stays sqrt(square).
 ROOT_BUDGET = 200

@@ -28,8 +28,8 @@ from typing import Any
 
 import numpy as np
 
-from runtime import kernels as kernel_packages
 from runtime import holonomic, layout
+from runtime import kernels as kernel_packages
 from runtime.config import ScenarioError, check_body, check_params, check_table
 from runtime.crack_sealing import figures
 from runtime.crack_sealing.control import ModelBasedController, linear_error_response

@@ -22,6 +22,7 @@ from derive.mechanics.tree import dynamics as tree_dynamics
 
 from .conftest import stored
 
+
 def _at_random_states(dv, exprs, k=6):
     mdl = dv.model
     args = [*mdl.q, *mdl.eta, *(p.symbol for p in mdl.params)]

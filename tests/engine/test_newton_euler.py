@@ -25,6 +25,7 @@ from derive.spec import ROTATIONS
 
 from .conftest import stored
 
+
 def _numeric(dv, exprs):
     mdl = dv.model
     args = [*mdl.q, *mdl.eta, *(p.symbol for p in mdl.params)]
