@@ -5,7 +5,8 @@ relative:
 
     M = CRBA,  V = RNEA(q, q', 0) - g,  G = g (RNEA at rest)         (the derivation's)
     M', V' + G' of the forward-dynamics kernel (one RNEA pass with gravity),
-    and its q'' = M'^-1 (tau - V' - G') = ABA.
+    and its q'' = M'^-1 (tau - V' - G') = ABA; or, where the kernel takes the
+    articulated-body algorithm (fewer operations: the long chains), its q'' = ABA.
 
 Everything is evaluated through the named definitions (derive/mechanics/tree/named.py,
 numeric): straight-line code, nothing expanded. 20 and 40 joints are marked slow.
@@ -59,7 +60,10 @@ def check_chain(n: int, states: int) -> None:
     data = pm.createData()
     args = [*mdl.q, *mdl.qd, *mdl.eta, *mdl.p]
     derived = numeric(dv.definitions, [*dv.M, *dv.V, *dv.G], args)
-    kernel = numeric(fd.definitions, [*fd.blocks["Mr"], *fd.blocks["Vr"]], args)
+    tau_sym = list(fd.args[2].symbols)
+    aba = "etad" in fd.blocks  # the kernel's eta' by the articulated-body algorithm
+    kernel = numeric(fd.definitions, [*fd.blocks["etad"]] if aba else
+                     [*fd.blocks["Mr"], *fd.blocks["Vr"]], [*args, *tau_sym])
     p = [prm.default for prm in mdl.params]
     rng = np.random.default_rng(2800 + n)
     for _ in range(states):
@@ -73,11 +77,14 @@ def check_chain(n: int, states: int) -> None:
         close(out[:n * n].reshape(n, n), M, "M")
         close(out[n * n:n * n + n], b - g, "V")
         close(out[n * n + n:], g, "G")
-        out = np.array(kernel(*q, *qd, *qd, *p), float)
+        tau = rng.uniform(-5, 5, n)
+        out = np.array(kernel(*q, *qd, *qd, *p, *tau), float)
+        if aba:
+            close(out, pin.aba(pm, data, qp, qd, tau), "the kernel's ABA")
+            continue
         Mr, Vr = out[:n * n].reshape(n, n), out[n * n:]
         close(Mr, M, "the kernel's M'")
         close(Vr, b, "the kernel's V' + G'")
-        tau = rng.uniform(-5, 5, n)
         close(np.linalg.solve(Mr, tau - Vr), pin.aba(pm, data, qp, qd, tau), "ABA")
 
 
@@ -111,3 +118,28 @@ def test_a_wrong_inertia_is_caught():
     with pytest.raises(AssertionError, match="M"):
         close(np.array(f(*q, *(prm.default for prm in mdl.params)), float).reshape(5, 5), M,
               "M")
+
+
+@pytest.mark.parametrize("n", [5, 10])
+def test_the_articulated_body_algorithm_agrees_with_pinocchio(n):
+    """tree/dynamics.py's ABA (what the kernel takes where it is the shorter code) on its
+    own: eta' under random torques equals Pinocchio's ABA."""
+    import sympy as sp
+
+    from derive.mechanics.tree.dynamics import articulated
+    from derive.mechanics.tree.named import numeric
+
+    robot, dv, _ = chain(n)
+    mdl = dv.model
+    tau = sp.Matrix(sp.symbols(f"_tau0:{n}", real=True))
+    definitions, qdd = articulated(mdl, dv.S, tau)
+    f = numeric(definitions, list(qdd), [*mdl.q, *mdl.eta, *tau, *mdl.p])
+    pm = pin_reference.model(chain_urdf(n), floor=False)
+    mp = pin_reference.Mapping(pm, [v.name for v in robot.coordinates],
+                               {j: q.name for j, q in robot.joint_coordinates.items()}, False)
+    data = pm.createData()
+    rng = np.random.default_rng(2805 + n)
+    for _ in range(20):
+        q, qd, t = rng.uniform(-1, 1, n), rng.uniform(-2, 2, n), rng.uniform(-5, 5, n)
+        got = f(*q, *qd, *t, *(prm.default for prm in mdl.params))
+        close(got, pin.aba(pm, data, mp.q(q), qd, t), "ABA")

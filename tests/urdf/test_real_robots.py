@@ -3,7 +3,8 @@ against Pinocchio on the same URDF text at 20 random states each, to 1e-9 relati
 
     fixed base (ur3, ur10, panda with its fingers locked, kinova, xarm7, z1):
         M = CRBA,  V = RNEA(q, q', 0) - g,  G = g,  and the forward-dynamics kernel's
-        M', V' + G' and q'' = M'^-1 (tau - V' - G') = ABA;
+        M', V' + G' and q'' = M'^-1 (tau - V' - G') = ABA (or its own ABA, where it takes
+        the articulated-body algorithm);
     tiago_no_hand on its differential-drive base (wheels declared, head locked), through
         Pinocchio's planar root projected by S (pin_reference.py): M' = S_pin^T M_pin S_pin,
         V' = S_pin^T (M_pin S_pin' eta + b_pin), G' = S_pin^T g_pin, and M = T^T M_pin T.
@@ -83,7 +84,10 @@ def test_fixed_base_robot_agrees_with_pinocchio(key):
     n = len(mdl.q)
     args = [*mdl.q, *mdl.qd, *mdl.eta, *mdl.p]
     derived = numeric(dv.definitions, [*dv.M, *dv.V, *dv.G], args)
-    kernel = numeric(fd.definitions, [*fd.blocks["Mr"], *fd.blocks["Vr"]], args)
+    tau_sym = list(fd.args[2].symbols)
+    aba = "etad" in fd.blocks  # the kernel's eta' by the articulated-body algorithm
+    kernel = numeric(fd.definitions, [*fd.blocks["etad"]] if aba else
+                     [*fd.blocks["Mr"], *fd.blocks["Vr"]], [*args, *tau_sym])
     p = [prm.default for prm in mdl.params]
     rng = np.random.default_rng(2801)
     for _ in range(20):
@@ -96,11 +100,14 @@ def test_fixed_base_robot_agrees_with_pinocchio(key):
         close(out[:n * n].reshape(n, n), M, "M")
         close(out[n * n:n * n + n], b - g, "V")
         close(out[n * n + n:], g, "G")
-        out = np.array(kernel(*q, *qd, *qd, *p), float)
+        tau = rng.uniform(-5, 5, n)
+        out = np.array(kernel(*q, *qd, *qd, *p, *tau), float)
+        if aba:
+            close(out, pin.aba(pm, data, qp, qd, tau), "the kernel's ABA")
+            continue
         Mr, Vr = out[:n * n].reshape(n, n), out[n * n:]
         close(Mr, M, "the kernel's M'")
         close(Vr, b, "the kernel's V' + G'")
-        tau = rng.uniform(-5, 5, n)
         close(np.linalg.solve(Mr, tau - Vr), pin.aba(pm, data, qp, qd, tau), "ABA")
 
 
