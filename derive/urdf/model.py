@@ -155,6 +155,8 @@ class UrdfRobot:
                                inertia=(J[0, 0], J[1, 1], J[2, 2], J[0, 1], J[0, 2], J[1, 2]))
                           if expressions else
                           Body(identifier(name), 0, tuple(com), orientation=orientation))
+        moving = sum(1 for b in kinematic.bodies  # the fixed base has no energy
+                     if not (self.base == "fixed" and b.name == self.tree.root))
         urdf = self.tree.urdf
         speeds = tuple(Var(rate(v.symbol).name, f"{v.unit}/s", f"rate of {v.meaning}")
                        for v in self.coordinates[3 if self.wheels else 0:])
@@ -185,7 +187,7 @@ class UrdfRobot:
             tex_names=tex,
             summary=f"Imported from the URDF file {code(urdf.path.name)} "
                     f"(robot {code(urdf.robot)}): "
-                    f"{len(kinematic.bodies)} rigid bodies, {len(self.tree.joints)} moving "
+                    f"{moving} rigid bodies, {len(self.tree.joints)} moving "
                     "joints; the "
                     f"base {base}{wheels}. The numbers of the file not kept as parameters "
                     "are exact rationals in the kernels (shown to 6 digits in the report).",
