@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1cb8a3774890b812ec41960232396ca5236ee62800485054b3fc1cb02d3e8f2c
+// inputs:   sha256:2a1a845064f9df6c024f71482685d0aa5acff6a41bda5f167b2a080c4b681df2
 // content:  sha256:ae705c77564c6e057f534f60d5a3440b407a29a02512e136b0863d2d03c618c0
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *
