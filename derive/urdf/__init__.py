@@ -22,6 +22,10 @@ Options (every joint named must be a joint of the file; each mistake is one erro
     names      {joint: coordinate name}; by default the joint's name without "_joint".
     text       the URDF itself as a string (``path`` then only names it in messages), e.g.
                what derive.urdf.assemble.mount returns.
+    dynamics   "auto" (default), "tree" or "expressions": M, V, G by the recursions over the
+               kinematic tree (named definitions, derive/mechanics/tree/) or as expressions
+               of the bodies; "auto" takes expressions for at most six right-angle,
+               non-prismatic arm joints (derive/urdf/model.py, EXPRESSION_JOINTS).
 and any other Model field (title, outputs, observables, configurations, summary, ...).
 Fixed joints weld their links to the parent with the parallel-axis theorem; mimic joints
 are refused (lock them). ``urdf_robot(...)`` gives the same import before the Model is made,
@@ -35,7 +39,7 @@ from pathlib import Path
 from derive.urdf.model import UrdfRobot, urdf_robot
 
 IMPORT_OPTIONS = ("base", "wheels", "massless", "locked", "actuated", "symbolic", "names",
-                  "text")
+                  "text", "dynamics")
 
 
 def from_urdf(path: Path | str, *, name: str, **options):
