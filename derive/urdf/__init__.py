@@ -34,6 +34,10 @@ Options (every joint named must be a joint of the file; each mistake is one erro
                "task" of the tool link's origin (and, with axis, that axis' direction) and,
                for a floor base, a base link's origin on the ground (derive/mechanics/task.py);
                J is derived, and det J where it is square.
+    dynamics   "auto" (default), "tree" or "expressions": M, V, G by the recursions over the
+               kinematic tree (named definitions, derive/mechanics/tree/) or as expressions
+               of the bodies; "auto" takes expressions for at most six right-angle,
+               non-prismatic arm joints (derive/urdf/model.py, EXPRESSION_JOINTS).
 and any other Model field (title, outputs, observables, configurations, summary, ...).
 Fixed joints weld their links to the parent with the parallel-axis theorem; a mimic joint
 moves its body by its leader's coordinate, q = multiplier * q_leader + offset (no coordinate
@@ -50,7 +54,7 @@ from derive.mechanics.task import TaskDeclaration
 from derive.urdf.model import UrdfRobot, urdf_robot
 
 IMPORT_OPTIONS = ("base", "wheels", "massless", "locked", "actuated", "symbolic", "names",
-                  "text")
+                  "text", "dynamics")
 
 
 def from_urdf(path: Path | str, *, name: str, **options):
