@@ -583,7 +583,7 @@ def _emission_only(models: list[str] | None, chains: list[int], out: Path) -> in
     from bench import emission
     from derive.models import NAMES
 
-    res = emission.measure_all(models or list(NAMES), chains)
+    res = emission.measure_all(list(NAMES) if models is None else models, chains)
     out.mkdir(parents=True, exist_ok=True)
     (out / "emission.json").write_text(json.dumps(res, indent=2, sort_keys=True))
     rows = emission.targets(res)

@@ -52,17 +52,18 @@ res["n"] = len(model.coordinates)
 with tempfile.TemporaryDirectory() as tmp:
     entry = Path(tmp) / "entry.pickle"
     entry.write_bytes(dumps({"derivation": dv}))
-    w3 = time.perf_counter()
+    w3, c3 = clocks()
     pickle.loads(entry.read_bytes())
-    res["stored_load_s"] = time.perf_counter() - w3
+    w4, c4 = clocks()
+    res["stored_load_s"], res["stored_load_cpu_s"] = w4 - w3, c4 - c3
     pkg = Path(tmp) / name
     pkg.mkdir()
     for fname, text in files.items():
         (pkg / fname).write_text(text)
     from runtime import cbuild
-    w4 = time.perf_counter()
+    w5 = time.perf_counter()
     path, what = cbuild.build(pkg, force=True)
-    res["c_build_s"], res["c_build"] = time.perf_counter() - w4, what
+    res["c_build_s"], res["c_build"] = time.perf_counter() - w5, what
 print(json.dumps(res))
 """
 
@@ -97,7 +98,7 @@ def measure_all(models: list[str], chains: list[int] = (), log=print) -> dict[st
                 f"({r['emit_over_derive']:.1f}x; kernels {r['emit_stages_s']['kernels']:.1f}, "
                 f"report {r['emit_stages_s']['report']:.1f}, files "
                 f"{r['emit_stages_s']['files']:.1f} s wall), C build {r['c_build_s']:.1f} s, "
-                f"stored() {r['stored_load_s']:.2f} s")
+                f"stored() {r['stored_load_s']:.2f} s ({r['stored_load_cpu_s']:.2f} s CPU)")
     return res
 
 
@@ -130,5 +131,7 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
                     "measured": f"{r['c_build_s']:.1f} s vs {r['derive_s']:.1f} s",
                     "met": r["c_build_s"] <= 2 * r["derive_s"]})
         out.append({"target": f"{m}: stored() loads in <= 2 s (SymPy imported)",
-                    "measured": f"{r['stored_load_s']:.2f} s", "met": r["stored_load_s"] <= 2})
+                    "measured": f"{r['stored_load_s']:.2f} s wall, "
+                                f"{r.get('stored_load_cpu_s', 0):.2f} s CPU",
+                    "met": r["stored_load_s"] <= 2})
     return out

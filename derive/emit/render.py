@@ -16,7 +16,7 @@ from pathlib import Path
 import jinja2
 import sympy as sp
 
-from derive.derivation import ROOT, Derivation, tool_versions
+from derive.derivation import CACHE, ROOT, Derivation, tool_versions
 from derive.emit import latex, law, paper
 from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
@@ -39,10 +39,23 @@ def tex_text(value) -> str:
     return "".join(TEX_SPECIAL.get(ch, ch) for ch in str(value))
 
 
+@functools.cache
 def environment() -> jinja2.Environment:
+    """The one Jinja2 environment of a process; its templates compiled once and kept
+    compiled beside the stored derivations (``<store>/jinja``, keyed on each template's
+    source), so that a worker of ``python -m derive`` need not compile them again (a fifth
+    of a small model's emission)."""
+    cache = None
+    try:
+        folder = CACHE / "jinja"
+        folder.mkdir(parents=True, exist_ok=True)
+        cache = jinja2.FileSystemBytecodeCache(str(folder))
+    except OSError:  # no store (a file in its place, read-only): compiled in memory only
+        pass
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES),
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
-                             lstrip_blocks=True, keep_trailing_newline=True)
+                             lstrip_blocks=True, keep_trailing_newline=True,
+                             bytecode_cache=cache)
     env.filters["tex"] = tex_text
     env.filters["sha256"] = lambda text: hashlib.sha256(str(text).encode()).hexdigest()
     return env
