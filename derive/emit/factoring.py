@@ -28,7 +28,8 @@ ROUNDS = 4  # of factoring and CSE, while the operations decrease
 #: The budget: a kernel of more operations than this after its CSE gets one round. The first
 #: round takes most of what factoring gains (a 5-joint chain's forward dynamics 3938 -> 1341
 #: operations; four rounds, 1222) and every round is a CSE of the whole kernel, twice. No
-#: kernel of the repository's models comes near it (the largest, mobile_ur5's, about 3,500).
+#: kernel of the repository's models reaches it (ur5's largest has 1,609; every model's
+#: kernels print the same bytes with and without it).
 ROUND_BUDGET = 10_000
 _KEYS = ("sort keys",)  # where _factor's memo keeps the sort keys of the factors
 
