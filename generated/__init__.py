@@ -1,5 +1,5 @@
 # GENERATED FILE - DO NOT EDIT. Regenerate with `make derive`.
-# model:    derive/models/(all).py
+# model:    (all)
 # template: package_init.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
 # inputs:   sha256:-

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3643a7b01e7cd58237fa596cc52c7e77c6a1ff454239b45174b22aa6f979424d
-# content:  sha256:f8daa73b2a748e57f26daed363f6e33a27dc269a9a6af4f47133e8a7db9ac8c4
+# inputs:   sha256:fa2267d6cd56079a6f7a2fc3502629532b3e0ce0a23d45615a11480176d66b76
+# content:  sha256:dc297649ddccaca4315b05383d25dc52ac3571db73b417ee58d18cee73b37e48
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "d883b25e20c9ef039b027f928a3589e0f4719ba4b0e13678e96b0c6c649c79a2"
+MANIFEST_SHA256 = "d98b0d5088f0ca92e407cacfb4e7bae7b55f31a28899502870d15ffb8dc5f3f5"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

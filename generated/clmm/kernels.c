@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3643a7b01e7cd58237fa596cc52c7e77c6a1ff454239b45174b22aa6f979424d
+// inputs:   sha256:fa2267d6cd56079a6f7a2fc3502629532b3e0ce0a23d45615a11480176d66b76
 // content:  sha256:38917c1911d79777592b7644bcb78b132eb604a0d59898e3511731bb3772d745
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3643a7b01e7cd58237fa596cc52c7e77c6a1ff454239b45174b22aa6f979424d
+# inputs:   sha256:fa2267d6cd56079a6f7a2fc3502629532b3e0ce0a23d45615a11480176d66b76
 # content:  sha256:b7607e253615c82cb006593fad5b45b58529120641fbf9a6869ac2f939136499
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

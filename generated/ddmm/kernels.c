@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fde303d786b5d55623188d6386eb28d693e6a70f1217560e035d5823cebbc029
+// inputs:   sha256:a2631e361e6d1c36f18b9e0539ec36b171989a3b259b9b6a8df0615c54f9e63d
 // content:  sha256:a6034b32a95eadff11c5e6595b45b95053e4e7d82d32d36667e77aeadd475304
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

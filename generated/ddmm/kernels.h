@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fde303d786b5d55623188d6386eb28d693e6a70f1217560e035d5823cebbc029
+// inputs:   sha256:a2631e361e6d1c36f18b9e0539ec36b171989a3b259b9b6a8df0615c54f9e63d
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:fde303d786b5d55623188d6386eb28d693e6a70f1217560e035d5823cebbc029
+# inputs:   sha256:a2631e361e6d1c36f18b9e0539ec36b171989a3b259b9b6a8df0615c54f9e63d
 # content:  sha256:1c068a067d16a214d9d06189038fabed4f824cbe753230358f620b0ee8aee05e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

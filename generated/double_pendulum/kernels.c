@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0044d7d8ee9832f614608d56fe6fecb30afa8a1460404c459a3e2799e3f79b07
+// inputs:   sha256:6aec63688462aecf2f343669689fb450ffaa6e957db0d8fd6804f09ddcf118f0
 // content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

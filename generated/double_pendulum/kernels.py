@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0044d7d8ee9832f614608d56fe6fecb30afa8a1460404c459a3e2799e3f79b07
+# inputs:   sha256:6aec63688462aecf2f343669689fb450ffaa6e957db0d8fd6804f09ddcf118f0
 # content:  sha256:7a0582007497563d06077692171c7a0c89773c1c4a39123a89ccf21a561bf392
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

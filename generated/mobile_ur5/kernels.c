@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1cb8a3774890b812ec41960232396ca5236ee62800485054b3fc1cb02d3e8f2c
+// inputs:   sha256:81177d537a062649646b9c9cd7eac5959f3efb0dce4a9a9ad1878fb142a6829c
 // content:  sha256:73e61f8248343ae52dc28981b8bf5fd34dd4820e335a400ce1ec24805b2fe45e
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:1cb8a3774890b812ec41960232396ca5236ee62800485054b3fc1cb02d3e8f2c
+# inputs:   sha256:81177d537a062649646b9c9cd7eac5959f3efb0dce4a9a9ad1878fb142a6829c
 # content:  sha256:90825e71e140bce4134d6bd5cc55fdb552949c702a62af34a2df73efa2f2412a
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:eedf7bbfdff696c6b02423e65281666a23e13d94e1443d2b6bc38287d306eabb
+// inputs:   sha256:72b6974b114ad02da6467d40a7e6e393ae2f97f5cab8235d9d2b348c85396904
 // content:  sha256:018b40325f4270a7a8065eaabed04638644cd277b56708aa5b9b6ce0ab80a0dd
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:eedf7bbfdff696c6b02423e65281666a23e13d94e1443d2b6bc38287d306eabb
+// inputs:   sha256:72b6974b114ad02da6467d40a7e6e393ae2f97f5cab8235d9d2b348c85396904
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:eedf7bbfdff696c6b02423e65281666a23e13d94e1443d2b6bc38287d306eabb
+# inputs:   sha256:72b6974b114ad02da6467d40a7e6e393ae2f97f5cab8235d9d2b348c85396904
 # content:  sha256:552b951d6d68cf8f0f5b2021158bcaf9d6fe339613db5e1f3a7824117027a2db
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

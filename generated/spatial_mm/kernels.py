@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:333fbc9d146ffd69a60b7e8448c7056ad93edb444bbb8c19787c0bf57c7fc49a
+# inputs:   sha256:afbd0e4cb57b274c87d00427284860711ef8fd8fd597f90f2408dc5e8944d699
 # content:  sha256:6ad59f06919cea9065137b2983b2101b8dd896be3e8e19f02577094d1e20dc0f
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

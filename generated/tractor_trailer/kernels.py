@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:4e86aa37709b8391dca425f367229ad3a1a084d652b12b76bfea962203114c9d
+# inputs:   sha256:0f4852091b6c614f3f5b8dfd17ffb6073b4fff6de030244fbe994042cb268ed6
 # content:  sha256:689cd184e9fdc1140a51f8851b9a15fb90e989c117a2bffd4d1364fb6ddb776d
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d0d7f9190b10c4e49732852c7b5d07bf624adcc42839eb4c3a7e2415622248cb
+// inputs:   sha256:e55d3b02350691317f590080d1023a52f6a94f5cd4fd1d123e60b5da9f6f293c
 // content:  sha256:4341daad76557f14a1ae2a3e15c20b41db12cca92d7837f809a597c92cfbf6d4
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d0d7f9190b10c4e49732852c7b5d07bf624adcc42839eb4c3a7e2415622248cb
+# inputs:   sha256:e55d3b02350691317f590080d1023a52f6a94f5cd4fd1d123e60b5da9f6f293c
 # content:  sha256:d7a25ae9a9ad73155d7e419c5d48730d6b5532cbeeceb2bc4ad7df6782926fee
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:433f4ca7b22654fc083996c287c8d3921543ad389cff1900263f750b1e707ceb
+# inputs:   sha256:5a57289e74945674513e63a801f4a1f8f29c2d35c7014c84af446500deaab7cf
 # content:  sha256:1b14a946dea7869fe4df88f6228337c64ed4186604c245d9d9e3ecaf92d069c5
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
