@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7f40a9397b4a5eec66d7e3abbdeb59a6e44d5d6665286025768b368cc72f594a
+// inputs:   sha256:9fe0376e98be5524f7b34aa763b06fb7e1eea4e3de52124f32e6aa378468b796
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

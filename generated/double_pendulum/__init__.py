@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
-# content:  sha256:d8640800c4f116324a3578e596766cc93d79a0f02afa11cf26c4533290a7d6a8
+# inputs:   sha256:f18b97869121d419c15f32ab31b2f586f89ef2f36403b5cbc6c4e3c0a65a777a
+# content:  sha256:0f87133a4d65ec400c3ba91c9f7e6aa18770bc67f2f9538fcd94cfa43f74bdc9
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "3319aaca22f6a01f62cbc36c328d593eb50f932394c73636e4609335377bd018"
+MANIFEST_SHA256 = "96ae4eea10ac5f209d29aa6777960984e8391d489a8816e5d006b572f98a8704"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

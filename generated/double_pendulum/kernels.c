@@ -2,8 +2,8 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
-// content:  sha256:5dba13ecdfac38c3418886036f64ef073ef6da20b61eebe2d6710b2e26cefc69
+// inputs:   sha256:f18b97869121d419c15f32ab31b2f586f89ef2f36403b5cbc6c4e3c0a65a777a
+// content:  sha256:965b0c66806292111d2b5d712f94b5b929c69001275664ec1cf0fb199527b4e8
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *
  * Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -1182,6 +1182,100 @@ const nhgen_kernel_meta *double_pendulum_reduced_gravity_meta(void)
 }
 
 /* ---------------------------------------------------------------------------------------
+ * posture_links: posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)
+ * ------------------------------------------------------------------------------------- */
+NHGEN_INLINE void eval_posture_links(const double *_q, const double *_p, double *_out, const ptrdiff_t _ld)
+{
+    /* Inputs */
+    (void)_p;
+    const double joint1 = _q[0 * _ld];
+    /* Intermediate terms (0) */
+    /* Outputs */
+    double _blk_out[12] = {0.0};
+    _blk_out[3] = 7609.0/1250000.0;
+    _blk_out[5] = 7.0/200.0;
+    _blk_out[6] = 7609.0/1250000.0;
+    _blk_out[8] = 7.0/200.0;
+    _blk_out[9] = 36359.0/1250000.0;
+    _blk_out[10] = -1.0/10.0*nhgen_sin(joint1);
+    _blk_out[11] = (1.0/10.0)*nhgen_cos(joint1) + 7.0/200.0;
+    /* Total ops: 12 */
+    _out[0 * _ld] = _blk_out[0];
+    _out[1 * _ld] = _blk_out[1];
+    _out[2 * _ld] = _blk_out[2];
+    _out[3 * _ld] = _blk_out[3];
+    _out[4 * _ld] = _blk_out[4];
+    _out[5 * _ld] = _blk_out[5];
+    _out[6 * _ld] = _blk_out[6];
+    _out[7 * _ld] = _blk_out[7];
+    _out[8 * _ld] = _blk_out[8];
+    _out[9 * _ld] = _blk_out[9];
+    _out[10 * _ld] = _blk_out[10];
+    _out[11 * _ld] = _blk_out[11];
+}
+
+/* one state: the body compiled once, shared by the single, packed and stepper calls */
+static void one_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    eval_posture_links(q, p, out, 1);
+}
+
+/* one block of NHGEN_LANES states stored entry-major: the loop the compiler vectorizes */
+NHGEN_CLONES
+static void block_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    for (ptrdiff_t l = 0; l < NHGEN_LANES; ++l)
+        eval_posture_links(q + l, p + l, out + l, NHGEN_LANES);
+}
+
+void double_pendulum_posture_links(const double *restrict q, const double *restrict p, double *restrict out)
+{
+    one_posture_links(q, p, out);
+}
+
+void double_pendulum_posture_links_packed(const double *restrict in, double *restrict out)
+{
+    one_posture_links(in + 0, in + 2, out);
+}
+
+void double_pendulum_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out)
+{
+    double b_q[2 * NHGEN_LANES];
+    double b_p[1 * NHGEN_LANES];
+    double b_out[12 * NHGEN_LANES];
+    for (size_t i0 = 0; i0 < n; i0 += NHGEN_LANES) {
+        const size_t nb = n - i0 < NHGEN_LANES ? n - i0 : NHGEN_LANES;
+        for (size_t l = 0; l < NHGEN_LANES; ++l) {
+            /* a partial last block repeats its last state */
+            const ptrdiff_t i = (ptrdiff_t)(i0 + (l < nb ? l : nb - 1));
+            for (ptrdiff_t j = 0; j < 2; ++j)
+                b_q[j * NHGEN_LANES + (ptrdiff_t)l] = q[i * q_stride + j];
+            for (ptrdiff_t j = 0; j < 1; ++j)
+                b_p[j * NHGEN_LANES + (ptrdiff_t)l] = p[i * p_stride + j];
+        }
+        block_posture_links(b_q, b_p, b_out);
+        for (size_t l = 0; l < nb; ++l)
+            for (size_t j = 0; j < 12; ++j)
+                out[(i0 + l) * 12 + j] = b_out[j * NHGEN_LANES + l];
+    }
+}
+
+static const nhgen_arg_meta posture_links_args_[] = {
+    {"q", 2, "joint1,joint2", "generalized coordinates"},
+    {"p", 1, "g", "model parameters"},
+};
+
+static const nhgen_kernel_meta posture_links_meta_ = {
+    "posture_links", "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", 2, posture_links_args_,
+    1, {12, 1}, 12, 12,
+};
+
+const nhgen_kernel_meta *double_pendulum_posture_links_meta(void)
+{
+    return &posture_links_meta_;
+}
+
+/* ---------------------------------------------------------------------------------------
  * Kernel table and model metadata
  * ------------------------------------------------------------------------------------- */
 static const nhgen_kernel_meta *const kernel_table_[DOUBLE_PENDULUM_N_KERNELS] = {
@@ -1197,6 +1291,7 @@ static const nhgen_kernel_meta *const kernel_table_[DOUBLE_PENDULUM_N_KERNELS] =
     &potential_energy_meta_,
     &gravity_meta_,
     &reduced_gravity_meta_,
+    &posture_links_meta_,
 };
 
 const nhgen_kernel_meta *double_pendulum_kernel_meta(size_t i)

@@ -2,8 +2,8 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
-// content:  sha256:ff931cb87a962b202d5480d5d8f1dfd5289043c61e423c14437fd70c2e6053fe
+// inputs:   sha256:f18b97869121d419c15f32ab31b2f586f89ef2f36403b5cbc6c4e3c0a65a777a
+// content:  sha256:b086a567b71f3135bf07de99d1846f0d4099b69558d6918b3014a679fc745cfc
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -37,7 +37,7 @@ extern "C" {
 #define DOUBLE_PENDULUM_NTAU 2
 #define DOUBLE_PENDULUM_NP 1
 #define DOUBLE_PENDULUM_NX (DOUBLE_PENDULUM_NQ + DOUBLE_PENDULUM_NETA)
-#define DOUBLE_PENDULUM_N_KERNELS 12
+#define DOUBLE_PENDULUM_N_KERNELS 13
 
 /* nhgen-cdef-begin: the declarations below are also the cffi cdef (no preprocessor lines
    between the markers other than the include guards of the shared types). */
@@ -150,6 +150,12 @@ void double_pendulum_reduced_gravity(const double *restrict q, const double *res
 void double_pendulum_reduced_gravity_packed(const double *restrict in, double *restrict out);
 void double_pendulum_reduced_gravity_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *double_pendulum_reduced_gravity_meta(void);
+
+/* posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks). Args: q[2], p[1]; out[12]. */
+void double_pendulum_posture_links(const double *restrict q, const double *restrict p, double *restrict out);
+void double_pendulum_posture_links_packed(const double *restrict in, double *restrict out);
+void double_pendulum_posture_links_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
+const nhgen_kernel_meta *double_pendulum_posture_links_meta(void);
 
 /* RK4 of x = [q, eta] from (q, eta) over nsteps steps of dt, tau of step k at
    tau + k * tau_step_stride (0: one tau held throughout); writes the state after each step,

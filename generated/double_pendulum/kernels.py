@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b6cee5dee6382a71f517f6df5aa88ab78d51d1b217938774fc0b89a861f96dbf
-# content:  sha256:7a0582007497563d06077692171c7a0c89773c1c4a39123a89ccf21a561bf392
+# inputs:   sha256:f18b97869121d419c15f32ab31b2f586f89ef2f36403b5cbc6c4e3c0a65a777a
+# content:  sha256:a4f46f2cc0ac93cbf5d75d6cb9b1df154ef36c16d7cd95fdf09f3994ad985c6a
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
 Source: URDF double_pendulum.urdf (robot '2dof_planar'), imported by derive/urdf.
@@ -76,6 +76,7 @@ KERNELS = {
     "potential_energy": {"args": ["q", "p"], "shape": [], "meaning": "potential energy U(q) = -sum m g . p", "ops": 15},
     "gravity": {"args": ["q", "p"], "shape": [2], "meaning": "generalized gravity forces G(q) = dU/dq", "ops": 21},
     "reduced_gravity": {"args": ["q", "p"], "shape": [2], "meaning": "reduced gravity forces G\u0027 = S^T G", "ops": 21},
+    "posture_links": {"args": ["q", "p"], "shape": [12], "meaning": "posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks)", "blocks": {"joint1": {"offset": 0, "shape": [2, 3]}, "joint2": {"offset": 6, "shape": [2, 3]}}, "ops": 12},
 }
 
 
@@ -894,6 +895,80 @@ def reduced_gravity(q, p):
         _REDUCED_GRAVITY_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
     _out = _empty((2,))
     _REDUCED_GRAVITY_PACK(_out, 0, *_res)
+    return _out
+
+
+def _posture_links_constants(_p):
+    """The terms of posture_links that read the parameters alone."""
+    _out_3_0 = 7609/1250000
+    _out_5_0 = 7/200
+    _out_6_0 = 7609/1250000
+    _out_8_0 = 7/200
+    _out_9_0 = 36359/1250000
+    return (_out_3_0, _out_5_0, _out_6_0, _out_8_0, _out_9_0,)
+
+
+#: (p, _posture_links_constants(p), p's bytes or None) of the latest parameter vector.
+_POSTURE_LINKS_CONSTANTS = [(None, (), None)]
+
+
+def _posture_links_single(_q, _p):
+    """posture_links for one state: arguments lists of floats, a list of floats returned."""
+    joint1, _, = _q
+    _c = _POSTURE_LINKS_CONSTANTS[0]
+    if _p is not _c[0] and _p != _c[0]:
+        _c = _POSTURE_LINKS_CONSTANTS[0] = (_p[:], _posture_links_constants(_p), None)
+    _out_3_0, _out_5_0, _out_6_0, _out_8_0, _out_9_0, = _c[1]
+    _out_10_0 = -1/10*math.sin(joint1)
+    _out_11_0 = (1/10)*math.cos(joint1) + 7/200
+    return [0, 0, 0, _out_3_0, 0, _out_5_0, _out_6_0, 0, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+def _posture_links_rows(_q, _p):
+    """posture_links over states: each argument a list of one array (or scalar) per entry."""
+    joint1, _, = _q
+    _out_3_0 = 7609/1250000
+    _out_5_0 = 7/200
+    _out_6_0 = 7609/1250000
+    _out_8_0 = 7/200
+    _out_9_0 = 36359/1250000
+    _out_10_0 = -1/10*np.sin(joint1)
+    _out_11_0 = (1/10)*np.cos(joint1) + 7/200
+    return [0, 0, 0, _out_3_0, 0, _out_5_0, _out_6_0, 0, _out_8_0, _out_9_0, _out_10_0, _out_11_0]
+
+
+#: The one-state result's floats into a fresh array (cheaper than np.array of their list).
+_POSTURE_LINKS_PACK = struct.Struct("12d").pack_into
+
+
+def posture_links(q, p):
+    r"""Posture figure: links as segments between joint origins, world points (x, y, z) per line (manifest blocks).
+
+    Returns shape (..., 12). Operations after CSE: 12.
+    """
+    # Inputs (bound to _-prefixed locals: model names cannot shadow them)
+    _q = q
+    _p = p
+    if not (type(_q) is _ndarray and type(_p) is _ndarray and _q.dtype is _float64 and _p.dtype is _float64 and _q.ndim == 1 and _p.ndim == 1):
+        _q = _asarray(q, _float)
+        _p = _asarray(p, _float)
+        if not (_q.ndim == 1 and _p.ndim == 1):
+            return _batched(_posture_links_rows, (_q, _p,), (12,))
+    # one state: plain floats are several times faster than NumPy scalars
+    # the same parameter bytes as the constants' last computation: their own list, which
+    # the single body knows by identity (no list conversion, no float-by-float compare)
+    _pk = _POSTURE_LINKS_CONSTANTS[0]
+    _pb = _p.tobytes()
+    _pl = _pk[0] if _pb == _pk[2] else _p.tolist()
+    try:
+        _res = _posture_links_single(_q.tolist(), _pl)
+    except (ZeroDivisionError, ValueError, OverflowError):  # NumPy's inf and nan instead
+        return _batched(_posture_links_rows, (_q[None, :], _p[None, :], ), (12,))[0]
+    if _pb != _pk[2]:  # the constants now hold this parameter vector
+        _pk = _POSTURE_LINKS_CONSTANTS[0]
+        _POSTURE_LINKS_CONSTANTS[0] = (_pk[0], _pk[1], _pb)
+    _out = _empty((12,))
+    _POSTURE_LINKS_PACK(_out, 0, *_res)
     return _out
 
 

@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:30ab2052df9536bd3f65ef01e98705b6edbc8457ec799c65a7e240fc117d1672
+// inputs:   sha256:ea5e1185efabb7191c03fbfe4f97d80818b325875972f88536b772f02e2e5854
 // content:  sha256:fdc488fc6b53d8f5feb273dfb71caf50ed1e4624925e4c8670c7f8db6f8daf56
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *

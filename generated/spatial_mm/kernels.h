@@ -2,8 +2,8 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:3369ddb82667b5e23543f736de39febe4edc24214583df3346ba6c886187eac2
-// content:  sha256:bf4a5e37029b8a330eec296d8169313ec08e003e29d1dee30394378d248f15bf
+// inputs:   sha256:8aaee81d09d483fab89efe949f1f2c44bf06a0ccf27fbbb55f0a7997085d4b5a
+// content:  sha256:69f0d705882414b13776158e97b38b3604e46ddd2d590e5c5cc339012ccc1238
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *
  * Calling convention (the C side of docs/kernels.md):
@@ -289,7 +289,7 @@ void spatial_mm_task_det_factors_D_q_packed(const double *restrict in, double *r
 void spatial_mm_task_det_factors_D_q_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);
 const nhgen_kernel_meta *spatial_mm_task_det_factors_D_q_meta(void);
 
-/* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' (task). Args: q[6], eta[5], v[5], p[33]; out[5]. */
+/* tau giving y^(r) = v: M' Phi^-1 (v - drift) + V' + G' (task). Args: q[6], eta[5], v[5], p[33]; out[5]. */
 void spatial_mm_task_linearizing_torque(const double *restrict q, const double *restrict eta, const double *restrict v, const double *restrict p, double *restrict out);
 void spatial_mm_task_linearizing_torque_packed(const double *restrict in, double *restrict out);
 void spatial_mm_task_linearizing_torque_batch(size_t n, const double *restrict q, ptrdiff_t q_stride, const double *restrict eta, ptrdiff_t eta_stride, const double *restrict v, ptrdiff_t v_stride, const double *restrict p, ptrdiff_t p_stride, double *restrict out);

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f08fe0bc18f9dfd5d9a408bbcf234272bbb0a413bbddef08238369d70e9ac41a
+# inputs:   sha256:56f40885f10a21188e00243f05fbbd7af7d840c57f27e07de50aa9499a627602
 # content:  sha256:1b14a946dea7869fe4df88f6228337c64ed4186604c245d9d9e3ecaf92d069c5
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
