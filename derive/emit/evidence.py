@@ -116,13 +116,41 @@ def bound(x: float) -> str:
     return rf"10^{{{math.ceil(math.log10(x))}}}"
 
 
+#: The record's plain-text notes (derive/mechanics/checks.py, constraints.py) as LaTeX.
+NOTE_MATH = (("det(S^T S)", r"$\det(S^{T}S)$"), ("LDL^T", r"$LDL^{T}$"),
+             ("[-2, 2]", r"$[-2, 2]$"))
+
+
+def tex_note(note: str) -> str:
+    """A proof record's plain-text note set in LaTeX: its formulas as math, every other
+    character TeX treats specially escaped."""
+    out, rest = [], note
+    while rest:
+        hit = min(((rest.find(plain), plain, tex) for plain, tex in NOTE_MATH
+                   if rest.find(plain) >= 0), default=None)
+        if hit is None:
+            out.append(_escaped(rest))
+            break
+        at, plain, tex = hit
+        out += [_escaped(rest[:at]), tex]
+        rest = rest[at + len(plain):]
+    return "".join(out)
+
+
+def _escaped(text: str) -> str:
+    for ch, tex in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("#", r"\#"),
+                    ("_", r"\_"), ("^", r"\textasciicircum{}"), ("$", r"\$")):
+        text = text.replace(ch, tex)
+    return text
+
+
 def proven(dv) -> list[dict]:
     """What the engine proved: the derivation's proofs record where it exists (CONTRACTS.md
     section 1), else what every derivation proves today (derive/derivation.py)."""
     record = getattr(dv, "proofs", ())
     if record:
         return [{"tex": r["tex"], "method": r["method"], "points": r.get("points", 0),
-                 "note": r.get("note", "")} for r in record]
+                 "note": tex_note(r.get("note", ""))} for r in record]
     out = []
     if dv.A.rows:
         out.append({"tex": "A S = 0", "method": "symbolic", "points": 0,

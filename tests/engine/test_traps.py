@@ -40,7 +40,8 @@ TRAPS = {
                  r"constraint 1: symbol d1 is not the declared one .*real=True"),
     "default_bound": ("params=(Param('m0', -1.0, 'kg', 'mass'), *MODEL.params[1:])",
                       r"parameter m0: default -1.0 is not positive"),
-    "phi_not_square": ("outputs=(OutputFamily('f', 'x', (Output('y1', x0, 'x'),)),)",
+    # a speed output (relative degree 1): fewer outputs of q alone would be a redundant task
+    "phi_not_square": ("outputs=(OutputFamily('f', 'x', (Output('y1', v, 'x'),)),)",
                        r"output family f: 1 outputs for 2 inputs: Phi is not square"),
     "phi_singular": ("outputs=(OutputFamily('f', 'x', (Output('y1', th1, 'x'), "
                      "Output('y2', v, 'x'))),)",
@@ -126,8 +127,10 @@ def test_trap_through_the_cli(bad_folder, tmp_path, name):
     res = run_cli(bad_folder, tmp_path, name, "good")
     assert res.returncode == 2, res.stdout + res.stderr
     assert "Traceback" not in res.stderr
-    assert len(res.stderr.strip().splitlines()) == 1, res.stderr  # one message
-    first = res.stderr.splitlines()[0]
+    lines = [ln for ln in res.stderr.strip().splitlines()
+             if not ln.startswith("derive: ")]  # derive's progress lines aside
+    assert len(lines) == 1, res.stderr  # one message
+    first = lines[0]
     assert first.startswith(f"error: model '{name}': ")
     import re
 
