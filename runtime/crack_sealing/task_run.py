@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from runtime import layout, posture  # noqa: E402
+from runtime import holonomic, layout, posture  # noqa: E402
 from runtime.controllers.task_redundant import sigma_min  # noqa: E402
 from runtime.crack_sealing import figures  # noqa: E402
 from runtime.crack_sealing.run import Settling  # noqa: E402
@@ -74,8 +74,10 @@ def run(scenario: dict[str, Any], out_dir: Path, backend: str, animate: bool = F
         return loop.margin(t, x)
 
     bar = Progress(name or "crack_sealing_task", enabled=progress)
-    res = simulate(plant, loop, x0, None, su.integrator, progress=bar,
-                   ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event)
+    project = holonomic.state_projector(k, p)  # None without configuration constraints
+    res = simulate(plant, loop, x0 if project is None else project(x0), None, su.integrator,
+                   progress=bar, ivp_events=lambda mem: [singular], on_ivp_event=loop.on_event,
+                   project=project)
     bar.close()
     ts, xs = np.append(res.t, res.t_final), np.vstack([res.x, res.x_final])
     q, eta = state.split(xs)
