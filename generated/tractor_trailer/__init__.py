@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:642755371c1aac95ce4338858ba712b4e44b97c121ab0ec64315bd0c1c6bfa78
-# content:  sha256:e912c7e3df01a124bae547e15741cba763ba799f699c947e6b1ccbfce3f998a3
+# inputs:   sha256:8e03b1f1c7da42697043ff61d16304540cae79f73e67f57a55437c9c0b327574
+# content:  sha256:52e5e8f751b02f49482cb4360a4427f78784232bc187c54ac271920e5c8d0218
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "9bc56585d92d0051858ca6ef9bec6c782dbe18ab11d6a1f7baa2c42e5248a70d"
+MANIFEST_SHA256 = "1b66d49585c624b04709413da9766546131b37d31c308df56ec80966a9d5fe69"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:642755371c1aac95ce4338858ba712b4e44b97c121ab0ec64315bd0c1c6bfa78
+# inputs:   sha256:8e03b1f1c7da42697043ff61d16304540cae79f73e67f57a55437c9c0b327574
 # content:  sha256:689cd184e9fdc1140a51f8851b9a15fb90e989c117a2bffd4d1364fb6ddb776d
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 
