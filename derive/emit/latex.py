@@ -618,8 +618,12 @@ def family_report(rp: Report, fa) -> dict:
     else:
         out["chain"] = []
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
-    out["redundant"] = fa.det is None
+    out["redundant"], out["omitted"] = fa.det is None, None
     if fa.det is None:  # a redundant task (derive/mechanics/task.py): J wide, no det
+        # J, the lower derivatives and the drift of a declared tool chain run to pages: they
+        # are named by the kernels that compute them instead (the page budget, texlint.PAGES)
+        out["omitted"] = {"kernels": [f"{fam.name}_decoupling", f"{fam.name}_drift"]}
+        out["lower"], out["drift"], out["chain"], out["block"] = [], [], [], None
         r, c = Phi.shape
         out["det"] = [rf"\Phi \in \mathbb{{R}}^{{{r} \times {c}}}"]
         out.update(factors=[], never=[], special=[], zero=None)

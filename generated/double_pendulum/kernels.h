@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7c2a99a7e51b6d86ec9f8e628cbd76bae74737d5d4c5bf2cc967ed229576fe70
+// inputs:   sha256:0860c0d17f03cebf42172d8ddaea5a434a6a8a394b27ef9cb92098e49fee823c
 // content:  sha256:b086a567b71f3135bf07de99d1846f0d4099b69558d6918b3014a679fc745cfc
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *
