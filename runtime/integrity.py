@@ -101,12 +101,13 @@ def problems(model_dir: Path, files: tuple[str, ...] = FILES) -> list[str]:
 
 def source_digest(root: Path, paths, extra: str = "") -> str:
     """sha256 of ``extra`` and the files' paths (relative to ``root`` where inside it, else
-    the file name alone, so that a packaged URDF hashes alike on every machine) and bytes,
-    in sorted order."""
+    the file name alone, so that a packaged URDF hashes alike on every machine, whether the
+    environment it is installed in lies inside the tree or not) and bytes, in sorted order."""
     root = Path(root).resolve()
     h = hashlib.sha256(extra.encode())
     for path in sorted({Path(p).resolve() for p in paths}):
-        rel = path.relative_to(root) if path.is_relative_to(root) else Path(path.name)
+        inside = path.is_relative_to(root) and "site-packages" not in path.parts
+        rel = path.relative_to(root) if inside else Path(path.name)
         h.update(rel.as_posix().encode())
         h.update(path.read_bytes())
     return h.hexdigest()
