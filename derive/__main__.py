@@ -189,7 +189,7 @@ def regenerate_command(name: str, folder: Path | None, out: Path) -> str:
     every header and the report): ``make derive`` for a repository model in generated/,
     else ``python -m derive`` with the same ``--models``, ``--model`` and ``--out``."""
     outside = folder is not None and Path(folder).resolve() != FOLDER
-    here = Path(out).resolve() == (ROOT / "generated").resolve()
+    here = Path(out).name == "generated"  # a tree's generated/ (this one's, or a copy)
     if not outside and here:
         return "make derive"
     words = ["python", "-m", "derive"]

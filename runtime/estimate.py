@@ -49,9 +49,11 @@ RUN_SECONDS = 2.0e-3
 #: Seconds to start a local cluster and to close it, and per worker process (each imports
 #: NumPy, the runtime and the kernels before its first chunk): measured on the reference
 #: machine under load, 4.3 s to start 2 worker processes and 7.2 s for 4, 1.6 s for their
-#: first chunk, 0.6-2.2 s to close; worker threads share this process's imports.
-CLUSTER_SECONDS = 3.0
-WORKER_SECONDS = {"processes": 2.0, "threads": 0.3}
+#: first chunk, 0.6-2.2 s to close; on an idle machine a whole 1,200-run sweep on 2 workers
+#: took 3.0 s, so these sit between the two (within 2x of either); worker threads share this
+#: process's imports.
+CLUSTER_SECONDS = 1.5
+WORKER_SECONDS = {"processes": 1.0, "threads": 0.3}
 #: Bytes held per recorded sample (state, input, diagnostics, controller memory), rounded up.
 SAMPLE_BYTES = 2048
 #: Default memory budget of the recorded trajectory [bytes].

@@ -192,7 +192,7 @@ def rederive_command(model_dir: Path) -> str:
     derive`` with ``--models DIR`` for an external one and ``--out`` for another folder."""
     model_dir = Path(model_dir)
     external = model_file(model_dir)
-    here = model_dir.parent.resolve() == (_TREE / "generated").resolve()
+    here = model_dir.parent.name == "generated"  # a tree's generated/ (this one's, or a copy)
     if external is None and here:
         return "`make derive`"
     words = ["python", "-m", "derive"]

@@ -56,6 +56,7 @@ def test_bad_spatial_input_is_one_line_exit_2_nothing_written(tmp_path, case):
     proc = subprocess.run([sys.executable, "-m", "derive", "--models", str(models), "--out",
                            str(out)], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 2, proc.stdout + proc.stderr
-    lines = proc.stderr.strip().splitlines()
+    lines = [ln for ln in proc.stderr.strip().splitlines()
+             if not ln.startswith("derive: ")]  # derive's progress lines aside
     assert len(lines) == 1 and lines[0].startswith(f"error: {message}"), proc.stderr
     assert not out.exists()
