@@ -44,7 +44,6 @@ import json
 import math
 import os
 import re
-import shlex
 import shutil
 import signal
 import sys
@@ -59,6 +58,7 @@ from derive.emit.render import ROOT, environment, header
 from derive.errors import ModelError
 from derive.models import FOLDER, NAMES, discover, source
 from derive.progress import remember
+from runtime import integrity
 from runtime.integrity import model_file
 from runtime.output import OutputError, check_destination, claim, probe_writable, write_error
 
@@ -186,19 +186,10 @@ def compare(a: Path, b: Path) -> list[str]:
 
 def regenerate_command(name: str, folder: Path | None, out: Path) -> str:
     """The command that regenerates package ``name`` as it is being written now (named in
-    every header and the report): ``make derive`` for a repository model in generated/,
-    else ``python -m derive`` with the same ``--models``, ``--model`` and ``--out``."""
+    every header and the report): runtime.integrity.derive_command, ``--models`` only for a
+    folder other than derive/models/."""
     outside = folder is not None and Path(folder).resolve() != FOLDER
-    here = Path(out).name == "generated"  # a tree's generated/ (this one's, or a copy)
-    if not outside and here:
-        return "make derive"
-    words = ["python", "-m", "derive"]
-    if outside:
-        words += ["--models", str(Path(folder).resolve())]
-    words += ["--model", name]
-    if not here:
-        words += ["--out", str(Path(out).resolve())]
-    return shlex.join(words)
+    return integrity.derive_command(name, folder if outside else None, out)
 
 
 def collisions(names: list[str], folder: Path | None, out: Path) -> list[str]:

@@ -186,22 +186,30 @@ def model_file(model_dir: Path) -> Path | None:
     return Path(recorded) if isinstance(recorded, str) else None
 
 
+def derive_command(name: str, models: Path | None, out: Path) -> str:
+    """The command that derives package ``name`` of the model folder ``models`` (None: the
+    repository's derive/models/) into ``out``: ``make derive`` for a repository model in a
+    tree's generated/ (this one's, or a copy), else ``python -m derive`` with ``--models``,
+    ``--model`` and ``--out`` as needed. Headers (derive) and messages (runtime) both say it."""
+    here = Path(out).name == "generated"
+    if models is None and here:
+        return "make derive"
+    words = ["python", "-m", "derive"]
+    if models is not None:
+        words += ["--models", str(Path(models).resolve())]
+    words += ["--model", name]
+    if not here:
+        words += ["--out", str(Path(out).resolve())]
+    return shlex.join(words)
+
+
 def rederive_command(model_dir: Path) -> str:
-    """The command that derives this package again where it lies (what its headers say):
-    ``make derive`` for a repository model in the repository's generated/, else ``python -m
-    derive`` with ``--models DIR`` for an external one and ``--out`` for another folder."""
+    """The command that derives this package again where it lies (what its headers say),
+    in backquotes: :func:`derive_command` of its recorded model file's folder."""
     model_dir = Path(model_dir)
     external = model_file(model_dir)
-    here = model_dir.parent.name == "generated"  # a tree's generated/ (this one's, or a copy)
-    if external is None and here:
-        return "`make derive`"
-    words = ["python", "-m", "derive"]
-    if external is not None:
-        words += ["--models", str(external.parent)]
-    words += ["--model", model_dir.name]
-    if not here:
-        words += ["--out", str(model_dir.parent.resolve())]
-    return f"`{shlex.join(words)}`"
+    models = None if external is None else external.parent
+    return f"`{derive_command(model_dir.name, models, model_dir.parent)}`"
 
 
 def stale(model_dir: Path) -> bool:
