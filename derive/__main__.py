@@ -57,7 +57,7 @@ from derive.derivation import CACHE, CacheError, check_cache
 from derive.emit.render import ROOT, environment, header
 from derive.errors import ModelError
 from derive.models import FOLDER, NAMES, discover, source
-from derive.progress import remember
+from derive.progress import remember, say
 from runtime import integrity
 from runtime.integrity import model_file
 from runtime.output import OutputError, check_destination, claim, probe_writable, write_error
@@ -248,7 +248,7 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
         if files is not None:
             remember(CACHE, name, timing.get("size"), timing.get("stages", {}))
     if errors:
-        print("\n".join(errors), file=sys.stderr)  # one line per failing model; none written
+        say("\n".join(errors))  # one line per failing model; none written
         return 2
     out.mkdir(parents=True, exist_ok=True)
     _clean_temporaries(out)
@@ -264,11 +264,10 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
     if build_c and (rebuild or fresh):  # the runtime's builder (no SymPy), one per core
         from runtime import cbuild
 
-        print(f"derive: C build of {', '.join(rebuild + fresh)} ...", file=sys.stderr,
-              flush=True)
+        say(f"derive: C build of {', '.join(rebuild + fresh)} ...")
         t0 = time.perf_counter()
         cbuild.build_all(out, names=rebuild + fresh, force=True)
-        print(f"derive: C build {time.perf_counter() - t0:.1f} s", file=sys.stderr, flush=True)
+        say(f"derive: C build {time.perf_counter() - t0:.1f} s")
     return 0
 
 

@@ -24,8 +24,15 @@ from pathlib import Path
 LONG = 5.0
 
 
+def say(text: str) -> None:
+    """``text`` and its newline on stderr in one write: stderr writes through, so ``print``'s two
+    writes (text, then newline) from parallel model processes would interleave mid-line."""
+    sys.stderr.write(text + "\n")
+    sys.stderr.flush()
+
+
 def _line(text: str) -> None:
-    print(f"derive: {text}", file=sys.stderr, flush=True)
+    say(f"derive: {text}")
 
 
 class Progress:
