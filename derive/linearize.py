@@ -209,10 +209,10 @@ class _Assembly:
                 JW = np.asarray(b["JW"](q, p), dtype=complex)
                 W = JW @ S
                 w = W @ eta
-                I = np.asarray(b["I"](q, p), dtype=complex)
+                inertia = np.asarray(b["I"](q, p), dtype=complex)
                 a = np.asarray(b["a"](q, qd, p), dtype=complex).ravel() + JW @ Sdot_eta
-                Mr += W.T @ I @ W
-                rhs -= W.T @ (I @ a + np.cross(w, I @ w))
+                Mr += W.T @ inertia @ W
+                rhs -= W.T @ (inertia @ a + np.cross(w, inertia @ w))
         return qd, np.linalg.solve(Mr, rhs)
 
 

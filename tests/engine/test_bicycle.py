@@ -1,11 +1,11 @@
 """The Whipple bicycle (tests/fixtures/constrained_models/bicycle.py): the engine's
-constraint stage -- both wheels' rolling rows, the front contact's height as a configuration constraint with its
-square root, the pitch it determines, the partition A = [A_d A_i] -- against the geometry
-written here again in NumPy from the benchmark's description (Meijaard et al. 2007: steer
-axis tilted back by lambda, trail c, wheel base w), without the engine.
+constraint stage -- both wheels' rolling rows, the front contact's height as a configuration
+constraint with its square root, the pitch it determines, the partition A = [A_d A_i] --
+against the geometry written here again in NumPy from the benchmark's description (Meijaard
+et al. 2007: steer axis tilted back by lambda, trail c, wheel base w), without the engine.
 
-What this does not test: the bicycle's dynamics and linearization (the engine's reduced
-dynamics do not finish on it yet; see the report of issue 28)."""
+The bicycle's linearization against the published benchmark is tests/engine/
+test_bicycle_linear.py."""
 
 from pathlib import Path
 

@@ -75,8 +75,8 @@ def test_a_disc_whose_centre_is_written_from_its_contact_point_touches_the_groun
     for factor in (3, 2 + sp.sin(sp.Symbol("theta", real=True)) ** 2):
         model = _disc_scaled(factor)
         h = wheels.contact_height(model, model.wheels[0])
-        assert all(abs(float(h.xreplace({**dict(zip(model.q, q)),
-                                          **dict(zip(model.p, p))}))) < 1e-12
+        assert all(abs(float(h.xreplace({**dict(zip(model.q, q, strict=True)),
+                                          **dict(zip(model.p, p, strict=True))}))) < 1e-12
                    for q, p in _states(model, 4))
     dv, ref = derive(_disc_scaled(3)), derive(load("rolling_disc"))
     assert dv.constraints.f.rows == 0
