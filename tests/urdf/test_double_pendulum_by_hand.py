@@ -5,6 +5,7 @@ give the same kernel values, to 1e-12, at 20 random states."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from urdf_kernels import kernels
 
 KERNELS = {"mass_matrix": "q", "gravity": "q", "potential_energy": "q",
@@ -12,6 +13,7 @@ KERNELS = {"mass_matrix": "q", "gravity": "q", "potential_energy": "q",
            "reduced_bias": "eta", "kinetic_energy": "eta", "forward_dynamics": "tau"}
 
 
+@pytest.mark.slow  # derives the hand-written pendulum into its own package: ~25 s
 def test_imported_equals_hand_written():
     imp, p = kernels("double_pendulum")
     hand, p_hand = kernels("double_pendulum_by_hand")

@@ -73,7 +73,9 @@ def symmetric(M):
     return np.triu(M) + np.triu(M, 1).T
 
 
-@pytest.mark.parametrize("key", ["ur3", "ur10", "panda", "kinova", "xarm7", "z1"])
+@pytest.mark.parametrize("key", ["ur3", "ur10", "panda",
+                                 pytest.param("kinova", marks=pytest.mark.slow),  # ~17 s
+                                 "xarm7", "z1"])
 def test_fixed_base_robot_agrees_with_pinocchio(key):
     from derive.mechanics.tree.named import numeric
 
