@@ -1,11 +1,6 @@
-"""URDF files as their makers ship them: TIAGo unedited, and a small robot with TIAGo's two
-defects, each against Pinocchio on the same file (Pinocchio loads them as they are).
-
-TIAGo's antenna tensors are indefinite (principal moments -3.5e-8, 3.5e-8, 9.1e-8 kg m^2):
-the smallest is within 1e-6 of the file's largest principal moment (0.551 kg m^2, the base),
-so the import warns and uses the nearest positive semi-definite tensor (runtime/physical.py);
-its effect on TIAGo's M is 1.4e-12 relative, so the imported kernels still agree with
-Pinocchio on the unedited file to 1e-9. Point masses (0.1 kg, zero tensor) are accepted.
+"""URDF files as their makers ship them: a small robot with TIAGo's two defects (an antenna
+tensor indefinite by round-off, a point mass) against Pinocchio on the same file (Pinocchio
+loads it as it is). TIAGo's own unedited file: test_tiago_unedited.py.
 
 Also against Pinocchio, each failing on the bug it names: an <inertial> with a rotated origin
 (R I R^T, not R^T I R) and mount(rpy=...) (R = rot_z(yaw) rot_y(pitch) rot_x(roll), URDF's
@@ -14,10 +9,6 @@ order, not the reverse).
 
 from __future__ import annotations
 
-import functools
-import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -32,12 +23,8 @@ from urdf_robots import BASE, UR5, without  # noqa: E402
 
 from derive.urdf import packaged, urdf_robot  # noqa: E402
 from derive.urdf.assemble import mount  # noqa: E402
-from runtime import physical  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
-TIAGO = "tiago_description/robots/tiago_no_hand.urdf"
-TIAGO_WHEELS = ("wheel_left_joint", "wheel_right_joint")
 DEFECTS = HERE / "models" / "tiago_defects.urdf"
 TOL = 1e-9
 
@@ -47,46 +34,6 @@ def close(a, b, what):
     assert np.linalg.norm(a - b) <= TOL * max(np.linalg.norm(b), 1e-300), (
         f"{what}: |nhgen - pinocchio| = {np.linalg.norm(a - b):.3g}, |pinocchio| = "
         f"{np.linalg.norm(b):.3g}")
-
-
-def file_tensor(text: str, link: str) -> np.ndarray:
-    """The <inertia> of ``link`` as the file writes it (its own parse, not the importer's)."""
-    block = re.search(rf'<link name="{link}">.*?<inertia ([^>]*)/>', text, re.S).group(1)
-    v = {k: float(x) for k, x in re.findall(r'(\w+)="([^"]*)"', block)}
-    return np.array([[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]],
-                     [v["ixz"], v["iyz"], v["izz"]]])
-
-
-def test_tiago_imports_unedited(capfd):
-    """Two warning lines, naming the antenna links (file, line, link, the correction); the
-    corrected tensors are within the tolerance of the file's; the wrist's point masses are
-    bodies' parts with zero own inertia."""
-    path = packaged(TIAGO)
-    text = path.read_text()
-    robot = urdf_robot(path, name="tiago", wheels=TIAGO_WHEELS)
-    err = capfd.readouterr().err.strip().splitlines()
-    assert len(err) == 2, err
-    for line, link in zip(err, ("base_antenna_left_link", "base_antenna_right_link"),
-                          strict=True):
-        at = text[:text.index(f'<link name="{link}"')].count("\n") + 1
-        assert line.startswith(f"warning: model 'tiago': tiago_no_hand.urdf:{at}: link "
-                               f"'{link}': inertia tensor indefinite by round-off"), line
-        assert "nearest positive semi-definite tensor" in line
-    scale = max(physical.principal_moments(file_tensor(text, ln))[-1]
-                for ln in ("base_link", "torso_fixed_link"))
-    assert scale == pytest.approx(0.551, abs=1e-3)
-    for link in ("base_antenna_left_link", "base_antenna_right_link"):
-        used = np.array(robot.tree.urdf.links[link].inertia, float)
-        given = file_tensor(text, link)
-        assert np.linalg.eigvalsh(given).min() < -3e-8  # the file's: indefinite
-        assert np.linalg.eigvalsh(used).min() >= -1e-20  # ours: positive semi-definite
-        assert 0 < np.linalg.norm(used - given) <= physical.TOLERANCE * scale
-    for link in ("arm_tool_link", "wrist_ft_link", "wrist_ft_tool_link"):
-        ln = robot.tree.urdf.links[link]
-        assert (ln.mass, ln.inertia) == (sp.Rational(1, 10), sp.zeros(3, 3))
-    assert [v.name for v in robot.coordinates] == [
-        "x", "y", "yaw", "wheel_right", "wheel_left", "torso_lift", "head_1", "head_2",
-        *(f"arm_{k}" for k in range(1, 8))]
 
 
 def compare_wheeled(k, p, robot, pm, mp, states=20, seed=2901):
@@ -170,57 +117,3 @@ def test_mount_rpy_is_urdf_order_against_pinocchio():
         tool = data.oMf[pm.getFrameId("tool0")]
         np.testing.assert_allclose(np.ravel(point(*q)), tool.translation, atol=1e-12)
         np.testing.assert_allclose(rotation(*q), tool.rotation, atol=1e-12)
-
-
-@functools.cache
-def tiago_kernels():
-    """TIAGo derived by the CLI from tests/urdf/makers/tiago.py (slow: minutes today)."""
-    out = ROOT / ".cache" / "urdf" / "makers"
-    subprocess.run([sys.executable, "-m", "derive", "--models", str(HERE / "makers"), "--out",
-                    str(out)], cwd=ROOT, check=True, capture_output=True, timeout=3600)
-    import generated
-    from runtime import kernels as rk
-
-    if str(out) not in generated.__path__:
-        generated.__path__.append(str(out))
-    k = rk.load("tiago")
-    return k, np.array([prm["default"] for prm in rk.manifest("tiago")["params"]], float)
-
-
-@pytest.mark.slow
-def test_tiago_unedited_agrees_with_pinocchio():
-    """M', V', G' of TIAGo imported from the unedited file agree with Pinocchio on the same
-    unedited file (its indefinite antenna tensors as they are) to 1e-9."""
-    k, p = tiago_kernels()
-    path = packaged(TIAGO)
-    robot = urdf_robot(path, name="tiago", wheels=TIAGO_WHEELS)
-    pm, mp = reference(robot, path.read_text())
-    compare_wheeled(k, p, robot, pm, mp, states=10)
-
-
-def test_tiago_bodies_are_pinocchios():
-    """Fast, in the default suite: TIAGo's rigid bodies as imported from the unedited file
-    (fixed links welded, casters included, point masses kept, antennas corrected) are
-    Pinocchio's bodies of the same file: mass, centre of mass and inertia about it in the
-    joint frame, and every joint's placement in its parent body. The inertia of the base
-    (which carries the antennas) within the correction, TOLERANCE x the file's scale."""
-    path = packaged(TIAGO)
-    robot = urdf_robot(path, name="tiago", wheels=TIAGO_WHEELS)
-    pm = pin.buildModelFromXML(path.read_text(), pin.JointModelPlanar())
-    bound = physical.TOLERANCE * 0.551
-    for jid in range(1, pm.njoints):
-        name = pm.names[jid]
-        joint = None if jid == 1 else next(j for j in robot.tree.joints if j.name == name)
-        body = robot.tree.bodies[robot.tree.root if joint is None else joint.child]
-        inertia = pm.inertias[jid]
-        assert float(body.mass) == pytest.approx(inertia.mass, rel=1e-14), name
-        np.testing.assert_allclose(np.array(body.com, float).ravel(), inertia.lever,
-                                   rtol=0, atol=1e-12, err_msg=name)  # Pinocchio's sums
-        np.testing.assert_allclose(np.array(body.inertia, float), inertia.inertia, rtol=0,
-                                   atol=bound if joint is None else 1e-12, err_msg=name)
-        if joint is not None:
-            placement = pm.jointPlacements[jid]
-            np.testing.assert_allclose(np.array(joint.origin.p, float).ravel(),
-                                       placement.translation, atol=1e-12, err_msg=name)
-            np.testing.assert_allclose(np.array(joint.origin.R, float), placement.rotation,
-                                       atol=1e-9, err_msg=name)
