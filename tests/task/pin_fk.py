@@ -12,9 +12,14 @@ import numpy as np
 import pinocchio as pin
 import yourdfpy
 
-#: model -> (floor base, base frame height [m], joints left out as massless)
+#: repository model -> (floor base, base frame height [m], joints left out as massless)
 CASES = {"ur5": (False, 0.0, ()),
          "mobile_ur5": (True, 0.1, ("caster_swivel_joint", "caster_wheel_joint"))}
+#: models derived by the tests into a folder of their own (tests/fixtures/tiago/): TIAGo's
+#: root link base_footprint is on the floor (its wheels touch it there)
+OUTSIDE = {"tiago": (True, 0.0, ())}
+PACKAGED = {"ur5": "ur_description/urdf/ur5_robot.urdf",
+            "tiago": "tiago_description/robots/tiago_no_hand.urdf"}
 
 
 def urdf_text(model: str) -> str:
@@ -25,7 +30,7 @@ def urdf_text(model: str) -> str:
         return URDF
     from derive.urdf import packaged
 
-    return packaged("ur_description/urdf/ur5_robot.urdf").read_text()
+    return packaged(PACKAGED[model]).read_text()
 
 
 def parsed(model: str) -> yourdfpy.URDF:
@@ -37,7 +42,7 @@ class Kinematics:
     """``Kinematics(model, names)(q)`` -> {link: world position (3,)} at nhgen's q."""
 
     def __init__(self, model: str, names: tuple[str, ...]):
-        floor, height, _ = CASES[model]
+        floor, height, _ = {**CASES, **OUTSIDE}[model]
         text = urdf_text(model)
         self.floor, self.names = floor, names
         self.pm = (pin.buildModelFromXML(text, pin.JointModelPlanar()) if floor
@@ -50,7 +55,7 @@ class Kinematics:
         qp = pin.neutral(self.pm)
         if self.floor:
             qp[:4] = [q[0], q[1], math.cos(q[2]), math.sin(q[2])]
-        for jid in range(2 if self.floor else 1, self.pm.njoints):
+        for jid in range(2 if self.floor else 1, self.pm.njoints):  # a locked joint: neutral, 0
             jn = self.pm.joints[jid]
             name = self.pm.names[jid].removesuffix("_joint")
             if name not in self.names:

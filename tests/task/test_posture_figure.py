@@ -30,8 +30,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.mark.parametrize("model", sorted(CASES))
 def test_every_link_segment_ends_at_the_forward_kinematics(model):
-    _, _, dropped = CASES[model]
-    K = kernels.load(model)
+    assert_links_at_forward_kinematics(kernels.load(model), model, dropped=CASES[model][2])
+
+
+def assert_links_at_forward_kinematics(K, model: str, dropped=(), postures: int = 8):
+    """One segment per kept joint of the URDF, each from its parent link's origin to its
+    child link's as Pinocchio places them, at random postures; every kept link but the root
+    is the end of one (also tests/task/test_tiago_task.py)."""
     p = np.array(K.DEFAULTS)
     names = layout.state(K).q_names
     fk = Kinematics(model, names)
@@ -41,7 +46,7 @@ def test_every_link_segment_ends_at_the_forward_kinematics(model):
     blocks = layout.blocks(K, "posture_links")
     assert sorted(blocks) == sorted(n.replace("-", "_") for n in joints)  # one per joint
     rng = np.random.default_rng(29)
-    for _ in range(8):
+    for _ in range(postures):
         q = rng.uniform(-math.pi, math.pi, len(names))
         at = fk(q)
         flat = K.posture_links(q, p)
