@@ -193,7 +193,7 @@ def test_the_null_space_posture_error_decays(tip_line, fk):
 
 
 def test_a_line_out_of_reach_stops_with_the_singular_value_event(folder, fk):
-    code, summary, _, _ = run(folder, "out_of_reach")
+    code, summary, cols, _ = run(folder, "out_of_reach")
     assert code == 1 and not summary["completed"]
     (ev,) = summary["events"]
     assert ev["type"] == "singular_J" and list(ev["state"]) == list(NAMES)
@@ -202,10 +202,24 @@ def test_a_line_out_of_reach_stops_with_the_singular_value_event(folder, fk):
     q = np.array([ev["state"][n] for n in NAMES])
     sig = np.linalg.svd(J_by_hand(fk, q), compute_uv=False)[-1]
     assert sig == pytest.approx(ev["sigma_min_bound"], rel=1e-3)  # stopped at its bound
-    at = fk(q, ["arm_1_link", BASE, TOOL])
-    reach = np.linalg.norm(at[TOOL] - at["arm_1_link"])
-    assert reach > 0.8  # the arm stretched out from its shoulder
+    reach, longest = shoulder_to_wrist(fk, q)
+    assert reach > (1 - 1e-3) * longest  # the elbow stretched: the reach at its largest
+    start = np.array([cols[n][0] for n in NAMES])
+    assert shoulder_to_wrist(fk, start)[0] < 0.95 * longest  # which it was not at first
     assert ev["time"] < 4.0  # before the line's end
+
+
+def shoulder_to_wrist(fk, q: np.ndarray) -> tuple[float, float]:
+    """The distance from the shoulder (arm_2_link's origin) to the wrist centre (arm_6_link's)
+    at q, and its largest over the elbow's range (arm_4 from -0.39 to 2.36 rad, the file's
+    limits): the elbow singularity of the arm is where the two meet."""
+    def reach(qq):
+        at = fk(qq, ["arm_2_link", "arm_6_link"])
+        return float(np.linalg.norm(at["arm_6_link"] - at["arm_2_link"]))
+
+    elbow = NAMES.index("arm_4")
+    scan = [reach(np.r_[q[:elbow], a, q[elbow + 1:]]) for a in np.linspace(-0.39, 2.36, 551)]
+    return reach(q), max(scan)
 
 
 def test_crack_sealing_runs_with_figures(folder):
