@@ -140,6 +140,15 @@ def posture_gradient(fk, q: np.ndarray, target: dict[int, float]) -> float:
                                                  - q[rows]))))
 
 
+def test_every_file_of_the_package_names_the_model_file_and_its_command(folder):
+    pkg = folder / "pkgs" / "tiago"
+    for name in ("kernels.py", "kernels.c", "kernels.h", "equations.tex"):
+        head = (pkg / name).read_text().splitlines()[:3]
+        assert any(f"model:    {FIXTURE / 'tiago.py'}" in line for line in head), (name, head)
+        assert any(f"python -m derive --models {FIXTURE} --model tiago --out {folder / 'pkgs'}"
+                   in line for line in head), (name, head)
+
+
 def test_the_packages_task_is_the_urdf_forward_kinematics_and_J(K, fk):
     from runtime import layout
 
