@@ -30,7 +30,12 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
 A peer that is not installed or does not build is listed as "unavailable (reason)".
 
     python -m bench [--models wmr ddmm] [--n 100000] [--quick] [--out out/bench]
+6. The report's emission (bench/report.py): per model, in a fresh interpreter from the
+   stored derivation, the paper-agreement check and the report's data in CPU seconds;
+   target <= 1 s (``--report`` alone).
+
     python -m bench --emission [--models wmr ur5] [--chains 4 8]
+    python -m bench --report [--models wmr ur5]
 """
 
 from __future__ import annotations
@@ -565,9 +570,10 @@ def targets(res: dict[str, Any]) -> list[dict[str, Any]]:
             out.append({"target": f"{m}: derived and emitted (report included) <= {limit} s",
                         "measured": f"{r['wall_s']:.2f} s wall, {r['cpu_s']:.2f} s CPU",
                         "met": r["cpu_s"] <= limit})
+    from bench import report
+
+    out += report.targets(res.get("report", {}))
     for m, r in res.get("engine", {}).items():
-        out.append({"target": f"{m}: report emitted <= 1 s (issue 31)",
-                    "measured": f"{r['report']:.2f} s", "met": r["report"] <= 1})
         out.append({"target": f"{m}: derivation + emission <= 5 s (in-process)",
                     "measured": f"{r['total']:.2f} s", "met": r["total"] <= 5})
         out.append({"target": f"{m}: dynamics no slower than KanesMethod",
@@ -597,6 +603,24 @@ def _emission_only(models: list[str] | None, chains: list[int], out: Path) -> in
                       for t in rows]) + "\n"
     (out / "emission.md").write_text(md)
     print(md)
+    return 0
+
+
+def _report_only(models: list[str] | None, out: Path) -> int:
+    """``python -m bench --report``: issue 31's report-emission rows, nothing else."""
+    from bench import report
+    from derive.models import NAMES
+
+    res = report.measure_all(list(NAMES) if models is None else models)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = report.targets(res)
+    (out / "report.json").write_text(json.dumps({"report": res, "targets": rows}, indent=2,
+                                                sort_keys=True))
+    lines = ["| target | measured | met |", "|---|---|---|"]
+    lines += [f"| {r['target']} | {r['measured']} | {'yes' if r['met'] else 'no'} |"
+              for r in rows]
+    (out / "report.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
     return 0
 
 
@@ -657,6 +681,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="only the NumPy kernels against lambdify(cse=True) (issue 20 item 5)")
     ap.add_argument("--emission", action="store_true",
                     help="only derivation against emission per model (bench/emission.py)")
+    ap.add_argument("--report", action="store_true",
+                    help="only the report's emission per model (bench/report.py)")
     ap.add_argument("--chains", nargs="*", type=int, default=[],
                     help="with --emission: also URDF serial chains of these joint counts")
     ap.add_argument("--lambdify-all", action="store_true",
@@ -669,6 +695,8 @@ def main(argv: list[str] | None = None) -> int:
         return _numpy_kernels_only(args.models, args.n, args.out)
     if args.emission:
         return _emission_only(args.models, args.chains, args.out)
+    if args.report:
+        return _report_only(args.models, args.out)
     from bench import urdf
     from derive.derivation import derive
     from derive.models import NAMES, load
@@ -701,6 +729,11 @@ def main(argv: list[str] | None = None) -> int:
 
         print("derivation against emission (fresh interpreter per model) ...", flush=True)
         res["emission"] = emission.measure_all(models)
+        from bench import report
+
+        print("report emission (fresh interpreter per model, stored derivation) ...",
+              flush=True)
+        res["report"] = report.measure_all([*models, urdf.MODEL])
         res["engine"] = {}
         for m in models:
             res["engine"][m] = engine_times(m)

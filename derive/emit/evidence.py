@@ -13,9 +13,8 @@ is a residual computed.
 * ``free_run``: energy T + U along an RK4 run of ``forward_dynamics`` with no input
   (ideal constraints do no work: it is conserved), its largest relative change, and the
   constraint residual A q' along the run;
-* ``comparisons``: the independent comparisons of the test suite, named with the test that
-  runs them (KanesMethod, Pinocchio): their residuals are not recomputed at emission (seconds
-  to minutes), so the report names the test and its tolerance instead of a number.
+* ``comparisons``: the independent comparisons (KanesMethod, Pinocchio) as the report states
+  them, from the residuals derive/emit/comparisons.py computes once per kernels and stores.
 """
 
 from __future__ import annotations
@@ -165,25 +164,54 @@ def proven(dv) -> list[dict]:
     return out
 
 
-def comparisons(model) -> list[dict]:
-    """The independent comparisons of the test suite that cover this model, with the test
-    that runs them and its tolerance (not rerun at emission)."""
-    out = [{"what": "KanesMethod (sympy.physics.mechanics, dependent speeds) on the same "
-                    "bodies and constraints, $M'$, $V' + G'$ and the forward dynamics at four "
-                    "random states", "where": "tests/engine/test_kanes_crosscheck.py",
-            "tolerance": r"10^{-12}\ \text{relative}",
-            "slow": model.name in ("ur5", "mobile_ur5")}]
-    if model.joints:
-        try:
-            import importlib.util as iu
-            have = iu.find_spec("pinocchio") is not None
-        except (ImportError, ValueError):
-            have = False
-        out.append({"what": "Pinocchio on the same URDF text, at 20 random states: "
-                    + ("CRBA for $M$, RNEA for $V$ and $G$, ABA for $\\ddot q$"
-                       if not model.wheels else "$M'$, $V'$, $G'$ projected by Pinocchio's "
-                       "planar root joint and nhgen's $S$")
-                    + ("" if have else " (pinocchio is not installed here: the test skips)"),
-                    "where": "tests/urdf/test_dynamics_vs_pinocchio.py",
-                    "tolerance": r"10^{-9}\ \text{relative}", "slow": False})
+def comparisons(model, found: dict) -> list[dict]:
+    """The independent comparisons as the report states them, from ``found``
+    (comparisons.computed): what was compared with what, and the tolerance it met, or why
+    it was not run."""
+    from derive.emit import comparisons as cmp
+
+    out = []
+    kane = found["kanes"]
+    what = ("KanesMethod (sympy.physics.mechanics, dependent speeds) on the same bodies and "
+            "constraints: $M'$, $V' + G'$ and $\\dot\\eta$ with no input"
+            if model.gravity is not None else "KanesMethod (sympy.physics.mechanics, "
+            "dependent speeds) on the same bodies and constraints: $M'$, $V'$ and "
+            "$\\dot\\eta$ with no input")
+    if kane.get("skipped") == "slow":
+        out.append({"what": what, "result": "not run at emission (minutes for a six-joint "
+                    "arm): \\texttt{tests/engine/test\\_kanes\\_crosscheck.py} compares "
+                    "them, a slow test (\\texttt{make test-all})"})
+    elif kane.get("skipped"):
+        out.append({"what": what, "result": "not run (bench/kanes.py is not beside this "
+                    "copy of derive)"})
+    else:
+        out.append({"what": what, "result": _met(kane, cmp.KANE_TOL, cmp.KANE_STATES,
+                                                 cmp.KANE_SEED, "parameters drawn within "
+                                                 "20\\,\\% of their defaults")})
+    pin = found["pinocchio"]
+    if pin.get("skipped") == "no tree":
+        return out
+    floor = model.tree.base == "floor"
+    what = ("Pinocchio on the same kinematic tree (joint placements, axes, inertias): "
+            + ("$M'$, $V'$ and $G'$ of its planar root joint projected by nhgen's $S$"
+               if floor else "CRBA for $M$, RNEA for $V$ and $G$, ABA for $\\ddot q$"))
+    if pin.get("skipped") == "not installed":
+        out.append({"what": what, "result": "not compared: Pinocchio is not installed where "
+                    "this report was emitted"})
+    elif pin.get("skipped") == "mimic":
+        out.append({"what": what, "result": "not compared: the tree has mimic joints"})
+    else:
+        out.append({"what": what, "result": _met(pin, cmp.PIN_TOL, cmp.PIN_STATES,
+                                                 cmp.PIN_SEED, "parameters at their "
+                                                 "defaults")})
     return out
+
+
+def _met(res: dict, tol: float, states: int, seed: int, params: str) -> str:
+    """'agree to 10^-12 relative at 4 random states (seed 11, ...)', or the residual's
+    order of magnitude where the tolerance is not met."""
+    worst = max(res.values())
+    where = f"at {states} random states (seed {seed}, {params})"
+    if worst <= tol:
+        return f"agree to $10^{{{round(math.log10(tol))}}}$ relative {where}"
+    return f"DIFFER: largest relative residual below ${bound(worst)}$ {where}"

@@ -19,7 +19,7 @@ from functools import cached_property
 import sympy as sp
 
 from derive.derivation import ROOT, Derivation
-from derive.emit import evidence, paper, robot, statespace, texmath
+from derive.emit import comparisons, evidence, paper, robot, statespace, texmath
 from derive.emit.forms import _MEMO, Names, dotted, pythagoras, task_blocks, tex_name
 from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
 from derive.mechanics import trigform
@@ -683,14 +683,16 @@ def zero_output_singular(mdl, fa) -> bool:
     return sp.simplify(fa.det.xreplace(zero)) == 0
 
 
-def report(dv: Derivation, agreement: list[dict], kernels=None) -> dict:
+def report(dv: Derivation, agreement: list[dict], kernels_text: str | None = None) -> dict:
     """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check,
-    ``kernels`` the model's generated NumPy kernels (evidence.kernels_from_text; default the
-    emitted generated/<model>/kernels.py) for the numbers the report computes."""
-    if kernels is None:
-        kernels = evidence.kernels_from_file(ROOT / "generated" / dv.model.name / "kernels.py")
+    ``kernels_text`` the model's generated kernels.py (default the emitted
+    generated/<model>/kernels.py) for the numbers the report computes."""
+    if kernels_text is None:
+        text = (ROOT / "generated" / dv.model.name / "kernels.py").read_text()
+        kernels_text = text.split("\n", 6)[6]  # the body render.py emits under its header
     rp = Report(dv)
-    rp.kernels = kernels
+    rp.kernels = evidence.kernels_from_text(kernels_text, dv.model.name)
+    rp.kernels_text = kernels_text
     mdl, names = rp.model, rp.names
     var = lambda vs: [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))  # noqa: E731
                       for v in vs]
@@ -883,7 +885,8 @@ def _sum_example(chains, tex) -> str | None:
 
 def checks_rows(dv: Derivation, rp: Report, agreement: list[dict]) -> dict:
     """The checks section: what the engine proved and how, a free run's energy by the
-    kernels, the suite's independent comparisons, the textbook rows (derive/emit/evidence.py)."""
+    kernels, the independent comparisons (derive/emit/comparisons.py, stored), the textbook
+    rows (derive/emit/evidence.py)."""
     mdl = rp.model
     q0 = robot.configurations(mdl)[0][1] if mdl.configurations else [0.0] * len(mdl.q)
     run = evidence.free_run(rp.kernels, mdl, q0)
@@ -896,14 +899,16 @@ def checks_rows(dv: Derivation, rp: Report, agreement: list[dict]) -> dict:
                     else evidence.bound(run["residual"]),
                     "time": f"{run['time']:g}", "steps": run["steps"], "start": name,
                     "gravity": dv.G is not None},
-            "comparisons": evidence.comparisons(mdl),
+            "comparisons": evidence.comparisons(mdl, comparisons.computed(
+                dv, rp.kernels, rp.kernels_text)),
             "textbook": [r for r in agreement if r["paper"] == "textbook"]}
 
 
 def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
     """The 3-D part of the report (None for a planar model): per spatial body its centre of
-    mass, rotation matrix R(q) and inertia tensor (matrices whole where they fit the line,
-    else their entries) and body-frame angular velocity w = J_w q'; per wheel the contact
+    mass, its orientation as its chain of elementary rotations (a matrix R(q) and the
+    body-frame angular velocity Jacobian J_w, w = J_w q', where it is not a chain) and its
+    inertia tensor; per wheel the contact
     offset r d; the configuration constraints f(q) = 0 with the dependent coordinates; the
     gravity vector, U, G and G' = S^T G."""
     from derive.mechanics.wheels import wheel_geometry
@@ -916,12 +921,15 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         if not b.spatial or robot.imported(mdl):  # an imported robot: its tables instead
             continue
         R, inertia = b.rotation, b.inertia_tensor
+        chain = b.orientation if isinstance(b.orientation, tuple) else None
         bodies.append({
             "name": b.name,
             "p": rp.shown(r"p_{\mathrm{" + markup(b.name).replace(" ", "~") + "}}", b.point),
-            "R": None if R is None else rp.shown("R", R),
-            "w": None if R is None else rp.shown(r"J_{\omega}", dv.angular_jacobians[b.name]),
-            "I": None if inertia is None else rp.shown("I", inertia),
+            "chain": None if chain is None else chain_tex(chain, rp.tex),
+            "R": None if R is None or chain else rp.shown("R", R),
+            "w": None if R is None or chain else rp.shown(r"J_{\omega}",
+                                                          dv.angular_jacobians[b.name]),
+            "I": None if inertia is None else rp.matrix(inertia),
         })
     wheels = [{"name": w.name, "body": w.body, "radius": rp.tex(sp.sympify(w.radius)),
                "offset": None if robot.imported(mdl) else
@@ -942,6 +950,12 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         "dependent": [tex_name(d, mdl) for d in mdl.dependent],
         "gravity": gravity,
     }
+
+
+def chain_tex(chain, tex) -> str:
+    """R = R_z(phi + th1) R_y(-th2): a body's orientation as its chain of elementary
+    rotations (body frame to world), each an axis and an angle."""
+    return r"R = " + r"\,".join(rf"R_{{{ax}}}({tex(sp.sympify(angle))})" for ax, angle in chain)
 
 
 def label_tex(label: str) -> str:

@@ -17,7 +17,7 @@ import jinja2
 import sympy as sp
 
 from derive.derivation import CACHE, ROOT, Derivation, tool_versions
-from derive.emit import evidence, latex, law, paper
+from derive.emit import latex, law, paper
 from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_specs
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
@@ -356,7 +356,7 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None, prog: Progre
                "model_file": model_file(name, origin), "regenerate_command": command}
     # the report's numbers (values at configurations, a free run's energy) are the kernels'
     kernels_py = env.get_template("kernels.py.jinja").render(**context)
-    context["report"] = latex.report(dv, agreement, evidence.kernels_from_text(kernels_py, name))
+    context["report"] = latex.report(dv, agreement, kernels_py)
     prog.begin("files", " (NumPy, C, LaTeX, manifest)")
     files = {}
     for template, out in (("kernels.py.jinja", "kernels.py"), ("__init__.py.jinja", "__init__.py"),

@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:edec36c41b7baf554386e58af9e9ce59f78256128c17d32a06cbce917c8bc756
-# content:  sha256:31f6edebfb21c5df9eed0cc4cc20acf09f1cae98d1eef6db7cc8e0890553c1b1
+# inputs:   sha256:5c355c10874baac4c2ddd1a2e43779548636bb213b9db3763795e2828020c038
+# content:  sha256:d22c673ebf3d001e37f7e02ab4dcf4cf24e961a20658ee797b7f5591b3eadce3
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "43b1f27861bc0ab0763001f5ccbe71ee41a65265e9992605b430886c1d194a9b"
+MANIFEST_SHA256 = "77c99d2fad7de74fddf7bd54828c1decd1b34621663d3157667a7cd7cec1de26"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
