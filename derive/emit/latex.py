@@ -12,10 +12,12 @@ lays these rows out.
 
 from __future__ import annotations
 
+import inspect
 import random
 import re
 from functools import cached_property
 
+import numpy as np
 import sympy as sp
 
 from derive.derivation import ROOT, Derivation
@@ -319,37 +321,28 @@ class Report:
         return out
 
     def omitted(self, sym: str, X: sp.Matrix, cells: list[tuple[int, int]], kernel: str) -> dict:
-        """The entries of X at ``cells`` that are not printed: per entry its name, the
-        coordinates and parameters it depends on (model order) and, for an entry free of the
-        speeds, its value at the model's first named configuration (parameters at their
-        defaults), with the kernel that computes it exactly."""
+        """The entries of X at ``cells`` that are not printed: per entry its value by the
+        kernel that computes it exactly at two named configurations (robot.configurations),
+        speeds eta = 1 (q' = 1 for V), parameters at their defaults, a value below 1e-9 of
+        the largest of its column read 0 (evidence.values' rule)."""
         mdl = self.model
-        config = sorted(mdl.configurations)[0] if mdl.configurations else None
-        point = {}
-        if config is not None:
-            point = {q: sp.Float(v) for q, v in zip(mdl.q, mdl.configurations[config],
-                                                       strict=True)}
-            point.update({prm.symbol: sp.Float(prm.default) for prm in mdl.params
-                          if prm.default is not None})
-        speeds = set(mdl.qd) | set(mdl.eta)
-        rows_ = []
-        for i, j in cells:
-            e = X[i, j]
-            free = e.free_symbols
-            deps = [self.tex(s) for s in (*mdl.q, *mdl.p) if s in free]
-            value = None
-            if point and not free & speeds and free <= set(point):
-                value = float(e.xreplace(point))
-            rows_.append({"entry": entry(sym, index(X, i, j)),
-                          "deps": ", ".join(f"${d}$" for d in deps),
-                          "value": value})
-        scale = max((abs(r["value"]) for r in rows_ if r["value"] is not None), default=0.0)
-        for r in rows_:  # rounding left by a cancellation at the configuration reads 0
-            if r["value"] is not None:
-                r["value"] = number_tex(0.0 if abs(r["value"]) < 1e-12 * scale
-                                        else r["value"])
-        return {"kernel": kernel, "configuration": config, "rows": rows_,
-                "with_values": any(r["value"] is not None for r in rows_),
+        configs = robot.configurations(mdl)
+        fn = getattr(self.kernels, kernel)
+        p = evidence.defaults(mdl)
+        takes_speeds = len(inspect.signature(fn).parameters) == 3
+        ones = np.ones(len(mdl.q) if kernel == "bias" else len(mdl.eta))
+        columns = []
+        for _, q in configs:
+            q = np.asarray(q, dtype=float)
+            val = np.asarray(fn(q, ones, p) if takes_speeds else fn(q, p), dtype=float)
+            val = val.reshape(X.rows, X.cols)
+            col = [float(val[i, j]) for i, j in cells]
+            big = max(map(abs, col), default=0.0)
+            columns.append([number_tex(0.0 if abs(v) < 1e-9 * big else v) for v in col])
+        rows_ = [{"entry": entry(sym, index(X, i, j)), "values": [c[k] for c in columns]}
+                 for k, (i, j) in enumerate(cells)]
+        return {"kernel": kernel, "configurations": [name for name, _ in configs],
+                "rows": rows_, "speeds": takes_speeds,
                 "pattern": entry(sym, "i" if X.cols == 1 else "ij"),
                 "element": "[i-1]" if X.cols == 1 else "[i-1, j-1]"}
 

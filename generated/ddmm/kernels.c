@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b81bf33ae2cf8a0523786e217cf32914461c2e1ef3a3653613eb0e3b1535becb
+// inputs:   sha256:f5e4180fd4168b00ffd431da9098f40fa01297854818ee36c29ebb9bf0dd1ea8
 // content:  sha256:a6034b32a95eadff11c5e6595b45b95053e4e7d82d32d36667e77aeadd475304
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b81bf33ae2cf8a0523786e217cf32914461c2e1ef3a3653613eb0e3b1535becb
+// inputs:   sha256:f5e4180fd4168b00ffd431da9098f40fa01297854818ee36c29ebb9bf0dd1ea8
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ada2ce339485eb4d1fed07a238dc4aabfcbb093c228a4163dffdde1c0cca29a2
-# content:  sha256:00a62fd48216d459c1c014c5622769377eed251b3b04db1fe084046a5d0d4c43
+# inputs:   sha256:7333e63655be1dd15933f8adaf3255e18021d47ab6e359c5b5714cb8c586a0e8
+# content:  sha256:1dee15f9afd4c1e929681c7568ae3114ed75c9c0830ea4972099174dc4531620
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "135dc95bff999ace81c561afc7608343e4c8d6809e8eb36824db94df360873d2"
+MANIFEST_SHA256 = "85fef5dd94c307511ad631757b4636d7ad253554404c44ac824aa4bc2fab1269"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/mobile_ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9fbce90cb72cd72bedcb1ba96b134f8dc7c5541c3d28cc292ef6fa560d9475ea
+# inputs:   sha256:17c01af661a2bc928e685ae2a8f78da93a3dfee3bd3fbdf59ca2defe3c75fe7b
 # content:  sha256:e44b50589280c9d0bc51ecafdfd1e26ea8210a4b22bfe5845a37d2f39a11eb35
 r"""UR5 on a differential-drive base (URDF assembly): NumPy kernels.
 

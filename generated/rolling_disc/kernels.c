@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:dd01f182c24540f48d23177dc3516e7f6acca7c89177eab37ac26937eccc9039
+// inputs:   sha256:b93f8155e5a1ca5bccb51c96424f8bf5eb6433ca1dfbda5b0afc99f1106a4dd1
 // content:  sha256:018b40325f4270a7a8065eaabed04638644cd277b56708aa5b9b6ce0ab80a0dd
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

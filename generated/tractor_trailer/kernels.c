@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:a719840f9dd00758dab986cb5d1c14d0512822c0a520cb42a397b66325f45846
+// inputs:   sha256:93a52f96d5695ff1ca4a3269fc35f3a1aa5c61da6e7a7198254878a5295fca95
 // content:  sha256:dcd95c400ff022525c50b1624f5b38b2ceccd1a14714b8d5bead483cf995b88c
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b6e4aad39410e78adbcff702f8db0551ddf683a5dd01533eddb2b92919599d50
-# content:  sha256:8a8f21d6c3eba0026d9b9930e26b5d61cb2c92cd058427211232bd560d0b8be6
+# inputs:   sha256:84435db06d96b45ca2ed85b6cac9e658a2efeee069e4f45fb6518ade23eed00d
+# content:  sha256:94a17478d39b94a259d46e50c3d3b5e2eb7bf14e7a242b0447a54713cbb095ba
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "9983c43ada9077d8a3467220ce44060e41c32e0116654bf784ea4435e6020797"
+MANIFEST_SHA256 = "3e412a56ec6c08e9c6965d93c11a1f1220e273424510c91f46635236411a9221"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

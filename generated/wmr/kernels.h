@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b6e4aad39410e78adbcff702f8db0551ddf683a5dd01533eddb2b92919599d50
+// inputs:   sha256:84435db06d96b45ca2ed85b6cac9e658a2efeee069e4f45fb6518ade23eed00d
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
