@@ -926,7 +926,8 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         })
     wheels = [{"name": w.name, "body": w.body, "radius": rp.tex(sp.sympify(w.radius)),
                "offset": None if robot.imported(mdl) else
-               rp.shown(r"r\,d", wheel_geometry(mdl, w)[0])} for w in mdl.wheels]
+               rp.shown(r"r\,d", wheel_geometry(mdl, w)[0].applyfunc(shortest))}
+              for w in mdl.wheels]
     rows_of = dv.constraints.labels if dv.constraints is not None else ()
     gravity = None
     if dv.G is not None:
@@ -943,6 +944,19 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         "dependent": [tex_name(d, mdl) for d in mdl.dependent],
         "gravity": gravity,
     }
+
+
+#: Operations below which a printed entry is also tried through sympy's trigsimp.
+TRIGSIMP_OPS = 40
+
+
+def shortest(e):
+    """e or its trigsimp, whichever has fewer operations (-r (cos 2 theta + 1)/(2 c_theta)
+    reads -r c_theta); a short entry only (trigsimp's cost grows fast). Printing only."""
+    e = sp.sympify(e)
+    if sp.count_ops(e) > TRIGSIMP_OPS:
+        return e
+    return min((e, sp.trigsimp(e)), key=sp.count_ops)
 
 
 def chain_tex(chain, tex) -> str:

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f5e4180fd4168b00ffd431da9098f40fa01297854818ee36c29ebb9bf0dd1ea8
-# content:  sha256:f412f198a21831f99c1525e7166edbcb931172e719e7e72e2d9c9ed0f35b0c86
+# inputs:   sha256:6d1a794a7a60a8bfb8d7b19cd7d9fcab5132fd50bd5b20e355b125d753d8521c
+# content:  sha256:6b1d48fff615e83edc92a7b6385235ff9adb9b5323c8eba43521a8d2116b628d
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "9d2d20c6fac6ae80c90ea52257a6c92a6423e797d5ebada9355cd195bb41c350"
+MANIFEST_SHA256 = "bca3f6977959f98b9896e2dc6510123b6a2ba59b30c9c858b18a8b232f98ea1b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

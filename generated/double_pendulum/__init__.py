@@ -2,8 +2,8 @@
 # model:    derive/models/double_pendulum.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7333e63655be1dd15933f8adaf3255e18021d47ab6e359c5b5714cb8c586a0e8
-# content:  sha256:1dee15f9afd4c1e929681c7568ae3114ed75c9c0830ea4972099174dc4531620
+# inputs:   sha256:44032c6d545fdd66ca620e907140881a645adc81792205c2da074da65cb5f6b7
+# content:  sha256:70021b18bee7ca40fce9733e9e28060eb1dd1c9665245a8c58871cc99a8f564d
 r"""Generated kernels of the `double_pendulum` model (Double pendulum (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "85fef5dd94c307511ad631757b4636d7ad253554404c44ac824aa4bc2fab1269"
+MANIFEST_SHA256 = "43a0a5679ef36ed0a965c828eb1f57c41f86635758c3933b252148050cee77b5"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7333e63655be1dd15933f8adaf3255e18021d47ab6e359c5b5714cb8c586a0e8
+# inputs:   sha256:44032c6d545fdd66ca620e907140881a645adc81792205c2da074da65cb5f6b7
 # content:  sha256:a4f46f2cc0ac93cbf5d75d6cb9b1df154ef36c16d7cd95fdf09f3994ad985c6a
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 
