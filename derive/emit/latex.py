@@ -594,6 +594,17 @@ def family_report(rp: Report, fa) -> dict:
            "names": named_rows(fam.report_names, rp),
            "outputs": output_rows(rp, fa, names),
            "simplifications": [markup(x) for x in fam.simplifications]}
+    out["redundant"], out["omitted"] = fa.det is None, None
+    if fa.det is None:  # a redundant task (derive/mechanics/task.py): J wide, no det
+        # J, the lower derivatives and the drift of a declared tool chain run to pages: they
+        # are named by the kernels that compute them instead (the page budget, texlint.PAGES),
+        # and not formatted at all (half of mobile_ur5's report time went to them)
+        out["omitted"] = {"kernels": [f"{fam.name}_decoupling", f"{fam.name}_drift"]}
+        out.update(lower=[], drift=[], chain=[], block=None, phi=None)
+        r, c = fa.decoupling.shape
+        out["det"] = [rf"\Phi \in \mathbb{{R}}^{{{r} \times {c}}}"]
+        out.update(factors=[], never=[], special=[], zero=None)
+        return out
     out["lower"] = [rp.equation(tex_name(n, mdl), e, names, grouped=True)
                     for n, e in fa.lower_derivatives if n.endswith("_dot")]
     Phi = fa.decoupling
@@ -611,16 +622,6 @@ def family_report(rp: Report, fa) -> dict:
     else:
         out["chain"] = []
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
-    out["redundant"], out["omitted"] = fa.det is None, None
-    if fa.det is None:  # a redundant task (derive/mechanics/task.py): J wide, no det
-        # J, the lower derivatives and the drift of a declared tool chain run to pages: they
-        # are named by the kernels that compute them instead (the page budget, texlint.PAGES)
-        out["omitted"] = {"kernels": [f"{fam.name}_decoupling", f"{fam.name}_drift"]}
-        out["lower"], out["drift"], out["chain"], out["block"] = [], [], [], None
-        r, c = Phi.shape
-        out["det"] = [rf"\Phi \in \mathbb{{R}}^{{{r} \times {c}}}"]
-        out.update(factors=[], never=[], special=[], zero=None)
-        return out
     det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
     consts = [v.symbol for v in fam.constants]
     if det.is_Mul:
@@ -784,6 +785,17 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
     mdl = rp.model
     sums = rp.sums
     dropped = 0
+    printed: dict = {}  # entry -> (its pieces or None, terms dropped): equal entries once
+
+    def form(e):
+        """The entry's display pieces in the angle sums (None: too long), terms dropped."""
+        if e not in printed:
+            f, n = robot.drop_tiny(sp.expand(sums(e)))
+            if robot.size(f) < ROBOT_NODES[2]:  # c_5^2 (c_6^2 - 1) reads -s_5^2 s_6^2
+                f = min(f, pythagoras(f), key=robot.size)
+            printed[e] = (None if robot.size(f) > ROBOT_NODES[1]
+                          else pieces(robot.grouped(f), rp.printer), n)
+        return printed[e]
 
     def entries(sym: str, X: sp.Matrix, symmetric: bool) -> dict:
         nonlocal dropped
@@ -801,11 +813,8 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
                 if robot.size(e) > ROBOT_NODES[0]:  # not worth rewriting: values only
                     long.append(f"${lhs}$")
                     continue
-                e, n = robot.drop_tiny(sp.expand(sums(e)))
-                if robot.size(e) < ROBOT_NODES[2]:  # c_5^2 (c_6^2 - 1) reads -s_5^2 s_6^2
-                    e = min(e, pythagoras(e), key=robot.size)
-                eq = ([] if robot.size(e) > ROBOT_NODES[1]
-                      else rows(lhs, pieces(robot.grouped(e), rp.printer)))
+                body, n = form(e)
+                eq = [] if body is None else rows(lhs, body)
                 if not eq or len(eq) > ROBOT_LINES:
                     long.append(f"${lhs}$")
                     continue

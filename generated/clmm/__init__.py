@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e2d587199b3f14a03416f26865c5d7060ac59470762841dfc9017d9dcc07493e
-# content:  sha256:102587759aba0c104ec97c3f7994e0d2baccdba37a62f40415fc547e5e814ddb
+# inputs:   sha256:4ef30b522e07a61886fc0e25c43cb8d96450df6fba70690c46baa39d0c02592b
+# content:  sha256:c356e550f781cbafc891ac6a729c79a70c8016d69c37cc51acfde78d552a1e51
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "5862414367e43af5e5e316f27a0b2f4d8691fb8bcd89efe503d62b991a34083d"
+MANIFEST_SHA256 = "e1e35256e83151f831d7f77295617cff3068483068cd912bc4c03e01a6b6b76f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

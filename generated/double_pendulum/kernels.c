@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:44032c6d545fdd66ca620e907140881a645adc81792205c2da074da65cb5f6b7
+// inputs:   sha256:ed4d15f165614c69981da873f377332f802e68296d737955c8c64f179d70127c
 // content:  sha256:965b0c66806292111d2b5d712f94b5b929c69001275664ec1cf0fb199527b4e8
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

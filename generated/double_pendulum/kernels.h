@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:44032c6d545fdd66ca620e907140881a645adc81792205c2da074da65cb5f6b7
+// inputs:   sha256:ed4d15f165614c69981da873f377332f802e68296d737955c8c64f179d70127c
 // content:  sha256:b086a567b71f3135bf07de99d1846f0d4099b69558d6918b3014a679fc745cfc
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:44032c6d545fdd66ca620e907140881a645adc81792205c2da074da65cb5f6b7
+# inputs:   sha256:ed4d15f165614c69981da873f377332f802e68296d737955c8c64f179d70127c
 # content:  sha256:a4f46f2cc0ac93cbf5d75d6cb9b1df154ef36c16d7cd95fdf09f3994ad985c6a
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

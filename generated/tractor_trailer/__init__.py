@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:efce78f879763e0d049fdda7ca7756cbd75e1d0284149a1374f928f4bac35f8d
-# content:  sha256:5e4d2f61a07e77e4aa4a5d8cfecb6c4dbdead400973d613faad6278893b10983
+# inputs:   sha256:189d157194f16d2b7f60956f48d3018cc61341cecd3a8c4db7f35a905b708382
+# content:  sha256:35561cc8651bc323fcba7e29edb694c4b85d9d01e22ac12d2f534fc2f1a6fb64
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "b0aa7c5d0d710daa446902364e2c519500fb5e233d8059bbe1416c9beecf0e5d"
+MANIFEST_SHA256 = "13d0f05430385c9f26488194dbdd489a5659c13ef76fa559eb1a74db4c1253d9"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

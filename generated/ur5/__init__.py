@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:cad31361a71133857f184c0b0e8d66a86a9acf4f8fd259d7994b160674fab7ea
-# content:  sha256:db5ff76a08e6073c6d80727d3f3466c8e9aab235893a7fb02293226df29a76e3
+# inputs:   sha256:f0f091f274f93ea65e2ea50c5fc844856d22cd8a8b49b03af2ca6a8f47cf50cf
+# content:  sha256:b3801fd873506296923bd0de91724a6abf848b2625c0c2375164aa2a01efb319
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "573e5f6cee08d66983e4ac9ae0e6168ceafb49d4dc36b63ad95371c18f413cf7"
+MANIFEST_SHA256 = "eae6117ea23b5e6d2e1b2f8c00958ddeb68075ba8e59452802766fb4ec62b5d1"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

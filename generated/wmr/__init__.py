@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7976db86c34c173745a565d05bc8b6fb5ea880f08417085b9e20d3f0a86e22ef
-# content:  sha256:8aebb5fd99c1a97a39fe23bb29be6b875a00f31597613d456878097fa8e58a92
+# inputs:   sha256:f913019feacdfbf0b2961facd33d088a02582a331a188ea2d39439bcdebcf19e
+# content:  sha256:709413d97c511b6264a2ff12b5cadf1f63be59a276445d9971867cc7a9e66986
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "8c34e1667b55ac8e26faa4d856a5c276f70646943bf3d2ffbe57b9d670ef57b4"
+MANIFEST_SHA256 = "9b0035fbe5a312714d33c16e893b520e6d4a19efad72d0af9cf7734c188c2fd0"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
