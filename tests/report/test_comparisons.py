@@ -6,11 +6,13 @@ wrong by a part in a million is reported as differing.
 
 from __future__ import annotations
 
+import sys
 import types
 from pathlib import Path
 
 import numpy as np
 import pytest
+import sympy as sp
 
 from derive.derivation import stored
 from derive.emit import comparisons, evidence
@@ -41,14 +43,10 @@ def test_pinocchio_of_the_tree_is_pinocchio_of_the_urdf_file():
     computes from the URDF text with its own parser (tests/urdf/urdf_robots.py), to the
     file's round-off (an rpy of 1.570796325 read as a right angle: 2e-11 relative)."""
     pin = pytest.importorskip("pinocchio")
-    import sys
-
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "urdf"))
     from urdf_robots import reference
 
     dv = stored("ur5")
-    import sympy as sp
-
     values = {prm.symbol: sp.Float(prm.default) for prm in dv.model.params}
     ours, index = comparisons.pinocchio_model(dv.model, values)
     theirs, mapping = reference("ur5")
@@ -58,7 +56,8 @@ def test_pinocchio_of_the_tree_is_pinocchio_of_the_urdf_file():
         qa, _ = comparisons._map(ours, index, False, q)
         qb = mapping.q(q)
         Ma, Mb = pin.crba(ours, ours.createData(), qa), pin.crba(theirs, theirs.createData(), qb)
-        assert np.allclose(np.triu(Ma), np.triu(Mb), rtol=0, atol=comparisons.PIN_TOL * np.abs(Mb).max())
+        tol = comparisons.PIN_TOL * np.abs(Mb).max()
+        assert np.allclose(np.triu(Ma), np.triu(Mb), rtol=0, atol=tol)
         ga = pin.computeGeneralizedGravity(ours, ours.createData(), qa)
         gb = pin.computeGeneralizedGravity(theirs, theirs.createData(), qb)
         assert np.allclose(ga, gb, rtol=0, atol=comparisons.PIN_TOL * np.abs(gb).max())
