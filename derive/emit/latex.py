@@ -12,14 +12,16 @@ lays these rows out.
 
 from __future__ import annotations
 
+import inspect
 import random
 import re
 from functools import cached_property
 
+import numpy as np
 import sympy as sp
 
 from derive.derivation import ROOT, Derivation
-from derive.emit import evidence, paper, robot, statespace, texmath
+from derive.emit import comparisons, evidence, paper, robot, statespace, texmath
 from derive.emit.forms import _MEMO, Names, dotted, pythagoras, task_blocks, tex_name
 from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
 from derive.mechanics import trigform
@@ -319,37 +321,28 @@ class Report:
         return out
 
     def omitted(self, sym: str, X: sp.Matrix, cells: list[tuple[int, int]], kernel: str) -> dict:
-        """The entries of X at ``cells`` that are not printed: per entry its name, the
-        coordinates and parameters it depends on (model order) and, for an entry free of the
-        speeds, its value at the model's first named configuration (parameters at their
-        defaults), with the kernel that computes it exactly."""
+        """The entries of X at ``cells`` that are not printed: per entry its value by the
+        kernel that computes it exactly at two named configurations (robot.configurations),
+        speeds eta = 1 (q' = 1 for V), parameters at their defaults, a value below 1e-9 of
+        the largest of its column read 0 (evidence.values' rule)."""
         mdl = self.model
-        config = sorted(mdl.configurations)[0] if mdl.configurations else None
-        point = {}
-        if config is not None:
-            point = {q: sp.Float(v) for q, v in zip(mdl.q, mdl.configurations[config],
-                                                       strict=True)}
-            point.update({prm.symbol: sp.Float(prm.default) for prm in mdl.params
-                          if prm.default is not None})
-        speeds = set(mdl.qd) | set(mdl.eta)
-        rows_ = []
-        for i, j in cells:
-            e = X[i, j]
-            free = e.free_symbols
-            deps = [self.tex(s) for s in (*mdl.q, *mdl.p) if s in free]
-            value = None
-            if point and not free & speeds and free <= set(point):
-                value = float(e.xreplace(point))
-            rows_.append({"entry": entry(sym, index(X, i, j)),
-                          "deps": ", ".join(f"${d}$" for d in deps),
-                          "value": value})
-        scale = max((abs(r["value"]) for r in rows_ if r["value"] is not None), default=0.0)
-        for r in rows_:  # rounding left by a cancellation at the configuration reads 0
-            if r["value"] is not None:
-                r["value"] = number_tex(0.0 if abs(r["value"]) < 1e-12 * scale
-                                        else r["value"])
-        return {"kernel": kernel, "configuration": config, "rows": rows_,
-                "with_values": any(r["value"] is not None for r in rows_),
+        configs = robot.configurations(mdl)
+        fn = getattr(self.kernels, kernel)
+        p = evidence.defaults(mdl)
+        takes_speeds = len(inspect.signature(fn).parameters) == 3
+        ones = np.ones(len(mdl.q) if kernel == "bias" else len(mdl.eta))
+        columns = []
+        for _, q in configs:
+            q = np.asarray(q, dtype=float)
+            val = np.asarray(fn(q, ones, p) if takes_speeds else fn(q, p), dtype=float)
+            val = val.reshape(X.rows, X.cols)
+            col = [float(val[i, j]) for i, j in cells]
+            big = max(map(abs, col), default=0.0)
+            columns.append([number_tex(0.0 if abs(v) < 1e-9 * big else v) for v in col])
+        rows_ = [{"entry": entry(sym, index(X, i, j)), "values": [c[k] for c in columns]}
+                 for k, (i, j) in enumerate(cells)]
+        return {"kernel": kernel, "configurations": [name for name, _ in configs],
+                "rows": rows_, "speeds": takes_speeds,
                 "pattern": entry(sym, "i" if X.cols == 1 else "ij"),
                 "element": "[i-1]" if X.cols == 1 else "[i-1, j-1]"}
 
@@ -601,6 +594,17 @@ def family_report(rp: Report, fa) -> dict:
            "names": named_rows(fam.report_names, rp),
            "outputs": output_rows(rp, fa, names),
            "simplifications": [markup(x) for x in fam.simplifications]}
+    out["redundant"], out["omitted"] = fa.det is None, None
+    if fa.det is None:  # a redundant task (derive/mechanics/task.py): J wide, no det
+        # J, the lower derivatives and the drift of a declared tool chain run to pages: they
+        # are named by the kernels that compute them instead (the page budget, texlint.PAGES),
+        # and not formatted at all (half of mobile_ur5's report time went to them)
+        out["omitted"] = {"kernels": [f"{fam.name}_decoupling", f"{fam.name}_drift"]}
+        out.update(lower=[], drift=[], chain=[], block=None, phi=None)
+        r, c = fa.decoupling.shape
+        out["det"] = [rf"\Phi \in \mathbb{{R}}^{{{r} \times {c}}}"]
+        out.update(factors=[], never=[], special=[], zero=None)
+        return out
     out["lower"] = [rp.equation(tex_name(n, mdl), e, names, grouped=True)
                     for n, e in fa.lower_derivatives if n.endswith("_dot")]
     Phi = fa.decoupling
@@ -618,16 +622,6 @@ def family_report(rp: Report, fa) -> dict:
     else:
         out["chain"] = []
         out["drift"] = rp.entries(r"\delta", fa.drift, names, grouped=True, repeated=True)
-    out["redundant"], out["omitted"] = fa.det is None, None
-    if fa.det is None:  # a redundant task (derive/mechanics/task.py): J wide, no det
-        # J, the lower derivatives and the drift of a declared tool chain run to pages: they
-        # are named by the kernels that compute them instead (the page budget, texlint.PAGES)
-        out["omitted"] = {"kernels": [f"{fam.name}_decoupling", f"{fam.name}_drift"]}
-        out["lower"], out["drift"], out["chain"], out["block"] = [], [], [], None
-        r, c = Phi.shape
-        out["det"] = [rf"\Phi \in \mathbb{{R}}^{{{r} \times {c}}}"]
-        out.update(factors=[], never=[], special=[], zero=None)
-        return out
     det = sp.factor(pythagoras(sp.expand(names.rewrite(fa.det))))
     consts = [v.symbol for v in fam.constants]
     if det.is_Mul:
@@ -683,14 +677,16 @@ def zero_output_singular(mdl, fa) -> bool:
     return sp.simplify(fa.det.xreplace(zero)) == 0
 
 
-def report(dv: Derivation, agreement: list[dict], kernels=None) -> dict:
+def report(dv: Derivation, agreement: list[dict], kernels_text: str | None = None) -> dict:
     """Flat data for equations.tex, grouped by section; ``agreement`` from paper.check,
-    ``kernels`` the model's generated NumPy kernels (evidence.kernels_from_text; default the
-    emitted generated/<model>/kernels.py) for the numbers the report computes."""
-    if kernels is None:
-        kernels = evidence.kernels_from_file(ROOT / "generated" / dv.model.name / "kernels.py")
+    ``kernels_text`` the model's generated kernels.py (default the emitted
+    generated/<model>/kernels.py) for the numbers the report computes."""
+    if kernels_text is None:
+        text = (ROOT / "generated" / dv.model.name / "kernels.py").read_text()
+        kernels_text = text.split("\n", 6)[6]  # the body render.py emits under its header
     rp = Report(dv)
-    rp.kernels = kernels
+    rp.kernels = evidence.kernels_from_text(kernels_text, dv.model.name)
+    rp.kernels_text = kernels_text
     mdl, names = rp.model, rp.names
     var = lambda vs: [(tex_name(v.name, mdl), texmath.unit_tex(v.unit), markup(v.meaning))  # noqa: E731
                       for v in vs]
@@ -789,6 +785,17 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
     mdl = rp.model
     sums = rp.sums
     dropped = 0
+    printed: dict = {}  # entry -> (its pieces or None, terms dropped): equal entries once
+
+    def form(e):
+        """The entry's display pieces in the angle sums (None: too long), terms dropped."""
+        if e not in printed:
+            f, n = robot.drop_tiny(sp.expand(sums(e)))
+            if robot.size(f) < ROBOT_NODES[2]:  # c_5^2 (c_6^2 - 1) reads -s_5^2 s_6^2
+                f = min(f, pythagoras(f), key=robot.size)
+            printed[e] = (None if robot.size(f) > ROBOT_NODES[1]
+                          else pieces(robot.grouped(f), rp.printer), n)
+        return printed[e]
 
     def entries(sym: str, X: sp.Matrix, symmetric: bool) -> dict:
         nonlocal dropped
@@ -806,11 +813,8 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
                 if robot.size(e) > ROBOT_NODES[0]:  # not worth rewriting: values only
                     long.append(f"${lhs}$")
                     continue
-                e, n = robot.drop_tiny(sp.expand(sums(e)))
-                if robot.size(e) < ROBOT_NODES[2]:  # c_5^2 (c_6^2 - 1) reads -s_5^2 s_6^2
-                    e = min(e, pythagoras(e), key=robot.size)
-                eq = ([] if robot.size(e) > ROBOT_NODES[1]
-                      else rows(lhs, pieces(robot.grouped(e), rp.printer)))
+                body, n = form(e)
+                eq = [] if body is None else rows(lhs, body)
                 if not eq or len(eq) > ROBOT_LINES:
                     long.append(f"${lhs}$")
                     continue
@@ -883,7 +887,8 @@ def _sum_example(chains, tex) -> str | None:
 
 def checks_rows(dv: Derivation, rp: Report, agreement: list[dict]) -> dict:
     """The checks section: what the engine proved and how, a free run's energy by the
-    kernels, the suite's independent comparisons, the textbook rows (derive/emit/evidence.py)."""
+    kernels, the independent comparisons (derive/emit/comparisons.py, stored), the textbook
+    rows (derive/emit/evidence.py)."""
     mdl = rp.model
     q0 = robot.configurations(mdl)[0][1] if mdl.configurations else [0.0] * len(mdl.q)
     run = evidence.free_run(rp.kernels, mdl, q0)
@@ -896,14 +901,16 @@ def checks_rows(dv: Derivation, rp: Report, agreement: list[dict]) -> dict:
                     else evidence.bound(run["residual"]),
                     "time": f"{run['time']:g}", "steps": run["steps"], "start": name,
                     "gravity": dv.G is not None},
-            "comparisons": evidence.comparisons(mdl),
+            "comparisons": evidence.comparisons(mdl, comparisons.computed(
+                dv, rp.kernels, rp.kernels_text)),
             "textbook": [r for r in agreement if r["paper"] == "textbook"]}
 
 
 def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
     """The 3-D part of the report (None for a planar model): per spatial body its centre of
-    mass, rotation matrix R(q) and inertia tensor (matrices whole where they fit the line,
-    else their entries) and body-frame angular velocity w = J_w q'; per wheel the contact
+    mass, its orientation as its chain of elementary rotations (a matrix R(q) and the
+    body-frame angular velocity Jacobian J_w, w = J_w q', where it is not a chain) and its
+    inertia tensor; per wheel the contact
     offset r d; the configuration constraints f(q) = 0 with the dependent coordinates; the
     gravity vector, U, G and G' = S^T G."""
     from derive.mechanics.wheels import wheel_geometry
@@ -916,16 +923,20 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         if not b.spatial or robot.imported(mdl):  # an imported robot: its tables instead
             continue
         R, inertia = b.rotation, b.inertia_tensor
+        chain = b.orientation if isinstance(b.orientation, tuple) else None
         bodies.append({
             "name": b.name,
             "p": rp.shown(r"p_{\mathrm{" + markup(b.name).replace(" ", "~") + "}}", b.point),
-            "R": None if R is None else rp.shown("R", R),
-            "w": None if R is None else rp.shown(r"J_{\omega}", dv.angular_jacobians[b.name]),
-            "I": None if inertia is None else rp.shown("I", inertia),
+            "chain": None if chain is None else chain_tex(chain, rp.tex),
+            "R": None if R is None or chain else rp.shown("R", R),
+            "w": None if R is None or chain else rp.shown(r"J_{\omega}",
+                                                          dv.angular_jacobians[b.name]),
+            "I": None if inertia is None else rp.matrix(inertia),
         })
     wheels = [{"name": w.name, "body": w.body, "radius": rp.tex(sp.sympify(w.radius)),
                "offset": None if robot.imported(mdl) else
-               rp.shown(r"r\,d", wheel_geometry(mdl, w)[0])} for w in mdl.wheels]
+               rp.shown(r"r\,d", wheel_geometry(mdl, w)[0].applyfunc(shortest))}
+              for w in mdl.wheels]
     rows_of = dv.constraints.labels if dv.constraints is not None else ()
     gravity = None
     if dv.G is not None:
@@ -942,6 +953,25 @@ def spatial_rows(dv: Derivation, rp: Report) -> dict | None:
         "dependent": [tex_name(d, mdl) for d in mdl.dependent],
         "gravity": gravity,
     }
+
+
+#: Operations below which a printed entry is also tried through sympy's trigsimp.
+TRIGSIMP_OPS = 40
+
+
+def shortest(e):
+    """e or its trigsimp, whichever has fewer operations (-r (cos 2 theta + 1)/(2 c_theta)
+    reads -r c_theta); a short entry only (trigsimp's cost grows fast). Printing only."""
+    e = sp.sympify(e)
+    if sp.count_ops(e) > TRIGSIMP_OPS:
+        return e
+    return min((e, sp.trigsimp(e)), key=sp.count_ops)
+
+
+def chain_tex(chain, tex) -> str:
+    """R = R_z(phi + th1) R_y(-th2): a body's orientation as its chain of elementary
+    rotations (body frame to world), each an axis and an angle."""
+    return r"R = " + r"\,".join(rf"R_{{{ax}}}({tex(sp.sympify(angle))})" for ax, angle in chain)
 
 
 def label_tex(label: str) -> str:
