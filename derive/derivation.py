@@ -101,7 +101,11 @@ def derive(model: Model, timings: dict | None = None,
         lap("dynamics", " (M, V, M', V', G')")
         angular = spatial.angular_jacobians(model)
         if model.tree_dynamics:  # recursions over the tree, intermediates named
-            return _tree_derivation(model, A, S, gram_det, rows, form, angular, lap, proofs)
+            result = _tree_derivation(model, A, S, gram_det, rows, form, angular, lap, proofs)
+            prog.done()
+            if timings is not None:
+                timings.update({k: prog.record[k] for k in ("checks", "dynamics", "outputs")})
+            return result
         ring = (polynomial_dynamics.dynamics(model, S, angular)
                 if form == "product" and polynomial_dynamics.applies(model) else None)
         if ring is not None:  # long rotation chains: exact polynomial arithmetic
@@ -158,9 +162,8 @@ def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap,
     eta = list(model.eta)
     T = sp.Add(*(dyn.M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
                  for j in range(len(eta)) for k in range(j, len(eta))))
-    lap("dynamics")
+    lap("outputs", " (output families: Phi, det Phi, singular sets; task: J, drift)")
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
-    lap("outputs")
     return Derivation(model, dyn.M, dyn.V, E, A, S, gram_det, dyn.M_red, dyn.V_red, E_red, T,
                       families, dyn.U, dyn.G, dyn.G_red, rows, form, angular,
                       definitions=dyn.definitions, proofs=tuple(proofs))

@@ -105,12 +105,13 @@ def available(model: str) -> tuple[bool, str]:
     return True, ""
 
 
-def notice(model: str, reason: str) -> None:
-    """Say once per process and model that the NumPy kernels are used instead of C."""
+def notice(model: str, reason: str, how: str | None = None) -> None:
+    """Say once per process and model that the NumPy kernels are used instead of C, and
+    ``how`` to have them (by default: build them with runtime/cbuild.py)."""
     if model in _NOTICED:
         return
     _NOTICED.add(model)
-    how = ("install a C compiler, then " if cbuild.compiler() is None else "") + \
+    how = how or ("install a C compiler, then " if cbuild.compiler() is None else "") + \
         f"`python -m runtime.cbuild --model {model}` builds them"
     print(f"nhgen: C kernels for '{model}' unavailable: {reason}; using the NumPy kernels "
           f"({how})", file=sys.stderr)

@@ -261,7 +261,8 @@ def _load(model: str, backend: str, d: Path) -> ModuleType:
                       if external else cbackend.available(model))
         if ok:
             return cbackend.load(model)
-        cbackend.notice(model, reason)  # once per process, then the NumPy kernels
+        cbackend.notice(model, reason, how="derived into generated/ (`make derive MODELS=` "
+                        "the folder of its model file), it runs on C" if external else None)
     pkg = _import_external(d) if external else importlib.import_module(f"generated.{model}")
     if hasattr(pkg, "forward_dynamics"):
         return pkg

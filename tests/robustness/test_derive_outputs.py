@@ -31,6 +31,9 @@ def earlier(tmp_path_factory):
     out = base / "out"
     proc = derive_cli(["--models", str(models), "--out", str(out)], base)
     assert proc.returncode == 0, proc.stderr
+    # the runtime runs a package outside generated/ on NumPy: no C build it would never load
+    assert f"derive: no C build for {out}" in proc.stderr
+    assert not list((out / "cart").glob("_ckernels*"))
     return models, out
 
 

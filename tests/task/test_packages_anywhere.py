@@ -58,6 +58,7 @@ def packages(tmp_path_factory) -> Path:
     proc = _cli("-m", "derive", "--model", "wmr", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     assert (out / "wmr" / "kernels.py").is_file()
+    assert not list((out / "wmr").glob("_ckernels*"))  # never loaded from here: not built
     return out
 
 
@@ -128,3 +129,14 @@ def test_a_missing_folder_or_model_is_one_clear_error(packages, tmp_path):
     assert "packages = " in proc.stderr and "no such folder" in proc.stderr
     with pytest.raises(ScenarioError, match=r"no package ddmm/ in .*it has: wmr"):
         kernels.load("ddmm", folder=packages)
+
+
+def test_asked_for_c_it_runs_on_numpy_saying_how_to_have_c(packages, capsys, monkeypatch):
+    from runtime import cbackend
+
+    monkeypatch.setattr(cbackend, "_NOTICED", set())
+    K = kernels.load("wmr", backend="c", folder=packages)
+    assert Path(K.__file__).resolve().parent == (packages / "wmr").resolve()
+    err = capsys.readouterr().err
+    assert "is outside generated/" in err and "make derive MODELS=" in err
+    assert "runtime.cbuild" not in err  # a build there would not be loaded either
