@@ -145,7 +145,7 @@ class UrdfRobot:
         one body per rigid body (inertia about its centre, in its frame)."""
         joints = []
         for jt in self.tree.joints:
-            mimic = getattr(jt, "mimic", None)
+            mimic = jt.mimic
             q = self.joint_coordinates.get(jt.name)
             joints.append(TreeJoint(jt.name, jt.kind, jt.parent, jt.child,
                                     xyz=tuple(jt.origin.p), axis=tuple(jt.axis),
