@@ -1,7 +1,8 @@
 """A thinned record is only a thinned trajectory (issue 30, Why 2 and Deliver 3).
 
 Each experiment that integrates a closed loop -- path following (paper 000 Fig. 5), the
-crack-sealing control (paper 001 Fig. 6) and the spatial tip line -- is run through
+crack-sealing control (paper 001 Fig. 6), the spatial tip line and the crack-sealing task on a
+square (spatial_mm) and a redundant (mobile_ur5) task -- is run through
 ``python -m runtime.sim`` twice, in full and with a ``--max-memory`` so small that only every
 k-th control instant is recorded: the summaries' metrics are the same numbers (the metrics
 are computed at every control instant, whatever is kept), the thinned summary says what was
@@ -21,7 +22,8 @@ from runtime import sim
 
 #: scenario, horizon [s] (shortened: each run a second or two), --max-memory [MB]
 CASES = [("paper000/fig5", 2.0, 0.05), ("paper001/fig6", 2.0, 0.02),
-         ("spatial/tip_line", 1.0, 0.02)]
+         ("spatial/tip_line", 1.0, 0.02), ("spatial/crack_sealing", 1.0, 0.01),
+         ("urdf/mobile_ur5_crack_sealing", 0.5, 0.005)]
 
 #: Metrics that measure the machine, not the run.
 TIMINGS = {"wall_time", "total_wall_time"}
