@@ -43,9 +43,14 @@ STEP_SECONDS = {"rk4": 1.0e-4, "solve_ivp": 3.0e-3}
 SUBSTEP_SECONDS = 1.0e-5
 #: Seconds per run and control step of a batched sweep chunk (C kernels; NumPy ~3x).
 RUN_STEP_SECONDS = {"c": 4.0e-7, "numpy": 1.2e-6}
-#: Seconds per run of a sweep besides its steps: its scenario built and checked (~1.2 ms)
-#: and its row written, rounded up.
-RUN_SECONDS = 2.0e-3
+#: Seconds per run of a sweep besides its steps: its scenario built and checked (~1.2 ms
+#: idle) and its row written, on the reference machine under its usual load (5 agents on 2
+#: cores, load average 5-10): a basin chunk of 1,000 runs (1,200 steps) took 2.9-3.0 s in
+#: one process at a load of 4.6; whole sweeps through the CLI 2.8 ms (10,000 runs in 36 s at
+#: a load of 9.6) to 5.1 ms a run (51 s at 10.5); rounded up from the steps' share. So a
+#: 10^6-run basin sweep on one worker's core is estimated 66 min before anything runs (the
+#: issue's 67 min, refused over an hour), 33 min on two idle cores.
+RUN_SECONDS = 3.5e-3
 #: Seconds to start a local cluster and to close it, and per worker process (each imports
 #: NumPy, the runtime and the kernels before its first chunk): measured on the reference
 #: machine under load, 4.3 s to start 2 worker processes and 7.2 s for 4, 1.6 s for their

@@ -6,7 +6,9 @@ import json
 import time
 import tracemalloc
 
-from conftest import QUICK, run_cli, snapshot
+import pytest
+import tomllib
+from conftest import BASIN, QUICK, run_cli, snapshot
 
 from runtime import estimate, sim
 from runtime.integrate import Progress
@@ -116,36 +118,41 @@ def test_a_sweep_over_an_hour_by_its_measured_cost_is_refused(tmp_path, monkeypa
     assert time.perf_counter() - t0 < 120 and not (tmp_path / "o").exists()
 
 
-def test_a_sweeps_estimate_is_within_twice_its_wall_time(tmp_path):
-    """1,200 runs of the basin scenario on a local cluster of 2 worker processes: the time
-    estimated before it starts (start-up included) against the command's wall time. On a
-    loaded machine the estimate is a range (the load may change while the sweep runs): the
-    wall time within half its low end and twice its high end."""
-    import re
+def test_the_issues_million_run_sweep_is_refused_before_it_runs(tmp_path):
+    """Why 9: the basin sweep of 10^6 runs (1,200 control steps each) was estimated at 4 min
+    and ran about 67 min. On one worker (what a loaded 2-core machine gives a sweep,
+    estimate.parallel) the reference costs alone -- each run's build, check and row
+    (RUN_SECONDS) and its steps -- say 66 min: refused in one line before the cluster starts
+    or a run is probed, nothing written. (Wall time against the estimate is measured by
+    bench/sweep_estimate.py, not asserted here.)"""
+    proc = run_cli("runtime.sweep", [str(BASIN), "--vary", "x0=-3:3:1000", "--vary",
+                                     "y0=-3:3:1000", "--workers", "1", "--out",
+                                     str(tmp_path / "o")], tmp_path)
+    assert proc.returncode == 2, proc.stderr
+    (line,) = [ln for ln in proc.stderr.splitlines() if ln.startswith("error")]
+    assert line.startswith("error: sweep sweep_basin: 1,000,000 runs x 1,200 control steps")
+    assert "~1.11 h estimated" in line and "refusing a run over 1 h" in line
+    assert "--force" in line and "sweep sweep_basin: chunks" not in proc.stderr
+    assert not (tmp_path / "o").exists()
 
-    from conftest import BASIN
 
-    t0 = time.perf_counter()
-    proc = run_cli("runtime.sweep", [str(BASIN), "--vary", "x0=-3:3:20", "--vary",
-                                     "y0=-3:3:10", "--vary", "heading=0:180:3", "--controller",
-                                     "baseline,generator+modified", "--chunk", "200",
-                                     "--no-figures", "--out", str(tmp_path / "o")], tmp_path,
-                   timeout=600)
-    wall = time.perf_counter() - t0
-    assert proc.returncode == 0, proc.stderr
-    line = proc.stderr.replace("\r", "\n").splitlines()[0]
-    assert line.startswith("sweep sweep_basin: 1,200 runs x 1,200 control steps"), line
-
-    def seconds(text: str) -> float:
-        value, unit = text.split()
-        return float(value) * {"s": 1.0, "min": 60.0, "h": 3600.0}[unit]
-
-    span = re.search(r"(\S+ (?:s|min|h)) to (\S+ (?:s|min|h)) estimated", line)
-    if span:
-        low, high = seconds(span[1]), seconds(span[2])
-    else:
-        low = high = seconds(re.search(r"~(\S+ (?:s|min|h)) estimated", line)[1])
-    assert low / 2 <= wall <= 2 * high, (line, wall)
+def test_a_sweeps_start_up_and_runs_in_its_estimate(monkeypatch):
+    """The estimate's terms: the cluster's start-up (1.5 s, and 1 s per worker process, 0.3 s
+    per thread) plus the chunks' rounds times a chunk's runs x each run's fixed cost and
+    steps; on two idle cores the million-run sweep is half the one-worker figure, under an
+    hour; a loaded machine's cores give it one round at a time, over an hour."""
+    sc = tomllib.loads(BASIN.read_text())
+    monkeypatch.setattr(estimate, "load_ratio", lambda: 0.0)
+    assert estimate.startup_seconds(2) == estimate.CLUSTER_SECONDS + 2 * 1.0
+    assert estimate.startup_seconds(4, processes=False) == estimate.CLUSTER_SECONDS + 4 * 0.3
+    run = estimate.RUN_SECONDS + 1200 * estimate.RUN_STEP_SECONDS["c"]
+    idle = estimate.estimate_sweep(sc, 10**6, 2, 1000, "c")
+    assert idle.seconds == pytest.approx(estimate.startup_seconds(2) + 500 * 1000 * run)
+    assert idle.refusal() is None
+    monkeypatch.setattr(estimate, "load_ratio", lambda: 5.0)
+    loaded = estimate.estimate_sweep(sc, 10**6, 2, 1000, "c")
+    assert loaded.seconds == pytest.approx(estimate.startup_seconds(2) + 1000 * 1000 * run)
+    assert loaded.refusal() is not None
 
 
 def test_a_sweeps_chunks_run_in_rounds_on_the_idle_cores(monkeypatch):
