@@ -117,7 +117,8 @@ def _check_gravity(model: Model, defaults: dict) -> None:
         raise ModelError(model.name, "gravity", f"{g!r} is not a vector; give the world vector "
                          "(gx, gy, gz), e.g. gravity=(0, 0, -g)")
     try:
-        values = [sp.sympify(e).xreplace(defaults) for e in g]
+        # sympified again: xreplace of a lone symbol returns its default as a Python float
+        values = [sp.sympify(sp.sympify(e).xreplace(defaults)) for e in g]
     except (sp.SympifyError, TypeError) as exc:
         raise ModelError(model.name, "gravity", f"{g!r} is not a vector of expressions "
                          f"({exc}); give (gx, gy, gz), e.g. (0, 0, -g)") from None

@@ -200,6 +200,12 @@ def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix, proofs: list | No
     record = proofs.append if proofs is not None else (lambda _: None)
     if S.shape != (n, m):
         raise ModelError(model.name, "null space S", f"shape {S.shape}, expected {(n, m)}")
+    if m != n - A.rows:  # q' = S eta must be every motion A q' = 0 allows, no fewer
+        raise ModelError(model.name, "null space S",
+                         f"{m} columns, but {n} coordinates less {A.rows} independent "
+                         f"constraint row(s) leave {n - A.rows} free rates; give S with "
+                         f"{n - A.rows} columns (and as many speeds) or declare the missing "
+                         "constraints")
     for e in S:
         poles = checks.state_poles(model, e)
         if poles:

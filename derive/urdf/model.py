@@ -351,8 +351,10 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
         if height is None:
             height = z0
         elif sp.simplify(height - z0) != 0:
-            problems.add(where, f"its centre is {float(jt.origin.p[2]):g} m above the base "
-                         f"frame and its radius {radius}: it would not touch the floor with "
+            z = sp.sympify(jt.origin.p[2])  # a symbol where symbolic= keeps the file's z
+            problems.add(where, f"its centre is {f'{float(z):g}' if z.is_number else z} m "
+                         f"above the base frame and its radius {radius}: it would not touch "
+                         "the floor with "
                          "the other wheels; fix its origin z or radius (symbolic radii: one "
                          "parameter for all, wheels={'left': 'r', 'right': 'r'})")
             continue

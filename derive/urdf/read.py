@@ -341,7 +341,7 @@ def read(path: Path | str, model: str, values: Values, text: str | None = None,
             Link(ln.name, line, None, sp.zeros(3, 1), sp.zeros(3, 3), False)
             if ln.name in dropped else _link(urdf, ln, line, values, problems, scale)
             if ln.name not in faulty else
-            Link(ln.name, line, sp.Integer(1), sp.zeros(3, 1), sp.eye(3), True))
+            Link(ln.name, line, sp.Integer(1), sp.zeros(3, 1), sp.eye(3), True, _radius(ln)))
     for jt in parsed.robot.joints:
         urdf.joints[jt.name] = _joint(urdf, jt, lines["joint", jt.name], values, problems)
     if any(name not in urdf.links for jt in urdf.joints.values()
@@ -391,6 +391,16 @@ def _rotation(T: np.ndarray) -> sp.Matrix:
     return sp.Matrix(3, 3, [exact_number(snap(v)) for v in np.asarray(T)[:3, :3].ravel()])
 
 
+def _radius(ln) -> float | None:
+    """The radius of a link's first <collision> (else <visual>) cylinder or sphere, if any
+    (a link with a bad number elsewhere keeps it: its wheel is not reported radius-less)."""
+    for item in (*ln.collisions, *ln.visuals):
+        shape = item.geometry.cylinder or item.geometry.sphere if item.geometry else None
+        if shape is not None:
+            return float(shape.radius)
+    return None
+
+
 def _link(urdf: Urdf, ln, line: int, values: Values, problems: Problems,
           scale: float) -> Link:
     """One link's inertial values; a problem is added to ``problems`` (and the link read as
@@ -399,12 +409,7 @@ def _link(urdf: Urdf, ln, line: int, values: Values, problems: Problems,
     where = values.owner = f"{urdf.path.name}:{line}: link '{ln.name}'"
     key = identifier(ln.name)
     geometry = bool(ln.visuals or ln.collisions)
-    radius = None
-    for item in (*ln.collisions, *ln.visuals):
-        shape = item.geometry.cylinder or item.geometry.sphere if item.geometry else None
-        if shape is not None:
-            radius = float(shape.radius)
-            break
+    radius = _radius(ln)
     zero3 = sp.zeros(3, 1)
     placeholder = Link(ln.name, line, sp.Integer(1), zero3, sp.eye(3), geometry, radius)
     inertial = ln.inertial
