@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0860c0d17f03cebf42172d8ddaea5a434a6a8a394b27ef9cb92098e49fee823c
+// inputs:   sha256:a5f29c81e188074750e615dec69ef79ac366c24a9c9ef539d1659371e90aee1b
 // content:  sha256:965b0c66806292111d2b5d712f94b5b929c69001275664ec1cf0fb199527b4e8
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

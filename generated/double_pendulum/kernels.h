@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0860c0d17f03cebf42172d8ddaea5a434a6a8a394b27ef9cb92098e49fee823c
+// inputs:   sha256:a5f29c81e188074750e615dec69ef79ac366c24a9c9ef539d1659371e90aee1b
 // content:  sha256:b086a567b71f3135bf07de99d1846f0d4099b69558d6918b3014a679fc745cfc
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d01dfad7ea2d95d3445bd7b64a67c8ea2812c81728e8f969af7a4a9a5f549119
+// inputs:   sha256:6c1f93801a291ffb0f1d364b09b5a6990ba5cd76fe03a343b1fbbf967b4cf2b7
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b64b7722856bd1f98bca78b556a36e4aa4f1268fbca3b708af7f4a7dadcd5c03
-# content:  sha256:858e87ed4880b04e4c566271b0254988a16180adc7c52d478bc5f1b98ce94f02
+# inputs:   sha256:fe7363d5a12137224095ce1ec0a49b74042241ff6f21d5ceb4825e5ee765d348
+# content:  sha256:8b9852b2d39862038bb5a5cebe9ce51c7a60462ef267f6bd0255bc4dd2961d22
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "92d580b0eaf98f118b73b8255be7fd1e7cc1eeab5c411690fac84406b5801333"
+MANIFEST_SHA256 = "7d6db58cab0ca5e4fac5beb82f0eba2b476c6bbfb23c7d4bbca94eaf00cf8fa3"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -195,3 +195,16 @@ def test_derive_repairs_a_hand_edited_package(tree):
                             "--model", "wmr"], cwd=ROOT, capture_output=True, text=True,
                            timeout=600)
     assert "wmr: unchanged, skipped" in again.stdout
+
+
+def test_a_deleted_kernels_py_is_named_not_an_unknown_model(tree):
+    """Issue 30 (cryptic): a package whose kernels.py was deleted by hand was "unknown model
+    'wmr'" while its folder and manifest were there; the line names the missing file and the
+    command that derives it again, exit 2, nothing written."""
+    (tree / "generated" / "wmr" / "kernels.py").unlink()
+    proc = run_on(tree)
+    assert proc.returncode == 2, proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error")]
+    assert lines == ["error: generated/wmr/kernels.py: missing: run `make derive` to "
+                     "regenerate generated/wmr"], proc.stderr
+    assert not (tree / "out").exists()
