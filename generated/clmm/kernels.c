@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:4ef30b522e07a61886fc0e25c43cb8d96450df6fba70690c46baa39d0c02592b
+// inputs:   sha256:013738f1b32b7b4f279ac989da3f3a52183d3e7ad020f3e91a13e4db134e7af6
 // content:  sha256:38917c1911d79777592b7644bcb78b132eb604a0d59898e3511731bb3772d745
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

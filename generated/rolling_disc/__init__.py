@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:fb3b4e44f1b0cbebe637c3e4f71f17c52e83b59da54163901c2eadcfade04983
-# content:  sha256:91fb1030a3c02794e9b30348f31fa542171ec3cf6206df7bdfda484eab906f71
+# inputs:   sha256:baad414d93f8bbfb16caedff2dca05577be28837f2a83700c00d1c749cafeabc
+# content:  sha256:570d89d56c1dd1b932e57c562705a57eefab67bae7212701d7860471c850c714
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "f0e6c59d87cef03530aa76dfa837e71a40f580af6dc1d8d2389978cb38b9cd85"
+MANIFEST_SHA256 = "31d5a01033cc5d13f29806bc36ce2de82efc50df551b2fda37573e008bf9597f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

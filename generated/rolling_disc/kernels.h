@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:fb3b4e44f1b0cbebe637c3e4f71f17c52e83b59da54163901c2eadcfade04983
+// inputs:   sha256:baad414d93f8bbfb16caedff2dca05577be28837f2a83700c00d1c749cafeabc
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:fb3b4e44f1b0cbebe637c3e4f71f17c52e83b59da54163901c2eadcfade04983
+# inputs:   sha256:baad414d93f8bbfb16caedff2dca05577be28837f2a83700c00d1c749cafeabc
 # content:  sha256:552b951d6d68cf8f0f5b2021158bcaf9d6fe339613db5e1f3a7824117027a2db
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f0f091f274f93ea65e2ea50c5fc844856d22cd8a8b49b03af2ca6a8f47cf50cf
+# inputs:   sha256:6eab376b724996f0f956366f614624fca4c1804fae8d3d03114a28a4a305c934
 # content:  sha256:b3d5ce362f8ec85b1e4d06cb40b87d48a915a64b82113b8c78dac728c42939fd
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 
