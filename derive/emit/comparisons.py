@@ -205,7 +205,7 @@ def computed(dv, k, kernels_text: str, store: Path | None = None) -> dict:
         return json.loads(path.read_text())
     except (OSError, ValueError):
         pass
-    out = {"kanes": _run_kanes(dv, k), "pinocchio": _run_pinocchio(dv, k)}
+    out = {"kanes": _guarded(_run_kanes, dv, k), "pinocchio": _guarded(_run_pinocchio, dv, k)}
     try:
         folder.mkdir(parents=True, exist_ok=True)
         for old in folder.glob(f"{mdl.name}-*.json"):
@@ -218,9 +218,21 @@ def computed(dv, k, kernels_text: str, store: Path | None = None) -> dict:
     return out
 
 
+def _guarded(run, dv, k) -> dict:
+    """``run(dv, k)``, or why it gave no residuals: a reference that cannot be built for this
+    robot (a singular assembly, an unsupported body) says so in the report; it never stops the
+    emission of kernels the engine has checked."""
+    try:
+        return run(dv, k)
+    except Exception as exc:  # noqa: BLE001 - any failure of the reference, named below
+        return {"skipped": "failed", "error": type(exc).__name__}
+
+
 def _run_kanes(dv, k) -> dict:
     if dv.model.name in KANE_SLOW:
         return {"skipped": "slow"}
+    if not (ROOT / "derive" / "models" / f"{dv.model.name}.py").is_file():
+        return {"skipped": "outside"}  # seconds to hours for a user's robot: not at emission
     if not KANES.is_file():
         return {"skipped": "absent"}
     return kanes(dv, k)

@@ -181,6 +181,12 @@ def comparisons(model, found: dict) -> list[dict]:
         out.append({"what": what, "result": "not run at emission (minutes for a six-joint "
                     "arm): \\texttt{tests/engine/test\\_kanes\\_crosscheck.py} compares "
                     "them, a slow test (\\texttt{make test-all})"})
+    elif kane.get("skipped") == "outside":
+        out.append({"what": what, "result": "not run at emission for a model outside the "
+                    "repository (seconds to hours with the robot's size)"})
+    elif kane.get("skipped") == "failed":
+        out.append({"what": what, "result": "not compared: the reference could not be "
+                    f"assembled for this robot ({kane['error']})"})
     elif kane.get("skipped"):
         out.append({"what": what, "result": "not run (bench/kanes.py is not beside this "
                     "copy of derive)"})
@@ -200,6 +206,9 @@ def comparisons(model, found: dict) -> list[dict]:
                     "this report was emitted"})
     elif pin.get("skipped") == "mimic":
         out.append({"what": what, "result": "not compared: the tree has mimic joints"})
+    elif pin.get("skipped") == "failed":
+        out.append({"what": what, "result": "not compared: the reference could not be "
+                    f"assembled for this robot ({pin['error']})"})
     else:
         out.append({"what": what, "result": _met(pin, cmp.PIN_TOL, cmp.PIN_STATES,
                                                  cmp.PIN_SEED, "parameters at their "

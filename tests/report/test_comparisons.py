@@ -96,8 +96,8 @@ def test_results_are_stored_once_per_kernels(tmp_path, monkeypatch):
 
     monkeypatch.setattr(comparisons, "kanes", refuse)
     assert comparisons.computed(dv, k, text, store=tmp_path) == first
-    with pytest.raises(AssertionError, match="computed again"):  # other kernels: new entry
-        comparisons.computed(dv, k, text + "\n", store=tmp_path)
+    again = comparisons.computed(dv, k, text + "\n", store=tmp_path)  # other kernels: anew
+    assert again["kanes"] == {"skipped": "failed", "error": "AssertionError"}
 
 
 @pytest.mark.parametrize("name, says", [
@@ -113,3 +113,23 @@ def test_report_states_each_comparison_and_the_tolerance_it_met(name, says):
     for s in says:
         assert s in text, (s, text)
     assert "DIFFER" not in text and "not installed" not in text
+
+
+def test_a_reference_that_cannot_be_assembled_is_reported_not_raised():
+    """A reference that fails on a robot (a singular assembly) is a line of the report; the
+    emission of kernels the engine has checked goes on."""
+    def singular(dv, k):
+        raise np.linalg.LinAlgError("Singular matrix")
+
+    found = comparisons._guarded(singular, None, None)
+    assert found == {"skipped": "failed", "error": "LinAlgError"}
+    dv = stored("double_pendulum")
+    rows = evidence.comparisons(dv.model, {"kanes": found, "pinocchio": found})
+    assert [r["result"] for r in rows] == [
+        "not compared: the reference could not be assembled for this robot (LinAlgError)"] * 2
+
+
+def test_a_model_outside_the_repository_is_not_given_to_kanes_method_at_emission():
+    model = types.SimpleNamespace(name="my_robot_elsewhere")
+    assert comparisons._run_kanes(types.SimpleNamespace(model=model), None) == \
+        {"skipped": "outside"}
