@@ -177,6 +177,11 @@ def build(urdf: Urdf, model: str, locked: dict[str, float], massless: tuple[str,
     dropped = {link for jt in urdf.joints.values() if jt.name in massless
                for link in _subtree(children, jt.child)}
     locked = dict(locked)
+    for name in locked:
+        jt = urdf.joints.get(name)
+        if jt is not None and jt.kind not in MOVING:  # a lock that would silently do nothing
+            problems.add(f"{urdf.path.name}: locked", f"'{name}' is a {jt.kind} joint: it has "
+                         "no coordinate to lock; remove it from locked")
     mimics = _mimics(urdf, locked, massless, dropped, problems)
 
     bodies: dict[str, list] = {}

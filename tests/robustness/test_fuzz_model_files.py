@@ -406,7 +406,7 @@ def pinocchio_model(u: Urdf, robot, dv):
         else 0.0
     pm = pin_reference.model(text, floor, height)
     locked = {j: v for j, v in u.options.get("locked", {}).items()
-              if pm.existJointName(j)}  # a fixed joint locked is what it was
+              if pm.existJointName(j)}  # one cut off by massless= is not in Pinocchio's
     if locked:
         q0 = pin.neutral(pm)
         for j, value in locked.items():
