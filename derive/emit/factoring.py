@@ -22,7 +22,7 @@ import re
 
 import sympy as sp
 
-__all__ = ["factored", "topological"]
+__all__ = ["factored", "factored_sums", "shared_ops", "topological"]
 
 ROUNDS = 4  # of factoring and CSE, while the operations decrease
 #: The budget: a kernel of more operations than this after its CSE gets one round. The first
@@ -141,6 +141,31 @@ def _factor(expr: sp.Expr, memo: dict) -> sp.Expr:
         expr.func(*args) if args != list(expr.args) else expr)
     memo[expr] = out
     return out
+
+
+def factored_sums(exprs: list) -> list[sp.Expr]:
+    """The expressions with every sum in them factored (:func:`_factor`, one memo), no CSE:
+    what :func:`shared_ops` weighs the forward dynamics' mass matrices by."""
+    memo: dict = {}
+    return [_factor(sp.sympify(e), memo) for e in exprs]
+
+
+def shared_ops(exprs: list) -> int:
+    """Operations of the expressions as straight-line code that computes every distinct
+    subexpression once (:func:`_ops`'s count over the expression graph): about what a CSE
+    of them takes, counted in one pass without running one (sp.cse of a kernel costs
+    seconds; its own pairing of sums' and products' arguments is what it finds beyond)."""
+    seen: set = set()
+    todo = [sp.sympify(e) for e in exprs]
+    n = 0
+    while todo:
+        e = todo.pop()
+        if e.is_Atom or e in seen:
+            continue
+        seen.add(e)
+        n += len(e.args) - 1 if e.is_Add or e.is_Mul else 1
+        todo.extend(e.args)
+    return n
 
 
 def _monomial(v: sp.Expr) -> bool:

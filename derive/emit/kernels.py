@@ -15,7 +15,7 @@ import sympy as sp
 
 from derive.derivation import Derivation
 from derive.emit import law
-from derive.emit.factoring import factored, topological
+from derive.emit.factoring import factored, factored_sums, shared_ops, topological
 from derive.errors import ModelError
 from derive.mechanics import composite_inertia, newton_euler
 from derive.mechanics.outputs import FamilyAnalysis
@@ -176,19 +176,22 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     evaluated body by body by the recursive Newton-Euler algorithm
     (derive/mechanics/newton_euler.py; O(n) against the Christoffel form's O(n^3) terms) and
     M' from the subtrees' composite inertias (derive/mechanics/composite_inertia.py), their
-    frames kept as definitions. Each is taken where the kernel then counts fewer operations
-    than with the derived expressions: V' + G' first (after CSE, with the derived M'), then M'
-    (after CSE and the factoring of sums, derive/emit/factoring.py, with that V' + G'). The
-    forward dynamics as printed: ur5 1550 -> 649 (the recursion; its derived M' factors
-    well), mobile_ur5 3520 -> 888 and spatial_mm 556 -> 391 (both); the double pendulum and
-    the rolling disc keep the derived forms (fewer operations)."""
+    frames kept as definitions. Each is taken where the kernel's code then counts fewer
+    operations, counted without a CSE (factoring.shared_ops: every distinct subexpression
+    once; render.py CSEs the winner alone): V' + G' first (with the derived M'), then M'
+    with its sums factored (derive/emit/factoring.py, with that V' + G'). The forward
+    dynamics as printed: ur5 1550 -> 634 (the recursion; its derived M' factors well),
+    mobile_ur5 3520 -> 876 and spatial_mm 556 -> 391 (both); the double pendulum and the
+    rolling disc keep the derived forms (fewer operations)."""
     derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
     # E' = I only when square (eye(2, 1) is the 2x1 [1, 0]: one input of two speeds)
     inputs = [] if dv.E_red == sp.eye(dv.E_red.shape[0]) else [dv.E_red]
 
     def ops(Mr: tuple, Vr: tuple, factor: bool = False) -> int:
-        # counted over the blocks in the order render.py CSEs them: the winner's CSE is reused
-        return _cse_ops([qdot, Mr[1], Vr[1], *inputs], (*Mr[0], *Vr[0]), factor)
+        # the kernel's blocks and definitions as render.py CSEs them
+        exprs = [*(v for _, v in (*Mr[0], *Vr[0])), *(e for blk in (qdot, Mr[1], Vr[1],
+                                                                    *inputs) for e in blk)]
+        return shared_ops(factored_sums(exprs) if factor else exprs)
 
     mdl = dv.model
     if mdl.tree_dynamics:  # the tree's CRBA and one RNEA pass with gravity, or the ABA
@@ -196,7 +199,7 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
         Mc = (needed(dv.definitions, dv.M_red), dv.M_red)
         Vc = (tuple(ne[0]), ne[1])
         aba = tree_dynamics.articulated(mdl, dv.S, dv.E_red * sp.Matrix(tau.symbols))
-        if aba is not None and _cse_ops([aba[1]], tuple(aba[0])) < (
+        if aba is not None and shared_ops([*(v for _, v in aba[0]), *aba[1]]) < (
                 ops(Mc, Vc) + solve_ops(len(mdl.eta))):
             return KernelSpec("forward_dynamics", "[q', eta'] = [S eta, eta'] by the "
                               "articulated-body algorithm (M' eta' = S^T E tau - V' - G')",
@@ -217,9 +220,9 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
         if composite is not None:
             mass.append((tuple(composite[0]), composite[1]))
         Vc = min(bias, key=lambda Vc: ops(mass[0], Vc))
-        # M' after factoring: the derived M''s expanded sums factor well (the UR5's 649
-        # against the composite inertias' 720); the winner's factoring reused
-        Mc = min(mass, key=lambda Mc: ops(Mc, Vc, factor=True))
+        # M' after factoring: the derived M''s expanded sums factor well (the UR5's 634
+        # against the composite inertias' 695)
+        Mc = min(mass, key=lambda Mc: ops(Mc, Vc, factor=True)) if len(mass) > 1 else mass[0]
     definitions, Mr, Vr = (*Mc[0], *Vc[0]), Mc[1], Vc[1]
     blocks = {"qdot": qdot, "Mr": Mr, "Vr": Vr}
     steps = [Step("sub", "rhs", ("tau", "Vr"))]
@@ -246,13 +249,11 @@ def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
     ``definitions`` (KernelSpec) CSE'd with them: the definitions join the replacements,
     each after every temporary and definition it reads and otherwise in the order of the
     replacements, then of the definitions (Kahn's topological order, smallest index first;
-    deterministic); those the entries do not read, directly or not, are left out. Memoized:
-    the forward dynamics' form is chosen by this count and render.py then CSEs the winner."""
+    deterministic); those the entries do not read, directly or not, are left out."""
     replacements, reduced = _cse(tuple(exprs), tuple(definitions))
     return list(replacements), list(reduced)
 
 
-@functools.lru_cache(maxsize=16)  # a model's kernels between the choice and its CSE
 def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
     symbols = sp.numbered_symbols("_tmp")
     if not definitions:
@@ -279,7 +280,8 @@ def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
 
 def cse_factored(exprs: list, definitions=()) -> tuple[list, list]:
     """:func:`cse_with_definitions` with the sums factored (derive/emit/factoring.py): what
-    render.py prints. Memoized like it (the forward dynamics' M' is chosen by this count)."""
+    render.py prints. Memoized: kernels of the same blocks (M and M' where S = 1) are CSE'd
+    once."""
     replacements, reduced = _cse_factored(tuple(exprs), tuple(definitions))
     return list(replacements), list(reduced)
 
@@ -288,15 +290,6 @@ def cse_factored(exprs: list, definitions=()) -> tuple[list, list]:
 def _cse_factored(exprs: tuple, definitions: tuple) -> tuple[tuple, tuple]:
     replacements, reduced = factored(*cse_with_definitions(list(exprs), definitions))
     return tuple(replacements), tuple(reduced)
-
-
-def _cse_ops(blocks: list[sp.Matrix], definitions=(), factor: bool = False) -> int:
-    """Operations of the blocks' entries (and definitions) after CSE (and the factoring of
-    its sums), as render.py counts a kernel."""
-    exprs = [e for blk in blocks for e in blk]
-    replacements, reduced = (cse_factored if factor else cse_with_definitions)(exprs,
-                                                                              definitions)
-    return int(sp.count_ops([v for _, v in replacements] + list(reduced)))
 
 
 def _observable_specs(dv: Derivation, q: Arg, eta: Arg, p: Arg) -> list[KernelSpec]:

@@ -183,11 +183,14 @@ def _solve_code(n: int, cols: int, printer, spd: bool = False,
     return _adjugate_code(n, cols, printer)
 
 
+@functools.cache
 def _adjugate_code(n: int, cols: int, printer) -> dict:
     """X = A^-1 B in closed form (adjugate over determinant), CSE'd over entry symbols.
 
     No pivoting is needed and the only failure is det A = 0, which the runtime monitors before
     solving. Its size grows like n! (an 8 x 8 adjugate takes minutes to CSE): small A only.
+    Printed once per size and printer (ddmm's 19 solves of 3 sizes were a tenth of its
+    emission); the templates only read it.
     """
     repl, det_expr, entries = _adjugate(n, cols)
     # the template binds _det = det, _inv = 1/_det after the temporaries; X = (adj B) _inv

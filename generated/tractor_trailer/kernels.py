@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:c01551c49cb8faf74b2237488d185ca6ae4149a769ebdeb69fee1ac4fd5a3ca9
+# inputs:   sha256:26ca3c6e0ffc8742582098ca0034131f4313ace6da219b9a8b9bc0c1efd2f2c5
 # content:  sha256:689cd184e9fdc1140a51f8851b9a15fb90e989c117a2bffd4d1364fb6ddb776d
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

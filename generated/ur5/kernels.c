@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:9ad1edbb897fabf539acdeb4bcf6f723926956402e76da870da8820020e4be55
+// inputs:   sha256:37341a664d5f04be0e056da695bf4824402d84a688807799ad6f7dfa645f575a
 // content:  sha256:30ecc1c3bc1b0715c27e14e0705c49bdbb05655ace373285eb054e94501c2fe4
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

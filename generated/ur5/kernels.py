@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:9ad1edbb897fabf539acdeb4bcf6f723926956402e76da870da8820020e4be55
+# inputs:   sha256:37341a664d5f04be0e056da695bf4824402d84a688807799ad6f7dfa645f575a
 # content:  sha256:b3d5ce362f8ec85b1e4d06cb40b87d48a915a64b82113b8c78dac728c42939fd
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:8bceaff0a20d8990a414047ca0312842f5914ed256082654ea483a173decc857
+// inputs:   sha256:2d5715839bace3a3a596114b05c3f57f0ecd1d731d93d672fca233484360e471
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:8bceaff0a20d8990a414047ca0312842f5914ed256082654ea483a173decc857
+# inputs:   sha256:2d5715839bace3a3a596114b05c3f57f0ecd1d731d93d672fca233484360e471
 # content:  sha256:1b14a946dea7869fe4df88f6228337c64ed4186604c245d9d9e3ecaf92d069c5
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
