@@ -125,6 +125,7 @@ def timed(key: str, keep: bool = False) -> dict[str, Any]:
     """Import, derivation and emission of ``key`` in-process and cold (CPU seconds, which
     the other processes on a shared machine do not inflate, and wall seconds)."""
     from derive.derivation import derive
+    from derive.emit.kernels import solve_ops
     from derive.emit.render import render_model
     from derive.mechanics import planar
 
@@ -140,13 +141,19 @@ def timed(key: str, keep: bool = False) -> dict[str, Any]:
     t3, c3 = time.perf_counter(), time.process_time()
     man = json.loads(files["manifest.json"])
     n_joints = len(robot.tree.joints)
+    fd = man["kernels"]["forward_dynamics"]
+    # the CRBA route's count leaves out its unrolled LDL^T solve of M' (a kernel step); the
+    # ABA solves as it goes: per joint they compare with the solve added
+    aba = "articulated-body" in fd["meaning"]
+    solve = 0 if aba else solve_ops(len(model.speeds))
     out = {"joints": n_joints, "n": len(model.coordinates), "m": len(model.speeds),
            "route": "tree" if model.tree_dynamics else "expressions",
            "definitions": len(dv.definitions),
            "import_cpu_s": c1 - c0, "derive_cpu_s": c2 - c1, "emit_cpu_s": c3 - c2,
            "total_cpu_s": c3 - c0, "total_wall_s": t3 - t0,
-           "fd_ops": man["kernels"]["forward_dynamics"]["ops"],
-           "fd_ops_per_joint": man["kernels"]["forward_dynamics"]["ops"] / n_joints,
+           "fd_route": "ABA" if aba else "CRBA + RNEA + LDL^T",
+           "fd_ops": fd["ops"], "fd_solve_ops": solve,
+           "fd_ops_per_joint": (fd["ops"] + solve) / n_joints,
            "cpu_s_per_joint": (c3 - c0) / n_joints}
     if keep:
         out["files"] = files
@@ -242,7 +249,7 @@ def targets(r: dict[str, Any]) -> list[dict[str, Any]]:
                     "measured": f"{c['total_cpu_s']:.1f} s CPU", "met": c["total_cpu_s"] <= 120})
     if len(chains) >= 2:
         lo, hi = chains[min(chains)], chains[max(chains)]
-        for what, key in (("CPU seconds", "cpu_s_per_joint"), ("fd operations",
+        for what, key in (("CPU seconds", "cpu_s_per_joint"), ("fd operations (solve in)",
                                                               "fd_ops_per_joint")):
             ratio = hi[key] / lo[key]
             out.append({"target": f"chains: {what} per joint roughly constant from "
@@ -271,14 +278,16 @@ def markdown(r: dict[str, Any]) -> list[str]:
              "In-process and cold; CPU seconds (wall seconds swing with the other processes "
              "on the machine).", "",
              "| robot | joints | n, m | dynamics | import | derive | emit | total (wall) | "
-             "fd ops | fd ops / joint | s / joint |", "|" + "---|" * 11]
+             "fd ops (+ solve) | fd route | fd ops / joint, solve included | s / joint |",
+             "|" + "---|" * 12]
     rows = [(f"chain{n}", c) for n, c in r.get("chains", {}).items()]
     rows += list(r.get("robots", {}).items())
     for key, x in rows:
         lines.append(f"| {key} | {x['joints']} | {x['n']}, {x['m']} | {x['route']} | "
                      f"{x['import_cpu_s']:.1f} | {x['derive_cpu_s']:.1f} | "
                      f"{x['emit_cpu_s']:.1f} | {x['total_cpu_s']:.1f} ({x['total_wall_s']:.1f})"
-                     f" | {x['fd_ops']} | {x['fd_ops_per_joint']:.0f} | "
+                     f" | {x['fd_ops']} (+ {x.get('fd_solve_ops', 0)}) | {x.get('fd_route', '-')}"
+                     f" | {x['fd_ops_per_joint']:.0f} | "
                      f"{x['cpu_s_per_joint']:.2f} |")
     tiago = r.get("robots", {}).get("tiago_no_hand", {})
     if tiago.get("c_available"):

@@ -66,6 +66,11 @@ class KernelSpec:
     #: straight-line values the blocks' entries may read, (symbol, value) in order, each
     #: value in the arguments and earlier symbols (the Newton-Euler recursion's frames)
     definitions: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
+    #: whether render.py factors the sums of its CSE (derive/emit/factoring.py): not for a
+    #: kernel of a tree's named recursion, whose short sums it shortens by under 1% (a
+    #: 10-joint chain's forward dynamics 3611 -> 3603, TIAGo's 2537 -> 2526) at two to four
+    #: times the CSE's time
+    factor: bool = True
     shape: tuple[int, ...] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -164,6 +169,7 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
             if not spec.definitions:
                 spec.definitions = needed(dv.definitions, [e for blk in spec.blocks.values()
                                                            for e in blk])
+            spec.factor = not spec.definitions
     return specs
 
 
@@ -249,11 +255,13 @@ def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
     ``definitions`` (KernelSpec) CSE'd with them: the definitions join the replacements,
     each after every temporary and definition it reads and otherwise in the order of the
     replacements, then of the definitions (Kahn's topological order, smallest index first;
-    deterministic); those the entries do not read, directly or not, are left out."""
+    deterministic); those the entries do not read, directly or not, are left out. Memoized:
+    kernels of the same blocks (M and M' where S = 1) are CSE'd once."""
     replacements, reduced = _cse(tuple(exprs), tuple(definitions))
     return list(replacements), list(reduced)
 
 
+@functools.lru_cache(maxsize=16)
 def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
     symbols = sp.numbered_symbols("_tmp")
     if not definitions:
@@ -280,8 +288,7 @@ def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
 
 def cse_factored(exprs: list, definitions=()) -> tuple[list, list]:
     """:func:`cse_with_definitions` with the sums factored (derive/emit/factoring.py): what
-    render.py prints. Memoized: kernels of the same blocks (M and M' where S = 1) are CSE'd
-    once."""
+    render.py prints (KernelSpec.factor). Memoized like it."""
     replacements, reduced = _cse_factored(tuple(exprs), tuple(definitions))
     return list(replacements), list(reduced)
 

@@ -18,7 +18,14 @@ import sympy as sp
 
 from derive.derivation import CACHE, ROOT, Derivation, tool_versions
 from derive.emit import evidence, latex, law, paper
-from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_specs
+from derive.emit.kernels import (
+    OPS,
+    KernelSpec,
+    cse_factored,
+    cse_with_definitions,
+    dims,
+    kernel_specs,
+)
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
@@ -105,10 +112,12 @@ class KernelCode:
 
 def cse_kernel(spec: KernelSpec, dv: Derivation):
     """Abbreviations used, unpacking, CSE replacements and reduced block entries (per kernel,
-    shared by every language's printer), their sums factored (derive/emit/factoring.py)."""
+    shared by every language's printer), their sums factored (derive/emit/factoring.py) where
+    ``spec.factor``."""
     mdl = dv.model
     exprs = [e for blk in spec.blocks.values() for e in blk]
-    replacements, reduced = cse_factored(exprs, spec.definitions)
+    replacements, reduced = (cse_factored if spec.factor else cse_with_definitions)(
+        exprs, spec.definitions)
     # what the code reads (a definition left out for want of readers reads nothing)
     reads = [v for _, v in replacements] + list(reduced)
     used = set().union(*(sp.sympify(e).free_symbols for e in reads)) if reads else set()

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0dcfaf11de66c1350b8a7960436b841bdadec66338eeda000455fe3c44b06fe4
+// inputs:   sha256:d89f582d2df1112d3549c127795f670491e09f526f34e6394305d472c84b28ef
 // content:  sha256:38917c1911d79777592b7644bcb78b132eb604a0d59898e3511731bb3772d745
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

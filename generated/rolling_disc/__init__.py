@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d063c2cd0f0e3107008827de152b1d3bb82864e8ca43187ba28ec7df87d574f0
-# content:  sha256:e4d1c1fadd724b9bf58fb059590b0fd7074ceb912666ac34cea1553c98a0c0df
+# inputs:   sha256:d6c8b361244e2bac6078d5aec49fed4b07715f7b2db307646dade46add2ba058
+# content:  sha256:48202cb564ca52bc3435e6ea209046fcf238e2bf8f273f376801d04d8901ea43
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "c40192a918a9fe1b80316abf0bcdc48e5b277e29aba7e6fc283eb0b6ac72e116"
+MANIFEST_SHA256 = "19ad68e9025f16fa866bfe8c34e0c24b6ccaefe089b02225f049cee051e7e58a"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

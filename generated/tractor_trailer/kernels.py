@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:26ca3c6e0ffc8742582098ca0034131f4313ace6da219b9a8b9bc0c1efd2f2c5
+# inputs:   sha256:bb0140950add91ff7fa80840516b6a00e6f0435c5a864a364834cabe1ba7eb52
 # content:  sha256:689cd184e9fdc1140a51f8851b9a15fb90e989c117a2bffd4d1364fb6ddb776d
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

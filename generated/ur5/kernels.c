@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:37341a664d5f04be0e056da695bf4824402d84a688807799ad6f7dfa645f575a
+// inputs:   sha256:2dfe775e19e4e028255fb5fa8ec1aa86eb1943a4222ef6a7dfab3b696b04eabe
 // content:  sha256:30ecc1c3bc1b0715c27e14e0705c49bdbb05655ace373285eb054e94501c2fe4
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

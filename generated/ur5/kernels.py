@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:37341a664d5f04be0e056da695bf4824402d84a688807799ad6f7dfa645f575a
+# inputs:   sha256:2dfe775e19e4e028255fb5fa8ec1aa86eb1943a4222ef6a7dfab3b696b04eabe
 # content:  sha256:b3d5ce362f8ec85b1e4d06cb40b87d48a915a64b82113b8c78dac728c42939fd
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

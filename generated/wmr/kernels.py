@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2d5715839bace3a3a596114b05c3f57f0ecd1d731d93d672fca233484360e471
+# inputs:   sha256:571464e9357a2425d4034e4145bd81c23e479b5aa05a64cc0727f41330d04f3b
 # content:  sha256:1b14a946dea7869fe4df88f6228337c64ed4186604c245d9d9e3ecaf92d069c5
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

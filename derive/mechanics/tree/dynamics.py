@@ -228,13 +228,25 @@ class Recursion:
             return (sp.Matrix([*ln.e, 0, 0, 0]) if ln.kind != "prismatic"
                     else sp.Matrix([0, 0, 0, *ln.e]))
 
-        def X(ln: Link) -> sp.Matrix:  # parent motion -> child motion, 6 x 6
-            Rt = ln.R.T
-            out = sp.zeros(6, 6)
-            out[:3, :3] = Rt
-            out[3:, 3:] = Rt
-            out[3:, :3] = -Rt * _skew(ln.d)
-            return out
+        def to_child(ln: Link, m: sp.Matrix) -> sp.Matrix:  # X m: parent motion -> child
+            w, v = m[:3, 0], m[3:, 0]
+            return sp.Matrix([*(ln.R.T * w), *(ln.R.T * (v + w.cross(ln.d)))])
+
+        def to_parent(ln: Link, f: sp.Matrix) -> sp.Matrix:  # X^T f: child force -> parent
+            fp = named(ln.R * f[3:, 0])
+            return sp.Matrix([*(ln.R * f[:3, 0] + ln.d.cross(fp)), *fp])
+
+        def inertia_to_parent(ln: Link, Ia: sp.Matrix) -> sp.Matrix:  # X^T Ia X
+            # rotated blockwise (A' = R A R^T, B' = R B R^T, C' = R C R^T), then shifted by
+            # D = [d]x: [[A' + P + P^T - D C' D, B' + D C'], [., C']], P = D B'^T
+            A, B, C = (named.symmetric(ln.R * Ia[:3, :3] * ln.R.T),
+                       named(ln.R * Ia[:3, 3:] * ln.R.T),
+                       named.symmetric(ln.R * Ia[3:, 3:] * ln.R.T))
+            D = _skew(ln.d)
+            DC, P = named(D * C), named(D * B.T)
+            top = named(B + DC)
+            corner = A + P + P.T - DC * D
+            return sp.Matrix(sp.BlockMatrix([[corner, top], [top.T, C]]))
 
         def cross(m: sp.Matrix, k: sp.Matrix) -> sp.Matrix:  # motion x motion
             w, v, w2, v2 = m[:3, 0], m[3:, 0], k[:3, 0], k[3:, 0]
@@ -255,13 +267,13 @@ class Recursion:
             K = _skew(h)
             inertia[name] = sp.Matrix(sp.BlockMatrix([[I_o, K], [-K, m * sp.eye(3)]]))
         v = {self.tree.root: zero6}
-        c, IA, pA, Xs, Ss = {}, {}, {}, {}, {}
+        c, IA, pA, Ss = {}, {}, {}, {}
         for name in inertia:
             IA[name], pA[name] = inertia[name], zero6
         for ln in self.links:
-            Xs[ln.child], Ss[ln.child] = X(ln), motion(ln)
+            Ss[ln.child] = motion(ln)
             vJ = Ss[ln.child] * qd[ln.dof] if ln.dof is not None else zero6
-            vi = named(Xs[ln.child] * v[ln.parent] + vJ)
+            vi = named(to_child(ln, v[ln.parent]) + vJ)
             v[ln.child] = vi
             c[ln.child] = named(cross(vi, vJ))
             pA[ln.child] = named(cross_force(vi, inertia[ln.child] * vi))
@@ -273,21 +285,22 @@ class Recursion:
                 U[i] = named(IA[i] * Ss[i])
                 D[i] = named(sp.Matrix([Ss[i].dot(U[i])]))[0]
                 u[i] = named(sp.Matrix([Q[ln.dof] - Ss[i].dot(pA[i])]))[0]
-                Ia = IA[i] - U[i] * U[i].T / D[i]
-                pa = pA[i] + Ia * c[i] + U[i] * (u[i] / D[i])
+                W = named(U[i] / D[i])  # U / D: one division, then products
+                Ia = IA[i] - U[i] * W.T
+                pa = pA[i] + Ia * c[i] + W * u[i]
             else:
                 Ia, pa = IA[i], pA[i] + IA[i] * c[i]
             if ln.parent == self.tree.root:
                 continue
             Ia, pa = named.symmetric(Ia), named(pa)
-            IA[ln.parent] = IA[ln.parent] + Xs[i].T * Ia * Xs[i]
-            pA[ln.parent] = pA[ln.parent] + Xs[i].T * pa
+            IA[ln.parent] = IA[ln.parent] + inertia_to_parent(ln, Ia)
+            pA[ln.parent] = pA[ln.parent] + to_parent(ln, pa)
         g = self.gravity if self.gravity is not None else ZERO
         a = {self.tree.root: sp.Matrix([0, 0, 0, *(-g)])}
         qdd = [sp.S.Zero] * self.size
         for ln in self.links:
             i = ln.child
-            ai = named(Xs[i] * a[ln.parent] + c[i])
+            ai = named(to_child(ln, a[ln.parent]) + c[i])
             if ln.dof is not None:
                 qdd[ln.dof] = named(sp.Matrix([(u[i] - U[i].dot(ai)) / D[i]]))[0]
                 ai = ai + Ss[i] * qdd[ln.dof]
