@@ -25,6 +25,10 @@ from derive.mechanics.tree.named import needed, resolve
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
+#: A tree kernel with an entry of more terms than this is factored all the same: the kinetic
+#: energy's quadratic form (m (m + 1) / 2 terms, 820 for a 40-joint chain) takes its Horner
+#: form, and the printers' syntax trees of an unfactored sum that long nest too deep
+LONG_SUM = 32
 
 
 @dataclass(frozen=True)
@@ -67,9 +71,9 @@ class KernelSpec:
     #: value in the arguments and earlier symbols (the Newton-Euler recursion's frames)
     definitions: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
     #: whether render.py factors the sums of its CSE (derive/emit/factoring.py): not for a
-    #: kernel of a tree's named recursion, whose short sums it shortens by under 1% (a
-    #: 10-joint chain's forward dynamics 3611 -> 3603, TIAGo's 2537 -> 2526) at two to four
-    #: times the CSE's time
+    #: kernel of a tree's named recursion whose entries are short sums (at most
+    #: :data:`LONG_SUM` terms), which it shortens by under 1% (a 10-joint chain's forward
+    #: dynamics 3611 -> 3603, TIAGo's 2537 -> 2526) at two to four times the CSE's time
     factor: bool = True
     shape: tuple[int, ...] = field(init=False)
 
@@ -169,7 +173,9 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
             if not spec.definitions:
                 spec.definitions = needed(dv.definitions, [e for blk in spec.blocks.values()
                                                            for e in blk])
-            spec.factor = not spec.definitions
+            spec.factor = not spec.definitions or max(
+                (len(sp.Add.make_args(e)) for blk in spec.blocks.values() for e in blk),
+                default=0) > LONG_SUM
     return specs
 
 

@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:d89f582d2df1112d3549c127795f670491e09f526f34e6394305d472c84b28ef
+// inputs:   sha256:ca4a412af7c764901e54a961aea1ce5143d0ec65ee8e87fd99127f539ece76b3
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d89f582d2df1112d3549c127795f670491e09f526f34e6394305d472c84b28ef
+# inputs:   sha256:ca4a412af7c764901e54a961aea1ce5143d0ec65ee8e87fd99127f539ece76b3
 # content:  sha256:b7607e253615c82cb006593fad5b45b58529120641fbf9a6869ac2f939136499
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

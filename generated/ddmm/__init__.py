@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e6ed258d55cb8eb13299489be3f3bded454db0b7e7bd0754aa54f9dea0aa5105
-# content:  sha256:40d7d20a8a506df120196ca4d6b25451e9802e95e4371609da07a54474f63bf4
+# inputs:   sha256:d828ed8a62ee6958b465ebc6dc595df0c449bbc53d30a5acc2097d3fe943c93f
+# content:  sha256:4e47af5c598ec0b324c1a26120041319a0fa02315ee264e3bad1c5c0d15b0912
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "f61347c01052224218b930749e1cc9ad75527b6905e3d56a8fdc24686cf8292f"
+MANIFEST_SHA256 = "c759654ddaf4d57e1009bf0806efddec3fe83f36276478a1743c4cfabe268adb"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:e6ed258d55cb8eb13299489be3f3bded454db0b7e7bd0754aa54f9dea0aa5105
+// inputs:   sha256:d828ed8a62ee6958b465ebc6dc595df0c449bbc53d30a5acc2097d3fe943c93f
 // content:  sha256:a6034b32a95eadff11c5e6595b45b95053e4e7d82d32d36667e77aeadd475304
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e6ed258d55cb8eb13299489be3f3bded454db0b7e7bd0754aa54f9dea0aa5105
+# inputs:   sha256:d828ed8a62ee6958b465ebc6dc595df0c449bbc53d30a5acc2097d3fe943c93f
 # content:  sha256:1c068a067d16a214d9d06189038fabed4f824cbe753230358f620b0ee8aee05e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

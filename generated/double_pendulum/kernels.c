@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0a7c4495df8643069695cab7de6f9e7fbe8182345542a9620b195b1e2ec5bc2d
+// inputs:   sha256:e5fd4655afdf0b3f30a7789e81f86bad1c2f46c4b47d52648474a0ebcb5f2500
 // content:  sha256:965b0c66806292111d2b5d712f94b5b929c69001275664ec1cf0fb199527b4e8
 /* Double pendulum (example-robot-data URDF): C99 kernels.
  *

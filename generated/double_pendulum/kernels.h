@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0a7c4495df8643069695cab7de6f9e7fbe8182345542a9620b195b1e2ec5bc2d
+// inputs:   sha256:e5fd4655afdf0b3f30a7789e81f86bad1c2f46c4b47d52648474a0ebcb5f2500
 // content:  sha256:b086a567b71f3135bf07de99d1846f0d4099b69558d6918b3014a679fc745cfc
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

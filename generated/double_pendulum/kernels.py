@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0a7c4495df8643069695cab7de6f9e7fbe8182345542a9620b195b1e2ec5bc2d
+# inputs:   sha256:e5fd4655afdf0b3f30a7789e81f86bad1c2f46c4b47d52648474a0ebcb5f2500
 # content:  sha256:a4f46f2cc0ac93cbf5d75d6cb9b1df154ef36c16d7cd95fdf09f3994ad985c6a
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

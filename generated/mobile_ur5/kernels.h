@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c0eb4bc40aca7c8688bed0270a2e4ee2d50bc852e61cd54b79ebdd722592857e
+// inputs:   sha256:7a916d08ad9ec4e13c50178d818ee014e0958be0070a5309458e6acdcb49411c
 // content:  sha256:fdc488fc6b53d8f5feb273dfb71caf50ed1e4624925e4c8670c7f8db6f8daf56
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels (declarations).
  *

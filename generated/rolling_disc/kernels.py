@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:d6c8b361244e2bac6078d5aec49fed4b07715f7b2db307646dade46add2ba058
+# inputs:   sha256:d36602323c92ab347adfbfe0cda66f4a73003307fa2de8a90b3209595a1488e1
 # content:  sha256:552b951d6d68cf8f0f5b2021158bcaf9d6fe339613db5e1f3a7824117027a2db
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ada5ba7dc99e894c407abfa2f78d9cb2a83744301b1c540593adaf444d620996
+# inputs:   sha256:417a3472bedf7a763d969e0d50b4cfae8fa6d03e3a0a73f6d537ae64fb5de8e4
 # content:  sha256:7d89db1b88351926c4e3831c63c4f49dc1954cfebf018f00ed81671bc6757c5c
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

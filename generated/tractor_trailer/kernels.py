@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:bb0140950add91ff7fa80840516b6a00e6f0435c5a864a364834cabe1ba7eb52
+# inputs:   sha256:c8aa428cd09b3c0d5fc23866262c3b39bf19feabb01d7b3e7a7fccd8021a133e
 # content:  sha256:689cd184e9fdc1140a51f8851b9a15fb90e989c117a2bffd4d1364fb6ddb776d
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:2dfe775e19e4e028255fb5fa8ec1aa86eb1943a4222ef6a7dfab3b696b04eabe
+// inputs:   sha256:15552ac03d6e002d91845a92f7e30dc12519301ac69a68ef0b2973e46615a67e
 // content:  sha256:30ecc1c3bc1b0715c27e14e0705c49bdbb05655ace373285eb054e94501c2fe4
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:571464e9357a2425d4034e4145bd81c23e479b5aa05a64cc0727f41330d04f3b
+// inputs:   sha256:9eaf934030be5beb632c8015c32daf13677eccd7f580b59d1aec7e742ab7328e
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *
