@@ -18,7 +18,14 @@ import sympy as sp
 
 from derive.derivation import CACHE, ROOT, Derivation, tool_versions
 from derive.emit import latex, law, paper
-from derive.emit.kernels import OPS, KernelSpec, cse_factored, dims, kernel_specs
+from derive.emit.kernels import (
+    OPS,
+    KernelSpec,
+    cse_factored,
+    cse_with_definitions,
+    dims,
+    kernel_specs,
+)
 from derive.emit.printers import c_code, math_code, numpy_code
 from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
@@ -105,10 +112,12 @@ class KernelCode:
 
 def cse_kernel(spec: KernelSpec, dv: Derivation):
     """Abbreviations used, unpacking, CSE replacements and reduced block entries (per kernel,
-    shared by every language's printer), their sums factored (derive/emit/factoring.py)."""
+    shared by every language's printer), their sums factored (derive/emit/factoring.py) where
+    ``spec.factor``."""
     mdl = dv.model
     exprs = [e for blk in spec.blocks.values() for e in blk]
-    replacements, reduced = cse_factored(exprs, spec.definitions)
+    replacements, reduced = (cse_factored if spec.factor else cse_with_definitions)(
+        exprs, spec.definitions)
     # what the code reads (a definition left out for want of readers reads nothing)
     reads = [v for _, v in replacements] + list(reduced)
     used = set().union(*(sp.sympify(e).free_symbols for e in reads)) if reads else set()
@@ -183,11 +192,14 @@ def _solve_code(n: int, cols: int, printer, spd: bool = False,
     return _adjugate_code(n, cols, printer)
 
 
+@functools.cache
 def _adjugate_code(n: int, cols: int, printer) -> dict:
     """X = A^-1 B in closed form (adjugate over determinant), CSE'd over entry symbols.
 
     No pivoting is needed and the only failure is det A = 0, which the runtime monitors before
     solving. Its size grows like n! (an 8 x 8 adjugate takes minutes to CSE): small A only.
+    Printed once per size and printer (ddmm's 19 solves of 3 sizes were a tenth of its
+    emission); the templates only read it.
     """
     repl, det_expr, entries = _adjugate(n, cols)
     # the template binds _det = det, _inv = 1/_det after the temporaries; X = (adj B) _inv
