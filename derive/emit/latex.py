@@ -786,6 +786,15 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
     sums = rp.sums
     dropped = 0
     printed: dict = {}  # entry -> (its pieces or None, terms dropped): equal entries once
+    named = dict(dv.definitions)  # a tree model's entries are names of its recursion's values
+
+    def inline(e):
+        """The entry with the recursion's named values put in (None: beyond ROBOT_NODES[0])."""
+        while inner := e.free_symbols & named.keys():
+            e = e.xreplace({s: named[s] for s in inner})
+            if robot.size(e) > ROBOT_NODES[0]:
+                return None
+        return e
 
     def form(e):
         """The entry's display pieces in the angle sums (None: too long), terms dropped."""
@@ -810,7 +819,8 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
                     zeros += 1
                     continue
                 lhs = entry(sym, index(X, i, j))
-                if robot.size(e) > ROBOT_NODES[0]:  # not worth rewriting: values only
+                e = inline(e) if named else e
+                if e is None or robot.size(e) > ROBOT_NODES[0]:  # values only
                     long.append(f"${lhs}$")
                     continue
                 body, n = form(e)
@@ -833,7 +843,8 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
             "sum_example": _sum_example(sums.chains, rp.tex),
             "values": [{"name": v["name"],
                         "q": ", ".join(robot.number(x) for x in v["q"]),
-                        "M": texmath.bmatrix([[robot.number(x) for x in r] for r in v["M"]]),
+                        "M": texmath.column_blocks("M'", [[robot.number(x) for x in r]
+                                                          for r in v["M"]]),
                         "G": None if v["G"] is None else
                         texmath.bmatrix([[robot.number(x)] for x in v["G"]]),
                         "V": texmath.bmatrix([[robot.number(x)] for x in v["V"]])}

@@ -220,7 +220,7 @@ _LEADING_NUMBER = re.compile(r"^-?\s*(\d+(?:\.\d+)?)\s*\\?,?\s*[A-Za-z\\]")
 
 #: Page budgets (issue 31): the paper models no longer than before it, the UR5 six pages,
 #: the UR5 on wheels ten; an imported robot not listed (a TIAGo-class one) IMPORTED_PAGES.
-PAGES = {"wmr": 13, "ddmm": 10, "clmm": 7, "tractor_trailer": 5, "spatial_mm": 16,
+PAGES = {"wmr": 13, "ddmm": 10, "clmm": 7, "tractor_trailer": 5, "spatial_mm": 14,
          "rolling_disc": 5, "double_pendulum": 4, "ur5": 6, "mobile_ur5": 10}
 IMPORTED_PAGES = 14
 

@@ -9,6 +9,8 @@ on one line goes on more lines.
 
 from __future__ import annotations
 
+import math
+
 import re
 
 import sympy as sp
@@ -375,6 +377,23 @@ def symbol_tex(name: str) -> str:
             return rf"\mathrm{{{head}}}" + (f"_{{{digits}}}" if digits else "")
         return f"{head[0]}_{{{head[1:]}{digits}}}"
     return sp.latex(sp.Symbol(name))
+
+
+#: A numeric matrix wider than this many columns is printed in column blocks (TIAGo's ten
+#: six-digit columns ran 200 pt past the page).
+WIDE = 8
+
+
+def column_blocks(name: str, cells: list[list[str]]) -> list[str]:
+    """``name = [cells]`` as one display, or, wider than :data:`WIDE` columns, as equal
+    column blocks of at most six, one display each: ``M'_{\bullet, 1..5} = [...]``."""
+    n = len(cells[0]) if cells else 0
+    if n <= WIDE:
+        return [f"{name} = {bmatrix(cells)}"]
+    parts = math.ceil(n / 6)
+    width = math.ceil(n / parts)
+    return [rf"{name}_{{\bullet,\,{a + 1}\ldots {min(a + width, n)}}} = "
+            + bmatrix([r[a:a + width] for r in cells]) for a in range(0, n, width)]
 
 
 def bmatrix(cells: list[list[str]]) -> str:

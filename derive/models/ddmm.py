@@ -171,7 +171,8 @@ PAPER = (
                    r"$\ddot x = \ddot x^*$"),
     PaperStatement("001", "27b", "damping_ratio:12,36", sp.Integer(1), relation="reading",
                    display=r"\zeta = \frac{k_v}{2\sqrt{k_p}} = 1", note=
-                   r"(27) again, for its gains $K_v = \operatorname{diag}(12)$, $K_p = \operatorname{diag}(36)$: "
+                   r"(27) again, for its gains $K_v = \operatorname{diag}(12)$, "
+                   r"$K_p = \operatorname{diag}(36)$: "
                    r"damping ratio $k_v/(2\sqrt{k_p}) = 1$ (critical), a double pole at $-6$ "
                    "and a 2% settling time of 0.97 s, the paper's 1 s; the paper prints the "
                    "gains, not the ratio: compared is our reading"),

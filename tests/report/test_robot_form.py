@@ -98,3 +98,19 @@ def test_tiny_terms_are_dropped_below_their_entry():
     kept, n = robot.drop_tiny(e)
     assert n == 1 and kept == sp.Rational(1, 3) * sp.cos(x) + 2
     assert robot.drop_tiny(sp.cos(x) + sp.Rational(1, 10**8) * sp.sin(x))[1] == 0
+
+
+def test_a_wide_numeric_matrix_is_printed_in_column_blocks_that_make_it_up():
+    """A TIAGo-class M' (10 speeds) in two blocks of five columns, each its own display;
+    the blocks side by side are the matrix. Eight columns (mobile_ur5) stay one display."""
+    from derive.emit import texmath
+
+    cells = [[f"{i}.{j}" for j in range(10)] for i in range(10)]
+    parts = texmath.column_blocks("M'", cells)
+    assert [p.split(" = ")[0] for p in parts] == [r"M'_{\bullet,\,1\ldots 5}",
+                                                  r"M'_{\bullet,\,6\ldots 10}"]
+    rows = [[r.split(" & ") for r in p.split(r"\begin{bmatrix} ")[1].split(r" \end")[0]
+             .split(r" \\ ")] for p in parts]
+    assert [a + b for a, b in zip(*rows, strict=True)] == cells
+    eight = [r[:8] for r in cells[:8]]
+    assert texmath.column_blocks("M'", eight) == ["M' = " + texmath.bmatrix(eight)]
