@@ -19,14 +19,14 @@ $(STAMP): pyproject.toml
 	touch $@
 
 ## derive: regenerate generated/ for models whose inputs changed or whose files were edited by
-## hand (content hashes, runtime/integrity.py; MODELS=DIR: also the model files of a folder
-## outside the repo, into generated/ as well), then build their C kernels (runtime/cbuild.py;
+## hand (content hashes, runtime/package/integrity.py; MODELS=DIR: also the model files of a folder
+## outside the repo, into generated/ as well), then build their C kernels (runtime/package/cbuild.py;
 ## skipped when up to date; fails with the compiler's first error when a build fails, NumPy
 ## fallback with a notice when there is no compiler)
 derive: $(STAMP)
 	$(BIN)/python -m derive
 	$(if $(MODELS),$(BIN)/python -m derive --models $(MODELS))
-	$(BIN)/python -m runtime.cbuild
+	$(BIN)/python -m runtime.package.cbuild
 
 ## check-generated: regenerate into a scratch folder, fail on any difference
 check-generated: $(STAMP)

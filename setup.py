@@ -1,8 +1,9 @@
-"""Install hook: build the generated C kernels (runtime/cbuild.py) when a compiler is present.
+"""Install hook: build the generated C kernels (runtime/package/cbuild.py) when a compiler is
+present.
 
 Everything else about the package is in pyproject.toml. The C build is optional: without a
 compiler (or when it fails) the install still succeeds, says so, and the runtime uses the
-NumPy kernels (runtime/cbackend.py explains why, once, when it falls back).
+NumPy kernels (runtime/package/cbackend.py explains why, once, when it falls back).
 
 * ``pip install -e .`` (editable): the extensions go next to the sources,
   ``generated/<model>/_ckernels.<EXT_SUFFIX>``, exactly where ``make derive`` puts them.
@@ -37,11 +38,11 @@ class build_ckernels(Command):  # noqa: N801 - setuptools command naming
         self.set_undefined_options("build", ("build_lib", "build_lib"))
 
     def run(self) -> None:
-        # on the path for the whole build: cbuild's spawned processes import runtime.cbuild
+        # on the path for the whole build: cbuild's spawned processes import runtime.package.cbuild
         # with this process's sys.path
         sys.path.insert(0, str(HERE))
         try:
-            from runtime import cbuild
+            from runtime.package import cbuild
 
             inplace = self.editable_mode or self.inplace
             target = None if inplace else Path(self.build_lib or "build/lib")

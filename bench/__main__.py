@@ -132,7 +132,7 @@ def derivation_times(models: list[str], tmp: Path) -> dict[str, Any]:
             lambda m=m: subprocess.run([sys.executable, "-m", "derive", "--out", str(out),
                                         "--model", m], cwd=ROOT, env=env,
                                        capture_output=True), repeat=3)
-    from runtime import cbuild
+    from runtime.package import cbuild
 
     for m in models:
         t0 = time.perf_counter()
@@ -141,7 +141,7 @@ def derivation_times(models: list[str], tmp: Path) -> dict[str, Any]:
         res["models"][m]["c_build"] = what
     res["c_build_cold_total_s"] = sum(res["models"][m]["c_build_cold_s"] for m in models)
     res["c_build_cached_total_s"] = best_of(lambda: subprocess.run(
-        [sys.executable, "-m", "runtime.cbuild", "--root", str(out)], cwd=ROOT, env=env,
+        [sys.executable, "-m", "runtime.package.cbuild", "--root", str(out)], cwd=ROOT, env=env,
         capture_output=True), repeat=3)
     res["make_derive_cold_s"] = res["cold_total_s"] + res["c_build_cold_total_s"]
     res["make_derive_cached_s"] = res["cached_total_s"] + res["c_build_cached_total_s"]
@@ -206,7 +206,7 @@ def derive_cpu(model: str) -> dict[str, float]:
 def kernel_times(model: str, dv: Any, n_batch: int) -> dict[str, Any]:
     """Every implementation of the forward dynamics of one model: per call, per state."""
     from bench import peers
-    from runtime import cbackend
+    from runtime.package import cbackend
 
     N = importlib.import_module(f"generated.{model}.kernels")
     pr = peers.problem(dv)
@@ -302,9 +302,9 @@ def kernel_times(model: str, dv: Any, n_batch: int) -> dict[str, Any]:
 def scenario_times(dvs: dict[str, Any], tmp: Path, lambdify_all: bool) -> dict[str, Any]:
     """Wall time of every scenario per backend, through runtime.sim.run_scenario."""
     from bench import lambdify_kernels
-    from runtime import kernels as kernel_loader
     from runtime import sim
     from runtime.config import load_scenario
+    from runtime.package import kernels as kernel_loader
 
     original = kernel_loader.load
     lam: dict[str, Any] = {}
@@ -362,9 +362,10 @@ def scenario_times(dvs: dict[str, Any], tmp: Path, lambdify_all: bool) -> dict[s
 def compiled_loop() -> dict[str, Any]:
     """The runtime's batch path-following simulation of one member (fig5.toml, 20 s at
     1 kHz) on the C kernels: the closed loop as the sweep runs it."""
-    from runtime import batch, cbackend
+    from runtime import batch
     from runtime.config import load_scenario
     from runtime.experiments import path_following
+    from runtime.package import cbackend
 
     if not cbackend.available("wmr")[0]:
         return {"available": False, "reason": cbackend.available("wmr")[1]}
@@ -648,7 +649,7 @@ def _closed_loop_only(out: Path) -> int:
 def _numpy_kernels_only(models: list[str] | None, n_batch: int, out: Path) -> int:
     """``python -m bench --numpy-kernels``: issue 20 item 5's rows, nothing else."""
     from runtime.estimate import load_ratio
-    from runtime.kernels import known_models
+    from runtime.package.kernels import known_models
 
     models = models or list(known_models())  # mobile_ur5's lambdify(cse=True): about 10 s
     print(f"NumPy kernels vs lambdify(cse=True), {n_batch} states per batch ...", flush=True)
@@ -705,7 +706,7 @@ def main(argv: list[str] | None = None) -> int:
     models = args.models or [m for m in NAMES if (ROOT / "generated" / m / "kernels.py").is_file()
                              and m != urdf.MODEL]
     res: dict[str, Any] = {"environment": environment(), "n_batch": args.n, "models": models}
-    from runtime import cbuild
+    from runtime.package import cbuild
 
     cbuild.build_all(names=models)  # what `make derive` does; skipped when up to date
     print(f"bench: models {', '.join(models)}; {res['environment']['cpu']}", flush=True)

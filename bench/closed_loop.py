@@ -38,8 +38,8 @@ def _best(fn: Any, repeat: int) -> float:
 
 def fig5_loops(repeat: int = 7) -> dict[str, Any]:
     """Fig. 5's simulation on each backend and the plant-only C RK4 of the same length."""
-    from runtime import cbackend
     from runtime.config import load_scenario
+    from runtime.package import cbackend
     from runtime.path_following.run import simulate_setup
     from runtime.path_following.scenario import build
 
@@ -66,9 +66,9 @@ def fig5_loops(repeat: int = 7) -> dict[str, Any]:
 
 def fig9_grid(members: int = 2500, duration: float = 1.0, repeat: int = 2) -> float | None:
     """2,500 members of the fig9 scenario over a grid of starts, 1 s, one batch on C."""
-    from runtime import cbackend
     from runtime.batch import simulate_batch
     from runtime.config import load_scenario
+    from runtime.package import cbackend
     from runtime.path_following.scenario import build
     from runtime.sweep.spec import apply_values
 
@@ -85,8 +85,8 @@ def fig9_grid(members: int = 2500, duration: float = 1.0, repeat: int = 2) -> fl
 def grid_plant_rk4(members: int = 2500, duration: float = 1.0, repeat: int = 2) -> float | None:
     """The plant-only limit of :func:`fig9_grid`: the lane-blocked compiled RK4 of the same
     members over the same periods, one torque held per member (no law, no decisions)."""
-    from runtime import cbackend
     from runtime.config import load_scenario
+    from runtime.package import cbackend
     from runtime.path_following.scenario import build
 
     if not cbackend.available("wmr")[0]:
@@ -104,9 +104,10 @@ def grid_plant_rk4(members: int = 2500, duration: float = 1.0, repeat: int = 2) 
 
 def estimates() -> list[dict[str, Any]]:
     """Calibrated estimate against the measured simulation, every paper scenario."""
-    from runtime import cbackend, sim
     from runtime import estimate as cost
+    from runtime import sim
     from runtime.config import load_scenario
+    from runtime.package import cbackend
 
     rows = []
     for path in sorted((ROOT / "scenarios").glob("paper*/fig*.toml")):

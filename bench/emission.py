@@ -60,7 +60,7 @@ with tempfile.TemporaryDirectory() as tmp:
     pkg.mkdir()
     for fname, text in files.items():
         (pkg / fname).write_text(text)
-    from runtime import cbuild
+    from runtime.package import cbuild
     w5 = time.perf_counter()
     path, what = cbuild.build(pkg, force=True)
     res["c_build_s"], res["c_build"] = time.perf_counter() - w5, what

@@ -174,7 +174,7 @@ def c_call(key: str, files: dict[str, str], per_call=per_call) -> dict[str, Any]
     """The C forward dynamics of ``key`` (built from ``files`` into .cache/bench/) per call,
     beside Pinocchio's ABA of the free system on the same text."""
     import generated
-    from runtime import cbackend, cbuild
+    from runtime.package import cbackend, cbuild
 
     folder = SCRATCH / key
     folder.mkdir(parents=True, exist_ok=True)

@@ -62,7 +62,7 @@ def urdf_times(per_call, with_kanes: bool = True) -> dict[str, Any]:
 
 
 def forward_dynamics_times(per_call) -> dict[str, Any]:
-    from runtime import cbackend
+    from runtime.package import cbackend
 
     out: dict[str, Any] = {}
     ok, reason = cbackend.available(MODEL)

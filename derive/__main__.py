@@ -58,9 +58,9 @@ from derive.emit.render import ROOT, environment, header
 from derive.errors import ModelError
 from derive.models import FOLDER, NAMES, discover, source
 from derive.progress import remember, say
-from runtime import integrity
-from runtime.integrity import model_file
 from runtime.output import OutputError, check_destination, claim, probe_writable, write_error
+from runtime.package import integrity
+from runtime.package.integrity import model_file
 
 
 def _clean_temporaries(out: Path) -> None:
@@ -160,7 +160,7 @@ def check_out(out: Path) -> Path:
     return dest
 
 
-#: Build artefacts next to the generated sources (the C extensions of runtime/cbuild.py):
+#: Build artefacts next to the generated sources (the C extensions of runtime/package/cbuild.py):
 #: git-ignored and never compared.
 ARTEFACTS = ("_ckernels*", ".*.tmp")
 
@@ -186,7 +186,7 @@ def compare(a: Path, b: Path) -> list[str]:
 
 def regenerate_command(name: str, folder: Path | None, out: Path) -> str:
     """The command that regenerates package ``name`` as it is being written now (named in
-    every header and the report): runtime.integrity.derive_command, ``--models`` only for a
+    every header and the report): runtime.package.integrity.derive_command, ``--models`` only for a
     folder other than derive/models/."""
     outside = folder is not None and Path(folder).resolve() != FOLDER
     return integrity.derive_command(name, folder if outside else None, out)
@@ -262,12 +262,12 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
             elif folder is not None:  # an external model: its C build follows its derivation
                 fresh.append(name)
     if build_c and (rebuild or fresh) and out.resolve().name != "generated":
-        # runtime/kernels.py runs a package outside the generated package on NumPy: a C build
-        # there (minutes for a 13-coordinate robot) would never be loaded
+        # runtime/package/kernels.py runs a package outside the generated package on NumPy: a
+        # C build there (minutes for a 13-coordinate robot) would never be loaded
         say(f"derive: no C build for {out}: a package outside a generated/ folder runs on the "
             "NumPy kernels")
     elif build_c and (rebuild or fresh):  # the runtime's builder (no SymPy), one per core
-        from runtime import cbuild
+        from runtime.package import cbuild
 
         say(f"derive: C build of {', '.join(rebuild + fresh)} ...")
         t0 = time.perf_counter()

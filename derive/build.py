@@ -23,7 +23,7 @@ from derive.emit.render import inputs_hash, render_model
 from derive.errors import ModelError
 from derive.models import FOLDER, source
 from derive.progress import Progress, load_history
-from runtime.integrity import up_to_date
+from runtime.package.integrity import up_to_date
 
 
 class Timeout(BaseException):

@@ -29,7 +29,7 @@ from derive.mechanics import (
 from derive.mechanics.planar import canon, trig_form
 from derive.progress import Progress
 from derive.spec import Model
-from runtime import integrity
+from runtime.package import integrity
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Stored derivations, one pickle per model and derivation hash (git-ignored); the
@@ -180,7 +180,7 @@ def model_sources(model_name: str, folder: Path | None = None) -> list[Path]:
 
 
 def derivation_hash(model_name: str, folder: Path | None = None) -> str:
-    """What a derivation depends on (runtime/integrity.py holds the one definition, so that
+    """What a derivation depends on (runtime/package/integrity.py holds the one definition, so that
     the runtime can tell a stale package without SymPy)."""
     return integrity.derivation_hash(ROOT, model_name, tool_versions(), folder)
 

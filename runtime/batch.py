@@ -41,11 +41,11 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
 from runtime.controllers import stepper
 from runtime.controllers.path_following import PathFollowing
 from runtime.integrate import rk4_step
 from runtime.metrics import Tracker
+from runtime.package import layout
 from runtime.paths import project
 
 __all__ = ["OUTCOMES", "BatchResult", "MemberResult", "classify",

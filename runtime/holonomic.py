@@ -75,10 +75,10 @@ def state_projector(kernels: ModuleType, p: np.ndarray, manifest: dict | None = 
                     ) -> Callable[[np.ndarray], np.ndarray] | None:
     """x = [q; eta] -> the same with q projected onto f(q) = 0 (:class:`Projection`), or
     None when the model has no configuration constraints. ``manifest`` defaults to the
-    generated package's (runtime.kernels.manifest of ``kernels.MODEL``); the returned
+    generated package's (runtime.package.kernels.manifest of ``kernels.MODEL``); the returned
     function carries its :class:`Projection` as ``.projection`` (for the summary)."""
     if manifest is None:
-        from runtime.kernels import manifest as read
+        from runtime.package.kernels import manifest as read
 
         manifest = read(kernels.MODEL)
     proj = Projection(kernels, manifest)

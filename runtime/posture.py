@@ -5,7 +5,7 @@ What is drawn comes from the generated package, never from a robot formula here:
 kernel ``posture_links`` (q, p) gives every link as the segment between two joint origins
 (for an imported robot one per joint of its tree, derive/urdf/posture.py) and
 ``posture_base`` the closed outlines of the base and its wheels, each a block of
-world points (points, 3) named in the manifest (runtime/layout.py). Figures overlay the
+world points (points, 3) named in the manifest (runtime/package/layout.py). Figures overlay the
 task's paths (the tool's path and its desired path, the base point's path on the ground).
 """
 
@@ -21,7 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from runtime import layout  # noqa: E402
+from runtime.package import layout  # noqa: E402
 from runtime.plots import write_gif  # noqa: E402
 
 KERNELS = ("posture_links", "posture_base")

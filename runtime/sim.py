@@ -6,7 +6,7 @@ A scenario is a TOML file under ``scenarios/`` whose top-level ``kind`` names th
 ``out/<scenario>/`` (``trajectory.csv``, ``summary.json``, PNG figures; a GIF with
 ``--animate``). ``python -m runtime.sim --list`` prints one line per scenario. A top-level
 ``packages = "DIR"`` takes the scenario's models from a folder ``python -m derive --out DIR``
-wrote (relative to the scenario file; :func:`runtime.kernels.scenario_packages`).
+wrote (relative to the scenario file; :func:`runtime.package.kernels.scenario_packages`).
 
 Before it starts, a run is estimated (control steps, memory, wall time:
 :mod:`runtime.estimate`); one estimated over an hour is refused unless ``--force`` is given,
@@ -45,9 +45,9 @@ from typing import Any
 import numpy as np
 
 from runtime import estimate as cost
-from runtime import kernels as kernel_packages
 from runtime.config import ScenarioError, load_scenario
 from runtime.output import check_run_destination, claim
+from runtime.package import kernels as kernel_packages
 
 __all__ = ["EXPERIMENTS", "SCENARIOS", "list_scenarios", "main", "run_scenario",
            "scenario_name"]

@@ -45,7 +45,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
+from runtime.package import layout
 
 __all__ = ["REASONS", "DetFactors", "Factor", "SingularityMonitor", "rate_normalised",
            "solve_rows"]
@@ -119,7 +119,7 @@ class DetFactors:
     Parameters
     ----------
     kernels : module
-        Generated kernel module (``runtime.kernels.load``), with ``MANIFEST``, ``KERNELS``,
+        Generated kernel module (``runtime.package.kernels.load``), with ``MANIFEST``, ``KERNELS``,
         ``DEFAULTS`` and the ``<family>_det_factors`` kernel.
     family : str
         Output family name (a key of ``MANIFEST["families"]``).

@@ -38,7 +38,7 @@ def cbuilt():
     import sysconfig
     from pathlib import Path
 
-    from runtime import cbackend, cbuild
+    from runtime.package import cbackend, cbuild
 
     generated = Path(__file__).resolve().parents[1] / "generated"
     cache: dict[str, object] = {}
@@ -64,14 +64,14 @@ def cbuilt():
 def diffdrive_kernels():
     """The NumPy kernels of tests/fixtures/models/diffdrive.py (wmr's physics, renamed and
     reordered), derived once into .cache/fixtures/generated (``python -m derive`` skips it
-    while its inputs are unchanged); ``runtime.kernels.load("diffdrive")`` and
-    ``runtime.kernels.manifest("diffdrive")`` find it from then on."""
+    while its inputs are unchanged); ``runtime.package.kernels.load("diffdrive")`` and
+    ``runtime.package.kernels.manifest("diffdrive")`` find it from then on."""
     import subprocess
     import sys
     from pathlib import Path
 
     import generated
-    from runtime import kernels
+    from runtime.package import kernels
 
     root = Path(__file__).resolve().parents[1]
     out = root / ".cache" / "fixtures" / "generated"

@@ -195,7 +195,7 @@ MUTATIONS: tuple[Mutation, ...] = (
       "(1.01/2)*r*(theta_l_dot + theta_r_dot)", WEAK, ["tests/numeric/test_numpy_kernels.py"],
       within="observables",
       note="issue 22: a declared observable of a model other than wmr"),
-    M("content_hash_8_digits", "runtime/integrity.py",
+    M("content_hash_8_digits", "runtime/package/integrity.py",
       "hexdigest() != m.group(1).decode():", "hexdigest()[:8] != m.group(1).decode()[:8]:",
       WEAK, note="issue 22: a changed tail of a content hash"),
     M("mm_control_kv", "runtime/crack_sealing/control.py",
@@ -246,7 +246,8 @@ _HEADER_LINES = 6
 def rehash(path: Path) -> bool:
     """Rewrite the content hash in the generated header of ``path`` to match its edited body
     (as ``make derive`` would have written it), so that a generated-code mutant meets the
-    physics tests, not the tamper check (runtime/integrity.py). False if it has no header."""
+    physics tests, not the tamper check (runtime/package/integrity.py). False if it has no
+    header."""
     text = path.read_text()
     lines = text.split("\n", _HEADER_LINES)
     if len(lines) <= _HEADER_LINES or not _CONTENT.search("\n".join(lines[:_HEADER_LINES])):

@@ -50,7 +50,7 @@ def test_no_runtime_file_looks_up_a_model_parameter_by_name():
     assert not found, "model parameters looked up by name:\n" + "\n".join(found)
 
 
-#: The runtime's readers of a model's declared observables (runtime/layout.py
+#: The runtime's readers of a model's declared observables (runtime/package/layout.py
 #: ``Observables.require`` and the values' ``point``): a name passed to one is read as an
 #: observable of the model, whatever else it may name.
 OBSERVABLE_READERS = ("require", "point")

@@ -28,7 +28,7 @@ The result is one flat vector with the blocks ``output``, ``designed`` (v1, v2),
 ``accelerations`` (u = eta'), ``det``, ``cond``, ``factors`` (the normalised state factors, in
 the singular_set's order) and ``tau`` (block names are no model's names: a model may call a
 speed ``v`` or ``u``). The
-runtime reads it through ``KERNELS["<family>_law"]["blocks"]`` (runtime/layout.py).
+runtime reads it through ``KERNELS["<family>_law"]["blocks"]`` (runtime/package/layout.py).
 
 A family gets a law kernel when it is a path-following family: two outputs of relative
 degrees (2, 1) over all speeds, with det Phi factors, on a model with a pose map.

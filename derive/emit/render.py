@@ -31,7 +31,7 @@ from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
 from derive.progress import Progress
 from derive.spec import Point
-from runtime import integrity
+from runtime.package import integrity
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 COMMENT = {".py": "#", ".c": "//", ".h": "//", ".tex": "%", ".json": None}
@@ -78,7 +78,7 @@ def header(prefix: str, model_file: str, template: str, digest: str, body: str,
            command: str = "make derive") -> str:
     """The six header lines of a generated file: the command that regenerates it, its model
     file (``derive/models/<name>.py`` or the outside file's path), template, tool versions,
-    inputs hash and the hash of its own content (runtime/integrity.py reads the last)."""
+    inputs hash and the hash of its own content (runtime/package/integrity.py reads the last)."""
     content = hashlib.sha256(body.encode()).hexdigest()
     lines = [f"GENERATED FILE - DO NOT EDIT. Regenerate with `{command}`.",
              f"model:    {model_file}",
@@ -335,7 +335,7 @@ def render_model(dv: Derivation, digest: str, origin: Path | None = None,
     """All files of ``generated/<model>/`` as {file name: text} (in the derivation's
     trigonometric form, derive/mechanics/trigform.py); ``origin``, the model file of a model
     outside derive/models/, is recorded in the manifest (``model_file``); ``command``, what
-    regenerates the package, is in every header (runtime/integrity.py's rederive_command
+    regenerates the package, is in every header (runtime/package/integrity.py's rederive_command
     gives the same from where the package lies). The templates see both as ``model_file``
     and ``regenerate_command``. ``progress`` (derive/progress.py) prints the stages:
     kernels (CSE and factoring), report, files."""

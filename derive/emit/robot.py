@@ -242,16 +242,19 @@ def inertia_rows(model: Model, tex) -> list[tuple[str, str]]:
     (body, Ixx .. Iyz about the centre of mass)."""
     from derive.urdf.read import identifier
 
-    com = {identifier(j.child): j.com for j in model.joints}
+    if model.tree_dynamics:  # the tree's bodies are the dynamics' (model.bodies: the wheels')
+        bodies = [(b.name, b.mass, b.com, b.inertia) for b in model.tree.bodies]
+    else:
+        com = {identifier(j.child): j.com for j in model.joints}
+        bodies = [(b.name, b.mass, com.get(b.name, (0, 0, 0)), b.inertia) for b in model.bodies]
     rows = []
-    for b in model.bodies:
-        inertia = [sp.sympify(v) for v in (b.inertia or (0,) * 6)]
+    for name, mass, centre, inertia in bodies:
+        inertia = [sp.sympify(v) for v in (inertia or (0,) * 6)]
         big = max((abs(float(v)) for v in inertia if v.is_number), default=0.0)
         inertia = [sp.S.Zero if v.is_number and abs(float(v)) < TINY * big else v
                    for v in inertia]  # a product of inertia of 1e-15 is the file's round-off
-        rows.append((" & ".join([_code(b.name), _num(b.mass, tex),
-                                 *(_num(c, tex) for c in com.get(b.name, (0, 0, 0)))]),
-                     " & ".join([_code(b.name), *(_num(v, tex) for v in inertia)])))
+        rows.append((" & ".join([_code(name), _num(mass, tex), *(_num(c, tex) for c in centre)]),
+                     " & ".join([_code(name), *(_num(v, tex) for v in inertia)])))
     return rows
 
 

@@ -10,7 +10,6 @@ on one line goes on more lines.
 from __future__ import annotations
 
 import math
-
 import re
 
 import sympy as sp

@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1bbc9ba9663fabbdd9b7a2b3c1e92b85f765bd3054e20afeb2e14bb48cf9f0d0
+// inputs:   sha256:6d9328509ee8de497ed4bb5020e94818ba61c45cf0c9de58e0dd4e0669db3a99
 // content:  sha256:a6034b32a95eadff11c5e6595b45b95053e4e7d82d32d36667e77aeadd475304
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:baad414d93f8bbfb16caedff2dca05577be28837f2a83700c00d1c749cafeabc
+# inputs:   sha256:f09e113342667f534176432310df217d733ad19dd0db05195d175bfa0fa76e5c
 # content:  sha256:552b951d6d68cf8f0f5b2021158bcaf9d6fe339613db5e1f3a7824117027a2db
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/tractor_trailer.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:437600e060016b319cbafa80b0e2525ba3a98b072917dd6a4b57f19258f2ea4c
+# inputs:   sha256:5c445503dc9f84a8cd42fea02ec86b0d0bdafd9e073b55b1970fab7d74c0c55a
 # content:  sha256:689cd184e9fdc1140a51f8851b9a15fb90e989c117a2bffd4d1364fb6ddb776d
 r"""Differential-drive tractor with one on-axle-hitched passive trailer: NumPy kernels.
 

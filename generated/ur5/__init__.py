@@ -2,8 +2,8 @@
 # model:    derive/models/ur5.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6eab376b724996f0f956366f614624fca4c1804fae8d3d03114a28a4a305c934
-# content:  sha256:4954b4c25ed9cd09aa6c70eb3c8613e77681d1b765fa53ca5c4c7bbe4b9634b2
+# inputs:   sha256:4429eb5d2a703e00ac6ede90b77cea363d458fa019c589a888ac50f136cfdc13
+# content:  sha256:966d3cd9522aebeb528cfc1a5e9d987e14517b4fb097ba73e656b9230a3324db
 r"""Generated kernels of the `ur5` model (UR5 arm (example-robot-data URDF)); see manifest.json."""
 
 import json as _json
@@ -12,6 +12,6 @@ from pathlib import Path as _Path
 from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
-#: sha256 of manifest.json, checked with each file's header hash by runtime/integrity.py.
-MANIFEST_SHA256 = "e28bd4497727326ac8418acc0869632d9b9d77fd50dfea30311976fe792e3690"
+#: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
+MANIFEST_SHA256 = "d5f0683fe6019646baf7834821fab5336c70910695c82fd670a5d473e7fcb525"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

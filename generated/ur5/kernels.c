@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6eab376b724996f0f956366f614624fca4c1804fae8d3d03114a28a4a305c934
+// inputs:   sha256:4429eb5d2a703e00ac6ede90b77cea363d458fa019c589a888ac50f136cfdc13
 // content:  sha256:30ecc1c3bc1b0715c27e14e0705c49bdbb05655ace373285eb054e94501c2fe4
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6eab376b724996f0f956366f614624fca4c1804fae8d3d03114a28a4a305c934
+// inputs:   sha256:4429eb5d2a703e00ac6ede90b77cea363d458fa019c589a888ac50f136cfdc13
 // content:  sha256:bbbb22f3d9fef1fd3cfa46b9273302b03e9fd68f22ebe5ac235fa6b5f8c12c3e
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:6f1e9dcdb05dddbaad37701979c756b4726264cdec13b77976e70250c2b8aebb
+// inputs:   sha256:90b0f5f17e2bb906926f60ce4c9c042552731f735e35800783eff48ea56be6dd
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6f1e9dcdb05dddbaad37701979c756b4726264cdec13b77976e70250c2b8aebb
+# inputs:   sha256:90b0f5f17e2bb906926f60ce4c9c042552731f735e35800783eff48ea56be6dd
 # content:  sha256:1b14a946dea7869fe4df88f6228337c64ed4186604c245d9d9e3ecaf92d069c5
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 

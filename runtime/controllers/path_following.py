@@ -18,7 +18,7 @@ The OCR of eq. (20) reads "-k1 y1 - k2 y1'"; we read v1 = -k1 y1' - k2 y1, which
 Table 1's gains is a critically damped double pole at -20 (the other reading, s^2 + 400 s +
 40, is badly overdamped).
 
-What the controller knows of the robot is what its model file declares (runtime/layout.py):
+What the controller knows of the robot is what its model file declares (runtime/package/layout.py):
 the observables ``heading``, the points ``axle`` (wheel-axis centre) and ``lookahead``,
 ``heading_turn`` (dq of a unit heading turn at fixed position, along which the det Phi
 factors are measured, runtime/singularity.py) and the output families ``circle``, ``line``,
@@ -65,9 +65,9 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
 from runtime.config import ScenarioError
 from runtime.integrate import StopRun
+from runtime.package import layout
 from runtime.paths import Path, Primitive, kernel_constants, project
 from runtime.singularity import (
     TORQUE,
@@ -302,7 +302,7 @@ class PathFollowing:
     Parameters
     ----------
     kernels : module
-        Generated kernels of the controller's model (``runtime.kernels.load``).
+        Generated kernels of the controller's model (``runtime.package.kernels.load``).
     members : sequence of Member
         One per row.
     """

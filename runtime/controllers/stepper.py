@@ -29,9 +29,9 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
 from runtime.controllers.path_following import _FIELDS, DIAG, Memory, PathFollowing, SingleRun
 from runtime.integrate import IntegratorConfig, Observed, Progress, Result, Samples, StopRun
+from runtime.package import layout
 from runtime.paths import TWO_PI, Circle, Line, Path
 
 __all__ = ["CALL_INSTANTS", "available", "settings", "simulate", "simulate_rows"]

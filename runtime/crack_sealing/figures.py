@@ -1,6 +1,6 @@
 """Figures of paper 001 section 6: paths (Fig. 3), snapshots (Fig. 4-5), torques (Fig. 6-7).
 
-Drawing only, from the model's point and scalar observables (runtime/layout.py): the arm
+Drawing only, from the model's point and scalar observables (runtime/package/layout.py): the arm
 shoulder F - elbow - tip E; the platform as the 0.5 m x 0.3 m plate that J0 = 1.417 kg m^2
 implies (derive/models/ddmm.py; a drawing constant) centred at ``platform_com`` and turned by
 ``heading``; wheels 2 ``wheel_radius`` long at ``wheel_left`` / ``wheel_right`` where the
@@ -19,8 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from runtime import layout  # noqa: E402
 from runtime.crack_sealing.planner import E, F  # noqa: E402
+from runtime.package import layout  # noqa: E402
 from runtime.plots import Panel, Series, time_series, write_gif  # noqa: E402
 
 PLATE = (0.5, 0.3)  # drawn plate length and width [m]

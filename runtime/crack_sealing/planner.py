@@ -23,10 +23,11 @@ from typing import Any
 import numpy as np
 from scipy.optimize import brentq
 
-from runtime import holonomic, layout
+from runtime import holonomic
 from runtime.config import ScenarioError
 from runtime.crack_sealing.curves import Curve, TimeLaw
 from runtime.integrate import IntegratorConfig, StopRun, simulate
+from runtime.package import layout
 
 #: The task x = [x_F, y_F, x_E, y_E] of :class:`Task`: F = x[F], E = x[E].
 TASK = ("x_F", "y_F", "x_E", "y_E")
@@ -51,7 +52,7 @@ class Task:
 class TaskOutput:
     """x and x' of an output family from its generated ``<family>_output`` kernel.
 
-    Its entries are read by name (runtime/layout.py), in the family's output order (the
+    Its entries are read by name (runtime/package/layout.py), in the family's output order (the
     rows of its decoupling matrix J). ``expected`` (default :data:`TASK`, the crack-sealing
     task) are the outputs the caller needs, in this order; None takes the family's own.
     """

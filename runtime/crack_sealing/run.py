@@ -28,8 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime import holonomic, layout
-from runtime import kernels as kernel_packages
+from runtime import holonomic
 from runtime.config import ScenarioError, check_body, check_params, check_table
 from runtime.crack_sealing import figures
 from runtime.crack_sealing.control import ModelBasedController, linear_error_response
@@ -47,6 +46,8 @@ from runtime.crack_sealing.planner import (
 from runtime.crack_sealing.scenario import CONTROL_SCHEMA, PLAN_SCHEMA, build_setup, posture
 from runtime.integrate import Progress, StopRun, parse_integrator, simulate
 from runtime.output import RunOutput
+from runtime.package import kernels as kernel_packages
+from runtime.package import layout
 
 __all__ = ["Settling", "axle_centre", "cusp_times", "platform_extras", "probe", "run_control",
            "run_plan"]

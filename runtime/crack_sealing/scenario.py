@@ -18,8 +18,6 @@ from typing import Any
 
 import numpy as np
 
-from runtime import kernels as kernel_packages
-from runtime import layout
 from runtime.config import (
     TASK_CONTROLLER,
     Field,
@@ -38,6 +36,8 @@ from runtime.crack_sealing.curves import (
 )
 from runtime.crack_sealing.planner import E, F, Task, TaskOutput, check_reach, reach_limits
 from runtime.integrate import INTEGRATOR_SCHEMA
+from runtime.package import kernels as kernel_packages
+from runtime.package import layout
 
 MODELS = ("ddmm", "clmm")
 

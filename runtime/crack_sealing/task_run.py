@@ -25,13 +25,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from runtime import holonomic, layout, posture  # noqa: E402
+from runtime import holonomic, posture
 from runtime.controllers.task_redundant import sigma_min  # noqa: E402
 from runtime.crack_sealing import figures  # noqa: E402
 from runtime.crack_sealing.run import Settling  # noqa: E402
 from runtime.crack_sealing.task_scenario import build  # noqa: E402
 from runtime.integrate import Progress, simulate  # noqa: E402
 from runtime.output import RunOutput  # noqa: E402
+from runtime.package import layout  # noqa: E402
 from runtime.posture import Path3  # noqa: E402
 from runtime.task_tracking import figures as task_figures  # noqa: E402
 from runtime.task_tracking.control import ComputedTorque, Loop  # noqa: E402

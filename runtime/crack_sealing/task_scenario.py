@@ -30,13 +30,13 @@ from typing import Any
 
 import numpy as np
 
-from runtime import kernels as kernel_packages
-from runtime import layout
 from runtime.config import TASK_CONTROLLER, Field, ScenarioError, check_params, check_table
 from runtime.crack_sealing.curves import Curve, QuadraticPath, TimeLaw
 from runtime.crack_sealing.planner import TaskOutput
 from runtime.crack_sealing.scenario import CRACK, PLOT, _crack
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig, parse_integrator
+from runtime.package import kernels as kernel_packages
+from runtime.package import layout
 from runtime.singularity import SingularityMonitor
 from runtime.task_tracking.scenario import CHECK, PLANT, REDUNDANCY, posture, task_resolver
 

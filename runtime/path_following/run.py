@@ -9,11 +9,12 @@ from typing import Any
 
 import numpy as np
 
-from runtime import holonomic, layout, metrics
+from runtime import holonomic, metrics
 from runtime.controllers import stepper
 from runtime.controllers.path_following import DIAG, PathFollowing, SingleRun
 from runtime.integrate import Progress, Result, simulate
 from runtime.output import RunOutput
+from runtime.package import layout
 from runtime.path_following import figures
 from runtime.path_following.scenario import Setup, build
 from runtime.path_following.simulated import Run

@@ -38,8 +38,6 @@ from typing import Any
 
 import numpy as np
 
-from runtime import kernels as kernel_loader
-from runtime import layout
 from runtime.config import (
     Field,
     ScenarioError,
@@ -50,6 +48,8 @@ from runtime.config import (
 )
 from runtime.controllers.path_following import Gains, Member, Options, require
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig
+from runtime.package import kernels as kernel_loader
+from runtime.package import layout
 from runtime.paths import Path, parse_path
 from runtime.singularity import SingularityMonitor
 from runtime.temporary_path import GeneratorOptions
@@ -137,7 +137,7 @@ class Setup:
     ----------
     K : module
         Kernels (plant and controller share the model).
-    state : runtime.layout.StateLayout
+    state : runtime.package.layout.StateLayout
     p_plant, p_ctrl : ndarray
         Plant and controller parameter vectors.
     member : Member

@@ -230,7 +230,7 @@ def model_hashes(scenario: dict[str, Any]) -> dict[str, str]:
     controller uses the same model): ``generated/<model>/manifest.json``'s ``inputs_hash``,
     what the package was derived from (model file, engine, emitters, tool versions), or the
     sha256 of the manifest itself where it records none."""
-    from runtime import kernels
+    from runtime.package import kernels
 
     model = (scenario.get("plant") or {}).get("model", "wmr")
     man = kernels.manifest(model)
@@ -313,14 +313,14 @@ def apply_values(scenario: dict[str, Any], values: dict[str, Any]) -> dict[str, 
 
 
 def _defaults(sc: dict[str, Any]) -> dict[str, float]:
-    from runtime import kernels
+    from runtime.package import kernels
 
     K = kernels.load(sc.get("plant", {}).get("model", "wmr"), "numpy")
     return dict(zip(K.PARAMS, map(float, K.DEFAULTS), strict=True))
 
 
 def _mass_params(sc: dict[str, Any]) -> list[str]:
-    from runtime import kernels
+    from runtime.package import kernels
 
     return list(kernels.manifest(sc.get("plant", {}).get("model", "wmr"))["mass_params"])
 

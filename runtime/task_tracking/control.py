@@ -22,10 +22,10 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
 from runtime.controllers.task_square import SquareTask
 from runtime.crack_sealing.planner import TaskOutput
 from runtime.integrate import StopRun
+from runtime.package import layout
 from runtime.singularity import DetFactors, SingularityMonitor
 
 

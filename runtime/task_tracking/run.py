@@ -17,11 +17,12 @@ from typing import Any
 
 import numpy as np
 
-from runtime import holonomic, layout, posture
+from runtime import holonomic, posture
 from runtime.controllers.task_redundant import sigma_min
 from runtime.crack_sealing.run import Settling
 from runtime.integrate import Progress, simulate
 from runtime.output import RunOutput
+from runtime.package import layout
 from runtime.posture import Path3
 from runtime.task_tracking import figures
 from runtime.task_tracking.control import ComputedTorque, Loop

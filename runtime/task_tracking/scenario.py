@@ -30,8 +30,6 @@ from typing import Any
 
 import numpy as np
 
-from runtime import kernels as kernel_packages
-from runtime import layout
 from runtime.config import (
     TASK_CONTROLLER,
     Field,
@@ -44,6 +42,8 @@ from runtime.controllers.task_redundant import RedundantTask
 from runtime.crack_sealing.curves import TimeLaw
 from runtime.crack_sealing.planner import TaskOutput
 from runtime.integrate import INTEGRATOR_SCHEMA, IntegratorConfig, parse_integrator
+from runtime.package import kernels as kernel_packages
+from runtime.package import layout
 from runtime.singularity import SingularityMonitor
 
 PLANT = {

@@ -16,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from runtime import layout
 from runtime.controllers.task_redundant import sigma_min, singular_event
 from runtime.integrate import StopRun
+from runtime.package import layout
 from runtime.task_tracking.control import ComputedTorque
 
 

@@ -8,7 +8,7 @@ import subprocess
 import pytest
 from ck_helpers import GENERATED, ROOT
 
-from runtime import cbuild
+from runtime.package import cbuild
 
 
 def test_check_ignores_built_extensions(tmp_path):

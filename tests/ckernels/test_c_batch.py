@@ -49,7 +49,7 @@ def test_batch_equals_single_calls(cbuilt, model, kernel):
 @pytest.mark.parametrize("model", sorted({m for m, _ in kernel_cases()}))
 def test_threaded_batch_and_broadcasting(cbuilt, model):
     """Split over threads, with leading batch axes and broadcasting, still the same bits."""
-    from runtime import cbackend
+    from runtime.package import cbackend
 
     C = cbuilt(model)
     man = manifest(model)

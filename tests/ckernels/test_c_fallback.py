@@ -35,9 +35,9 @@ def unbuilt_tree(tmp_path: Path) -> Path:
 
 
 def test_build_without_compiler_reports_and_succeeds(unbuilt_tree):
-    """`python -m runtime.cbuild` (what `make derive` runs) exits 0 and says why."""
+    """`python -m runtime.package.cbuild` (what `make derive` runs) exits 0 and says why."""
     r = subprocess.run([sys.executable, "-c",
-                        "from pathlib import Path; from runtime import cbuild; "
+                        "from pathlib import Path; from runtime.package import cbuild; "
                         f"print(cbuild.build_all(Path({str(unbuilt_tree / 'generated')!r})))"],
                        cwd=ROOT, env=_env(PYTHONPATH=str(ROOT)), capture_output=True,
                        text=True, timeout=120)
@@ -61,7 +61,7 @@ def test_sim_falls_back_to_numpy_with_one_notice(unbuilt_tree):
     """runtime.sim on a tree with no built extension: NumPy kernels, one notice, output."""
     out = unbuilt_tree / "out"
     code = ("import sys; sys.path.insert(0, sys.argv[1]); sys.path.insert(1, sys.argv[2]); "
-            "from runtime import kernels, sim; "
+            "from runtime import sim; from runtime.package import kernels; "
             "K = kernels.load('wmr', 'c'); K2 = kernels.load('wmr', 'auto'); "
             "assert not hasattr(K, 'BACKEND') and not hasattr(K2, 'BACKEND'); "
             "sys.exit(sim.main([sys.argv[3], '--out', sys.argv[4], '--quiet']))")
@@ -78,13 +78,13 @@ def test_sim_falls_back_to_numpy_with_one_notice(unbuilt_tree):
 def test_stale_extension_is_not_used(unbuilt_tree, cbuilt):
     """An extension built from other sources is reported stale and not loaded."""
     cbuilt("wmr")  # make sure the repository's extension exists
-    from runtime import cbuild
+    from runtime.package import cbuild
 
     wmr = unbuilt_tree / "generated" / "wmr"
     shutil.copy(cbuild.artefact(GENERATED / "wmr"), cbuild.artefact(wmr))
     (wmr / "kernels.c").write_text((wmr / "kernels.c").read_text() + "\n/* edited */\n")
     code = ("import sys; sys.path.insert(0, sys.argv[1]); sys.path.insert(1, sys.argv[2]); "
-            "from runtime import cbackend; print(cbackend.available('wmr'))")
+            "from runtime.package import cbackend; print(cbackend.available('wmr'))")
     r = subprocess.run([sys.executable, "-c", code, str(unbuilt_tree), str(ROOT)],
                        cwd=unbuilt_tree, env=_env(), capture_output=True, text=True,
                        timeout=120)

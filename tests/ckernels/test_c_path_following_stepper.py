@@ -183,7 +183,7 @@ def test_a_row_in_a_lane_block_has_the_bits_of_the_row_alone(block):
 
 def test_rows_split_over_threads_give_the_same_bits(block):
     """Forty-four rows (four copies of the eleven) over two threads, as on one."""
-    from runtime.cbackend import STEPPER_PARALLEL_MIN
+    from runtime.package.cbackend import STEPPER_PARALLEL_MIN
 
     K, setups = block["K"], block["setups"]
     rows = list(range(len(setups))) * 4

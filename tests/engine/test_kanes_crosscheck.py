@@ -11,7 +11,7 @@ import pytest
 
 from bench import kanes
 from derive.models import NAMES
-from runtime.kernels import load
+from runtime.package.kernels import load
 
 from .conftest import stored
 

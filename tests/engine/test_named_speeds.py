@@ -27,7 +27,7 @@ def kernels(tmp_path_factory):
     """{model: {"numpy": module, "c": module}} for tractor_trailer (generated/) and tt_u
     (derived here into a scratch folder added to the ``generated`` package)."""
     import generated
-    from runtime import cbackend, cbuild
+    from runtime.package import cbackend, cbuild
     from tests.ckernels.ck_helpers import compiler
 
     root = tmp_path_factory.mktemp("generated")

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import generated.wmr.kernels as W
-from runtime import kernels
+from runtime.package import kernels
 
 #: wmr name -> diffdrive name (coordinates, speeds, inputs, parameters).
 NAMES = {"x0": "px", "y0": "py", "theta_r": "ar", "theta_l": "al",

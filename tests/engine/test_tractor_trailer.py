@@ -10,7 +10,7 @@ import sympy as sp
 
 from derive.mechanics.planar import canon
 from runtime.integrate import rk4_step
-from runtime.kernels import load
+from runtime.package.kernels import load
 
 K = load("tractor_trailer")
 P = K.DEFAULTS

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from runtime import kernels as kernel_packages
 from runtime.config import load_scenario
+from runtime.package import kernels as kernel_packages
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios" / "paper001"

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from mm_helpers import MODELS, forward_kinematics, kernels, paper_null_space, params, random_states
 
-from runtime import kernels as kernel_packages
+from runtime.package import kernels as kernel_packages
 
 
 @pytest.mark.parametrize("model", MODELS)

@@ -1,7 +1,7 @@
 """The crack-sealing runtime computes no model quantity from a parameter name (issue 12).
 
 Every model quantity it needs (the axle centre, the wheel rates, the arm's points, the wheel
-base) is an observable the model file declares (runtime/layout.py); a subscript such as
+base) is an observable the model file declares (runtime/package/layout.py); a subscript such as
 ``par["l"]`` would be a model formula typed into the runtime again. The source is parsed
 with ``ast``: any subscript whose key is a string constant equal to a parameter name of
 the DDMM or CLMM manifest fails, and so does a literal-integer subscript or slice of the

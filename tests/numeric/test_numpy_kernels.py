@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from runtime.integrate import rk4_step
-from runtime.kernels import known_models
+from runtime.package.kernels import known_models
 
 MODELS = [m for m in known_models() if m in ("wmr", "ddmm", "clmm", "tractor_trailer",
                                              "rolling_disc", "spatial_mm", "double_pendulum",

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runtime import kernels, layout
+from runtime.package import kernels, layout
 
 FAMILIES = ("circle", "line", "circle_modified", "line_modified")
 N = 200

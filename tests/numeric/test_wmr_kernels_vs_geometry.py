@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from runtime import kernels as kernel_loader
+from runtime.package import kernels as kernel_loader
 from runtime.singularity import DetFactors, solve_rows
 
 K = kernel_loader.load("wmr")

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from runtime import kernels as kernel_loader
+from runtime.package import kernels as kernel_loader
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "manipulators"))
 from mm_helpers import paper_null_space  # noqa: E402

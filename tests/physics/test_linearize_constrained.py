@@ -24,7 +24,7 @@ import pytest
 from derive.derivation import derive, stored
 from derive.linearize import linearize
 from derive.models import load
-from runtime.kernels import load as load_kernels
+from runtime.package.kernels import load as load_kernels
 
 ROOT = Path(__file__).resolve().parents[2]
 FIXTURES = ROOT / "tests" / "fixtures" / "constrained_models"

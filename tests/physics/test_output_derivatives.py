@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runtime import kernels as kernel_loader
+from runtime.package import kernels as kernel_loader
 
 K = kernel_loader.load("wmr")
 P = np.asarray(K.DEFAULTS, dtype=float)

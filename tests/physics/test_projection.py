@@ -68,7 +68,7 @@ def test_every_state_of_the_run_keeps_the_contact_height_zero(lifted):
 
 
 def test_a_model_without_configuration_constraints_has_no_projection():
-    from runtime.kernels import load, manifest
+    from runtime.package.kernels import load, manifest
 
     K = load("rolling_disc")
     assert "holonomic" not in manifest("rolling_disc")

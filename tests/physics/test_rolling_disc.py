@@ -16,7 +16,7 @@ import pytest
 import sympy as sp
 from sympy.physics import mechanics as me
 
-from runtime.kernels import load
+from runtime.package.kernels import load
 
 K = load("rolling_disc")
 P = K.DEFAULTS  # m, r, g

@@ -114,3 +114,18 @@ def test_a_wide_numeric_matrix_is_printed_in_column_blocks_that_make_it_up():
     assert [a + b for a, b in zip(*rows, strict=True)] == cells
     eight = [r[:8] for r in cells[:8]]
     assert texmath.column_blocks("M'", eight) == ["M' = " + texmath.bmatrix(eight)]
+
+
+def test_a_tree_models_body_table_lists_its_trees_bodies_with_their_masses():
+    """TIAGo's dynamics come from its tree (derive/mechanics/tree/): the body table is the
+    tree's eleven bodies with the file's masses, not the wheels of model.bodies with none."""
+    from derive.models import load
+
+    model = load("tiago", Path(__file__).resolve().parents[1] / "fixtures" / "tiago")
+    assert model.tree_dynamics
+    rows = robot.inertia_rows(robot.renamed(model), str)
+    cells = [r[0].split(" & ") for r in rows]
+    assert [c[0] for c in cells] == [robot._code(b.name) for b in model.tree.bodies]
+    masses = [float(c[1].strip("$")) for c in cells]
+    assert masses == pytest.approx([float(b.mass) for b in model.tree.bodies], rel=1e-5)
+    assert min(masses) > 0

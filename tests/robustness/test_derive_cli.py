@@ -1,5 +1,5 @@
-"""``python -m derive`` and ``python -m runtime.cbuild`` as a user drives them (issues 28, 29,
-30): stages printed as they run, a timeout and Ctrl-C that stop cleanly, an outside model
+"""``python -m derive`` and ``python -m runtime.package.cbuild`` as a user drives them (issues
+28, 29, 30): stages printed as they run, a timeout and Ctrl-C that stop cleanly, an outside model
 that never replaces another's package unless asked, ``--check`` of one model, model files
 that exit or wait at import, a derivation store that is a file, a read-only package folder,
 and the headers naming the model file and the command that regenerates them.
@@ -314,7 +314,7 @@ def test_stored_with_a_store_that_is_a_file_raises_one_line(tmp_path, derived):
 
 
 def test_cbuild_of_an_unknown_model_is_refused(tmp_path):
-    proc = run_cli("runtime.cbuild", ["--model", "nope"], tmp_path, **NO_CC)
+    proc = run_cli("runtime.package.cbuild", ["--model", "nope"], tmp_path, **NO_CC)
     assert proc.returncode == 2
     line = error_line(proc)
     assert "--model nope: no generated package with a kernels.c in" in line
@@ -329,7 +329,7 @@ def test_cbuild_force_into_a_read_only_package_folder_is_one_line(tmp_path, deri
         shutil.copytree(out, disk / "gen", ignore=shutil.ignore_patterns("_ckernels*"))
         subprocess.run(["mount", "-o", "remount,ro", str(disk)], check=True)
         before = snapshot(disk)
-        proc = run_cli("runtime.cbuild", ["--root", str(disk / "gen"), "--force"], tmp_path)
+        proc = run_cli("runtime.package.cbuild", ["--root", str(disk / "gen"), "--force"], tmp_path)
         assert proc.returncode == 2
         line = error_line(proc)
         assert f"cannot write in {disk / 'gen' / 'cart'} (Read-only file system)" in line
@@ -351,7 +351,7 @@ def test_every_header_names_the_outside_model_file_and_its_command(derived):
             name
         assert head[1].endswith(f"model:    {models.resolve() / 'cart.py'}"), name
     assert "derive/models/cart.py" not in (out / "cart" / "kernels.py").read_text()
-    from runtime import integrity
+    from runtime.package import integrity
 
     assert integrity.rederive_command(out / "cart") == f"`{command}`"
 

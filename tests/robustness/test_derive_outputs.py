@@ -18,8 +18,8 @@ import subprocess
 import pytest
 from conftest import ROOT, cart, derive_cli, error_line, run_cli, snapshot
 
-from runtime import integrity
 from runtime.output import claim
+from runtime.package import integrity
 
 
 @pytest.fixture(scope="module")
@@ -205,12 +205,12 @@ def test_a_model_name_that_is_not_an_identifier_is_refused_with_the_fix(tmp_path
 
 def test_a_broken_package_never_blocks_building_the_others(tmp_path, earlier):
     """generated/ with a package whose kernels.h cffi cannot parse and one named my-robot:
-    runtime.cbuild builds the good one and names each bad one in one line (no cffi
+    runtime.package.cbuild builds the good one and names each bad one in one line (no cffi
     traceback)."""
     import hashlib
     import shutil as sh
 
-    from runtime import cbuild
+    from runtime.package import cbuild
 
     if cbuild.compiler() is None:
         pytest.skip("no C compiler")
@@ -224,7 +224,7 @@ def test_a_broken_package_never_blocks_building_the_others(tmp_path, earlier):
     # its content hash kept honest, so that what fails is cffi's parse, not the tamper check
     head[5] = head[5][:head[5].index("sha256:") + 7] + hashlib.sha256(body.encode()).hexdigest()
     h.write_text("\n".join([*head, body]))
-    proc = run_cli("runtime.cbuild", ["--root", str(root)], tmp_path, timeout=600)
+    proc = run_cli("runtime.package.cbuild", ["--root", str(root)], tmp_path, timeout=600)
     assert "Traceback" not in proc.stderr
     assert "cart: C kernels built" in proc.stdout, proc.stdout + proc.stderr
     assert (root / "cart" / cbuild.artefact(root / "cart").name).is_file()
@@ -270,7 +270,7 @@ def test_a_cache_entry_copied_under_another_name_is_derived_again(tmp_path, monk
 
 def test_an_external_package_records_its_model_file_and_goes_stale_when_edited(
         tmp_path, capsys):
-    from runtime import kernels
+    from runtime.package import kernels
 
     models = tmp_path / "robots"
     cart(models)
@@ -299,8 +299,8 @@ def test_an_external_package_records_its_model_file_and_goes_stale_when_edited(
 def test_a_missing_kernel_names_the_model_file_and_the_command(earlier):
     import types
 
-    from runtime import layout
     from runtime.config import ScenarioError
+    from runtime.package import layout
 
     models, out = earlier
     man = json.loads((out / "cart" / "manifest.json").read_text())
@@ -320,21 +320,21 @@ def test_make_derive_takes_an_external_models_folder():
                        capture_output=True, text=True)
     lines = [ln for ln in r.stdout.splitlines() if "-m derive" in ln or "cbuild" in ln]
     assert lines[-2].endswith("-m derive --models /some/robots"), r.stdout
-    assert lines[-1].endswith("-m runtime.cbuild")
+    assert lines[-1].endswith("-m runtime.package.cbuild")
 
 
 def test_the_c_notice_names_the_build_command_when_a_compiler_exists(monkeypatch, capsys):
-    from runtime import cbackend, cbuild
+    from runtime.package import cbackend, cbuild
 
     monkeypatch.setattr(cbuild, "compiler", lambda: "/usr/bin/cc")
     monkeypatch.setattr(cbackend, "_NOTICED", set())
     cbackend.notice("my_robot", "the C extension is not built")
     err = capsys.readouterr().err
-    assert "`python -m runtime.cbuild --model my_robot` builds them" in err
+    assert "`python -m runtime.package.cbuild --model my_robot` builds them" in err
     assert "compiler" not in err
     monkeypatch.setattr(cbuild, "compiler", lambda: None)
     cbackend.notice("other", "the C extension is not built")
-    assert "install a C compiler, then `python -m runtime.cbuild --model other`" in \
+    assert "install a C compiler, then `python -m runtime.package.cbuild --model other`" in \
         capsys.readouterr().err
 
 

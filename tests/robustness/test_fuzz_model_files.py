@@ -592,7 +592,7 @@ def cli_agrees(seed: int, tmp_path: Path) -> None:
         assert not out.exists() or snapshot(out) == {}
         return
     assert proc.returncode == 0, proc.stderr
-    from runtime import kernels
+    from runtime.package import kernels
 
     k = kernels.load(name, folder=out)
     p = np.array([prm.default for prm in dv.model.params], float)

@@ -34,8 +34,9 @@ import tomllib
 from conftest import ROOT, snapshot
 from test_fuzz import dumps
 
-from runtime import estimate, kernels, sim
+from runtime import estimate, sim
 from runtime.config import ScenarioError, check_body
+from runtime.package import kernels
 
 #: NaN, inf, 0, -1, a string, huge (what Deliver 7 names)
 VALUES = (math.nan, math.inf, 0.0, -1.0, "text", 1e300)

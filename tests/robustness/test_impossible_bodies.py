@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from conftest import QUICK, ROOT, run_cli, snapshot
 
-from runtime import kernels
 from runtime.config import ScenarioError, check_body
+from runtime.package import kernels
 
 TIP_LINE = (ROOT / "scenarios" / "spatial" / "tip_line.toml").read_text()
 

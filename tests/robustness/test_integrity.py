@@ -20,8 +20,8 @@ from pathlib import Path
 import pytest
 from conftest import QUICK, ROOT
 
-from runtime import cbuild, integrity, kernels
 from runtime.config import ScenarioError
+from runtime.package import cbuild, integrity, kernels
 
 GENERATED = ROOT / "generated"
 
@@ -167,13 +167,13 @@ def test_a_failing_c_build_fails_make_derive_with_the_first_compiler_error(tree)
     body = c.read_text().split("\n", 6)[6]
     _rehash(c, "this is not C;\n" + body)
     assert integrity.problems(c.parent, ("kernels.c",)) == []
-    proc = subprocess.run([sys.executable, "-m", "runtime.cbuild", "--root",
+    proc = subprocess.run([sys.executable, "-m", "runtime.package.cbuild", "--root",
                            str(tree / "generated")], cwd=ROOT, capture_output=True, text=True,
                           timeout=300, env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert proc.returncode == 1
     (line,) = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: wmr:")]
     assert "kernels.c:7:" in line and "error:" in line.split("C build failed", 1)[1]
-    nocc = subprocess.run([sys.executable, "-m", "runtime.cbuild", "--root",
+    nocc = subprocess.run([sys.executable, "-m", "runtime.package.cbuild", "--root",
                            str(tree / "generated")], cwd=ROOT, capture_output=True, text=True,
                           timeout=300, env={**os.environ, "PYTHONPATH": str(ROOT),
                                             "CC": "/nonexistent/cc"})

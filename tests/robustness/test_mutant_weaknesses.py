@@ -22,7 +22,8 @@ import numpy as np
 import pytest
 from conftest import ROOT, error_line, run_cli
 
-from runtime import estimate, integrity, kernels
+from runtime import estimate
+from runtime.package import integrity, kernels
 
 # ---- record_every: the ceiling of the budget ratio
 
@@ -134,7 +135,7 @@ def test_a_changed_last_digit_of_a_content_hash_is_an_edit(tmp_path):
     assert integrity.problems(pkg) == [
         "generated/wmr/kernels.c: edited by hand (content does not match the hash in its "
         "header)"]
-    proc = run_cli("runtime.cbuild", ["--root", str(tmp_path / "generated")], tmp_path)
+    proc = run_cli("runtime.package.cbuild", ["--root", str(tmp_path / "generated")], tmp_path)
     assert proc.returncode == 1
     assert "C build refused: generated/wmr/kernels.c: edited by hand" in error_line(proc)
 

@@ -125,7 +125,7 @@ def test_a_stiff_blow_up_stops_with_a_one_line_event(tmp_path):
 
 def test_the_figures_trace_every_declared_point_beyond_the_platform():
     """A trailer's or an arm's points are drawn, not only the platform's (issue 22, item 6)."""
-    from runtime import kernels
+    from runtime.package import kernels
     from runtime.path_following.figures import drawn_points
 
     assert drawn_points(kernels.load("wmr")) == []  # axle, look-ahead, wheels: the platform

@@ -102,7 +102,7 @@ def test_missing_file_and_unknown_backend_are_errors(tmp_path):
     assert proc.returncode == 2 and "no such scenario file" in proc.stderr
     assert not (tmp_path / "out").exists()
     from runtime.config import ScenarioError
-    from runtime.kernels import load
+    from runtime.package.kernels import load
 
     with pytest.raises(ScenarioError, match="backend = 'fortran'"):
         load("wmr", "fortran")

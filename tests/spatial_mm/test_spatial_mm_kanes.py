@@ -23,7 +23,7 @@ import pytest
 import sympy as sp
 from sympy.physics import mechanics as me
 
-from runtime.kernels import load
+from runtime.package.kernels import load
 
 MODEL = "spatial_mm"
 TENSOR = ("xx", "yy", "zz", "xy", "xz", "yz")

@@ -1,6 +1,6 @@
 """A package written with ``python -m derive --out DIR`` runs (issue 29, item 2).
 
-``runtime.kernels.load(name, folder=DIR)`` imports it under a private name (never the
+``runtime.package.kernels.load(name, folder=DIR)`` imports it under a private name (never the
 repository's ``generated.<name>``); a scenario's top-level ``packages = "DIR"`` makes
 ``python -m runtime.sim`` take its models from there; both are checked as repository
 packages are: a hand edit is one error line naming the folder's file (exit 2), a package
@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runtime import kernels
 from runtime.config import ScenarioError
+from runtime.package import kernels
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = """\
@@ -132,11 +132,11 @@ def test_a_missing_folder_or_model_is_one_clear_error(packages, tmp_path):
 
 
 def test_asked_for_c_it_runs_on_numpy_saying_how_to_have_c(packages, capsys, monkeypatch):
-    from runtime import cbackend
+    from runtime.package import cbackend
 
     monkeypatch.setattr(cbackend, "_NOTICED", set())
     K = kernels.load("wmr", backend="c", folder=packages)
     assert Path(K.__file__).resolve().parent == (packages / "wmr").resolve()
     err = capsys.readouterr().err
     assert "is outside generated/" in err and "make derive MODELS=" in err
-    assert "runtime.cbuild" not in err  # a build there would not be loaded either
+    assert "runtime.package.cbuild" not in err  # a build there would not be loaded either

@@ -23,7 +23,8 @@ yourdfpy = pytest.importorskip("yourdfpy")
 
 from pin_fk import CASES, Kinematics, parsed  # noqa: E402
 
-from runtime import kernels, layout, posture, sim  # noqa: E402
+from runtime import posture, sim  # noqa: E402
+from runtime.package import kernels, layout  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -30,10 +30,11 @@ pytest.importorskip("pinocchio")
 
 from pin_fk import Kinematics  # noqa: E402
 
-from runtime import kernels, layout, sim  # noqa: E402
+from runtime import sim
 from runtime.config import ScenarioError, load_scenario  # noqa: E402
 from runtime.crack_sealing.curves import WavyCrack  # noqa: E402
 from runtime.experiments import task_line_control  # noqa: E402
+from runtime.package import kernels, layout  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 SCEN = ROOT / "scenarios"

@@ -98,7 +98,7 @@ def tip_line(folder):
 
 @pytest.fixture(scope="module")
 def K(folder):
-    from runtime import kernels
+    from runtime.package import kernels
 
     return kernels.load("tiago", folder=folder / "pkgs")
 
@@ -150,7 +150,7 @@ def test_every_file_of_the_package_names_the_model_file_and_its_command(folder):
 
 
 def test_the_packages_task_is_the_urdf_forward_kinematics_and_J(K, fk):
-    from runtime import layout
+    from runtime.package import layout
 
     assert layout.state(K).q_names == NAMES
     assert len(layout.state(K).eta_names) == 10

@@ -36,7 +36,7 @@ def derived(model: str) -> bool:
 def kernels(model: str):
     """(kernel module, default parameter vector) of ``model``."""
     from derive.models import NAMES
-    from runtime import kernels as rk
+    from runtime.package import kernels as rk
 
     if model not in NAMES:
         _scratch()

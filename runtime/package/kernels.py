@@ -4,11 +4,11 @@ The runtime never derives anything: it imports the checked-in kernels (DESIGN.md
 model package contract"). ``load("wmr")`` returns the module whose functions are the kernels
 listed in ``docs/kernels.md``; ``manifest("wmr")`` returns ``manifest.json`` as a dict.
 
-Both first verify the package once per process (:func:`verify`, runtime/integrity.py): a file
-edited by hand (its content does not match the hash in its header, or the manifest's hash
-in ``__init__.py``) is a one-line :class:`~runtime.config.ScenarioError` saying to run
-``make derive``; a package derived from other inputs than the model file and engine in
-``derive/`` now (a model file edited since) gets one warning on stderr saying the same.
+Both first verify the package once per process (:func:`verify`, runtime/package/integrity.py): a
+file edited by hand (its content does not match the hash in its header, or the manifest's hash
+in ``__init__.py``) is a one-line :class:`~runtime.config.ScenarioError` saying to run ``make
+derive``; a package derived from other inputs than the model file and engine in ``derive/`` now
+(a model file edited since) gets one warning on stderr saying the same.
 
 Packages from anywhere (issue 29, item 2): ``python -m derive --out DIR`` writes
 ``DIR/<model>/``; ``load("wmr", folder=DIR)`` imports it (under a private module name, so
@@ -30,17 +30,17 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-from runtime import integrity
 from runtime.config import ScenarioError
+from runtime.package import integrity
 
 __all__ = ["BACKENDS", "folder_models", "known_models", "load", "manifest", "use_folder",
            "verify"]
 
 #: Backends the runtime knows about: "numpy" (kernels.py), "c" (the kernels.c extension,
-#: runtime/cbackend.py) and "auto" (c where built, else numpy with one notice).
+#: runtime/package/cbackend.py) and "auto" (c where built, else numpy with one notice).
 BACKENDS = ("auto", "numpy", "c")
 
-_GENERATED = Path(__file__).resolve().parent.parent / "generated"
+_GENERATED = Path(__file__).resolve().parents[2] / "generated"
 
 
 def _generated_dirs() -> list[Path]:
@@ -229,7 +229,7 @@ def load(model: str, backend: str = "numpy", folder: Path | str | None = None) -
         Model name, e.g. ``"wmr"`` (a folder ``generated/<model>/``).
     backend : {"numpy", "c", "auto"}
         Kernel implementation: ``"c"`` and ``"auto"`` give the compiled kernels where they
-        are built (runtime/cbackend.py), else the NumPy ones after one notice on stderr.
+        are built (runtime/package/cbackend.py), else the NumPy ones after one notice on stderr.
         A package outside ``generated/`` runs on the NumPy kernels (with the notice).
     folder : path, optional
         A folder ``python -m derive --out`` wrote: the package ``<folder>/<model>/``.
@@ -255,7 +255,7 @@ def load(model: str, backend: str = "numpy", folder: Path | str | None = None) -
 def _load(model: str, backend: str, d: Path) -> ModuleType:
     external = _external(d)
     if backend in ("c", "auto"):
-        from runtime import cbackend
+        from runtime.package import cbackend
 
         ok, reason = ((False, f"{d} is outside generated/ (its C kernels are not loaded)")
                       if external else cbackend.available(model))

@@ -1,15 +1,15 @@
 """Generated code that is what it says (issue 13, item 3): content hashes and staleness.
 
-Every emitted file of ``generated/<model>/`` except ``manifest.json`` starts with a header
-whose last line is ``content:  sha256:<hex>``, the hash of the text after the header
+Every emitted file of ``generated/<model>/`` except ``manifest.json`` starts with a header whose
+last line is ``content: sha256:<hex>``, the hash of the text after the header
 (derive/emit/render.py, ``header``); ``__init__.py`` records the manifest's hash as
-``MANIFEST_SHA256``. :func:`problems` checks them (a few hundred kB of sha256: ~1 ms), so
-a hand-edited ``kernels.py``, ``kernels.c`` or ``manifest.json`` is caught when the runtime
-loads the package (:mod:`runtime.kernels`), before the C build (:mod:`runtime.cbuild`) and by
-``make derive``, which re-derives such a package (:func:`up_to_date`). :func:`stale` says
-whether the model file or the engine changed since the package was derived (the inputs
-hash of its header recomputed from ``derive/``, with the tool versions the header names;
-only where the package sits in a source tree next to ``derive/``).
+``MANIFEST_SHA256``. :func:`problems` checks them (a few hundred kB of sha256: ~1 ms), so a
+hand-edited ``kernels.py``, ``kernels.c`` or ``manifest.json`` is caught when the runtime loads
+the package (:mod:`runtime.package.kernels`), before the C build (:mod:`runtime.package.cbuild`)
+and by ``make derive``, which re-derives such a package (:func:`up_to_date`). :func:`stale` says
+whether the model file or the engine changed since the package was derived (the inputs hash of
+its header recomputed from ``derive/``, with the tool versions the header names; only where the
+package sits in a source tree next to ``derive/``).
 
 Standard library only: the runtime never imports SymPy or ``derive``.
 """
@@ -36,7 +36,7 @@ _TOOLS = re.compile(rb"^[#/%]+ tools:    (.*)\n", re.M)
 _MANIFEST_HASH = re.compile(rb'^MANIFEST_SHA256 = "([0-9a-f]{64})"', re.M)
 _HEADER_LINES = 6
 #: The source tree this runtime belongs to (it holds derive/ in a checkout).
-_TREE = Path(__file__).resolve().parent.parent
+_TREE = Path(__file__).resolve().parents[2]
 
 
 def _rel(path: Path) -> str:

@@ -1,15 +1,15 @@
 """Build the generated C kernels into Python extensions with cffi (API mode).
 
-``python -m runtime.cbuild [--model NAME] [--force] [--quiet]`` compiles
+``python -m runtime.package.cbuild [--model NAME] [--force] [--quiet]`` compiles
 ``generated/<model>/kernels.c`` into ``generated/<model>/_ckernels.<EXT_SUFFIX>`` (a build
 artefact: git-ignored, skipped by ``python -m derive --check``). It runs on ``make derive``
-and on ``pip install`` (``setup.py``), never at import time: :mod:`runtime.cbackend` only
+and on ``pip install`` (``setup.py``), never at import time: :mod:`runtime.package.cbackend` only
 loads what was built and falls back to the NumPy kernels when there is nothing (or only a
 stale build) to load.
 
 A build is up to date when the extension's embedded ``nhgen_source_hash()`` equals the
 sha256 of the current ``kernels.c`` and ``kernels.h``; only then is it skipped. Sources
-edited by hand (content not matching their header's hash, runtime/integrity.py) are not
+edited by hand (content not matching their header's hash, runtime/package/integrity.py) are not
 compiled. ``main`` (what ``make derive`` runs) exits 1 with the compiler's first error when
 a compiler exists and a build fails; with no compiler it exits 0 after the NumPy-fallback
 notice.
@@ -35,11 +35,11 @@ import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from runtime import integrity
+from runtime.package import integrity
 
 __all__ = ["CFLAGS", "artefact", "build", "build_all", "built_hash", "cdef", "source_hash"]
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 GENERATED = ROOT / "generated"
 MODULE = "_ckernels"
 #: Compiler flags of the shipped build (GCC/Clang syntax; MSVC gets /O2).
@@ -267,10 +267,10 @@ def build_all(root: Path = GENERATED, names: list[str] | None = None, force: boo
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m runtime.cbuild``: exit status 1 if a build failed with a compiler present
+    """``python -m runtime.package.cbuild``: exit status 1 if a build failed with a compiler present
     (or ``--strict`` and any build failed), 0 when there is no compiler at all; 2 (one line,
     nothing compiled) for a ``--model`` with no package or a folder it cannot write in."""
-    ap = argparse.ArgumentParser(prog="python -m runtime.cbuild", description=__doc__,
+    ap = argparse.ArgumentParser(prog="python -m runtime.package.cbuild", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", action="append", help="model to build (repeatable)")
     ap.add_argument("--force", action="store_true", help="rebuild even if up to date")
@@ -279,8 +279,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="folder of the model packages (default generated/)")
     args = ap.parse_args(argv)
     if not model_dirs(args.root) and not args.model:
-        print(f"runtime.cbuild: no generated package with a kernels.c in {args.root}: nothing "
-              "to build (run make derive)", file=sys.stderr)
+        print(f"runtime.package.cbuild: no generated package with a kernels.c in {args.root}: "
+              "nothing to build (run make derive)", file=sys.stderr)
         return 0
     refused = _refusals(args.root, args.model, args.force)
     if refused:
@@ -298,7 +298,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _refusals(root: Path, names: list[str] | None, force: bool) -> str | None:
-    """Why ``python -m runtime.cbuild`` refuses before compiling anything (None: it may
+    """Why ``python -m runtime.package.cbuild`` refuses before compiling anything (None: it may
     build): a ``--model`` without a package under ``root``, or a package folder that a
     build would have to write in and cannot."""
     dirs = model_dirs(root)

@@ -13,7 +13,7 @@ runtime does not care which backend it runs on. On top of that it has
 * ``ffi``, ``lib``: the raw cffi objects (``lib.<model>_<kernel>_packed(in, out)`` is the
   single call on one packed buffer).
 
-Nothing is compiled here: :mod:`runtime.cbuild` builds the extension on ``make derive`` or
+Nothing is compiled here: :mod:`runtime.package.cbuild` builds the extension on ``make derive`` or
 ``pip install``. :func:`available` says whether a build that matches the current sources
 exists, and why not otherwise.
 """
@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from runtime import cbuild, integrity
+from runtime.package import cbuild, integrity
 
 __all__ = ["PARALLEL_MIN", "STEPPER_PARALLEL_MIN", "available", "load", "notice", "set_threads"]
 
@@ -84,14 +84,14 @@ def available(model: str) -> tuple[bool, str]:
 
     Otherwise ``(False, reason)``: no ``kernels.c``, nothing built (no C compiler when the
     package was installed), a stale build, an extension that does not load, or one built
-    from sources edited by hand (runtime/integrity.py).
+    from sources edited by hand (runtime/package/integrity.py).
     """
     d = _model_dir(model)
     if d is None:
         return False, f"generated/{model}/kernels.c not found"
     if not cbuild.artefact(d).is_file():
         why = ("no C compiler found" if cbuild.compiler() is None
-               else f"build it with `python -m runtime.cbuild --model {model}`")
+               else f"build it with `python -m runtime.package.cbuild --model {model}`")
         return False, f"the C extension is not built ({why})"
     try:
         ext = importlib.import_module(f"generated.{model}.{cbuild.MODULE}")
@@ -107,12 +107,12 @@ def available(model: str) -> tuple[bool, str]:
 
 def notice(model: str, reason: str, how: str | None = None) -> None:
     """Say once per process and model that the NumPy kernels are used instead of C, and
-    ``how`` to have them (by default: build them with runtime/cbuild.py)."""
+    ``how`` to have them (by default: build them with runtime/package/cbuild.py)."""
     if model in _NOTICED:
         return
     _NOTICED.add(model)
     how = how or ("install a C compiler, then " if cbuild.compiler() is None else "") + \
-        f"`python -m runtime.cbuild --model {model}` builds them"
+        f"`python -m runtime.package.cbuild --model {model}` builds them"
     print(f"nhgen: C kernels for '{model}' unavailable: {reason}; using the NumPy kernels "
           f"({how})", file=sys.stderr)
 
