@@ -71,3 +71,20 @@ class Kinematics:
         pin.framesForwardKinematics(self.pm, self.data, self.pin_q(np.asarray(q, float)))
         links = links or [f.name for f in self.pm.frames]
         return {ln: self.data.oMf[self.pm.getFrameId(ln)].translation.copy() for ln in links}
+
+
+def J_by_hand(task, S, q: np.ndarray, h: float = 1e-6) -> np.ndarray:
+    """J = d task / d q S(q), by central differences of ``task`` along each column of S."""
+    Sq = S(q)
+    return np.column_stack([(task(q + h * Sq[:, j]) - task(q - h * Sq[:, j])) / (2 * h)
+                            for j in range(Sq.shape[1])])
+
+
+def posture_gradient(task, S, q: np.ndarray, target: dict[int, float]) -> float:
+    """|Z^T S_P^T (q_P^d - q_P)|, Z an orthonormal basis of null J (W = I)."""
+    J = J_by_hand(task, S, q)
+    Z = np.linalg.svd(J)[2][J.shape[0]:].T
+    rows = sorted(target)
+    S_P = S(q)[rows]
+    return float(np.linalg.norm(Z.T @ (S_P.T @ (np.array([target[i] for i in rows])
+                                                 - q[rows]))))

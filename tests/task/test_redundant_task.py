@@ -28,6 +28,7 @@ import pytest
 
 pytest.importorskip("pinocchio")
 
+import pin_fk  # noqa: E402
 from pin_fk import Kinematics  # noqa: E402
 
 from runtime import sim
@@ -71,20 +72,12 @@ def S_by_hand(q: np.ndarray) -> np.ndarray:
     return S
 
 
-def J_by_hand(fk, q: np.ndarray, h: float = 1e-6) -> np.ndarray:
-    S = S_by_hand(q)
-    return np.column_stack([(task_by_hand(fk, q + h * S[:, j]) - task_by_hand(fk, q - h * S[:, j]))
-                            / (2 * h) for j in range(8)])
+def J_by_hand(fk, q: np.ndarray) -> np.ndarray:
+    return pin_fk.J_by_hand(lambda x: task_by_hand(fk, x), S_by_hand, q)
 
 
 def posture_gradient(fk, q: np.ndarray, target: dict[int, float]) -> float:
-    """|Z^T S_P^T (q_P^d - q_P)|, Z an orthonormal basis of null J (W = I)."""
-    J = J_by_hand(fk, q)
-    Z = np.linalg.svd(J)[2][J.shape[0]:].T
-    rows = sorted(target)
-    S_P = S_by_hand(q)[rows]
-    return float(np.linalg.norm(Z.T @ (S_P.T @ (np.array([target[i] for i in rows])
-                                                 - q[rows]))))
+    return pin_fk.posture_gradient(lambda x: task_by_hand(fk, x), S_by_hand, q, target)
 
 
 @pytest.fixture(scope="module")
