@@ -261,7 +261,7 @@ def derive_all(names: list[str], out: Path, force: bool, folder: Path | None = N
                 rebuild.append(name)
             elif folder is not None:  # an external model: its C build follows its derivation
                 fresh.append(name)
-    if build_c and (rebuild or fresh) and out.resolve().name != "generated":
+    if build_c and (rebuild or fresh) and not integrity.in_generated(out.resolve()):
         # runtime/package/kernels.py runs a package outside the generated package on NumPy: a
         # C build there (minutes for a 13-coordinate robot) would never be loaded
         say(f"derive: no C build for {out}: a package outside a generated/ folder runs on the "
