@@ -11,6 +11,7 @@ Rewriting is memoized in one memo for both users; ``forget`` empties it.
 
 from __future__ import annotations
 
+import functools
 import random
 from dataclasses import dataclass
 
@@ -26,6 +27,22 @@ _MEMO: dict = {}
 
 def forget() -> None:
     _MEMO.clear()
+
+
+def _memoized(fn):
+    """fn of one expression with its results kept in the memo: the report expands and
+    factors the same sub-expressions across entries, families and the counting pass."""
+    @functools.wraps(fn)
+    def once(e):
+        key = (fn.__name__, e)
+        if key not in _MEMO:
+            _MEMO[key] = fn(e)
+        return _MEMO[key]
+    return once
+
+
+expand = _memoized(sp.expand)
+factor_terms = _memoized(sp.factor_terms)
 
 
 def tex_name(name: str, model: Model) -> str:
@@ -116,12 +133,12 @@ class Names:
         added = any(v.is_Add for k, v in sol.items() if e.has(k))
         e = e.xreplace(sol)
         if added:
-            e = sp.expand(e)
+            e = expand(e)
         roots = {x: sp.Pow(_tidy_radicand(x.base), x.exp) for x in e.atoms(sp.Pow)
                  if not x.exp.is_Integer}
         return e.xreplace(roots) if roots else e
 
-    @property
+    @functools.cached_property
     def outer(self) -> list[sp.Symbol]:
         """Parameters in no name's definition: coefficients are collected in them first."""
         inside = set().union(*(nm.definition.free_symbols for nm in self.names))
@@ -149,7 +166,7 @@ def _literal(e, d, z):
 def replace_sum(F, D, z):
     """F with k D replaced by k z when every term of the sum D occurs in F with one factor k."""
     have = F.as_coefficients_dict()
-    D = sp.expand(D)
+    D = expand(D)
     ks = set()
     for t, cd in D.as_coefficients_dict().items():
         if t not in have:
@@ -209,17 +226,17 @@ def _pythagoras(e):
         p = e.xreplace({s_: S, c_: C})
         num, den = (p, sp.Integer(1)) if p.is_polynomial(S, C) else sp.fraction(sp.together(p))
         best = e
-        num, den = sp.expand(num), sp.expand(den)
+        num, den = expand(num), expand(den)
         for gens in ((S, C), (C, S)):
             try:
                 rn, rd = (_remainder(x, *gens) for x in (num, den))
             except sp.PolynomialError:
                 continue
             back = {S: s_, C: c_}
-            cand = sp.expand(rn.xreplace(back)) / sp.expand(rd.xreplace(back))
+            cand = expand(rn.xreplace(back)) / expand(rd.xreplace(back))
             if sp.count_ops(cand) < sp.count_ops(best):
                 best = cand
-        e = sp.expand(best)
+        e = expand(best)
     return e
 
 

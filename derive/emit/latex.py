@@ -22,7 +22,16 @@ import sympy as sp
 
 from derive.derivation import ROOT, Derivation
 from derive.emit import comparisons, evidence, paper, robot, statespace, texmath
-from derive.emit.forms import _MEMO, Names, dotted, pythagoras, task_blocks, tex_name
+from derive.emit.forms import (
+    _MEMO,
+    Names,
+    dotted,
+    expand,
+    factor_terms,
+    pythagoras,
+    task_blocks,
+    tex_name,
+)
 from derive.emit.texmath import ReportPrinter, markup, pieces, rows, width
 from derive.mechanics import trigform
 from derive.spec import POSE, Point, ReportName
@@ -96,21 +105,21 @@ class Report:
     def coefficient(self, e, names: Names):
         """A coefficient free of speeds: collected by its trig atoms, each factor factored
         and written in the report names."""
-        e = pythagoras(sp.expand(e))
+        e = pythagoras(expand(e))
         atoms = sorted(e.atoms(sp.sin, sp.cos), key=sp.default_sort_key)
-        parts = sp.collect(e, atoms, evaluate=False) if atoms else {sp.Integer(1): e}
+        parts = by_first_atom(e, atoms) if atoms else {sp.Integer(1): e}
         return sp.Add(*(self._param_group(v, names) * k for k, v in parts.items()))
 
     def _param_group(self, v, names: Names):
         """A coefficient of parameters: factored, each long factor collected in the outer
         parameters and written in the report names."""
-        v = sp.factor_terms(v)
+        v = factor_terms(v)
         outer = names.outer
         fs = []
         for f in sp.Mul.make_args(v):
             base, ex = f.as_base_exp()
             if base.is_Add:
-                base = sp.collect(sp.expand(base), outer) if outer else base
+                base = collected(expand(base), outer) if outer else base
                 f = _inner_together(names.rewrite(base)) ** ex
             fs.append(f)
         return _inner_together(names.rewrite(sp.Mul(*fs)))
@@ -132,7 +141,7 @@ class Report:
         key = (e, names.names, speeds)
         if key in self._groups:
             return self._groups[key]
-        e = half_angles(sp.expand(names.rewrite(e, literal=False)))
+        e = half_angles(expand(names.rewrite(e, literal=False)))
         present = [s for s in speeds if e.has(s)]
         terms = speed_terms(e, present) if present else None
         if e == 0:
@@ -173,7 +182,7 @@ class Report:
         # A factor common to the coefficient's terms (r^2/b^2, say) goes in front; a number
         # that would print as 10^-16 before terms of 10^13 stays in the terms (texmath.spread).
         pre = ""
-        ft = texmath.spread(sp.factor_terms(coeff))
+        ft = texmath.spread(factor_terms(coeff))
         adds = [f for f in sp.Mul.make_args(ft) if f.is_Add]
         if ft.is_Mul and len(adds) == 1 and sp.count_ops(ft) < sp.count_ops(coeff):
             front = ft / adds[0]
@@ -222,7 +231,7 @@ class Report:
         else:
             e = names.rewrite(e)
             if ops(e) < 400:
-                e = sp.factor_terms(self.pairs(pythagoras(sp.expand(e))))
+                e = factor_terms(self.pairs(pythagoras(expand(e))))
             items = pieces(e, self.printer)
             if max(width(t) for t in items) > texmath.WIDTH:
                 return self._with_named_roots(lhs, e)
@@ -394,8 +403,36 @@ def half_angles(e):
                           else 2 * sp.sin(half) * sp.cos(half))
     if not doubles or ops(e) > HALF_ANGLE_OPS:
         return e
-    other = pythagoras(sp.expand(e.xreplace(doubles)))
+    other = pythagoras(expand(e.xreplace(doubles)))
     return other if ops(other) < ops(e) else e
+
+
+def collected(e, syms):
+    """``sp.collect(e, syms)`` of an expanded sum whose terms are products of powers of
+    symbols and numbers (by_first_atom's groups, each times its key); sp.collect otherwise
+    (it also collects inside the bases of powers and in function arguments)."""
+    if not all(f.is_Number or f.is_Symbol or (f.is_Pow and f.base.is_Symbol)
+               for t in sp.Add.make_args(e) for f in sp.Mul.make_args(t)):
+        return sp.collect(e, syms)
+    return sp.Add(*(k * v for k, v in by_first_atom(e, syms).items()))
+
+
+def by_first_atom(e, atoms) -> dict:
+    """The terms of e grouped by the first of ``atoms`` each contains, with its power (the
+    rest of the term in the group's coefficient; terms with none under 1): what
+    ``sp.collect(e, atoms, evaluate=False)`` returns, without its pattern matching."""
+    groups: dict = {}
+    for t in sp.Add.make_args(e):
+        powers = [f.as_base_exp() for f in sp.Mul.make_args(t)]
+        key = sp.Integer(1)
+        for a in atoms:
+            hit = next((k for k, (b, x) in enumerate(powers) if b == a and x.is_Number), None)
+            if hit is not None:
+                key = sp.Pow(*powers[hit])
+                t = sp.Mul(*(sp.Pow(*bx) for k, bx in enumerate(powers) if k != hit))
+                break
+        groups.setdefault(key, []).append(t)
+    return {k: sp.Add(*v) for k, v in groups.items()}
 
 
 def speed_terms(e, speeds):

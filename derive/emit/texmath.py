@@ -88,6 +88,7 @@ class ReportPrinter(LatexPrinter):
         self.angles = angles
         self.every_decimal = every_decimal
         self.angle_order = list(angles)
+        self._printed: dict = {}  # expression -> its LaTeX (pieces prints sub-sums again)
 
     def _angle_label(self, arg) -> str | None:
         terms = sp.Add.make_args(arg)
@@ -128,9 +129,14 @@ class ReportPrinter(LatexPrinter):
         return spread(decimals(sp.sympify(e), every_decimal))
 
     def tex(self, e) -> str:
-        out = _plain_parentheses(self.doprint(sp.sympify(e)))
-        # a thin space before c_{..}, s_{..} after another factor: b c\,c_{\phi}, not bcc_phi
-        return _TRIG_AFTER_FACTOR.sub(r"\\,", out)
+        e = sp.sympify(e)
+        if isinstance(e, sp.MatrixBase):
+            e = sp.ImmutableMatrix(e)
+        if e not in self._printed:
+            out = _plain_parentheses(self.doprint(e))
+            # a thin space before c_{..}, s_{..} after another factor: b c\,c_{\phi}, not bcc_phi
+            self._printed[e] = _TRIG_AFTER_FACTOR.sub(r"\\,", out)
+        return self._printed[e]
 
 
 def _plain_parentheses(tex: str) -> str:
