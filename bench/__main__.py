@@ -10,7 +10,7 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
 2. Derivation: ``python -m derive`` for all models cold (``--force``) and cached (nothing
    changed), per model; the C build cold and cached (what ``make derive`` adds). In-process
    per stage (checks, dynamics, outputs, emission) beside sympy.physics.mechanics'
-   KanesMethod on the same model (bench/kanes.py), and the operation count of every kernel
+   KanesMethod on the same model (derive/emit/kanes.py), and the operation count of every kernel
    beside KanesMethod + sympy.cse of its mass matrix and forcing; each model's derivation
    and emission in a fresh interpreter (wall and CPU seconds) against issue 18's limits;
    the canonical trig form's growth with the number of angles (bench/trig_form.py).
@@ -152,8 +152,8 @@ def engine_times(model: str) -> dict[str, Any]:
     """In-process derivation stages and emission of one model (fresh: the planar-form memo
     cleared), KanesMethod's kanes_equations + mass matrix + forcing on the same bodies and
     constraints (the anchor), and the operation count of every kernel."""
-    from bench import kanes
     from derive.derivation import derive
+    from derive.emit import kanes
     from derive.emit.render import render_model
     from derive.mechanics import planar
     from derive.models import load
@@ -469,7 +469,7 @@ def markdown(res: dict[str, Any]) -> str:
         lines += ["## Derivation in-process, per stage [s], beside KanesMethod", "",
                   "KanesMethod: sympy.physics.mechanics on the same bodies and velocity "
                   "constraints (dependent speeds), kanes_equations + mass matrix + forcing, "
-                  "unsimplified (bench/kanes.py). nhgen's dynamics: M, V, E, M', V', T in "
+                  "unsimplified (derive/emit/kanes.py). nhgen's dynamics: M, V, E, M', V', T in "
                   "canonical planar form; checks: declarations, A, S.", "",
                   "| model | checks | dynamics | KanesMethod | outputs | emission | of which "
                   "report | total |",

@@ -24,8 +24,8 @@ MODEL = "mobile_ur5"
 def urdf_times(per_call, with_kanes: bool = True) -> dict[str, Any]:
     import pickle
 
-    from bench import kanes
     from derive.derivation import derive
+    from derive.emit import kanes
     from derive.emit.render import render_model
     from derive.mechanics import planar
     from derive.models import NAMES, load

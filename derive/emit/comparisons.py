@@ -2,7 +2,7 @@
 
 Two references the engine shares no dynamics code with, each at seeded random states:
 
-* **KanesMethod** (sympy.physics.mechanics, dependent speeds; bench/kanes.py builds it from
+* **KanesMethod** (sympy.physics.mechanics, dependent speeds; derive/emit/kanes.py builds it from
   the model's bodies and constraints): M', V' + G' and the forward dynamics eta' with no
   input, against ``reduced_mass_matrix``, ``reduced_bias`` (+ ``reduced_gravity``) and
   ``forward_dynamics``, as tests/engine/test_kanes_crosscheck.py does, parameters drawn
@@ -20,7 +20,7 @@ and diffs); only a comparison that fails prints its residual's order of magnitud
 
 KanesMethod takes seconds to minutes, longer than the report's budget (1 s): the results
 are kept in the derivation store (``<store>/checks/``) under the hash of the kernels' text,
-this module and bench/kanes.py, and computed again only when one of them changes.
+this module and derive/emit/kanes.py, and computed again only when one of them changes.
 """
 
 from __future__ import annotations
@@ -29,7 +29,6 @@ import hashlib
 import importlib.util
 import json
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -44,16 +43,7 @@ KANE_STATES, KANE_SEED = 4, 11
 PIN_STATES, PIN_SEED = 20, 1900
 #: Models whose KanesMethod takes minutes (a six-joint arm): Pinocchio only at emission.
 KANE_SLOW = ("ur5", "mobile_ur5")
-KANES = ROOT / "bench" / "kanes.py"
-
-
-def _module(path: Path, name: str):
-    """The module of file ``path`` (bench/ is not an installed package), loaded once."""
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, path)
-        sys.modules[name] = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(sys.modules[name])
-    return sys.modules[name]
+KANES = Path(__file__).with_name("kanes.py")
 
 
 def _relative(a, b) -> float:
@@ -63,7 +53,8 @@ def _relative(a, b) -> float:
 
 def kanes(dv, k) -> dict:
     """KanesMethod against the kernels: {"M", "V", "eta_dot"} residuals (module docstring)."""
-    kn = _module(KANES, "_nhgen_bench_kanes")
+    from derive.emit import kanes as kn  # sympy.physics.mechanics: loaded when it runs
+
     sys_ = kn.build(dv.model, dv.S)
     rng = np.random.default_rng(KANE_SEED)
     n, m = len(dv.model.q), len(dv.model.eta)
@@ -187,8 +178,7 @@ def pinocchio(dv, k) -> dict:
 
 def _digest(kernels_text: str, name: str) -> str:
     h = hashlib.sha256()
-    for part in (name, kernels_text, Path(__file__).read_text(),
-                 KANES.read_text() if KANES.is_file() else ""):
+    for part in (name, kernels_text, Path(__file__).read_text(), KANES.read_text()):
         h.update(part.encode())
         h.update(b"\0")
     return h.hexdigest()
@@ -196,7 +186,7 @@ def _digest(kernels_text: str, name: str) -> str:
 
 def computed(dv, k, kernels_text: str, store: Path | None = None) -> dict:
     """{"kanes": residuals or {"skipped": why}, "pinocchio": likewise} for the model,
-    loaded from the store when its kernels, this module and bench/kanes.py are unchanged,
+    loaded from the store when its kernels, this module and derive/emit/kanes.py are unchanged,
     else computed (seconds to minutes) and stored."""
     mdl = dv.model
     folder = (CACHE if store is None else Path(store)) / "checks"
@@ -233,8 +223,6 @@ def _run_kanes(dv, k) -> dict:
         return {"skipped": "slow"}
     if not (ROOT / "derive" / "models" / f"{dv.model.name}.py").is_file():
         return {"skipped": "outside"}  # seconds to hours for a user's robot: not at emission
-    if not KANES.is_file():
-        return {"skipped": "absent"}
     return kanes(dv, k)
 
 

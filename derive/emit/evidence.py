@@ -187,9 +187,6 @@ def comparisons(model, found: dict) -> list[dict]:
     elif kane.get("skipped") == "failed":
         out.append({"what": what, "result": "not compared: the reference could not be "
                     f"assembled for this robot ({kane['error']})"})
-    elif kane.get("skipped"):
-        out.append({"what": what, "result": "not run (bench/kanes.py is not beside this "
-                    "copy of derive)"})
     else:
         out.append({"what": what, "result": _met(kane, cmp.KANE_TOL, cmp.KANE_STATES,
                                                  cmp.KANE_SEED, "parameters drawn within "

@@ -1,7 +1,7 @@
 """An independent check of every model's dynamics: sympy.physics.mechanics' KanesMethod on the
-same bodies and velocity constraints (dependent speeds, bench/kanes.py) against the generated
+same bodies and velocity constraints (dependent speeds, derive/emit/kanes.py) against the generated
 reduced_mass_matrix, reduced_bias (+ reduced_gravity) and forward_dynamics kernels at random
-states; spatial bodies, gravity and wheels as bench/kanes.py builds them from mechanics' own
+states; spatial bodies, gravity and wheels as derive/emit/kanes.py builds them from mechanics' own
 frames and points."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from bench import kanes
+from derive.emit import kanes
 from derive.models import NAMES
 from runtime.package.kernels import load
 

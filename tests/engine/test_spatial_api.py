@@ -152,7 +152,7 @@ def test_long_alternating_chains_are_derived_in_the_product_form():
         assert T == pytest.approx(_numeric_T(mdl, q, qd, p), rel=1e-8)
     assert dv.M_red == dv.M  # no constraint: S = I
     # V' + G' (Euler's equations in the body frames, product form) against KanesMethod
-    from bench import kanes
+    from derive.emit import kanes
 
     kane = kanes.build(mdl, dv.S)
     args = [list(mdl.q), list(mdl.eta), list(mdl.p)]
