@@ -52,23 +52,28 @@ def defaults(model) -> np.ndarray:
     return np.array([prm.default for prm in model.params], dtype=float)
 
 
-def values(k, model, configurations, tiny: float = 1e-9) -> list[dict]:
+#: A printed value below this fraction of the largest it is printed with is round-off.
+TINY = 1e-9
+
+
+def round_off(a) -> np.ndarray:
+    """a with the values below TINY of its largest set to 0."""
+    a = np.asarray(a, dtype=float)
+    big = np.abs(a).max() if a.size else 0.0
+    return np.where(np.abs(a) < TINY * big, 0.0, a)
+
+
+def values(k, model, configurations) -> list[dict]:
     """M', G' and V' at eta = 1 at each (name, q) by the kernels, parameters at their
-    defaults; a value below ``tiny`` of its matrix's largest is round-off and reads 0."""
+    defaults; each matrix's round-off reads 0 (round_off)."""
     p = defaults(model)
     ones = np.ones(len(model.speeds))
-
-    def clean(a):
-        a = np.asarray(a, dtype=float)
-        big = np.abs(a).max() if a.size else 0.0
-        return np.where(np.abs(a) < tiny * big, 0.0, a)
-
     out = []
     for name, q in configurations:
         q = np.asarray(q, dtype=float)
-        out.append({"name": name, "q": tuple(q), "M": clean(k.reduced_mass_matrix(q, p)),
-                    "G": clean(k.reduced_gravity(q, p)) if hasattr(k, "reduced_gravity")
-                    else None, "V": clean(k.reduced_bias(q, ones, p))})
+        out.append({"name": name, "q": tuple(q), "M": round_off(k.reduced_mass_matrix(q, p)),
+                    "G": round_off(k.reduced_gravity(q, p)) if hasattr(k, "reduced_gravity")
+                    else None, "V": round_off(k.reduced_bias(q, ones, p))})
     return out
 
 

@@ -332,8 +332,8 @@ class Report:
     def omitted(self, sym: str, X: sp.Matrix, cells: list[tuple[int, int]], kernel: str) -> dict:
         """The entries of X at ``cells`` that are not printed: per entry its value by the
         kernel that computes it exactly at two named configurations (robot.configurations),
-        speeds eta = 1 (q' = 1 for V), parameters at their defaults, a value below 1e-9 of
-        the largest of its column read 0 (evidence.values' rule)."""
+        speeds eta = 1 (q' = 1 for V), parameters at their defaults, each column's round-off
+        read 0 (evidence.round_off)."""
         mdl = self.model
         configs = robot.configurations(mdl)
         fn = getattr(self.kernels, kernel)
@@ -345,9 +345,8 @@ class Report:
             q = np.asarray(q, dtype=float)
             val = np.asarray(fn(q, ones, p) if takes_speeds else fn(q, p), dtype=float)
             val = val.reshape(X.rows, X.cols)
-            col = [float(val[i, j]) for i, j in cells]
-            big = max(map(abs, col), default=0.0)
-            columns.append([number_tex(0.0 if abs(v) < 1e-9 * big else v) for v in col])
+            col = evidence.round_off([val[i, j] for i, j in cells])
+            columns.append([number_tex(float(v)) for v in col])
         rows_ = [{"entry": entry(sym, index(X, i, j)), "values": [c[k] for c in columns]}
                  for k, (i, j) in enumerate(cells)]
         return {"kernel": kernel, "configurations": [name for name, _ in configs],
