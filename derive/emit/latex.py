@@ -588,8 +588,17 @@ def condition_form(f, constants):
 def _proportional(a, b) -> bool:
     """a = k b for a nonzero constant k: the ratio is the same finite nonzero number at three
     random points (a declared factor names an engine factor; no proof is needed to attach a
-    sentence to it)."""
-    syms = sorted((a.free_symbols | b.free_symbols), key=sp.default_sort_key)
+    sentence to it). Factors of different symbols never are."""
+    if a.free_symbols != b.free_symbols:
+        return False
+    key = ("proportional", a, b)
+    if key not in _MEMO:
+        _MEMO[key] = _same_ratio(a, b)
+    return _MEMO[key]
+
+
+def _same_ratio(a, b) -> bool:
+    syms = sorted(a.free_symbols, key=sp.default_sort_key)
     rng = random.Random(13)
     ratios = []
     for _ in range(3):
