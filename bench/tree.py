@@ -15,9 +15,9 @@
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
 import pickle
-import re
 import sys
 import time
 from pathlib import Path
@@ -43,9 +43,13 @@ ROBOTS = {
     "tiago_no_hand": ("tiago_description/robots/tiago_no_hand.urdf",
                       {"base": "floor", "wheels": TIAGO_WHEELS,
                        "locked": {"head_1_joint": 0.0, "head_2_joint": 0.0}}),
+    # torso and two 7-joint arms (17 speeds); the head, the hands' 72 joints, the casters
+    # and the wheels' suspensions locked (tests/fixtures/tiago_dual/tiago_dual.py)
+    "tiago_dual": ("tiago_description/robots/tiago_dual.urdf",
+                   {"base": "floor", "wheels": TIAGO_WHEELS,
+                    "locked": {"head_*": 0.0, "hand_*": 0.0, "caster_*": 0.0,
+                               "suspension_*": 0.0}}),
 }
-BLOCK = re.compile(r"<inertial>.*?</inertial>", re.S)
-INERTIA = re.compile(r"<inertia\s+([^>]*?)/>")
 
 
 def chain_urdf(n: int, seed: int = 0) -> str:
@@ -75,39 +79,13 @@ def chain_urdf(n: int, seed: int = 0) -> str:
     return "\n".join(out)
 
 
-def patched(text: str) -> str:
-    """TIAGo's file has links with a positive mass and a zero inertia tensor (point masses)
-    and tensors indefinite by round-off (eigenvalues -3.5e-8), which the importer refuses
-    today; until it accepts them, each such tensor is replaced by an isotropic one (trace / 3,
-    at least 1e-6 kg m^2) in the text both nhgen and Pinocchio read. Every other link is as
-    shipped."""
-
-    def fix(block: re.Match) -> str:
-        text = block.group(0)
-        mass = float(re.search(r'<mass\s+value\s*=\s*"([^"]*)"', text).group(1))
-        tag = INERTIA.search(text)
-        v = {k: float(x) for k, x in re.findall(r'(\w+)\s*=\s*"([^"]*)"', tag.group(1))}
-        inertia = np.array([[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]],
-                            [v["ixz"], v["iyz"], v["izz"]]])
-        e = np.linalg.eigvalsh(inertia)
-        if mass == 0 or (e.min() > 1e-9 * abs(e).max() and 2 * e.max() <= e.sum() + 1e-12):
-            return text
-        d = max(1e-6, float(np.trace(inertia)) / 3)
-        return text.replace(tag.group(0), f'<inertia ixx="{d!r}" iyy="{d!r}" izz="{d!r}" '
-                            'ixy="0" ixz="0" iyz="0"/>')
-
-    return BLOCK.sub(fix, text)
-
-
 def robot_source(key: str) -> tuple[Path, str, dict]:
-    """(path, URDF text, import options) of a robot of :data:`ROBOTS`."""
+    """(path, URDF text as shipped, import options) of a robot of :data:`ROBOTS`."""
     from derive.urdf import packaged
 
     relative, options = ROBOTS[key]
     path = packaged(relative)
-    text = path.read_text()
-    return path, patched(text) if key.startswith("tiago") else text, {"base": "fixed",
-                                                                       **options}
+    return path, path.read_text(), {"base": "fixed", **options}
 
 
 def import_robot(key: str):
@@ -207,7 +185,8 @@ def c_call(key: str, files: dict[str, str], per_call=per_call) -> dict[str, Any]
     floor = options["base"] == "floor"
     pm = (pin.buildModelFromXML(text, pin.JointModelPlanar()) if floor
           else pin.buildModelFromXML(text))
-    locked = options.get("locked", {})
+    locked = [j for j in pm.names if any(fnmatch.fnmatchcase(j, k)  # names and patterns
+                                         for k in options.get("locked", {}))]
     if locked:
         pm = pin.buildReducedModel(pm, [pm.getJointId(j) for j in locked], pin.neutral(pm))
     data = pm.createData()

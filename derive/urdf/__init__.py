@@ -18,7 +18,9 @@ Options (every joint named must be a joint of the file; each mistake is one erro
                revolute, on the root link, spin axis horizontal; the base frame then sits at
                the height that puts the wheels on the floor.
     massless   joints whose child link and everything below are left out (passive casters).
-    locked     {joint: value} (rad or m): the joint is held at the value, its child welded on.
+    locked     {joint: value} (rad or m): the joint is held at the value, its child welded on;
+               a key with *, ? or [ is an fnmatch pattern over the moving joints of the file
+               ({"hand_*": 0.0}: every hand joint), each pattern matching at least one.
     actuated   joints with an input (default: every moving joint); torque tau_<q> for a
                revolute joint, force f_<q> for a prismatic one.
     symbolic   parameters kept symbolic (names or fnmatch patterns, e.g. ("m_wrist_3_link",

@@ -26,7 +26,7 @@ engine proves A S = 0, so the two formulations check each other.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import sympy as sp
@@ -56,6 +56,7 @@ from derive.urdf.tree import (
     build,
     check_names,
     coordinate_names,
+    expand_locked,
     joint_motion,
     options,
 )
@@ -96,6 +97,8 @@ class UrdfRobot:
     actuated_rates: tuple[sp.Expr, ...]
     tex_names: dict[str, str]  # symbol name -> report LaTeX (parameters, coordinates, inputs)
     dynamics: str = "auto"  # "tree", "expressions" or "auto" (EXPRESSION_JOINTS)
+    #: joint -> the value it is held at (the ``locked`` option, patterns expanded)
+    locked: dict[str, float] = field(default_factory=dict)
 
     def point(self, link: str, xyz=(0, 0, 0)) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         """World position (x, y, z)(q) of the point ``xyz`` (m) fixed in ``link``'s frame."""
@@ -248,6 +251,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
     radii = dict(wheels) if isinstance(wheels, dict) else {w: None for w in wheels}
     values = Values(tuple(symbolic))
     urdf = read(path, name, values, text, tuple(massless), problems)
+    locked = expand_locked(urdf, locked, problems)
     for option, given in (("wheels", radii), ("massless", massless), ("locked", locked),
                           ("names", names), ("actuated", actuated or ())):
         check_names(urdf, name, option, given, problems)
@@ -416,7 +420,7 @@ def urdf_robot(path: Path | str, *, name: str, base: str = "floor", wheels=(),
     return UrdfRobot(name, tree, base, tuple(coordinates), joint_q, world, chains,
                      tuple(wheels_out),
                      tuple(j.name for j, _, _ in wheel_specs), S, params, tuple(inputs),
-                     tuple(rates), tex, dynamics)
+                     tuple(rates), tex, dynamics, locked)
 
 
 class WorldFrames:

@@ -14,6 +14,7 @@ one coordinate.
 
 from __future__ import annotations
 
+import fnmatch
 from dataclasses import dataclass
 
 import sympy as sp
@@ -275,6 +276,41 @@ def check_names(urdf: Urdf, model: str, option: str, names,
                          "fix the name")
     if own:
         problems.check()
+
+
+def expand_locked(urdf: Urdf, locked: dict[str, float], problems: Problems) -> dict[str, float]:
+    """``locked`` with every fnmatch pattern (a key with ``*``, ``?`` or ``[``, e.g.
+    ``"hand_*"``) replaced by the moving joints of the file it matches, each at the pattern's
+    value; a joint named on its own keeps its own value. A pattern that matches no moving
+    joint, or a joint that two patterns lock at different values, is a problem."""
+    moving = [jt.name for jt in urdf.joints.values() if jt.kind in MOVING]
+    names = {k: v for k, v in locked.items() if not is_pattern(k)}
+    out: dict[str, float] = {}
+    by: dict[str, str] = {}
+    for pattern, value in locked.items():
+        if not is_pattern(pattern):
+            continue
+        hits = [j for j in moving if fnmatch.fnmatchcase(j, pattern)]
+        if not hits:
+            problems.add(f"{urdf.path.name}: locked", f"the pattern '{pattern}' matches no "
+                         f"moving joint of the file (its moving joints: "
+                         f"{', '.join(moving) or 'none'}); fix the pattern or remove it")
+        for joint in hits:
+            if joint in names:
+                continue
+            if joint in out and _number(out[joint]) != _number(value):
+                problems.add(f"{urdf.path.name}: locked", f"joint '{joint}' matches the "
+                             f"patterns '{by[joint]}' (value {out[joint]!r}) and '{pattern}' "
+                             f"(value {value!r}); name the joint with its value, "
+                             f"locked={{'{joint}': {value!r}}}, or narrow a pattern")
+            out.setdefault(joint, value)
+            by.setdefault(joint, pattern)
+    return {**out, **names}
+
+
+def is_pattern(name: str) -> bool:
+    """Whether an option's key is an fnmatch pattern rather than a joint's name."""
+    return any(c in name for c in "*?[")
 
 
 def options(model: str, problems: Problems, file: str, **given) -> tuple:

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
+import pytest
 
 
 def model(text: str, floor: bool, height: float = 0.0) -> pin.Model:
@@ -90,3 +91,38 @@ def reduced(pm: pin.Model, mp: Mapping, q, eta, S, S_dot):
     g = pin.computeGeneralizedGravity(pm, data, qp)
     b = pin.nonLinearEffects(pm, data, qp, v) - g
     return S_pin.T @ M @ S_pin, S_pin.T @ (M @ S_pin_dot @ eta + b), S_pin.T @ g
+
+
+TOL = 1e-9
+
+
+def close(a, b, what: str, tol: float = TOL) -> None:
+    """|nhgen - pinocchio| <= tol |pinocchio| (Euclidean or Frobenius norms)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    assert np.linalg.norm(a - b) <= tol * max(np.linalg.norm(b), 1e-300), (
+        f"{what}: |nhgen - pinocchio| = {np.linalg.norm(a - b):.3g}, |pinocchio| = "
+        f"{np.linalg.norm(b):.3g}")
+
+
+def assert_same_bodies(tree, pm: pin.Model, root_atol: float) -> None:
+    """nhgen's rigid bodies (``tree``: derive/urdf/tree.py, welded links combined) are
+    Pinocchio's of the same file on its planar root (joint 1; locked joints reduced away):
+    per joint, mass, centre of mass and inertia about it in the joint frame, and the joint's
+    placement in its parent body. The root's inertia to ``root_atol`` (a corrected tensor's
+    bound), every other to 1e-12."""
+    for jid in range(1, pm.njoints):
+        name = pm.names[jid]
+        joint = None if jid == 1 else next(j for j in tree.joints if j.name == name)
+        body = tree.bodies[tree.root if joint is None else joint.child]
+        inertia = pm.inertias[jid]
+        assert float(body.mass) == pytest.approx(inertia.mass, rel=1e-14), name
+        np.testing.assert_allclose(np.array(body.com, float).ravel(), inertia.lever,
+                                   rtol=0, atol=1e-12, err_msg=name)  # Pinocchio's sums
+        np.testing.assert_allclose(np.array(body.inertia, float), inertia.inertia, rtol=0,
+                                   atol=root_atol if joint is None else 1e-12, err_msg=name)
+        if joint is not None:
+            placement = pm.jointPlacements[jid]
+            np.testing.assert_allclose(np.array(joint.origin.p, float).ravel(),
+                                       placement.translation, atol=1e-12, err_msg=name)
+            np.testing.assert_allclose(np.array(joint.origin.R, float), placement.rotation,
+                                       atol=1e-9, err_msg=name)

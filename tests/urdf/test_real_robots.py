@@ -5,13 +5,16 @@ against Pinocchio on the same URDF text at 20 random states each, to 1e-9 relati
         M = CRBA,  V = RNEA(q, q', 0) - g,  G = g,  and the forward-dynamics kernel's
         M', V' + G' and q'' = M'^-1 (tau - V' - G') = ABA (or its own ABA, where it takes
         the articulated-body algorithm);
-    tiago_no_hand on its differential-drive base (wheels declared, head locked), through
-        Pinocchio's planar root projected by S (pin_reference.py): M' = S_pin^T M_pin S_pin,
-        V' = S_pin^T (M_pin S_pin' eta + b_pin), G' = S_pin^T g_pin, and M = T^T M_pin T.
+    tiago_no_hand (head locked: torso and one 7-joint arm, 10 speeds) and tiago_dual (head,
+        hands, casters and suspensions locked: torso and two 7-joint arms, 17 speeds) on
+        their differential-drive bases (wheels declared), through Pinocchio's planar root
+        projected by S (pin_reference.py): M' = S_pin^T M_pin S_pin,
+        V' = S_pin^T (M_pin S_pin' eta + b_pin), G' = S_pin^T g_pin, and M = T^T M_pin T;
+        and the forward-dynamics kernel's M', V' + G'.
 
-The files and options are bench/tree.py's (ROBOTS). The UR arms and the kinova have six
-right-angle joints, whose dynamics the importer derives as expressions; the others (seven
-joints, tilted axes, a prismatic torso) by the recursions over the tree
+The files (unedited) and options are bench/tree.py's (ROBOTS). The UR arms and the kinova
+have six right-angle joints, whose dynamics the importer derives as expressions; the others
+(seven joints, tilted axes, a prismatic torso) by the recursions over the tree
 (derive/urdf/model.py, ``dynamics="auto"``). Results are evaluated through
 the named definitions (derive/mechanics/tree/named.py, numeric).
 """
@@ -27,10 +30,11 @@ import sympy as sp
 pin = pytest.importorskip("pinocchio")
 
 import pin_reference  # noqa: E402
+from pin_reference import close  # noqa: E402
 
-from bench.tree import ROBOTS, robot_source  # noqa: E402
+from bench.tree import robot_source  # noqa: E402
 
-TOL = 1e-9
+
 @functools.cache
 def robot(key: str):
     """(URDF text, UrdfRobot, Derivation, forward-dynamics KernelSpec) of ``key``."""
@@ -38,8 +42,6 @@ def robot(key: str):
     from derive.emit.kernels import kernel_specs
     from derive.urdf import urdf_robot
 
-    # TIAGo's point-mass links and round-off-indefinite tensors, which the importer refuses
-    # today, are made isotropic in the text both read (bench/tree.py, patched)
     path, text, options = robot_source(key)
     imported = urdf_robot(path, name=key, text=text, **options)
     dv = derive(imported.model())
@@ -48,25 +50,19 @@ def robot(key: str):
 
 
 def reference(key: str):
-    """(Pinocchio model, Mapping): the same text, locked joints locked in Pinocchio too."""
+    """(Pinocchio model, Mapping): the same text, the joints nhgen locked (its ``locked``
+    option, patterns expanded) locked in Pinocchio too, at 0 (Pinocchio's neutral)."""
     text, imported, _, _ = robot(key)
-    options = ROBOTS[key][1]
-    floor = options.get("base") == "floor"
+    floor = imported.base == "floor"
     height = float(imported.world[imported.tree.root].p[2]) if floor else 0.0
     pm = pin_reference.model(text, floor, height)
-    locked = options.get("locked", {})
-    if locked:
-        pm = pin.buildReducedModel(pm, [pm.getJointId(j) for j in locked], pin.neutral(pm))
+    assert not any(imported.locked.values())  # each at Pinocchio's neutral value
+    if imported.locked:
+        pm = pin.buildReducedModel(pm, [pm.getJointId(j) for j in imported.locked],
+                                   pin.neutral(pm))
     names = [v.name for v in imported.coordinates]
     joints = {j: q.name for j, q in imported.joint_coordinates.items()}
     return pm, pin_reference.Mapping(pm, names, joints, floor)
-
-
-def close(a, b, what):
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    assert np.linalg.norm(a - b) <= TOL * max(np.linalg.norm(b), 1e-300), (
-        f"{what}: |nhgen - pinocchio| = {np.linalg.norm(a - b):.3g}, |pinocchio| = "
-        f"{np.linalg.norm(b):.3g}")
 
 
 def symmetric(M):
@@ -113,14 +109,17 @@ def test_fixed_base_robot_agrees_with_pinocchio(key):
         close(np.linalg.solve(Mr, tau - Vr), pin.aba(pm, data, qp, qd, tau), "ABA")
 
 
-def test_tiago_on_its_wheels_agrees_with_pinocchio_projected_through_S():
+@pytest.mark.parametrize("key, n, m", [
+    ("tiago_no_hand", 13, 10),
+    pytest.param("tiago_dual", 20, 17, marks=pytest.mark.slow)])  # ~8 s: 4 import + derive
+def test_tiago_on_its_wheels_agrees_with_pinocchio_projected_through_S(key, n, m):
     from derive.mechanics.tree.named import numeric
 
-    _, imported, dv, fd = robot("tiago_no_hand")
+    _, imported, dv, fd = robot(key)
     mdl = dv.model
-    assert mdl.tree_dynamics and dv.S.shape == (13, 10)
-    pm, mp = reference("tiago_no_hand")
-    n, m = dv.S.shape
+    assert mdl.tree_dynamics and dv.S.shape == (n, m)
+    pm, mp = reference(key)
+    assert pm.nv == n  # Pinocchio's free system: planar root (3) + every joint nhgen moves
     args = [*mdl.q, *mdl.qd, *mdl.eta, *mdl.p]
     derived = numeric(dv.definitions, [*dv.M_red, *dv.V_red, *dv.G_red, *dv.M], args)
     kernel = numeric(fd.definitions, [*fd.blocks["Mr"], *fd.blocks["Vr"]], args)

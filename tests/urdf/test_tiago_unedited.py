@@ -20,7 +20,6 @@ kernels: the import and derivation take ~3 s of CPU, an emission ~40 s more.
 from __future__ import annotations
 
 import functools
-import re
 
 import numpy as np
 import pytest
@@ -29,6 +28,8 @@ import sympy as sp
 pin = pytest.importorskip("pinocchio")
 
 import pin_reference  # noqa: E402
+from pin_reference import close  # noqa: E402
+from urdf_text import file_scale, file_tensor, line_of, with_warnings  # noqa: E402
 
 from derive.urdf import packaged, urdf_robot  # noqa: E402
 from runtime import physical  # noqa: E402
@@ -37,20 +38,14 @@ TIAGO = "tiago_description/robots/tiago_no_hand.urdf"
 WHEELS = ("wheel_left_joint", "wheel_right_joint")
 ANTENNAS = ("base_antenna_left_link", "base_antenna_right_link")
 POINT_MASSES = ("arm_tool_link", "wrist_ft_link", "wrist_ft_tool_link")
-TOL = 1e-9
 
 
 @functools.cache
 def imported():
     """(file text, UrdfRobot, the import's stderr lines) of the unedited file."""
-    import contextlib
-    import io
-
     path = packaged(TIAGO)
-    err = io.StringIO()
-    with contextlib.redirect_stderr(err):
-        robot = urdf_robot(path, name="tiago", wheels=WHEELS)
-    return path.read_text(), robot, err.getvalue().strip().splitlines()
+    robot, err = with_warnings(urdf_robot, path, name="tiago", wheels=WHEELS)
+    return path.read_text(), robot, err
 
 
 @functools.cache
@@ -60,34 +55,13 @@ def derivation():
     return derive(imported()[1].model())
 
 
-def file_tensor(text: str, link: str) -> np.ndarray:
-    """The <inertia> of ``link`` as the file writes it (its own parse, not the importer's)."""
-    block = re.search(rf'<link name="{link}">.*?<inertia ([^>]*)/>', text, re.S).group(1)
-    v = {k: float(x) for k, x in re.findall(r'(\w+)="([^"]*)"', block)}
-    return np.array([[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]],
-                     [v["ixz"], v["iyz"], v["izz"]]])
-
-
-def file_scale(text: str) -> float:
-    """The file's largest principal moment (the tolerance's scale), from its own numbers."""
-    links = re.findall(r'<link name="([^"]+)">\s*<inertial>', text)
-    return max(physical.principal_moments(file_tensor(text, ln))[-1] for ln in links)
-
-
-def close(a, b, what):
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    assert np.linalg.norm(a - b) <= TOL * max(np.linalg.norm(b), 1e-300), (
-        f"{what}: |nhgen - pinocchio| = {np.linalg.norm(a - b):.3g}, |pinocchio| = "
-        f"{np.linalg.norm(b):.3g}")
-
-
 def test_the_warnings_name_the_two_antenna_links_file_and_line():
     """Exactly two lines, one per antenna link: file:line of its <link>, the problem, the
     correction made; nothing else is reported."""
     text, _, err = imported()
     assert len(err) == 2, err
     for line, link in zip(err, ANTENNAS, strict=True):
-        at = text[:text.index(f'<link name="{link}"')].count("\n") + 1
+        at = line_of(text, f'<link name="{link}"')
         assert line.startswith(f"warning: model 'tiago': tiago_no_hand.urdf:{at}: link "
                                f"'{link}': inertia tensor indefinite by round-off"), line
         assert "within 1e-06 x the file's largest principal moment 0.551 kg m^2" in line
@@ -161,20 +135,4 @@ def test_tiago_bodies_are_pinocchios():
     (which carries the antennas) within the correction, TOLERANCE x the file's scale."""
     text, robot, _ = imported()
     pm = pin.buildModelFromXML(text, pin.JointModelPlanar())
-    bound = physical.TOLERANCE * file_scale(text)
-    for jid in range(1, pm.njoints):
-        name = pm.names[jid]
-        joint = None if jid == 1 else next(j for j in robot.tree.joints if j.name == name)
-        body = robot.tree.bodies[robot.tree.root if joint is None else joint.child]
-        inertia = pm.inertias[jid]
-        assert float(body.mass) == pytest.approx(inertia.mass, rel=1e-14), name
-        np.testing.assert_allclose(np.array(body.com, float).ravel(), inertia.lever,
-                                   rtol=0, atol=1e-12, err_msg=name)  # Pinocchio's sums
-        np.testing.assert_allclose(np.array(body.inertia, float), inertia.inertia, rtol=0,
-                                   atol=bound if joint is None else 1e-12, err_msg=name)
-        if joint is not None:
-            placement = pm.jointPlacements[jid]
-            np.testing.assert_allclose(np.array(joint.origin.p, float).ravel(),
-                                       placement.translation, atol=1e-12, err_msg=name)
-            np.testing.assert_allclose(np.array(joint.origin.R, float), placement.rotation,
-                                       atol=1e-9, err_msg=name)
+    pin_reference.assert_same_bodies(robot.tree, pm, physical.TOLERANCE * file_scale(text))
