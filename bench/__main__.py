@@ -22,7 +22,10 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
 4. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
    paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
 
-5. Derivation against emission (bench/emission.py): per model, in a fresh interpreter, the
+5. The Whipple bicycle (bench/bicycle.py): its constraint stage, the numerical assembly and
+   the linearization about upright rolling at five speeds (no kernels: its symbolic S does
+   not finish).
+6. Derivation against emission (bench/emission.py): per model, in a fresh interpreter, the
    derivation's and the emission's stages in CPU seconds, loading the stored derivation and
    the C build; targets: emission and C build <= 2x derivation, stored() <= 2 s
    (``--emission`` alone, ``--chains 4 8`` adding URDF serial chains).
@@ -30,7 +33,7 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
 A peer that is not installed or does not build is listed as "unavailable (reason)".
 
     python -m bench [--models wmr ddmm] [--n 100000] [--quick] [--out out/bench]
-6. The report's emission (bench/report.py): per model, in a fresh interpreter from the
+7. The report's emission (bench/report.py): per model, in a fresh interpreter from the
    stored derivation, the paper-agreement check and the report's data in CPU seconds;
    target <= 1 s (``--report`` alone).
 
@@ -759,6 +762,11 @@ def main(argv: list[str] | None = None) -> int:
         res["tree"] = (tree.measure(per_call) if not args.quick else
                        tree.measure(per_call, chains=(10,), robots=("tiago_no_hand",),
                                     with_c=False))
+        from bench import bicycle
+
+        print("the Whipple bicycle: constraints, numerical assembly, linearization ...",
+              flush=True)
+        res["bicycle"] = bicycle.measure()
         if not args.quick:
             print("scenarios ...", flush=True)
             res["scenarios"] = scenario_times(dvs, tmp, args.lambdify_all)
@@ -770,14 +778,16 @@ def main(argv: list[str] | None = None) -> int:
     from bench import emission
 
     res["targets"] = (targets(res) + urdf.targets(res["urdf"]) + tree.targets(res["tree"])
-                      + emission.targets(res.get("emission", {})))
+                      + emission.targets(res.get("emission", {}))
+                      + bicycle.targets(res.get("bicycle", {})))
     if "closed_loop" in res:
         res["targets"] += closed_loop.targets(res["closed_loop"], res.get("sweep"))
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "bench.json").write_text(json.dumps(res, indent=2, sort_keys=True, default=str))
     md = (markdown(res) + "\n".join(urdf.markdown(res["urdf"])) + "\n"
           + "\n".join(tree.markdown(res["tree"])) + "\n"
-          + "\n".join(emission.markdown(res.get("emission", {}))))
+          + "\n".join(emission.markdown(res.get("emission", {}))) + "\n"
+          + "\n".join(bicycle.markdown(res.get("bicycle", {}))))
     (args.out / "bench.md").write_text(md)
     print(md)
     print(f"wrote {args.out / 'bench.md'} and {args.out / 'bench.json'}")

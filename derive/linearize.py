@@ -146,7 +146,8 @@ class _Assembly:
         self.dep = list(rows.dependent)
 
         def fn(args, expr):
-            return sp.lambdify(args, model.expand_abbreviations(sp.Matrix(expr)), "numpy")
+            return sp.lambdify(args, model.expand_abbreviations(sp.Matrix(expr)), "numpy",
+                               cse=True)
 
         A = rows.A
         self.A = fn([q, p], A)

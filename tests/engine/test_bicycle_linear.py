@@ -86,7 +86,6 @@ def test_weave_and_capsize_speeds_are_the_benchmarks(assembly):
     assert ours == pytest.approx(ref, abs=1e-9)
 
 
-@pytest.mark.slow  # 200 RK4 steps of the numerically assembled equations: ~45 s
 def test_a_small_lean_at_a_self_stable_speed_follows_the_linearization(assembly):
     """From upright rolling at 5 m/s (between the weave and capsize speeds: self-stable)
     with a lean of 0.02 rad, RK4 on the numerically assembled equations, the pitch put back
