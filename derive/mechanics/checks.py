@@ -383,10 +383,13 @@ def probe_points(model: Model, count: int = 3, seed: int = 0) -> list[dict]:
 
 
 def numeric_rank(model: Model, X: sp.Matrix, point: dict) -> int:
-    """Rank of X at one point (abbreviations expanded), relative tolerance 1e-10."""
+    """Rank of X at one point (abbreviations expanded), relative tolerance 1e-10. The entries
+    are evaluated in 30-digit floating point as the point's values are put in (exact
+    rationals there would first build each entry's exact value, roots and all)."""
     import numpy as np
 
-    vals = model.expand_abbreviations(sp.Matrix(X)).xreplace(point).evalf(30)
+    floats = {s: sp.Float(v, 30) for s, v in point.items()}
+    vals = model.expand_abbreviations(sp.Matrix(X)).xreplace(floats).evalf(30)
     arr = np.array(vals.tolist(), dtype=float)
     if arr.size == 0:
         return 0
