@@ -32,6 +32,10 @@ STATUSES = ("agrees (exact)", "agrees (at random points)", "agrees (shape only)"
             "matches our reading", "differs", "not derived")
 _AGREES = {"exact": STATUSES[0], "numeric": STATUSES[1], "shape": STATUSES[2]}
 EXACT_LIMIT = 400  # count_ops above which zero is decided numerically
+#: count_ops of a difference before expansion above which it is not expanded (its expansion
+#: would exceed EXACT_LIMIT: on every model, a difference of over 1,600 operations expands to
+#: over 400): zero is decided at random points directly
+EXPAND_LIMIT = 4 * EXACT_LIMIT
 _SLICE = re.compile(r"^(.*)\[(\d+):(\d+),(\d+):(\d+)\]$")
 
 
@@ -150,10 +154,13 @@ def _as_list(X):
     return list(X) if isinstance(X, sp.MatrixBase) else [sp.sympify(X)]
 
 
-def _is_zero(exprs, rng) -> tuple[bool, str]:
+def _is_zero(exprs, rng, expanded: bool = True) -> tuple[bool, str]:
+    """Do the differences vanish, and how was it decided: at random points first; exactly
+    (expand_trig, expand, cos^2 + sin^2 = 1) when the expanded differences are within
+    EXACT_LIMIT (``expanded`` False: too long to expand, numeric)."""
     if not numeric_zero(exprs, rng):
         return False, "numeric"
-    if sum(sp.count_ops(e) for e in exprs) > EXACT_LIMIT:
+    if not expanded or sum(sp.count_ops(e) for e in exprs) > EXACT_LIMIT:
         return True, "numeric"
     exact = all(pythagoras(sp.expand(sp.expand_trig(e))) == 0 for e in exprs)
     return True, "exact" if exact else "numeric"
@@ -195,13 +202,17 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
         return {**row, **_factor(d_list[0], p_list[0], names, st.scale,
                                  _det_factors(dv, st.quantity, subs))}
     scale = names.expand(st.scale)
-    diffs = [sp.expand(d - scale * p) for d, p in zip(d_list, p_list, strict=True)]
-    zero, method = _is_zero(diffs, rng)
+    diffs = [d - scale * p for d, p in zip(d_list, p_list, strict=True)]
+    expanded = sum(sp.count_ops(e) for e in diffs) <= EXPAND_LIMIT
+    if expanded:
+        diffs = [sp.expand(e) for e in diffs]
+    zero, method = _is_zero(diffs, rng, expanded)
     row["method"] = method
     if zero:  # a reading (a garbled equation, a count) agrees with the reading, not the paper
         return {**row, "status": "matches our reading" if st.relation == "reading"
                 else _AGREES[method]}
     # Differs: the ratio when it is one expression of the parameters, else the difference.
+    diffs = diffs if expanded else [sp.expand(e) for e in diffs]
     state = set(dv.model.q) | set(dv.model.eta) | {s for s, _ in dv.model.abbreviations}
     def tidy(e):
         num, den = sp.fraction(sp.cancel(sp.expand_trig(e)))
