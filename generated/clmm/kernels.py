@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:ac9f26db30861e578ea63805095202aa48a49a739d4c3e11224ffe9a1892f7cb
+# inputs:   sha256:e52c91d25f203d3663dd318f004145846ae9106e1550e38f9dd2001cbcc952ed
 # content:  sha256:b7607e253615c82cb006593fad5b45b58529120641fbf9a6869ac2f939136499
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

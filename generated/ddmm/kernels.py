@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:6d9328509ee8de497ed4bb5020e94818ba61c45cf0c9de58e0dd4e0669db3a99
+# inputs:   sha256:981d44de39f87ba676817caa980cdddaaebbc83db649005e91f377e31e13c837
 # content:  sha256:1c068a067d16a214d9d06189038fabed4f824cbe753230358f620b0ee8aee05e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 
