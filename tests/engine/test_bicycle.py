@@ -15,8 +15,6 @@ import sympy as sp
 from scipy.optimize import brentq
 
 from derive.mechanics import constraints
-from derive.mechanics.planar import trig_form
-from derive.mechanics.trigform import choose
 from derive.models import load
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures" / "constrained_models"
@@ -69,9 +67,8 @@ def front_height(q):
 
 
 @pytest.fixture(scope="module")
-def rows():
-    with trig_form(choose(MODEL)):
-        return constraints.all_constraints(MODEL)
+def rows(bicycle_rows):
+    return bicycle_rows
 
 
 def numeric(expr):

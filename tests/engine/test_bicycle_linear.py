@@ -18,10 +18,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from derive.linearize import _Assembly, linearize_numeric
-from derive.mechanics import constraints
-from derive.mechanics.planar import trig_form
-from derive.mechanics.trigform import choose
+from derive.linearize import linearize_numeric
 from derive.models import load
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures" / "constrained_models"
@@ -43,9 +40,8 @@ def benchmark(v):
 
 
 @pytest.fixture(scope="module")
-def assembly():
-    with trig_form(choose(MODEL)):
-        return _Assembly(MODEL, constraints.all_constraints(MODEL))
+def assembly(bicycle_assembly):
+    return bicycle_assembly
 
 
 def lean_steer(assembly, v):
