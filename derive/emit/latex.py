@@ -821,6 +821,10 @@ ROBOT_LINES = 4
 #: not printed after it (second): both would exceed ROBOT_LINES, and cost emission time;
 #: below the third, sin^2 + cos^2 = 1 is tried too (forms.pythagoras).
 ROBOT_NODES = (2500, 400, 160)
+#: Terms of an entry's expansion before cancellation (robot.terms_bound) above which it is
+#: not expanded: more than ROBOT_NODES[1] nodes, each term having at least four (a product,
+#: a number, a sine or cosine and its angle). TIAGo-class M' entries: seconds each.
+ROBOT_TERMS = ROBOT_NODES[1] // 4
 
 
 def robot_report(dv: Derivation, rp: Report) -> dict:
@@ -843,6 +847,8 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
 
     def form(e):
         """The entry's display pieces in the angle sums (None: too long), terms dropped."""
+        if e not in printed and robot.terms_bound(e) > ROBOT_TERMS:
+            printed[e] = (None, 0)
         if e not in printed:
             f, n = robot.drop_tiny(sp.expand(sums(e)))
             if robot.size(f) < ROBOT_NODES[2]:  # c_5^2 (c_6^2 - 1) reads -s_5^2 s_6^2

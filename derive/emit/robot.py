@@ -164,9 +164,41 @@ class AngleSums:
         return g if size(g) < size(e) else e
 
 
+def terms_bound(e) -> int:
+    """The number of terms of e's expansion before like terms cancel: a sum adds its terms',
+    a product multiplies them, a power of a sum to the k multiplies k times (an upper bound of
+    the expanded sum's length, computed without expanding)."""
+    if e.is_Add:
+        return sum(terms_bound(a) for a in e.args)
+    if e.is_Mul:
+        return math.prod(terms_bound(a) for a in e.args)
+    if e.is_Pow and e.exp.is_Integer and e.exp > 0:
+        return terms_bound(e.base) ** int(e.exp)
+    return 1
+
+
+_SIZES: dict = {}
+
+
 def size(e) -> int:
-    """Nodes of an expression tree: a cheap stand-in for count_ops when comparing forms."""
-    return sum(1 for _ in sp.preorder_traversal(e))
+    """Nodes of an expression tree: a cheap stand-in for count_ops when comparing forms.
+    Counted once per distinct sub-expression, without recursion (an entry with the tree's
+    named values put in repeats them: its tree is far larger than its graph, and deep)."""
+    if len(_SIZES) > 1 << 18:
+        _SIZES.clear()
+    stack = [e]
+    while stack:
+        x = stack[-1]
+        if x in _SIZES:
+            stack.pop()
+            continue
+        pending = [a for a in x.args if a not in _SIZES]
+        if pending:
+            stack.extend(pending)
+            continue
+        _SIZES[x] = 1 + sum(_SIZES[a] for a in x.args)
+        stack.pop()
+    return _SIZES[e]
 
 
 def grouped(e):
