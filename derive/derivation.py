@@ -160,8 +160,12 @@ def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap,
     E = lagrangian.input_matrix(model)
     E_red = (S.T * E).applyfunc(canon)
     eta = list(model.eta)
-    T = sp.Add(*(dyn.M_red[j, k] * (sp.S.Half if j == k else 1) * eta[j] * eta[k]
-                 for j in range(len(eta)) for k in range(j, len(eta))))
+    # T = 1/2 eta^T M' eta in Horner form, sum_j eta_j (M'_jj eta_j / 2 + sum_{k>j} M'_jk
+    # eta_k): m (m + 1) / 2 products and no factoring pass (expanded, a 40-joint chain's
+    # 820 terms took the emission's longest factoring)
+    T = sp.Add(*(eta[j] * sp.Add(dyn.M_red[j, j] * eta[j] / 2,
+                                 *(dyn.M_red[j, k] * eta[k] for k in range(j + 1, len(eta))))
+                 for j in range(len(eta))))
     lap("outputs", " (output families: Phi, det Phi, singular sets; task: J, drift)")
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
     return Derivation(model, dyn.M, dyn.V, E, A, S, gram_det, dyn.M_red, dyn.V_red, E_red, T,

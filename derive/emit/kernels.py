@@ -25,10 +25,11 @@ from derive.mechanics.tree.named import needed, resolve
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
-#: A tree kernel with an entry of more terms than this is factored all the same: the kinetic
-#: energy's quadratic form (m (m + 1) / 2 terms, 820 for a 40-joint chain) takes its Horner
-#: form, and the printers' syntax trees of an unfactored sum that long nest too deep
-LONG_SUM = 32
+#: A tree kernel with an entry of more terms than this is factored all the same (the
+#: printers' syntax trees of an unfactored sum of hundreds of terms nest too deep); the
+#: derivation writes a tree's kinetic energy in Horner form already, m terms of m speeds
+#: (derivation.py), which a 40-joint chain's stays under
+LONG_SUM = 64
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,10 @@ class KernelSpec:
     #: :data:`LONG_SUM` terms), which it shortens by under 1% (a 10-joint chain's forward
     #: dynamics 3611 -> 3603, TIAGo's 2537 -> 2526) at two to four times the CSE's time
     factor: bool = True
+    #: whether ``definitions`` are those of the derivation's (``Derivation.definitions``, the
+    #: tree's recursions) that the blocks read: render.py then CSEs the derivation's
+    #: definitions once for every such kernel (:func:`cse_pooled`), not once per kernel
+    pooled: bool = False
     shape: tuple[int, ...] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -173,6 +178,7 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
             if not spec.definitions:
                 spec.definitions = needed(dv.definitions, [e for blk in spec.blocks.values()
                                                            for e in blk])
+                spec.pooled = bool(spec.definitions)
             spec.factor = not spec.definitions or max(
                 (len(sp.Add.make_args(e)) for blk in spec.blocks.values() for e in blk),
                 default=0) > LONG_SUM
@@ -281,15 +287,56 @@ def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
     kept = topological([(s, sp.sympify(v)) for s, v in items], list(range(len(items))),
                        [sp.sympify(e) for e in reduced[k:]])
     # a definition CSE'd down to another name (or its negative) is that name: no copy
+    out, entries, _ = _dealiased(kept, reduced[k:])
+    return out, entries
+
+
+def _dealiased(items: list, entries: list) -> tuple[list, list, dict]:
+    """(items, entries, aliases): the assignments that copy a name or its negative dropped,
+    their readers reading that name (``items`` in an order where each follows what it
+    reads)."""
     alias: dict[sp.Symbol, sp.Expr] = {}
     out = []
-    for s, v in kept:
-        v = v.xreplace(alias)
-        if v.is_Symbol or (v.could_extract_minus_sign() and (-v).is_Symbol):
+    for s, v in items:
+        if alias:
+            v = v.xreplace(alias)
+        if v.is_Symbol or (v.is_Mul and len(v.args) == 2 and v.args[0] is sp.S.NegativeOne
+                           and v.args[1].is_Symbol):  # x or -x
             alias[s] = v
         else:
             out.append((s, v))
-    return out, [sp.sympify(e).xreplace(alias) for e in reduced[k:]]
+    return out, [sp.sympify(e).xreplace(alias) for e in entries], alias
+
+
+@functools.lru_cache(maxsize=4)
+def _pool(definitions: tuple) -> tuple[tuple, dict, int]:
+    """A derivation's definitions CSE'd once (:func:`cse_pooled`): (assignments in order,
+    aliases, the number of temporaries)."""
+    replacements, reduced = sp.cse([v for _, v in definitions],
+                                   symbols=sp.numbered_symbols("_tmp"), order="canonical")
+    items = list(replacements) + [(s, sp.sympify(v)) for (s, _), v in
+                                  zip(definitions, reduced, strict=True)]
+    items = topological(items, list(range(len(items))), [s for s, _ in items])
+    items, _, alias = _dealiased(items, [])
+    return tuple(items), alias, len(replacements)
+
+
+def cse_pooled(exprs: list, pool) -> tuple[list, list]:
+    """(replacements, reduced) of ``exprs`` that read the definitions ``pool`` (a
+    derivation's): the pool CSE'd once for every kernel of the derivation (memoized), then
+    the entries CSE'd on their own (temporaries continuing the pool's numbering) and the
+    assignments they read kept, in order (:func:`cse_with_definitions` CSEs each kernel's
+    definitions anew: the same values, the pool's common subexpressions found once; a
+    20-joint chain's definitions are read by nine kernels)."""
+    items, alias, start = _pool(tuple(pool))
+    exprs = [sp.sympify(e).xreplace(alias) for e in exprs]
+    new, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_tmp", start=start),
+                          order="canonical")
+    everything = list(items) + [(s, sp.sympify(v)) for s, v in new]
+    kept = topological(everything, list(range(len(everything))),
+                       [sp.sympify(e) for e in reduced])
+    kept, reduced, _ = _dealiased(kept, reduced)
+    return kept, reduced
 
 
 def cse_factored(exprs: list, definitions=()) -> tuple[list, list]:

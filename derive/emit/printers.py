@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.numpy import NumPyPrinter
@@ -128,13 +130,41 @@ class CKernelPrinter(C99CodePrinter):
         return repr(float(expr)) if abs(int(expr)) > 2**53 else super()._print_Integer(expr)
 
 
+@functools.lru_cache(maxsize=1 << 16)
 def numpy_code(expr: sp.Expr) -> str:
+    """NumPy code of ``expr`` (memoized: kernels of the same blocks print the same
+    temporaries; SymPy's equality is structural, so 2 and 2.0 are told apart)."""
     return NumpyKernelPrinter({"fully_qualified_modules": True}).doprint(expr)
 
 
+@functools.lru_cache(maxsize=1 << 16)
 def math_code(expr: sp.Expr) -> str:
     return MathKernelPrinter({"fully_qualified_modules": True}).doprint(expr)
 
 
+@functools.lru_cache(maxsize=1 << 16)
 def c_code(expr: sp.Expr) -> str:
     return CKernelPrinter().doprint(expr)
+
+
+#: The printers' setting that prints a sum's terms and a product's factors in the order SymPy
+#: stores them (deterministic: SymPy sorts them as it builds each sum and product) instead of
+#: sorting them again for display, which is most of the printers' time
+STORED = {"order": "none"}
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def numpy_code_stored(expr: sp.Expr) -> str:
+    """:func:`numpy_code` in SymPy's stored order (:data:`STORED`): the kernels of a tree's
+    recursions (thousands of short named values)."""
+    return NumpyKernelPrinter({"fully_qualified_modules": True, **STORED}).doprint(expr)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def math_code_stored(expr: sp.Expr) -> str:
+    return MathKernelPrinter({"fully_qualified_modules": True, **STORED}).doprint(expr)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def c_code_stored(expr: sp.Expr) -> str:
+    return CKernelPrinter(dict(STORED)).doprint(expr)

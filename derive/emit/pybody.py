@@ -200,15 +200,30 @@ def _map_children(node: ast.AST, fn) -> ast.AST:
     return node
 
 
-def _names(node: ast.AST) -> set[str]:
-    return {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
+class _Pass:
+    """One rewrite of a syntax tree: whether it moved anything, and (:meth:`reads`) which
+    subtrees read a name of ``varying``, each found once (by node identity)."""
+
+    def __init__(self, varying: set[str] = frozenset()) -> None:
+        self.varying, self.changed, self._reads = varying, False, {}
+
+    def reads(self, node: ast.AST) -> bool:
+        got = self._reads.get(id(node))
+        if got is None:
+            got = (node.id in self.varying if isinstance(node, ast.Name)
+                   else any(self.reads(c) for c in ast.iter_child_nodes(node)))
+            self._reads[id(node)] = got, node  # the node kept: its id is not reused
+            return got
+        return got[0]
 
 
-def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
+def _gathered(node: ast.AST, varying: set[str], run: _Pass | None = None) -> ast.AST:
     """``node`` with, in each product or sum of two or more parameter-only operands among
     others, these first (x*a*b -> (a*b)*x, a + x - b -> (a - b) + x, x - a - b ->
-    x - (a + b); reassociated, equal up to rounding), so that they are one constant."""
-    node = _map_children(node, lambda child: _gathered(child, varying))
+    x - (a + b); reassociated, equal up to rounding), so that they are one constant
+    (``run`` records whether anything moved)."""
+    run = _Pass(varying) if run is None else run
+    node = _map_children(node, lambda child: _gathered(child, varying, run))
     if not (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mult | ast.Add | ast.Sub)):
         return node
     product = isinstance(node.op, ast.Mult)
@@ -219,10 +234,11 @@ def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
         head = head.left
     terms.append((ast.Mult() if product else ast.Add(), head))
     terms.reverse()
-    fixed = [t for t in terms if not _names(t[1]) & varying]
+    fixed = [t for t in terms if not run.reads(t[1])]
     if len(fixed) < 2 or len(fixed) == len(terms) or terms[:len(fixed)] == fixed:
         return node
-    rest = [t for t in terms if _names(t[1]) & varying]
+    run.changed = True
+    rest = [t for t in terms if run.reads(t[1])]
     flip = not product and isinstance(fixed[0][0], ast.Sub)  # -a ... - b -> ... - (a + b)
     if flip:
         fixed = [(ast.Sub() if isinstance(o, ast.Add) else ast.Add(), t) for o, t in fixed]
@@ -252,11 +268,12 @@ def _without_negation(node: ast.AST) -> ast.AST | None:
     return None
 
 
-def _swapped(node: ast.AST) -> ast.AST:
-    node = _map_children(node, _swapped)
+def _swapped(node: ast.AST, run: _Pass) -> ast.AST:
+    node = _map_children(node, lambda child: _swapped(child, run))
     if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Add):
         x = _without_negation(node.left)
         if x is not None and _without_negation(node.right) is None:
+            run.changed = True
             return ast.BinOp(node.right, ast.Sub(), x)
     return node
 
@@ -265,20 +282,19 @@ def _negation_second(code: str) -> str:
     """``code`` with each sum's leading pair -x + y written y - x (and -x*z + y as
     y - x*z): one negation fewer and the same value in floating point (y - x is -x + y
     exactly; (-x)*z is -(x*z)); the later terms are added as before."""
-    return _rewritten(code, _swapped) if "-" in code else code
+    return _rewritten(code, _swapped, _Pass()) if "-" in code else code
 
 
-def _rewritten(code: str, transform) -> str:
-    """``code`` through ``transform`` of its expression tree (unchanged text where nothing
-    moves)."""
-    before = ast.parse(code, mode="eval").body
-    after = transform(ast.parse(code, mode="eval").body)
-    return code if ast.dump(after) == ast.dump(before) else ast.unparse(after)
+def _rewritten(code: str, transform, run: _Pass) -> str:
+    """``code`` through ``transform(tree, run)`` of its expression tree (unchanged text
+    where nothing moves: ``run.changed`` unset)."""
+    after = transform(ast.parse(code, mode="eval").body, run)
+    return ast.unparse(after) if run.changed else code
 
 
 def _reassociated(code: str, varying: set[str]) -> str:
     """``code`` through :func:`_gathered` (unchanged text where nothing moves)."""
-    return _rewritten(code, lambda tree: _gathered(tree, varying))
+    return _rewritten(code, lambda tree, run: _gathered(tree, varying, run), _Pass(varying))
 
 
 def _fold(code: str, varying: set[str], folded: dict[str, str],

@@ -18,15 +18,24 @@ import sympy as sp
 
 from derive.derivation import CACHE, ROOT, Derivation, tool_versions
 from derive.emit import latex, law, paper
+from derive.emit.factoring import factored
 from derive.emit.kernels import (
     OPS,
     KernelSpec,
     cse_factored,
+    cse_pooled,
     cse_with_definitions,
     dims,
     kernel_specs,
 )
-from derive.emit.printers import c_code, math_code, numpy_code
+from derive.emit.printers import (
+    c_code,
+    c_code_stored,
+    math_code,
+    math_code_stored,
+    numpy_code,
+    numpy_code_stored,
+)
 from derive.emit.pybody import python_body
 from derive.mechanics.planar import trig_form
 from derive.progress import Progress
@@ -116,8 +125,13 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     ``spec.factor``."""
     mdl = dv.model
     exprs = [e for blk in spec.blocks.values() for e in blk]
-    replacements, reduced = (cse_factored if spec.factor else cse_with_definitions)(
-        exprs, spec.definitions)
+    if spec.pooled:  # the derivation's definitions, CSE'd once for all its kernels
+        replacements, reduced = cse_pooled(exprs, dv.definitions)
+        if spec.factor:
+            replacements, reduced = factored(replacements, reduced)
+    else:
+        replacements, reduced = (cse_factored if spec.factor else cse_with_definitions)(
+            exprs, spec.definitions)
     # what the code reads (a definition left out for want of readers reads nothing)
     reads = [v for _, v in replacements] + list(reduced)
     used = set().union(*(sp.sympify(e).free_symbols for e in reads)) if reads else set()
@@ -356,10 +370,13 @@ def _render_model(dv: Derivation, digest: str, origin: Path | None, prog: Progre
     man = manifest(dv, specs, digest, [int(c[-1]) for c in cses], agreement)
     if origin is not None:  # where the runtime's stale check and error messages find it
         man["model_file"] = str(origin)
+    # a tree's recursions in SymPy's stored order (printers.STORED: thousands of named values)
+    printers = ((numpy_code_stored, math_code_stored, c_code_stored) if dv.model.tree_dynamics
+                else (numpy_code, math_code, c_code))
     py, single, c = ([kernel_code(s, cse, printer, ldlt_from)
                       for s, cse in zip(specs, cses, strict=True)]
-                     for printer, ldlt_from in ((numpy_code, PY_LDLT_FROM),
-                                                (math_code, PY_LDLT_FROM), (c_code, LDLT_FROM)))
+                     for printer, ldlt_from in zip(printers, (PY_LDLT_FROM, PY_LDLT_FROM,
+                                                              LDLT_FROM), strict=True))
     context = {"model": dv.model, "manifest": man, "kernels": py, "c_kernels": c,
                "single_kernels": single, "bodies": [python_body(k) for k in py],
                "single_bodies": [python_body(k, hoist=True) for k in single],

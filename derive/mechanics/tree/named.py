@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 
@@ -66,19 +68,51 @@ def evaluate(definitions, X: sp.Matrix, point: dict) -> sp.Matrix:
     return X.xreplace(value)
 
 
+#: SymPy functions the straight-line code of :func:`numeric` calls by their math-module name
+_MATH = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp",
+         "log", "sqrt", "Abs"}
+
+
+def _code(e: sp.Expr, names: dict) -> str:
+    """Python source of ``e`` (floats; every subexpression in ``names`` printed as its
+    name): the terms in SymPy's stored order, no sorting (what makes SymPy's printers slow:
+    two thirds of a 20-joint chain's check of M')."""
+    if e in names:
+        return names[e]
+    if e.is_Number:
+        return repr(float(e))
+    if e.is_NumberSymbol:
+        return repr(float(e))
+    if e.is_Symbol:
+        raise ValueError(f"numeric: {e} is neither an argument nor a definition")
+    args = [_code(a, names) for a in e.args]
+    if e.is_Add:
+        return "(" + " + ".join(args) + ")"
+    if e.is_Mul:
+        return "(" + "*".join(args) + ")"
+    if e.is_Pow:
+        return f"({args[0]}**{args[1]})"
+    name = type(e).__name__
+    if name in _MATH:
+        return f"{'fabs' if name == 'Abs' else name}({', '.join(args)})"
+    # anything else as SymPy's Python printer writes it, its operands put in
+    from sympy.printing.pycode import PythonCodePrinter
+
+    slots = [sp.Symbol(f"_slot{k}_") for k in range(len(args))]
+    code = PythonCodePrinter({"fully_qualified_modules": False}).doprint(e.func(*slots))
+    return "(" + re.sub(r"_slot(\d+)_", lambda m: f"({args[int(m.group(1))]})", code) + ")"
+
+
 def numeric(definitions, outputs: list, args: list):
     """A float function f(*values of ``args``) -> [value of each output], the definitions
     evaluated as straight-line Python (math module): a numerical check without expansion."""
-    from sympy.printing.pycode import PythonCodePrinter
-
-    printer = PythonCodePrinter({"fully_qualified_modules": False})
-    names = [f"_a{k}" for k in range(len(args))]
-    rename = dict(zip(args, (sp.Symbol(n) for n in names), strict=True))
-    lines = [f"def _f({', '.join(names)}):"]
-    kept = needed(definitions, outputs)
-    for s, v in kept:
-        lines.append(f"    {s.name} = {printer.doprint(sp.sympify(v).xreplace(rename))}")
-    body = ", ".join(printer.doprint(sp.sympify(e).xreplace(rename)) for e in outputs)
+    names = {a: f"_a{k}" for k, a in enumerate(args)}  # a repeated argument: its last
+    lines = [f"def _f({', '.join(f'_a{k}' for k in range(len(args)))}):"]
+    for k, (s, v) in enumerate(needed(definitions, outputs)):
+        code = _code(sp.sympify(v), names)
+        names[s] = f"_d{k}"
+        lines.append(f"    _d{k} = {code}")
+    body = ", ".join(_code(sp.sympify(e), names) for e in outputs)
     lines.append(f"    return [{body}]")
     scope: dict = {}
     exec("from math import *\n" + "\n".join(lines), scope)  # noqa: S102 - our own printed code
