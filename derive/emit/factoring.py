@@ -32,6 +32,16 @@ ROUNDS = 4  # of factoring and CSE, while the operations decrease
 #: kernels print the same bytes with and without it).
 ROUND_BUDGET = 10_000
 _KEYS = ("sort keys",)  # where _factor's memo keeps the sort keys of the factors
+#: :func:`_factor`'s memo, shared by every kernel of a process (the forward dynamics, the
+#: linearizing torque and M' factor the same sums); emptied past :data:`MEMO_SIZE` entries
+_MEMO: dict = {}
+MEMO_SIZE = 200_000
+
+
+def _memo() -> dict:
+    if len(_MEMO) > MEMO_SIZE:
+        _MEMO.clear()
+    return _MEMO
 
 
 def _factors(term: sp.Expr) -> dict[sp.Expr, int]:
@@ -146,7 +156,7 @@ def _factor(expr: sp.Expr, memo: dict) -> sp.Expr:
 def factored_sums(exprs: list) -> list[sp.Expr]:
     """The expressions with every sum in them factored (:func:`_factor`, one memo), no CSE:
     what :func:`shared_ops` weighs the forward dynamics' mass matrices by."""
-    memo: dict = {}
+    memo = _memo()
     return [_factor(sp.sympify(e), memo) for e in exprs]
 
 
@@ -227,7 +237,7 @@ def factored(replacements: list[tuple[sp.Symbol, sp.Expr]], reduced: list[sp.Exp
     temporaries continue the ``_tmp<i>`` numbering, each placed before the first assignment
     that reads it. A temporary that became a copy of another is dropped."""
     best, ops = (replacements, list(reduced)), _ops(replacements, reduced)
-    memo: dict = {}  # _factor is a function of its expression alone: shared by every round
+    memo = _memo()  # _factor is a function of its expression alone: shared by every round
     for _ in range(ROUNDS if ops <= ROUND_BUDGET else 1):  # a factored sum read as a whole
         # can share a factor again
         got, fewest = min(((t, _ops(*t)) for t in (_factored(*best, inline, memo)

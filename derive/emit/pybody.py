@@ -32,6 +32,7 @@ zero entries of the blocks dropped:
 from __future__ import annotations
 
 import ast
+import functools
 import re
 from collections import Counter
 
@@ -278,6 +279,7 @@ def _swapped(node: ast.AST, run: _Pass) -> ast.AST:
     return node
 
 
+@functools.lru_cache(maxsize=1 << 16)
 def _negation_second(code: str) -> str:
     """``code`` with each sum's leading pair -x + y written y - x (and -x*z + y as
     y - x*z): one negation fewer and the same value in floating point (y - x is -x + y
@@ -293,31 +295,61 @@ def _rewritten(code: str, transform, run: _Pass) -> str:
 
 
 def _reassociated(code: str, varying: set[str]) -> str:
-    """``code`` through :func:`_gathered` (unchanged text where nothing moves)."""
+    """``code`` through :func:`_gathered` (unchanged text where nothing moves); memoized on
+    the code and which of its names vary (the kernels of a tree's recursions share their
+    named values' lines)."""
+    return _reassociated_memo(code, frozenset(n for n in NAME.findall(code) if n in varying))
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _reassociated_memo(code: str, varying: frozenset[str]) -> str:
     return _rewritten(code, lambda tree, run: _gathered(tree, varying, run), _Pass(varying))
 
 
 def _fold(code: str, varying: set[str], folded: dict[str, str],
           constants: list[tuple[str, str]]) -> str:
     """``code`` with its largest parameter-only subexpressions named (``folded``: code ->
-    name, new ones appended to ``constants``); the same operations on the same operands."""
+    name, new ones appended to ``constants``); the same operations on the same operands.
+    A line found to have none (:data:`_UNFOLDED`, by its code and which of its names vary)
+    is not parsed again."""
+    key = (code, frozenset(n for n in NAME.findall(code) if n in varying))
+    if key in _UNFOLDED:
+        return code
+    tree = ast.parse(code, mode="eval").body
+    names: dict[int, set[str]] = {}
+
+    def collect(node: ast.AST) -> set[str]:  # every subtree's names, bottom up, once
+        got = {node.id} if isinstance(node, ast.Name) else set()
+        for child in ast.iter_child_nodes(node):
+            got |= collect(child)
+        names[id(node)] = got
+        return got
+
+    collect(tree)
     changed = False
 
     def visit(node: ast.AST) -> ast.AST:
         nonlocal changed
-        names = {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
-        if (isinstance(node, ast.BinOp | ast.UnaryOp | ast.Call) and names
-                and not names & varying):
-            key = ast.unparse(node)
-            if key not in folded:
-                folded[key] = f"_k{len(folded)}"
-                constants.append((folded[key], key))
+        used = names[id(node)]
+        if isinstance(node, ast.BinOp | ast.UnaryOp | ast.Call) and used and not used & varying:
+            text = ast.unparse(node)
+            if text not in folded:
+                folded[text] = f"_k{len(folded)}"
+                constants.append((folded[text], text))
             changed = True
-            return ast.Name(folded[key], ast.Load())
+            return ast.Name(folded[text], ast.Load())
         return _map_children(node, visit)
 
-    tree = visit(ast.parse(code, mode="eval").body)
+    tree = visit(tree)
+    if not changed:
+        if len(_UNFOLDED) > 1 << 16:
+            _UNFOLDED.clear()
+        _UNFOLDED.add(key)
     return ast.unparse(tree) if changed else code
+
+
+#: (code, its varying names) of the lines :func:`_fold` left as they were
+_UNFOLDED: set[tuple[str, frozenset]] = set()
 
 
 def _adjugate(b: _Body, st: dict, out: str, A: list[list[str]], B: list[list[str]]) -> None:
