@@ -46,10 +46,30 @@ def resolve(definitions, X: sp.Matrix) -> sp.Matrix:
     return X.xreplace(value)
 
 
+def symbols_of(exprs) -> set[sp.Symbol]:
+    """The symbols in the expressions, each distinct subexpression visited once: linear in
+    the expression graph (SymPy's ``free_symbols`` walks the tree, and a chain's nested
+    products of rotations, the posture figure's points, share their subtrees many times
+    over: 27 s of a 30-joint chain's emission)."""
+    seen: set = set()
+    out: set[sp.Symbol] = set()
+    todo = [sp.sympify(e) for e in exprs]
+    while todo:
+        e = todo.pop()
+        if e in seen:
+            continue
+        seen.add(e)
+        if e.is_Symbol:
+            out.add(e)
+        elif not e.is_Atom:
+            todo.extend(e.args)
+    return out
+
+
 def needed(definitions, exprs) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
     """The definitions the expressions read, directly or through other definitions, in order."""
     value = dict(definitions)
-    todo = [s for e in exprs for s in sp.sympify(e).free_symbols if s in value]
+    todo = [s for s in symbols_of(exprs) if s in value]
     seen: set[sp.Symbol] = set()
     while todo:
         s = todo.pop()
