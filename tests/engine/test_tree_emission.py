@@ -106,9 +106,7 @@ def test_the_stored_order_prints_the_same_values():
         return np.array([eval(printer(sp.sympify(e).xreplace(rename)), env)  # noqa: S307
                          for e in reduced], float)
 
-    differ = 0
-    for s, v in replacements:
-        differ += math_code(v) != math_code_stored(v)
+    differ = sum(math_code(v) != math_code_stored(v) for _, v in replacements)
     assert differ > 0  # the orders do differ somewhere: the comparison below can fail
     for pt in points(spec, k=2):
         a, b = run(math_code, pt), run(math_code_stored, pt)
