@@ -21,7 +21,7 @@ from derive.mechanics import composite_inertia, newton_euler
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
 from derive.mechanics.tree import dynamics as tree_dynamics
-from derive.mechanics.tree.named import needed, resolve
+from derive.mechanics.tree.named import needed, resolve, shared_named
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
@@ -30,6 +30,11 @@ OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
 #: derivation writes a tree's kinetic energy in Horner form already, m terms of m speeds
 #: (derivation.py), which a 40-joint chain's stays under
 LONG_SUM = 64
+#: A tree model's kernel that reads none of the tree's definitions and whose expressions have
+#: more distinct subexpressions than this (the posture figure's points of a long chain,
+#: nested products of rotations) takes its shared subexpressions as definitions
+#: (tree/named.py ``shared_named``) instead of SymPy's CSE and the factoring of them
+LONG_GRAPH = 2000
 
 
 @dataclass(frozen=True)
@@ -179,10 +184,24 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
                 spec.definitions = needed(dv.definitions, [e for blk in spec.blocks.values()
                                                            for e in blk])
                 spec.pooled = bool(spec.definitions)
+            if not spec.definitions and shared_ops([e for blk in spec.blocks.values()
+                                                    for e in blk]) > LONG_GRAPH:
+                _named_blocks(spec)
             spec.factor = not spec.definitions or max(
                 (len(sp.Add.make_args(e)) for blk in spec.blocks.values() for e in blk),
                 default=0) > LONG_SUM
     return specs
+
+
+def _named_blocks(spec: KernelSpec) -> None:
+    """``spec``'s blocks with their shared subexpressions named as its definitions
+    (tree/named.py ``shared_named``; the posture figure's points of a long chain)."""
+    names = list(spec.blocks)
+    flat = [e for blk in spec.blocks.values() for e in blk]
+    spec.definitions, flat = (tuple(x) for x in shared_named(flat, f"_{spec.name}_"))
+    it = iter(flat)
+    spec.blocks = {n: sp.Matrix(spec.blocks[n].rows, spec.blocks[n].cols,
+                                [next(it) for _ in range(len(spec.blocks[n]))]) for n in names}
 
 
 def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,

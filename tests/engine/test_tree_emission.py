@@ -111,3 +111,22 @@ def test_the_stored_order_prints_the_same_values():
     for pt in points(spec, k=2):
         a, b = run(math_code, pt), run(math_code_stored, pt)
         assert np.allclose(a, b, rtol=1e-12, atol=1e-12 * max(1.0, abs(a).max()))
+
+
+def test_shared_subexpressions_named_keep_the_posture_points():
+    """tree/named.py shared_named on the posture figure's points (nested products of the
+    joints' rotations): named values that read each other, the same numbers as the points."""
+    from derive.mechanics.tree.named import numeric, shared_named
+
+    dv, _ = chain()
+    mdl = dv.model
+    exprs = [c for ln in mdl.drawing if ln.kind == "link" for pt in ln.points for c in pt]
+    definitions, named = shared_named(exprs, "_pt")
+    assert definitions and any(v.free_symbols & {s for s, _ in definitions}
+                               for _, v in definitions)
+    args = [*mdl.q, *mdl.p]
+    f, g = numeric(definitions, named, args), numeric((), exprs, args)
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        x = rng.uniform(-1, 1, len(args))
+        assert np.allclose(f(*x), g(*x), rtol=1e-13, atol=1e-13)

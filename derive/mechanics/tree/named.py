@@ -66,6 +66,47 @@ def symbols_of(exprs) -> set[sp.Symbol]:
     return out
 
 
+def shared_named(exprs, prefix: str) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list]:
+    """(definitions, expressions): every compound subexpression that two or more others read
+    in the expression graph named ``<prefix><i>`` (readers first counted over the graph, then
+    each value built from its operands' names, innermost first); the expressions read them.
+    Straight-line code for expressions of shared subtrees, such as a chain's nested products
+    of rotations (its posture figure's points): SymPy's CSE of them sorts their trees, which
+    grows without bound (a 40-joint chain's took 39 s, a 20-joint chain's 0.3 s)."""
+    readers: dict = {}
+    todo = [sp.sympify(e) for e in exprs]
+    roots = list(todo)
+    while todo:
+        e = todo.pop()
+        if e.is_Atom:
+            continue
+        readers[e] = readers.get(e, 0) + 1
+        if readers[e] == 1:
+            todo.extend(e.args)
+    items: list[tuple[sp.Symbol, sp.Expr]] = []
+    done: dict = {}
+
+    def build(root: sp.Expr) -> sp.Expr:
+        stack = [(root, False)]
+        while stack:
+            e, ready = stack.pop()
+            if e.is_Atom or e in done:
+                continue
+            if not ready:
+                stack.append((e, True))
+                stack.extend((a, False) for a in e.args if not a.is_Atom and a not in done)
+                continue
+            args = [a if a.is_Atom else done[a] for a in e.args]
+            value = e.func(*args) if args != list(e.args) else e
+            if readers[e] > 1:
+                items.append((sp.Symbol(f"{prefix}{len(items)}"), value))
+                value = items[-1][0]
+            done[e] = value
+        return root if root.is_Atom else done[root]
+
+    return items, [build(e) for e in roots]
+
+
 def needed(definitions, exprs) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
     """The definitions the expressions read, directly or through other definitions, in order."""
     value = dict(definitions)
