@@ -281,25 +281,43 @@ def solve_ops(m: int) -> int:
     return m ** 3 // 3 + 2 * m * m
 
 
-def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
+def graph_cse(exprs: list, symbols) -> tuple[list, list]:
+    """SymPy's CSE without its search for shared parts of sums' and products' operands
+    (``opt_cse``: a*b in a*b*c and a*b*d): the repeated subexpressions of the graph named,
+    in canonical order. For the named values of a tree's recursions (short sums of products,
+    thousands of them), where that search takes three quarters of the time and saves 2% of
+    the operations (a 20-joint chain's definitions: 3.5 s, 16,797 operations; this 0.9 s,
+    17,196)."""
+    from sympy.simplify.cse_main import tree_cse
+
+    return tree_cse(list(exprs), symbols, opt_subs={}, order="canonical")
+
+
+def cse_with_definitions(exprs: list, definitions=(), graph: bool = False
+                         ) -> tuple[list, list]:
     """(replacements, reduced) of ``sp.cse(exprs)`` (temporaries ``_tmp<i>``), the values of
     ``definitions`` (KernelSpec) CSE'd with them: the definitions join the replacements,
     each after every temporary and definition it reads and otherwise in the order of the
     replacements, then of the definitions (Kahn's topological order, smallest index first;
     deterministic); those the entries do not read, directly or not, are left out. Memoized:
-    kernels of the same blocks (M and M' where S = 1) are CSE'd once."""
-    replacements, reduced = _cse(tuple(exprs), tuple(definitions))
+    kernels of the same blocks (M and M' where S = 1) are CSE'd once. ``graph``: by
+    :func:`graph_cse` (a tree model's recursions)."""
+    replacements, reduced = _cse(tuple(exprs), tuple(definitions), graph)
     return list(replacements), list(reduced)
 
 
+def _any_cse(exprs: list, symbols, graph: bool) -> tuple[list, list]:
+    return graph_cse(exprs, symbols) if graph else sp.cse(exprs, symbols=symbols,
+                                                          order="canonical")
+
+
 @functools.lru_cache(maxsize=16)
-def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
+def _cse(exprs: tuple, definitions: tuple, graph: bool = False) -> tuple[list, list]:
     symbols = sp.numbered_symbols("_tmp")
     if not definitions:
-        return sp.cse(exprs, symbols=symbols, order="canonical")
+        return _any_cse(list(exprs), symbols, graph)
     k = len(definitions)
-    replacements, reduced = sp.cse([v for _, v in definitions] + list(exprs), symbols=symbols,
-                                   order="canonical")
+    replacements, reduced = _any_cse([v for _, v in definitions] + list(exprs), symbols, graph)
     items = list(replacements) + [(s, v) for (s, _), v in zip(definitions, reduced[:k],
                                                                strict=True)]
     # what the entries never read (the root frame's moment: no joint turns it) is dropped
@@ -331,8 +349,7 @@ def _dealiased(items: list, entries: list) -> tuple[list, list, dict]:
 def _pool(definitions: tuple) -> tuple[tuple, dict, int]:
     """A derivation's definitions CSE'd once (:func:`cse_pooled`): (assignments in order,
     aliases, the number of temporaries)."""
-    replacements, reduced = sp.cse([v for _, v in definitions],
-                                   symbols=sp.numbered_symbols("_tmp"), order="canonical")
+    replacements, reduced = graph_cse([v for _, v in definitions], sp.numbered_symbols("_tmp"))
     items = list(replacements) + [(s, sp.sympify(v)) for (s, _), v in
                                   zip(definitions, reduced, strict=True)]
     items = topological(items, list(range(len(items))), [s for s, _ in items])
@@ -342,15 +359,15 @@ def _pool(definitions: tuple) -> tuple[tuple, dict, int]:
 
 def cse_pooled(exprs: list, pool) -> tuple[list, list]:
     """(replacements, reduced) of ``exprs`` that read the definitions ``pool`` (a
-    derivation's): the pool CSE'd once for every kernel of the derivation (memoized), then
+    derivation's): the pool CSE'd once for every kernel of the derivation (memoized; by
+    :func:`graph_cse`, as the entries), then
     the entries CSE'd on their own (temporaries continuing the pool's numbering) and the
     assignments they read kept, in order (:func:`cse_with_definitions` CSEs each kernel's
     definitions anew: the same values, the pool's common subexpressions found once; a
     20-joint chain's definitions are read by nine kernels)."""
     items, alias, start = _pool(tuple(pool))
     exprs = [sp.sympify(e).xreplace(alias) for e in exprs]
-    new, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_tmp", start=start),
-                          order="canonical")
+    new, reduced = graph_cse(exprs, sp.numbered_symbols("_tmp", start=start))
     everything = list(items) + [(s, sp.sympify(v)) for s, v in new]
     kept = topological(everything, list(range(len(everything))),
                        [sp.sympify(e) for e in reduced])
