@@ -85,6 +85,9 @@ class KernelSpec:
     #: tree's recursions) that the blocks read: render.py then CSEs the derivation's
     #: definitions once for every such kernel (:func:`cse_pooled`), not once per kernel
     pooled: bool = False
+    #: whether render.py CSEs the kernel by :func:`graph_cse` (the pooled kernels and those
+    #: of named shared subexpressions; not the forward dynamics, whose count is a target)
+    graph: bool = False
     shape: tuple[int, ...] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -199,6 +202,7 @@ def _named_blocks(spec: KernelSpec) -> None:
     names = list(spec.blocks)
     flat = [e for blk in spec.blocks.values() for e in blk]
     spec.definitions, flat = (tuple(x) for x in shared_named(flat, f"_{spec.name}_"))
+    spec.graph = True
     it = iter(flat)
     spec.blocks = {n: sp.Matrix(spec.blocks[n].rows, spec.blocks[n].cols,
                                 [next(it) for _ in range(len(spec.blocks[n]))]) for n in names}

@@ -132,7 +132,7 @@ def cse_kernel(spec: KernelSpec, dv: Derivation):
     else:
         replacements, reduced = (
             cse_factored(exprs, spec.definitions) if spec.factor else
-            cse_with_definitions(exprs, spec.definitions, graph=dv.model.tree_dynamics))
+            cse_with_definitions(exprs, spec.definitions, graph=spec.graph))
     # what the code reads (a definition left out for want of readers reads nothing)
     reads = [v for _, v in replacements] + list(reduced)
     used = set().union(*(sp.sympify(e).free_symbols for e in reads)) if reads else set()
