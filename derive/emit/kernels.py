@@ -21,14 +21,20 @@ from derive.mechanics import composite_inertia, newton_euler
 from derive.mechanics.outputs import FamilyAnalysis
 from derive.mechanics.planar import canon
 from derive.mechanics.tree import dynamics as tree_dynamics
-from derive.mechanics.tree.named import needed, resolve
+from derive.mechanics.tree.named import needed, resolve, shared_named
 from derive.spec import POSE, Point, pose_heading, pose_speed, pose_yaw_rate, symbols
 
 OPS = ("solve", "transpose", "matvec", "add", "sub", "concat")
-#: A tree kernel with an entry of more terms than this is factored all the same: the kinetic
-#: energy's quadratic form (m (m + 1) / 2 terms, 820 for a 40-joint chain) takes its Horner
-#: form, and the printers' syntax trees of an unfactored sum that long nest too deep
-LONG_SUM = 32
+#: A tree kernel with an entry of more terms than this is factored all the same (the
+#: printers' syntax trees of an unfactored sum of hundreds of terms nest too deep); the
+#: derivation writes a tree's kinetic energy in Horner form already, m terms of m speeds
+#: (derivation.py), which a 40-joint chain's stays under
+LONG_SUM = 64
+#: A tree model's kernel that reads none of the tree's definitions and whose expressions have
+#: more distinct subexpressions than this (the posture figure's points of a long chain,
+#: nested products of rotations) takes its shared subexpressions as definitions
+#: (tree/named.py ``shared_named``) instead of SymPy's CSE and the factoring of them
+LONG_GRAPH = 2000
 
 
 @dataclass(frozen=True)
@@ -75,6 +81,13 @@ class KernelSpec:
     #: :data:`LONG_SUM` terms), which it shortens by under 1% (a 10-joint chain's forward
     #: dynamics 3611 -> 3603, TIAGo's 2537 -> 2526) at two to four times the CSE's time
     factor: bool = True
+    #: whether ``definitions`` are those of the derivation's (``Derivation.definitions``, the
+    #: tree's recursions) that the blocks read: render.py then CSEs the derivation's
+    #: definitions once for every such kernel (:func:`cse_pooled`), not once per kernel
+    pooled: bool = False
+    #: whether render.py CSEs the kernel by :func:`graph_cse` (the pooled kernels and those
+    #: of named shared subexpressions; not the forward dynamics, whose count is a target)
+    graph: bool = False
     shape: tuple[int, ...] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -173,10 +186,26 @@ def kernel_specs(dv: Derivation) -> list[KernelSpec]:
             if not spec.definitions:
                 spec.definitions = needed(dv.definitions, [e for blk in spec.blocks.values()
                                                            for e in blk])
+                spec.pooled = bool(spec.definitions)
+            if not spec.definitions and shared_ops([e for blk in spec.blocks.values()
+                                                    for e in blk]) > LONG_GRAPH:
+                _named_blocks(spec)
             spec.factor = not spec.definitions or max(
                 (len(sp.Add.make_args(e)) for blk in spec.blocks.values() for e in blk),
                 default=0) > LONG_SUM
     return specs
+
+
+def _named_blocks(spec: KernelSpec) -> None:
+    """``spec``'s blocks with their shared subexpressions named as its definitions
+    (tree/named.py ``shared_named``; the posture figure's points of a long chain)."""
+    names = list(spec.blocks)
+    flat = [e for blk in spec.blocks.values() for e in blk]
+    spec.definitions, flat = (tuple(x) for x in shared_named(flat, f"_{spec.name}_"))
+    spec.graph = True
+    it = iter(flat)
+    spec.blocks = {n: sp.Matrix(spec.blocks[n].rows, spec.blocks[n].cols,
+                                [next(it) for _ in range(len(spec.blocks[n]))]) for n in names}
 
 
 def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
@@ -256,40 +285,98 @@ def solve_ops(m: int) -> int:
     return m ** 3 // 3 + 2 * m * m
 
 
-def cse_with_definitions(exprs: list, definitions=()) -> tuple[list, list]:
+def graph_cse(exprs: list, symbols) -> tuple[list, list]:
+    """SymPy's CSE without its search for shared parts of sums' and products' operands
+    (``opt_cse``: a*b in a*b*c and a*b*d): the repeated subexpressions of the graph named,
+    in canonical order. For the named values of a tree's recursions (short sums of products,
+    thousands of them), where that search takes three quarters of the time and saves 2% of
+    the operations (a 20-joint chain's definitions: 3.5 s, 16,797 operations; this 0.9 s,
+    17,196)."""
+    from sympy.simplify.cse_main import tree_cse
+
+    return tree_cse(list(exprs), symbols, opt_subs={}, order="canonical")
+
+
+def cse_with_definitions(exprs: list, definitions=(), graph: bool = False
+                         ) -> tuple[list, list]:
     """(replacements, reduced) of ``sp.cse(exprs)`` (temporaries ``_tmp<i>``), the values of
     ``definitions`` (KernelSpec) CSE'd with them: the definitions join the replacements,
     each after every temporary and definition it reads and otherwise in the order of the
     replacements, then of the definitions (Kahn's topological order, smallest index first;
     deterministic); those the entries do not read, directly or not, are left out. Memoized:
-    kernels of the same blocks (M and M' where S = 1) are CSE'd once."""
-    replacements, reduced = _cse(tuple(exprs), tuple(definitions))
+    kernels of the same blocks (M and M' where S = 1) are CSE'd once. ``graph``: by
+    :func:`graph_cse` (a tree model's recursions)."""
+    replacements, reduced = _cse(tuple(exprs), tuple(definitions), graph)
     return list(replacements), list(reduced)
 
 
+def _any_cse(exprs: list, symbols, graph: bool) -> tuple[list, list]:
+    return graph_cse(exprs, symbols) if graph else sp.cse(exprs, symbols=symbols,
+                                                          order="canonical")
+
+
 @functools.lru_cache(maxsize=16)
-def _cse(exprs: tuple, definitions: tuple) -> tuple[list, list]:
+def _cse(exprs: tuple, definitions: tuple, graph: bool = False) -> tuple[list, list]:
     symbols = sp.numbered_symbols("_tmp")
     if not definitions:
-        return sp.cse(exprs, symbols=symbols, order="canonical")
+        return _any_cse(list(exprs), symbols, graph)
     k = len(definitions)
-    replacements, reduced = sp.cse([v for _, v in definitions] + list(exprs), symbols=symbols,
-                                   order="canonical")
+    replacements, reduced = _any_cse([v for _, v in definitions] + list(exprs), symbols, graph)
     items = list(replacements) + [(s, v) for (s, _), v in zip(definitions, reduced[:k],
                                                                strict=True)]
     # what the entries never read (the root frame's moment: no joint turns it) is dropped
     kept = topological([(s, sp.sympify(v)) for s, v in items], list(range(len(items))),
                        [sp.sympify(e) for e in reduced[k:]])
     # a definition CSE'd down to another name (or its negative) is that name: no copy
+    out, entries, _ = _dealiased(kept, reduced[k:])
+    return out, entries
+
+
+def _dealiased(items: list, entries: list) -> tuple[list, list, dict]:
+    """(items, entries, aliases): the assignments that copy a name or its negative dropped,
+    their readers reading that name (``items`` in an order where each follows what it
+    reads)."""
     alias: dict[sp.Symbol, sp.Expr] = {}
     out = []
-    for s, v in kept:
-        v = v.xreplace(alias)
-        if v.is_Symbol or (v.could_extract_minus_sign() and (-v).is_Symbol):
+    for s, v in items:
+        if alias:
+            v = v.xreplace(alias)
+        if v.is_Symbol or (v.is_Mul and len(v.args) == 2 and v.args[0] is sp.S.NegativeOne
+                           and v.args[1].is_Symbol):  # x or -x
             alias[s] = v
         else:
             out.append((s, v))
-    return out, [sp.sympify(e).xreplace(alias) for e in reduced[k:]]
+    return out, [sp.sympify(e).xreplace(alias) for e in entries], alias
+
+
+@functools.lru_cache(maxsize=4)
+def _pool(definitions: tuple) -> tuple[tuple, dict, int]:
+    """A derivation's definitions CSE'd once (:func:`cse_pooled`): (assignments in order,
+    aliases, the number of temporaries)."""
+    replacements, reduced = graph_cse([v for _, v in definitions], sp.numbered_symbols("_tmp"))
+    items = list(replacements) + [(s, sp.sympify(v)) for (s, _), v in
+                                  zip(definitions, reduced, strict=True)]
+    items = topological(items, list(range(len(items))), [s for s, _ in items])
+    items, _, alias = _dealiased(items, [])
+    return tuple(items), alias, len(replacements)
+
+
+def cse_pooled(exprs: list, pool) -> tuple[list, list]:
+    """(replacements, reduced) of ``exprs`` that read the definitions ``pool`` (a
+    derivation's): the pool CSE'd once for every kernel of the derivation (memoized; by
+    :func:`graph_cse`, as the entries), then
+    the entries CSE'd on their own (temporaries continuing the pool's numbering) and the
+    assignments they read kept, in order (:func:`cse_with_definitions` CSEs each kernel's
+    definitions anew: the same values, the pool's common subexpressions found once; a
+    20-joint chain's definitions are read by nine kernels)."""
+    items, alias, start = _pool(tuple(pool))
+    exprs = [sp.sympify(e).xreplace(alias) for e in exprs]
+    new, reduced = graph_cse(exprs, sp.numbered_symbols("_tmp", start=start))
+    everything = list(items) + [(s, sp.sympify(v)) for s, v in new]
+    kept = topological(everything, list(range(len(everything))),
+                       [sp.sympify(e) for e in reduced])
+    kept, reduced, _ = _dealiased(kept, reduced)
+    return kept, reduced
 
 
 def cse_factored(exprs: list, definitions=()) -> tuple[list, list]:

@@ -32,6 +32,7 @@ zero entries of the blocks dropped:
 from __future__ import annotations
 
 import ast
+import functools
 import re
 from collections import Counter
 
@@ -200,15 +201,30 @@ def _map_children(node: ast.AST, fn) -> ast.AST:
     return node
 
 
-def _names(node: ast.AST) -> set[str]:
-    return {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
+class _Pass:
+    """One rewrite of a syntax tree: whether it moved anything, and (:meth:`reads`) which
+    subtrees read a name of ``varying``, each found once (by node identity)."""
+
+    def __init__(self, varying: set[str] = frozenset()) -> None:
+        self.varying, self.changed, self._reads = varying, False, {}
+
+    def reads(self, node: ast.AST) -> bool:
+        got = self._reads.get(id(node))
+        if got is None:
+            got = (node.id in self.varying if isinstance(node, ast.Name)
+                   else any(self.reads(c) for c in ast.iter_child_nodes(node)))
+            self._reads[id(node)] = got, node  # the node kept: its id is not reused
+            return got
+        return got[0]
 
 
-def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
+def _gathered(node: ast.AST, varying: set[str], run: _Pass | None = None) -> ast.AST:
     """``node`` with, in each product or sum of two or more parameter-only operands among
     others, these first (x*a*b -> (a*b)*x, a + x - b -> (a - b) + x, x - a - b ->
-    x - (a + b); reassociated, equal up to rounding), so that they are one constant."""
-    node = _map_children(node, lambda child: _gathered(child, varying))
+    x - (a + b); reassociated, equal up to rounding), so that they are one constant
+    (``run`` records whether anything moved)."""
+    run = _Pass(varying) if run is None else run
+    node = _map_children(node, lambda child: _gathered(child, varying, run))
     if not (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mult | ast.Add | ast.Sub)):
         return node
     product = isinstance(node.op, ast.Mult)
@@ -219,10 +235,11 @@ def _gathered(node: ast.AST, varying: set[str]) -> ast.AST:
         head = head.left
     terms.append((ast.Mult() if product else ast.Add(), head))
     terms.reverse()
-    fixed = [t for t in terms if not _names(t[1]) & varying]
+    fixed = [t for t in terms if not run.reads(t[1])]
     if len(fixed) < 2 or len(fixed) == len(terms) or terms[:len(fixed)] == fixed:
         return node
-    rest = [t for t in terms if _names(t[1]) & varying]
+    run.changed = True
+    rest = [t for t in terms if run.reads(t[1])]
     flip = not product and isinstance(fixed[0][0], ast.Sub)  # -a ... - b -> ... - (a + b)
     if flip:
         fixed = [(ast.Sub() if isinstance(o, ast.Add) else ast.Add(), t) for o, t in fixed]
@@ -252,56 +269,87 @@ def _without_negation(node: ast.AST) -> ast.AST | None:
     return None
 
 
-def _swapped(node: ast.AST) -> ast.AST:
-    node = _map_children(node, _swapped)
+def _swapped(node: ast.AST, run: _Pass) -> ast.AST:
+    node = _map_children(node, lambda child: _swapped(child, run))
     if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Add):
         x = _without_negation(node.left)
         if x is not None and _without_negation(node.right) is None:
+            run.changed = True
             return ast.BinOp(node.right, ast.Sub(), x)
     return node
 
 
+@functools.lru_cache(maxsize=1 << 16)
 def _negation_second(code: str) -> str:
     """``code`` with each sum's leading pair -x + y written y - x (and -x*z + y as
     y - x*z): one negation fewer and the same value in floating point (y - x is -x + y
     exactly; (-x)*z is -(x*z)); the later terms are added as before."""
-    return _rewritten(code, _swapped) if "-" in code else code
+    return _rewritten(code, _swapped, _Pass()) if "-" in code else code
 
 
-def _rewritten(code: str, transform) -> str:
-    """``code`` through ``transform`` of its expression tree (unchanged text where nothing
-    moves)."""
-    before = ast.parse(code, mode="eval").body
-    after = transform(ast.parse(code, mode="eval").body)
-    return code if ast.dump(after) == ast.dump(before) else ast.unparse(after)
+def _rewritten(code: str, transform, run: _Pass) -> str:
+    """``code`` through ``transform(tree, run)`` of its expression tree (unchanged text
+    where nothing moves: ``run.changed`` unset)."""
+    after = transform(ast.parse(code, mode="eval").body, run)
+    return ast.unparse(after) if run.changed else code
 
 
 def _reassociated(code: str, varying: set[str]) -> str:
-    """``code`` through :func:`_gathered` (unchanged text where nothing moves)."""
-    return _rewritten(code, lambda tree: _gathered(tree, varying))
+    """``code`` through :func:`_gathered` (unchanged text where nothing moves); memoized on
+    the code and which of its names vary (the kernels of a tree's recursions share their
+    named values' lines)."""
+    return _reassociated_memo(code, frozenset(n for n in NAME.findall(code) if n in varying))
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def _reassociated_memo(code: str, varying: frozenset[str]) -> str:
+    return _rewritten(code, lambda tree, run: _gathered(tree, varying, run), _Pass(varying))
 
 
 def _fold(code: str, varying: set[str], folded: dict[str, str],
           constants: list[tuple[str, str]]) -> str:
     """``code`` with its largest parameter-only subexpressions named (``folded``: code ->
-    name, new ones appended to ``constants``); the same operations on the same operands."""
+    name, new ones appended to ``constants``); the same operations on the same operands.
+    A line found to have none (:data:`_UNFOLDED`, by its code and which of its names vary)
+    is not parsed again."""
+    key = (code, frozenset(n for n in NAME.findall(code) if n in varying))
+    if key in _UNFOLDED:
+        return code
+    tree = ast.parse(code, mode="eval").body
+    names: dict[int, set[str]] = {}
+
+    def collect(node: ast.AST) -> set[str]:  # every subtree's names, bottom up, once
+        got = {node.id} if isinstance(node, ast.Name) else set()
+        for child in ast.iter_child_nodes(node):
+            got |= collect(child)
+        names[id(node)] = got
+        return got
+
+    collect(tree)
     changed = False
 
     def visit(node: ast.AST) -> ast.AST:
         nonlocal changed
-        names = {n.id for n in ast.walk(node) if isinstance(n, ast.Name)}
-        if (isinstance(node, ast.BinOp | ast.UnaryOp | ast.Call) and names
-                and not names & varying):
-            key = ast.unparse(node)
-            if key not in folded:
-                folded[key] = f"_k{len(folded)}"
-                constants.append((folded[key], key))
+        used = names[id(node)]
+        if isinstance(node, ast.BinOp | ast.UnaryOp | ast.Call) and used and not used & varying:
+            text = ast.unparse(node)
+            if text not in folded:
+                folded[text] = f"_k{len(folded)}"
+                constants.append((folded[text], text))
             changed = True
-            return ast.Name(folded[key], ast.Load())
+            return ast.Name(folded[text], ast.Load())
         return _map_children(node, visit)
 
-    tree = visit(ast.parse(code, mode="eval").body)
+    tree = visit(tree)
+    if not changed:
+        if len(_UNFOLDED) > 1 << 16:
+            _UNFOLDED.clear()
+        _UNFOLDED.add(key)
     return ast.unparse(tree) if changed else code
+
+
+#: (code, its varying names) of the lines :func:`_fold` left as they were
+_UNFOLDED: set[tuple[str, frozenset]] = set()
 
 
 def _adjugate(b: _Body, st: dict, out: str, A: list[list[str]], B: list[list[str]]) -> None:

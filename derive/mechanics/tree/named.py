@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 
 
@@ -44,10 +46,71 @@ def resolve(definitions, X: sp.Matrix) -> sp.Matrix:
     return X.xreplace(value)
 
 
+def symbols_of(exprs) -> set[sp.Symbol]:
+    """The symbols in the expressions, each distinct subexpression visited once: linear in
+    the expression graph (SymPy's ``free_symbols`` walks the tree, and a chain's nested
+    products of rotations, the posture figure's points, share their subtrees many times
+    over: 27 s of a 30-joint chain's emission)."""
+    seen: set = set()
+    out: set[sp.Symbol] = set()
+    todo = [sp.sympify(e) for e in exprs]
+    while todo:
+        e = todo.pop()
+        if e in seen:
+            continue
+        seen.add(e)
+        if e.is_Symbol:
+            out.add(e)
+        elif not e.is_Atom:
+            todo.extend(e.args)
+    return out
+
+
+def shared_named(exprs, prefix: str) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list]:
+    """(definitions, expressions): every compound subexpression that two or more others read
+    in the expression graph named ``<prefix><i>`` (readers first counted over the graph, then
+    each value built from its operands' names, innermost first); the expressions read them.
+    Straight-line code for expressions of shared subtrees, such as a chain's nested products
+    of rotations (its posture figure's points): SymPy's CSE of them sorts their trees, which
+    grows without bound (a 40-joint chain's took 39 s, a 20-joint chain's 0.3 s)."""
+    readers: dict = {}
+    todo = [sp.sympify(e) for e in exprs]
+    roots = list(todo)
+    while todo:
+        e = todo.pop()
+        if e.is_Atom:
+            continue
+        readers[e] = readers.get(e, 0) + 1
+        if readers[e] == 1:
+            todo.extend(e.args)
+    items: list[tuple[sp.Symbol, sp.Expr]] = []
+    done: dict = {}
+
+    def build(root: sp.Expr) -> sp.Expr:
+        stack = [(root, False)]
+        while stack:
+            e, ready = stack.pop()
+            if e.is_Atom or e in done:
+                continue
+            if not ready:
+                stack.append((e, True))
+                stack.extend((a, False) for a in e.args if not a.is_Atom and a not in done)
+                continue
+            args = [a if a.is_Atom else done[a] for a in e.args]
+            value = e.func(*args) if args != list(e.args) else e
+            if readers[e] > 1:
+                items.append((sp.Symbol(f"{prefix}{len(items)}"), value))
+                value = items[-1][0]
+            done[e] = value
+        return root if root.is_Atom else done[root]
+
+    return items, [build(e) for e in roots]
+
+
 def needed(definitions, exprs) -> tuple[tuple[sp.Symbol, sp.Expr], ...]:
     """The definitions the expressions read, directly or through other definitions, in order."""
     value = dict(definitions)
-    todo = [s for e in exprs for s in sp.sympify(e).free_symbols if s in value]
+    todo = [s for s in symbols_of(exprs) if s in value]
     seen: set[sp.Symbol] = set()
     while todo:
         s = todo.pop()
@@ -66,19 +129,51 @@ def evaluate(definitions, X: sp.Matrix, point: dict) -> sp.Matrix:
     return X.xreplace(value)
 
 
+#: SymPy functions the straight-line code of :func:`numeric` calls by their math-module name
+_MATH = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp",
+         "log", "sqrt", "Abs"}
+
+
+def _code(e: sp.Expr, names: dict) -> str:
+    """Python source of ``e`` (floats; every subexpression in ``names`` printed as its
+    name): the terms in SymPy's stored order, no sorting (what makes SymPy's printers slow:
+    two thirds of a 20-joint chain's check of M')."""
+    if e in names:
+        return names[e]
+    if e.is_Number:
+        return repr(float(e))
+    if e.is_NumberSymbol:
+        return repr(float(e))
+    if e.is_Symbol:
+        raise ValueError(f"numeric: {e} is neither an argument nor a definition")
+    args = [_code(a, names) for a in e.args]
+    if e.is_Add:
+        return "(" + " + ".join(args) + ")"
+    if e.is_Mul:
+        return "(" + "*".join(args) + ")"
+    if e.is_Pow:
+        return f"({args[0]}**{args[1]})"
+    name = type(e).__name__
+    if name in _MATH:
+        return f"{'fabs' if name == 'Abs' else name}({', '.join(args)})"
+    # anything else as SymPy's Python printer writes it, its operands put in
+    from sympy.printing.pycode import PythonCodePrinter
+
+    slots = [sp.Symbol(f"_slot{k}_") for k in range(len(args))]
+    code = PythonCodePrinter({"fully_qualified_modules": False}).doprint(e.func(*slots))
+    return "(" + re.sub(r"_slot(\d+)_", lambda m: f"({args[int(m.group(1))]})", code) + ")"
+
+
 def numeric(definitions, outputs: list, args: list):
     """A float function f(*values of ``args``) -> [value of each output], the definitions
     evaluated as straight-line Python (math module): a numerical check without expansion."""
-    from sympy.printing.pycode import PythonCodePrinter
-
-    printer = PythonCodePrinter({"fully_qualified_modules": False})
-    names = [f"_a{k}" for k in range(len(args))]
-    rename = dict(zip(args, (sp.Symbol(n) for n in names), strict=True))
-    lines = [f"def _f({', '.join(names)}):"]
-    kept = needed(definitions, outputs)
-    for s, v in kept:
-        lines.append(f"    {s.name} = {printer.doprint(sp.sympify(v).xreplace(rename))}")
-    body = ", ".join(printer.doprint(sp.sympify(e).xreplace(rename)) for e in outputs)
+    names = {a: f"_a{k}" for k, a in enumerate(args)}  # a repeated argument: its last
+    lines = [f"def _f({', '.join(f'_a{k}' for k in range(len(args)))}):"]
+    for k, (s, v) in enumerate(needed(definitions, outputs)):
+        code = _code(sp.sympify(v), names)
+        names[s] = f"_d{k}"
+        lines.append(f"    _d{k} = {code}")
+    body = ", ".join(_code(sp.sympify(e), names) for e in outputs)
     lines.append(f"    return [{body}]")
     scope: dict = {}
     exec("from math import *\n" + "\n".join(lines), scope)  # noqa: S102 - our own printed code
