@@ -2,8 +2,8 @@
 # model:    derive/models/clmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:e52c91d25f203d3663dd318f004145846ae9106e1550e38f9dd2001cbcc952ed
-# content:  sha256:21f02f4ce71ac35683a3b93d829a7fefc3429b4c9ae7a4de8f6ebc7aa7cc1c9b
+# inputs:   sha256:598c0952cad33526886e97d7f2b5beb6915251c8afb605db1abe312d61a40365
+# content:  sha256:acde8896a1a720b82b64306839ae4f8406a25876702ccde2c0bd39b889035382
 r"""Generated kernels of the `clmm` model (Car-like (tricycle) mobile manipulator (CLMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "fa58ea47065f4ac09fa66574ec6cb86f23203e2698d20fbbbee998d321b13e2a"
+MANIFEST_SHA256 = "9a101b4b5d353a8f0a1b30389ddd19fcbac0eddf59c26efd1cb057f222131823"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

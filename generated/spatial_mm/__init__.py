@@ -2,8 +2,8 @@
 # model:    derive/models/spatial_mm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7df4a8f17c36fa2180768eaa9518fdba8c0147c5d361834c64ebcb786355ef59
-# content:  sha256:08756901daf75bed95825a685cbd2bc0b102854d1d7df519ca83a41507220cfd
+# inputs:   sha256:25b09de0e9a5a7a502a37019149585047fa4618a3b93176da9ae11633262beee
+# content:  sha256:c6c4f2d897d74ad569f5471ee030e424e1a34e94fb06444bc99a59a8c60a066e
 r"""Generated kernels of the `spatial_mm` model (Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "c4a222034b435c563d3aa6e7ecc0b509f3e41df5800fc912fc540cb200594c83"
+MANIFEST_SHA256 = "3fba7ee23b5323faca31faf6c3670f9fbb26e8ac3eeadc6d788f5c3681be400b"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

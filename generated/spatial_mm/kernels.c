@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:7df4a8f17c36fa2180768eaa9518fdba8c0147c5d361834c64ebcb786355ef59
+// inputs:   sha256:25b09de0e9a5a7a502a37019149585047fa4618a3b93176da9ae11633262beee
 // content:  sha256:7730783e5e7f49df2eb23e9e3d7db9c66cfb7d983f8b1d1ac88f9972c5783a12
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/spatial_mm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:7df4a8f17c36fa2180768eaa9518fdba8c0147c5d361834c64ebcb786355ef59
+# inputs:   sha256:25b09de0e9a5a7a502a37019149585047fa4618a3b93176da9ae11633262beee
 # content:  sha256:7d89db1b88351926c4e3831c63c4f49dc1954cfebf018f00ed81671bc6757c5c
 r"""Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:510ada3575a263ca8352aa48ed1db1bfaa92e664b51b91cf298b972817d0a7e3
-# content:  sha256:83736e6b22f5454f4ae8e349c62a0c9e7fb52410745dab118789191098a2e3af
+# inputs:   sha256:3e784cda96479d25fbbb6e97f60939cf40b1d1d72b675661502c5ba0a25e9881
+# content:  sha256:78a17dacb355f816d11f71ad2d462e726e9c5e8307747bd8dbc21a69a982d904
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "39e7df147e1100739e73716b290e5879429581fd5bed8c2fdb5d0fa1d18e3bd4"
+MANIFEST_SHA256 = "5e4ad6965e50855707149221ea0b5cfd144b9da7e1f2735f937be3a54c5d5709"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

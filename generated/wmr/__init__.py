@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0581a324728c57d4d98207d37b7021c2f8ed6c9596f394076af24a6f606b0099
-# content:  sha256:c19aa875a93c5cb78fac8a8cc875d41497fa9b3185e20382e84a0ab569ed6cac
+# inputs:   sha256:d39dc1cbd6827b85a177c00bd97379f01a52e9aab145047cbd36d69a04eb9f98
+# content:  sha256:5e81aea836d8ba12b3dcebced30aef3c13b520c01829ef538841d58ebde5b8d3
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "110a752714599eb4470b8c71db17db23e0ef8bd0f0c7c241176a3e438701e11d"
+MANIFEST_SHA256 = "d9a14f8d5e11d939d83b6d60f604e0e3c0f4063d23e419fbea54f8bfb51a136c"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())
