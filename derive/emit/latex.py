@@ -836,14 +836,12 @@ def robot_report(dv: Derivation, rp: Report) -> dict:
     dropped = 0
     printed: dict = {}  # entry -> (its pieces or None, terms dropped): equal entries once
     named = dict(dv.definitions)  # a tree model's entries are names of its recursion's values
+    put_in = robot.Inliner(named)
 
     def inline(e):
         """The entry with the recursion's named values put in (None: beyond ROBOT_NODES[0])."""
-        while inner := e.free_symbols & named.keys():
-            e = e.xreplace({s: named[s] for s in inner})
-            if robot.size(e) > ROBOT_NODES[0]:
-                return None
-        return e
+        e = put_in(e)
+        return None if robot.size(e) > ROBOT_NODES[0] else e
 
     def form(e):
         """The entry's display pieces in the angle sums (None: too long), terms dropped."""

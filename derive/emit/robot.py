@@ -177,6 +177,40 @@ def terms_bound(e) -> int:
     return 1
 
 
+class Inliner:
+    """e with every named value put in, recursively (``named``: symbol -> its definition,
+    the tree recursion's), each distinct sub-expression rebuilt once and without recursion:
+    what repeated ``xreplace`` gives, which walks an entry's shared values as a tree."""
+
+    def __init__(self, named: dict):
+        self.named = named
+        self.done: dict = {}
+
+    def __call__(self, root):
+        done, named, stack = self.done, self.named, [root]
+        while stack:
+            x = stack[-1]
+            if x in done:
+                stack.pop()
+                continue
+            value = named.get(x)
+            if value is not None:
+                if value in done:
+                    done[x] = done[value]
+                    stack.pop()
+                else:
+                    stack.append(value)
+                continue
+            pending = [a for a in x.args if a not in done]
+            if pending:
+                stack.extend(pending)
+                continue
+            args = tuple(done[a] for a in x.args)
+            done[x] = x.func(*args) if args != x.args else x
+            stack.pop()
+        return done[root]
+
+
 _SIZES: dict = {}
 
 
