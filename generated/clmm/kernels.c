@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:598c0952cad33526886e97d7f2b5beb6915251c8afb605db1abe312d61a40365
+// inputs:   sha256:bd09a9762c53f72d390cc1c4acb4bbae0faddd0e390b3bdd378acfcf3b64ea1a
 // content:  sha256:38917c1911d79777592b7644bcb78b132eb604a0d59898e3511731bb3772d745
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

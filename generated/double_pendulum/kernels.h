@@ -2,7 +2,7 @@
 // model:    derive/models/double_pendulum.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:5bb03665bbe66d88dd8b4e537c1c86f2073e7d8f54da3824e9474d6fd8c758b5
+// inputs:   sha256:c55f7321c677c4a92de52334133f96949754a47789171b230ecb2a9ca87d4a57
 // content:  sha256:b086a567b71f3135bf07de99d1846f0d4099b69558d6918b3014a679fc745cfc
 /* Double pendulum (example-robot-data URDF): C99 kernels (declarations).
  *

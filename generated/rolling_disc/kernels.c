@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:c2c7ac56a74dcbc8201b36ac7920c452b5bf3057e7dc503b483d44c786243bf7
+// inputs:   sha256:b4e7253bf9958f222fd353bd6028902872b1baf043f1728012c463f6e4d5c860
 // content:  sha256:018b40325f4270a7a8065eaabed04638644cd277b56708aa5b9b6ce0ab80a0dd
 /* Thin disc rolling without slipping on a plane: C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/tractor_trailer.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:3e784cda96479d25fbbb6e97f60939cf40b1d1d72b675661502c5ba0a25e9881
-# content:  sha256:78a17dacb355f816d11f71ad2d462e726e9c5e8307747bd8dbc21a69a982d904
+# inputs:   sha256:cc4e43cf5289341b140d3794ef607f73db75da58cf5e8f09e5694e1c11f78c75
+# content:  sha256:bd263d94a72b56fdbf803d4fa359639e4bf640d1c1138c12bd9d0cd5a1168c6b
 r"""Generated kernels of the `tractor_trailer` model (Differential-drive tractor with one on-axle-hitched passive trailer); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "5e4ad6965e50855707149221ea0b5cfd144b9da7e1f2735f937be3a54c5d5709"
+MANIFEST_SHA256 = "863c4c3eaebdbfa0b02a5d517a36ca9c3ae6a65f932358e9c887cef49924d05f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b6a8dd217104cf43259711cf5f508c2e7934e504fd336328b4f9c12f4fa0e325
+// inputs:   sha256:25f63b095eca2c1cf9816fb23f237c86a1bd93a4d3dc16f1498272ab11f2c3fb
 // content:  sha256:30ecc1c3bc1b0715c27e14e0705c49bdbb05655ace373285eb054e94501c2fe4
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *
