@@ -52,15 +52,25 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
-from derive.build import Timeout, build_all
-from derive.derivation import CACHE, CacheError, check_cache
-from derive.emit.render import ROOT, environment, header
-from derive.errors import ModelError
-from derive.models import FOLDER, NAMES, discover, source
-from derive.progress import remember, say
-from runtime.output import OutputError, check_destination, claim, probe_writable, write_error
-from runtime.package import integrity
-from runtime.package.integrity import model_file
+try:  # SymPy loads here for about a second: a Ctrl-C then is one line too, not a traceback
+    from derive.build import Timeout, build_all
+    from derive.derivation import CACHE, CacheError, check_cache
+    from derive.emit.render import ROOT, environment, header
+    from derive.errors import ModelError
+    from derive.models import FOLDER, NAMES, discover, source
+    from derive.progress import remember, say
+    from runtime.output import (
+        OutputError,
+        check_destination,
+        claim,
+        probe_writable,
+        write_error,
+    )
+    from runtime.package import integrity
+    from runtime.package.integrity import model_file
+except KeyboardInterrupt:
+    sys.stderr.write("derive: interrupted while starting: nothing derived, nothing written\n")
+    raise SystemExit(130) from None
 
 
 def _clean_temporaries(out: Path) -> None:

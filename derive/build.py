@@ -8,9 +8,11 @@ they return).
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import signal
+import threading
 import time
 from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -92,10 +94,11 @@ def build_all(names: list[str], out: Path, force: bool, folder: Path | None,
         yield _build_one(jobs[0])
         return
     workers = max(1, min(len(names), os.cpu_count() or 1))
-    pool = ProcessPoolExecutor(max_workers=workers, initializer=_worker_init,
-                               mp_context=multiprocessing.get_context("spawn"))
-    try:
+    with _starting():
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=_worker_init,
+                                   mp_context=multiprocessing.get_context("spawn"))
         futures = {pool.submit(_build_one, job): job[0] for job in jobs}
+    try:
         wait = None if deadline is None else max(0.0, deadline - time.monotonic())
         try:
             for fut in as_completed(futures, timeout=wait):
@@ -112,6 +115,22 @@ def build_all(names: list[str], out: Path, force: bool, folder: Path | None,
             raise Timeout from None
     finally:
         _stop(pool)
+
+
+@contextlib.contextmanager
+def _starting() -> Iterator[None]:
+    """Ctrl-C ignored while the pool starts its processes (the workers and multiprocessing's
+    resource tracker), which keep that disposition as they start: a Ctrl-C while one is still
+    importing is then not a KeyboardInterrupt traceback of its start-up (before
+    :func:`_worker_init` runs). The parent's handler is back once they are started."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    before = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, before)
 
 
 def _stop(pool: ProcessPoolExecutor) -> None:
