@@ -24,14 +24,18 @@ import pytest
 pin = pytest.importorskip("pinocchio")
 
 import pin_reference  # noqa: E402
-from urdf_text import file_scale, line_of, moving_joints, with_warnings  # noqa: E402
+from urdf_text import (  # noqa: E402
+    assert_antenna_warnings,
+    file_scale,
+    moving_joints,
+    with_warnings,
+)
 
 from derive.errors import ModelError  # noqa: E402
 from derive.urdf import urdf_robot  # noqa: E402
 from runtime import physical  # noqa: E402
 
 MODEL_FILE = Path(__file__).resolve().parents[1] / "fixtures" / "tiago_dual" / "tiago_dual.py"
-ANTENNAS = ("base_antenna_left_link", "base_antenna_right_link")
 ARMS = tuple(f"arm_{side}_{k}" for side in ("left", "right") for k in range(1, 8))
 
 
@@ -49,13 +53,7 @@ def test_the_file_imports_as_shipped_with_one_warning_per_antenna():
     <link>, the problem, the scale (the suspension links' 1 kg m^2), the correction."""
     text, _, err = imported()
     assert file_scale(text) == 1.0
-    assert len(err) == 2, err
-    for line, link in zip(err, ANTENNAS, strict=True):
-        at = line_of(text, f'<link name="{link}"')
-        assert line.startswith(f"warning: model 'tiago_dual': tiago_dual.urdf:{at}: link "
-                               f"'{link}': inertia tensor indefinite by round-off"), line
-        assert "within 1e-06 x the file's largest principal moment 1 kg m^2" in line
-        assert "used the nearest positive semi-definite tensor" in line
+    assert_antenna_warnings(err, text, "tiago_dual", "tiago_dual.urdf", "1")
 
 
 def test_the_torso_and_two_arms_move_on_the_wheels_and_every_other_joint_is_locked():

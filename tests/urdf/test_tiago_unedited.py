@@ -29,14 +29,19 @@ pin = pytest.importorskip("pinocchio")
 
 import pin_reference  # noqa: E402
 from pin_reference import close  # noqa: E402
-from urdf_text import file_scale, file_tensor, line_of, with_warnings  # noqa: E402
+from urdf_text import (  # noqa: E402
+    ANTENNAS,
+    assert_antenna_warnings,
+    file_scale,
+    file_tensor,
+    with_warnings,
+)
 
 from derive.urdf import packaged, urdf_robot  # noqa: E402
 from runtime import physical  # noqa: E402
 
 TIAGO = "tiago_description/robots/tiago_no_hand.urdf"
 WHEELS = ("wheel_left_joint", "wheel_right_joint")
-ANTENNAS = ("base_antenna_left_link", "base_antenna_right_link")
 POINT_MASSES = ("arm_tool_link", "wrist_ft_link", "wrist_ft_tool_link")
 
 
@@ -59,13 +64,7 @@ def test_the_warnings_name_the_two_antenna_links_file_and_line():
     """Exactly two lines, one per antenna link: file:line of its <link>, the problem, the
     correction made; nothing else is reported."""
     text, _, err = imported()
-    assert len(err) == 2, err
-    for line, link in zip(err, ANTENNAS, strict=True):
-        at = line_of(text, f'<link name="{link}"')
-        assert line.startswith(f"warning: model 'tiago': tiago_no_hand.urdf:{at}: link "
-                               f"'{link}': inertia tensor indefinite by round-off"), line
-        assert "within 1e-06 x the file's largest principal moment 0.551 kg m^2" in line
-        assert "used the nearest positive semi-definite tensor" in line
+    assert_antenna_warnings(err, text, "tiago", "tiago_no_hand.urdf", "0.551")
 
 
 def test_the_corrected_tensors_differ_from_the_files_by_at_most_the_tolerance():

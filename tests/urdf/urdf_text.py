@@ -36,6 +36,23 @@ def moving_joints(text: str) -> list[str]:
     return re.findall(r'<joint name="([^"]+)" type="(?:revolute|continuous|prismatic)"', text)
 
 
+#: TIAGo's two links whose inertia tensors are indefinite by round-off (both TIAGo files)
+ANTENNAS = ("base_antenna_left_link", "base_antenna_right_link")
+
+
+def assert_antenna_warnings(err: list[str], text: str, model: str, file: str,
+                            scale: str) -> None:
+    """Exactly one warning line per antenna link: file:line of its <link>, the problem, the
+    tolerance's scale (``scale`` kg m^2) and the correction; nothing else."""
+    assert len(err) == 2, err
+    for line, link in zip(err, ANTENNAS, strict=True):
+        at = line_of(text, f'<link name="{link}"')
+        assert line.startswith(f"warning: model '{model}': {file}:{at}: link "
+                               f"'{link}': inertia tensor indefinite by round-off"), line
+        assert f"within 1e-06 x the file's largest principal moment {scale} kg m^2" in line
+        assert "used the nearest positive semi-definite tensor" in line
+
+
 def with_warnings(make, *args, **kwargs):
     """(``make(*args, **kwargs)``, the lines it printed to stderr)."""
     err = io.StringIO()
