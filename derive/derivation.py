@@ -66,6 +66,9 @@ class Derivation:
     #: How each identity was proven (checks.proof records: A S = 0, rank S = m, M'
     #: symmetric and positive definite), symbolically or by evaluation at random points
     proofs: tuple[dict, ...] = ()
+    #: S' eta (n,) when S's dependent rows are named values of ``definitions`` (a linear
+    #: solve, constraints.named_null_space); None: S is printed and differentiated as it is
+    null_space_rate: sp.Matrix | None = None
 
     @property
     def holonomic(self) -> sp.Matrix:
@@ -95,13 +98,20 @@ def derive(model: Model, timings: dict | None = None,
     with trig_form(form):
         rows = constraints.all_constraints(model)
         A = rows.A
-        S = constraints.null_space(model, A, rows.dependent)
         proofs: list[dict] = []
-        gram_det = constraints.check_null_space(model, A, S, proofs)
+        named = (constraints.named_null_space(model, A, rows.dependent)
+                 if model.tree_dynamics else None)
+        if named is not None:  # A_d too large to invert in print: S as a named solve
+            S = named.S
+            gram_det = constraints.check_named_null_space(model, A, named, proofs)
+        else:
+            S = constraints.null_space(model, A, rows.dependent)
+            gram_det = constraints.check_null_space(model, A, S, proofs)
         lap("dynamics", " (M, V, M', V', G')")
         angular = spatial.angular_jacobians(model)
         if model.tree_dynamics:  # recursions over the tree, intermediates named
-            result = _tree_derivation(model, A, S, gram_det, rows, form, angular, lap, proofs)
+            result = _tree_derivation(model, A, S, gram_det, rows, form, angular, lap, proofs,
+                                      named)
             prog.done()
             if timings is not None:
                 timings.update({k: prog.record[k] for k in ("checks", "dynamics", "outputs")})
@@ -149,13 +159,19 @@ def derive(model: Model, timings: dict | None = None,
 
 
 def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap,
-                     proofs: list[dict]) -> Derivation:
+                     proofs: list[dict], named: constraints.NamedNullSpace | None
+                     ) -> Derivation:
     """The Derivation of a model whose dynamics come from its kinematic tree: M, V, G and the
     reduced forms by the recursions of derive/mechanics/tree/dynamics.py, in named
-    definitions (no expanded entry; the kernels CSE the definitions with their blocks)."""
+    definitions (no expanded entry; the kernels CSE the definitions with their blocks);
+    ``named``: S as a named solve, its definitions first."""
+    import dataclasses
+
     from derive.mechanics.tree import dynamics as tree
 
-    dyn = tree.tree_dynamics(model, S)
+    dyn = tree.tree_dynamics(model, S, rate=None if named is None else named.rate)
+    if named is not None:
+        dyn = dataclasses.replace(dyn, definitions=(*named.definitions, *dyn.definitions))
     tree.check_regular(model, dyn)
     E = lagrangian.input_matrix(model)
     E_red = (S.T * E).applyfunc(canon)
@@ -170,7 +186,8 @@ def _tree_derivation(model: Model, A, S, gram_det, rows, form, angular, lap,
     families = tuple(outputs.analyse_family(model, fam, S) for fam in model.outputs)
     return Derivation(model, dyn.M, dyn.V, E, A, S, gram_det, dyn.M_red, dyn.V_red, E_red, T,
                       families, dyn.U, dyn.G, dyn.G_red, rows, form, angular,
-                      definitions=dyn.definitions, proofs=tuple(proofs))
+                      definitions=dyn.definitions, proofs=tuple(proofs),
+                      null_space_rate=None if named is None else named.rate)
 
 
 def tool_versions() -> str:

@@ -81,6 +81,8 @@ def linearize(dv: Derivation, q0, eta0, tau0=None, p=None,
     the independent coordinates to keep in the state (default all). A kept row that depends
     on a left-out coordinate is a ValueError naming it."""
     mdl = dv.model
+    if dv.definitions:  # named values (a tree's recursion): no symbolic d/dq through them
+        return linearize_numeric(mdl, q0, eta0, tau0, p, keep, assembly=_Derived(dv))
     n, m = len(mdl.q), len(mdl.eta)
     q0 = np.asarray(q0, dtype=float)
     eta0 = np.asarray(eta0, dtype=float)
@@ -119,6 +121,51 @@ def linearize(dv: Derivation, q0, eta0, tau0=None, p=None,
             raise ValueError(f"keep: the kept states depend on {tied}; keep them too")
         A, B, names = A[np.ix_(rows, rows)], B[rows], [names[i] for i in rows]
     return Linearization(A, B, tuple(names), etad)
+
+
+class _Derived:
+    """The reduced dynamics of a derivation whose results read named definitions (a tree
+    model's recursion, a named S), evaluated through them in complex numbers (tree/named.py
+    ``numeric``): q' = S eta, M' eta' = S^T E tau - V' - G', and f(q), F(q) for the dependent
+    coordinates; analytic in the state, so complex steps differentiate it exactly."""
+
+    def __init__(self, dv: Derivation) -> None:
+        from derive.mechanics.tree.named import numeric
+
+        mdl = dv.model
+        tau = [sp.Symbol(f"_tau{i}", real=True) for i in range(len(mdl.inputs))]
+        force = dv.E_red * sp.Matrix(tau) - dv.V_red - (
+            dv.G_red if dv.G_red is not None else sp.zeros(len(mdl.eta), 1))
+        self.m = len(mdl.eta)
+        self.rows = dv.holonomic.rows
+        self.dep = list(dv.constraints.dependent) if dv.constraints is not None else []
+        args = [*mdl.q, *mdl.eta, *tau, *mdl.p]
+        self.f = numeric(dv.definitions, [*dv.M_red, *force, *(dv.S * mdl.eta)], args,
+                         complex_=True)
+        F = dv.constraints.F if self.rows else sp.zeros(0, len(mdl.q))
+        self.h = numeric((), [*mdl.expand_abbreviations(dv.holonomic),
+                              *mdl.expand_abbreviations(F)], [*mdl.q, *mdl.p], complex_=True)
+
+    def on_manifold(self, q, p):
+        """q with its dependent coordinates solved from f(q) = 0 (Newton; complex-safe)."""
+        q = np.array(q, dtype=complex)
+        k = self.rows
+        for _ in range(40):
+            if not self.dep:
+                break
+            out = np.array(self.h(*q, *p), dtype=complex)
+            if np.abs(out[:k]).max() < 1e-15:
+                break
+            F = out[k:].reshape(k, len(q))
+            q[self.dep] -= np.linalg.solve(F[:, self.dep], out[:k])
+        return q
+
+    def rates(self, q, eta, tau, p):
+        """(q', eta') at one state."""
+        m = self.m
+        out = np.array(self.f(*q, *eta, *tau, *p), dtype=complex)
+        Mr, force, qd = out[:m * m].reshape(m, m), out[m * m:m * m + m], out[m * m + m:]
+        return qd, np.linalg.solve(Mr, force)
 
 
 class _Assembly:

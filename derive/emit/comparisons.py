@@ -144,9 +144,21 @@ def pinocchio(dv, k) -> dict:
     data = pm.createData()
     floor = mdl.tree.base == "floor"
     n, m = dv.S.shape
-    S_sym = mdl.expand_abbreviations(dv.S).xreplace(values)
     qs = list(mdl.q)
-    dS = sp.lambdify([qs], [S_sym.diff(x) for x in qs], "numpy")
+    if dv.null_space_rate is not None:  # a named S: its S' eta through the definitions
+        from derive.mechanics.tree.named import numeric
+
+        rate = numeric(dv.definitions, list(dv.null_space_rate), [*qs, *mdl.eta, *mdl.p])
+
+        def S_dot_eta(q, eta, qd):
+            return np.array(rate(*q, *eta, *p), dtype=float)
+    else:
+        S_sym = mdl.expand_abbreviations(dv.S).xreplace(values)
+        dS = sp.lambdify([qs], [S_sym.diff(x) for x in qs], "numpy")
+
+        def S_dot_eta(q, eta, qd):
+            return sum(np.asarray(d, dtype=float) * v
+                       for d, v in zip(dS(q), qd, strict=True)) @ eta
     rng = np.random.default_rng(PIN_SEED)
     res = {"M": 0.0, "V": 0.0, "G": 0.0} | ({} if floor else {"q_ddot": 0.0})
     for _ in range(PIN_STATES):
@@ -154,19 +166,18 @@ def pinocchio(dv, k) -> dict:
         qp, T = _map(pm, index, floor, q)
         S = np.asarray(k.null_space(q, p), dtype=float)
         qd = S @ eta
-        S_dot = sum(np.asarray(d, dtype=float) * v for d, v in zip(dS(q), qd, strict=True))
         Td = np.zeros_like(T)
         if floor:
             c, s = np.cos(q[2]), np.sin(q[2])
             Td[0:2, 0:2] = qd[2] * np.array([[-s, c], [-c, -s]])
-        Sp, Sp_dot = T @ S, Td @ S + T @ S_dot
+        Sp, Sp_dot_eta = T @ S, Td @ qd + T @ S_dot_eta(q, eta, qd)
         M = pin.crba(pm, data, qp)
         M = np.triu(M) + np.triu(M, 1).T
         g = pin.computeGeneralizedGravity(pm, data, qp)
         b = pin.nonLinearEffects(pm, data, qp, Sp @ eta) - g
         res["M"] = max(res["M"], _relative(k.reduced_mass_matrix(q, p), Sp.T @ M @ Sp))
         res["V"] = max(res["V"], _relative(k.reduced_bias(q, eta, p),
-                                           Sp.T @ (M @ Sp_dot @ eta + b)))
+                                           Sp.T @ (M @ Sp_dot_eta + b)))
         res["G"] = max(res["G"], _relative(k.reduced_gravity(q, p), Sp.T @ g))
         if not floor:
             tau = rng.uniform(-5, 5, n)

@@ -236,8 +236,10 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
 
     mdl = dv.model
     if mdl.tree_dynamics:  # the tree's CRBA and one RNEA pass with gravity, or the ABA
-        ne = tree_dynamics.bias_and_gravity(mdl, dv.S)
-        Mc = (needed(dv.definitions, dv.M_red), dv.M_red)
+        ne = tree_dynamics.bias_and_gravity(mdl, dv.S, rate=dv.null_space_rate)
+        # the derivation's definitions that M', S eta and the RNEA pass read (a named S's)
+        Mc = (needed(dv.definitions, [*dv.M_red, *qdot, *(v for _, v in ne[0]), *ne[1]]),
+              dv.M_red)
         Vc = (tuple(ne[0]), ne[1])
         aba = tree_dynamics.articulated(mdl, dv.S, dv.E_red * sp.Matrix(tau.symbols))
         if aba is not None and shared_ops([*(v for _, v in aba[0]), *aba[1]]) < (

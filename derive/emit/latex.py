@@ -927,10 +927,22 @@ def unit_rows(A: sp.Matrix) -> sp.Matrix:
 
 
 def _null_space_rows(dv: Derivation, rp: Report) -> dict:
-    """S whole, or S = diag(S_b, I_k) and S_b where the last k speeds are joint rates."""
+    """S whole, or S = diag(S_b, I_k) and S_b where the last k speeds are joint rates; for
+    a named S (constraints.named_null_space) the partition it solves instead."""
+    proof = next((p for p in dv.proofs if p["identity"] == "A S = 0"), None)
+    how = ("proved symbolically" if proof is None or proof["method"] == "symbolic" else
+           f"checked by evaluation at {proof['points']} random points")
+    if dv.null_space_rate is not None:
+        names = [v.name for v in rp.model.coordinates]
+        dep = [i for i in range(dv.S.rows) if any(dv.S[i, j] not in (0, 1)
+                                                   for j in range(dv.S.cols))]
+        return {"S": None, "S_block": 0, "S_how": how, "S_solve": {
+            "dependent": ", ".join(f"${rp.tex(sp.Symbol(names[i], real=True))}$" for i in dep),
+            "count": len(dep)}}
     k = robot.identity_block(dv.S) if robot.imported(rp.model) else 0
     S = dv.S[:-k, :-k] if k else dv.S
-    return {"S": rp.shown("S_b" if k else "S(q)", S), "S_block": k}
+    return {"S": rp.shown("S_b" if k else "S(q)", S), "S_block": k, "S_how": how,
+            "S_solve": None}
 
 
 def _sum_example(chains, tex) -> str | None:

@@ -23,7 +23,8 @@ from dataclasses import replace
 import sympy as sp
 
 from derive.mechanics.trigpoly import NotTrigPolynomial, TrigPolys, angles_of
-from derive.spec import Model
+from derive.spec import JointRow, Model
+from derive.urdf.model import rpy
 
 #: Significant digits of every number of an imported robot's report (the file's data).
 DIGITS = 6
@@ -32,17 +33,38 @@ TINY = 1e-9
 
 
 def imported(model: Model) -> bool:
-    """A robot read from a file (joint table known)."""
-    return bool(model.joints)
+    """A robot read from a file (joint table known), or one whose dynamics are its tree's:
+    reported in the engineer's form either way."""
+    return bool(model.joints) or model.tree_dynamics
+
+
+def joint_table(model: Model) -> tuple[JointRow, ...]:
+    """The joints as the report's table shows them: an imported robot's (its file's), else
+    those of the model's tree (a floor base first)."""
+    if model.joints or model.tree is None:
+        return model.joints
+    tree = model.tree
+    com = {b.name: tuple(b.com) for b in tree.bodies}
+    rows = [JointRow("(base)", "floor", "world", tree.root, ", ".join(tree.base_coordinates),
+                     (0, 0, 1), (0, 0, tree.height), (0, 0, 0), com.get(tree.root, (0, 0, 0)))
+            ] if tree.base == "floor" else []
+    for j in tree.joints:
+        R, xyz = j.origin
+        angles = rpy(R) if all(e.is_number for e in R) else tuple(j.rpy)
+        rows.append(JointRow(j.name, j.kind, j.parent, j.child, j.coordinate or "", j.axis,
+                             tuple(xyz), angles, com.get(j.child, (0, 0, 0))))
+    return tuple(rows)
 
 
 def _joints(model: Model):
-    return [j for j in model.joints if j.kind != "floor"]
+    return [j for j in joint_table(model) if j.kind != "floor"]
 
 
 def renamed(model: Model) -> Model:
     """The model with joint coordinates printed q_i, the base heading psi, inputs tau_i /
     f_i, and revolute coordinates labelled i for c_i, s_i (c_{i,j} past nine joints)."""
+    if not model.joints:  # a model file's tree: its own names
+        return model
     tex, labels = dict(model.tex_names), dict(model.angle_labels)
     joints = _joints(model)
     wide = len(joints) > 9
@@ -74,9 +96,10 @@ def parallel_chains(model: Model) -> list[list[tuple[sp.Symbol, int]]]:
     antiparallel axis), ...]; the angle of body k of a run about the common axis is the
     signed sum of the first k coordinates."""
     rows = []
-    for jt in model.joints:
+    for jt in joint_table(model):
         if jt.kind == "floor":  # the heading turns the base about the vertical
-            jt = replace(jt, kind="revolute", coordinate="yaw", axis=(0, 0, 1), rpy=(0, 0, 0))
+            jt = replace(jt, kind="revolute", axis=(0, 0, 1), rpy=(0, 0, 0),
+                         coordinate=model.tree.base_coordinates[2] if model.tree else "yaw")
         rows.append(jt)
     by_child = {j.child: j for j in rows}
     open_: dict[str, list] = {}  # last coordinate of a run -> the run
@@ -101,6 +124,9 @@ def parallel_chains(model: Model) -> list[list[tuple[sp.Symbol, int]]]:
 
 def _parallel(prev, jt) -> int:
     """+1 / -1 if jt's axis, seen in prev's child frame, is (anti)parallel to prev's axis."""
+    if not all(sp.sympify(v).is_number for v in (*jt.rpy, *jt.axis, *prev.axis)):
+        same = all(sp.sympify(v) == 0 for v in jt.rpy)  # a model file's symbolic axes
+        return 1 if same and tuple(jt.axis) == tuple(prev.axis) else 0
     r, p, y = (float(a) for a in jt.rpy)
     R = (sp.Matrix(_rot("z", y)) * sp.Matrix(_rot("y", p)) * sp.Matrix(_rot("x", r)))
     a = R * sp.Matrix([float(v) for v in jt.axis])
@@ -283,9 +309,11 @@ def number(x: float) -> str:
 
 
 def configurations(model: Model) -> list[tuple[str, tuple[float, ...]]]:
-    """Two named configurations: the model's (sorted), completed by ``zero`` (q = 0)."""
+    """Two named configurations: the model's (sorted), completed by ``zero`` (q = 0) unless
+    one of them is q = 0 already."""
     out = sorted(model.configurations.items())[:2]
-    if len(out) < 2 and "zero" not in model.configurations:
+    if len(out) < 2 and "zero" not in model.configurations and not any(
+            not any(v) for _, v in out):
         out.append(("zero", tuple(0.0 for _ in model.coordinates)))
     return out
 
@@ -294,9 +322,10 @@ def joint_rows(model: Model, tex) -> list[str]:
     """Rows of the joint table: coordinate, joint, type, parent -> child, axis, xyz, rpy."""
     names = renamed(model).tex_names
     rows = []
-    for jt in model.joints:
+    for jt in joint_table(model):
         q = (r"$x, y, \psi$" if jt.kind == "floor"
-             else f"${names.get(jt.coordinate, jt.coordinate)}$")
+             else f"${names[jt.coordinate]}$" if jt.coordinate in names
+             else f"${tex(sp.Symbol(jt.coordinate, real=True))}$")
         rows.append(" & ".join([
             q, _code(jt.name), jt.kind, _code(jt.parent), _code(jt.child),
             _vector(jt.axis, tex), _vector(jt.xyz, tex), _vector(jt.rpy, tex)]))

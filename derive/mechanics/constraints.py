@@ -159,6 +159,88 @@ def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> s
     return sp.Matrix.hstack(*cols)
 
 
+@dataclass(frozen=True)
+class NamedNullSpace:
+    """S(q) and S'(q) eta with the dependent rows in named definitions (a tree model whose
+    A_d is too large to invert in print, :func:`named_null_space`)."""
+
+    S: sp.Matrix  # (n, m): e_j on the independent rows, a named value on the dependent ones
+    rate: sp.Matrix  # (n,) S' eta at eta' = 0: zero on the independent rows
+    definitions: tuple[tuple[sp.Symbol, sp.Expr], ...]  # (symbol, value), in order
+    det: sp.Expr  # det A_d (named): S has a pole where it vanishes
+    dependent_rates: tuple[int, ...]  # the coordinates of A_d's columns
+
+
+#: A_d whose determinant would expand to more terms than this (checks.determinant_terms) is
+#: not inverted in print: a tree model's S is then :func:`named_null_space`
+NAMED_SOLVE_TERMS = 4000
+
+
+def named_null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()
+                     ) -> NamedNullSpace | None:
+    """S of a tree model as KanesMethod keeps it, a linear solve, when A_d's determinant
+    would expand beyond NAMED_SOLVE_TERMS (else None: :func:`null_space` prints S). With the
+    partition A = [A_d A_i] of :func:`dependent_speeds` and Cramer's rule in named cofactors,
+
+        A_d^-1 = C^T / D,  C_ij = (-1)^(i+j) det A_d[without row i, column j],  D = det A_d,
+        S_d = -C^T A_i / D,   (S' eta)_d = -C^T w / D,  w = (d(A v)/dq)|_{v = q'} q',
+
+    (A q' = 0 along the motion: A_d q''_d + A_i q''_i + w = 0, q''_i = eta' = 0.) Every minor
+    is a sum over its first column of named entries times smaller minors, each minor named
+    once (2^k minors for a k x k A_d, not the k! terms of its expansion); the pole of S is
+    where D = 0, where the partition itself is singular."""
+    from derive.mechanics.tree.named import Definitions, rates, shared
+
+    n = len(model.q)
+    if model.null_space is not None or A.rows == 0:
+        return None
+    dep = dependent_speeds(model, A, dependent)
+    if checks.determinant_terms(model, A[:, dep]) <= NAMED_SOLVE_TERMS:
+        return None
+    ind = [i for i in range(n) if i not in dep]
+    if len(ind) != len(model.speeds):
+        raise ModelError(model.name, "null space S",
+                         f"ker A has dimension {len(ind)} but {len(model.speeds)} speeds are "
+                         "declared")
+    named = Definitions("_ns")
+    An = sp.Matrix(A.rows, n, shared(named, list(model.expand_abbreviations(A))))
+    Ad, Ai = An[:, dep], An[:, ind]
+    k = len(dep)
+    minors: dict[tuple, sp.Expr] = {}
+
+    def minor(rows: tuple[int, ...], cols: tuple[int, ...]) -> sp.Expr:
+        if not rows:
+            return sp.S.One
+        if (rows, cols) not in minors:
+            total = sp.Add(*((-1) ** pos * Ad[r, cols[0]] * minor((*rows[:pos], *rows[pos + 1:]),
+                                                                   cols[1:])
+                             for pos, r in enumerate(rows) if Ad[r, cols[0]] != 0))
+            minors[(rows, cols)] = named(sp.Matrix([total]))[0]
+        return minors[(rows, cols)]
+
+    everything = tuple(range(k))
+    D = minor(everything, everything)
+    if D == 0:
+        raise ModelError(model.name, "null space S", "the partition's A_d is singular")
+    C = sp.Matrix(k, k, lambda i, j: (-1) ** (i + j) * minor(
+        tuple(r for r in everything if r != i), tuple(c for c in everything if c != j)))
+    inverse_det = named(sp.Matrix([1 / D]))[0]
+    Sd = named(-(C.T * Ai) * inverse_det)
+    S = sp.zeros(n, len(ind))
+    for j, i in enumerate(ind):
+        S[i, j] = 1
+    for r, d in enumerate(dep):
+        S[d, :] = Sd[r, :]
+    qdot = named(S * model.eta)
+    A_rate = sp.Matrix(A.rows, n, rates(named, list(An), model.q, qdot))
+    w = named(A_rate * qdot)
+    rate = sp.zeros(n, 1)
+    rate_d = named(-(C.T * w) * inverse_det)
+    for r, d in enumerate(dep):
+        rate[d] = rate_d[r]
+    return NamedNullSpace(S, rate, tuple(named.items), D, tuple(dep))
+
+
 def _solve(model: Model, Ad: sp.Matrix, B: sp.Matrix, simplify) -> sp.Matrix:
     """X with Ad X = B by Gauss-Jordan elimination on [Ad B] (Ad invertible generically by
     :func:`dependent_speeds`): each pivot is an entry that is nonzero at a random point,
@@ -181,6 +263,33 @@ def _solve(model: Model, Ad: sp.Matrix, B: sp.Matrix, simplify) -> sp.Matrix:
             if r != c and M[r, c] != 0:
                 M[r, :] = (M[r, :] - M[r, c] * M[c, :]).applyfunc(simplify)
     return M[:, k:]
+
+
+def check_named_null_space(model: Model, A: sp.Matrix, ns: NamedNullSpace,
+                           proofs: list) -> sp.Expr:
+    """Prove A S = 0 for a :func:`named_null_space` by evaluation through its definitions
+    (checks.DIGITS digits, tree/named.py ``numeric``, at checks.EVALUATION_POINTS random
+    points: the construction solves it, the evaluation checks the solve) and rank S = m by
+    its identity rows; return det(S^T S) unevaluated (S^T S = 1 + S_d^T S_d >= 1)."""
+    from derive.mechanics.tree.named import numeric
+
+    m = len(model.speeds)
+    A = model.expand_abbreviations(A)
+    args = [*model.q, *model.p]
+    AS, k = A * ns.S, A.rows * m
+    f = numeric(ns.definitions, [*AS, *A, *ns.S], args, digits=checks.DIGITS)
+    for pt in checks.exact_points(model, checks.EVALUATION_POINTS):
+        values = f(*(pt[s][0] for s in args))
+        scale = max([1.0, *(abs(v) for v in values[k:])])
+        if max(abs(v) for v in values[:k]) > scale * 10.0 ** (15 - checks.DIGITS):
+            raise ModelError(model.name, "null space S", "not in the null space of A: A S "
+                             "is not zero at a random point (the partition's solve failed)")
+    proofs.append(checks.proof("A S = 0", r"A S = 0", "evaluation", checks.EVALUATION_POINTS,
+                               f"{checks.DIGITS}-digit evaluation through the named solve "
+                               f"S_d = -A_d^-1 A_i at {checks.EVALUATION_POINTS} random points"))
+    proofs.append(checks.proof("rank S = m", r"\operatorname{rank} S = m", "symbolic", 0,
+                               f"the {m} independent rows of S are the identity"))
+    return sp.Determinant(sp.ImmutableMatrix(ns.S.T * ns.S))
 
 
 def check_null_space(model: Model, A: sp.Matrix, S: sp.Matrix, proofs: list | None = None,

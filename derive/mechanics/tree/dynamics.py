@@ -89,19 +89,28 @@ class Recursion:
                         if model.gravity is not None else None)
 
     # -- velocities ---------------------------------------------------------------------
-    def velocity_map(self, S: sp.Matrix, speeds: sp.Matrix) -> tuple[sp.Matrix, sp.Matrix]:
-        """(J (size, m), nu' at eta' = 0 (size,)) for q' = S ``speeds`` (module docstring)."""
+    def velocity_map(self, S: sp.Matrix, speeds: sp.Matrix, rate: sp.Matrix | None = None
+                     ) -> tuple[sp.Matrix, sp.Matrix]:
+        """(J (size, m), nu' at eta' = 0 (size,)) for q' = S ``speeds`` (module docstring).
+        ``rate``: S' eta when S's entries are named values (constants to d/dq; constraints.
+        named_null_space), so nu' = (d(J eta)/dq) q' + T (S' eta), T the map of S = 1."""
         model = self.model
-        rows = []
-        if self.floor:
-            Rt = rot_z(self.yaw)[:2, :2].T
-            rows += [(Rt * S[0:2, :]).applyfunc(canon), S[2:3, :]]
-        for ln in self.links:
-            if ln.dof is not None:
-                rows.append(model.jacobian(sp.Matrix([self.theta[ln.name]])) * S)
-        J = sp.Matrix.vstack(*rows) if rows else sp.zeros(0, S.cols)
+
+        def mapped(S: sp.Matrix) -> sp.Matrix:
+            rows = []
+            if self.floor:
+                Rt = rot_z(self.yaw)[:2, :2].T
+                rows += [(Rt * S[0:2, :]).applyfunc(canon), S[2:3, :]]
+            for ln in self.links:
+                if ln.dof is not None:
+                    rows.append(model.jacobian(sp.Matrix([self.theta[ln.name]])) * S)
+            return sp.Matrix.vstack(*rows) if rows else sp.zeros(0, S.cols)
+
+        J = mapped(S)
         nu = J * speeds
         nud = (model.jacobian(nu) * (S * speeds)).applyfunc(canon)
+        if rate is not None:
+            nud += mapped(rate)
         return J, nud
 
     # -- recursive Newton-Euler ---------------------------------------------------------
@@ -370,9 +379,10 @@ class TreeDynamics:
     U: sp.Expr
 
 
-def tree_dynamics(model: Model, S: sp.Matrix, prefix: str = "_tr") -> TreeDynamics:
+def tree_dynamics(model: Model, S: sp.Matrix, prefix: str = "_tr",
+                  rate: sp.Matrix | None = None) -> TreeDynamics:
     """M, V, G, M', V', G', U of ``model``'s tree (module docstring), definitions named
-    ``<prefix><i>``."""
+    ``<prefix><i>``; ``rate`` S' eta of a named S (Recursion.velocity_map)."""
     named = Definitions(prefix)
     rec = Recursion(model, named)
     n = len(model.q)
@@ -381,7 +391,7 @@ def tree_dynamics(model: Model, S: sp.Matrix, prefix: str = "_tr") -> TreeDynami
     T, Td = rec.velocity_map(sp.eye(n), qd)
     M = named.symmetric(sandwich(T, M_nu))
     V = named(project(T, rec.rnea(T * qd, Td, gravity=False)))
-    J, Jd = rec.velocity_map(S, eta)
+    J, Jd = rec.velocity_map(S, eta, rate)
     M_red = M if J == T else named.symmetric(sandwich(J, M_nu))
     V_red = named(project(J, rec.rnea(J * eta, Jd, gravity=False)))
     G = G_red = None
@@ -392,11 +402,13 @@ def tree_dynamics(model: Model, S: sp.Matrix, prefix: str = "_tr") -> TreeDynami
     return TreeDynamics(tuple(named.items), M, V, G, M_red, V_red, G_red, U)
 
 
-def bias_and_gravity(model: Model, S: sp.Matrix, prefix: str = "_ne") -> tuple[list, sp.Matrix]:
-    """(definitions, V' + G'): one RNEA pass with gravity (the forward-dynamics kernel's)."""
+def bias_and_gravity(model: Model, S: sp.Matrix, prefix: str = "_ne",
+                     rate: sp.Matrix | None = None) -> tuple[list, sp.Matrix]:
+    """(definitions, V' + G'): one RNEA pass with gravity (the forward-dynamics kernel's);
+    ``rate`` as in :func:`tree_dynamics`."""
     named = Definitions(prefix)
     rec = Recursion(model, named)
-    J, Jd = rec.velocity_map(S, model.eta)
+    J, Jd = rec.velocity_map(S, model.eta, rate)
     return named.items, project(J, rec.rnea(J * model.eta, Jd, gravity=True))
 
 

@@ -37,6 +37,31 @@ class Definitions:
         return sp.Matrix(k, k, lambda i, j: at[(min(i, j), max(i, j))])
 
 
+def shared(named: Definitions, exprs: list) -> list:
+    """The expressions with their common subexpressions (SymPy's CSE) named in ``named``,
+    each once, in order."""
+    reps, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_cse", cls=sp.Dummy))
+    sub: dict = {}
+    for s, v in reps:
+        sub[s] = named(sp.Matrix([v.xreplace(sub)]))[0]
+    return [e.xreplace(sub) for e in reduced]
+
+
+def rates(named: Definitions, exprs: list, q, qd) -> list:
+    """d/dt of expressions in q (and in the symbols of ``named``) along q' = ``qd``, by
+    forward differentiation over the named values: each named value's rate from its own
+    partial derivatives, named in turn (sum_k dv/dq_k q'_k + sum_s dv/ds s'), so that no
+    expression larger than one definition is differentiated."""
+    rate = {s: v for s, v in zip(q, qd, strict=True)}
+
+    def of(e: sp.Expr) -> sp.Expr:
+        return sp.Add(*(e.diff(s) * rate[s] for s in e.free_symbols if s in rate))
+
+    for s, v in needed(named.items, exprs):
+        rate[s] = named(sp.Matrix([of(v)]))[0]
+    return [of(sp.sympify(e)) for e in exprs]
+
+
 def resolve(definitions, X: sp.Matrix) -> sp.Matrix:
     """X with the symbols of ``definitions`` ((symbol, value), in order) substituted (an
     expansion: for tests and small models only)."""
@@ -134,19 +159,22 @@ _MATH = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "
          "log", "sqrt", "Abs"}
 
 
-def _code(e: sp.Expr, names: dict) -> str:
-    """Python source of ``e`` (floats; every subexpression in ``names`` printed as its
-    name): the terms in SymPy's stored order, no sorting (what makes SymPy's printers slow:
-    two thirds of a 20-joint chain's check of M')."""
+def _code(e: sp.Expr, names: dict, exact: bool = False) -> str:
+    """Python source of ``e`` (floats, or ``exact``: mpmath numbers, rationals as quotients
+    of integers; every subexpression in ``names`` printed as its name): the terms in SymPy's
+    stored order, no sorting (what makes SymPy's printers slow: two thirds of a 20-joint
+    chain's check of M')."""
     if e in names:
         return names[e]
-    if e.is_Number:
-        return repr(float(e))
-    if e.is_NumberSymbol:
-        return repr(float(e))
+    if e.is_Number or e.is_NumberSymbol:
+        if not exact:
+            return repr(float(e))
+        if e.is_Rational:
+            return f"(mpf({e.p})/{e.q})"
+        return f"mpf('{sp.Float(e, 80)}')"
     if e.is_Symbol:
         raise ValueError(f"numeric: {e} is neither an argument nor a definition")
-    args = [_code(a, names) for a in e.args]
+    args = [_code(a, names, exact) for a in e.args]
     if e.is_Add:
         return "(" + " + ".join(args) + ")"
     if e.is_Mul:
@@ -164,17 +192,30 @@ def _code(e: sp.Expr, names: dict) -> str:
     return "(" + re.sub(r"_slot(\d+)_", lambda m: f"({args[int(m.group(1))]})", code) + ")"
 
 
-def numeric(definitions, outputs: list, args: list):
+def numeric(definitions, outputs: list, args: list, digits: int | None = None,
+            complex_: bool = False):
     """A float function f(*values of ``args``) -> [value of each output], the definitions
-    evaluated as straight-line Python (math module): a numerical check without expansion."""
+    evaluated as straight-line Python (math module): a numerical check without expansion.
+    ``digits``: in mpmath at that precision instead (arguments numbers or SymPy rationals);
+    ``complex_``: in complex numbers (cmath; for complex-step derivatives)."""
+    exact = digits is not None
     names = {a: f"_a{k}" for k, a in enumerate(args)}  # a repeated argument: its last
     lines = [f"def _f({', '.join(f'_a{k}' for k in range(len(args)))}):"]
     for k, (s, v) in enumerate(needed(definitions, outputs)):
-        code = _code(sp.sympify(v), names)
+        code = _code(sp.sympify(v), names, exact)
         names[s] = f"_d{k}"
         lines.append(f"    _d{k} = {code}")
-    body = ", ".join(_code(sp.sympify(e), names) for e in outputs)
+    body = ", ".join(_code(sp.sympify(e), names, exact) for e in outputs)
     lines.append(f"    return [{body}]")
     scope: dict = {}
-    exec("from math import *\n" + "\n".join(lines), scope)  # noqa: S102 - our own printed code
-    return scope["_f"]
+    module = "mpmath" if exact else "cmath" if complex_ else "math"
+    exec(f"from {module} import *\n" + "\n".join(lines), scope)  # noqa: S102 - our code
+    if not exact:
+        return scope["_f"]
+    import mpmath
+
+    def f(*values):  # a SymPy Rational exactly (p / q at this precision)
+        with mpmath.workdps(digits):
+            return scope["_f"](*(mpmath.mpf(int(v.p)) / int(v.q) if isinstance(v, sp.Rational)
+                                 else mpmath.mpf(v) for v in values))
+    return f
