@@ -22,11 +22,12 @@ coordinates the dynamics do not depend on (positions, headings, spins) can be le
     lin = linearize(stored("rolling_disc"), q0, eta0)
     np.linalg.eigvals(lin.A)
 
-A model whose symbolic S or reduced dynamics do not finish (the Whipple bicycle of
-tests/fixtures/constrained_models/bicycle.py) is linearized from its declarations by
-:func:`linearize_numeric`: the same state, the partition's A_d solved at each state, Kane's
-sums evaluated numerically and complex-step derivatives (tests/engine/test_bicycle_linear.py
-against the Meijaard et al. 2007 benchmark).
+A derivation whose results read named definitions (a tree model's recursion; a named S,
+the linear solve of constraints.named_null_space: the Whipple bicycle of
+tests/fixtures/constrained_models/bicycle_tree.py) cannot be differentiated symbolically
+through them: it is linearized by :func:`linearize_numeric`, the same state, the reduced
+dynamics evaluated through the definitions in complex numbers and complex-step derivatives
+(tests/engine/test_bicycle_linear.py against the Meijaard et al. 2007 benchmark).
 """
 
 from __future__ import annotations
@@ -82,7 +83,7 @@ def linearize(dv: Derivation, q0, eta0, tau0=None, p=None,
     on a left-out coordinate is a ValueError naming it."""
     mdl = dv.model
     if dv.definitions:  # named values (a tree's recursion): no symbolic d/dq through them
-        return linearize_numeric(mdl, q0, eta0, tau0, p, keep, assembly=_Derived(dv))
+        return linearize_numeric(mdl, q0, eta0, tau0, p, keep, assembly=derived(dv))
     n, m = len(mdl.q), len(mdl.eta)
     q0 = np.asarray(q0, dtype=float)
     eta0 = np.asarray(eta0, dtype=float)
@@ -123,6 +124,18 @@ def linearize(dv: Derivation, q0, eta0, tau0=None, p=None,
     return Linearization(A, B, tuple(names), etad)
 
 
+def derived(dv: Derivation) -> _Derived:
+    """The numerical reduced dynamics of ``dv`` (:class:`_Derived`), built once per
+    derivation object."""
+    hit = _DERIVED.get(id(dv))
+    if hit is None or hit[0] is not dv:
+        hit = _DERIVED[id(dv)] = (dv, _Derived(dv))
+    return hit[1]
+
+
+_DERIVED: dict[int, tuple] = {}
+
+
 class _Derived:
     """The reduced dynamics of a derivation whose results read named definitions (a tree
     model's recursion, a named S), evaluated through them in complex numbers (tree/named.py
@@ -140,8 +153,8 @@ class _Derived:
         self.rows = dv.holonomic.rows
         self.dep = list(dv.constraints.dependent) if dv.constraints is not None else []
         args = [*mdl.q, *mdl.eta, *tau, *mdl.p]
-        self.f = numeric(dv.definitions, [*dv.M_red, *force, *(dv.S * mdl.eta)], args,
-                         complex_=True)
+        self.f = numeric((*mdl.abbreviations, *dv.definitions),
+                         [*dv.M_red, *force, *(dv.S * mdl.eta)], args, complex_=True)
         F = dv.constraints.F if self.rows else sp.zeros(0, len(mdl.q))
         self.h = numeric((), [*mdl.expand_abbreviations(dv.holonomic),
                               *mdl.expand_abbreviations(F)], [*mdl.q, *mdl.p], complex_=True)
@@ -168,114 +181,13 @@ class _Derived:
         return qd, np.linalg.solve(Mr, force)
 
 
-class _Assembly:
-    """Kane's equations of a model evaluated numerically, with A_d solved at each state
-    (for robots whose symbolic S does not finish: the partition A = [A_d A_i] of
-    constraints.dependent_speeds, q'_d = -A_d^-1 A_i q'_i). Every function is analytic in
-    the state, so complex-step derivatives of it are exact to rounding.
-
-        q' = S eta,   S_d = -A_d^-1 A_i,   S' = -A_d^-1 (A_d' S_d + A_i'),  A' = dA/dq q',
-        M' = sum_b m G_b^T G_b + W_b^T I_b W_b,   G_b = J_b S,  W_b = J_W,b S,
-        M' eta' = S^T E tau + sum_b G_b^T m (g - c_b) - W_b^T (I_b a_b + w x I_b w),
-        c_b = (dJ_b/dt) q' + J_b S' eta,   a_b = (dJ_W,b/dt) q' + J_W,b S' eta,
-
-    with I_b = R_b I R_b^T the world-frame tensor (Kane and Levinson, Dynamics: Theory and
-    Applications, ch. 6; derive/mechanics/reduced.py forms the same sums symbolically)."""
-
-    def __init__(self, model, rows):
-        from derive.mechanics import constraints, lagrangian, spatial
-
-        self.model = model
-        q, qd, p = list(model.q), list(model.qd), list(model.p)
-        n = len(q)
-        self.dep_rates = constraints.dependent_speeds(model, rows.A, rows.dependent)
-        self.ind_rates = [i for i in range(n) if i not in self.dep_rates]
-        self.dep = list(rows.dependent)
-
-        def fn(args, expr):
-            return sp.lambdify(args, model.expand_abbreviations(sp.Matrix(expr)), "numpy",
-                               cse=True)
-
-        A = rows.A
-        self.A = fn([q, p], A)
-        self.Adot = fn([q, qd, p], model.jacobian(A * sp.Matrix(qd)))  # d(A v)/dq, (k, n)
-        self.f, self.F = fn([q, p], rows.f), fn([q, p], rows.F)
-        self.E = fn([q, p], lagrangian.input_matrix(model))
-        self.g = fn([p], sp.Matrix(model.gravity) if model.gravity is not None
-                    else sp.zeros(3, 1))
-        self.bodies = []
-        for b in model.bodies:
-            J = model.jacobian(b.point)
-            c = model.jacobian(J * sp.Matrix(qd)) * sp.Matrix(qd)
-            entry = {"m": fn([p], [b.mass]), "J": fn([q, p], J), "c": fn([q, qd, p], c)}
-            if b.orientation is not None and b.inertia_tensor is not None:
-                JW = spatial.body_angular_jacobians(model, b)[1]
-                entry.update(JW=fn([q, p], JW),
-                             a=fn([q, qd, p], model.jacobian(JW * sp.Matrix(qd))
-                                  * sp.Matrix(qd)),
-                             I=fn([q, p], b.rotation * b.inertia_tensor * b.rotation.T))
-            self.bodies.append(entry)
-
-    def on_manifold(self, q, p):
-        """q with its dependent coordinates solved from f(q) = 0 (Newton; complex-safe)."""
-        q = np.array(q, dtype=complex)
-        for _ in range(40):
-            res = np.asarray(self.f(q, p), dtype=complex).ravel()
-            if not self.dep or np.abs(res).max() < 1e-15:
-                break
-            Fd = np.asarray(self.F(q, p), dtype=complex)[:, self.dep]
-            q[self.dep] -= np.linalg.solve(Fd, res)
-        return q
-
-    def S(self, q, p):
-        A = np.asarray(self.A(q, p), dtype=complex)
-        n, m = A.shape[1], len(self.ind_rates)
-        S = np.zeros((n, m), dtype=complex)
-        S[self.ind_rates, range(m)] = 1.0
-        S[self.dep_rates] = -np.linalg.solve(A[:, self.dep_rates], A[:, self.ind_rates])
-        return S, A
-
-    def rates(self, q, eta, tau, p):
-        """(q', eta') at one state."""
-        S, A = self.S(q, p)
-        qd = S @ eta
-        # A' q' = (d(A v)/dq at v = q') q'; A q'' = -A' q' gives S' eta on the dependent rows
-        Adq = np.asarray(self.Adot(q, qd, p), dtype=complex) @ qd
-        Sdot_eta = np.zeros_like(qd)
-        Sdot_eta[self.dep_rates] = -np.linalg.solve(A[:, self.dep_rates], Adq)
-        Mr = np.zeros((S.shape[1],) * 2, dtype=complex)
-        rhs = S.T @ np.asarray(self.E(q, p), dtype=complex) @ tau
-        gvec = np.asarray(self.g(p), dtype=complex).ravel()
-        for b in self.bodies:
-            m = complex(np.ravel(b["m"](p))[0])
-            J = np.asarray(b["J"](q, p), dtype=complex)
-            G = J @ S
-            c = np.asarray(b["c"](q, qd, p), dtype=complex).ravel() + J @ Sdot_eta
-            Mr += m * G.T @ G
-            rhs += G.T @ (m * (gvec - c))
-            if "JW" in b:
-                JW = np.asarray(b["JW"](q, p), dtype=complex)
-                W = JW @ S
-                w = W @ eta
-                inertia = np.asarray(b["I"](q, p), dtype=complex)
-                a = np.asarray(b["a"](q, qd, p), dtype=complex).ravel() + JW @ Sdot_eta
-                Mr += W.T @ inertia @ W
-                rhs -= W.T @ (inertia @ a + np.cross(w, inertia @ w))
-        return qd, np.linalg.solve(Mr, rhs)
-
-
-def linearize_numeric(model, q0, eta0, tau0=None, p=None, keep=None, assembly=None,
+def linearize_numeric(model, q0, eta0, tau0, p, keep, assembly: _Derived,
                       step: float = 1e-30) -> Linearization:
-    """A, B about (q0, eta0, tau0) for a model whose symbolic S or reduced dynamics are out
-    of reach: Kane's equations assembled numerically with A_d solved at each state
-    (:class:`_Assembly`), derivatives by complex steps (exact to rounding: Im F(x + i h e)/h,
-    no subtraction). The state is [q_i; eta], q_i the coordinates other than the dependent
-    ones (q_d re-solved from f(q) = 0 at each perturbed point, so dq = P dq_i); ``keep`` as
-    in :func:`linearize`. ``assembly`` reuses an :class:`_Assembly` of the model."""
-    from derive.mechanics import constraints
-
-    if assembly is None:
-        assembly = _Assembly(model, constraints.all_constraints(model))
+    """A, B about (q0, eta0, tau0) from the reduced dynamics evaluated numerically
+    (``assembly``, a :class:`_Derived`), derivatives by complex steps (exact to rounding:
+    Im F(x + i h e)/h, no subtraction). The state is [q_i; eta], q_i the coordinates other
+    than the dependent ones (q_d re-solved from f(q) = 0 at each perturbed point, so
+    dq = P dq_i); ``keep`` as in :func:`linearize`."""
     n = len(model.q)
     p = np.array([prm.default for prm in model.params]) if p is None else np.asarray(p, float)
     tau0 = np.zeros(len(model.inputs)) if tau0 is None else np.asarray(tau0, float)

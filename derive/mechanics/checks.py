@@ -383,23 +383,37 @@ def probe_points(model: Model, count: int = 3, seed: int = 0) -> list[dict]:
 
 
 def numeric_rank(model: Model, X: sp.Matrix, point: dict) -> int:
-    """Rank of X at one point (abbreviations expanded), relative tolerance 1e-10. The entries
-    are evaluated in 30-digit floating point as the point's values are put in (exact
-    rationals there would first build each entry's exact value, roots and all)."""
-    import numpy as np
-
-    floats = {s: sp.Float(v, 30) for s, v in point.items()}
-    vals = model.expand_abbreviations(sp.Matrix(X)).xreplace(floats).evalf(30)
-    arr = np.array(vals.tolist(), dtype=float)
-    if arr.size == 0:
-        return 0
-    scale = max(np.abs(arr).max(), 1e-300)
-    return int(np.linalg.matrix_rank(arr / scale, tol=1e-10))
+    """Rank of X at one point (abbreviations expanded), relative tolerance 1e-10."""
+    return _rank(values_at(model, X, [point])[0])
 
 
 def rank_everywhere(model: Model, X: sp.Matrix, probes: int = 3) -> int:
     """The largest rank of X over a few random points: its generic rank."""
-    return max(numeric_rank(model, X, pt) for pt in probe_points(model, probes))
+    return max(_rank(v) for v in values_at(model, X, probe_points(model, probes)))
+
+
+def values_at(model: Model, X: sp.Matrix, points: list[dict]) -> list:
+    """X at each point as a float array: its entries' common subexpressions evaluated once
+    (tree/named.py ``numeric``; a steered wheel's rows share their square roots)."""
+    import numpy as np
+
+    from derive.mechanics.tree.named import numeric
+
+    X = model.expand_abbreviations(sp.Matrix(X))
+    reps, reduced = sp.cse(list(X), symbols=sp.numbered_symbols("_x", cls=sp.Dummy))
+    args = sorted(set().union(*(pt.keys() for pt in points)), key=str)
+    at = numeric(reps, reduced, args)
+    return [np.array(at(*(float(pt[s]) for s in args)), dtype=float).reshape(X.shape)
+            for pt in points]
+
+
+def _rank(arr) -> int:
+    import numpy as np
+
+    if arr.size == 0:
+        return 0
+    scale = max(np.abs(arr).max(), 1e-300)
+    return int(np.linalg.matrix_rank(arr / scale, tol=1e-10))
 
 
 def as_sin_cos(e: sp.Expr) -> sp.Expr:

@@ -109,8 +109,7 @@ def dependent_speeds(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()
     import numpy as np
 
     order = [*dependent, *(i for i in range(len(model.q)) if i not in dependent)]
-    values = [np.array(model.expand_abbreviations(A).xreplace(pt).evalf(30).tolist(),
-                       dtype=float) for pt in checks.probe_points(model)]
+    values = checks.values_at(model, A, checks.probe_points(model))
     chosen: list[int] = []
     for i in order:
         if len(chosen) == A.rows:
@@ -144,6 +143,14 @@ def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> s
         raise ModelError(model.name, "null space S",
                          f"ker A has dimension {len(ind)} but {len(model.speeds)} speeds are "
                          "declared")
+    cost = checks.determinant_terms(model, A[:, dep])
+    if cost > NAMED_SOLVE_TERMS:  # a tree model's S is a named solve (named_null_space)
+        names = ", ".join(model.coordinates[i].name for i in dep)
+        raise ModelError(model.name, "null space S",
+                         f"A_d (the columns of {names}) would expand to about {cost} terms "
+                         f"inverted (budget {NAMED_SOLVE_TERMS}); declare the bodies as a "
+                         "kinematic tree (Model.tree, docs/adding-a-robot.md), whose S the "
+                         "engine keeps as a named solve, or give null_space")
     simplify = canon if model.wheels or dependent else sp.simplify
     solved = _solve(model, A[:, dep], -A[:, ind], simplify)
     cols = []
@@ -164,6 +171,7 @@ class NamedNullSpace:
     """S(q) and S'(q) eta with the dependent rows in named definitions (a tree model whose
     A_d is too large to invert in print, :func:`named_null_space`)."""
 
+    A: sp.Matrix  # (k, n): A with its entries' common subexpressions named
     S: sp.Matrix  # (n, m): e_j on the independent rows, a named value on the dependent ones
     rate: sp.Matrix  # (n,) S' eta at eta' = 0: zero on the independent rows
     definitions: tuple[tuple[sp.Symbol, sp.Expr], ...]  # (symbol, value), in order
@@ -238,7 +246,7 @@ def named_null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()
     rate_d = named(-(C.T * w) * inverse_det)
     for r, d in enumerate(dep):
         rate[d] = rate_d[r]
-    return NamedNullSpace(S, rate, tuple(named.items), D, tuple(dep))
+    return NamedNullSpace(An, S, rate, tuple(named.items), D, tuple(dep))
 
 
 def _solve(model: Model, Ad: sp.Matrix, B: sp.Matrix, simplify) -> sp.Matrix:
@@ -274,10 +282,9 @@ def check_named_null_space(model: Model, A: sp.Matrix, ns: NamedNullSpace,
     from derive.mechanics.tree.named import numeric
 
     m = len(model.speeds)
-    A = model.expand_abbreviations(A)
     args = [*model.q, *model.p]
-    AS, k = A * ns.S, A.rows * m
-    f = numeric(ns.definitions, [*AS, *A, *ns.S], args, digits=checks.DIGITS)
+    AS, k = ns.A * ns.S, A.rows * m  # A's entries as named (shared subexpressions once)
+    f = numeric(ns.definitions, [*AS, *ns.A, *ns.S], args, digits=checks.DIGITS)
     for pt in checks.exact_points(model, checks.EVALUATION_POINTS):
         values = f(*(pt[s][0] for s in args))
         scale = max([1.0, *(abs(v) for v in values[k:])])

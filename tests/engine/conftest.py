@@ -24,28 +24,17 @@ def tt():
 
 
 @pytest.fixture(scope="session")
-def bicycle_rows():
-    """The Whipple bicycle's constraint stage (tests/fixtures/constrained_models/bicycle.py:
-    both wheels' rolling rows and the front contact's height; about 20 s), once for every
-    bicycle test."""
-    from derive.mechanics import constraints
-    from derive.mechanics.planar import trig_form
-    from derive.mechanics.trigform import choose
-    from derive.models import load
+def bicycle():
+    """The Whipple bicycle's derivation (tests/fixtures/constrained_models/bicycle_tree.py:
+    both wheels' rolling rows, the front contact's height, S as the named solve of its
+    partition, M', V', G' by the tree's recursions; about 40 s, stored in .cache/derive),
+    once for every bicycle test."""
+    from derive.derivation import stored as _stored
 
-    model = load("bicycle", CONSTRAINED)
-    with trig_form(choose(model)):
-        return constraints.all_constraints(model)
+    return _stored("bicycle_tree", folder=CONSTRAINED)
 
 
 @pytest.fixture(scope="session")
-def bicycle_assembly(bicycle_rows):
-    """The bicycle's numerical assembly (derive/linearize.py _Assembly; about 20 s)."""
-    from derive.linearize import _Assembly
-    from derive.mechanics.planar import trig_form
-    from derive.mechanics.trigform import choose
-    from derive.models import load
-
-    model = load("bicycle", CONSTRAINED)
-    with trig_form(choose(model)):
-        return _Assembly(model, bicycle_rows)
+def bicycle_rows(bicycle):
+    """The bicycle's constraint stage (derive/mechanics/constraints.py all_constraints)."""
+    return bicycle.constraints

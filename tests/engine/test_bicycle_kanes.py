@@ -1,5 +1,5 @@
-"""The Whipple bicycle's linearization by the engine (derive.linearize.linearize_numeric on
-tests/fixtures/constrained_models/bicycle.py) against sympy.physics.mechanics' KanesMethod on
+"""The Whipple bicycle's linearization by the engine (derive.linearize.linearize on the
+derivation of tests/fixtures/constrained_models/bicycle_tree.py) against sympy.physics.mechanics' KanesMethod on
 the same bodies, written here from the fixture's geometry without the engine.
 
 The Kane model (the formulation of sympy's own Whipple test, physics/mechanics/tests/
@@ -31,11 +31,13 @@ from sympy.physics.mechanics import (
     inertia,
 )
 
+from derive.linearize import derived
+
 from . import test_bicycle_linear as linear
 from .test_bicycle_linear import MODEL, lean_steer
 
 pytestmark = pytest.mark.slow
-assembly = linear.assembly  # the engine's numerical assembly of the fixture (a fixture)
+dv = linear.dv  # the engine's derivation of the fixture (a fixture)
 
 SPEEDS = (0.0, 2.0, 4.0, 5.0, 7.5)
 P = {prm.name: prm.default for prm in MODEL.params}
@@ -134,7 +136,7 @@ def _contact_height(bk):
             sp.lambdify([bk["q"], bk["params"]], z.diff(tb), cse=True))
 
 
-def test_kane_geometry_is_the_fixtures(kane, assembly):
+def test_kane_geometry_is_the_fixtures(kane, dv):
     """Cheap, before the Kane run: every centre of mass and body orientation of the Kane model
     equals the fixture's (its Body positions less the rear contact (x, y, 0), its rotation
     matrices) at random configurations, and the pitch that puts the Kane model's front
@@ -169,7 +171,7 @@ def test_kane_geometry_is_the_fixtures(kane, assembly):
     for phi, delta in ((0.1, 0.0), (0.0, 0.3), (-0.2, 0.5), (0.4, -0.7)):
         qf = np.zeros(8)
         qf[names.index("phi")], qf[names.index("delta")] = phi, delta
-        engine = assembly.on_manifold(qf, np.array(pvals)).real[names.index("theta_b")]
+        engine = derived(dv).on_manifold(qf, np.array(pvals)).real[names.index("theta_b")]
         ours = _pitch(height, dheight, phi, delta, p)
         assert ours == pytest.approx(engine, abs=1e-13)
         assert (abs(ours) > 1e-4) == (delta != 0)  # only a steer pitches the frame
@@ -210,11 +212,11 @@ def kane_state_matrix(kane):
 
 
 @pytest.mark.parametrize("v", SPEEDS)
-def test_lean_and_steer_match_kanes_method(kane_state_matrix, assembly, v):
+def test_lean_and_steer_match_kanes_method(kane_state_matrix, dv, v):
     """The engine's lean/steer state matrix equals KanesMethod's to 1e-9 of its largest
     entry (lean_steer gives (phi, -delta, ...): D turns it back to the fixture's signs)."""
     D = np.diag([1.0, -1.0, 1.0, -1.0])
-    engine, ours = D @ lean_steer(assembly, v) @ D, kane_state_matrix(v)
+    engine, ours = D @ lean_steer(dv, v) @ D, kane_state_matrix(v)
     scale = np.abs(ours).max()
     print(f"v = {v}: max |engine - Kane| = {np.abs(engine - ours).max():.3e}, "
           f"relative {np.abs(engine - ours).max() / scale:.3e}")

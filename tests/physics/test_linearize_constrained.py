@@ -162,21 +162,22 @@ def test_upright_rolling_of_the_lifted_disc_has_the_textbook_critical_speed(lift
 @pytest.mark.parametrize("name, folder", [("rolling_disc", None),
                                           ("lifted_disc", FIXTURES),
                                           ("pendulum", FIXTURES.parent / "spatial_models")])
-def test_the_numeric_assembly_linearizes_as_the_symbolic_route(name, folder):
-    """linearize_numeric (A_d solved at each state, Kane's sums numerically, complex steps)
-    against linearize on the symbolic M', V', G' (the two share no dynamics code)."""
-    from derive.linearize import _Assembly, linearize_numeric
-    from derive.mechanics import constraints
+def test_the_numeric_route_linearizes_as_the_symbolic_route(name, folder):
+    """linearize_numeric (the reduced dynamics evaluated numerically, the dependent
+    coordinates re-solved at each perturbed point, complex steps: the route of a
+    derivation with named values) against linearize's exact symbolic derivatives."""
+    from derive.linearize import derived, linearize_numeric
 
     model = load(name, folder)
     dv = derive(model)
-    asm = _Assembly(model, constraints.all_constraints(model))
+    asm = derived(dv)
     p = np.array([prm.default for prm in model.params])
     rng = np.random.default_rng(7)
     for _ in range(2):
         q0 = asm.on_manifold(rng.uniform(-1, 1, len(model.q)), p).real
         eta0 = rng.uniform(-2, 2, len(model.speeds))
-        num, sym = linearize_numeric(model, q0, eta0, assembly=asm), linearize(dv, q0, eta0)
+        num = linearize_numeric(model, q0, eta0, None, None, None, assembly=asm)
+        sym = linearize(dv, q0, eta0)
         assert num.states == sym.states
         scale = np.abs(sym.A).max()
         np.testing.assert_allclose(num.A, sym.A, rtol=0, atol=1e-12 * scale)
