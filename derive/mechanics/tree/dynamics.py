@@ -12,8 +12,10 @@ in its own coordinates; the root at a = (u', 0) + w x (u, 0) - R^T g (gravity en
 upward acceleration), a joint (R, d, axis e, rate nu_j, nu_j'):
 
     w_c = R^T w + e nu_j,   alpha_c = R^T alpha + (R^T w) x e nu_j + e nu_j'    (revolute)
-    a_c = R^T (a + alpha x d + w x (w x d))   [+ 2 w_c x e nu_j + e nu_j'  (prismatic)]
-    body (mass m, centre c, inertia I about c):  f = m (a + alpha x c + w x (w x c)),
+    a_c = R^T (a + U d)   [+ 2 w_c x e nu_j + e nu_j'  (prismatic)],
+        U = [alpha]x + [w]x [w]x  (alpha x d + w x (w x d) = U d; U named once per frame, read
+        by every child's d and by the frame's own body);
+    body (mass m, centre c, inertia I about c):  f = m a + U (m c),
         n = I alpha + w x I w + c x f    (about the frame's origin);
     backward: F_p += R F,  N_p += R N + d x R F;  tau_j = e . N (revolute), e . F (prismatic);
     a floor root: tau_base = (F_x, F_y, N_z).
@@ -120,11 +122,19 @@ class Recursion:
                 g = (rot_z(self.yaw).T * g).applyfunc(canon)
             acc = acc - g
         state = {self.tree.root: (w, alpha, named(acc))}
+        spin: dict[str, sp.Matrix] = {}
+
+        def U(name: str) -> sp.Matrix:  # [alpha]x + [w]x [w]x of a frame, named once
+            if name not in spin:
+                w, alpha, _ = state[name]
+                spin[name] = named(_skew(alpha) + _skew(w) * _skew(w))
+            return spin[name]
+
         for ln in self.links:
             w, alpha, acc = state[ln.parent]
             Rt = ln.R.T
-            if w != ZERO or alpha != ZERO:
-                acc = named(acc + alpha.cross(ln.d) + w.cross(w.cross(ln.d)))
+            if (w != ZERO or alpha != ZERO) and ln.d != ZERO:
+                acc = named(acc + U(ln.parent) * ln.d)
             w, alpha, acc = Rt * w, Rt * alpha, Rt * acc
             if ln.dof is not None and ln.kind == "prismatic":
                 acc = acc + 2 * w.cross(ln.e * nu[ln.dof]) + ln.e * nud[ln.dof]
@@ -139,7 +149,10 @@ class Recursion:
             if b is None or (name == self.tree.root and not self.floor):
                 continue
             m, c, inertia = sp.sympify(b.mass), sp.Matrix(b.com), b.inertia_tensor
-            f = named(m * (acc + alpha.cross(c) + w.cross(w.cross(c))))
+            f = m * acc
+            if c != ZERO and (w != ZERO or alpha != ZERO):
+                f = f + U(name) * (m * c)
+            f = named(f)
             n = inertia * alpha + w.cross(inertia * w) + c.cross(f)
             wrench[name] = (f, named(n))
         tau = [sp.S.Zero] * self.size
