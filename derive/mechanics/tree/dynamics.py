@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from derive.mechanics.planar import canon
-from derive.mechanics.tree.kinematics import displacements, transform
+from derive.mechanics.tree.kinematics import axis_rotation, displacements, transform
 from derive.mechanics.tree.named import Definitions
 from derive.spec import Model, rot_z
 
@@ -65,6 +65,13 @@ class Link:
     d: sp.Matrix
     e: sp.Matrix
     dof: int | None  # its index in nu (None: a fixed joint)
+    origin: sp.Matrix  # R = origin turn: the origin's constant rotation, the joint's own
+    turn: sp.Matrix
+
+    def congruence(self, X: sp.Matrix) -> sp.Matrix:
+        """R X R^T of a symmetric X, as origin (turn X turn^T) origin^T (:func:`_turned`)."""
+        Y = _turned(self.turn, X)
+        return Y if self.origin == sp.eye(3) else self.origin * Y * self.origin.T
 
 
 class Recursion:
@@ -80,8 +87,10 @@ class Recursion:
         self.links: list[Link] = []
         for j in tree.joints:
             R, d = transform(j, self.theta.get(j.name))
+            turn = (axis_rotation(j.unit_axis, self.theta[j.name])
+                    if j.kind in ("revolute", "continuous") else sp.eye(3))
             self.links.append(Link(j.name, j.kind, j.parent, j.child, R, d, j.unit_axis,
-                                   None if j.kind == "fixed" else dof))
+                                   None if j.kind == "fixed" else dof, j.origin[0], turn))
             dof += j.kind != "fixed"
         self.size = dof
         self.link_of = {ln.child: ln for ln in self.links}
@@ -190,7 +199,7 @@ class Recursion:
             hr = ln.R * h
             m0, h0, i0 = comp[ln.parent]
             comp[ln.parent] = (m0 + m, h0 + m * ln.d + hr,
-                               i0 + ln.R * inertia * ln.R.T + _moment(ln.d, hr, m))
+                               i0 + ln.congruence(inertia) + _moment(ln.d, hr, m))
         M = sp.zeros(self.size, self.size)
         if self.floor:
             m, h, inertia = comp[self.tree.root]
@@ -252,9 +261,9 @@ class Recursion:
         def inertia_to_parent(ln: Link, Ia: sp.Matrix) -> sp.Matrix:  # X^T Ia X
             # rotated blockwise (A' = R A R^T, B' = R B R^T, C' = R C R^T), then shifted by
             # D = [d]x: [[A' + P + P^T - D C' D, B' + D C'], [., C']], P = D B'^T
-            A, B, C = (named.symmetric(ln.R * Ia[:3, :3] * ln.R.T),
+            A, B, C = (named.symmetric(ln.congruence(Ia[:3, :3])),
                        named(ln.R * Ia[:3, 3:] * ln.R.T),
-                       named.symmetric(ln.R * Ia[3:, 3:] * ln.R.T))
+                       named.symmetric(ln.congruence(Ia[3:, 3:])))
             D = _skew(ln.d)
             DC, P = named(D * C), named(D * B.T)
             top = named(B + DC)
@@ -341,6 +350,31 @@ class Recursion:
                 continue
             U -= sp.sympify(b.mass) * self.gravity.dot(pw + Rw * sp.Matrix(b.com))
         return U
+
+
+def _turned(turn: sp.Matrix, X: sp.Matrix) -> sp.Matrix:
+    """turn X turn^T of a symmetric X. For an elementary rotation about axis k (cosine c and
+    sine s in the plane (i, j), i, j, k cyclic), in 14 operations for the plane's block and
+    4 for the axis' column instead of 27:
+        p = c X_ii - s X_ij,  r = c X_ij - s X_jj,  Y_ii = c p - s r,  Y_ij = s p + c r,
+        Y_jj = X_ii + X_jj - Y_ii  (the trace is invariant),
+        Y_ik = c X_ik - s X_jk,  Y_jk = s X_ik + c X_jk,  Y_kk = X_kk."""
+    if turn == sp.eye(3):
+        return X
+    for k in range(3):
+        i, j = (k + 1) % 3, (k + 2) % 3
+        c, s = turn[i, i], turn[j, i]
+        if (turn[k, k] == 1 and turn[j, j] == c and turn[i, j] == -s
+                and all(turn[k, x] == 0 and turn[x, k] == 0 for x in (i, j))):
+            p, r = c * X[i, i] - s * X[i, j], c * X[i, j] - s * X[j, j]
+            Y = sp.zeros(3, 3)
+            Y[i, i], Y[i, j] = c * p - s * r, s * p + c * r
+            Y[j, j] = X[i, i] + X[j, j] - Y[i, i]
+            Y[i, k], Y[j, k], Y[k, k] = c * X[i, k] - s * X[j, k], s * X[i, k] + c * X[j, k], X[k, k]
+            for a, b in ((i, j), (i, k), (j, k)):
+                Y[b, a] = Y[a, b]
+            return Y
+    return turn * X * turn.T
 
 
 def _skew(w) -> sp.Matrix:
