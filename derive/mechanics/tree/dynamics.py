@@ -274,10 +274,6 @@ class Recursion:
             w, v, w2, v2 = m[:3, 0], m[3:, 0], k[:3, 0], k[3:, 0]
             return sp.Matrix([*w.cross(w2), *(w.cross(v2) + v.cross(w2))])
 
-        def cross_force(m: sp.Matrix, f: sp.Matrix) -> sp.Matrix:  # motion x* force
-            w, v, n, f3 = m[:3, 0], m[3:, 0], f[:3, 0], f[3:, 0]
-            return sp.Matrix([*(w.cross(n) + v.cross(f3)), *w.cross(f3)])
-
         inertia: dict[str, sp.Matrix] = {}
         for name in (self.tree.root, *(ln.child for ln in self.links)):
             b = self.bodies.get(name)
@@ -298,7 +294,7 @@ class Recursion:
             vi = named(to_child(ln, v[ln.parent]) + vJ)
             v[ln.child] = vi
             c[ln.child] = named(cross(vi, vJ))
-            pA[ln.child] = named(cross_force(vi, inertia[ln.child] * vi))
+            pA[ln.child] = named(self._bias_force(ln.child, inertia[ln.child], vi))
         U, D, u = {}, {}, {}
         for ln in reversed(self.links):
             i = ln.child
@@ -328,6 +324,19 @@ class Recursion:
                 ai = ai + Ss[i] * qdd[ln.dof]
             a[i] = ai
         return sp.Matrix(qdd)
+
+    def _bias_force(self, name: str, inertia: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
+        """v x* I v of body ``name`` (spatial inertia ``inertia`` at its frame's origin) at
+        the spatial velocity v = (w, u), in 3-vectors: (w x I_o w + h x t, m t + w x (w x h)),
+        t = w x u, h = m c (Jacobi's identity folds w x (h x u) - u x (h x w) into h x t)."""
+        b = self.bodies.get(name)
+        if b is None:
+            return sp.zeros(6, 1)
+        m, h = sp.sympify(b.mass), sp.sympify(b.mass) * sp.Matrix(b.com)
+        w, u = v[:3, 0], v[3:, 0]
+        t = self.named(w.cross(u))
+        return sp.Matrix([*(w.cross(inertia[:3, :3] * w) + h.cross(t)),
+                          *(m * t + w.cross(w.cross(h)))])
 
     # -- potential energy ---------------------------------------------------------------
     def potential_energy(self) -> sp.Expr:
@@ -453,7 +462,8 @@ def articulated(model: Model, S: sp.Matrix, Q: sp.Matrix, prefix: str = "_ab"
     articulated-body algorithm (Featherstone 2008, ch. 7.3), for a fixed-base tree without
     mimic joints (eta = q'; else None), in spatial vectors at each frame's origin:
 
-        v_i = X_i v_p + s_i q_i',  c_i = v_i x s_i q_i',  p_i = v_i x* I_i v_i;
+        v_i = X_i v_p + s_i q_i',  c_i = v_i x s_i q_i',  p_i = v_i x* I_i v_i
+            (:meth:`Recursion._bias_force`);
         inward: U = I^A s, D = s . U, u = Q_i - s . p^A,
             I^A_p += X^T (I^A - U U^T / D) X,  p^A_p += X^T (p^A + I^a c + U u / D);
         outward from a_0 = (0, -g): a' = X a_p + c,  q_i'' = (u - U . a') / D,
