@@ -78,8 +78,8 @@ class KernelSpec:
     definitions: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
     #: whether render.py factors the sums of its CSE (derive/emit/factoring.py): not for a
     #: kernel of a tree's named recursion whose entries are short sums (at most
-    #: :data:`LONG_SUM` terms), which it shortens by under 1% (a 10-joint chain's forward
-    #: dynamics 3611 -> 3603, TIAGo's 2537 -> 2526) at two to four times the CSE's time
+    #: :data:`LONG_SUM` terms), which it shortens by 1-3% (a 10-joint chain's forward
+    #: dynamics 3352 -> 3305, TIAGo's 2407 -> 2350) at five to seven times the CSE's time
     factor: bool = True
     #: whether ``definitions`` are those of the derivation's (``Derivation.definitions``, the
     #: tree's recursions) that the blocks read: render.py then CSEs the derivation's
@@ -221,8 +221,8 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
     operations, counted without a CSE (factoring.shared_ops: every distinct subexpression
     once; render.py CSEs the winner alone): V' + G' first (with the derived M'), then M'
     with its sums factored (derive/emit/factoring.py, with that V' + G'). The forward
-    dynamics as printed: ur5 1550 -> 634 (the recursion; its derived M' factors well),
-    mobile_ur5 3520 -> 876 and spatial_mm 556 -> 391 (both); the double pendulum and the
+    dynamics as printed: ur5 1550 -> 579 (the recursion; its derived M' factors well),
+    mobile_ur5 3520 -> 844 and spatial_mm 556 -> 391 (both); the double pendulum and the
     rolling disc keep the derived forms (fewer operations)."""
     derived = dv.V_red if dv.G_red is None else dv.V_red + dv.G_red
     # E' = I only when square (eye(2, 1) is the 2x1 [1, 0]: one input of two speeds)
@@ -261,8 +261,8 @@ def _forward_dynamics(dv: Derivation, q: Arg, eta: Arg, tau: Arg, p: Arg,
         if composite is not None:
             mass.append((tuple(composite[0]), composite[1]))
         Vc = min(bias, key=lambda Vc: ops(mass[0], Vc))
-        # M' after factoring: the derived M''s expanded sums factor well (the UR5's 634
-        # against the composite inertias' 695)
+        # M' after factoring: the derived M''s expanded sums factor well (the UR5's 733
+        # against the composite inertias' 816, as weighed here)
         Mc = min(mass, key=lambda Mc: ops(Mc, Vc, factor=True)) if len(mass) > 1 else mass[0]
     definitions, Mr, Vr = (*Mc[0], *Vc[0]), Mc[1], Vc[1]
     blocks = {"qdot": qdot, "Mr": Mr, "Vr": Vr}
