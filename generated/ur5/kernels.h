@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:25f63b095eca2c1cf9816fb23f237c86a1bd93a4d3dc16f1498272ab11f2c3fb
+// inputs:   sha256:b259eac6d40372769efb2b9f922f9abc5915965157498907fcdd1cdea1944ddd
 // content:  sha256:bbbb22f3d9fef1fd3cfa46b9273302b03e9fd68f22ebe5ac235fa6b5f8c12c3e
 /* UR5 arm (example-robot-data URDF): C99 kernels (declarations).
  *
