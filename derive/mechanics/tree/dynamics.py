@@ -12,8 +12,10 @@ in its own coordinates; the root at a = (u', 0) + w x (u, 0) - R^T g (gravity en
 upward acceleration), a joint (R, d, axis e, rate nu_j, nu_j'):
 
     w_c = R^T w + e nu_j,   alpha_c = R^T alpha + (R^T w) x e nu_j + e nu_j'    (revolute)
-    a_c = R^T (a + alpha x d + w x (w x d))   [+ 2 w_c x e nu_j + e nu_j'  (prismatic)]
-    body (mass m, centre c, inertia I about c):  f = m (a + alpha x c + w x (w x c)),
+    a_c = R^T (a + U d)   [+ 2 w_c x e nu_j + e nu_j'  (prismatic)],
+        U = [alpha]x + [w]x [w]x  (alpha x d + w x (w x d) = U d; U named once per frame, read
+        by every child's d and by the frame's own body);
+    body (mass m, centre c, inertia I about c):  f = m a + U (m c),
         n = I alpha + w x I w + c x f    (about the frame's origin);
     backward: F_p += R F,  N_p += R N + d x R F;  tau_j = e . N (revolute), e . F (prismatic);
     a floor root: tau_base = (F_x, F_y, N_z).
@@ -38,7 +40,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from derive.mechanics.planar import canon
-from derive.mechanics.tree.kinematics import displacements, transform
+from derive.mechanics.tree.kinematics import axis_rotation, displacements, transform
 from derive.mechanics.tree.named import Definitions
 from derive.spec import Model, rot_z
 
@@ -63,6 +65,13 @@ class Link:
     d: sp.Matrix
     e: sp.Matrix
     dof: int | None  # its index in nu (None: a fixed joint)
+    origin: sp.Matrix  # R = origin turn: the origin's constant rotation, the joint's own
+    turn: sp.Matrix
+
+    def congruence(self, X: sp.Matrix) -> sp.Matrix:
+        """R X R^T of a symmetric X, as origin (turn X turn^T) origin^T (:func:`_turned`)."""
+        Y = _turned(self.turn, X)
+        return Y if self.origin == sp.eye(3) else self.origin * Y * self.origin.T
 
 
 class Recursion:
@@ -78,8 +87,10 @@ class Recursion:
         self.links: list[Link] = []
         for j in tree.joints:
             R, d = transform(j, self.theta.get(j.name))
+            turn = (axis_rotation(j.unit_axis, self.theta[j.name])
+                    if j.kind in ("revolute", "continuous") else sp.eye(3))
             self.links.append(Link(j.name, j.kind, j.parent, j.child, R, d, j.unit_axis,
-                                   None if j.kind == "fixed" else dof))
+                                   None if j.kind == "fixed" else dof, j.origin[0], turn))
             dof += j.kind != "fixed"
         self.size = dof
         self.link_of = {ln.child: ln for ln in self.links}
@@ -129,11 +140,19 @@ class Recursion:
                 g = (rot_z(self.yaw).T * g).applyfunc(canon)
             acc = acc - g
         state = {self.tree.root: (w, alpha, named(acc))}
+        spin: dict[str, sp.Matrix] = {}
+
+        def U(name: str) -> sp.Matrix:  # [alpha]x + [w]x [w]x of a frame, named once
+            if name not in spin:
+                w, alpha, _ = state[name]
+                spin[name] = named(_skew(alpha) + _skew(w) * _skew(w))
+            return spin[name]
+
         for ln in self.links:
             w, alpha, acc = state[ln.parent]
             Rt = ln.R.T
-            if w != ZERO or alpha != ZERO:
-                acc = named(acc + alpha.cross(ln.d) + w.cross(w.cross(ln.d)))
+            if (w != ZERO or alpha != ZERO) and ln.d != ZERO:
+                acc = named(acc + U(ln.parent) * ln.d)
             w, alpha, acc = Rt * w, Rt * alpha, Rt * acc
             if ln.dof is not None and ln.kind == "prismatic":
                 acc = acc + 2 * w.cross(ln.e * nu[ln.dof]) + ln.e * nud[ln.dof]
@@ -148,7 +167,10 @@ class Recursion:
             if b is None or (name == self.tree.root and not self.floor):
                 continue
             m, c, inertia = sp.sympify(b.mass), sp.Matrix(b.com), b.inertia_tensor
-            f = named(m * (acc + alpha.cross(c) + w.cross(w.cross(c))))
+            f = m * acc
+            if c != ZERO and (w != ZERO or alpha != ZERO):
+                f = f + U(name) * (m * c)
+            f = named(f)
             n = inertia * alpha + w.cross(inertia * w) + c.cross(f)
             wrench[name] = (f, named(n))
         tau = [sp.S.Zero] * self.size
@@ -186,7 +208,7 @@ class Recursion:
             hr = ln.R * h
             m0, h0, i0 = comp[ln.parent]
             comp[ln.parent] = (m0 + m, h0 + m * ln.d + hr,
-                               i0 + ln.R * inertia * ln.R.T + _moment(ln.d, hr, m))
+                               i0 + ln.congruence(inertia) + _moment(ln.d, hr, m))
         M = sp.zeros(self.size, self.size)
         if self.floor:
             m, h, inertia = comp[self.tree.root]
@@ -248,9 +270,9 @@ class Recursion:
         def inertia_to_parent(ln: Link, Ia: sp.Matrix) -> sp.Matrix:  # X^T Ia X
             # rotated blockwise (A' = R A R^T, B' = R B R^T, C' = R C R^T), then shifted by
             # D = [d]x: [[A' + P + P^T - D C' D, B' + D C'], [., C']], P = D B'^T
-            A, B, C = (named.symmetric(ln.R * Ia[:3, :3] * ln.R.T),
+            A, B, C = (named.symmetric(ln.congruence(Ia[:3, :3])),
                        named(ln.R * Ia[:3, 3:] * ln.R.T),
-                       named.symmetric(ln.R * Ia[3:, 3:] * ln.R.T))
+                       named.symmetric(ln.congruence(Ia[3:, 3:])))
             D = _skew(ln.d)
             DC, P = named(D * C), named(D * B.T)
             top = named(B + DC)
@@ -260,10 +282,6 @@ class Recursion:
         def cross(m: sp.Matrix, k: sp.Matrix) -> sp.Matrix:  # motion x motion
             w, v, w2, v2 = m[:3, 0], m[3:, 0], k[:3, 0], k[3:, 0]
             return sp.Matrix([*w.cross(w2), *(w.cross(v2) + v.cross(w2))])
-
-        def cross_force(m: sp.Matrix, f: sp.Matrix) -> sp.Matrix:  # motion x* force
-            w, v, n, f3 = m[:3, 0], m[3:, 0], f[:3, 0], f[3:, 0]
-            return sp.Matrix([*(w.cross(n) + v.cross(f3)), *w.cross(f3)])
 
         inertia: dict[str, sp.Matrix] = {}
         for name in (self.tree.root, *(ln.child for ln in self.links)):
@@ -285,7 +303,7 @@ class Recursion:
             vi = named(to_child(ln, v[ln.parent]) + vJ)
             v[ln.child] = vi
             c[ln.child] = named(cross(vi, vJ))
-            pA[ln.child] = named(cross_force(vi, inertia[ln.child] * vi))
+            pA[ln.child] = named(self._bias_force(ln.child, inertia[ln.child], vi))
         U, D, u = {}, {}, {}
         for ln in reversed(self.links):
             i = ln.child
@@ -316,6 +334,19 @@ class Recursion:
             a[i] = ai
         return sp.Matrix(qdd)
 
+    def _bias_force(self, name: str, inertia: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
+        """v x* I v of body ``name`` (spatial inertia ``inertia`` at its frame's origin) at
+        the spatial velocity v = (w, u), in 3-vectors: (w x I_o w + h x t, m t + w x (w x h)),
+        t = w x u, h = m c (Jacobi's identity folds w x (h x u) - u x (h x w) into h x t)."""
+        b = self.bodies.get(name)
+        if b is None:
+            return sp.zeros(6, 1)
+        m, h = sp.sympify(b.mass), sp.sympify(b.mass) * sp.Matrix(b.com)
+        w, u = v[:3, 0], v[3:, 0]
+        t = self.named(w.cross(u))
+        return sp.Matrix([*(w.cross(inertia[:3, :3] * w) + h.cross(t)),
+                          *(m * t + w.cross(w.cross(h)))])
+
     # -- potential energy ---------------------------------------------------------------
     def potential_energy(self) -> sp.Expr:
         """U = -sum m g . (p_w + R_w c) over the bodies (world frames along the tree)."""
@@ -337,6 +368,31 @@ class Recursion:
                 continue
             U -= sp.sympify(b.mass) * self.gravity.dot(pw + Rw * sp.Matrix(b.com))
         return U
+
+
+def _turned(turn: sp.Matrix, X: sp.Matrix) -> sp.Matrix:
+    """turn X turn^T of a symmetric X. For an elementary rotation about axis k (cosine c and
+    sine s in the plane (i, j), i, j, k cyclic), in 14 operations for the plane's block and
+    4 for the axis' column instead of 27:
+        p = c X_ii - s X_ij,  r = c X_ij - s X_jj,  Y_ii = c p - s r,  Y_ij = s p + c r,
+        Y_jj = X_ii + X_jj - Y_ii  (the trace is invariant),
+        Y_ik = c X_ik - s X_jk,  Y_jk = s X_ik + c X_jk,  Y_kk = X_kk."""
+    if turn == sp.eye(3):
+        return X
+    for k in range(3):
+        i, j = (k + 1) % 3, (k + 2) % 3
+        c, s = turn[i, i], turn[j, i]
+        if (turn[k, k] == 1 and turn[j, j] == c and turn[i, j] == -s
+                and all(turn[k, x] == 0 and turn[x, k] == 0 for x in (i, j))):
+            p, r = c * X[i, i] - s * X[i, j], c * X[i, j] - s * X[j, j]
+            Y = sp.zeros(3, 3)
+            Y[i, i], Y[i, j] = c * p - s * r, s * p + c * r
+            Y[j, j] = X[i, i] + X[j, j] - Y[i, i]
+            Y[i, k], Y[j, k], Y[k, k] = c * X[i, k] - s * X[j, k], s * X[i, k] + c * X[j, k], X[k, k]
+            for a, b in ((i, j), (i, k), (j, k)):
+                Y[b, a] = Y[a, b]
+            return Y
+    return turn * X * turn.T
 
 
 def _skew(w) -> sp.Matrix:
@@ -418,7 +474,8 @@ def articulated(model: Model, S: sp.Matrix, Q: sp.Matrix, prefix: str = "_ab"
     articulated-body algorithm (Featherstone 2008, ch. 7.3), for a fixed-base tree without
     mimic joints (eta = q'; else None), in spatial vectors at each frame's origin:
 
-        v_i = X_i v_p + s_i q_i',  c_i = v_i x s_i q_i',  p_i = v_i x* I_i v_i;
+        v_i = X_i v_p + s_i q_i',  c_i = v_i x s_i q_i',  p_i = v_i x* I_i v_i
+            (:meth:`Recursion._bias_force`);
         inward: U = I^A s, D = s . U, u = Q_i - s . p^A,
             I^A_p += X^T (I^A - U U^T / D) X,  p^A_p += X^T (p^A + I^a c + U u / D);
         outward from a_0 = (0, -g): a' = X a_p + c,  q_i'' = (u - U . a') / D,
