@@ -11,12 +11,15 @@ interpreter (cold: no stored derivation, empty memos).
   operation count from the rendered manifest.json;
 * linearization, derive.linearize.linearize on that derivation about upright straight-ahead
   rolling (q0 = 0, eta0 = (0, 0, v / r_R)) at five forward speeds, with the largest real
-  part of the lean-steer eigenvalues at each (weave below about 4.29 m/s, self-stable up to
-  the capsize speed, about 6.02 m/s).
+  part of the lean-steer eigenvalues at each (an unstable weave below about 4.29 m/s,
+  self-stable from there up to the capsize speed, about 6.02 m/s).
 
 Every figure is CPU seconds (a loaded machine inflates wall time), the stages' by
 derive.progress.Progress's stage boundaries; their wall seconds are kept in the result
 (``*_stages_wall_s``). Target (issue 28): derive + emit + linearize <= 60 s (goal 15 s).
+
+``make bench`` (``python -m bench``, its section 5) calls :func:`measure`, :func:`markdown`
+and :func:`targets`; alone:
 
     python -m bench.bicycle            (the table; ``--json`` prints the measurement)
 """
