@@ -22,9 +22,9 @@ measured in one run on this machine; writes ``out/bench/bench.md`` and ``bench.j
 4. Scenarios: wall time of every scenario under ``scenarios/`` per backend (numpy, c; the
    paper-000 path-following ones also on plain-lambdify kernels), through ``runtime.sim``.
 
-5. The Whipple bicycle (bench/bicycle.py): its constraint stage, the numerical assembly and
-   the linearization about upright rolling at five speeds (no kernels: its symbolic S does
-   not finish).
+5. The Whipple bicycle (bench/bicycle.py): derive + emit + linearize of bicycle_tree (S as
+   the named solve of its partition), in a fresh interpreter, and the lean-steer growth
+   rates at five speeds.
 6. Derivation against emission (bench/emission.py): per model, in a fresh interpreter, the
    derivation's and the emission's stages in CPU seconds, loading the stored derivation and
    the C build; targets: emission and C build <= 2x derivation, stored() <= 2 s
@@ -764,7 +764,7 @@ def main(argv: list[str] | None = None) -> int:
                                     with_c=False))
         from bench import bicycle
 
-        print("the Whipple bicycle: constraints, numerical assembly, linearization ...",
+        print("the Whipple bicycle: derive, emit, linearize ...",
               flush=True)
         res["bicycle"] = bicycle.measure()
         if not args.quick:
