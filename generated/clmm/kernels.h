@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bd09a9762c53f72d390cc1c4acb4bbae0faddd0e390b3bdd378acfcf3b64ea1a
+// inputs:   sha256:de95d8d9517a90827de3b8ac93b6e028889dc4aa3e78f8fa15c28f30080de561
 // content:  sha256:86f576a9729843a1ea0eed6cc4cf52d2e0ad0034db1c5e33a1b99fca8e0d44c3
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels (declarations).
  *

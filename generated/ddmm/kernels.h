@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:0121c91df9e65899751de2b3f1eb16f9a539fecadcd5e698b2c94f7be26c35cb
+// inputs:   sha256:b8535684ddff03e3ad864ace83e5ced7b50af9f70b18a1403eca6d35766e14c3
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

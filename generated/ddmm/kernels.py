@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:0121c91df9e65899751de2b3f1eb16f9a539fecadcd5e698b2c94f7be26c35cb
+# inputs:   sha256:b8535684ddff03e3ad864ace83e5ced7b50af9f70b18a1403eca6d35766e14c3
 # content:  sha256:1c068a067d16a214d9d06189038fabed4f824cbe753230358f620b0ee8aee05e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b4e7253bf9958f222fd353bd6028902872b1baf043f1728012c463f6e4d5c860
-# content:  sha256:0bde0b4a13987889f2287fd3e96b58bf2e3ba12c38eb152f4ff588440d121de3
+# inputs:   sha256:2ca696c6f31ce328485e0f89f5b8fa4c42370c81985507040203faf98c1c9df0
+# content:  sha256:f18bedea5af14626048ae4494ad83445db4159343d97f01fbac566aa4d5870d3
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "a9f2a2f1a5112e5d40c3ad803cdf721077744f403a948c56121eb517d1e18faf"
+MANIFEST_SHA256 = "1bbf335c3badfee3b107b86ed4e6965f36cff525458de4d81dc159ae120d2dbe"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

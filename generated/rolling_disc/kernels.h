@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b4e7253bf9958f222fd353bd6028902872b1baf043f1728012c463f6e4d5c860
+// inputs:   sha256:2ca696c6f31ce328485e0f89f5b8fa4c42370c81985507040203faf98c1c9df0
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

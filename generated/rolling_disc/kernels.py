@@ -2,7 +2,7 @@
 # model:    derive/models/rolling_disc.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b4e7253bf9958f222fd353bd6028902872b1baf043f1728012c463f6e4d5c860
+# inputs:   sha256:2ca696c6f31ce328485e0f89f5b8fa4c42370c81985507040203faf98c1c9df0
 # content:  sha256:552b951d6d68cf8f0f5b2021158bcaf9d6fe339613db5e1f3a7824117027a2db
 r"""Thin disc rolling without slipping on a plane: NumPy kernels.
 
