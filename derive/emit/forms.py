@@ -4,6 +4,7 @@
 * the report names in force and how to rewrite an expression with them (``Names``);
 * cos^2 + sin^2 = 1 applied per angle (``pythagoras``);
 * the numeric zero test at random points (``numeric_zero``);
+* SymPy's count_ops, counted once per distinct sub-expression (``count_ops``);
 * the task Jacobian as R(phi) J with a heading-free J (``task_blocks``, paper 001 eq. 4, 7, 13).
 
 Rewriting is memoized in one memo for both users; ``forget`` empties it.
@@ -16,6 +17,8 @@ import random
 from dataclasses import dataclass
 
 import sympy as sp
+from sympy.core.function import _coeff_isneg
+from sympy.core.operations import LatticeOp
 
 from derive.emit import texmath
 from derive.spec import Model, ReportName
@@ -43,6 +46,70 @@ def _memoized(fn):
 
 expand = _memoized(sp.expand)
 factor_terms = _memoized(sp.factor_terms)
+
+
+def count_ops(e) -> int:
+    """``sp.count_ops(e)`` of an expression, the same number: SymPy's walk (a negative term of
+    a sum a subtraction, a negative product a negation, a fraction a division, each product
+    of k factors k - 1 multiplications, each function or power one), with each distinct
+    sub-expression's count kept in the memo and summed as integers (SymPy sums a symbol per
+    operation). Anything but an expression goes to SymPy."""
+    e = sp.sympify(e)
+    if not isinstance(e, sp.Expr) or e.is_Relational:
+        return sp.count_ops(e)
+    key = ("count_ops", e)
+    if key in _MEMO:
+        return _MEMO[key]
+    steps: dict = {}
+    stack = [e]
+    while stack:
+        x = stack[-1]
+        if ("count_ops", x) in _MEMO:
+            stack.pop()
+            continue
+        if x not in steps:
+            steps[x] = _ops_step(x)
+            pending = [k for k in steps[x][1] if ("count_ops", k) not in _MEMO]
+            if pending:
+                stack.extend(pending)
+                continue
+        own, kids = steps[x]
+        _MEMO[("count_ops", x)] = own + sum(_MEMO[("count_ops", k)] for k in kids)
+        stack.pop()
+    return _MEMO[key]
+
+
+def _ops_step(a) -> tuple[int, list]:
+    """One node of sympy.core.function.count_ops's walk: (its operations, what is walked next)."""
+    if a.is_Rational:
+        return (int(a.p < 0) + int(a.q != 1), []) if a is not sp.S.One else (0, [])
+    own = 0
+    if a.is_Mul or a.is_MatMul:
+        if _coeff_isneg(a):
+            own += 1
+            a = a.as_two_terms()[1] if a.args[0] is sp.S.NegativeOne else -a
+        n, d = sp.fraction(a)
+        if n.is_Integer:
+            return own + 1 + int(bool(n < 0)), [d]
+        if d is not sp.S.One:
+            return own + 1, ([] if d.is_Integer else [d]) + [n]
+    elif a.is_Add or a.is_MatAdd:
+        args = a.args
+        negative = [_coeff_isneg(t) for t in args]
+        kids = [-t if neg else t for t, neg in zip(args, negative, strict=True)]
+        return len(args) - 1 + int(all(negative)), kids  # -x + y: one subtraction
+    if a.is_Pow and a.exp is sp.S.NegativeOne:
+        return own + 1, [a.base]
+    if a == sp.S.Exp1:
+        return own + 1, []
+    if a.is_Pow and a.base == sp.S.Exp1:
+        return own + 1, [a.exp]
+    if a.is_Mul or isinstance(a, LatticeOp):
+        own += len(a.args) - 1
+    elif a.args and (a.is_Pow or a.is_Function
+                     or isinstance(a, (sp.Derivative, sp.Integral, sp.Sum))):
+        own += 1
+    return own, ([] if a.is_Symbol else list(a.args))
 
 
 def tex_name(name: str, model: Model) -> str:
@@ -234,7 +301,7 @@ def _pythagoras(e):
                 continue
             back = {S: s_, C: c_}
             cand = expand(rn.xreplace(back)) / expand(rd.xreplace(back))
-            if sp.count_ops(cand) < sp.count_ops(best):
+            if count_ops(cand) < count_ops(best):
                 best = cand
         e = expand(best)
     return e

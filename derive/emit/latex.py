@@ -25,6 +25,7 @@ from derive.emit import comparisons, evidence, paper, robot, statespace, texmath
 from derive.emit.forms import (
     _MEMO,
     Names,
+    count_ops,
     dotted,
     expand,
     factor_terms,
@@ -54,12 +55,7 @@ OMIT = LARGE
 MAX_LINES = 12
 
 
-def ops(e) -> int:
-    """sympy's count_ops of e, memoized (the report asks for the same large entries often)."""
-    key = ("ops", e)
-    if key not in _MEMO:
-        _MEMO[key] = sp.count_ops(e)
-    return _MEMO[key]
+ops = count_ops  # sympy's count_ops of e, memoized per sub-expression (forms.count_ops)
 
 
 class Report:
@@ -184,7 +180,7 @@ class Report:
         pre = ""
         ft = texmath.spread(factor_terms(coeff))
         adds = [f for f in sp.Mul.make_args(ft) if f.is_Add]
-        if ft.is_Mul and len(adds) == 1 and sp.count_ops(ft) < sp.count_ops(coeff):
+        if ft.is_Mul and len(adds) == 1 and count_ops(ft) < count_ops(coeff):
             front = ft / adds[0]
             if front.could_extract_minus_sign():
                 front, neg = -front, not neg
@@ -573,7 +569,7 @@ def _collected(f, constants):
     present = [c for c in constants if f.has(c)]
     if f.is_Add and present:
         col = sp.collect(sp.expand(f), present[::-1], func=sp.factor)
-        if sp.count_ops(col) < sp.count_ops(f):
+        if count_ops(col) < count_ops(f):
             return col
     return f
 
@@ -1023,9 +1019,9 @@ def shortest(e):
     """e or its trigsimp, whichever has fewer operations (-r (cos 2 theta + 1)/(2 c_theta)
     reads -r c_theta); a short entry only (trigsimp's cost grows fast). Printing only."""
     e = sp.sympify(e)
-    if sp.count_ops(e) > TRIGSIMP_OPS:
+    if count_ops(e) > TRIGSIMP_OPS:
         return e
-    return min((e, sp.trigsimp(e)), key=sp.count_ops)
+    return min((e, sp.trigsimp(e)), key=count_ops)
 
 
 def chain_tex(chain, tex) -> str:

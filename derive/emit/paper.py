@@ -24,7 +24,7 @@ import re
 import sympy as sp
 
 from derive.derivation import Derivation
-from derive.emit.forms import Names, numeric_zero, pythagoras, task_blocks, tex_name
+from derive.emit.forms import Names, count_ops, numeric_zero, pythagoras, task_blocks, tex_name
 from derive.mechanics.reduced import null_space_rate
 from derive.spec import PaperStatement
 
@@ -160,7 +160,7 @@ def _is_zero(exprs, rng, expanded: bool = True) -> tuple[bool, str]:
     EXACT_LIMIT (``expanded`` False: too long to expand, numeric)."""
     if not numeric_zero(exprs, rng):
         return False, "numeric"
-    if not expanded or sum(sp.count_ops(e) for e in exprs) > EXACT_LIMIT:
+    if not expanded or sum(count_ops(e) for e in exprs) > EXACT_LIMIT:
         return True, "numeric"
     exact = all(pythagoras(sp.expand(sp.expand_trig(e))) == 0 for e in exprs)
     return True, "exact" if exact else "numeric"
@@ -203,7 +203,7 @@ def check_one(dv: Derivation, st: PaperStatement, names, rng) -> dict:
                                  _det_factors(dv, st.quantity, subs))}
     scale = names.expand(st.scale)
     diffs = [d - scale * p for d, p in zip(d_list, p_list, strict=True)]
-    expanded = sum(sp.count_ops(e) for e in diffs) <= EXPAND_LIMIT
+    expanded = sum(count_ops(e) for e in diffs) <= EXPAND_LIMIT
     if expanded:
         diffs = [sp.expand(e) for e in diffs]
     zero, method = _is_zero(diffs, rng, expanded)
@@ -258,10 +258,10 @@ def _factor(derived, printed, names, scale, engine_factors=None) -> dict:
             return {"status": _AGREES["exact"], "method": "exact", "ratio": None}
     if not factors:
         return {"status": "differs", "method": "exact"}
-    best = max(factors, key=sp.count_ops)
+    best = max(factors, key=count_ops)
     diffs = [sp.factor(sp.expand(sg * best - scale * target)) for sg in (1, -1)]
     return {"status": "differs", "method": "exact",
-            "difference": min(diffs, key=sp.count_ops)}
+            "difference": min(diffs, key=count_ops)}
 
 
 def check(dv: Derivation) -> list[dict]:
