@@ -163,9 +163,8 @@ class Names:
             elim = [sp.Symbol(nm.eliminates, real=True) for nm in block]
             eqs = [nm.definition - nm.symbol for nm in block]
             try:
-                (sol,) = sp.linsolve(eqs, elim)
-                _MEMO[key] = dict(zip(elim, sol, strict=True))
-            except (ValueError, sp.polys.polyerrors.PolyNonlinearError):
+                _MEMO[key] = linear_solution(eqs, elim)
+            except ValueError:  # not linear in the eliminated symbols
                 _MEMO[key] = sp.solve(eqs, elim, dict=True)[0]
         return _MEMO[key]
 
@@ -216,6 +215,31 @@ class Names:
         for nm in reversed(self.names):
             e = sp.sympify(e).xreplace({nm.symbol: nm.definition})
         return e
+
+
+#: expand's hints of SymPy's expression domain (sympy.polys.domains.expressiondomain)
+_EX_EXPAND = dict(deep=False, mul=True, power_exp=False, power_base=False, basic=False,
+                  multinomial=False, log=False)
+
+
+def linear_solution(eqs, syms) -> dict:
+    """{symbol: value} of the unique solution of linear equations: ``sp.linsolve``'s values,
+    each the cancelled fraction multiplied out (what its domain of expressions leaves,
+    m_1 cos(phi)/(sin^2(phi) + cos^2(phi)) - ...), but solved over polynomials with each
+    function and root of the coefficients a symbol, not by cancelling expressions after
+    every operation (wmr's blocks 0.33 -> 0.12 s). ValueError (as linsolve) when a
+    coefficient depends on the symbols."""
+    gens = set()
+    for e in eqs:
+        gens |= e.atoms(sp.Function) | {p for p in e.atoms(sp.Pow) if not p.exp.is_Integer}
+    if any(g.has(*syms) for g in gens):
+        (sol,) = sp.linsolve(eqs, syms)  # raises NonlinearError (a ValueError)
+        return dict(zip(syms, sol, strict=True))
+    to = {g: sp.Dummy() for g in sorted(gens, key=sp.default_sort_key)}
+    back = {d: g for g, d in to.items()}
+    (sol,) = sp.linsolve([e.xreplace(to) for e in eqs], syms)
+    return {s: sp.cancel(v.xreplace(back)).expand(**_EX_EXPAND)
+            for s, v in zip(syms, sol, strict=True)}
 
 
 def _literal(e, d, z):

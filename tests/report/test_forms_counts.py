@@ -2,6 +2,7 @@
 is sp.count_ops, counted once per distinct sub-expression; the shortcuts only change the
 report's emission time, never its text."""
 
+import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -52,3 +53,41 @@ def test_count_ops_is_sympys_on_the_entries_a_report_prints():
                     if isinstance(sub, sp.Expr):
                         assert forms.count_ops(sub) == sp.count_ops(sub), sub
 
+
+def _blocks():
+    """Every block of eliminating report names a report solves (forms.Names.blocks): the
+    model's names, each family's, and the paper check's union of them."""
+    from derive.emit.paper import _names
+    from derive.models import load
+
+    out = []
+    for name in ("wmr", "ddmm", "clmm", "tractor_trailer", "spatial_mm"):
+        mdl = load(name)
+        sets = [mdl.report_names, *(mdl.report_names + f.report_names for f in mdl.outputs)]
+        for names in [forms.Names(mdl, tuple(s)) for s in sets] + [_names(stored(name))]:
+            out += [b for b in names.blocks() if isinstance(b, tuple) and b not in out]
+    return out
+
+
+def test_linear_solution_is_linsolves_for_every_block_of_names():
+    blocks = _blocks()
+    assert len(blocks) >= 4  # wmr's c, its circle's, its line's and its alpha, beta
+    for blk in blocks:
+        syms = [sp.Symbol(nm.eliminates, real=True) for nm in blk]
+        eqs = [nm.definition - nm.symbol for nm in blk]
+        (sol,) = sp.linsolve(eqs, syms)
+        assert forms.linear_solution(eqs, syms) == dict(zip(syms, sol, strict=True))
+
+
+def test_linear_solution_keeps_linsolves_form_and_its_errors():
+    a, b = sp.symbols("a b", real=True)
+    c, s = sp.cos(x), sp.sin(x)
+    eqs = [a * c + b * s - y, b * c - a * s - z]
+    (sol,) = sp.linsolve(eqs, [a, b])
+    got = forms.linear_solution(eqs, [a, b])
+    assert got == dict(zip([a, b], sol, strict=True))
+    assert got[a] == y * c / (s**2 + c**2) - z * s / (s**2 + c**2)  # not simplified to 1
+    with pytest.raises(ValueError):
+        forms.linear_solution([a * sp.cos(a) - y], [a])
+    with pytest.raises(ValueError):
+        forms.linear_solution([a * b - y, a - z], [a, b])
