@@ -279,14 +279,17 @@ class Report:
         if grouped and any(ops(e) > LARGE for e in X):
             return self._cse_entries(sym, X, names, symmetric)
         if repeated and grouped:
+            known = len(self.repeated)
             self.counting = {}
-            self.entries(sym, X, names, grouped, symmetric, speeds)
+            first = self.entries(sym, X, names, grouped, symmetric, speeds)
             counts, self.counting = self.counting, None
             for key, n in counts.items():
                 if n >= 2 and len(key.args) >= 3 and key not in self.repeated:
                     z = self.kappa[len(self.repeated)]
                     self.repeated[key] = z
                     where.append(rows(self.tex(z), self._inner(key)))
+            if len(self.repeated) == known:  # nothing newly named: the same entries again
+                return first
         eqs, cells, zeros, total = [], [], 0, 0
         for i in range(X.rows):
             for j in range(X.cols):
