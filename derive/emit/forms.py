@@ -193,6 +193,15 @@ class Names:
         return e
 
     def _eliminate(self, e, blk):
+        """e with the block's eliminated symbols substituted (a function of e and the block
+        only: memoized for every Names, which rewrite each earlier name's definition again
+        for every expression)."""
+        key = ("eliminate", e, blk)
+        if key not in _MEMO:
+            _MEMO[key] = self._substituted(e, blk)
+        return _MEMO[key]
+
+    def _substituted(self, e, blk):
         sol = self._solution(blk)
         if not e.has(*sol):
             return e
@@ -247,7 +256,7 @@ def _literal(e, d, z):
     occurs (d_k^2), a sum wherever k times it occurs, anything else by subs."""
     if d.is_Pow and not d.exp.is_Integer:
         e = e.subs(d, z).subs(d.base, z ** (1 / d.exp))
-        return e.subs(sp.Abs(z), z)  # a root is nonnegative
+        return e.subs(sp.Abs(z), z) if e.has(sp.Abs(z)) else e  # a root is nonnegative
     if d.is_Add:
         return e.replace(lambda x: x.is_Add and len(x.args) >= len(d.args),
                          lambda x: replace_sum(x, d, z))
