@@ -234,7 +234,7 @@ _EX_EXPAND = dict(deep=False, mul=True, power_exp=False, power_base=False, basic
 def linear_solution(eqs, syms) -> dict:
     """{symbol: value} of the unique solution of linear equations: ``sp.linsolve``'s values,
     each the cancelled fraction multiplied out (what its domain of expressions leaves,
-    m_1 cos(phi)/(sin^2(phi) + cos^2(phi)) - ...), but solved over polynomials with each
+    alpha cos(phi)/(sin^2(phi) + cos^2(phi)) - ...), but solved over polynomials with each
     function and root of the coefficients a symbol, not by cancelling expressions after
     every operation (wmr's blocks 0.33 -> 0.12 s). ValueError (as linsolve) when a
     coefficient depends on the symbols."""
