@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:de95d8d9517a90827de3b8ac93b6e028889dc4aa3e78f8fa15c28f30080de561
+# inputs:   sha256:25624b8de49a6b28e991ac18bbf06e224a4a68da9b1ddc0daa4d61de726a2a7c
 # content:  sha256:b7607e253615c82cb006593fad5b45b58529120641fbf9a6869ac2f939136499
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

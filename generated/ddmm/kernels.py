@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b8535684ddff03e3ad864ace83e5ced7b50af9f70b18a1403eca6d35766e14c3
+# inputs:   sha256:f626e0c6eb56ea1129954eb5d9aec4151af0b0f1ab9211405ce7a9099a729203
 # content:  sha256:1c068a067d16a214d9d06189038fabed4f824cbe753230358f620b0ee8aee05e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:2ca696c6f31ce328485e0f89f5b8fa4c42370c81985507040203faf98c1c9df0
-# content:  sha256:f18bedea5af14626048ae4494ad83445db4159343d97f01fbac566aa4d5870d3
+# inputs:   sha256:b4021cea4a5ed4f4c8d2d34fd6681ef2f1c3dfd0923a280018d1a34d4067a84d
+# content:  sha256:e4081703177f7c1a22a3dc49ed0f713ffa17163ae5e0d55b6556eb47cb10e230
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "1bbf335c3badfee3b107b86ed4e6965f36cff525458de4d81dc159ae120d2dbe"
+MANIFEST_SHA256 = "ec6efa2bc2dda2d719674cdb319188d7568f8c094aff3be5feafa5788e1d82d2"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

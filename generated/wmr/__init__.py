@@ -2,8 +2,8 @@
 # model:    derive/models/wmr.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f066a8249f54f8af0a42de97b373e79368cdfb190c3be77af3f9516eaab0c583
-# content:  sha256:8b1b79c60f568aae92fddce45101d15770528900e8a31f687c88b73072d7b3c3
+# inputs:   sha256:51fc965a99ae69b16d1bd4f50cde6c6484e655898ad2882d7f28863135008d4e
+# content:  sha256:bde2c4967c32ba4bcdf3406e7adb2eeb6d9f7eef7af3b2b78343409eaf7ba6b7
 r"""Generated kernels of the `wmr` model (Differential-drive platform (Sarkar-Yun-Kumar), paper 000); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "866bf68d29fadaceeebf824851e04a9e2a5f26381b706e2b95cb0c0c2f6200ae"
+MANIFEST_SHA256 = "0e56e1efcee4864810df3b76e0a3fa7979ef2d67c8288cff8498665db855566f"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

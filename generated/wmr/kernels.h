@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f066a8249f54f8af0a42de97b373e79368cdfb190c3be77af3f9516eaab0c583
+// inputs:   sha256:51fc965a99ae69b16d1bd4f50cde6c6484e655898ad2882d7f28863135008d4e
 // content:  sha256:b44d69044f18b8401166b3346b9dbcfd082780f3da040c42a618278260852b6e
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/wmr.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f066a8249f54f8af0a42de97b373e79368cdfb190c3be77af3f9516eaab0c583
+# inputs:   sha256:51fc965a99ae69b16d1bd4f50cde6c6484e655898ad2882d7f28863135008d4e
 # content:  sha256:1b14a946dea7869fe4df88f6228337c64ed4186604c245d9d9e3ecaf92d069c5
 r"""Differential-drive platform (Sarkar-Yun-Kumar), paper 000: NumPy kernels.
 
