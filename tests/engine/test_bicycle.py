@@ -159,3 +159,14 @@ def test_the_partition_makes_lean_steer_and_rear_wheel_rates_the_speeds(rows):
     dep = constraints.dependent_speeds(MODEL, rows.A, rows.dependent)
     assert [NAMES[i] for i in dep] == ["theta_b", "x", "y", "psi", "theta_f"]
     assert [NAMES[i] for i in range(8) if i not in dep] == ["phi", "delta", "theta_r"]
+
+
+def test_bodies_written_as_expressions_over_the_solve_budget_are_one_clear_error(rows):
+    """bicycle.py (its bodies as expressions, no tree) would need A_d inverted in print, a
+    determinant of some 30,000 terms: the engine stops at once, naming A_d's columns and
+    the way out (a tree: bicycle_tree.py), instead of expanding for hours."""
+    from derive.errors import ModelError
+
+    with pytest.raises(ModelError, match=r"A_d \(the columns of theta_b, x, y, psi, theta_f\)"
+                       r".*declare the bodies as a kinematic tree"):
+        constraints.null_space(MODEL, rows.A, rows.dependent)
