@@ -103,7 +103,7 @@ def derive(model: Model, timings: dict | None = None,
                  if model.tree_dynamics else None)
         if named is not None:  # A_d too large to invert in print: S as a named solve
             S = named.S
-            gram_det = constraints.check_named_null_space(model, A, named, proofs)
+            gram_det = constraints.check_named_null_space(model, named, proofs)
         else:
             S = constraints.null_space(model, A, rows.dependent)
             gram_det = constraints.check_null_space(model, A, S, proofs)

@@ -50,19 +50,34 @@ class Linearization:
     etad: np.ndarray  # eta' at the point (zero at an equilibrium or a steady motion)
 
 
-_FUNCTIONS: dict[int, tuple] = {}
+_CACHE: dict[tuple[str, int], tuple] = {}
+
+
+def _once(kind: str, dv: Derivation, build):
+    """``build(dv)``, kept per derivation object (keyed by its id, checked by identity)."""
+    hit = _CACHE.get((kind, id(dv)))
+    if hit is None or hit[0] is not dv:
+        hit = _CACHE[(kind, id(dv))] = (dv, build(dv))
+    return hit[1]
+
+
+def _force(dv: Derivation) -> tuple[list[sp.Symbol], sp.Matrix]:
+    """(tau symbols, S^T E tau - V' - G'): the right-hand side of M' eta' = ..."""
+    mdl = dv.model
+    tau = [sp.Symbol(f"_tau{i}", real=True) for i in range(len(mdl.inputs))]
+    return tau, dv.E_red * sp.Matrix(tau) - dv.V_red - (
+        dv.G_red if dv.G_red is not None else sp.zeros(len(mdl.eta), 1))
 
 
 def _functions(dv: Derivation):
     """The lambdified pieces of one derivation (kept per derivation object)."""
-    hit = _FUNCTIONS.get(id(dv))
-    if hit is not None and hit[0] is dv:
-        return hit[1]
+    return _once("lambdified", dv, _lambdified)
+
+
+def _lambdified(dv: Derivation) -> dict:
     mdl = dv.model
     q, eta = list(mdl.q), list(mdl.eta)
-    tau = [sp.Symbol(f"_tau{i}", real=True) for i in range(len(mdl.inputs))]
-    force = dv.E_red * sp.Matrix(tau) - dv.V_red - (dv.G_red if dv.G_red is not None
-                                                     else sp.zeros(len(eta), 1))
+    tau, force = _force(dv)
     qdot = dv.S * mdl.eta
     exprs = {"S": dv.S, "Mr": dv.M_red, "Er": dv.E_red, "force": force,
              "dforce_dq": mdl.jacobian(force), "dforce_deta": force.jacobian(eta),
@@ -70,10 +85,8 @@ def _functions(dv: Derivation):
              "dqdot_dq": mdl.jacobian(qdot), "F": dv.constraints.F if dv.constraints
              is not None else sp.zeros(0, len(q))}
     args = [q, eta, tau, list(mdl.p)]
-    fns = {k: sp.lambdify(args, mdl.expand_abbreviations(v), "numpy")
-           for k, v in exprs.items()}
-    _FUNCTIONS[id(dv)] = (dv, fns)
-    return fns
+    return {k: sp.lambdify(args, mdl.expand_abbreviations(v), "numpy")
+            for k, v in exprs.items()}
 
 
 def linearize(dv: Derivation, q0, eta0, tau0=None, p=None,
@@ -127,13 +140,7 @@ def linearize(dv: Derivation, q0, eta0, tau0=None, p=None,
 def derived(dv: Derivation) -> _Derived:
     """The numerical reduced dynamics of ``dv`` (:class:`_Derived`), built once per
     derivation object."""
-    hit = _DERIVED.get(id(dv))
-    if hit is None or hit[0] is not dv:
-        hit = _DERIVED[id(dv)] = (dv, _Derived(dv))
-    return hit[1]
-
-
-_DERIVED: dict[int, tuple] = {}
+    return _once("derived", dv, _Derived)
 
 
 class _Derived:
@@ -146,9 +153,7 @@ class _Derived:
         from derive.mechanics.tree.named import numeric
 
         mdl = dv.model
-        tau = [sp.Symbol(f"_tau{i}", real=True) for i in range(len(mdl.inputs))]
-        force = dv.E_red * sp.Matrix(tau) - dv.V_red - (
-            dv.G_red if dv.G_red is not None else sp.zeros(len(mdl.eta), 1))
+        tau, force = _force(dv)
         self.m = len(mdl.eta)
         self.rows = dv.holonomic.rows
         self.dep = list(dv.constraints.dependent) if dv.constraints is not None else []

@@ -382,14 +382,15 @@ def probe_points(model: Model, count: int = 3, seed: int = 0) -> list[dict]:
     return pts
 
 
-def numeric_rank(model: Model, X: sp.Matrix, point: dict) -> int:
-    """Rank of X at one point (abbreviations expanded), relative tolerance 1e-10."""
-    return _rank(values_at(model, X, [point])[0])
+def rank_at(model: Model, X: sp.Matrix, points: list[dict]) -> int:
+    """The largest rank of X (abbreviations expanded) over the points, relative tolerance
+    1e-10."""
+    return max(_rank(v) for v in values_at(model, X, points))
 
 
 def rank_everywhere(model: Model, X: sp.Matrix, probes: int = 3) -> int:
     """The largest rank of X over a few random points: its generic rank."""
-    return max(_rank(v) for v in values_at(model, X, probe_points(model, probes)))
+    return rank_at(model, X, probe_points(model, probes))
 
 
 def values_at(model: Model, X: sp.Matrix, points: list[dict]) -> list:

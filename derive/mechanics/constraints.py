@@ -137,13 +137,7 @@ def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> s
     n = len(model.q)
     if A.rows == 0:
         return sp.eye(n)  # nothing constrains the robot: eta = q'
-    dep = dependent_speeds(model, A, dependent)
-    ind = [i for i in range(n) if i not in dep]
-    if len(ind) != len(model.speeds):
-        raise ModelError(model.name, "null space S",
-                         f"ker A has dimension {len(ind)} but {len(model.speeds)} speeds are "
-                         "declared")
-    cost = checks.determinant_terms(model, A[:, dep])
+    dep, ind, cost = _partition(model, A, dependent)
     if cost > NAMED_SOLVE_TERMS:  # a tree model's S is a named solve (named_null_space)
         names = ", ".join(model.coordinates[i].name for i in dep)
         raise ModelError(model.name, "null space S",
@@ -166,6 +160,20 @@ def null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()) -> s
     return sp.Matrix.hstack(*cols)
 
 
+def _partition(model: Model, A: sp.Matrix, dependent: tuple[int, ...]
+               ) -> tuple[list[int], list[int], int]:
+    """(dependent rates, independent rates, the terms det A_d would expand to) of the
+    partition A = [A_d A_i] (:func:`dependent_speeds`); a ModelError when the independent
+    rates are not as many as the declared speeds."""
+    dep = dependent_speeds(model, A, dependent)
+    ind = [i for i in range(len(model.q)) if i not in dep]
+    if len(ind) != len(model.speeds):
+        raise ModelError(model.name, "null space S",
+                         f"ker A has dimension {len(ind)} but {len(model.speeds)} speeds are "
+                         "declared")
+    return dep, ind, checks.determinant_terms(model, A[:, dep])
+
+
 @dataclass(frozen=True)
 class NamedNullSpace:
     """S(q) and S'(q) eta with the dependent rows in named definitions (a tree model whose
@@ -175,8 +183,6 @@ class NamedNullSpace:
     S: sp.Matrix  # (n, m): e_j on the independent rows, a named value on the dependent ones
     rate: sp.Matrix  # (n,) S' eta at eta' = 0: zero on the independent rows
     definitions: tuple[tuple[sp.Symbol, sp.Expr], ...]  # (symbol, value), in order
-    det: sp.Expr  # det A_d (named): S has a pole where it vanishes
-    dependent_rates: tuple[int, ...]  # the coordinates of A_d's columns
 
 
 #: A_d whose determinant would expand to more terms than this (checks.determinant_terms) is
@@ -202,14 +208,9 @@ def named_null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()
     n = len(model.q)
     if model.null_space is not None or A.rows == 0:
         return None
-    dep = dependent_speeds(model, A, dependent)
-    if checks.determinant_terms(model, A[:, dep]) <= NAMED_SOLVE_TERMS:
+    dep, ind, cost = _partition(model, A, dependent)
+    if cost <= NAMED_SOLVE_TERMS:
         return None
-    ind = [i for i in range(n) if i not in dep]
-    if len(ind) != len(model.speeds):
-        raise ModelError(model.name, "null space S",
-                         f"ker A has dimension {len(ind)} but {len(model.speeds)} speeds are "
-                         "declared")
     named = Definitions("_ns")
     An = sp.Matrix(A.rows, n, shared(named, list(model.expand_abbreviations(A))))
     Ad, Ai = An[:, dep], An[:, ind]
@@ -246,7 +247,7 @@ def named_null_space(model: Model, A: sp.Matrix, dependent: tuple[int, ...] = ()
     rate_d = named(-(C.T * w) * inverse_det)
     for r, d in enumerate(dep):
         rate[d] = rate_d[r]
-    return NamedNullSpace(An, S, rate, tuple(named.items), D, tuple(dep))
+    return NamedNullSpace(An, S, rate, tuple(named.items))
 
 
 def _solve(model: Model, Ad: sp.Matrix, B: sp.Matrix, simplify) -> sp.Matrix:
@@ -273,8 +274,7 @@ def _solve(model: Model, Ad: sp.Matrix, B: sp.Matrix, simplify) -> sp.Matrix:
     return M[:, k:]
 
 
-def check_named_null_space(model: Model, A: sp.Matrix, ns: NamedNullSpace,
-                           proofs: list) -> sp.Expr:
+def check_named_null_space(model: Model, ns: NamedNullSpace, proofs: list) -> sp.Expr:
     """Prove A S = 0 for a :func:`named_null_space` by evaluation through its definitions
     (checks.DIGITS digits, tree/named.py ``numeric``, at checks.EVALUATION_POINTS random
     points: the construction solves it, the evaluation checks the solve) and rank S = m by
@@ -283,7 +283,7 @@ def check_named_null_space(model: Model, A: sp.Matrix, ns: NamedNullSpace,
 
     m = len(model.speeds)
     args = [*model.q, *model.p]
-    AS, k = ns.A * ns.S, A.rows * m  # A's entries as named (shared subexpressions once)
+    AS, k = ns.A * ns.S, ns.A.rows * m  # A's entries as named (shared subexpressions once)
     f = numeric(ns.definitions, [*AS, *ns.A, *ns.S], args, digits=checks.DIGITS)
     for pt in checks.exact_points(model, checks.EVALUATION_POINTS):
         values = f(*(pt[s][0] for s in args))

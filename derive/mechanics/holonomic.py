@@ -76,11 +76,11 @@ def check_solvable(model: Model, f: sp.Matrix, F: sp.Matrix, dep: list[int],
     q = np.array([float(ref[s]) for s in q_syms])
     probes = checks.probe_points(model)
     for col, d in enumerate(dep):
-        if max(checks.numeric_rank(model, F[:, d], pt) for pt in probes) == 0:
+        if checks.rank_at(model, F[:, d], probes) == 0:
             raise ModelError(model.name, f"dependent coordinate {model.dependent[col]!r}",
                              "the configuration constraints do not determine it (df/d"
                              f"{model.coordinates[d].name} = 0); name a coordinate they fix")
-    if max(checks.numeric_rank(model, F[:, dep], pt) for pt in probes) < len(dep):
+    if checks.rank_at(model, F[:, dep], probes) < len(dep):
         raise ModelError(model.name, "dependent", f"the configuration constraints do not "
                          f"determine {list(model.dependent)} (df/dq_dependent is singular); "
                          "name coordinates they fix")

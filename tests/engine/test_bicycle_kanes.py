@@ -1,6 +1,7 @@
 """The Whipple bicycle's linearization by the engine (derive.linearize.linearize on the
-derivation of tests/fixtures/constrained_models/bicycle_tree.py) against sympy.physics.mechanics' KanesMethod on
-the same bodies, written here from the fixture's geometry without the engine.
+derivation of tests/fixtures/constrained_models/bicycle_tree.py) against
+sympy.physics.mechanics' KanesMethod on the same bodies, written here from the fixture's
+geometry without the engine.
 
 The Kane model (the formulation of sympy's own Whipple test, physics/mechanics/tests/
 test_kane3.py, in the fixture's frames): yaw Y = N R_z(psi), lean L = Y R_x(phi), rear frame

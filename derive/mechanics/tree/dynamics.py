@@ -388,7 +388,8 @@ def _turned(turn: sp.Matrix, X: sp.Matrix) -> sp.Matrix:
             Y = sp.zeros(3, 3)
             Y[i, i], Y[i, j] = c * p - s * r, s * p + c * r
             Y[j, j] = X[i, i] + X[j, j] - Y[i, i]
-            Y[i, k], Y[j, k], Y[k, k] = c * X[i, k] - s * X[j, k], s * X[i, k] + c * X[j, k], X[k, k]
+            Y[i, k], Y[j, k] = c * X[i, k] - s * X[j, k], s * X[i, k] + c * X[j, k]
+            Y[k, k] = X[k, k]
             for a, b in ((i, j), (i, k), (j, k)):
                 Y[b, a] = Y[a, b]
             return Y
