@@ -2,7 +2,7 @@
 // model:    derive/models/clmm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:25624b8de49a6b28e991ac18bbf06e224a4a68da9b1ddc0daa4d61de726a2a7c
+// inputs:   sha256:584eecbce2c1f7492be92826dc3af1ecbffc2e26720f429d92f7a60f85385615
 // content:  sha256:38917c1911d79777592b7644bcb78b132eb604a0d59898e3511731bb3772d745
 /* Car-like (tricycle) mobile manipulator (CLMM), paper 001: C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/clmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:25624b8de49a6b28e991ac18bbf06e224a4a68da9b1ddc0daa4d61de726a2a7c
+# inputs:   sha256:584eecbce2c1f7492be92826dc3af1ecbffc2e26720f429d92f7a60f85385615
 # content:  sha256:b7607e253615c82cb006593fad5b45b58529120641fbf9a6869ac2f939136499
 r"""Car-like (tricycle) mobile manipulator (CLMM), paper 001: NumPy kernels.
 

@@ -2,8 +2,8 @@
 # model:    derive/models/ddmm.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f626e0c6eb56ea1129954eb5d9aec4151af0b0f1ab9211405ce7a9099a729203
-# content:  sha256:3d86dfc2e5d3df58e732072ac5a8a22a073e85f0e08353edd143bd65252c50eb
+# inputs:   sha256:f5734392a366b7e05d33175087123fce42452d00b9baf3b07919cf4d8910c573
+# content:  sha256:a0545bf9234feb7d3d9b5a423334e2e46cf51e78e7f47b588eeb32c0c5845060
 r"""Generated kernels of the `ddmm` model (Differential-drive mobile manipulator (DDMM), paper 001); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "756f53885c2437011fc4bf8c8c9011899b45b506003bea17b9b5cd5af4bbff6c"
+MANIFEST_SHA256 = "3bdceac3baf03d830727e7ad1e7ba8cf3425bcbd2659c0cf272585b17c960884"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

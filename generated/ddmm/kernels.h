@@ -2,7 +2,7 @@
 // model:    derive/models/ddmm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:f626e0c6eb56ea1129954eb5d9aec4151af0b0f1ab9211405ce7a9099a729203
+// inputs:   sha256:f5734392a366b7e05d33175087123fce42452d00b9baf3b07919cf4d8910c573
 // content:  sha256:189f96f3417ea4b95c47f228ecff6f278c8d9a0c3e4c7b6d26e5ba77c9dfd572
 /* Differential-drive mobile manipulator (DDMM), paper 001: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ddmm.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:f626e0c6eb56ea1129954eb5d9aec4151af0b0f1ab9211405ce7a9099a729203
+# inputs:   sha256:f5734392a366b7e05d33175087123fce42452d00b9baf3b07919cf4d8910c573
 # content:  sha256:1c068a067d16a214d9d06189038fabed4f824cbe753230358f620b0ee8aee05e
 r"""Differential-drive mobile manipulator (DDMM), paper 001: NumPy kernels.
 

@@ -2,7 +2,7 @@
 # model:    derive/models/double_pendulum.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:47263778dfb210d286aee45f406f2783ba4fd31e0ea03e4cd4262c66c6bd81b8
+# inputs:   sha256:454b3e5b87829c2a4d638ebecf5c1db323d838da7266c2557bdee74c7daf8705
 # content:  sha256:a4f46f2cc0ac93cbf5d75d6cb9b1df154ef36c16d7cd95fdf09f3994ad985c6a
 r"""Double pendulum (example-robot-data URDF): NumPy kernels.
 

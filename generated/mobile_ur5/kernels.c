@@ -2,7 +2,7 @@
 // model:    derive/models/mobile_ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:072cd687805244e19211073d554554d45c9fefa9790fb0335dd3c4d865f41167
+// inputs:   sha256:7d7ea78f1dc7c5f166622a2406b6bb2d5a4c387c82f9a0dbe94e2560edae63a9
 // content:  sha256:4dad4e755e834162e05c269aa6fd1152ba65ae11c1ecd162249cadfc61a84b07
 /* UR5 on a differential-drive base (URDF assembly): C99 kernels.
  *

@@ -2,8 +2,8 @@
 # model:    derive/models/rolling_disc.py
 # template: __init__.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:b4021cea4a5ed4f4c8d2d34fd6681ef2f1c3dfd0923a280018d1a34d4067a84d
-# content:  sha256:e4081703177f7c1a22a3dc49ed0f713ffa17163ae5e0d55b6556eb47cb10e230
+# inputs:   sha256:a5796e793c6ee051b776586323c2c39c5dfc77deac99f1655147e4a2f329626c
+# content:  sha256:692175149dc790acb8855d12b9e83b326e6449aa1b84c08010dca99b34b32a68
 r"""Generated kernels of the `rolling_disc` model (Thin disc rolling without slipping on a plane); see manifest.json."""
 
 import json as _json
@@ -13,5 +13,5 @@ from .kernels import *  # noqa: F403
 from .kernels import COORDINATES, DEFAULTS, FAMILIES, INPUTS, KERNELS, MODEL, PARAMS, SPEEDS  # noqa: F401
 
 #: sha256 of manifest.json, checked with each file's header hash by runtime/package/integrity.py.
-MANIFEST_SHA256 = "ec6efa2bc2dda2d719674cdb319188d7568f8c094aff3be5feafa5788e1d82d2"
+MANIFEST_SHA256 = "06a237d0dbb625c5526422cb896841ccdc64d04e1d967728d6a5856b1aa2d759"
 MANIFEST = _json.loads((_Path(__file__).parent / "manifest.json").read_text())

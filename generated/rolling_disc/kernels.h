@@ -2,7 +2,7 @@
 // model:    derive/models/rolling_disc.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:b4021cea4a5ed4f4c8d2d34fd6681ef2f1c3dfd0923a280018d1a34d4067a84d
+// inputs:   sha256:a5796e793c6ee051b776586323c2c39c5dfc77deac99f1655147e4a2f329626c
 // content:  sha256:e14eea027b8dba9248bb5c733fd3d3d90a568fc2e01d9256601f868db6073c7d
 /* Thin disc rolling without slipping on a plane: C99 kernels (declarations).
  *

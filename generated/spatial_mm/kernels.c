@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bc6f2de0eb2b196f81ea3825d938f2e44be718da8e3fff51c23023b0e425927c
+// inputs:   sha256:f59e3d6814c2c89f1b2813060f24b891dfe9f7fd5e83f0fa62890fe2c94d9c76
 // content:  sha256:7730783e5e7f49df2eb23e9e3d7db9c66cfb7d983f8b1d1ac88f9972c5783a12
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels.
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/spatial_mm.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:bc6f2de0eb2b196f81ea3825d938f2e44be718da8e3fff51c23023b0e425927c
+// inputs:   sha256:f59e3d6814c2c89f1b2813060f24b891dfe9f7fd5e83f0fa62890fe2c94d9c76
 // content:  sha256:69f0d705882414b13776158e97b38b3604e46ddd2d590e5c5cc339012ccc1238
 /* Spatial mobile manipulator: differential drive with a yaw-pitch-pitch arm: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/tractor_trailer.py
 // template: kernels.h.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:1b027f257309726a891b4e6f71a4240b11632306e45a292b62478bc7fc31c2bb
+// inputs:   sha256:b40d3215336e681928fea31be6833b89677bc34bba17f902033741697ec04b75
 // content:  sha256:4a7f1c8338e500557ac5bdf62e48ca2785cd7fa202df4e10e7ac0d0951b65f53
 /* Differential-drive tractor with one on-axle-hitched passive trailer: C99 kernels (declarations).
  *

@@ -2,7 +2,7 @@
 // model:    derive/models/ur5.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:71b9751d35712f9d778699ee94f5e512d65d6c90025c29907d96a7ca7fff152a
+// inputs:   sha256:f50bf74df959a40a0516d8d1fc307bee2851244a4e20b5244cea007b06749712
 // content:  sha256:5f79bc1d9cee6e5c993269c4c00d326304f8069b235a7c6c1d260eab7138c6f9
 /* UR5 arm (example-robot-data URDF): C99 kernels.
  *

@@ -2,7 +2,7 @@
 # model:    derive/models/ur5.py
 # template: kernels.py.jinja
 # tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-# inputs:   sha256:71b9751d35712f9d778699ee94f5e512d65d6c90025c29907d96a7ca7fff152a
+# inputs:   sha256:f50bf74df959a40a0516d8d1fc307bee2851244a4e20b5244cea007b06749712
 # content:  sha256:f88f20223f3f4c552076e7b9fb7e42d0f98149be5aaff7957cc566ba9208ebac
 r"""UR5 arm (example-robot-data URDF): NumPy kernels.
 

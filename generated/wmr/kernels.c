@@ -2,7 +2,7 @@
 // model:    derive/models/wmr.py
 // template: kernels.c.jinja
 // tools:    sympy 1.14.0, jinja2 3.1.6, derive 0.1.0
-// inputs:   sha256:51fc965a99ae69b16d1bd4f50cde6c6484e655898ad2882d7f28863135008d4e
+// inputs:   sha256:173d3c8f099a94a7c89ef990137f570bf35d8457c397c26c49ef4b853e2e1c0e
 // content:  sha256:6db32502f75cef1d8871da66b4a413bfaef78cb3774c6e0f3f15dfa3e2e669fb
 /* Differential-drive platform (Sarkar-Yun-Kumar), paper 000: C99 kernels.
  *
